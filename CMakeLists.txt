@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.18)
+project(blockc VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -pedantic)
+
+include(CTest)
+
+add_subdirectory(blockc)
+add_subdirectory(runtime)
+
+# blockc_add_model() and blockc_add_trace_test(), as a user's project uses them.
+set(BLOCKC_EXECUTABLE $<TARGET_FILE:blockc>)
+include(cmake/Blockc.cmake)
+
+add_subdirectory(diagrams)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench EXCLUDE_FROM_ALL)

@@ -1,0 +1,312 @@
+/*
+ * blockc.h - the types every pass of the compiler shares, and each pass's
+ * one exported verb.
+ *
+ * The pipeline (main.c) is
+ *
+ *   xml_read     read.c       XML file -> Diagram (text attributes, lines)
+ *   check_diagram check.c     names, block types, parameters, wiring ends
+ *   elab_model   elaborate.c  Diagram -> Model: flat blocks, values, widths
+ *   sort_model   sort.c       execution order, algebraic loops
+ *   emit         emit_c.c     Model -> C files, through a Backend
+ *
+ * Only read.c sees libxml2.  After it every structure carries a Loc, so any
+ * pass can report `file:line: error: ...`.  Memory comes from xalloc(),
+ * an arena that main() frees in one go.
+ */
+#ifndef BLOCKC_H
+#define BLOCKC_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+/* ---- util.c: arena, strings, buffers ------------------------------------ */
+
+void *xalloc(size_t n);                 /* zeroed; never NULL (aborts) */
+void *xrealloc_arr(void *p, size_t oldn, size_t newn, size_t elem);
+char *xstrdup(const char *s);
+char *xstrndup(const char *s, size_t n);
+char *xprintf(const char *fmt, ...);
+void xfree_all(void);
+
+typedef struct {
+	char *s;        /* always NUL-terminated once anything is written */
+	size_t len, cap;
+} Buf;
+
+void buf_puts(Buf *b, const char *s);
+void buf_putc(Buf *b, int c);
+void buf_printf(Buf *b, const char *fmt, ...);
+void buf_vprintf(Buf *b, const char *fmt, va_list ap);
+/* Appends v as a C double literal that reads back to the same value:
+ * "%.17g"-shortest, always with a '.', an 'e', or as INFINITY/NAN. */
+void buf_double(Buf *b, double v);
+/* Shortest "%.Ng" spelling that round-trips, for dumps and messages. */
+void buf_num(Buf *b, double v);
+
+/* Writes data to path atomically (temporary file + rename).  Returns 1 on
+ * success; otherwise reports an error and returns 0. */
+int write_file_atomic(const char *path, const char *data, size_t len);
+
+/* A string -> int map (open addressing; keys are not copied). */
+typedef struct {
+	const char **keys;
+	int *vals;
+	size_t cap, n;
+} Map;
+
+void map_put(Map *m, const char *key, int val);
+/* The value stored for the first len bytes of key, or -1. */
+int map_get(const Map *m, const char *key, size_t len);
+
+/* 64-bit FNV-1a, for model hashes. */
+unsigned long long fnv1a(const char *s, size_t n, unsigned long long h);
+#define FNV_OFFSET 1469598103934665603ULL
+
+/* ---- diag.c: diagnostics ------------------------------------------------ */
+
+typedef struct {
+	const char *file;
+	int line;       /* 0 when unknown */
+} Loc;
+
+extern int diag_nerr;
+void diag_error(Loc loc, const char *fmt, ...);
+void diag_note(Loc loc, const char *fmt, ...);
+void diag_warning(Loc loc, const char *fmt, ...);
+/* Internal compiler error: prints "blockc: internal error: ..." with the
+ * source position of the caller and exits with status 3. */
+void diag_internal(const char *srcfile, int srcline, const char *fmt, ...);
+#define ICE(...) diag_internal(__FILE__, __LINE__, __VA_ARGS__)
+
+enum { EXIT_USER = 1, EXIT_USAGE = 2, EXIT_INTERNAL = 3 };
+
+/* ---- the diagram as read (read.c -> check.c -> elaborate.c) ------------- */
+
+typedef struct {
+	const char *name, *value;
+} Attr;
+
+typedef struct System System;
+
+typedef struct {
+	const char *type;     /* "Gain", ...; "Subsystem" for <subsystem> */
+	const char *name;
+	Attr *attrs;          /* every attribute but type and name */
+	int nattrs;
+	System *sub;          /* the contents of a <subsystem>, else NULL */
+	Loc loc;
+} RawBlock;
+
+typedef struct {
+	const char *from, *to;   /* "block" or "block:N" */
+	Loc loc;
+} RawLine;
+
+struct System {
+	const char *name;
+	RawBlock *blocks;
+	int nblocks;
+	RawLine *lines;
+	int nlines;
+	Loc loc;
+};
+
+typedef struct {
+	const char *name, *value;
+	int tunable;          /* tunable="false" sets 0; default 1 */
+	Loc loc;
+} RawParam;
+
+typedef struct {
+	const char *file;
+	const char *name;
+	const char *method, *step, *stop;   /* <solver>; NULL when absent */
+	Loc solver_loc;
+	RawParam *params;
+	int nparams;
+	System root;
+	Loc loc;
+} Diagram;
+
+Diagram *xml_read(const char *path);
+int check_diagram(const Diagram *d);
+
+/* ---- expr.c: parameter expressions ------------------------------------- */
+
+/* A scalar term of a parameter value.  Every term knows its numeric value
+ * (computed with the diagram's parameter values), so passes can check
+ * dimensions and ranges; terms that depend on tunable parameters also keep
+ * their shape so the emitter can compute them at run time. */
+typedef enum {
+	TM_CONST, TM_PARAM, TM_NEG, TM_ADD, TM_SUB, TM_MUL, TM_DIV, TM_POW,
+	TM_CALL
+} TermKind;
+
+typedef struct Param Param;
+typedef struct Term Term;
+
+struct Term {
+	TermKind kind;
+	double val;
+	const Param *param;   /* TM_PARAM: the tunable parameter ... */
+	int index;            /* ... and the element, row-major */
+	const char *fn;       /* TM_CALL: "sqrt", "atan2", ... */
+	Term *a, *b;          /* operands; b NULL for unary */
+};
+
+typedef struct {
+	int rows, cols;
+	Term **e;             /* rows*cols terms, row-major */
+} Value;
+
+struct Param {
+	const char *name;
+	Loc loc;
+	Value value;
+	int tunable;          /* 1: a field of <m>_Params, settable by --param */
+};
+
+Term *term_const(double v);
+Term *term_param(const Param *p, int index);
+Term *term_unary(TermKind k, Term *a);              /* TM_NEG */
+Term *term_binary(TermKind k, Term *a, Term *b);    /* folds constants */
+Term *term_call(const char *fn, Term *a, Term *b);  /* b NULL: 1 argument */
+int term_is_const(const Term *t);
+int value_is_const(const Value *v);
+int value_len(const Value *v);                      /* rows*cols */
+int value_is_vector(const Value *v);                /* 1xN, Nx1 or 1x1 */
+
+/* Resolves a name in an expression; NULL when unknown. */
+typedef const Param *(*ParamLookup)(void *ctx, const char *name, size_t len);
+
+/* Parses and evaluates src, the text of attribute `what` at loc.  On
+ * success fills *out and returns 1.  Otherwise reports one error naming the
+ * attribute and the column, with a note that shows the text and a caret,
+ * and returns 0. */
+int expr_eval(const char *src, Loc loc, const char *what,
+              ParamLookup look, void *ctx, Value *out);
+
+/* Appends t as a C expression; tunable parameters print as
+ * <prefix><name> (1x1) or <prefix><name>[i]. */
+void term_print_c(Buf *b, const Term *t, const char *prefix);
+
+/* ---- the flat model (elaborate.c -> sort.c -> emit) --------------------- */
+
+typedef enum {
+#define BLOCK(id, name, params, formula) BK_##id,
+#include "blocks.def"
+#undef BLOCK
+	BK_NKINDS
+} BlockKind;
+
+typedef struct {
+	int block, port;      /* driving block (index into Model.blocks), port 0-based */
+	int width;            /* 0 while unknown */
+	Loc loc;              /* the <line> that drives it */
+} Input;
+
+/* A coefficient vector of a block.  When every term is constant the
+ * emitter writes literals; otherwise the vector becomes a derived field of
+ * <m>_Params, computed by <m>_derive_params. */
+typedef struct {
+	const char *name;     /* field name, "<block>_<coef>" */
+	Term **t;
+	int n;
+	int derived;          /* 1: some term depends on a tunable parameter */
+} Coef;
+
+typedef struct Block Block;
+struct Block {
+	BlockKind kind;
+	const char *path;     /* "pitch/sum" */
+	const char *cname;    /* C identifier, "pitch_sum" */
+	Loc loc;
+	int index;            /* position in Model.blocks = document order */
+	const RawBlock *raw;
+	Value *pv;            /* parameter values, in blocks.def order */
+	int nin, nout;
+	Input *in;
+	int *out_width;
+	unsigned char *ft;    /* per input: direct feedthrough */
+	int nx;               /* continuous states */
+	int port;             /* Inport/Outport: root port number, 1-based */
+	int virt;             /* a subsystem's Inport/Outport: wired through */
+	int root;             /* 1 if the block sits in the root system */
+	Coef *coef;           /* coefficient vectors, block-specific meaning */
+	int ncoef;
+	void *data;           /* block-specific */
+};
+
+typedef struct {
+	const char *name;
+	const char *file;
+	int method;           /* brt_Method */
+	double step, stop;
+	Param *params;
+	int nparams;
+	Block *blocks;
+	int nblocks;
+	int *order;           /* execution order: block indices (sort.c) */
+	int norder;
+	char hash[17];
+} Model;
+
+Model *elab_model(const Diagram *d);
+int sort_model(Model *m);
+
+/* ---- blocks.c: the block library ---------------------------------------- */
+
+typedef struct Emit Emit;
+
+typedef struct {
+	/* Sets nin/nout from parameter values.  Returns 0 after reporting. */
+	int (*ports)(Block *b);
+	/* Sets out_width from in[].width (0 = unknown).  Returns 1 when done,
+	 * 0 when it needs more input widths, -1 after reporting an error. */
+	int (*widths)(Block *b, int force);
+	/* Sets nx, ft and coef once widths are known.  Returns 0 on error. */
+	int (*realize)(Block *b);
+	/* Append a C expression: output element i of port; derivative of
+	 * state i; initial value of state i. */
+	void (*emit_output)(Emit *e, const Block *b, int port, int i);
+	void (*emit_deriv)(Emit *e, const Block *b, int i);
+	void (*emit_init)(Emit *e, const Block *b, int i);
+	/* Appends statements that keep the states within limits; NULL or
+	 * writing nothing when the block has none. */
+	void (*emit_project)(Emit *e, const Block *b);
+} BlockOps;
+
+typedef struct {
+	const char *name;
+	const char *dflt;     /* NULL: required */
+	int text;             /* a word, not an expression */
+} ParamSpec;
+
+extern const BlockOps block_ops[BK_NKINDS];
+int block_kind(const char *type);                 /* -1 if unknown */
+const char *block_type(int kind);                 /* "Gain" */
+const char *block_formula(int kind);              /* "y = k*u ..." */
+/* Sets *specs to kind's parameter list and returns its length. */
+int block_params(int kind, const ParamSpec **specs);
+/* Index of parameter `name` in kind's list, -1 if none. */
+int block_param_index(int kind, const char *name);
+/* The text of parameter `name` of b: its attribute, else the default. */
+const char *block_text(const Block *b, const char *name);
+int is_identifier(const char *s);                 /* and not a C keyword */
+
+/* ---- emit: backends ------------------------------------------------------ */
+
+typedef struct {
+	const char *name;     /* --target value */
+	int (*emit)(const Model *m, const char *outdir);
+} Backend;
+
+extern const Backend backend_c;
+
+/* dump.c: stable text dumps for -d */
+void dump_diagram(Buf *b, const Diagram *d);
+void dump_model(Buf *b, const Model *m);
+void dump_order(Buf *b, const Model *m);
+
+#endif

@@ -1,0 +1,165 @@
+/*
+ * check.c - the checks that need only the diagram as read: names, block
+ * types, parameter names, and that every line names blocks that exist.
+ *
+ * It reports every error it finds before returning, so a user sees all of
+ * a file's naming and wiring mistakes at once.  What needs values (port
+ * counts, widths, ranges) is left to elaborate.c, which evaluates them.
+ * Names must be C identifiers (and not C keywords) because they become the
+ * names of struct fields and locals in the generated code.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "blockc.h"
+
+static const char *const keywords[] = {
+	"auto", "break", "case", "char", "const", "continue", "default", "do",
+	"double", "else", "enum", "extern", "float", "for", "goto", "if",
+	"inline", "int", "long", "register", "restrict", "return", "short",
+	"signed", "sizeof", "static", "struct", "switch", "typedef", "union",
+	"unsigned", "void", "volatile", "while", "_Bool", "_Complex",
+	"_Imaginary",
+};
+
+static int
+isletter(int c)
+{
+	return c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+int
+is_identifier(const char *s)
+{
+	size_t i;
+	if (!s || !isletter(s[0]))
+		return 0;
+	for (i = 1; s[i]; i++)
+		if (!isletter(s[i]) && !(s[i] >= '0' && s[i] <= '9'))
+			return 0;
+	for (i = 0; i < sizeof keywords / sizeof *keywords; i++)
+		if (strcmp(s, keywords[i]) == 0)
+			return 0;
+	return 1;
+}
+
+static void
+checkname(const char *what, const char *name, Loc loc)
+{
+	if (!is_identifier(name))
+		diag_error(loc, "invalid %s name '%s': names are C identifiers "
+		           "(letters, digits, '_', not starting with a digit, "
+		           "not a C keyword)", what, name ? name : "");
+}
+
+static void
+checkend(const Map *names, const RawLine *l, const char *end,
+         const char *which)
+{
+	const char *colon = strchr(end, ':');
+	size_t len = colon ? (size_t)(colon - end) : strlen(end);
+
+	if (colon) {
+		const char *q = colon + 1;
+		if (!*q || strspn(q, "0123456789") != strlen(q) || *q == '0') {
+			diag_error(l->loc, "bad port in %s=\"%s\": expected "
+			           "'block' or 'block:N' with N >= 1", which, end);
+			return;
+		}
+	}
+	if (map_get(names, end, len) < 0)
+		diag_error(l->loc, "line %s missing block '%.*s'",
+		           strcmp(which, "from") == 0 ? "from" : "to",
+		           (int)len, end);
+}
+
+static void
+checkblock(const RawBlock *b)
+{
+	int kind, i, j, n;
+	const ParamSpec *ps;
+
+	kind = block_kind(b->type);
+	if (kind == BK_SUBSYSTEM && !b->sub) {
+		diag_error(b->loc, "block '%s' has type Subsystem: write a "
+		           "<subsystem> element instead", b->name);
+		return;
+	}
+	if (kind < 0) {
+		diag_error(b->loc, "unknown block type '%s' for block '%s'",
+		           b->type, b->name);
+		return;
+	}
+	n = block_params(kind, &ps);
+	for (i = 0; i < b->nattrs; i++) {
+		if (block_param_index(kind, b->attrs[i].name) < 0) {
+			Buf known = {0};
+			for (j = 0; j < n; j++)
+				buf_printf(&known, "%s%s", j ? ", " : "", ps[j].name);
+			diag_error(b->loc, "unknown parameter '%s' for %s block '%s'",
+			           b->attrs[i].name, b->type, b->name);
+			if (n)
+				diag_note(b->loc, "%s takes: %s", b->type, known.s);
+			else
+				diag_note(b->loc, "%s takes no parameters", b->type);
+			free(known.s);
+		}
+	}
+	for (j = 0; j < n; j++) {
+		if (ps[j].dflt)
+			continue;
+		for (i = 0; i < b->nattrs; i++)
+			if (strcmp(b->attrs[i].name, ps[j].name) == 0)
+				break;
+		if (i == b->nattrs)
+			diag_error(b->loc, "%s block '%s' is missing its parameter "
+			           "'%s'", b->type, b->name, ps[j].name);
+	}
+}
+
+static void
+checksystem(const System *s)
+{
+	Map names = {0};
+	int i, j;
+
+	for (i = 0; i < s->nblocks; i++) {
+		const RawBlock *b = &s->blocks[i];
+		checkname("block", b->name, b->loc);
+		j = map_get(&names, b->name, strlen(b->name));
+		if (j >= 0) {
+			diag_error(b->loc, "duplicate block name '%s'", b->name);
+			diag_note(s->blocks[j].loc, "'%s' was first defined here",
+			          b->name);
+		} else
+			map_put(&names, b->name, i);
+		checkblock(b);
+		if (b->sub)
+			checksystem(b->sub);
+	}
+	for (i = 0; i < s->nlines; i++) {
+		checkend(&names, &s->lines[i], s->lines[i].from, "from");
+		checkend(&names, &s->lines[i], s->lines[i].to, "to");
+	}
+}
+
+int
+check_diagram(const Diagram *d)
+{
+	int nerr = diag_nerr, i, j;
+
+	checkname("diagram", d->name, d->loc);
+	for (i = 0; i < d->nparams; i++) {
+		const RawParam *p = &d->params[i];
+		checkname("parameter", p->name, p->loc);
+		for (j = 0; j < i; j++)
+			if (strcmp(d->params[j].name, p->name) == 0) {
+				diag_error(p->loc, "duplicate parameter name '%s'", p->name);
+				diag_note(d->params[j].loc, "'%s' was first defined here",
+				          p->name);
+				break;
+			}
+	}
+	checksystem(&d->root);
+	return diag_nerr == nerr;
+}

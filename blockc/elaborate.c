@@ -1,0 +1,655 @@
+/*
+ * elaborate.c - turns the checked Diagram into a flat Model: evaluates the
+ * model parameters and the solver settings, flattens subsystems into one
+ * array of blocks in document order, evaluates every block parameter,
+ * wires the lines, propagates signal widths and lets each block realize
+ * itself (states, feedthrough, coefficients).
+ *
+ * Assumes check.c passed: names are identifiers, types and parameter names
+ * are known, every line names blocks of its own system.
+ *
+ * Subsystem boundaries become "virtual" blocks: a subsystem's Inport and
+ * Outport stay in the array (so dumps and diagnostics can name them) but
+ * every input that they relay is rewired to the real driver, so later
+ * passes never see them.  Widths propagate forward to a fixpoint; blocks
+ * that can choose a width on their own (an Integrator from its initial
+ * condition) are then asked to, one at a time in document order, and the
+ * fixpoint is resumed.  This settles feedback loops the way Simulink's
+ * forward propagation does, without backward rules.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "blockc.h"
+#include "../runtime/brt_model.h"
+
+typedef struct SysInfo SysInfo;
+struct SysInfo {
+	const System *sys;
+	int *flat;            /* per raw block: flat index, -1 for a subsystem */
+	SysInfo **sub;        /* per raw block: the subsystem's info, or NULL */
+	Map names;            /* raw block name -> raw index */
+};
+
+typedef struct {
+	const Diagram *d;
+	Model *m;
+	Map cnames;
+} Elab;
+
+static const Param *
+lookup(void *ctx, const char *name, size_t len)
+{
+	Model *m = ctx;
+	int i;
+	for (i = 0; i < m->nparams; i++)
+		if (strlen(m->params[i].name) == len &&
+		    strncmp(m->params[i].name, name, len) == 0)
+			return &m->params[i];
+	return NULL;
+}
+
+static int
+countblocks(const System *s)
+{
+	int i, n = 0;
+	for (i = 0; i < s->nblocks; i++)
+		n += s->blocks[i].sub ? countblocks(s->blocks[i].sub) : 1;
+	return n;
+}
+
+/* Evaluates a scalar setting such as the step size.  Returns 1 and sets
+ * *v when src is a constant finite scalar. */
+static int
+scalar(const char *src, Loc loc, const char *what, Model *m, double *v)
+{
+	Value val;
+	if (!expr_eval(src, loc, what, lookup, m, &val))
+		return 0;
+	if (value_len(&val) != 1) {
+		diag_error(loc, "'%s' must be a scalar, not %dx%d", what,
+		           val.rows, val.cols);
+		return 0;
+	}
+	*v = val.e[0]->val;
+	if (!isfinite(*v)) {
+		diag_error(loc, "'%s' must be finite", what);
+		return 0;
+	}
+	return 1;
+}
+
+static const struct {
+	const char *name;
+	int method;
+} methods[] = {
+	{"euler", BRT_EULER}, {"ode1", BRT_EULER},
+	{"heun", BRT_HEUN}, {"ode2", BRT_HEUN},
+	{"bs3", BRT_BS3}, {"bogacki-shampine", BRT_BS3}, {"ode3", BRT_BS3},
+	{"rk4", BRT_RK4}, {"ode4", BRT_RK4},
+	{"dp5", BRT_DP5}, {"dormand-prince", BRT_DP5}, {"ode5", BRT_DP5},
+};
+
+static void
+solver(const Diagram *d, Model *m)
+{
+	size_t i;
+
+	m->method = BRT_RK4;
+	m->step = 0.01;
+	m->stop = 10;
+	if (d->method) {
+		for (i = 0; i < sizeof methods / sizeof *methods; i++)
+			if (strcmp(d->method, methods[i].name) == 0)
+				break;
+		if (i == sizeof methods / sizeof *methods)
+			diag_error(d->solver_loc, "unknown solver method '%s'",
+			           d->method);
+		else
+			m->method = methods[i].method;
+	}
+	if (d->step && scalar(d->step, d->solver_loc, "step", m, &m->step) &&
+	    m->step <= 0)
+		diag_error(d->solver_loc, "step must be > 0, not %s", d->step);
+	if (d->stop && scalar(d->stop, d->solver_loc, "stop", m, &m->stop) &&
+	    m->stop < 0)
+		diag_error(d->solver_loc, "stop must be >= 0, not %s", d->stop);
+}
+
+/* Evaluates the model parameters in document order; each may use the
+ * ones before it.  A tunable parameter whose value is constant becomes a
+ * field of <m>_Params: its terms are replaced by references to itself. */
+static void
+params(const Diagram *d, Model *m)
+{
+	int i, j;
+
+	m->params = xalloc((size_t)d->nparams * sizeof *m->params);
+	for (i = 0; i < d->nparams; i++) {
+		const RawParam *rp = &d->params[i];
+		Param *p = &m->params[m->nparams];
+		Value v;
+
+		if (!expr_eval(rp->value, rp->loc, "value", lookup, m, &v))
+			continue;
+		p->name = rp->name;
+		p->loc = rp->loc;
+		p->value = v;
+		for (j = 0; j < value_len(&v); j++)
+			if (!isfinite(v.e[j]->val))
+				break;
+		if (j < value_len(&v))
+			diag_error(rp->loc, "parameter '%s' is not finite", p->name);
+		if (rp->tunable && value_is_const(&v)) {
+			p->tunable = 1;
+			p->value.e = xalloc((size_t)value_len(&v) * sizeof(Term *));
+			for (j = 0; j < value_len(&v); j++)
+				p->value.e[j] = v.e[j];
+			for (j = 0; j < value_len(&v); j++)
+				p->value.e[j] = term_param(p, j);
+		}
+		m->nparams++;
+	}
+}
+
+static const char *
+attr(const RawBlock *rb, const char *name)
+{
+	int i;
+	for (i = 0; i < rb->nattrs; i++)
+		if (strcmp(rb->attrs[i].name, name) == 0)
+			return rb->attrs[i].value;
+	return NULL;
+}
+
+const char *
+block_text(const Block *b, const char *name)
+{
+	const ParamSpec *ps;
+	int n = block_params(b->kind, &ps), i;
+	const char *v = attr(b->raw, name);
+
+	if (v)
+		return v;
+	for (i = 0; i < n; i++)
+		if (strcmp(ps[i].name, name) == 0)
+			return ps[i].dflt;
+	ICE("block kind %d has no parameter '%s'", b->kind, name);
+	return NULL;
+}
+
+static void
+cname(Elab *E, Block *b)
+{
+	char *s = xstrdup(b->path), *q;
+	int k = 2;
+
+	for (q = s; *q; q++)
+		if (*q == '/')
+			*q = '_';
+	b->cname = s;
+	while (map_get(&E->cnames, b->cname, strlen(b->cname)) >= 0)
+		b->cname = xprintf("%s_%d", s, k++);
+	map_put(&E->cnames, b->cname, b->index);
+}
+
+static void
+newblock(Elab *E, const RawBlock *rb, const char *path, int root)
+{
+	Model *m = E->m;
+	Block *b = &m->blocks[m->nblocks];
+	const ParamSpec *ps;
+	int n, i, ok = 1;
+
+	b->index = m->nblocks++;
+	b->kind = block_kind(rb->type);
+	b->raw = rb;
+	b->loc = rb->loc;
+	b->path = path;
+	b->root = root;
+	b->virt = !root && (b->kind == BK_INPORT || b->kind == BK_OUTPORT);
+	cname(E, b);
+	n = block_params(b->kind, &ps);
+	b->pv = xalloc((size_t)n * sizeof *b->pv);
+	for (i = 0; i < n; i++) {
+		const char *src = attr(rb, ps[i].name);
+		if (ps[i].text)
+			continue;
+		if (!src)
+			src = ps[i].dflt;
+		if (!expr_eval(src, rb->loc, ps[i].name, lookup, m, &b->pv[i]))
+			ok = 0;
+	}
+	if (!ok || !block_ops[b->kind].ports(b)) {
+		b->nin = b->nout = 0;
+		b->kind = BK_NKINDS;   /* broken: skipped by the rest */
+		return;
+	}
+	b->in = xalloc((size_t)b->nin * sizeof *b->in);
+	for (i = 0; i < b->nin; i++)
+		b->in[i].block = -1;
+	b->out_width = xalloc((size_t)b->nout * sizeof *b->out_width);
+	b->ft = xalloc((size_t)b->nin + 1);
+}
+
+static SysInfo *
+flatten(Elab *E, const System *s, const char *prefix, int root)
+{
+	SysInfo *si = xalloc(sizeof *si);
+	int i;
+
+	si->sys = s;
+	si->flat = xalloc((size_t)s->nblocks * sizeof *si->flat);
+	si->sub = xalloc((size_t)s->nblocks * sizeof *si->sub);
+	for (i = 0; i < s->nblocks; i++) {
+		const RawBlock *rb = &s->blocks[i];
+		const char *path = prefix ? xprintf("%s/%s", prefix, rb->name)
+		                          : rb->name;
+		map_put(&si->names, rb->name, i);
+		if (rb->sub) {
+			si->flat[i] = -1;
+			si->sub[i] = flatten(E, rb->sub, path, 0);
+		} else {
+			si->flat[i] = E->m->nblocks;
+			newblock(E, rb, path, root);
+		}
+	}
+	return si;
+}
+
+/* The flat block of the Inport (kind BK_INPORT) or Outport numbered n in
+ * subsystem si, or -1. */
+static int
+subport(Elab *E, const SysInfo *si, BlockKind kind, int n)
+{
+	int i;
+	for (i = 0; i < si->sys->nblocks; i++) {
+		int f = si->flat[i];
+		if (f >= 0 && E->m->blocks[f].kind == kind &&
+		    E->m->blocks[f].port == n)
+			return f;
+	}
+	return -1;
+}
+
+static int
+countports(Elab *E, const SysInfo *si, BlockKind kind)
+{
+	int i, n = 0;
+	for (i = 0; i < si->sys->nblocks; i++)
+		n += si->flat[i] >= 0 && E->m->blocks[si->flat[i]].kind == kind;
+	return n;
+}
+
+/* Splits "blk:N" into the raw block index and N (1 when absent). */
+static int
+endpoint(const SysInfo *si, const char *end, int *port)
+{
+	const char *colon = strchr(end, ':');
+	size_t len = colon ? (size_t)(colon - end) : strlen(end);
+	*port = colon ? atoi(colon + 1) : 1;
+	return map_get(&si->names, end, len);
+}
+
+static void
+wire(Elab *E, const SysInfo *si, const RawLine *l)
+{
+	Model *m = E->m;
+	int rs, rd, ps, pd, src, dst;
+	Block *b;
+
+	rs = endpoint(si, l->from, &ps);
+	rd = endpoint(si, l->to, &pd);
+	if (rs < 0 || rd < 0)
+		ICE("line ends were checked");
+	if (si->sub[rs]) {
+		src = subport(E, si->sub[rs], BK_OUTPORT, ps);
+		if (src < 0) {
+			diag_error(l->loc, "subsystem '%s' has no output port %d (it "
+			           "has %d)", si->sys->blocks[rs].name, ps,
+			           countports(E, si->sub[rs], BK_OUTPORT));
+			return;
+		}
+		ps = 1;
+	} else {
+		src = si->flat[rs];
+		if (m->blocks[src].kind == BK_NKINDS)
+			return;
+		if (ps > m->blocks[src].nout) {
+			diag_error(l->loc, "block '%s' has no output port %d (it has "
+			           "%d)", m->blocks[src].path, ps,
+			           m->blocks[src].nout);
+			return;
+		}
+	}
+	if (si->sub[rd]) {
+		dst = subport(E, si->sub[rd], BK_INPORT, pd);
+		if (dst < 0) {
+			diag_error(l->loc, "subsystem '%s' has no input port %d (it "
+			           "has %d)", si->sys->blocks[rd].name, pd,
+			           countports(E, si->sub[rd], BK_INPORT));
+			return;
+		}
+		pd = 1;
+	} else {
+		dst = si->flat[rd];
+		if (m->blocks[dst].kind == BK_NKINDS)
+			return;
+		if (pd > m->blocks[dst].nin) {
+			diag_error(l->loc, "block '%s' has no input port %d (it has "
+			           "%d)", m->blocks[dst].path, pd,
+			           m->blocks[dst].nin);
+			return;
+		}
+	}
+	b = &m->blocks[dst];
+	if (b->in[pd - 1].block >= 0) {
+		diag_error(l->loc, "input %d of block '%s' is driven twice", pd,
+		           b->path);
+		diag_note(b->in[pd - 1].loc, "it is first driven here");
+		return;
+	}
+	b->in[pd - 1].block = src;
+	b->in[pd - 1].port = ps - 1;
+	b->in[pd - 1].loc = l->loc;
+}
+
+static void
+wireall(Elab *E, const SysInfo *si)
+{
+	int i;
+	for (i = 0; i < si->sys->nblocks; i++)
+		if (si->sub[i])
+			wireall(E, si->sub[i]);
+	for (i = 0; i < si->sys->nlines; i++)
+		wire(E, si, &si->sys->lines[i]);
+}
+
+/* Reports unconnected inputs, then rewires every input that a virtual
+ * block relays to the real driver. */
+static void
+unvirtualize(Model *m)
+{
+	int i, j, k;
+
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		for (j = 0; j < b->nin; j++) {
+			if (b->in[j].block >= 0)
+				continue;
+			if (b->virt && b->kind == BK_INPORT)
+				diag_error(b->loc, "input port %d of subsystem '%.*s' is "
+				           "not connected", b->port,
+				           (int)(strrchr(b->path, '/') - b->path), b->path);
+			else
+				diag_error(b->loc, "input %d of block '%s' is not connected",
+				           j + 1, b->path);
+		}
+	}
+	if (diag_nerr)
+		return;
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		for (j = 0; j < b->nin; j++) {
+			for (k = 0; m->blocks[b->in[j].block].virt; k++) {
+				const Block *v = &m->blocks[b->in[j].block];
+				if (k > m->nblocks)
+					ICE("virtual blocks form a cycle");
+				b->in[j].port = v->in[0].port;
+				b->in[j].block = v->in[0].block;
+			}
+		}
+	}
+}
+
+static int
+live(const Block *b)
+{
+	return !b->virt && b->kind != BK_NKINDS;
+}
+
+static void
+propagate(Model *m)
+{
+	unsigned char *done = xalloc((size_t)m->nblocks);
+	int i, j, changed, left;
+
+	for (;;) {
+		do {
+			changed = 0;
+			for (i = 0; i < m->nblocks; i++) {
+				Block *b = &m->blocks[i];
+				int r;
+				if (done[i] || !live(b))
+					continue;
+				for (j = 0; j < b->nin; j++)
+					b->in[j].width = m->blocks[b->in[j].block]
+					                     .out_width[b->in[j].port];
+				r = block_ops[b->kind].widths(b, 0);
+				if (r != 0) {
+					done[i] = 1;
+					changed = 1;
+				}
+			}
+		} while (changed);
+		left = 0;
+		for (i = 0; i < m->nblocks; i++)
+			if (!done[i] && live(&m->blocks[i])) {
+				left = 1;
+				if (block_ops[m->blocks[i].kind].widths(&m->blocks[i], 1)) {
+					done[i] = 1;
+					break;
+				}
+			}
+		if (!left)
+			break;
+		if (i == m->nblocks) {
+			for (i = 0; i < m->nblocks; i++)
+				if (!done[i] && live(&m->blocks[i])) {
+					diag_error(m->blocks[i].loc, "cannot determine the "
+					           "width of the output of block '%s'",
+					           m->blocks[i].path);
+					diag_note(m->blocks[i].loc, "it is in a loop of "
+					          "blocks that all take their width from "
+					          "their inputs; give one a width (for example "
+					          "a vector initial condition)");
+				}
+			return;
+		}
+	}
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		if (!live(b))
+			continue;
+		for (j = 0; j < b->nin; j++)
+			b->in[j].width = m->blocks[b->in[j].block]
+			                     .out_width[b->in[j].port];
+	}
+}
+
+/* Numbers the Inports (or Outports) of one system: an explicit `port`
+ * keeps its number, the others take the free numbers from 1 up in
+ * document order; the numbers must come out as 1..n. */
+static void
+number(Elab *E, const SysInfo *si, BlockKind kind)
+{
+	Model *m = E->m;
+	int i, n = 0, next = 1, pi = block_param_index(kind, "port");
+	Map used = {0};
+
+	for (i = 0; i < si->sys->nblocks; i++) {
+		Block *b;
+		int f = si->flat[i], j;
+		char key[16];
+		if (f < 0 || m->blocks[f].kind != kind)
+			continue;
+		b = &m->blocks[f];
+		n++;
+		b->port = (int)b->pv[pi].e[0]->val;
+		if (!b->port)
+			continue;
+		snprintf(key, sizeof key, "%d", b->port);
+		j = map_get(&used, key, strlen(key));
+		if (j >= 0) {
+			diag_error(b->loc, "%s '%s' has the same port number %d as "
+			           "'%s'", block_type(kind), b->path, b->port,
+			           m->blocks[j].path);
+			diag_note(m->blocks[j].loc, "'%s' is here", m->blocks[j].path);
+		} else
+			map_put(&used, xstrdup(key), f);
+	}
+	for (i = 0; i < si->sys->nblocks; i++) {
+		Block *b;
+		int f = si->flat[i];
+		char key[16];
+		if (f < 0 || m->blocks[f].kind != kind || m->blocks[f].port)
+			continue;
+		b = &m->blocks[f];
+		for (;; next++) {
+			snprintf(key, sizeof key, "%d", next);
+			if (map_get(&used, key, strlen(key)) < 0)
+				break;
+		}
+		b->port = next++;
+		map_put(&used, xstrdup(key), f);
+	}
+	for (i = 0; i < si->sys->nblocks; i++) {
+		int f = si->flat[i];
+		if (f >= 0 && m->blocks[f].kind == kind && m->blocks[f].port > n)
+			diag_error(m->blocks[f].loc, "%s '%s' has port %d but its "
+			           "system has only %d %ss", block_type(kind),
+			           m->blocks[f].path, m->blocks[f].port, n,
+			           block_type(kind));
+	}
+}
+
+static void
+numberall(Elab *E, const SysInfo *si)
+{
+	int i;
+	for (i = 0; i < si->sys->nblocks; i++)
+		if (si->sub[i])
+			numberall(E, si->sub[i]);
+	number(E, si, BK_INPORT);
+	number(E, si, BK_OUTPORT);
+}
+
+/* Generated struct fields must not collide: Inputs holds t0 and <in>_rate
+ * beside each <in>; Params holds parameters beside derived coefficients. */
+static void
+fields(Model *m)
+{
+	Map seen = {0};
+	int i, j;
+
+	map_put(&seen, "t0", 0);
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		const char *names[2];
+		if (b->kind != BK_INPORT || !b->root)
+			continue;
+		names[0] = b->cname;
+		names[1] = xprintf("%s_rate", b->cname);
+		for (j = 0; j < 2; j++) {
+			if (map_get(&seen, names[j], strlen(names[j])) >= 0) {
+				diag_error(b->loc, "Inport name '%s' clashes with the "
+				           "generated input field '%s'", b->cname,
+				           names[j]);
+				break;
+			}
+			map_put(&seen, names[j], i + 1);
+		}
+	}
+	seen.cap = seen.n = 0;
+	seen.keys = NULL;
+	for (i = 0; i < m->nparams; i++)
+		if (m->params[i].tunable)
+			map_put(&seen, m->params[i].name, i);
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		for (j = 0; j < b->ncoef; j++) {
+			int k;
+			if (!b->coef[j].derived)
+				continue;
+			k = map_get(&seen, b->coef[j].name, strlen(b->coef[j].name));
+			if (k >= 0)
+				diag_error(m->params[k].loc, "parameter '%s' clashes with "
+				           "a coefficient of block '%s'; rename it",
+				           m->params[k].name, b->path);
+		}
+	}
+}
+
+/* The model's structure without its values: blocks, wiring, widths,
+ * states, tunable fields.  Its hash tells whether two builds (MPI ranks,
+ * say) come from the same diagram, while a parameter change, which shows
+ * as one line in the generated code, leaves it alone. */
+static void
+structure(Buf *b, const Model *m)
+{
+	int i, j;
+
+	buf_printf(b, "%s %d\n", m->name, m->method);
+	for (i = 0; i < m->nparams; i++)
+		buf_printf(b, "param %s %d %dx%d\n", m->params[i].name,
+		           m->params[i].tunable, m->params[i].value.rows,
+		           m->params[i].value.cols);
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		buf_printf(b, "%s %s %d %d", k->path, block_type(k->kind), k->nx,
+		           k->port);
+		for (j = 0; j < k->nin; j++)
+			buf_printf(b, " %d:%d/%d", k->in[j].block, k->in[j].port,
+			           k->in[j].width);
+		for (j = 0; j < k->nout; j++)
+			buf_printf(b, " w%d", k->out_width[j]);
+		buf_putc(b, '\n');
+	}
+}
+
+Model *
+elab_model(const Diagram *d)
+{
+	Elab E = {0};
+	Model *m = xalloc(sizeof *m);
+	SysInfo *root;
+	Buf dump = {0};
+	int i, n, nerr = diag_nerr;
+
+	E.d = d;
+	E.m = m;
+	m->name = d->name;
+	m->file = d->file;
+	params(d, m);
+	solver(d, m);
+	n = countblocks(&d->root);
+	m->blocks = xalloc((size_t)n * sizeof *m->blocks);
+	root = flatten(&E, &d->root, NULL, 1);
+	if (diag_nerr != nerr)
+		return NULL;
+	numberall(&E, root);
+	if (diag_nerr != nerr)
+		return NULL;
+	wireall(&E, root);
+	if (diag_nerr != nerr)
+		return NULL;
+	unvirtualize(m);
+	if (diag_nerr != nerr)
+		return NULL;
+	propagate(m);
+	if (diag_nerr != nerr)
+		return NULL;
+	for (i = 0; i < m->nblocks; i++)
+		if (live(&m->blocks[i]))
+			block_ops[m->blocks[i].kind].realize(&m->blocks[i]);
+	fields(m);
+	if (diag_nerr != nerr)
+		return NULL;
+	structure(&dump, m);
+	snprintf(m->hash, sizeof m->hash, "%016llx",
+	         fnv1a(dump.s, dump.len, FNV_OFFSET));
+	free(dump.s);
+	return m;
+}

@@ -1,0 +1,977 @@
+/*
+ * emit_c.c - the single-process C backend: writes <m>.h and <m>.c.
+ *
+ * Assumes a sorted Model.  The source holds, in this order: the parameter
+ * defaults and their derived coefficients, initial states, the outputs
+ * function, the derivatives function, one fixed-step function per method
+ * with its Runge-Kutta stages written out, and the brt_Model descriptor.
+ *
+ * Each function evaluates only the blocks it needs: the outputs function
+ * the blocks that feed a root Outport, the derivatives function those that
+ * feed a state, both following direct feedthrough backwards from there.
+ * The stages call one static inline derivatives function, so the C
+ * compiler fuses them; what a stage does not need is never computed.
+ *
+ * Output is a pure function of the Model: blocks in execution order,
+ * struct fields in document order, numbers through buf_double, no dates,
+ * paths or versions.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "blockc.h"
+#include "emit.h"
+#include "../runtime/brt_model.h"
+
+/* ---- names and operands ---------------------------------------------------- */
+
+static const char *
+signame(const Model *m, int block, int port)
+{
+	const Block *b = &m->blocks[block];
+	if (b->nout == 1)
+		return xprintf("%s_y", b->cname);
+	return xprintf("%s_y%d", b->cname, port + 1);
+}
+
+static const char *
+sigel(const Model *m, int block, int port, int i)
+{
+	const Block *b = &m->blocks[block];
+	if (b->out_width[port] == 1)
+		return signame(m, block, port);
+	return xprintf("%s[%d]", signame(m, block, port), i);
+}
+
+const char *
+emit_in(Emit *e, const Block *b, int port, int i)
+{
+	const Input *in = &b->in[port];
+	return sigel(e->m, in->block, in->port, in->width == 1 ? 0 : i);
+}
+
+const char *
+emit_x(Emit *e, const Block *b, int i)
+{
+	if (b->nx == 1)
+		return xprintf("%s%s", e->x, b->cname);
+	return xprintf("%s%s[%d]", e->x, b->cname, i);
+}
+
+const char *
+emit_coef(Emit *e, const Block *b, int c, int i)
+{
+	const Coef *k = &b->coef[c];
+	Buf s = {0};
+	const char *r;
+
+	if (k->n == 1)
+		i = 0;
+	if (i >= k->n)
+		ICE("coefficient %s has no element %d", k->name, i);
+	if (k->derived)
+		return k->n == 1 ? xprintf("%s%s", e->p, k->name)
+		                 : xprintf("%s%s[%d]", e->p, k->name, i);
+	buf_double(&s, k->t[i]->val);
+	r = xstrdup(s.s);
+	free(s.s);
+	return r;
+}
+
+const char *
+emit_input(Emit *e, const Block *b, int i)
+{
+	const char *idx = b->out_width[0] == 1 ? "" : xprintf("[%d]", i);
+	return xprintf("(%s%s%s + (%s - %st0) * %s%s_rate%s)", e->u, b->cname,
+	               idx, e->t, e->u, e->u, b->cname, idx);
+}
+
+int
+coef_is(const Block *b, int c, int i, double v)
+{
+	const Coef *k = &b->coef[c];
+	const Term *t = k->t[k->n == 1 ? 0 : i];
+	return !k->derived && term_is_const(t) && t->val == v;
+}
+
+void
+emit_lin(Emit *e, int *first, const Block *b, int c, int i,
+         const char *operand)
+{
+	const Coef *k = &b->coef[c];
+	const Term *t = k->t[k->n == 1 ? 0 : i];
+
+	if (!k->derived && t->val == 0)
+		return;
+	if (!k->derived && (t->val == 1 || t->val == -1)) {
+		if (t->val < 0)
+			buf_printf(e->b, *first ? "-%s" : " - %s", operand);
+		else
+			buf_printf(e->b, *first ? "%s" : " + %s", operand);
+	} else if (!k->derived && t->val < 0) {
+		Buf s = {0};
+		buf_double(&s, -t->val);
+		buf_printf(e->b, *first ? "-%s * %s" : " - %s * %s", s.s, operand);
+		free(s.s);
+	} else
+		buf_printf(e->b, *first ? "%s * %s" : " + %s * %s",
+		           emit_coef(e, b, c, i), operand);
+	*first = 0;
+}
+
+/* ---- which blocks a function needs ------------------------------------------- */
+
+typedef struct {
+	unsigned char *block;      /* evaluate the block's outputs */
+	unsigned char **port;      /* ... and which of them */
+} Need;
+
+static void
+needport(const Model *m, Need *n, int *work, int *nw, int block, int port)
+{
+	if (n->port[block][port])
+		return;
+	n->port[block][port] = 1;
+	if (!n->block[block]) {
+		n->block[block] = 1;
+		work[(*nw)++] = block;
+	}
+	(void)m;
+}
+
+static void
+needinputs(const Model *m, Need *n, int *work, int *nw, const Block *b,
+           int all)
+{
+	int j;
+	for (j = 0; j < b->nin; j++)
+		if (all || b->ft[j])
+			needport(m, n, work, nw, b->in[j].block, b->in[j].port);
+}
+
+/* forderivs: the derivatives function; else the outputs function. */
+static Need
+need(const Model *m, int forderivs)
+{
+	Need n;
+	int *work = xalloc((size_t)m->nblocks * sizeof *work + sizeof *work);
+	int nw = 0, i;
+
+	n.block = xalloc((size_t)m->nblocks + 1);
+	n.port = xalloc((size_t)m->nblocks * sizeof *n.port + sizeof *n.port);
+	for (i = 0; i < m->nblocks; i++)
+		n.port[i] = xalloc((size_t)m->blocks[i].nout + 1);
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		if (b->virt || b->kind == BK_NKINDS)
+			continue;
+		if (forderivs && b->nx > 0)
+			needinputs(m, &n, work, &nw, b, 1);
+		if (!forderivs && b->kind == BK_OUTPORT && b->root) {
+			n.block[i] = 1;
+			needinputs(m, &n, work, &nw, b, 1);
+		}
+	}
+	while (nw > 0)
+		needinputs(m, &n, work, &nw, &m->blocks[work[--nw]], 0);
+	return n;
+}
+
+/* ---- pieces of the source ------------------------------------------------------ */
+
+static void
+comment(Buf *b, const Block *k)
+{
+	const char *f = block_formula(k->kind);
+	const char *paren = strstr(f, " (");
+	int len = paren ? (int)(paren - f) : (int)strlen(f);
+	buf_printf(b, "\t/* %s '%s': %.*s */\n", block_type(k->kind), k->path,
+	           len, f);
+}
+
+/* Declares and computes the needed outputs of b as const locals. */
+static void
+outputs_of(Emit *e, const Block *b, const unsigned char *ports)
+{
+	int p, i;
+
+	for (p = 0; p < b->nout; p++) {
+		int w = b->out_width[p];
+		if (!ports[p])
+			continue;
+		if (w == 1) {
+			buf_printf(e->b, "\tconst double %s = ",
+			           signame(e->m, b->index, p));
+			block_ops[b->kind].emit_output(e, b, p, 0);
+			buf_puts(e->b, ";\n");
+			continue;
+		}
+		buf_printf(e->b, "\tconst double %s[%d] = {\n",
+		           signame(e->m, b->index, p), w);
+		for (i = 0; i < w; i++) {
+			buf_puts(e->b, "\t\t");
+			block_ops[b->kind].emit_output(e, b, p, i);
+			buf_puts(e->b, i + 1 < w ? ",\n" : "\n");
+		}
+		buf_puts(e->b, "\t};\n");
+	}
+}
+
+/* Wraps a function body: emits (void) casts for the arguments that the
+ * code (comments aside) does not use. */
+static void
+body(Buf *out, const char *text, const char *const *args)
+{
+	char *code = xstrdup(text), *c;
+	int i;
+
+	for (c = code; (c = strstr(c, "/*")) != NULL;) {
+		char *end = strstr(c + 2, "*/");
+		if (!end)
+			break;
+		memset(c, ' ', (size_t)(end + 2 - c));
+		c = end + 2;
+	}
+	for (i = 0; args[i]; i++) {
+		const char *a = args[i], *s = code;
+		size_t n = strlen(a);
+		int used = 0;
+		while ((s = strstr(s, a)) != NULL) {
+			char before = s == code ? ' ' : s[-1];
+			char after = s[n];
+			int word = !(before == '_' || (before >= 'a' && before <= 'z') ||
+			             (before >= 'A' && before <= 'Z') ||
+			             (before >= '0' && before <= '9') || before == '.' ||
+			             before == '>');
+			int end = !(after == '_' || (after >= 'a' && after <= 'z') ||
+			            (after >= 'A' && after <= 'Z') ||
+			            (after >= '0' && after <= '9'));
+			if (word && end) {
+				used = 1;
+				break;
+			}
+			s += n;
+		}
+		if (!used)
+			buf_printf(out, "\t(void)%s;\n", a);
+	}
+	buf_puts(out, text);
+}
+
+static int
+haslimits(const Model *m)
+{
+	int i;
+	Emit e = {0};
+	Buf b = {0};
+	e.b = &b;
+	e.m = m;
+	e.x = "x->";
+	e.p = "p->";
+	e.t = "t";
+	e.u = "u->";
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (k->nx && block_ops[k->kind].emit_project && !k->virt)
+			block_ops[k->kind].emit_project(&e, k);
+	}
+	i = b.len > 0;
+	free(b.s);
+	return i;
+}
+
+static void
+params_c(Buf *o, const Model *m)
+{
+	const char *const args[] = {"p", NULL};
+	Buf b = {0};
+	int i, j;
+
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_default_params(%s_Params *p)\n{\n",
+	           m->name, m->name);
+	for (i = 0; i < m->nparams; i++) {
+		const Param *p = &m->params[i];
+		int n = value_len(&p->value);
+		if (!p->tunable)
+			continue;
+		for (j = 0; j < n; j++) {
+			buf_printf(o, n == 1 ? "\tp->%s = " : "\tp->%s[%d] = ", p->name, j);
+			buf_double(o, p->value.e[j]->val);
+			buf_puts(o, ";\n");
+		}
+	}
+	buf_printf(o, "\t%s_derive_params(p);\n}\n\n", m->name);
+
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_derive_params(%s_Params *p)\n{\n",
+	           m->name, m->name);
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int c, any = 0;
+		for (c = 0; c < k->ncoef; c++) {
+			const Coef *f = &k->coef[c];
+			if (!f->derived)
+				continue;
+			if (!any++)
+				comment(&b, k);
+			for (j = 0; j < f->n; j++) {
+				buf_printf(&b, f->n == 1 ? "\tp->%s = " : "\tp->%s[%d] = ",
+				           f->name, j);
+				term_print_c(&b, f->t[j], "p->");
+				buf_puts(&b, ";\n");
+			}
+		}
+	}
+	body(o, b.s ? b.s : "", args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+static void
+init_c(Buf *o, const Model *m, Emit *e)
+{
+	const char *const args[] = {"x", "p", NULL};
+	Buf b = {0};
+	int i, j;
+
+	e->b = &b;
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (!k->nx || k->virt)
+			continue;
+		comment(&b, k);
+		for (j = 0; j < k->nx; j++) {
+			buf_printf(&b, "\t%s = ", emit_x(e, k, j));
+			block_ops[k->kind].emit_init(e, k, j);
+			buf_puts(&b, ";\n");
+		}
+	}
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_init(%s_States *x, const "
+	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
+	body(o, b.s ? b.s : "", args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+static void
+outputs_c(Buf *o, const Model *m, Emit *e)
+{
+	const char *const args[] = {"t", "x", "u", "p", "y", NULL};
+	Need n = need(m, 0);
+	Buf b = {0};
+	int i, j, first = 1;
+
+	e->b = &b;
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if (!n.block[k->index])
+			continue;
+		if (!first)
+			buf_putc(&b, '\n');
+		first = 0;
+		comment(&b, k);
+		if (k->kind == BK_OUTPORT && k->root) {
+			int w = k->in[0].width;
+			for (j = 0; j < w; j++)
+				if (w == 1)
+					buf_printf(&b, "\ty->%s = %s;\n", k->cname,
+					           emit_in(e, k, 0, 0));
+				else
+					buf_printf(&b, "\ty->%s[%d] = %s;\n", k->cname, j,
+					           emit_in(e, k, 0, j));
+			continue;
+		}
+		outputs_of(e, k, n.port[k->index]);
+	}
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
+	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
+	           "*y)\n{\n", m->name, m->name, m->name, m->name, m->name);
+	body(o, b.s ? b.s : "", args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+static void
+derivs_c(Buf *o, const Model *m, Emit *e)
+{
+	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
+	Need n = need(m, 1);
+	Buf b = {0};
+	int i, j, first = 1;
+
+	e->b = &b;
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if (!n.block[k->index])
+			continue;
+		if (!first)
+			buf_putc(&b, '\n');
+		first = 0;
+		comment(&b, k);
+		outputs_of(e, k, n.port[k->index]);
+	}
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if (!k->nx)
+			continue;
+		if (!first)
+			buf_putc(&b, '\n');
+		first = 0;
+		buf_printf(&b, "\t/* %s '%s': derivatives */\n",
+		           block_type(k->kind), k->path);
+		for (j = 0; j < k->nx; j++) {
+			const char *x = e->x;
+			e->x = "dx->";
+			buf_printf(&b, "\t%s = ", emit_x(e, k, j));
+			e->x = x;
+			block_ops[k->kind].emit_deriv(e, k, j);
+			buf_puts(&b, ";\n");
+		}
+	}
+	buf_printf(o, "static inline BLOCKC_HOSTDEV void\n%s_derivs(double t, "
+	           "const %s_States *x, const %s_Inputs *u,\n    const %s_Params "
+	           "*p, %s_States *dx)\n{\n", m->name, m->name, m->name, m->name,
+	           m->name);
+	body(o, b.s ? b.s : "", args);
+	buf_puts(o, "}\n\n");
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_derivatives(double t, const "
+	           "%s_States *x, const %s_Inputs *u,\n    const %s_Params *p, "
+	           "%s_States *dx)\n{\n\t%s_derivs(t, x, u, p, dx);\n}\n\n",
+	           m->name, m->name, m->name, m->name, m->name, m->name);
+	free(b.s);
+}
+
+static void
+project_c(Buf *o, const Model *m, Emit *e)
+{
+	const char *const args[] = {"x", "p", NULL};
+	Buf b = {0};
+	int i;
+
+	e->b = &b;
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		size_t before = b.len;
+		if (!k->nx || k->virt || !block_ops[k->kind].emit_project)
+			continue;
+		block_ops[k->kind].emit_project(e, k);
+		if (b.len > before) {
+			char *tail = xstrdup(b.s + before);
+			Buf c = {0};
+			b.len = before;
+			b.s[before] = 0;
+			comment(&c, k);
+			buf_puts(&b, c.s);
+			buf_puts(&b, tail);
+			free(c.s);
+		}
+	}
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_project(%s_States *x, const "
+	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
+	body(o, b.s ? b.s : "", args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+/* ---- fixed-step methods --------------------------------------------------------- */
+
+typedef struct {
+	long num, den;
+} Q;
+
+typedef struct {
+	const char *name;
+	int stages;
+	Q c[6];
+	Q a[6][6];
+	Q b[6];
+} Tableau;
+
+#define Z {0, 1}
+/* Butcher tableaux of the explicit methods (Hairer, Norsett and Wanner,
+ * Solving ODEs I, sec. II.1 and II.5; Bogacki and Shampine, Appl. Math.
+ * Lett. 2(4), 1989; Dormand and Prince, J. Comput. Appl. Math. 6, 1980,
+ * whose 5th-order weights are used, as Simulink's ode5 does). */
+static const Tableau tableaux[BRT_NMETHODS] = {
+	[BRT_EULER] = {"euler", 1, {Z}, {{Z}}, {{1, 1}}},
+	[BRT_HEUN] = {"heun", 2, {Z, {1, 1}}, {{Z}, {{1, 1}}},
+	              {{1, 2}, {1, 2}}},
+	[BRT_BS3] = {"bs3", 3, {Z, {1, 2}, {3, 4}},
+	             {{Z}, {{1, 2}}, {Z, {3, 4}}},
+	             {{2, 9}, {1, 3}, {4, 9}}},
+	[BRT_RK4] = {"rk4", 4, {Z, {1, 2}, {1, 2}, {1, 1}},
+	             {{Z}, {{1, 2}}, {Z, {1, 2}}, {Z, Z, {1, 1}}},
+	             {{1, 6}, {1, 3}, {1, 3}, {1, 6}}},
+	[BRT_DP5] = {"dp5", 6, {Z, {1, 5}, {3, 10}, {4, 5}, {8, 9}, {1, 1}},
+	             {{Z},
+	              {{1, 5}},
+	              {{3, 40}, {9, 40}},
+	              {{44, 45}, {-56, 15}, {32, 9}},
+	              {{19372, 6561}, {-25360, 2187}, {64448, 6561}, {-212, 729}},
+	              {{9017, 3168}, {-355, 33}, {46732, 5247}, {49, 176},
+	               {-5103, 18656}}},
+	             {{35, 384}, Z, {500, 1113}, {125, 192}, {-2187, 6784},
+	              {11, 84}}},
+};
+#undef Z
+
+/* |q| as C: a short decimal when exact (0.5, 0.075), else (n.0 / d.0). */
+static void
+qmag(Buf *b, Q q)
+{
+	long n = q.num < 0 ? -q.num : q.num, d = q.den;
+	while (d % 2 == 0)
+		d /= 2;
+	while (d % 5 == 0)
+		d /= 5;
+	if (d == 1)
+		buf_double(b, (double)n / (double)q.den);
+	else
+		buf_printf(b, "(%ld.0 / %ld.0)", n, q.den);
+}
+
+typedef struct {
+	const char *cname;
+	int n;
+} Field;
+
+/* Appends one update per state field: dst.f = src.f + h * (sum w_j k_j.f). */
+static void
+combine(Buf *b, const Field *f, int nf, const char *dst, const char *src,
+        const Q *w, int nw)
+{
+	int i, j;
+
+	for (i = 0; i < nf; i++) {
+		const char *ix = f[i].n == 1 ? "" : "[i]";
+		int first = 1;
+		if (f[i].n > 1)
+			buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t", f[i].n);
+		buf_printf(b, "\t%s%s%s = %s%s%s + h * ", dst, f[i].cname, ix, src,
+		           f[i].cname, ix);
+		{
+			int terms = 0;
+			for (j = 0; j < nw; j++)
+				terms += w[j].num != 0;
+			if (terms > 1)
+				buf_putc(b, '(');
+			for (j = 0; j < nw; j++) {
+				if (!w[j].num)
+					continue;
+				if (!first)
+					buf_puts(b, w[j].num < 0 ? " - " : " + ");
+				else if (w[j].num < 0)
+					buf_putc(b, '-');
+				first = 0;
+				if (w[j].num != w[j].den && -w[j].num != w[j].den) {
+					qmag(b, w[j]);
+					buf_puts(b, " * ");
+				}
+				buf_printf(b, "k%d.%s%s", j + 1, f[i].cname, ix);
+			}
+			if (terms > 1)
+				buf_putc(b, ')');
+		}
+		buf_puts(b, ";\n");
+	}
+}
+
+static void
+stagetime(Buf *b, Q c)
+{
+	if (c.num == 0)
+		buf_puts(b, "t");
+	else if (c.num == c.den)
+		buf_puts(b, "t + h");
+	else {
+		buf_puts(b, "t + ");
+		qmag(b, c);
+		buf_puts(b, " * h");
+	}
+}
+
+static void
+method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
+{
+	int s, j, loop = 0;
+
+	buf_printf(o, "static BLOCKC_HOSTDEV void\n%s_step_%s(double t, double h, "
+	           "%s_States *x, const %s_Inputs *u,\n    const %s_Params *p)\n{\n",
+	           m->name, tb->name, m->name, m->name, m->name);
+	if (nf == 0) {
+		buf_puts(o, "\t(void)t;\n\t(void)h;\n\t(void)x;\n\t(void)u;\n"
+		            "\t(void)p;\n}\n\n");
+		return;
+	}
+	for (j = 0; j < nf; j++)
+		loop |= f[j].n > 1;
+	buf_printf(o, "\t%s_States ", m->name);
+	for (s = 0; s < tb->stages; s++)
+		buf_printf(o, "k%d, ", s + 1);
+	buf_puts(o, tb->stages > 1 ? "xs;\n" : "");
+	if (tb->stages == 1) {
+		o->len -= 2;
+		o->s[o->len] = 0;
+		buf_puts(o, ";\n");
+	}
+	if (loop)
+		buf_puts(o, "\tint i;\n");
+	buf_putc(o, '\n');
+	for (s = 0; s < tb->stages; s++) {
+		if (s > 0) {
+			combine(o, f, nf, "xs.", "x->", tb->a[s], s);
+			buf_printf(o, "\t%s_derivs(", m->name);
+			stagetime(o, tb->c[s]);
+			buf_printf(o, ", &xs, u, p, &k%d);\n", s + 1);
+		} else
+			buf_printf(o, "\t%s_derivs(t, x, u, p, &k1);\n", m->name);
+	}
+	combine(o, f, nf, "x->", "x->", tb->b, tb->stages);
+	buf_puts(o, "}\n\n");
+}
+
+static void
+step_c(Buf *o, const Model *m)
+{
+	Field *f = xalloc((size_t)m->nblocks * sizeof *f + sizeof *f);
+	int nf = 0, i, limits = haslimits(m);
+
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].nx && !m->blocks[i].virt) {
+			f[nf].cname = m->blocks[i].cname;
+			f[nf++].n = m->blocks[i].nx;
+		}
+	for (i = 0; i < BRT_NMETHODS; i++)
+		method_c(o, m, &tableaux[i], f, nf);
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_step(brt_Method method, double t, "
+	           "double h, %s_States *x,\n    const %s_Inputs *u, const "
+	           "%s_Params *p)\n{\n\tswitch (method) {\n", m->name, m->name,
+	           m->name, m->name);
+	for (i = 0; i < BRT_NMETHODS; i++) {
+		static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
+		                                  "BRT_RK4", "BRT_DP5"};
+		buf_printf(o, "\tcase %s:\n\t\t%s_step_%s(t, h, x, u, p);\n"
+		           "\t\tbreak;\n", en[i], m->name, tableaux[i].name);
+	}
+	buf_printf(o, "\tdefault:\n\t\t%s_step_%s(t, h, x, u, p);\n\t\tbreak;\n"
+	           "\t}\n", m->name, tableaux[m->method].name);
+	if (limits)
+		buf_printf(o, "\t%s_project(x, p);\n", m->name);
+	buf_puts(o, "}\n\n");
+}
+
+static void
+events_c(Buf *o, const Model *m, Emit *e)
+{
+	const char *const args[] = {"p", "times", "cap", NULL};
+	Buf b = {0};
+	int i, n = 0;
+
+	e->b = &b;
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (k->kind != BK_STEP || k->virt)
+			continue;
+		comment(&b, k);
+		buf_printf(&b, "\tif (n < cap)\n\t\ttimes[n] = %s;\n\tn++;\n",
+		           emit_coef(e, k, 0, 0));
+		n++;
+	}
+	if (n > 1)
+		buf_puts(&b, "\t/* in increasing order */\n"
+		             "\tfor (i = 1; i < n && i < cap; i++)\n"
+		             "\t\tfor (j = i; j > 0 && times[j - 1] > times[j]; j--) {\n"
+		             "\t\t\tdouble s = times[j];\n"
+		             "\t\t\ttimes[j] = times[j - 1];\n"
+		             "\t\t\ttimes[j - 1] = s;\n"
+		             "\t\t}\n");
+	buf_puts(&b, "\treturn n;\n");
+	buf_printf(o, "BLOCKC_HOSTDEV int\n%s_events(const %s_Params *p, double "
+	           "*times, int cap)\n{\n\tint n = 0;\n", m->name, m->name);
+	if (n > 1)
+		buf_puts(o, "\tint i, j;\n");
+	buf_putc(o, '\n');
+	body(o, b.s, args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+/* Appends tmpl with every '$' replaced by name. */
+static void
+subst(Buf *o, const char *tmpl, const char *name)
+{
+	for (; *tmpl; tmpl++)
+		if (*tmpl == '$')
+			buf_puts(o, name);
+		else
+			buf_putc(o, *tmpl);
+}
+
+/* ---- structs and the descriptor ---------------------------------------------- */
+
+static void
+field(Buf *b, const char *name, int n, const char *what)
+{
+	if (n == 1)
+		buf_printf(b, "\tdouble %s;", name);
+	else
+		buf_printf(b, "\tdouble %s[%d];", name, n);
+	buf_printf(b, " /* %s */\n", what);
+}
+
+static int
+rootports(const Model *m, BlockKind kind, const Block **out)
+{
+	int i, n = 0, p;
+	for (p = 1;; p++) {
+		int found = 0;
+		for (i = 0; i < m->nblocks; i++)
+			if (m->blocks[i].kind == kind && m->blocks[i].root &&
+			    m->blocks[i].port == p) {
+				out[n++] = &m->blocks[i];
+				found = 1;
+			}
+		if (!found)
+			break;
+	}
+	return n;
+}
+
+static void
+structs_h(Buf *o, const Model *m, const Block **ins, int nin,
+          const Block **outs, int nout)
+{
+	int i, j, any = 0;
+	const char *nm = m->name;
+
+	buf_printf(o, "/* External inputs: each value holds at t0 and changes at "
+	           "its rate. */\ntypedef struct {\n\tdouble t0;\n");
+	for (i = 0; i < nin; i++) {
+		int w = ins[i]->out_width[0];
+		field(o, ins[i]->cname, w, xprintf("Inport '%s'", ins[i]->path));
+		field(o, xprintf("%s_rate", ins[i]->cname), w,
+		      xprintf("its rate of change, per second"));
+	}
+	buf_printf(o, "} %s_Inputs;\n\n/* Outputs, one per root Outport. */\n"
+	           "typedef struct {\n", nm);
+	for (i = 0; i < nout; i++)
+		field(o, outs[i]->cname, outs[i]->in[0].width,
+		      xprintf("Outport '%s'", outs[i]->path));
+	if (!nout)
+		buf_puts(o, "\tdouble none; /* the model has no outputs */\n");
+	buf_printf(o, "} %s_Outputs;\n\n/* Continuous states. */\ntypedef struct "
+	           "{\n", nm);
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].nx && !m->blocks[i].virt) {
+			field(o, m->blocks[i].cname, m->blocks[i].nx,
+			      xprintf("%s '%s'", block_type(m->blocks[i].kind),
+			              m->blocks[i].path));
+			any = 1;
+		}
+	if (!any)
+		buf_puts(o, "\tdouble none; /* the model has no continuous states "
+		            "*/\n");
+	buf_printf(o, "} %s_States;\n\n/* Parameters: tunable ones first, then "
+	           "coefficients derived from them. */\ntypedef struct {\n", nm);
+	any = 0;
+	for (i = 0; i < m->nparams; i++)
+		if (m->params[i].tunable) {
+			field(o, m->params[i].name, value_len(&m->params[i].value),
+			      xprintf("param '%s'", m->params[i].name));
+			any = 1;
+		}
+	for (i = 0; i < m->nblocks; i++)
+		for (j = 0; j < m->blocks[i].ncoef; j++) {
+			const Coef *c = &m->blocks[i].coef[j];
+			if (!c->derived)
+				continue;
+			field(o, c->name, c->n, xprintf("%s '%s', derived",
+			      block_type(m->blocks[i].kind), m->blocks[i].path));
+			any = 1;
+		}
+	if (!any)
+		buf_puts(o, "\tdouble none; /* the model has no tunable parameters "
+		            "*/\n");
+	buf_printf(o, "} %s_Params;\n\n", nm);
+}
+
+static void
+fields_c(Buf *o, const Model *m, const char *what, const char *type,
+         const char **names, const char **paths, const int *widths, int n,
+         int rates)
+{
+	int i;
+	if (!n)
+		return;
+	buf_printf(o, "static const brt_Field %s_%s_fields[] = {\n", m->name, what);
+	for (i = 0; i < n; i++) {
+		buf_printf(o, "\t{\"%s\", \"%s\", offsetof(%s, %s), ", names[i],
+		           paths[i], type, names[i]);
+		if (rates)
+			buf_printf(o, "offsetof(%s, %s_rate), ", type, names[i]);
+		else
+			buf_puts(o, "0, ");
+		buf_printf(o, "%d},\n", widths[i]);
+	}
+	buf_puts(o, "};\n\n");
+}
+
+static void
+descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
+             const Block **outs, int nout)
+{
+	const char *nm = m->name;
+	int n = m->nblocks + m->nparams + nin + nout + 1, i, k, nx = 0;
+	const char **names = xalloc((size_t)n * sizeof *names);
+	const char **paths = xalloc((size_t)n * sizeof *paths);
+	int *widths = xalloc((size_t)n * sizeof *widths);
+	int counts[4];
+	static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
+	                                 "BRT_RK4", "BRT_DP5"};
+
+	for (i = 0; i < nin; i++) {
+		names[i] = ins[i]->cname;
+		paths[i] = ins[i]->path;
+		widths[i] = ins[i]->out_width[0];
+	}
+	fields_c(o, m, "input", xprintf("%s_Inputs", nm), names, paths, widths,
+	         nin, 1);
+	counts[0] = nin;
+	for (i = 0; i < nout; i++) {
+		names[i] = outs[i]->cname;
+		paths[i] = outs[i]->path;
+		widths[i] = outs[i]->in[0].width;
+	}
+	fields_c(o, m, "output", xprintf("%s_Outputs", nm), names, paths, widths,
+	         nout, 0);
+	counts[1] = nout;
+	for (i = k = 0; i < m->nblocks; i++)
+		if (m->blocks[i].nx && !m->blocks[i].virt) {
+			names[k] = m->blocks[i].cname;
+			paths[k] = m->blocks[i].path;
+			widths[k++] = m->blocks[i].nx;
+			nx += m->blocks[i].nx;
+		}
+	fields_c(o, m, "state", xprintf("%s_States", nm), names, paths, widths,
+	         k, 0);
+	counts[2] = k;
+	for (i = k = 0; i < m->nparams; i++)
+		if (m->params[i].tunable) {
+			names[k] = m->params[i].name;
+			paths[k] = "";
+			widths[k++] = value_len(&m->params[i].value);
+		}
+	fields_c(o, m, "tunable", xprintf("%s_Params", nm), names, paths, widths,
+	         k, 0);
+	counts[3] = k;
+
+	subst(o,
+	    "static void default_params_(void *p) { $_default_params(p); }\n"
+	    "static void derive_params_(void *p) { $_derive_params(p); }\n"
+	    "static void init_(void *x, const void *p) { $_init(x, p); }\n"
+	    "static void outputs_(double t, const void *x, const void *u,\n"
+	    "    const void *p, void *y) { $_outputs(t, x, u, p, y); }\n"
+	    "static void derivatives_(double t, const void *x, const void *u,\n"
+	    "    const void *p, void *dx) { $_derivatives(t, x, u, p, dx); }\n"
+	    "static void step_(brt_Method m, double t, double h, void *x,\n"
+	    "    const void *u, const void *p) { $_step(m, t, h, x, u, p); }\n"
+	    "static void project_(void *x, const void *p) { $_project(x, p); }\n"
+	    "static int events_(const void *p, double *times, int cap)\n"
+	    "    { return $_events(p, times, cap); }\n\n",
+	    nm);
+	buf_printf(o, "const brt_Model %s_model = {\n\t\"%s\",\n\t\"%s\",\n"
+	           "\t%s,\n\t", nm, nm, m->hash, en[m->method]);
+	buf_double(o, m->step);
+	buf_puts(o, ",\n\t");
+	buf_double(o, m->stop);
+	buf_printf(o, ",\n\tsizeof(%s_Inputs), sizeof(%s_Outputs), "
+	           "sizeof(%s_States), sizeof(%s_Params),\n", nm, nm, nm, nm);
+	buf_printf(o, "\t%d, %s,\n", counts[0],
+	           counts[0] ? xprintf("%s_input_fields", nm) : "NULL");
+	buf_printf(o, "\t%d, %s,\n", counts[1],
+	           counts[1] ? xprintf("%s_output_fields", nm) : "NULL");
+	buf_printf(o, "\t%d, %s,\n\t%d,\n", counts[2],
+	           counts[2] ? xprintf("%s_state_fields", nm) : "NULL", nx);
+	buf_printf(o, "\t%d, %s,\n", counts[3],
+	           counts[3] ? xprintf("%s_tunable_fields", nm) : "NULL");
+	buf_puts(o, "\tdefault_params_,\n\tderive_params_,\n\tinit_,\n"
+	            "\toutputs_,\n\tderivatives_,\n\tstep_,\n\tproject_,\n"
+	            "\tevents_,\n};\n");
+}
+
+static const char *
+basename_of(const char *path)
+{
+	const char *s = strrchr(path, '/');
+	return s ? s + 1 : path;
+}
+
+static void
+header(Buf *o, const Model *m, const Block **ins, int nin,
+       const Block **outs, int nout)
+{
+	const char *nm = m->name;
+	char *guard = xprintf("%s_H", nm);
+	char *g;
+
+	for (g = guard; *g; g++)
+		if (*g >= 'a' && *g <= 'z')
+			*g = (char)(*g - 'a' + 'A');
+	buf_printf(o, "/*\n * %s.h - generated by blockc from %s; edit the "
+	           "diagram, not this file.\n */\n#ifndef %s\n#define %s\n\n"
+	           "#include \"brt_model.h\"\n\n", nm, basename_of(m->file), guard,
+	           guard);
+	structs_h(o, m, ins, nin, outs, nout);
+	subst(o,
+	    "BLOCKC_HOSTDEV void $_default_params($_Params *p);\n"
+	    "BLOCKC_HOSTDEV void $_derive_params($_Params *p);\n"
+	    "BLOCKC_HOSTDEV void $_init($_States *x, const $_Params *p);\n"
+	    "BLOCKC_HOSTDEV void $_outputs(double t, const $_States *x,\n"
+	    "    const $_Inputs *u, const $_Params *p, $_Outputs *y);\n"
+	    "BLOCKC_HOSTDEV void $_derivatives(double t, const $_States *x,\n"
+	    "    const $_Inputs *u, const $_Params *p, $_States *dx);\n"
+	    "BLOCKC_HOSTDEV void $_step(brt_Method method, double t, double h,\n"
+	    "    $_States *x, const $_Inputs *u, const $_Params *p);\n"
+	    "BLOCKC_HOSTDEV void $_project($_States *x, const $_Params *p);\n"
+	    "BLOCKC_HOSTDEV int $_events(const $_Params *p, double *times, "
+	    "int cap);\n\n"
+	    "extern const brt_Model $_model;\n\n#endif\n",
+	    nm);
+}
+
+static int
+emit(const Model *m, const char *outdir)
+{
+	Buf h = {0}, c = {0};
+	Emit e = {0};
+	const Block **ins = xalloc((size_t)m->nblocks * sizeof *ins + 1);
+	const Block **outs = xalloc((size_t)m->nblocks * sizeof *outs + 1);
+	int nin = rootports(m, BK_INPORT, ins);
+	int nout = rootports(m, BK_OUTPORT, outs);
+	int ok;
+
+	e.m = m;
+	e.t = "t";
+	e.x = "x->";
+	e.u = "u->";
+	e.p = "p->";
+	header(&h, m, ins, nin, outs, nout);
+	buf_printf(&c, "/*\n * %s.c - generated by blockc from %s; edit the "
+	           "diagram, not this file.\n */\n#include <math.h>\n"
+	           "#include <stddef.h>\n\n#include \"%s.h\"\n\n", m->name,
+	           basename_of(m->file), m->name);
+	params_c(&c, m);
+	init_c(&c, m, &e);
+	outputs_c(&c, m, &e);
+	derivs_c(&c, m, &e);
+	project_c(&c, m, &e);
+	step_c(&c, m);
+	events_c(&c, m, &e);
+	descriptor_c(&c, m, ins, nin, outs, nout);
+	ok = write_file_atomic(xprintf("%s/%s.h", outdir, m->name), h.s, h.len) &&
+	     write_file_atomic(xprintf("%s/%s.c", outdir, m->name), c.s, c.len);
+	free(h.s);
+	free(c.s);
+	return ok;
+}
+
+const Backend backend_c = {"c", emit};

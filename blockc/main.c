@@ -1,0 +1,125 @@
+/*
+ * main.c - the blockc driver.  The whole compiler is the list of passes
+ * below; each stops the run if it reported an error, so nothing is written
+ * unless every pass succeeded.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "blockc.h"
+
+static const Backend *const backends[] = {&backend_c};
+
+static void
+usage(FILE *f)
+{
+	fputs("usage: blockc [options] DIAGRAM.xml\n"
+	      "\n"
+	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c.\n"
+	      "\n"
+	      "  -o DIR          write the files into DIR (default: .)\n"
+	      "  --target NAME   backend: c (default)\n"
+	      "  -d PASS         print the program after PASS to stdout: read,\n"
+	      "                  elab or sort (repeatable); with -d, files are\n"
+	      "                  written only if -o is given too\n"
+	      "  -h, --help      print this help\n"
+	      "\n"
+	      "Exit status: 0 success, 1 errors in the diagram, 2 bad command\n"
+	      "line, 3 internal compiler error.\n", f);
+}
+
+static int
+fail(void)
+{
+	xfree_all();
+	return EXIT_USER;
+}
+
+int
+main(int argc, char **argv)
+{
+	const char *path = NULL, *outdir = NULL;
+	const Backend *be = &backend_c;
+	int dread = 0, delab = 0, dsort = 0, i;
+	Diagram *d;
+	Model *m;
+	Buf dump = {0};
+	struct stat st;
+
+	for (i = 1; i < argc; i++) {
+		const char *a = argv[i];
+		if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+			usage(stdout);
+			return 0;
+		} else if (strcmp(a, "-o") == 0 && i + 1 < argc)
+			outdir = argv[++i];
+		else if (strcmp(a, "--target") == 0 && i + 1 < argc) {
+			size_t k;
+			const char *t = argv[++i];
+			be = NULL;
+			for (k = 0; k < sizeof backends / sizeof *backends; k++)
+				if (strcmp(backends[k]->name, t) == 0)
+					be = backends[k];
+			if (!be) {
+				fprintf(stderr, "blockc: error: unknown target '%s'\n", t);
+				return EXIT_USAGE;
+			}
+		} else if (strcmp(a, "-d") == 0 && i + 1 < argc) {
+			const char *p = argv[++i];
+			if (strcmp(p, "read") == 0)
+				dread = 1;
+			else if (strcmp(p, "elab") == 0)
+				delab = 1;
+			else if (strcmp(p, "sort") == 0)
+				dsort = 1;
+			else {
+				fprintf(stderr, "blockc: error: unknown pass '%s' for -d "
+				        "(read, elab, sort)\n", p);
+				return EXIT_USAGE;
+			}
+		} else if (a[0] == '-' && a[1]) {
+			fprintf(stderr, "blockc: error: unknown or incomplete option "
+			        "'%s'\n", a);
+			usage(stderr);
+			return EXIT_USAGE;
+		} else if (path) {
+			fprintf(stderr, "blockc: error: more than one diagram given\n");
+			return EXIT_USAGE;
+		} else
+			path = a;
+	}
+	if (!path) {
+		usage(stderr);
+		return EXIT_USAGE;
+	}
+	if (!outdir && !(dread || delab || dsort))
+		outdir = ".";
+	if (outdir && (stat(outdir, &st) != 0 || !S_ISDIR(st.st_mode))) {
+		fprintf(stderr, "blockc: error: output directory '%s' does not "
+		        "exist\n", outdir);
+		return EXIT_USAGE;
+	}
+
+	if (!(d = xml_read(path)))
+		return fail();
+	if (dread)
+		dump_diagram(&dump, d);
+	if (!check_diagram(d) || !(m = elab_model(d)))
+		goto out;
+	if (delab)
+		dump_model(&dump, m);
+	if (!sort_model(m))
+		goto out;
+	if (dsort)
+		dump_order(&dump, m);
+	if (outdir)
+		be->emit(m, outdir);
+out:
+	if (dump.s)
+		fputs(dump.s, stdout);
+	free(dump.s);
+	xfree_all();
+	return diag_nerr ? EXIT_USER : 0;
+}

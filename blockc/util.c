@@ -1,0 +1,312 @@
+/*
+ * util.c - the compiler's arena, strings, growable buffers and file output.
+ *
+ * The compiler runs once per diagram and keeps everything it builds until it
+ * exits, so every allocation goes to one arena that xfree_all() releases;
+ * passes never free.  Numbers are printed with the shortest "%.Ng" that
+ * reads back to the same double, in the C locale (the compiler never calls
+ * setlocale), which keeps generated files byte-stable.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "blockc.h"
+
+typedef union {
+	long double ld;
+	long long ll;
+	void *p;
+} Align;
+
+typedef struct Chunk {
+	struct Chunk *next;
+	Align data[];
+} Chunk;
+
+static Chunk *chunks;
+
+static void *
+raw(size_t n)
+{
+	Chunk *c = malloc(sizeof(Chunk) + n);
+	if (!c) {
+		fputs("blockc: out of memory\n", stderr);
+		exit(EXIT_INTERNAL);
+	}
+	c->next = chunks;
+	chunks = c;
+	return c->data;
+}
+
+void *
+xalloc(size_t n)
+{
+	void *p = raw(n ? n : 1);
+	memset(p, 0, n ? n : 1);
+	return p;
+}
+
+void *
+xrealloc_arr(void *p, size_t oldn, size_t newn, size_t elem)
+{
+	void *q = xalloc(newn * elem);
+	if (p && oldn)
+		memcpy(q, p, oldn * elem);
+	return q;
+}
+
+char *
+xstrndup(const char *s, size_t n)
+{
+	char *p = xalloc(n + 1);
+	memcpy(p, s, n);
+	return p;
+}
+
+char *
+xstrdup(const char *s)
+{
+	return xstrndup(s, strlen(s));
+}
+
+char *
+xprintf(const char *fmt, ...)
+{
+	Buf b = {0};
+	va_list ap;
+	char *s;
+
+	va_start(ap, fmt);
+	buf_vprintf(&b, fmt, ap);
+	va_end(ap);
+	s = xstrdup(b.s ? b.s : "");
+	free(b.s);
+	return s;
+}
+
+void
+xfree_all(void)
+{
+	while (chunks) {
+		Chunk *c = chunks;
+		chunks = c->next;
+		free(c);
+	}
+}
+
+static void
+grow(Buf *b, size_t n)
+{
+	if (b->len + n + 1 <= b->cap)
+		return;
+	while (b->len + n + 1 > b->cap)
+		b->cap = b->cap ? 2 * b->cap : 256;
+	b->s = realloc(b->s, b->cap);
+	if (!b->s) {
+		fputs("blockc: out of memory\n", stderr);
+		exit(EXIT_INTERNAL);
+	}
+}
+
+void
+buf_puts(Buf *b, const char *s)
+{
+	size_t n = strlen(s);
+	grow(b, n);
+	memcpy(b->s + b->len, s, n + 1);
+	b->len += n;
+}
+
+void
+buf_putc(Buf *b, int c)
+{
+	grow(b, 1);
+	b->s[b->len++] = (char)c;
+	b->s[b->len] = 0;
+}
+
+void
+buf_vprintf(Buf *b, const char *fmt, va_list ap)
+{
+	va_list aq;
+	int n;
+
+	va_copy(aq, ap);
+	n = vsnprintf(NULL, 0, fmt, aq);
+	va_end(aq);
+	if (n < 0)
+		ICE("vsnprintf failed");
+	grow(b, (size_t)n);
+	vsnprintf(b->s + b->len, (size_t)n + 1, fmt, ap);
+	b->len += (size_t)n;
+}
+
+void
+buf_printf(Buf *b, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	buf_vprintf(b, fmt, ap);
+	va_end(ap);
+}
+
+/* Shortest precision that round-trips v. */
+static void
+shortest(char *s, size_t n, double v)
+{
+	int prec;
+	double a = fabs(v);
+	for (prec = 1; prec < 17; prec++) {
+		snprintf(s, n, "%.*g", prec, v);
+		if (strtod(s, NULL) == v &&
+		    (!strchr(s, 'e') || a < 1e-5 || a >= 1e16))
+			return;
+	}
+	snprintf(s, n, "%.17g", v);
+}
+
+void
+buf_num(Buf *b, double v)
+{
+	char s[40];
+	if (isnan(v))
+		buf_puts(b, "nan");
+	else if (isinf(v))
+		buf_puts(b, v > 0 ? "inf" : "-inf");
+	else {
+		shortest(s, sizeof s, v);
+		buf_puts(b, s);
+	}
+}
+
+void
+buf_double(Buf *b, double v)
+{
+	char s[40];
+	if (isnan(v)) {
+		buf_puts(b, "NAN");
+		return;
+	}
+	if (isinf(v)) {
+		buf_puts(b, v > 0 ? "INFINITY" : "(-INFINITY)");
+		return;
+	}
+	if (v == 0)
+		v = 0;  /* -0 prints as 0.0: a sign change must not churn diffs */
+	shortest(s, sizeof s, v);
+	if (!strpbrk(s, ".en"))
+		strcat(s, ".0");
+	if (v < 0)
+		buf_printf(b, "(%s)", s);
+	else
+		buf_puts(b, s);
+}
+
+int
+write_file_atomic(const char *path, const char *data, size_t len)
+{
+	char *tmp = xprintf("%s.tmp.%ld", path, (long)getpid());
+	FILE *f = fopen(tmp, "wb");
+	Loc none = {0, 0};
+
+	if (!f) {
+		diag_error(none, "cannot create '%s': %s", tmp, strerror(errno));
+		return 0;
+	}
+	if (fwrite(data, 1, len, f) != len || fflush(f) != 0 || ferror(f)) {
+		diag_error(none, "cannot write '%s': %s", tmp, strerror(errno));
+		fclose(f);
+		remove(tmp);
+		return 0;
+	}
+	if (fclose(f) != 0) {
+		diag_error(none, "cannot write '%s': %s", tmp, strerror(errno));
+		remove(tmp);
+		return 0;
+	}
+	if (rename(tmp, path) != 0) {
+		diag_error(none, "cannot rename '%s' to '%s': %s", tmp, path,
+		           strerror(errno));
+		remove(tmp);
+		return 0;
+	}
+	return 1;
+}
+
+unsigned long long
+fnv1a(const char *s, size_t n, unsigned long long h)
+{
+	size_t i;
+	for (i = 0; i < n; i++) {
+		h ^= (unsigned char)s[i];
+		h *= 1099511628211ULL;
+	}
+	return h;
+}
+
+static size_t
+hashof(const char *s, size_t n)
+{
+	return (size_t)fnv1a(s, n, FNV_OFFSET);
+}
+
+static void
+rehash(Map *m, size_t cap)
+{
+	const char **keys = xalloc(cap * sizeof *keys);
+	int *vals = xalloc(cap * sizeof *vals);
+	size_t i, j;
+
+	for (i = 0; i < m->cap; i++) {
+		if (!m->keys[i])
+			continue;
+		j = hashof(m->keys[i], strlen(m->keys[i])) & (cap - 1);
+		while (keys[j])
+			j = (j + 1) & (cap - 1);
+		keys[j] = m->keys[i];
+		vals[j] = m->vals[i];
+	}
+	m->keys = keys;
+	m->vals = vals;
+	m->cap = cap;
+}
+
+void
+map_put(Map *m, const char *key, int val)
+{
+	size_t n = strlen(key), j;
+
+	if (2 * (m->n + 1) > m->cap)
+		rehash(m, m->cap ? 2 * m->cap : 64);
+	j = hashof(key, n) & (m->cap - 1);
+	while (m->keys[j]) {
+		if (strcmp(m->keys[j], key) == 0) {
+			m->vals[j] = val;
+			return;
+		}
+		j = (j + 1) & (m->cap - 1);
+	}
+	m->keys[j] = key;
+	m->vals[j] = val;
+	m->n++;
+}
+
+int
+map_get(const Map *m, const char *key, size_t len)
+{
+	size_t j;
+
+	if (!m->cap)
+		return -1;
+	j = hashof(key, len) & (m->cap - 1);
+	while (m->keys[j]) {
+		if (strncmp(m->keys[j], key, len) == 0 && m->keys[j][len] == 0)
+			return m->vals[j];
+		j = (j + 1) & (m->cap - 1);
+	}
+	return -1;
+}

@@ -1,0 +1,48 @@
+# Blockc.cmake - build executables from block diagrams.
+#
+#   blockc_add_model(NAME <model> DIAGRAM <file.xml> [OUTPUT_DIR <dir>])
+#
+# Generates <dir>/<model>.c and <model>.h from the diagram with blockc
+# whenever the diagram (or blockc) changes, and builds the executable
+# <model> from them, a two-line main() and the blockc runtime (target brt).
+# NAME must be the diagram's name attribute.  The generated sources are
+# also available to other targets as the object library <model>_model.
+#
+# Set BLOCKC_EXECUTABLE to the blockc to use (this project sets it to its
+# own build of blockc).
+
+if(NOT DEFINED BLOCKC_EXECUTABLE)
+  find_program(BLOCKC_EXECUTABLE blockc REQUIRED)
+endif()
+set(BLOCKC_MAIN_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/../runtime/model_main.c.in)
+
+function(blockc_add_model)
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR" "" ${ARGN})
+  if(NOT BM_NAME OR NOT BM_DIAGRAM)
+    message(FATAL_ERROR "blockc_add_model needs NAME and DIAGRAM")
+  endif()
+  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
+  if(NOT BM_OUTPUT_DIR)
+    set(BM_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${BM_NAME}_gen)
+  endif()
+  file(MAKE_DIRECTORY ${BM_OUTPUT_DIR})
+  set(src ${BM_OUTPUT_DIR}/${BM_NAME}.c)
+  set(hdr ${BM_OUTPUT_DIR}/${BM_NAME}.h)
+  set(deps ${diagram})
+  if(TARGET blockc)
+    list(APPEND deps blockc)
+  endif()
+  add_custom_command(
+    OUTPUT ${src} ${hdr}
+    COMMAND ${BLOCKC_EXECUTABLE} ${diagram} -o ${BM_OUTPUT_DIR}
+    DEPENDS ${deps}
+    COMMENT "blockc ${BM_DIAGRAM}"
+    VERBATIM)
+  set(BLOCKC_MODEL ${BM_NAME})
+  configure_file(${BLOCKC_MAIN_TEMPLATE} ${BM_OUTPUT_DIR}/${BM_NAME}_main.c @ONLY)
+  add_library(${BM_NAME}_model OBJECT ${src} ${hdr})
+  target_include_directories(${BM_NAME}_model PUBLIC ${BM_OUTPUT_DIR})
+  target_link_libraries(${BM_NAME}_model PUBLIC brt)
+  add_executable(${BM_NAME} ${BM_OUTPUT_DIR}/${BM_NAME}_main.c)
+  target_link_libraries(${BM_NAME} PRIVATE ${BM_NAME}_model brt)
+endfunction()

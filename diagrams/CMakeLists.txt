@@ -1,0 +1,4 @@
+# The example diagrams, built the way a user's project builds its own.
+blockc_add_model(NAME kvasnica_longitudinal DIAGRAM kvasnica_longitudinal.xml)
+blockc_add_model(NAME mass_spring_damper DIAGRAM mass_spring_damper.xml)
+blockc_add_model(NAME pid_loop DIAGRAM pid_loop.xml)

@@ -1,0 +1,91 @@
+/*
+ * brt_model.h - the contract between code that blockc generates and the
+ * blockc runtime (brt).
+ *
+ * A generated model <m> defines four plain structs that hold only doubles
+ * (and nothing but arrays of doubles as fields):
+ *
+ *   <m>_Inputs   t0 first, then per root Inport: value at t0, rate per second
+ *   <m>_Outputs  per root Outport: its value
+ *   <m>_States   per state-owning block: its continuous states
+ *   <m>_Params   tunable model parameters, then block coefficients derived
+ *                from them by <m>_derive_params
+ *
+ * and a constant descriptor `const brt_Model <m>_model` whose function
+ * pointers take those structs as void pointers.  The runtime never looks
+ * inside a struct except through the brt_Field offsets of the descriptor,
+ * so one runtime serves every model and every backend.
+ *
+ * All per-instance functions carry BLOCKC_HOSTDEV, which is empty for C and
+ * `__host__ __device__` under nvcc, so the same model source compiles into a
+ * CUDA kernel.  None of them allocates or touches mutable global state: N
+ * instances are N sets of structs.
+ */
+#ifndef BRT_MODEL_H
+#define BRT_MODEL_H
+
+#include <stddef.h>
+
+#if defined(__CUDACC__)
+#define BLOCKC_HOSTDEV __host__ __device__
+#else
+#define BLOCKC_HOSTDEV
+#endif
+
+/* The fixed-step methods every generated model carries, in order of
+ * accuracy.  BRT_NMETHODS is also "no fixed-step method" (CVODE). */
+typedef enum {
+	BRT_EULER,   /* ode1, forward Euler, 1 stage, order 1 */
+	BRT_HEUN,    /* ode2, Heun, 2 stages, order 2 */
+	BRT_BS3,     /* ode3, Bogacki-Shampine, 3 stages, order 3 */
+	BRT_RK4,     /* ode4, classical Runge-Kutta, 4 stages, order 4 */
+	BRT_DP5,     /* ode5, Dormand-Prince 5th-order solution, 6 stages */
+	BRT_NMETHODS
+} brt_Method;
+
+/* One named field of a model struct: `width` doubles at byte `offset`.
+ * For inputs, `rate_offset` locates the matching rate-of-change field;
+ * it is 0 for every other kind of field. */
+typedef struct {
+	const char *name;   /* signal, state or parameter name, e.g. "den" */
+	const char *block;  /* hierarchical path of the owning block, or "" */
+	size_t offset;
+	size_t rate_offset;
+	int width;
+} brt_Field;
+
+typedef struct brt_Model {
+	const char *name;
+	const char *hash;        /* FNV-1a of the flattened model, hex */
+	brt_Method method;       /* solver, step and stop from the diagram */
+	double step_size;
+	double stop_time;
+
+	size_t sizeof_inputs, sizeof_outputs, sizeof_states, sizeof_params;
+	int ninputs;  const brt_Field *input_fields;
+	int noutputs; const brt_Field *output_fields;
+	int nstates;  const brt_Field *state_fields;  /* nx scalars in all */
+	int nx;
+	int ntunable; const brt_Field *tunable_fields; /* settable by --param */
+
+	/* Fills p with the diagram's parameter values, derived fields included. */
+	void (*default_params)(void *p);
+	/* Recomputes p's derived fields after tunable ones changed. */
+	void (*derive_params)(void *p);
+	/* Sets the initial states. */
+	void (*init)(void *x, const void *p);
+	/* y = outputs at time t. */
+	void (*outputs)(double t, const void *x, const void *u, const void *p, void *y);
+	/* dx = dx/dt at time t. */
+	void (*derivatives)(double t, const void *x, const void *u, const void *p, void *dx);
+	/* Advances x from t to t + h with the given fixed-step method. */
+	void (*step)(brt_Method m, double t, double h, void *x, const void *u, const void *p);
+	/* Keeps states inside their limits (limited integrators); called after
+	 * every step by variable-step solvers too. */
+	void (*project)(void *x, const void *p);
+	/* Writes up to cap discontinuity times (Step blocks) into times, in
+	 * increasing order; returns how many there are. */
+	int (*events)(const void *p, double *times, int cap);
+} brt_Model;
+
+#endif
