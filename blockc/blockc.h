@@ -44,9 +44,10 @@ void buf_double(Buf *b, double v);
 /* Shortest "%.Ng" spelling that round-trips, for dumps and messages. */
 void buf_num(Buf *b, double v);
 
-/* Writes data to path atomically (temporary file + rename).  Returns 1 on
- * success; otherwise reports an error and returns 0. */
-int write_file_atomic(const char *path, const char *data, size_t len);
+/* Writes data[i] to paths[i] for i < n: all to temporary files first,
+ * then renamed into place, so a failure leaves no file half-written.
+ * Returns 1 on success; otherwise reports an error and returns 0. */
+int write_files_atomic(int n, const char *const *paths, const Buf *data);
 
 /* A string -> int map (open addressing; keys are not copied). */
 typedef struct {
@@ -187,6 +188,9 @@ typedef const Param *(*ParamLookup)(void *ctx, const char *name, size_t len);
 int expr_eval(const char *src, Loc loc, const char *what,
               ParamLookup look, void *ctx, Value *out);
 
+/* 1 if name is a built-in constant or function of expressions. */
+int expr_reserved(const char *name);
+
 /* Appends t as a C expression; tunable parameters print as
  * <prefix><name> (1x1) or <prefix><name>[i]. */
 void term_print_c(Buf *b, const Term *t, const char *prefix);
@@ -233,6 +237,7 @@ struct Block {
 	int port;             /* Inport/Outport: root port number, 1-based */
 	int virt;             /* a subsystem's Inport/Outport: wired through */
 	int root;             /* 1 if the block sits in the root system */
+	int unsized;          /* on an algebraic loop: widths undetermined */
 	Coef *coef;           /* coefficient vectors, block-specific meaning */
 	int ncoef;
 	void *data;           /* block-specific */

@@ -138,9 +138,11 @@ intparam(const Block *b, const char *name, int lo, int *out)
 	const Value *v = pval(b, name);
 	double d;
 
-	if (value_len(v) != 1 || !value_is_const(v)) {
-		diag_error(b->loc, "parameter '%s' of %s '%s' must be a constant "
-		           "integer", name, typename(b), b->path);
+	/* A tunable parameter gives its diagram value: structure is fixed
+	 * when the code is generated. */
+	if (value_len(v) != 1) {
+		diag_error(b->loc, "parameter '%s' of %s '%s' must be an integer, "
+		           "not %dx%d", name, typename(b), b->path, v->rows, v->cols);
 		return 0;
 	}
 	d = v->e[0]->val;
@@ -617,14 +619,25 @@ integrator_realize(Block *b)
 	int w = b->out_width[0];
 
 	if (b->in[0].width != w) {
-		diag_error(b->in[0].loc, "wrong vector size: Integrator '%s' has "
-		           "width %d but its input has width %d", b->path, w,
-		           b->in[0].width);
+		diag_error(b->in[0].loc, "wrong vector size: the input of "
+		           "Integrator '%s' has width %d but its initial condition "
+		           "'ic' has %d elements", b->path, b->in[0].width, w);
 		return 0;
 	}
 	if (!needwidth(b, "ic", w) || !needwidth(b, "upper", w) ||
 	    !needwidth(b, "lower", w) || !finite(b, "ic"))
 		return 0;
+	{
+		const Value *vu = pval(b, "upper"), *vl = pval(b, "lower");
+		int i;
+		for (i = 0; i < w; i++)
+			if (!(vl->e[value_len(vl) == 1 ? 0 : i]->val <=
+			      vu->e[value_len(vu) == 1 ? 0 : i]->val)) {
+				diag_error(b->loc, "Integrator '%s' has lower limit above "
+				           "its upper limit", b->path);
+				return 0;
+			}
+	}
 	b->nx = w;
 	valcoef(b, "ic");
 	valcoef(b, "upper");
@@ -853,8 +866,8 @@ ss_realize(Block *b)
 	}
 	if (b->in[0].width != m) {
 		diag_error(b->in[0].loc, "wrong vector size: StateSpace '%s' has "
-		           "%d inputs (columns of B) but its input has width %d",
-		           b->path, m, b->in[0].width);
+		           "%d input%s (columns of B) but its input has width %d",
+		           b->path, m, m == 1 ? "" : "s", b->in[0].width);
 		return 0;
 	}
 	if (!needwidth(b, "x0", n) || !finite(b, "A") || !finite(b, "B") ||
@@ -1011,7 +1024,7 @@ demux_ports(Block *b)
 	b->nin = 1;
 	if (value_len(v) == 1)
 		return intparam(b, "outputs", 1, &b->nout);
-	if (!value_is_vector(v) || !value_is_const(v)) {
+	if (!value_is_vector(v)) {
 		diag_error(b->loc, "parameter 'outputs' of Demux '%s' must be a "
 		           "count or a vector of widths", b->path);
 		return 0;
@@ -1051,6 +1064,12 @@ demux_realize(Block *b)
 {
 	int i, w = 0;
 	b->ft[0] = 1;
+	if (value_len(pval(b, "outputs")) == 1 && b->in[0].width % b->nout) {
+		diag_error(b->in[0].loc, "wrong vector size: Demux '%s' cannot "
+		           "split its input of width %d into %d equal outputs",
+		           b->path, b->in[0].width, b->nout);
+		return 0;
+	}
 	for (i = 0; i < b->nout; i++)
 		w += b->out_width[i];
 	if (w != b->in[0].width) {

@@ -61,9 +61,11 @@ checkend(const Map *names, const RawLine *l, const char *end,
 
 	if (colon) {
 		const char *q = colon + 1;
-		if (!*q || strspn(q, "0123456789") != strlen(q) || *q == '0') {
+		if (!*q || strspn(q, "0123456789") != strlen(q) || *q == '0' ||
+		    strlen(q) > 7) {
 			diag_error(l->loc, "bad port in %s=\"%s\": expected "
-			           "'block' or 'block:N' with N >= 1", which, end);
+			           "'block' or 'block:N' with 1 <= N <= 9999999", which,
+			           end);
 			return;
 		}
 	}
@@ -74,7 +76,7 @@ checkend(const Map *names, const RawLine *l, const char *end,
 }
 
 static void
-checkblock(const RawBlock *b)
+checkblock(const RawBlock *b, const char *path)
 {
 	int kind, i, j, n;
 	const ParamSpec *ps;
@@ -82,12 +84,19 @@ checkblock(const RawBlock *b)
 	kind = block_kind(b->type);
 	if (kind == BK_SUBSYSTEM && !b->sub) {
 		diag_error(b->loc, "block '%s' has type Subsystem: write a "
-		           "<subsystem> element instead", b->name);
+		           "<subsystem> element instead", path);
 		return;
 	}
 	if (kind < 0) {
+		Buf known = {0};
+		for (j = 0; j < BK_NKINDS; j++)
+			if (j != BK_SUBSYSTEM)
+				buf_printf(&known, "%s%s", known.len ? ", " : "",
+				           block_type(j));
 		diag_error(b->loc, "unknown block type '%s' for block '%s'",
-		           b->type, b->name);
+		           b->type, path);
+		diag_note(b->loc, "the block types are: %s", known.s);
+		free(known.s);
 		return;
 	}
 	n = block_params(kind, &ps);
@@ -97,7 +106,7 @@ checkblock(const RawBlock *b)
 			for (j = 0; j < n; j++)
 				buf_printf(&known, "%s%s", j ? ", " : "", ps[j].name);
 			diag_error(b->loc, "unknown parameter '%s' for %s block '%s'",
-			           b->attrs[i].name, b->type, b->name);
+			           b->attrs[i].name, b->type, path);
 			if (n)
 				diag_note(b->loc, "%s takes: %s", b->type, known.s);
 			else
@@ -113,12 +122,12 @@ checkblock(const RawBlock *b)
 				break;
 		if (i == b->nattrs)
 			diag_error(b->loc, "%s block '%s' is missing its parameter "
-			           "'%s'", b->type, b->name, ps[j].name);
+			           "'%s'", b->type, path, ps[j].name);
 	}
 }
 
 static void
-checksystem(const System *s)
+checksystem(const System *s, const char *prefix)
 {
 	Map names = {0};
 	int i, j;
@@ -133,9 +142,13 @@ checksystem(const System *s)
 			          b->name);
 		} else
 			map_put(&names, b->name, i);
-		checkblock(b);
-		if (b->sub)
-			checksystem(b->sub);
+		{
+			char *path = prefix ? xprintf("%s/%s", prefix, b->name)
+			                    : xstrdup(b->name ? b->name : "");
+			checkblock(b, path);
+			if (b->sub)
+				checksystem(b->sub, path);
+		}
 	}
 	for (i = 0; i < s->nlines; i++) {
 		checkend(&names, &s->lines[i], s->lines[i].from, "from");
@@ -152,6 +165,10 @@ check_diagram(const Diagram *d)
 	for (i = 0; i < d->nparams; i++) {
 		const RawParam *p = &d->params[i];
 		checkname("parameter", p->name, p->loc);
+		if (p->name && expr_reserved(p->name))
+			diag_error(p->loc, "parameter name '%s' is reserved: it is a "
+			           "built-in constant or function of expressions",
+			           p->name);
 		for (j = 0; j < i; j++)
 			if (strcmp(d->params[j].name, p->name) == 0) {
 				diag_error(p->loc, "duplicate parameter name '%s'", p->name);
@@ -160,6 +177,6 @@ check_diagram(const Diagram *d)
 				break;
 			}
 	}
-	checksystem(&d->root);
+	checksystem(&d->root, NULL);
 	return diag_nerr == nerr;
 }

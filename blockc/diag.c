@@ -5,7 +5,8 @@
  *   diagrams/x.xml:17: note: ...
  *
  * Passes report every error they find and count them in diag_nerr; main()
- * stops after a pass that reported any.  Internal errors look different on
+ * stops after a pass that reported any.  After 100 errors the compiler
+ * stops at once (nothing has been written by then).  Internal errors look different on
  * purpose ("internal error", the compiler's own source position) and exit
  * with their own status, so a user can tell our bug from theirs.
  */
@@ -29,10 +30,17 @@ report(Loc loc, const char *kind, const char *fmt, va_list ap)
 	fputc('\n', stderr);
 }
 
+enum { MAX_ERRORS = 100 };
+
 void
 diag_error(Loc loc, const char *fmt, ...)
 {
 	va_list ap;
+	if (diag_nerr == MAX_ERRORS) {
+		fprintf(stderr, "blockc: error: too many errors (%d), stopping\n",
+		        MAX_ERRORS);
+		exit(EXIT_USER);
+	}
 	va_start(ap, fmt);
 	report(loc, "error", fmt, ap);
 	va_end(ap);

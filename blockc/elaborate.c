@@ -39,6 +39,9 @@ typedef struct {
 	Map cnames;
 } Elab;
 
+static const char *missing;     /* the name lookup() last failed on */
+static size_t nmissing;
+
 static const Param *
 lookup(void *ctx, const char *name, size_t len)
 {
@@ -48,6 +51,8 @@ lookup(void *ctx, const char *name, size_t len)
 		if (strlen(m->params[i].name) == len &&
 		    strncmp(m->params[i].name, name, len) == 0)
 			return &m->params[i];
+	missing = name;
+	nmissing = len;
 	return NULL;
 }
 
@@ -104,9 +109,15 @@ solver(const Diagram *d, Model *m)
 		for (i = 0; i < sizeof methods / sizeof *methods; i++)
 			if (strcmp(d->method, methods[i].name) == 0)
 				break;
-		if (i == sizeof methods / sizeof *methods)
+		if (i == sizeof methods / sizeof *methods) {
+			Buf known = {0};
+			for (i = 0; i < sizeof methods / sizeof *methods; i++)
+				buf_printf(&known, "%s%s", i ? ", " : "", methods[i].name);
 			diag_error(d->solver_loc, "unknown solver method '%s'",
 			           d->method);
+			diag_note(d->solver_loc, "the solver methods are %s", known.s);
+			free(known.s);
+		}
 		else
 			m->method = methods[i].method;
 	}
@@ -132,8 +143,16 @@ params(const Diagram *d, Model *m)
 		Param *p = &m->params[m->nparams];
 		Value v;
 
-		if (!expr_eval(rp->value, rp->loc, "value", lookup, m, &v))
+		missing = NULL;
+		if (!expr_eval(rp->value, rp->loc, "value", lookup, m, &v)) {
+			for (j = i + 1; missing && j < d->nparams; j++)
+				if (strlen(d->params[j].name) == nmissing &&
+				    strncmp(d->params[j].name, missing, nmissing) == 0)
+					diag_note(d->params[j].loc, "'%s' is defined here, "
+					          "below its use: a parameter may use only "
+					          "those above it", d->params[j].name);
 			continue;
+		}
 		p->name = rp->name;
 		p->loc = rp->loc;
 		p->value = v;
@@ -180,18 +199,26 @@ block_text(const Block *b, const char *name)
 	return NULL;
 }
 
+/* A block's C name is its path with '/' made '_'; two blocks whose paths
+ * differ only there ('a_b' and 'a/b') would share one, an error. */
 static void
 cname(Elab *E, Block *b)
 {
 	char *s = xstrdup(b->path), *q;
-	int k = 2;
+	int k;
 
 	for (q = s; *q; q++)
 		if (*q == '/')
 			*q = '_';
 	b->cname = s;
-	while (map_get(&E->cnames, b->cname, strlen(b->cname)) >= 0)
-		b->cname = xprintf("%s_%d", s, k++);
+	k = map_get(&E->cnames, s, strlen(s));
+	if (k >= 0) {
+		diag_error(b->loc, "blocks '%s' and '%s' would share the C name "
+		           "'%s'; rename one", E->m->blocks[k].path, b->path, s);
+		diag_note(E->m->blocks[k].loc, "'%s' is here",
+		          E->m->blocks[k].path);
+		return;
+	}
 	map_put(&E->cnames, b->cname, b->index);
 }
 
@@ -446,17 +473,21 @@ propagate(Model *m)
 		if (!left)
 			break;
 		if (i == m->nblocks) {
+			/* Only blocks with direct feedthrough inherit widths without
+			 * a way to choose one, so what is left is an algebraic loop
+			 * (or fed by one); sort.c reports it. */
 			for (i = 0; i < m->nblocks; i++)
 				if (!done[i] && live(&m->blocks[i])) {
-					diag_error(m->blocks[i].loc, "cannot determine the "
-					           "width of the output of block '%s'",
-					           m->blocks[i].path);
-					diag_note(m->blocks[i].loc, "it is in a loop of "
-					          "blocks that all take their width from "
-					          "their inputs; give one a width (for example "
-					          "a vector initial condition)");
+					Block *b = &m->blocks[i];
+					b->unsized = 1;
+					for (j = 0; j < b->nout; j++)
+						if (!b->out_width[j])
+							b->out_width[j] = 1;
+					for (j = 0; j < b->nin; j++)
+						b->ft[j] = 1;
+					done[i] = 1;
 				}
-			return;
+			break;
 		}
 	}
 	for (i = 0; i < m->nblocks; i++) {
@@ -623,6 +654,8 @@ elab_model(const Diagram *d)
 	m->name = d->name;
 	m->file = d->file;
 	params(d, m);
+	if (diag_nerr != nerr)
+		return NULL;   /* every later value may depend on a broken one */
 	solver(d, m);
 	n = countblocks(&d->root);
 	m->blocks = xalloc((size_t)n * sizeof *m->blocks);
@@ -642,7 +675,7 @@ elab_model(const Diagram *d)
 	if (diag_nerr != nerr)
 		return NULL;
 	for (i = 0; i < m->nblocks; i++)
-		if (live(&m->blocks[i]))
+		if (live(&m->blocks[i]) && !m->blocks[i].unsized)
 			block_ops[m->blocks[i].kind].realize(&m->blocks[i]);
 	fields(m);
 	if (diag_nerr != nerr)

@@ -172,6 +172,20 @@ term_binary(TermKind k, Term *a, Term *b)
 	return node(k, v, a, b);
 }
 
+int
+expr_reserved(const char *name)
+{
+	static const char *const constants[] = {"pi", "inf", "Inf", "nan", "NaN"};
+	size_t i;
+	for (i = 0; i < sizeof constants / sizeof *constants; i++)
+		if (strcmp(name, constants[i]) == 0)
+			return 1;
+	for (i = 0; i < sizeof funcs / sizeof funcs[0]; i++)
+		if (strcmp(name, funcs[i].name) == 0)
+			return 1;
+	return 0;
+}
+
 /* Finds a function by its expression name, or by its C name when cname. */
 static const Func *
 func(const char *s, size_t n, int cname)

@@ -96,9 +96,14 @@ main(int argc, char **argv)
 	}
 	if (!outdir && !(dread || delab || dsort))
 		outdir = ".";
-	if (outdir && (stat(outdir, &st) != 0 || !S_ISDIR(st.st_mode))) {
+	if (outdir && stat(outdir, &st) != 0) {
 		fprintf(stderr, "blockc: error: output directory '%s' does not "
 		        "exist\n", outdir);
+		return EXIT_USAGE;
+	}
+	if (outdir && !S_ISDIR(st.st_mode)) {
+		fprintf(stderr, "blockc: error: output '%s' is not a directory\n",
+		        outdir);
 		return EXIT_USAGE;
 	}
 

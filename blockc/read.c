@@ -12,6 +12,7 @@
  * nothing after this pass sees libxml2.
  */
 #include <errno.h>
+#include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
 
@@ -27,8 +28,39 @@ extern const char blockc_schema_rng[];
 enum { MAX_FILE_BYTES = 64 << 20 };
 
 static const char *curfile;
+static int reported;      /* libxml2 errors after the first are echoes */
 
-/* libxml2 reports through here: one GCC-form line per message. */
+/* The attributes each element must have, as diagram.rng says; used only
+ * to name the missing one, which libxml2's message does not. */
+static const char *const required[][3] = {
+	{"diagram", "name", NULL}, {"param", "name", "value"},
+	{"block", "type", "name"}, {"subsystem", "name", NULL},
+	{"line", "from", "to"},
+};
+
+static int
+missingattr(xmlNode *n, Loc loc)
+{
+	size_t i;
+	int j;
+
+	if (!n || n->type != XML_ELEMENT_NODE)
+		return 0;
+	for (i = 0; i < sizeof required / sizeof *required; i++) {
+		if (strcmp((const char *)n->name, required[i][0]) != 0)
+			continue;
+		for (j = 1; j < 3 && required[i][j]; j++)
+			if (!xmlHasProp(n, (const xmlChar *)required[i][j])) {
+				diag_error(loc, "element '%s' is missing its attribute "
+				           "'%s'", required[i][0], required[i][j]);
+				return 1;
+			}
+	}
+	return 0;
+}
+
+/* libxml2 reports through here.  Only its first error is shown: the
+ * parser and the validator both go on to report consequences of it. */
 static void
 onerror(void *ctx, xmlErrorPtr e)
 {
@@ -37,7 +69,7 @@ onerror(void *ctx, xmlErrorPtr e)
 	Loc loc;
 
 	(void)ctx;
-	if (!e || e->level == XML_ERR_WARNING)
+	if (!e || e->level == XML_ERR_WARNING || reported++)
 		return;
 	msg = xstrdup(e->message ? e->message : "malformed input");
 	n = strlen(msg);
@@ -45,9 +77,12 @@ onerror(void *ctx, xmlErrorPtr e)
 		msg[--n] = 0;
 	loc.file = curfile;
 	loc.line = e->line;
-	if (e->domain == XML_FROM_RELAXNGV)
-		diag_error(loc, "does not match the diagram schema: %s", msg);
-	else
+	if (e->domain == XML_FROM_RELAXNGV) {
+		if (e->node && !loc.line)
+			loc.line = (int)xmlGetLineNo(e->node);
+		if (!missingattr(e->node, loc))
+			diag_error(loc, "does not match the diagram schema: %s", msg);
+	} else
 		diag_error(loc, "malformed XML: %s", msg);
 }
 
@@ -151,6 +186,12 @@ readdiagram(Diagram *d, xmlNode *root)
 	d->params = xalloc((size_t)count(root, "param") * sizeof *d->params);
 	for (c = root->children; c; c = c->next) {
 		if (is(c, "solver")) {
+			if (d->solver_loc.line) {
+				Loc here = locof(c);
+				diag_error(here, "more than one 'solver' element");
+				diag_note(d->solver_loc, "the first 'solver' is here");
+				continue;
+			}
 			d->solver_loc = locof(c);
 			d->method = prop(c, "method");
 			d->step = prop(c, "step");
@@ -162,6 +203,9 @@ readdiagram(Diagram *d, xmlNode *root)
 			p->name = prop(c, "name");
 			p->value = prop(c, "value");
 			p->tunable = !t || strcmp(t, "true") == 0;
+			if (t && strcmp(t, "true") != 0 && strcmp(t, "false") != 0)
+				diag_error(p->loc, "attribute 'tunable' of 'param' must be "
+				           "'true' or 'false', not '%s'", t);
 		}
 	}
 	d->nparams = k;
@@ -197,6 +241,31 @@ validate(xmlDoc *doc)
 	return rc == 0;
 }
 
+/* The line of "<!DOCTYPE" in the file (libxml2 keeps none for it). */
+static int
+doctypeline(const char *path)
+{
+	FILE *f = fopen(path, "rb");
+	const char *pat = "<!DOCTYPE";
+	int c, line = 1, k = 0, start = 1;
+
+	if (!f)
+		return 0;
+	while ((c = getc(f)) != EOF) {
+		if (k == 0)
+			start = line;
+		if (c == pat[k]) {
+			if (!pat[++k])
+				break;
+		} else
+			k = c == pat[0];
+		if (c == '\n')
+			line++;
+	}
+	fclose(f);
+	return c == EOF ? 0 : start;
+}
+
 Diagram *
 xml_read(const char *path)
 {
@@ -208,6 +277,7 @@ xml_read(const char *path)
 	int nerr = diag_nerr;
 
 	curfile = path;
+	reported = 0;
 	if (stat(path, &st) != 0) {
 		diag_error(l, "cannot open: %s", strerror(errno));
 		return NULL;
@@ -228,7 +298,7 @@ xml_read(const char *path)
 	doc = xmlCtxtReadFile(ctxt, path, NULL,
 	                      XML_PARSE_NONET | XML_PARSE_NOCDATA);
 	if (doc && doc->intSubset) {
-		l.line = (int)xmlGetLineNo((xmlNode *)doc->intSubset);
+		l.line = doctypeline(path);
 		diag_error(l, "a DOCTYPE is not allowed in a diagram");
 	} else if (doc && diag_nerr == nerr) {
 		if (!xmlDocGetRootElement(doc))

@@ -147,8 +147,12 @@ report(const Model *m, const Graph *g, const int *comp, int c, int size,
 	int n = cycle(g, comp, c, first, cyc), i;
 	const Block *b0 = &m->blocks[cyc[0]];
 
-	diag_error(b0->loc, "algebraic loop through %d block%s: %s", n,
-	           n == 1 ? "" : "s", b0->path);
+	if (n == 1)
+		diag_error(b0->loc, "algebraic loop: block '%s' feeds itself "
+		           "directly", b0->path);
+	else
+		diag_error(b0->loc, "algebraic loop: %d blocks feed each other "
+		           "directly, starting at '%s'", n, b0->path);
 	for (i = 0; i < n; i++) {
 		const Block *b = &m->blocks[cyc[i]];
 		const Block *next = &m->blocks[cyc[(i + 1) % n]];
@@ -159,8 +163,8 @@ report(const Model *m, const Graph *g, const int *comp, int c, int size,
 		diag_note(b0->loc, "%d more block%s belong to the same loop",
 		          size - n, size - n == 1 ? "" : "s");
 	diag_note(b0->loc, "break the loop with a block that has no direct "
-	          "feedthrough (an Integrator, a strictly proper TransferFcn) "
-	          "or a delay");
+	          "feedthrough: an Integrator, a strictly proper TransferFcn, "
+	          "or a StateSpace with D = 0");
 }
 
 /* Tarjan's SCCs over the blocks not yet ordered, iteratively. */
@@ -259,5 +263,9 @@ sort_model(Model *m)
 		loops(m, &g, placed);
 	if (m->norder < nlive && diag_nerr == nerr)
 		ICE("blocks left unordered but no loop found");
+	for (i = 0; i < n && diag_nerr == nerr; i++)
+		if (m->blocks[i].unsized)
+			diag_error(m->blocks[i].loc, "cannot determine the width of "
+			           "the output of block '%s'", m->blocks[i].path);
 	return diag_nerr == nerr;
 }

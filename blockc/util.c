@@ -206,8 +206,9 @@ buf_double(Buf *b, double v)
 		buf_puts(b, s);
 }
 
-int
-write_file_atomic(const char *path, const char *data, size_t len)
+/* Writes data to a temporary beside path; returns its name or NULL. */
+static char *
+writetmp(const char *path, const char *data, size_t len)
 {
 	char *tmp = xprintf("%s.tmp.%ld", path, (long)getpid());
 	FILE *f = fopen(tmp, "wb");
@@ -215,26 +216,42 @@ write_file_atomic(const char *path, const char *data, size_t len)
 
 	if (!f) {
 		diag_error(none, "cannot create '%s': %s", tmp, strerror(errno));
-		return 0;
+		return NULL;
 	}
 	if (fwrite(data, 1, len, f) != len || fflush(f) != 0 || ferror(f)) {
 		diag_error(none, "cannot write '%s': %s", tmp, strerror(errno));
 		fclose(f);
 		remove(tmp);
-		return 0;
+		return NULL;
 	}
 	if (fclose(f) != 0) {
 		diag_error(none, "cannot write '%s': %s", tmp, strerror(errno));
 		remove(tmp);
-		return 0;
+		return NULL;
 	}
-	if (rename(tmp, path) != 0) {
-		diag_error(none, "cannot rename '%s' to '%s': %s", tmp, path,
-		           strerror(errno));
-		remove(tmp);
-		return 0;
-	}
-	return 1;
+	return tmp;
+}
+
+int
+write_files_atomic(int n, const char *const *paths, const Buf *data)
+{
+	char **tmp = xalloc((size_t)n * sizeof *tmp);
+	Loc none = {0, 0};
+	int i, ok = 1;
+
+	for (i = 0; i < n && ok; i++)
+		ok = (tmp[i] = writetmp(paths[i], data[i].s ? data[i].s : "",
+		                        data[i].len)) != NULL;
+	for (i = 0; i < n && ok; i++)
+		if (rename(tmp[i], paths[i]) != 0) {
+			diag_error(none, "cannot rename '%s' to '%s': %s", tmp[i],
+			           paths[i], strerror(errno));
+			ok = 0;
+		}
+	for (i = 0; i < n; i++)
+		if (tmp[i])
+			remove(tmp[i]);   /* no-op for the renamed ones */
+	return ok;
 }
 
 unsigned long long

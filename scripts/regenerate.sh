@@ -1,0 +1,11 @@
+#!/bin/sh
+# regenerate.sh [BLOCKC] - rewrites generated/ from diagrams/ with blockc
+# (default: build/blockc/blockc).  Review the diff before committing it.
+set -eu
+root=$(cd "$(dirname "$0")/.." && pwd)
+blockc=${1:-$root/build/blockc/blockc}
+for d in "$root"/diagrams/*.xml; do
+	name=$(basename "$d" .xml)
+	mkdir -p "$root/generated/$name"
+	"$blockc" "$d" -o "$root/generated/$name"
+done

@@ -1,0 +1,9 @@
+<!-- Sum signs may hold only '+' and '-'. -->
+<diagram name="m">
+  <block type="Clock" name="c"/>
+  <block type="Sum" name="s" signs="+*"/>
+  <block type="Outport" name="y"/>
+  <line from="c" to="s:1"/>
+  <line from="c" to="s:2"/>
+  <line from="s" to="y"/>
+</diagram>

@@ -1,0 +1,10 @@
+<!-- 2 outputs cannot split an input of width 3 evenly. -->
+<diagram name="m">
+  <block type="Constant" name="a" value="[1 2 3]"/>
+  <block type="Demux" name="d" outputs="2"/>
+  <block type="Outport" name="y1"/>
+  <block type="Outport" name="y2"/>
+  <line from="a" to="d"/>
+  <line from="d:1" to="y1"/>
+  <line from="d:2" to="y2"/>
+</diagram>

@@ -1,0 +1,67 @@
+#!/bin/sh
+# check_generated.sh BLOCKC ROOT - the generated/ golden set.
+#
+# For every diagram in ROOT/diagrams: blockc's output must equal the
+# checked-in ROOT/generated/<model>/ byte for byte, must be identical on a
+# second run, and must compile without a warning under gcc and clang with
+# -std=c99 -Wall -Wextra -pedantic -Werror.  Then a one-parameter edit of
+# the Kvasnica diagram must change exactly one line of generated code.
+# To refresh the golden set after a deliberate change: scripts/regenerate.sh.
+set -u
+blockc=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); echo "ok $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+
+for d in "$root"/diagrams/*.xml; do
+	name=$(basename "$d" .xml)
+	mkdir -p "$tmp/a/$name" "$tmp/b/$name"
+	if ! "$blockc" "$d" -o "$tmp/a/$name"; then
+		bad "$name: blockc failed"
+		continue
+	fi
+	"$blockc" "$d" -o "$tmp/b/$name"
+	if diff -r "$tmp/a/$name" "$root/generated/$name" >"$tmp/diff"; then
+		ok "$name: matches generated/$name"
+	else
+		bad "$name: differs from generated/$name (run scripts/regenerate.sh)"
+		head -40 "$tmp/diff"
+	fi
+	if cmp -s "$tmp/a/$name/$name.c" "$tmp/b/$name/$name.c" &&
+	   cmp -s "$tmp/a/$name/$name.h" "$tmp/b/$name/$name.h"; then
+		ok "$name: deterministic"
+	else
+		bad "$name: two runs differ"
+	fi
+	for cc in gcc clang; do
+		command -v $cc >/dev/null 2>&1 || continue
+		if $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -c \
+		    -I"$root/runtime" "$tmp/a/$name/$name.c" -o "$tmp/$name.o" \
+		    2>"$tmp/cc.log"; then
+			ok "$name: compiles cleanly with $cc"
+		else
+			bad "$name: $cc warnings or errors"
+			cat "$tmp/cc.log"
+		fi
+	done
+done
+
+# One parameter value changed in the diagram: one line changes.
+sed 's/1\.1338 62\.7975/1.2 62.7975/' "$root/diagrams/kvasnica_longitudinal.xml" \
+	>"$tmp/kvasnica_longitudinal.xml"
+mkdir -p "$tmp/edit"
+"$blockc" "$tmp/kvasnica_longitudinal.xml" -o "$tmp/edit"
+n=$(diff "$tmp/edit/kvasnica_longitudinal.c" "$tmp/a/kvasnica_longitudinal/kvasnica_longitudinal.c" | grep -c '^>')
+h=$(diff "$tmp/edit/kvasnica_longitudinal.h" "$tmp/a/kvasnica_longitudinal/kvasnica_longitudinal.h" | grep -c '^>')
+if [ "$n" -eq 1 ] && [ "$h" -eq 0 ]; then
+	ok "one parameter edit changes one generated line"
+else
+	bad "one parameter edit changed $n lines of the source and $h of the header"
+fi
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
