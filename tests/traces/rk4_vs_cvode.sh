@@ -6,21 +6,24 @@
 # same output grid, and compares every output column.  The tolerance is
 # relative to each signal's largest magnitude; it is set per example from
 # the solver's expected global error and stated here:
-#   kvasnica_longitudinal  1e-6   rk4, h = 0.01: the bound; the
-#                                 measured error is well below it
-#   mass_spring_damper     1e-6   rk4, h = 0.01, smooth after the step at t = 1
-#   pid_loop               1e-4   rk4, h = 0.001, but the saturated actuator and
-#                                 clamped integrator make the right-hand side
-#                                 only piecewise smooth: rk4 loses its order
-#                                 at each switch
+#   kvasnica_longitudinal  1e-6   rk4, h = 0.01, 16 states, fastest mode
+#                                 about 7.9 rad/s (h*w = 0.08); measured
+#                                 6.3e-7 on alpha_from_elevator, 3.8e-9 on dV
+#   mass_spring_damper     1e-7   rk4, h = 0.01; measured 5.8e-9 (the step at
+#                                 t = 1 lies on the grid and a Step switches
+#                                 at major steps, so it costs no accuracy)
+#   pid_loop               1e-8   rk4, h = 0.001; measured 1.5e-9.  The
+#                                 saturation and the clamped integrator make
+#                                 the right-hand side only piecewise smooth,
+#                                 which is why this one is not tighter
 set -u
 exe=$1
 cmp=$2
 model=$3
 case $model in
 kvasnica_longitudinal) rtol=1e-6 ;;
-mass_spring_damper) rtol=1e-6 ;;
-pid_loop) rtol=1e-4 ;;
+mass_spring_damper) rtol=1e-7 ;;
+pid_loop) rtol=1e-8 ;;
 *) echo "unknown model $model"; exit 2 ;;
 esac
 tmp=$(mktemp -d)

@@ -1,0 +1,247 @@
+/*
+ * brt.h - the blockc runtime: what turns a generated model into a program.
+ *
+ * A model's executable is one line, written by CMake from model_main.c.in:
+ *
+ *   int main(int argc, char **argv) { return brt_main(&m_model, argc, argv); }
+ *
+ * brt_main() is the command line.  Its pieces are exported so that tests
+ * and benchmarks can drive a model without it:
+ *
+ *   brt_options_default, brt_parse_args   args.c      options, --param
+ *   brt_input_read, brt_input_fill        input.c     input CSV, interpolation
+ *   brt_trace_open, _row, _close          trace.c     CSV trace
+ *   brt_grid_*, brt_simulate              simulate.c  fixed-step loop
+ *   brt_cvode                             cvode.c     CVODE reference run
+ *   brt_pacer_*                           realtime.c  wall-clock pacing
+ *   brt_main                              main.c      the whole program
+ *   brt_error, brt_check_model, ...       util.c      shared helpers
+ *
+ * Every function that can fail reports the failure itself on stderr, in
+ * GCC form ("osc: error: ...", "in.csv:3: error: ..."; the prefix is the
+ * model's name), and returns one of the exit statuses below, so a caller
+ * only passes the status on.  Nothing here keeps mutable global state: a
+ * run is its brt_Options, its structs, and the objects below.
+ */
+#ifndef BRT_H
+#define BRT_H
+
+#include <stdio.h>
+
+#include "brt_model.h"
+
+/* Exit statuses: success, runtime failure (I/O, input file, solver), bad
+ * command line, inconsistent model descriptor (a bug in blockc). */
+enum { BRT_OK = 0, BRT_EFAIL = 1, BRT_EUSAGE = 2, BRT_EINTERNAL = 3 };
+
+/* brt_Options.method: the variable-step CVODE reference solver. */
+#define BRT_CVODE BRT_NMETHODS
+
+typedef enum { BRT_LINEAR, BRT_HOLD } brt_Interp;
+
+typedef struct brt_Input brt_Input;   /* input.c */
+
+typedef struct {
+	const char *out;      /* trace file; NULL or "-": standard output */
+	const char *input;    /* input CSV; NULL: every input is 0 */
+	int method;           /* brt_Method, or BRT_CVODE */
+	double step;          /* fixed step = output interval, > 0 */
+	double stop;          /* >= 0 */
+	long long decimate;   /* write every decimate-th step, >= 1 */
+	brt_Interp interp;    /* input between rows */
+	double rtol, atol;    /* CVODE tolerances */
+	int realtime;         /* pace steps to the wall clock */
+	int quiet;            /* no summary on stderr */
+	int help;             /* --help was given; nothing else was checked */
+} brt_Options;
+
+/* ---- args.c ------------------------------------------------------------- */
+
+/* Fills o with the defaults: method, step and stop from the descriptor,
+ * decimate 1, linear inputs, rtol 1e-10, atol 1e-12, trace to stdout. */
+void brt_options_default(brt_Options *o, const brt_Model *m);
+
+/* Parses argv[1..argc-1] into o and applies each --param to p, which the
+ * caller filled with m->default_params; then calls m->derive_params(p).
+ * Reports every bad option and returns BRT_EUSAGE, else BRT_OK.  On
+ * --help it sets o->help and returns BRT_OK at once (unless an earlier
+ * option was bad); the caller prints brt_usage(). */
+int brt_parse_args(brt_Options *o, const brt_Model *m, void *p,
+                   int argc, char **argv);
+
+/* Applies one "name=value" to p (derived fields are left stale).  Value
+ * is a number or a bracketed vector "[1 2 3]" / "[1,2,3]" with exactly
+ * the field's width.  Returns BRT_OK, or BRT_EUSAGE after reporting. */
+int brt_set_param(const brt_Model *m, void *p, const char *assign);
+
+/* The method a solver name or alias denotes (ode4, rk4, ...), BRT_CVODE
+ * for "cvode", or -1 if the name is unknown. */
+int brt_method_parse(const char *name);
+const char *brt_method_name(int method);   /* "rk4", ..., "cvode" */
+
+/* Writes the --help text, with the defaults of o and the values in p. */
+void brt_usage(FILE *f, const brt_Model *m, const brt_Options *o,
+               const void *p);
+
+/* ---- simulate.c: the output grid and the fixed-step loop ---------------- */
+
+/* The major times of a run: t_k = k*h for k < n, and t_n = stop.  n is
+ * the number of whole steps in stop (floor(stop/h + 1e-9)), plus one
+ * shorter last step when the whole steps end more than 1e-12*stop short
+ * of stop. */
+typedef struct {
+	double h, stop;
+	long long n;          /* steps; t_0 = 0 and t_n = stop */
+} brt_Grid;
+
+/* Fills g and returns 0; returns -1 if h <= 0, stop < 0, either is not
+ * finite, or the run would take more than 1e15 steps. */
+int brt_grid_init(brt_Grid *g, double h, double stop);
+double brt_grid_time(const brt_Grid *g, long long k);
+/* t_{k+1} - t_k: h itself for every whole step, the rest for the last. */
+double brt_grid_step(const brt_Grid *g, long long k);
+/* Whether major time k gets a trace row: every decimate-th, and the last. */
+int brt_grid_row(const brt_Grid *g, long long k, long long decimate);
+
+/* Where the rows of a run go.  x and y are the model's States and
+ * Outputs structs at time t.  Returns BRT_OK, or a status that stops the
+ * run (after reporting). */
+typedef int (*brt_RowFn)(void *ctx, double t, const void *x, const void *y);
+
+/* Wall-clock pacing statistics (realtime.c). */
+typedef struct {
+	long long start_ns;   /* CLOCK_MONOTONIC at t = 0 */
+	long long steps;      /* deadlines met or missed */
+	long long overruns;   /* steps that ended after their deadline */
+	double min, max;      /* lateness of the next step's start, seconds */
+	double mean, m2;      /* Welford's running mean and sum of squares */
+} brt_Pacer;
+
+typedef struct {
+	long long steps;      /* major steps taken */
+	long long rows;       /* rows handed to the brt_RowFn */
+	brt_Pacer pace;       /* --realtime */
+	long cv_steps;        /* CVODE internal steps, over all pieces */
+	long cv_rhs;          /* right-hand side evaluations */
+	long cv_reinits;      /* restarts at events and projections */
+} brt_Stats;
+
+/* Runs model m with parameters p (derived fields current) from t = 0 to
+ * o->stop, with inputs from in (NULL: all 0), handing rows to row(ctx,...)
+ * at the major times brt_grid_row picks.  o->method BRT_CVODE goes to
+ * brt_cvode().  Allocates the model's structs once, before the loop.
+ * Fills *st (may be NULL) and returns BRT_OK or the failing status. */
+int brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
+                 brt_Input *in, brt_RowFn row, void *ctx, brt_Stats *st);
+
+/* ---- cvode.c ------------------------------------------------------------ */
+
+/* brt_simulate() for o->method == BRT_CVODE: BDF with a dense Newton
+ * solver at o->rtol, o->atol, stopping exactly at every major time, and
+ * restarting at every discontinuity: m->events() and the input rows. */
+int brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
+              brt_Input *in, brt_RowFn row, void *ctx, brt_Stats *st);
+
+/* ---- input.c ------------------------------------------------------------ */
+
+struct brt_Input {
+	const char *path;
+	brt_Interp interp;
+	int nu;               /* scalars per row: the model's inputs, flattened */
+	long nrows;
+	double *time;         /* [nrows], strictly increasing */
+	double *value;        /* [nrows*nu], row-major; absent columns are 0 */
+	long cur;             /* last row at or before the last lookup; a hint */
+};
+
+/* Reads the input CSV at path for model m.  Returns BRT_OK with *in
+ * filled, or BRT_EFAIL after reporting every bad line (up to a limit) as
+ * "path:line: error: ...".  Columns that name no input get a warning. */
+int brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
+                   brt_Interp interp);
+void brt_input_free(brt_Input *in);
+
+/* Sets the Inputs struct u for a step from t: t0 = t, every value to the
+ * input at t, every rate to the slope of the row segment holding t when
+ * `rates` is set and interpolation is linear, else 0.  in NULL: zeros. */
+void brt_input_fill(brt_Input *in, const brt_Model *m, double t, int rates,
+                    void *u);
+
+/* ---- trace.c ------------------------------------------------------------ */
+
+typedef struct {
+	const brt_Model *m;
+	FILE *f;
+	const char *path;     /* for messages: the file, or "<stdout>" */
+	int own;              /* 1: f was opened here and is closed here */
+	int failed;           /* a write failed and was reported */
+	long long rows;
+} brt_Trace;
+
+/* Opens the trace (path NULL or "-": stdout) and writes its header.
+ * Returns BRT_OK, or BRT_EFAIL after reporting. */
+int brt_trace_open(brt_Trace *tr, const brt_Model *m, const char *path);
+/* Writes one row; a brt_RowFn with ctx a brt_Trace. */
+int brt_trace_row(void *tr, double t, const void *x, const void *y);
+/* Flushes and closes; returns BRT_EFAIL if this or any earlier write
+ * failed, else BRT_OK. */
+int brt_trace_close(brt_Trace *tr);
+/* Writes "time,name,v[1],v[2],...\n" for m's outputs.  Returns a negative
+ * number on a write error, like fprintf. */
+int brt_trace_header(FILE *f, const brt_Model *m);
+
+/* ---- realtime.c --------------------------------------------------------- */
+
+/* Resets pc and takes the current time as t = 0. */
+void brt_pacer_start(brt_Pacer *pc);
+/* Sleeps until start + t (an absolute deadline, so errors never add up),
+ * or counts an overrun and returns at once if that time has passed. */
+void brt_pacer_wait(brt_Pacer *pc, double t);
+/* One line on f: steps, overruns, lateness min/mean/max/stddev in us. */
+void brt_pacer_report(FILE *f, const brt_Model *m, const brt_Pacer *pc);
+
+/* ---- main.c ------------------------------------------------------------- */
+
+int brt_main(const brt_Model *m, int argc, char **argv);
+
+/* ---- util.c ------------------------------------------------------------- */
+
+#if defined(__GNUC__)
+#define BRT_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define BRT_PRINTF(a, b)
+#endif
+
+/* "<model>: error: <message>\n" on stderr; _warning and _note alike. */
+void brt_error(const brt_Model *m, const char *fmt, ...) BRT_PRINTF(2, 3);
+void brt_warning(const brt_Model *m, const char *fmt, ...) BRT_PRINTF(2, 3);
+void brt_note(const brt_Model *m, const char *fmt, ...) BRT_PRINTF(2, 3);
+/* "<file>:<line>: error: <message>\n" on stderr. */
+void brt_error_at(const char *file, long line, const char *fmt, ...)
+	BRT_PRINTF(3, 4);
+void brt_warning_at(const char *file, long line, const char *fmt, ...)
+	BRT_PRINTF(3, 4);
+
+/* If the whole of s (no blanks) is a number strtod accepts, sets *v and
+ * returns 1; otherwise returns 0. */
+int brt_number(const char *s, double *v);
+
+/* Writes v into buf (n >= 32) in the shortest %g form that reads back
+ * as v, with whole numbers below 1e16 in full (20, not 2e+01), for
+ * messages and help; returns buf.  Traces use %.17g. */
+const char *brt_fmtnum(char *buf, size_t n, double v);
+
+/* Checks that m's fields lie inside their structs, that inputs have rate
+ * fields and that the state widths add up to nx.  Returns BRT_OK, or
+ * BRT_EINTERNAL after reporting an internal error. */
+int brt_check_model(const brt_Model *m);
+
+/* calloc(1, n) that never returns NULL for n == 0; NULL when out of
+ * memory, after reporting. */
+void *brt_alloc(const brt_Model *m, size_t n);
+
+/* The double at byte offset off of struct s. */
+#define BRT_AT(s, off) ((double *)((char *)(s) + (off)))
+#define BRT_CAT(s, off) ((const double *)((const char *)(s) + (off)))
+
+#endif

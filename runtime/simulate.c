@@ -1,0 +1,117 @@
+/*
+ * simulate.c - the output grid, and the fixed-step loop that walks it.
+ *
+ * The major times are t_k = k*h, each one a single multiplication: adding
+ * h up would drift (0.1 added ten times is not 1), and a trace's time
+ * column must not depend on how long the run has been going.  The step
+ * count is floor(stop/h + 1e-9), so a stop time that is a whole number of
+ * steps but does not divide exactly in binary (0.3/0.1 = 2.9999999999999996)
+ * still gets its last step; if the whole steps end more than 1e-12*stop
+ * short of stop, one shorter step lands on it.  The last major time is
+ * stop itself, never k*h rounded past it.
+ *
+ * At each major time the loop sets the inputs (value at t, slope of the
+ * input segment), computes the outputs, hands a row on when the
+ * decimation says so, then advances the states by one step of the
+ * model's own fixed-step method.  Everything the loop touches is
+ * allocated before it starts.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "brt.h"
+
+int
+brt_grid_init(brt_Grid *g, double h, double stop)
+{
+	double whole;
+
+	if (!(h > 0) || !(stop >= 0) || !isfinite(h) || !isfinite(stop))
+		return -1;
+	whole = floor(stop / h + 1e-9);
+	if (whole > 1e15)
+		return -1;
+	g->h = h;
+	g->stop = stop;
+	g->n = (long long)whole;
+	if ((double)g->n * h < stop - 1e-12 * stop)
+		g->n++;
+	return 0;
+}
+
+double
+brt_grid_time(const brt_Grid *g, long long k)
+{
+	return k >= g->n ? g->stop : (double)k * g->h;
+}
+
+double
+brt_grid_step(const brt_Grid *g, long long k)
+{
+	return k + 1 < g->n ? g->h : g->stop - brt_grid_time(g, k);
+}
+
+int
+brt_grid_row(const brt_Grid *g, long long k, long long decimate)
+{
+	return k == g->n || k % decimate == 0;
+}
+
+int
+brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
+             brt_Input *in, brt_RowFn row, void *ctx, brt_Stats *st)
+{
+	brt_Stats dummy;
+	brt_Grid g;
+	void *x, *u, *y;
+	long long k;
+	double t;
+	int rc = BRT_OK;
+
+	if (!st)
+		st = &dummy;
+	memset(st, 0, sizeof *st);
+	if (o->method == BRT_CVODE)
+		return brt_cvode(m, o, p, in, row, ctx, st);
+	if (o->method < 0 || o->method >= BRT_NMETHODS) {
+		brt_error(m, "internal error: no fixed-step method %d", o->method);
+		return BRT_EINTERNAL;
+	}
+	if (brt_grid_init(&g, o->step, o->stop) < 0 || o->decimate < 1) {
+		brt_error(m, "bad grid: step %g, stop %g, decimate %lld", o->step,
+		          o->stop, o->decimate);
+		return BRT_EUSAGE;
+	}
+	x = brt_alloc(m, m->sizeof_states);
+	u = brt_alloc(m, m->sizeof_inputs);
+	y = brt_alloc(m, m->sizeof_outputs);
+	if (!x || !u || !y) {
+		rc = BRT_EFAIL;
+		goto out;
+	}
+	m->init(x, p);
+	if (o->realtime)
+		brt_pacer_start(&st->pace);
+	for (k = 0;; k++) {
+		t = brt_grid_time(&g, k);
+		brt_input_fill(in, m, t, 1, u);
+		m->outputs(t, x, u, p, y);
+		if (brt_grid_row(&g, k, o->decimate)) {
+			if ((rc = row(ctx, t, x, y)) != BRT_OK)
+				break;
+			st->rows++;
+		}
+		if (k == g.n)
+			break;
+		m->step((brt_Method)o->method, t, brt_grid_step(&g, k), x, u, p);
+		st->steps++;
+		if (o->realtime)
+			brt_pacer_wait(&st->pace, brt_grid_time(&g, k + 1));
+	}
+out:
+	free(x);
+	free(u);
+	free(y);
+	return rc;
+}

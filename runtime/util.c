@@ -1,0 +1,191 @@
+/*
+ * util.c - what the other files of the runtime share: messages in GCC
+ * form, number parsing, allocation, and a check of the model descriptor.
+ *
+ * Messages are prefixed with the model's name, not argv[0], so that the
+ * pieces of the runtime that tests and benchmarks call without a command
+ * line speak the same way as the program does.  brt_check_model() runs
+ * before anything touches a struct: every later access goes through a
+ * brt_Field offset, and a descriptor that disagrees with its structs
+ * would otherwise corrupt memory instead of failing.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "brt.h"
+
+static void
+report(const char *where, long line, const char *kind, const char *fmt,
+       va_list ap)
+{
+	if (line > 0)
+		fprintf(stderr, "%s:%ld: %s: ", where, line, kind);
+	else
+		fprintf(stderr, "%s: %s: ", where, kind);
+	vfprintf(stderr, fmt, ap);
+	fputc('\n', stderr);
+}
+
+void
+brt_error(const brt_Model *m, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	report(m->name, 0, "error", fmt, ap);
+	va_end(ap);
+}
+
+void
+brt_warning(const brt_Model *m, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	report(m->name, 0, "warning", fmt, ap);
+	va_end(ap);
+}
+
+void
+brt_note(const brt_Model *m, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	report(m->name, 0, "note", fmt, ap);
+	va_end(ap);
+}
+
+void
+brt_error_at(const char *file, long line, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	report(file, line, "error", fmt, ap);
+	va_end(ap);
+}
+
+void
+brt_warning_at(const char *file, long line, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	report(file, line, "warning", fmt, ap);
+	va_end(ap);
+}
+
+int
+brt_number(const char *s, double *v)
+{
+	char *end;
+
+	if (*s == '\0' || *s == ' ' || *s == '\t')
+		return 0;
+	errno = 0;
+	*v = strtod(s, &end);
+	/* ERANGE on underflow still gives the nearest double; on overflow
+	 * the number was not meant as infinity. */
+	if (*end != '\0' || (errno == ERANGE && isinf(*v)))
+		return 0;
+	return 1;
+}
+
+const char *
+brt_fmtnum(char *buf, size_t n, double v)
+{
+	int prec = 1;
+
+	/* at least the integer digits, so that 20 reads 20, not 2e+01 */
+	if (fabs(v) >= 1 && fabs(v) < 1e16)
+		prec = (int)floor(log10(fabs(v))) + 1;
+	for (; prec < 17; prec++) {
+		snprintf(buf, n, "%.*g", prec, v);
+		if (strtod(buf, NULL) == v)
+			return buf;
+	}
+	snprintf(buf, n, "%.17g", v);
+	return buf;
+}
+
+void *
+brt_alloc(const brt_Model *m, size_t n)
+{
+	void *p = calloc(1, n ? n : 1);
+
+	if (!p)
+		brt_error(m, "out of memory (%zu bytes)", n);
+	return p;
+}
+
+/* Returns 1 if the n fields of f lie inside a struct of `size` bytes
+ * (their rate fields too, when `rates`); otherwise reports and returns 0. */
+static int
+fields_fit(const brt_Model *m, const char *what, const brt_Field *f, int n,
+           size_t size, int rates)
+{
+	int i, ok = 1;
+
+	if (n > 0 && !f) {
+		brt_error(m, "internal error: model descriptor: %d %s fields "
+		          "but no table", n, what);
+		return 0;
+	}
+	for (i = 0; i < n; i++) {
+		size_t bytes = (size_t)f[i].width * sizeof(double);
+		if (!f[i].name || f[i].width < 1 || f[i].offset + bytes > size
+		 || (rates && (f[i].rate_offset == 0
+		               || f[i].rate_offset + bytes > size))) {
+			brt_error(m, "internal error: model descriptor: %s field "
+			          "%d ('%s') lies outside its struct", what, i,
+			          f[i].name ? f[i].name : "?");
+			ok = 0;
+		}
+	}
+	return ok;
+}
+
+int
+brt_check_model(const brt_Model *m)
+{
+	static const brt_Model anon = { .name = "model" };
+	int i, nx = 0, ok = 1;
+
+	if (!m->name) {
+		brt_error(&anon, "internal error: model descriptor has no name");
+		return BRT_EINTERNAL;
+	}
+	if (!m->default_params || !m->derive_params || !m->init
+	 || !m->outputs || !m->derivatives || !m->step) {
+		brt_error(m, "internal error: model descriptor lacks a function");
+		ok = 0;
+	}
+	if ((int)m->method < 0 || m->method > BRT_NMETHODS) {
+		brt_error(m, "internal error: model descriptor: method %d",
+		          (int)m->method);
+		ok = 0;
+	}
+	if (m->sizeof_inputs < sizeof(double)) {
+		brt_error(m, "internal error: model descriptor: the inputs "
+		          "struct has no t0");
+		ok = 0;
+	}
+	ok &= fields_fit(m, "input", m->input_fields, m->ninputs,
+	                 m->sizeof_inputs, 1);
+	ok &= fields_fit(m, "output", m->output_fields, m->noutputs,
+	                 m->sizeof_outputs, 0);
+	ok &= fields_fit(m, "state", m->state_fields, m->nstates,
+	                 m->sizeof_states, 0);
+	ok &= fields_fit(m, "tunable", m->tunable_fields, m->ntunable,
+	                 m->sizeof_params, 0);
+	for (i = 0; i < m->nstates && m->state_fields; i++)
+		nx += m->state_fields[i].width;
+	if (ok && nx != m->nx) {
+		brt_error(m, "internal error: model descriptor: the state "
+		          "fields hold %d scalars, nx is %d", nx, m->nx);
+		ok = 0;
+	}
+	if (!ok)
+		brt_note(m, "the generated model and its descriptor disagree; "
+		         "please report this as a bug in blockc");
+	return ok ? BRT_OK : BRT_EINTERNAL;
+}

@@ -1,0 +1,37 @@
+# tests/runtime/CMakeLists.txt - the runtime's tests, on a hand-written
+# model (osc.c) that follows brt_model.h as generated code would:
+#
+#   runtime_unit  Check unit tests of the runtime's pieces (test_runtime.c)
+#   runtime_cli   the osc executable run from the shell (cli.sh)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+
+set(_brt_warn)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+	set(_brt_warn -Wall -Wextra -pedantic)
+endif()
+
+add_library(brt_osc STATIC osc.c)
+target_link_libraries(brt_osc PUBLIC brt)
+target_include_directories(brt_osc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(brt_osc PRIVATE ${_brt_warn})
+set_target_properties(brt_osc PROPERTIES C_STANDARD 99
+                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+
+brt_add_model(runtime_osc osc)
+target_link_libraries(runtime_osc PRIVATE brt_osc)
+target_compile_options(runtime_osc PRIVATE ${_brt_warn})
+
+add_executable(test_runtime test_runtime.c)
+target_link_libraries(test_runtime PRIVATE brt_osc PkgConfig::CHECK)
+target_compile_definitions(test_runtime PRIVATE
+                           TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_options(test_runtime PRIVATE ${_brt_warn})
+set_target_properties(test_runtime PROPERTIES C_STANDARD 99
+                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+
+add_test(NAME runtime_unit COMMAND test_runtime)
+add_test(NAME runtime_cli
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:runtime_osc>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli)
