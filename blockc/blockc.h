@@ -259,6 +259,8 @@ typedef struct {
 
 Model *elab_model(const Diagram *d);
 int sort_model(Model *m);
+/* verify.c: internal error unless the model keeps the passes' promises. */
+void verify_model(const Model *m, int sorted);
 
 /* ---- blocks.c: the block library ---------------------------------------- */
 

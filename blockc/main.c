@@ -113,10 +113,12 @@ main(int argc, char **argv)
 		dump_diagram(&dump, d);
 	if (!check_diagram(d) || !(m = elab_model(d)))
 		goto out;
+	verify_model(m, 0);
 	if (delab)
 		dump_model(&dump, m);
 	if (!sort_model(m))
 		goto out;
+	verify_model(m, 1);
 	if (dsort)
 		dump_order(&dump, m);
 	if (outdir)

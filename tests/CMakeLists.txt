@@ -33,3 +33,8 @@ foreach(model kvasnica_longitudinal mass_spring_damper pid_loop)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/traces/rk4_vs_cvode.sh
             $<TARGET_FILE:${model}> $<TARGET_FILE:tracecmp> ${model})
 endforeach()
+
+# Root Inports fed from a CSV file at run time.
+blockc_add_model(NAME inport_integral DIAGRAM traces/inport_integral.xml)
+add_test(NAME inport COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/traces/inport.sh
+         $<TARGET_FILE:inport_integral>)
