@@ -47,13 +47,27 @@ static const char *const paramtext[BK_NKINDS] = {
 static ParamSpec *specs[BK_NKINDS];
 static int nspecs[BK_NKINDS];
 
+static char *
+dupn(const char *s, size_t n)
+{
+	char *p = malloc(n + 1);
+	if (!p)
+		ICE("out of memory");
+	memcpy(p, s, n);
+	p[n] = 0;
+	return p;
+}
+
 static void
 parsespecs(int kind)
 {
 	const char *s = paramtext[kind];
 	int n = 0;
 
-	specs[kind] = xalloc(16 * sizeof(ParamSpec));
+	/* malloc, not the arena: the table outlives xfree_all() */
+	specs[kind] = calloc(16, sizeof(ParamSpec));
+	if (!specs[kind])
+		ICE("out of memory");
 	while (*s) {
 		const char *w, *eq;
 		size_t len;
@@ -74,10 +88,10 @@ parsespecs(int kind)
 		}
 		eq = memchr(w, '=', len);
 		if (eq) {
-			ps->name = xstrndup(w, (size_t)(eq - w));
-			ps->dflt = xstrndup(eq + 1, len - (size_t)(eq - w) - 1);
+			ps->name = dupn(w, (size_t)(eq - w));
+			ps->dflt = dupn(eq + 1, len - (size_t)(eq - w) - 1);
 		} else
-			ps->name = xstrndup(w, len);
+			ps->name = dupn(w, len);
 	}
 	nspecs[kind] = n;
 }
@@ -874,8 +888,9 @@ ss_realize(Block *b)
 	    !finite(b, "C") || !finite(b, "D") || !finite(b, "x0"))
 		return 0;
 	b->nx = n;
+	/* Feedthrough is structure, fixed by the diagram's values of D. */
 	for (i = 0; i < p * m; i++)
-		if (!term_is_const(D->e[i]) || D->e[i]->val != 0)
+		if (D->e[i]->val != 0)
 			b->ft[0] = 1;
 	valcoef(b, "A");
 	valcoef(b, "B");

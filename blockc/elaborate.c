@@ -399,7 +399,7 @@ wireall(Elab *E, const SysInfo *si)
 static void
 unvirtualize(Model *m)
 {
-	int i, j, k;
+	int i, j, k, nerr = diag_nerr;
 
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
@@ -415,15 +415,19 @@ unvirtualize(Model *m)
 				           j + 1, b->path);
 		}
 	}
-	if (diag_nerr)
+	if (diag_nerr != nerr)
 		return;
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
 		for (j = 0; j < b->nin; j++) {
 			for (k = 0; m->blocks[b->in[j].block].virt; k++) {
 				const Block *v = &m->blocks[b->in[j].block];
-				if (k > m->nblocks)
-					ICE("virtual blocks form a cycle");
+				if (k > m->nblocks) {
+					diag_error(b->loc, "the ports of a subsystem are wired "
+					           "into a loop with no block on it, through "
+					           "'%s'", v->path);
+					return;
+				}
 				b->in[j].port = v->in[0].port;
 				b->in[j].block = v->in[0].block;
 			}
@@ -437,11 +441,21 @@ live(const Block *b)
 	return !b->virt && b->kind != BK_NKINDS;
 }
 
+static int
+someknown(const Model *m, const Block *b)
+{
+	int j;
+	for (j = 0; j < b->nin; j++)
+		if (m->blocks[b->in[j].block].out_width[b->in[j].port])
+			return 1;
+	return 0;
+}
+
 static void
 propagate(Model *m)
 {
 	unsigned char *done = xalloc((size_t)m->nblocks);
-	int i, j, changed, left;
+	int i, j, changed, left, pass, chose = 0;
 
 	for (;;) {
 		do {
@@ -461,18 +475,32 @@ propagate(Model *m)
 				}
 			}
 		} while (changed);
+		/* Stuck: let one block choose, preferring one that knows some
+		 * input width (a Sum fed by a vector Constant) over one that
+		 * falls back on a default (an Integrator with a scalar ic), so
+		 * the outcome does not depend on the order of the file. */
 		left = 0;
-		for (i = 0; i < m->nblocks; i++)
-			if (!done[i] && live(&m->blocks[i])) {
+		for (pass = 0; pass < 2 && !chose; pass++)
+			for (i = 0; i < m->nblocks; i++) {
+				Block *b = &m->blocks[i];
+				if (done[i] || !live(b))
+					continue;
 				left = 1;
-				if (block_ops[m->blocks[i].kind].widths(&m->blocks[i], 1)) {
+				if (pass == 0 && !someknown(m, b))
+					continue;
+				if (block_ops[b->kind].widths(b, 1)) {
 					done[i] = 1;
+					chose = 1;
 					break;
 				}
 			}
 		if (!left)
 			break;
-		if (i == m->nblocks) {
+		if (chose) {
+			chose = 0;
+			continue;
+		}
+		{
 			/* Only blocks with direct feedthrough inherit widths without
 			 * a way to choose one, so what is left is an algebraic loop
 			 * (or fed by one); sort.c reports it. */
@@ -497,6 +525,26 @@ propagate(Model *m)
 		for (j = 0; j < b->nin; j++)
 			b->in[j].width = m->blocks[b->in[j].block]
 			                     .out_width[b->in[j].port];
+	}
+}
+
+/* A subsystem's Inport with an explicit width must get that width. */
+static void
+portwidths(Model *m)
+{
+	int i;
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		int w;
+		if (!b->virt || b->kind != BK_INPORT || !attr(b->raw, "width"))
+			continue;
+		w = (int)b->pv[block_param_index(BK_INPORT, "width")].e[0]->val;
+		if (b->in[0].block >= 0 &&
+		    m->blocks[b->in[0].block].out_width[b->in[0].port] != w)
+			diag_error(b->loc, "wrong vector size: Inport '%s' has width "
+			           "%d but its subsystem input is driven with width %d",
+			           b->path, w,
+			           m->blocks[b->in[0].block].out_width[b->in[0].port]);
 	}
 }
 
@@ -674,6 +722,7 @@ elab_model(const Diagram *d)
 	propagate(m);
 	if (diag_nerr != nerr)
 		return NULL;
+	portwidths(m);
 	for (i = 0; i < m->nblocks; i++)
 		if (live(&m->blocks[i]) && !m->blocks[i].unsized)
 			block_ops[m->blocks[i].kind].realize(&m->blocks[i]);

@@ -5,7 +5,9 @@
  * The file is parsed with a private parser context, no network, no DTD
  * loading and no entity substitution; a document with a DOCTYPE is refused
  * outright, which rules out external entities and entity-expansion bombs.
- * It is then validated against the RELAX NG schema (diagram.rng, compiled
+ * Required attributes are checked first (libxml2's schema message would
+ * not name the missing one); then the document is validated against the
+ * RELAX NG schema (diagram.rng, compiled
  * into the binary as blockc_schema_rng), so structural mistakes get
  * libxml2's precise messages with their lines.  Only then is the tree
  * copied into the compiler's own structures, each element keeping its line:
@@ -13,6 +15,7 @@
  */
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
@@ -38,25 +41,32 @@ static const char *const required[][3] = {
 	{"line", "from", "to"},
 };
 
-static int
-missingattr(xmlNode *n, Loc loc)
-{
-	size_t i;
-	int j;
+static Loc locof(xmlNode *n);
 
-	if (!n || n->type != XML_ELEMENT_NODE)
-		return 0;
+/* Reports every element that lacks a required attribute; returns how
+ * many.  Runs before the schema, whose message would not name it. */
+static int
+missingattrs(xmlNode *n)
+{
+	xmlNode *c;
+	size_t i;
+	int j, bad = 0;
+
 	for (i = 0; i < sizeof required / sizeof *required; i++) {
 		if (strcmp((const char *)n->name, required[i][0]) != 0)
 			continue;
 		for (j = 1; j < 3 && required[i][j]; j++)
 			if (!xmlHasProp(n, (const xmlChar *)required[i][j])) {
-				diag_error(loc, "element '%s' is missing its attribute "
-				           "'%s'", required[i][0], required[i][j]);
-				return 1;
+				diag_error(locof(n), "element '%s' is missing its "
+				           "attribute '%s'", required[i][0],
+				           required[i][j]);
+				bad++;
 			}
 	}
-	return 0;
+	for (c = n->children; c; c = c->next)
+		if (c->type == XML_ELEMENT_NODE)
+			bad += missingattrs(c);
+	return bad;
 }
 
 /* libxml2 reports through here.  Only its first error is shown: the
@@ -79,9 +89,8 @@ onerror(void *ctx, xmlErrorPtr e)
 	loc.line = e->line;
 	if (e->domain == XML_FROM_RELAXNGV) {
 		if (e->node && !loc.line)
-			loc.line = (int)xmlGetLineNo(e->node);
-		if (!missingattr(e->node, loc))
-			diag_error(loc, "does not match the diagram schema: %s", msg);
+			loc = locof(e->node);
+		diag_error(loc, "does not match the diagram schema: %s", msg);
 	} else
 		diag_error(loc, "malformed XML: %s", msg);
 }
@@ -98,13 +107,116 @@ prop(xmlNode *n, const char *name)
 	return s;
 }
 
+/* An element's line is where its start tag begins.  libxml2 records
+ * where the tag ends (and, without XML_PARSE_BIG_LINES, stops counting at
+ * 65535), so startlines() finds the beginnings in the text and stores
+ * them in the nodes' _private fields. */
 static Loc
 locof(xmlNode *n)
 {
 	Loc l;
 	l.file = curfile;
-	l.line = (int)xmlGetLineNo(n);
+	l.line = n->_private ? (int)(size_t)n->_private : (int)xmlGetLineNo(n);
 	return l;
+}
+
+/* Scans the text for start tags, skipping comments, CDATA, processing
+ * instructions and declarations.  Sets *doctype to the line of a
+ * "<!DOCTYPE" outside comments (0 if none).  Returns the array of lines
+ * of the start tags in document order and sets *n to their count. */
+static int *
+startlines(const char *text, size_t len, int *n, int *doctype)
+{
+	const char *s = text, *end = text + len;
+	int line = 1, cap = 1024, k = 0;
+	int *lines = malloc((size_t)cap * sizeof *lines);
+
+	*doctype = 0;
+	while (s < end && lines) {
+		const char *skip = NULL;
+		if (*s == '\n') {
+			line++;
+			s++;
+			continue;
+		}
+		if (*s != '<') {
+			s++;
+			continue;
+		}
+		if (end - s >= 4 && memcmp(s, "<!--", 4) == 0)
+			skip = "-->";
+		else if (end - s >= 9 && memcmp(s, "<![CDATA[", 9) == 0)
+			skip = "]]>";
+		else if (end - s >= 2 && s[1] == '?')
+			skip = "?>";
+		else if (end - s >= 2 && (s[1] == '!' || s[1] == '/')) {
+			if (end - s >= 9 && memcmp(s, "<!DOCTYPE", 9) == 0 && !*doctype)
+				*doctype = line;
+			s++;
+			continue;
+		}
+		if (skip) {
+			size_t m = strlen(skip);
+			for (s += 2; s < end && !(end - s >= (long)m &&
+			                          memcmp(s, skip, m) == 0); s++)
+				line += *s == '\n';
+			s += m;
+			continue;
+		}
+		if (k == cap) {
+			int *more = realloc(lines, (size_t)(cap *= 2) * sizeof *lines);
+			if (!more)
+				break;
+			lines = more;
+		}
+		lines[k++] = line;
+		s++;
+	}
+	*n = k;
+	return lines;
+}
+
+/* Stores the start-tag lines in the elements' _private, in document
+ * order.  Returns the next index. */
+static int
+marklines(xmlNode *n, const int *lines, int nlines, int k)
+{
+	xmlNode *c;
+	if (n->type != XML_ELEMENT_NODE)
+		return k;
+	if (k < nlines)
+		n->_private = (void *)(size_t)lines[k];
+	k++;
+	for (c = n->children; c; c = c->next)
+		k = marklines(c, lines, nlines, k);
+	return k;
+}
+
+/* Reads the whole file; NULL (after reporting) on failure. */
+static char *
+slurp(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	char *buf;
+	long n;
+	Loc l = {path, 0};
+
+	if (!f || fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 ||
+	    fseek(f, 0, SEEK_SET) != 0) {
+		diag_error(l, "cannot read: %s", strerror(errno));
+		if (f)
+			fclose(f);
+		return NULL;
+	}
+	buf = xalloc((size_t)n + 1);
+	if (fread(buf, 1, (size_t)n, f) != (size_t)n) {
+		diag_error(l, "cannot read: %s", strerror(errno));
+		fclose(f);
+		return NULL;
+	}
+	fclose(f);
+	*len = (size_t)n;
+	return buf;
 }
 
 static int
@@ -220,7 +332,7 @@ validate(xmlDoc *doc)
 	xmlRelaxNGParserCtxtPtr pc;
 	xmlRelaxNGPtr schema;
 	xmlRelaxNGValidCtxtPtr vc;
-	int rc;
+	int rc, nerr = diag_nerr;
 
 	pc = xmlRelaxNGNewMemParserCtxt(blockc_schema_rng,
 	                                (int)strlen(blockc_schema_rng));
@@ -234,36 +346,11 @@ validate(xmlDoc *doc)
 	rc = xmlRelaxNGValidateDoc(vc, doc);
 	xmlRelaxNGFreeValidCtxt(vc);
 	xmlRelaxNGFree(schema);
-	if (rc != 0 && diag_nerr == 0) {
+	if (rc != 0 && diag_nerr == nerr) {
 		Loc l = {curfile, 0};
 		diag_error(l, "does not match the diagram schema");
 	}
 	return rc == 0;
-}
-
-/* The line of "<!DOCTYPE" in the file (libxml2 keeps none for it). */
-static int
-doctypeline(const char *path)
-{
-	FILE *f = fopen(path, "rb");
-	const char *pat = "<!DOCTYPE";
-	int c, line = 1, k = 0, start = 1;
-
-	if (!f)
-		return 0;
-	while ((c = getc(f)) != EOF) {
-		if (k == 0)
-			start = line;
-		if (c == pat[k]) {
-			if (!pat[++k])
-				break;
-		} else
-			k = c == pat[0];
-		if (c == '\n')
-			line++;
-	}
-	fclose(f);
-	return c == EOF ? 0 : start;
 }
 
 Diagram *
@@ -275,6 +362,8 @@ xml_read(const char *path)
 	struct stat st;
 	Loc l = {path, 0};
 	int nerr = diag_nerr;
+	char *text;
+	size_t len;
 
 	curfile = path;
 	reported = 0;
@@ -291,23 +380,35 @@ xml_read(const char *path)
 		           (long long)st.st_size, MAX_FILE_BYTES);
 		return NULL;
 	}
+	text = slurp(path, &len);
+	if (!text)
+		return NULL;
 	xmlSetStructuredErrorFunc(NULL, onerror);
 	ctxt = xmlNewParserCtxt();
 	if (!ctxt)
 		ICE("cannot create an XML parser");
-	doc = xmlCtxtReadFile(ctxt, path, NULL,
-	                      XML_PARSE_NONET | XML_PARSE_NOCDATA);
-	if (doc && doc->intSubset) {
-		l.line = doctypeline(path);
-		diag_error(l, "a DOCTYPE is not allowed in a diagram");
-	} else if (doc && diag_nerr == nerr) {
-		if (!xmlDocGetRootElement(doc))
+	doc = xmlCtxtReadMemory(ctxt, text, (int)len, path, NULL,
+	                        XML_PARSE_NONET | XML_PARSE_NOCDATA |
+	                        XML_PARSE_BIG_LINES);
+	if (doc && diag_nerr == nerr) {
+		int nlines, doctype;
+		int *lines = startlines(text, len, &nlines, &doctype);
+		if (doc->intSubset) {
+			l.line = doctype;
+			diag_error(l, "a DOCTYPE is not allowed in a diagram");
+		} else if (!xmlDocGetRootElement(doc))
 			diag_error(l, "empty document");
-		else if (validate(doc)) {
-			d = xalloc(sizeof *d);
-			d->file = path;
-			readdiagram(d, xmlDocGetRootElement(doc));
+		else {
+			xmlNode *root = xmlDocGetRootElement(doc);
+			if (lines)
+				marklines(root, lines, nlines, 0);
+			if (!missingattrs(root) && validate(doc)) {
+				d = xalloc(sizeof *d);
+				d->file = path;
+				readdiagram(d, root);
+			}
 		}
+		free(lines);
 	} else if (!doc && diag_nerr == nerr)
 		diag_error(l, "malformed XML");
 	if (doc)

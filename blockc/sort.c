@@ -160,8 +160,8 @@ report(const Model *m, const Graph *g, const int *comp, int c, int size,
 		          block_type(b->kind), next->path);
 	}
 	if (size > n)
-		diag_note(b0->loc, "%d more block%s belong to the same loop",
-		          size - n, size - n == 1 ? "" : "s");
+		diag_note(b0->loc, "%d more block%s to the same loop", size - n,
+		          size - n == 1 ? " belongs" : "s belong");
 	diag_note(b0->loc, "break the loop with a block that has no direct "
 	          "feedthrough: an Integrator, a strictly proper TransferFcn, "
 	          "or a StateSpace with D = 0");
