@@ -451,74 +451,101 @@ someknown(const Model *m, const Block *b)
 	return 0;
 }
 
+/* Sets b's input widths from its drivers and runs its width rule. */
+static int
+settle(Model *m, int i, int force)
+{
+	Block *b = &m->blocks[i];
+	int j;
+	for (j = 0; j < b->nin; j++)
+		b->in[j].width = m->blocks[b->in[j].block].out_width[b->in[j].port];
+	return block_ops[b->kind].widths(b, force);
+}
+
+/* Worklist form of the fixpoint: a block's rule runs again only when one
+ * of its drivers has settled, so the fixpoint costs O(blocks + lines)
+ * instead of a sweep over the whole model per step of progress.  When
+ * stuck, the choice is made as before: the first unsettled block in
+ * document order that knows some input width, else the first one. */
 static void
 propagate(Model *m)
 {
-	unsigned char *done = xalloc((size_t)m->nblocks);
-	int i, j, changed, left, pass, chose = 0;
+	int n = m->nblocks, i, j, head = 0, count = 0, first = 0, pass;
+	unsigned char *done = xalloc((size_t)n + 1);
+	unsigned char *queued = xalloc((size_t)n + 1);
+	int *start = xalloc(((size_t)n + 1) * sizeof *start);
+	int *fill = xalloc(((size_t)n + 1) * sizeof *fill);
+	int *queue = xalloc(((size_t)n + 1) * sizeof *queue);
+	int *cons;
 
+	for (i = 0; i < n; i++)
+		if (live(&m->blocks[i]))
+			for (j = 0; j < m->blocks[i].nin; j++)
+				start[m->blocks[i].in[j].block + 1]++;
+	for (i = 0; i < n; i++)
+		start[i + 1] += start[i];
+	cons = xalloc(((size_t)start[n] + 1) * sizeof *cons);
+	for (i = 0; i < n; i++)
+		if (live(&m->blocks[i]))
+			for (j = 0; j < m->blocks[i].nin; j++) {
+				int d = m->blocks[i].in[j].block;
+				cons[start[d] + fill[d]++] = i;
+			}
+#define PUSH(k) do { if (!done[k] && !queued[k]) { queued[k] = 1; \
+	queue[(head + count++) % n] = (k); } } while (0)
+#define SETTLED(k) do { int c_; done[k] = 1; \
+	for (c_ = start[k]; c_ < start[(k) + 1]; c_++) PUSH(cons[c_]); } while (0)
+	for (i = 0; i < n; i++)
+		if (live(&m->blocks[i]))
+			PUSH(i);
 	for (;;) {
-		do {
-			changed = 0;
-			for (i = 0; i < m->nblocks; i++) {
-				Block *b = &m->blocks[i];
-				int r;
-				if (done[i] || !live(b))
-					continue;
-				for (j = 0; j < b->nin; j++)
-					b->in[j].width = m->blocks[b->in[j].block]
-					                     .out_width[b->in[j].port];
-				r = block_ops[b->kind].widths(b, 0);
-				if (r != 0) {
-					done[i] = 1;
-					changed = 1;
-				}
-			}
-		} while (changed);
-		/* Stuck: let one block choose, preferring one that knows some
-		 * input width (a Sum fed by a vector Constant) over one that
-		 * falls back on a default (an Integrator with a scalar ic), so
-		 * the outcome does not depend on the order of the file. */
-		left = 0;
-		for (pass = 0; pass < 2 && !chose; pass++)
-			for (i = 0; i < m->nblocks; i++) {
-				Block *b = &m->blocks[i];
-				if (done[i] || !live(b))
-					continue;
-				left = 1;
-				if (pass == 0 && !someknown(m, b))
-					continue;
-				if (block_ops[b->kind].widths(b, 1)) {
-					done[i] = 1;
-					chose = 1;
-					break;
-				}
-			}
-		if (!left)
+		while (count > 0) {
+			i = queue[head];
+			head = (head + 1) % n;
+			count--;
+			queued[i] = 0;
+			if (!done[i] && settle(m, i, 0) != 0)
+				SETTLED(i);
+		}
+		while (first < n && (done[first] || !live(&m->blocks[first])))
+			first++;
+		if (first == n)
 			break;
-		if (chose) {
-			chose = 0;
+		for (pass = 0; pass < 2; pass++) {
+			for (i = first; i < n; i++) {
+				if (done[i] || !live(&m->blocks[i]))
+					continue;
+				if (pass == 0 && !someknown(m, &m->blocks[i]))
+					continue;
+				if (block_ops[m->blocks[i].kind].widths(&m->blocks[i], 1))
+					break;
+			}
+			if (i < n)
+				break;
+		}
+		if (i < n) {
+			SETTLED(i);
 			continue;
 		}
-		{
-			/* Only blocks with direct feedthrough inherit widths without
-			 * a way to choose one, so what is left is an algebraic loop
-			 * (or fed by one); sort.c reports it. */
-			for (i = 0; i < m->nblocks; i++)
-				if (!done[i] && live(&m->blocks[i])) {
-					Block *b = &m->blocks[i];
-					b->unsized = 1;
-					for (j = 0; j < b->nout; j++)
-						if (!b->out_width[j])
-							b->out_width[j] = 1;
-					for (j = 0; j < b->nin; j++)
-						b->ft[j] = 1;
-					done[i] = 1;
-				}
-			break;
-		}
+		/* Only blocks with direct feedthrough inherit widths without
+		 * a way to choose one, so what is left is an algebraic loop
+		 * (or fed by one); sort.c reports it. */
+		for (i = 0; i < n; i++)
+			if (!done[i] && live(&m->blocks[i])) {
+				Block *b = &m->blocks[i];
+				b->unsized = 1;
+				for (j = 0; j < b->nout; j++)
+					if (!b->out_width[j])
+						b->out_width[j] = 1;
+				for (j = 0; j < b->nin; j++)
+					b->ft[j] = 1;
+				done[i] = 1;
+			}
+		break;
 	}
-	for (i = 0; i < m->nblocks; i++) {
+#undef PUSH
+#undef SETTLED
+	for (i = 0; i < n; i++) {
 		Block *b = &m->blocks[i];
 		if (!live(b))
 			continue;

@@ -16,6 +16,7 @@
  * struct fields in document order, numbers through buf_double, no dates,
  * paths or versions.
  */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -535,21 +536,33 @@ typedef struct {
 } Field;
 
 /* Appends one update per state field: dst.f = src.f + h * (sum w_j k_j.f). */
+/* Widths up to this are written out element by element: GCC keeps the
+ * elements of k1.. and xs in registers, where a 4-trip loop per field is
+ * vectorised on its own and fed through the stack (bench/README.md). */
+#define UNROLL_MAX 8
+
 static void
 combine(Buf *b, const Field *f, int nf, const char *dst, const char *src,
         const Q *w, int nw)
 {
-	int i, j;
+	int i, j, e;
 
 	for (i = 0; i < nf; i++) {
-		const char *ix = f[i].n == 1 ? "" : "[i]";
-		int first = 1;
-		if (f[i].n > 1)
-			buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t", f[i].n);
-		buf_printf(b, "\t%s%s%s = %s%s%s + h * ", dst, f[i].cname, ix, src,
-		           f[i].cname, ix);
-		{
-			int terms = 0;
+		int loop = f[i].n > UNROLL_MAX;
+		int ne = loop || f[i].n == 1 ? 1 : f[i].n;
+		for (e = 0; e < ne; e++) {
+			char ix[24];
+			int first = 1, terms = 0;
+			if (f[i].n == 1)
+				ix[0] = 0;
+			else if (loop)
+				strcpy(ix, "[i]");
+			else
+				sprintf(ix, "[%d]", e);
+			if (loop)
+				buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t", f[i].n);
+			buf_printf(b, "\t%s%s%s = %s%s%s + h * ", dst, f[i].cname, ix, src,
+			           f[i].cname, ix);
 			for (j = 0; j < nw; j++)
 				terms += w[j].num != 0;
 			if (terms > 1)
@@ -570,8 +583,8 @@ combine(Buf *b, const Field *f, int nf, const char *dst, const char *src,
 			}
 			if (terms > 1)
 				buf_putc(b, ')');
+			buf_puts(b, ";\n");
 		}
-		buf_puts(b, ";\n");
 	}
 }
 
@@ -603,7 +616,7 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 		return;
 	}
 	for (j = 0; j < nf; j++)
-		loop |= f[j].n > 1;
+		loop |= f[j].n > UNROLL_MAX;
 	buf_printf(o, "\t%s_States ", m->name);
 	for (s = 0; s < tb->stages; s++)
 		buf_printf(o, "k%d, ", s + 1);
@@ -961,7 +974,7 @@ wrap(Buf *out, const char *text)
 		if (!end)
 			end = line + strlen(line);
 		if (column(line, end, 0) <= 80 || memchr(line, '"', (size_t)(end - line)) ||
-		    strstr(line, "/*") == line + strspn(line, "\t") || line[0] == ' ') {
+		    strncmp(line + strspn(line, "\t"), "/*", 2) == 0 || line[0] == ' ') {
 			buf_printf(out, "%.*s\n", (int)(end - line), line);
 			line = *end ? end + 1 : end;
 			continue;

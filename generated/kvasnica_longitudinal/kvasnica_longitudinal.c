@@ -216,19 +216,24 @@ kvasnica_longitudinal_step_euler(double t, double h,
     const kvasnica_longitudinal_Params *p)
 {
 	kvasnica_longitudinal_States k1;
-	int i;
 
 	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	for (i = 0; i < 4; i++)
-		x->V_throttle[i] = x->V_throttle[i] + h * k1.V_throttle[i];
-	for (i = 0; i < 4; i++)
-		x->V_elevator[i] = x->V_elevator[i] + h * k1.V_elevator[i];
-	for (i = 0; i < 4; i++)
-		x->alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * k1.alpha_throttle[i];
-	for (i = 0; i < 4; i++)
-		x->alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * k1.alpha_elevator[i];
+	x->V_throttle[0] = x->V_throttle[0] + h * k1.V_throttle[0];
+	x->V_throttle[1] = x->V_throttle[1] + h * k1.V_throttle[1];
+	x->V_throttle[2] = x->V_throttle[2] + h * k1.V_throttle[2];
+	x->V_throttle[3] = x->V_throttle[3] + h * k1.V_throttle[3];
+	x->V_elevator[0] = x->V_elevator[0] + h * k1.V_elevator[0];
+	x->V_elevator[1] = x->V_elevator[1] + h * k1.V_elevator[1];
+	x->V_elevator[2] = x->V_elevator[2] + h * k1.V_elevator[2];
+	x->V_elevator[3] = x->V_elevator[3] + h * k1.V_elevator[3];
+	x->alpha_throttle[0] = x->alpha_throttle[0] + h * k1.alpha_throttle[0];
+	x->alpha_throttle[1] = x->alpha_throttle[1] + h * k1.alpha_throttle[1];
+	x->alpha_throttle[2] = x->alpha_throttle[2] + h * k1.alpha_throttle[2];
+	x->alpha_throttle[3] = x->alpha_throttle[3] + h * k1.alpha_throttle[3];
+	x->alpha_elevator[0] = x->alpha_elevator[0] + h * k1.alpha_elevator[0];
+	x->alpha_elevator[1] = x->alpha_elevator[1] + h * k1.alpha_elevator[1];
+	x->alpha_elevator[2] = x->alpha_elevator[2] + h * k1.alpha_elevator[2];
+	x->alpha_elevator[3] = x->alpha_elevator[3] + h * k1.alpha_elevator[3];
 }
 
 static BLOCKC_HOSTDEV void
@@ -237,34 +242,57 @@ kvasnica_longitudinal_step_heun(double t, double h,
     const kvasnica_longitudinal_Params *p)
 {
 	kvasnica_longitudinal_States k1, k2, xs;
-	int i;
 
 	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i] + h * k1.V_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i] + h * k1.V_elevator[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * k1.alpha_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * k1.alpha_elevator[i];
+	xs.V_throttle[0] = x->V_throttle[0] + h * k1.V_throttle[0];
+	xs.V_throttle[1] = x->V_throttle[1] + h * k1.V_throttle[1];
+	xs.V_throttle[2] = x->V_throttle[2] + h * k1.V_throttle[2];
+	xs.V_throttle[3] = x->V_throttle[3] + h * k1.V_throttle[3];
+	xs.V_elevator[0] = x->V_elevator[0] + h * k1.V_elevator[0];
+	xs.V_elevator[1] = x->V_elevator[1] + h * k1.V_elevator[1];
+	xs.V_elevator[2] = x->V_elevator[2] + h * k1.V_elevator[2];
+	xs.V_elevator[3] = x->V_elevator[3] + h * k1.V_elevator[3];
+	xs.alpha_throttle[0] = x->alpha_throttle[0] + h * k1.alpha_throttle[0];
+	xs.alpha_throttle[1] = x->alpha_throttle[1] + h * k1.alpha_throttle[1];
+	xs.alpha_throttle[2] = x->alpha_throttle[2] + h * k1.alpha_throttle[2];
+	xs.alpha_throttle[3] = x->alpha_throttle[3] + h * k1.alpha_throttle[3];
+	xs.alpha_elevator[0] = x->alpha_elevator[0] + h * k1.alpha_elevator[0];
+	xs.alpha_elevator[1] = x->alpha_elevator[1] + h * k1.alpha_elevator[1];
+	xs.alpha_elevator[2] = x->alpha_elevator[2] + h * k1.alpha_elevator[2];
+	xs.alpha_elevator[3] = x->alpha_elevator[3] + h * k1.alpha_elevator[3];
 	kvasnica_longitudinal_derivs(t + h, &xs, u, p, &k2);
-	for (i = 0; i < 4; i++)
-		x->V_throttle[i] = x->V_throttle[i]
-		    + h * (0.5 * k1.V_throttle[i] + 0.5 * k2.V_throttle[i]);
-	for (i = 0; i < 4; i++)
-		x->V_elevator[i] = x->V_elevator[i]
-		    + h * (0.5 * k1.V_elevator[i] + 0.5 * k2.V_elevator[i]);
-	for (i = 0; i < 4; i++)
-		x->alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * (0.5 * k1.alpha_throttle[i]
-		    + 0.5 * k2.alpha_throttle[i]);
-	for (i = 0; i < 4; i++)
-		x->alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * (0.5 * k1.alpha_elevator[i]
-		    + 0.5 * k2.alpha_elevator[i]);
+	x->V_throttle[0] = x->V_throttle[0] + h * (0.5 * k1.V_throttle[0]
+	    + 0.5 * k2.V_throttle[0]);
+	x->V_throttle[1] = x->V_throttle[1] + h * (0.5 * k1.V_throttle[1]
+	    + 0.5 * k2.V_throttle[1]);
+	x->V_throttle[2] = x->V_throttle[2] + h * (0.5 * k1.V_throttle[2]
+	    + 0.5 * k2.V_throttle[2]);
+	x->V_throttle[3] = x->V_throttle[3] + h * (0.5 * k1.V_throttle[3]
+	    + 0.5 * k2.V_throttle[3]);
+	x->V_elevator[0] = x->V_elevator[0] + h * (0.5 * k1.V_elevator[0]
+	    + 0.5 * k2.V_elevator[0]);
+	x->V_elevator[1] = x->V_elevator[1] + h * (0.5 * k1.V_elevator[1]
+	    + 0.5 * k2.V_elevator[1]);
+	x->V_elevator[2] = x->V_elevator[2] + h * (0.5 * k1.V_elevator[2]
+	    + 0.5 * k2.V_elevator[2]);
+	x->V_elevator[3] = x->V_elevator[3] + h * (0.5 * k1.V_elevator[3]
+	    + 0.5 * k2.V_elevator[3]);
+	x->alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * (0.5 * k1.alpha_throttle[0] + 0.5 * k2.alpha_throttle[0]);
+	x->alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * (0.5 * k1.alpha_throttle[1] + 0.5 * k2.alpha_throttle[1]);
+	x->alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * (0.5 * k1.alpha_throttle[2] + 0.5 * k2.alpha_throttle[2]);
+	x->alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * (0.5 * k1.alpha_throttle[3] + 0.5 * k2.alpha_throttle[3]);
+	x->alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * (0.5 * k1.alpha_elevator[0] + 0.5 * k2.alpha_elevator[0]);
+	x->alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * (0.5 * k1.alpha_elevator[1] + 0.5 * k2.alpha_elevator[1]);
+	x->alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * (0.5 * k1.alpha_elevator[2] + 0.5 * k2.alpha_elevator[2]);
+	x->alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * (0.5 * k1.alpha_elevator[3] + 0.5 * k2.alpha_elevator[3]);
 }
 
 static BLOCKC_HOSTDEV void
@@ -273,55 +301,114 @@ kvasnica_longitudinal_step_bs3(double t, double h,
     const kvasnica_longitudinal_Params *p)
 {
 	kvasnica_longitudinal_States k1, k2, k3, xs;
-	int i;
 
 	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * 0.5 * k1.V_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * 0.5 * k1.V_elevator[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * 0.5 * k1.alpha_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * 0.5 * k1.alpha_elevator[i];
+	xs.V_throttle[0] = x->V_throttle[0] + h * 0.5 * k1.V_throttle[0];
+	xs.V_throttle[1] = x->V_throttle[1] + h * 0.5 * k1.V_throttle[1];
+	xs.V_throttle[2] = x->V_throttle[2] + h * 0.5 * k1.V_throttle[2];
+	xs.V_throttle[3] = x->V_throttle[3] + h * 0.5 * k1.V_throttle[3];
+	xs.V_elevator[0] = x->V_elevator[0] + h * 0.5 * k1.V_elevator[0];
+	xs.V_elevator[1] = x->V_elevator[1] + h * 0.5 * k1.V_elevator[1];
+	xs.V_elevator[2] = x->V_elevator[2] + h * 0.5 * k1.V_elevator[2];
+	xs.V_elevator[3] = x->V_elevator[3] + h * 0.5 * k1.V_elevator[3];
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * 0.5 * k1.alpha_throttle[0];
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * 0.5 * k1.alpha_throttle[1];
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * 0.5 * k1.alpha_throttle[2];
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * 0.5 * k1.alpha_throttle[3];
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * 0.5 * k1.alpha_elevator[0];
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * 0.5 * k1.alpha_elevator[1];
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * 0.5 * k1.alpha_elevator[2];
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * 0.5 * k1.alpha_elevator[3];
 	kvasnica_longitudinal_derivs(t + 0.5 * h, &xs, u, p, &k2);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * 0.75 * k2.V_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * 0.75 * k2.V_elevator[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * 0.75 * k2.alpha_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * 0.75 * k2.alpha_elevator[i];
+	xs.V_throttle[0] = x->V_throttle[0] + h * 0.75 * k2.V_throttle[0];
+	xs.V_throttle[1] = x->V_throttle[1] + h * 0.75 * k2.V_throttle[1];
+	xs.V_throttle[2] = x->V_throttle[2] + h * 0.75 * k2.V_throttle[2];
+	xs.V_throttle[3] = x->V_throttle[3] + h * 0.75 * k2.V_throttle[3];
+	xs.V_elevator[0] = x->V_elevator[0] + h * 0.75 * k2.V_elevator[0];
+	xs.V_elevator[1] = x->V_elevator[1] + h * 0.75 * k2.V_elevator[1];
+	xs.V_elevator[2] = x->V_elevator[2] + h * 0.75 * k2.V_elevator[2];
+	xs.V_elevator[3] = x->V_elevator[3] + h * 0.75 * k2.V_elevator[3];
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * 0.75 * k2.alpha_throttle[0];
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * 0.75 * k2.alpha_throttle[1];
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * 0.75 * k2.alpha_throttle[2];
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * 0.75 * k2.alpha_throttle[3];
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * 0.75 * k2.alpha_elevator[0];
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * 0.75 * k2.alpha_elevator[1];
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * 0.75 * k2.alpha_elevator[2];
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * 0.75 * k2.alpha_elevator[3];
 	kvasnica_longitudinal_derivs(t + 0.75 * h, &xs, u, p, &k3);
-	for (i = 0; i < 4; i++)
-		x->V_throttle[i] = x->V_throttle[i]
-		    + h * ((2.0 / 9.0) * k1.V_throttle[i]
-		    + (1.0 / 3.0) * k2.V_throttle[i]
-		    + (4.0 / 9.0) * k3.V_throttle[i]);
-	for (i = 0; i < 4; i++)
-		x->V_elevator[i] = x->V_elevator[i]
-		    + h * ((2.0 / 9.0) * k1.V_elevator[i]
-		    + (1.0 / 3.0) * k2.V_elevator[i]
-		    + (4.0 / 9.0) * k3.V_elevator[i]);
-	for (i = 0; i < 4; i++)
-		x->alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * ((2.0 / 9.0) * k1.alpha_throttle[i]
-		    + (1.0 / 3.0) * k2.alpha_throttle[i]
-		    + (4.0 / 9.0) * k3.alpha_throttle[i]);
-	for (i = 0; i < 4; i++)
-		x->alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * ((2.0 / 9.0) * k1.alpha_elevator[i]
-		    + (1.0 / 3.0) * k2.alpha_elevator[i]
-		    + (4.0 / 9.0) * k3.alpha_elevator[i]);
+	x->V_throttle[0] = x->V_throttle[0]
+	    + h * ((2.0 / 9.0) * k1.V_throttle[0]
+	    + (1.0 / 3.0) * k2.V_throttle[0] + (4.0 / 9.0) * k3.V_throttle[0]);
+	x->V_throttle[1] = x->V_throttle[1]
+	    + h * ((2.0 / 9.0) * k1.V_throttle[1]
+	    + (1.0 / 3.0) * k2.V_throttle[1] + (4.0 / 9.0) * k3.V_throttle[1]);
+	x->V_throttle[2] = x->V_throttle[2]
+	    + h * ((2.0 / 9.0) * k1.V_throttle[2]
+	    + (1.0 / 3.0) * k2.V_throttle[2] + (4.0 / 9.0) * k3.V_throttle[2]);
+	x->V_throttle[3] = x->V_throttle[3]
+	    + h * ((2.0 / 9.0) * k1.V_throttle[3]
+	    + (1.0 / 3.0) * k2.V_throttle[3] + (4.0 / 9.0) * k3.V_throttle[3]);
+	x->V_elevator[0] = x->V_elevator[0]
+	    + h * ((2.0 / 9.0) * k1.V_elevator[0]
+	    + (1.0 / 3.0) * k2.V_elevator[0] + (4.0 / 9.0) * k3.V_elevator[0]);
+	x->V_elevator[1] = x->V_elevator[1]
+	    + h * ((2.0 / 9.0) * k1.V_elevator[1]
+	    + (1.0 / 3.0) * k2.V_elevator[1] + (4.0 / 9.0) * k3.V_elevator[1]);
+	x->V_elevator[2] = x->V_elevator[2]
+	    + h * ((2.0 / 9.0) * k1.V_elevator[2]
+	    + (1.0 / 3.0) * k2.V_elevator[2] + (4.0 / 9.0) * k3.V_elevator[2]);
+	x->V_elevator[3] = x->V_elevator[3]
+	    + h * ((2.0 / 9.0) * k1.V_elevator[3]
+	    + (1.0 / 3.0) * k2.V_elevator[3] + (4.0 / 9.0) * k3.V_elevator[3]);
+	x->alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * ((2.0 / 9.0) * k1.alpha_throttle[0]
+	    + (1.0 / 3.0) * k2.alpha_throttle[0]
+	    + (4.0 / 9.0) * k3.alpha_throttle[0]);
+	x->alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * ((2.0 / 9.0) * k1.alpha_throttle[1]
+	    + (1.0 / 3.0) * k2.alpha_throttle[1]
+	    + (4.0 / 9.0) * k3.alpha_throttle[1]);
+	x->alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * ((2.0 / 9.0) * k1.alpha_throttle[2]
+	    + (1.0 / 3.0) * k2.alpha_throttle[2]
+	    + (4.0 / 9.0) * k3.alpha_throttle[2]);
+	x->alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * ((2.0 / 9.0) * k1.alpha_throttle[3]
+	    + (1.0 / 3.0) * k2.alpha_throttle[3]
+	    + (4.0 / 9.0) * k3.alpha_throttle[3]);
+	x->alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * ((2.0 / 9.0) * k1.alpha_elevator[0]
+	    + (1.0 / 3.0) * k2.alpha_elevator[0]
+	    + (4.0 / 9.0) * k3.alpha_elevator[0]);
+	x->alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * ((2.0 / 9.0) * k1.alpha_elevator[1]
+	    + (1.0 / 3.0) * k2.alpha_elevator[1]
+	    + (4.0 / 9.0) * k3.alpha_elevator[1]);
+	x->alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * ((2.0 / 9.0) * k1.alpha_elevator[2]
+	    + (1.0 / 3.0) * k2.alpha_elevator[2]
+	    + (4.0 / 9.0) * k3.alpha_elevator[2]);
+	x->alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * ((2.0 / 9.0) * k1.alpha_elevator[3]
+	    + (1.0 / 3.0) * k2.alpha_elevator[3]
+	    + (4.0 / 9.0) * k3.alpha_elevator[3]);
 }
 
 static BLOCKC_HOSTDEV void
@@ -330,70 +417,147 @@ kvasnica_longitudinal_step_rk4(double t, double h,
     const kvasnica_longitudinal_Params *p)
 {
 	kvasnica_longitudinal_States k1, k2, k3, k4, xs;
-	int i;
 
 	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * 0.5 * k1.V_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * 0.5 * k1.V_elevator[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * 0.5 * k1.alpha_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * 0.5 * k1.alpha_elevator[i];
+	xs.V_throttle[0] = x->V_throttle[0] + h * 0.5 * k1.V_throttle[0];
+	xs.V_throttle[1] = x->V_throttle[1] + h * 0.5 * k1.V_throttle[1];
+	xs.V_throttle[2] = x->V_throttle[2] + h * 0.5 * k1.V_throttle[2];
+	xs.V_throttle[3] = x->V_throttle[3] + h * 0.5 * k1.V_throttle[3];
+	xs.V_elevator[0] = x->V_elevator[0] + h * 0.5 * k1.V_elevator[0];
+	xs.V_elevator[1] = x->V_elevator[1] + h * 0.5 * k1.V_elevator[1];
+	xs.V_elevator[2] = x->V_elevator[2] + h * 0.5 * k1.V_elevator[2];
+	xs.V_elevator[3] = x->V_elevator[3] + h * 0.5 * k1.V_elevator[3];
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * 0.5 * k1.alpha_throttle[0];
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * 0.5 * k1.alpha_throttle[1];
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * 0.5 * k1.alpha_throttle[2];
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * 0.5 * k1.alpha_throttle[3];
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * 0.5 * k1.alpha_elevator[0];
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * 0.5 * k1.alpha_elevator[1];
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * 0.5 * k1.alpha_elevator[2];
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * 0.5 * k1.alpha_elevator[3];
 	kvasnica_longitudinal_derivs(t + 0.5 * h, &xs, u, p, &k2);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * 0.5 * k2.V_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * 0.5 * k2.V_elevator[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * 0.5 * k2.alpha_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * 0.5 * k2.alpha_elevator[i];
+	xs.V_throttle[0] = x->V_throttle[0] + h * 0.5 * k2.V_throttle[0];
+	xs.V_throttle[1] = x->V_throttle[1] + h * 0.5 * k2.V_throttle[1];
+	xs.V_throttle[2] = x->V_throttle[2] + h * 0.5 * k2.V_throttle[2];
+	xs.V_throttle[3] = x->V_throttle[3] + h * 0.5 * k2.V_throttle[3];
+	xs.V_elevator[0] = x->V_elevator[0] + h * 0.5 * k2.V_elevator[0];
+	xs.V_elevator[1] = x->V_elevator[1] + h * 0.5 * k2.V_elevator[1];
+	xs.V_elevator[2] = x->V_elevator[2] + h * 0.5 * k2.V_elevator[2];
+	xs.V_elevator[3] = x->V_elevator[3] + h * 0.5 * k2.V_elevator[3];
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * 0.5 * k2.alpha_throttle[0];
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * 0.5 * k2.alpha_throttle[1];
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * 0.5 * k2.alpha_throttle[2];
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * 0.5 * k2.alpha_throttle[3];
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * 0.5 * k2.alpha_elevator[0];
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * 0.5 * k2.alpha_elevator[1];
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * 0.5 * k2.alpha_elevator[2];
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * 0.5 * k2.alpha_elevator[3];
 	kvasnica_longitudinal_derivs(t + 0.5 * h, &xs, u, p, &k3);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i] + h * k3.V_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i] + h * k3.V_elevator[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * k3.alpha_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * k3.alpha_elevator[i];
+	xs.V_throttle[0] = x->V_throttle[0] + h * k3.V_throttle[0];
+	xs.V_throttle[1] = x->V_throttle[1] + h * k3.V_throttle[1];
+	xs.V_throttle[2] = x->V_throttle[2] + h * k3.V_throttle[2];
+	xs.V_throttle[3] = x->V_throttle[3] + h * k3.V_throttle[3];
+	xs.V_elevator[0] = x->V_elevator[0] + h * k3.V_elevator[0];
+	xs.V_elevator[1] = x->V_elevator[1] + h * k3.V_elevator[1];
+	xs.V_elevator[2] = x->V_elevator[2] + h * k3.V_elevator[2];
+	xs.V_elevator[3] = x->V_elevator[3] + h * k3.V_elevator[3];
+	xs.alpha_throttle[0] = x->alpha_throttle[0] + h * k3.alpha_throttle[0];
+	xs.alpha_throttle[1] = x->alpha_throttle[1] + h * k3.alpha_throttle[1];
+	xs.alpha_throttle[2] = x->alpha_throttle[2] + h * k3.alpha_throttle[2];
+	xs.alpha_throttle[3] = x->alpha_throttle[3] + h * k3.alpha_throttle[3];
+	xs.alpha_elevator[0] = x->alpha_elevator[0] + h * k3.alpha_elevator[0];
+	xs.alpha_elevator[1] = x->alpha_elevator[1] + h * k3.alpha_elevator[1];
+	xs.alpha_elevator[2] = x->alpha_elevator[2] + h * k3.alpha_elevator[2];
+	xs.alpha_elevator[3] = x->alpha_elevator[3] + h * k3.alpha_elevator[3];
 	kvasnica_longitudinal_derivs(t + h, &xs, u, p, &k4);
-	for (i = 0; i < 4; i++)
-		x->V_throttle[i] = x->V_throttle[i]
-		    + h * ((1.0 / 6.0) * k1.V_throttle[i]
-		    + (1.0 / 3.0) * k2.V_throttle[i]
-		    + (1.0 / 3.0) * k3.V_throttle[i]
-		    + (1.0 / 6.0) * k4.V_throttle[i]);
-	for (i = 0; i < 4; i++)
-		x->V_elevator[i] = x->V_elevator[i]
-		    + h * ((1.0 / 6.0) * k1.V_elevator[i]
-		    + (1.0 / 3.0) * k2.V_elevator[i]
-		    + (1.0 / 3.0) * k3.V_elevator[i]
-		    + (1.0 / 6.0) * k4.V_elevator[i]);
-	for (i = 0; i < 4; i++)
-		x->alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * ((1.0 / 6.0) * k1.alpha_throttle[i]
-		    + (1.0 / 3.0) * k2.alpha_throttle[i]
-		    + (1.0 / 3.0) * k3.alpha_throttle[i]
-		    + (1.0 / 6.0) * k4.alpha_throttle[i]);
-	for (i = 0; i < 4; i++)
-		x->alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * ((1.0 / 6.0) * k1.alpha_elevator[i]
-		    + (1.0 / 3.0) * k2.alpha_elevator[i]
-		    + (1.0 / 3.0) * k3.alpha_elevator[i]
-		    + (1.0 / 6.0) * k4.alpha_elevator[i]);
+	x->V_throttle[0] = x->V_throttle[0]
+	    + h * ((1.0 / 6.0) * k1.V_throttle[0]
+	    + (1.0 / 3.0) * k2.V_throttle[0] + (1.0 / 3.0) * k3.V_throttle[0]
+	    + (1.0 / 6.0) * k4.V_throttle[0]);
+	x->V_throttle[1] = x->V_throttle[1]
+	    + h * ((1.0 / 6.0) * k1.V_throttle[1]
+	    + (1.0 / 3.0) * k2.V_throttle[1] + (1.0 / 3.0) * k3.V_throttle[1]
+	    + (1.0 / 6.0) * k4.V_throttle[1]);
+	x->V_throttle[2] = x->V_throttle[2]
+	    + h * ((1.0 / 6.0) * k1.V_throttle[2]
+	    + (1.0 / 3.0) * k2.V_throttle[2] + (1.0 / 3.0) * k3.V_throttle[2]
+	    + (1.0 / 6.0) * k4.V_throttle[2]);
+	x->V_throttle[3] = x->V_throttle[3]
+	    + h * ((1.0 / 6.0) * k1.V_throttle[3]
+	    + (1.0 / 3.0) * k2.V_throttle[3] + (1.0 / 3.0) * k3.V_throttle[3]
+	    + (1.0 / 6.0) * k4.V_throttle[3]);
+	x->V_elevator[0] = x->V_elevator[0]
+	    + h * ((1.0 / 6.0) * k1.V_elevator[0]
+	    + (1.0 / 3.0) * k2.V_elevator[0] + (1.0 / 3.0) * k3.V_elevator[0]
+	    + (1.0 / 6.0) * k4.V_elevator[0]);
+	x->V_elevator[1] = x->V_elevator[1]
+	    + h * ((1.0 / 6.0) * k1.V_elevator[1]
+	    + (1.0 / 3.0) * k2.V_elevator[1] + (1.0 / 3.0) * k3.V_elevator[1]
+	    + (1.0 / 6.0) * k4.V_elevator[1]);
+	x->V_elevator[2] = x->V_elevator[2]
+	    + h * ((1.0 / 6.0) * k1.V_elevator[2]
+	    + (1.0 / 3.0) * k2.V_elevator[2] + (1.0 / 3.0) * k3.V_elevator[2]
+	    + (1.0 / 6.0) * k4.V_elevator[2]);
+	x->V_elevator[3] = x->V_elevator[3]
+	    + h * ((1.0 / 6.0) * k1.V_elevator[3]
+	    + (1.0 / 3.0) * k2.V_elevator[3] + (1.0 / 3.0) * k3.V_elevator[3]
+	    + (1.0 / 6.0) * k4.V_elevator[3]);
+	x->alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * ((1.0 / 6.0) * k1.alpha_throttle[0]
+	    + (1.0 / 3.0) * k2.alpha_throttle[0]
+	    + (1.0 / 3.0) * k3.alpha_throttle[0]
+	    + (1.0 / 6.0) * k4.alpha_throttle[0]);
+	x->alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * ((1.0 / 6.0) * k1.alpha_throttle[1]
+	    + (1.0 / 3.0) * k2.alpha_throttle[1]
+	    + (1.0 / 3.0) * k3.alpha_throttle[1]
+	    + (1.0 / 6.0) * k4.alpha_throttle[1]);
+	x->alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * ((1.0 / 6.0) * k1.alpha_throttle[2]
+	    + (1.0 / 3.0) * k2.alpha_throttle[2]
+	    + (1.0 / 3.0) * k3.alpha_throttle[2]
+	    + (1.0 / 6.0) * k4.alpha_throttle[2]);
+	x->alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * ((1.0 / 6.0) * k1.alpha_throttle[3]
+	    + (1.0 / 3.0) * k2.alpha_throttle[3]
+	    + (1.0 / 3.0) * k3.alpha_throttle[3]
+	    + (1.0 / 6.0) * k4.alpha_throttle[3]);
+	x->alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * ((1.0 / 6.0) * k1.alpha_elevator[0]
+	    + (1.0 / 3.0) * k2.alpha_elevator[0]
+	    + (1.0 / 3.0) * k3.alpha_elevator[0]
+	    + (1.0 / 6.0) * k4.alpha_elevator[0]);
+	x->alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * ((1.0 / 6.0) * k1.alpha_elevator[1]
+	    + (1.0 / 3.0) * k2.alpha_elevator[1]
+	    + (1.0 / 3.0) * k3.alpha_elevator[1]
+	    + (1.0 / 6.0) * k4.alpha_elevator[1]);
+	x->alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * ((1.0 / 6.0) * k1.alpha_elevator[2]
+	    + (1.0 / 3.0) * k2.alpha_elevator[2]
+	    + (1.0 / 3.0) * k3.alpha_elevator[2]
+	    + (1.0 / 6.0) * k4.alpha_elevator[2]);
+	x->alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * ((1.0 / 6.0) * k1.alpha_elevator[3]
+	    + (1.0 / 3.0) * k2.alpha_elevator[3]
+	    + (1.0 / 3.0) * k3.alpha_elevator[3]
+	    + (1.0 / 6.0) * k4.alpha_elevator[3]);
 }
 
 static BLOCKC_HOSTDEV void
@@ -402,142 +566,413 @@ kvasnica_longitudinal_step_dp5(double t, double h,
     const kvasnica_longitudinal_Params *p)
 {
 	kvasnica_longitudinal_States k1, k2, k3, k4, k5, k6, xs;
-	int i;
 
 	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * 0.2 * k1.V_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * 0.2 * k1.V_elevator[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * 0.2 * k1.alpha_throttle[i];
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * 0.2 * k1.alpha_elevator[i];
+	xs.V_throttle[0] = x->V_throttle[0] + h * 0.2 * k1.V_throttle[0];
+	xs.V_throttle[1] = x->V_throttle[1] + h * 0.2 * k1.V_throttle[1];
+	xs.V_throttle[2] = x->V_throttle[2] + h * 0.2 * k1.V_throttle[2];
+	xs.V_throttle[3] = x->V_throttle[3] + h * 0.2 * k1.V_throttle[3];
+	xs.V_elevator[0] = x->V_elevator[0] + h * 0.2 * k1.V_elevator[0];
+	xs.V_elevator[1] = x->V_elevator[1] + h * 0.2 * k1.V_elevator[1];
+	xs.V_elevator[2] = x->V_elevator[2] + h * 0.2 * k1.V_elevator[2];
+	xs.V_elevator[3] = x->V_elevator[3] + h * 0.2 * k1.V_elevator[3];
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * 0.2 * k1.alpha_throttle[0];
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * 0.2 * k1.alpha_throttle[1];
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * 0.2 * k1.alpha_throttle[2];
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * 0.2 * k1.alpha_throttle[3];
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * 0.2 * k1.alpha_elevator[0];
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * 0.2 * k1.alpha_elevator[1];
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * 0.2 * k1.alpha_elevator[2];
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * 0.2 * k1.alpha_elevator[3];
 	kvasnica_longitudinal_derivs(t + 0.2 * h, &xs, u, p, &k2);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * (0.075 * k1.V_throttle[i]
-		    + 0.225 * k2.V_throttle[i]);
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * (0.075 * k1.V_elevator[i]
-		    + 0.225 * k2.V_elevator[i]);
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * (0.075 * k1.alpha_throttle[i]
-		    + 0.225 * k2.alpha_throttle[i]);
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * (0.075 * k1.alpha_elevator[i]
-		    + 0.225 * k2.alpha_elevator[i]);
+	xs.V_throttle[0] = x->V_throttle[0] + h * (0.075 * k1.V_throttle[0]
+	    + 0.225 * k2.V_throttle[0]);
+	xs.V_throttle[1] = x->V_throttle[1] + h * (0.075 * k1.V_throttle[1]
+	    + 0.225 * k2.V_throttle[1]);
+	xs.V_throttle[2] = x->V_throttle[2] + h * (0.075 * k1.V_throttle[2]
+	    + 0.225 * k2.V_throttle[2]);
+	xs.V_throttle[3] = x->V_throttle[3] + h * (0.075 * k1.V_throttle[3]
+	    + 0.225 * k2.V_throttle[3]);
+	xs.V_elevator[0] = x->V_elevator[0] + h * (0.075 * k1.V_elevator[0]
+	    + 0.225 * k2.V_elevator[0]);
+	xs.V_elevator[1] = x->V_elevator[1] + h * (0.075 * k1.V_elevator[1]
+	    + 0.225 * k2.V_elevator[1]);
+	xs.V_elevator[2] = x->V_elevator[2] + h * (0.075 * k1.V_elevator[2]
+	    + 0.225 * k2.V_elevator[2]);
+	xs.V_elevator[3] = x->V_elevator[3] + h * (0.075 * k1.V_elevator[3]
+	    + 0.225 * k2.V_elevator[3]);
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * (0.075 * k1.alpha_throttle[0]
+	    + 0.225 * k2.alpha_throttle[0]);
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * (0.075 * k1.alpha_throttle[1]
+	    + 0.225 * k2.alpha_throttle[1]);
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * (0.075 * k1.alpha_throttle[2]
+	    + 0.225 * k2.alpha_throttle[2]);
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * (0.075 * k1.alpha_throttle[3]
+	    + 0.225 * k2.alpha_throttle[3]);
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * (0.075 * k1.alpha_elevator[0]
+	    + 0.225 * k2.alpha_elevator[0]);
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * (0.075 * k1.alpha_elevator[1]
+	    + 0.225 * k2.alpha_elevator[1]);
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * (0.075 * k1.alpha_elevator[2]
+	    + 0.225 * k2.alpha_elevator[2]);
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * (0.075 * k1.alpha_elevator[3]
+	    + 0.225 * k2.alpha_elevator[3]);
 	kvasnica_longitudinal_derivs(t + 0.3 * h, &xs, u, p, &k3);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * ((44.0 / 45.0) * k1.V_throttle[i]
-		    - (56.0 / 15.0) * k2.V_throttle[i]
-		    + (32.0 / 9.0) * k3.V_throttle[i]);
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * ((44.0 / 45.0) * k1.V_elevator[i]
-		    - (56.0 / 15.0) * k2.V_elevator[i]
-		    + (32.0 / 9.0) * k3.V_elevator[i]);
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * ((44.0 / 45.0) * k1.alpha_throttle[i]
-		    - (56.0 / 15.0) * k2.alpha_throttle[i]
-		    + (32.0 / 9.0) * k3.alpha_throttle[i]);
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * ((44.0 / 45.0) * k1.alpha_elevator[i]
-		    - (56.0 / 15.0) * k2.alpha_elevator[i]
-		    + (32.0 / 9.0) * k3.alpha_elevator[i]);
+	xs.V_throttle[0] = x->V_throttle[0]
+	    + h * ((44.0 / 45.0) * k1.V_throttle[0]
+	    - (56.0 / 15.0) * k2.V_throttle[0]
+	    + (32.0 / 9.0) * k3.V_throttle[0]);
+	xs.V_throttle[1] = x->V_throttle[1]
+	    + h * ((44.0 / 45.0) * k1.V_throttle[1]
+	    - (56.0 / 15.0) * k2.V_throttle[1]
+	    + (32.0 / 9.0) * k3.V_throttle[1]);
+	xs.V_throttle[2] = x->V_throttle[2]
+	    + h * ((44.0 / 45.0) * k1.V_throttle[2]
+	    - (56.0 / 15.0) * k2.V_throttle[2]
+	    + (32.0 / 9.0) * k3.V_throttle[2]);
+	xs.V_throttle[3] = x->V_throttle[3]
+	    + h * ((44.0 / 45.0) * k1.V_throttle[3]
+	    - (56.0 / 15.0) * k2.V_throttle[3]
+	    + (32.0 / 9.0) * k3.V_throttle[3]);
+	xs.V_elevator[0] = x->V_elevator[0]
+	    + h * ((44.0 / 45.0) * k1.V_elevator[0]
+	    - (56.0 / 15.0) * k2.V_elevator[0]
+	    + (32.0 / 9.0) * k3.V_elevator[0]);
+	xs.V_elevator[1] = x->V_elevator[1]
+	    + h * ((44.0 / 45.0) * k1.V_elevator[1]
+	    - (56.0 / 15.0) * k2.V_elevator[1]
+	    + (32.0 / 9.0) * k3.V_elevator[1]);
+	xs.V_elevator[2] = x->V_elevator[2]
+	    + h * ((44.0 / 45.0) * k1.V_elevator[2]
+	    - (56.0 / 15.0) * k2.V_elevator[2]
+	    + (32.0 / 9.0) * k3.V_elevator[2]);
+	xs.V_elevator[3] = x->V_elevator[3]
+	    + h * ((44.0 / 45.0) * k1.V_elevator[3]
+	    - (56.0 / 15.0) * k2.V_elevator[3]
+	    + (32.0 / 9.0) * k3.V_elevator[3]);
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * ((44.0 / 45.0) * k1.alpha_throttle[0]
+	    - (56.0 / 15.0) * k2.alpha_throttle[0]
+	    + (32.0 / 9.0) * k3.alpha_throttle[0]);
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * ((44.0 / 45.0) * k1.alpha_throttle[1]
+	    - (56.0 / 15.0) * k2.alpha_throttle[1]
+	    + (32.0 / 9.0) * k3.alpha_throttle[1]);
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * ((44.0 / 45.0) * k1.alpha_throttle[2]
+	    - (56.0 / 15.0) * k2.alpha_throttle[2]
+	    + (32.0 / 9.0) * k3.alpha_throttle[2]);
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * ((44.0 / 45.0) * k1.alpha_throttle[3]
+	    - (56.0 / 15.0) * k2.alpha_throttle[3]
+	    + (32.0 / 9.0) * k3.alpha_throttle[3]);
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * ((44.0 / 45.0) * k1.alpha_elevator[0]
+	    - (56.0 / 15.0) * k2.alpha_elevator[0]
+	    + (32.0 / 9.0) * k3.alpha_elevator[0]);
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * ((44.0 / 45.0) * k1.alpha_elevator[1]
+	    - (56.0 / 15.0) * k2.alpha_elevator[1]
+	    + (32.0 / 9.0) * k3.alpha_elevator[1]);
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * ((44.0 / 45.0) * k1.alpha_elevator[2]
+	    - (56.0 / 15.0) * k2.alpha_elevator[2]
+	    + (32.0 / 9.0) * k3.alpha_elevator[2]);
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * ((44.0 / 45.0) * k1.alpha_elevator[3]
+	    - (56.0 / 15.0) * k2.alpha_elevator[3]
+	    + (32.0 / 9.0) * k3.alpha_elevator[3]);
 	kvasnica_longitudinal_derivs(t + 0.8 * h, &xs, u, p, &k4);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * ((19372.0 / 6561.0) * k1.V_throttle[i]
-		    - (25360.0 / 2187.0) * k2.V_throttle[i]
-		    + (64448.0 / 6561.0) * k3.V_throttle[i]
-		    - (212.0 / 729.0) * k4.V_throttle[i]);
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * ((19372.0 / 6561.0) * k1.V_elevator[i]
-		    - (25360.0 / 2187.0) * k2.V_elevator[i]
-		    + (64448.0 / 6561.0) * k3.V_elevator[i]
-		    - (212.0 / 729.0) * k4.V_elevator[i]);
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[i]
-		    - (25360.0 / 2187.0) * k2.alpha_throttle[i]
-		    + (64448.0 / 6561.0) * k3.alpha_throttle[i]
-		    - (212.0 / 729.0) * k4.alpha_throttle[i]);
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[i]
-		    - (25360.0 / 2187.0) * k2.alpha_elevator[i]
-		    + (64448.0 / 6561.0) * k3.alpha_elevator[i]
-		    - (212.0 / 729.0) * k4.alpha_elevator[i]);
+	xs.V_throttle[0] = x->V_throttle[0]
+	    + h * ((19372.0 / 6561.0) * k1.V_throttle[0]
+	    - (25360.0 / 2187.0) * k2.V_throttle[0]
+	    + (64448.0 / 6561.0) * k3.V_throttle[0]
+	    - (212.0 / 729.0) * k4.V_throttle[0]);
+	xs.V_throttle[1] = x->V_throttle[1]
+	    + h * ((19372.0 / 6561.0) * k1.V_throttle[1]
+	    - (25360.0 / 2187.0) * k2.V_throttle[1]
+	    + (64448.0 / 6561.0) * k3.V_throttle[1]
+	    - (212.0 / 729.0) * k4.V_throttle[1]);
+	xs.V_throttle[2] = x->V_throttle[2]
+	    + h * ((19372.0 / 6561.0) * k1.V_throttle[2]
+	    - (25360.0 / 2187.0) * k2.V_throttle[2]
+	    + (64448.0 / 6561.0) * k3.V_throttle[2]
+	    - (212.0 / 729.0) * k4.V_throttle[2]);
+	xs.V_throttle[3] = x->V_throttle[3]
+	    + h * ((19372.0 / 6561.0) * k1.V_throttle[3]
+	    - (25360.0 / 2187.0) * k2.V_throttle[3]
+	    + (64448.0 / 6561.0) * k3.V_throttle[3]
+	    - (212.0 / 729.0) * k4.V_throttle[3]);
+	xs.V_elevator[0] = x->V_elevator[0]
+	    + h * ((19372.0 / 6561.0) * k1.V_elevator[0]
+	    - (25360.0 / 2187.0) * k2.V_elevator[0]
+	    + (64448.0 / 6561.0) * k3.V_elevator[0]
+	    - (212.0 / 729.0) * k4.V_elevator[0]);
+	xs.V_elevator[1] = x->V_elevator[1]
+	    + h * ((19372.0 / 6561.0) * k1.V_elevator[1]
+	    - (25360.0 / 2187.0) * k2.V_elevator[1]
+	    + (64448.0 / 6561.0) * k3.V_elevator[1]
+	    - (212.0 / 729.0) * k4.V_elevator[1]);
+	xs.V_elevator[2] = x->V_elevator[2]
+	    + h * ((19372.0 / 6561.0) * k1.V_elevator[2]
+	    - (25360.0 / 2187.0) * k2.V_elevator[2]
+	    + (64448.0 / 6561.0) * k3.V_elevator[2]
+	    - (212.0 / 729.0) * k4.V_elevator[2]);
+	xs.V_elevator[3] = x->V_elevator[3]
+	    + h * ((19372.0 / 6561.0) * k1.V_elevator[3]
+	    - (25360.0 / 2187.0) * k2.V_elevator[3]
+	    + (64448.0 / 6561.0) * k3.V_elevator[3]
+	    - (212.0 / 729.0) * k4.V_elevator[3]);
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[0]
+	    - (25360.0 / 2187.0) * k2.alpha_throttle[0]
+	    + (64448.0 / 6561.0) * k3.alpha_throttle[0]
+	    - (212.0 / 729.0) * k4.alpha_throttle[0]);
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[1]
+	    - (25360.0 / 2187.0) * k2.alpha_throttle[1]
+	    + (64448.0 / 6561.0) * k3.alpha_throttle[1]
+	    - (212.0 / 729.0) * k4.alpha_throttle[1]);
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[2]
+	    - (25360.0 / 2187.0) * k2.alpha_throttle[2]
+	    + (64448.0 / 6561.0) * k3.alpha_throttle[2]
+	    - (212.0 / 729.0) * k4.alpha_throttle[2]);
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[3]
+	    - (25360.0 / 2187.0) * k2.alpha_throttle[3]
+	    + (64448.0 / 6561.0) * k3.alpha_throttle[3]
+	    - (212.0 / 729.0) * k4.alpha_throttle[3]);
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[0]
+	    - (25360.0 / 2187.0) * k2.alpha_elevator[0]
+	    + (64448.0 / 6561.0) * k3.alpha_elevator[0]
+	    - (212.0 / 729.0) * k4.alpha_elevator[0]);
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[1]
+	    - (25360.0 / 2187.0) * k2.alpha_elevator[1]
+	    + (64448.0 / 6561.0) * k3.alpha_elevator[1]
+	    - (212.0 / 729.0) * k4.alpha_elevator[1]);
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[2]
+	    - (25360.0 / 2187.0) * k2.alpha_elevator[2]
+	    + (64448.0 / 6561.0) * k3.alpha_elevator[2]
+	    - (212.0 / 729.0) * k4.alpha_elevator[2]);
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[3]
+	    - (25360.0 / 2187.0) * k2.alpha_elevator[3]
+	    + (64448.0 / 6561.0) * k3.alpha_elevator[3]
+	    - (212.0 / 729.0) * k4.alpha_elevator[3]);
 	kvasnica_longitudinal_derivs(t + (8.0 / 9.0) * h, &xs, u, p, &k5);
-	for (i = 0; i < 4; i++)
-		xs.V_throttle[i] = x->V_throttle[i]
-		    + h * ((9017.0 / 3168.0) * k1.V_throttle[i]
-		    - (355.0 / 33.0) * k2.V_throttle[i]
-		    + (46732.0 / 5247.0) * k3.V_throttle[i]
-		    + (49.0 / 176.0) * k4.V_throttle[i]
-		    - (5103.0 / 18656.0) * k5.V_throttle[i]);
-	for (i = 0; i < 4; i++)
-		xs.V_elevator[i] = x->V_elevator[i]
-		    + h * ((9017.0 / 3168.0) * k1.V_elevator[i]
-		    - (355.0 / 33.0) * k2.V_elevator[i]
-		    + (46732.0 / 5247.0) * k3.V_elevator[i]
-		    + (49.0 / 176.0) * k4.V_elevator[i]
-		    - (5103.0 / 18656.0) * k5.V_elevator[i]);
-	for (i = 0; i < 4; i++)
-		xs.alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[i]
-		    - (355.0 / 33.0) * k2.alpha_throttle[i]
-		    + (46732.0 / 5247.0) * k3.alpha_throttle[i]
-		    + (49.0 / 176.0) * k4.alpha_throttle[i]
-		    - (5103.0 / 18656.0) * k5.alpha_throttle[i]);
-	for (i = 0; i < 4; i++)
-		xs.alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[i]
-		    - (355.0 / 33.0) * k2.alpha_elevator[i]
-		    + (46732.0 / 5247.0) * k3.alpha_elevator[i]
-		    + (49.0 / 176.0) * k4.alpha_elevator[i]
-		    - (5103.0 / 18656.0) * k5.alpha_elevator[i]);
+	xs.V_throttle[0] = x->V_throttle[0]
+	    + h * ((9017.0 / 3168.0) * k1.V_throttle[0]
+	    - (355.0 / 33.0) * k2.V_throttle[0]
+	    + (46732.0 / 5247.0) * k3.V_throttle[0]
+	    + (49.0 / 176.0) * k4.V_throttle[0]
+	    - (5103.0 / 18656.0) * k5.V_throttle[0]);
+	xs.V_throttle[1] = x->V_throttle[1]
+	    + h * ((9017.0 / 3168.0) * k1.V_throttle[1]
+	    - (355.0 / 33.0) * k2.V_throttle[1]
+	    + (46732.0 / 5247.0) * k3.V_throttle[1]
+	    + (49.0 / 176.0) * k4.V_throttle[1]
+	    - (5103.0 / 18656.0) * k5.V_throttle[1]);
+	xs.V_throttle[2] = x->V_throttle[2]
+	    + h * ((9017.0 / 3168.0) * k1.V_throttle[2]
+	    - (355.0 / 33.0) * k2.V_throttle[2]
+	    + (46732.0 / 5247.0) * k3.V_throttle[2]
+	    + (49.0 / 176.0) * k4.V_throttle[2]
+	    - (5103.0 / 18656.0) * k5.V_throttle[2]);
+	xs.V_throttle[3] = x->V_throttle[3]
+	    + h * ((9017.0 / 3168.0) * k1.V_throttle[3]
+	    - (355.0 / 33.0) * k2.V_throttle[3]
+	    + (46732.0 / 5247.0) * k3.V_throttle[3]
+	    + (49.0 / 176.0) * k4.V_throttle[3]
+	    - (5103.0 / 18656.0) * k5.V_throttle[3]);
+	xs.V_elevator[0] = x->V_elevator[0]
+	    + h * ((9017.0 / 3168.0) * k1.V_elevator[0]
+	    - (355.0 / 33.0) * k2.V_elevator[0]
+	    + (46732.0 / 5247.0) * k3.V_elevator[0]
+	    + (49.0 / 176.0) * k4.V_elevator[0]
+	    - (5103.0 / 18656.0) * k5.V_elevator[0]);
+	xs.V_elevator[1] = x->V_elevator[1]
+	    + h * ((9017.0 / 3168.0) * k1.V_elevator[1]
+	    - (355.0 / 33.0) * k2.V_elevator[1]
+	    + (46732.0 / 5247.0) * k3.V_elevator[1]
+	    + (49.0 / 176.0) * k4.V_elevator[1]
+	    - (5103.0 / 18656.0) * k5.V_elevator[1]);
+	xs.V_elevator[2] = x->V_elevator[2]
+	    + h * ((9017.0 / 3168.0) * k1.V_elevator[2]
+	    - (355.0 / 33.0) * k2.V_elevator[2]
+	    + (46732.0 / 5247.0) * k3.V_elevator[2]
+	    + (49.0 / 176.0) * k4.V_elevator[2]
+	    - (5103.0 / 18656.0) * k5.V_elevator[2]);
+	xs.V_elevator[3] = x->V_elevator[3]
+	    + h * ((9017.0 / 3168.0) * k1.V_elevator[3]
+	    - (355.0 / 33.0) * k2.V_elevator[3]
+	    + (46732.0 / 5247.0) * k3.V_elevator[3]
+	    + (49.0 / 176.0) * k4.V_elevator[3]
+	    - (5103.0 / 18656.0) * k5.V_elevator[3]);
+	xs.alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[0]
+	    - (355.0 / 33.0) * k2.alpha_throttle[0]
+	    + (46732.0 / 5247.0) * k3.alpha_throttle[0]
+	    + (49.0 / 176.0) * k4.alpha_throttle[0]
+	    - (5103.0 / 18656.0) * k5.alpha_throttle[0]);
+	xs.alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[1]
+	    - (355.0 / 33.0) * k2.alpha_throttle[1]
+	    + (46732.0 / 5247.0) * k3.alpha_throttle[1]
+	    + (49.0 / 176.0) * k4.alpha_throttle[1]
+	    - (5103.0 / 18656.0) * k5.alpha_throttle[1]);
+	xs.alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[2]
+	    - (355.0 / 33.0) * k2.alpha_throttle[2]
+	    + (46732.0 / 5247.0) * k3.alpha_throttle[2]
+	    + (49.0 / 176.0) * k4.alpha_throttle[2]
+	    - (5103.0 / 18656.0) * k5.alpha_throttle[2]);
+	xs.alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[3]
+	    - (355.0 / 33.0) * k2.alpha_throttle[3]
+	    + (46732.0 / 5247.0) * k3.alpha_throttle[3]
+	    + (49.0 / 176.0) * k4.alpha_throttle[3]
+	    - (5103.0 / 18656.0) * k5.alpha_throttle[3]);
+	xs.alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[0]
+	    - (355.0 / 33.0) * k2.alpha_elevator[0]
+	    + (46732.0 / 5247.0) * k3.alpha_elevator[0]
+	    + (49.0 / 176.0) * k4.alpha_elevator[0]
+	    - (5103.0 / 18656.0) * k5.alpha_elevator[0]);
+	xs.alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[1]
+	    - (355.0 / 33.0) * k2.alpha_elevator[1]
+	    + (46732.0 / 5247.0) * k3.alpha_elevator[1]
+	    + (49.0 / 176.0) * k4.alpha_elevator[1]
+	    - (5103.0 / 18656.0) * k5.alpha_elevator[1]);
+	xs.alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[2]
+	    - (355.0 / 33.0) * k2.alpha_elevator[2]
+	    + (46732.0 / 5247.0) * k3.alpha_elevator[2]
+	    + (49.0 / 176.0) * k4.alpha_elevator[2]
+	    - (5103.0 / 18656.0) * k5.alpha_elevator[2]);
+	xs.alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[3]
+	    - (355.0 / 33.0) * k2.alpha_elevator[3]
+	    + (46732.0 / 5247.0) * k3.alpha_elevator[3]
+	    + (49.0 / 176.0) * k4.alpha_elevator[3]
+	    - (5103.0 / 18656.0) * k5.alpha_elevator[3]);
 	kvasnica_longitudinal_derivs(t + h, &xs, u, p, &k6);
-	for (i = 0; i < 4; i++)
-		x->V_throttle[i] = x->V_throttle[i]
-		    + h * ((35.0 / 384.0) * k1.V_throttle[i]
-		    + (500.0 / 1113.0) * k3.V_throttle[i]
-		    + (125.0 / 192.0) * k4.V_throttle[i]
-		    - (2187.0 / 6784.0) * k5.V_throttle[i]
-		    + (11.0 / 84.0) * k6.V_throttle[i]);
-	for (i = 0; i < 4; i++)
-		x->V_elevator[i] = x->V_elevator[i]
-		    + h * ((35.0 / 384.0) * k1.V_elevator[i]
-		    + (500.0 / 1113.0) * k3.V_elevator[i]
-		    + (125.0 / 192.0) * k4.V_elevator[i]
-		    - (2187.0 / 6784.0) * k5.V_elevator[i]
-		    + (11.0 / 84.0) * k6.V_elevator[i]);
-	for (i = 0; i < 4; i++)
-		x->alpha_throttle[i] = x->alpha_throttle[i]
-		    + h * ((35.0 / 384.0) * k1.alpha_throttle[i]
-		    + (500.0 / 1113.0) * k3.alpha_throttle[i]
-		    + (125.0 / 192.0) * k4.alpha_throttle[i]
-		    - (2187.0 / 6784.0) * k5.alpha_throttle[i]
-		    + (11.0 / 84.0) * k6.alpha_throttle[i]);
-	for (i = 0; i < 4; i++)
-		x->alpha_elevator[i] = x->alpha_elevator[i]
-		    + h * ((35.0 / 384.0) * k1.alpha_elevator[i]
-		    + (500.0 / 1113.0) * k3.alpha_elevator[i]
-		    + (125.0 / 192.0) * k4.alpha_elevator[i]
-		    - (2187.0 / 6784.0) * k5.alpha_elevator[i]
-		    + (11.0 / 84.0) * k6.alpha_elevator[i]);
+	x->V_throttle[0] = x->V_throttle[0]
+	    + h * ((35.0 / 384.0) * k1.V_throttle[0]
+	    + (500.0 / 1113.0) * k3.V_throttle[0]
+	    + (125.0 / 192.0) * k4.V_throttle[0]
+	    - (2187.0 / 6784.0) * k5.V_throttle[0]
+	    + (11.0 / 84.0) * k6.V_throttle[0]);
+	x->V_throttle[1] = x->V_throttle[1]
+	    + h * ((35.0 / 384.0) * k1.V_throttle[1]
+	    + (500.0 / 1113.0) * k3.V_throttle[1]
+	    + (125.0 / 192.0) * k4.V_throttle[1]
+	    - (2187.0 / 6784.0) * k5.V_throttle[1]
+	    + (11.0 / 84.0) * k6.V_throttle[1]);
+	x->V_throttle[2] = x->V_throttle[2]
+	    + h * ((35.0 / 384.0) * k1.V_throttle[2]
+	    + (500.0 / 1113.0) * k3.V_throttle[2]
+	    + (125.0 / 192.0) * k4.V_throttle[2]
+	    - (2187.0 / 6784.0) * k5.V_throttle[2]
+	    + (11.0 / 84.0) * k6.V_throttle[2]);
+	x->V_throttle[3] = x->V_throttle[3]
+	    + h * ((35.0 / 384.0) * k1.V_throttle[3]
+	    + (500.0 / 1113.0) * k3.V_throttle[3]
+	    + (125.0 / 192.0) * k4.V_throttle[3]
+	    - (2187.0 / 6784.0) * k5.V_throttle[3]
+	    + (11.0 / 84.0) * k6.V_throttle[3]);
+	x->V_elevator[0] = x->V_elevator[0]
+	    + h * ((35.0 / 384.0) * k1.V_elevator[0]
+	    + (500.0 / 1113.0) * k3.V_elevator[0]
+	    + (125.0 / 192.0) * k4.V_elevator[0]
+	    - (2187.0 / 6784.0) * k5.V_elevator[0]
+	    + (11.0 / 84.0) * k6.V_elevator[0]);
+	x->V_elevator[1] = x->V_elevator[1]
+	    + h * ((35.0 / 384.0) * k1.V_elevator[1]
+	    + (500.0 / 1113.0) * k3.V_elevator[1]
+	    + (125.0 / 192.0) * k4.V_elevator[1]
+	    - (2187.0 / 6784.0) * k5.V_elevator[1]
+	    + (11.0 / 84.0) * k6.V_elevator[1]);
+	x->V_elevator[2] = x->V_elevator[2]
+	    + h * ((35.0 / 384.0) * k1.V_elevator[2]
+	    + (500.0 / 1113.0) * k3.V_elevator[2]
+	    + (125.0 / 192.0) * k4.V_elevator[2]
+	    - (2187.0 / 6784.0) * k5.V_elevator[2]
+	    + (11.0 / 84.0) * k6.V_elevator[2]);
+	x->V_elevator[3] = x->V_elevator[3]
+	    + h * ((35.0 / 384.0) * k1.V_elevator[3]
+	    + (500.0 / 1113.0) * k3.V_elevator[3]
+	    + (125.0 / 192.0) * k4.V_elevator[3]
+	    - (2187.0 / 6784.0) * k5.V_elevator[3]
+	    + (11.0 / 84.0) * k6.V_elevator[3]);
+	x->alpha_throttle[0] = x->alpha_throttle[0]
+	    + h * ((35.0 / 384.0) * k1.alpha_throttle[0]
+	    + (500.0 / 1113.0) * k3.alpha_throttle[0]
+	    + (125.0 / 192.0) * k4.alpha_throttle[0]
+	    - (2187.0 / 6784.0) * k5.alpha_throttle[0]
+	    + (11.0 / 84.0) * k6.alpha_throttle[0]);
+	x->alpha_throttle[1] = x->alpha_throttle[1]
+	    + h * ((35.0 / 384.0) * k1.alpha_throttle[1]
+	    + (500.0 / 1113.0) * k3.alpha_throttle[1]
+	    + (125.0 / 192.0) * k4.alpha_throttle[1]
+	    - (2187.0 / 6784.0) * k5.alpha_throttle[1]
+	    + (11.0 / 84.0) * k6.alpha_throttle[1]);
+	x->alpha_throttle[2] = x->alpha_throttle[2]
+	    + h * ((35.0 / 384.0) * k1.alpha_throttle[2]
+	    + (500.0 / 1113.0) * k3.alpha_throttle[2]
+	    + (125.0 / 192.0) * k4.alpha_throttle[2]
+	    - (2187.0 / 6784.0) * k5.alpha_throttle[2]
+	    + (11.0 / 84.0) * k6.alpha_throttle[2]);
+	x->alpha_throttle[3] = x->alpha_throttle[3]
+	    + h * ((35.0 / 384.0) * k1.alpha_throttle[3]
+	    + (500.0 / 1113.0) * k3.alpha_throttle[3]
+	    + (125.0 / 192.0) * k4.alpha_throttle[3]
+	    - (2187.0 / 6784.0) * k5.alpha_throttle[3]
+	    + (11.0 / 84.0) * k6.alpha_throttle[3]);
+	x->alpha_elevator[0] = x->alpha_elevator[0]
+	    + h * ((35.0 / 384.0) * k1.alpha_elevator[0]
+	    + (500.0 / 1113.0) * k3.alpha_elevator[0]
+	    + (125.0 / 192.0) * k4.alpha_elevator[0]
+	    - (2187.0 / 6784.0) * k5.alpha_elevator[0]
+	    + (11.0 / 84.0) * k6.alpha_elevator[0]);
+	x->alpha_elevator[1] = x->alpha_elevator[1]
+	    + h * ((35.0 / 384.0) * k1.alpha_elevator[1]
+	    + (500.0 / 1113.0) * k3.alpha_elevator[1]
+	    + (125.0 / 192.0) * k4.alpha_elevator[1]
+	    - (2187.0 / 6784.0) * k5.alpha_elevator[1]
+	    + (11.0 / 84.0) * k6.alpha_elevator[1]);
+	x->alpha_elevator[2] = x->alpha_elevator[2]
+	    + h * ((35.0 / 384.0) * k1.alpha_elevator[2]
+	    + (500.0 / 1113.0) * k3.alpha_elevator[2]
+	    + (125.0 / 192.0) * k4.alpha_elevator[2]
+	    - (2187.0 / 6784.0) * k5.alpha_elevator[2]
+	    + (11.0 / 84.0) * k6.alpha_elevator[2]);
+	x->alpha_elevator[3] = x->alpha_elevator[3]
+	    + h * ((35.0 / 384.0) * k1.alpha_elevator[3]
+	    + (500.0 / 1113.0) * k3.alpha_elevator[3]
+	    + (125.0 / 192.0) * k4.alpha_elevator[3]
+	    - (2187.0 / 6784.0) * k5.alpha_elevator[3]
+	    + (11.0 / 84.0) * k6.alpha_elevator[3]);
 }
 
 BLOCKC_HOSTDEV void

@@ -162,15 +162,14 @@ pid_loop_step_euler(double t, double h, pid_loop_States *x,
     const pid_loop_Params *p)
 {
 	pid_loop_States k1;
-	int i;
 
 	pid_loop_derivs(t, x, u, p, &k1);
 	x->controller_integral = x->controller_integral
 	    + h * k1.controller_integral;
 	x->controller_derivative = x->controller_derivative
 	    + h * k1.controller_derivative;
-	for (i = 0; i < 2; i++)
-		x->plant[i] = x->plant[i] + h * k1.plant[i];
+	x->plant[0] = x->plant[0] + h * k1.plant[0];
+	x->plant[1] = x->plant[1] + h * k1.plant[1];
 }
 
 static BLOCKC_HOSTDEV void
@@ -179,15 +178,14 @@ pid_loop_step_heun(double t, double h, pid_loop_States *x,
     const pid_loop_Params *p)
 {
 	pid_loop_States k1, k2, xs;
-	int i;
 
 	pid_loop_derivs(t, x, u, p, &k1);
 	xs.controller_integral = x->controller_integral
 	    + h * k1.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * k1.controller_derivative;
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * k1.plant[i];
+	xs.plant[0] = x->plant[0] + h * k1.plant[0];
+	xs.plant[1] = x->plant[1] + h * k1.plant[1];
 	pid_loop_derivs(t + h, &xs, u, p, &k2);
 	x->controller_integral = x->controller_integral
 	    + h * (0.5 * k1.controller_integral
@@ -195,9 +193,8 @@ pid_loop_step_heun(double t, double h, pid_loop_States *x,
 	x->controller_derivative = x->controller_derivative
 	    + h * (0.5 * k1.controller_derivative
 	    + 0.5 * k2.controller_derivative);
-	for (i = 0; i < 2; i++)
-		x->plant[i] = x->plant[i] + h * (0.5 * k1.plant[i]
-		    + 0.5 * k2.plant[i]);
+	x->plant[0] = x->plant[0] + h * (0.5 * k1.plant[0] + 0.5 * k2.plant[0]);
+	x->plant[1] = x->plant[1] + h * (0.5 * k1.plant[1] + 0.5 * k2.plant[1]);
 }
 
 static BLOCKC_HOSTDEV void
@@ -206,22 +203,21 @@ pid_loop_step_bs3(double t, double h, pid_loop_States *x,
     const pid_loop_Params *p)
 {
 	pid_loop_States k1, k2, k3, xs;
-	int i;
 
 	pid_loop_derivs(t, x, u, p, &k1);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.5 * k1.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.5 * k1.controller_derivative;
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * 0.5 * k1.plant[i];
+	xs.plant[0] = x->plant[0] + h * 0.5 * k1.plant[0];
+	xs.plant[1] = x->plant[1] + h * 0.5 * k1.plant[1];
 	pid_loop_derivs(t + 0.5 * h, &xs, u, p, &k2);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.75 * k2.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.75 * k2.controller_derivative;
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * 0.75 * k2.plant[i];
+	xs.plant[0] = x->plant[0] + h * 0.75 * k2.plant[0];
+	xs.plant[1] = x->plant[1] + h * 0.75 * k2.plant[1];
 	pid_loop_derivs(t + 0.75 * h, &xs, u, p, &k3);
 	x->controller_integral = x->controller_integral
 	    + h * ((2.0 / 9.0) * k1.controller_integral
@@ -231,9 +227,10 @@ pid_loop_step_bs3(double t, double h, pid_loop_States *x,
 	    + h * ((2.0 / 9.0) * k1.controller_derivative
 	    + (1.0 / 3.0) * k2.controller_derivative
 	    + (4.0 / 9.0) * k3.controller_derivative);
-	for (i = 0; i < 2; i++)
-		x->plant[i] = x->plant[i] + h * ((2.0 / 9.0) * k1.plant[i]
-		    + (1.0 / 3.0) * k2.plant[i] + (4.0 / 9.0) * k3.plant[i]);
+	x->plant[0] = x->plant[0] + h * ((2.0 / 9.0) * k1.plant[0]
+	    + (1.0 / 3.0) * k2.plant[0] + (4.0 / 9.0) * k3.plant[0]);
+	x->plant[1] = x->plant[1] + h * ((2.0 / 9.0) * k1.plant[1]
+	    + (1.0 / 3.0) * k2.plant[1] + (4.0 / 9.0) * k3.plant[1]);
 }
 
 static BLOCKC_HOSTDEV void
@@ -242,29 +239,28 @@ pid_loop_step_rk4(double t, double h, pid_loop_States *x,
     const pid_loop_Params *p)
 {
 	pid_loop_States k1, k2, k3, k4, xs;
-	int i;
 
 	pid_loop_derivs(t, x, u, p, &k1);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.5 * k1.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.5 * k1.controller_derivative;
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * 0.5 * k1.plant[i];
+	xs.plant[0] = x->plant[0] + h * 0.5 * k1.plant[0];
+	xs.plant[1] = x->plant[1] + h * 0.5 * k1.plant[1];
 	pid_loop_derivs(t + 0.5 * h, &xs, u, p, &k2);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.5 * k2.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.5 * k2.controller_derivative;
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * 0.5 * k2.plant[i];
+	xs.plant[0] = x->plant[0] + h * 0.5 * k2.plant[0];
+	xs.plant[1] = x->plant[1] + h * 0.5 * k2.plant[1];
 	pid_loop_derivs(t + 0.5 * h, &xs, u, p, &k3);
 	xs.controller_integral = x->controller_integral
 	    + h * k3.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * k3.controller_derivative;
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * k3.plant[i];
+	xs.plant[0] = x->plant[0] + h * k3.plant[0];
+	xs.plant[1] = x->plant[1] + h * k3.plant[1];
 	pid_loop_derivs(t + h, &xs, u, p, &k4);
 	x->controller_integral = x->controller_integral
 	    + h * ((1.0 / 6.0) * k1.controller_integral
@@ -276,10 +272,12 @@ pid_loop_step_rk4(double t, double h, pid_loop_States *x,
 	    + (1.0 / 3.0) * k2.controller_derivative
 	    + (1.0 / 3.0) * k3.controller_derivative
 	    + (1.0 / 6.0) * k4.controller_derivative);
-	for (i = 0; i < 2; i++)
-		x->plant[i] = x->plant[i] + h * ((1.0 / 6.0) * k1.plant[i]
-		    + (1.0 / 3.0) * k2.plant[i] + (1.0 / 3.0) * k3.plant[i]
-		    + (1.0 / 6.0) * k4.plant[i]);
+	x->plant[0] = x->plant[0] + h * ((1.0 / 6.0) * k1.plant[0]
+	    + (1.0 / 3.0) * k2.plant[0] + (1.0 / 3.0) * k3.plant[0]
+	    + (1.0 / 6.0) * k4.plant[0]);
+	x->plant[1] = x->plant[1] + h * ((1.0 / 6.0) * k1.plant[1]
+	    + (1.0 / 3.0) * k2.plant[1] + (1.0 / 3.0) * k3.plant[1]
+	    + (1.0 / 6.0) * k4.plant[1]);
 }
 
 static BLOCKC_HOSTDEV void
@@ -288,15 +286,14 @@ pid_loop_step_dp5(double t, double h, pid_loop_States *x,
     const pid_loop_Params *p)
 {
 	pid_loop_States k1, k2, k3, k4, k5, k6, xs;
-	int i;
 
 	pid_loop_derivs(t, x, u, p, &k1);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.2 * k1.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.2 * k1.controller_derivative;
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * 0.2 * k1.plant[i];
+	xs.plant[0] = x->plant[0] + h * 0.2 * k1.plant[0];
+	xs.plant[1] = x->plant[1] + h * 0.2 * k1.plant[1];
 	pid_loop_derivs(t + 0.2 * h, &xs, u, p, &k2);
 	xs.controller_integral = x->controller_integral
 	    + h * (0.075 * k1.controller_integral
@@ -304,9 +301,10 @@ pid_loop_step_dp5(double t, double h, pid_loop_States *x,
 	xs.controller_derivative = x->controller_derivative
 	    + h * (0.075 * k1.controller_derivative
 	    + 0.225 * k2.controller_derivative);
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * (0.075 * k1.plant[i]
-		    + 0.225 * k2.plant[i]);
+	xs.plant[0] = x->plant[0] + h * (0.075 * k1.plant[0]
+	    + 0.225 * k2.plant[0]);
+	xs.plant[1] = x->plant[1] + h * (0.075 * k1.plant[1]
+	    + 0.225 * k2.plant[1]);
 	pid_loop_derivs(t + 0.3 * h, &xs, u, p, &k3);
 	xs.controller_integral = x->controller_integral
 	    + h * ((44.0 / 45.0) * k1.controller_integral
@@ -316,10 +314,10 @@ pid_loop_step_dp5(double t, double h, pid_loop_States *x,
 	    + h * ((44.0 / 45.0) * k1.controller_derivative
 	    - (56.0 / 15.0) * k2.controller_derivative
 	    + (32.0 / 9.0) * k3.controller_derivative);
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i] + h * ((44.0 / 45.0) * k1.plant[i]
-		    - (56.0 / 15.0) * k2.plant[i]
-		    + (32.0 / 9.0) * k3.plant[i]);
+	xs.plant[0] = x->plant[0] + h * ((44.0 / 45.0) * k1.plant[0]
+	    - (56.0 / 15.0) * k2.plant[0] + (32.0 / 9.0) * k3.plant[0]);
+	xs.plant[1] = x->plant[1] + h * ((44.0 / 45.0) * k1.plant[1]
+	    - (56.0 / 15.0) * k2.plant[1] + (32.0 / 9.0) * k3.plant[1]);
 	pid_loop_derivs(t + 0.8 * h, &xs, u, p, &k4);
 	xs.controller_integral = x->controller_integral
 	    + h * ((19372.0 / 6561.0) * k1.controller_integral
@@ -331,12 +329,14 @@ pid_loop_step_dp5(double t, double h, pid_loop_States *x,
 	    - (25360.0 / 2187.0) * k2.controller_derivative
 	    + (64448.0 / 6561.0) * k3.controller_derivative
 	    - (212.0 / 729.0) * k4.controller_derivative);
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i]
-		    + h * ((19372.0 / 6561.0) * k1.plant[i]
-		    - (25360.0 / 2187.0) * k2.plant[i]
-		    + (64448.0 / 6561.0) * k3.plant[i]
-		    - (212.0 / 729.0) * k4.plant[i]);
+	xs.plant[0] = x->plant[0] + h * ((19372.0 / 6561.0) * k1.plant[0]
+	    - (25360.0 / 2187.0) * k2.plant[0]
+	    + (64448.0 / 6561.0) * k3.plant[0]
+	    - (212.0 / 729.0) * k4.plant[0]);
+	xs.plant[1] = x->plant[1] + h * ((19372.0 / 6561.0) * k1.plant[1]
+	    - (25360.0 / 2187.0) * k2.plant[1]
+	    + (64448.0 / 6561.0) * k3.plant[1]
+	    - (212.0 / 729.0) * k4.plant[1]);
 	pid_loop_derivs(t + (8.0 / 9.0) * h, &xs, u, p, &k5);
 	xs.controller_integral = x->controller_integral
 	    + h * ((9017.0 / 3168.0) * k1.controller_integral
@@ -350,13 +350,12 @@ pid_loop_step_dp5(double t, double h, pid_loop_States *x,
 	    + (46732.0 / 5247.0) * k3.controller_derivative
 	    + (49.0 / 176.0) * k4.controller_derivative
 	    - (5103.0 / 18656.0) * k5.controller_derivative);
-	for (i = 0; i < 2; i++)
-		xs.plant[i] = x->plant[i]
-		    + h * ((9017.0 / 3168.0) * k1.plant[i]
-		    - (355.0 / 33.0) * k2.plant[i]
-		    + (46732.0 / 5247.0) * k3.plant[i]
-		    + (49.0 / 176.0) * k4.plant[i]
-		    - (5103.0 / 18656.0) * k5.plant[i]);
+	xs.plant[0] = x->plant[0] + h * ((9017.0 / 3168.0) * k1.plant[0]
+	    - (355.0 / 33.0) * k2.plant[0] + (46732.0 / 5247.0) * k3.plant[0]
+	    + (49.0 / 176.0) * k4.plant[0] - (5103.0 / 18656.0) * k5.plant[0]);
+	xs.plant[1] = x->plant[1] + h * ((9017.0 / 3168.0) * k1.plant[1]
+	    - (355.0 / 33.0) * k2.plant[1] + (46732.0 / 5247.0) * k3.plant[1]
+	    + (49.0 / 176.0) * k4.plant[1] - (5103.0 / 18656.0) * k5.plant[1]);
 	pid_loop_derivs(t + h, &xs, u, p, &k6);
 	x->controller_integral = x->controller_integral
 	    + h * ((35.0 / 384.0) * k1.controller_integral
@@ -370,12 +369,12 @@ pid_loop_step_dp5(double t, double h, pid_loop_States *x,
 	    + (125.0 / 192.0) * k4.controller_derivative
 	    - (2187.0 / 6784.0) * k5.controller_derivative
 	    + (11.0 / 84.0) * k6.controller_derivative);
-	for (i = 0; i < 2; i++)
-		x->plant[i] = x->plant[i] + h * ((35.0 / 384.0) * k1.plant[i]
-		    + (500.0 / 1113.0) * k3.plant[i]
-		    + (125.0 / 192.0) * k4.plant[i]
-		    - (2187.0 / 6784.0) * k5.plant[i]
-		    + (11.0 / 84.0) * k6.plant[i]);
+	x->plant[0] = x->plant[0] + h * ((35.0 / 384.0) * k1.plant[0]
+	    + (500.0 / 1113.0) * k3.plant[0] + (125.0 / 192.0) * k4.plant[0]
+	    - (2187.0 / 6784.0) * k5.plant[0] + (11.0 / 84.0) * k6.plant[0]);
+	x->plant[1] = x->plant[1] + h * ((35.0 / 384.0) * k1.plant[1]
+	    + (500.0 / 1113.0) * k3.plant[1] + (125.0 / 192.0) * k4.plant[1]
+	    - (2187.0 / 6784.0) * k5.plant[1] + (11.0 / 84.0) * k6.plant[1]);
 }
 
 BLOCKC_HOSTDEV void
