@@ -162,6 +162,10 @@ check_diagram(const Diagram *d)
 	int nerr = diag_nerr, i, j;
 
 	checkname("diagram", d->name, d->loc);
+	if (d->name && (strcmp(d->name, "brt") == 0 ||
+	                strncmp(d->name, "brt_", 4) == 0))
+		diag_error(d->loc, "diagram name '%s' would clash with the "
+		           "runtime's symbols (prefix brt_)", d->name);
 	for (i = 0; i < d->nparams; i++) {
 		const RawParam *p = &d->params[i];
 		checkname("parameter", p->name, p->loc);

@@ -184,8 +184,8 @@ static void
 comment(Buf *b, const Block *k)
 {
 	const char *f = block_formula(k->kind);
-	const char *paren = strstr(f, " (");
-	int len = paren ? (int)(paren - f) : (int)strlen(f);
+	const char *note = strstr(f, "; ");
+	int len = note ? (int)(note - f) : (int)strlen(f);
 	buf_printf(b, "\t/* %s '%s': %.*s */\n", block_type(k->kind), k->path,
 	           len, f);
 }

@@ -123,22 +123,22 @@ kvasnica_longitudinal_outputs(double t, const kvasnica_longitudinal_States *x,
 	/* Sum 'sum_alpha': y = s1*u1 + s2*u2 + ... */
 	const double sum_alpha_y = alpha_throttle_y + alpha_elevator_y;
 
-	/* Outport 'V_from_throttle': model output */
+	/* Outport 'V_from_throttle': output = u */
 	y->V_from_throttle = V_throttle_y;
 
-	/* Outport 'V_from_elevator': model output */
+	/* Outport 'V_from_elevator': output = u */
 	y->V_from_elevator = V_elevator_y;
 
-	/* Outport 'alpha_from_throttle': model output */
+	/* Outport 'alpha_from_throttle': output = u */
 	y->alpha_from_throttle = alpha_throttle_y;
 
-	/* Outport 'alpha_from_elevator': model output */
+	/* Outport 'alpha_from_elevator': output = u */
 	y->alpha_from_elevator = alpha_elevator_y;
 
-	/* Outport 'dV': model output */
+	/* Outport 'dV': output = u */
 	y->dV = sum_V_y;
 
-	/* Outport 'dalpha': model output */
+	/* Outport 'dalpha': output = u */
 	y->dalpha = sum_alpha_y;
 }
 

@@ -52,10 +52,10 @@ mass_spring_damper_outputs(double t, const mass_spring_damper_States *x,
 	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
 	const double x_y = x->x;
 
-	/* Outport 'position': model output */
+	/* Outport 'position': output = u */
 	y->position = x_y;
 
-	/* Outport 'velocity': model output */
+	/* Outport 'velocity': output = u */
 	y->velocity = v_y;
 }
 

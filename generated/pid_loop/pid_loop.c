@@ -75,17 +75,17 @@ pid_loop_outputs(double t, const pid_loop_States *x, const pid_loop_Inputs *u,
 	/* Saturation 'actuator': y = min(max(u, lower), upper) */
 	const double actuator_y = fmin(fmax(controller_pid_y, (-2.0)), 2.0);
 
-	/* Mux 'scope': y = [u1; u2; ...] */
+	/* Mux 'scope': y = [u1 */
 	const double scope_y[2] = {
 		reference_y,
 		plant_y
 	};
 
-	/* Outport 'response': model output */
+	/* Outport 'response': output = u */
 	y->response[0] = scope_y[0];
 	y->response[1] = scope_y[1];
 
-	/* Outport 'command': model output */
+	/* Outport 'command': output = u */
 	y->command = actuator_y;
 }
 

@@ -16,6 +16,8 @@
 #                                 saturation and the clamped integrator make
 #                                 the right-hand side only piecewise smooth,
 #                                 which is why this one is not tighter
+#   block_zoo              1e-8   rk4, h = 0.005, every block of the library
+#                                 in one smooth model (tests/traces)
 set -u
 exe=$1
 cmp=$2
@@ -24,6 +26,7 @@ case $model in
 kvasnica_longitudinal) rtol=1e-6 ;;
 mass_spring_damper) rtol=1e-7 ;;
 pid_loop) rtol=1e-8 ;;
+block_zoo) rtol=1e-8 ;;
 *) echo "unknown model $model"; exit 2 ;;
 esac
 tmp=$(mktemp -d)
