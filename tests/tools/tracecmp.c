@@ -159,5 +159,11 @@ main(int argc, char **argv)
 			bad = 1;
 		}
 	}
+	free(a.v);
+	free(r.v);
+	free(a.names[0]);
+	free(r.names[0]);
+	free(a.names);
+	free(r.names);
 	return bad;
 }
