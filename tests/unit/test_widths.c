@@ -21,82 +21,9 @@
 #include <unistd.h>
 
 #include "blockc.h"
+#include "testutil.h"
 
 /* ---- helpers ------------------------------------------------------------ */
-
-static char tmppath[64];
-static FILE *capfile;
-static int savedfd = -1;
-
-static void
-setup(void)
-{
-	diag_nerr = 0;
-	tmppath[0] = 0;
-}
-
-static void
-teardown(void)
-{
-	if (tmppath[0])
-		unlink(tmppath);
-	xfree_all();
-}
-
-static const char *
-writetmp(const char *text)
-{
-	int fd;
-	FILE *f;
-
-	strcpy(tmppath, "/tmp/blockc_widths_XXXXXX");
-	fd = mkstemp(tmppath);
-	ck_assert_int_ge(fd, 0);
-	f = fdopen(fd, "w");
-	ck_assert_ptr_nonnull(f);
-	fputs(text, f);
-	fclose(f);
-	return tmppath;
-}
-
-/* Reads text as a diagram file, written to a temporary file that is
- * removed again at once: the Diagram keeps only the file's name. */
-static Diagram *
-readtmp(const char *text)
-{
-	Diagram *d = xml_read(writetmp(text));
-	unlink(tmppath);
-	return d;
-}
-
-static void
-capture(void)
-{
-	fflush(stderr);
-	capfile = tmpfile();
-	ck_assert_ptr_nonnull(capfile);
-	savedfd = dup(2);
-	dup2(fileno(capfile), 2);
-}
-
-static char *
-captured(void)
-{
-	long n;
-	char *s;
-
-	fflush(stderr);
-	dup2(savedfd, 2);
-	close(savedfd);
-	fseek(capfile, 0, SEEK_END);
-	n = ftell(capfile);
-	rewind(capfile);
-	s = xalloc((size_t)n + 1);
-	if (n > 0)
-		ck_assert_int_eq(fread(s, 1, (size_t)n, capfile), n);
-	fclose(capfile);
-	return s;
-}
 
 /* Reads, checks (both must pass) and elaborates text; the messages of
  * elaboration go to *err.  Returns elab_model's result. */
