@@ -353,36 +353,46 @@ init_c(Buf *o, const Model *m, Emit *e)
 	free(b.s);
 }
 
+/* Appends the code of the blocks in n, in execution order; a root
+ * Outport writes its field of the Outputs struct.  Returns how many. */
+static int
+needed(Emit *e, const Need *n)
+{
+	const Model *m = e->m;
+	int i, j, count = 0;
+
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if (!n->block[k->index])
+			continue;
+		if (count++)
+			buf_putc(e->b, '\n');
+		comment(e->b, k);
+		if (k->kind == BK_OUTPORT && k->root) {
+			int w = k->in[0].width;
+			for (j = 0; j < w; j++)
+				if (w == 1)
+					buf_printf(e->b, "\ty->%s = %s;\n", k->cname,
+					           emit_in(e, k, 0, 0));
+				else
+					buf_printf(e->b, "\ty->%s[%d] = %s;\n", k->cname, j,
+					           emit_in(e, k, 0, j));
+			continue;
+		}
+		outputs_of(e, k, n->port[k->index]);
+	}
+	return count;
+}
+
 static void
 outputs_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"t", "x", "u", "p", "y", NULL};
 	Need n = need(m, 0);
 	Buf b = {0};
-	int i, j, first = 1;
 
 	e->b = &b;
-	for (i = 0; i < m->norder; i++) {
-		const Block *k = &m->blocks[m->order[i]];
-		if (!n.block[k->index])
-			continue;
-		if (!first)
-			buf_putc(&b, '\n');
-		first = 0;
-		comment(&b, k);
-		if (k->kind == BK_OUTPORT && k->root) {
-			int w = k->in[0].width;
-			for (j = 0; j < w; j++)
-				if (w == 1)
-					buf_printf(&b, "\ty->%s = %s;\n", k->cname,
-					           emit_in(e, k, 0, 0));
-				else
-					buf_printf(&b, "\ty->%s[%d] = %s;\n", k->cname, j,
-					           emit_in(e, k, 0, j));
-			continue;
-		}
-		outputs_of(e, k, n.port[k->index]);
-	}
+	needed(e, &n);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
 	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
 	           "*y)\n{\n", m->name, m->name, m->name, m->name, m->name);
@@ -397,19 +407,10 @@ derivs_c(Buf *o, const Model *m, Emit *e)
 	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
 	Need n = need(m, 1);
 	Buf b = {0};
-	int i, j, first = 1;
+	int i, j, first;
 
 	e->b = &b;
-	for (i = 0; i < m->norder; i++) {
-		const Block *k = &m->blocks[m->order[i]];
-		if (!n.block[k->index])
-			continue;
-		if (!first)
-			buf_putc(&b, '\n');
-		first = 0;
-		comment(&b, k);
-		outputs_of(e, k, n.port[k->index]);
-	}
+	first = !needed(e, &n);
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
 		if (!k->nx)

@@ -7,8 +7,7 @@
  *   expr    = term { ("+" | "-") term }
  *   term    = unary { ("*" | "/" | ".*" | "./") unary }
  *   unary   = ("-" | "+") unary | power
- *   power   = postfix [ ("^" | ".^") powarg ]        right-associative
- *   powarg  = ("-" | "+") powarg | power
+ *   power   = postfix [ ("^" | ".^") unary ]         right-associative
  *   postfix = primary { "'" | ".'" }
  *   primary = number | name | name "(" [ expr { "," expr } ] ")"
  *           | "(" expr ")" | "[" rows "]"
@@ -808,7 +807,7 @@ postfix(Parser *ps)
 	return v;
 }
 
-static Value powarg(Parser *ps);
+static Value unary(Parser *ps);
 
 static Value
 power(Parser *ps)
@@ -819,27 +818,8 @@ power(Parser *ps)
 
 	if (op == '^' || op == TK_DOTPOW) {
 		next(ps);
-		v = binary(ps, op, at, v, powarg(ps));
+		v = binary(ps, op, at, v, unary(ps));
 	}
-	return v;
-}
-
-static Value
-powarg(Parser *ps)
-{
-	Value v;
-	int op = ps->tk;
-
-	deeper(ps);
-	if (op == '-' || op == '+') {
-		next(ps);
-		v = powarg(ps);
-		if (op == '-')
-			v = map(v, NULL);
-	} else {
-		v = power(ps);
-	}
-	ps->depth--;
 	return v;
 }
 

@@ -63,11 +63,9 @@ static const struct {
 	const char *name;
 	int method;
 } solvers[] = {
-	{ "euler", BRT_EULER }, { "ode1", BRT_EULER },
-	{ "heun", BRT_HEUN }, { "ode2", BRT_HEUN },
-	{ "bs3", BRT_BS3 }, { "ode3", BRT_BS3 }, { "bogacki-shampine", BRT_BS3 },
-	{ "rk4", BRT_RK4 }, { "ode4", BRT_RK4 },
-	{ "dp5", BRT_DP5 }, { "ode5", BRT_DP5 }, { "dormand-prince", BRT_DP5 },
+#define METHOD(name, method) { name, method },
+	BRT_METHOD_NAMES(METHOD)
+#undef METHOD
 	{ "cvode", BRT_CVODE },
 };
 

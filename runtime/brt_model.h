@@ -43,6 +43,15 @@ typedef enum {
 	BRT_NMETHODS
 } brt_Method;
 
+/* Every spelling of each method, for the diagram's <solver method=...>
+ * and the runtime's --solver: X(name, method). */
+#define BRT_METHOD_NAMES(X) \
+	X("euler", BRT_EULER) X("ode1", BRT_EULER) \
+	X("heun", BRT_HEUN) X("ode2", BRT_HEUN) \
+	X("bs3", BRT_BS3) X("bogacki-shampine", BRT_BS3) X("ode3", BRT_BS3) \
+	X("rk4", BRT_RK4) X("ode4", BRT_RK4) \
+	X("dp5", BRT_DP5) X("dormand-prince", BRT_DP5) X("ode5", BRT_DP5)
+
 /* One named field of a model struct: `width` doubles at byte `offset`.
  * For inputs, `rate_offset` locates the matching rate-of-change field;
  * it is 0 for every other kind of field. */
