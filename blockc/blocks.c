@@ -954,8 +954,6 @@ inport_widths(Block *b, int force)
 	return 1;
 }
 
-static int clock_ports(Block *b) { return ports_src(b); }
-
 static void
 inport_output(Emit *e, const Block *b, int port, int i)
 {
@@ -1123,7 +1121,7 @@ const BlockOps block_ops[BK_NKINDS] = {
 	             ramp_output, NULL, NULL, NULL},
 	[BK_SINE] = {ports_src, width_one, sine_realize,
 	             sine_output, NULL, NULL, NULL},
-	[BK_CLOCK] = {clock_ports, width_one,
+	[BK_CLOCK] = {ports_src, width_one,
 	              clock_realize, clock_output, NULL, NULL, NULL},
 	[BK_GAIN] = {ports_siso, gain_widths, gain_realize,
 	             gain_output, NULL, NULL, NULL},

@@ -128,7 +128,7 @@ typedef struct {
 } Need;
 
 static void
-needport(const Model *m, Need *n, int *work, int *nw, int block, int port)
+needport(Need *n, int *work, int *nw, int block, int port)
 {
 	if (n->port[block][port])
 		return;
@@ -137,17 +137,15 @@ needport(const Model *m, Need *n, int *work, int *nw, int block, int port)
 		n->block[block] = 1;
 		work[(*nw)++] = block;
 	}
-	(void)m;
 }
 
 static void
-needinputs(const Model *m, Need *n, int *work, int *nw, const Block *b,
-           int all)
+needinputs(Need *n, int *work, int *nw, const Block *b, int all)
 {
 	int j;
 	for (j = 0; j < b->nin; j++)
 		if (all || b->ft[j])
-			needport(m, n, work, nw, b->in[j].block, b->in[j].port);
+			needport(n, work, nw, b->in[j].block, b->in[j].port);
 }
 
 /* forderivs: the derivatives function; else the outputs function. */
@@ -167,14 +165,14 @@ need(const Model *m, int forderivs)
 		if (b->virt || b->kind == BK_NKINDS)
 			continue;
 		if (forderivs && b->nx > 0)
-			needinputs(m, &n, work, &nw, b, 1);
+			needinputs(&n, work, &nw, b, 1);
 		if (!forderivs && b->kind == BK_OUTPORT && b->root) {
 			n.block[i] = 1;
-			needinputs(m, &n, work, &nw, b, 1);
+			needinputs(&n, work, &nw, b, 1);
 		}
 	}
 	while (nw > 0)
-		needinputs(m, &n, work, &nw, &m->blocks[work[--nw]], 0);
+		needinputs(&n, work, &nw, &m->blocks[work[--nw]], 0);
 	return n;
 }
 

@@ -37,7 +37,7 @@ static Graph
 graph(const Model *m)
 {
 	Graph g;
-	int i, j, e = 0;
+	int i, j;
 	int *fill;
 
 	g.n = m->nblocks;
@@ -62,10 +62,8 @@ graph(const Model *m)
 			if (b->ft[j]) {
 				int s = b->in[j].block;
 				g.succ[g.start[s] + fill[s]++] = i;
-				e++;
 			}
 	}
-	(void)e;
 	return g;
 }
 
