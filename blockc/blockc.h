@@ -77,7 +77,13 @@ void diag_note(Loc loc, const char *fmt, ...);
 void diag_warning(Loc loc, const char *fmt, ...);
 /* Internal compiler error: prints "blockc: internal error: ..." with the
  * source position of the caller and exits with status 3. */
-void diag_internal(const char *srcfile, int srcline, const char *fmt, ...);
+#if defined(__GNUC__)
+#define BLOCKC_NORETURN __attribute__((noreturn))
+#else
+#define BLOCKC_NORETURN
+#endif
+void diag_internal(const char *srcfile, int srcline, const char *fmt, ...)
+	BLOCKC_NORETURN;
 #define ICE(...) diag_internal(__FILE__, __LINE__, __VA_ARGS__)
 
 enum { EXIT_USER = 1, EXIT_USAGE = 2, EXIT_INTERNAL = 3 };

@@ -15,6 +15,7 @@
  * Systems, 1980, sec. 2.1), the realization Simulink documents too.
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -51,8 +52,10 @@ static char *
 dupn(const char *s, size_t n)
 {
 	char *p = malloc(n + 1);
-	if (!p)
-		ICE("out of memory");
+	if (!p) {
+		fputs("blockc: out of memory\n", stderr);
+		exit(EXIT_INTERNAL);
+	}
 	memcpy(p, s, n);
 	p[n] = 0;
 	return p;
@@ -66,8 +69,10 @@ parsespecs(int kind)
 
 	/* malloc, not the arena: the table outlives xfree_all() */
 	specs[kind] = calloc(16, sizeof(ParamSpec));
-	if (!specs[kind])
-		ICE("out of memory");
+	if (!specs[kind]) {
+		fputs("blockc: out of memory\n", stderr);
+		exit(EXIT_INTERNAL);
+	}
 	while (*s) {
 		const char *w, *eq;
 		size_t len;

@@ -330,8 +330,11 @@ init_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"x", "p", NULL};
 	Buf b = {0};
+	Emit local;
 	int i, j;
 
+	local = *e;
+	e = &local;
 	e->b = &b;
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
@@ -388,7 +391,10 @@ outputs_c(Buf *o, const Model *m, Emit *e)
 	const char *const args[] = {"t", "x", "u", "p", "y", NULL};
 	Need n = need(m, 0);
 	Buf b = {0};
+	Emit local;
 
+	local = *e;
+	e = &local;
 	e->b = &b;
 	needed(e, &n);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
@@ -405,8 +411,11 @@ derivs_c(Buf *o, const Model *m, Emit *e)
 	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
 	Need n = need(m, 1);
 	Buf b = {0};
+	Emit local;
 	int i, j, first;
 
+	local = *e;
+	e = &local;
 	e->b = &b;
 	first = !needed(e, &n);
 	for (i = 0; i < m->norder; i++) {
@@ -445,8 +454,11 @@ project_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"x", "p", NULL};
 	Buf b = {0};
+	Emit local;
 	int i;
 
+	local = *e;
+	e = &local;
 	e->b = &b;
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
@@ -676,8 +688,11 @@ events_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"p", "times", "cap", NULL};
 	Buf b = {0};
+	Emit local;
 	int i, n = 0;
 
+	local = *e;
+	e = &local;
 	e->b = &b;
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
