@@ -10,10 +10,7 @@
 # files get -O2 too, so that every variant is compiled alike; for other
 # flags, or for the -O3 -march=native comparison, use bench/run.sh.
 
-add_executable(rk4_kvasnica
-  rk4_kvasnica.c hand_fused.c simulink_style.c
-  edited/rk4_unrolled.c edited/rk4_batched.c)
-target_compile_definitions(rk4_kvasnica PRIVATE BENCH_EDITED)
+add_executable(rk4_kvasnica rk4_kvasnica.c hand_fused.c simulink_style.c)
 target_include_directories(rk4_kvasnica PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rk4_kvasnica PRIVATE -O2)
 target_link_libraries(rk4_kvasnica PRIVATE kvasnica_longitudinal_model brt m)

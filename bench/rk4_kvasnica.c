@@ -21,8 +21,6 @@
  * run_v, so `valgrind --tool=callgrind --toggle-collect=run_v` counts
  * exactly the steps (bench/run.sh does this when valgrind is installed).
  *
- * With BENCH_EDITED defined, the hand-edited copies of the generated
- * step in edited/ are timed too.
  */
 #define _POSIX_C_SOURCE 199309L
 
@@ -34,9 +32,6 @@
 
 #include "kvasnica_longitudinal.h"
 #include "bench_variants.h"
-#ifdef BENCH_EDITED
-#include "edited/edited.h"
-#endif
 
 #define H 0.01
 
@@ -51,13 +46,10 @@ static double aos_x[KV_NTF][KV_ORD];
 static double
 gen_state_of(const kvasnica_longitudinal_States *x, int tf, int j)
 {
-	const double *v[KV_NTF];
-
-	v[0] = x->V_throttle;
-	v[1] = x->V_elevator;
-	v[2] = x->alpha_throttle;
-	v[3] = x->alpha_elevator;
-	return v[tf][j];
+	/* blockc puts the four TFs in one lane group, x->lanes_V_throttle[state][lane],
+	 * lanes in document order: V_throttle, V_elevator, alpha_throttle,
+	 * alpha_elevator (the order of this benchmark's TFs) */
+	return x->lanes_V_throttle[j][tf];
 }
 
 static void
@@ -147,42 +139,6 @@ state_simulink(int tf, int j)
 	return sl_state(tf, j);
 }
 
-#ifdef BENCH_EDITED
-/* The hand-edited copies of the generated step (bench/edited/), on the
- * generated structs. */
-static kvasnica_longitudinal_States ed_x;
-
-static void
-reset_edited(void)
-{
-	reset_generated();
-	kvasnica_longitudinal_init(&ed_x, &gen_p);
-}
-
-static void
-run_unrolled(long n)
-{
-	long k;
-
-	for (k = 0; k < n; k++)
-		unrolled_step(BRT_RK4, (double)k * H, H, &ed_x, &gen_u, &gen_p);
-}
-
-static void
-run_batched(long n)
-{
-	long k;
-
-	for (k = 0; k < n; k++)
-		batched_step(BRT_RK4, (double)k * H, H, &ed_x, &gen_u, &gen_p);
-}
-
-static double
-state_edited(int tf, int j)
-{
-	return gen_state_of(&ed_x, tf, j);
-}
-#endif
 
 typedef struct {
 	const char *name;
@@ -203,12 +159,6 @@ static const Variant variants[] = {
 	    reset_hand_aos, run_hand_aos, state_hand_aos},
 	{"simulink", "(b) Simulink-Coder style, outputs+derivs per stage",
 	    reset_simulink, run_simulink, state_simulink},
-#ifdef BENCH_EDITED
-	{"unrolled", "generated step, stage loops written out (edited/)",
-	    reset_edited, run_unrolled, state_edited},
-	{"batched", "generated step, per component, batched (edited/)",
-	    reset_edited, run_batched, state_edited},
-#endif
 };
 #define NVAR ((int)(sizeof variants / sizeof variants[0]))
 #define MAXREPS 1000

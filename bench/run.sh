@@ -39,20 +39,11 @@ rk4() {
 	base="-std=c99 -Wall -Wextra -pedantic -g"
 	inc="-I$tmp/gen -I$root/runtime -I$here"
 	srcs="$here/rk4_kvasnica.c $here/hand_fused.c $here/simulink_style.c $tmp/gen/kvasnica_longitudinal.c"
-	# The hand-edited copies of the generated step use the generated
-	# header's fields; if blockc has changed them, leave them out.
-	edited="-DBENCH_EDITED $here/edited/rk4_unrolled.c $here/edited/rk4_batched.c"
-	# shellcheck disable=SC2086
-	if ! $cc $base $inc -c -o "$tmp/probe1.o" "$here/edited/rk4_unrolled.c" 2>"$tmp/probe.log" ||
-	   ! $cc $base $inc -c -o "$tmp/probe2.o" "$here/edited/rk4_batched.c" 2>>"$tmp/probe.log"; then
-		echo "run.sh: bench/edited/ no longer fits the generated header; timing without it" >&2
-		edited=
-	fi
 	for opt in "-O2" "-O3 -march=native" "-O2 -fno-tree-vectorize"; do
 		name=$(echo "$opt" | tr -d ' =-')
 		echo "== rk4_kvasnica, $cc $opt $base ($($cc -dumpfullversion 2>/dev/null || $cc -dumpversion))"
 		# shellcheck disable=SC2086
-		$cc $opt $base $inc -o "$tmp/rk4_$name" $srcs $edited -lm
+		$cc $opt $base $inc -o "$tmp/rk4_$name" $srcs -lm
 		# shellcheck disable=SC2086
 		"$tmp/rk4_$name" $rk4_args
 		echo

@@ -288,6 +288,11 @@ typedef struct {
 	/* Appends statements that keep the states within limits; NULL or
 	 * writing nothing when the block has none. */
 	void (*emit_project)(Emit *e, const Block *b);
+	/* The coefficients (bit c for Block.coef[c]) that emit_deriv reads.
+	 * Nonzero marks a kind whose derivative reads nothing but these, its
+	 * own states and its inputs, so that alike blocks can share a lane
+	 * loop (emit_c.c). */
+	unsigned dcoefs;
 } BlockOps;
 
 typedef struct {

@@ -836,7 +836,7 @@ tf_deriv(Emit *e, const Block *b, int i)
 		const Term *t = b->coef[TF_A].t[n - j - 1];
 		if (term_is_const(t) && t->val == 0)
 			continue;
-		if (term_is_const(t) && t->val < 0) {
+		if (term_is_const(t) && t->val < 0 && !e->lane) {
 			Buf s = {0};
 			buf_double(&s, -t->val);
 			buf_printf(e->b, " + %s * %s", s.s, emit_x(e, b, j));
@@ -1138,9 +1138,10 @@ const BlockOps block_ops[BK_NKINDS] = {
 	[BK_INTEGRATOR] = {ports_siso,
 	                   integrator_widths, integrator_realize,
 	                   integrator_output, integrator_deriv, integrator_init,
-	                   integrator_project},
+	                   integrator_project, 1u << INT_UPPER | 1u << INT_LOWER},
 	[BK_TRANSFERFCN] = {ports_siso, width_one,
-	                    tf_realize, tf_output, tf_deriv, zero_init, NULL},
+	                    tf_realize, tf_output, tf_deriv, zero_init, NULL,
+	                    1u << TF_A},
 	[BK_STATESPACE] = {ports_siso, ss_widths,
 	                   ss_realize, ss_output, ss_deriv, ss_init, NULL},
 	[BK_SATURATION] = {ports_siso,

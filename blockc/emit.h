@@ -19,6 +19,12 @@ struct Emit {
 	const char *x;    /* state access prefix, e.g. "x->" */
 	const char *u;    /* input access prefix, e.g. "u->" */
 	const char *p;    /* parameter access prefix, e.g. "p->" */
+	const char *sfx;  /* appended to signal names (stage copies), or "" */
+	/* Inside a lane loop (see emit_c.c): the lane variable, and the
+	 * prefix of the scalar locals that hold the current stage's states;
+	 * NULL elsewhere. */
+	const char *lane;
+	const char *xloc;
 };
 
 /* Text of element i of input `port` of b (the only element if the input

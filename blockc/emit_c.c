@@ -11,11 +11,15 @@
  * feed a state, both following direct feedthrough backwards from there.
  * The stages call one static inline derivatives function, so the C
  * compiler fuses them; what a stage does not need is never computed.
+ * Blocks whose states depend on no other state within a step are stepped
+ * apart, in lane groups (below), one loop over alike blocks with every
+ * stage value in a register.
  *
  * Output is a pure function of the Model: blocks in execution order,
  * struct fields in document order, numbers through buf_double, no dates,
  * paths or versions.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,36 +28,203 @@
 #include "emit.h"
 #include "../runtime/brt_model.h"
 
+/* Appends tmpl with every '$' replaced by name. */
+static void
+subst(Buf *o, const char *tmpl, const char *name)
+{
+	for (; *tmpl; tmpl++)
+		if (*tmpl == '$')
+			buf_puts(o, name);
+		else
+			buf_putc(o, *tmpl);
+}
+
+/* ---- lane groups -------------------------------------------------------------- */
+
+/* A lane group: state blocks of one kind and shape, each driven by
+ * state-independent signals alone (sources and what they feed) and read
+ * by no derivative.  Within a step no such block depends on another
+ * state, so each takes its whole step alone, all its stage values in
+ * registers; a group of them shares one loop over lanes, with their
+ * states side by side in one field, x->G[state][lane], so the C compiler
+ * can vectorise across the blocks.  This is where the data lives, the
+ * backend's decision: the blocks' own code is unchanged. */
+typedef struct {
+	const char *name;     /* the States field, "lanes_<first block>" */
+	int *member;          /* block indices, document order */
+	int n;
+	int nx;
+} Lane;
+
+static struct {
+	Lane *g;
+	int ng;
+	int *of;              /* per block: its group, or -1 */
+	int *k;               /* per block: its lane */
+} lanes;
+
+static int need_has_port(const Model *m, int forderivs, int block);
+
+/* The class of a coefficient element, as far as block code looks at it:
+ * 0, 1, -1, +inf and -inf are written specially, anything else is read. */
+static char
+termclass(const Coef *c, int i)
+{
+	const Term *t = c->t[i];
+	if (c->derived || !term_is_const(t))
+		return 'o';
+	if (t->val == 0)
+		return '0';
+	if (t->val == 1)
+		return '1';
+	if (t->val == -1)
+		return 'm';
+	if (isinf(t->val))
+		return t->val > 0 ? 'I' : 'J';
+	return 'o';
+}
+
+/* "kind nx coefficient shapes", or NULL if b cannot be in a lane. */
+static const char *
+lanekey(const Model *m, const Block *b, const unsigned char *stdep)
+{
+	Buf k = {0};
+	const char *r;
+	unsigned dc = block_ops[b->kind].dcoefs;
+	int c, i;
+
+	if (!dc || !b->nx || b->virt)
+		return NULL;
+	for (i = 0; i < b->nin; i++)
+		if (b->in[i].width != 1 || stdep[b->in[i].block])
+			return NULL;
+	if (need_has_port(m, 1, b->index))
+		return NULL;
+	buf_printf(&k, "%d %d %d", b->kind, b->nx, b->nin);
+	for (c = 0; c < b->ncoef; c++) {
+		if (!(dc & 1u << c))
+			continue;
+		buf_printf(&k, " %d:", b->coef[c].n);
+		for (i = 0; i < b->coef[c].n; i++)
+			buf_putc(&k, termclass(&b->coef[c], i));
+	}
+	r = xstrdup(k.s);
+	free(k.s);
+	return r;
+}
+
+static void
+findlanes(const Model *m)
+{
+	unsigned char *stdep = xalloc((size_t)m->nblocks + 1);
+	const char **key = xalloc((size_t)m->nblocks * sizeof *key + 1);
+	Map groups = {0}, names = {0};
+	int i, j;
+
+	lanes.g = xalloc((size_t)m->nblocks * sizeof *lanes.g + 1);
+	lanes.ng = 0;
+	lanes.of = xalloc((size_t)m->nblocks * sizeof *lanes.of + 1);
+	lanes.k = xalloc((size_t)m->nblocks * sizeof *lanes.k + 1);
+	for (i = 0; i < m->nblocks; i++)
+		lanes.of[i] = -1;
+	/* state dependence, in execution order */
+	for (i = 0; i < m->norder; i++) {
+		const Block *b = &m->blocks[m->order[i]];
+		int d = b->nx > 0;
+		for (j = 0; j < b->nin; j++)
+			d |= b->ft[j] && stdep[b->in[j].block];
+		stdep[b->index] = (unsigned char)d;
+	}
+	for (i = 0; i < m->nblocks; i++)
+		map_put(&names, m->blocks[i].cname, i);
+	/* two passes: count each key's blocks, then place them */
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		int g;
+		if (b->kind == BK_NKINDS || !(key[i] = lanekey(m, b, stdep)))
+			continue;
+		g = map_get(&groups, key[i], strlen(key[i]));
+		if (g < 0) {
+			g = lanes.ng++;
+			map_put(&groups, key[i], g);
+			lanes.g[g].nx = b->nx;
+		}
+		lanes.g[g].n++;
+	}
+	for (i = 0; i < lanes.ng; i++) {
+		lanes.g[i].member = xalloc((size_t)lanes.g[i].n * sizeof(int));
+		lanes.g[i].n = 0;
+	}
+	for (i = 0; i < m->nblocks; i++) {
+		Lane *g;
+		if (!key[i])
+			continue;
+		g = &lanes.g[map_get(&groups, key[i], strlen(key[i]))];
+		g->member[g->n++] = i;
+	}
+	/* a group of one is just a block */
+	for (i = j = 0; i < lanes.ng; i++) {
+		Lane *g = &lanes.g[i];
+		int k;
+		if (g->n < 2)
+			continue;
+		g->name = xprintf("lanes_%s", m->blocks[g->member[0]].cname);
+		while (map_get(&names, g->name, strlen(g->name)) >= 0)
+			g->name = xprintf("%s_", g->name);
+		for (k = 0; k < g->n; k++) {
+			lanes.of[g->member[k]] = j;
+			lanes.k[g->member[k]] = k;
+		}
+		lanes.g[j++] = *g;
+	}
+	lanes.ng = j;
+}
+
+static int
+inlane(const Block *b)
+{
+	return lanes.of && lanes.of[b->index] >= 0;
+}
+
 /* ---- names and operands ---------------------------------------------------- */
 
 static const char *
-signame(const Model *m, int block, int port)
+signame(const Emit *e, int block, int port)
 {
-	const Block *b = &m->blocks[block];
+	const Block *b = &e->m->blocks[block];
+	const char *sfx = e->sfx ? e->sfx : "";
 	if (b->nout == 1)
-		return xprintf("%s_y", b->cname);
-	return xprintf("%s_y%d", b->cname, port + 1);
+		return xprintf("%s_y%s", b->cname, sfx);
+	return xprintf("%s_y%d%s", b->cname, port + 1, sfx);
 }
 
 static const char *
-sigel(const Model *m, int block, int port, int i)
+sigel(const Emit *e, int block, int port, int i)
 {
-	const Block *b = &m->blocks[block];
+	const Block *b = &e->m->blocks[block];
 	if (b->out_width[port] == 1)
-		return signame(m, block, port);
-	return xprintf("%s[%d]", signame(m, block, port), i);
+		return signame(e, block, port);
+	return xprintf("%s[%d]", signame(e, block, port), i);
 }
 
 const char *
 emit_in(Emit *e, const Block *b, int port, int i)
 {
 	const Input *in = &b->in[port];
-	return sigel(e->m, in->block, in->port, in->width == 1 ? 0 : i);
+	if (e->lane && lanes.of[b->index] >= 0)
+		return xprintf("%s_in%d%s[%s]", lanes.g[lanes.of[b->index]].name,
+		               port, e->sfx, e->lane);
+	return sigel(e, in->block, in->port, in->width == 1 ? 0 : i);
 }
 
 const char *
 emit_x(Emit *e, const Block *b, int i)
 {
+	if (e->xloc)
+		return xprintf("%s%d", e->xloc, i);
+	if (inlane(b))
+		return xprintf("%s%s[%d][%d]", e->x, lanes.g[lanes.of[b->index]].name,
+		               i, lanes.k[b->index]);
 	if (b->nx == 1)
 		return xprintf("%s%s", e->x, b->cname);
 	return xprintf("%s%s[%d]", e->x, b->cname, i);
@@ -70,6 +241,10 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 		i = 0;
 	if (i >= k->n)
 		ICE("coefficient %s has no element %d", k->name, i);
+	if (e->lane && inlane(b))
+		return xprintf("%s%s_%s[%d][%s]", e->p,
+		               lanes.g[lanes.of[b->index]].name,
+		               k->name + strlen(b->cname) + 1, i, e->lane);
 	if (k->derived)
 		return k->n == 1 ? xprintf("%s%s", e->p, k->name)
 		                 : xprintf("%s%s[%d]", e->p, k->name, i);
@@ -109,7 +284,7 @@ emit_lin(Emit *e, int *first, const Block *b, int c, int i,
 			buf_printf(e->b, *first ? "-%s" : " - %s", operand);
 		else
 			buf_printf(e->b, *first ? "%s" : " + %s", operand);
-	} else if (!k->derived && t->val < 0) {
+	} else if (!k->derived && t->val < 0 && !e->lane) {
 		Buf s = {0};
 		buf_double(&s, -t->val);
 		buf_printf(e->b, *first ? "-%s * %s" : " - %s * %s", s.s, operand);
@@ -148,9 +323,13 @@ needinputs(Need *n, int *work, int *nw, const Block *b, int all)
 			needport(n, work, nw, b->in[j].block, b->in[j].port);
 }
 
-/* forderivs: the derivatives function; else the outputs function. */
+enum { ALLSTATES = -2, NOTINLANES = -1 };
+
+/* forderivs: for derivatives, of the state blocks in lane group `group`,
+ * or of those in no group (NOTINLANES), or of all (ALLSTATES); else for
+ * the outputs function. */
 static Need
-need(const Model *m, int forderivs)
+need(const Model *m, int forderivs, int group)
 {
 	Need n;
 	int *work = xalloc((size_t)m->nblocks * sizeof *work + sizeof *work);
@@ -164,7 +343,9 @@ need(const Model *m, int forderivs)
 		const Block *b = &m->blocks[i];
 		if (b->virt || b->kind == BK_NKINDS)
 			continue;
-		if (forderivs && b->nx > 0)
+		if (forderivs && b->nx > 0 &&
+		    (group == ALLSTATES ||
+		     (lanes.of ? lanes.of[i] : -1) == group))
 			needinputs(&n, work, &nw, b, 1);
 		if (!forderivs && b->kind == BK_OUTPORT && b->root) {
 			n.block[i] = 1;
@@ -174,6 +355,24 @@ need(const Model *m, int forderivs)
 	while (nw > 0)
 		needinputs(&n, work, &nw, &m->blocks[work[--nw]], 0);
 	return n;
+}
+
+/* 1 if the derivatives read an output of block. */
+static int
+need_has_port(const Model *m, int forderivs, int block)
+{
+	static const Model *cached;
+	static Need n;
+	int p;
+
+	if (cached != m) {
+		n = need(m, forderivs, ALLSTATES);
+		cached = m;
+	}
+	for (p = 0; p < m->blocks[block].nout; p++)
+		if (n.port[block][p])
+			return 1;
+	return 0;
 }
 
 /* ---- pieces of the source ------------------------------------------------------ */
@@ -200,13 +399,13 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 			continue;
 		if (w == 1) {
 			buf_printf(e->b, "\tconst double %s = ",
-			           signame(e->m, b->index, p));
+			           signame(e, b->index, p));
 			block_ops[b->kind].emit_output(e, b, p, 0);
 			buf_puts(e->b, ";\n");
 			continue;
 		}
 		buf_printf(e->b, "\tconst double %s[%d] = {\n",
-		           signame(e->m, b->index, p), w);
+		           signame(e, b->index, p), w);
 		for (i = 0; i < w; i++) {
 			buf_puts(e->b, "\t\t");
 			block_ops[b->kind].emit_output(e, b, p, i);
@@ -221,8 +420,15 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 static void
 body(Buf *out, const char *text, const char *const *args)
 {
-	char *code = xstrdup(text), *c;
+	size_t len = strlen(text);
+	char *code = malloc(len + 1), *c;
 	int i;
+
+	if (!code) {
+		fputs("blockc: out of memory\n", stderr);
+		exit(EXIT_INTERNAL);
+	}
+	memcpy(code, text, len + 1);
 
 	for (c = code; (c = strstr(c, "/*")) != NULL;) {
 		char *end = strstr(c + 2, "*/");
@@ -254,6 +460,7 @@ body(Buf *out, const char *text, const char *const *args)
 		if (!used)
 			buf_printf(out, "\t(void)%s;\n", a);
 	}
+	free(code);
 	buf_puts(out, text);
 }
 
@@ -318,6 +525,27 @@ params_c(Buf *o, const Model *m)
 				term_print_c(&b, f->t[j], "p->");
 				buf_puts(&b, ";\n");
 			}
+		}
+	}
+	for (i = 0; i < lanes.ng; i++) {
+		const Lane *g = &lanes.g[i];
+		const Block *rep = &m->blocks[g->member[0]];
+		int c, k;
+		buf_printf(&b, "\t/* lanes of %s */\n", g->name);
+		for (c = 0; c < rep->ncoef; c++) {
+			if (!(block_ops[rep->kind].dcoefs & 1u << c))
+				continue;
+			for (j = 0; j < rep->coef[c].n; j++)
+				for (k = 0; k < g->n; k++) {
+					const Coef *f = &m->blocks[g->member[k]].coef[c];
+					buf_printf(&b, "\tp->%s_%s[%d][%d] = ", g->name,
+					           rep->coef[c].name + strlen(rep->cname) + 1, j, k);
+					if (f->derived)
+						term_print_c(&b, f->t[j], "p->");
+					else
+						buf_double(&b, f->t[j]->val);
+					buf_puts(&b, ";\n");
+				}
 		}
 	}
 	body(o, b.s ? b.s : "", args);
@@ -389,7 +617,7 @@ static void
 outputs_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"t", "x", "u", "p", "y", NULL};
-	Need n = need(m, 0);
+	Need n = need(m, 0, ALLSTATES);
 	Buf b = {0};
 	Emit local;
 
@@ -405,14 +633,17 @@ outputs_c(Buf *o, const Model *m, Emit *e)
 	free(b.s);
 }
 
-static void
-derivs_c(Buf *o, const Model *m, Emit *e)
+/* The body of a derivatives function over the state blocks of `group`
+ * (see need()), as a malloc'd string. */
+static char *
+derivs_body(const Model *m, Emit *e, int group)
 {
 	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
-	Need n = need(m, 1);
-	Buf b = {0};
+	Need n = need(m, 1, group);
+	Buf b = {0}, out = {0};
 	Emit local;
 	int i, j, first;
+	char *r;
 
 	local = *e;
 	e = &local;
@@ -420,7 +651,7 @@ derivs_c(Buf *o, const Model *m, Emit *e)
 	first = !needed(e, &n);
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
-		if (!k->nx)
+		if (!k->nx || (group == NOTINLANES && inlane(k)))
 			continue;
 		if (!first)
 			buf_putc(&b, '\n');
@@ -436,17 +667,38 @@ derivs_c(Buf *o, const Model *m, Emit *e)
 			buf_puts(&b, ";\n");
 		}
 	}
-	buf_printf(o, "static inline BLOCKC_HOSTDEV void\n%s_derivs(double t, "
-	           "const %s_States *x, const %s_Inputs *u,\n    const %s_Params "
-	           "*p, %s_States *dx)\n{\n", m->name, m->name, m->name, m->name,
-	           m->name);
-	body(o, b.s ? b.s : "", args);
-	buf_puts(o, "}\n\n");
-	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_derivatives(double t, const "
-	           "%s_States *x, const %s_Inputs *u,\n    const %s_Params *p, "
-	           "%s_States *dx)\n{\n\t%s_derivs(t, x, u, p, dx);\n}\n\n",
-	           m->name, m->name, m->name, m->name, m->name, m->name);
+	body(&out, b.s ? b.s : "", args);
 	free(b.s);
+	r = out.s;
+	return r;   /* malloc'd: the caller frees it */
+}
+
+/* <m>_derivatives, and <m>_derivs, the static inline function the step
+ * functions call: the same when there are no lane groups, else only the
+ * blocks outside them (the lanes compute their own). */
+static void
+derivs_c(Buf *o, const Model *m, Emit *e, int rest)
+{
+	const char *nm = m->name;
+
+	if (rest || !lanes.ng) {
+		subst(o, "static inline BLOCKC_HOSTDEV void\n$_derivs(double t, "
+		      "const $_States *x, const $_Inputs *u,\n    const $_Params "
+		      "*p, $_States *dx)\n{\n", nm);
+		char *body = derivs_body(m, e, lanes.ng ? NOTINLANES : ALLSTATES);
+		buf_puts(o, body);
+		free(body);
+		buf_puts(o, "}\n\n");
+	}
+	subst(o, "BLOCKC_HOSTDEV void\n$_derivatives(double t, const $_States *x, "
+	      "const $_Inputs *u,\n    const $_Params *p, $_States *dx)\n{\n", nm);
+	if (lanes.ng) {
+		char *body = derivs_body(m, e, ALLSTATES);
+		buf_puts(o, body);
+		free(body);
+	} else
+		subst(o, "\t$_derivs(t, x, u, p, dx);\n", nm);
+	buf_puts(o, "}\n\n");
 }
 
 static void
@@ -552,18 +804,47 @@ typedef struct {
  * vectorised on its own and fed through the stack (bench/README.md). */
 #define UNROLL_MAX 8
 
+/* Appends the weighted sum of the stage derivatives, w_1 k1 + w_2 k2 +
+ * ..., naming each k<j><after>; in parentheses when it has several
+ * terms. */
+static void
+wsum(Buf *b, const Q *w, int nw, const char *after)
+{
+	int j, terms = 0, first = 1;
+
+	for (j = 0; j < nw; j++)
+		terms += w[j].num != 0;
+	if (terms > 1)
+		buf_putc(b, '(');
+	for (j = 0; j < nw; j++) {
+		if (!w[j].num)
+			continue;
+		if (!first)
+			buf_puts(b, w[j].num < 0 ? " - " : " + ");
+		else if (w[j].num < 0)
+			buf_putc(b, '-');
+		first = 0;
+		if (w[j].num != w[j].den && -w[j].num != w[j].den) {
+			qmag(b, w[j]);
+			buf_puts(b, " * ");
+		}
+		buf_printf(b, "k%d%s", j + 1, after);
+	}
+	if (terms > 1)
+		buf_putc(b, ')');
+}
+
 static void
 combine(Buf *b, const Field *f, int nf, const char *dst, const char *src,
         const Q *w, int nw)
 {
-	int i, j, e;
+	int i, e;
 
 	for (i = 0; i < nf; i++) {
 		int loop = f[i].n > UNROLL_MAX;
 		int ne = loop || f[i].n == 1 ? 1 : f[i].n;
 		for (e = 0; e < ne; e++) {
 			char ix[24];
-			int first = 1, terms = 0;
 			if (f[i].n == 1)
 				ix[0] = 0;
 			else if (loop)
@@ -574,26 +855,7 @@ combine(Buf *b, const Field *f, int nf, const char *dst, const char *src,
 				buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t", f[i].n);
 			buf_printf(b, "\t%s%s%s = %s%s%s + h * ", dst, f[i].cname, ix, src,
 			           f[i].cname, ix);
-			for (j = 0; j < nw; j++)
-				terms += w[j].num != 0;
-			if (terms > 1)
-				buf_putc(b, '(');
-			for (j = 0; j < nw; j++) {
-				if (!w[j].num)
-					continue;
-				if (!first)
-					buf_puts(b, w[j].num < 0 ? " - " : " + ");
-				else if (w[j].num < 0)
-					buf_putc(b, '-');
-				first = 0;
-				if (w[j].num != w[j].den && -w[j].num != w[j].den) {
-					qmag(b, w[j]);
-					buf_puts(b, " * ");
-				}
-				buf_printf(b, "k%d.%s%s", j + 1, f[i].cname, ix);
-			}
-			if (terms > 1)
-				buf_putc(b, ')');
+			wsum(b, w, nw, xprintf(".%s%s", f[i].cname, ix));
 			buf_puts(b, ";\n");
 		}
 	}
@@ -613,44 +875,126 @@ stagetime(Buf *b, Q c)
 	}
 }
 
+/* The stage time as an operand: "t" or "(t + 0.5 * h)". */
+static char *
+stagetext(Q c)
+{
+	Buf b = {0};
+	char *r;
+	stagetime(&b, c);
+	r = c.num ? xprintf("(%s)", b.s) : xstrdup(b.s);
+	free(b.s);
+	return r;
+}
+
+/* Appends the step of lane group gi: the state-independent signals that
+ * drive it, at each stage time, gathered into one array per input; then
+ * one loop over the lanes in which each block takes all its stages with
+ * its states in scalar locals. */
+static void
+lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
+{
+	const Lane *g = &lanes.g[gi];
+	const Block *rep = &m->blocks[g->member[0]];
+	Need n = need(m, 1, gi);
+	Emit e = {0};
+	int s, i, k, j;
+
+	e.m = m;
+	e.b = o;
+	e.x = "x->";
+	e.u = "u->";
+	e.p = "p->";
+	buf_printf(o, "\t/* %s", block_type(rep->kind));
+	for (k = 0; k < g->n; k++)
+		buf_printf(o, "%s '%s'", k ? "," : "", m->blocks[g->member[k]].path);
+	buf_puts(o, ": driven by\n\t * state-independent signals alone and "
+	            "read by no derivative, each takes\n\t * its whole step in "
+	            "lane k of one loop */\n");
+	for (s = 0; s < tb->stages; s++) {
+		e.t = stagetext(tb->c[s]);
+		e.sfx = xprintf("_g%ds%d", gi, s + 1);
+		if (needed(&e, &n))
+			buf_putc(o, '\n');
+		for (j = 0; j < rep->nin; j++) {
+			buf_printf(o, "\tconst double %s_in%d%s[%d] = {", g->name, j,
+			           e.sfx, g->n);
+			for (k = 0; k < g->n; k++) {
+				const Input *in = &m->blocks[g->member[k]].in[j];
+				buf_printf(o, "%s%s", k ? ", " : "",
+				           sigel(&e, in->block, in->port, 0));
+			}
+			buf_puts(o, "};\n");
+		}
+	}
+	buf_printf(o, "\tfor (int k = 0; k < %d; k++) {\n", g->n);
+	for (i = 0; i < g->nx; i++)
+		buf_printf(o, "\t\tconst double x%d = x->%s[%d][k];\n", i, g->name, i);
+	e.lane = "k";
+	for (s = 0; s < tb->stages; s++) {
+		e.t = stagetext(tb->c[s]);
+		e.sfx = xprintf("_g%ds%d", gi, s + 1);
+		e.xloc = s == 0 ? "x" : xprintf("s%d_", s + 1);
+		for (i = 0; s > 0 && i < g->nx; i++) {
+			buf_printf(o, "\t\tconst double s%d_%d = x%d + h * ", s + 1, i, i);
+			wsum(o, tb->a[s], s, xprintf("_%d", i));
+			buf_puts(o, ";\n");
+		}
+		for (i = 0; i < g->nx; i++) {
+			buf_printf(o, "\t\tconst double k%d_%d = ", s + 1, i);
+			block_ops[rep->kind].emit_deriv(&e, rep, i);
+			buf_puts(o, ";\n");
+		}
+	}
+	for (i = 0; i < g->nx; i++) {
+		buf_printf(o, "\t\tx->%s[%d][k] = x%d + h * ", g->name, i, i);
+		wsum(o, tb->b, tb->stages, xprintf("_%d", i));
+		buf_puts(o, ";\n");
+	}
+	buf_puts(o, "\t}\n");
+}
+
 static void
 method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 {
+	const char *const args[] = {"t", "h", "x", "u", "p", NULL};
+	Buf b = {0};
 	int s, j, loop = 0;
 
-	buf_printf(o, "static BLOCKC_HOSTDEV void\n%s_step_%s(double t, double h, "
-	           "%s_States *x, const %s_Inputs *u,\n    const %s_Params *p)\n{\n",
+	buf_printf(o, "static BLOCKC_HOSTDEV void\n%s_step_%s(double t, double h,\n"
+	           "    %s_States *BLOCKC_RESTRICT x,\n"
+	           "    const %s_Inputs *BLOCKC_RESTRICT u,\n"
+	           "    const %s_Params *BLOCKC_RESTRICT p)\n{\n",
 	           m->name, tb->name, m->name, m->name, m->name);
-	if (nf == 0) {
-		buf_puts(o, "\t(void)t;\n\t(void)h;\n\t(void)x;\n\t(void)u;\n"
-		            "\t(void)p;\n}\n\n");
-		return;
-	}
 	for (j = 0; j < nf; j++)
 		loop |= f[j].n > UNROLL_MAX;
-	buf_printf(o, "\t%s_States ", m->name);
-	for (s = 0; s < tb->stages; s++)
-		buf_printf(o, "k%d, ", s + 1);
-	buf_puts(o, tb->stages > 1 ? "xs;\n" : "");
-	if (tb->stages == 1) {
-		o->len -= 2;
-		o->s[o->len] = 0;
-		buf_puts(o, ";\n");
+	if (nf > 0) {
+		buf_printf(&b, "\t%s_States ", m->name);
+		for (s = 0; s < tb->stages; s++)
+			buf_printf(&b, s ? ", k%d" : "k%d", s + 1);
+		buf_puts(&b, tb->stages > 1 ? ", xs;\n" : ";\n");
+		if (loop)
+			buf_puts(&b, "\tint i;\n");
+		buf_putc(&b, '\n');
+		for (s = 0; s < tb->stages; s++) {
+			if (s > 0) {
+				combine(&b, f, nf, "xs.", "x->", tb->a[s], s);
+				buf_printf(&b, "\t%s_derivs(", m->name);
+				stagetime(&b, tb->c[s]);
+				buf_printf(&b, ", &xs, u, p, &k%d);\n", s + 1);
+			} else
+				buf_printf(&b, "\t%s_derivs(t, x, u, p, &k1);\n", m->name);
+		}
+		combine(&b, f, nf, "x->", "x->", tb->b, tb->stages);
 	}
-	if (loop)
-		buf_puts(o, "\tint i;\n");
-	buf_putc(o, '\n');
-	for (s = 0; s < tb->stages; s++) {
-		if (s > 0) {
-			combine(o, f, nf, "xs.", "x->", tb->a[s], s);
-			buf_printf(o, "\t%s_derivs(", m->name);
-			stagetime(o, tb->c[s]);
-			buf_printf(o, ", &xs, u, p, &k%d);\n", s + 1);
-		} else
-			buf_printf(o, "\t%s_derivs(t, x, u, p, &k1);\n", m->name);
+	for (j = 0; j < lanes.ng; j++) {
+		if (j || nf)
+			buf_putc(&b, '\n');
+		lanestep(&b, m, tb, j);
 	}
-	combine(o, f, nf, "x->", "x->", tb->b, tb->stages);
+	body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
+	free(b.s);
 }
 
 static void
@@ -660,7 +1004,7 @@ step_c(Buf *o, const Model *m)
 	int nf = 0, i, limits = haslimits(m);
 
 	for (i = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !inlane(&m->blocks[i])) {
 			f[nf].cname = m->blocks[i].cname;
 			f[nf++].n = m->blocks[i].nx;
 		}
@@ -722,16 +1066,6 @@ events_c(Buf *o, const Model *m, Emit *e)
 	free(b.s);
 }
 
-/* Appends tmpl with every '$' replaced by name. */
-static void
-subst(Buf *o, const char *tmpl, const char *name)
-{
-	for (; *tmpl; tmpl++)
-		if (*tmpl == '$')
-			buf_puts(o, name);
-		else
-			buf_putc(o, *tmpl);
-}
 
 /* ---- structs and the descriptor ---------------------------------------------- */
 
@@ -788,10 +1122,21 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_printf(o, "} %s_Outputs;\n\n/* Continuous states. */\ntypedef struct "
 	           "{\n", nm);
 	for (i = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !inlane(&m->blocks[i])) {
 			field(o, m->blocks[i].cname, m->blocks[i].nx,
 			      xprintf("%s '%s'", block_type(m->blocks[i].kind),
 			              m->blocks[i].path));
+			any = 1;
+		} else if (m->blocks[i].nx && inlane(&m->blocks[i]) &&
+		           lanes.k[i] == 0) {
+			const Lane *g = &lanes.g[lanes.of[i]];
+			int k;
+			buf_printf(o, "\tdouble %s[%d][%d]; /* [state][lane]: %s", g->name,
+			           g->nx, g->n, block_type(m->blocks[i].kind));
+			for (k = 0; k < g->n; k++)
+				buf_printf(o, "%s '%s'", k ? "," : "",
+				           m->blocks[g->member[k]].path);
+			buf_puts(o, " */\n");
 			any = 1;
 		}
 	if (!any)
@@ -815,6 +1160,18 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 			      block_type(m->blocks[i].kind), m->blocks[i].path));
 			any = 1;
 		}
+	for (i = 0; i < lanes.ng; i++) {
+		const Lane *g = &lanes.g[i];
+		const Block *rep = &m->blocks[g->member[0]];
+		for (j = 0; j < rep->ncoef; j++)
+			if (block_ops[rep->kind].dcoefs & 1u << j) {
+				buf_printf(o, "\tdouble %s_%s[%d][%d]; /* [element][lane] of "
+				           "%s */\n", g->name,
+				           rep->coef[j].name + strlen(rep->cname) + 1,
+				           rep->coef[j].n, g->n, g->name);
+				any = 1;
+			}
+	}
 	if (!any)
 		buf_puts(o, "\tdouble none; /* the model has no tunable parameters "
 		            "*/\n");
@@ -872,11 +1229,24 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	         nout, 0);
 	counts[1] = nout;
 	for (i = k = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !inlane(&m->blocks[i])) {
 			names[k] = m->blocks[i].cname;
 			paths[k] = m->blocks[i].path;
 			widths[k++] = m->blocks[i].nx;
 			nx += m->blocks[i].nx;
+		} else if (m->blocks[i].nx && inlane(&m->blocks[i]) &&
+		           lanes.k[i] == 0) {
+			const Lane *g = &lanes.g[lanes.of[i]];
+			Buf p = {0};
+			int q;
+			for (q = 0; q < g->n; q++)
+				buf_printf(&p, "%s%s", q ? " " : "",
+				           m->blocks[g->member[q]].path);
+			names[k] = g->name;
+			paths[k] = xstrdup(p.s);
+			free(p.s);
+			widths[k++] = g->nx * g->n;
+			nx += g->nx * g->n;
 		}
 	fields_c(o, m, "state", xprintf("%s_States", nm), names, paths, widths,
 	         k, 0);
@@ -1033,6 +1403,7 @@ emit(const Model *m, const char *outdir)
 	e.x = "x->";
 	e.u = "u->";
 	e.p = "p->";
+	findlanes(m);
 	header(&h, m, ins, nin, outs, nout);
 	buf_printf(&c, "/*\n * %s.c - generated by blockc from %s.\n * Edit the "
 	           "diagram, not this file.\n */\n#include <math.h>\n"
@@ -1041,7 +1412,13 @@ emit(const Model *m, const char *outdir)
 	params_c(&c, m);
 	init_c(&c, m, &e);
 	outputs_c(&c, m, &e);
-	derivs_c(&c, m, &e);
+	{
+		int i, rest = 0;
+		for (i = 0; i < m->nblocks; i++)
+			rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
+			        !inlane(&m->blocks[i]);
+		derivs_c(&c, m, &e, rest);
+	}
 	project_c(&c, m, &e);
 	step_c(&c, m);
 	events_c(&c, m, &e);

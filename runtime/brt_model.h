@@ -18,7 +18,8 @@
  *
  * All per-instance functions carry BLOCKC_HOSTDEV, which is empty for C and
  * `__host__ __device__` under nvcc, so the same model source compiles into a
- * CUDA kernel.  None of them allocates or touches mutable global state: N
+ * CUDA kernel.  The structs handed to one call must not overlap (the step
+ * functions declare them BLOCKC_RESTRICT).  None of them allocates or touches mutable global state: N
  * instances are N sets of structs.
  */
 #ifndef BRT_MODEL_H
@@ -30,6 +31,14 @@
 #define BLOCKC_HOSTDEV __host__ __device__
 #else
 #define BLOCKC_HOSTDEV
+#endif
+
+/* The structs handed to one call never overlap; saying so lets the C
+ * compiler keep values in registers and vectorise lane loops. */
+#if defined(__cplusplus)
+#define BLOCKC_RESTRICT __restrict__
+#else
+#define BLOCKC_RESTRICT restrict
 #endif
 
 /* The fixed-step methods every generated model carries, in order of

@@ -20,16 +20,18 @@ add_test(NAME generated
 # Models used only by tests.
 blockc_add_model(NAME logistic DIAGRAM traces/logistic.xml)
 blockc_add_model(NAME forced_oscillator DIAGRAM traces/forced_oscillator.xml)
+blockc_add_model(NAME lane_oscillators DIAGRAM traces/lane_oscillators.xml)
 
 add_executable(test_convergence unit/test_convergence.c)
 target_link_libraries(test_convergence PRIVATE logistic_model
-  forced_oscillator_model PkgConfig::CHECK m)
+  forced_oscillator_model lane_oscillators_model PkgConfig::CHECK m)
 add_test(NAME convergence COMMAND test_convergence)
 
 # Golden traces: every example's fixed-step trace against CVODE at
 # rtol 1e-12 (the tolerance per example is in traces/rk4_vs_cvode.sh).
 blockc_add_model(NAME block_zoo DIAGRAM traces/block_zoo.xml)
-foreach(model kvasnica_longitudinal mass_spring_damper pid_loop block_zoo)
+foreach(model kvasnica_longitudinal mass_spring_damper pid_loop block_zoo
+        lane_oscillators)
   add_test(NAME trace_${model}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/traces/rk4_vs_cvode.sh
             $<TARGET_FILE:${model}> $<TARGET_FILE:tracecmp> ${model})

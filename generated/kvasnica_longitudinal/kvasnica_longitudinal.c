@@ -57,6 +57,23 @@ kvasnica_longitudinal_derive_params(kvasnica_longitudinal_Params *p)
 	p->alpha_elevator_c[1] = ((-0.17251599999999997) / p->den[0]);
 	p->alpha_elevator_c[2] = ((-0.32254) / p->den[0]);
 	p->alpha_elevator_c[3] = (0.11 / p->den[0]);
+	/* lanes of lanes_V_throttle */
+	p->lanes_V_throttle_a[0][0] = (p->den[1] / p->den[0]);
+	p->lanes_V_throttle_a[0][1] = (p->den[1] / p->den[0]);
+	p->lanes_V_throttle_a[0][2] = (p->den[1] / p->den[0]);
+	p->lanes_V_throttle_a[0][3] = (p->den[1] / p->den[0]);
+	p->lanes_V_throttle_a[1][0] = (p->den[2] / p->den[0]);
+	p->lanes_V_throttle_a[1][1] = (p->den[2] / p->den[0]);
+	p->lanes_V_throttle_a[1][2] = (p->den[2] / p->den[0]);
+	p->lanes_V_throttle_a[1][3] = (p->den[2] / p->den[0]);
+	p->lanes_V_throttle_a[2][0] = (p->den[3] / p->den[0]);
+	p->lanes_V_throttle_a[2][1] = (p->den[3] / p->den[0]);
+	p->lanes_V_throttle_a[2][2] = (p->den[3] / p->den[0]);
+	p->lanes_V_throttle_a[2][3] = (p->den[3] / p->den[0]);
+	p->lanes_V_throttle_a[3][0] = (p->den[4] / p->den[0]);
+	p->lanes_V_throttle_a[3][1] = (p->den[4] / p->den[0]);
+	p->lanes_V_throttle_a[3][2] = (p->den[4] / p->den[0]);
+	p->lanes_V_throttle_a[3][3] = (p->den[4] / p->den[0]);
 }
 
 BLOCKC_HOSTDEV void
@@ -65,25 +82,25 @@ kvasnica_longitudinal_init(kvasnica_longitudinal_States *x,
 {
 	(void)p;
 	/* TransferFcn 'V_throttle': Y(s)/U(s) = num(s)/den(s) */
-	x->V_throttle[0] = 0.0;
-	x->V_throttle[1] = 0.0;
-	x->V_throttle[2] = 0.0;
-	x->V_throttle[3] = 0.0;
+	x->lanes_V_throttle[0][0] = 0.0;
+	x->lanes_V_throttle[1][0] = 0.0;
+	x->lanes_V_throttle[2][0] = 0.0;
+	x->lanes_V_throttle[3][0] = 0.0;
 	/* TransferFcn 'V_elevator': Y(s)/U(s) = num(s)/den(s) */
-	x->V_elevator[0] = 0.0;
-	x->V_elevator[1] = 0.0;
-	x->V_elevator[2] = 0.0;
-	x->V_elevator[3] = 0.0;
+	x->lanes_V_throttle[0][1] = 0.0;
+	x->lanes_V_throttle[1][1] = 0.0;
+	x->lanes_V_throttle[2][1] = 0.0;
+	x->lanes_V_throttle[3][1] = 0.0;
 	/* TransferFcn 'alpha_throttle': Y(s)/U(s) = num(s)/den(s) */
-	x->alpha_throttle[0] = 0.0;
-	x->alpha_throttle[1] = 0.0;
-	x->alpha_throttle[2] = 0.0;
-	x->alpha_throttle[3] = 0.0;
+	x->lanes_V_throttle[0][2] = 0.0;
+	x->lanes_V_throttle[1][2] = 0.0;
+	x->lanes_V_throttle[2][2] = 0.0;
+	x->lanes_V_throttle[3][2] = 0.0;
 	/* TransferFcn 'alpha_elevator': Y(s)/U(s) = num(s)/den(s) */
-	x->alpha_elevator[0] = 0.0;
-	x->alpha_elevator[1] = 0.0;
-	x->alpha_elevator[2] = 0.0;
-	x->alpha_elevator[3] = 0.0;
+	x->lanes_V_throttle[0][3] = 0.0;
+	x->lanes_V_throttle[1][3] = 0.0;
+	x->lanes_V_throttle[2][3] = 0.0;
+	x->lanes_V_throttle[3][3] = 0.0;
 }
 
 BLOCKC_HOSTDEV void
@@ -94,28 +111,28 @@ kvasnica_longitudinal_outputs(double t, const kvasnica_longitudinal_States *x,
 	(void)t;
 	(void)u;
 	/* TransferFcn 'V_throttle': Y(s)/U(s) = num(s)/den(s) */
-	const double V_throttle_y = p->V_throttle_c[0] * x->V_throttle[0]
-	    + p->V_throttle_c[1] * x->V_throttle[1]
-	    + p->V_throttle_c[2] * x->V_throttle[2]
-	    + p->V_throttle_c[3] * x->V_throttle[3];
+	const double V_throttle_y = p->V_throttle_c[0] * x->lanes_V_throttle[0][0]
+	    + p->V_throttle_c[1] * x->lanes_V_throttle[1][0]
+	    + p->V_throttle_c[2] * x->lanes_V_throttle[2][0]
+	    + p->V_throttle_c[3] * x->lanes_V_throttle[3][0];
 
 	/* TransferFcn 'V_elevator': Y(s)/U(s) = num(s)/den(s) */
-	const double V_elevator_y = p->V_elevator_c[0] * x->V_elevator[0]
-	    + p->V_elevator_c[1] * x->V_elevator[1]
-	    + p->V_elevator_c[2] * x->V_elevator[2]
-	    + p->V_elevator_c[3] * x->V_elevator[3];
+	const double V_elevator_y = p->V_elevator_c[0] * x->lanes_V_throttle[0][1]
+	    + p->V_elevator_c[1] * x->lanes_V_throttle[1][1]
+	    + p->V_elevator_c[2] * x->lanes_V_throttle[2][1]
+	    + p->V_elevator_c[3] * x->lanes_V_throttle[3][1];
 
 	/* TransferFcn 'alpha_throttle': Y(s)/U(s) = num(s)/den(s) */
-	const double alpha_throttle_y = p->alpha_throttle_c[0] * x->alpha_throttle[0]
-	    + p->alpha_throttle_c[1] * x->alpha_throttle[1]
-	    + p->alpha_throttle_c[2] * x->alpha_throttle[2]
-	    + p->alpha_throttle_c[3] * x->alpha_throttle[3];
+	const double alpha_throttle_y = p->alpha_throttle_c[0] * x->lanes_V_throttle[0][2]
+	    + p->alpha_throttle_c[1] * x->lanes_V_throttle[1][2]
+	    + p->alpha_throttle_c[2] * x->lanes_V_throttle[2][2]
+	    + p->alpha_throttle_c[3] * x->lanes_V_throttle[3][2];
 
 	/* TransferFcn 'alpha_elevator': Y(s)/U(s) = num(s)/den(s) */
-	const double alpha_elevator_y = p->alpha_elevator_c[0] * x->alpha_elevator[0]
-	    + p->alpha_elevator_c[1] * x->alpha_elevator[1]
-	    + p->alpha_elevator_c[2] * x->alpha_elevator[2]
-	    + p->alpha_elevator_c[3] * x->alpha_elevator[3];
+	const double alpha_elevator_y = p->alpha_elevator_c[0] * x->lanes_V_throttle[0][3]
+	    + p->alpha_elevator_c[1] * x->lanes_V_throttle[1][3]
+	    + p->alpha_elevator_c[2] * x->lanes_V_throttle[2][3]
+	    + p->alpha_elevator_c[3] * x->lanes_V_throttle[3][3];
 
 	/* Sum 'sum_V': y = s1*u1 + s2*u2 + ... */
 	const double sum_V_y = V_throttle_y + V_elevator_y;
@@ -142,8 +159,9 @@ kvasnica_longitudinal_outputs(double t, const kvasnica_longitudinal_States *x,
 	y->dalpha = sum_alpha_y;
 }
 
-static inline BLOCKC_HOSTDEV void
-kvasnica_longitudinal_derivs(double t, const kvasnica_longitudinal_States *x,
+BLOCKC_HOSTDEV void
+kvasnica_longitudinal_derivatives(double t,
+    const kvasnica_longitudinal_States *x,
     const kvasnica_longitudinal_Inputs *u,
     const kvasnica_longitudinal_Params *p, kvasnica_longitudinal_States *dx)
 {
@@ -155,51 +173,44 @@ kvasnica_longitudinal_derivs(double t, const kvasnica_longitudinal_States *x,
 	const double elevator_y = u->t0 < 0.0 ? 0.0 : 1.0;
 
 	/* TransferFcn 'V_throttle': derivatives */
-	dx->V_throttle[0] = x->V_throttle[1];
-	dx->V_throttle[1] = x->V_throttle[2];
-	dx->V_throttle[2] = x->V_throttle[3];
-	dx->V_throttle[3] = throttle_y - p->V_throttle_a[3] * x->V_throttle[0]
-	    - p->V_throttle_a[2] * x->V_throttle[1]
-	    - p->V_throttle_a[1] * x->V_throttle[2]
-	    - p->V_throttle_a[0] * x->V_throttle[3];
+	dx->lanes_V_throttle[0][0] = x->lanes_V_throttle[1][0];
+	dx->lanes_V_throttle[1][0] = x->lanes_V_throttle[2][0];
+	dx->lanes_V_throttle[2][0] = x->lanes_V_throttle[3][0];
+	dx->lanes_V_throttle[3][0] = throttle_y
+	    - p->V_throttle_a[3] * x->lanes_V_throttle[0][0]
+	    - p->V_throttle_a[2] * x->lanes_V_throttle[1][0]
+	    - p->V_throttle_a[1] * x->lanes_V_throttle[2][0]
+	    - p->V_throttle_a[0] * x->lanes_V_throttle[3][0];
 
 	/* TransferFcn 'V_elevator': derivatives */
-	dx->V_elevator[0] = x->V_elevator[1];
-	dx->V_elevator[1] = x->V_elevator[2];
-	dx->V_elevator[2] = x->V_elevator[3];
-	dx->V_elevator[3] = elevator_y - p->V_elevator_a[3] * x->V_elevator[0]
-	    - p->V_elevator_a[2] * x->V_elevator[1]
-	    - p->V_elevator_a[1] * x->V_elevator[2]
-	    - p->V_elevator_a[0] * x->V_elevator[3];
+	dx->lanes_V_throttle[0][1] = x->lanes_V_throttle[1][1];
+	dx->lanes_V_throttle[1][1] = x->lanes_V_throttle[2][1];
+	dx->lanes_V_throttle[2][1] = x->lanes_V_throttle[3][1];
+	dx->lanes_V_throttle[3][1] = elevator_y
+	    - p->V_elevator_a[3] * x->lanes_V_throttle[0][1]
+	    - p->V_elevator_a[2] * x->lanes_V_throttle[1][1]
+	    - p->V_elevator_a[1] * x->lanes_V_throttle[2][1]
+	    - p->V_elevator_a[0] * x->lanes_V_throttle[3][1];
 
 	/* TransferFcn 'alpha_throttle': derivatives */
-	dx->alpha_throttle[0] = x->alpha_throttle[1];
-	dx->alpha_throttle[1] = x->alpha_throttle[2];
-	dx->alpha_throttle[2] = x->alpha_throttle[3];
-	dx->alpha_throttle[3] = throttle_y
-	    - p->alpha_throttle_a[3] * x->alpha_throttle[0]
-	    - p->alpha_throttle_a[2] * x->alpha_throttle[1]
-	    - p->alpha_throttle_a[1] * x->alpha_throttle[2]
-	    - p->alpha_throttle_a[0] * x->alpha_throttle[3];
+	dx->lanes_V_throttle[0][2] = x->lanes_V_throttle[1][2];
+	dx->lanes_V_throttle[1][2] = x->lanes_V_throttle[2][2];
+	dx->lanes_V_throttle[2][2] = x->lanes_V_throttle[3][2];
+	dx->lanes_V_throttle[3][2] = throttle_y
+	    - p->alpha_throttle_a[3] * x->lanes_V_throttle[0][2]
+	    - p->alpha_throttle_a[2] * x->lanes_V_throttle[1][2]
+	    - p->alpha_throttle_a[1] * x->lanes_V_throttle[2][2]
+	    - p->alpha_throttle_a[0] * x->lanes_V_throttle[3][2];
 
 	/* TransferFcn 'alpha_elevator': derivatives */
-	dx->alpha_elevator[0] = x->alpha_elevator[1];
-	dx->alpha_elevator[1] = x->alpha_elevator[2];
-	dx->alpha_elevator[2] = x->alpha_elevator[3];
-	dx->alpha_elevator[3] = elevator_y
-	    - p->alpha_elevator_a[3] * x->alpha_elevator[0]
-	    - p->alpha_elevator_a[2] * x->alpha_elevator[1]
-	    - p->alpha_elevator_a[1] * x->alpha_elevator[2]
-	    - p->alpha_elevator_a[0] * x->alpha_elevator[3];
-}
-
-BLOCKC_HOSTDEV void
-kvasnica_longitudinal_derivatives(double t,
-    const kvasnica_longitudinal_States *x,
-    const kvasnica_longitudinal_Inputs *u,
-    const kvasnica_longitudinal_Params *p, kvasnica_longitudinal_States *dx)
-{
-	kvasnica_longitudinal_derivs(t, x, u, p, dx);
+	dx->lanes_V_throttle[0][3] = x->lanes_V_throttle[1][3];
+	dx->lanes_V_throttle[1][3] = x->lanes_V_throttle[2][3];
+	dx->lanes_V_throttle[2][3] = x->lanes_V_throttle[3][3];
+	dx->lanes_V_throttle[3][3] = elevator_y
+	    - p->alpha_elevator_a[3] * x->lanes_V_throttle[0][3]
+	    - p->alpha_elevator_a[2] * x->lanes_V_throttle[1][3]
+	    - p->alpha_elevator_a[1] * x->lanes_V_throttle[2][3]
+	    - p->alpha_elevator_a[0] * x->lanes_V_throttle[3][3];
 }
 
 BLOCKC_HOSTDEV void
@@ -212,767 +223,452 @@ kvasnica_longitudinal_project(kvasnica_longitudinal_States *x,
 
 static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_step_euler(double t, double h,
-    kvasnica_longitudinal_States *x, const kvasnica_longitudinal_Inputs *u,
-    const kvasnica_longitudinal_Params *p)
+    kvasnica_longitudinal_States *BLOCKC_RESTRICT x,
+    const kvasnica_longitudinal_Inputs *BLOCKC_RESTRICT u,
+    const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
-	kvasnica_longitudinal_States k1;
+	(void)t;
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
+	 * state-independent signals alone and read by no derivative, each takes
+	 * its whole step in lane k of one loop */
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	x->V_throttle[0] = x->V_throttle[0] + h * k1.V_throttle[0];
-	x->V_throttle[1] = x->V_throttle[1] + h * k1.V_throttle[1];
-	x->V_throttle[2] = x->V_throttle[2] + h * k1.V_throttle[2];
-	x->V_throttle[3] = x->V_throttle[3] + h * k1.V_throttle[3];
-	x->V_elevator[0] = x->V_elevator[0] + h * k1.V_elevator[0];
-	x->V_elevator[1] = x->V_elevator[1] + h * k1.V_elevator[1];
-	x->V_elevator[2] = x->V_elevator[2] + h * k1.V_elevator[2];
-	x->V_elevator[3] = x->V_elevator[3] + h * k1.V_elevator[3];
-	x->alpha_throttle[0] = x->alpha_throttle[0] + h * k1.alpha_throttle[0];
-	x->alpha_throttle[1] = x->alpha_throttle[1] + h * k1.alpha_throttle[1];
-	x->alpha_throttle[2] = x->alpha_throttle[2] + h * k1.alpha_throttle[2];
-	x->alpha_throttle[3] = x->alpha_throttle[3] + h * k1.alpha_throttle[3];
-	x->alpha_elevator[0] = x->alpha_elevator[0] + h * k1.alpha_elevator[0];
-	x->alpha_elevator[1] = x->alpha_elevator[1] + h * k1.alpha_elevator[1];
-	x->alpha_elevator[2] = x->alpha_elevator[2] + h * k1.alpha_elevator[2];
-	x->alpha_elevator[3] = x->alpha_elevator[3] + h * k1.alpha_elevator[3];
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
+	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
+	for (int k = 0; k < 4; k++) {
+		const double x0 = x->lanes_V_throttle[0][k];
+		const double x1 = x->lanes_V_throttle[1][k];
+		const double x2 = x->lanes_V_throttle[2][k];
+		const double x3 = x->lanes_V_throttle[3][k];
+		const double k1_0 = x1;
+		const double k1_1 = x2;
+		const double k1_2 = x3;
+		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
+		    - p->lanes_V_throttle_a[3][k] * x0
+		    - p->lanes_V_throttle_a[2][k] * x1
+		    - p->lanes_V_throttle_a[1][k] * x2
+		    - p->lanes_V_throttle_a[0][k] * x3;
+		x->lanes_V_throttle[0][k] = x0 + h * k1_0;
+		x->lanes_V_throttle[1][k] = x1 + h * k1_1;
+		x->lanes_V_throttle[2][k] = x2 + h * k1_2;
+		x->lanes_V_throttle[3][k] = x3 + h * k1_3;
+	}
 }
 
 static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_step_heun(double t, double h,
-    kvasnica_longitudinal_States *x, const kvasnica_longitudinal_Inputs *u,
-    const kvasnica_longitudinal_Params *p)
+    kvasnica_longitudinal_States *BLOCKC_RESTRICT x,
+    const kvasnica_longitudinal_Inputs *BLOCKC_RESTRICT u,
+    const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
-	kvasnica_longitudinal_States k1, k2, xs;
+	(void)t;
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
+	 * state-independent signals alone and read by no derivative, each takes
+	 * its whole step in lane k of one loop */
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	xs.V_throttle[0] = x->V_throttle[0] + h * k1.V_throttle[0];
-	xs.V_throttle[1] = x->V_throttle[1] + h * k1.V_throttle[1];
-	xs.V_throttle[2] = x->V_throttle[2] + h * k1.V_throttle[2];
-	xs.V_throttle[3] = x->V_throttle[3] + h * k1.V_throttle[3];
-	xs.V_elevator[0] = x->V_elevator[0] + h * k1.V_elevator[0];
-	xs.V_elevator[1] = x->V_elevator[1] + h * k1.V_elevator[1];
-	xs.V_elevator[2] = x->V_elevator[2] + h * k1.V_elevator[2];
-	xs.V_elevator[3] = x->V_elevator[3] + h * k1.V_elevator[3];
-	xs.alpha_throttle[0] = x->alpha_throttle[0] + h * k1.alpha_throttle[0];
-	xs.alpha_throttle[1] = x->alpha_throttle[1] + h * k1.alpha_throttle[1];
-	xs.alpha_throttle[2] = x->alpha_throttle[2] + h * k1.alpha_throttle[2];
-	xs.alpha_throttle[3] = x->alpha_throttle[3] + h * k1.alpha_throttle[3];
-	xs.alpha_elevator[0] = x->alpha_elevator[0] + h * k1.alpha_elevator[0];
-	xs.alpha_elevator[1] = x->alpha_elevator[1] + h * k1.alpha_elevator[1];
-	xs.alpha_elevator[2] = x->alpha_elevator[2] + h * k1.alpha_elevator[2];
-	xs.alpha_elevator[3] = x->alpha_elevator[3] + h * k1.alpha_elevator[3];
-	kvasnica_longitudinal_derivs(t + h, &xs, u, p, &k2);
-	x->V_throttle[0] = x->V_throttle[0] + h * (0.5 * k1.V_throttle[0]
-	    + 0.5 * k2.V_throttle[0]);
-	x->V_throttle[1] = x->V_throttle[1] + h * (0.5 * k1.V_throttle[1]
-	    + 0.5 * k2.V_throttle[1]);
-	x->V_throttle[2] = x->V_throttle[2] + h * (0.5 * k1.V_throttle[2]
-	    + 0.5 * k2.V_throttle[2]);
-	x->V_throttle[3] = x->V_throttle[3] + h * (0.5 * k1.V_throttle[3]
-	    + 0.5 * k2.V_throttle[3]);
-	x->V_elevator[0] = x->V_elevator[0] + h * (0.5 * k1.V_elevator[0]
-	    + 0.5 * k2.V_elevator[0]);
-	x->V_elevator[1] = x->V_elevator[1] + h * (0.5 * k1.V_elevator[1]
-	    + 0.5 * k2.V_elevator[1]);
-	x->V_elevator[2] = x->V_elevator[2] + h * (0.5 * k1.V_elevator[2]
-	    + 0.5 * k2.V_elevator[2]);
-	x->V_elevator[3] = x->V_elevator[3] + h * (0.5 * k1.V_elevator[3]
-	    + 0.5 * k2.V_elevator[3]);
-	x->alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * (0.5 * k1.alpha_throttle[0] + 0.5 * k2.alpha_throttle[0]);
-	x->alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * (0.5 * k1.alpha_throttle[1] + 0.5 * k2.alpha_throttle[1]);
-	x->alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * (0.5 * k1.alpha_throttle[2] + 0.5 * k2.alpha_throttle[2]);
-	x->alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * (0.5 * k1.alpha_throttle[3] + 0.5 * k2.alpha_throttle[3]);
-	x->alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * (0.5 * k1.alpha_elevator[0] + 0.5 * k2.alpha_elevator[0]);
-	x->alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * (0.5 * k1.alpha_elevator[1] + 0.5 * k2.alpha_elevator[1]);
-	x->alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * (0.5 * k1.alpha_elevator[2] + 0.5 * k2.alpha_elevator[2]);
-	x->alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * (0.5 * k1.alpha_elevator[3] + 0.5 * k2.alpha_elevator[3]);
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
+	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s2[4] = {throttle_y_g0s2,
+	    elevator_y_g0s2, throttle_y_g0s2, elevator_y_g0s2};
+	for (int k = 0; k < 4; k++) {
+		const double x0 = x->lanes_V_throttle[0][k];
+		const double x1 = x->lanes_V_throttle[1][k];
+		const double x2 = x->lanes_V_throttle[2][k];
+		const double x3 = x->lanes_V_throttle[3][k];
+		const double k1_0 = x1;
+		const double k1_1 = x2;
+		const double k1_2 = x3;
+		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
+		    - p->lanes_V_throttle_a[3][k] * x0
+		    - p->lanes_V_throttle_a[2][k] * x1
+		    - p->lanes_V_throttle_a[1][k] * x2
+		    - p->lanes_V_throttle_a[0][k] * x3;
+		const double s2_0 = x0 + h * k1_0;
+		const double s2_1 = x1 + h * k1_1;
+		const double s2_2 = x2 + h * k1_2;
+		const double s2_3 = x3 + h * k1_3;
+		const double k2_0 = s2_1;
+		const double k2_1 = s2_2;
+		const double k2_2 = s2_3;
+		const double k2_3 = lanes_V_throttle_in0_g0s2[k]
+		    - p->lanes_V_throttle_a[3][k] * s2_0
+		    - p->lanes_V_throttle_a[2][k] * s2_1
+		    - p->lanes_V_throttle_a[1][k] * s2_2
+		    - p->lanes_V_throttle_a[0][k] * s2_3;
+		x->lanes_V_throttle[0][k] = x0 + h * (0.5 * k1_0 + 0.5 * k2_0);
+		x->lanes_V_throttle[1][k] = x1 + h * (0.5 * k1_1 + 0.5 * k2_1);
+		x->lanes_V_throttle[2][k] = x2 + h * (0.5 * k1_2 + 0.5 * k2_2);
+		x->lanes_V_throttle[3][k] = x3 + h * (0.5 * k1_3 + 0.5 * k2_3);
+	}
 }
 
 static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_step_bs3(double t, double h,
-    kvasnica_longitudinal_States *x, const kvasnica_longitudinal_Inputs *u,
-    const kvasnica_longitudinal_Params *p)
+    kvasnica_longitudinal_States *BLOCKC_RESTRICT x,
+    const kvasnica_longitudinal_Inputs *BLOCKC_RESTRICT u,
+    const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
-	kvasnica_longitudinal_States k1, k2, k3, xs;
+	(void)t;
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
+	 * state-independent signals alone and read by no derivative, each takes
+	 * its whole step in lane k of one loop */
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	xs.V_throttle[0] = x->V_throttle[0] + h * 0.5 * k1.V_throttle[0];
-	xs.V_throttle[1] = x->V_throttle[1] + h * 0.5 * k1.V_throttle[1];
-	xs.V_throttle[2] = x->V_throttle[2] + h * 0.5 * k1.V_throttle[2];
-	xs.V_throttle[3] = x->V_throttle[3] + h * 0.5 * k1.V_throttle[3];
-	xs.V_elevator[0] = x->V_elevator[0] + h * 0.5 * k1.V_elevator[0];
-	xs.V_elevator[1] = x->V_elevator[1] + h * 0.5 * k1.V_elevator[1];
-	xs.V_elevator[2] = x->V_elevator[2] + h * 0.5 * k1.V_elevator[2];
-	xs.V_elevator[3] = x->V_elevator[3] + h * 0.5 * k1.V_elevator[3];
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * 0.5 * k1.alpha_throttle[0];
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * 0.5 * k1.alpha_throttle[1];
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * 0.5 * k1.alpha_throttle[2];
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * 0.5 * k1.alpha_throttle[3];
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * 0.5 * k1.alpha_elevator[0];
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * 0.5 * k1.alpha_elevator[1];
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * 0.5 * k1.alpha_elevator[2];
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * 0.5 * k1.alpha_elevator[3];
-	kvasnica_longitudinal_derivs(t + 0.5 * h, &xs, u, p, &k2);
-	xs.V_throttle[0] = x->V_throttle[0] + h * 0.75 * k2.V_throttle[0];
-	xs.V_throttle[1] = x->V_throttle[1] + h * 0.75 * k2.V_throttle[1];
-	xs.V_throttle[2] = x->V_throttle[2] + h * 0.75 * k2.V_throttle[2];
-	xs.V_throttle[3] = x->V_throttle[3] + h * 0.75 * k2.V_throttle[3];
-	xs.V_elevator[0] = x->V_elevator[0] + h * 0.75 * k2.V_elevator[0];
-	xs.V_elevator[1] = x->V_elevator[1] + h * 0.75 * k2.V_elevator[1];
-	xs.V_elevator[2] = x->V_elevator[2] + h * 0.75 * k2.V_elevator[2];
-	xs.V_elevator[3] = x->V_elevator[3] + h * 0.75 * k2.V_elevator[3];
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * 0.75 * k2.alpha_throttle[0];
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * 0.75 * k2.alpha_throttle[1];
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * 0.75 * k2.alpha_throttle[2];
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * 0.75 * k2.alpha_throttle[3];
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * 0.75 * k2.alpha_elevator[0];
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * 0.75 * k2.alpha_elevator[1];
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * 0.75 * k2.alpha_elevator[2];
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * 0.75 * k2.alpha_elevator[3];
-	kvasnica_longitudinal_derivs(t + 0.75 * h, &xs, u, p, &k3);
-	x->V_throttle[0] = x->V_throttle[0]
-	    + h * ((2.0 / 9.0) * k1.V_throttle[0]
-	    + (1.0 / 3.0) * k2.V_throttle[0] + (4.0 / 9.0) * k3.V_throttle[0]);
-	x->V_throttle[1] = x->V_throttle[1]
-	    + h * ((2.0 / 9.0) * k1.V_throttle[1]
-	    + (1.0 / 3.0) * k2.V_throttle[1] + (4.0 / 9.0) * k3.V_throttle[1]);
-	x->V_throttle[2] = x->V_throttle[2]
-	    + h * ((2.0 / 9.0) * k1.V_throttle[2]
-	    + (1.0 / 3.0) * k2.V_throttle[2] + (4.0 / 9.0) * k3.V_throttle[2]);
-	x->V_throttle[3] = x->V_throttle[3]
-	    + h * ((2.0 / 9.0) * k1.V_throttle[3]
-	    + (1.0 / 3.0) * k2.V_throttle[3] + (4.0 / 9.0) * k3.V_throttle[3]);
-	x->V_elevator[0] = x->V_elevator[0]
-	    + h * ((2.0 / 9.0) * k1.V_elevator[0]
-	    + (1.0 / 3.0) * k2.V_elevator[0] + (4.0 / 9.0) * k3.V_elevator[0]);
-	x->V_elevator[1] = x->V_elevator[1]
-	    + h * ((2.0 / 9.0) * k1.V_elevator[1]
-	    + (1.0 / 3.0) * k2.V_elevator[1] + (4.0 / 9.0) * k3.V_elevator[1]);
-	x->V_elevator[2] = x->V_elevator[2]
-	    + h * ((2.0 / 9.0) * k1.V_elevator[2]
-	    + (1.0 / 3.0) * k2.V_elevator[2] + (4.0 / 9.0) * k3.V_elevator[2]);
-	x->V_elevator[3] = x->V_elevator[3]
-	    + h * ((2.0 / 9.0) * k1.V_elevator[3]
-	    + (1.0 / 3.0) * k2.V_elevator[3] + (4.0 / 9.0) * k3.V_elevator[3]);
-	x->alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * ((2.0 / 9.0) * k1.alpha_throttle[0]
-	    + (1.0 / 3.0) * k2.alpha_throttle[0]
-	    + (4.0 / 9.0) * k3.alpha_throttle[0]);
-	x->alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * ((2.0 / 9.0) * k1.alpha_throttle[1]
-	    + (1.0 / 3.0) * k2.alpha_throttle[1]
-	    + (4.0 / 9.0) * k3.alpha_throttle[1]);
-	x->alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * ((2.0 / 9.0) * k1.alpha_throttle[2]
-	    + (1.0 / 3.0) * k2.alpha_throttle[2]
-	    + (4.0 / 9.0) * k3.alpha_throttle[2]);
-	x->alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * ((2.0 / 9.0) * k1.alpha_throttle[3]
-	    + (1.0 / 3.0) * k2.alpha_throttle[3]
-	    + (4.0 / 9.0) * k3.alpha_throttle[3]);
-	x->alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * ((2.0 / 9.0) * k1.alpha_elevator[0]
-	    + (1.0 / 3.0) * k2.alpha_elevator[0]
-	    + (4.0 / 9.0) * k3.alpha_elevator[0]);
-	x->alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * ((2.0 / 9.0) * k1.alpha_elevator[1]
-	    + (1.0 / 3.0) * k2.alpha_elevator[1]
-	    + (4.0 / 9.0) * k3.alpha_elevator[1]);
-	x->alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * ((2.0 / 9.0) * k1.alpha_elevator[2]
-	    + (1.0 / 3.0) * k2.alpha_elevator[2]
-	    + (4.0 / 9.0) * k3.alpha_elevator[2]);
-	x->alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * ((2.0 / 9.0) * k1.alpha_elevator[3]
-	    + (1.0 / 3.0) * k2.alpha_elevator[3]
-	    + (4.0 / 9.0) * k3.alpha_elevator[3]);
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
+	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s2[4] = {throttle_y_g0s2,
+	    elevator_y_g0s2, throttle_y_g0s2, elevator_y_g0s2};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s3[4] = {throttle_y_g0s3,
+	    elevator_y_g0s3, throttle_y_g0s3, elevator_y_g0s3};
+	for (int k = 0; k < 4; k++) {
+		const double x0 = x->lanes_V_throttle[0][k];
+		const double x1 = x->lanes_V_throttle[1][k];
+		const double x2 = x->lanes_V_throttle[2][k];
+		const double x3 = x->lanes_V_throttle[3][k];
+		const double k1_0 = x1;
+		const double k1_1 = x2;
+		const double k1_2 = x3;
+		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
+		    - p->lanes_V_throttle_a[3][k] * x0
+		    - p->lanes_V_throttle_a[2][k] * x1
+		    - p->lanes_V_throttle_a[1][k] * x2
+		    - p->lanes_V_throttle_a[0][k] * x3;
+		const double s2_0 = x0 + h * 0.5 * k1_0;
+		const double s2_1 = x1 + h * 0.5 * k1_1;
+		const double s2_2 = x2 + h * 0.5 * k1_2;
+		const double s2_3 = x3 + h * 0.5 * k1_3;
+		const double k2_0 = s2_1;
+		const double k2_1 = s2_2;
+		const double k2_2 = s2_3;
+		const double k2_3 = lanes_V_throttle_in0_g0s2[k]
+		    - p->lanes_V_throttle_a[3][k] * s2_0
+		    - p->lanes_V_throttle_a[2][k] * s2_1
+		    - p->lanes_V_throttle_a[1][k] * s2_2
+		    - p->lanes_V_throttle_a[0][k] * s2_3;
+		const double s3_0 = x0 + h * 0.75 * k2_0;
+		const double s3_1 = x1 + h * 0.75 * k2_1;
+		const double s3_2 = x2 + h * 0.75 * k2_2;
+		const double s3_3 = x3 + h * 0.75 * k2_3;
+		const double k3_0 = s3_1;
+		const double k3_1 = s3_2;
+		const double k3_2 = s3_3;
+		const double k3_3 = lanes_V_throttle_in0_g0s3[k]
+		    - p->lanes_V_throttle_a[3][k] * s3_0
+		    - p->lanes_V_throttle_a[2][k] * s3_1
+		    - p->lanes_V_throttle_a[1][k] * s3_2
+		    - p->lanes_V_throttle_a[0][k] * s3_3;
+		x->lanes_V_throttle[0][k] = x0 + h * ((2.0 / 9.0) * k1_0
+		    + (1.0 / 3.0) * k2_0 + (4.0 / 9.0) * k3_0);
+		x->lanes_V_throttle[1][k] = x1 + h * ((2.0 / 9.0) * k1_1
+		    + (1.0 / 3.0) * k2_1 + (4.0 / 9.0) * k3_1);
+		x->lanes_V_throttle[2][k] = x2 + h * ((2.0 / 9.0) * k1_2
+		    + (1.0 / 3.0) * k2_2 + (4.0 / 9.0) * k3_2);
+		x->lanes_V_throttle[3][k] = x3 + h * ((2.0 / 9.0) * k1_3
+		    + (1.0 / 3.0) * k2_3 + (4.0 / 9.0) * k3_3);
+	}
 }
 
 static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_step_rk4(double t, double h,
-    kvasnica_longitudinal_States *x, const kvasnica_longitudinal_Inputs *u,
-    const kvasnica_longitudinal_Params *p)
+    kvasnica_longitudinal_States *BLOCKC_RESTRICT x,
+    const kvasnica_longitudinal_Inputs *BLOCKC_RESTRICT u,
+    const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
-	kvasnica_longitudinal_States k1, k2, k3, k4, xs;
+	(void)t;
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
+	 * state-independent signals alone and read by no derivative, each takes
+	 * its whole step in lane k of one loop */
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	xs.V_throttle[0] = x->V_throttle[0] + h * 0.5 * k1.V_throttle[0];
-	xs.V_throttle[1] = x->V_throttle[1] + h * 0.5 * k1.V_throttle[1];
-	xs.V_throttle[2] = x->V_throttle[2] + h * 0.5 * k1.V_throttle[2];
-	xs.V_throttle[3] = x->V_throttle[3] + h * 0.5 * k1.V_throttle[3];
-	xs.V_elevator[0] = x->V_elevator[0] + h * 0.5 * k1.V_elevator[0];
-	xs.V_elevator[1] = x->V_elevator[1] + h * 0.5 * k1.V_elevator[1];
-	xs.V_elevator[2] = x->V_elevator[2] + h * 0.5 * k1.V_elevator[2];
-	xs.V_elevator[3] = x->V_elevator[3] + h * 0.5 * k1.V_elevator[3];
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * 0.5 * k1.alpha_throttle[0];
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * 0.5 * k1.alpha_throttle[1];
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * 0.5 * k1.alpha_throttle[2];
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * 0.5 * k1.alpha_throttle[3];
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * 0.5 * k1.alpha_elevator[0];
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * 0.5 * k1.alpha_elevator[1];
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * 0.5 * k1.alpha_elevator[2];
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * 0.5 * k1.alpha_elevator[3];
-	kvasnica_longitudinal_derivs(t + 0.5 * h, &xs, u, p, &k2);
-	xs.V_throttle[0] = x->V_throttle[0] + h * 0.5 * k2.V_throttle[0];
-	xs.V_throttle[1] = x->V_throttle[1] + h * 0.5 * k2.V_throttle[1];
-	xs.V_throttle[2] = x->V_throttle[2] + h * 0.5 * k2.V_throttle[2];
-	xs.V_throttle[3] = x->V_throttle[3] + h * 0.5 * k2.V_throttle[3];
-	xs.V_elevator[0] = x->V_elevator[0] + h * 0.5 * k2.V_elevator[0];
-	xs.V_elevator[1] = x->V_elevator[1] + h * 0.5 * k2.V_elevator[1];
-	xs.V_elevator[2] = x->V_elevator[2] + h * 0.5 * k2.V_elevator[2];
-	xs.V_elevator[3] = x->V_elevator[3] + h * 0.5 * k2.V_elevator[3];
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * 0.5 * k2.alpha_throttle[0];
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * 0.5 * k2.alpha_throttle[1];
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * 0.5 * k2.alpha_throttle[2];
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * 0.5 * k2.alpha_throttle[3];
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * 0.5 * k2.alpha_elevator[0];
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * 0.5 * k2.alpha_elevator[1];
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * 0.5 * k2.alpha_elevator[2];
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * 0.5 * k2.alpha_elevator[3];
-	kvasnica_longitudinal_derivs(t + 0.5 * h, &xs, u, p, &k3);
-	xs.V_throttle[0] = x->V_throttle[0] + h * k3.V_throttle[0];
-	xs.V_throttle[1] = x->V_throttle[1] + h * k3.V_throttle[1];
-	xs.V_throttle[2] = x->V_throttle[2] + h * k3.V_throttle[2];
-	xs.V_throttle[3] = x->V_throttle[3] + h * k3.V_throttle[3];
-	xs.V_elevator[0] = x->V_elevator[0] + h * k3.V_elevator[0];
-	xs.V_elevator[1] = x->V_elevator[1] + h * k3.V_elevator[1];
-	xs.V_elevator[2] = x->V_elevator[2] + h * k3.V_elevator[2];
-	xs.V_elevator[3] = x->V_elevator[3] + h * k3.V_elevator[3];
-	xs.alpha_throttle[0] = x->alpha_throttle[0] + h * k3.alpha_throttle[0];
-	xs.alpha_throttle[1] = x->alpha_throttle[1] + h * k3.alpha_throttle[1];
-	xs.alpha_throttle[2] = x->alpha_throttle[2] + h * k3.alpha_throttle[2];
-	xs.alpha_throttle[3] = x->alpha_throttle[3] + h * k3.alpha_throttle[3];
-	xs.alpha_elevator[0] = x->alpha_elevator[0] + h * k3.alpha_elevator[0];
-	xs.alpha_elevator[1] = x->alpha_elevator[1] + h * k3.alpha_elevator[1];
-	xs.alpha_elevator[2] = x->alpha_elevator[2] + h * k3.alpha_elevator[2];
-	xs.alpha_elevator[3] = x->alpha_elevator[3] + h * k3.alpha_elevator[3];
-	kvasnica_longitudinal_derivs(t + h, &xs, u, p, &k4);
-	x->V_throttle[0] = x->V_throttle[0]
-	    + h * ((1.0 / 6.0) * k1.V_throttle[0]
-	    + (1.0 / 3.0) * k2.V_throttle[0] + (1.0 / 3.0) * k3.V_throttle[0]
-	    + (1.0 / 6.0) * k4.V_throttle[0]);
-	x->V_throttle[1] = x->V_throttle[1]
-	    + h * ((1.0 / 6.0) * k1.V_throttle[1]
-	    + (1.0 / 3.0) * k2.V_throttle[1] + (1.0 / 3.0) * k3.V_throttle[1]
-	    + (1.0 / 6.0) * k4.V_throttle[1]);
-	x->V_throttle[2] = x->V_throttle[2]
-	    + h * ((1.0 / 6.0) * k1.V_throttle[2]
-	    + (1.0 / 3.0) * k2.V_throttle[2] + (1.0 / 3.0) * k3.V_throttle[2]
-	    + (1.0 / 6.0) * k4.V_throttle[2]);
-	x->V_throttle[3] = x->V_throttle[3]
-	    + h * ((1.0 / 6.0) * k1.V_throttle[3]
-	    + (1.0 / 3.0) * k2.V_throttle[3] + (1.0 / 3.0) * k3.V_throttle[3]
-	    + (1.0 / 6.0) * k4.V_throttle[3]);
-	x->V_elevator[0] = x->V_elevator[0]
-	    + h * ((1.0 / 6.0) * k1.V_elevator[0]
-	    + (1.0 / 3.0) * k2.V_elevator[0] + (1.0 / 3.0) * k3.V_elevator[0]
-	    + (1.0 / 6.0) * k4.V_elevator[0]);
-	x->V_elevator[1] = x->V_elevator[1]
-	    + h * ((1.0 / 6.0) * k1.V_elevator[1]
-	    + (1.0 / 3.0) * k2.V_elevator[1] + (1.0 / 3.0) * k3.V_elevator[1]
-	    + (1.0 / 6.0) * k4.V_elevator[1]);
-	x->V_elevator[2] = x->V_elevator[2]
-	    + h * ((1.0 / 6.0) * k1.V_elevator[2]
-	    + (1.0 / 3.0) * k2.V_elevator[2] + (1.0 / 3.0) * k3.V_elevator[2]
-	    + (1.0 / 6.0) * k4.V_elevator[2]);
-	x->V_elevator[3] = x->V_elevator[3]
-	    + h * ((1.0 / 6.0) * k1.V_elevator[3]
-	    + (1.0 / 3.0) * k2.V_elevator[3] + (1.0 / 3.0) * k3.V_elevator[3]
-	    + (1.0 / 6.0) * k4.V_elevator[3]);
-	x->alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * ((1.0 / 6.0) * k1.alpha_throttle[0]
-	    + (1.0 / 3.0) * k2.alpha_throttle[0]
-	    + (1.0 / 3.0) * k3.alpha_throttle[0]
-	    + (1.0 / 6.0) * k4.alpha_throttle[0]);
-	x->alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * ((1.0 / 6.0) * k1.alpha_throttle[1]
-	    + (1.0 / 3.0) * k2.alpha_throttle[1]
-	    + (1.0 / 3.0) * k3.alpha_throttle[1]
-	    + (1.0 / 6.0) * k4.alpha_throttle[1]);
-	x->alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * ((1.0 / 6.0) * k1.alpha_throttle[2]
-	    + (1.0 / 3.0) * k2.alpha_throttle[2]
-	    + (1.0 / 3.0) * k3.alpha_throttle[2]
-	    + (1.0 / 6.0) * k4.alpha_throttle[2]);
-	x->alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * ((1.0 / 6.0) * k1.alpha_throttle[3]
-	    + (1.0 / 3.0) * k2.alpha_throttle[3]
-	    + (1.0 / 3.0) * k3.alpha_throttle[3]
-	    + (1.0 / 6.0) * k4.alpha_throttle[3]);
-	x->alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * ((1.0 / 6.0) * k1.alpha_elevator[0]
-	    + (1.0 / 3.0) * k2.alpha_elevator[0]
-	    + (1.0 / 3.0) * k3.alpha_elevator[0]
-	    + (1.0 / 6.0) * k4.alpha_elevator[0]);
-	x->alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * ((1.0 / 6.0) * k1.alpha_elevator[1]
-	    + (1.0 / 3.0) * k2.alpha_elevator[1]
-	    + (1.0 / 3.0) * k3.alpha_elevator[1]
-	    + (1.0 / 6.0) * k4.alpha_elevator[1]);
-	x->alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * ((1.0 / 6.0) * k1.alpha_elevator[2]
-	    + (1.0 / 3.0) * k2.alpha_elevator[2]
-	    + (1.0 / 3.0) * k3.alpha_elevator[2]
-	    + (1.0 / 6.0) * k4.alpha_elevator[2]);
-	x->alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * ((1.0 / 6.0) * k1.alpha_elevator[3]
-	    + (1.0 / 3.0) * k2.alpha_elevator[3]
-	    + (1.0 / 3.0) * k3.alpha_elevator[3]
-	    + (1.0 / 6.0) * k4.alpha_elevator[3]);
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
+	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s2[4] = {throttle_y_g0s2,
+	    elevator_y_g0s2, throttle_y_g0s2, elevator_y_g0s2};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s3[4] = {throttle_y_g0s3,
+	    elevator_y_g0s3, throttle_y_g0s3, elevator_y_g0s3};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s4 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s4 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s4[4] = {throttle_y_g0s4,
+	    elevator_y_g0s4, throttle_y_g0s4, elevator_y_g0s4};
+	for (int k = 0; k < 4; k++) {
+		const double x0 = x->lanes_V_throttle[0][k];
+		const double x1 = x->lanes_V_throttle[1][k];
+		const double x2 = x->lanes_V_throttle[2][k];
+		const double x3 = x->lanes_V_throttle[3][k];
+		const double k1_0 = x1;
+		const double k1_1 = x2;
+		const double k1_2 = x3;
+		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
+		    - p->lanes_V_throttle_a[3][k] * x0
+		    - p->lanes_V_throttle_a[2][k] * x1
+		    - p->lanes_V_throttle_a[1][k] * x2
+		    - p->lanes_V_throttle_a[0][k] * x3;
+		const double s2_0 = x0 + h * 0.5 * k1_0;
+		const double s2_1 = x1 + h * 0.5 * k1_1;
+		const double s2_2 = x2 + h * 0.5 * k1_2;
+		const double s2_3 = x3 + h * 0.5 * k1_3;
+		const double k2_0 = s2_1;
+		const double k2_1 = s2_2;
+		const double k2_2 = s2_3;
+		const double k2_3 = lanes_V_throttle_in0_g0s2[k]
+		    - p->lanes_V_throttle_a[3][k] * s2_0
+		    - p->lanes_V_throttle_a[2][k] * s2_1
+		    - p->lanes_V_throttle_a[1][k] * s2_2
+		    - p->lanes_V_throttle_a[0][k] * s2_3;
+		const double s3_0 = x0 + h * 0.5 * k2_0;
+		const double s3_1 = x1 + h * 0.5 * k2_1;
+		const double s3_2 = x2 + h * 0.5 * k2_2;
+		const double s3_3 = x3 + h * 0.5 * k2_3;
+		const double k3_0 = s3_1;
+		const double k3_1 = s3_2;
+		const double k3_2 = s3_3;
+		const double k3_3 = lanes_V_throttle_in0_g0s3[k]
+		    - p->lanes_V_throttle_a[3][k] * s3_0
+		    - p->lanes_V_throttle_a[2][k] * s3_1
+		    - p->lanes_V_throttle_a[1][k] * s3_2
+		    - p->lanes_V_throttle_a[0][k] * s3_3;
+		const double s4_0 = x0 + h * k3_0;
+		const double s4_1 = x1 + h * k3_1;
+		const double s4_2 = x2 + h * k3_2;
+		const double s4_3 = x3 + h * k3_3;
+		const double k4_0 = s4_1;
+		const double k4_1 = s4_2;
+		const double k4_2 = s4_3;
+		const double k4_3 = lanes_V_throttle_in0_g0s4[k]
+		    - p->lanes_V_throttle_a[3][k] * s4_0
+		    - p->lanes_V_throttle_a[2][k] * s4_1
+		    - p->lanes_V_throttle_a[1][k] * s4_2
+		    - p->lanes_V_throttle_a[0][k] * s4_3;
+		x->lanes_V_throttle[0][k] = x0 + h * ((1.0 / 6.0) * k1_0
+		    + (1.0 / 3.0) * k2_0 + (1.0 / 3.0) * k3_0
+		    + (1.0 / 6.0) * k4_0);
+		x->lanes_V_throttle[1][k] = x1 + h * ((1.0 / 6.0) * k1_1
+		    + (1.0 / 3.0) * k2_1 + (1.0 / 3.0) * k3_1
+		    + (1.0 / 6.0) * k4_1);
+		x->lanes_V_throttle[2][k] = x2 + h * ((1.0 / 6.0) * k1_2
+		    + (1.0 / 3.0) * k2_2 + (1.0 / 3.0) * k3_2
+		    + (1.0 / 6.0) * k4_2);
+		x->lanes_V_throttle[3][k] = x3 + h * ((1.0 / 6.0) * k1_3
+		    + (1.0 / 3.0) * k2_3 + (1.0 / 3.0) * k3_3
+		    + (1.0 / 6.0) * k4_3);
+	}
 }
 
 static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_step_dp5(double t, double h,
-    kvasnica_longitudinal_States *x, const kvasnica_longitudinal_Inputs *u,
-    const kvasnica_longitudinal_Params *p)
+    kvasnica_longitudinal_States *BLOCKC_RESTRICT x,
+    const kvasnica_longitudinal_Inputs *BLOCKC_RESTRICT u,
+    const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
-	kvasnica_longitudinal_States k1, k2, k3, k4, k5, k6, xs;
+	(void)t;
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
+	 * state-independent signals alone and read by no derivative, each takes
+	 * its whole step in lane k of one loop */
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	kvasnica_longitudinal_derivs(t, x, u, p, &k1);
-	xs.V_throttle[0] = x->V_throttle[0] + h * 0.2 * k1.V_throttle[0];
-	xs.V_throttle[1] = x->V_throttle[1] + h * 0.2 * k1.V_throttle[1];
-	xs.V_throttle[2] = x->V_throttle[2] + h * 0.2 * k1.V_throttle[2];
-	xs.V_throttle[3] = x->V_throttle[3] + h * 0.2 * k1.V_throttle[3];
-	xs.V_elevator[0] = x->V_elevator[0] + h * 0.2 * k1.V_elevator[0];
-	xs.V_elevator[1] = x->V_elevator[1] + h * 0.2 * k1.V_elevator[1];
-	xs.V_elevator[2] = x->V_elevator[2] + h * 0.2 * k1.V_elevator[2];
-	xs.V_elevator[3] = x->V_elevator[3] + h * 0.2 * k1.V_elevator[3];
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * 0.2 * k1.alpha_throttle[0];
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * 0.2 * k1.alpha_throttle[1];
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * 0.2 * k1.alpha_throttle[2];
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * 0.2 * k1.alpha_throttle[3];
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * 0.2 * k1.alpha_elevator[0];
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * 0.2 * k1.alpha_elevator[1];
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * 0.2 * k1.alpha_elevator[2];
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * 0.2 * k1.alpha_elevator[3];
-	kvasnica_longitudinal_derivs(t + 0.2 * h, &xs, u, p, &k2);
-	xs.V_throttle[0] = x->V_throttle[0] + h * (0.075 * k1.V_throttle[0]
-	    + 0.225 * k2.V_throttle[0]);
-	xs.V_throttle[1] = x->V_throttle[1] + h * (0.075 * k1.V_throttle[1]
-	    + 0.225 * k2.V_throttle[1]);
-	xs.V_throttle[2] = x->V_throttle[2] + h * (0.075 * k1.V_throttle[2]
-	    + 0.225 * k2.V_throttle[2]);
-	xs.V_throttle[3] = x->V_throttle[3] + h * (0.075 * k1.V_throttle[3]
-	    + 0.225 * k2.V_throttle[3]);
-	xs.V_elevator[0] = x->V_elevator[0] + h * (0.075 * k1.V_elevator[0]
-	    + 0.225 * k2.V_elevator[0]);
-	xs.V_elevator[1] = x->V_elevator[1] + h * (0.075 * k1.V_elevator[1]
-	    + 0.225 * k2.V_elevator[1]);
-	xs.V_elevator[2] = x->V_elevator[2] + h * (0.075 * k1.V_elevator[2]
-	    + 0.225 * k2.V_elevator[2]);
-	xs.V_elevator[3] = x->V_elevator[3] + h * (0.075 * k1.V_elevator[3]
-	    + 0.225 * k2.V_elevator[3]);
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * (0.075 * k1.alpha_throttle[0]
-	    + 0.225 * k2.alpha_throttle[0]);
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * (0.075 * k1.alpha_throttle[1]
-	    + 0.225 * k2.alpha_throttle[1]);
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * (0.075 * k1.alpha_throttle[2]
-	    + 0.225 * k2.alpha_throttle[2]);
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * (0.075 * k1.alpha_throttle[3]
-	    + 0.225 * k2.alpha_throttle[3]);
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * (0.075 * k1.alpha_elevator[0]
-	    + 0.225 * k2.alpha_elevator[0]);
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * (0.075 * k1.alpha_elevator[1]
-	    + 0.225 * k2.alpha_elevator[1]);
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * (0.075 * k1.alpha_elevator[2]
-	    + 0.225 * k2.alpha_elevator[2]);
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * (0.075 * k1.alpha_elevator[3]
-	    + 0.225 * k2.alpha_elevator[3]);
-	kvasnica_longitudinal_derivs(t + 0.3 * h, &xs, u, p, &k3);
-	xs.V_throttle[0] = x->V_throttle[0]
-	    + h * ((44.0 / 45.0) * k1.V_throttle[0]
-	    - (56.0 / 15.0) * k2.V_throttle[0]
-	    + (32.0 / 9.0) * k3.V_throttle[0]);
-	xs.V_throttle[1] = x->V_throttle[1]
-	    + h * ((44.0 / 45.0) * k1.V_throttle[1]
-	    - (56.0 / 15.0) * k2.V_throttle[1]
-	    + (32.0 / 9.0) * k3.V_throttle[1]);
-	xs.V_throttle[2] = x->V_throttle[2]
-	    + h * ((44.0 / 45.0) * k1.V_throttle[2]
-	    - (56.0 / 15.0) * k2.V_throttle[2]
-	    + (32.0 / 9.0) * k3.V_throttle[2]);
-	xs.V_throttle[3] = x->V_throttle[3]
-	    + h * ((44.0 / 45.0) * k1.V_throttle[3]
-	    - (56.0 / 15.0) * k2.V_throttle[3]
-	    + (32.0 / 9.0) * k3.V_throttle[3]);
-	xs.V_elevator[0] = x->V_elevator[0]
-	    + h * ((44.0 / 45.0) * k1.V_elevator[0]
-	    - (56.0 / 15.0) * k2.V_elevator[0]
-	    + (32.0 / 9.0) * k3.V_elevator[0]);
-	xs.V_elevator[1] = x->V_elevator[1]
-	    + h * ((44.0 / 45.0) * k1.V_elevator[1]
-	    - (56.0 / 15.0) * k2.V_elevator[1]
-	    + (32.0 / 9.0) * k3.V_elevator[1]);
-	xs.V_elevator[2] = x->V_elevator[2]
-	    + h * ((44.0 / 45.0) * k1.V_elevator[2]
-	    - (56.0 / 15.0) * k2.V_elevator[2]
-	    + (32.0 / 9.0) * k3.V_elevator[2]);
-	xs.V_elevator[3] = x->V_elevator[3]
-	    + h * ((44.0 / 45.0) * k1.V_elevator[3]
-	    - (56.0 / 15.0) * k2.V_elevator[3]
-	    + (32.0 / 9.0) * k3.V_elevator[3]);
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * ((44.0 / 45.0) * k1.alpha_throttle[0]
-	    - (56.0 / 15.0) * k2.alpha_throttle[0]
-	    + (32.0 / 9.0) * k3.alpha_throttle[0]);
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * ((44.0 / 45.0) * k1.alpha_throttle[1]
-	    - (56.0 / 15.0) * k2.alpha_throttle[1]
-	    + (32.0 / 9.0) * k3.alpha_throttle[1]);
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * ((44.0 / 45.0) * k1.alpha_throttle[2]
-	    - (56.0 / 15.0) * k2.alpha_throttle[2]
-	    + (32.0 / 9.0) * k3.alpha_throttle[2]);
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * ((44.0 / 45.0) * k1.alpha_throttle[3]
-	    - (56.0 / 15.0) * k2.alpha_throttle[3]
-	    + (32.0 / 9.0) * k3.alpha_throttle[3]);
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * ((44.0 / 45.0) * k1.alpha_elevator[0]
-	    - (56.0 / 15.0) * k2.alpha_elevator[0]
-	    + (32.0 / 9.0) * k3.alpha_elevator[0]);
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * ((44.0 / 45.0) * k1.alpha_elevator[1]
-	    - (56.0 / 15.0) * k2.alpha_elevator[1]
-	    + (32.0 / 9.0) * k3.alpha_elevator[1]);
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * ((44.0 / 45.0) * k1.alpha_elevator[2]
-	    - (56.0 / 15.0) * k2.alpha_elevator[2]
-	    + (32.0 / 9.0) * k3.alpha_elevator[2]);
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * ((44.0 / 45.0) * k1.alpha_elevator[3]
-	    - (56.0 / 15.0) * k2.alpha_elevator[3]
-	    + (32.0 / 9.0) * k3.alpha_elevator[3]);
-	kvasnica_longitudinal_derivs(t + 0.8 * h, &xs, u, p, &k4);
-	xs.V_throttle[0] = x->V_throttle[0]
-	    + h * ((19372.0 / 6561.0) * k1.V_throttle[0]
-	    - (25360.0 / 2187.0) * k2.V_throttle[0]
-	    + (64448.0 / 6561.0) * k3.V_throttle[0]
-	    - (212.0 / 729.0) * k4.V_throttle[0]);
-	xs.V_throttle[1] = x->V_throttle[1]
-	    + h * ((19372.0 / 6561.0) * k1.V_throttle[1]
-	    - (25360.0 / 2187.0) * k2.V_throttle[1]
-	    + (64448.0 / 6561.0) * k3.V_throttle[1]
-	    - (212.0 / 729.0) * k4.V_throttle[1]);
-	xs.V_throttle[2] = x->V_throttle[2]
-	    + h * ((19372.0 / 6561.0) * k1.V_throttle[2]
-	    - (25360.0 / 2187.0) * k2.V_throttle[2]
-	    + (64448.0 / 6561.0) * k3.V_throttle[2]
-	    - (212.0 / 729.0) * k4.V_throttle[2]);
-	xs.V_throttle[3] = x->V_throttle[3]
-	    + h * ((19372.0 / 6561.0) * k1.V_throttle[3]
-	    - (25360.0 / 2187.0) * k2.V_throttle[3]
-	    + (64448.0 / 6561.0) * k3.V_throttle[3]
-	    - (212.0 / 729.0) * k4.V_throttle[3]);
-	xs.V_elevator[0] = x->V_elevator[0]
-	    + h * ((19372.0 / 6561.0) * k1.V_elevator[0]
-	    - (25360.0 / 2187.0) * k2.V_elevator[0]
-	    + (64448.0 / 6561.0) * k3.V_elevator[0]
-	    - (212.0 / 729.0) * k4.V_elevator[0]);
-	xs.V_elevator[1] = x->V_elevator[1]
-	    + h * ((19372.0 / 6561.0) * k1.V_elevator[1]
-	    - (25360.0 / 2187.0) * k2.V_elevator[1]
-	    + (64448.0 / 6561.0) * k3.V_elevator[1]
-	    - (212.0 / 729.0) * k4.V_elevator[1]);
-	xs.V_elevator[2] = x->V_elevator[2]
-	    + h * ((19372.0 / 6561.0) * k1.V_elevator[2]
-	    - (25360.0 / 2187.0) * k2.V_elevator[2]
-	    + (64448.0 / 6561.0) * k3.V_elevator[2]
-	    - (212.0 / 729.0) * k4.V_elevator[2]);
-	xs.V_elevator[3] = x->V_elevator[3]
-	    + h * ((19372.0 / 6561.0) * k1.V_elevator[3]
-	    - (25360.0 / 2187.0) * k2.V_elevator[3]
-	    + (64448.0 / 6561.0) * k3.V_elevator[3]
-	    - (212.0 / 729.0) * k4.V_elevator[3]);
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[0]
-	    - (25360.0 / 2187.0) * k2.alpha_throttle[0]
-	    + (64448.0 / 6561.0) * k3.alpha_throttle[0]
-	    - (212.0 / 729.0) * k4.alpha_throttle[0]);
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[1]
-	    - (25360.0 / 2187.0) * k2.alpha_throttle[1]
-	    + (64448.0 / 6561.0) * k3.alpha_throttle[1]
-	    - (212.0 / 729.0) * k4.alpha_throttle[1]);
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[2]
-	    - (25360.0 / 2187.0) * k2.alpha_throttle[2]
-	    + (64448.0 / 6561.0) * k3.alpha_throttle[2]
-	    - (212.0 / 729.0) * k4.alpha_throttle[2]);
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * ((19372.0 / 6561.0) * k1.alpha_throttle[3]
-	    - (25360.0 / 2187.0) * k2.alpha_throttle[3]
-	    + (64448.0 / 6561.0) * k3.alpha_throttle[3]
-	    - (212.0 / 729.0) * k4.alpha_throttle[3]);
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[0]
-	    - (25360.0 / 2187.0) * k2.alpha_elevator[0]
-	    + (64448.0 / 6561.0) * k3.alpha_elevator[0]
-	    - (212.0 / 729.0) * k4.alpha_elevator[0]);
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[1]
-	    - (25360.0 / 2187.0) * k2.alpha_elevator[1]
-	    + (64448.0 / 6561.0) * k3.alpha_elevator[1]
-	    - (212.0 / 729.0) * k4.alpha_elevator[1]);
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[2]
-	    - (25360.0 / 2187.0) * k2.alpha_elevator[2]
-	    + (64448.0 / 6561.0) * k3.alpha_elevator[2]
-	    - (212.0 / 729.0) * k4.alpha_elevator[2]);
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * ((19372.0 / 6561.0) * k1.alpha_elevator[3]
-	    - (25360.0 / 2187.0) * k2.alpha_elevator[3]
-	    + (64448.0 / 6561.0) * k3.alpha_elevator[3]
-	    - (212.0 / 729.0) * k4.alpha_elevator[3]);
-	kvasnica_longitudinal_derivs(t + (8.0 / 9.0) * h, &xs, u, p, &k5);
-	xs.V_throttle[0] = x->V_throttle[0]
-	    + h * ((9017.0 / 3168.0) * k1.V_throttle[0]
-	    - (355.0 / 33.0) * k2.V_throttle[0]
-	    + (46732.0 / 5247.0) * k3.V_throttle[0]
-	    + (49.0 / 176.0) * k4.V_throttle[0]
-	    - (5103.0 / 18656.0) * k5.V_throttle[0]);
-	xs.V_throttle[1] = x->V_throttle[1]
-	    + h * ((9017.0 / 3168.0) * k1.V_throttle[1]
-	    - (355.0 / 33.0) * k2.V_throttle[1]
-	    + (46732.0 / 5247.0) * k3.V_throttle[1]
-	    + (49.0 / 176.0) * k4.V_throttle[1]
-	    - (5103.0 / 18656.0) * k5.V_throttle[1]);
-	xs.V_throttle[2] = x->V_throttle[2]
-	    + h * ((9017.0 / 3168.0) * k1.V_throttle[2]
-	    - (355.0 / 33.0) * k2.V_throttle[2]
-	    + (46732.0 / 5247.0) * k3.V_throttle[2]
-	    + (49.0 / 176.0) * k4.V_throttle[2]
-	    - (5103.0 / 18656.0) * k5.V_throttle[2]);
-	xs.V_throttle[3] = x->V_throttle[3]
-	    + h * ((9017.0 / 3168.0) * k1.V_throttle[3]
-	    - (355.0 / 33.0) * k2.V_throttle[3]
-	    + (46732.0 / 5247.0) * k3.V_throttle[3]
-	    + (49.0 / 176.0) * k4.V_throttle[3]
-	    - (5103.0 / 18656.0) * k5.V_throttle[3]);
-	xs.V_elevator[0] = x->V_elevator[0]
-	    + h * ((9017.0 / 3168.0) * k1.V_elevator[0]
-	    - (355.0 / 33.0) * k2.V_elevator[0]
-	    + (46732.0 / 5247.0) * k3.V_elevator[0]
-	    + (49.0 / 176.0) * k4.V_elevator[0]
-	    - (5103.0 / 18656.0) * k5.V_elevator[0]);
-	xs.V_elevator[1] = x->V_elevator[1]
-	    + h * ((9017.0 / 3168.0) * k1.V_elevator[1]
-	    - (355.0 / 33.0) * k2.V_elevator[1]
-	    + (46732.0 / 5247.0) * k3.V_elevator[1]
-	    + (49.0 / 176.0) * k4.V_elevator[1]
-	    - (5103.0 / 18656.0) * k5.V_elevator[1]);
-	xs.V_elevator[2] = x->V_elevator[2]
-	    + h * ((9017.0 / 3168.0) * k1.V_elevator[2]
-	    - (355.0 / 33.0) * k2.V_elevator[2]
-	    + (46732.0 / 5247.0) * k3.V_elevator[2]
-	    + (49.0 / 176.0) * k4.V_elevator[2]
-	    - (5103.0 / 18656.0) * k5.V_elevator[2]);
-	xs.V_elevator[3] = x->V_elevator[3]
-	    + h * ((9017.0 / 3168.0) * k1.V_elevator[3]
-	    - (355.0 / 33.0) * k2.V_elevator[3]
-	    + (46732.0 / 5247.0) * k3.V_elevator[3]
-	    + (49.0 / 176.0) * k4.V_elevator[3]
-	    - (5103.0 / 18656.0) * k5.V_elevator[3]);
-	xs.alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[0]
-	    - (355.0 / 33.0) * k2.alpha_throttle[0]
-	    + (46732.0 / 5247.0) * k3.alpha_throttle[0]
-	    + (49.0 / 176.0) * k4.alpha_throttle[0]
-	    - (5103.0 / 18656.0) * k5.alpha_throttle[0]);
-	xs.alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[1]
-	    - (355.0 / 33.0) * k2.alpha_throttle[1]
-	    + (46732.0 / 5247.0) * k3.alpha_throttle[1]
-	    + (49.0 / 176.0) * k4.alpha_throttle[1]
-	    - (5103.0 / 18656.0) * k5.alpha_throttle[1]);
-	xs.alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[2]
-	    - (355.0 / 33.0) * k2.alpha_throttle[2]
-	    + (46732.0 / 5247.0) * k3.alpha_throttle[2]
-	    + (49.0 / 176.0) * k4.alpha_throttle[2]
-	    - (5103.0 / 18656.0) * k5.alpha_throttle[2]);
-	xs.alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * ((9017.0 / 3168.0) * k1.alpha_throttle[3]
-	    - (355.0 / 33.0) * k2.alpha_throttle[3]
-	    + (46732.0 / 5247.0) * k3.alpha_throttle[3]
-	    + (49.0 / 176.0) * k4.alpha_throttle[3]
-	    - (5103.0 / 18656.0) * k5.alpha_throttle[3]);
-	xs.alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[0]
-	    - (355.0 / 33.0) * k2.alpha_elevator[0]
-	    + (46732.0 / 5247.0) * k3.alpha_elevator[0]
-	    + (49.0 / 176.0) * k4.alpha_elevator[0]
-	    - (5103.0 / 18656.0) * k5.alpha_elevator[0]);
-	xs.alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[1]
-	    - (355.0 / 33.0) * k2.alpha_elevator[1]
-	    + (46732.0 / 5247.0) * k3.alpha_elevator[1]
-	    + (49.0 / 176.0) * k4.alpha_elevator[1]
-	    - (5103.0 / 18656.0) * k5.alpha_elevator[1]);
-	xs.alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[2]
-	    - (355.0 / 33.0) * k2.alpha_elevator[2]
-	    + (46732.0 / 5247.0) * k3.alpha_elevator[2]
-	    + (49.0 / 176.0) * k4.alpha_elevator[2]
-	    - (5103.0 / 18656.0) * k5.alpha_elevator[2]);
-	xs.alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * ((9017.0 / 3168.0) * k1.alpha_elevator[3]
-	    - (355.0 / 33.0) * k2.alpha_elevator[3]
-	    + (46732.0 / 5247.0) * k3.alpha_elevator[3]
-	    + (49.0 / 176.0) * k4.alpha_elevator[3]
-	    - (5103.0 / 18656.0) * k5.alpha_elevator[3]);
-	kvasnica_longitudinal_derivs(t + h, &xs, u, p, &k6);
-	x->V_throttle[0] = x->V_throttle[0]
-	    + h * ((35.0 / 384.0) * k1.V_throttle[0]
-	    + (500.0 / 1113.0) * k3.V_throttle[0]
-	    + (125.0 / 192.0) * k4.V_throttle[0]
-	    - (2187.0 / 6784.0) * k5.V_throttle[0]
-	    + (11.0 / 84.0) * k6.V_throttle[0]);
-	x->V_throttle[1] = x->V_throttle[1]
-	    + h * ((35.0 / 384.0) * k1.V_throttle[1]
-	    + (500.0 / 1113.0) * k3.V_throttle[1]
-	    + (125.0 / 192.0) * k4.V_throttle[1]
-	    - (2187.0 / 6784.0) * k5.V_throttle[1]
-	    + (11.0 / 84.0) * k6.V_throttle[1]);
-	x->V_throttle[2] = x->V_throttle[2]
-	    + h * ((35.0 / 384.0) * k1.V_throttle[2]
-	    + (500.0 / 1113.0) * k3.V_throttle[2]
-	    + (125.0 / 192.0) * k4.V_throttle[2]
-	    - (2187.0 / 6784.0) * k5.V_throttle[2]
-	    + (11.0 / 84.0) * k6.V_throttle[2]);
-	x->V_throttle[3] = x->V_throttle[3]
-	    + h * ((35.0 / 384.0) * k1.V_throttle[3]
-	    + (500.0 / 1113.0) * k3.V_throttle[3]
-	    + (125.0 / 192.0) * k4.V_throttle[3]
-	    - (2187.0 / 6784.0) * k5.V_throttle[3]
-	    + (11.0 / 84.0) * k6.V_throttle[3]);
-	x->V_elevator[0] = x->V_elevator[0]
-	    + h * ((35.0 / 384.0) * k1.V_elevator[0]
-	    + (500.0 / 1113.0) * k3.V_elevator[0]
-	    + (125.0 / 192.0) * k4.V_elevator[0]
-	    - (2187.0 / 6784.0) * k5.V_elevator[0]
-	    + (11.0 / 84.0) * k6.V_elevator[0]);
-	x->V_elevator[1] = x->V_elevator[1]
-	    + h * ((35.0 / 384.0) * k1.V_elevator[1]
-	    + (500.0 / 1113.0) * k3.V_elevator[1]
-	    + (125.0 / 192.0) * k4.V_elevator[1]
-	    - (2187.0 / 6784.0) * k5.V_elevator[1]
-	    + (11.0 / 84.0) * k6.V_elevator[1]);
-	x->V_elevator[2] = x->V_elevator[2]
-	    + h * ((35.0 / 384.0) * k1.V_elevator[2]
-	    + (500.0 / 1113.0) * k3.V_elevator[2]
-	    + (125.0 / 192.0) * k4.V_elevator[2]
-	    - (2187.0 / 6784.0) * k5.V_elevator[2]
-	    + (11.0 / 84.0) * k6.V_elevator[2]);
-	x->V_elevator[3] = x->V_elevator[3]
-	    + h * ((35.0 / 384.0) * k1.V_elevator[3]
-	    + (500.0 / 1113.0) * k3.V_elevator[3]
-	    + (125.0 / 192.0) * k4.V_elevator[3]
-	    - (2187.0 / 6784.0) * k5.V_elevator[3]
-	    + (11.0 / 84.0) * k6.V_elevator[3]);
-	x->alpha_throttle[0] = x->alpha_throttle[0]
-	    + h * ((35.0 / 384.0) * k1.alpha_throttle[0]
-	    + (500.0 / 1113.0) * k3.alpha_throttle[0]
-	    + (125.0 / 192.0) * k4.alpha_throttle[0]
-	    - (2187.0 / 6784.0) * k5.alpha_throttle[0]
-	    + (11.0 / 84.0) * k6.alpha_throttle[0]);
-	x->alpha_throttle[1] = x->alpha_throttle[1]
-	    + h * ((35.0 / 384.0) * k1.alpha_throttle[1]
-	    + (500.0 / 1113.0) * k3.alpha_throttle[1]
-	    + (125.0 / 192.0) * k4.alpha_throttle[1]
-	    - (2187.0 / 6784.0) * k5.alpha_throttle[1]
-	    + (11.0 / 84.0) * k6.alpha_throttle[1]);
-	x->alpha_throttle[2] = x->alpha_throttle[2]
-	    + h * ((35.0 / 384.0) * k1.alpha_throttle[2]
-	    + (500.0 / 1113.0) * k3.alpha_throttle[2]
-	    + (125.0 / 192.0) * k4.alpha_throttle[2]
-	    - (2187.0 / 6784.0) * k5.alpha_throttle[2]
-	    + (11.0 / 84.0) * k6.alpha_throttle[2]);
-	x->alpha_throttle[3] = x->alpha_throttle[3]
-	    + h * ((35.0 / 384.0) * k1.alpha_throttle[3]
-	    + (500.0 / 1113.0) * k3.alpha_throttle[3]
-	    + (125.0 / 192.0) * k4.alpha_throttle[3]
-	    - (2187.0 / 6784.0) * k5.alpha_throttle[3]
-	    + (11.0 / 84.0) * k6.alpha_throttle[3]);
-	x->alpha_elevator[0] = x->alpha_elevator[0]
-	    + h * ((35.0 / 384.0) * k1.alpha_elevator[0]
-	    + (500.0 / 1113.0) * k3.alpha_elevator[0]
-	    + (125.0 / 192.0) * k4.alpha_elevator[0]
-	    - (2187.0 / 6784.0) * k5.alpha_elevator[0]
-	    + (11.0 / 84.0) * k6.alpha_elevator[0]);
-	x->alpha_elevator[1] = x->alpha_elevator[1]
-	    + h * ((35.0 / 384.0) * k1.alpha_elevator[1]
-	    + (500.0 / 1113.0) * k3.alpha_elevator[1]
-	    + (125.0 / 192.0) * k4.alpha_elevator[1]
-	    - (2187.0 / 6784.0) * k5.alpha_elevator[1]
-	    + (11.0 / 84.0) * k6.alpha_elevator[1]);
-	x->alpha_elevator[2] = x->alpha_elevator[2]
-	    + h * ((35.0 / 384.0) * k1.alpha_elevator[2]
-	    + (500.0 / 1113.0) * k3.alpha_elevator[2]
-	    + (125.0 / 192.0) * k4.alpha_elevator[2]
-	    - (2187.0 / 6784.0) * k5.alpha_elevator[2]
-	    + (11.0 / 84.0) * k6.alpha_elevator[2]);
-	x->alpha_elevator[3] = x->alpha_elevator[3]
-	    + h * ((35.0 / 384.0) * k1.alpha_elevator[3]
-	    + (500.0 / 1113.0) * k3.alpha_elevator[3]
-	    + (125.0 / 192.0) * k4.alpha_elevator[3]
-	    - (2187.0 / 6784.0) * k5.alpha_elevator[3]
-	    + (11.0 / 84.0) * k6.alpha_elevator[3]);
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
+	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s2[4] = {throttle_y_g0s2,
+	    elevator_y_g0s2, throttle_y_g0s2, elevator_y_g0s2};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s3[4] = {throttle_y_g0s3,
+	    elevator_y_g0s3, throttle_y_g0s3, elevator_y_g0s3};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s4 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s4 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s4[4] = {throttle_y_g0s4,
+	    elevator_y_g0s4, throttle_y_g0s4, elevator_y_g0s4};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s5 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s5 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s5[4] = {throttle_y_g0s5,
+	    elevator_y_g0s5, throttle_y_g0s5, elevator_y_g0s5};
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_g0s6 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_g0s6 = u->t0 < 0.0 ? 0.0 : 1.0;
+
+	const double lanes_V_throttle_in0_g0s6[4] = {throttle_y_g0s6,
+	    elevator_y_g0s6, throttle_y_g0s6, elevator_y_g0s6};
+	for (int k = 0; k < 4; k++) {
+		const double x0 = x->lanes_V_throttle[0][k];
+		const double x1 = x->lanes_V_throttle[1][k];
+		const double x2 = x->lanes_V_throttle[2][k];
+		const double x3 = x->lanes_V_throttle[3][k];
+		const double k1_0 = x1;
+		const double k1_1 = x2;
+		const double k1_2 = x3;
+		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
+		    - p->lanes_V_throttle_a[3][k] * x0
+		    - p->lanes_V_throttle_a[2][k] * x1
+		    - p->lanes_V_throttle_a[1][k] * x2
+		    - p->lanes_V_throttle_a[0][k] * x3;
+		const double s2_0 = x0 + h * 0.2 * k1_0;
+		const double s2_1 = x1 + h * 0.2 * k1_1;
+		const double s2_2 = x2 + h * 0.2 * k1_2;
+		const double s2_3 = x3 + h * 0.2 * k1_3;
+		const double k2_0 = s2_1;
+		const double k2_1 = s2_2;
+		const double k2_2 = s2_3;
+		const double k2_3 = lanes_V_throttle_in0_g0s2[k]
+		    - p->lanes_V_throttle_a[3][k] * s2_0
+		    - p->lanes_V_throttle_a[2][k] * s2_1
+		    - p->lanes_V_throttle_a[1][k] * s2_2
+		    - p->lanes_V_throttle_a[0][k] * s2_3;
+		const double s3_0 = x0 + h * (0.075 * k1_0 + 0.225 * k2_0);
+		const double s3_1 = x1 + h * (0.075 * k1_1 + 0.225 * k2_1);
+		const double s3_2 = x2 + h * (0.075 * k1_2 + 0.225 * k2_2);
+		const double s3_3 = x3 + h * (0.075 * k1_3 + 0.225 * k2_3);
+		const double k3_0 = s3_1;
+		const double k3_1 = s3_2;
+		const double k3_2 = s3_3;
+		const double k3_3 = lanes_V_throttle_in0_g0s3[k]
+		    - p->lanes_V_throttle_a[3][k] * s3_0
+		    - p->lanes_V_throttle_a[2][k] * s3_1
+		    - p->lanes_V_throttle_a[1][k] * s3_2
+		    - p->lanes_V_throttle_a[0][k] * s3_3;
+		const double s4_0 = x0 + h * ((44.0 / 45.0) * k1_0
+		    - (56.0 / 15.0) * k2_0 + (32.0 / 9.0) * k3_0);
+		const double s4_1 = x1 + h * ((44.0 / 45.0) * k1_1
+		    - (56.0 / 15.0) * k2_1 + (32.0 / 9.0) * k3_1);
+		const double s4_2 = x2 + h * ((44.0 / 45.0) * k1_2
+		    - (56.0 / 15.0) * k2_2 + (32.0 / 9.0) * k3_2);
+		const double s4_3 = x3 + h * ((44.0 / 45.0) * k1_3
+		    - (56.0 / 15.0) * k2_3 + (32.0 / 9.0) * k3_3);
+		const double k4_0 = s4_1;
+		const double k4_1 = s4_2;
+		const double k4_2 = s4_3;
+		const double k4_3 = lanes_V_throttle_in0_g0s4[k]
+		    - p->lanes_V_throttle_a[3][k] * s4_0
+		    - p->lanes_V_throttle_a[2][k] * s4_1
+		    - p->lanes_V_throttle_a[1][k] * s4_2
+		    - p->lanes_V_throttle_a[0][k] * s4_3;
+		const double s5_0 = x0 + h * ((19372.0 / 6561.0) * k1_0
+		    - (25360.0 / 2187.0) * k2_0 + (64448.0 / 6561.0) * k3_0
+		    - (212.0 / 729.0) * k4_0);
+		const double s5_1 = x1 + h * ((19372.0 / 6561.0) * k1_1
+		    - (25360.0 / 2187.0) * k2_1 + (64448.0 / 6561.0) * k3_1
+		    - (212.0 / 729.0) * k4_1);
+		const double s5_2 = x2 + h * ((19372.0 / 6561.0) * k1_2
+		    - (25360.0 / 2187.0) * k2_2 + (64448.0 / 6561.0) * k3_2
+		    - (212.0 / 729.0) * k4_2);
+		const double s5_3 = x3 + h * ((19372.0 / 6561.0) * k1_3
+		    - (25360.0 / 2187.0) * k2_3 + (64448.0 / 6561.0) * k3_3
+		    - (212.0 / 729.0) * k4_3);
+		const double k5_0 = s5_1;
+		const double k5_1 = s5_2;
+		const double k5_2 = s5_3;
+		const double k5_3 = lanes_V_throttle_in0_g0s5[k]
+		    - p->lanes_V_throttle_a[3][k] * s5_0
+		    - p->lanes_V_throttle_a[2][k] * s5_1
+		    - p->lanes_V_throttle_a[1][k] * s5_2
+		    - p->lanes_V_throttle_a[0][k] * s5_3;
+		const double s6_0 = x0 + h * ((9017.0 / 3168.0) * k1_0
+		    - (355.0 / 33.0) * k2_0 + (46732.0 / 5247.0) * k3_0
+		    + (49.0 / 176.0) * k4_0 - (5103.0 / 18656.0) * k5_0);
+		const double s6_1 = x1 + h * ((9017.0 / 3168.0) * k1_1
+		    - (355.0 / 33.0) * k2_1 + (46732.0 / 5247.0) * k3_1
+		    + (49.0 / 176.0) * k4_1 - (5103.0 / 18656.0) * k5_1);
+		const double s6_2 = x2 + h * ((9017.0 / 3168.0) * k1_2
+		    - (355.0 / 33.0) * k2_2 + (46732.0 / 5247.0) * k3_2
+		    + (49.0 / 176.0) * k4_2 - (5103.0 / 18656.0) * k5_2);
+		const double s6_3 = x3 + h * ((9017.0 / 3168.0) * k1_3
+		    - (355.0 / 33.0) * k2_3 + (46732.0 / 5247.0) * k3_3
+		    + (49.0 / 176.0) * k4_3 - (5103.0 / 18656.0) * k5_3);
+		const double k6_0 = s6_1;
+		const double k6_1 = s6_2;
+		const double k6_2 = s6_3;
+		const double k6_3 = lanes_V_throttle_in0_g0s6[k]
+		    - p->lanes_V_throttle_a[3][k] * s6_0
+		    - p->lanes_V_throttle_a[2][k] * s6_1
+		    - p->lanes_V_throttle_a[1][k] * s6_2
+		    - p->lanes_V_throttle_a[0][k] * s6_3;
+		x->lanes_V_throttle[0][k] = x0 + h * ((35.0 / 384.0) * k1_0
+		    + (500.0 / 1113.0) * k3_0 + (125.0 / 192.0) * k4_0
+		    - (2187.0 / 6784.0) * k5_0 + (11.0 / 84.0) * k6_0);
+		x->lanes_V_throttle[1][k] = x1 + h * ((35.0 / 384.0) * k1_1
+		    + (500.0 / 1113.0) * k3_1 + (125.0 / 192.0) * k4_1
+		    - (2187.0 / 6784.0) * k5_1 + (11.0 / 84.0) * k6_1);
+		x->lanes_V_throttle[2][k] = x2 + h * ((35.0 / 384.0) * k1_2
+		    + (500.0 / 1113.0) * k3_2 + (125.0 / 192.0) * k4_2
+		    - (2187.0 / 6784.0) * k5_2 + (11.0 / 84.0) * k6_2);
+		x->lanes_V_throttle[3][k] = x3 + h * ((35.0 / 384.0) * k1_3
+		    + (500.0 / 1113.0) * k3_3 + (125.0 / 192.0) * k4_3
+		    - (2187.0 / 6784.0) * k5_3 + (11.0 / 84.0) * k6_3);
+	}
 }
 
 BLOCKC_HOSTDEV void
@@ -1038,10 +734,7 @@ static const brt_Field kvasnica_longitudinal_output_fields[] = {
 };
 
 static const brt_Field kvasnica_longitudinal_state_fields[] = {
-	{"V_throttle", "V_throttle", offsetof(kvasnica_longitudinal_States, V_throttle), 0, 4},
-	{"V_elevator", "V_elevator", offsetof(kvasnica_longitudinal_States, V_elevator), 0, 4},
-	{"alpha_throttle", "alpha_throttle", offsetof(kvasnica_longitudinal_States, alpha_throttle), 0, 4},
-	{"alpha_elevator", "alpha_elevator", offsetof(kvasnica_longitudinal_States, alpha_elevator), 0, 4},
+	{"lanes_V_throttle", "V_throttle V_elevator alpha_throttle alpha_elevator", offsetof(kvasnica_longitudinal_States, lanes_V_throttle), 0, 16},
 };
 
 static const brt_Field kvasnica_longitudinal_tunable_fields[] = {
@@ -1074,7 +767,7 @@ const brt_Model kvasnica_longitudinal_model = {
 	    sizeof(kvasnica_longitudinal_Params),
 	0, NULL,
 	6, kvasnica_longitudinal_output_fields,
-	4, kvasnica_longitudinal_state_fields,
+	1, kvasnica_longitudinal_state_fields,
 	16,
 	1, kvasnica_longitudinal_tunable_fields,
 	default_params_,

@@ -24,10 +24,8 @@ typedef struct {
 
 /* Continuous states. */
 typedef struct {
-	double V_throttle[4]; /* TransferFcn 'V_throttle' */
-	double V_elevator[4]; /* TransferFcn 'V_elevator' */
-	double alpha_throttle[4]; /* TransferFcn 'alpha_throttle' */
-	double alpha_elevator[4]; /* TransferFcn 'alpha_elevator' */
+	double lanes_V_throttle[4][4]; /* [state][lane]: TransferFcn 'V_throttle',
+	    'V_elevator', 'alpha_throttle', 'alpha_elevator' */
 } kvasnica_longitudinal_States;
 
 /* Parameters: tunable ones first, then coefficients derived from them. */
@@ -41,6 +39,7 @@ typedef struct {
 	double alpha_throttle_c[4]; /* TransferFcn 'alpha_throttle', derived */
 	double alpha_elevator_a[4]; /* TransferFcn 'alpha_elevator', derived */
 	double alpha_elevator_c[4]; /* TransferFcn 'alpha_elevator', derived */
+	double lanes_V_throttle_a[4][4]; /* [element][lane] of lanes_V_throttle */
 } kvasnica_longitudinal_Params;
 
 BLOCKC_HOSTDEV void kvasnica_longitudinal_default_params(kvasnica_longitudinal_Params *p);

@@ -110,9 +110,10 @@ mass_spring_damper_project(mass_spring_damper_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-mass_spring_damper_step_euler(double t, double h, mass_spring_damper_States *x,
-    const mass_spring_damper_Inputs *u,
-    const mass_spring_damper_Params *p)
+mass_spring_damper_step_euler(double t, double h,
+    mass_spring_damper_States *BLOCKC_RESTRICT x,
+    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
+    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
 {
 	mass_spring_damper_States k1;
 
@@ -122,9 +123,10 @@ mass_spring_damper_step_euler(double t, double h, mass_spring_damper_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-mass_spring_damper_step_heun(double t, double h, mass_spring_damper_States *x,
-    const mass_spring_damper_Inputs *u,
-    const mass_spring_damper_Params *p)
+mass_spring_damper_step_heun(double t, double h,
+    mass_spring_damper_States *BLOCKC_RESTRICT x,
+    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
+    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
 {
 	mass_spring_damper_States k1, k2, xs;
 
@@ -137,9 +139,10 @@ mass_spring_damper_step_heun(double t, double h, mass_spring_damper_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-mass_spring_damper_step_bs3(double t, double h, mass_spring_damper_States *x,
-    const mass_spring_damper_Inputs *u,
-    const mass_spring_damper_Params *p)
+mass_spring_damper_step_bs3(double t, double h,
+    mass_spring_damper_States *BLOCKC_RESTRICT x,
+    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
+    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
 {
 	mass_spring_damper_States k1, k2, k3, xs;
 
@@ -157,9 +160,10 @@ mass_spring_damper_step_bs3(double t, double h, mass_spring_damper_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-mass_spring_damper_step_rk4(double t, double h, mass_spring_damper_States *x,
-    const mass_spring_damper_Inputs *u,
-    const mass_spring_damper_Params *p)
+mass_spring_damper_step_rk4(double t, double h,
+    mass_spring_damper_States *BLOCKC_RESTRICT x,
+    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
+    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
 {
 	mass_spring_damper_States k1, k2, k3, k4, xs;
 
@@ -180,9 +184,10 @@ mass_spring_damper_step_rk4(double t, double h, mass_spring_damper_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-mass_spring_damper_step_dp5(double t, double h, mass_spring_damper_States *x,
-    const mass_spring_damper_Inputs *u,
-    const mass_spring_damper_Params *p)
+mass_spring_damper_step_dp5(double t, double h,
+    mass_spring_damper_States *BLOCKC_RESTRICT x,
+    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
+    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
 {
 	mass_spring_damper_States k1, k2, k3, k4, k5, k6, xs;
 

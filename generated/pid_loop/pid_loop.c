@@ -157,9 +157,10 @@ pid_loop_project(pid_loop_States *x, const pid_loop_Params *p)
 }
 
 static BLOCKC_HOSTDEV void
-pid_loop_step_euler(double t, double h, pid_loop_States *x,
-    const pid_loop_Inputs *u,
-    const pid_loop_Params *p)
+pid_loop_step_euler(double t, double h,
+    pid_loop_States *BLOCKC_RESTRICT x,
+    const pid_loop_Inputs *BLOCKC_RESTRICT u,
+    const pid_loop_Params *BLOCKC_RESTRICT p)
 {
 	pid_loop_States k1;
 
@@ -173,9 +174,10 @@ pid_loop_step_euler(double t, double h, pid_loop_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-pid_loop_step_heun(double t, double h, pid_loop_States *x,
-    const pid_loop_Inputs *u,
-    const pid_loop_Params *p)
+pid_loop_step_heun(double t, double h,
+    pid_loop_States *BLOCKC_RESTRICT x,
+    const pid_loop_Inputs *BLOCKC_RESTRICT u,
+    const pid_loop_Params *BLOCKC_RESTRICT p)
 {
 	pid_loop_States k1, k2, xs;
 
@@ -198,9 +200,10 @@ pid_loop_step_heun(double t, double h, pid_loop_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-pid_loop_step_bs3(double t, double h, pid_loop_States *x,
-    const pid_loop_Inputs *u,
-    const pid_loop_Params *p)
+pid_loop_step_bs3(double t, double h,
+    pid_loop_States *BLOCKC_RESTRICT x,
+    const pid_loop_Inputs *BLOCKC_RESTRICT u,
+    const pid_loop_Params *BLOCKC_RESTRICT p)
 {
 	pid_loop_States k1, k2, k3, xs;
 
@@ -234,9 +237,10 @@ pid_loop_step_bs3(double t, double h, pid_loop_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-pid_loop_step_rk4(double t, double h, pid_loop_States *x,
-    const pid_loop_Inputs *u,
-    const pid_loop_Params *p)
+pid_loop_step_rk4(double t, double h,
+    pid_loop_States *BLOCKC_RESTRICT x,
+    const pid_loop_Inputs *BLOCKC_RESTRICT u,
+    const pid_loop_Params *BLOCKC_RESTRICT p)
 {
 	pid_loop_States k1, k2, k3, k4, xs;
 
@@ -281,9 +285,10 @@ pid_loop_step_rk4(double t, double h, pid_loop_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-pid_loop_step_dp5(double t, double h, pid_loop_States *x,
-    const pid_loop_Inputs *u,
-    const pid_loop_Params *p)
+pid_loop_step_dp5(double t, double h,
+    pid_loop_States *BLOCKC_RESTRICT x,
+    const pid_loop_Inputs *BLOCKC_RESTRICT u,
+    const pid_loop_Params *BLOCKC_RESTRICT p)
 {
 	pid_loop_States k1, k2, k3, k4, k5, k6, xs;
 

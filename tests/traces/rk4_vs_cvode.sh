@@ -16,6 +16,9 @@
 #                                 saturation and the clamped integrator make
 #                                 the right-hand side only piecewise smooth,
 #                                 which is why this one is not tighter
+#   lane_oscillators       1e-6   rk4, h = 0.01, two oscillators in one lane
+#                                 loop (w = 3 is the fast one: h*w = 0.03);
+#                                 measured 3.6e-8
 #   block_zoo              1e-8   rk4, h = 0.005, every block of the library
 #                                 in one smooth model (tests/traces)
 set -u
@@ -27,6 +30,7 @@ kvasnica_longitudinal) rtol=1e-6 ;;
 mass_spring_damper) rtol=1e-7 ;;
 pid_loop) rtol=1e-8 ;;
 block_zoo) rtol=1e-8 ;;
+lane_oscillators) rtol=1e-6 ;;
 *) echo "unknown model $model"; exit 2 ;;
 esac
 tmp=$(mktemp -d)

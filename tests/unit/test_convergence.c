@@ -2,10 +2,11 @@
  * test_convergence.c - measures the order of convergence of each
  * generated fixed-step method and checks it against theory (1 to 5).
  *
- * Two generated models with exact solutions: the logistic equation
- * (nonlinear, so every order condition matters) and a sine-forced
+ * Three generated models with exact solutions: the logistic equation
+ * (nonlinear, so every order condition matters), a sine-forced
  * oscillator (time-varying input, so sources must be evaluated at the
- * stage times).  For each method the global error (the largest error at
+ * stage times), and two such oscillators that blockc steps in one lane
+ * loop beside a third on the ordinary path.  For each method the global error (the largest error at
  * any step on [0, 4]) is measured at h, h/2 and h/4; the observed order log2(e(h)/e(h/2)) must be within 0.25
  * of the method's order on the finer pair.  The step sizes keep errors far
  * above rounding (1e-13) for every method.
@@ -15,6 +16,7 @@
 #include <stdio.h>
 
 #include "forced_oscillator.h"
+#include "lane_oscillators.h"
 #include "logistic.h"
 
 static const int orders[BRT_NMETHODS] = {1, 2, 3, 4, 5};
@@ -67,6 +69,35 @@ oscillator_error(brt_Method m, int n)
 	return e;
 }
 
+/* Two oscillators that blockc steps in one lane loop, beside a third
+ * on the ordinary path (tests/traces/lane_oscillators.xml); the error is
+ * the largest of the three. */
+static double
+lanes_error(brt_Method m, int n)
+{
+	lane_oscillators_Params p;
+	lane_oscillators_States x;
+	lane_oscillators_Inputs u = {0};
+	lane_oscillators_Outputs y;
+	double T = 4, h = T / n, e = 0;
+	int k;
+
+	lane_oscillators_default_params(&p);
+	lane_oscillators_init(&x, &p);
+	for (k = 1; k <= n; k++) {
+		double t = k * h;
+		u.t0 = (k - 1) * h;
+		lane_oscillators_step(m, u.t0, h, &x, &u, &p);
+		u.t0 = t;
+		lane_oscillators_outputs(t, &x, &u, &p, &y);
+		e = fmax(e, fabs(y.x1 - (sin(sqrt(2.0) * t) / sqrt(2.0) -
+		                         sin(2 * t) / 2)));
+		e = fmax(e, fabs(y.x3 - (sin(2 * t) / 5 - 2 * sin(3 * t) / 15)));
+		e = fmax(e, fabs(y.v - (2 * sin(t) - sin(2 * t)) / 3));
+	}
+	return e;
+}
+
 /* Coarsest step count per method: fine enough to be in the asymptotic
  * range, coarse enough that dp5's error stays far above rounding. */
 static const int coarse[BRT_NMETHODS] = {400, 100, 40, 20, 10};
@@ -100,6 +131,12 @@ START_TEST(oscillator_orders)
 }
 END_TEST
 
+START_TEST(lanes_orders)
+{
+	check_order("lane_oscillators", lanes_error, _i);
+}
+END_TEST
+
 int
 main(void)
 {
@@ -110,6 +147,7 @@ main(void)
 
 	tcase_add_loop_test(tc, logistic_orders, 0, BRT_NMETHODS);
 	tcase_add_loop_test(tc, oscillator_orders, 0, BRT_NMETHODS);
+	tcase_add_loop_test(tc, lanes_orders, 0, BRT_NMETHODS);
 	suite_add_tcase(s, tc);
 	r = srunner_create(s);
 	srunner_run_all(r, CK_NORMAL);
