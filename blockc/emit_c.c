@@ -56,6 +56,15 @@ typedef struct {
 	int nx;
 } Lane;
 
+typedef struct {
+	unsigned char *block;      /* evaluate the block's outputs */
+	unsigned char **port;      /* ... and which of them */
+} Need;
+
+enum { ALLSTATES = -2, NOTINLANES = -1 };
+
+static Need need(const Model *m, int forderivs, int group);
+
 static struct {
 	Lane *g;
 	int ng;
@@ -63,7 +72,6 @@ static struct {
 	int *k;               /* per block: its lane */
 } lanes;
 
-static int need_has_port(const Model *m, int forderivs, int block);
 
 /* The class of a coefficient element, as far as block code looks at it:
  * 0, 1, -1, +inf and -inf are written specially, anything else is read. */
@@ -84,9 +92,10 @@ termclass(const Coef *c, int i)
 	return 'o';
 }
 
-/* "kind nx coefficient shapes", or NULL if b cannot be in a lane. */
+/* "kind nx coefficient shapes", or NULL if b cannot be in a lane;
+ * read[i] tells whether a derivative reads an output of block i. */
 static const char *
-lanekey(const Model *m, const Block *b, const unsigned char *stdep)
+lanekey(const Block *b, const unsigned char *stdep, const unsigned char *read)
 {
 	Buf k = {0};
 	const char *r;
@@ -98,7 +107,7 @@ lanekey(const Model *m, const Block *b, const unsigned char *stdep)
 	for (i = 0; i < b->nin; i++)
 		if (b->in[i].width != 1 || stdep[b->in[i].block])
 			return NULL;
-	if (need_has_port(m, 1, b->index))
+	if (read[b->index])
 		return NULL;
 	buf_printf(&k, "%d %d %d", b->kind, b->nx, b->nin);
 	for (c = 0; c < b->ncoef; c++) {
@@ -117,8 +126,10 @@ static void
 findlanes(const Model *m)
 {
 	unsigned char *stdep = xalloc((size_t)m->nblocks + 1);
+	unsigned char *read = xalloc((size_t)m->nblocks + 1);
 	const char **key = xalloc((size_t)m->nblocks * sizeof *key + 1);
 	Map groups = {0}, names = {0};
+	Need dn;
 	int i, j;
 
 	lanes.g = xalloc((size_t)m->nblocks * sizeof *lanes.g + 1);
@@ -127,6 +138,10 @@ findlanes(const Model *m)
 	lanes.k = xalloc((size_t)m->nblocks * sizeof *lanes.k + 1);
 	for (i = 0; i < m->nblocks; i++)
 		lanes.of[i] = -1;
+	dn = need(m, 1, ALLSTATES);
+	for (i = 0; i < m->nblocks; i++)
+		for (j = 0; j < m->blocks[i].nout; j++)
+			read[i] |= dn.port[i][j];
 	/* state dependence, in execution order */
 	for (i = 0; i < m->norder; i++) {
 		const Block *b = &m->blocks[m->order[i]];
@@ -141,7 +156,7 @@ findlanes(const Model *m)
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *b = &m->blocks[i];
 		int g;
-		if (b->kind == BK_NKINDS || !(key[i] = lanekey(m, b, stdep)))
+		if (b->kind == BK_NKINDS || !(key[i] = lanekey(b, stdep, read)))
 			continue;
 		g = map_get(&groups, key[i], strlen(key[i]));
 		if (g < 0) {
@@ -297,11 +312,6 @@ emit_lin(Emit *e, int *first, const Block *b, int c, int i,
 
 /* ---- which blocks a function needs ------------------------------------------- */
 
-typedef struct {
-	unsigned char *block;      /* evaluate the block's outputs */
-	unsigned char **port;      /* ... and which of them */
-} Need;
-
 static void
 needport(Need *n, int *work, int *nw, int block, int port)
 {
@@ -322,8 +332,6 @@ needinputs(Need *n, int *work, int *nw, const Block *b, int all)
 		if (all || b->ft[j])
 			needport(n, work, nw, b->in[j].block, b->in[j].port);
 }
-
-enum { ALLSTATES = -2, NOTINLANES = -1 };
 
 /* forderivs: for derivatives, of the state blocks in lane group `group`,
  * or of those in no group (NOTINLANES), or of all (ALLSTATES); else for
@@ -357,23 +365,6 @@ need(const Model *m, int forderivs, int group)
 	return n;
 }
 
-/* 1 if the derivatives read an output of block. */
-static int
-need_has_port(const Model *m, int forderivs, int block)
-{
-	static const Model *cached;
-	static Need n;
-	int p;
-
-	if (cached != m) {
-		n = need(m, forderivs, ALLSTATES);
-		cached = m;
-	}
-	for (p = 0; p < m->blocks[block].nout; p++)
-		if (n.port[block][p])
-			return 1;
-	return 0;
-}
 
 /* ---- pieces of the source ------------------------------------------------------ */
 
