@@ -889,7 +889,8 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 	const Block *rep = &m->blocks[g->member[0]];
 	Need n = need(m, 1, gi);
 	Emit e = {0};
-	int s, i, k, j;
+	int s, i, k, j, *same;
+	char **texts;
 
 	e.m = m;
 	e.b = o;
@@ -902,8 +903,29 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 	buf_puts(o, ": driven by\n\t * state-independent signals alone and "
 	            "read by no derivative, each takes\n\t * its whole step in "
 	            "lane k of one loop */\n");
+	/* The inputs at each stage time; a stage whose inputs are written
+	 * exactly as an earlier one's (a Step depends on the step's start
+	 * only) reuses that stage's array. */
+	same = xalloc((size_t)tb->stages * sizeof *same);
+	texts = xalloc((size_t)tb->stages * sizeof *texts);
 	for (s = 0; s < tb->stages; s++) {
+		Buf t = {0};
+		int r;
+		e.b = &t;
 		e.t = stagetext(tb->c[s]);
+		e.sfx = "@";
+		needed(&e, &n);
+		texts[s] = xstrdup(t.s ? t.s : "");
+		free(t.s);
+		e.b = o;
+		same[s] = s;
+		for (r = 0; r < s; r++)
+			if (strcmp(texts[r], texts[s]) == 0) {
+				same[s] = same[r];
+				break;
+			}
+		if (same[s] != s)
+			continue;
 		e.sfx = xprintf("_g%ds%d", gi, s + 1);
 		if (needed(&e, &n))
 			buf_putc(o, '\n');
@@ -924,7 +946,7 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 	e.lane = "k";
 	for (s = 0; s < tb->stages; s++) {
 		e.t = stagetext(tb->c[s]);
-		e.sfx = xprintf("_g%ds%d", gi, s + 1);
+		e.sfx = xprintf("_g%ds%d", gi, same[s] + 1);
 		e.xloc = s == 0 ? "x" : xprintf("s%d_", s + 1);
 		for (i = 0; s > 0 && i < g->nx; i++) {
 			buf_printf(o, "\t\tconst double s%d_%d = x%d + h * ", s + 1, i, i);

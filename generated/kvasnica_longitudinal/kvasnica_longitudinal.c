@@ -277,14 +277,6 @@ kvasnica_longitudinal_step_heun(double t, double h,
 
 	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
 	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s2[4] = {throttle_y_g0s2,
-	    elevator_y_g0s2, throttle_y_g0s2, elevator_y_g0s2};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -305,7 +297,7 @@ kvasnica_longitudinal_step_heun(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = lanes_V_throttle_in0_g0s2[k]
+		const double k2_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
@@ -335,22 +327,6 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 
 	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
 	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s2[4] = {throttle_y_g0s2,
-	    elevator_y_g0s2, throttle_y_g0s2, elevator_y_g0s2};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s3[4] = {throttle_y_g0s3,
-	    elevator_y_g0s3, throttle_y_g0s3, elevator_y_g0s3};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -371,7 +347,7 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = lanes_V_throttle_in0_g0s2[k]
+		const double k2_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
@@ -383,7 +359,7 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = lanes_V_throttle_in0_g0s3[k]
+		const double k3_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
@@ -417,30 +393,6 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 
 	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
 	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s2[4] = {throttle_y_g0s2,
-	    elevator_y_g0s2, throttle_y_g0s2, elevator_y_g0s2};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s3[4] = {throttle_y_g0s3,
-	    elevator_y_g0s3, throttle_y_g0s3, elevator_y_g0s3};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s4 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s4 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s4[4] = {throttle_y_g0s4,
-	    elevator_y_g0s4, throttle_y_g0s4, elevator_y_g0s4};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -461,7 +413,7 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = lanes_V_throttle_in0_g0s2[k]
+		const double k2_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
@@ -473,7 +425,7 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = lanes_V_throttle_in0_g0s3[k]
+		const double k3_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
@@ -485,7 +437,7 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k4_0 = s4_1;
 		const double k4_1 = s4_2;
 		const double k4_2 = s4_3;
-		const double k4_3 = lanes_V_throttle_in0_g0s4[k]
+		const double k4_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s4_0
 		    - p->lanes_V_throttle_a[2][k] * s4_1
 		    - p->lanes_V_throttle_a[1][k] * s4_2
@@ -523,46 +475,6 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 
 	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
 	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s2 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s2[4] = {throttle_y_g0s2,
-	    elevator_y_g0s2, throttle_y_g0s2, elevator_y_g0s2};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s3 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s3[4] = {throttle_y_g0s3,
-	    elevator_y_g0s3, throttle_y_g0s3, elevator_y_g0s3};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s4 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s4 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s4[4] = {throttle_y_g0s4,
-	    elevator_y_g0s4, throttle_y_g0s4, elevator_y_g0s4};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s5 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s5 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s5[4] = {throttle_y_g0s5,
-	    elevator_y_g0s5, throttle_y_g0s5, elevator_y_g0s5};
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_g0s6 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_g0s6 = u->t0 < 0.0 ? 0.0 : 1.0;
-
-	const double lanes_V_throttle_in0_g0s6[4] = {throttle_y_g0s6,
-	    elevator_y_g0s6, throttle_y_g0s6, elevator_y_g0s6};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -583,7 +495,7 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = lanes_V_throttle_in0_g0s2[k]
+		const double k2_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
@@ -595,7 +507,7 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = lanes_V_throttle_in0_g0s3[k]
+		const double k3_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
@@ -611,7 +523,7 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k4_0 = s4_1;
 		const double k4_1 = s4_2;
 		const double k4_2 = s4_3;
-		const double k4_3 = lanes_V_throttle_in0_g0s4[k]
+		const double k4_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s4_0
 		    - p->lanes_V_throttle_a[2][k] * s4_1
 		    - p->lanes_V_throttle_a[1][k] * s4_2
@@ -631,7 +543,7 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k5_0 = s5_1;
 		const double k5_1 = s5_2;
 		const double k5_2 = s5_3;
-		const double k5_3 = lanes_V_throttle_in0_g0s5[k]
+		const double k5_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s5_0
 		    - p->lanes_V_throttle_a[2][k] * s5_1
 		    - p->lanes_V_throttle_a[1][k] * s5_2
@@ -651,7 +563,7 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k6_0 = s6_1;
 		const double k6_1 = s6_2;
 		const double k6_2 = s6_3;
-		const double k6_3 = lanes_V_throttle_in0_g0s6[k]
+		const double k6_3 = lanes_V_throttle_in0_g0s1[k]
 		    - p->lanes_V_throttle_a[3][k] * s6_0
 		    - p->lanes_V_throttle_a[2][k] * s6_1
 		    - p->lanes_V_throttle_a[1][k] * s6_2
