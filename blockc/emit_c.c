@@ -866,6 +866,34 @@ stagetime(Buf *b, Q c)
 	}
 }
 
+/* Appends text as a block comment, one tab in, words wrapped so that no
+ * line passes column 78. */
+static void
+blockcomment(Buf *o, const char *text)
+{
+	const char *s = text;
+	int col = 11, first = 1;   /* the text starts at column 11 */
+
+	buf_puts(o, "\t/* ");
+	while (*s) {
+		size_t n = strcspn(s, " ");
+		if (!first && col + 1 + (int)n > 78) {
+			buf_puts(o, "\n\t * ");
+			col = 11;
+		} else if (!first) {
+			buf_putc(o, ' ');
+			col++;
+		}
+		buf_printf(o, "%.*s", (int)n, s);
+		col += (int)n;
+		first = 0;
+		s += n;
+		while (*s == ' ')
+			s++;
+	}
+	buf_puts(o, " */\n");
+}
+
 /* The stage time as an operand: "t" or "(t + 0.5 * h)". */
 static char *
 stagetext(Q c)
@@ -897,12 +925,18 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 	e.x = "x->";
 	e.u = "u->";
 	e.p = "p->";
-	buf_printf(o, "\t/* %s", block_type(rep->kind));
-	for (k = 0; k < g->n; k++)
-		buf_printf(o, "%s '%s'", k ? "," : "", m->blocks[g->member[k]].path);
-	buf_puts(o, ": driven by\n\t * state-independent signals alone and "
-	            "read by no derivative, each takes\n\t * its whole step in "
-	            "lane k of one loop */\n");
+	{
+		Buf c = {0};
+		buf_printf(&c, "%s", block_type(rep->kind));
+		for (k = 0; k < g->n; k++)
+			buf_printf(&c, "%s '%s'", k ? "," : "",
+			           m->blocks[g->member[k]].path);
+		buf_puts(&c, ": driven by state-independent signals alone and read "
+		             "by no derivative, each takes its whole step in lane k "
+		             "of one loop");
+		blockcomment(o, c.s);
+		free(c.s);
+	}
 	/* The inputs at each stage time; a stage whose inputs are written
 	 * exactly as an earlier one's (a Step depends on the step's start
 	 * only) reuses that stage's array. */

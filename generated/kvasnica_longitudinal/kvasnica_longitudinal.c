@@ -228,9 +228,10 @@ kvasnica_longitudinal_step_euler(double t, double h,
     const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
 	(void)t;
-	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
-	 * state-independent signals alone and read by no derivative, each takes
-	 * its whole step in lane k of one loop */
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle',
+	 * 'alpha_elevator': driven by state-independent signals alone and
+	 * read by no derivative, each takes its whole step in lane k of one
+	 * loop */
 	/* Step 'throttle': y = t_major < time ? before : after */
 	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
@@ -266,9 +267,10 @@ kvasnica_longitudinal_step_heun(double t, double h,
     const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
 	(void)t;
-	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
-	 * state-independent signals alone and read by no derivative, each takes
-	 * its whole step in lane k of one loop */
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle',
+	 * 'alpha_elevator': driven by state-independent signals alone and
+	 * read by no derivative, each takes its whole step in lane k of one
+	 * loop */
 	/* Step 'throttle': y = t_major < time ? before : after */
 	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
@@ -316,9 +318,10 @@ kvasnica_longitudinal_step_bs3(double t, double h,
     const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
 	(void)t;
-	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
-	 * state-independent signals alone and read by no derivative, each takes
-	 * its whole step in lane k of one loop */
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle',
+	 * 'alpha_elevator': driven by state-independent signals alone and
+	 * read by no derivative, each takes its whole step in lane k of one
+	 * loop */
 	/* Step 'throttle': y = t_major < time ? before : after */
 	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
@@ -382,9 +385,10 @@ kvasnica_longitudinal_step_rk4(double t, double h,
     const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
 	(void)t;
-	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
-	 * state-independent signals alone and read by no derivative, each takes
-	 * its whole step in lane k of one loop */
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle',
+	 * 'alpha_elevator': driven by state-independent signals alone and
+	 * read by no derivative, each takes its whole step in lane k of one
+	 * loop */
 	/* Step 'throttle': y = t_major < time ? before : after */
 	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
@@ -464,9 +468,10 @@ kvasnica_longitudinal_step_dp5(double t, double h,
     const kvasnica_longitudinal_Params *BLOCKC_RESTRICT p)
 {
 	(void)t;
-	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle', 'alpha_elevator': driven by
-	 * state-independent signals alone and read by no derivative, each takes
-	 * its whole step in lane k of one loop */
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle',
+	 * 'alpha_elevator': driven by state-independent signals alone and
+	 * read by no derivative, each takes its whole step in lane k of one
+	 * loop */
 	/* Step 'throttle': y = t_major < time ? before : after */
 	const double throttle_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
