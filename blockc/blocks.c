@@ -676,10 +676,15 @@ integrator_output(Emit *e, const Block *b, int port, int i)
 		put(e, emit_x(e, b, i));
 }
 
+/* A limited Integrator stops at a limit when, at the start of the step,
+ * it sits there and its input pushes outward, as Simulink's does: the
+ * mode is decided at step times, so a state that reaches its limit on
+ * the grid gets there exactly, and project() clamps what overshoots
+ * within a step. */
 static void
 integrator_deriv(Emit *e, const Block *b, int i)
 {
-	const char *x = emit_x(e, b, i), *u = emit_in(e, b, 0, i);
+	const char *x = emit_xmajor(e, b, i), *u = emit_in(e, b, 0, i);
 	int up = limited(b, INT_UPPER), lo = limited(b, INT_LOWER);
 
 	if (!up && !lo) {

@@ -17,6 +17,7 @@ struct Emit {
 	const Model *m;
 	const char *t;    /* current time, e.g. "t" */
 	const char *x;    /* state access prefix, e.g. "x->" */
+	const char *xm;   /* the same for the states at the step's start */
 	const char *u;    /* input access prefix, e.g. "u->" */
 	const char *p;    /* parameter access prefix, e.g. "p->" */
 	const char *sfx;  /* appended to signal names (stage copies), or "" */
@@ -32,6 +33,9 @@ struct Emit {
 const char *emit_in(Emit *e, const Block *b, int port, int i);
 /* Text of state i of b. */
 const char *emit_x(Emit *e, const Block *b, int i);
+/* Text of state i of b at the start of the solver step: blocks whose
+ * mode (at a limit or not) is decided at step times read it. */
+const char *emit_xmajor(Emit *e, const Block *b, int i);
 /* Text of element i of coefficient c of b (its only element when the
  * coefficient has one): a literal, or a field of the Params struct. */
 const char *emit_coef(Emit *e, const Block *b, int c, int i);

@@ -246,6 +246,16 @@ emit_x(Emit *e, const Block *b, int i)
 }
 
 const char *
+emit_xmajor(Emit *e, const Block *b, int i)
+{
+	Emit m = *e;
+	if (e->xloc)
+		m.xloc = "x";   /* the lane loop keeps them in x0, x1, ... */
+	m.x = e->xm ? e->xm : e->x;
+	return emit_x(&m, b, i);
+}
+
+const char *
 emit_coef(Emit *e, const Block *b, int c, int i)
 {
 	const Coef *k = &b->coef[c];
@@ -625,11 +635,13 @@ outputs_c(Buf *o, const Model *m, Emit *e)
 }
 
 /* The body of a derivatives function over the state blocks of `group`
- * (see need()), as a malloc'd string. */
+ * (see need()), as a malloc'd string; with `major`, the function takes
+ * the states at the step's start as xm beside the stage's x. */
 static char *
-derivs_body(const Model *m, Emit *e, int group)
+derivs_body(const Model *m, Emit *e, int group, int major)
 {
 	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
+	const char *const margs[] = {"t", "xm", "x", "u", "p", "dx", NULL};
 	Need n = need(m, 1, group);
 	Buf b = {0}, out = {0};
 	Emit local;
@@ -639,6 +651,7 @@ derivs_body(const Model *m, Emit *e, int group)
 	local = *e;
 	e = &local;
 	e->b = &b;
+	e->xm = major ? "xm->" : "x->";
 	first = !needed(e, &n);
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
@@ -658,7 +671,7 @@ derivs_body(const Model *m, Emit *e, int group)
 			buf_puts(&b, ";\n");
 		}
 	}
-	body(&out, b.s ? b.s : "", args);
+	body(&out, b.s ? b.s : "", major ? margs : args);
 	free(b.s);
 	r = out.s;
 	return r;   /* malloc'd: the caller frees it */
@@ -673,10 +686,11 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest)
 	const char *nm = m->name;
 
 	if (rest || !lanes.ng) {
+		char *body;
 		subst(o, "static inline BLOCKC_HOSTDEV void\n$_derivs(double t, "
-		      "const $_States *x, const $_Inputs *u,\n    const $_Params "
-		      "*p, $_States *dx)\n{\n", nm);
-		char *body = derivs_body(m, e, lanes.ng ? NOTINLANES : ALLSTATES);
+		      "const $_States *xm, const $_States *x,\n    const $_Inputs *u, "
+		      "const $_Params *p, $_States *dx)\n{\n", nm);
+		body = derivs_body(m, e, lanes.ng ? NOTINLANES : ALLSTATES, 1);
 		buf_puts(o, body);
 		free(body);
 		buf_puts(o, "}\n\n");
@@ -684,11 +698,11 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest)
 	subst(o, "BLOCKC_HOSTDEV void\n$_derivatives(double t, const $_States *x, "
 	      "const $_Inputs *u,\n    const $_Params *p, $_States *dx)\n{\n", nm);
 	if (lanes.ng) {
-		char *body = derivs_body(m, e, ALLSTATES);
+		char *body = derivs_body(m, e, ALLSTATES, 0);
 		buf_puts(o, body);
 		free(body);
 	} else
-		subst(o, "\t$_derivs(t, x, u, p, dx);\n", nm);
+		subst(o, "\t$_derivs(t, x, x, u, p, dx);\n", nm);
 	buf_puts(o, "}\n\n");
 }
 
@@ -866,6 +880,89 @@ stagetime(Buf *b, Q c)
 	}
 }
 
+static int mentions(const char *text, const char *name);
+
+/* Appends the statements of text less the declarations "const double
+ * NAME ..." whose NAME no later kept statement uses (a stage value that a
+ * method's weights leave out, say), with the comment line just before a
+ * dropped declaration.  A statement is a line, or the lines from one
+ * ending in "= {" to one ending in "};". */
+static void
+prune(Buf *o, const char *text)
+{
+	char *copy = xstrdup(text), *c = copy;
+	char **st = NULL;
+	unsigned char *keep;
+	int n = 0, cap = 0, i, j;
+
+	while (*c) {
+		char *start = c, *nl;
+		for (;;) {
+			nl = strchr(c, '\n');
+			if (!nl) {
+				nl = c + strlen(c);
+				break;
+			}
+			if (nl - start >= 3 && strncmp(nl - 3, "= {", 3) == 0) {
+				char *end = strstr(nl, "};\n");
+				nl = end ? end + 2 : nl;
+			}
+			break;
+		}
+		if (n == cap)
+			st = xrealloc_arr(st, (size_t)n, (size_t)(cap = cap ? 2 * cap : 64),
+			                  sizeof *st);
+		st[n++] = start;
+		c = *nl ? nl + 1 : nl;
+		*nl = 0;
+	}
+	keep = xalloc((size_t)n + 1);
+	for (i = n - 1; i >= 0; i--) {
+		const char *d = st[i] + strspn(st[i], "\t");
+		char name[64];
+		keep[i] = 1;
+		if (strncmp(d, "const double ", 13) != 0 ||
+		    sscanf(d, "const double %63[A-Za-z0-9_]", name) != 1)
+			continue;
+		keep[i] = 0;
+		for (j = i + 1; j < n && !keep[i]; j++)
+			if (keep[j] && mentions(st[j], name))
+				keep[i] = 1;
+	}
+	for (i = 0; i + 1 < n; i++) {
+		const char *d = st[i] + strspn(st[i], "\t");
+		if (strncmp(d, "/*", 2) == 0 && !keep[i + 1])
+			keep[i] = 0;
+	}
+	for (i = 0; i < n; i++) {
+		if (!keep[i])
+			continue;
+		if (!*st[i] && o->len >= 2 && o->s[o->len - 2] == '\n')
+			continue;   /* no second blank line */
+		buf_printf(o, "%s\n", st[i]);
+	}
+}
+
+/* 1 if text holds name as a whole word. */
+static int
+mentions(const char *text, const char *name)
+{
+	size_t n = strlen(name);
+	const char *s = text;
+	while ((s = strstr(s, name)) != NULL) {
+		int before = s == text ? ' ' : s[-1];
+		int after = s[n];
+		if (!(before == '_' || (before >= '0' && before <= '9') ||
+		      (before >= 'a' && before <= 'z') ||
+		      (before >= 'A' && before <= 'Z')) &&
+		    !(after == '_' || (after >= '0' && after <= '9') ||
+		      (after >= 'a' && after <= 'z') || (after >= 'A' && after <= 'Z')))
+			return 1;
+		s += n;
+	}
+	return 0;
+}
+
 /* Appends text as a block comment, one tab in, words wrapped so that no
  * line passes column 78. */
 static void
@@ -910,13 +1007,25 @@ stagetext(Q c)
  * drive it, at each stage time, gathered into one array per input; then
  * one loop over the lanes in which each block takes all its stages with
  * its states in scalar locals. */
+static void lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi);
+
 static void
 lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
+{
+	Buf b = {0};
+	lanestep_raw(&b, m, tb, gi);
+	prune(o, b.s);
+	free(b.s);
+}
+
+static void
+lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 {
 	const Lane *g = &lanes.g[gi];
 	const Block *rep = &m->blocks[g->member[0]];
 	Need n = need(m, 1, gi);
 	Emit e = {0};
+	Buf lb = {0}, *outer;
 	int s, i, k, j, *same;
 	char **texts;
 
@@ -975,6 +1084,8 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 		}
 	}
 	buf_printf(o, "\tfor (int k = 0; k < %d; k++) {\n", g->n);
+	outer = o;
+	o = &lb;
 	for (i = 0; i < g->nx; i++)
 		buf_printf(o, "\t\tconst double x%d = x->%s[%d][k];\n", i, g->name, i);
 	e.lane = "k";
@@ -982,15 +1093,27 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 		e.t = stagetext(tb->c[s]);
 		e.sfx = xprintf("_g%ds%d", gi, same[s] + 1);
 		e.xloc = s == 0 ? "x" : xprintf("s%d_", s + 1);
-		for (i = 0; s > 0 && i < g->nx; i++) {
-			buf_printf(o, "\t\tconst double s%d_%d = x%d + h * ", s + 1, i, i);
-			wsum(o, tb->a[s], s, xprintf("_%d", i));
-			buf_puts(o, ";\n");
-		}
-		for (i = 0; i < g->nx; i++) {
-			buf_printf(o, "\t\tconst double k%d_%d = ", s + 1, i);
-			block_ops[rep->kind].emit_deriv(&e, rep, i);
-			buf_puts(o, ";\n");
+		{
+			/* the stage's derivatives first, to see which stage states
+			 * they read (a limited Integrator reads only x) */
+			Buf d = {0};
+			e.b = &d;
+			for (i = 0; i < g->nx; i++) {
+				buf_printf(&d, "\t\tconst double k%d_%d = ", s + 1, i);
+				block_ops[rep->kind].emit_deriv(&e, rep, i);
+				buf_puts(&d, ";\n");
+			}
+			e.b = o;
+			for (i = 0; s > 0 && i < g->nx; i++) {
+				if (!mentions(d.s, xprintf("s%d_%d", s + 1, i)))
+					continue;
+				buf_printf(o, "\t\tconst double s%d_%d = x%d + h * ", s + 1,
+				           i, i);
+				wsum(o, tb->a[s], s, xprintf("_%d", i));
+				buf_puts(o, ";\n");
+			}
+			buf_puts(o, d.s);
+			free(d.s);
 		}
 	}
 	for (i = 0; i < g->nx; i++) {
@@ -998,6 +1121,9 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 		wsum(o, tb->b, tb->stages, xprintf("_%d", i));
 		buf_puts(o, ";\n");
 	}
+	o = outer;
+	buf_puts(o, lb.s);
+	free(lb.s);
 	buf_puts(o, "\t}\n");
 }
 
@@ -1028,9 +1154,9 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 				combine(&b, f, nf, "xs.", "x->", tb->a[s], s);
 				buf_printf(&b, "\t%s_derivs(", m->name);
 				stagetime(&b, tb->c[s]);
-				buf_printf(&b, ", &xs, u, p, &k%d);\n", s + 1);
+				buf_printf(&b, ", x, &xs, u, p, &k%d);\n", s + 1);
 			} else
-				buf_printf(&b, "\t%s_derivs(t, x, u, p, &k1);\n", m->name);
+				buf_printf(&b, "\t%s_derivs(t, x, x, u, p, &k1);\n", m->name);
 		}
 		combine(&b, f, nf, "x->", "x->", tb->b, tb->stages);
 	}

@@ -30,8 +30,9 @@ add_test(NAME convergence COMMAND test_convergence)
 # Golden traces: every example's fixed-step trace against CVODE at
 # rtol 1e-12 (the tolerance per example is in traces/rk4_vs_cvode.sh).
 blockc_add_model(NAME block_zoo DIAGRAM traces/block_zoo.xml)
+blockc_add_model(NAME limited_integrators DIAGRAM traces/limited_integrators.xml)
 foreach(model kvasnica_longitudinal mass_spring_damper pid_loop block_zoo
-        lane_oscillators)
+        lane_oscillators limited_integrators)
   add_test(NAME trace_${model}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/traces/rk4_vs_cvode.sh
             $<TARGET_FILE:${model}> $<TARGET_FILE:tracecmp> ${model})

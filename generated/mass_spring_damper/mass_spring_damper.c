@@ -60,11 +60,12 @@ mass_spring_damper_outputs(double t, const mass_spring_damper_States *x,
 }
 
 static inline BLOCKC_HOSTDEV void
-mass_spring_damper_derivs(double t, const mass_spring_damper_States *x,
-    const mass_spring_damper_Inputs *u,
-    const mass_spring_damper_Params *p, mass_spring_damper_States *dx)
+mass_spring_damper_derivs(double t, const mass_spring_damper_States *xm,
+    const mass_spring_damper_States *x,
+    const mass_spring_damper_Inputs *u, const mass_spring_damper_Params *p, mass_spring_damper_States *dx)
 {
 	(void)t;
+	(void)xm;
 	/* Step 'force': y = t_major < time ? before : after */
 	const double force_y = u->t0 < 1.0 ? 0.0 : 1.0;
 
@@ -98,7 +99,7 @@ mass_spring_damper_derivatives(double t, const mass_spring_damper_States *x,
     const mass_spring_damper_Inputs *u,
     const mass_spring_damper_Params *p, mass_spring_damper_States *dx)
 {
-	mass_spring_damper_derivs(t, x, u, p, dx);
+	mass_spring_damper_derivs(t, x, x, u, p, dx);
 }
 
 BLOCKC_HOSTDEV void
@@ -117,7 +118,7 @@ mass_spring_damper_step_euler(double t, double h,
 {
 	mass_spring_damper_States k1;
 
-	mass_spring_damper_derivs(t, x, u, p, &k1);
+	mass_spring_damper_derivs(t, x, x, u, p, &k1);
 	x->v = x->v + h * k1.v;
 	x->x = x->x + h * k1.x;
 }
@@ -130,10 +131,10 @@ mass_spring_damper_step_heun(double t, double h,
 {
 	mass_spring_damper_States k1, k2, xs;
 
-	mass_spring_damper_derivs(t, x, u, p, &k1);
+	mass_spring_damper_derivs(t, x, x, u, p, &k1);
 	xs.v = x->v + h * k1.v;
 	xs.x = x->x + h * k1.x;
-	mass_spring_damper_derivs(t + h, &xs, u, p, &k2);
+	mass_spring_damper_derivs(t + h, x, &xs, u, p, &k2);
 	x->v = x->v + h * (0.5 * k1.v + 0.5 * k2.v);
 	x->x = x->x + h * (0.5 * k1.x + 0.5 * k2.x);
 }
@@ -146,13 +147,13 @@ mass_spring_damper_step_bs3(double t, double h,
 {
 	mass_spring_damper_States k1, k2, k3, xs;
 
-	mass_spring_damper_derivs(t, x, u, p, &k1);
+	mass_spring_damper_derivs(t, x, x, u, p, &k1);
 	xs.v = x->v + h * 0.5 * k1.v;
 	xs.x = x->x + h * 0.5 * k1.x;
-	mass_spring_damper_derivs(t + 0.5 * h, &xs, u, p, &k2);
+	mass_spring_damper_derivs(t + 0.5 * h, x, &xs, u, p, &k2);
 	xs.v = x->v + h * 0.75 * k2.v;
 	xs.x = x->x + h * 0.75 * k2.x;
-	mass_spring_damper_derivs(t + 0.75 * h, &xs, u, p, &k3);
+	mass_spring_damper_derivs(t + 0.75 * h, x, &xs, u, p, &k3);
 	x->v = x->v + h * ((2.0 / 9.0) * k1.v + (1.0 / 3.0) * k2.v
 	    + (4.0 / 9.0) * k3.v);
 	x->x = x->x + h * ((2.0 / 9.0) * k1.x + (1.0 / 3.0) * k2.x
@@ -167,16 +168,16 @@ mass_spring_damper_step_rk4(double t, double h,
 {
 	mass_spring_damper_States k1, k2, k3, k4, xs;
 
-	mass_spring_damper_derivs(t, x, u, p, &k1);
+	mass_spring_damper_derivs(t, x, x, u, p, &k1);
 	xs.v = x->v + h * 0.5 * k1.v;
 	xs.x = x->x + h * 0.5 * k1.x;
-	mass_spring_damper_derivs(t + 0.5 * h, &xs, u, p, &k2);
+	mass_spring_damper_derivs(t + 0.5 * h, x, &xs, u, p, &k2);
 	xs.v = x->v + h * 0.5 * k2.v;
 	xs.x = x->x + h * 0.5 * k2.x;
-	mass_spring_damper_derivs(t + 0.5 * h, &xs, u, p, &k3);
+	mass_spring_damper_derivs(t + 0.5 * h, x, &xs, u, p, &k3);
 	xs.v = x->v + h * k3.v;
 	xs.x = x->x + h * k3.x;
-	mass_spring_damper_derivs(t + h, &xs, u, p, &k4);
+	mass_spring_damper_derivs(t + h, x, &xs, u, p, &k4);
 	x->v = x->v + h * ((1.0 / 6.0) * k1.v + (1.0 / 3.0) * k2.v
 	    + (1.0 / 3.0) * k3.v + (1.0 / 6.0) * k4.v);
 	x->x = x->x + h * ((1.0 / 6.0) * k1.x + (1.0 / 3.0) * k2.x
@@ -191,32 +192,32 @@ mass_spring_damper_step_dp5(double t, double h,
 {
 	mass_spring_damper_States k1, k2, k3, k4, k5, k6, xs;
 
-	mass_spring_damper_derivs(t, x, u, p, &k1);
+	mass_spring_damper_derivs(t, x, x, u, p, &k1);
 	xs.v = x->v + h * 0.2 * k1.v;
 	xs.x = x->x + h * 0.2 * k1.x;
-	mass_spring_damper_derivs(t + 0.2 * h, &xs, u, p, &k2);
+	mass_spring_damper_derivs(t + 0.2 * h, x, &xs, u, p, &k2);
 	xs.v = x->v + h * (0.075 * k1.v + 0.225 * k2.v);
 	xs.x = x->x + h * (0.075 * k1.x + 0.225 * k2.x);
-	mass_spring_damper_derivs(t + 0.3 * h, &xs, u, p, &k3);
+	mass_spring_damper_derivs(t + 0.3 * h, x, &xs, u, p, &k3);
 	xs.v = x->v + h * ((44.0 / 45.0) * k1.v - (56.0 / 15.0) * k2.v
 	    + (32.0 / 9.0) * k3.v);
 	xs.x = x->x + h * ((44.0 / 45.0) * k1.x - (56.0 / 15.0) * k2.x
 	    + (32.0 / 9.0) * k3.x);
-	mass_spring_damper_derivs(t + 0.8 * h, &xs, u, p, &k4);
+	mass_spring_damper_derivs(t + 0.8 * h, x, &xs, u, p, &k4);
 	xs.v = x->v + h * ((19372.0 / 6561.0) * k1.v
 	    - (25360.0 / 2187.0) * k2.v + (64448.0 / 6561.0) * k3.v
 	    - (212.0 / 729.0) * k4.v);
 	xs.x = x->x + h * ((19372.0 / 6561.0) * k1.x
 	    - (25360.0 / 2187.0) * k2.x + (64448.0 / 6561.0) * k3.x
 	    - (212.0 / 729.0) * k4.x);
-	mass_spring_damper_derivs(t + (8.0 / 9.0) * h, &xs, u, p, &k5);
+	mass_spring_damper_derivs(t + (8.0 / 9.0) * h, x, &xs, u, p, &k5);
 	xs.v = x->v + h * ((9017.0 / 3168.0) * k1.v - (355.0 / 33.0) * k2.v
 	    + (46732.0 / 5247.0) * k3.v + (49.0 / 176.0) * k4.v
 	    - (5103.0 / 18656.0) * k5.v);
 	xs.x = x->x + h * ((9017.0 / 3168.0) * k1.x - (355.0 / 33.0) * k2.x
 	    + (46732.0 / 5247.0) * k3.x + (49.0 / 176.0) * k4.x
 	    - (5103.0 / 18656.0) * k5.x);
-	mass_spring_damper_derivs(t + h, &xs, u, p, &k6);
+	mass_spring_damper_derivs(t + h, x, &xs, u, p, &k6);
 	x->v = x->v + h * ((35.0 / 384.0) * k1.v + (500.0 / 1113.0) * k3.v
 	    + (125.0 / 192.0) * k4.v - (2187.0 / 6784.0) * k5.v
 	    + (11.0 / 84.0) * k6.v);

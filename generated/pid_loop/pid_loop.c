@@ -90,8 +90,8 @@ pid_loop_outputs(double t, const pid_loop_States *x, const pid_loop_Inputs *u,
 }
 
 static inline BLOCKC_HOSTDEV void
-pid_loop_derivs(double t, const pid_loop_States *x, const pid_loop_Inputs *u,
-    const pid_loop_Params *p, pid_loop_States *dx)
+pid_loop_derivs(double t, const pid_loop_States *xm, const pid_loop_States *x,
+    const pid_loop_Inputs *u, const pid_loop_Params *p, pid_loop_States *dx)
 {
 	(void)t;
 	/* Step 'reference': y = t_major < time ? before : after */
@@ -125,8 +125,8 @@ pid_loop_derivs(double t, const pid_loop_States *x, const pid_loop_Inputs *u,
 	const double actuator_y = fmin(fmax(controller_pid_y, (-2.0)), 2.0);
 
 	/* Integrator 'controller/integral': derivatives */
-	dx->controller_integral = ((x->controller_integral >= 2.0 && controller_integral_gain_y > 0.0)
-	    || (x->controller_integral <= (-2.0) && controller_integral_gain_y < 0.0)) ? 0.0 : controller_integral_gain_y;
+	dx->controller_integral = ((xm->controller_integral >= 2.0 && controller_integral_gain_y > 0.0)
+	    || (xm->controller_integral <= (-2.0) && controller_integral_gain_y < 0.0)) ? 0.0 : controller_integral_gain_y;
 
 	/* TransferFcn 'plant': derivatives */
 	dx->plant[0] = x->plant[1];
@@ -142,7 +142,7 @@ pid_loop_derivatives(double t, const pid_loop_States *x,
     const pid_loop_Inputs *u,
     const pid_loop_Params *p, pid_loop_States *dx)
 {
-	pid_loop_derivs(t, x, u, p, dx);
+	pid_loop_derivs(t, x, x, u, p, dx);
 }
 
 BLOCKC_HOSTDEV void
@@ -164,7 +164,7 @@ pid_loop_step_euler(double t, double h,
 {
 	pid_loop_States k1;
 
-	pid_loop_derivs(t, x, u, p, &k1);
+	pid_loop_derivs(t, x, x, u, p, &k1);
 	x->controller_integral = x->controller_integral
 	    + h * k1.controller_integral;
 	x->controller_derivative = x->controller_derivative
@@ -181,14 +181,14 @@ pid_loop_step_heun(double t, double h,
 {
 	pid_loop_States k1, k2, xs;
 
-	pid_loop_derivs(t, x, u, p, &k1);
+	pid_loop_derivs(t, x, x, u, p, &k1);
 	xs.controller_integral = x->controller_integral
 	    + h * k1.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * k1.controller_derivative;
 	xs.plant[0] = x->plant[0] + h * k1.plant[0];
 	xs.plant[1] = x->plant[1] + h * k1.plant[1];
-	pid_loop_derivs(t + h, &xs, u, p, &k2);
+	pid_loop_derivs(t + h, x, &xs, u, p, &k2);
 	x->controller_integral = x->controller_integral
 	    + h * (0.5 * k1.controller_integral
 	    + 0.5 * k2.controller_integral);
@@ -207,21 +207,21 @@ pid_loop_step_bs3(double t, double h,
 {
 	pid_loop_States k1, k2, k3, xs;
 
-	pid_loop_derivs(t, x, u, p, &k1);
+	pid_loop_derivs(t, x, x, u, p, &k1);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.5 * k1.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.5 * k1.controller_derivative;
 	xs.plant[0] = x->plant[0] + h * 0.5 * k1.plant[0];
 	xs.plant[1] = x->plant[1] + h * 0.5 * k1.plant[1];
-	pid_loop_derivs(t + 0.5 * h, &xs, u, p, &k2);
+	pid_loop_derivs(t + 0.5 * h, x, &xs, u, p, &k2);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.75 * k2.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.75 * k2.controller_derivative;
 	xs.plant[0] = x->plant[0] + h * 0.75 * k2.plant[0];
 	xs.plant[1] = x->plant[1] + h * 0.75 * k2.plant[1];
-	pid_loop_derivs(t + 0.75 * h, &xs, u, p, &k3);
+	pid_loop_derivs(t + 0.75 * h, x, &xs, u, p, &k3);
 	x->controller_integral = x->controller_integral
 	    + h * ((2.0 / 9.0) * k1.controller_integral
 	    + (1.0 / 3.0) * k2.controller_integral
@@ -244,28 +244,28 @@ pid_loop_step_rk4(double t, double h,
 {
 	pid_loop_States k1, k2, k3, k4, xs;
 
-	pid_loop_derivs(t, x, u, p, &k1);
+	pid_loop_derivs(t, x, x, u, p, &k1);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.5 * k1.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.5 * k1.controller_derivative;
 	xs.plant[0] = x->plant[0] + h * 0.5 * k1.plant[0];
 	xs.plant[1] = x->plant[1] + h * 0.5 * k1.plant[1];
-	pid_loop_derivs(t + 0.5 * h, &xs, u, p, &k2);
+	pid_loop_derivs(t + 0.5 * h, x, &xs, u, p, &k2);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.5 * k2.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.5 * k2.controller_derivative;
 	xs.plant[0] = x->plant[0] + h * 0.5 * k2.plant[0];
 	xs.plant[1] = x->plant[1] + h * 0.5 * k2.plant[1];
-	pid_loop_derivs(t + 0.5 * h, &xs, u, p, &k3);
+	pid_loop_derivs(t + 0.5 * h, x, &xs, u, p, &k3);
 	xs.controller_integral = x->controller_integral
 	    + h * k3.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * k3.controller_derivative;
 	xs.plant[0] = x->plant[0] + h * k3.plant[0];
 	xs.plant[1] = x->plant[1] + h * k3.plant[1];
-	pid_loop_derivs(t + h, &xs, u, p, &k4);
+	pid_loop_derivs(t + h, x, &xs, u, p, &k4);
 	x->controller_integral = x->controller_integral
 	    + h * ((1.0 / 6.0) * k1.controller_integral
 	    + (1.0 / 3.0) * k2.controller_integral
@@ -292,14 +292,14 @@ pid_loop_step_dp5(double t, double h,
 {
 	pid_loop_States k1, k2, k3, k4, k5, k6, xs;
 
-	pid_loop_derivs(t, x, u, p, &k1);
+	pid_loop_derivs(t, x, x, u, p, &k1);
 	xs.controller_integral = x->controller_integral
 	    + h * 0.2 * k1.controller_integral;
 	xs.controller_derivative = x->controller_derivative
 	    + h * 0.2 * k1.controller_derivative;
 	xs.plant[0] = x->plant[0] + h * 0.2 * k1.plant[0];
 	xs.plant[1] = x->plant[1] + h * 0.2 * k1.plant[1];
-	pid_loop_derivs(t + 0.2 * h, &xs, u, p, &k2);
+	pid_loop_derivs(t + 0.2 * h, x, &xs, u, p, &k2);
 	xs.controller_integral = x->controller_integral
 	    + h * (0.075 * k1.controller_integral
 	    + 0.225 * k2.controller_integral);
@@ -310,7 +310,7 @@ pid_loop_step_dp5(double t, double h,
 	    + 0.225 * k2.plant[0]);
 	xs.plant[1] = x->plant[1] + h * (0.075 * k1.plant[1]
 	    + 0.225 * k2.plant[1]);
-	pid_loop_derivs(t + 0.3 * h, &xs, u, p, &k3);
+	pid_loop_derivs(t + 0.3 * h, x, &xs, u, p, &k3);
 	xs.controller_integral = x->controller_integral
 	    + h * ((44.0 / 45.0) * k1.controller_integral
 	    - (56.0 / 15.0) * k2.controller_integral
@@ -323,7 +323,7 @@ pid_loop_step_dp5(double t, double h,
 	    - (56.0 / 15.0) * k2.plant[0] + (32.0 / 9.0) * k3.plant[0]);
 	xs.plant[1] = x->plant[1] + h * ((44.0 / 45.0) * k1.plant[1]
 	    - (56.0 / 15.0) * k2.plant[1] + (32.0 / 9.0) * k3.plant[1]);
-	pid_loop_derivs(t + 0.8 * h, &xs, u, p, &k4);
+	pid_loop_derivs(t + 0.8 * h, x, &xs, u, p, &k4);
 	xs.controller_integral = x->controller_integral
 	    + h * ((19372.0 / 6561.0) * k1.controller_integral
 	    - (25360.0 / 2187.0) * k2.controller_integral
@@ -342,7 +342,7 @@ pid_loop_step_dp5(double t, double h,
 	    - (25360.0 / 2187.0) * k2.plant[1]
 	    + (64448.0 / 6561.0) * k3.plant[1]
 	    - (212.0 / 729.0) * k4.plant[1]);
-	pid_loop_derivs(t + (8.0 / 9.0) * h, &xs, u, p, &k5);
+	pid_loop_derivs(t + (8.0 / 9.0) * h, x, &xs, u, p, &k5);
 	xs.controller_integral = x->controller_integral
 	    + h * ((9017.0 / 3168.0) * k1.controller_integral
 	    - (355.0 / 33.0) * k2.controller_integral
@@ -361,7 +361,7 @@ pid_loop_step_dp5(double t, double h,
 	xs.plant[1] = x->plant[1] + h * ((9017.0 / 3168.0) * k1.plant[1]
 	    - (355.0 / 33.0) * k2.plant[1] + (46732.0 / 5247.0) * k3.plant[1]
 	    + (49.0 / 176.0) * k4.plant[1] - (5103.0 / 18656.0) * k5.plant[1]);
-	pid_loop_derivs(t + h, &xs, u, p, &k6);
+	pid_loop_derivs(t + h, x, &xs, u, p, &k6);
 	x->controller_integral = x->controller_integral
 	    + h * ((35.0 / 384.0) * k1.controller_integral
 	    + (500.0 / 1113.0) * k3.controller_integral

@@ -19,6 +19,10 @@
 #   lane_oscillators       1e-6   rk4, h = 0.01, two oscillators in one lane
 #                                 loop (w = 3 is the fast one: h*w = 0.03);
 #                                 measured 3.6e-8
+#   limited_integrators    1e-9   rk4, h = 0.01, Integrators that reach their
+#                                 limits on the grid (exactly, so no error
+#                                 from the limit) in lane groups; measured
+#                                 6.0e-10
 #   block_zoo              1e-8   rk4, h = 0.005, every block of the library
 #                                 in one smooth model (tests/traces)
 set -u
@@ -31,6 +35,7 @@ mass_spring_damper) rtol=1e-7 ;;
 pid_loop) rtol=1e-8 ;;
 block_zoo) rtol=1e-8 ;;
 lane_oscillators) rtol=1e-6 ;;
+limited_integrators) rtol=1e-9 ;;
 *) echo "unknown model $model"; exit 2 ;;
 esac
 tmp=$(mktemp -d)
