@@ -26,6 +26,7 @@ struct Emit {
 	 * NULL elsewhere. */
 	const char *lane;
 	const char *xloc;
+	const char *const *lanein;   /* per input port: its value in lane k */
 };
 
 /* Text of element i of input `port` of b (the only element if the input

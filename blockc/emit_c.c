@@ -227,8 +227,7 @@ emit_in(Emit *e, const Block *b, int port, int i)
 {
 	const Input *in = &b->in[port];
 	if (e->lane && lanes.of[b->index] >= 0)
-		return xprintf("%s_in%d%s[%s]", lanes.g[lanes.of[b->index]].name,
-		               port, e->sfx, e->lane);
+		return e->lanein[port];
 	return sigel(e, in->block, in->port, in->width == 1 ? 0 : i);
 }
 
@@ -809,33 +808,59 @@ typedef struct {
  * vectorised on its own and fed through the stack (bench/README.md). */
 #define UNROLL_MAX 8
 
-/* Appends the weighted sum of the stage derivatives, w_1 k1 + w_2 k2 +
- * ..., naming each k<j><after>; in parentheses when it has several
- * terms. */
+/* Appends the increment h * (w_1 k1 + w_2 k2 + ...) of a Runge-Kutta
+ * combination, as " + h * w * (kI<after> + kJ<after>) ..." with the stage
+ * derivatives of equal weight summed first: (h * w) is the same for
+ * every state, so the C compiler computes it once per step, and each
+ * state pays one multiplication per distinct weight (for rk4: 1/6 and
+ * 1/3, two instead of four). */
+static int
+sameq(Q a, Q b)
+{
+	return a.num * b.den == b.num * a.den;
+}
+
 static void
 wsum(Buf *b, const Q *w, int nw, const char *after)
 {
-	int j, terms = 0, first = 1;
+	int j, l, groups = 0, first = 1;
 
-	for (j = 0; j < nw; j++)
-		terms += w[j].num != 0;
-	if (terms > 1)
-		buf_putc(b, '(');
 	for (j = 0; j < nw; j++) {
+		int seen = 0;
+		for (l = 0; l < j; l++)
+			seen |= sameq(w[l], w[j]);
+		groups += w[j].num && !seen;
+	}
+	buf_puts(b, groups > 1 ? " + (" : " + ");
+	for (j = 0; j < nw; j++) {
+		int terms = 0, seen = 0;
 		if (!w[j].num)
 			continue;
-		if (!first)
-			buf_puts(b, w[j].num < 0 ? " - " : " + ");
-		else if (w[j].num < 0)
-			buf_putc(b, '-');
+		for (l = 0; l < j; l++)
+			seen |= sameq(w[l], w[j]);
+		if (seen)
+			continue;
+		for (l = j; l < nw; l++)
+			terms += sameq(w[l], w[j]);
+		if (w[j].num < 0)
+			buf_puts(b, first ? "-" : " - ");
+		else if (!first)
+			buf_puts(b, " + ");
 		first = 0;
+		buf_puts(b, "h * ");
 		if (w[j].num != w[j].den && -w[j].num != w[j].den) {
 			qmag(b, w[j]);
 			buf_puts(b, " * ");
 		}
-		buf_printf(b, "k%d%s", j + 1, after);
+		if (terms > 1)
+			buf_putc(b, '(');
+		for (l = j, terms = 0; l < nw; l++)
+			if (sameq(w[l], w[j]))
+				buf_printf(b, "%sk%d%s", terms++ ? " + " : "", l + 1, after);
+		if (terms > 1)
+			buf_putc(b, ')');
 	}
-	if (terms > 1)
+	if (groups > 1)
 		buf_putc(b, ')');
 }
 
@@ -858,7 +883,7 @@ combine(Buf *b, const Field *f, int nf, const char *dst, const char *src,
 				sprintf(ix, "[%d]", e);
 			if (loop)
 				buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t", f[i].n);
-			buf_printf(b, "\t%s%s%s = %s%s%s + h * ", dst, f[i].cname, ix, src,
+			buf_printf(b, "\t%s%s%s = %s%s%s", dst, f[i].cname, ix, src,
 			           f[i].cname, ix);
 			wsum(b, w, nw, xprintf(".%s%s", f[i].cname, ix));
 			buf_puts(b, ";\n");
@@ -1007,6 +1032,10 @@ stagetext(Q c)
  * drive it, at each stage time, gathered into one array per input; then
  * one loop over the lanes in which each block takes all its stages with
  * its states in scalar locals. */
+/* Up to this many lanes, a lane's input is chosen on k rather than read
+ * from an array. */
+enum { LANE_CHOICE_MAX = 8 };
+
 static void lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi);
 
 static void
@@ -1028,6 +1057,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 	Buf lb = {0}, *outer;
 	int s, i, k, j, *same;
 	char **texts;
+	const char ***lanein;
 
 	e.m = m;
 	e.b = o;
@@ -1051,6 +1081,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 	 * only) reuses that stage's array. */
 	same = xalloc((size_t)tb->stages * sizeof *same);
 	texts = xalloc((size_t)tb->stages * sizeof *texts);
+	lanein = xalloc((size_t)tb->stages * sizeof *lanein);
 	for (s = 0; s < tb->stages; s++) {
 		Buf t = {0};
 		int r;
@@ -1072,15 +1103,35 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 		e.sfx = xprintf("_g%ds%d", gi, s + 1);
 		if (needed(&e, &n))
 			buf_putc(o, '\n');
+		/* Each input in lane k: one signal when every lane reads the
+		 * same, a choice on k for a few lanes, else an array (a small
+		 * array copied to the stack keeps clang from vectorising). */
+		lanein[s] = xalloc((size_t)rep->nin * sizeof(char *) + 1);
 		for (j = 0; j < rep->nin; j++) {
-			buf_printf(o, "\tconst double %s_in%d%s[%d] = {", g->name, j,
-			           e.sfx, g->n);
+			const char **sig = xalloc((size_t)g->n * sizeof *sig);
+			int alike = 1;
 			for (k = 0; k < g->n; k++) {
 				const Input *in = &m->blocks[g->member[k]].in[j];
-				buf_printf(o, "%s%s", k ? ", " : "",
-				           sigel(&e, in->block, in->port, 0));
+				sig[k] = sigel(&e, in->block, in->port, 0);
+				alike &= strcmp(sig[k], sig[0]) == 0;
 			}
-			buf_puts(o, "};\n");
+			if (alike)
+				lanein[s][j] = sig[0];
+			else if (g->n <= LANE_CHOICE_MAX) {
+				Buf c = {0};
+				for (k = 0; k + 1 < g->n; k++)
+					buf_printf(&c, "k == %d ? %s : ", k, sig[k]);
+				buf_printf(&c, "%s", sig[k]);
+				lanein[s][j] = xprintf("(%s)", c.s);
+				free(c.s);
+			} else {
+				buf_printf(o, "\tconst double %s_in%d%s[%d] = {", g->name, j,
+				           e.sfx, g->n);
+				for (k = 0; k < g->n; k++)
+					buf_printf(o, "%s%s", k ? ", " : "", sig[k]);
+				buf_puts(o, "};\n");
+				lanein[s][j] = xprintf("%s_in%d%s[k]", g->name, j, e.sfx);
+			}
 		}
 	}
 	buf_printf(o, "\tfor (int k = 0; k < %d; k++) {\n", g->n);
@@ -1092,6 +1143,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 	for (s = 0; s < tb->stages; s++) {
 		e.t = stagetext(tb->c[s]);
 		e.sfx = xprintf("_g%ds%d", gi, same[s] + 1);
+		e.lanein = (const char *const *)lanein[same[s]];
 		e.xloc = s == 0 ? "x" : xprintf("s%d_", s + 1);
 		{
 			/* the stage's derivatives first, to see which stage states
@@ -1107,8 +1159,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 			for (i = 0; s > 0 && i < g->nx; i++) {
 				if (!mentions(d.s, xprintf("s%d_%d", s + 1, i)))
 					continue;
-				buf_printf(o, "\t\tconst double s%d_%d = x%d + h * ", s + 1,
-				           i, i);
+				buf_printf(o, "\t\tconst double s%d_%d = x%d", s + 1, i, i);
 				wsum(o, tb->a[s], s, xprintf("_%d", i));
 				buf_puts(o, ";\n");
 			}
@@ -1117,7 +1168,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 		}
 	}
 	for (i = 0; i < g->nx; i++) {
-		buf_printf(o, "\t\tx->%s[%d][k] = x%d + h * ", g->name, i, i);
+		buf_printf(o, "\t\tx->%s[%d][k] = x%d", g->name, i, i);
 		wsum(o, tb->b, tb->stages, xprintf("_%d", i));
 		buf_puts(o, ";\n");
 	}
@@ -1544,7 +1595,7 @@ wrap(Buf *out, const char *text)
 				depth--;
 			if (depth <= 1 && s > start &&
 			    (strncmp(s, " + ", 3) == 0 || strncmp(s, " - ", 3) == 0 ||
-			     strncmp(s, " || ", 4) == 0))
+			     strncmp(s, " || ", 4) == 0 || strncmp(s, " : ", 3) == 0))
 				brk = s;
 			else if (depth <= 1 && strncmp(s, ", ", 2) == 0)
 				brk = s + 1;

@@ -238,8 +238,6 @@ kvasnica_longitudinal_step_euler(double t, double h,
 	/* Step 'elevator': y = t_major < time ? before : after */
 	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
-	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -248,8 +246,9 @@ kvasnica_longitudinal_step_euler(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * x0
+		const double k1_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
 		    - p->lanes_V_throttle_a[0][k] * x3;
@@ -277,8 +276,6 @@ kvasnica_longitudinal_step_heun(double t, double h,
 	/* Step 'elevator': y = t_major < time ? before : after */
 	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
-	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -287,8 +284,9 @@ kvasnica_longitudinal_step_heun(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * x0
+		const double k1_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
 		    - p->lanes_V_throttle_a[0][k] * x3;
@@ -299,15 +297,16 @@ kvasnica_longitudinal_step_heun(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s2_0
+		const double k2_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
 		    - p->lanes_V_throttle_a[0][k] * s2_3;
-		x->lanes_V_throttle[0][k] = x0 + h * (0.5 * k1_0 + 0.5 * k2_0);
-		x->lanes_V_throttle[1][k] = x1 + h * (0.5 * k1_1 + 0.5 * k2_1);
-		x->lanes_V_throttle[2][k] = x2 + h * (0.5 * k1_2 + 0.5 * k2_2);
-		x->lanes_V_throttle[3][k] = x3 + h * (0.5 * k1_3 + 0.5 * k2_3);
+		x->lanes_V_throttle[0][k] = x0 + h * 0.5 * (k1_0 + k2_0);
+		x->lanes_V_throttle[1][k] = x1 + h * 0.5 * (k1_1 + k2_1);
+		x->lanes_V_throttle[2][k] = x2 + h * 0.5 * (k1_2 + k2_2);
+		x->lanes_V_throttle[3][k] = x3 + h * 0.5 * (k1_3 + k2_3);
 	}
 }
 
@@ -328,8 +327,6 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 	/* Step 'elevator': y = t_major < time ? before : after */
 	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
-	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -338,8 +335,9 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * x0
+		const double k1_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
 		    - p->lanes_V_throttle_a[0][k] * x3;
@@ -350,8 +348,9 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s2_0
+		const double k2_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
 		    - p->lanes_V_throttle_a[0][k] * s2_3;
@@ -362,19 +361,20 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s3_0
+		const double k3_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
 		    - p->lanes_V_throttle_a[0][k] * s3_3;
-		x->lanes_V_throttle[0][k] = x0 + h * ((2.0 / 9.0) * k1_0
-		    + (1.0 / 3.0) * k2_0 + (4.0 / 9.0) * k3_0);
-		x->lanes_V_throttle[1][k] = x1 + h * ((2.0 / 9.0) * k1_1
-		    + (1.0 / 3.0) * k2_1 + (4.0 / 9.0) * k3_1);
-		x->lanes_V_throttle[2][k] = x2 + h * ((2.0 / 9.0) * k1_2
-		    + (1.0 / 3.0) * k2_2 + (4.0 / 9.0) * k3_2);
-		x->lanes_V_throttle[3][k] = x3 + h * ((2.0 / 9.0) * k1_3
-		    + (1.0 / 3.0) * k2_3 + (4.0 / 9.0) * k3_3);
+		x->lanes_V_throttle[0][k] = x0 + (h * (2.0 / 9.0) * k1_0
+		    + h * (1.0 / 3.0) * k2_0 + h * (4.0 / 9.0) * k3_0);
+		x->lanes_V_throttle[1][k] = x1 + (h * (2.0 / 9.0) * k1_1
+		    + h * (1.0 / 3.0) * k2_1 + h * (4.0 / 9.0) * k3_1);
+		x->lanes_V_throttle[2][k] = x2 + (h * (2.0 / 9.0) * k1_2
+		    + h * (1.0 / 3.0) * k2_2 + h * (4.0 / 9.0) * k3_2);
+		x->lanes_V_throttle[3][k] = x3 + (h * (2.0 / 9.0) * k1_3
+		    + h * (1.0 / 3.0) * k2_3 + h * (4.0 / 9.0) * k3_3);
 	}
 }
 
@@ -395,8 +395,6 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 	/* Step 'elevator': y = t_major < time ? before : after */
 	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
-	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -405,8 +403,9 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * x0
+		const double k1_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
 		    - p->lanes_V_throttle_a[0][k] * x3;
@@ -417,8 +416,9 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s2_0
+		const double k2_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
 		    - p->lanes_V_throttle_a[0][k] * s2_3;
@@ -429,8 +429,9 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s3_0
+		const double k3_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
 		    - p->lanes_V_throttle_a[0][k] * s3_3;
@@ -441,23 +442,24 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k4_0 = s4_1;
 		const double k4_1 = s4_2;
 		const double k4_2 = s4_3;
-		const double k4_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s4_0
+		const double k4_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s4_0
 		    - p->lanes_V_throttle_a[2][k] * s4_1
 		    - p->lanes_V_throttle_a[1][k] * s4_2
 		    - p->lanes_V_throttle_a[0][k] * s4_3;
-		x->lanes_V_throttle[0][k] = x0 + h * ((1.0 / 6.0) * k1_0
-		    + (1.0 / 3.0) * k2_0 + (1.0 / 3.0) * k3_0
-		    + (1.0 / 6.0) * k4_0);
-		x->lanes_V_throttle[1][k] = x1 + h * ((1.0 / 6.0) * k1_1
-		    + (1.0 / 3.0) * k2_1 + (1.0 / 3.0) * k3_1
-		    + (1.0 / 6.0) * k4_1);
-		x->lanes_V_throttle[2][k] = x2 + h * ((1.0 / 6.0) * k1_2
-		    + (1.0 / 3.0) * k2_2 + (1.0 / 3.0) * k3_2
-		    + (1.0 / 6.0) * k4_2);
-		x->lanes_V_throttle[3][k] = x3 + h * ((1.0 / 6.0) * k1_3
-		    + (1.0 / 3.0) * k2_3 + (1.0 / 3.0) * k3_3
-		    + (1.0 / 6.0) * k4_3);
+		x->lanes_V_throttle[0][k] = x0
+		    + (h * (1.0 / 6.0) * (k1_0 + k4_0)
+		    + h * (1.0 / 3.0) * (k2_0 + k3_0));
+		x->lanes_V_throttle[1][k] = x1
+		    + (h * (1.0 / 6.0) * (k1_1 + k4_1)
+		    + h * (1.0 / 3.0) * (k2_1 + k3_1));
+		x->lanes_V_throttle[2][k] = x2
+		    + (h * (1.0 / 6.0) * (k1_2 + k4_2)
+		    + h * (1.0 / 3.0) * (k2_2 + k3_2));
+		x->lanes_V_throttle[3][k] = x3
+		    + (h * (1.0 / 6.0) * (k1_3 + k4_3)
+		    + h * (1.0 / 3.0) * (k2_3 + k3_3));
 	}
 }
 
@@ -478,8 +480,6 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 	/* Step 'elevator': y = t_major < time ? before : after */
 	const double elevator_y_g0s1 = u->t0 < 0.0 ? 0.0 : 1.0;
 
-	const double lanes_V_throttle_in0_g0s1[4] = {throttle_y_g0s1,
-	    elevator_y_g0s1, throttle_y_g0s1, elevator_y_g0s1};
 	for (int k = 0; k < 4; k++) {
 		const double x0 = x->lanes_V_throttle[0][k];
 		const double x1 = x->lanes_V_throttle[1][k];
@@ -488,8 +488,9 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * x0
+		const double k1_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
 		    - p->lanes_V_throttle_a[0][k] * x3;
@@ -500,91 +501,104 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s2_0
+		const double k2_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
 		    - p->lanes_V_throttle_a[0][k] * s2_3;
-		const double s3_0 = x0 + h * (0.075 * k1_0 + 0.225 * k2_0);
-		const double s3_1 = x1 + h * (0.075 * k1_1 + 0.225 * k2_1);
-		const double s3_2 = x2 + h * (0.075 * k1_2 + 0.225 * k2_2);
-		const double s3_3 = x3 + h * (0.075 * k1_3 + 0.225 * k2_3);
+		const double s3_0 = x0 + (h * 0.075 * k1_0 + h * 0.225 * k2_0);
+		const double s3_1 = x1 + (h * 0.075 * k1_1 + h * 0.225 * k2_1);
+		const double s3_2 = x2 + (h * 0.075 * k1_2 + h * 0.225 * k2_2);
+		const double s3_3 = x3 + (h * 0.075 * k1_3 + h * 0.225 * k2_3);
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s3_0
+		const double k3_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
 		    - p->lanes_V_throttle_a[0][k] * s3_3;
-		const double s4_0 = x0 + h * ((44.0 / 45.0) * k1_0
-		    - (56.0 / 15.0) * k2_0 + (32.0 / 9.0) * k3_0);
-		const double s4_1 = x1 + h * ((44.0 / 45.0) * k1_1
-		    - (56.0 / 15.0) * k2_1 + (32.0 / 9.0) * k3_1);
-		const double s4_2 = x2 + h * ((44.0 / 45.0) * k1_2
-		    - (56.0 / 15.0) * k2_2 + (32.0 / 9.0) * k3_2);
-		const double s4_3 = x3 + h * ((44.0 / 45.0) * k1_3
-		    - (56.0 / 15.0) * k2_3 + (32.0 / 9.0) * k3_3);
+		const double s4_0 = x0 + (h * (44.0 / 45.0) * k1_0
+		    - h * (56.0 / 15.0) * k2_0 + h * (32.0 / 9.0) * k3_0);
+		const double s4_1 = x1 + (h * (44.0 / 45.0) * k1_1
+		    - h * (56.0 / 15.0) * k2_1 + h * (32.0 / 9.0) * k3_1);
+		const double s4_2 = x2 + (h * (44.0 / 45.0) * k1_2
+		    - h * (56.0 / 15.0) * k2_2 + h * (32.0 / 9.0) * k3_2);
+		const double s4_3 = x3 + (h * (44.0 / 45.0) * k1_3
+		    - h * (56.0 / 15.0) * k2_3 + h * (32.0 / 9.0) * k3_3);
 		const double k4_0 = s4_1;
 		const double k4_1 = s4_2;
 		const double k4_2 = s4_3;
-		const double k4_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s4_0
+		const double k4_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s4_0
 		    - p->lanes_V_throttle_a[2][k] * s4_1
 		    - p->lanes_V_throttle_a[1][k] * s4_2
 		    - p->lanes_V_throttle_a[0][k] * s4_3;
-		const double s5_0 = x0 + h * ((19372.0 / 6561.0) * k1_0
-		    - (25360.0 / 2187.0) * k2_0 + (64448.0 / 6561.0) * k3_0
-		    - (212.0 / 729.0) * k4_0);
-		const double s5_1 = x1 + h * ((19372.0 / 6561.0) * k1_1
-		    - (25360.0 / 2187.0) * k2_1 + (64448.0 / 6561.0) * k3_1
-		    - (212.0 / 729.0) * k4_1);
-		const double s5_2 = x2 + h * ((19372.0 / 6561.0) * k1_2
-		    - (25360.0 / 2187.0) * k2_2 + (64448.0 / 6561.0) * k3_2
-		    - (212.0 / 729.0) * k4_2);
-		const double s5_3 = x3 + h * ((19372.0 / 6561.0) * k1_3
-		    - (25360.0 / 2187.0) * k2_3 + (64448.0 / 6561.0) * k3_3
-		    - (212.0 / 729.0) * k4_3);
+		const double s5_0 = x0 + (h * (19372.0 / 6561.0) * k1_0
+		    - h * (25360.0 / 2187.0) * k2_0
+		    + h * (64448.0 / 6561.0) * k3_0
+		    - h * (212.0 / 729.0) * k4_0);
+		const double s5_1 = x1 + (h * (19372.0 / 6561.0) * k1_1
+		    - h * (25360.0 / 2187.0) * k2_1
+		    + h * (64448.0 / 6561.0) * k3_1
+		    - h * (212.0 / 729.0) * k4_1);
+		const double s5_2 = x2 + (h * (19372.0 / 6561.0) * k1_2
+		    - h * (25360.0 / 2187.0) * k2_2
+		    + h * (64448.0 / 6561.0) * k3_2
+		    - h * (212.0 / 729.0) * k4_2);
+		const double s5_3 = x3 + (h * (19372.0 / 6561.0) * k1_3
+		    - h * (25360.0 / 2187.0) * k2_3
+		    + h * (64448.0 / 6561.0) * k3_3
+		    - h * (212.0 / 729.0) * k4_3);
 		const double k5_0 = s5_1;
 		const double k5_1 = s5_2;
 		const double k5_2 = s5_3;
-		const double k5_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s5_0
+		const double k5_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s5_0
 		    - p->lanes_V_throttle_a[2][k] * s5_1
 		    - p->lanes_V_throttle_a[1][k] * s5_2
 		    - p->lanes_V_throttle_a[0][k] * s5_3;
-		const double s6_0 = x0 + h * ((9017.0 / 3168.0) * k1_0
-		    - (355.0 / 33.0) * k2_0 + (46732.0 / 5247.0) * k3_0
-		    + (49.0 / 176.0) * k4_0 - (5103.0 / 18656.0) * k5_0);
-		const double s6_1 = x1 + h * ((9017.0 / 3168.0) * k1_1
-		    - (355.0 / 33.0) * k2_1 + (46732.0 / 5247.0) * k3_1
-		    + (49.0 / 176.0) * k4_1 - (5103.0 / 18656.0) * k5_1);
-		const double s6_2 = x2 + h * ((9017.0 / 3168.0) * k1_2
-		    - (355.0 / 33.0) * k2_2 + (46732.0 / 5247.0) * k3_2
-		    + (49.0 / 176.0) * k4_2 - (5103.0 / 18656.0) * k5_2);
-		const double s6_3 = x3 + h * ((9017.0 / 3168.0) * k1_3
-		    - (355.0 / 33.0) * k2_3 + (46732.0 / 5247.0) * k3_3
-		    + (49.0 / 176.0) * k4_3 - (5103.0 / 18656.0) * k5_3);
+		const double s6_0 = x0 + (h * (9017.0 / 3168.0) * k1_0
+		    - h * (355.0 / 33.0) * k2_0 + h * (46732.0 / 5247.0) * k3_0
+		    + h * (49.0 / 176.0) * k4_0
+		    - h * (5103.0 / 18656.0) * k5_0);
+		const double s6_1 = x1 + (h * (9017.0 / 3168.0) * k1_1
+		    - h * (355.0 / 33.0) * k2_1 + h * (46732.0 / 5247.0) * k3_1
+		    + h * (49.0 / 176.0) * k4_1
+		    - h * (5103.0 / 18656.0) * k5_1);
+		const double s6_2 = x2 + (h * (9017.0 / 3168.0) * k1_2
+		    - h * (355.0 / 33.0) * k2_2 + h * (46732.0 / 5247.0) * k3_2
+		    + h * (49.0 / 176.0) * k4_2
+		    - h * (5103.0 / 18656.0) * k5_2);
+		const double s6_3 = x3 + (h * (9017.0 / 3168.0) * k1_3
+		    - h * (355.0 / 33.0) * k2_3 + h * (46732.0 / 5247.0) * k3_3
+		    + h * (49.0 / 176.0) * k4_3
+		    - h * (5103.0 / 18656.0) * k5_3);
 		const double k6_0 = s6_1;
 		const double k6_1 = s6_2;
 		const double k6_2 = s6_3;
-		const double k6_3 = lanes_V_throttle_in0_g0s1[k]
-		    - p->lanes_V_throttle_a[3][k] * s6_0
+		const double k6_3 = (k == 0 ? throttle_y_g0s1
+		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s6_0
 		    - p->lanes_V_throttle_a[2][k] * s6_1
 		    - p->lanes_V_throttle_a[1][k] * s6_2
 		    - p->lanes_V_throttle_a[0][k] * s6_3;
-		x->lanes_V_throttle[0][k] = x0 + h * ((35.0 / 384.0) * k1_0
-		    + (500.0 / 1113.0) * k3_0 + (125.0 / 192.0) * k4_0
-		    - (2187.0 / 6784.0) * k5_0 + (11.0 / 84.0) * k6_0);
-		x->lanes_V_throttle[1][k] = x1 + h * ((35.0 / 384.0) * k1_1
-		    + (500.0 / 1113.0) * k3_1 + (125.0 / 192.0) * k4_1
-		    - (2187.0 / 6784.0) * k5_1 + (11.0 / 84.0) * k6_1);
-		x->lanes_V_throttle[2][k] = x2 + h * ((35.0 / 384.0) * k1_2
-		    + (500.0 / 1113.0) * k3_2 + (125.0 / 192.0) * k4_2
-		    - (2187.0 / 6784.0) * k5_2 + (11.0 / 84.0) * k6_2);
-		x->lanes_V_throttle[3][k] = x3 + h * ((35.0 / 384.0) * k1_3
-		    + (500.0 / 1113.0) * k3_3 + (125.0 / 192.0) * k4_3
-		    - (2187.0 / 6784.0) * k5_3 + (11.0 / 84.0) * k6_3);
+		x->lanes_V_throttle[0][k] = x0 + (h * (35.0 / 384.0) * k1_0
+		    + h * (500.0 / 1113.0) * k3_0 + h * (125.0 / 192.0) * k4_0
+		    - h * (2187.0 / 6784.0) * k5_0 + h * (11.0 / 84.0) * k6_0);
+		x->lanes_V_throttle[1][k] = x1 + (h * (35.0 / 384.0) * k1_1
+		    + h * (500.0 / 1113.0) * k3_1 + h * (125.0 / 192.0) * k4_1
+		    - h * (2187.0 / 6784.0) * k5_1 + h * (11.0 / 84.0) * k6_1);
+		x->lanes_V_throttle[2][k] = x2 + (h * (35.0 / 384.0) * k1_2
+		    + h * (500.0 / 1113.0) * k3_2 + h * (125.0 / 192.0) * k4_2
+		    - h * (2187.0 / 6784.0) * k5_2 + h * (11.0 / 84.0) * k6_2);
+		x->lanes_V_throttle[3][k] = x3 + (h * (35.0 / 384.0) * k1_3
+		    + h * (500.0 / 1113.0) * k3_3 + h * (125.0 / 192.0) * k4_3
+		    - h * (2187.0 / 6784.0) * k5_3 + h * (11.0 / 84.0) * k6_3);
 	}
 }
 

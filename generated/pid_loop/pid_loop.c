@@ -126,7 +126,8 @@ pid_loop_derivs(double t, const pid_loop_States *xm, const pid_loop_States *x,
 
 	/* Integrator 'controller/integral': derivatives */
 	dx->controller_integral = ((xm->controller_integral >= 2.0 && controller_integral_gain_y > 0.0)
-	    || (xm->controller_integral <= (-2.0) && controller_integral_gain_y < 0.0)) ? 0.0 : controller_integral_gain_y;
+	    || (xm->controller_integral <= (-2.0) && controller_integral_gain_y < 0.0)) ? 0.0
+	    : controller_integral_gain_y;
 
 	/* TransferFcn 'plant': derivatives */
 	dx->plant[0] = x->plant[1];
@@ -190,13 +191,11 @@ pid_loop_step_heun(double t, double h,
 	xs.plant[1] = x->plant[1] + h * k1.plant[1];
 	pid_loop_derivs(t + h, x, &xs, u, p, &k2);
 	x->controller_integral = x->controller_integral
-	    + h * (0.5 * k1.controller_integral
-	    + 0.5 * k2.controller_integral);
+	    + h * 0.5 * (k1.controller_integral + k2.controller_integral);
 	x->controller_derivative = x->controller_derivative
-	    + h * (0.5 * k1.controller_derivative
-	    + 0.5 * k2.controller_derivative);
-	x->plant[0] = x->plant[0] + h * (0.5 * k1.plant[0] + 0.5 * k2.plant[0]);
-	x->plant[1] = x->plant[1] + h * (0.5 * k1.plant[1] + 0.5 * k2.plant[1]);
+	    + h * 0.5 * (k1.controller_derivative + k2.controller_derivative);
+	x->plant[0] = x->plant[0] + h * 0.5 * (k1.plant[0] + k2.plant[0]);
+	x->plant[1] = x->plant[1] + h * 0.5 * (k1.plant[1] + k2.plant[1]);
 }
 
 static BLOCKC_HOSTDEV void
@@ -223,17 +222,17 @@ pid_loop_step_bs3(double t, double h,
 	xs.plant[1] = x->plant[1] + h * 0.75 * k2.plant[1];
 	pid_loop_derivs(t + 0.75 * h, x, &xs, u, p, &k3);
 	x->controller_integral = x->controller_integral
-	    + h * ((2.0 / 9.0) * k1.controller_integral
-	    + (1.0 / 3.0) * k2.controller_integral
-	    + (4.0 / 9.0) * k3.controller_integral);
+	    + (h * (2.0 / 9.0) * k1.controller_integral
+	    + h * (1.0 / 3.0) * k2.controller_integral
+	    + h * (4.0 / 9.0) * k3.controller_integral);
 	x->controller_derivative = x->controller_derivative
-	    + h * ((2.0 / 9.0) * k1.controller_derivative
-	    + (1.0 / 3.0) * k2.controller_derivative
-	    + (4.0 / 9.0) * k3.controller_derivative);
-	x->plant[0] = x->plant[0] + h * ((2.0 / 9.0) * k1.plant[0]
-	    + (1.0 / 3.0) * k2.plant[0] + (4.0 / 9.0) * k3.plant[0]);
-	x->plant[1] = x->plant[1] + h * ((2.0 / 9.0) * k1.plant[1]
-	    + (1.0 / 3.0) * k2.plant[1] + (4.0 / 9.0) * k3.plant[1]);
+	    + (h * (2.0 / 9.0) * k1.controller_derivative
+	    + h * (1.0 / 3.0) * k2.controller_derivative
+	    + h * (4.0 / 9.0) * k3.controller_derivative);
+	x->plant[0] = x->plant[0] + (h * (2.0 / 9.0) * k1.plant[0]
+	    + h * (1.0 / 3.0) * k2.plant[0] + h * (4.0 / 9.0) * k3.plant[0]);
+	x->plant[1] = x->plant[1] + (h * (2.0 / 9.0) * k1.plant[1]
+	    + h * (1.0 / 3.0) * k2.plant[1] + h * (4.0 / 9.0) * k3.plant[1]);
 }
 
 static BLOCKC_HOSTDEV void
@@ -267,21 +266,17 @@ pid_loop_step_rk4(double t, double h,
 	xs.plant[1] = x->plant[1] + h * k3.plant[1];
 	pid_loop_derivs(t + h, x, &xs, u, p, &k4);
 	x->controller_integral = x->controller_integral
-	    + h * ((1.0 / 6.0) * k1.controller_integral
-	    + (1.0 / 3.0) * k2.controller_integral
-	    + (1.0 / 3.0) * k3.controller_integral
-	    + (1.0 / 6.0) * k4.controller_integral);
+	    + (h * (1.0 / 6.0) * (k1.controller_integral + k4.controller_integral)
+	    + h * (1.0 / 3.0) * (k2.controller_integral + k3.controller_integral));
 	x->controller_derivative = x->controller_derivative
-	    + h * ((1.0 / 6.0) * k1.controller_derivative
-	    + (1.0 / 3.0) * k2.controller_derivative
-	    + (1.0 / 3.0) * k3.controller_derivative
-	    + (1.0 / 6.0) * k4.controller_derivative);
-	x->plant[0] = x->plant[0] + h * ((1.0 / 6.0) * k1.plant[0]
-	    + (1.0 / 3.0) * k2.plant[0] + (1.0 / 3.0) * k3.plant[0]
-	    + (1.0 / 6.0) * k4.plant[0]);
-	x->plant[1] = x->plant[1] + h * ((1.0 / 6.0) * k1.plant[1]
-	    + (1.0 / 3.0) * k2.plant[1] + (1.0 / 3.0) * k3.plant[1]
-	    + (1.0 / 6.0) * k4.plant[1]);
+	    + (h * (1.0 / 6.0) * (k1.controller_derivative + k4.controller_derivative)
+	    + h * (1.0 / 3.0) * (k2.controller_derivative + k3.controller_derivative));
+	x->plant[0] = x->plant[0]
+	    + (h * (1.0 / 6.0) * (k1.plant[0] + k4.plant[0])
+	    + h * (1.0 / 3.0) * (k2.plant[0] + k3.plant[0]));
+	x->plant[1] = x->plant[1]
+	    + (h * (1.0 / 6.0) * (k1.plant[1] + k4.plant[1])
+	    + h * (1.0 / 3.0) * (k2.plant[1] + k3.plant[1]));
 }
 
 static BLOCKC_HOSTDEV void
@@ -301,85 +296,95 @@ pid_loop_step_dp5(double t, double h,
 	xs.plant[1] = x->plant[1] + h * 0.2 * k1.plant[1];
 	pid_loop_derivs(t + 0.2 * h, x, &xs, u, p, &k2);
 	xs.controller_integral = x->controller_integral
-	    + h * (0.075 * k1.controller_integral
-	    + 0.225 * k2.controller_integral);
+	    + (h * 0.075 * k1.controller_integral
+	    + h * 0.225 * k2.controller_integral);
 	xs.controller_derivative = x->controller_derivative
-	    + h * (0.075 * k1.controller_derivative
-	    + 0.225 * k2.controller_derivative);
-	xs.plant[0] = x->plant[0] + h * (0.075 * k1.plant[0]
-	    + 0.225 * k2.plant[0]);
-	xs.plant[1] = x->plant[1] + h * (0.075 * k1.plant[1]
-	    + 0.225 * k2.plant[1]);
+	    + (h * 0.075 * k1.controller_derivative
+	    + h * 0.225 * k2.controller_derivative);
+	xs.plant[0] = x->plant[0] + (h * 0.075 * k1.plant[0]
+	    + h * 0.225 * k2.plant[0]);
+	xs.plant[1] = x->plant[1] + (h * 0.075 * k1.plant[1]
+	    + h * 0.225 * k2.plant[1]);
 	pid_loop_derivs(t + 0.3 * h, x, &xs, u, p, &k3);
 	xs.controller_integral = x->controller_integral
-	    + h * ((44.0 / 45.0) * k1.controller_integral
-	    - (56.0 / 15.0) * k2.controller_integral
-	    + (32.0 / 9.0) * k3.controller_integral);
+	    + (h * (44.0 / 45.0) * k1.controller_integral
+	    - h * (56.0 / 15.0) * k2.controller_integral
+	    + h * (32.0 / 9.0) * k3.controller_integral);
 	xs.controller_derivative = x->controller_derivative
-	    + h * ((44.0 / 45.0) * k1.controller_derivative
-	    - (56.0 / 15.0) * k2.controller_derivative
-	    + (32.0 / 9.0) * k3.controller_derivative);
-	xs.plant[0] = x->plant[0] + h * ((44.0 / 45.0) * k1.plant[0]
-	    - (56.0 / 15.0) * k2.plant[0] + (32.0 / 9.0) * k3.plant[0]);
-	xs.plant[1] = x->plant[1] + h * ((44.0 / 45.0) * k1.plant[1]
-	    - (56.0 / 15.0) * k2.plant[1] + (32.0 / 9.0) * k3.plant[1]);
+	    + (h * (44.0 / 45.0) * k1.controller_derivative
+	    - h * (56.0 / 15.0) * k2.controller_derivative
+	    + h * (32.0 / 9.0) * k3.controller_derivative);
+	xs.plant[0] = x->plant[0] + (h * (44.0 / 45.0) * k1.plant[0]
+	    - h * (56.0 / 15.0) * k2.plant[0]
+	    + h * (32.0 / 9.0) * k3.plant[0]);
+	xs.plant[1] = x->plant[1] + (h * (44.0 / 45.0) * k1.plant[1]
+	    - h * (56.0 / 15.0) * k2.plant[1]
+	    + h * (32.0 / 9.0) * k3.plant[1]);
 	pid_loop_derivs(t + 0.8 * h, x, &xs, u, p, &k4);
 	xs.controller_integral = x->controller_integral
-	    + h * ((19372.0 / 6561.0) * k1.controller_integral
-	    - (25360.0 / 2187.0) * k2.controller_integral
-	    + (64448.0 / 6561.0) * k3.controller_integral
-	    - (212.0 / 729.0) * k4.controller_integral);
+	    + (h * (19372.0 / 6561.0) * k1.controller_integral
+	    - h * (25360.0 / 2187.0) * k2.controller_integral
+	    + h * (64448.0 / 6561.0) * k3.controller_integral
+	    - h * (212.0 / 729.0) * k4.controller_integral);
 	xs.controller_derivative = x->controller_derivative
-	    + h * ((19372.0 / 6561.0) * k1.controller_derivative
-	    - (25360.0 / 2187.0) * k2.controller_derivative
-	    + (64448.0 / 6561.0) * k3.controller_derivative
-	    - (212.0 / 729.0) * k4.controller_derivative);
-	xs.plant[0] = x->plant[0] + h * ((19372.0 / 6561.0) * k1.plant[0]
-	    - (25360.0 / 2187.0) * k2.plant[0]
-	    + (64448.0 / 6561.0) * k3.plant[0]
-	    - (212.0 / 729.0) * k4.plant[0]);
-	xs.plant[1] = x->plant[1] + h * ((19372.0 / 6561.0) * k1.plant[1]
-	    - (25360.0 / 2187.0) * k2.plant[1]
-	    + (64448.0 / 6561.0) * k3.plant[1]
-	    - (212.0 / 729.0) * k4.plant[1]);
+	    + (h * (19372.0 / 6561.0) * k1.controller_derivative
+	    - h * (25360.0 / 2187.0) * k2.controller_derivative
+	    + h * (64448.0 / 6561.0) * k3.controller_derivative
+	    - h * (212.0 / 729.0) * k4.controller_derivative);
+	xs.plant[0] = x->plant[0] + (h * (19372.0 / 6561.0) * k1.plant[0]
+	    - h * (25360.0 / 2187.0) * k2.plant[0]
+	    + h * (64448.0 / 6561.0) * k3.plant[0]
+	    - h * (212.0 / 729.0) * k4.plant[0]);
+	xs.plant[1] = x->plant[1] + (h * (19372.0 / 6561.0) * k1.plant[1]
+	    - h * (25360.0 / 2187.0) * k2.plant[1]
+	    + h * (64448.0 / 6561.0) * k3.plant[1]
+	    - h * (212.0 / 729.0) * k4.plant[1]);
 	pid_loop_derivs(t + (8.0 / 9.0) * h, x, &xs, u, p, &k5);
 	xs.controller_integral = x->controller_integral
-	    + h * ((9017.0 / 3168.0) * k1.controller_integral
-	    - (355.0 / 33.0) * k2.controller_integral
-	    + (46732.0 / 5247.0) * k3.controller_integral
-	    + (49.0 / 176.0) * k4.controller_integral
-	    - (5103.0 / 18656.0) * k5.controller_integral);
+	    + (h * (9017.0 / 3168.0) * k1.controller_integral
+	    - h * (355.0 / 33.0) * k2.controller_integral
+	    + h * (46732.0 / 5247.0) * k3.controller_integral
+	    + h * (49.0 / 176.0) * k4.controller_integral
+	    - h * (5103.0 / 18656.0) * k5.controller_integral);
 	xs.controller_derivative = x->controller_derivative
-	    + h * ((9017.0 / 3168.0) * k1.controller_derivative
-	    - (355.0 / 33.0) * k2.controller_derivative
-	    + (46732.0 / 5247.0) * k3.controller_derivative
-	    + (49.0 / 176.0) * k4.controller_derivative
-	    - (5103.0 / 18656.0) * k5.controller_derivative);
-	xs.plant[0] = x->plant[0] + h * ((9017.0 / 3168.0) * k1.plant[0]
-	    - (355.0 / 33.0) * k2.plant[0] + (46732.0 / 5247.0) * k3.plant[0]
-	    + (49.0 / 176.0) * k4.plant[0] - (5103.0 / 18656.0) * k5.plant[0]);
-	xs.plant[1] = x->plant[1] + h * ((9017.0 / 3168.0) * k1.plant[1]
-	    - (355.0 / 33.0) * k2.plant[1] + (46732.0 / 5247.0) * k3.plant[1]
-	    + (49.0 / 176.0) * k4.plant[1] - (5103.0 / 18656.0) * k5.plant[1]);
+	    + (h * (9017.0 / 3168.0) * k1.controller_derivative
+	    - h * (355.0 / 33.0) * k2.controller_derivative
+	    + h * (46732.0 / 5247.0) * k3.controller_derivative
+	    + h * (49.0 / 176.0) * k4.controller_derivative
+	    - h * (5103.0 / 18656.0) * k5.controller_derivative);
+	xs.plant[0] = x->plant[0] + (h * (9017.0 / 3168.0) * k1.plant[0]
+	    - h * (355.0 / 33.0) * k2.plant[0]
+	    + h * (46732.0 / 5247.0) * k3.plant[0]
+	    + h * (49.0 / 176.0) * k4.plant[0]
+	    - h * (5103.0 / 18656.0) * k5.plant[0]);
+	xs.plant[1] = x->plant[1] + (h * (9017.0 / 3168.0) * k1.plant[1]
+	    - h * (355.0 / 33.0) * k2.plant[1]
+	    + h * (46732.0 / 5247.0) * k3.plant[1]
+	    + h * (49.0 / 176.0) * k4.plant[1]
+	    - h * (5103.0 / 18656.0) * k5.plant[1]);
 	pid_loop_derivs(t + h, x, &xs, u, p, &k6);
 	x->controller_integral = x->controller_integral
-	    + h * ((35.0 / 384.0) * k1.controller_integral
-	    + (500.0 / 1113.0) * k3.controller_integral
-	    + (125.0 / 192.0) * k4.controller_integral
-	    - (2187.0 / 6784.0) * k5.controller_integral
-	    + (11.0 / 84.0) * k6.controller_integral);
+	    + (h * (35.0 / 384.0) * k1.controller_integral
+	    + h * (500.0 / 1113.0) * k3.controller_integral
+	    + h * (125.0 / 192.0) * k4.controller_integral
+	    - h * (2187.0 / 6784.0) * k5.controller_integral
+	    + h * (11.0 / 84.0) * k6.controller_integral);
 	x->controller_derivative = x->controller_derivative
-	    + h * ((35.0 / 384.0) * k1.controller_derivative
-	    + (500.0 / 1113.0) * k3.controller_derivative
-	    + (125.0 / 192.0) * k4.controller_derivative
-	    - (2187.0 / 6784.0) * k5.controller_derivative
-	    + (11.0 / 84.0) * k6.controller_derivative);
-	x->plant[0] = x->plant[0] + h * ((35.0 / 384.0) * k1.plant[0]
-	    + (500.0 / 1113.0) * k3.plant[0] + (125.0 / 192.0) * k4.plant[0]
-	    - (2187.0 / 6784.0) * k5.plant[0] + (11.0 / 84.0) * k6.plant[0]);
-	x->plant[1] = x->plant[1] + h * ((35.0 / 384.0) * k1.plant[1]
-	    + (500.0 / 1113.0) * k3.plant[1] + (125.0 / 192.0) * k4.plant[1]
-	    - (2187.0 / 6784.0) * k5.plant[1] + (11.0 / 84.0) * k6.plant[1]);
+	    + (h * (35.0 / 384.0) * k1.controller_derivative
+	    + h * (500.0 / 1113.0) * k3.controller_derivative
+	    + h * (125.0 / 192.0) * k4.controller_derivative
+	    - h * (2187.0 / 6784.0) * k5.controller_derivative
+	    + h * (11.0 / 84.0) * k6.controller_derivative);
+	x->plant[0] = x->plant[0] + (h * (35.0 / 384.0) * k1.plant[0]
+	    + h * (500.0 / 1113.0) * k3.plant[0]
+	    + h * (125.0 / 192.0) * k4.plant[0]
+	    - h * (2187.0 / 6784.0) * k5.plant[0]
+	    + h * (11.0 / 84.0) * k6.plant[0]);
+	x->plant[1] = x->plant[1] + (h * (35.0 / 384.0) * k1.plant[1]
+	    + h * (500.0 / 1113.0) * k3.plant[1]
+	    + h * (125.0 / 192.0) * k4.plant[1]
+	    - h * (2187.0 / 6784.0) * k5.plant[1]
+	    + h * (11.0 / 84.0) * k6.plant[1]);
 }
 
 BLOCKC_HOSTDEV void
