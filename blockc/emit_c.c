@@ -195,6 +195,20 @@ findlanes(const Model *m)
 	lanes.ng = j;
 }
 
+/* Appends the paths of g's blocks, the first eight and a count of the
+ * rest, for comments. */
+static void
+members(Buf *b, const Model *m, const Lane *g, const char *sep)
+{
+	const char *q = sep[0] == ',' ? "'" : "";
+	int k;
+	for (k = 0; k < g->n && k < 8; k++)
+		buf_printf(b, "%s%s%s%s", k ? sep : "", q,
+		           m->blocks[g->member[k]].path, q);
+	if (g->n > 8)
+		buf_printf(b, " and %d more", g->n - 8);
+}
+
 static int
 inlane(const Block *b)
 {
@@ -905,8 +919,6 @@ stagetime(Buf *b, Q c)
 	}
 }
 
-static int mentions(const char *text, const char *name);
-
 /* Appends the statements of text less the declarations "const double
  * NAME ..." whose NAME no later kept statement uses (a stage value that a
  * method's weights leave out, say), with the comment line just before a
@@ -918,7 +930,8 @@ prune(Buf *o, const char *text)
 	char *copy = xstrdup(text), *c = copy;
 	char **st = NULL;
 	unsigned char *keep;
-	int n = 0, cap = 0, i, j;
+	Map used = {0};
+	int n = 0, cap = 0, i;
 
 	while (*c) {
 		char *start = c, *nl;
@@ -941,18 +954,32 @@ prune(Buf *o, const char *text)
 		c = *nl ? nl + 1 : nl;
 		*nl = 0;
 	}
+	/* backwards, with the set of names the kept statements use */
 	keep = xalloc((size_t)n + 1);
 	for (i = n - 1; i >= 0; i--) {
-		const char *d = st[i] + strspn(st[i], "\t");
+		const char *d = st[i] + strspn(st[i], "\t"), *t;
 		char name[64];
 		keep[i] = 1;
-		if (strncmp(d, "const double ", 13) != 0 ||
-		    sscanf(d, "const double %63[A-Za-z0-9_]", name) != 1)
+		if (strncmp(d, "const double ", 13) == 0 &&
+		    sscanf(d, "const double %63[A-Za-z0-9_]", name) == 1)
+			keep[i] = map_get(&used, name, strlen(name)) >= 0;
+		if (!keep[i] || strncmp(d, "/*", 2) == 0)
 			continue;
-		keep[i] = 0;
-		for (j = i + 1; j < n && !keep[i]; j++)
-			if (keep[j] && mentions(st[j], name))
-				keep[i] = 1;
+		for (t = d; *t;) {
+			if (*t == '_' || (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z')) {
+				const char *w = t;
+				while (*t == '_' || (*t >= 'a' && *t <= 'z') ||
+				       (*t >= 'A' && *t <= 'Z') || (*t >= '0' && *t <= '9'))
+					t++;
+				if (map_get(&used, w, (size_t)(t - w)) < 0)
+					map_put(&used, xstrndup(w, (size_t)(t - w)), 1);
+			} else if (*t >= '0' && *t <= '9') {
+				while (*t == '.' || (*t >= '0' && *t <= '9') ||
+				       (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z'))
+					t++;
+			} else
+				t++;
+		}
 	}
 	for (i = 0; i + 1 < n; i++) {
 		const char *d = st[i] + strspn(st[i], "\t");
@@ -1066,10 +1093,8 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 	e.p = "p->";
 	{
 		Buf c = {0};
-		buf_printf(&c, "%s", block_type(rep->kind));
-		for (k = 0; k < g->n; k++)
-			buf_printf(&c, "%s '%s'", k ? "," : "",
-			           m->blocks[g->member[k]].path);
+		buf_printf(&c, "%s ", block_type(rep->kind));
+		members(&c, m, g, ", ");
 		buf_puts(&c, ": driven by state-independent signals alone and read "
 		             "by no derivative, each takes its whole step in lane k "
 		             "of one loop");
@@ -1354,13 +1379,13 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 		} else if (m->blocks[i].nx && inlane(&m->blocks[i]) &&
 		           lanes.k[i] == 0) {
 			const Lane *g = &lanes.g[lanes.of[i]];
-			int k;
-			buf_printf(o, "\tdouble %s[%d][%d]; /* [state][lane]: %s", g->name,
-			           g->nx, g->n, block_type(m->blocks[i].kind));
-			for (k = 0; k < g->n; k++)
-				buf_printf(o, "%s '%s'", k ? "," : "",
-				           m->blocks[g->member[k]].path);
-			buf_puts(o, " */\n");
+			Buf c = {0};
+			buf_printf(&c, "%s ", block_type(m->blocks[i].kind));
+			members(&c, m, g, ", ");
+			buf_puts(&c, ", by [state][lane]:");
+			blockcomment(o, c.s);
+			free(c.s);
+			buf_printf(o, "\tdouble %s[%d][%d];\n", g->name, g->nx, g->n);
 			any = 1;
 		}
 	if (!any)
@@ -1462,10 +1487,7 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 		           lanes.k[i] == 0) {
 			const Lane *g = &lanes.g[lanes.of[i]];
 			Buf p = {0};
-			int q;
-			for (q = 0; q < g->n; q++)
-				buf_printf(&p, "%s%s", q ? " " : "",
-				           m->blocks[g->member[q]].path);
+			members(&p, m, g, " ");
 			names[k] = g->name;
 			paths[k] = xstrdup(p.s);
 			free(p.s);
@@ -1589,6 +1611,8 @@ wrap(Buf *out, const char *text)
 		}
 		ind = (int)strspn(line, "\t");
 		for (s = line; s < end; s++) {
+			if (s[0] == '/' && s[1] == '*')
+				break;   /* a trailing comment stays whole */
 			if (*s == '(' || *s == '[' || *s == '{')
 				depth++;
 			else if (*s == ')' || *s == ']' || *s == '}')

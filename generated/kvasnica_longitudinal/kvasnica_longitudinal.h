@@ -24,8 +24,9 @@ typedef struct {
 
 /* Continuous states. */
 typedef struct {
-	double lanes_V_throttle[4][4]; /* [state][lane]: TransferFcn 'V_throttle',
-	    'V_elevator', 'alpha_throttle', 'alpha_elevator' */
+	/* TransferFcn 'V_throttle', 'V_elevator', 'alpha_throttle',
+	 * 'alpha_elevator', by [state][lane]: */
+	double lanes_V_throttle[4][4];
 } kvasnica_longitudinal_States;
 
 /* Parameters: tunable ones first, then coefficients derived from them. */

@@ -31,16 +31,11 @@ typedef struct {
 	double ki; /* param 'ki' */
 	double kd; /* param 'kd' */
 	double Tf; /* param 'Tf' */
-	double controller_proportional_k; /* Gain 'controller/proportional',
-	    derived */
-	double controller_integral_gain_k; /* Gain 'controller/integral_gain',
-	    derived */
-	double controller_derivative_a; /* TransferFcn 'controller/derivative',
-	    derived */
-	double controller_derivative_c; /* TransferFcn 'controller/derivative',
-	    derived */
-	double controller_derivative_d; /* TransferFcn 'controller/derivative',
-	    derived */
+	double controller_proportional_k; /* Gain 'controller/proportional', derived */
+	double controller_integral_gain_k; /* Gain 'controller/integral_gain', derived */
+	double controller_derivative_a; /* TransferFcn 'controller/derivative', derived */
+	double controller_derivative_c; /* TransferFcn 'controller/derivative', derived */
+	double controller_derivative_d; /* TransferFcn 'controller/derivative', derived */
 } pid_loop_Params;
 
 BLOCKC_HOSTDEV void pid_loop_default_params(pid_loop_Params *p);
