@@ -6,14 +6,16 @@
  * (nonlinear, so every order condition matters), a sine-forced
  * oscillator (time-varying input, so sources must be evaluated at the
  * stage times), and two such oscillators that blockc steps in one lane
- * loop beside a third on the ordinary path.  For each method the global error (the largest error at
- * any step on [0, 4]) is measured at h, h/2 and h/4; the observed order log2(e(h)/e(h/2)) must be within 0.25
- * of the method's order on the finer pair.  The step sizes keep errors far
+ * loop beside a third on the ordinary path.  For each method the global
+ * error (the largest error at any step on [0, 4]) is measured at h, h/2
+ * and h/4; the observed order log2(e(h)/e(h/2)) must be within 0.25 of
+ * the method's order on the finer pair.  The step sizes keep errors far
  * above rounding (1e-13) for every method.
  */
 #include <check.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "forced_oscillator.h"
 #include "lane_oscillators.h"
@@ -23,77 +25,66 @@ static const int orders[BRT_NMETHODS] = {1, 2, 3, 4, 5};
 static const char *const names[BRT_NMETHODS] = {"euler", "heun", "bs3",
                                                 "rk4", "dp5"};
 
-static double
-logistic_error(brt_Method m, int n)
+/* The exact solutions, one value per output element, at time t. */
+static void
+logistic_exact(double t, double *y)
 {
-	logistic_Params p;
-	logistic_States x;
-	logistic_Inputs u = {0};
-	logistic_Outputs y;
-	double T = 4, h = T / n, e = 0;
-	int k;
-
-	logistic_default_params(&p);
-	logistic_init(&x, &p);
-	for (k = 1; k <= n; k++) {
-		double t = k * h;
-		u.t0 = (k - 1) * h;
-		logistic_step(m, u.t0, h, &x, &u, &p);
-		u.t0 = t;
-		logistic_outputs(t, &x, &u, &p, &y);
-		e = fmax(e, fabs(y.y - 1 / (1 + 9 * exp(-t))));
-	}
-	return e;
+	y[0] = 1 / (1 + 9 * exp(-t));
 }
 
-static double
-oscillator_error(brt_Method m, int n)
+static void
+oscillator_exact(double t, double *y)
 {
-	forced_oscillator_Params p;
-	forced_oscillator_States x;
-	forced_oscillator_Inputs u = {0};
-	forced_oscillator_Outputs y;
-	double T = 4, h = T / n, e = 0;
-	int k;
-
-	forced_oscillator_default_params(&p);
-	forced_oscillator_init(&x, &p);
-	for (k = 1; k <= n; k++) {
-		double t = k * h;
-		u.t0 = (k - 1) * h;
-		forced_oscillator_step(m, u.t0, h, &x, &u, &p);
-		u.t0 = t;
-		forced_oscillator_outputs(t, &x, &u, &p, &y);
-		e = fmax(e, fabs(y.x - (2 * sin(t) - sin(2 * t)) / 3));
-	}
-	return e;
+	y[0] = (2 * sin(t) - sin(2 * t)) / 3;
 }
 
-/* Two oscillators that blockc steps in one lane loop, beside a third
- * on the ordinary path (tests/traces/lane_oscillators.xml); the error is
- * the largest of the three. */
-static double
-lanes_error(brt_Method m, int n)
+static void
+lanes_exact(double t, double *y)
 {
-	lane_oscillators_Params p;
-	lane_oscillators_States x;
-	lane_oscillators_Inputs u = {0};
-	lane_oscillators_Outputs y;
-	double T = 4, h = T / n, e = 0;
-	int k;
+	y[0] = sin(sqrt(2.0) * t) / sqrt(2.0) - sin(2 * t) / 2;   /* x1 */
+	y[1] = sin(2 * t) / 5 - 2 * sin(3 * t) / 15;              /* x3 */
+	y[2] = (2 * sin(t) - sin(2 * t)) / 3;                     /* v */
+}
 
-	lane_oscillators_default_params(&p);
-	lane_oscillators_init(&x, &p);
+typedef struct {
+	const brt_Model *model;
+	void (*exact)(double t, double *y);
+} Problem;
+
+static const Problem problems[] = {
+	{&logistic_model, logistic_exact},
+	{&forced_oscillator_model, oscillator_exact},
+	{&lane_oscillators_model, lanes_exact},
+};
+
+/* The largest error of any output at any of the n steps on [0, 4],
+ * driving the model through its descriptor as the runtime does. */
+static double
+error(const Problem *pb, brt_Method method, int n)
+{
+	const brt_Model *m = pb->model;
+	double p[64], x[64], u[64], y[64], want[8], T = 4, h = T / n, e = 0;
+	int k, f, i;
+
+	ck_assert(m->sizeof_params <= sizeof p && m->sizeof_states <= sizeof x &&
+	          m->sizeof_inputs <= sizeof u && m->sizeof_outputs <= sizeof y);
+	memset(u, 0, sizeof u);
+	m->default_params(p);
+	m->init(x, p);
 	for (k = 1; k <= n; k++) {
 		double t = k * h;
-		u.t0 = (k - 1) * h;
-		lane_oscillators_step(m, u.t0, h, &x, &u, &p);
-		u.t0 = t;
-		lane_oscillators_outputs(t, &x, &u, &p, &y);
-		e = fmax(e, fabs(y.x1 - (sin(sqrt(2.0) * t) / sqrt(2.0) -
-		                         sin(2 * t) / 2)));
-		e = fmax(e, fabs(y.x3 - (sin(2 * t) / 5 - 2 * sin(3 * t) / 15)));
-		e = fmax(e, fabs(y.v - (2 * sin(t) - sin(2 * t)) / 3));
+		u[0] = (k - 1) * h;   /* t0: the step's start */
+		m->step(method, u[0], h, x, u, p);
+		u[0] = t;
+		m->outputs(t, x, u, p, y);
+		pb->exact(t, want);
+		for (f = i = 0; f < m->noutputs; f++) {
+			const double *v = (const double *)((const char *)y +
+			                                   m->output_fields[f].offset);
+			int w;
+			for (w = 0; w < m->output_fields[f].width; w++, i++)
+				e = fmax(e, fabs(v[w] - want[i]));
+		}
 	}
 	return e;
 }
@@ -103,11 +94,12 @@ lanes_error(brt_Method m, int n)
 static const int coarse[BRT_NMETHODS] = {400, 100, 40, 20, 10};
 
 static void
-check_order(const char *model, double (*err)(brt_Method, int), int m)
+check_order(const Problem *pb, int m)
 {
+	const char *model = pb->model->name;
 	int n = coarse[m];
-	double e1 = err((brt_Method)m, n), e2 = err((brt_Method)m, 2 * n),
-	       e3 = err((brt_Method)m, 4 * n);
+	double e1 = error(pb, (brt_Method)m, n), e2 = error(pb, (brt_Method)m, 2 * n),
+	       e3 = error(pb, (brt_Method)m, 4 * n);
 	double p1 = log2(e1 / e2), p2 = log2(e2 / e3);
 
 	printf("%-18s %-6s errors %.3e %.3e %.3e  observed order %.3f %.3f\n",
@@ -119,21 +111,10 @@ check_order(const char *model, double (*err)(brt_Method, int), int m)
 	              p2, orders[m]);
 }
 
-START_TEST(logistic_orders)
+/* _i runs over problems x methods */
+START_TEST(orders_of)
 {
-	check_order("logistic", logistic_error, _i);
-}
-END_TEST
-
-START_TEST(oscillator_orders)
-{
-	check_order("forced_oscillator", oscillator_error, _i);
-}
-END_TEST
-
-START_TEST(lanes_orders)
-{
-	check_order("lane_oscillators", lanes_error, _i);
+	check_order(&problems[_i / BRT_NMETHODS], _i % BRT_NMETHODS);
 }
 END_TEST
 
@@ -145,9 +126,8 @@ main(void)
 	SRunner *r;
 	int failed;
 
-	tcase_add_loop_test(tc, logistic_orders, 0, BRT_NMETHODS);
-	tcase_add_loop_test(tc, oscillator_orders, 0, BRT_NMETHODS);
-	tcase_add_loop_test(tc, lanes_orders, 0, BRT_NMETHODS);
+	tcase_add_loop_test(tc, orders_of, 0,
+	                    (int)(sizeof problems / sizeof *problems) * BRT_NMETHODS);
 	suite_add_tcase(s, tc);
 	r = srunner_create(s);
 	srunner_run_all(r, CK_NORMAL);
