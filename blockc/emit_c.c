@@ -478,28 +478,6 @@ body(Buf *out, const char *text, const char *const *args)
 	buf_puts(out, text);
 }
 
-static int
-haslimits(const Model *m)
-{
-	int i;
-	Emit e = {0};
-	Buf b = {0};
-	e.b = &b;
-	e.m = m;
-	e.x = "x->";
-	e.p = "p->";
-	e.t = "t";
-	e.u = "u->";
-	for (i = 0; i < m->nblocks; i++) {
-		const Block *k = &m->blocks[i];
-		if (k->nx && block_ops[k->kind].emit_project && !k->virt)
-			block_ops[k->kind].emit_project(&e, k);
-	}
-	i = b.len > 0;
-	free(b.s);
-	return i;
-}
-
 static void
 params_c(Buf *o, const Model *m)
 {
@@ -719,7 +697,8 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest)
 	buf_puts(o, "}\n\n");
 }
 
-static void
+/* Returns 1 if any block has limits to keep. */
+static int
 project_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"x", "p", NULL};
@@ -751,7 +730,9 @@ project_c(Buf *o, const Model *m, Emit *e)
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
 	body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
+	i = b.len > 0;
 	free(b.s);
+	return i;
 }
 
 /* ---- fixed-step methods --------------------------------------------------------- */
@@ -1247,10 +1228,10 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 }
 
 static void
-step_c(Buf *o, const Model *m)
+step_c(Buf *o, const Model *m, int limits)
 {
 	Field *f = xalloc((size_t)m->nblocks * sizeof *f + sizeof *f);
-	int nf = 0, i, limits = haslimits(m);
+	int nf = 0, i;
 
 	for (i = 0; i < m->nblocks; i++)
 		if (m->blocks[i].nx && !m->blocks[i].virt && !inlane(&m->blocks[i])) {
@@ -1667,8 +1648,7 @@ emit(const Model *m, const char *outdir)
 			        !inlane(&m->blocks[i]);
 		derivs_c(&c, m, &e, rest);
 	}
-	project_c(&c, m, &e);
-	step_c(&c, m);
+	step_c(&c, m, project_c(&c, m, &e));
 	events_c(&c, m, &e);
 	descriptor_c(&c, m, ins, nin, outs, nout);
 	{
