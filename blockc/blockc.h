@@ -9,6 +9,7 @@
  *   elab_model   elaborate.c  Diagram -> Model: flat blocks, values, widths
  *   sort_model   sort.c       execution order, algebraic loops
  *   emit         emit_c.c     Model -> C files, through a Backend
+ *                emit_mpi.c   ... or partitioned over MPI ranks (partition.c)
  *
  * Only read.c sees libxml2.  After it every structure carries a Loc, so any
  * pass can report `file:line: error: ...`.  Memory comes from xalloc(),
@@ -203,6 +204,8 @@ void term_print_c(Buf *b, const Term *t, const char *prefix);
 
 /* ---- the flat model (elaborate.c -> sort.c -> emit) --------------------- */
 
+enum { BLOCKC_MAX_RANKS = 4096 };
+
 typedef enum {
 #define BLOCK(id, name, params, formula) BK_##id,
 #include "blocks.def"
@@ -244,6 +247,7 @@ struct Block {
 	int virt;             /* a subsystem's Inport/Outport: wired through */
 	int root;             /* 1 if the block sits in the root system */
 	int unsized;          /* on an algebraic loop: widths undetermined */
+	int partition;        /* MPI rank from the diagram, or -1 (unmarked) */
 	Coef *coef;           /* coefficient vectors, block-specific meaning */
 	int ncoef;
 	void *data;           /* block-specific */
@@ -258,6 +262,7 @@ typedef struct {
 	int nparams;
 	Block *blocks;
 	int nblocks;
+	int partitioned;      /* some block carries a partition attribute */
 	int *order;           /* execution order: block indices (sort.c) */
 	int norder;
 	char hash[17];
@@ -316,11 +321,17 @@ int is_identifier(const char *s);                 /* and not a C keyword */
 /* ---- emit: backends ------------------------------------------------------ */
 
 typedef struct {
+	int ranks;            /* --ranks N: partition automatically; 0: no */
+	int quiet;            /* -q: no reports on stderr */
+} EmitOptions;
+
+typedef struct {
 	const char *name;     /* --target value */
-	int (*emit)(const Model *m, const char *outdir);
+	int (*emit)(const Model *m, const char *outdir, const EmitOptions *o);
 } Backend;
 
-extern const Backend backend_c;
+extern const Backend backend_c;     /* emit_c.c */
+extern const Backend backend_mpi;   /* emit_mpi.c */
 
 /* dump.c: stable text dumps for -d */
 void dump_diagram(Buf *b, const Diagram *d);

@@ -101,6 +101,8 @@ checkblock(const RawBlock *b, const char *path)
 	}
 	n = block_params(kind, &ps);
 	for (i = 0; i < b->nattrs; i++) {
+		if (strcmp(b->attrs[i].name, "partition") == 0)
+			continue;   /* where it runs, not what it computes */
 		if (block_param_index(kind, b->attrs[i].name) < 0) {
 			Buf known = {0};
 			for (j = 0; j < n; j++)

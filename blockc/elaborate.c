@@ -259,8 +259,29 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 	b->ft = xalloc((size_t)b->nin + 1);
 }
 
+/* The rank named by the partition attribute of rb, else `dflt`; a value
+ * that is not a rank number is an error (and gives dflt). */
+static int
+partition_of(const RawBlock *rb, const char *path, int dflt)
+{
+	const char *v = attr(rb, "partition");
+	char *end;
+	long r;
+
+	if (!v)
+		return dflt;
+	r = strtol(v, &end, 10);
+	if (end == v || *end || r < 0 || r >= BLOCKC_MAX_RANKS ||
+	    v[strspn(v, "0123456789")]) {
+		diag_error(rb->loc, "partition '%s' of '%s' is not a rank number "
+		           "(0 to %d)", v, path, BLOCKC_MAX_RANKS - 1);
+		return dflt;
+	}
+	return (int)r;
+}
+
 static SysInfo *
-flatten(Elab *E, const System *s, const char *prefix, int root)
+flatten(Elab *E, const System *s, const char *prefix, int root, int part)
 {
 	SysInfo *si = xalloc(sizeof *si);
 	int i;
@@ -272,13 +293,16 @@ flatten(Elab *E, const System *s, const char *prefix, int root)
 		const RawBlock *rb = &s->blocks[i];
 		const char *path = prefix ? xprintf("%s/%s", prefix, rb->name)
 		                          : rb->name;
+		int bp = partition_of(rb, path, part);
 		map_put(&si->names, rb->name, i);
 		if (rb->sub) {
 			si->flat[i] = -1;
-			si->sub[i] = flatten(E, rb->sub, path, 0);
+			si->sub[i] = flatten(E, rb->sub, path, 0, bp);
 		} else {
 			si->flat[i] = E->m->nblocks;
 			newblock(E, rb, path, root);
+			E->m->blocks[si->flat[i]].partition = bp;
+			E->m->partitioned |= bp >= 0;
 		}
 	}
 	return si;
@@ -732,7 +756,7 @@ elab_model(const Diagram *d)
 	solver(d, m);
 	n = countblocks(&d->root);
 	m->blocks = xalloc((size_t)n * sizeof *m->blocks);
-	root = flatten(&E, &d->root, NULL, 1);
+	root = flatten(&E, &d->root, NULL, 1, -1);
 	if (diag_nerr != nerr)
 		return NULL;
 	numberall(&E, root);

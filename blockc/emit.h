@@ -52,4 +52,125 @@ int coef_is(const Block *b, int c, int i, double v);
 void emit_lin(Emit *e, int *first, const Block *b, int c, int i,
               const char *operand);
 
+/* ---- need.c: which blocks a function evaluates ---------------------------- */
+
+typedef struct {
+	unsigned char *block;      /* evaluate the block's outputs */
+	unsigned char **port;      /* ... and which of them */
+} Need;
+
+enum { ALLSTATES = -2, NOTINLANES = -1 };
+
+/* forderivs: for the derivatives of the state blocks b with
+ * groupof[b] == group (groupof NULL: every block is in group -1), or of
+ * all state blocks (group ALLSTATES); else for the root Outports. */
+Need need_of(const Model *m, int forderivs, const int *groupof, int group);
+
+/* ---- partition.c: blocks over MPI ranks ------------------------------------ */
+
+/* The two kinds of evaluation a step runs: the derivatives at each
+ * Runge-Kutta stage, and the outputs at each major time (brt_mpi.h's
+ * BRT_MSG_DERIVS and BRT_MSG_OUTPUTS). */
+enum { EV_DERIVS, EV_OUTPUTS, EV_NKINDS };
+
+/* A signal that one rank computes and another reads, in one kind of
+ * evaluation. */
+typedef struct {
+	int block, port;      /* output `port` of `block` */
+	int width;
+	int kind, phase;      /* it moves in exchange `phase` of `kind` */
+	int from, to;         /* ranks */
+	int slot;             /* its first slot in the cut buffer */
+} Crossing;
+
+typedef struct {
+	int kind, phase, from, to;
+	int offset, count;    /* slots */
+	int first, n;         /* its crossings: Partition.x[first .. first+n) */
+} Message;
+
+typedef struct {
+	int nranks;
+	int chosen;           /* 1: chosen by --ranks, 0: the diagram's */
+	int *owner;           /* per block: its rank */
+	Need eval[EV_NKINDS]; /* what each kind of evaluation computes */
+	int *phase[EV_NKINDS];/* per block in eval[k]: the phase it runs in */
+	int maxphase[EV_NKINDS];
+	int nphases[EV_NKINDS];   /* exchanges per evaluation */
+	Crossing *x;          /* by kind, phase, from, to, execution order */
+	int nx;
+	Message *msg;
+	int nmsg;
+	int nslots;
+	double *cost;         /* per rank: estimated operations per stage */
+	char hash[17];        /* of the model's hash and the owners */
+} Partition;
+
+/* Assigns every block to a rank: from the diagram's partition attributes
+ * when ranks is 0, else automatically over `ranks` ranks.  Works out
+ * what crosses the cut, in which phase.  NULL after reporting errors. */
+Partition *partition_model(const Model *m, int ranks);
+/* Appends the cut report: ranks, their blocks and estimated cost, the
+ * signals that cross, messages and bytes per step of the model's method. */
+void partition_report(Buf *b, const Model *m, const Partition *pt);
+
+/* ---- rk.c: the fixed-step methods ------------------------------------------ */
+
+typedef struct {
+	long num, den;
+} Q;
+
+typedef struct {
+	const char *name;
+	int stages;
+	Q c[6];
+	Q a[6][6];
+	Q b[6];
+} Tableau;
+
+extern const Tableau rk_tableaux[];   /* [BRT_NMETHODS] */
+
+/* A state field as the stage combinations see it: `n` doubles named
+ * cname (n == 1: a scalar, which may be an element such as "f[2][1]"). */
+typedef struct {
+	const char *cname;
+	int n;
+} Field;
+
+/* Widths up to this are written out element by element: GCC keeps the
+ * elements of k1.. and xs in registers, where a 4-trip loop per field is
+ * vectorised on its own and fed through the stack (bench/README.md). */
+#define UNROLL_MAX 8
+
+/* |q| as C: a short decimal when exact (0.5, 0.075), else (n.0 / d.0). */
+void rk_qmag(Buf *b, Q q);
+/* Appends " + h * w * (k1<after> + ...)": the weighted stage sum. */
+void rk_wsum(Buf *b, const Q *w, int nw, const char *after);
+/* Appends one statement per state element:
+ * dst.f = src.f + h * (sum w_j k_j.f). */
+void rk_combine(Buf *b, const Field *f, int nf, const char *dst,
+                const char *src, const Q *w, int nw);
+/* Appends the stage time: "t", "t + h" or "t + c * h". */
+void rk_stagetime(Buf *b, Q c);
+
+/* ---- emit_c.c: pieces other backends reuse --------------------------------- */
+
+/* The single-process <m>.h and <m>.c, before line wrapping. */
+void emit_c_sources(const Model *m, Buf *h, Buf *c);
+/* Appends the code of the blocks in n, in execution order; a root
+ * Outport writes its field of the Outputs struct.  Returns how many. */
+int emit_blocks(Emit *e, const Need *n);
+/* Appends "	/" "* Type 'path': formula *" "/
+". */
+void emit_comment(Buf *b, const Block *k);
+/* Appends text as a function body, with (void) casts for the arguments
+ * in args (NULL-terminated) that it does not use. */
+void emit_body(Buf *out, const char *text, const char *const *args);
+/* Appends text with lines longer than 80 columns broken. */
+void emit_wrap(Buf *out, const char *text);
+/* 1 if b's states live in a lane group field (emit_c.c). */
+int emit_inlane(const Block *b);
+/* The C name of output `port` of block `block`, with e's suffix. */
+const char *emit_signame(const Emit *e, int block, int port);
+
 #endif

@@ -56,14 +56,6 @@ typedef struct {
 	int nx;
 } Lane;
 
-typedef struct {
-	unsigned char *block;      /* evaluate the block's outputs */
-	unsigned char **port;      /* ... and which of them */
-} Need;
-
-enum { ALLSTATES = -2, NOTINLANES = -1 };
-
-static Need need(const Model *m, int forderivs, int group);
 
 static struct {
 	Lane *g;
@@ -138,7 +130,7 @@ findlanes(const Model *m)
 	lanes.k = xalloc((size_t)m->nblocks * sizeof *lanes.k + 1);
 	for (i = 0; i < m->nblocks; i++)
 		lanes.of[i] = -1;
-	dn = need(m, 1, ALLSTATES);
+	dn = need_of(m, 1, NULL, ALLSTATES);
 	for (i = 0; i < m->nblocks; i++)
 		for (j = 0; j < m->blocks[i].nout; j++)
 			read[i] |= dn.port[i][j];
@@ -217,8 +209,8 @@ inlane(const Block *b)
 
 /* ---- names and operands ---------------------------------------------------- */
 
-static const char *
-signame(const Emit *e, int block, int port)
+const char *
+emit_signame(const Emit *e, int block, int port)
 {
 	const Block *b = &e->m->blocks[block];
 	const char *sfx = e->sfx ? e->sfx : "";
@@ -232,8 +224,8 @@ sigel(const Emit *e, int block, int port, int i)
 {
 	const Block *b = &e->m->blocks[block];
 	if (b->out_width[port] == 1)
-		return signame(e, block, port);
-	return xprintf("%s[%d]", signame(e, block, port), i);
+		return emit_signame(e, block, port);
+	return xprintf("%s[%d]", emit_signame(e, block, port), i);
 }
 
 const char *
@@ -333,66 +325,10 @@ emit_lin(Emit *e, int *first, const Block *b, int c, int i,
 	*first = 0;
 }
 
-/* ---- which blocks a function needs ------------------------------------------- */
-
-static void
-needport(Need *n, int *work, int *nw, int block, int port)
-{
-	if (n->port[block][port])
-		return;
-	n->port[block][port] = 1;
-	if (!n->block[block]) {
-		n->block[block] = 1;
-		work[(*nw)++] = block;
-	}
-}
-
-static void
-needinputs(Need *n, int *work, int *nw, const Block *b, int all)
-{
-	int j;
-	for (j = 0; j < b->nin; j++)
-		if (all || b->ft[j])
-			needport(n, work, nw, b->in[j].block, b->in[j].port);
-}
-
-/* forderivs: for derivatives, of the state blocks in lane group `group`,
- * or of those in no group (NOTINLANES), or of all (ALLSTATES); else for
- * the outputs function. */
-static Need
-need(const Model *m, int forderivs, int group)
-{
-	Need n;
-	int *work = xalloc((size_t)m->nblocks * sizeof *work + sizeof *work);
-	int nw = 0, i;
-
-	n.block = xalloc((size_t)m->nblocks + 1);
-	n.port = xalloc((size_t)m->nblocks * sizeof *n.port + sizeof *n.port);
-	for (i = 0; i < m->nblocks; i++)
-		n.port[i] = xalloc((size_t)m->blocks[i].nout + 1);
-	for (i = 0; i < m->nblocks; i++) {
-		const Block *b = &m->blocks[i];
-		if (b->virt || b->kind == BK_NKINDS)
-			continue;
-		if (forderivs && b->nx > 0 &&
-		    (group == ALLSTATES ||
-		     (lanes.of ? lanes.of[i] : -1) == group))
-			needinputs(&n, work, &nw, b, 1);
-		if (!forderivs && b->kind == BK_OUTPORT && b->root) {
-			n.block[i] = 1;
-			needinputs(&n, work, &nw, b, 1);
-		}
-	}
-	while (nw > 0)
-		needinputs(&n, work, &nw, &m->blocks[work[--nw]], 0);
-	return n;
-}
-
-
 /* ---- pieces of the source ------------------------------------------------------ */
 
-static void
-comment(Buf *b, const Block *k)
+void
+emit_comment(Buf *b, const Block *k)
 {
 	const char *f = block_formula(k->kind);
 	const char *note = strstr(f, "; ");
@@ -413,13 +349,13 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 			continue;
 		if (w == 1) {
 			buf_printf(e->b, "\tconst double %s = ",
-			           signame(e, b->index, p));
+			           emit_signame(e, b->index, p));
 			block_ops[b->kind].emit_output(e, b, p, 0);
 			buf_puts(e->b, ";\n");
 			continue;
 		}
 		buf_printf(e->b, "\tconst double %s[%d] = {\n",
-		           signame(e, b->index, p), w);
+		           emit_signame(e, b->index, p), w);
 		for (i = 0; i < w; i++) {
 			buf_puts(e->b, "\t\t");
 			block_ops[b->kind].emit_output(e, b, p, i);
@@ -431,8 +367,8 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 
 /* Wraps a function body: emits (void) casts for the arguments that the
  * code (comments aside) does not use. */
-static void
-body(Buf *out, const char *text, const char *const *args)
+void
+emit_body(Buf *out, const char *text, const char *const *args)
 {
 	size_t len = strlen(text);
 	char *code = malloc(len + 1), *c;
@@ -510,7 +446,7 @@ params_c(Buf *o, const Model *m)
 			if (!f->derived)
 				continue;
 			if (!any++)
-				comment(&b, k);
+				emit_comment(&b, k);
 			for (j = 0; j < f->n; j++) {
 				buf_printf(&b, f->n == 1 ? "\tp->%s = " : "\tp->%s[%d] = ",
 				           f->name, j);
@@ -540,7 +476,7 @@ params_c(Buf *o, const Model *m)
 				}
 		}
 	}
-	body(o, b.s ? b.s : "", args);
+	emit_body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -560,7 +496,7 @@ init_c(Buf *o, const Model *m, Emit *e)
 		const Block *k = &m->blocks[i];
 		if (!k->nx || k->virt)
 			continue;
-		comment(&b, k);
+		emit_comment(&b, k);
 		for (j = 0; j < k->nx; j++) {
 			buf_printf(&b, "\t%s = ", emit_x(e, k, j));
 			block_ops[k->kind].emit_init(e, k, j);
@@ -569,15 +505,15 @@ init_c(Buf *o, const Model *m, Emit *e)
 	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_init(%s_States *x, const "
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
-	body(o, b.s ? b.s : "", args);
+	emit_body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
 
 /* Appends the code of the blocks in n, in execution order; a root
  * Outport writes its field of the Outputs struct.  Returns how many. */
-static int
-needed(Emit *e, const Need *n)
+int
+emit_blocks(Emit *e, const Need *n)
 {
 	const Model *m = e->m;
 	int i, j, count = 0;
@@ -588,7 +524,7 @@ needed(Emit *e, const Need *n)
 			continue;
 		if (count++)
 			buf_putc(e->b, '\n');
-		comment(e->b, k);
+		emit_comment(e->b, k);
 		if (k->kind == BK_OUTPORT && k->root) {
 			int w = k->in[0].width;
 			for (j = 0; j < w; j++)
@@ -609,18 +545,18 @@ static void
 outputs_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"t", "x", "u", "p", "y", NULL};
-	Need n = need(m, 0, ALLSTATES);
+	Need n = need_of(m, 0, lanes.of, ALLSTATES);
 	Buf b = {0};
 	Emit local;
 
 	local = *e;
 	e = &local;
 	e->b = &b;
-	needed(e, &n);
+	emit_blocks(e, &n);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
 	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
 	           "*y)\n{\n", m->name, m->name, m->name, m->name, m->name);
-	body(o, b.s ? b.s : "", args);
+	emit_body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -633,7 +569,7 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 {
 	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
 	const char *const margs[] = {"t", "xm", "x", "u", "p", "dx", NULL};
-	Need n = need(m, 1, group);
+	Need n = need_of(m, 1, lanes.of, group);
 	Buf b = {0}, out = {0};
 	Emit local;
 	int i, j, first;
@@ -643,7 +579,7 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 	e = &local;
 	e->b = &b;
 	e->xm = major ? "xm->" : "x->";
-	first = !needed(e, &n);
+	first = !emit_blocks(e, &n);
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
 		if (!k->nx || (group == NOTINLANES && inlane(k)))
@@ -662,7 +598,7 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 			buf_puts(&b, ";\n");
 		}
 	}
-	body(&out, b.s ? b.s : "", major ? margs : args);
+	emit_body(&out, b.s ? b.s : "", major ? margs : args);
 	free(b.s);
 	r = out.s;
 	return r;   /* malloc'd: the caller frees it */
@@ -720,7 +656,7 @@ project_c(Buf *o, const Model *m, Emit *e)
 			Buf c = {0};
 			b.len = before;
 			b.s[before] = 0;
-			comment(&c, k);
+			emit_comment(&c, k);
 			buf_puts(&b, c.s);
 			buf_puts(&b, tail);
 			free(c.s);
@@ -728,7 +664,7 @@ project_c(Buf *o, const Model *m, Emit *e)
 	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_project(%s_States *x, const "
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
-	body(o, b.s ? b.s : "", args);
+	emit_body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
 	i = b.len > 0;
 	free(b.s);
@@ -736,169 +672,6 @@ project_c(Buf *o, const Model *m, Emit *e)
 }
 
 /* ---- fixed-step methods --------------------------------------------------------- */
-
-typedef struct {
-	long num, den;
-} Q;
-
-typedef struct {
-	const char *name;
-	int stages;
-	Q c[6];
-	Q a[6][6];
-	Q b[6];
-} Tableau;
-
-#define Z {0, 1}
-/* Butcher tableaux of the explicit methods (Hairer, Norsett and Wanner,
- * Solving ODEs I, sec. II.1 and II.5; Bogacki and Shampine, Appl. Math.
- * Lett. 2(4), 1989; Dormand and Prince, J. Comput. Appl. Math. 6, 1980,
- * whose 5th-order weights are used, as Simulink's ode5 does). */
-static const Tableau tableaux[BRT_NMETHODS] = {
-	[BRT_EULER] = {"euler", 1, {Z}, {{Z}}, {{1, 1}}},
-	[BRT_HEUN] = {"heun", 2, {Z, {1, 1}}, {{Z}, {{1, 1}}},
-	              {{1, 2}, {1, 2}}},
-	[BRT_BS3] = {"bs3", 3, {Z, {1, 2}, {3, 4}},
-	             {{Z}, {{1, 2}}, {Z, {3, 4}}},
-	             {{2, 9}, {1, 3}, {4, 9}}},
-	[BRT_RK4] = {"rk4", 4, {Z, {1, 2}, {1, 2}, {1, 1}},
-	             {{Z}, {{1, 2}}, {Z, {1, 2}}, {Z, Z, {1, 1}}},
-	             {{1, 6}, {1, 3}, {1, 3}, {1, 6}}},
-	[BRT_DP5] = {"dp5", 6, {Z, {1, 5}, {3, 10}, {4, 5}, {8, 9}, {1, 1}},
-	             {{Z},
-	              {{1, 5}},
-	              {{3, 40}, {9, 40}},
-	              {{44, 45}, {-56, 15}, {32, 9}},
-	              {{19372, 6561}, {-25360, 2187}, {64448, 6561}, {-212, 729}},
-	              {{9017, 3168}, {-355, 33}, {46732, 5247}, {49, 176},
-	               {-5103, 18656}}},
-	             {{35, 384}, Z, {500, 1113}, {125, 192}, {-2187, 6784},
-	              {11, 84}}},
-};
-#undef Z
-
-/* |q| as C: a short decimal when exact (0.5, 0.075), else (n.0 / d.0). */
-static void
-qmag(Buf *b, Q q)
-{
-	long n = q.num < 0 ? -q.num : q.num, d = q.den;
-	while (d % 2 == 0)
-		d /= 2;
-	while (d % 5 == 0)
-		d /= 5;
-	if (d == 1)
-		buf_double(b, (double)n / (double)q.den);
-	else
-		buf_printf(b, "(%ld.0 / %ld.0)", n, q.den);
-}
-
-typedef struct {
-	const char *cname;
-	int n;
-} Field;
-
-/* Appends one update per state field: dst.f = src.f + h * (sum w_j k_j.f). */
-/* Widths up to this are written out element by element: GCC keeps the
- * elements of k1.. and xs in registers, where a 4-trip loop per field is
- * vectorised on its own and fed through the stack (bench/README.md). */
-#define UNROLL_MAX 8
-
-/* Appends the increment h * (w_1 k1 + w_2 k2 + ...) of a Runge-Kutta
- * combination, as " + h * w * (kI<after> + kJ<after>) ..." with the stage
- * derivatives of equal weight summed first: (h * w) is the same for
- * every state, so the C compiler computes it once per step, and each
- * state pays one multiplication per distinct weight (for rk4: 1/6 and
- * 1/3, two instead of four). */
-static int
-sameq(Q a, Q b)
-{
-	return a.num * b.den == b.num * a.den;
-}
-
-static void
-wsum(Buf *b, const Q *w, int nw, const char *after)
-{
-	int j, l, groups = 0, first = 1;
-
-	for (j = 0; j < nw; j++) {
-		int seen = 0;
-		for (l = 0; l < j; l++)
-			seen |= sameq(w[l], w[j]);
-		groups += w[j].num && !seen;
-	}
-	buf_puts(b, groups > 1 ? " + (" : " + ");
-	for (j = 0; j < nw; j++) {
-		int terms = 0, seen = 0;
-		if (!w[j].num)
-			continue;
-		for (l = 0; l < j; l++)
-			seen |= sameq(w[l], w[j]);
-		if (seen)
-			continue;
-		for (l = j; l < nw; l++)
-			terms += sameq(w[l], w[j]);
-		if (w[j].num < 0)
-			buf_puts(b, first ? "-" : " - ");
-		else if (!first)
-			buf_puts(b, " + ");
-		first = 0;
-		buf_puts(b, "h * ");
-		if (w[j].num != w[j].den && -w[j].num != w[j].den) {
-			qmag(b, w[j]);
-			buf_puts(b, " * ");
-		}
-		if (terms > 1)
-			buf_putc(b, '(');
-		for (l = j, terms = 0; l < nw; l++)
-			if (sameq(w[l], w[j]))
-				buf_printf(b, "%sk%d%s", terms++ ? " + " : "", l + 1, after);
-		if (terms > 1)
-			buf_putc(b, ')');
-	}
-	if (groups > 1)
-		buf_putc(b, ')');
-}
-
-static void
-combine(Buf *b, const Field *f, int nf, const char *dst, const char *src,
-        const Q *w, int nw)
-{
-	int i, e;
-
-	for (i = 0; i < nf; i++) {
-		int loop = f[i].n > UNROLL_MAX;
-		int ne = loop || f[i].n == 1 ? 1 : f[i].n;
-		for (e = 0; e < ne; e++) {
-			char ix[24];
-			if (f[i].n == 1)
-				ix[0] = 0;
-			else if (loop)
-				strcpy(ix, "[i]");
-			else
-				sprintf(ix, "[%d]", e);
-			if (loop)
-				buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t", f[i].n);
-			buf_printf(b, "\t%s%s%s = %s%s%s", dst, f[i].cname, ix, src,
-			           f[i].cname, ix);
-			wsum(b, w, nw, xprintf(".%s%s", f[i].cname, ix));
-			buf_puts(b, ";\n");
-		}
-	}
-}
-
-static void
-stagetime(Buf *b, Q c)
-{
-	if (c.num == 0)
-		buf_puts(b, "t");
-	else if (c.num == c.den)
-		buf_puts(b, "t + h");
-	else {
-		buf_puts(b, "t + ");
-		qmag(b, c);
-		buf_puts(b, " * h");
-	}
-}
 
 /* Appends the statements of text less the declarations "const double
  * NAME ..." whose NAME no later kept statement uses (a stage value that a
@@ -1030,7 +803,7 @@ stagetext(Q c)
 {
 	Buf b = {0};
 	char *r;
-	stagetime(&b, c);
+	rk_stagetime(&b, c);
 	r = c.num ? xprintf("(%s)", b.s) : xstrdup(b.s);
 	free(b.s);
 	return r;
@@ -1060,7 +833,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 {
 	const Lane *g = &lanes.g[gi];
 	const Block *rep = &m->blocks[g->member[0]];
-	Need n = need(m, 1, gi);
+	Need n = need_of(m, 1, lanes.of, gi);
 	Emit e = {0};
 	Buf lb = {0}, *outer;
 	int s, i, k, j, *same;
@@ -1094,7 +867,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 		e.b = &t;
 		e.t = stagetext(tb->c[s]);
 		e.sfx = "@";
-		needed(&e, &n);
+		emit_blocks(&e, &n);
 		texts[s] = xstrdup(t.s ? t.s : "");
 		free(t.s);
 		e.b = o;
@@ -1107,7 +880,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 		if (same[s] != s)
 			continue;
 		e.sfx = xprintf("_g%ds%d", gi, s + 1);
-		if (needed(&e, &n))
+		if (emit_blocks(&e, &n))
 			buf_putc(o, '\n');
 		/* Each input in lane k: one signal when every lane reads the
 		 * same, a choice on k for a few lanes, else an array (a small
@@ -1166,7 +939,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 				if (!mentions(d.s, xprintf("s%d_%d", s + 1, i)))
 					continue;
 				buf_printf(o, "\t\tconst double s%d_%d = x%d", s + 1, i, i);
-				wsum(o, tb->a[s], s, xprintf("_%d", i));
+				rk_wsum(o, tb->a[s], s, xprintf("_%d", i));
 				buf_puts(o, ";\n");
 			}
 			buf_puts(o, d.s);
@@ -1175,7 +948,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 	}
 	for (i = 0; i < g->nx; i++) {
 		buf_printf(o, "\t\tx->%s[%d][k] = x%d", g->name, i, i);
-		wsum(o, tb->b, tb->stages, xprintf("_%d", i));
+		rk_wsum(o, tb->b, tb->stages, xprintf("_%d", i));
 		buf_puts(o, ";\n");
 	}
 	o = outer;
@@ -1208,21 +981,21 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 		buf_putc(&b, '\n');
 		for (s = 0; s < tb->stages; s++) {
 			if (s > 0) {
-				combine(&b, f, nf, "xs.", "x->", tb->a[s], s);
+				rk_combine(&b, f, nf, "xs.", "x->", tb->a[s], s);
 				buf_printf(&b, "\t%s_derivs(", m->name);
-				stagetime(&b, tb->c[s]);
+				rk_stagetime(&b, tb->c[s]);
 				buf_printf(&b, ", x, &xs, u, p, &k%d);\n", s + 1);
 			} else
 				buf_printf(&b, "\t%s_derivs(t, x, x, u, p, &k1);\n", m->name);
 		}
-		combine(&b, f, nf, "x->", "x->", tb->b, tb->stages);
+		rk_combine(&b, f, nf, "x->", "x->", tb->b, tb->stages);
 	}
 	for (j = 0; j < lanes.ng; j++) {
 		if (j || nf)
 			buf_putc(&b, '\n');
 		lanestep(&b, m, tb, j);
 	}
-	body(o, b.s ? b.s : "", args);
+	emit_body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -1239,7 +1012,7 @@ step_c(Buf *o, const Model *m, int limits)
 			f[nf++].n = m->blocks[i].nx;
 		}
 	for (i = 0; i < BRT_NMETHODS; i++)
-		method_c(o, m, &tableaux[i], f, nf);
+		method_c(o, m, &rk_tableaux[i], f, nf);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_step(brt_Method method, double t, "
 	           "double h, %s_States *x,\n    const %s_Inputs *u, const "
 	           "%s_Params *p)\n{\n\tswitch (method) {\n", m->name, m->name,
@@ -1248,10 +1021,10 @@ step_c(Buf *o, const Model *m, int limits)
 		static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
 		                                  "BRT_RK4", "BRT_DP5"};
 		buf_printf(o, "\tcase %s:\n\t\t%s_step_%s(t, h, x, u, p);\n"
-		           "\t\tbreak;\n", en[i], m->name, tableaux[i].name);
+		           "\t\tbreak;\n", en[i], m->name, rk_tableaux[i].name);
 	}
 	buf_printf(o, "\tdefault:\n\t\t%s_step_%s(t, h, x, u, p);\n\t\tbreak;\n"
-	           "\t}\n", m->name, tableaux[m->method].name);
+	           "\t}\n", m->name, rk_tableaux[m->method].name);
 	if (limits)
 		buf_printf(o, "\t%s_project(x, p);\n", m->name);
 	buf_puts(o, "}\n\n");
@@ -1272,7 +1045,7 @@ events_c(Buf *o, const Model *m, Emit *e)
 		const Block *k = &m->blocks[i];
 		if (k->kind != BK_STEP || k->virt)
 			continue;
-		comment(&b, k);
+		emit_comment(&b, k);
 		buf_printf(&b, "\tif (n < cap)\n\t\ttimes[n] = %s;\n\tn++;\n",
 		           emit_coef(e, k, 0, 0));
 		n++;
@@ -1291,7 +1064,7 @@ events_c(Buf *o, const Model *m, Emit *e)
 	if (n > 1)
 		buf_puts(o, "\tint i, j;\n");
 	buf_putc(o, '\n');
-	body(o, b.s, args);
+	emit_body(o, b.s, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -1574,8 +1347,8 @@ column(const char *s, const char *end, int col)
 /* Appends text with every line longer than 80 columns broken before a
  * ' + ' or ' - ' (or after a ', ') outside parentheses, continuation
  * lines indented four more columns.  Comments and strings stay whole. */
-static void
-wrap(Buf *out, const char *text)
+void
+emit_wrap(Buf *out, const char *text)
 {
 	const char *line = text;
 
@@ -1616,16 +1389,21 @@ wrap(Buf *out, const char *text)
 	}
 }
 
-static int
-emit(const Model *m, const char *outdir)
+int
+emit_inlane(const Block *b)
 {
-	Buf h = {0}, c = {0};
+	return inlane(b);
+}
+
+void
+emit_c_sources(const Model *m, Buf *h, Buf *c)
+{
 	Emit e = {0};
 	const Block **ins = xalloc((size_t)m->nblocks * sizeof *ins + 1);
 	const Block **outs = xalloc((size_t)m->nblocks * sizeof *outs + 1);
 	int nin = rootports(m, BK_INPORT, ins);
 	int nout = rootports(m, BK_OUTPORT, outs);
-	int ok;
+	int i, rest = 0;
 
 	e.m = m;
 	e.t = "t";
@@ -1633,35 +1411,39 @@ emit(const Model *m, const char *outdir)
 	e.u = "u->";
 	e.p = "p->";
 	findlanes(m);
-	header(&h, m, ins, nin, outs, nout);
-	buf_printf(&c, "/*\n * %s.c - generated by blockc from %s.\n * Edit the "
+	header(h, m, ins, nin, outs, nout);
+	buf_printf(c, "/*\n * %s.c - generated by blockc from %s.\n * Edit the "
 	           "diagram, not this file.\n */\n#include <math.h>\n"
 	           "#include <stddef.h>\n\n#include \"%s.h\"\n\n", m->name,
 	           basename_of(m->file), m->name);
-	params_c(&c, m);
-	init_c(&c, m, &e);
-	outputs_c(&c, m, &e);
-	{
-		int i, rest = 0;
-		for (i = 0; i < m->nblocks; i++)
-			rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
-			        !inlane(&m->blocks[i]);
-		derivs_c(&c, m, &e, rest);
-	}
-	step_c(&c, m, project_c(&c, m, &e));
-	events_c(&c, m, &e);
-	descriptor_c(&c, m, ins, nin, outs, nout);
-	{
-		const char *paths[2];
-		Buf data[2] = {{0}, {0}};
-		paths[0] = xprintf("%s/%s.h", outdir, m->name);
-		paths[1] = xprintf("%s/%s.c", outdir, m->name);
-		wrap(&data[0], h.s);
-		wrap(&data[1], c.s);
-		ok = write_files_atomic(2, paths, data);
-		free(data[0].s);
-		free(data[1].s);
-	}
+	params_c(c, m);
+	init_c(c, m, &e);
+	outputs_c(c, m, &e);
+	for (i = 0; i < m->nblocks; i++)
+		rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
+		        !inlane(&m->blocks[i]);
+	derivs_c(c, m, &e, rest);
+	step_c(c, m, project_c(c, m, &e));
+	events_c(c, m, &e);
+	descriptor_c(c, m, ins, nin, outs, nout);
+}
+
+static int
+emit(const Model *m, const char *outdir, const EmitOptions *opt)
+{
+	Buf h = {0}, c = {0}, data[2] = {{0}, {0}};
+	const char *paths[2];
+	int ok;
+
+	(void)opt;
+	emit_c_sources(m, &h, &c);
+	paths[0] = xprintf("%s/%s.h", outdir, m->name);
+	paths[1] = xprintf("%s/%s.c", outdir, m->name);
+	emit_wrap(&data[0], h.s);
+	emit_wrap(&data[1], c.s);
+	ok = write_files_atomic(2, paths, data);
+	free(data[0].s);
+	free(data[1].s);
 	free(h.s);
 	free(c.s);
 	return ok;

@@ -10,17 +10,23 @@
 
 #include "blockc.h"
 
-static const Backend *const backends[] = {&backend_c};
+static const Backend *const backends[] = {&backend_c, &backend_mpi};
 
 static void
 usage(FILE *f)
 {
 	fputs("usage: blockc [options] DIAGRAM.xml\n"
 	      "\n"
-	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c.\n"
+	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c,\n"
+	      "and for --target mpi DIR/<model>_mpi.c too.\n"
 	      "\n"
 	      "  -o DIR          write the files into DIR (default: .)\n"
-	      "  --target NAME   backend: c (default)\n"
+	      "  --target NAME   backend: c (default, one process) or mpi (the\n"
+	      "                  model split over MPI ranks by the diagram's\n"
+	      "                  partition attributes; prints the cut report)\n"
+	      "  --ranks N       with --target mpi: choose the partition over N\n"
+	      "                  ranks from estimated costs instead\n"
+	      "  -q              no cut report on stderr\n"
 	      "  -d PASS         print the program after PASS to stdout: read,\n"
 	      "                  elab or sort (repeatable); with -d, files are\n"
 	      "                  written only if -o is given too\n"
@@ -42,6 +48,7 @@ main(int argc, char **argv)
 {
 	const char *path = NULL, *outdir = NULL;
 	const Backend *be = &backend_c;
+	EmitOptions eo = {0, 0};
 	int dread = 0, delab = 0, dsort = 0, i;
 	Diagram *d;
 	Model *m;
@@ -66,7 +73,19 @@ main(int argc, char **argv)
 				fprintf(stderr, "blockc: error: unknown target '%s'\n", t);
 				return EXIT_USAGE;
 			}
-		} else if (strcmp(a, "-d") == 0 && i + 1 < argc) {
+		} else if (strcmp(a, "--ranks") == 0 && i + 1 < argc) {
+			char *end;
+			long n = strtol(argv[++i], &end, 10);
+			if (end == argv[i] || *end || n < 1 || n > BLOCKC_MAX_RANKS) {
+				fprintf(stderr, "blockc: error: --ranks takes a number of "
+				        "ranks, 1 to %d, not '%s'\n", BLOCKC_MAX_RANKS,
+				        argv[i]);
+				return EXIT_USAGE;
+			}
+			eo.ranks = (int)n;
+		} else if (strcmp(a, "-q") == 0)
+			eo.quiet = 1;
+		else if (strcmp(a, "-d") == 0 && i + 1 < argc) {
 			const char *p = argv[++i];
 			if (strcmp(p, "read") == 0)
 				dread = 1;
@@ -92,6 +111,10 @@ main(int argc, char **argv)
 	}
 	if (!path) {
 		usage(stderr);
+		return EXIT_USAGE;
+	}
+	if (eo.ranks && be != &backend_mpi) {
+		fprintf(stderr, "blockc: error: --ranks needs --target mpi\n");
 		return EXIT_USAGE;
 	}
 	if (!outdir && !(dread || delab || dsort))
@@ -122,7 +145,7 @@ main(int argc, char **argv)
 	if (dsort)
 		dump_order(&dump, m);
 	if (outdir)
-		be->emit(m, outdir);
+		be->emit(m, outdir, &eo);
 out:
 	if (dump.s)
 		fputs(dump.s, stdout);

@@ -46,3 +46,60 @@ function(blockc_add_model)
   add_executable(${BM_NAME} ${BM_OUTPUT_DIR}/${BM_NAME}_main.c)
   target_link_libraries(${BM_NAME} PRIVATE ${BM_NAME}_model brt)
 endfunction()
+
+#   blockc_add_mpi_model(NAME <model> DIAGRAM <file.xml>
+#                        [EXECUTABLE <target>] [RANKS <n>] [OUTPUT_DIR <dir>])
+#
+# The same model partitioned over MPI ranks: `blockc --target mpi` writes
+# <model>.h, <model>.c and <model>_mpi.c, and the executable <target>
+# (default <model>_mpi) runs them with the runtime's MPI driver (target
+# brt_mpi).  Without RANKS the diagram's partition attributes decide;
+# RANKS n has blockc choose over n ranks.  Does nothing but say so when
+# the runtime was configured without MPI.
+set(BLOCKC_MPI_MAIN_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/../runtime/mpi_main.c.in)
+
+function(blockc_add_mpi_model)
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;RANKS;OUTPUT_DIR" "" ${ARGN})
+  if(NOT BM_NAME OR NOT BM_DIAGRAM)
+    message(FATAL_ERROR "blockc_add_mpi_model needs NAME and DIAGRAM")
+  endif()
+  if(NOT BM_EXECUTABLE)
+    set(BM_EXECUTABLE ${BM_NAME}_mpi)
+  endif()
+  if(NOT TARGET brt_mpi)
+    message(STATUS "blockc: no MPI, so no ${BM_EXECUTABLE}")
+    return()
+  endif()
+  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
+  if(NOT BM_OUTPUT_DIR)
+    set(BM_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${BM_EXECUTABLE}_gen)
+  endif()
+  file(MAKE_DIRECTORY ${BM_OUTPUT_DIR})
+  set(src ${BM_OUTPUT_DIR}/${BM_NAME}.c)
+  set(hdr ${BM_OUTPUT_DIR}/${BM_NAME}.h)
+  set(msrc ${BM_OUTPUT_DIR}/${BM_NAME}_mpi.c)
+  set(ranks)
+  if(BM_RANKS)
+    set(ranks --ranks ${BM_RANKS})
+  endif()
+  set(deps ${diagram})
+  if(TARGET blockc)
+    list(APPEND deps blockc)
+  endif()
+  add_custom_command(
+    OUTPUT ${src} ${hdr} ${msrc}
+    COMMAND ${BLOCKC_EXECUTABLE} -q --target mpi ${ranks} ${diagram}
+            -o ${BM_OUTPUT_DIR}
+    DEPENDS ${deps}
+    COMMENT "blockc --target mpi ${BM_DIAGRAM}"
+    VERBATIM)
+  set(BLOCKC_MODEL ${BM_NAME})
+  configure_file(${BLOCKC_MPI_MAIN_TEMPLATE}
+                 ${BM_OUTPUT_DIR}/${BM_NAME}_mpi_main.c @ONLY)
+  add_executable(${BM_EXECUTABLE} ${BM_OUTPUT_DIR}/${BM_NAME}_mpi_main.c
+                 ${src} ${hdr} ${msrc})
+  target_include_directories(${BM_EXECUTABLE} PRIVATE ${BM_OUTPUT_DIR})
+  target_link_libraries(${BM_EXECUTABLE} PRIVATE brt_mpi brt)
+  set_target_properties(${BM_EXECUTABLE} PROPERTIES C_STANDARD 99
+                        C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+endfunction()

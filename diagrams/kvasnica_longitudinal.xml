@@ -30,16 +30,21 @@
 
   The numerator vectors are padded with leading zeros so that they can be
   added; blockc ignores leading zeros of a numerator.
+
+  Partitioned as in the paper's MPI version (section 4): rank 0 is the
+  central node (the inputs, the sums, the outputs), ranks 1 to 4 compute
+  one transfer function each.  The MPI target uses the partition
+  attributes; the single-process build ignores them.
 -->
 <diagram name="kvasnica_longitudinal">
   <solver method="rk4" step="0.01" stop="30"/>
   <param name="den" value="[1 1.1338 62.7975 28.6585 4.09291]"/>
   <block type="Step" name="throttle" time="0" after="1"/>
   <block type="Step" name="elevator" time="0" after="1"/>
-  <block type="TransferFcn" name="V_throttle" num="5*[1 1.12 62.782 25.32]" den="den"/>
-  <block type="TransferFcn" name="V_elevator" num="-0.11*[0 0 9.81 620.973] - 0.42*[0 0 9.81 -10.006]" den="den"/>
-  <block type="TransferFcn" name="alpha_throttle" num="5*[0 -0.002 -0.252 -0.1]" den="den"/>
-  <block type="TransferFcn" name="alpha_elevator" num="0.11*[1 0.886 0.0124 -2.453] - 0.42*[0 1 0.414 0.025]" den="den"/>
+  <block type="TransferFcn" name="V_throttle" partition="1" num="5*[1 1.12 62.782 25.32]" den="den"/>
+  <block type="TransferFcn" name="V_elevator" partition="2" num="-0.11*[0 0 9.81 620.973] - 0.42*[0 0 9.81 -10.006]" den="den"/>
+  <block type="TransferFcn" name="alpha_throttle" partition="3" num="5*[0 -0.002 -0.252 -0.1]" den="den"/>
+  <block type="TransferFcn" name="alpha_elevator" partition="4" num="0.11*[1 0.886 0.0124 -2.453] - 0.42*[0 1 0.414 0.025]" den="den"/>
   <block type="Sum" name="sum_V" signs="++"/>
   <block type="Sum" name="sum_alpha" signs="++"/>
   <block type="Outport" name="V_from_throttle"/>

@@ -14,6 +14,11 @@
 
   With these gains the output overshoots by about 4 % and is within 0.1 %
   of the reference by t = 10 s.
+
+  For the MPI target the controller runs on rank 1 and the rest on rank
+  0: the measurement crosses to the controller and the command back, in
+  two exchanges per derivative evaluation, since the command depends on
+  the measurement without delay (through the proportional path).
 -->
 <diagram name="pid_loop">
   <solver method="rk4" step="0.001" stop="10"/>
@@ -23,7 +28,7 @@
   <param name="Tf" value="0.05"/>
   <param name="umax" value="2" tunable="false"/>
   <block type="Step" name="reference" time="0.5" before="0" after="1"/>
-  <subsystem name="controller">
+  <subsystem name="controller" partition="1">
     <block type="Inport" name="r" port="1"/>
     <block type="Inport" name="y" port="2"/>
     <block type="Sum" name="error" signs="+-"/>

@@ -7,5 +7,8 @@ blockc=${1:-$root/build/blockc/blockc}
 for d in "$root"/diagrams/*.xml; do
 	name=$(basename "$d" .xml)
 	mkdir -p "$root/generated/$name"
-	"$blockc" "$d" -o "$root/generated/$name"
+	# a diagram that marks partitions gets its MPI file too
+	target=c
+	grep -q 'partition="' "$d" && target=mpi
+	"$blockc" -q --target $target "$d" -o "$root/generated/$name"
 done

@@ -9,8 +9,9 @@
 # %FILE% standing for the path of the diagram as it is passed to blockc
 # (DIR/NAME.xml).  Each diagram is compiled with -o pointing at an empty
 # directory, which must still be empty afterwards when the exit status is
-# not 0: no file is written after an error.  A few command-line cases
-# follow the corpus.
+# not 0: no file is written after an error.  When NAME.args exists, its
+# words are passed to blockc before the diagram (--target mpi, say).  A
+# few command-line cases follow the corpus.
 #
 # Prints "ok NAME" or "FAIL NAME" and a diff for each case, then
 # "N passed, M failed"; exits 1 if any case failed.
@@ -83,7 +84,10 @@ for xml in "$dir"/*.xml; do
 	substitute "$dir/$name.expected" "$xml"
 	rm -rf "$tmp/out"
 	mkdir "$tmp/out"
-	"$blockc" -o "$tmp/out" "$xml" >"$tmp/stdout" 2>"$tmp/stderr"
+	args=
+	[ -f "$dir/$name.args" ] && args=$(cat "$dir/$name.args")
+	# shellcheck disable=SC2086 # the words of NAME.args, split
+	"$blockc" $args -o "$tmp/out" "$xml" >"$tmp/stdout" 2>"$tmp/stderr"
 	check "$name" "$tmp/expected" $? "$tmp/stderr" "$tmp/out"
 done
 
@@ -131,6 +135,11 @@ cmdline two-diagrams 2 "blockc: error: more than one diagram given" \
 	-o "$tmp/empty" "$good" "$good"
 cmdline unknown-target 2 "blockc: error: unknown target 'fortran'" \
 	--target fortran "$good"
+cmdline ranks-without-mpi 2 "blockc: error: --ranks needs --target mpi" \
+	--ranks 2 "$good"
+cmdline ranks-not-a-number 2 \
+	"blockc: error: --ranks takes a number of ranks, 1 to 4096, not 'two'" \
+	--target mpi --ranks two "$good"
 cmdline unknown-dump-pass 2 \
 	"blockc: error: unknown pass 'parse' for -d (read, elab, sort)" -d parse "$good"
 if [ -z "$(ls -A "$tmp/empty")" ]; then

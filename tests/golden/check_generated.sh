@@ -20,33 +20,37 @@ bad() { fail=$((fail + 1)); echo "FAIL $1"; }
 for d in "$root"/diagrams/*.xml; do
 	name=$(basename "$d" .xml)
 	mkdir -p "$tmp/a/$name" "$tmp/b/$name"
-	if ! "$blockc" "$d" -o "$tmp/a/$name"; then
+	target=c
+	grep -q 'partition="' "$d" && target=mpi
+	if ! "$blockc" -q --target $target "$d" -o "$tmp/a/$name"; then
 		bad "$name: blockc failed"
 		continue
 	fi
-	"$blockc" "$d" -o "$tmp/b/$name"
+	"$blockc" -q --target $target "$d" -o "$tmp/b/$name"
 	if diff -r "$tmp/a/$name" "$root/generated/$name" >"$tmp/diff"; then
 		ok "$name: matches generated/$name"
 	else
 		bad "$name: differs from generated/$name (run scripts/regenerate.sh)"
 		head -40 "$tmp/diff"
 	fi
-	if cmp -s "$tmp/a/$name/$name.c" "$tmp/b/$name/$name.c" &&
-	   cmp -s "$tmp/a/$name/$name.h" "$tmp/b/$name/$name.h"; then
+	if diff -r "$tmp/a/$name" "$tmp/b/$name" >/dev/null; then
 		ok "$name: deterministic"
 	else
 		bad "$name: two runs differ"
 	fi
 	for cc in gcc clang; do
 		command -v $cc >/dev/null 2>&1 || continue
-		if $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -c \
-		    -I"$root/runtime" "$tmp/a/$name/$name.c" -o "$tmp/$name.o" \
-		    2>"$tmp/cc.log"; then
-			ok "$name: compiles cleanly with $cc"
-		else
-			bad "$name: $cc warnings or errors"
-			cat "$tmp/cc.log"
-		fi
+		for src in "$tmp/a/$name"/*.c; do
+			f=$(basename "$src")
+			if $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -c \
+			    -I"$root/runtime" -I"$tmp/a/$name" "$src" -o "$tmp/$name.o" \
+			    2>"$tmp/cc.log"; then
+				ok "$name: $f compiles cleanly with $cc"
+			else
+				bad "$name: $f: $cc warnings or errors"
+				cat "$tmp/cc.log"
+			fi
+		done
 	done
 done
 

@@ -1,0 +1,388 @@
+/*
+ * emit_mpi.c - the MPI backend: the single-process <m>.h and <m>.c, and
+ * <m>_mpi.c, the model partitioned over ranks (runtime/brt_mpi.h).
+ *
+ * <m>_mpi.c holds, per rank, an outputs function, a derivatives function
+ * and one step function per fixed-step method, written from the same
+ * block code as the single-process functions (blocks.c through Emit);
+ * the rank computes only the blocks it owns, in execution order, phase
+ * by phase (partition.c), storing the signals that others read into the
+ * cut buffer and reading those that others computed from it after each
+ * exchange.  A received signal is declared as the same const local that
+ * the single-process function would have computed, so every block's
+ * code, and every state's stage arithmetic, is the single process's,
+ * and the trace is the same bit for bit.
+ *
+ * The generated main() comes from runtime/mpi_main.c.in.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "blockc.h"
+#include "emit.h"
+#include "../runtime/brt_model.h"
+
+static const char *
+element(const Emit *e, const Crossing *x, int i)
+{
+	const char *s = emit_signame(e, x->block, x->port);
+	return x->width == 1 ? s : xprintf("%s[%d]", s, i);
+}
+
+/* The code of rank r's share of one evaluation of `kind`. */
+static void
+evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
+           int r, const char *eval)
+{
+	const Need *n = &pt->eval[kind];
+	Need sel;
+	int ph, i, j, c, to;
+
+	sel.port = n->port;
+	sel.block = xalloc((size_t)m->nblocks + 1);
+	for (ph = 0; ph <= pt->maxphase[kind]; ph++) {
+		int any = 0;
+		for (i = 0; i < m->nblocks; i++) {
+			sel.block[i] = n->block[i] && pt->owner[i] == r &&
+			               pt->phase[kind][i] == ph;
+			any |= sel.block[i];
+		}
+		if (any) {
+			if (b->len && b->s[b->len - 1] != '{')
+				buf_putc(b, '\n');
+			emit_blocks(e, &sel);
+		}
+		if (ph >= pt->nphases[kind])
+			continue;
+		buf_puts(b, b->len ? "\n" : "");
+		for (c = 0, to = -1; c < pt->nx; c++) {
+			const Crossing *x = &pt->x[c];
+			if (x->kind != kind || x->phase != ph || x->from != r)
+				continue;
+			if (x->to != to)
+				buf_printf(b, "\t/* to rank %d */\n", to = x->to);
+			for (j = 0; j < x->width; j++)
+				buf_printf(b, "\tc->v[%d] = %s;\n", x->slot + j,
+				           element(e, x, j));
+		}
+		buf_printf(b, "\tc->exchange(c, %s, %d);\n", eval, ph);
+		for (c = 0; c < pt->nx; c++) {
+			const Crossing *x = &pt->x[c];
+			const Block *s = &m->blocks[x->block];
+			if (x->kind != kind || x->phase != ph || x->to != r)
+				continue;
+			if (x->width == 1) {
+				buf_printf(b, "\t/* from rank %d: %s '%s' */\n\tconst double "
+				           "%s = c->v[%d];\n", x->from, block_type(s->kind),
+				           s->path, emit_signame(e, x->block, x->port),
+				           x->slot);
+				continue;
+			}
+			buf_printf(b, "\t/* from rank %d: %s '%s' */\n\tconst double "
+			           "%s[%d] = {", x->from, block_type(s->kind), s->path,
+			           emit_signame(e, x->block, x->port), x->width);
+			for (j = 0; j < x->width; j++)
+				buf_printf(b, "%sc->v[%d]", j ? ", " : "", x->slot + j);
+			buf_puts(b, "};\n");
+		}
+	}
+}
+
+static void
+outputs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
+{
+	const char *const args[] = {"t", "x", "u", "p", "y", "c", NULL};
+	Buf b = {0};
+	Emit local = *e;
+
+	local.b = &b;
+	evaluation(&b, m, pt, &local, EV_OUTPUTS, r, "BRT_EVAL_OUTPUTS");
+	buf_printf(o, "static void\n%s_rank%d_outputs(double t,\n    const "
+	           "%s_States *x,\n    const %s_Inputs *u,\n    const %s_Params "
+	           "*p,\n    %s_Outputs *y, brt_Cut *c)\n{\n", m->name, r,
+	           m->name, m->name, m->name, m->name);
+	emit_body(o, b.s ? b.s : "", args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+static int
+owns(const Partition *pt, const Block *k, int r)
+{
+	return k->nx > 0 && !k->virt && k->kind != BK_NKINDS &&
+	       pt->owner[k->index] == r;
+}
+
+static void
+derivs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
+{
+	const char *const args[] = {"stage", "t", "xm", "x", "u", "p", "dx", "c",
+	                            NULL};
+	Buf b = {0};
+	Emit local = *e;
+	int i, j;
+
+	local.b = &b;
+	local.xm = "xm->";
+	evaluation(&b, m, pt, &local, EV_DERIVS, r, "stage");
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if (!owns(pt, k, r))
+			continue;
+		if (b.len)
+			buf_putc(&b, '\n');
+		buf_printf(&b, "\t/* %s '%s': derivatives */\n", block_type(k->kind),
+		           k->path);
+		for (j = 0; j < k->nx; j++) {
+			local.x = "dx->";
+			buf_printf(&b, "\t%s = ", emit_x(&local, k, j));
+			local.x = "x->";
+			block_ops[k->kind].emit_deriv(&local, k, j);
+			buf_puts(&b, ";\n");
+		}
+	}
+	buf_printf(o, "static inline void\n%s_rank%d_derivs(int stage, double t,"
+	           "\n    const %s_States *xm,\n    const %s_States *x,\n    const "
+	           "%s_Inputs *u,\n    const %s_Params *p,\n    %s_States *dx, "
+	           "brt_Cut *c)\n{\n", m->name, r, m->name, m->name, m->name,
+	           m->name, m->name);
+	emit_body(o, b.s ? b.s : "", args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+/* The state fields of rank r, as rk_combine() takes them: a lane group's
+ * elements one by one, since the group's other lanes are other ranks'. */
+static int
+fields(const Model *m, const Partition *pt, int r, Field *f)
+{
+	int i, j, nf = 0;
+	Emit e = {0};
+
+	e.m = m;
+	e.x = "";
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (!owns(pt, k, r))
+			continue;
+		if (!emit_inlane(k)) {
+			f[nf].cname = k->cname;
+			f[nf++].n = k->nx;
+			continue;
+		}
+		for (j = 0; j < k->nx; j++) {
+			f[nf].cname = emit_x(&e, k, j);
+			f[nf++].n = 1;
+		}
+	}
+	return nf;
+}
+
+static void
+method_fn(Buf *o, const Model *m, int r, const Tableau *tb, const Field *f,
+          int nf)
+{
+	const char *const args[] = {"t", "h", "x", "u", "p", "c", NULL};
+	Buf b = {0};
+	int s, j, loop = 0;
+
+	buf_printf(o, "static void\n%s_rank%d_step_%s(double t, double h,\n"
+	           "    %s_States *BLOCKC_RESTRICT x,\n"
+	           "    const %s_Inputs *BLOCKC_RESTRICT u,\n"
+	           "    const %s_Params *BLOCKC_RESTRICT p, brt_Cut *c)\n{\n",
+	           m->name, r, tb->name, m->name, m->name, m->name);
+	for (j = 0; j < nf; j++)
+		loop |= f[j].n > UNROLL_MAX;
+	buf_printf(&b, "\t%s_States ", m->name);
+	for (s = 0; s < tb->stages; s++)
+		buf_printf(&b, s ? ", k%d" : "k%d", s + 1);
+	buf_puts(&b, tb->stages > 1 ? ", xs;\n" : ";\n");
+	if (loop)
+		buf_puts(&b, "\tint i;\n");
+	buf_putc(&b, '\n');
+	for (s = 0; s < tb->stages; s++) {
+		if (s > 0) {
+			rk_combine(&b, f, nf, "xs.", "x->", tb->a[s], s);
+			buf_printf(&b, "\t%s_rank%d_derivs(%d, ", m->name, r, s);
+			rk_stagetime(&b, tb->c[s]);
+			buf_printf(&b, ", x, &xs, u, p, &k%d, c);\n", s + 1);
+		} else
+			buf_printf(&b, "\t%s_rank%d_derivs(0, t, x, x, u, p, &k1, c);\n",
+			           m->name, r);
+	}
+	rk_combine(&b, f, nf, "x->", "x->", tb->b, tb->stages);
+	emit_body(o, b.s, args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+static void
+step_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
+{
+	static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
+	                                 "BRT_RK4", "BRT_DP5"};
+	Field *f;
+	int nf, i, n = 1;
+
+	for (i = 0; i < m->nblocks; i++)
+		n += m->blocks[i].nx;
+	f = xalloc((size_t)n * sizeof *f);
+	nf = fields(m, pt, r, f);
+	Buf proj = {0};
+	Emit local = *e;
+
+	for (i = 0; i < BRT_NMETHODS; i++)
+		method_fn(o, m, r, &rk_tableaux[i], f, nf);
+	local.b = &proj;
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		size_t before = proj.len;
+		if (!owns(pt, k, r) || !block_ops[k->kind].emit_project)
+			continue;
+		block_ops[k->kind].emit_project(&local, k);
+		if (proj.len > before) {
+			char *tail = xstrdup(proj.s + before);
+			Buf c = {0};
+			proj.len = before;
+			proj.s[before] = 0;
+			emit_comment(&c, k);
+			buf_puts(&proj, c.s);
+			buf_puts(&proj, tail);
+			free(c.s);
+		}
+	}
+	buf_printf(o, "static void\n%s_rank%d_step(brt_Method method, double t, "
+	           "double h,\n    %s_States *x,\n    const %s_Inputs *u,\n    "
+	           "const %s_Params *p, brt_Cut *c)\n{\n\tswitch (method) {\n",
+	           m->name, r, m->name, m->name, m->name);
+	for (i = 0; i < BRT_NMETHODS; i++)
+		buf_printf(o, "\tcase %s:\n\t\t%s_rank%d_step_%s(t, h, x, u, p, c);\n"
+		           "\t\tbreak;\n", en[i], m->name, r, rk_tableaux[i].name);
+	buf_printf(o, "\tdefault:\n\t\t%s_rank%d_step_%s(t, h, x, u, p, c);\n"
+	           "\t\tbreak;\n\t}\n", m->name, r, rk_tableaux[m->method].name);
+	if (proj.s)
+		buf_puts(o, proj.s);
+	buf_puts(o, "}\n\n");
+	free(proj.s);
+}
+
+static void
+cstring(Buf *o, const char *text)
+{
+	const char *s;
+	buf_puts(o, "\t\"");
+	for (s = text; *s; s++) {
+		if (*s == '\n') {
+			buf_puts(o, s[1] ? "\\n\"\n\t\"" : "\\n");
+			continue;
+		}
+		if (*s == '"' || *s == '\\')
+			buf_putc(o, '\\');
+		buf_putc(o, *s);
+	}
+	buf_puts(o, "\"");
+}
+
+static void
+mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
+{
+	static const char *const kinds[] = {"BRT_MSG_DERIVS", "BRT_MSG_OUTPUTS"};
+	const char *nm = m->name;
+	Emit e = {0};
+	const char *s;
+	int r, i, k;
+
+	e.m = m;
+	e.t = "t";
+	e.x = "x->";
+	e.u = "u->";
+	e.p = "p->";
+	buf_printf(o, "/*\n * %s_mpi.c - generated by blockc from %s:\n * the "
+	           "model over %d MPI ranks (runtime/brt_mpi.h).\n * Edit the "
+	           "diagram, not this file.\n *\n", nm, m->file ?
+	           strrchr(m->file, '/') ? strrchr(m->file, '/') + 1 : m->file
+	           : "?", pt->nranks);
+	for (s = report; *s;) {
+		const char *nl = strchr(s, '\n');
+		int len = nl ? (int)(nl - s) : (int)strlen(s);
+		buf_printf(o, len ? " * %.*s\n" : " *\n", len, s);
+		s += len + (nl != NULL);
+	}
+	buf_printf(o, " */\n#include <math.h>\n#include <stddef.h>\n\n#include \"brt_mpi.h\"\n"
+	           "#include \"%s.h\"\n\n", nm);
+	for (r = 0; r < pt->nranks; r++) {
+		buf_printf(o, "/* ---- rank %d ---- */\n\n", r);
+		outputs_fn(o, m, pt, &e, r);
+		derivs_fn(o, m, pt, &e, r);
+		step_fn(o, m, pt, &e, r);
+		buf_printf(o, "static void\nrank%d_outputs_(double t, const void *x, "
+		           "const void *u, const void *p,\n    void *y, brt_Cut *c)\n"
+		           "{\n\t%s_rank%d_outputs(t, x, u, p, y, c);\n}\n\n"
+		           "static void\nrank%d_step_(brt_Method m, double t, double h, "
+		           "void *x, const void *u,\n    const void *p, brt_Cut *c)\n"
+		           "{\n\t%s_rank%d_step(m, t, h, x, u, p, c);\n}\n\n", r, nm,
+		           r, r, nm, r);
+	}
+	if (pt->nmsg) {
+		buf_printf(o, "/* kind, phase, from, to, first slot, slots */\n"
+		           "static const brt_Msg %s_msgs[] = {\n", nm);
+		for (i = 0; i < pt->nmsg; i++) {
+			const Message *g = &pt->msg[i];
+			buf_printf(o, "\t{%s, %d, %d, %d, %d, %d},", kinds[g->kind],
+			           g->phase, g->from, g->to, g->offset, g->count);
+			buf_puts(o, " /*");
+			for (k = g->first; k < g->first + g->n && k < g->first + 3; k++)
+				buf_printf(o, " %s", m->blocks[pt->x[k].block].path);
+			if (g->n > 3)
+				buf_printf(o, " (+%d)", g->n - 3);
+			buf_puts(o, " */\n");
+		}
+		buf_puts(o, "};\n\n");
+	}
+	buf_printf(o, "static const brt_Rank %s_ranks[] = {\n", nm);
+	for (r = 0; r < pt->nranks; r++)
+		buf_printf(o, "\t{rank%d_outputs_, rank%d_step_},\n", r, r);
+	buf_puts(o, "};\n\n");
+	buf_printf(o, "static const char %s_cut_report[] =\n", nm);
+	cstring(o, report);
+	buf_puts(o, ";\n\n");
+	buf_printf(o, "const brt_Partition %s_partition = {\n\t&%s_model,\n"
+	           "\t\"%s\",\n\t%d,\n\t%d,\n\t{%d, %d},\n\t%d, %s,\n\t%s_ranks,\n"
+	           "\t%s_cut_report\n};\n", nm, nm, pt->hash, pt->nranks,
+	           pt->nslots, pt->nphases[EV_DERIVS], pt->nphases[EV_OUTPUTS],
+	           pt->nmsg, pt->nmsg ? xprintf("%s_msgs", nm) : "NULL", nm, nm);
+}
+
+static int
+emit(const Model *m, const char *outdir, const EmitOptions *opt)
+{
+	Buf h = {0}, c = {0}, mc = {0}, report = {0}, data[3] = {{0}, {0}, {0}};
+	const char *paths[3];
+	Partition *pt;
+	int ok, i;
+
+	if (!(pt = partition_model(m, opt->ranks)))
+		return 0;
+	partition_report(&report, m, pt);
+	if (!opt->quiet)
+		fputs(report.s, stderr);
+	emit_c_sources(m, &h, &c);
+	mpi_c(&mc, m, pt, report.s);
+	paths[0] = xprintf("%s/%s.h", outdir, m->name);
+	paths[1] = xprintf("%s/%s.c", outdir, m->name);
+	paths[2] = xprintf("%s/%s_mpi.c", outdir, m->name);
+	emit_wrap(&data[0], h.s);
+	emit_wrap(&data[1], c.s);
+	emit_wrap(&data[2], mc.s);
+	ok = write_files_atomic(3, paths, data);
+	for (i = 0; i < 3; i++)
+		free(data[i].s);
+	free(h.s);
+	free(c.s);
+	free(mc.s);
+	free(report.s);
+	return ok;
+}
+
+const Backend backend_mpi = {"mpi", emit};

@@ -1,0 +1,60 @@
+/*
+ * need.c - which blocks, and which of their output ports, a generated
+ * function must evaluate: backwards from what it computes (root Outports,
+ * or the derivatives of some state blocks) along the inputs that the
+ * blocks read, direct feedthrough only for an output, every input for a
+ * derivative.  The C backend asks for its functions, the partitioner for
+ * the signals each MPI evaluation moves.
+ */
+#include "blockc.h"
+#include "emit.h"
+
+static void
+needport(Need *n, int *work, int *nw, int block, int port)
+{
+	if (n->port[block][port])
+		return;
+	n->port[block][port] = 1;
+	if (!n->block[block]) {
+		n->block[block] = 1;
+		work[(*nw)++] = block;
+	}
+}
+
+static void
+needinputs(Need *n, int *work, int *nw, const Block *b, int all)
+{
+	int j;
+	for (j = 0; j < b->nin; j++)
+		if (all || b->ft[j])
+			needport(n, work, nw, b->in[j].block, b->in[j].port);
+}
+
+Need
+need_of(const Model *m, int forderivs, const int *groupof, int group)
+{
+	Need n;
+	int *work = xalloc((size_t)m->nblocks * sizeof *work + sizeof *work);
+	int nw = 0, i;
+
+	n.block = xalloc((size_t)m->nblocks + 1);
+	n.port = xalloc((size_t)m->nblocks * sizeof *n.port + sizeof *n.port);
+	for (i = 0; i < m->nblocks; i++)
+		n.port[i] = xalloc((size_t)m->blocks[i].nout + 1);
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		if (b->virt || b->kind == BK_NKINDS)
+			continue;
+		if (forderivs && b->nx > 0 &&
+		    (group == ALLSTATES ||
+		     (groupof ? groupof[i] : -1) == group))
+			needinputs(&n, work, &nw, b, 1);
+		if (!forderivs && b->kind == BK_OUTPORT && b->root) {
+			n.block[i] = 1;
+			needinputs(&n, work, &nw, b, 1);
+		}
+	}
+	while (nw > 0)
+		needinputs(&n, work, &nw, &m->blocks[work[--nw]], 0);
+	return n;
+}

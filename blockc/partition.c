@@ -1,0 +1,473 @@
+/*
+ * partition.c - which MPI rank computes each block, and what crosses
+ * between ranks.
+ *
+ * A rank owns blocks: it computes their outputs and, for state blocks,
+ * their derivatives and states.  The owners come from the diagram (the
+ * partition attribute of a block or of a subsystem around it; unmarked
+ * blocks belong to rank 0), or, with --ranks N, from the estimate below.
+ * Root Outports always belong to rank 0, which writes the trace.
+ *
+ * Each kind of evaluation (the derivatives at a stage, the outputs at a
+ * major time) computes the blocks that need_of() lists, in execution
+ * order, in phases: a block runs in the phase after the last exchange
+ * that brings it a direct-feedthrough input from another rank,
+ *
+ *   phase(k) = max over feedthrough inputs j of
+ *              phase(src_j) + (owner(src_j) != owner(k)),
+ *
+ * so a chain A(rank 1) -> B(rank 2) -> C(rank 1) of feedthrough blocks
+ * takes two exchanges, and the outputs of blocks without feedthrough
+ * (states' outputs) always move in the first.  A signal that one rank
+ * computes and another reads (a feedthrough input, or any input of a
+ * derivative) crosses in exchange phase(src).
+ *
+ * The automatic partition keeps blocks joined by a feedthrough edge out
+ * of a block that itself has feedthrough together, since cutting there
+ * would add an exchange to every evaluation; cutting after a source or a
+ * state's output costs a message but no extra round.  The groups so
+ * formed go, largest estimated cost first, to the least loaded rank
+ * (longest-processing-time scheduling), ties to the rank that already
+ * holds a neighbour, then to the lowest rank.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "blockc.h"
+#include "emit.h"
+#include "../runtime/brt_model.h"
+
+static int
+live(const Block *b)
+{
+	return !b->virt && b->kind != BK_NKINDS;
+}
+
+/* Estimated floating-point operations of one evaluation of b: an output
+ * element, a multiply-add per coefficient element, two per state. */
+static double
+cost(const Block *b)
+{
+	double c = 0;
+	int i;
+
+	if (!live(b))
+		return 0;
+	for (i = 0; i < b->nout; i++)
+		c += b->out_width[i];
+	for (i = 0; i < b->ncoef; i++)
+		c += b->coef[i].n;
+	if (b->kind == BK_OUTPORT)
+		c += b->nin ? b->in[0].width : 0;
+	return c + 2.0 * b->nx;
+}
+
+static int
+pinned(const Block *b)
+{
+	return b->kind == BK_OUTPORT && b->root;
+}
+
+static int
+hasft(const Block *b)
+{
+	int j;
+	for (j = 0; j < b->nin; j++)
+		if (b->ft[j])
+			return 1;
+	return 0;
+}
+
+static int
+find(int *up, int i)
+{
+	while (up[i] != i)
+		i = up[i] = up[up[i]];
+	return i;
+}
+
+typedef struct {
+	int root;             /* union-find representative */
+	int first;            /* lowest block index */
+	double cost;
+	int pin;
+} Unit;
+
+static int
+unitcmp(const void *a, const void *b)
+{
+	const Unit *u = a, *v = b;
+	if (u->cost != v->cost)
+		return u->cost > v->cost ? -1 : 1;
+	return u->first - v->first;
+}
+
+static int
+autopartition(const Model *m, Partition *pt, int ranks)
+{
+	int *up = xalloc((size_t)m->nblocks * sizeof *up + sizeof *up);
+	int *unitof = xalloc((size_t)m->nblocks * sizeof *unitof + sizeof *unitof);
+	Unit *u = xalloc((size_t)m->nblocks * sizeof *u + sizeof *u);
+	double *load = xalloc((size_t)ranks * sizeof *load);
+	int *used = xalloc((size_t)ranks * sizeof *used);
+	int nu = 0, i, j, r;
+
+	for (i = 0; i < m->nblocks; i++)
+		up[i] = i;
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (!live(k))
+			continue;
+		for (j = 0; j < k->nin; j++) {
+			int s = k->in[j].block;
+			if (k->ft[j] && s >= 0 && hasft(&m->blocks[s]))
+				up[find(up, s)] = find(up, i);
+		}
+	}
+	for (i = 0; i < m->nblocks; i++)
+		unitof[i] = -1;
+	for (i = 0; i < m->nblocks; i++) {
+		int root = find(up, i);
+		if (!live(&m->blocks[i]))
+			continue;
+		for (j = 0; j < nu && u[j].root != root; j++)
+			;
+		if (j == nu) {
+			u[nu].root = root;
+			u[nu].first = i;
+			nu++;
+		}
+		u[j].cost += cost(&m->blocks[i]);
+		u[j].pin |= pinned(&m->blocks[i]);
+	}
+	if (nu < ranks) {
+		diag_error((Loc){m->file, 0}, "--ranks %d: '%s' splits into only %d "
+		           "group%s of blocks", ranks, m->name, nu, nu == 1 ? "" : "s");
+		return 0;
+	}
+	qsort(u, (size_t)nu, sizeof *u, unitcmp);
+	for (i = 0; i < m->nblocks; i++)
+		if (live(&m->blocks[i]))
+			for (j = 0; j < nu; j++)
+				if (u[j].root == find(up, i))
+					unitof[i] = j;
+	/* pinned groups first, on rank 0 */
+	for (j = 0; j < nu; j++)
+		if (u[j].pin) {
+			load[0] += u[j].cost;
+			used[0] = 1;
+			for (i = 0; i < m->nblocks; i++)
+				if (unitof[i] == j)
+					pt->owner[i] = 0;
+		}
+	for (j = 0; j < nu; j++) {
+		int best = -1, bestnb = -1, free_ranks = 0, left = 0, l;
+		if (u[j].pin)
+			continue;
+		for (r = 0; r < ranks; r++)
+			free_ranks += !used[r];
+		for (l = j; l < nu; l++)
+			left += !u[l].pin;
+		for (r = 0; r < ranks; r++) {
+			int nb = 0;
+			/* every rank must get something: once the groups left are
+			 * as few as the empty ranks, only those qualify */
+			if (used[r] && free_ranks >= left)
+				continue;
+			for (i = 0; i < m->nblocks; i++) {
+				const Block *k = &m->blocks[i];
+				int e;
+				if (unitof[i] != j)
+					continue;
+				for (e = 0; e < k->nin; e++) {
+					int s = k->in[e].block;
+					nb += s >= 0 && unitof[s] >= 0 && unitof[s] != j &&
+					      pt->owner[s] == r;
+				}
+			}
+			if (best < 0 || load[r] < load[best] ||
+			    (load[r] == load[best] && nb > bestnb)) {
+				best = r;
+				bestnb = nb;
+			}
+		}
+		load[best] += u[j].cost;
+		used[best] = 1;
+		for (i = 0; i < m->nblocks; i++)
+			if (unitof[i] == j)
+				pt->owner[i] = best;
+	}
+	return 1;
+}
+
+static int
+fromdiagram(const Model *m, Partition *pt)
+{
+	int i, max = 0, ok = 1;
+	unsigned char *has;
+
+	if (!m->partitioned) {
+		diag_error((Loc){m->file, 0}, "diagram '%s' marks no partitions: set "
+		           "partition attributes on blocks or subsystems, or give "
+		           "--ranks N", m->name);
+		return 0;
+	}
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int r = k->partition < 0 ? 0 : k->partition;
+		if (pinned(k) && r != 0) {
+			diag_error(k->loc, "root Outport '%s' is in partition %d, but "
+			           "rank 0 writes the trace: only partition 0 can hold "
+			           "it", k->path, r);
+			ok = 0;
+		}
+		pt->owner[i] = r;
+		if (live(k) && r > max)
+			max = r;
+	}
+	pt->nranks = max + 1;
+	has = xalloc((size_t)pt->nranks);
+	for (i = 0; i < m->nblocks; i++)
+		if (live(&m->blocks[i]))
+			has[pt->owner[i]] = 1;
+	for (i = 0; i < pt->nranks; i++)
+		if (!has[i]) {
+			diag_error((Loc){m->file, 0}, "partition %d holds no block; the "
+			           "partitions must be numbered 0 to %d without gaps", i,
+			           pt->nranks - 1);
+			ok = 0;
+		}
+	return ok;
+}
+
+/* phase[] for the blocks of one kind of evaluation, in execution order. */
+static void
+phases(const Model *m, Partition *pt, int kind)
+{
+	const Need *n = &pt->eval[kind];
+	int *ph = pt->phase[kind];
+	int i, j;
+
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		int p = 0;
+		if (!n->block[k->index])
+			continue;
+		for (j = 0; j < k->nin; j++) {
+			int s = k->in[j].block;
+			if (!k->ft[j] || s < 0 || !n->block[s])
+				continue;
+			if (ph[s] + (pt->owner[s] != pt->owner[k->index]) > p)
+				p = ph[s] + (pt->owner[s] != pt->owner[k->index]);
+		}
+		ph[k->index] = p;
+		if (p > pt->maxphase[kind])
+			pt->maxphase[kind] = p;
+	}
+}
+
+static int *position;   /* per block: its place in execution order */
+
+static int
+crosscmp(const void *a, const void *b)
+{
+	const Crossing *x = a, *y = b;
+	if (x->kind != y->kind)
+		return x->kind - y->kind;
+	if (x->phase != y->phase)
+		return x->phase - y->phase;
+	if (x->from != y->from)
+		return x->from - y->from;
+	if (x->to != y->to)
+		return x->to - y->to;
+	if (x->block != y->block)
+		return position[x->block] - position[y->block];
+	return x->port - y->port;
+}
+
+/* The crossings of one kind: inputs that a block of that evaluation
+ * reads (for its output: feedthrough ones; for its derivative: all) from
+ * a block of another rank, once per signal and reading rank. */
+static void
+crossings(const Model *m, Partition *pt, int kind, int *cap)
+{
+	const Need *n = &pt->eval[kind];
+	int i, j, c;
+
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int deriv = kind == EV_DERIVS && k->nx > 0;
+		if (!live(k) || !(n->block[i] || deriv))
+			continue;
+		for (j = 0; j < k->nin; j++) {
+			const Input *in = &k->in[j];
+			int to = pt->owner[i], dup = 0;
+			if (!((n->block[i] && k->ft[j]) || deriv) || in->block < 0 ||
+			    pt->owner[in->block] == to)
+				continue;
+			for (c = 0; c < pt->nx && !dup; c++)
+				dup = pt->x[c].kind == kind && pt->x[c].block == in->block &&
+				      pt->x[c].port == in->port && pt->x[c].to == to;
+			if (dup)
+				continue;
+			if (pt->nx == *cap)
+				pt->x = xrealloc_arr(pt->x, (size_t)pt->nx,
+				                     (size_t)(*cap = *cap ? 2 * *cap : 16),
+				                     sizeof *pt->x);
+			pt->x[pt->nx].block = in->block;
+			pt->x[pt->nx].port = in->port;
+			pt->x[pt->nx].width = m->blocks[in->block].out_width[in->port];
+			pt->x[pt->nx].kind = kind;
+			pt->x[pt->nx].phase = pt->phase[kind][in->block];
+			pt->x[pt->nx].from = pt->owner[in->block];
+			pt->x[pt->nx].to = to;
+			pt->nx++;
+		}
+	}
+}
+
+Partition *
+partition_model(const Model *m, int ranks)
+{
+	Partition *pt = xalloc(sizeof *pt);
+	Buf h = {0};
+	int i, k, cap = 0, nerr = diag_nerr;
+
+	pt->owner = xalloc((size_t)m->nblocks * sizeof *pt->owner + 1);
+	if (ranks > 0) {
+		if (m->partitioned)
+			diag_warning((Loc){m->file, 0}, "--ranks %d: the partition "
+			             "attributes of '%s' are ignored", ranks, m->name);
+		pt->nranks = ranks;
+		pt->chosen = 1;
+		if (!autopartition(m, pt, ranks))
+			return NULL;
+	} else if (!fromdiagram(m, pt))
+		return NULL;
+	if (diag_nerr != nerr)
+		return NULL;
+
+	position = xalloc((size_t)m->nblocks * sizeof *position + 1);
+	for (i = 0; i < m->norder; i++)
+		position[m->order[i]] = i;
+	pt->eval[EV_DERIVS] = need_of(m, 1, NULL, ALLSTATES);
+	pt->eval[EV_OUTPUTS] = need_of(m, 0, NULL, ALLSTATES);
+	for (k = 0; k < EV_NKINDS; k++) {
+		pt->phase[k] = xalloc((size_t)m->nblocks * sizeof *pt->phase[k] + 1);
+		phases(m, pt, k);
+		crossings(m, pt, k, &cap);
+	}
+	if (pt->nx)
+		qsort(pt->x, (size_t)pt->nx, sizeof *pt->x, crosscmp);
+	pt->msg = xalloc((size_t)pt->nx * sizeof *pt->msg + sizeof *pt->msg);
+	for (i = 0; i < pt->nx; i++) {
+		Crossing *x = &pt->x[i];
+		Message *g = pt->nmsg ? &pt->msg[pt->nmsg - 1] : NULL;
+		if (!g || g->kind != x->kind || g->phase != x->phase ||
+		    g->from != x->from || g->to != x->to) {
+			g = &pt->msg[pt->nmsg++];
+			g->kind = x->kind;
+			g->phase = x->phase;
+			g->from = x->from;
+			g->to = x->to;
+			g->offset = pt->nslots;
+			g->first = i;
+		}
+		x->slot = pt->nslots;
+		pt->nslots += x->width;
+		g->count += x->width;
+		g->n++;
+		if (x->phase + 1 > pt->nphases[x->kind])
+			pt->nphases[x->kind] = x->phase + 1;
+	}
+	pt->cost = xalloc((size_t)pt->nranks * sizeof *pt->cost);
+	for (i = 0; i < m->nblocks; i++)
+		if (pt->eval[EV_DERIVS].block[i] || m->blocks[i].nx)
+			pt->cost[pt->owner[i]] += cost(&m->blocks[i]);
+
+	buf_printf(&h, "%s %d\n", m->hash, pt->nranks);
+	for (i = 0; i < m->nblocks; i++)
+		buf_printf(&h, "%s %d\n", m->blocks[i].path, pt->owner[i]);
+	snprintf(pt->hash, sizeof pt->hash, "%016llx",
+	         fnv1a(h.s, h.len, FNV_OFFSET));
+	free(h.s);
+	return pt;
+}
+
+static const char *const kindname[EV_NKINDS] = {"derivatives", "outputs"};
+
+void
+partition_report(Buf *b, const Model *m, const Partition *pt)
+{
+	static const int stages[BRT_NMETHODS] = {1, 2, 3, 4, 6};
+	int nst = stages[m->method];
+	int nm[EV_NKINDS] = {0, 0}, nb[EV_NKINDS] = {0, 0};
+	double maxc = 0, sum = 0;
+	int r, i, k;
+
+	buf_printf(b, "Partition of '%s' over %d ranks,\n%s.\n", m->name,
+	           pt->nranks, pt->chosen ? "chosen by --ranks from estimated "
+	           "costs" : "from the diagram's partition attributes");
+	buf_puts(b, "\nrank  states  cost/stage  blocks\n");
+	for (r = 0; r < pt->nranks; r++) {
+		int nx = 0, nbk = 0, shown = 0;
+		Buf names = {0};
+		for (i = 0; i < m->nblocks; i++) {
+			const Block *k = &m->blocks[i];
+			if (!live(k) || pt->owner[i] != r)
+				continue;
+			nx += k->nx;
+			nbk++;
+			if (names.len + strlen(k->path) < 40) {
+				buf_printf(&names, "%s%s", shown ? " " : "", k->path);
+				shown++;
+			}
+		}
+		if (nbk > shown)
+			buf_printf(&names, " (+%d more)", nbk - shown);
+		buf_printf(b, "%4d  %6d  %10.0f  %s\n", r, nx, pt->cost[r],
+		           names.s ? names.s : "");
+		free(names.s);
+		if (pt->cost[r] > maxc)
+			maxc = pt->cost[r];
+		sum += pt->cost[r];
+	}
+	buf_puts(b, "\ncost: estimated floating-point operations of one\n"
+	         "derivative evaluation\n");
+	if (maxc > 0)
+		buf_printf(b, "balance: the busiest rank has %.0f%% of the cost\n"
+		           "(an even split: %.0f%%)\n", 100 * maxc / sum,
+		           100.0 / pt->nranks);
+	buf_puts(b, "\nSignals that cross (kind, phase: from -> to: signal "
+	         "[slots]):\n");
+	if (!pt->nx)
+		buf_puts(b, "  none\n");
+	for (i = 0; i < pt->nmsg; i++) {
+		const Message *g = &pt->msg[i];
+		buf_printf(b, "  %s %d: %d -> %d:", kindname[g->kind], g->phase,
+		           g->from, g->to);
+		for (k = g->first; k < g->first + g->n; k++) {
+			const Crossing *x = &pt->x[k];
+			const Block *s = &m->blocks[x->block];
+			if (s->nout > 1)
+				buf_printf(b, " %s:%d", s->path, x->port + 1);
+			else
+				buf_printf(b, " %s", s->path);
+			if (x->width > 1)
+				buf_printf(b, "[%d]", x->width);
+		}
+		buf_putc(b, '\n');
+		nm[g->kind]++;
+		nb[g->kind] += 8 * g->count;
+	}
+	buf_printf(b, "\nPer %s step (%d stage%s):\n", rk_tableaux[m->method].name,
+	           nst, nst == 1 ? "" : "s");
+	for (k = 0; k < EV_NKINDS; k++) {
+		int times = k == EV_DERIVS ? nst : 1;
+		int ne = times * pt->nphases[k];
+		buf_printf(b, "  %-12s %d exchange%s, %d message%s, %d bytes\n",
+		           xprintf("%s:", kindname[k]), ne, ne == 1 ? "" : "s",
+		           times * nm[k], times * nm[k] == 1 ? "" : "s", times * nb[k]);
+	}
+}
