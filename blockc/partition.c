@@ -22,10 +22,11 @@
  * computes and another reads (a feedthrough input, or any input of a
  * derivative) crosses in exchange phase(src).
  *
- * The automatic partition keeps blocks joined by a feedthrough edge out
- * of a block that itself has feedthrough together, since cutting there
- * would add an exchange to every evaluation; cutting after a source or a
- * state's output costs a message but no extra round.  The groups so
+ * The automatic partition keeps a block with direct feedthrough together
+ * with every block that reads it, since cutting there would add an
+ * exchange to every evaluation; it cuts only signals without
+ * feedthrough, sources' and states' outputs, which cost a message but no
+ * extra round.  The groups so
  * formed go, largest estimated cost first, to the least loaded rank
  * (longest-processing-time scheduling), ties to the rank that already
  * holds a neighbour, then to the lowest rank.
@@ -121,7 +122,7 @@ autopartition(const Model *m, Partition *pt, int ranks)
 			continue;
 		for (j = 0; j < k->nin; j++) {
 			int s = k->in[j].block;
-			if (k->ft[j] && s >= 0 && hasft(&m->blocks[s]))
+			if (s >= 0 && hasft(&m->blocks[s]))
 				up[find(up, s)] = find(up, i);
 		}
 	}

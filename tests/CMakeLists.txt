@@ -42,3 +42,47 @@ endforeach()
 blockc_add_model(NAME inport_integral DIAGRAM traces/inport_integral.xml)
 add_test(NAME inport COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/traces/inport.sh
          $<TARGET_FILE:inport_integral>)
+
+# The MPI backend (tests/mpi): exact coupling reproduces the single
+# process bit for bit, for every method; decoupled coupling's error is
+# reported and must be what a one-step delay gives.  The partitions are
+# the diagrams' own (kvasnica_longitudinal as in the seed, 5 ranks on 2
+# cores: oversubscribed) and ones blockc chose with --ranks 2.
+if(TARGET brt_mpi)
+  set(_mpi ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
+  blockc_add_mpi_model(NAME kvasnica_longitudinal RANKS 2
+    DIAGRAM ${PROJECT_SOURCE_DIR}/diagrams/kvasnica_longitudinal.xml
+    EXECUTABLE kvasnica_auto2)
+  blockc_add_mpi_model(NAME mass_spring_damper RANKS 2
+    DIAGRAM ${PROJECT_SOURCE_DIR}/diagrams/mass_spring_damper.xml
+    EXECUTABLE mass_spring_damper_auto2)
+  blockc_add_mpi_model(NAME block_zoo DIAGRAM traces/block_zoo.xml RANKS 2
+    EXECUTABLE block_zoo_auto2)
+  blockc_add_mpi_model(NAME lane_oscillators DIAGRAM traces/lane_oscillators.xml
+    RANKS 2 EXECUTABLE lane_oscillators_auto2)
+  blockc_add_mpi_model(NAME limited_integrators RANKS 2
+    DIAGRAM traces/limited_integrators.xml EXECUTABLE limited_integrators_auto2)
+  # name single-process mpi-executable ranks decoupled-expectation step
+  foreach(case
+      "kvasnica5;kvasnica_longitudinal;kvasnica_longitudinal_mpi;5;zero;0.01"
+      "kvasnica_auto2;kvasnica_longitudinal;kvasnica_auto2;2;zero;0.01"
+      "pid_loop2;pid_loop;pid_loop_mpi;2;first-order;0.001"
+      "mass_spring_damper_auto2;mass_spring_damper;mass_spring_damper_auto2;2;first-order;0.01"
+      "block_zoo_auto2;block_zoo;block_zoo_auto2;2;first-order;0.005"
+      "lane_oscillators_auto2;lane_oscillators;lane_oscillators_auto2;2;first-order;0.01"
+      "limited_integrators_auto2;limited_integrators;limited_integrators_auto2;2;first-order;0.01")
+    list(GET case 0 name)
+    list(GET case 1 single)
+    list(GET case 2 exe)
+    list(GET case 3 n)
+    list(GET case 4 expect)
+    list(GET case 5 h)
+    add_test(NAME mpi_exact_${name}
+      COMMAND sh ${_mpi}/exact.sh $<TARGET_FILE:${single}> $<TARGET_FILE:${exe}> ${n})
+    add_test(NAME mpi_decoupled_${name}
+      COMMAND sh ${_mpi}/decoupled.sh $<TARGET_FILE:${single}> $<TARGET_FILE:${exe}>
+              ${n} $<TARGET_FILE:tracecmp> ${expect} ${h})
+    set_tests_properties(mpi_exact_${name} mpi_decoupled_${name}
+      PROPERTIES RUN_SERIAL TRUE)
+  endforeach()
+endif()
