@@ -51,3 +51,43 @@ function(brt_add_model target model)
 	set_target_properties(${target} PROPERTIES C_STANDARD 99
 	                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 endfunction()
+
+# brt_mpi: the MPI driver (mpi.c, brt_mpi.h), built when MPI is found;
+# without MPI the rest of the project builds as before and callers skip
+# their MPI models with if(TARGET brt_mpi).
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+	add_library(brt_mpi STATIC mpi.c)
+	target_link_libraries(brt_mpi PUBLIC brt MPI::MPI_C)
+	set_target_properties(brt_mpi PROPERTIES C_STANDARD 99
+	                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+	if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+		target_compile_options(brt_mpi PRIVATE -Wall -Wextra -pedantic)
+	endif()
+else()
+	message(STATUS "brt: MPI (C) not found; brt_mpi and the MPI models "
+	               "are skipped (Debian: libopenmpi-dev)")
+endif()
+
+# brt_add_mpi_model(<target> <model> <sources>...)
+#
+# brt_add_model() for a partitioned model: <sources> define, besides the
+# model, `const brt_Partition <model>_partition` (<model>_mpi.c from
+# `blockc --target mpi`).  The main() is written from mpi_main.c.in and
+# calls brt_mpi_main(); run the program with mpirun -np <ranks>.  Guard
+# the call with if(TARGET brt_mpi): without MPI there is no brt_mpi.
+function(brt_add_mpi_model target model)
+	if(NOT TARGET brt_mpi)
+		message(FATAL_ERROR "brt_add_mpi_model(${target}): MPI was not "
+		                    "found; guard the call with if(TARGET brt_mpi)")
+	endif()
+	set(_main ${CMAKE_CURRENT_BINARY_DIR}/${target}_mpi_main.c)
+	set(BLOCKC_MODEL ${model})
+	configure_file(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/mpi_main.c.in
+	               ${_main} @ONLY)
+	add_executable(${target} ${_main} ${ARGN})
+	target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+	target_link_libraries(${target} PRIVATE brt_mpi)
+	set_target_properties(${target} PROPERTIES C_STANDARD 99
+	                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+endfunction()

@@ -14,7 +14,7 @@
  *   brt_grid_*, brt_simulate              simulate.c  fixed-step loop
  *   brt_cvode                             cvode.c     CVODE reference run
  *   brt_pacer_*                           realtime.c  wall-clock pacing
- *   brt_main                              main.c      the whole program
+ *   brt_main, brt_summary                 main.c      the whole program
  *   brt_error, brt_check_model, ...       util.c      shared helpers
  *
  * Every function that can fail reports the failure itself on stderr, in
@@ -203,6 +203,13 @@ void brt_pacer_report(FILE *f, const brt_Model *m, const brt_Pacer *pc);
 /* ---- main.c ------------------------------------------------------------- */
 
 int brt_main(const brt_Model *m, int argc, char **argv);
+
+/* The summary brt_main writes on stderr after a run: method, steps, stop
+ * time, rows and where they went (dest, the trace's path), with `extra`
+ * ("" for none) just before the line end; then the realtime statistics
+ * when o->realtime is set.  The MPI driver adds its ranks in `extra`. */
+void brt_summary(FILE *f, const brt_Model *m, const brt_Options *o,
+                 const brt_Stats *st, const char *dest, const char *extra);
 
 /* ---- util.c ------------------------------------------------------------- */
 

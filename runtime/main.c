@@ -18,28 +18,28 @@
 
 #include "brt.h"
 
-static void
-summary(const brt_Model *m, const brt_Options *o, const brt_Stats *st,
-        const brt_Trace *tr)
+void
+brt_summary(FILE *f, const brt_Model *m, const brt_Options *o,
+            const brt_Stats *st, const char *dest, const char *extra)
 {
 	char a[32], b[32], c[32], d[32];
 
 	if (o->method == BRT_CVODE)
-		fprintf(stderr, "%s: cvode, rtol %s, atol %s, %lld steps of %s "
+		fprintf(f, "%s: cvode, rtol %s, atol %s, %lld steps of %s "
 		        "to t = %s (internal steps %ld, right-hand sides %ld, "
-		        "restarts %ld); %lld rows to %s\n", m->name,
+		        "restarts %ld); %lld rows to %s%s\n", m->name,
 		        brt_fmtnum(a, sizeof a, o->rtol),
 		        brt_fmtnum(b, sizeof b, o->atol), st->steps,
 		        brt_fmtnum(c, sizeof c, o->step), brt_fmtnum(d, sizeof d,
 		        o->stop), st->cv_steps, st->cv_rhs, st->cv_reinits,
-		        st->rows, tr->path);
+		        st->rows, dest, extra);
 	else
-		fprintf(stderr, "%s: %s, %lld steps of %s to t = %s; %lld rows "
-		        "to %s\n", m->name, brt_method_name(o->method), st->steps,
-		        brt_fmtnum(a, sizeof a, o->step),
-		        brt_fmtnum(b, sizeof b, o->stop), st->rows, tr->path);
+		fprintf(f, "%s: %s, %lld steps of %s to t = %s; %lld rows "
+		        "to %s%s\n", m->name, brt_method_name(o->method),
+		        st->steps, brt_fmtnum(a, sizeof a, o->step),
+		        brt_fmtnum(b, sizeof b, o->stop), st->rows, dest, extra);
 	if (o->realtime)
-		brt_pacer_report(stderr, m, &st->pace);
+		brt_pacer_report(f, m, &st->pace);
 }
 
 int
@@ -80,7 +80,7 @@ brt_main(const brt_Model *m, int argc, char **argv)
 	if (rc == BRT_OK)
 		rc = rc2;
 	if (rc == BRT_OK && !o.quiet)
-		summary(m, &o, &st, &tr);
+		brt_summary(stderr, m, &o, &st, tr.path, "");
 out:
 	if (in)
 		brt_input_free(in);

@@ -35,3 +35,7 @@ add_test(NAME runtime_unit COMMAND test_runtime)
 add_test(NAME runtime_cli
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:runtime_osc>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli)
+
+if(TARGET brt_mpi)
+	add_subdirectory(mpi)
+endif()
