@@ -127,6 +127,8 @@ typedef struct {
 	MPI_Request *reqs;
 	double *boxes;
 	double *v;            /* the cut buffer */
+	MPI_Comm wd;          /* the watchdog's questions and answers */
+	int waiting;          /* the peer this rank waits on now, or -1 */
 } Driver;
 
 /* ---- the watchdog ------------------------------------------------------- */
@@ -140,85 +142,135 @@ now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Appends ", S" (or "S" first) to the list of n peers in buf unless S is
- * in it already; returns the new n. */
-static int
-add_peer(char *buf, size_t cap, int *peers, int n, int peer)
-{
-	size_t len = strlen(buf);
-	int i;
+enum { QUERY = 1, ANSWER = 2 };
 
-	for (i = 0; i < n; i++)
-		if (peers[i] == peer)
-			return n;
-	if (n < 64)
-		peers[n] = peer;
-	if (len + 16 < cap)
-		snprintf(buf + len, cap - len, "%s%d", n ? ", " : "", peer);
-	else if (len >= 3 && len + 4 < cap && strcmp(buf + len - 3, "...") != 0)
-		strcpy(buf + len, "...");
-	return n + 1;
+/* Answers the questions other ranks' watchdogs sent this rank: "whom
+ * are you waiting on?" (d->waiting, -1 for no one). */
+static void
+answer(Driver *d)
+{
+	MPI_Status st;
+	int flag, q;
+
+	for (;;) {
+		MPI_Iprobe(MPI_ANY_SOURCE, QUERY, d->wd, &flag, &st);
+		if (!flag)
+			return;
+		MPI_Recv(&q, 1, MPI_INT, st.MPI_SOURCE, QUERY, d->wd,
+		         MPI_STATUS_IGNORE);
+		MPI_Send(&d->waiting, 1, MPI_INT, st.MPI_SOURCE, ANSWER, d->wd);
+	}
 }
 
-/* The wait of pl ran out of time: names the peers whose transfers are
- * still incomplete (receives first) and stops the job. */
+/* Asks rank `peer` whom it is waiting on; -2 when it does not answer
+ * within `patience` seconds (it has stopped or died: a live rank that
+ * waits answers from its poll loop).  Answers others meanwhile. */
+static int
+ask(Driver *d, int peer, double patience)
+{
+	MPI_Request rq[2];
+	double start = now();
+	int q = d->rank, a = -2, flag = 0;
+
+	MPI_Isend(&q, 1, MPI_INT, peer, QUERY, d->wd, &rq[0]);
+	MPI_Irecv(&a, 1, MPI_INT, peer, ANSWER, d->wd, &rq[1]);
+	while (now() - start < patience) {
+		MPI_Test(&rq[1], &flag, MPI_STATUS_IGNORE);
+		if (flag)
+			return a;
+		answer(d);
+	}
+	return -2;
+}
+
+/* The wait of pl ran out of time.  The silent peer may itself be
+ * waiting on another rank; following the chain of "whom are you waiting
+ * on?" to the rank that does not answer finds the one at fault, so the
+ * message names it rather than an innocent neighbour.  Then stops the
+ * job. */
 static void
 timed_out(Driver *d, Plan *pl)
 {
-	char list[256] = "", tb[32], what[96], tmo[32];
-	int peers[64], npeers = 0, i, flag;
+	char tb[32], what[96], tmo[32], via[160] = "";
+	int seen[64], nseen = 0, peer = -1, first, i, flag, hop;
+	double patience = d->timeout < 2 ? d->timeout : 2;
 
-	for (i = 0; i < pl->n; i++)         /* the receives come first */
+	for (i = 0; i < pl->n && peer < 0; i++)   /* the receives come first */
 		if (pl->req[i] != MPI_REQUEST_NULL) {
 			MPI_Test(&pl->req[i], &flag, MPI_STATUS_IGNORE);
 			if (!flag)
-				npeers = add_peer(list, sizeof list, peers, npeers,
-				                  pl->x[i].peer);
+				peer = pl->x[i].peer;
 		}
-	if (npeers == 0)        /* it completed just now; report it anyway */
-		npeers = add_peer(list, sizeof list, peers, npeers,
-		                  pl->n ? pl->x[0].peer : 0);
+	if (peer < 0)           /* it completed just now; report it anyway */
+		peer = pl->n ? pl->x[0].peer : 0;
+	d->waiting = peer;
 	brt_fmtnum(tmo, sizeof tmo, d->timeout);
 	brt_fmtnum(tb, sizeof tb, d->t);
-	if (pl->kind < 0 && d->rank == 0)
-		brt_error(&d->named, "the input broadcast at t = %s did not "
-		          "complete in %s s; another rank has stopped or died",
-		          tb, tmo);
-	else {
-		if (pl->kind < 0)
-			snprintf(what, sizeof what, "input broadcast");
-		else
-			snprintf(what, sizeof what, "exchange %s phase %d",
-			         kind_names[pl->kind], pl->phase);
-		brt_error(&d->named, "no data from rank%s %s for %s s (%s at "
-		          "t = %s); rank%s %s %s stopped or died",
-		          npeers > 1 ? "s" : "", list, tmo, what, tb,
-		          npeers > 1 ? "s" : "", list, npeers > 1 ? "have" : "has");
+	if (pl->kind < 0)
+		snprintf(what, sizeof what, "input broadcast");
+	else
+		snprintf(what, sizeof what, "exchange %s phase %d",
+		         kind_names[pl->kind], pl->phase);
+	seen[nseen++] = d->rank;
+	first = peer;
+	for (hop = 0; hop < 64; hop++) {
+		int next = ask(d, peer, patience), loop = 0;
+		size_t len = strlen(via);
+		if (next < 0)
+			break;
+		for (i = 0; i < nseen; i++)
+			loop |= seen[i] == next;
+		if (loop)
+			break;
+		if (len + 40 < sizeof via)
+			snprintf(via + len, sizeof via - len, "; rank %d waits on "
+			         "rank %d", peer, next);
+		if (nseen < 64)
+			seen[nseen++] = peer;
+		peer = next;
 	}
+	brt_error(&d->named, "no data from rank %d for %s s (%s at t = %s)%s; "
+	          "rank %d does not answer: it has stopped or died", first, tmo,
+	          what, tb, via, peer);
 	MPI_Abort(MPI_COMM_WORLD, BRT_EFAIL);
 	_exit(BRT_EFAIL);
 }
 
 /* Completes the requests of pl, polling; aborts the job when --timeout
- * seconds pass first. */
+ * seconds pass first.  Answers the other ranks' watchdogs meanwhile. */
 static void
 complete(Driver *d, Plan *pl)
 {
 	double start = 0;
-	int flag, polls = 0, timing = 0;
+	int flag, polls = 0, timing = 0, i;
 
 	for (;;) {
 		MPI_Testall(pl->n, pl->req, &flag, MPI_STATUSES_IGNORE);
-		if (flag)
+		if (flag) {
+			d->waiting = -1;
 			return;
+		}
 		if (++polls < POLLS)
 			continue;
 		polls = 0;
+		/* whom this rank waits on: the first receive still open (a
+		 * request MPI_Test completes becomes MPI_REQUEST_NULL) */
+		d->waiting = pl->n ? pl->x[0].peer : -1;
+		for (i = 0; i < pl->nrecv; i++)
+			if (pl->req[i] != MPI_REQUEST_NULL) {
+				MPI_Test(&pl->req[i], &flag, MPI_STATUS_IGNORE);
+				if (!flag) {
+					d->waiting = pl->x[i].peer;
+					break;
+				}
+			}
 		if (!timing) {
 			start = now();
 			timing = 1;
 		} else if (now() - start > d->timeout)
 			timed_out(d, pl);
+		else
+			answer(d);
 	}
 }
 
@@ -932,6 +984,8 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 	d.named = *m;
 	snprintf(d.name, sizeof d.name, "%s: rank %d", m->name, d.rank);
 	d.named.name = d.name;
+	d.waiting = -1;
+	MPI_Comm_dup(MPI_COMM_WORLD, &d.wd);
 
 	if ((rc = identify(pt, d.rank, d.size)) != BRT_OK)
 		goto out;
@@ -984,6 +1038,7 @@ out:
 		brt_input_free(in);
 	free(p);
 	free_driver(&d);
+	MPI_Comm_free(&d.wd);
 	MPI_Finalize();
 	return rc;
 }

@@ -85,4 +85,9 @@ if(TARGET brt_mpi)
     set_tests_properties(mpi_exact_${name} mpi_decoupled_${name}
       PROPERTIES RUN_SERIAL TRUE)
   endforeach()
+  # A rank killed, exiting or hanging, the wrong rank count, two diagrams.
+  add_test(NAME mpi_faults
+    COMMAND sh ${_mpi}/faults.sh $<TARGET_FILE:kvasnica_longitudinal_mpi>
+            $<TARGET_FILE:pid_loop_mpi> $<TARGET_FILE:kvasnica_auto2>)
+  set_tests_properties(mpi_faults PROPERTIES RUN_SERIAL TRUE)
 endif()

@@ -185,13 +185,13 @@ for kind in exit kill abort hang; do
 	cat out.txt err.txt > all.txt
 	has all.txt "duo: rank 1: injected fault '$kind' at step 50"
 	if [ "$kind" = hang ]; then
-		has err.txt "duo: rank 0: error: no data from rank 1 for 3 s (exchange outputs phase 0 at t = 0.5); rank 1 has stopped or died"
+		has err.txt "duo: rank 0: error: no data from rank 1 for 3 s (exchange outputs phase 0 at t = 0.5); rank 1 does not answer: it has stopped or died"
 	fi
 done
 # rank 0 hangs: rank 1's watchdog names it
 job 2 --fault 0:20:hang --timeout 2 --out fault.csv
 fast "--fault 0:20:hang"
-has err.txt "duo: rank 1: error: no data from rank 0 for 2 s (input broadcast at t = 0.2); rank 0 has stopped or died"
+has err.txt "duo: rank 1: error: no data from rank 0 for 2 s (input broadcast at t = 0.2); rank 0 does not answer: it has stopped or died"
 
 [ "$fail" -eq 0 ] && echo "mpi: all passed"
 exit "$fail"
