@@ -25,3 +25,33 @@ add_custom_target(bench
   DEPENDS rk4_kvasnica blockc
   USES_TERMINAL
   COMMENT "blockc benchmarks")
+
+# The MPI backend's benchmarks (bench/mpi/run.sh runs them):
+#   mpi_chains, mpi_chains_mpi  two coupled halves (360 sines, 100 transfer
+#                               functions each), on one rank and on two
+#   pid_loop_mpi_replay         the message pattern of pid_loop_mpi, in
+#                               plain MPI calls and nothing else
+if(TARGET brt_mpi)
+  find_package(MPI COMPONENTS C REQUIRED)
+  set(_chains ${CMAKE_CURRENT_BINARY_DIR}/mpi_chains.xml)
+  add_custom_command(OUTPUT ${_chains}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi/gen_chains.sh 100 360 > ${_chains}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/gen_chains.sh
+    VERBATIM)
+  add_custom_target(mpi_chains_xml DEPENDS ${_chains})
+  blockc_add_model(NAME mpi_chains DIAGRAM ${_chains})
+  blockc_add_mpi_model(NAME mpi_chains DIAGRAM ${_chains})
+  blockc_add_mpi_model(NAME pid_loop DIAGRAM ${PROJECT_SOURCE_DIR}/diagrams/pid_loop.xml
+    EXECUTABLE pid_loop_bench_mpi)
+  add_executable(pid_loop_mpi_replay mpi/replay.c
+    ${CMAKE_CURRENT_BINARY_DIR}/pid_loop_bench_mpi_gen/pid_loop.c
+    ${CMAKE_CURRENT_BINARY_DIR}/pid_loop_bench_mpi_gen/pid_loop_mpi.c)
+  target_include_directories(pid_loop_mpi_replay PRIVATE
+    ${CMAKE_CURRENT_BINARY_DIR}/pid_loop_bench_mpi_gen)
+  target_compile_definitions(pid_loop_mpi_replay PRIVATE
+    REPLAY_PARTITION=pid_loop_partition)
+  target_link_libraries(pid_loop_mpi_replay PRIVATE MPI::MPI_C brt)
+  add_custom_target(bench_mpi
+    DEPENDS mpi_chains mpi_chains_mpi pid_loop_bench_mpi pid_loop_mpi_replay
+    COMMENT "MPI benchmarks built; run bench/mpi/run.sh")
+endif()

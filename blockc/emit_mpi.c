@@ -142,7 +142,10 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 			buf_puts(&b, ";\n");
 		}
 	}
-	buf_printf(o, "static inline void\n%s_rank%d_derivs(int stage, double t,"
+	/* not inline: the exchanges inside gain nothing from fusing it into
+	 * the stages, and five methods' worth of copies would multiply the C
+	 * compiler's work on a big model */
+	buf_printf(o, "static void\n%s_rank%d_derivs(int stage, double t,"
 	           "\n    const %s_States *xm,\n    const %s_States *x,\n    const "
 	           "%s_Inputs *u,\n    const %s_Params *p,\n    %s_States *dx, "
 	           "brt_Cut *c)\n{\n", m->name, r, m->name, m->name, m->name,

@@ -129,6 +129,7 @@ typedef struct {
 	double *v;            /* the cut buffer */
 	MPI_Comm wd;          /* the watchdog's questions and answers */
 	int waiting;          /* the peer this rank waits on now, or -1 */
+	double loop;          /* seconds in the simulation loop */
 } Driver;
 
 /* ---- the watchdog ------------------------------------------------------- */
@@ -914,6 +915,8 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 	m->init(x, p);
 	if (o->realtime && d->rank == 0)
 		brt_pacer_start(&st->pace);
+	MPI_Barrier(MPI_COMM_WORLD);
+	d->loop = MPI_Wtime();
 	for (k = 0;; k++) {
 		if (fault != FAULT_NONE && k == su->mo.fault_step)
 			inject(d, fault, k);
@@ -926,13 +929,16 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 			complete(d, &bc);
 		} else
 			brt_input_fill(NULL, m, t, 1, u);
-		r->outputs(t, x, u, p, y, &cut);
-		if (d->rank == 0 && brt_grid_row(&g, k, o->decimate)) {
-			if (brt_trace_row(tr, t, x, y) != BRT_OK) {
+		/* the outputs are a pure function of t, x and u: evaluated (and
+		 * gathered) only for the rows written, which saves their
+		 * exchanges on the other steps without changing the trace */
+		if (brt_grid_row(&g, k, o->decimate)) {
+			r->outputs(t, x, u, p, y, &cut);
+			if (d->rank == 0 && brt_trace_row(tr, t, x, y) != BRT_OK) {
 				MPI_Abort(MPI_COMM_WORLD, BRT_EFAIL);
 				_exit(BRT_EFAIL);
 			}
-			st->rows++;
+			st->rows += d->rank == 0;
 		}
 		if (k == g.n)
 			break;
@@ -943,6 +949,7 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 			brt_pacer_wait(&st->pace, brt_grid_time(&g, k + 1));
 	}
 	drain(d);
+	d->loop = MPI_Wtime() - d->loop;
 	free(x);
 	free(u);
 	free(y);
@@ -1026,9 +1033,11 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 		if (rc == BRT_OK)
 			rc = brt_trace_close(&tr);
 		if (rc == BRT_OK && !su.o.quiet) {
-			char extra[96];
-			snprintf(extra, sizeof extra, " on %d ranks, %s coupling",
-			         d.size, coupling_names[su.mo.coupling]);
+			char extra[160];
+			snprintf(extra, sizeof extra, " on %d ranks, %s coupling; "
+			         "%.3f s in the loop, %.3f us per step", d.size,
+			         coupling_names[su.mo.coupling], d.loop,
+			         st.steps ? 1e6 * d.loop / (double)st.steps : 0.0);
 			brt_summary(stderr, m, &su.o, &st, tr.path, extra);
 		}
 	}

@@ -86,7 +86,7 @@ kvasnica_longitudinal_rank0_outputs(double t,
 	y->dalpha = sum_alpha_y;
 }
 
-static inline void
+static void
 kvasnica_longitudinal_rank0_derivs(int stage, double t,
     const kvasnica_longitudinal_States *xm,
     const kvasnica_longitudinal_States *x,
@@ -256,7 +256,7 @@ kvasnica_longitudinal_rank1_outputs(double t,
 	c->exchange(c, BRT_EVAL_OUTPUTS, 0);
 }
 
-static inline void
+static void
 kvasnica_longitudinal_rank1_derivs(int stage, double t,
     const kvasnica_longitudinal_States *xm,
     const kvasnica_longitudinal_States *x,
@@ -621,7 +621,7 @@ kvasnica_longitudinal_rank2_outputs(double t,
 	c->exchange(c, BRT_EVAL_OUTPUTS, 0);
 }
 
-static inline void
+static void
 kvasnica_longitudinal_rank2_derivs(int stage, double t,
     const kvasnica_longitudinal_States *xm,
     const kvasnica_longitudinal_States *x,
@@ -986,7 +986,7 @@ kvasnica_longitudinal_rank3_outputs(double t,
 	c->exchange(c, BRT_EVAL_OUTPUTS, 0);
 }
 
-static inline void
+static void
 kvasnica_longitudinal_rank3_derivs(int stage, double t,
     const kvasnica_longitudinal_States *xm,
     const kvasnica_longitudinal_States *x,
@@ -1351,7 +1351,7 @@ kvasnica_longitudinal_rank4_outputs(double t,
 	c->exchange(c, BRT_EVAL_OUTPUTS, 0);
 }
 
-static inline void
+static void
 kvasnica_longitudinal_rank4_derivs(int stage, double t,
     const kvasnica_longitudinal_States *xm,
     const kvasnica_longitudinal_States *x,

@@ -74,7 +74,7 @@ pid_loop_rank0_outputs(double t,
 	y->command = actuator_y;
 }
 
-static inline void
+static void
 pid_loop_rank0_derivs(int stage, double t,
     const pid_loop_States *xm,
     const pid_loop_States *x,
@@ -323,7 +323,7 @@ pid_loop_rank1_outputs(double t,
 	c->exchange(c, BRT_EVAL_OUTPUTS, 1);
 }
 
-static inline void
+static void
 pid_loop_rank1_derivs(int stage, double t,
     const pid_loop_States *xm,
     const pid_loop_States *x,
