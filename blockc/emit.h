@@ -163,6 +163,9 @@ int emit_blocks(Emit *e, const Need *n);
 /* Appends "	/" "* Type 'path': formula *" "/
 ". */
 void emit_comment(Buf *b, const Block *k);
+/* Appends the statements (after its comment) that keep k's states within
+ * their limits; nothing when k has none. */
+void emit_projection(Emit *e, const Block *k);
 /* Appends text as a function body, with (void) casts for the arguments
  * in args (NULL-terminated) that it does not use. */
 void emit_body(Buf *out, const char *text, const char *const *args);

@@ -633,6 +633,27 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest)
 	buf_puts(o, "}\n\n");
 }
 
+void
+emit_projection(Emit *e, const Block *k)
+{
+	Buf *b = e->b;
+	size_t before = b->len;
+
+	if (!block_ops[k->kind].emit_project)
+		return;
+	block_ops[k->kind].emit_project(e, k);
+	if (b->len > before) {
+		char *tail = xstrdup(b->s + before);
+		Buf c = {0};
+		b->len = before;
+		b->s[before] = 0;
+		emit_comment(&c, k);
+		buf_puts(b, c.s);
+		buf_puts(b, tail);
+		free(c.s);
+	}
+}
+
 /* Returns 1 if any block has limits to keep. */
 static int
 project_c(Buf *o, const Model *m, Emit *e)
@@ -645,23 +666,9 @@ project_c(Buf *o, const Model *m, Emit *e)
 	local = *e;
 	e = &local;
 	e->b = &b;
-	for (i = 0; i < m->nblocks; i++) {
-		const Block *k = &m->blocks[i];
-		size_t before = b.len;
-		if (!k->nx || k->virt || !block_ops[k->kind].emit_project)
-			continue;
-		block_ops[k->kind].emit_project(e, k);
-		if (b.len > before) {
-			char *tail = xstrdup(b.s + before);
-			Buf c = {0};
-			b.len = before;
-			b.s[before] = 0;
-			emit_comment(&c, k);
-			buf_puts(&b, c.s);
-			buf_puts(&b, tail);
-			free(c.s);
-		}
-	}
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].nx && !m->blocks[i].virt)
+			emit_projection(e, &m->blocks[i]);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_project(%s_States *x, const "
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
 	emit_body(o, b.s ? b.s : "", args);

@@ -238,23 +238,9 @@ step_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 	for (i = 0; i < BRT_NMETHODS; i++)
 		method_fn(o, m, r, &rk_tableaux[i], f, nf);
 	local.b = &proj;
-	for (i = 0; i < m->nblocks; i++) {
-		const Block *k = &m->blocks[i];
-		size_t before = proj.len;
-		if (!owns(pt, k, r) || !block_ops[k->kind].emit_project)
-			continue;
-		block_ops[k->kind].emit_project(&local, k);
-		if (proj.len > before) {
-			char *tail = xstrdup(proj.s + before);
-			Buf c = {0};
-			proj.len = before;
-			proj.s[before] = 0;
-			emit_comment(&c, k);
-			buf_puts(&proj, c.s);
-			buf_puts(&proj, tail);
-			free(c.s);
-		}
-	}
+	for (i = 0; i < m->nblocks; i++)
+		if (owns(pt, &m->blocks[i], r))
+			emit_projection(&local, &m->blocks[i]);
 	buf_printf(o, "static void\n%s_rank%d_step(brt_Method method, double t, "
 	           "double h,\n    %s_States *x,\n    const %s_Inputs *u,\n    "
 	           "const %s_Params *p, brt_Cut *c)\n{\n\tswitch (method) {\n",

@@ -24,9 +24,10 @@
  *
  * The automatic partition keeps a block with direct feedthrough together
  * with every block that reads it, since cutting there would add an
- * exchange to every evaluation; it cuts only signals without
+ * exchange to every evaluation; it prefers to cut only signals without
  * feedthrough, sources' and states' outputs, which cost a message but no
- * extra round.  The groups so
+ * extra round, and cuts others (with a warning) only when that leaves
+ * fewer groups than ranks.  The groups so
  * formed go, largest estimated cost first, to the least loaded rank
  * (longest-processing-time scheduling), ties to the rank that already
  * holds a neighbour, then to the lowest rank.
@@ -112,41 +113,61 @@ autopartition(const Model *m, Partition *pt, int ranks)
 	Unit *u = xalloc((size_t)m->nblocks * sizeof *u + sizeof *u);
 	double *load = xalloc((size_t)ranks * sizeof *load);
 	int *used = xalloc((size_t)ranks * sizeof *used);
-	int nu = 0, i, j, r;
+	int nu = 0, i, j, r, level, groups = 0, pins;
 
-	for (i = 0; i < m->nblocks; i++)
-		up[i] = i;
-	for (i = 0; i < m->nblocks; i++) {
-		const Block *k = &m->blocks[i];
-		if (!live(k))
-			continue;
-		for (j = 0; j < k->nin; j++) {
-			int s = k->in[j].block;
-			if (s >= 0 && hasft(&m->blocks[s]))
-				up[find(up, s)] = find(up, i);
+	/* level 0 cuts only signals without feedthrough; when that leaves
+	 * fewer groups than ranks, level 1 also cuts the inputs of
+	 * derivatives, level 2 anything */
+	for (level = 0; level < 3; level++) {
+		for (i = 0; i < m->nblocks; i++)
+			up[i] = i;
+		for (i = 0; i < m->nblocks && level < 2; i++) {
+			const Block *k = &m->blocks[i];
+			if (!live(k))
+				continue;
+			for (j = 0; j < k->nin; j++) {
+				int s = k->in[j].block;
+				if (s >= 0 && hasft(&m->blocks[s]) &&
+				    (level == 0 || k->ft[j]))
+					up[find(up, s)] = find(up, i);
+			}
 		}
-	}
-	for (i = 0; i < m->nblocks; i++)
-		unitof[i] = -1;
-	for (i = 0; i < m->nblocks; i++) {
-		int root = find(up, i);
-		if (!live(&m->blocks[i]))
-			continue;
-		for (j = 0; j < nu && u[j].root != root; j++)
-			;
-		if (j == nu) {
-			u[nu].root = root;
-			u[nu].first = i;
-			nu++;
+		memset(u, 0, (size_t)m->nblocks * sizeof *u);
+		for (i = 0, nu = 0; i < m->nblocks; i++) {
+			int root = find(up, i);
+			if (!live(&m->blocks[i]))
+				continue;
+			for (j = 0; j < nu && u[j].root != root; j++)
+				;
+			if (j == nu) {
+				u[nu].root = root;
+				u[nu].first = i;
+				nu++;
+			}
+			u[j].cost += cost(&m->blocks[i]);
+			u[j].pin |= pinned(&m->blocks[i]);
 		}
-		u[j].cost += cost(&m->blocks[i]);
-		u[j].pin |= pinned(&m->blocks[i]);
+		/* the groups with root Outports all go to rank 0: one between them */
+		for (j = 0, pins = 0; j < nu; j++)
+			pins += u[j].pin;
+		groups = nu - pins + (pins > 0);
+		if (groups >= ranks)
+			break;
 	}
-	if (nu < ranks) {
-		diag_error((Loc){m->file, 0}, "--ranks %d: '%s' splits into only %d "
-		           "group%s of blocks", ranks, m->name, nu, nu == 1 ? "" : "s");
+	if (groups < ranks) {
+		diag_error((Loc){m->file, 0}, "--ranks %d: '%s' has only %d "
+		           "group%s of blocks to share out", ranks, m->name, groups,
+		           groups == 1 ? "" : "s");
 		return 0;
 	}
+	if (level > 0)
+		diag_warning((Loc){m->file, 0}, "--ranks %d: '%s' has too few "
+		             "groups of blocks joined by direct feedthrough; cutting "
+		             "%s, which adds exchanges (see the report)", ranks,
+		             m->name, level == 1 ? "the inputs of derivatives" :
+		             "signals with feedthrough too");
+	for (i = 0; i < m->nblocks; i++)
+		unitof[i] = -1;
 	qsort(u, (size_t)nu, sizeof *u, unitcmp);
 	for (i = 0; i < m->nblocks; i++)
 		if (live(&m->blocks[i]))

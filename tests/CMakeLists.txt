@@ -60,6 +60,10 @@ if(TARGET brt_mpi)
     EXECUTABLE block_zoo_auto2)
   blockc_add_mpi_model(NAME lane_oscillators DIAGRAM traces/lane_oscillators.xml
     RANKS 2 EXECUTABLE lane_oscillators_auto2)
+  # 3 ranks of pid_loop: more than its groups joined by feedthrough, so
+  # blockc cuts inputs of derivatives too (a second exchange per stage)
+  blockc_add_mpi_model(NAME pid_loop RANKS 3
+    DIAGRAM ${PROJECT_SOURCE_DIR}/diagrams/pid_loop.xml EXECUTABLE pid_loop_auto3)
   blockc_add_mpi_model(NAME limited_integrators RANKS 2
     DIAGRAM traces/limited_integrators.xml EXECUTABLE limited_integrators_auto2)
   # name single-process mpi-executable ranks decoupled-expectation step
@@ -67,6 +71,7 @@ if(TARGET brt_mpi)
       "kvasnica5;kvasnica_longitudinal;kvasnica_longitudinal_mpi;5;zero;0.01"
       "kvasnica_auto2;kvasnica_longitudinal;kvasnica_auto2;2;zero;0.01"
       "pid_loop2;pid_loop;pid_loop_mpi;2;first-order;0.001"
+      "pid_loop_auto3;pid_loop;pid_loop_auto3;3;first-order;0.001"
       "mass_spring_damper_auto2;mass_spring_damper;mass_spring_damper_auto2;2;first-order;0.01"
       "block_zoo_auto2;block_zoo;block_zoo_auto2;2;first-order;0.005"
       "lane_oscillators_auto2;lane_oscillators;lane_oscillators_auto2;2;first-order;0.01"
