@@ -7,7 +7,23 @@ set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
-add_compile_options(-Wall -Wextra -pedantic)
+add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wall> $<$<COMPILE_LANGUAGE:C>:-Wextra>
+                    $<$<COMPILE_LANGUAGE:C>:-pedantic>)
+
+# The CUDA target's programs (--target cuda) need nvcc; without it the
+# rest builds and the CUDA tests are left out.  sm_75 is the oldest
+# architecture CUDA 13 builds for, sm_90 the H100.
+include(CheckLanguage)
+check_language(CUDA)
+if(CMAKE_CUDA_COMPILER)
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+    set(CMAKE_CUDA_ARCHITECTURES 75 90)
+  endif()
+  enable_language(CUDA)
+  find_package(CUDAToolkit)
+else()
+  message(STATUS "blockc: no CUDA compiler; the cuda target's programs are not built")
+endif()
 
 include(CTest)
 

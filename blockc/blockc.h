@@ -10,6 +10,7 @@
  *   sort_model   sort.c       execution order, algebraic loops
  *   emit         emit_c.c     Model -> C files, through a Backend
  *                emit_mpi.c   ... or partitioned over MPI ranks (partition.c)
+ *                emit_batch.c ... or as a batch of instances (CPU or CUDA)
  *
  * Only read.c sees libxml2.  After it every structure carries a Loc, so any
  * pass can report `file:line: error: ...`.  Memory comes from xalloc(),
@@ -332,6 +333,8 @@ typedef struct {
 
 extern const Backend backend_c;     /* emit_c.c */
 extern const Backend backend_mpi;   /* emit_mpi.c */
+extern const Backend backend_batch; /* emit_batch.c: CPU cores */
+extern const Backend backend_cuda;  /* emit_batch.c: a CUDA GPU */
 
 /* dump.c: stable text dumps for -d */
 void dump_diagram(Buf *b, const Diagram *d);

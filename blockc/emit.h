@@ -160,6 +160,8 @@ void emit_c_sources(const Model *m, Buf *h, Buf *c);
 /* Appends the code of the blocks in n, in execution order; a root
  * Outport writes its field of the Outputs struct.  Returns how many. */
 int emit_blocks(Emit *e, const Need *n);
+/* Appends tmpl with every '$' replaced by name. */
+void emit_subst(Buf *o, const char *tmpl, const char *name);
 /* Appends "	/" "* Type 'path': formula *" "/
 ". */
 void emit_comment(Buf *b, const Block *k);

@@ -28,9 +28,8 @@
 #include "emit.h"
 #include "../runtime/brt_model.h"
 
-/* Appends tmpl with every '$' replaced by name. */
-static void
-subst(Buf *o, const char *tmpl, const char *name)
+void
+emit_subst(Buf *o, const char *tmpl, const char *name)
 {
 	for (; *tmpl; tmpl++)
 		if (*tmpl == '$')
@@ -614,7 +613,7 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest)
 
 	if (rest || !lanes.ng) {
 		char *body;
-		subst(o, "static inline BLOCKC_HOSTDEV void\n$_derivs(double t, "
+		emit_subst(o, "static inline BLOCKC_HOSTDEV void\n$_derivs(double t, "
 		      "const $_States *xm, const $_States *x,\n    const $_Inputs *u, "
 		      "const $_Params *p, $_States *dx)\n{\n", nm);
 		body = derivs_body(m, e, lanes.ng ? NOTINLANES : ALLSTATES, 1);
@@ -622,14 +621,14 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest)
 		free(body);
 		buf_puts(o, "}\n\n");
 	}
-	subst(o, "BLOCKC_HOSTDEV void\n$_derivatives(double t, const $_States *x, "
+	emit_subst(o, "BLOCKC_HOSTDEV void\n$_derivatives(double t, const $_States *x, "
 	      "const $_Inputs *u,\n    const $_Params *p, $_States *dx)\n{\n", nm);
 	if (lanes.ng) {
 		char *body = derivs_body(m, e, ALLSTATES, 0);
 		buf_puts(o, body);
 		free(body);
 	} else
-		subst(o, "\t$_derivs(t, x, x, u, p, dx);\n", nm);
+		emit_subst(o, "\t$_derivs(t, x, x, u, p, dx);\n", nm);
 	buf_puts(o, "}\n\n");
 }
 
@@ -1268,19 +1267,30 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	         k, 0);
 	counts[3] = k;
 
-	subst(o,
-	    "static void default_params_(void *p) { $_default_params(p); }\n"
-	    "static void derive_params_(void *p) { $_derive_params(p); }\n"
-	    "static void init_(void *x, const void *p) { $_init(x, p); }\n"
+	/* the casts make the file valid C++ too, for nvcc (--target cuda) */
+	emit_subst(o,
+	    "static void default_params_(void *p)\n"
+	    "    { $_default_params(($_Params *)p); }\n"
+	    "static void derive_params_(void *p)\n"
+	    "    { $_derive_params(($_Params *)p); }\n"
+	    "static void init_(void *x, const void *p)\n"
+	    "    { $_init(($_States *)x, (const $_Params *)p); }\n"
 	    "static void outputs_(double t, const void *x, const void *u,\n"
-	    "    const void *p, void *y) { $_outputs(t, x, u, p, y); }\n"
+	    "    const void *p, void *y)\n"
+	    "    { $_outputs(t, (const $_States *)x, (const $_Inputs *)u,\n"
+	    "    (const $_Params *)p, ($_Outputs *)y); }\n"
 	    "static void derivatives_(double t, const void *x, const void *u,\n"
-	    "    const void *p, void *dx) { $_derivatives(t, x, u, p, dx); }\n"
+	    "    const void *p, void *dx)\n"
+	    "    { $_derivatives(t, (const $_States *)x, (const $_Inputs *)u,\n"
+	    "    (const $_Params *)p, ($_States *)dx); }\n"
 	    "static void step_(brt_Method m, double t, double h, void *x,\n"
-	    "    const void *u, const void *p) { $_step(m, t, h, x, u, p); }\n"
-	    "static void project_(void *x, const void *p) { $_project(x, p); }\n"
+	    "    const void *u, const void *p)\n"
+	    "    { $_step(m, t, h, ($_States *)x, (const $_Inputs *)u,\n"
+	    "    (const $_Params *)p); }\n"
+	    "static void project_(void *x, const void *p)\n"
+	    "    { $_project(($_States *)x, (const $_Params *)p); }\n"
 	    "static int events_(const void *p, double *times, int cap)\n"
-	    "    { return $_events(p, times, cap); }\n\n",
+	    "    { return $_events((const $_Params *)p, times, cap); }\n\n",
 	    nm);
 	buf_printf(o, "const brt_Model %s_model = {\n\t\"%s\",\n\t\"%s\",\n"
 	           "\t%s,\n\t", nm, nm, m->hash, en[m->method]);
@@ -1325,7 +1335,7 @@ header(Buf *o, const Model *m, const Block **ins, int nin,
 	           "#include \"brt_model.h\"\n\n", nm, basename_of(m->file), guard,
 	           guard);
 	structs_h(o, m, ins, nin, outs, nout);
-	subst(o,
+	emit_subst(o,
 	    "BLOCKC_HOSTDEV void $_default_params($_Params *p);\n"
 	    "BLOCKC_HOSTDEV void $_derive_params($_Params *p);\n"
 	    "BLOCKC_HOSTDEV void $_init($_States *x, const $_Params *p);\n"

@@ -10,7 +10,8 @@
 
 #include "blockc.h"
 
-static const Backend *const backends[] = {&backend_c, &backend_mpi};
+static const Backend *const backends[] = {&backend_c, &backend_mpi,
+                                           &backend_batch, &backend_cuda};
 
 static void
 usage(FILE *f)
@@ -18,12 +19,14 @@ usage(FILE *f)
 	fputs("usage: blockc [options] DIAGRAM.xml\n"
 	      "\n"
 	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c,\n"
-	      "and for --target mpi DIR/<model>_mpi.c too.\n"
+	      "and DIR/<model>_mpi.c, _batch.c or _cuda.cu for those targets.\n"
 	      "\n"
 	      "  -o DIR          write the files into DIR (default: .)\n"
 	      "  --target NAME   backend: c (default, one process) or mpi (the\n"
 	      "                  model split over MPI ranks by the diagram's\n"
-	      "                  partition attributes; prints the cut report)\n"
+	      "                  partition attributes; prints the cut report),\n"
+	      "                  batch (many instances on CPU cores) or cuda\n"
+	      "                  (many instances on a GPU, one thread each)\n"
 	      "  --ranks N       with --target mpi: choose the partition over N\n"
 	      "                  ranks from estimated costs instead\n"
 	      "  -q              no cut report on stderr\n"

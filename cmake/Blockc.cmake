@@ -103,3 +103,72 @@ function(blockc_add_mpi_model)
   set_target_properties(${BM_EXECUTABLE} PROPERTIES C_STANDARD 99
                         C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 endfunction()
+
+#   blockc_add_batch_model(NAME <model> DIAGRAM <file.xml> [EXECUTABLE <target>])
+#   blockc_add_cuda_model(NAME <model> DIAGRAM <file.xml> [EXECUTABLE <target>])
+#
+# The model over many instances: `blockc --target batch` writes
+# <model>_batch.c (CPU cores, OpenMP), `--target cuda` <model>_cuda.cu (a
+# GPU, one thread per instance); each includes the single-process
+# <model>.c.  The executable (default <model>_batch, <model>_cuda) runs
+# them with the runtime's batch driver (target brt_batch).  Does nothing
+# but say so without brt_batch, or, for cuda, without a CUDA compiler.
+function(_blockc_batch_like target suffix)
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR" "" ${ARGN})
+  if(NOT BM_NAME OR NOT BM_DIAGRAM)
+    message(FATAL_ERROR "blockc_add_${target}_model needs NAME and DIAGRAM")
+  endif()
+  if(NOT BM_EXECUTABLE)
+    set(BM_EXECUTABLE ${BM_NAME}_${target})
+  endif()
+  if(NOT TARGET brt_batch)
+    message(STATUS "blockc: no batch runtime, so no ${BM_EXECUTABLE}")
+    return()
+  endif()
+  if(target STREQUAL "cuda" AND NOT CMAKE_CUDA_COMPILER)
+    message(STATUS "blockc: no CUDA compiler, so no ${BM_EXECUTABLE}")
+    return()
+  endif()
+  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
+  if(NOT BM_OUTPUT_DIR)
+    set(BM_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${BM_EXECUTABLE}_gen)
+  endif()
+  file(MAKE_DIRECTORY ${BM_OUTPUT_DIR})
+  set(src ${BM_OUTPUT_DIR}/${BM_NAME}.c)
+  set(hdr ${BM_OUTPUT_DIR}/${BM_NAME}.h)
+  set(bsrc ${BM_OUTPUT_DIR}/${BM_NAME}_${suffix})
+  set(deps ${diagram})
+  if(TARGET blockc)
+    list(APPEND deps blockc)
+  endif()
+  add_custom_command(
+    OUTPUT ${src} ${hdr} ${bsrc}
+    COMMAND ${BLOCKC_EXECUTABLE} --target ${target} ${diagram} -o ${BM_OUTPUT_DIR}
+    DEPENDS ${deps}
+    COMMENT "blockc --target ${target} ${BM_DIAGRAM}"
+    VERBATIM)
+  set(BLOCKC_MODEL ${BM_NAME})
+  configure_file(${BLOCKC_BATCH_MAIN_TEMPLATE}
+                 ${BM_OUTPUT_DIR}/${BM_NAME}_${target}_main.c @ONLY)
+  # <model>.c is compiled as part of ${bsrc}, which includes it
+  set_source_files_properties(${src} PROPERTIES HEADER_FILE_ONLY ON)
+  add_executable(${BM_EXECUTABLE} ${BM_OUTPUT_DIR}/${BM_NAME}_${target}_main.c
+                 ${bsrc} ${src} ${hdr})
+  target_include_directories(${BM_EXECUTABLE} PRIVATE ${BM_OUTPUT_DIR})
+  target_link_libraries(${BM_EXECUTABLE} PRIVATE brt_batch brt)
+  set_target_properties(${BM_EXECUTABLE} PROPERTIES C_STANDARD 99
+                        C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  if(target STREQUAL "cuda")
+    target_link_libraries(${BM_EXECUTABLE} PRIVATE CUDA::cudart)
+  endif()
+endfunction()
+
+set(BLOCKC_BATCH_MAIN_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/../runtime/batch_main.c.in)
+
+function(blockc_add_batch_model)
+  _blockc_batch_like(batch batch.c ${ARGN})
+endfunction()
+
+function(blockc_add_cuda_model)
+  _blockc_batch_like(cuda cuda.cu ${ARGN})
+endfunction()

@@ -11,4 +11,7 @@ for d in "$root"/diagrams/*.xml; do
 	target=c
 	grep -q 'partition="' "$d" && target=mpi
 	"$blockc" -q --target $target "$d" -o "$root/generated/$name"
+	# and the batch files, for review beside the model they include
+	"$blockc" --target batch "$d" -o "$root/generated/$name"
+	"$blockc" --target cuda "$d" -o "$root/generated/$name"
 done

@@ -672,19 +672,28 @@ static const brt_Field kvasnica_longitudinal_tunable_fields[] = {
 	{"den", "", offsetof(kvasnica_longitudinal_Params, den), 0, 5},
 };
 
-static void default_params_(void *p) { kvasnica_longitudinal_default_params(p); }
-static void derive_params_(void *p) { kvasnica_longitudinal_derive_params(p); }
-static void init_(void *x, const void *p) { kvasnica_longitudinal_init(x, p); }
+static void default_params_(void *p)
+    { kvasnica_longitudinal_default_params((kvasnica_longitudinal_Params *)p); }
+static void derive_params_(void *p)
+    { kvasnica_longitudinal_derive_params((kvasnica_longitudinal_Params *)p); }
+static void init_(void *x, const void *p)
+    { kvasnica_longitudinal_init((kvasnica_longitudinal_States *)x, (const kvasnica_longitudinal_Params *)p); }
 static void outputs_(double t, const void *x, const void *u,
-    const void *p, void *y) { kvasnica_longitudinal_outputs(t, x, u, p, y); }
+    const void *p, void *y)
+    { kvasnica_longitudinal_outputs(t, (const kvasnica_longitudinal_States *)x, (const kvasnica_longitudinal_Inputs *)u,
+    (const kvasnica_longitudinal_Params *)p, (kvasnica_longitudinal_Outputs *)y); }
 static void derivatives_(double t, const void *x, const void *u,
-    const void *p, void *dx) { kvasnica_longitudinal_derivatives(t, x, u, p, dx); }
+    const void *p, void *dx)
+    { kvasnica_longitudinal_derivatives(t, (const kvasnica_longitudinal_States *)x, (const kvasnica_longitudinal_Inputs *)u,
+    (const kvasnica_longitudinal_Params *)p, (kvasnica_longitudinal_States *)dx); }
 static void step_(brt_Method m, double t, double h, void *x,
-    const void *u, const void *p) { kvasnica_longitudinal_step(m, t, h, x, u, p); }
-static void project_(void *x,
-    const void *p) { kvasnica_longitudinal_project(x, p); }
+    const void *u, const void *p)
+    { kvasnica_longitudinal_step(m, t, h, (kvasnica_longitudinal_States *)x, (const kvasnica_longitudinal_Inputs *)u,
+    (const kvasnica_longitudinal_Params *)p); }
+static void project_(void *x, const void *p)
+    { kvasnica_longitudinal_project((kvasnica_longitudinal_States *)x, (const kvasnica_longitudinal_Params *)p); }
 static int events_(const void *p, double *times, int cap)
-    { return kvasnica_longitudinal_events(p, times, cap); }
+    { return kvasnica_longitudinal_events((const kvasnica_longitudinal_Params *)p, times, cap); }
 
 const brt_Model kvasnica_longitudinal_model = {
 	"kvasnica_longitudinal",

@@ -283,19 +283,28 @@ static const brt_Field mass_spring_damper_tunable_fields[] = {
 	{"k", "", offsetof(mass_spring_damper_Params, k), 0, 1},
 };
 
-static void default_params_(void *p) { mass_spring_damper_default_params(p); }
-static void derive_params_(void *p) { mass_spring_damper_derive_params(p); }
-static void init_(void *x, const void *p) { mass_spring_damper_init(x, p); }
+static void default_params_(void *p)
+    { mass_spring_damper_default_params((mass_spring_damper_Params *)p); }
+static void derive_params_(void *p)
+    { mass_spring_damper_derive_params((mass_spring_damper_Params *)p); }
+static void init_(void *x, const void *p)
+    { mass_spring_damper_init((mass_spring_damper_States *)x, (const mass_spring_damper_Params *)p); }
 static void outputs_(double t, const void *x, const void *u,
-    const void *p, void *y) { mass_spring_damper_outputs(t, x, u, p, y); }
+    const void *p, void *y)
+    { mass_spring_damper_outputs(t, (const mass_spring_damper_States *)x, (const mass_spring_damper_Inputs *)u,
+    (const mass_spring_damper_Params *)p, (mass_spring_damper_Outputs *)y); }
 static void derivatives_(double t, const void *x, const void *u,
-    const void *p, void *dx) { mass_spring_damper_derivatives(t, x, u, p, dx); }
+    const void *p, void *dx)
+    { mass_spring_damper_derivatives(t, (const mass_spring_damper_States *)x, (const mass_spring_damper_Inputs *)u,
+    (const mass_spring_damper_Params *)p, (mass_spring_damper_States *)dx); }
 static void step_(brt_Method m, double t, double h, void *x,
-    const void *u, const void *p) { mass_spring_damper_step(m, t, h, x, u, p); }
-static void project_(void *x,
-    const void *p) { mass_spring_damper_project(x, p); }
+    const void *u, const void *p)
+    { mass_spring_damper_step(m, t, h, (mass_spring_damper_States *)x, (const mass_spring_damper_Inputs *)u,
+    (const mass_spring_damper_Params *)p); }
+static void project_(void *x, const void *p)
+    { mass_spring_damper_project((mass_spring_damper_States *)x, (const mass_spring_damper_Params *)p); }
 static int events_(const void *p, double *times, int cap)
-    { return mass_spring_damper_events(p, times, cap); }
+    { return mass_spring_damper_events((const mass_spring_damper_Params *)p, times, cap); }
 
 const brt_Model mass_spring_damper_model = {
 	"mass_spring_damper",

@@ -445,18 +445,28 @@ static const brt_Field pid_loop_tunable_fields[] = {
 	{"Tf", "", offsetof(pid_loop_Params, Tf), 0, 1},
 };
 
-static void default_params_(void *p) { pid_loop_default_params(p); }
-static void derive_params_(void *p) { pid_loop_derive_params(p); }
-static void init_(void *x, const void *p) { pid_loop_init(x, p); }
+static void default_params_(void *p)
+    { pid_loop_default_params((pid_loop_Params *)p); }
+static void derive_params_(void *p)
+    { pid_loop_derive_params((pid_loop_Params *)p); }
+static void init_(void *x, const void *p)
+    { pid_loop_init((pid_loop_States *)x, (const pid_loop_Params *)p); }
 static void outputs_(double t, const void *x, const void *u,
-    const void *p, void *y) { pid_loop_outputs(t, x, u, p, y); }
+    const void *p, void *y)
+    { pid_loop_outputs(t, (const pid_loop_States *)x, (const pid_loop_Inputs *)u,
+    (const pid_loop_Params *)p, (pid_loop_Outputs *)y); }
 static void derivatives_(double t, const void *x, const void *u,
-    const void *p, void *dx) { pid_loop_derivatives(t, x, u, p, dx); }
+    const void *p, void *dx)
+    { pid_loop_derivatives(t, (const pid_loop_States *)x, (const pid_loop_Inputs *)u,
+    (const pid_loop_Params *)p, (pid_loop_States *)dx); }
 static void step_(brt_Method m, double t, double h, void *x,
-    const void *u, const void *p) { pid_loop_step(m, t, h, x, u, p); }
-static void project_(void *x, const void *p) { pid_loop_project(x, p); }
+    const void *u, const void *p)
+    { pid_loop_step(m, t, h, (pid_loop_States *)x, (const pid_loop_Inputs *)u,
+    (const pid_loop_Params *)p); }
+static void project_(void *x, const void *p)
+    { pid_loop_project((pid_loop_States *)x, (const pid_loop_Params *)p); }
 static int events_(const void *p, double *times, int cap)
-    { return pid_loop_events(p, times, cap); }
+    { return pid_loop_events((const pid_loop_Params *)p, times, cap); }
 
 const brt_Model pid_loop_model = {
 	"pid_loop",

@@ -22,11 +22,15 @@ for d in "$root"/diagrams/*.xml; do
 	mkdir -p "$tmp/a/$name" "$tmp/b/$name"
 	target=c
 	grep -q 'partition="' "$d" && target=mpi
-	if ! "$blockc" -q --target $target "$d" -o "$tmp/a/$name"; then
+	if ! "$blockc" -q --target $target "$d" -o "$tmp/a/$name" ||
+	   ! "$blockc" --target batch "$d" -o "$tmp/a/$name" ||
+	   ! "$blockc" --target cuda "$d" -o "$tmp/a/$name"; then
 		bad "$name: blockc failed"
 		continue
 	fi
 	"$blockc" -q --target $target "$d" -o "$tmp/b/$name"
+	"$blockc" --target batch "$d" -o "$tmp/b/$name"
+	"$blockc" --target cuda "$d" -o "$tmp/b/$name"
 	if diff -r "$tmp/a/$name" "$root/generated/$name" >"$tmp/diff"; then
 		ok "$name: matches generated/$name"
 	else
@@ -41,8 +45,10 @@ for d in "$root"/diagrams/*.xml; do
 	for cc in gcc clang; do
 		command -v $cc >/dev/null 2>&1 || continue
 		for src in "$tmp/a/$name"/*.c; do
+			cflags=
+			case $src in *_batch.c) cflags=-fopenmp ;; esac
 			f=$(basename "$src")
-			if $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -c \
+			if $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 $cflags -c \
 			    -I"$root/runtime" -I"$tmp/a/$name" "$src" -o "$tmp/$name.o" \
 			    2>"$tmp/cc.log"; then
 				ok "$name: $f compiles cleanly with $cc"
@@ -52,6 +58,29 @@ for d in "$root"/diagrams/*.xml; do
 			fi
 		done
 	done
+	# the model is valid C++ too: nvcc compiles it into the CUDA target
+	if command -v g++ >/dev/null 2>&1; then
+		if g++ -x c++ -std=c++14 -Wall -Wextra -Werror -fsyntax-only \
+		    -I"$root/runtime" "$tmp/a/$name/$name.c" 2>"$tmp/cc.log"; then
+			ok "$name: $name.c compiles as C++ (g++)"
+		else
+			bad "$name: $name.c is not valid C++"
+			cat "$tmp/cc.log"
+		fi
+	fi
+	nvcc=${CUDACXX:-$(command -v nvcc || echo /usr/local/cuda/bin/nvcc)}
+	if [ -x "$nvcc" ]; then
+		if "$nvcc" -O2 -arch=sm_75 -Xcompiler -Wall,-Wextra -Werror all-warnings \
+		    -c -I"$root/runtime" -I"$tmp/a/$name" \
+		    "$tmp/a/$name/${name}_cuda.cu" -o "$tmp/$name.o" 2>"$tmp/cc.log"; then
+			ok "$name: ${name}_cuda.cu compiles cleanly with nvcc"
+		else
+			bad "$name: ${name}_cuda.cu: nvcc warnings or errors"
+			cat "$tmp/cc.log"
+		fi
+	else
+		echo "skip $name: no nvcc for ${name}_cuda.cu"
+	fi
 done
 
 # One parameter value changed in the diagram: one line changes.

@@ -1,0 +1,99 @@
+/*
+ * brt_batch.h - the contract between blockc's batch and cuda targets and
+ * the runtime's batch driver (runtime/batch.c).
+ *
+ * `blockc --target batch` writes, beside <m>.h and <m>.c, a file
+ * <m>_batch.c that includes <m>.c (so the C compiler sees, and inlines,
+ * the very step functions of the single process) and defines
+ * `const brt_Batch <m>_batch`.  `--target cuda` writes <m>_cuda.cu, the
+ * same with a CUDA kernel: one thread per instance.  Neither has code of
+ * its own for any block.
+ *
+ * Each instance runs the single process's loop over the same time grid:
+ * at major time t_s, the inputs' t0 = t_s (root Inports are 0 in a
+ * batch), the outputs when a row is due, then one step.  Its states stay
+ * in a local States struct (registers) for the whole run and its Params
+ * struct is read into a local once.
+ *
+ * Layouts (n instances):
+ *   x        states, structure of arrays: element j of instance k at
+ *            x[j*n + k] (j < nx; the States struct is nx doubles)
+ *   p        parameters, one whole Params struct per instance, derived
+ *            fields included: instance k's at (char *)p + k*sizeof_params
+ *   y        final outputs at the stop time, structure of arrays: element
+ *            j of instance k at y[j*n + k] (ny doubles per instance)
+ *   trace_y  rows of the traced instances, time-major: element j of
+ *            traced instance i at row r at trace_y[(r*ntrace + i)*ny + j]
+ */
+#ifndef BRT_BATCH_H
+#define BRT_BATCH_H
+
+#include <stddef.h>
+
+#include "brt_model.h"
+
+typedef struct {
+	int method;               /* brt_Method, fixed-step */
+	double h, stop;
+	long long nsteps;         /* t_s = s*h for s < nsteps, t_nsteps = stop */
+	long long decimate;       /* a row every decimate steps, and the last */
+	size_t n;                 /* instances */
+	double *x;                /* in: initial states; out: final states */
+	const double *p;
+	double *y;
+	int ntrace;
+	const size_t *trace;      /* [ntrace] instance numbers, < n */
+	double *trace_y;          /* [nrows*ntrace*ny] */
+	long long nrows;          /* rows per traced instance */
+} brt_BatchRun;
+
+typedef struct {
+	const brt_Model *model;
+	size_t nx, ny;            /* doubles in States and Outputs */
+	/* Runs instances [k0, k1) through the whole grid (the CPU target;
+	 * the driver spreads ranges over OpenMP threads). */
+	void (*run)(const brt_BatchRun *r, size_t k0, size_t k1);
+	/* The CUDA target: runs all r->n instances on the GPU.  r's arrays
+	 * are host memory; it copies them over and back.  Returns 0, or -1
+	 * with a message in err (no GPU, out of memory, a failed launch). */
+	int (*run_gpu)(const brt_BatchRun *r, char *err, size_t errlen);
+} brt_Batch;
+
+/* The grid, as runtime/simulate.c walks it: the same expressions, so an
+ * instance sees the times and steps of the single process bit for bit. */
+static BLOCKC_HOSTDEV inline double
+brt_batch_time(const brt_BatchRun *r, long long s)
+{
+	return s >= r->nsteps ? r->stop : (double)s * r->h;
+}
+
+static BLOCKC_HOSTDEV inline double
+brt_batch_step(const brt_BatchRun *r, long long s)
+{
+	return s + 1 < r->nsteps ? r->h : r->stop - brt_batch_time(r, s);
+}
+
+/* The row that step s writes, or -1. */
+static BLOCKC_HOSTDEV inline long long
+brt_batch_row(const brt_BatchRun *r, long long s)
+{
+	if (s == r->nsteps)
+		return r->nrows - 1;
+	return s % r->decimate == 0 ? s / r->decimate : -1;
+}
+
+/* Instance k's place among the traced ones, or -1. */
+static BLOCKC_HOSTDEV inline int
+brt_batch_traced(const brt_BatchRun *r, size_t k)
+{
+	int i;
+	for (i = 0; i < r->ntrace; i++)
+		if (r->trace[i] == k)
+			return i;
+	return -1;
+}
+
+/* runtime/batch.c: the program every batch or CUDA executable runs. */
+int brt_batch_main(const brt_Batch *b, int argc, char **argv);
+
+#endif
