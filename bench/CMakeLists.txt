@@ -55,3 +55,44 @@ if(TARGET brt_mpi)
     DEPENDS mpi_chains mpi_chains_mpi pid_loop_bench_mpi pid_loop_mpi_replay
     COMMENT "MPI benchmarks built; run bench/mpi/run.sh")
 endif()
+
+# The batch backends' benchmarks:
+#   batch_kvasnica   the generated CPU batch kernel of kvasnica against a
+#                    hand-written SoA one (bench/batch), one thread
+#   <model>_batch, <model>_cuda  for kvasnica_longitudinal and tf4, the
+#                    programs bench/gpu/run.sh runs
+if(TARGET brt_batch)
+  set(_bgen ${CMAKE_CURRENT_BINARY_DIR}/batch_kvasnica_gen)
+  file(MAKE_DIRECTORY ${_bgen})
+  add_custom_command(
+    OUTPUT ${_bgen}/kvasnica_longitudinal.c ${_bgen}/kvasnica_longitudinal.h
+           ${_bgen}/kvasnica_longitudinal_batch.c
+    COMMAND ${BLOCKC_EXECUTABLE} --target batch
+            ${PROJECT_SOURCE_DIR}/diagrams/kvasnica_longitudinal.xml -o ${_bgen}
+    DEPENDS blockc ${PROJECT_SOURCE_DIR}/diagrams/kvasnica_longitudinal.xml
+    VERBATIM)
+  add_executable(batch_kvasnica batch/batch_kvasnica.c batch/hand_soa.c
+    ${_bgen}/kvasnica_longitudinal_batch.c)
+  set_source_files_properties(${_bgen}/kvasnica_longitudinal_batch.c
+    PROPERTIES HEADER_FILE_ONLY ON)
+  target_include_directories(batch_kvasnica PRIVATE ${_bgen}
+    ${CMAKE_CURRENT_SOURCE_DIR}/batch ${PROJECT_SOURCE_DIR}/runtime)
+  target_compile_options(batch_kvasnica PRIVATE -fopenmp-simd)
+  target_link_libraries(batch_kvasnica PRIVATE m)
+  set(_bdeps batch_kvasnica)
+  foreach(m kvasnica_longitudinal tf4)
+    if(m STREQUAL "tf4")
+      set(_d ${CMAKE_CURRENT_SOURCE_DIR}/batch/tf4.xml)
+    else()
+      set(_d ${PROJECT_SOURCE_DIR}/diagrams/${m}.xml)
+    endif()
+    blockc_add_batch_model(NAME ${m} DIAGRAM ${_d})
+    list(APPEND _bdeps ${m}_batch)
+    if(CMAKE_CUDA_COMPILER)
+      blockc_add_cuda_model(NAME ${m} DIAGRAM ${_d})
+      list(APPEND _bdeps ${m}_cuda)
+    endif()
+  endforeach()
+  add_custom_target(bench_batch DEPENDS ${_bdeps}
+    COMMENT "batch benchmarks built; run build/bench/batch_kvasnica or bench/gpu/run.sh")
+endif()

@@ -27,6 +27,11 @@ struct Emit {
 	const char *lane;
 	const char *xloc;
 	const char *const *lanein;   /* per input port: its value in lane k */
+	/* The batch kernels (emit_batch.c): states as scalar locals named
+	 * <xnames>_<block>_<i> (at the step's start: <xmnames>_...), and
+	 * derived coefficients through the macro <pmacro>(field, i); NULL
+	 * elsewhere. */
+	const char *xnames, *xmnames, *pmacro;
 };
 
 /* Text of element i of input `port` of b (the only element if the input
@@ -160,6 +165,9 @@ void emit_c_sources(const Model *m, Buf *h, Buf *c);
 /* Appends the code of the blocks in n, in execution order; a root
  * Outport writes its field of the Outputs struct.  Returns how many. */
 int emit_blocks(Emit *e, const Need *n);
+/* Appends the statements of text less the "const double NAME" ones that
+ * no later statement uses. */
+void emit_prune(Buf *o, const char *text);
 /* Appends tmpl with every '$' replaced by name. */
 void emit_subst(Buf *o, const char *tmpl, const char *name);
 /* Appends "	/" "* Type 'path': formula *" "/

@@ -18,6 +18,7 @@
 
 #include "blockc.h"
 #include "emit.h"
+#include "../runtime/brt_model.h"
 
 static const char *
 base(const char *path)
@@ -26,67 +27,363 @@ base(const char *path)
 	return s ? s + 1 : path ? path : "?";
 }
 
-/* The per-instance function, shared by both targets. */
-static void
-instance_c(Buf *o, const Model *m)
+/* The body of one step of `tb` over the locals x_<block>_<i>: the
+ * single process's <m>_step_<method>, stage by stage, with each stage's
+ * signals as locals suffixed _s<stage>, its derivatives as k<stage>_...
+ * and its states as s<stage>_...; then the update and the projection. */
+static char *
+stepbody(const Model *m, const Tableau *tb)
 {
+	Need n = need_of(m, 1, NULL, ALLSTATES);
+	Buf b = {0}, o = {0};
+	Emit e = {0};
+	int s, i, j;
+
+	e.m = m;
+	e.b = &b;
+	e.u = "u.";
+	e.pmacro = xprintf("%s_P", m->name);
+	e.xmnames = "x";
+	for (s = 0; s < tb->stages; s++) {
+		Buf t = {0};
+		const char *xs = s ? xprintf("s%d", s + 1) : "x";
+		if (s) {
+			for (i = 0; i < m->nblocks; i++) {
+				const Block *k = &m->blocks[i];
+				if (!k->nx || k->virt || k->kind == BK_NKINDS)
+					continue;
+				for (j = 0; j < k->nx; j++) {
+					const char *el = xprintf("_%s_%d", k->cname, j);
+					buf_printf(&b, "\tconst double %s%s = x%s", xs, el, el);
+					rk_wsum(&b, tb->a[s], s, el);
+					buf_puts(&b, ";\n");
+				}
+			}
+		}
+		rk_stagetime(&t, tb->c[s]);
+		e.t = s ? xprintf("(%s)", t.s) : "t";
+		free(t.s);
+		e.xnames = xs;
+		e.sfx = xprintf("_s%d", s + 1);
+		emit_blocks(&e, &n);
+		for (i = 0; i < m->norder; i++) {
+			const Block *k = &m->blocks[m->order[i]];
+			if (!k->nx || k->virt)
+				continue;
+			for (j = 0; j < k->nx; j++) {
+				buf_printf(&b, "\tconst double k%d_%s_%d = ", s + 1,
+				           k->cname, j);
+				block_ops[k->kind].emit_deriv(&e, k, j);
+				buf_puts(&b, ";\n");
+			}
+		}
+	}
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (!k->nx || k->virt || k->kind == BK_NKINDS)
+			continue;
+		for (j = 0; j < k->nx; j++) {
+			const char *el = xprintf("_%s_%d", k->cname, j);
+			buf_printf(&b, "\tx%s = x%s", el, el);
+			rk_wsum(&b, tb->b, tb->stages, el);
+			buf_puts(&b, ";\n");
+		}
+	}
+	e.xnames = "x";
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].nx && !m->blocks[i].virt)
+			emit_projection(&e, &m->blocks[i]);
+	emit_prune(&o, b.s ? b.s : "");
+	free(b.s);
+	return o.s ? o.s : xstrdup("");
+}
+
+/* The loads (or, with store, the stores) of every state local. */
+static void
+states(Buf *o, const Model *m, int store)
+{
+	Emit e = {0};
+	int i, j;
+
+	e.m = m;
+	e.x = "";
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (!k->nx || k->virt || k->kind == BK_NKINDS)
+			continue;
+		for (j = 0; j < k->nx; j++) {
+			const char *member = emit_x(&e, k, j);
+			if (store)
+				buf_printf(o, "\t%s_X(%s) = x_%s_%d;\n", m->name, member,
+				           k->cname, j);
+			else
+				buf_printf(o, "\tdouble x_%s_%d = %s_X(%s);\n", k->cname, j,
+				           m->name, member);
+		}
+	}
+}
+
+/* Sets every root input of the local u to 0: a batch has no inputs. */
+static void
+inputs_zero_in(Buf *o, const Model *m, const char *ind)
+{
+	int i, j;
+
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		int w = b->nout ? b->out_width[0] : 0;
+		if (b->kind != BK_INPORT || !b->root)
+			continue;
+		for (j = 0; j < w; j++)
+			if (w == 1)
+				buf_printf(o, "%su.%s = u.%s_rate = 0.0;\n", ind, b->cname,
+				           b->cname);
+			else
+				buf_printf(o, "%su.%s[%d] = u.%s_rate[%d] = 0.0;\n", ind,
+				           b->cname, j, b->cname, j);
+	}
+}
+
+static void
+inputs_zero(Buf *o, const Model *m)
+{
+	inputs_zero_in(o, m, "\t");
+}
+
+/* 1 if code holds name as a whole word. */
+static int
+mentions_word(const char *text, const char *name)
+{
+	size_t n = strlen(name);
+	char *code = xstrdup(text), *c, *e;
+
+	for (c = code; (c = strstr(c, "/*")) != NULL; c = e + 2) {
+		if (!(e = strstr(c + 2, "*/")))
+			break;
+		memset(c, ' ', (size_t)(e + 2 - c));   /* comments do not count */
+	}
+	for (c = code; (c = strstr(c, name)) != NULL; c += n) {
+		char a = c == code ? ' ' : c[-1], z = c[n];
+		int ia = a == '_' || a == '.' || (a >= 'a' && a <= 'z') ||
+		         (a >= 'A' && a <= 'Z') || (a >= '0' && a <= '9');
+		int iz = z == '_' || (z >= 'a' && z <= 'z') || (z >= 'A' && z <= 'Z') ||
+		         (z >= '0' && z <= '9');
+		if (!ia && !iz)
+			return 1;
+	}
+	return 0;
+}
+
+/* 1 if code reads the inputs struct u: "u." not inside a longer name. */
+static int
+reads_u(const char *code)
+{
+	const char *c;
+
+	for (c = code; (c = strstr(c, "u.")) != NULL; c++)
+		if ((c == code || !(c[-1] == '_' || (c[-1] >= 'a' && c[-1] <= 'z') ||
+		     (c[-1] >= 'A' && c[-1] <= 'Z') || (c[-1] >= '0' && c[-1] <= '9')))
+		    && (c[2] == '_' || (c[2] >= 'a' && c[2] <= 'z')))
+			return 1;
+	return 0;
+}
+
+/* One function per method: <m>_step1_<method>, one step of lane l of a
+ * block of instances (the CPU's loop over a block's lanes, which the
+ * compiler vectorises), and with `cuda` also <m>_steps_<method>, steps
+ * s0 to s1 of instance k with its states in registers throughout (a GPU
+ * thread). */
+static void
+kernels(Buf *o, const Model *m, int cuda)
+{
+	int i, v;
+
+	for (i = 0; i < BRT_NMETHODS; i++) {
+		const Tableau *tb = &rk_tableaux[i];
+		char *body = stepbody(m, tb);
+		/* the inputs struct and the parameters, where the step reads them */
+		int useu = reads_u(body);
+		int usep = strstr(body, xprintf("%s_P(", m->name)) != NULL;
+		int uset = useu || mentions_word(body, "t");
+		int useh = mentions_word(body, "h");
+		for (v = 0; v <= cuda; v++) {
+			Buf f = {0};
+			if (v)
+				emit_subst(o, xprintf("/* Steps s0 to s1 of instance k, %s, "
+				           "its states in registers\n * throughout. */\n"
+				           "static __device__ void\n$_steps_%s(const "
+				           "brt_BatchRun *r, size_t k, long long s0,\n    long "
+				           "long s1)\n{\n", tb->name, tb->name), m->name);
+			else
+				emit_subst(o, xprintf("/* One %s step of lane l of a block, from "
+				           "t to t + h. */\nstatic BLOCKC_HOSTDEV $_INLINE void\n"
+				           "$_step1_%s(const double *BLOCKC_RESTRICT pb,\n    "
+				           "double *BLOCKC_RESTRICT Xb, size_t l, double t, "
+				           "double h)\n{\n", tb->name, tb->name), m->name);
+			if (v && usep)
+				emit_subst(&f, "\tconst double *BLOCKC_RESTRICT pb = r->p + k / "
+				           "BRT_BATCH_BLOCK * $_NP *\n\t    BRT_BATCH_BLOCK;\n",
+				           m->name);
+			if (v)
+				emit_subst(&f, "\tdouble *BLOCKC_RESTRICT Xb = r->x + k / "
+				           "BRT_BATCH_BLOCK * $_NX *\n\t    BRT_BATCH_BLOCK;\n"
+				           "\tconst size_t l = k % BRT_BATCH_BLOCK;\n"
+				           "\tlong long s;\n", m->name);
+			if (useu)
+				emit_subst(&f, "\t$_Inputs u;\n", m->name);
+			states(&f, m, 0);
+			buf_putc(&f, '\n');
+			if (useu)
+				inputs_zero(&f, m);
+			if (v) {
+				buf_puts(&f, "\tfor (s = s0; s < s1; s++) {\n");
+				if (uset)
+					buf_puts(&f, "\tconst double t = brt_batch_time(r, s);\n");
+				if (useh)
+					buf_puts(&f, "\tconst double h = brt_batch_step(r, s);\n");
+				buf_putc(&f, '\n');
+			}
+			if (useu)
+				buf_puts(&f, "\tu.t0 = t;\n");
+			buf_puts(&f, body);
+			if (v)
+				buf_puts(&f, "\t}\n");
+			states(&f, m, 1);
+			if (v)
+				buf_puts(o, f.s);
+			else {
+				const char *const args[] = {"pb", "Xb", "l", "t", "h", NULL};
+				emit_body(o, f.s, args);
+			}
+			free(f.s);
+			buf_puts(o, "}\n\n");
+		}
+		free(body);
+	}
+}
+
+/* What both targets share: the layout macros, the kernels, gathering an
+ * instance into the model's structs for its outputs, and the CPU run. */
+static void
+instance_c(Buf *o, const Model *m, int cuda)
+{
+	static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
+	                                 "BRT_RK4", "BRT_DP5"};
+	int i;
+
 	emit_subst(o,
 	    "/* The doubles of each struct: they hold nothing else. */\n"
 	    "#define $_NX (sizeof($_States) / sizeof(double))\n"
 	    "#define $_NY (sizeof($_Outputs) / sizeof(double))\n"
-	    "#define $_NU (sizeof($_Inputs) / sizeof(double))\n\n"
-	    "/* Instance k through the whole grid, as brt_simulate() walks it:\n"
-	    " * at each major time the inputs (t0; root Inports are 0), the\n"
-	    " * outputs when a traced row is due, then one step. */\n"
+	    "#define $_NP (sizeof($_Params) / sizeof(double))\n"
+	    "/* State member f, and element i of Params field f, of lane l in\n"
+	    " * the block of instances at Xb and pb (runtime/brt_batch.h). */\n"
+	    "#define $_X(f) \\\n"
+	    "\tXb[offsetof($_States, f) / sizeof(double) * BRT_BATCH_BLOCK + l]\n"
+	    "#define $_P(f, i) \\\n"
+	    "\tpb[(offsetof($_Params, f) / sizeof(double) + (i)) * \\\n"
+	    "\tBRT_BATCH_BLOCK + l]\n\n"
+	    "/* clang warns where it cannot honour the pragma (a loop that calls\n"
+	    " * sin(), say); it vectorises what it can without. */\n"
+	    "#if defined(_OPENMP) && !defined(__clang__)\n"
+	    "#define $_SIMD _Pragma(\"omp simd\")\n#else\n"
+	    "#define $_SIMD\n#endif\n"
+	    "/* A step inlined into the loop over instances, so the loop\n"
+	    " * vectorises. */\n"
+	    "#if defined(__CUDACC__)\n#define $_INLINE __forceinline__\n"
+	    "#elif defined(__GNUC__)\n"
+	    "#define $_INLINE inline __attribute__((always_inline))\n"
+	    "#else\n#define $_INLINE inline\n#endif\n\n", m->name);
+	kernels(o, m, cuda);
+	emit_subst(o,
+	    "/* Instance k's outputs at t, from its states and parameters\n"
+	    " * gathered into the model's structs: for traced rows and the end. */\n"
 	    "static BLOCKC_HOSTDEV void\n"
-	    "$_instance(const brt_BatchRun *r, size_t k)\n"
+	    "$_output(const brt_BatchRun *r, size_t k, double t, double *dst)\n"
 	    "{\n"
-	    "\tconst $_Params p = *(const $_Params *)(const void *)\n"
-	    "\t    ((const char *)r->p + k * sizeof(p));\n"
 	    "\t$_States x;\n"
+	    "\t$_Params p;\n"
 	    "\t$_Inputs u;\n"
 	    "\t$_Outputs y;\n"
-	    "\tdouble *xv = (double *)&x, *uv = (double *)&u, *yv = (double *)&y;\n"
-	    "\tconst int traced = brt_batch_traced(r, k);\n"
-	    "\tlong long s;\n"
+	    "\tdouble *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;\n"
+	    "\tconst double *yv = (const double *)&y;\n"
 	    "\tsize_t j;\n"
 	    "\n"
 	    "\tfor (j = 0; j < $_NX; j++)\n"
-	    "\t\txv[j] = r->x[j * r->n + k];\n"
-	    "\tfor (j = 0; j < $_NU; j++)\n"
+	    "\t\txv[j] = r->x[brt_batch_at(k, j, $_NX)];\n"
+	    "\tfor (j = 0; j < $_NP; j++)\n"
+	    "\t\tpv[j] = r->p[brt_batch_at(k, j, $_NP)];\n"
+	    "\tfor (j = 0; j < sizeof u / sizeof(double); j++)\n"
 	    "\t\tuv[j] = 0.0;\n"
-	    "\tfor (s = 0;; s++) {\n"
-	    "\t\tconst double t = brt_batch_time(r, s);\n"
-	    "\t\tu.t0 = t;\n"
-	    "\t\tif (traced >= 0) {\n"
-	    "\t\t\tconst long long row = brt_batch_row(r, s);\n"
-	    "\t\t\tif (row >= 0) {\n"
-	    "\t\t\t\tdouble *dst = r->trace_y + ((size_t)row *\n"
-	    "\t\t\t\t    (size_t)r->ntrace + (size_t)traced) * $_NY;\n"
-	    "\t\t\t\t$_outputs(t, &x, &u, &p, &y);\n"
-	    "\t\t\t\tfor (j = 0; j < $_NY; j++)\n"
-	    "\t\t\t\t\tdst[j] = yv[j];\n"
-	    "\t\t\t}\n"
-	    "\t\t}\n"
-	    "\t\tif (s == r->nsteps)\n"
-	    "\t\t\tbreak;\n"
-	    "\t\t$_step((brt_Method)r->method, t, brt_batch_step(r, s), &x, &u,\n"
-	    "\t\t    &p);\n"
-	    "\t}\n"
-	    "\t$_outputs(u.t0, &x, &u, &p, &y);\n"
+	    "\tu.t0 = t;\n"
+	    "\t$_outputs(t, &x, &u, &p, &y);\n"
 	    "\tfor (j = 0; j < $_NY; j++)\n"
-	    "\t\tr->y[j * r->n + k] = yv[j];\n"
-	    "\tfor (j = 0; j < $_NX; j++)\n"
-	    "\t\tr->x[j * r->n + k] = xv[j];\n"
+	    "\t\tdst[j] = yv[j];\n"
 	    "}\n\n"
-	    "/* The CPU target: instances [k0, k1), one after the other. */\n"
+	    "/* The rows that step s writes for the traced instances in [k0, k1). */\n"
+	    "static BLOCKC_HOSTDEV void\n"
+	    "$_rows(const brt_BatchRun *r, size_t k0, size_t k1, long long s)\n"
+	    "{\n"
+	    "\tconst long long row = brt_batch_row(r, s);\n"
+	    "\tint i;\n"
+	    "\n"
+	    "\tif (row < 0)\n"
+	    "\t\treturn;\n"
+	    "\tfor (i = 0; i < r->ntrace; i++)\n"
+	    "\t\tif (r->trace[i] >= k0 && r->trace[i] < k1)\n"
+	    "\t\t\t$_output(r, r->trace[i], brt_batch_time(r, s),\n"
+	    "\t\t\t    r->trace_y + ((size_t)row * (size_t)r->ntrace +\n"
+	    "\t\t\t    (size_t)i) * $_NY);\n"
+	    "}\n\n"
+	    "/* Instance k's final outputs into y, structure of arrays. */\n"
+	    "static BLOCKC_HOSTDEV void\n"
+	    "$_final(const brt_BatchRun *r, size_t k)\n"
+	    "{\n"
+	    "\tdouble y[$_NY > 0 ? $_NY : 1];\n"
+	    "\tsize_t j;\n"
+	    "\n"
+	    "\t$_output(r, k, r->stop, y);\n"
+	    "\tfor (j = 0; j < $_NY; j++)\n"
+	    "\t\tr->y[brt_batch_at(k, j, $_NY)] = y[j];\n"
+	    "}\n\n"
+	    "/* The CPU target: instances [k0, k1) (whole blocks) in groups of\n"
+	    " * blocks, each group step by step, each block's lanes in a loop\n"
+	    " * that the compiler vectorises. */\n"
+	    "#define $_GROUP 32\n\n"
 	    "static void\n"
 	    "$_run(const brt_BatchRun *r, size_t k0, size_t k1)\n"
 	    "{\n"
-	    "\tsize_t k;\n"
+	    "\tconst size_t bn = (k1 + BRT_BATCH_BLOCK - 1) / BRT_BATCH_BLOCK;\n"
+	    "\tsize_t g0, b, l, k;\n"
 	    "\n"
-	    "\tfor (k = k0; k < k1; k++)\n"
-	    "\t\t$_instance(r, k);\n"
+	    "\tfor (g0 = k0 / BRT_BATCH_BLOCK; g0 < bn; g0 += $_GROUP) {\n"
+	    "\t\tconst size_t g1 = bn - g0 > $_GROUP ? g0 + $_GROUP : bn;\n"
+	    "\t\tlong long s;\n"
+	    "\t\tfor (s = 0;; s++) {\n"
+	    "\t\t\tconst double t = brt_batch_time(r, s);\n"
+	    "\t\t\tdouble h;\n"
+	    "\t\t\tif (r->ntrace)\n"
+	    "\t\t\t\t$_rows(r, g0 * BRT_BATCH_BLOCK, g1 * BRT_BATCH_BLOCK, s);\n"
+	    "\t\t\tif (s == r->nsteps)\n"
+	    "\t\t\t\tbreak;\n"
+	    "\t\t\th = brt_batch_step(r, s);\n"
+	    "\t\t\tfor (b = g0; b < g1; b++) {\n"
+	    "\t\t\t\tconst double *pb = r->p + b * $_NP * BRT_BATCH_BLOCK;\n"
+	    "\t\t\t\tdouble *Xb = r->x + b * $_NX * BRT_BATCH_BLOCK;\n"
+	    "\t\t\t\tswitch (r->method) {\n", m->name);
+	for (i = 0; i < BRT_NMETHODS; i++)
+		buf_printf(o, "\t\t\t\tcase %s:\n\t\t\t\t\t%s_SIMD\n\t\t\t\t\t"
+		           "for (l = 0; l < BRT_BATCH_BLOCK; l++)\n\t\t\t\t\t\t"
+		           "%s_step1_%s(pb, Xb, l, t, h);\n\t\t\t\t\tbreak;\n",
+		           en[i], m->name, m->name, rk_tableaux[i].name);
+	emit_subst(o,
+	    "\t\t\t\t}\n"
+	    "\t\t\t}\n"
+	    "\t\t}\n"
+	    "\t\tfor (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK &&\n"
+	    "\t\t    k < r->n; k++)\n"
+	    "\t\t\t$_final(r, k);\n"
+	    "\t}\n"
 	    "}\n\n", m->name);
 }
 
@@ -107,12 +404,13 @@ batch_c(Buf *o, const Model *m)
 	head(o, m, xprintf("%s_batch.c", m->name), xprintf("%s over many "
 	     "instances on CPU cores", m->name));
 	buf_printf(o, "#include \"%s.c\"\n#include \"brt_batch.h\"\n\n", m->name);
-	instance_c(o, m);
+	instance_c(o, m, 0);
 	emit_subst(o,
 	    "const brt_Batch $_batch = {\n"
 	    "\t&$_model,\n"
 	    "\t$_NX,\n"
 	    "\t$_NY,\n"
+	    "\t$_NP,\n"
 	    "\t$_run,\n"
 	    "\tNULL\n"
 	    "};\n", m->name);
@@ -121,19 +419,40 @@ batch_c(Buf *o, const Model *m)
 static void
 cuda_cu(Buf *o, const Model *m)
 {
+	static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
+	                                 "BRT_RK4", "BRT_DP5"};
+	int i;
+
 	head(o, m, xprintf("%s_cuda.cu", m->name), xprintf("%s over many "
 	     "instances on a CUDA GPU, one thread each", m->name));
 	buf_printf(o, "#include \"%s.c\"\nextern \"C\" {\n#include \"brt_batch.h\"\n"
 	           "}\n#include \"brt_cuda.cuh\"\n\n", m->name);
-	instance_c(o, m);
+	instance_c(o, m, 1);
 	emit_subst(o,
+	    "/* One thread per instance; a traced one stops at each row. */\n"
 	    "__global__ void\n"
 	    "$_kernel(brt_BatchRun r)\n"
 	    "{\n"
 	    "\tconst size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;\n"
+	    "\tconst int traced = k < r.n ? brt_batch_traced(&r, k) : -1;\n"
+	    "\tlong long s0, s1;\n"
 	    "\n"
-	    "\tif (k < r.n)\n"
-	    "\t\t$_instance(&r, k);\n"
+	    "\tif (k >= r.n)\n"
+	    "\t\treturn;\n"
+	    "\tfor (s0 = 0; s0 < r.nsteps; s0 = s1) {\n"
+	    "\t\tif (traced >= 0)\n"
+	    "\t\t\t$_rows(&r, k, k + 1, s0);\n"
+	    "\t\ts1 = traced >= 0 ? s0 + 1 : r.nsteps;\n"
+	    "\t\tswitch (r.method) {\n", m->name);
+	for (i = 0; i < BRT_NMETHODS; i++)
+		buf_printf(o, "\t\tcase %s:\n\t\t\t%s_steps_%s(&r, k, s0, s1);\n"
+		           "\t\t\tbreak;\n", en[i], m->name, rk_tableaux[i].name);
+	emit_subst(o,
+	    "\t\t}\n"
+	    "\t}\n"
+	    "\tif (traced >= 0)\n"
+	    "\t\t$_rows(&r, k, k + 1, r.nsteps);\n"
+	    "\t$_final(&r, k);\n"
 	    "}\n\n"
 	    "static void\n"
 	    "$_launch(brt_BatchRun r, unsigned blocks, unsigned threads)\n"
@@ -143,13 +462,13 @@ cuda_cu(Buf *o, const Model *m)
 	    "static int\n"
 	    "$_run_gpu(const brt_BatchRun *r, char *err, size_t len)\n"
 	    "{\n"
-	    "\treturn brt_cuda_run(r, sizeof($_Params), $_NX, $_NY, $_launch,\n"
-	    "\t    err, len);\n"
+	    "\treturn brt_cuda_run(r, $_NP, $_NX, $_NY, $_launch, err, len);\n"
 	    "}\n\n"
 	    "extern \"C\" const brt_Batch $_batch = {\n"
 	    "\t&$_model,\n"
 	    "\t$_NX,\n"
 	    "\t$_NY,\n"
+	    "\t$_NP,\n"
 	    "\t$_run,\n"
 	    "\t$_run_gpu\n"
 	    "};\n", m->name);

@@ -239,6 +239,8 @@ emit_in(Emit *e, const Block *b, int port, int i)
 const char *
 emit_x(Emit *e, const Block *b, int i)
 {
+	if (e->xnames)
+		return xprintf("%s_%s_%d", e->xnames, b->cname, i);
 	if (e->xloc)
 		return xprintf("%s%d", e->xloc, i);
 	if (inlane(b))
@@ -256,6 +258,8 @@ emit_xmajor(Emit *e, const Block *b, int i)
 	if (e->xloc)
 		m.xloc = "x";   /* the lane loop keeps them in x0, x1, ... */
 	m.x = e->xm ? e->xm : e->x;
+	if (e->xnames)
+		m.xnames = e->xmnames ? e->xmnames : e->xnames;
 	return emit_x(&m, b, i);
 }
 
@@ -274,6 +278,9 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 		return xprintf("%s%s_%s[%d][%s]", e->p,
 		               lanes.g[lanes.of[b->index]].name,
 		               k->name + strlen(b->cname) + 1, i, e->lane);
+	if (k->derived && e->pmacro)
+		return k->n == 1 ? xprintf("%s(%s, 0)", e->pmacro, k->name)
+		                 : xprintf("%s(%s[%d], 0)", e->pmacro, k->name, i);
 	if (k->derived)
 		return k->n == 1 ? xprintf("%s%s", e->p, k->name)
 		                 : xprintf("%s%s[%d]", e->p, k->name, i);
@@ -684,8 +691,8 @@ project_c(Buf *o, const Model *m, Emit *e)
  * method's weights leave out, say), with the comment line just before a
  * dropped declaration.  A statement is a line, or the lines from one
  * ending in "= {" to one ending in "};". */
-static void
-prune(Buf *o, const char *text)
+void
+emit_prune(Buf *o, const char *text)
 {
 	char *copy = xstrdup(text), *c = copy;
 	char **st = NULL;
@@ -830,7 +837,7 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 {
 	Buf b = {0};
 	lanestep_raw(&b, m, tb, gi);
-	prune(o, b.s);
+	emit_prune(o, b.s);
 	free(b.s);
 }
 
@@ -1368,14 +1375,18 @@ void
 emit_wrap(Buf *out, const char *text)
 {
 	const char *line = text;
+	int macro = 0;   /* the line continues a preprocessor line */
 
 	while (*line) {
 		const char *end = strchr(line, '\n'), *s, *brk = NULL, *start = line;
-		int depth = 0, ind;
+		int depth = 0, ind, keep;
 		if (!end)
 			end = line + strlen(line);
+		keep = macro || line[0] == '#';
+		macro = keep && end > line && end[-1] == '\\';
 		if (column(line, end, 0) <= 80 || memchr(line, '"', (size_t)(end - line)) ||
-		    strncmp(line + strspn(line, "\t"), "/*", 2) == 0 || line[0] == ' ') {
+		    strncmp(line + strspn(line, "\t"), "/*", 2) == 0 || line[0] == ' ' ||
+		    keep) {
 			buf_printf(out, "%.*s\n", (int)(end - line), line);
 			line = *end ? end + 1 : end;
 			continue;

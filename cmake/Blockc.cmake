@@ -159,6 +159,9 @@ function(_blockc_batch_like target suffix)
   set_target_properties(${BM_EXECUTABLE} PROPERTIES C_STANDARD 99
                         C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   if(target STREQUAL "cuda")
+    # libstdc++'s constexpr fmin/fmax, called from __host__ __device__ code
+    target_compile_options(${BM_EXECUTABLE} PRIVATE
+      $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr>)
     target_link_libraries(${BM_EXECUTABLE} PRIVATE CUDA::cudart)
   endif()
 endfunction()

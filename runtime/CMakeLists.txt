@@ -91,3 +91,39 @@ function(brt_add_mpi_model target model)
 	set_target_properties(${target} PROPERTIES C_STANDARD 99
 	                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 endfunction()
+
+# brt_batch: the batch driver (batch.c, brt_batch.h) for `blockc --target
+# batch` and `--target cuda`.  With OpenMP it spreads the instances over
+# the CPU's threads; without, it builds and runs them on one thread.
+find_package(OpenMP COMPONENTS C)
+add_library(brt_batch STATIC batch.c)
+target_link_libraries(brt_batch PUBLIC brt)
+if(OpenMP_C_FOUND)
+	target_link_libraries(brt_batch PRIVATE OpenMP::OpenMP_C)
+else()
+	message(STATUS "brt: OpenMP (C) not found; brt_batch runs its "
+	               "instances on one thread")
+endif()
+set_target_properties(brt_batch PROPERTIES C_STANDARD 99
+                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+	target_compile_options(brt_batch PRIVATE -Wall -Wextra -pedantic)
+endif()
+
+# brt_add_batch_model(<target> <model> <sources>...)
+#
+# Builds batch executable <target> of a model: <sources> define `const
+# brt_Batch <model>_batch` (<model>_batch.c from `blockc --target batch`,
+# which includes <model>.c itself).  The main() is written from
+# batch_main.c.in and calls brt_batch_main().
+function(brt_add_batch_model target model)
+	set(_main ${CMAKE_CURRENT_BINARY_DIR}/${target}_batch_main.c)
+	set(BLOCKC_MODEL ${model})
+	configure_file(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/batch_main.c.in
+	               ${_main} @ONLY)
+	add_executable(${target} ${_main} ${ARGN})
+	target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+	target_link_libraries(${target} PRIVATE brt_batch)
+	set_target_properties(${target} PROPERTIES C_STANDARD 99
+	                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+endfunction()

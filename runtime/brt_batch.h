@@ -11,19 +11,28 @@
  *
  * Each instance runs the single process's loop over the same time grid:
  * at major time t_s, the inputs' t0 = t_s (root Inports are 0 in a
- * batch), the outputs when a row is due, then one step.  Its states stay
- * in a local States struct (registers) for the whole run and its Params
- * struct is read into a local once.
+ * batch), the outputs when a row is due, then one step.  The step is the
+ * single process's, written over scalar locals: the CPU kernel loads an
+ * instance's states and parameters from the arrays below, steps, and
+ * stores, in a loop over a chunk of instances that the compiler
+ * vectorises; the CUDA kernel keeps them in registers for the whole run,
+ * one thread per instance.
  *
- * Layouts (n instances):
- *   x        states, structure of arrays: element j of instance k at
- *            x[j*n + k] (j < nx; the States struct is nx doubles)
- *   p        parameters, one whole Params struct per instance, derived
- *            fields included: instance k's at (char *)p + k*sizeof_params
- *   y        final outputs at the stop time, structure of arrays: element
- *            j of instance k at y[j*n + k] (ny doubles per instance)
- *   trace_y  rows of the traced instances, time-major: element j of
- *            traced instance i at row r at trace_y[(r*ntrace + i)*ny + j]
+ * Layouts.  States, parameters and final outputs are blocked structures
+ * of arrays: the instances are cut into blocks of BRT_BATCH_BLOCK, and
+ * within a block double j of every instance's struct lies side by side,
+ * so double j of instance k is at brt_batch_at(k, j, nj), where nj is the
+ * number of doubles of that struct.  A block's lanes step together in a
+ * loop with unit-stride, constant-offset accesses, which the C compiler
+ * vectorises; on a GPU, 32 threads read 4 whole blocks' lanes.  The
+ * arrays hold whole blocks: the driver pads the last one (with copies of
+ * the last instance) and ignores the padding's results.
+ *   x        states (nx doubles per instance): in, the initial states;
+ *            out, the final ones
+ *   p        parameters, derived fields included (np doubles)
+ *   y        final outputs at the stop time (ny doubles)
+ *   trace_y  rows of the traced instances, time-major: output j of traced
+ *            instance i at row r at trace_y[(r*ntrace + i)*ny + j]
  */
 #ifndef BRT_BATCH_H
 #define BRT_BATCH_H
@@ -32,12 +41,22 @@
 
 #include "brt_model.h"
 
+#define BRT_BATCH_BLOCK 8
+
+/* Where double j (of nj per instance) of instance k lies. */
+static BLOCKC_HOSTDEV inline size_t
+brt_batch_at(size_t k, size_t j, size_t nj)
+{
+	return ((k / BRT_BATCH_BLOCK) * nj + j) * BRT_BATCH_BLOCK +
+	       k % BRT_BATCH_BLOCK;
+}
+
 typedef struct {
 	int method;               /* brt_Method, fixed-step */
 	double h, stop;
 	long long nsteps;         /* t_s = s*h for s < nsteps, t_nsteps = stop */
 	long long decimate;       /* a row every decimate steps, and the last */
-	size_t n;                 /* instances */
+	size_t n;                 /* instances (the arrays hold whole blocks) */
 	double *x;                /* in: initial states; out: final states */
 	const double *p;
 	double *y;
@@ -49,9 +68,10 @@ typedef struct {
 
 typedef struct {
 	const brt_Model *model;
-	size_t nx, ny;            /* doubles in States and Outputs */
+	size_t nx, ny, np;        /* doubles in States, Outputs and Params */
 	/* Runs instances [k0, k1) through the whole grid (the CPU target;
-	 * the driver spreads ranges over OpenMP threads). */
+	 * the driver spreads ranges over OpenMP threads).  k0 is a multiple
+	 * of BRT_BATCH_BLOCK; the block that holds k1 - 1 runs whole. */
 	void (*run)(const brt_BatchRun *r, size_t k0, size_t k1);
 	/* The CUDA target: runs all r->n instances on the GPU.  r's arrays
 	 * are host memory; it copies them over and back.  Returns 0, or -1

@@ -96,3 +96,34 @@ if(TARGET brt_mpi)
             $<TARGET_FILE:pid_loop_mpi> $<TARGET_FILE:kvasnica_auto2>)
   set_tests_properties(mpi_faults PROPERTIES RUN_SERIAL TRUE)
 endif()
+
+# The batch target (tests/batch): every instance of a sweep is the single
+# process bit for bit, final outputs and a traced instance's rows; and
+# the CUDA target, whose programs self-check against a CPU run on a GPU
+# and report "skipped: no GPU" without one.
+if(TARGET brt_batch)
+  set(_bt ${CMAKE_CURRENT_SOURCE_DIR}/batch)
+  foreach(case
+      "kvasnica_longitudinal;${PROJECT_SOURCE_DIR}/diagrams/kvasnica_longitudinal.xml;den[2]=1.0:1.3:4;den=[1 %s 62.7975 28.6585 4.09291]"
+      "pid_loop;${PROJECT_SOURCE_DIR}/diagrams/pid_loop.xml;kp=1:3:5;kp=%s"
+      "mass_spring_damper;${PROJECT_SOURCE_DIR}/diagrams/mass_spring_damper.xml;k=2:6:9;k=%s"
+      "block_zoo;${CMAKE_CURRENT_SOURCE_DIR}/traces/block_zoo.xml;K[4]=1.5:2.5:3;K=[1 0.5 -0.25 %s]"
+      "limited_integrators;${CMAKE_CURRENT_SOURCE_DIR}/traces/limited_integrators.xml;g=1:3:3;g=%s")
+    list(GET case 0 m)
+    list(GET case 1 d)
+    list(GET case 2 sweep)
+    list(GET case 3 template)
+    blockc_add_batch_model(NAME ${m} DIAGRAM ${d} EXECUTABLE ${m}_batch_t)
+    if(sweep)
+      add_test(NAME batch_identical_${m}
+        COMMAND sh ${_bt}/identical.sh $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t>
+                "${sweep}" "${template}")
+    endif()
+    if(CMAKE_CUDA_COMPILER AND sweep)
+      blockc_add_cuda_model(NAME ${m} DIAGRAM ${d} EXECUTABLE ${m}_cuda_t)
+      add_test(NAME cuda_check_${m}
+        COMMAND sh ${_bt}/cuda_check.sh $<TARGET_FILE:${m}_cuda_t> "${sweep}")
+      set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
+endif()

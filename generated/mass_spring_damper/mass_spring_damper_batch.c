@@ -12,69 +12,665 @@
 /* The doubles of each struct: they hold nothing else. */
 #define mass_spring_damper_NX (sizeof(mass_spring_damper_States) / sizeof(double))
 #define mass_spring_damper_NY (sizeof(mass_spring_damper_Outputs) / sizeof(double))
-#define mass_spring_damper_NU (sizeof(mass_spring_damper_Inputs) / sizeof(double))
+#define mass_spring_damper_NP (sizeof(mass_spring_damper_Params) / sizeof(double))
+/* State member f, and element i of Params field f, of lane l in
+ * the block of instances at Xb and pb (runtime/brt_batch.h). */
+#define mass_spring_damper_X(f) \
+	Xb[offsetof(mass_spring_damper_States, f) / sizeof(double) * BRT_BATCH_BLOCK + l]
+#define mass_spring_damper_P(f, i) \
+	pb[(offsetof(mass_spring_damper_Params, f) / sizeof(double) + (i)) * \
+	BRT_BATCH_BLOCK + l]
 
-/* Instance k through the whole grid, as brt_simulate() walks it:
- * at each major time the inputs (t0; root Inports are 0), the
- * outputs when a traced row is due, then one step. */
-static BLOCKC_HOSTDEV void
-mass_spring_damper_instance(const brt_BatchRun *r, size_t k)
+/* clang warns where it cannot honour the pragma (a loop that calls
+ * sin(), say); it vectorises what it can without. */
+#if defined(_OPENMP) && !defined(__clang__)
+#define mass_spring_damper_SIMD _Pragma("omp simd")
+#else
+#define mass_spring_damper_SIMD
+#endif
+/* A step inlined into the loop over instances, so the loop
+ * vectorises. */
+#if defined(__CUDACC__)
+#define mass_spring_damper_INLINE __forceinline__
+#elif defined(__GNUC__)
+#define mass_spring_damper_INLINE inline __attribute__((always_inline))
+#else
+#define mass_spring_damper_INLINE inline
+#endif
+
+/* One euler step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
+mass_spring_damper_step1_euler(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	const mass_spring_damper_Params p = *(const mass_spring_damper_Params *)(const void *)
-	    ((const char *)r->p + k * sizeof(p));
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	mass_spring_damper_Inputs u;
+	double x_v_0 = mass_spring_damper_X(v);
+	double x_x_0 = mass_spring_damper_X(x);
+
+	u.t0 = t;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s1 = x_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s1 = x_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s1;
+	const double k1_v_0 = inv_mass_y_s1;
+	const double k1_x_0 = v_y_s1;
+	x_v_0 = x_v_0 + h * k1_v_0;
+	x_x_0 = x_x_0 + h * k1_x_0;
+	mass_spring_damper_X(v) = x_v_0;
+	mass_spring_damper_X(x) = x_x_0;
+}
+
+/* One heun step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
+mass_spring_damper_step1_heun(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
+{
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	mass_spring_damper_Inputs u;
+	double x_v_0 = mass_spring_damper_X(v);
+	double x_x_0 = mass_spring_damper_X(x);
+
+	u.t0 = t;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s1 = x_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s1 = x_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s1;
+	const double k1_v_0 = inv_mass_y_s1;
+	const double k1_x_0 = v_y_s1;
+	const double s2_v_0 = x_v_0 + h * k1_v_0;
+	const double s2_x_0 = x_x_0 + h * k1_x_0;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s2 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s2 = s2_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s2 = s2_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s2 = mass_spring_damper_P(damper_k, 0) * v_y_s2;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s2 = mass_spring_damper_P(spring_k, 0) * x_y_s2;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s2 = force_y_s2 - damper_y_s2 - spring_y_s2;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s2 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s2;
+	const double k2_v_0 = inv_mass_y_s2;
+	const double k2_x_0 = v_y_s2;
+	x_v_0 = x_v_0 + h * 0.5 * (k1_v_0 + k2_v_0);
+	x_x_0 = x_x_0 + h * 0.5 * (k1_x_0 + k2_x_0);
+	mass_spring_damper_X(v) = x_v_0;
+	mass_spring_damper_X(x) = x_x_0;
+}
+
+/* One bs3 step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
+mass_spring_damper_step1_bs3(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
+{
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	mass_spring_damper_Inputs u;
+	double x_v_0 = mass_spring_damper_X(v);
+	double x_x_0 = mass_spring_damper_X(x);
+
+	u.t0 = t;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s1 = x_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s1 = x_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s1;
+	const double k1_v_0 = inv_mass_y_s1;
+	const double k1_x_0 = v_y_s1;
+	const double s2_v_0 = x_v_0 + h * 0.5 * k1_v_0;
+	const double s2_x_0 = x_x_0 + h * 0.5 * k1_x_0;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s2 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s2 = s2_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s2 = s2_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s2 = mass_spring_damper_P(damper_k, 0) * v_y_s2;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s2 = mass_spring_damper_P(spring_k, 0) * x_y_s2;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s2 = force_y_s2 - damper_y_s2 - spring_y_s2;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s2 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s2;
+	const double k2_v_0 = inv_mass_y_s2;
+	const double k2_x_0 = v_y_s2;
+	const double s3_v_0 = x_v_0 + h * 0.75 * k2_v_0;
+	const double s3_x_0 = x_x_0 + h * 0.75 * k2_x_0;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s3 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s3 = s3_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s3 = s3_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s3 = mass_spring_damper_P(damper_k, 0) * v_y_s3;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s3 = mass_spring_damper_P(spring_k, 0) * x_y_s3;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s3 = force_y_s3 - damper_y_s3 - spring_y_s3;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s3 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s3;
+	const double k3_v_0 = inv_mass_y_s3;
+	const double k3_x_0 = v_y_s3;
+	x_v_0 = x_v_0 + (h * (2.0 / 9.0) * k1_v_0 + h * (1.0 / 3.0) * k2_v_0
+	    + h * (4.0 / 9.0) * k3_v_0);
+	x_x_0 = x_x_0 + (h * (2.0 / 9.0) * k1_x_0 + h * (1.0 / 3.0) * k2_x_0
+	    + h * (4.0 / 9.0) * k3_x_0);
+	mass_spring_damper_X(v) = x_v_0;
+	mass_spring_damper_X(x) = x_x_0;
+}
+
+/* One rk4 step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
+mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
+{
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	mass_spring_damper_Inputs u;
+	double x_v_0 = mass_spring_damper_X(v);
+	double x_x_0 = mass_spring_damper_X(x);
+
+	u.t0 = t;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s1 = x_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s1 = x_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s1;
+	const double k1_v_0 = inv_mass_y_s1;
+	const double k1_x_0 = v_y_s1;
+	const double s2_v_0 = x_v_0 + h * 0.5 * k1_v_0;
+	const double s2_x_0 = x_x_0 + h * 0.5 * k1_x_0;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s2 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s2 = s2_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s2 = s2_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s2 = mass_spring_damper_P(damper_k, 0) * v_y_s2;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s2 = mass_spring_damper_P(spring_k, 0) * x_y_s2;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s2 = force_y_s2 - damper_y_s2 - spring_y_s2;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s2 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s2;
+	const double k2_v_0 = inv_mass_y_s2;
+	const double k2_x_0 = v_y_s2;
+	const double s3_v_0 = x_v_0 + h * 0.5 * k2_v_0;
+	const double s3_x_0 = x_x_0 + h * 0.5 * k2_x_0;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s3 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s3 = s3_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s3 = s3_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s3 = mass_spring_damper_P(damper_k, 0) * v_y_s3;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s3 = mass_spring_damper_P(spring_k, 0) * x_y_s3;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s3 = force_y_s3 - damper_y_s3 - spring_y_s3;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s3 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s3;
+	const double k3_v_0 = inv_mass_y_s3;
+	const double k3_x_0 = v_y_s3;
+	const double s4_v_0 = x_v_0 + h * k3_v_0;
+	const double s4_x_0 = x_x_0 + h * k3_x_0;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s4 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s4 = s4_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s4 = s4_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s4 = mass_spring_damper_P(damper_k, 0) * v_y_s4;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s4 = mass_spring_damper_P(spring_k, 0) * x_y_s4;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s4 = force_y_s4 - damper_y_s4 - spring_y_s4;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s4 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s4;
+	const double k4_v_0 = inv_mass_y_s4;
+	const double k4_x_0 = v_y_s4;
+	x_v_0 = x_v_0 + (h * (1.0 / 6.0) * (k1_v_0 + k4_v_0)
+	    + h * (1.0 / 3.0) * (k2_v_0 + k3_v_0));
+	x_x_0 = x_x_0 + (h * (1.0 / 6.0) * (k1_x_0 + k4_x_0)
+	    + h * (1.0 / 3.0) * (k2_x_0 + k3_x_0));
+	mass_spring_damper_X(v) = x_v_0;
+	mass_spring_damper_X(x) = x_x_0;
+}
+
+/* One dp5 step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
+mass_spring_damper_step1_dp5(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
+{
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	mass_spring_damper_Inputs u;
+	double x_v_0 = mass_spring_damper_X(v);
+	double x_x_0 = mass_spring_damper_X(x);
+
+	u.t0 = t;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s1 = x_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s1 = x_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s1;
+	const double k1_v_0 = inv_mass_y_s1;
+	const double k1_x_0 = v_y_s1;
+	const double s2_v_0 = x_v_0 + h * 0.2 * k1_v_0;
+	const double s2_x_0 = x_x_0 + h * 0.2 * k1_x_0;
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s2 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s2 = s2_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s2 = s2_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s2 = mass_spring_damper_P(damper_k, 0) * v_y_s2;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s2 = mass_spring_damper_P(spring_k, 0) * x_y_s2;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s2 = force_y_s2 - damper_y_s2 - spring_y_s2;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s2 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s2;
+	const double k2_v_0 = inv_mass_y_s2;
+	const double k2_x_0 = v_y_s2;
+	const double s3_v_0 = x_v_0 + (h * 0.075 * k1_v_0 + h * 0.225 * k2_v_0);
+	const double s3_x_0 = x_x_0 + (h * 0.075 * k1_x_0 + h * 0.225 * k2_x_0);
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s3 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s3 = s3_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s3 = s3_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s3 = mass_spring_damper_P(damper_k, 0) * v_y_s3;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s3 = mass_spring_damper_P(spring_k, 0) * x_y_s3;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s3 = force_y_s3 - damper_y_s3 - spring_y_s3;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s3 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s3;
+	const double k3_v_0 = inv_mass_y_s3;
+	const double k3_x_0 = v_y_s3;
+	const double s4_v_0 = x_v_0 + (h * (44.0 / 45.0) * k1_v_0
+	    - h * (56.0 / 15.0) * k2_v_0 + h * (32.0 / 9.0) * k3_v_0);
+	const double s4_x_0 = x_x_0 + (h * (44.0 / 45.0) * k1_x_0
+	    - h * (56.0 / 15.0) * k2_x_0 + h * (32.0 / 9.0) * k3_x_0);
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s4 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s4 = s4_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s4 = s4_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s4 = mass_spring_damper_P(damper_k, 0) * v_y_s4;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s4 = mass_spring_damper_P(spring_k, 0) * x_y_s4;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s4 = force_y_s4 - damper_y_s4 - spring_y_s4;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s4 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s4;
+	const double k4_v_0 = inv_mass_y_s4;
+	const double k4_x_0 = v_y_s4;
+	const double s5_v_0 = x_v_0 + (h * (19372.0 / 6561.0) * k1_v_0
+	    - h * (25360.0 / 2187.0) * k2_v_0 + h * (64448.0 / 6561.0) * k3_v_0
+	    - h * (212.0 / 729.0) * k4_v_0);
+	const double s5_x_0 = x_x_0 + (h * (19372.0 / 6561.0) * k1_x_0
+	    - h * (25360.0 / 2187.0) * k2_x_0 + h * (64448.0 / 6561.0) * k3_x_0
+	    - h * (212.0 / 729.0) * k4_x_0);
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s5 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s5 = s5_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s5 = s5_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s5 = mass_spring_damper_P(damper_k, 0) * v_y_s5;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s5 = mass_spring_damper_P(spring_k, 0) * x_y_s5;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s5 = force_y_s5 - damper_y_s5 - spring_y_s5;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s5 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s5;
+	const double k5_v_0 = inv_mass_y_s5;
+	const double k5_x_0 = v_y_s5;
+	const double s6_v_0 = x_v_0 + (h * (9017.0 / 3168.0) * k1_v_0
+	    - h * (355.0 / 33.0) * k2_v_0 + h * (46732.0 / 5247.0) * k3_v_0
+	    + h * (49.0 / 176.0) * k4_v_0 - h * (5103.0 / 18656.0) * k5_v_0);
+	const double s6_x_0 = x_x_0 + (h * (9017.0 / 3168.0) * k1_x_0
+	    - h * (355.0 / 33.0) * k2_x_0 + h * (46732.0 / 5247.0) * k3_x_0
+	    + h * (49.0 / 176.0) * k4_x_0 - h * (5103.0 / 18656.0) * k5_x_0);
+	/* Step 'force': y = t_major < time ? before : after */
+	const double force_y_s6 = u.t0 < 1.0 ? 0.0 : 1.0;
+
+	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double v_y_s6 = s6_v_0;
+
+	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double x_y_s6 = s6_x_0;
+
+	/* Gain 'damper': y = k*u */
+	const double damper_y_s6 = mass_spring_damper_P(damper_k, 0) * v_y_s6;
+
+	/* Gain 'spring': y = k*u */
+	const double spring_y_s6 = mass_spring_damper_P(spring_k, 0) * x_y_s6;
+
+	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
+	const double net_force_y_s6 = force_y_s6 - damper_y_s6 - spring_y_s6;
+
+	/* Gain 'inv_mass': y = k*u */
+	const double inv_mass_y_s6 = mass_spring_damper_P(inv_mass_k,
+	    0) * net_force_y_s6;
+	const double k6_v_0 = inv_mass_y_s6;
+	const double k6_x_0 = v_y_s6;
+	x_v_0 = x_v_0 + (h * (35.0 / 384.0) * k1_v_0
+	    + h * (500.0 / 1113.0) * k3_v_0 + h * (125.0 / 192.0) * k4_v_0
+	    - h * (2187.0 / 6784.0) * k5_v_0 + h * (11.0 / 84.0) * k6_v_0);
+	x_x_0 = x_x_0 + (h * (35.0 / 384.0) * k1_x_0
+	    + h * (500.0 / 1113.0) * k3_x_0 + h * (125.0 / 192.0) * k4_x_0
+	    - h * (2187.0 / 6784.0) * k5_x_0 + h * (11.0 / 84.0) * k6_x_0);
+	mass_spring_damper_X(v) = x_v_0;
+	mass_spring_damper_X(x) = x_x_0;
+}
+
+/* Instance k's outputs at t, from its states and parameters
+ * gathered into the model's structs: for traced rows and the end. */
+static BLOCKC_HOSTDEV void
+mass_spring_damper_output(const brt_BatchRun *r, size_t k, double t,
+    double *dst)
+{
 	mass_spring_damper_States x;
+	mass_spring_damper_Params p;
 	mass_spring_damper_Inputs u;
 	mass_spring_damper_Outputs y;
-	double *xv = (double *)&x, *uv = (double *)&u, *yv = (double *)&y;
-	const int traced = brt_batch_traced(r, k);
-	long long s;
+	double *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;
+	const double *yv = (const double *)&y;
 	size_t j;
 
 	for (j = 0; j < mass_spring_damper_NX; j++)
-		xv[j] = r->x[j * r->n + k];
-	for (j = 0; j < mass_spring_damper_NU; j++)
+		xv[j] = r->x[brt_batch_at(k, j, mass_spring_damper_NX)];
+	for (j = 0; j < mass_spring_damper_NP; j++)
+		pv[j] = r->p[brt_batch_at(k, j, mass_spring_damper_NP)];
+	for (j = 0; j < sizeof u / sizeof(double); j++)
 		uv[j] = 0.0;
-	for (s = 0;; s++) {
-		const double t = brt_batch_time(r, s);
-		u.t0 = t;
-		if (traced >= 0) {
-			const long long row = brt_batch_row(r, s);
-			if (row >= 0) {
-				double *dst = r->trace_y + ((size_t)row *
-				    (size_t)r->ntrace
-				    + (size_t)traced) * mass_spring_damper_NY;
-				mass_spring_damper_outputs(t, &x, &u, &p, &y);
-				for (j = 0; j < mass_spring_damper_NY; j++)
-					dst[j] = yv[j];
-			}
-		}
-		if (s == r->nsteps)
-			break;
-		mass_spring_damper_step((brt_Method)r->method, t,
-		    brt_batch_step(r, s), &x, &u,
-		    &p);
-	}
-	mass_spring_damper_outputs(u.t0, &x, &u, &p, &y);
+	u.t0 = t;
+	mass_spring_damper_outputs(t, &x, &u, &p, &y);
 	for (j = 0; j < mass_spring_damper_NY; j++)
-		r->y[j * r->n + k] = yv[j];
-	for (j = 0; j < mass_spring_damper_NX; j++)
-		r->x[j * r->n + k] = xv[j];
+		dst[j] = yv[j];
 }
 
-/* The CPU target: instances [k0, k1), one after the other. */
+/* The rows that step s writes for the traced instances in [k0, k1). */
+static BLOCKC_HOSTDEV void
+mass_spring_damper_rows(const brt_BatchRun *r, size_t k0, size_t k1,
+    long long s)
+{
+	const long long row = brt_batch_row(r, s);
+	int i;
+
+	if (row < 0)
+		return;
+	for (i = 0; i < r->ntrace; i++)
+		if (r->trace[i] >= k0 && r->trace[i] < k1)
+			mass_spring_damper_output(r, r->trace[i],
+			    brt_batch_time(r, s),
+			    r->trace_y + ((size_t)row * (size_t)r->ntrace +
+			    (size_t)i) * mass_spring_damper_NY);
+}
+
+/* Instance k's final outputs into y, structure of arrays. */
+static BLOCKC_HOSTDEV void
+mass_spring_damper_final(const brt_BatchRun *r, size_t k)
+{
+	double y[mass_spring_damper_NY > 0 ? mass_spring_damper_NY : 1];
+	size_t j;
+
+	mass_spring_damper_output(r, k, r->stop, y);
+	for (j = 0; j < mass_spring_damper_NY; j++)
+		r->y[brt_batch_at(k, j, mass_spring_damper_NY)] = y[j];
+}
+
+/* The CPU target: instances [k0, k1) (whole blocks) in groups of
+ * blocks, each group step by step, each block's lanes in a loop
+ * that the compiler vectorises. */
+#define mass_spring_damper_GROUP 32
+
 static void
 mass_spring_damper_run(const brt_BatchRun *r, size_t k0, size_t k1)
 {
-	size_t k;
+	const size_t bn = (k1 + BRT_BATCH_BLOCK - 1) / BRT_BATCH_BLOCK;
+	size_t g0, b, l, k;
 
-	for (k = k0; k < k1; k++)
-		mass_spring_damper_instance(r, k);
+	for (g0 = k0 / BRT_BATCH_BLOCK; g0 < bn; g0 += mass_spring_damper_GROUP) {
+		const size_t g1 = bn - g0 > mass_spring_damper_GROUP ? g0
+		    + mass_spring_damper_GROUP : bn;
+		long long s;
+		for (s = 0;; s++) {
+			const double t = brt_batch_time(r, s);
+			double h;
+			if (r->ntrace)
+				mass_spring_damper_rows(r, g0 * BRT_BATCH_BLOCK,
+				    g1 * BRT_BATCH_BLOCK, s);
+			if (s == r->nsteps)
+				break;
+			h = brt_batch_step(r, s);
+			for (b = g0; b < g1; b++) {
+				const double *pb = r->p
+				    + b * mass_spring_damper_NP * BRT_BATCH_BLOCK;
+				double *Xb = r->x
+				    + b * mass_spring_damper_NX * BRT_BATCH_BLOCK;
+				switch (r->method) {
+				case BRT_EULER:
+					mass_spring_damper_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						mass_spring_damper_step1_euler(pb,
+						    Xb, l, t, h);
+					break;
+				case BRT_HEUN:
+					mass_spring_damper_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						mass_spring_damper_step1_heun(pb,
+						    Xb, l, t, h);
+					break;
+				case BRT_BS3:
+					mass_spring_damper_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						mass_spring_damper_step1_bs3(pb,
+						    Xb, l, t, h);
+					break;
+				case BRT_RK4:
+					mass_spring_damper_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						mass_spring_damper_step1_rk4(pb,
+						    Xb, l, t, h);
+					break;
+				case BRT_DP5:
+					mass_spring_damper_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						mass_spring_damper_step1_dp5(pb,
+						    Xb, l, t, h);
+					break;
+				}
+			}
+		}
+		for (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK &&
+		    k < r->n; k++)
+			mass_spring_damper_final(r, k);
+	}
 }
 
 const brt_Batch mass_spring_damper_batch = {
 	&mass_spring_damper_model,
 	mass_spring_damper_NX,
 	mass_spring_damper_NY,
+	mass_spring_damper_NP,
 	mass_spring_damper_run,
 	NULL
 };

@@ -15,72 +15,2141 @@ extern "C" {
 /* The doubles of each struct: they hold nothing else. */
 #define pid_loop_NX (sizeof(pid_loop_States) / sizeof(double))
 #define pid_loop_NY (sizeof(pid_loop_Outputs) / sizeof(double))
-#define pid_loop_NU (sizeof(pid_loop_Inputs) / sizeof(double))
+#define pid_loop_NP (sizeof(pid_loop_Params) / sizeof(double))
+/* State member f, and element i of Params field f, of lane l in
+ * the block of instances at Xb and pb (runtime/brt_batch.h). */
+#define pid_loop_X(f) \
+	Xb[offsetof(pid_loop_States, f) / sizeof(double) * BRT_BATCH_BLOCK + l]
+#define pid_loop_P(f, i) \
+	pb[(offsetof(pid_loop_Params, f) / sizeof(double) + (i)) * \
+	BRT_BATCH_BLOCK + l]
 
-/* Instance k through the whole grid, as brt_simulate() walks it:
- * at each major time the inputs (t0; root Inports are 0), the
- * outputs when a traced row is due, then one step. */
-static BLOCKC_HOSTDEV void
-pid_loop_instance(const brt_BatchRun *r, size_t k)
+/* clang warns where it cannot honour the pragma (a loop that calls
+ * sin(), say); it vectorises what it can without. */
+#if defined(_OPENMP) && !defined(__clang__)
+#define pid_loop_SIMD _Pragma("omp simd")
+#else
+#define pid_loop_SIMD
+#endif
+/* A step inlined into the loop over instances, so the loop
+ * vectorises. */
+#if defined(__CUDACC__)
+#define pid_loop_INLINE __forceinline__
+#elif defined(__GNUC__)
+#define pid_loop_INLINE inline __attribute__((always_inline))
+#else
+#define pid_loop_INLINE inline
+#endif
+
+/* One euler step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV pid_loop_INLINE void
+pid_loop_step1_euler(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	const pid_loop_Params p = *(const pid_loop_Params *)(const void *)
-	    ((const char *)r->p + k * sizeof(p));
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + h * k1_controller_integral_0;
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + h * k1_controller_derivative_0;
+	x_plant_0 = x_plant_0 + h * k1_plant_0;
+	x_plant_1 = x_plant_1 + h * k1_plant_1;
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* Steps s0 to s1 of instance k, euler, its states in registers
+ * throughout. */
+static __device__ void
+pid_loop_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
+    long long s1)
+{
+	const double *BLOCKC_RESTRICT pb = r->p
+	    + k / BRT_BATCH_BLOCK * pid_loop_NP *
+	    BRT_BATCH_BLOCK;
+	double *BLOCKC_RESTRICT Xb = r->x + k / BRT_BATCH_BLOCK * pid_loop_NX *
+	    BRT_BATCH_BLOCK;
+	const size_t l = k % BRT_BATCH_BLOCK;
+	long long s;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	for (s = s0; s < s1; s++) {
+	const double t = brt_batch_time(r, s);
+	const double h = brt_batch_step(r, s);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + h * k1_controller_integral_0;
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + h * k1_controller_derivative_0;
+	x_plant_0 = x_plant_0 + h * k1_plant_0;
+	x_plant_1 = x_plant_1 + h * k1_plant_1;
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	}
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* One heun step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV pid_loop_INLINE void
+pid_loop_step1_heun(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
+{
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	const double s2_controller_integral_0 = x_controller_integral_0
+	    + h * k1_controller_integral_0;
+	const double s2_controller_derivative_0 = x_controller_derivative_0
+	    + h * k1_controller_derivative_0;
+	const double s2_plant_0 = x_plant_0 + h * k1_plant_0;
+	const double s2_plant_1 = x_plant_1 + h * k1_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s2 = s2_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s2;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s2;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
+	    0) * s2_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s2 = controller_proportional_y_s2
+	    + controller_integral_y_s2 + controller_derivative_y_s2;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
+	    2.0);
+	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s2;
+	const double k2_plant_0 = s2_plant_1;
+	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
+	const double k2_controller_derivative_0 = controller_error_y_s2
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s2_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + h * 0.5 * (k1_controller_integral_0 + k2_controller_integral_0);
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.5 * (k1_controller_derivative_0
+	    + k2_controller_derivative_0);
+	x_plant_0 = x_plant_0 + h * 0.5 * (k1_plant_0 + k2_plant_0);
+	x_plant_1 = x_plant_1 + h * 0.5 * (k1_plant_1 + k2_plant_1);
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* Steps s0 to s1 of instance k, heun, its states in registers
+ * throughout. */
+static __device__ void
+pid_loop_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
+    long long s1)
+{
+	const double *BLOCKC_RESTRICT pb = r->p
+	    + k / BRT_BATCH_BLOCK * pid_loop_NP *
+	    BRT_BATCH_BLOCK;
+	double *BLOCKC_RESTRICT Xb = r->x + k / BRT_BATCH_BLOCK * pid_loop_NX *
+	    BRT_BATCH_BLOCK;
+	const size_t l = k % BRT_BATCH_BLOCK;
+	long long s;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	for (s = s0; s < s1; s++) {
+	const double t = brt_batch_time(r, s);
+	const double h = brt_batch_step(r, s);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	const double s2_controller_integral_0 = x_controller_integral_0
+	    + h * k1_controller_integral_0;
+	const double s2_controller_derivative_0 = x_controller_derivative_0
+	    + h * k1_controller_derivative_0;
+	const double s2_plant_0 = x_plant_0 + h * k1_plant_0;
+	const double s2_plant_1 = x_plant_1 + h * k1_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s2 = s2_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s2;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s2;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
+	    0) * s2_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s2 = controller_proportional_y_s2
+	    + controller_integral_y_s2 + controller_derivative_y_s2;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
+	    2.0);
+	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s2;
+	const double k2_plant_0 = s2_plant_1;
+	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
+	const double k2_controller_derivative_0 = controller_error_y_s2
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s2_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + h * 0.5 * (k1_controller_integral_0 + k2_controller_integral_0);
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.5 * (k1_controller_derivative_0
+	    + k2_controller_derivative_0);
+	x_plant_0 = x_plant_0 + h * 0.5 * (k1_plant_0 + k2_plant_0);
+	x_plant_1 = x_plant_1 + h * 0.5 * (k1_plant_1 + k2_plant_1);
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	}
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* One bs3 step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV pid_loop_INLINE void
+pid_loop_step1_bs3(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
+{
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	const double s2_controller_integral_0 = x_controller_integral_0
+	    + h * 0.5 * k1_controller_integral_0;
+	const double s2_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.5 * k1_controller_derivative_0;
+	const double s2_plant_0 = x_plant_0 + h * 0.5 * k1_plant_0;
+	const double s2_plant_1 = x_plant_1 + h * 0.5 * k1_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s2 = s2_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s2;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s2;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
+	    0) * s2_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s2 = controller_proportional_y_s2
+	    + controller_integral_y_s2 + controller_derivative_y_s2;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
+	    2.0);
+	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s2;
+	const double k2_plant_0 = s2_plant_1;
+	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
+	const double k2_controller_derivative_0 = controller_error_y_s2
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s2_controller_derivative_0;
+	const double s3_controller_integral_0 = x_controller_integral_0
+	    + h * 0.75 * k2_controller_integral_0;
+	const double s3_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.75 * k2_controller_derivative_0;
+	const double s3_plant_0 = x_plant_0 + h * 0.75 * k2_plant_0;
+	const double s3_plant_1 = x_plant_1 + h * 0.75 * k2_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s3 = s3_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s3;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s3;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
+	    0) * s3_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s3 = controller_proportional_y_s3
+	    + controller_integral_y_s3 + controller_derivative_y_s3;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
+	    2.0);
+	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s3;
+	const double k3_plant_0 = s3_plant_1;
+	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
+	const double k3_controller_derivative_0 = controller_error_y_s3
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s3_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + (h * (2.0 / 9.0) * k1_controller_integral_0
+	    + h * (1.0 / 3.0) * k2_controller_integral_0
+	    + h * (4.0 / 9.0) * k3_controller_integral_0);
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (2.0 / 9.0) * k1_controller_derivative_0
+	    + h * (1.0 / 3.0) * k2_controller_derivative_0
+	    + h * (4.0 / 9.0) * k3_controller_derivative_0);
+	x_plant_0 = x_plant_0 + (h * (2.0 / 9.0) * k1_plant_0
+	    + h * (1.0 / 3.0) * k2_plant_0 + h * (4.0 / 9.0) * k3_plant_0);
+	x_plant_1 = x_plant_1 + (h * (2.0 / 9.0) * k1_plant_1
+	    + h * (1.0 / 3.0) * k2_plant_1 + h * (4.0 / 9.0) * k3_plant_1);
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* Steps s0 to s1 of instance k, bs3, its states in registers
+ * throughout. */
+static __device__ void
+pid_loop_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
+    long long s1)
+{
+	const double *BLOCKC_RESTRICT pb = r->p
+	    + k / BRT_BATCH_BLOCK * pid_loop_NP *
+	    BRT_BATCH_BLOCK;
+	double *BLOCKC_RESTRICT Xb = r->x + k / BRT_BATCH_BLOCK * pid_loop_NX *
+	    BRT_BATCH_BLOCK;
+	const size_t l = k % BRT_BATCH_BLOCK;
+	long long s;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	for (s = s0; s < s1; s++) {
+	const double t = brt_batch_time(r, s);
+	const double h = brt_batch_step(r, s);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	const double s2_controller_integral_0 = x_controller_integral_0
+	    + h * 0.5 * k1_controller_integral_0;
+	const double s2_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.5 * k1_controller_derivative_0;
+	const double s2_plant_0 = x_plant_0 + h * 0.5 * k1_plant_0;
+	const double s2_plant_1 = x_plant_1 + h * 0.5 * k1_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s2 = s2_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s2;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s2;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
+	    0) * s2_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s2 = controller_proportional_y_s2
+	    + controller_integral_y_s2 + controller_derivative_y_s2;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
+	    2.0);
+	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s2;
+	const double k2_plant_0 = s2_plant_1;
+	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
+	const double k2_controller_derivative_0 = controller_error_y_s2
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s2_controller_derivative_0;
+	const double s3_controller_integral_0 = x_controller_integral_0
+	    + h * 0.75 * k2_controller_integral_0;
+	const double s3_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.75 * k2_controller_derivative_0;
+	const double s3_plant_0 = x_plant_0 + h * 0.75 * k2_plant_0;
+	const double s3_plant_1 = x_plant_1 + h * 0.75 * k2_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s3 = s3_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s3;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s3;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
+	    0) * s3_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s3 = controller_proportional_y_s3
+	    + controller_integral_y_s3 + controller_derivative_y_s3;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
+	    2.0);
+	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s3;
+	const double k3_plant_0 = s3_plant_1;
+	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
+	const double k3_controller_derivative_0 = controller_error_y_s3
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s3_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + (h * (2.0 / 9.0) * k1_controller_integral_0
+	    + h * (1.0 / 3.0) * k2_controller_integral_0
+	    + h * (4.0 / 9.0) * k3_controller_integral_0);
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (2.0 / 9.0) * k1_controller_derivative_0
+	    + h * (1.0 / 3.0) * k2_controller_derivative_0
+	    + h * (4.0 / 9.0) * k3_controller_derivative_0);
+	x_plant_0 = x_plant_0 + (h * (2.0 / 9.0) * k1_plant_0
+	    + h * (1.0 / 3.0) * k2_plant_0 + h * (4.0 / 9.0) * k3_plant_0);
+	x_plant_1 = x_plant_1 + (h * (2.0 / 9.0) * k1_plant_1
+	    + h * (1.0 / 3.0) * k2_plant_1 + h * (4.0 / 9.0) * k3_plant_1);
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	}
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* One rk4 step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV pid_loop_INLINE void
+pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
+{
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	const double s2_controller_integral_0 = x_controller_integral_0
+	    + h * 0.5 * k1_controller_integral_0;
+	const double s2_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.5 * k1_controller_derivative_0;
+	const double s2_plant_0 = x_plant_0 + h * 0.5 * k1_plant_0;
+	const double s2_plant_1 = x_plant_1 + h * 0.5 * k1_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s2 = s2_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s2;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s2;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
+	    0) * s2_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s2 = controller_proportional_y_s2
+	    + controller_integral_y_s2 + controller_derivative_y_s2;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
+	    2.0);
+	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s2;
+	const double k2_plant_0 = s2_plant_1;
+	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
+	const double k2_controller_derivative_0 = controller_error_y_s2
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s2_controller_derivative_0;
+	const double s3_controller_integral_0 = x_controller_integral_0
+	    + h * 0.5 * k2_controller_integral_0;
+	const double s3_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.5 * k2_controller_derivative_0;
+	const double s3_plant_0 = x_plant_0 + h * 0.5 * k2_plant_0;
+	const double s3_plant_1 = x_plant_1 + h * 0.5 * k2_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s3 = s3_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s3;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s3;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
+	    0) * s3_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s3 = controller_proportional_y_s3
+	    + controller_integral_y_s3 + controller_derivative_y_s3;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
+	    2.0);
+	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s3;
+	const double k3_plant_0 = s3_plant_1;
+	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
+	const double k3_controller_derivative_0 = controller_error_y_s3
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s3_controller_derivative_0;
+	const double s4_controller_integral_0 = x_controller_integral_0
+	    + h * k3_controller_integral_0;
+	const double s4_controller_derivative_0 = x_controller_derivative_0
+	    + h * k3_controller_derivative_0;
+	const double s4_plant_0 = x_plant_0 + h * k3_plant_0;
+	const double s4_plant_1 = x_plant_1 + h * k3_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s4 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s4 = fmin(fmax(s4_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s4 = s4_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s4 = reference_y_s4 - plant_y_s4;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s4 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s4;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s4 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s4;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s4 = pid_loop_P(controller_derivative_c,
+	    0) * s4_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s4;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s4 = controller_proportional_y_s4
+	    + controller_integral_y_s4 + controller_derivative_y_s4;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
+	    2.0);
+	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s4;
+	const double k4_plant_0 = s4_plant_1;
+	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
+	const double k4_controller_derivative_0 = controller_error_y_s4
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s4_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + (h * (1.0 / 6.0) * (k1_controller_integral_0 + k4_controller_integral_0)
+	    + h * (1.0 / 3.0) * (k2_controller_integral_0 + k3_controller_integral_0));
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (1.0 / 6.0) * (k1_controller_derivative_0 + k4_controller_derivative_0)
+	    + h * (1.0 / 3.0) * (k2_controller_derivative_0 + k3_controller_derivative_0));
+	x_plant_0 = x_plant_0 + (h * (1.0 / 6.0) * (k1_plant_0 + k4_plant_0)
+	    + h * (1.0 / 3.0) * (k2_plant_0 + k3_plant_0));
+	x_plant_1 = x_plant_1 + (h * (1.0 / 6.0) * (k1_plant_1 + k4_plant_1)
+	    + h * (1.0 / 3.0) * (k2_plant_1 + k3_plant_1));
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* Steps s0 to s1 of instance k, rk4, its states in registers
+ * throughout. */
+static __device__ void
+pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
+    long long s1)
+{
+	const double *BLOCKC_RESTRICT pb = r->p
+	    + k / BRT_BATCH_BLOCK * pid_loop_NP *
+	    BRT_BATCH_BLOCK;
+	double *BLOCKC_RESTRICT Xb = r->x + k / BRT_BATCH_BLOCK * pid_loop_NX *
+	    BRT_BATCH_BLOCK;
+	const size_t l = k % BRT_BATCH_BLOCK;
+	long long s;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	for (s = s0; s < s1; s++) {
+	const double t = brt_batch_time(r, s);
+	const double h = brt_batch_step(r, s);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	const double s2_controller_integral_0 = x_controller_integral_0
+	    + h * 0.5 * k1_controller_integral_0;
+	const double s2_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.5 * k1_controller_derivative_0;
+	const double s2_plant_0 = x_plant_0 + h * 0.5 * k1_plant_0;
+	const double s2_plant_1 = x_plant_1 + h * 0.5 * k1_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s2 = s2_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s2;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s2;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
+	    0) * s2_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s2 = controller_proportional_y_s2
+	    + controller_integral_y_s2 + controller_derivative_y_s2;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
+	    2.0);
+	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s2;
+	const double k2_plant_0 = s2_plant_1;
+	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
+	const double k2_controller_derivative_0 = controller_error_y_s2
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s2_controller_derivative_0;
+	const double s3_controller_integral_0 = x_controller_integral_0
+	    + h * 0.5 * k2_controller_integral_0;
+	const double s3_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.5 * k2_controller_derivative_0;
+	const double s3_plant_0 = x_plant_0 + h * 0.5 * k2_plant_0;
+	const double s3_plant_1 = x_plant_1 + h * 0.5 * k2_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s3 = s3_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s3;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s3;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
+	    0) * s3_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s3 = controller_proportional_y_s3
+	    + controller_integral_y_s3 + controller_derivative_y_s3;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
+	    2.0);
+	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s3;
+	const double k3_plant_0 = s3_plant_1;
+	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
+	const double k3_controller_derivative_0 = controller_error_y_s3
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s3_controller_derivative_0;
+	const double s4_controller_integral_0 = x_controller_integral_0
+	    + h * k3_controller_integral_0;
+	const double s4_controller_derivative_0 = x_controller_derivative_0
+	    + h * k3_controller_derivative_0;
+	const double s4_plant_0 = x_plant_0 + h * k3_plant_0;
+	const double s4_plant_1 = x_plant_1 + h * k3_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s4 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s4 = fmin(fmax(s4_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s4 = s4_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s4 = reference_y_s4 - plant_y_s4;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s4 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s4;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s4 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s4;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s4 = pid_loop_P(controller_derivative_c,
+	    0) * s4_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s4;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s4 = controller_proportional_y_s4
+	    + controller_integral_y_s4 + controller_derivative_y_s4;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
+	    2.0);
+	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s4;
+	const double k4_plant_0 = s4_plant_1;
+	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
+	const double k4_controller_derivative_0 = controller_error_y_s4
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s4_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + (h * (1.0 / 6.0) * (k1_controller_integral_0 + k4_controller_integral_0)
+	    + h * (1.0 / 3.0) * (k2_controller_integral_0 + k3_controller_integral_0));
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (1.0 / 6.0) * (k1_controller_derivative_0 + k4_controller_derivative_0)
+	    + h * (1.0 / 3.0) * (k2_controller_derivative_0 + k3_controller_derivative_0));
+	x_plant_0 = x_plant_0 + (h * (1.0 / 6.0) * (k1_plant_0 + k4_plant_0)
+	    + h * (1.0 / 3.0) * (k2_plant_0 + k3_plant_0));
+	x_plant_1 = x_plant_1 + (h * (1.0 / 6.0) * (k1_plant_1 + k4_plant_1)
+	    + h * (1.0 / 3.0) * (k2_plant_1 + k3_plant_1));
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	}
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* One dp5 step of lane l of a block, from t to t + h. */
+static BLOCKC_HOSTDEV pid_loop_INLINE void
+pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
+    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
+{
+	(void)pb;
+	(void)Xb;
+	(void)l;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	const double s2_controller_integral_0 = x_controller_integral_0
+	    + h * 0.2 * k1_controller_integral_0;
+	const double s2_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.2 * k1_controller_derivative_0;
+	const double s2_plant_0 = x_plant_0 + h * 0.2 * k1_plant_0;
+	const double s2_plant_1 = x_plant_1 + h * 0.2 * k1_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s2 = s2_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s2;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s2;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
+	    0) * s2_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s2 = controller_proportional_y_s2
+	    + controller_integral_y_s2 + controller_derivative_y_s2;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
+	    2.0);
+	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s2;
+	const double k2_plant_0 = s2_plant_1;
+	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
+	const double k2_controller_derivative_0 = controller_error_y_s2
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s2_controller_derivative_0;
+	const double s3_controller_integral_0 = x_controller_integral_0
+	    + (h * 0.075 * k1_controller_integral_0
+	    + h * 0.225 * k2_controller_integral_0);
+	const double s3_controller_derivative_0 = x_controller_derivative_0
+	    + (h * 0.075 * k1_controller_derivative_0
+	    + h * 0.225 * k2_controller_derivative_0);
+	const double s3_plant_0 = x_plant_0 + (h * 0.075 * k1_plant_0
+	    + h * 0.225 * k2_plant_0);
+	const double s3_plant_1 = x_plant_1 + (h * 0.075 * k1_plant_1
+	    + h * 0.225 * k2_plant_1);
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s3 = s3_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s3;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s3;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
+	    0) * s3_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s3 = controller_proportional_y_s3
+	    + controller_integral_y_s3 + controller_derivative_y_s3;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
+	    2.0);
+	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s3;
+	const double k3_plant_0 = s3_plant_1;
+	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
+	const double k3_controller_derivative_0 = controller_error_y_s3
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s3_controller_derivative_0;
+	const double s4_controller_integral_0 = x_controller_integral_0
+	    + (h * (44.0 / 45.0) * k1_controller_integral_0
+	    - h * (56.0 / 15.0) * k2_controller_integral_0
+	    + h * (32.0 / 9.0) * k3_controller_integral_0);
+	const double s4_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (44.0 / 45.0) * k1_controller_derivative_0
+	    - h * (56.0 / 15.0) * k2_controller_derivative_0
+	    + h * (32.0 / 9.0) * k3_controller_derivative_0);
+	const double s4_plant_0 = x_plant_0 + (h * (44.0 / 45.0) * k1_plant_0
+	    - h * (56.0 / 15.0) * k2_plant_0 + h * (32.0 / 9.0) * k3_plant_0);
+	const double s4_plant_1 = x_plant_1 + (h * (44.0 / 45.0) * k1_plant_1
+	    - h * (56.0 / 15.0) * k2_plant_1 + h * (32.0 / 9.0) * k3_plant_1);
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s4 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s4 = fmin(fmax(s4_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s4 = s4_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s4 = reference_y_s4 - plant_y_s4;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s4 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s4;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s4 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s4;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s4 = pid_loop_P(controller_derivative_c,
+	    0) * s4_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s4;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s4 = controller_proportional_y_s4
+	    + controller_integral_y_s4 + controller_derivative_y_s4;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
+	    2.0);
+	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s4;
+	const double k4_plant_0 = s4_plant_1;
+	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
+	const double k4_controller_derivative_0 = controller_error_y_s4
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s4_controller_derivative_0;
+	const double s5_controller_integral_0 = x_controller_integral_0
+	    + (h * (19372.0 / 6561.0) * k1_controller_integral_0
+	    - h * (25360.0 / 2187.0) * k2_controller_integral_0
+	    + h * (64448.0 / 6561.0) * k3_controller_integral_0
+	    - h * (212.0 / 729.0) * k4_controller_integral_0);
+	const double s5_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (19372.0 / 6561.0) * k1_controller_derivative_0
+	    - h * (25360.0 / 2187.0) * k2_controller_derivative_0
+	    + h * (64448.0 / 6561.0) * k3_controller_derivative_0
+	    - h * (212.0 / 729.0) * k4_controller_derivative_0);
+	const double s5_plant_0 = x_plant_0
+	    + (h * (19372.0 / 6561.0) * k1_plant_0
+	    - h * (25360.0 / 2187.0) * k2_plant_0
+	    + h * (64448.0 / 6561.0) * k3_plant_0
+	    - h * (212.0 / 729.0) * k4_plant_0);
+	const double s5_plant_1 = x_plant_1
+	    + (h * (19372.0 / 6561.0) * k1_plant_1
+	    - h * (25360.0 / 2187.0) * k2_plant_1
+	    + h * (64448.0 / 6561.0) * k3_plant_1
+	    - h * (212.0 / 729.0) * k4_plant_1);
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s5 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s5 = fmin(fmax(s5_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s5 = s5_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s5 = reference_y_s5 - plant_y_s5;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s5 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s5;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s5 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s5;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s5 = pid_loop_P(controller_derivative_c,
+	    0) * s5_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s5;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s5 = controller_proportional_y_s5
+	    + controller_integral_y_s5 + controller_derivative_y_s5;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s5 = fmin(fmax(controller_pid_y_s5, (-2.0)),
+	    2.0);
+	const double k5_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s5 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s5 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s5;
+	const double k5_plant_0 = s5_plant_1;
+	const double k5_plant_1 = actuator_y_s5 - s5_plant_0 - 2.0 * s5_plant_1;
+	const double k5_controller_derivative_0 = controller_error_y_s5
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s5_controller_derivative_0;
+	const double s6_controller_integral_0 = x_controller_integral_0
+	    + (h * (9017.0 / 3168.0) * k1_controller_integral_0
+	    - h * (355.0 / 33.0) * k2_controller_integral_0
+	    + h * (46732.0 / 5247.0) * k3_controller_integral_0
+	    + h * (49.0 / 176.0) * k4_controller_integral_0
+	    - h * (5103.0 / 18656.0) * k5_controller_integral_0);
+	const double s6_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (9017.0 / 3168.0) * k1_controller_derivative_0
+	    - h * (355.0 / 33.0) * k2_controller_derivative_0
+	    + h * (46732.0 / 5247.0) * k3_controller_derivative_0
+	    + h * (49.0 / 176.0) * k4_controller_derivative_0
+	    - h * (5103.0 / 18656.0) * k5_controller_derivative_0);
+	const double s6_plant_0 = x_plant_0
+	    + (h * (9017.0 / 3168.0) * k1_plant_0
+	    - h * (355.0 / 33.0) * k2_plant_0
+	    + h * (46732.0 / 5247.0) * k3_plant_0
+	    + h * (49.0 / 176.0) * k4_plant_0
+	    - h * (5103.0 / 18656.0) * k5_plant_0);
+	const double s6_plant_1 = x_plant_1
+	    + (h * (9017.0 / 3168.0) * k1_plant_1
+	    - h * (355.0 / 33.0) * k2_plant_1
+	    + h * (46732.0 / 5247.0) * k3_plant_1
+	    + h * (49.0 / 176.0) * k4_plant_1
+	    - h * (5103.0 / 18656.0) * k5_plant_1);
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s6 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s6 = fmin(fmax(s6_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s6 = s6_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s6 = reference_y_s6 - plant_y_s6;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s6 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s6;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s6 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s6;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s6 = pid_loop_P(controller_derivative_c,
+	    0) * s6_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s6;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s6 = controller_proportional_y_s6
+	    + controller_integral_y_s6 + controller_derivative_y_s6;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s6 = fmin(fmax(controller_pid_y_s6, (-2.0)),
+	    2.0);
+	const double k6_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s6 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s6 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s6;
+	const double k6_plant_0 = s6_plant_1;
+	const double k6_plant_1 = actuator_y_s6 - s6_plant_0 - 2.0 * s6_plant_1;
+	const double k6_controller_derivative_0 = controller_error_y_s6
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s6_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + (h * (35.0 / 384.0) * k1_controller_integral_0
+	    + h * (500.0 / 1113.0) * k3_controller_integral_0
+	    + h * (125.0 / 192.0) * k4_controller_integral_0
+	    - h * (2187.0 / 6784.0) * k5_controller_integral_0
+	    + h * (11.0 / 84.0) * k6_controller_integral_0);
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (35.0 / 384.0) * k1_controller_derivative_0
+	    + h * (500.0 / 1113.0) * k3_controller_derivative_0
+	    + h * (125.0 / 192.0) * k4_controller_derivative_0
+	    - h * (2187.0 / 6784.0) * k5_controller_derivative_0
+	    + h * (11.0 / 84.0) * k6_controller_derivative_0);
+	x_plant_0 = x_plant_0 + (h * (35.0 / 384.0) * k1_plant_0
+	    + h * (500.0 / 1113.0) * k3_plant_0
+	    + h * (125.0 / 192.0) * k4_plant_0
+	    - h * (2187.0 / 6784.0) * k5_plant_0
+	    + h * (11.0 / 84.0) * k6_plant_0);
+	x_plant_1 = x_plant_1 + (h * (35.0 / 384.0) * k1_plant_1
+	    + h * (500.0 / 1113.0) * k3_plant_1
+	    + h * (125.0 / 192.0) * k4_plant_1
+	    - h * (2187.0 / 6784.0) * k5_plant_1
+	    + h * (11.0 / 84.0) * k6_plant_1);
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* Steps s0 to s1 of instance k, dp5, its states in registers
+ * throughout. */
+static __device__ void
+pid_loop_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
+    long long s1)
+{
+	const double *BLOCKC_RESTRICT pb = r->p
+	    + k / BRT_BATCH_BLOCK * pid_loop_NP *
+	    BRT_BATCH_BLOCK;
+	double *BLOCKC_RESTRICT Xb = r->x + k / BRT_BATCH_BLOCK * pid_loop_NX *
+	    BRT_BATCH_BLOCK;
+	const size_t l = k % BRT_BATCH_BLOCK;
+	long long s;
+	pid_loop_Inputs u;
+	double x_controller_integral_0 = pid_loop_X(controller_integral);
+	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
+	double x_plant_0 = pid_loop_X(plant[0]);
+	double x_plant_1 = pid_loop_X(plant[1]);
+
+	for (s = s0; s < s1; s++) {
+	const double t = brt_batch_time(r, s);
+	const double h = brt_batch_step(r, s);
+
+	u.t0 = t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s1 = x_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s1;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s1;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
+	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
+	    0) * controller_error_y_s1;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s1 = controller_proportional_y_s1
+	    + controller_integral_y_s1 + controller_derivative_y_s1;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
+	    2.0);
+	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s1;
+	const double k1_plant_0 = x_plant_1;
+	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
+	const double k1_controller_derivative_0 = controller_error_y_s1
+	    - pid_loop_P(controller_derivative_a,
+	    0) * x_controller_derivative_0;
+	const double s2_controller_integral_0 = x_controller_integral_0
+	    + h * 0.2 * k1_controller_integral_0;
+	const double s2_controller_derivative_0 = x_controller_derivative_0
+	    + h * 0.2 * k1_controller_derivative_0;
+	const double s2_plant_0 = x_plant_0 + h * 0.2 * k1_plant_0;
+	const double s2_plant_1 = x_plant_1 + h * 0.2 * k1_plant_1;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s2 = s2_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s2;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s2;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
+	    0) * s2_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s2 = controller_proportional_y_s2
+	    + controller_integral_y_s2 + controller_derivative_y_s2;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
+	    2.0);
+	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s2;
+	const double k2_plant_0 = s2_plant_1;
+	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
+	const double k2_controller_derivative_0 = controller_error_y_s2
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s2_controller_derivative_0;
+	const double s3_controller_integral_0 = x_controller_integral_0
+	    + (h * 0.075 * k1_controller_integral_0
+	    + h * 0.225 * k2_controller_integral_0);
+	const double s3_controller_derivative_0 = x_controller_derivative_0
+	    + (h * 0.075 * k1_controller_derivative_0
+	    + h * 0.225 * k2_controller_derivative_0);
+	const double s3_plant_0 = x_plant_0 + (h * 0.075 * k1_plant_0
+	    + h * 0.225 * k2_plant_0);
+	const double s3_plant_1 = x_plant_1 + (h * 0.075 * k1_plant_1
+	    + h * 0.225 * k2_plant_1);
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s3 = s3_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s3;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s3;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
+	    0) * s3_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s3 = controller_proportional_y_s3
+	    + controller_integral_y_s3 + controller_derivative_y_s3;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
+	    2.0);
+	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s3;
+	const double k3_plant_0 = s3_plant_1;
+	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
+	const double k3_controller_derivative_0 = controller_error_y_s3
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s3_controller_derivative_0;
+	const double s4_controller_integral_0 = x_controller_integral_0
+	    + (h * (44.0 / 45.0) * k1_controller_integral_0
+	    - h * (56.0 / 15.0) * k2_controller_integral_0
+	    + h * (32.0 / 9.0) * k3_controller_integral_0);
+	const double s4_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (44.0 / 45.0) * k1_controller_derivative_0
+	    - h * (56.0 / 15.0) * k2_controller_derivative_0
+	    + h * (32.0 / 9.0) * k3_controller_derivative_0);
+	const double s4_plant_0 = x_plant_0 + (h * (44.0 / 45.0) * k1_plant_0
+	    - h * (56.0 / 15.0) * k2_plant_0 + h * (32.0 / 9.0) * k3_plant_0);
+	const double s4_plant_1 = x_plant_1 + (h * (44.0 / 45.0) * k1_plant_1
+	    - h * (56.0 / 15.0) * k2_plant_1 + h * (32.0 / 9.0) * k3_plant_1);
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s4 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s4 = fmin(fmax(s4_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s4 = s4_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s4 = reference_y_s4 - plant_y_s4;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s4 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s4;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s4 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s4;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s4 = pid_loop_P(controller_derivative_c,
+	    0) * s4_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s4;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s4 = controller_proportional_y_s4
+	    + controller_integral_y_s4 + controller_derivative_y_s4;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
+	    2.0);
+	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s4;
+	const double k4_plant_0 = s4_plant_1;
+	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
+	const double k4_controller_derivative_0 = controller_error_y_s4
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s4_controller_derivative_0;
+	const double s5_controller_integral_0 = x_controller_integral_0
+	    + (h * (19372.0 / 6561.0) * k1_controller_integral_0
+	    - h * (25360.0 / 2187.0) * k2_controller_integral_0
+	    + h * (64448.0 / 6561.0) * k3_controller_integral_0
+	    - h * (212.0 / 729.0) * k4_controller_integral_0);
+	const double s5_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (19372.0 / 6561.0) * k1_controller_derivative_0
+	    - h * (25360.0 / 2187.0) * k2_controller_derivative_0
+	    + h * (64448.0 / 6561.0) * k3_controller_derivative_0
+	    - h * (212.0 / 729.0) * k4_controller_derivative_0);
+	const double s5_plant_0 = x_plant_0
+	    + (h * (19372.0 / 6561.0) * k1_plant_0
+	    - h * (25360.0 / 2187.0) * k2_plant_0
+	    + h * (64448.0 / 6561.0) * k3_plant_0
+	    - h * (212.0 / 729.0) * k4_plant_0);
+	const double s5_plant_1 = x_plant_1
+	    + (h * (19372.0 / 6561.0) * k1_plant_1
+	    - h * (25360.0 / 2187.0) * k2_plant_1
+	    + h * (64448.0 / 6561.0) * k3_plant_1
+	    - h * (212.0 / 729.0) * k4_plant_1);
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s5 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s5 = fmin(fmax(s5_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s5 = s5_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s5 = reference_y_s5 - plant_y_s5;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s5 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s5;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s5 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s5;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s5 = pid_loop_P(controller_derivative_c,
+	    0) * s5_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s5;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s5 = controller_proportional_y_s5
+	    + controller_integral_y_s5 + controller_derivative_y_s5;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s5 = fmin(fmax(controller_pid_y_s5, (-2.0)),
+	    2.0);
+	const double k5_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s5 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s5 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s5;
+	const double k5_plant_0 = s5_plant_1;
+	const double k5_plant_1 = actuator_y_s5 - s5_plant_0 - 2.0 * s5_plant_1;
+	const double k5_controller_derivative_0 = controller_error_y_s5
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s5_controller_derivative_0;
+	const double s6_controller_integral_0 = x_controller_integral_0
+	    + (h * (9017.0 / 3168.0) * k1_controller_integral_0
+	    - h * (355.0 / 33.0) * k2_controller_integral_0
+	    + h * (46732.0 / 5247.0) * k3_controller_integral_0
+	    + h * (49.0 / 176.0) * k4_controller_integral_0
+	    - h * (5103.0 / 18656.0) * k5_controller_integral_0);
+	const double s6_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (9017.0 / 3168.0) * k1_controller_derivative_0
+	    - h * (355.0 / 33.0) * k2_controller_derivative_0
+	    + h * (46732.0 / 5247.0) * k3_controller_derivative_0
+	    + h * (49.0 / 176.0) * k4_controller_derivative_0
+	    - h * (5103.0 / 18656.0) * k5_controller_derivative_0);
+	const double s6_plant_0 = x_plant_0
+	    + (h * (9017.0 / 3168.0) * k1_plant_0
+	    - h * (355.0 / 33.0) * k2_plant_0
+	    + h * (46732.0 / 5247.0) * k3_plant_0
+	    + h * (49.0 / 176.0) * k4_plant_0
+	    - h * (5103.0 / 18656.0) * k5_plant_0);
+	const double s6_plant_1 = x_plant_1
+	    + (h * (9017.0 / 3168.0) * k1_plant_1
+	    - h * (355.0 / 33.0) * k2_plant_1
+	    + h * (46732.0 / 5247.0) * k3_plant_1
+	    + h * (49.0 / 176.0) * k4_plant_1
+	    - h * (5103.0 / 18656.0) * k5_plant_1);
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y_s6 = u.t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y_s6 = fmin(fmax(s6_controller_integral_0, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y_s6 = s6_plant_0;
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y_s6 = reference_y_s6 - plant_y_s6;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y_s6 = pid_loop_P(controller_proportional_k,
+	    0) * controller_error_y_s6;
+
+	/* Gain 'controller/integral_gain': y = k*u */
+	const double controller_integral_gain_y_s6 = pid_loop_P(controller_integral_gain_k,
+	    0) * controller_error_y_s6;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y_s6 = pid_loop_P(controller_derivative_c,
+	    0) * s6_controller_derivative_0
+	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s6;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y_s6 = controller_proportional_y_s6
+	    + controller_integral_y_s6 + controller_derivative_y_s6;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	const double actuator_y_s6 = fmin(fmax(controller_pid_y_s6, (-2.0)),
+	    2.0);
+	const double k6_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s6 > 0.0)
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s6 < 0.0)) ? 0.0
+	    : controller_integral_gain_y_s6;
+	const double k6_plant_0 = s6_plant_1;
+	const double k6_plant_1 = actuator_y_s6 - s6_plant_0 - 2.0 * s6_plant_1;
+	const double k6_controller_derivative_0 = controller_error_y_s6
+	    - pid_loop_P(controller_derivative_a,
+	    0) * s6_controller_derivative_0;
+	x_controller_integral_0 = x_controller_integral_0
+	    + (h * (35.0 / 384.0) * k1_controller_integral_0
+	    + h * (500.0 / 1113.0) * k3_controller_integral_0
+	    + h * (125.0 / 192.0) * k4_controller_integral_0
+	    - h * (2187.0 / 6784.0) * k5_controller_integral_0
+	    + h * (11.0 / 84.0) * k6_controller_integral_0);
+	x_controller_derivative_0 = x_controller_derivative_0
+	    + (h * (35.0 / 384.0) * k1_controller_derivative_0
+	    + h * (500.0 / 1113.0) * k3_controller_derivative_0
+	    + h * (125.0 / 192.0) * k4_controller_derivative_0
+	    - h * (2187.0 / 6784.0) * k5_controller_derivative_0
+	    + h * (11.0 / 84.0) * k6_controller_derivative_0);
+	x_plant_0 = x_plant_0 + (h * (35.0 / 384.0) * k1_plant_0
+	    + h * (500.0 / 1113.0) * k3_plant_0
+	    + h * (125.0 / 192.0) * k4_plant_0
+	    - h * (2187.0 / 6784.0) * k5_plant_0
+	    + h * (11.0 / 84.0) * k6_plant_0);
+	x_plant_1 = x_plant_1 + (h * (35.0 / 384.0) * k1_plant_1
+	    + h * (500.0 / 1113.0) * k3_plant_1
+	    + h * (125.0 / 192.0) * k4_plant_1
+	    - h * (2187.0 / 6784.0) * k5_plant_1
+	    + h * (11.0 / 84.0) * k6_plant_1);
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	if (x_controller_integral_0 > 2.0)
+		x_controller_integral_0 = 2.0;
+	if (x_controller_integral_0 < (-2.0))
+		x_controller_integral_0 = (-2.0);
+	}
+	pid_loop_X(controller_integral) = x_controller_integral_0;
+	pid_loop_X(controller_derivative) = x_controller_derivative_0;
+	pid_loop_X(plant[0]) = x_plant_0;
+	pid_loop_X(plant[1]) = x_plant_1;
+}
+
+/* Instance k's outputs at t, from its states and parameters
+ * gathered into the model's structs: for traced rows and the end. */
+static BLOCKC_HOSTDEV void
+pid_loop_output(const brt_BatchRun *r, size_t k, double t, double *dst)
+{
 	pid_loop_States x;
+	pid_loop_Params p;
 	pid_loop_Inputs u;
 	pid_loop_Outputs y;
-	double *xv = (double *)&x, *uv = (double *)&u, *yv = (double *)&y;
-	const int traced = brt_batch_traced(r, k);
-	long long s;
+	double *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;
+	const double *yv = (const double *)&y;
 	size_t j;
 
 	for (j = 0; j < pid_loop_NX; j++)
-		xv[j] = r->x[j * r->n + k];
-	for (j = 0; j < pid_loop_NU; j++)
+		xv[j] = r->x[brt_batch_at(k, j, pid_loop_NX)];
+	for (j = 0; j < pid_loop_NP; j++)
+		pv[j] = r->p[brt_batch_at(k, j, pid_loop_NP)];
+	for (j = 0; j < sizeof u / sizeof(double); j++)
 		uv[j] = 0.0;
-	for (s = 0;; s++) {
-		const double t = brt_batch_time(r, s);
-		u.t0 = t;
-		if (traced >= 0) {
-			const long long row = brt_batch_row(r, s);
-			if (row >= 0) {
-				double *dst = r->trace_y + ((size_t)row *
-				    (size_t)r->ntrace
-				    + (size_t)traced) * pid_loop_NY;
-				pid_loop_outputs(t, &x, &u, &p, &y);
-				for (j = 0; j < pid_loop_NY; j++)
-					dst[j] = yv[j];
-			}
-		}
-		if (s == r->nsteps)
-			break;
-		pid_loop_step((brt_Method)r->method, t, brt_batch_step(r, s),
-		    &x, &u,
-		    &p);
-	}
-	pid_loop_outputs(u.t0, &x, &u, &p, &y);
+	u.t0 = t;
+	pid_loop_outputs(t, &x, &u, &p, &y);
 	for (j = 0; j < pid_loop_NY; j++)
-		r->y[j * r->n + k] = yv[j];
-	for (j = 0; j < pid_loop_NX; j++)
-		r->x[j * r->n + k] = xv[j];
+		dst[j] = yv[j];
 }
 
-/* The CPU target: instances [k0, k1), one after the other. */
+/* The rows that step s writes for the traced instances in [k0, k1). */
+static BLOCKC_HOSTDEV void
+pid_loop_rows(const brt_BatchRun *r, size_t k0, size_t k1, long long s)
+{
+	const long long row = brt_batch_row(r, s);
+	int i;
+
+	if (row < 0)
+		return;
+	for (i = 0; i < r->ntrace; i++)
+		if (r->trace[i] >= k0 && r->trace[i] < k1)
+			pid_loop_output(r, r->trace[i], brt_batch_time(r, s),
+			    r->trace_y + ((size_t)row * (size_t)r->ntrace +
+			    (size_t)i) * pid_loop_NY);
+}
+
+/* Instance k's final outputs into y, structure of arrays. */
+static BLOCKC_HOSTDEV void
+pid_loop_final(const brt_BatchRun *r, size_t k)
+{
+	double y[pid_loop_NY > 0 ? pid_loop_NY : 1];
+	size_t j;
+
+	pid_loop_output(r, k, r->stop, y);
+	for (j = 0; j < pid_loop_NY; j++)
+		r->y[brt_batch_at(k, j, pid_loop_NY)] = y[j];
+}
+
+/* The CPU target: instances [k0, k1) (whole blocks) in groups of
+ * blocks, each group step by step, each block's lanes in a loop
+ * that the compiler vectorises. */
+#define pid_loop_GROUP 32
+
 static void
 pid_loop_run(const brt_BatchRun *r, size_t k0, size_t k1)
 {
-	size_t k;
+	const size_t bn = (k1 + BRT_BATCH_BLOCK - 1) / BRT_BATCH_BLOCK;
+	size_t g0, b, l, k;
 
-	for (k = k0; k < k1; k++)
-		pid_loop_instance(r, k);
+	for (g0 = k0 / BRT_BATCH_BLOCK; g0 < bn; g0 += pid_loop_GROUP) {
+		const size_t g1 = bn - g0 > pid_loop_GROUP ? g0
+		    + pid_loop_GROUP : bn;
+		long long s;
+		for (s = 0;; s++) {
+			const double t = brt_batch_time(r, s);
+			double h;
+			if (r->ntrace)
+				pid_loop_rows(r, g0 * BRT_BATCH_BLOCK,
+				    g1 * BRT_BATCH_BLOCK, s);
+			if (s == r->nsteps)
+				break;
+			h = brt_batch_step(r, s);
+			for (b = g0; b < g1; b++) {
+				const double *pb = r->p
+				    + b * pid_loop_NP * BRT_BATCH_BLOCK;
+				double *Xb = r->x
+				    + b * pid_loop_NX * BRT_BATCH_BLOCK;
+				switch (r->method) {
+				case BRT_EULER:
+					pid_loop_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						pid_loop_step1_euler(pb, Xb, l,
+						    t, h);
+					break;
+				case BRT_HEUN:
+					pid_loop_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						pid_loop_step1_heun(pb, Xb, l,
+						    t, h);
+					break;
+				case BRT_BS3:
+					pid_loop_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						pid_loop_step1_bs3(pb, Xb, l, t,
+						    h);
+					break;
+				case BRT_RK4:
+					pid_loop_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						pid_loop_step1_rk4(pb, Xb, l, t,
+						    h);
+					break;
+				case BRT_DP5:
+					pid_loop_SIMD
+					for (l = 0; l < BRT_BATCH_BLOCK; l++)
+						pid_loop_step1_dp5(pb, Xb, l, t,
+						    h);
+					break;
+				}
+			}
+		}
+		for (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK &&
+		    k < r->n; k++)
+			pid_loop_final(r, k);
+	}
 }
 
+/* One thread per instance; a traced one stops at each row. */
 __global__ void
 pid_loop_kernel(brt_BatchRun r)
 {
 	const size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;
+	const int traced = k < r.n ? brt_batch_traced(&r, k) : -1;
+	long long s0, s1;
 
-	if (k < r.n)
-		pid_loop_instance(&r, k);
+	if (k >= r.n)
+		return;
+	for (s0 = 0; s0 < r.nsteps; s0 = s1) {
+		if (traced >= 0)
+			pid_loop_rows(&r, k, k + 1, s0);
+		s1 = traced >= 0 ? s0 + 1 : r.nsteps;
+		switch (r.method) {
+		case BRT_EULER:
+			pid_loop_steps_euler(&r, k, s0, s1);
+			break;
+		case BRT_HEUN:
+			pid_loop_steps_heun(&r, k, s0, s1);
+			break;
+		case BRT_BS3:
+			pid_loop_steps_bs3(&r, k, s0, s1);
+			break;
+		case BRT_RK4:
+			pid_loop_steps_rk4(&r, k, s0, s1);
+			break;
+		case BRT_DP5:
+			pid_loop_steps_dp5(&r, k, s0, s1);
+			break;
+		}
+	}
+	if (traced >= 0)
+		pid_loop_rows(&r, k, k + 1, r.nsteps);
+	pid_loop_final(&r, k);
 }
 
 static void
@@ -92,15 +2161,15 @@ pid_loop_launch(brt_BatchRun r, unsigned blocks, unsigned threads)
 static int
 pid_loop_run_gpu(const brt_BatchRun *r, char *err, size_t len)
 {
-	return brt_cuda_run(r, sizeof(pid_loop_Params), pid_loop_NX,
-	    pid_loop_NY, pid_loop_launch,
-	    err, len);
+	return brt_cuda_run(r, pid_loop_NP, pid_loop_NX, pid_loop_NY,
+	    pid_loop_launch, err, len);
 }
 
 extern "C" const brt_Batch pid_loop_batch = {
 	&pid_loop_model,
 	pid_loop_NX,
 	pid_loop_NY,
+	pid_loop_NP,
 	pid_loop_run,
 	pid_loop_run_gpu
 };

@@ -70,7 +70,8 @@ for d in "$root"/diagrams/*.xml; do
 	fi
 	nvcc=${CUDACXX:-$(command -v nvcc || echo /usr/local/cuda/bin/nvcc)}
 	if [ -x "$nvcc" ]; then
-		if "$nvcc" -O2 -arch=sm_75 -Xcompiler -Wall,-Wextra -Werror all-warnings \
+		if "$nvcc" -O2 -arch=sm_75 --expt-relaxed-constexpr \
+		    -Xcompiler -Wall,-Wextra -Werror all-warnings \
 		    -c -I"$root/runtime" -I"$tmp/a/$name" \
 		    "$tmp/a/$name/${name}_cuda.cu" -o "$tmp/$name.o" 2>"$tmp/cc.log"; then
 			ok "$name: ${name}_cuda.cu compiles cleanly with nvcc"

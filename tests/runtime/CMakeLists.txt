@@ -39,3 +39,5 @@ add_test(NAME runtime_cli
 if(TARGET brt_mpi)
 	add_subdirectory(mpi)
 endif()
+
+add_subdirectory(batch)

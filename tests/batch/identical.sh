@@ -1,0 +1,63 @@
+#!/bin/sh
+# identical.sh SINGLE BATCH SWEEP TEMPLATE - a CPU batch instance is the
+# single process, bit for bit.
+#
+# BATCH (a --target batch program) runs the sweep SWEEP (NAME=LO:HI:N) and
+# traces instance 1.  For every instance, SINGLE (the single-process
+# program of the same diagram) runs with --param printf(TEMPLATE, value),
+# with value the instance's parameter exactly as the batch printed it;
+# its last trace row must equal the instance's final outputs in the batch
+# CSV character for character (both print with %.17g), and the traced
+# instance's rows must equal SINGLE's whole trace.  The reference is the
+# single process, which the trace tests check against CVODE.
+set -u
+single=$1
+batch=$2
+sweep=$3
+template=$4
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-batch.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+
+if ! "$batch" --quiet --sweep "$sweep" --trace 1 --trace-out "$tmp/trace.csv" \
+    --out "$tmp/batch.csv"; then
+	echo "FAIL: the batch run failed"
+	exit 1
+fi
+n=$(($(wc -l <"$tmp/batch.csv") - 1))
+i=0
+while [ $i -lt $n ]; do
+	row=$(sed -n "$((i + 2))p" "$tmp/batch.csv")
+	value=$(echo "$row" | cut -d, -f2)
+	outputs=$(echo "$row" | cut -d, -f3-)
+	# shellcheck disable=SC2059 # the template is ours
+	param=$(printf "$template" "$value")
+	if ! "$single" --quiet --param "$param" --out "$tmp/one.csv"; then
+		echo "FAIL instance $i: the single process failed with --param $param"
+		fail=1
+	else
+		last=$(tail -1 "$tmp/one.csv" | cut -d, -f2-)
+		if [ "$last" = "$outputs" ]; then
+			echo "ok instance $i ($param): final outputs identical"
+		else
+			echo "FAIL instance $i ($param):"
+			echo "  batch  $outputs"
+			echo "  single $last"
+			fail=1
+		fi
+		if [ $i -eq 1 ]; then
+			# the traced instance: the same rows, the columns renamed
+			tail -n +2 "$tmp/trace.csv" >"$tmp/t1"
+			tail -n +2 "$tmp/one.csv" >"$tmp/t2"
+			if cmp -s "$tmp/t1" "$tmp/t2"; then
+				echo "ok instance 1: trace identical ($(wc -l <"$tmp/t1") rows)"
+			else
+				echo "FAIL instance 1: its trace differs from the single process"
+				cmp "$tmp/t1" "$tmp/t2" | head -1
+				fail=1
+			fi
+		fi
+	fi
+	i=$((i + 1))
+done
+exit $fail
