@@ -77,8 +77,10 @@ if(TARGET brt_batch)
     PROPERTIES HEADER_FILE_ONLY ON)
   target_include_directories(batch_kvasnica PRIVATE ${_bgen}
     ${CMAKE_CURRENT_SOURCE_DIR}/batch ${PROJECT_SOURCE_DIR}/runtime)
-  target_compile_options(batch_kvasnica PRIVATE -fopenmp-simd)
-  target_link_libraries(batch_kvasnica PRIVATE m)
+  # OpenMP for the generated file's omp simd loops, as a batch program
+  # gets it through brt_batch; the benchmark itself runs on one thread
+  find_package(OpenMP COMPONENTS C REQUIRED)
+  target_link_libraries(batch_kvasnica PRIVATE OpenMP::OpenMP_C m)
   set(_bdeps batch_kvasnica)
   foreach(m kvasnica_longitudinal tf4)
     if(m STREQUAL "tf4")

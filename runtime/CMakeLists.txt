@@ -99,7 +99,7 @@ find_package(OpenMP COMPONENTS C)
 add_library(brt_batch STATIC batch.c)
 target_link_libraries(brt_batch PUBLIC brt)
 if(OpenMP_C_FOUND)
-	target_link_libraries(brt_batch PRIVATE OpenMP::OpenMP_C)
+	target_link_libraries(brt_batch PUBLIC OpenMP::OpenMP_C)
 else()
 	message(STATUS "brt: OpenMP (C) not found; brt_batch runs its "
 	               "instances on one thread")

@@ -56,8 +56,10 @@
 #include "brt_batch.h"
 
 enum {
-	/* instances per b->run call on the CPU: whole blocks */
-	CHUNK = 8 * BRT_BATCH_BLOCK,
+	/* instances per b->run call on the CPU: whole blocks, as many as the
+	 * generated kernel steps together (its group of 32 blocks), so that
+	 * a call's per-step work is shared by 256 instances */
+	CHUNK = 32 * BRT_BATCH_BLOCK,
 	MAXTRACE = 64,        /* --trace instances */
 	MAXERR = 20           /* reported bad lines of a --params file */
 };

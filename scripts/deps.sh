@@ -2,7 +2,7 @@
 # deps.sh - installs the Debian 12 packages blockc needs, if missing.
 set -eu
 pkgs="build-essential cmake pkg-config libxml2-dev libsundials-dev check clang
-      openmpi-bin libopenmpi-dev"
+      openmpi-bin libopenmpi-dev libomp-dev"
 missing=
 for p in $pkgs; do
 	dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
