@@ -33,6 +33,8 @@ brt_cuda_run(const brt_BatchRun *hr, size_t sizeof_params, size_t nx,
              size_t ny, brt_CudaLaunch launch, char *err, size_t len)
 {
 	brt_BatchRun r = *hr;
+	cudaEvent_t ev[2] = {NULL, NULL};
+	float ms = 0;
 	double *x = NULL, *p = NULL, *y = NULL, *ty = NULL;
 	size_t *tr = NULL;
 	size_t n = hr->n, nty = (size_t)hr->nrows * (size_t)hr->ntrace * ny;
@@ -65,10 +67,20 @@ brt_cuda_run(const brt_BatchRun *hr, size_t sizeof_params, size_t nx,
 	r.y = y;
 	r.trace = tr;
 	r.trace_y = ty;
+	BRT_TRY(cudaEventCreate(&ev[0]), "cudaEventCreate");
+	BRT_TRY(cudaEventCreate(&ev[1]), "cudaEventCreate");
+	BRT_TRY(cudaEventRecord(ev[0]), "cudaEventRecord");
 	launch(r, (unsigned)((n + BRT_CUDA_THREADS - 1) / BRT_CUDA_THREADS),
 	       BRT_CUDA_THREADS);
 	BRT_TRY(cudaGetLastError(), "launching the kernel");
+	BRT_TRY(cudaEventRecord(ev[1]), "cudaEventRecord");
 	BRT_TRY(cudaDeviceSynchronize(), "running the kernel");
+	BRT_TRY(cudaEventElapsedTime(&ms, ev[0], ev[1]), "timing the kernel");
+	/* the kernel alone, for throughput figures; the driver's summary
+	 * line that follows times the whole run, copies included */
+	fprintf(stderr, "GPU kernel: %zu instances, %lld steps in %.6f s: %.6g "
+	        "instance-steps/s\n", n, hr->nsteps, ms / 1e3,
+	        ms > 0 ? (double)n * (double)hr->nsteps / (ms / 1e3) : 0.0);
 	BRT_TRY(cudaMemcpy(hr->x, x, nx * n * sizeof *x, cudaMemcpyDeviceToHost),
 	        "copying the states back");
 	BRT_TRY(cudaMemcpy(hr->y, y, ny * n * sizeof *y, cudaMemcpyDeviceToHost),
@@ -79,6 +91,10 @@ brt_cuda_run(const brt_BatchRun *hr, size_t sizeof_params, size_t nx,
 #undef BRT_TRY
 	rc = 0;
 out:
+	if (ev[0])
+		cudaEventDestroy(ev[0]);
+	if (ev[1])
+		cudaEventDestroy(ev[1]);
 	cudaFree(x);
 	cudaFree(p);
 	cudaFree(y);

@@ -15,8 +15,9 @@
 # 3. benchmarks, printing what it measured:
 #    - the seed's Table 1 (Kvasnica 2022: 50 models, 30 s, CPU 47.39 ms,
 #      GPU 2.37 ms): 1, 2, 5, 10, 20, 50 instances of kvasnica, then 10^3
-#      to 10^6, on the GPU (the driver times run_gpu whole: device
-#      allocation and copies included) and on the CPU batch (all cores);
+#      to 10^6, on the GPU (the kernel alone, from CUDA events, and the
+#      whole run with allocation and copies, from the driver) and on the
+#      CPU batch (all cores);
 #    - tf4 at 2^20 instances: instance-steps per second in fp64 (goal:
 #      >= 2e11 on an H100; the FP64 bound is about 3.5e11).
 # Takes a few minutes; the build is most of it.
@@ -60,7 +61,7 @@ echo "single process at 30 s: $(cat "$build/one0")"
 echo "== Table 1 (kvasnica_longitudinal, 30 s, h = 0.01, rk4)"
 for n in 1 2 5 10 20 50 1000 10000 100000 1000000; do
 	g=$("$b/kvasnica_longitudinal_cuda" --instances "$n" --out /dev/null 2>&1 |
-	    tail -1)
+	    tail -2 | tr '\n' ' ')
 	c=$("$b/kvasnica_longitudinal_batch" --instances "$n" --out /dev/null 2>&1 |
 	    tail -1)
 	echo "n = $n"
@@ -69,7 +70,7 @@ for n in 1 2 5 10 20 50 1000 10000 100000 1000000; do
 done
 
 echo "== tf4 at 2^20 instances (3000 rk4 steps each)"
-"$b/tf4_cuda" --instances 1048576 --out /dev/null 2>&1 | tail -1
+"$b/tf4_cuda" --instances 1048576 --out /dev/null 2>&1 | tail -2
 "$b/tf4_batch" --instances 1048576 --stop 3 --out /dev/null 2>&1 | tail -1
 echo "total $(($(date +%s) - start)) s"
 exit $fail
