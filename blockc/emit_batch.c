@@ -31,6 +31,74 @@ base(const char *path)
  * single process's <m>_step_<method>, stage by stage, with each stage's
  * signals as locals suffixed _s<stage>, its derivatives as k<stage>_...
  * and its states as s<stage>_...; then the update and the projection. */
+/* The stages of the group of equal weights that stage j leads in the
+ * update (rk_wsum's grouping), as "k1<el> + k4<el>"; NULL when j leads
+ * none, has it alone, or the group ends only at the last stage. */
+static const char *
+group(const Tableau *tb, int j, const char *el, int *last)
+{
+	const Q *w = tb->b;
+	Buf t = {0};
+	int l, n = 0;
+
+	if (!w[j].num)
+		return NULL;
+	for (l = 0; l < j; l++)
+		if (w[l].num * w[j].den == w[j].num * w[l].den)
+			return NULL;
+	for (l = j; l < tb->stages; l++)
+		if (w[l].num * w[j].den == w[j].num * w[l].den) {
+			buf_printf(&t, "%sk%d%s", n++ ? " + " : "", l + 1, el);
+			*last = l;
+		}
+	if (n < 2 || *last == tb->stages - 1) {
+		free(t.s);
+		return NULL;
+	}
+	return t.s;
+}
+
+/* After stage s: the sums of the update's groups that stage s completes,
+ * as locals q<j>_..., so that their stage derivatives need not live to
+ * the end of the step (the same additions, in the same order, as the
+ * update would do). */
+static void
+groupsums(Buf *b, const Model *m, const Tableau *tb, int s)
+{
+	int i, j, e, last;
+
+	for (j = 0; j < tb->stages; j++)
+		for (i = 0; i < m->nblocks; i++) {
+			const Block *k = &m->blocks[i];
+			if (!k->nx || k->virt || k->kind == BK_NKINDS)
+				continue;
+			for (e = 0; e < k->nx; e++) {
+				const char *el = xprintf("_%s_%d", k->cname, e);
+				const char *g = group(tb, j, el, &last);
+				if (g && last == s)
+					buf_printf(b, "\tconst double q%d%s = %s;\n", j + 1, el, g);
+			}
+		}
+}
+
+/* The update's weighted sum with the group sums already taken. */
+static const char *
+usesums(const char *wsum, const Tableau *tb, const char *el)
+{
+	char *r = xstrdup(wsum);
+	int j, last;
+
+	for (j = 0; j < tb->stages; j++) {
+		const char *g = group(tb, j, el, &last);
+		char *at;
+		if (!g || !(at = strstr(r, xprintf("(%s)", g))))
+			continue;
+		r = xprintf("%.*sq%d%s%s", (int)(at - r), r, j + 1, el,
+		            at + strlen(g) + 2);
+	}
+	return r;
+}
+
 static char *
 stepbody(const Model *m, const Tableau *tb)
 {
@@ -77,6 +145,7 @@ stepbody(const Model *m, const Tableau *tb)
 				buf_puts(&b, ";\n");
 			}
 		}
+		groupsums(&b, m, tb, s);
 	}
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
@@ -84,9 +153,11 @@ stepbody(const Model *m, const Tableau *tb)
 			continue;
 		for (j = 0; j < k->nx; j++) {
 			const char *el = xprintf("_%s_%d", k->cname, j);
-			buf_printf(&b, "\tx%s = x%s", el, el);
-			rk_wsum(&b, tb->b, tb->stages, el);
-			buf_puts(&b, ";\n");
+			Buf w = {0};
+			rk_wsum(&w, tb->b, tb->stages, el);
+			buf_printf(&b, "\tx%s = x%s%s;\n", el, el,
+			           usesums(w.s, tb, el));
+			free(w.s);
 		}
 	}
 	e.xnames = "x";

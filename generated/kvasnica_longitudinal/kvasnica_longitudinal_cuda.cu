@@ -1494,6 +1494,30 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * s3_alpha_elevator_2
 	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
 	    0) * s3_alpha_elevator_3;
+	const double q2_V_throttle_0 = k2_V_throttle_0 + k3_V_throttle_0;
+	const double q2_V_throttle_1 = k2_V_throttle_1 + k3_V_throttle_1;
+	const double q2_V_throttle_2 = k2_V_throttle_2 + k3_V_throttle_2;
+	const double q2_V_throttle_3 = k2_V_throttle_3 + k3_V_throttle_3;
+	const double q2_V_elevator_0 = k2_V_elevator_0 + k3_V_elevator_0;
+	const double q2_V_elevator_1 = k2_V_elevator_1 + k3_V_elevator_1;
+	const double q2_V_elevator_2 = k2_V_elevator_2 + k3_V_elevator_2;
+	const double q2_V_elevator_3 = k2_V_elevator_3 + k3_V_elevator_3;
+	const double q2_alpha_throttle_0 = k2_alpha_throttle_0
+	    + k3_alpha_throttle_0;
+	const double q2_alpha_throttle_1 = k2_alpha_throttle_1
+	    + k3_alpha_throttle_1;
+	const double q2_alpha_throttle_2 = k2_alpha_throttle_2
+	    + k3_alpha_throttle_2;
+	const double q2_alpha_throttle_3 = k2_alpha_throttle_3
+	    + k3_alpha_throttle_3;
+	const double q2_alpha_elevator_0 = k2_alpha_elevator_0
+	    + k3_alpha_elevator_0;
+	const double q2_alpha_elevator_1 = k2_alpha_elevator_1
+	    + k3_alpha_elevator_1;
+	const double q2_alpha_elevator_2 = k2_alpha_elevator_2
+	    + k3_alpha_elevator_2;
+	const double q2_alpha_elevator_3 = k2_alpha_elevator_3
+	    + k3_alpha_elevator_3;
 	const double s4_V_throttle_0 = x_V_throttle_0 + h * k3_V_throttle_0;
 	const double s4_V_throttle_1 = x_V_throttle_1 + h * k3_V_throttle_1;
 	const double s4_V_throttle_2 = x_V_throttle_2 + h * k3_V_throttle_2;
@@ -1565,52 +1589,52 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * s4_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_0 + k4_V_throttle_0)
-	    + h * (1.0 / 3.0) * (k2_V_throttle_0 + k3_V_throttle_0));
+	    + h * (1.0 / 3.0) * q2_V_throttle_0);
 	x_V_throttle_1 = x_V_throttle_1
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_1 + k4_V_throttle_1)
-	    + h * (1.0 / 3.0) * (k2_V_throttle_1 + k3_V_throttle_1));
+	    + h * (1.0 / 3.0) * q2_V_throttle_1);
 	x_V_throttle_2 = x_V_throttle_2
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_2 + k4_V_throttle_2)
-	    + h * (1.0 / 3.0) * (k2_V_throttle_2 + k3_V_throttle_2));
+	    + h * (1.0 / 3.0) * q2_V_throttle_2);
 	x_V_throttle_3 = x_V_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_3 + k4_V_throttle_3)
-	    + h * (1.0 / 3.0) * (k2_V_throttle_3 + k3_V_throttle_3));
+	    + h * (1.0 / 3.0) * q2_V_throttle_3);
 	x_V_elevator_0 = x_V_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_0 + k4_V_elevator_0)
-	    + h * (1.0 / 3.0) * (k2_V_elevator_0 + k3_V_elevator_0));
+	    + h * (1.0 / 3.0) * q2_V_elevator_0);
 	x_V_elevator_1 = x_V_elevator_1
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_1 + k4_V_elevator_1)
-	    + h * (1.0 / 3.0) * (k2_V_elevator_1 + k3_V_elevator_1));
+	    + h * (1.0 / 3.0) * q2_V_elevator_1);
 	x_V_elevator_2 = x_V_elevator_2
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_2 + k4_V_elevator_2)
-	    + h * (1.0 / 3.0) * (k2_V_elevator_2 + k3_V_elevator_2));
+	    + h * (1.0 / 3.0) * q2_V_elevator_2);
 	x_V_elevator_3 = x_V_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_3 + k4_V_elevator_3)
-	    + h * (1.0 / 3.0) * (k2_V_elevator_3 + k3_V_elevator_3));
+	    + h * (1.0 / 3.0) * q2_V_elevator_3);
 	x_alpha_throttle_0 = x_alpha_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_0 + k4_alpha_throttle_0)
-	    + h * (1.0 / 3.0) * (k2_alpha_throttle_0 + k3_alpha_throttle_0));
+	    + h * (1.0 / 3.0) * q2_alpha_throttle_0);
 	x_alpha_throttle_1 = x_alpha_throttle_1
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_1 + k4_alpha_throttle_1)
-	    + h * (1.0 / 3.0) * (k2_alpha_throttle_1 + k3_alpha_throttle_1));
+	    + h * (1.0 / 3.0) * q2_alpha_throttle_1);
 	x_alpha_throttle_2 = x_alpha_throttle_2
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_2 + k4_alpha_throttle_2)
-	    + h * (1.0 / 3.0) * (k2_alpha_throttle_2 + k3_alpha_throttle_2));
+	    + h * (1.0 / 3.0) * q2_alpha_throttle_2);
 	x_alpha_throttle_3 = x_alpha_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_3 + k4_alpha_throttle_3)
-	    + h * (1.0 / 3.0) * (k2_alpha_throttle_3 + k3_alpha_throttle_3));
+	    + h * (1.0 / 3.0) * q2_alpha_throttle_3);
 	x_alpha_elevator_0 = x_alpha_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_0 + k4_alpha_elevator_0)
-	    + h * (1.0 / 3.0) * (k2_alpha_elevator_0 + k3_alpha_elevator_0));
+	    + h * (1.0 / 3.0) * q2_alpha_elevator_0);
 	x_alpha_elevator_1 = x_alpha_elevator_1
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_1 + k4_alpha_elevator_1)
-	    + h * (1.0 / 3.0) * (k2_alpha_elevator_1 + k3_alpha_elevator_1));
+	    + h * (1.0 / 3.0) * q2_alpha_elevator_1);
 	x_alpha_elevator_2 = x_alpha_elevator_2
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_2 + k4_alpha_elevator_2)
-	    + h * (1.0 / 3.0) * (k2_alpha_elevator_2 + k3_alpha_elevator_2));
+	    + h * (1.0 / 3.0) * q2_alpha_elevator_2);
 	x_alpha_elevator_3 = x_alpha_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_3 + k4_alpha_elevator_3)
-	    + h * (1.0 / 3.0) * (k2_alpha_elevator_3 + k3_alpha_elevator_3));
+	    + h * (1.0 / 3.0) * q2_alpha_elevator_3);
 	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
 	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;
 	kvasnica_longitudinal_X(lanes_V_throttle[2][0]) = x_V_throttle_2;
@@ -1865,6 +1889,30 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	    0) * s3_alpha_elevator_2
 	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
 	    0) * s3_alpha_elevator_3;
+	const double q2_V_throttle_0 = k2_V_throttle_0 + k3_V_throttle_0;
+	const double q2_V_throttle_1 = k2_V_throttle_1 + k3_V_throttle_1;
+	const double q2_V_throttle_2 = k2_V_throttle_2 + k3_V_throttle_2;
+	const double q2_V_throttle_3 = k2_V_throttle_3 + k3_V_throttle_3;
+	const double q2_V_elevator_0 = k2_V_elevator_0 + k3_V_elevator_0;
+	const double q2_V_elevator_1 = k2_V_elevator_1 + k3_V_elevator_1;
+	const double q2_V_elevator_2 = k2_V_elevator_2 + k3_V_elevator_2;
+	const double q2_V_elevator_3 = k2_V_elevator_3 + k3_V_elevator_3;
+	const double q2_alpha_throttle_0 = k2_alpha_throttle_0
+	    + k3_alpha_throttle_0;
+	const double q2_alpha_throttle_1 = k2_alpha_throttle_1
+	    + k3_alpha_throttle_1;
+	const double q2_alpha_throttle_2 = k2_alpha_throttle_2
+	    + k3_alpha_throttle_2;
+	const double q2_alpha_throttle_3 = k2_alpha_throttle_3
+	    + k3_alpha_throttle_3;
+	const double q2_alpha_elevator_0 = k2_alpha_elevator_0
+	    + k3_alpha_elevator_0;
+	const double q2_alpha_elevator_1 = k2_alpha_elevator_1
+	    + k3_alpha_elevator_1;
+	const double q2_alpha_elevator_2 = k2_alpha_elevator_2
+	    + k3_alpha_elevator_2;
+	const double q2_alpha_elevator_3 = k2_alpha_elevator_3
+	    + k3_alpha_elevator_3;
 	const double s4_V_throttle_0 = x_V_throttle_0 + h * k3_V_throttle_0;
 	const double s4_V_throttle_1 = x_V_throttle_1 + h * k3_V_throttle_1;
 	const double s4_V_throttle_2 = x_V_throttle_2 + h * k3_V_throttle_2;
@@ -1936,52 +1984,52 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	    0) * s4_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_0 + k4_V_throttle_0)
-	    + h * (1.0 / 3.0) * (k2_V_throttle_0 + k3_V_throttle_0));
+	    + h * (1.0 / 3.0) * q2_V_throttle_0);
 	x_V_throttle_1 = x_V_throttle_1
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_1 + k4_V_throttle_1)
-	    + h * (1.0 / 3.0) * (k2_V_throttle_1 + k3_V_throttle_1));
+	    + h * (1.0 / 3.0) * q2_V_throttle_1);
 	x_V_throttle_2 = x_V_throttle_2
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_2 + k4_V_throttle_2)
-	    + h * (1.0 / 3.0) * (k2_V_throttle_2 + k3_V_throttle_2));
+	    + h * (1.0 / 3.0) * q2_V_throttle_2);
 	x_V_throttle_3 = x_V_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_3 + k4_V_throttle_3)
-	    + h * (1.0 / 3.0) * (k2_V_throttle_3 + k3_V_throttle_3));
+	    + h * (1.0 / 3.0) * q2_V_throttle_3);
 	x_V_elevator_0 = x_V_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_0 + k4_V_elevator_0)
-	    + h * (1.0 / 3.0) * (k2_V_elevator_0 + k3_V_elevator_0));
+	    + h * (1.0 / 3.0) * q2_V_elevator_0);
 	x_V_elevator_1 = x_V_elevator_1
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_1 + k4_V_elevator_1)
-	    + h * (1.0 / 3.0) * (k2_V_elevator_1 + k3_V_elevator_1));
+	    + h * (1.0 / 3.0) * q2_V_elevator_1);
 	x_V_elevator_2 = x_V_elevator_2
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_2 + k4_V_elevator_2)
-	    + h * (1.0 / 3.0) * (k2_V_elevator_2 + k3_V_elevator_2));
+	    + h * (1.0 / 3.0) * q2_V_elevator_2);
 	x_V_elevator_3 = x_V_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_3 + k4_V_elevator_3)
-	    + h * (1.0 / 3.0) * (k2_V_elevator_3 + k3_V_elevator_3));
+	    + h * (1.0 / 3.0) * q2_V_elevator_3);
 	x_alpha_throttle_0 = x_alpha_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_0 + k4_alpha_throttle_0)
-	    + h * (1.0 / 3.0) * (k2_alpha_throttle_0 + k3_alpha_throttle_0));
+	    + h * (1.0 / 3.0) * q2_alpha_throttle_0);
 	x_alpha_throttle_1 = x_alpha_throttle_1
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_1 + k4_alpha_throttle_1)
-	    + h * (1.0 / 3.0) * (k2_alpha_throttle_1 + k3_alpha_throttle_1));
+	    + h * (1.0 / 3.0) * q2_alpha_throttle_1);
 	x_alpha_throttle_2 = x_alpha_throttle_2
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_2 + k4_alpha_throttle_2)
-	    + h * (1.0 / 3.0) * (k2_alpha_throttle_2 + k3_alpha_throttle_2));
+	    + h * (1.0 / 3.0) * q2_alpha_throttle_2);
 	x_alpha_throttle_3 = x_alpha_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_3 + k4_alpha_throttle_3)
-	    + h * (1.0 / 3.0) * (k2_alpha_throttle_3 + k3_alpha_throttle_3));
+	    + h * (1.0 / 3.0) * q2_alpha_throttle_3);
 	x_alpha_elevator_0 = x_alpha_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_0 + k4_alpha_elevator_0)
-	    + h * (1.0 / 3.0) * (k2_alpha_elevator_0 + k3_alpha_elevator_0));
+	    + h * (1.0 / 3.0) * q2_alpha_elevator_0);
 	x_alpha_elevator_1 = x_alpha_elevator_1
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_1 + k4_alpha_elevator_1)
-	    + h * (1.0 / 3.0) * (k2_alpha_elevator_1 + k3_alpha_elevator_1));
+	    + h * (1.0 / 3.0) * q2_alpha_elevator_1);
 	x_alpha_elevator_2 = x_alpha_elevator_2
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_2 + k4_alpha_elevator_2)
-	    + h * (1.0 / 3.0) * (k2_alpha_elevator_2 + k3_alpha_elevator_2));
+	    + h * (1.0 / 3.0) * q2_alpha_elevator_2);
 	x_alpha_elevator_3 = x_alpha_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_3 + k4_alpha_elevator_3)
-	    + h * (1.0 / 3.0) * (k2_alpha_elevator_3 + k3_alpha_elevator_3));
+	    + h * (1.0 / 3.0) * q2_alpha_elevator_3);
 	}
 	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
 	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;

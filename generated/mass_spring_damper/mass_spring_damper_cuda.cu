@@ -566,6 +566,8 @@ mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * net_force_y_s3;
 	const double k3_v_0 = inv_mass_y_s3;
 	const double k3_x_0 = v_y_s3;
+	const double q2_v_0 = k2_v_0 + k3_v_0;
+	const double q2_x_0 = k2_x_0 + k3_x_0;
 	const double s4_v_0 = x_v_0 + h * k3_v_0;
 	const double s4_x_0 = x_x_0 + h * k3_x_0;
 	/* Step 'force': y = t_major < time ? before : after */
@@ -592,9 +594,9 @@ mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k4_v_0 = inv_mass_y_s4;
 	const double k4_x_0 = v_y_s4;
 	x_v_0 = x_v_0 + (h * (1.0 / 6.0) * (k1_v_0 + k4_v_0)
-	    + h * (1.0 / 3.0) * (k2_v_0 + k3_v_0));
+	    + h * (1.0 / 3.0) * q2_v_0);
 	x_x_0 = x_x_0 + (h * (1.0 / 6.0) * (k1_x_0 + k4_x_0)
-	    + h * (1.0 / 3.0) * (k2_x_0 + k3_x_0));
+	    + h * (1.0 / 3.0) * q2_x_0);
 	mass_spring_damper_X(v) = x_v_0;
 	mass_spring_damper_X(x) = x_x_0;
 }
@@ -695,6 +697,8 @@ mass_spring_damper_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	    0) * net_force_y_s3;
 	const double k3_v_0 = inv_mass_y_s3;
 	const double k3_x_0 = v_y_s3;
+	const double q2_v_0 = k2_v_0 + k3_v_0;
+	const double q2_x_0 = k2_x_0 + k3_x_0;
 	const double s4_v_0 = x_v_0 + h * k3_v_0;
 	const double s4_x_0 = x_x_0 + h * k3_x_0;
 	/* Step 'force': y = t_major < time ? before : after */
@@ -721,9 +725,9 @@ mass_spring_damper_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k4_v_0 = inv_mass_y_s4;
 	const double k4_x_0 = v_y_s4;
 	x_v_0 = x_v_0 + (h * (1.0 / 6.0) * (k1_v_0 + k4_v_0)
-	    + h * (1.0 / 3.0) * (k2_v_0 + k3_v_0));
+	    + h * (1.0 / 3.0) * q2_v_0);
 	x_x_0 = x_x_0 + (h * (1.0 / 6.0) * (k1_x_0 + k4_x_0)
-	    + h * (1.0 / 3.0) * (k2_x_0 + k3_x_0));
+	    + h * (1.0 / 3.0) * q2_x_0);
 	}
 	mass_spring_damper_X(v) = x_v_0;
 	mass_spring_damper_X(x) = x_x_0;

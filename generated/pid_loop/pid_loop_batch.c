@@ -555,6 +555,12 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k3_controller_derivative_0 = controller_error_y_s3
 	    - pid_loop_P(controller_derivative_a,
 	    0) * s3_controller_derivative_0;
+	const double q2_controller_integral_0 = k2_controller_integral_0
+	    + k3_controller_integral_0;
+	const double q2_controller_derivative_0 = k2_controller_derivative_0
+	    + k3_controller_derivative_0;
+	const double q2_plant_0 = k2_plant_0 + k3_plant_0;
+	const double q2_plant_1 = k2_plant_1 + k3_plant_1;
 	const double s4_controller_integral_0 = x_controller_integral_0
 	    + h * k3_controller_integral_0;
 	const double s4_controller_derivative_0 = x_controller_derivative_0
@@ -604,14 +610,14 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * s4_controller_derivative_0;
 	x_controller_integral_0 = x_controller_integral_0
 	    + (h * (1.0 / 6.0) * (k1_controller_integral_0 + k4_controller_integral_0)
-	    + h * (1.0 / 3.0) * (k2_controller_integral_0 + k3_controller_integral_0));
+	    + h * (1.0 / 3.0) * q2_controller_integral_0);
 	x_controller_derivative_0 = x_controller_derivative_0
 	    + (h * (1.0 / 6.0) * (k1_controller_derivative_0 + k4_controller_derivative_0)
-	    + h * (1.0 / 3.0) * (k2_controller_derivative_0 + k3_controller_derivative_0));
+	    + h * (1.0 / 3.0) * q2_controller_derivative_0);
 	x_plant_0 = x_plant_0 + (h * (1.0 / 6.0) * (k1_plant_0 + k4_plant_0)
-	    + h * (1.0 / 3.0) * (k2_plant_0 + k3_plant_0));
+	    + h * (1.0 / 3.0) * q2_plant_0);
 	x_plant_1 = x_plant_1 + (h * (1.0 / 6.0) * (k1_plant_1 + k4_plant_1)
-	    + h * (1.0 / 3.0) * (k2_plant_1 + k3_plant_1));
+	    + h * (1.0 / 3.0) * q2_plant_1);
 	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
 	if (x_controller_integral_0 > 2.0)
 		x_controller_integral_0 = 2.0;
