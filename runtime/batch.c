@@ -619,43 +619,6 @@ usage(FILE *f, const brt_Batch *b, const brt_Options *o,
 
 /* ---- the instances' parameters ------------------------------------------ */
 
-/* Removes blanks and line ends from both ends of s, in place. */
-static char *
-trim(char *s)
-{
-	char *e;
-
-	while (*s == ' ' || *s == '\t')
-		s++;
-	e = s + strlen(s);
-	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'
-	                 || e[-1] == '\n'))
-		e--;
-	*e = '\0';
-	return s;
-}
-
-/* Cuts line at its commas into trimmed fields, storing the first cap in
- * f; returns how many fields there are. */
-static int
-split(char *line, char **f, int cap)
-{
-	char *c;
-	int n = 0;
-
-	for (;;) {
-		c = strchr(line, ',');
-		if (c)
-			*c = '\0';
-		if (n < cap)
-			f[n] = trim(line);
-		n++;
-		if (!c)
-			return n;
-		line = c + 1;
-	}
-}
-
 /* What a --params file holds: ncol columns (the ignored "instance" one
  * not counted) and nrows rows of their values, row-major. */
 typedef struct {
@@ -688,7 +651,7 @@ read_params(const brt_Model *m, const char *path, Table *t)
 	s = NULL;
 	while (getline(&line, &linecap, f) >= 0) {
 		lineno++;
-		if (*(s = trim(line)) != '\0')
+		if (*(s = brt_csv_trim(line)) != '\0')
 			break;
 		s = NULL;
 	}
@@ -717,7 +680,7 @@ read_params(const brt_Model *m, const char *path, Table *t)
 		goto out;
 	}
 	strcpy(hdr, s);
-	split(hdr, hname, ncols);
+	brt_csv_split(hdr, hname, ncols);
 	skip = strcmp(hname[0], "instance") == 0;
 	for (c = 0; c < ncols; c++) {
 		Col *tc = &t->col[t->ncol];
@@ -756,9 +719,9 @@ read_params(const brt_Model *m, const char *path, Table *t)
 
 	while (nerr < MAXERR && getline(&line, &linecap, f) >= 0) {
 		lineno++;
-		if (*trim(line) == '\0')
+		if (*brt_csv_trim(line) == '\0')
 			continue;
-		n = split(line, fld, ncols);
+		n = brt_csv_split(line, fld, ncols);
 		if (n != ncols) {
 			brt_error_at(path, lineno, "%d fields, expected %d as in "
 			             "the header", n, ncols);

@@ -233,6 +233,13 @@ void brt_warning_at(const char *file, long line, const char *fmt, ...)
  * returns 1; otherwise returns 0. */
 int brt_number(const char *s, double *v);
 
+/* CSV fields (input.c, batch.c): brt_csv_trim strips blanks and line
+ * ends from both ends of s in place; brt_csv_split cuts line at its
+ * commas into trimmed fields, stores the first cap in f and returns how
+ * many there are. */
+char *brt_csv_trim(char *s);
+int brt_csv_split(char *line, char **f, int cap);
+
 /* Writes v into buf (n >= 32) in the shortest %g form that reads back
  * as v, with whole numbers below 1e16 in full (20, not 2e+01), for
  * messages and help; returns buf.  Traces use %.17g. */

@@ -32,43 +32,6 @@
 
 enum { MAXERR = 20 };
 
-/* Removes blanks and line ends from both ends of s, in place. */
-static char *
-trim(char *s)
-{
-	char *e;
-
-	while (*s == ' ' || *s == '\t')
-		s++;
-	e = s + strlen(s);
-	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'
-	                 || e[-1] == '\n'))
-		e--;
-	*e = '\0';
-	return s;
-}
-
-/* Cuts line at its commas into trimmed fields, storing the first cap in
- * f; returns how many fields there are. */
-static int
-split(char *line, char **f, int cap)
-{
-	char *c;
-	int n = 0;
-
-	for (;;) {
-		c = strchr(line, ',');
-		if (c)
-			*c = '\0';
-		if (n < cap)
-			f[n] = trim(line);
-		n++;
-		if (!c)
-			return n;
-		line = c + 1;
-	}
-}
-
 /* The flattened input index that column name s stands for ("u" for a
  * width-1 input, "d[2]" for element 2 of a wider one), or -1. */
 static int
@@ -186,7 +149,7 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 	s = NULL;
 	while (getline(&line, &linecap, f) >= 0) {
 		lineno++;
-		if (*(s = trim(line)) != '\0')
+		if (*(s = brt_csv_trim(line)) != '\0')
 			break;
 		s = NULL;
 	}
@@ -211,15 +174,15 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 		nerr++;
 		goto out;
 	}
-	split(hdr, hname, ncols);
+	brt_csv_split(hdr, hname, ncols);
 	if ((nerr = header(in, m, hname, ncols, col, lineno)) != 0)
 		goto out;
 
 	while (nerr < MAXERR && getline(&line, &linecap, f) >= 0) {
 		lineno++;
-		if (*trim(line) == '\0')
+		if (*brt_csv_trim(line) == '\0')
 			continue;
-		n = split(line, fld, ncols);
+		n = brt_csv_split(line, fld, ncols);
 		if (n != ncols) {
 			brt_error_at(path, lineno, "%d fields, expected %d as in "
 			             "the header", n, ncols);

@@ -189,3 +189,40 @@ brt_check_model(const brt_Model *m)
 		         "please report this as a bug in blockc");
 	return ok ? BRT_OK : BRT_EINTERNAL;
 }
+
+/* Removes blanks and line ends from both ends of s, in place. */
+char *
+brt_csv_trim(char *s)
+{
+	char *e;
+
+	while (*s == ' ' || *s == '\t')
+		s++;
+	e = s + strlen(s);
+	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'
+	                 || e[-1] == '\n'))
+		e--;
+	*e = '\0';
+	return s;
+}
+
+/* Cuts line at its commas into trimmed fields, storing the first cap in
+ * f; returns how many fields there are. */
+int
+brt_csv_split(char *line, char **f, int cap)
+{
+	char *c;
+	int n = 0;
+
+	for (;;) {
+		c = strchr(line, ',');
+		if (c)
+			*c = '\0';
+		if (n < cap)
+			f[n] = brt_csv_trim(line);
+		n++;
+		if (!c)
+			return n;
+		line = c + 1;
+	}
+}
