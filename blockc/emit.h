@@ -126,7 +126,8 @@ typedef struct {
 } Q;
 
 typedef struct {
-	const char *name;
+	const char *name;     /* "rk4": the step functions' suffix */
+	const char *enumname; /* "BRT_RK4": its brt_Method */
 	int stages;
 	Q c[6];
 	Q a[6][6];
@@ -183,6 +184,14 @@ void emit_body(Buf *out, const char *text, const char *const *args);
 void emit_wrap(Buf *out, const char *text);
 /* 1 if b's states live in a lane group field (emit_c.c). */
 int emit_inlane(const Block *b);
+/* 1 if the C text uses name as a variable: a whole word, not a member,
+ * outside comments. */
+int emit_uses(const char *text, const char *name);
+/* The file name of path, without its directories. */
+const char *emit_basename(const char *path);
+/* Wraps texts[i] (emit_wrap) and writes them to outdir/<names[i]>, all
+ * or none (write_files_atomic); frees the texts.  Returns 1 on success. */
+int emit_files(const char *outdir, int n, const char *const *names, Buf *texts);
 /* The C name of output `port` of block `block`, with e's suffix. */
 const char *emit_signame(const Emit *e, int block, int port);
 

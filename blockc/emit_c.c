@@ -200,8 +200,8 @@ members(Buf *b, const Model *m, const Lane *g, const char *sep)
 		buf_printf(b, " and %d more", g->n - 8);
 }
 
-static int
-inlane(const Block *b)
+int
+emit_inlane(const Block *b)
 {
 	return lanes.of && lanes.of[b->index] >= 0;
 }
@@ -243,7 +243,7 @@ emit_x(Emit *e, const Block *b, int i)
 		return xprintf("%s_%s_%d", e->xnames, b->cname, i);
 	if (e->xloc)
 		return xprintf("%s%d", e->xloc, i);
-	if (inlane(b))
+	if (emit_inlane(b))
 		return xprintf("%s%s[%d][%d]", e->x, lanes.g[lanes.of[b->index]].name,
 		               i, lanes.k[b->index]);
 	if (b->nx == 1)
@@ -274,7 +274,7 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 		i = 0;
 	if (i >= k->n)
 		ICE("coefficient %s has no element %d", k->name, i);
-	if (e->lane && inlane(b))
+	if (e->lane && emit_inlane(b))
 		return xprintf("%s%s_%s[%d][%s]", e->p,
 		               lanes.g[lanes.of[b->index]].name,
 		               k->name + strlen(b->cname) + 1, i, e->lane);
@@ -373,19 +373,19 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 
 /* Wraps a function body: emits (void) casts for the arguments that the
  * code (comments aside) does not use. */
-void
-emit_body(Buf *out, const char *text, const char *const *args)
+int
+emit_uses(const char *text, const char *name)
 {
-	size_t len = strlen(text);
+	size_t len = strlen(text), n = strlen(name);
 	char *code = malloc(len + 1), *c;
-	int i;
+	const char *s;
+	int used = 0;
 
 	if (!code) {
 		fputs("blockc: out of memory\n", stderr);
 		exit(EXIT_INTERNAL);
 	}
 	memcpy(code, text, len + 1);
-
 	for (c = code; (c = strstr(c, "/*")) != NULL;) {
 		char *end = strstr(c + 2, "*/");
 		if (!end)
@@ -393,30 +393,30 @@ emit_body(Buf *out, const char *text, const char *const *args)
 		memset(c, ' ', (size_t)(end + 2 - c));
 		c = end + 2;
 	}
-	for (i = 0; args[i]; i++) {
-		const char *a = args[i], *s = code;
-		size_t n = strlen(a);
-		int used = 0;
-		while ((s = strstr(s, a)) != NULL) {
-			char before = s == code ? ' ' : s[-1];
-			char after = s[n];
-			int word = !(before == '_' || (before >= 'a' && before <= 'z') ||
-			             (before >= 'A' && before <= 'Z') ||
-			             (before >= '0' && before <= '9') || before == '.' ||
-			             before == '>');
-			int end = !(after == '_' || (after >= 'a' && after <= 'z') ||
-			            (after >= 'A' && after <= 'Z') ||
-			            (after >= '0' && after <= '9'));
-			if (word && end) {
-				used = 1;
-				break;
-			}
-			s += n;
-		}
-		if (!used)
-			buf_printf(out, "\t(void)%s;\n", a);
+	for (s = code; !used && (s = strstr(s, name)) != NULL; s += n) {
+		char before = s == code ? ' ' : s[-1];
+		char after = s[n];
+		int word = !(before == '_' || (before >= 'a' && before <= 'z') ||
+		             (before >= 'A' && before <= 'Z') ||
+		             (before >= '0' && before <= '9') || before == '.' ||
+		             before == '>');
+		int end = !(after == '_' || (after >= 'a' && after <= 'z') ||
+		            (after >= 'A' && after <= 'Z') ||
+		            (after >= '0' && after <= '9'));
+		used = word && end;
 	}
 	free(code);
+	return used;
+}
+
+void
+emit_body(Buf *out, const char *text, const char *const *args)
+{
+	int i;
+
+	for (i = 0; args[i]; i++)
+		if (!emit_uses(text, args[i]))
+			buf_printf(out, "\t(void)%s;\n", args[i]);
 	buf_puts(out, text);
 }
 
@@ -588,7 +588,7 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 	first = !emit_blocks(e, &n);
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
-		if (!k->nx || (group == NOTINLANES && inlane(k)))
+		if (!k->nx || (group == NOTINLANES && emit_inlane(k)))
 			continue;
 		if (!first)
 			buf_putc(&b, '\n');
@@ -1020,7 +1020,7 @@ step_c(Buf *o, const Model *m, int limits)
 	int nf = 0, i;
 
 	for (i = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt && !inlane(&m->blocks[i])) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(&m->blocks[i])) {
 			f[nf].cname = m->blocks[i].cname;
 			f[nf++].n = m->blocks[i].nx;
 		}
@@ -1031,10 +1031,9 @@ step_c(Buf *o, const Model *m, int limits)
 	           "%s_Params *p)\n{\n\tswitch (method) {\n", m->name, m->name,
 	           m->name, m->name);
 	for (i = 0; i < BRT_NMETHODS; i++) {
-		static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
-		                                  "BRT_RK4", "BRT_DP5"};
 		buf_printf(o, "\tcase %s:\n\t\t%s_step_%s(t, h, x, u, p);\n"
-		           "\t\tbreak;\n", en[i], m->name, rk_tableaux[i].name);
+		           "\t\tbreak;\n", rk_tableaux[i].enumname, m->name,
+		           rk_tableaux[i].name);
 	}
 	buf_printf(o, "\tdefault:\n\t\t%s_step_%s(t, h, x, u, p);\n\t\tbreak;\n"
 	           "\t}\n", m->name, rk_tableaux[m->method].name);
@@ -1138,12 +1137,12 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_printf(o, "} %s_Outputs;\n\n/* Continuous states. */\ntypedef struct "
 	           "{\n", nm);
 	for (i = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt && !inlane(&m->blocks[i])) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(&m->blocks[i])) {
 			field(o, m->blocks[i].cname, m->blocks[i].nx,
 			      xprintf("%s '%s'", block_type(m->blocks[i].kind),
 			              m->blocks[i].path));
 			any = 1;
-		} else if (m->blocks[i].nx && inlane(&m->blocks[i]) &&
+		} else if (m->blocks[i].nx && emit_inlane(&m->blocks[i]) &&
 		           lanes.k[i] == 0) {
 			const Lane *g = &lanes.g[lanes.of[i]];
 			Buf c = {0};
@@ -1225,8 +1224,6 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	const char **paths = xalloc((size_t)n * sizeof *paths);
 	int *widths = xalloc((size_t)n * sizeof *widths);
 	int counts[4];
-	static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
-	                                 "BRT_RK4", "BRT_DP5"};
 
 	for (i = 0; i < nin; i++) {
 		names[i] = ins[i]->cname;
@@ -1245,12 +1242,12 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	         nout, 0);
 	counts[1] = nout;
 	for (i = k = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt && !inlane(&m->blocks[i])) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(&m->blocks[i])) {
 			names[k] = m->blocks[i].cname;
 			paths[k] = m->blocks[i].path;
 			widths[k++] = m->blocks[i].nx;
 			nx += m->blocks[i].nx;
-		} else if (m->blocks[i].nx && inlane(&m->blocks[i]) &&
+		} else if (m->blocks[i].nx && emit_inlane(&m->blocks[i]) &&
 		           lanes.k[i] == 0) {
 			const Lane *g = &lanes.g[lanes.of[i]];
 			Buf p = {0};
@@ -1300,7 +1297,7 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	    "    { return $_events((const $_Params *)p, times, cap); }\n\n",
 	    nm);
 	buf_printf(o, "const brt_Model %s_model = {\n\t\"%s\",\n\t\"%s\",\n"
-	           "\t%s,\n\t", nm, nm, m->hash, en[m->method]);
+	           "\t%s,\n\t", nm, nm, m->hash, rk_tableaux[m->method].enumname);
 	buf_double(o, m->step);
 	buf_puts(o, ",\n\t");
 	buf_double(o, m->stop);
@@ -1319,11 +1316,11 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	            "\tevents_,\n};\n");
 }
 
-static const char *
-basename_of(const char *path)
+const char *
+emit_basename(const char *path)
 {
-	const char *s = strrchr(path, '/');
-	return s ? s + 1 : path;
+	const char *s = path ? strrchr(path, '/') : NULL;
+	return s ? s + 1 : path ? path : "?";
 }
 
 static void
@@ -1339,7 +1336,7 @@ header(Buf *o, const Model *m, const Block **ins, int nin,
 			*g = (char)(*g - 'a' + 'A');
 	buf_printf(o, "/*\n * %s.h - generated by blockc from %s.\n * Edit the "
 	           "diagram, not this file.\n */\n#ifndef %s\n#define %s\n\n"
-	           "#include \"brt_model.h\"\n\n", nm, basename_of(m->file), guard,
+	           "#include \"brt_model.h\"\n\n", nm, emit_basename(m->file), guard,
 	           guard);
 	structs_h(o, m, ins, nin, outs, nout);
 	emit_subst(o,
@@ -1417,12 +1414,6 @@ emit_wrap(Buf *out, const char *text)
 	}
 }
 
-int
-emit_inlane(const Block *b)
-{
-	return inlane(b);
-}
-
 void
 emit_c_sources(const Model *m, Buf *h, Buf *c)
 {
@@ -1443,38 +1434,48 @@ emit_c_sources(const Model *m, Buf *h, Buf *c)
 	buf_printf(c, "/*\n * %s.c - generated by blockc from %s.\n * Edit the "
 	           "diagram, not this file.\n */\n#include <math.h>\n"
 	           "#include <stddef.h>\n\n#include \"%s.h\"\n\n", m->name,
-	           basename_of(m->file), m->name);
+	           emit_basename(m->file), m->name);
 	params_c(c, m);
 	init_c(c, m, &e);
 	outputs_c(c, m, &e);
 	for (i = 0; i < m->nblocks; i++)
 		rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
-		        !inlane(&m->blocks[i]);
+		        !emit_inlane(&m->blocks[i]);
 	derivs_c(c, m, &e, rest);
 	step_c(c, m, project_c(c, m, &e));
 	events_c(c, m, &e);
 	descriptor_c(c, m, ins, nin, outs, nout);
 }
 
+int
+emit_files(const char *outdir, int n, const char *const *names, Buf *texts)
+{
+	const char **paths = xalloc((size_t)n * sizeof *paths);
+	Buf *data = xalloc((size_t)n * sizeof *data);
+	int i, ok;
+
+	for (i = 0; i < n; i++) {
+		paths[i] = xprintf("%s/%s", outdir, names[i]);
+		emit_wrap(&data[i], texts[i].s ? texts[i].s : "");
+		free(texts[i].s);
+	}
+	ok = write_files_atomic(n, paths, data);
+	for (i = 0; i < n; i++)
+		free(data[i].s);
+	return ok;
+}
+
 static int
 emit(const Model *m, const char *outdir, const EmitOptions *opt)
 {
-	Buf h = {0}, c = {0}, data[2] = {{0}, {0}};
-	const char *paths[2];
-	int ok;
+	Buf t[2] = {{0}, {0}};
+	const char *names[2];
 
 	(void)opt;
-	emit_c_sources(m, &h, &c);
-	paths[0] = xprintf("%s/%s.h", outdir, m->name);
-	paths[1] = xprintf("%s/%s.c", outdir, m->name);
-	emit_wrap(&data[0], h.s);
-	emit_wrap(&data[1], c.s);
-	ok = write_files_atomic(2, paths, data);
-	free(data[0].s);
-	free(data[1].s);
-	free(h.s);
-	free(c.s);
-	return ok;
+	emit_c_sources(m, &t[0], &t[1]);
+	names[0] = xprintf("%s.h", m->name);
+	names[1] = xprintf("%s.c", m->name);
+	return emit_files(outdir, 2, names, t);
 }
 
 const Backend backend_c = {"c", emit};

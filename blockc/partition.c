@@ -422,8 +422,7 @@ static const char *const kindname[EV_NKINDS] = {"derivatives", "outputs"};
 void
 partition_report(Buf *b, const Model *m, const Partition *pt)
 {
-	static const int stages[BRT_NMETHODS] = {1, 2, 3, 4, 6};
-	int nst = stages[m->method];
+	int nst = rk_tableaux[m->method].stages;
 	int nm[EV_NKINDS] = {0, 0}, nb[EV_NKINDS] = {0, 0};
 	double maxc = 0, sum = 0;
 	int r, i, k;
