@@ -3,14 +3,17 @@
  * cores (--target batch: <m>_batch.c) or on a CUDA GPU (--target cuda:
  * <m>_cuda.cu), beside the single-process <m>.h and <m>.c.
  *
- * Neither file holds code of any block.  Each includes <m>.c, so an
- * instance runs the single process's own step functions (BLOCKC_HOSTDEV:
- * host and device), which the compiler inlines into one per-instance
- * function, <m>_instance().  That function walks the whole time grid
- * with the instance's states in a local struct (registers) and its
- * parameters read once into another.  The CPU build loops it over a
- * range of instances; the CUDA build runs it as a kernel, one thread per
- * instance.  Layouts and the driver are in runtime/brt_batch.h.
+ * Neither file holds code of any block.  Each includes <m>.c and writes
+ * the single process's step over scalar locals: the same block code
+ * (blocks.c through Emit, with states as x_<block>_<i> and derived
+ * coefficients loaded from the block of parameters) and the same stage
+ * arithmetic (rk.c), so an instance computes what the single process
+ * does.  The CPU file steps a block of instances lane by lane in a loop
+ * the compiler vectorises (<m>_step1_<method>); the CUDA file keeps a
+ * thread's states in registers for the whole run (<m>_steps_<method>).
+ * Outputs come from the single process's <m>_outputs() on an instance
+ * gathered into the model's structs.  Layouts and the driver:
+ * runtime/brt_batch.h.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,85 +23,10 @@
 #include "emit.h"
 #include "../runtime/brt_model.h"
 
-static const char *
-base(const char *path)
-{
-	const char *s = path ? strrchr(path, '/') : NULL;
-	return s ? s + 1 : path ? path : "?";
-}
-
 /* The body of one step of `tb` over the locals x_<block>_<i>: the
  * single process's <m>_step_<method>, stage by stage, with each stage's
  * signals as locals suffixed _s<stage>, its derivatives as k<stage>_...
  * and its states as s<stage>_...; then the update and the projection. */
-/* The stages of the group of equal weights that stage j leads in the
- * update (rk_wsum's grouping), as "k1<el> + k4<el>"; NULL when j leads
- * none, has it alone, or the group ends only at the last stage. */
-static const char *
-group(const Tableau *tb, int j, const char *el, int *last)
-{
-	const Q *w = tb->b;
-	Buf t = {0};
-	int l, n = 0;
-
-	if (!w[j].num)
-		return NULL;
-	for (l = 0; l < j; l++)
-		if (w[l].num * w[j].den == w[j].num * w[l].den)
-			return NULL;
-	for (l = j; l < tb->stages; l++)
-		if (w[l].num * w[j].den == w[j].num * w[l].den) {
-			buf_printf(&t, "%sk%d%s", n++ ? " + " : "", l + 1, el);
-			*last = l;
-		}
-	if (n < 2 || *last == tb->stages - 1) {
-		free(t.s);
-		return NULL;
-	}
-	return t.s;
-}
-
-/* After stage s: the sums of the update's groups that stage s completes,
- * as locals q<j>_..., so that their stage derivatives need not live to
- * the end of the step (the same additions, in the same order, as the
- * update would do). */
-static void
-groupsums(Buf *b, const Model *m, const Tableau *tb, int s)
-{
-	int i, j, e, last;
-
-	for (j = 0; j < tb->stages; j++)
-		for (i = 0; i < m->nblocks; i++) {
-			const Block *k = &m->blocks[i];
-			if (!k->nx || k->virt || k->kind == BK_NKINDS)
-				continue;
-			for (e = 0; e < k->nx; e++) {
-				const char *el = xprintf("_%s_%d", k->cname, e);
-				const char *g = group(tb, j, el, &last);
-				if (g && last == s)
-					buf_printf(b, "\tconst double q%d%s = %s;\n", j + 1, el, g);
-			}
-		}
-}
-
-/* The update's weighted sum with the group sums already taken. */
-static const char *
-usesums(const char *wsum, const Tableau *tb, const char *el)
-{
-	char *r = xstrdup(wsum);
-	int j, last;
-
-	for (j = 0; j < tb->stages; j++) {
-		const char *g = group(tb, j, el, &last);
-		char *at;
-		if (!g || !(at = strstr(r, xprintf("(%s)", g))))
-			continue;
-		r = xprintf("%.*sq%d%s%s", (int)(at - r), r, j + 1, el,
-		            at + strlen(g) + 2);
-	}
-	return r;
-}
-
 static char *
 stepbody(const Model *m, const Tableau *tb)
 {
@@ -145,7 +73,6 @@ stepbody(const Model *m, const Tableau *tb)
 				buf_puts(&b, ";\n");
 			}
 		}
-		groupsums(&b, m, tb, s);
 	}
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
@@ -153,11 +80,9 @@ stepbody(const Model *m, const Tableau *tb)
 			continue;
 		for (j = 0; j < k->nx; j++) {
 			const char *el = xprintf("_%s_%d", k->cname, j);
-			Buf w = {0};
-			rk_wsum(&w, tb->b, tb->stages, el);
-			buf_printf(&b, "\tx%s = x%s%s;\n", el, el,
-			           usesums(w.s, tb, el));
-			free(w.s);
+			buf_printf(&b, "\tx%s = x%s", el, el);
+			rk_wsum(&b, tb->b, tb->stages, el);
+			buf_puts(&b, ";\n");
 		}
 	}
 	e.xnames = "x";
@@ -196,7 +121,7 @@ states(Buf *o, const Model *m, int store)
 
 /* Sets every root input of the local u to 0: a batch has no inputs. */
 static void
-inputs_zero_in(Buf *o, const Model *m, const char *ind)
+inputs_zero(Buf *o, const Model *m, const char *ind)
 {
 	int i, j;
 
@@ -215,133 +140,87 @@ inputs_zero_in(Buf *o, const Model *m, const char *ind)
 	}
 }
 
-static void
-inputs_zero(Buf *o, const Model *m)
-{
-	inputs_zero_in(o, m, "\t");
-}
-
-/* 1 if code holds name as a whole word. */
-static int
-mentions_word(const char *text, const char *name)
-{
-	size_t n = strlen(name);
-	char *code = xstrdup(text), *c, *e;
-
-	for (c = code; (c = strstr(c, "/*")) != NULL; c = e + 2) {
-		if (!(e = strstr(c + 2, "*/")))
-			break;
-		memset(c, ' ', (size_t)(e + 2 - c));   /* comments do not count */
-	}
-	for (c = code; (c = strstr(c, name)) != NULL; c += n) {
-		char a = c == code ? ' ' : c[-1], z = c[n];
-		int ia = a == '_' || a == '.' || (a >= 'a' && a <= 'z') ||
-		         (a >= 'A' && a <= 'Z') || (a >= '0' && a <= '9');
-		int iz = z == '_' || (z >= 'a' && z <= 'z') || (z >= 'A' && z <= 'Z') ||
-		         (z >= '0' && z <= '9');
-		if (!ia && !iz)
-			return 1;
-	}
-	return 0;
-}
-
-/* 1 if code reads the inputs struct u: "u." not inside a longer name. */
-static int
-reads_u(const char *code)
-{
-	const char *c;
-
-	for (c = code; (c = strstr(c, "u.")) != NULL; c++)
-		if ((c == code || !(c[-1] == '_' || (c[-1] >= 'a' && c[-1] <= 'z') ||
-		     (c[-1] >= 'A' && c[-1] <= 'Z') || (c[-1] >= '0' && c[-1] <= '9')))
-		    && (c[2] == '_' || (c[2] >= 'a' && c[2] <= 'z')))
-			return 1;
-	return 0;
-}
-
-/* One function per method: <m>_step1_<method>, one step of lane l of a
- * block of instances (the CPU's loop over a block's lanes, which the
- * compiler vectorises), and with `cuda` also <m>_steps_<method>, steps
- * s0 to s1 of instance k with its states in registers throughout (a GPU
- * thread). */
+/* One function per method.  The CPU's, <m>_step1_<method>: one step of
+ * lane l of the block of instances at Xb, pb, for a loop over the lanes
+ * that the compiler vectorises.  With `cuda`, <m>_steps_<method>: steps
+ * s0 to s1 of instance k with its states in registers throughout. */
 static void
 kernels(Buf *o, const Model *m, int cuda)
 {
-	int i, v;
+	int i;
 
 	for (i = 0; i < BRT_NMETHODS; i++) {
 		const Tableau *tb = &rk_tableaux[i];
 		char *body = stepbody(m, tb);
 		/* the inputs struct and the parameters, where the step reads them */
-		int useu = reads_u(body);
-		int usep = strstr(body, xprintf("%s_P(", m->name)) != NULL;
-		int uset = useu || mentions_word(body, "t");
-		int useh = mentions_word(body, "h");
-		for (v = 0; v <= cuda; v++) {
-			Buf f = {0};
-			if (v)
-				emit_subst(o, xprintf("/* Steps s0 to s1 of instance k, %s, "
-				           "its states in registers\n * throughout. */\n"
-				           "static __device__ void\n$_steps_%s(const "
-				           "brt_BatchRun *r, size_t k, long long s0,\n    long "
-				           "long s1)\n{\n", tb->name, tb->name), m->name);
-			else
-				emit_subst(o, xprintf("/* One %s step of lane l of a block, from "
-				           "t to t + h. */\nstatic BLOCKC_HOSTDEV $_INLINE void\n"
-				           "$_step1_%s(const double *BLOCKC_RESTRICT pb,\n    "
-				           "double *BLOCKC_RESTRICT Xb, size_t l, double t, "
-				           "double h)\n{\n", tb->name, tb->name), m->name);
-			if (v && usep)
+		int useu = emit_uses(body, "u");
+		int usep = emit_uses(body, xprintf("%s_P", m->name));
+		Buf f = {0};
+		if (cuda) {
+			emit_subst(o, xprintf("/* Steps s0 to s1 of instance k, %s, its "
+			           "states in registers\n * throughout. */\nstatic "
+			           "BLOCKC_HOSTDEV void\n$_steps_%s(const brt_BatchRun *r, "
+			           "size_t k, long long s0,\n    long long s1)\n{\n",
+			           tb->name, tb->name), m->name);
+			if (usep)
 				emit_subst(&f, "\tconst double *BLOCKC_RESTRICT pb = r->p + k / "
 				           "BRT_BATCH_BLOCK * $_NP *\n\t    BRT_BATCH_BLOCK;\n",
 				           m->name);
-			if (v)
-				emit_subst(&f, "\tdouble *BLOCKC_RESTRICT Xb = r->x + k / "
-				           "BRT_BATCH_BLOCK * $_NX *\n\t    BRT_BATCH_BLOCK;\n"
-				           "\tconst size_t l = k % BRT_BATCH_BLOCK;\n"
-				           "\tlong long s;\n", m->name);
-			if (useu)
-				emit_subst(&f, "\t$_Inputs u;\n", m->name);
-			states(&f, m, 0);
+			emit_subst(&f, "\tdouble *BLOCKC_RESTRICT Xb = r->x + k / "
+			           "BRT_BATCH_BLOCK * $_NX *\n\t    BRT_BATCH_BLOCK;\n"
+			           "\tconst size_t l = k % BRT_BATCH_BLOCK;\n"
+			           "\tlong long s;\n", m->name);
+		} else
+			emit_subst(o, xprintf("/* One %s step of lane l of a block, from t "
+			           "to t + h. */\nstatic BLOCKC_HOSTDEV $_INLINE void\n"
+			           "$_step1_%s(const double *BLOCKC_RESTRICT pb,\n    "
+			           "double *BLOCKC_RESTRICT Xb, size_t l, double t, "
+			           "double h)\n{\n", tb->name, tb->name), m->name);
+		if (useu)
+			emit_subst(&f, "\t$_Inputs u;\n", m->name);
+		states(&f, m, 0);
+		buf_putc(&f, '\n');
+		if (useu)
+			inputs_zero(&f, m, "\t");
+		if (cuda) {
+			buf_puts(&f, "\tfor (s = s0; s < s1; s++) {\n");
+			if (useu || emit_uses(body, "t"))
+				buf_puts(&f, "\tconst double t = brt_batch_time(r, s);\n");
+			if (emit_uses(body, "h"))
+				buf_puts(&f, "\tconst double h = brt_batch_step(r, s);\n");
 			buf_putc(&f, '\n');
-			if (useu)
-				inputs_zero(&f, m);
-			if (v) {
-				buf_puts(&f, "\tfor (s = s0; s < s1; s++) {\n");
-				if (uset)
-					buf_puts(&f, "\tconst double t = brt_batch_time(r, s);\n");
-				if (useh)
-					buf_puts(&f, "\tconst double h = brt_batch_step(r, s);\n");
-				buf_putc(&f, '\n');
-			}
-			if (useu)
-				buf_puts(&f, "\tu.t0 = t;\n");
-			buf_puts(&f, body);
-			if (v)
-				buf_puts(&f, "\t}\n");
-			states(&f, m, 1);
-			if (v)
-				buf_puts(o, f.s);
-			else {
-				const char *const args[] = {"pb", "Xb", "l", "t", "h", NULL};
-				emit_body(o, f.s, args);
-			}
-			free(f.s);
-			buf_puts(o, "}\n\n");
 		}
+		if (useu)
+			buf_puts(&f, "\tu.t0 = t;\n");
+		buf_puts(&f, body);
+		if (cuda)
+			buf_puts(&f, "\t}\n");
+		states(&f, m, 1);
+		if (cuda)
+			buf_puts(o, f.s);
+		else {
+			/* pb, Xb and l are read through the layout macros */
+			int usex = emit_uses(f.s, xprintf("%s_X", m->name));
+			const char *const args[] = {"t", "h", NULL};
+			if (!usep)
+				buf_puts(o, "\t(void)pb;\n");
+			if (!usex)
+				buf_puts(o, "\t(void)Xb;\n");
+			if (!usex && !usep)
+				buf_puts(o, "\t(void)l;\n");
+			emit_body(o, f.s, args);
+		}
+		buf_puts(o, "}\n\n");
+		free(f.s);
 		free(body);
 	}
 }
 
-/* What both targets share: the layout macros, the kernels, gathering an
- * instance into the model's structs for its outputs, and the CPU run. */
+/* What both targets share: the layout macros, the kernels, and an
+ * instance's outputs from the model's own outputs function. */
 static void
-instance_c(Buf *o, const Model *m, int cuda)
+common(Buf *o, const Model *m, int cuda)
 {
-	static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
-	                                 "BRT_RK4", "BRT_DP5"};
-	int i;
-
 	emit_subst(o,
 	    "/* The doubles of each struct: they hold nothing else. */\n"
 	    "#define $_NX (sizeof($_States) / sizeof(double))\n"
@@ -353,18 +232,19 @@ instance_c(Buf *o, const Model *m, int cuda)
 	    "\tXb[offsetof($_States, f) / sizeof(double) * BRT_BATCH_BLOCK + l]\n"
 	    "#define $_P(f, i) \\\n"
 	    "\tpb[(offsetof($_Params, f) / sizeof(double) + (i)) * \\\n"
-	    "\tBRT_BATCH_BLOCK + l]\n\n"
-	    "/* clang warns where it cannot honour the pragma (a loop that calls\n"
-	    " * sin(), say); it vectorises what it can without. */\n"
-	    "#if defined(_OPENMP) && !defined(__clang__)\n"
-	    "#define $_SIMD _Pragma(\"omp simd\")\n#else\n"
-	    "#define $_SIMD\n#endif\n"
-	    "/* A step inlined into the loop over instances, so the loop\n"
-	    " * vectorises. */\n"
-	    "#if defined(__CUDACC__)\n#define $_INLINE __forceinline__\n"
-	    "#elif defined(__GNUC__)\n"
-	    "#define $_INLINE inline __attribute__((always_inline))\n"
-	    "#else\n#define $_INLINE inline\n#endif\n\n", m->name);
+	    "\tBRT_BATCH_BLOCK + l]\n\n", m->name);
+	if (!cuda)
+		emit_subst(o,
+		    "/* clang warns where it cannot honour the pragma (a loop that\n"
+		    " * calls sin(), say); it vectorises what it can without. */\n"
+		    "#if defined(_OPENMP) && !defined(__clang__)\n"
+		    "#define $_SIMD _Pragma(\"omp simd\")\n#else\n"
+		    "#define $_SIMD\n#endif\n"
+		    "/* A step inlined into the loop over lanes, so the loop\n"
+		    " * vectorises. */\n"
+		    "#if defined(__GNUC__)\n"
+		    "#define $_INLINE inline __attribute__((always_inline))\n"
+		    "#else\n#define $_INLINE inline\n#endif\n\n", m->name);
 	kernels(o, m, cuda);
 	emit_subst(o,
 	    "/* Instance k's outputs at t, from its states and parameters\n"
@@ -376,16 +256,16 @@ instance_c(Buf *o, const Model *m, int cuda)
 	    "\t$_Params p;\n"
 	    "\t$_Inputs u;\n"
 	    "\t$_Outputs y;\n"
-	    "\tdouble *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;\n"
+	    "\tdouble *xv = (double *)&x, *pv = (double *)&p;\n"
 	    "\tconst double *yv = (const double *)&y;\n"
 	    "\tsize_t j;\n"
 	    "\n"
 	    "\tfor (j = 0; j < $_NX; j++)\n"
 	    "\t\txv[j] = r->x[brt_batch_at(k, j, $_NX)];\n"
 	    "\tfor (j = 0; j < $_NP; j++)\n"
-	    "\t\tpv[j] = r->p[brt_batch_at(k, j, $_NP)];\n"
-	    "\tfor (j = 0; j < sizeof u / sizeof(double); j++)\n"
-	    "\t\tuv[j] = 0.0;\n"
+	    "\t\tpv[j] = r->p[brt_batch_at(k, j, $_NP)];\n", m->name);
+	inputs_zero(o, m, "\t");
+	emit_subst(o,
 	    "\tu.t0 = t;\n"
 	    "\t$_outputs(t, &x, &u, &p, &y);\n"
 	    "\tfor (j = 0; j < $_NY; j++)\n"
@@ -406,7 +286,7 @@ instance_c(Buf *o, const Model *m, int cuda)
 	    "\t\t\t    r->trace_y + ((size_t)row * (size_t)r->ntrace +\n"
 	    "\t\t\t    (size_t)i) * $_NY);\n"
 	    "}\n\n"
-	    "/* Instance k's final outputs into y, structure of arrays. */\n"
+	    "/* Instance k's final outputs into y. */\n"
 	    "static BLOCKC_HOSTDEV void\n"
 	    "$_final(const brt_BatchRun *r, size_t k)\n"
 	    "{\n"
@@ -416,10 +296,33 @@ instance_c(Buf *o, const Model *m, int cuda)
 	    "\t$_output(r, k, r->stop, y);\n"
 	    "\tfor (j = 0; j < $_NY; j++)\n"
 	    "\t\tr->y[brt_batch_at(k, j, $_NY)] = y[j];\n"
-	    "}\n\n"
-	    "/* The CPU target: instances [k0, k1) (whole blocks) in groups of\n"
-	    " * blocks, each group step by step, each block's lanes in a loop\n"
-	    " * that the compiler vectorises. */\n"
+	    "}\n\n", m->name);
+}
+
+static void
+head(Buf *o, const Model *m, const char *file, const char *what)
+{
+	buf_printf(o, "/*\n * %s - generated by blockc from %s:\n * %s\n"
+	           " * (runtime/brt_batch.h).  Edit the diagram, not this file.\n"
+	           " *\n * It includes %s.c, the single-process model; its step "
+	           "functions here\n * are the model's own block code over an "
+	           "instance's locals.\n */\n", file, emit_basename(m->file), what,
+	           m->name);
+}
+
+static void
+batch_c(Buf *o, const Model *m)
+{
+	int i;
+
+	head(o, m, xprintf("%s_batch.c", m->name), xprintf("%s over many "
+	     "instances on CPU cores", m->name));
+	buf_printf(o, "#include \"%s.c\"\n#include \"brt_batch.h\"\n\n", m->name);
+	common(o, m, 0);
+	emit_subst(o,
+	    "/* Instances [k0, k1) (whole blocks) in groups of blocks, each group\n"
+	    " * step by step, each block's lanes in a loop the compiler\n"
+	    " * vectorises. */\n"
 	    "#define $_GROUP 32\n\n"
 	    "static void\n"
 	    "$_run(const brt_BatchRun *r, size_t k0, size_t k1)\n"
@@ -446,7 +349,8 @@ instance_c(Buf *o, const Model *m, int cuda)
 		buf_printf(o, "\t\t\t\tcase %s:\n\t\t\t\t\t%s_SIMD\n\t\t\t\t\t"
 		           "for (l = 0; l < BRT_BATCH_BLOCK; l++)\n\t\t\t\t\t\t"
 		           "%s_step1_%s(pb, Xb, l, t, h);\n\t\t\t\t\tbreak;\n",
-		           en[i], m->name, m->name, rk_tableaux[i].name);
+		           rk_tableaux[i].enumname, m->name, m->name,
+		           rk_tableaux[i].name);
 	emit_subst(o,
 	    "\t\t\t\t}\n"
 	    "\t\t\t}\n"
@@ -455,28 +359,7 @@ instance_c(Buf *o, const Model *m, int cuda)
 	    "\t\t    k < r->n; k++)\n"
 	    "\t\t\t$_final(r, k);\n"
 	    "\t}\n"
-	    "}\n\n", m->name);
-}
-
-static void
-head(Buf *o, const Model *m, const char *file, const char *what)
-{
-	buf_printf(o, "/*\n * %s - generated by blockc from %s:\n * %s\n"
-	           " * (runtime/brt_batch.h).  Edit the diagram, not this file.\n"
-	           " *\n * It includes %s.c, the single-process model, so that "
-	           "every instance\n * runs its step functions; there is no other "
-	           "code of any block here.\n */\n", file, base(m->file), what,
-	           m->name);
-}
-
-static void
-batch_c(Buf *o, const Model *m)
-{
-	head(o, m, xprintf("%s_batch.c", m->name), xprintf("%s over many "
-	     "instances on CPU cores", m->name));
-	buf_printf(o, "#include \"%s.c\"\n#include \"brt_batch.h\"\n\n", m->name);
-	instance_c(o, m, 0);
-	emit_subst(o,
+	    "}\n\n"
 	    "const brt_Batch $_batch = {\n"
 	    "\t&$_model,\n"
 	    "\t$_NX,\n"
@@ -490,40 +373,54 @@ batch_c(Buf *o, const Model *m)
 static void
 cuda_cu(Buf *o, const Model *m)
 {
-	static const char *const en[] = {"BRT_EULER", "BRT_HEUN", "BRT_BS3",
-	                                 "BRT_RK4", "BRT_DP5"};
 	int i;
 
 	head(o, m, xprintf("%s_cuda.cu", m->name), xprintf("%s over many "
 	     "instances on a CUDA GPU, one thread each", m->name));
 	buf_printf(o, "#include \"%s.c\"\nextern \"C\" {\n#include \"brt_batch.h\"\n"
 	           "}\n#include \"brt_cuda.cuh\"\n\n", m->name);
-	instance_c(o, m, 1);
+	common(o, m, 1);
 	emit_subst(o,
-	    "/* One thread per instance; a traced one stops at each row. */\n"
-	    "__global__ void\n"
-	    "$_kernel(brt_BatchRun r)\n"
+	    "/* Instance k through the whole run; a traced one stops at each row. */\n"
+	    "static BLOCKC_HOSTDEV void\n"
+	    "$_instance(const brt_BatchRun *r, size_t k)\n"
 	    "{\n"
-	    "\tconst size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;\n"
-	    "\tconst int traced = k < r.n ? brt_batch_traced(&r, k) : -1;\n"
+	    "\tconst int traced = brt_batch_traced(r, k);\n"
 	    "\tlong long s0, s1;\n"
 	    "\n"
-	    "\tif (k >= r.n)\n"
-	    "\t\treturn;\n"
-	    "\tfor (s0 = 0; s0 < r.nsteps; s0 = s1) {\n"
+	    "\tfor (s0 = 0; s0 < r->nsteps; s0 = s1) {\n"
 	    "\t\tif (traced >= 0)\n"
-	    "\t\t\t$_rows(&r, k, k + 1, s0);\n"
-	    "\t\ts1 = traced >= 0 ? s0 + 1 : r.nsteps;\n"
-	    "\t\tswitch (r.method) {\n", m->name);
+	    "\t\t\t$_rows(r, k, k + 1, s0);\n"
+	    "\t\ts1 = traced >= 0 ? s0 + 1 : r->nsteps;\n"
+	    "\t\tswitch (r->method) {\n", m->name);
 	for (i = 0; i < BRT_NMETHODS; i++)
-		buf_printf(o, "\t\tcase %s:\n\t\t\t%s_steps_%s(&r, k, s0, s1);\n"
-		           "\t\t\tbreak;\n", en[i], m->name, rk_tableaux[i].name);
+		buf_printf(o, "\t\tcase %s:\n\t\t\t%s_steps_%s(r, k, s0, s1);\n"
+		           "\t\t\tbreak;\n", rk_tableaux[i].enumname, m->name,
+		           rk_tableaux[i].name);
 	emit_subst(o,
 	    "\t\t}\n"
 	    "\t}\n"
 	    "\tif (traced >= 0)\n"
-	    "\t\t$_rows(&r, k, k + 1, r.nsteps);\n"
-	    "\t$_final(&r, k);\n"
+	    "\t\t$_rows(r, k, k + 1, r->nsteps);\n"
+	    "\t$_final(r, k);\n"
+	    "}\n\n"
+	    "/* One thread per instance. */\n"
+	    "__global__ void\n"
+	    "$_kernel(brt_BatchRun r)\n"
+	    "{\n"
+	    "\tconst size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;\n"
+	    "\n"
+	    "\tif (k < r.n)\n"
+	    "\t\t$_instance(&r, k);\n"
+	    "}\n\n"
+	    "/* The same on the CPU, for --cpu and --check. */\n"
+	    "static void\n"
+	    "$_run(const brt_BatchRun *r, size_t k0, size_t k1)\n"
+	    "{\n"
+	    "\tsize_t k;\n"
+	    "\n"
+	    "\tfor (k = k0; k < k1 && k < r->n; k++)\n"
+	    "\t\t$_instance(r, k);\n"
 	    "}\n\n"
 	    "static void\n"
 	    "$_launch(brt_BatchRun r, unsigned blocks, unsigned threads)\n"
@@ -548,29 +445,18 @@ cuda_cu(Buf *o, const Model *m)
 static int
 emit(const Model *m, const char *outdir, int cuda)
 {
-	Buf h = {0}, c = {0}, b = {0}, data[3] = {{0}, {0}, {0}};
-	const char *paths[3];
-	int ok, i;
+	Buf t[3] = {{0}, {0}, {0}};
+	const char *names[3];
 
-	emit_c_sources(m, &h, &c);
+	emit_c_sources(m, &t[0], &t[1]);
 	if (cuda)
-		cuda_cu(&b, m);
+		cuda_cu(&t[2], m);
 	else
-		batch_c(&b, m);
-	paths[0] = xprintf("%s/%s.h", outdir, m->name);
-	paths[1] = xprintf("%s/%s.c", outdir, m->name);
-	paths[2] = xprintf("%s/%s_%s", outdir, m->name, cuda ? "cuda.cu"
-	                   : "batch.c");
-	emit_wrap(&data[0], h.s);
-	emit_wrap(&data[1], c.s);
-	emit_wrap(&data[2], b.s);
-	ok = write_files_atomic(3, paths, data);
-	for (i = 0; i < 3; i++)
-		free(data[i].s);
-	free(h.s);
-	free(c.s);
-	free(b.s);
-	return ok;
+		batch_c(&t[2], m);
+	names[0] = xprintf("%s.h", m->name);
+	names[1] = xprintf("%s.c", m->name);
+	names[2] = xprintf("%s_%s", m->name, cuda ? "cuda.cu" : "batch.c");
+	return emit_files(outdir, 3, names, t);
 }
 
 static int

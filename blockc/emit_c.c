@@ -279,8 +279,7 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 		               lanes.g[lanes.of[b->index]].name,
 		               k->name + strlen(b->cname) + 1, i, e->lane);
 	if (k->derived && e->pmacro)
-		return k->n == 1 ? xprintf("%s(%s, 0)", e->pmacro, k->name)
-		                 : xprintf("%s(%s[%d], 0)", e->pmacro, k->name, i);
+		return xprintf("%s(%s, %d)", e->pmacro, k->name, i);
 	if (k->derived)
 		return k->n == 1 ? xprintf("%s%s", e->p, k->name)
 		                 : xprintf("%s%s[%d]", e->p, k->name, i);

@@ -3,8 +3,8 @@
  * kvasnica_longitudinal over many instances on CPU cores
  * (runtime/brt_batch.h).  Edit the diagram, not this file.
  *
- * It includes kvasnica_longitudinal.c, the single-process model, so that every instance
- * runs its step functions; there is no other code of any block here.
+ * It includes kvasnica_longitudinal.c, the single-process model; its step functions here
+ * are the model's own block code over an instance's locals.
  */
 #include "kvasnica_longitudinal.c"
 #include "brt_batch.h"
@@ -21,18 +21,16 @@
 	pb[(offsetof(kvasnica_longitudinal_Params, f) / sizeof(double) + (i)) * \
 	BRT_BATCH_BLOCK + l]
 
-/* clang warns where it cannot honour the pragma (a loop that calls
- * sin(), say); it vectorises what it can without. */
+/* clang warns where it cannot honour the pragma (a loop that
+ * calls sin(), say); it vectorises what it can without. */
 #if defined(_OPENMP) && !defined(__clang__)
 #define kvasnica_longitudinal_SIMD _Pragma("omp simd")
 #else
 #define kvasnica_longitudinal_SIMD
 #endif
-/* A step inlined into the loop over instances, so the loop
+/* A step inlined into the loop over lanes, so the loop
  * vectorises. */
-#if defined(__CUDACC__)
-#define kvasnica_longitudinal_INLINE __forceinline__
-#elif defined(__GNUC__)
+#if defined(__GNUC__)
 #define kvasnica_longitudinal_INLINE inline __attribute__((always_inline))
 #else
 #define kvasnica_longitudinal_INLINE inline
@@ -43,9 +41,6 @@ static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
 kvasnica_longitudinal_step1_euler(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	kvasnica_longitudinal_Inputs u;
 	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
 	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
@@ -74,41 +69,35 @@ kvasnica_longitudinal_step1_euler(const double *BLOCKC_RESTRICT pb,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0 + h * k1_V_throttle_0;
 	x_V_throttle_1 = x_V_throttle_1 + h * k1_V_throttle_1;
@@ -149,9 +138,6 @@ static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
 kvasnica_longitudinal_step1_heun(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	kvasnica_longitudinal_Inputs u;
 	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
 	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
@@ -180,41 +166,35 @@ kvasnica_longitudinal_step1_heun(const double *BLOCKC_RESTRICT pb,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0 + h * k1_V_throttle_0;
 	const double s2_V_throttle_1 = x_V_throttle_1 + h * k1_V_throttle_1;
@@ -249,41 +229,35 @@ kvasnica_longitudinal_step1_heun(const double *BLOCKC_RESTRICT pb,
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
 	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
 	const double k2_V_elevator_0 = s2_V_elevator_1;
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
 	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s2_alpha_throttle_3;
 	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s2_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0 + h * 0.5 * (k1_V_throttle_0
 	    + k2_V_throttle_0);
@@ -340,9 +314,6 @@ static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
 kvasnica_longitudinal_step1_bs3(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	kvasnica_longitudinal_Inputs u;
 	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
 	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
@@ -371,41 +342,35 @@ kvasnica_longitudinal_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0
 	    + h * 0.5 * k1_V_throttle_0;
@@ -448,41 +413,35 @@ kvasnica_longitudinal_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
 	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
 	const double k2_V_elevator_0 = s2_V_elevator_1;
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
 	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s2_alpha_throttle_3;
 	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s2_alpha_elevator_3;
 	const double s3_V_throttle_0 = x_V_throttle_0
 	    + h * 0.75 * k2_V_throttle_0;
@@ -525,41 +484,35 @@ kvasnica_longitudinal_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double k3_V_throttle_1 = s3_V_throttle_2;
 	const double k3_V_throttle_2 = s3_V_throttle_3;
 	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_V_throttle_3;
 	const double k3_V_elevator_0 = s3_V_elevator_1;
 	const double k3_V_elevator_1 = s3_V_elevator_2;
 	const double k3_V_elevator_2 = s3_V_elevator_3;
 	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
 	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
 	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
 	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
 	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s3_alpha_throttle_3;
 	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
 	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
 	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
 	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s3_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0 + (h * (2.0 / 9.0) * k1_V_throttle_0
 	    + h * (1.0 / 3.0) * k2_V_throttle_0
@@ -640,9 +593,6 @@ static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
 kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	kvasnica_longitudinal_Inputs u;
 	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
 	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
@@ -671,41 +621,35 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0
 	    + h * 0.5 * k1_V_throttle_0;
@@ -748,41 +692,35 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
 	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
 	const double k2_V_elevator_0 = s2_V_elevator_1;
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
 	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s2_alpha_throttle_3;
 	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s2_alpha_elevator_3;
 	const double s3_V_throttle_0 = x_V_throttle_0
 	    + h * 0.5 * k2_V_throttle_0;
@@ -825,66 +763,36 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k3_V_throttle_1 = s3_V_throttle_2;
 	const double k3_V_throttle_2 = s3_V_throttle_3;
 	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_V_throttle_3;
 	const double k3_V_elevator_0 = s3_V_elevator_1;
 	const double k3_V_elevator_1 = s3_V_elevator_2;
 	const double k3_V_elevator_2 = s3_V_elevator_3;
 	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
 	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
 	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
 	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
 	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s3_alpha_throttle_3;
 	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
 	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
 	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
 	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s3_alpha_elevator_3;
-	const double q2_V_throttle_0 = k2_V_throttle_0 + k3_V_throttle_0;
-	const double q2_V_throttle_1 = k2_V_throttle_1 + k3_V_throttle_1;
-	const double q2_V_throttle_2 = k2_V_throttle_2 + k3_V_throttle_2;
-	const double q2_V_throttle_3 = k2_V_throttle_3 + k3_V_throttle_3;
-	const double q2_V_elevator_0 = k2_V_elevator_0 + k3_V_elevator_0;
-	const double q2_V_elevator_1 = k2_V_elevator_1 + k3_V_elevator_1;
-	const double q2_V_elevator_2 = k2_V_elevator_2 + k3_V_elevator_2;
-	const double q2_V_elevator_3 = k2_V_elevator_3 + k3_V_elevator_3;
-	const double q2_alpha_throttle_0 = k2_alpha_throttle_0
-	    + k3_alpha_throttle_0;
-	const double q2_alpha_throttle_1 = k2_alpha_throttle_1
-	    + k3_alpha_throttle_1;
-	const double q2_alpha_throttle_2 = k2_alpha_throttle_2
-	    + k3_alpha_throttle_2;
-	const double q2_alpha_throttle_3 = k2_alpha_throttle_3
-	    + k3_alpha_throttle_3;
-	const double q2_alpha_elevator_0 = k2_alpha_elevator_0
-	    + k3_alpha_elevator_0;
-	const double q2_alpha_elevator_1 = k2_alpha_elevator_1
-	    + k3_alpha_elevator_1;
-	const double q2_alpha_elevator_2 = k2_alpha_elevator_2
-	    + k3_alpha_elevator_2;
-	const double q2_alpha_elevator_3 = k2_alpha_elevator_3
-	    + k3_alpha_elevator_3;
 	const double s4_V_throttle_0 = x_V_throttle_0 + h * k3_V_throttle_0;
 	const double s4_V_throttle_1 = x_V_throttle_1 + h * k3_V_throttle_1;
 	const double s4_V_throttle_2 = x_V_throttle_2 + h * k3_V_throttle_2;
@@ -918,90 +826,84 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k4_V_throttle_1 = s4_V_throttle_2;
 	const double k4_V_throttle_2 = s4_V_throttle_3;
 	const double k4_V_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s4_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s4_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s4_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s4_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s4_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s4_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s4_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s4_V_throttle_3;
 	const double k4_V_elevator_0 = s4_V_elevator_1;
 	const double k4_V_elevator_1 = s4_V_elevator_2;
 	const double k4_V_elevator_2 = s4_V_elevator_3;
 	const double k4_V_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s4_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s4_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s4_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s4_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s4_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s4_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s4_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s4_V_elevator_3;
 	const double k4_alpha_throttle_0 = s4_alpha_throttle_1;
 	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
 	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
 	const double k4_alpha_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s4_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s4_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s4_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s4_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s4_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s4_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s4_alpha_throttle_3;
 	const double k4_alpha_elevator_0 = s4_alpha_elevator_1;
 	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
 	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
 	const double k4_alpha_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s4_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s4_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s4_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s4_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s4_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s4_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s4_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_0 + k4_V_throttle_0)
-	    + h * (1.0 / 3.0) * q2_V_throttle_0);
+	    + h * (1.0 / 3.0) * (k2_V_throttle_0 + k3_V_throttle_0));
 	x_V_throttle_1 = x_V_throttle_1
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_1 + k4_V_throttle_1)
-	    + h * (1.0 / 3.0) * q2_V_throttle_1);
+	    + h * (1.0 / 3.0) * (k2_V_throttle_1 + k3_V_throttle_1));
 	x_V_throttle_2 = x_V_throttle_2
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_2 + k4_V_throttle_2)
-	    + h * (1.0 / 3.0) * q2_V_throttle_2);
+	    + h * (1.0 / 3.0) * (k2_V_throttle_2 + k3_V_throttle_2));
 	x_V_throttle_3 = x_V_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_3 + k4_V_throttle_3)
-	    + h * (1.0 / 3.0) * q2_V_throttle_3);
+	    + h * (1.0 / 3.0) * (k2_V_throttle_3 + k3_V_throttle_3));
 	x_V_elevator_0 = x_V_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_0 + k4_V_elevator_0)
-	    + h * (1.0 / 3.0) * q2_V_elevator_0);
+	    + h * (1.0 / 3.0) * (k2_V_elevator_0 + k3_V_elevator_0));
 	x_V_elevator_1 = x_V_elevator_1
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_1 + k4_V_elevator_1)
-	    + h * (1.0 / 3.0) * q2_V_elevator_1);
+	    + h * (1.0 / 3.0) * (k2_V_elevator_1 + k3_V_elevator_1));
 	x_V_elevator_2 = x_V_elevator_2
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_2 + k4_V_elevator_2)
-	    + h * (1.0 / 3.0) * q2_V_elevator_2);
+	    + h * (1.0 / 3.0) * (k2_V_elevator_2 + k3_V_elevator_2));
 	x_V_elevator_3 = x_V_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_3 + k4_V_elevator_3)
-	    + h * (1.0 / 3.0) * q2_V_elevator_3);
+	    + h * (1.0 / 3.0) * (k2_V_elevator_3 + k3_V_elevator_3));
 	x_alpha_throttle_0 = x_alpha_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_0 + k4_alpha_throttle_0)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_0);
+	    + h * (1.0 / 3.0) * (k2_alpha_throttle_0 + k3_alpha_throttle_0));
 	x_alpha_throttle_1 = x_alpha_throttle_1
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_1 + k4_alpha_throttle_1)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_1);
+	    + h * (1.0 / 3.0) * (k2_alpha_throttle_1 + k3_alpha_throttle_1));
 	x_alpha_throttle_2 = x_alpha_throttle_2
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_2 + k4_alpha_throttle_2)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_2);
+	    + h * (1.0 / 3.0) * (k2_alpha_throttle_2 + k3_alpha_throttle_2));
 	x_alpha_throttle_3 = x_alpha_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_3 + k4_alpha_throttle_3)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_3);
+	    + h * (1.0 / 3.0) * (k2_alpha_throttle_3 + k3_alpha_throttle_3));
 	x_alpha_elevator_0 = x_alpha_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_0 + k4_alpha_elevator_0)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_0);
+	    + h * (1.0 / 3.0) * (k2_alpha_elevator_0 + k3_alpha_elevator_0));
 	x_alpha_elevator_1 = x_alpha_elevator_1
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_1 + k4_alpha_elevator_1)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_1);
+	    + h * (1.0 / 3.0) * (k2_alpha_elevator_1 + k3_alpha_elevator_1));
 	x_alpha_elevator_2 = x_alpha_elevator_2
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_2 + k4_alpha_elevator_2)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_2);
+	    + h * (1.0 / 3.0) * (k2_alpha_elevator_2 + k3_alpha_elevator_2));
 	x_alpha_elevator_3 = x_alpha_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_3 + k4_alpha_elevator_3)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_3);
+	    + h * (1.0 / 3.0) * (k2_alpha_elevator_3 + k3_alpha_elevator_3));
 	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
 	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;
 	kvasnica_longitudinal_X(lanes_V_throttle[2][0]) = x_V_throttle_2;
@@ -1025,9 +927,6 @@ static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
 kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	kvasnica_longitudinal_Inputs u;
 	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
 	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
@@ -1056,41 +955,35 @@ kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0
 	    + h * 0.2 * k1_V_throttle_0;
@@ -1133,41 +1026,35 @@ kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
 	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
 	const double k2_V_elevator_0 = s2_V_elevator_1;
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
 	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s2_alpha_throttle_3;
 	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s2_alpha_elevator_3;
 	const double s3_V_throttle_0 = x_V_throttle_0
 	    + (h * 0.075 * k1_V_throttle_0 + h * 0.225 * k2_V_throttle_0);
@@ -1218,41 +1105,35 @@ kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double k3_V_throttle_1 = s3_V_throttle_2;
 	const double k3_V_throttle_2 = s3_V_throttle_3;
 	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_V_throttle_3;
 	const double k3_V_elevator_0 = s3_V_elevator_1;
 	const double k3_V_elevator_1 = s3_V_elevator_2;
 	const double k3_V_elevator_2 = s3_V_elevator_3;
 	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
 	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
 	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
 	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
 	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s3_alpha_throttle_3;
 	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
 	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
 	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
 	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s3_alpha_elevator_3;
 	const double s4_V_throttle_0 = x_V_throttle_0
 	    + (h * (44.0 / 45.0) * k1_V_throttle_0
@@ -1327,41 +1208,35 @@ kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double k4_V_throttle_1 = s4_V_throttle_2;
 	const double k4_V_throttle_2 = s4_V_throttle_3;
 	const double k4_V_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s4_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s4_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s4_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s4_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s4_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s4_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s4_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s4_V_throttle_3;
 	const double k4_V_elevator_0 = s4_V_elevator_1;
 	const double k4_V_elevator_1 = s4_V_elevator_2;
 	const double k4_V_elevator_2 = s4_V_elevator_3;
 	const double k4_V_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s4_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s4_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s4_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s4_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s4_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s4_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s4_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s4_V_elevator_3;
 	const double k4_alpha_throttle_0 = s4_alpha_throttle_1;
 	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
 	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
 	const double k4_alpha_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s4_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s4_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s4_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s4_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s4_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s4_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s4_alpha_throttle_3;
 	const double k4_alpha_elevator_0 = s4_alpha_elevator_1;
 	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
 	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
 	const double k4_alpha_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s4_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s4_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s4_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s4_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s4_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s4_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s4_alpha_elevator_3;
 	const double s5_V_throttle_0 = x_V_throttle_0
 	    + (h * (19372.0 / 6561.0) * k1_V_throttle_0
@@ -1452,41 +1327,35 @@ kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double k5_V_throttle_1 = s5_V_throttle_2;
 	const double k5_V_throttle_2 = s5_V_throttle_3;
 	const double k5_V_throttle_3 = throttle_y_s5
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s5_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s5_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s5_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s5_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s5_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s5_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s5_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s5_V_throttle_3;
 	const double k5_V_elevator_0 = s5_V_elevator_1;
 	const double k5_V_elevator_1 = s5_V_elevator_2;
 	const double k5_V_elevator_2 = s5_V_elevator_3;
 	const double k5_V_elevator_3 = elevator_y_s5
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s5_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s5_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s5_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s5_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s5_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s5_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s5_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s5_V_elevator_3;
 	const double k5_alpha_throttle_0 = s5_alpha_throttle_1;
 	const double k5_alpha_throttle_1 = s5_alpha_throttle_2;
 	const double k5_alpha_throttle_2 = s5_alpha_throttle_3;
 	const double k5_alpha_throttle_3 = throttle_y_s5
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s5_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s5_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s5_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s5_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s5_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s5_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s5_alpha_throttle_3;
 	const double k5_alpha_elevator_0 = s5_alpha_elevator_1;
 	const double k5_alpha_elevator_1 = s5_alpha_elevator_2;
 	const double k5_alpha_elevator_2 = s5_alpha_elevator_3;
 	const double k5_alpha_elevator_3 = elevator_y_s5
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s5_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s5_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s5_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s5_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s5_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s5_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s5_alpha_elevator_3;
 	const double s6_V_throttle_0 = x_V_throttle_0
 	    + (h * (9017.0 / 3168.0) * k1_V_throttle_0
@@ -1593,41 +1462,35 @@ kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double k6_V_throttle_1 = s6_V_throttle_2;
 	const double k6_V_throttle_2 = s6_V_throttle_3;
 	const double k6_V_throttle_3 = throttle_y_s6
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s6_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s6_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s6_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s6_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s6_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s6_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s6_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s6_V_throttle_3;
 	const double k6_V_elevator_0 = s6_V_elevator_1;
 	const double k6_V_elevator_1 = s6_V_elevator_2;
 	const double k6_V_elevator_2 = s6_V_elevator_3;
 	const double k6_V_elevator_3 = elevator_y_s6
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s6_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s6_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s6_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s6_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s6_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s6_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s6_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s6_V_elevator_3;
 	const double k6_alpha_throttle_0 = s6_alpha_throttle_1;
 	const double k6_alpha_throttle_1 = s6_alpha_throttle_2;
 	const double k6_alpha_throttle_2 = s6_alpha_throttle_3;
 	const double k6_alpha_throttle_3 = throttle_y_s6
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s6_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s6_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s6_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s6_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s6_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s6_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s6_alpha_throttle_3;
 	const double k6_alpha_elevator_0 = s6_alpha_elevator_1;
 	const double k6_alpha_elevator_1 = s6_alpha_elevator_2;
 	const double k6_alpha_elevator_2 = s6_alpha_elevator_3;
 	const double k6_alpha_elevator_3 = elevator_y_s6
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s6_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s6_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s6_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s6_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s6_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s6_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s6_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0 + (h * (35.0 / 384.0) * k1_V_throttle_0
 	    + h * (500.0 / 1113.0) * k3_V_throttle_0
@@ -1745,7 +1608,7 @@ kvasnica_longitudinal_output(const brt_BatchRun *r, size_t k, double t,
 	kvasnica_longitudinal_Params p;
 	kvasnica_longitudinal_Inputs u;
 	kvasnica_longitudinal_Outputs y;
-	double *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;
+	double *xv = (double *)&x, *pv = (double *)&p;
 	const double *yv = (const double *)&y;
 	size_t j;
 
@@ -1753,8 +1616,6 @@ kvasnica_longitudinal_output(const brt_BatchRun *r, size_t k, double t,
 		xv[j] = r->x[brt_batch_at(k, j, kvasnica_longitudinal_NX)];
 	for (j = 0; j < kvasnica_longitudinal_NP; j++)
 		pv[j] = r->p[brt_batch_at(k, j, kvasnica_longitudinal_NP)];
-	for (j = 0; j < sizeof u / sizeof(double); j++)
-		uv[j] = 0.0;
 	u.t0 = t;
 	kvasnica_longitudinal_outputs(t, &x, &u, &p, &y);
 	for (j = 0; j < kvasnica_longitudinal_NY; j++)
@@ -1779,7 +1640,7 @@ kvasnica_longitudinal_rows(const brt_BatchRun *r, size_t k0, size_t k1,
 			    (size_t)i) * kvasnica_longitudinal_NY);
 }
 
-/* Instance k's final outputs into y, structure of arrays. */
+/* Instance k's final outputs into y. */
 static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_final(const brt_BatchRun *r, size_t k)
 {
@@ -1791,9 +1652,9 @@ kvasnica_longitudinal_final(const brt_BatchRun *r, size_t k)
 		r->y[brt_batch_at(k, j, kvasnica_longitudinal_NY)] = y[j];
 }
 
-/* The CPU target: instances [k0, k1) (whole blocks) in groups of
- * blocks, each group step by step, each block's lanes in a loop
- * that the compiler vectorises. */
+/* Instances [k0, k1) (whole blocks) in groups of blocks, each group
+ * step by step, each block's lanes in a loop the compiler
+ * vectorises. */
 #define kvasnica_longitudinal_GROUP 32
 
 static void

@@ -3,8 +3,8 @@
  * kvasnica_longitudinal over many instances on a CUDA GPU, one thread each
  * (runtime/brt_batch.h).  Edit the diagram, not this file.
  *
- * It includes kvasnica_longitudinal.c, the single-process model, so that every instance
- * runs its step functions; there is no other code of any block here.
+ * It includes kvasnica_longitudinal.c, the single-process model; its step functions here
+ * are the model's own block code over an instance's locals.
  */
 #include "kvasnica_longitudinal.c"
 extern "C" {
@@ -24,132 +24,9 @@ extern "C" {
 	pb[(offsetof(kvasnica_longitudinal_Params, f) / sizeof(double) + (i)) * \
 	BRT_BATCH_BLOCK + l]
 
-/* clang warns where it cannot honour the pragma (a loop that calls
- * sin(), say); it vectorises what it can without. */
-#if defined(_OPENMP) && !defined(__clang__)
-#define kvasnica_longitudinal_SIMD _Pragma("omp simd")
-#else
-#define kvasnica_longitudinal_SIMD
-#endif
-/* A step inlined into the loop over instances, so the loop
- * vectorises. */
-#if defined(__CUDACC__)
-#define kvasnica_longitudinal_INLINE __forceinline__
-#elif defined(__GNUC__)
-#define kvasnica_longitudinal_INLINE inline __attribute__((always_inline))
-#else
-#define kvasnica_longitudinal_INLINE inline
-#endif
-
-/* One euler step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
-kvasnica_longitudinal_step1_euler(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	kvasnica_longitudinal_Inputs u;
-	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
-	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
-	double x_V_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][0]);
-	double x_V_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][0]);
-	double x_V_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][1]);
-	double x_V_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][1]);
-	double x_V_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][1]);
-	double x_V_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][1]);
-	double x_alpha_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][2]);
-	double x_alpha_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][2]);
-	double x_alpha_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][2]);
-	double x_alpha_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][2]);
-	double x_alpha_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][3]);
-	double x_alpha_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][3]);
-	double x_alpha_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][3]);
-	double x_alpha_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][3]);
-
-	u.t0 = t;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k1_V_throttle_0 = x_V_throttle_1;
-	const double k1_V_throttle_1 = x_V_throttle_2;
-	const double k1_V_throttle_2 = x_V_throttle_3;
-	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
-	const double k1_V_elevator_0 = x_V_elevator_1;
-	const double k1_V_elevator_1 = x_V_elevator_2;
-	const double k1_V_elevator_2 = x_V_elevator_3;
-	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
-	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
-	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
-	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
-	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * x_alpha_throttle_3;
-	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
-	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
-	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
-	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * x_alpha_elevator_3;
-	x_V_throttle_0 = x_V_throttle_0 + h * k1_V_throttle_0;
-	x_V_throttle_1 = x_V_throttle_1 + h * k1_V_throttle_1;
-	x_V_throttle_2 = x_V_throttle_2 + h * k1_V_throttle_2;
-	x_V_throttle_3 = x_V_throttle_3 + h * k1_V_throttle_3;
-	x_V_elevator_0 = x_V_elevator_0 + h * k1_V_elevator_0;
-	x_V_elevator_1 = x_V_elevator_1 + h * k1_V_elevator_1;
-	x_V_elevator_2 = x_V_elevator_2 + h * k1_V_elevator_2;
-	x_V_elevator_3 = x_V_elevator_3 + h * k1_V_elevator_3;
-	x_alpha_throttle_0 = x_alpha_throttle_0 + h * k1_alpha_throttle_0;
-	x_alpha_throttle_1 = x_alpha_throttle_1 + h * k1_alpha_throttle_1;
-	x_alpha_throttle_2 = x_alpha_throttle_2 + h * k1_alpha_throttle_2;
-	x_alpha_throttle_3 = x_alpha_throttle_3 + h * k1_alpha_throttle_3;
-	x_alpha_elevator_0 = x_alpha_elevator_0 + h * k1_alpha_elevator_0;
-	x_alpha_elevator_1 = x_alpha_elevator_1 + h * k1_alpha_elevator_1;
-	x_alpha_elevator_2 = x_alpha_elevator_2 + h * k1_alpha_elevator_2;
-	x_alpha_elevator_3 = x_alpha_elevator_3 + h * k1_alpha_elevator_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][0]) = x_V_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][0]) = x_V_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][1]) = x_V_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][1]) = x_V_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][1]) = x_V_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][1]) = x_V_elevator_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][2]) = x_alpha_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][2]) = x_alpha_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][2]) = x_alpha_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][2]) = x_alpha_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][3]) = x_alpha_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][3]) = x_alpha_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][3]) = x_alpha_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][3]) = x_alpha_elevator_3;
-}
-
 /* Steps s0 to s1 of instance k, euler, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -193,41 +70,35 @@ kvasnica_longitudinal_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0 + h * k1_V_throttle_0;
 	x_V_throttle_1 = x_V_throttle_1 + h * k1_V_throttle_1;
@@ -264,200 +135,9 @@ kvasnica_longitudinal_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	kvasnica_longitudinal_X(lanes_V_throttle[3][3]) = x_alpha_elevator_3;
 }
 
-/* One heun step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
-kvasnica_longitudinal_step1_heun(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	kvasnica_longitudinal_Inputs u;
-	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
-	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
-	double x_V_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][0]);
-	double x_V_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][0]);
-	double x_V_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][1]);
-	double x_V_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][1]);
-	double x_V_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][1]);
-	double x_V_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][1]);
-	double x_alpha_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][2]);
-	double x_alpha_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][2]);
-	double x_alpha_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][2]);
-	double x_alpha_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][2]);
-	double x_alpha_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][3]);
-	double x_alpha_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][3]);
-	double x_alpha_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][3]);
-	double x_alpha_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][3]);
-
-	u.t0 = t;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k1_V_throttle_0 = x_V_throttle_1;
-	const double k1_V_throttle_1 = x_V_throttle_2;
-	const double k1_V_throttle_2 = x_V_throttle_3;
-	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
-	const double k1_V_elevator_0 = x_V_elevator_1;
-	const double k1_V_elevator_1 = x_V_elevator_2;
-	const double k1_V_elevator_2 = x_V_elevator_3;
-	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
-	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
-	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
-	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
-	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * x_alpha_throttle_3;
-	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
-	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
-	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
-	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * x_alpha_elevator_3;
-	const double s2_V_throttle_0 = x_V_throttle_0 + h * k1_V_throttle_0;
-	const double s2_V_throttle_1 = x_V_throttle_1 + h * k1_V_throttle_1;
-	const double s2_V_throttle_2 = x_V_throttle_2 + h * k1_V_throttle_2;
-	const double s2_V_throttle_3 = x_V_throttle_3 + h * k1_V_throttle_3;
-	const double s2_V_elevator_0 = x_V_elevator_0 + h * k1_V_elevator_0;
-	const double s2_V_elevator_1 = x_V_elevator_1 + h * k1_V_elevator_1;
-	const double s2_V_elevator_2 = x_V_elevator_2 + h * k1_V_elevator_2;
-	const double s2_V_elevator_3 = x_V_elevator_3 + h * k1_V_elevator_3;
-	const double s2_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * k1_alpha_throttle_0;
-	const double s2_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * k1_alpha_throttle_1;
-	const double s2_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * k1_alpha_throttle_2;
-	const double s2_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * k1_alpha_throttle_3;
-	const double s2_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * k1_alpha_elevator_0;
-	const double s2_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * k1_alpha_elevator_1;
-	const double s2_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * k1_alpha_elevator_2;
-	const double s2_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * k1_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k2_V_throttle_0 = s2_V_throttle_1;
-	const double k2_V_throttle_1 = s2_V_throttle_2;
-	const double k2_V_throttle_2 = s2_V_throttle_3;
-	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
-	const double k2_V_elevator_0 = s2_V_elevator_1;
-	const double k2_V_elevator_1 = s2_V_elevator_2;
-	const double k2_V_elevator_2 = s2_V_elevator_3;
-	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
-	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
-	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
-	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
-	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s2_alpha_throttle_3;
-	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
-	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
-	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
-	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s2_alpha_elevator_3;
-	x_V_throttle_0 = x_V_throttle_0 + h * 0.5 * (k1_V_throttle_0
-	    + k2_V_throttle_0);
-	x_V_throttle_1 = x_V_throttle_1 + h * 0.5 * (k1_V_throttle_1
-	    + k2_V_throttle_1);
-	x_V_throttle_2 = x_V_throttle_2 + h * 0.5 * (k1_V_throttle_2
-	    + k2_V_throttle_2);
-	x_V_throttle_3 = x_V_throttle_3 + h * 0.5 * (k1_V_throttle_3
-	    + k2_V_throttle_3);
-	x_V_elevator_0 = x_V_elevator_0 + h * 0.5 * (k1_V_elevator_0
-	    + k2_V_elevator_0);
-	x_V_elevator_1 = x_V_elevator_1 + h * 0.5 * (k1_V_elevator_1
-	    + k2_V_elevator_1);
-	x_V_elevator_2 = x_V_elevator_2 + h * 0.5 * (k1_V_elevator_2
-	    + k2_V_elevator_2);
-	x_V_elevator_3 = x_V_elevator_3 + h * 0.5 * (k1_V_elevator_3
-	    + k2_V_elevator_3);
-	x_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * 0.5 * (k1_alpha_throttle_0 + k2_alpha_throttle_0);
-	x_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * 0.5 * (k1_alpha_throttle_1 + k2_alpha_throttle_1);
-	x_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * 0.5 * (k1_alpha_throttle_2 + k2_alpha_throttle_2);
-	x_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * 0.5 * (k1_alpha_throttle_3 + k2_alpha_throttle_3);
-	x_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * 0.5 * (k1_alpha_elevator_0 + k2_alpha_elevator_0);
-	x_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * 0.5 * (k1_alpha_elevator_1 + k2_alpha_elevator_1);
-	x_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * 0.5 * (k1_alpha_elevator_2 + k2_alpha_elevator_2);
-	x_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * 0.5 * (k1_alpha_elevator_3 + k2_alpha_elevator_3);
-	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][0]) = x_V_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][0]) = x_V_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][1]) = x_V_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][1]) = x_V_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][1]) = x_V_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][1]) = x_V_elevator_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][2]) = x_alpha_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][2]) = x_alpha_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][2]) = x_alpha_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][2]) = x_alpha_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][3]) = x_alpha_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][3]) = x_alpha_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][3]) = x_alpha_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][3]) = x_alpha_elevator_3;
-}
-
 /* Steps s0 to s1 of instance k, heun, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -501,41 +181,35 @@ kvasnica_longitudinal_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0 + h * k1_V_throttle_0;
 	const double s2_V_throttle_1 = x_V_throttle_1 + h * k1_V_throttle_1;
@@ -570,41 +244,35 @@ kvasnica_longitudinal_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
 	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
 	const double k2_V_elevator_0 = s2_V_elevator_1;
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
 	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s2_alpha_throttle_3;
 	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s2_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0 + h * 0.5 * (k1_V_throttle_0
 	    + k2_V_throttle_0);
@@ -657,309 +325,9 @@ kvasnica_longitudinal_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	kvasnica_longitudinal_X(lanes_V_throttle[3][3]) = x_alpha_elevator_3;
 }
 
-/* One bs3 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
-kvasnica_longitudinal_step1_bs3(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	kvasnica_longitudinal_Inputs u;
-	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
-	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
-	double x_V_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][0]);
-	double x_V_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][0]);
-	double x_V_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][1]);
-	double x_V_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][1]);
-	double x_V_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][1]);
-	double x_V_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][1]);
-	double x_alpha_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][2]);
-	double x_alpha_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][2]);
-	double x_alpha_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][2]);
-	double x_alpha_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][2]);
-	double x_alpha_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][3]);
-	double x_alpha_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][3]);
-	double x_alpha_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][3]);
-	double x_alpha_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][3]);
-
-	u.t0 = t;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k1_V_throttle_0 = x_V_throttle_1;
-	const double k1_V_throttle_1 = x_V_throttle_2;
-	const double k1_V_throttle_2 = x_V_throttle_3;
-	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
-	const double k1_V_elevator_0 = x_V_elevator_1;
-	const double k1_V_elevator_1 = x_V_elevator_2;
-	const double k1_V_elevator_2 = x_V_elevator_3;
-	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
-	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
-	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
-	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
-	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * x_alpha_throttle_3;
-	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
-	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
-	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
-	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * x_alpha_elevator_3;
-	const double s2_V_throttle_0 = x_V_throttle_0
-	    + h * 0.5 * k1_V_throttle_0;
-	const double s2_V_throttle_1 = x_V_throttle_1
-	    + h * 0.5 * k1_V_throttle_1;
-	const double s2_V_throttle_2 = x_V_throttle_2
-	    + h * 0.5 * k1_V_throttle_2;
-	const double s2_V_throttle_3 = x_V_throttle_3
-	    + h * 0.5 * k1_V_throttle_3;
-	const double s2_V_elevator_0 = x_V_elevator_0
-	    + h * 0.5 * k1_V_elevator_0;
-	const double s2_V_elevator_1 = x_V_elevator_1
-	    + h * 0.5 * k1_V_elevator_1;
-	const double s2_V_elevator_2 = x_V_elevator_2
-	    + h * 0.5 * k1_V_elevator_2;
-	const double s2_V_elevator_3 = x_V_elevator_3
-	    + h * 0.5 * k1_V_elevator_3;
-	const double s2_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * 0.5 * k1_alpha_throttle_0;
-	const double s2_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * 0.5 * k1_alpha_throttle_1;
-	const double s2_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * 0.5 * k1_alpha_throttle_2;
-	const double s2_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * 0.5 * k1_alpha_throttle_3;
-	const double s2_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * 0.5 * k1_alpha_elevator_0;
-	const double s2_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * 0.5 * k1_alpha_elevator_1;
-	const double s2_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * 0.5 * k1_alpha_elevator_2;
-	const double s2_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * 0.5 * k1_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k2_V_throttle_0 = s2_V_throttle_1;
-	const double k2_V_throttle_1 = s2_V_throttle_2;
-	const double k2_V_throttle_2 = s2_V_throttle_3;
-	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
-	const double k2_V_elevator_0 = s2_V_elevator_1;
-	const double k2_V_elevator_1 = s2_V_elevator_2;
-	const double k2_V_elevator_2 = s2_V_elevator_3;
-	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
-	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
-	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
-	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
-	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s2_alpha_throttle_3;
-	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
-	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
-	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
-	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s2_alpha_elevator_3;
-	const double s3_V_throttle_0 = x_V_throttle_0
-	    + h * 0.75 * k2_V_throttle_0;
-	const double s3_V_throttle_1 = x_V_throttle_1
-	    + h * 0.75 * k2_V_throttle_1;
-	const double s3_V_throttle_2 = x_V_throttle_2
-	    + h * 0.75 * k2_V_throttle_2;
-	const double s3_V_throttle_3 = x_V_throttle_3
-	    + h * 0.75 * k2_V_throttle_3;
-	const double s3_V_elevator_0 = x_V_elevator_0
-	    + h * 0.75 * k2_V_elevator_0;
-	const double s3_V_elevator_1 = x_V_elevator_1
-	    + h * 0.75 * k2_V_elevator_1;
-	const double s3_V_elevator_2 = x_V_elevator_2
-	    + h * 0.75 * k2_V_elevator_2;
-	const double s3_V_elevator_3 = x_V_elevator_3
-	    + h * 0.75 * k2_V_elevator_3;
-	const double s3_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * 0.75 * k2_alpha_throttle_0;
-	const double s3_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * 0.75 * k2_alpha_throttle_1;
-	const double s3_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * 0.75 * k2_alpha_throttle_2;
-	const double s3_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * 0.75 * k2_alpha_throttle_3;
-	const double s3_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * 0.75 * k2_alpha_elevator_0;
-	const double s3_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * 0.75 * k2_alpha_elevator_1;
-	const double s3_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * 0.75 * k2_alpha_elevator_2;
-	const double s3_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * 0.75 * k2_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k3_V_throttle_0 = s3_V_throttle_1;
-	const double k3_V_throttle_1 = s3_V_throttle_2;
-	const double k3_V_throttle_2 = s3_V_throttle_3;
-	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
-	const double k3_V_elevator_0 = s3_V_elevator_1;
-	const double k3_V_elevator_1 = s3_V_elevator_2;
-	const double k3_V_elevator_2 = s3_V_elevator_3;
-	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
-	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
-	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
-	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
-	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s3_alpha_throttle_3;
-	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
-	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
-	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
-	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s3_alpha_elevator_3;
-	x_V_throttle_0 = x_V_throttle_0 + (h * (2.0 / 9.0) * k1_V_throttle_0
-	    + h * (1.0 / 3.0) * k2_V_throttle_0
-	    + h * (4.0 / 9.0) * k3_V_throttle_0);
-	x_V_throttle_1 = x_V_throttle_1 + (h * (2.0 / 9.0) * k1_V_throttle_1
-	    + h * (1.0 / 3.0) * k2_V_throttle_1
-	    + h * (4.0 / 9.0) * k3_V_throttle_1);
-	x_V_throttle_2 = x_V_throttle_2 + (h * (2.0 / 9.0) * k1_V_throttle_2
-	    + h * (1.0 / 3.0) * k2_V_throttle_2
-	    + h * (4.0 / 9.0) * k3_V_throttle_2);
-	x_V_throttle_3 = x_V_throttle_3 + (h * (2.0 / 9.0) * k1_V_throttle_3
-	    + h * (1.0 / 3.0) * k2_V_throttle_3
-	    + h * (4.0 / 9.0) * k3_V_throttle_3);
-	x_V_elevator_0 = x_V_elevator_0 + (h * (2.0 / 9.0) * k1_V_elevator_0
-	    + h * (1.0 / 3.0) * k2_V_elevator_0
-	    + h * (4.0 / 9.0) * k3_V_elevator_0);
-	x_V_elevator_1 = x_V_elevator_1 + (h * (2.0 / 9.0) * k1_V_elevator_1
-	    + h * (1.0 / 3.0) * k2_V_elevator_1
-	    + h * (4.0 / 9.0) * k3_V_elevator_1);
-	x_V_elevator_2 = x_V_elevator_2 + (h * (2.0 / 9.0) * k1_V_elevator_2
-	    + h * (1.0 / 3.0) * k2_V_elevator_2
-	    + h * (4.0 / 9.0) * k3_V_elevator_2);
-	x_V_elevator_3 = x_V_elevator_3 + (h * (2.0 / 9.0) * k1_V_elevator_3
-	    + h * (1.0 / 3.0) * k2_V_elevator_3
-	    + h * (4.0 / 9.0) * k3_V_elevator_3);
-	x_alpha_throttle_0 = x_alpha_throttle_0
-	    + (h * (2.0 / 9.0) * k1_alpha_throttle_0
-	    + h * (1.0 / 3.0) * k2_alpha_throttle_0
-	    + h * (4.0 / 9.0) * k3_alpha_throttle_0);
-	x_alpha_throttle_1 = x_alpha_throttle_1
-	    + (h * (2.0 / 9.0) * k1_alpha_throttle_1
-	    + h * (1.0 / 3.0) * k2_alpha_throttle_1
-	    + h * (4.0 / 9.0) * k3_alpha_throttle_1);
-	x_alpha_throttle_2 = x_alpha_throttle_2
-	    + (h * (2.0 / 9.0) * k1_alpha_throttle_2
-	    + h * (1.0 / 3.0) * k2_alpha_throttle_2
-	    + h * (4.0 / 9.0) * k3_alpha_throttle_2);
-	x_alpha_throttle_3 = x_alpha_throttle_3
-	    + (h * (2.0 / 9.0) * k1_alpha_throttle_3
-	    + h * (1.0 / 3.0) * k2_alpha_throttle_3
-	    + h * (4.0 / 9.0) * k3_alpha_throttle_3);
-	x_alpha_elevator_0 = x_alpha_elevator_0
-	    + (h * (2.0 / 9.0) * k1_alpha_elevator_0
-	    + h * (1.0 / 3.0) * k2_alpha_elevator_0
-	    + h * (4.0 / 9.0) * k3_alpha_elevator_0);
-	x_alpha_elevator_1 = x_alpha_elevator_1
-	    + (h * (2.0 / 9.0) * k1_alpha_elevator_1
-	    + h * (1.0 / 3.0) * k2_alpha_elevator_1
-	    + h * (4.0 / 9.0) * k3_alpha_elevator_1);
-	x_alpha_elevator_2 = x_alpha_elevator_2
-	    + (h * (2.0 / 9.0) * k1_alpha_elevator_2
-	    + h * (1.0 / 3.0) * k2_alpha_elevator_2
-	    + h * (4.0 / 9.0) * k3_alpha_elevator_2);
-	x_alpha_elevator_3 = x_alpha_elevator_3
-	    + (h * (2.0 / 9.0) * k1_alpha_elevator_3
-	    + h * (1.0 / 3.0) * k2_alpha_elevator_3
-	    + h * (4.0 / 9.0) * k3_alpha_elevator_3);
-	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][0]) = x_V_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][0]) = x_V_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][1]) = x_V_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][1]) = x_V_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][1]) = x_V_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][1]) = x_V_elevator_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][2]) = x_alpha_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][2]) = x_alpha_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][2]) = x_alpha_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][2]) = x_alpha_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][3]) = x_alpha_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][3]) = x_alpha_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][3]) = x_alpha_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][3]) = x_alpha_elevator_3;
-}
-
 /* Steps s0 to s1 of instance k, bs3, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -1003,41 +371,35 @@ kvasnica_longitudinal_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0
 	    + h * 0.5 * k1_V_throttle_0;
@@ -1080,41 +442,35 @@ kvasnica_longitudinal_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
 	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
 	const double k2_V_elevator_0 = s2_V_elevator_1;
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
 	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s2_alpha_throttle_3;
 	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s2_alpha_elevator_3;
 	const double s3_V_throttle_0 = x_V_throttle_0
 	    + h * 0.75 * k2_V_throttle_0;
@@ -1157,41 +513,35 @@ kvasnica_longitudinal_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double k3_V_throttle_1 = s3_V_throttle_2;
 	const double k3_V_throttle_2 = s3_V_throttle_3;
 	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_V_throttle_3;
 	const double k3_V_elevator_0 = s3_V_elevator_1;
 	const double k3_V_elevator_1 = s3_V_elevator_2;
 	const double k3_V_elevator_2 = s3_V_elevator_3;
 	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
 	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
 	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
 	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
 	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s3_alpha_throttle_3;
 	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
 	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
 	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
 	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s3_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0 + (h * (2.0 / 9.0) * k1_V_throttle_0
 	    + h * (1.0 / 3.0) * k2_V_throttle_0
@@ -1268,394 +618,9 @@ kvasnica_longitudinal_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	kvasnica_longitudinal_X(lanes_V_throttle[3][3]) = x_alpha_elevator_3;
 }
 
-/* One rk4 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
-kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	kvasnica_longitudinal_Inputs u;
-	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
-	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
-	double x_V_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][0]);
-	double x_V_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][0]);
-	double x_V_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][1]);
-	double x_V_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][1]);
-	double x_V_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][1]);
-	double x_V_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][1]);
-	double x_alpha_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][2]);
-	double x_alpha_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][2]);
-	double x_alpha_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][2]);
-	double x_alpha_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][2]);
-	double x_alpha_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][3]);
-	double x_alpha_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][3]);
-	double x_alpha_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][3]);
-	double x_alpha_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][3]);
-
-	u.t0 = t;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k1_V_throttle_0 = x_V_throttle_1;
-	const double k1_V_throttle_1 = x_V_throttle_2;
-	const double k1_V_throttle_2 = x_V_throttle_3;
-	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
-	const double k1_V_elevator_0 = x_V_elevator_1;
-	const double k1_V_elevator_1 = x_V_elevator_2;
-	const double k1_V_elevator_2 = x_V_elevator_3;
-	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
-	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
-	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
-	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
-	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * x_alpha_throttle_3;
-	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
-	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
-	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
-	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * x_alpha_elevator_3;
-	const double s2_V_throttle_0 = x_V_throttle_0
-	    + h * 0.5 * k1_V_throttle_0;
-	const double s2_V_throttle_1 = x_V_throttle_1
-	    + h * 0.5 * k1_V_throttle_1;
-	const double s2_V_throttle_2 = x_V_throttle_2
-	    + h * 0.5 * k1_V_throttle_2;
-	const double s2_V_throttle_3 = x_V_throttle_3
-	    + h * 0.5 * k1_V_throttle_3;
-	const double s2_V_elevator_0 = x_V_elevator_0
-	    + h * 0.5 * k1_V_elevator_0;
-	const double s2_V_elevator_1 = x_V_elevator_1
-	    + h * 0.5 * k1_V_elevator_1;
-	const double s2_V_elevator_2 = x_V_elevator_2
-	    + h * 0.5 * k1_V_elevator_2;
-	const double s2_V_elevator_3 = x_V_elevator_3
-	    + h * 0.5 * k1_V_elevator_3;
-	const double s2_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * 0.5 * k1_alpha_throttle_0;
-	const double s2_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * 0.5 * k1_alpha_throttle_1;
-	const double s2_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * 0.5 * k1_alpha_throttle_2;
-	const double s2_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * 0.5 * k1_alpha_throttle_3;
-	const double s2_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * 0.5 * k1_alpha_elevator_0;
-	const double s2_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * 0.5 * k1_alpha_elevator_1;
-	const double s2_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * 0.5 * k1_alpha_elevator_2;
-	const double s2_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * 0.5 * k1_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k2_V_throttle_0 = s2_V_throttle_1;
-	const double k2_V_throttle_1 = s2_V_throttle_2;
-	const double k2_V_throttle_2 = s2_V_throttle_3;
-	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
-	const double k2_V_elevator_0 = s2_V_elevator_1;
-	const double k2_V_elevator_1 = s2_V_elevator_2;
-	const double k2_V_elevator_2 = s2_V_elevator_3;
-	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
-	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
-	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
-	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
-	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s2_alpha_throttle_3;
-	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
-	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
-	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
-	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s2_alpha_elevator_3;
-	const double s3_V_throttle_0 = x_V_throttle_0
-	    + h * 0.5 * k2_V_throttle_0;
-	const double s3_V_throttle_1 = x_V_throttle_1
-	    + h * 0.5 * k2_V_throttle_1;
-	const double s3_V_throttle_2 = x_V_throttle_2
-	    + h * 0.5 * k2_V_throttle_2;
-	const double s3_V_throttle_3 = x_V_throttle_3
-	    + h * 0.5 * k2_V_throttle_3;
-	const double s3_V_elevator_0 = x_V_elevator_0
-	    + h * 0.5 * k2_V_elevator_0;
-	const double s3_V_elevator_1 = x_V_elevator_1
-	    + h * 0.5 * k2_V_elevator_1;
-	const double s3_V_elevator_2 = x_V_elevator_2
-	    + h * 0.5 * k2_V_elevator_2;
-	const double s3_V_elevator_3 = x_V_elevator_3
-	    + h * 0.5 * k2_V_elevator_3;
-	const double s3_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * 0.5 * k2_alpha_throttle_0;
-	const double s3_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * 0.5 * k2_alpha_throttle_1;
-	const double s3_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * 0.5 * k2_alpha_throttle_2;
-	const double s3_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * 0.5 * k2_alpha_throttle_3;
-	const double s3_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * 0.5 * k2_alpha_elevator_0;
-	const double s3_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * 0.5 * k2_alpha_elevator_1;
-	const double s3_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * 0.5 * k2_alpha_elevator_2;
-	const double s3_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * 0.5 * k2_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k3_V_throttle_0 = s3_V_throttle_1;
-	const double k3_V_throttle_1 = s3_V_throttle_2;
-	const double k3_V_throttle_2 = s3_V_throttle_3;
-	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
-	const double k3_V_elevator_0 = s3_V_elevator_1;
-	const double k3_V_elevator_1 = s3_V_elevator_2;
-	const double k3_V_elevator_2 = s3_V_elevator_3;
-	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
-	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
-	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
-	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
-	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s3_alpha_throttle_3;
-	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
-	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
-	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
-	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s3_alpha_elevator_3;
-	const double q2_V_throttle_0 = k2_V_throttle_0 + k3_V_throttle_0;
-	const double q2_V_throttle_1 = k2_V_throttle_1 + k3_V_throttle_1;
-	const double q2_V_throttle_2 = k2_V_throttle_2 + k3_V_throttle_2;
-	const double q2_V_throttle_3 = k2_V_throttle_3 + k3_V_throttle_3;
-	const double q2_V_elevator_0 = k2_V_elevator_0 + k3_V_elevator_0;
-	const double q2_V_elevator_1 = k2_V_elevator_1 + k3_V_elevator_1;
-	const double q2_V_elevator_2 = k2_V_elevator_2 + k3_V_elevator_2;
-	const double q2_V_elevator_3 = k2_V_elevator_3 + k3_V_elevator_3;
-	const double q2_alpha_throttle_0 = k2_alpha_throttle_0
-	    + k3_alpha_throttle_0;
-	const double q2_alpha_throttle_1 = k2_alpha_throttle_1
-	    + k3_alpha_throttle_1;
-	const double q2_alpha_throttle_2 = k2_alpha_throttle_2
-	    + k3_alpha_throttle_2;
-	const double q2_alpha_throttle_3 = k2_alpha_throttle_3
-	    + k3_alpha_throttle_3;
-	const double q2_alpha_elevator_0 = k2_alpha_elevator_0
-	    + k3_alpha_elevator_0;
-	const double q2_alpha_elevator_1 = k2_alpha_elevator_1
-	    + k3_alpha_elevator_1;
-	const double q2_alpha_elevator_2 = k2_alpha_elevator_2
-	    + k3_alpha_elevator_2;
-	const double q2_alpha_elevator_3 = k2_alpha_elevator_3
-	    + k3_alpha_elevator_3;
-	const double s4_V_throttle_0 = x_V_throttle_0 + h * k3_V_throttle_0;
-	const double s4_V_throttle_1 = x_V_throttle_1 + h * k3_V_throttle_1;
-	const double s4_V_throttle_2 = x_V_throttle_2 + h * k3_V_throttle_2;
-	const double s4_V_throttle_3 = x_V_throttle_3 + h * k3_V_throttle_3;
-	const double s4_V_elevator_0 = x_V_elevator_0 + h * k3_V_elevator_0;
-	const double s4_V_elevator_1 = x_V_elevator_1 + h * k3_V_elevator_1;
-	const double s4_V_elevator_2 = x_V_elevator_2 + h * k3_V_elevator_2;
-	const double s4_V_elevator_3 = x_V_elevator_3 + h * k3_V_elevator_3;
-	const double s4_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * k3_alpha_throttle_0;
-	const double s4_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * k3_alpha_throttle_1;
-	const double s4_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * k3_alpha_throttle_2;
-	const double s4_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * k3_alpha_throttle_3;
-	const double s4_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * k3_alpha_elevator_0;
-	const double s4_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * k3_alpha_elevator_1;
-	const double s4_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * k3_alpha_elevator_2;
-	const double s4_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * k3_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s4 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s4 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k4_V_throttle_0 = s4_V_throttle_1;
-	const double k4_V_throttle_1 = s4_V_throttle_2;
-	const double k4_V_throttle_2 = s4_V_throttle_3;
-	const double k4_V_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s4_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s4_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s4_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s4_V_throttle_3;
-	const double k4_V_elevator_0 = s4_V_elevator_1;
-	const double k4_V_elevator_1 = s4_V_elevator_2;
-	const double k4_V_elevator_2 = s4_V_elevator_3;
-	const double k4_V_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s4_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s4_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s4_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s4_V_elevator_3;
-	const double k4_alpha_throttle_0 = s4_alpha_throttle_1;
-	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
-	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
-	const double k4_alpha_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s4_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s4_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s4_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s4_alpha_throttle_3;
-	const double k4_alpha_elevator_0 = s4_alpha_elevator_1;
-	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
-	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
-	const double k4_alpha_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s4_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s4_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s4_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s4_alpha_elevator_3;
-	x_V_throttle_0 = x_V_throttle_0
-	    + (h * (1.0 / 6.0) * (k1_V_throttle_0 + k4_V_throttle_0)
-	    + h * (1.0 / 3.0) * q2_V_throttle_0);
-	x_V_throttle_1 = x_V_throttle_1
-	    + (h * (1.0 / 6.0) * (k1_V_throttle_1 + k4_V_throttle_1)
-	    + h * (1.0 / 3.0) * q2_V_throttle_1);
-	x_V_throttle_2 = x_V_throttle_2
-	    + (h * (1.0 / 6.0) * (k1_V_throttle_2 + k4_V_throttle_2)
-	    + h * (1.0 / 3.0) * q2_V_throttle_2);
-	x_V_throttle_3 = x_V_throttle_3
-	    + (h * (1.0 / 6.0) * (k1_V_throttle_3 + k4_V_throttle_3)
-	    + h * (1.0 / 3.0) * q2_V_throttle_3);
-	x_V_elevator_0 = x_V_elevator_0
-	    + (h * (1.0 / 6.0) * (k1_V_elevator_0 + k4_V_elevator_0)
-	    + h * (1.0 / 3.0) * q2_V_elevator_0);
-	x_V_elevator_1 = x_V_elevator_1
-	    + (h * (1.0 / 6.0) * (k1_V_elevator_1 + k4_V_elevator_1)
-	    + h * (1.0 / 3.0) * q2_V_elevator_1);
-	x_V_elevator_2 = x_V_elevator_2
-	    + (h * (1.0 / 6.0) * (k1_V_elevator_2 + k4_V_elevator_2)
-	    + h * (1.0 / 3.0) * q2_V_elevator_2);
-	x_V_elevator_3 = x_V_elevator_3
-	    + (h * (1.0 / 6.0) * (k1_V_elevator_3 + k4_V_elevator_3)
-	    + h * (1.0 / 3.0) * q2_V_elevator_3);
-	x_alpha_throttle_0 = x_alpha_throttle_0
-	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_0 + k4_alpha_throttle_0)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_0);
-	x_alpha_throttle_1 = x_alpha_throttle_1
-	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_1 + k4_alpha_throttle_1)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_1);
-	x_alpha_throttle_2 = x_alpha_throttle_2
-	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_2 + k4_alpha_throttle_2)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_2);
-	x_alpha_throttle_3 = x_alpha_throttle_3
-	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_3 + k4_alpha_throttle_3)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_3);
-	x_alpha_elevator_0 = x_alpha_elevator_0
-	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_0 + k4_alpha_elevator_0)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_0);
-	x_alpha_elevator_1 = x_alpha_elevator_1
-	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_1 + k4_alpha_elevator_1)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_1);
-	x_alpha_elevator_2 = x_alpha_elevator_2
-	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_2 + k4_alpha_elevator_2)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_2);
-	x_alpha_elevator_3 = x_alpha_elevator_3
-	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_3 + k4_alpha_elevator_3)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_3);
-	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][0]) = x_V_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][0]) = x_V_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][1]) = x_V_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][1]) = x_V_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][1]) = x_V_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][1]) = x_V_elevator_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][2]) = x_alpha_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][2]) = x_alpha_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][2]) = x_alpha_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][2]) = x_alpha_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][3]) = x_alpha_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][3]) = x_alpha_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][3]) = x_alpha_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][3]) = x_alpha_elevator_3;
-}
-
 /* Steps s0 to s1 of instance k, rk4, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -1699,41 +664,35 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0
 	    + h * 0.5 * k1_V_throttle_0;
@@ -1776,41 +735,35 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
 	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
 	const double k2_V_elevator_0 = s2_V_elevator_1;
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
 	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s2_alpha_throttle_3;
 	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s2_alpha_elevator_3;
 	const double s3_V_throttle_0 = x_V_throttle_0
 	    + h * 0.5 * k2_V_throttle_0;
@@ -1853,66 +806,36 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k3_V_throttle_1 = s3_V_throttle_2;
 	const double k3_V_throttle_2 = s3_V_throttle_3;
 	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_V_throttle_3;
 	const double k3_V_elevator_0 = s3_V_elevator_1;
 	const double k3_V_elevator_1 = s3_V_elevator_2;
 	const double k3_V_elevator_2 = s3_V_elevator_3;
 	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
 	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
 	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
 	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
 	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s3_alpha_throttle_3;
 	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
 	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
 	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
 	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s3_alpha_elevator_3;
-	const double q2_V_throttle_0 = k2_V_throttle_0 + k3_V_throttle_0;
-	const double q2_V_throttle_1 = k2_V_throttle_1 + k3_V_throttle_1;
-	const double q2_V_throttle_2 = k2_V_throttle_2 + k3_V_throttle_2;
-	const double q2_V_throttle_3 = k2_V_throttle_3 + k3_V_throttle_3;
-	const double q2_V_elevator_0 = k2_V_elevator_0 + k3_V_elevator_0;
-	const double q2_V_elevator_1 = k2_V_elevator_1 + k3_V_elevator_1;
-	const double q2_V_elevator_2 = k2_V_elevator_2 + k3_V_elevator_2;
-	const double q2_V_elevator_3 = k2_V_elevator_3 + k3_V_elevator_3;
-	const double q2_alpha_throttle_0 = k2_alpha_throttle_0
-	    + k3_alpha_throttle_0;
-	const double q2_alpha_throttle_1 = k2_alpha_throttle_1
-	    + k3_alpha_throttle_1;
-	const double q2_alpha_throttle_2 = k2_alpha_throttle_2
-	    + k3_alpha_throttle_2;
-	const double q2_alpha_throttle_3 = k2_alpha_throttle_3
-	    + k3_alpha_throttle_3;
-	const double q2_alpha_elevator_0 = k2_alpha_elevator_0
-	    + k3_alpha_elevator_0;
-	const double q2_alpha_elevator_1 = k2_alpha_elevator_1
-	    + k3_alpha_elevator_1;
-	const double q2_alpha_elevator_2 = k2_alpha_elevator_2
-	    + k3_alpha_elevator_2;
-	const double q2_alpha_elevator_3 = k2_alpha_elevator_3
-	    + k3_alpha_elevator_3;
 	const double s4_V_throttle_0 = x_V_throttle_0 + h * k3_V_throttle_0;
 	const double s4_V_throttle_1 = x_V_throttle_1 + h * k3_V_throttle_1;
 	const double s4_V_throttle_2 = x_V_throttle_2 + h * k3_V_throttle_2;
@@ -1946,806 +869,85 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k4_V_throttle_1 = s4_V_throttle_2;
 	const double k4_V_throttle_2 = s4_V_throttle_3;
 	const double k4_V_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s4_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s4_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s4_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s4_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s4_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s4_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s4_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s4_V_throttle_3;
 	const double k4_V_elevator_0 = s4_V_elevator_1;
 	const double k4_V_elevator_1 = s4_V_elevator_2;
 	const double k4_V_elevator_2 = s4_V_elevator_3;
 	const double k4_V_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s4_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s4_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s4_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s4_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s4_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s4_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s4_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s4_V_elevator_3;
 	const double k4_alpha_throttle_0 = s4_alpha_throttle_1;
 	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
 	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
 	const double k4_alpha_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s4_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s4_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s4_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s4_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s4_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s4_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s4_alpha_throttle_3;
 	const double k4_alpha_elevator_0 = s4_alpha_elevator_1;
 	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
 	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
 	const double k4_alpha_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s4_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s4_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s4_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s4_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s4_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s4_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s4_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_0 + k4_V_throttle_0)
-	    + h * (1.0 / 3.0) * q2_V_throttle_0);
+	    + h * (1.0 / 3.0) * (k2_V_throttle_0 + k3_V_throttle_0));
 	x_V_throttle_1 = x_V_throttle_1
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_1 + k4_V_throttle_1)
-	    + h * (1.0 / 3.0) * q2_V_throttle_1);
+	    + h * (1.0 / 3.0) * (k2_V_throttle_1 + k3_V_throttle_1));
 	x_V_throttle_2 = x_V_throttle_2
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_2 + k4_V_throttle_2)
-	    + h * (1.0 / 3.0) * q2_V_throttle_2);
+	    + h * (1.0 / 3.0) * (k2_V_throttle_2 + k3_V_throttle_2));
 	x_V_throttle_3 = x_V_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_3 + k4_V_throttle_3)
-	    + h * (1.0 / 3.0) * q2_V_throttle_3);
+	    + h * (1.0 / 3.0) * (k2_V_throttle_3 + k3_V_throttle_3));
 	x_V_elevator_0 = x_V_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_0 + k4_V_elevator_0)
-	    + h * (1.0 / 3.0) * q2_V_elevator_0);
+	    + h * (1.0 / 3.0) * (k2_V_elevator_0 + k3_V_elevator_0));
 	x_V_elevator_1 = x_V_elevator_1
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_1 + k4_V_elevator_1)
-	    + h * (1.0 / 3.0) * q2_V_elevator_1);
+	    + h * (1.0 / 3.0) * (k2_V_elevator_1 + k3_V_elevator_1));
 	x_V_elevator_2 = x_V_elevator_2
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_2 + k4_V_elevator_2)
-	    + h * (1.0 / 3.0) * q2_V_elevator_2);
+	    + h * (1.0 / 3.0) * (k2_V_elevator_2 + k3_V_elevator_2));
 	x_V_elevator_3 = x_V_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_3 + k4_V_elevator_3)
-	    + h * (1.0 / 3.0) * q2_V_elevator_3);
+	    + h * (1.0 / 3.0) * (k2_V_elevator_3 + k3_V_elevator_3));
 	x_alpha_throttle_0 = x_alpha_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_0 + k4_alpha_throttle_0)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_0);
+	    + h * (1.0 / 3.0) * (k2_alpha_throttle_0 + k3_alpha_throttle_0));
 	x_alpha_throttle_1 = x_alpha_throttle_1
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_1 + k4_alpha_throttle_1)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_1);
+	    + h * (1.0 / 3.0) * (k2_alpha_throttle_1 + k3_alpha_throttle_1));
 	x_alpha_throttle_2 = x_alpha_throttle_2
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_2 + k4_alpha_throttle_2)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_2);
+	    + h * (1.0 / 3.0) * (k2_alpha_throttle_2 + k3_alpha_throttle_2));
 	x_alpha_throttle_3 = x_alpha_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_3 + k4_alpha_throttle_3)
-	    + h * (1.0 / 3.0) * q2_alpha_throttle_3);
+	    + h * (1.0 / 3.0) * (k2_alpha_throttle_3 + k3_alpha_throttle_3));
 	x_alpha_elevator_0 = x_alpha_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_0 + k4_alpha_elevator_0)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_0);
+	    + h * (1.0 / 3.0) * (k2_alpha_elevator_0 + k3_alpha_elevator_0));
 	x_alpha_elevator_1 = x_alpha_elevator_1
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_1 + k4_alpha_elevator_1)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_1);
+	    + h * (1.0 / 3.0) * (k2_alpha_elevator_1 + k3_alpha_elevator_1));
 	x_alpha_elevator_2 = x_alpha_elevator_2
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_2 + k4_alpha_elevator_2)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_2);
+	    + h * (1.0 / 3.0) * (k2_alpha_elevator_2 + k3_alpha_elevator_2));
 	x_alpha_elevator_3 = x_alpha_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_3 + k4_alpha_elevator_3)
-	    + h * (1.0 / 3.0) * q2_alpha_elevator_3);
+	    + h * (1.0 / 3.0) * (k2_alpha_elevator_3 + k3_alpha_elevator_3));
 	}
-	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][0]) = x_V_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][0]) = x_V_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][1]) = x_V_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][1]) = x_V_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][1]) = x_V_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][1]) = x_V_elevator_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][2]) = x_alpha_throttle_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][2]) = x_alpha_throttle_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][2]) = x_alpha_throttle_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][2]) = x_alpha_throttle_3;
-	kvasnica_longitudinal_X(lanes_V_throttle[0][3]) = x_alpha_elevator_0;
-	kvasnica_longitudinal_X(lanes_V_throttle[1][3]) = x_alpha_elevator_1;
-	kvasnica_longitudinal_X(lanes_V_throttle[2][3]) = x_alpha_elevator_2;
-	kvasnica_longitudinal_X(lanes_V_throttle[3][3]) = x_alpha_elevator_3;
-}
-
-/* One dp5 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV kvasnica_longitudinal_INLINE void
-kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	kvasnica_longitudinal_Inputs u;
-	double x_V_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][0]);
-	double x_V_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][0]);
-	double x_V_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][0]);
-	double x_V_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][0]);
-	double x_V_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][1]);
-	double x_V_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][1]);
-	double x_V_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][1]);
-	double x_V_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][1]);
-	double x_alpha_throttle_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][2]);
-	double x_alpha_throttle_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][2]);
-	double x_alpha_throttle_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][2]);
-	double x_alpha_throttle_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][2]);
-	double x_alpha_elevator_0 = kvasnica_longitudinal_X(lanes_V_throttle[0][3]);
-	double x_alpha_elevator_1 = kvasnica_longitudinal_X(lanes_V_throttle[1][3]);
-	double x_alpha_elevator_2 = kvasnica_longitudinal_X(lanes_V_throttle[2][3]);
-	double x_alpha_elevator_3 = kvasnica_longitudinal_X(lanes_V_throttle[3][3]);
-
-	u.t0 = t;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k1_V_throttle_0 = x_V_throttle_1;
-	const double k1_V_throttle_1 = x_V_throttle_2;
-	const double k1_V_throttle_2 = x_V_throttle_3;
-	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
-	const double k1_V_elevator_0 = x_V_elevator_1;
-	const double k1_V_elevator_1 = x_V_elevator_2;
-	const double k1_V_elevator_2 = x_V_elevator_3;
-	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
-	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
-	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
-	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
-	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * x_alpha_throttle_3;
-	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
-	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
-	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
-	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * x_alpha_elevator_3;
-	const double s2_V_throttle_0 = x_V_throttle_0
-	    + h * 0.2 * k1_V_throttle_0;
-	const double s2_V_throttle_1 = x_V_throttle_1
-	    + h * 0.2 * k1_V_throttle_1;
-	const double s2_V_throttle_2 = x_V_throttle_2
-	    + h * 0.2 * k1_V_throttle_2;
-	const double s2_V_throttle_3 = x_V_throttle_3
-	    + h * 0.2 * k1_V_throttle_3;
-	const double s2_V_elevator_0 = x_V_elevator_0
-	    + h * 0.2 * k1_V_elevator_0;
-	const double s2_V_elevator_1 = x_V_elevator_1
-	    + h * 0.2 * k1_V_elevator_1;
-	const double s2_V_elevator_2 = x_V_elevator_2
-	    + h * 0.2 * k1_V_elevator_2;
-	const double s2_V_elevator_3 = x_V_elevator_3
-	    + h * 0.2 * k1_V_elevator_3;
-	const double s2_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * 0.2 * k1_alpha_throttle_0;
-	const double s2_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * 0.2 * k1_alpha_throttle_1;
-	const double s2_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * 0.2 * k1_alpha_throttle_2;
-	const double s2_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * 0.2 * k1_alpha_throttle_3;
-	const double s2_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * 0.2 * k1_alpha_elevator_0;
-	const double s2_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * 0.2 * k1_alpha_elevator_1;
-	const double s2_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * 0.2 * k1_alpha_elevator_2;
-	const double s2_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * 0.2 * k1_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k2_V_throttle_0 = s2_V_throttle_1;
-	const double k2_V_throttle_1 = s2_V_throttle_2;
-	const double k2_V_throttle_2 = s2_V_throttle_3;
-	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
-	const double k2_V_elevator_0 = s2_V_elevator_1;
-	const double k2_V_elevator_1 = s2_V_elevator_2;
-	const double k2_V_elevator_2 = s2_V_elevator_3;
-	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
-	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
-	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
-	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
-	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s2_alpha_throttle_3;
-	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
-	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
-	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
-	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s2_alpha_elevator_3;
-	const double s3_V_throttle_0 = x_V_throttle_0
-	    + (h * 0.075 * k1_V_throttle_0 + h * 0.225 * k2_V_throttle_0);
-	const double s3_V_throttle_1 = x_V_throttle_1
-	    + (h * 0.075 * k1_V_throttle_1 + h * 0.225 * k2_V_throttle_1);
-	const double s3_V_throttle_2 = x_V_throttle_2
-	    + (h * 0.075 * k1_V_throttle_2 + h * 0.225 * k2_V_throttle_2);
-	const double s3_V_throttle_3 = x_V_throttle_3
-	    + (h * 0.075 * k1_V_throttle_3 + h * 0.225 * k2_V_throttle_3);
-	const double s3_V_elevator_0 = x_V_elevator_0
-	    + (h * 0.075 * k1_V_elevator_0 + h * 0.225 * k2_V_elevator_0);
-	const double s3_V_elevator_1 = x_V_elevator_1
-	    + (h * 0.075 * k1_V_elevator_1 + h * 0.225 * k2_V_elevator_1);
-	const double s3_V_elevator_2 = x_V_elevator_2
-	    + (h * 0.075 * k1_V_elevator_2 + h * 0.225 * k2_V_elevator_2);
-	const double s3_V_elevator_3 = x_V_elevator_3
-	    + (h * 0.075 * k1_V_elevator_3 + h * 0.225 * k2_V_elevator_3);
-	const double s3_alpha_throttle_0 = x_alpha_throttle_0
-	    + (h * 0.075 * k1_alpha_throttle_0
-	    + h * 0.225 * k2_alpha_throttle_0);
-	const double s3_alpha_throttle_1 = x_alpha_throttle_1
-	    + (h * 0.075 * k1_alpha_throttle_1
-	    + h * 0.225 * k2_alpha_throttle_1);
-	const double s3_alpha_throttle_2 = x_alpha_throttle_2
-	    + (h * 0.075 * k1_alpha_throttle_2
-	    + h * 0.225 * k2_alpha_throttle_2);
-	const double s3_alpha_throttle_3 = x_alpha_throttle_3
-	    + (h * 0.075 * k1_alpha_throttle_3
-	    + h * 0.225 * k2_alpha_throttle_3);
-	const double s3_alpha_elevator_0 = x_alpha_elevator_0
-	    + (h * 0.075 * k1_alpha_elevator_0
-	    + h * 0.225 * k2_alpha_elevator_0);
-	const double s3_alpha_elevator_1 = x_alpha_elevator_1
-	    + (h * 0.075 * k1_alpha_elevator_1
-	    + h * 0.225 * k2_alpha_elevator_1);
-	const double s3_alpha_elevator_2 = x_alpha_elevator_2
-	    + (h * 0.075 * k1_alpha_elevator_2
-	    + h * 0.225 * k2_alpha_elevator_2);
-	const double s3_alpha_elevator_3 = x_alpha_elevator_3
-	    + (h * 0.075 * k1_alpha_elevator_3
-	    + h * 0.225 * k2_alpha_elevator_3);
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k3_V_throttle_0 = s3_V_throttle_1;
-	const double k3_V_throttle_1 = s3_V_throttle_2;
-	const double k3_V_throttle_2 = s3_V_throttle_3;
-	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
-	const double k3_V_elevator_0 = s3_V_elevator_1;
-	const double k3_V_elevator_1 = s3_V_elevator_2;
-	const double k3_V_elevator_2 = s3_V_elevator_3;
-	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
-	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
-	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
-	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
-	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s3_alpha_throttle_3;
-	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
-	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
-	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
-	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s3_alpha_elevator_3;
-	const double s4_V_throttle_0 = x_V_throttle_0
-	    + (h * (44.0 / 45.0) * k1_V_throttle_0
-	    - h * (56.0 / 15.0) * k2_V_throttle_0
-	    + h * (32.0 / 9.0) * k3_V_throttle_0);
-	const double s4_V_throttle_1 = x_V_throttle_1
-	    + (h * (44.0 / 45.0) * k1_V_throttle_1
-	    - h * (56.0 / 15.0) * k2_V_throttle_1
-	    + h * (32.0 / 9.0) * k3_V_throttle_1);
-	const double s4_V_throttle_2 = x_V_throttle_2
-	    + (h * (44.0 / 45.0) * k1_V_throttle_2
-	    - h * (56.0 / 15.0) * k2_V_throttle_2
-	    + h * (32.0 / 9.0) * k3_V_throttle_2);
-	const double s4_V_throttle_3 = x_V_throttle_3
-	    + (h * (44.0 / 45.0) * k1_V_throttle_3
-	    - h * (56.0 / 15.0) * k2_V_throttle_3
-	    + h * (32.0 / 9.0) * k3_V_throttle_3);
-	const double s4_V_elevator_0 = x_V_elevator_0
-	    + (h * (44.0 / 45.0) * k1_V_elevator_0
-	    - h * (56.0 / 15.0) * k2_V_elevator_0
-	    + h * (32.0 / 9.0) * k3_V_elevator_0);
-	const double s4_V_elevator_1 = x_V_elevator_1
-	    + (h * (44.0 / 45.0) * k1_V_elevator_1
-	    - h * (56.0 / 15.0) * k2_V_elevator_1
-	    + h * (32.0 / 9.0) * k3_V_elevator_1);
-	const double s4_V_elevator_2 = x_V_elevator_2
-	    + (h * (44.0 / 45.0) * k1_V_elevator_2
-	    - h * (56.0 / 15.0) * k2_V_elevator_2
-	    + h * (32.0 / 9.0) * k3_V_elevator_2);
-	const double s4_V_elevator_3 = x_V_elevator_3
-	    + (h * (44.0 / 45.0) * k1_V_elevator_3
-	    - h * (56.0 / 15.0) * k2_V_elevator_3
-	    + h * (32.0 / 9.0) * k3_V_elevator_3);
-	const double s4_alpha_throttle_0 = x_alpha_throttle_0
-	    + (h * (44.0 / 45.0) * k1_alpha_throttle_0
-	    - h * (56.0 / 15.0) * k2_alpha_throttle_0
-	    + h * (32.0 / 9.0) * k3_alpha_throttle_0);
-	const double s4_alpha_throttle_1 = x_alpha_throttle_1
-	    + (h * (44.0 / 45.0) * k1_alpha_throttle_1
-	    - h * (56.0 / 15.0) * k2_alpha_throttle_1
-	    + h * (32.0 / 9.0) * k3_alpha_throttle_1);
-	const double s4_alpha_throttle_2 = x_alpha_throttle_2
-	    + (h * (44.0 / 45.0) * k1_alpha_throttle_2
-	    - h * (56.0 / 15.0) * k2_alpha_throttle_2
-	    + h * (32.0 / 9.0) * k3_alpha_throttle_2);
-	const double s4_alpha_throttle_3 = x_alpha_throttle_3
-	    + (h * (44.0 / 45.0) * k1_alpha_throttle_3
-	    - h * (56.0 / 15.0) * k2_alpha_throttle_3
-	    + h * (32.0 / 9.0) * k3_alpha_throttle_3);
-	const double s4_alpha_elevator_0 = x_alpha_elevator_0
-	    + (h * (44.0 / 45.0) * k1_alpha_elevator_0
-	    - h * (56.0 / 15.0) * k2_alpha_elevator_0
-	    + h * (32.0 / 9.0) * k3_alpha_elevator_0);
-	const double s4_alpha_elevator_1 = x_alpha_elevator_1
-	    + (h * (44.0 / 45.0) * k1_alpha_elevator_1
-	    - h * (56.0 / 15.0) * k2_alpha_elevator_1
-	    + h * (32.0 / 9.0) * k3_alpha_elevator_1);
-	const double s4_alpha_elevator_2 = x_alpha_elevator_2
-	    + (h * (44.0 / 45.0) * k1_alpha_elevator_2
-	    - h * (56.0 / 15.0) * k2_alpha_elevator_2
-	    + h * (32.0 / 9.0) * k3_alpha_elevator_2);
-	const double s4_alpha_elevator_3 = x_alpha_elevator_3
-	    + (h * (44.0 / 45.0) * k1_alpha_elevator_3
-	    - h * (56.0 / 15.0) * k2_alpha_elevator_3
-	    + h * (32.0 / 9.0) * k3_alpha_elevator_3);
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s4 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s4 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k4_V_throttle_0 = s4_V_throttle_1;
-	const double k4_V_throttle_1 = s4_V_throttle_2;
-	const double k4_V_throttle_2 = s4_V_throttle_3;
-	const double k4_V_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s4_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s4_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s4_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s4_V_throttle_3;
-	const double k4_V_elevator_0 = s4_V_elevator_1;
-	const double k4_V_elevator_1 = s4_V_elevator_2;
-	const double k4_V_elevator_2 = s4_V_elevator_3;
-	const double k4_V_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s4_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s4_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s4_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s4_V_elevator_3;
-	const double k4_alpha_throttle_0 = s4_alpha_throttle_1;
-	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
-	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
-	const double k4_alpha_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s4_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s4_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s4_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s4_alpha_throttle_3;
-	const double k4_alpha_elevator_0 = s4_alpha_elevator_1;
-	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
-	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
-	const double k4_alpha_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s4_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s4_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s4_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s4_alpha_elevator_3;
-	const double s5_V_throttle_0 = x_V_throttle_0
-	    + (h * (19372.0 / 6561.0) * k1_V_throttle_0
-	    - h * (25360.0 / 2187.0) * k2_V_throttle_0
-	    + h * (64448.0 / 6561.0) * k3_V_throttle_0
-	    - h * (212.0 / 729.0) * k4_V_throttle_0);
-	const double s5_V_throttle_1 = x_V_throttle_1
-	    + (h * (19372.0 / 6561.0) * k1_V_throttle_1
-	    - h * (25360.0 / 2187.0) * k2_V_throttle_1
-	    + h * (64448.0 / 6561.0) * k3_V_throttle_1
-	    - h * (212.0 / 729.0) * k4_V_throttle_1);
-	const double s5_V_throttle_2 = x_V_throttle_2
-	    + (h * (19372.0 / 6561.0) * k1_V_throttle_2
-	    - h * (25360.0 / 2187.0) * k2_V_throttle_2
-	    + h * (64448.0 / 6561.0) * k3_V_throttle_2
-	    - h * (212.0 / 729.0) * k4_V_throttle_2);
-	const double s5_V_throttle_3 = x_V_throttle_3
-	    + (h * (19372.0 / 6561.0) * k1_V_throttle_3
-	    - h * (25360.0 / 2187.0) * k2_V_throttle_3
-	    + h * (64448.0 / 6561.0) * k3_V_throttle_3
-	    - h * (212.0 / 729.0) * k4_V_throttle_3);
-	const double s5_V_elevator_0 = x_V_elevator_0
-	    + (h * (19372.0 / 6561.0) * k1_V_elevator_0
-	    - h * (25360.0 / 2187.0) * k2_V_elevator_0
-	    + h * (64448.0 / 6561.0) * k3_V_elevator_0
-	    - h * (212.0 / 729.0) * k4_V_elevator_0);
-	const double s5_V_elevator_1 = x_V_elevator_1
-	    + (h * (19372.0 / 6561.0) * k1_V_elevator_1
-	    - h * (25360.0 / 2187.0) * k2_V_elevator_1
-	    + h * (64448.0 / 6561.0) * k3_V_elevator_1
-	    - h * (212.0 / 729.0) * k4_V_elevator_1);
-	const double s5_V_elevator_2 = x_V_elevator_2
-	    + (h * (19372.0 / 6561.0) * k1_V_elevator_2
-	    - h * (25360.0 / 2187.0) * k2_V_elevator_2
-	    + h * (64448.0 / 6561.0) * k3_V_elevator_2
-	    - h * (212.0 / 729.0) * k4_V_elevator_2);
-	const double s5_V_elevator_3 = x_V_elevator_3
-	    + (h * (19372.0 / 6561.0) * k1_V_elevator_3
-	    - h * (25360.0 / 2187.0) * k2_V_elevator_3
-	    + h * (64448.0 / 6561.0) * k3_V_elevator_3
-	    - h * (212.0 / 729.0) * k4_V_elevator_3);
-	const double s5_alpha_throttle_0 = x_alpha_throttle_0
-	    + (h * (19372.0 / 6561.0) * k1_alpha_throttle_0
-	    - h * (25360.0 / 2187.0) * k2_alpha_throttle_0
-	    + h * (64448.0 / 6561.0) * k3_alpha_throttle_0
-	    - h * (212.0 / 729.0) * k4_alpha_throttle_0);
-	const double s5_alpha_throttle_1 = x_alpha_throttle_1
-	    + (h * (19372.0 / 6561.0) * k1_alpha_throttle_1
-	    - h * (25360.0 / 2187.0) * k2_alpha_throttle_1
-	    + h * (64448.0 / 6561.0) * k3_alpha_throttle_1
-	    - h * (212.0 / 729.0) * k4_alpha_throttle_1);
-	const double s5_alpha_throttle_2 = x_alpha_throttle_2
-	    + (h * (19372.0 / 6561.0) * k1_alpha_throttle_2
-	    - h * (25360.0 / 2187.0) * k2_alpha_throttle_2
-	    + h * (64448.0 / 6561.0) * k3_alpha_throttle_2
-	    - h * (212.0 / 729.0) * k4_alpha_throttle_2);
-	const double s5_alpha_throttle_3 = x_alpha_throttle_3
-	    + (h * (19372.0 / 6561.0) * k1_alpha_throttle_3
-	    - h * (25360.0 / 2187.0) * k2_alpha_throttle_3
-	    + h * (64448.0 / 6561.0) * k3_alpha_throttle_3
-	    - h * (212.0 / 729.0) * k4_alpha_throttle_3);
-	const double s5_alpha_elevator_0 = x_alpha_elevator_0
-	    + (h * (19372.0 / 6561.0) * k1_alpha_elevator_0
-	    - h * (25360.0 / 2187.0) * k2_alpha_elevator_0
-	    + h * (64448.0 / 6561.0) * k3_alpha_elevator_0
-	    - h * (212.0 / 729.0) * k4_alpha_elevator_0);
-	const double s5_alpha_elevator_1 = x_alpha_elevator_1
-	    + (h * (19372.0 / 6561.0) * k1_alpha_elevator_1
-	    - h * (25360.0 / 2187.0) * k2_alpha_elevator_1
-	    + h * (64448.0 / 6561.0) * k3_alpha_elevator_1
-	    - h * (212.0 / 729.0) * k4_alpha_elevator_1);
-	const double s5_alpha_elevator_2 = x_alpha_elevator_2
-	    + (h * (19372.0 / 6561.0) * k1_alpha_elevator_2
-	    - h * (25360.0 / 2187.0) * k2_alpha_elevator_2
-	    + h * (64448.0 / 6561.0) * k3_alpha_elevator_2
-	    - h * (212.0 / 729.0) * k4_alpha_elevator_2);
-	const double s5_alpha_elevator_3 = x_alpha_elevator_3
-	    + (h * (19372.0 / 6561.0) * k1_alpha_elevator_3
-	    - h * (25360.0 / 2187.0) * k2_alpha_elevator_3
-	    + h * (64448.0 / 6561.0) * k3_alpha_elevator_3
-	    - h * (212.0 / 729.0) * k4_alpha_elevator_3);
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s5 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s5 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k5_V_throttle_0 = s5_V_throttle_1;
-	const double k5_V_throttle_1 = s5_V_throttle_2;
-	const double k5_V_throttle_2 = s5_V_throttle_3;
-	const double k5_V_throttle_3 = throttle_y_s5
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s5_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s5_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s5_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s5_V_throttle_3;
-	const double k5_V_elevator_0 = s5_V_elevator_1;
-	const double k5_V_elevator_1 = s5_V_elevator_2;
-	const double k5_V_elevator_2 = s5_V_elevator_3;
-	const double k5_V_elevator_3 = elevator_y_s5
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s5_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s5_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s5_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s5_V_elevator_3;
-	const double k5_alpha_throttle_0 = s5_alpha_throttle_1;
-	const double k5_alpha_throttle_1 = s5_alpha_throttle_2;
-	const double k5_alpha_throttle_2 = s5_alpha_throttle_3;
-	const double k5_alpha_throttle_3 = throttle_y_s5
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s5_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s5_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s5_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s5_alpha_throttle_3;
-	const double k5_alpha_elevator_0 = s5_alpha_elevator_1;
-	const double k5_alpha_elevator_1 = s5_alpha_elevator_2;
-	const double k5_alpha_elevator_2 = s5_alpha_elevator_3;
-	const double k5_alpha_elevator_3 = elevator_y_s5
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s5_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s5_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s5_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s5_alpha_elevator_3;
-	const double s6_V_throttle_0 = x_V_throttle_0
-	    + (h * (9017.0 / 3168.0) * k1_V_throttle_0
-	    - h * (355.0 / 33.0) * k2_V_throttle_0
-	    + h * (46732.0 / 5247.0) * k3_V_throttle_0
-	    + h * (49.0 / 176.0) * k4_V_throttle_0
-	    - h * (5103.0 / 18656.0) * k5_V_throttle_0);
-	const double s6_V_throttle_1 = x_V_throttle_1
-	    + (h * (9017.0 / 3168.0) * k1_V_throttle_1
-	    - h * (355.0 / 33.0) * k2_V_throttle_1
-	    + h * (46732.0 / 5247.0) * k3_V_throttle_1
-	    + h * (49.0 / 176.0) * k4_V_throttle_1
-	    - h * (5103.0 / 18656.0) * k5_V_throttle_1);
-	const double s6_V_throttle_2 = x_V_throttle_2
-	    + (h * (9017.0 / 3168.0) * k1_V_throttle_2
-	    - h * (355.0 / 33.0) * k2_V_throttle_2
-	    + h * (46732.0 / 5247.0) * k3_V_throttle_2
-	    + h * (49.0 / 176.0) * k4_V_throttle_2
-	    - h * (5103.0 / 18656.0) * k5_V_throttle_2);
-	const double s6_V_throttle_3 = x_V_throttle_3
-	    + (h * (9017.0 / 3168.0) * k1_V_throttle_3
-	    - h * (355.0 / 33.0) * k2_V_throttle_3
-	    + h * (46732.0 / 5247.0) * k3_V_throttle_3
-	    + h * (49.0 / 176.0) * k4_V_throttle_3
-	    - h * (5103.0 / 18656.0) * k5_V_throttle_3);
-	const double s6_V_elevator_0 = x_V_elevator_0
-	    + (h * (9017.0 / 3168.0) * k1_V_elevator_0
-	    - h * (355.0 / 33.0) * k2_V_elevator_0
-	    + h * (46732.0 / 5247.0) * k3_V_elevator_0
-	    + h * (49.0 / 176.0) * k4_V_elevator_0
-	    - h * (5103.0 / 18656.0) * k5_V_elevator_0);
-	const double s6_V_elevator_1 = x_V_elevator_1
-	    + (h * (9017.0 / 3168.0) * k1_V_elevator_1
-	    - h * (355.0 / 33.0) * k2_V_elevator_1
-	    + h * (46732.0 / 5247.0) * k3_V_elevator_1
-	    + h * (49.0 / 176.0) * k4_V_elevator_1
-	    - h * (5103.0 / 18656.0) * k5_V_elevator_1);
-	const double s6_V_elevator_2 = x_V_elevator_2
-	    + (h * (9017.0 / 3168.0) * k1_V_elevator_2
-	    - h * (355.0 / 33.0) * k2_V_elevator_2
-	    + h * (46732.0 / 5247.0) * k3_V_elevator_2
-	    + h * (49.0 / 176.0) * k4_V_elevator_2
-	    - h * (5103.0 / 18656.0) * k5_V_elevator_2);
-	const double s6_V_elevator_3 = x_V_elevator_3
-	    + (h * (9017.0 / 3168.0) * k1_V_elevator_3
-	    - h * (355.0 / 33.0) * k2_V_elevator_3
-	    + h * (46732.0 / 5247.0) * k3_V_elevator_3
-	    + h * (49.0 / 176.0) * k4_V_elevator_3
-	    - h * (5103.0 / 18656.0) * k5_V_elevator_3);
-	const double s6_alpha_throttle_0 = x_alpha_throttle_0
-	    + (h * (9017.0 / 3168.0) * k1_alpha_throttle_0
-	    - h * (355.0 / 33.0) * k2_alpha_throttle_0
-	    + h * (46732.0 / 5247.0) * k3_alpha_throttle_0
-	    + h * (49.0 / 176.0) * k4_alpha_throttle_0
-	    - h * (5103.0 / 18656.0) * k5_alpha_throttle_0);
-	const double s6_alpha_throttle_1 = x_alpha_throttle_1
-	    + (h * (9017.0 / 3168.0) * k1_alpha_throttle_1
-	    - h * (355.0 / 33.0) * k2_alpha_throttle_1
-	    + h * (46732.0 / 5247.0) * k3_alpha_throttle_1
-	    + h * (49.0 / 176.0) * k4_alpha_throttle_1
-	    - h * (5103.0 / 18656.0) * k5_alpha_throttle_1);
-	const double s6_alpha_throttle_2 = x_alpha_throttle_2
-	    + (h * (9017.0 / 3168.0) * k1_alpha_throttle_2
-	    - h * (355.0 / 33.0) * k2_alpha_throttle_2
-	    + h * (46732.0 / 5247.0) * k3_alpha_throttle_2
-	    + h * (49.0 / 176.0) * k4_alpha_throttle_2
-	    - h * (5103.0 / 18656.0) * k5_alpha_throttle_2);
-	const double s6_alpha_throttle_3 = x_alpha_throttle_3
-	    + (h * (9017.0 / 3168.0) * k1_alpha_throttle_3
-	    - h * (355.0 / 33.0) * k2_alpha_throttle_3
-	    + h * (46732.0 / 5247.0) * k3_alpha_throttle_3
-	    + h * (49.0 / 176.0) * k4_alpha_throttle_3
-	    - h * (5103.0 / 18656.0) * k5_alpha_throttle_3);
-	const double s6_alpha_elevator_0 = x_alpha_elevator_0
-	    + (h * (9017.0 / 3168.0) * k1_alpha_elevator_0
-	    - h * (355.0 / 33.0) * k2_alpha_elevator_0
-	    + h * (46732.0 / 5247.0) * k3_alpha_elevator_0
-	    + h * (49.0 / 176.0) * k4_alpha_elevator_0
-	    - h * (5103.0 / 18656.0) * k5_alpha_elevator_0);
-	const double s6_alpha_elevator_1 = x_alpha_elevator_1
-	    + (h * (9017.0 / 3168.0) * k1_alpha_elevator_1
-	    - h * (355.0 / 33.0) * k2_alpha_elevator_1
-	    + h * (46732.0 / 5247.0) * k3_alpha_elevator_1
-	    + h * (49.0 / 176.0) * k4_alpha_elevator_1
-	    - h * (5103.0 / 18656.0) * k5_alpha_elevator_1);
-	const double s6_alpha_elevator_2 = x_alpha_elevator_2
-	    + (h * (9017.0 / 3168.0) * k1_alpha_elevator_2
-	    - h * (355.0 / 33.0) * k2_alpha_elevator_2
-	    + h * (46732.0 / 5247.0) * k3_alpha_elevator_2
-	    + h * (49.0 / 176.0) * k4_alpha_elevator_2
-	    - h * (5103.0 / 18656.0) * k5_alpha_elevator_2);
-	const double s6_alpha_elevator_3 = x_alpha_elevator_3
-	    + (h * (9017.0 / 3168.0) * k1_alpha_elevator_3
-	    - h * (355.0 / 33.0) * k2_alpha_elevator_3
-	    + h * (46732.0 / 5247.0) * k3_alpha_elevator_3
-	    + h * (49.0 / 176.0) * k4_alpha_elevator_3
-	    - h * (5103.0 / 18656.0) * k5_alpha_elevator_3);
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s6 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s6 = u.t0 < 0.0 ? 0.0 : 1.0;
-	const double k6_V_throttle_0 = s6_V_throttle_1;
-	const double k6_V_throttle_1 = s6_V_throttle_2;
-	const double k6_V_throttle_2 = s6_V_throttle_3;
-	const double k6_V_throttle_3 = throttle_y_s6
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s6_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s6_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s6_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s6_V_throttle_3;
-	const double k6_V_elevator_0 = s6_V_elevator_1;
-	const double k6_V_elevator_1 = s6_V_elevator_2;
-	const double k6_V_elevator_2 = s6_V_elevator_3;
-	const double k6_V_elevator_3 = elevator_y_s6
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s6_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s6_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s6_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s6_V_elevator_3;
-	const double k6_alpha_throttle_0 = s6_alpha_throttle_1;
-	const double k6_alpha_throttle_1 = s6_alpha_throttle_2;
-	const double k6_alpha_throttle_2 = s6_alpha_throttle_3;
-	const double k6_alpha_throttle_3 = throttle_y_s6
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s6_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s6_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s6_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
-	    0) * s6_alpha_throttle_3;
-	const double k6_alpha_elevator_0 = s6_alpha_elevator_1;
-	const double k6_alpha_elevator_1 = s6_alpha_elevator_2;
-	const double k6_alpha_elevator_2 = s6_alpha_elevator_3;
-	const double k6_alpha_elevator_3 = elevator_y_s6
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s6_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s6_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s6_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
-	    0) * s6_alpha_elevator_3;
-	x_V_throttle_0 = x_V_throttle_0 + (h * (35.0 / 384.0) * k1_V_throttle_0
-	    + h * (500.0 / 1113.0) * k3_V_throttle_0
-	    + h * (125.0 / 192.0) * k4_V_throttle_0
-	    - h * (2187.0 / 6784.0) * k5_V_throttle_0
-	    + h * (11.0 / 84.0) * k6_V_throttle_0);
-	x_V_throttle_1 = x_V_throttle_1 + (h * (35.0 / 384.0) * k1_V_throttle_1
-	    + h * (500.0 / 1113.0) * k3_V_throttle_1
-	    + h * (125.0 / 192.0) * k4_V_throttle_1
-	    - h * (2187.0 / 6784.0) * k5_V_throttle_1
-	    + h * (11.0 / 84.0) * k6_V_throttle_1);
-	x_V_throttle_2 = x_V_throttle_2 + (h * (35.0 / 384.0) * k1_V_throttle_2
-	    + h * (500.0 / 1113.0) * k3_V_throttle_2
-	    + h * (125.0 / 192.0) * k4_V_throttle_2
-	    - h * (2187.0 / 6784.0) * k5_V_throttle_2
-	    + h * (11.0 / 84.0) * k6_V_throttle_2);
-	x_V_throttle_3 = x_V_throttle_3 + (h * (35.0 / 384.0) * k1_V_throttle_3
-	    + h * (500.0 / 1113.0) * k3_V_throttle_3
-	    + h * (125.0 / 192.0) * k4_V_throttle_3
-	    - h * (2187.0 / 6784.0) * k5_V_throttle_3
-	    + h * (11.0 / 84.0) * k6_V_throttle_3);
-	x_V_elevator_0 = x_V_elevator_0 + (h * (35.0 / 384.0) * k1_V_elevator_0
-	    + h * (500.0 / 1113.0) * k3_V_elevator_0
-	    + h * (125.0 / 192.0) * k4_V_elevator_0
-	    - h * (2187.0 / 6784.0) * k5_V_elevator_0
-	    + h * (11.0 / 84.0) * k6_V_elevator_0);
-	x_V_elevator_1 = x_V_elevator_1 + (h * (35.0 / 384.0) * k1_V_elevator_1
-	    + h * (500.0 / 1113.0) * k3_V_elevator_1
-	    + h * (125.0 / 192.0) * k4_V_elevator_1
-	    - h * (2187.0 / 6784.0) * k5_V_elevator_1
-	    + h * (11.0 / 84.0) * k6_V_elevator_1);
-	x_V_elevator_2 = x_V_elevator_2 + (h * (35.0 / 384.0) * k1_V_elevator_2
-	    + h * (500.0 / 1113.0) * k3_V_elevator_2
-	    + h * (125.0 / 192.0) * k4_V_elevator_2
-	    - h * (2187.0 / 6784.0) * k5_V_elevator_2
-	    + h * (11.0 / 84.0) * k6_V_elevator_2);
-	x_V_elevator_3 = x_V_elevator_3 + (h * (35.0 / 384.0) * k1_V_elevator_3
-	    + h * (500.0 / 1113.0) * k3_V_elevator_3
-	    + h * (125.0 / 192.0) * k4_V_elevator_3
-	    - h * (2187.0 / 6784.0) * k5_V_elevator_3
-	    + h * (11.0 / 84.0) * k6_V_elevator_3);
-	x_alpha_throttle_0 = x_alpha_throttle_0
-	    + (h * (35.0 / 384.0) * k1_alpha_throttle_0
-	    + h * (500.0 / 1113.0) * k3_alpha_throttle_0
-	    + h * (125.0 / 192.0) * k4_alpha_throttle_0
-	    - h * (2187.0 / 6784.0) * k5_alpha_throttle_0
-	    + h * (11.0 / 84.0) * k6_alpha_throttle_0);
-	x_alpha_throttle_1 = x_alpha_throttle_1
-	    + (h * (35.0 / 384.0) * k1_alpha_throttle_1
-	    + h * (500.0 / 1113.0) * k3_alpha_throttle_1
-	    + h * (125.0 / 192.0) * k4_alpha_throttle_1
-	    - h * (2187.0 / 6784.0) * k5_alpha_throttle_1
-	    + h * (11.0 / 84.0) * k6_alpha_throttle_1);
-	x_alpha_throttle_2 = x_alpha_throttle_2
-	    + (h * (35.0 / 384.0) * k1_alpha_throttle_2
-	    + h * (500.0 / 1113.0) * k3_alpha_throttle_2
-	    + h * (125.0 / 192.0) * k4_alpha_throttle_2
-	    - h * (2187.0 / 6784.0) * k5_alpha_throttle_2
-	    + h * (11.0 / 84.0) * k6_alpha_throttle_2);
-	x_alpha_throttle_3 = x_alpha_throttle_3
-	    + (h * (35.0 / 384.0) * k1_alpha_throttle_3
-	    + h * (500.0 / 1113.0) * k3_alpha_throttle_3
-	    + h * (125.0 / 192.0) * k4_alpha_throttle_3
-	    - h * (2187.0 / 6784.0) * k5_alpha_throttle_3
-	    + h * (11.0 / 84.0) * k6_alpha_throttle_3);
-	x_alpha_elevator_0 = x_alpha_elevator_0
-	    + (h * (35.0 / 384.0) * k1_alpha_elevator_0
-	    + h * (500.0 / 1113.0) * k3_alpha_elevator_0
-	    + h * (125.0 / 192.0) * k4_alpha_elevator_0
-	    - h * (2187.0 / 6784.0) * k5_alpha_elevator_0
-	    + h * (11.0 / 84.0) * k6_alpha_elevator_0);
-	x_alpha_elevator_1 = x_alpha_elevator_1
-	    + (h * (35.0 / 384.0) * k1_alpha_elevator_1
-	    + h * (500.0 / 1113.0) * k3_alpha_elevator_1
-	    + h * (125.0 / 192.0) * k4_alpha_elevator_1
-	    - h * (2187.0 / 6784.0) * k5_alpha_elevator_1
-	    + h * (11.0 / 84.0) * k6_alpha_elevator_1);
-	x_alpha_elevator_2 = x_alpha_elevator_2
-	    + (h * (35.0 / 384.0) * k1_alpha_elevator_2
-	    + h * (500.0 / 1113.0) * k3_alpha_elevator_2
-	    + h * (125.0 / 192.0) * k4_alpha_elevator_2
-	    - h * (2187.0 / 6784.0) * k5_alpha_elevator_2
-	    + h * (11.0 / 84.0) * k6_alpha_elevator_2);
-	x_alpha_elevator_3 = x_alpha_elevator_3
-	    + (h * (35.0 / 384.0) * k1_alpha_elevator_3
-	    + h * (500.0 / 1113.0) * k3_alpha_elevator_3
-	    + h * (125.0 / 192.0) * k4_alpha_elevator_3
-	    - h * (2187.0 / 6784.0) * k5_alpha_elevator_3
-	    + h * (11.0 / 84.0) * k6_alpha_elevator_3);
 	kvasnica_longitudinal_X(lanes_V_throttle[0][0]) = x_V_throttle_0;
 	kvasnica_longitudinal_X(lanes_V_throttle[1][0]) = x_V_throttle_1;
 	kvasnica_longitudinal_X(lanes_V_throttle[2][0]) = x_V_throttle_2;
@@ -2766,7 +968,7 @@ kvasnica_longitudinal_step1_dp5(const double *BLOCKC_RESTRICT pb,
 
 /* Steps s0 to s1 of instance k, dp5, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -2810,41 +1012,35 @@ kvasnica_longitudinal_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
 	const double k1_V_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * x_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * x_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * x_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * x_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
 	const double k1_V_elevator_0 = x_V_elevator_1;
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
 	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * x_alpha_throttle_3;
 	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0
 	    + h * 0.2 * k1_V_throttle_0;
@@ -2887,41 +1083,35 @@ kvasnica_longitudinal_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
 	const double k2_V_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s2_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s2_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s2_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s2_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
 	const double k2_V_elevator_0 = s2_V_elevator_1;
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
 	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s2_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s2_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s2_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s2_alpha_throttle_3;
 	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s2_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s2_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s2_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s2_alpha_elevator_3;
 	const double s3_V_throttle_0 = x_V_throttle_0
 	    + (h * 0.075 * k1_V_throttle_0 + h * 0.225 * k2_V_throttle_0);
@@ -2972,41 +1162,35 @@ kvasnica_longitudinal_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double k3_V_throttle_1 = s3_V_throttle_2;
 	const double k3_V_throttle_2 = s3_V_throttle_3;
 	const double k3_V_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s3_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s3_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s3_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s3_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_V_throttle_3;
 	const double k3_V_elevator_0 = s3_V_elevator_1;
 	const double k3_V_elevator_1 = s3_V_elevator_2;
 	const double k3_V_elevator_2 = s3_V_elevator_3;
 	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s3_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
 	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
 	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
 	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
 	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s3_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s3_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s3_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s3_alpha_throttle_3;
 	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
 	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
 	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
 	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s3_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s3_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s3_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s3_alpha_elevator_3;
 	const double s4_V_throttle_0 = x_V_throttle_0
 	    + (h * (44.0 / 45.0) * k1_V_throttle_0
@@ -3081,41 +1265,35 @@ kvasnica_longitudinal_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double k4_V_throttle_1 = s4_V_throttle_2;
 	const double k4_V_throttle_2 = s4_V_throttle_3;
 	const double k4_V_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s4_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s4_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s4_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s4_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s4_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s4_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s4_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s4_V_throttle_3;
 	const double k4_V_elevator_0 = s4_V_elevator_1;
 	const double k4_V_elevator_1 = s4_V_elevator_2;
 	const double k4_V_elevator_2 = s4_V_elevator_3;
 	const double k4_V_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s4_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s4_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s4_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s4_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s4_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s4_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s4_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s4_V_elevator_3;
 	const double k4_alpha_throttle_0 = s4_alpha_throttle_1;
 	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
 	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
 	const double k4_alpha_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s4_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s4_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s4_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s4_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s4_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s4_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s4_alpha_throttle_3;
 	const double k4_alpha_elevator_0 = s4_alpha_elevator_1;
 	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
 	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
 	const double k4_alpha_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s4_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s4_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s4_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s4_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s4_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s4_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s4_alpha_elevator_3;
 	const double s5_V_throttle_0 = x_V_throttle_0
 	    + (h * (19372.0 / 6561.0) * k1_V_throttle_0
@@ -3206,41 +1384,35 @@ kvasnica_longitudinal_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double k5_V_throttle_1 = s5_V_throttle_2;
 	const double k5_V_throttle_2 = s5_V_throttle_3;
 	const double k5_V_throttle_3 = throttle_y_s5
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s5_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s5_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s5_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s5_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s5_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s5_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s5_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s5_V_throttle_3;
 	const double k5_V_elevator_0 = s5_V_elevator_1;
 	const double k5_V_elevator_1 = s5_V_elevator_2;
 	const double k5_V_elevator_2 = s5_V_elevator_3;
 	const double k5_V_elevator_3 = elevator_y_s5
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s5_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s5_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s5_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s5_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s5_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s5_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s5_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s5_V_elevator_3;
 	const double k5_alpha_throttle_0 = s5_alpha_throttle_1;
 	const double k5_alpha_throttle_1 = s5_alpha_throttle_2;
 	const double k5_alpha_throttle_2 = s5_alpha_throttle_3;
 	const double k5_alpha_throttle_3 = throttle_y_s5
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s5_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s5_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s5_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s5_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s5_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s5_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s5_alpha_throttle_3;
 	const double k5_alpha_elevator_0 = s5_alpha_elevator_1;
 	const double k5_alpha_elevator_1 = s5_alpha_elevator_2;
 	const double k5_alpha_elevator_2 = s5_alpha_elevator_3;
 	const double k5_alpha_elevator_3 = elevator_y_s5
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s5_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s5_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s5_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s5_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s5_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s5_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s5_alpha_elevator_3;
 	const double s6_V_throttle_0 = x_V_throttle_0
 	    + (h * (9017.0 / 3168.0) * k1_V_throttle_0
@@ -3347,41 +1519,35 @@ kvasnica_longitudinal_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double k6_V_throttle_1 = s6_V_throttle_2;
 	const double k6_V_throttle_2 = s6_V_throttle_3;
 	const double k6_V_throttle_3 = throttle_y_s6
-	    - kvasnica_longitudinal_P(V_throttle_a[3], 0) * s6_V_throttle_0
-	    - kvasnica_longitudinal_P(V_throttle_a[2], 0) * s6_V_throttle_1
-	    - kvasnica_longitudinal_P(V_throttle_a[1], 0) * s6_V_throttle_2
-	    - kvasnica_longitudinal_P(V_throttle_a[0], 0) * s6_V_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s6_V_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s6_V_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s6_V_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s6_V_throttle_3;
 	const double k6_V_elevator_0 = s6_V_elevator_1;
 	const double k6_V_elevator_1 = s6_V_elevator_2;
 	const double k6_V_elevator_2 = s6_V_elevator_3;
 	const double k6_V_elevator_3 = elevator_y_s6
-	    - kvasnica_longitudinal_P(V_elevator_a[3], 0) * s6_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a[2], 0) * s6_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a[1], 0) * s6_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a[0], 0) * s6_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s6_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s6_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s6_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s6_V_elevator_3;
 	const double k6_alpha_throttle_0 = s6_alpha_throttle_1;
 	const double k6_alpha_throttle_1 = s6_alpha_throttle_2;
 	const double k6_alpha_throttle_2 = s6_alpha_throttle_3;
 	const double k6_alpha_throttle_3 = throttle_y_s6
-	    - kvasnica_longitudinal_P(alpha_throttle_a[3],
-	    0) * s6_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a[2],
-	    0) * s6_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a[1],
-	    0) * s6_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a[0],
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s6_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s6_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s6_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
 	    0) * s6_alpha_throttle_3;
 	const double k6_alpha_elevator_0 = s6_alpha_elevator_1;
 	const double k6_alpha_elevator_1 = s6_alpha_elevator_2;
 	const double k6_alpha_elevator_2 = s6_alpha_elevator_3;
 	const double k6_alpha_elevator_3 = elevator_y_s6
-	    - kvasnica_longitudinal_P(alpha_elevator_a[3],
-	    0) * s6_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a[2],
-	    0) * s6_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a[1],
-	    0) * s6_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a[0],
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s6_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s6_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s6_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
 	    0) * s6_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0 + (h * (35.0 / 384.0) * k1_V_throttle_0
 	    + h * (500.0 / 1113.0) * k3_V_throttle_0
@@ -3500,7 +1666,7 @@ kvasnica_longitudinal_output(const brt_BatchRun *r, size_t k, double t,
 	kvasnica_longitudinal_Params p;
 	kvasnica_longitudinal_Inputs u;
 	kvasnica_longitudinal_Outputs y;
-	double *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;
+	double *xv = (double *)&x, *pv = (double *)&p;
 	const double *yv = (const double *)&y;
 	size_t j;
 
@@ -3508,8 +1674,6 @@ kvasnica_longitudinal_output(const brt_BatchRun *r, size_t k, double t,
 		xv[j] = r->x[brt_batch_at(k, j, kvasnica_longitudinal_NX)];
 	for (j = 0; j < kvasnica_longitudinal_NP; j++)
 		pv[j] = r->p[brt_batch_at(k, j, kvasnica_longitudinal_NP)];
-	for (j = 0; j < sizeof u / sizeof(double); j++)
-		uv[j] = 0.0;
 	u.t0 = t;
 	kvasnica_longitudinal_outputs(t, &x, &u, &p, &y);
 	for (j = 0; j < kvasnica_longitudinal_NY; j++)
@@ -3534,7 +1698,7 @@ kvasnica_longitudinal_rows(const brt_BatchRun *r, size_t k0, size_t k1,
 			    (size_t)i) * kvasnica_longitudinal_NY);
 }
 
-/* Instance k's final outputs into y, structure of arrays. */
+/* Instance k's final outputs into y. */
 static BLOCKC_HOSTDEV void
 kvasnica_longitudinal_final(const brt_BatchRun *r, size_t k)
 {
@@ -3546,111 +1710,58 @@ kvasnica_longitudinal_final(const brt_BatchRun *r, size_t k)
 		r->y[brt_batch_at(k, j, kvasnica_longitudinal_NY)] = y[j];
 }
 
-/* The CPU target: instances [k0, k1) (whole blocks) in groups of
- * blocks, each group step by step, each block's lanes in a loop
- * that the compiler vectorises. */
-#define kvasnica_longitudinal_GROUP 32
-
-static void
-kvasnica_longitudinal_run(const brt_BatchRun *r, size_t k0, size_t k1)
+/* Instance k through the whole run; a traced one stops at each row. */
+static BLOCKC_HOSTDEV void
+kvasnica_longitudinal_instance(const brt_BatchRun *r, size_t k)
 {
-	const size_t bn = (k1 + BRT_BATCH_BLOCK - 1) / BRT_BATCH_BLOCK;
-	size_t g0, b, l, k;
-
-	for (g0 = k0 / BRT_BATCH_BLOCK; g0 < bn; g0 += kvasnica_longitudinal_GROUP) {
-		const size_t g1 = bn - g0 > kvasnica_longitudinal_GROUP ? g0
-		    + kvasnica_longitudinal_GROUP : bn;
-		long long s;
-		for (s = 0;; s++) {
-			const double t = brt_batch_time(r, s);
-			double h;
-			if (r->ntrace)
-				kvasnica_longitudinal_rows(r,
-				    g0 * BRT_BATCH_BLOCK, g1 * BRT_BATCH_BLOCK,
-				    s);
-			if (s == r->nsteps)
-				break;
-			h = brt_batch_step(r, s);
-			for (b = g0; b < g1; b++) {
-				const double *pb = r->p
-				    + b * kvasnica_longitudinal_NP * BRT_BATCH_BLOCK;
-				double *Xb = r->x
-				    + b * kvasnica_longitudinal_NX * BRT_BATCH_BLOCK;
-				switch (r->method) {
-				case BRT_EULER:
-					kvasnica_longitudinal_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						kvasnica_longitudinal_step1_euler(pb,
-						    Xb, l, t, h);
-					break;
-				case BRT_HEUN:
-					kvasnica_longitudinal_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						kvasnica_longitudinal_step1_heun(pb,
-						    Xb, l, t, h);
-					break;
-				case BRT_BS3:
-					kvasnica_longitudinal_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						kvasnica_longitudinal_step1_bs3(pb,
-						    Xb, l, t, h);
-					break;
-				case BRT_RK4:
-					kvasnica_longitudinal_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						kvasnica_longitudinal_step1_rk4(pb,
-						    Xb, l, t, h);
-					break;
-				case BRT_DP5:
-					kvasnica_longitudinal_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						kvasnica_longitudinal_step1_dp5(pb,
-						    Xb, l, t, h);
-					break;
-				}
-			}
-		}
-		for (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK &&
-		    k < r->n; k++)
-			kvasnica_longitudinal_final(r, k);
-	}
-}
-
-/* One thread per instance; a traced one stops at each row. */
-__global__ void
-kvasnica_longitudinal_kernel(brt_BatchRun r)
-{
-	const size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;
-	const int traced = k < r.n ? brt_batch_traced(&r, k) : -1;
+	const int traced = brt_batch_traced(r, k);
 	long long s0, s1;
 
-	if (k >= r.n)
-		return;
-	for (s0 = 0; s0 < r.nsteps; s0 = s1) {
+	for (s0 = 0; s0 < r->nsteps; s0 = s1) {
 		if (traced >= 0)
-			kvasnica_longitudinal_rows(&r, k, k + 1, s0);
-		s1 = traced >= 0 ? s0 + 1 : r.nsteps;
-		switch (r.method) {
+			kvasnica_longitudinal_rows(r, k, k + 1, s0);
+		s1 = traced >= 0 ? s0 + 1 : r->nsteps;
+		switch (r->method) {
 		case BRT_EULER:
-			kvasnica_longitudinal_steps_euler(&r, k, s0, s1);
+			kvasnica_longitudinal_steps_euler(r, k, s0, s1);
 			break;
 		case BRT_HEUN:
-			kvasnica_longitudinal_steps_heun(&r, k, s0, s1);
+			kvasnica_longitudinal_steps_heun(r, k, s0, s1);
 			break;
 		case BRT_BS3:
-			kvasnica_longitudinal_steps_bs3(&r, k, s0, s1);
+			kvasnica_longitudinal_steps_bs3(r, k, s0, s1);
 			break;
 		case BRT_RK4:
-			kvasnica_longitudinal_steps_rk4(&r, k, s0, s1);
+			kvasnica_longitudinal_steps_rk4(r, k, s0, s1);
 			break;
 		case BRT_DP5:
-			kvasnica_longitudinal_steps_dp5(&r, k, s0, s1);
+			kvasnica_longitudinal_steps_dp5(r, k, s0, s1);
 			break;
 		}
 	}
 	if (traced >= 0)
-		kvasnica_longitudinal_rows(&r, k, k + 1, r.nsteps);
-	kvasnica_longitudinal_final(&r, k);
+		kvasnica_longitudinal_rows(r, k, k + 1, r->nsteps);
+	kvasnica_longitudinal_final(r, k);
+}
+
+/* One thread per instance. */
+__global__ void
+kvasnica_longitudinal_kernel(brt_BatchRun r)
+{
+	const size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;
+
+	if (k < r.n)
+		kvasnica_longitudinal_instance(&r, k);
+}
+
+/* The same on the CPU, for --cpu and --check. */
+static void
+kvasnica_longitudinal_run(const brt_BatchRun *r, size_t k0, size_t k1)
+{
+	size_t k;
+
+	for (k = k0; k < k1 && k < r->n; k++)
+		kvasnica_longitudinal_instance(r, k);
 }
 
 static void

@@ -3,8 +3,8 @@
  * mass_spring_damper over many instances on CPU cores
  * (runtime/brt_batch.h).  Edit the diagram, not this file.
  *
- * It includes mass_spring_damper.c, the single-process model, so that every instance
- * runs its step functions; there is no other code of any block here.
+ * It includes mass_spring_damper.c, the single-process model; its step functions here
+ * are the model's own block code over an instance's locals.
  */
 #include "mass_spring_damper.c"
 #include "brt_batch.h"
@@ -21,18 +21,16 @@
 	pb[(offsetof(mass_spring_damper_Params, f) / sizeof(double) + (i)) * \
 	BRT_BATCH_BLOCK + l]
 
-/* clang warns where it cannot honour the pragma (a loop that calls
- * sin(), say); it vectorises what it can without. */
+/* clang warns where it cannot honour the pragma (a loop that
+ * calls sin(), say); it vectorises what it can without. */
 #if defined(_OPENMP) && !defined(__clang__)
 #define mass_spring_damper_SIMD _Pragma("omp simd")
 #else
 #define mass_spring_damper_SIMD
 #endif
-/* A step inlined into the loop over instances, so the loop
+/* A step inlined into the loop over lanes, so the loop
  * vectorises. */
-#if defined(__CUDACC__)
-#define mass_spring_damper_INLINE __forceinline__
-#elif defined(__GNUC__)
+#if defined(__GNUC__)
 #define mass_spring_damper_INLINE inline __attribute__((always_inline))
 #else
 #define mass_spring_damper_INLINE inline
@@ -43,9 +41,6 @@ static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
 mass_spring_damper_step1_euler(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	mass_spring_damper_Inputs u;
 	double x_v_0 = mass_spring_damper_X(v);
 	double x_x_0 = mass_spring_damper_X(x);
@@ -85,9 +80,6 @@ static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
 mass_spring_damper_step1_heun(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	mass_spring_damper_Inputs u;
 	double x_v_0 = mass_spring_damper_X(v);
 	double x_x_0 = mass_spring_damper_X(x);
@@ -152,9 +144,6 @@ static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
 mass_spring_damper_step1_bs3(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	mass_spring_damper_Inputs u;
 	double x_v_0 = mass_spring_damper_X(v);
 	double x_x_0 = mass_spring_damper_X(x);
@@ -246,9 +235,6 @@ static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
 mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	mass_spring_damper_Inputs u;
 	double x_v_0 = mass_spring_damper_X(v);
 	double x_x_0 = mass_spring_damper_X(x);
@@ -327,8 +313,6 @@ mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * net_force_y_s3;
 	const double k3_v_0 = inv_mass_y_s3;
 	const double k3_x_0 = v_y_s3;
-	const double q2_v_0 = k2_v_0 + k3_v_0;
-	const double q2_x_0 = k2_x_0 + k3_x_0;
 	const double s4_v_0 = x_v_0 + h * k3_v_0;
 	const double s4_x_0 = x_x_0 + h * k3_x_0;
 	/* Step 'force': y = t_major < time ? before : after */
@@ -355,9 +339,9 @@ mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k4_v_0 = inv_mass_y_s4;
 	const double k4_x_0 = v_y_s4;
 	x_v_0 = x_v_0 + (h * (1.0 / 6.0) * (k1_v_0 + k4_v_0)
-	    + h * (1.0 / 3.0) * q2_v_0);
+	    + h * (1.0 / 3.0) * (k2_v_0 + k3_v_0));
 	x_x_0 = x_x_0 + (h * (1.0 / 6.0) * (k1_x_0 + k4_x_0)
-	    + h * (1.0 / 3.0) * q2_x_0);
+	    + h * (1.0 / 3.0) * (k2_x_0 + k3_x_0));
 	mass_spring_damper_X(v) = x_v_0;
 	mass_spring_damper_X(x) = x_x_0;
 }
@@ -367,9 +351,6 @@ static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
 mass_spring_damper_step1_dp5(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	mass_spring_damper_Inputs u;
 	double x_v_0 = mass_spring_damper_X(v);
 	double x_x_0 = mass_spring_damper_X(x);
@@ -553,7 +534,7 @@ mass_spring_damper_output(const brt_BatchRun *r, size_t k, double t,
 	mass_spring_damper_Params p;
 	mass_spring_damper_Inputs u;
 	mass_spring_damper_Outputs y;
-	double *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;
+	double *xv = (double *)&x, *pv = (double *)&p;
 	const double *yv = (const double *)&y;
 	size_t j;
 
@@ -561,8 +542,6 @@ mass_spring_damper_output(const brt_BatchRun *r, size_t k, double t,
 		xv[j] = r->x[brt_batch_at(k, j, mass_spring_damper_NX)];
 	for (j = 0; j < mass_spring_damper_NP; j++)
 		pv[j] = r->p[brt_batch_at(k, j, mass_spring_damper_NP)];
-	for (j = 0; j < sizeof u / sizeof(double); j++)
-		uv[j] = 0.0;
 	u.t0 = t;
 	mass_spring_damper_outputs(t, &x, &u, &p, &y);
 	for (j = 0; j < mass_spring_damper_NY; j++)
@@ -587,7 +566,7 @@ mass_spring_damper_rows(const brt_BatchRun *r, size_t k0, size_t k1,
 			    (size_t)i) * mass_spring_damper_NY);
 }
 
-/* Instance k's final outputs into y, structure of arrays. */
+/* Instance k's final outputs into y. */
 static BLOCKC_HOSTDEV void
 mass_spring_damper_final(const brt_BatchRun *r, size_t k)
 {
@@ -599,9 +578,9 @@ mass_spring_damper_final(const brt_BatchRun *r, size_t k)
 		r->y[brt_batch_at(k, j, mass_spring_damper_NY)] = y[j];
 }
 
-/* The CPU target: instances [k0, k1) (whole blocks) in groups of
- * blocks, each group step by step, each block's lanes in a loop
- * that the compiler vectorises. */
+/* Instances [k0, k1) (whole blocks) in groups of blocks, each group
+ * step by step, each block's lanes in a loop the compiler
+ * vectorises. */
 #define mass_spring_damper_GROUP 32
 
 static void

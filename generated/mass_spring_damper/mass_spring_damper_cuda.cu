@@ -3,8 +3,8 @@
  * mass_spring_damper over many instances on a CUDA GPU, one thread each
  * (runtime/brt_batch.h).  Edit the diagram, not this file.
  *
- * It includes mass_spring_damper.c, the single-process model, so that every instance
- * runs its step functions; there is no other code of any block here.
+ * It includes mass_spring_damper.c, the single-process model; its step functions here
+ * are the model's own block code over an instance's locals.
  */
 #include "mass_spring_damper.c"
 extern "C" {
@@ -24,68 +24,9 @@ extern "C" {
 	pb[(offsetof(mass_spring_damper_Params, f) / sizeof(double) + (i)) * \
 	BRT_BATCH_BLOCK + l]
 
-/* clang warns where it cannot honour the pragma (a loop that calls
- * sin(), say); it vectorises what it can without. */
-#if defined(_OPENMP) && !defined(__clang__)
-#define mass_spring_damper_SIMD _Pragma("omp simd")
-#else
-#define mass_spring_damper_SIMD
-#endif
-/* A step inlined into the loop over instances, so the loop
- * vectorises. */
-#if defined(__CUDACC__)
-#define mass_spring_damper_INLINE __forceinline__
-#elif defined(__GNUC__)
-#define mass_spring_damper_INLINE inline __attribute__((always_inline))
-#else
-#define mass_spring_damper_INLINE inline
-#endif
-
-/* One euler step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
-mass_spring_damper_step1_euler(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	mass_spring_damper_Inputs u;
-	double x_v_0 = mass_spring_damper_X(v);
-	double x_x_0 = mass_spring_damper_X(x);
-
-	u.t0 = t;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s1 = x_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s1 = x_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s1;
-	const double k1_v_0 = inv_mass_y_s1;
-	const double k1_x_0 = v_y_s1;
-	x_v_0 = x_v_0 + h * k1_v_0;
-	x_x_0 = x_x_0 + h * k1_x_0;
-	mass_spring_damper_X(v) = x_v_0;
-	mass_spring_damper_X(x) = x_x_0;
-}
-
 /* Steps s0 to s1 of instance k, euler, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 mass_spring_damper_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -136,76 +77,9 @@ mass_spring_damper_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	mass_spring_damper_X(x) = x_x_0;
 }
 
-/* One heun step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
-mass_spring_damper_step1_heun(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	mass_spring_damper_Inputs u;
-	double x_v_0 = mass_spring_damper_X(v);
-	double x_x_0 = mass_spring_damper_X(x);
-
-	u.t0 = t;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s1 = x_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s1 = x_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s1;
-	const double k1_v_0 = inv_mass_y_s1;
-	const double k1_x_0 = v_y_s1;
-	const double s2_v_0 = x_v_0 + h * k1_v_0;
-	const double s2_x_0 = x_x_0 + h * k1_x_0;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s2 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s2 = s2_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s2 = s2_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s2 = mass_spring_damper_P(damper_k, 0) * v_y_s2;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s2 = mass_spring_damper_P(spring_k, 0) * x_y_s2;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s2 = force_y_s2 - damper_y_s2 - spring_y_s2;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s2 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s2;
-	const double k2_v_0 = inv_mass_y_s2;
-	const double k2_x_0 = v_y_s2;
-	x_v_0 = x_v_0 + h * 0.5 * (k1_v_0 + k2_v_0);
-	x_x_0 = x_x_0 + h * 0.5 * (k1_x_0 + k2_x_0);
-	mass_spring_damper_X(v) = x_v_0;
-	mass_spring_damper_X(x) = x_x_0;
-}
-
 /* Steps s0 to s1 of instance k, heun, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 mass_spring_damper_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -281,103 +155,9 @@ mass_spring_damper_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	mass_spring_damper_X(x) = x_x_0;
 }
 
-/* One bs3 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
-mass_spring_damper_step1_bs3(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	mass_spring_damper_Inputs u;
-	double x_v_0 = mass_spring_damper_X(v);
-	double x_x_0 = mass_spring_damper_X(x);
-
-	u.t0 = t;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s1 = x_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s1 = x_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s1;
-	const double k1_v_0 = inv_mass_y_s1;
-	const double k1_x_0 = v_y_s1;
-	const double s2_v_0 = x_v_0 + h * 0.5 * k1_v_0;
-	const double s2_x_0 = x_x_0 + h * 0.5 * k1_x_0;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s2 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s2 = s2_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s2 = s2_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s2 = mass_spring_damper_P(damper_k, 0) * v_y_s2;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s2 = mass_spring_damper_P(spring_k, 0) * x_y_s2;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s2 = force_y_s2 - damper_y_s2 - spring_y_s2;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s2 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s2;
-	const double k2_v_0 = inv_mass_y_s2;
-	const double k2_x_0 = v_y_s2;
-	const double s3_v_0 = x_v_0 + h * 0.75 * k2_v_0;
-	const double s3_x_0 = x_x_0 + h * 0.75 * k2_x_0;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s3 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s3 = s3_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s3 = s3_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s3 = mass_spring_damper_P(damper_k, 0) * v_y_s3;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s3 = mass_spring_damper_P(spring_k, 0) * x_y_s3;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s3 = force_y_s3 - damper_y_s3 - spring_y_s3;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s3 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s3;
-	const double k3_v_0 = inv_mass_y_s3;
-	const double k3_x_0 = v_y_s3;
-	x_v_0 = x_v_0 + (h * (2.0 / 9.0) * k1_v_0 + h * (1.0 / 3.0) * k2_v_0
-	    + h * (4.0 / 9.0) * k3_v_0);
-	x_x_0 = x_x_0 + (h * (2.0 / 9.0) * k1_x_0 + h * (1.0 / 3.0) * k2_x_0
-	    + h * (4.0 / 9.0) * k3_x_0);
-	mass_spring_damper_X(v) = x_v_0;
-	mass_spring_damper_X(x) = x_x_0;
-}
-
 /* Steps s0 to s1 of instance k, bs3, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 mass_spring_damper_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -480,130 +260,9 @@ mass_spring_damper_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	mass_spring_damper_X(x) = x_x_0;
 }
 
-/* One rk4 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
-mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	mass_spring_damper_Inputs u;
-	double x_v_0 = mass_spring_damper_X(v);
-	double x_x_0 = mass_spring_damper_X(x);
-
-	u.t0 = t;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s1 = x_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s1 = x_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s1;
-	const double k1_v_0 = inv_mass_y_s1;
-	const double k1_x_0 = v_y_s1;
-	const double s2_v_0 = x_v_0 + h * 0.5 * k1_v_0;
-	const double s2_x_0 = x_x_0 + h * 0.5 * k1_x_0;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s2 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s2 = s2_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s2 = s2_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s2 = mass_spring_damper_P(damper_k, 0) * v_y_s2;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s2 = mass_spring_damper_P(spring_k, 0) * x_y_s2;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s2 = force_y_s2 - damper_y_s2 - spring_y_s2;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s2 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s2;
-	const double k2_v_0 = inv_mass_y_s2;
-	const double k2_x_0 = v_y_s2;
-	const double s3_v_0 = x_v_0 + h * 0.5 * k2_v_0;
-	const double s3_x_0 = x_x_0 + h * 0.5 * k2_x_0;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s3 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s3 = s3_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s3 = s3_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s3 = mass_spring_damper_P(damper_k, 0) * v_y_s3;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s3 = mass_spring_damper_P(spring_k, 0) * x_y_s3;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s3 = force_y_s3 - damper_y_s3 - spring_y_s3;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s3 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s3;
-	const double k3_v_0 = inv_mass_y_s3;
-	const double k3_x_0 = v_y_s3;
-	const double q2_v_0 = k2_v_0 + k3_v_0;
-	const double q2_x_0 = k2_x_0 + k3_x_0;
-	const double s4_v_0 = x_v_0 + h * k3_v_0;
-	const double s4_x_0 = x_x_0 + h * k3_x_0;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s4 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s4 = s4_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s4 = s4_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s4 = mass_spring_damper_P(damper_k, 0) * v_y_s4;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s4 = mass_spring_damper_P(spring_k, 0) * x_y_s4;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s4 = force_y_s4 - damper_y_s4 - spring_y_s4;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s4 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s4;
-	const double k4_v_0 = inv_mass_y_s4;
-	const double k4_x_0 = v_y_s4;
-	x_v_0 = x_v_0 + (h * (1.0 / 6.0) * (k1_v_0 + k4_v_0)
-	    + h * (1.0 / 3.0) * q2_v_0);
-	x_x_0 = x_x_0 + (h * (1.0 / 6.0) * (k1_x_0 + k4_x_0)
-	    + h * (1.0 / 3.0) * q2_x_0);
-	mass_spring_damper_X(v) = x_v_0;
-	mass_spring_damper_X(x) = x_x_0;
-}
-
 /* Steps s0 to s1 of instance k, rk4, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 mass_spring_damper_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -697,8 +356,6 @@ mass_spring_damper_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	    0) * net_force_y_s3;
 	const double k3_v_0 = inv_mass_y_s3;
 	const double k3_x_0 = v_y_s3;
-	const double q2_v_0 = k2_v_0 + k3_v_0;
-	const double q2_x_0 = k2_x_0 + k3_x_0;
 	const double s4_v_0 = x_v_0 + h * k3_v_0;
 	const double s4_x_0 = x_x_0 + h * k3_x_0;
 	/* Step 'force': y = t_major < time ? before : after */
@@ -725,198 +382,17 @@ mass_spring_damper_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k4_v_0 = inv_mass_y_s4;
 	const double k4_x_0 = v_y_s4;
 	x_v_0 = x_v_0 + (h * (1.0 / 6.0) * (k1_v_0 + k4_v_0)
-	    + h * (1.0 / 3.0) * q2_v_0);
+	    + h * (1.0 / 3.0) * (k2_v_0 + k3_v_0));
 	x_x_0 = x_x_0 + (h * (1.0 / 6.0) * (k1_x_0 + k4_x_0)
-	    + h * (1.0 / 3.0) * q2_x_0);
+	    + h * (1.0 / 3.0) * (k2_x_0 + k3_x_0));
 	}
-	mass_spring_damper_X(v) = x_v_0;
-	mass_spring_damper_X(x) = x_x_0;
-}
-
-/* One dp5 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV mass_spring_damper_INLINE void
-mass_spring_damper_step1_dp5(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	mass_spring_damper_Inputs u;
-	double x_v_0 = mass_spring_damper_X(v);
-	double x_x_0 = mass_spring_damper_X(x);
-
-	u.t0 = t;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s1 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s1 = x_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s1 = x_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s1 = mass_spring_damper_P(damper_k, 0) * v_y_s1;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s1 = mass_spring_damper_P(spring_k, 0) * x_y_s1;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s1 = force_y_s1 - damper_y_s1 - spring_y_s1;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s1 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s1;
-	const double k1_v_0 = inv_mass_y_s1;
-	const double k1_x_0 = v_y_s1;
-	const double s2_v_0 = x_v_0 + h * 0.2 * k1_v_0;
-	const double s2_x_0 = x_x_0 + h * 0.2 * k1_x_0;
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s2 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s2 = s2_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s2 = s2_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s2 = mass_spring_damper_P(damper_k, 0) * v_y_s2;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s2 = mass_spring_damper_P(spring_k, 0) * x_y_s2;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s2 = force_y_s2 - damper_y_s2 - spring_y_s2;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s2 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s2;
-	const double k2_v_0 = inv_mass_y_s2;
-	const double k2_x_0 = v_y_s2;
-	const double s3_v_0 = x_v_0 + (h * 0.075 * k1_v_0 + h * 0.225 * k2_v_0);
-	const double s3_x_0 = x_x_0 + (h * 0.075 * k1_x_0 + h * 0.225 * k2_x_0);
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s3 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s3 = s3_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s3 = s3_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s3 = mass_spring_damper_P(damper_k, 0) * v_y_s3;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s3 = mass_spring_damper_P(spring_k, 0) * x_y_s3;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s3 = force_y_s3 - damper_y_s3 - spring_y_s3;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s3 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s3;
-	const double k3_v_0 = inv_mass_y_s3;
-	const double k3_x_0 = v_y_s3;
-	const double s4_v_0 = x_v_0 + (h * (44.0 / 45.0) * k1_v_0
-	    - h * (56.0 / 15.0) * k2_v_0 + h * (32.0 / 9.0) * k3_v_0);
-	const double s4_x_0 = x_x_0 + (h * (44.0 / 45.0) * k1_x_0
-	    - h * (56.0 / 15.0) * k2_x_0 + h * (32.0 / 9.0) * k3_x_0);
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s4 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s4 = s4_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s4 = s4_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s4 = mass_spring_damper_P(damper_k, 0) * v_y_s4;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s4 = mass_spring_damper_P(spring_k, 0) * x_y_s4;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s4 = force_y_s4 - damper_y_s4 - spring_y_s4;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s4 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s4;
-	const double k4_v_0 = inv_mass_y_s4;
-	const double k4_x_0 = v_y_s4;
-	const double s5_v_0 = x_v_0 + (h * (19372.0 / 6561.0) * k1_v_0
-	    - h * (25360.0 / 2187.0) * k2_v_0 + h * (64448.0 / 6561.0) * k3_v_0
-	    - h * (212.0 / 729.0) * k4_v_0);
-	const double s5_x_0 = x_x_0 + (h * (19372.0 / 6561.0) * k1_x_0
-	    - h * (25360.0 / 2187.0) * k2_x_0 + h * (64448.0 / 6561.0) * k3_x_0
-	    - h * (212.0 / 729.0) * k4_x_0);
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s5 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s5 = s5_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s5 = s5_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s5 = mass_spring_damper_P(damper_k, 0) * v_y_s5;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s5 = mass_spring_damper_P(spring_k, 0) * x_y_s5;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s5 = force_y_s5 - damper_y_s5 - spring_y_s5;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s5 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s5;
-	const double k5_v_0 = inv_mass_y_s5;
-	const double k5_x_0 = v_y_s5;
-	const double s6_v_0 = x_v_0 + (h * (9017.0 / 3168.0) * k1_v_0
-	    - h * (355.0 / 33.0) * k2_v_0 + h * (46732.0 / 5247.0) * k3_v_0
-	    + h * (49.0 / 176.0) * k4_v_0 - h * (5103.0 / 18656.0) * k5_v_0);
-	const double s6_x_0 = x_x_0 + (h * (9017.0 / 3168.0) * k1_x_0
-	    - h * (355.0 / 33.0) * k2_x_0 + h * (46732.0 / 5247.0) * k3_x_0
-	    + h * (49.0 / 176.0) * k4_x_0 - h * (5103.0 / 18656.0) * k5_x_0);
-	/* Step 'force': y = t_major < time ? before : after */
-	const double force_y_s6 = u.t0 < 1.0 ? 0.0 : 1.0;
-
-	/* Integrator 'v': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double v_y_s6 = s6_v_0;
-
-	/* Integrator 'x': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double x_y_s6 = s6_x_0;
-
-	/* Gain 'damper': y = k*u */
-	const double damper_y_s6 = mass_spring_damper_P(damper_k, 0) * v_y_s6;
-
-	/* Gain 'spring': y = k*u */
-	const double spring_y_s6 = mass_spring_damper_P(spring_k, 0) * x_y_s6;
-
-	/* Sum 'net_force': y = s1*u1 + s2*u2 + ... */
-	const double net_force_y_s6 = force_y_s6 - damper_y_s6 - spring_y_s6;
-
-	/* Gain 'inv_mass': y = k*u */
-	const double inv_mass_y_s6 = mass_spring_damper_P(inv_mass_k,
-	    0) * net_force_y_s6;
-	const double k6_v_0 = inv_mass_y_s6;
-	const double k6_x_0 = v_y_s6;
-	x_v_0 = x_v_0 + (h * (35.0 / 384.0) * k1_v_0
-	    + h * (500.0 / 1113.0) * k3_v_0 + h * (125.0 / 192.0) * k4_v_0
-	    - h * (2187.0 / 6784.0) * k5_v_0 + h * (11.0 / 84.0) * k6_v_0);
-	x_x_0 = x_x_0 + (h * (35.0 / 384.0) * k1_x_0
-	    + h * (500.0 / 1113.0) * k3_x_0 + h * (125.0 / 192.0) * k4_x_0
-	    - h * (2187.0 / 6784.0) * k5_x_0 + h * (11.0 / 84.0) * k6_x_0);
 	mass_spring_damper_X(v) = x_v_0;
 	mass_spring_damper_X(x) = x_x_0;
 }
 
 /* Steps s0 to s1 of instance k, dp5, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 mass_spring_damper_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -1116,7 +592,7 @@ mass_spring_damper_output(const brt_BatchRun *r, size_t k, double t,
 	mass_spring_damper_Params p;
 	mass_spring_damper_Inputs u;
 	mass_spring_damper_Outputs y;
-	double *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;
+	double *xv = (double *)&x, *pv = (double *)&p;
 	const double *yv = (const double *)&y;
 	size_t j;
 
@@ -1124,8 +600,6 @@ mass_spring_damper_output(const brt_BatchRun *r, size_t k, double t,
 		xv[j] = r->x[brt_batch_at(k, j, mass_spring_damper_NX)];
 	for (j = 0; j < mass_spring_damper_NP; j++)
 		pv[j] = r->p[brt_batch_at(k, j, mass_spring_damper_NP)];
-	for (j = 0; j < sizeof u / sizeof(double); j++)
-		uv[j] = 0.0;
 	u.t0 = t;
 	mass_spring_damper_outputs(t, &x, &u, &p, &y);
 	for (j = 0; j < mass_spring_damper_NY; j++)
@@ -1150,7 +624,7 @@ mass_spring_damper_rows(const brt_BatchRun *r, size_t k0, size_t k1,
 			    (size_t)i) * mass_spring_damper_NY);
 }
 
-/* Instance k's final outputs into y, structure of arrays. */
+/* Instance k's final outputs into y. */
 static BLOCKC_HOSTDEV void
 mass_spring_damper_final(const brt_BatchRun *r, size_t k)
 {
@@ -1162,110 +636,58 @@ mass_spring_damper_final(const brt_BatchRun *r, size_t k)
 		r->y[brt_batch_at(k, j, mass_spring_damper_NY)] = y[j];
 }
 
-/* The CPU target: instances [k0, k1) (whole blocks) in groups of
- * blocks, each group step by step, each block's lanes in a loop
- * that the compiler vectorises. */
-#define mass_spring_damper_GROUP 32
-
-static void
-mass_spring_damper_run(const brt_BatchRun *r, size_t k0, size_t k1)
+/* Instance k through the whole run; a traced one stops at each row. */
+static BLOCKC_HOSTDEV void
+mass_spring_damper_instance(const brt_BatchRun *r, size_t k)
 {
-	const size_t bn = (k1 + BRT_BATCH_BLOCK - 1) / BRT_BATCH_BLOCK;
-	size_t g0, b, l, k;
-
-	for (g0 = k0 / BRT_BATCH_BLOCK; g0 < bn; g0 += mass_spring_damper_GROUP) {
-		const size_t g1 = bn - g0 > mass_spring_damper_GROUP ? g0
-		    + mass_spring_damper_GROUP : bn;
-		long long s;
-		for (s = 0;; s++) {
-			const double t = brt_batch_time(r, s);
-			double h;
-			if (r->ntrace)
-				mass_spring_damper_rows(r, g0 * BRT_BATCH_BLOCK,
-				    g1 * BRT_BATCH_BLOCK, s);
-			if (s == r->nsteps)
-				break;
-			h = brt_batch_step(r, s);
-			for (b = g0; b < g1; b++) {
-				const double *pb = r->p
-				    + b * mass_spring_damper_NP * BRT_BATCH_BLOCK;
-				double *Xb = r->x
-				    + b * mass_spring_damper_NX * BRT_BATCH_BLOCK;
-				switch (r->method) {
-				case BRT_EULER:
-					mass_spring_damper_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						mass_spring_damper_step1_euler(pb,
-						    Xb, l, t, h);
-					break;
-				case BRT_HEUN:
-					mass_spring_damper_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						mass_spring_damper_step1_heun(pb,
-						    Xb, l, t, h);
-					break;
-				case BRT_BS3:
-					mass_spring_damper_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						mass_spring_damper_step1_bs3(pb,
-						    Xb, l, t, h);
-					break;
-				case BRT_RK4:
-					mass_spring_damper_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						mass_spring_damper_step1_rk4(pb,
-						    Xb, l, t, h);
-					break;
-				case BRT_DP5:
-					mass_spring_damper_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						mass_spring_damper_step1_dp5(pb,
-						    Xb, l, t, h);
-					break;
-				}
-			}
-		}
-		for (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK &&
-		    k < r->n; k++)
-			mass_spring_damper_final(r, k);
-	}
-}
-
-/* One thread per instance; a traced one stops at each row. */
-__global__ void
-mass_spring_damper_kernel(brt_BatchRun r)
-{
-	const size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;
-	const int traced = k < r.n ? brt_batch_traced(&r, k) : -1;
+	const int traced = brt_batch_traced(r, k);
 	long long s0, s1;
 
-	if (k >= r.n)
-		return;
-	for (s0 = 0; s0 < r.nsteps; s0 = s1) {
+	for (s0 = 0; s0 < r->nsteps; s0 = s1) {
 		if (traced >= 0)
-			mass_spring_damper_rows(&r, k, k + 1, s0);
-		s1 = traced >= 0 ? s0 + 1 : r.nsteps;
-		switch (r.method) {
+			mass_spring_damper_rows(r, k, k + 1, s0);
+		s1 = traced >= 0 ? s0 + 1 : r->nsteps;
+		switch (r->method) {
 		case BRT_EULER:
-			mass_spring_damper_steps_euler(&r, k, s0, s1);
+			mass_spring_damper_steps_euler(r, k, s0, s1);
 			break;
 		case BRT_HEUN:
-			mass_spring_damper_steps_heun(&r, k, s0, s1);
+			mass_spring_damper_steps_heun(r, k, s0, s1);
 			break;
 		case BRT_BS3:
-			mass_spring_damper_steps_bs3(&r, k, s0, s1);
+			mass_spring_damper_steps_bs3(r, k, s0, s1);
 			break;
 		case BRT_RK4:
-			mass_spring_damper_steps_rk4(&r, k, s0, s1);
+			mass_spring_damper_steps_rk4(r, k, s0, s1);
 			break;
 		case BRT_DP5:
-			mass_spring_damper_steps_dp5(&r, k, s0, s1);
+			mass_spring_damper_steps_dp5(r, k, s0, s1);
 			break;
 		}
 	}
 	if (traced >= 0)
-		mass_spring_damper_rows(&r, k, k + 1, r.nsteps);
-	mass_spring_damper_final(&r, k);
+		mass_spring_damper_rows(r, k, k + 1, r->nsteps);
+	mass_spring_damper_final(r, k);
+}
+
+/* One thread per instance. */
+__global__ void
+mass_spring_damper_kernel(brt_BatchRun r)
+{
+	const size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;
+
+	if (k < r.n)
+		mass_spring_damper_instance(&r, k);
+}
+
+/* The same on the CPU, for --cpu and --check. */
+static void
+mass_spring_damper_run(const brt_BatchRun *r, size_t k0, size_t k1)
+{
+	size_t k;
+
+	for (k = k0; k < k1 && k < r->n; k++)
+		mass_spring_damper_instance(r, k);
 }
 
 static void

@@ -3,8 +3,8 @@
  * pid_loop over many instances on CPU cores
  * (runtime/brt_batch.h).  Edit the diagram, not this file.
  *
- * It includes pid_loop.c, the single-process model, so that every instance
- * runs its step functions; there is no other code of any block here.
+ * It includes pid_loop.c, the single-process model; its step functions here
+ * are the model's own block code over an instance's locals.
  */
 #include "pid_loop.c"
 #include "brt_batch.h"
@@ -21,18 +21,16 @@
 	pb[(offsetof(pid_loop_Params, f) / sizeof(double) + (i)) * \
 	BRT_BATCH_BLOCK + l]
 
-/* clang warns where it cannot honour the pragma (a loop that calls
- * sin(), say); it vectorises what it can without. */
+/* clang warns where it cannot honour the pragma (a loop that
+ * calls sin(), say); it vectorises what it can without. */
 #if defined(_OPENMP) && !defined(__clang__)
 #define pid_loop_SIMD _Pragma("omp simd")
 #else
 #define pid_loop_SIMD
 #endif
-/* A step inlined into the loop over instances, so the loop
+/* A step inlined into the loop over lanes, so the loop
  * vectorises. */
-#if defined(__CUDACC__)
-#define pid_loop_INLINE __forceinline__
-#elif defined(__GNUC__)
+#if defined(__GNUC__)
 #define pid_loop_INLINE inline __attribute__((always_inline))
 #else
 #define pid_loop_INLINE inline
@@ -43,9 +41,6 @@ static BLOCKC_HOSTDEV pid_loop_INLINE void
 pid_loop_step1_euler(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	pid_loop_Inputs u;
 	double x_controller_integral_0 = pid_loop_X(controller_integral);
 	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
@@ -116,9 +111,6 @@ static BLOCKC_HOSTDEV pid_loop_INLINE void
 pid_loop_step1_heun(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	pid_loop_Inputs u;
 	double x_controller_integral_0 = pid_loop_X(controller_integral);
 	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
@@ -237,9 +229,6 @@ static BLOCKC_HOSTDEV pid_loop_INLINE void
 pid_loop_step1_bs3(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	pid_loop_Inputs u;
 	double x_controller_integral_0 = pid_loop_X(controller_integral);
 	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
@@ -410,9 +399,6 @@ static BLOCKC_HOSTDEV pid_loop_INLINE void
 pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	pid_loop_Inputs u;
 	double x_controller_integral_0 = pid_loop_X(controller_integral);
 	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
@@ -555,12 +541,6 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k3_controller_derivative_0 = controller_error_y_s3
 	    - pid_loop_P(controller_derivative_a,
 	    0) * s3_controller_derivative_0;
-	const double q2_controller_integral_0 = k2_controller_integral_0
-	    + k3_controller_integral_0;
-	const double q2_controller_derivative_0 = k2_controller_derivative_0
-	    + k3_controller_derivative_0;
-	const double q2_plant_0 = k2_plant_0 + k3_plant_0;
-	const double q2_plant_1 = k2_plant_1 + k3_plant_1;
 	const double s4_controller_integral_0 = x_controller_integral_0
 	    + h * k3_controller_integral_0;
 	const double s4_controller_derivative_0 = x_controller_derivative_0
@@ -610,14 +590,14 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * s4_controller_derivative_0;
 	x_controller_integral_0 = x_controller_integral_0
 	    + (h * (1.0 / 6.0) * (k1_controller_integral_0 + k4_controller_integral_0)
-	    + h * (1.0 / 3.0) * q2_controller_integral_0);
+	    + h * (1.0 / 3.0) * (k2_controller_integral_0 + k3_controller_integral_0));
 	x_controller_derivative_0 = x_controller_derivative_0
 	    + (h * (1.0 / 6.0) * (k1_controller_derivative_0 + k4_controller_derivative_0)
-	    + h * (1.0 / 3.0) * q2_controller_derivative_0);
+	    + h * (1.0 / 3.0) * (k2_controller_derivative_0 + k3_controller_derivative_0));
 	x_plant_0 = x_plant_0 + (h * (1.0 / 6.0) * (k1_plant_0 + k4_plant_0)
-	    + h * (1.0 / 3.0) * q2_plant_0);
+	    + h * (1.0 / 3.0) * (k2_plant_0 + k3_plant_0));
 	x_plant_1 = x_plant_1 + (h * (1.0 / 6.0) * (k1_plant_1 + k4_plant_1)
-	    + h * (1.0 / 3.0) * q2_plant_1);
+	    + h * (1.0 / 3.0) * (k2_plant_1 + k3_plant_1));
 	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
 	if (x_controller_integral_0 > 2.0)
 		x_controller_integral_0 = 2.0;
@@ -634,9 +614,6 @@ static BLOCKC_HOSTDEV pid_loop_INLINE void
 pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
-	(void)pb;
-	(void)Xb;
-	(void)l;
 	pid_loop_Inputs u;
 	double x_controller_integral_0 = pid_loop_X(controller_integral);
 	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
@@ -1004,7 +981,7 @@ pid_loop_output(const brt_BatchRun *r, size_t k, double t, double *dst)
 	pid_loop_Params p;
 	pid_loop_Inputs u;
 	pid_loop_Outputs y;
-	double *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;
+	double *xv = (double *)&x, *pv = (double *)&p;
 	const double *yv = (const double *)&y;
 	size_t j;
 
@@ -1012,8 +989,6 @@ pid_loop_output(const brt_BatchRun *r, size_t k, double t, double *dst)
 		xv[j] = r->x[brt_batch_at(k, j, pid_loop_NX)];
 	for (j = 0; j < pid_loop_NP; j++)
 		pv[j] = r->p[brt_batch_at(k, j, pid_loop_NP)];
-	for (j = 0; j < sizeof u / sizeof(double); j++)
-		uv[j] = 0.0;
 	u.t0 = t;
 	pid_loop_outputs(t, &x, &u, &p, &y);
 	for (j = 0; j < pid_loop_NY; j++)
@@ -1036,7 +1011,7 @@ pid_loop_rows(const brt_BatchRun *r, size_t k0, size_t k1, long long s)
 			    (size_t)i) * pid_loop_NY);
 }
 
-/* Instance k's final outputs into y, structure of arrays. */
+/* Instance k's final outputs into y. */
 static BLOCKC_HOSTDEV void
 pid_loop_final(const brt_BatchRun *r, size_t k)
 {
@@ -1048,9 +1023,9 @@ pid_loop_final(const brt_BatchRun *r, size_t k)
 		r->y[brt_batch_at(k, j, pid_loop_NY)] = y[j];
 }
 
-/* The CPU target: instances [k0, k1) (whole blocks) in groups of
- * blocks, each group step by step, each block's lanes in a loop
- * that the compiler vectorises. */
+/* Instances [k0, k1) (whole blocks) in groups of blocks, each group
+ * step by step, each block's lanes in a loop the compiler
+ * vectorises. */
 #define pid_loop_GROUP 32
 
 static void

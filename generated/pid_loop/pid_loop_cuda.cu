@@ -3,8 +3,8 @@
  * pid_loop over many instances on a CUDA GPU, one thread each
  * (runtime/brt_batch.h).  Edit the diagram, not this file.
  *
- * It includes pid_loop.c, the single-process model, so that every instance
- * runs its step functions; there is no other code of any block here.
+ * It includes pid_loop.c, the single-process model; its step functions here
+ * are the model's own block code over an instance's locals.
  */
 #include "pid_loop.c"
 extern "C" {
@@ -24,99 +24,9 @@ extern "C" {
 	pb[(offsetof(pid_loop_Params, f) / sizeof(double) + (i)) * \
 	BRT_BATCH_BLOCK + l]
 
-/* clang warns where it cannot honour the pragma (a loop that calls
- * sin(), say); it vectorises what it can without. */
-#if defined(_OPENMP) && !defined(__clang__)
-#define pid_loop_SIMD _Pragma("omp simd")
-#else
-#define pid_loop_SIMD
-#endif
-/* A step inlined into the loop over instances, so the loop
- * vectorises. */
-#if defined(__CUDACC__)
-#define pid_loop_INLINE __forceinline__
-#elif defined(__GNUC__)
-#define pid_loop_INLINE inline __attribute__((always_inline))
-#else
-#define pid_loop_INLINE inline
-#endif
-
-/* One euler step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV pid_loop_INLINE void
-pid_loop_step1_euler(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	pid_loop_Inputs u;
-	double x_controller_integral_0 = pid_loop_X(controller_integral);
-	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
-	double x_plant_0 = pid_loop_X(plant[0]);
-	double x_plant_1 = pid_loop_X(plant[1]);
-
-	u.t0 = t;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s1 = x_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s1;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s1;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
-	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
-	    0) * controller_error_y_s1;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s1 = controller_proportional_y_s1
-	    + controller_integral_y_s1 + controller_derivative_y_s1;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
-	    2.0);
-	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
-	const double k1_plant_0 = x_plant_1;
-	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
-	const double k1_controller_derivative_0 = controller_error_y_s1
-	    - pid_loop_P(controller_derivative_a,
-	    0) * x_controller_derivative_0;
-	x_controller_integral_0 = x_controller_integral_0
-	    + h * k1_controller_integral_0;
-	x_controller_derivative_0 = x_controller_derivative_0
-	    + h * k1_controller_derivative_0;
-	x_plant_0 = x_plant_0 + h * k1_plant_0;
-	x_plant_1 = x_plant_1 + h * k1_plant_1;
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	if (x_controller_integral_0 > 2.0)
-		x_controller_integral_0 = 2.0;
-	if (x_controller_integral_0 < (-2.0))
-		x_controller_integral_0 = (-2.0);
-	pid_loop_X(controller_integral) = x_controller_integral_0;
-	pid_loop_X(controller_derivative) = x_controller_derivative_0;
-	pid_loop_X(plant[0]) = x_plant_0;
-	pid_loop_X(plant[1]) = x_plant_1;
-}
-
 /* Steps s0 to s1 of instance k, euler, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 pid_loop_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -197,130 +107,9 @@ pid_loop_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	pid_loop_X(plant[1]) = x_plant_1;
 }
 
-/* One heun step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV pid_loop_INLINE void
-pid_loop_step1_heun(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	pid_loop_Inputs u;
-	double x_controller_integral_0 = pid_loop_X(controller_integral);
-	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
-	double x_plant_0 = pid_loop_X(plant[0]);
-	double x_plant_1 = pid_loop_X(plant[1]);
-
-	u.t0 = t;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s1 = x_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s1;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s1;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
-	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
-	    0) * controller_error_y_s1;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s1 = controller_proportional_y_s1
-	    + controller_integral_y_s1 + controller_derivative_y_s1;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
-	    2.0);
-	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
-	const double k1_plant_0 = x_plant_1;
-	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
-	const double k1_controller_derivative_0 = controller_error_y_s1
-	    - pid_loop_P(controller_derivative_a,
-	    0) * x_controller_derivative_0;
-	const double s2_controller_integral_0 = x_controller_integral_0
-	    + h * k1_controller_integral_0;
-	const double s2_controller_derivative_0 = x_controller_derivative_0
-	    + h * k1_controller_derivative_0;
-	const double s2_plant_0 = x_plant_0 + h * k1_plant_0;
-	const double s2_plant_1 = x_plant_1 + h * k1_plant_1;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s2 = s2_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s2;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s2;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
-	    0) * s2_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s2 = controller_proportional_y_s2
-	    + controller_integral_y_s2 + controller_derivative_y_s2;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
-	    2.0);
-	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
-	const double k2_plant_0 = s2_plant_1;
-	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
-	const double k2_controller_derivative_0 = controller_error_y_s2
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s2_controller_derivative_0;
-	x_controller_integral_0 = x_controller_integral_0
-	    + h * 0.5 * (k1_controller_integral_0 + k2_controller_integral_0);
-	x_controller_derivative_0 = x_controller_derivative_0
-	    + h * 0.5 * (k1_controller_derivative_0
-	    + k2_controller_derivative_0);
-	x_plant_0 = x_plant_0 + h * 0.5 * (k1_plant_0 + k2_plant_0);
-	x_plant_1 = x_plant_1 + h * 0.5 * (k1_plant_1 + k2_plant_1);
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	if (x_controller_integral_0 > 2.0)
-		x_controller_integral_0 = 2.0;
-	if (x_controller_integral_0 < (-2.0))
-		x_controller_integral_0 = (-2.0);
-	pid_loop_X(controller_integral) = x_controller_integral_0;
-	pid_loop_X(controller_derivative) = x_controller_derivative_0;
-	pid_loop_X(plant[0]) = x_plant_0;
-	pid_loop_X(plant[1]) = x_plant_1;
-}
-
 /* Steps s0 to s1 of instance k, heun, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 pid_loop_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -449,182 +238,9 @@ pid_loop_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	pid_loop_X(plant[1]) = x_plant_1;
 }
 
-/* One bs3 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV pid_loop_INLINE void
-pid_loop_step1_bs3(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	pid_loop_Inputs u;
-	double x_controller_integral_0 = pid_loop_X(controller_integral);
-	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
-	double x_plant_0 = pid_loop_X(plant[0]);
-	double x_plant_1 = pid_loop_X(plant[1]);
-
-	u.t0 = t;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s1 = x_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s1;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s1;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
-	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
-	    0) * controller_error_y_s1;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s1 = controller_proportional_y_s1
-	    + controller_integral_y_s1 + controller_derivative_y_s1;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
-	    2.0);
-	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
-	const double k1_plant_0 = x_plant_1;
-	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
-	const double k1_controller_derivative_0 = controller_error_y_s1
-	    - pid_loop_P(controller_derivative_a,
-	    0) * x_controller_derivative_0;
-	const double s2_controller_integral_0 = x_controller_integral_0
-	    + h * 0.5 * k1_controller_integral_0;
-	const double s2_controller_derivative_0 = x_controller_derivative_0
-	    + h * 0.5 * k1_controller_derivative_0;
-	const double s2_plant_0 = x_plant_0 + h * 0.5 * k1_plant_0;
-	const double s2_plant_1 = x_plant_1 + h * 0.5 * k1_plant_1;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s2 = s2_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s2;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s2;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
-	    0) * s2_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s2 = controller_proportional_y_s2
-	    + controller_integral_y_s2 + controller_derivative_y_s2;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
-	    2.0);
-	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
-	const double k2_plant_0 = s2_plant_1;
-	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
-	const double k2_controller_derivative_0 = controller_error_y_s2
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s2_controller_derivative_0;
-	const double s3_controller_integral_0 = x_controller_integral_0
-	    + h * 0.75 * k2_controller_integral_0;
-	const double s3_controller_derivative_0 = x_controller_derivative_0
-	    + h * 0.75 * k2_controller_derivative_0;
-	const double s3_plant_0 = x_plant_0 + h * 0.75 * k2_plant_0;
-	const double s3_plant_1 = x_plant_1 + h * 0.75 * k2_plant_1;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s3 = s3_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s3;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s3;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
-	    0) * s3_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s3 = controller_proportional_y_s3
-	    + controller_integral_y_s3 + controller_derivative_y_s3;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
-	    2.0);
-	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
-	const double k3_plant_0 = s3_plant_1;
-	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
-	const double k3_controller_derivative_0 = controller_error_y_s3
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s3_controller_derivative_0;
-	x_controller_integral_0 = x_controller_integral_0
-	    + (h * (2.0 / 9.0) * k1_controller_integral_0
-	    + h * (1.0 / 3.0) * k2_controller_integral_0
-	    + h * (4.0 / 9.0) * k3_controller_integral_0);
-	x_controller_derivative_0 = x_controller_derivative_0
-	    + (h * (2.0 / 9.0) * k1_controller_derivative_0
-	    + h * (1.0 / 3.0) * k2_controller_derivative_0
-	    + h * (4.0 / 9.0) * k3_controller_derivative_0);
-	x_plant_0 = x_plant_0 + (h * (2.0 / 9.0) * k1_plant_0
-	    + h * (1.0 / 3.0) * k2_plant_0 + h * (4.0 / 9.0) * k3_plant_0);
-	x_plant_1 = x_plant_1 + (h * (2.0 / 9.0) * k1_plant_1
-	    + h * (1.0 / 3.0) * k2_plant_1 + h * (4.0 / 9.0) * k3_plant_1);
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	if (x_controller_integral_0 > 2.0)
-		x_controller_integral_0 = 2.0;
-	if (x_controller_integral_0 < (-2.0))
-		x_controller_integral_0 = (-2.0);
-	pid_loop_X(controller_integral) = x_controller_integral_0;
-	pid_loop_X(controller_derivative) = x_controller_derivative_0;
-	pid_loop_X(plant[0]) = x_plant_0;
-	pid_loop_X(plant[1]) = x_plant_1;
-}
-
 /* Steps s0 to s1 of instance k, bs3, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 pid_loop_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -805,233 +421,9 @@ pid_loop_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	pid_loop_X(plant[1]) = x_plant_1;
 }
 
-/* One rk4 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV pid_loop_INLINE void
-pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	pid_loop_Inputs u;
-	double x_controller_integral_0 = pid_loop_X(controller_integral);
-	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
-	double x_plant_0 = pid_loop_X(plant[0]);
-	double x_plant_1 = pid_loop_X(plant[1]);
-
-	u.t0 = t;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s1 = x_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s1;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s1;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
-	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
-	    0) * controller_error_y_s1;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s1 = controller_proportional_y_s1
-	    + controller_integral_y_s1 + controller_derivative_y_s1;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
-	    2.0);
-	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
-	const double k1_plant_0 = x_plant_1;
-	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
-	const double k1_controller_derivative_0 = controller_error_y_s1
-	    - pid_loop_P(controller_derivative_a,
-	    0) * x_controller_derivative_0;
-	const double s2_controller_integral_0 = x_controller_integral_0
-	    + h * 0.5 * k1_controller_integral_0;
-	const double s2_controller_derivative_0 = x_controller_derivative_0
-	    + h * 0.5 * k1_controller_derivative_0;
-	const double s2_plant_0 = x_plant_0 + h * 0.5 * k1_plant_0;
-	const double s2_plant_1 = x_plant_1 + h * 0.5 * k1_plant_1;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s2 = s2_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s2;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s2;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
-	    0) * s2_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s2 = controller_proportional_y_s2
-	    + controller_integral_y_s2 + controller_derivative_y_s2;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
-	    2.0);
-	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
-	const double k2_plant_0 = s2_plant_1;
-	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
-	const double k2_controller_derivative_0 = controller_error_y_s2
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s2_controller_derivative_0;
-	const double s3_controller_integral_0 = x_controller_integral_0
-	    + h * 0.5 * k2_controller_integral_0;
-	const double s3_controller_derivative_0 = x_controller_derivative_0
-	    + h * 0.5 * k2_controller_derivative_0;
-	const double s3_plant_0 = x_plant_0 + h * 0.5 * k2_plant_0;
-	const double s3_plant_1 = x_plant_1 + h * 0.5 * k2_plant_1;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s3 = s3_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s3;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s3;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
-	    0) * s3_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s3 = controller_proportional_y_s3
-	    + controller_integral_y_s3 + controller_derivative_y_s3;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
-	    2.0);
-	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
-	const double k3_plant_0 = s3_plant_1;
-	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
-	const double k3_controller_derivative_0 = controller_error_y_s3
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s3_controller_derivative_0;
-	const double q2_controller_integral_0 = k2_controller_integral_0
-	    + k3_controller_integral_0;
-	const double q2_controller_derivative_0 = k2_controller_derivative_0
-	    + k3_controller_derivative_0;
-	const double q2_plant_0 = k2_plant_0 + k3_plant_0;
-	const double q2_plant_1 = k2_plant_1 + k3_plant_1;
-	const double s4_controller_integral_0 = x_controller_integral_0
-	    + h * k3_controller_integral_0;
-	const double s4_controller_derivative_0 = x_controller_derivative_0
-	    + h * k3_controller_derivative_0;
-	const double s4_plant_0 = x_plant_0 + h * k3_plant_0;
-	const double s4_plant_1 = x_plant_1 + h * k3_plant_1;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s4 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s4 = fmin(fmax(s4_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s4 = s4_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s4 = reference_y_s4 - plant_y_s4;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s4 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s4;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s4 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s4;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s4 = pid_loop_P(controller_derivative_c,
-	    0) * s4_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s4;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s4 = controller_proportional_y_s4
-	    + controller_integral_y_s4 + controller_derivative_y_s4;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
-	    2.0);
-	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s4;
-	const double k4_plant_0 = s4_plant_1;
-	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
-	const double k4_controller_derivative_0 = controller_error_y_s4
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s4_controller_derivative_0;
-	x_controller_integral_0 = x_controller_integral_0
-	    + (h * (1.0 / 6.0) * (k1_controller_integral_0 + k4_controller_integral_0)
-	    + h * (1.0 / 3.0) * q2_controller_integral_0);
-	x_controller_derivative_0 = x_controller_derivative_0
-	    + (h * (1.0 / 6.0) * (k1_controller_derivative_0 + k4_controller_derivative_0)
-	    + h * (1.0 / 3.0) * q2_controller_derivative_0);
-	x_plant_0 = x_plant_0 + (h * (1.0 / 6.0) * (k1_plant_0 + k4_plant_0)
-	    + h * (1.0 / 3.0) * q2_plant_0);
-	x_plant_1 = x_plant_1 + (h * (1.0 / 6.0) * (k1_plant_1 + k4_plant_1)
-	    + h * (1.0 / 3.0) * q2_plant_1);
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	if (x_controller_integral_0 > 2.0)
-		x_controller_integral_0 = 2.0;
-	if (x_controller_integral_0 < (-2.0))
-		x_controller_integral_0 = (-2.0);
-	pid_loop_X(controller_integral) = x_controller_integral_0;
-	pid_loop_X(controller_derivative) = x_controller_derivative_0;
-	pid_loop_X(plant[0]) = x_plant_0;
-	pid_loop_X(plant[1]) = x_plant_1;
-}
-
 /* Steps s0 to s1 of instance k, rk4, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -1188,12 +580,6 @@ pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k3_controller_derivative_0 = controller_error_y_s3
 	    - pid_loop_P(controller_derivative_a,
 	    0) * s3_controller_derivative_0;
-	const double q2_controller_integral_0 = k2_controller_integral_0
-	    + k3_controller_integral_0;
-	const double q2_controller_derivative_0 = k2_controller_derivative_0
-	    + k3_controller_derivative_0;
-	const double q2_plant_0 = k2_plant_0 + k3_plant_0;
-	const double q2_plant_1 = k2_plant_1 + k3_plant_1;
 	const double s4_controller_integral_0 = x_controller_integral_0
 	    + h * k3_controller_integral_0;
 	const double s4_controller_derivative_0 = x_controller_derivative_0
@@ -1243,14 +629,14 @@ pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	    0) * s4_controller_derivative_0;
 	x_controller_integral_0 = x_controller_integral_0
 	    + (h * (1.0 / 6.0) * (k1_controller_integral_0 + k4_controller_integral_0)
-	    + h * (1.0 / 3.0) * q2_controller_integral_0);
+	    + h * (1.0 / 3.0) * (k2_controller_integral_0 + k3_controller_integral_0));
 	x_controller_derivative_0 = x_controller_derivative_0
 	    + (h * (1.0 / 6.0) * (k1_controller_derivative_0 + k4_controller_derivative_0)
-	    + h * (1.0 / 3.0) * q2_controller_derivative_0);
+	    + h * (1.0 / 3.0) * (k2_controller_derivative_0 + k3_controller_derivative_0));
 	x_plant_0 = x_plant_0 + (h * (1.0 / 6.0) * (k1_plant_0 + k4_plant_0)
-	    + h * (1.0 / 3.0) * q2_plant_0);
+	    + h * (1.0 / 3.0) * (k2_plant_0 + k3_plant_0));
 	x_plant_1 = x_plant_1 + (h * (1.0 / 6.0) * (k1_plant_1 + k4_plant_1)
-	    + h * (1.0 / 3.0) * q2_plant_1);
+	    + h * (1.0 / 3.0) * (k2_plant_1 + k3_plant_1));
 	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
 	if (x_controller_integral_0 > 2.0)
 		x_controller_integral_0 = 2.0;
@@ -1263,375 +649,9 @@ pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	pid_loop_X(plant[1]) = x_plant_1;
 }
 
-/* One dp5 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV pid_loop_INLINE void
-pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)Xb;
-	(void)l;
-	pid_loop_Inputs u;
-	double x_controller_integral_0 = pid_loop_X(controller_integral);
-	double x_controller_derivative_0 = pid_loop_X(controller_derivative);
-	double x_plant_0 = pid_loop_X(plant[0]);
-	double x_plant_1 = pid_loop_X(plant[1]);
-
-	u.t0 = t;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s1 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s1 = fmin(fmax(x_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s1 = x_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s1 = reference_y_s1 - plant_y_s1;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s1 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s1;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s1 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s1;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s1 = pid_loop_P(controller_derivative_c,
-	    0) * x_controller_derivative_0 + pid_loop_P(controller_derivative_d,
-	    0) * controller_error_y_s1;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s1 = controller_proportional_y_s1
-	    + controller_integral_y_s1 + controller_derivative_y_s1;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
-	    2.0);
-	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
-	const double k1_plant_0 = x_plant_1;
-	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
-	const double k1_controller_derivative_0 = controller_error_y_s1
-	    - pid_loop_P(controller_derivative_a,
-	    0) * x_controller_derivative_0;
-	const double s2_controller_integral_0 = x_controller_integral_0
-	    + h * 0.2 * k1_controller_integral_0;
-	const double s2_controller_derivative_0 = x_controller_derivative_0
-	    + h * 0.2 * k1_controller_derivative_0;
-	const double s2_plant_0 = x_plant_0 + h * 0.2 * k1_plant_0;
-	const double s2_plant_1 = x_plant_1 + h * 0.2 * k1_plant_1;
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s2 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s2 = fmin(fmax(s2_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s2 = s2_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s2 = reference_y_s2 - plant_y_s2;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s2 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s2;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s2 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s2;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s2 = pid_loop_P(controller_derivative_c,
-	    0) * s2_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s2;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s2 = controller_proportional_y_s2
-	    + controller_integral_y_s2 + controller_derivative_y_s2;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
-	    2.0);
-	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
-	const double k2_plant_0 = s2_plant_1;
-	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
-	const double k2_controller_derivative_0 = controller_error_y_s2
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s2_controller_derivative_0;
-	const double s3_controller_integral_0 = x_controller_integral_0
-	    + (h * 0.075 * k1_controller_integral_0
-	    + h * 0.225 * k2_controller_integral_0);
-	const double s3_controller_derivative_0 = x_controller_derivative_0
-	    + (h * 0.075 * k1_controller_derivative_0
-	    + h * 0.225 * k2_controller_derivative_0);
-	const double s3_plant_0 = x_plant_0 + (h * 0.075 * k1_plant_0
-	    + h * 0.225 * k2_plant_0);
-	const double s3_plant_1 = x_plant_1 + (h * 0.075 * k1_plant_1
-	    + h * 0.225 * k2_plant_1);
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s3 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s3 = fmin(fmax(s3_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s3 = s3_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s3 = reference_y_s3 - plant_y_s3;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s3 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s3;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s3 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s3;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s3 = pid_loop_P(controller_derivative_c,
-	    0) * s3_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s3;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s3 = controller_proportional_y_s3
-	    + controller_integral_y_s3 + controller_derivative_y_s3;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
-	    2.0);
-	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
-	const double k3_plant_0 = s3_plant_1;
-	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
-	const double k3_controller_derivative_0 = controller_error_y_s3
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s3_controller_derivative_0;
-	const double s4_controller_integral_0 = x_controller_integral_0
-	    + (h * (44.0 / 45.0) * k1_controller_integral_0
-	    - h * (56.0 / 15.0) * k2_controller_integral_0
-	    + h * (32.0 / 9.0) * k3_controller_integral_0);
-	const double s4_controller_derivative_0 = x_controller_derivative_0
-	    + (h * (44.0 / 45.0) * k1_controller_derivative_0
-	    - h * (56.0 / 15.0) * k2_controller_derivative_0
-	    + h * (32.0 / 9.0) * k3_controller_derivative_0);
-	const double s4_plant_0 = x_plant_0 + (h * (44.0 / 45.0) * k1_plant_0
-	    - h * (56.0 / 15.0) * k2_plant_0 + h * (32.0 / 9.0) * k3_plant_0);
-	const double s4_plant_1 = x_plant_1 + (h * (44.0 / 45.0) * k1_plant_1
-	    - h * (56.0 / 15.0) * k2_plant_1 + h * (32.0 / 9.0) * k3_plant_1);
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s4 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s4 = fmin(fmax(s4_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s4 = s4_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s4 = reference_y_s4 - plant_y_s4;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s4 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s4;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s4 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s4;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s4 = pid_loop_P(controller_derivative_c,
-	    0) * s4_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s4;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s4 = controller_proportional_y_s4
-	    + controller_integral_y_s4 + controller_derivative_y_s4;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
-	    2.0);
-	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s4;
-	const double k4_plant_0 = s4_plant_1;
-	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
-	const double k4_controller_derivative_0 = controller_error_y_s4
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s4_controller_derivative_0;
-	const double s5_controller_integral_0 = x_controller_integral_0
-	    + (h * (19372.0 / 6561.0) * k1_controller_integral_0
-	    - h * (25360.0 / 2187.0) * k2_controller_integral_0
-	    + h * (64448.0 / 6561.0) * k3_controller_integral_0
-	    - h * (212.0 / 729.0) * k4_controller_integral_0);
-	const double s5_controller_derivative_0 = x_controller_derivative_0
-	    + (h * (19372.0 / 6561.0) * k1_controller_derivative_0
-	    - h * (25360.0 / 2187.0) * k2_controller_derivative_0
-	    + h * (64448.0 / 6561.0) * k3_controller_derivative_0
-	    - h * (212.0 / 729.0) * k4_controller_derivative_0);
-	const double s5_plant_0 = x_plant_0
-	    + (h * (19372.0 / 6561.0) * k1_plant_0
-	    - h * (25360.0 / 2187.0) * k2_plant_0
-	    + h * (64448.0 / 6561.0) * k3_plant_0
-	    - h * (212.0 / 729.0) * k4_plant_0);
-	const double s5_plant_1 = x_plant_1
-	    + (h * (19372.0 / 6561.0) * k1_plant_1
-	    - h * (25360.0 / 2187.0) * k2_plant_1
-	    + h * (64448.0 / 6561.0) * k3_plant_1
-	    - h * (212.0 / 729.0) * k4_plant_1);
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s5 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s5 = fmin(fmax(s5_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s5 = s5_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s5 = reference_y_s5 - plant_y_s5;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s5 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s5;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s5 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s5;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s5 = pid_loop_P(controller_derivative_c,
-	    0) * s5_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s5;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s5 = controller_proportional_y_s5
-	    + controller_integral_y_s5 + controller_derivative_y_s5;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s5 = fmin(fmax(controller_pid_y_s5, (-2.0)),
-	    2.0);
-	const double k5_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s5 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s5 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s5;
-	const double k5_plant_0 = s5_plant_1;
-	const double k5_plant_1 = actuator_y_s5 - s5_plant_0 - 2.0 * s5_plant_1;
-	const double k5_controller_derivative_0 = controller_error_y_s5
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s5_controller_derivative_0;
-	const double s6_controller_integral_0 = x_controller_integral_0
-	    + (h * (9017.0 / 3168.0) * k1_controller_integral_0
-	    - h * (355.0 / 33.0) * k2_controller_integral_0
-	    + h * (46732.0 / 5247.0) * k3_controller_integral_0
-	    + h * (49.0 / 176.0) * k4_controller_integral_0
-	    - h * (5103.0 / 18656.0) * k5_controller_integral_0);
-	const double s6_controller_derivative_0 = x_controller_derivative_0
-	    + (h * (9017.0 / 3168.0) * k1_controller_derivative_0
-	    - h * (355.0 / 33.0) * k2_controller_derivative_0
-	    + h * (46732.0 / 5247.0) * k3_controller_derivative_0
-	    + h * (49.0 / 176.0) * k4_controller_derivative_0
-	    - h * (5103.0 / 18656.0) * k5_controller_derivative_0);
-	const double s6_plant_0 = x_plant_0
-	    + (h * (9017.0 / 3168.0) * k1_plant_0
-	    - h * (355.0 / 33.0) * k2_plant_0
-	    + h * (46732.0 / 5247.0) * k3_plant_0
-	    + h * (49.0 / 176.0) * k4_plant_0
-	    - h * (5103.0 / 18656.0) * k5_plant_0);
-	const double s6_plant_1 = x_plant_1
-	    + (h * (9017.0 / 3168.0) * k1_plant_1
-	    - h * (355.0 / 33.0) * k2_plant_1
-	    + h * (46732.0 / 5247.0) * k3_plant_1
-	    + h * (49.0 / 176.0) * k4_plant_1
-	    - h * (5103.0 / 18656.0) * k5_plant_1);
-	/* Step 'reference': y = t_major < time ? before : after */
-	const double reference_y_s6 = u.t0 < 0.5 ? 0.0 : 1.0;
-
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	const double controller_integral_y_s6 = fmin(fmax(s6_controller_integral_0, (-2.0)),
-	    2.0);
-
-	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
-	const double plant_y_s6 = s6_plant_0;
-
-	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
-	const double controller_error_y_s6 = reference_y_s6 - plant_y_s6;
-
-	/* Gain 'controller/proportional': y = k*u */
-	const double controller_proportional_y_s6 = pid_loop_P(controller_proportional_k,
-	    0) * controller_error_y_s6;
-
-	/* Gain 'controller/integral_gain': y = k*u */
-	const double controller_integral_gain_y_s6 = pid_loop_P(controller_integral_gain_k,
-	    0) * controller_error_y_s6;
-
-	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
-	const double controller_derivative_y_s6 = pid_loop_P(controller_derivative_c,
-	    0) * s6_controller_derivative_0
-	    + pid_loop_P(controller_derivative_d, 0) * controller_error_y_s6;
-
-	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
-	const double controller_pid_y_s6 = controller_proportional_y_s6
-	    + controller_integral_y_s6 + controller_derivative_y_s6;
-
-	/* Saturation 'actuator': y = min(max(u, lower), upper) */
-	const double actuator_y_s6 = fmin(fmax(controller_pid_y_s6, (-2.0)),
-	    2.0);
-	const double k6_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s6 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s6 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s6;
-	const double k6_plant_0 = s6_plant_1;
-	const double k6_plant_1 = actuator_y_s6 - s6_plant_0 - 2.0 * s6_plant_1;
-	const double k6_controller_derivative_0 = controller_error_y_s6
-	    - pid_loop_P(controller_derivative_a,
-	    0) * s6_controller_derivative_0;
-	x_controller_integral_0 = x_controller_integral_0
-	    + (h * (35.0 / 384.0) * k1_controller_integral_0
-	    + h * (500.0 / 1113.0) * k3_controller_integral_0
-	    + h * (125.0 / 192.0) * k4_controller_integral_0
-	    - h * (2187.0 / 6784.0) * k5_controller_integral_0
-	    + h * (11.0 / 84.0) * k6_controller_integral_0);
-	x_controller_derivative_0 = x_controller_derivative_0
-	    + (h * (35.0 / 384.0) * k1_controller_derivative_0
-	    + h * (500.0 / 1113.0) * k3_controller_derivative_0
-	    + h * (125.0 / 192.0) * k4_controller_derivative_0
-	    - h * (2187.0 / 6784.0) * k5_controller_derivative_0
-	    + h * (11.0 / 84.0) * k6_controller_derivative_0);
-	x_plant_0 = x_plant_0 + (h * (35.0 / 384.0) * k1_plant_0
-	    + h * (500.0 / 1113.0) * k3_plant_0
-	    + h * (125.0 / 192.0) * k4_plant_0
-	    - h * (2187.0 / 6784.0) * k5_plant_0
-	    + h * (11.0 / 84.0) * k6_plant_0);
-	x_plant_1 = x_plant_1 + (h * (35.0 / 384.0) * k1_plant_1
-	    + h * (500.0 / 1113.0) * k3_plant_1
-	    + h * (125.0 / 192.0) * k4_plant_1
-	    - h * (2187.0 / 6784.0) * k5_plant_1
-	    + h * (11.0 / 84.0) * k6_plant_1);
-	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
-	if (x_controller_integral_0 > 2.0)
-		x_controller_integral_0 = 2.0;
-	if (x_controller_integral_0 < (-2.0))
-		x_controller_integral_0 = (-2.0);
-	pid_loop_X(controller_integral) = x_controller_integral_0;
-	pid_loop_X(controller_derivative) = x_controller_derivative_0;
-	pid_loop_X(plant[0]) = x_plant_0;
-	pid_loop_X(plant[1]) = x_plant_1;
-}
-
 /* Steps s0 to s1 of instance k, dp5, its states in registers
  * throughout. */
-static __device__ void
+static BLOCKC_HOSTDEV void
 pid_loop_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
@@ -2014,7 +1034,7 @@ pid_loop_output(const brt_BatchRun *r, size_t k, double t, double *dst)
 	pid_loop_Params p;
 	pid_loop_Inputs u;
 	pid_loop_Outputs y;
-	double *xv = (double *)&x, *pv = (double *)&p, *uv = (double *)&u;
+	double *xv = (double *)&x, *pv = (double *)&p;
 	const double *yv = (const double *)&y;
 	size_t j;
 
@@ -2022,8 +1042,6 @@ pid_loop_output(const brt_BatchRun *r, size_t k, double t, double *dst)
 		xv[j] = r->x[brt_batch_at(k, j, pid_loop_NX)];
 	for (j = 0; j < pid_loop_NP; j++)
 		pv[j] = r->p[brt_batch_at(k, j, pid_loop_NP)];
-	for (j = 0; j < sizeof u / sizeof(double); j++)
-		uv[j] = 0.0;
 	u.t0 = t;
 	pid_loop_outputs(t, &x, &u, &p, &y);
 	for (j = 0; j < pid_loop_NY; j++)
@@ -2046,7 +1064,7 @@ pid_loop_rows(const brt_BatchRun *r, size_t k0, size_t k1, long long s)
 			    (size_t)i) * pid_loop_NY);
 }
 
-/* Instance k's final outputs into y, structure of arrays. */
+/* Instance k's final outputs into y. */
 static BLOCKC_HOSTDEV void
 pid_loop_final(const brt_BatchRun *r, size_t k)
 {
@@ -2058,110 +1076,58 @@ pid_loop_final(const brt_BatchRun *r, size_t k)
 		r->y[brt_batch_at(k, j, pid_loop_NY)] = y[j];
 }
 
-/* The CPU target: instances [k0, k1) (whole blocks) in groups of
- * blocks, each group step by step, each block's lanes in a loop
- * that the compiler vectorises. */
-#define pid_loop_GROUP 32
-
-static void
-pid_loop_run(const brt_BatchRun *r, size_t k0, size_t k1)
+/* Instance k through the whole run; a traced one stops at each row. */
+static BLOCKC_HOSTDEV void
+pid_loop_instance(const brt_BatchRun *r, size_t k)
 {
-	const size_t bn = (k1 + BRT_BATCH_BLOCK - 1) / BRT_BATCH_BLOCK;
-	size_t g0, b, l, k;
-
-	for (g0 = k0 / BRT_BATCH_BLOCK; g0 < bn; g0 += pid_loop_GROUP) {
-		const size_t g1 = bn - g0 > pid_loop_GROUP ? g0
-		    + pid_loop_GROUP : bn;
-		long long s;
-		for (s = 0;; s++) {
-			const double t = brt_batch_time(r, s);
-			double h;
-			if (r->ntrace)
-				pid_loop_rows(r, g0 * BRT_BATCH_BLOCK,
-				    g1 * BRT_BATCH_BLOCK, s);
-			if (s == r->nsteps)
-				break;
-			h = brt_batch_step(r, s);
-			for (b = g0; b < g1; b++) {
-				const double *pb = r->p
-				    + b * pid_loop_NP * BRT_BATCH_BLOCK;
-				double *Xb = r->x
-				    + b * pid_loop_NX * BRT_BATCH_BLOCK;
-				switch (r->method) {
-				case BRT_EULER:
-					pid_loop_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						pid_loop_step1_euler(pb, Xb, l,
-						    t, h);
-					break;
-				case BRT_HEUN:
-					pid_loop_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						pid_loop_step1_heun(pb, Xb, l,
-						    t, h);
-					break;
-				case BRT_BS3:
-					pid_loop_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						pid_loop_step1_bs3(pb, Xb, l, t,
-						    h);
-					break;
-				case BRT_RK4:
-					pid_loop_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						pid_loop_step1_rk4(pb, Xb, l, t,
-						    h);
-					break;
-				case BRT_DP5:
-					pid_loop_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						pid_loop_step1_dp5(pb, Xb, l, t,
-						    h);
-					break;
-				}
-			}
-		}
-		for (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK &&
-		    k < r->n; k++)
-			pid_loop_final(r, k);
-	}
-}
-
-/* One thread per instance; a traced one stops at each row. */
-__global__ void
-pid_loop_kernel(brt_BatchRun r)
-{
-	const size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;
-	const int traced = k < r.n ? brt_batch_traced(&r, k) : -1;
+	const int traced = brt_batch_traced(r, k);
 	long long s0, s1;
 
-	if (k >= r.n)
-		return;
-	for (s0 = 0; s0 < r.nsteps; s0 = s1) {
+	for (s0 = 0; s0 < r->nsteps; s0 = s1) {
 		if (traced >= 0)
-			pid_loop_rows(&r, k, k + 1, s0);
-		s1 = traced >= 0 ? s0 + 1 : r.nsteps;
-		switch (r.method) {
+			pid_loop_rows(r, k, k + 1, s0);
+		s1 = traced >= 0 ? s0 + 1 : r->nsteps;
+		switch (r->method) {
 		case BRT_EULER:
-			pid_loop_steps_euler(&r, k, s0, s1);
+			pid_loop_steps_euler(r, k, s0, s1);
 			break;
 		case BRT_HEUN:
-			pid_loop_steps_heun(&r, k, s0, s1);
+			pid_loop_steps_heun(r, k, s0, s1);
 			break;
 		case BRT_BS3:
-			pid_loop_steps_bs3(&r, k, s0, s1);
+			pid_loop_steps_bs3(r, k, s0, s1);
 			break;
 		case BRT_RK4:
-			pid_loop_steps_rk4(&r, k, s0, s1);
+			pid_loop_steps_rk4(r, k, s0, s1);
 			break;
 		case BRT_DP5:
-			pid_loop_steps_dp5(&r, k, s0, s1);
+			pid_loop_steps_dp5(r, k, s0, s1);
 			break;
 		}
 	}
 	if (traced >= 0)
-		pid_loop_rows(&r, k, k + 1, r.nsteps);
-	pid_loop_final(&r, k);
+		pid_loop_rows(r, k, k + 1, r->nsteps);
+	pid_loop_final(r, k);
+}
+
+/* One thread per instance. */
+__global__ void
+pid_loop_kernel(brt_BatchRun r)
+{
+	const size_t k = (size_t)blockIdx.x * blockDim.x + threadIdx.x;
+
+	if (k < r.n)
+		pid_loop_instance(&r, k);
+}
+
+/* The same on the CPU, for --cpu and --check. */
+static void
+pid_loop_run(const brt_BatchRun *r, size_t k0, size_t k1)
+{
+	size_t k;
+
+	for (k = k0; k < k1 && k < r->n; k++)
+		pid_loop_instance(r, k);
 }
 
 static void
