@@ -158,6 +158,12 @@ void rk_combine(Buf *b, const Field *f, int nf, const char *dst,
                 const char *src, const Q *w, int nw);
 /* Appends the stage time: "t", "t + h" or "t + c * h". */
 void rk_stagetime(Buf *b, Q c);
+/* Appends the body of one step of tb over the fields f: the stage
+ * derivatives k1.. and stage state xs, of struct type `type`, each stage
+ * a call fn([stage, ]t_stage, x, xs, u, p, &kN<tail>), then the update. */
+void rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
+               const char *type, const char *fn, int stagearg,
+               const char *tail);
 
 /* ---- emit_c.c: pieces other backends reuse --------------------------------- */
 

@@ -974,34 +974,16 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 {
 	const char *const args[] = {"t", "h", "x", "u", "p", NULL};
 	Buf b = {0};
-	int s, j, loop = 0;
+	int j;
 
 	buf_printf(o, "static BLOCKC_HOSTDEV void\n%s_step_%s(double t, double h,\n"
 	           "    %s_States *BLOCKC_RESTRICT x,\n"
 	           "    const %s_Inputs *BLOCKC_RESTRICT u,\n"
 	           "    const %s_Params *BLOCKC_RESTRICT p)\n{\n",
 	           m->name, tb->name, m->name, m->name, m->name);
-	for (j = 0; j < nf; j++)
-		loop |= f[j].n > UNROLL_MAX;
-	if (nf > 0) {
-		buf_printf(&b, "\t%s_States ", m->name);
-		for (s = 0; s < tb->stages; s++)
-			buf_printf(&b, s ? ", k%d" : "k%d", s + 1);
-		buf_puts(&b, tb->stages > 1 ? ", xs;\n" : ";\n");
-		if (loop)
-			buf_puts(&b, "\tint i;\n");
-		buf_putc(&b, '\n');
-		for (s = 0; s < tb->stages; s++) {
-			if (s > 0) {
-				rk_combine(&b, f, nf, "xs.", "x->", tb->a[s], s);
-				buf_printf(&b, "\t%s_derivs(", m->name);
-				rk_stagetime(&b, tb->c[s]);
-				buf_printf(&b, ", x, &xs, u, p, &k%d);\n", s + 1);
-			} else
-				buf_printf(&b, "\t%s_derivs(t, x, x, u, p, &k1);\n", m->name);
-		}
-		rk_combine(&b, f, nf, "x->", "x->", tb->b, tb->stages);
-	}
+	if (nf > 0)
+		rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
+		          xprintf("%s_derivs", m->name), 0, "");
 	for (j = 0; j < lanes.ng; j++) {
 		if (j || nf)
 			buf_putc(&b, '\n');

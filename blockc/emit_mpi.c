@@ -188,33 +188,14 @@ method_fn(Buf *o, const Model *m, int r, const Tableau *tb, const Field *f,
 {
 	const char *const args[] = {"t", "h", "x", "u", "p", "c", NULL};
 	Buf b = {0};
-	int s, j, loop = 0;
 
 	buf_printf(o, "static void\n%s_rank%d_step_%s(double t, double h,\n"
 	           "    %s_States *BLOCKC_RESTRICT x,\n"
 	           "    const %s_Inputs *BLOCKC_RESTRICT u,\n"
 	           "    const %s_Params *BLOCKC_RESTRICT p, brt_Cut *c)\n{\n",
 	           m->name, r, tb->name, m->name, m->name, m->name);
-	for (j = 0; j < nf; j++)
-		loop |= f[j].n > UNROLL_MAX;
-	buf_printf(&b, "\t%s_States ", m->name);
-	for (s = 0; s < tb->stages; s++)
-		buf_printf(&b, s ? ", k%d" : "k%d", s + 1);
-	buf_puts(&b, tb->stages > 1 ? ", xs;\n" : ";\n");
-	if (loop)
-		buf_puts(&b, "\tint i;\n");
-	buf_putc(&b, '\n');
-	for (s = 0; s < tb->stages; s++) {
-		if (s > 0) {
-			rk_combine(&b, f, nf, "xs.", "x->", tb->a[s], s);
-			buf_printf(&b, "\t%s_rank%d_derivs(%d, ", m->name, r, s);
-			rk_stagetime(&b, tb->c[s]);
-			buf_printf(&b, ", x, &xs, u, p, &k%d, c);\n", s + 1);
-		} else
-			buf_printf(&b, "\t%s_rank%d_derivs(0, t, x, x, u, p, &k1, c);\n",
-			           m->name, r);
-	}
-	rk_combine(&b, f, nf, "x->", "x->", tb->b, tb->stages);
+	rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
+	          xprintf("%s_rank%d_derivs", m->name, r), 1, ", c");
 	emit_body(o, b.s, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
@@ -253,23 +234,6 @@ step_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 		buf_puts(o, proj.s);
 	buf_puts(o, "}\n\n");
 	free(proj.s);
-}
-
-static void
-cstring(Buf *o, const char *text)
-{
-	const char *s;
-	buf_puts(o, "\t\"");
-	for (s = text; *s; s++) {
-		if (*s == '\n') {
-			buf_puts(o, s[1] ? "\\n\"\n\t\"" : "\\n");
-			continue;
-		}
-		if (*s == '"' || *s == '\\')
-			buf_putc(o, '\\');
-		buf_putc(o, *s);
-	}
-	buf_puts(o, "\"");
 }
 
 static void
@@ -331,14 +295,11 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 	for (r = 0; r < pt->nranks; r++)
 		buf_printf(o, "\t{rank%d_outputs_, rank%d_step_},\n", r, r);
 	buf_puts(o, "};\n\n");
-	buf_printf(o, "static const char %s_cut_report[] =\n", nm);
-	cstring(o, report);
-	buf_puts(o, ";\n\n");
 	buf_printf(o, "const brt_Partition %s_partition = {\n\t&%s_model,\n"
-	           "\t\"%s\",\n\t%d,\n\t%d,\n\t{%d, %d},\n\t%d, %s,\n\t%s_ranks,\n"
-	           "\t%s_cut_report\n};\n", nm, nm, pt->hash, pt->nranks,
-	           pt->nslots, pt->nphases[EV_DERIVS], pt->nphases[EV_OUTPUTS],
-	           pt->nmsg, pt->nmsg ? xprintf("%s_msgs", nm) : "NULL", nm, nm);
+	           "\t\"%s\",\n\t%d,\n\t%d,\n\t{%d, %d},\n\t%d, %s,\n\t%s_ranks\n"
+	           "};\n", nm, nm, pt->hash, pt->nranks, pt->nslots,
+	           pt->nphases[EV_DERIVS], pt->nphases[EV_OUTPUTS], pt->nmsg,
+	           pt->nmsg ? xprintf("%s_msgs", nm) : "NULL", nm);
 }
 
 static int

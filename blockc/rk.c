@@ -150,3 +150,31 @@ rk_stagetime(Buf *b, Q c)
 		buf_puts(b, " * h");
 	}
 }
+
+void
+rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
+          const char *type, const char *fn, int stagearg, const char *tail)
+{
+	int s, j, loop = 0;
+
+	for (j = 0; j < nf; j++)
+		loop |= f[j].n > UNROLL_MAX;
+	buf_printf(b, "\t%s ", type);
+	for (s = 0; s < tb->stages; s++)
+		buf_printf(b, s ? ", k%d" : "k%d", s + 1);
+	buf_puts(b, tb->stages > 1 ? ", xs;\n" : ";\n");
+	if (loop)
+		buf_puts(b, "\tint i;\n");
+	buf_putc(b, '\n');
+	for (s = 0; s < tb->stages; s++) {
+		if (s > 0)
+			rk_combine(b, f, nf, "xs.", "x->", tb->a[s], s);
+		buf_printf(b, "\t%s(", fn);
+		if (stagearg)
+			buf_printf(b, "%d, ", s);
+		rk_stagetime(b, tb->c[s]);
+		buf_printf(b, ", x, %s, u, p, &k%d%s);\n", s ? "&xs" : "x", s + 1,
+		           tail);
+	}
+	rk_combine(b, f, nf, "x->", "x->", tb->b, tb->stages);
+}

@@ -75,8 +75,8 @@ typedef struct {
 	int nphases[2];              /* exchanges per evaluation, by kind */
 	int nmsgs;
 	const brt_Msg *msgs;         /* by kind, phase, src, dst */
-	const brt_Rank *ranks;       /* [nranks] */
-	const char *report;          /* the cut report, as blockc printed it */
+	const brt_Rank *ranks;       /* [nranks] (the cut report is the
+	                              * comment atop <m>_mpi.c) */
 } brt_Partition;
 
 /* runtime/mpi.c: the program every MPI model executable runs. */

@@ -1713,36 +1713,6 @@ static const brt_Rank kvasnica_longitudinal_ranks[] = {
 	{rank4_outputs_, rank4_step_},
 };
 
-static const char kvasnica_longitudinal_cut_report[] =
-	"Partition of 'kvasnica_longitudinal' over 5 ranks,\n"
-	"from the diagram's partition attributes.\n"
-	"\n"
-	"rank  states  cost/stage  blocks\n"
-	"   0       0           8  throttle elevator sum_V sum_alpha dV (+5 more)\n"
-	"   1       4          18  V_throttle\n"
-	"   2       4          18  V_elevator\n"
-	"   3       4          18  alpha_throttle\n"
-	"   4       4          18  alpha_elevator\n"
-	"\n"
-	"cost: estimated floating-point operations of one\n"
-	"derivative evaluation\n"
-	"balance: the busiest rank has 22% of the cost\n"
-	"(an even split: 20%)\n"
-	"\n"
-	"Signals that cross (kind, phase: from -> to: signal [slots]):\n"
-	"  derivatives 0: 0 -> 1: throttle\n"
-	"  derivatives 0: 0 -> 2: elevator\n"
-	"  derivatives 0: 0 -> 3: throttle\n"
-	"  derivatives 0: 0 -> 4: elevator\n"
-	"  outputs 0: 1 -> 0: V_throttle\n"
-	"  outputs 0: 2 -> 0: V_elevator\n"
-	"  outputs 0: 3 -> 0: alpha_throttle\n"
-	"  outputs 0: 4 -> 0: alpha_elevator\n"
-	"\n"
-	"Per rk4 step (4 stages):\n"
-	"  derivatives: 4 exchanges, 16 messages, 128 bytes\n"
-	"  outputs:     1 exchange, 4 messages, 32 bytes\n";
-
 const brt_Partition kvasnica_longitudinal_partition = {
 	&kvasnica_longitudinal_model,
 	"5e161595b0c11af7",
@@ -1750,6 +1720,5 @@ const brt_Partition kvasnica_longitudinal_partition = {
 	8,
 	{1, 1},
 	8, kvasnica_longitudinal_msgs,
-	kvasnica_longitudinal_ranks,
-	kvasnica_longitudinal_cut_report
+	kvasnica_longitudinal_ranks
 };

@@ -598,29 +598,6 @@ static const brt_Rank pid_loop_ranks[] = {
 	{rank1_outputs_, rank1_step_},
 };
 
-static const char pid_loop_cut_report[] =
-	"Partition of 'pid_loop' over 2 ranks,\n"
-	"from the diagram's partition attributes.\n"
-	"\n"
-	"rank  states  cost/stage  blocks\n"
-	"   0       2          17  reference actuator plant scope response (+1 more)\n"
-	"   1       2          18  controller/error controller/proportional (+4 more)\n"
-	"\n"
-	"cost: estimated floating-point operations of one\n"
-	"derivative evaluation\n"
-	"balance: the busiest rank has 51% of the cost\n"
-	"(an even split: 50%)\n"
-	"\n"
-	"Signals that cross (kind, phase: from -> to: signal [slots]):\n"
-	"  derivatives 0: 0 -> 1: reference plant\n"
-	"  derivatives 1: 1 -> 0: controller/pid\n"
-	"  outputs 0: 0 -> 1: reference plant\n"
-	"  outputs 1: 1 -> 0: controller/pid\n"
-	"\n"
-	"Per rk4 step (4 stages):\n"
-	"  derivatives: 8 exchanges, 8 messages, 96 bytes\n"
-	"  outputs:     2 exchanges, 2 messages, 24 bytes\n";
-
 const brt_Partition pid_loop_partition = {
 	&pid_loop_model,
 	"ebf5bceca46f6697",
@@ -628,6 +605,5 @@ const brt_Partition pid_loop_partition = {
 	6,
 	{2, 2},
 	4, pid_loop_msgs,
-	pid_loop_ranks,
-	pid_loop_cut_report
+	pid_loop_ranks
 };

@@ -139,8 +139,4 @@ const brt_Partition duo_partition = {
 	.nmsgs = 3,
 	.msgs = msgs,
 	.ranks = ranks,
-	.report = "duo: 2 ranks, 2 signals cross the cut\n"
-	          "  rank 0: A, x1, x2 (Outports)\n"
-	          "  rank 1: B, u (Inport)\n"
-	          "  A -> rank 1 (1 element), B -> rank 0 (1 element)\n",
 };
