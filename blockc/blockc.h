@@ -244,15 +244,32 @@ struct Block {
 	int *out_width;
 	unsigned char *ft;    /* per input: direct feedthrough */
 	int nx;               /* continuous states */
+	int nd;               /* memory: doubles kept from one major step to
+	                       * the next (discrete states, a lookup's last
+	                       * interval), written only by emit_update */
+	int rate;             /* index into Model.rates, or RATE_CONT,
+	                       * RATE_CONST (rates.c) */
 	int port;             /* Inport/Outport: root port number, 1-based */
 	int virt;             /* a subsystem's Inport/Outport: wired through */
 	int root;             /* 1 if the block sits in the root system */
 	int unsized;          /* on an algebraic loop: widths undetermined */
 	int partition;        /* MPI rank from the diagram, or -1 (unmarked) */
+	double sample[2];     /* the sample attribute: period, offset;
+	                       * period -1: inherited (the default) */
 	Coef *coef;           /* coefficient vectors, block-specific meaning */
 	int ncoef;
 	void *data;           /* block-specific */
 };
+
+/* A discrete sample time (rates.c): hits at offset + k*period seconds,
+ * that is every `ticks` base steps starting at step `phase`. */
+enum { RATE_CONT = -1, RATE_CONST = -2 };
+
+typedef struct {
+	double period, offset;
+	long ticks, phase;
+	int first;            /* the first block (execution order) at it */
+} Rate;
 
 typedef struct {
 	const char *name;
@@ -264,6 +281,9 @@ typedef struct {
 	Block *blocks;
 	int nblocks;
 	int partitioned;      /* some block carries a partition attribute */
+	Rate *rates;          /* discrete rates, fastest first (rates.c) */
+	int nrates;
+	int memory;           /* some block has memory or a discrete rate */
 	int *order;           /* execution order: block indices (sort.c) */
 	int norder;
 	char hash[17];
@@ -274,7 +294,7 @@ int sort_model(Model *m);
 /* verify.c: internal error unless the model keeps the passes' promises. */
 void verify_model(const Model *m, int sorted);
 
-/* ---- blocks.c: the block library ---------------------------------------- */
+/* ---- blocklib.c, blocks*.c: the block library ---------------------------------------- */
 
 typedef struct Emit Emit;
 
@@ -294,6 +314,23 @@ typedef struct {
 	/* Appends statements that keep the states within limits; NULL or
 	 * writing nothing when the block has none. */
 	void (*emit_project)(Emit *e, const Block *b);
+	/* Memory (Block.nd doubles, set by realize): the initial value of
+	 * element i, and the statements that run at each of the block's
+	 * sample hits once every output of that hit is computed; they write
+	 * emit_mem(e, b, i) from the block's inputs, memory and coefficients.
+	 * At a hit the block's outputs are computed from its memory before
+	 * the update; between hits (and at the stages of a step) they hold
+	 * the value of the last hit, unless `hint` says the memory only
+	 * speeds the block up (a lookup's last interval) and its outputs are
+	 * a function of its inputs at any time. */
+	void (*emit_minit)(Emit *e, const Block *b, int i);
+	void (*emit_update)(Emit *e, const Block *b);
+	int hint;
+	/* 1: the block needs a discrete sample time (UnitDelay, ...). */
+	int discrete;
+	/* A runtime header the block's code calls into ("brt_lookup.h"), or
+	 * NULL: included by every generated file that holds the block. */
+	const char *header;
 	/* The coefficients (bit c for Block.coef[c]) that emit_deriv reads.
 	 * Nonzero marks a kind whose derivative reads nothing but these, its
 	 * own states and its inputs, so that alike blocks can share a lane
@@ -307,7 +344,7 @@ typedef struct {
 	int text;             /* a word, not an expression */
 } ParamSpec;
 
-extern const BlockOps block_ops[BK_NKINDS];
+extern const BlockOps *const block_ops[BK_NKINDS];   /* blocklib.c */
 int block_kind(const char *type);                 /* -1 if unknown */
 const char *block_type(int kind);                 /* "Gain" */
 const char *block_formula(int kind);              /* "y = k*u ..." */

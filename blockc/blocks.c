@@ -1,7 +1,8 @@
 /*
- * blocks.c - the block library: for each kind in blocks.def, its ports,
- * its width rule, its realization (states, feedthrough, coefficients) and
- * its code, as C expressions handed to the backend through emit.h.
+ * blocks.c - the core block families (sources, math, continuous, ports
+ * and routing): for each kind, its ports, its width rule, its realization
+ * (states, feedthrough, coefficients) and its code, as C expressions
+ * handed to the backend through emit.h.
  *
  * Every backend (single process, MPI, batched CPU and CUDA) emits a block
  * through these functions and nothing else, so each block has exactly one
@@ -20,272 +21,8 @@
 #include <string.h>
 
 #include "blockc.h"
+#include "blocklib.h"
 #include "emit.h"
-
-/* ---- parameter lists --------------------------------------------------- */
-
-static const char *const types[BK_NKINDS] = {
-#define BLOCK(id, name, params, formula) name,
-#include "blocks.def"
-#undef BLOCK
-};
-
-static const char *const formulas[BK_NKINDS] = {
-#define BLOCK(id, name, params, formula) formula,
-#include "blocks.def"
-#undef BLOCK
-};
-
-const char *block_type(int kind) { return types[kind]; }
-const char *block_formula(int kind) { return formulas[kind]; }
-
-static const char *const paramtext[BK_NKINDS] = {
-#define BLOCK(id, name, params, formula) params,
-#include "blocks.def"
-#undef BLOCK
-};
-
-static ParamSpec *specs[BK_NKINDS];
-static int nspecs[BK_NKINDS];
-
-static char *
-dupn(const char *s, size_t n)
-{
-	char *p = malloc(n + 1);
-	if (!p) {
-		fputs("blockc: out of memory\n", stderr);
-		exit(EXIT_INTERNAL);
-	}
-	memcpy(p, s, n);
-	p[n] = 0;
-	return p;
-}
-
-static void
-parsespecs(int kind)
-{
-	const char *s = paramtext[kind];
-	int n = 0;
-
-	/* malloc, not the arena: the table outlives xfree_all() */
-	specs[kind] = calloc(16, sizeof(ParamSpec));
-	if (!specs[kind]) {
-		fputs("blockc: out of memory\n", stderr);
-		exit(EXIT_INTERNAL);
-	}
-	while (*s) {
-		const char *w, *eq;
-		size_t len;
-		ParamSpec *ps;
-		while (*s == ' ')
-			s++;
-		if (!*s)
-			break;
-		w = s;
-		while (*s && *s != ' ')
-			s++;
-		len = (size_t)(s - w);
-		ps = &specs[kind][n++];
-		if (*w == '$') {
-			ps->text = 1;
-			w++;
-			len--;
-		}
-		eq = memchr(w, '=', len);
-		if (eq) {
-			ps->name = dupn(w, (size_t)(eq - w));
-			ps->dflt = dupn(eq + 1, len - (size_t)(eq - w) - 1);
-		} else
-			ps->name = dupn(w, len);
-	}
-	nspecs[kind] = n;
-}
-
-int
-block_params(int kind, const ParamSpec **out)
-{
-	if (!specs[kind])
-		parsespecs(kind);
-	*out = specs[kind];
-	return nspecs[kind];
-}
-
-int
-block_param_index(int kind, const char *name)
-{
-	const ParamSpec *ps;
-	int n = block_params(kind, &ps), i;
-	for (i = 0; i < n; i++)
-		if (strcmp(ps[i].name, name) == 0)
-			return i;
-	return -1;
-}
-
-int
-block_kind(const char *type)
-{
-	int k;
-	if (!type)
-		return -1;
-	for (k = 0; k < BK_NKINDS; k++)
-		if (strcmp(types[k], type) == 0)
-			return k;
-	return -1;
-}
-
-/* ---- helpers ------------------------------------------------------------ */
-
-static const Value *
-pval(const Block *b, const char *name)
-{
-	int i = block_param_index(b->kind, name);
-	if (i < 0 || b->raw == NULL)
-		ICE("no parameter '%s'", name);
-	return &b->pv[i];
-}
-
-static const char *
-typename(const Block *b)
-{
-	return types[b->kind];
-}
-
-/* Reads a constant integer parameter >= lo.  Returns 0 after reporting. */
-static int
-intparam(const Block *b, const char *name, int lo, int *out)
-{
-	const Value *v = pval(b, name);
-	double d;
-
-	/* A tunable parameter gives its diagram value: structure is fixed
-	 * when the code is generated. */
-	if (value_len(v) != 1) {
-		diag_error(b->loc, "parameter '%s' of %s '%s' must be an integer, "
-		           "not %dx%d", name, typename(b), b->path, v->rows, v->cols);
-		return 0;
-	}
-	d = v->e[0]->val;
-	if (d != floor(d) || d < lo || d > 1e7) {
-		Buf s = {0};
-		buf_num(&s, d);
-		diag_error(b->loc, "parameter '%s' of %s '%s' must be an integer "
-		           ">= %d, not %s", name, typename(b), b->path, lo, s.s);
-		free(s.s);
-		return 0;
-	}
-	*out = (int)d;
-	return 1;
-}
-
-static int
-needscalar(const Block *b, const char *name)
-{
-	const Value *v = pval(b, name);
-	if (value_len(v) == 1)
-		return 1;
-	diag_error(b->loc, "parameter '%s' of %s '%s' must be a scalar, not "
-	           "%dx%d", name, typename(b), b->path, v->rows, v->cols);
-	return 0;
-}
-
-/* Parameter given as a scalar or a vector of width w. */
-static int
-needwidth(const Block *b, const char *name, int w)
-{
-	const Value *v = pval(b, name);
-	if (value_len(v) == 1 || (value_is_vector(v) && value_len(v) == w))
-		return 1;
-	diag_error(b->loc, "wrong vector size: parameter '%s' of %s '%s' has "
-	           "%d elements but the signal has width %d", name, typename(b),
-	           b->path, value_len(v), w);
-	return 0;
-}
-
-static int
-finite(const Block *b, const char *name)
-{
-	const Value *v = pval(b, name);
-	int i;
-	for (i = 0; i < value_len(v); i++)
-		if (isnan(v->e[i]->val) || isinf(v->e[i]->val)) {
-			diag_error(b->loc, "parameter '%s' of %s '%s' must be finite",
-			           name, typename(b), b->path);
-			return 0;
-		}
-	return 1;
-}
-
-static int
-addcoef(Block *b, const char *name, Term **t, int n)
-{
-	Coef *c;
-	int i;
-
-	b->coef = xrealloc_arr(b->coef, (size_t)b->ncoef, (size_t)b->ncoef + 1,
-	                       sizeof *b->coef);
-	c = &b->coef[b->ncoef];
-	c->name = xprintf("%s_%s", b->cname, name);
-	c->t = t;
-	c->n = n;
-	for (i = 0; i < n; i++)
-		if (!term_is_const(t[i]))
-			c->derived = 1;
-	return b->ncoef++;
-}
-
-static int
-valcoef(Block *b, const char *name)
-{
-	const Value *v = pval(b, name);
-	return addcoef(b, name, v->e, value_len(v));
-}
-
-/* Checks that every input has width 1 or w. */
-static int
-inputs_fit(const Block *b, int w)
-{
-	int i, ok = 1;
-	for (i = 0; i < b->nin; i++)
-		if (b->in[i].width != 1 && b->in[i].width != w) {
-			diag_error(b->in[i].loc, "wrong vector size: input %d of %s "
-			           "'%s' has width %d, expected %d%s", i + 1,
-			           typename(b), b->path, b->in[i].width, w,
-			           w > 1 ? " or 1" : "");
-			ok = 0;
-		}
-	return ok;
-}
-
-static void
-allft(Block *b)
-{
-	int i;
-	for (i = 0; i < b->nin; i++)
-		b->ft[i] = 1;
-}
-
-static int
-maxin(const Block *b, int force)
-{
-	int i, w = 0;
-	for (i = 0; i < b->nin; i++) {
-		if (!b->in[i].width && !force)
-			return 0;
-		if (b->in[i].width > w)
-			w = b->in[i].width;
-	}
-	return w;
-}
-
-static void
-put(Emit *e, const char *s)
-{
-	buf_puts(e->b, s);
-}
-
-static int ports_src(Block *b) { b->nin = 0; b->nout = 1; return 1; }
-static int ports_siso(Block *b) { b->nin = 1; b->nout = 1; return 1; }
-static int width_one(Block *b, int force) { (void)force; b->out_width[0] = 1; return 1; }
 
 /* ---- sources ------------------------------------------------------------ */
 
@@ -293,18 +30,18 @@ static int
 constant_widths(Block *b, int force)
 {
 	(void)force;
-	b->out_width[0] = value_len(pval(b, "value"));
+	b->out_width[0] = value_len(bk_pval(b, "value"));
 	return 1;
 }
 
 static int
 constant_realize(Block *b)
 {
-	if (value_len(pval(b, "value")) == 0) {
+	if (value_len(bk_pval(b, "value")) == 0) {
 		diag_error(b->loc, "Constant '%s' has an empty value", b->path);
 		return 0;
 	}
-	valcoef(b, "value");
+	bk_valcoef(b, "value");
 	return 1;
 }
 
@@ -312,19 +49,19 @@ static void
 constant_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
-	put(e, emit_coef(e, b, 0, i));
+	bk_put(e, emit_coef(e, b, 0, i));
 }
 
-static int
-scalars_realize(Block *b, const char *const *names)
+int
+bk_scalars_realize(Block *b, const char *const *names)
 {
 	int i, ok = 1;
 	for (i = 0; names[i]; i++)
-		ok &= needscalar(b, names[i]) && finite(b, names[i]);
+		ok &= bk_needscalar(b, names[i]) && bk_finite(b, names[i]);
 	if (!ok)
 		return 0;
 	for (i = 0; names[i]; i++)
-		valcoef(b, names[i]);
+		bk_valcoef(b, names[i]);
 	return 1;
 }
 
@@ -336,7 +73,7 @@ static int
 step_realize(Block *b)
 {
 	static const char *const n[] = {"time", "before", "after", NULL};
-	return scalars_realize(b, n);
+	return bk_scalars_realize(b, n);
 }
 
 static void
@@ -351,7 +88,7 @@ static int
 ramp_realize(Block *b)
 {
 	static const char *const n[] = {"slope", "start", "initial", NULL};
-	return scalars_realize(b, n);
+	return bk_scalars_realize(b, n);
 }
 
 static void
@@ -369,7 +106,7 @@ sine_realize(Block *b)
 {
 	static const char *const n[] = {"amplitude", "frequency", "phase",
 	                                "bias", NULL};
-	return scalars_realize(b, n);
+	return bk_scalars_realize(b, n);
 }
 
 static void
@@ -381,13 +118,13 @@ sine_output(Emit *e, const Block *b, int port, int i)
 	           emit_coef(e, b, 2, 0));
 }
 
-static int clock_realize(Block *b) { (void)b; return 1; }
+int bk_clock_realize(Block *b) { (void)b; return 1; }
 
 static void
 clock_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)b, (void)port, (void)i;
-	put(e, e->t);
+	bk_put(e, e->t);
 }
 
 /* ---- math ------------------------------------------------------------- */
@@ -396,14 +133,14 @@ clock_output(Emit *e, const Block *b, int port, int i)
 static int
 gain_matrix(const Block *b)
 {
-	const Value *k = pval(b, "k");
+	const Value *k = bk_pval(b, "k");
 	return k->rows > 1 && k->cols > 1;
 }
 
 static int
 gain_widths(Block *b, int force)
 {
-	const Value *k = pval(b, "k");
+	const Value *k = bk_pval(b, "k");
 	(void)force;
 	if (gain_matrix(b))
 		b->out_width[0] = k->rows;
@@ -419,7 +156,7 @@ gain_widths(Block *b, int force)
 static int
 gain_realize(Block *b)
 {
-	const Value *k = pval(b, "k");
+	const Value *k = bk_pval(b, "k");
 	int w = b->in[0].width;
 
 	b->ft[0] = 1;
@@ -439,20 +176,20 @@ gain_realize(Block *b)
 		           value_len(k), w);
 		return 0;
 	}
-	valcoef(b, "k");
+	bk_valcoef(b, "k");
 	return 1;
 }
 
 static void
 gain_output(Emit *e, const Block *b, int port, int i)
 {
-	const Value *k = pval(b, "k");
+	const Value *k = bk_pval(b, "k");
 	int j, first = 1;
 
 	(void)port;
 	if (!gain_matrix(b)) {
 		if (coef_is(b, 0, i, 1))
-			put(e, emit_in(e, b, 0, i));
+			bk_put(e, emit_in(e, b, 0, i));
 		else
 			buf_printf(e->b, "%s * %s", emit_coef(e, b, 0, i),
 			           emit_in(e, b, 0, i));
@@ -461,7 +198,7 @@ gain_output(Emit *e, const Block *b, int port, int i)
 	for (j = 0; j < k->cols; j++)
 		emit_lin(e, &first, b, 0, i * k->cols + j, emit_in(e, b, 0, j));
 	if (first)
-		put(e, "0.0");
+		bk_put(e, "0.0");
 }
 
 /* Sum and Product: a string of operators, one per input. */
@@ -476,7 +213,7 @@ opports(Block *b, const char *param, const char *ops)
 			continue;
 		if (!strchr(ops, *s)) {
 			diag_error(b->loc, "parameter '%s' of %s '%s' may hold only "
-			           "'%c' and '%c', not '%c'", param, typename(b),
+			           "'%c' and '%c', not '%c'", param, bk_typename(b),
 			           b->path, ops[0], ops[1], *s);
 			return 0;
 		}
@@ -484,7 +221,7 @@ opports(Block *b, const char *param, const char *ops)
 	}
 	if (n == 0) {
 		diag_error(b->loc, "parameter '%s' of %s '%s' is empty", param,
-		           typename(b), b->path);
+		           bk_typename(b), b->path);
 		return 0;
 	}
 	b->nin = n;
@@ -509,21 +246,21 @@ opof(const Block *b, const char *param, int k)
 static int sum_ports(Block *b) { return opports(b, "signs", "+-"); }
 static int product_ports(Block *b) { return opports(b, "ops", "*/"); }
 
-static int
-elementwise_widths(Block *b, int force)
+int
+bk_elementwise_widths(Block *b, int force)
 {
-	int w = maxin(b, force);
+	int w = bk_maxin(b, force);
 	if (!w)
 		return 0;
 	b->out_width[0] = w;
 	return 1;
 }
 
-static int
-elementwise_realize(Block *b)
+int
+bk_elementwise_realize(Block *b)
 {
-	allft(b);
-	return inputs_fit(b, b->out_width[0]);
+	bk_allft(b);
+	return bk_inputs_fit(b, b->out_width[0]);
 }
 
 static void
@@ -559,9 +296,9 @@ product_output(Emit *e, const Block *b, int port, int i)
 static int
 saturation_widths(Block *b, int force)
 {
-	int w = value_len(pval(b, "upper"));
-	if (value_len(pval(b, "lower")) > w)
-		w = value_len(pval(b, "lower"));
+	int w = value_len(bk_pval(b, "upper"));
+	if (value_len(bk_pval(b, "lower")) > w)
+		w = value_len(bk_pval(b, "lower"));
 	if (b->in[0].width)
 		w = b->in[0].width;
 	else if (w <= 1 && !force)
@@ -574,11 +311,11 @@ static int
 saturation_realize(Block *b)
 {
 	int w = b->out_width[0], i, up, lo;
-	const Value *vu = pval(b, "upper"), *vl = pval(b, "lower");
+	const Value *vu = bk_pval(b, "upper"), *vl = bk_pval(b, "lower");
 
 	b->ft[0] = 1;
-	if (!needwidth(b, "upper", w) || !needwidth(b, "lower", w) ||
-	    !inputs_fit(b, w))
+	if (!bk_needwidth(b, "upper", w) || !bk_needwidth(b, "lower", w) ||
+	    !bk_inputs_fit(b, w))
 		return 0;
 	for (i = 0; i < w; i++) {
 		double u = vu->e[value_len(vu) == 1 ? 0 : i]->val;
@@ -589,8 +326,8 @@ saturation_realize(Block *b)
 			return 0;
 		}
 	}
-	up = valcoef(b, "upper");
-	lo = valcoef(b, "lower");
+	up = bk_valcoef(b, "upper");
+	lo = bk_valcoef(b, "lower");
 	(void)up, (void)lo;
 	return 1;
 }
@@ -610,7 +347,7 @@ enum { INT_IC, INT_UPPER, INT_LOWER };
 static int
 integrator_widths(Block *b, int force)
 {
-	int n = value_len(pval(b, "ic"));
+	int n = value_len(bk_pval(b, "ic"));
 	if (n > 1)
 		b->out_width[0] = n;
 	else if (b->in[0].width)
@@ -643,11 +380,11 @@ integrator_realize(Block *b)
 		           "'ic' has %d elements", b->path, b->in[0].width, w);
 		return 0;
 	}
-	if (!needwidth(b, "ic", w) || !needwidth(b, "upper", w) ||
-	    !needwidth(b, "lower", w) || !finite(b, "ic"))
+	if (!bk_needwidth(b, "ic", w) || !bk_needwidth(b, "upper", w) ||
+	    !bk_needwidth(b, "lower", w) || !bk_finite(b, "ic"))
 		return 0;
 	{
-		const Value *vu = pval(b, "upper"), *vl = pval(b, "lower");
+		const Value *vu = bk_pval(b, "upper"), *vl = bk_pval(b, "lower");
 		int i;
 		for (i = 0; i < w; i++)
 			if (!(vl->e[value_len(vl) == 1 ? 0 : i]->val <=
@@ -658,9 +395,9 @@ integrator_realize(Block *b)
 			}
 	}
 	b->nx = w;
-	valcoef(b, "ic");
-	valcoef(b, "upper");
-	valcoef(b, "lower");
+	bk_valcoef(b, "ic");
+	bk_valcoef(b, "upper");
+	bk_valcoef(b, "lower");
 	return 1;
 }
 
@@ -673,7 +410,7 @@ integrator_output(Emit *e, const Block *b, int port, int i)
 		           emit_coef(e, b, INT_LOWER, i),
 		           emit_coef(e, b, INT_UPPER, i));
 	else
-		put(e, emit_x(e, b, i));
+		bk_put(e, emit_x(e, b, i));
 }
 
 /* A limited Integrator stops at a limit when, at the start of the step,
@@ -688,15 +425,15 @@ integrator_deriv(Emit *e, const Block *b, int i)
 	int up = limited(b, INT_UPPER), lo = limited(b, INT_LOWER);
 
 	if (!up && !lo) {
-		put(e, u);
+		bk_put(e, u);
 		return;
 	}
-	put(e, "(");
+	bk_put(e, "(");
 	if (up)
 		buf_printf(e->b, "(%s >= %s && %s > 0.0)", x,
 		           emit_coef(e, b, INT_UPPER, i), u);
 	if (up && lo)
-		put(e, " || ");
+		bk_put(e, " || ");
 	if (lo)
 		buf_printf(e->b, "(%s <= %s && %s < 0.0)", x,
 		           emit_coef(e, b, INT_LOWER, i), u);
@@ -706,7 +443,7 @@ integrator_deriv(Emit *e, const Block *b, int i)
 static void
 integrator_init(Emit *e, const Block *b, int i)
 {
-	put(e, emit_coef(e, b, INT_IC, i));
+	bk_put(e, emit_coef(e, b, INT_IC, i));
 }
 
 static void
@@ -747,7 +484,7 @@ strip(const Value *v, int *n)
 static int
 tf_realize(Block *b)
 {
-	const Value *vn = pval(b, "num"), *vd = pval(b, "den");
+	const Value *vn = bk_pval(b, "num"), *vd = bk_pval(b, "den");
 	Term **num, **den, **a, **c, **d, **bn;
 	int nn, nd, n, j;
 
@@ -763,7 +500,7 @@ tf_realize(Block *b)
 		           "vectors", b->path);
 		return 0;
 	}
-	if (!finite(b, "num") || !finite(b, "den"))
+	if (!bk_finite(b, "num") || !bk_finite(b, "den"))
 		return 0;
 	num = strip(vn, &nn);
 	den = strip(vd, &nd);
@@ -807,9 +544,9 @@ tf_realize(Block *b)
 			                 term_binary(TM_MUL, a[n - j - 1], d[0]));
 		c[j] = bj;
 	}
-	addcoef(b, "a", a, n);
-	addcoef(b, "c", c, n);
-	addcoef(b, "d", d, 1);
+	bk_addcoef(b, "a", a, n);
+	bk_addcoef(b, "c", c, n);
+	bk_addcoef(b, "d", d, 1);
 	return 1;
 }
 
@@ -823,7 +560,7 @@ tf_output(Emit *e, const Block *b, int port, int i)
 	if (b->ft[0])
 		emit_lin(e, &first, b, TF_D, 0, emit_in(e, b, 0, 0));
 	if (first)
-		put(e, "0.0");
+		bk_put(e, "0.0");
 }
 
 static void
@@ -832,10 +569,10 @@ tf_deriv(Emit *e, const Block *b, int i)
 	int n = b->nx, j;
 
 	if (i < n - 1) {
-		put(e, emit_x(e, b, i + 1));
+		bk_put(e, emit_x(e, b, i + 1));
 		return;
 	}
-	put(e, emit_in(e, b, 0, 0));
+	bk_put(e, emit_in(e, b, 0, 0));
 	for (j = 0; j < n; j++) {
 		/* - a_{n-j} x_{j+1}; a is stored a_1..a_n */
 		const Term *t = b->coef[TF_A].t[n - j - 1];
@@ -854,11 +591,11 @@ tf_deriv(Emit *e, const Block *b, int i)
 	}
 }
 
-static void
-zero_init(Emit *e, const Block *b, int i)
+void
+bk_zero_init(Emit *e, const Block *b, int i)
 {
 	(void)b, (void)i;
-	put(e, "0.0");
+	bk_put(e, "0.0");
 }
 
 enum { SS_A, SS_B, SS_C, SS_D, SS_X0 };
@@ -867,15 +604,15 @@ static int
 ss_widths(Block *b, int force)
 {
 	(void)force;
-	b->out_width[0] = pval(b, "C")->rows;
+	b->out_width[0] = bk_pval(b, "C")->rows;
 	return 1;
 }
 
 static int
 ss_realize(Block *b)
 {
-	const Value *A = pval(b, "A"), *B = pval(b, "B"), *C = pval(b, "C"),
-	            *D = pval(b, "D");
+	const Value *A = bk_pval(b, "A"), *B = bk_pval(b, "B"), *C = bk_pval(b, "C"),
+	            *D = bk_pval(b, "D");
 	int n = A->rows, m = B->cols, p = C->rows, i;
 
 	if (A->rows != A->cols || B->rows != n || C->cols != n ||
@@ -894,19 +631,19 @@ ss_realize(Block *b)
 		           b->path, m, m == 1 ? "" : "s", b->in[0].width);
 		return 0;
 	}
-	if (!needwidth(b, "x0", n) || !finite(b, "A") || !finite(b, "B") ||
-	    !finite(b, "C") || !finite(b, "D") || !finite(b, "x0"))
+	if (!bk_needwidth(b, "x0", n) || !bk_finite(b, "A") || !bk_finite(b, "B") ||
+	    !bk_finite(b, "C") || !bk_finite(b, "D") || !bk_finite(b, "x0"))
 		return 0;
 	b->nx = n;
 	/* Feedthrough is structure, fixed by the diagram's values of D. */
 	for (i = 0; i < p * m; i++)
 		if (D->e[i]->val != 0)
 			b->ft[0] = 1;
-	valcoef(b, "A");
-	valcoef(b, "B");
-	valcoef(b, "C");
-	valcoef(b, "D");
-	valcoef(b, "x0");
+	bk_valcoef(b, "A");
+	bk_valcoef(b, "B");
+	bk_valcoef(b, "C");
+	bk_valcoef(b, "D");
+	bk_valcoef(b, "x0");
 	return 1;
 }
 
@@ -920,7 +657,7 @@ ss_output(Emit *e, const Block *b, int port, int i)
 	for (j = 0; j < m && b->ft[0]; j++)
 		emit_lin(e, &first, b, SS_D, i * m + j, emit_in(e, b, 0, j));
 	if (first)
-		put(e, "0.0");
+		bk_put(e, "0.0");
 }
 
 static void
@@ -932,13 +669,13 @@ ss_deriv(Emit *e, const Block *b, int i)
 	for (j = 0; j < m; j++)
 		emit_lin(e, &first, b, SS_B, i * m + j, emit_in(e, b, 0, j));
 	if (first)
-		put(e, "0.0");
+		bk_put(e, "0.0");
 }
 
 static void
 ss_init(Emit *e, const Block *b, int i)
 {
-	put(e, emit_coef(e, b, SS_X0, i));
+	bk_put(e, emit_coef(e, b, SS_X0, i));
 }
 
 /* ---- ports and routing ------------------------------------------------------ */
@@ -947,7 +684,7 @@ static int
 inport_ports(Block *b)
 {
 	int w;
-	if (!intparam(b, "port", 0, &w) || !intparam(b, "width", 1, &w))
+	if (!bk_intparam(b, "port", 0, &w) || !bk_intparam(b, "width", 1, &w))
 		return 0;
 	b->nin = b->virt;
 	b->nout = 1;
@@ -959,7 +696,7 @@ inport_widths(Block *b, int force)
 {
 	int w = 1;
 	(void)force;
-	intparam(b, "width", 1, &w);
+	bk_intparam(b, "width", 1, &w);
 	b->out_width[0] = w;
 	return 1;
 }
@@ -968,14 +705,14 @@ static void
 inport_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
-	put(e, emit_input(e, b, i));
+	bk_put(e, emit_input(e, b, i));
 }
 
 static int
 outport_ports(Block *b)
 {
 	int w;
-	if (!intparam(b, "port", 0, &w))
+	if (!bk_intparam(b, "port", 0, &w))
 		return 0;
 	b->nin = 1;
 	b->nout = b->virt;
@@ -995,13 +732,13 @@ static void
 outport_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
-	put(e, emit_in(e, b, 0, i));
+	bk_put(e, emit_in(e, b, 0, i));
 }
 
 static int
 mux_ports(Block *b)
 {
-	if (!intparam(b, "inputs", 1, &b->nin))
+	if (!bk_intparam(b, "inputs", 1, &b->nin))
 		return 0;
 	b->nout = 1;
 	return 1;
@@ -1024,7 +761,7 @@ mux_widths(Block *b, int force)
 static int
 mux_realize(Block *b)
 {
-	allft(b);
+	bk_allft(b);
 	return 1;
 }
 
@@ -1035,18 +772,18 @@ mux_output(Emit *e, const Block *b, int port, int i)
 	(void)port;
 	while (i >= b->in[k].width)
 		i -= b->in[k++].width;
-	put(e, emit_in(e, b, k, i));
+	bk_put(e, emit_in(e, b, k, i));
 }
 
 static int
 demux_ports(Block *b)
 {
-	const Value *v = pval(b, "outputs");
+	const Value *v = bk_pval(b, "outputs");
 	int i;
 
 	b->nin = 1;
 	if (value_len(v) == 1)
-		return intparam(b, "outputs", 1, &b->nout);
+		return bk_intparam(b, "outputs", 1, &b->nout);
 	if (!value_is_vector(v)) {
 		diag_error(b->loc, "parameter 'outputs' of Demux '%s' must be a "
 		           "count or a vector of widths", b->path);
@@ -1066,7 +803,7 @@ demux_ports(Block *b)
 static int
 demux_widths(Block *b, int force)
 {
-	const Value *v = pval(b, "outputs");
+	const Value *v = bk_pval(b, "outputs");
 	int i, w = b->in[0].width;
 
 	(void)force;
@@ -1087,7 +824,7 @@ demux_realize(Block *b)
 {
 	int i, w = 0;
 	b->ft[0] = 1;
-	if (value_len(pval(b, "outputs")) == 1 && b->in[0].width % b->nout) {
+	if (value_len(bk_pval(b, "outputs")) == 1 && b->in[0].width % b->nout) {
 		diag_error(b->in[0].loc, "wrong vector size: Demux '%s' cannot "
 		           "split its input of width %d into %d equal outputs",
 		           b->path, b->in[0].width, b->nout);
@@ -1110,7 +847,7 @@ demux_output(Emit *e, const Block *b, int port, int i)
 	int k;
 	for (k = 0; k < port; k++)
 		i += b->out_width[k];
-	put(e, emit_in(e, b, 0, i));
+	bk_put(e, emit_in(e, b, 0, i));
 }
 
 static int
@@ -1122,44 +859,127 @@ subsystem_never(Block *b)
 
 /* ---- the table ------------------------------------------------------------ */
 
-const BlockOps block_ops[BK_NKINDS] = {
-	[BK_CONSTANT] = {ports_src, constant_widths,
-	                 constant_realize, constant_output, NULL, NULL, NULL},
-	[BK_STEP] = {ports_src, width_one, step_realize,
-	             step_output, NULL, NULL, NULL},
-	[BK_RAMP] = {ports_src, width_one, ramp_realize,
-	             ramp_output, NULL, NULL, NULL},
-	[BK_SINE] = {ports_src, width_one, sine_realize,
-	             sine_output, NULL, NULL, NULL},
-	[BK_CLOCK] = {ports_src, width_one,
-	              clock_realize, clock_output, NULL, NULL, NULL},
-	[BK_GAIN] = {ports_siso, gain_widths, gain_realize,
-	             gain_output, NULL, NULL, NULL},
-	[BK_SUM] = {sum_ports, elementwise_widths,
-	            elementwise_realize, sum_output, NULL, NULL, NULL},
-	[BK_PRODUCT] = {product_ports,
-	                elementwise_widths, elementwise_realize, product_output,
-	                NULL, NULL, NULL},
-	[BK_INTEGRATOR] = {ports_siso,
-	                   integrator_widths, integrator_realize,
-	                   integrator_output, integrator_deriv, integrator_init,
-	                   integrator_project, 1u << INT_UPPER | 1u << INT_LOWER},
-	[BK_TRANSFERFCN] = {ports_siso, width_one,
-	                    tf_realize, tf_output, tf_deriv, zero_init, NULL,
-	                    1u << TF_A},
-	[BK_STATESPACE] = {ports_siso, ss_widths,
-	                   ss_realize, ss_output, ss_deriv, ss_init, NULL},
-	[BK_SATURATION] = {ports_siso,
-	                   saturation_widths, saturation_realize,
-	                   saturation_output, NULL, NULL, NULL},
-	[BK_INPORT] = {inport_ports, inport_widths,
-	               clock_realize, inport_output, NULL, NULL, NULL},
-	[BK_OUTPORT] = {outport_ports, outport_widths,
-	                outport_realize, outport_output, NULL, NULL, NULL},
-	[BK_MUX] = {mux_ports, mux_widths, mux_realize,
-	            mux_output, NULL, NULL, NULL},
-	[BK_DEMUX] = {demux_ports, demux_widths,
-	              demux_realize, demux_output, NULL, NULL, NULL},
-	[BK_SUBSYSTEM] = {subsystem_never, NULL, NULL,
-	                  NULL, NULL, NULL, NULL},
+const BlockOps bk_ops_CONSTANT = {
+	.ports = bk_ports_src,
+	.widths = constant_widths,
+	.realize = constant_realize,
+	.emit_output = constant_output,
+};
+
+const BlockOps bk_ops_STEP = {
+	.ports = bk_ports_src,
+	.widths = bk_width_one,
+	.realize = step_realize,
+	.emit_output = step_output,
+};
+
+const BlockOps bk_ops_RAMP = {
+	.ports = bk_ports_src,
+	.widths = bk_width_one,
+	.realize = ramp_realize,
+	.emit_output = ramp_output,
+};
+
+const BlockOps bk_ops_SINE = {
+	.ports = bk_ports_src,
+	.widths = bk_width_one,
+	.realize = sine_realize,
+	.emit_output = sine_output,
+};
+
+const BlockOps bk_ops_CLOCK = {
+	.ports = bk_ports_src,
+	.widths = bk_width_one,
+	.realize = bk_clock_realize,
+	.emit_output = clock_output,
+};
+
+const BlockOps bk_ops_GAIN = {
+	.ports = bk_ports_siso,
+	.widths = gain_widths,
+	.realize = gain_realize,
+	.emit_output = gain_output,
+};
+
+const BlockOps bk_ops_SUM = {
+	.ports = sum_ports,
+	.widths = bk_elementwise_widths,
+	.realize = bk_elementwise_realize,
+	.emit_output = sum_output,
+};
+
+const BlockOps bk_ops_PRODUCT = {
+	.ports = product_ports,
+	.widths = bk_elementwise_widths,
+	.realize = bk_elementwise_realize,
+	.emit_output = product_output,
+};
+
+const BlockOps bk_ops_INTEGRATOR = {
+	.ports = bk_ports_siso,
+	.widths = integrator_widths,
+	.realize = integrator_realize,
+	.emit_output = integrator_output,
+	.emit_deriv = integrator_deriv,
+	.emit_init = integrator_init,
+	.emit_project = integrator_project,
+	.dcoefs = 1u << INT_UPPER | 1u << INT_LOWER,
+};
+
+const BlockOps bk_ops_TRANSFERFCN = {
+	.ports = bk_ports_siso,
+	.widths = bk_width_one,
+	.realize = tf_realize,
+	.emit_output = tf_output,
+	.emit_deriv = tf_deriv,
+	.emit_init = bk_zero_init,
+	.dcoefs = 1u << TF_A,
+};
+
+const BlockOps bk_ops_STATESPACE = {
+	.ports = bk_ports_siso,
+	.widths = ss_widths,
+	.realize = ss_realize,
+	.emit_output = ss_output,
+	.emit_deriv = ss_deriv,
+	.emit_init = ss_init,
+};
+
+const BlockOps bk_ops_SATURATION = {
+	.ports = bk_ports_siso,
+	.widths = saturation_widths,
+	.realize = saturation_realize,
+	.emit_output = saturation_output,
+};
+
+const BlockOps bk_ops_INPORT = {
+	.ports = inport_ports,
+	.widths = inport_widths,
+	.realize = bk_clock_realize,
+	.emit_output = inport_output,
+};
+
+const BlockOps bk_ops_OUTPORT = {
+	.ports = outport_ports,
+	.widths = outport_widths,
+	.realize = outport_realize,
+	.emit_output = outport_output,
+};
+
+const BlockOps bk_ops_MUX = {
+	.ports = mux_ports,
+	.widths = mux_widths,
+	.realize = mux_realize,
+	.emit_output = mux_output,
+};
+
+const BlockOps bk_ops_DEMUX = {
+	.ports = demux_ports,
+	.widths = demux_widths,
+	.realize = demux_realize,
+	.emit_output = demux_output,
+};
+
+const BlockOps bk_ops_SUBSYSTEM = {
+	.ports = subsystem_never,
 };

@@ -247,7 +247,7 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 		if (!expr_eval(src, rb->loc, ps[i].name, lookup, m, &b->pv[i]))
 			ok = 0;
 	}
-	if (!ok || !block_ops[b->kind].ports(b)) {
+	if (!ok || !block_ops[b->kind]->ports(b)) {
 		b->nin = b->nout = 0;
 		b->kind = BK_NKINDS;   /* broken: skipped by the rest */
 		return;
@@ -481,7 +481,7 @@ settle(Model *m, int i, int force)
 	int j;
 	for (j = 0; j < b->nin; j++)
 		b->in[j].width = m->blocks[b->in[j].block].out_width[b->in[j].port];
-	return block_ops[b->kind].widths(b, force);
+	return block_ops[b->kind]->widths(b, force);
 }
 
 /* Worklist form of the fixpoint: a block's rule runs again only when one
@@ -539,7 +539,7 @@ propagate(Model *m)
 					continue;
 				if (pass == 0 && !someknown(m, &m->blocks[i]))
 					continue;
-				if (block_ops[m->blocks[i].kind].widths(&m->blocks[i], 1))
+				if (block_ops[m->blocks[i].kind]->widths(&m->blocks[i], 1))
 					break;
 			}
 			if (i < n)
@@ -774,7 +774,7 @@ elab_model(const Diagram *d)
 	portwidths(m);
 	for (i = 0; i < m->nblocks; i++)
 		if (live(&m->blocks[i]) && !m->blocks[i].unsized)
-			block_ops[m->blocks[i].kind].realize(&m->blocks[i]);
+			block_ops[m->blocks[i].kind]->realize(&m->blocks[i]);
 	fields(m);
 	if (diag_nerr != nerr)
 		return NULL;

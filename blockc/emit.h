@@ -42,6 +42,12 @@ const char *emit_x(Emit *e, const Block *b, int i);
 /* Text of state i of b at the start of the solver step: blocks whose
  * mode (at a limit or not) is decided at step times read it. */
 const char *emit_xmajor(Emit *e, const Block *b, int i);
+/* Text of memory element i of b (see BlockOps.emit_update): an lvalue in
+ * emit_update, the step's starting value everywhere else. */
+const char *emit_mem(Emit *e, const Block *b, int i);
+/* Appends an #include line for each runtime header (BlockOps.header)
+ * that the blocks of m need, once each, in block-kind order. */
+void emit_includes(Buf *o, const Model *m);
 /* Text of element i of coefficient c of b (its only element when the
  * coefficient has one): a literal, or a field of the Params struct. */
 const char *emit_coef(Emit *e, const Block *b, int c, int i);

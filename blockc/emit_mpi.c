@@ -138,7 +138,7 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 			local.x = "dx->";
 			buf_printf(&b, "\t%s = ", emit_x(&local, k, j));
 			local.x = "x->";
-			block_ops[k->kind].emit_deriv(&local, k, j);
+			block_ops[k->kind]->emit_deriv(&local, k, j);
 			buf_puts(&b, ";\n");
 		}
 	}
@@ -261,7 +261,9 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 		s += len + (nl != NULL);
 	}
 	buf_printf(o, " */\n#include <math.h>\n#include <stddef.h>\n\n#include \"brt_mpi.h\"\n"
-	           "#include \"%s.h\"\n\n", nm);
+	           "#include \"%s.h\"\n", nm);
+	emit_includes(o, m);
+	buf_putc(o, '\n');
 	for (r = 0; r < pt->nranks; r++) {
 		buf_printf(o, "/* ---- rank %d ---- */\n\n", r);
 		outputs_fn(o, m, pt, &e, r);

@@ -1,0 +1,42 @@
+/*
+ * blocklib.h - what the block family files (blocks*.c) share: parameter
+ * access and checks, coefficients, and the port and width rules many
+ * kinds have in common.  Each check reports its own error (naming the
+ * block, the parameter and what was expected) and returns 0.
+ */
+#ifndef BLOCKC_BLOCKLIB_H
+#define BLOCKC_BLOCKLIB_H
+
+#include "blockc.h"
+
+/* The value of parameter `name` of b (internal error if b has none). */
+const Value *bk_pval(const Block *b, const char *name);
+const char *bk_typename(const Block *b);            /* "Gain" */
+/* A constant integer parameter >= lo, into *out. */
+int bk_intparam(const Block *b, const char *name, int lo, int *out);
+int bk_needscalar(const Block *b, const char *name);
+/* A scalar, or a vector of w elements. */
+int bk_needwidth(const Block *b, const char *name, int w);
+int bk_finite(const Block *b, const char *name);    /* no inf or nan */
+/* Adds a coefficient vector (see Coef); returns its index. */
+int bk_addcoef(Block *b, const char *name, Term **t, int n);
+int bk_valcoef(Block *b, const char *name);         /* from a parameter */
+/* Every input has width 1 or w. */
+int bk_inputs_fit(const Block *b, int w);
+void bk_allft(Block *b);                            /* every input feeds through */
+/* The widest input (0 if one is unknown and not force). */
+int bk_maxin(const Block *b, int force);
+void bk_put(Emit *e, const char *s);                /* appends to e->b */
+
+/* Shared BlockOps pieces. */
+int bk_ports_src(Block *b);                         /* no input, one output */
+int bk_ports_siso(Block *b);                        /* one input, one output */
+int bk_width_one(Block *b, int force);              /* output width 1 */
+int bk_elementwise_widths(Block *b, int force);     /* width of the widest input */
+int bk_elementwise_realize(Block *b);               /* all ft, inputs fit */
+/* Each names[i] a finite scalar, made a coefficient in order. */
+int bk_scalars_realize(Block *b, const char *const *names);
+int bk_clock_realize(Block *b);                     /* nothing to realize */
+void bk_zero_init(Emit *e, const Block *b, int i);  /* "0.0" */
+
+#endif
