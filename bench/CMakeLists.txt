@@ -98,3 +98,12 @@ if(TARGET brt_batch)
   add_custom_target(bench_batch DEPENDS ${_bdeps}
     COMMENT "batch benchmarks built; run build/bench/batch_kvasnica or bench/gpu/run.sh")
 endif()
+
+# The lookup tables' runtime (bench/lookup): ns per lookup, linear and
+# bicubic spline, 1-D and 2-D, slow and random inputs, with and without
+# the remembered piece.  The ppform comes from blockc's own lookup_pp.c.
+#   cmake --build build --target bench_lookup && build/bench/bench_lookup
+add_executable(bench_lookup lookup/bench_lookup.c)
+target_include_directories(bench_lookup PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+target_compile_options(bench_lookup PRIVATE -O2)
+target_link_libraries(bench_lookup PRIVATE blockc_core m)

@@ -8,6 +8,7 @@
  *   check_diagram check.c     names, block types, parameters, wiring ends
  *   elab_model   elaborate.c  Diagram -> Model: flat blocks, values, widths
  *   sort_model   sort.c       execution order, algebraic loops
+ *   rates_model  rates.c      sample times: each block's rate
  *   emit         emit_c.c     Model -> C files, through a Backend
  *                emit_mpi.c   ... or partitioned over MPI ranks (partition.c)
  *                emit_batch.c ... or as a batch of instances (CPU or CUDA)
@@ -149,7 +150,8 @@ int check_diagram(const Diagram *d);
  * their shape so the emitter can compute them at run time. */
 typedef enum {
 	TM_CONST, TM_PARAM, TM_NEG, TM_ADD, TM_SUB, TM_MUL, TM_DIV, TM_POW,
-	TM_CALL
+	TM_CALL,
+	TM_INPUT              /* an element of a Fcn block's input (below) */
 } TermKind;
 
 typedef struct Param Param;
@@ -159,7 +161,8 @@ struct Term {
 	TermKind kind;
 	double val;
 	const Param *param;   /* TM_PARAM: the tunable parameter ... */
-	int index;            /* ... and the element, row-major */
+	int index;            /* ... and the element, row-major; TM_INPUT:
+	                       * the input element, 0-based */
 	const char *fn;       /* TM_CALL: "sqrt", "atan2", ... */
 	Term *a, *b;          /* operands; b NULL for unary */
 };
@@ -192,7 +195,12 @@ typedef const Param *(*ParamLookup)(void *ctx, const char *name, size_t len);
 /* Parses and evaluates src, the text of attribute `what` at loc.  On
  * success fills *out and returns 1.  Otherwise reports one error naming the
  * attribute and the column, with a note that shows the text and a caret,
- * and returns 0. */
+ * and returns 0.  In the attribute EXPR_INPUTS_IN (the Fcn block's `expr`)
+ * the name u also stands for the block's input: u[k] and u(k) are its
+ * element k (1-based, a constant), u alone its first; they become
+ * TM_INPUT terms (val NaN: known at run time only), which no other
+ * parameter can hold. */
+#define EXPR_INPUTS_IN "expr"
 int expr_eval(const char *src, Loc loc, const char *what,
               ParamLookup look, void *ctx, Value *out);
 
@@ -202,6 +210,11 @@ int expr_reserved(const char *name);
 /* Appends t as a C expression; tunable parameters print as
  * <prefix><name> (1x1) or <prefix><name>[i]. */
 void term_print_c(Buf *b, const Term *t, const char *prefix);
+/* The same, with the caller spelling some subterms: leaf(ctx, b, s) is
+ * asked first for every subterm s, and returns 1 if it appended s itself.
+ * It must spell the TM_PARAM and TM_INPUT terms. */
+typedef int (*TermLeaf)(void *ctx, Buf *b, const Term *t);
+void term_print(Buf *b, const Term *t, TermLeaf leaf, void *ctx);
 
 /* ---- the flat model (elaborate.c -> sort.c -> emit) --------------------- */
 
@@ -291,6 +304,7 @@ typedef struct {
 
 Model *elab_model(const Diagram *d);
 int sort_model(Model *m);
+int rates_model(Model *m);
 /* verify.c: internal error unless the model keeps the passes' promises. */
 void verify_model(const Model *m, int sorted);
 
@@ -331,6 +345,10 @@ typedef struct {
 	/* A runtime header the block's code calls into ("brt_lookup.h"), or
 	 * NULL: included by every generated file that holds the block. */
 	const char *header;
+	/* Appends file-scope definitions the block's code refers to (a
+	 * lookup's constant table), or NULL: emit_includes writes them after
+	 * the #include lines of every generated file that holds block code. */
+	void (*emit_data)(Emit *e, const Block *b);
 	/* The coefficients (bit c for Block.coef[c]) that emit_deriv reads.
 	 * Nonzero marks a kind whose derivative reads nothing but these, its
 	 * own states and its inputs, so that alike blocks can share a lane

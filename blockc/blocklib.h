@@ -34,9 +34,23 @@ int bk_ports_siso(Block *b);                        /* one input, one output */
 int bk_width_one(Block *b, int force);              /* output width 1 */
 int bk_elementwise_widths(Block *b, int force);     /* width of the widest input */
 int bk_elementwise_realize(Block *b);               /* all ft, inputs fit */
+/* Mux and Concatenate: the inputs one after the other. */
+int bk_concat_widths(Block *b, int force);
+void bk_concat_output(Emit *e, const Block *b, int port, int i);
 /* Each names[i] a finite scalar, made a coefficient in order. */
 int bk_scalars_realize(Block *b, const char *const *names);
 int bk_clock_realize(Block *b);                     /* nothing to realize */
 void bk_zero_init(Emit *e, const Block *b, int i);  /* "0.0" */
+
+/* Linear blocks, continuous and discrete: they realize alike (states in
+ * Block.nx; a discrete kind moves them to Block.nd).  A transfer function
+ * gets coefficients a (den[1..n]/den[0]), c (output row), d (direct
+ * term) in controllable canonical form; a state space keeps A, B, C, D
+ * and x0. */
+enum { TF_A, TF_C, TF_D };
+enum { SS_A, SS_B, SS_C, SS_D, SS_X0 };
+int bk_tf_realize(Block *b);
+int bk_ss_widths(Block *b, int force);
+int bk_ss_realize(Block *b);
 
 #endif

@@ -468,7 +468,6 @@ integrator_project(Emit *e, const Block *b)
 /* TransferFcn: coefficients a (den[1..n]/den[0]), c (output row) and d
  * (direct term).  States x1..xn with x1' = x2, ..., xn' = u - a_n x1 - ...
  * - a_1 xn, and y = sum_j c_j x_j + d u. */
-enum { TF_A, TF_C, TF_D };
 
 /* Strips leading constant zeros of v; sets *n to what remains. */
 static Term **
@@ -481,8 +480,8 @@ strip(const Value *v, int *n)
 	return v->e + i;
 }
 
-static int
-tf_realize(Block *b)
+int
+bk_tf_realize(Block *b)
 {
 	const Value *vn = bk_pval(b, "num"), *vd = bk_pval(b, "den");
 	Term **num, **den, **a, **c, **d, **bn;
@@ -490,14 +489,14 @@ tf_realize(Block *b)
 
 	b->ft[0] = 0;
 	if (b->in[0].width != 1) {
-		diag_error(b->in[0].loc, "wrong vector size: TransferFcn '%s' is "
-		           "single-input, its input has width %d", b->path,
+		diag_error(b->in[0].loc, "wrong vector size: %s '%s' is "
+		           "single-input, its input has width %d", bk_typename(b), b->path,
 		           b->in[0].width);
 		return 0;
 	}
 	if (!value_is_vector(vn) || !value_is_vector(vd)) {
-		diag_error(b->loc, "num and den of TransferFcn '%s' must be "
-		           "vectors", b->path);
+		diag_error(b->loc, "num and den of %s '%s' must be "
+		           "vectors", bk_typename(b), b->path);
 		return 0;
 	}
 	if (!bk_finite(b, "num") || !bk_finite(b, "den"))
@@ -505,13 +504,13 @@ tf_realize(Block *b)
 	num = strip(vn, &nn);
 	den = strip(vd, &nd);
 	if (nd == 0 || den[0]->val == 0) {
-		diag_error(b->loc, "the denominator of TransferFcn '%s' is zero",
-		           b->path);
+		diag_error(b->loc, "the denominator of %s '%s' is zero",
+		           bk_typename(b), b->path);
 		return 0;
 	}
 	if (nn > nd) {
-		diag_error(b->loc, "TransferFcn '%s' is improper: the numerator "
-		           "has degree %d, the denominator %d", b->path, nn - 1,
+		diag_error(b->loc, "%s '%s' is improper: the numerator "
+		           "has degree %d, the denominator %d", bk_typename(b), b->path, nn - 1,
 		           nd - 1);
 		diag_note(b->loc, "an improper transfer function differentiates "
 		          "its input; add poles (for example a fast first-order "
@@ -598,18 +597,17 @@ bk_zero_init(Emit *e, const Block *b, int i)
 	bk_put(e, "0.0");
 }
 
-enum { SS_A, SS_B, SS_C, SS_D, SS_X0 };
 
-static int
-ss_widths(Block *b, int force)
+int
+bk_ss_widths(Block *b, int force)
 {
 	(void)force;
 	b->out_width[0] = bk_pval(b, "C")->rows;
 	return 1;
 }
 
-static int
-ss_realize(Block *b)
+int
+bk_ss_realize(Block *b)
 {
 	const Value *A = bk_pval(b, "A"), *B = bk_pval(b, "B"), *C = bk_pval(b, "C"),
 	            *D = bk_pval(b, "D");
@@ -617,8 +615,8 @@ ss_realize(Block *b)
 
 	if (A->rows != A->cols || B->rows != n || C->cols != n ||
 	    D->rows != p || D->cols != m || n == 0) {
-		diag_error(b->loc, "wrong matrix sizes in StateSpace '%s': A is "
-		           "%dx%d, B %dx%d, C %dx%d, D %dx%d", b->path, A->rows,
+		diag_error(b->loc, "wrong matrix sizes in %s '%s': A is "
+		           "%dx%d, B %dx%d, C %dx%d, D %dx%d", bk_typename(b), b->path, A->rows,
 		           A->cols, B->rows, B->cols, C->rows, C->cols, D->rows,
 		           D->cols);
 		diag_note(b->loc, "with n states, m inputs and p outputs, A is "
@@ -626,9 +624,9 @@ ss_realize(Block *b)
 		return 0;
 	}
 	if (b->in[0].width != m) {
-		diag_error(b->in[0].loc, "wrong vector size: StateSpace '%s' has "
+		diag_error(b->in[0].loc, "wrong vector size: %s '%s' has "
 		           "%d input%s (columns of B) but its input has width %d",
-		           b->path, m, m == 1 ? "" : "s", b->in[0].width);
+		           bk_typename(b), b->path, m, m == 1 ? "" : "s", b->in[0].width);
 		return 0;
 	}
 	if (!bk_needwidth(b, "x0", n) || !bk_finite(b, "A") || !bk_finite(b, "B") ||
@@ -744,8 +742,8 @@ mux_ports(Block *b)
 	return 1;
 }
 
-static int
-mux_widths(Block *b, int force)
+int
+bk_concat_widths(Block *b, int force)
 {
 	int i, w = 0;
 	(void)force;
@@ -765,8 +763,8 @@ mux_realize(Block *b)
 	return 1;
 }
 
-static void
-mux_output(Emit *e, const Block *b, int port, int i)
+void
+bk_concat_output(Emit *e, const Block *b, int port, int i)
 {
 	int k = 0;
 	(void)port;
@@ -929,7 +927,7 @@ const BlockOps bk_ops_INTEGRATOR = {
 const BlockOps bk_ops_TRANSFERFCN = {
 	.ports = bk_ports_siso,
 	.widths = bk_width_one,
-	.realize = tf_realize,
+	.realize = bk_tf_realize,
 	.emit_output = tf_output,
 	.emit_deriv = tf_deriv,
 	.emit_init = bk_zero_init,
@@ -938,8 +936,8 @@ const BlockOps bk_ops_TRANSFERFCN = {
 
 const BlockOps bk_ops_STATESPACE = {
 	.ports = bk_ports_siso,
-	.widths = ss_widths,
-	.realize = ss_realize,
+	.widths = bk_ss_widths,
+	.realize = bk_ss_realize,
 	.emit_output = ss_output,
 	.emit_deriv = ss_deriv,
 	.emit_init = ss_init,
@@ -968,9 +966,9 @@ const BlockOps bk_ops_OUTPORT = {
 
 const BlockOps bk_ops_MUX = {
 	.ports = mux_ports,
-	.widths = mux_widths,
+	.widths = bk_concat_widths,
 	.realize = mux_realize,
-	.emit_output = mux_output,
+	.emit_output = bk_concat_output,
 };
 
 const BlockOps bk_ops_DEMUX = {

@@ -8,6 +8,7 @@
  * Names must be C identifiers (and not C keywords) because they become the
  * names of struct fields and locals in the generated code.
  */
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -75,6 +76,40 @@ checkend(const Map *names, const RawLine *l, const char *end,
 		           (int)len, end);
 }
 
+/* Edit distance between a and b, ignoring case: insertions, deletions,
+ * substitutions and swaps of neighbours (optimal string alignment), for
+ * names up to 32 characters: enough to suggest a block type. */
+static int
+distance(const char *a, const char *b)
+{
+	int d[33][33], i, j;
+	int n = (int)strlen(a), m = (int)strlen(b);
+
+	if (n > 32 || m > 32)
+		return 99;
+	for (i = 0; i <= n; i++)
+		d[i][0] = i;
+	for (j = 0; j <= m; j++)
+		d[0][j] = j;
+	for (i = 1; i <= n; i++)
+		for (j = 1; j <= m; j++) {
+			int c = tolower((unsigned char)a[i - 1]) !=
+			        tolower((unsigned char)b[j - 1]);
+			int v = d[i - 1][j - 1] + c;
+			if (d[i - 1][j] + 1 < v)
+				v = d[i - 1][j] + 1;
+			if (d[i][j - 1] + 1 < v)
+				v = d[i][j - 1] + 1;
+			if (i > 1 && j > 1 && tolower((unsigned char)a[i - 1]) ==
+			    tolower((unsigned char)b[j - 2]) &&
+			    tolower((unsigned char)a[i - 2]) ==
+			    tolower((unsigned char)b[j - 1]) && d[i - 2][j - 2] + 1 < v)
+				v = d[i - 2][j - 2] + 1;   /* two letters swapped */
+			d[i][j] = v;
+		}
+	return d[n][m];
+}
+
 static void
 checkblock(const RawBlock *b, const char *path)
 {
@@ -88,21 +123,29 @@ checkblock(const RawBlock *b, const char *path)
 		return;
 	}
 	if (kind < 0) {
-		Buf known = {0};
-		for (j = 0; j < BK_NKINDS; j++)
-			if (j != BK_SUBSYSTEM)
-				buf_printf(&known, "%s%s", known.len ? ", " : "",
-				           block_type(j));
+		/* a near miss (3 edits, less than half the name) is suggested */
+		int best = -1, bestd = 4;
+		for (j = 0; j < BK_NKINDS; j++) {
+			int d = distance(b->type, block_type(j));
+			if (j != BK_SUBSYSTEM && d < bestd &&
+			    2 * d < (int)strlen(b->type)) {
+				best = j;
+				bestd = d;
+			}
+		}
 		diag_error(b->loc, "unknown block type '%s' for block '%s'",
 		           b->type, path);
-		diag_note(b->loc, "the block types are: %s", known.s);
-		free(known.s);
+		if (best >= 0)
+			diag_note(b->loc, "did you mean '%s'?", block_type(best));
+		else
+			diag_note(b->loc, "docs/blocks.md lists the block types");
 		return;
 	}
 	n = block_params(kind, &ps);
 	for (i = 0; i < b->nattrs; i++) {
-		if (strcmp(b->attrs[i].name, "partition") == 0)
-			continue;   /* where it runs, not what it computes */
+		if (strcmp(b->attrs[i].name, "partition") == 0 ||
+		    strcmp(b->attrs[i].name, "sample") == 0)
+			continue;   /* where and when it runs: every block has them */
 		if (block_param_index(kind, b->attrs[i].name) < 0) {
 			Buf known = {0};
 			for (j = 0; j < n; j++)

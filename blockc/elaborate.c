@@ -229,6 +229,7 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 	int n, i, ok = 1;
 
 	b->index = m->nblocks++;
+	b->rate = RATE_CONT;   /* until rates_model */
 	b->kind = block_kind(rb->type);
 	b->raw = rb;
 	b->loc = rb->loc;
@@ -280,8 +281,41 @@ partition_of(const RawBlock *rb, const char *path, int dflt)
 	return (int)r;
 }
 
+/* The sample attribute of rb ("period" or "[period offset]", seconds;
+ * -1 inherits, 0 is continuous, inf constant) into out, else dflt. */
+static void
+sample_of(Elab *E, const RawBlock *rb, const char *path, const double *dflt,
+          double *out)
+{
+	const char *v = attr(rb, "sample");
+	Value val;
+
+	out[0] = dflt[0];
+	out[1] = dflt[1];
+	if (!v || !expr_eval(v, rb->loc, "sample", lookup, E->m, &val))
+		return;
+	if (!value_is_vector(&val) || value_len(&val) < 1 || value_len(&val) > 2) {
+		diag_error(rb->loc, "sample time of '%s' must be a period or "
+		           "[period offset], not %dx%d", path, val.rows, val.cols);
+		return;
+	}
+	out[0] = val.e[0]->val;
+	out[1] = value_len(&val) == 2 ? val.e[1]->val : 0;
+	if (isnan(out[0]) || (out[0] < 0 && out[0] != -1) ||
+	    (out[0] > 0 && !isinf(out[0]) &&
+	     !(out[1] >= 0 && out[1] < out[0])) ||
+	    ((out[0] <= 0 || isinf(out[0])) && out[1] != 0)) {
+		diag_error(rb->loc, "sample time of '%s' must be -1 (inherited), "
+		           "0 (continuous), inf (constant) or a period > 0 with "
+		           "an offset 0 <= offset < period", path);
+		out[0] = dflt[0];
+		out[1] = dflt[1];
+	}
+}
+
 static SysInfo *
-flatten(Elab *E, const System *s, const char *prefix, int root, int part)
+flatten(Elab *E, const System *s, const char *prefix, int root, int part,
+        const double *samp)
 {
 	SysInfo *si = xalloc(sizeof *si);
 	int i;
@@ -294,14 +328,19 @@ flatten(Elab *E, const System *s, const char *prefix, int root, int part)
 		const char *path = prefix ? xprintf("%s/%s", prefix, rb->name)
 		                          : rb->name;
 		int bp = partition_of(rb, path, part);
+		double bs[2];
+		sample_of(E, rb, path, samp, bs);
 		map_put(&si->names, rb->name, i);
 		if (rb->sub) {
 			si->flat[i] = -1;
-			si->sub[i] = flatten(E, rb->sub, path, 0, bp);
+			si->sub[i] = flatten(E, rb->sub, path, 0, bp, bs);
 		} else {
+			Block *b = &E->m->blocks[E->m->nblocks];
 			si->flat[i] = E->m->nblocks;
 			newblock(E, rb, path, root);
-			E->m->blocks[si->flat[i]].partition = bp;
+			b->partition = bp;
+			b->sample[0] = bs[0];
+			b->sample[1] = bs[1];
 			E->m->partitioned |= bp >= 0;
 		}
 	}
@@ -733,6 +772,11 @@ structure(Buf *b, const Model *m)
 			           k->in[j].width);
 		for (j = 0; j < k->nout; j++)
 			buf_printf(b, " w%d", k->out_width[j]);
+		/* only when present, so models without memory keep their hash */
+		if (k->nd)
+			buf_printf(b, " m%d", k->nd);
+		if (k->sample[0] != -1)
+			buf_printf(b, " s%.17g/%.17g", k->sample[0], k->sample[1]);
 		buf_putc(b, '\n');
 	}
 }
@@ -744,6 +788,7 @@ elab_model(const Diagram *d)
 	Model *m = xalloc(sizeof *m);
 	SysInfo *root;
 	Buf dump = {0};
+	const double inherit[2] = {-1, 0};
 	int i, n, nerr = diag_nerr;
 
 	E.d = d;
@@ -756,7 +801,7 @@ elab_model(const Diagram *d)
 	solver(d, m);
 	n = countblocks(&d->root);
 	m->blocks = xalloc((size_t)n * sizeof *m->blocks);
-	root = flatten(&E, &d->root, NULL, 1, -1);
+	root = flatten(&E, &d->root, NULL, 1, -1, inherit);
 	if (diag_nerr != nerr)
 		return NULL;
 	numberall(&E, root);

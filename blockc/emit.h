@@ -32,6 +32,13 @@ struct Emit {
 	 * derived coefficients through the macro <pmacro>(field, i); NULL
 	 * elsewhere. */
 	const char *xnames, *xmnames, *pmacro;
+	/* 1 at a major time (outputs, update): a held block computes its
+	 * outputs at its hits and reads them from memory between; 0 at the
+	 * stages, where it always reads them. */
+	int major;
+	/* The batch kernels: memory (emit_mem, held outputs, the step
+	 * counter) through the macro <mmacro>(member) instead of a prefix. */
+	const char *mmacro;
 };
 
 /* Text of element i of input `port` of b (the only element if the input
@@ -42,11 +49,26 @@ const char *emit_x(Emit *e, const Block *b, int i);
 /* Text of state i of b at the start of the solver step: blocks whose
  * mode (at a limit or not) is decided at step times read it. */
 const char *emit_xmajor(Emit *e, const Block *b, int i);
+/* The memory field that holds output `port` of a held block. */
+const char *emit_heldname(const Block *b, int port);
+/* Text of element i of held output `port` of b: an lvalue in the
+ * update, the step's starting value everywhere else. */
+const char *emit_heldref(Emit *e, const Block *b, int port, int i);
+/* Appends the memory update of a major step (the blocks it needs, then
+ * per rate the held outputs stored and emit_update, at the rate's hits,
+ * then the step counter) and returns it after the hit flags it reads. */
+const char *emit_update_body(Emit *e);
+/* The name of rate r's hit flag ("hit2"), or NULL when every step is one
+ * of its hits. */
+const char *emit_hitname(const Model *m, int r);
 /* Text of memory element i of b (see BlockOps.emit_update): an lvalue in
  * emit_update, the step's starting value everywhere else. */
 const char *emit_mem(Emit *e, const Block *b, int i);
 /* Appends an #include line for each runtime header (BlockOps.header)
- * that the blocks of m need, once each, in block-kind order. */
+ * that the blocks of m need, once each, in block-kind order; then the
+ * file-scope data of each block that has some (BlockOps.emit_data), in
+ * document order, each after a blank line.  Every generated file that
+ * holds block code calls it. */
 void emit_includes(Buf *o, const Model *m);
 /* Text of element i of coefficient c of b (its only element when the
  * coefficient has one): a literal, or a field of the Params struct. */
@@ -63,6 +85,10 @@ int coef_is(const Block *b, int c, int i, double v);
 void emit_lin(Emit *e, int *first, const Block *b, int c, int i,
               const char *operand);
 
+/* 1 if b's outputs are held between its sample hits (a discrete rate, or
+ * memory that is more than a hint): the stages read them from memory. */
+int emit_held(const Block *b);
+
 /* ---- need.c: which blocks a function evaluates ---------------------------- */
 
 typedef struct {
@@ -71,10 +97,13 @@ typedef struct {
 } Need;
 
 enum { ALLSTATES = -2, NOTINLANES = -1 };
+enum { NEED_OUTPUTS = 0, NEED_DERIVS = 1, NEED_UPDATE = 2 };
 
-/* forderivs: for the derivatives of the state blocks b with
+/* forderivs NEED_DERIVS: for the derivatives of the state blocks b with
  * groupof[b] == group (groupof NULL: every block is in group -1), or of
- * all state blocks (group ALLSTATES); else for the root Outports. */
+ * all state blocks (group ALLSTATES); NEED_OUTPUTS: for the root
+ * Outports; NEED_UPDATE: for the memory update of a major step (the
+ * held outputs and the inputs of blocks with memory). */
 Need need_of(const Model *m, int forderivs, const int *groupof, int group);
 
 /* ---- partition.c: blocks over MPI ranks ------------------------------------ */

@@ -26,7 +26,9 @@
 /* The body of one step of `tb` over the locals x_<block>_<i>: the
  * single process's <m>_step_<method>, stage by stage, with each stage's
  * signals as locals suffixed _s<stage>, its derivatives as k<stage>_...
- * and its states as s<stage>_...; then the update and the projection. */
+ * and its states as s<stage>_...; then the update and the projection.
+ * A model with memory updates it first, in place in the block of
+ * instances (through <m>_X), as the single process's <m>_update. */
 static char *
 stepbody(const Model *m, const Tableau *tb)
 {
@@ -39,7 +41,16 @@ stepbody(const Model *m, const Tableau *tb)
 	e.b = &b;
 	e.u = "u.";
 	e.pmacro = xprintf("%s_P", m->name);
+	e.mmacro = xprintf("%s_X", m->name);
 	e.xmnames = "x";
+	if (m->memory) {
+		/* the major step's update first, as <m>_step does */
+		e.t = "t";
+		e.xnames = "x";
+		e.sfx = "";
+		buf_puts(&b, emit_update_body(&e));
+		buf_putc(&b, '\n');
+	}
 	for (s = 0; s < tb->stages; s++) {
 		Buf t = {0};
 		const char *xs = s ? xprintf("s%d", s + 1) : "x";
@@ -91,7 +102,9 @@ stepbody(const Model *m, const Tableau *tb)
 			emit_projection(&e, &m->blocks[i]);
 	emit_prune(&o, b.s ? b.s : "");
 	free(b.s);
-	return o.s ? o.s : xstrdup("");
+	if (!o.s)
+		buf_putc(&o, '\n');   /* malloc'd, as the caller frees it */
+	return o.s;
 }
 
 /* The loads (or, with store, the stores) of every state local. */
@@ -147,7 +160,7 @@ inputs_zero(Buf *o, const Model *m, const char *ind)
 static void
 kernels(Buf *o, const Model *m, int cuda)
 {
-	int i;
+	int i, j;
 
 	for (i = 0; i < BRT_NMETHODS; i++) {
 		const Tableau *tb = &rk_tableaux[i];
@@ -162,14 +175,21 @@ kernels(Buf *o, const Model *m, int cuda)
 			           "BLOCKC_HOSTDEV void\n$_steps_%s(const brt_BatchRun *r, "
 			           "size_t k, long long s0,\n    long long s1)\n{\n",
 			           tb->name, tb->name), m->name);
+			int usex = emit_uses(body, xprintf("%s_X", m->name));
+			for (j = 0; j < m->nblocks; j++)
+				usex |= m->blocks[j].nx > 0 && !m->blocks[j].virt &&
+				        m->blocks[j].kind != BK_NKINDS;
 			if (usep)
 				emit_subst(&f, "\tconst double *BLOCKC_RESTRICT pb = r->p + k / "
 				           "BRT_BATCH_BLOCK * $_NP *\n\t    BRT_BATCH_BLOCK;\n",
 				           m->name);
-			emit_subst(&f, "\tdouble *BLOCKC_RESTRICT Xb = r->x + k / "
-			           "BRT_BATCH_BLOCK * $_NX *\n\t    BRT_BATCH_BLOCK;\n"
-			           "\tconst size_t l = k % BRT_BATCH_BLOCK;\n"
-			           "\tlong long s;\n", m->name);
+			if (usex)
+				emit_subst(&f, "\tdouble *BLOCKC_RESTRICT Xb = r->x + k / "
+				           "BRT_BATCH_BLOCK * $_NX *\n\t    BRT_BATCH_BLOCK;\n",
+				           m->name);
+			if (usex || usep)
+				buf_puts(&f, "\tconst size_t l = k % BRT_BATCH_BLOCK;\n");
+			buf_puts(&f, "\tlong long s;\n");
 		} else
 			emit_subst(o, xprintf("/* One %s step of lane l of a block, from t "
 			           "to t + h. */\nstatic BLOCKC_HOSTDEV $_INLINE void\n"

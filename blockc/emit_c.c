@@ -298,28 +298,74 @@ emit_input(Emit *e, const Block *b, int i)
 }
 
 const char *
+emit_heldname(const Block *b, int port)
+{
+	if (b->nout == 1)
+		return xprintf("%s_h", b->cname);
+	return xprintf("%s_h%d", b->cname, port + 1);
+}
+
+const char *
+emit_hitname(const Model *m, int r)
+{
+	if (r < 0 || (m->rates[r].ticks == 1 && m->rates[r].phase == 0))
+		return NULL;
+	return xprintf("hit%d", r + 1);
+}
+
+/* Text of memory member `member` (a field of the States struct). */
+static const char *
+memref(const Emit *e, const char *member)
+{
+	if (e->mmacro)
+		return xprintf("%s(%s)", e->mmacro, member);
+	return xprintf("%s%s", e->xm ? e->xm : e->x, member);
+}
+
+const char *
 emit_mem(Emit *e, const Block *b, int i)
 {
-	const char *x = e->xm ? e->xm : e->x;
 	if (b->nd == 1)
-		return xprintf("%s%s_m", x, b->cname);
-	return xprintf("%s%s_m[%d]", x, b->cname, i);
+		return memref(e, xprintf("%s_m", b->cname));
+	return memref(e, xprintf("%s_m[%d]", b->cname, i));
+}
+
+const char *
+emit_heldref(Emit *e, const Block *b, int port, int i)
+{
+	if (b->out_width[port] == 1)
+		return memref(e, emit_heldname(b, port));
+	return memref(e, xprintf("%s[%d]", emit_heldname(b, port), i));
 }
 
 void
 emit_includes(Buf *o, const Model *m)
 {
-	int k, i;
+	Emit e = {0};
+	const char *done[BK_NKINDS];
+	int k, i, j, ndone = 0;
 	for (k = 0; k < BK_NKINDS; k++) {
 		const char *h = block_ops[k]->header;
 		if (!h)
 			continue;
-		for (i = 0; i < m->nblocks; i++)
+		for (j = 0; j < ndone && strcmp(done[j], h) != 0; j++)
+			;
+		for (i = 0; i < m->nblocks && j == ndone; i++)
 			if ((int)m->blocks[i].kind == k) {
 				buf_printf(o, "#include \"%s\"\n", h);
+				done[ndone++] = h;
 				break;
 			}
 	}
+	/* ---- block data (BlockOps.emit_data: lookup tables) ---- */
+	e.b = o;
+	e.m = m;
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].kind != BK_NKINDS &&
+		    block_ops[m->blocks[i].kind]->emit_data) {
+			buf_putc(o, '\n');
+			block_ops[m->blocks[i].kind]->emit_data(&e, &m->blocks[i]);
+		}
 }
 
 int
@@ -357,14 +403,67 @@ emit_lin(Emit *e, int *first, const Block *b, int c, int i,
 
 /* ---- pieces of the source ------------------------------------------------------ */
 
+/* The comment of block k, with its rate when it has a discrete one. */
+static void
+comment(Buf *b, const Model *m, const Block *k)
+{
+	const char *f = block_formula(k->kind), *s;
+	int len = (int)strlen(f), depth = 0;
+	Buf r = {0};
+
+	/* the formula ends at the first "; " outside brackets */
+	for (s = f; *s; s++) {
+		depth += (*s == '[' || *s == '(') - (*s == ']' || *s == ')');
+		if (depth == 0 && s[0] == ';' && s[1] == ' ') {
+			len = (int)(s - f);
+			break;
+		}
+	}
+
+	if (m && k->rate >= 0) {
+		buf_puts(&r, " [");
+		buf_num(&r, m->rates[k->rate].period);
+		buf_puts(&r, " s");
+		if (m->rates[k->rate].offset != 0) {
+			buf_puts(&r, " from ");
+			buf_num(&r, m->rates[k->rate].offset);
+			buf_puts(&r, " s");
+		}
+		buf_putc(&r, ']');
+	}
+	buf_printf(b, "\t/* %s '%s'%s: %.*s */\n", block_type(k->kind), k->path,
+	           r.s ? r.s : "", len, f);
+	free(r.s);
+}
+
 void
 emit_comment(Buf *b, const Block *k)
 {
-	const char *f = block_formula(k->kind);
-	const char *note = strstr(f, "; ");
-	int len = note ? (int)(note - f) : (int)strlen(f);
-	buf_printf(b, "\t/* %s '%s': %.*s */\n", block_type(k->kind), k->path,
-	           len, f);
+	comment(b, NULL, k);
+}
+
+/* Appends output element i of port p of b: the block's expression, or
+ * for a held block its memory at the stages and between its hits. */
+static void
+output_el(Emit *e, const Block *b, int p, int i)
+{
+	const char *held, *hit;
+
+	if (!emit_held(b)) {
+		block_ops[b->kind]->emit_output(e, b, p, i);
+		return;
+	}
+	held = emit_heldref(e, b, p, i);
+	hit = emit_hitname(e->m, b->rate);
+	if (!e->major)
+		buf_puts(e->b, held);
+	else if (!hit)
+		block_ops[b->kind]->emit_output(e, b, p, i);
+	else {
+		buf_printf(e->b, "%s ? (", hit);
+		block_ops[b->kind]->emit_output(e, b, p, i);
+		buf_printf(e->b, ") : %s", held);
+	}
 }
 
 /* Declares and computes the needed outputs of b as const locals. */
@@ -380,7 +479,7 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 		if (w == 1) {
 			buf_printf(e->b, "\tconst double %s = ",
 			           emit_signame(e, b->index, p));
-			block_ops[b->kind]->emit_output(e, b, p, 0);
+			output_el(e, b, p, 0);
 			buf_puts(e->b, ";\n");
 			continue;
 		}
@@ -388,7 +487,7 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 		           emit_signame(e, b->index, p), w);
 		for (i = 0; i < w; i++) {
 			buf_puts(e->b, "\t\t");
-			block_ops[b->kind]->emit_output(e, b, p, i);
+			output_el(e, b, p, i);
 			buf_puts(e->b, i + 1 < w ? ",\n" : "\n");
 		}
 		buf_puts(e->b, "\t};\n");
@@ -533,6 +632,38 @@ init_c(Buf *o, const Model *m, Emit *e)
 			buf_puts(&b, ";\n");
 		}
 	}
+	if (m->memory) {
+		if (b.len)
+			buf_putc(&b, '\n');
+		buf_puts(&b, "\t/* memory */\n\tx->tick_ = 0.0;\n");
+	}
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int p, ft;
+		if (!k->nd && !emit_held(k))
+			continue;
+		comment(&b, m, k);
+		for (j = 0; j < k->nd; j++) {
+			buf_printf(&b, "\t%s = ", emit_mem(e, k, j));
+			block_ops[k->kind]->emit_minit(e, k, j);
+			buf_puts(&b, ";\n");
+		}
+		/* Held outputs before the first hit (a rate with an offset): a
+		 * block without feedthrough gives what its memory says (a
+		 * UnitDelay its ic), any other 0. */
+		for (ft = p = 0; p < k->nin; p++)
+			ft |= k->ft[p];
+		for (p = 0; emit_held(k) && p < k->nout; p++)
+			for (j = 0; j < k->out_width[p]; j++) {
+				buf_printf(&b, k->out_width[p] == 1 ? "\tx->%s = "
+				           : "\tx->%s[%d] = ", emit_heldname(k, p), j);
+				if (ft || !k->nd)
+					buf_puts(&b, "0.0");
+				else
+					block_ops[k->kind]->emit_output(e, k, p, j);
+				buf_puts(&b, ";\n");
+			}
+	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_init(%s_States *x, const "
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
 	emit_body(o, b.s ? b.s : "", args);
@@ -554,7 +685,7 @@ emit_blocks(Emit *e, const Need *n)
 			continue;
 		if (count++)
 			buf_putc(e->b, '\n');
-		emit_comment(e->b, k);
+		comment(e->b, m, k);
 		if (k->kind == BK_OUTPORT && k->root) {
 			int w = k->in[0].width;
 			for (j = 0; j < w; j++)
@@ -571,6 +702,110 @@ emit_blocks(Emit *e, const Need *n)
 	return count;
 }
 
+/* text, after the hit flags of the rates that it reads; the step
+ * counter is `tick`. */
+static const char *
+hits_c(const Model *m, const char *text, const char *tick)
+{
+	Buf b = {0};
+	const char *r;
+	int i;
+
+	for (i = 0; i < m->nrates; i++) {
+		const char *h = emit_hitname(m, i);
+		if (!h || !emit_uses(text, h))
+			continue;
+		buf_printf(&b, "\tconst int %s = brt_hit(%s, %ld, %ld); /* ", h, tick,
+		           m->rates[i].ticks, m->rates[i].phase);
+		buf_num(&b, m->rates[i].period);
+		buf_puts(&b, " s */\n");
+	}
+	if (!b.s)
+		return text;
+	buf_putc(&b, '\n');
+	buf_puts(&b, text);
+	r = xstrdup(b.s);
+	free(b.s);
+	return r;
+}
+
+const char *
+emit_update_body(Emit *e)
+{
+	const Model *m = e->m;
+	Need n = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
+	Buf b = {0};
+	Emit local = *e;
+	int r, i, j, p;
+	const char *text;
+
+	e = &local;
+	e->b = &b;
+	e->major = 1;
+	e->xm = NULL;
+	if (emit_blocks(e, &n))
+		buf_putc(&b, '\n');
+	/* continuous-rate memory first, then the rates fastest first */
+	for (r = -1; r < m->nrates; r++) {
+		const char *hit = emit_hitname(m, r);
+		Buf g = {0};
+		for (i = 0; i < m->norder; i++) {
+			const Block *k = &m->blocks[m->order[i]];
+			if ((r < 0 ? k->rate >= 0 : k->rate != r) ||
+			    (!k->nd && !emit_held(k)))
+				continue;
+			comment(&g, m, k);
+			for (p = 0; emit_held(k) && p < k->nout; p++)
+				for (j = 0; j < k->out_width[p]; j++)
+					buf_printf(&g, "\t%s = %s;\n", emit_heldref(e, k, p, j),
+					           sigel(e, k->index, p, j));
+			if (k->nd) {
+				e->b = &g;
+				block_ops[k->kind]->emit_update(e, k);
+				e->b = &b;
+			}
+		}
+		if (!g.s)
+			continue;
+		if (!hit) {
+			buf_puts(&b, g.s);
+		} else {
+			const char *s;
+			buf_printf(&b, "\tif (%s) {\n", hit);
+			for (s = g.s; *s;) {
+				size_t len = strcspn(s, "\n");
+				buf_printf(&b, len ? "\t%.*s\n" : "%.*s\n", (int)len, s);
+				s += len + (s[len] == '\n');
+			}
+			buf_puts(&b, "\t}\n");
+		}
+		free(g.s);
+	}
+	buf_printf(&b, "\t%s += 1.0;\n", memref(e, "tick_"));
+	{
+		Buf pruned = {0};
+		emit_prune(&pruned, b.s);   /* what only the stages read */
+		free(b.s);
+		text = hits_c(m, pruned.s, memref(e, "tick_"));
+	}
+	return text;
+}
+
+/* <m>_update: at a major time, each held block stores its outputs and
+ * each block with memory updates it, at its sample hits; then the clock
+ * of the discrete rates advances. */
+static void
+update_c(Buf *o, const Model *m, Emit *e)
+{
+	const char *const args[] = {"t", "x", "u", "p", NULL};
+
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_update(double t, %s_States *x, "
+	           "const %s_Inputs *u,\n    const %s_Params *p)\n{\n", m->name,
+	           m->name, m->name, m->name);
+	emit_body(o, emit_update_body(e), args);
+	buf_puts(o, "}\n\n");
+}
+
 static void
 outputs_c(Buf *o, const Model *m, Emit *e)
 {
@@ -582,11 +817,12 @@ outputs_c(Buf *o, const Model *m, Emit *e)
 	local = *e;
 	e = &local;
 	e->b = &b;
+	e->major = 1;
 	emit_blocks(e, &n);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
 	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
 	           "*y)\n{\n", m->name, m->name, m->name, m->name, m->name);
-	emit_body(o, b.s ? b.s : "", args);
+	emit_body(o, hits_c(m, b.s ? b.s : "", "x->tick_"), args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -1034,8 +1270,10 @@ step_c(Buf *o, const Model *m, int limits)
 		method_c(o, m, &rk_tableaux[i], f, nf);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_step(brt_Method method, double t, "
 	           "double h, %s_States *x,\n    const %s_Inputs *u, const "
-	           "%s_Params *p)\n{\n\tswitch (method) {\n", m->name, m->name,
-	           m->name, m->name);
+	           "%s_Params *p)\n{\n", m->name, m->name, m->name, m->name);
+	if (m->memory)
+		buf_printf(o, "\t%s_update(t, x, u, p);\n", m->name);
+	buf_puts(o, "\tswitch (method) {\n");
 	for (i = 0; i < BRT_NMETHODS; i++) {
 		buf_printf(o, "\tcase %s:\n\t\t%s_step_%s(t, h, x, u, p);\n"
 		           "\t\tbreak;\n", rk_tableaux[i].enumname, m->name,
@@ -1140,8 +1378,8 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 		      xprintf("Outport '%s'", outs[i]->path));
 	if (!nout)
 		buf_puts(o, "\tdouble none; /* the model has no outputs */\n");
-	buf_printf(o, "} %s_Outputs;\n\n/* Continuous states. */\ntypedef struct "
-	           "{\n", nm);
+	buf_printf(o, "} %s_Outputs;\n\n/* %s */\ntypedef struct {\n", nm,
+	           m->memory ? "Continuous states, then memory." : "Continuous states.");
 	for (i = 0; i < m->nblocks; i++)
 		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(&m->blocks[i])) {
 			field(o, m->blocks[i].cname, m->blocks[i].nx,
@@ -1160,6 +1398,24 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 			buf_printf(o, "\tdouble %s[%d][%d];\n", g->name, g->nx, g->n);
 			any = 1;
 		}
+	if (m->memory) {
+		buf_puts(o, "\t/* memory: set at major steps only (<m>_update), "
+		            "read at the stages */\n");
+		field(o, "tick_", 1, "major steps taken: the discrete rates' clock");
+		for (i = 0; i < m->nblocks; i++) {
+			const Block *k = &m->blocks[i];
+			if (k->nd)
+				field(o, xprintf("%s_m", k->cname), k->nd,
+				      xprintf("%s '%s', memory", block_type(k->kind),
+				              k->path));
+			for (j = 0; emit_held(k) && j < k->nout; j++)
+				field(o, emit_heldname(k, j), k->out_width[j],
+				      xprintf("%s '%s', output%s held", block_type(k->kind),
+				              k->path, k->nout > 1 ? xprintf(" %d", j + 1)
+				              : ""));
+		}
+		any = 1;
+	}
 	if (!any)
 		buf_puts(o, "\tdouble none; /* the model has no continuous states "
 		            "*/\n");
@@ -1300,8 +1556,14 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	    "static void project_(void *x, const void *p)\n"
 	    "    { $_project(($_States *)x, (const $_Params *)p); }\n"
 	    "static int events_(const void *p, double *times, int cap)\n"
-	    "    { return $_events((const $_Params *)p, times, cap); }\n\n",
+	    "    { return $_events((const $_Params *)p, times, cap); }\n",
 	    nm);
+	if (m->memory)
+		emit_subst(o,
+		    "static void update_(double t, void *x, const void *u, const void *p)\n"
+		    "    { $_update(t, ($_States *)x, (const $_Inputs *)u,\n"
+		    "    (const $_Params *)p); }\n", nm);
+	buf_putc(o, '\n');
 	buf_printf(o, "const brt_Model %s_model = {\n\t\"%s\",\n\t\"%s\",\n"
 	           "\t%s,\n\t", nm, nm, m->hash, rk_tableaux[m->method].enumname);
 	buf_double(o, m->step);
@@ -1319,7 +1581,9 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	           counts[3] ? xprintf("%s_tunable_fields", nm) : "NULL");
 	buf_puts(o, "\tdefault_params_,\n\tderive_params_,\n\tinit_,\n"
 	            "\toutputs_,\n\tderivatives_,\n\tstep_,\n\tproject_,\n"
-	            "\tevents_,\n};\n");
+	            "\tevents_,\n");
+	buf_printf(o, "\t%s,\n\t%d,\n};\n", m->memory ? "update_" : "NULL",
+	           m->nrates > 0);
 }
 
 const char *
@@ -1357,9 +1621,11 @@ header(Buf *o, const Model *m, const Block **ins, int nin,
 	    "    $_States *x, const $_Inputs *u, const $_Params *p);\n"
 	    "BLOCKC_HOSTDEV void $_project($_States *x, const $_Params *p);\n"
 	    "BLOCKC_HOSTDEV int $_events(const $_Params *p, double *times, "
-	    "int cap);\n\n"
-	    "extern const brt_Model $_model;\n\n#endif\n",
-	    nm);
+	    "int cap);\n", nm);
+	if (m->memory)
+		emit_subst(o, "BLOCKC_HOSTDEV void $_update(double t, $_States *x, "
+		           "const $_Inputs *u,\n    const $_Params *p);\n", nm);
+	emit_subst(o, "\nextern const brt_Model $_model;\n\n#endif\n", nm);
 }
 
 /* Column after text[from..to) when it starts at column col (tabs are 8). */
@@ -1446,6 +1712,8 @@ emit_c_sources(const Model *m, Buf *h, Buf *c)
 	params_c(c, m);
 	init_c(c, m, &e);
 	outputs_c(c, m, &e);
+	if (m->memory)
+		update_c(c, m, &e);
 	for (i = 0; i < m->nblocks; i++)
 		rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
 		        !emit_inlane(&m->blocks[i]);

@@ -310,8 +310,22 @@ emit(const Model *m, const char *outdir, const EmitOptions *opt)
 	Buf t[3] = {{0}, {0}, {0}}, report = {0};
 	const char *names[3];
 	Partition *pt;
-	int ok;
+	int ok, i;
 
+	/* A lookup's remembered piece (a hint) may stay at its initial
+	 * value: the MPI step never runs the update, and the results do not
+	 * depend on it. */
+	for (i = 0; m->memory && i < m->nblocks; i++)
+		if (emit_held(&m->blocks[i]) || m->blocks[i].rate >= 0) {
+			/* its update would need exchanges of its own (not yet) */
+			diag_error(m->blocks[i].loc, "--target mpi cannot partition "
+			           "models with memory or discrete rates yet, such as "
+			           "%s '%s'", block_type(m->blocks[i].kind),
+			           m->blocks[i].path);
+			diag_note(m->blocks[i].loc, "the single-process and batch "
+			          "targets run it");
+			return 0;
+		}
 	if (!(pt = partition_model(m, opt->ranks)))
 		return 0;
 	partition_report(&report, m, pt);

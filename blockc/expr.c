@@ -28,7 +28,10 @@
  * after it, so "[1 -2]" has two elements while "[1 - 2]" and "[1-2]" have
  * one; "[f (x)]" is two elements too.  0x0 elements ("[]") vanish from a
  * concatenation.  Newlines separate rows inside brackets (directly, not
- * inside parentheses there) and are blanks elsewhere.  Errors give the
+ * inside parentheses there) and are blanks elsewhere.  In the Fcn block's
+ * `expr` (EXPR_INPUTS_IN) the input is u: u[k] or u(k) with k a constant
+ * integer >= 1, or u alone for u[1]; u shadows a parameter of that name
+ * there, and "[u [1]]" is still two elements.  Errors give the
  * 1-based column within the text, or "line L, column C" when the text has
  * several lines, and a note with that line and a caret under the column.
  *
@@ -73,6 +76,7 @@ typedef struct {
 	int space;            /* blanks came before the token */
 	int brack;            /* innermost bracket is '[' */
 	int depth;
+	int inputs;           /* u names the block's input (EXPR_INPUTS_IN) */
 } Parser;
 
 typedef struct {
@@ -643,7 +647,37 @@ call(Parser *ps, const char *s, size_t n)
 	return zip(arg[0], arg[1], TM_CALL, f->cname);
 }
 
-/* A name: a call, a built-in constant or a parameter. */
+/* An input element, the current token being the one after "u": u[k],
+ * u(k) or u alone (k = 1).  The index is structure, fixed when the code
+ * is generated, so it must be a constant. */
+static Value
+input(Parser *ps)
+{
+	Term *t = node(TM_INPUT, NAN, NULL, NULL);
+	double k = 1;
+	int close, saved;
+	const char *at;
+	Value v;
+
+	if ((ps->tk == '[' || ps->tk == '(') && !starts_element(ps)) {
+		close = ps->tk == '[' ? ']' : ')';
+		saved = ps->brack;
+		ps->brack = 0;
+		next(ps);
+		at = ps->tok;
+		v = expr(ps);
+		if (!is_scalar(v) || !term_is_const(v.e[0]) ||
+		    v.e[0]->val != floor(v.e[0]->val) || v.e[0]->val < 1 ||
+		    v.e[0]->val > 1e7)
+			fail(ps, at, "the index of u must be a constant integer >= 1");
+		k = v.e[0]->val;
+		closing(ps, close, saved);
+	}
+	t->index = (int)k - 1;
+	return scalar(t);
+}
+
+/* A name: a call, a built-in constant, an input or a parameter. */
 static Value
 name(Parser *ps)
 {
@@ -653,6 +687,8 @@ name(Parser *ps)
 	Value v;
 
 	next(ps);
+	if (ps->inputs && n == 1 && *s == 'u')
+		return input(ps);
 	if (ps->tk == '(' && !starts_element(ps))
 		return call(ps, s, n);
 	if (n == 2 && memcmp(s, "pi", 2) == 0)
@@ -889,6 +925,7 @@ expr_eval(const char *src, Loc loc, const char *what,
 	ps.what = what ? what : "?";
 	ps.look = look;
 	ps.ctx = ctx;
+	ps.inputs = strcmp(ps.what, EXPR_INPUTS_IN) == 0;
 	ps.p = ps.src;
 	if (setjmp(ps.jb))
 		return 0;
@@ -910,42 +947,63 @@ expr_eval(const char *src, Loc loc, const char *what,
  * "fmin(a, b)", ...  Every operator is parenthesised, so the text never
  * depends on C's precedence. */
 void
-term_print_c(Buf *b, const Term *t, const char *prefix)
+term_print(Buf *b, const Term *t, TermLeaf leaf, void *ctx)
 {
 	static const char *const op[] = {
 		[TM_ADD] = " + ", [TM_SUB] = " - ", [TM_MUL] = " * ",
 		[TM_DIV] = " / "
 	};
 
+	if (leaf && leaf(ctx, b, t))
+		return;
 	switch (t->kind) {
 	case TM_CONST:
 		buf_double(b, t->val);
 		break;
-	case TM_PARAM:
-		buf_printf(b, "%s%s", prefix ? prefix : "", t->param->name);
-		if (value_len(&t->param->value) != 1)
-			buf_printf(b, "[%d]", t->index);
+	case TM_PARAM: case TM_INPUT:
+		ICE("term_print: a %s term nobody spelled",
+		    t->kind == TM_PARAM ? "parameter" : "input");
 		break;
 	case TM_NEG:
 		buf_puts(b, "(-");
-		term_print_c(b, t->a, prefix);
+		term_print(b, t->a, leaf, ctx);
 		buf_putc(b, ')');
 		break;
 	case TM_ADD: case TM_SUB: case TM_MUL: case TM_DIV:
 		buf_putc(b, '(');
-		term_print_c(b, t->a, prefix);
+		term_print(b, t->a, leaf, ctx);
 		buf_puts(b, op[t->kind]);
-		term_print_c(b, t->b, prefix);
+		term_print(b, t->b, leaf, ctx);
 		buf_putc(b, ')');
 		break;
 	case TM_POW: case TM_CALL:
 		buf_printf(b, "%s(", t->kind == TM_POW ? "pow" : t->fn);
-		term_print_c(b, t->a, prefix);
+		term_print(b, t->a, leaf, ctx);
 		if (t->b) {
 			buf_puts(b, ", ");
-			term_print_c(b, t->b, prefix);
+			term_print(b, t->b, leaf, ctx);
 		}
 		buf_putc(b, ')');
 		break;
 	}
+}
+
+/* term_print_c's leaf: a tunable parameter as <prefix><name>[i]. */
+static int
+param_leaf(void *ctx, Buf *b, const Term *t)
+{
+	const char *prefix = ctx;
+
+	if (t->kind != TM_PARAM)
+		return 0;
+	buf_printf(b, "%s%s", prefix ? prefix : "", t->param->name);
+	if (value_len(&t->param->value) != 1)
+		buf_printf(b, "[%d]", t->index);
+	return 1;
+}
+
+void
+term_print_c(Buf *b, const Term *t, const char *prefix)
+{
+	term_print(b, t, param_leaf, (void *)prefix);
 }

@@ -142,7 +142,7 @@ main(int argc, char **argv)
 	verify_model(m, 0);
 	if (delab)
 		dump_model(&dump, m);
-	if (!sort_model(m))
+	if (!sort_model(m) || !rates_model(m))
 		goto out;
 	verify_model(m, 1);
 	if (dsort)

@@ -3,7 +3,10 @@
  * function must evaluate: backwards from what it computes (root Outports,
  * or the derivatives of some state blocks) along the inputs that the
  * blocks read, direct feedthrough only for an output, every input for a
- * derivative.  The C backend asks for its functions, the partitioner for
+ * derivative.  At the stages of a step a held block (a discrete one, or
+ * one with memory) is a leaf: it reads the value its last sample hit
+ * stored.  The update at a major step needs every held block and the
+ * inputs of every block with memory.  The C backend asks for its functions, the partitioner for
  * the signals each MPI evaluation moves.
  */
 #include "blockc.h"
@@ -30,6 +33,13 @@ needinputs(Need *n, int *work, int *nw, const Block *b, int all)
 			needport(n, work, nw, b->in[j].block, b->in[j].port);
 }
 
+int
+emit_held(const Block *b)
+{
+	return b->kind != BK_NKINDS && b->nout > 0 &&
+	       (b->rate >= 0 || (b->nd > 0 && !block_ops[b->kind]->hint));
+}
+
 Need
 need_of(const Model *m, int forderivs, const int *groupof, int group)
 {
@@ -49,12 +59,24 @@ need_of(const Model *m, int forderivs, const int *groupof, int group)
 		    (group == ALLSTATES ||
 		     (groupof ? groupof[i] : -1) == group))
 			needinputs(&n, work, &nw, b, 1);
+		if (forderivs == NEED_UPDATE && emit_held(b)) {
+			int p;
+			for (p = 0; p < b->nout; p++)
+				needport(&n, work, &nw, i, p);
+		}
+		if (forderivs == NEED_UPDATE && b->nd > 0)
+			needinputs(&n, work, &nw, b, 1);
 		if (!forderivs && b->kind == BK_OUTPORT && b->root) {
 			n.block[i] = 1;
 			needinputs(&n, work, &nw, b, 1);
 		}
 	}
-	while (nw > 0)
-		needinputs(&n, work, &nw, &m->blocks[work[--nw]], 0);
+	while (nw > 0) {
+		const Block *b = &m->blocks[work[--nw]];
+		/* at the stages a held block reads its memory, not its inputs */
+		if (forderivs == 1 && emit_held(b))
+			continue;
+		needinputs(&n, work, &nw, b, 0);
+	}
 	return n;
 }

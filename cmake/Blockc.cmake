@@ -1,12 +1,16 @@
 # Blockc.cmake - build executables from block diagrams.
 #
-#   blockc_add_model(NAME <model> DIAGRAM <file.xml> [OUTPUT_DIR <dir>])
+#   blockc_add_model(NAME <model> DIAGRAM <file.xml> [OUTPUT_DIR <dir>]
+#                    [DEPENDS <file>...])
 #
 # Generates <dir>/<model>.c and <model>.h from the diagram with blockc
 # whenever the diagram (or blockc) changes, and builds the executable
 # <model> from them, a two-line main() and the blockc runtime (target brt).
 # NAME must be the diagram's name attribute.  The generated sources are
 # also available to other targets as the object library <model>_model.
+# DEPENDS names further files the code is made from (the CSV table files
+# of lookup blocks), so that changing one regenerates it too; the MPI
+# and batch functions below take it as well.
 #
 # Set BLOCKC_EXECUTABLE to the blockc to use (this project sets it to its
 # own build of blockc).
@@ -17,7 +21,7 @@ endif()
 set(BLOCKC_MAIN_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/../runtime/model_main.c.in)
 
 function(blockc_add_model)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR" "DEPENDS" ${ARGN})
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_model needs NAME and DIAGRAM")
   endif()
@@ -29,6 +33,10 @@ function(blockc_add_model)
   set(src ${BM_OUTPUT_DIR}/${BM_NAME}.c)
   set(hdr ${BM_OUTPUT_DIR}/${BM_NAME}.h)
   set(deps ${diagram})
+  foreach(f ${BM_DEPENDS})
+    get_filename_component(f ${f} ABSOLUTE)
+    list(APPEND deps ${f})
+  endforeach()
   if(TARGET blockc)
     list(APPEND deps blockc)
   endif()
@@ -48,7 +56,8 @@ function(blockc_add_model)
 endfunction()
 
 #   blockc_add_mpi_model(NAME <model> DIAGRAM <file.xml>
-#                        [EXECUTABLE <target>] [RANKS <n>] [OUTPUT_DIR <dir>])
+#                        [EXECUTABLE <target>] [RANKS <n>] [OUTPUT_DIR <dir>]
+#                        [DEPENDS <file>...])
 #
 # The same model partitioned over MPI ranks: `blockc --target mpi` writes
 # <model>.h, <model>.c and <model>_mpi.c, and the executable <target>
@@ -59,7 +68,7 @@ endfunction()
 set(BLOCKC_MPI_MAIN_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/../runtime/mpi_main.c.in)
 
 function(blockc_add_mpi_model)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;RANKS;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;RANKS;OUTPUT_DIR" "DEPENDS" ${ARGN})
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_mpi_model needs NAME and DIAGRAM")
   endif()
@@ -83,6 +92,10 @@ function(blockc_add_mpi_model)
     set(ranks --ranks ${BM_RANKS})
   endif()
   set(deps ${diagram})
+  foreach(f ${BM_DEPENDS})
+    get_filename_component(f ${f} ABSOLUTE)
+    list(APPEND deps ${f})
+  endforeach()
   if(TARGET blockc)
     list(APPEND deps blockc)
   endif()
@@ -114,7 +127,7 @@ endfunction()
 # them with the runtime's batch driver (target brt_batch).  Does nothing
 # but say so without brt_batch, or, for cuda, without a CUDA compiler.
 function(_blockc_batch_like target suffix)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR" "DEPENDS" ${ARGN})
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_${target}_model needs NAME and DIAGRAM")
   endif()
@@ -138,6 +151,10 @@ function(_blockc_batch_like target suffix)
   set(hdr ${BM_OUTPUT_DIR}/${BM_NAME}.h)
   set(bsrc ${BM_OUTPUT_DIR}/${BM_NAME}_${suffix})
   set(deps ${diagram})
+  foreach(f ${BM_DEPENDS})
+    get_filename_component(f ${f} ABSOLUTE)
+    list(APPEND deps ${f})
+  endforeach()
   if(TARGET blockc)
     list(APPEND deps blockc)
   endif()

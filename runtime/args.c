@@ -370,6 +370,12 @@ brt_parse_args(brt_Options *o, const brt_Model *m, void *p, int argc,
 		if (!apply(o, m, p, opt, val))
 			nerr++;
 	}
+	if (m->fixed_step && o->step != m->step_size) {
+		brt_error(m, "--step %g: the model's discrete rates are counted "
+		          "in its steps of %g s, which a run must keep", o->step,
+		          m->step_size);
+		nerr++;
+	}
 	if (o->realtime && o->method == BRT_CVODE) {
 		brt_error(m, "--realtime works with the fixed-step solvers, "
 		          "not with cvode");

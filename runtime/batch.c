@@ -989,7 +989,8 @@ check_batch(const brt_Batch *b)
 		if (m->output_fields[i].offset % sizeof(double) != 0)
 			ok = 0;
 	}
-	if (!b->run || b->nx != (size_t)m->nx
+	/* States: the continuous ones, then any memory */
+	if (!b->run || b->nx < (size_t)m->nx
 	 || b->nx * sizeof(double) != m->sizeof_states
 	 || b->ny * sizeof(double) != m->sizeof_outputs || ny > b->ny
 	 || b->np * sizeof(double) != m->sizeof_params || !ok) {

@@ -7,7 +7,9 @@
  *
  *   <m>_Inputs   t0 first, then per root Inport: value at t0, rate per second
  *   <m>_Outputs  per root Outport: its value
- *   <m>_States   per state-owning block: its continuous states
+ *   <m>_States   per state-owning block: its continuous states; then,
+ *                in models with memory, the memory (a step counter,
+ *                discrete states, held outputs) that only update() sets
  *   <m>_Params   tunable model parameters, then block coefficients derived
  *                from them by <m>_derive_params
  *
@@ -104,6 +106,24 @@ typedef struct brt_Model {
 	/* Writes up to cap discontinuity times (Step blocks) into times, in
 	 * increasing order; returns how many there are. */
 	int (*events)(const void *p, double *times, int cap);
+	/* Models with memory (discrete states, held outputs; they follow the
+	 * continuous states in the States struct): the major-step update at
+	 * time t, which step() calls first and a variable-step solver calls
+	 * at every major time; NULL when the model has none. */
+	void (*update)(double t, void *x, const void *u, const void *p);
+	/* 1 when the model has discrete rates: they are counted in steps of
+	 * step_size, so a run must keep that step. */
+	int fixed_step;
 } brt_Model;
+
+/* 1 at the sample hits of a discrete rate of `ticks` steps from step
+ * `phase`, tick being the number of major steps taken (exact as a double
+ * up to 2^53 steps). */
+static inline BLOCKC_HOSTDEV int
+brt_hit(double tick, long ticks, long phase)
+{
+	long long k = (long long)tick - phase;
+	return k >= 0 && k % ticks == 0;
+}
 
 #endif

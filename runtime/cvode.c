@@ -252,6 +252,36 @@ project(Cv *c, int clamp)
 	return moved ? reinit(c) : BRT_OK;
 }
 
+/* The model's major-step update at tk (its discrete blocks' hits, held
+ * outputs): what a fixed-step step() does before integrating.  The
+ * memory follows the continuous states in the States struct; when the
+ * update changed it (past the step counter) the right-hand side jumps,
+ * so CVODE restarts. */
+static int
+update(Cv *c, double tk)
+{
+	const brt_Model *m = c->r.m;
+	size_t start = 0, n;
+	unsigned char *before;
+	int i, changed;
+
+	for (i = 0; i < m->nstates; i++) {
+		const brt_Field *f = &m->state_fields[i];
+		size_t end = f->offset + (size_t)f->width * sizeof(double);
+		if (end > start)
+			start = end;
+	}
+	start += sizeof(double);   /* the step counter, tick_ */
+	n = m->sizeof_states > start ? m->sizeof_states - start : 0;
+	if (!(before = brt_alloc(m, n + 1)))
+		return BRT_EFAIL;
+	memcpy(before, (unsigned char *)c->r.x + start, n);
+	m->update(tk, c->r.x, c->r.u, c->r.p);
+	changed = memcmp(before, (unsigned char *)c->r.x + start, n) != 0;
+	free(before);
+	return changed ? reinit(c) : BRT_OK;
+}
+
 /* Creates the CVODE solver for the state in c->r.x at t = 0. */
 static int
 setup(Cv *c)
@@ -369,6 +399,8 @@ brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
 		}
 		if (k == g.n)
 			break;
+		if (m->update && (rc = update(&c, tk)) != BRT_OK)
+			goto out;
 	}
 	rc = BRT_OK;
 out:

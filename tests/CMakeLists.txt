@@ -8,6 +8,7 @@ add_subdirectory(expr)
 add_subdirectory(runtime)
 add_subdirectory(diagnostics)
 add_subdirectory(unit)
+add_subdirectory(blocks)
 
 add_executable(tracecmp tools/tracecmp.c)
 target_link_libraries(tracecmp PRIVATE m)

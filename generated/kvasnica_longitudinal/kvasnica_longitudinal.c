@@ -718,4 +718,6 @@ const brt_Model kvasnica_longitudinal_model = {
 	step_,
 	project_,
 	events_,
+	NULL,
+	0,
 };

@@ -328,4 +328,6 @@ const brt_Model mass_spring_damper_model = {
 	step_,
 	project_,
 	events_,
+	NULL,
+	0,
 };

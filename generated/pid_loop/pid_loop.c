@@ -75,7 +75,7 @@ pid_loop_outputs(double t, const pid_loop_States *x, const pid_loop_Inputs *u,
 	/* Saturation 'actuator': y = min(max(u, lower), upper) */
 	const double actuator_y = fmin(fmax(controller_pid_y, (-2.0)), 2.0);
 
-	/* Mux 'scope': y = [u1 */
+	/* Mux 'scope': y = [u1; u2; ...] */
 	const double scope_y[2] = {
 		reference_y,
 		plant_y
@@ -489,4 +489,6 @@ const brt_Model pid_loop_model = {
 	step_,
 	project_,
 	events_,
+	NULL,
+	0,
 };

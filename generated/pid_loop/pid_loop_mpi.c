@@ -48,7 +48,7 @@ pid_loop_rank0_outputs(double t,
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
 	const double plant_y = x->plant[0];
 
-	/* Mux 'scope': y = [u1 */
+	/* Mux 'scope': y = [u1; u2; ...] */
 	const double scope_y[2] = {
 		reference_y,
 		plant_y

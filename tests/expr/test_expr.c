@@ -659,6 +659,68 @@ START_TEST(no_lookup)
 }
 END_TEST
 
+/* The Fcn block's expr: u is its input.  Leaves print as "in<k>" and the
+ * tunable parameters as "p->name". */
+static int
+fcn_leaf(void *ctx, Buf *b, const Term *t)
+{
+	(void)ctx;
+	if (t->kind == TM_INPUT)
+		buf_printf(b, "in%d", t->index);
+	else if (t->kind == TM_PARAM)
+		buf_printf(b, "p->%s", t->param->name);
+	else
+		return 0;
+	return 1;
+}
+
+static Value
+fcn(const char *src)
+{
+	Value v = {0, 0, NULL};
+	ck_assert_msg(expr_eval(src, loc, EXPR_INPUTS_IN, curlook, NULL, &v),
+	              "'%s' did not evaluate", src);
+	return v;
+}
+
+static char *
+fcn_print(const char *src, int i)
+{
+	Value v = fcn(src);
+	Buf b = {0};
+	char *s;
+
+	term_print(&b, v.e[i], fcn_leaf, NULL);
+	s = xstrdup(b.s);
+	free(b.s);
+	return s;
+}
+
+START_TEST(inputs)
+{
+	Value v = fcn("[u u(3) u[2] u [4]]");
+	int ret;
+	char *s;
+
+	ck_assert_int_eq(v.cols, 5);     /* "u [4]" in brackets: two elements */
+	ck_assert_int_eq(v.e[0]->kind, TM_INPUT);
+	ck_assert_int_eq(v.e[0]->index, 0);
+	ck_assert_int_eq(v.e[1]->index, 2);
+	ck_assert_int_eq(v.e[2]->index, 1);
+	ck_assert_int_eq(v.e[3]->index, 0);
+	ck_assert(term_is_const(v.e[4]) && v.e[4]->val == 4);
+	ck_assert(isnan(fcn("u[1]").e[0]->val));   /* known at run time */
+	ck_assert_str_eq(fcn_print("k*u[1]^2 - 2*g", 0),
+	                 "((p->k * pow(in0, 2.0)) - 19.62)");
+	ck_assert_str_eq(fcn_print("u(1 + 1) / -u", 0), "(in1 / (-in0))");
+	/* elsewhere u is a name like any other */
+	s = capture("u[1]", &ret);
+	ck_assert(!ret);
+	ck_assert_ptr_nonnull(strstr(s, "unknown name 'u' at column 1"));
+	free(s);
+}
+END_TEST
+
 static Suite *
 suite(void)
 {
@@ -684,6 +746,7 @@ suite(void)
 	tcase_add_test(tc, error_depth);
 	tcase_add_test(tc, errors_count);
 	tcase_add_test(tc, no_lookup);
+	tcase_add_test(tc, inputs);
 	suite_add_tcase(s, tc);
 	return s;
 }

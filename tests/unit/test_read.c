@@ -680,9 +680,9 @@ START_TEST(check_unknown_type)
 	ck_assert_int_eq(diag_nerr, 2);
 	has_msg(err, 2, "error: unknown block type 'Gian' for block 'g'\n");
 	has_msg(err, 3, "error: unknown block type 'gain' for block 'h'\n");
-	has_msg(err, 2, "note: the block types are: Constant, Step, Ramp, Sine, "
-	        "Clock, Gain, Sum, Product, Integrator, TransferFcn, StateSpace, "
-	        "Saturation, Inport, Outport, Mux, Demux\n");
+	/* near misses get a suggestion; case does not count as a miss */
+	has_msg(err, 2, "note: did you mean 'Gain'?\n");
+	has_msg(err, 3, "note: did you mean 'Gain'?\n");
 }
 END_TEST
 

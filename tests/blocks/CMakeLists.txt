@@ -1,0 +1,9 @@
+# Golden-trace and cross-backend tests of the block library, one folder
+# per family.  Each model's reference trace is data made by an
+# independent implementation (NumPy/SciPy scripts beside the data, or an
+# exact solution), never by blockc.
+foreach(family discrete nonlinear lookup)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
+    add_subdirectory(${family})
+  endif()
+endforeach()

@@ -1,0 +1,197 @@
+/*
+ * test_lookup.c - the lookup runtime (runtime/brt_lookup.h) on its own.
+ *
+ * - brt_lut_find gives the piece a linear scan gives, for every guess
+ *   (in range or not), on random strictly increasing breakpoints, at
+ *   the breakpoints themselves, between them, beyond both ends and NaN;
+ * - so every lookup function's result is the same bit for bit whatever
+ *   the guesses: remembering the last interval cannot change an output;
+ * - the edges: flat at a breakpoint takes that breakpoint's value,
+ *   nearest takes the upper point on a tie, linear is exact at the
+ *   breakpoints, clipping holds the end values, NaN stays NaN.
+ *
+ * Prints one line per failure and "N checks, M failed"; exits 1 on any.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "brt_lookup.h"
+
+static long checks, failed;
+
+static void
+expect(int ok, const char *what, double u, int n, int g)
+{
+	checks++;
+	if (!ok) {
+		failed++;
+		if (failed <= 20)
+			printf("FAIL %s: u %.17g, n %d, guess %d\n", what, u, n, g);
+	}
+}
+
+static unsigned long long rng = 88172645463325252ULL;
+
+static double
+uniform(void)
+{
+	rng ^= rng << 13;
+	rng ^= rng >> 7;
+	rng ^= rng << 17;
+	return (double)(rng >> 11) / 9007199254740992.0;
+}
+
+/* bp[0..n) strictly increasing, unevenly spaced. */
+static void
+breakpoints(double *bp, int n)
+{
+	int i;
+	bp[0] = -1 + uniform();
+	for (i = 1; i < n; i++)
+		bp[i] = bp[i - 1] + 0.01 + uniform() * (i % 3 ? 1.0 : 0.1);
+}
+
+static int
+scan(double u, const double *bp, int n)
+{
+	int i;
+	if (!(u >= bp[0]))
+		return 0;
+	for (i = 0; i < n - 2; i++)
+		if (u < bp[i + 1])
+			return i;
+	return n - 2;
+}
+
+/* A probe: a breakpoint, a point between two, or beyond an end. */
+static double
+probe(const double *bp, int n, int k)
+{
+	int i = (int)(uniform() * n);
+	switch (k % 5) {
+	case 0: return bp[i];
+	case 1: return i + 1 < n ? 0.5 * (bp[i] + bp[i + 1]) : bp[i] + 0.3;
+	case 2: return bp[0] - uniform();
+	case 3: return bp[n - 1] + uniform();
+	default: return bp[0] + uniform() * (bp[n - 1] - bp[0]);
+	}
+}
+
+static int
+same(double a, double b)
+{
+	return memcmp(&a, &b, sizeof a) == 0;
+}
+
+static void
+search(void)
+{
+	double bp[40];
+	int n, k, g;
+	for (n = 2; n <= 40; n++) {
+		breakpoints(bp, n);
+		for (k = 0; k < 200; k++) {
+			double u = k == 199 ? NAN : probe(bp, n, k);
+			int want = scan(u, bp, n);
+			for (g = -3; g <= n + 3; g++)
+				expect(brt_lut_find(u, bp, n, g) == want, "find", u, n, g);
+		}
+	}
+}
+
+/* Every function at random points: the guesses do not matter. */
+static void
+guesses(void)
+{
+	enum { N1 = 9, N2 = 6, N3 = 4 };
+	double d[N1 + N2 + N3 + 64 * (N1 - 1) * (N2 - 1) * (N3 - 1)];
+	int k, g, e, i;
+
+	for (i = 0; i < (int)(sizeof d / sizeof d[0]); i++)
+		d[i] = uniform() - 0.5;
+	breakpoints(d, N1);
+	breakpoints(d + N1, N2);
+	breakpoints(d + N1 + N2, N3);
+	for (k = 0; k < 2000; k++) {
+		double u1 = probe(d, N1, k), u2 = probe(d + N1, N2, k / 5);
+		double u3 = probe(d + N1 + N2, N3, k / 25);
+		for (e = BRT_LUT_CLIP; e <= BRT_LUT_EXTRAPOLATE; e++) {
+			double r[8];
+			r[0] = brt_lut_lin1(u1, d, N1, e, 0);
+			r[1] = brt_lut_pp1(u1, d, N1, e, 0);
+			r[2] = brt_lut_lin2(u1, u2, d, N1, N2, e, 0, 0);
+			r[3] = brt_lut_pp2(u1, u2, d, N1, N2, e, 0, 0);
+			r[4] = brt_lut_grid3(BRT_LUT_LINEAR, u1, u2, u3, d, N1, N2, N3,
+			                     e, 0, 0, 0);
+			r[5] = brt_lut_pp3(u1, u2, u3, d, N1, N2, N3, e, 0, 0, 0);
+			r[6] = brt_lut_grid2(BRT_LUT_NEAREST, u1, u2, d, N1, N2, e, 0, 0);
+			r[7] = brt_lut_flat1(u1, d, N1, e, 0);
+			for (g = -1; g <= N1; g++) {
+				int g2 = (g * 7) % (N2 + 2) - 1, g3 = g % N3;
+				expect(same(r[0], brt_lut_lin1(u1, d, N1, e, g)), "lin1", u1, N1, g);
+				expect(same(r[1], brt_lut_pp1(u1, d, N1, e, g)), "pp1", u1, N1, g);
+				expect(same(r[2], brt_lut_lin2(u1, u2, d, N1, N2, e, g, g2)),
+				       "lin2", u1, N1, g);
+				expect(same(r[3], brt_lut_pp2(u1, u2, d, N1, N2, e, g, g2)),
+				       "pp2", u1, N1, g);
+				expect(same(r[4], brt_lut_grid3(BRT_LUT_LINEAR, u1, u2, u3, d,
+				       N1, N2, N3, e, g, g2, g3)), "lin3", u1, N1, g);
+				expect(same(r[5], brt_lut_pp3(u1, u2, u3, d, N1, N2, N3, e,
+				       g, g2, g3)), "pp3", u1, N1, g);
+				expect(same(r[6], brt_lut_grid2(BRT_LUT_NEAREST, u1, u2, d,
+				       N1, N2, e, g, g2)), "near2", u1, N1, g);
+				expect(same(r[7], brt_lut_flat1(u1, d, N1, e, g)), "flat1",
+				       u1, N1, g);
+			}
+		}
+	}
+}
+
+static void
+edges(void)
+{
+	/* bp 0 1 3 4, values 10 20 30 40 */
+	const double d[] = {0, 1, 3, 4, 10, 20, 30, 40};
+	/* a cubic ppform over the same breaks: y = 1 + x on every piece */
+	const double p[] = {0, 1, 3, 4, 0, 0, 1, 1, 0, 0, 1, 2, 0, 0, 1, 4};
+	int i;
+
+	for (i = 0; i < 4; i++) {
+		expect(brt_lut_flat1(d[i], d, 4, BRT_LUT_CLIP, 0) == d[4 + i],
+		       "flat at a breakpoint", d[i], 4, 0);
+		expect(brt_lut_lin1(d[i], d, 4, BRT_LUT_EXTRAPOLATE, 2) == d[4 + i],
+		       "linear at a breakpoint", d[i], 4, 2);
+	}
+	expect(brt_lut_flat1(0.999, d, 4, BRT_LUT_CLIP, 0) == 10, "flat below", 0.999, 4, 0);
+	expect(brt_lut_near1(2.0, d, 4, BRT_LUT_CLIP, 0) == 30, "nearest tie", 2, 4, 0);
+	expect(brt_lut_near1(1.999, d, 4, BRT_LUT_CLIP, 0) == 20, "nearest", 1.999, 4, 0);
+	expect(brt_lut_near1(-5, d, 4, BRT_LUT_CLIP, 0) == 10, "nearest below", -5, 4, 0);
+	expect(brt_lut_near1(9, d, 4, BRT_LUT_CLIP, 0) == 40, "nearest above", 9, 4, 0);
+	expect(brt_lut_lin1(-2, d, 4, BRT_LUT_CLIP, 0) == 10, "clip below", -2, 4, 0);
+	expect(brt_lut_lin1(7, d, 4, BRT_LUT_CLIP, 0) == 40, "clip above", 7, 4, 0);
+	expect(brt_lut_lin1(-2, d, 4, BRT_LUT_EXTRAPOLATE, 0) == -10, "extrapolate below",
+	       -2, 4, 0);
+	expect(brt_lut_lin1(6, d, 4, BRT_LUT_EXTRAPOLATE, 0) == 60, "extrapolate above",
+	       6, 4, 0);
+	expect(isnan(brt_lut_lin1(NAN, d, 4, BRT_LUT_CLIP, 0)), "linear NaN", NAN, 4, 0);
+	expect(isnan(brt_lut_pp1(NAN, p, 4, BRT_LUT_CLIP, 0)), "spline NaN", NAN, 4, 0);
+	expect(isnan(brt_lut_flat1(NAN, d, 4, BRT_LUT_CLIP, 0)), "flat NaN", NAN, 4, 0);
+	expect(isnan(brt_lut_near1(NAN, d, 4, BRT_LUT_CLIP, 0)), "nearest NaN", NAN, 4, 0);
+	expect(isnan(brt_lut_grid2(BRT_LUT_FLAT, 1, NAN, d, 2, 2, BRT_LUT_CLIP, 0, 0)),
+	       "flat 2-D NaN", NAN, 2, 0);
+	expect(brt_lut_pp1(-1, p, 4, BRT_LUT_EXTRAPOLATE, 0) == 0, "pp below", -1, 4, 0);
+	expect(brt_lut_pp1(6, p, 4, BRT_LUT_EXTRAPOLATE, 0) == 7, "pp above", 6, 4, 0);
+	expect(brt_lut_pp1(6, p, 4, BRT_LUT_CLIP, 0) == 5, "pp clipped", 6, 4, 0);
+}
+
+int
+main(void)
+{
+	search();
+	guesses();
+	edges();
+	printf("%ld checks, %ld failed\n", checks, failed);
+	return failed != 0;
+}

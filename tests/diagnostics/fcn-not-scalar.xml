@@ -1,0 +1,8 @@
+<!-- An Fcn computes one value; a vector expression is not one. -->
+<diagram name="m">
+  <block type="Constant" name="v" value="[1 2]"/>
+  <block type="Fcn" name="f" expr="[u[1] u[2]]"/>
+  <block type="Outport" name="y"/>
+  <line from="v" to="f"/>
+  <line from="f" to="y"/>
+</diagram>

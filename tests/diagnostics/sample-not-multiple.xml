@@ -1,0 +1,9 @@
+<!-- A discrete rate that is not a whole number of solver steps. -->
+<diagram name="m">
+  <solver method="rk4" step="0.01" stop="1"/>
+  <block type="Sine" name="s"/>
+  <block type="UnitDelay" name="d" sample="0.015"/>
+  <block type="Outport" name="y"/>
+  <line from="s" to="d"/>
+  <line from="d" to="y"/>
+</diagram>
