@@ -261,7 +261,7 @@ struct Block {
 	                       * the next (discrete states, a lookup's last
 	                       * interval), written only by emit_update */
 	int rate;             /* index into Model.rates, or RATE_CONT,
-	                       * RATE_CONST (rates.c) */
+	                       * RATE_CONST, RATE_TRIGGERED (rates.c) */
 	int port;             /* Inport/Outport: root port number, 1-based */
 	int virt;             /* a subsystem's Inport/Outport: wired through */
 	int root;             /* 1 if the block sits in the root system */
@@ -269,6 +269,9 @@ struct Block {
 	int partition;        /* MPI rank from the diagram, or -1 (unmarked) */
 	double sample[2];     /* the sample attribute: period, offset;
 	                       * period -1: inherited (the default) */
+	int gate;             /* the EnablePort or TriggerPort block of the
+	                       * innermost enabled or triggered subsystem
+	                       * around b, or -1 */
 	Coef *coef;           /* coefficient vectors, block-specific meaning */
 	int ncoef;
 	void *data;           /* block-specific */
@@ -276,7 +279,7 @@ struct Block {
 
 /* A discrete sample time (rates.c): hits at offset + k*period seconds,
  * that is every `ticks` base steps starting at step `phase`. */
-enum { RATE_CONT = -1, RATE_CONST = -2 };
+enum { RATE_CONT = -1, RATE_CONST = -2, RATE_TRIGGERED = -4 };
 
 typedef struct {
 	double period, offset;
@@ -334,12 +337,14 @@ typedef struct {
 	 * emit_mem(e, b, i) from the block's inputs, memory and coefficients.
 	 * At a hit the block's outputs are computed from its memory before
 	 * the update; between hits (and at the stages of a step) they hold
-	 * the value of the last hit, unless `hint` says the memory only
-	 * speeds the block up (a lookup's last interval) and its outputs are
-	 * a function of its inputs at any time. */
+	 * the value of the last hit, unless `live` says they are computed at
+	 * every stage all the same: a lookup's memory is only where its
+	 * search starts, a resettable Integrator's is its last reset input
+	 * while its output is its state.  emit_update may also set the
+	 * block's continuous states (emit_x): a reset. */
 	void (*emit_minit)(Emit *e, const Block *b, int i);
 	void (*emit_update)(Emit *e, const Block *b);
-	int hint;
+	int live;
 	/* 1: the block needs a discrete sample time (UnitDelay, ...). */
 	int discrete;
 	/* A runtime header the block's code calls into ("brt_lookup.h"), or

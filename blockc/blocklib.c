@@ -170,16 +170,18 @@ bk_intparam(const Block *b, const char *name, int lo, int *out)
 	/* A tunable parameter gives its diagram value: structure is fixed
 	 * when the code is generated. */
 	if (value_len(v) != 1) {
-		diag_error(b->loc, "parameter '%s' of %s '%s' must be an integer, "
-		           "not %dx%d", name, bk_typename(b), b->path, v->rows, v->cols);
+		diag_error(b->loc, "parameter '%s' of %s '%s' must be an "
+		           "integer, not %dx%d", name, bk_typename(b), b->path,
+		           v->rows, v->cols);
 		return 0;
 	}
 	d = v->e[0]->val;
 	if (d != floor(d) || d < lo || d > 1e7) {
 		Buf s = {0};
 		buf_num(&s, d);
-		diag_error(b->loc, "parameter '%s' of %s '%s' must be an integer "
-		           ">= %d, not %s", name, bk_typename(b), b->path, lo, s.s);
+		diag_error(b->loc, "parameter '%s' of %s '%s' must be an "
+		           "integer >= %d, not %s", name, bk_typename(b),
+		           b->path, lo, s.s);
 		free(s.s);
 		return 0;
 	}
@@ -206,8 +208,8 @@ bk_needwidth(const Block *b, const char *name, int w)
 	if (value_len(v) == 1 || (value_is_vector(v) && value_len(v) == w))
 		return 1;
 	diag_error(b->loc, "wrong vector size: parameter '%s' of %s '%s' has "
-	           "%d elements but the signal has width %d", name, bk_typename(b),
-	           b->path, value_len(v), w);
+	           "%d elements but the signal has width %d", name,
+	           bk_typename(b), b->path, value_len(v), w);
 	return 0;
 }
 
@@ -218,8 +220,8 @@ bk_finite(const Block *b, const char *name)
 	int i;
 	for (i = 0; i < value_len(v); i++)
 		if (isnan(v->e[i]->val) || isinf(v->e[i]->val)) {
-			diag_error(b->loc, "parameter '%s' of %s '%s' must be finite",
-			           name, bk_typename(b), b->path);
+			diag_error(b->loc, "parameter '%s' of %s '%s' must be "
+			           "finite", name, bk_typename(b), b->path);
 			return 0;
 		}
 	return 1;
@@ -257,10 +259,10 @@ bk_inputs_fit(const Block *b, int w)
 	int i, ok = 1;
 	for (i = 0; i < b->nin; i++)
 		if (b->in[i].width != 1 && b->in[i].width != w) {
-			diag_error(b->in[i].loc, "wrong vector size: input %d of %s "
-			           "'%s' has width %d, expected %d%s", i + 1,
-			           bk_typename(b), b->path, b->in[i].width, w,
-			           w > 1 ? " or 1" : "");
+			diag_error(b->in[i].loc, "wrong vector size: input %d "
+			           "of %s '%s' has width %d, expected %d%s",
+			           i + 1, bk_typename(b), b->path,
+			           b->in[i].width, w, w > 1 ? " or 1" : "");
 			ok = 0;
 		}
 	return ok;
@@ -295,5 +297,52 @@ bk_put(Emit *e, const char *s)
 
 int bk_ports_src(Block *b) { b->nin = 0; b->nout = 1; return 1; }
 int bk_ports_siso(Block *b) { b->nin = 1; b->nout = 1; return 1; }
-int bk_width_one(Block *b, int force) { (void)force; b->out_width[0] = 1; return 1; }
 
+int
+bk_width_one(Block *b, int force)
+{
+	(void)force;
+	b->out_width[0] = 1;
+	return 1;
+}
+
+
+int
+bk_word(const Block *b, const char *param, const char *const *words)
+{
+	const char *s = block_text(b, param);
+	Buf known = {0};
+	int i;
+
+	for (i = 0; words[i]; i++)
+		if (strcmp(s, words[i]) == 0)
+			return i;
+	for (i = 0; words[i]; i++)
+		buf_printf(&known, "%s%s", i ? ", " : "", words[i]);
+	diag_error(b->loc, "parameter '%s' of %s '%s' must be one of %s, not "
+	           "'%s'", param, bk_typename(b), b->path, known.s, s);
+	free(known.s);
+	return -1;
+}
+
+const char *const bk_resets[] = {"none", "rising", "falling", "either",
+                                 "level", NULL};
+
+const char *
+bk_edge(int kind, const char *now, const char *before)
+{
+	const char *up = xprintf("(%s > 0.0 && %s <= 0.0) || (%s == 0.0 && %s "
+	                         "< 0.0)", now, before, now, before);
+	const char *down = xprintf("(%s < 0.0 && %s >= 0.0) || (%s == 0.0 && "
+	                           "%s > 0.0)", now, before, now, before);
+	switch (kind) {
+	case RS_RISING:
+		return xprintf("(%s)", up);
+	case RS_FALLING:
+		return xprintf("(%s)", down);
+	case RS_EITHER:
+		return xprintf("(%s || %s)", up, down);
+	default:
+		return xprintf("%s != 0.0", now);
+	}
+}

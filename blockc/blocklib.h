@@ -42,6 +42,24 @@ int bk_scalars_realize(Block *b, const char *const *names);
 int bk_clock_realize(Block *b);                     /* nothing to realize */
 void bk_zero_init(Emit *e, const Block *b, int i);  /* "0.0" */
 
+/* The index of text parameter `param` of b in the NULL-terminated
+ * words, or -1 after reporting that it is none of them. */
+int bk_word(const Block *b, const char *param, const char *const *words);
+
+/* Reset and trigger edges: a signal's value now against the one at the
+ * previous major step (or hit), as Simulink defines them: rising from
+ * <= 0 to > 0 or from < 0 to 0, falling from >= 0 to < 0 or from > 0 to
+ * 0; level: while nonzero. */
+enum { RS_NONE, RS_RISING, RS_FALLING, RS_EITHER, RS_LEVEL };
+extern const char *const bk_resets[];   /* "none", "rising", ... */
+/* The condition as C, for kind RS_RISING .. RS_LEVEL. */
+const char *bk_edge(int kind, const char *now, const char *before);
+
+/* TriggerPort b's edge (RS_RISING, RS_FALLING or RS_EITHER); whether
+ * EnablePort b resets its subsystem's "states" or "outputs". */
+int bk_trigger_edge(const Block *b);
+int bk_enable_resets(const Block *b, const char *what);
+
 /* Linear blocks, continuous and discrete: they realize alike (states in
  * Block.nx; a discrete kind moves them to Block.nd).  A transfer function
  * gets coefficients a (den[1..n]/den[0]), c (output row), d (direct

@@ -170,7 +170,8 @@ gain_realize(Block *b)
 		           k->cols, b->path, k->cols, w);
 		return 0;
 	}
-	if (!gain_matrix(b) && value_len(k) > 1 && w != 1 && w != value_len(k)) {
+	if (!gain_matrix(b) && value_len(k) > 1 && w != 1 &&
+	    w != value_len(k)) {
 		diag_error(b->in[0].loc, "wrong vector size: Gain '%s' has %d "
 		           "gains but its input has width %d", b->path,
 		           value_len(k), w);
@@ -212,9 +213,9 @@ opports(Block *b, const char *param, const char *ops)
 		if (*s == '|' || *s == ' ')
 			continue;
 		if (!strchr(ops, *s)) {
-			diag_error(b->loc, "parameter '%s' of %s '%s' may hold only "
-			           "'%c' and '%c', not '%c'", param, bk_typename(b),
-			           b->path, ops[0], ops[1], *s);
+			diag_error(b->loc, "parameter '%s' of %s '%s' may hold "
+			           "only '%c' and '%c', not '%c'", param,
+			           bk_typename(b), b->path, ops[0], ops[1], *s);
 			return 0;
 		}
 		n++;
@@ -321,8 +322,8 @@ saturation_realize(Block *b)
 		double u = vu->e[value_len(vu) == 1 ? 0 : i]->val;
 		double l = vl->e[value_len(vl) == 1 ? 0 : i]->val;
 		if (!(l <= u)) {
-			diag_error(b->loc, "Saturation '%s' has lower limit above its "
-			           "upper limit", b->path);
+			diag_error(b->loc, "Saturation '%s' has lower limit "
+			           "above its upper limit", b->path);
 			return 0;
 		}
 	}
@@ -340,9 +341,42 @@ saturation_output(Emit *e, const Block *b, int port, int i)
 	           emit_coef(e, b, 1, i), emit_coef(e, b, 0, i));
 }
 
-/* ---- continuous ----------------------------------------------------------- */
+/* ---- continuous --------------------------------------------------------- */
 
 enum { INT_IC, INT_UPPER, INT_LOWER };
+
+/* An Integrator's optional ports after u: a reset (reset= an edge kind)
+ * and an external initial condition (icsource="external"), the
+ * instructor station's reposition.  Both act at major steps: at a reset
+ * (and, with an external ic, at the first major step) the output is the
+ * ic input (or parameter) and the update sets the state to it.  Memory:
+ * the reset input of the last major step per element, then, with an
+ * external ic, 1 once the first step set the state. */
+static const char *const icsources[] = {"internal", "external", NULL};
+
+static int
+int_resetport(const Block *b)
+{
+	return bk_word(b, "reset", bk_resets) != RS_NONE ? 1 : -1;
+}
+
+static int
+int_icport(const Block *b)
+{
+	return bk_word(b, "icsource", icsources) == 1 ? b->nin - 1 : -1;
+}
+
+static int
+integrator_ports(Block *b)
+{
+	int r = bk_word(b, "reset", bk_resets);
+	int ic = bk_word(b, "icsource", icsources);
+	if (r < 0 || ic < 0)
+		return 0;
+	b->nin = 1 + (r != RS_NONE) + ic;
+	b->nout = 1;
+	return 1;
+}
 
 static int
 integrator_widths(Block *b, int force)
@@ -364,7 +398,8 @@ limited(const Block *b, int c)
 {
 	int i;
 	for (i = 0; i < b->coef[c].n; i++)
-		if (!term_is_const(b->coef[c].t[i]) || !isinf(b->coef[c].t[i]->val))
+		if (!term_is_const(b->coef[c].t[i]) ||
+		    !isinf(b->coef[c].t[i]->val))
 			return 1;
 	return 0;
 }
@@ -376,23 +411,45 @@ integrator_realize(Block *b)
 
 	if (b->in[0].width != w) {
 		diag_error(b->in[0].loc, "wrong vector size: the input of "
-		           "Integrator '%s' has width %d but its initial condition "
-		           "'ic' has %d elements", b->path, b->in[0].width, w);
+		           "Integrator '%s' has width %d but its initial "
+		           "condition 'ic' has %d elements", b->path,
+		           b->in[0].width, w);
 		return 0;
 	}
 	if (!bk_needwidth(b, "ic", w) || !bk_needwidth(b, "upper", w) ||
 	    !bk_needwidth(b, "lower", w) || !bk_finite(b, "ic"))
 		return 0;
 	{
-		const Value *vu = bk_pval(b, "upper"), *vl = bk_pval(b, "lower");
+		const Value *vu = bk_pval(b, "upper"),
+		            *vl = bk_pval(b, "lower");
 		int i;
 		for (i = 0; i < w; i++)
 			if (!(vl->e[value_len(vl) == 1 ? 0 : i]->val <=
 			      vu->e[value_len(vu) == 1 ? 0 : i]->val)) {
-				diag_error(b->loc, "Integrator '%s' has lower limit above "
-				           "its upper limit", b->path);
+				diag_error(b->loc, "Integrator '%s' has lower "
+				           "limit above its upper limit",
+				           b->path);
 				return 0;
 			}
+	}
+	{
+		int ports[2], k;
+		ports[0] = int_resetport(b);
+		ports[1] = int_icport(b);
+		for (k = 0; k < 2; k++) {
+			int j = ports[k];
+			if (j < 0)
+				continue;
+			if (b->in[j].width != 1 && b->in[j].width != w) {
+				diag_error(b->in[j].loc, "wrong vector size: the %s input "
+				           "of Integrator '%s' has width %d, expected 1 or "
+				           "%d", k ? "initial-condition" : "reset", b->path,
+				           b->in[j].width, w);
+				return 0;
+			}
+			b->ft[j] = 1;   /* at a reset the output is the ic at once */
+		}
+		b->nd = (ports[0] >= 0 ? b->in[1].width : 0) + (ports[1] >= 0);
 	}
 	b->nx = w;
 	bk_valcoef(b, "ic");
@@ -401,16 +458,65 @@ integrator_realize(Block *b)
 	return 1;
 }
 
+/* The condition, as C, under which element i of b takes its initial
+ * condition at this major step; NULL if it never does. */
+static const char *
+int_resetting(Emit *e, const Block *b, int i)
+{
+	int r = int_resetport(b), ic = int_icport(b);
+	const char *c = NULL;
+
+	if (r >= 0) {
+		int j = b->in[r].width == 1 ? 0 : i;
+		c = bk_edge(bk_word(b, "reset", bk_resets), emit_in(e, b, r, j),
+		            emit_mem(e, b, j));
+	}
+	if (ic >= 0) {
+		const char *first = xprintf("%s == 0.0", emit_mem(e, b, b->nd - 1));
+		c = c ? xprintf("%s || %s", first, c) : first;
+	}
+	return c;
+}
+
+static const char *
+int_icvalue(Emit *e, const Block *b, int i)
+{
+	int ic = int_icport(b);
+	if (ic < 0)
+		return emit_coef(e, b, INT_IC, i);
+	return emit_in(e, b, ic, b->in[ic].width == 1 ? 0 : i);
+}
+
 static void
 integrator_output(Emit *e, const Block *b, int port, int i)
 {
+	const char *x = emit_x(e, b, i), *r;
+
 	(void)port;
+	/* at a major step the reset the update is about to make shows */
+	if (e->major && (r = int_resetting(e, b, i)) != NULL)
+		x = xprintf("(%s ? %s : %s)", r, int_icvalue(e, b, i), x);
 	if (limited(b, INT_UPPER) || limited(b, INT_LOWER))
-		buf_printf(e->b, "fmin(fmax(%s, %s), %s)", emit_x(e, b, i),
+		buf_printf(e->b, "fmin(fmax(%s, %s), %s)", x,
 		           emit_coef(e, b, INT_LOWER, i),
 		           emit_coef(e, b, INT_UPPER, i));
 	else
-		bk_put(e, emit_x(e, b, i));
+		bk_put(e, x);
+}
+
+static void
+integrator_update(Emit *e, const Block *b)
+{
+	int r = int_resetport(b), i;
+
+	for (i = 0; i < b->nx; i++)
+		buf_printf(e->b, "\tif (%s)\n\t\t%s = %s;\n", int_resetting(e, b, i),
+		           emit_x(e, b, i), int_icvalue(e, b, i));
+	for (i = 0; r >= 0 && i < b->in[r].width; i++)
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
+		           emit_in(e, b, r, i));
+	if (int_icport(b) >= 0)
+		buf_printf(e->b, "\t%s = 1.0;\n", emit_mem(e, b, b->nd - 1));
 }
 
 /* A limited Integrator stops at a limit when, at the start of the step,
@@ -490,8 +596,8 @@ bk_tf_realize(Block *b)
 	b->ft[0] = 0;
 	if (b->in[0].width != 1) {
 		diag_error(b->in[0].loc, "wrong vector size: %s '%s' is "
-		           "single-input, its input has width %d", bk_typename(b), b->path,
-		           b->in[0].width);
+		           "single-input, its input has width %d",
+		           bk_typename(b), b->path, b->in[0].width);
 		return 0;
 	}
 	if (!value_is_vector(vn) || !value_is_vector(vd)) {
@@ -510,11 +616,11 @@ bk_tf_realize(Block *b)
 	}
 	if (nn > nd) {
 		diag_error(b->loc, "%s '%s' is improper: the numerator "
-		           "has degree %d, the denominator %d", bk_typename(b), b->path, nn - 1,
-		           nd - 1);
-		diag_note(b->loc, "an improper transfer function differentiates "
-		          "its input; add poles (for example a fast first-order "
-		          "lag) so that deg num <= deg den");
+		           "has degree %d, the denominator %d", bk_typename(b),
+		           b->path, nn - 1, nd - 1);
+		diag_note(b->loc, "an improper transfer function "
+		          "differentiates its input; add poles (for example a "
+		          "fast first-order lag) so that deg num <= deg den");
 		return 0;
 	}
 	n = nd - 1;
@@ -540,7 +646,8 @@ bk_tf_realize(Block *b)
 		Term *bj = bn[n - j];
 		if (b->ft[0])
 			bj = term_binary(TM_SUB, bj,
-			                 term_binary(TM_MUL, a[n - j - 1], d[0]));
+			                 term_binary(TM_MUL, a[n - j - 1],
+			                             d[0]));
 		c[j] = bj;
 	}
 	bk_addcoef(b, "a", a, n);
@@ -585,7 +692,8 @@ tf_deriv(Emit *e, const Block *b, int i)
 		} else if (term_is_const(t) && t->val == 1)
 			buf_printf(e->b, " - %s", emit_x(e, b, j));
 		else
-			buf_printf(e->b, " - %s * %s", emit_coef(e, b, TF_A, n - j - 1),
+			buf_printf(e->b, " - %s * %s",
+			           emit_coef(e, b, TF_A, n - j - 1),
 			           emit_x(e, b, j));
 	}
 }
@@ -609,28 +717,30 @@ bk_ss_widths(Block *b, int force)
 int
 bk_ss_realize(Block *b)
 {
-	const Value *A = bk_pval(b, "A"), *B = bk_pval(b, "B"), *C = bk_pval(b, "C"),
-	            *D = bk_pval(b, "D");
+	const Value *A = bk_pval(b, "A"), *B = bk_pval(b, "B"),
+	            *C = bk_pval(b, "C"), *D = bk_pval(b, "D");
 	int n = A->rows, m = B->cols, p = C->rows, i;
 
 	if (A->rows != A->cols || B->rows != n || C->cols != n ||
 	    D->rows != p || D->cols != m || n == 0) {
 		diag_error(b->loc, "wrong matrix sizes in %s '%s': A is "
-		           "%dx%d, B %dx%d, C %dx%d, D %dx%d", bk_typename(b), b->path, A->rows,
-		           A->cols, B->rows, B->cols, C->rows, C->cols, D->rows,
-		           D->cols);
+		           "%dx%d, B %dx%d, C %dx%d, D %dx%d", bk_typename(b),
+		           b->path, A->rows, A->cols, B->rows, B->cols, C->rows,
+		           C->cols, D->rows, D->cols);
 		diag_note(b->loc, "with n states, m inputs and p outputs, A is "
 		          "n x n, B n x m, C p x n, D p x m");
 		return 0;
 	}
 	if (b->in[0].width != m) {
 		diag_error(b->in[0].loc, "wrong vector size: %s '%s' has "
-		           "%d input%s (columns of B) but its input has width %d",
-		           bk_typename(b), b->path, m, m == 1 ? "" : "s", b->in[0].width);
+		           "%d input%s (columns of B) but its input has "
+		           "width %d", bk_typename(b), b->path, m,
+		           m == 1 ? "" : "s", b->in[0].width);
 		return 0;
 	}
-	if (!bk_needwidth(b, "x0", n) || !bk_finite(b, "A") || !bk_finite(b, "B") ||
-	    !bk_finite(b, "C") || !bk_finite(b, "D") || !bk_finite(b, "x0"))
+	if (!bk_needwidth(b, "x0", n) || !bk_finite(b, "A") ||
+	    !bk_finite(b, "B") || !bk_finite(b, "C") || !bk_finite(b, "D") ||
+	    !bk_finite(b, "x0"))
 		return 0;
 	b->nx = n;
 	/* Feedthrough is structure, fixed by the diagram's values of D. */
@@ -676,7 +786,7 @@ ss_init(Emit *e, const Block *b, int i)
 	bk_put(e, emit_coef(e, b, SS_X0, i));
 }
 
-/* ---- ports and routing ------------------------------------------------------ */
+/* ---- ports and routing -------------------------------------------------- */
 
 static int
 inport_ports(Block *b)
@@ -717,7 +827,12 @@ outport_ports(Block *b)
 	return 1;
 }
 
-static int outport_widths(Block *b, int force) { (void)b, (void)force; return 1; }
+static int
+outport_widths(Block *b, int force)
+{
+	(void)b, (void)force;
+	return 1;
+}
 
 static int
 outport_realize(Block *b)
@@ -783,8 +898,8 @@ demux_ports(Block *b)
 	if (value_len(v) == 1)
 		return bk_intparam(b, "outputs", 1, &b->nout);
 	if (!value_is_vector(v)) {
-		diag_error(b->loc, "parameter 'outputs' of Demux '%s' must be a "
-		           "count or a vector of widths", b->path);
+		diag_error(b->loc, "parameter 'outputs' of Demux '%s' must be "
+		           "a count or a vector of widths", b->path);
 		return 0;
 	}
 	for (i = 0; i < value_len(v); i++)
@@ -807,7 +922,8 @@ demux_widths(Block *b, int force)
 	(void)force;
 	if (value_len(v) > 1 || b->nout == 1) {
 		for (i = 0; i < b->nout; i++)
-			b->out_width[i] = value_len(v) > 1 ? (int)v->e[i]->val : w;
+			b->out_width[i] = value_len(v) > 1 ? (int)v->e[i]->val
+			                                   : w;
 		return value_len(v) > 1 || w ? 1 : 0;
 	}
 	if (!w)
@@ -848,6 +964,66 @@ demux_output(Emit *e, const Block *b, int port, int i)
 	bk_put(e, emit_in(e, b, 0, i));
 }
 
+/* EnablePort and TriggerPort: the control input of the subsystem that
+ * holds them (its input port after the Inports).  They compute no
+ * signal: the emitters turn each into a flag, <block>_on, that the
+ * blocks of the subsystem test (emit_gatename).  Memory: for an
+ * EnablePort whether it ran at the last major step (the stages go on
+ * with that), for a TriggerPort its input then (for the edge). */
+static const char *const holdreset[] = {"held", "reset", NULL};
+static const char *const edges[] = {"rising", "falling", "either", NULL};
+
+static int
+control_ports(Block *b)
+{
+	if (b->kind == BK_ENABLEPORT ? bk_word(b, "states", holdreset) < 0 ||
+	                               bk_word(b, "outputs", holdreset) < 0
+	                             : bk_word(b, "edge", edges) < 0)
+		return 0;
+	b->nin = 1;
+	b->nout = 0;
+	return 1;
+}
+
+static int
+control_realize(Block *b)
+{
+	if (b->in[0].width != 1) {
+		diag_error(b->in[0].loc, "wrong vector size: the control input of "
+		           "%s '%s' has width %d, expected 1", bk_typename(b),
+		           b->path, b->in[0].width);
+		return 0;
+	}
+	b->ft[0] = 1;
+	b->nd = 1;
+	return 1;
+}
+
+static void
+control_update(Emit *e, const Block *b)
+{
+	if (b->kind == BK_ENABLEPORT)
+		buf_printf(e->b, "\t%s = %s ? 1.0 : 0.0;\n", emit_mem(e, b, 0),
+		           emit_gatename(e, b));
+	else
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, 0),
+		           emit_in(e, b, 0, 0));
+}
+
+/* The TriggerPort's edge as RS_RISING .. RS_EITHER. */
+int
+bk_trigger_edge(const Block *b)
+{
+	return RS_RISING + bk_word(b, "edge", edges);
+}
+
+/* 1 if EnablePort b resets what it says ("states" or "outputs"). */
+int
+bk_enable_resets(const Block *b, const char *what)
+{
+	return bk_word(b, what, holdreset) == 1;
+}
+
 static int
 subsystem_never(Block *b)
 {
@@ -855,7 +1031,7 @@ subsystem_never(Block *b)
 	return 0;
 }
 
-/* ---- the table ------------------------------------------------------------ */
+/* ---- the table ---------------------------------------------------------- */
 
 const BlockOps bk_ops_CONSTANT = {
 	.ports = bk_ports_src,
@@ -914,7 +1090,7 @@ const BlockOps bk_ops_PRODUCT = {
 };
 
 const BlockOps bk_ops_INTEGRATOR = {
-	.ports = bk_ports_siso,
+	.ports = integrator_ports,
 	.widths = integrator_widths,
 	.realize = integrator_realize,
 	.emit_output = integrator_output,
@@ -922,6 +1098,9 @@ const BlockOps bk_ops_INTEGRATOR = {
 	.emit_init = integrator_init,
 	.emit_project = integrator_project,
 	.dcoefs = 1u << INT_UPPER | 1u << INT_LOWER,
+	.emit_minit = bk_zero_init,
+	.emit_update = integrator_update,
+	.live = 1,
 };
 
 const BlockOps bk_ops_TRANSFERFCN = {
@@ -980,4 +1159,22 @@ const BlockOps bk_ops_DEMUX = {
 
 const BlockOps bk_ops_SUBSYSTEM = {
 	.ports = subsystem_never,
+};
+
+const BlockOps bk_ops_ENABLEPORT = {
+	.ports = control_ports,
+	.widths = outport_widths,
+	.realize = control_realize,
+	.emit_minit = bk_zero_init,
+	.emit_update = control_update,
+	.live = 1,
+};
+
+const BlockOps bk_ops_TRIGGERPORT = {
+	.ports = control_ports,
+	.widths = outport_widths,
+	.realize = control_realize,
+	.emit_minit = bk_zero_init,
+	.emit_update = control_update,
+	.live = 1,
 };

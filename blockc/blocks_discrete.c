@@ -179,36 +179,14 @@ const BlockOps bk_ops_ZEROORDERHOLD = {
  * previous hit, for edge detection. */
 enum { DI_K, DI_IC, DI_UPPER, DI_LOWER };
 enum { DI_FORWARD, DI_BACKWARD, DI_TRAPEZOIDAL };
-enum { RS_NONE, RS_RISING, RS_FALLING, RS_EITHER, RS_LEVEL };
-
 static const char *const di_methods[] = {"forward", "backward",
                                          "trapezoidal", NULL};
-static const char *const resets[] = {"none", "rising", "falling", "either",
-                                     "level", NULL};
-
-static int
-word(const Block *b, const char *param, const char *const *words)
-{
-	const char *s = block_text(b, param);
-	Buf known = {0};
-	int i;
-
-	for (i = 0; words[i]; i++)
-		if (strcmp(s, words[i]) == 0)
-			return i;
-	for (i = 0; words[i]; i++)
-		buf_printf(&known, "%s%s", i ? ", " : "", words[i]);
-	diag_error(b->loc, "parameter '%s' of %s '%s' must be one of %s, not "
-	           "'%s'", param, bk_typename(b), b->path, known.s, s);
-	free(known.s);
-	return -1;
-}
 
 static int
 di_ports(Block *b)
 {
-	int r = word(b, "reset", resets);
-	if (r < 0 || word(b, "method", di_methods) < 0)
+	int r = bk_word(b, "reset", bk_resets);
+	if (r < 0 || bk_word(b, "method", di_methods) < 0)
 		return 0;
 	b->nin = r == RS_NONE ? 1 : 2;
 	b->nout = 1;
@@ -238,7 +216,7 @@ di_realize(Block *b)
 		           b->path, b->in[1].width, w);
 		return 0;
 	}
-	b->ft[0] = word(b, "method", di_methods) != DI_FORWARD;
+	b->ft[0] = bk_word(b, "method", di_methods) != DI_FORWARD;
 	if (b->nin == 2)
 		b->ft[1] = 1;
 	b->nd = w + (b->nin == 2 ? b->in[1].width : 0);
@@ -253,22 +231,9 @@ di_realize(Block *b)
 static const char *
 di_resetting(Emit *e, const Block *b, int i)
 {
-	int w = b->out_width[0], r = word(b, "reset", resets);
-	int j = b->in[1].width == 1 ? 0 : i;
-	const char *now = emit_in(e, b, 1, j);
-	const char *before = emit_mem(e, b, w + j);
-
-	switch (r) {
-	case RS_RISING:
-		return xprintf("(%s > 0.0 && %s <= 0.0)", now, before);
-	case RS_FALLING:
-		return xprintf("(%s < 0.0 && %s >= 0.0)", now, before);
-	case RS_EITHER:
-		return xprintf("((%s > 0.0 && %s <= 0.0) || (%s < 0.0 && %s >= "
-		               "0.0))", now, before, now, before);
-	default:
-		return xprintf("%s != 0.0", now);
-	}
+	int w = b->out_width[0], j = b->in[1].width == 1 ? 0 : i;
+	return bk_edge(bk_word(b, "reset", bk_resets), emit_in(e, b, 1, j),
+	               emit_mem(e, b, w + j));
 }
 
 static int
@@ -308,7 +273,7 @@ di_step(Emit *e, const Block *b, int i, int method)
 static void
 di_output(Emit *e, const Block *b, int port, int i)
 {
-	int method = word(b, "method", di_methods);
+	int method = bk_word(b, "method", di_methods);
 	const char *x = emit_mem(e, b, i);
 	(void)port;
 	if (b->nin == 2)
@@ -331,7 +296,7 @@ di_minit(Emit *e, const Block *b, int i)
 static void
 di_update(Emit *e, const Block *b)
 {
-	int method = word(b, "method", di_methods), w = b->out_width[0], i;
+	int method = bk_word(b, "method", di_methods), w = b->out_width[0], i;
 
 	for (i = 0; i < w; i++) {
 		const char *y = own(e, b, i);

@@ -730,7 +730,7 @@ const BlockOps bk_ops_LOOKUP1D = {
 	.emit_output = lut_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = lut_update,
-	.hint = 1,
+	.live = 1,
 	.emit_data = lut_data,
 	.header = "brt_lookup.h",
 };
@@ -742,7 +742,7 @@ const BlockOps bk_ops_LOOKUP2D = {
 	.emit_output = lut_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = lut_update,
-	.hint = 1,
+	.live = 1,
 	.emit_data = lut_data,
 	.header = "brt_lookup.h",
 };
@@ -754,7 +754,7 @@ const BlockOps bk_ops_LOOKUPND = {
 	.emit_output = lut_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = lut_update,
-	.hint = 1,
+	.live = 1,
 	.emit_data = lut_data,
 	.header = "brt_lookup.h",
 };

@@ -230,6 +230,7 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 
 	b->index = m->nblocks++;
 	b->rate = RATE_CONT;   /* until rates_model */
+	b->gate = -1;
 	b->kind = block_kind(rb->type);
 	b->raw = rb;
 	b->loc = rb->loc;
@@ -347,16 +348,14 @@ flatten(Elab *E, const System *s, const char *prefix, int root, int part,
 	return si;
 }
 
-/* The flat block of the Inport (kind BK_INPORT) or Outport numbered n in
- * subsystem si, or -1. */
+/* The flat block of subsystem si's EnablePort or TriggerPort, or -1. */
 static int
-subport(Elab *E, const SysInfo *si, BlockKind kind, int n)
+control(Elab *E, const SysInfo *si, BlockKind kind)
 {
 	int i;
 	for (i = 0; i < si->sys->nblocks; i++) {
 		int f = si->flat[i];
-		if (f >= 0 && E->m->blocks[f].kind == kind &&
-		    E->m->blocks[f].port == n)
+		if (f >= 0 && E->m->blocks[f].kind == kind)
 			return f;
 	}
 	return -1;
@@ -368,7 +367,66 @@ countports(Elab *E, const SysInfo *si, BlockKind kind)
 	int i, n = 0;
 	for (i = 0; i < si->sys->nblocks; i++)
 		n += si->flat[i] >= 0 && E->m->blocks[si->flat[i]].kind == kind;
+	if (kind == BK_INPORT)
+		n += (control(E, si, BK_ENABLEPORT) >= 0) +
+		     (control(E, si, BK_TRIGGERPORT) >= 0);
 	return n;
+}
+
+/* The flat block of the Inport (kind BK_INPORT) or Outport numbered n in
+ * subsystem si, or -1.  The input ports after the Inports are the
+ * subsystem's enable and trigger, in that order, when it has them. */
+static int
+subport(Elab *E, const SysInfo *si, BlockKind kind, int n)
+{
+	int i, ins = 0, en;
+	for (i = 0; i < si->sys->nblocks; i++) {
+		int f = si->flat[i];
+		if (f >= 0 && E->m->blocks[f].kind == kind &&
+		    E->m->blocks[f].port == n)
+			return f;
+		ins += f >= 0 && E->m->blocks[f].kind == BK_INPORT;
+	}
+	if (kind != BK_INPORT)
+		return -1;
+	en = control(E, si, BK_ENABLEPORT);
+	if (n == ins + 1 && en >= 0)
+		return en;
+	if (n == ins + 1 + (en >= 0))
+		return control(E, si, BK_TRIGGERPORT);
+	return -1;
+}
+
+/* Sets the gate of every block in si and below: the innermost control
+ * port around it (outer for the port blocks themselves). */
+static void
+gates(Elab *E, const SysInfo *si, int outer)
+{
+	int en = control(E, si, BK_ENABLEPORT);
+	int tr = control(E, si, BK_TRIGGERPORT);
+	int own = outer, i;
+
+	if (en >= 0 && tr >= 0) {
+		diag_error(E->m->blocks[tr].loc, "subsystem '%s' has both an "
+		           "EnablePort and a TriggerPort; nest one subsystem in "
+		           "the other instead", si->sys->name);
+		return;
+	}
+	if (en >= 0 || tr >= 0) {
+		own = en >= 0 ? en : tr;
+		E->m->blocks[own].gate = outer;
+		if (countports(E, si, en >= 0 ? BK_ENABLEPORT : BK_TRIGGERPORT) > 1)
+			diag_error(E->m->blocks[own].loc, "subsystem '%s' has more "
+			           "than one %s", si->sys->name,
+			           block_type(E->m->blocks[own].kind));
+	}
+	for (i = 0; i < si->sys->nblocks; i++) {
+		int f = si->flat[i];
+		if (si->sub[i])
+			gates(E, si->sub[i], own);
+		else if (f >= 0 && f != own)
+			E->m->blocks[f].gate = own;
+	}
 }
 
 /* Splits "blk:N" into the raw block index and N (1 when absent). */
@@ -471,6 +529,13 @@ unvirtualize(Model *m)
 				diag_error(b->loc, "input port %d of subsystem '%.*s' is "
 				           "not connected", b->port,
 				           (int)(strrchr(b->path, '/') - b->path), b->path);
+			else if ((b->kind == BK_ENABLEPORT ||
+			          b->kind == BK_TRIGGERPORT) && strrchr(b->path, '/'))
+				diag_error(b->loc, "the %s input of subsystem '%.*s' (%s "
+				           "'%s') is not connected",
+				           b->kind == BK_ENABLEPORT ? "enable" : "trigger",
+				           (int)(strrchr(b->path, '/') - b->path), b->path,
+				           block_type(b->kind), b->path);
 			else
 				diag_error(b->loc, "input %d of block '%s' is not connected",
 				           j + 1, b->path);
@@ -805,6 +870,18 @@ elab_model(const Diagram *d)
 	if (diag_nerr != nerr)
 		return NULL;
 	numberall(&E, root);
+	for (i = 0; i < d->root.nblocks; i++)
+		if (root->flat[i] >= 0 &&
+		    (m->blocks[root->flat[i]].kind == BK_ENABLEPORT ||
+		     m->blocks[root->flat[i]].kind == BK_TRIGGERPORT))
+			diag_error(m->blocks[root->flat[i]].loc, "%s '%s' belongs in "
+			           "a subsystem: it makes the subsystem enabled or "
+			           "triggered", block_type(m->blocks[root->flat[i]].kind),
+			           m->blocks[root->flat[i]].path);
+	if (diag_nerr == nerr)
+		for (i = 0; i < d->root.nblocks; i++)
+			if (root->sub[i])
+				gates(&E, root->sub[i], -1);
 	if (diag_nerr != nerr)
 		return NULL;
 	wireall(&E, root);

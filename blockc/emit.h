@@ -39,6 +39,10 @@ struct Emit {
 	/* The batch kernels: memory (emit_mem, held outputs, the step
 	 * counter) through the macro <mmacro>(member) instead of a prefix. */
 	const char *mmacro;
+	/* At a major step: states and memory of an enabled subsystem that
+	 * resets them read as their initial values when it is enabled again
+	 * (<gate>_rst), as the update is about to make them. */
+	int subst;
 };
 
 /* Text of element i of input `port` of b (the only element if the input
@@ -58,6 +62,18 @@ const char *emit_heldref(Emit *e, const Block *b, int port, int i);
  * per rate the held outputs stored and emit_update, at the rate's hits,
  * then the step counter) and returns it after the hit flags it reads. */
 const char *emit_update_body(Emit *e);
+/* The same from `evaluated`, code that has computed every signal the
+ * update reads: the stores and updates of the blocks with mine[i] (NULL:
+ * every block), the step counter, the hit flags.  (The MPI ranks.) */
+const char *emit_update_rest(Emit *e, const char *evaluated,
+                             const unsigned char *mine);
+/* text, after the declarations of the hit flags of the rates it reads
+ * (brt_hit of the step counter `tick`). */
+const char *emit_hits(const Model *m, const char *text, const char *tick);
+/* Appends derivative i of b, 0 while its enabled subsystem is not. */
+void emit_deriv_el(Emit *e, const Block *b, int i);
+/* The flag, "<block>_on", that EnablePort or TriggerPort g sets. */
+const char *emit_gatename(const Emit *e, const Block *g);
 /* The name of rate r's hit flag ("hit2"), or NULL when every step is one
  * of its hits. */
 const char *emit_hitname(const Model *m, int r);
@@ -86,8 +102,13 @@ void emit_lin(Emit *e, int *first, const Block *b, int c, int i,
               const char *operand);
 
 /* 1 if b's outputs are held between its sample hits (a discrete rate, or
- * memory that is more than a hint): the stages read them from memory. */
+ * memory without BlockOps.live): the stages read them from memory. */
 int emit_held(const Block *b);
+/* 1 if b keeps its outputs in memory: held, or in an enabled subsystem
+ * (which holds them while disabled). */
+int emit_stored(const Block *b);
+/* 1 if b lies in a triggered subsystem, at any depth. */
+int emit_triggered(const Model *m, const Block *b);
 
 /* ---- need.c: which blocks a function evaluates ---------------------------- */
 
@@ -108,10 +129,11 @@ Need need_of(const Model *m, int forderivs, const int *groupof, int group);
 
 /* ---- partition.c: blocks over MPI ranks ------------------------------------ */
 
-/* The two kinds of evaluation a step runs: the derivatives at each
- * Runge-Kutta stage, and the outputs at each major time (brt_mpi.h's
- * BRT_MSG_DERIVS and BRT_MSG_OUTPUTS). */
-enum { EV_DERIVS, EV_OUTPUTS, EV_NKINDS };
+/* The kinds of evaluation a step runs: the derivatives at each
+ * Runge-Kutta stage, the outputs at each major time, and the memory
+ * update at the start of each step (brt_mpi.h's BRT_MSG_DERIVS,
+ * BRT_MSG_OUTPUTS and BRT_MSG_UPDATE). */
+enum { EV_DERIVS, EV_OUTPUTS, EV_UPDATE, EV_NKINDS };
 
 /* A signal that one rank computes and another reads, in one kind of
  * evaluation. */

@@ -80,7 +80,7 @@ stepbody(const Model *m, const Tableau *tb)
 			for (j = 0; j < k->nx; j++) {
 				buf_printf(&b, "\tconst double k%d_%s_%d = ", s + 1,
 				           k->cname, j);
-				block_ops[k->kind]->emit_deriv(&e, k, j);
+				emit_deriv_el(&e, k, j);
 				buf_puts(&b, ";\n");
 			}
 		}

@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "blockc.h"
+#include "blocklib.h"
 #include "emit.h"
 #include "../runtime/brt_model.h"
 
@@ -93,8 +94,8 @@ lanekey(const Block *b, const unsigned char *stdep, const unsigned char *read)
 	unsigned dc = block_ops[b->kind]->dcoefs;
 	int c, i;
 
-	if (!dc || !b->nx || b->virt)
-		return NULL;
+	if (!dc || !b->nx || b->virt || b->nd || b->gate >= 0)
+		return NULL;   /* a reset or a gate acts outside the lanes */
 	for (i = 0; i < b->nin; i++)
 		if (b->in[i].width != 1 || stdep[b->in[i].block])
 			return NULL;
@@ -208,6 +209,10 @@ emit_inlane(const Block *b)
 
 /* ---- names and operands ---------------------------------------------------- */
 
+static const char *resets_of(const Model *m, const Block *b);
+static const char *initial(Emit *e, const Block *b, int i,
+                           void (*fn)(Emit *, const Block *, int));
+
 const char *
 emit_signame(const Emit *e, int block, int port)
 {
@@ -239,6 +244,14 @@ emit_in(Emit *e, const Block *b, int port, int i)
 const char *
 emit_x(Emit *e, const Block *b, int i)
 {
+	if (e->subst && resets_of(e->m, b)) {
+		/* a major step shows the reset its update is about to make */
+		Emit plain = *e;
+		plain.subst = 0;
+		return xprintf("(%s ? %s : %s)", resets_of(e->m, b),
+		               initial(e, b, i, block_ops[b->kind]->emit_init),
+		               emit_x(&plain, b, i));
+	}
 	if (e->xnames)
 		return xprintf("%s_%s_%d", e->xnames, b->cname, i);
 	if (e->xloc)
@@ -306,6 +319,58 @@ emit_heldname(const Block *b, int port)
 }
 
 const char *
+emit_gatename(const Emit *e, const Block *g)
+{
+	return xprintf("%s_on%s", g->cname, e->sfx ? e->sfx : "");
+}
+
+/* The innermost EnablePort around b that resets `what` ("states",
+ * "outputs") when it disables, or NULL. */
+static const Block *
+resetgate(const Model *m, const Block *b, const char *what)
+{
+	int g;
+	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
+		if (m->blocks[g].kind == BK_ENABLEPORT &&
+		    bk_enable_resets(&m->blocks[g], what))
+			return &m->blocks[g];
+	return NULL;
+}
+
+/* The reset flags, "<gate>_rst || ...", of the enabled subsystems
+ * around b that reset their states when enabled again, or NULL. */
+static const char *
+resets_of(const Model *m, const Block *b)
+{
+	const char *r = NULL;
+	int g;
+	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
+		if (m->blocks[g].kind == BK_ENABLEPORT &&
+		    bk_enable_resets(&m->blocks[g], "states")) {
+			const char *f = xprintf("%s_rst", m->blocks[g].cname);
+			r = r ? xprintf("%s || %s", r, f) : f;
+		}
+	return r;
+}
+
+/* The text of what fn(e, b, i) appends: an initial value. */
+static const char *
+initial(Emit *e, const Block *b, int i,
+        void (*fn)(Emit *, const Block *, int))
+{
+	Emit t = *e;
+	Buf s = {0};
+	const char *r;
+	t.b = &s;
+	t.major = 0;
+	t.subst = 0;
+	fn(&t, b, i);
+	r = xstrdup(s.s ? s.s : "0.0");
+	free(s.s);
+	return r;
+}
+
+const char *
 emit_hitname(const Model *m, int r)
 {
 	if (r < 0 || (m->rates[r].ticks == 1 && m->rates[r].phase == 0))
@@ -325,6 +390,13 @@ memref(const Emit *e, const char *member)
 const char *
 emit_mem(Emit *e, const Block *b, int i)
 {
+	if (e->subst && resets_of(e->m, b)) {
+		Emit plain = *e;
+		plain.subst = 0;
+		return xprintf("(%s ? %s : %s)", resets_of(e->m, b),
+		               initial(e, b, i, block_ops[b->kind]->emit_minit),
+		               emit_mem(&plain, b, i));
+	}
 	if (b->nd == 1)
 		return memref(e, xprintf("%s_m", b->cname));
 	return memref(e, xprintf("%s_m[%d]", b->cname, i));
@@ -444,26 +516,98 @@ emit_comment(Buf *b, const Block *k)
 
 /* Appends output element i of port p of b: the block's expression, or
  * for a held block its memory at the stages and between its hits. */
+/* Whether b's enabled subsystem ran at the last major step, as C. */
+static const char *
+gate_was(Emit *e, const Block *b)
+{
+	Emit plain = *e;
+	plain.subst = 0;
+	return xprintf("%s != 0.0", emit_mem(&plain, &e->m->blocks[b->gate], 0));
+}
+
 static void
 output_el(Emit *e, const Block *b, int p, int i)
 {
-	const char *held, *hit;
+	const char *held, *hit, *on, *off;
 
-	if (!emit_held(b)) {
+	if (!emit_stored(b)) {
 		block_ops[b->kind]->emit_output(e, b, p, i);
 		return;
 	}
 	held = emit_heldref(e, b, p, i);
 	hit = emit_hitname(e->m, b->rate);
-	if (!e->major)
+	/* in an enabled or triggered subsystem: whether it runs, and what
+	 * it gives while disabled */
+	on = b->gate >= 0 ? emit_gatename(e, &e->m->blocks[b->gate]) : NULL;
+	off = resetgate(e->m, b, "outputs") ? "0.0" : held;
+	if (!e->major && emit_held(b)) {
 		buf_puts(e->b, held);
-	else if (!hit)
-		block_ops[b->kind]->emit_output(e, b, p, i);
-	else {
-		buf_printf(e->b, "%s ? (", hit);
-		block_ops[b->kind]->emit_output(e, b, p, i);
-		buf_printf(e->b, ") : %s", held);
+		return;
 	}
+	if (!e->major || !hit) {
+		/* every stage of an enabled one, or a major step without a
+		 * rate to hit: at the first major step disabled, its states
+		 * stopped where the last enabled step left them, and so its
+		 * outputs, which then hold */
+		if (on && e->major && off == held && !emit_held(b) &&
+		    e->m->blocks[b->gate].kind == BK_ENABLEPORT)
+			on = xprintf("(%s || %s)", on, gate_was(e, b));
+		if (on)
+			buf_printf(e->b, "%s ? (", on);
+		block_ops[b->kind]->emit_output(e, b, p, i);
+		if (on)
+			buf_printf(e->b, ") : %s", off);
+		return;
+	}
+	if (on && off != held)
+		buf_printf(e->b, "%s ? (%s ? (", on, hit);
+	else if (on)
+		buf_printf(e->b, "%s && %s ? (", hit, on);
+	else
+		buf_printf(e->b, "%s ? (", hit);
+	block_ops[b->kind]->emit_output(e, b, p, i);
+	if (on && off != held)
+		buf_printf(e->b, ") : %s) : %s", held, off);
+	else
+		buf_printf(e->b, ") : %s", held);
+}
+
+/* Appends derivative i of b: gated by its enabled subsystem's flag. */
+void
+emit_deriv_el(Emit *e, const Block *b, int i)
+{
+	const char *on = b->gate >= 0 ? emit_gatename(e, &e->m->blocks[b->gate])
+	                              : NULL;
+	if (on)
+		buf_printf(e->b, "%s ? (", on);
+	block_ops[b->kind]->emit_deriv(e, b, i);
+	if (on)
+		buf_puts(e->b, ") : 0.0");
+}
+
+/* Declares the flag of EnablePort or TriggerPort g: at a major step from
+ * its input (and the flag around it), at the stages what the last major
+ * step decided; with states reset, the flag of being enabled again. */
+static void
+gate_of(Emit *e, const Block *g)
+{
+	const char *outer = g->gate >= 0
+	                    ? xprintf(" && %s", emit_gatename(e, &e->m->blocks[g->gate]))
+	                    : "";
+	const char *in = emit_in(e, g, 0, 0), *mem = emit_mem(e, g, 0);
+
+	if (!e->major)
+		buf_printf(e->b, "\tconst int %s = %s != 0.0;\n", emit_gatename(e, g),
+		           g->kind == BK_ENABLEPORT ? mem : "0.0");
+	else if (g->kind == BK_ENABLEPORT)
+		buf_printf(e->b, "\tconst int %s = %s > 0.0%s;\n", emit_gatename(e, g),
+		           in, outer);
+	else
+		buf_printf(e->b, "\tconst int %s = %s%s;\n", emit_gatename(e, g),
+		           bk_edge(bk_trigger_edge(g), in, mem), outer);
+	if (e->major && g->kind == BK_ENABLEPORT && bk_enable_resets(g, "states"))
+		buf_printf(e->b, "\tconst int %s_rst = %s && %s == 0.0;\n",
+		           g->cname, emit_gatename(e, g), mem);
 }
 
 /* Declares and computes the needed outputs of b as const locals. */
@@ -640,7 +784,7 @@ init_c(Buf *o, const Model *m, Emit *e)
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
 		int p, ft;
-		if (!k->nd && !emit_held(k))
+		if (!k->nd && !emit_stored(k))
 			continue;
 		comment(&b, m, k);
 		for (j = 0; j < k->nd; j++) {
@@ -653,7 +797,7 @@ init_c(Buf *o, const Model *m, Emit *e)
 		 * UnitDelay its ic), any other 0. */
 		for (ft = p = 0; p < k->nin; p++)
 			ft |= k->ft[p];
-		for (p = 0; emit_held(k) && p < k->nout; p++)
+		for (p = 0; emit_stored(k) && p < k->nout; p++)
 			for (j = 0; j < k->out_width[p]; j++) {
 				buf_printf(&b, k->out_width[p] == 1 ? "\tx->%s = "
 				           : "\tx->%s[%d] = ", emit_heldname(k, p), j);
@@ -686,6 +830,12 @@ emit_blocks(Emit *e, const Need *n)
 		if (count++)
 			buf_putc(e->b, '\n');
 		comment(e->b, m, k);
+		if (k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT) {
+			Emit plain = *e;
+			plain.subst = 0;
+			gate_of(&plain, k);
+			continue;
+		}
 		if (k->kind == BK_OUTPORT && k->root) {
 			int w = k->in[0].width;
 			for (j = 0; j < w; j++)
@@ -732,8 +882,26 @@ hits_c(const Model *m, const char *text, const char *tick)
 const char *
 emit_update_body(Emit *e)
 {
+	Need n = need_of(e->m, NEED_UPDATE, NULL, ALLSTATES);
+	Buf b = {0};
+	Emit local = *e;
+	const char *text;
+
+	local.b = &b;
+	local.major = 1;
+	local.subst = 1;
+	local.xm = NULL;
+	if (emit_blocks(&local, &n))
+		buf_putc(&b, '\n');
+	text = emit_update_rest(e, b.s ? b.s : "", NULL);
+	free(b.s);
+	return text;
+}
+
+const char *
+emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
+{
 	const Model *m = e->m;
-	Need n = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
 	Buf b = {0};
 	Emit local = *e;
 	int r, i, j, p;
@@ -742,28 +910,86 @@ emit_update_body(Emit *e)
 	e = &local;
 	e->b = &b;
 	e->major = 1;
+	e->subst = 0;
 	e->xm = NULL;
-	if (emit_blocks(e, &n))
-		buf_putc(&b, '\n');
+	buf_puts(&b, evaluated);
+	/* enabled subsystems that reset their states when enabled again */
+	for (i = 0; i < m->norder; i++) {
+		const Block *g = &m->blocks[m->order[i]];
+		Buf t = {0};
+		if (g->kind != BK_ENABLEPORT || !bk_enable_resets(g, "states") ||
+		    (mine && !mine[g->index]))
+			continue;
+		for (j = 0; j < m->nblocks; j++) {
+			const Block *k = &m->blocks[j];
+			int in = 0, q;
+			for (q = k->gate; q >= 0 && !in; q = m->blocks[q].gate)
+				in = q == g->index;
+			if (!in || k->virt || k->kind == BK_NKINDS)
+				continue;
+			for (p = 0; p < k->nx; p++)
+				buf_printf(&t, "\t\t%s = %s;\n", emit_x(e, k, p),
+				           initial(e, k, p, block_ops[k->kind]->emit_init));
+			for (p = 0; p < k->nd; p++)
+				buf_printf(&t, "\t\t%s = %s;\n", emit_mem(e, k, p),
+				           initial(e, k, p, block_ops[k->kind]->emit_minit));
+		}
+		if (t.s)
+			buf_printf(&b, "\t/* %s '%s': enabled again, its subsystem "
+			           "starts over */\n\tif (%s_rst) {\n%s\t}\n",
+			           block_type(g->kind), g->path, g->cname, t.s);
+		free(t.s);
+	}
 	/* continuous-rate memory first, then the rates fastest first */
 	for (r = -1; r < m->nrates; r++) {
 		const char *hit = emit_hitname(m, r);
 		Buf g = {0};
 		for (i = 0; i < m->norder; i++) {
 			const Block *k = &m->blocks[m->order[i]];
+			Buf u = {0};
+			int ctl = k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT;
 			if ((r < 0 ? k->rate >= 0 : k->rate != r) ||
-			    (!k->nd && !emit_held(k)))
+			    (!k->nd && !emit_stored(k)) || (mine && !mine[k->index]) ||
+			    ctl)
 				continue;
 			comment(&g, m, k);
-			for (p = 0; emit_held(k) && p < k->nout; p++)
+			for (p = 0; emit_stored(k) && p < k->nout; p++)
 				for (j = 0; j < k->out_width[p]; j++)
-					buf_printf(&g, "\t%s = %s;\n", emit_heldref(e, k, p, j),
+					buf_printf(&u, "\t%s = %s;\n", emit_heldref(e, k, p, j),
 					           sigel(e, k->index, p, j));
 			if (k->nd) {
-				e->b = &g;
+				e->b = &u;
 				block_ops[k->kind]->emit_update(e, k);
 				e->b = &b;
 			}
+			if (k->gate < 0 || ctl) {
+				buf_puts(&g, u.s);
+			} else {
+				/* only while its subsystem runs (and, for a continuous
+				 * block's outputs, at the first step disabled); what it
+				 * gives while disabled, 0 for outputs that reset */
+				const char *s, *on = emit_gatename(e, &m->blocks[k->gate]);
+				if (!emit_held(k) && !resetgate(m, k, "outputs") && !k->nd &&
+				    m->blocks[k->gate].kind == BK_ENABLEPORT)
+					on = xprintf("%s || %s", on, gate_was(e, k));
+				buf_printf(&g, "\tif (%s) {\n", on);
+				for (s = u.s; *s;) {
+					size_t len = strcspn(s, "\n");
+					buf_printf(&g, len ? "\t%.*s\n" : "%.*s\n", (int)len, s);
+					s += len + (s[len] == '\n');
+				}
+				buf_puts(&g, "\t}");
+				if (resetgate(m, k, "outputs")) {
+					buf_puts(&g, " else {\n");
+					for (p = 0; p < k->nout; p++)
+						for (j = 0; j < k->out_width[p]; j++)
+							buf_printf(&g, "\t\t%s = 0.0;\n",
+							           emit_heldref(e, k, p, j));
+					buf_puts(&g, "\t}");
+				}
+				buf_putc(&g, '\n');
+			}
+			free(u.s);
 		}
 		if (!g.s)
 			continue;
@@ -781,6 +1007,15 @@ emit_update_body(Emit *e)
 		}
 		free(g.s);
 	}
+	/* last, the control ports: what ran above read what they held */
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if ((k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT) ||
+		    (mine && !mine[k->index]))
+			continue;
+		comment(&b, m, k);
+		block_ops[k->kind]->emit_update(e, k);
+	}
 	buf_printf(&b, "\t%s += 1.0;\n", memref(e, "tick_"));
 	{
 		Buf pruned = {0};
@@ -789,6 +1024,12 @@ emit_update_body(Emit *e)
 		text = hits_c(m, pruned.s, memref(e, "tick_"));
 	}
 	return text;
+}
+
+const char *
+emit_hits(const Model *m, const char *text, const char *tick)
+{
+	return hits_c(m, text, tick);
 }
 
 /* <m>_update: at a major time, each held block stores its outputs and
@@ -818,6 +1059,7 @@ outputs_c(Buf *o, const Model *m, Emit *e)
 	e = &local;
 	e->b = &b;
 	e->major = 1;
+	e->subst = 1;
 	emit_blocks(e, &n);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
 	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
@@ -860,11 +1102,17 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 			e->x = "dx->";
 			buf_printf(&b, "\t%s = ", emit_x(e, k, j));
 			e->x = x;
-			block_ops[k->kind]->emit_deriv(e, k, j);
+			emit_deriv_el(e, k, j);
 			buf_puts(&b, ";\n");
 		}
 	}
-	emit_body(&out, b.s ? b.s : "", major ? margs : args);
+	{
+		/* what only a major step reads (an Integrator's reset input) */
+		Buf pruned = {0};
+		emit_prune(&pruned, b.s ? b.s : "");
+		emit_body(&out, pruned.s ? pruned.s : "", major ? margs : args);
+		free(pruned.s);
+	}
 	free(b.s);
 	r = out.s;
 	return r;   /* malloc'd: the caller frees it */
@@ -947,7 +1195,8 @@ project_c(Buf *o, const Model *m, Emit *e)
 /* ---- fixed-step methods --------------------------------------------------------- */
 
 /* Appends the statements of text less the declarations "const double
- * NAME ..." whose NAME no later kept statement uses (a stage value that a
+ * NAME ..." (or "const int NAME", a flag) whose NAME no later kept
+ * statement uses (a stage value that a
  * method's weights leave out, say), with the comment line just before a
  * dropped declaration.  A statement is a line, or the lines from one
  * ending in "= {" to one ending in "};". */
@@ -987,8 +1236,10 @@ emit_prune(Buf *o, const char *text)
 		const char *d = st[i] + strspn(st[i], "\t"), *t;
 		char name[64];
 		keep[i] = 1;
-		if (strncmp(d, "const double ", 13) == 0 &&
-		    sscanf(d, "const double %63[A-Za-z0-9_]", name) == 1)
+		if ((strncmp(d, "const double ", 13) == 0 &&
+		     sscanf(d, "const double %63[A-Za-z0-9_]", name) == 1) ||
+		    (strncmp(d, "const int ", 10) == 0 &&
+		     sscanf(d, "const int %63[A-Za-z0-9_]", name) == 1))
 			keep[i] = map_get(&used, name, strlen(name)) >= 0;
 		if (!keep[i] || strncmp(d, "/*", 2) == 0)
 			continue;
@@ -1408,7 +1659,7 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 				field(o, xprintf("%s_m", k->cname), k->nd,
 				      xprintf("%s '%s', memory", block_type(k->kind),
 				              k->path));
-			for (j = 0; emit_held(k) && j < k->nout; j++)
+			for (j = 0; emit_stored(k) && j < k->nout; j++)
 				field(o, emit_heldname(k, j), k->out_width[j],
 				      xprintf("%s '%s', output%s held", block_type(k->kind),
 				              k->path, k->nout > 1 ? xprintf(" %d", j + 1)

@@ -2,16 +2,22 @@
  * emit_mpi.c - the MPI backend: the single-process <m>.h and <m>.c, and
  * <m>_mpi.c, the model partitioned over ranks (runtime/brt_mpi.h).
  *
- * <m>_mpi.c holds, per rank, an outputs function, a derivatives function
- * and one step function per fixed-step method, written from the same
- * block code as the single-process functions (blocks.c through Emit);
+ * <m>_mpi.c holds, per rank, an outputs function, a derivatives function,
+ * for a model with memory an update function, and one step function per
+ * fixed-step method, written from the same block code as the
+ * single-process functions (blocks.c through Emit);
  * the rank computes only the blocks it owns, in execution order, phase
  * by phase (partition.c), storing the signals that others read into the
  * cut buffer and reading those that others computed from it after each
  * exchange.  A received signal is declared as the same const local that
  * the single-process function would have computed, so every block's
  * code, and every state's stage arithmetic, is the single process's,
- * and the trace is the same bit for bit.
+ * and the trace is the same bit for bit.  The update runs first in every
+ * step, as the single process's <m>_update does: each rank stores the
+ * held outputs and updates the memory of the blocks it owns, in its own
+ * copy of the States struct, and advances its own copy of the step
+ * counter; at the stages a held value that another rank reads crosses
+ * in the derivatives, computed from its owner's memory.
  *
  * The generated main() comes from runtime/mpi_main.c.in.
  */
@@ -97,12 +103,40 @@ outputs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 	Emit local = *e;
 
 	local.b = &b;
+	local.major = 1;
 	evaluation(&b, m, pt, &local, EV_OUTPUTS, r, "BRT_EVAL_OUTPUTS");
 	buf_printf(o, "static void\n%s_rank%d_outputs(double t,\n    const "
 	           "%s_States *x,\n    const %s_Inputs *u,\n    const %s_Params "
 	           "*p,\n    %s_Outputs *y, brt_Cut *c)\n{\n", m->name, r,
 	           m->name, m->name, m->name, m->name);
-	emit_body(o, b.s ? b.s : "", args);
+	emit_body(o, emit_hits(m, b.s ? b.s : "", "x->tick_"), args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+}
+
+/* Rank r's share of the update at the start of a step: the update
+ * evaluation, then the stores and updates of its own blocks. */
+static void
+update_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
+{
+	const char *const args[] = {"t", "x", "u", "p", "c", NULL};
+	unsigned char *mine = xalloc((size_t)m->nblocks + 1);
+	Buf b = {0};
+	Emit local = *e;
+	int i;
+
+	local.b = &b;
+	local.major = 1;
+	local.xm = NULL;
+	evaluation(&b, m, pt, &local, EV_UPDATE, r, "BRT_EVAL_UPDATE");
+	if (b.len)
+		buf_putc(&b, '\n');
+	for (i = 0; i < m->nblocks; i++)
+		mine[i] = pt->owner[i] == r;
+	buf_printf(o, "static void\n%s_rank%d_update(double t, %s_States *x,\n"
+	           "    const %s_Inputs *u,\n    const %s_Params *p, brt_Cut *c)"
+	           "\n{\n", m->name, r, m->name, m->name, m->name);
+	emit_body(o, emit_update_rest(&local, b.s ? b.s : "", mine), args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -119,7 +153,7 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 {
 	const char *const args[] = {"stage", "t", "xm", "x", "u", "p", "dx", "c",
 	                            NULL};
-	Buf b = {0};
+	Buf b = {0}, pruned = {0};
 	Emit local = *e;
 	int i, j;
 
@@ -150,9 +184,12 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 	           "%s_Inputs *u,\n    const %s_Params *p,\n    %s_States *dx, "
 	           "brt_Cut *c)\n{\n", m->name, r, m->name, m->name, m->name,
 	           m->name, m->name);
-	emit_body(o, b.s ? b.s : "", args);
+	/* what only a major step reads (an Integrator's reset input) */
+	emit_prune(&pruned, b.s ? b.s : "");
+	emit_body(o, pruned.s ? pruned.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
+	free(pruned.s);
 }
 
 /* The state fields of rank r, as rk_combine() takes them: a lane group's
@@ -222,8 +259,11 @@ step_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 			emit_projection(&local, &m->blocks[i]);
 	buf_printf(o, "static void\n%s_rank%d_step(brt_Method method, double t, "
 	           "double h,\n    %s_States *x,\n    const %s_Inputs *u,\n    "
-	           "const %s_Params *p, brt_Cut *c)\n{\n\tswitch (method) {\n",
-	           m->name, r, m->name, m->name, m->name);
+	           "const %s_Params *p, brt_Cut *c)\n{\n", m->name, r, m->name,
+	           m->name, m->name);
+	if (m->memory)
+		buf_printf(o, "\t%s_rank%d_update(t, x, u, p, c);\n", m->name, r);
+	buf_puts(o, "\tswitch (method) {\n");
 	for (i = 0; i < BRT_NMETHODS; i++)
 		buf_printf(o, "\tcase %s:\n\t\t%s_rank%d_step_%s(t, h, x, u, p, c);\n"
 		           "\t\tbreak;\n", rk_tableaux[i].enumname, m->name, r,
@@ -239,7 +279,9 @@ step_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 static void
 mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 {
-	static const char *const kinds[] = {"BRT_MSG_DERIVS", "BRT_MSG_OUTPUTS"};
+	static const char *const kinds[EV_NKINDS] = {"BRT_MSG_DERIVS",
+	                                             "BRT_MSG_OUTPUTS",
+	                                             "BRT_MSG_UPDATE"};
 	const char *nm = m->name;
 	Emit e = {0};
 	const char *s;
@@ -268,6 +310,8 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 		buf_printf(o, "/* ---- rank %d ---- */\n\n", r);
 		outputs_fn(o, m, pt, &e, r);
 		derivs_fn(o, m, pt, &e, r);
+		if (m->memory)
+			update_fn(o, m, pt, &e, r);
 		step_fn(o, m, pt, &e, r);
 		buf_printf(o, "static void\nrank%d_outputs_(double t, const void *x, "
 		           "const void *u, const void *p,\n    void *y, brt_Cut *c)\n"
@@ -298,9 +342,10 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 		buf_printf(o, "\t{rank%d_outputs_, rank%d_step_},\n", r, r);
 	buf_puts(o, "};\n\n");
 	buf_printf(o, "const brt_Partition %s_partition = {\n\t&%s_model,\n"
-	           "\t\"%s\",\n\t%d,\n\t%d,\n\t{%d, %d},\n\t%d, %s,\n\t%s_ranks\n"
+	           "\t\"%s\",\n\t%d,\n\t%d,\n\t{%d, %d, %d},\n\t%d, %s,\n\t%s_ranks\n"
 	           "};\n", nm, nm, pt->hash, pt->nranks, pt->nslots,
-	           pt->nphases[EV_DERIVS], pt->nphases[EV_OUTPUTS], pt->nmsg,
+	           pt->nphases[EV_DERIVS], pt->nphases[EV_OUTPUTS],
+	           pt->nphases[EV_UPDATE], pt->nmsg,
 	           pt->nmsg ? xprintf("%s_msgs", nm) : "NULL", nm);
 }
 
@@ -312,18 +357,16 @@ emit(const Model *m, const char *outdir, const EmitOptions *opt)
 	Partition *pt;
 	int ok, i;
 
-	/* A lookup's remembered piece (a hint) may stay at its initial
-	 * value: the MPI step never runs the update, and the results do not
-	 * depend on it. */
-	for (i = 0; m->memory && i < m->nblocks; i++)
-		if (emit_held(&m->blocks[i]) || m->blocks[i].rate >= 0) {
-			/* its update would need exchanges of its own (not yet) */
-			diag_error(m->blocks[i].loc, "--target mpi cannot partition "
-			           "models with memory or discrete rates yet, such as "
-			           "%s '%s'", block_type(m->blocks[i].kind),
-			           m->blocks[i].path);
-			diag_note(m->blocks[i].loc, "the single-process and batch "
-			          "targets run it");
+	/* An enabled or triggered subsystem decides at each major step
+	 * whether its blocks run; the ranks that hold them would have to
+	 * share that decision, which nothing exchanges yet. */
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].gate >= 0) {
+			const Block *g = &m->blocks[m->blocks[i].gate];
+			diag_error(g->loc, "--target mpi cannot partition enabled or "
+			           "triggered subsystems yet, such as the one that %s "
+			           "'%s' controls", block_type(g->kind), g->path);
+			diag_note(g->loc, "the single-process target runs it");
 			return 0;
 		}
 	if (!(pt = partition_model(m, opt->ranks)))

@@ -25,19 +25,48 @@ needport(Need *n, int *work, int *nw, int block, int port)
 }
 
 static void
+needblock(Need *n, int *work, int *nw, int block)
+{
+	if (!n->block[block]) {
+		n->block[block] = 1;
+		work[(*nw)++] = block;
+	}
+}
+
+static void
 needinputs(Need *n, int *work, int *nw, const Block *b, int all)
 {
 	int j;
 	for (j = 0; j < b->nin; j++)
 		if (all || b->ft[j])
 			needport(n, work, nw, b->in[j].block, b->in[j].port);
+	if (b->gate >= 0)   /* whether b runs */
+		needblock(n, work, nw, b->gate);
+}
+
+int
+emit_triggered(const Model *m, const Block *b)
+{
+	int g;
+	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
+		if (m->blocks[g].kind == BK_TRIGGERPORT)
+			return 1;
+	return 0;
 }
 
 int
 emit_held(const Block *b)
 {
-	return b->kind != BK_NKINDS && b->nout > 0 &&
-	       (b->rate >= 0 || (b->nd > 0 && !block_ops[b->kind]->hint));
+	return b->kind != BK_NKINDS && b->nout > 0 && !b->virt &&
+	       (b->rate >= 0 || (b->nd > 0 && !block_ops[b->kind]->live) ||
+	        b->rate == RATE_TRIGGERED);
+}
+
+int
+emit_stored(const Block *b)
+{
+	return emit_held(b) || (b->gate >= 0 && b->nout > 0 && !b->virt &&
+	                        b->kind != BK_NKINDS);
 }
 
 Need
@@ -55,11 +84,11 @@ need_of(const Model *m, int forderivs, const int *groupof, int group)
 		const Block *b = &m->blocks[i];
 		if (b->virt || b->kind == BK_NKINDS)
 			continue;
-		if (forderivs && b->nx > 0 &&
+		if (forderivs == NEED_DERIVS && b->nx > 0 &&
 		    (group == ALLSTATES ||
 		     (groupof ? groupof[i] : -1) == group))
 			needinputs(&n, work, &nw, b, 1);
-		if (forderivs == NEED_UPDATE && emit_held(b)) {
+		if (forderivs == NEED_UPDATE && emit_stored(b)) {
 			int p;
 			for (p = 0; p < b->nout; p++)
 				needport(&n, work, &nw, i, p);
@@ -73,8 +102,9 @@ need_of(const Model *m, int forderivs, const int *groupof, int group)
 	}
 	while (nw > 0) {
 		const Block *b = &m->blocks[work[--nw]];
-		/* at the stages a held block reads its memory, not its inputs */
-		if (forderivs == 1 && emit_held(b))
+		/* at the stages a held block reads its memory, not its inputs,
+		 * and an EnablePort what the last major step decided */
+		if (forderivs == 1 && (emit_held(b) || b->kind == BK_ENABLEPORT))
 			continue;
 		needinputs(&n, work, &nw, b, 0);
 	}

@@ -9,9 +9,10 @@
  * Root Outports always belong to rank 0, which writes the trace.
  *
  * Each kind of evaluation (the derivatives at a stage, the outputs at a
- * major time) computes the blocks that need_of() lists, in execution
- * order, in phases: a block runs in the phase after the last exchange
- * that brings it a direct-feedthrough input from another rank,
+ * major time, the memory update at the start of a major step) computes
+ * the blocks that need_of() lists, in execution order, in phases: a
+ * block runs in the phase after the last exchange that brings it a
+ * direct-feedthrough input from another rank,
  *
  *   phase(k) = max over feedthrough inputs j of
  *              phase(src_j) + (owner(src_j) != owner(k)),
@@ -20,7 +21,11 @@
  * takes two exchanges, and the outputs of blocks without feedthrough
  * (states' outputs) always move in the first.  A signal that one rank
  * computes and another reads (a feedthrough input, or any input of a
- * derivative) crosses in exchange phase(src).
+ * derivative or of a memory update) crosses in exchange phase(src).  At
+ * the stages a held block reads its memory, not its inputs: there it
+ * has no feedthrough.  Each rank updates the memory of its own blocks,
+ * in its own copy of the States struct, so a held value that another
+ * rank reads at the stages crosses in the derivatives like any output.
  *
  * The automatic partition keeps a block with direct feedthrough together
  * with every block that reads it, since cutting there would add an
@@ -263,6 +268,14 @@ fromdiagram(const Model *m, Partition *pt)
 	return ok;
 }
 
+/* 1 if block k, in an evaluation of `kind`, reads input j for its
+ * outputs: a feedthrough input, unless k is held and this is a stage. */
+static int
+reads(const Block *k, int kind, int j)
+{
+	return k->ft[j] && !(kind == EV_DERIVS && emit_held(k));
+}
+
 /* phase[] for the blocks of one kind of evaluation, in execution order. */
 static void
 phases(const Model *m, Partition *pt, int kind)
@@ -278,7 +291,7 @@ phases(const Model *m, Partition *pt, int kind)
 			continue;
 		for (j = 0; j < k->nin; j++) {
 			int s = k->in[j].block;
-			if (!k->ft[j] || s < 0 || !n->block[s])
+			if (!reads(k, kind, j) || s < 0 || !n->block[s])
 				continue;
 			if (ph[s] + (pt->owner[s] != pt->owner[k->index]) > p)
 				p = ph[s] + (pt->owner[s] != pt->owner[k->index]);
@@ -309,8 +322,9 @@ crosscmp(const void *a, const void *b)
 }
 
 /* The crossings of one kind: inputs that a block of that evaluation
- * reads (for its output: feedthrough ones; for its derivative: all) from
- * a block of another rank, once per signal and reading rank. */
+ * reads (for its output: feedthrough ones; for its derivative or its
+ * memory update: all) from a block of another rank, once per signal and
+ * reading rank. */
 static void
 crossings(const Model *m, Partition *pt, int kind, int *cap)
 {
@@ -319,13 +333,15 @@ crossings(const Model *m, Partition *pt, int kind, int *cap)
 
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
-		int deriv = kind == EV_DERIVS && k->nx > 0;
-		if (!live(k) || !(n->block[i] || deriv))
+		int all = (kind == EV_DERIVS && k->nx > 0) ||
+		          (kind == EV_UPDATE && k->nd > 0);
+		if (!live(k) || !(n->block[i] || all))
 			continue;
 		for (j = 0; j < k->nin; j++) {
 			const Input *in = &k->in[j];
 			int to = pt->owner[i], dup = 0;
-			if (!((n->block[i] && k->ft[j]) || deriv) || in->block < 0 ||
+			if (!((n->block[i] && reads(k, kind, j)) || all) ||
+			    in->block < 0 ||
 			    pt->owner[in->block] == to)
 				continue;
 			for (c = 0; c < pt->nx && !dup; c++)
@@ -373,10 +389,13 @@ partition_model(const Model *m, int ranks)
 	position = xalloc((size_t)m->nblocks * sizeof *position + 1);
 	for (i = 0; i < m->norder; i++)
 		position[m->order[i]] = i;
-	pt->eval[EV_DERIVS] = need_of(m, 1, NULL, ALLSTATES);
-	pt->eval[EV_OUTPUTS] = need_of(m, 0, NULL, ALLSTATES);
+	pt->eval[EV_DERIVS] = need_of(m, NEED_DERIVS, NULL, ALLSTATES);
+	pt->eval[EV_OUTPUTS] = need_of(m, NEED_OUTPUTS, NULL, ALLSTATES);
+	pt->eval[EV_UPDATE] = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
 	for (k = 0; k < EV_NKINDS; k++) {
 		pt->phase[k] = xalloc((size_t)m->nblocks * sizeof *pt->phase[k] + 1);
+		if (k == EV_UPDATE && !m->memory)
+			continue;   /* no update: the ranks never call its exchanges */
 		phases(m, pt, k);
 		crossings(m, pt, k, &cap);
 	}
@@ -417,13 +436,14 @@ partition_model(const Model *m, int ranks)
 	return pt;
 }
 
-static const char *const kindname[EV_NKINDS] = {"derivatives", "outputs"};
+static const char *const kindname[EV_NKINDS] = {"derivatives", "outputs",
+                                                 "update"};
 
 void
 partition_report(Buf *b, const Model *m, const Partition *pt)
 {
 	int nst = rk_tableaux[m->method].stages;
-	int nm[EV_NKINDS] = {0, 0}, nb[EV_NKINDS] = {0, 0};
+	int nm[EV_NKINDS] = {0}, nb[EV_NKINDS] = {0};
 	double maxc = 0, sum = 0;
 	int r, i, k;
 
@@ -487,6 +507,8 @@ partition_report(Buf *b, const Model *m, const Partition *pt)
 	for (k = 0; k < EV_NKINDS; k++) {
 		int times = k == EV_DERIVS ? nst : 1;
 		int ne = times * pt->nphases[k];
+		if (k == EV_UPDATE && !m->memory)
+			continue;   /* a model without memory has no update */
 		buf_printf(b, "  %-12s %d exchange%s, %d message%s, %d bytes\n",
 		           xprintf("%s:", kindname[k]), ne, ne == 1 ? "" : "s",
 		           times * nm[k], times * nm[k] == 1 ? "" : "s", times * nb[k]);

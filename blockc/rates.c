@@ -16,13 +16,16 @@
  * A discrete rate must be a whole number of base steps (the solver
  * step), its offset too: the generated code counts steps, so rates are
  * exact and their hits never drift.  The rates found are Model.rates,
- * fastest first.
+ * fastest first.  The blocks of a triggered subsystem have no rate of
+ * their own: they run at the trigger's edges (RATE_TRIGGERED), and what
+ * reads them sees a piecewise-constant signal.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "blockc.h"
+#include "emit.h"
 
 enum { UNKNOWN = -3 };
 
@@ -68,26 +71,27 @@ rateof(Model *m, const Block *b, double period, double offset)
 static int
 inherit(const Model *m, const Block *b, const int *rate)
 {
-	int j, r = RATE_CONST;
+	int j, r = RATE_CONST, unknown = 0;
 
 	if (b->nin == 0)
 		return b->kind == BK_CONSTANT || b->kind == BK_GROUND ? RATE_CONST
 		                                                      : RATE_CONT;
 	for (j = 0; j < b->nin; j++) {
 		int q = rate[b->in[j].block];
+		unknown |= q == UNKNOWN;
 		if (q == UNKNOWN)
-			return UNKNOWN;
-		if (q == RATE_CONT)
-			return RATE_CONT;
-		if (q == RATE_CONST)
 			continue;
+		if (q == RATE_CONT)
+			return RATE_CONT;   /* whatever the others turn out to be */
+		if (q == RATE_CONST || q == RATE_TRIGGERED)
+			continue;   /* piecewise constant, held between events */
 		if (r == RATE_CONST ||
 		    m->rates[q].period < m->rates[r].period ||
 		    (m->rates[q].period == m->rates[r].period &&
 		     m->rates[q].offset < m->rates[r].offset))
 			r = q;
 	}
-	return r;
+	return unknown ? UNKNOWN : r;
 }
 
 /* Sorts the rates fastest first and renumbers the blocks' rates. */
@@ -150,6 +154,20 @@ rates_model(Model *m)
 			rate[i] = RATE_CONT;
 		if (rate[i] == -1)
 			rate[i] = RATE_CONT;   /* reported */
+		if (b->kind == BK_ENABLEPORT || b->kind == BK_TRIGGERPORT)
+			rate[i] = RATE_CONT;   /* decides at every major step */
+		else if (b->kind != BK_NKINDS && !b->virt && emit_triggered(m, b)) {
+			/* a triggered subsystem runs at its trigger, nothing else */
+			if (b->nx > 0 || b->sample[0] != -1 ||
+			    b->kind == BK_DISCRETEINTEGRATOR)
+				diag_error(b->loc, "%s '%s' cannot be in a triggered "
+				           "subsystem: %s", block_type(b->kind), b->path,
+				           b->nx > 0 ? "it has continuous states"
+				           : b->sample[0] != -1 ? "its blocks run at the "
+				           "trigger, not at a sample time"
+				           : "it integrates over a sample period");
+			rate[i] = RATE_TRIGGERED;
+		}
 	}
 	if (diag_nerr != nerr)
 		return 0;
@@ -186,7 +204,7 @@ rates_model(Model *m)
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *b = &m->blocks[i];
 		if (b->kind == BK_NKINDS || !block_ops[b->kind]->discrete ||
-		    rate[i] >= 0)
+		    rate[i] >= 0 || rate[i] == RATE_TRIGGERED)
 			continue;
 		diag_error(b->loc, "%s '%s' needs a discrete sample time, but its "
 		           "%s", block_type(b->kind), b->path,
@@ -200,7 +218,8 @@ rates_model(Model *m)
 	order_rates(m, rate);
 	for (i = 0; i < m->nblocks; i++) {
 		m->blocks[i].rate = rate[i];
-		m->memory |= m->blocks[i].nd > 0 || rate[i] >= 0;
+		m->memory |= m->blocks[i].nd > 0 || rate[i] >= 0 ||
+		             m->blocks[i].gate >= 0;
 	}
 	return 1;
 }

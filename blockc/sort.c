@@ -3,8 +3,10 @@
  * algebraic loops.
  *
  * A block must run after every block that drives one of its
- * direct-feedthrough inputs; inputs without feedthrough (an Integrator's,
- * a strictly proper TransferFcn's) read states and impose no order.  The
+ * direct-feedthrough inputs, and after the port block of an enabled or
+ * triggered subsystem around it; inputs without feedthrough (an
+ * Integrator's, a strictly proper TransferFcn's) read states and impose
+ * no order.  The
  * order is Kahn's topological sort (Kahn, CACM 5(11), 1962) taking, among
  * the blocks that are ready, the one first in the document (a binary heap),
  * so the order, and with it the generated code, is stable under edits
@@ -49,6 +51,8 @@ graph(const Model *m)
 		for (j = 0; j < b->nin; j++)
 			if (b->ft[j])
 				g.start[b->in[j].block + 1]++;
+		if (b->gate >= 0)
+			g.start[b->gate + 1]++;
 	}
 	for (i = 0; i < g.n; i++)
 		g.start[i + 1] += g.start[i];
@@ -63,6 +67,10 @@ graph(const Model *m)
 				int s = b->in[j].block;
 				g.succ[g.start[s] + fill[s]++] = i;
 			}
+		/* a block in an enabled or triggered subsystem runs after its
+		 * port block decides whether it runs */
+		if (b->gate >= 0)
+			g.succ[g.start[b->gate] + fill[b->gate]++] = i;
 	}
 	return g;
 }

@@ -8,3 +8,4 @@ blockc_add_model(NAME digital_pid DIAGRAM digital_pid.xml)
 # The diagrams that mark partitions, split over MPI ranks the same way.
 blockc_add_mpi_model(NAME kvasnica_longitudinal DIAGRAM kvasnica_longitudinal.xml)
 blockc_add_mpi_model(NAME pid_loop DIAGRAM pid_loop.xml)
+blockc_add_mpi_model(NAME digital_pid DIAGRAM digital_pid.xml)

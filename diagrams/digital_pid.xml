@@ -19,6 +19,12 @@
   tests/blocks/discrete/digital_pid_ref.py computes the same loop with
   the plant discretized exactly (matrix exponential) between
   milliseconds: the golden trace.
+
+  On MPI ranks the controller runs on rank 1, the actuator and the
+  plant on rank 0; each rank updates the memory of its own blocks.  The
+  reference and the position cross to rank 1 and the controller's
+  output to rank 0, in the update at every step and in the outputs at
+  every trace row; the stages read only rank 0's held command.
 -->
 <diagram name="digital_pid">
   <solver method="rk4" step="0.001" stop="3"/>
@@ -28,7 +34,7 @@
   <param name="T" value="0.02" tunable="false"/>
   <param name="umax" value="1.5" tunable="false"/>
   <block type="Step" name="reference" time="0.1" before="0" after="1"/>
-  <subsystem name="controller" sample="T">
+  <subsystem name="controller" sample="T" partition="1">
     <block type="Inport" name="r" port="1"/>
     <block type="Inport" name="y" port="2"/>
     <block type="ZeroOrderHold" name="adc"/>

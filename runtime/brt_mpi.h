@@ -15,8 +15,9 @@
  * one per element and per reading rank.  The slots of one message (one
  * evaluation kind, one phase, one sender, one receiver) are contiguous.
  *
- * An evaluation (the derivatives at one Runge-Kutta stage, or the outputs
- * at a major time) runs in phases.  In phase k a rank computes the blocks
+ * An evaluation (the derivatives at one Runge-Kutta stage, the outputs at
+ * a major time, or the memory update at the start of a step of a model
+ * with memory) runs in phases.  In phase k a rank computes the blocks
  * whose inputs are available after k exchanges, stores the crossing
  * signals it computed into their slots, and calls
  *
@@ -24,7 +25,8 @@
  *
  * after which it reads the slots it receives in exchange k.  eval is the
  * stage index within the step (0 for the first stage) for derivative
- * evaluations, BRT_EVAL_OUTPUTS for the outputs evaluation.  Every rank
+ * evaluations, BRT_EVAL_OUTPUTS for the outputs evaluation and
+ * BRT_EVAL_UPDATE for the update, which a rank's step runs first.  Every rank
  * calls exchange for every phase of every evaluation, in the same order,
  * whether or not it sends or receives anything in it; the driver decides
  * what moves (exact coupling: the messages of that exchange, now;
@@ -36,6 +38,7 @@
 #include "brt_model.h"
 
 #define BRT_EVAL_OUTPUTS (-1)
+#define BRT_EVAL_UPDATE (-2)
 
 typedef struct brt_Cut brt_Cut;
 struct brt_Cut {
@@ -45,12 +48,12 @@ struct brt_Cut {
 };
 
 /* Which evaluation a message belongs to. */
-enum { BRT_MSG_DERIVS, BRT_MSG_OUTPUTS };
+enum { BRT_MSG_DERIVS, BRT_MSG_OUTPUTS, BRT_MSG_UPDATE, BRT_MSG_NKINDS };
 
 /* One message: slots v[offset .. offset + count) go from rank src to rank
  * dst in exchange `phase` of every evaluation of kind `kind`. */
 typedef struct {
-	int kind;                    /* BRT_MSG_DERIVS or BRT_MSG_OUTPUTS */
+	int kind;                    /* BRT_MSG_DERIVS, _OUTPUTS or _UPDATE */
 	int phase;
 	int src, dst;
 	int offset, count;
@@ -62,7 +65,8 @@ typedef struct {
 	/* The outputs evaluation; only rank 0 writes y. */
 	void (*outputs)(double t, const void *x, const void *u, const void *p,
 	                void *y, brt_Cut *c);
-	/* One fixed-step step of this rank's states (all five methods). */
+	/* One fixed-step step of this rank's states (all five methods),
+	 * after the update of its memory when the model has some. */
 	void (*step)(brt_Method m, double t, double h, void *x, const void *u,
 	             const void *p, brt_Cut *c);
 } brt_Rank;
@@ -72,7 +76,7 @@ typedef struct {
 	const char *hash;            /* FNV-1a of the model and its partition */
 	int nranks;
 	int nslots;
-	int nphases[2];              /* exchanges per evaluation, by kind */
+	int nphases[BRT_MSG_NKINDS]; /* exchanges per evaluation, by kind */
 	int nmsgs;
 	const brt_Msg *msgs;         /* by kind, phase, src, dst */
 	const brt_Rank *ranks;       /* [nranks] (the cut report is the

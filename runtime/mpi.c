@@ -43,7 +43,10 @@
  * into the slots when it completes, since the rank keeps writing and
  * reading its slots in the later stages meanwhile.  Step 0 exchanges
  * exactly before posting, so every step n >= 1 sees the values its peers
- * computed at the first stage of step n-1.  Outputs are always exact.
+ * computed at the first stage of step n-1.  Outputs, and the update of a
+ * model with memory at the start of each step, are always exact: a
+ * sample hit sees the values of its own step, and only the derivatives'
+ * signals are late.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -69,7 +72,9 @@ static const char *const coupling_names[] = { "exact", "decoupled" };
 static const char *const fault_names[NFAULT] = {
 	"none", "exit", "kill", "hang", "abort"
 };
-static const char *const kind_names[] = { "derivatives", "outputs" };
+static const char *const kind_names[BRT_MSG_NKINDS] = {
+	"derivatives", "outputs", "update"
+};
 
 typedef struct {
 	int coupling;         /* EXACT or DECOUPLED */
@@ -120,8 +125,8 @@ typedef struct {
 	int rank, size;
 	double timeout;
 	double t;             /* the current major time, for messages */
-	int nphases[2];
-	Plan *plan[2];        /* [kind][phase]: exact exchanges */
+	int nphases[BRT_MSG_NKINDS];
+	Plan *plan[BRT_MSG_NKINDS];   /* [kind][phase]: exact exchanges */
 	Plan *post;           /* [phase]: posted derivative exchanges */
 	Xfer *xfers;          /* the pools the plans point into */
 	MPI_Request *reqs;
@@ -305,7 +310,8 @@ static void
 exchange_exact(brt_Cut *c, int eval, int phase)
 {
 	Driver *d = c->ctx;
-	int kind = eval == BRT_EVAL_OUTPUTS ? BRT_MSG_OUTPUTS : BRT_MSG_DERIVS;
+	int kind = eval == BRT_EVAL_OUTPUTS ? BRT_MSG_OUTPUTS
+	         : eval == BRT_EVAL_UPDATE ? BRT_MSG_UPDATE : BRT_MSG_DERIVS;
 	Plan *pl;
 
 	if ((unsigned)phase >= (unsigned)d->nphases[kind])
@@ -349,7 +355,7 @@ exchange_decoupled(brt_Cut *c, int eval, int phase)
 	Driver *d = c->ctx;
 	Plan *pl;
 
-	if (eval == BRT_EVAL_OUTPUTS) {
+	if (eval == BRT_EVAL_OUTPUTS || eval == BRT_EVAL_UPDATE) {
 		exchange_exact(c, eval, phase);
 		return;
 	}
@@ -388,10 +394,12 @@ check_partition(const brt_Partition *pt, int tag_ub)
 
 	if (pt->nranks < 1 || !pt->ranks || pt->nslots < 0 || pt->nmsgs < 0
 	 || (pt->nmsgs > 0 && !pt->msgs) || pt->nphases[0] < 0
-	 || pt->nphases[1] < 0) {
+	 || pt->nphases[1] < 0 || pt->nphases[2] < 0
+	 || (pt->nphases[2] > 0 && !pt->model->update)) {
 		brt_error(m, "internal error: partition: %d ranks, %d slots, %d "
-		          "messages, %d + %d phases", pt->nranks, pt->nslots,
-		          pt->nmsgs, pt->nphases[0], pt->nphases[1]);
+		          "messages, %d + %d + %d phases", pt->nranks, pt->nslots,
+		          pt->nmsgs, pt->nphases[0], pt->nphases[1],
+		          pt->nphases[2]);
 		ok = 0;
 	}
 	for (r = 0; ok && r < pt->nranks; r++)
@@ -402,7 +410,7 @@ check_partition(const brt_Partition *pt, int tag_ub)
 		}
 	for (i = 0; ok && i < pt->nmsgs; i++) {
 		const brt_Msg *g = &pt->msgs[i];
-		if (g->kind < 0 || g->kind > 1 || g->phase < 0
+		if (g->kind < 0 || g->kind >= BRT_MSG_NKINDS || g->phase < 0
 		 || g->phase >= pt->nphases[g->kind] || g->src < 0
 		 || g->src >= pt->nranks || g->dst < 0 || g->dst >= pt->nranks
 		 || g->src == g->dst || g->count < 1 || g->offset < 0
@@ -414,10 +422,11 @@ check_partition(const brt_Partition *pt, int tag_ub)
 			ok = 0;
 		}
 	}
-	/* tag 2*phase + kind */
-	maxph = pt->nphases[0] > pt->nphases[1] ? pt->nphases[0]
-	                                        : pt->nphases[1];
-	if (ok && 2 * (long)maxph - 1 > (long)tag_ub) {
+	/* tag BRT_MSG_NKINDS*phase + kind */
+	for (i = maxph = 0; i < BRT_MSG_NKINDS; i++)
+		if (pt->nphases[i] > maxph)
+			maxph = pt->nphases[i];
+	if (ok && (long)BRT_MSG_NKINDS * maxph - 1 > (long)tag_ub) {
 		brt_error(m, "internal error: partition: %d phases need more MPI "
 		          "tags than the %d there are", maxph, tag_ub + 1);
 		ok = 0;
@@ -457,13 +466,13 @@ make_plans(Driver *d, int coupling)
 	MPI_Request *rq;
 	double *box;
 
-	for (kind = 0; kind < 2; kind++) {
+	for (kind = 0; kind < BRT_MSG_NKINDS; kind++) {
 		d->nphases[kind] = pt->nphases[kind];
 		d->plan[kind] = alloc(d, (size_t)pt->nphases[kind] * sizeof(Plan));
 		for (k = 0; k < pt->nphases[kind]; k++) {
 			d->plan[kind][k].kind = kind;
 			d->plan[kind][k].phase = k;
-			d->plan[kind][k].tag = 2 * k + kind;
+			d->plan[kind][k].tag = BRT_MSG_NKINDS * k + kind;
 		}
 	}
 	for (i = 0; i < pt->nmsgs; i++) {
@@ -488,7 +497,7 @@ make_plans(Driver *d, int coupling)
 	d->xfers = x = alloc(d, (size_t)nx * (size_t)copies * sizeof *x);
 	d->reqs = rq = alloc(d, (size_t)nx * (size_t)copies * sizeof *rq);
 	d->boxes = box = alloc(d, (size_t)nbox * sizeof *box);
-	for (kind = 0; kind < 2; kind++)
+	for (kind = 0; kind < BRT_MSG_NKINDS; kind++)
 		for (k = 0; k < pt->nphases[kind]; k++) {
 			Plan *pl = &d->plan[kind][k];
 			int nr = 0, ns = pl->nrecv;
@@ -540,8 +549,8 @@ static const struct {
 	[M_COUPLING] = { "coupling", "MODE",
 		"exact|decoupled: decoupled moves the signals that\n"
 		"cross between ranks inside a step once per step, one\n"
-		"step late, as RT-LAB and VeriStand do; outputs are\n"
-		"always exact" },
+		"step late, as RT-LAB and VeriStand do; outputs and\n"
+		"memory updates are always exact" },
 	[M_TIMEOUT] = { "timeout", "T",
 		"seconds a rank waits for data from another before it\n"
 		"names the missing rank and stops the run, T > 0" },
@@ -959,8 +968,10 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 static void
 free_driver(Driver *d)
 {
-	free(d->plan[0]);
-	free(d->plan[1]);
+	int kind;
+
+	for (kind = 0; kind < BRT_MSG_NKINDS; kind++)
+		free(d->plan[kind]);
 	free(d->post);
 	free(d->xfers);
 	free(d->reqs);

@@ -6,8 +6,8 @@
  *
  * Walks STEPS steps as the MPI driver does with exact coupling: STAGES
  * derivative evaluations per step (4 for rk4), each with the partition's
- * derivative exchanges, and, when ROWS is 1, the outputs exchanges at
- * every step.  Each exchange moves the same messages (peers, sizes,
+ * derivative exchanges, after the update's exchanges of a model with
+ * memory, and, when ROWS is 1, the outputs exchanges at every step.  Each exchange moves the same messages (peers, sizes,
  * order) as the generated program, with MPI_Sendrecv between two ranks
  * that send to each other in it and MPI_Send / MPI_Recv otherwise.
  * Rank 0 prints the time of the loop per step in microseconds.
@@ -82,6 +82,8 @@ main(int argc, char **argv)
 		if (rows)
 			for (ph = 0; ph < pt->nphases[BRT_MSG_OUTPUTS]; ph++)
 				exchange(pt, rank, BRT_MSG_OUTPUTS, ph);
+		for (ph = 0; ph < pt->nphases[BRT_MSG_UPDATE]; ph++)
+			exchange(pt, rank, BRT_MSG_UPDATE, ph);
 		for (s = 0; s < stages; s++)
 			for (ph = 0; ph < pt->nphases[BRT_MSG_DERIVS]; ph++)
 				exchange(pt, rank, BRT_MSG_DERIVS, ph);

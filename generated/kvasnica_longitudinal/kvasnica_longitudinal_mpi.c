@@ -1718,7 +1718,7 @@ const brt_Partition kvasnica_longitudinal_partition = {
 	"5e161595b0c11af7",
 	5,
 	8,
-	{1, 1},
+	{1, 1, 0},
 	8, kvasnica_longitudinal_msgs,
 	kvasnica_longitudinal_ranks
 };

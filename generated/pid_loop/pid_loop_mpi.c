@@ -603,7 +603,7 @@ const brt_Partition pid_loop_partition = {
 	"ebf5bceca46f6697",
 	2,
 	6,
-	{2, 2},
+	{2, 2, 0},
 	4, pid_loop_msgs,
 	pid_loop_ranks
 };

@@ -1,17 +1,20 @@
 #!/bin/sh
-# exact.sh SINGLE MPI NRANKS - exact coupling reproduces the single
-# process bit for bit.
+# exact.sh SINGLE MPI NRANKS [MPI-OPTION...] - exact coupling reproduces
+# the single process bit for bit.
 #
 # SINGLE is a model's single-process executable, MPI the same diagram
 # built with --target mpi, NRANKS its rank count.  For every fixed-step
 # method, and once with a decimated trace, the trace of
 # `mpirun -np NRANKS MPI` must equal SINGLE's byte for byte: the
 # reference is the single process, which the trace tests check against
-# CVODE.
+# CVODE.  The MPI-OPTIONs (--coupling decoupled, where nothing crosses
+# in the derivatives) go to the MPI runs only.
 set -u
 single=$1
 mpi=$2
 n=$3
+shift 3
+mpiopts="$*"
 . "$(dirname "$0")/launch.sh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-mpi.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
@@ -25,13 +28,14 @@ check() {
 		fail=1
 		return
 	fi
-	if ! launch "$n" "$mpi" --quiet --out "$tmp/mpi.csv" "$@"; then
+	# shellcheck disable=SC2086 # the options are words without spaces
+	if ! launch "$n" "$mpi" $mpiopts --quiet --out "$tmp/mpi.csv" "$@"; then
 		echo "FAIL $what: the $n-rank run failed"
 		fail=1
 		return
 	fi
 	if cmp -s "$tmp/one.csv" "$tmp/mpi.csv"; then
-		echo "ok $what: $n ranks, identical ($(wc -l <"$tmp/one.csv") rows)"
+		echo "ok $what: $n ranks${mpiopts:+ ($mpiopts)}, identical ($(wc -l <"$tmp/one.csv") rows)"
 	else
 		echo "FAIL $what: the $n-rank trace differs from the single process"
 		cmp "$tmp/one.csv" "$tmp/mpi.csv" | head -1

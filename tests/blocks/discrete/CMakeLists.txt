@@ -47,9 +47,74 @@ if(TARGET brt_batch)
   endforeach()
 endif()
 
+# The MPI target: each rank updates the memory of its own blocks at the
+# start of every step, and exact coupling is the single process byte for
+# byte (tests/mpi/exact.sh): digital_pid over its own partition (the
+# controller on rank 1, built in diagrams/) and over 2 ranks that blockc
+# chooses, discrete_zoo over 2 that blockc chooses, and held_cut, whose
+# partition puts memory on both sides of the cut (in the derivatives'
+# exchange and in the update's).  Decoupled coupling delays only the
+# derivatives' signals, the update and the outputs stay exact: with its
+# own partition, digital_pid's stages read nothing across the cut, so
+# its decoupled trace is the single process's too.
+blockc_add_model(NAME held_cut DIAGRAM held_cut.xml)
+if(TARGET brt_mpi)
+  set(_exact ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh)
+  blockc_add_mpi_model(NAME digital_pid
+    DIAGRAM ${PROJECT_SOURCE_DIR}/diagrams/digital_pid.xml RANKS 2
+    EXECUTABLE digital_pid_auto2)
+  blockc_add_mpi_model(NAME discrete_zoo DIAGRAM discrete_zoo.xml RANKS 2
+    EXECUTABLE discrete_zoo_auto2)
+  blockc_add_mpi_model(NAME held_cut DIAGRAM held_cut.xml)
+  foreach(case "digital_pid;digital_pid_mpi" "digital_pid;digital_pid_auto2"
+               "discrete_zoo;discrete_zoo_auto2" "held_cut;held_cut_mpi")
+    list(GET case 0 single)
+    list(GET case 1 exe)
+    add_test(NAME mpi_exact_${exe}
+      COMMAND sh ${_exact} $<TARGET_FILE:${single}> $<TARGET_FILE:${exe}> 2)
+    set_tests_properties(mpi_exact_${exe} PROPERTIES RUN_SERIAL TRUE)
+  endforeach()
+  add_test(NAME mpi_decoupled_digital_pid_mpi
+    COMMAND sh ${_exact} $<TARGET_FILE:digital_pid>
+            $<TARGET_FILE:digital_pid_mpi> 2 --coupling decoupled)
+  set_tests_properties(mpi_decoupled_digital_pid_mpi PROPERTIES RUN_SERIAL TRUE)
+endif()
+
 # A run may not change the step that the discrete rates are counted in:
 # exit status 2 (bad command line) and the reason.
 add_test(NAME discrete_step_kept
   COMMAND sh -c "\"$0\" --step 0.002 --out /dev/null 2>&1; test $? -eq 2" $<TARGET_FILE:digital_pid>)
 set_tests_properties(discrete_step_kept PROPERTIES
   PASS_REGULAR_EXPRESSION "--step 0.002: the model's discrete rates are counted in its steps of 0.001 s")
+
+# Enabled (held, reset) and triggered subsystems against their semantics
+# in NumPy: an Integrator of a constant gains exactly h per enabled step
+# up to rounding, so 1e-12.
+blockc_add_model(NAME enabled_zoo DIAGRAM enabled_zoo.xml)
+add_test(NAME golden_enabled_zoo
+  COMMAND ${_golden} $<TARGET_FILE:enabled_zoo> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/enabled_zoo_ref.csv 1e-12 0)
+
+# Integrators reset through their ports against the exact solution: the
+# reset instants lie on the grid, so what is left is rk4's error on
+# cos t (h = 0.01): 1e-10 allowed.
+blockc_add_model(NAME reposition DIAGRAM reposition.xml)
+add_test(NAME golden_reposition
+  COMMAND ${_golden} $<TARGET_FILE:reposition> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/reposition_ref.csv 1e-10 0)
+
+# The subsystems and resets batched: bit for bit the single process.
+if(TARGET brt_batch)
+  foreach(case
+      "enabled_zoo;${CMAKE_CURRENT_SOURCE_DIR}/enabled_zoo.xml;rate=0.5:1.5:3;rate=%s"
+      "reposition;${CMAKE_CURRENT_SOURCE_DIR}/reposition.xml;where=-1:5:4;where=%s")
+    list(GET case 0 m)
+    list(GET case 1 d)
+    list(GET case 2 sweep)
+    list(GET case 3 template)
+    blockc_add_batch_model(NAME ${m} DIAGRAM ${d} EXECUTABLE ${m}_batch_t)
+    add_test(NAME batch_identical_${m}
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
+              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t> "${sweep}" "${template}")
+  endforeach()
+endif()

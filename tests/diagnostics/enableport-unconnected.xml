@@ -1,0 +1,13 @@
+<!-- An enabled subsystem whose enable port is not driven. -->
+<diagram name="m">
+  <block type="Sine" name="s"/>
+  <subsystem name="sub">
+    <block type="Inport" name="u" port="1"/>
+    <block type="EnablePort" name="en"/>
+    <block type="Outport" name="y" port="1"/>
+    <line from="u" to="y"/>
+  </subsystem>
+  <block type="Outport" name="y"/>
+  <line from="s" to="sub:1"/>
+  <line from="sub" to="y"/>
+</diagram>

@@ -1,0 +1,16 @@
+<!-- A triggered subsystem runs at events: no continuous states. -->
+<diagram name="m">
+  <block type="Sine" name="s"/>
+  <subsystem name="sub">
+    <block type="Inport" name="u" port="1"/>
+    <block type="TriggerPort" name="tr" edge="falling"/>
+    <block type="Integrator" name="i"/>
+    <block type="Outport" name="y" port="1"/>
+    <line from="u" to="i"/>
+    <line from="i" to="y"/>
+  </subsystem>
+  <block type="Outport" name="y"/>
+  <line from="s" to="sub:1"/>
+  <line from="s" to="sub:2"/>
+  <line from="sub" to="y"/>
+</diagram>
