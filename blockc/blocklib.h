@@ -70,5 +70,14 @@ enum { SS_A, SS_B, SS_C, SS_D, SS_X0 };
 int bk_tf_realize(Block *b);
 int bk_ss_widths(Block *b, int force);
 int bk_ss_realize(Block *b);
+/* Their code over n states that x spells (emit_x, or emit_mem for the
+ * discrete kinds): a transfer function's output and its last state's
+ * derivative or next value (u - a_n x1 - ... - a_1 xn); a state space's
+ * output element i and row i of A x + B u. */
+typedef const char *(*StateText)(Emit *e, const Block *b, int i);
+void bk_tf_output(Emit *e, const Block *b, int n, StateText x);
+void bk_tf_last(Emit *e, const Block *b, int n, StateText x);
+void bk_ss_output(Emit *e, const Block *b, int i, int n, StateText x);
+void bk_ss_row(Emit *e, const Block *b, int i, int n, StateText x);
 
 #endif

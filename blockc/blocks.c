@@ -656,28 +656,23 @@ bk_tf_realize(Block *b)
 	return 1;
 }
 
-static void
-tf_output(Emit *e, const Block *b, int port, int i)
+void
+bk_tf_output(Emit *e, const Block *b, int n, StateText x)
 {
 	int j, first = 1;
-	(void)port, (void)i;
-	for (j = 0; j < b->nx; j++)
-		emit_lin(e, &first, b, TF_C, j, emit_x(e, b, j));
+	for (j = 0; j < n; j++)
+		emit_lin(e, &first, b, TF_C, j, x(e, b, j));
 	if (b->ft[0])
 		emit_lin(e, &first, b, TF_D, 0, emit_in(e, b, 0, 0));
 	if (first)
 		bk_put(e, "0.0");
 }
 
-static void
-tf_deriv(Emit *e, const Block *b, int i)
+void
+bk_tf_last(Emit *e, const Block *b, int n, StateText x)
 {
-	int n = b->nx, j;
+	int j;
 
-	if (i < n - 1) {
-		bk_put(e, emit_x(e, b, i + 1));
-		return;
-	}
 	bk_put(e, emit_in(e, b, 0, 0));
 	for (j = 0; j < n; j++) {
 		/* - a_{n-j} x_{j+1}; a is stored a_1..a_n */
@@ -687,15 +682,30 @@ tf_deriv(Emit *e, const Block *b, int i)
 		if (term_is_const(t) && t->val < 0 && !e->lane) {
 			Buf s = {0};
 			buf_double(&s, -t->val);
-			buf_printf(e->b, " + %s * %s", s.s, emit_x(e, b, j));
+			buf_printf(e->b, " + %s * %s", s.s, x(e, b, j));
 			free(s.s);
 		} else if (term_is_const(t) && t->val == 1)
-			buf_printf(e->b, " - %s", emit_x(e, b, j));
+			buf_printf(e->b, " - %s", x(e, b, j));
 		else
 			buf_printf(e->b, " - %s * %s",
-			           emit_coef(e, b, TF_A, n - j - 1),
-			           emit_x(e, b, j));
+			           emit_coef(e, b, TF_A, n - j - 1), x(e, b, j));
 	}
+}
+
+static void
+tf_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port, (void)i;
+	bk_tf_output(e, b, b->nx, emit_x);
+}
+
+static void
+tf_deriv(Emit *e, const Block *b, int i)
+{
+	if (i < b->nx - 1)
+		bk_put(e, emit_x(e, b, i + 1));
+	else
+		bk_tf_last(e, b, b->nx, emit_x);
 }
 
 void
@@ -755,29 +765,41 @@ bk_ss_realize(Block *b)
 	return 1;
 }
 
-static void
-ss_output(Emit *e, const Block *b, int port, int i)
+void
+bk_ss_output(Emit *e, const Block *b, int i, int n, StateText x)
 {
-	int n = b->nx, m = b->in[0].width, j, first = 1;
-	(void)port;
+	int m = b->in[0].width, j, first = 1;
 	for (j = 0; j < n; j++)
-		emit_lin(e, &first, b, SS_C, i * n + j, emit_x(e, b, j));
+		emit_lin(e, &first, b, SS_C, i * n + j, x(e, b, j));
 	for (j = 0; j < m && b->ft[0]; j++)
 		emit_lin(e, &first, b, SS_D, i * m + j, emit_in(e, b, 0, j));
 	if (first)
 		bk_put(e, "0.0");
 }
 
-static void
-ss_deriv(Emit *e, const Block *b, int i)
+void
+bk_ss_row(Emit *e, const Block *b, int i, int n, StateText x)
 {
-	int n = b->nx, m = b->in[0].width, j, first = 1;
+	int m = b->in[0].width, j, first = 1;
 	for (j = 0; j < n; j++)
-		emit_lin(e, &first, b, SS_A, i * n + j, emit_x(e, b, j));
+		emit_lin(e, &first, b, SS_A, i * n + j, x(e, b, j));
 	for (j = 0; j < m; j++)
 		emit_lin(e, &first, b, SS_B, i * m + j, emit_in(e, b, 0, j));
 	if (first)
 		bk_put(e, "0.0");
+}
+
+static void
+ss_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	bk_ss_output(e, b, i, b->nx, emit_x);
+}
+
+static void
+ss_deriv(Emit *e, const Block *b, int i)
+{
+	bk_ss_row(e, b, i, b->nx, emit_x);
 }
 
 static void

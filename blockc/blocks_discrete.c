@@ -344,14 +344,8 @@ dtf_realize(Block *b)
 static void
 dtf_output(Emit *e, const Block *b, int port, int i)
 {
-	int j, first = 1;
 	(void)port, (void)i;
-	for (j = 0; j < b->nd; j++)
-		emit_lin(e, &first, b, TF_C, j, emit_mem(e, b, j));
-	if (b->ft[0])
-		emit_lin(e, &first, b, TF_D, 0, emit_in(e, b, 0, 0));
-	if (first)
-		bk_put(e, "0.0");
+	bk_tf_output(e, b, b->nd, emit_mem);
 }
 
 static void
@@ -359,21 +353,8 @@ dtf_update(Emit *e, const Block *b)
 {
 	int n = b->nd, j;
 
-	buf_printf(e->b, "\t{\n\t\tconst double next = %s", emit_in(e, b, 0, 0));
-	for (j = 0; j < n; j++) {
-		/* - a_{n-j} x_{j+1}, as the continuous TransferFcn writes it */
-		const Term *t = b->coef[TF_A].t[n - j - 1];
-		if (term_is_const(t) && t->val == 0)
-			continue;
-		if (term_is_const(t) && t->val < 0) {
-			Buf s = {0};
-			buf_double(&s, -t->val);
-			buf_printf(e->b, " + %s * %s", s.s, emit_mem(e, b, j));
-			free(s.s);
-		} else
-			buf_printf(e->b, " - %s * %s", emit_coef(e, b, TF_A, n - j - 1),
-			           emit_mem(e, b, j));
-	}
+	buf_puts(e->b, "\t{\n\t\tconst double next = ");
+	bk_tf_last(e, b, n, emit_mem);
 	buf_puts(e->b, ";\n");
 	for (j = 0; j + 1 < n; j++)
 		buf_printf(e->b, "\t\t%s = %s;\n", emit_mem(e, b, j),
@@ -404,14 +385,8 @@ dss_realize(Block *b)
 static void
 dss_output(Emit *e, const Block *b, int port, int i)
 {
-	int n = b->nd, m = b->in[0].width, j, first = 1;
 	(void)port;
-	for (j = 0; j < n; j++)
-		emit_lin(e, &first, b, SS_C, i * n + j, emit_mem(e, b, j));
-	for (j = 0; j < m && b->ft[0]; j++)
-		emit_lin(e, &first, b, SS_D, i * m + j, emit_in(e, b, 0, j));
-	if (first)
-		bk_put(e, "0.0");
+	bk_ss_output(e, b, i, b->nd, emit_mem);
 }
 
 static void
@@ -423,18 +398,12 @@ dss_minit(Emit *e, const Block *b, int i)
 static void
 dss_update(Emit *e, const Block *b)
 {
-	int n = b->nd, m = b->in[0].width, i, j;
+	int n = b->nd, i;
 
 	buf_puts(e->b, "\t{\n");
 	for (i = 0; i < n; i++) {
-		int first = 1;
 		buf_printf(e->b, "\t\tconst double next%d = ", i);
-		for (j = 0; j < n; j++)
-			emit_lin(e, &first, b, SS_A, i * n + j, emit_mem(e, b, j));
-		for (j = 0; j < m; j++)
-			emit_lin(e, &first, b, SS_B, i * m + j, emit_in(e, b, 0, j));
-		if (first)
-			bk_put(e, "0.0");
+		bk_ss_row(e, b, i, n, emit_mem);
 		buf_puts(e->b, ";\n");
 	}
 	for (i = 0; i < n; i++)
