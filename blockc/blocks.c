@@ -618,9 +618,14 @@ bk_tf_realize(Block *b)
 		diag_error(b->loc, "%s '%s' is improper: the numerator "
 		           "has degree %d, the denominator %d", bk_typename(b),
 		           b->path, nn - 1, nd - 1);
-		diag_note(b->loc, "an improper transfer function "
-		          "differentiates its input; add poles (for example a "
-		          "fast first-order lag) so that deg num <= deg den");
+		if (b->kind == BK_DISCRETETRANSFERFCN)
+			diag_note(b->loc, "it would need inputs from the future; "
+			          "add poles (powers of z in den) so that deg num <= "
+			          "deg den");
+		else
+			diag_note(b->loc, "an improper transfer function "
+			          "differentiates its input; add poles (for example a "
+			          "fast first-order lag) so that deg num <= deg den");
 		return 0;
 	}
 	n = nd - 1;

@@ -366,7 +366,8 @@ emit(const Model *m, const char *outdir, const EmitOptions *opt)
 			diag_error(g->loc, "--target mpi cannot partition enabled or "
 			           "triggered subsystems yet, such as the one that %s "
 			           "'%s' controls", block_type(g->kind), g->path);
-			diag_note(g->loc, "the single-process target runs it");
+			diag_note(g->loc, "the single-process and batch targets run "
+			          "it");
 			return 0;
 		}
 	if (!(pt = partition_model(m, opt->ranks)))
