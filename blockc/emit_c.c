@@ -1064,7 +1064,12 @@ outputs_c(Buf *o, const Model *m, Emit *e)
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
 	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
 	           "*y)\n{\n", m->name, m->name, m->name, m->name, m->name);
-	emit_body(o, hits_c(m, b.s ? b.s : "", "x->tick_"), args);
+	{
+		Buf pruned = {0};   /* a reset flag that no state here reads */
+		emit_prune(&pruned, b.s ? b.s : "");
+		emit_body(o, hits_c(m, pruned.s ? pruned.s : "", "x->tick_"), args);
+		free(pruned.s);
+	}
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }

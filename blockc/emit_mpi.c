@@ -102,15 +102,20 @@ outputs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 	Buf b = {0};
 	Emit local = *e;
 
+	Buf pruned = {0};
+
 	local.b = &b;
 	local.major = 1;
+	local.subst = 1;   /* as the single process's outputs */
 	evaluation(&b, m, pt, &local, EV_OUTPUTS, r, "BRT_EVAL_OUTPUTS");
 	buf_printf(o, "static void\n%s_rank%d_outputs(double t,\n    const "
 	           "%s_States *x,\n    const %s_Inputs *u,\n    const %s_Params "
 	           "*p,\n    %s_Outputs *y, brt_Cut *c)\n{\n", m->name, r,
 	           m->name, m->name, m->name, m->name);
-	emit_body(o, emit_hits(m, b.s ? b.s : "", "x->tick_"), args);
+	emit_prune(&pruned, b.s ? b.s : "");
+	emit_body(o, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"), args);
 	buf_puts(o, "}\n\n");
+	free(pruned.s);
 	free(b.s);
 }
 
@@ -127,6 +132,7 @@ update_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 
 	local.b = &b;
 	local.major = 1;
+	local.subst = 1;   /* as the single process's update */
 	local.xm = NULL;
 	evaluation(&b, m, pt, &local, EV_UPDATE, r, "BRT_EVAL_UPDATE");
 	if (b.len)
@@ -172,7 +178,7 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 			local.x = "dx->";
 			buf_printf(&b, "\t%s = ", emit_x(&local, k, j));
 			local.x = "x->";
-			block_ops[k->kind]->emit_deriv(&local, k, j);
+			emit_deriv_el(&local, k, j);
 			buf_puts(&b, ";\n");
 		}
 	}
@@ -355,21 +361,8 @@ emit(const Model *m, const char *outdir, const EmitOptions *opt)
 	Buf t[3] = {{0}, {0}, {0}}, report = {0};
 	const char *names[3];
 	Partition *pt;
-	int ok, i;
+	int ok;
 
-	/* An enabled or triggered subsystem decides at each major step
-	 * whether its blocks run; the ranks that hold them would have to
-	 * share that decision, which nothing exchanges yet. */
-	for (i = 0; i < m->nblocks; i++)
-		if (m->blocks[i].gate >= 0) {
-			const Block *g = &m->blocks[m->blocks[i].gate];
-			diag_error(g->loc, "--target mpi cannot partition enabled or "
-			           "triggered subsystems yet, such as the one that %s "
-			           "'%s' controls", block_type(g->kind), g->path);
-			diag_note(g->loc, "the single-process and batch targets run "
-			          "it");
-			return 0;
-		}
 	if (!(pt = partition_model(m, opt->ranks)))
 		return 0;
 	partition_report(&report, m, pt);

@@ -126,6 +126,11 @@ autopartition(const Model *m, Partition *pt, int ranks)
 	for (level = 0; level < 3; level++) {
 		for (i = 0; i < m->nblocks; i++)
 			up[i] = i;
+		/* an enabled or triggered subsystem stays with its port block,
+		 * whose decision its blocks read */
+		for (i = 0; i < m->nblocks; i++)
+			if (live(&m->blocks[i]) && m->blocks[i].gate >= 0)
+				up[find(up, m->blocks[i].gate)] = find(up, i);
 		for (i = 0; i < m->nblocks && level < 2; i++) {
 			const Block *k = &m->blocks[i];
 			if (!live(k))
@@ -253,6 +258,18 @@ fromdiagram(const Model *m, Partition *pt)
 		if (live(k) && r > max)
 			max = r;
 	}
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (live(k) && k->gate >= 0 && pt->owner[i] != pt->owner[k->gate]) {
+			const Block *g = &m->blocks[k->gate];
+			diag_error(k->loc, "'%s' is in partition %d, but the %s '%s' "
+			           "that controls its subsystem is in partition %d: an "
+			           "enabled or triggered subsystem runs on one rank",
+			           k->path, pt->owner[i], block_type(g->kind), g->path,
+			           pt->owner[k->gate]);
+			ok = 0;
+		}
+	}
 	pt->nranks = max + 1;
 	has = xalloc((size_t)pt->nranks);
 	for (i = 0; i < m->nblocks; i++)
@@ -273,7 +290,8 @@ fromdiagram(const Model *m, Partition *pt)
 static int
 reads(const Block *k, int kind, int j)
 {
-	return k->ft[j] && !(kind == EV_DERIVS && emit_held(k));
+	return k->ft[j] && !(kind == EV_DERIVS &&
+	                     (emit_held(k) || k->kind == BK_ENABLEPORT));
 }
 
 /* phase[] for the blocks of one kind of evaluation, in execution order. */
@@ -296,6 +314,9 @@ phases(const Model *m, Partition *pt, int kind)
 			if (ph[s] + (pt->owner[s] != pt->owner[k->index]) > p)
 				p = ph[s] + (pt->owner[s] != pt->owner[k->index]);
 		}
+		/* after the flag of its subsystem's port (on the same rank) */
+		if (k->gate >= 0 && n->block[k->gate] && pt->phase[kind][k->gate] > p)
+			p = pt->phase[kind][k->gate];
 		ph[k->index] = p;
 		if (p > pt->maxphase[kind])
 			pt->maxphase[kind] = p;

@@ -116,5 +116,30 @@ if(TARGET brt_batch)
     add_test(NAME batch_identical_${m}
       COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
               $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t> "${sweep}" "${template}")
+    if(CMAKE_CUDA_COMPILER)
+      blockc_add_cuda_model(NAME ${m} DIAGRAM ${d} EXECUTABLE ${m}_cuda_t)
+      add_test(NAME cuda_check_${m}
+        COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
+                $<TARGET_FILE:${m}_cuda_t> "${sweep}")
+      set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
+endif()
+
+# ... and on MPI ranks: each enabled or triggered subsystem stays on the
+# rank of its port block; byte-identical traces.
+if(TARGET brt_mpi)
+  blockc_add_mpi_model(NAME enabled_zoo DIAGRAM enabled_zoo.xml RANKS 3
+    EXECUTABLE enabled_zoo_auto3)
+  blockc_add_mpi_model(NAME reposition DIAGRAM reposition.xml RANKS 2
+    EXECUTABLE reposition_auto2)
+  foreach(case "enabled_zoo;enabled_zoo_auto3;3" "reposition;reposition_auto2;2")
+    list(GET case 0 single)
+    list(GET case 1 exe)
+    list(GET case 2 n)
+    add_test(NAME mpi_exact_${exe}
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
+              $<TARGET_FILE:${single}> $<TARGET_FILE:${exe}> ${n})
+    set_tests_properties(mpi_exact_${exe} PROPERTIES RUN_SERIAL TRUE)
   endforeach()
 endif()
