@@ -596,9 +596,11 @@ gate_of(Emit *e, const Block *g)
 	                    : "";
 	const char *in = emit_in(e, g, 0, 0), *mem = emit_mem(e, g, 0);
 
-	if (!e->major)
+	if (!e->major && g->kind == BK_ENABLEPORT)
 		buf_printf(e->b, "\tconst int %s = %s != 0.0;\n", emit_gatename(e, g),
-		           g->kind == BK_ENABLEPORT ? mem : "0.0");
+		           mem);
+	else if (!e->major)   /* the stages hold a triggered subsystem */
+		buf_printf(e->b, "\tconst int %s = 0;\n", emit_gatename(e, g));
 	else if (g->kind == BK_ENABLEPORT)
 		buf_printf(e->b, "\tconst int %s = %s > 0.0%s;\n", emit_gatename(e, g),
 		           in, outer);
@@ -852,10 +854,19 @@ emit_blocks(Emit *e, const Need *n)
 	return count;
 }
 
-/* text, after the hit flags of the rates that it reads; the step
- * counter is `tick`. */
-static const char *
-hits_c(const Model *m, const char *text, const char *tick)
+/* Appends text to o with every nonblank line one tab further in. */
+static void
+indent(Buf *o, const char *text)
+{
+	while (*text) {
+		size_t len = strcspn(text, "\n");
+		buf_printf(o, len ? "\t%.*s\n" : "%.*s\n", (int)len, text);
+		text += len + (text[len] == '\n');
+	}
+}
+
+const char *
+emit_hits(const Model *m, const char *text, const char *tick)
 {
 	Buf b = {0};
 	const char *r;
@@ -947,11 +958,10 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 		for (i = 0; i < m->norder; i++) {
 			const Block *k = &m->blocks[m->order[i]];
 			Buf u = {0};
-			int ctl = k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT;
 			if ((r < 0 ? k->rate >= 0 : k->rate != r) ||
 			    (!k->nd && !emit_stored(k)) || (mine && !mine[k->index]) ||
-			    ctl)
-				continue;
+			    k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT)
+				continue;   /* the control ports come last */
 			comment(&g, m, k);
 			for (p = 0; emit_stored(k) && p < k->nout; p++)
 				for (j = 0; j < k->out_width[p]; j++)
@@ -962,22 +972,18 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 				block_ops[k->kind]->emit_update(e, k);
 				e->b = &b;
 			}
-			if (k->gate < 0 || ctl) {
+			if (k->gate < 0) {
 				buf_puts(&g, u.s);
 			} else {
 				/* only while its subsystem runs (and, for a continuous
 				 * block's outputs, at the first step disabled); what it
 				 * gives while disabled, 0 for outputs that reset */
-				const char *s, *on = emit_gatename(e, &m->blocks[k->gate]);
+				const char *on = emit_gatename(e, &m->blocks[k->gate]);
 				if (!emit_held(k) && !resetgate(m, k, "outputs") && !k->nd &&
 				    m->blocks[k->gate].kind == BK_ENABLEPORT)
 					on = xprintf("%s || %s", on, gate_was(e, k));
 				buf_printf(&g, "\tif (%s) {\n", on);
-				for (s = u.s; *s;) {
-					size_t len = strcspn(s, "\n");
-					buf_printf(&g, len ? "\t%.*s\n" : "%.*s\n", (int)len, s);
-					s += len + (s[len] == '\n');
-				}
+				indent(&g, u.s);
 				buf_puts(&g, "\t}");
 				if (resetgate(m, k, "outputs")) {
 					buf_puts(&g, " else {\n");
@@ -996,13 +1002,8 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 		if (!hit) {
 			buf_puts(&b, g.s);
 		} else {
-			const char *s;
 			buf_printf(&b, "\tif (%s) {\n", hit);
-			for (s = g.s; *s;) {
-				size_t len = strcspn(s, "\n");
-				buf_printf(&b, len ? "\t%.*s\n" : "%.*s\n", (int)len, s);
-				s += len + (s[len] == '\n');
-			}
+			indent(&b, g.s);
 			buf_puts(&b, "\t}\n");
 		}
 		free(g.s);
@@ -1021,15 +1022,9 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 		Buf pruned = {0};
 		emit_prune(&pruned, b.s);   /* what only the stages read */
 		free(b.s);
-		text = hits_c(m, pruned.s, memref(e, "tick_"));
+		text = emit_hits(m, pruned.s, memref(e, "tick_"));
 	}
 	return text;
-}
-
-const char *
-emit_hits(const Model *m, const char *text, const char *tick)
-{
-	return hits_c(m, text, tick);
 }
 
 /* <m>_update: at a major time, each held block stores its outputs and
@@ -1067,7 +1062,7 @@ outputs_c(Buf *o, const Model *m, Emit *e)
 	{
 		Buf pruned = {0};   /* a reset flag that no state here reads */
 		emit_prune(&pruned, b.s ? b.s : "");
-		emit_body(o, hits_c(m, pruned.s ? pruned.s : "", "x->tick_"), args);
+		emit_body(o, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"), args);
 		free(pruned.s);
 	}
 	buf_puts(o, "}\n\n");
@@ -1655,8 +1650,8 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 			any = 1;
 		}
 	if (m->memory) {
-		buf_puts(o, "\t/* memory: set at major steps only (<m>_update), "
-		            "read at the stages */\n");
+		buf_printf(o, "\t/* memory: set at major steps only (%s_update), "
+		           "read at the stages */\n", m->name);
 		field(o, "tick_", 1, "major steps taken: the discrete rates' clock");
 		for (i = 0; i < m->nblocks; i++) {
 			const Block *k = &m->blocks[i];
@@ -1894,8 +1889,9 @@ column(const char *s, const char *end, int col)
 }
 
 /* Appends text with every line longer than 80 columns broken before a
- * ' + ' or ' - ' (or after a ', ') outside parentheses, continuation
- * lines indented four more columns.  Comments and strings stay whole. */
+ * ' + ', ' - ', ' || ', ' ? ' or ' : ' (or after a ', ') outside
+ * parentheses, continuation lines indented four more columns.  Comments
+ * and strings stay whole. */
 void
 emit_wrap(Buf *out, const char *text)
 {
@@ -1926,7 +1922,8 @@ emit_wrap(Buf *out, const char *text)
 				depth--;
 			if (depth <= 1 && s > start &&
 			    (strncmp(s, " + ", 3) == 0 || strncmp(s, " - ", 3) == 0 ||
-			     strncmp(s, " || ", 4) == 0 || strncmp(s, " : ", 3) == 0))
+			     strncmp(s, " || ", 4) == 0 || strncmp(s, " : ", 3) == 0 ||
+			     strncmp(s, " ? ", 3) == 0))
 				brk = s;
 			else if (depth <= 1 && strncmp(s, ", ", 2) == 0)
 				brk = s + 1;

@@ -57,6 +57,8 @@ typedef struct {
 	void *mem;            /* NULL when the model has no states */
 	int live;             /* CVodeInit succeeded */
 	double *tmp;          /* nx doubles, for projection */
+	size_t mstart, mlen;  /* the memory past the step counter, in bytes */
+	unsigned char *mem0;  /* its copy before an update */
 	double t;             /* where the integration stands */
 	double h;
 	long steps;           /* CVODE steps before the last (re)init */
@@ -252,34 +254,37 @@ project(Cv *c, int clamp)
 	return moved ? reinit(c) : BRT_OK;
 }
 
-/* The model's major-step update at tk (its discrete blocks' hits, held
- * outputs): what a fixed-step step() does before integrating.  The
- * memory follows the continuous states in the States struct; when the
- * update changed it (past the step counter) the right-hand side jumps,
- * so CVODE restarts. */
-static int
-update(Cv *c, double tk)
+/* Where the memory of a model with an update lies in its States struct:
+ * after the continuous states and the step counter (tick_). */
+static void
+memory_span(const brt_Model *m, size_t *start, size_t *len)
 {
-	const brt_Model *m = c->r.m;
-	size_t start = 0, n;
-	unsigned char *before;
-	int i, changed;
+	size_t s = 0;
+	int i;
 
 	for (i = 0; i < m->nstates; i++) {
 		const brt_Field *f = &m->state_fields[i];
 		size_t end = f->offset + (size_t)f->width * sizeof(double);
-		if (end > start)
-			start = end;
+		if (end > s)
+			s = end;
 	}
-	start += sizeof(double);   /* the step counter, tick_ */
-	n = m->sizeof_states > start ? m->sizeof_states - start : 0;
-	if (!(before = brt_alloc(m, n + 1)))
-		return BRT_EFAIL;
-	memcpy(before, (unsigned char *)c->r.x + start, n);
-	m->update(tk, c->r.x, c->r.u, c->r.p);
-	changed = memcmp(before, (unsigned char *)c->r.x + start, n) != 0;
-	free(before);
-	return changed ? reinit(c) : BRT_OK;
+	s += sizeof(double);
+	*start = s;
+	*len = m->sizeof_states > s ? m->sizeof_states - s : 0;
+}
+
+/* The model's major-step update at tk (its discrete blocks' hits, held
+ * outputs): what a fixed-step step() does before integrating.  When the
+ * update changed the memory, the right-hand side jumps, so CVODE
+ * restarts. */
+static int
+update(Cv *c, double tk)
+{
+	unsigned char *x = (unsigned char *)c->r.x + c->mstart;
+
+	memcpy(c->mem0, x, c->mlen);
+	c->r.m->update(tk, c->r.x, c->r.u, c->r.p);
+	return memcmp(c->mem0, x, c->mlen) != 0 ? reinit(c) : BRT_OK;
 }
 
 /* Creates the CVODE solver for the state in c->r.x at t = 0. */
@@ -357,8 +362,10 @@ brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
 	c.r.dx = brt_alloc(m, m->sizeof_states);
 	c.r.u = brt_alloc(m, m->sizeof_inputs);
 	c.tmp = brt_alloc(m, (size_t)m->nx * sizeof *c.tmp);
+	memory_span(m, &c.mstart, &c.mlen);
+	c.mem0 = brt_alloc(m, c.mlen + 1);
 	y = brt_alloc(m, m->sizeof_outputs);
-	if (!c.r.x || !c.r.dx || !c.r.u || !c.tmp || !y)
+	if (!c.r.x || !c.r.dx || !c.r.u || !c.tmp || !c.mem0 || !y)
 		goto out;
 	if ((nev = discontinuities(&c, &g, &ev)) < 0)
 		goto out;
@@ -425,6 +432,7 @@ out:
 	free(c.r.dx);
 	free(c.r.u);
 	free(c.tmp);
+	free(c.mem0);
 	free(y);
 	return rc;
 }

@@ -75,7 +75,8 @@ digital_pid_outputs(double t, const digital_pid_States *x,
 	    : x->controller_integral_h;
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (x->controller_previous_error_m)
+	const double controller_previous_error_y = hit1
+	    ? (x->controller_previous_error_m)
 	    : x->controller_previous_error_h;
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -89,7 +90,8 @@ digital_pid_outputs(double t, const digital_pid_States *x,
 	    - controller_adc_y) : x->controller_error_h;
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (p->controller_proportional_k * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (p->controller_proportional_k * controller_error_y)
 	    : x->controller_proportional_h;
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -97,7 +99,8 @@ digital_pid_outputs(double t, const digital_pid_States *x,
 	    - controller_previous_error_y) : x->controller_difference_h;
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (p->controller_derivative_k * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (p->controller_derivative_k * controller_difference_y)
 	    : x->controller_derivative_h;
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -106,8 +109,8 @@ digital_pid_outputs(double t, const digital_pid_States *x,
 	    : x->controller_pid_h;
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
-	    : x->actuator_h;
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5)) : x->actuator_h;
 
 	/* Outport 'position': output = u */
 	y->position = plant_y;
@@ -131,7 +134,8 @@ digital_pid_update(double t, digital_pid_States *x, const digital_pid_Inputs *u,
 	    : x->controller_integral_h;
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (x->controller_previous_error_m)
+	const double controller_previous_error_y = hit1
+	    ? (x->controller_previous_error_m)
 	    : x->controller_previous_error_h;
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -145,7 +149,8 @@ digital_pid_update(double t, digital_pid_States *x, const digital_pid_Inputs *u,
 	    - controller_adc_y) : x->controller_error_h;
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (p->controller_proportional_k * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (p->controller_proportional_k * controller_error_y)
 	    : x->controller_proportional_h;
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -153,7 +158,8 @@ digital_pid_update(double t, digital_pid_States *x, const digital_pid_Inputs *u,
 	    - controller_previous_error_y) : x->controller_difference_h;
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (p->controller_derivative_k * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (p->controller_derivative_k * controller_difference_y)
 	    : x->controller_derivative_h;
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -162,8 +168,8 @@ digital_pid_update(double t, digital_pid_States *x, const digital_pid_Inputs *u,
 	    : x->controller_pid_h;
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
-	    : x->actuator_h;
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5)) : x->actuator_h;
 
 	if (hit1) {
 		/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */

@@ -21,7 +21,7 @@ typedef struct {
 /* Continuous states, then memory. */
 typedef struct {
 	double plant[2]; /* TransferFcn 'plant' */
-	/* memory: set at major steps only (<m>_update), read at the stages */
+	/* memory: set at major steps only (digital_pid_update), read at the stages */
 	double tick_; /* major steps taken: the discrete rates' clock */
 	double controller_adc_h; /* ZeroOrderHold 'controller/adc', output held */
 	double controller_error_h; /* Sum 'controller/error', output held */

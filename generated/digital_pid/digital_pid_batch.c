@@ -52,11 +52,13 @@ digital_pid_step1_euler(const double *BLOCKC_RESTRICT pb,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -71,7 +73,8 @@ digital_pid_step1_euler(const double *BLOCKC_RESTRICT pb,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -80,7 +83,8 @@ digital_pid_step1_euler(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -89,7 +93,8 @@ digital_pid_step1_euler(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {
@@ -144,11 +149,13 @@ digital_pid_step1_heun(const double *BLOCKC_RESTRICT pb,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -163,7 +170,8 @@ digital_pid_step1_heun(const double *BLOCKC_RESTRICT pb,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -172,7 +180,8 @@ digital_pid_step1_heun(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -181,7 +190,8 @@ digital_pid_step1_heun(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {
@@ -241,11 +251,13 @@ digital_pid_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -260,7 +272,8 @@ digital_pid_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -269,7 +282,8 @@ digital_pid_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -278,7 +292,8 @@ digital_pid_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {
@@ -345,11 +360,13 @@ digital_pid_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -364,7 +381,8 @@ digital_pid_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -373,7 +391,8 @@ digital_pid_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -382,7 +401,8 @@ digital_pid_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {
@@ -454,11 +474,13 @@ digital_pid_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -473,7 +495,8 @@ digital_pid_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -482,7 +505,8 @@ digital_pid_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -491,7 +515,8 @@ digital_pid_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {

@@ -53,11 +53,13 @@ digital_pid_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -72,7 +74,8 @@ digital_pid_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -81,7 +84,8 @@ digital_pid_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -90,7 +94,8 @@ digital_pid_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {
@@ -159,11 +164,13 @@ digital_pid_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -178,7 +185,8 @@ digital_pid_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -187,7 +195,8 @@ digital_pid_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -196,7 +205,8 @@ digital_pid_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {
@@ -270,11 +280,13 @@ digital_pid_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -289,7 +301,8 @@ digital_pid_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -298,7 +311,8 @@ digital_pid_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -307,7 +321,8 @@ digital_pid_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {
@@ -388,11 +403,13 @@ digital_pid_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -407,7 +424,8 @@ digital_pid_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -416,7 +434,8 @@ digital_pid_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -425,7 +444,8 @@ digital_pid_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {
@@ -511,11 +531,13 @@ digital_pid_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double reference_y = u.t0 < 0.1 ? 0.0 : 1.0;
 
 	/* DiscreteIntegrator 'controller/integral' [0.02 s]: y(n) = x(n) + c K T u(n), x(n+1) = y(n) + (1 - c) K T u(n) */
-	const double controller_integral_y = hit1 ? (digital_pid_X(controller_integral_m))
+	const double controller_integral_y = hit1
+	    ? (digital_pid_X(controller_integral_m))
 	    : digital_pid_X(controller_integral_h);
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (digital_pid_X(controller_previous_error_m))
+	const double controller_previous_error_y = hit1
+	    ? (digital_pid_X(controller_previous_error_m))
 	    : digital_pid_X(controller_previous_error_h);
 
 	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
@@ -530,7 +552,8 @@ digital_pid_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	    - controller_adc_y) : digital_pid_X(controller_error_h);
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (digital_pid_P(controller_proportional_k, 0) * controller_error_y)
 	    : digital_pid_X(controller_proportional_h);
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -539,7 +562,8 @@ digital_pid_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_difference_h);
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (digital_pid_P(controller_derivative_k, 0) * controller_difference_y)
 	    : digital_pid_X(controller_derivative_h);
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -548,7 +572,8 @@ digital_pid_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	    : digital_pid_X(controller_pid_h);
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
 	    : digital_pid_X(actuator_h);
 
 	if (hit1) {

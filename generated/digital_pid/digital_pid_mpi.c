@@ -64,8 +64,8 @@ digital_pid_rank0_outputs(double t,
 	const double controller_pid_y = c->v[2];
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
-	    : x->actuator_h;
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5)) : x->actuator_h;
 
 	/* Outport 'command' [0.02 s]: output = u */
 	y->command = actuator_y;
@@ -117,8 +117,8 @@ digital_pid_rank0_update(double t, digital_pid_States *x,
 	const double controller_pid_y = c->v[5];
 
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
-	const double actuator_y = hit1 ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5))
-	    : x->actuator_h;
+	const double actuator_y = hit1
+	    ? (fmin(fmax(controller_pid_y, (-1.5)), 1.5)) : x->actuator_h;
 
 	if (hit1) {
 		/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
@@ -321,7 +321,8 @@ digital_pid_rank1_outputs(double t,
 	    : x->controller_integral_h;
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (x->controller_previous_error_m)
+	const double controller_previous_error_y = hit1
+	    ? (x->controller_previous_error_m)
 	    : x->controller_previous_error_h;
 
 	c->exchange(c, BRT_EVAL_OUTPUTS, 0);
@@ -338,7 +339,8 @@ digital_pid_rank1_outputs(double t,
 	    - controller_adc_y) : x->controller_error_h;
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (p->controller_proportional_k * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (p->controller_proportional_k * controller_error_y)
 	    : x->controller_proportional_h;
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -346,7 +348,8 @@ digital_pid_rank1_outputs(double t,
 	    - controller_previous_error_y) : x->controller_difference_h;
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (p->controller_derivative_k * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (p->controller_derivative_k * controller_difference_y)
 	    : x->controller_derivative_h;
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -391,7 +394,8 @@ digital_pid_rank1_update(double t, digital_pid_States *x,
 	    : x->controller_integral_h;
 
 	/* UnitDelay 'controller/previous_error' [0.02 s]: y(n) = x(n), x(n+1) = u(n), x(0) = ic */
-	const double controller_previous_error_y = hit1 ? (x->controller_previous_error_m)
+	const double controller_previous_error_y = hit1
+	    ? (x->controller_previous_error_m)
 	    : x->controller_previous_error_h;
 
 	c->exchange(c, BRT_EVAL_UPDATE, 0);
@@ -408,7 +412,8 @@ digital_pid_rank1_update(double t, digital_pid_States *x,
 	    - controller_adc_y) : x->controller_error_h;
 
 	/* Gain 'controller/proportional' [0.02 s]: y = k*u */
-	const double controller_proportional_y = hit1 ? (p->controller_proportional_k * controller_error_y)
+	const double controller_proportional_y = hit1
+	    ? (p->controller_proportional_k * controller_error_y)
 	    : x->controller_proportional_h;
 
 	/* Sum 'controller/difference' [0.02 s]: y = s1*u1 + s2*u2 + ... */
@@ -416,7 +421,8 @@ digital_pid_rank1_update(double t, digital_pid_States *x,
 	    - controller_previous_error_y) : x->controller_difference_h;
 
 	/* Gain 'controller/derivative' [0.02 s]: y = k*u */
-	const double controller_derivative_y = hit1 ? (p->controller_derivative_k * controller_difference_y)
+	const double controller_derivative_y = hit1
+	    ? (p->controller_derivative_k * controller_difference_y)
 	    : x->controller_derivative_h;
 
 	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */

@@ -246,8 +246,8 @@ kvasnica_longitudinal_step_euler(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k1_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
@@ -284,8 +284,8 @@ kvasnica_longitudinal_step_heun(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k1_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
@@ -297,8 +297,8 @@ kvasnica_longitudinal_step_heun(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k2_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
@@ -335,8 +335,8 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k1_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
@@ -348,8 +348,8 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k2_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
@@ -361,8 +361,8 @@ kvasnica_longitudinal_step_bs3(double t, double h,
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k3_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
@@ -403,8 +403,8 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k1_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
@@ -416,8 +416,8 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k2_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
@@ -429,8 +429,8 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k3_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
@@ -442,8 +442,8 @@ kvasnica_longitudinal_step_rk4(double t, double h,
 		const double k4_0 = s4_1;
 		const double k4_1 = s4_2;
 		const double k4_2 = s4_3;
-		const double k4_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k4_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s4_0
 		    - p->lanes_V_throttle_a[2][k] * s4_1
 		    - p->lanes_V_throttle_a[1][k] * s4_2
@@ -488,8 +488,8 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k1_0 = x1;
 		const double k1_1 = x2;
 		const double k1_2 = x3;
-		const double k1_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k1_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * x0
 		    - p->lanes_V_throttle_a[2][k] * x1
 		    - p->lanes_V_throttle_a[1][k] * x2
@@ -501,8 +501,8 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k2_0 = s2_1;
 		const double k2_1 = s2_2;
 		const double k2_2 = s2_3;
-		const double k2_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k2_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s2_0
 		    - p->lanes_V_throttle_a[2][k] * s2_1
 		    - p->lanes_V_throttle_a[1][k] * s2_2
@@ -514,8 +514,8 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k3_0 = s3_1;
 		const double k3_1 = s3_2;
 		const double k3_2 = s3_3;
-		const double k3_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k3_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s3_0
 		    - p->lanes_V_throttle_a[2][k] * s3_1
 		    - p->lanes_V_throttle_a[1][k] * s3_2
@@ -531,8 +531,8 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k4_0 = s4_1;
 		const double k4_1 = s4_2;
 		const double k4_2 = s4_3;
-		const double k4_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k4_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s4_0
 		    - p->lanes_V_throttle_a[2][k] * s4_1
 		    - p->lanes_V_throttle_a[1][k] * s4_2
@@ -556,8 +556,8 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k5_0 = s5_1;
 		const double k5_1 = s5_2;
 		const double k5_2 = s5_3;
-		const double k5_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k5_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s5_0
 		    - p->lanes_V_throttle_a[2][k] * s5_1
 		    - p->lanes_V_throttle_a[1][k] * s5_2
@@ -581,8 +581,8 @@ kvasnica_longitudinal_step_dp5(double t, double h,
 		const double k6_0 = s6_1;
 		const double k6_1 = s6_2;
 		const double k6_2 = s6_3;
-		const double k6_3 = (k == 0 ? throttle_y_g0s1
-		    : k == 1 ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
+		const double k6_3 = (k == 0 ? throttle_y_g0s1 : k == 1
+		    ? elevator_y_g0s1 : k == 2 ? throttle_y_g0s1
 		    : elevator_y_g0s1) - p->lanes_V_throttle_a[3][k] * s6_0
 		    - p->lanes_V_throttle_a[2][k] * s6_1
 		    - p->lanes_V_throttle_a[1][k] * s6_2

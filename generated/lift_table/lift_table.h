@@ -21,7 +21,7 @@ typedef struct {
 
 /* Continuous states, then memory. */
 typedef struct {
-	/* memory: set at major steps only (<m>_update), read at the stages */
+	/* memory: set at major steps only (lift_table_update), read at the stages */
 	double tick_; /* major steps taken: the discrete rates' clock */
 	double cl_m[2]; /* Lookup2D 'cl', memory */
 } lift_table_States;

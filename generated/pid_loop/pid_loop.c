@@ -126,8 +126,8 @@ pid_loop_derivs(double t, const pid_loop_States *xm, const pid_loop_States *x,
 
 	/* Integrator 'controller/integral': derivatives */
 	dx->controller_integral = ((xm->controller_integral >= 2.0 && controller_integral_gain_y > 0.0)
-	    || (xm->controller_integral <= (-2.0) && controller_integral_gain_y < 0.0)) ? 0.0
-	    : controller_integral_gain_y;
+	    || (xm->controller_integral <= (-2.0) && controller_integral_gain_y < 0.0))
+	    ? 0.0 : controller_integral_gain_y;
 
 	/* TransferFcn 'plant': derivatives */
 	dx->plant[0] = x->plant[1];

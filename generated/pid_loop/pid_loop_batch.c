@@ -82,8 +82,8 @@ pid_loop_step1_euler(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -152,8 +152,8 @@ pid_loop_step1_heun(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -199,8 +199,8 @@ pid_loop_step1_heun(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
 	    2.0);
 	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s2;
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
 	const double k2_controller_derivative_0 = controller_error_y_s2
@@ -270,8 +270,8 @@ pid_loop_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -317,8 +317,8 @@ pid_loop_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
 	    2.0);
 	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s2;
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
 	const double k2_controller_derivative_0 = controller_error_y_s2
@@ -364,8 +364,8 @@ pid_loop_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
 	    2.0);
 	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s3;
 	const double k3_plant_0 = s3_plant_1;
 	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
 	const double k3_controller_derivative_0 = controller_error_y_s3
@@ -440,8 +440,8 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -487,8 +487,8 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
 	    2.0);
 	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s2;
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
 	const double k2_controller_derivative_0 = controller_error_y_s2
@@ -534,8 +534,8 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
 	    2.0);
 	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s3;
 	const double k3_plant_0 = s3_plant_1;
 	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
 	const double k3_controller_derivative_0 = controller_error_y_s3
@@ -581,8 +581,8 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
 	    2.0);
 	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s4;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s4;
 	const double k4_plant_0 = s4_plant_1;
 	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
 	const double k4_controller_derivative_0 = controller_error_y_s4
@@ -655,8 +655,8 @@ pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -702,8 +702,8 @@ pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
 	    2.0);
 	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s2;
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
 	const double k2_controller_derivative_0 = controller_error_y_s2
@@ -753,8 +753,8 @@ pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
 	    2.0);
 	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s3;
 	const double k3_plant_0 = s3_plant_1;
 	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
 	const double k3_controller_derivative_0 = controller_error_y_s3
@@ -806,8 +806,8 @@ pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
 	    2.0);
 	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s4;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s4;
 	const double k4_plant_0 = s4_plant_1;
 	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
 	const double k4_controller_derivative_0 = controller_error_y_s4
@@ -867,8 +867,8 @@ pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s5 = fmin(fmax(controller_pid_y_s5, (-2.0)),
 	    2.0);
 	const double k5_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s5 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s5 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s5;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s5 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s5;
 	const double k5_plant_0 = s5_plant_1;
 	const double k5_plant_1 = actuator_y_s5 - s5_plant_0 - 2.0 * s5_plant_1;
 	const double k5_controller_derivative_0 = controller_error_y_s5
@@ -932,8 +932,8 @@ pid_loop_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s6 = fmin(fmax(controller_pid_y_s6, (-2.0)),
 	    2.0);
 	const double k6_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s6 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s6 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s6;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s6 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s6;
 	const double k6_plant_0 = s6_plant_1;
 	const double k6_plant_1 = actuator_y_s6 - s6_plant_0 - 2.0 * s6_plant_1;
 	const double k6_controller_derivative_0 = controller_error_y_s6

@@ -82,8 +82,8 @@ pid_loop_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -165,8 +165,8 @@ pid_loop_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -212,8 +212,8 @@ pid_loop_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
 	    2.0);
 	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s2;
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
 	const double k2_controller_derivative_0 = controller_error_y_s2
@@ -296,8 +296,8 @@ pid_loop_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -343,8 +343,8 @@ pid_loop_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
 	    2.0);
 	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s2;
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
 	const double k2_controller_derivative_0 = controller_error_y_s2
@@ -390,8 +390,8 @@ pid_loop_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
 	    2.0);
 	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s3;
 	const double k3_plant_0 = s3_plant_1;
 	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
 	const double k3_controller_derivative_0 = controller_error_y_s3
@@ -479,8 +479,8 @@ pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -526,8 +526,8 @@ pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
 	    2.0);
 	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s2;
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
 	const double k2_controller_derivative_0 = controller_error_y_s2
@@ -573,8 +573,8 @@ pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
 	    2.0);
 	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s3;
 	const double k3_plant_0 = s3_plant_1;
 	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
 	const double k3_controller_derivative_0 = controller_error_y_s3
@@ -620,8 +620,8 @@ pid_loop_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
 	    2.0);
 	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s4;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s4;
 	const double k4_plant_0 = s4_plant_1;
 	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
 	const double k4_controller_derivative_0 = controller_error_y_s4
@@ -707,8 +707,8 @@ pid_loop_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s1 = fmin(fmax(controller_pid_y_s1, (-2.0)),
 	    2.0);
 	const double k1_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s1 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s1;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s1 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s1;
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - x_plant_0 - 2.0 * x_plant_1;
 	const double k1_controller_derivative_0 = controller_error_y_s1
@@ -754,8 +754,8 @@ pid_loop_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s2 = fmin(fmax(controller_pid_y_s2, (-2.0)),
 	    2.0);
 	const double k2_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s2 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s2;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s2 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s2;
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - s2_plant_0 - 2.0 * s2_plant_1;
 	const double k2_controller_derivative_0 = controller_error_y_s2
@@ -805,8 +805,8 @@ pid_loop_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s3 = fmin(fmax(controller_pid_y_s3, (-2.0)),
 	    2.0);
 	const double k3_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s3 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s3;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s3 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s3;
 	const double k3_plant_0 = s3_plant_1;
 	const double k3_plant_1 = actuator_y_s3 - s3_plant_0 - 2.0 * s3_plant_1;
 	const double k3_controller_derivative_0 = controller_error_y_s3
@@ -858,8 +858,8 @@ pid_loop_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s4 = fmin(fmax(controller_pid_y_s4, (-2.0)),
 	    2.0);
 	const double k4_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s4 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s4;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s4 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s4;
 	const double k4_plant_0 = s4_plant_1;
 	const double k4_plant_1 = actuator_y_s4 - s4_plant_0 - 2.0 * s4_plant_1;
 	const double k4_controller_derivative_0 = controller_error_y_s4
@@ -919,8 +919,8 @@ pid_loop_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s5 = fmin(fmax(controller_pid_y_s5, (-2.0)),
 	    2.0);
 	const double k5_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s5 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s5 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s5;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s5 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s5;
 	const double k5_plant_0 = s5_plant_1;
 	const double k5_plant_1 = actuator_y_s5 - s5_plant_0 - 2.0 * s5_plant_1;
 	const double k5_controller_derivative_0 = controller_error_y_s5
@@ -984,8 +984,8 @@ pid_loop_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double actuator_y_s6 = fmin(fmax(controller_pid_y_s6, (-2.0)),
 	    2.0);
 	const double k6_controller_integral_0 = ((x_controller_integral_0 >= 2.0 && controller_integral_gain_y_s6 > 0.0)
-	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s6 < 0.0)) ? 0.0
-	    : controller_integral_gain_y_s6;
+	    || (x_controller_integral_0 <= (-2.0) && controller_integral_gain_y_s6 < 0.0))
+	    ? 0.0 : controller_integral_gain_y_s6;
 	const double k6_plant_0 = s6_plant_1;
 	const double k6_plant_1 = actuator_y_s6 - s6_plant_0 - 2.0 * s6_plant_1;
 	const double k6_controller_derivative_0 = controller_error_y_s6

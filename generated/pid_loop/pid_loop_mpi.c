@@ -366,8 +366,8 @@ pid_loop_rank1_derivs(int stage, double t,
 
 	/* Integrator 'controller/integral': derivatives */
 	dx->controller_integral = ((xm->controller_integral >= 2.0 && controller_integral_gain_y > 0.0)
-	    || (xm->controller_integral <= (-2.0) && controller_integral_gain_y < 0.0)) ? 0.0
-	    : controller_integral_gain_y;
+	    || (xm->controller_integral <= (-2.0) && controller_integral_gain_y < 0.0))
+	    ? 0.0 : controller_integral_gain_y;
 
 	/* TransferFcn 'controller/derivative': derivatives */
 	dx->controller_derivative = controller_error_y
