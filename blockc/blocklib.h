@@ -40,6 +40,10 @@ void bk_concat_output(Emit *e, const Block *b, int port, int i);
 /* Each names[i] a finite scalar, made a coefficient in order. */
 int bk_scalars_realize(Block *b, const char *const *names);
 int bk_clock_realize(Block *b);                     /* nothing to realize */
+/* Blocks with an initial condition `ic` on input 0: the output is as
+ * wide as a vector ic, else as the input; the two must agree. */
+int bk_ic_widths(Block *b, int force);
+int bk_ic_fits(const Block *b);
 void bk_zero_init(Emit *e, const Block *b, int i);  /* "0.0" */
 
 /* The index of text parameter `param` of b in the NULL-terminated

@@ -378,8 +378,8 @@ integrator_ports(Block *b)
 	return 1;
 }
 
-static int
-integrator_widths(Block *b, int force)
+int
+bk_ic_widths(Block *b, int force)
 {
 	int n = value_len(bk_pval(b, "ic"));
 	if (n > 1)
@@ -391,6 +391,19 @@ integrator_widths(Block *b, int force)
 	else
 		return 0;
 	return 1;
+}
+
+int
+bk_ic_fits(const Block *b)
+{
+	int w = b->out_width[0];
+	if (b->in[0].width != w) {
+		diag_error(b->in[0].loc, "wrong vector size: the input of %s '%s' "
+		           "has width %d but its initial condition 'ic' has %d "
+		           "elements", bk_typename(b), b->path, b->in[0].width, w);
+		return 0;
+	}
+	return bk_needwidth(b, "ic", w) && bk_finite(b, "ic");
 }
 
 static int
@@ -409,15 +422,8 @@ integrator_realize(Block *b)
 {
 	int w = b->out_width[0];
 
-	if (b->in[0].width != w) {
-		diag_error(b->in[0].loc, "wrong vector size: the input of "
-		           "Integrator '%s' has width %d but its initial "
-		           "condition 'ic' has %d elements", b->path,
-		           b->in[0].width, w);
-		return 0;
-	}
-	if (!bk_needwidth(b, "ic", w) || !bk_needwidth(b, "upper", w) ||
-	    !bk_needwidth(b, "lower", w) || !bk_finite(b, "ic"))
+	if (!bk_ic_fits(b) || !bk_needwidth(b, "upper", w) ||
+	    !bk_needwidth(b, "lower", w))
 		return 0;
 	{
 		const Value *vu = bk_pval(b, "upper"),
@@ -1118,7 +1124,7 @@ const BlockOps bk_ops_PRODUCT = {
 
 const BlockOps bk_ops_INTEGRATOR = {
 	.ports = integrator_ports,
-	.widths = integrator_widths,
+	.widths = bk_ic_widths,
 	.realize = integrator_realize,
 	.emit_output = integrator_output,
 	.emit_deriv = integrator_deriv,

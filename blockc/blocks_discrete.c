@@ -43,35 +43,6 @@ period(Emit *e, const Block *b)
 	return r;
 }
 
-/* Output width: the initial condition's if a vector, else the input's. */
-static int
-ic_widths(Block *b, int force)
-{
-	int n = value_len(bk_pval(b, "ic"));
-	if (n > 1)
-		b->out_width[0] = n;
-	else if (b->in[0].width)
-		b->out_width[0] = b->in[0].width;
-	else if (force)
-		b->out_width[0] = 1;
-	else
-		return 0;
-	return 1;
-}
-
-static int
-ic_fits(const Block *b)
-{
-	int w = b->out_width[0];
-	if (b->in[0].width != w) {
-		diag_error(b->in[0].loc, "wrong vector size: the input of %s '%s' "
-		           "has width %d but its initial condition 'ic' has %d "
-		           "elements", bk_typename(b), b->path, b->in[0].width, w);
-		return 0;
-	}
-	return bk_needwidth(b, "ic", w) && bk_finite(b, "ic");
-}
-
 static void
 mem_output(Emit *e, const Block *b, int port, int i)
 {
@@ -88,7 +59,7 @@ enum { DELAY_IC };
 static int
 delay_realize(Block *b)
 {
-	if (!ic_fits(b))
+	if (!bk_ic_fits(b))
 		return 0;
 	b->ft[0] = 0;
 	b->nd = b->out_width[0];
@@ -113,7 +84,7 @@ delay_update(Emit *e, const Block *b)
 
 const BlockOps bk_ops_UNITDELAY = {
 	.ports = bk_ports_siso,
-	.widths = ic_widths,
+	.widths = bk_ic_widths,
 	.realize = delay_realize,
 	.emit_output = mem_output,
 	.emit_minit = ic_minit,
@@ -123,7 +94,7 @@ const BlockOps bk_ops_UNITDELAY = {
 
 const BlockOps bk_ops_MEMORY = {
 	.ports = bk_ports_siso,
-	.widths = ic_widths,
+	.widths = bk_ic_widths,
 	.realize = delay_realize,
 	.emit_output = mem_output,
 	.emit_minit = ic_minit,
@@ -141,16 +112,6 @@ zoh_realize(Block *b)
 	return 1;
 }
 
-static int
-zoh_widths(Block *b, int force)
-{
-	(void)force;
-	if (!b->in[0].width)
-		return 0;
-	b->out_width[0] = b->in[0].width;
-	return 1;
-}
-
 static void
 zoh_output(Emit *e, const Block *b, int port, int i)
 {
@@ -160,7 +121,7 @@ zoh_output(Emit *e, const Block *b, int port, int i)
 
 const BlockOps bk_ops_ZEROORDERHOLD = {
 	.ports = bk_ports_siso,
-	.widths = zoh_widths,
+	.widths = bk_elementwise_widths,
 	.realize = zoh_realize,
 	.emit_output = zoh_output,
 	.discrete = 1,
@@ -199,7 +160,7 @@ di_realize(Block *b)
 	int w = b->out_width[0], i;
 	const Value *vu = bk_pval(b, "upper"), *vl = bk_pval(b, "lower");
 
-	if (!ic_fits(b) || !bk_needwidth(b, "gain", w) ||
+	if (!bk_ic_fits(b) || !bk_needwidth(b, "gain", w) ||
 	    !bk_finite(b, "gain") || !bk_needwidth(b, "upper", w) ||
 	    !bk_needwidth(b, "lower", w))
 		return 0;
@@ -316,7 +277,7 @@ di_update(Emit *e, const Block *b)
 
 const BlockOps bk_ops_DISCRETEINTEGRATOR = {
 	.ports = di_ports,
-	.widths = ic_widths,
+	.widths = bk_ic_widths,
 	.realize = di_realize,
 	.emit_output = di_output,
 	.emit_minit = di_minit,
@@ -429,16 +390,6 @@ const BlockOps bk_ops_DISCRETESTATESPACE = {
 enum { RL_ON, RL_OFF, RL_ONV, RL_OFFV };
 
 static int
-relay_widths(Block *b, int force)
-{
-	(void)force;
-	if (!b->in[0].width)
-		return 0;
-	b->out_width[0] = b->in[0].width;
-	return 1;
-}
-
-static int
 relay_realize(Block *b)
 {
 	static const char *const n[] = {"on", "off", "onvalue", "offvalue", NULL};
@@ -484,7 +435,7 @@ relay_update(Emit *e, const Block *b)
 
 const BlockOps bk_ops_RELAY = {
 	.ports = bk_ports_siso,
-	.widths = relay_widths,
+	.widths = bk_elementwise_widths,
 	.realize = relay_realize,
 	.emit_output = relay_output,
 	.emit_minit = bk_zero_init,
@@ -541,7 +492,7 @@ ratelimit_update(Emit *e, const Block *b)
 
 const BlockOps bk_ops_RATELIMITER = {
 	.ports = bk_ports_siso,
-	.widths = relay_widths,
+	.widths = bk_elementwise_widths,
 	.realize = ratelimit_realize,
 	.emit_output = ratelimit_output,
 	.emit_minit = bk_zero_init,
