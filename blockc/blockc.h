@@ -331,6 +331,13 @@ typedef struct {
 	/* Appends statements that keep the states within limits; NULL or
 	 * writing nothing when the block has none. */
 	void (*emit_project)(Emit *e, const Block *b);
+	/* Appends declarations that the block's output expressions (deriv 0)
+	 * or derivative expressions (deriv 1) refer to, just before them:
+	 * "const <type> <block>_<name><sfx> = ...;" locals, each of a
+	 * double or of a runtime struct (brt_V3, ...), the names for outputs
+	 * and for derivatives distinct.  Those no expression reads are
+	 * dropped (emit_prune).  NULL for most kinds. */
+	void (*emit_pre)(Emit *e, const Block *b, int deriv);
 	/* Memory (Block.nd doubles, set by realize): the initial value of
 	 * element i, and the statements that run at each of the block's
 	 * sample hits once every output of that hit is computed; they write
@@ -359,6 +366,14 @@ typedef struct {
 	 * own states and its inputs, so that alike blocks can share a lane
 	 * loop (emit_c.c). */
 	unsigned dcoefs;
+	/* Outputs from this port on feed through from the inputs while the
+	 * ones before do not (0: no such split).  elaborate.c then gives
+	 * them to a second block of kind `late_kind`, which reads the
+	 * block's inputs and then its first late_port outputs, so that the
+	 * early outputs (positions, rates) close loops without an
+	 * algebraic loop: SixDofEcef's accelerations. */
+	int late_port;
+	int late_kind;
 } BlockOps;
 
 typedef struct {

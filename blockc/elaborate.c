@@ -567,6 +567,79 @@ live(const Block *b)
 	return !b->virt && b->kind != BK_NKINDS;
 }
 
+/* A kind with BlockOps.late_port (SixDofEcef) computes its outputs from
+ * late_port on from its inputs, the earlier ones from its states alone.
+ * Where some block reads a late output, a second block of late_kind
+ * (path "<block>/accel") takes those outputs over: its inputs are the
+ * block's inputs, then its first late_port outputs, and the readers are
+ * rewired to it.  The block itself then has no feedthrough at all, so a
+ * loop from its positions through gravity back to its forces is not an
+ * algebraic loop. */
+static void
+split_late(Elab *E)
+{
+	Model *m = E->m;
+	int n = m->nblocks, i, j, k;
+
+	for (i = 0; i < n; i++) {
+		const BlockOps *ops;
+		Block *b = &m->blocks[i], *c;
+		int read = 0, late;
+
+		if (!live(b) || !block_ops[b->kind]->late_port)
+			continue;
+		ops = block_ops[b->kind];
+		late = ops->late_port;
+		for (j = 0; j < m->nblocks && !read; j++)
+			for (k = 0; k < m->blocks[j].nin; k++)
+				if (m->blocks[j].in[k].block == i &&
+				    m->blocks[j].in[k].port >= late)
+					read = 1;
+		if (!read)
+			continue;
+		m->blocks = xrealloc_arr(m->blocks, (size_t)m->nblocks,
+		                         (size_t)m->nblocks + 1, sizeof *m->blocks);
+		b = &m->blocks[i];
+		c = &m->blocks[m->nblocks];
+		*c = *b;
+		c->index = m->nblocks++;
+		c->kind = (BlockKind)ops->late_kind;
+		c->path = xprintf("%s/accel", b->path);
+		c->virt = 0;
+		c->pv = NULL;
+		c->coef = NULL;
+		c->ncoef = 0;
+		c->nx = c->nd = 0;
+		cname(E, c);
+		c->data = b;   /* re-pointed below, once the array stops moving */
+		c->nin = b->nin + late;
+		c->in = xalloc((size_t)c->nin * sizeof *c->in);
+		for (j = 0; j < b->nin; j++)
+			c->in[j] = b->in[j];
+		for (j = 0; j < late; j++) {
+			c->in[b->nin + j].block = i;
+			c->in[b->nin + j].port = j;
+			c->in[b->nin + j].loc = b->loc;
+		}
+		c->nout = b->nout - late;
+		c->out_width = xalloc((size_t)c->nout * sizeof *c->out_width);
+		c->ft = xalloc((size_t)c->nin + 1);
+		for (j = 0; j < m->nblocks - 1; j++)
+			for (k = 0; k < m->blocks[j].nin; k++)
+				if (m->blocks[j].in[k].block == i &&
+				    m->blocks[j].in[k].port >= late) {
+					m->blocks[j].in[k].block = c->index;
+					m->blocks[j].in[k].port -= late;
+				}
+	}
+	/* the companion knows its block by index: Block.port holds it */
+	for (i = n; i < m->nblocks; i++) {
+		Block *c = &m->blocks[i];
+		c->port = c->in[c->nin - 1].block;
+		c->data = NULL;
+	}
+}
+
 static int
 someknown(const Model *m, const Block *b)
 {
@@ -890,6 +963,7 @@ elab_model(const Diagram *d)
 	unvirtualize(m);
 	if (diag_nerr != nerr)
 		return NULL;
+	split_late(&E);
 	propagate(m);
 	if (diag_nerr != nerr)
 		return NULL;

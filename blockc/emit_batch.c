@@ -77,6 +77,8 @@ stepbody(const Model *m, const Tableau *tb)
 			const Block *k = &m->blocks[m->order[i]];
 			if (!k->nx || k->virt)
 				continue;
+			if (block_ops[k->kind]->emit_pre)
+				block_ops[k->kind]->emit_pre(&e, k, 1);
 			for (j = 0; j < k->nx; j++) {
 				buf_printf(&b, "\tconst double k%d_%s_%d = ", s + 1,
 				           k->cname, j);

@@ -849,6 +849,8 @@ emit_blocks(Emit *e, const Need *n)
 					           emit_in(e, k, 0, j));
 			continue;
 		}
+		if (block_ops[k->kind]->emit_pre)
+			block_ops[k->kind]->emit_pre(e, k, 0);
 		outputs_of(e, k, n->port[k->index]);
 	}
 	return count;
@@ -1097,6 +1099,8 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 		first = 0;
 		buf_printf(&b, "\t/* %s '%s': derivatives */\n",
 		           block_type(k->kind), k->path);
+		if (block_ops[k->kind]->emit_pre)
+			block_ops[k->kind]->emit_pre(e, k, 1);
 		for (j = 0; j < k->nx; j++) {
 			const char *x = e->x;
 			e->x = "dx->";
@@ -1238,6 +1242,8 @@ emit_prune(Buf *o, const char *text)
 		keep[i] = 1;
 		if ((strncmp(d, "const double ", 13) == 0 &&
 		     sscanf(d, "const double %63[A-Za-z0-9_]", name) == 1) ||
+		    (strncmp(d, "const brt_", 10) == 0 &&
+		     sscanf(d, "const brt_%*[A-Za-z0-9_] %63[A-Za-z0-9_]", name) == 1) ||
 		    (strncmp(d, "const int ", 10) == 0 &&
 		     sscanf(d, "const int %63[A-Za-z0-9_]", name) == 1))
 			keep[i] = map_get(&used, name, strlen(name)) >= 0;

@@ -174,6 +174,8 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 			buf_putc(&b, '\n');
 		buf_printf(&b, "\t/* %s '%s': derivatives */\n", block_type(k->kind),
 		           k->path);
+		if (block_ops[k->kind]->emit_pre)
+			block_ops[k->kind]->emit_pre(&local, k, 1);
 		for (j = 0; j < k->nx; j++) {
 			local.x = "dx->";
 			buf_printf(&b, "\t%s = ", emit_x(&local, k, j));
