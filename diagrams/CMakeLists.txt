@@ -9,3 +9,9 @@ blockc_add_model(NAME digital_pid DIAGRAM digital_pid.xml)
 blockc_add_mpi_model(NAME kvasnica_longitudinal DIAGRAM kvasnica_longitudinal.xml)
 blockc_add_mpi_model(NAME pid_loop DIAGRAM pid_loop.xml)
 blockc_add_mpi_model(NAME digital_pid DIAGRAM digital_pid.xml)
+
+# NASA's 6DoF check cases (NASA/TM-2015-218675), tests/nasa compares
+# their traces with the published ones.
+foreach(c 01 02 03 06)
+  blockc_add_model(NAME atmos_${c} DIAGRAM nasa/atmos_${c}.xml)
+endforeach()

@@ -4,8 +4,9 @@
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 blockc=${1:-$root/build/blockc/blockc}
-for d in "$root"/diagrams/*.xml; do
-	name=$(basename "$d" .xml)
+for d in "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml; do
+	rel=${d#"$root"/diagrams/}
+	name=${rel%.xml}   # nasa/atmos_01 for diagrams/nasa/atmos_01.xml
 	mkdir -p "$root/generated/$name"
 	# a diagram that marks partitions gets its MPI file too
 	target=c

@@ -9,6 +9,8 @@ add_subdirectory(runtime)
 add_subdirectory(diagnostics)
 add_subdirectory(unit)
 add_subdirectory(blocks)
+add_subdirectory(sixdof)
+add_subdirectory(nasa)
 
 add_executable(tracecmp tools/tracecmp.c)
 target_link_libraries(tracecmp PRIVATE m)

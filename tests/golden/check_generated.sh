@@ -17,8 +17,10 @@ fail=0
 ok() { pass=$((pass + 1)); echo "ok $1"; }
 bad() { fail=$((fail + 1)); echo "FAIL $1"; }
 
-for d in "$root"/diagrams/*.xml; do
+for d in "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml; do
 	name=$(basename "$d" .xml)
+	rel=${d#"$root"/diagrams/}
+	rel=${rel%.xml}   # generated/<rel>: nasa/atmos_01 for diagrams/nasa/
 	mkdir -p "$tmp/a/$name" "$tmp/b/$name"
 	target=c
 	grep -q 'partition="' "$d" && target=mpi
@@ -31,10 +33,10 @@ for d in "$root"/diagrams/*.xml; do
 	"$blockc" -q --target $target "$d" -o "$tmp/b/$name"
 	"$blockc" --target batch "$d" -o "$tmp/b/$name"
 	"$blockc" --target cuda "$d" -o "$tmp/b/$name"
-	if diff -r "$tmp/a/$name" "$root/generated/$name" >"$tmp/diff"; then
-		ok "$name: matches generated/$name"
+	if diff -r "$tmp/a/$name" "$root/generated/$rel" >"$tmp/diff"; then
+		ok "$name: matches generated/$rel"
 	else
-		bad "$name: differs from generated/$name (run scripts/regenerate.sh)"
+		bad "$name: differs from generated/$rel (run scripts/regenerate.sh)"
 		head -40 "$tmp/diff"
 	fi
 	if diff -r "$tmp/a/$name" "$tmp/b/$name" >/dev/null; then

@@ -1,0 +1,55 @@
+# NASA's 6DoF check cases (NASA/TM-2015-218675; the data in data/ and the
+# tolerances in *.tol come from make_refs.py, which reads the published
+# trajectories): diagrams/nasa/atmos_0N against SIM 05, every column the
+# diagram writes, each within twice the difference between SIM 04 and
+# SIM 05; the flat-earth SixDofBody on case 2.  docs/nasa-checkcases.md
+# has the tables (nasacmp --md).
+add_executable(nasacmp nasacmp.c)
+target_link_libraries(nasacmp PRIVATE m)
+set(_nasa ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(c 01 02 03 06)
+  add_test(NAME nasa_atmos_${c}
+    COMMAND sh ${_nasa}/run.sh $<TARGET_FILE:atmos_${c}> $<TARGET_FILE:nasacmp>
+            atmos_${c} ${_nasa})
+endforeach()
+blockc_add_model(NAME atmos_02_flat DIAGRAM ${_nasa}/atmos_02_flat.xml)
+add_test(NAME nasa_atmos_02_flat
+  COMMAND sh ${_nasa}/run.sh $<TARGET_FILE:atmos_02_flat>
+          $<TARGET_FILE:nasacmp> atmos_02_flat ${_nasa})
+
+# Every backend: a CPU batch over the tunable starting height (case 1) or
+# drag coefficient (case 6) is the single process bit for bit; two MPI
+# ranks reproduce it byte for byte; nvcc compiles the CUDA target (its
+# self-check runs where there is a GPU).
+set(_d ${PROJECT_SOURCE_DIR}/diagrams/nasa)
+if(TARGET brt_batch)
+  foreach(pair "atmos_01;h0=20000:40000:4" "atmos_06;CD=0.05:0.2:4")
+    list(GET pair 0 m)
+    list(GET pair 1 sweep)
+    string(REGEX REPLACE "=.*" "" pname "${sweep}")
+    blockc_add_batch_model(NAME ${m} DIAGRAM ${_d}/${m}.xml
+      EXECUTABLE ${m}_batch_t)
+    add_test(NAME batch_identical_${m}
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
+              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t> "${sweep}"
+              "${pname}=%s")
+    if(CMAKE_CUDA_COMPILER)
+      blockc_add_cuda_model(NAME ${m} DIAGRAM ${_d}/${m}.xml
+        EXECUTABLE ${m}_cuda_t)
+      add_test(NAME cuda_check_${m}
+        COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
+                $<TARGET_FILE:${m}_cuda_t> "${sweep}")
+      set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
+endif()
+if(TARGET brt_mpi)
+  foreach(m atmos_03 atmos_06)
+    blockc_add_mpi_model(NAME ${m} DIAGRAM ${_d}/${m}.xml RANKS 2
+      EXECUTABLE ${m}_auto2)
+    add_test(NAME mpi_exact_${m}
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
+              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_auto2> 2)
+    set_tests_properties(mpi_exact_${m} PROPERTIES RUN_SERIAL TRUE)
+  endforeach()
+endif()
