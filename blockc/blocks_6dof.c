@@ -339,7 +339,7 @@ body_widths(Block *b, int force)
 {
 	static const int w[SB_NOUT] = {3, 3, 3, 9, 3, 3, 4, 3, 3};
 	(void)force;
-	memcpy(b->out_width, w, sizeof w);
+	memcpy(b->out_width, w, (size_t)b->nout * sizeof *w);
 	return 1;
 }
 
@@ -469,7 +469,7 @@ ecef_widths(Block *b, int force)
 	static const int w[SE_NOUT] = {3, 3, 3, 3, 3, 3, 3, 9, 9, 9, 3, 3, 3, 4,
 	                               3, 3};
 	(void)force;
-	memcpy(b->out_width, w, sizeof w);
+	memcpy(b->out_width, w, (size_t)b->nout * sizeof *w);
 	return 1;
 }
 

@@ -574,7 +574,8 @@ live(const Block *b)
  * block's inputs, then its first late_port outputs, and the readers are
  * rewired to it.  The block itself then has no feedthrough at all, so a
  * loop from its positions through gravity back to its forces is not an
- * algebraic loop. */
+ * algebraic loop.  Either way the block keeps only its first late_port
+ * outputs. */
 static void
 split_late(Elab *E)
 {
@@ -595,8 +596,10 @@ split_late(Elab *E)
 				if (m->blocks[j].in[k].block == i &&
 				    m->blocks[j].in[k].port >= late)
 					read = 1;
-		if (!read)
+		if (!read) {
+			b->nout = late;   /* its late outputs are nobody's */
 			continue;
+		}
 		m->blocks = xrealloc_arr(m->blocks, (size_t)m->nblocks,
 		                         (size_t)m->nblocks + 1, sizeof *m->blocks);
 		b = &m->blocks[i];
@@ -631,6 +634,7 @@ split_late(Elab *E)
 					m->blocks[j].in[k].block = c->index;
 					m->blocks[j].in[k].port -= late;
 				}
+		m->blocks[i].nout = late;
 	}
 	/* the companion knows its block by index: Block.port holds it */
 	for (i = n; i < m->nblocks; i++) {

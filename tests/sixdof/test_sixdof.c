@@ -9,6 +9,9 @@
  *                and NED velocity; the acceleration outputs
  *   spin         q = [cos(t/2) 0 sin(t/2) 0] through pitch 90 deg; the
  *                inertial angular momentum of a body whose inertia grows
+ *   rocket       mass leaving at a constant rate: Tsiolkovsky's velocity
+ *                and distance; a SixDofBody frozen by its enabled
+ *                subsystem holds its states
  *
  * Each test prints the figure it measures (ctest -V shows them).
  */
@@ -18,6 +21,7 @@
 #include <string.h>
 
 #include "const_force.h"
+#include "rocket.h"
 #include "spin.h"
 #include "torque_free.h"
 
@@ -208,6 +212,59 @@ START_TEST(spin_closed_forms)
 }
 END_TEST
 
+START_TEST(rocket_closed_forms)
+{
+	const double m0 = 100, mdot = -0.5, vre = -2000;
+	rocket_Params p;
+	rocket_States x;
+	rocket_Inputs u = {0};
+	rocket_Outputs y;
+	double h = 0.01, x0[3], ev = 0, ex = 0, ea = 0, ef = 0;
+	long k, n = 10000;
+	int i;
+
+	rocket_default_params(&p);
+	rocket_init(&x, &p);
+	for (k = 0; k <= n; k++) {
+		double t = (double)k * h, w = m0 + mdot * t, q = w / m0;
+		double d = m0 / mdot * (q * log(q) - q + 1) * vre, dv[3] = {0}, dx[3];
+		double tf = t < 5 ? t : 5;
+		const double fx[3] = {2 * tf + tf * tf, tf, -tf * tf / 3};
+		if (k) {
+			u.t0 = t - h;
+			rocket_step(BRT_RK4, u.t0, h, &x, &u, &p);
+		}
+		u.t0 = t;
+		rocket_outputs(t, &x, &u, &p, &y);
+		if (!k)
+			memcpy(x0, y.rocket_x, sizeof x0);
+		dv[0] = d;
+		tmul(y.rocket_dcm, dv, dx);
+		for (i = 0; i < 3; i++) {
+			double e = fabs(y.rocket_x[i] - (x0[i] + dx[i])) / 6.4e6;
+			ex = e > ex ? e : ex;
+			e = fabs(y.rocket_ab[i] - (i ? 0 : mdot * vre / w));
+			ea = e > ea ? e : ea;
+			e = fabs(y.frozen_x[i] - fx[i]);
+			ef = e > ef ? e : ef;
+		}
+		{
+			double e = fabs(y.rocket_vb[0] - vre * log(q)) +
+			           fabs(y.rocket_vb[1]) + fabs(y.rocket_vb[2]);
+			ev = e > ev ? e : ev;
+		}
+		ck_assert_double_eq_tol(y.rocket_m, w, 1e-12);
+	}
+	printf("rocket over 100 s: velocity off Tsiolkovsky's by %.3g m/s, "
+	       "position by %.3g of the radius, acceleration output by %.3g; "
+	       "frozen body off by %.3g\n", ev, ex, ea, ef);
+	ck_assert_msg(ev < 1e-9, "velocity off by %g", ev);
+	ck_assert_msg(ex < 1e-14, "position off by %g", ex);
+	ck_assert_msg(ea < 1e-12, "acceleration output off by %g", ea);
+	ck_assert_msg(ef < 1e-12, "frozen body off by %g", ef);
+}
+END_TEST
+
 int
 main(void)
 {
@@ -220,6 +277,7 @@ main(void)
 	tcase_add_test(tc, torque_free_conserves);
 	tcase_add_test(tc, const_force_closed_form);
 	tcase_add_test(tc, spin_closed_forms);
+	tcase_add_test(tc, rocket_closed_forms);
 	suite_add_tcase(s, tc);
 	r = srunner_create(s);
 	srunner_set_fork_status(r, CK_NOFORK);

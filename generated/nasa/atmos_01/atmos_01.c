@@ -730,7 +730,7 @@ static int events_(const void *p, double *times, int cap)
 
 const brt_Model atmos_01_model = {
 	"atmos_01",
-	"e7e2fe4134094771",
+	"0275ab9005e44af1",
 	BRT_RK4,
 	0.01,
 	30.0,

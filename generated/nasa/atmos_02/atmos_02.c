@@ -709,7 +709,7 @@ static int events_(const void *p, double *times, int cap)
 
 const brt_Model atmos_02_model = {
 	"atmos_02",
-	"e7b2c8a4cf03fbe6",
+	"cca032b63c1d99f6",
 	BRT_RK4,
 	0.01,
 	30.0,

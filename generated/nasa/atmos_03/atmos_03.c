@@ -759,7 +759,7 @@ static int events_(const void *p, double *times, int cap)
 
 const brt_Model atmos_03_model = {
 	"atmos_03",
-	"df92243fa6e3a024",
+	"0a6d250b178a0fa4",
 	BRT_RK4,
 	0.01,
 	30.0,

@@ -713,7 +713,7 @@ static int events_(const void *p, double *times, int cap)
 
 const brt_Model atmos_06_model = {
 	"atmos_06",
-	"be5ca4a36aee5945",
+	"90a74c1b0dd1e3c5",
 	BRT_RK4,
 	0.01,
 	30.0,
