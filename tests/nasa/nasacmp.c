@@ -254,9 +254,13 @@ main(int argc, char **argv)
 			}
 		if (!(worst <= tol))
 			fail = 1;
-		if (md)
-			printf("| %s | %.2g | %.2g%s | %g | %.2g | %.2g |\n", nasa, tol,
-			       worst, worst <= tol ? "" : " **fails**", tworst, s04, sall);
+		if (md) {
+			char s4[32] = "–";   /* SIM 04 does not write the column */
+			if (s04 == s04)
+				snprintf(s4, sizeof s4, "%.2g", s04);
+			printf("| %s | %.2g | %.2g%s | %g | %s | %.2g |\n", nasa, tol,
+			       worst, worst <= tol ? "" : " **fails**", tworst, s4, sall);
+		}
 		else
 			printf("%-34s %11.3g %11.3g %7g %11.3g %11.3g%s\n", nasa, tol,
 			       worst, tworst, s04, sall, worst <= tol ? "" : "  FAIL");
