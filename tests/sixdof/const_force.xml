@@ -5,6 +5,9 @@
   SixDofEcef the earth is a sphere that does not turn (f = 0, omega = 0),
   so ECI, ECEF and the closed form coincide; the test computes x0 and v0
   from the latitude, longitude, height and NED velocity itself.
+  'spun' starts on a turning WGS-84 earth at a Greenwich angle of 0.5 rad,
+  with rates stated relative to the earth: at t = 0 its outputs must give
+  back its initial conditions.
 -->
 <diagram name="const_force">
   <solver method="rk4" step="0.01" stop="100"/>
@@ -19,6 +22,13 @@
   <block type="SixDofEcef" name="round" a="6.4e6" f="0" omega="0"
          latitude="0.7" longitude="-1.2" altitude="1000"
          velocity="[30 -20 5]" euler="[0.3 0.2 0.1]"/>
+  <block type="SixDofEcef" name="spun" gst0="0.5" latitude="-0.9"
+         longitude="2.5" altitude="12000" velocity="[100 -50 20]"
+         euler="[-0.4 0.6 -2.8]" rates="[0.05 -0.02 0.1]" ratesframe="earth"/>
+  <block type="Outport" name="spun_lla"/>
+  <block type="Outport" name="spun_vned"/>
+  <block type="Outport" name="spun_euler"/>
+  <block type="Outport" name="spun_wbe"/>
   <block type="Outport" name="flat_x"/>
   <block type="Outport" name="flat_v"/>
   <block type="Outport" name="flat_dcm"/>
@@ -35,6 +45,16 @@
   <line from="mdot" to="round:4"/>
   <line from="inertia" to="round:5"/>
   <line from="inertia_rate" to="round:6"/>
+  <line from="F" to="spun:1"/>
+  <line from="M" to="spun:2"/>
+  <line from="mass" to="spun:3"/>
+  <line from="mdot" to="spun:4"/>
+  <line from="inertia" to="spun:5"/>
+  <line from="inertia_rate" to="spun:6"/>
+  <line from="spun:5" to="spun_lla"/>
+  <line from="spun:6" to="spun_vned"/>
+  <line from="spun:7" to="spun_euler"/>
+  <line from="spun:13" to="spun_wbe"/>
   <line from="flat:1" to="flat_x"/>
   <line from="flat:2" to="flat_v"/>
   <line from="flat:4" to="flat_dcm"/>

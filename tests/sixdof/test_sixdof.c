@@ -6,7 +6,8 @@
  *                |q| kept at 1
  *   const_force  x0 + v0 t + a t^2/2 for both blocks, x0 and v0 of the
  *                SixDofEcef computed here from latitude, longitude, height
- *                and NED velocity; the acceleration outputs
+ *                and NED velocity; the acceleration outputs; a SixDofEcef
+ *                on a turning earth gives back its initial conditions
  *   spin         q = [cos(t/2) 0 sin(t/2) 0] through pitch 90 deg; the
  *                inertial angular momentum of a body whose inertia grows
  *   rocket       mass leaving at a constant rate: Tsiolkovsky's velocity
@@ -131,6 +132,21 @@ START_TEST(const_force_closed_form)
 		tmul(y.flat_dcm, vb, fv0);   /* velocity from body to earth axes */
 		tmul(y.flat_dcm, fb, fa);
 		tmul(y.round_dcm, fb, ra);
+	}
+	{
+		static const double want[12] = {-0.9, 2.5, 12000, 100, -50, 20,
+		                                -0.4, 0.6, -2.8, 0.05, -0.02, 0.1};
+		const double *got[4] = {y.spun_lla, y.spun_vned, y.spun_euler,
+		                        y.spun_wbe};
+		double e = 0;
+		for (i = 0; i < 12; i++) {
+			double d = fabs(got[i / 3][i % 3] - want[i]) /
+			           (1 + fabs(want[i]));
+			e = d > e ? d : e;
+		}
+		printf("SixDofEcef's initial conditions on a turning earth, read "
+		       "back: %.3g (relative)\n", e);
+		ck_assert_msg(e < 1e-12, "initial conditions read back %g off", e);
 	}
 	for (k = 0; k <= n; k++) {
 		double t = (double)k * h;
