@@ -11,8 +11,9 @@
  * whose members the output elements read; emit_prune drops the local
  * when no output is read.  The ports have fixed widths (a quaternion 4,
  * a DCM 9, row-major, a vector 3), checked with an error that says what
- * the port takes; a block's widths are known before its inputs', so
- * these blocks never wait for width propagation.  Numeric parameters
+ * the port takes; a block's output widths are known before its inputs',
+ * so these blocks never wait for width propagation (but MatrixMultiply's
+ * transposed product, as wide as A has columns).  Numeric parameters
  * (ellipsoid, gravitation) become coefficients, so tunable ones reach
  * every backend; their diagram values are checked here.
  *
@@ -245,8 +246,8 @@ mm_afits(const Block *b)
 	if (w >= rows && w % rows == 0)
 		return 1;
 	diag_error(b->in[0].loc, "input 1 of MatrixMultiply '%s' has width %d; "
-	           "it takes a matrix of rows = %d times a whole number of "
-	           "columns", b->path, w, rows);
+	           "with rows = %d it takes a matrix of %d x n, a multiple of %d "
+	           "elements", b->path, w, rows, rows, rows);
 	return 0;
 }
 

@@ -77,15 +77,15 @@ brt_geodetic_to_ecef(double a, double f, brt_V3 lla)
  * pp. 207-211), in the form of J. Zhu, "Conversion of Earth-centered
  * Earth-fixed coordinates to geodetic coordinates", IEEE Trans. Aerosp.
  * Electron. Syst. 30(3), 1994, pp. 957-961.  No iteration, so a step
- * costs the same everywhere; accurate to rounding (a few 1e-10 m on the
- * earth) from the poles to the equator.  Where the formulas leave a
- * square root of a rounded zero (on the axis, p = 0, and for any point
- * of a sphere, where e^2 multiplies it away) it is taken as 0, so the
- * poles give lat = +-pi/2, h = |z| - b and lon = atan2(y, x) (0 on the
- * axis itself), and f = 0 gives the spherical answer (the latitude
- * atan2(z, p) exactly, h = |r| - a to rounding).  Not
- * valid within about e^2 a (43 km for WGS-84) of the centre, where G
- * below is not positive. */
+ * costs the same everywhere; accurate to rounding from the poles to the
+ * equator (round trips within 4e-9 m and 3.3e-16 rad up to 1000 km).
+ * The square root in r0 is taken as 0 where its argument is negative:
+ * on the axis (p = 0), where it is a rounded 0, and on a sphere, where
+ * e^2 multiplies r0 away.  So the poles give lat = +-pi/2, h = |z| - b
+ * and lon = atan2(y, x) (0 on the axis itself), and f = 0 gives the
+ * spherical answer (the latitude atan2(z, p) exactly, h = |r| - a to
+ * rounding).  Not valid within about e^2 a (43 km for WGS-84) of the
+ * centre, where G below is not positive. */
 static inline BLOCKC_HOSTDEV brt_V3
 brt_ecef_to_geodetic(double a, double f, brt_V3 r)
 {
