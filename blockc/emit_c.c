@@ -1204,13 +1204,50 @@ project_c(Buf *o, const Model *m, Emit *e)
  * method's weights leave out, say), with the comment line just before a
  * dropped declaration.  A statement is a line, or the lines from one
  * ending in "= {" to one ending in "};". */
+/* The statement st, "const double NAME[n] = {" with one element per line
+ * and "};", with every element that no later statement reads (no
+ * NAME[k] in el) made 0.0, so its computation goes; st itself when it
+ * has another shape. */
+static char *
+unread_elements(char *st, const char *name, const Map *el)
+{
+	Buf b = {0};
+	char *line, *next, *r;
+	int k = 0, lines = 0, n;
+	char tail[16];
+
+	if (!strstr(st, "= {\n") ||
+	    sscanf(strchr(st, '['), "[%d]%15s", &n, tail) != 2)
+		return st;
+	for (line = strchr(st, '\n'); line; line = strchr(line + 1, '\n'))
+		lines++;
+	if (lines != n + 1)   /* an element over several lines */
+		return st;
+	next = strchr(st, '\n') + 1;
+	buf_printf(&b, "%.*s", (int)(next - st), st);
+	for (k = 0; k < n; k++) {
+		const char *key = xprintf("%s[%d]", name, k);
+		line = next;
+		next = strchr(line, '\n') + 1;
+		if (map_get(el, key, strlen(key)) >= 0)
+			buf_printf(&b, "%.*s", (int)(next - line), line);
+		else
+			buf_printf(&b, "\t\t0.0 /* not read */%s\n",
+			           k + 1 < n ? "," : "");
+	}
+	buf_puts(&b, next);
+	r = xstrdup(b.s);
+	free(b.s);
+	return r;
+}
+
 void
 emit_prune(Buf *o, const char *text)
 {
 	char *copy = xstrdup(text), *c = copy;
 	char **st = NULL;
 	unsigned char *keep;
-	Map used = {0};
+	Map used = {0}, whole = {0}, el = {0};
 	int n = 0, cap = 0, i;
 
 	while (*c) {
@@ -1234,7 +1271,9 @@ emit_prune(Buf *o, const char *text)
 		c = *nl ? nl + 1 : nl;
 		*nl = 0;
 	}
-	/* backwards, with the set of names the kept statements use */
+	/* backwards, with the set of names the kept statements use: `used`
+	 * any use, `whole` a use other than NAME[<digits>], `el` those
+	 * elements, as "NAME[k]" */
 	keep = xalloc((size_t)n + 1);
 	for (i = n - 1; i >= 0; i--) {
 		const char *d = st[i] + strspn(st[i], "\t"), *t;
@@ -1249,18 +1288,35 @@ emit_prune(Buf *o, const char *text)
 			keep[i] = map_get(&used, name, strlen(name)) >= 0;
 		if (!keep[i] || strncmp(d, "/*", 2) == 0)
 			continue;
+		if (strncmp(d, "const double ", 13) == 0 &&
+		    map_get(&whole, name, strlen(name)) < 0) {
+			st[i] = unread_elements(st[i], name, &el);
+			d = st[i] + strspn(st[i], "\t");
+		}
 		for (t = d; *t;) {
 			if (*t == '_' || (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z')) {
-				const char *w = t;
+				const char *w = t, *k;
+				size_t len;
 				while (*t == '_' || (*t >= 'a' && *t <= 'z') ||
 				       (*t >= 'A' && *t <= 'Z') || (*t >= '0' && *t <= '9'))
 					t++;
-				if (map_get(&used, w, (size_t)(t - w)) < 0)
-					map_put(&used, xstrndup(w, (size_t)(t - w)), 1);
+				len = (size_t)(t - w);
+				if (map_get(&used, w, len) < 0)
+					map_put(&used, xstrndup(w, len), 1);
+				for (k = t + (*t == '['); k > t && *k >= '0' && *k <= '9';)
+					k++;
+				if (k > t + 1 && *k == ']') {
+					if (map_get(&el, w, (size_t)(k + 1 - w)) < 0)
+						map_put(&el, xstrndup(w, (size_t)(k + 1 - w)), 1);
+				} else if (map_get(&whole, w, len) < 0)
+					map_put(&whole, xstrndup(w, len), 1);
 			} else if (*t >= '0' && *t <= '9') {
 				while (*t == '.' || (*t >= '0' && *t <= '9') ||
 				       (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z'))
 					t++;
+			} else if (t[0] == '/' && t[1] == '*') {
+				const char *e = strstr(t + 2, "*/");
+				t = e ? e + 2 : t + strlen(t);
 			} else
 				t++;
 		}

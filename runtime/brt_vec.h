@@ -115,17 +115,23 @@ brt_m3_tmul(brt_M3 m, brt_V3 a)
 	              m.m[2] * a.v[0] + m.m[5] * a.v[1] + m.m[8] * a.v[2]);
 }
 
+/* The products are written out: GCC -O2 keeps a loop over 3 x 3 in
+ * memory, and then cannot fold a constant matrix through it. */
+
 /* a b */
 static inline BLOCKC_HOSTDEV brt_M3
 brt_m3_mm(brt_M3 a, brt_M3 b)
 {
 	brt_M3 r;
-	int i, j;
-	for (i = 0; i < 3; i++)
-		for (j = 0; j < 3; j++)
-			r.m[3 * i + j] = a.m[3 * i] * b.m[j] +
-			                 a.m[3 * i + 1] * b.m[3 + j] +
-			                 a.m[3 * i + 2] * b.m[6 + j];
+	r.m[0] = a.m[0] * b.m[0] + a.m[1] * b.m[3] + a.m[2] * b.m[6];
+	r.m[1] = a.m[0] * b.m[1] + a.m[1] * b.m[4] + a.m[2] * b.m[7];
+	r.m[2] = a.m[0] * b.m[2] + a.m[1] * b.m[5] + a.m[2] * b.m[8];
+	r.m[3] = a.m[3] * b.m[0] + a.m[4] * b.m[3] + a.m[5] * b.m[6];
+	r.m[4] = a.m[3] * b.m[1] + a.m[4] * b.m[4] + a.m[5] * b.m[7];
+	r.m[5] = a.m[3] * b.m[2] + a.m[4] * b.m[5] + a.m[5] * b.m[8];
+	r.m[6] = a.m[6] * b.m[0] + a.m[7] * b.m[3] + a.m[8] * b.m[6];
+	r.m[7] = a.m[6] * b.m[1] + a.m[7] * b.m[4] + a.m[8] * b.m[7];
+	r.m[8] = a.m[6] * b.m[2] + a.m[7] * b.m[5] + a.m[8] * b.m[8];
 	return r;
 }
 
@@ -134,23 +140,23 @@ static inline BLOCKC_HOSTDEV brt_M3
 brt_m3_tmm(brt_M3 a, brt_M3 b)
 {
 	brt_M3 r;
-	int i, j;
-	for (i = 0; i < 3; i++)
-		for (j = 0; j < 3; j++)
-			r.m[3 * i + j] = a.m[i] * b.m[j] + a.m[3 + i] * b.m[3 + j] +
-			                 a.m[6 + i] * b.m[6 + j];
+	r.m[0] = a.m[0] * b.m[0] + a.m[3] * b.m[3] + a.m[6] * b.m[6];
+	r.m[1] = a.m[0] * b.m[1] + a.m[3] * b.m[4] + a.m[6] * b.m[7];
+	r.m[2] = a.m[0] * b.m[2] + a.m[3] * b.m[5] + a.m[6] * b.m[8];
+	r.m[3] = a.m[1] * b.m[0] + a.m[4] * b.m[3] + a.m[7] * b.m[6];
+	r.m[4] = a.m[1] * b.m[1] + a.m[4] * b.m[4] + a.m[7] * b.m[7];
+	r.m[5] = a.m[1] * b.m[2] + a.m[4] * b.m[5] + a.m[7] * b.m[8];
+	r.m[6] = a.m[2] * b.m[0] + a.m[5] * b.m[3] + a.m[8] * b.m[6];
+	r.m[7] = a.m[2] * b.m[1] + a.m[5] * b.m[4] + a.m[8] * b.m[7];
+	r.m[8] = a.m[2] * b.m[2] + a.m[5] * b.m[5] + a.m[8] * b.m[8];
 	return r;
 }
 
 static inline BLOCKC_HOSTDEV brt_M3
 brt_m3_transpose(brt_M3 a)
 {
-	brt_M3 r;
-	int i, j;
-	for (i = 0; i < 3; i++)
-		for (j = 0; j < 3; j++)
-			r.m[3 * i + j] = a.m[3 * j + i];
-	return r;
+	return brt_m3(a.m[0], a.m[3], a.m[6], a.m[1], a.m[4], a.m[7], a.m[2], a.m[5],
+	              a.m[8]);
 }
 
 /* The inverse by cofactors; a singular matrix gives infinities or NaN,
@@ -172,11 +178,15 @@ brt_m3_inverse(brt_M3 a)
 	r.m[8] = m[0] * m[4] - m[1] * m[3];
 	det = m[0] * r.m[0] + m[1] * r.m[3] + m[2] * r.m[6];
 	k = 1.0 / det;
-	{
-		int i;
-		for (i = 0; i < 9; i++)
-			r.m[i] *= k;
-	}
+	r.m[0] *= k;
+	r.m[1] *= k;
+	r.m[2] *= k;
+	r.m[3] *= k;
+	r.m[4] *= k;
+	r.m[5] *= k;
+	r.m[6] *= k;
+	r.m[7] *= k;
+	r.m[8] *= k;
 	return r;
 }
 

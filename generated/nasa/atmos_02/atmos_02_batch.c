@@ -76,8 +76,8 @@ atmos_02_step1_euler(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -309,8 +309,8 @@ atmos_02_step1_heun(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -508,8 +508,8 @@ atmos_02_step1_heun(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -741,8 +741,8 @@ atmos_02_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -940,8 +940,8 @@ atmos_02_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1139,8 +1139,8 @@ atmos_02_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -1385,8 +1385,8 @@ atmos_02_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -1584,8 +1584,8 @@ atmos_02_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1783,8 +1783,8 @@ atmos_02_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -1982,8 +1982,8 @@ atmos_02_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -2228,8 +2228,8 @@ atmos_02_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -2427,8 +2427,8 @@ atmos_02_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -2639,8 +2639,8 @@ atmos_02_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -2851,8 +2851,8 @@ atmos_02_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -3089,8 +3089,8 @@ atmos_02_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s5_eom_2
 	};
 	const double eom_y5_s5[3] = {
-		eom_lla_s5.v[0],
-		eom_lla_s5.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s5.v[2]
 	};
 	const double eom_y8_s5[9] = {
@@ -3330,8 +3330,8 @@ atmos_02_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s6_eom_2
 	};
 	const double eom_y5_s6[3] = {
-		eom_lla_s6.v[0],
-		eom_lla_s6.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s6.v[2]
 	};
 	const double eom_y8_s6[9] = {

@@ -78,8 +78,8 @@ atmos_03_step1_euler(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -336,8 +336,8 @@ atmos_03_step1_heun(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -560,8 +560,8 @@ atmos_03_step1_heun(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -818,8 +818,8 @@ atmos_03_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -1042,8 +1042,8 @@ atmos_03_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1266,8 +1266,8 @@ atmos_03_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -1537,8 +1537,8 @@ atmos_03_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -1761,8 +1761,8 @@ atmos_03_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1985,8 +1985,8 @@ atmos_03_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -2209,8 +2209,8 @@ atmos_03_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -2480,8 +2480,8 @@ atmos_03_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -2704,8 +2704,8 @@ atmos_03_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -2941,8 +2941,8 @@ atmos_03_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -3178,8 +3178,8 @@ atmos_03_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -3441,8 +3441,8 @@ atmos_03_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s5_eom_2
 	};
 	const double eom_y5_s5[3] = {
-		eom_lla_s5.v[0],
-		eom_lla_s5.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s5.v[2]
 	};
 	const double eom_y8_s5[9] = {
@@ -3707,8 +3707,8 @@ atmos_03_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s6_eom_2
 	};
 	const double eom_y5_s6[3] = {
-		eom_lla_s6.v[0],
-		eom_lla_s6.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s6.v[2]
 	};
 	const double eom_y8_s6[9] = {

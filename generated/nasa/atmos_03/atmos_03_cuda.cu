@@ -74,8 +74,8 @@ atmos_03_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -341,8 +341,8 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -565,8 +565,8 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -832,8 +832,8 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -1056,8 +1056,8 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1280,8 +1280,8 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -1560,8 +1560,8 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -1784,8 +1784,8 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -2008,8 +2008,8 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -2232,8 +2232,8 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -2512,8 +2512,8 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -2736,8 +2736,8 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -2973,8 +2973,8 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -3210,8 +3210,8 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -3473,8 +3473,8 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s5_eom_2
 	};
 	const double eom_y5_s5[3] = {
-		eom_lla_s5.v[0],
-		eom_lla_s5.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s5.v[2]
 	};
 	const double eom_y8_s5[9] = {
@@ -3739,8 +3739,8 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s6_eom_2
 	};
 	const double eom_y5_s6[3] = {
-		eom_lla_s6.v[0],
-		eom_lla_s6.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s6.v[2]
 	};
 	const double eom_y8_s6[9] = {

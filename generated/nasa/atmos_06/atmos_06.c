@@ -319,8 +319,8 @@ atmos_06_derivs(double t, const atmos_06_States *xm, const atmos_06_States *x,
 		x->eom[2]
 	};
 	const double eom_y5[3] = {
-		eom_lla.v[0],
-		eom_lla.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla.v[2]
 	};
 	const double eom_y8[9] = {

@@ -75,8 +75,8 @@ atmos_06_step1_euler(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -307,8 +307,8 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -506,8 +506,8 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -738,8 +738,8 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -937,8 +937,8 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1136,8 +1136,8 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -1381,8 +1381,8 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -1580,8 +1580,8 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1779,8 +1779,8 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -1978,8 +1978,8 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -2223,8 +2223,8 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -2422,8 +2422,8 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -2634,8 +2634,8 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -2846,8 +2846,8 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -3084,8 +3084,8 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s5_eom_2
 	};
 	const double eom_y5_s5[3] = {
-		eom_lla_s5.v[0],
-		eom_lla_s5.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s5.v[2]
 	};
 	const double eom_y8_s5[9] = {
@@ -3325,8 +3325,8 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		s6_eom_2
 	};
 	const double eom_y5_s6[3] = {
-		eom_lla_s6.v[0],
-		eom_lla_s6.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s6.v[2]
 	};
 	const double eom_y8_s6[9] = {

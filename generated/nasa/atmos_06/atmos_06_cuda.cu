@@ -75,8 +75,8 @@ atmos_06_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -320,8 +320,8 @@ atmos_06_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -519,8 +519,8 @@ atmos_06_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -764,8 +764,8 @@ atmos_06_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -963,8 +963,8 @@ atmos_06_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1162,8 +1162,8 @@ atmos_06_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -1420,8 +1420,8 @@ atmos_06_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -1619,8 +1619,8 @@ atmos_06_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -1818,8 +1818,8 @@ atmos_06_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -2017,8 +2017,8 @@ atmos_06_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -2275,8 +2275,8 @@ atmos_06_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		x_eom_2
 	};
 	const double eom_y5_s1[3] = {
-		eom_lla_s1.v[0],
-		eom_lla_s1.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
@@ -2474,8 +2474,8 @@ atmos_06_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s2_eom_2
 	};
 	const double eom_y5_s2[3] = {
-		eom_lla_s2.v[0],
-		eom_lla_s2.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
@@ -2686,8 +2686,8 @@ atmos_06_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s3_eom_2
 	};
 	const double eom_y5_s3[3] = {
-		eom_lla_s3.v[0],
-		eom_lla_s3.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
@@ -2898,8 +2898,8 @@ atmos_06_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s4_eom_2
 	};
 	const double eom_y5_s4[3] = {
-		eom_lla_s4.v[0],
-		eom_lla_s4.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
@@ -3136,8 +3136,8 @@ atmos_06_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s5_eom_2
 	};
 	const double eom_y5_s5[3] = {
-		eom_lla_s5.v[0],
-		eom_lla_s5.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s5.v[2]
 	};
 	const double eom_y8_s5[9] = {
@@ -3377,8 +3377,8 @@ atmos_06_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		s6_eom_2
 	};
 	const double eom_y5_s6[3] = {
-		eom_lla_s6.v[0],
-		eom_lla_s6.v[1],
+		0.0 /* not read */,
+		0.0 /* not read */,
 		eom_lla_s6.v[2]
 	};
 	const double eom_y8_s6[9] = {
