@@ -252,6 +252,22 @@ bk_valcoef(Block *b, const char *name)
 	return bk_addcoef(b, name, v->e, value_len(v));
 }
 
+int
+bk_in_zero(const Model *m, const Block *b, int port)
+{
+	const Block *d = &m->blocks[b->in[port].block];
+	const Value *v;
+	int i;
+
+	if (d->kind != BK_CONSTANT)
+		return 0;
+	v = bk_pval(d, "value");
+	for (i = 0; i < value_len(v); i++)
+		if (!term_is_const(v->e[i]) || v->e[i]->val != 0)
+			return 0;
+	return 1;
+}
+
 /* Checks that every input has width 1 or w. */
 int
 bk_inputs_fit(const Block *b, int w)

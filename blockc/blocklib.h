@@ -27,6 +27,10 @@ void bk_allft(Block *b);                            /* every input feeds through
 /* The widest input (0 if one is unknown and not force). */
 int bk_maxin(const Block *b, int force);
 void bk_put(Emit *e, const char *s);                /* appends to e->b */
+/* 1 if input `port` of b is a constant 0 in every element: driven by a
+ * Constant whose value is all zeros and not tunable (still air, say), so
+ * that the block may leave out what the input multiplies. */
+int bk_in_zero(const Model *m, const Block *b, int port);
 
 /* Shared BlockOps pieces. */
 int bk_ports_src(Block *b);                         /* no input, one output */

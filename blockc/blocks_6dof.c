@@ -586,11 +586,18 @@ ecef_pre(Emit *e, const Block *b, int deriv)
 	     loc_(e, b, "r"), x3(e, b, 3));
 	decl(e, b, "brt_V3", "ve", "brt_m3_mul(%s, %s)", loc_(e, b, "Cei"),
 	     loc_(e, b, "vr"));
-	decl(e, b, "brt_V3", "lla", "brt_ecef_to_geodetic(%s, %s, %s)",
+	/* the height from the ECI position, the same as from the ECEF one
+	 * (brt_geodetic_foot reads only |(x, y)| and z): a model that needs
+	 * nothing else of the position pays for no rotation nor arctangent */
+	decl(e, b, "brt_V3", "geo", "brt_geodetic_foot(%s, %s, %s)",
 	     emit_coef(e, b, SE_A, 0), emit_coef(e, b, SE_F, 0),
+	     loc_(e, b, "r"));
+	decl(e, b, "double", "lat", "atan2(%s.v[0], %s.v[1])", loc_(e, b, "geo"),
+	     loc_(e, b, "geo"));
+	decl(e, b, "double", "lon", "atan2(%s.v[1], %s.v[0])", loc_(e, b, "xe"),
 	     loc_(e, b, "xe"));
-	decl(e, b, "brt_M3", "Cen", "brt_ned_to_ecef(%s.v[0], %s.v[1])",
-	     loc_(e, b, "lla"), loc_(e, b, "lla"));
+	decl(e, b, "brt_M3", "Cen", "brt_ned_to_ecef(%s, %s)", loc_(e, b, "lat"),
+	     loc_(e, b, "lon"));
 	decl(e, b, "brt_V3", "vned", "brt_m3_tmul(%s, %s)", loc_(e, b, "Cen"),
 	     loc_(e, b, "ve"));
 	decl(e, b, "brt_M3", "Cbn", "brt_sixdof_cbn(%s, %s, %s)",
@@ -605,8 +612,9 @@ ecef_pre(Emit *e, const Block *b, int deriv)
 static void
 ecef_output(Emit *e, const Block *b, int port, int i)
 {
+	static const char *const lla[3] = {"lat", "lon", "geo"};
 	static const char *const v3[SE_LATE] = {
-		[SE_XECEF] = "xe", [SE_VECEF] = "ve", [SE_LLA] = "lla",
+		[SE_XECEF] = "xe", [SE_VECEF] = "ve",
 		[SE_VNED] = "vned", [SE_EUL] = "eul", [SE_VB] = "vb",
 		[SE_WBE] = "wbe",
 	};
@@ -616,7 +624,9 @@ ecef_output(Emit *e, const Block *b, int port, int i)
 	if (port >= SE_LATE)
 		ICE("SixDofEcef '%s': output %d is its SixDofAccel's", b->path,
 		    port + 1);
-	if (v3[port])
+	if (port == SE_LLA)
+		buf_printf(e->b, i < 2 ? "%s" : "%s.v[2]", loc_(e, b, lla[i]));
+	else if (v3[port])
 		buf_printf(e->b, "%s.v[%d]", loc_(e, b, v3[port]), i);
 	else if (m3[port])
 		buf_printf(e->b, "%s.m[%d]", loc_(e, b, m3[port]), i);

@@ -188,7 +188,7 @@ in(Emit *e, const Block *b, int port)
 
 	buf_printf(e->b, "\tconst brt_%s %s = %s(", n == 3 ? "V3" :
 	           n == 4 ? "Q4" : "M3", name, n == 3 ? "brt_v3" : n == 4 ?
-	           "brt_q4_of" : "brt_m3_of");
+	           "brt_q4" : "brt_m3");
 	for (i = 0; i < n; i++)
 		buf_printf(e->b, "%s%s", i ? ", " : "", emit_in(e, b, port, i));
 	buf_puts(e->b, ");\n");
@@ -483,27 +483,41 @@ atmosphere_output(Emit *e, const Block *b, int port, int i)
 static void
 airdata_pre(Emit *e, const Block *b, int deriv)
 {
-	const char *vb, *cbn, *wind;
+	const char *vb, *v, *V;
 
 	if (deriv)
 		return;
 	/* one after the other: each appends its declaration */
 	vb = in(e, b, 0);
-	cbn = in(e, b, 1);
-	wind = in(e, b, 2);
-	decl(e, b, "AirData", "air", xprintf("brt_air_data(%s, %s, %s, %s, %s)",
-	     vb, cbn, wind, emit_in(e, b, 3, 0), emit_in(e, b, 4, 0)));
+	if (bk_in_zero(e->m, b, 2))   /* still air: nothing to turn */
+		v = vb;
+	else {
+		const char *cbn = in(e, b, 1), *wind = in(e, b, 2);
+		v = xprintf("brt_v3_sub(%s, brt_m3_mul(%s, %s))", vb, cbn, wind);
+	}
+	decl(e, b, "V3", "v", v);
+	v = local(e, b, "v");
+	V = local(e, b, "V");
+	buf_printf(e->b, "\tconst double %s = brt_v3_norm(%s);\n", V, v);
+	buf_printf(e->b, "\tconst double %s = atan2(%s.v[2], %s.v[0]);\n",
+	           local(e, b, "alpha"), v, v);
+	buf_printf(e->b, "\tconst double %s = brt_sideslip(%s, %s);\n",
+	           local(e, b, "beta"), v, V);
 }
 
 static void
 airdata_output(Emit *e, const Block *b, int port, int i)
 {
-	static const char *const field[] = {NULL, "V", "alpha", "beta", "qbar",
-	                                    "mach"};
+	static const char *const tag[] = {NULL, "V", "alpha", "beta"};
+	const char *V = local(e, b, "V");
 	if (port == 0)
-		buf_printf(e->b, "%s.v.v[%d]", local(e, b, "air"), i);
-	else
-		buf_printf(e->b, "%s.%s", local(e, b, "air"), field[port]);
+		member_el(e, b, "v", "v", i);
+	else if (port <= 3)
+		bk_put(e, local(e, b, tag[port]));
+	else if (port == 4)   /* qbar */
+		buf_printf(e->b, "0.5 * %s * %s * %s", emit_in(e, b, 3, 0), V, V);
+	else                  /* Mach */
+		buf_printf(e->b, "%s / %s", V, emit_in(e, b, 4, 0));
 }
 
 /* ---- the table ------------------------------------------------------------ */

@@ -21,35 +21,6 @@
 
 #include "brt_vec.h"
 
-static inline BLOCKC_HOSTDEV brt_Q4
-brt_q4_of(double q0, double q1, double q2, double q3)
-{
-	brt_Q4 q;
-	q.q[0] = q0;
-	q.q[1] = q1;
-	q.q[2] = q2;
-	q.q[3] = q3;
-	return q;
-}
-
-/* The matrix of rows [m0 m1 m2], [m3 m4 m5], [m6 m7 m8]. */
-static inline BLOCKC_HOSTDEV brt_M3
-brt_m3_of(double m0, double m1, double m2, double m3, double m4, double m5,
-          double m6, double m7, double m8)
-{
-	brt_M3 m;
-	m.m[0] = m0;
-	m.m[1] = m1;
-	m.m[2] = m2;
-	m.m[3] = m3;
-	m.m[4] = m4;
-	m.m[5] = m5;
-	m.m[6] = m6;
-	m.m[7] = m7;
-	m.m[8] = m8;
-	return m;
-}
-
 /* ---- the ellipsoid --------------------------------------------------------
  * An ellipsoid of revolution with semi-major axis a and flattening f
  * (f = 0: a sphere of radius a); first eccentricity e^2 = f (2 - f).
@@ -85,9 +56,15 @@ brt_geodetic_to_ecef(double a, double f, brt_V3 lla)
  * and lon = atan2(y, x) (0 on the axis itself), and f = 0 gives the
  * spherical answer (the latitude atan2(z, p) exactly, h = |r| - a to
  * rounding).  Not valid within about e^2 a (43 km for WGS-84) of the
- * centre, where G below is not positive. */
+ * centre, where G below is not positive.
+ *
+ * brt_geodetic_foot does the work but for the angles: it returns
+ * [z + e'^2 z0, p, h], the latitude being atan2 of the first two, so
+ * that code which needs only the height pays for no arctangent.  It
+ * reads r only through p = |(x, y)| and z, so an ECI position gives the
+ * same height as the ECEF one. */
 static inline BLOCKC_HOSTDEV brt_V3
-brt_ecef_to_geodetic(double a, double f, brt_V3 r)
+brt_geodetic_foot(double a, double f, brt_V3 r)
 {
 	const double x = r.v[0], y = r.v[1], z = r.v[2];
 	const double b = a * (1.0 - f);
@@ -108,8 +85,14 @@ brt_ecef_to_geodetic(double a, double f, brt_V3 r)
 	const double U = sqrt(d * d + z2);
 	const double V = sqrt(d * d + (1.0 - e2) * z2);
 	const double z0 = b * b * z / (a * V);
-	return brt_v3(atan2(z + ep2 * z0, p), atan2(y, x),
-	              U * (1.0 - b * b / (a * V)));
+	return brt_v3(z + ep2 * z0, p, U * (1.0 - b * b / (a * V)));
+}
+
+static inline BLOCKC_HOSTDEV brt_V3
+brt_ecef_to_geodetic(double a, double f, brt_V3 r)
+{
+	const brt_V3 g = brt_geodetic_foot(a, f, r);
+	return brt_v3(atan2(g.v[0], g.v[1]), atan2(r.v[1], r.v[0]), g.v[2]);
 }
 
 /* ---- gravitation ----------------------------------------------------------
@@ -228,6 +211,16 @@ typedef struct {
 	double mach;       /* V/a */
 } brt_AirData;
 
+/* The sideslip asin(v_y/V) of the air-relative velocity v, |v| = V; 0
+ * when V = 0.  |v_y| <= V but for rounding: clamped, so asin cannot give
+ * NaN. */
+static inline BLOCKC_HOSTDEV double
+brt_sideslip(brt_V3 v, double V)
+{
+	const double s = V > 0.0 ? v.v[1] / V : 0.0;
+	return asin(s > 1.0 ? 1.0 : s < -1.0 ? -1.0 : s);
+}
+
 /* From the velocity relative to the earth in body axes vb, the DCM
  * c_bn of the body from NED, the wind in NED axes, the air density rho
  * and the speed of sound a. */
@@ -235,13 +228,10 @@ static inline BLOCKC_HOSTDEV brt_AirData
 brt_air_data(brt_V3 vb, brt_M3 c_bn, brt_V3 wind, double rho, double a)
 {
 	brt_AirData r;
-	double s;
 	r.v = brt_v3_sub(vb, brt_m3_mul(c_bn, wind));
 	r.V = brt_v3_norm(r.v);
 	r.alpha = atan2(r.v.v[2], r.v.v[0]);
-	/* |v_y| <= V but for rounding; clamped so asin cannot give NaN */
-	s = r.V > 0.0 ? r.v.v[1] / r.V : 0.0;
-	r.beta = asin(s > 1.0 ? 1.0 : s < -1.0 ? -1.0 : s);
+	r.beta = brt_sideslip(r.v, r.V);
 	r.qbar = 0.5 * rho * r.V * r.V;
 	r.mach = r.V / a;
 	return r;

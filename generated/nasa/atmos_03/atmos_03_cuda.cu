@@ -49,22 +49,15 @@ atmos_03_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	double x_eom_12 = atmos_03_X(eom[12]);
 
 	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
 	const double h = brt_batch_step(r, s);
 
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const brt_V3 eom_wbe_s1 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s1, brt_v3(x_eom_10, x_eom_11, x_eom_12));
@@ -76,7 +69,7 @@ atmos_03_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -88,17 +81,6 @@ atmos_03_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -165,31 +147,18 @@ atmos_03_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -316,22 +285,15 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	double x_eom_12 = atmos_03_X(eom[12]);
 
 	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
 	const double h = brt_batch_step(r, s);
 
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const brt_V3 eom_wbe_s1 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s1, brt_v3(x_eom_10, x_eom_11, x_eom_12));
@@ -343,7 +305,7 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -355,17 +317,6 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -432,31 +383,18 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -545,17 +483,10 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s2 = brt_v3(s2_eom_0, s2_eom_1, s2_eom_2);
 	const brt_M3 eom_Cbi_s2 = brt_quat_dcm(brt_q4(s2_eom_6, s2_eom_7, s2_eom_8, s2_eom_9));
-	const brt_M3 eom_Cei_s2 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + h));
-	const brt_V3 eom_xe_s2 = brt_m3_mul(eom_Cei_s2, eom_r_s2);
 	const brt_V3 eom_vr_s2 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s2, brt_v3(s2_eom_3, s2_eom_4, s2_eom_5));
-	const brt_V3 eom_lla_s2 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s2);
-	const brt_M3 eom_Cen_s2 = brt_ned_to_ecef(eom_lla_s2.v[0],
-	    eom_lla_s2.v[1]);
-	const brt_M3 eom_Cbn_s2 = brt_sixdof_cbn(eom_Cbi_s2, eom_Cei_s2,
-	    eom_Cen_s2);
+	const brt_V3 eom_geo_s2 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s2);
 	const brt_V3 eom_vb_s2 = brt_m3_mul(eom_Cbi_s2, eom_vr_s2);
 	const brt_V3 eom_wbe_s2 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s2, brt_v3(s2_eom_10, s2_eom_11, s2_eom_12));
@@ -567,7 +498,7 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s2[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s2.v[2]
+		eom_geo_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
 		eom_Cbi_s2.m[0],
@@ -579,17 +510,6 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s2.m[6],
 		eom_Cbi_s2.m[7],
 		eom_Cbi_s2.m[8]
-	};
-	const double eom_y10_s2[9] = {
-		eom_Cbn_s2.m[0],
-		eom_Cbn_s2.m[1],
-		eom_Cbn_s2.m[2],
-		eom_Cbn_s2.m[3],
-		eom_Cbn_s2.m[4],
-		eom_Cbn_s2.m[5],
-		eom_Cbn_s2.m[6],
-		eom_Cbn_s2.m[7],
-		eom_Cbn_s2.m[8]
 	};
 	const double eom_y11_s2[3] = {
 		eom_vb_s2.v[0],
@@ -656,31 +576,18 @@ atmos_03_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s2 = brt_us76_english(height_y_s2);
 	const double atmosphere_y3_s2 = atmosphere_atm_s2.rho;
-	const double atmosphere_y4_s2 = atmosphere_atm_s2.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s2[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s2 = brt_v3(eom_y11_s2[0], eom_y11_s2[1],
 	    eom_y11_s2[2]);
-	const brt_M3 air_u2_s2 = brt_m3_of(eom_y10_s2[0], eom_y10_s2[1],
-	    eom_y10_s2[2], eom_y10_s2[3], eom_y10_s2[4], eom_y10_s2[5],
-	    eom_y10_s2[6], eom_y10_s2[7], eom_y10_s2[8]);
-	const brt_V3 air_u3_s2 = brt_v3(wind_y_s2[0], wind_y_s2[1],
-	    wind_y_s2[2]);
-	const brt_AirData air_air_s2 = brt_air_data(air_u1_s2, air_u2_s2,
-	    air_u3_s2, atmosphere_y3_s2, atmosphere_y4_s2);
+	const brt_V3 air_v_s2 = air_u1_s2;
+	const double air_V_s2 = brt_v3_norm(air_v_s2);
 	const double air_y1_s2[3] = {
-		air_air_s2.v.v[0],
-		air_air_s2.v.v[1],
-		air_air_s2.v.v[2]
+		air_v_s2.v[0],
+		air_v_s2.v[1],
+		air_v_s2.v[2]
 	};
-	const double air_y2_s2 = air_air_s2.V;
+	const double air_y2_s2 = air_V_s2;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s2[3] = {
@@ -807,22 +714,15 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	double x_eom_12 = atmos_03_X(eom[12]);
 
 	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
 	const double h = brt_batch_step(r, s);
 
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const brt_V3 eom_wbe_s1 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s1, brt_v3(x_eom_10, x_eom_11, x_eom_12));
@@ -834,7 +734,7 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -846,17 +746,6 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -923,31 +812,18 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -1036,17 +912,10 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s2 = brt_v3(s2_eom_0, s2_eom_1, s2_eom_2);
 	const brt_M3 eom_Cbi_s2 = brt_quat_dcm(brt_q4(s2_eom_6, s2_eom_7, s2_eom_8, s2_eom_9));
-	const brt_M3 eom_Cei_s2 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.5 * h));
-	const brt_V3 eom_xe_s2 = brt_m3_mul(eom_Cei_s2, eom_r_s2);
 	const brt_V3 eom_vr_s2 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s2, brt_v3(s2_eom_3, s2_eom_4, s2_eom_5));
-	const brt_V3 eom_lla_s2 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s2);
-	const brt_M3 eom_Cen_s2 = brt_ned_to_ecef(eom_lla_s2.v[0],
-	    eom_lla_s2.v[1]);
-	const brt_M3 eom_Cbn_s2 = brt_sixdof_cbn(eom_Cbi_s2, eom_Cei_s2,
-	    eom_Cen_s2);
+	const brt_V3 eom_geo_s2 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s2);
 	const brt_V3 eom_vb_s2 = brt_m3_mul(eom_Cbi_s2, eom_vr_s2);
 	const brt_V3 eom_wbe_s2 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s2, brt_v3(s2_eom_10, s2_eom_11, s2_eom_12));
@@ -1058,7 +927,7 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s2[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s2.v[2]
+		eom_geo_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
 		eom_Cbi_s2.m[0],
@@ -1070,17 +939,6 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s2.m[6],
 		eom_Cbi_s2.m[7],
 		eom_Cbi_s2.m[8]
-	};
-	const double eom_y10_s2[9] = {
-		eom_Cbn_s2.m[0],
-		eom_Cbn_s2.m[1],
-		eom_Cbn_s2.m[2],
-		eom_Cbn_s2.m[3],
-		eom_Cbn_s2.m[4],
-		eom_Cbn_s2.m[5],
-		eom_Cbn_s2.m[6],
-		eom_Cbn_s2.m[7],
-		eom_Cbn_s2.m[8]
 	};
 	const double eom_y11_s2[3] = {
 		eom_vb_s2.v[0],
@@ -1147,31 +1005,18 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s2 = brt_us76_english(height_y_s2);
 	const double atmosphere_y3_s2 = atmosphere_atm_s2.rho;
-	const double atmosphere_y4_s2 = atmosphere_atm_s2.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s2[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s2 = brt_v3(eom_y11_s2[0], eom_y11_s2[1],
 	    eom_y11_s2[2]);
-	const brt_M3 air_u2_s2 = brt_m3_of(eom_y10_s2[0], eom_y10_s2[1],
-	    eom_y10_s2[2], eom_y10_s2[3], eom_y10_s2[4], eom_y10_s2[5],
-	    eom_y10_s2[6], eom_y10_s2[7], eom_y10_s2[8]);
-	const brt_V3 air_u3_s2 = brt_v3(wind_y_s2[0], wind_y_s2[1],
-	    wind_y_s2[2]);
-	const brt_AirData air_air_s2 = brt_air_data(air_u1_s2, air_u2_s2,
-	    air_u3_s2, atmosphere_y3_s2, atmosphere_y4_s2);
+	const brt_V3 air_v_s2 = air_u1_s2;
+	const double air_V_s2 = brt_v3_norm(air_v_s2);
 	const double air_y1_s2[3] = {
-		air_air_s2.v.v[0],
-		air_air_s2.v.v[1],
-		air_air_s2.v.v[2]
+		air_v_s2.v[0],
+		air_v_s2.v[1],
+		air_v_s2.v[2]
 	};
-	const double air_y2_s2 = air_air_s2.V;
+	const double air_y2_s2 = air_V_s2;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s2[3] = {
@@ -1260,17 +1105,10 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s3 = brt_v3(s3_eom_0, s3_eom_1, s3_eom_2);
 	const brt_M3 eom_Cbi_s3 = brt_quat_dcm(brt_q4(s3_eom_6, s3_eom_7, s3_eom_8, s3_eom_9));
-	const brt_M3 eom_Cei_s3 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.75 * h));
-	const brt_V3 eom_xe_s3 = brt_m3_mul(eom_Cei_s3, eom_r_s3);
 	const brt_V3 eom_vr_s3 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s3, brt_v3(s3_eom_3, s3_eom_4, s3_eom_5));
-	const brt_V3 eom_lla_s3 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s3);
-	const brt_M3 eom_Cen_s3 = brt_ned_to_ecef(eom_lla_s3.v[0],
-	    eom_lla_s3.v[1]);
-	const brt_M3 eom_Cbn_s3 = brt_sixdof_cbn(eom_Cbi_s3, eom_Cei_s3,
-	    eom_Cen_s3);
+	const brt_V3 eom_geo_s3 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s3);
 	const brt_V3 eom_vb_s3 = brt_m3_mul(eom_Cbi_s3, eom_vr_s3);
 	const brt_V3 eom_wbe_s3 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s3, brt_v3(s3_eom_10, s3_eom_11, s3_eom_12));
@@ -1282,7 +1120,7 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s3[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s3.v[2]
+		eom_geo_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
 		eom_Cbi_s3.m[0],
@@ -1294,17 +1132,6 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s3.m[6],
 		eom_Cbi_s3.m[7],
 		eom_Cbi_s3.m[8]
-	};
-	const double eom_y10_s3[9] = {
-		eom_Cbn_s3.m[0],
-		eom_Cbn_s3.m[1],
-		eom_Cbn_s3.m[2],
-		eom_Cbn_s3.m[3],
-		eom_Cbn_s3.m[4],
-		eom_Cbn_s3.m[5],
-		eom_Cbn_s3.m[6],
-		eom_Cbn_s3.m[7],
-		eom_Cbn_s3.m[8]
 	};
 	const double eom_y11_s3[3] = {
 		eom_vb_s3.v[0],
@@ -1371,31 +1198,18 @@ atmos_03_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s3 = brt_us76_english(height_y_s3);
 	const double atmosphere_y3_s3 = atmosphere_atm_s3.rho;
-	const double atmosphere_y4_s3 = atmosphere_atm_s3.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s3[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s3 = brt_v3(eom_y11_s3[0], eom_y11_s3[1],
 	    eom_y11_s3[2]);
-	const brt_M3 air_u2_s3 = brt_m3_of(eom_y10_s3[0], eom_y10_s3[1],
-	    eom_y10_s3[2], eom_y10_s3[3], eom_y10_s3[4], eom_y10_s3[5],
-	    eom_y10_s3[6], eom_y10_s3[7], eom_y10_s3[8]);
-	const brt_V3 air_u3_s3 = brt_v3(wind_y_s3[0], wind_y_s3[1],
-	    wind_y_s3[2]);
-	const brt_AirData air_air_s3 = brt_air_data(air_u1_s3, air_u2_s3,
-	    air_u3_s3, atmosphere_y3_s3, atmosphere_y4_s3);
+	const brt_V3 air_v_s3 = air_u1_s3;
+	const double air_V_s3 = brt_v3_norm(air_v_s3);
 	const double air_y1_s3[3] = {
-		air_air_s3.v.v[0],
-		air_air_s3.v.v[1],
-		air_air_s3.v.v[2]
+		air_v_s3.v[0],
+		air_v_s3.v[1],
+		air_v_s3.v[2]
 	};
-	const double air_y2_s3 = air_air_s3.V;
+	const double air_y2_s3 = air_V_s3;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s3[3] = {
@@ -1535,22 +1349,15 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	double x_eom_12 = atmos_03_X(eom[12]);
 
 	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
 	const double h = brt_batch_step(r, s);
 
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const brt_V3 eom_wbe_s1 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s1, brt_v3(x_eom_10, x_eom_11, x_eom_12));
@@ -1562,7 +1369,7 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -1574,17 +1381,6 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -1651,31 +1447,18 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -1764,17 +1547,10 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s2 = brt_v3(s2_eom_0, s2_eom_1, s2_eom_2);
 	const brt_M3 eom_Cbi_s2 = brt_quat_dcm(brt_q4(s2_eom_6, s2_eom_7, s2_eom_8, s2_eom_9));
-	const brt_M3 eom_Cei_s2 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.5 * h));
-	const brt_V3 eom_xe_s2 = brt_m3_mul(eom_Cei_s2, eom_r_s2);
 	const brt_V3 eom_vr_s2 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s2, brt_v3(s2_eom_3, s2_eom_4, s2_eom_5));
-	const brt_V3 eom_lla_s2 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s2);
-	const brt_M3 eom_Cen_s2 = brt_ned_to_ecef(eom_lla_s2.v[0],
-	    eom_lla_s2.v[1]);
-	const brt_M3 eom_Cbn_s2 = brt_sixdof_cbn(eom_Cbi_s2, eom_Cei_s2,
-	    eom_Cen_s2);
+	const brt_V3 eom_geo_s2 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s2);
 	const brt_V3 eom_vb_s2 = brt_m3_mul(eom_Cbi_s2, eom_vr_s2);
 	const brt_V3 eom_wbe_s2 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s2, brt_v3(s2_eom_10, s2_eom_11, s2_eom_12));
@@ -1786,7 +1562,7 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s2[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s2.v[2]
+		eom_geo_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
 		eom_Cbi_s2.m[0],
@@ -1798,17 +1574,6 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s2.m[6],
 		eom_Cbi_s2.m[7],
 		eom_Cbi_s2.m[8]
-	};
-	const double eom_y10_s2[9] = {
-		eom_Cbn_s2.m[0],
-		eom_Cbn_s2.m[1],
-		eom_Cbn_s2.m[2],
-		eom_Cbn_s2.m[3],
-		eom_Cbn_s2.m[4],
-		eom_Cbn_s2.m[5],
-		eom_Cbn_s2.m[6],
-		eom_Cbn_s2.m[7],
-		eom_Cbn_s2.m[8]
 	};
 	const double eom_y11_s2[3] = {
 		eom_vb_s2.v[0],
@@ -1875,31 +1640,18 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s2 = brt_us76_english(height_y_s2);
 	const double atmosphere_y3_s2 = atmosphere_atm_s2.rho;
-	const double atmosphere_y4_s2 = atmosphere_atm_s2.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s2[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s2 = brt_v3(eom_y11_s2[0], eom_y11_s2[1],
 	    eom_y11_s2[2]);
-	const brt_M3 air_u2_s2 = brt_m3_of(eom_y10_s2[0], eom_y10_s2[1],
-	    eom_y10_s2[2], eom_y10_s2[3], eom_y10_s2[4], eom_y10_s2[5],
-	    eom_y10_s2[6], eom_y10_s2[7], eom_y10_s2[8]);
-	const brt_V3 air_u3_s2 = brt_v3(wind_y_s2[0], wind_y_s2[1],
-	    wind_y_s2[2]);
-	const brt_AirData air_air_s2 = brt_air_data(air_u1_s2, air_u2_s2,
-	    air_u3_s2, atmosphere_y3_s2, atmosphere_y4_s2);
+	const brt_V3 air_v_s2 = air_u1_s2;
+	const double air_V_s2 = brt_v3_norm(air_v_s2);
 	const double air_y1_s2[3] = {
-		air_air_s2.v.v[0],
-		air_air_s2.v.v[1],
-		air_air_s2.v.v[2]
+		air_v_s2.v[0],
+		air_v_s2.v[1],
+		air_v_s2.v[2]
 	};
-	const double air_y2_s2 = air_air_s2.V;
+	const double air_y2_s2 = air_V_s2;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s2[3] = {
@@ -1988,17 +1740,10 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s3 = brt_v3(s3_eom_0, s3_eom_1, s3_eom_2);
 	const brt_M3 eom_Cbi_s3 = brt_quat_dcm(brt_q4(s3_eom_6, s3_eom_7, s3_eom_8, s3_eom_9));
-	const brt_M3 eom_Cei_s3 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.5 * h));
-	const brt_V3 eom_xe_s3 = brt_m3_mul(eom_Cei_s3, eom_r_s3);
 	const brt_V3 eom_vr_s3 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s3, brt_v3(s3_eom_3, s3_eom_4, s3_eom_5));
-	const brt_V3 eom_lla_s3 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s3);
-	const brt_M3 eom_Cen_s3 = brt_ned_to_ecef(eom_lla_s3.v[0],
-	    eom_lla_s3.v[1]);
-	const brt_M3 eom_Cbn_s3 = brt_sixdof_cbn(eom_Cbi_s3, eom_Cei_s3,
-	    eom_Cen_s3);
+	const brt_V3 eom_geo_s3 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s3);
 	const brt_V3 eom_vb_s3 = brt_m3_mul(eom_Cbi_s3, eom_vr_s3);
 	const brt_V3 eom_wbe_s3 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s3, brt_v3(s3_eom_10, s3_eom_11, s3_eom_12));
@@ -2010,7 +1755,7 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s3[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s3.v[2]
+		eom_geo_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
 		eom_Cbi_s3.m[0],
@@ -2022,17 +1767,6 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s3.m[6],
 		eom_Cbi_s3.m[7],
 		eom_Cbi_s3.m[8]
-	};
-	const double eom_y10_s3[9] = {
-		eom_Cbn_s3.m[0],
-		eom_Cbn_s3.m[1],
-		eom_Cbn_s3.m[2],
-		eom_Cbn_s3.m[3],
-		eom_Cbn_s3.m[4],
-		eom_Cbn_s3.m[5],
-		eom_Cbn_s3.m[6],
-		eom_Cbn_s3.m[7],
-		eom_Cbn_s3.m[8]
 	};
 	const double eom_y11_s3[3] = {
 		eom_vb_s3.v[0],
@@ -2099,31 +1833,18 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s3 = brt_us76_english(height_y_s3);
 	const double atmosphere_y3_s3 = atmosphere_atm_s3.rho;
-	const double atmosphere_y4_s3 = atmosphere_atm_s3.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s3[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s3 = brt_v3(eom_y11_s3[0], eom_y11_s3[1],
 	    eom_y11_s3[2]);
-	const brt_M3 air_u2_s3 = brt_m3_of(eom_y10_s3[0], eom_y10_s3[1],
-	    eom_y10_s3[2], eom_y10_s3[3], eom_y10_s3[4], eom_y10_s3[5],
-	    eom_y10_s3[6], eom_y10_s3[7], eom_y10_s3[8]);
-	const brt_V3 air_u3_s3 = brt_v3(wind_y_s3[0], wind_y_s3[1],
-	    wind_y_s3[2]);
-	const brt_AirData air_air_s3 = brt_air_data(air_u1_s3, air_u2_s3,
-	    air_u3_s3, atmosphere_y3_s3, atmosphere_y4_s3);
+	const brt_V3 air_v_s3 = air_u1_s3;
+	const double air_V_s3 = brt_v3_norm(air_v_s3);
 	const double air_y1_s3[3] = {
-		air_air_s3.v.v[0],
-		air_air_s3.v.v[1],
-		air_air_s3.v.v[2]
+		air_v_s3.v[0],
+		air_v_s3.v[1],
+		air_v_s3.v[2]
 	};
-	const double air_y2_s3 = air_air_s3.V;
+	const double air_y2_s3 = air_V_s3;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s3[3] = {
@@ -2212,17 +1933,10 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s4 = brt_v3(s4_eom_0, s4_eom_1, s4_eom_2);
 	const brt_M3 eom_Cbi_s4 = brt_quat_dcm(brt_q4(s4_eom_6, s4_eom_7, s4_eom_8, s4_eom_9));
-	const brt_M3 eom_Cei_s4 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + h));
-	const brt_V3 eom_xe_s4 = brt_m3_mul(eom_Cei_s4, eom_r_s4);
 	const brt_V3 eom_vr_s4 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s4, brt_v3(s4_eom_3, s4_eom_4, s4_eom_5));
-	const brt_V3 eom_lla_s4 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s4);
-	const brt_M3 eom_Cen_s4 = brt_ned_to_ecef(eom_lla_s4.v[0],
-	    eom_lla_s4.v[1]);
-	const brt_M3 eom_Cbn_s4 = brt_sixdof_cbn(eom_Cbi_s4, eom_Cei_s4,
-	    eom_Cen_s4);
+	const brt_V3 eom_geo_s4 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s4);
 	const brt_V3 eom_vb_s4 = brt_m3_mul(eom_Cbi_s4, eom_vr_s4);
 	const brt_V3 eom_wbe_s4 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s4, brt_v3(s4_eom_10, s4_eom_11, s4_eom_12));
@@ -2234,7 +1948,7 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s4[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s4.v[2]
+		eom_geo_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
 		eom_Cbi_s4.m[0],
@@ -2246,17 +1960,6 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s4.m[6],
 		eom_Cbi_s4.m[7],
 		eom_Cbi_s4.m[8]
-	};
-	const double eom_y10_s4[9] = {
-		eom_Cbn_s4.m[0],
-		eom_Cbn_s4.m[1],
-		eom_Cbn_s4.m[2],
-		eom_Cbn_s4.m[3],
-		eom_Cbn_s4.m[4],
-		eom_Cbn_s4.m[5],
-		eom_Cbn_s4.m[6],
-		eom_Cbn_s4.m[7],
-		eom_Cbn_s4.m[8]
 	};
 	const double eom_y11_s4[3] = {
 		eom_vb_s4.v[0],
@@ -2323,31 +2026,18 @@ atmos_03_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s4 = brt_us76_english(height_y_s4);
 	const double atmosphere_y3_s4 = atmosphere_atm_s4.rho;
-	const double atmosphere_y4_s4 = atmosphere_atm_s4.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s4[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s4 = brt_v3(eom_y11_s4[0], eom_y11_s4[1],
 	    eom_y11_s4[2]);
-	const brt_M3 air_u2_s4 = brt_m3_of(eom_y10_s4[0], eom_y10_s4[1],
-	    eom_y10_s4[2], eom_y10_s4[3], eom_y10_s4[4], eom_y10_s4[5],
-	    eom_y10_s4[6], eom_y10_s4[7], eom_y10_s4[8]);
-	const brt_V3 air_u3_s4 = brt_v3(wind_y_s4[0], wind_y_s4[1],
-	    wind_y_s4[2]);
-	const brt_AirData air_air_s4 = brt_air_data(air_u1_s4, air_u2_s4,
-	    air_u3_s4, atmosphere_y3_s4, atmosphere_y4_s4);
+	const brt_V3 air_v_s4 = air_u1_s4;
+	const double air_V_s4 = brt_v3_norm(air_v_s4);
 	const double air_y1_s4[3] = {
-		air_air_s4.v.v[0],
-		air_air_s4.v.v[1],
-		air_air_s4.v.v[2]
+		air_v_s4.v[0],
+		air_v_s4.v[1],
+		air_v_s4.v[2]
 	};
-	const double air_y2_s4 = air_air_s4.V;
+	const double air_y2_s4 = air_V_s4;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s4[3] = {
@@ -2487,22 +2177,15 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	double x_eom_12 = atmos_03_X(eom[12]);
 
 	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
 	const double h = brt_batch_step(r, s);
 
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const brt_V3 eom_wbe_s1 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s1, brt_v3(x_eom_10, x_eom_11, x_eom_12));
@@ -2514,7 +2197,7 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -2526,17 +2209,6 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -2603,31 +2275,18 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -2716,17 +2375,10 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s2 = brt_v3(s2_eom_0, s2_eom_1, s2_eom_2);
 	const brt_M3 eom_Cbi_s2 = brt_quat_dcm(brt_q4(s2_eom_6, s2_eom_7, s2_eom_8, s2_eom_9));
-	const brt_M3 eom_Cei_s2 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.2 * h));
-	const brt_V3 eom_xe_s2 = brt_m3_mul(eom_Cei_s2, eom_r_s2);
 	const brt_V3 eom_vr_s2 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s2, brt_v3(s2_eom_3, s2_eom_4, s2_eom_5));
-	const brt_V3 eom_lla_s2 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s2);
-	const brt_M3 eom_Cen_s2 = brt_ned_to_ecef(eom_lla_s2.v[0],
-	    eom_lla_s2.v[1]);
-	const brt_M3 eom_Cbn_s2 = brt_sixdof_cbn(eom_Cbi_s2, eom_Cei_s2,
-	    eom_Cen_s2);
+	const brt_V3 eom_geo_s2 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s2);
 	const brt_V3 eom_vb_s2 = brt_m3_mul(eom_Cbi_s2, eom_vr_s2);
 	const brt_V3 eom_wbe_s2 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s2, brt_v3(s2_eom_10, s2_eom_11, s2_eom_12));
@@ -2738,7 +2390,7 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s2[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s2.v[2]
+		eom_geo_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
 		eom_Cbi_s2.m[0],
@@ -2750,17 +2402,6 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s2.m[6],
 		eom_Cbi_s2.m[7],
 		eom_Cbi_s2.m[8]
-	};
-	const double eom_y10_s2[9] = {
-		eom_Cbn_s2.m[0],
-		eom_Cbn_s2.m[1],
-		eom_Cbn_s2.m[2],
-		eom_Cbn_s2.m[3],
-		eom_Cbn_s2.m[4],
-		eom_Cbn_s2.m[5],
-		eom_Cbn_s2.m[6],
-		eom_Cbn_s2.m[7],
-		eom_Cbn_s2.m[8]
 	};
 	const double eom_y11_s2[3] = {
 		eom_vb_s2.v[0],
@@ -2827,31 +2468,18 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s2 = brt_us76_english(height_y_s2);
 	const double atmosphere_y3_s2 = atmosphere_atm_s2.rho;
-	const double atmosphere_y4_s2 = atmosphere_atm_s2.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s2[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s2 = brt_v3(eom_y11_s2[0], eom_y11_s2[1],
 	    eom_y11_s2[2]);
-	const brt_M3 air_u2_s2 = brt_m3_of(eom_y10_s2[0], eom_y10_s2[1],
-	    eom_y10_s2[2], eom_y10_s2[3], eom_y10_s2[4], eom_y10_s2[5],
-	    eom_y10_s2[6], eom_y10_s2[7], eom_y10_s2[8]);
-	const brt_V3 air_u3_s2 = brt_v3(wind_y_s2[0], wind_y_s2[1],
-	    wind_y_s2[2]);
-	const brt_AirData air_air_s2 = brt_air_data(air_u1_s2, air_u2_s2,
-	    air_u3_s2, atmosphere_y3_s2, atmosphere_y4_s2);
+	const brt_V3 air_v_s2 = air_u1_s2;
+	const double air_V_s2 = brt_v3_norm(air_v_s2);
 	const double air_y1_s2[3] = {
-		air_air_s2.v.v[0],
-		air_air_s2.v.v[1],
-		air_air_s2.v.v[2]
+		air_v_s2.v[0],
+		air_v_s2.v[1],
+		air_v_s2.v[2]
 	};
-	const double air_y2_s2 = air_air_s2.V;
+	const double air_y2_s2 = air_V_s2;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s2[3] = {
@@ -2953,17 +2581,10 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s3 = brt_v3(s3_eom_0, s3_eom_1, s3_eom_2);
 	const brt_M3 eom_Cbi_s3 = brt_quat_dcm(brt_q4(s3_eom_6, s3_eom_7, s3_eom_8, s3_eom_9));
-	const brt_M3 eom_Cei_s3 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.3 * h));
-	const brt_V3 eom_xe_s3 = brt_m3_mul(eom_Cei_s3, eom_r_s3);
 	const brt_V3 eom_vr_s3 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s3, brt_v3(s3_eom_3, s3_eom_4, s3_eom_5));
-	const brt_V3 eom_lla_s3 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s3);
-	const brt_M3 eom_Cen_s3 = brt_ned_to_ecef(eom_lla_s3.v[0],
-	    eom_lla_s3.v[1]);
-	const brt_M3 eom_Cbn_s3 = brt_sixdof_cbn(eom_Cbi_s3, eom_Cei_s3,
-	    eom_Cen_s3);
+	const brt_V3 eom_geo_s3 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s3);
 	const brt_V3 eom_vb_s3 = brt_m3_mul(eom_Cbi_s3, eom_vr_s3);
 	const brt_V3 eom_wbe_s3 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s3, brt_v3(s3_eom_10, s3_eom_11, s3_eom_12));
@@ -2975,7 +2596,7 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s3[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s3.v[2]
+		eom_geo_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
 		eom_Cbi_s3.m[0],
@@ -2987,17 +2608,6 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s3.m[6],
 		eom_Cbi_s3.m[7],
 		eom_Cbi_s3.m[8]
-	};
-	const double eom_y10_s3[9] = {
-		eom_Cbn_s3.m[0],
-		eom_Cbn_s3.m[1],
-		eom_Cbn_s3.m[2],
-		eom_Cbn_s3.m[3],
-		eom_Cbn_s3.m[4],
-		eom_Cbn_s3.m[5],
-		eom_Cbn_s3.m[6],
-		eom_Cbn_s3.m[7],
-		eom_Cbn_s3.m[8]
 	};
 	const double eom_y11_s3[3] = {
 		eom_vb_s3.v[0],
@@ -3064,31 +2674,18 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s3 = brt_us76_english(height_y_s3);
 	const double atmosphere_y3_s3 = atmosphere_atm_s3.rho;
-	const double atmosphere_y4_s3 = atmosphere_atm_s3.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s3[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s3 = brt_v3(eom_y11_s3[0], eom_y11_s3[1],
 	    eom_y11_s3[2]);
-	const brt_M3 air_u2_s3 = brt_m3_of(eom_y10_s3[0], eom_y10_s3[1],
-	    eom_y10_s3[2], eom_y10_s3[3], eom_y10_s3[4], eom_y10_s3[5],
-	    eom_y10_s3[6], eom_y10_s3[7], eom_y10_s3[8]);
-	const brt_V3 air_u3_s3 = brt_v3(wind_y_s3[0], wind_y_s3[1],
-	    wind_y_s3[2]);
-	const brt_AirData air_air_s3 = brt_air_data(air_u1_s3, air_u2_s3,
-	    air_u3_s3, atmosphere_y3_s3, atmosphere_y4_s3);
+	const brt_V3 air_v_s3 = air_u1_s3;
+	const double air_V_s3 = brt_v3_norm(air_v_s3);
 	const double air_y1_s3[3] = {
-		air_air_s3.v.v[0],
-		air_air_s3.v.v[1],
-		air_air_s3.v.v[2]
+		air_v_s3.v[0],
+		air_v_s3.v[1],
+		air_v_s3.v[2]
 	};
-	const double air_y2_s3 = air_air_s3.V;
+	const double air_y2_s3 = air_V_s3;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s3[3] = {
@@ -3190,17 +2787,10 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s4 = brt_v3(s4_eom_0, s4_eom_1, s4_eom_2);
 	const brt_M3 eom_Cbi_s4 = brt_quat_dcm(brt_q4(s4_eom_6, s4_eom_7, s4_eom_8, s4_eom_9));
-	const brt_M3 eom_Cei_s4 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.8 * h));
-	const brt_V3 eom_xe_s4 = brt_m3_mul(eom_Cei_s4, eom_r_s4);
 	const brt_V3 eom_vr_s4 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s4, brt_v3(s4_eom_3, s4_eom_4, s4_eom_5));
-	const brt_V3 eom_lla_s4 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s4);
-	const brt_M3 eom_Cen_s4 = brt_ned_to_ecef(eom_lla_s4.v[0],
-	    eom_lla_s4.v[1]);
-	const brt_M3 eom_Cbn_s4 = brt_sixdof_cbn(eom_Cbi_s4, eom_Cei_s4,
-	    eom_Cen_s4);
+	const brt_V3 eom_geo_s4 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s4);
 	const brt_V3 eom_vb_s4 = brt_m3_mul(eom_Cbi_s4, eom_vr_s4);
 	const brt_V3 eom_wbe_s4 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s4, brt_v3(s4_eom_10, s4_eom_11, s4_eom_12));
@@ -3212,7 +2802,7 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s4[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s4.v[2]
+		eom_geo_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
 		eom_Cbi_s4.m[0],
@@ -3224,17 +2814,6 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s4.m[6],
 		eom_Cbi_s4.m[7],
 		eom_Cbi_s4.m[8]
-	};
-	const double eom_y10_s4[9] = {
-		eom_Cbn_s4.m[0],
-		eom_Cbn_s4.m[1],
-		eom_Cbn_s4.m[2],
-		eom_Cbn_s4.m[3],
-		eom_Cbn_s4.m[4],
-		eom_Cbn_s4.m[5],
-		eom_Cbn_s4.m[6],
-		eom_Cbn_s4.m[7],
-		eom_Cbn_s4.m[8]
 	};
 	const double eom_y11_s4[3] = {
 		eom_vb_s4.v[0],
@@ -3301,31 +2880,18 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s4 = brt_us76_english(height_y_s4);
 	const double atmosphere_y3_s4 = atmosphere_atm_s4.rho;
-	const double atmosphere_y4_s4 = atmosphere_atm_s4.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s4[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s4 = brt_v3(eom_y11_s4[0], eom_y11_s4[1],
 	    eom_y11_s4[2]);
-	const brt_M3 air_u2_s4 = brt_m3_of(eom_y10_s4[0], eom_y10_s4[1],
-	    eom_y10_s4[2], eom_y10_s4[3], eom_y10_s4[4], eom_y10_s4[5],
-	    eom_y10_s4[6], eom_y10_s4[7], eom_y10_s4[8]);
-	const brt_V3 air_u3_s4 = brt_v3(wind_y_s4[0], wind_y_s4[1],
-	    wind_y_s4[2]);
-	const brt_AirData air_air_s4 = brt_air_data(air_u1_s4, air_u2_s4,
-	    air_u3_s4, atmosphere_y3_s4, atmosphere_y4_s4);
+	const brt_V3 air_v_s4 = air_u1_s4;
+	const double air_V_s4 = brt_v3_norm(air_v_s4);
 	const double air_y1_s4[3] = {
-		air_air_s4.v.v[0],
-		air_air_s4.v.v[1],
-		air_air_s4.v.v[2]
+		air_v_s4.v[0],
+		air_v_s4.v[1],
+		air_v_s4.v[2]
 	};
-	const double air_y2_s4 = air_air_s4.V;
+	const double air_y2_s4 = air_V_s4;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s4[3] = {
@@ -3453,17 +3019,10 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s5 = brt_v3(s5_eom_0, s5_eom_1, s5_eom_2);
 	const brt_M3 eom_Cbi_s5 = brt_quat_dcm(brt_q4(s5_eom_6, s5_eom_7, s5_eom_8, s5_eom_9));
-	const brt_M3 eom_Cei_s5 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + (8.0 / 9.0) * h));
-	const brt_V3 eom_xe_s5 = brt_m3_mul(eom_Cei_s5, eom_r_s5);
 	const brt_V3 eom_vr_s5 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s5, brt_v3(s5_eom_3, s5_eom_4, s5_eom_5));
-	const brt_V3 eom_lla_s5 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s5);
-	const brt_M3 eom_Cen_s5 = brt_ned_to_ecef(eom_lla_s5.v[0],
-	    eom_lla_s5.v[1]);
-	const brt_M3 eom_Cbn_s5 = brt_sixdof_cbn(eom_Cbi_s5, eom_Cei_s5,
-	    eom_Cen_s5);
+	const brt_V3 eom_geo_s5 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s5);
 	const brt_V3 eom_vb_s5 = brt_m3_mul(eom_Cbi_s5, eom_vr_s5);
 	const brt_V3 eom_wbe_s5 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s5, brt_v3(s5_eom_10, s5_eom_11, s5_eom_12));
@@ -3475,7 +3034,7 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s5[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s5.v[2]
+		eom_geo_s5.v[2]
 	};
 	const double eom_y8_s5[9] = {
 		eom_Cbi_s5.m[0],
@@ -3487,17 +3046,6 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s5.m[6],
 		eom_Cbi_s5.m[7],
 		eom_Cbi_s5.m[8]
-	};
-	const double eom_y10_s5[9] = {
-		eom_Cbn_s5.m[0],
-		eom_Cbn_s5.m[1],
-		eom_Cbn_s5.m[2],
-		eom_Cbn_s5.m[3],
-		eom_Cbn_s5.m[4],
-		eom_Cbn_s5.m[5],
-		eom_Cbn_s5.m[6],
-		eom_Cbn_s5.m[7],
-		eom_Cbn_s5.m[8]
 	};
 	const double eom_y11_s5[3] = {
 		eom_vb_s5.v[0],
@@ -3564,31 +3112,18 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s5 = brt_us76_english(height_y_s5);
 	const double atmosphere_y3_s5 = atmosphere_atm_s5.rho;
-	const double atmosphere_y4_s5 = atmosphere_atm_s5.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s5[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s5 = brt_v3(eom_y11_s5[0], eom_y11_s5[1],
 	    eom_y11_s5[2]);
-	const brt_M3 air_u2_s5 = brt_m3_of(eom_y10_s5[0], eom_y10_s5[1],
-	    eom_y10_s5[2], eom_y10_s5[3], eom_y10_s5[4], eom_y10_s5[5],
-	    eom_y10_s5[6], eom_y10_s5[7], eom_y10_s5[8]);
-	const brt_V3 air_u3_s5 = brt_v3(wind_y_s5[0], wind_y_s5[1],
-	    wind_y_s5[2]);
-	const brt_AirData air_air_s5 = brt_air_data(air_u1_s5, air_u2_s5,
-	    air_u3_s5, atmosphere_y3_s5, atmosphere_y4_s5);
+	const brt_V3 air_v_s5 = air_u1_s5;
+	const double air_V_s5 = brt_v3_norm(air_v_s5);
 	const double air_y1_s5[3] = {
-		air_air_s5.v.v[0],
-		air_air_s5.v.v[1],
-		air_air_s5.v.v[2]
+		air_v_s5.v[0],
+		air_v_s5.v[1],
+		air_v_s5.v[2]
 	};
-	const double air_y2_s5 = air_air_s5.V;
+	const double air_y2_s5 = air_V_s5;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s5[3] = {
@@ -3719,17 +3254,10 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s6 = brt_v3(s6_eom_0, s6_eom_1, s6_eom_2);
 	const brt_M3 eom_Cbi_s6 = brt_quat_dcm(brt_q4(s6_eom_6, s6_eom_7, s6_eom_8, s6_eom_9));
-	const brt_M3 eom_Cei_s6 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + h));
-	const brt_V3 eom_xe_s6 = brt_m3_mul(eom_Cei_s6, eom_r_s6);
 	const brt_V3 eom_vr_s6 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s6, brt_v3(s6_eom_3, s6_eom_4, s6_eom_5));
-	const brt_V3 eom_lla_s6 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s6);
-	const brt_M3 eom_Cen_s6 = brt_ned_to_ecef(eom_lla_s6.v[0],
-	    eom_lla_s6.v[1]);
-	const brt_M3 eom_Cbn_s6 = brt_sixdof_cbn(eom_Cbi_s6, eom_Cei_s6,
-	    eom_Cen_s6);
+	const brt_V3 eom_geo_s6 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s6);
 	const brt_V3 eom_vb_s6 = brt_m3_mul(eom_Cbi_s6, eom_vr_s6);
 	const brt_V3 eom_wbe_s6 = brt_sixdof_wrel(7.2921149999999999e-05,
 	    eom_Cbi_s6, brt_v3(s6_eom_10, s6_eom_11, s6_eom_12));
@@ -3741,7 +3269,7 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	const double eom_y5_s6[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s6.v[2]
+		eom_geo_s6.v[2]
 	};
 	const double eom_y8_s6[9] = {
 		eom_Cbi_s6.m[0],
@@ -3753,17 +3281,6 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 		eom_Cbi_s6.m[6],
 		eom_Cbi_s6.m[7],
 		eom_Cbi_s6.m[8]
-	};
-	const double eom_y10_s6[9] = {
-		eom_Cbn_s6.m[0],
-		eom_Cbn_s6.m[1],
-		eom_Cbn_s6.m[2],
-		eom_Cbn_s6.m[3],
-		eom_Cbn_s6.m[4],
-		eom_Cbn_s6.m[5],
-		eom_Cbn_s6.m[6],
-		eom_Cbn_s6.m[7],
-		eom_Cbn_s6.m[8]
 	};
 	const double eom_y11_s6[3] = {
 		eom_vb_s6.v[0],
@@ -3830,31 +3347,18 @@ atmos_03_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s6 = brt_us76_english(height_y_s6);
 	const double atmosphere_y3_s6 = atmosphere_atm_s6.rho;
-	const double atmosphere_y4_s6 = atmosphere_atm_s6.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s6[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s6 = brt_v3(eom_y11_s6[0], eom_y11_s6[1],
 	    eom_y11_s6[2]);
-	const brt_M3 air_u2_s6 = brt_m3_of(eom_y10_s6[0], eom_y10_s6[1],
-	    eom_y10_s6[2], eom_y10_s6[3], eom_y10_s6[4], eom_y10_s6[5],
-	    eom_y10_s6[6], eom_y10_s6[7], eom_y10_s6[8]);
-	const brt_V3 air_u3_s6 = brt_v3(wind_y_s6[0], wind_y_s6[1],
-	    wind_y_s6[2]);
-	const brt_AirData air_air_s6 = brt_air_data(air_u1_s6, air_u2_s6,
-	    air_u3_s6, atmosphere_y3_s6, atmosphere_y4_s6);
+	const brt_V3 air_v_s6 = air_u1_s6;
+	const double air_V_s6 = brt_v3_norm(air_v_s6);
 	const double air_y1_s6[3] = {
-		air_air_s6.v.v[0],
-		air_air_s6.v.v[1],
-		air_air_s6.v.v[2]
+		air_v_s6.v[0],
+		air_v_s6.v[1],
+		air_v_s6.v[2]
 	};
-	const double air_y2_s6 = air_air_s6.V;
+	const double air_y2_s6 = air_V_s6;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s6[3] = {

@@ -56,9 +56,11 @@ atmos_06_outputs(double t, const atmos_06_States *x, const atmos_06_Inputs *u,
 	const brt_V3 eom_vr = brt_sixdof_vrel(7.2921149999999999e-05, eom_r,
 	    brt_v3(x->eom[3], x->eom[4], x->eom[5]));
 	const brt_V3 eom_ve = brt_m3_mul(eom_Cei, eom_vr);
-	const brt_V3 eom_lla = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe);
-	const brt_M3 eom_Cen = brt_ned_to_ecef(eom_lla.v[0], eom_lla.v[1]);
+	const brt_V3 eom_geo = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r);
+	const double eom_lat = atan2(eom_geo.v[0], eom_geo.v[1]);
+	const double eom_lon = atan2(eom_xe.v[1], eom_xe.v[0]);
+	const brt_M3 eom_Cen = brt_ned_to_ecef(eom_lat, eom_lon);
 	const brt_V3 eom_vned = brt_m3_tmul(eom_Cen, eom_ve);
 	const brt_M3 eom_Cbn = brt_sixdof_cbn(eom_Cbi, eom_Cei, eom_Cen);
 	const brt_V3 eom_eul = brt_dcm_euler(eom_Cbn);
@@ -79,9 +81,9 @@ atmos_06_outputs(double t, const atmos_06_States *x, const atmos_06_Inputs *u,
 		x->eom[5]
 	};
 	const double eom_y5[3] = {
-		eom_lla.v[0],
-		eom_lla.v[1],
-		eom_lla.v[2]
+		eom_lat,
+		eom_lon,
+		eom_geo.v[2]
 	};
 	const double eom_y6[3] = {
 		eom_vned.v[0],
@@ -92,17 +94,6 @@ atmos_06_outputs(double t, const atmos_06_States *x, const atmos_06_Inputs *u,
 		eom_eul.v[0],
 		eom_eul.v[1],
 		eom_eul.v[2]
-	};
-	const double eom_y10[9] = {
-		eom_Cbn.m[0],
-		eom_Cbn.m[1],
-		eom_Cbn.m[2],
-		eom_Cbn.m[3],
-		eom_Cbn.m[4],
-		eom_Cbn.m[5],
-		eom_Cbn.m[6],
-		eom_Cbn.m[7],
-		eom_Cbn.m[8]
 	};
 	const double eom_y11[3] = {
 		eom_vb.v[0],
@@ -135,29 +126,18 @@ atmos_06_outputs(double t, const atmos_06_States *x, const atmos_06_Inputs *u,
 	const double atmosphere_y3 = atmosphere_atm.rho;
 	const double atmosphere_y4 = atmosphere_atm.a;
 
-	/* Constant 'wind': y = value */
-	const double wind_y[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
-
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1 = brt_v3(eom_y11[0], eom_y11[1], eom_y11[2]);
-	const brt_M3 air_u2 = brt_m3_of(eom_y10[0], eom_y10[1], eom_y10[2],
-	    eom_y10[3], eom_y10[4], eom_y10[5], eom_y10[6], eom_y10[7],
-	    eom_y10[8]);
-	const brt_V3 air_u3 = brt_v3(wind_y[0], wind_y[1], wind_y[2]);
-	const brt_AirData air_air = brt_air_data(air_u1, air_u2, air_u3,
-	    atmosphere_y3, atmosphere_y4);
+	const brt_V3 air_v = air_u1;
+	const double air_V = brt_v3_norm(air_v);
 	const double air_y1[3] = {
-		air_air.v.v[0],
-		air_air.v.v[1],
-		air_air.v.v[2]
+		air_v.v[0],
+		air_v.v[1],
+		air_v.v[2]
 	};
-	const double air_y2 = air_air.V;
-	const double air_y5 = air_air.qbar;
-	const double air_y6 = air_air.mach;
+	const double air_y2 = air_V;
+	const double air_y5 = 0.5 * atmosphere_y3 * air_V * air_V;
+	const double air_y6 = air_V / atmosphere_y4;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y[3] = {
@@ -299,19 +279,16 @@ static inline BLOCKC_HOSTDEV void
 atmos_06_derivs(double t, const atmos_06_States *xm, const atmos_06_States *x,
     const atmos_06_Inputs *u, const atmos_06_Params *p, atmos_06_States *dx)
 {
+	(void)t;
 	(void)xm;
 	(void)u;
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r = brt_v3(x->eom[0], x->eom[1], x->eom[2]);
 	const brt_M3 eom_Cbi = brt_quat_dcm(brt_q4(x->eom[6], x->eom[7], x->eom[8], x->eom[9]));
-	const brt_M3 eom_Cei = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe = brt_m3_mul(eom_Cei, eom_r);
 	const brt_V3 eom_vr = brt_sixdof_vrel(7.2921149999999999e-05, eom_r,
 	    brt_v3(x->eom[3], x->eom[4], x->eom[5]));
-	const brt_V3 eom_lla = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe);
-	const brt_M3 eom_Cen = brt_ned_to_ecef(eom_lla.v[0], eom_lla.v[1]);
-	const brt_M3 eom_Cbn = brt_sixdof_cbn(eom_Cbi, eom_Cei, eom_Cen);
+	const brt_V3 eom_geo = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r);
 	const brt_V3 eom_vb = brt_m3_mul(eom_Cbi, eom_vr);
 	const double eom_y3[3] = {
 		x->eom[0],
@@ -321,7 +298,7 @@ atmos_06_derivs(double t, const atmos_06_States *xm, const atmos_06_States *x,
 	const double eom_y5[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla.v[2]
+		eom_geo.v[2]
 	};
 	const double eom_y8[9] = {
 		eom_Cbi.m[0],
@@ -333,17 +310,6 @@ atmos_06_derivs(double t, const atmos_06_States *xm, const atmos_06_States *x,
 		eom_Cbi.m[6],
 		eom_Cbi.m[7],
 		eom_Cbi.m[8]
-	};
-	const double eom_y10[9] = {
-		eom_Cbn.m[0],
-		eom_Cbn.m[1],
-		eom_Cbn.m[2],
-		eom_Cbn.m[3],
-		eom_Cbn.m[4],
-		eom_Cbn.m[5],
-		eom_Cbn.m[6],
-		eom_Cbn.m[7],
-		eom_Cbn.m[8]
 	};
 	const double eom_y11[3] = {
 		eom_vb.v[0],
@@ -404,29 +370,17 @@ atmos_06_derivs(double t, const atmos_06_States *xm, const atmos_06_States *x,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm = brt_us76_english(height_y);
 	const double atmosphere_y3 = atmosphere_atm.rho;
-	const double atmosphere_y4 = atmosphere_atm.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1 = brt_v3(eom_y11[0], eom_y11[1], eom_y11[2]);
-	const brt_M3 air_u2 = brt_m3_of(eom_y10[0], eom_y10[1], eom_y10[2],
-	    eom_y10[3], eom_y10[4], eom_y10[5], eom_y10[6], eom_y10[7],
-	    eom_y10[8]);
-	const brt_V3 air_u3 = brt_v3(wind_y[0], wind_y[1], wind_y[2]);
-	const brt_AirData air_air = brt_air_data(air_u1, air_u2, air_u3,
-	    atmosphere_y3, atmosphere_y4);
+	const brt_V3 air_v = air_u1;
+	const double air_V = brt_v3_norm(air_v);
 	const double air_y1[3] = {
-		air_air.v.v[0],
-		air_air.v.v[1],
-		air_air.v.v[2]
+		air_v.v[0],
+		air_v.v[1],
+		air_v.v[2]
 	};
-	const double air_y2 = air_air.V;
+	const double air_y2 = air_V;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y[3] = {

@@ -41,6 +41,7 @@ static BLOCKC_HOSTDEV atmos_06_INLINE void
 atmos_06_step1_euler(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
+	(void)t;
 	double x_eom_0 = atmos_06_X(eom[0]);
 	double x_eom_1 = atmos_06_X(eom[1]);
 	double x_eom_2 = atmos_06_X(eom[2]);
@@ -58,16 +59,10 @@ atmos_06_step1_euler(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const double eom_y3_s1[3] = {
 		x_eom_0,
@@ -77,7 +72,7 @@ atmos_06_step1_euler(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -89,17 +84,6 @@ atmos_06_step1_euler(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -161,31 +145,18 @@ atmos_06_step1_euler(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -273,6 +244,7 @@ static BLOCKC_HOSTDEV atmos_06_INLINE void
 atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
+	(void)t;
 	double x_eom_0 = atmos_06_X(eom[0]);
 	double x_eom_1 = atmos_06_X(eom[1]);
 	double x_eom_2 = atmos_06_X(eom[2]);
@@ -290,16 +262,10 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const double eom_y3_s1[3] = {
 		x_eom_0,
@@ -309,7 +275,7 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -321,17 +287,6 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -393,31 +348,18 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -488,17 +430,10 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s2 = brt_v3(s2_eom_0, s2_eom_1, s2_eom_2);
 	const brt_M3 eom_Cbi_s2 = brt_quat_dcm(brt_q4(s2_eom_6, s2_eom_7, s2_eom_8, s2_eom_9));
-	const brt_M3 eom_Cei_s2 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + h));
-	const brt_V3 eom_xe_s2 = brt_m3_mul(eom_Cei_s2, eom_r_s2);
 	const brt_V3 eom_vr_s2 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s2, brt_v3(s2_eom_3, s2_eom_4, s2_eom_5));
-	const brt_V3 eom_lla_s2 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s2);
-	const brt_M3 eom_Cen_s2 = brt_ned_to_ecef(eom_lla_s2.v[0],
-	    eom_lla_s2.v[1]);
-	const brt_M3 eom_Cbn_s2 = brt_sixdof_cbn(eom_Cbi_s2, eom_Cei_s2,
-	    eom_Cen_s2);
+	const brt_V3 eom_geo_s2 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s2);
 	const brt_V3 eom_vb_s2 = brt_m3_mul(eom_Cbi_s2, eom_vr_s2);
 	const double eom_y3_s2[3] = {
 		s2_eom_0,
@@ -508,7 +443,7 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s2[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s2.v[2]
+		eom_geo_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
 		eom_Cbi_s2.m[0],
@@ -520,17 +455,6 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s2.m[6],
 		eom_Cbi_s2.m[7],
 		eom_Cbi_s2.m[8]
-	};
-	const double eom_y10_s2[9] = {
-		eom_Cbn_s2.m[0],
-		eom_Cbn_s2.m[1],
-		eom_Cbn_s2.m[2],
-		eom_Cbn_s2.m[3],
-		eom_Cbn_s2.m[4],
-		eom_Cbn_s2.m[5],
-		eom_Cbn_s2.m[6],
-		eom_Cbn_s2.m[7],
-		eom_Cbn_s2.m[8]
 	};
 	const double eom_y11_s2[3] = {
 		eom_vb_s2.v[0],
@@ -592,31 +516,18 @@ atmos_06_step1_heun(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s2 = brt_us76_english(height_y_s2);
 	const double atmosphere_y3_s2 = atmosphere_atm_s2.rho;
-	const double atmosphere_y4_s2 = atmosphere_atm_s2.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s2[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s2 = brt_v3(eom_y11_s2[0], eom_y11_s2[1],
 	    eom_y11_s2[2]);
-	const brt_M3 air_u2_s2 = brt_m3_of(eom_y10_s2[0], eom_y10_s2[1],
-	    eom_y10_s2[2], eom_y10_s2[3], eom_y10_s2[4], eom_y10_s2[5],
-	    eom_y10_s2[6], eom_y10_s2[7], eom_y10_s2[8]);
-	const brt_V3 air_u3_s2 = brt_v3(wind_y_s2[0], wind_y_s2[1],
-	    wind_y_s2[2]);
-	const brt_AirData air_air_s2 = brt_air_data(air_u1_s2, air_u2_s2,
-	    air_u3_s2, atmosphere_y3_s2, atmosphere_y4_s2);
+	const brt_V3 air_v_s2 = air_u1_s2;
+	const double air_V_s2 = brt_v3_norm(air_v_s2);
 	const double air_y1_s2[3] = {
-		air_air_s2.v.v[0],
-		air_air_s2.v.v[1],
-		air_air_s2.v.v[2]
+		air_v_s2.v[0],
+		air_v_s2.v[1],
+		air_v_s2.v[2]
 	};
-	const double air_y2_s2 = air_air_s2.V;
+	const double air_y2_s2 = air_V_s2;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s2[3] = {
@@ -704,6 +615,7 @@ static BLOCKC_HOSTDEV atmos_06_INLINE void
 atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
+	(void)t;
 	double x_eom_0 = atmos_06_X(eom[0]);
 	double x_eom_1 = atmos_06_X(eom[1]);
 	double x_eom_2 = atmos_06_X(eom[2]);
@@ -721,16 +633,10 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const double eom_y3_s1[3] = {
 		x_eom_0,
@@ -740,7 +646,7 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -752,17 +658,6 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -824,31 +719,18 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -919,17 +801,10 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s2 = brt_v3(s2_eom_0, s2_eom_1, s2_eom_2);
 	const brt_M3 eom_Cbi_s2 = brt_quat_dcm(brt_q4(s2_eom_6, s2_eom_7, s2_eom_8, s2_eom_9));
-	const brt_M3 eom_Cei_s2 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.5 * h));
-	const brt_V3 eom_xe_s2 = brt_m3_mul(eom_Cei_s2, eom_r_s2);
 	const brt_V3 eom_vr_s2 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s2, brt_v3(s2_eom_3, s2_eom_4, s2_eom_5));
-	const brt_V3 eom_lla_s2 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s2);
-	const brt_M3 eom_Cen_s2 = brt_ned_to_ecef(eom_lla_s2.v[0],
-	    eom_lla_s2.v[1]);
-	const brt_M3 eom_Cbn_s2 = brt_sixdof_cbn(eom_Cbi_s2, eom_Cei_s2,
-	    eom_Cen_s2);
+	const brt_V3 eom_geo_s2 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s2);
 	const brt_V3 eom_vb_s2 = brt_m3_mul(eom_Cbi_s2, eom_vr_s2);
 	const double eom_y3_s2[3] = {
 		s2_eom_0,
@@ -939,7 +814,7 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s2[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s2.v[2]
+		eom_geo_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
 		eom_Cbi_s2.m[0],
@@ -951,17 +826,6 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s2.m[6],
 		eom_Cbi_s2.m[7],
 		eom_Cbi_s2.m[8]
-	};
-	const double eom_y10_s2[9] = {
-		eom_Cbn_s2.m[0],
-		eom_Cbn_s2.m[1],
-		eom_Cbn_s2.m[2],
-		eom_Cbn_s2.m[3],
-		eom_Cbn_s2.m[4],
-		eom_Cbn_s2.m[5],
-		eom_Cbn_s2.m[6],
-		eom_Cbn_s2.m[7],
-		eom_Cbn_s2.m[8]
 	};
 	const double eom_y11_s2[3] = {
 		eom_vb_s2.v[0],
@@ -1023,31 +887,18 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s2 = brt_us76_english(height_y_s2);
 	const double atmosphere_y3_s2 = atmosphere_atm_s2.rho;
-	const double atmosphere_y4_s2 = atmosphere_atm_s2.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s2[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s2 = brt_v3(eom_y11_s2[0], eom_y11_s2[1],
 	    eom_y11_s2[2]);
-	const brt_M3 air_u2_s2 = brt_m3_of(eom_y10_s2[0], eom_y10_s2[1],
-	    eom_y10_s2[2], eom_y10_s2[3], eom_y10_s2[4], eom_y10_s2[5],
-	    eom_y10_s2[6], eom_y10_s2[7], eom_y10_s2[8]);
-	const brt_V3 air_u3_s2 = brt_v3(wind_y_s2[0], wind_y_s2[1],
-	    wind_y_s2[2]);
-	const brt_AirData air_air_s2 = brt_air_data(air_u1_s2, air_u2_s2,
-	    air_u3_s2, atmosphere_y3_s2, atmosphere_y4_s2);
+	const brt_V3 air_v_s2 = air_u1_s2;
+	const double air_V_s2 = brt_v3_norm(air_v_s2);
 	const double air_y1_s2[3] = {
-		air_air_s2.v.v[0],
-		air_air_s2.v.v[1],
-		air_air_s2.v.v[2]
+		air_v_s2.v[0],
+		air_v_s2.v[1],
+		air_v_s2.v[2]
 	};
-	const double air_y2_s2 = air_air_s2.V;
+	const double air_y2_s2 = air_V_s2;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s2[3] = {
@@ -1118,17 +969,10 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s3 = brt_v3(s3_eom_0, s3_eom_1, s3_eom_2);
 	const brt_M3 eom_Cbi_s3 = brt_quat_dcm(brt_q4(s3_eom_6, s3_eom_7, s3_eom_8, s3_eom_9));
-	const brt_M3 eom_Cei_s3 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.75 * h));
-	const brt_V3 eom_xe_s3 = brt_m3_mul(eom_Cei_s3, eom_r_s3);
 	const brt_V3 eom_vr_s3 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s3, brt_v3(s3_eom_3, s3_eom_4, s3_eom_5));
-	const brt_V3 eom_lla_s3 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s3);
-	const brt_M3 eom_Cen_s3 = brt_ned_to_ecef(eom_lla_s3.v[0],
-	    eom_lla_s3.v[1]);
-	const brt_M3 eom_Cbn_s3 = brt_sixdof_cbn(eom_Cbi_s3, eom_Cei_s3,
-	    eom_Cen_s3);
+	const brt_V3 eom_geo_s3 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s3);
 	const brt_V3 eom_vb_s3 = brt_m3_mul(eom_Cbi_s3, eom_vr_s3);
 	const double eom_y3_s3[3] = {
 		s3_eom_0,
@@ -1138,7 +982,7 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s3[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s3.v[2]
+		eom_geo_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
 		eom_Cbi_s3.m[0],
@@ -1150,17 +994,6 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s3.m[6],
 		eom_Cbi_s3.m[7],
 		eom_Cbi_s3.m[8]
-	};
-	const double eom_y10_s3[9] = {
-		eom_Cbn_s3.m[0],
-		eom_Cbn_s3.m[1],
-		eom_Cbn_s3.m[2],
-		eom_Cbn_s3.m[3],
-		eom_Cbn_s3.m[4],
-		eom_Cbn_s3.m[5],
-		eom_Cbn_s3.m[6],
-		eom_Cbn_s3.m[7],
-		eom_Cbn_s3.m[8]
 	};
 	const double eom_y11_s3[3] = {
 		eom_vb_s3.v[0],
@@ -1222,31 +1055,18 @@ atmos_06_step1_bs3(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s3 = brt_us76_english(height_y_s3);
 	const double atmosphere_y3_s3 = atmosphere_atm_s3.rho;
-	const double atmosphere_y4_s3 = atmosphere_atm_s3.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s3[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s3 = brt_v3(eom_y11_s3[0], eom_y11_s3[1],
 	    eom_y11_s3[2]);
-	const brt_M3 air_u2_s3 = brt_m3_of(eom_y10_s3[0], eom_y10_s3[1],
-	    eom_y10_s3[2], eom_y10_s3[3], eom_y10_s3[4], eom_y10_s3[5],
-	    eom_y10_s3[6], eom_y10_s3[7], eom_y10_s3[8]);
-	const brt_V3 air_u3_s3 = brt_v3(wind_y_s3[0], wind_y_s3[1],
-	    wind_y_s3[2]);
-	const brt_AirData air_air_s3 = brt_air_data(air_u1_s3, air_u2_s3,
-	    air_u3_s3, atmosphere_y3_s3, atmosphere_y4_s3);
+	const brt_V3 air_v_s3 = air_u1_s3;
+	const double air_V_s3 = brt_v3_norm(air_v_s3);
 	const double air_y1_s3[3] = {
-		air_air_s3.v.v[0],
-		air_air_s3.v.v[1],
-		air_air_s3.v.v[2]
+		air_v_s3.v[0],
+		air_v_s3.v[1],
+		air_v_s3.v[2]
 	};
-	const double air_y2_s3 = air_air_s3.V;
+	const double air_y2_s3 = air_V_s3;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s3[3] = {
@@ -1347,6 +1167,7 @@ static BLOCKC_HOSTDEV atmos_06_INLINE void
 atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
+	(void)t;
 	double x_eom_0 = atmos_06_X(eom[0]);
 	double x_eom_1 = atmos_06_X(eom[1]);
 	double x_eom_2 = atmos_06_X(eom[2]);
@@ -1364,16 +1185,10 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const double eom_y3_s1[3] = {
 		x_eom_0,
@@ -1383,7 +1198,7 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -1395,17 +1210,6 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -1467,31 +1271,18 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -1562,17 +1353,10 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s2 = brt_v3(s2_eom_0, s2_eom_1, s2_eom_2);
 	const brt_M3 eom_Cbi_s2 = brt_quat_dcm(brt_q4(s2_eom_6, s2_eom_7, s2_eom_8, s2_eom_9));
-	const brt_M3 eom_Cei_s2 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.5 * h));
-	const brt_V3 eom_xe_s2 = brt_m3_mul(eom_Cei_s2, eom_r_s2);
 	const brt_V3 eom_vr_s2 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s2, brt_v3(s2_eom_3, s2_eom_4, s2_eom_5));
-	const brt_V3 eom_lla_s2 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s2);
-	const brt_M3 eom_Cen_s2 = brt_ned_to_ecef(eom_lla_s2.v[0],
-	    eom_lla_s2.v[1]);
-	const brt_M3 eom_Cbn_s2 = brt_sixdof_cbn(eom_Cbi_s2, eom_Cei_s2,
-	    eom_Cen_s2);
+	const brt_V3 eom_geo_s2 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s2);
 	const brt_V3 eom_vb_s2 = brt_m3_mul(eom_Cbi_s2, eom_vr_s2);
 	const double eom_y3_s2[3] = {
 		s2_eom_0,
@@ -1582,7 +1366,7 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s2[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s2.v[2]
+		eom_geo_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
 		eom_Cbi_s2.m[0],
@@ -1594,17 +1378,6 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s2.m[6],
 		eom_Cbi_s2.m[7],
 		eom_Cbi_s2.m[8]
-	};
-	const double eom_y10_s2[9] = {
-		eom_Cbn_s2.m[0],
-		eom_Cbn_s2.m[1],
-		eom_Cbn_s2.m[2],
-		eom_Cbn_s2.m[3],
-		eom_Cbn_s2.m[4],
-		eom_Cbn_s2.m[5],
-		eom_Cbn_s2.m[6],
-		eom_Cbn_s2.m[7],
-		eom_Cbn_s2.m[8]
 	};
 	const double eom_y11_s2[3] = {
 		eom_vb_s2.v[0],
@@ -1666,31 +1439,18 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s2 = brt_us76_english(height_y_s2);
 	const double atmosphere_y3_s2 = atmosphere_atm_s2.rho;
-	const double atmosphere_y4_s2 = atmosphere_atm_s2.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s2[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s2 = brt_v3(eom_y11_s2[0], eom_y11_s2[1],
 	    eom_y11_s2[2]);
-	const brt_M3 air_u2_s2 = brt_m3_of(eom_y10_s2[0], eom_y10_s2[1],
-	    eom_y10_s2[2], eom_y10_s2[3], eom_y10_s2[4], eom_y10_s2[5],
-	    eom_y10_s2[6], eom_y10_s2[7], eom_y10_s2[8]);
-	const brt_V3 air_u3_s2 = brt_v3(wind_y_s2[0], wind_y_s2[1],
-	    wind_y_s2[2]);
-	const brt_AirData air_air_s2 = brt_air_data(air_u1_s2, air_u2_s2,
-	    air_u3_s2, atmosphere_y3_s2, atmosphere_y4_s2);
+	const brt_V3 air_v_s2 = air_u1_s2;
+	const double air_V_s2 = brt_v3_norm(air_v_s2);
 	const double air_y1_s2[3] = {
-		air_air_s2.v.v[0],
-		air_air_s2.v.v[1],
-		air_air_s2.v.v[2]
+		air_v_s2.v[0],
+		air_v_s2.v[1],
+		air_v_s2.v[2]
 	};
-	const double air_y2_s2 = air_air_s2.V;
+	const double air_y2_s2 = air_V_s2;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s2[3] = {
@@ -1761,17 +1521,10 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s3 = brt_v3(s3_eom_0, s3_eom_1, s3_eom_2);
 	const brt_M3 eom_Cbi_s3 = brt_quat_dcm(brt_q4(s3_eom_6, s3_eom_7, s3_eom_8, s3_eom_9));
-	const brt_M3 eom_Cei_s3 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.5 * h));
-	const brt_V3 eom_xe_s3 = brt_m3_mul(eom_Cei_s3, eom_r_s3);
 	const brt_V3 eom_vr_s3 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s3, brt_v3(s3_eom_3, s3_eom_4, s3_eom_5));
-	const brt_V3 eom_lla_s3 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s3);
-	const brt_M3 eom_Cen_s3 = brt_ned_to_ecef(eom_lla_s3.v[0],
-	    eom_lla_s3.v[1]);
-	const brt_M3 eom_Cbn_s3 = brt_sixdof_cbn(eom_Cbi_s3, eom_Cei_s3,
-	    eom_Cen_s3);
+	const brt_V3 eom_geo_s3 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s3);
 	const brt_V3 eom_vb_s3 = brt_m3_mul(eom_Cbi_s3, eom_vr_s3);
 	const double eom_y3_s3[3] = {
 		s3_eom_0,
@@ -1781,7 +1534,7 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s3[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s3.v[2]
+		eom_geo_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
 		eom_Cbi_s3.m[0],
@@ -1793,17 +1546,6 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s3.m[6],
 		eom_Cbi_s3.m[7],
 		eom_Cbi_s3.m[8]
-	};
-	const double eom_y10_s3[9] = {
-		eom_Cbn_s3.m[0],
-		eom_Cbn_s3.m[1],
-		eom_Cbn_s3.m[2],
-		eom_Cbn_s3.m[3],
-		eom_Cbn_s3.m[4],
-		eom_Cbn_s3.m[5],
-		eom_Cbn_s3.m[6],
-		eom_Cbn_s3.m[7],
-		eom_Cbn_s3.m[8]
 	};
 	const double eom_y11_s3[3] = {
 		eom_vb_s3.v[0],
@@ -1865,31 +1607,18 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s3 = brt_us76_english(height_y_s3);
 	const double atmosphere_y3_s3 = atmosphere_atm_s3.rho;
-	const double atmosphere_y4_s3 = atmosphere_atm_s3.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s3[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s3 = brt_v3(eom_y11_s3[0], eom_y11_s3[1],
 	    eom_y11_s3[2]);
-	const brt_M3 air_u2_s3 = brt_m3_of(eom_y10_s3[0], eom_y10_s3[1],
-	    eom_y10_s3[2], eom_y10_s3[3], eom_y10_s3[4], eom_y10_s3[5],
-	    eom_y10_s3[6], eom_y10_s3[7], eom_y10_s3[8]);
-	const brt_V3 air_u3_s3 = brt_v3(wind_y_s3[0], wind_y_s3[1],
-	    wind_y_s3[2]);
-	const brt_AirData air_air_s3 = brt_air_data(air_u1_s3, air_u2_s3,
-	    air_u3_s3, atmosphere_y3_s3, atmosphere_y4_s3);
+	const brt_V3 air_v_s3 = air_u1_s3;
+	const double air_V_s3 = brt_v3_norm(air_v_s3);
 	const double air_y1_s3[3] = {
-		air_air_s3.v.v[0],
-		air_air_s3.v.v[1],
-		air_air_s3.v.v[2]
+		air_v_s3.v[0],
+		air_v_s3.v[1],
+		air_v_s3.v[2]
 	};
-	const double air_y2_s3 = air_air_s3.V;
+	const double air_y2_s3 = air_V_s3;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s3[3] = {
@@ -1960,17 +1689,10 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s4 = brt_v3(s4_eom_0, s4_eom_1, s4_eom_2);
 	const brt_M3 eom_Cbi_s4 = brt_quat_dcm(brt_q4(s4_eom_6, s4_eom_7, s4_eom_8, s4_eom_9));
-	const brt_M3 eom_Cei_s4 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + h));
-	const brt_V3 eom_xe_s4 = brt_m3_mul(eom_Cei_s4, eom_r_s4);
 	const brt_V3 eom_vr_s4 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s4, brt_v3(s4_eom_3, s4_eom_4, s4_eom_5));
-	const brt_V3 eom_lla_s4 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s4);
-	const brt_M3 eom_Cen_s4 = brt_ned_to_ecef(eom_lla_s4.v[0],
-	    eom_lla_s4.v[1]);
-	const brt_M3 eom_Cbn_s4 = brt_sixdof_cbn(eom_Cbi_s4, eom_Cei_s4,
-	    eom_Cen_s4);
+	const brt_V3 eom_geo_s4 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s4);
 	const brt_V3 eom_vb_s4 = brt_m3_mul(eom_Cbi_s4, eom_vr_s4);
 	const double eom_y3_s4[3] = {
 		s4_eom_0,
@@ -1980,7 +1702,7 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s4[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s4.v[2]
+		eom_geo_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
 		eom_Cbi_s4.m[0],
@@ -1992,17 +1714,6 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s4.m[6],
 		eom_Cbi_s4.m[7],
 		eom_Cbi_s4.m[8]
-	};
-	const double eom_y10_s4[9] = {
-		eom_Cbn_s4.m[0],
-		eom_Cbn_s4.m[1],
-		eom_Cbn_s4.m[2],
-		eom_Cbn_s4.m[3],
-		eom_Cbn_s4.m[4],
-		eom_Cbn_s4.m[5],
-		eom_Cbn_s4.m[6],
-		eom_Cbn_s4.m[7],
-		eom_Cbn_s4.m[8]
 	};
 	const double eom_y11_s4[3] = {
 		eom_vb_s4.v[0],
@@ -2064,31 +1775,18 @@ atmos_06_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s4 = brt_us76_english(height_y_s4);
 	const double atmosphere_y3_s4 = atmosphere_atm_s4.rho;
-	const double atmosphere_y4_s4 = atmosphere_atm_s4.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s4[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s4 = brt_v3(eom_y11_s4[0], eom_y11_s4[1],
 	    eom_y11_s4[2]);
-	const brt_M3 air_u2_s4 = brt_m3_of(eom_y10_s4[0], eom_y10_s4[1],
-	    eom_y10_s4[2], eom_y10_s4[3], eom_y10_s4[4], eom_y10_s4[5],
-	    eom_y10_s4[6], eom_y10_s4[7], eom_y10_s4[8]);
-	const brt_V3 air_u3_s4 = brt_v3(wind_y_s4[0], wind_y_s4[1],
-	    wind_y_s4[2]);
-	const brt_AirData air_air_s4 = brt_air_data(air_u1_s4, air_u2_s4,
-	    air_u3_s4, atmosphere_y3_s4, atmosphere_y4_s4);
+	const brt_V3 air_v_s4 = air_u1_s4;
+	const double air_V_s4 = brt_v3_norm(air_v_s4);
 	const double air_y1_s4[3] = {
-		air_air_s4.v.v[0],
-		air_air_s4.v.v[1],
-		air_air_s4.v.v[2]
+		air_v_s4.v[0],
+		air_v_s4.v[1],
+		air_v_s4.v[2]
 	};
-	const double air_y2_s4 = air_air_s4.V;
+	const double air_y2_s4 = air_V_s4;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s4[3] = {
@@ -2189,6 +1887,7 @@ static BLOCKC_HOSTDEV atmos_06_INLINE void
 atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
+	(void)t;
 	double x_eom_0 = atmos_06_X(eom[0]);
 	double x_eom_1 = atmos_06_X(eom[1]);
 	double x_eom_2 = atmos_06_X(eom[2]);
@@ -2206,16 +1905,10 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s1 = brt_v3(x_eom_0, x_eom_1, x_eom_2);
 	const brt_M3 eom_Cbi_s1 = brt_quat_dcm(brt_q4(x_eom_6, x_eom_7, x_eom_8, x_eom_9));
-	const brt_M3 eom_Cei_s1 = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe_s1 = brt_m3_mul(eom_Cei_s1, eom_r_s1);
 	const brt_V3 eom_vr_s1 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s1, brt_v3(x_eom_3, x_eom_4, x_eom_5));
-	const brt_V3 eom_lla_s1 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s1);
-	const brt_M3 eom_Cen_s1 = brt_ned_to_ecef(eom_lla_s1.v[0],
-	    eom_lla_s1.v[1]);
-	const brt_M3 eom_Cbn_s1 = brt_sixdof_cbn(eom_Cbi_s1, eom_Cei_s1,
-	    eom_Cen_s1);
+	const brt_V3 eom_geo_s1 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s1);
 	const brt_V3 eom_vb_s1 = brt_m3_mul(eom_Cbi_s1, eom_vr_s1);
 	const double eom_y3_s1[3] = {
 		x_eom_0,
@@ -2225,7 +1918,7 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s1[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s1.v[2]
+		eom_geo_s1.v[2]
 	};
 	const double eom_y8_s1[9] = {
 		eom_Cbi_s1.m[0],
@@ -2237,17 +1930,6 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s1.m[6],
 		eom_Cbi_s1.m[7],
 		eom_Cbi_s1.m[8]
-	};
-	const double eom_y10_s1[9] = {
-		eom_Cbn_s1.m[0],
-		eom_Cbn_s1.m[1],
-		eom_Cbn_s1.m[2],
-		eom_Cbn_s1.m[3],
-		eom_Cbn_s1.m[4],
-		eom_Cbn_s1.m[5],
-		eom_Cbn_s1.m[6],
-		eom_Cbn_s1.m[7],
-		eom_Cbn_s1.m[8]
 	};
 	const double eom_y11_s1[3] = {
 		eom_vb_s1.v[0],
@@ -2309,31 +1991,18 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s1 = brt_us76_english(height_y_s1);
 	const double atmosphere_y3_s1 = atmosphere_atm_s1.rho;
-	const double atmosphere_y4_s1 = atmosphere_atm_s1.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s1[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s1 = brt_v3(eom_y11_s1[0], eom_y11_s1[1],
 	    eom_y11_s1[2]);
-	const brt_M3 air_u2_s1 = brt_m3_of(eom_y10_s1[0], eom_y10_s1[1],
-	    eom_y10_s1[2], eom_y10_s1[3], eom_y10_s1[4], eom_y10_s1[5],
-	    eom_y10_s1[6], eom_y10_s1[7], eom_y10_s1[8]);
-	const brt_V3 air_u3_s1 = brt_v3(wind_y_s1[0], wind_y_s1[1],
-	    wind_y_s1[2]);
-	const brt_AirData air_air_s1 = brt_air_data(air_u1_s1, air_u2_s1,
-	    air_u3_s1, atmosphere_y3_s1, atmosphere_y4_s1);
+	const brt_V3 air_v_s1 = air_u1_s1;
+	const double air_V_s1 = brt_v3_norm(air_v_s1);
 	const double air_y1_s1[3] = {
-		air_air_s1.v.v[0],
-		air_air_s1.v.v[1],
-		air_air_s1.v.v[2]
+		air_v_s1.v[0],
+		air_v_s1.v[1],
+		air_v_s1.v[2]
 	};
-	const double air_y2_s1 = air_air_s1.V;
+	const double air_y2_s1 = air_V_s1;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s1[3] = {
@@ -2404,17 +2073,10 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s2 = brt_v3(s2_eom_0, s2_eom_1, s2_eom_2);
 	const brt_M3 eom_Cbi_s2 = brt_quat_dcm(brt_q4(s2_eom_6, s2_eom_7, s2_eom_8, s2_eom_9));
-	const brt_M3 eom_Cei_s2 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.2 * h));
-	const brt_V3 eom_xe_s2 = brt_m3_mul(eom_Cei_s2, eom_r_s2);
 	const brt_V3 eom_vr_s2 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s2, brt_v3(s2_eom_3, s2_eom_4, s2_eom_5));
-	const brt_V3 eom_lla_s2 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s2);
-	const brt_M3 eom_Cen_s2 = brt_ned_to_ecef(eom_lla_s2.v[0],
-	    eom_lla_s2.v[1]);
-	const brt_M3 eom_Cbn_s2 = brt_sixdof_cbn(eom_Cbi_s2, eom_Cei_s2,
-	    eom_Cen_s2);
+	const brt_V3 eom_geo_s2 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s2);
 	const brt_V3 eom_vb_s2 = brt_m3_mul(eom_Cbi_s2, eom_vr_s2);
 	const double eom_y3_s2[3] = {
 		s2_eom_0,
@@ -2424,7 +2086,7 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s2[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s2.v[2]
+		eom_geo_s2.v[2]
 	};
 	const double eom_y8_s2[9] = {
 		eom_Cbi_s2.m[0],
@@ -2436,17 +2098,6 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s2.m[6],
 		eom_Cbi_s2.m[7],
 		eom_Cbi_s2.m[8]
-	};
-	const double eom_y10_s2[9] = {
-		eom_Cbn_s2.m[0],
-		eom_Cbn_s2.m[1],
-		eom_Cbn_s2.m[2],
-		eom_Cbn_s2.m[3],
-		eom_Cbn_s2.m[4],
-		eom_Cbn_s2.m[5],
-		eom_Cbn_s2.m[6],
-		eom_Cbn_s2.m[7],
-		eom_Cbn_s2.m[8]
 	};
 	const double eom_y11_s2[3] = {
 		eom_vb_s2.v[0],
@@ -2508,31 +2159,18 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s2 = brt_us76_english(height_y_s2);
 	const double atmosphere_y3_s2 = atmosphere_atm_s2.rho;
-	const double atmosphere_y4_s2 = atmosphere_atm_s2.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s2[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s2 = brt_v3(eom_y11_s2[0], eom_y11_s2[1],
 	    eom_y11_s2[2]);
-	const brt_M3 air_u2_s2 = brt_m3_of(eom_y10_s2[0], eom_y10_s2[1],
-	    eom_y10_s2[2], eom_y10_s2[3], eom_y10_s2[4], eom_y10_s2[5],
-	    eom_y10_s2[6], eom_y10_s2[7], eom_y10_s2[8]);
-	const brt_V3 air_u3_s2 = brt_v3(wind_y_s2[0], wind_y_s2[1],
-	    wind_y_s2[2]);
-	const brt_AirData air_air_s2 = brt_air_data(air_u1_s2, air_u2_s2,
-	    air_u3_s2, atmosphere_y3_s2, atmosphere_y4_s2);
+	const brt_V3 air_v_s2 = air_u1_s2;
+	const double air_V_s2 = brt_v3_norm(air_v_s2);
 	const double air_y1_s2[3] = {
-		air_air_s2.v.v[0],
-		air_air_s2.v.v[1],
-		air_air_s2.v.v[2]
+		air_v_s2.v[0],
+		air_v_s2.v[1],
+		air_v_s2.v[2]
 	};
-	const double air_y2_s2 = air_air_s2.V;
+	const double air_y2_s2 = air_V_s2;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s2[3] = {
@@ -2616,17 +2254,10 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s3 = brt_v3(s3_eom_0, s3_eom_1, s3_eom_2);
 	const brt_M3 eom_Cbi_s3 = brt_quat_dcm(brt_q4(s3_eom_6, s3_eom_7, s3_eom_8, s3_eom_9));
-	const brt_M3 eom_Cei_s3 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.3 * h));
-	const brt_V3 eom_xe_s3 = brt_m3_mul(eom_Cei_s3, eom_r_s3);
 	const brt_V3 eom_vr_s3 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s3, brt_v3(s3_eom_3, s3_eom_4, s3_eom_5));
-	const brt_V3 eom_lla_s3 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s3);
-	const brt_M3 eom_Cen_s3 = brt_ned_to_ecef(eom_lla_s3.v[0],
-	    eom_lla_s3.v[1]);
-	const brt_M3 eom_Cbn_s3 = brt_sixdof_cbn(eom_Cbi_s3, eom_Cei_s3,
-	    eom_Cen_s3);
+	const brt_V3 eom_geo_s3 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s3);
 	const brt_V3 eom_vb_s3 = brt_m3_mul(eom_Cbi_s3, eom_vr_s3);
 	const double eom_y3_s3[3] = {
 		s3_eom_0,
@@ -2636,7 +2267,7 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s3[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s3.v[2]
+		eom_geo_s3.v[2]
 	};
 	const double eom_y8_s3[9] = {
 		eom_Cbi_s3.m[0],
@@ -2648,17 +2279,6 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s3.m[6],
 		eom_Cbi_s3.m[7],
 		eom_Cbi_s3.m[8]
-	};
-	const double eom_y10_s3[9] = {
-		eom_Cbn_s3.m[0],
-		eom_Cbn_s3.m[1],
-		eom_Cbn_s3.m[2],
-		eom_Cbn_s3.m[3],
-		eom_Cbn_s3.m[4],
-		eom_Cbn_s3.m[5],
-		eom_Cbn_s3.m[6],
-		eom_Cbn_s3.m[7],
-		eom_Cbn_s3.m[8]
 	};
 	const double eom_y11_s3[3] = {
 		eom_vb_s3.v[0],
@@ -2720,31 +2340,18 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s3 = brt_us76_english(height_y_s3);
 	const double atmosphere_y3_s3 = atmosphere_atm_s3.rho;
-	const double atmosphere_y4_s3 = atmosphere_atm_s3.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s3[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s3 = brt_v3(eom_y11_s3[0], eom_y11_s3[1],
 	    eom_y11_s3[2]);
-	const brt_M3 air_u2_s3 = brt_m3_of(eom_y10_s3[0], eom_y10_s3[1],
-	    eom_y10_s3[2], eom_y10_s3[3], eom_y10_s3[4], eom_y10_s3[5],
-	    eom_y10_s3[6], eom_y10_s3[7], eom_y10_s3[8]);
-	const brt_V3 air_u3_s3 = brt_v3(wind_y_s3[0], wind_y_s3[1],
-	    wind_y_s3[2]);
-	const brt_AirData air_air_s3 = brt_air_data(air_u1_s3, air_u2_s3,
-	    air_u3_s3, atmosphere_y3_s3, atmosphere_y4_s3);
+	const brt_V3 air_v_s3 = air_u1_s3;
+	const double air_V_s3 = brt_v3_norm(air_v_s3);
 	const double air_y1_s3[3] = {
-		air_air_s3.v.v[0],
-		air_air_s3.v.v[1],
-		air_air_s3.v.v[2]
+		air_v_s3.v[0],
+		air_v_s3.v[1],
+		air_v_s3.v[2]
 	};
-	const double air_y2_s3 = air_air_s3.V;
+	const double air_y2_s3 = air_V_s3;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s3[3] = {
@@ -2828,17 +2435,10 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s4 = brt_v3(s4_eom_0, s4_eom_1, s4_eom_2);
 	const brt_M3 eom_Cbi_s4 = brt_quat_dcm(brt_q4(s4_eom_6, s4_eom_7, s4_eom_8, s4_eom_9));
-	const brt_M3 eom_Cei_s4 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + 0.8 * h));
-	const brt_V3 eom_xe_s4 = brt_m3_mul(eom_Cei_s4, eom_r_s4);
 	const brt_V3 eom_vr_s4 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s4, brt_v3(s4_eom_3, s4_eom_4, s4_eom_5));
-	const brt_V3 eom_lla_s4 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s4);
-	const brt_M3 eom_Cen_s4 = brt_ned_to_ecef(eom_lla_s4.v[0],
-	    eom_lla_s4.v[1]);
-	const brt_M3 eom_Cbn_s4 = brt_sixdof_cbn(eom_Cbi_s4, eom_Cei_s4,
-	    eom_Cen_s4);
+	const brt_V3 eom_geo_s4 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s4);
 	const brt_V3 eom_vb_s4 = brt_m3_mul(eom_Cbi_s4, eom_vr_s4);
 	const double eom_y3_s4[3] = {
 		s4_eom_0,
@@ -2848,7 +2448,7 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s4[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s4.v[2]
+		eom_geo_s4.v[2]
 	};
 	const double eom_y8_s4[9] = {
 		eom_Cbi_s4.m[0],
@@ -2860,17 +2460,6 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s4.m[6],
 		eom_Cbi_s4.m[7],
 		eom_Cbi_s4.m[8]
-	};
-	const double eom_y10_s4[9] = {
-		eom_Cbn_s4.m[0],
-		eom_Cbn_s4.m[1],
-		eom_Cbn_s4.m[2],
-		eom_Cbn_s4.m[3],
-		eom_Cbn_s4.m[4],
-		eom_Cbn_s4.m[5],
-		eom_Cbn_s4.m[6],
-		eom_Cbn_s4.m[7],
-		eom_Cbn_s4.m[8]
 	};
 	const double eom_y11_s4[3] = {
 		eom_vb_s4.v[0],
@@ -2932,31 +2521,18 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s4 = brt_us76_english(height_y_s4);
 	const double atmosphere_y3_s4 = atmosphere_atm_s4.rho;
-	const double atmosphere_y4_s4 = atmosphere_atm_s4.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s4[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s4 = brt_v3(eom_y11_s4[0], eom_y11_s4[1],
 	    eom_y11_s4[2]);
-	const brt_M3 air_u2_s4 = brt_m3_of(eom_y10_s4[0], eom_y10_s4[1],
-	    eom_y10_s4[2], eom_y10_s4[3], eom_y10_s4[4], eom_y10_s4[5],
-	    eom_y10_s4[6], eom_y10_s4[7], eom_y10_s4[8]);
-	const brt_V3 air_u3_s4 = brt_v3(wind_y_s4[0], wind_y_s4[1],
-	    wind_y_s4[2]);
-	const brt_AirData air_air_s4 = brt_air_data(air_u1_s4, air_u2_s4,
-	    air_u3_s4, atmosphere_y3_s4, atmosphere_y4_s4);
+	const brt_V3 air_v_s4 = air_u1_s4;
+	const double air_V_s4 = brt_v3_norm(air_v_s4);
 	const double air_y1_s4[3] = {
-		air_air_s4.v.v[0],
-		air_air_s4.v.v[1],
-		air_air_s4.v.v[2]
+		air_v_s4.v[0],
+		air_v_s4.v[1],
+		air_v_s4.v[2]
 	};
-	const double air_y2_s4 = air_air_s4.V;
+	const double air_y2_s4 = air_V_s4;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s4[3] = {
@@ -3066,17 +2642,10 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s5 = brt_v3(s5_eom_0, s5_eom_1, s5_eom_2);
 	const brt_M3 eom_Cbi_s5 = brt_quat_dcm(brt_q4(s5_eom_6, s5_eom_7, s5_eom_8, s5_eom_9));
-	const brt_M3 eom_Cei_s5 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + (8.0 / 9.0) * h));
-	const brt_V3 eom_xe_s5 = brt_m3_mul(eom_Cei_s5, eom_r_s5);
 	const brt_V3 eom_vr_s5 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s5, brt_v3(s5_eom_3, s5_eom_4, s5_eom_5));
-	const brt_V3 eom_lla_s5 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s5);
-	const brt_M3 eom_Cen_s5 = brt_ned_to_ecef(eom_lla_s5.v[0],
-	    eom_lla_s5.v[1]);
-	const brt_M3 eom_Cbn_s5 = brt_sixdof_cbn(eom_Cbi_s5, eom_Cei_s5,
-	    eom_Cen_s5);
+	const brt_V3 eom_geo_s5 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s5);
 	const brt_V3 eom_vb_s5 = brt_m3_mul(eom_Cbi_s5, eom_vr_s5);
 	const double eom_y3_s5[3] = {
 		s5_eom_0,
@@ -3086,7 +2655,7 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s5[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s5.v[2]
+		eom_geo_s5.v[2]
 	};
 	const double eom_y8_s5[9] = {
 		eom_Cbi_s5.m[0],
@@ -3098,17 +2667,6 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s5.m[6],
 		eom_Cbi_s5.m[7],
 		eom_Cbi_s5.m[8]
-	};
-	const double eom_y10_s5[9] = {
-		eom_Cbn_s5.m[0],
-		eom_Cbn_s5.m[1],
-		eom_Cbn_s5.m[2],
-		eom_Cbn_s5.m[3],
-		eom_Cbn_s5.m[4],
-		eom_Cbn_s5.m[5],
-		eom_Cbn_s5.m[6],
-		eom_Cbn_s5.m[7],
-		eom_Cbn_s5.m[8]
 	};
 	const double eom_y11_s5[3] = {
 		eom_vb_s5.v[0],
@@ -3170,31 +2728,18 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s5 = brt_us76_english(height_y_s5);
 	const double atmosphere_y3_s5 = atmosphere_atm_s5.rho;
-	const double atmosphere_y4_s5 = atmosphere_atm_s5.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s5[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s5 = brt_v3(eom_y11_s5[0], eom_y11_s5[1],
 	    eom_y11_s5[2]);
-	const brt_M3 air_u2_s5 = brt_m3_of(eom_y10_s5[0], eom_y10_s5[1],
-	    eom_y10_s5[2], eom_y10_s5[3], eom_y10_s5[4], eom_y10_s5[5],
-	    eom_y10_s5[6], eom_y10_s5[7], eom_y10_s5[8]);
-	const brt_V3 air_u3_s5 = brt_v3(wind_y_s5[0], wind_y_s5[1],
-	    wind_y_s5[2]);
-	const brt_AirData air_air_s5 = brt_air_data(air_u1_s5, air_u2_s5,
-	    air_u3_s5, atmosphere_y3_s5, atmosphere_y4_s5);
+	const brt_V3 air_v_s5 = air_u1_s5;
+	const double air_V_s5 = brt_v3_norm(air_v_s5);
 	const double air_y1_s5[3] = {
-		air_air_s5.v.v[0],
-		air_air_s5.v.v[1],
-		air_air_s5.v.v[2]
+		air_v_s5.v[0],
+		air_v_s5.v[1],
+		air_v_s5.v[2]
 	};
-	const double air_y2_s5 = air_air_s5.V;
+	const double air_y2_s5 = air_V_s5;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s5[3] = {
@@ -3307,17 +2852,10 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r_s6 = brt_v3(s6_eom_0, s6_eom_1, s6_eom_2);
 	const brt_M3 eom_Cbi_s6 = brt_quat_dcm(brt_q4(s6_eom_6, s6_eom_7, s6_eom_8, s6_eom_9));
-	const brt_M3 eom_Cei_s6 = brt_rot3(0.0
-	    + 7.2921149999999999e-05 * (t + h));
-	const brt_V3 eom_xe_s6 = brt_m3_mul(eom_Cei_s6, eom_r_s6);
 	const brt_V3 eom_vr_s6 = brt_sixdof_vrel(7.2921149999999999e-05,
 	    eom_r_s6, brt_v3(s6_eom_3, s6_eom_4, s6_eom_5));
-	const brt_V3 eom_lla_s6 = brt_ecef_to_geodetic(20925646.325459316,
-	    0.0033528106647474805, eom_xe_s6);
-	const brt_M3 eom_Cen_s6 = brt_ned_to_ecef(eom_lla_s6.v[0],
-	    eom_lla_s6.v[1]);
-	const brt_M3 eom_Cbn_s6 = brt_sixdof_cbn(eom_Cbi_s6, eom_Cei_s6,
-	    eom_Cen_s6);
+	const brt_V3 eom_geo_s6 = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r_s6);
 	const brt_V3 eom_vb_s6 = brt_m3_mul(eom_Cbi_s6, eom_vr_s6);
 	const double eom_y3_s6[3] = {
 		s6_eom_0,
@@ -3327,7 +2865,7 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	const double eom_y5_s6[3] = {
 		0.0 /* not read */,
 		0.0 /* not read */,
-		eom_lla_s6.v[2]
+		eom_geo_s6.v[2]
 	};
 	const double eom_y8_s6[9] = {
 		eom_Cbi_s6.m[0],
@@ -3339,17 +2877,6 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 		eom_Cbi_s6.m[6],
 		eom_Cbi_s6.m[7],
 		eom_Cbi_s6.m[8]
-	};
-	const double eom_y10_s6[9] = {
-		eom_Cbn_s6.m[0],
-		eom_Cbn_s6.m[1],
-		eom_Cbn_s6.m[2],
-		eom_Cbn_s6.m[3],
-		eom_Cbn_s6.m[4],
-		eom_Cbn_s6.m[5],
-		eom_Cbn_s6.m[6],
-		eom_Cbn_s6.m[7],
-		eom_Cbn_s6.m[8]
 	};
 	const double eom_y11_s6[3] = {
 		eom_vb_s6.v[0],
@@ -3411,31 +2938,18 @@ atmos_06_step1_dp5(const double *BLOCKC_RESTRICT pb,
 	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
 	const brt_Atmos atmosphere_atm_s6 = brt_us76_english(height_y_s6);
 	const double atmosphere_y3_s6 = atmosphere_atm_s6.rho;
-	const double atmosphere_y4_s6 = atmosphere_atm_s6.a;
-
-	/* Constant 'wind': y = value */
-	const double wind_y_s6[3] = {
-		0.0,
-		0.0,
-		0.0
-	};
 
 	/* AirData 'air': v_air = V_b - C_bn w_ned */
 	const brt_V3 air_u1_s6 = brt_v3(eom_y11_s6[0], eom_y11_s6[1],
 	    eom_y11_s6[2]);
-	const brt_M3 air_u2_s6 = brt_m3_of(eom_y10_s6[0], eom_y10_s6[1],
-	    eom_y10_s6[2], eom_y10_s6[3], eom_y10_s6[4], eom_y10_s6[5],
-	    eom_y10_s6[6], eom_y10_s6[7], eom_y10_s6[8]);
-	const brt_V3 air_u3_s6 = brt_v3(wind_y_s6[0], wind_y_s6[1],
-	    wind_y_s6[2]);
-	const brt_AirData air_air_s6 = brt_air_data(air_u1_s6, air_u2_s6,
-	    air_u3_s6, atmosphere_y3_s6, atmosphere_y4_s6);
+	const brt_V3 air_v_s6 = air_u1_s6;
+	const double air_V_s6 = brt_v3_norm(air_v_s6);
 	const double air_y1_s6[3] = {
-		air_air_s6.v.v[0],
-		air_air_s6.v.v[1],
-		air_air_s6.v.v[2]
+		air_v_s6.v[0],
+		air_v_s6.v[1],
+		air_v_s6.v[2]
 	};
-	const double air_y2_s6 = air_air_s6.V;
+	const double air_y2_s6 = air_V_s6;
 
 	/* Product 'rho_V_v': y = u1 op1 u2 op2 ... */
 	const double rho_V_v_y_s6[3] = {

@@ -172,7 +172,7 @@ gravity(void)
 static void
 air_data(void)
 {
-	const brt_M3 eye = brt_m3_of(1, 0, 0, 0, 1, 0, 0, 0, 1);
+	const brt_M3 eye = brt_m3(1, 0, 0, 0, 1, 0, 0, 0, 1);
 	brt_AirData d = brt_air_data(brt_v3(0, 0, 0), eye, brt_v3(0, 0, 0), 1.2,
 	                             340);
 	expect(d.V == 0 && d.alpha == 0 && d.beta == 0 && d.qbar == 0 &&
