@@ -107,3 +107,18 @@ add_executable(bench_lookup lookup/bench_lookup.c)
 target_include_directories(bench_lookup PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_compile_options(bench_lookup PRIVATE -O2)
 target_link_libraries(bench_lookup PRIVATE blockc_core m)
+
+# One RK4 step of a SixDofEcef model with gravitation and atmosphere
+# (bench/sixdof): NASA check case 6, diagrams/nasa/atmos_06.xml, as blockc
+# generates it (the object library atmos_06_model, the project's flags)
+# against the same equations written by hand (hand_ecef.c, -O2), timed
+# side by side.  bench/sixdof/run.sh builds both with plain gcc at -O2
+# and at -O3 -march=native.
+#   cmake --build build --target bench_sixdof && build/bench/bench_sixdof
+if(NOT TARGET atmos_06_model)
+  blockc_add_model(NAME atmos_06 DIAGRAM ${PROJECT_SOURCE_DIR}/diagrams/nasa/atmos_06.xml)
+endif()
+add_executable(bench_sixdof sixdof/bench_sixdof.c sixdof/hand_ecef.c)
+target_include_directories(bench_sixdof PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sixdof)
+target_compile_options(bench_sixdof PRIVATE -O2)
+target_link_libraries(bench_sixdof PRIVATE atmos_06_model brt m)
