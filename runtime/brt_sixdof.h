@@ -82,15 +82,11 @@ brt_sixdof_wdot_fixed(brt_V3 w, brt_V3 M, brt_M3 I, brt_M3 Iinv)
 	return brt_m3_mul(Iinv, brt_v3_sub(M, brt_v3_cross(w, brt_m3_mul(I, w))));
 }
 
-/* SixDofBody: fixed mass m and inertia I (Iinv its inverse). */
+/* The derivative of state s from its acceleration a and angular
+ * acceleration wd. */
 static inline BLOCKC_HOSTDEV brt_X13
-brt_sixdof_body_deriv(brt_X13 s, brt_V3 F, brt_V3 M, double m, brt_M3 I,
-                      brt_M3 Iinv, double k)
+brt_sixdof_deriv(brt_X13 s, brt_V3 a, brt_V3 wd, double k)
 {
-	const brt_Q4 q = brt_x13_q(s);
-	const brt_V3 w = brt_x13_v3(s, 10);
-	const brt_V3 a = brt_m3_tmul(brt_quat_dcm(q), brt_v3_scale(1.0 / m, F));
-	const brt_V3 wd = brt_sixdof_wdot_fixed(w, M, I, Iinv);
 	brt_X13 d;
 	d.x[0] = s.x[3];
 	d.x[1] = s.x[4];
@@ -98,11 +94,22 @@ brt_sixdof_body_deriv(brt_X13 s, brt_V3 F, brt_V3 M, double m, brt_M3 I,
 	d.x[3] = a.v[0];
 	d.x[4] = a.v[1];
 	d.x[5] = a.v[2];
-	brt_sixdof_qdot(d.x + 6, q, w, k);
+	brt_sixdof_qdot(d.x + 6, brt_x13_q(s), brt_x13_v3(s, 10), k);
 	d.x[10] = wd.v[0];
 	d.x[11] = wd.v[1];
 	d.x[12] = wd.v[2];
 	return d;
+}
+
+/* SixDofBody: fixed mass m and inertia I (Iinv its inverse). */
+static inline BLOCKC_HOSTDEV brt_X13
+brt_sixdof_body_deriv(brt_X13 s, brt_V3 F, brt_V3 M, double m, brt_M3 I,
+                      brt_M3 Iinv, double k)
+{
+	const brt_V3 a = brt_m3_tmul(brt_quat_dcm(brt_x13_q(s)),
+	                             brt_v3_scale(1.0 / m, F));
+	return brt_sixdof_deriv(s, a, brt_sixdof_wdot_fixed(brt_x13_v3(s, 10), M,
+	                                                    I, Iinv), k);
 }
 
 /* SixDofEcef: mass m and its rate mdot, inertia I and its rate Idot, the
@@ -112,23 +119,12 @@ static inline BLOCKC_HOSTDEV brt_X13
 brt_sixdof_ecef_deriv(brt_X13 s, brt_V3 F, brt_V3 M, double m, double mdot,
                       brt_M3 I, brt_M3 Idot, brt_V3 vre, double k)
 {
-	const brt_Q4 q = brt_x13_q(s);
-	const brt_V3 w = brt_x13_v3(s, 10);
 	const brt_V3 f = brt_v3_add(F, brt_v3_scale(mdot, vre));
-	const brt_V3 a = brt_m3_tmul(brt_quat_dcm(q), brt_v3_scale(1.0 / m, f));
-	const brt_V3 wd = brt_sixdof_wdot(w, M, I, brt_m3_inverse(I), Idot);
-	brt_X13 d;
-	d.x[0] = s.x[3];
-	d.x[1] = s.x[4];
-	d.x[2] = s.x[5];
-	d.x[3] = a.v[0];
-	d.x[4] = a.v[1];
-	d.x[5] = a.v[2];
-	brt_sixdof_qdot(d.x + 6, q, w, k);
-	d.x[10] = wd.v[0];
-	d.x[11] = wd.v[1];
-	d.x[12] = wd.v[2];
-	return d;
+	const brt_V3 a = brt_m3_tmul(brt_quat_dcm(brt_x13_q(s)),
+	                             brt_v3_scale(1.0 / m, f));
+	return brt_sixdof_deriv(s, a, brt_sixdof_wdot(brt_x13_v3(s, 10), M, I,
+	                                              brt_m3_inverse(I), Idot),
+	                        k);
 }
 
 /* ---- SixDofEcef's outputs -------------------------------------------------
