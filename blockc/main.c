@@ -9,14 +9,29 @@
 #include <sys/stat.h>
 
 #include "blockc.h"
+#include "commands.h"
 
 static const Backend *const backends[] = {&backend_c, &backend_mpi,
                                            &backend_batch, &backend_cuda};
+
+static const struct {
+	const char *name;
+	int (*run)(int argc, char **argv);
+} commands[] = {
+	{"test", cmd_test},
+	{"diff-trace", cmd_diff_trace},
+	{"fmt", cmd_fmt},
+	{"graph", cmd_graph},
+};
 
 static void
 usage(FILE *f)
 {
 	fputs("usage: blockc [options] DIAGRAM.xml\n"
+	      "       blockc test DIAGRAM.xml --golden GOLDEN.csv [options]\n"
+	      "       blockc diff-trace TRACE.csv GOLDEN.csv [options]\n"
+	      "       blockc fmt [--check] DIAGRAM.xml...\n"
+	      "       blockc graph DIAGRAM.xml [-o FILE.dot]\n"
 	      "\n"
 	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c,\n"
 	      "and DIR/<model>_mpi.c, _batch.c or _cuda.cu for those targets.\n"
@@ -34,6 +49,8 @@ usage(FILE *f)
 	      "                  elab or sort (repeatable); with -d, files are\n"
 	      "                  written only if -o is given too\n"
 	      "  -h, --help      print this help\n"
+	      "\n"
+	      "Each command takes --help.\n"
 	      "\n"
 	      "Exit status: 0 success, 1 errors in the diagram, 2 bad command\n"
 	      "line, 3 internal compiler error.\n", f);
@@ -58,6 +75,13 @@ main(int argc, char **argv)
 	Buf dump = {0};
 	struct stat st;
 
+	for (i = 0; argc > 1 && i < (int)(sizeof commands / sizeof *commands);
+	     i++)
+		if (strcmp(argv[1], commands[i].name) == 0) {
+			int rc = commands[i].run(argc - 1, argv + 1);
+			xfree_all();
+			return rc;
+		}
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i];
 		if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
