@@ -99,5 +99,44 @@ else
 	bad "one parameter edit changed $n lines of the source and $h of the header"
 fi
 
+# One block's wiring changed (the spring and the damper swap inputs of the
+# Sum): every changed line of the generated source lies in that block's
+# group (from its "/* Sum 'net_force'" comment to the next blank line),
+# but for the model hash in the descriptor, which the wiring is part of.
+sed -e 's|<line from="damper" to="net_force:2"/>|<line from="spring" to="net_force:2"/>|' \
+    -e 's|<line from="spring" to="net_force:3"/>|<line from="damper" to="net_force:3"/>|' \
+	"$root/diagrams/mass_spring_damper.xml" >"$tmp/mass_spring_damper.xml"
+mkdir -p "$tmp/wire"
+"$blockc" "$tmp/mass_spring_damper.xml" -o "$tmp/wire"
+old=$tmp/a/mass_spring_damper/mass_spring_damper.c
+new=$tmp/wire/mass_spring_damper.c
+# the group of each changed line, on the side where it stands
+outside=$( { diff --old-line-format='o %dn
+' --new-line-format='n %dn
+' --unchanged-line-format= "$old" "$new"; } |
+	awk -v old="$old" -v new="$new" '
+		function group(file, n,   line, k, g) {
+			g = "-"
+			for (k = 1; (getline line < file) > 0 && k <= n; k++) {
+				if (line ~ /^\t\/\* [A-Za-z]+ '\''/)
+					g = line
+				else if (line == "")
+					g = "-"
+				if (k == n && line ~ /^\t"[0-9a-f]+",$/)
+					g = "hash"
+			}
+			close(file)
+			return g
+		}
+		{ g = group($1 == "o" ? old : new, $2)
+		  if (g != "hash" && g !~ /'\''net_force'\''/) print $1 " " $2 ": " g }')
+changed=$(diff "$old" "$new" | grep -c '^[<>]')
+if [ "$changed" -gt 0 ] && [ -z "$outside" ]; then
+	ok "a wiring edit changes only its block's group ($changed lines)"
+else
+	bad "a wiring edit changed $changed lines, these outside its block:"
+	echo "$outside"
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
