@@ -14,7 +14,8 @@
  *                emit_batch.c ... or as a batch of instances (CPU or CUDA)
  *
  * Only read.c sees libxml2.  After it every structure carries a Loc, so any
- * pass can report `file:line: error: ...`.  Memory comes from xalloc(),
+ * pass can report `file:line: error: ...`.  (blockc fmt reads the file
+ * through read.c too, as an XNode tree that keeps the comments.)  Memory comes from xalloc(),
  * an arena that main() frees in one go.
  */
 #ifndef BLOCKC_H
@@ -141,6 +142,33 @@ typedef struct {
 
 Diagram *xml_read(const char *path);
 int check_diagram(const Diagram *d);
+
+/* A diagram file as a plain XML tree (read.c -> cmd_fmt.c): elements,
+ * comments and processing instructions in document order.  Whitespace
+ * between them is dropped, but each node records whether a blank line
+ * (blank_before) or no line break at all (same_line) comes before it
+ * since the node before it or its parent's start tag; both are 0 outside
+ * the root element. */
+typedef enum { XN_ELEMENT, XN_COMMENT, XN_PI } XNodeKind;
+
+typedef struct XNode XNode;
+struct XNode {
+	XNodeKind kind;
+	const char *name;     /* element name, PI target; NULL for a comment */
+	const char *text;     /* comment text, PI content */
+	Attr *attrs;          /* an element's attributes, as written */
+	int nattrs;
+	XNode *kids;
+	int nkids;
+	int blank_before, same_line;
+	Loc loc;
+};
+
+/* Reads path as xml_read does, with the same refusals (DOCTYPE, size,
+ * schema) and messages, and returns the document: an XN_ELEMENT with name
+ * NULL whose kids are the root element and the comments around it.
+ * NULL after reporting. */
+XNode *xml_read_tree(const char *path);
 
 /* ---- expr.c: parameter expressions ------------------------------------- */
 

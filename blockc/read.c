@@ -11,7 +11,9 @@
  * into the binary as blockc_schema_rng), so structural mistakes get
  * libxml2's precise messages with their lines.  Only then is the tree
  * copied into the compiler's own structures, each element keeping its line:
- * nothing after this pass sees libxml2.
+ * nothing after this pass sees libxml2.  xml_read_tree() reads a file the
+ * same way, with the same refusals, but keeps it as a plain tree with its
+ * comments, for blockc fmt (cmd_fmt.c), which must write back what it read.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -353,12 +355,90 @@ validate(xmlDoc *doc)
 	return rc == 0;
 }
 
-Diagram *
-xml_read(const char *path)
+/* The document's tree from n's children: elements, comments and
+ * processing instructions, and for each whether a blank line or no line
+ * break at all separates it from what comes before it. */
+static void
+treeof(XNode *t, xmlNode *n)
+{
+	xmlNode *c;
+	xmlAttr *a;
+	int k = 0, nl = 0, first = 1;
+
+	if (n->type == XML_ELEMENT_NODE) {   /* else the document */
+		t->loc = locof(n);
+		for (a = n->properties; a; a = a->next)
+			k++;
+	}
+	t->attrs = xalloc((size_t)k * sizeof *t->attrs);
+	for (a = k ? n->properties : NULL; a; a = a->next) {
+		t->attrs[t->nattrs].name = xstrdup((const char *)a->name);
+		t->attrs[t->nattrs].value = prop(n, (const char *)a->name);
+		t->nattrs++;
+	}
+	k = 0;
+	for (c = n->children; c; c = c->next)
+		k++;
+	t->kids = xalloc((size_t)k * sizeof *t->kids);
+	for (c = n->children; c; c = c->next) {
+		XNode *kid = &t->kids[t->nkids];
+		if (c->type == XML_TEXT_NODE) {
+			const char *s = (const char *)c->content;
+			for (; s && *s; s++)
+				nl += *s == '\n';
+			continue;
+		}
+		if (c->type == XML_ELEMENT_NODE) {
+			kid->kind = XN_ELEMENT;
+			kid->name = xstrdup((const char *)c->name);
+			treeof(kid, c);
+		} else if (c->type == XML_COMMENT_NODE || c->type == XML_PI_NODE) {
+			kid->kind = c->type == XML_PI_NODE ? XN_PI : XN_COMMENT;
+			kid->name = c->type == XML_PI_NODE ?
+			            xstrdup((const char *)c->name) : NULL;
+			kid->text = xstrdup(c->content ? (const char *)c->content : "");
+			kid->loc.file = curfile;
+			kid->loc.line = (int)xmlGetLineNo(c);
+		} else
+			continue;
+		/* whitespace between nodes is kept only in elements */
+		if (n->type == XML_ELEMENT_NODE) {
+			kid->same_line = nl == 0;
+			kid->blank_before = nl >= 2 && !first;
+		}
+		first = 0;
+		nl = 0;
+		t->nkids++;
+	}
+}
+
+static void *
+diagramof(const char *path, xmlDoc *doc)
+{
+	Diagram *d = xalloc(sizeof *d);
+	d->file = path;
+	readdiagram(d, xmlDocGetRootElement(doc));
+	return d;
+}
+
+static void *
+documentof(const char *path, xmlDoc *doc)
+{
+	XNode *t = xalloc(sizeof *t);
+	(void)path;
+	t->kind = XN_ELEMENT;
+	treeof(t, (xmlNode *)doc);
+	return t;
+}
+
+/* Reads, parses and validates path; then returns what take() makes of
+ * the document, or NULL after reporting. */
+static void *
+readfile(const char *path, void *(*take)(const char *path, xmlDoc *doc))
 {
 	xmlParserCtxtPtr ctxt;
 	xmlDoc *doc;
-	Diagram *d = NULL;
+	void *d = NULL;
 	struct stat st;
 	Loc l = {path, 0};
 	int nerr = diag_nerr;
@@ -402,11 +482,8 @@ xml_read(const char *path)
 			xmlNode *root = xmlDocGetRootElement(doc);
 			if (lines)
 				marklines(root, lines, nlines, 0);
-			if (!missingattrs(root) && validate(doc)) {
-				d = xalloc(sizeof *d);
-				d->file = path;
-				readdiagram(d, root);
-			}
+			if (!missingattrs(root) && validate(doc))
+				d = take(path, doc);
 		}
 		free(lines);
 	} else if (!doc && diag_nerr == nerr)
@@ -416,4 +493,16 @@ xml_read(const char *path)
 	xmlFreeParserCtxt(ctxt);
 	xmlSetStructuredErrorFunc(NULL, NULL);
 	return diag_nerr == nerr ? d : NULL;
+}
+
+Diagram *
+xml_read(const char *path)
+{
+	return readfile(path, diagramof);
+}
+
+XNode *
+xml_read_tree(const char *path)
+{
+	return readfile(path, documentof);
 }

@@ -34,7 +34,7 @@
   <param name="T" value="0.02" tunable="false"/>
   <param name="umax" value="1.5" tunable="false"/>
   <block type="Step" name="reference" time="0.1" before="0" after="1"/>
-  <subsystem name="controller" sample="T" partition="1">
+  <subsystem name="controller" partition="1" sample="T">
     <block type="Inport" name="r" port="1"/>
     <block type="Inport" name="y" port="2"/>
     <block type="ZeroOrderHold" name="adc"/>

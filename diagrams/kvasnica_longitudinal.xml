@@ -41,10 +41,16 @@
   <param name="den" value="[1 1.1338 62.7975 28.6585 4.09291]"/>
   <block type="Step" name="throttle" time="0" after="1"/>
   <block type="Step" name="elevator" time="0" after="1"/>
-  <block type="TransferFcn" name="V_throttle" partition="1" num="5*[1 1.12 62.782 25.32]" den="den"/>
-  <block type="TransferFcn" name="V_elevator" partition="2" num="-0.11*[0 0 9.81 620.973] - 0.42*[0 0 9.81 -10.006]" den="den"/>
-  <block type="TransferFcn" name="alpha_throttle" partition="3" num="5*[0 -0.002 -0.252 -0.1]" den="den"/>
-  <block type="TransferFcn" name="alpha_elevator" partition="4" num="0.11*[1 0.886 0.0124 -2.453] - 0.42*[0 1 0.414 0.025]" den="den"/>
+  <block type="TransferFcn" name="V_throttle" num="5*[1 1.12 62.782 25.32]"
+         den="den" partition="1"/>
+  <block type="TransferFcn" name="V_elevator"
+         num="-0.11*[0 0 9.81 620.973] - 0.42*[0 0 9.81 -10.006]" den="den"
+         partition="2"/>
+  <block type="TransferFcn" name="alpha_throttle" num="5*[0 -0.002 -0.252 -0.1]"
+         den="den" partition="3"/>
+  <block type="TransferFcn" name="alpha_elevator"
+         num="0.11*[1 0.886 0.0124 -2.453] - 0.42*[0 1 0.414 0.025]" den="den"
+         partition="4"/>
   <block type="Sum" name="sum_V" signs="++"/>
   <block type="Sum" name="sum_alpha" signs="++"/>
   <block type="Outport" name="V_from_throttle"/>

@@ -35,7 +35,8 @@
          altitude="30000" rates="[10 20 30]*deg"/>
   <block type="Constant" name="m" value="mass"/>
   <block type="Constant" name="mdot" value="0"/>
-  <block type="Constant" name="inertia" value="[0.001894220 0.006211019 0.007194665]"/>
+  <block type="Constant" name="inertia"
+         value="[0.001894220 0.006211019 0.007194665]"/>
   <block type="Constant" name="inertia_rate" value="[0 0 0]"/>
   <block type="Gravity" name="gravity" mu="mu" j2="J2" a="a_ft"/>
   <block type="MatrixMultiply" name="gravity_body"/>

@@ -1,0 +1,7 @@
+# blockc graph (run.sh): subsystem.xml and loop.xml against their expected
+# DOT text (subsystem.dot, loop.dot), byte for byte; -o, errors, the
+# command line; and, where Graphviz is installed, dot -Tsvg on the graph
+# of every diagram of diagrams/.
+add_test(NAME graph
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:blockc>
+          ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
