@@ -30,6 +30,32 @@ include(CTest)
 add_subdirectory(blockc)
 add_subdirectory(runtime)
 
+# `blockc test` builds models itself: the compiler CMake found and, for a
+# blockc that runs where it was built, the runtime's paths.  (An installed
+# blockc finds the runtime beside itself.)
+string(JOIN " " _blockc_link ${BRT_LINK_LIBRARIES} -lm)
+target_compile_definitions(blockc_core PRIVATE
+  BLOCKC_VERSION="${PROJECT_VERSION}"
+  BLOCKC_CC="${CMAKE_C_COMPILER}"
+  BLOCKC_BUILD_INCLUDE="${PROJECT_SOURCE_DIR}/runtime"
+  BLOCKC_BUILD_LIBDIR="$<TARGET_FILE_DIR:brt>"
+  BLOCKC_LINK="${_blockc_link}")
+add_dependencies(blockc brt brt_batch)
+
+# cmake --install: the compiler, the runtime (libraries, headers, main()
+# templates) and find_package(Blockc) for a user's project.
+install(TARGETS blockc RUNTIME DESTINATION bin)
+install(TARGETS brt brt_batch ARCHIVE DESTINATION lib)
+file(GLOB _brt_headers ${PROJECT_SOURCE_DIR}/runtime/*.h
+     ${PROJECT_SOURCE_DIR}/runtime/*.cuh)
+install(FILES ${_brt_headers} DESTINATION include/blockc)
+set(BRT_LINK_LIBRARIES_LIST "${BRT_LINK_LIBRARIES}")
+configure_file(cmake/BlockcConfig.cmake.in
+               ${PROJECT_BINARY_DIR}/BlockcConfig.cmake @ONLY)
+install(FILES cmake/Blockc.cmake ${PROJECT_BINARY_DIR}/BlockcConfig.cmake
+        runtime/model_main.c.in runtime/batch_main.c.in runtime/mpi_main.c.in
+        DESTINATION lib/cmake/blockc)
+
 # blockc_add_model() and blockc_add_trace_test(), as a user's project uses them.
 set(BLOCKC_EXECUTABLE $<TARGET_FILE:blockc>)
 include(cmake/Blockc.cmake)

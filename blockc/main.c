@@ -30,7 +30,7 @@ usage(FILE *f)
 	fputs("usage: blockc [options] DIAGRAM.xml\n"
 	      "       blockc test DIAGRAM.xml --golden GOLDEN.csv [options]\n"
 	      "       blockc diff-trace TRACE.csv GOLDEN.csv [options]\n"
-	      "       blockc fmt [--check] DIAGRAM.xml...\n"
+	      "       blockc fmt [--check | --stdout] DIAGRAM.xml...\n"
 	      "       blockc graph DIAGRAM.xml [-o FILE.dot]\n"
 	      "\n"
 	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c,\n"

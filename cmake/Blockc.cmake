@@ -12,13 +12,31 @@
 # of lookup blocks), so that changing one regenerates it too; the MPI
 # and batch functions below take it as well.
 #
+#   blockc_add_trace_test(NAME <test> DIAGRAM <file.xml> GOLDEN <file.csv>
+#                         [ATOL <a>] [RTOL <r>] [SHIFT <s>] [TUBE]
+#                         [COLUMNS <name>=<atol>[,<rtol>]...]
+#                         [TARGET c|batch] [ARGS <run option>...])
+#
+# Adds a ctest test that runs `blockc test`: generates the diagram's C,
+# builds it, runs it (with ARGS, e.g. --decimate 10) and compares its
+# trace with GOLDEN within the tolerances.  Make or refresh the golden
+# file with `blockc test <file.xml> --golden <file.csv> --update`; it
+# records the diagram's canonical hash, so a test whose diagram changed
+# since says so.
+#
 # Set BLOCKC_EXECUTABLE to the blockc to use (this project sets it to its
-# own build of blockc).
+# own build of blockc; find_package(Blockc) to the installed one).
 
 if(NOT DEFINED BLOCKC_EXECUTABLE)
   find_program(BLOCKC_EXECUTABLE blockc REQUIRED)
 endif()
-set(BLOCKC_MAIN_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/../runtime/model_main.c.in)
+# the main() templates: beside this file once installed, else in the tree
+if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/model_main.c.in)
+  set(_blockc_templates ${CMAKE_CURRENT_LIST_DIR})
+else()
+  set(_blockc_templates ${CMAKE_CURRENT_LIST_DIR}/../runtime)
+endif()
+set(BLOCKC_MAIN_TEMPLATE ${_blockc_templates}/model_main.c.in)
 
 function(blockc_add_model)
   cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR" "DEPENDS" ${ARGN})
@@ -65,7 +83,7 @@ endfunction()
 # brt_mpi).  Without RANKS the diagram's partition attributes decide;
 # RANKS n has blockc choose over n ranks.  Does nothing but say so when
 # the runtime was configured without MPI.
-set(BLOCKC_MPI_MAIN_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/../runtime/mpi_main.c.in)
+set(BLOCKC_MPI_MAIN_TEMPLATE ${_blockc_templates}/mpi_main.c.in)
 
 function(blockc_add_mpi_model)
   cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;RANKS;OUTPUT_DIR" "DEPENDS" ${ARGN})
@@ -183,7 +201,7 @@ function(_blockc_batch_like target suffix)
   endif()
 endfunction()
 
-set(BLOCKC_BATCH_MAIN_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/../runtime/batch_main.c.in)
+set(BLOCKC_BATCH_MAIN_TEMPLATE ${_blockc_templates}/batch_main.c.in)
 
 function(blockc_add_batch_model)
   _blockc_batch_like(batch batch.c ${ARGN})
@@ -191,4 +209,32 @@ endfunction()
 
 function(blockc_add_cuda_model)
   _blockc_batch_like(cuda cuda.cu ${ARGN})
+endfunction()
+
+function(blockc_add_trace_test)
+  cmake_parse_arguments(BT "TUBE" "NAME;DIAGRAM;GOLDEN;ATOL;RTOL;SHIFT;TARGET"
+                        "COLUMNS;ARGS" ${ARGN})
+  if(NOT BT_NAME OR NOT BT_DIAGRAM OR NOT BT_GOLDEN)
+    message(FATAL_ERROR "blockc_add_trace_test needs NAME, DIAGRAM and GOLDEN")
+  endif()
+  get_filename_component(diagram ${BT_DIAGRAM} ABSOLUTE)
+  get_filename_component(golden ${BT_GOLDEN} ABSOLUTE)
+  set(opts)
+  foreach(o ATOL RTOL SHIFT TARGET)
+    if(DEFINED BT_${o})
+      string(TOLOWER ${o} flag)
+      list(APPEND opts --${flag} ${BT_${o}})
+    endif()
+  endforeach()
+  foreach(c ${BT_COLUMNS})
+    list(APPEND opts --col ${c})
+  endforeach()
+  if(BT_TUBE)
+    list(APPEND opts --tube)
+  endif()
+  if(BT_ARGS)
+    list(APPEND opts -- ${BT_ARGS})
+  endif()
+  add_test(NAME ${BT_NAME}
+    COMMAND ${BLOCKC_EXECUTABLE} test ${diagram} --golden ${golden} ${opts})
 endfunction()

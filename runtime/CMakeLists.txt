@@ -28,6 +28,8 @@ add_library(brt STATIC
 target_include_directories(brt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(brt PRIVATE ${BRT_SUNDIALS_INCLUDE_DIR})
 target_link_libraries(brt PUBLIC ${_brt_sundials} m)
+# what `blockc test` links a model with, beside libbrt.a
+set(BRT_LINK_LIBRARIES ${_brt_sundials} CACHE INTERNAL "")
 set_target_properties(brt PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                                      C_EXTENSIONS OFF)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")

@@ -14,6 +14,7 @@ add_subdirectory(nasa)
 add_subdirectory(difftrace)
 add_subdirectory(fmt)
 add_subdirectory(graph)
+add_subdirectory(goldentest)
 
 add_executable(tracecmp tools/tracecmp.c)
 target_link_libraries(tracecmp PRIVATE m)
