@@ -8,8 +8,9 @@
 #   - --update writes a golden file with provenance that then passes;
 #     an edited diagram says it changed, a reformatted one does not;
 #   - a missing golden file and a broken diagram are refused;
-#   - the installed tool (cmake --install BUILD) does the same, and a
-#     user's CMake project gets the test from blockc_add_trace_test().
+#   - the installed tool (cmake --install BUILD) does the same, and runs
+#     fmt, graph and diff-trace; a user's CMake project gets the test
+#     from blockc_add_trace_test().
 set -u
 blockc=$1
 root=$2
@@ -99,6 +100,12 @@ if cmake --install "$build" --prefix "$tmp/inst" >"$tmp/install.log" 2>&1; then
 	expect 0 "pass: 2 columns" "the installed blockc test" -- \
 		"$tmp/inst/bin/blockc" test "$msd" --golden "$exact" --atol 1e-8 \
 		--rtol 0 -- --decimate 10
+	expect 0 "" "the installed blockc fmt --check" -- \
+		"$tmp/inst/bin/blockc" fmt --check "$msd"
+	expect 0 "digraph" "the installed blockc graph" -- \
+		"$tmp/inst/bin/blockc" graph "$msd"
+	expect 0 "pass" "the installed blockc diff-trace" -- \
+		"$tmp/inst/bin/blockc" diff-trace "$exact" "$exact"
 	mkdir -p "$tmp/user"
 	cp "$msd" "$exact" "$tmp/user/"
 	cat >"$tmp/user/CMakeLists.txt" <<'EOT'
