@@ -1024,7 +1024,10 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 		Buf pruned = {0};
 		emit_prune(&pruned, b.s);   /* what only the stages read */
 		free(b.s);
-		text = emit_hits(m, pruned.s, memref(e, "tick_"));
+		/* emit_hits gives its argument back when no flag is read */
+		text = xstrdup(emit_hits(m, pruned.s ? pruned.s : "",
+		                         memref(e, "tick_")));
+		free(pruned.s);
 	}
 	return text;
 }
