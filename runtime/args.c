@@ -4,7 +4,8 @@
  *
  *   ./model [--out F] [--stop T] [--step H] [--solver S] [--decimate N]
  *           [--param name=value ...] [--input F] [--interp linear|hold]
- *           [--rtol R] [--atol A] [--realtime] [--quiet] [--help]
+ *           [--rtol R] [--atol A] [--realtime [--stop-on-overrun]]
+ *           [--check-finite] [--quiet] [--help]
  *
  * One table lists the options; the parser and the help text both read
  * it, so they cannot drift apart.  Every bad option is reported, not just
@@ -21,7 +22,8 @@
 
 enum {
 	O_OUT, O_STOP, O_STEP, O_SOLVER, O_DECIMATE, O_PARAM, O_INPUT,
-	O_INTERP, O_RTOL, O_ATOL, O_REALTIME, O_QUIET, O_HELP, NOPT
+	O_INTERP, O_RTOL, O_ATOL, O_REALTIME, O_STOP_ON_OVERRUN,
+	O_CHECK_FINITE, O_QUIET, O_HELP, NOPT
 };
 
 static const struct {
@@ -45,7 +47,8 @@ static const struct {
 		"number, or a vector [1 2 3] or [1,2,3] of its width" },
 	[O_INPUT] = { "input", "FILE",
 		"input CSV: header 'time,<input columns>', then rows\n"
-		"of strictly increasing time; absent columns read 0" },
+		"of finite numbers, times strictly increasing;\n"
+		"absent inputs read 0, unknown columns are an error" },
 	[O_INTERP] = { "interp", "MODE", "linear|hold: the inputs between rows" },
 	[O_RTOL] = { "rtol", "R", "cvode relative tolerance, R > 0" },
 	[O_ATOL] = { "atol", "A", "cvode absolute tolerance, A >= 0" },
@@ -54,6 +57,12 @@ static const struct {
 		"a late step counts as an overrun and the next one\n"
 		"starts at once, no step is skipped; the lateness of\n"
 		"every step's start is summed up on stderr" },
+	[O_STOP_ON_OVERRUN] = { "stop-on-overrun", NULL,
+		"with --realtime: stop at the first overrun, exit 1" },
+	[O_CHECK_FINITE] = { "check-finite", NULL,
+		"stop at the first NaN or Inf in a state or an output\n"
+		"(checked at every step), exit 1; the trace ends with\n"
+		"the last finite row" },
 	[O_QUIET] = { "quiet", NULL,
 		"no summary on stderr (errors are still reported)" },
 	[O_HELP] = { "help", NULL, "show this help and exit" },
@@ -312,6 +321,12 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 	case O_REALTIME:
 		o->realtime = 1;
 		return 1;
+	case O_STOP_ON_OVERRUN:
+		o->stop_on_overrun = 1;
+		return 1;
+	case O_CHECK_FINITE:
+		o->check_finite = 1;
+		return 1;
 	case O_QUIET:
 		o->quiet = 1;
 		return 1;
@@ -379,6 +394,10 @@ brt_parse_args(brt_Options *o, const brt_Model *m, void *p, int argc,
 	if (o->realtime && o->method == BRT_CVODE) {
 		brt_error(m, "--realtime works with the fixed-step solvers, "
 		          "not with cvode");
+		nerr++;
+	}
+	if (o->stop_on_overrun && !o->realtime) {
+		brt_error(m, "--stop-on-overrun needs --realtime");
 		nerr++;
 	}
 	if (!nerr && brt_grid_init(&g, o->step, o->stop) < 0) {
@@ -495,7 +514,10 @@ brt_usage(FILE *f, const brt_Model *m, const brt_Options *o, const void *p)
 	             m->ninputs);
 	usage_fields(f, "outputs (trace columns):", m->output_fields,
 	             m->noutputs);
-	fputs("\nexit status: 0 done, 1 runtime failure (I/O, input file, solver),"
-	      "\n2 bad command line, 3 internal error (the model's descriptor).\n",
-	      f);
+	fputs("\nexit status: 0 done; 1 runtime failure (a trace or input file,"
+	      " the\nsolver, --check-finite, --stop-on-overrun); 2 bad command"
+	      " line;\n3 internal error (the model's descriptor); 130 and 143:"
+	      " stopped by\nSIGINT and SIGTERM, the trace closed after its last"
+	      " complete row.\nA full disk or a closed pipe (SIGPIPE is ignored)"
+	      " is a write error, 1.\n", f);
 }

@@ -12,16 +12,18 @@
  *   brt_input_read, brt_input_fill        input.c     input CSV, interpolation
  *   brt_trace_open, _row, _close          trace.c     CSV trace
  *   brt_grid_*, brt_simulate              simulate.c  fixed-step loop
+ *   brt_check_finite, brt_step_done       simulate.c  faults that stop a run
  *   brt_cvode                             cvode.c     CVODE reference run
  *   brt_pacer_*                           realtime.c  wall-clock pacing
  *   brt_main, brt_summary                 main.c      the whole program
- *   brt_error, brt_check_model, ...       util.c      shared helpers
+ *   brt_signals_install, brt_error, ...   util.c      shared helpers
  *
  * Every function that can fail reports the failure itself on stderr, in
  * GCC form ("osc: error: ...", "in.csv:3: error: ..."; the prefix is the
  * model's name), and returns one of the exit statuses below, so a caller
- * only passes the status on.  Nothing here keeps mutable global state: a
- * run is its brt_Options, its structs, and the objects below.
+ * only passes the status on.  Nothing here keeps mutable global state but
+ * the flag a caught SIGINT or SIGTERM sets (util.c): a run is its
+ * brt_Options, its structs, and the objects below.
  */
 #ifndef BRT_H
 #define BRT_H
@@ -30,9 +32,13 @@
 
 #include "brt_model.h"
 
-/* Exit statuses: success, runtime failure (I/O, input file, solver), bad
- * command line, inconsistent model descriptor (a bug in blockc). */
-enum { BRT_OK = 0, BRT_EFAIL = 1, BRT_EUSAGE = 2, BRT_EINTERNAL = 3 };
+/* Exit statuses: success, runtime failure (I/O, input file, solver, a
+ * non-finite value under --check-finite, an overrun under
+ * --stop-on-overrun), bad command line, inconsistent model descriptor (a
+ * bug in blockc); a run stopped by signal s returns BRT_ESIGNAL + s
+ * (130 for SIGINT, 143 for SIGTERM), as a shell reports a killed child. */
+enum { BRT_OK = 0, BRT_EFAIL = 1, BRT_EUSAGE = 2, BRT_EINTERNAL = 3,
+       BRT_ESIGNAL = 128 };
 
 /* brt_Options.method: the variable-step CVODE reference solver. */
 #define BRT_CVODE BRT_NMETHODS
@@ -51,6 +57,8 @@ typedef struct {
 	brt_Interp interp;    /* input between rows */
 	double rtol, atol;    /* CVODE tolerances */
 	int realtime;         /* pace steps to the wall clock */
+	int stop_on_overrun;  /* with realtime: the first overrun fails */
+	int check_finite;     /* a NaN or Inf in an output or state fails */
 	int quiet;            /* no summary on stderr */
 	int help;             /* --help was given; nothing else was checked */
 } brt_Options;
@@ -114,6 +122,7 @@ typedef struct {
 	long long steps;      /* deadlines met or missed */
 	long long overruns;   /* steps that ended after their deadline */
 	double min, max;      /* lateness of the next step's start, seconds */
+	double last;          /* the last step's lateness */
 	double mean, m2;      /* Welford's running mean and sum of squares */
 } brt_Pacer;
 
@@ -133,6 +142,20 @@ typedef struct {
  * Fills *st (may be NULL) and returns BRT_OK or the failing status. */
 int brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
                  brt_Input *in, brt_RowFn row, void *ctx, brt_Stats *st);
+
+/* --check-finite: if every state field of x and every output of y at
+ * time t is finite, returns BRT_OK; otherwise reports the first that is
+ * not ("state plant[2]", "output pos") with t and its value, and returns
+ * BRT_EFAIL.  The run stops before handing on the row at t, so a trace
+ * ends with its last finite row. */
+int brt_check_finite(const brt_Model *m, double t, const void *x,
+                     const void *y);
+
+/* What the loops of brt_simulate and brt_cvode do once per major time
+ * after the row at t: returns BRT_OK to go on, or, after reporting, the
+ * status that ends the run: BRT_ESIGNAL + s once brt_signals_install's
+ * handler has caught signal s. */
+int brt_step_done(const brt_Model *m, double t);
 
 /* ---- cvode.c ------------------------------------------------------------ */
 
@@ -156,7 +179,9 @@ struct brt_Input {
 
 /* Reads the input CSV at path for model m.  Returns BRT_OK with *in
  * filled, or BRT_EFAIL after reporting every bad line (up to a limit) as
- * "path:line: error: ...".  Columns that name no input get a warning. */
+ * "path:line: error: ...": a header that does not start with 'time' or
+ * names no input, bad field counts, values that are no finite numbers,
+ * times that do not increase, no rows.  Absent inputs read 0. */
 int brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
                    brt_Interp interp);
 void brt_input_free(brt_Input *in);
@@ -195,8 +220,10 @@ int brt_trace_header(FILE *f, const brt_Model *m);
 /* Resets pc and takes the current time as t = 0. */
 void brt_pacer_start(brt_Pacer *pc);
 /* Sleeps until start + t (an absolute deadline, so errors never add up),
- * or counts an overrun and returns at once if that time has passed. */
-void brt_pacer_wait(brt_Pacer *pc, double t);
+ * or counts an overrun and returns at once if that time has passed.
+ * Returns 1 for an overrun, else 0; a caught signal (brt_signal_caught)
+ * cuts the sleep short. */
+int brt_pacer_wait(brt_Pacer *pc, double t);
 /* One line on f: steps, overruns, lateness min/mean/max/stddev in us. */
 void brt_pacer_report(FILE *f, const brt_Model *m, const brt_Pacer *pc);
 
@@ -228,6 +255,15 @@ void brt_error_at(const char *file, long line, const char *fmt, ...)
 	BRT_PRINTF(3, 4);
 void brt_warning_at(const char *file, long line, const char *fmt, ...)
 	BRT_PRINTF(3, 4);
+
+/* brt_main's signal handling, the runtime's one piece of global state:
+ * brt_signals_install ignores SIGPIPE (so a write to a closed pipe fails
+ * with EPIPE and is reported like any write error) and has SIGINT and
+ * SIGTERM set a flag (unless they were ignored when the program started,
+ * as in a background job), once: a second one kills.  brt_signal_caught
+ * returns the caught signal's number, or 0. */
+void brt_signals_install(void);
+int brt_signal_caught(void);
 
 /* If the whole of s (no blanks) is a number strtod accepts, sets *v and
  * returns 1; otherwise returns 0. */

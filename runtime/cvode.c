@@ -20,7 +20,8 @@
  * The inputs a right-hand side evaluation sees are their values at its
  * own time, with rate 0.  After each major time m->project() clamps the
  * states (limited integrators); if that changes them, CVODE restarts from
- * the clamped state.  Reference: Hindmarsh et al., "SUNDIALS: Suite of
+ * the clamped state.  Faults stop the run at a major time as in
+ * simulate.c (--check-finite, SIGINT, SIGTERM).  Reference: Hindmarsh et al., "SUNDIALS: Suite of
  * nonlinear and differential/algebraic equation solvers", ACM TOMS 31(3),
  * 2005; the CVODE 6.4 user guide.
  */
@@ -399,6 +400,9 @@ brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
 			goto out;
 		brt_input_fill(in, m, tk, 0, c.r.u);
 		m->outputs(tk, c.r.x, c.r.u, p, y);
+		if (o->check_finite
+		 && (rc = brt_check_finite(m, tk, c.r.x, y)) != BRT_OK)
+			goto out;
 		if (brt_grid_row(&g, k, o->decimate)) {
 			if ((rc = row(ctx, tk, c.r.x, y)) != BRT_OK)
 				goto out;
@@ -406,6 +410,8 @@ brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
 		}
 		if (k == g.n)
 			break;
+		if ((rc = brt_step_done(m, tk)) != BRT_OK)
+			goto out;
 		if (m->update && (rc = update(&c, tk)) != BRT_OK)
 			goto out;
 	}

@@ -7,10 +7,14 @@
  *
  * The header names the model's root inputs the way a trace names its
  * outputs: a width-1 input by its name, element i of a wider one as
- * name[i].  Columns may come in any order; absent inputs read 0, and a
- * column that names no input is ignored with a warning.  Rows must have
- * the header's field count and strictly increasing times; every bad line
- * is reported with its number (up to a limit) before the read fails.
+ * name[i].  Columns may come in any order; absent inputs read 0, but a
+ * column that names no input is an error (a misspelt name would
+ * otherwise leave its input at 0 unnoticed), as are a first column other
+ * than 'time', a column without a name or named twice, and a file
+ * without a header or rows.  Rows must have the header's field count,
+ * finite numbers (no NaN, no Inf) and strictly increasing times; every
+ * bad line is reported as "FILE:LINE: error: ..." (up to a limit) before
+ * the read fails, so nothing is simulated.
  *
  * Between rows an input is either interpolated linearly or held; before
  * the first row it holds the first row's value and after the last row
@@ -86,10 +90,11 @@ header(const brt_Input *in, const brt_Model *m, char **fld, int ncols,
 			continue;
 		}
 		col[c] = column_index(m, fld[c]);
-		if (col[c] < 0)
-			brt_warning_at(in->path, lineno, "column '%s' is no input "
-			               "of %s (see --help); ignored", fld[c],
-			               m->name);
+		if (col[c] < 0) {
+			brt_error_at(in->path, lineno, "column '%s' is no input "
+			             "of %s (see --help)", fld[c], m->name);
+			nerr++;
+		}
 		for (d = 1; d < c && col[c] >= 0; d++)
 			if (col[d] == col[c]) {
 				brt_error_at(in->path, lineno, "column '%s' appears "
@@ -130,7 +135,7 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 {
 	char buf[32], *line = NULL, *s, *hdr = NULL, **hname = NULL, **fld = NULL;
 	size_t linecap = 0;
-	long lineno = 0, prevline = 0, cap = 0;
+	long lineno = 0, prevline = 0, cap = 0, hdrline;
 	int *col = NULL, ncols, nerr = 0, c, i, n, bad;
 	double t, v, prevt = 0, *row;
 	FILE *f;
@@ -158,8 +163,8 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 			brt_error(m, "cannot read input '%s': %s", path,
 			          strerror(errno));
 		else
-			brt_error_at(path, 0, "no header; expected "
-			             "'time,<input columns>'");
+			brt_error_at(path, lineno > 0 ? lineno : 1, "empty file; "
+			             "expected a header 'time,<input columns>'");
 		nerr++;
 		goto out;
 	}
@@ -174,6 +179,7 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 		nerr++;
 		goto out;
 	}
+	hdrline = lineno;
 	brt_csv_split(hdr, hname, ncols);
 	if ((nerr = header(in, m, hname, ncols, col, lineno)) != 0)
 		goto out;
@@ -195,8 +201,12 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 			break;
 		}
 		bad = 0;
-		if (!brt_number(fld[0], &t) || !isfinite(t)) {
+		if (!brt_number(fld[0], &t)) {
 			brt_error_at(path, lineno, "time '%s' is not a number",
+			             fld[0]);
+			bad = 1;
+		} else if (!isfinite(t)) {
+			brt_error_at(path, lineno, "time '%s' is not finite",
 			             fld[0]);
 			bad = 1;
 		} else if (prevline > 0 && !(t > prevt)) {
@@ -214,9 +224,13 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 		for (i = 0; i < in->nu; i++)
 			row[i] = 0;
 		for (c = 1; c < ncols; c++) {
-			if (!brt_number(fld[c], &v) || !isfinite(v)) {
+			if (!brt_number(fld[c], &v)) {
 				brt_error_at(path, lineno, "column '%s': '%s' is "
 				             "not a number", hname[c], fld[c]);
+				bad = 1;
+			} else if (!isfinite(v)) {
+				brt_error_at(path, lineno, "column '%s': '%s' is "
+				             "not finite", hname[c], fld[c]);
 				bad = 1;
 			} else if (col[c] >= 0)
 				row[col[c]] = v;
@@ -233,7 +247,7 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 		brt_error(m, "cannot read input '%s': %s", path, strerror(errno));
 		nerr++;
 	} else if (!nerr && in->nrows == 0) {
-		brt_error_at(path, 0, "no data rows after the header");
+		brt_error_at(path, hdrline, "no data rows after the header");
 		nerr++;
 	}
 out:

@@ -8,8 +8,10 @@
  * given), so `./model > run.csv` and pipes work; the summary, the
  * realtime statistics and every message go to stderr.  The exit status
  * says who is to blame: 1 for a failure at run time (a file, the
- * solver), 2 for a bad command line, 3 for a descriptor that blockc got
- * wrong.  A failed run may leave a partial trace behind, but never
+ * solver, --check-finite, --stop-on-overrun), 2 for a bad command line,
+ * 3 for a descriptor that blockc got wrong, 128 + the signal for a run
+ * that SIGINT (130) or SIGTERM (143) stopped.  A failed or stopped run
+ * may leave a partial trace behind, ending with a whole row, but never
  * exits 0 with one.
  */
 #include <errno.h>
@@ -54,6 +56,7 @@ brt_main(const brt_Model *m, int argc, char **argv)
 
 	if ((rc = brt_check_model(m)) != BRT_OK)
 		return rc;
+	brt_signals_install();
 	if (!(p = brt_alloc(m, m->sizeof_params)))
 		return BRT_EFAIL;
 	m->default_params(p);

@@ -754,6 +754,15 @@ parse(const brt_Partition *pt, Setup *su, void *p, int argc, char **argv)
 		su->status = BRT_EUSAGE;
 	if (su->status != BRT_OK)
 		return;
+	/* the single-process loop's fault options, not the ranks' yet:
+	 * refused rather than ignored */
+	if (!su->o.help && (su->o.check_finite || su->o.stop_on_overrun)) {
+		brt_error(m, "%s: not available on MPI ranks yet",
+		          su->o.check_finite ? "--check-finite"
+		                             : "--stop-on-overrun");
+		su->status = BRT_EUSAGE;
+		return;
+	}
 	if (su->o.help) {
 		if (nerr) {
 			su->status = BRT_EUSAGE;

@@ -8,7 +8,8 @@
  * next step starts at once and no step is skipped, so the simulated time
  * stays tied to the schedule and a late run catches up by running steps
  * back to back, never by dropping them (a skipped step would change the
- * result, which must match a run without --realtime bit for bit).
+ * result, which must match a run without --realtime bit for bit).  With
+ * --stop-on-overrun the caller ends the run at the first overrun instead.
  *
  * The lateness of every step's start (wake-up or overrun time minus its
  * deadline) goes into min, max and Welford's running mean and variance,
@@ -40,25 +41,29 @@ brt_pacer_start(brt_Pacer *pc)
 	pc->start_ns = now_ns();
 }
 
-void
+int
 brt_pacer_wait(brt_Pacer *pc, double t)
 {
 	long long deadline = pc->start_ns + llround(t * 1e9), now;
 	struct timespec ts;
 	double late, d;
+	int over = 0;
 
 	now = now_ns();
-	if (now > deadline)
+	if (now > deadline) {
 		pc->overruns++;
-	else {
+		over = 1;
+	} else {
 		ts.tv_sec = (time_t)(deadline / 1000000000LL);
 		ts.tv_nsec = (long)(deadline % 1000000000LL);
+		/* a caught SIGINT or SIGTERM ends the run at once */
 		while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL)
-		       == EINTR)
+		       == EINTR && !brt_signal_caught())
 			;
 		now = now_ns();
 	}
 	late = (double)(now - deadline) * 1e-9;
+	pc->last = late;
 	pc->steps++;
 	if (late < pc->min)
 		pc->min = late;
@@ -67,6 +72,7 @@ brt_pacer_wait(brt_Pacer *pc, double t)
 	d = late - pc->mean;
 	pc->mean += d / (double)pc->steps;
 	pc->m2 += d * (late - pc->mean);
+	return over;
 }
 
 void

@@ -15,8 +15,16 @@
  * decimation says so, then advances the states by one step of the
  * model's own fixed-step method.  Everything the loop touches is
  * allocated before it starts.
+ *
+ * Faults end the loop at a major time, never inside a row: with
+ * --check-finite a NaN or Inf in a state or an output stops it before
+ * the row at that time is handed on; a caught SIGINT or SIGTERM stops it
+ * after the row; with --stop-on-overrun so does a step that ends after
+ * its wall-clock deadline.  The caller then closes the trace, which so
+ * ends with a whole row.
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -58,6 +66,89 @@ brt_grid_row(const brt_Grid *g, long long k, long long decimate)
 	return k == g->n || k % decimate == 0;
 }
 
+/* "NaN", "inf" or "-inf": how a message names a value that is not
+ * finite. */
+static const char *
+nonfinite(double v)
+{
+	return isnan(v) ? "NaN" : v > 0 ? "inf" : "-inf";
+}
+
+/* If the n fields of f in struct s are finite, returns 1; otherwise
+ * reports the first value that is not, as "<what> name[e]", and returns
+ * 0. */
+static int
+fields_finite(const brt_Model *m, const char *what, const brt_Field *f,
+              int n, const void *s, double t)
+{
+	char idx[32], tb[32];
+	int i, e;
+
+	for (i = 0; i < n; i++) {
+		const double *v = BRT_CAT(s, f[i].offset);
+		for (e = 0; e < f[i].width; e++) {
+			if (isfinite(v[e]))
+				continue;
+			idx[0] = '\0';
+			if (f[i].width > 1)
+				snprintf(idx, sizeof idx, "[%d]", e + 1);
+			brt_error(m, "%s %s%s is %s at t = %s", what, f[i].name,
+			          idx, nonfinite(v[e]),
+			          brt_fmtnum(tb, sizeof tb, t));
+			if (f[i].block && *f[i].block
+			 && strcmp(f[i].block, f[i].name) != 0)
+				brt_note(m, "%s %s belongs to block '%s'", what,
+				         f[i].name, f[i].block);
+			if (t > 0)
+				brt_note(m, "--check-finite stopped the run; the "
+				         "trace ends with the row before t = %s", tb);
+			else
+				brt_note(m, "--check-finite stopped the run; the "
+				         "trace has its header only");
+			return 0;
+		}
+	}
+	return 1;
+}
+
+int
+brt_check_finite(const brt_Model *m, double t, const void *x, const void *y)
+{
+	if (!fields_finite(m, "state", m->state_fields, m->nstates, x, t)
+	 || !fields_finite(m, "output", m->output_fields, m->noutputs, y, t))
+		return BRT_EFAIL;
+	return BRT_OK;
+}
+
+int
+brt_step_done(const brt_Model *m, double t)
+{
+	char tb[32];
+	int sig = brt_signal_caught();
+
+	if (!sig)
+		return BRT_OK;
+	fprintf(stderr, "%s: interrupted at t = %s: the trace ends at the "
+	        "last complete step\n", m->name, brt_fmtnum(tb, sizeof tb, t));
+	return BRT_ESIGNAL + sig;
+}
+
+/* Reports the overrun of step k + 1, from t_k to t_{k+1}, under
+ * --stop-on-overrun; returns BRT_EFAIL. */
+static int
+overrun(const brt_Model *m, const brt_Grid *g, long long k,
+        const brt_Pacer *pc)
+{
+	char a[32], b[32];
+
+	brt_error(m, "realtime overrun: step %lld (t = %s to %s) ended %.1f us "
+	          "after its deadline (--stop-on-overrun)", k + 1,
+	          brt_fmtnum(a, sizeof a, brt_grid_time(g, k)),
+	          brt_fmtnum(b, sizeof b, brt_grid_time(g, k + 1)),
+	          pc->last * 1e6);
+	return BRT_EFAIL;
+}
+
 int
 brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
              brt_Input *in, brt_RowFn row, void *ctx, brt_Stats *st)
@@ -97,17 +188,24 @@ brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
 		t = brt_grid_time(&g, k);
 		brt_input_fill(in, m, t, 1, u);
 		m->outputs(t, x, u, p, y);
+		if (o->check_finite
+		 && (rc = brt_check_finite(m, t, x, y)) != BRT_OK)
+			break;
 		if (brt_grid_row(&g, k, o->decimate)) {
 			if ((rc = row(ctx, t, x, y)) != BRT_OK)
 				break;
 			st->rows++;
 		}
-		if (k == g.n)
+		if (k == g.n || (rc = brt_step_done(m, t)) != BRT_OK)
 			break;
 		m->step((brt_Method)o->method, t, brt_grid_step(&g, k), x, u, p);
 		st->steps++;
-		if (o->realtime)
-			brt_pacer_wait(&st->pace, brt_grid_time(&g, k + 1));
+		if (o->realtime
+		 && brt_pacer_wait(&st->pace, brt_grid_time(&g, k + 1))
+		 && o->stop_on_overrun) {
+			rc = overrun(m, &g, k, &st->pace);
+			break;
+		}
 	}
 out:
 	free(x);

@@ -9,9 +9,12 @@
  * every number in %.17g so that it reads back to the very double the
  * model computed (the runtime never calls setlocale, so the decimal point
  * is '.').  Every write is checked: a full disk or a closed pipe ends the
- * run with an error naming the file, never with a trace that silently
- * stops early.  The first failure is reported once; later calls only
- * return the failure.
+ * run with an error naming the file ("cannot write trace 'F': No space
+ * left on device", "writing the trace to stdout: Broken pipe": brt_main
+ * ignores SIGPIPE so that the write fails with EPIPE instead of killing
+ * the process unreported), never with a trace that silently stops early.
+ * The first failure is reported once; later calls only return the
+ * failure.
  */
 #include <errno.h>
 #include <string.h>
@@ -40,7 +43,10 @@ brt_trace_header(FILE *f, const brt_Model *m)
 static int
 failed(brt_Trace *tr)
 {
-	if (!tr->failed)
+	if (!tr->failed && !tr->own)
+		brt_error(tr->m, "writing the trace to stdout: %s",
+		          strerror(errno));
+	else if (!tr->failed)
 		brt_error(tr->m, "cannot write trace '%s': %s", tr->path,
 		          strerror(errno));
 	tr->failed = 1;

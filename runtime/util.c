@@ -8,9 +8,16 @@
  * before anything touches a struct: every later access goes through a
  * brt_Field offset, and a descriptor that disagrees with its structs
  * would otherwise corrupt memory instead of failing.
+ *
+ * The signal flag is the runtime's one global: a handler may do nothing
+ * but set a volatile sig_atomic_t (no I/O, no stdio), and the loops read
+ * it once per major time, so an interrupted run still closes its trace
+ * after a whole row.
  */
+#define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,6 +79,42 @@ brt_warning_at(const char *file, long line, const char *fmt, ...)
 	va_start(ap, fmt);
 	report(file, line, "warning", fmt, ap);
 	va_end(ap);
+}
+
+static volatile sig_atomic_t caught;
+
+static void
+on_signal(int sig)
+{
+	caught = sig;
+}
+
+void
+brt_signals_install(void)
+{
+	static const int sigs[] = { SIGINT, SIGTERM };
+	struct sigaction sa, old;
+	size_t i;
+
+	memset(&sa, 0, sizeof sa);
+	sigemptyset(&sa.sa_mask);
+	sa.sa_handler = SIG_IGN;
+	sigaction(SIGPIPE, &sa, NULL);
+	/* SA_RESTART: a write to a slow pipe goes on (a sleep is cut short
+	 * all the same, as sleeps never restart); SA_RESETHAND: a second
+	 * signal takes its default action and kills */
+	sa.sa_handler = on_signal;
+	sa.sa_flags = SA_RESTART | SA_RESETHAND;
+	for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+		if (sigaction(sigs[i], NULL, &old) == 0
+		 && old.sa_handler != SIG_IGN)
+			sigaction(sigs[i], &sa, NULL);
+}
+
+int
+brt_signal_caught(void)
+{
+	return caught;
 }
 
 int

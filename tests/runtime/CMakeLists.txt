@@ -3,6 +3,8 @@
 #
 #   runtime_unit  Check unit tests of the runtime's pieces (test_runtime.c)
 #   runtime_cli   the osc executable run from the shell (cli.sh)
+#   runtime_faults  the same under faults: NaN, write errors, signals,
+#                 overruns, bad input files (faults.sh)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
@@ -35,6 +37,9 @@ add_test(NAME runtime_unit COMMAND test_runtime)
 add_test(NAME runtime_cli
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:runtime_osc>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli)
+add_test(NAME runtime_faults
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:runtime_osc>
+                 ${CMAKE_CURRENT_BINARY_DIR}/faults)
 
 if(TARGET brt_mpi)
 	add_subdirectory(mpi)

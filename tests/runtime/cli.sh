@@ -107,7 +107,7 @@ if [ -w /dev/full ]; then
 	"$osc" > /dev/full 2> err.txt
 	st=$?
 	same "$st" 1
-	has err.txt "osc: error: cannot write trace '<stdout>': No space left on device"
+	has err.txt "osc: error: writing the trace to stdout: No space left on device"
 fi
 expect 1 "$osc" --solver cvode --param w=1e200 --out cv.csv
 has err.txt "osc: error: cvode failed at t = "

@@ -1065,13 +1065,34 @@ START_TEST(input_errors)
 	ck_assert_str_eq((read_input("time,,u\n0,1,2\n", &rc)),
 	                 "in_bad.csv:1: error: column 2 has no name\n");
 	ck_assert_str_eq((read_input("", &rc)),
-	                 "in_bad.csv: error: no header; expected 'time,<input "
-	                 "columns>'\n");
+	                 "in_bad.csv:1: error: empty file; expected a header "
+	                 "'time,<input columns>'\n");
+	ck_assert_int_eq(rc, BRT_EFAIL);
+	ck_assert_str_eq((read_input("\n \n", &rc)),
+	                 "in_bad.csv:2: error: empty file; expected a header "
+	                 "'time,<input columns>'\n");
 	ck_assert_int_eq(rc, BRT_EFAIL);
 	ck_assert_str_eq((read_input("time,u\n", &rc)),
-	                 "in_bad.csv: error: no data rows after the header\n");
+	                 "in_bad.csv:1: error: no data rows after the header\n");
 	ck_assert_str_eq((read_input("time,u\nnan,1\n", &rc)),
-	                 "in_bad.csv:2: error: time 'nan' is not a number\n");
+	                 "in_bad.csv:2: error: time 'nan' is not finite\n");
+	ck_assert_str_eq((read_input("time,u\n0,1\n1,-inf\n2,NaN\n", &rc)),
+	                 "in_bad.csv:3: error: column 'u': '-inf' is not finite\n"
+	                 "in_bad.csv:4: error: column 'u': 'NaN' is not finite\n");
+	ck_assert_int_eq(rc, BRT_EFAIL);
+	/* a misspelt column would leave its input at 0 unnoticed */
+	ck_assert_str_eq((read_input("time,u,zz\n0,1,9\n", &rc)),
+	                 "in_bad.csv:1: error: column 'zz' is no input of osc "
+	                 "(see --help)\n");
+	ck_assert_int_eq(rc, BRT_EFAIL);
+	/* d[3] is past d's width, u[1] is not how a scalar is named */
+	ck_assert_str_eq((read_input("time,d[3],u[1],d\n0,1,2,3\n", &rc)),
+	                 "in_bad.csv:1: error: column 'd[3]' is no input of osc "
+	                 "(see --help)\n"
+	                 "in_bad.csv:1: error: column 'u[1]' is no input of osc "
+	                 "(see --help)\n"
+	                 "in_bad.csv:1: error: column 'd' is no input of osc "
+	                 "(see --help)\n");
 	ck_assert_str_eq((read_input("time,u\n0,\n", &rc)),
 	                 "in_bad.csv:2: error: column 'u': '' is not a number\n");
 }
@@ -1103,22 +1124,15 @@ START_TEST(input_accepted)
 	int rc;
 	const char *err;
 
-	/* CRLF, blanks around fields, a blank last line, an unknown column */
-	err = read_input("time , u ,zz,d[1]\r\n0, 1 ,9,2\r\n 1.5,2,9,3\r\n\r\n", &rc);
+	/* CRLF, blanks around fields, a blank last line, an absent input */
+	err = read_input("time , u ,d[1]\r\n0, 1 ,2\r\n 1.5,2,3\r\n\r\n", &rc);
 	ck_assert_int_eq(rc, BRT_OK);
-	ck_assert(strstr(err, "in_bad.csv:1: warning: column 'zz' is no input of "
-	                 "osc (see --help); ignored\n"));
+	ck_assert_str_eq(err, "");
 	ck_assert_int_eq(brt_input_read(&in, &osc_model, write_file("in_ok.csv",
 	                 "time,d[1]\n0,1\n"), BRT_HOLD), BRT_OK);
 	ck_assert_int_eq(in.nrows, 1);
 	ck_assert_int_eq(in.nu, 3);
 	brt_input_free(&in);
-	/* d[3] is past d's width, u[1] is not how a scalar is named */
-	err = read_input("time,d[3],u[1],d\n0,1,2,3\n", &rc);
-	ck_assert_int_eq(rc, BRT_OK);
-	ck_assert(strstr(err, "column 'd[3]' is no input"));
-	ck_assert(strstr(err, "column 'u[1]' is no input"));
-	ck_assert(strstr(err, "column 'd' is no input"));
 }
 END_TEST
 
@@ -1188,6 +1202,98 @@ START_TEST(realtime_overrun)
 	ck_assert_int_eq(pc.steps, 4);
 	ck_assert_int_eq(pc.overruns, 2);
 	ck_assert(pc.max >= 0.01);
+}
+END_TEST
+
+START_TEST(realtime_overrun_returned)
+{
+	brt_Pacer pc;
+	struct timespec ts = { 0, 80000000 };
+
+	brt_pacer_start(&pc);
+	ck_assert_int_eq(brt_pacer_wait(&pc, 0.05), 0);
+	nanosleep(&ts, NULL);                 /* 80 ms of "work" */
+	ck_assert_int_eq(brt_pacer_wait(&pc, 0.06), 1);
+	ck_assert(pc.last > 0);
+}
+END_TEST
+
+/* ---- faults: --check-finite ---------------------------------------------- */
+
+/* cap = -inf clamps the area integrator to -inf at the first step's end:
+ * the run stops at t = 0.01 with only the row at 0 handed on, for the
+ * fixed-step loop and for cvode alike. */
+START_TEST(check_finite_stops)
+{
+	static const char *const solvers[] = { "rk4", "euler", "cvode" };
+	Rows r;
+	osc_Params p;
+	brt_Stats st;
+	Cap c;
+	const char *err;
+	int i, rc;
+
+	for (i = 0; i < 3; i++) {
+		cap_begin(&c, 2);
+		rc = RUN(&r, &p, &st, "--check-finite", "--param", "cap=-inf",
+		         "--solver", solvers[i], "--stop", "1");
+		err = cap_end(&c);
+		ck_assert_int_eq(rc, BRT_EFAIL);
+		ck_assert_int_eq(r.n, 1);
+		ck_assert(r.t[0] == 0 && isfinite(r.y[0].area));
+		ck_assert_str_eq(err, "osc: error: state area is -inf at t = 0.01\n"
+		                 "osc: note: --check-finite stopped the run; the "
+		                 "trace ends with the row before t = 0.01\n");
+		rows_free(&r);
+	}
+	/* without the option the -inf goes on into the rows */
+	ck_assert_int_eq(RUN(&r, &p, &st, "--param", "cap=-inf", "--stop", "0.1"),
+	                 BRT_OK);
+	ck_assert_int_eq(r.n, 11);
+	ck_assert(isinf(r.y[10].area));
+	rows_free(&r);
+	/* an infinite initial state: nothing is handed on */
+	cap_begin(&c, 2);
+	rc = RUN(&r, &p, &st, "--check-finite", "--param", "x0=[1 inf]");
+	err = cap_end(&c);
+	ck_assert_int_eq(rc, BRT_EFAIL);
+	ck_assert_int_eq(r.n, 0);
+	ck_assert(strstr(err, "osc: error: state plant[2] is inf at t = 0\n"));
+	rows_free(&r);
+	/* decimated rows are not the only ones checked */
+	cap_begin(&c, 2);
+	rc = RUN(&r, &p, &st, "--check-finite", "--param", "cap=-inf",
+	         "--decimate", "50", "--stop", "1");
+	cap_end(&c);
+	ck_assert_int_eq(rc, BRT_EFAIL);
+	ck_assert_int_eq(r.n, 1);
+	rows_free(&r);
+}
+END_TEST
+
+START_TEST(check_finite_names)
+{
+	osc_States x = { { 1, 0 }, 0 };
+	osc_Outputs y = { 0 };
+	Cap c;
+	const char *err;
+
+	ck_assert_int_eq(brt_check_finite(&osc_model, 2, &x, &y), BRT_OK);
+	y.area = NAN;
+	cap_begin(&c, 2);
+	ck_assert_int_eq(brt_check_finite(&osc_model, 2.5, &x, &y), BRT_EFAIL);
+	err = cap_end(&c);
+	/* the output's block (its Outport) is named when it differs */
+	ck_assert_str_eq(err, "osc: error: output area is NaN at t = 2.5\n"
+	                 "osc: note: output area belongs to block 'area_out'\n"
+	                 "osc: note: --check-finite stopped the run; the trace "
+	                 "ends with the row before t = 2.5\n");
+	y.area = 0;
+	y.state[1] = -INFINITY;
+	cap_begin(&c, 2);
+	ck_assert_int_eq(brt_check_finite(&osc_model, 1, &x, &y), BRT_EFAIL);
+	err = cap_end(&c);
+	ck_assert(strstr(err, "osc: error: output state[2] is -inf at t = 1\n"));
 }
 END_TEST
 
@@ -1401,6 +1507,13 @@ suite(void)
 	tc = tcase_create("realtime");
 	tcase_add_test(tc, realtime);
 	tcase_add_test(tc, realtime_overrun);
+	tcase_add_test(tc, realtime_overrun_returned);
+	suite_add_tcase(s, tc);
+
+	tc = tcase_create("faults");
+	tcase_set_timeout(tc, 60);
+	tcase_add_test(tc, check_finite_stops);
+	tcase_add_test(tc, check_finite_names);
 	suite_add_tcase(s, tc);
 	return s;
 }
