@@ -72,8 +72,8 @@ usage(FILE *f)
 	      "  --atol A, --rtol R, --col NAME=ATOL[,RTOL], --shift S, --tube,\n"
 	      "  --plot FILE.svg  the comparison's tolerances and picture, as\n"
 	      "                  for blockc diff-trace (see its --help)\n"
-	      "  --cc CC         the C compiler (default: $CC, else the one\n"
-	      "                  blockc was configured with, else cc)\n"
+	      "  --cc CC         the C compiler, with any flags after it (default:\n"
+	      "                  $CC, else the one blockc was configured with)\n"
 	      "  --keep DIR      build in DIR (created) and keep it, instead of\n"
 	      "                  a temporary directory\n"
 	      "  -q              print only the verdict and divergences\n"
@@ -414,7 +414,7 @@ cmd_test(int argc, char **argv)
 	{
 		FILE *f = fopen(xprintf("%s/main.c", dir), "w");
 		const char *src = xprintf("%s/%s.c", dir, m->name);
-		char *cmd[24];
+		char *cmd[40];
 		int k = 0;
 		if (!f)
 			goto out;
@@ -428,7 +428,13 @@ cmd_test(int argc, char **argv)
 			        "main(int argc, char **argv)\n{\n\treturn brt_main(&%s_"
 			        "model, argc, argv);\n}\n", m->name, m->name);
 		fclose(f);
-		cmd[k++] = (char *)cc;
+		/* CC may carry flags ("gcc -fsanitize=address"): one word each */
+		{
+			char *words = xstrdup(cc), *w, *save = NULL;
+			for (w = strtok_r(words, " ", &save); w && k < 8;
+			     w = strtok_r(NULL, " ", &save))
+				cmd[k++] = w;
+		}
 		cmd[k++] = "-O2";
 		cmd[k++] = "-std=c99";
 		if (be == &backend_batch)
@@ -449,7 +455,7 @@ cmd_test(int argc, char **argv)
 		/* the libraries the runtime needs, one word each */
 		{
 			char *libs = xstrdup(BLOCKC_LINK), *w, *save = NULL;
-			for (w = strtok_r(libs, " ", &save); w && k < 22;
+			for (w = strtok_r(libs, " ", &save); w && k < 38;
 			     w = strtok_r(NULL, " ", &save))
 				cmd[k++] = w;
 			cmd[k] = NULL;

@@ -4,7 +4,13 @@
  *
  * The file is parsed with a private parser context, no network, no DTD
  * loading and no entity substitution; a document with a DOCTYPE is refused
- * outright, which rules out external entities and entity-expansion bombs.
+ * outright, before libxml2 sees the text, which rules out external
+ * entities and entity-expansion bombs.  The other limits (docs/diagram-
+ * format.md, "Limits") bound what a hostile file can make any later pass
+ * do: the file's size, its number of elements (counted in the text before
+ * parsing), the size of one attribute and the nesting of subsystems, so
+ * that no recursive pass after this one (check.c, elaborate.c, dump.c)
+ * can run out of stack; libxml2 itself stops at 256 nested elements.
  * Required attributes are checked first (libxml2's schema message would
  * not name the missing one); then the document is validated against the
  * RELAX NG schema (diagram.rng, compiled
@@ -30,7 +36,13 @@
 
 extern const char blockc_schema_rng[];
 
-enum { MAX_FILE_BYTES = 64 << 20 };
+enum {
+	MAX_FILE_BYTES = 64 << 20,
+	MAX_ELEMENTS = 1000000,       /* elements of every kind together */
+	MAX_ATTR_BYTES = 1 << 20,     /* one attribute's value */
+	MAX_NESTING = 64,             /* subsystems within subsystems */
+	XML_MAX_DEPTH = 256           /* libxml2's xmlParserMaxDepth */
+};
 
 static const char *curfile;
 static int reported;      /* libxml2 errors after the first are echoes */
@@ -71,6 +83,40 @@ missingattrs(xmlNode *n)
 	return bad;
 }
 
+/* Reports the first subsystem nested deeper than MAX_NESTING (giving the
+ * depth its chain reaches) and every attribute longer than
+ * MAX_ATTR_BYTES.  'depth' counts the subsystems around n, n included.
+ * Returns how many errors it reported.  Recursion is bounded by libxml2's
+ * own depth limit. */
+static int
+limits(xmlNode *n, int depth, int *maxdepth, xmlNode **deep)
+{
+	xmlNode *c;
+	xmlAttr *a;
+	int bad = 0;
+
+	if (strcmp((const char *)n->name, "subsystem") == 0 &&
+	    ++depth > MAX_NESTING && !*deep)
+		*deep = n;
+	if (depth > *maxdepth)
+		*maxdepth = depth;
+	for (a = n->properties; a; a = a->next) {
+		xmlChar *v = xmlNodeListGetString(n->doc, a->children, 1);
+		size_t len = v ? strlen((const char *)v) : 0;
+		xmlFree(v);
+		if (len > MAX_ATTR_BYTES) {
+			diag_error(locof(n), "attribute '%s' of '%s' is %zu bytes long; "
+			           "the limit is %d", (const char *)a->name,
+			           (const char *)n->name, len, MAX_ATTR_BYTES);
+			bad++;
+		}
+	}
+	for (c = n->children; c; c = c->next)
+		if (c->type == XML_ELEMENT_NODE)
+			bad += limits(c, depth, maxdepth, deep);
+	return bad;
+}
+
 /* libxml2 reports through here.  Only its first error is shown: the
  * parser and the validator both go on to report consequences of it. */
 static void
@@ -89,6 +135,22 @@ onerror(void *ctx, xmlErrorPtr e)
 		msg[--n] = 0;
 	loc.file = curfile;
 	loc.line = e->line;
+	/* libxml2's own words name its API or span two lines */
+	if (strncmp(msg, "Excessive depth in document", 27) == 0) {
+		diag_error(loc, "elements nested more than %d deep; the limit for "
+		           "subsystems is %d", XML_MAX_DEPTH, MAX_NESTING);
+		return;
+	}
+	if (strncmp(msg, "Input is not proper UTF-8", 25) == 0) {
+		const char *b = strstr(msg, "Bytes: ");
+		diag_error(loc, "malformed XML: the text is not UTF-8 (byte %.4s); "
+		           "convert the file to UTF-8 or declare its encoding",
+		           b ? b + 7 : "?");
+		return;
+	}
+	for (n = 0; msg[n]; n++)
+		if (msg[n] == '\n')
+			msg[n] = ' ';
 	if (e->domain == XML_FROM_RELAXNGV) {
 		if (e->node && !loc.line)
 			loc = locof(e->node);
@@ -431,22 +493,88 @@ documentof(const char *path, xmlDoc *doc)
 	return t;
 }
 
-/* Reads, parses and validates path; then returns what take() makes of
- * the document, or NULL after reporting. */
+/* Parses and validates the len bytes of text, read from 'name'; then
+ * returns what take() makes of the document, or NULL after reporting.
+ * The limits that need no parse (DOCTYPE, element count) come first, so
+ * a hostile file costs one scan of its text. */
 static void *
-readfile(const char *path, void *(*take)(const char *path, xmlDoc *doc))
+readtext(const char *name, const char *text, size_t len,
+         void *(*take)(const char *path, xmlDoc *doc))
 {
 	xmlParserCtxtPtr ctxt;
 	xmlDoc *doc;
 	void *d = NULL;
+	Loc l = {name, 0};
+	int nerr = diag_nerr, nlines, doctype;
+	int *lines;
+
+	curfile = name;
+	reported = 0;
+	if (len > MAX_FILE_BYTES) {
+		diag_error(l, "file is %zu bytes, more than the limit of %d", len,
+		           MAX_FILE_BYTES);
+		return NULL;
+	}
+	lines = startlines(text, len, &nlines, &doctype);
+	if (doctype) {
+		l.line = doctype;
+		diag_error(l, "a DOCTYPE is not allowed in a diagram");
+		free(lines);
+		return NULL;
+	}
+	if (lines && nlines > MAX_ELEMENTS) {
+		l.line = lines[MAX_ELEMENTS];
+		diag_error(l, "more than %d elements; the limit is %d (blocks, "
+		           "subsystems, lines and params together)", MAX_ELEMENTS,
+		           MAX_ELEMENTS);
+		free(lines);
+		return NULL;
+	}
+	xmlSetStructuredErrorFunc(NULL, onerror);
+	ctxt = xmlNewParserCtxt();
+	if (!ctxt)
+		ICE("cannot create an XML parser");
+	doc = xmlCtxtReadMemory(ctxt, text, (int)len, name, NULL,
+	                        XML_PARSE_NONET | XML_PARSE_NOCDATA |
+	                        XML_PARSE_BIG_LINES);
+	if (doc && diag_nerr == nerr) {
+		xmlNode *root = xmlDocGetRootElement(doc);
+		if (doc->intSubset) {   /* a DOCTYPE the scan missed (UTF-16) */
+			l.line = doctype;
+			diag_error(l, "a DOCTYPE is not allowed in a diagram");
+		} else if (!root)
+			diag_error(l, "empty document");
+		else {
+			int maxdepth = 0;
+			xmlNode *deep = NULL;
+			if (lines)
+				marklines(root, lines, nlines, 0);
+			if (!limits(root, 0, &maxdepth, &deep) && deep)
+				diag_error(locof(deep), "subsystems nested %d deep; the "
+				           "limit is %d", maxdepth, MAX_NESTING);
+			if (diag_nerr == nerr && !missingattrs(root) && validate(doc))
+				d = take(name, doc);
+		}
+	} else if (!doc && diag_nerr == nerr)
+		diag_error(l, "malformed XML");
+	free(lines);
+	if (doc)
+		xmlFreeDoc(doc);
+	xmlFreeParserCtxt(ctxt);
+	xmlSetStructuredErrorFunc(NULL, NULL);
+	return diag_nerr == nerr ? d : NULL;
+}
+
+/* Reads path whole, refusing what is not a regular file or is too big to
+ * read, and passes its text to readtext(). */
+static void *
+readfile(const char *path, void *(*take)(const char *path, xmlDoc *doc))
+{
 	struct stat st;
 	Loc l = {path, 0};
-	int nerr = diag_nerr;
 	char *text;
 	size_t len;
 
-	curfile = path;
-	reported = 0;
 	if (stat(path, &st) != 0) {
 		diag_error(l, "cannot open: %s", strerror(errno));
 		return NULL;
@@ -461,44 +589,25 @@ readfile(const char *path, void *(*take)(const char *path, xmlDoc *doc))
 		return NULL;
 	}
 	text = slurp(path, &len);
-	if (!text)
-		return NULL;
-	xmlSetStructuredErrorFunc(NULL, onerror);
-	ctxt = xmlNewParserCtxt();
-	if (!ctxt)
-		ICE("cannot create an XML parser");
-	doc = xmlCtxtReadMemory(ctxt, text, (int)len, path, NULL,
-	                        XML_PARSE_NONET | XML_PARSE_NOCDATA |
-	                        XML_PARSE_BIG_LINES);
-	if (doc && diag_nerr == nerr) {
-		int nlines, doctype;
-		int *lines = startlines(text, len, &nlines, &doctype);
-		if (doc->intSubset) {
-			l.line = doctype;
-			diag_error(l, "a DOCTYPE is not allowed in a diagram");
-		} else if (!xmlDocGetRootElement(doc))
-			diag_error(l, "empty document");
-		else {
-			xmlNode *root = xmlDocGetRootElement(doc);
-			if (lines)
-				marklines(root, lines, nlines, 0);
-			if (!missingattrs(root) && validate(doc))
-				d = take(path, doc);
-		}
-		free(lines);
-	} else if (!doc && diag_nerr == nerr)
-		diag_error(l, "malformed XML");
-	if (doc)
-		xmlFreeDoc(doc);
-	xmlFreeParserCtxt(ctxt);
-	xmlSetStructuredErrorFunc(NULL, NULL);
-	return diag_nerr == nerr ? d : NULL;
+	return text ? readtext(path, text, len, take) : NULL;
 }
 
 Diagram *
 xml_read(const char *path)
 {
 	return readfile(path, diagramof);
+}
+
+/* As xml_read(), from the len bytes at buf, reported as file 'name'
+ * (which must outlive the Diagram).  For the fuzz harness
+ * (tests/fuzz/fuzz_blockc.c), which declares it itself: no pass of the
+ * compiler needs it, so blockc.h does not. */
+Diagram *xml_read_mem(const char *name, const char *buf, size_t len);
+
+Diagram *
+xml_read_mem(const char *name, const char *buf, size_t len)
+{
+	return readtext(name, buf, len, diagramof);
 }
 
 XNode *

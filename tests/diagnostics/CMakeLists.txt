@@ -4,3 +4,8 @@
 # error, and a few command-line mistakes.
 add_test(NAME diagnostics
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:blockc> ${CMAKE_CURRENT_SOURCE_DIR})
+# The input limits on generated files too big to check in (limits.sh):
+# 100 000 nested subsystems, a 1.2 MB attribute, 10^6 + 1 elements, and
+# a chain of 10^5 blocks that must compile within seconds.
+add_test(NAME diagnostics_limits
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/limits.sh $<TARGET_FILE:blockc>)
