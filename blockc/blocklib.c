@@ -252,6 +252,24 @@ bk_valcoef(Block *b, const char *name)
 	return bk_addcoef(b, name, v->e, value_len(v));
 }
 
+const char *
+bk_local(const Emit *e, const Block *b, const char *tag)
+{
+	return xprintf("%s_%s%s", b->cname, tag, e->sfx ? e->sfx : "");
+}
+
+void
+bk_decl(Emit *e, const Block *b, const char *type, const char *tag,
+        const char *fmt, ...)
+{
+	va_list ap;
+	buf_printf(e->b, "\tconst %s %s = ", type, bk_local(e, b, tag));
+	va_start(ap, fmt);
+	buf_vprintf(e->b, fmt, ap);
+	va_end(ap);
+	buf_puts(e->b, ";\n");
+}
+
 int
 bk_in_zero(const Model *m, const Block *b, int port)
 {

@@ -27,6 +27,12 @@ void bk_allft(Block *b);                            /* every input feeds through
 /* The widest input (0 if one is unknown and not force). */
 int bk_maxin(const Block *b, int force);
 void bk_put(Emit *e, const char *s);                /* appends to e->b */
+/* For BlockOps.emit_pre: the name of b's local `tag` in the function
+ * being written, "<block>_<tag><sfx>", and its declaration
+ * "\tconst <type> <name> = <fmt, ...>;\n" appended to e->b. */
+const char *bk_local(const Emit *e, const Block *b, const char *tag);
+void bk_decl(Emit *e, const Block *b, const char *type, const char *tag,
+             const char *fmt, ...);
 /* 1 if input `port` of b is a constant 0 in every element: driven by a
  * Constant whose value is all zeros and not tunable (still air, say), so
  * that the block may leave out what the input multiplies. */

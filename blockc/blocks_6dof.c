@@ -233,13 +233,6 @@ terms(int n)
 
 /* ---- emitting ---------------------------------------------------------- */
 
-/* The local "<block>_<what><sfx>". */
-static const char *
-loc_(const Emit *e, const Block *b, const char *what)
-{
-	return xprintf("%s_%s%s", b->cname, what, e->sfx ? e->sfx : "");
-}
-
 /* "brt_v3(in0, in1, in2)" of input port, or of states at..at+2. */
 static const char *
 in3(Emit *e, const Block *b, int port)
@@ -301,23 +294,11 @@ static void
 decl_states(Emit *e, const Block *b)
 {
 	int i;
-	buf_printf(e->b, "\tconst brt_X13 %s = {\n\t\t{", loc_(e, b, "xs"));
+	buf_printf(e->b, "\tconst brt_X13 %s = {\n\t\t{", bk_local(e, b, "xs"));
 	for (i = 0; i < 13; i++)
 		buf_printf(e->b, "%s%s", !i ? "" : i % 4 ? ", " : ",\n\t\t ",
 		           emit_x(e, b, i));
 	buf_puts(e->b, "}\n\t};\n");
-}
-
-static void
-decl(Emit *e, const Block *b, const char *type, const char *what,
-     const char *fmt, ...)
-{
-	va_list ap;
-	buf_printf(e->b, "\tconst %s %s = ", type, loc_(e, b, what));
-	va_start(ap, fmt);
-	buf_vprintf(e->b, fmt, ap);
-	va_end(ap);
-	buf_puts(e->b, ";\n");
 }
 
 /* ---- SixDofBody ------------------------------------------------------- */
@@ -404,16 +385,16 @@ body_pre(Emit *e, const Block *b, int deriv)
 {
 	if (deriv) {
 		decl_states(e, b);
-		decl(e, b, "brt_X13", "dx", "brt_sixdof_body_deriv(%s, %s, %s, %s, "
-		     "%s, %s, %s)", loc_(e, b, "xs"), in3(e, b, 0), in3(e, b, 1),
+		bk_decl(e, b, "brt_X13", "dx", "brt_sixdof_body_deriv(%s, %s, %s, %s, "
+		     "%s, %s, %s)", bk_local(e, b, "xs"), in3(e, b, 0), in3(e, b, 1),
 		     emit_coef(e, b, SB_MASS, 0), coef33(e, b, SB_I),
 		     coef33(e, b, SB_IINV), emit_coef(e, b, SB_K, 0));
 		return;
 	}
-	decl(e, b, "brt_M3", "C", "brt_quat_dcm(brt_q4(%s, %s, %s, %s))",
+	bk_decl(e, b, "brt_M3", "C", "brt_quat_dcm(brt_q4(%s, %s, %s, %s))",
 	     emit_x(e, b, 6), emit_x(e, b, 7), emit_x(e, b, 8), emit_x(e, b, 9));
-	decl(e, b, "brt_V3", "eul", "brt_dcm_euler(%s)", loc_(e, b, "C"));
-	decl(e, b, "brt_V3", "vb", "brt_m3_mul(%s, %s)", loc_(e, b, "C"),
+	bk_decl(e, b, "brt_V3", "eul", "brt_dcm_euler(%s)", bk_local(e, b, "C"));
+	bk_decl(e, b, "brt_V3", "vb", "brt_m3_mul(%s, %s)", bk_local(e, b, "C"),
 	     x3(e, b, 3));
 }
 
@@ -423,9 +404,9 @@ body_output(Emit *e, const Block *b, int port, int i)
 	switch (port) {
 	case SB_XE: bk_put(e, emit_x(e, b, i)); break;
 	case SB_VE: bk_put(e, emit_x(e, b, 3 + i)); break;
-	case SB_EUL: buf_printf(e->b, "%s.v[%d]", loc_(e, b, "eul"), i); break;
-	case SB_DCM: buf_printf(e->b, "%s.m[%d]", loc_(e, b, "C"), i); break;
-	case SB_VB: buf_printf(e->b, "%s.v[%d]", loc_(e, b, "vb"), i); break;
+	case SB_EUL: buf_printf(e->b, "%s.v[%d]", bk_local(e, b, "eul"), i); break;
+	case SB_DCM: buf_printf(e->b, "%s.m[%d]", bk_local(e, b, "C"), i); break;
+	case SB_VB: buf_printf(e->b, "%s.v[%d]", bk_local(e, b, "vb"), i); break;
 	case SB_W: bk_put(e, emit_x(e, b, 10 + i)); break;
 	case SB_Q: bk_put(e, emit_x(e, b, 6 + i)); break;
 	default: ICE("SixDofBody '%s': output %d is its SixDofAccel's", b->path,
@@ -436,7 +417,7 @@ body_output(Emit *e, const Block *b, int port, int i)
 static void
 sixdof_deriv(Emit *e, const Block *b, int i)
 {
-	buf_printf(e->b, "%s.x[%d]", loc_(e, b, "dx"), i);
+	buf_printf(e->b, "%s.x[%d]", bk_local(e, b, "dx"), i);
 }
 
 static void
@@ -567,46 +548,46 @@ ecef_pre(Emit *e, const Block *b, int deriv)
 	const char *om = emit_coef(e, b, SE_W, 0);
 	if (deriv) {
 		decl_states(e, b);
-		decl(e, b, "brt_X13", "dx", "brt_sixdof_ecef_deriv(%s, %s, %s, %s, "
-		     "%s, %s, %s, %s, %s)", loc_(e, b, "xs"), in3(e, b, SE_IN_F),
+		bk_decl(e, b, "brt_X13", "dx", "brt_sixdof_ecef_deriv(%s, %s, %s, %s, "
+		     "%s, %s, %s, %s, %s)", bk_local(e, b, "xs"), in3(e, b, SE_IN_F),
 		     in3(e, b, SE_IN_M), emit_in(e, b, SE_IN_MASS, 0),
 		     emit_in(e, b, SE_IN_MDOT, 0), in33(e, b, SE_IN_I),
 		     in33(e, b, SE_IN_IDOT), coef3(e, b, SE_VRE),
 		     emit_coef(e, b, SE_K, 0));
 		return;
 	}
-	decl(e, b, "brt_V3", "r", "%s", x3(e, b, 0));
-	decl(e, b, "brt_M3", "Cbi", "brt_quat_dcm(brt_q4(%s, %s, %s, %s))",
+	bk_decl(e, b, "brt_V3", "r", "%s", x3(e, b, 0));
+	bk_decl(e, b, "brt_M3", "Cbi", "brt_quat_dcm(brt_q4(%s, %s, %s, %s))",
 	     emit_x(e, b, 6), emit_x(e, b, 7), emit_x(e, b, 8), emit_x(e, b, 9));
-	decl(e, b, "brt_M3", "Cei", "brt_rot3(%s + %s * %s)",
+	bk_decl(e, b, "brt_M3", "Cei", "brt_rot3(%s + %s * %s)",
 	     emit_coef(e, b, SE_G, 0), om, e->t);
-	decl(e, b, "brt_V3", "xe", "brt_m3_mul(%s, %s)", loc_(e, b, "Cei"),
-	     loc_(e, b, "r"));
-	decl(e, b, "brt_V3", "vr", "brt_sixdof_vrel(%s, %s, %s)", om,
-	     loc_(e, b, "r"), x3(e, b, 3));
-	decl(e, b, "brt_V3", "ve", "brt_m3_mul(%s, %s)", loc_(e, b, "Cei"),
-	     loc_(e, b, "vr"));
+	bk_decl(e, b, "brt_V3", "xe", "brt_m3_mul(%s, %s)", bk_local(e, b, "Cei"),
+	     bk_local(e, b, "r"));
+	bk_decl(e, b, "brt_V3", "vr", "brt_sixdof_vrel(%s, %s, %s)", om,
+	     bk_local(e, b, "r"), x3(e, b, 3));
+	bk_decl(e, b, "brt_V3", "ve", "brt_m3_mul(%s, %s)", bk_local(e, b, "Cei"),
+	     bk_local(e, b, "vr"));
 	/* the height from the ECI position, the same as from the ECEF one
 	 * (brt_geodetic_foot reads only |(x, y)| and z): a model that needs
 	 * nothing else of the position pays for no rotation nor arctangent */
-	decl(e, b, "brt_V3", "geo", "brt_geodetic_foot(%s, %s, %s)",
+	bk_decl(e, b, "brt_V3", "geo", "brt_geodetic_foot(%s, %s, %s)",
 	     emit_coef(e, b, SE_A, 0), emit_coef(e, b, SE_F, 0),
-	     loc_(e, b, "r"));
-	decl(e, b, "double", "lat", "atan2(%s.v[0], %s.v[1])", loc_(e, b, "geo"),
-	     loc_(e, b, "geo"));
-	decl(e, b, "double", "lon", "atan2(%s.v[1], %s.v[0])", loc_(e, b, "xe"),
-	     loc_(e, b, "xe"));
-	decl(e, b, "brt_M3", "Cen", "brt_ned_to_ecef(%s, %s)", loc_(e, b, "lat"),
-	     loc_(e, b, "lon"));
-	decl(e, b, "brt_V3", "vned", "brt_m3_tmul(%s, %s)", loc_(e, b, "Cen"),
-	     loc_(e, b, "ve"));
-	decl(e, b, "brt_M3", "Cbn", "brt_sixdof_cbn(%s, %s, %s)",
-	     loc_(e, b, "Cbi"), loc_(e, b, "Cei"), loc_(e, b, "Cen"));
-	decl(e, b, "brt_V3", "eul", "brt_dcm_euler(%s)", loc_(e, b, "Cbn"));
-	decl(e, b, "brt_V3", "vb", "brt_m3_mul(%s, %s)", loc_(e, b, "Cbi"),
-	     loc_(e, b, "vr"));
-	decl(e, b, "brt_V3", "wbe", "brt_sixdof_wrel(%s, %s, %s)", om,
-	     loc_(e, b, "Cbi"), x3(e, b, 10));
+	     bk_local(e, b, "r"));
+	bk_decl(e, b, "double", "lat", "atan2(%s.v[0], %s.v[1])", bk_local(e, b, "geo"),
+	     bk_local(e, b, "geo"));
+	bk_decl(e, b, "double", "lon", "atan2(%s.v[1], %s.v[0])", bk_local(e, b, "xe"),
+	     bk_local(e, b, "xe"));
+	bk_decl(e, b, "brt_M3", "Cen", "brt_ned_to_ecef(%s, %s)", bk_local(e, b, "lat"),
+	     bk_local(e, b, "lon"));
+	bk_decl(e, b, "brt_V3", "vned", "brt_m3_tmul(%s, %s)", bk_local(e, b, "Cen"),
+	     bk_local(e, b, "ve"));
+	bk_decl(e, b, "brt_M3", "Cbn", "brt_sixdof_cbn(%s, %s, %s)",
+	     bk_local(e, b, "Cbi"), bk_local(e, b, "Cei"), bk_local(e, b, "Cen"));
+	bk_decl(e, b, "brt_V3", "eul", "brt_dcm_euler(%s)", bk_local(e, b, "Cbn"));
+	bk_decl(e, b, "brt_V3", "vb", "brt_m3_mul(%s, %s)", bk_local(e, b, "Cbi"),
+	     bk_local(e, b, "vr"));
+	bk_decl(e, b, "brt_V3", "wbe", "brt_sixdof_wrel(%s, %s, %s)", om,
+	     bk_local(e, b, "Cbi"), x3(e, b, 10));
 }
 
 static void
@@ -625,11 +606,11 @@ ecef_output(Emit *e, const Block *b, int port, int i)
 		ICE("SixDofEcef '%s': output %d is its SixDofAccel's", b->path,
 		    port + 1);
 	if (port == SE_LLA)
-		buf_printf(e->b, i < 2 ? "%s" : "%s.v[2]", loc_(e, b, lla[i]));
+		buf_printf(e->b, i < 2 ? "%s" : "%s.v[2]", bk_local(e, b, lla[i]));
 	else if (v3[port])
-		buf_printf(e->b, "%s.v[%d]", loc_(e, b, v3[port]), i);
+		buf_printf(e->b, "%s.v[%d]", bk_local(e, b, v3[port]), i);
 	else if (m3[port])
-		buf_printf(e->b, "%s.m[%d]", loc_(e, b, m3[port]), i);
+		buf_printf(e->b, "%s.m[%d]", bk_local(e, b, m3[port]), i);
 	else if (port == SE_XECI)
 		bk_put(e, emit_x(e, b, i));
 	else if (port == SE_VECI)
@@ -678,19 +659,19 @@ accel_pre(Emit *e, const Block *c, int deriv)
 	const Block *b = served(e, c);
 	(void)deriv;
 	if (b->kind == BK_SIXDOFBODY) {
-		decl(e, c, "brt_V3", "wd", "brt_sixdof_wdot_fixed(%s, %s, %s, %s)",
+		bk_decl(e, c, "brt_V3", "wd", "brt_sixdof_wdot_fixed(%s, %s, %s, %s)",
 		     in3(e, c, 2 + SB_W), in3(e, c, 1), coef33(e, b, SB_I),
 		     coef33(e, b, SB_IINV));
-		decl(e, c, "brt_V3", "ab", "brt_v3_scale(1.0 / %s, %s)",
+		bk_decl(e, c, "brt_V3", "ab", "brt_v3_scale(1.0 / %s, %s)",
 		     emit_coef(e, b, SB_MASS, 0), in3(e, c, 0));
 		return;
 	}
-	decl(e, c, "brt_M3", "I", "%s", in33(e, c, SE_IN_I));
-	decl(e, c, "brt_V3", "wd", "brt_sixdof_wdot(%s, %s, %s, "
+	bk_decl(e, c, "brt_M3", "I", "%s", in33(e, c, SE_IN_I));
+	bk_decl(e, c, "brt_V3", "wd", "brt_sixdof_wdot(%s, %s, %s, "
 	     "brt_m3_inverse(%s), %s)", in3(e, c, SE_NIN + SE_WBI),
-	     in3(e, c, SE_IN_M), loc_(e, c, "I"), loc_(e, c, "I"),
+	     in3(e, c, SE_IN_M), bk_local(e, c, "I"), bk_local(e, c, "I"),
 	     in33(e, c, SE_IN_IDOT));
-	decl(e, c, "brt_V3", "ab", "brt_v3_scale(1.0 / %s, brt_v3_add(%s, "
+	bk_decl(e, c, "brt_V3", "ab", "brt_v3_scale(1.0 / %s, brt_v3_add(%s, "
 	     "brt_v3_scale(%s, %s)))", emit_in(e, c, SE_IN_MASS, 0),
 	     in3(e, c, SE_IN_F), emit_in(e, c, SE_IN_MDOT, 0),
 	     coef3(e, b, SE_VRE));
@@ -699,7 +680,7 @@ accel_pre(Emit *e, const Block *c, int deriv)
 static void
 accel_output(Emit *e, const Block *c, int port, int i)
 {
-	buf_printf(e->b, "%s.v[%d]", loc_(e, c, port ? "ab" : "wd"), i);
+	buf_printf(e->b, "%s.v[%d]", bk_local(e, c, port ? "ab" : "wd"), i);
 }
 
 const BlockOps bk_ops_SIXDOFBODY = {

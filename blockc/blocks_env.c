@@ -170,13 +170,6 @@ ellipsoid_realize(Block *b)
 
 /* ---- emitting through the runtime ----------------------------------------- */
 
-/* The name of b's local `tag`: <block>_<tag><sfx>. */
-static const char *
-local(const Emit *e, const Block *b, const char *tag)
-{
-	return xprintf("%s_%s%s", b->cname, tag, e->sfx ? e->sfx : "");
-}
-
 /* Declares input `port` of b (3, 4 or 9 wide) as a runtime struct,
  * "const brt_V3 <block>_u1 = brt_v3(...);", and returns its name: its
  * own statement, so that emit_wrap can break the list of elements. */
@@ -184,7 +177,7 @@ static const char *
 in(Emit *e, const Block *b, int port)
 {
 	int n = shapeof(b)->inw[port], i;
-	const char *name = local(e, b, xprintf("u%d", port + 1));
+	const char *name = bk_local(e, b, xprintf("u%d", port + 1));
 
 	buf_printf(e->b, "\tconst brt_%s %s = %s(", n == 3 ? "V3" :
 	           n == 4 ? "Q4" : "M3", name, n == 3 ? "brt_v3" : n == 4 ?
@@ -195,21 +188,12 @@ in(Emit *e, const Block *b, int port)
 	return name;
 }
 
-/* Appends "const brt_<type> <block>_<tag> = <value>;". */
-static void
-decl(Emit *e, const Block *b, const char *type, const char *tag,
-     const char *value)
-{
-	buf_printf(e->b, "\tconst brt_%s %s = %s;\n", type, local(e, b, tag),
-	           value);
-}
-
 /* Output element i of a block whose one output is member `member` of
  * its local `tag`. */
 static void
 member_el(Emit *e, const Block *b, const char *tag, const char *member, int i)
 {
-	buf_printf(e->b, "%s.%s[%d]", local(e, b, tag), member, i);
+	buf_printf(e->b, "%s.%s[%d]", bk_local(e, b, tag), member, i);
 }
 
 /* ---- MatrixMultiply ------------------------------------------------------- */
@@ -307,14 +291,14 @@ static void
 quattodcm_pre(Emit *e, const Block *b, int deriv)
 {
 	if (!deriv)
-		decl(e, b, "M3", "dcm", xprintf("brt_quat_dcm(%s)", in(e, b, 0)));
+		bk_decl(e, b, "brt_M3", "dcm", "brt_quat_dcm(%s)", in(e, b, 0));
 }
 
 static void
 eulertodcm_pre(Emit *e, const Block *b, int deriv)
 {
 	if (!deriv)
-		decl(e, b, "M3", "dcm", xprintf("brt_euler_dcm(%s)", in(e, b, 0)));
+		bk_decl(e, b, "brt_M3", "dcm", "brt_euler_dcm(%s)", in(e, b, 0));
 }
 
 static void
@@ -328,16 +312,15 @@ static void
 dcmtoeuler_pre(Emit *e, const Block *b, int deriv)
 {
 	if (!deriv)
-		decl(e, b, "V3", "euler",
-		     xprintf("brt_dcm_euler(%s)", in(e, b, 0)));
+		bk_decl(e, b, "brt_V3", "euler", "brt_dcm_euler(%s)", in(e, b, 0));
 }
 
 static void
 quattoeuler_pre(Emit *e, const Block *b, int deriv)
 {
 	if (!deriv)
-		decl(e, b, "V3", "euler",
-		     xprintf("brt_dcm_euler(brt_quat_dcm(%s))", in(e, b, 0)));
+		bk_decl(e, b, "brt_V3", "euler", "brt_dcm_euler(brt_quat_dcm(%s))",
+		        in(e, b, 0));
 }
 
 static void
@@ -351,8 +334,7 @@ static void
 eulertoquat_pre(Emit *e, const Block *b, int deriv)
 {
 	if (!deriv)
-		decl(e, b, "Q4", "quat",
-		     xprintf("brt_euler_quat(%s)", in(e, b, 0)));
+		bk_decl(e, b, "brt_Q4", "quat", "brt_euler_quat(%s)", in(e, b, 0));
 }
 
 static void
@@ -370,9 +352,9 @@ static void
 geodetictoecef_pre(Emit *e, const Block *b, int deriv)
 {
 	if (!deriv)
-		decl(e, b, "V3", "ecef", xprintf("brt_geodetic_to_ecef(%s, %s, %s)",
+		bk_decl(e, b, "brt_V3", "ecef", "brt_geodetic_to_ecef(%s, %s, %s)",
 		     emit_coef(e, b, EL_A, 0), emit_coef(e, b, EL_F, 0),
-		     in(e, b, 0)));
+		     in(e, b, 0));
 }
 
 static void
@@ -386,9 +368,9 @@ static void
 eceftogeodetic_pre(Emit *e, const Block *b, int deriv)
 {
 	if (!deriv)
-		decl(e, b, "V3", "lla", xprintf("brt_ecef_to_geodetic(%s, %s, %s)",
+		bk_decl(e, b, "brt_V3", "lla", "brt_ecef_to_geodetic(%s, %s, %s)",
 		     emit_coef(e, b, EL_A, 0), emit_coef(e, b, EL_F, 0),
-		     in(e, b, 0)));
+		     in(e, b, 0));
 }
 
 static void
@@ -436,12 +418,12 @@ gravity_pre(Emit *e, const Block *b, int deriv)
 	if (deriv)
 		return;
 	if (gravity_model(b) == GR_J2)
-		decl(e, b, "V3", "g", xprintf("brt_gravity_j2(%s, %s, %s, %s)",
+		bk_decl(e, b, "brt_V3", "g", "brt_gravity_j2(%s, %s, %s, %s)",
 		     emit_coef(e, b, GR_MU, 0), emit_coef(e, b, GR_J2C, 0),
-		     emit_coef(e, b, GR_A, 0), in(e, b, 0)));
+		     emit_coef(e, b, GR_A, 0), in(e, b, 0));
 	else
-		decl(e, b, "V3", "g", xprintf("brt_gravity_spherical(%s, %s)",
-		     emit_coef(e, b, GR_MU, 0), in(e, b, 0)));
+		bk_decl(e, b, "brt_V3", "g", "brt_gravity_spherical(%s, %s)",
+		     emit_coef(e, b, GR_MU, 0), in(e, b, 0));
 }
 
 static void
@@ -466,8 +448,8 @@ atmosphere_pre(Emit *e, const Block *b, int deriv)
 {
 	int english = strcmp(block_text(b, "units"), "english") == 0;
 	if (!deriv)
-		decl(e, b, "Atmos", "atm", xprintf("%s(%s)", english ?
-		     "brt_us76_english" : "brt_us76", emit_in(e, b, 0, 0)));
+		bk_decl(e, b, "brt_Atmos", "atm", "%s(%s)", english ?
+		     "brt_us76_english" : "brt_us76", emit_in(e, b, 0, 0));
 }
 
 static void
@@ -475,7 +457,7 @@ atmosphere_output(Emit *e, const Block *b, int port, int i)
 {
 	static const char *const field[] = {"T", "p", "rho", "a"};
 	(void)i;
-	buf_printf(e->b, "%s.%s", local(e, b, "atm"), field[port]);
+	buf_printf(e->b, "%s.%s", bk_local(e, b, "atm"), field[port]);
 }
 
 /* ---- AirData -------------------------------------------------------------- */
@@ -495,25 +477,23 @@ airdata_pre(Emit *e, const Block *b, int deriv)
 		const char *cbn = in(e, b, 1), *wind = in(e, b, 2);
 		v = xprintf("brt_v3_sub(%s, brt_m3_mul(%s, %s))", vb, cbn, wind);
 	}
-	decl(e, b, "V3", "v", v);
-	v = local(e, b, "v");
-	V = local(e, b, "V");
-	buf_printf(e->b, "\tconst double %s = brt_v3_norm(%s);\n", V, v);
-	buf_printf(e->b, "\tconst double %s = atan2(%s.v[2], %s.v[0]);\n",
-	           local(e, b, "alpha"), v, v);
-	buf_printf(e->b, "\tconst double %s = brt_sideslip(%s, %s);\n",
-	           local(e, b, "beta"), v, V);
+	bk_decl(e, b, "brt_V3", "v", "%s", v);
+	v = bk_local(e, b, "v");
+	V = bk_local(e, b, "V");
+	bk_decl(e, b, "double", "V", "brt_v3_norm(%s)", v);
+	bk_decl(e, b, "double", "alpha", "atan2(%s.v[2], %s.v[0])", v, v);
+	bk_decl(e, b, "double", "beta", "brt_sideslip(%s, %s)", v, V);
 }
 
 static void
 airdata_output(Emit *e, const Block *b, int port, int i)
 {
 	static const char *const tag[] = {NULL, "V", "alpha", "beta"};
-	const char *V = local(e, b, "V");
+	const char *V = bk_local(e, b, "V");
 	if (port == 0)
 		member_el(e, b, "v", "v", i);
 	else if (port <= 3)
-		bk_put(e, local(e, b, tag[port]));
+		bk_put(e, bk_local(e, b, tag[port]));
 	else if (port == 4)   /* qbar */
 		buf_printf(e->b, "0.5 * %s * %s * %s", emit_in(e, b, 3, 0), V, V);
 	else                  /* Mach */

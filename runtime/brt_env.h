@@ -12,7 +12,7 @@
  *   brt_gravity_j2        gravitation of an oblate earth (J2 term)
  *   brt_gravity_spherical gravitation of a point mass
  *   brt_us76              the US Standard Atmosphere 1976 to 86 km
- *   brt_air_data          air-relative velocity, airspeed, angles, qbar
+ *   brt_sideslip          AirData's sideslip angle
  */
 #ifndef BRT_ENV_H
 #define BRT_ENV_H
@@ -200,17 +200,6 @@ brt_us76_english(double z)
 	return r;
 }
 
-/* ---- air data ------------------------------------------------------------- */
-
-typedef struct {
-	brt_V3 v;          /* air-relative velocity, body axes */
-	double V;          /* airspeed |v| */
-	double alpha;      /* angle of attack atan2(w, u) */
-	double beta;       /* sideslip asin(v/V), 0 when V = 0 */
-	double qbar;       /* dynamic pressure rho V^2/2 */
-	double mach;       /* V/a */
-} brt_AirData;
-
 /* The sideslip asin(v_y/V) of the air-relative velocity v, |v| = V; 0
  * when V = 0.  |v_y| <= V but for rounding: clamped, so asin cannot give
  * NaN. */
@@ -219,22 +208,6 @@ brt_sideslip(brt_V3 v, double V)
 {
 	const double s = V > 0.0 ? v.v[1] / V : 0.0;
 	return asin(s > 1.0 ? 1.0 : s < -1.0 ? -1.0 : s);
-}
-
-/* From the velocity relative to the earth in body axes vb, the DCM
- * c_bn of the body from NED, the wind in NED axes, the air density rho
- * and the speed of sound a. */
-static inline BLOCKC_HOSTDEV brt_AirData
-brt_air_data(brt_V3 vb, brt_M3 c_bn, brt_V3 wind, double rho, double a)
-{
-	brt_AirData r;
-	r.v = brt_v3_sub(vb, brt_m3_mul(c_bn, wind));
-	r.V = brt_v3_norm(r.v);
-	r.alpha = atan2(r.v.v[2], r.v.v[0]);
-	r.beta = brt_sideslip(r.v, r.V);
-	r.qbar = 0.5 * rho * r.V * r.V;
-	r.mach = r.V / a;
-	return r;
 }
 
 #endif

@@ -169,19 +169,23 @@ gravity(void)
 	near("point mass", g.v[1], mu / (4 * A * A), 1e-15);
 }
 
+/* AirData's angles at the edges: still air gives 0, not NaN (C99's
+ * atan2(0, 0) and brt_sideslip's V = 0 case), a velocity along y a
+ * sideslip of exactly pi/2, a tiny airspeed no NaN. */
 static void
 air_data(void)
 {
-	const brt_M3 eye = brt_m3(1, 0, 0, 0, 1, 0, 0, 0, 1);
-	brt_AirData d = brt_air_data(brt_v3(0, 0, 0), eye, brt_v3(0, 0, 0), 1.2,
-	                             340);
-	expect(d.V == 0 && d.alpha == 0 && d.beta == 0 && d.qbar == 0 &&
-	       d.mach == 0, "still air", d.beta, 0);
-	d = brt_air_data(brt_v3(3, 7, 0), eye, brt_v3(3, 0, 0), 1.2, 340);
-	expect(d.beta == 3.14159265358979323846 / 2, "beta along y", d.beta,
+	brt_V3 v = brt_v3(0, 0, 0);
+	double V = brt_v3_norm(v);
+	expect(V == 0 && atan2(v.v[2], v.v[0]) == 0 && brt_sideslip(v, V) == 0,
+	       "still air", brt_sideslip(v, V), 0);
+	v = brt_v3(0, 7, 0);
+	expect(brt_sideslip(v, brt_v3_norm(v)) == 3.14159265358979323846 / 2,
+	       "beta along y", brt_sideslip(v, brt_v3_norm(v)),
 	       3.14159265358979323846 / 2);
-	d = brt_air_data(brt_v3(1e-300, 3e-300, 0), eye, brt_v3(0, 0, 0), 1, 1);
-	expect(!isnan(d.beta), "tiny airspeed", d.beta, 0);
+	v = brt_v3(1e-300, 3e-300, 0);
+	expect(!isnan(brt_sideslip(v, brt_v3_norm(v))), "tiny airspeed",
+	       brt_sideslip(v, brt_v3_norm(v)), 0);
 }
 
 int
