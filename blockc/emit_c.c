@@ -1657,18 +1657,31 @@ field(Buf *b, const char *name, int n, const char *what)
 static int
 rootports(const Model *m, BlockKind kind, const Block **out)
 {
-	int i, n = 0, p;
-	for (p = 1;; p++) {
-		int found = 0;
-		for (i = 0; i < m->nblocks; i++)
-			if (m->blocks[i].kind == kind && m->blocks[i].root &&
-			    m->blocks[i].port == p) {
-				out[n++] = &m->blocks[i];
-				found = 1;
-			}
-		if (!found)
-			break;
+	/* by port number, document order within one: a counting sort, as a
+	 * search per number costs blocks x ports on big diagrams */
+	int *first, *next, *last, i, n = 0, p, maxp = 0;
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].kind == kind && m->blocks[i].root &&
+		    m->blocks[i].port > maxp)
+			maxp = m->blocks[i].port;
+	first = xalloc((size_t)(maxp + 2) * sizeof *first);
+	last = xalloc((size_t)(maxp + 2) * sizeof *last);
+	next = xalloc((size_t)m->nblocks * sizeof *next + 1);
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		if (b->kind != kind || !b->root || b->port < 1)
+			continue;
+		next[i] = -1;
+		if (first[b->port])
+			next[last[b->port]] = i;
+		else
+			first[b->port] = i + 1;   /* 0: none */
+		last[b->port] = i;
 	}
+	/* ports 1, 2, ... up to the first number no block has */
+	for (p = 1; p <= maxp && first[p]; p++)
+		for (i = first[p] - 1; i >= 0; i = next[i])
+			out[n++] = &m->blocks[i];
 	return n;
 }
 
