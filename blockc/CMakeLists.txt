@@ -23,8 +23,6 @@ target_link_libraries(blockc_core PUBLIC PkgConfig::LIBXML2 m)
 
 add_executable(blockc main.c)
 target_link_libraries(blockc PRIVATE blockc_core)
-set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c
-  PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 # The schema is one long string literal, longer than C99 promises to take.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c
   PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)

@@ -26,11 +26,19 @@
 
 /* ---- util.c: arena, strings, buffers ------------------------------------ */
 
-void *xalloc(size_t n);                 /* zeroed; never NULL (aborts) */
-void *xrealloc_arr(void *p, size_t oldn, size_t newn, size_t elem);
-char *xstrdup(const char *s);
-char *xstrndup(const char *s, size_t n);
-char *xprintf(const char *fmt, ...);
+/* never NULL: out of memory exits (tells the analysers, too) */
+#if defined(__GNUC__)
+#define BLOCKC_NONNULL_RESULT __attribute__((returns_nonnull))
+#else
+#define BLOCKC_NONNULL_RESULT
+#endif
+void *xalloc(size_t n) BLOCKC_NONNULL_RESULT;     /* zeroed */
+void *xrealloc_arr(void *p, size_t oldn, size_t newn, size_t elem)
+	BLOCKC_NONNULL_RESULT;
+char *xstrdup(const char *s) BLOCKC_NONNULL_RESULT;
+char *xstrndup(const char *s, size_t n) BLOCKC_NONNULL_RESULT;
+char *xprintf(const char *fmt, ...) BLOCKC_NONNULL_RESULT;
+char *str_find(const char *s, const char *needle);
 void xfree_all(void);
 
 typedef struct {

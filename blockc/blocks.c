@@ -962,7 +962,7 @@ demux_widths(Block *b, int force)
 	if (!w)
 		return 0;
 	for (i = 0; i < b->nout; i++)
-		b->out_width[i] = w / b->nout ? w / b->nout : 1;
+		b->out_width[i] = (w / b->nout) ? w / b->nout : 1;
 	return 1;
 }
 

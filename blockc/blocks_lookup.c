@@ -293,6 +293,9 @@ from_file(const Block *b, Lut *L, const char *name, double **bp,
 	int r0, r, k, c, ok = 1, D = L->D;
 	long need, i;
 
+	if (D < 1 || D > MAXD)
+		ICE("%s: %d inputs", b->path, D);
+
 	for (k = 0; k < (b->kind == BK_LOOKUPND ? MAXD : D); k++)
 		ok &= value_len(bk_pval(b, bpname(b, k))) == 0;
 	if (!ok || value_len(bk_pval(b, "table")) != 0) {
@@ -599,6 +602,8 @@ static void
 indices(Buf *o, long flat, const int *len, int D)
 {
 	int idx[MAXD], k;
+	if (D < 1 || D > MAXD)
+		ICE("indices: %d inputs", D);
 	for (k = D - 1; k >= 0; k--) {
 		idx[k] = (int)(flat % len[k]);
 		flat /= len[k];

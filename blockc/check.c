@@ -218,8 +218,9 @@ check_diagram(const Diagram *d)
 			diag_error(p->loc, "parameter name '%s' is reserved: it is a "
 			           "built-in constant or function of expressions",
 			           p->name);
-		for (j = 0; j < i; j++)
-			if (strcmp(d->params[j].name, p->name) == 0) {
+		for (j = 0; j < i && p->name; j++)
+			if (d->params[j].name &&
+			    strcmp(d->params[j].name, p->name) == 0) {
 				diag_error(p->loc, "duplicate parameter name '%s'", p->name);
 				diag_note(d->params[j].loc, "'%s' was first defined here",
 				          p->name);

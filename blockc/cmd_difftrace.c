@@ -116,6 +116,7 @@ cmd_diff_trace(int argc, char **argv)
 	o.ncols = 1;
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+		/* NOLINTNEXTLINE(clang-analyzer-core.NonNullParamChecker): argv[i] */
 		if (opts && (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0)) {
 			usage(stdout);
 			return 0;

@@ -288,6 +288,7 @@ int
 cmd_fmt(int argc, char **argv)
 {
 	int check = 0, to_stdout = 0, n = 0, nwrite = 0, bad = 0, i, opts = 1;
+	int rc = 0;
 	const char **paths = xalloc((size_t)argc * sizeof *paths);
 	const char **wpaths = xalloc((size_t)argc * sizeof *wpaths);
 	Buf *canon = xalloc((size_t)argc * sizeof *canon);
@@ -337,17 +338,16 @@ cmd_fmt(int argc, char **argv)
 		wdata[nwrite++] = canon[i];
 	}
 	if (diag_nerr)
-		return EXIT_USER;
-	if (check)
-		return bad ? EXIT_USER : 0;
-	if (to_stdout) {
+		rc = EXIT_USER;
+	else if (check)
+		rc = bad ? EXIT_USER : 0;
+	else if (to_stdout) {
 		for (i = 0; i < n; i++)
 			fputs(canon[i].s, stdout);
-		return fflush(stdout) == 0 ? 0 : EXIT_USER;
-	}
-	if (!write_files_atomic(nwrite, wpaths, wdata))
-		return EXIT_USER;
+		rc = fflush(stdout) == 0 ? 0 : EXIT_USER;
+	} else
+		rc = write_files_atomic(nwrite, wpaths, wdata) ? 0 : EXIT_USER;
 	for (i = 0; i < n; i++)
 		free(canon[i].s);
-	return 0;
+	return rc;
 }

@@ -184,12 +184,11 @@ unprefix(const char *path)
 	Buf b = {0};
 	char *line = NULL;
 	size_t cap = 0;
-	ssize_t n;
 	int first = 1, ok;
 
 	if (!f)
 		return 0;
-	while ((n = getline(&line, &cap, f)) > 0) {
+	while (getline(&line, &cap, f) > 0) {
 		if (first) {
 			char *s = line;
 			for (;;) {
@@ -364,8 +363,10 @@ cmd_test(int argc, char **argv)
 		        "with --update)\n", golden);
 		return EXIT_USAGE;
 	}
-	if (!cc)
-		cc = getenv("CC") && *getenv("CC") ? getenv("CC") : BLOCKC_CC;
+	if (!cc) {
+		const char *env = getenv("CC");
+		cc = env && *env ? env : BLOCKC_CC;
+	}
 
 	/* the front end, as `blockc` runs it */
 	if (!(d = xml_read(diagram)) || !check_diagram(d) || !(m = elab_model(d)))

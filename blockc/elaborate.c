@@ -435,7 +435,7 @@ endpoint(const SysInfo *si, const char *end, int *port)
 {
 	const char *colon = strchr(end, ':');
 	size_t len = colon ? (size_t)(colon - end) : strlen(end);
-	*port = colon ? atoi(colon + 1) : 1;
+	*port = colon ? (int)strtol(colon + 1, NULL, 10) : 1;
 	return map_get(&si->names, end, len);
 }
 

@@ -210,7 +210,7 @@ emit_inlane(const Block *b)
 /* ---- names and operands ---------------------------------------------------- */
 
 static const char *resets_of(const Model *m, const Block *b);
-static const char *initial(Emit *e, const Block *b, int i,
+static const char *initial(const Emit *e, const Block *b, int i,
                            void (*fn)(Emit *, const Block *, int));
 
 const char *
@@ -355,7 +355,7 @@ resets_of(const Model *m, const Block *b)
 
 /* The text of what fn(e, b, i) appends: an initial value. */
 static const char *
-initial(Emit *e, const Block *b, int i,
+initial(const Emit *e, const Block *b, int i,
         void (*fn)(Emit *, const Block *, int))
 {
 	Emit t = *e;
@@ -414,7 +414,7 @@ void
 emit_includes(Buf *o, const Model *m)
 {
 	Emit e = {0};
-	const char *done[BK_NKINDS];
+	const char *done[BK_NKINDS] = {0};
 	int k, i, j, ndone = 0;
 	for (k = 0; k < BK_NKINDS; k++) {
 		const char *h = block_ops[k]->header;
@@ -655,16 +655,16 @@ emit_uses(const char *text, const char *name)
 		exit(EXIT_INTERNAL);
 	}
 	memcpy(code, text, len + 1);
-	for (c = code; (c = strstr(c, "/*")) != NULL;) {
-		char *end = strstr(c + 2, "*/");
+	for (c = code; (c = str_find(c, "/*")) != NULL;) {
+		char *end = str_find(c + 2, "*/");
 		if (!end)
 			break;
 		memset(c, ' ', (size_t)(end + 2 - c));
 		c = end + 2;
 	}
-	for (s = code; !used && (s = strstr(s, name)) != NULL; s += n) {
-		char before = s == code ? ' ' : s[-1];
-		char after = s[n];
+	for (s = code; !used && (s = str_find(s, name)) != NULL; s += n) {
+		int before = s == code ? ' ' : (unsigned char)s[-1];
+		int after = (unsigned char)s[n];
 		int word = !(before == '_' || (before >= 'a' && before <= 'z') ||
 		             (before >= 'A' && before <= 'Z') ||
 		             (before >= '0' && before <= '9') || before == '.' ||
@@ -765,8 +765,8 @@ init_c(Buf *o, const Model *m, Emit *e)
 	int i, j;
 
 	local = *e;
+	local.b = &b;
 	e = &local;
-	e->b = &b;
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
 		if (!k->nx || k->virt)
@@ -911,6 +911,16 @@ emit_update_body(Emit *e)
 	return text;
 }
 
+/* Appends block k's update to into instead of e->b. */
+static void
+update_into(Emit *e, const Block *k, Buf *into)
+{
+	Buf *was = e->b;
+	e->b = into;
+	block_ops[k->kind]->emit_update(e, k);
+	e->b = was;
+}
+
 const char *
 emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 {
@@ -920,8 +930,8 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 	int r, i, j, p;
 	const char *text;
 
+	local.b = &b;
 	e = &local;
-	e->b = &b;
 	e->major = 1;
 	e->subst = 0;
 	e->xm = NULL;
@@ -969,11 +979,8 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 				for (j = 0; j < k->out_width[p]; j++)
 					buf_printf(&u, "\t%s = %s;\n", emit_heldref(e, k, p, j),
 					           sigel(e, k->index, p, j));
-			if (k->nd) {
-				e->b = &u;
-				block_ops[k->kind]->emit_update(e, k);
-				e->b = &b;
-			}
+			if (k->nd)
+				update_into(e, k, &u);
 			if (k->gate < 0) {
 				buf_puts(&g, u.s);
 			} else {
@@ -1056,8 +1063,8 @@ outputs_c(Buf *o, const Model *m, Emit *e)
 	Emit local;
 
 	local = *e;
+	local.b = &b;
 	e = &local;
-	e->b = &b;
 	e->major = 1;
 	e->subst = 1;
 	emit_blocks(e, &n);
@@ -1089,8 +1096,8 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 	char *r;
 
 	local = *e;
+	local.b = &b;
 	e = &local;
-	e->b = &b;
 	e->xm = major ? "xm->" : "x->";
 	first = !emit_blocks(e, &n);
 	for (i = 0; i < m->norder; i++) {
@@ -1163,6 +1170,8 @@ emit_projection(Emit *e, const Block *k)
 	if (!block_ops[k->kind]->emit_project)
 		return;
 	block_ops[k->kind]->emit_project(e, k);
+	/* it appended to e->b, which is b */
+	/* cppcheck-suppress knownConditionTrueFalse */
 	if (b->len > before) {
 		char *tail = xstrdup(b->s + before);
 		Buf c = {0};
@@ -1185,8 +1194,8 @@ project_c(Buf *o, const Model *m, Emit *e)
 	int i;
 
 	local = *e;
+	local.b = &b;
 	e = &local;
-	e->b = &b;
 	for (i = 0; i < m->nblocks; i++)
 		if (m->blocks[i].nx && !m->blocks[i].virt)
 			emit_projection(e, &m->blocks[i]);
@@ -1220,6 +1229,7 @@ unread_elements(char *st, const char *name, const Map *el)
 	char tail[16];
 
 	if (!strstr(st, "= {\n") ||
+	    /* NOLINTNEXTLINE(cert-err34-c): the emitter's own text */
 	    sscanf(strchr(st, '['), "[%d]%15s", &n, tail) != 2)
 		return st;
 	for (line = strchr(st, '\n'); line; line = strchr(line + 1, '\n'))
@@ -1262,7 +1272,7 @@ emit_prune(Buf *o, const char *text)
 				break;
 			}
 			if (nl - start >= 3 && strncmp(nl - 3, "= {", 3) == 0) {
-				char *end = strstr(nl, "};\n");
+				char *end = str_find(nl, "};\n");
 				nl = end ? end + 2 : nl;
 			}
 			break;
@@ -1318,7 +1328,7 @@ emit_prune(Buf *o, const char *text)
 				       (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z'))
 					t++;
 			} else if (t[0] == '/' && t[1] == '*') {
-				const char *e = strstr(t + 2, "*/");
+				const char *e = str_find(t + 2, "*/");
 				t = e ? e + 2 : t + strlen(t);
 			} else
 				t++;
@@ -1344,9 +1354,9 @@ mentions(const char *text, const char *name)
 {
 	size_t n = strlen(name);
 	const char *s = text;
-	while ((s = strstr(s, name)) != NULL) {
-		int before = s == text ? ' ' : s[-1];
-		int after = s[n];
+	while ((s = str_find(s, name)) != NULL) {
+		int before = s == text ? ' ' : (unsigned char)s[-1];
+		int after = (unsigned char)s[n];
 		if (!(before == '_' || (before >= '0' && before <= '9') ||
 		      (before >= 'a' && before <= 'z') ||
 		      (before >= 'A' && before <= 'Z')) &&
@@ -1430,7 +1440,6 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 	const char ***lanein;
 
 	e.m = m;
-	e.b = o;
 	e.x = "x->";
 	e.u = "u->";
 	e.p = "p->";
@@ -1611,8 +1620,8 @@ events_c(Buf *o, const Model *m, Emit *e)
 	int i, n = 0;
 
 	local = *e;
+	local.b = &b;
 	e = &local;
-	e->b = &b;
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
 		if (k->kind != BK_STEP || k->virt)

@@ -96,7 +96,8 @@ evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
 }
 
 static void
-outputs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
+outputs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
+           int r)
 {
 	const char *const args[] = {"t", "x", "u", "p", "y", "c", NULL};
 	Buf b = {0};
@@ -122,7 +123,8 @@ outputs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
 /* Rank r's share of the update at the start of a step: the update
  * evaluation, then the stores and updates of its own blocks. */
 static void
-update_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
+update_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
+          int r)
 {
 	const char *const args[] = {"t", "x", "u", "p", "c", NULL};
 	unsigned char *mine = xalloc((size_t)m->nblocks + 1);
@@ -155,7 +157,8 @@ owns(const Partition *pt, const Block *k, int r)
 }
 
 static void
-derivs_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
+derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
+          int r)
 {
 	const char *const args[] = {"stage", "t", "xm", "x", "u", "p", "dx", "c",
 	                            NULL};
@@ -247,7 +250,8 @@ method_fn(Buf *o, const Model *m, int r, const Tableau *tb, const Field *f,
 }
 
 static void
-step_fn(Buf *o, const Model *m, const Partition *pt, Emit *e, int r)
+step_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
+        int r)
 {
 	Field *f;
 	int nf, i, n = 1;

@@ -194,11 +194,11 @@ static const Func *
 func(const char *s, size_t n, int cname)
 {
 	size_t i;
-	const char *name;
+	const char *fname;
 
 	for (i = 0; i < sizeof funcs / sizeof funcs[0]; i++) {
-		name = cname ? funcs[i].cname : funcs[i].name;
-		if (strlen(name) == n && memcmp(name, s, n) == 0)
+		fname = cname ? funcs[i].cname : funcs[i].name;
+		if (strlen(fname) == n && memcmp(fname, s, n) == 0)
 			return &funcs[i];
 	}
 	return NULL;
@@ -217,7 +217,7 @@ term_call(const char *fn, Term *a, Term *b)
 		f = func(fn, strlen(fn), 1);
 	if (!f || f->nargs != (b ? 2 : 1))
 		ICE("term_call: no function %s of %d arguments", fn, b ? 2 : 1);
-	if (f->f2 == pow)
+	if (b && f->f2 == pow)
 		return term_binary(TM_POW, a, b);
 	v = b ? f->f2(a->val, b->val) : f->f1(a->val);
 	if (term_is_const(a) && (!b || term_is_const(b)))

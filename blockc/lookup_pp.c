@@ -205,7 +205,7 @@ pp_tensor(PpMethod m, int D, const int *n, const double *const *bp,
 	for (idx = 0; idx < ncell * ncoef; idx++) {
 		/* idx = cell * ncoef + coef, both row-major over the inputs */
 		long cell = idx / ncoef, coef = idx % ncoef, src = 0;
-		int piece[8], deg[8];
+		int piece[8] = {0}, deg[8] = {0};
 		for (k = D - 1; k >= 0; k--) {
 			piece[k] = (int)(cell % (n[k] - 1));
 			cell /= n[k] - 1;

@@ -425,8 +425,8 @@ partition_model(const Model *m, int ranks)
 	pt->msg = xalloc((size_t)pt->nx * sizeof *pt->msg + sizeof *pt->msg);
 	for (i = 0; i < pt->nx; i++) {
 		Crossing *x = &pt->x[i];
-		Message *g = pt->nmsg ? &pt->msg[pt->nmsg - 1] : NULL;
-		if (!g || g->kind != x->kind || g->phase != x->phase ||
+		Message *g = &pt->msg[pt->nmsg ? pt->nmsg - 1 : 0];
+		if (!pt->nmsg || g->kind != x->kind || g->phase != x->phase ||
 		    g->from != x->from || g->to != x->to) {
 			g = &pt->msg[pt->nmsg++];
 			g->kind = x->kind;
@@ -476,13 +476,13 @@ partition_report(Buf *b, const Model *m, const Partition *pt)
 		int nx = 0, nbk = 0, shown = 0;
 		Buf names = {0};
 		for (i = 0; i < m->nblocks; i++) {
-			const Block *k = &m->blocks[i];
-			if (!live(k) || pt->owner[i] != r)
+			const Block *bk = &m->blocks[i];
+			if (!live(bk) || pt->owner[i] != r)
 				continue;
-			nx += k->nx;
+			nx += bk->nx;
 			nbk++;
-			if (names.len + strlen(k->path) < 40) {
-				buf_printf(&names, "%s%s", shown ? " " : "", k->path);
+			if (names.len + strlen(bk->path) < 40) {
+				buf_printf(&names, "%s%s", shown ? " " : "", bk->path);
 				shown++;
 			}
 		}

@@ -135,10 +135,8 @@ rates_model(Model *m)
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
 		rate[i] = UNKNOWN;
-		if (b->kind == BK_NKINDS || b->virt)
-			rate[i] = RATE_CONT;   /* broken, or wired through */
-		else if (b->sample[0] == 0)
-			rate[i] = RATE_CONT;
+		if (b->kind == BK_NKINDS || b->virt || b->sample[0] == 0)
+			rate[i] = RATE_CONT;   /* broken, wired through, or continuous */
 		else if (isinf(b->sample[0]))
 			rate[i] = RATE_CONST;
 		else if (b->sample[0] > 0)

@@ -196,7 +196,10 @@ startlines(const char *text, size_t len, int *n, int *doctype)
 	int *lines = malloc((size_t)cap * sizeof *lines);
 
 	*doctype = 0;
-	while (s < end && lines) {
+	*n = 0;
+	if (!lines)
+		return NULL;
+	while (s < end) {
 		const char *skip = NULL;
 		if (*s == '\n') {
 			line++;
@@ -249,6 +252,7 @@ marklines(xmlNode *n, const int *lines, int nlines, int k)
 	if (n->type != XML_ELEMENT_NODE)
 		return k;
 	if (k < nlines)
+		/* NOLINTNEXTLINE(performance-no-int-to-ptr): a line number */
 		n->_private = (void *)(size_t)lines[k];
 	k++;
 	for (c = n->children; c; c = c->next)

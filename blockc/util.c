@@ -88,6 +88,21 @@ xprintf(const char *fmt, ...)
 	return s;
 }
 
+/* strstr(s, needle) for a non-empty needle.  The emitter searches large
+ * texts from one match to the next; AddressSanitizer's strstr measures
+ * the whole rest of the text at every call, which made those loops
+ * quadratic under the sanitizer (a 10^5-block diagram: over 60 s).  This
+ * one reads no further than the match. */
+char *
+str_find(const char *s, const char *needle)
+{
+	size_t n = strlen(needle);
+	for (; (s = strchr(s, needle[0])) != NULL; s++)
+		if (strncmp(s, needle, n) == 0)
+			return (char *)s;
+	return NULL;
+}
+
 void
 xfree_all(void)
 {
@@ -195,8 +210,8 @@ buf_double(Buf *b, double v)
 		buf_puts(b, v > 0 ? "INFINITY" : "(-INFINITY)");
 		return;
 	}
-	if (v == 0)
-		v = 0;  /* -0 prints as 0.0: a sign change must not churn diffs */
+	if (v == 0 && signbit(v))
+		v = 0.0;  /* -0 prints as 0.0: a sign change must not churn diffs */
 	shortest(s, sizeof s, v);
 	if (!strpbrk(s, ".en"))
 		strcat(s, ".0");

@@ -7,7 +7,8 @@
 # Each case is compiled with -o pointing at an empty directory; it must
 # give exactly the expected stderr and exit status, write nothing after an
 # error, and finish within its time bound (seconds, measured on a 2-core
-# machine at well under half of it).  Prints "ok NAME" or "FAIL NAME" for
+# machine at well under half of it; multiplied by BLOCKC_TIME_SCALE,
+# which scripts/sanitize.sh sets for its instrumented build).  Prints "ok NAME" or "FAIL NAME" for
 # each, then "N passed, M failed"; exits 1 if any case failed.
 
 if [ $# -ne 1 ] || [ ! -x "$1" ]; then
@@ -24,12 +25,13 @@ trap 'exit 2' HUP INT TERM
 
 pass=0
 fail=0
+scale=${BLOCKC_TIME_SCALE:-1}
 
 # run NAME SECONDS STATUS [EXPECTED-STDERR-LINE]: compiles $tmp/NAME.xml
 # and checks the status, the whole of stderr (one line, or nothing), that
 # no file is left after an error, and the time.
 run() {
-	name=$1 limit=$2 status=$3 line=$4
+	name=$1 limit=$(($2 * scale)) status=$3 line=$4
 	xml=$tmp/$name.xml
 	rm -rf "$tmp/out"
 	mkdir "$tmp/out"

@@ -57,6 +57,16 @@ split(char *line, char **f, int max)
 
 enum { MAXCOLS = 256 };
 
+static void
+csv_free(Csv *c, int nnames)
+{
+	int i;
+	for (i = 0; i < nnames; i++)
+		free(c->names[i]);
+	free(c->names);
+	free(c->v);
+}
+
 static int
 readcsv(const char *path, Csv *c)
 {
@@ -71,6 +81,7 @@ readcsv(const char *path, Csv *c)
 	}
 	if (getline(&line, &cap, fp) < 0 || (n = split(line, f, MAXCOLS)) < 2) {
 		fprintf(stderr, "%s:1: error: no header\n", path);
+		free(line);
 		fclose(fp);
 		return 0;
 	}
@@ -85,8 +96,7 @@ readcsv(const char *path, Csv *c)
 		if (split(line, f, MAXCOLS) != n) {
 			fprintf(stderr, "%s:%d: error: expected %d fields\n", path,
 			        lineno, n);
-			fclose(fp);
-			return 0;
+			goto bad;
 		}
 		if (c->nrows == rcap) {
 			double *v = realloc(c->v, (size_t)(rcap *= 2) * (size_t)n *
@@ -103,8 +113,7 @@ readcsv(const char *path, Csv *c)
 			if (end == f[i] || *end) {
 				fprintf(stderr, "%s:%d: error: '%s' is not a number\n",
 				        path, lineno, f[i]);
-				fclose(fp);
-				return 0;
+				goto bad;
 			}
 		}
 		c->nrows++;
@@ -112,6 +121,12 @@ readcsv(const char *path, Csv *c)
 	free(line);
 	fclose(fp);
 	return 1;
+bad:
+	csv_free(c, c->ncols);
+	memset(c, 0, sizeof *c);
+	free(line);
+	fclose(fp);
+	return 0;
 }
 
 static int
@@ -133,10 +148,10 @@ at(const Csv *c, int row, int column)
 int
 main(int argc, char **argv)
 {
-	Csv tr, ref, sp;
-	FILE *tf;
+	Csv tr = {0}, ref = {0}, sp = {0};
+	FILE *tf = NULL;
 	char line[512];
-	int md = 0, *match, i, fail = 0, lineno = 0, nspread;
+	int md = 0, *match = NULL, i, fail = 0, ok = 0, lineno = 0, nspread = 0;
 	double ffirst_t = INFINITY;
 	char ffirst[512] = "";
 
@@ -150,7 +165,7 @@ main(int argc, char **argv)
 		return 2;
 	}
 	if (!readcsv(argv[1], &tr) || !readcsv(argv[2], &ref))
-		return 2;
+		goto out;
 	/* the spread file has a word column: read it by hand */
 	{
 		FILE *fp = fopen(argv[3], "r");
@@ -158,14 +173,14 @@ main(int argc, char **argv)
 		int cap = 64;
 		if (!fp) {
 			fprintf(stderr, "nasacmp: cannot open %s\n", argv[3]);
-			return 2;
+			goto out;
 		}
 		sp.names = xmalloc((size_t)cap * sizeof *sp.names);
 		sp.v = xmalloc((size_t)cap * 2 * sizeof *sp.v);
 		nspread = 0;
 		if (!fgets(line, sizeof line, fp)) {
 			fclose(fp);
-			return 2;
+			goto out;
 		}
 		while (fgets(line, sizeof line, fp)) {
 			if (split(line, f, 8) != 4)
@@ -173,7 +188,7 @@ main(int argc, char **argv)
 			if (nspread == cap) {
 				fclose(fp);
 				fputs("nasacmp: spread file too long\n", stderr);
-				return 2;
+				goto out;
 			}
 			sp.names[nspread] = strdup(f[0]);
 			sp.v[2 * nspread] = strtod(f[1], NULL);
@@ -194,12 +209,12 @@ main(int argc, char **argv)
 		if (match[i] < 0) {
 			fprintf(stderr, "%s: no row at t = %g of %s\n", argv[1],
 			        at(&ref, i, 0), argv[2]);
-			return 2;
+			goto out;
 		}
 	}
 	if (!(tf = fopen(argv[4], "r"))) {
 		fprintf(stderr, "nasacmp: cannot open %s\n", argv[4]);
-		return 2;
+		goto out;
 	}
 	if (md)
 		puts("| column | tolerance | blockc − SIM 05, max | at t (s) | "
@@ -220,14 +235,14 @@ main(int argc, char **argv)
 		if (k != 3) {
 			fprintf(stderr, "%s:%d: error: expected 'nasa_column "
 			        "trace_column tolerance'\n", argv[4], lineno);
-			return 2;
+			goto out;
 		}
 		rc = col(&ref, nasa);
 		oc = col(&tr, ours);
 		if (rc < 0 || oc < 0) {
 			fprintf(stderr, "%s:%d: error: no column '%s' in %s\n", argv[4],
 			        lineno, rc < 0 ? nasa : ours, rc < 0 ? argv[2] : argv[1]);
-			return 2;
+			goto out;
 		}
 		euler = strncmp(nasa, "eulerAngle", 10) == 0;
 		for (i = 0; i < ref.nrows; i++) {
@@ -265,8 +280,15 @@ main(int argc, char **argv)
 			printf("%-34s %11.3g %11.3g %7g %11.3g %11.3g%s\n", nasa, tol,
 			       worst, tworst, s04, sall, worst <= tol ? "" : "  FAIL");
 	}
-	fclose(tf);
 	if (fail)
 		printf("%s\n", ffirst);
-	return fail;
+	ok = 1;
+out:
+	if (tf)
+		fclose(tf);
+	free(match);
+	csv_free(&tr, tr.ncols);
+	csv_free(&ref, ref.ncols);
+	csv_free(&sp, nspread);
+	return ok ? fail : 2;
 }

@@ -123,14 +123,35 @@ next_msg(const char *err, const char **at, int line, const char *rest)
 	*at = p + strlen(want);
 }
 
+/* The number of times part occurs in s, not overlapping.  (Not a loop of
+ * strstr: ASan's strstr measures the whole rest of s at every call, which
+ * made the 100 000-line messages of big_cycle quadratic.) */
 static int
 count_lines(const char *s, const char *part)
 {
+	size_t k = strlen(part);
 	int n = 0;
 	const char *p;
-	for (p = s; (p = strstr(p, part)) != NULL; p += strlen(part))
-		n++;
+	for (p = s; *p; p++)
+		if (strncmp(p, part, k) == 0) {
+			n++;
+			p += k - 1;
+		}
 	return n;
+}
+
+/* Asserts that the line starting at *at ends with want (want holds its
+ * newline), and moves *at to the next line. */
+static void
+line_ends(const char **at, const char *want)
+{
+	const char *eol = strchr(*at, '\n');
+	size_t len, k = strlen(want);
+	ck_assert_msg(eol != NULL, "no line where \"%s\" should be", want);
+	len = (size_t)(eol + 1 - *at);
+	ck_assert_msg(len >= k && memcmp(eol + 1 - k, want, k) == 0,
+	              "\"%.*s\" is not \"...%s\"", (int)len, *at, want);
+	*at = eol + 1;
 }
 
 static const char hint[] = "note: break the loop with a block that has no "
@@ -588,7 +609,7 @@ START_TEST(big_cycle)
 {
 	Buf b = {0};
 	Model *m;
-	char *err, *want;
+	char *err;
 	const char *at;
 	int i;
 
@@ -608,16 +629,10 @@ START_TEST(big_cycle)
 	next_msg(err, &at, 2, "error: algebraic loop: 100000 blocks feed each "
 	         "other directly, starting at 'g1'\n");
 	next_msg(err, &at, 2, "note: 'g1' (Gain) feeds 'g2' directly\n");
-	for (i = 2; i < BIG; i++) {
-		want = xprintf("note: 'g%d' (Gain) feeds 'g%d' directly\n", i,
-		               i + 1);
-		at = strstr(at, want);
-		ck_assert_msg(at != NULL, "no \"%s\" in its place", want);
-		at += strlen(want);
-	}
-	want = xprintf("note: 'g%d' (Gain) feeds 'g1' directly\n", BIG);
-	at = strstr(at, want);
-	ck_assert_msg(at != NULL, "no \"%s\" in its place", want);
+	for (i = 2; i < BIG; i++)
+		line_ends(&at, xprintf("note: 'g%d' (Gain) feeds 'g%d' directly\n",
+		                       i, i + 1));
+	line_ends(&at, xprintf("note: 'g%d' (Gain) feeds 'g1' directly\n", BIG));
 	ck_assert_int_eq(count_lines(err, "\n"), BIG + 2);
 	ck_assert_int_eq(count_lines(err, ": error: "), 1);
 }
