@@ -1,8 +1,12 @@
 #!/bin/sh
-# deps.sh - installs the Debian 12 packages blockc needs, if missing.
+# deps.sh [--tools] - installs the Debian 12 packages blockc needs, if
+# missing: what builds and runs it, and with --tools what its checks
+# use (scripts/test.sh: valgrind, cppcheck, clang-tidy, and clang's
+# runtime for libFuzzer).
 set -eu
 pkgs="build-essential cmake pkg-config libxml2-dev libsundials-dev check clang
       openmpi-bin libopenmpi-dev libomp-dev"
+[ "${1:-}" = --tools ] && pkgs="$pkgs valgrind cppcheck clang-tidy libclang-rt-14-dev"
 missing=
 for p in $pkgs; do
 	dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

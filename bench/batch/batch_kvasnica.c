@@ -81,7 +81,8 @@ main(int argc, char **argv)
 	rate_g = malloc((size_t)reps * sizeof *rate_g);
 	rate_h = malloc((size_t)reps * sizeof *rate_h);
 	ratio = malloc((size_t)reps * sizeof *ratio);
-	if (!p || !psoa || !x0 || !gx || !gy || !hs.x || !hs.q || !hs.c || !ratio) {
+	if (!p || !psoa || !x0 || !gx || !gy || !hs.x || !hs.q || !hs.c ||
+	    !rate_g || !rate_h || !ratio) {
 		fputs("batch_kvasnica: out of memory\n", stderr);
 		return 1;
 	}
@@ -146,5 +147,16 @@ main(int argc, char **argv)
 	printf("  ratio generated/hand %.3f (median of the per-repetition ratios)\n",
 	       median(ratio, reps));
 	printf("  largest relative difference in final dV: %.2e\n", worst);
+	free(p);
+	free(psoa);
+	free(x0);
+	free(gx);
+	free(gy);
+	free(hs.x);
+	free(hs.q);
+	free(hs.c);
+	free(rate_g);
+	free(rate_h);
+	free(ratio);
 	return worst > 1e-9;
 }

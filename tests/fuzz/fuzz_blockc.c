@@ -1,8 +1,10 @@
 /*
  * fuzz_blockc.c - a libFuzzer harness for the whole compiler: each input
  * is a diagram file, run through the pipeline of main.c (xml_read_mem ->
- * check_diagram -> elab_model -> sort_model -> rates_model -> the C
- * emitter's text, which is not written) with the invariant checks of
+ * check_diagram -> elab_model -> sort_model -> rates_model -> every
+ * backend: the C emitter's text in memory, then the batch, CUDA and MPI
+ * backends (on the diagram's own partition and on --ranks 2) writing
+ * their files into one scratch directory) with the invariant checks of
  * verify.c between passes.
  *
  * A user error is the expected outcome of most inputs; what the fuzzer
@@ -15,10 +17,12 @@
  * sanitizers' reports, written to fd 2 directly, are not affected.
  * Build and run: tests/fuzz/run.sh.
  */
+#define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "blockc.h"
 #include "emit.h"
@@ -31,6 +35,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static jmp_buf back;
 static int running;
+static char outdir[4096];   /* where the backends write: $TMPDIR/blockc-fuzz.* */
 
 void
 __wrap_exit(int status)
@@ -53,6 +58,12 @@ LLVMFuzzerInitialize(int *argc, char ***argv)
 	(void)argv;
 	if (!getenv("BLOCKC_FUZZ_VERBOSE") && (null = fopen("/dev/null", "w")))
 		stderr = null;
+	snprintf(outdir, sizeof outdir, "%s/blockc-fuzz.XXXXXX",
+	         getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+	if (!mkdtemp(outdir)) {
+		perror("fuzz_blockc: mkdtemp");
+		abort();
+	}
 	return 0;
 }
 
@@ -62,6 +73,7 @@ pipeline(const uint8_t *data, size_t size)
 	Diagram *d;
 	Model *m;
 	Buf h = {0}, c = {0};
+	EmitOptions eo = {0};
 
 	if (!(d = xml_read_mem("fuzz.xml", (const char *)data, size)) ||
 	    !check_diagram(d) || !(m = elab_model(d)))
@@ -73,6 +85,12 @@ pipeline(const uint8_t *data, size_t size)
 	emit_c_sources(m, &h, &c);
 	free(h.s);
 	free(c.s);
+	eo.quiet = 1;
+	backend_batch.emit(m, outdir, &eo);
+	backend_cuda.emit(m, outdir, &eo);
+	backend_mpi.emit(m, outdir, &eo);   /* its partition attributes */
+	eo.ranks = 2;
+	backend_mpi.emit(m, outdir, &eo);
 }
 
 int

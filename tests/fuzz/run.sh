@@ -44,6 +44,12 @@ find "$root/tests" "$root/diagrams" -name '*.xml' -size -64k | while read -r f; 
 	cp "$f" "$seeds/$(echo "$f" | sed "s|^$root/||; s|/|_|g")"
 done
 cd "$out"
+# the backends' files (fuzz_blockc.c), removed at the end
+TMPDIR=$out/scratch
+export TMPDIR
+rm -rf "$TMPDIR"
+mkdir -p "$TMPDIR"
+trap 'rm -rf "$out/scratch"' EXIT
 par=
 [ "$jobs" -gt 1 ] && par="-jobs=$jobs -workers=$jobs"  # logs in fuzz-N.log
 # shellcheck disable=SC2086 # par: zero or two words
