@@ -134,6 +134,7 @@ typedef struct {
 	double *v;            /* the cut buffer */
 	MPI_Comm wd;          /* the watchdog's questions and answers */
 	int waiting;          /* the peer this rank waits on now, or -1 */
+	int query, reply;     /* ask()'s buffers, which outlive its requests */
 	double loop;          /* seconds in the simulation loop */
 } Driver;
 
@@ -170,22 +171,30 @@ answer(Driver *d)
 
 /* Asks rank `peer` whom it is waiting on; -2 when it does not answer
  * within `patience` seconds (it has stopped or died: a live rank that
- * waits answers from its poll loop).  Answers others meanwhile. */
+ * waits answers from its poll loop).  Answers others meanwhile.  The
+ * send's request is let go either way (a dead peer never takes it), so
+ * its buffer is in d, not on this stack; an unanswered receive is
+ * cancelled, which completes locally. */
 static int
 ask(Driver *d, int peer, double patience)
 {
 	MPI_Request rq[2];
 	double start = now();
-	int q = d->rank, a = -2, flag = 0;
+	int flag = 0;
 
-	MPI_Isend(&q, 1, MPI_INT, peer, QUERY, d->wd, &rq[0]);
-	MPI_Irecv(&a, 1, MPI_INT, peer, ANSWER, d->wd, &rq[1]);
+	d->query = d->rank;
+	d->reply = -2;
+	MPI_Isend(&d->query, 1, MPI_INT, peer, QUERY, d->wd, &rq[0]);
+	MPI_Irecv(&d->reply, 1, MPI_INT, peer, ANSWER, d->wd, &rq[1]);
+	MPI_Request_free(&rq[0]);
 	while (now() - start < patience) {
 		MPI_Test(&rq[1], &flag, MPI_STATUS_IGNORE);
 		if (flag)
-			return a;
+			return d->reply;
 		answer(d);
 	}
+	MPI_Cancel(&rq[1]);
+	MPI_Wait(&rq[1], MPI_STATUS_IGNORE);
 	return -2;
 }
 

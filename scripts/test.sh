@@ -13,7 +13,9 @@
 #             the repository's diagrams (tests/fuzz/run.sh)
 #
 # Prints each job's result and time; exits 1 if any job failed.  CI
-# (.ci/run) runs them all: about 25 minutes on 2 cores.
+# (.ci/run) runs them all: about 19 minutes on 2 cores (measured: suite
+# 207 s, lint 56 s, sanitize 393 s, valgrind 184 s, fuzz 150 s, plus the
+# build).
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=${*:-suite lint sanitize valgrind fuzz}
