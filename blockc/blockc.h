@@ -48,6 +48,8 @@ typedef struct {
 
 void buf_puts(Buf *b, const char *s);
 void buf_putc(Buf *b, int c);
+void buf_indent(Buf *b, int depth);          /* two spaces a level */
+size_t utf8_columns(const char *s, size_t n);
 void buf_printf(Buf *b, const char *fmt, ...);
 void buf_vprintf(Buf *b, const char *fmt, va_list ap);
 /* Appends v as a C double literal that reads back to the same value:
@@ -343,6 +345,9 @@ typedef struct {
 
 Model *elab_model(const Diagram *d);
 int sort_model(Model *m);
+/* Per block, the number of the algebraic loop it lies on (a cycle of
+ * direct feedthrough: what sort_model reports), or -1; for blockc graph. */
+int *sort_loops(const Model *m);
 int rates_model(Model *m);
 /* verify.c: internal error unless the model keeps the passes' promises. */
 void verify_model(const Model *m, int sorted);
@@ -428,6 +433,8 @@ int block_params(int kind, const ParamSpec **specs);
 int block_param_index(int kind, const char *name);
 /* The text of parameter `name` of b: its attribute, else the default. */
 const char *block_text(const Block *b, const char *name);
+/* The value of attribute `name` as the diagram writes it, or NULL. */
+const char *raw_attr(const RawBlock *rb, const char *name);
 int is_identifier(const char *s);                 /* and not a C keyword */
 
 /* ---- emit: backends ------------------------------------------------------ */

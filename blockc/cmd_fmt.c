@@ -22,16 +22,6 @@
 
 enum { WIDTH = 80 };
 
-/* Columns taken by s: UTF-8 code points. */
-static size_t
-columns(const char *s, size_t n)
-{
-	size_t i, c = 0;
-	for (i = 0; i < n; i++)
-		c += ((unsigned char)s[i] & 0xC0) != 0x80;
-	return c;
-}
-
 /* Appends attribute value s, escaped for double quotes; '>' and '\''
  * stay as they are (Switch's criteria="u2>=threshold", a transpose). */
 static void
@@ -106,14 +96,6 @@ order(const XNode *e, const Attr **ord)
 	}
 }
 
-static void
-indent(Buf *b, int depth)
-{
-	int i;
-	for (i = 0; i < depth; i++)
-		buf_puts(b, "  ");
-}
-
 /* A comment's text as written, less the blanks that end its lines. */
 static void
 comment(Buf *b, const XNode *n)
@@ -146,7 +128,7 @@ tag(Buf *b, const XNode *e, int depth)
 	const Attr **ord = xalloc((size_t)e->nattrs * sizeof *ord + 1);
 	const char *close = e->nkids ? ">" : "/>";
 	Buf *text = xalloc((size_t)e->nattrs * sizeof *text + sizeof *text);
-	size_t col0 = (size_t)depth * 2 + 1 + columns(e->name, strlen(e->name)),
+	size_t col0 = (size_t)depth * 2 + 1 + utf8_columns(e->name, strlen(e->name)),
 	       all = col0 + strlen(close), col;
 	int i;
 
@@ -155,13 +137,13 @@ tag(Buf *b, const XNode *e, int depth)
 		buf_printf(&text[i], "%s=\"", ord[i]->name);
 		escape(&text[i], ord[i]->value);
 		buf_putc(&text[i], '"');
-		all += 1 + columns(text[i].s, text[i].len);
+		all += 1 + utf8_columns(text[i].s, text[i].len);
 	}
-	indent(b, depth);
+	buf_indent(b, depth);
 	buf_printf(b, "<%s", e->name);
 	col = col0;
 	for (i = 0; i < e->nattrs; i++) {
-		size_t w = columns(text[i].s, text[i].len);
+		size_t w = utf8_columns(text[i].s, text[i].len);
 		size_t end = i == e->nattrs - 1 ? strlen(close) : 0;
 		if (all > WIDTH && i > 0 && col + 1 + w + end > WIDTH) {
 			size_t k;
@@ -185,7 +167,7 @@ node(Buf *b, const XNode *n, int depth)
 	int i;
 
 	if (n->kind != XN_ELEMENT) {
-		indent(b, depth);
+		buf_indent(b, depth);
 		comment(b, n);
 		buf_putc(b, '\n');
 		return;
@@ -207,7 +189,7 @@ node(Buf *b, const XNode *n, int depth)
 			buf_putc(b, '\n');
 		node(b, k, depth + 1);
 	}
-	indent(b, depth);
+	buf_indent(b, depth);
 	buf_printf(b, "</%s>\n", n->name);
 }
 

@@ -56,112 +56,13 @@ countblocks(const System *s)
 	return n;
 }
 
-/* Per block, the number of the algebraic loop it lies on, or -1: the
- * strongly connected components of the feedthrough edges (sort.c's
- * graph) with more than one block or a block that feeds itself.
- * Iterative, so that long chains cannot overflow the stack. */
-static int *
-loops(const Model *m)
-{
-	int n = m->nblocks, i, j, idx = 0, sp = 0, top = 0, nc = 0;
-	int *start = xalloc((size_t)(n + 1) * sizeof *start);
-	int *fill = xalloc((size_t)n * sizeof *fill + sizeof *fill);
-	int *succ, *index, *low, *stack, *call, *edge, *comp;
-	unsigned char *on = xalloc((size_t)n + 1);
-
-	for (i = 0; i < n; i++) {
-		const Block *b = &m->blocks[i];
-		if (!live(b))
-			continue;
-		for (j = 0; j < b->nin; j++)
-			if (b->ft[j] && b->in[j].block >= 0)
-				start[b->in[j].block + 1]++;
-		if (b->gate >= 0)
-			start[b->gate + 1]++;
-	}
-	for (i = 0; i < n; i++)
-		start[i + 1] += start[i];
-	succ = xalloc((size_t)start[n] * sizeof *succ + sizeof *succ);
-	for (i = 0; i < n; i++) {
-		const Block *b = &m->blocks[i];
-		if (!live(b))
-			continue;
-		for (j = 0; j < b->nin; j++)
-			if (b->ft[j] && b->in[j].block >= 0) {
-				int s = b->in[j].block;
-				succ[start[s] + fill[s]++] = i;
-			}
-		if (b->gate >= 0)
-			succ[start[b->gate] + fill[b->gate]++] = i;
-	}
-	index = xalloc((size_t)n * sizeof *index + sizeof *index);
-	low = xalloc((size_t)n * sizeof *low + sizeof *low);
-	stack = xalloc((size_t)n * sizeof *stack + sizeof *stack);
-	call = xalloc((size_t)n * sizeof *call + sizeof *call);
-	edge = xalloc((size_t)n * sizeof *edge + sizeof *edge);
-	comp = xalloc((size_t)n * sizeof *comp + sizeof *comp);
-	for (i = 0; i < n; i++)
-		index[i] = comp[i] = -1;
-	for (i = 0; i < n; i++) {
-		if (index[i] >= 0 || !live(&m->blocks[i]))
-			continue;
-		call[top] = i;
-		edge[top++] = start[i];
-		index[i] = low[i] = idx++;
-		stack[sp++] = i;
-		on[i] = 1;
-		while (top > 0) {
-			int v = call[top - 1];
-			if (edge[top - 1] < start[v + 1]) {
-				int w = succ[edge[top - 1]++];
-				if (index[w] < 0) {
-					call[top] = w;
-					edge[top++] = start[w];
-					index[w] = low[w] = idx++;
-					stack[sp++] = w;
-					on[w] = 1;
-				} else if (on[w] && index[w] < low[v])
-					low[v] = index[w];
-				continue;
-			}
-			top--;
-			if (top > 0 && low[v] < low[call[top - 1]])
-				low[call[top - 1]] = low[v];
-			if (low[v] == index[v]) {
-				int w, size = 0, self = 0, k, c;
-				do {
-					w = stack[--sp];
-					on[w] = 0;
-					size++;
-				} while (w != v);
-				for (k = start[v]; k < start[v + 1]; k++)
-					self |= succ[k] == v;
-				c = size > 1 || self ? nc : -1;
-				for (k = sp; k < sp + size; k++)
-					comp[stack[k]] = c;
-				nc++;
-			}
-		}
-	}
-	return comp;
-}
-
-static size_t
-columns(const char *s)
-{
-	size_t c = 0;
-	for (; *s; s++)
-		c += ((unsigned char)*s & 0xC0) != 0x80;
-	return c;
-}
-
 /* Appends s inside a DOT string: quotes and backslashes escaped, line
  * breaks made spaces; at most `max` columns (0: no limit), a longer
  * text cut short with "...". */
 static void
 dotstr(Buf *b, const char *s, size_t max)
 {
-	size_t col = 0, cut = max && columns(s) > max ? max - 3 : (size_t)-1;
+	size_t col = 0, cut = max && utf8_columns(s, strlen(s)) > max ? max - 3 : (size_t)-1;
 
 	for (; *s; s++) {
 		if (((unsigned char)*s & 0xC0) != 0x80 && col++ == cut) {
@@ -172,24 +73,6 @@ dotstr(Buf *b, const char *s, size_t max)
 			buf_putc(b, '\\');
 		buf_putc(b, *s == '\n' || *s == '\r' || *s == '\t' ? ' ' : *s);
 	}
-}
-
-static const char *
-written(const RawBlock *rb, const char *name)
-{
-	int i;
-	for (i = 0; i < rb->nattrs; i++)
-		if (strcmp(rb->attrs[i].name, name) == 0)
-			return rb->attrs[i].value;
-	return NULL;
-}
-
-static void
-indent(Buf *b, int depth)
-{
-	int i;
-	for (i = 0; i < depth; i++)
-		buf_puts(b, "  ");
 }
 
 /* One node: its name (the last part of its path: the clusters show the
@@ -208,7 +91,7 @@ node(Graph *g, int i, int depth)
 
 	if (!live(k))
 		return;
-	indent(b, depth);
+	buf_indent(b, depth);
 	buf_putc(b, '"');
 	dotstr(b, k->path, 0);
 	buf_puts(b, "\" [label=\"");
@@ -217,7 +100,7 @@ node(Graph *g, int i, int depth)
 	if (port)
 		buf_printf(b, " %d", k->port);
 	for (j = 0; j < n; j++) {
-		const char *v = written(k->raw, ps[j].name);
+		const char *v = raw_attr(k->raw, ps[j].name);
 		if (!v || (port && strcmp(ps[j].name, "port") == 0))
 			continue;
 		if (shown == MAX_PARAMS) {
@@ -250,16 +133,16 @@ system_(Graph *g, const System *s, const char *prefix, int depth)
 		const char *path = prefix ? xprintf("%s/%s", prefix, rb->name)
 		                          : rb->name;
 		if (rb->sub) {
-			indent(g->b, depth);
+			buf_indent(g->b, depth);
 			buf_puts(g->b, "subgraph \"cluster_");
 			dotstr(g->b, path, 0);
 			buf_puts(g->b, "\" {\n");
-			indent(g->b, depth + 1);
+			buf_indent(g->b, depth + 1);
 			buf_puts(g->b, "label=\"");
 			dotstr(g->b, rb->name, 0);
 			buf_puts(g->b, "\";\n");
 			system_(g, rb->sub, path, depth + 1);
-			indent(g->b, depth);
+			buf_indent(g->b, depth);
 			buf_puts(g->b, "}\n");
 			continue;
 		}
@@ -430,7 +313,7 @@ cmd_graph(int argc, char **argv)
 		return EXIT_USER;
 	verify_model(m, 0);
 	sorted = sort_model(m);
-	dot(&b, d, m, sorted ? NULL : loops(m));
+	dot(&b, d, m, sorted ? NULL : sort_loops(m));
 	if (out)
 		rc = write_files_atomic(1, &out, &b) ? 0 : EXIT_USER;
 	else

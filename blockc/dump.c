@@ -10,21 +10,13 @@
 static const char *const methods[] = {"euler", "heun", "bs3", "rk4", "dp5"};
 
 static void
-indent(Buf *b, int depth)
-{
-	int i;
-	for (i = 0; i < depth; i++)
-		buf_puts(b, "  ");
-}
-
-static void
 system_(Buf *b, const System *s, int depth)
 {
 	int i, j;
 
 	for (i = 0; i < s->nblocks; i++) {
 		const RawBlock *k = &s->blocks[i];
-		indent(b, depth);
+		buf_indent(b, depth);
 		if (k->sub) {
 			buf_printf(b, "subsystem %s @%d\n", k->name, k->loc.line);
 			system_(b, k->sub, depth + 1);
@@ -36,7 +28,7 @@ system_(Buf *b, const System *s, int depth)
 		buf_putc(b, '\n');
 	}
 	for (i = 0; i < s->nlines; i++) {
-		indent(b, depth);
+		buf_indent(b, depth);
 		buf_printf(b, "line %s -> %s @%d\n", s->lines[i].from, s->lines[i].to,
 		           s->lines[i].loc.line);
 	}

@@ -171,8 +171,8 @@ params(const Diagram *d, Model *m)
 	}
 }
 
-static const char *
-attr(const RawBlock *rb, const char *name)
+const char *
+raw_attr(const RawBlock *rb, const char *name)
 {
 	int i;
 	for (i = 0; i < rb->nattrs; i++)
@@ -186,7 +186,7 @@ block_text(const Block *b, const char *name)
 {
 	const ParamSpec *ps;
 	int n = block_params(b->kind, &ps), i;
-	const char *v = attr(b->raw, name);
+	const char *v = raw_attr(b->raw, name);
 
 	if (v)
 		return v;
@@ -241,7 +241,7 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 	n = block_params(b->kind, &ps);
 	b->pv = xalloc((size_t)n * sizeof *b->pv);
 	for (i = 0; i < n; i++) {
-		const char *src = attr(rb, ps[i].name);
+		const char *src = raw_attr(rb, ps[i].name);
 		if (ps[i].text)
 			continue;
 		if (!src)
@@ -266,7 +266,7 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 static int
 partition_of(const RawBlock *rb, const char *path, int dflt)
 {
-	const char *v = attr(rb, "partition");
+	const char *v = raw_attr(rb, "partition");
 	char *end;
 	long r;
 
@@ -288,7 +288,7 @@ static void
 sample_of(Elab *E, const RawBlock *rb, const char *path, const double *dflt,
           double *out)
 {
-	const char *v = attr(rb, "sample");
+	const char *v = raw_attr(rb, "sample");
 	Value val;
 
 	out[0] = dflt[0];
@@ -766,7 +766,7 @@ portwidths(Model *m)
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *b = &m->blocks[i];
 		int w;
-		if (!b->virt || b->kind != BK_INPORT || !attr(b->raw, "width"))
+		if (!b->virt || b->kind != BK_INPORT || !raw_attr(b->raw, "width"))
 			continue;
 		w = (int)b->pv[block_param_index(BK_INPORT, "width")].e[0]->val;
 		if (b->in[0].block >= 0 &&

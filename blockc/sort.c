@@ -173,23 +173,29 @@ report(const Model *m, const Graph *g, const int *comp, int c, int size,
 	          "or a StateSpace with D = 0");
 }
 
-/* Tarjan's SCCs over the blocks not yet ordered, iteratively. */
-static void
-loops(const Model *m, const Graph *g, const unsigned char *placed)
+/* Tarjan's strongly connected components of g over the live blocks
+ * without skip[i] (skip may be NULL), iteratively, so that long chains
+ * cannot overflow the stack.  Returns, per block, the number of the
+ * algebraic loop it lies on -- a component of more than one block, or
+ * one block that feeds itself -- numbered from 0 in the order the
+ * components complete; -1 for the others.  *nloops gets their count. */
+static int *
+components(const Model *m, const Graph *g, const unsigned char *skip,
+           int *nloops)
 {
-	int n = g->n, i, idx = 0, sp = 0, ncomp = 0, top = 0;
-	int *index = xalloc((size_t)n * sizeof *index);
-	int *low = xalloc((size_t)n * sizeof *low);
-	int *comp = xalloc((size_t)n * sizeof *comp);
-	int *stack = xalloc((size_t)n * sizeof *stack);
-	int *call = xalloc((size_t)n * sizeof *call);   /* DFS stack: vertex */
-	int *edge = xalloc((size_t)n * sizeof *edge);   /* next edge to try */
-	unsigned char *on = xalloc((size_t)n);
+	int n = g->n, i, idx = 0, sp = 0, nl = 0, top = 0;
+	int *index = xalloc((size_t)n * sizeof *index + sizeof *index);
+	int *low = xalloc((size_t)n * sizeof *low + sizeof *low);
+	int *comp = xalloc((size_t)n * sizeof *comp + sizeof *comp);
+	int *stack = xalloc((size_t)n * sizeof *stack + sizeof *stack);
+	int *call = xalloc((size_t)n * sizeof *call + sizeof *call);  /* DFS: vertex */
+	int *edge = xalloc((size_t)n * sizeof *edge + sizeof *edge);  /* next edge */
+	unsigned char *on = xalloc((size_t)n + 1);
 
 	for (i = 0; i < n; i++)
 		index[i] = -1, comp[i] = -1;
 	for (i = 0; i < n; i++) {
-		if (placed[i] || index[i] >= 0 || !live(&m->blocks[i]))
+		if ((skip && skip[i]) || index[i] >= 0 || !live(&m->blocks[i]))
 			continue;
 		call[top] = i;
 		edge[top++] = g->start[i];
@@ -200,7 +206,7 @@ loops(const Model *m, const Graph *g, const unsigned char *placed)
 			int v = call[top - 1];
 			if (edge[top - 1] < g->start[v + 1]) {
 				int w = g->succ[edge[top - 1]++];
-				if (placed[w])
+				if (skip && skip[w])
 					continue;
 				if (index[w] < 0) {
 					call[top] = w;
@@ -216,23 +222,51 @@ loops(const Model *m, const Graph *g, const unsigned char *placed)
 			if (top > 0 && low[v] < low[call[top - 1]])
 				low[call[top - 1]] = low[v];
 			if (low[v] == index[v]) {
-				int w, size = 0, first = n, self = 0, k;
+				int w, size = 0, self = 0, k, c;
 				do {
 					w = stack[--sp];
 					on[w] = 0;
-					comp[w] = ncomp;
 					size++;
-					if (w < first)
-						first = w;
 				} while (w != v);
 				for (k = g->start[v]; k < g->start[v + 1]; k++)
 					self |= g->succ[k] == v;
-				if (size > 1 || self)
-					report(m, g, comp, ncomp, size, first);
-				ncomp++;
+				c = size > 1 || self ? nl++ : -1;
+				for (k = sp; k < sp + size; k++)   /* just popped */
+					comp[stack[k]] = c;
 			}
 		}
 	}
+	*nloops = nl;
+	return comp;
+}
+
+/* Reports each algebraic loop among the blocks not yet ordered. */
+static void
+loops(const Model *m, const Graph *g, const unsigned char *placed)
+{
+	int n = g->n, nl, i, c;
+	int *comp = components(m, g, placed, &nl);
+	int *size = xalloc((size_t)nl * sizeof *size + sizeof *size);
+	int *first = xalloc((size_t)nl * sizeof *first + sizeof *first);
+
+	for (c = 0; c < nl; c++)
+		first[c] = n;
+	for (i = 0; i < n; i++)
+		if (comp[i] >= 0) {
+			size[comp[i]]++;
+			if (i < first[comp[i]])
+				first[comp[i]] = i;
+		}
+	for (c = 0; c < nl; c++)
+		report(m, g, comp, c, size[c], first[c]);
+}
+
+int *
+sort_loops(const Model *m)
+{
+	Graph g = graph(m);
+	int nl;
+	return components(m, &g, NULL, &nl);
 }
 
 int

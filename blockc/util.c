@@ -136,6 +136,25 @@ buf_puts(Buf *b, const char *s)
 	b->len += n;
 }
 
+/* Two spaces per level. */
+void
+buf_indent(Buf *b, int depth)
+{
+	int i;
+	for (i = 0; i < depth; i++)
+		buf_puts(b, "  ");
+}
+
+/* The columns the n bytes of UTF-8 at s take: one per character. */
+size_t
+utf8_columns(const char *s, size_t n)
+{
+	size_t i, c = 0;
+	for (i = 0; i < n; i++)
+		c += ((unsigned char)s[i] & 0xC0) != 0x80;
+	return c;
+}
+
 void
 buf_putc(Buf *b, int c)
 {
