@@ -143,6 +143,7 @@ typedef struct {
 	const char *file;
 	const char *name;
 	const char *method, *step, *stop;   /* <solver>; NULL when absent */
+	const char *solvers;  /* <solver solvers="rk4 dp5">: more methods */
 	Loc solver_loc;
 	RawParam *params;
 	int nparams;
@@ -329,6 +330,8 @@ typedef struct {
 	const char *name;
 	const char *file;
 	int method;           /* brt_Method */
+	unsigned methods;     /* the methods generated: bit 1u << brt_Method
+	                       * each, method among them */
 	double step, stop;
 	Param *params;
 	int nparams;
@@ -338,12 +341,21 @@ typedef struct {
 	Rate *rates;          /* discrete rates, fastest first (rates.c) */
 	int nrates;
 	int memory;           /* some block has memory or a discrete rate */
+	int split;            /* blocks per generated function part: 0 for
+	                       * blockc's choice by size, -1 never split
+	                       * (blockc --split-blocks) */
 	int *order;           /* execution order: block indices (sort.c) */
 	int norder;
 	char hash[17];
 } Model;
 
 Model *elab_model(const Diagram *d);
+/* Adds to *mask the methods that list names ("rk4 dp5", "rk4,dp5",
+ * "all"): bit 1u << brt_Method each.  Returns NULL, or the first word
+ * that names no method. */
+const char *methods_parse(const char *list, unsigned *mask);
+/* The method names, ", "-separated, for messages. */
+const char *methods_known(void);
 int sort_model(Model *m);
 /* Per block, the number of the algebraic loop it lies on (a cycle of
  * direct feedthrough: what sort_model reports), or -1; for blockc graph. */

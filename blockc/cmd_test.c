@@ -76,6 +76,8 @@ usage(FILE *f)
 	      "                  $CC, else the one blockc was configured with)\n"
 	      "  --keep DIR      build in DIR (created) and keep it, instead of\n"
 	      "                  a temporary directory\n"
+	      "  --split-blocks N  as for blockc: at most N blocks in a part of\n"
+	      "                  a generated function (0: blockc's choice)\n"
 	      "  -q              print only the verdict and divergences\n"
 	      "  -- OPTIONS      passed to the model's executable (--param,\n"
 	      "                  --stop, --decimate, --solver, ...)\n", f);
@@ -257,7 +259,7 @@ cmd_test(int argc, char **argv)
 	const char *diagram = NULL, *golden = NULL, *cc = NULL, *keep = NULL;
 	const char *inc, *lib, *target = "c";
 	char **runargs = NULL;
-	int nrun = 0, update = 0, quiet = 0, i, rc;
+	int nrun = 0, update = 0, quiet = 0, i, rc, split = 0;
 	TraceDiffOptions td;
 	ColumnTol *cols = xalloc(sizeof *cols * (size_t)(argc + 1));
 	Diagram *d;
@@ -337,7 +339,14 @@ cmd_test(int argc, char **argv)
 			cc = argv[++i];
 		else if (strcmp(a, "--keep") == 0 && i + 1 < argc)
 			keep = argv[++i];
-		else if (strcmp(a, "-q") == 0)
+		else if (strcmp(a, "--split-blocks") == 0 && i + 1 < argc) {
+			split = (int)strtol(argv[++i], &end, 10);
+			if (end == argv[i] || *end || split < -1) {
+				fprintf(stderr, "blockc test: error: --split-blocks takes "
+				        "a number of blocks, 0 or -1, not '%s'\n", argv[i]);
+				return EXIT_USAGE;
+			}
+		} else if (strcmp(a, "-q") == 0)
 			quiet = 1;
 		else if (a[0] == '-' && a[1]) {
 			fprintf(stderr, "blockc test: error: unknown or incomplete "
@@ -375,6 +384,15 @@ cmd_test(int argc, char **argv)
 	if (!sort_model(m) || !rates_model(m))
 		return EXIT_USER;
 	verify_model(m, 1);
+	m->split = split;
+	/* a run with --solver M needs M generated */
+	for (i = 0; i < nrun; i++) {
+		const char *a = runargs[i];
+		if (strcmp(a, "--solver") == 0 && i + 1 < nrun)
+			methods_parse(runargs[i + 1], &m->methods);
+		else if (strncmp(a, "--solver=", 9) == 0)
+			methods_parse(a + 9, &m->methods);
+	}
 	if (!diagram_canonical(diagram, &canon))
 		return EXIT_USER;
 	snprintf(hash, sizeof hash, "%016llx",

@@ -95,10 +95,52 @@ static const struct {
 #undef METHOD
 };
 
+const char *
+methods_parse(const char *list, unsigned *mask)
+{
+	const char *s = list;
+	size_t i;
+
+	while (*s) {
+		size_t n;
+		s += strspn(s, " \t\n,");
+		n = strcspn(s, " \t\n,");
+		if (!n)
+			break;
+		if (n == 3 && strncmp(s, "all", 3) == 0)
+			*mask |= (1u << BRT_NMETHODS) - 1;
+		else {
+			for (i = 0; i < sizeof methods / sizeof *methods; i++)
+				if (strlen(methods[i].name) == n &&
+				    strncmp(s, methods[i].name, n) == 0)
+					break;
+			if (i == sizeof methods / sizeof *methods)
+				return xstrndup(s, n);
+			*mask |= 1u << methods[i].method;
+		}
+		s += n;
+	}
+	return NULL;
+}
+
+const char *
+methods_known(void)
+{
+	Buf known = {0};
+	const char *r;
+	size_t i;
+	for (i = 0; i < sizeof methods / sizeof *methods; i++)
+		buf_printf(&known, "%s%s", i ? ", " : "", methods[i].name);
+	r = xstrdup(known.s);
+	free(known.s);
+	return r;
+}
+
 static void
 solver(const Diagram *d, Model *m)
 {
 	size_t i;
+	const char *bad;
 
 	m->method = BRT_RK4;
 	m->step = 0.01;
@@ -118,6 +160,13 @@ solver(const Diagram *d, Model *m)
 		}
 		else
 			m->method = methods[i].method;
+	}
+	m->methods = 1u << m->method;
+	if (d->solvers && (bad = methods_parse(d->solvers, &m->methods)) != NULL) {
+		diag_error(d->solver_loc, "unknown solver method '%s' in solvers",
+		           bad);
+		diag_note(d->solver_loc, "the solver methods are %s, or all",
+		          methods_known());
 	}
 	if (d->step && scalar(d->step, d->solver_loc, "step", m, &m->step) &&
 	    m->step <= 0)

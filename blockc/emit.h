@@ -43,6 +43,10 @@ struct Emit {
 	 * resets them read as their initial values when it is enabled again
 	 * (<gate>_rst), as the update is about to make them. */
 	int subst;
+	/* A function split into parts (emit_c.c): per block, 1 when its
+	 * outputs and control flags live in the Signals struct behind `s`,
+	 * read by other parts; NULL or 0: locals. */
+	const unsigned char *spill;
 };
 
 /* Text of element i of input `port` of b (the only element if the input
@@ -221,6 +225,15 @@ void rk_stagetime(Buf *b, Q c);
 void rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
                const char *type, const char *fn, int stagearg,
                const char *tail);
+
+/* Appends the C expression of a set of methods: "1u << BRT_RK4 | ...". */
+void rk_mask(Buf *b, unsigned methods);
+/* Appends the choice among m's generated methods on the brt_Method
+ * expression var, each line after ind: call with '$' made the method's
+ * name ("rk4"); a method not generated takes the diagram's (the runtime
+ * refuses it before). */
+void rk_switch(Buf *b, const Model *m, const char *ind, const char *var,
+               const char *call);
 
 /* ---- emit_c.c: pieces other backends reuse --------------------------------- */
 

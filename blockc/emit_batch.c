@@ -166,7 +166,10 @@ kernels(Buf *o, const Model *m, int cuda)
 
 	for (i = 0; i < BRT_NMETHODS; i++) {
 		const Tableau *tb = &rk_tableaux[i];
-		char *body = stepbody(m, tb);
+		char *body;
+		if (!(m->methods & 1u << i))
+			continue;
+		body = stepbody(m, tb);
 		/* the inputs struct and the parameters, where the step reads them */
 		int useu = emit_uses(body, "u");
 		int usep = emit_uses(body, xprintf("%s_P", m->name));
@@ -335,8 +338,6 @@ head(Buf *o, const Model *m, const char *file, const char *what)
 static void
 batch_c(Buf *o, const Model *m)
 {
-	int i;
-
 	head(o, m, xprintf("%s_batch.c", m->name), xprintf("%s over many "
 	     "instances on CPU cores", m->name));
 	buf_printf(o, "#include \"%s.c\"\n#include \"brt_batch.h\"\n\n", m->name);
@@ -366,15 +367,12 @@ batch_c(Buf *o, const Model *m)
 	    "\t\t\tfor (b = g0; b < g1; b++) {\n"
 	    "\t\t\t\tconst double *pb = r->p + b * $_NP * BRT_BATCH_BLOCK;\n"
 	    "\t\t\t\tdouble *Xb = r->x + b * $_NX * BRT_BATCH_BLOCK;\n"
-	    "\t\t\t\tswitch (r->method) {\n", m->name);
-	for (i = 0; i < BRT_NMETHODS; i++)
-		buf_printf(o, "\t\t\t\tcase %s:\n\t\t\t\t\t%s_SIMD\n\t\t\t\t\t"
-		           "for (l = 0; l < BRT_BATCH_BLOCK; l++)\n\t\t\t\t\t\t"
-		           "%s_step1_%s(pb, Xb, l, t, h);\n\t\t\t\t\tbreak;\n",
-		           rk_tableaux[i].enumname, m->name, m->name,
-		           rk_tableaux[i].name);
+	    , m->name);
+	rk_switch(o, m, "\t\t\t\t", "r->method",
+	          xprintf("%s_SIMD\n\t\t\t\t\tfor (l = 0; l < BRT_BATCH_BLOCK; "
+	                  "l++)\n\t\t\t\t\t\t%s_step1_$(pb, Xb, l, t, h);",
+	                  m->name, m->name));
 	emit_subst(o,
-	    "\t\t\t\t}\n"
 	    "\t\t\t}\n"
 	    "\t\t}\n"
 	    "\t\tfor (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK &&\n"
@@ -395,8 +393,6 @@ batch_c(Buf *o, const Model *m)
 static void
 cuda_cu(Buf *o, const Model *m)
 {
-	int i;
-
 	head(o, m, xprintf("%s_cuda.cu", m->name), xprintf("%s over many "
 	     "instances on a CUDA GPU, one thread each", m->name));
 	buf_printf(o, "#include \"%s.c\"\nextern \"C\" {\n#include \"brt_batch.h\"\n"
@@ -414,13 +410,10 @@ cuda_cu(Buf *o, const Model *m)
 	    "\t\tif (traced >= 0)\n"
 	    "\t\t\t$_rows(r, k, k + 1, s0);\n"
 	    "\t\ts1 = traced >= 0 ? s0 + 1 : r->nsteps;\n"
-	    "\t\tswitch (r->method) {\n", m->name);
-	for (i = 0; i < BRT_NMETHODS; i++)
-		buf_printf(o, "\t\tcase %s:\n\t\t\t%s_steps_%s(r, k, s0, s1);\n"
-		           "\t\t\tbreak;\n", rk_tableaux[i].enumname, m->name,
-		           rk_tableaux[i].name);
+	    , m->name);
+	rk_switch(o, m, "\t\t", "r->method",
+	          xprintf("%s_steps_$(r, k, s0, s1);", m->name));
 	emit_subst(o,
-	    "\t\t}\n"
 	    "\t}\n"
 	    "\tif (traced >= 0)\n"
 	    "\t\t$_rows(r, k, k + 1, r->nsteps);\n"

@@ -39,6 +39,28 @@ emit_subst(Buf *o, const char *tmpl, const char *name)
 			buf_putc(o, *tmpl);
 }
 
+/* ---- bounded functions ------------------------------------------------------- */
+
+/* A function over more blocks than FUSE_MAX is written in parts of at
+ * most PART_BLOCKS blocks each, in execution order, which the function
+ * calls in turn: a C compiler's time grows faster than linearly in the
+ * size of one function (register allocation, vectorisation, value
+ * numbering), and a part's stays bounded.  The signals that one part
+ * computes and a later one reads live in the Signals struct on the
+ * function's stack (Emit.spill), the rest stay locals.  Up to FUSE_MAX
+ * blocks a function stays whole, the stages fused by the C compiler
+ * (bench/e2e.sh measures both sides of the threshold). */
+enum { FUSE_MAX = 400, PART_BLOCKS = 200 };
+
+/* 1 if m's functions may be split: it has more than FUSE_MAX blocks,
+ * or blockc --split-blocks says so.  Such a model has no lane groups,
+ * whose loops would need their own parts. */
+static int
+split_big(const Model *m)
+{
+	return m->split > 0 || (m->split == 0 && m->nblocks > FUSE_MAX);
+}
+
 /* ---- lane groups -------------------------------------------------------------- */
 
 /* A lane group: state blocks of one kind and shape, each driven by
@@ -130,6 +152,8 @@ findlanes(const Model *m)
 	lanes.k = xalloc((size_t)m->nblocks * sizeof *lanes.k + 1);
 	for (i = 0; i < m->nblocks; i++)
 		lanes.of[i] = -1;
+	if (split_big(m))
+		return;
 	dn = need_of(m, 1, NULL, ALLSTATES);
 	for (i = 0; i < m->nblocks; i++)
 		for (j = 0; j < m->blocks[i].nout; j++)
@@ -209,7 +233,7 @@ emit_inlane(const Block *b)
 
 /* ---- names and operands ---------------------------------------------------- */
 
-static const char *resets_of(const Model *m, const Block *b);
+static const char *resets_of(const Emit *e, const Block *b);
 static const char *initial(const Emit *e, const Block *b, int i,
                            void (*fn)(Emit *, const Block *, int));
 
@@ -218,9 +242,10 @@ emit_signame(const Emit *e, int block, int port)
 {
 	const Block *b = &e->m->blocks[block];
 	const char *sfx = e->sfx ? e->sfx : "";
+	const char *s = e->spill && e->spill[block] ? "s->" : "";
 	if (b->nout == 1)
-		return xprintf("%s_y%s", b->cname, sfx);
-	return xprintf("%s_y%d%s", b->cname, port + 1, sfx);
+		return xprintf("%s%s_y%s", s, b->cname, sfx);
+	return xprintf("%s%s_y%d%s", s, b->cname, port + 1, sfx);
 }
 
 static const char *
@@ -244,11 +269,11 @@ emit_in(Emit *e, const Block *b, int port, int i)
 const char *
 emit_x(Emit *e, const Block *b, int i)
 {
-	if (e->subst && resets_of(e->m, b)) {
+	if (e->subst && resets_of(e, b)) {
 		/* a major step shows the reset its update is about to make */
 		Emit plain = *e;
 		plain.subst = 0;
-		return xprintf("(%s ? %s : %s)", resets_of(e->m, b),
+		return xprintf("(%s ? %s : %s)", resets_of(e, b),
 		               initial(e, b, i, block_ops[b->kind]->emit_init),
 		               emit_x(&plain, b, i));
 	}
@@ -321,7 +346,27 @@ emit_heldname(const Block *b, int port)
 const char *
 emit_gatename(const Emit *e, const Block *g)
 {
-	return xprintf("%s_on%s", g->cname, e->sfx ? e->sfx : "");
+	return xprintf("%s%s_on%s", e->spill && e->spill[g->index] ? "s->" : "",
+	               g->cname, e->sfx ? e->sfx : "");
+}
+
+/* The reset flag of EnablePort g: "<g>_rst". */
+static const char *
+rstname(const Emit *e, const Block *g)
+{
+	return xprintf("%s%s_rst", e->spill && e->spill[g->index] ? "s->" : "",
+	               g->cname);
+}
+
+/* Appends the start of the statement that defines name: "const <type>
+ * name = ", or "name = " for a field of the Signals struct. */
+static void
+define(Buf *b, const char *type, const char *name)
+{
+	if (strncmp(name, "s->", 3) == 0)
+		buf_printf(b, "\t%s = ", name);
+	else
+		buf_printf(b, "\tconst %s %s = ", type, name);
 }
 
 /* The innermost EnablePort around b that resets `what` ("states",
@@ -340,14 +385,15 @@ resetgate(const Model *m, const Block *b, const char *what)
 /* The reset flags, "<gate>_rst || ...", of the enabled subsystems
  * around b that reset their states when enabled again, or NULL. */
 static const char *
-resets_of(const Model *m, const Block *b)
+resets_of(const Emit *e, const Block *b)
 {
+	const Model *m = e->m;
 	const char *r = NULL;
 	int g;
 	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
 		if (m->blocks[g].kind == BK_ENABLEPORT &&
 		    bk_enable_resets(&m->blocks[g], "states")) {
-			const char *f = xprintf("%s_rst", m->blocks[g].cname);
+			const char *f = rstname(e, &m->blocks[g]);
 			r = r ? xprintf("%s || %s", r, f) : f;
 		}
 	return r;
@@ -390,10 +436,10 @@ memref(const Emit *e, const char *member)
 const char *
 emit_mem(Emit *e, const Block *b, int i)
 {
-	if (e->subst && resets_of(e->m, b)) {
+	if (e->subst && resets_of(e, b)) {
 		Emit plain = *e;
 		plain.subst = 0;
-		return xprintf("(%s ? %s : %s)", resets_of(e->m, b),
+		return xprintf("(%s ? %s : %s)", resets_of(e, b),
 		               initial(e, b, i, block_ops[b->kind]->emit_minit),
 		               emit_mem(&plain, b, i));
 	}
@@ -596,20 +642,20 @@ gate_of(Emit *e, const Block *g)
 	                    : "";
 	const char *in = emit_in(e, g, 0, 0), *mem = emit_mem(e, g, 0);
 
+	define(e->b, "int", emit_gatename(e, g));
 	if (!e->major && g->kind == BK_ENABLEPORT)
-		buf_printf(e->b, "\tconst int %s = %s != 0.0;\n", emit_gatename(e, g),
-		           mem);
+		buf_printf(e->b, "%s != 0.0;\n", mem);
 	else if (!e->major)   /* the stages hold a triggered subsystem */
-		buf_printf(e->b, "\tconst int %s = 0;\n", emit_gatename(e, g));
+		buf_puts(e->b, "0;\n");
 	else if (g->kind == BK_ENABLEPORT)
-		buf_printf(e->b, "\tconst int %s = %s > 0.0%s;\n", emit_gatename(e, g),
-		           in, outer);
+		buf_printf(e->b, "%s > 0.0%s;\n", in, outer);
 	else
-		buf_printf(e->b, "\tconst int %s = %s%s;\n", emit_gatename(e, g),
-		           bk_edge(bk_trigger_edge(g), in, mem), outer);
-	if (e->major && g->kind == BK_ENABLEPORT && bk_enable_resets(g, "states"))
-		buf_printf(e->b, "\tconst int %s_rst = %s && %s == 0.0;\n",
-		           g->cname, emit_gatename(e, g), mem);
+		buf_printf(e->b, "%s%s;\n", bk_edge(bk_trigger_edge(g), in, mem),
+		           outer);
+	if (e->major && g->kind == BK_ENABLEPORT && bk_enable_resets(g, "states")) {
+		define(e->b, "int", rstname(e, g));
+		buf_printf(e->b, "%s && %s == 0.0;\n", emit_gatename(e, g), mem);
+	}
 }
 
 /* Declares and computes the needed outputs of b as const locals. */
@@ -623,10 +669,18 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 		if (!ports[p])
 			continue;
 		if (w == 1) {
-			buf_printf(e->b, "\tconst double %s = ",
-			           emit_signame(e, b->index, p));
+			define(e->b, "double", emit_signame(e, b->index, p));
 			output_el(e, b, p, 0);
 			buf_puts(e->b, ";\n");
+			continue;
+		}
+		if (e->spill && e->spill[b->index]) {
+			for (i = 0; i < w; i++) {
+				buf_printf(e->b, "\t%s[%d] = ", emit_signame(e, b->index, p),
+				           i);
+				output_el(e, b, p, i);
+				buf_puts(e->b, ";\n");
+			}
 			continue;
 		}
 		buf_printf(e->b, "\tconst double %s[%d] = {\n",
@@ -1054,41 +1108,183 @@ update_c(Buf *o, const Model *m, Emit *e)
 	buf_puts(o, "}\n\n");
 }
 
+/* ---- function parts -------------------------------------------------------------- */
+
+static void field(Buf *b, const char *name, int n, const char *what);
+
+typedef struct {
+	int n;                 /* parts; 0: the function is whole */
+	int *of;               /* per block: its part, -1 if not evaluated */
+	int *dof;              /* per state block: the part of its derivatives */
+	unsigned char *spill;  /* per block: outputs and flags in Signals */
+} Split;
+
+/* The parts of a function that evaluates n (and with derivs, the
+ * derivatives of the state blocks not in lanes), or n == 0 when it
+ * stays whole. */
+static Split
+split_plan(const Model *m, const Need *n, int derivs)
+{
+	Split sp = {0};
+	int count = 0, budget, i, j, part, inpart;
+
+	for (i = 0; i < m->nblocks; i++)
+		count += n->block[i] != 0;
+	budget = m->split > 0 ? m->split : PART_BLOCKS;
+	if (!split_big(m) || (m->split == 0 && count <= FUSE_MAX))
+		return sp;
+	sp.of = xalloc((size_t)m->nblocks * sizeof *sp.of + 1);
+	sp.dof = xalloc((size_t)m->nblocks * sizeof *sp.dof + 1);
+	sp.spill = xalloc((size_t)m->nblocks + 1);
+	for (i = 0; i < m->nblocks; i++)
+		sp.of[i] = sp.dof[i] = -1;
+	part = inpart = 0;
+	for (i = 0; i < m->norder; i++) {
+		int b = m->order[i];
+		if (!n->block[b])
+			continue;
+		if (inpart == budget) {
+			part++;
+			inpart = 0;
+		}
+		sp.of[b] = part;
+		inpart++;
+	}
+	sp.n = part + 1;
+	if (sp.n == 1) {
+		sp.n = 0;
+		return sp;
+	}
+	/* a derivative goes in the last part that computes what it reads */
+	for (i = 0; derivs && i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int d = sp.of[i] > 0 ? sp.of[i] : 0;
+		if (!k->nx || emit_inlane(k))
+			continue;
+		for (j = 0; j < k->nin; j++)
+			if (sp.of[k->in[j].block] > d)
+				d = sp.of[k->in[j].block];
+		if (k->gate >= 0 && sp.of[k->gate] > d)
+			d = sp.of[k->gate];
+		sp.dof[i] = d;
+	}
+	/* what a block, a derivative or a gate reads from another part */
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int at[2], a;
+		at[0] = sp.of[i];
+		at[1] = sp.dof[i];
+		for (a = 0; a < 2; a++) {
+			if (at[a] < 0)
+				continue;
+			for (j = 0; j < k->nin; j++) {
+				int src = k->in[j].block;
+				if (sp.of[src] >= 0 && sp.of[src] != at[a])
+					sp.spill[src] = 1;
+			}
+			if (k->gate >= 0 && sp.of[k->gate] >= 0 &&
+			    sp.of[k->gate] != at[a])
+				sp.spill[k->gate] = 1;
+		}
+	}
+	return sp;
+}
+
+/* The fields of the Signals struct: every spilled output and flag of
+ * sp (per block; a block spilled by two functions appears once). */
 static void
-outputs_c(Buf *o, const Model *m, Emit *e)
+signals_fields(Buf *o, const Model *m, const Split *sp, unsigned char *done)
+{
+	Emit e = {0};
+	int i, p;
+
+	e.m = m;
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		if (!sp->spill || !sp->spill[i] || done[i])
+			continue;
+		done[i] = 1;
+		if (b->kind == BK_ENABLEPORT || b->kind == BK_TRIGGERPORT) {
+			buf_printf(o, "\tint %s_on; /* %s '%s' */\n", b->cname,
+			           block_type(b->kind), b->path);
+			if (b->kind == BK_ENABLEPORT && bk_enable_resets(b, "states"))
+				buf_printf(o, "\tint %s_rst;\n", b->cname);
+			continue;
+		}
+		for (p = 0; p < b->nout; p++)
+			field(o, emit_signame(&e, i, p), b->out_width[p],
+			      xprintf("%s '%s'", block_type(b->kind), b->path));
+	}
+}
+
+/* The body of the outputs function, or of its part `part` of sp. */
+static void
+outputs_body(Buf *o, const Model *m, Emit *e, const Split *sp, int part)
 {
 	const char *const args[] = {"t", "x", "u", "p", "y", NULL};
+	const char *const pargs[] = {"t", "x", "u", "p", "y", "s", NULL};
 	Need n = need_of(m, 0, lanes.of, ALLSTATES);
-	Buf b = {0};
+	Buf b = {0}, pruned = {0};
 	Emit local;
+	int i;
 
 	local = *e;
 	local.b = &b;
 	e = &local;
 	e->major = 1;
 	e->subst = 1;
+	if (sp->n) {
+		for (i = 0; i < m->nblocks; i++)
+			n.block[i] = n.block[i] && sp->of[i] == part;
+		e->spill = sp->spill;
+	}
 	emit_blocks(e, &n);
+	/* a reset flag that no state here reads */
+	emit_prune(&pruned, b.s ? b.s : "");
+	emit_body(o, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"),
+	          sp->n ? pargs : args);
+	free(pruned.s);
+	free(b.s);
+}
+
+static void
+outputs_c(Buf *o, const Model *m, Emit *e, const Split *sp)
+{
+	int i;
+
+	for (i = 0; i < sp->n; i++) {
+		buf_printf(o, "/* Part %d of %d of %s_outputs. */\n", i + 1, sp->n,
+		           m->name);
+		emit_subst(o, xprintf("static BLOCKC_NOINLINE BLOCKC_HOSTDEV void\n"
+		           "$_outputs_%d(double t, const $_States *x, const $_Inputs "
+		           "*u,\n    const $_Params *p, $_Outputs *y, $_Signals *s)\n"
+		           "{\n", i + 1), m->name);
+		outputs_body(o, m, e, sp, i);
+		buf_puts(o, "}\n\n");
+	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
 	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
 	           "*y)\n{\n", m->name, m->name, m->name, m->name, m->name);
-	{
-		Buf pruned = {0};   /* a reset flag that no state here reads */
-		emit_prune(&pruned, b.s ? b.s : "");
-		emit_body(o, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"), args);
-		free(pruned.s);
-	}
+	if (sp->n) {
+		emit_subst(o, "\t$_Signals s;\n\n", m->name);
+		for (i = 0; i < sp->n; i++)
+			emit_subst(o, xprintf("\t$_outputs_%d(t, x, u, p, y, &s);\n",
+			           i + 1), m->name);
+	} else
+		outputs_body(o, m, e, sp, 0);
 	buf_puts(o, "}\n\n");
-	free(b.s);
 }
 
 /* The body of a derivatives function over the state blocks of `group`
  * (see need()), as a malloc'd string; with `major`, the function takes
  * the states at the step's start as xm beside the stage's x. */
 static char *
-derivs_body(const Model *m, Emit *e, int group, int major)
+derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
+            int part)
 {
 	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
 	const char *const margs[] = {"t", "xm", "x", "u", "p", "dx", NULL};
+	const char *const pargs[] = {"t", "xm", "x", "u", "p", "dx", "s", NULL};
 	Need n = need_of(m, 1, lanes.of, group);
 	Buf b = {0}, out = {0};
 	Emit local;
@@ -1099,10 +1295,16 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 	local.b = &b;
 	e = &local;
 	e->xm = major ? "xm->" : "x->";
+	if (sp && sp->n) {
+		for (i = 0; i < m->nblocks; i++)
+			n.block[i] = n.block[i] && sp->of[i] == part;
+		e->spill = sp->spill;
+	}
 	first = !emit_blocks(e, &n);
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
-		if (!k->nx || (group == NOTINLANES && emit_inlane(k)))
+		if (!k->nx || (group == NOTINLANES && emit_inlane(k)) ||
+		    (sp && sp->n && sp->dof[k->index] != part))
 			continue;
 		if (!first)
 			buf_putc(&b, '\n');
@@ -1124,7 +1326,8 @@ derivs_body(const Model *m, Emit *e, int group, int major)
 		/* what only a major step reads (an Integrator's reset input) */
 		Buf pruned = {0};
 		emit_prune(&pruned, b.s ? b.s : "");
-		emit_body(&out, pruned.s ? pruned.s : "", major ? margs : args);
+		emit_body(&out, pruned.s ? pruned.s : "",
+		          sp && sp->n ? pargs : major ? margs : args);
 		free(pruned.s);
 	}
 	free(b.s);
@@ -1136,24 +1339,44 @@ derivs_body(const Model *m, Emit *e, int group, int major)
  * functions call: the same when there are no lane groups, else only the
  * blocks outside them (the lanes compute their own). */
 static void
-derivs_c(Buf *o, const Model *m, Emit *e, int rest)
+derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp)
 {
 	const char *nm = m->name;
+	int i;
 
+	for (i = 0; i < sp->n; i++) {
+		char *body = derivs_body(m, e, ALLSTATES, 1, sp, i);
+		buf_printf(o, "/* Part %d of %d of %s_derivs. */\n", i + 1, sp->n, nm);
+		emit_subst(o, xprintf("static BLOCKC_NOINLINE BLOCKC_HOSTDEV void\n"
+		           "$_derivs_%d(double t, const $_States *xm, const $_States *x,"
+		           "\n    const $_Inputs *u, const $_Params *p, $_States *dx,\n"
+		           "    $_Signals *s)\n{\n", i + 1), nm);
+		buf_puts(o, body);
+		free(body);
+		buf_puts(o, "}\n\n");
+	}
 	if (rest || !lanes.ng) {
 		char *body;
 		emit_subst(o, "static inline BLOCKC_HOSTDEV void\n$_derivs(double t, "
 		      "const $_States *xm, const $_States *x,\n    const $_Inputs *u, "
 		      "const $_Params *p, $_States *dx)\n{\n", nm);
-		body = derivs_body(m, e, lanes.ng ? NOTINLANES : ALLSTATES, 1);
-		buf_puts(o, body);
-		free(body);
+		if (sp->n) {
+			emit_subst(o, "\t$_Signals s;\n\n", nm);
+			for (i = 0; i < sp->n; i++)
+				emit_subst(o, xprintf("\t$_derivs_%d(t, xm, x, u, p, dx, &s);\n",
+				           i + 1), nm);
+		} else {
+			body = derivs_body(m, e, lanes.ng ? NOTINLANES : ALLSTATES, 1,
+			                   NULL, 0);
+			buf_puts(o, body);
+			free(body);
+		}
 		buf_puts(o, "}\n\n");
 	}
 	emit_subst(o, "BLOCKC_HOSTDEV void\n$_derivatives(double t, const $_States *x, "
 	      "const $_Inputs *u,\n    const $_Params *p, $_States *dx)\n{\n", nm);
 	if (lanes.ng) {
-		char *body = derivs_body(m, e, ALLSTATES, 0);
+		char *body = derivs_body(m, e, ALLSTATES, 0, NULL, 0);
 		buf_puts(o, body);
 		free(body);
 	} else
@@ -1592,20 +1815,14 @@ step_c(Buf *o, const Model *m, int limits)
 			f[nf++].n = m->blocks[i].nx;
 		}
 	for (i = 0; i < BRT_NMETHODS; i++)
-		method_c(o, m, &rk_tableaux[i], f, nf);
+		if (m->methods & 1u << i)
+			method_c(o, m, &rk_tableaux[i], f, nf);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_step(brt_Method method, double t, "
 	           "double h, %s_States *x,\n    const %s_Inputs *u, const "
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name, m->name);
 	if (m->memory)
 		buf_printf(o, "\t%s_update(t, x, u, p);\n", m->name);
-	buf_puts(o, "\tswitch (method) {\n");
-	for (i = 0; i < BRT_NMETHODS; i++) {
-		buf_printf(o, "\tcase %s:\n\t\t%s_step_%s(t, h, x, u, p);\n"
-		           "\t\tbreak;\n", rk_tableaux[i].enumname, m->name,
-		           rk_tableaux[i].name);
-	}
-	buf_printf(o, "\tdefault:\n\t\t%s_step_%s(t, h, x, u, p);\n\t\tbreak;\n"
-	           "\t}\n", m->name, rk_tableaux[m->method].name);
+	rk_switch(o, m, "\t", "method", xprintf("%s_step_$(t, h, x, u, p);", m->name));
 	if (limits)
 		buf_printf(o, "\t%s_project(x, p);\n", m->name);
 	buf_puts(o, "}\n\n");
@@ -1920,8 +2137,10 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_puts(o, "\tdefault_params_,\n\tderive_params_,\n\tinit_,\n"
 	            "\toutputs_,\n\tderivatives_,\n\tstep_,\n\tproject_,\n"
 	            "\tevents_,\n");
-	buf_printf(o, "\t%s,\n\t%d,\n};\n", m->memory ? "update_" : "NULL",
+	buf_printf(o, "\t%s,\n\t%d,\n\t", m->memory ? "update_" : "NULL",
 	           m->nrates > 0);
+	rk_mask(o, m->methods);
+	buf_puts(o, ",\n};\n");
 }
 
 const char *
@@ -2032,6 +2251,7 @@ emit_c_sources(const Model *m, Buf *h, Buf *c)
 	Emit e = {0};
 	const Block **ins = xalloc((size_t)m->nblocks * sizeof *ins + 1);
 	const Block **outs = xalloc((size_t)m->nblocks * sizeof *outs + 1);
+	Split osp, dsp;
 	int nin = rootports(m, BK_INPORT, ins);
 	int nout = rootports(m, BK_OUTPORT, outs);
 	int i, rest = 0;
@@ -2049,15 +2269,32 @@ emit_c_sources(const Model *m, Buf *h, Buf *c)
 	           emit_basename(m->file), m->name);
 	emit_includes(c, m);
 	buf_putc(c, '\n');
+	{
+		Need on = need_of(m, 0, lanes.of, ALLSTATES);
+		Need dn = need_of(m, 1, lanes.of, ALLSTATES);
+		Buf f = {0};
+		unsigned char *done = xalloc((size_t)m->nblocks + 1);
+		osp = split_plan(m, &on, 0);
+		dsp = split_plan(m, &dn, 1);
+		signals_fields(&f, m, &osp, done);
+		signals_fields(&f, m, &dsp, done);
+		if (osp.n || dsp.n) {
+			buf_printf(c, "/* The signals that one part of a function computes "
+			           "and a later part reads\n * (%s_outputs, %s_derivs). */\n"
+			           "typedef struct {\n%s} %s_Signals;\n\n", m->name,
+			           m->name, f.s ? f.s : "\tint none;\n", m->name);
+		}
+		free(f.s);
+	}
 	params_c(c, m);
 	init_c(c, m, &e);
-	outputs_c(c, m, &e);
+	outputs_c(c, m, &e, &osp);
 	if (m->memory)
 		update_c(c, m, &e);
 	for (i = 0; i < m->nblocks; i++)
 		rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
 		        !emit_inlane(&m->blocks[i]);
-	derivs_c(c, m, &e, rest);
+	derivs_c(c, m, &e, rest, &dsp);
 	step_c(c, m, project_c(c, m, &e));
 	events_c(c, m, &e);
 	descriptor_c(c, m, ins, nin, outs, nout);

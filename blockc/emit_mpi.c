@@ -264,7 +264,8 @@ step_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	Emit local = *e;
 
 	for (i = 0; i < BRT_NMETHODS; i++)
-		method_fn(o, m, r, &rk_tableaux[i], f, nf);
+		if (m->methods & 1u << i)
+			method_fn(o, m, r, &rk_tableaux[i], f, nf);
 	local.b = &proj;
 	for (i = 0; i < m->nblocks; i++)
 		if (owns(pt, &m->blocks[i], r))
@@ -275,13 +276,8 @@ step_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	           m->name, m->name);
 	if (m->memory)
 		buf_printf(o, "\t%s_rank%d_update(t, x, u, p, c);\n", m->name, r);
-	buf_puts(o, "\tswitch (method) {\n");
-	for (i = 0; i < BRT_NMETHODS; i++)
-		buf_printf(o, "\tcase %s:\n\t\t%s_rank%d_step_%s(t, h, x, u, p, c);\n"
-		           "\t\tbreak;\n", rk_tableaux[i].enumname, m->name, r,
-		           rk_tableaux[i].name);
-	buf_printf(o, "\tdefault:\n\t\t%s_rank%d_step_%s(t, h, x, u, p, c);\n"
-	           "\t\tbreak;\n\t}\n", m->name, r, rk_tableaux[m->method].name);
+	rk_switch(o, m, "\t", "method",
+	          xprintf("%s_rank%d_step_$(t, h, x, u, p, c);", m->name, r));
 	if (proj.s)
 		buf_puts(o, proj.s);
 	buf_puts(o, "}\n\n");

@@ -44,6 +44,12 @@ usage(FILE *f)
 	      "                  (many instances on a GPU, one thread each)\n"
 	      "  --ranks N       with --target mpi: choose the partition over N\n"
 	      "                  ranks from estimated costs instead\n"
+	      "  --solvers LIST  generate these fixed-step methods too, beside\n"
+	      "                  the diagram's (\"rk4,dp5\" or all; the\n"
+	      "                  diagram's <solver solvers=...> adds to it)\n"
+	      "  --split-blocks N  at most N blocks in a generated function\n"
+	      "                  part (0: blockc's choice by size, the default;\n"
+	      "                  -1: one function however large)\n"
 	      "  -q              no cut report on stderr\n"
 	      "  -d PASS         print the program after PASS to stdout: read,\n"
 	      "                  elab or sort (repeatable); with -d, files are\n"
@@ -70,6 +76,8 @@ main(int argc, char **argv)
 	const Backend *be = &backend_c;
 	EmitOptions eo = {0, 0};
 	int dread = 0, delab = 0, dsort = 0, i;
+	unsigned methods = 0;
+	int split = 0;
 	Diagram *d;
 	Model *m;
 	Buf dump = {0};
@@ -110,6 +118,25 @@ main(int argc, char **argv)
 				return EXIT_USAGE;
 			}
 			eo.ranks = (int)n;
+		} else if (strcmp(a, "--solvers") == 0 && i + 1 < argc) {
+			const char *bad = methods_parse(argv[++i], &methods);
+			if (bad) {
+				fprintf(stderr, "blockc: error: --solvers: unknown solver "
+				        "method '%s'; the methods are %s, or all\n", bad,
+				        methods_known());
+				xfree_all();
+				return EXIT_USAGE;
+			}
+		} else if (strcmp(a, "--split-blocks") == 0 && i + 1 < argc) {
+			char *end;
+			long n = strtol(argv[++i], &end, 10);
+			if (end == argv[i] || *end || n < -1 || n > 1000000000L) {
+				fprintf(stderr, "blockc: error: --split-blocks takes a "
+				        "number of blocks, or 0 (blockc's choice) or -1 "
+				        "(never), not '%s'\n", argv[i]);
+				return EXIT_USAGE;
+			}
+			split = (int)n;
 		} else if (strcmp(a, "-q") == 0)
 			eo.quiet = 1;
 		else if (strcmp(a, "-d") == 0 && i + 1 < argc) {
@@ -163,6 +190,8 @@ main(int argc, char **argv)
 		dump_diagram(&dump, d);
 	if (!check_diagram(d) || !(m = elab_model(d)))
 		goto out;
+	m->methods |= methods;
+	m->split = split;
 	verify_model(m, 0);
 	if (delab)
 		dump_model(&dump, m);

@@ -376,6 +376,7 @@ readdiagram(Diagram *d, xmlNode *root)
 			d->method = prop(c, "method");
 			d->step = prop(c, "step");
 			d->stop = prop(c, "stop");
+			d->solvers = prop(c, "solvers");
 		} else if (is(c, "param")) {
 			RawParam *p = &d->params[k++];
 			const char *t = prop(c, "tunable");

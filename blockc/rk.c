@@ -1,8 +1,10 @@
 /*
- * rk.c - the explicit Runge-Kutta methods every generated model carries:
- * their Butcher tableaux, and the C text of a stage's state combination,
- * shared by every backend so that each writes the same arithmetic for a
- * state, wherever the state lives.
+ * rk.c - the explicit Runge-Kutta methods a generated model carries:
+ * their Butcher tableaux, the C text of a stage's state combination and
+ * the choice among the methods generated (the diagram's, and those that
+ * its solvers attribute or blockc --solvers ask for), shared by every
+ * backend so that each writes the same arithmetic for a state, wherever
+ * the state lives.
  */
 #include <stdio.h>
 #include <string.h>
@@ -177,4 +179,43 @@ rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
 		           tail);
 	}
 	rk_combine(b, f, nf, "x->", "x->", tb->b, tb->stages);
+}
+
+void
+rk_mask(Buf *b, unsigned methods)
+{
+	int i, n = 0;
+	for (i = 0; i < BRT_NMETHODS; i++)
+		if (methods & 1u << i)
+			buf_printf(b, "%s1u << %s", n++ ? " | " : "",
+			           rk_tableaux[i].enumname);
+}
+
+void
+rk_switch(Buf *b, const Model *m, const char *ind, const char *var,
+          const char *call)
+{
+	int i, n = 0;
+
+	for (i = 0; i < BRT_NMETHODS; i++)
+		n += (m->methods & 1u << i) != 0;
+	if (n == 1) {
+		buf_printf(b, "%s(void)%s;   /* only %s is generated */\n%s", ind, var,
+		           rk_tableaux[m->method].name, ind);
+		emit_subst(b, call, rk_tableaux[m->method].name);
+		buf_putc(b, '\n');
+		return;
+	}
+	buf_printf(b, "%sswitch (%s) {\n", ind, var);
+	for (i = 0; i < BRT_NMETHODS; i++) {
+		if (i == m->method || !(m->methods & 1u << i))
+			continue;
+		buf_printf(b, "%scase %s:\n%s\t", ind, rk_tableaux[i].enumname, ind);
+		emit_subst(b, call, rk_tableaux[i].name);
+		buf_printf(b, "\n%s\tbreak;\n", ind);
+	}
+	buf_printf(b, "%sdefault:   /* %s, the diagram's */\n%s\t", ind,
+	           rk_tableaux[m->method].name, ind);
+	emit_subst(b, call, rk_tableaux[m->method].name);
+	buf_printf(b, "\n%s\tbreak;\n%s}\n", ind, ind);
 }

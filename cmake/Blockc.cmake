@@ -24,6 +24,11 @@
 # records the diagram's canonical hash, so a test whose diagram changed
 # since says so.
 #
+# Every function below takes SOLVERS <list> ("rk4,dp5" or all): the
+# fixed-step methods to generate beside the diagram's (blockc --solvers;
+# a run's --solver must name one of them).  BLOCKC_SOLVERS, when set, is
+# the default for the functions called in its scope.
+#
 # Set BLOCKC_EXECUTABLE to the blockc to use (this project sets it to its
 # own build of blockc; find_package(Blockc) to the installed one).
 
@@ -38,8 +43,19 @@ else()
 endif()
 set(BLOCKC_MAIN_TEMPLATE ${_blockc_templates}/model_main.c.in)
 
+# --solvers for blockc from the SOLVERS argument, else BLOCKC_SOLVERS.
+macro(_blockc_solvers out)
+  set(${out})
+  if(BM_SOLVERS)
+    set(${out} --solvers ${BM_SOLVERS})
+  elseif(BLOCKC_SOLVERS)
+    set(${out} --solvers ${BLOCKC_SOLVERS})
+  endif()
+endmacro()
+
 function(blockc_add_model)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR;SOLVERS" "DEPENDS" ${ARGN})
+  _blockc_solvers(solvers)
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_model needs NAME and DIAGRAM")
   endif()
@@ -60,7 +76,7 @@ function(blockc_add_model)
   endif()
   add_custom_command(
     OUTPUT ${src} ${hdr}
-    COMMAND ${BLOCKC_EXECUTABLE} ${diagram} -o ${BM_OUTPUT_DIR}
+    COMMAND ${BLOCKC_EXECUTABLE} ${solvers} ${diagram} -o ${BM_OUTPUT_DIR}
     DEPENDS ${deps}
     COMMENT "blockc ${BM_DIAGRAM}"
     VERBATIM)
@@ -86,7 +102,8 @@ endfunction()
 set(BLOCKC_MPI_MAIN_TEMPLATE ${_blockc_templates}/mpi_main.c.in)
 
 function(blockc_add_mpi_model)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;RANKS;OUTPUT_DIR" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;RANKS;OUTPUT_DIR;SOLVERS" "DEPENDS" ${ARGN})
+  _blockc_solvers(solvers)
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_mpi_model needs NAME and DIAGRAM")
   endif()
@@ -119,7 +136,7 @@ function(blockc_add_mpi_model)
   endif()
   add_custom_command(
     OUTPUT ${src} ${hdr} ${msrc}
-    COMMAND ${BLOCKC_EXECUTABLE} -q --target mpi ${ranks} ${diagram}
+    COMMAND ${BLOCKC_EXECUTABLE} -q --target mpi ${ranks} ${solvers} ${diagram}
             -o ${BM_OUTPUT_DIR}
     DEPENDS ${deps}
     COMMENT "blockc --target mpi ${BM_DIAGRAM}"
@@ -145,7 +162,8 @@ endfunction()
 # them with the runtime's batch driver (target brt_batch).  Does nothing
 # but say so without brt_batch, or, for cuda, without a CUDA compiler.
 function(_blockc_batch_like target suffix)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR;SOLVERS" "DEPENDS" ${ARGN})
+  _blockc_solvers(solvers)
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_${target}_model needs NAME and DIAGRAM")
   endif()
@@ -178,7 +196,8 @@ function(_blockc_batch_like target suffix)
   endif()
   add_custom_command(
     OUTPUT ${src} ${hdr} ${bsrc}
-    COMMAND ${BLOCKC_EXECUTABLE} --target ${target} ${diagram} -o ${BM_OUTPUT_DIR}
+    COMMAND ${BLOCKC_EXECUTABLE} --target ${target} ${solvers} ${diagram}
+            -o ${BM_OUTPUT_DIR}
     DEPENDS ${deps}
     COMMENT "blockc --target ${target} ${BM_DIAGRAM}"
     VERBATIM)

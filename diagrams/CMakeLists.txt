@@ -1,3 +1,7 @@
+# The project's own builds of the examples carry every fixed-step method:
+# the tests run each of them (tests/mpi/exact.sh, tests/runtime).  A
+# user's build, like generated/, carries the diagram's method alone.
+set(BLOCKC_SOLVERS all)
 # The example diagrams, built the way a user's project builds its own.
 blockc_add_model(NAME kvasnica_longitudinal DIAGRAM kvasnica_longitudinal.xml)
 blockc_add_model(NAME mass_spring_damper DIAGRAM mass_spring_damper.xml)

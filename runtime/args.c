@@ -82,6 +82,23 @@ static const char *const method_names[BRT_NMETHODS + 1] = {
 	"euler", "heun", "bs3", "rk4", "dp5", "cvode"
 };
 
+/* "rk4, dp5 and cvode": the methods m can run, into buf. */
+static const char *
+methods_list(const brt_Model *m, char *buf, size_t n)
+{
+	size_t len = 0;
+	int i;
+
+	buf[0] = 0;
+	for (i = 0; i < BRT_NMETHODS; i++)
+		if (!m->methods || m->methods & 1u << i)
+			len += (size_t)snprintf(buf + len, len < n ? n - len : 0, "%s, ",
+			                        method_names[i]);
+	if (len < n)
+		snprintf(buf + len, n - len, "cvode");
+	return buf;
+}
+
 int
 brt_method_parse(const char *name)
 {
@@ -340,6 +357,7 @@ brt_parse_args(brt_Options *o, const brt_Model *m, void *p, int argc,
 {
 	brt_Grid g;
 	int i, opt, nerr = 0;
+	char buf[64];
 
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i], *val = NULL, *eq;
@@ -389,6 +407,15 @@ brt_parse_args(brt_Options *o, const brt_Model *m, void *p, int argc,
 		brt_error(m, "--step %g: the model's discrete rates are counted "
 		          "in its steps of %g s, which a run must keep", o->step,
 		          m->step_size);
+		nerr++;
+	}
+	if (o->method != BRT_CVODE && m->methods &&
+	    !(m->methods & 1u << o->method)) {
+		brt_error(m, "--solver %s: not generated for this model (it has "
+		          "%s); regenerate it with <solver solvers=\"%s\"> or "
+		          "blockc --solvers %s", brt_method_name(o->method),
+		          methods_list(m, buf, sizeof buf),
+		          brt_method_name(o->method), brt_method_name(o->method));
 		nerr++;
 	}
 	if (o->realtime && o->method == BRT_CVODE) {

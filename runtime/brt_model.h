@@ -35,6 +35,16 @@
 #define BLOCKC_HOSTDEV
 #endif
 
+/* The parts of a function that blockc splits (models of many blocks)
+ * stay functions of their own, so that each is compiled at its size. */
+#if defined(__CUDACC__)
+#define BLOCKC_NOINLINE __noinline__
+#elif defined(__GNUC__)
+#define BLOCKC_NOINLINE __attribute__((noinline))
+#else
+#define BLOCKC_NOINLINE
+#endif
+
 /* The structs handed to one call never overlap; saying so lets the C
  * compiler keep values in registers and vectorise lane loops. */
 #if defined(__cplusplus)
@@ -43,8 +53,9 @@
 #define BLOCKC_RESTRICT restrict
 #endif
 
-/* The fixed-step methods every generated model carries, in order of
- * accuracy.  BRT_NMETHODS is also "no fixed-step method" (CVODE). */
+/* The fixed-step methods a generated model can carry, in order of
+ * accuracy (brt_Model.methods says which it does).  BRT_NMETHODS is also
+ * "no fixed-step method" (CVODE). */
 typedef enum {
 	BRT_EULER,   /* ode1, forward Euler, 1 stage, order 1 */
 	BRT_HEUN,    /* ode2, Heun, 2 stages, order 2 */
@@ -114,6 +125,10 @@ typedef struct brt_Model {
 	/* 1 when the model has discrete rates: they are counted in steps of
 	 * step_size, so a run must keep that step. */
 	int fixed_step;
+	/* The fixed-step methods generated, bit 1u << brt_Method each (the
+	 * diagram's method, and those its solvers attribute or blockc
+	 * --solvers asked for); step() takes no other.  0: all of them. */
+	unsigned methods;
 } brt_Model;
 
 /* 1 at the sample hits of a discrete rate of `ticks` steps from step

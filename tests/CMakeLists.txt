@@ -2,6 +2,9 @@
 # reference: exact solutions, CVODE at tight tolerance, checked-in golden
 # files, expected diagnostics.
 find_package(PkgConfig REQUIRED)
+# every fixed-step method in the test models: the tests run each one
+# (tests/runtime/solvers.sh checks a model that carries one alone)
+set(BLOCKC_SOLVERS all)
 pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 
 add_subdirectory(expr)
@@ -15,6 +18,7 @@ add_subdirectory(difftrace)
 add_subdirectory(fmt)
 add_subdirectory(graph)
 add_subdirectory(goldentest)
+add_subdirectory(scale)
 
 add_executable(tracecmp tools/tracecmp.c)
 target_link_libraries(tracecmp PRIVATE m)

@@ -128,56 +128,6 @@ digital_pid_rank0_update(double t, digital_pid_States *x,
 }
 
 static void
-digital_pid_rank0_step_euler(double t, double h,
-    digital_pid_States *BLOCKC_RESTRICT x,
-    const digital_pid_Inputs *BLOCKC_RESTRICT u,
-    const digital_pid_Params *BLOCKC_RESTRICT p, brt_Cut *c)
-{
-	digital_pid_States k1;
-
-	digital_pid_rank0_derivs(0, t, x, x, u, p, &k1, c);
-	x->plant[0] = x->plant[0] + h * k1.plant[0];
-	x->plant[1] = x->plant[1] + h * k1.plant[1];
-}
-
-static void
-digital_pid_rank0_step_heun(double t, double h,
-    digital_pid_States *BLOCKC_RESTRICT x,
-    const digital_pid_Inputs *BLOCKC_RESTRICT u,
-    const digital_pid_Params *BLOCKC_RESTRICT p, brt_Cut *c)
-{
-	digital_pid_States k1, k2, xs;
-
-	digital_pid_rank0_derivs(0, t, x, x, u, p, &k1, c);
-	xs.plant[0] = x->plant[0] + h * k1.plant[0];
-	xs.plant[1] = x->plant[1] + h * k1.plant[1];
-	digital_pid_rank0_derivs(1, t + h, x, &xs, u, p, &k2, c);
-	x->plant[0] = x->plant[0] + h * 0.5 * (k1.plant[0] + k2.plant[0]);
-	x->plant[1] = x->plant[1] + h * 0.5 * (k1.plant[1] + k2.plant[1]);
-}
-
-static void
-digital_pid_rank0_step_bs3(double t, double h,
-    digital_pid_States *BLOCKC_RESTRICT x,
-    const digital_pid_Inputs *BLOCKC_RESTRICT u,
-    const digital_pid_Params *BLOCKC_RESTRICT p, brt_Cut *c)
-{
-	digital_pid_States k1, k2, k3, xs;
-
-	digital_pid_rank0_derivs(0, t, x, x, u, p, &k1, c);
-	xs.plant[0] = x->plant[0] + h * 0.5 * k1.plant[0];
-	xs.plant[1] = x->plant[1] + h * 0.5 * k1.plant[1];
-	digital_pid_rank0_derivs(1, t + 0.5 * h, x, &xs, u, p, &k2, c);
-	xs.plant[0] = x->plant[0] + h * 0.75 * k2.plant[0];
-	xs.plant[1] = x->plant[1] + h * 0.75 * k2.plant[1];
-	digital_pid_rank0_derivs(2, t + 0.75 * h, x, &xs, u, p, &k3, c);
-	x->plant[0] = x->plant[0] + (h * (2.0 / 9.0) * k1.plant[0]
-	    + h * (1.0 / 3.0) * k2.plant[0] + h * (4.0 / 9.0) * k3.plant[0]);
-	x->plant[1] = x->plant[1] + (h * (2.0 / 9.0) * k1.plant[1]
-	    + h * (1.0 / 3.0) * k2.plant[1] + h * (4.0 / 9.0) * k3.plant[1]);
-}
-
-static void
 digital_pid_rank0_step_rk4(double t, double h,
     digital_pid_States *BLOCKC_RESTRICT x,
     const digital_pid_Inputs *BLOCKC_RESTRICT u,
@@ -204,88 +154,14 @@ digital_pid_rank0_step_rk4(double t, double h,
 }
 
 static void
-digital_pid_rank0_step_dp5(double t, double h,
-    digital_pid_States *BLOCKC_RESTRICT x,
-    const digital_pid_Inputs *BLOCKC_RESTRICT u,
-    const digital_pid_Params *BLOCKC_RESTRICT p, brt_Cut *c)
-{
-	digital_pid_States k1, k2, k3, k4, k5, k6, xs;
-
-	digital_pid_rank0_derivs(0, t, x, x, u, p, &k1, c);
-	xs.plant[0] = x->plant[0] + h * 0.2 * k1.plant[0];
-	xs.plant[1] = x->plant[1] + h * 0.2 * k1.plant[1];
-	digital_pid_rank0_derivs(1, t + 0.2 * h, x, &xs, u, p, &k2, c);
-	xs.plant[0] = x->plant[0] + (h * 0.075 * k1.plant[0]
-	    + h * 0.225 * k2.plant[0]);
-	xs.plant[1] = x->plant[1] + (h * 0.075 * k1.plant[1]
-	    + h * 0.225 * k2.plant[1]);
-	digital_pid_rank0_derivs(2, t + 0.3 * h, x, &xs, u, p, &k3, c);
-	xs.plant[0] = x->plant[0] + (h * (44.0 / 45.0) * k1.plant[0]
-	    - h * (56.0 / 15.0) * k2.plant[0]
-	    + h * (32.0 / 9.0) * k3.plant[0]);
-	xs.plant[1] = x->plant[1] + (h * (44.0 / 45.0) * k1.plant[1]
-	    - h * (56.0 / 15.0) * k2.plant[1]
-	    + h * (32.0 / 9.0) * k3.plant[1]);
-	digital_pid_rank0_derivs(3, t + 0.8 * h, x, &xs, u, p, &k4, c);
-	xs.plant[0] = x->plant[0] + (h * (19372.0 / 6561.0) * k1.plant[0]
-	    - h * (25360.0 / 2187.0) * k2.plant[0]
-	    + h * (64448.0 / 6561.0) * k3.plant[0]
-	    - h * (212.0 / 729.0) * k4.plant[0]);
-	xs.plant[1] = x->plant[1] + (h * (19372.0 / 6561.0) * k1.plant[1]
-	    - h * (25360.0 / 2187.0) * k2.plant[1]
-	    + h * (64448.0 / 6561.0) * k3.plant[1]
-	    - h * (212.0 / 729.0) * k4.plant[1]);
-	digital_pid_rank0_derivs(4, t + (8.0 / 9.0) * h, x, &xs, u, p, &k5, c);
-	xs.plant[0] = x->plant[0] + (h * (9017.0 / 3168.0) * k1.plant[0]
-	    - h * (355.0 / 33.0) * k2.plant[0]
-	    + h * (46732.0 / 5247.0) * k3.plant[0]
-	    + h * (49.0 / 176.0) * k4.plant[0]
-	    - h * (5103.0 / 18656.0) * k5.plant[0]);
-	xs.plant[1] = x->plant[1] + (h * (9017.0 / 3168.0) * k1.plant[1]
-	    - h * (355.0 / 33.0) * k2.plant[1]
-	    + h * (46732.0 / 5247.0) * k3.plant[1]
-	    + h * (49.0 / 176.0) * k4.plant[1]
-	    - h * (5103.0 / 18656.0) * k5.plant[1]);
-	digital_pid_rank0_derivs(5, t + h, x, &xs, u, p, &k6, c);
-	x->plant[0] = x->plant[0] + (h * (35.0 / 384.0) * k1.plant[0]
-	    + h * (500.0 / 1113.0) * k3.plant[0]
-	    + h * (125.0 / 192.0) * k4.plant[0]
-	    - h * (2187.0 / 6784.0) * k5.plant[0]
-	    + h * (11.0 / 84.0) * k6.plant[0]);
-	x->plant[1] = x->plant[1] + (h * (35.0 / 384.0) * k1.plant[1]
-	    + h * (500.0 / 1113.0) * k3.plant[1]
-	    + h * (125.0 / 192.0) * k4.plant[1]
-	    - h * (2187.0 / 6784.0) * k5.plant[1]
-	    + h * (11.0 / 84.0) * k6.plant[1]);
-}
-
-static void
 digital_pid_rank0_step(brt_Method method, double t, double h,
     digital_pid_States *x,
     const digital_pid_Inputs *u,
     const digital_pid_Params *p, brt_Cut *c)
 {
 	digital_pid_rank0_update(t, x, u, p, c);
-	switch (method) {
-	case BRT_EULER:
-		digital_pid_rank0_step_euler(t, h, x, u, p, c);
-		break;
-	case BRT_HEUN:
-		digital_pid_rank0_step_heun(t, h, x, u, p, c);
-		break;
-	case BRT_BS3:
-		digital_pid_rank0_step_bs3(t, h, x, u, p, c);
-		break;
-	case BRT_RK4:
-		digital_pid_rank0_step_rk4(t, h, x, u, p, c);
-		break;
-	case BRT_DP5:
-		digital_pid_rank0_step_dp5(t, h, x, u, p, c);
-		break;
-	default:
-		digital_pid_rank0_step_rk4(t, h, x, u, p, c);
-		break;
-	}
+	(void)method;   /* only rk4 is generated */
+	digital_pid_rank0_step_rk4(t, h, x, u, p, c);
 }
 
 static void
@@ -459,43 +335,6 @@ digital_pid_rank1_update(double t, digital_pid_States *x,
 }
 
 static void
-digital_pid_rank1_step_euler(double t, double h,
-    digital_pid_States *BLOCKC_RESTRICT x,
-    const digital_pid_Inputs *BLOCKC_RESTRICT u,
-    const digital_pid_Params *BLOCKC_RESTRICT p, brt_Cut *c)
-{
-	(void)h;
-	digital_pid_States k1;
-
-	digital_pid_rank1_derivs(0, t, x, x, u, p, &k1, c);
-}
-
-static void
-digital_pid_rank1_step_heun(double t, double h,
-    digital_pid_States *BLOCKC_RESTRICT x,
-    const digital_pid_Inputs *BLOCKC_RESTRICT u,
-    const digital_pid_Params *BLOCKC_RESTRICT p, brt_Cut *c)
-{
-	digital_pid_States k1, k2, xs;
-
-	digital_pid_rank1_derivs(0, t, x, x, u, p, &k1, c);
-	digital_pid_rank1_derivs(1, t + h, x, &xs, u, p, &k2, c);
-}
-
-static void
-digital_pid_rank1_step_bs3(double t, double h,
-    digital_pid_States *BLOCKC_RESTRICT x,
-    const digital_pid_Inputs *BLOCKC_RESTRICT u,
-    const digital_pid_Params *BLOCKC_RESTRICT p, brt_Cut *c)
-{
-	digital_pid_States k1, k2, k3, xs;
-
-	digital_pid_rank1_derivs(0, t, x, x, u, p, &k1, c);
-	digital_pid_rank1_derivs(1, t + 0.5 * h, x, &xs, u, p, &k2, c);
-	digital_pid_rank1_derivs(2, t + 0.75 * h, x, &xs, u, p, &k3, c);
-}
-
-static void
 digital_pid_rank1_step_rk4(double t, double h,
     digital_pid_States *BLOCKC_RESTRICT x,
     const digital_pid_Inputs *BLOCKC_RESTRICT u,
@@ -510,48 +349,14 @@ digital_pid_rank1_step_rk4(double t, double h,
 }
 
 static void
-digital_pid_rank1_step_dp5(double t, double h,
-    digital_pid_States *BLOCKC_RESTRICT x,
-    const digital_pid_Inputs *BLOCKC_RESTRICT u,
-    const digital_pid_Params *BLOCKC_RESTRICT p, brt_Cut *c)
-{
-	digital_pid_States k1, k2, k3, k4, k5, k6, xs;
-
-	digital_pid_rank1_derivs(0, t, x, x, u, p, &k1, c);
-	digital_pid_rank1_derivs(1, t + 0.2 * h, x, &xs, u, p, &k2, c);
-	digital_pid_rank1_derivs(2, t + 0.3 * h, x, &xs, u, p, &k3, c);
-	digital_pid_rank1_derivs(3, t + 0.8 * h, x, &xs, u, p, &k4, c);
-	digital_pid_rank1_derivs(4, t + (8.0 / 9.0) * h, x, &xs, u, p, &k5, c);
-	digital_pid_rank1_derivs(5, t + h, x, &xs, u, p, &k6, c);
-}
-
-static void
 digital_pid_rank1_step(brt_Method method, double t, double h,
     digital_pid_States *x,
     const digital_pid_Inputs *u,
     const digital_pid_Params *p, brt_Cut *c)
 {
 	digital_pid_rank1_update(t, x, u, p, c);
-	switch (method) {
-	case BRT_EULER:
-		digital_pid_rank1_step_euler(t, h, x, u, p, c);
-		break;
-	case BRT_HEUN:
-		digital_pid_rank1_step_heun(t, h, x, u, p, c);
-		break;
-	case BRT_BS3:
-		digital_pid_rank1_step_bs3(t, h, x, u, p, c);
-		break;
-	case BRT_RK4:
-		digital_pid_rank1_step_rk4(t, h, x, u, p, c);
-		break;
-	case BRT_DP5:
-		digital_pid_rank1_step_dp5(t, h, x, u, p, c);
-		break;
-	default:
-		digital_pid_rank1_step_rk4(t, h, x, u, p, c);
-		break;
-	}
+	(void)method;   /* only rk4 is generated */
+	digital_pid_rank1_step_rk4(t, h, x, u, p, c);
 }
 
 static void

@@ -2989,59 +2989,7 @@ lift_table_project(lift_table_States *x, const lift_table_Params *p)
 }
 
 static BLOCKC_HOSTDEV void
-lift_table_step_euler(double t, double h,
-    lift_table_States *BLOCKC_RESTRICT x,
-    const lift_table_Inputs *BLOCKC_RESTRICT u,
-    const lift_table_Params *BLOCKC_RESTRICT p)
-{
-	(void)t;
-	(void)h;
-	(void)x;
-	(void)u;
-	(void)p;
-}
-
-static BLOCKC_HOSTDEV void
-lift_table_step_heun(double t, double h,
-    lift_table_States *BLOCKC_RESTRICT x,
-    const lift_table_Inputs *BLOCKC_RESTRICT u,
-    const lift_table_Params *BLOCKC_RESTRICT p)
-{
-	(void)t;
-	(void)h;
-	(void)x;
-	(void)u;
-	(void)p;
-}
-
-static BLOCKC_HOSTDEV void
-lift_table_step_bs3(double t, double h,
-    lift_table_States *BLOCKC_RESTRICT x,
-    const lift_table_Inputs *BLOCKC_RESTRICT u,
-    const lift_table_Params *BLOCKC_RESTRICT p)
-{
-	(void)t;
-	(void)h;
-	(void)x;
-	(void)u;
-	(void)p;
-}
-
-static BLOCKC_HOSTDEV void
 lift_table_step_rk4(double t, double h,
-    lift_table_States *BLOCKC_RESTRICT x,
-    const lift_table_Inputs *BLOCKC_RESTRICT u,
-    const lift_table_Params *BLOCKC_RESTRICT p)
-{
-	(void)t;
-	(void)h;
-	(void)x;
-	(void)u;
-	(void)p;
-}
-
-static BLOCKC_HOSTDEV void
-lift_table_step_dp5(double t, double h,
     lift_table_States *BLOCKC_RESTRICT x,
     const lift_table_Inputs *BLOCKC_RESTRICT u,
     const lift_table_Params *BLOCKC_RESTRICT p)
@@ -3058,26 +3006,8 @@ lift_table_step(brt_Method method, double t, double h, lift_table_States *x,
     const lift_table_Inputs *u, const lift_table_Params *p)
 {
 	lift_table_update(t, x, u, p);
-	switch (method) {
-	case BRT_EULER:
-		lift_table_step_euler(t, h, x, u, p);
-		break;
-	case BRT_HEUN:
-		lift_table_step_heun(t, h, x, u, p);
-		break;
-	case BRT_BS3:
-		lift_table_step_bs3(t, h, x, u, p);
-		break;
-	case BRT_RK4:
-		lift_table_step_rk4(t, h, x, u, p);
-		break;
-	case BRT_DP5:
-		lift_table_step_dp5(t, h, x, u, p);
-		break;
-	default:
-		lift_table_step_rk4(t, h, x, u, p);
-		break;
-	}
+	(void)method;   /* only rk4 is generated */
+	lift_table_step_rk4(t, h, x, u, p);
 }
 
 BLOCKC_HOSTDEV int
@@ -3146,4 +3076,5 @@ const brt_Model lift_table_model = {
 	events_,
 	update_,
 	0,
+	1u << BRT_RK4,
 };

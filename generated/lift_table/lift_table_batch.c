@@ -36,101 +36,9 @@
 #define lift_table_INLINE inline
 #endif
 
-/* One euler step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV lift_table_INLINE void
-lift_table_step1_euler(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)h;
-
-	/* Ramp 'alpha': y = initial + (t >= start ? slope*(t - start) : 0) */
-	const double alpha_y = (-12.003) + (t >= 0.0 ? 2.85 * (t - 0.0) : 0.0);
-
-	/* Sine 'flap': y = bias + amplitude*sin(frequency*t + phase) */
-	const double flap_y = 15.0 + 17.0 * sin(0.9 * t + 0.0);
-
-	/* Lookup2D 'cl': y = f(u1, u2) */
-	lift_table_X(cl_m[0]) = brt_lut_find(alpha_y, lift_table_cl_table() + 0,
-	    54, (int)lift_table_X(cl_m[0]));
-	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
-	    7, (int)lift_table_X(cl_m[1]));
-	lift_table_X(tick_) += 1.0;
-
-}
-
-/* One heun step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV lift_table_INLINE void
-lift_table_step1_heun(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)h;
-
-	/* Ramp 'alpha': y = initial + (t >= start ? slope*(t - start) : 0) */
-	const double alpha_y = (-12.003) + (t >= 0.0 ? 2.85 * (t - 0.0) : 0.0);
-
-	/* Sine 'flap': y = bias + amplitude*sin(frequency*t + phase) */
-	const double flap_y = 15.0 + 17.0 * sin(0.9 * t + 0.0);
-
-	/* Lookup2D 'cl': y = f(u1, u2) */
-	lift_table_X(cl_m[0]) = brt_lut_find(alpha_y, lift_table_cl_table() + 0,
-	    54, (int)lift_table_X(cl_m[0]));
-	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
-	    7, (int)lift_table_X(cl_m[1]));
-	lift_table_X(tick_) += 1.0;
-
-}
-
-/* One bs3 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV lift_table_INLINE void
-lift_table_step1_bs3(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)h;
-
-	/* Ramp 'alpha': y = initial + (t >= start ? slope*(t - start) : 0) */
-	const double alpha_y = (-12.003) + (t >= 0.0 ? 2.85 * (t - 0.0) : 0.0);
-
-	/* Sine 'flap': y = bias + amplitude*sin(frequency*t + phase) */
-	const double flap_y = 15.0 + 17.0 * sin(0.9 * t + 0.0);
-
-	/* Lookup2D 'cl': y = f(u1, u2) */
-	lift_table_X(cl_m[0]) = brt_lut_find(alpha_y, lift_table_cl_table() + 0,
-	    54, (int)lift_table_X(cl_m[0]));
-	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
-	    7, (int)lift_table_X(cl_m[1]));
-	lift_table_X(tick_) += 1.0;
-
-}
-
 /* One rk4 step of lane l of a block, from t to t + h. */
 static BLOCKC_HOSTDEV lift_table_INLINE void
 lift_table_step1_rk4(const double *BLOCKC_RESTRICT pb,
-    double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
-{
-	(void)pb;
-	(void)h;
-
-	/* Ramp 'alpha': y = initial + (t >= start ? slope*(t - start) : 0) */
-	const double alpha_y = (-12.003) + (t >= 0.0 ? 2.85 * (t - 0.0) : 0.0);
-
-	/* Sine 'flap': y = bias + amplitude*sin(frequency*t + phase) */
-	const double flap_y = 15.0 + 17.0 * sin(0.9 * t + 0.0);
-
-	/* Lookup2D 'cl': y = f(u1, u2) */
-	lift_table_X(cl_m[0]) = brt_lut_find(alpha_y, lift_table_cl_table() + 0,
-	    54, (int)lift_table_X(cl_m[0]));
-	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
-	    7, (int)lift_table_X(cl_m[1]));
-	lift_table_X(tick_) += 1.0;
-
-}
-
-/* One dp5 step of lane l of a block, from t to t + h. */
-static BLOCKC_HOSTDEV lift_table_INLINE void
-lift_table_step1_dp5(const double *BLOCKC_RESTRICT pb,
     double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)
 {
 	(void)pb;
@@ -231,38 +139,11 @@ lift_table_run(const brt_BatchRun *r, size_t k0, size_t k1)
 				    + b * lift_table_NP * BRT_BATCH_BLOCK;
 				double *Xb = r->x
 				    + b * lift_table_NX * BRT_BATCH_BLOCK;
-				switch (r->method) {
-				case BRT_EULER:
-					lift_table_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						lift_table_step1_euler(pb, Xb,
-						    l, t, h);
-					break;
-				case BRT_HEUN:
-					lift_table_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						lift_table_step1_heun(pb, Xb, l,
-						    t, h);
-					break;
-				case BRT_BS3:
-					lift_table_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						lift_table_step1_bs3(pb, Xb, l,
-						    t, h);
-					break;
-				case BRT_RK4:
-					lift_table_SIMD
+				(void)r->method;   /* only rk4 is generated */
+				lift_table_SIMD
 					for (l = 0; l < BRT_BATCH_BLOCK; l++)
 						lift_table_step1_rk4(pb, Xb, l,
 						    t, h);
-					break;
-				case BRT_DP5:
-					lift_table_SIMD
-					for (l = 0; l < BRT_BATCH_BLOCK; l++)
-						lift_table_step1_dp5(pb, Xb, l,
-						    t, h);
-					break;
-				}
 			}
 		}
 		for (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK &&

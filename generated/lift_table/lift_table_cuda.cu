@@ -24,134 +24,10 @@ extern "C" {
 	pb[(offsetof(lift_table_Params, f) / sizeof(double) + (i)) * \
 	BRT_BATCH_BLOCK + l]
 
-/* Steps s0 to s1 of instance k, euler, its states in registers
- * throughout. */
-static BLOCKC_HOSTDEV void
-lift_table_steps_euler(const brt_BatchRun *r, size_t k, long long s0,
-    long long s1)
-{
-	double *BLOCKC_RESTRICT Xb = r->x
-	    + k / BRT_BATCH_BLOCK * lift_table_NX *
-	    BRT_BATCH_BLOCK;
-	const size_t l = k % BRT_BATCH_BLOCK;
-	long long s;
-
-	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
-
-	/* Ramp 'alpha': y = initial + (t >= start ? slope*(t - start) : 0) */
-	const double alpha_y = (-12.003) + (t >= 0.0 ? 2.85 * (t - 0.0) : 0.0);
-
-	/* Sine 'flap': y = bias + amplitude*sin(frequency*t + phase) */
-	const double flap_y = 15.0 + 17.0 * sin(0.9 * t + 0.0);
-
-	/* Lookup2D 'cl': y = f(u1, u2) */
-	lift_table_X(cl_m[0]) = brt_lut_find(alpha_y, lift_table_cl_table() + 0,
-	    54, (int)lift_table_X(cl_m[0]));
-	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
-	    7, (int)lift_table_X(cl_m[1]));
-	lift_table_X(tick_) += 1.0;
-
-	}
-}
-
-/* Steps s0 to s1 of instance k, heun, its states in registers
- * throughout. */
-static BLOCKC_HOSTDEV void
-lift_table_steps_heun(const brt_BatchRun *r, size_t k, long long s0,
-    long long s1)
-{
-	double *BLOCKC_RESTRICT Xb = r->x
-	    + k / BRT_BATCH_BLOCK * lift_table_NX *
-	    BRT_BATCH_BLOCK;
-	const size_t l = k % BRT_BATCH_BLOCK;
-	long long s;
-
-	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
-
-	/* Ramp 'alpha': y = initial + (t >= start ? slope*(t - start) : 0) */
-	const double alpha_y = (-12.003) + (t >= 0.0 ? 2.85 * (t - 0.0) : 0.0);
-
-	/* Sine 'flap': y = bias + amplitude*sin(frequency*t + phase) */
-	const double flap_y = 15.0 + 17.0 * sin(0.9 * t + 0.0);
-
-	/* Lookup2D 'cl': y = f(u1, u2) */
-	lift_table_X(cl_m[0]) = brt_lut_find(alpha_y, lift_table_cl_table() + 0,
-	    54, (int)lift_table_X(cl_m[0]));
-	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
-	    7, (int)lift_table_X(cl_m[1]));
-	lift_table_X(tick_) += 1.0;
-
-	}
-}
-
-/* Steps s0 to s1 of instance k, bs3, its states in registers
- * throughout. */
-static BLOCKC_HOSTDEV void
-lift_table_steps_bs3(const brt_BatchRun *r, size_t k, long long s0,
-    long long s1)
-{
-	double *BLOCKC_RESTRICT Xb = r->x
-	    + k / BRT_BATCH_BLOCK * lift_table_NX *
-	    BRT_BATCH_BLOCK;
-	const size_t l = k % BRT_BATCH_BLOCK;
-	long long s;
-
-	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
-
-	/* Ramp 'alpha': y = initial + (t >= start ? slope*(t - start) : 0) */
-	const double alpha_y = (-12.003) + (t >= 0.0 ? 2.85 * (t - 0.0) : 0.0);
-
-	/* Sine 'flap': y = bias + amplitude*sin(frequency*t + phase) */
-	const double flap_y = 15.0 + 17.0 * sin(0.9 * t + 0.0);
-
-	/* Lookup2D 'cl': y = f(u1, u2) */
-	lift_table_X(cl_m[0]) = brt_lut_find(alpha_y, lift_table_cl_table() + 0,
-	    54, (int)lift_table_X(cl_m[0]));
-	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
-	    7, (int)lift_table_X(cl_m[1]));
-	lift_table_X(tick_) += 1.0;
-
-	}
-}
-
 /* Steps s0 to s1 of instance k, rk4, its states in registers
  * throughout. */
 static BLOCKC_HOSTDEV void
 lift_table_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
-    long long s1)
-{
-	double *BLOCKC_RESTRICT Xb = r->x
-	    + k / BRT_BATCH_BLOCK * lift_table_NX *
-	    BRT_BATCH_BLOCK;
-	const size_t l = k % BRT_BATCH_BLOCK;
-	long long s;
-
-	for (s = s0; s < s1; s++) {
-	const double t = brt_batch_time(r, s);
-
-	/* Ramp 'alpha': y = initial + (t >= start ? slope*(t - start) : 0) */
-	const double alpha_y = (-12.003) + (t >= 0.0 ? 2.85 * (t - 0.0) : 0.0);
-
-	/* Sine 'flap': y = bias + amplitude*sin(frequency*t + phase) */
-	const double flap_y = 15.0 + 17.0 * sin(0.9 * t + 0.0);
-
-	/* Lookup2D 'cl': y = f(u1, u2) */
-	lift_table_X(cl_m[0]) = brt_lut_find(alpha_y, lift_table_cl_table() + 0,
-	    54, (int)lift_table_X(cl_m[0]));
-	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
-	    7, (int)lift_table_X(cl_m[1]));
-	lift_table_X(tick_) += 1.0;
-
-	}
-}
-
-/* Steps s0 to s1 of instance k, dp5, its states in registers
- * throughout. */
-static BLOCKC_HOSTDEV void
-lift_table_steps_dp5(const brt_BatchRun *r, size_t k, long long s0,
     long long s1)
 {
 	double *BLOCKC_RESTRICT Xb = r->x
@@ -241,23 +117,8 @@ lift_table_instance(const brt_BatchRun *r, size_t k)
 		if (traced >= 0)
 			lift_table_rows(r, k, k + 1, s0);
 		s1 = traced >= 0 ? s0 + 1 : r->nsteps;
-		switch (r->method) {
-		case BRT_EULER:
-			lift_table_steps_euler(r, k, s0, s1);
-			break;
-		case BRT_HEUN:
-			lift_table_steps_heun(r, k, s0, s1);
-			break;
-		case BRT_BS3:
-			lift_table_steps_bs3(r, k, s0, s1);
-			break;
-		case BRT_RK4:
-			lift_table_steps_rk4(r, k, s0, s1);
-			break;
-		case BRT_DP5:
-			lift_table_steps_dp5(r, k, s0, s1);
-			break;
-		}
+		(void)r->method;   /* only rk4 is generated */
+		lift_table_steps_rk4(r, k, s0, s1);
 	}
 	if (traced >= 0)
 		lift_table_rows(r, k, k + 1, r->nsteps);

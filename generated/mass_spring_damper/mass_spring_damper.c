@@ -111,56 +111,6 @@ mass_spring_damper_project(mass_spring_damper_States *x,
 }
 
 static BLOCKC_HOSTDEV void
-mass_spring_damper_step_euler(double t, double h,
-    mass_spring_damper_States *BLOCKC_RESTRICT x,
-    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
-    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
-{
-	mass_spring_damper_States k1;
-
-	mass_spring_damper_derivs(t, x, x, u, p, &k1);
-	x->v = x->v + h * k1.v;
-	x->x = x->x + h * k1.x;
-}
-
-static BLOCKC_HOSTDEV void
-mass_spring_damper_step_heun(double t, double h,
-    mass_spring_damper_States *BLOCKC_RESTRICT x,
-    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
-    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
-{
-	mass_spring_damper_States k1, k2, xs;
-
-	mass_spring_damper_derivs(t, x, x, u, p, &k1);
-	xs.v = x->v + h * k1.v;
-	xs.x = x->x + h * k1.x;
-	mass_spring_damper_derivs(t + h, x, &xs, u, p, &k2);
-	x->v = x->v + h * 0.5 * (k1.v + k2.v);
-	x->x = x->x + h * 0.5 * (k1.x + k2.x);
-}
-
-static BLOCKC_HOSTDEV void
-mass_spring_damper_step_bs3(double t, double h,
-    mass_spring_damper_States *BLOCKC_RESTRICT x,
-    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
-    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
-{
-	mass_spring_damper_States k1, k2, k3, xs;
-
-	mass_spring_damper_derivs(t, x, x, u, p, &k1);
-	xs.v = x->v + h * 0.5 * k1.v;
-	xs.x = x->x + h * 0.5 * k1.x;
-	mass_spring_damper_derivs(t + 0.5 * h, x, &xs, u, p, &k2);
-	xs.v = x->v + h * 0.75 * k2.v;
-	xs.x = x->x + h * 0.75 * k2.x;
-	mass_spring_damper_derivs(t + 0.75 * h, x, &xs, u, p, &k3);
-	x->v = x->v + (h * (2.0 / 9.0) * k1.v + h * (1.0 / 3.0) * k2.v
-	    + h * (4.0 / 9.0) * k3.v);
-	x->x = x->x + (h * (2.0 / 9.0) * k1.x + h * (1.0 / 3.0) * k2.x
-	    + h * (4.0 / 9.0) * k3.x);
-}
-
-static BLOCKC_HOSTDEV void
 mass_spring_damper_step_rk4(double t, double h,
     mass_spring_damper_States *BLOCKC_RESTRICT x,
     const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
@@ -184,73 +134,13 @@ mass_spring_damper_step_rk4(double t, double h,
 	    + h * (1.0 / 3.0) * (k2.x + k3.x));
 }
 
-static BLOCKC_HOSTDEV void
-mass_spring_damper_step_dp5(double t, double h,
-    mass_spring_damper_States *BLOCKC_RESTRICT x,
-    const mass_spring_damper_Inputs *BLOCKC_RESTRICT u,
-    const mass_spring_damper_Params *BLOCKC_RESTRICT p)
-{
-	mass_spring_damper_States k1, k2, k3, k4, k5, k6, xs;
-
-	mass_spring_damper_derivs(t, x, x, u, p, &k1);
-	xs.v = x->v + h * 0.2 * k1.v;
-	xs.x = x->x + h * 0.2 * k1.x;
-	mass_spring_damper_derivs(t + 0.2 * h, x, &xs, u, p, &k2);
-	xs.v = x->v + (h * 0.075 * k1.v + h * 0.225 * k2.v);
-	xs.x = x->x + (h * 0.075 * k1.x + h * 0.225 * k2.x);
-	mass_spring_damper_derivs(t + 0.3 * h, x, &xs, u, p, &k3);
-	xs.v = x->v + (h * (44.0 / 45.0) * k1.v - h * (56.0 / 15.0) * k2.v
-	    + h * (32.0 / 9.0) * k3.v);
-	xs.x = x->x + (h * (44.0 / 45.0) * k1.x - h * (56.0 / 15.0) * k2.x
-	    + h * (32.0 / 9.0) * k3.x);
-	mass_spring_damper_derivs(t + 0.8 * h, x, &xs, u, p, &k4);
-	xs.v = x->v + (h * (19372.0 / 6561.0) * k1.v
-	    - h * (25360.0 / 2187.0) * k2.v + h * (64448.0 / 6561.0) * k3.v
-	    - h * (212.0 / 729.0) * k4.v);
-	xs.x = x->x + (h * (19372.0 / 6561.0) * k1.x
-	    - h * (25360.0 / 2187.0) * k2.x + h * (64448.0 / 6561.0) * k3.x
-	    - h * (212.0 / 729.0) * k4.x);
-	mass_spring_damper_derivs(t + (8.0 / 9.0) * h, x, &xs, u, p, &k5);
-	xs.v = x->v + (h * (9017.0 / 3168.0) * k1.v - h * (355.0 / 33.0) * k2.v
-	    + h * (46732.0 / 5247.0) * k3.v + h * (49.0 / 176.0) * k4.v
-	    - h * (5103.0 / 18656.0) * k5.v);
-	xs.x = x->x + (h * (9017.0 / 3168.0) * k1.x - h * (355.0 / 33.0) * k2.x
-	    + h * (46732.0 / 5247.0) * k3.x + h * (49.0 / 176.0) * k4.x
-	    - h * (5103.0 / 18656.0) * k5.x);
-	mass_spring_damper_derivs(t + h, x, &xs, u, p, &k6);
-	x->v = x->v + (h * (35.0 / 384.0) * k1.v + h * (500.0 / 1113.0) * k3.v
-	    + h * (125.0 / 192.0) * k4.v - h * (2187.0 / 6784.0) * k5.v
-	    + h * (11.0 / 84.0) * k6.v);
-	x->x = x->x + (h * (35.0 / 384.0) * k1.x + h * (500.0 / 1113.0) * k3.x
-	    + h * (125.0 / 192.0) * k4.x - h * (2187.0 / 6784.0) * k5.x
-	    + h * (11.0 / 84.0) * k6.x);
-}
-
 BLOCKC_HOSTDEV void
 mass_spring_damper_step(brt_Method method, double t, double h,
     mass_spring_damper_States *x,
     const mass_spring_damper_Inputs *u, const mass_spring_damper_Params *p)
 {
-	switch (method) {
-	case BRT_EULER:
-		mass_spring_damper_step_euler(t, h, x, u, p);
-		break;
-	case BRT_HEUN:
-		mass_spring_damper_step_heun(t, h, x, u, p);
-		break;
-	case BRT_BS3:
-		mass_spring_damper_step_bs3(t, h, x, u, p);
-		break;
-	case BRT_RK4:
-		mass_spring_damper_step_rk4(t, h, x, u, p);
-		break;
-	case BRT_DP5:
-		mass_spring_damper_step_dp5(t, h, x, u, p);
-		break;
-	default:
-		mass_spring_damper_step_rk4(t, h, x, u, p);
-		break;
-	}
+	(void)method;   /* only rk4 is generated */
+	mass_spring_damper_step_rk4(t, h, x, u, p);
 }
 
 BLOCKC_HOSTDEV int
@@ -330,4 +220,5 @@ const brt_Model mass_spring_damper_model = {
 	events_,
 	NULL,
 	0,
+	1u << BRT_RK4,
 };

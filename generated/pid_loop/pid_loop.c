@@ -158,84 +158,6 @@ pid_loop_project(pid_loop_States *x, const pid_loop_Params *p)
 }
 
 static BLOCKC_HOSTDEV void
-pid_loop_step_euler(double t, double h,
-    pid_loop_States *BLOCKC_RESTRICT x,
-    const pid_loop_Inputs *BLOCKC_RESTRICT u,
-    const pid_loop_Params *BLOCKC_RESTRICT p)
-{
-	pid_loop_States k1;
-
-	pid_loop_derivs(t, x, x, u, p, &k1);
-	x->controller_integral = x->controller_integral
-	    + h * k1.controller_integral;
-	x->controller_derivative = x->controller_derivative
-	    + h * k1.controller_derivative;
-	x->plant[0] = x->plant[0] + h * k1.plant[0];
-	x->plant[1] = x->plant[1] + h * k1.plant[1];
-}
-
-static BLOCKC_HOSTDEV void
-pid_loop_step_heun(double t, double h,
-    pid_loop_States *BLOCKC_RESTRICT x,
-    const pid_loop_Inputs *BLOCKC_RESTRICT u,
-    const pid_loop_Params *BLOCKC_RESTRICT p)
-{
-	pid_loop_States k1, k2, xs;
-
-	pid_loop_derivs(t, x, x, u, p, &k1);
-	xs.controller_integral = x->controller_integral
-	    + h * k1.controller_integral;
-	xs.controller_derivative = x->controller_derivative
-	    + h * k1.controller_derivative;
-	xs.plant[0] = x->plant[0] + h * k1.plant[0];
-	xs.plant[1] = x->plant[1] + h * k1.plant[1];
-	pid_loop_derivs(t + h, x, &xs, u, p, &k2);
-	x->controller_integral = x->controller_integral
-	    + h * 0.5 * (k1.controller_integral + k2.controller_integral);
-	x->controller_derivative = x->controller_derivative
-	    + h * 0.5 * (k1.controller_derivative + k2.controller_derivative);
-	x->plant[0] = x->plant[0] + h * 0.5 * (k1.plant[0] + k2.plant[0]);
-	x->plant[1] = x->plant[1] + h * 0.5 * (k1.plant[1] + k2.plant[1]);
-}
-
-static BLOCKC_HOSTDEV void
-pid_loop_step_bs3(double t, double h,
-    pid_loop_States *BLOCKC_RESTRICT x,
-    const pid_loop_Inputs *BLOCKC_RESTRICT u,
-    const pid_loop_Params *BLOCKC_RESTRICT p)
-{
-	pid_loop_States k1, k2, k3, xs;
-
-	pid_loop_derivs(t, x, x, u, p, &k1);
-	xs.controller_integral = x->controller_integral
-	    + h * 0.5 * k1.controller_integral;
-	xs.controller_derivative = x->controller_derivative
-	    + h * 0.5 * k1.controller_derivative;
-	xs.plant[0] = x->plant[0] + h * 0.5 * k1.plant[0];
-	xs.plant[1] = x->plant[1] + h * 0.5 * k1.plant[1];
-	pid_loop_derivs(t + 0.5 * h, x, &xs, u, p, &k2);
-	xs.controller_integral = x->controller_integral
-	    + h * 0.75 * k2.controller_integral;
-	xs.controller_derivative = x->controller_derivative
-	    + h * 0.75 * k2.controller_derivative;
-	xs.plant[0] = x->plant[0] + h * 0.75 * k2.plant[0];
-	xs.plant[1] = x->plant[1] + h * 0.75 * k2.plant[1];
-	pid_loop_derivs(t + 0.75 * h, x, &xs, u, p, &k3);
-	x->controller_integral = x->controller_integral
-	    + (h * (2.0 / 9.0) * k1.controller_integral
-	    + h * (1.0 / 3.0) * k2.controller_integral
-	    + h * (4.0 / 9.0) * k3.controller_integral);
-	x->controller_derivative = x->controller_derivative
-	    + (h * (2.0 / 9.0) * k1.controller_derivative
-	    + h * (1.0 / 3.0) * k2.controller_derivative
-	    + h * (4.0 / 9.0) * k3.controller_derivative);
-	x->plant[0] = x->plant[0] + (h * (2.0 / 9.0) * k1.plant[0]
-	    + h * (1.0 / 3.0) * k2.plant[0] + h * (4.0 / 9.0) * k3.plant[0]);
-	x->plant[1] = x->plant[1] + (h * (2.0 / 9.0) * k1.plant[1]
-	    + h * (1.0 / 3.0) * k2.plant[1] + h * (4.0 / 9.0) * k3.plant[1]);
-}
-
-static BLOCKC_HOSTDEV void
 pid_loop_step_rk4(double t, double h,
     pid_loop_States *BLOCKC_RESTRICT x,
     const pid_loop_Inputs *BLOCKC_RESTRICT u,
@@ -279,138 +201,12 @@ pid_loop_step_rk4(double t, double h,
 	    + h * (1.0 / 3.0) * (k2.plant[1] + k3.plant[1]));
 }
 
-static BLOCKC_HOSTDEV void
-pid_loop_step_dp5(double t, double h,
-    pid_loop_States *BLOCKC_RESTRICT x,
-    const pid_loop_Inputs *BLOCKC_RESTRICT u,
-    const pid_loop_Params *BLOCKC_RESTRICT p)
-{
-	pid_loop_States k1, k2, k3, k4, k5, k6, xs;
-
-	pid_loop_derivs(t, x, x, u, p, &k1);
-	xs.controller_integral = x->controller_integral
-	    + h * 0.2 * k1.controller_integral;
-	xs.controller_derivative = x->controller_derivative
-	    + h * 0.2 * k1.controller_derivative;
-	xs.plant[0] = x->plant[0] + h * 0.2 * k1.plant[0];
-	xs.plant[1] = x->plant[1] + h * 0.2 * k1.plant[1];
-	pid_loop_derivs(t + 0.2 * h, x, &xs, u, p, &k2);
-	xs.controller_integral = x->controller_integral
-	    + (h * 0.075 * k1.controller_integral
-	    + h * 0.225 * k2.controller_integral);
-	xs.controller_derivative = x->controller_derivative
-	    + (h * 0.075 * k1.controller_derivative
-	    + h * 0.225 * k2.controller_derivative);
-	xs.plant[0] = x->plant[0] + (h * 0.075 * k1.plant[0]
-	    + h * 0.225 * k2.plant[0]);
-	xs.plant[1] = x->plant[1] + (h * 0.075 * k1.plant[1]
-	    + h * 0.225 * k2.plant[1]);
-	pid_loop_derivs(t + 0.3 * h, x, &xs, u, p, &k3);
-	xs.controller_integral = x->controller_integral
-	    + (h * (44.0 / 45.0) * k1.controller_integral
-	    - h * (56.0 / 15.0) * k2.controller_integral
-	    + h * (32.0 / 9.0) * k3.controller_integral);
-	xs.controller_derivative = x->controller_derivative
-	    + (h * (44.0 / 45.0) * k1.controller_derivative
-	    - h * (56.0 / 15.0) * k2.controller_derivative
-	    + h * (32.0 / 9.0) * k3.controller_derivative);
-	xs.plant[0] = x->plant[0] + (h * (44.0 / 45.0) * k1.plant[0]
-	    - h * (56.0 / 15.0) * k2.plant[0]
-	    + h * (32.0 / 9.0) * k3.plant[0]);
-	xs.plant[1] = x->plant[1] + (h * (44.0 / 45.0) * k1.plant[1]
-	    - h * (56.0 / 15.0) * k2.plant[1]
-	    + h * (32.0 / 9.0) * k3.plant[1]);
-	pid_loop_derivs(t + 0.8 * h, x, &xs, u, p, &k4);
-	xs.controller_integral = x->controller_integral
-	    + (h * (19372.0 / 6561.0) * k1.controller_integral
-	    - h * (25360.0 / 2187.0) * k2.controller_integral
-	    + h * (64448.0 / 6561.0) * k3.controller_integral
-	    - h * (212.0 / 729.0) * k4.controller_integral);
-	xs.controller_derivative = x->controller_derivative
-	    + (h * (19372.0 / 6561.0) * k1.controller_derivative
-	    - h * (25360.0 / 2187.0) * k2.controller_derivative
-	    + h * (64448.0 / 6561.0) * k3.controller_derivative
-	    - h * (212.0 / 729.0) * k4.controller_derivative);
-	xs.plant[0] = x->plant[0] + (h * (19372.0 / 6561.0) * k1.plant[0]
-	    - h * (25360.0 / 2187.0) * k2.plant[0]
-	    + h * (64448.0 / 6561.0) * k3.plant[0]
-	    - h * (212.0 / 729.0) * k4.plant[0]);
-	xs.plant[1] = x->plant[1] + (h * (19372.0 / 6561.0) * k1.plant[1]
-	    - h * (25360.0 / 2187.0) * k2.plant[1]
-	    + h * (64448.0 / 6561.0) * k3.plant[1]
-	    - h * (212.0 / 729.0) * k4.plant[1]);
-	pid_loop_derivs(t + (8.0 / 9.0) * h, x, &xs, u, p, &k5);
-	xs.controller_integral = x->controller_integral
-	    + (h * (9017.0 / 3168.0) * k1.controller_integral
-	    - h * (355.0 / 33.0) * k2.controller_integral
-	    + h * (46732.0 / 5247.0) * k3.controller_integral
-	    + h * (49.0 / 176.0) * k4.controller_integral
-	    - h * (5103.0 / 18656.0) * k5.controller_integral);
-	xs.controller_derivative = x->controller_derivative
-	    + (h * (9017.0 / 3168.0) * k1.controller_derivative
-	    - h * (355.0 / 33.0) * k2.controller_derivative
-	    + h * (46732.0 / 5247.0) * k3.controller_derivative
-	    + h * (49.0 / 176.0) * k4.controller_derivative
-	    - h * (5103.0 / 18656.0) * k5.controller_derivative);
-	xs.plant[0] = x->plant[0] + (h * (9017.0 / 3168.0) * k1.plant[0]
-	    - h * (355.0 / 33.0) * k2.plant[0]
-	    + h * (46732.0 / 5247.0) * k3.plant[0]
-	    + h * (49.0 / 176.0) * k4.plant[0]
-	    - h * (5103.0 / 18656.0) * k5.plant[0]);
-	xs.plant[1] = x->plant[1] + (h * (9017.0 / 3168.0) * k1.plant[1]
-	    - h * (355.0 / 33.0) * k2.plant[1]
-	    + h * (46732.0 / 5247.0) * k3.plant[1]
-	    + h * (49.0 / 176.0) * k4.plant[1]
-	    - h * (5103.0 / 18656.0) * k5.plant[1]);
-	pid_loop_derivs(t + h, x, &xs, u, p, &k6);
-	x->controller_integral = x->controller_integral
-	    + (h * (35.0 / 384.0) * k1.controller_integral
-	    + h * (500.0 / 1113.0) * k3.controller_integral
-	    + h * (125.0 / 192.0) * k4.controller_integral
-	    - h * (2187.0 / 6784.0) * k5.controller_integral
-	    + h * (11.0 / 84.0) * k6.controller_integral);
-	x->controller_derivative = x->controller_derivative
-	    + (h * (35.0 / 384.0) * k1.controller_derivative
-	    + h * (500.0 / 1113.0) * k3.controller_derivative
-	    + h * (125.0 / 192.0) * k4.controller_derivative
-	    - h * (2187.0 / 6784.0) * k5.controller_derivative
-	    + h * (11.0 / 84.0) * k6.controller_derivative);
-	x->plant[0] = x->plant[0] + (h * (35.0 / 384.0) * k1.plant[0]
-	    + h * (500.0 / 1113.0) * k3.plant[0]
-	    + h * (125.0 / 192.0) * k4.plant[0]
-	    - h * (2187.0 / 6784.0) * k5.plant[0]
-	    + h * (11.0 / 84.0) * k6.plant[0]);
-	x->plant[1] = x->plant[1] + (h * (35.0 / 384.0) * k1.plant[1]
-	    + h * (500.0 / 1113.0) * k3.plant[1]
-	    + h * (125.0 / 192.0) * k4.plant[1]
-	    - h * (2187.0 / 6784.0) * k5.plant[1]
-	    + h * (11.0 / 84.0) * k6.plant[1]);
-}
-
 BLOCKC_HOSTDEV void
 pid_loop_step(brt_Method method, double t, double h, pid_loop_States *x,
     const pid_loop_Inputs *u, const pid_loop_Params *p)
 {
-	switch (method) {
-	case BRT_EULER:
-		pid_loop_step_euler(t, h, x, u, p);
-		break;
-	case BRT_HEUN:
-		pid_loop_step_heun(t, h, x, u, p);
-		break;
-	case BRT_BS3:
-		pid_loop_step_bs3(t, h, x, u, p);
-		break;
-	case BRT_RK4:
-		pid_loop_step_rk4(t, h, x, u, p);
-		break;
-	case BRT_DP5:
-		pid_loop_step_dp5(t, h, x, u, p);
-		break;
-	default:
-		pid_loop_step_rk4(t, h, x, u, p);
-		break;
-	}
+	(void)method;   /* only rk4 is generated */
+	pid_loop_step_rk4(t, h, x, u, p);
 	pid_loop_project(x, p);
 }
 
@@ -491,4 +287,5 @@ const brt_Model pid_loop_model = {
 	events_,
 	NULL,
 	0,
+	1u << BRT_RK4,
 };

@@ -46,3 +46,10 @@ if(TARGET brt_mpi)
 endif()
 
 add_subdirectory(batch)
+
+# Only the methods asked for are generated, and a run refuses the others
+# (solvers.sh, on a generated model built by blockc test).
+add_test(NAME runtime_solvers
+	COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/solvers.sh $<TARGET_FILE:blockc>
+	        ${PROJECT_SOURCE_DIR}/diagrams/mass_spring_damper.xml
+	        ${CMAKE_CURRENT_BINARY_DIR}/solvers)

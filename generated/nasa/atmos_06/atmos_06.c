@@ -454,59 +454,6 @@ atmos_06_project(atmos_06_States *x, const atmos_06_Params *p)
 }
 
 static BLOCKC_HOSTDEV void
-atmos_06_step_euler(double t, double h,
-    atmos_06_States *BLOCKC_RESTRICT x,
-    const atmos_06_Inputs *BLOCKC_RESTRICT u,
-    const atmos_06_Params *BLOCKC_RESTRICT p)
-{
-	atmos_06_States k1;
-	int i;
-
-	atmos_06_derivs(t, x, x, u, p, &k1);
-	for (i = 0; i < 13; i++)
-		x->eom[i] = x->eom[i] + h * k1.eom[i];
-}
-
-static BLOCKC_HOSTDEV void
-atmos_06_step_heun(double t, double h,
-    atmos_06_States *BLOCKC_RESTRICT x,
-    const atmos_06_Inputs *BLOCKC_RESTRICT u,
-    const atmos_06_Params *BLOCKC_RESTRICT p)
-{
-	atmos_06_States k1, k2, xs;
-	int i;
-
-	atmos_06_derivs(t, x, x, u, p, &k1);
-	for (i = 0; i < 13; i++)
-		xs.eom[i] = x->eom[i] + h * k1.eom[i];
-	atmos_06_derivs(t + h, x, &xs, u, p, &k2);
-	for (i = 0; i < 13; i++)
-		x->eom[i] = x->eom[i] + h * 0.5 * (k1.eom[i] + k2.eom[i]);
-}
-
-static BLOCKC_HOSTDEV void
-atmos_06_step_bs3(double t, double h,
-    atmos_06_States *BLOCKC_RESTRICT x,
-    const atmos_06_Inputs *BLOCKC_RESTRICT u,
-    const atmos_06_Params *BLOCKC_RESTRICT p)
-{
-	atmos_06_States k1, k2, k3, xs;
-	int i;
-
-	atmos_06_derivs(t, x, x, u, p, &k1);
-	for (i = 0; i < 13; i++)
-		xs.eom[i] = x->eom[i] + h * 0.5 * k1.eom[i];
-	atmos_06_derivs(t + 0.5 * h, x, &xs, u, p, &k2);
-	for (i = 0; i < 13; i++)
-		xs.eom[i] = x->eom[i] + h * 0.75 * k2.eom[i];
-	atmos_06_derivs(t + 0.75 * h, x, &xs, u, p, &k3);
-	for (i = 0; i < 13; i++)
-		x->eom[i] = x->eom[i] + (h * (2.0 / 9.0) * k1.eom[i]
-		    + h * (1.0 / 3.0) * k2.eom[i]
-		    + h * (4.0 / 9.0) * k3.eom[i]);
-}
-
-static BLOCKC_HOSTDEV void
 atmos_06_step_rk4(double t, double h,
     atmos_06_States *BLOCKC_RESTRICT x,
     const atmos_06_Inputs *BLOCKC_RESTRICT u,
@@ -531,73 +478,12 @@ atmos_06_step_rk4(double t, double h,
 		    + h * (1.0 / 3.0) * (k2.eom[i] + k3.eom[i]));
 }
 
-static BLOCKC_HOSTDEV void
-atmos_06_step_dp5(double t, double h,
-    atmos_06_States *BLOCKC_RESTRICT x,
-    const atmos_06_Inputs *BLOCKC_RESTRICT u,
-    const atmos_06_Params *BLOCKC_RESTRICT p)
-{
-	atmos_06_States k1, k2, k3, k4, k5, k6, xs;
-	int i;
-
-	atmos_06_derivs(t, x, x, u, p, &k1);
-	for (i = 0; i < 13; i++)
-		xs.eom[i] = x->eom[i] + h * 0.2 * k1.eom[i];
-	atmos_06_derivs(t + 0.2 * h, x, &xs, u, p, &k2);
-	for (i = 0; i < 13; i++)
-		xs.eom[i] = x->eom[i] + (h * 0.075 * k1.eom[i]
-		    + h * 0.225 * k2.eom[i]);
-	atmos_06_derivs(t + 0.3 * h, x, &xs, u, p, &k3);
-	for (i = 0; i < 13; i++)
-		xs.eom[i] = x->eom[i] + (h * (44.0 / 45.0) * k1.eom[i]
-		    - h * (56.0 / 15.0) * k2.eom[i]
-		    + h * (32.0 / 9.0) * k3.eom[i]);
-	atmos_06_derivs(t + 0.8 * h, x, &xs, u, p, &k4);
-	for (i = 0; i < 13; i++)
-		xs.eom[i] = x->eom[i] + (h * (19372.0 / 6561.0) * k1.eom[i]
-		    - h * (25360.0 / 2187.0) * k2.eom[i]
-		    + h * (64448.0 / 6561.0) * k3.eom[i]
-		    - h * (212.0 / 729.0) * k4.eom[i]);
-	atmos_06_derivs(t + (8.0 / 9.0) * h, x, &xs, u, p, &k5);
-	for (i = 0; i < 13; i++)
-		xs.eom[i] = x->eom[i] + (h * (9017.0 / 3168.0) * k1.eom[i]
-		    - h * (355.0 / 33.0) * k2.eom[i]
-		    + h * (46732.0 / 5247.0) * k3.eom[i]
-		    + h * (49.0 / 176.0) * k4.eom[i]
-		    - h * (5103.0 / 18656.0) * k5.eom[i]);
-	atmos_06_derivs(t + h, x, &xs, u, p, &k6);
-	for (i = 0; i < 13; i++)
-		x->eom[i] = x->eom[i] + (h * (35.0 / 384.0) * k1.eom[i]
-		    + h * (500.0 / 1113.0) * k3.eom[i]
-		    + h * (125.0 / 192.0) * k4.eom[i]
-		    - h * (2187.0 / 6784.0) * k5.eom[i]
-		    + h * (11.0 / 84.0) * k6.eom[i]);
-}
-
 BLOCKC_HOSTDEV void
 atmos_06_step(brt_Method method, double t, double h, atmos_06_States *x,
     const atmos_06_Inputs *u, const atmos_06_Params *p)
 {
-	switch (method) {
-	case BRT_EULER:
-		atmos_06_step_euler(t, h, x, u, p);
-		break;
-	case BRT_HEUN:
-		atmos_06_step_heun(t, h, x, u, p);
-		break;
-	case BRT_BS3:
-		atmos_06_step_bs3(t, h, x, u, p);
-		break;
-	case BRT_RK4:
-		atmos_06_step_rk4(t, h, x, u, p);
-		break;
-	case BRT_DP5:
-		atmos_06_step_dp5(t, h, x, u, p);
-		break;
-	default:
-		atmos_06_step_rk4(t, h, x, u, p);
-		break;
-	}
+	(void)method;   /* only rk4 is generated */
+	atmos_06_step_rk4(t, h, x, u, p);
 }
 
 BLOCKC_HOSTDEV int
@@ -688,4 +574,5 @@ const brt_Model atmos_06_model = {
 	events_,
 	NULL,
 	0,
+	1u << BRT_RK4,
 };

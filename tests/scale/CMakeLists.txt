@@ -1,0 +1,28 @@
+# tests/scale: big models.
+#
+#   split     a function written in parts (blockc --split-blocks) computes
+#             what the whole function does, bit for bit, on diagrams of
+#             every block family (split.sh)
+set(_d ${PROJECT_SOURCE_DIR})
+add_test(NAME scale_split
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/split.sh $<TARGET_FILE:blockc>
+          ${CMAKE_CURRENT_BINARY_DIR}/split
+          ${_d}/diagrams/mass_spring_damper.xml
+          ${_d}/diagrams/kvasnica_longitudinal.xml
+          ${_d}/diagrams/pid_loop.xml
+          ${_d}/diagrams/digital_pid.xml
+          ${_d}/diagrams/lift_table.xml
+          ${_d}/diagrams/nasa/atmos_06.xml
+          ${_d}/tests/traces/block_zoo.xml
+          ${_d}/tests/traces/lane_oscillators.xml
+          ${_d}/tests/traces/limited_integrators.xml
+          ${_d}/tests/blocks/discrete/discrete_zoo.xml
+          ${_d}/tests/blocks/discrete/enabled_zoo.xml
+          ${_d}/tests/blocks/discrete/held_cut.xml
+          ${_d}/tests/blocks/discrete/reposition.xml
+          ${_d}/tests/blocks/env/env_nasa.xml
+          ${_d}/tests/blocks/lookup/lut2d.xml
+          ${_d}/tests/blocks/lookup/lutnd.xml
+          ${_d}/tests/blocks/nonlinear/nl_math.xml
+          ${_d}/tests/blocks/nonlinear/nl_switch.xml
+          ${_d}/tests/sixdof/rocket.xml)
