@@ -454,6 +454,8 @@ int is_identifier(const char *s);                 /* and not a C keyword */
 typedef struct {
 	int ranks;            /* --ranks N: partition automatically; 0: no */
 	int quiet;            /* -q: no reports on stderr */
+	int parts;            /* --parts N: the c target's functions' parts in
+	                       * N files of their own; 0: in <m>.c */
 } EmitOptions;
 
 typedef struct {

@@ -59,6 +59,9 @@ typedef struct {
 	double *d;            /* breakpoints, then values or ppform */
 	long nd;
 	long ncoef;           /* after the breakpoints */
+	int rep;              /* the first block with this very table, whose
+	                       * function every such block reads; -1 until
+	                       * table_fn looks */
 } Lut;
 
 static int
@@ -95,6 +98,7 @@ lut_ports(Block *b)
 {
 	static const char *const extraps[] = {"clip", "linear"};
 	Lut *L = xalloc(sizeof *L);
+	L->rep = -1;
 	int in, ex;
 
 	if (b->kind == BK_LOOKUP1D)
@@ -515,10 +519,44 @@ lut_realize(Block *b)
 
 /* ---- code ------------------------------------------------------------------- */
 
+/* 1 if a and b hold the same table, read the same way. */
+static int
+same_table(const Block *a, const Block *b)
+{
+	const Lut *p = a->data, *q = b->data;
+	return a->kind == b->kind && p->D == q->D && p->interp == q->interp &&
+	       p->extrap == q->extrap && p->nd == q->nd && p->ncoef == q->ncoef &&
+	       memcmp(p->n, q->n, sizeof p->n) == 0 &&
+	       memcmp(p->d, q->d, (size_t)p->nd * sizeof *p->d) == 0;
+}
+
+/* The block whose table function b reads: the first, in document
+ * order, with the same table (identical tables are stored once). */
+static const Block *
+table_of(const Model *m, const Block *b)
+{
+	Lut *L = b->data;
+	int i;
+
+	if (L->rep >= 0)
+		return &m->blocks[L->rep];
+	L->rep = b->index;
+	for (i = 0; i < b->index; i++) {
+		const Block *a = &m->blocks[i];
+		if ((a->kind == BK_LOOKUP1D || a->kind == BK_LOOKUP2D ||
+		     a->kind == BK_LOOKUPND) && a->data &&
+		    table_of(m, a) == a && same_table(a, b)) {
+			L->rep = i;
+			break;
+		}
+	}
+	return &m->blocks[L->rep];
+}
+
 static const char *
 table_fn(const Emit *e, const Block *b)
 {
-	return xprintf("%s_%s_table", e->m->name, b->cname);
+	return xprintf("%s_%s_table", e->m->name, table_of(e->m, b)->cname);
 }
 
 static void
@@ -648,6 +686,9 @@ lut_data(Emit *e, const Block *b)
 	Buf *o = e->b, c = {0};
 	long off = 0, group, ngroups, g;
 	int k, len[MAXD];
+
+	if (table_of(e->m, b) != b)
+		return;   /* the table is another block's */
 
 	buf_printf(&c, "%s '%s': ", bk_typename(b), b->path);
 	for (k = 0; k < L->D; k++)

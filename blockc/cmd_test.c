@@ -264,7 +264,7 @@ cmd_test(int argc, char **argv)
 	ColumnTol *cols = xalloc(sizeof *cols * (size_t)(argc + 1));
 	Diagram *d;
 	Model *m;
-	EmitOptions eo = {0, 1};
+	EmitOptions eo = {0, 1, 0};
 	const Backend *be;
 	Buf canon = {0}, solver = {0}, runline = {0};
 	char hash[17], tmpl[] = "/tmp/blockc-test.XXXXXX";

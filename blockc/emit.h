@@ -221,11 +221,12 @@ void rk_combine(Buf *b, const Field *f, int nf, const char *dst,
 void rk_stagetime(Buf *b, Q c);
 /* Appends the body of one step of tb over the fields f: the stage
  * derivatives k1.. and stage state xs, of struct type `type`, each stage
- * a call fn([stage, ]t_stage, x, xs, u, p, &kN<tail>), then the update. */
+ * a call fn([stage, ]t_stage, x, xs, u, p, &kN<tail>), then the update.
+ * With flat > 0, the fields are the first `flat` doubles of the structs
+ * and each combination is one loop over them (big models). */
 void rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
                const char *type, const char *fn, int stagearg,
-               const char *tail);
-
+               const char *tail, int flat);
 /* Appends the C expression of a set of methods: "1u << BRT_RK4 | ...". */
 void rk_mask(Buf *b, unsigned methods);
 /* Appends the choice among m's generated methods on the brt_Method

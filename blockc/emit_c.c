@@ -481,8 +481,11 @@ emit_includes(Buf *o, const Model *m)
 	for (i = 0; i < m->nblocks; i++)
 		if (m->blocks[i].kind != BK_NKINDS &&
 		    block_ops[m->blocks[i].kind]->emit_data) {
+			size_t at = o->len;
 			buf_putc(o, '\n');
 			block_ops[m->blocks[i].kind]->emit_data(&e, &m->blocks[i]);
+			if (o->len == at + 1)   /* none: the data is another's */
+				o->s[o->len = at] = 0;
 		}
 }
 
@@ -743,12 +746,77 @@ emit_body(Buf *out, const char *text, const char *const *args)
 	buf_puts(out, text);
 }
 
+/* Where the parts of a big model's functions go: static functions in
+ * the model's .c, just before the function that calls them (nfiles 0),
+ * or functions spread over nfiles part files of about equal size,
+ * declared in the model's private header (blockc --parts). */
+typedef struct {
+	int nfiles;
+	Buf *part;            /* the parts' definitions, in order */
+	int n, cap;
+	Buf protos;           /* their declarations */
+} Files;
+
+/* Starts part function decl ("m_derivs_3(double t, ...)") after its
+ * comment: returns the buffer that its body and closing brace go to. */
+static Buf *
+part_open(Files *f, Buf *o, const char *comment, const char *decl)
+{
+	Buf *q;
+
+	if (!f || !f->nfiles) {
+		buf_printf(o, "%s\nstatic BLOCKC_NOINLINE BLOCKC_HOSTDEV void\n%s\n",
+		           comment, decl);
+		return o;
+	}
+	if (f->n == f->cap) {
+		int cap = f->cap ? 2 * f->cap : 64;
+		f->part = xrealloc_arr(f->part, (size_t)f->cap, (size_t)cap,
+		                       sizeof *f->part);
+		memset(f->part + f->n, 0, (size_t)(cap - f->n) * sizeof *f->part);
+		f->cap = cap;
+	}
+	q = &f->part[f->n++];
+	buf_printf(&f->protos, "BLOCKC_HOSTDEV void %s;\n", decl);
+	buf_printf(q, "%s\nBLOCKC_HOSTDEV void\n%s\n", comment, decl);
+	return q;
+}
+
+/* Writes a big model's straight-line function in parts: after each
+ * block's statements, once PART_BLOCKS blocks have filled *b, moves b's
+ * text into a part function, proto with %d its number, and appends its
+ * call, call with %d, to *calls.  With last, flushes what is left. */
 static void
-params_c(Buf *o, const Model *m)
+part_cut(Files *f, Buf *parts, Buf *calls, Buf *b, int *filled, int *n,
+         int last, const char *proto, const char *call,
+         const char *const *args)
+{
+	Buf *q;
+
+	if (!last)
+		++*filled;
+	if (!b->len || (!last && *filled < PART_BLOCKS))
+		return;
+	++*n;
+	q = part_open(f, parts, xprintf("/* Part %d. */", *n), xprintf(proto, *n));
+	buf_puts(q, "{\n");
+	emit_body(q, b->s, args);
+	buf_puts(q, "}\n\n");
+	buf_printf(calls, call, *n);
+	b->len = 0;
+	b->s[0] = 0;
+	*filled = 0;
+}
+
+static void
+params_c(Buf *o, const Model *m, Files *f)
 {
 	const char *const args[] = {"p", NULL};
-	Buf b = {0};
-	int i, j;
+	const char *proto = xprintf("%s_derive_params_%%d(%s_Params *p)", m->name,
+	                            m->name);
+	const char *call = xprintf("\t%s_derive_params_%%d(p);\n", m->name);
+	Buf b = {0}, parts = {0}, calls = {0};
+	int i, j, filled = 0, nparts = 0;
 
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_default_params(%s_Params *p)\n{\n",
 	           m->name, m->name);
@@ -765,8 +833,6 @@ params_c(Buf *o, const Model *m)
 	}
 	buf_printf(o, "\t%s_derive_params(p);\n}\n\n", m->name);
 
-	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_derive_params(%s_Params *p)\n{\n",
-	           m->name, m->name);
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
 		int c, any = 0;
@@ -783,6 +849,9 @@ params_c(Buf *o, const Model *m)
 				buf_puts(&b, ";\n");
 			}
 		}
+		if (any && split_big(m))
+			part_cut(f, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			         args);
 	}
 	for (i = 0; i < lanes.ng; i++) {
 		const Lane *g = &lanes.g[i];
@@ -805,18 +874,32 @@ params_c(Buf *o, const Model *m)
 				}
 		}
 	}
-	emit_body(o, b.s ? b.s : "", args);
+	if (nparts)
+		part_cut(f, &parts, &calls, &b, &filled, &nparts, 1, proto, call, args);
+	if (parts.s)
+		buf_puts(o, parts.s);
+	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_derive_params(%s_Params *p)\n{\n",
+	           m->name, m->name);
+	if (nparts)
+		buf_puts(o, calls.s);
+	else
+		emit_body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
+	free(parts.s);
+	free(calls.s);
 }
 
 static void
-init_c(Buf *o, const Model *m, Emit *e)
+init_c(Buf *o, const Model *m, Emit *e, Files *f)
 {
 	const char *const args[] = {"x", "p", NULL};
-	Buf b = {0};
+	const char *proto = xprintf("%s_init_%%d(%s_States *x, const %s_Params *p)",
+	                            m->name, m->name, m->name);
+	const char *call = xprintf("\t%s_init_%%d(x, p);\n", m->name);
+	Buf b = {0}, parts = {0}, calls = {0};
 	Emit local;
-	int i, j;
+	int i, j, filled = 0, nparts = 0, big = split_big(m);
 
 	local = *e;
 	local.b = &b;
@@ -831,6 +914,9 @@ init_c(Buf *o, const Model *m, Emit *e)
 			block_ops[k->kind]->emit_init(e, k, j);
 			buf_puts(&b, ";\n");
 		}
+		if (big)
+			part_cut(f, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			         args);
 	}
 	if (m->memory) {
 		if (b.len)
@@ -863,27 +949,49 @@ init_c(Buf *o, const Model *m, Emit *e)
 					block_ops[k->kind]->emit_output(e, k, p, j);
 				buf_puts(&b, ";\n");
 			}
+		if (big)
+			part_cut(f, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			         args);
 	}
+	if (nparts)
+		part_cut(f, &parts, &calls, &b, &filled, &nparts, 1, proto, call, args);
+	if (parts.s)
+		buf_puts(o, parts.s);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_init(%s_States *x, const "
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
-	emit_body(o, b.s ? b.s : "", args);
+	if (nparts)
+		buf_puts(o, calls.s);
+	else
+		emit_body(o, b.s ? b.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
+	free(parts.s);
+	free(calls.s);
 }
 
 /* Appends the code of the blocks in n, in execution order; a root
  * Outport writes its field of the Outputs struct.  Returns how many. */
+static int blocks_range(Emit *e, const Need *n, int from, int to);
+
 int
 emit_blocks(Emit *e, const Need *n)
+{
+	return blocks_range(e, n, 0, e->m->norder);
+}
+
+/* emit_blocks over the blocks at order[from .. to) alone. */
+static int
+blocks_range(Emit *e, const Need *n, int from, int to)
 {
 	const Model *m = e->m;
 	int i, j, count = 0;
 
-	for (i = 0; i < m->norder; i++) {
+	for (i = from; i < to; i++) {
 		const Block *k = &m->blocks[m->order[i]];
 		if (!n->block[k->index])
 			continue;
-		if (count++)
+		/* a blank line between groups; a big model's comments alone */
+		if (count++ && !split_big(m))
 			buf_putc(e->b, '\n');
 		comment(e->b, m, k);
 		if (k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT) {
@@ -975,8 +1083,27 @@ update_into(Emit *e, const Block *k, Buf *into)
 	e->b = was;
 }
 
+/* What update_rest writes: the restarts of enabled subsystems, the
+ * stores and memory updates of the blocks, the control ports' memory,
+ * the step counter. */
+enum { UPD_RESETS = 1, UPD_STORES = 2, UPD_CONTROL = 4, UPD_TICK = 8,
+       UPD_ALL = 15 };
+
+static const char *update_rest(Emit *e, const char *evaluated,
+                               const unsigned char *mine, unsigned what,
+                               int from, int to);
+
 const char *
 emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
+{
+	return update_rest(e, evaluated, mine, UPD_ALL, 0, e->m->norder);
+}
+
+/* emit_update_rest of what, the stores and updates those of the blocks
+ * at order[from .. to) alone. */
+static const char *
+update_rest(Emit *e, const char *evaluated, const unsigned char *mine,
+            unsigned what, int from, int to)
 {
 	const Model *m = e->m;
 	Buf b = {0};
@@ -995,7 +1122,7 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 		const Block *g = &m->blocks[m->order[i]];
 		Buf t = {0};
 		if (g->kind != BK_ENABLEPORT || !bk_enable_resets(g, "states") ||
-		    (mine && !mine[g->index]))
+		    (mine && !mine[g->index]) || !(what & UPD_RESETS))
 			continue;
 		for (j = 0; j < m->nblocks; j++) {
 			const Block *k = &m->blocks[j];
@@ -1013,18 +1140,18 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 		}
 		if (t.s)
 			buf_printf(&b, "\t/* %s '%s': enabled again, its subsystem "
-			           "starts over */\n\tif (%s_rst) {\n%s\t}\n",
-			           block_type(g->kind), g->path, g->cname, t.s);
+			           "starts over */\n\tif (%s) {\n%s\t}\n",
+			           block_type(g->kind), g->path, rstname(e, g), t.s);
 		free(t.s);
 	}
 	/* continuous-rate memory first, then the rates fastest first */
 	for (r = -1; r < m->nrates; r++) {
 		const char *hit = emit_hitname(m, r);
 		Buf g = {0};
-		for (i = 0; i < m->norder; i++) {
+		for (i = from; i < to; i++) {
 			const Block *k = &m->blocks[m->order[i]];
 			Buf u = {0};
-			if ((r < 0 ? k->rate >= 0 : k->rate != r) ||
+			if ((r < 0 ? k->rate >= 0 : k->rate != r) || !(what & UPD_STORES) ||
 			    (!k->nd && !emit_stored(k)) || (mine && !mine[k->index]) ||
 			    k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT)
 				continue;   /* the control ports come last */
@@ -1075,12 +1202,13 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
 		if ((k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT) ||
-		    (mine && !mine[k->index]))
+		    (mine && !mine[k->index]) || !(what & UPD_CONTROL))
 			continue;
 		comment(&b, m, k);
 		block_ops[k->kind]->emit_update(e, k);
 	}
-	buf_printf(&b, "\t%s += 1.0;\n", memref(e, "tick_"));
+	if (what & UPD_TICK)
+		buf_printf(&b, "\t%s += 1.0;\n", memref(e, "tick_"));
 	{
 		Buf pruned = {0};
 		emit_prune(&pruned, b.s);   /* what only the stages read */
@@ -1093,19 +1221,127 @@ emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
 	return text;
 }
 
+/* If m's update is written in parts, the blocks whose signals live in
+ * the Signals struct there: every block that it evaluates; else NULL. */
+static const unsigned char *
+update_spill(const Model *m)
+{
+	Need n;
+	unsigned char *spill;
+	int i, count = 0;
+
+	if (!m->memory || !split_big(m))
+		return NULL;
+	n = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
+	for (i = 0; i < m->nblocks; i++)
+		count += n.block[i] || m->blocks[i].nd > 0 ||
+		         emit_stored(&m->blocks[i]);
+	if (m->split == 0 && count <= FUSE_MAX)
+		return NULL;
+	spill = xalloc((size_t)m->nblocks + 1);
+	for (i = 0; i < m->nblocks; i++)
+		spill[i] = n.block[i];
+	return spill;
+}
+
 /* <m>_update: at a major time, each held block stores its outputs and
  * each block with memory updates it, at its sample hits; then the clock
  * of the discrete rates advances. */
 static void
-update_c(Buf *o, const Model *m, Emit *e)
+update_c(Buf *o, const Model *m, Emit *e, Files *f)
 {
 	const char *const args[] = {"t", "x", "u", "p", NULL};
+	const char *const pargs[] = {"t", "x", "u", "p", "s", NULL};
+	Need n = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
+	Buf calls = {0};
+	const unsigned char *spill = update_spill(m);
+	Buf *q;
+	int nparts = 0, start;
 
+	if (!spill) {
+		buf_printf(o, "BLOCKC_HOSTDEV void\n%s_update(double t, %s_States *x, "
+		           "const %s_Inputs *u,\n    const %s_Params *p)\n{\n",
+		           m->name, m->name, m->name, m->name);
+		emit_body(o, emit_update_body(e), args);
+		buf_puts(o, "}\n\n");
+		return;
+	}
+	/* In parts: first what the update reads, every signal of it in the
+	 * Signals struct; then the restarts, the stores and memory updates,
+	 * a part's worth of blocks at a time (each block writes only its own
+	 * memory, from signals computed before), and last the control ports
+	 * and the step counter. */
+	for (start = 0; start < m->norder || !nparts; ) {
+		Buf b = {0}, pruned = {0};
+		Emit local = *e;
+		int taken = 0, from = start;
+		for (; start < m->norder && taken < (m->split > 0 ? m->split : PART_BLOCKS);
+		     start++)
+			taken += n.block[m->order[start]] != 0;
+		if (!taken && nparts)
+			break;
+		local.b = &b;
+		local.major = 1;
+		local.subst = 1;
+		local.xm = NULL;
+		local.spill = spill;
+		blocks_range(&local, &n, from, start);
+		emit_prune(&pruned, b.s ? b.s : "");
+		++nparts;
+		q = part_open(f, o, xprintf("/* Part %d of %s_update: what it reads. */",
+		              nparts, m->name),
+		              xprintf("%s_update_%d(double t, %s_States *x, const "
+		                      "%s_Inputs *u,\n    const %s_Params *p, %s_Signals "
+		                      "*s)", m->name, nparts, m->name, m->name, m->name,
+		                      m->name));
+		buf_puts(q, "{\n");
+		emit_body(q, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"), pargs);
+		buf_puts(q, "}\n\n");
+		emit_subst(&calls, xprintf("\t$_update_%d(t, x, u, p, &s);\n", nparts),
+		           m->name);
+		free(b.s);
+		free(pruned.s);
+	}
+	for (start = 0; start <= m->norder; ) {
+		Emit local = *e;
+		unsigned what = start == 0 ? UPD_RESETS | UPD_STORES : UPD_STORES;
+		int taken = 0, from = start;
+		const char *text;
+		for (; start < m->norder &&
+		       taken < (m->split > 0 ? m->split : PART_BLOCKS); start++) {
+			const Block *k = &m->blocks[m->order[start]];
+			taken += (k->nd > 0 || emit_stored(k)) &&
+			         k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT;
+		}
+		if (start == m->norder) {
+			what |= UPD_CONTROL | UPD_TICK;
+			start++;
+		}
+		/* the restarts (first) and the control ports (last) of every
+		 * subsystem, the stores of this part's blocks */
+		local.spill = spill;
+		text = update_rest(&local, "", NULL, what, from,
+		                   start < m->norder ? start : m->norder);
+		++nparts;
+		q = part_open(f, o, xprintf("/* Part %d of %s_update: memory. */",
+		              nparts, m->name),
+		              xprintf("%s_update_%d(double t, %s_States *x, const "
+		                      "%s_Inputs *u,\n    const %s_Params *p, const "
+		                      "%s_Signals *s)", m->name, nparts, m->name,
+		                      m->name, m->name, m->name));
+		buf_puts(q, "{\n");
+		emit_body(q, text, pargs);
+		buf_puts(q, "}\n\n");
+		emit_subst(&calls, xprintf("\t$_update_%d(t, x, u, p, &s);\n", nparts),
+		           m->name);
+	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_update(double t, %s_States *x, "
 	           "const %s_Inputs *u,\n    const %s_Params *p)\n{\n", m->name,
 	           m->name, m->name, m->name);
-	emit_body(o, emit_update_body(e), args);
+	emit_subst(o, "\t$_Signals s;\n\n", m->name);
+	buf_puts(o, calls.s);
 	buf_puts(o, "}\n\n");
+	free(calls.s);
 }
 
 /* ---- function parts -------------------------------------------------------------- */
@@ -1117,6 +1353,9 @@ typedef struct {
 	int *of;               /* per block: its part, -1 if not evaluated */
 	int *dof;              /* per state block: the part of its derivatives */
 	unsigned char *spill;  /* per block: outputs and flags in Signals */
+	Need need;             /* what the whole function evaluates */
+	int *from;             /* [n + 1]: part p is order[from[p] .. from[p+1]) */
+	int **dlist, *dn;      /* per part: its derivatives' blocks, in order */
 } Split;
 
 /* The parts of a function that evaluates n (and with derivs, the
@@ -1138,19 +1377,22 @@ split_plan(const Model *m, const Need *n, int derivs)
 	sp.spill = xalloc((size_t)m->nblocks + 1);
 	for (i = 0; i < m->nblocks; i++)
 		sp.of[i] = sp.dof[i] = -1;
+	sp.need = *n;
+	sp.from = xalloc((size_t)(m->norder + 2) * sizeof *sp.from);
 	part = inpart = 0;
 	for (i = 0; i < m->norder; i++) {
 		int b = m->order[i];
 		if (!n->block[b])
 			continue;
 		if (inpart == budget) {
-			part++;
+			sp.from[++part] = i;
 			inpart = 0;
 		}
 		sp.of[b] = part;
 		inpart++;
 	}
 	sp.n = part + 1;
+	sp.from[sp.n] = m->norder;
 	if (sp.n == 1) {
 		sp.n = 0;
 		return sp;
@@ -1167,6 +1409,20 @@ split_plan(const Model *m, const Need *n, int derivs)
 		if (k->gate >= 0 && sp.of[k->gate] > d)
 			d = sp.of[k->gate];
 		sp.dof[i] = d;
+	}
+	sp.dlist = xalloc((size_t)sp.n * sizeof *sp.dlist);
+	sp.dn = xalloc((size_t)sp.n * sizeof *sp.dn);
+	for (i = 0; derivs && i < m->norder; i++)
+		if (sp.dof[m->order[i]] >= 0)
+			sp.dn[sp.dof[m->order[i]]]++;
+	for (i = 0; i < sp.n; i++) {
+		sp.dlist[i] = xalloc((size_t)sp.dn[i] * sizeof(int) + 1);
+		sp.dn[i] = 0;
+	}
+	for (i = 0; derivs && i < m->norder; i++) {
+		int d = sp.dof[m->order[i]];
+		if (d >= 0)
+			sp.dlist[d][sp.dn[d]++] = m->order[i];
 	}
 	/* what a block, a derivative or a gate reads from another part */
 	for (i = 0; i < m->nblocks; i++) {
@@ -1223,10 +1479,9 @@ outputs_body(Buf *o, const Model *m, Emit *e, const Split *sp, int part)
 {
 	const char *const args[] = {"t", "x", "u", "p", "y", NULL};
 	const char *const pargs[] = {"t", "x", "u", "p", "y", "s", NULL};
-	Need n = need_of(m, 0, lanes.of, ALLSTATES);
+	Need n = sp->n ? sp->need : need_of(m, 0, lanes.of, ALLSTATES);
 	Buf b = {0}, pruned = {0};
 	Emit local;
-	int i;
 
 	local = *e;
 	local.b = &b;
@@ -1234,11 +1489,10 @@ outputs_body(Buf *o, const Model *m, Emit *e, const Split *sp, int part)
 	e->major = 1;
 	e->subst = 1;
 	if (sp->n) {
-		for (i = 0; i < m->nblocks; i++)
-			n.block[i] = n.block[i] && sp->of[i] == part;
 		e->spill = sp->spill;
-	}
-	emit_blocks(e, &n);
+		blocks_range(e, &n, sp->from[part], sp->from[part + 1]);
+	} else
+		emit_blocks(e, &n);
 	/* a reset flag that no state here reads */
 	emit_prune(&pruned, b.s ? b.s : "");
 	emit_body(o, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"),
@@ -1248,19 +1502,20 @@ outputs_body(Buf *o, const Model *m, Emit *e, const Split *sp, int part)
 }
 
 static void
-outputs_c(Buf *o, const Model *m, Emit *e, const Split *sp)
+outputs_c(Buf *o, const Model *m, Emit *e, const Split *sp, Files *f)
 {
 	int i;
 
 	for (i = 0; i < sp->n; i++) {
-		buf_printf(o, "/* Part %d of %d of %s_outputs. */\n", i + 1, sp->n,
-		           m->name);
-		emit_subst(o, xprintf("static BLOCKC_NOINLINE BLOCKC_HOSTDEV void\n"
-		           "$_outputs_%d(double t, const $_States *x, const $_Inputs "
-		           "*u,\n    const $_Params *p, $_Outputs *y, $_Signals *s)\n"
-		           "{\n", i + 1), m->name);
-		outputs_body(o, m, e, sp, i);
-		buf_puts(o, "}\n\n");
+		Buf *q = part_open(f, o, xprintf("/* Part %d of %d of %s_outputs. */",
+		                   i + 1, sp->n, m->name),
+		                   xprintf("%s_outputs_%d(double t, const %s_States *x, "
+		                           "const %s_Inputs *u,\n    const %s_Params *p, "
+		                           "%s_Outputs *y, %s_Signals *s)", m->name, i + 1,
+		                           m->name, m->name, m->name, m->name, m->name));
+		buf_puts(q, "{\n");
+		outputs_body(q, m, e, sp, i);
+		buf_puts(q, "}\n\n");
 	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
 	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
@@ -1285,28 +1540,27 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
 	const char *const margs[] = {"t", "xm", "x", "u", "p", "dx", NULL};
 	const char *const pargs[] = {"t", "xm", "x", "u", "p", "dx", "s", NULL};
-	Need n = need_of(m, 1, lanes.of, group);
+	int parted = sp && sp->n;
+	Need n = parted ? sp->need : need_of(m, 1, lanes.of, group);
 	Buf b = {0}, out = {0};
 	Emit local;
-	int i, j, first;
+	int i, j, first, nd = parted ? sp->dn[part] : m->norder;
 	char *r;
 
 	local = *e;
 	local.b = &b;
 	e = &local;
 	e->xm = major ? "xm->" : "x->";
-	if (sp && sp->n) {
-		for (i = 0; i < m->nblocks; i++)
-			n.block[i] = n.block[i] && sp->of[i] == part;
+	if (parted) {
 		e->spill = sp->spill;
-	}
-	first = !emit_blocks(e, &n);
-	for (i = 0; i < m->norder; i++) {
-		const Block *k = &m->blocks[m->order[i]];
-		if (!k->nx || (group == NOTINLANES && emit_inlane(k)) ||
-		    (sp && sp->n && sp->dof[k->index] != part))
+		first = !blocks_range(e, &n, sp->from[part], sp->from[part + 1]);
+	} else
+		first = !emit_blocks(e, &n);
+	for (i = 0; i < nd; i++) {
+		const Block *k = &m->blocks[parted ? sp->dlist[part][i] : m->order[i]];
+		if (!k->nx || (group == NOTINLANES && emit_inlane(k)))
 			continue;
-		if (!first)
+		if (!first && !split_big(m))
 			buf_putc(&b, '\n');
 		first = 0;
 		buf_printf(&b, "\t/* %s '%s': derivatives */\n",
@@ -1339,21 +1593,25 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
  * functions call: the same when there are no lane groups, else only the
  * blocks outside them (the lanes compute their own). */
 static void
-derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp)
+derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
+         Files *f)
 {
 	const char *nm = m->name;
 	int i;
 
 	for (i = 0; i < sp->n; i++) {
 		char *body = derivs_body(m, e, ALLSTATES, 1, sp, i);
-		buf_printf(o, "/* Part %d of %d of %s_derivs. */\n", i + 1, sp->n, nm);
-		emit_subst(o, xprintf("static BLOCKC_NOINLINE BLOCKC_HOSTDEV void\n"
-		           "$_derivs_%d(double t, const $_States *xm, const $_States *x,"
-		           "\n    const $_Inputs *u, const $_Params *p, $_States *dx,\n"
-		           "    $_Signals *s)\n{\n", i + 1), nm);
-		buf_puts(o, body);
+		Buf *q = part_open(f, o, xprintf("/* Part %d of %d of %s_derivs. */",
+		                   i + 1, sp->n, nm),
+		                   xprintf("%s_derivs_%d(double t, const %s_States *xm, "
+		                           "const %s_States *x,\n    const %s_Inputs *u, "
+		                           "const %s_Params *p, %s_States *dx,\n    "
+		                           "%s_Signals *s)", nm, i + 1, nm, nm, nm, nm, nm,
+		                           nm));
+		buf_puts(q, "{\n");
+		buf_puts(q, body);
 		free(body);
-		buf_puts(o, "}\n\n");
+		buf_puts(q, "}\n\n");
 	}
 	if (rest || !lanes.ng) {
 		char *body;
@@ -1783,16 +2041,18 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 {
 	const char *const args[] = {"t", "h", "x", "u", "p", NULL};
 	Buf b = {0};
-	int j;
+	int j, flat;
 
 	buf_printf(o, "static BLOCKC_HOSTDEV void\n%s_step_%s(double t, double h,\n"
 	           "    %s_States *BLOCKC_RESTRICT x,\n"
 	           "    const %s_Inputs *BLOCKC_RESTRICT u,\n"
 	           "    const %s_Params *BLOCKC_RESTRICT p)\n{\n",
 	           m->name, tb->name, m->name, m->name, m->name);
+	for (j = flat = 0; split_big(m) && j < nf; j++)
+		flat += f[j].n;
 	if (nf > 0)
 		rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
-		          xprintf("%s_derivs", m->name), 0, "");
+		          xprintf("%s_derivs", m->name), 0, "", flat);
 	for (j = 0; j < lanes.ng; j++) {
 		if (j || nf)
 			buf_putc(&b, '\n');
@@ -2245,10 +2505,14 @@ emit_wrap(Buf *out, const char *text)
 	}
 }
 
-void
-emit_c_sources(const Model *m, Buf *h, Buf *c)
+/* The single-process sources: <m>.h into h, <m>.c into c and, with
+ * f->nfiles part files, the private header into priv (the part files
+ * are f's afterwards). */
+static void
+sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 {
 	Emit e = {0};
+	Buf *data = f->nfiles ? priv : c;
 	const Block **ins = xalloc((size_t)m->nblocks * sizeof *ins + 1);
 	const Block **outs = xalloc((size_t)m->nblocks * sizeof *outs + 1);
 	Split osp, dsp;
@@ -2267,8 +2531,18 @@ emit_c_sources(const Model *m, Buf *h, Buf *c)
 	           "diagram, not this file.\n */\n#include <math.h>\n"
 	           "#include <stddef.h>\n\n#include \"%s.h\"\n", m->name,
 	           emit_basename(m->file), m->name);
-	emit_includes(c, m);
-	buf_putc(c, '\n');
+	if (f->nfiles) {
+		buf_printf(c, "#include \"%s_private.h\"\n", m->name);
+		buf_printf(priv, "/*\n * %s_private.h - generated by blockc from %s: "
+		           "what %s.c and its\n * part files %s_part1.c ... %s_part%d.c "
+		           "share.  Edit the diagram, not\n * this file.\n */\n"
+		           "#ifndef %s_PRIVATE_H\n#define %s_PRIVATE_H\n\n"
+		           "#include <math.h>\n#include <stddef.h>\n\n#include "
+		           "\"%s.h\"\n", m->name, emit_basename(m->file), m->name,
+		           m->name, m->name, f->nfiles, m->name, m->name, m->name);
+	}
+	emit_includes(data, m);
+	buf_putc(data, '\n');
 	{
 		Need on = need_of(m, 0, lanes.of, ALLSTATES);
 		Need dn = need_of(m, 1, lanes.of, ALLSTATES);
@@ -2276,28 +2550,76 @@ emit_c_sources(const Model *m, Buf *h, Buf *c)
 		unsigned char *done = xalloc((size_t)m->nblocks + 1);
 		osp = split_plan(m, &on, 0);
 		dsp = split_plan(m, &dn, 1);
+		Split usp = {0};
+		usp.spill = (unsigned char *)update_spill(m);
 		signals_fields(&f, m, &osp, done);
 		signals_fields(&f, m, &dsp, done);
-		if (osp.n || dsp.n) {
-			buf_printf(c, "/* The signals that one part of a function computes "
-			           "and a later part reads\n * (%s_outputs, %s_derivs). */\n"
-			           "typedef struct {\n%s} %s_Signals;\n\n", m->name,
-			           m->name, f.s ? f.s : "\tint none;\n", m->name);
+		signals_fields(&f, m, &usp, done);
+		if (osp.n || dsp.n || usp.spill) {
+			buf_printf(data, "/* The signals that one part of a function computes "
+			           "and a later part reads\n * (%s_outputs, %s_derivs, "
+			           "%s_update). */\ntypedef struct {\n%s} %s_Signals;\n\n",
+			           m->name, m->name, m->name, f.s ? f.s : "\tint none;\n",
+			           m->name);
 		}
 		free(f.s);
 	}
-	params_c(c, m);
-	init_c(c, m, &e);
-	outputs_c(c, m, &e, &osp);
+	params_c(c, m, f);
+	init_c(c, m, &e, f);
+	outputs_c(c, m, &e, &osp, f);
 	if (m->memory)
-		update_c(c, m, &e);
+		update_c(c, m, &e, f);
 	for (i = 0; i < m->nblocks; i++)
 		rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
 		        !emit_inlane(&m->blocks[i]);
-	derivs_c(c, m, &e, rest, &dsp);
+	derivs_c(c, m, &e, rest, &dsp, f);
 	step_c(c, m, project_c(c, m, &e));
 	events_c(c, m, &e);
 	descriptor_c(c, m, ins, nin, outs, nout);
+	if (f->nfiles) {
+		buf_printf(priv, "\n/* The parts of the functions, in the part "
+		           "files. */\n%s\n#endif\n", f->protos.s ? f->protos.s : "");
+		free(f->protos.s);
+	}
+}
+
+void
+emit_c_sources(const Model *m, Buf *h, Buf *c)
+{
+	Files none = {0};
+	sources(m, h, c, NULL, &none);
+}
+
+/* The part files of f, nfiles of them: its parts in order, cut where
+ * the files come nearest to equal sizes; a file without parts still
+ * declares something, as a C file must. */
+static void
+part_files(const Model *m, Files *f, Buf *file)
+{
+	size_t total = 0, done = 0;
+	int i, k = 0;
+
+	for (i = 0; i < f->n; i++)
+		total += f->part[i].len;
+	for (k = 0; k < f->nfiles; k++)
+		buf_printf(&file[k], "/*\n * %s_part%d.c - generated by blockc from "
+		           "%s: part %d of %d of the\n * model's functions (see "
+		           "%s.c).  Edit the diagram, not this file.\n */\n"
+		           "#include \"%s_private.h\"\n\n", m->name, k + 1,
+		           emit_basename(m->file), k + 1, f->nfiles, m->name, m->name);
+	for (i = k = 0; i < f->n; i++) {
+		/* file k takes the parts that end before (k + 1) / nfiles of all */
+		while (k + 1 < f->nfiles &&
+		       done >= total / (size_t)f->nfiles * (size_t)(k + 1))
+			k++;
+		buf_puts(&file[k], f->part[i].s);
+		done += f->part[i].len;
+		free(f->part[i].s);
+	}
+	for (k = 0; k < f->nfiles; k++)
+		if (!strstr(file[k].s, "BLOCKC_HOSTDEV void\n"))
+			buf_printf(&file[k], "/* (no part fell here) */\n"
+			           "typedef int %s_part%d_empty;\n", m->name, k + 1);
 }
 
 int
@@ -2322,6 +2644,22 @@ static int
 emit(const Model *m, const char *outdir, const EmitOptions *opt)
 {
 	Buf t[2] = {{0}, {0}};
+
+	if (opt && opt->parts > 0) {
+		Files f = {0};
+		int n = opt->parts + 3, i;
+		Buf *texts = xalloc((size_t)n * sizeof *texts);
+		const char **names = xalloc((size_t)n * sizeof *names);
+		f.nfiles = opt->parts;
+		sources(m, &texts[0], &texts[1], &texts[2], &f);
+		part_files(m, &f, &texts[3]);
+		names[0] = xprintf("%s.h", m->name);
+		names[1] = xprintf("%s.c", m->name);
+		names[2] = xprintf("%s_private.h", m->name);
+		for (i = 0; i < opt->parts; i++)
+			names[3 + i] = xprintf("%s_part%d.c", m->name, i + 1);
+		return emit_files(outdir, n, names, texts);
+	}
 	const char *names[2];
 
 	(void)opt;

@@ -243,7 +243,7 @@ method_fn(Buf *o, const Model *m, int r, const Tableau *tb, const Field *f,
 	           "    const %s_Params *BLOCKC_RESTRICT p, brt_Cut *c)\n{\n",
 	           m->name, r, tb->name, m->name, m->name, m->name);
 	rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
-	          xprintf("%s_rank%d_derivs", m->name, r), 1, ", c");
+	          xprintf("%s_rank%d_derivs", m->name, r), 1, ", c", 0);
 	emit_body(o, b.s, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);

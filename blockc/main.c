@@ -50,6 +50,11 @@ usage(FILE *f)
 	      "  --split-blocks N  at most N blocks in a generated function\n"
 	      "                  part (0: blockc's choice by size, the default;\n"
 	      "                  -1: one function however large)\n"
+	      "  --parts N       with --target c: write the parts of the\n"
+	      "                  functions of a big model into N files of\n"
+	      "                  their own, DIR/<model>_part1.c ... _partN.c,\n"
+	      "                  beside <model>_private.h, to compile in\n"
+	      "                  parallel (always N, some maybe empty)\n"
 	      "  -q              no cut report on stderr\n"
 	      "  -d PASS         print the program after PASS to stdout: read,\n"
 	      "                  elab or sort (repeatable); with -d, files are\n"
@@ -74,7 +79,7 @@ main(int argc, char **argv)
 {
 	const char *path = NULL, *outdir = NULL;
 	const Backend *be = &backend_c;
-	EmitOptions eo = {0, 0};
+	EmitOptions eo = {0, 0, 0};
 	int dread = 0, delab = 0, dsort = 0, i;
 	unsigned methods = 0;
 	int split = 0;
@@ -137,6 +142,15 @@ main(int argc, char **argv)
 				return EXIT_USAGE;
 			}
 			split = (int)n;
+		} else if (strcmp(a, "--parts") == 0 && i + 1 < argc) {
+			char *end;
+			long n = strtol(argv[++i], &end, 10);
+			if (end == argv[i] || *end || n < 1 || n > 1000) {
+				fprintf(stderr, "blockc: error: --parts takes a number of "
+				        "files, 1 to 1000, not '%s'\n", argv[i]);
+				return EXIT_USAGE;
+			}
+			eo.parts = (int)n;
 		} else if (strcmp(a, "-q") == 0)
 			eo.quiet = 1;
 		else if (strcmp(a, "-d") == 0 && i + 1 < argc) {
@@ -165,6 +179,10 @@ main(int argc, char **argv)
 	}
 	if (!path) {
 		usage(stderr);
+		return EXIT_USAGE;
+	}
+	if (eo.parts && be != &backend_c) {
+		fprintf(stderr, "blockc: error: --parts needs --target c\n");
 		return EXIT_USAGE;
 	}
 	if (eo.ranks && be != &backend_mpi) {

@@ -153,9 +153,21 @@ rk_stagetime(Buf *b, Q c)
 	}
 }
 
+/* Appends, for the first n doubles of the state structs, one loop
+ * dst[i] = src[i] + h * (sum w_j kj[i]) over the views xv, sv, k1v... */
+static void
+combine_flat(Buf *b, int n, const char *dst, const char *src, const Q *w,
+             int nw)
+{
+	buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t\t%s[i] = %s[i]", n, dst, src);
+	rk_wsum(b, w, nw, "v[i]");
+	buf_puts(b, ";\n");
+}
+
 void
 rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
-          const char *type, const char *fn, int stagearg, const char *tail)
+          const char *type, const char *fn, int stagearg, const char *tail,
+          int flat)
 {
 	int s, j, loop = 0;
 
@@ -165,11 +177,22 @@ rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
 	for (s = 0; s < tb->stages; s++)
 		buf_printf(b, s ? ", k%d" : "k%d", s + 1);
 	buf_puts(b, tb->stages > 1 ? ", xs;\n" : ";\n");
-	if (loop)
+	if (flat) {
+		/* the continuous states lead each struct, all doubles: one array */
+		buf_puts(b, "\tdouble *const xv = (double *)x;\n");
+		if (tb->stages > 1)
+			buf_puts(b, "\tdouble *const sv = (double *)&xs;\n");
+		for (s = 0; s < tb->stages; s++)
+			buf_printf(b, "\tconst double *const k%dv = (const double *)&k%d;\n",
+			           s + 1, s + 1);
+	}
+	if (loop || flat)
 		buf_puts(b, "\tint i;\n");
 	buf_putc(b, '\n');
 	for (s = 0; s < tb->stages; s++) {
-		if (s > 0)
+		if (s > 0 && flat)
+			combine_flat(b, flat, "sv", "xv", tb->a[s], s);
+		else if (s > 0)
 			rk_combine(b, f, nf, "xs.", "x->", tb->a[s], s);
 		buf_printf(b, "\t%s(", fn);
 		if (stagearg)
@@ -178,7 +201,10 @@ rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
 		buf_printf(b, ", x, %s, u, p, &k%d%s);\n", s ? "&xs" : "x", s + 1,
 		           tail);
 	}
-	rk_combine(b, f, nf, "x->", "x->", tb->b, tb->stages);
+	if (flat)
+		combine_flat(b, flat, "xv", "xv", tb->b, tb->stages);
+	else
+		rk_combine(b, f, nf, "x->", "x->", tb->b, tb->stages);
 }
 
 void

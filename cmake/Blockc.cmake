@@ -1,12 +1,14 @@
 # Blockc.cmake - build executables from block diagrams.
 #
 #   blockc_add_model(NAME <model> DIAGRAM <file.xml> [OUTPUT_DIR <dir>]
-#                    [DEPENDS <file>...])
+#                    [SOLVERS <list>] [PARTS <n>] [DEPENDS <file>...])
 #
 # Generates <dir>/<model>.c and <model>.h from the diagram with blockc
 # whenever the diagram (or blockc) changes, and builds the executable
 # <model> from them, a two-line main() and the blockc runtime (target brt).
-# NAME must be the diagram's name attribute.  The generated sources are
+# A big model's functions go in PARTS further files (blockc --parts; by
+# default one per 2500 blocks of the diagram, none below 5000) that
+# compile in parallel.  NAME must be the diagram's name attribute.  The generated sources are
 # also available to other targets as the object library <model>_model.
 # DEPENDS names further files the code is made from (the CSV table files
 # of lookup blocks), so that changing one regenerates it too; the MPI
@@ -54,7 +56,7 @@ macro(_blockc_solvers out)
 endmacro()
 
 function(blockc_add_model)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR;SOLVERS" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR;SOLVERS;PARTS" "DEPENDS" ${ARGN})
   _blockc_solvers(solvers)
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_model needs NAME and DIAGRAM")
@@ -66,6 +68,31 @@ function(blockc_add_model)
   file(MAKE_DIRECTORY ${BM_OUTPUT_DIR})
   set(src ${BM_OUTPUT_DIR}/${BM_NAME}.c)
   set(hdr ${BM_OUTPUT_DIR}/${BM_NAME}.h)
+  # A big model's functions are written in parts (blockc --parts), in
+  # files of their own that build in parallel: one per 2500 blocks, up to
+  # 64, counted in the diagram's text when CMake configures (a change to
+  # the diagram configures again).
+  if(NOT DEFINED BM_PARTS AND NOT EXISTS ${diagram})
+    set(BM_PARTS 0)   # a diagram made at build time: one file
+  endif()
+  if(NOT DEFINED BM_PARTS)
+    file(STRINGS ${diagram} _blocks REGEX "<block([ >]|$)")
+    list(LENGTH _blocks _n)
+    math(EXPR BM_PARTS "${_n} / 2500")
+    if(BM_PARTS GREATER 64)
+      set(BM_PARTS 64)
+    endif()
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${diagram})
+  endif()
+  set(parts)
+  set(partsrc)
+  if(BM_PARTS GREATER 1)
+    set(parts --parts ${BM_PARTS})
+    list(APPEND partsrc ${BM_OUTPUT_DIR}/${BM_NAME}_private.h)
+    foreach(i RANGE 1 ${BM_PARTS})
+      list(APPEND partsrc ${BM_OUTPUT_DIR}/${BM_NAME}_part${i}.c)
+    endforeach()
+  endif()
   set(deps ${diagram})
   foreach(f ${BM_DEPENDS})
     get_filename_component(f ${f} ABSOLUTE)
@@ -75,14 +102,14 @@ function(blockc_add_model)
     list(APPEND deps blockc)
   endif()
   add_custom_command(
-    OUTPUT ${src} ${hdr}
-    COMMAND ${BLOCKC_EXECUTABLE} ${solvers} ${diagram} -o ${BM_OUTPUT_DIR}
+    OUTPUT ${src} ${hdr} ${partsrc}
+    COMMAND ${BLOCKC_EXECUTABLE} ${solvers} ${parts} ${diagram} -o ${BM_OUTPUT_DIR}
     DEPENDS ${deps}
     COMMENT "blockc ${BM_DIAGRAM}"
     VERBATIM)
   set(BLOCKC_MODEL ${BM_NAME})
   configure_file(${BLOCKC_MAIN_TEMPLATE} ${BM_OUTPUT_DIR}/${BM_NAME}_main.c @ONLY)
-  add_library(${BM_NAME}_model OBJECT ${src} ${hdr})
+  add_library(${BM_NAME}_model OBJECT ${src} ${hdr} ${partsrc})
   target_include_directories(${BM_NAME}_model PUBLIC ${BM_OUTPUT_DIR})
   target_link_libraries(${BM_NAME}_model PUBLIC brt)
   add_executable(${BM_NAME} ${BM_OUTPUT_DIR}/${BM_NAME}_main.c)

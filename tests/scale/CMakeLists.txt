@@ -26,3 +26,21 @@ add_test(NAME scale_split
           ${_d}/tests/blocks/nonlinear/nl_math.xml
           ${_d}/tests/blocks/nonlinear/nl_switch.xml
           ${_d}/tests/sixdof/rocket.xml)
+
+#   mixed_5000  a generated 5000-block model of every block family
+#             (bench/gen_mixed.awk), built the way a user builds it
+#             (blockc_add_model: its functions' parts in files of their
+#             own), runs with every output finite and equals, bit for bit,
+#             the same model written as one file (big.sh)
+set(_mixed ${CMAKE_CURRENT_BINARY_DIR}/mixed_5000.xml)
+execute_process(COMMAND awk -v n=5000 -f ${PROJECT_SOURCE_DIR}/bench/gen_mixed.awk
+                OUTPUT_FILE ${_mixed} RESULT_VARIABLE _rc)
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "bench/gen_mixed.awk failed")
+endif()
+blockc_add_model(NAME mixed_5000 DIAGRAM ${_mixed} SOLVERS rk4)
+add_test(NAME scale_mixed_5000
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/big.sh $<TARGET_FILE:blockc>
+          $<TARGET_FILE:mixed_5000> ${_mixed}
+          ${CMAKE_CURRENT_BINARY_DIR}/mixed_5000_gen
+          ${CMAKE_CURRENT_BINARY_DIR}/big)
