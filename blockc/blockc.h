@@ -7,6 +7,7 @@
  *   xml_read     read.c       XML file -> Diagram (text attributes, lines)
  *   check_diagram check.c     names, block types, parameters, wiring ends
  *   elab_model   elaborate.c  Diagram -> Model: flat blocks, values, widths
+ *                names.c      ... and the C name of everything it defines
  *   sort_model   sort.c       execution order, algebraic loops
  *   rates_model  rates.c      sample times: each block's rate
  *   emit         emit_c.c     Model -> C files, through a Backend
@@ -211,7 +212,8 @@ typedef struct {
 } Value;
 
 struct Param {
-	const char *name;
+	const char *name;     /* as the diagram and --param spell it */
+	const char *cname;    /* its field of <m>_Params (names.c) */
 	Loc loc;
 	Value value;
 	int tunable;          /* 1: a field of <m>_Params, settable by --param */
@@ -275,7 +277,7 @@ typedef struct {
  * emitter writes literals; otherwise the vector becomes a derived field of
  * <m>_Params, computed by <m>_derive_params. */
 typedef struct {
-	const char *name;     /* field name, "<block>_<coef>" */
+	const char *name;     /* field name, "<block cname>_<coef>" */
 	Term **t;
 	int n;
 	int derived;          /* 1: some term depends on a tunable parameter */
@@ -285,7 +287,10 @@ typedef struct Block Block;
 struct Block {
 	BlockKind kind;
 	const char *path;     /* "pitch/sum" */
-	const char *cname;    /* C identifier, "pitch_sum" */
+	const char *label;    /* the path with '/' made '_', "pitch_sum": the
+	                       * name users see (brt_Field, trace columns) */
+	const char *cname;    /* C identifier (names.c): the label when that
+	                       * is safe, "pitch_sum" */
 	Loc loc;
 	int index;            /* position in Model.blocks = document order */
 	const RawBlock *raw;
@@ -349,6 +354,10 @@ int sort_model(Model *m);
  * direct feedthrough: what sort_model reports), or -1; for blockc graph. */
 int *sort_loops(const Model *m);
 int rates_model(Model *m);
+/* names.c: gives every block, tunable parameter and coefficient a C name
+ * that no other identifier of the generated code takes (elab_model calls
+ * it last).  Returns 0 after reporting an error. */
+int names_assign(Model *m);
 /* verify.c: internal error unless the model keeps the passes' promises. */
 void verify_model(const Model *m, int sorted);
 

@@ -36,7 +36,6 @@ struct SysInfo {
 typedef struct {
 	const Diagram *d;
 	Model *m;
-	Map cnames;
 } Elab;
 
 static const char *missing;     /* the name lookup() last failed on */
@@ -151,7 +150,7 @@ params(const Diagram *d, Model *m)
 					          "those above it", d->params[j].name);
 			continue;
 		}
-		p->name = rp->name;
+		p->name = p->cname = rp->name;   /* cname: until names_assign */
 		p->loc = rp->loc;
 		p->value = v;
 		for (j = 0; j < value_len(&v); j++)
@@ -197,27 +196,18 @@ block_text(const Block *b, const char *name)
 	return NULL;
 }
 
-/* A block's C name is its path with '/' made '_'; two blocks whose paths
- * differ only there ('a_b' and 'a/b') would share one, an error. */
+/* A block's label is its path with '/' made '_'; it is its provisional
+ * C name too, after which realize names the coefficients, until
+ * names_assign gives the final one. */
 static void
-cname(Elab *E, Block *b)
+cname(Block *b)
 {
 	char *s = xstrdup(b->path), *q;
-	int k;
 
 	for (q = s; *q; q++)
 		if (*q == '/')
 			*q = '_';
-	b->cname = s;
-	k = map_get(&E->cnames, s, strlen(s));
-	if (k >= 0) {
-		diag_error(b->loc, "blocks '%s' and '%s' would share the C name "
-		           "'%s'; rename one", E->m->blocks[k].path, b->path, s);
-		diag_note(E->m->blocks[k].loc, "'%s' is here",
-		          E->m->blocks[k].path);
-		return;
-	}
-	map_put(&E->cnames, b->cname, b->index);
+	b->label = b->cname = s;
 }
 
 static void
@@ -237,7 +227,7 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 	b->path = path;
 	b->root = root;
 	b->virt = !root && (b->kind == BK_INPORT || b->kind == BK_OUTPORT);
-	cname(E, b);
+	cname(b);
 	n = block_params(b->kind, &ps);
 	b->pv = xalloc((size_t)n * sizeof *b->pv);
 	for (i = 0; i < n; i++) {
@@ -613,7 +603,7 @@ split_late(Elab *E)
 		c->coef = NULL;
 		c->ncoef = 0;
 		c->nx = c->nd = 0;
-		cname(E, c);
+		cname(c);
 		c->data = b;   /* re-pointed below, once the array stops moving */
 		c->nin = b->nin + late;
 		c->in = xalloc((size_t)c->nin * sizeof *c->in);
@@ -845,52 +835,6 @@ numberall(Elab *E, const SysInfo *si)
 	number(E, si, BK_OUTPORT);
 }
 
-/* Generated struct fields must not collide: Inputs holds t0 and <in>_rate
- * beside each <in>; Params holds parameters beside derived coefficients. */
-static void
-fields(Model *m)
-{
-	Map seen = {0};
-	int i, j;
-
-	map_put(&seen, "t0", 0);
-	for (i = 0; i < m->nblocks; i++) {
-		Block *b = &m->blocks[i];
-		const char *names[2];
-		if (b->kind != BK_INPORT || !b->root)
-			continue;
-		names[0] = b->cname;
-		names[1] = xprintf("%s_rate", b->cname);
-		for (j = 0; j < 2; j++) {
-			if (map_get(&seen, names[j], strlen(names[j])) >= 0) {
-				diag_error(b->loc, "Inport name '%s' clashes with the "
-				           "generated input field '%s'", b->cname,
-				           names[j]);
-				break;
-			}
-			map_put(&seen, names[j], i + 1);
-		}
-	}
-	seen.cap = seen.n = 0;
-	seen.keys = NULL;
-	for (i = 0; i < m->nparams; i++)
-		if (m->params[i].tunable)
-			map_put(&seen, m->params[i].name, i);
-	for (i = 0; i < m->nblocks; i++) {
-		Block *b = &m->blocks[i];
-		for (j = 0; j < b->ncoef; j++) {
-			int k;
-			if (!b->coef[j].derived)
-				continue;
-			k = map_get(&seen, b->coef[j].name, strlen(b->coef[j].name));
-			if (k >= 0)
-				diag_error(m->params[k].loc, "parameter '%s' clashes with "
-				           "a coefficient of block '%s'; rename it",
-				           m->params[k].name, b->path);
-		}
-	}
-}
-
 /* The model's structure without its values: blocks, wiring, widths,
  * states, tunable fields.  Its hash tells whether two builds (MPI ranks,
  * say) come from the same diagram, while a parameter change, which shows
@@ -975,8 +919,7 @@ elab_model(const Diagram *d)
 	for (i = 0; i < m->nblocks; i++)
 		if (live(&m->blocks[i]) && !m->blocks[i].unsized)
 			block_ops[m->blocks[i].kind]->realize(&m->blocks[i]);
-	fields(m);
-	if (diag_nerr != nerr)
+	if (diag_nerr != nerr || !names_assign(m))
 		return NULL;
 	structure(&dump, m);
 	snprintf(m->hash, sizeof m->hash, "%016llx",

@@ -704,7 +704,7 @@ params_c(Buf *o, const Model *m)
 		if (!p->tunable)
 			continue;
 		for (j = 0; j < n; j++) {
-			buf_printf(o, n == 1 ? "\tp->%s = " : "\tp->%s[%d] = ", p->name, j);
+			buf_printf(o, n == 1 ? "\tp->%s = " : "\tp->%s[%d] = ", p->cname, j);
 			buf_double(o, p->value.e[j]->val);
 			buf_puts(o, ";\n");
 		}
@@ -1762,7 +1762,7 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 	any = 0;
 	for (i = 0; i < m->nparams; i++)
 		if (m->params[i].tunable) {
-			field(o, m->params[i].name, value_len(&m->params[i].value),
+			field(o, m->params[i].cname, value_len(&m->params[i].value),
 			      xprintf("param '%s'", m->params[i].name));
 			any = 1;
 		}
@@ -1795,8 +1795,8 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 
 static void
 fields_c(Buf *o, const Model *m, const char *what, const char *type,
-         const char **names, const char **paths, const int *widths, int n,
-         int rates)
+         const char **names, const char **cnames, const char **paths,
+         const int *widths, int n, int rates)
 {
 	int i;
 	if (!n)
@@ -1804,9 +1804,9 @@ fields_c(Buf *o, const Model *m, const char *what, const char *type,
 	buf_printf(o, "static const brt_Field %s_%s_fields[] = {\n", m->name, what);
 	for (i = 0; i < n; i++) {
 		buf_printf(o, "\t{\"%s\", \"%s\", offsetof(%s, %s), ", names[i],
-		           paths[i], type, names[i]);
+		           paths[i], type, cnames[i]);
 		if (rates)
-			buf_printf(o, "offsetof(%s, %s_rate), ", type, names[i]);
+			buf_printf(o, "offsetof(%s, %s_rate), ", type, cnames[i]);
 		else
 			buf_puts(o, "0, ");
 		buf_printf(o, "%d},\n", widths[i]);
@@ -1821,29 +1821,33 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	const char *nm = m->name;
 	int n = m->nblocks + m->nparams + nin + nout + 1, i, k, nx = 0;
 	const char **names = xalloc((size_t)n * sizeof *names);
+	const char **cnames = xalloc((size_t)n * sizeof *cnames);
 	const char **paths = xalloc((size_t)n * sizeof *paths);
 	int *widths = xalloc((size_t)n * sizeof *widths);
 	int counts[4];
 
 	for (i = 0; i < nin; i++) {
-		names[i] = ins[i]->cname;
+		names[i] = ins[i]->label;
+		cnames[i] = ins[i]->cname;
 		paths[i] = ins[i]->path;
 		widths[i] = ins[i]->out_width[0];
 	}
-	fields_c(o, m, "input", xprintf("%s_Inputs", nm), names, paths, widths,
-	         nin, 1);
+	fields_c(o, m, "input", xprintf("%s_Inputs", nm), names, cnames, paths,
+	         widths, nin, 1);
 	counts[0] = nin;
 	for (i = 0; i < nout; i++) {
-		names[i] = outs[i]->cname;
+		names[i] = outs[i]->label;
+		cnames[i] = outs[i]->cname;
 		paths[i] = outs[i]->path;
 		widths[i] = outs[i]->in[0].width;
 	}
-	fields_c(o, m, "output", xprintf("%s_Outputs", nm), names, paths, widths,
-	         nout, 0);
+	fields_c(o, m, "output", xprintf("%s_Outputs", nm), names, cnames, paths,
+	         widths, nout, 0);
 	counts[1] = nout;
 	for (i = k = 0; i < m->nblocks; i++)
 		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(&m->blocks[i])) {
-			names[k] = m->blocks[i].cname;
+			names[k] = m->blocks[i].label;
+			cnames[k] = m->blocks[i].cname;
 			paths[k] = m->blocks[i].path;
 			widths[k++] = m->blocks[i].nx;
 			nx += m->blocks[i].nx;
@@ -1852,23 +1856,24 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 			const Lane *g = &lanes.g[lanes.of[i]];
 			Buf p = {0};
 			members(&p, m, g, " ");
-			names[k] = g->name;
+			names[k] = cnames[k] = g->name;
 			paths[k] = xstrdup(p.s);
 			free(p.s);
 			widths[k++] = g->nx * g->n;
 			nx += g->nx * g->n;
 		}
-	fields_c(o, m, "state", xprintf("%s_States", nm), names, paths, widths,
-	         k, 0);
+	fields_c(o, m, "state", xprintf("%s_States", nm), names, cnames, paths,
+	         widths, k, 0);
 	counts[2] = k;
 	for (i = k = 0; i < m->nparams; i++)
 		if (m->params[i].tunable) {
 			names[k] = m->params[i].name;
+			cnames[k] = m->params[i].cname;
 			paths[k] = "";
 			widths[k++] = value_len(&m->params[i].value);
 		}
-	fields_c(o, m, "tunable", xprintf("%s_Params", nm), names, paths, widths,
-	         k, 0);
+	fields_c(o, m, "tunable", xprintf("%s_Params", nm), names, cnames, paths,
+	         widths, k, 0);
 	counts[3] = k;
 
 	/* the casts make the file valid C++ too, for nvcc (--target cuda) */

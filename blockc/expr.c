@@ -988,7 +988,7 @@ term_print(Buf *b, const Term *t, TermLeaf leaf, void *ctx)
 	}
 }
 
-/* term_print_c's leaf: a tunable parameter as <prefix><name>[i]. */
+/* term_print_c's leaf: a tunable parameter as <prefix><cname>[i]. */
 static int
 param_leaf(void *ctx, Buf *b, const Term *t)
 {
@@ -996,7 +996,7 @@ param_leaf(void *ctx, Buf *b, const Term *t)
 
 	if (t->kind != TM_PARAM)
 		return 0;
-	buf_printf(b, "%s%s", prefix ? prefix : "", t->param->name);
+	buf_printf(b, "%s%s", prefix ? prefix : "", t->param->cname);
 	if (value_len(&t->param->value) != 1)
 		buf_printf(b, "[%d]", t->index);
 	return 1;

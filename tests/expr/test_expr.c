@@ -30,7 +30,7 @@ mkparam(Param *p, const char *name, int tunable, int rows, int cols,
 {
 	int i;
 
-	p->name = name;
+	p->name = p->cname = name;   /* the C name names.c gives a plain one */
 	p->tunable = tunable;
 	p->loc = loc;
 	p->value.rows = rows;

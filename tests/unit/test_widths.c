@@ -889,7 +889,9 @@ END_TEST
 
 START_TEST(tunable_param_clashes_with_coefficient)
 {
-	char *err = elab_fails(
+	/* the field p->g_k of coefficient k of g: the parameter is renamed
+	 * in C (names.c), and keeps its name for --param */
+	Model *m = elab_ok(
 		"<diagram name=\"m\">\n"
 		"  <param name=\"g_k\" value=\"2\"/>\n"
 		"  <block type=\"Constant\" name=\"c\" value=\"1\"/>\n"
@@ -897,9 +899,10 @@ START_TEST(tunable_param_clashes_with_coefficient)
 		"  <line from=\"c\" to=\"g\"/>\n"
 		"</diagram>\n");
 
-	ck_assert_int_eq(diag_nerr, 1);
-	has_msg(err, 2, "error: parameter 'g_k' clashes with a coefficient of "
-	        "block 'g'; rename it\n");
+	ck_assert_str_eq(m->params[0].name, "g_k");
+	ck_assert_str_eq(coef(blk(m, "g"), "k")->name, "g_k");
+	ck_assert_str_ne(m->params[0].cname, "g_k");
+	ck_assert_int_eq(strncmp(m->params[0].cname, "g_k_", 4), 0);
 }
 END_TEST
 
