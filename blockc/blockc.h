@@ -56,6 +56,9 @@ void buf_vprintf(Buf *b, const char *fmt, va_list ap);
 /* Appends v as a C double literal that reads back to the same value:
  * "%.17g"-shortest, always with a '.', an 'e', or as INFINITY/NAN. */
 void buf_double(Buf *b, double v);
+/* The same, but -0 as (-0.0): where the sign of a zero is what the
+ * user wrote (a Constant's value), not arithmetic's by-product. */
+void buf_double_signed(Buf *b, double v);
 /* Shortest "%.Ng" spelling that round-trips, for dumps and messages. */
 void buf_num(Buf *b, double v);
 

@@ -296,7 +296,10 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 	if (k->derived)
 		return k->n == 1 ? xprintf("%s%s", e->p, k->name)
 		                 : xprintf("%s%s[%d]", e->p, k->name, i);
-	buf_double(&s, k->t[i]->val);
+	if (b->kind == BK_CONSTANT)
+		buf_double_signed(&s, k->t[i]->val);
+	else
+		buf_double(&s, k->t[i]->val);
 	r = xstrdup(s.s);
 	free(s.s);
 	return r;

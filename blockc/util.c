@@ -240,6 +240,15 @@ buf_double(Buf *b, double v)
 		buf_puts(b, s);
 }
 
+void
+buf_double_signed(Buf *b, double v)
+{
+	if (v == 0 && signbit(v))
+		buf_puts(b, "(-0.0)");
+	else
+		buf_double(b, v);
+}
+
 /* Writes data to a temporary beside path; returns its name or NULL. */
 static char *
 writetmp(const char *path, const char *data, size_t len)

@@ -236,3 +236,18 @@ cat >"$dir/clash.xml" <<XML
 </diagram>
 XML
 printf 'og 4\noab 5\noa 6\noins 0\n' >"$dir/clash.expect"
+
+# A Constant -0 must stay -0: 1/u is then -inf.
+cat >"$dir/negzero.xml" <<XML
+<diagram name="negzero">
+  <solver method="rk4" step="0.1" stop="0.2"/>
+  <block type="Constant" name="one" value="1"/>
+  <block type="Constant" name="nz" value="-0"/>
+  <block type="Product" name="recip" ops="*/"/>
+  <block type="Outport" name="inv"/>
+  <line from="one" to="recip:1"/>
+  <line from="nz" to="recip:2"/>
+  <line from="recip" to="inv"/>
+</diagram>
+XML
+printf 'inv -inf\n' >"$dir/negzero.expect"
