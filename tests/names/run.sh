@@ -4,10 +4,11 @@
 # macros, longer than C99's 63 significant characters, or another name's
 # generated identifier.  For each: blockc must accept it; its c, batch and
 # mpi sources must compile without a warning under gcc and clang with
-# -std=c99 -Wall -Wextra -pedantic -Werror; the single-process executable
-# (built and run by blockc test, with the options in NAME.args if any)
-# must give at t = 0 the values worked out by hand in NAME.expect, under
-# the user's own column names; and no identifier may pass 63 characters.
+# -std=c99 -Wall -Wextra -pedantic -Werror, and the model as C++ under
+# g++; no identifier may pass 63 characters; and the single-process
+# executable (built and run by blockc test, with the options in
+# NAME.args if any) must give at t = 0 the values worked out by hand in
+# NAME.expect, under the user's own column names.
 set -u
 blockc=$1
 here=$2
@@ -46,6 +47,16 @@ for d in "$tmp"/*.xml; do
 			fi
 		done
 	done
+	# nvcc compiles the model as C++ (--target cuda): C++'s keywords too
+	if command -v g++ >/dev/null 2>&1; then
+		if g++ -x c++ -std=c++14 -Wall -Wextra -Werror -fsyntax-only \
+		    -I"$root/runtime" "$out/$name.c" 2>"$tmp/cc.log"; then
+			ok "$name: $name.c compiles as C++ (g++)"
+		else
+			bad "$name: $name.c is not valid C++"
+			head -20 "$tmp/cc.log"
+		fi
+	fi
 	# no identifier of the C (strings and comments aside) passes the 63
 	# characters C99 tells apart
 	long=$(cat "$out"/*.c "$out"/*.h | grep -v '^ \*\|^/\*' |
