@@ -224,6 +224,8 @@ members(const Block *b, const char *c, const char **ids, int max)
 {
 	int n = 0, p;
 
+	if (b->virt)
+		return 0;   /* a subsystem's port: wired through, no code */
 	if (b->nx > 0 || (b->root && (b->kind == BK_INPORT ||
 	                             b->kind == BK_OUTPORT)))
 		ids[n++] = c;

@@ -251,3 +251,57 @@ cat >"$dir/negzero.xml" <<XML
 </diagram>
 XML
 printf 'inv -inf\n' >"$dir/negzero.expect"
+
+# Names spelled like the identifiers blockc derives from others: an
+# enabled subsystem a (EnablePort en: the flags a_en_on, a_en_rst, its
+# memory a_en_m; Integrator x: state a_x, stage locals x_a_x_0, s2_a_x_0,
+# k1_a_x_0; UnitDelay d: memory a_d_m, held output a_d_h), and beside it
+# root Integrators named like each of those (states of their own: each
+# reads itself through a Gain of 0, which keeps it out of lane groups).
+grammar="a_en_on a_en_rst a_en_m a_en_h a_en_y a_x_h a_x_y a_x_m a_d_m a_d_h
+a_d_y a_d_ic a_x_upper a_x_ic a_x_y_s1 a_x_y_s2 a_x_on a_x_on_s1 x_a_x_0
+s2_a_x_0 k1_a_x_0 k6_a_x_0 a_x_rate a_u_y a_y_h lanes_a lanes_a_x
+a_x_0 a_x_k hit1 x0 k1_0 s2_0 grammar_step grammar_derivs grammar_Params"
+{
+	echo '<diagram name="grammar">'
+	echo '  <solver method="rk4" step="0.1" stop="0.2"/>'
+	echo '  <block type="Constant" name="one" value="1"/>'
+	echo '  <subsystem name="a">'
+	echo '    <block type="Inport" name="u" port="1"/>'
+	echo '    <block type="EnablePort" name="en" states="reset" outputs="reset"/>'
+	echo '    <block type="Integrator" name="x" ic="0.5"/>'
+	echo '    <block type="UnitDelay" name="d" ic="0.25" sample="0.1"/>'
+	echo '    <block type="Outport" name="y" port="1"/>'
+	echo '    <block type="Outport" name="yd" port="2"/>'
+	echo '    <line from="u" to="x"/>'
+	echo '    <line from="x" to="y"/>'
+	echo '    <line from="u" to="d"/>'
+	echo '    <line from="d" to="yd"/>'
+	echo '  </subsystem>'
+	echo '  <line from="one" to="a:1"/>'
+	echo '  <line from="one" to="a:2"/>'
+	echo '  <block type="Outport" name="ay"/>'
+	echo '  <block type="Outport" name="ayd"/>'
+	echo '  <line from="a:1" to="ay"/>'
+	echo '  <line from="a:2" to="ayd"/>'
+	k=0
+	for w in $grammar; do
+		k=$((k + 1))
+		echo "  <block type=\"Integrator\" name=\"$w\" ic=\"$k\"/>"
+		echo "  <block type=\"Gain\" name=\"g$k\" k=\"0\"/>"
+		echo "  <block type=\"Outport\" name=\"o$k\"/>"
+		echo "  <line from=\"$w\" to=\"g$k\"/>"
+		echo "  <line from=\"g$k\" to=\"$w\"/>"
+		echo "  <line from=\"$w\" to=\"o$k\"/>"
+	done
+	echo '</diagram>'
+} >"$dir/grammar.xml"
+{
+	echo 'ay 0.5'
+	echo 'ayd 0.25'
+	k=0
+	for w in $grammar; do
+		k=$((k + 1))
+		echo "o$k $k"
+	done
+} >"$dir/grammar.expect"
