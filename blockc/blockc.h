@@ -359,8 +359,11 @@ int *sort_loops(const Model *m);
 int rates_model(Model *m);
 /* names.c: gives every block, tunable parameter and coefficient a C name
  * that no other identifier of the generated code takes (elab_model calls
- * it last).  Returns 0 after reporting an error. */
-int names_assign(Model *m);
+ * it last, on a model without errors). */
+void names_assign(Model *m);
+/* The longest diagram name (check.c): every generated symbol starts
+ * with it, and names.c keeps the rest within C99's 63 characters. */
+#define NAMES_MODEL_MAX 40
 /* verify.c: internal error unless the model keeps the passes' promises. */
 void verify_model(const Model *m, int sorted);
 

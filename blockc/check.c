@@ -211,6 +211,10 @@ check_diagram(const Diagram *d)
 	                strncmp(d->name, "brt_", 4) == 0))
 		diag_error(d->loc, "diagram name '%s' would clash with the "
 		           "runtime's symbols (prefix brt_)", d->name);
+	if (d->name && strlen(d->name) > NAMES_MODEL_MAX)
+		diag_error(d->loc, "diagram name '%s' is longer than %d "
+		           "characters: the C names made from it would pass the "
+		           "63 that C99 tells apart", d->name, NAMES_MODEL_MAX);
 	for (i = 0; i < d->nparams; i++) {
 		const RawParam *p = &d->params[i];
 		checkname("parameter", p->name, p->loc);

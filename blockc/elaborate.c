@@ -919,8 +919,9 @@ elab_model(const Diagram *d)
 	for (i = 0; i < m->nblocks; i++)
 		if (live(&m->blocks[i]) && !m->blocks[i].unsized)
 			block_ops[m->blocks[i].kind]->realize(&m->blocks[i]);
-	if (diag_nerr != nerr || !names_assign(m))
+	if (diag_nerr != nerr)
 		return NULL;
+	names_assign(m);
 	structure(&dump, m);
 	snprintf(m->hash, sizeof m->hash, "%016llx",
 	         fnv1a(dump.s, dump.len, FNV_OFFSET));

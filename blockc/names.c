@@ -73,7 +73,6 @@
 enum {
 	NAMES_MAX = 40,    /* the longest cname, of any block or parameter */
 	NAMES_HEAD = 31,   /* of a hashed one: head, '_', 8 hex digits */
-	NAMES_MODEL = 40,  /* the longest model name */
 	NAMES_TRIES = 100
 };
 
@@ -348,17 +347,11 @@ params(Model *m)
 	}
 }
 
-int
+void
 names_assign(Model *m)
 {
-	if (strlen(m->name) > NAMES_MODEL) {
-		Loc loc = {m->file, 0};
-		diag_error(loc, "diagram name '%s' is longer than %d characters: "
-		           "the C names made from it would pass the 63 that C99 "
-		           "tells apart", m->name, NAMES_MODEL);
-		return 0;
-	}
+	if (strlen(m->name) > NAMES_MODEL_MAX)
+		ICE("diagram name '%s' passed check.c", m->name);
 	blocks(m);
 	params(m);
-	return 1;
 }
