@@ -20,7 +20,8 @@
  * Every identifier the generated code defines, by where it lives (<c> a
  * block's cname, <p> a parameter's, <N> <G> <S> <i> <j> numbers, <tag> a
  * word of the block library: bk_local's tags and bk_addcoef's names,
- * letters and digits that never read as "s<N>" or "g<N>s<N>"):
+ * letters and digits (one '_' in inertia_inv, and no tag "inv") that
+ * never read as "s<N>" or "g<N>s<N>"):
  *
  *   pattern                        where                     made by
  *   <c>                            Inputs, Outputs (root     emit_c.c
