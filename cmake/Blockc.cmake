@@ -135,7 +135,8 @@ function(blockc_add_mpi_model)
                         C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 endfunction()
 
-#   blockc_add_batch_model(NAME <model> DIAGRAM <file.xml> [EXECUTABLE <target>])
+#   blockc_add_batch_model(NAME <model> DIAGRAM <file.xml> [EXECUTABLE <target>]
+#                          [NATIVE])
 #   blockc_add_cuda_model(NAME <model> DIAGRAM <file.xml> [EXECUTABLE <target>])
 #
 # The model over many instances: `blockc --target batch` writes
@@ -144,10 +145,24 @@ endfunction()
 # <model>.c.  The executable (default <model>_batch, <model>_cuda) runs
 # them with the runtime's batch driver (target brt_batch).  Does nothing
 # but say so without brt_batch, or, for cuda, without a CUDA compiler.
+#
+# NATIVE, or the cache variable BLOCKC_BATCH_NATIVE=ON for every batch
+# target, compiles the batch executable's own sources (the generated
+# kernel with the model it includes, and its main()) with -O3
+# -march=native, after the build type's flags, so they win over its -O.
+# The program then runs only on CPUs like the one that built it.  The
+# runtime library brt_batch keeps its own flags.  GCC and Clang only;
+# other compilers get the build type's flags and a message.
+option(BLOCKC_BATCH_NATIVE
+       "blockc: build every batch model with -O3 -march=native" OFF)
+
 function(_blockc_batch_like target suffix)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(BM "NATIVE" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR" "DEPENDS" ${ARGN})
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_${target}_model needs NAME and DIAGRAM")
+  endif()
+  if(BM_NATIVE AND NOT target STREQUAL "batch")
+    message(FATAL_ERROR "blockc_add_${target}_model: NATIVE is for batch models")
   endif()
   if(NOT BM_EXECUTABLE)
     set(BM_EXECUTABLE ${BM_NAME}_${target})
@@ -193,6 +208,15 @@ function(_blockc_batch_like target suffix)
   target_link_libraries(${BM_EXECUTABLE} PRIVATE brt_batch brt)
   set_target_properties(${BM_EXECUTABLE} PROPERTIES C_STANDARD 99
                         C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  if(target STREQUAL "batch" AND (BM_NATIVE OR BLOCKC_BATCH_NATIVE))
+    if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+      target_compile_options(${BM_EXECUTABLE} PRIVATE
+        $<$<COMPILE_LANGUAGE:C>:-O3> $<$<COMPILE_LANGUAGE:C>:-march=native>)
+    else()
+      message(STATUS "blockc: ${BM_EXECUTABLE}: NATIVE needs GCC or Clang, "
+                     "not ${CMAKE_C_COMPILER_ID}; built with the build type's flags")
+    endif()
+  endif()
   if(target STREQUAL "cuda")
     # libstdc++'s constexpr fmin/fmax, called from __host__ __device__ code
     target_compile_options(${BM_EXECUTABLE} PRIVATE

@@ -133,4 +133,8 @@ if(TARGET brt_batch)
       set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
     endif()
   endforeach()
+  # blockc_add_batch_model(... NATIVE) and BLOCKC_BATCH_NATIVE reach the
+  # compile line, in a user's project against the installed blockc.
+  add_test(NAME batch_native
+    COMMAND sh ${_bt}/native.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 endif()
