@@ -239,12 +239,14 @@ EOF
 	bcm=$(awk '$1 == "blockc" { print $3; exit }' "$d/blockc.log")
 	ccm=$(awk '$1 == "cc" && $3 > m { m = $3 } END { print m + 0 }' "$d/cc.log")
 	[ -n "$bc" ] && r_bc=$bc
+	# GNU time's figures are exact; the watch's count only where a
+	# process was stopped before GNU time could report it
+	[ "$r_status" = ok ] && sampled=0
 	if [ -n "$bcm" ] && [ "$bcm" -ge "$ccm" ] && [ "$bcm" -ge "$sampled" ]; then
 		r_peak=$bcm r_by=blockc
 	elif [ "$ccm" -ge "$sampled" ] && [ "$ccm" -gt 0 ]; then
 		r_peak=$ccm r_by=cc
 	else
-		# a process that was stopped: only the watch saw it
 		r_peak=$sampled r_by=seen
 	fi
 	r_peak=$(calc "printf \"%.0f\", $r_peak / 1024")
@@ -273,7 +275,7 @@ EOF
 # run EXE DIR N: the finite check and the timing runs; sets r_step, r_bare
 run() {
 	exe=$1
-	if ! timeout 600 "$exe" --check-finite --quiet --out "$2/trace.csv" \
+	if ! timeout 600 "$exe" --check-finite --quiet --out /dev/null \
 	    2>"$2/check.log"; then
 		echo "e2e.sh: mixed_$3 is not finite over its stop time:" >&2
 		head -3 "$2/check.log" >&2
