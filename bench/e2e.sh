@@ -33,6 +33,10 @@
 #                  polled twice a second and stopped (reported "mem")
 #                  when their resident memory passes it;
 #   BENCH_JOBS     make's -j (default 2);
+#   BENCH_REPS     rounds per N and build (default 1): each row is then
+#                  the median, the builds' order turning round every
+#                  other round, as the ratios of one round are noisy on
+#                  a shared machine;
 #   BENCH_KEEP=1   keeps the temporary directory (its path is printed).
 # Needs sh, awk, cmake, a C compiler, GNU time (/usr/bin/time), timeout
 # and ps.
@@ -44,6 +48,7 @@ limit=${BENCH_TIMEOUT:-900}
 memmb=${BENCH_MEM_MB:-8192}
 jobs=${BENCH_JOBS:-2}
 runsec=${BENCH_RUN_SECONDS:-1}
+reps=${BENCH_REPS:-1}
 
 usage() {
 	sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
@@ -163,11 +168,11 @@ fmt='%7s %-6s %7s %9s %8s %8s %8s %8s %-6s %8s %8s %5s\n'
 printf "$fmt" N build blocks "gen lines" "blockc s" "cc s" "total s" "peak MB" by \
     "step ns" "bare ns" exp
 
-# build LABEL N: builds and runs mixed_N with build LABEL; sets the
-# row's fields r_*
+# build LABEL N REP: builds and runs mixed_N with build LABEL, for the
+# REP-th time; sets the row's fields r_*
 build() {
 	b=$1 n=$2
-	d=$tmp/$b/n$n
+	d=$tmp/$b/n$n/r$3
 	mkdir -p "$d"
 	cp "$tmp/mixed_$n.xml" "$d/"
 	cat >"$d/CMakeLists.txt" <<EOF
@@ -177,7 +182,7 @@ find_package(Blockc REQUIRED)
 blockc_add_model(NAME mixed_$n DIAGRAM mixed_$n.xml)
 EOF
 	eval "pfx=\$prefix_$b"
-	r_lines=- r_bc=- r_cc=- r_total=- r_peak=- r_by=- r_step=- r_bare=-
+	r_bc=- r_cc=- r_total=- r_peak=- r_by=- r_step=- r_bare=-
 	r_status=ok
 	if ! cmake -S "$d" -B "$d/build" -DCMAKE_BUILD_TYPE=Release \
 	    -DCMAKE_PREFIX_PATH="$pfx" -DBLOCKC_EXECUTABLE="$tmp/$b/blockc" \
@@ -250,10 +255,6 @@ EOF
 		r_peak=$sampled r_by=seen
 	fi
 	r_peak=$(calc "printf \"%.0f\", $r_peak / 1024")
-	g=$d/build/mixed_${n}_gen
-	if [ -f "$g/mixed_$n.c" ]; then
-		r_lines=$(cat "$g/mixed_$n.c" "$g/mixed_$n.h" | wc -l | tr -d ' ')
-	fi
 	case $r_status in
 	ok)
 		[ -n "$bc" ] && r_cc=$(calc "printf \"%.2f\", $r_total - $bc")
@@ -317,12 +318,67 @@ ratio() {
 	}'
 }
 
+# median "A:B:... A:B:..." K: the median of the K-th fields (the lower
+# of the middle two for an even count)
+median() {
+	echo "$1" | awk -v k="$2" '{
+		for (i = 1; i <= NF; i++) { split($i, f, ":"); v[i] = f[k] }
+		for (i = 2; i <= NF; i++)
+			for (j = i; j > 1 && v[j - 1] + 0 > v[j] + 0; j--) {
+				t = v[j]; v[j] = v[j - 1]; v[j - 1] = t
+			}
+		print v[int((NF + 1) / 2)]
+	}'
+}
+
+rev=
+for b in $builds; do rev="$b $rev"; done
 growth=
 for n in $sizes; do
 	awk -v n="$n" -f "$here/gen_mixed.awk" >"$tmp/mixed_$n.xml"
 	blocks=$(sed -n 's/.*n = [0-9]*: \([0-9]*\) blocks.*/\1/p' "$tmp/mixed_$n.xml")
 	for b in $builds; do
-		build "$b" "$n"
+		eval "acc_$b='' bad_$b=''"
+	done
+	# REPS rounds; the builds' order turns round every other round
+	rep=1
+	while [ "$rep" -le "$reps" ]; do
+		order=$builds
+		[ $((rep % 2)) -eq 0 ] && order=$rev
+		for b in $order; do
+			eval "[ -z \"\$bad_$b\" ]" || continue
+			build "$b" "$n" "$rep"
+			if [ "$r_status" = ok ]; then
+				case $r_step$r_bare in *[!0-9]*|'') r_status=run ;; esac
+			fi
+			if [ "$r_status" = ok ]; then
+				eval "acc_$b=\"\$acc_$b \$r_bc:\$r_cc:\$r_total:\$r_step:\$r_bare:\$r_peak:\$r_by\""
+			else
+				# a failed or stopped round is the row, and the last
+				eval "bad_$b=\"\$r_bc \$r_cc \$r_total \$r_step \$r_bare \$r_peak \$r_by\""
+			fi
+		done
+		rep=$((rep + 1))
+	done
+	for b in $builds; do
+		eval "acc=\$acc_$b bad=\$bad_$b"
+		if [ -n "$bad" ]; then
+			# shellcheck disable=SC2086
+			set -- $bad
+			r_bc=$1 r_cc=$2 r_total=$3 r_step=$4 r_bare=$5 r_peak=$6 r_by=$7
+		else
+			r_bc=$(median "$acc" 1) r_cc=$(median "$acc" 2)
+			r_total=$(median "$acc" 3) r_step=$(median "$acc" 4)
+			r_bare=$(median "$acc" 5)
+			# the largest peak of the rounds
+			set -- $(echo "$acc" | awk '{ for (i = 1; i <= NF; i++) {
+			    split($i, f, ":"); if (f[6] + 0 >= m) { m = f[6] + 0; w = f[7] } }
+			    print m, w }')
+			r_peak=$1 r_by=$2
+		fi
+		r_lines=$(cat "$tmp/$b/n$n/r1/build/mixed_${n}_gen/mixed_$n.c" \
+		    "$tmp/$b/n$n/r1/build/mixed_${n}_gen/mixed_$n.h" 2>/dev/null | wc -l | tr -d ' ')
+		[ "$r_lines" = 0 ] && r_lines=-
 		eval "prev=\${last_$b:-}"
 		e=-
 		case $r_total in
@@ -349,6 +405,9 @@ $b ${prev%%:*} -> $n: $e"
 		    "$(ratio "$6" "${13}")" "$(ratio "$7" "${14}")" ""
 	fi
 done
+if [ "$reps" -gt 1 ]; then
+	echo "each row: the median of $reps rounds (peak MB: the largest); a stopped or failed round ends its build's rounds and is its row"
+fi
 if [ -n "$growth" ]; then
 	echo "growth exponent of the total time, log(t2/t1)/log(N2/N1):$growth"
 fi
