@@ -24,8 +24,8 @@
 # per N and build; with --before/--after both rows, OLD first, and their
 # ratio NEW/OLD.  The columns are described in bench/README.md.
 #
-# Limits, so that a build that does not finish cannot hang or swap the
-# machine:
+# Settings, from the environment (the first two keep a build that does
+# not finish from hanging or swapping the machine):
 #   BENCH_TIMEOUT  seconds per build (default 900); a build stopped at
 #                  it is reported as ">900" and the next N goes on;
 #   BENCH_MEM_MB   MB (default 8192): `ulimit -v` for every process of
