@@ -376,8 +376,10 @@ for n in $sizes; do
 			    print m, w }')
 			r_peak=$1 r_by=$2
 		fi
-		r_lines=$(cat "$tmp/$b/n$n/r1/build/mixed_${n}_gen/mixed_$n.c" \
-		    "$tmp/$b/n$n/r1/build/mixed_${n}_gen/mixed_$n.h" 2>/dev/null | wc -l | tr -d ' ')
+		# the model's files: <m>.c, <m>.h and, for a big model, its
+		# private header and part files
+		r_lines=$(cat "$tmp/$b/n$n/r1/build/mixed_${n}_gen/mixed_$n"*.[ch] \
+		    2>/dev/null | wc -l | tr -d ' ')
 		[ "$r_lines" = 0 ] && r_lines=-
 		eval "prev=\${last_$b:-}"
 		e=-

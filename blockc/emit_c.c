@@ -812,7 +812,7 @@ part_cut(Files *f, Buf *parts, Buf *calls, Buf *b, int *filled, int *n,
 }
 
 static void
-params_c(Buf *o, const Model *m, Files *f)
+params_c(Buf *o, const Model *m, Files *fs)
 {
 	const char *const args[] = {"p", NULL};
 	const char *proto = xprintf("%s_derive_params_%%d(%s_Params *p)", m->name,
@@ -853,7 +853,7 @@ params_c(Buf *o, const Model *m, Files *f)
 			}
 		}
 		if (any && split_big(m))
-			part_cut(f, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			part_cut(fs, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
 			         args);
 	}
 	for (i = 0; i < lanes.ng; i++) {
@@ -878,7 +878,7 @@ params_c(Buf *o, const Model *m, Files *f)
 		}
 	}
 	if (nparts)
-		part_cut(f, &parts, &calls, &b, &filled, &nparts, 1, proto, call, args);
+		part_cut(fs, &parts, &calls, &b, &filled, &nparts, 1, proto, call, args);
 	if (parts.s)
 		buf_puts(o, parts.s);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_derive_params(%s_Params *p)\n{\n",
@@ -894,7 +894,7 @@ params_c(Buf *o, const Model *m, Files *f)
 }
 
 static void
-init_c(Buf *o, const Model *m, Emit *e, Files *f)
+init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 {
 	const char *const args[] = {"x", "p", NULL};
 	const char *proto = xprintf("%s_init_%%d(%s_States *x, const %s_Params *p)",
@@ -918,7 +918,7 @@ init_c(Buf *o, const Model *m, Emit *e, Files *f)
 			buf_puts(&b, ";\n");
 		}
 		if (big)
-			part_cut(f, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			part_cut(fs, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
 			         args);
 	}
 	if (m->memory) {
@@ -953,11 +953,11 @@ init_c(Buf *o, const Model *m, Emit *e, Files *f)
 				buf_puts(&b, ";\n");
 			}
 		if (big)
-			part_cut(f, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			part_cut(fs, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
 			         args);
 	}
 	if (nparts)
-		part_cut(f, &parts, &calls, &b, &filled, &nparts, 1, proto, call, args);
+		part_cut(fs, &parts, &calls, &b, &filled, &nparts, 1, proto, call, args);
 	if (parts.s)
 		buf_puts(o, parts.s);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_init(%s_States *x, const "
@@ -1543,7 +1543,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 	const char *const args[] = {"t", "x", "u", "p", "dx", NULL};
 	const char *const margs[] = {"t", "xm", "x", "u", "p", "dx", NULL};
 	const char *const pargs[] = {"t", "xm", "x", "u", "p", "dx", "s", NULL};
-	int parted = sp && sp->n;
+	int parted = sp->n > 0;
 	Need n = parted ? sp->need : need_of(m, 1, lanes.of, group);
 	Buf b = {0}, out = {0};
 	Emit local;
@@ -1584,7 +1584,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 		Buf pruned = {0};
 		emit_prune(&pruned, b.s ? b.s : "");
 		emit_body(&out, pruned.s ? pruned.s : "",
-		          sp && sp->n ? pargs : major ? margs : args);
+		          parted ? pargs : major ? margs : args);
 		free(pruned.s);
 	}
 	free(b.s);
@@ -1599,6 +1599,7 @@ static void
 derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
          Files *f)
 {
+	const Split whole = {0};
 	const char *nm = m->name;
 	int i;
 
@@ -1628,7 +1629,7 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
 				           i + 1), nm);
 		} else {
 			body = derivs_body(m, e, lanes.ng ? NOTINLANES : ALLSTATES, 1,
-			                   NULL, 0);
+			                   &whole, 0);
 			buf_puts(o, body);
 			free(body);
 		}
@@ -1637,7 +1638,7 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
 	emit_subst(o, "BLOCKC_HOSTDEV void\n$_derivatives(double t, const $_States *x, "
 	      "const $_Inputs *u,\n    const $_Params *p, $_States *dx)\n{\n", nm);
 	if (lanes.ng) {
-		char *body = derivs_body(m, e, ALLSTATES, 0, NULL, 0);
+		char *body = derivs_body(m, e, ALLSTATES, 0, &whole, 0);
 		buf_puts(o, body);
 		free(body);
 	} else
@@ -2554,23 +2555,23 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 	{
 		Need on = need_of(m, 0, lanes.of, ALLSTATES);
 		Need dn = need_of(m, 1, lanes.of, ALLSTATES);
-		Buf f = {0};
+		Buf fl = {0};
 		unsigned char *done = xalloc((size_t)m->nblocks + 1);
 		osp = split_plan(m, &on, 0);
 		dsp = split_plan(m, &dn, 1);
 		Split usp = {0};
 		usp.spill = (unsigned char *)update_spill(m);
-		signals_fields(&f, m, &osp, done);
-		signals_fields(&f, m, &dsp, done);
-		signals_fields(&f, m, &usp, done);
+		signals_fields(&fl, m, &osp, done);
+		signals_fields(&fl, m, &dsp, done);
+		signals_fields(&fl, m, &usp, done);
 		if (osp.n || dsp.n || usp.spill) {
 			buf_printf(data, "/* The signals that one part of a function computes "
 			           "and a later part reads\n * (%s_outputs, %s_derivs, "
 			           "%s_update). */\ntypedef struct {\n%s} %s_Signals;\n\n",
-			           m->name, m->name, m->name, f.s ? f.s : "\tint none;\n",
+			           m->name, m->name, m->name, fl.s ? fl.s : "\tint none;\n",
 			           m->name);
 		}
-		free(f.s);
+		free(fl.s);
 	}
 	params_c(c, m, f);
 	init_c(c, m, &e, f);
