@@ -8,10 +8,14 @@
  *           [--check-finite] [--quiet] [--help]
  *
  * One table lists the options; the parser and the help text both read
- * it, so they cannot drift apart.  Every bad option is reported, not just
- * the first (the caller exits 2 after the lot).  --param writes straight
- * into the caller's Params struct through the descriptor's tunable
- * fields; the derived fields are recomputed once, after the last option.
+ * it, so they cannot drift apart.  The one parser serves every kind of
+ * executable: a batch (batch.c) or an MPI program (mpi.c) passes a
+ * brt_Kind, a table of its own options and of the common ones it shows in
+ * its own words or refuses, looked up before the common table.  Every bad
+ * option is reported, not just the first (the caller exits 2 after the
+ * lot).  --param writes straight into the caller's Params struct through
+ * the descriptor's tunable fields; the derived fields are recomputed
+ * once, after the last option.
  */
 #include <errno.h>
 #include <math.h>
@@ -20,52 +24,48 @@
 
 #include "brt.h"
 
-enum {
-	O_OUT, O_STOP, O_STEP, O_SOLVER, O_DECIMATE, O_PARAM, O_INPUT,
-	O_INTERP, O_RTOL, O_ATOL, O_REALTIME, O_STOP_ON_OVERRUN,
-	O_CHECK_FINITE, O_QUIET, O_HELP, NOPT
-};
-
-static const struct {
-	const char *name;
-	const char *arg;      /* NULL: a flag */
-	const char *help;
-} opts[NOPT] = {
-	[O_OUT] = { "out", "FILE",
-		"write the trace to FILE; '-' is standard output" },
-	[O_STOP] = { "stop", "T", "stop time in seconds, T >= 0" },
-	[O_STEP] = { "step", "H",
-		"fixed step and output interval in seconds, H > 0" },
-	[O_SOLVER] = { "solver", "NAME",
+static const brt_Opt opts[BRT_NOPT] = {
+	[BRT_O_OUT] = { "out", "FILE", BRT_O_OUT,
+		"write the trace to FILE; '-' is standard output", NULL },
+	[BRT_O_STOP] = { "stop", "T", BRT_O_STOP,
+		"stop time in seconds, T >= 0", NULL },
+	[BRT_O_STEP] = { "step", "H", BRT_O_STEP,
+		"fixed step and output interval in seconds, H > 0", NULL },
+	[BRT_O_SOLVER] = { "solver", "NAME", BRT_O_SOLVER,
 		"euler|heun|bs3|rk4|dp5|cvode; also ode1 = euler,\n"
 		"ode2 = heun, ode3 = bogacki-shampine = bs3, ode4 = rk4,\n"
-		"ode5 = dormand-prince = dp5" },
-	[O_DECIMATE] = { "decimate", "N",
-		"write every N-th step (the first and the last always)" },
-	[O_PARAM] = { "param", "NAME=VALUE",
+		"ode5 = dormand-prince = dp5", NULL },
+	[BRT_O_DECIMATE] = { "decimate", "N", BRT_O_DECIMATE,
+		"write every N-th step (the first and the last always)", NULL },
+	[BRT_O_PARAM] = { "param", "NAME=VALUE", BRT_O_PARAM,
 		"set a tunable parameter (repeatable); VALUE is a\n"
-		"number, or a vector [1 2 3] or [1,2,3] of its width" },
-	[O_INPUT] = { "input", "FILE",
+		"number, or a vector [1 2 3] or [1,2,3] of its width", NULL },
+	[BRT_O_INPUT] = { "input", "FILE", BRT_O_INPUT,
 		"input CSV: header 'time,<input columns>', then rows\n"
 		"of finite numbers, times strictly increasing;\n"
-		"absent inputs read 0, unknown columns are an error" },
-	[O_INTERP] = { "interp", "MODE", "linear|hold: the inputs between rows" },
-	[O_RTOL] = { "rtol", "R", "cvode relative tolerance, R > 0" },
-	[O_ATOL] = { "atol", "A", "cvode absolute tolerance, A >= 0" },
-	[O_REALTIME] = { "realtime", NULL,
+		"absent inputs read 0, unknown columns are an error", NULL },
+	[BRT_O_INTERP] = { "interp", "MODE", BRT_O_INTERP,
+		"linear|hold: the inputs between rows", NULL },
+	[BRT_O_RTOL] = { "rtol", "R", BRT_O_RTOL,
+		"cvode relative tolerance, R > 0", NULL },
+	[BRT_O_ATOL] = { "atol", "A", BRT_O_ATOL,
+		"cvode absolute tolerance, A >= 0", NULL },
+	[BRT_O_REALTIME] = { "realtime", NULL, BRT_O_REALTIME,
 		"pace each step to the wall clock (not with cvode);\n"
 		"a late step counts as an overrun and the next one\n"
 		"starts at once, no step is skipped; the lateness of\n"
-		"every step's start is summed up on stderr" },
-	[O_STOP_ON_OVERRUN] = { "stop-on-overrun", NULL,
-		"with --realtime: stop at the first overrun, exit 1" },
-	[O_CHECK_FINITE] = { "check-finite", NULL,
+		"every step's start is summed up on stderr", NULL },
+	[BRT_O_STOP_ON_OVERRUN] = { "stop-on-overrun", NULL,
+		BRT_O_STOP_ON_OVERRUN,
+		"with --realtime: stop at the first overrun, exit 1", NULL },
+	[BRT_O_CHECK_FINITE] = { "check-finite", NULL, BRT_O_CHECK_FINITE,
 		"stop at the first NaN or Inf in a state or an output\n"
 		"(checked at every step), exit 1; the trace ends with\n"
-		"the last finite row" },
-	[O_QUIET] = { "quiet", NULL,
-		"no summary on stderr (errors are still reported)" },
-	[O_HELP] = { "help", NULL, "show this help and exit" },
+		"the last finite row", NULL },
+	[BRT_O_QUIET] = { "quiet", NULL, BRT_O_QUIET,
+		"no summary on stderr (errors are still reported)", NULL },
+	[BRT_O_HELP] = { "help", NULL, BRT_O_HELP, "show this help and exit",
+		NULL },
 };
 
 static const struct {
@@ -289,18 +289,18 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 	int method;
 
 	switch (opt) {
-	case O_OUT:
+	case BRT_O_OUT:
 		o->out = val;
 		return 1;
-	case O_STOP:
+	case BRT_O_STOP:
 		return numberarg(m, opt, val, &o->stop, 0);
-	case O_STEP:
+	case BRT_O_STEP:
 		return numberarg(m, opt, val, &o->step, 1);
-	case O_RTOL:
+	case BRT_O_RTOL:
 		return numberarg(m, opt, val, &o->rtol, 1);
-	case O_ATOL:
+	case BRT_O_ATOL:
 		return numberarg(m, opt, val, &o->atol, 0);
-	case O_SOLVER:
+	case BRT_O_SOLVER:
 		method = brt_method_parse(val);
 		if (method < 0) {
 			brt_error(m, "--solver: unknown solver '%s'; expected "
@@ -309,7 +309,7 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 		}
 		o->method = method;
 		return 1;
-	case O_DECIMATE:
+	case BRT_O_DECIMATE:
 		errno = 0;
 		n = strtoll(val, &end, 10);
 		if (*val < '0' || *val > '9' || *end || errno || n < 1) {
@@ -319,12 +319,12 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 		}
 		o->decimate = n;
 		return 1;
-	case O_PARAM:
+	case BRT_O_PARAM:
 		return brt_set_param(m, p, val) == BRT_OK;
-	case O_INPUT:
+	case BRT_O_INPUT:
 		o->input = val;
 		return 1;
-	case O_INTERP:
+	case BRT_O_INTERP:
 		if (strcmp(val, "linear") == 0)
 			o->interp = BRT_LINEAR;
 		else if (strcmp(val, "hold") == 0)
@@ -335,28 +335,53 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 			return 0;
 		}
 		return 1;
-	case O_REALTIME:
+	case BRT_O_REALTIME:
 		o->realtime = 1;
 		return 1;
-	case O_STOP_ON_OVERRUN:
+	case BRT_O_STOP_ON_OVERRUN:
 		o->stop_on_overrun = 1;
 		return 1;
-	case O_CHECK_FINITE:
+	case BRT_O_CHECK_FINITE:
 		o->check_finite = 1;
 		return 1;
-	case O_QUIET:
+	case BRT_O_QUIET:
 		o->quiet = 1;
 		return 1;
 	}
 	return 0;
 }
 
+/* The option named by the len characters at name: k's entry for it, else
+ * the common one, or NULL for none. */
+static const brt_Opt *
+lookup(const brt_Kind *k, const char *name, size_t len)
+{
+	int i;
+
+	for (i = 0; k && i < k->nopts; i++)
+		if (strncmp(k->opts[i].name, name, len) == 0
+		 && k->opts[i].name[len] == '\0')
+			return &k->opts[i];
+	for (i = 0; i < BRT_NOPT; i++)
+		if (strncmp(opts[i].name, name, len) == 0 && opts[i].name[len] == '\0')
+			return &opts[i];
+	return NULL;
+}
+
 int
 brt_parse_args(brt_Options *o, const brt_Model *m, void *p, int argc,
                char **argv)
 {
+	return brt_parse_kind(o, m, p, NULL, argc, argv);
+}
+
+int
+brt_parse_kind(brt_Options *o, const brt_Model *m, void *p,
+               const brt_Kind *k, int argc, char **argv)
+{
+	const brt_Opt *opt;
 	brt_Grid g;
-	int i, opt, nerr = 0;
+	int i, ok, nerr = 0;
 	char buf[64];
 
 	for (i = 1; i < argc; i++) {
@@ -376,32 +401,33 @@ brt_parse_args(brt_Options *o, const brt_Model *m, void *p, int argc,
 		}
 		eq = strchr(a, '=');
 		len = eq ? (size_t)(eq - a - 2) : strlen(a + 2);
-		for (opt = 0; opt < NOPT; opt++)
-			if (strncmp(opts[opt].name, a + 2, len) == 0
-			 && opts[opt].name[len] == '\0')
-				break;
-		if (opt == NOPT) {
+		if (!(opt = lookup(k, a + 2, len))) {
 			brt_error(m, "unknown option '%.*s'; try --help",
 			          (int)len + 2, a);
 			nerr++;
 			continue;
 		}
-		if (opts[opt].arg && eq)
+		if (opt->arg && eq)
 			val = eq + 1;
-		else if (opts[opt].arg && i + 1 < argc)
+		else if (opt->arg && i + 1 < argc)
 			val = argv[++i];
-		else if (opts[opt].arg) {
-			brt_error(m, "--%s: missing %s", opts[opt].name,
-			          opts[opt].arg);
+		else if (opt->arg) {
+			brt_error(m, "--%s: missing %s", opt->name, opt->arg);
 			nerr++;
 			continue;
 		} else if (eq) {
-			brt_error(m, "--%s takes no value", opts[opt].name);
+			brt_error(m, "--%s takes no value", opt->name);
 			nerr++;
 			continue;
 		}
-		if (!apply(o, m, p, opt, val))
-			nerr++;
+		if (opt->refuse) {
+			brt_error(m, "--%s%s", opt->name, opt->refuse);
+			ok = 0;
+		} else if (k && opt->id >= BRT_NOPT)
+			ok = k->apply(k->ctx, m, opt, val);
+		else
+			ok = apply(o, m, p, opt->id, val);
+		nerr += !ok;
 	}
 	if (m->fixed_step && o->step != m->step_size) {
 		brt_error(m, "--step %g: the model's discrete rates are counted "
@@ -443,27 +469,66 @@ static const char *
 default_of(const brt_Options *o, int opt, char *buf, size_t n)
 {
 	switch (opt) {
-	case O_OUT:
+	case BRT_O_OUT:
 		return o->out ? o->out : "standard output";
-	case O_STOP:
+	case BRT_O_STOP:
 		return brt_fmtnum(buf, n, o->stop);
-	case O_STEP:
+	case BRT_O_STEP:
 		return brt_fmtnum(buf, n, o->step);
-	case O_SOLVER:
+	case BRT_O_SOLVER:
 		return brt_method_name(o->method);
-	case O_DECIMATE:
+	case BRT_O_DECIMATE:
 		snprintf(buf, n, "%lld", o->decimate);
 		return buf;
-	case O_INPUT:
+	case BRT_O_INPUT:
 		return o->input ? o->input : "none, every input is 0";
-	case O_INTERP:
+	case BRT_O_INTERP:
 		return o->interp == BRT_HOLD ? "hold" : "linear";
-	case O_RTOL:
+	case BRT_O_RTOL:
 		return brt_fmtnum(buf, n, o->rtol);
-	case O_ATOL:
+	case BRT_O_ATOL:
 		return brt_fmtnum(buf, n, o->atol);
 	}
 	return NULL;
+}
+
+void
+brt_usage_options(FILE *f, const brt_Options *o, const brt_Kind *k)
+{
+	const brt_Opt *list = k ? k->opts : opts, *opt;
+	int n = k ? k->nopts : BRT_NOPT;
+	char buf[64], left[40];
+	const char *s, *d;
+	size_t col;
+
+	for (opt = list; opt < list + n; opt++) {
+		if (!opt->help)
+			continue;
+		snprintf(left, sizeof left, "--%s%s%s", opt->name,
+		         opt->arg ? " " : "", opt->arg ? opt->arg : "");
+		if (strlen(left) >= 20)
+			fprintf(f, "  %s\n  %-20s", left, "");
+		else
+			fprintf(f, "  %-20s", left);
+		col = 22;
+		for (s = opt->help; *s; s++) {
+			fputc(*s, f);
+			col++;
+			if (*s == '\n') {
+				fprintf(f, "  %-20s", "");
+				col = 22;
+			}
+		}
+		d = k && k->default_of ? k->default_of(k->ctx, opt->id, buf,
+		                                       sizeof buf) : NULL;
+		if (!d && opt->id < BRT_NOPT)
+			d = default_of(o, opt->id, buf, sizeof buf);
+		if (d && col + strlen(d) + 12 <= 79)
+			fprintf(f, " (default: %s)", d);
+		else if (d)
+			fprintf(f, "\n  %-20s(default: %s)", "", d);
+		fputc('\n', f);
+	}
 }
 
 /* Writes "  <heading>  a, b[1]..b[3], c\n" for the n fields of f. */
@@ -486,10 +551,8 @@ usage_fields(FILE *f, const char *heading, const brt_Field *fl, int n)
 void
 brt_usage(FILE *f, const brt_Model *m, const brt_Options *o, const void *p)
 {
-	char buf[64], left[40];
-	const char *s, *d;
-	size_t col;
-	int opt, i, j;
+	char buf[64];
+	int i, j;
 
 	fprintf(f, "usage: %s [options]\n\n", m->name);
 	fprintf(f, "Simulates model %s (hash %s) from t = 0 to the stop\n"
@@ -499,27 +562,7 @@ brt_usage(FILE *f, const brt_Model *m, const brt_Options *o, const void *p)
 	        "short, one shorter last step; cvode writes its rows on the\n"
 	        "same grid.\n\n", m->name, m->hash ? m->hash : "?");
 	fputs("options:\n", f);
-	for (opt = 0; opt < NOPT; opt++) {
-		snprintf(left, sizeof left, "--%s%s%s", opts[opt].name,
-		         opts[opt].arg ? " " : "",
-		         opts[opt].arg ? opts[opt].arg : "");
-		fprintf(f, "  %-20s", left);
-		col = 22;
-		for (s = opts[opt].help; *s; s++) {
-			fputc(*s, f);
-			col++;
-			if (*s == '\n') {
-				fprintf(f, "  %-20s", "");
-				col = 22;
-			}
-		}
-		d = default_of(o, opt, buf, sizeof buf);
-		if (d && col + strlen(d) + 12 <= 79)
-			fprintf(f, " (default: %s)", d);
-		else if (d)
-			fprintf(f, "\n  %-20s(default: %s)", "", d);
-		fputc('\n', f);
-	}
+	brt_usage_options(f, o, NULL);
 	fputs("\nOptions take their value as the next argument or after '='"
 	      " (--stop=2).\nInputs hold their first row's values before it and"
 	      " their last row's\nafter it.  Fixed-step runs see each input as"

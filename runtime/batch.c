@@ -8,12 +8,12 @@
  *   struct and initial states -> open the files -> run (timed) ->
  *   [--check] -> final outputs, traces, statistics -> summary
  *
- * The command line is the single process's (brt_parse_args reads the
+ * The command line is the single process's (brt_parse_kind reads the
  * options they share: --stop, --step, --solver, --decimate, --param,
- * --out, --quiet, --help) less what a batch has no use for (--input,
- * --interp, --rtol, --atol, --realtime, the cvode solver: a batch has no
- * inputs, every root Inport reads 0, and runs a fixed-step method), plus
- * the batch's own options, taken out of argv first as mpi.c does.
+ * --out, --quiet, --help) less what a batch refuses (--input, --interp,
+ * --rtol, --atol, --realtime, the cvode solver: a batch has no inputs,
+ * every root Inport reads 0, and runs a fixed-step method), plus the
+ * batch's own options: one table, bopts[].
  *
  * Instance k (from 0) starts from the model's default parameters with
  * every --param applied, then its own values (a --params row, a point of
@@ -66,73 +66,70 @@ enum {
 
 /* ---- the command line --------------------------------------------------- */
 
-/* How an option is handled: the batch's own, passed on to brt_parse_args
- * (with or without a value), or refused (with or without a value). */
-enum { MINE, PASS, PASSFLAG, REFUSE, REFUSEFLAG };
-
+/* The batch's options in the order of its --help: its own, the common
+ * ones it describes in its own words, and (without help) those it
+ * refuses; the other common options mean what they mean to brt_main. */
 enum {
-	B_INSTANCES, B_PARAMS, B_SWEEP, B_RANDOM, B_SEED, B_PARAM, B_OUT,
-	B_TRACE, B_TRACE_OUT, B_STATS, B_STATS_OUT, B_STOP, B_STEP, B_SOLVER,
-	B_DECIMATE, B_THREADS, B_CPU, B_CHECK, B_CHECK_TOL, B_QUIET, B_HELP,
-	B_INPUT, B_INTERP, B_RTOL, B_ATOL, B_REALTIME, NBOPT
+	B_INSTANCES = BRT_NOPT, B_PARAMS, B_SWEEP, B_RANDOM, B_SEED, B_TRACE,
+	B_TRACE_OUT, B_STATS, B_STATS_OUT, B_THREADS, B_CPU, B_CHECK,
+	B_CHECK_TOL
 };
 
-static const struct {
-	const char *name;
-	const char *arg;      /* NULL: a flag */
-	int kind;
-	const char *help;     /* NULL: not in --help */
-} bopts[NBOPT] = {
-	[B_INSTANCES] = { "instances", "N", MINE,
-		"run N instances, N >= 1" },
-	[B_PARAMS] = { "params", "FILE", MINE,
+#define NO_INPUTS ": a batch has no inputs (every root Inport reads 0); " \
+	"run the single-process program for input files"
+#define NO_CVODE ": the cvode solver does not run in a batch"
+
+static const brt_Opt bopts[] = {
+	{ "instances", "N", B_INSTANCES, "run N instances, N >= 1", NULL },
+	{ "params", "FILE", B_PARAMS,
 		"CSV, one row per instance: the header names\n"
 		"parameter columns (k, den[2]); a first column\n"
-		"'instance' is ignored" },
-	[B_SWEEP] = { "sweep", "NAME=LO:HI:N", MINE,
+		"'instance' is ignored", NULL },
+	{ "sweep", "NAME=LO:HI:N", B_SWEEP,
 		"N points LO + i*(HI-LO)/(N-1), the last HI\n"
-		"(repeatable: the product, the first slowest)" },
-	[B_RANDOM] = { "random", "NAME=LO:HI", MINE,
+		"(repeatable: the product, the first slowest)", NULL },
+	{ "random", "NAME=LO:HI", B_RANDOM,
 		"uniform in [LO,HI) from xoshiro256** (repeatable;\n"
-		"with --instances, --params or --sweep)" },
-	[B_SEED] = { "seed", "S", MINE, "seed of --random, 0 <= S < 2^64" },
-	[B_PARAM] = { "param", "NAME=VALUE", PASS,
+		"with --instances, --params or --sweep)", NULL },
+	{ "seed", "S", B_SEED, "seed of --random, 0 <= S < 2^64", NULL },
+	{ "param", "NAME=VALUE", BRT_O_PARAM,
 		"every instance's default of a tunable parameter\n"
-		"(repeatable); VALUE a number or a vector [1 2 3]" },
-	[B_OUT] = { "out", "FILE", PASS,
+		"(repeatable); VALUE a number or a vector [1 2 3]", NULL },
+	{ "out", "FILE", BRT_O_OUT,
 		"the final outputs, a CSV row per instance; '-' is\n"
-		"standard output" },
-	[B_TRACE] = { "trace", "LIST", MINE,
-		"trace instances LIST (a,b,...: up to 64) too" },
-	[B_TRACE_OUT] = { "trace-out", "FILE", MINE,
-		"where --trace goes ('-': standard output)" },
-	[B_STATS] = { "stats", NULL, MINE,
-		"min, mean and max of each output over the instances" },
-	[B_STATS_OUT] = { "stats-out", "FILE", MINE,
-		"--stats to FILE instead of standard error" },
-	[B_STOP] = { "stop", "T", PASS, "stop time in seconds, T >= 0" },
-	[B_STEP] = { "step", "H", PASS, "fixed step in seconds, H > 0" },
-	[B_SOLVER] = { "solver", "NAME", PASS,
-		"euler|heun|bs3|rk4|dp5 (also ode1..ode5)" },
-	[B_DECIMATE] = { "decimate", "N", PASS,
-		"trace every N-th step (the first and the last always)" },
-	[B_THREADS] = { "threads", "T", MINE, "CPU threads (OpenMP), T >= 1" },
-	[B_CPU] = { "cpu", NULL, MINE,
-		"a CUDA build: run on the CPU, not on the GPU" },
-	[B_CHECK] = { "check", "K", MINE,
+		"standard output", NULL },
+	{ "trace", "LIST", B_TRACE,
+		"trace instances LIST (a,b,...: up to 64) too", NULL },
+	{ "trace-out", "FILE", B_TRACE_OUT,
+		"where --trace goes ('-': standard output)", NULL },
+	{ "stats", NULL, B_STATS,
+		"min, mean and max of each output over the instances", NULL },
+	{ "stats-out", "FILE", B_STATS_OUT,
+		"--stats to FILE instead of standard error", NULL },
+	{ "stop", "T", BRT_O_STOP, "stop time in seconds, T >= 0", NULL },
+	{ "step", "H", BRT_O_STEP, "fixed step in seconds, H > 0", NULL },
+	{ "solver", "NAME", BRT_O_SOLVER,
+		"euler|heun|bs3|rk4|dp5 (also ode1..ode5)", NULL },
+	{ "decimate", "N", BRT_O_DECIMATE,
+		"trace every N-th step (the first and the last always)", NULL },
+	{ "threads", "T", B_THREADS, "CPU threads (OpenMP), T >= 1", NULL },
+	{ "cpu", NULL, B_CPU, "a CUDA build: run on the CPU, not on the GPU",
+		NULL },
+	{ "check", "K", B_CHECK,
 		"a CUDA build: run the first K instances on the CPU\n"
-		"too and compare every output and trace value" },
-	[B_CHECK_TOL] = { "check-tol", "R", MINE,
+		"too and compare every output and trace value", NULL },
+	{ "check-tol", "R", B_CHECK_TOL,
 		"largest relative difference --check allows, relative\n"
-		"to each output column's largest magnitude" },
-	[B_QUIET] = { "quiet", NULL, PASSFLAG,
-		"no summary on stderr (errors are still reported)" },
-	[B_HELP] = { "help", NULL, PASSFLAG, "show this help and exit" },
-	[B_INPUT] = { "input", "FILE", REFUSE, NULL },
-	[B_INTERP] = { "interp", "MODE", REFUSE, NULL },
-	[B_RTOL] = { "rtol", "R", REFUSE, NULL },
-	[B_ATOL] = { "atol", "A", REFUSE, NULL },
-	[B_REALTIME] = { "realtime", NULL, REFUSEFLAG, NULL },
+		"to each output column's largest magnitude", NULL },
+	{ "quiet", NULL, BRT_O_QUIET,
+		"no summary on stderr (errors are still reported)", NULL },
+	{ "help", NULL, BRT_O_HELP, "show this help and exit", NULL },
+	{ "input", "FILE", BRT_O_INPUT, NULL, NO_INPUTS },
+	{ "interp", "MODE", BRT_O_INTERP, NULL, NO_INPUTS },
+	{ "rtol", "R", BRT_O_RTOL, NULL, NO_CVODE },
+	{ "atol", "A", BRT_O_ATOL, NULL, NO_CVODE },
+	{ "realtime", NULL, BRT_O_REALTIME, NULL,
+		" does not run in a batch; run the single-process program" },
 };
 
 /* One varied parameter column: element e of tunable field f, and where
@@ -274,23 +271,23 @@ whole(const char *s, unsigned long long max, unsigned long long *v)
 /* Parses the --sweep (npart 3) or --random (npart 2) value
  * "NAME=LO:HI[:N]" into c.  Returns 1, or 0 after reporting. */
 static int
-parse_spec(const brt_Model *m, int opt, const char *val, Col *c)
+parse_spec(const brt_Model *m, const brt_Opt *opt, const char *val, Col *c)
 {
-	const char *eq = strchr(val, '='), *form = bopts[opt].arg;
+	const char *eq = strchr(val, '='), *form = opt->arg;
 	char why[256], *copy, *part[3], *s;
 	unsigned long long npts = 0;
-	int n = 0, ok = 1, npart = opt == B_SWEEP ? 3 : 2;
+	int n = 0, ok = 1, npart = opt->id == B_SWEEP ? 3 : 2;
 
 	memset(c, 0, sizeof *c);
-	c->src = opt == B_SWEEP ? SRC_SWEEP : SRC_RANDOM;
+	c->src = opt->id == B_SWEEP ? SRC_SWEEP : SRC_RANDOM;
 	if (!eq || eq == val) {
-		brt_error(m, "--%s: expected %s, not '%s'", bopts[opt].name, form,
+		brt_error(m, "--%s: expected %s, not '%s'", opt->name, form,
 		          val);
 		return 0;
 	}
 	if (find_column(m, val, (size_t)(eq - val), &c->f, &c->e, why,
 	                sizeof why)) {
-		brt_error(m, "--%s: %s", bopts[opt].name, why);
+		brt_error(m, "--%s: %s", opt->name, why);
 		list_columns(m);
 		return 0;
 	}
@@ -315,7 +312,7 @@ parse_spec(const brt_Model *m, int opt, const char *val, Col *c)
 	 || (npart == 3 && !whole(part[2], (unsigned long long)SIZE_MAX,
 	                          &npts))) {
 		brt_error(m, "--%s: expected %s with finite numbers LO and HI%s, "
-		          "not '%s'", bopts[opt].name, form, npart == 3 ?
+		          "not '%s'", opt->name, form, npart == 3 ?
 		          " and a whole number N" : "", val);
 		ok = 0;
 	} else if (npart == 3 && npts < 1) {
@@ -330,15 +327,16 @@ parse_spec(const brt_Model *m, int opt, const char *val, Col *c)
 	return ok;
 }
 
-/* Applies batch option opt with value val (NULL for flags).  Returns 1,
- * or 0 after reporting. */
+/* Applies batch option opt with value val (NULL for flags) to the
+ * BatchOptions at ctx.  Returns 1, or 0 after reporting. */
 static int
-apply(const brt_Model *m, BatchOptions *bo, int opt, const char *val)
+apply(void *ctx, const brt_Model *m, const brt_Opt *opt, const char *val)
 {
+	BatchOptions *bo = ctx;
 	unsigned long long v;
 	double d;
 
-	switch (opt) {
+	switch (opt->id) {
 	case B_INSTANCES:
 		if (!whole(val, (unsigned long long)SIZE_MAX, &v) || v < 1) {
 			brt_error(m, "--instances: expected a whole number >= 1, "
@@ -403,85 +401,8 @@ apply(const brt_Model *m, BatchOptions *bo, int opt, const char *val)
 		}
 		bo->check_tol = d;
 		return 1;
-	case B_INPUT:
-	case B_INTERP:
-		brt_error(m, "--%s: a batch has no inputs (every root Inport "
-		          "reads 0); run the single-process program for input "
-		          "files", bopts[opt].name);
-		return 0;
-	case B_RTOL:
-	case B_ATOL:
-		brt_error(m, "--%s: the cvode solver does not run in a batch",
-		          bopts[opt].name);
-		return 0;
-	case B_REALTIME:
-		brt_error(m, "--realtime does not run in a batch; run the "
-		          "single-process program");
-		return 0;
 	}
 	return 0;
-}
-
-/* Takes the batch's options (and the refused ones) out of argv[1..],
- * applying them to bo, and moves the rest in order to rest[1..] for
- * brt_parse_args, rest[0] being argv[0]; sets *nrest.  -h or --help and
- * everything after it go to rest unread, as brt_parse_args reads nothing
- * after them.  Returns the number of errors, after reporting each. */
-static int
-take_options(const brt_Model *m, BatchOptions *bo, int argc, char **argv,
-             char **rest, int *nrest)
-{
-	int i, opt, n = 1, nerr = 0;
-
-	rest[0] = argv[0];
-	for (i = 1; i < argc; i++) {
-		const char *a = argv[i], *eq = NULL, *val = NULL;
-		size_t len;
-
-		if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-			while (i < argc)
-				rest[n++] = argv[i++];
-			break;
-		}
-		opt = NBOPT;
-		if (strncmp(a, "--", 2) == 0) {
-			eq = strchr(a, '=');
-			len = eq ? (size_t)(eq - a - 2) : strlen(a + 2);
-			for (opt = 0; opt < NBOPT; opt++)
-				if (strncmp(bopts[opt].name, a + 2, len) == 0
-				 && bopts[opt].name[len] == '\0')
-					break;
-		}
-		if (opt == NBOPT || bopts[opt].kind == PASSFLAG) {
-			rest[n++] = argv[i];     /* brt_parse_args judges it */
-			continue;
-		}
-		if (bopts[opt].kind == PASS) {
-			rest[n++] = argv[i];
-			if (!eq && i + 1 < argc)
-				rest[n++] = argv[++i];
-			continue;
-		}
-		if (bopts[opt].arg && eq)
-			val = eq + 1;
-		else if (bopts[opt].arg && i + 1 < argc)
-			val = argv[++i];
-		else if (bopts[opt].arg) {
-			brt_error(m, "--%s: missing %s", bopts[opt].name,
-			          bopts[opt].arg);
-			nerr++;
-			continue;
-		} else if (eq) {
-			brt_error(m, "--%s takes no value", bopts[opt].name);
-			nerr++;
-			continue;
-		}
-		if (!apply(m, bo, opt, val))
-			nerr++;
-	}
-	rest[n] = NULL;
-	*nrest = n;
-	return nerr;
 }
 
 static int
@@ -494,30 +415,23 @@ default_threads(void)
 #endif
 }
 
-/* The default of option opt as help shows it, or NULL for none. */
+/* The default of batch option id as help shows it (the BatchOptions at
+ * ctx), or NULL for the common one's. */
 static const char *
-default_of(const brt_Options *o, const BatchOptions *bo, int opt, char *buf,
-           size_t n)
+default_of(void *ctx, int id, char *buf, size_t n)
 {
-	switch (opt) {
+	const BatchOptions *bo = ctx;
+
+	switch (id) {
 	case B_INSTANCES:
 		return "1";
 	case B_SEED:
 		snprintf(buf, n, "%llu", (unsigned long long)bo->seed);
 		return buf;
-	case B_OUT:
+	case BRT_O_OUT:
 		return "standard output";
 	case B_STATS_OUT:
 		return "standard error";
-	case B_STOP:
-		return brt_fmtnum(buf, n, o->stop);
-	case B_STEP:
-		return brt_fmtnum(buf, n, o->step);
-	case B_SOLVER:
-		return brt_method_name(o->method);
-	case B_DECIMATE:
-		snprintf(buf, n, "%lld", o->decimate);
-		return buf;
 	case B_THREADS:
 #ifdef _OPENMP
 		snprintf(buf, n, "%d, OpenMP's", default_threads());
@@ -533,13 +447,11 @@ default_of(const brt_Options *o, const BatchOptions *bo, int opt, char *buf,
 
 static void
 usage(FILE *f, const brt_Batch *b, const brt_Options *o,
-      const BatchOptions *bo, const void *p)
+      const brt_Kind *kind, const void *p)
 {
 	const brt_Model *m = b->model;
-	char buf[64], left[40];
-	const char *s, *d;
-	size_t col;
-	int opt, i, j;
+	char buf[64];
+	int i, j;
 
 	fprintf(f, "usage: %s [options]\n\n", m->name);
 	fprintf(f, "Runs N instances of model %s (hash %s), %s, each\n"
@@ -552,32 +464,7 @@ usage(FILE *f, const brt_Batch *b, const brt_Options *o,
 	        m->hash ? m->hash : "?", b->run_gpu ? "on the GPU (a CUDA "
 	        "build)" : "on CPU cores", m->name);
 	fputs("options:\n", f);
-	for (opt = 0; opt < NBOPT; opt++) {
-		if (!bopts[opt].help)
-			continue;
-		snprintf(left, sizeof left, "--%s%s%s", bopts[opt].name,
-		         bopts[opt].arg ? " " : "",
-		         bopts[opt].arg ? bopts[opt].arg : "");
-		if (strlen(left) >= 20)
-			fprintf(f, "  %s\n  %-20s", left, "");
-		else
-			fprintf(f, "  %-20s", left);
-		col = 22;
-		for (s = bopts[opt].help; *s; s++) {
-			fputc(*s, f);
-			col++;
-			if (*s == '\n') {
-				fprintf(f, "  %-20s", "");
-				col = 22;
-			}
-		}
-		d = default_of(o, bo, opt, buf, sizeof buf);
-		if (d && col + strlen(d) + 12 <= 79)
-			fprintf(f, " (default: %s)", d);
-		else if (d)
-			fprintf(f, "\n  %-20s(default: %s)", "", d);
-		fputc('\n', f);
-	}
+	brt_usage_options(f, o, kind);
 	fputs("\nOptions take their value as the next argument or after '='"
 	      " (--stop=2).\nThe number of instances comes from exactly one of"
 	      " --params (its rows),\n--sweep (the product of their N) and "
@@ -1015,24 +902,19 @@ parse(Batch *bt, int argc, char **argv)
 {
 	const brt_Model *m = bt->m;
 	BatchOptions *bo = &bt->bo;
-	char **rest;
-	int nrest, nerr, rc;
+	brt_Kind kind = { bopts, sizeof bopts / sizeof bopts[0], apply,
+	                  default_of, bo };
 
-	rest = malloc((size_t)(argc + 1) * sizeof *rest);
 	bo->sweep = malloc((size_t)(argc + 1) * sizeof *bo->sweep);
 	bo->random = malloc((size_t)(argc + 1) * sizeof *bo->random);
-	if (!rest || !bo->sweep || !bo->random) {
-		free(rest);
+	if (!bo->sweep || !bo->random) {
 		brt_error(m, "out of memory");
 		return BRT_EFAIL;
 	}
-	nerr = take_options(m, bo, argc, argv, rest, &nrest);
-	rc = brt_parse_args(&bt->o, m, bt->p0, nrest, rest);
-	free(rest);
-	if (rc != BRT_OK || nerr)
+	if (brt_parse_kind(&bt->o, m, bt->p0, &kind, argc, argv) != BRT_OK)
 		return BRT_EUSAGE;
 	if (bt->o.help) {
-		usage(stdout, bt->b, &bt->o, bo, bt->p0);
+		usage(stdout, bt->b, &bt->o, &kind, bt->p0);
 		if (fflush(stdout) == EOF || ferror(stdout)) {
 			brt_error(m, "cannot write the help: %s", strerror(errno));
 			return BRT_EFAIL;
@@ -1764,7 +1646,7 @@ brt_batch_main(const brt_Batch *b, int argc, char **argv)
 		goto out;
 	}
 
-	/* the grid, as brt_simulate walks it (brt_parse_args checked it) */
+	/* the grid, as brt_simulate walks it (brt_parse_kind checked it) */
 	brt_grid_init(&bt.g, bt.o.step, bt.o.stop);
 	bt.r.method = bt.o.method;
 	bt.r.h = bt.g.h;

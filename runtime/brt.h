@@ -77,6 +77,47 @@ void brt_options_default(brt_Options *o, const brt_Model *m);
 int brt_parse_args(brt_Options *o, const brt_Model *m, void *p,
                    int argc, char **argv);
 
+/* The common options, brt_parse_args's; an executable kind's own options
+ * number from BRT_NOPT. */
+enum {
+	BRT_O_OUT, BRT_O_STOP, BRT_O_STEP, BRT_O_SOLVER, BRT_O_DECIMATE,
+	BRT_O_PARAM, BRT_O_INPUT, BRT_O_INTERP, BRT_O_RTOL, BRT_O_ATOL,
+	BRT_O_REALTIME, BRT_O_STOP_ON_OVERRUN, BRT_O_CHECK_FINITE, BRT_O_QUIET,
+	BRT_O_HELP, BRT_NOPT
+};
+
+/* One option: the kind's own (id >= BRT_NOPT), or a common one (id its
+ * BRT_O_*) that the kind describes in its own words or refuses. */
+typedef struct {
+	const char *name;     /* without the "--" */
+	const char *arg;      /* the value's name; NULL: a flag */
+	int id;
+	const char *help;     /* NULL: not in --help */
+	const char *refuse;   /* non-NULL: the error "--<name><refuse>" */
+} brt_Opt;
+
+/* An executable kind's command line: its table, looked up before the
+ * common options; apply(ctx, m, opt, val) takes one of its own options
+ * (val NULL for a flag) and returns 1, or 0 after reporting; default_of(
+ * ctx, id, buf, n) is the default --help shows for option id, or NULL for
+ * the common option's (or none). */
+typedef struct {
+	const brt_Opt *opts;
+	int nopts;
+	int (*apply)(void *ctx, const brt_Model *m, const brt_Opt *opt,
+	             const char *val);
+	const char *(*default_of)(void *ctx, int id, char *buf, size_t n);
+	void *ctx;
+} brt_Kind;
+
+/* brt_parse_args for kind k (NULL: the single process). */
+int brt_parse_kind(brt_Options *o, const brt_Model *m, void *p,
+                   const brt_Kind *k, int argc, char **argv);
+
+/* Writes the --help lines of k's options that have a help text (k NULL:
+ * the common options), each with its default from k or o. */
+void brt_usage_options(FILE *f, const brt_Options *o, const brt_Kind *k);
+
 /* Applies one "name=value" to p (derived fields are left stale).  Value
  * is a number or a bracketed vector "[1 2 3]" / "[1,2,3]" with exactly
  * the field's width.  Returns BRT_OK, or BRT_EUSAGE after reporting. */

@@ -19,9 +19,9 @@
  *             (works for any world size): a rank that runs another model
  *             or partition (MPMD with two builds) -> 2; rank 0's check of
  *             the descriptor and the partition -> 3
- *   parse     rank 0 takes --coupling, --timeout and --fault out of argv,
- *             hands the rest to brt_parse_args, and broadcasts the
- *             outcome, the options and the Params struct; --help -> 0
+ *   parse     rank 0 reads the command line (brt_parse_kind with the
+ *             MPI options, mopts[]) and broadcasts the outcome, the
+ *             options and the Params struct; --help -> 0
  *   size      world size != pt->nranks -> 2
  *   open      rank 0 reads the input CSV and opens the trace -> 1
  *
@@ -550,23 +550,33 @@ make_plans(Driver *d, int coupling)
 
 /* ---- the command line --------------------------------------------------- */
 
-enum { M_COUPLING, M_TIMEOUT, M_FAULT, NMOPT };
+enum { M_COUPLING = BRT_NOPT, M_TIMEOUT, M_FAULT };
 
-static const struct {
-	const char *name, *arg, *help;
-} mopts[NMOPT] = {
-	[M_COUPLING] = { "coupling", "MODE",
+/* What the options of mopts[] write to and check against. */
+typedef struct {
+	const brt_Partition *pt;
+	MpiOptions *mo;
+} Cli;
+
+/* The single-process loop's fault options are not the ranks' yet:
+ * refused rather than ignored. */
+#define NOT_YET ": not available on MPI ranks yet"
+
+static const brt_Opt mopts[] = {
+	{ "coupling", "MODE", M_COUPLING,
 		"exact|decoupled: decoupled moves the signals that\n"
 		"cross between ranks inside a step once per step, one\n"
 		"step late, as RT-LAB and VeriStand do; outputs and\n"
-		"memory updates are always exact" },
-	[M_TIMEOUT] = { "timeout", "T",
+		"memory updates are always exact", NULL },
+	{ "timeout", "T", M_TIMEOUT,
 		"seconds a rank waits for data from another before it\n"
-		"names the missing rank and stops the run, T > 0" },
-	[M_FAULT] = { "fault", "R:K[:KIND]",
+		"names the missing rank and stops the run, T > 0", NULL },
+	{ "fault", "R:K[:KIND]", M_FAULT,
 		"testing aid: rank R fails at the start of step K\n"
 		"without MPI_Finalize; KIND is exit (_exit(1), the\n"
-		"default), kill (SIGKILL), hang (sleeps) or abort" },
+		"default), kill (SIGKILL), hang (sleeps) or abort", NULL },
+	{ "check-finite", NULL, BRT_O_CHECK_FINITE, NULL, NOT_YET },
+	{ "stop-on-overrun", NULL, BRT_O_STOP_ON_OVERRUN, NULL, NOT_YET },
 };
 
 /* Parses "R:K[:KIND]" into mo.  Returns 1, or 0 after reporting. */
@@ -613,18 +623,20 @@ bad:
 	return 0;
 }
 
+/* Applies MPI option opt with value val to the Cli at ctx.  Returns 1,
+ * or 0 after reporting. */
 static int
-apply_mpi(const brt_Partition *pt, MpiOptions *mo, int opt, const char *val)
+apply(void *ctx, const brt_Model *m, const brt_Opt *opt, const char *val)
 {
-	const brt_Model *m = pt->model;
+	Cli *c = ctx;
 	double v;
 
-	switch (opt) {
+	switch (opt->id) {
 	case M_COUPLING:
 		if (strcmp(val, "exact") == 0)
-			mo->coupling = EXACT;
+			c->mo->coupling = EXACT;
 		else if (strcmp(val, "decoupled") == 0)
-			mo->coupling = DECOUPLED;
+			c->mo->coupling = DECOUPLED;
 		else {
 			brt_error(m, "--coupling: expected exact or decoupled, not "
 			          "'%s'", val);
@@ -637,75 +649,31 @@ apply_mpi(const brt_Partition *pt, MpiOptions *mo, int opt, const char *val)
 			          "not '%s'", val);
 			return 0;
 		}
-		mo->timeout = v;
+		c->mo->timeout = v;
 		return 1;
 	case M_FAULT:
-		return parse_fault(pt, mo, val);
+		return parse_fault(c->pt, c->mo, val);
 	}
 	return 0;
 }
 
-/* Moves the MPI options of argv[1..argc-1] into mo and the other
- * arguments, in order, into rest[1..], rest[0] being argv[0]; sets *nrest.
- * -h or --help and everything after it go to rest unread, as
- * brt_parse_args reads nothing after them.  Returns the number of errors,
- * after reporting each. */
-static int
-take_mpi_options(const brt_Partition *pt, MpiOptions *mo, int argc,
-                 char **argv, char **rest, int *nrest)
+/* The default of MPI option id as help shows it, or NULL for none. */
+static const char *
+default_of(void *ctx, int id, char *buf, size_t n)
 {
-	const brt_Model *m = pt->model;
-	int i, opt, n = 1, nerr = 0;
+	const Cli *c = ctx;
 
-	rest[0] = argv[0];
-	for (i = 1; i < argc; i++) {
-		const char *a = argv[i], *eq = NULL, *val;
-		size_t len;
-
-		if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-			while (i < argc)
-				rest[n++] = argv[i++];
-			break;
-		}
-		opt = NMOPT;
-		if (strncmp(a, "--", 2) == 0) {
-			eq = strchr(a, '=');
-			len = eq ? (size_t)(eq - a - 2) : strlen(a + 2);
-			for (opt = 0; opt < NMOPT; opt++)
-				if (strncmp(mopts[opt].name, a + 2, len) == 0
-				 && mopts[opt].name[len] == '\0')
-					break;
-		}
-		if (opt == NMOPT) {
-			rest[n++] = argv[i];
-			continue;
-		}
-		if (eq)
-			val = eq + 1;
-		else if (i + 1 < argc)
-			val = argv[++i];
-		else {
-			brt_error(m, "--%s: missing %s", mopts[opt].name,
-			          mopts[opt].arg);
-			nerr++;
-			continue;
-		}
-		if (!apply_mpi(pt, mo, opt, val))
-			nerr++;
-	}
-	rest[n] = NULL;
-	*nrest = n;
-	return nerr;
+	if (id == M_COUPLING)
+		return coupling_names[c->mo->coupling];
+	if (id == M_TIMEOUT)
+		return brt_fmtnum(buf, n, c->mo->timeout);
+	return NULL;
 }
 
 static void
-mpi_usage(FILE *f, const brt_Partition *pt, const MpiOptions *mo)
+mpi_usage(FILE *f, const brt_Partition *pt, const brt_Options *o,
+          const brt_Kind *kind)
 {
-	char left[40], buf[32];
-	const char *s, *d;
-	size_t col;
-	int opt;
-
 	fprintf(f, "\nMPI: this program is model %s cut into %d ranks\n"
 	        "(partition hash %s); run it with mpirun -np %d.  Rank 0\n"
 	        "reads the inputs and writes the trace, which is the single-"
@@ -713,28 +681,7 @@ mpi_usage(FILE *f, const brt_Partition *pt, const MpiOptions *mo)
 	        "not run under MPI.\n\nMPI options:\n",
 	        pt->model->name, pt->nranks, pt->hash ? pt->hash : "?",
 	        pt->nranks);
-	for (opt = 0; opt < NMOPT; opt++) {
-		snprintf(left, sizeof left, "--%s %s", mopts[opt].name,
-		         mopts[opt].arg);
-		fprintf(f, "  %-20s", left);
-		col = 22;
-		for (s = mopts[opt].help; *s; s++) {
-			fputc(*s, f);
-			col++;
-			if (*s == '\n') {
-				fprintf(f, "  %-20s", "");
-				col = 22;
-			}
-		}
-		d = opt == M_COUPLING ? coupling_names[mo->coupling]
-		  : opt == M_TIMEOUT ? brt_fmtnum(buf, sizeof buf, mo->timeout)
-		  : NULL;
-		if (d && col + strlen(d) + 12 <= 79)
-			fprintf(f, " (default: %s)", d);
-		else if (d)
-			fprintf(f, "\n  %-20s(default: %s)", "", d);
-		fputc('\n', f);
-	}
+	brt_usage_options(f, o, kind);
 	fputs("\nA failure on one rank once the run started stops every rank "
 	      "(MPI_Abort) with\na message naming the rank; mpirun then exits "
 	      "non-zero.\n", f);
@@ -746,39 +693,17 @@ static void
 parse(const brt_Partition *pt, Setup *su, void *p, int argc, char **argv)
 {
 	const brt_Model *m = pt->model;
+	Cli c = { pt, &su->mo };
+	brt_Kind kind = { mopts, sizeof mopts / sizeof mopts[0], apply,
+	                  default_of, &c };
 	brt_Grid g;
-	char **rest;
-	int nrest, nerr;
 
-	rest = malloc((size_t)(argc + 1) * sizeof *rest);
-	if (!rest) {
-		brt_error(m, "out of memory");
-		su->status = BRT_EFAIL;
-		return;
-	}
-	nerr = take_mpi_options(pt, &su->mo, argc, argv, rest, &nrest);
-	su->status = brt_parse_args(&su->o, m, p, nrest, rest);
-	free(rest);
-	if (nerr && !su->o.help)
-		su->status = BRT_EUSAGE;
+	su->status = brt_parse_kind(&su->o, m, p, &kind, argc, argv);
 	if (su->status != BRT_OK)
 		return;
-	/* the single-process loop's fault options, not the ranks' yet:
-	 * refused rather than ignored */
-	if (!su->o.help && (su->o.check_finite || su->o.stop_on_overrun)) {
-		brt_error(m, "%s: not available on MPI ranks yet",
-		          su->o.check_finite ? "--check-finite"
-		                             : "--stop-on-overrun");
-		su->status = BRT_EUSAGE;
-		return;
-	}
 	if (su->o.help) {
-		if (nerr) {
-			su->status = BRT_EUSAGE;
-			return;
-		}
 		brt_usage(stdout, m, &su->o, p);
-		mpi_usage(stdout, pt, &su->mo);
+		mpi_usage(stdout, pt, &su->o, &kind);
 		if (fflush(stdout) == EOF || ferror(stdout)) {
 			brt_error(m, "cannot write the help: %s", strerror(errno));
 			su->status = BRT_EFAIL;
