@@ -157,6 +157,11 @@ once err.txt "duo: error: unknown option '--bogus'; try --help"
 once err.txt "duo: error: --coupling: expected exact or decoupled, not 'loose'"
 once err.txt "duo: error: --fault 5:1: rank 5 does not exist; the partition has ranks 0 to 1"
 once err.txt "duo: error: --timeout: expected a number of seconds > 0, not '0'"
+# the single-process loop's fault options are refused, not ignored
+job 2 --check-finite --realtime --stop-on-overrun
+expect 2 "--check-finite, --stop-on-overrun"
+once err.txt "duo: error: --check-finite: not available on MPI ranks yet"
+once err.txt "duo: error: --stop-on-overrun: not available on MPI ranks yet"
 job 2 --solver cvode
 expect 2 "cvode"
 once err.txt "duo: error: the cvode solver does not run under MPI"
