@@ -259,6 +259,11 @@ void emit_projection(Emit *e, const Block *k);
 void emit_body(Buf *out, const char *text, const char *const *args);
 /* Appends text with lines longer than 80 columns broken. */
 void emit_wrap(Buf *out, const char *text);
+/* 1 if m is a big model (more blocks than emit_c.c's FUSE_MAX, or
+ * blockc --split-blocks): its functions are written in parts, without
+ * lane groups, and a batch step runs the single process's step on an
+ * instance gathered into the model's structs. */
+int emit_big(const Model *m);
 /* 1 if b's states live in a lane group field (emit_c.c). */
 int emit_inlane(const Block *b);
 /* 1 if the C text uses name as a variable: a whole word, not a member,

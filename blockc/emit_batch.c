@@ -159,6 +159,33 @@ inputs_zero(Buf *o, const Model *m, const char *ind)
  * lane l of the block of instances at Xb, pb, for a loop over the lanes
  * that the compiler vectorises.  With `cuda`, <m>_steps_<method>: steps
  * s0 to s1 of instance k with its states in registers throughout. */
+/* A big model's CPU step (emit_big): lane l's states and parameters
+ * gathered into the model's structs and stepped by the single process's
+ * own <m>_step, whose functions come in parts; written out, its stages
+ * would make one function of the whole model per method. */
+static void
+kernel_big(Buf *o, const Model *m, const Tableau *tb)
+{
+	emit_subst(o, xprintf("/* One %s step of lane l of a block, from t to t + h, "
+	           "by the model's own\n * step on the lane gathered into its "
+	           "structs (a big model). */\nstatic void\n"
+	           "$_step1_%s(const double *BLOCKC_RESTRICT pb,\n    "
+	           "double *BLOCKC_RESTRICT Xb, size_t l, double t, double h)\n{\n"
+	           "\t$_States x;\n\t$_Params p;\n\t$_Inputs u;\n"
+	           "\tdouble *xv = (double *)&x, *pv = (double *)&p;\n"
+	           "\tsize_t j;\n\n"
+	           "\tfor (j = 0; j < $_NX; j++)\n"
+	           "\t\txv[j] = Xb[j * BRT_BATCH_BLOCK + l];\n"
+	           "\tfor (j = 0; j < $_NP; j++)\n"
+	           "\t\tpv[j] = pb[j * BRT_BATCH_BLOCK + l];\n", tb->name, tb->name),
+	           m->name);
+	inputs_zero(o, m, "\t");
+	emit_subst(o, xprintf("\tu.t0 = t;\n\t$_step(%s, t, h, &x, &u, &p);\n"
+	           "\tfor (j = 0; j < $_NX; j++)\n"
+	           "\t\tXb[j * BRT_BATCH_BLOCK + l] = xv[j];\n}\n\n", tb->enumname),
+	           m->name);
+}
+
 static void
 kernels(Buf *o, const Model *m, int cuda)
 {
@@ -169,6 +196,10 @@ kernels(Buf *o, const Model *m, int cuda)
 		char *body;
 		if (!(m->methods & 1u << i))
 			continue;
+		if (!cuda && emit_big(m)) {
+			kernel_big(o, m, tb);
+			continue;
+		}
 		body = stepbody(m, tb);
 		/* the inputs struct and the parameters, where the step reads them */
 		int useu = emit_uses(body, "u");

@@ -55,8 +55,8 @@ enum { FUSE_MAX = 400, PART_BLOCKS = 200 };
 /* 1 if m's functions may be split: it has more than FUSE_MAX blocks,
  * or blockc --split-blocks says so.  Such a model has no lane groups,
  * whose loops would need their own parts. */
-static int
-split_big(const Model *m)
+int
+emit_big(const Model *m)
 {
 	return m->split > 0 || (m->split == 0 && m->nblocks > FUSE_MAX);
 }
@@ -152,7 +152,7 @@ findlanes(const Model *m)
 	lanes.k = xalloc((size_t)m->nblocks * sizeof *lanes.k + 1);
 	for (i = 0; i < m->nblocks; i++)
 		lanes.of[i] = -1;
-	if (split_big(m))
+	if (emit_big(m))
 		return;
 	dn = need_of(m, 1, NULL, ALLSTATES);
 	for (i = 0; i < m->nblocks; i++)
@@ -852,7 +852,7 @@ params_c(Buf *o, const Model *m, Files *fs)
 				buf_puts(&b, ";\n");
 			}
 		}
-		if (any && split_big(m))
+		if (any && emit_big(m))
 			part_cut(fs, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
 			         args);
 	}
@@ -902,7 +902,7 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 	const char *call = xprintf("\t%s_init_%%d(x, p);\n", m->name);
 	Buf b = {0}, parts = {0}, calls = {0};
 	Emit local;
-	int i, j, filled = 0, nparts = 0, big = split_big(m);
+	int i, j, filled = 0, nparts = 0, big = emit_big(m);
 
 	local = *e;
 	local.b = &b;
@@ -994,7 +994,7 @@ blocks_range(Emit *e, const Need *n, int from, int to)
 		if (!n->block[k->index])
 			continue;
 		/* a blank line between groups; a big model's comments alone */
-		if (count++ && !split_big(m))
+		if (count++ && !emit_big(m))
 			buf_putc(e->b, '\n');
 		comment(e->b, m, k);
 		if (k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT) {
@@ -1233,7 +1233,7 @@ update_spill(const Model *m)
 	unsigned char *spill;
 	int i, count = 0;
 
-	if (!m->memory || !split_big(m))
+	if (!m->memory || !emit_big(m))
 		return NULL;
 	n = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
 	for (i = 0; i < m->nblocks; i++)
@@ -1373,7 +1373,7 @@ split_plan(const Model *m, const Need *n, int derivs)
 	for (i = 0; i < m->nblocks; i++)
 		count += n->block[i] != 0;
 	budget = m->split > 0 ? m->split : PART_BLOCKS;
-	if (!split_big(m) || (m->split == 0 && count <= FUSE_MAX))
+	if (!emit_big(m) || (m->split == 0 && count <= FUSE_MAX))
 		return sp;
 	sp.of = xalloc((size_t)m->nblocks * sizeof *sp.of + 1);
 	sp.dof = xalloc((size_t)m->nblocks * sizeof *sp.dof + 1);
@@ -1563,7 +1563,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 		const Block *k = &m->blocks[parted ? sp->dlist[part][i] : m->order[i]];
 		if (!k->nx || (group == NOTINLANES && emit_inlane(k)))
 			continue;
-		if (!first && !split_big(m))
+		if (!first && !emit_big(m))
 			buf_putc(&b, '\n');
 		first = 0;
 		buf_printf(&b, "\t/* %s '%s': derivatives */\n",
@@ -2052,7 +2052,7 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 	           "    const %s_Inputs *BLOCKC_RESTRICT u,\n"
 	           "    const %s_Params *BLOCKC_RESTRICT p)\n{\n",
 	           m->name, tb->name, m->name, m->name, m->name);
-	for (j = flat = 0; split_big(m) && j < nf; j++)
+	for (j = flat = 0; emit_big(m) && j < nf; j++)
 		flat += f[j].n;
 	if (nf > 0)
 		rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),

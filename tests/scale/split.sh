@@ -4,7 +4,8 @@
 # -1: the plain path), then with its functions cut into parts of 1, 2
 # and 5 blocks, so that nearly every signal crosses a part and lives in
 # the Signals struct; every trace must equal the whole one exactly
-# (atol = rtol = 0).
+# (atol = rtol = 0), and so must the CPU batch target's traced instance
+# in parts of 2 blocks.
 #
 #   sh split.sh <blockc> <scratch directory> DIAGRAM.xml...
 set -u
@@ -39,6 +40,16 @@ for d in "$@"; do
 		fi
 		n=$((n + 1))
 	done
+	# the CPU batch target of a big model steps each instance with the
+	# single process's own step, in parts
+	if ! "$blockc" test "$d" --target batch --golden "$name.whole.csv" \
+		--atol 0 --rtol 0 --split-blocks 2 -q > "$name.batch.log" 2>&1; then
+		echo "FAIL: $name: the batch target in parts of 2 blocks differs"
+		sed 's/^/  | /' "$name.batch.log" | head -20
+		fail=1
+	else
+		n=$((n + 1))
+	fi
 done
-echo "split.sh: $n split builds equal their whole build"
+echo "split.sh: $n split builds (single process and batch) equal their whole build"
 exit $fail
