@@ -334,6 +334,22 @@ typedef struct {
 	int first;            /* the first block (execution order) at it */
 } Rate;
 
+/* A lane group (lanes.c): state blocks that every step function steps
+ * together, their states side by side in one field. */
+typedef struct {
+	const char *name;     /* the States field, "lanes_<first block>" */
+	int *member;          /* block indices, document order */
+	int n;
+	int nx;
+} Lane;
+
+typedef struct Lanes {
+	Lane *g;
+	int ng;
+	int *of;              /* per block: its group, or -1 */
+	int *k;               /* per block: its lane */
+} Lanes;
+
 typedef struct {
 	const char *name;
 	const char *file;
@@ -353,6 +369,7 @@ typedef struct {
 	                       * blockc's choice by size, -1 never split
 	                       * (blockc --split-blocks) */
 	int *order;           /* execution order: block indices (sort.c) */
+	const Lanes *lanes;   /* the lane groups (lanes.c) */
 	int norder;
 	char hash[17];
 } Model;
@@ -369,6 +386,8 @@ int sort_model(Model *m);
  * direct feedthrough: what sort_model reports), or -1; for blockc graph. */
 int *sort_loops(const Model *m);
 int rates_model(Model *m);
+/* lanes.c: finds the lane groups of the sorted model, into m->lanes. */
+void lanes_model(Model *m);
 /* names.c: gives every block, tunable parameter and coefficient a C name
  * that no other identifier of the generated code takes (elab_model calls
  * it last, on a model without errors). */

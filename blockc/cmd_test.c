@@ -385,6 +385,7 @@ cmd_test(int argc, char **argv)
 		return EXIT_USER;
 	verify_model(m, 1);
 	m->split = split;
+	lanes_model(m);
 	/* a run with --solver M needs M generated */
 	for (i = 0; i < nrun; i++) {
 		const char *a = runargs[i];

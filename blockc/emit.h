@@ -265,7 +265,7 @@ void emit_wrap(Buf *out, const char *text);
  * instance gathered into the model's structs. */
 int emit_big(const Model *m);
 /* 1 if b's states live in a lane group field (emit_c.c). */
-int emit_inlane(const Block *b);
+int emit_inlane(const Model *m, const Block *b);
 /* 1 if the C text uses name as a variable: a whole word, not a member,
  * outside comments. */
 int emit_uses(const char *text, const char *name);

@@ -61,155 +61,7 @@ emit_big(const Model *m)
 	return m->split > 0 || (m->split == 0 && m->nblocks > FUSE_MAX);
 }
 
-/* ---- lane groups -------------------------------------------------------------- */
-
-/* A lane group: state blocks of one kind and shape, each driven by
- * state-independent signals alone (sources and what they feed) and read
- * by no derivative.  Within a step no such block depends on another
- * state, so each takes its whole step alone, all its stage values in
- * registers; a group of them shares one loop over lanes, with their
- * states side by side in one field, x->G[state][lane], so the C compiler
- * can vectorise across the blocks.  This is where the data lives, the
- * backend's decision: the blocks' own code is unchanged. */
-typedef struct {
-	const char *name;     /* the States field, "lanes_<first block>" */
-	int *member;          /* block indices, document order */
-	int n;
-	int nx;
-} Lane;
-
-
-static struct {
-	Lane *g;
-	int ng;
-	int *of;              /* per block: its group, or -1 */
-	int *k;               /* per block: its lane */
-} lanes;
-
-
-/* The class of a coefficient element, as far as block code looks at it:
- * 0, 1, -1, +inf and -inf are written specially, anything else is read. */
-static char
-termclass(const Coef *c, int i)
-{
-	const Term *t = c->t[i];
-	if (c->derived || !term_is_const(t))
-		return 'o';
-	if (t->val == 0)
-		return '0';
-	if (t->val == 1)
-		return '1';
-	if (t->val == -1)
-		return 'm';
-	if (isinf(t->val))
-		return t->val > 0 ? 'I' : 'J';
-	return 'o';
-}
-
-/* "kind nx coefficient shapes", or NULL if b cannot be in a lane;
- * read[i] tells whether a derivative reads an output of block i. */
-static const char *
-lanekey(const Block *b, const unsigned char *stdep, const unsigned char *read)
-{
-	Buf k = {0};
-	const char *r;
-	unsigned dc = block_ops[b->kind]->dcoefs;
-	int c, i;
-
-	if (!dc || !b->nx || b->virt || b->nd || b->gate >= 0)
-		return NULL;   /* a reset or a gate acts outside the lanes */
-	for (i = 0; i < b->nin; i++)
-		if (b->in[i].width != 1 || stdep[b->in[i].block])
-			return NULL;
-	if (read[b->index])
-		return NULL;
-	buf_printf(&k, "%d %d %d", b->kind, b->nx, b->nin);
-	for (c = 0; c < b->ncoef; c++) {
-		if (!(dc & 1u << c))
-			continue;
-		buf_printf(&k, " %d:", b->coef[c].n);
-		for (i = 0; i < b->coef[c].n; i++)
-			buf_putc(&k, termclass(&b->coef[c], i));
-	}
-	r = xstrdup(k.s);
-	free(k.s);
-	return r;
-}
-
-static void
-findlanes(const Model *m)
-{
-	unsigned char *stdep = xalloc((size_t)m->nblocks + 1);
-	unsigned char *read = xalloc((size_t)m->nblocks + 1);
-	const char **key = xalloc((size_t)m->nblocks * sizeof *key + 1);
-	Map groups = {0}, names = {0};
-	Need dn;
-	int i, j;
-
-	lanes.g = xalloc((size_t)m->nblocks * sizeof *lanes.g + 1);
-	lanes.ng = 0;
-	lanes.of = xalloc((size_t)m->nblocks * sizeof *lanes.of + 1);
-	lanes.k = xalloc((size_t)m->nblocks * sizeof *lanes.k + 1);
-	for (i = 0; i < m->nblocks; i++)
-		lanes.of[i] = -1;
-	if (emit_big(m))
-		return;
-	dn = need_of(m, 1, NULL, ALLSTATES);
-	for (i = 0; i < m->nblocks; i++)
-		for (j = 0; j < m->blocks[i].nout; j++)
-			read[i] |= dn.port[i][j];
-	/* state dependence, in execution order */
-	for (i = 0; i < m->norder; i++) {
-		const Block *b = &m->blocks[m->order[i]];
-		int d = b->nx > 0;
-		for (j = 0; j < b->nin; j++)
-			d |= b->ft[j] && stdep[b->in[j].block];
-		stdep[b->index] = (unsigned char)d;
-	}
-	for (i = 0; i < m->nblocks; i++)
-		map_put(&names, m->blocks[i].cname, i);
-	/* two passes: count each key's blocks, then place them */
-	for (i = 0; i < m->nblocks; i++) {
-		const Block *b = &m->blocks[i];
-		int g;
-		if (b->kind == BK_NKINDS || !(key[i] = lanekey(b, stdep, read)))
-			continue;
-		g = map_get(&groups, key[i], strlen(key[i]));
-		if (g < 0) {
-			g = lanes.ng++;
-			map_put(&groups, key[i], g);
-			lanes.g[g].nx = b->nx;
-		}
-		lanes.g[g].n++;
-	}
-	for (i = 0; i < lanes.ng; i++) {
-		lanes.g[i].member = xalloc((size_t)lanes.g[i].n * sizeof(int));
-		lanes.g[i].n = 0;
-	}
-	for (i = 0; i < m->nblocks; i++) {
-		Lane *g;
-		if (!key[i])
-			continue;
-		g = &lanes.g[map_get(&groups, key[i], strlen(key[i]))];
-		g->member[g->n++] = i;
-	}
-	/* a group of one is just a block */
-	for (i = j = 0; i < lanes.ng; i++) {
-		Lane *g = &lanes.g[i];
-		int k;
-		if (g->n < 2)
-			continue;
-		g->name = xprintf("lanes_%s", m->blocks[g->member[0]].cname);
-		while (map_get(&names, g->name, strlen(g->name)) >= 0)
-			g->name = xprintf("%s_", g->name);
-		for (k = 0; k < g->n; k++) {
-			lanes.of[g->member[k]] = j;
-			lanes.k[g->member[k]] = k;
-		}
-		lanes.g[j++] = *g;
-	}
-	lanes.ng = j;
-}
+/* ---- lane groups (m->lanes->c) ------------------------------------------------ */
 
 /* Appends the paths of g's blocks, the first eight and a count of the
  * rest, for comments. */
@@ -226,9 +78,9 @@ members(Buf *b, const Model *m, const Lane *g, const char *sep)
 }
 
 int
-emit_inlane(const Block *b)
+emit_inlane(const Model *m, const Block *b)
 {
-	return lanes.of && lanes.of[b->index] >= 0;
+	return m->lanes && m->lanes->of[b->index] >= 0;
 }
 
 /* ---- names and operands ---------------------------------------------------- */
@@ -261,7 +113,7 @@ const char *
 emit_in(Emit *e, const Block *b, int port, int i)
 {
 	const Input *in = &b->in[port];
-	if (e->lane && lanes.of[b->index] >= 0)
+	if (e->lane && emit_inlane(e->m, b))
 		return e->lanein[port];
 	return sigel(e, in->block, in->port, in->width == 1 ? 0 : i);
 }
@@ -281,9 +133,10 @@ emit_x(Emit *e, const Block *b, int i)
 		return xprintf("%s_%s_%d", e->xnames, b->cname, i);
 	if (e->xloc)
 		return xprintf("%s%d", e->xloc, i);
-	if (emit_inlane(b))
-		return xprintf("%s%s[%d][%d]", e->x, lanes.g[lanes.of[b->index]].name,
-		               i, lanes.k[b->index]);
+	if (emit_inlane(e->m, b))
+		return xprintf("%s%s[%d][%d]", e->x,
+		               e->m->lanes->g[e->m->lanes->of[b->index]].name, i,
+		               e->m->lanes->k[b->index]);
 	if (b->nx == 1)
 		return xprintf("%s%s", e->x, b->cname);
 	return xprintf("%s%s[%d]", e->x, b->cname, i);
@@ -312,9 +165,9 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 		i = 0;
 	if (i >= k->n)
 		ICE("coefficient %s has no element %d", k->name, i);
-	if (e->lane && emit_inlane(b))
+	if (e->lane && emit_inlane(e->m, b))
 		return xprintf("%s%s_%s[%d][%s]", e->p,
-		               lanes.g[lanes.of[b->index]].name,
+		               e->m->lanes->g[e->m->lanes->of[b->index]].name,
 		               k->name + strlen(b->cname) + 1, i, e->lane);
 	if (k->derived && e->pmacro)
 		return xprintf("%s(%s, %d)", e->pmacro, k->name, i);
@@ -856,8 +709,8 @@ params_c(Buf *o, const Model *m, Files *fs)
 			part_cut(fs, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
 			         args);
 	}
-	for (i = 0; i < lanes.ng; i++) {
-		const Lane *g = &lanes.g[i];
+	for (i = 0; i < m->lanes->ng; i++) {
+		const Lane *g = &m->lanes->g[i];
 		const Block *rep = &m->blocks[g->member[0]];
 		int c, k;
 		buf_printf(&b, "\t/* lanes of %s */\n", g->name);
@@ -1404,7 +1257,7 @@ split_plan(const Model *m, const Need *n, int derivs)
 	for (i = 0; derivs && i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
 		int d = sp.of[i] > 0 ? sp.of[i] : 0;
-		if (!k->nx || emit_inlane(k))
+		if (!k->nx || emit_inlane(m, k))
 			continue;
 		for (j = 0; j < k->nin; j++)
 			if (sp.of[k->in[j].block] > d)
@@ -1482,7 +1335,7 @@ outputs_body(Buf *o, const Model *m, Emit *e, const Split *sp, int part)
 {
 	const char *const args[] = {"t", "x", "u", "p", "y", NULL};
 	const char *const pargs[] = {"t", "x", "u", "p", "y", "s", NULL};
-	Need n = sp->n ? sp->need : need_of(m, 0, lanes.of, ALLSTATES);
+	Need n = sp->n ? sp->need : need_of(m, 0, m->lanes->of, ALLSTATES);
 	Buf b = {0}, pruned = {0};
 	Emit local;
 
@@ -1544,7 +1397,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 	const char *const margs[] = {"t", "xm", "x", "u", "p", "dx", NULL};
 	const char *const pargs[] = {"t", "xm", "x", "u", "p", "dx", "s", NULL};
 	int parted = sp->n > 0;
-	Need n = parted ? sp->need : need_of(m, 1, lanes.of, group);
+	Need n = parted ? sp->need : need_of(m, 1, m->lanes->of, group);
 	Buf b = {0}, out = {0};
 	Emit local;
 	int i, j, first, nd = parted ? sp->dn[part] : m->norder;
@@ -1561,7 +1414,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 		first = !emit_blocks(e, &n);
 	for (i = 0; i < nd; i++) {
 		const Block *k = &m->blocks[parted ? sp->dlist[part][i] : m->order[i]];
-		if (!k->nx || (group == NOTINLANES && emit_inlane(k)))
+		if (!k->nx || (group == NOTINLANES && emit_inlane(m, k)))
 			continue;
 		if (!first && !emit_big(m))
 			buf_putc(&b, '\n');
@@ -1617,7 +1470,7 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
 		free(body);
 		buf_puts(q, "}\n\n");
 	}
-	if (rest || !lanes.ng) {
+	if (rest || !m->lanes->ng) {
 		char *body;
 		emit_subst(o, "static inline BLOCKC_HOSTDEV void\n$_derivs(double t, "
 		      "const $_States *xm, const $_States *x,\n    const $_Inputs *u, "
@@ -1628,7 +1481,7 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
 				emit_subst(o, xprintf("\t$_derivs_%d(t, xm, x, u, p, dx, &s);\n",
 				           i + 1), nm);
 		} else {
-			body = derivs_body(m, e, lanes.ng ? NOTINLANES : ALLSTATES, 1,
+			body = derivs_body(m, e, m->lanes->ng ? NOTINLANES : ALLSTATES, 1,
 			                   &whole, 0);
 			buf_puts(o, body);
 			free(body);
@@ -1637,7 +1490,7 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
 	}
 	emit_subst(o, "BLOCKC_HOSTDEV void\n$_derivatives(double t, const $_States *x, "
 	      "const $_Inputs *u,\n    const $_Params *p, $_States *dx)\n{\n", nm);
-	if (lanes.ng) {
+	if (m->lanes->ng) {
 		char *body = derivs_body(m, e, ALLSTATES, 0, &whole, 0);
 		buf_puts(o, body);
 		free(body);
@@ -1915,9 +1768,9 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 static void
 lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 {
-	const Lane *g = &lanes.g[gi];
+	const Lane *g = &m->lanes->g[gi];
 	const Block *rep = &m->blocks[g->member[0]];
-	Need n = need_of(m, 1, lanes.of, gi);
+	Need n = need_of(m, 1, m->lanes->of, gi);
 	Emit e = {0};
 	Buf lb = {0}, *outer;
 	int s, i, k, j, *same;
@@ -2057,7 +1910,7 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 	if (nf > 0)
 		rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
 		          xprintf("%s_derivs", m->name), 0, "", flat);
-	for (j = 0; j < lanes.ng; j++) {
+	for (j = 0; j < m->lanes->ng; j++) {
 		if (j || nf)
 			buf_putc(&b, '\n');
 		lanestep(&b, m, tb, j);
@@ -2074,7 +1927,7 @@ step_c(Buf *o, const Model *m, int limits)
 	int nf = 0, i;
 
 	for (i = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(&m->blocks[i])) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(m, &m->blocks[i])) {
 			f[nf].cname = m->blocks[i].cname;
 			f[nf++].n = m->blocks[i].nx;
 		}
@@ -2200,14 +2053,14 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_printf(o, "} %s_Outputs;\n\n/* %s */\ntypedef struct {\n", nm,
 	           m->memory ? "Continuous states, then memory." : "Continuous states.");
 	for (i = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(&m->blocks[i])) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(m, &m->blocks[i])) {
 			field(o, m->blocks[i].cname, m->blocks[i].nx,
 			      xprintf("%s '%s'", block_type(m->blocks[i].kind),
 			              m->blocks[i].path));
 			any = 1;
-		} else if (m->blocks[i].nx && emit_inlane(&m->blocks[i]) &&
-		           lanes.k[i] == 0) {
-			const Lane *g = &lanes.g[lanes.of[i]];
+		} else if (m->blocks[i].nx && emit_inlane(m, &m->blocks[i]) &&
+		           m->lanes->k[i] == 0) {
+			const Lane *g = &m->lanes->g[m->lanes->of[i]];
 			Buf c = {0};
 			buf_printf(&c, "%s ", block_type(m->blocks[i].kind));
 			members(&c, m, g, ", ");
@@ -2256,8 +2109,8 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 			      block_type(m->blocks[i].kind), m->blocks[i].path));
 			any = 1;
 		}
-	for (i = 0; i < lanes.ng; i++) {
-		const Lane *g = &lanes.g[i];
+	for (i = 0; i < m->lanes->ng; i++) {
+		const Lane *g = &m->lanes->g[i];
 		const Block *rep = &m->blocks[g->member[0]];
 		for (j = 0; j < rep->ncoef; j++)
 			if (block_ops[rep->kind]->dcoefs & 1u << j) {
@@ -2326,15 +2179,15 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	         widths, nout, 0);
 	counts[1] = nout;
 	for (i = k = 0; i < m->nblocks; i++)
-		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(&m->blocks[i])) {
+		if (m->blocks[i].nx && !m->blocks[i].virt && !emit_inlane(m, &m->blocks[i])) {
 			names[k] = m->blocks[i].label;
 			cnames[k] = m->blocks[i].cname;
 			paths[k] = m->blocks[i].path;
 			widths[k++] = m->blocks[i].nx;
 			nx += m->blocks[i].nx;
-		} else if (m->blocks[i].nx && emit_inlane(&m->blocks[i]) &&
-		           lanes.k[i] == 0) {
-			const Lane *g = &lanes.g[lanes.of[i]];
+		} else if (m->blocks[i].nx && emit_inlane(m, &m->blocks[i]) &&
+		           m->lanes->k[i] == 0) {
+			const Lane *g = &m->lanes->g[m->lanes->of[i]];
 			Buf p = {0};
 			members(&p, m, g, " ");
 			names[k] = cnames[k] = g->name;
@@ -2534,7 +2387,6 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 	e.x = "x->";
 	e.u = "u->";
 	e.p = "p->";
-	findlanes(m);
 	header(h, m, ins, nin, outs, nout);
 	buf_printf(c, "/*\n * %s.c - generated by blockc from %s.\n * Edit the "
 	           "diagram, not this file.\n */\n#include <math.h>\n"
@@ -2553,8 +2405,8 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 	emit_includes(data, m);
 	buf_putc(data, '\n');
 	{
-		Need on = need_of(m, 0, lanes.of, ALLSTATES);
-		Need dn = need_of(m, 1, lanes.of, ALLSTATES);
+		Need on = need_of(m, 0, m->lanes->of, ALLSTATES);
+		Need dn = need_of(m, 1, m->lanes->of, ALLSTATES);
 		Buf fl = {0};
 		unsigned char *done = xalloc((size_t)m->nblocks + 1);
 		osp = split_plan(m, &on, 0);
@@ -2580,7 +2432,7 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 		update_c(c, m, &e, f);
 	for (i = 0; i < m->nblocks; i++)
 		rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
-		        !emit_inlane(&m->blocks[i]);
+		        !emit_inlane(m, &m->blocks[i]);
 	derivs_c(c, m, &e, rest, &dsp, f);
 	step_c(c, m, project_c(c, m, &e));
 	events_c(c, m, &e);

@@ -217,7 +217,7 @@ fields(const Model *m, const Partition *pt, int r, Field *f)
 		const Block *k = &m->blocks[i];
 		if (!owns(pt, k, r))
 			continue;
-		if (!emit_inlane(k)) {
+		if (!emit_inlane(m, k)) {
 			f[nf].cname = k->cname;
 			f[nf++].n = k->nx;
 			continue;

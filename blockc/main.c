@@ -215,6 +215,7 @@ main(int argc, char **argv)
 		dump_model(&dump, m);
 	if (!sort_model(m) || !rates_model(m))
 		goto out;
+	lanes_model(m);
 	verify_model(m, 1);
 	if (dsort)
 		dump_order(&dump, m);

@@ -82,6 +82,7 @@ pipeline(const uint8_t *data, size_t size)
 	if (!sort_model(m) || !rates_model(m))
 		return;
 	verify_model(m, 1);
+	lanes_model(m);
 	emit_c_sources(m, &h, &c);
 	free(h.s);
 	free(c.s);
