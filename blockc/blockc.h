@@ -10,7 +10,9 @@
  *                names.c      ... and the C name of everything it defines
  *   sort_model   sort.c       execution order, algebraic loops
  *   rates_model  rates.c      sample times: each block's rate
- *   emit         emit_c.c     Model -> C files, through a Backend
+ *   lanes_model  lanes.c      the state blocks stepped together in loops
+ *   emit         emit_c.c     Model -> C files, through a Backend (the
+ *                             block code through emit.c, which all share)
  *                emit_mpi.c   ... or partitioned over MPI ranks (partition.c)
  *                emit_batch.c ... or as a batch of instances (CPU or CUDA)
  *
@@ -451,7 +453,7 @@ typedef struct {
 	/* The coefficients (bit c for Block.coef[c]) that emit_deriv reads.
 	 * Nonzero marks a kind whose derivative reads nothing but these, its
 	 * own states and its inputs, so that alike blocks can share a lane
-	 * loop (emit_c.c). */
+	 * loop (lanes.c). */
 	unsigned dcoefs;
 	/* Outputs from this port on feed through from the inputs while the
 	 * ones before do not (0: no such split).  elaborate.c then gives

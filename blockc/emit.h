@@ -21,7 +21,7 @@ struct Emit {
 	const char *u;    /* input access prefix, e.g. "u->" */
 	const char *p;    /* parameter access prefix, e.g. "p->" */
 	const char *sfx;  /* appended to signal names (stage copies), or "" */
-	/* Inside a lane loop (see emit_c.c): the lane variable, and the
+	/* Inside a lane loop (lanes.c, emit_c.c): the lane variable, and the
 	 * prefix of the scalar locals that hold the current stage's states;
 	 * NULL elsewhere. */
 	const char *lane;
@@ -236,10 +236,43 @@ void rk_mask(Buf *b, unsigned methods);
 void rk_switch(Buf *b, const Model *m, const char *ind, const char *var,
                const char *call);
 
-/* ---- emit_c.c: pieces other backends reuse --------------------------------- */
+/* A function over more blocks than FUSE_MAX is written in parts of at
+ * most PART_BLOCKS blocks each, in execution order, which the function
+ * calls in turn: a C compiler's time grows faster than linearly in the
+ * size of one function (register allocation, vectorisation, value
+ * numbering), and a part's stays bounded.  The signals that one part
+ * computes and a later one reads live in the Signals struct on the
+ * function's stack (Emit.spill), the rest stay locals.  Up to FUSE_MAX
+ * blocks a function stays whole, the stages fused by the C compiler
+ * (bench/threshold.sh measures both sides of the threshold). */
+enum { FUSE_MAX = 400, PART_BLOCKS = 200 };
+
+/* What emit_update_some writes: the restarts of enabled subsystems, the
+ * stores and memory updates of the blocks, the control ports' memory,
+ * the step counter. */
+enum { UPD_RESETS = 1, UPD_STORES = 2, UPD_CONTROL = 4, UPD_TICK = 8,
+       UPD_ALL = 15 };
+
+/* emit_update_rest of what, the stores and updates those of the blocks
+ * at order[from .. to) alone (a big model's update in parts). */
+const char *emit_update_some(Emit *e, const char *evaluated,
+                             const unsigned char *mine, unsigned what,
+                             int from, int to);
+/* emit_blocks over the blocks at order[from .. to) alone. */
+int emit_blocks_range(Emit *e, const Need *n, int from, int to);
+/* Text of element i of output `port` of block `block`. */
+const char *emit_sigel(const Emit *e, int block, int port, int i);
+/* Appends block k's trace comment, with its rate when m is given and
+ * the rate is discrete. */
+void emit_comment_at(Buf *b, const Model *m, const Block *k);
+
+/* ---- emit_c.c: the single-process sources, which every backend includes */
 
 /* The single-process <m>.h and <m>.c, before line wrapping. */
 void emit_c_sources(const Model *m, Buf *h, Buf *c);
+
+/* ---- emit.c: pieces every backend uses --------------------------------- */
+
 /* Appends the code of the blocks in n, in execution order; a root
  * Outport writes its field of the Outputs struct.  Returns how many. */
 int emit_blocks(Emit *e, const Need *n);
@@ -259,12 +292,12 @@ void emit_projection(Emit *e, const Block *k);
 void emit_body(Buf *out, const char *text, const char *const *args);
 /* Appends text with lines longer than 80 columns broken. */
 void emit_wrap(Buf *out, const char *text);
-/* 1 if m is a big model (more blocks than emit_c.c's FUSE_MAX, or
+/* 1 if m is a big model (more blocks than FUSE_MAX, or
  * blockc --split-blocks): its functions are written in parts, without
  * lane groups, and a batch step runs the single process's step on an
  * instance gathered into the model's structs. */
 int emit_big(const Model *m);
-/* 1 if b's states live in a lane group field (emit_c.c). */
+/* 1 if b's states live in a lane group field (lanes.c). */
 int emit_inlane(const Model *m, const Block *b);
 /* 1 if the C text uses name as a variable: a whole word, not a member,
  * outside comments. */

@@ -1,0 +1,1053 @@
+/*
+ * emit.c - the emitter every backend shares: how block code reads its
+ * operands (signals, states, memory, coefficients, inputs) and where
+ * each lives, the outputs and derivatives of the blocks a function
+ * needs, the memory update of a major step, the pruning of what no
+ * statement reads, and the files' line wrapping and writing.
+ *
+ * A block's code is written once, in blocks*.c, through Emit; a backend
+ * (emit_c.c, emit_mpi.c, emit_batch.c) only sets the access prefixes in
+ * Emit and decides which functions hold which blocks.  Assumes a sorted
+ * model whose lanes are found (lanes.c).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "blockc.h"
+#include "blocklib.h"
+#include "emit.h"
+#include "../runtime/brt_model.h"
+
+void
+emit_subst(Buf *o, const char *tmpl, const char *name)
+{
+	for (; *tmpl; tmpl++)
+		if (*tmpl == '$')
+			buf_puts(o, name);
+		else
+			buf_putc(o, *tmpl);
+}
+
+/* 1 if m's functions may be split: it has more than FUSE_MAX blocks,
+ * or blockc --split-blocks says so.  Such a model has no lane groups,
+ * whose loops would need their own parts. */
+int
+emit_big(const Model *m)
+{
+	return m->split > 0 || (m->split == 0 && m->nblocks > FUSE_MAX);
+}
+
+int
+emit_inlane(const Model *m, const Block *b)
+{
+	return m->lanes && m->lanes->of[b->index] >= 0;
+}
+
+/* ---- names and operands ---------------------------------------------------- */
+
+static const char *resets_of(const Emit *e, const Block *b);
+static const char *initial(const Emit *e, const Block *b, int i,
+                           void (*fn)(Emit *, const Block *, int));
+
+const char *
+emit_signame(const Emit *e, int block, int port)
+{
+	const Block *b = &e->m->blocks[block];
+	const char *sfx = e->sfx ? e->sfx : "";
+	const char *s = e->spill && e->spill[block] ? "s->" : "";
+	if (b->nout == 1)
+		return xprintf("%s%s_y%s", s, b->cname, sfx);
+	return xprintf("%s%s_y%d%s", s, b->cname, port + 1, sfx);
+}
+
+const char *
+emit_sigel(const Emit *e, int block, int port, int i)
+{
+	const Block *b = &e->m->blocks[block];
+	if (b->out_width[port] == 1)
+		return emit_signame(e, block, port);
+	return xprintf("%s[%d]", emit_signame(e, block, port), i);
+}
+
+const char *
+emit_in(Emit *e, const Block *b, int port, int i)
+{
+	const Input *in = &b->in[port];
+	if (e->lane && emit_inlane(e->m, b))
+		return e->lanein[port];
+	return emit_sigel(e, in->block, in->port, in->width == 1 ? 0 : i);
+}
+
+const char *
+emit_x(Emit *e, const Block *b, int i)
+{
+	if (e->subst && resets_of(e, b)) {
+		/* a major step shows the reset its update is about to make */
+		Emit plain = *e;
+		plain.subst = 0;
+		return xprintf("(%s ? %s : %s)", resets_of(e, b),
+		               initial(e, b, i, block_ops[b->kind]->emit_init),
+		               emit_x(&plain, b, i));
+	}
+	if (e->xnames)
+		return xprintf("%s_%s_%d", e->xnames, b->cname, i);
+	if (e->xloc)
+		return xprintf("%s%d", e->xloc, i);
+	if (emit_inlane(e->m, b))
+		return xprintf("%s%s[%d][%d]", e->x,
+		               e->m->lanes->g[e->m->lanes->of[b->index]].name, i,
+		               e->m->lanes->k[b->index]);
+	if (b->nx == 1)
+		return xprintf("%s%s", e->x, b->cname);
+	return xprintf("%s%s[%d]", e->x, b->cname, i);
+}
+
+const char *
+emit_xmajor(Emit *e, const Block *b, int i)
+{
+	Emit m = *e;
+	if (e->xloc)
+		m.xloc = "x";   /* the lane loop keeps them in x0, x1, ... */
+	m.x = e->xm ? e->xm : e->x;
+	if (e->xnames)
+		m.xnames = e->xmnames ? e->xmnames : e->xnames;
+	return emit_x(&m, b, i);
+}
+
+const char *
+emit_coef(Emit *e, const Block *b, int c, int i)
+{
+	const Coef *k = &b->coef[c];
+	Buf s = {0};
+	const char *r;
+
+	if (k->n == 1)
+		i = 0;
+	if (i >= k->n)
+		ICE("coefficient %s has no element %d", k->name, i);
+	if (e->lane && emit_inlane(e->m, b))
+		return xprintf("%s%s_%s[%d][%s]", e->p,
+		               e->m->lanes->g[e->m->lanes->of[b->index]].name,
+		               k->name + strlen(b->cname) + 1, i, e->lane);
+	if (k->derived && e->pmacro)
+		return xprintf("%s(%s, %d)", e->pmacro, k->name, i);
+	if (k->derived)
+		return k->n == 1 ? xprintf("%s%s", e->p, k->name)
+		                 : xprintf("%s%s[%d]", e->p, k->name, i);
+	if (b->kind == BK_CONSTANT)
+		buf_double_signed(&s, k->t[i]->val);
+	else
+		buf_double(&s, k->t[i]->val);
+	r = xstrdup(s.s);
+	free(s.s);
+	return r;
+}
+
+const char *
+emit_input(Emit *e, const Block *b, int i)
+{
+	const char *idx = b->out_width[0] == 1 ? "" : xprintf("[%d]", i);
+	return xprintf("(%s%s%s + (%s - %st0) * %s%s_rate%s)", e->u, b->cname,
+	               idx, e->t, e->u, e->u, b->cname, idx);
+}
+
+const char *
+emit_heldname(const Block *b, int port)
+{
+	if (b->nout == 1)
+		return xprintf("%s_h", b->cname);
+	return xprintf("%s_h%d", b->cname, port + 1);
+}
+
+const char *
+emit_gatename(const Emit *e, const Block *g)
+{
+	return xprintf("%s%s_on%s", e->spill && e->spill[g->index] ? "s->" : "",
+	               g->cname, e->sfx ? e->sfx : "");
+}
+
+/* The reset flag of EnablePort g: "<g>_rst". */
+static const char *
+rstname(const Emit *e, const Block *g)
+{
+	return xprintf("%s%s_rst", e->spill && e->spill[g->index] ? "s->" : "",
+	               g->cname);
+}
+
+/* Appends the start of the statement that defines name: "const <type>
+ * name = ", or "name = " for a field of the Signals struct. */
+static void
+define(Buf *b, const char *type, const char *name)
+{
+	if (strncmp(name, "s->", 3) == 0)
+		buf_printf(b, "\t%s = ", name);
+	else
+		buf_printf(b, "\tconst %s %s = ", type, name);
+}
+
+/* The innermost EnablePort around b that resets `what` ("states",
+ * "outputs") when it disables, or NULL. */
+static const Block *
+resetgate(const Model *m, const Block *b, const char *what)
+{
+	int g;
+	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
+		if (m->blocks[g].kind == BK_ENABLEPORT &&
+		    bk_enable_resets(&m->blocks[g], what))
+			return &m->blocks[g];
+	return NULL;
+}
+
+/* The reset flags, "<gate>_rst || ...", of the enabled subsystems
+ * around b that reset their states when enabled again, or NULL. */
+static const char *
+resets_of(const Emit *e, const Block *b)
+{
+	const Model *m = e->m;
+	const char *r = NULL;
+	int g;
+	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
+		if (m->blocks[g].kind == BK_ENABLEPORT &&
+		    bk_enable_resets(&m->blocks[g], "states")) {
+			const char *f = rstname(e, &m->blocks[g]);
+			r = r ? xprintf("%s || %s", r, f) : f;
+		}
+	return r;
+}
+
+/* The text of what fn(e, b, i) appends: an initial value. */
+static const char *
+initial(const Emit *e, const Block *b, int i,
+        void (*fn)(Emit *, const Block *, int))
+{
+	Emit t = *e;
+	Buf s = {0};
+	const char *r;
+	t.b = &s;
+	t.major = 0;
+	t.subst = 0;
+	fn(&t, b, i);
+	r = xstrdup(s.s ? s.s : "0.0");
+	free(s.s);
+	return r;
+}
+
+const char *
+emit_hitname(const Model *m, int r)
+{
+	if (r < 0 || (m->rates[r].ticks == 1 && m->rates[r].phase == 0))
+		return NULL;
+	return xprintf("hit%d", r + 1);
+}
+
+/* Text of memory member `member` (a field of the States struct). */
+static const char *
+memref(const Emit *e, const char *member)
+{
+	if (e->mmacro)
+		return xprintf("%s(%s)", e->mmacro, member);
+	return xprintf("%s%s", e->xm ? e->xm : e->x, member);
+}
+
+const char *
+emit_mem(Emit *e, const Block *b, int i)
+{
+	if (e->subst && resets_of(e, b)) {
+		Emit plain = *e;
+		plain.subst = 0;
+		return xprintf("(%s ? %s : %s)", resets_of(e, b),
+		               initial(e, b, i, block_ops[b->kind]->emit_minit),
+		               emit_mem(&plain, b, i));
+	}
+	if (b->nd == 1)
+		return memref(e, xprintf("%s_m", b->cname));
+	return memref(e, xprintf("%s_m[%d]", b->cname, i));
+}
+
+const char *
+emit_heldref(Emit *e, const Block *b, int port, int i)
+{
+	if (b->out_width[port] == 1)
+		return memref(e, emit_heldname(b, port));
+	return memref(e, xprintf("%s[%d]", emit_heldname(b, port), i));
+}
+
+void
+emit_includes(Buf *o, const Model *m)
+{
+	Emit e = {0};
+	const char *done[BK_NKINDS] = {0};
+	int k, i, j, ndone = 0;
+	for (k = 0; k < BK_NKINDS; k++) {
+		const char *h = block_ops[k]->header;
+		if (!h)
+			continue;
+		for (j = 0; j < ndone && strcmp(done[j], h) != 0; j++)
+			;
+		for (i = 0; i < m->nblocks && j == ndone; i++)
+			if ((int)m->blocks[i].kind == k) {
+				buf_printf(o, "#include \"%s\"\n", h);
+				done[ndone++] = h;
+				break;
+			}
+	}
+	/* ---- block data (BlockOps.emit_data: lookup tables) ---- */
+	e.b = o;
+	e.m = m;
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].kind != BK_NKINDS &&
+		    block_ops[m->blocks[i].kind]->emit_data) {
+			size_t at = o->len;
+			buf_putc(o, '\n');
+			block_ops[m->blocks[i].kind]->emit_data(&e, &m->blocks[i]);
+			if (o->len == at + 1)   /* none: the data is another's */
+				o->s[o->len = at] = 0;
+		}
+}
+
+int
+coef_is(const Block *b, int c, int i, double v)
+{
+	const Coef *k = &b->coef[c];
+	const Term *t = k->t[k->n == 1 ? 0 : i];
+	return !k->derived && term_is_const(t) && t->val == v;
+}
+
+void
+emit_lin(Emit *e, int *first, const Block *b, int c, int i,
+         const char *operand)
+{
+	const Coef *k = &b->coef[c];
+	const Term *t = k->t[k->n == 1 ? 0 : i];
+
+	if (!k->derived && t->val == 0)
+		return;
+	if (!k->derived && (t->val == 1 || t->val == -1)) {
+		if (t->val < 0)
+			buf_printf(e->b, *first ? "-%s" : " - %s", operand);
+		else
+			buf_printf(e->b, *first ? "%s" : " + %s", operand);
+	} else if (!k->derived && t->val < 0 && !e->lane) {
+		Buf s = {0};
+		buf_double(&s, -t->val);
+		buf_printf(e->b, *first ? "-%s * %s" : " - %s * %s", s.s, operand);
+		free(s.s);
+	} else
+		buf_printf(e->b, *first ? "%s * %s" : " + %s * %s",
+		           emit_coef(e, b, c, i), operand);
+	*first = 0;
+}
+
+/* ---- pieces of the source ------------------------------------------------------ */
+
+/* The comment of block k, with its rate when it has a discrete one. */
+void
+emit_comment_at(Buf *b, const Model *m, const Block *k)
+{
+	const char *f = block_formula(k->kind), *s;
+	int len = (int)strlen(f), depth = 0;
+	Buf r = {0};
+
+	/* the formula ends at the first "; " outside brackets */
+	for (s = f; *s; s++) {
+		depth += (*s == '[' || *s == '(') - (*s == ']' || *s == ')');
+		if (depth == 0 && s[0] == ';' && s[1] == ' ') {
+			len = (int)(s - f);
+			break;
+		}
+	}
+
+	if (m && k->rate >= 0) {
+		buf_puts(&r, " [");
+		buf_num(&r, m->rates[k->rate].period);
+		buf_puts(&r, " s");
+		if (m->rates[k->rate].offset != 0) {
+			buf_puts(&r, " from ");
+			buf_num(&r, m->rates[k->rate].offset);
+			buf_puts(&r, " s");
+		}
+		buf_putc(&r, ']');
+	}
+	buf_printf(b, "\t/* %s '%s'%s: %.*s */\n", block_type(k->kind), k->path,
+	           r.s ? r.s : "", len, f);
+	free(r.s);
+}
+
+void
+emit_comment(Buf *b, const Block *k)
+{
+	emit_comment_at(b, NULL, k);
+}
+
+/* Appends output element i of port p of b: the block's expression, or
+ * for a held block its memory at the stages and between its hits. */
+/* Whether b's enabled subsystem ran at the last major step, as C. */
+static const char *
+gate_was(Emit *e, const Block *b)
+{
+	Emit plain = *e;
+	plain.subst = 0;
+	return xprintf("%s != 0.0", emit_mem(&plain, &e->m->blocks[b->gate], 0));
+}
+
+static void
+output_el(Emit *e, const Block *b, int p, int i)
+{
+	const char *held, *hit, *on, *off;
+
+	if (!emit_stored(b)) {
+		block_ops[b->kind]->emit_output(e, b, p, i);
+		return;
+	}
+	held = emit_heldref(e, b, p, i);
+	hit = emit_hitname(e->m, b->rate);
+	/* in an enabled or triggered subsystem: whether it runs, and what
+	 * it gives while disabled */
+	on = b->gate >= 0 ? emit_gatename(e, &e->m->blocks[b->gate]) : NULL;
+	off = resetgate(e->m, b, "outputs") ? "0.0" : held;
+	if (!e->major && emit_held(b)) {
+		buf_puts(e->b, held);
+		return;
+	}
+	if (!e->major || !hit) {
+		/* every stage of an enabled one, or a major step without a
+		 * rate to hit: at the first major step disabled, its states
+		 * stopped where the last enabled step left them, and so its
+		 * outputs, which then hold */
+		if (on && e->major && off == held && !emit_held(b) &&
+		    e->m->blocks[b->gate].kind == BK_ENABLEPORT)
+			on = xprintf("(%s || %s)", on, gate_was(e, b));
+		if (on)
+			buf_printf(e->b, "%s ? (", on);
+		block_ops[b->kind]->emit_output(e, b, p, i);
+		if (on)
+			buf_printf(e->b, ") : %s", off);
+		return;
+	}
+	if (on && off != held)
+		buf_printf(e->b, "%s ? (%s ? (", on, hit);
+	else if (on)
+		buf_printf(e->b, "%s && %s ? (", hit, on);
+	else
+		buf_printf(e->b, "%s ? (", hit);
+	block_ops[b->kind]->emit_output(e, b, p, i);
+	if (on && off != held)
+		buf_printf(e->b, ") : %s) : %s", held, off);
+	else
+		buf_printf(e->b, ") : %s", held);
+}
+
+/* Appends derivative i of b: gated by its enabled subsystem's flag. */
+void
+emit_deriv_el(Emit *e, const Block *b, int i)
+{
+	const char *on = b->gate >= 0 ? emit_gatename(e, &e->m->blocks[b->gate])
+	                              : NULL;
+	if (on)
+		buf_printf(e->b, "%s ? (", on);
+	block_ops[b->kind]->emit_deriv(e, b, i);
+	if (on)
+		buf_puts(e->b, ") : 0.0");
+}
+
+/* Declares the flag of EnablePort or TriggerPort g: at a major step from
+ * its input (and the flag around it), at the stages what the last major
+ * step decided; with states reset, the flag of being enabled again. */
+static void
+gate_of(Emit *e, const Block *g)
+{
+	const char *outer = g->gate >= 0
+	                    ? xprintf(" && %s", emit_gatename(e, &e->m->blocks[g->gate]))
+	                    : "";
+	const char *in = emit_in(e, g, 0, 0), *mem = emit_mem(e, g, 0);
+
+	define(e->b, "int", emit_gatename(e, g));
+	if (!e->major && g->kind == BK_ENABLEPORT)
+		buf_printf(e->b, "%s != 0.0;\n", mem);
+	else if (!e->major)   /* the stages hold a triggered subsystem */
+		buf_puts(e->b, "0;\n");
+	else if (g->kind == BK_ENABLEPORT)
+		buf_printf(e->b, "%s > 0.0%s;\n", in, outer);
+	else
+		buf_printf(e->b, "%s%s;\n", bk_edge(bk_trigger_edge(g), in, mem),
+		           outer);
+	if (e->major && g->kind == BK_ENABLEPORT && bk_enable_resets(g, "states")) {
+		define(e->b, "int", rstname(e, g));
+		buf_printf(e->b, "%s && %s == 0.0;\n", emit_gatename(e, g), mem);
+	}
+}
+
+/* Declares and computes the needed outputs of b as const locals. */
+static void
+outputs_of(Emit *e, const Block *b, const unsigned char *ports)
+{
+	int p, i;
+
+	for (p = 0; p < b->nout; p++) {
+		int w = b->out_width[p];
+		if (!ports[p])
+			continue;
+		if (w == 1) {
+			define(e->b, "double", emit_signame(e, b->index, p));
+			output_el(e, b, p, 0);
+			buf_puts(e->b, ";\n");
+			continue;
+		}
+		if (e->spill && e->spill[b->index]) {
+			for (i = 0; i < w; i++) {
+				buf_printf(e->b, "\t%s[%d] = ", emit_signame(e, b->index, p),
+				           i);
+				output_el(e, b, p, i);
+				buf_puts(e->b, ";\n");
+			}
+			continue;
+		}
+		buf_printf(e->b, "\tconst double %s[%d] = {\n",
+		           emit_signame(e, b->index, p), w);
+		for (i = 0; i < w; i++) {
+			buf_puts(e->b, "\t\t");
+			output_el(e, b, p, i);
+			buf_puts(e->b, i + 1 < w ? ",\n" : "\n");
+		}
+		buf_puts(e->b, "\t};\n");
+	}
+}
+
+/* Wraps a function body: emits (void) casts for the arguments that the
+ * code (comments aside) does not use. */
+int
+emit_uses(const char *text, const char *name)
+{
+	size_t len = strlen(text), n = strlen(name);
+	char *code = malloc(len + 1), *c;
+	const char *s;
+	int used = 0;
+
+	if (!code) {
+		fputs("blockc: out of memory\n", stderr);
+		exit(EXIT_INTERNAL);
+	}
+	memcpy(code, text, len + 1);
+	for (c = code; (c = str_find(c, "/*")) != NULL;) {
+		char *end = str_find(c + 2, "*/");
+		if (!end)
+			break;
+		memset(c, ' ', (size_t)(end + 2 - c));
+		c = end + 2;
+	}
+	for (s = code; !used && (s = str_find(s, name)) != NULL; s += n) {
+		int before = s == code ? ' ' : (unsigned char)s[-1];
+		int after = (unsigned char)s[n];
+		int word = !(before == '_' || (before >= 'a' && before <= 'z') ||
+		             (before >= 'A' && before <= 'Z') ||
+		             (before >= '0' && before <= '9') || before == '.' ||
+		             before == '>');
+		int end = !(after == '_' || (after >= 'a' && after <= 'z') ||
+		            (after >= 'A' && after <= 'Z') ||
+		            (after >= '0' && after <= '9'));
+		used = word && end;
+	}
+	free(code);
+	return used;
+}
+
+void
+emit_body(Buf *out, const char *text, const char *const *args)
+{
+	int i;
+
+	for (i = 0; args[i]; i++)
+		if (!emit_uses(text, args[i]))
+			buf_printf(out, "\t(void)%s;\n", args[i]);
+	buf_puts(out, text);
+}
+
+/* Appends the code of the blocks in n, in execution order; a root
+ * Outport writes its field of the Outputs struct.  Returns how many. */
+int
+emit_blocks(Emit *e, const Need *n)
+{
+	return emit_blocks_range(e, n, 0, e->m->norder);
+}
+
+/* emit_blocks over the blocks at order[from .. to) alone. */
+int
+emit_blocks_range(Emit *e, const Need *n, int from, int to)
+{
+	const Model *m = e->m;
+	int i, j, count = 0;
+
+	for (i = from; i < to; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if (!n->block[k->index])
+			continue;
+		/* a blank line between groups; a big model's comments alone */
+		if (count++ && !emit_big(m))
+			buf_putc(e->b, '\n');
+		emit_comment_at(e->b, m, k);
+		if (k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT) {
+			Emit plain = *e;
+			plain.subst = 0;
+			gate_of(&plain, k);
+			continue;
+		}
+		if (k->kind == BK_OUTPORT && k->root) {
+			int w = k->in[0].width;
+			for (j = 0; j < w; j++)
+				if (w == 1)
+					buf_printf(e->b, "\ty->%s = %s;\n", k->cname,
+					           emit_in(e, k, 0, 0));
+				else
+					buf_printf(e->b, "\ty->%s[%d] = %s;\n", k->cname, j,
+					           emit_in(e, k, 0, j));
+			continue;
+		}
+		if (block_ops[k->kind]->emit_pre)
+			block_ops[k->kind]->emit_pre(e, k, 0);
+		outputs_of(e, k, n->port[k->index]);
+	}
+	return count;
+}
+
+/* Appends text to o with every nonblank line one tab further in. */
+static void
+indent(Buf *o, const char *text)
+{
+	while (*text) {
+		size_t len = strcspn(text, "\n");
+		buf_printf(o, len ? "\t%.*s\n" : "%.*s\n", (int)len, text);
+		text += len + (text[len] == '\n');
+	}
+}
+
+const char *
+emit_hits(const Model *m, const char *text, const char *tick)
+{
+	Buf b = {0};
+	const char *r;
+	int i;
+
+	for (i = 0; i < m->nrates; i++) {
+		const char *h = emit_hitname(m, i);
+		if (!h || !emit_uses(text, h))
+			continue;
+		buf_printf(&b, "\tconst int %s = brt_hit(%s, %ld, %ld); /* ", h, tick,
+		           m->rates[i].ticks, m->rates[i].phase);
+		buf_num(&b, m->rates[i].period);
+		buf_puts(&b, " s */\n");
+	}
+	if (!b.s)
+		return text;
+	buf_putc(&b, '\n');
+	buf_puts(&b, text);
+	r = xstrdup(b.s);
+	free(b.s);
+	return r;
+}
+
+const char *
+emit_update_body(Emit *e)
+{
+	Need n = need_of(e->m, NEED_UPDATE, NULL, ALLSTATES);
+	Buf b = {0};
+	Emit local = *e;
+	const char *text;
+
+	local.b = &b;
+	local.major = 1;
+	local.subst = 1;
+	local.xm = NULL;
+	if (emit_blocks(&local, &n))
+		buf_putc(&b, '\n');
+	text = emit_update_rest(e, b.s ? b.s : "", NULL);
+	free(b.s);
+	return text;
+}
+
+/* Appends block k's update to into instead of e->b. */
+static void
+update_into(Emit *e, const Block *k, Buf *into)
+{
+	Buf *was = e->b;
+	e->b = into;
+	block_ops[k->kind]->emit_update(e, k);
+	e->b = was;
+}
+
+const char *
+emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
+{
+	return emit_update_some(e, evaluated, mine, UPD_ALL, 0, e->m->norder);
+}
+
+/* emit_update_rest of what, the stores and updates those of the blocks
+ * at order[from .. to) alone. */
+const char *
+emit_update_some(Emit *e, const char *evaluated, const unsigned char *mine,
+            unsigned what, int from, int to)
+{
+	const Model *m = e->m;
+	Buf b = {0};
+	Emit local = *e;
+	int r, i, j, p;
+	const char *text;
+
+	local.b = &b;
+	e = &local;
+	e->major = 1;
+	e->subst = 0;
+	e->xm = NULL;
+	buf_puts(&b, evaluated);
+	/* enabled subsystems that reset their states when enabled again */
+	for (i = 0; i < m->norder; i++) {
+		const Block *g = &m->blocks[m->order[i]];
+		Buf t = {0};
+		if (g->kind != BK_ENABLEPORT || !bk_enable_resets(g, "states") ||
+		    (mine && !mine[g->index]) || !(what & UPD_RESETS))
+			continue;
+		for (j = 0; j < m->nblocks; j++) {
+			const Block *k = &m->blocks[j];
+			int in = 0, q;
+			for (q = k->gate; q >= 0 && !in; q = m->blocks[q].gate)
+				in = q == g->index;
+			if (!in || k->virt || k->kind == BK_NKINDS)
+				continue;
+			for (p = 0; p < k->nx; p++)
+				buf_printf(&t, "\t\t%s = %s;\n", emit_x(e, k, p),
+				           initial(e, k, p, block_ops[k->kind]->emit_init));
+			for (p = 0; p < k->nd; p++)
+				buf_printf(&t, "\t\t%s = %s;\n", emit_mem(e, k, p),
+				           initial(e, k, p, block_ops[k->kind]->emit_minit));
+		}
+		if (t.s)
+			buf_printf(&b, "\t/* %s '%s': enabled again, its subsystem "
+			           "starts over */\n\tif (%s) {\n%s\t}\n",
+			           block_type(g->kind), g->path, rstname(e, g), t.s);
+		free(t.s);
+	}
+	/* continuous-rate memory first, then the rates fastest first */
+	for (r = -1; r < m->nrates; r++) {
+		const char *hit = emit_hitname(m, r);
+		Buf g = {0};
+		for (i = from; i < to; i++) {
+			const Block *k = &m->blocks[m->order[i]];
+			Buf u = {0};
+			if ((r < 0 ? k->rate >= 0 : k->rate != r) || !(what & UPD_STORES) ||
+			    (!k->nd && !emit_stored(k)) || (mine && !mine[k->index]) ||
+			    k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT)
+				continue;   /* the control ports come last */
+			emit_comment_at(&g, m, k);
+			for (p = 0; emit_stored(k) && p < k->nout; p++)
+				for (j = 0; j < k->out_width[p]; j++)
+					buf_printf(&u, "\t%s = %s;\n", emit_heldref(e, k, p, j),
+					           emit_sigel(e, k->index, p, j));
+			if (k->nd)
+				update_into(e, k, &u);
+			if (k->gate < 0) {
+				buf_puts(&g, u.s);
+			} else {
+				/* only while its subsystem runs (and, for a continuous
+				 * block's outputs, at the first step disabled); what it
+				 * gives while disabled, 0 for outputs that reset */
+				const char *on = emit_gatename(e, &m->blocks[k->gate]);
+				if (!emit_held(k) && !resetgate(m, k, "outputs") && !k->nd &&
+				    m->blocks[k->gate].kind == BK_ENABLEPORT)
+					on = xprintf("%s || %s", on, gate_was(e, k));
+				buf_printf(&g, "\tif (%s) {\n", on);
+				indent(&g, u.s);
+				buf_puts(&g, "\t}");
+				if (resetgate(m, k, "outputs")) {
+					buf_puts(&g, " else {\n");
+					for (p = 0; p < k->nout; p++)
+						for (j = 0; j < k->out_width[p]; j++)
+							buf_printf(&g, "\t\t%s = 0.0;\n",
+							           emit_heldref(e, k, p, j));
+					buf_puts(&g, "\t}");
+				}
+				buf_putc(&g, '\n');
+			}
+			free(u.s);
+		}
+		if (!g.s)
+			continue;
+		if (!hit) {
+			buf_puts(&b, g.s);
+		} else {
+			buf_printf(&b, "\tif (%s) {\n", hit);
+			indent(&b, g.s);
+			buf_puts(&b, "\t}\n");
+		}
+		free(g.s);
+	}
+	/* last, the control ports: what ran above read what they held */
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if ((k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT) ||
+		    (mine && !mine[k->index]) || !(what & UPD_CONTROL))
+			continue;
+		emit_comment_at(&b, m, k);
+		block_ops[k->kind]->emit_update(e, k);
+	}
+	if (what & UPD_TICK)
+		buf_printf(&b, "\t%s += 1.0;\n", memref(e, "tick_"));
+	{
+		Buf pruned = {0};
+		emit_prune(&pruned, b.s);   /* what only the stages read */
+		free(b.s);
+		/* emit_hits gives its argument back when no flag is read */
+		text = xstrdup(emit_hits(m, pruned.s ? pruned.s : "",
+		                         memref(e, "tick_")));
+		free(pruned.s);
+	}
+	return text;
+}
+
+void
+emit_projection(Emit *e, const Block *k)
+{
+	Buf *b = e->b;
+	size_t before = b->len;
+
+	if (!block_ops[k->kind]->emit_project)
+		return;
+	block_ops[k->kind]->emit_project(e, k);
+	/* it appended to e->b, which is b */
+	/* cppcheck-suppress knownConditionTrueFalse */
+	if (b->len > before) {
+		char *tail = xstrdup(b->s + before);
+		Buf c = {0};
+		b->len = before;
+		b->s[before] = 0;
+		emit_comment(&c, k);
+		buf_puts(b, c.s);
+		buf_puts(b, tail);
+		free(c.s);
+	}
+}
+
+/* ---- fixed-step methods --------------------------------------------------------- */
+
+/* Appends the statements of text less the declarations "const double
+ * NAME ..." (or "const int NAME", a flag) whose NAME no later kept
+ * statement uses (a stage value that a
+ * method's weights leave out, say), with the comment line just before a
+ * dropped declaration.  A statement is a line, or the lines from one
+ * ending in "= {" to one ending in "};". */
+/* The statement st, "const double NAME[n] = {" with one element per line
+ * and "};", with every element that no later statement reads (no
+ * NAME[k] in el) made 0.0, so its computation goes; st itself when it
+ * has another shape. */
+static char *
+unread_elements(char *st, const char *name, const Map *el)
+{
+	Buf b = {0};
+	char *line, *next, *r;
+	int k = 0, lines = 0, n;
+	char tail[16];
+
+	if (!strstr(st, "= {\n") ||
+	    /* NOLINTNEXTLINE(cert-err34-c): the emitter's own text */
+	    sscanf(strchr(st, '['), "[%d]%15s", &n, tail) != 2)
+		return st;
+	for (line = strchr(st, '\n'); line; line = strchr(line + 1, '\n'))
+		lines++;
+	if (lines != n + 1)   /* an element over several lines */
+		return st;
+	next = strchr(st, '\n') + 1;
+	buf_printf(&b, "%.*s", (int)(next - st), st);
+	for (k = 0; k < n; k++) {
+		const char *key = xprintf("%s[%d]", name, k);
+		line = next;
+		next = strchr(line, '\n') + 1;
+		if (map_get(el, key, strlen(key)) >= 0)
+			buf_printf(&b, "%.*s", (int)(next - line), line);
+		else
+			buf_printf(&b, "\t\t0.0 /* not read */%s\n",
+			           k + 1 < n ? "," : "");
+	}
+	buf_puts(&b, next);
+	r = xstrdup(b.s);
+	free(b.s);
+	return r;
+}
+
+void
+emit_prune(Buf *o, const char *text)
+{
+	char *copy = xstrdup(text), *c = copy;
+	char **st = NULL;
+	unsigned char *keep;
+	Map used = {0}, whole = {0}, el = {0};
+	int n = 0, cap = 0, i;
+
+	while (*c) {
+		char *start = c, *nl;
+		for (;;) {
+			nl = strchr(c, '\n');
+			if (!nl) {
+				nl = c + strlen(c);
+				break;
+			}
+			if (nl - start >= 3 && strncmp(nl - 3, "= {", 3) == 0) {
+				char *end = str_find(nl, "};\n");
+				nl = end ? end + 2 : nl;
+			}
+			break;
+		}
+		if (n == cap)
+			st = xrealloc_arr(st, (size_t)n, (size_t)(cap = cap ? 2 * cap : 64),
+			                  sizeof *st);
+		st[n++] = start;
+		c = *nl ? nl + 1 : nl;
+		*nl = 0;
+	}
+	/* backwards, with the set of names the kept statements use: `used`
+	 * any use, `whole` a use other than NAME[<digits>], `el` those
+	 * elements, as "NAME[k]" */
+	keep = xalloc((size_t)n + 1);
+	for (i = n - 1; i >= 0; i--) {
+		const char *d = st[i] + strspn(st[i], "\t"), *t;
+		char name[64];
+		keep[i] = 1;
+		if ((strncmp(d, "const double ", 13) == 0 &&
+		     sscanf(d, "const double %63[A-Za-z0-9_]", name) == 1) ||
+		    (strncmp(d, "const brt_", 10) == 0 &&
+		     sscanf(d, "const brt_%*[A-Za-z0-9_] %63[A-Za-z0-9_]", name) == 1) ||
+		    (strncmp(d, "const int ", 10) == 0 &&
+		     sscanf(d, "const int %63[A-Za-z0-9_]", name) == 1))
+			keep[i] = map_get(&used, name, strlen(name)) >= 0;
+		if (!keep[i] || strncmp(d, "/*", 2) == 0)
+			continue;
+		if (strncmp(d, "const double ", 13) == 0 &&
+		    map_get(&whole, name, strlen(name)) < 0) {
+			st[i] = unread_elements(st[i], name, &el);
+			d = st[i] + strspn(st[i], "\t");
+		}
+		for (t = d; *t;) {
+			if (*t == '_' || (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z')) {
+				const char *w = t, *k;
+				size_t len;
+				while (*t == '_' || (*t >= 'a' && *t <= 'z') ||
+				       (*t >= 'A' && *t <= 'Z') || (*t >= '0' && *t <= '9'))
+					t++;
+				len = (size_t)(t - w);
+				if (map_get(&used, w, len) < 0)
+					map_put(&used, xstrndup(w, len), 1);
+				for (k = t + (*t == '['); k > t && *k >= '0' && *k <= '9';)
+					k++;
+				if (k > t + 1 && *k == ']') {
+					if (map_get(&el, w, (size_t)(k + 1 - w)) < 0)
+						map_put(&el, xstrndup(w, (size_t)(k + 1 - w)), 1);
+				} else if (map_get(&whole, w, len) < 0)
+					map_put(&whole, xstrndup(w, len), 1);
+			} else if (*t >= '0' && *t <= '9') {
+				while (*t == '.' || (*t >= '0' && *t <= '9') ||
+				       (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z'))
+					t++;
+			} else if (t[0] == '/' && t[1] == '*') {
+				const char *e = str_find(t + 2, "*/");
+				t = e ? e + 2 : t + strlen(t);
+			} else
+				t++;
+		}
+	}
+	for (i = 0; i + 1 < n; i++) {
+		const char *d = st[i] + strspn(st[i], "\t");
+		if (strncmp(d, "/*", 2) == 0 && !keep[i + 1])
+			keep[i] = 0;
+	}
+	for (i = 0; i < n; i++) {
+		if (!keep[i])
+			continue;
+		if (!*st[i] && o->len >= 2 && o->s[o->len - 2] == '\n')
+			continue;   /* no second blank line */
+		buf_printf(o, "%s\n", st[i]);
+	}
+}
+
+const char *
+emit_basename(const char *path)
+{
+	const char *s = path ? strrchr(path, '/') : NULL;
+	return s ? s + 1 : path ? path : "?";
+}
+
+/* Column after text[from..to) when it starts at column col (tabs are 8). */
+static int
+column(const char *s, const char *end, int col)
+{
+	for (; s < end; s++)
+		col = *s == '\t' ? (col / 8 + 1) * 8 : col + 1;
+	return col;
+}
+
+/* Appends text with every line longer than 80 columns broken before a
+ * ' + ', ' - ', ' || ', ' ? ' or ' : ' (or after a ', ') outside
+ * parentheses, continuation lines indented four more columns.  Comments
+ * and strings stay whole. */
+void
+emit_wrap(Buf *out, const char *text)
+{
+	const char *line = text;
+	int macro = 0;   /* the line continues a preprocessor line */
+
+	while (*line) {
+		const char *end = strchr(line, '\n'), *s, *brk = NULL, *start = line;
+		int depth = 0, ind, keep;
+		if (!end)
+			end = line + strlen(line);
+		keep = macro || line[0] == '#';
+		macro = keep && end > line && end[-1] == '\\';
+		if (column(line, end, 0) <= 80 || memchr(line, '"', (size_t)(end - line)) ||
+		    strncmp(line + strspn(line, "\t"), "/*", 2) == 0 || line[0] == ' ' ||
+		    keep) {
+			buf_printf(out, "%.*s\n", (int)(end - line), line);
+			line = *end ? end + 1 : end;
+			continue;
+		}
+		ind = (int)strspn(line, "\t");
+		for (s = line; s < end; s++) {
+			if (s[0] == '/' && s[1] == '*')
+				break;   /* a trailing comment stays whole */
+			if (*s == '(' || *s == '[' || *s == '{')
+				depth++;
+			else if (*s == ')' || *s == ']' || *s == '}')
+				depth--;
+			if (depth <= 1 && s > start &&
+			    (strncmp(s, " + ", 3) == 0 || strncmp(s, " - ", 3) == 0 ||
+			     strncmp(s, " || ", 4) == 0 || strncmp(s, " : ", 3) == 0 ||
+			     strncmp(s, " ? ", 3) == 0))
+				brk = s;
+			else if (depth <= 1 && strncmp(s, ", ", 2) == 0)
+				brk = s + 1;
+			if (brk && column(start, s, start == line ? 0 : ind * 8 + 4) > 78) {
+				buf_printf(out, "%.*s\n%.*s    ", (int)(brk - start), start,
+				           ind, line);
+				start = brk + (*brk == ' ');
+				brk = NULL;
+			}
+		}
+		buf_printf(out, "%.*s\n", (int)(end - start), start);
+		line = *end ? end + 1 : end;
+	}
+}
+
+int
+emit_files(const char *outdir, int n, const char *const *names, Buf *texts)
+{
+	const char **paths = xalloc((size_t)n * sizeof *paths);
+	Buf *data = xalloc((size_t)n * sizeof *data);
+	int i, ok;
+
+	for (i = 0; i < n; i++) {
+		paths[i] = xprintf("%s/%s", outdir, names[i]);
+		emit_wrap(&data[i], texts[i].s ? texts[i].s : "");
+		free(texts[i].s);
+	}
+	ok = write_files_atomic(n, paths, data);
+	for (i = 0; i < n; i++)
+		free(data[i].s);
+	return ok;
+}
