@@ -271,13 +271,14 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 }
 
 /* If m's update is written in parts, the blocks whose signals live in
- * the Signals struct there: every block that it evaluates; else NULL. */
+ * the Signals struct there; else NULL. */
 static const unsigned char *
 update_spill(const Model *m)
 {
 	Need n;
 	unsigned char *spill;
-	int i, count = 0;
+	int *part, i, p, taken, count = 0;
+	int budget = m->split > 0 ? m->split : PART_BLOCKS;
 
 	if (!m->memory || !emit_big(m))
 		return NULL;
@@ -287,9 +288,34 @@ update_spill(const Model *m)
 		         emit_stored(&m->blocks[i]);
 	if (m->split == 0 && count <= FUSE_MAX)
 		return NULL;
+	/* the parts of the evaluation, as update_c cuts them */
+	part = xalloc((size_t)m->nblocks * sizeof *part + 1);
+	for (i = 0, p = 0, taken = 0; i < m->norder; i++) {
+		int b = m->order[i];
+		if (!n.block[b])
+			continue;
+		if (taken == budget) {
+			p++;
+			taken = 0;
+		}
+		part[b] = p;
+		taken++;
+	}
+	/* in Signals: what another part reads, what the memory updates read
+	 * (a block's own outputs and its inputs), and the control flags */
 	spill = xalloc((size_t)m->nblocks + 1);
-	for (i = 0; i < m->nblocks; i++)
-		spill[i] = n.block[i];
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int mem = k->nd > 0 || emit_stored(k), j;
+		if (n.block[i] && (mem || k->kind == BK_ENABLEPORT ||
+		                   k->kind == BK_TRIGGERPORT))
+			spill[i] = 1;
+		for (j = 0; j < k->nin; j++) {
+			int src = k->in[j].block;
+			if (n.block[src] && (mem || (n.block[i] && part[i] != part[src])))
+				spill[src] = 1;
+		}
+	}
 	return spill;
 }
 
