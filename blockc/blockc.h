@@ -256,6 +256,8 @@ int expr_reserved(const char *name);
 /* Appends t as a C expression; tunable parameters print as
  * <prefix><name> (1x1) or <prefix><name>[i]. */
 void term_print_c(Buf *b, const Term *t, const char *prefix);
+/* 1 if a and b are the same expression, term for term. */
+int term_equal(const Term *a, const Term *b);
 /* The same, with the caller spelling some subterms: leaf(ctx, b, s) is
  * asked first for every subterm s, and returns 1 if it appended s itself.
  * It must spell the TM_PARAM and TM_INPUT terms. */
@@ -287,6 +289,8 @@ typedef struct {
 	Term **t;
 	int n;
 	int derived;          /* 1: some term depends on a tunable parameter */
+	int shared;           /* 1: an earlier derived coefficient has the very
+	                       * same terms, and name is its field (lanes.c) */
 } Coef;
 
 typedef struct Block Block;

@@ -139,7 +139,7 @@ params_c(Buf *o, const Model *m, Files *fs)
 		int c, any = 0;
 		for (c = 0; c < k->ncoef; c++) {
 			const Coef *f = &k->coef[c];
-			if (!f->derived)
+			if (!f->derived || f->shared)
 				continue;
 			if (!any++)
 				emit_comment(&b, k);
@@ -1159,7 +1159,7 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 	for (i = 0; i < m->nblocks; i++)
 		for (j = 0; j < m->blocks[i].ncoef; j++) {
 			const Coef *c = &m->blocks[i].coef[j];
-			if (!c->derived)
+			if (!c->derived || c->shared)
 				continue;
 			field(o, c->name, c->n, xprintf("%s '%s', derived",
 			      block_type(m->blocks[i].kind), m->blocks[i].path));

@@ -1007,3 +1007,28 @@ term_print_c(Buf *b, const Term *t, const char *prefix)
 {
 	term_print(b, t, param_leaf, (void *)prefix);
 }
+
+int
+term_equal(const Term *a, const Term *b)
+{
+	if (!a || !b)
+		return a == b;
+	if (a->kind != b->kind)
+		return 0;
+	switch (a->kind) {
+	case TM_CONST:
+		/* the same double, -0 apart from 0 */
+		return memcmp(&a->val, &b->val, sizeof a->val) == 0;
+	case TM_PARAM:
+		return a->param == b->param && a->index == b->index;
+	case TM_INPUT:
+		return a->index == b->index;
+	case TM_CALL:
+		if (strcmp(a->fn, b->fn) != 0)
+			return 0;
+		break;
+	default:
+		break;
+	}
+	return term_equal(a->a, b->a) && term_equal(a->b, b->b);
+}

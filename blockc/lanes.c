@@ -15,6 +15,12 @@
  * states side by side in one field, x->G[state][lane], so the C compiler
  * can vectorise across the blocks.  This is where the data lives, the
  * backend's decision: the blocks' own code is unchanged.
+ *
+ * Where the coefficients live is decided here too: a derived coefficient
+ * (one that depends on tunable parameters) whose terms are those of an
+ * earlier one, block for block in document order, is not computed and
+ * stored again; it reads the earlier one's field (Coef.shared).  Lane
+ * members keep their own, which the lane fields gather.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -73,6 +79,45 @@ lanekey(const Block *b, const unsigned char *stdep, const unsigned char *read)
 	return r;
 }
 
+/* Marks the derived coefficients that repeat an earlier one's terms as
+ * shared, naming them after it. */
+static void
+share_coefs(Model *m)
+{
+	Map seen = {0};
+	int i, c, j;
+
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		if (b->kind == BK_NKINDS || emit_inlane(m, b))
+			continue;
+		for (c = 0; c < b->ncoef; c++) {
+			Coef *k = &b->coef[c];
+			Buf key = {0};
+			int at;
+			if (!k->derived)
+				continue;
+			buf_printf(&key, "%d", k->n);
+			for (j = 0; j < k->n; j++) {
+				buf_putc(&key, ';');
+				term_print_c(&key, k->t[j], "");
+			}
+			at = map_get(&seen, key.s, key.len);
+			if (at >= 0) {
+				const Coef *f = &m->blocks[at / 64].coef[at % 64];
+				for (j = 0; j < k->n && term_equal(k->t[j], f->t[j]); j++)
+					;
+				if (j == k->n) {
+					k->name = f->name;
+					k->shared = 1;
+				}
+			} else if (c < 64 && i < (1 << 24))
+				map_put(&seen, xstrdup(key.s), i * 64 + c);
+			free(key.s);
+		}
+	}
+}
+
 void
 lanes_model(Model *m)
 {
@@ -91,8 +136,10 @@ lanes_model(Model *m)
 	for (i = 0; i < m->nblocks; i++)
 		L->of[i] = -1;
 	m->lanes = L;
-	if (emit_big(m))
+	if (emit_big(m)) {
+		share_coefs(m);
 		return;   /* a big model's functions come in parts, without lanes */
+	}
 	dn = need_of(m, 1, NULL, ALLSTATES);
 	for (i = 0; i < m->nblocks; i++)
 		for (j = 0; j < m->blocks[i].nout; j++)
@@ -148,5 +195,5 @@ lanes_model(Model *m)
 		L->g[j++] = *g;
 	}
 	L->ng = j;
+	share_coefs(m);
 }
-

@@ -44,3 +44,10 @@ add_test(NAME scale_mixed_5000
           $<TARGET_FILE:mixed_5000> ${_mixed}
           ${CMAKE_CURRENT_BINARY_DIR}/mixed_5000_gen
           ${CMAKE_CURRENT_BINARY_DIR}/big)
+
+#   share     identical derived coefficients are stored once and read by
+#             every block that has them, after --param and in batch too
+#             (share.sh, share.xml)
+add_test(NAME scale_share
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/share.sh $<TARGET_FILE:blockc>
+          ${CMAKE_CURRENT_SOURCE_DIR}/share.xml ${CMAKE_CURRENT_BINARY_DIR}/share)
