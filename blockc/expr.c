@@ -1018,7 +1018,7 @@ term_equal(const Term *a, const Term *b)
 	switch (a->kind) {
 	case TM_CONST:
 		/* the same double, -0 apart from 0 */
-		return memcmp(&a->val, &b->val, sizeof a->val) == 0;
+		return a->val == b->val && !signbit(a->val) == !signbit(b->val);
 	case TM_PARAM:
 		return a->param == b->param && a->index == b->index;
 	case TM_INPUT:
