@@ -47,6 +47,25 @@ members(Buf *b, const Model *m, const Lane *g, const char *sep)
 		buf_printf(b, " and %d more", g->n - 8);
 }
 
+/* Blocks per part of a big model's functions. */
+static int
+part_budget(const Model *m)
+{
+	return m->split > 0 ? m->split : PART_BLOCKS;
+}
+
+/* Appends the body of a function that calls its n parts, fn_1 to fn_n,
+ * each with the arguments args and the Signals struct they share. */
+static void
+part_calls(Buf *o, const Model *m, const char *fn, int n, const char *args)
+{
+	int i;
+
+	emit_subst(o, "\t$_Signals s;\n\n", m->name);
+	for (i = 0; i < n; i++)
+		buf_printf(o, "\t%s_%s_%d(%s, &s);\n", m->name, fn, i + 1, args);
+}
+
 /* Where the parts of a big model's functions go: static functions in
  * the model's .c, just before the function that calls them (nfiles 0),
  * or functions spread over nfiles part files of about equal size,
@@ -278,7 +297,7 @@ update_spill(const Model *m)
 	Need n;
 	unsigned char *spill;
 	int *part, i, p, taken, count = 0;
-	int budget = m->split > 0 ? m->split : PART_BLOCKS;
+	int budget = part_budget(m);
 
 	if (!m->memory || !emit_big(m))
 		return NULL;
@@ -319,18 +338,33 @@ update_spill(const Model *m)
 	return spill;
 }
 
+/* Writes part n of <m>_update, `what` it does, with body text; cs is
+ * "const " where the part only reads the Signals struct. */
+static void
+update_part(Files *f, Buf *o, const Model *m, int n, const char *what,
+            const char *cs, const char *text)
+{
+	const char *const args[] = {"t", "x", "u", "p", "s", NULL};
+	Buf *q = part_open(f, o, xprintf("/* Part %d of %s_update: %s. */", n,
+	                   m->name, what),
+	                   xprintf("%s_update_%d(double t, %s_States *x, const "
+	                           "%s_Inputs *u,\n    const %s_Params *p, %s%s_Signals "
+	                           "*s)", m->name, n, m->name, m->name, m->name, cs,
+	                           m->name));
+	buf_puts(q, "{\n");
+	emit_body(q, text, args);
+	buf_puts(q, "}\n\n");
+}
+
 /* <m>_update: at a major time, each held block stores its outputs and
  * each block with memory updates it, at its sample hits; then the clock
  * of the discrete rates advances. */
 static void
-update_c(Buf *o, const Model *m, Emit *e, Files *f)
+update_c(Buf *o, const Model *m, Emit *e, Files *f,
+         const unsigned char *spill)
 {
 	const char *const args[] = {"t", "x", "u", "p", NULL};
-	const char *const pargs[] = {"t", "x", "u", "p", "s", NULL};
 	Need n = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
-	Buf calls = {0};
-	const unsigned char *spill = update_spill(m);
-	Buf *q;
 	int nparts = 0, start;
 
 	if (!spill) {
@@ -341,8 +375,8 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f)
 		buf_puts(o, "}\n\n");
 		return;
 	}
-	/* In parts: first what the update reads, every signal of it in the
-	 * Signals struct; then the restarts, the stores and memory updates,
+	/* In parts: first what the update reads (into the Signals struct
+	 * what update_spill says); then the restarts, the stores and memory updates,
 	 * a part's worth of blocks at a time (each block writes only its own
 	 * memory, from signals computed before), and last the control ports
 	 * and the step counter. */
@@ -350,8 +384,7 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f)
 		Buf b = {0}, pruned = {0};
 		Emit local = *e;
 		int taken = 0, from = start;
-		for (; start < m->norder && taken < (m->split > 0 ? m->split : PART_BLOCKS);
-		     start++)
+		for (; start < m->norder && taken < part_budget(m); start++)
 			taken += n.block[m->order[start]] != 0;
 		if (!taken && nparts)
 			break;
@@ -362,18 +395,8 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f)
 		local.spill = spill;
 		emit_blocks_range(&local, &n, from, start);
 		emit_prune(&pruned, b.s ? b.s : "");
-		++nparts;
-		q = part_open(f, o, xprintf("/* Part %d of %s_update: what it reads. */",
-		              nparts, m->name),
-		              xprintf("%s_update_%d(double t, %s_States *x, const "
-		                      "%s_Inputs *u,\n    const %s_Params *p, %s_Signals "
-		                      "*s)", m->name, nparts, m->name, m->name, m->name,
-		                      m->name));
-		buf_puts(q, "{\n");
-		emit_body(q, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"), pargs);
-		buf_puts(q, "}\n\n");
-		emit_subst(&calls, xprintf("\t$_update_%d(t, x, u, p, &s);\n", nparts),
-		           m->name);
+		update_part(f, o, m, ++nparts, "what it reads", "",
+		            emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"));
 		free(b.s);
 		free(pruned.s);
 	}
@@ -382,8 +405,7 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f)
 		unsigned what = start == 0 ? UPD_RESETS | UPD_STORES : UPD_STORES;
 		int taken = 0, from = start;
 		const char *text;
-		for (; start < m->norder &&
-		       taken < (m->split > 0 ? m->split : PART_BLOCKS); start++) {
+		for (; start < m->norder && taken < part_budget(m); start++) {
 			const Block *k = &m->blocks[m->order[start]];
 			taken += (k->nd > 0 || emit_stored(k)) &&
 			         k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT;
@@ -396,27 +418,14 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f)
 		 * subsystem, the stores of this part's blocks */
 		local.spill = spill;
 		text = emit_update_some(&local, "", NULL, what, from,
-		                   start < m->norder ? start : m->norder);
-		++nparts;
-		q = part_open(f, o, xprintf("/* Part %d of %s_update: memory. */",
-		              nparts, m->name),
-		              xprintf("%s_update_%d(double t, %s_States *x, const "
-		                      "%s_Inputs *u,\n    const %s_Params *p, const "
-		                      "%s_Signals *s)", m->name, nparts, m->name,
-		                      m->name, m->name, m->name));
-		buf_puts(q, "{\n");
-		emit_body(q, text, pargs);
-		buf_puts(q, "}\n\n");
-		emit_subst(&calls, xprintf("\t$_update_%d(t, x, u, p, &s);\n", nparts),
-		           m->name);
+		                        start < m->norder ? start : m->norder);
+		update_part(f, o, m, ++nparts, "memory", "const ", text);
 	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_update(double t, %s_States *x, "
 	           "const %s_Inputs *u,\n    const %s_Params *p)\n{\n", m->name,
 	           m->name, m->name, m->name);
-	emit_subst(o, "\t$_Signals s;\n\n", m->name);
-	buf_puts(o, calls.s);
+	part_calls(o, m, "update", nparts, "t, x, u, p");
 	buf_puts(o, "}\n\n");
-	free(calls.s);
 }
 
 /* ---- function parts -------------------------------------------------------------- */
@@ -444,7 +453,7 @@ split_plan(const Model *m, const Need *n, int derivs)
 
 	for (i = 0; i < m->nblocks; i++)
 		count += n->block[i] != 0;
-	budget = m->split > 0 ? m->split : PART_BLOCKS;
+	budget = part_budget(m);
 	if (!emit_big(m) || (m->split == 0 && count <= FUSE_MAX))
 		return sp;
 	sp.of = xalloc((size_t)m->nblocks * sizeof *sp.of + 1);
@@ -521,10 +530,11 @@ split_plan(const Model *m, const Need *n, int derivs)
 	return sp;
 }
 
-/* The fields of the Signals struct: every spilled output and flag of
- * sp (per block; a block spilled by two functions appears once). */
+/* The fields of the Signals struct: every output and flag that spill
+ * marks (per block; a block spilled by two functions appears once). */
 static void
-signals_fields(Buf *o, const Model *m, const Split *sp, unsigned char *done)
+signals_fields(Buf *o, const Model *m, const unsigned char *spill,
+               unsigned char *done)
 {
 	Emit e = {0};
 	int i, p;
@@ -532,7 +542,7 @@ signals_fields(Buf *o, const Model *m, const Split *sp, unsigned char *done)
 	e.m = m;
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *b = &m->blocks[i];
-		if (!sp->spill || !sp->spill[i] || done[i])
+		if (!spill || !spill[i] || done[i])
 			continue;
 		done[i] = 1;
 		if (b->kind == BK_ENABLEPORT || b->kind == BK_TRIGGERPORT) {
@@ -595,12 +605,9 @@ outputs_c(Buf *o, const Model *m, Emit *e, const Split *sp, Files *f)
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_outputs(double t, const %s_States "
 	           "*x, const %s_Inputs *u,\n    const %s_Params *p, %s_Outputs "
 	           "*y)\n{\n", m->name, m->name, m->name, m->name, m->name);
-	if (sp->n) {
-		emit_subst(o, "\t$_Signals s;\n\n", m->name);
-		for (i = 0; i < sp->n; i++)
-			emit_subst(o, xprintf("\t$_outputs_%d(t, x, u, p, y, &s);\n",
-			           i + 1), m->name);
-	} else
+	if (sp->n)
+		part_calls(o, m, "outputs", sp->n, "t, x, u, p, y");
+	else
 		outputs_body(o, m, e, sp, 0);
 	buf_puts(o, "}\n\n");
 }
@@ -694,12 +701,9 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
 		emit_subst(o, "static inline BLOCKC_HOSTDEV void\n$_derivs(double t, "
 		      "const $_States *xm, const $_States *x,\n    const $_Inputs *u, "
 		      "const $_Params *p, $_States *dx)\n{\n", nm);
-		if (sp->n) {
-			emit_subst(o, "\t$_Signals s;\n\n", nm);
-			for (i = 0; i < sp->n; i++)
-				emit_subst(o, xprintf("\t$_derivs_%d(t, xm, x, u, p, dx, &s);\n",
-				           i + 1), nm);
-		} else {
+		if (sp->n)
+			part_calls(o, m, "derivs", sp->n, "t, xm, x, u, p, dx");
+		else {
 			body = derivs_body(m, e, m->lanes->ng ? NOTINLANES : ALLSTATES, 1,
 			                   &whole, 0);
 			buf_puts(o, body);
@@ -1367,6 +1371,7 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 	const Block **ins = xalloc((size_t)m->nblocks * sizeof *ins + 1);
 	const Block **outs = xalloc((size_t)m->nblocks * sizeof *outs + 1);
 	Split osp, dsp;
+	const unsigned char *uspill;
 	int nin = rootports(m, BK_INPORT, ins);
 	int nout = rootports(m, BK_OUTPORT, outs);
 	int i, rest = 0;
@@ -1400,12 +1405,11 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 		unsigned char *done = xalloc((size_t)m->nblocks + 1);
 		osp = split_plan(m, &on, 0);
 		dsp = split_plan(m, &dn, 1);
-		Split usp = {0};
-		usp.spill = (unsigned char *)update_spill(m);
-		signals_fields(&fl, m, &osp, done);
-		signals_fields(&fl, m, &dsp, done);
-		signals_fields(&fl, m, &usp, done);
-		if (osp.n || dsp.n || usp.spill) {
+		uspill = update_spill(m);
+		signals_fields(&fl, m, osp.spill, done);
+		signals_fields(&fl, m, dsp.spill, done);
+		signals_fields(&fl, m, uspill, done);
+		if (osp.n || dsp.n || uspill) {
 			buf_printf(data, "/* The signals that one part of a function computes "
 			           "and a later part reads\n * (%s_outputs, %s_derivs, "
 			           "%s_update). */\ntypedef struct {\n%s} %s_Signals;\n\n",
@@ -1418,7 +1422,7 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 	init_c(c, m, &e, f);
 	outputs_c(c, m, &e, &osp, f);
 	if (m->memory)
-		update_c(c, m, &e, f);
+		update_c(c, m, &e, f, uspill);
 	for (i = 0; i < m->nblocks; i++)
 		rest |= m->blocks[i].nx > 0 && !m->blocks[i].virt &&
 		        !emit_inlane(m, &m->blocks[i]);
