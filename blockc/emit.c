@@ -176,15 +176,16 @@ rstname(const Emit *e, const Block *g)
 	               g->cname);
 }
 
-/* Appends the start of the statement that defines name: "const <type>
- * name = ", or "name = " for a field of the Signals struct. */
+/* Appends the start of the statement that defines name, an output or
+ * flag of block k: "const <type> name = ", or "name = " where k's live
+ * in the Signals struct. */
 static void
-define(Buf *b, const char *type, const char *name)
+define(const Emit *e, const Block *k, const char *type, const char *name)
 {
-	if (strncmp(name, "s->", 3) == 0)
-		buf_printf(b, "\t%s = ", name);
+	if (e->spill && e->spill[k->index])
+		buf_printf(e->b, "\t%s = ", name);
 	else
-		buf_printf(b, "\tconst %s %s = ", type, name);
+		buf_printf(e->b, "\tconst %s %s = ", type, name);
 }
 
 /* The innermost EnablePort around b that resets `what` ("states",
@@ -463,7 +464,7 @@ gate_of(Emit *e, const Block *g)
 	                    : "";
 	const char *in = emit_in(e, g, 0, 0), *mem = emit_mem(e, g, 0);
 
-	define(e->b, "int", emit_gatename(e, g));
+	define(e, g, "int", emit_gatename(e, g));
 	if (!e->major && g->kind == BK_ENABLEPORT)
 		buf_printf(e->b, "%s != 0.0;\n", mem);
 	else if (!e->major)   /* the stages hold a triggered subsystem */
@@ -474,7 +475,7 @@ gate_of(Emit *e, const Block *g)
 		buf_printf(e->b, "%s%s;\n", bk_edge(bk_trigger_edge(g), in, mem),
 		           outer);
 	if (e->major && g->kind == BK_ENABLEPORT && bk_enable_resets(g, "states")) {
-		define(e->b, "int", rstname(e, g));
+		define(e, g, "int", rstname(e, g));
 		buf_printf(e->b, "%s && %s == 0.0;\n", emit_gatename(e, g), mem);
 	}
 }
@@ -490,7 +491,7 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 		if (!ports[p])
 			continue;
 		if (w == 1) {
-			define(e->b, "double", emit_signame(e, b->index, p));
+			define(e, b, "double", emit_signame(e, b->index, p));
 			output_el(e, b, p, 0);
 			buf_puts(e->b, ";\n");
 			continue;

@@ -1451,7 +1451,7 @@ static void
 part_files(const Model *m, Files *f, Buf *file)
 {
 	size_t total = 0, done = 0;
-	int i, k = 0;
+	int i, k = 0, *got = xalloc((size_t)f->nfiles * sizeof *got);
 
 	for (i = 0; i < f->n; i++)
 		total += f->part[i].len;
@@ -1467,11 +1467,12 @@ part_files(const Model *m, Files *f, Buf *file)
 		       done >= total / (size_t)f->nfiles * (size_t)(k + 1))
 			k++;
 		buf_puts(&file[k], f->part[i].s);
+		got[k]++;
 		done += f->part[i].len;
 		free(f->part[i].s);
 	}
 	for (k = 0; k < f->nfiles; k++)
-		if (!strstr(file[k].s, "BLOCKC_HOSTDEV void\n"))
+		if (!got[k])
 			buf_printf(&file[k], "/* (no part fell here) */\n"
 			           "typedef int %s_part%d_empty;\n", m->name, k + 1);
 }

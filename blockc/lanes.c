@@ -85,7 +85,8 @@ static void
 share_coefs(Model *m)
 {
 	Map seen = {0};
-	int i, c, j;
+	const Coef **first = NULL;   /* by seen's values */
+	int i, c, j, nfirst = 0, cap = 0;
 
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
@@ -104,15 +105,23 @@ share_coefs(Model *m)
 			}
 			at = map_get(&seen, key.s, key.len);
 			if (at >= 0) {
-				const Coef *f = &m->blocks[at / 64].coef[at % 64];
+				const Coef *f = first[at];
 				for (j = 0; j < k->n && term_equal(k->t[j], f->t[j]); j++)
 					;
 				if (j == k->n) {
 					k->name = f->name;
 					k->shared = 1;
 				}
-			} else if (c < 64 && i < (1 << 24))
-				map_put(&seen, xstrdup(key.s), i * 64 + c);
+			} else {
+				if (nfirst == cap) {
+					first = xrealloc_arr(first, (size_t)cap,
+					                     (size_t)(cap ? 2 * cap : 64),
+					                     sizeof *first);
+					cap = cap ? 2 * cap : 64;
+				}
+				first[nfirst] = k;
+				map_put(&seen, xstrdup(key.s), nfirst++);
+			}
 			free(key.s);
 		}
 	}
