@@ -85,8 +85,8 @@ static void
 share_coefs(Model *m)
 {
 	Map seen = {0};
-	const Coef **first = NULL;   /* by seen's values */
-	int i, c, j, nfirst = 0, cap = 0;
+	int i, c, j, nfirst = 0, cap = 64;
+	const Coef **first = xalloc((size_t)cap * sizeof *first); /* seen's */
 
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
@@ -114,10 +114,9 @@ share_coefs(Model *m)
 				}
 			} else {
 				if (nfirst == cap) {
-					first = xrealloc_arr(first, (size_t)cap,
-					                     (size_t)(cap ? 2 * cap : 64),
+					first = xrealloc_arr(first, (size_t)cap, (size_t)cap * 2,
 					                     sizeof *first);
-					cap = cap ? 2 * cap : 64;
+					cap *= 2;
 				}
 				first[nfirst] = k;
 				map_put(&seen, xstrdup(key.s), nfirst++);
