@@ -15,7 +15,7 @@ add_custom_command(
 add_library(blockc_core STATIC
   util.c diag.c read.c check.c expr.c elaborate.c names.c sort.c rates.c blocklib.c blocks.c blocks_discrete.c
   blocks_lookup.c lookup_pp.c lookup_csv.c
-  blocks_nonlinear.c blocks_env.c blocks_6dof.c need.c rk.c lanes.c emit.c emit_c.c partition.c emit_mpi.c emit_batch.c dump.c verify.c
+  blocks_nonlinear.c blocks_env.c blocks_6dof.c need.c rk.c lanes.c body.c emit.c emit_c.c partition.c emit_mpi.c emit_batch.c dump.c verify.c
   cmd_test.c cmd_difftrace.c tracediff.c cmd_fmt.c cmd_graph.c
   ${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c)
 target_include_directories(blockc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

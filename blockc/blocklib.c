@@ -253,21 +253,35 @@ bk_valcoef(Block *b, const char *name)
 }
 
 const char *
-bk_local(const Emit *e, const Block *b, const char *tag)
+bk_localdef(const Emit *e, const Block *b, const char *tag)
 {
 	return xprintf("%s_%s%s", b->cname, tag, e->sfx ? e->sfx : "");
+}
+
+const char *
+bk_local(const Emit *e, const Block *b, const char *tag)
+{
+	const char *name = bk_localdef(e, b, tag);
+	emit_read(e, name, -1);
+	return name;
 }
 
 void
 bk_decl(Emit *e, const Block *b, const char *type, const char *tag,
         const char *fmt, ...)
 {
+	const char *name = bk_localdef(e, b, tag);
 	va_list ap;
-	buf_printf(e->b, "\tconst %s %s = ", type, bk_local(e, b, tag));
+
+	/* the arguments were read before: emit_decl counts those made since
+	 * the last text as the declaration's */
+	emit_decl(e);
+	buf_printf(e->b, "\tconst %s %s = ", type, name);
 	va_start(ap, fmt);
 	buf_vprintf(e->b, fmt, ap);
 	va_end(ap);
 	buf_puts(e->b, ";\n");
+	emit_decl_end(e, name);
 }
 
 int

@@ -28,9 +28,12 @@ void bk_allft(Block *b);                            /* every input feeds through
 int bk_maxin(const Block *b, int force);
 void bk_put(Emit *e, const char *s);                /* appends to e->b */
 /* For BlockOps.emit_pre: the name of b's local `tag` in the function
- * being written, "<block>_<tag><sfx>", and its declaration
- * "\tconst <type> <name> = <fmt, ...>;\n" appended to e->b. */
+ * being written, "<block>_<tag><sfx>", read (bk_local) or declared
+ * (bk_localdef, for a declaration written between emit_decl and
+ * emit_decl_end); and its declaration "\tconst <type> <name> = <fmt,
+ * ...>;\n" appended to e->b, whose arguments' reads are its own. */
 const char *bk_local(const Emit *e, const Block *b, const char *tag);
+const char *bk_localdef(const Emit *e, const Block *b, const char *tag);
 void bk_decl(Emit *e, const Block *b, const char *type, const char *tag,
              const char *fmt, ...);
 /* 1 if input `port` of b is a constant 0 in every element: driven by a

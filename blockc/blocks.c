@@ -197,7 +197,8 @@ gain_output(Emit *e, const Block *b, int port, int i)
 		return;
 	}
 	for (j = 0; j < k->cols; j++)
-		emit_lin(e, &first, b, 0, i * k->cols + j, emit_in(e, b, 0, j));
+		if (!coef_is(b, 0, i * k->cols + j, 0.0))
+			emit_lin(e, &first, b, 0, i * k->cols + j, emit_in(e, b, 0, j));
 	if (first)
 		bk_put(e, "0.0");
 }
@@ -672,8 +673,9 @@ bk_tf_output(Emit *e, const Block *b, int n, StateText x)
 {
 	int j, first = 1;
 	for (j = 0; j < n; j++)
-		emit_lin(e, &first, b, TF_C, j, x(e, b, j));
-	if (b->ft[0])
+		if (!coef_is(b, TF_C, j, 0.0))
+			emit_lin(e, &first, b, TF_C, j, x(e, b, j));
+	if (b->ft[0] && !coef_is(b, TF_D, 0, 0.0))
 		emit_lin(e, &first, b, TF_D, 0, emit_in(e, b, 0, 0));
 	if (first)
 		bk_put(e, "0.0");
@@ -781,9 +783,11 @@ bk_ss_output(Emit *e, const Block *b, int i, int n, StateText x)
 {
 	int m = b->in[0].width, j, first = 1;
 	for (j = 0; j < n; j++)
-		emit_lin(e, &first, b, SS_C, i * n + j, x(e, b, j));
+		if (!coef_is(b, SS_C, i * n + j, 0.0))
+			emit_lin(e, &first, b, SS_C, i * n + j, x(e, b, j));
 	for (j = 0; j < m && b->ft[0]; j++)
-		emit_lin(e, &first, b, SS_D, i * m + j, emit_in(e, b, 0, j));
+		if (!coef_is(b, SS_D, i * m + j, 0.0))
+			emit_lin(e, &first, b, SS_D, i * m + j, emit_in(e, b, 0, j));
 	if (first)
 		bk_put(e, "0.0");
 }
@@ -793,9 +797,11 @@ bk_ss_row(Emit *e, const Block *b, int i, int n, StateText x)
 {
 	int m = b->in[0].width, j, first = 1;
 	for (j = 0; j < n; j++)
-		emit_lin(e, &first, b, SS_A, i * n + j, x(e, b, j));
+		if (!coef_is(b, SS_A, i * n + j, 0.0))
+			emit_lin(e, &first, b, SS_A, i * n + j, x(e, b, j));
 	for (j = 0; j < m; j++)
-		emit_lin(e, &first, b, SS_B, i * m + j, emit_in(e, b, 0, j));
+		if (!coef_is(b, SS_B, i * m + j, 0.0))
+			emit_lin(e, &first, b, SS_B, i * m + j, emit_in(e, b, 0, j));
 	if (first)
 		bk_put(e, "0.0");
 }

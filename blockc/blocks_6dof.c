@@ -293,12 +293,16 @@ coef33(Emit *e, const Block *b, int c)
 static void
 decl_states(Emit *e, const Block *b)
 {
+	const char *name = bk_localdef(e, b, "xs");
 	int i;
-	buf_printf(e->b, "\tconst brt_X13 %s = {\n\t\t{", bk_local(e, b, "xs"));
+
+	emit_decl(e);
+	buf_printf(e->b, "\tconst brt_X13 %s = {\n\t\t{", name);
 	for (i = 0; i < 13; i++)
 		buf_printf(e->b, "%s%s", !i ? "" : i % 4 ? ", " : ",\n\t\t ",
 		           emit_x(e, b, i));
 	buf_puts(e->b, "}\n\t};\n");
+	emit_decl_end(e, name);
 }
 
 /* ---- SixDofBody ------------------------------------------------------- */

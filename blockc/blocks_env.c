@@ -8,7 +8,7 @@
  * elements are sums written out, each block's work is one call into
  * runtime/brt_env.h (or brt_vec.h), made in emit_pre as a const local
  * of a runtime struct, "const brt_M3 q2c_dcm = brt_quat_dcm(...);",
- * whose members the output elements read; emit_prune drops the local
+ * whose members the output elements read; pruning (body.c) drops the local
  * when no output is read.  The ports have fixed widths (a quaternion 4,
  * a DCM 9, row-major, a vector 3), checked with an error that says what
  * the port takes; a block's output widths are known before its inputs',
@@ -171,21 +171,24 @@ ellipsoid_realize(Block *b)
 /* ---- emitting through the runtime ----------------------------------------- */
 
 /* Declares input `port` of b (3, 4 or 9 wide) as a runtime struct,
- * "const brt_V3 <block>_u1 = brt_v3(...);", and returns its name: its
- * own statement, so that emit_wrap can break the list of elements. */
+ * "const brt_V3 <block>_u1 = brt_v3(...);", and returns its name, read
+ * by the next statement: its own statement, so that emit_wrap can break
+ * the list of elements. */
 static const char *
 in(Emit *e, const Block *b, int port)
 {
 	int n = shapeof(b)->inw[port], i;
-	const char *name = bk_local(e, b, xprintf("u%d", port + 1));
+	const char *name = bk_localdef(e, b, xprintf("u%d", port + 1));
 
+	emit_decl(e);
 	buf_printf(e->b, "\tconst brt_%s %s = %s(", n == 3 ? "V3" :
 	           n == 4 ? "Q4" : "M3", name, n == 3 ? "brt_v3" : n == 4 ?
 	           "brt_q4" : "brt_m3");
 	for (i = 0; i < n; i++)
 		buf_printf(e->b, "%s%s", i ? ", " : "", emit_in(e, b, port, i));
 	buf_puts(e->b, ");\n");
-	return name;
+	emit_decl_end(e, name);
+	return bk_local(e, b, xprintf("u%d", port + 1));
 }
 
 /* Output element i of a block whose one output is member `member` of
@@ -478,10 +481,13 @@ airdata_pre(Emit *e, const Block *b, int deriv)
 		v = xprintf("brt_v3_sub(%s, brt_m3_mul(%s, %s))", vb, cbn, wind);
 	}
 	bk_decl(e, b, "brt_V3", "v", "%s", v);
+	/* each name asked for where it is read, so each read is its
+	 * statement's */
+	bk_decl(e, b, "double", "V", "brt_v3_norm(%s)", bk_local(e, b, "v"));
+	v = bk_local(e, b, "v");
+	bk_decl(e, b, "double", "alpha", "atan2(%s.v[2], %s.v[0])", v, v);
 	v = bk_local(e, b, "v");
 	V = bk_local(e, b, "V");
-	bk_decl(e, b, "double", "V", "brt_v3_norm(%s)", v);
-	bk_decl(e, b, "double", "alpha", "atan2(%s.v[2], %s.v[0])", v, v);
 	bk_decl(e, b, "double", "beta", "brt_sideslip(%s, %s)", v, V);
 }
 
@@ -489,7 +495,9 @@ static void
 airdata_output(Emit *e, const Block *b, int port, int i)
 {
 	static const char *const tag[] = {NULL, "V", "alpha", "beta"};
-	const char *V = bk_local(e, b, "V");
+	const char *V = bk_localdef(e, b, "V");
+	if (port >= 4)
+		emit_read(e, V, -1);
 	if (port == 0)
 		member_el(e, b, "v", "v", i);
 	else if (port <= 3)

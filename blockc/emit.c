@@ -52,7 +52,7 @@ static const char *initial(const Emit *e, const Block *b, int i,
                            void (*fn)(Emit *, const Block *, int));
 
 const char *
-emit_signame(const Emit *e, int block, int port)
+emit_sigdef(const Emit *e, int block, int port)
 {
 	const Block *b = &e->m->blocks[block];
 	const char *sfx = e->sfx ? e->sfx : "";
@@ -63,20 +63,36 @@ emit_signame(const Emit *e, int block, int port)
 }
 
 const char *
+emit_signame(const Emit *e, int block, int port)
+{
+	const char *name = emit_sigdef(e, block, port);
+	emit_read(e, name, -1);
+	return name;
+}
+
+const char *
 emit_sigel(const Emit *e, int block, int port, int i)
 {
 	const Block *b = &e->m->blocks[block];
-	if (b->out_width[port] == 1)
-		return emit_signame(e, block, port);
-	return xprintf("%s[%d]", emit_signame(e, block, port), i);
+	const char *name = emit_sigdef(e, block, port);
+	if (b->out_width[port] == 1) {
+		emit_read(e, name, -1);
+		return name;
+	}
+	emit_read(e, name, i);
+	return xprintf("%s[%d]", name, i);
 }
 
 const char *
 emit_in(Emit *e, const Block *b, int port, int i)
 {
 	const Input *in = &b->in[port];
-	if (e->lane && emit_inlane(e->m, b))
+	if (e->lane && emit_inlane(e->m, b)) {
+		int k;
+		for (k = 0; e->laneref && k < e->nlaneref[port]; k++)
+			emit_read(e, e->laneref[port][k].name, e->laneref[port][k].el);
 		return e->lanein[port];
+	}
 	return emit_sigel(e, in->block, in->port, in->width == 1 ? 0 : i);
 }
 
@@ -91,10 +107,16 @@ emit_x(Emit *e, const Block *b, int i)
 		               initial(e, b, i, block_ops[b->kind]->emit_init),
 		               emit_x(&plain, b, i));
 	}
-	if (e->xnames)
-		return xprintf("%s_%s_%d", e->xnames, b->cname, i);
-	if (e->xloc)
-		return xprintf("%s%d", e->xloc, i);
+	if (e->xnames) {
+		const char *name = xprintf("%s_%s_%d", e->xnames, b->cname, i);
+		emit_read(e, name, -1);
+		return name;
+	}
+	if (e->xloc) {
+		const char *name = xprintf("%s%d", e->xloc, i);
+		emit_read(e, name, -1);
+		return name;
+	}
 	if (emit_inlane(e->m, b))
 		return xprintf("%s%s[%d][%d]", e->x,
 		               e->m->lanes->g[e->m->lanes->of[b->index]].name, i,
@@ -161,31 +183,70 @@ emit_heldname(const Block *b, int port)
 	return xprintf("%s_h%d", b->cname, port + 1);
 }
 
-const char *
-emit_gatename(const Emit *e, const Block *g)
+/* The name of the flag that EnablePort or TriggerPort g sets. */
+static const char *
+gatedef(const Emit *e, const Block *g)
 {
 	return xprintf("%s%s_on%s", e->spill && e->spill[g->index] ? "s->" : "",
 	               g->cname, e->sfx ? e->sfx : "");
 }
 
-/* The reset flag of EnablePort g: "<g>_rst". */
+const char *
+emit_gatename(const Emit *e, const Block *g)
+{
+	const char *name = gatedef(e, g);
+	emit_read(e, name, -1);
+	return name;
+}
+
+/* The name of the reset flag of EnablePort g: "<g>_rst". */
 static const char *
-rstname(const Emit *e, const Block *g)
+rstdef(const Emit *e, const Block *g)
 {
 	return xprintf("%s%s_rst", e->spill && e->spill[g->index] ? "s->" : "",
 	               g->cname);
 }
 
+/* The reset flag of EnablePort g, read. */
+static const char *
+rstname(const Emit *e, const Block *g)
+{
+	const char *name = rstdef(e, g);
+	emit_read(e, name, -1);
+	return name;
+}
+
+/* The hit flag of rate r, read (emit_hitname). */
+static const char *
+hitref(const Emit *e, int r)
+{
+	const char *h = emit_hitname(e->m, r);
+	if (h)
+		emit_read(e, h, -1);
+	return h;
+}
+
 /* Appends the start of the statement that defines name, an output or
  * flag of block k: "const <type> name = ", or "name = " where k's live
- * in the Signals struct. */
+ * in the Signals struct; define_end ends it. */
 static void
-define(const Emit *e, const Block *k, const char *type, const char *name)
+define(Emit *e, const Block *k, const char *type, const char *name)
 {
-	if (e->spill && e->spill[k->index])
+	if (e->spill && e->spill[k->index]) {
 		buf_printf(e->b, "\t%s = ", name);
-	else
-		buf_printf(e->b, "\tconst %s %s = ", type, name);
+		return;
+	}
+	emit_decl(e);
+	buf_printf(e->b, "\tconst %s %s = ", type, name);
+}
+
+/* Ends what define started, with ";". */
+static void
+define_end(Emit *e, const Block *k, const char *name)
+{
+	buf_puts(e->b, ";\n");
+	if (!(e->spill && e->spill[k->index]))
+		emit_decl_end(e, name);
 }
 
 /* The innermost EnablePort around b that resets `what` ("states",
@@ -341,6 +402,16 @@ emit_lin(Emit *e, int *first, const Block *b, int c, int i,
 	*first = 0;
 }
 
+void
+emit_wsum(Emit *e, const Q *w, int nw, const char *after)
+{
+	int j;
+	for (j = 0; j < nw; j++)
+		if (w[j].num)
+			emit_read(e, xprintf("k%d%s", j + 1, after), -1);
+	rk_wsum(e->b, w, nw, after);
+}
+
 /* ---- pieces of the source ------------------------------------------------------ */
 
 /* The comment of block k, with its rate when it has a discrete one. */
@@ -403,15 +474,15 @@ output_el(Emit *e, const Block *b, int p, int i)
 		return;
 	}
 	held = emit_heldref(e, b, p, i);
+	if (!e->major && emit_held(b)) {
+		buf_puts(e->b, held);
+		return;
+	}
 	hit = emit_hitname(e->m, b->rate);
 	/* in an enabled or triggered subsystem: whether it runs, and what
 	 * it gives while disabled */
 	on = b->gate >= 0 ? emit_gatename(e, &e->m->blocks[b->gate]) : NULL;
 	off = resetgate(e->m, b, "outputs") ? "0.0" : held;
-	if (!e->major && emit_held(b)) {
-		buf_puts(e->b, held);
-		return;
-	}
 	if (!e->major || !hit) {
 		/* every stage of an enabled one, or a major step without a
 		 * rate to hit: at the first major step disabled, its states
@@ -427,6 +498,7 @@ output_el(Emit *e, const Block *b, int p, int i)
 			buf_printf(e->b, ") : %s", off);
 		return;
 	}
+	hit = hitref(e, b->rate);
 	if (on && off != held)
 		buf_printf(e->b, "%s ? (%s ? (", on, hit);
 	else if (on)
@@ -463,20 +535,25 @@ gate_of(Emit *e, const Block *g)
 	                    ? xprintf(" && %s", emit_gatename(e, &e->m->blocks[g->gate]))
 	                    : "";
 	const char *in = emit_in(e, g, 0, 0), *mem = emit_mem(e, g, 0);
+	const char *on = gatedef(e, g);
 
-	define(e, g, "int", emit_gatename(e, g));
+	define(e, g, "int", on);
 	if (!e->major && g->kind == BK_ENABLEPORT)
-		buf_printf(e->b, "%s != 0.0;\n", mem);
+		buf_printf(e->b, "%s != 0.0", mem);
 	else if (!e->major)   /* the stages hold a triggered subsystem */
-		buf_puts(e->b, "0;\n");
+		buf_puts(e->b, "0");
 	else if (g->kind == BK_ENABLEPORT)
-		buf_printf(e->b, "%s > 0.0%s;\n", in, outer);
+		buf_printf(e->b, "%s > 0.0%s", in, outer);
 	else
-		buf_printf(e->b, "%s%s;\n", bk_edge(bk_trigger_edge(g), in, mem),
+		buf_printf(e->b, "%s%s", bk_edge(bk_trigger_edge(g), in, mem),
 		           outer);
+	define_end(e, g, on);
 	if (e->major && g->kind == BK_ENABLEPORT && bk_enable_resets(g, "states")) {
-		define(e, g, "int", rstname(e, g));
-		buf_printf(e->b, "%s && %s == 0.0;\n", emit_gatename(e, g), mem);
+		const char *rst = rstdef(e, g);
+		define(e, g, "int", rst);
+		buf_printf(e->b, "%s && %s", emit_gatename(e, g), emit_mem(e, g, 0));
+		buf_puts(e->b, " == 0.0");
+		define_end(e, g, rst);
 	}
 }
 
@@ -491,28 +568,33 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 		if (!ports[p])
 			continue;
 		if (w == 1) {
-			define(e, b, "double", emit_signame(e, b->index, p));
+			const char *name = emit_sigdef(e, b->index, p);
+			define(e, b, "double", name);
 			output_el(e, b, p, 0);
-			buf_puts(e->b, ";\n");
+			define_end(e, b, name);
 			continue;
 		}
 		if (e->spill && e->spill[b->index]) {
 			for (i = 0; i < w; i++) {
-				buf_printf(e->b, "\t%s[%d] = ", emit_signame(e, b->index, p),
+				buf_printf(e->b, "\t%s[%d] = ", emit_sigdef(e, b->index, p),
 				           i);
 				output_el(e, b, p, i);
 				buf_puts(e->b, ";\n");
 			}
 			continue;
 		}
+		emit_decl(e);
 		buf_printf(e->b, "\tconst double %s[%d] = {\n",
-		           emit_signame(e, b->index, p), w);
+		           emit_sigdef(e, b->index, p), w);
 		for (i = 0; i < w; i++) {
+			emit_elem(e);
 			buf_puts(e->b, "\t\t");
 			output_el(e, b, p, i);
 			buf_puts(e->b, i + 1 < w ? ",\n" : "\n");
+			emit_elem_end(e);
 		}
 		buf_puts(e->b, "\t};\n");
+		emit_decl_end(e, emit_sigdef(e, b->index, p));
 	}
 }
 
@@ -586,8 +668,8 @@ emit_blocks_range(Emit *e, const Need *n, int from, int to)
 			continue;
 		/* a blank line between groups; a big model's comments alone */
 		if (count++ && !emit_big(m))
-			buf_putc(e->b, '\n');
-		emit_comment_at(e->b, m, k);
+			emit_sep(e);
+		emit_comment_stmt(e, m, k);
 		if (k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT) {
 			Emit plain = *e;
 			plain.subst = 0;
@@ -624,45 +706,21 @@ indent(Buf *o, const char *text)
 }
 
 const char *
-emit_hits(const Model *m, const char *text, const char *tick)
-{
-	Buf b = {0};
-	const char *r;
-	int i;
-
-	for (i = 0; i < m->nrates; i++) {
-		const char *h = emit_hitname(m, i);
-		if (!h || !emit_uses(text, h))
-			continue;
-		buf_printf(&b, "\tconst int %s = brt_hit(%s, %ld, %ld); /* ", h, tick,
-		           m->rates[i].ticks, m->rates[i].phase);
-		buf_num(&b, m->rates[i].period);
-		buf_puts(&b, " s */\n");
-	}
-	if (!b.s)
-		return text;
-	buf_putc(&b, '\n');
-	buf_puts(&b, text);
-	r = xstrdup(b.s);
-	free(b.s);
-	return r;
-}
-
-const char *
 emit_update_body(Emit *e)
 {
 	Need n = need_of(e->m, NEED_UPDATE, NULL, ALLSTATES);
 	Buf b = {0};
+	Body y;
 	Emit local = *e;
 	const char *text;
 
-	local.b = &b;
+	body_start(&y, &b, &local);
 	local.major = 1;
 	local.subst = 1;
 	local.xm = NULL;
 	if (emit_blocks(&local, &n))
-		buf_putc(&b, '\n');
-	text = emit_update_rest(e, b.s ? b.s : "", NULL);
+		emit_sep(&local);
+	text = emit_update_some(&local, NULL, UPD_ALL, 0, e->m->norder, e->body);
 	free(b.s);
 	return text;
 }
@@ -678,29 +736,32 @@ update_into(Emit *e, const Block *k, Buf *into)
 }
 
 const char *
-emit_update_rest(Emit *e, const char *evaluated, const unsigned char *mine)
+emit_update_rest(Emit *e, const unsigned char *mine)
 {
-	return emit_update_some(e, evaluated, mine, UPD_ALL, 0, e->m->norder);
+	return emit_update_some(e, mine, UPD_ALL, 0, e->m->norder, NULL);
 }
 
 /* emit_update_rest of what, the stores and updates those of the blocks
  * at order[from .. to) alone. */
 const char *
-emit_update_some(Emit *e, const char *evaluated, const unsigned char *mine,
-            unsigned what, int from, int to)
+emit_update_some(Emit *e, const unsigned char *mine, unsigned what, int from,
+                 int to, Body *into)
 {
 	const Model *m = e->m;
-	Buf b = {0};
+	Buf *out = e->b, text = {0}, ownb = {0};
+	Body own;
 	Emit local = *e;
 	int r, i, j, p;
-	const char *text;
+	const char *r0;
 
-	local.b = &b;
+	if (!e->body) {
+		body_start(&own, &ownb, &local);
+		out = &ownb;
+	}
 	e = &local;
 	e->major = 1;
 	e->subst = 0;
 	e->xm = NULL;
-	buf_puts(&b, evaluated);
 	/* enabled subsystems that reset their states when enabled again */
 	for (i = 0; i < m->norder; i++) {
 		const Block *g = &m->blocks[m->order[i]];
@@ -723,7 +784,7 @@ emit_update_some(Emit *e, const char *evaluated, const unsigned char *mine,
 				           initial(e, k, p, block_ops[k->kind]->emit_minit));
 		}
 		if (t.s)
-			buf_printf(&b, "\t/* %s '%s': enabled again, its subsystem "
+			buf_printf(out, "\t/* %s '%s': enabled again, its subsystem "
 			           "starts over */\n\tif (%s) {\n%s\t}\n",
 			           block_type(g->kind), g->path, rstname(e, g), t.s);
 		free(t.s);
@@ -774,11 +835,11 @@ emit_update_some(Emit *e, const char *evaluated, const unsigned char *mine,
 		if (!g.s)
 			continue;
 		if (!hit) {
-			buf_puts(&b, g.s);
+			buf_puts(out, g.s);
 		} else {
-			buf_printf(&b, "\tif (%s) {\n", hit);
-			indent(&b, g.s);
-			buf_puts(&b, "\t}\n");
+			buf_printf(out, "\tif (%s) {\n", hitref(e, r));
+			indent(out, g.s);
+			buf_puts(out, "\t}\n");
 		}
 		free(g.s);
 	}
@@ -788,21 +849,17 @@ emit_update_some(Emit *e, const char *evaluated, const unsigned char *mine,
 		if ((k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT) ||
 		    (mine && !mine[k->index]) || !(what & UPD_CONTROL))
 			continue;
-		emit_comment_at(&b, m, k);
+		emit_comment_at(out, m, k);
 		block_ops[k->kind]->emit_update(e, k);
 	}
 	if (what & UPD_TICK)
-		buf_printf(&b, "\t%s += 1.0;\n", memref(e, "tick_"));
-	{
-		Buf pruned = {0};
-		emit_prune(&pruned, b.s);   /* what only the stages read */
-		free(b.s);
-		/* emit_hits gives its argument back when no flag is read */
-		text = xstrdup(emit_hits(m, pruned.s ? pruned.s : "",
-		                         memref(e, "tick_")));
-		free(pruned.s);
-	}
-	return text;
+		buf_printf(out, "\t%s += 1.0;\n", memref(e, "tick_"));
+	/* less what only the stages read */
+	body_write(&text, e->body, m, memref(e, "tick_"), into);
+	r0 = xstrdup(text.s ? text.s : "");
+	free(text.s);
+	free(ownb.s);
+	return r0;
 }
 
 void
@@ -825,146 +882,6 @@ emit_projection(Emit *e, const Block *k)
 		buf_puts(b, c.s);
 		buf_puts(b, tail);
 		free(c.s);
-	}
-}
-
-/* ---- fixed-step methods --------------------------------------------------------- */
-
-/* Appends the statements of text less the declarations "const double
- * NAME ..." (or "const int NAME", a flag) whose NAME no later kept
- * statement uses (a stage value that a
- * method's weights leave out, say), with the comment line just before a
- * dropped declaration.  A statement is a line, or the lines from one
- * ending in "= {" to one ending in "};". */
-/* The statement st, "const double NAME[n] = {" with one element per line
- * and "};", with every element that no later statement reads (no
- * NAME[k] in el) made 0.0, so its computation goes; st itself when it
- * has another shape. */
-static char *
-unread_elements(char *st, const char *name, const Map *el)
-{
-	Buf b = {0};
-	char *line, *next, *r;
-	int k = 0, lines = 0, n;
-	char tail[16];
-
-	if (!strstr(st, "= {\n") ||
-	    /* NOLINTNEXTLINE(cert-err34-c): the emitter's own text */
-	    sscanf(strchr(st, '['), "[%d]%15s", &n, tail) != 2)
-		return st;
-	for (line = strchr(st, '\n'); line; line = strchr(line + 1, '\n'))
-		lines++;
-	if (lines != n + 1)   /* an element over several lines */
-		return st;
-	next = strchr(st, '\n') + 1;
-	buf_printf(&b, "%.*s", (int)(next - st), st);
-	for (k = 0; k < n; k++) {
-		const char *key = xprintf("%s[%d]", name, k);
-		line = next;
-		next = strchr(line, '\n') + 1;
-		if (map_get(el, key, strlen(key)) >= 0)
-			buf_printf(&b, "%.*s", (int)(next - line), line);
-		else
-			buf_printf(&b, "\t\t0.0 /* not read */%s\n",
-			           k + 1 < n ? "," : "");
-	}
-	buf_puts(&b, next);
-	r = xstrdup(b.s);
-	free(b.s);
-	return r;
-}
-
-void
-emit_prune(Buf *o, const char *text)
-{
-	char *copy = xstrdup(text), *c = copy;
-	char **st = NULL;
-	unsigned char *keep;
-	Map used = {0}, whole = {0}, el = {0};
-	int n = 0, cap = 0, i;
-
-	while (*c) {
-		char *start = c, *nl;
-		for (;;) {
-			nl = strchr(c, '\n');
-			if (!nl) {
-				nl = c + strlen(c);
-				break;
-			}
-			if (nl - start >= 3 && strncmp(nl - 3, "= {", 3) == 0) {
-				char *end = str_find(nl, "};\n");
-				nl = end ? end + 2 : nl;
-			}
-			break;
-		}
-		if (n == cap)
-			st = xrealloc_arr(st, (size_t)n, (size_t)(cap = cap ? 2 * cap : 64),
-			                  sizeof *st);
-		st[n++] = start;
-		c = *nl ? nl + 1 : nl;
-		*nl = 0;
-	}
-	/* backwards, with the set of names the kept statements use: `used`
-	 * any use, `whole` a use other than NAME[<digits>], `el` those
-	 * elements, as "NAME[k]" */
-	keep = xalloc((size_t)n + 1);
-	for (i = n - 1; i >= 0; i--) {
-		const char *d = st[i] + strspn(st[i], "\t"), *t;
-		char name[64];
-		keep[i] = 1;
-		if ((strncmp(d, "const double ", 13) == 0 &&
-		     sscanf(d, "const double %63[A-Za-z0-9_]", name) == 1) ||
-		    (strncmp(d, "const brt_", 10) == 0 &&
-		     sscanf(d, "const brt_%*[A-Za-z0-9_] %63[A-Za-z0-9_]", name) == 1) ||
-		    (strncmp(d, "const int ", 10) == 0 &&
-		     sscanf(d, "const int %63[A-Za-z0-9_]", name) == 1))
-			keep[i] = map_get(&used, name, strlen(name)) >= 0;
-		if (!keep[i] || strncmp(d, "/*", 2) == 0)
-			continue;
-		if (strncmp(d, "const double ", 13) == 0 &&
-		    map_get(&whole, name, strlen(name)) < 0) {
-			st[i] = unread_elements(st[i], name, &el);
-			d = st[i] + strspn(st[i], "\t");
-		}
-		for (t = d; *t;) {
-			if (*t == '_' || (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z')) {
-				const char *w = t, *k;
-				size_t len;
-				while (*t == '_' || (*t >= 'a' && *t <= 'z') ||
-				       (*t >= 'A' && *t <= 'Z') || (*t >= '0' && *t <= '9'))
-					t++;
-				len = (size_t)(t - w);
-				if (map_get(&used, w, len) < 0)
-					map_put(&used, xstrndup(w, len), 1);
-				for (k = t + (*t == '['); k > t && *k >= '0' && *k <= '9';)
-					k++;
-				if (k > t + 1 && *k == ']') {
-					if (map_get(&el, w, (size_t)(k + 1 - w)) < 0)
-						map_put(&el, xstrndup(w, (size_t)(k + 1 - w)), 1);
-				} else if (map_get(&whole, w, len) < 0)
-					map_put(&whole, xstrndup(w, len), 1);
-			} else if (*t >= '0' && *t <= '9') {
-				while (*t == '.' || (*t >= '0' && *t <= '9') ||
-				       (*t >= 'a' && *t <= 'z') || (*t >= 'A' && *t <= 'Z'))
-					t++;
-			} else if (t[0] == '/' && t[1] == '*') {
-				const char *e = str_find(t + 2, "*/");
-				t = e ? e + 2 : t + strlen(t);
-			} else
-				t++;
-		}
-	}
-	for (i = 0; i + 1 < n; i++) {
-		const char *d = st[i] + strspn(st[i], "\t");
-		if (strncmp(d, "/*", 2) == 0 && !keep[i + 1])
-			keep[i] = 0;
-	}
-	for (i = 0; i < n; i++) {
-		if (!keep[i])
-			continue;
-		if (!*st[i] && o->len >= 2 && o->s[o->len - 2] == '\n')
-			continue;   /* no second blank line */
-		buf_printf(o, "%s\n", st[i]);
 	}
 }
 

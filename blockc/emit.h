@@ -12,6 +12,53 @@
 
 #include "blockc.h"
 
+/* ---- the statement list -------------------------------------------------- */
+
+/* A function body is built as a list of statements over one text: what
+ * each statement declares (a const local, by its C name) and what it
+ * reads, recorded by the accessors below as they hand out the names of
+ * signals, flags and block locals.  Pruning keeps the declarations that
+ * a kept statement reads, working backwards over the list; nothing reads
+ * the generated text back.  A statement's reads are those recorded from
+ * where the text stood when the previous statement was closed (a name is
+ * asked for before the text that holds it is written). */
+
+typedef struct {
+	const char *name;  /* a C name as handed out: "Gain1_y", "s->Sum_y2" */
+	int el;            /* the element read, -1 the whole */
+	size_t pos;        /* where the body's text stood when it was read */
+} Ref;
+
+typedef struct {
+	size_t from, to;   /* its text: Body.b->s[from .. to) */
+	const char *def;   /* the local it declares; NULL: it declares none
+	                    * and is always kept */
+	int kind;          /* ST_TEXT, ST_DECL, ST_COMMENT, ST_SEP */
+	int r0, nr;        /* its reads: Body.rd[r0 .. r0 + nr) */
+	int e0, ne;        /* a vector declaration's elements: Body.el[...] */
+} Stmt;
+
+/* An element of a vector declaration, one line of its initialiser. */
+typedef struct {
+	size_t from, to;
+	int r0, nr;
+} Elem;
+
+enum { ST_TEXT, ST_DECL, ST_COMMENT, ST_SEP };
+
+typedef struct {
+	Buf *b;            /* the text, which the Emit writing it appends to */
+	size_t mark;       /* where the next statement starts */
+	Stmt *st;
+	int n, cap;
+	Ref *rd;
+	int nrd, caprd, pend;   /* reads; those from pend on are pending */
+	Elem *el;
+	int nel, capel;
+	size_t open;       /* where the open declaration started */
+	int inel;          /* an element is open */
+} Body;
+
 struct Emit {
 	Buf *b;
 	const Model *m;
@@ -27,6 +74,8 @@ struct Emit {
 	const char *lane;
 	const char *xloc;
 	const char *const *lanein;   /* per input port: its value in lane k */
+	const Ref *const *laneref;   /* per input port: what that reads */
+	const int *nlaneref;
 	/* The batch kernels (emit_batch.c): states as scalar locals named
 	 * <xnames>_<block>_<i> (at the step's start: <xmnames>_...), and
 	 * derived coefficients through the macro <pmacro>(field, i); NULL
@@ -47,7 +96,51 @@ struct Emit {
 	 * outputs and control flags live in the Signals struct behind `s`,
 	 * read by other parts; NULL or 0: locals. */
 	const unsigned char *spill;
+	/* The statement list that e->b's text belongs to, or NULL where
+	 * nothing is pruned (reads are then not recorded). */
+	Body *body;
 };
+
+/* Starts y over the text b (which may already hold text: it stays, as
+ * one statement) and makes e write it. */
+void body_start(Body *y, Buf *b, Emit *e);
+/* Appends y's statements to o, less the declarations that no kept
+ * statement reads (and the comment just before one), with a vector's
+ * unread elements 0.0; a blank line only between two kept statements.
+ * With tick, first the hit flags of the rates that kept statements read
+ * (brt_hit of the step counter tick).  The reads of what is kept go to
+ * into (NULL: nowhere), as reads of the statement being written there.
+ * Frees y's lists (not its text). */
+void body_write(Buf *o, Body *y, const Model *m, const char *tick,
+                Body *into);
+/* Records that the code being written reads name (element el, -1: the
+ * whole). */
+void emit_read(const Emit *e, const char *name, int el);
+/* Brackets the text of a declaration of name (a const local): its reads
+ * are those recorded after emit_decl's call that are its own.  Only
+ * where e writes its body's text; elsewhere the text is an undivided
+ * part of whatever statement holds it. */
+void emit_decl(Emit *e);
+void emit_decl_end(Emit *e, const char *name);
+/* Brackets element i's line of a vector declaration's initialiser. */
+void emit_elem(Emit *e);
+void emit_elem_end(Emit *e);
+/* A blank line between groups of statements. */
+void emit_sep(Emit *e);
+/* Appends text, a comment, as a statement that stays where the next one
+ * does. */
+void emit_note(Emit *e, const char *text);
+/* Moves the reads recorded since read number since (body_reads) out of
+ * y into *out (*n of them): what was read to build text that is not
+ * written yet. */
+void body_take(Body *y, int since, Ref **out, int *n);
+/* Frees y's lists: a body whose text is not written. */
+void body_free(Body *y);
+/* 1 if name was read since read number since (body_reads). */
+int body_read_since(const Body *y, int since, const char *name);
+/* The number of reads recorded so far. */
+int body_reads(const Body *y);
+
 
 /* Text of element i of input `port` of b (the only element if the input
  * has width 1: scalar expansion). */
@@ -66,14 +159,11 @@ const char *emit_heldref(Emit *e, const Block *b, int port, int i);
  * per rate the held outputs stored and emit_update, at the rate's hits,
  * then the step counter) and returns it after the hit flags it reads. */
 const char *emit_update_body(Emit *e);
-/* The same from `evaluated`, code that has computed every signal the
- * update reads: the stores and updates of the blocks with mine[i] (NULL:
- * every block), the step counter, the hit flags.  (The MPI ranks.) */
-const char *emit_update_rest(Emit *e, const char *evaluated,
-                             const unsigned char *mine);
-/* text, after the declarations of the hit flags of the rates it reads
- * (brt_hit of the step counter `tick`). */
-const char *emit_hits(const Model *m, const char *text, const char *tick);
+/* The same after the statements in e's body, which compute every signal
+ * the update reads: the stores and updates of the blocks with mine[i]
+ * (NULL: every block), the step counter, the hit flags.  (The MPI
+ * ranks.) */
+const char *emit_update_rest(Emit *e, const unsigned char *mine);
 /* Appends derivative i of b, 0 while its enabled subsystem is not. */
 void emit_deriv_el(Emit *e, const Block *b, int i);
 /* The flag, "<block>_on", that EnablePort or TriggerPort g sets. */
@@ -101,7 +191,9 @@ int coef_is(const Block *b, int c, int i, double v);
 
 /* Appends " + k*operand" (or " - |k|*operand", or the operand alone when
  * k is 1) for coefficient element (c, i); appends nothing when k is a
- * constant 0.  *first tracks whether anything was written yet. */
+ * constant 0, which callers test first (coef_is) so as not to ask for an
+ * operand they do not read.  *first tracks whether anything was written
+ * yet. */
 void emit_lin(Emit *e, int *first, const Block *b, int c, int i,
               const char *operand);
 
@@ -227,6 +319,9 @@ void rk_stagetime(Buf *b, Q c);
 void rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
                const char *type, const char *fn, int stagearg,
                const char *tail, int flat);
+/* Appends " + h * w * (k1<after> + ...)" (rk_wsum), reading the stage
+ * values k<j><after> it names. */
+void emit_wsum(Emit *e, const Q *w, int nw, const char *after);
 /* Appends the C expression of a set of methods: "1u << BRT_RK4 | ...". */
 void rk_mask(Buf *b, unsigned methods);
 /* Appends the choice among m's generated methods on the brt_Method
@@ -254,14 +349,20 @@ enum { UPD_RESETS = 1, UPD_STORES = 2, UPD_CONTROL = 4, UPD_TICK = 8,
        UPD_ALL = 15 };
 
 /* emit_update_rest of what, the stores and updates those of the blocks
- * at order[from .. to) alone (a big model's update in parts). */
-const char *emit_update_some(Emit *e, const char *evaluated,
-                             const unsigned char *mine, unsigned what,
-                             int from, int to);
+ * at order[from .. to) alone (a big model's update in parts); e without
+ * a body: nothing before.  What the text reads goes to into (NULL:
+ * nowhere), as reads of the statement it is pasted into. */
+const char *emit_update_some(Emit *e, const unsigned char *mine,
+                             unsigned what, int from, int to, Body *into);
 /* emit_blocks over the blocks at order[from .. to) alone. */
 int emit_blocks_range(Emit *e, const Need *n, int from, int to);
-/* Text of element i of output `port` of block `block`. */
+/* Text of element i of output `port` of block `block`, read. */
 const char *emit_sigel(const Emit *e, int block, int port, int i);
+/* The C name of output `port` of block `block`, being declared. */
+const char *emit_sigdef(const Emit *e, int block, int port);
+/* Appends block k's trace comment (emit_comment_at) as a statement that
+ * stays where the next one does. */
+void emit_comment_stmt(Emit *e, const Model *m, const Block *k);
 /* Appends block k's trace comment, with its rate when m is given and
  * the rate is discrete. */
 void emit_comment_at(Buf *b, const Model *m, const Block *k);
@@ -276,9 +377,6 @@ void emit_c_sources(const Model *m, Buf *h, Buf *c);
 /* Appends the code of the blocks in n, in execution order; a root
  * Outport writes its field of the Outputs struct.  Returns how many. */
 int emit_blocks(Emit *e, const Need *n);
-/* Appends the statements of text less the "const double NAME" ones that
- * no later statement uses. */
-void emit_prune(Buf *o, const char *text);
 /* Appends tmpl with every '$' replaced by name. */
 void emit_subst(Buf *o, const char *tmpl, const char *name);
 /* Appends "	/" "* Type 'path': formula *" "/
@@ -307,7 +405,8 @@ const char *emit_basename(const char *path);
 /* Wraps texts[i] (emit_wrap) and writes them to outdir/<names[i]>, all
  * or none (write_files_atomic); frees the texts.  Returns 1 on success. */
 int emit_files(const char *outdir, int n, const char *const *names, Buf *texts);
-/* The C name of output `port` of block `block`, with e's suffix. */
+/* The C name of output `port` of block `block`, with e's suffix, read
+ * whole. */
 const char *emit_signame(const Emit *e, int block, int port);
 
 #endif

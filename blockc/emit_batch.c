@@ -34,11 +34,12 @@ stepbody(const Model *m, const Tableau *tb)
 {
 	Need n = need_of(m, 1, NULL, ALLSTATES);
 	Buf b = {0}, o = {0};
+	Body y;
 	Emit e = {0};
 	int s, i, j;
 
 	e.m = m;
-	e.b = &b;
+	body_start(&y, &b, &e);
 	e.u = "u.";
 	e.pmacro = xprintf("%s_P", m->name);
 	e.mmacro = xprintf("%s_X", m->name);
@@ -49,7 +50,7 @@ stepbody(const Model *m, const Tableau *tb)
 		e.xnames = "x";
 		e.sfx = "";
 		buf_puts(&b, emit_update_body(&e));
-		buf_putc(&b, '\n');
+		emit_sep(&e);
 	}
 	for (s = 0; s < tb->stages; s++) {
 		Buf t = {0};
@@ -61,9 +62,11 @@ stepbody(const Model *m, const Tableau *tb)
 					continue;
 				for (j = 0; j < k->nx; j++) {
 					const char *el = xprintf("_%s_%d", k->cname, j);
+					emit_decl(&e);
 					buf_printf(&b, "\tconst double %s%s = x%s", xs, el, el);
-					rk_wsum(&b, tb->a[s], s, el);
+					emit_wsum(&e, tb->a[s], s, el);
 					buf_puts(&b, ";\n");
+					emit_decl_end(&e, xprintf("%s%s", xs, el));
 				}
 			}
 		}
@@ -80,10 +83,12 @@ stepbody(const Model *m, const Tableau *tb)
 			if (block_ops[k->kind]->emit_pre)
 				block_ops[k->kind]->emit_pre(&e, k, 1);
 			for (j = 0; j < k->nx; j++) {
-				buf_printf(&b, "\tconst double k%d_%s_%d = ", s + 1,
-				           k->cname, j);
+				const char *kn = xprintf("k%d_%s_%d", s + 1, k->cname, j);
+				emit_decl(&e);
+				buf_printf(&b, "\tconst double %s = ", kn);
 				emit_deriv_el(&e, k, j);
 				buf_puts(&b, ";\n");
+				emit_decl_end(&e, kn);
 			}
 		}
 	}
@@ -94,7 +99,7 @@ stepbody(const Model *m, const Tableau *tb)
 		for (j = 0; j < k->nx; j++) {
 			const char *el = xprintf("_%s_%d", k->cname, j);
 			buf_printf(&b, "\tx%s = x%s", el, el);
-			rk_wsum(&b, tb->b, tb->stages, el);
+			emit_wsum(&e, tb->b, tb->stages, el);
 			buf_puts(&b, ";\n");
 		}
 	}
@@ -102,7 +107,7 @@ stepbody(const Model *m, const Tableau *tb)
 	for (i = 0; i < m->nblocks; i++)
 		if (m->blocks[i].nx && !m->blocks[i].virt)
 			emit_projection(&e, &m->blocks[i]);
-	emit_prune(&o, b.s ? b.s : "");
+	body_write(&o, &y, m, NULL, NULL);
 	free(b.s);
 	if (!o.s)
 		buf_putc(&o, '\n');   /* malloc'd, as the caller frees it */

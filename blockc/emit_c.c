@@ -382,21 +382,22 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f,
 	 * and the step counter. */
 	for (start = 0; start < m->norder || !nparts; ) {
 		Buf b = {0}, pruned = {0};
+		Body y;
 		Emit local = *e;
 		int taken = 0, from = start;
 		for (; start < m->norder && taken < part_budget(m); start++)
 			taken += n.block[m->order[start]] != 0;
 		if (!taken && nparts)
 			break;
-		local.b = &b;
+		body_start(&y, &b, &local);
 		local.major = 1;
 		local.subst = 1;
 		local.xm = NULL;
 		local.spill = spill;
 		emit_blocks_range(&local, &n, from, start);
-		emit_prune(&pruned, b.s ? b.s : "");
+		body_write(&pruned, &y, m, "x->tick_", NULL);
 		update_part(f, o, m, ++nparts, "what it reads", "",
-		            emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"));
+		            pruned.s ? pruned.s : "");
 		free(b.s);
 		free(pruned.s);
 	}
@@ -417,8 +418,9 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f,
 		/* the restarts (first) and the control ports (last) of every
 		 * subsystem, the stores of this part's blocks */
 		local.spill = spill;
-		text = emit_update_some(&local, "", NULL, what, from,
-		                        start < m->norder ? start : m->norder);
+		local.body = NULL;
+		text = emit_update_some(&local, NULL, what, from,
+		                        start < m->norder ? start : m->norder, NULL);
 		update_part(f, o, m, ++nparts, "memory", "const ", text);
 	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_update(double t, %s_States *x, "
@@ -566,10 +568,11 @@ outputs_body(Buf *o, const Model *m, Emit *e, const Split *sp, int part)
 	const char *const pargs[] = {"t", "x", "u", "p", "y", "s", NULL};
 	Need n = sp->n ? sp->need : need_of(m, 0, m->lanes->of, ALLSTATES);
 	Buf b = {0}, pruned = {0};
+	Body y;
 	Emit local;
 
 	local = *e;
-	local.b = &b;
+	body_start(&y, &b, &local);
 	e = &local;
 	e->major = 1;
 	e->subst = 1;
@@ -579,9 +582,8 @@ outputs_body(Buf *o, const Model *m, Emit *e, const Split *sp, int part)
 	} else
 		emit_blocks(e, &n);
 	/* a reset flag that no state here reads */
-	emit_prune(&pruned, b.s ? b.s : "");
-	emit_body(o, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"),
-	          sp->n ? pargs : args);
+	body_write(&pruned, &y, m, "x->tick_", NULL);
+	emit_body(o, pruned.s ? pruned.s : "", sp->n ? pargs : args);
 	free(pruned.s);
 	free(b.s);
 }
@@ -625,12 +627,13 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 	int parted = sp->n > 0;
 	Need n = parted ? sp->need : need_of(m, 1, m->lanes->of, group);
 	Buf b = {0}, out = {0};
+	Body y;
 	Emit local;
 	int i, j, first, nd = parted ? sp->dn[part] : m->norder;
 	char *r;
 
 	local = *e;
-	local.b = &b;
+	body_start(&y, &b, &local);
 	e = &local;
 	e->xm = major ? "xm->" : "x->";
 	if (parted) {
@@ -643,7 +646,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 		if (!k->nx || (group == NOTINLANES && emit_inlane(m, k)))
 			continue;
 		if (!first && !emit_big(m))
-			buf_putc(&b, '\n');
+			emit_sep(e);
 		first = 0;
 		buf_printf(&b, "\t/* %s '%s': derivatives */\n",
 		           block_type(k->kind), k->path);
@@ -661,7 +664,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 	{
 		/* what only a major step reads (an Integrator's reset input) */
 		Buf pruned = {0};
-		emit_prune(&pruned, b.s ? b.s : "");
+		body_write(&pruned, &y, m, NULL, NULL);
 		emit_body(&out, pruned.s ? pruned.s : "",
 		          parted ? pargs : major ? margs : args);
 		free(pruned.s);
@@ -746,26 +749,6 @@ project_c(Buf *o, const Model *m, Emit *e)
 	return i;
 }
 
-/* 1 if text holds name as a whole word. */
-static int
-mentions(const char *text, const char *name)
-{
-	size_t n = strlen(name);
-	const char *s = text;
-	while ((s = str_find(s, name)) != NULL) {
-		int before = s == text ? ' ' : (unsigned char)s[-1];
-		int after = (unsigned char)s[n];
-		if (!(before == '_' || (before >= '0' && before <= '9') ||
-		      (before >= 'a' && before <= 'z') ||
-		      (before >= 'A' && before <= 'Z')) &&
-		    !(after == '_' || (after >= '0' && after <= '9') ||
-		      (after >= 'a' && after <= 'z') || (after >= 'A' && after <= 'Z')))
-			return 1;
-		s += n;
-	}
-	return 0;
-}
-
 /* Appends text as a block comment, one tab in, words wrapped so that no
  * line passes column 78. */
 static void
@@ -814,33 +797,27 @@ stagetext(Q c)
  * from an array. */
 enum { LANE_CHOICE_MAX = 8 };
 
-static void lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi);
-
+/* Appends lane group gi's step to o (see above). */
 static void
 lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
-{
-	Buf b = {0};
-	lanestep_raw(&b, m, tb, gi);
-	emit_prune(o, b.s);
-	free(b.s);
-}
-
-static void
-lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 {
 	const Lane *g = &m->lanes->g[gi];
 	const Block *rep = &m->blocks[g->member[0]];
 	Need n = need_of(m, 1, m->lanes->of, gi);
 	Emit e = {0};
-	Buf lb = {0}, *outer;
+	Buf b = {0};
+	Body y;
 	int s, i, k, j, *same;
 	char **texts;
 	const char ***lanein;
+	Ref ***laneref;
+	int **nlaneref;
 
 	e.m = m;
 	e.x = "x->";
 	e.u = "u->";
 	e.p = "p->";
+	body_start(&y, &b, &e);
 	{
 		Buf c = {0};
 		buf_printf(&c, "%s ", block_type(rep->kind));
@@ -848,7 +825,7 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 		buf_puts(&c, ": driven by state-independent signals alone and read "
 		             "by no derivative, each takes its whole step in lane k "
 		             "of one loop");
-		blockcomment(o, c.s);
+		blockcomment(&b, c.s);
 		free(c.s);
 	}
 	/* The inputs at each stage time; a stage whose inputs are written
@@ -857,16 +834,20 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 	same = xalloc((size_t)tb->stages * sizeof *same);
 	texts = xalloc((size_t)tb->stages * sizeof *texts);
 	lanein = xalloc((size_t)tb->stages * sizeof *lanein);
+	laneref = xalloc((size_t)tb->stages * sizeof *laneref);
+	nlaneref = xalloc((size_t)tb->stages * sizeof *nlaneref);
 	for (s = 0; s < tb->stages; s++) {
 		Buf t = {0};
 		int r;
 		e.b = &t;
+		e.body = NULL;
 		e.t = stagetext(tb->c[s]);
 		e.sfx = "@";
 		emit_blocks(&e, &n);
 		texts[s] = xstrdup(t.s ? t.s : "");
 		free(t.s);
-		e.b = o;
+		e.b = &b;
+		e.body = &y;
 		same[s] = s;
 		for (r = 0; r < s; r++)
 			if (strcmp(texts[r], texts[s]) == 0) {
@@ -877,19 +858,27 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 			continue;
 		e.sfx = xprintf("_g%ds%d", gi, s + 1);
 		if (emit_blocks(&e, &n))
-			buf_putc(o, '\n');
+			emit_sep(&e);
 		/* Each input in lane k: one signal when every lane reads the
 		 * same, a choice on k for a few lanes, else an array (a small
-		 * array copied to the stack keeps clang from vectorising). */
+		 * array copied to the stack keeps clang from vectorising).  The
+		 * lane loop reads what it reads. */
 		lanein[s] = xalloc((size_t)rep->nin * sizeof(char *) + 1);
+		laneref[s] = xalloc((size_t)rep->nin * sizeof(Ref *) + 1);
+		nlaneref[s] = xalloc((size_t)rep->nin * sizeof(int) + 1);
 		for (j = 0; j < rep->nin; j++) {
 			const char **sig = xalloc((size_t)g->n * sizeof *sig);
-			int alike = 1;
+			int alike = 1, since = body_reads(&y);
+			Ref *rd;
+			int nrd;
 			for (k = 0; k < g->n; k++) {
 				const Input *in = &m->blocks[g->member[k]].in[j];
 				sig[k] = emit_sigel(&e, in->block, in->port, 0);
 				alike &= strcmp(sig[k], sig[0]) == 0;
 			}
+			body_take(&y, since, &rd, &nrd);
+			laneref[s][j] = rd;
+			nlaneref[s][j] = nrd;
 			if (alike)
 				lanein[s][j] = sig[0];
 			else if (g->n <= LANE_CHOICE_MAX) {
@@ -900,57 +889,78 @@ lanestep_raw(Buf *o, const Model *m, const Tableau *tb, int gi)
 				lanein[s][j] = xprintf("(%s)", c.s);
 				free(c.s);
 			} else {
-				buf_printf(o, "\tconst double %s_in%d%s[%d] = {", g->name, j,
-				           e.sfx, g->n);
+				const char *name = xprintf("%s_in%d%s", g->name, j, e.sfx);
+				emit_decl(&e);
+				buf_printf(&b, "\tconst double %s[%d] = {", name, g->n);
 				for (k = 0; k < g->n; k++)
-					buf_printf(o, "%s%s", k ? ", " : "", sig[k]);
-				buf_puts(o, "};\n");
-				lanein[s][j] = xprintf("%s_in%d%s[k]", g->name, j, e.sfx);
+					buf_printf(&b, "%s%s", k ? ", " : "", sig[k]);
+				for (k = 0; k < nrd; k++)
+					emit_read(&e, rd[k].name, rd[k].el);
+				buf_puts(&b, "};\n");
+				emit_decl_end(&e, name);
+				lanein[s][j] = xprintf("%s[k]", name);
+				laneref[s][j] = xalloc(sizeof(Ref));
+				laneref[s][j]->name = name;
+				laneref[s][j]->el = -1;
+				nlaneref[s][j] = 1;
 			}
 		}
 	}
-	buf_printf(o, "\tfor (int k = 0; k < %d; k++) {\n", g->n);
-	outer = o;
-	o = &lb;
-	for (i = 0; i < g->nx; i++)
-		buf_printf(o, "\t\tconst double x%d = x->%s[%d][k];\n", i, g->name, i);
+	buf_printf(&b, "\tfor (int k = 0; k < %d; k++) {\n", g->n);
+	for (i = 0; i < g->nx; i++) {
+		const char *x = xprintf("x%d", i);
+		emit_decl(&e);
+		buf_printf(&b, "\t\tconst double %s = x->%s[%d][k];\n", x, g->name, i);
+		emit_decl_end(&e, x);
+	}
 	e.lane = "k";
 	for (s = 0; s < tb->stages; s++) {
+		Buf d = {0};
+		Body probe;
+		Emit pe;
 		e.t = stagetext(tb->c[s]);
 		e.sfx = xprintf("_g%ds%d", gi, same[s] + 1);
 		e.lanein = (const char *const *)lanein[same[s]];
+		e.laneref = (const Ref *const *)laneref[same[s]];
+		e.nlaneref = nlaneref[same[s]];
 		e.xloc = s == 0 ? "x" : xprintf("s%d_", s + 1);
-		{
-			/* the stage's derivatives first, to see which stage states
-			 * they read (a limited Integrator reads only x) */
-			Buf d = {0};
-			e.b = &d;
-			for (i = 0; i < g->nx; i++) {
-				buf_printf(&d, "\t\tconst double k%d_%d = ", s + 1, i);
-				block_ops[rep->kind]->emit_deriv(&e, rep, i);
-				buf_puts(&d, ";\n");
-			}
-			e.b = o;
-			for (i = 0; s > 0 && i < g->nx; i++) {
-				if (!mentions(d.s, xprintf("s%d_%d", s + 1, i)))
-					continue;
-				buf_printf(o, "\t\tconst double s%d_%d = x%d", s + 1, i, i);
-				rk_wsum(o, tb->a[s], s, xprintf("_%d", i));
-				buf_puts(o, ";\n");
-			}
-			buf_puts(o, d.s);
-			free(d.s);
+		/* which stage states the stage's derivatives read (a limited
+		 * Integrator reads only x), to declare those alone */
+		pe = e;
+		body_start(&probe, &d, &pe);
+		for (i = 0; i < g->nx; i++)
+			block_ops[rep->kind]->emit_deriv(&pe, rep, i);
+		for (i = 0; s > 0 && i < g->nx; i++) {
+			const char *st = xprintf("s%d_%d", s + 1, i);
+			if (!body_read_since(&probe, 0, st))
+				continue;
+			emit_decl(&e);
+			emit_read(&e, xprintf("x%d", i), -1);
+			buf_printf(&b, "\t\tconst double %s = x%d", st, i);
+			emit_wsum(&e, tb->a[s], s, xprintf("_%d", i));
+			buf_puts(&b, ";\n");
+			emit_decl_end(&e, st);
+		}
+		body_free(&probe);
+		free(d.s);
+		for (i = 0; i < g->nx; i++) {
+			const char *kn = xprintf("k%d_%d", s + 1, i);
+			emit_decl(&e);
+			buf_printf(&b, "\t\tconst double %s = ", kn);
+			block_ops[rep->kind]->emit_deriv(&e, rep, i);
+			buf_puts(&b, ";\n");
+			emit_decl_end(&e, kn);
 		}
 	}
 	for (i = 0; i < g->nx; i++) {
-		buf_printf(o, "\t\tx->%s[%d][k] = x%d", g->name, i, i);
-		rk_wsum(o, tb->b, tb->stages, xprintf("_%d", i));
-		buf_puts(o, ";\n");
+		emit_read(&e, xprintf("x%d", i), -1);
+		buf_printf(&b, "\t\tx->%s[%d][k] = x%d", g->name, i, i);
+		emit_wsum(&e, tb->b, tb->stages, xprintf("_%d", i));
+		buf_puts(&b, ";\n");
 	}
-	o = outer;
-	buf_puts(o, lb.s);
-	free(lb.s);
-	buf_puts(o, "\t}\n");
+	buf_puts(&b, "\t}\n");
+	body_write(o, &y, m, NULL, NULL);
+	free(b.s);
 }
 
 static void

@@ -29,13 +29,6 @@
 #include "emit.h"
 #include "../runtime/brt_model.h"
 
-static const char *
-element(const Emit *e, const Crossing *x, int i)
-{
-	const char *s = emit_signame(e, x->block, x->port);
-	return x->width == 1 ? s : xprintf("%s[%d]", s, i);
-}
-
 /* The code of rank r's share of one evaluation of `kind`. */
 static void
 evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
@@ -55,13 +48,12 @@ evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
 			any |= sel.block[i];
 		}
 		if (any) {
-			if (b->len && b->s[b->len - 1] != '{')
-				buf_putc(b, '\n');
+			emit_sep(e);
 			emit_blocks(e, &sel);
 		}
 		if (ph >= pt->nphases[kind])
 			continue;
-		buf_puts(b, b->len ? "\n" : "");
+		emit_sep(e);
 		for (c = 0, to = -1; c < pt->nx; c++) {
 			const Crossing *x = &pt->x[c];
 			if (x->kind != kind || x->phase != ph || x->from != r)
@@ -70,7 +62,7 @@ evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
 				buf_printf(b, "\t/* to rank %d */\n", to = x->to);
 			for (j = 0; j < x->width; j++)
 				buf_printf(b, "\tc->v[%d] = %s;\n", x->slot + j,
-				           element(e, x, j));
+				           emit_sigel(e, x->block, x->port, j));
 		}
 		buf_printf(b, "\tc->exchange(c, %s, %d);\n", eval, ph);
 		for (c = 0; c < pt->nx; c++) {
@@ -78,19 +70,20 @@ evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
 			const Block *s = &m->blocks[x->block];
 			if (x->kind != kind || x->phase != ph || x->to != r)
 				continue;
-			if (x->width == 1) {
-				buf_printf(b, "\t/* from rank %d: %s '%s' */\n\tconst double "
-				           "%s = c->v[%d];\n", x->from, block_type(s->kind),
-				           s->path, emit_signame(e, x->block, x->port),
+			const char *name = emit_sigdef(e, x->block, x->port);
+			emit_note(e, xprintf("\t/* from rank %d: %s '%s' */\n", x->from,
+			                     block_type(s->kind), s->path));
+			emit_decl(e);
+			if (x->width == 1)
+				buf_printf(b, "\tconst double %s = c->v[%d];\n", name,
 				           x->slot);
-				continue;
+			else {
+				buf_printf(b, "\tconst double %s[%d] = {", name, x->width);
+				for (j = 0; j < x->width; j++)
+					buf_printf(b, "%sc->v[%d]", j ? ", " : "", x->slot + j);
+				buf_puts(b, "};\n");
 			}
-			buf_printf(b, "\t/* from rank %d: %s '%s' */\n\tconst double "
-			           "%s[%d] = {", x->from, block_type(s->kind), s->path,
-			           emit_signame(e, x->block, x->port), x->width);
-			for (j = 0; j < x->width; j++)
-				buf_printf(b, "%sc->v[%d]", j ? ", " : "", x->slot + j);
-			buf_puts(b, "};\n");
+			emit_decl_end(e, name);
 		}
 	}
 }
@@ -100,12 +93,11 @@ outputs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
            int r)
 {
 	const char *const args[] = {"t", "x", "u", "p", "y", "c", NULL};
-	Buf b = {0};
+	Buf b = {0}, pruned = {0};
+	Body y;
 	Emit local = *e;
 
-	Buf pruned = {0};
-
-	local.b = &b;
+	body_start(&y, &b, &local);
 	local.major = 1;
 	local.subst = 1;   /* as the single process's outputs */
 	evaluation(&b, m, pt, &local, EV_OUTPUTS, r, "BRT_EVAL_OUTPUTS");
@@ -113,8 +105,8 @@ outputs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	           "%s_States *x,\n    const %s_Inputs *u,\n    const %s_Params "
 	           "*p,\n    %s_Outputs *y, brt_Cut *c)\n{\n", m->name, r,
 	           m->name, m->name, m->name, m->name);
-	emit_prune(&pruned, b.s ? b.s : "");
-	emit_body(o, emit_hits(m, pruned.s ? pruned.s : "", "x->tick_"), args);
+	body_write(&pruned, &y, m, "x->tick_", NULL);
+	emit_body(o, pruned.s ? pruned.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(pruned.s);
 	free(b.s);
@@ -129,22 +121,22 @@ update_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	const char *const args[] = {"t", "x", "u", "p", "c", NULL};
 	unsigned char *mine = xalloc((size_t)m->nblocks + 1);
 	Buf b = {0};
+	Body y;
 	Emit local = *e;
 	int i;
 
-	local.b = &b;
+	body_start(&y, &b, &local);
 	local.major = 1;
 	local.subst = 1;   /* as the single process's update */
 	local.xm = NULL;
 	evaluation(&b, m, pt, &local, EV_UPDATE, r, "BRT_EVAL_UPDATE");
-	if (b.len)
-		buf_putc(&b, '\n');
+	emit_sep(&local);
 	for (i = 0; i < m->nblocks; i++)
 		mine[i] = pt->owner[i] == r;
 	buf_printf(o, "static void\n%s_rank%d_update(double t, %s_States *x,\n"
 	           "    const %s_Inputs *u,\n    const %s_Params *p, brt_Cut *c)"
 	           "\n{\n", m->name, r, m->name, m->name, m->name);
-	emit_body(o, emit_update_rest(&local, b.s ? b.s : "", mine), args);
+	emit_body(o, emit_update_rest(&local, mine), args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -163,18 +155,18 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	const char *const args[] = {"stage", "t", "xm", "x", "u", "p", "dx", "c",
 	                            NULL};
 	Buf b = {0}, pruned = {0};
+	Body y;
 	Emit local = *e;
 	int i, j;
 
-	local.b = &b;
+	body_start(&y, &b, &local);
 	local.xm = "xm->";
 	evaluation(&b, m, pt, &local, EV_DERIVS, r, "stage");
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
 		if (!owns(pt, k, r))
 			continue;
-		if (b.len)
-			buf_putc(&b, '\n');
+		emit_sep(&local);
 		buf_printf(&b, "\t/* %s '%s': derivatives */\n", block_type(k->kind),
 		           k->path);
 		if (block_ops[k->kind]->emit_pre)
@@ -196,7 +188,7 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	           "brt_Cut *c)\n{\n", m->name, r, m->name, m->name, m->name,
 	           m->name, m->name);
 	/* what only a major step reads (an Integrator's reset input) */
-	emit_prune(&pruned, b.s ? b.s : "");
+	body_write(&pruned, &y, m, NULL, NULL);
 	emit_body(o, pruned.s ? pruned.s : "", args);
 	buf_puts(o, "}\n\n");
 	free(b.s);

@@ -56,7 +56,6 @@ lift_table_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
 	    7, (int)lift_table_X(cl_m[1]));
 	lift_table_X(tick_) += 1.0;
-
 }
 
 /* Instance k's outputs at t, from its states and parameters

@@ -51,7 +51,6 @@ lift_table_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	lift_table_X(cl_m[1]) = brt_lut_find(flap_y, lift_table_cl_table() + 54,
 	    7, (int)lift_table_X(cl_m[1]));
 	lift_table_X(tick_) += 1.0;
-
 	}
 }
 
