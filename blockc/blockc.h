@@ -428,8 +428,10 @@ typedef struct {
 	 * or derivative expressions (deriv 1) refer to, just before them:
 	 * "const <type> <block>_<name><sfx> = ...;" locals, each of a
 	 * double or of a runtime struct (brt_V3, ...), the names for outputs
-	 * and for derivatives distinct.  Those no expression reads are
-	 * dropped (emit_prune).  NULL for most kinds. */
+	 * and for derivatives distinct, declared through bk_decl (or between
+	 * emit_decl and emit_decl_end) and read through bk_local, so that
+	 * those no kept statement reads are dropped (body.c).  NULL for most
+	 * kinds. */
 	void (*emit_pre)(Emit *e, const Block *b, int deriv);
 	/* Memory (Block.nd doubles, set by realize): the initial value of
 	 * element i, and the statements that run at each of the block's

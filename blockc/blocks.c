@@ -80,7 +80,7 @@ static void
 step_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port, (void)i;
-	buf_printf(e->b, "%st0 < %s ? %s : %s", e->u, emit_coef(e, b, 0, 0),
+	buf_printf(e->b, "%s < %s ? %s : %s", emit_tmajor(e), emit_coef(e, b, 0, 0),
 	           emit_coef(e, b, 1, 0), emit_coef(e, b, 2, 0));
 }
 
@@ -94,11 +94,11 @@ ramp_realize(Block *b)
 static void
 ramp_output(Emit *e, const Block *b, int port, int i)
 {
-	const char *start = emit_coef(e, b, 1, 0);
+	const char *start = emit_coef(e, b, 1, 0), *t = emit_time(e);
 	(void)port, (void)i;
 	buf_printf(e->b, "%s + (%s >= %s ? %s * (%s - %s) : 0.0)",
-	           emit_coef(e, b, 2, 0), e->t, start, emit_coef(e, b, 0, 0),
-	           e->t, start);
+	           emit_coef(e, b, 2, 0), t, start, emit_coef(e, b, 0, 0), t,
+	           start);
 }
 
 static int
@@ -114,7 +114,7 @@ sine_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port, (void)i;
 	buf_printf(e->b, "%s + %s * sin(%s * %s + %s)", emit_coef(e, b, 3, 0),
-	           emit_coef(e, b, 0, 0), emit_coef(e, b, 1, 0), e->t,
+	           emit_coef(e, b, 0, 0), emit_coef(e, b, 1, 0), emit_time(e),
 	           emit_coef(e, b, 2, 0));
 }
 
@@ -124,7 +124,7 @@ static void
 clock_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)b, (void)port, (void)i;
-	bk_put(e, e->t);
+	bk_put(e, emit_time(e));
 }
 
 /* ---- math ------------------------------------------------------------- */
@@ -534,13 +534,14 @@ integrator_update(Emit *e, const Block *b)
 static void
 integrator_deriv(Emit *e, const Block *b, int i)
 {
-	const char *x = emit_xmajor(e, b, i), *u = emit_in(e, b, 0, i);
+	const char *x, *u = emit_in(e, b, 0, i);
 	int up = limited(b, INT_UPPER), lo = limited(b, INT_LOWER);
 
 	if (!up && !lo) {
 		bk_put(e, u);
 		return;
 	}
+	x = emit_xmajor(e, b, i);   /* asked for where it is read */
 	bk_put(e, "(");
 	if (up)
 		buf_printf(e->b, "(%s >= %s && %s > 0.0)", x,

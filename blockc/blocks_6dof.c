@@ -564,7 +564,7 @@ ecef_pre(Emit *e, const Block *b, int deriv)
 	bk_decl(e, b, "brt_M3", "Cbi", "brt_quat_dcm(brt_q4(%s, %s, %s, %s))",
 	     emit_x(e, b, 6), emit_x(e, b, 7), emit_x(e, b, 8), emit_x(e, b, 9));
 	bk_decl(e, b, "brt_M3", "Cei", "brt_rot3(%s + %s * %s)",
-	     emit_coef(e, b, SE_G, 0), om, e->t);
+	     emit_coef(e, b, SE_G, 0), om, emit_time(e));
 	bk_decl(e, b, "brt_V3", "xe", "brt_m3_mul(%s, %s)", bk_local(e, b, "Cei"),
 	     bk_local(e, b, "r"));
 	bk_decl(e, b, "brt_V3", "vr", "brt_sixdof_vrel(%s, %s, %s)", om,

@@ -472,7 +472,7 @@ ratelimit_output(Emit *e, const Block *b, int port, int i)
 {
 	int w = b->out_width[0];
 	const char *y0 = emit_mem(e, b, i);
-	const char *dt = xprintf("(%s - %s)", e->t, emit_mem(e, b, w));
+	const char *dt = xprintf("(%s - %s)", emit_time(e), emit_mem(e, b, w));
 	(void)port;
 	buf_printf(e->b, "%s != 0.0 ? fmin(fmax(%s, %s + %s * %s), %s + %s * %s) "
 	           ": %s", emit_mem(e, b, w + 1), emit_in(e, b, 0, i), y0,
@@ -486,8 +486,8 @@ ratelimit_update(Emit *e, const Block *b)
 	int w = b->out_width[0], i;
 	for (i = 0; i < w; i++)
 		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i), own(e, b, i));
-	buf_printf(e->b, "\t%s = %s;\n\t%s = 1.0;\n", emit_mem(e, b, w), e->t,
-	           emit_mem(e, b, w + 1));
+	buf_printf(e->b, "\t%s = %s;\n\t%s = 1.0;\n", emit_mem(e, b, w),
+	           emit_time(e), emit_mem(e, b, w + 1));
 }
 
 const BlockOps bk_ops_RATELIMITER = {

@@ -41,8 +41,10 @@ body_start(Body *y, Buf *b, Emit *e)
 	memset(y, 0, sizeof *y);
 	y->b = b;
 	y->mark = b->len;
-	e->b = b;
-	e->body = y;
+	if (e) {
+		e->b = b;
+		e->body = y;
+	}
 }
 
 void
@@ -58,6 +60,29 @@ emit_read(const Emit *e, const char *name, int el)
 	r->name = name;
 	r->el = el;
 	r->pos = y->b->len;
+}
+
+/* The variable an access prefix or macro call of the backend's starts
+ * with ("x" of "x->", "m_X" of "m_X(tick_)"), or NULL. */
+static const char *
+root_of(const char *text)
+{
+	size_t n = 0;
+
+	while (text && (text[n] == '_' || (text[n] >= 'a' && text[n] <= 'z') ||
+	                (text[n] >= 'A' && text[n] <= 'Z') ||
+	                (n && text[n] >= '0' && text[n] <= '9')))
+		n++;
+	return n ? xstrndup(text, n) : NULL;
+}
+
+void
+emit_read_root(const Emit *e, const char *text)
+{
+	const char *r;
+
+	if (e->body && (r = root_of(text)) != NULL)
+		emit_read(e, r, -1);
 }
 
 int
@@ -285,11 +310,21 @@ body_write(Buf *o, Body *y, const Model *m, const char *tick, Body *into)
 			use(&u, &y->rd[r]);
 		}
 	}
-	/* the hit flags the kept statements read */
+	/* the hit flags the kept statements read, from the step counter */
 	for (i = 0; tick && i < m->nrates; i++) {
 		const char *h = emit_hitname(m, i);
 		if (!h || !has(&u.any, h))
 			continue;
+		if (!wrote && root_of(tick)) {
+			/* the flags read the variable the counter is in */
+			Ref c = {0};
+			Emit in = {0};
+			c.name = root_of(tick);
+			c.el = -1;
+			use(&u, &c);
+			in.body = into;
+			emit_read(&in, c.name, -1);
+		}
 		buf_printf(o, "\tconst int %s = brt_hit(%s, %ld, %ld); /* ", h, tick,
 		           m->rates[i].ticks, m->rates[i].phase);
 		buf_num(o, m->rates[i].period);
@@ -321,6 +356,7 @@ body_write(Buf *o, Body *y, const Model *m, const char *tick, Body *into)
 		}
 		buf_printf(o, "%.*s", (int)(s->to - at), t + at);
 	}
+	y->used = u.any;
 	/* what the text pasted into another body reads */
 	for (i = 0; into && i < y->n; i++) {
 		const Stmt *s = &y->st[i];

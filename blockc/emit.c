@@ -57,6 +57,7 @@ emit_sigdef(const Emit *e, int block, int port)
 	const Block *b = &e->m->blocks[block];
 	const char *sfx = e->sfx ? e->sfx : "";
 	const char *s = e->spill && e->spill[block] ? "s->" : "";
+	emit_read_root(e, s);
 	if (b->nout == 1)
 		return xprintf("%s%s_y%s", s, b->cname, sfx);
 	return xprintf("%s%s_y%d%s", s, b->cname, port + 1, sfx);
@@ -107,6 +108,7 @@ emit_x(Emit *e, const Block *b, int i)
 		               initial(e, b, i, block_ops[b->kind]->emit_init),
 		               emit_x(&plain, b, i));
 	}
+	emit_read_root(e, e->x);
 	if (e->xnames) {
 		const char *name = xprintf("%s_%s_%d", e->xnames, b->cname, i);
 		emit_read(e, name, -1);
@@ -149,15 +151,21 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 		i = 0;
 	if (i >= k->n)
 		ICE("coefficient %s has no element %d", k->name, i);
-	if (e->lane && emit_inlane(e->m, b))
+	if (e->lane && emit_inlane(e->m, b)) {
+		emit_read_root(e, e->p);
 		return xprintf("%s%s_%s[%d][%s]", e->p,
 		               e->m->lanes->g[e->m->lanes->of[b->index]].name,
 		               k->name + strlen(b->cname) + 1, i, e->lane);
-	if (k->derived && e->pmacro)
+	}
+	if (k->derived && e->pmacro) {
+		emit_read_root(e, e->pmacro);
 		return xprintf("%s(%s, %d)", e->pmacro, k->name, i);
-	if (k->derived)
+	}
+	if (k->derived) {
+		emit_read_root(e, e->p);
 		return k->n == 1 ? xprintf("%s%s", e->p, k->name)
 		                 : xprintf("%s%s[%d]", e->p, k->name, i);
+	}
 	if (b->kind == BK_CONSTANT)
 		buf_double_signed(&s, k->t[i]->val);
 	else
@@ -171,8 +179,25 @@ const char *
 emit_input(Emit *e, const Block *b, int i)
 {
 	const char *idx = b->out_width[0] == 1 ? "" : xprintf("[%d]", i);
+	emit_read_root(e, e->u);
 	return xprintf("(%s%s%s + (%s - %st0) * %s%s_rate%s)", e->u, b->cname,
-	               idx, e->t, e->u, e->u, b->cname, idx);
+	               idx, emit_time(e), e->u, e->u, b->cname, idx);
+}
+
+const char *
+emit_time(Emit *e)
+{
+	emit_read(e, "t", -1);
+	if (e->stageh)
+		emit_read(e, "h", -1);
+	return e->t;
+}
+
+const char *
+emit_tmajor(Emit *e)
+{
+	emit_read_root(e, e->u);
+	return xprintf("%st0", e->u);
 }
 
 const char *
@@ -187,6 +212,8 @@ emit_heldname(const Block *b, int port)
 static const char *
 gatedef(const Emit *e, const Block *g)
 {
+	if (e->spill && e->spill[g->index])
+		emit_read(e, "s", -1);
 	return xprintf("%s%s_on%s", e->spill && e->spill[g->index] ? "s->" : "",
 	               g->cname, e->sfx ? e->sfx : "");
 }
@@ -203,6 +230,8 @@ emit_gatename(const Emit *e, const Block *g)
 static const char *
 rstdef(const Emit *e, const Block *g)
 {
+	if (e->spill && e->spill[g->index])
+		emit_read(e, "s", -1);
 	return xprintf("%s%s_rst", e->spill && e->spill[g->index] ? "s->" : "",
 	               g->cname);
 }
@@ -308,8 +337,11 @@ emit_hitname(const Model *m, int r)
 static const char *
 memref(const Emit *e, const char *member)
 {
-	if (e->mmacro)
+	if (e->mmacro) {
+		emit_read_root(e, e->mmacro);
 		return xprintf("%s(%s)", e->mmacro, member);
+	}
+	emit_read_root(e, e->xm ? e->xm : e->x);
 	return xprintf("%s%s", e->xm ? e->xm : e->x, member);
 }
 
@@ -406,6 +438,7 @@ void
 emit_wsum(Emit *e, const Q *w, int nw, const char *after)
 {
 	int j;
+	emit_read(e, "h", -1);
 	for (j = 0; j < nw; j++)
 		if (w[j].num)
 			emit_read(e, xprintf("k%d%s", j + 1, after), -1);
@@ -598,51 +631,14 @@ outputs_of(Emit *e, const Block *b, const unsigned char *ports)
 	}
 }
 
-/* Wraps a function body: emits (void) casts for the arguments that the
- * code (comments aside) does not use. */
-int
-emit_uses(const char *text, const char *name)
-{
-	size_t len = strlen(text), n = strlen(name);
-	char *code = malloc(len + 1), *c;
-	const char *s;
-	int used = 0;
-
-	if (!code) {
-		fputs("blockc: out of memory\n", stderr);
-		exit(EXIT_INTERNAL);
-	}
-	memcpy(code, text, len + 1);
-	for (c = code; (c = str_find(c, "/*")) != NULL;) {
-		char *end = str_find(c + 2, "*/");
-		if (!end)
-			break;
-		memset(c, ' ', (size_t)(end + 2 - c));
-		c = end + 2;
-	}
-	for (s = code; !used && (s = str_find(s, name)) != NULL; s += n) {
-		int before = s == code ? ' ' : (unsigned char)s[-1];
-		int after = (unsigned char)s[n];
-		int word = !(before == '_' || (before >= 'a' && before <= 'z') ||
-		             (before >= 'A' && before <= 'Z') ||
-		             (before >= '0' && before <= '9') || before == '.' ||
-		             before == '>');
-		int end = !(after == '_' || (after >= 'a' && after <= 'z') ||
-		            (after >= 'A' && after <= 'Z') ||
-		            (after >= '0' && after <= '9'));
-		used = word && end;
-	}
-	free(code);
-	return used;
-}
-
 void
-emit_body(Buf *out, const char *text, const char *const *args)
+emit_body(Buf *out, const char *text, const char *const *args,
+          const Map *used)
 {
 	int i;
 
 	for (i = 0; args[i]; i++)
-		if (!emit_uses(text, args[i]))
+		if (map_get(used, args[i], strlen(args[i])) < 0)
 			buf_printf(out, "\t(void)%s;\n", args[i]);
 	buf_puts(out, text);
 }
@@ -678,6 +674,7 @@ emit_blocks_range(Emit *e, const Need *n, int from, int to)
 		}
 		if (k->kind == BK_OUTPORT && k->root) {
 			int w = k->in[0].width;
+			emit_read(e, "y", -1);
 			for (j = 0; j < w; j++)
 				if (w == 1)
 					buf_printf(e->b, "\ty->%s = %s;\n", k->cname,

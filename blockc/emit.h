@@ -57,12 +57,14 @@ typedef struct {
 	int nel, capel;
 	size_t open;       /* where the open declaration started */
 	int inel;          /* an element is open */
+	Map used;          /* after body_write: the names what it wrote reads */
 } Body;
 
 struct Emit {
 	Buf *b;
 	const Model *m;
-	const char *t;    /* current time, e.g. "t" */
+	const char *t;    /* current time, e.g. "t" (read it by emit_time) */
+	int stageh;       /* 1 where t is a stage time, which reads h */
 	const char *x;    /* state access prefix, e.g. "x->" */
 	const char *xm;   /* the same for the states at the step's start */
 	const char *u;    /* input access prefix, e.g. "u->" */
@@ -101,8 +103,8 @@ struct Emit {
 	Body *body;
 };
 
-/* Starts y over the text b (which may already hold text: it stays, as
- * one statement) and makes e write it. */
+/* Starts y over the text b from its end (what b holds already is not
+ * y's) and makes e (if not NULL) write it. */
 void body_start(Body *y, Buf *b, Emit *e);
 /* Appends y's statements to o, less the declarations that no kept
  * statement reads (and the comment just before one), with a vector's
@@ -116,6 +118,9 @@ void body_write(Buf *o, Body *y, const Model *m, const char *tick,
 /* Records that the code being written reads name (element el, -1: the
  * whole). */
 void emit_read(const Emit *e, const char *name, int el);
+/* Records a read of the variable that text, an access prefix ("x->",
+ * "u.") or a macro call ("m_X(f)") of the backend's, starts with. */
+void emit_read_root(const Emit *e, const char *text);
 /* Brackets the text of a declaration of name (a const local): its reads
  * are those recorded after emit_decl's call that are its own.  Only
  * where e writes its body's text; elsewhere the text is an undivided
@@ -185,6 +190,10 @@ void emit_includes(Buf *o, const Model *m);
 const char *emit_coef(Emit *e, const Block *b, int c, int i);
 /* Text of the root Inport b's value at the current time, element i. */
 const char *emit_input(Emit *e, const Block *b, int i);
+/* Text of the current time, read. */
+const char *emit_time(Emit *e);
+/* Text of the time of the last major step ("u->t0"), read. */
+const char *emit_tmajor(Emit *e);
 
 /* Tests on constant coefficient elements. */
 int coef_is(const Block *b, int c, int i, double v);
@@ -386,8 +395,10 @@ void emit_comment(Buf *b, const Block *k);
  * their limits; nothing when k has none. */
 void emit_projection(Emit *e, const Block *k);
 /* Appends text as a function body, with (void) casts for the arguments
- * in args (NULL-terminated) that it does not use. */
-void emit_body(Buf *out, const char *text, const char *const *args);
+ * in args (NULL-terminated) that are not in used (Body.used: what the
+ * text reads). */
+void emit_body(Buf *out, const char *text, const char *const *args,
+               const Map *used);
 /* Appends text with lines longer than 80 columns broken. */
 void emit_wrap(Buf *out, const char *text);
 /* 1 if m is a big model (more blocks than FUSE_MAX, or
@@ -397,9 +408,6 @@ void emit_wrap(Buf *out, const char *text);
 int emit_big(const Model *m);
 /* 1 if b's states live in a lane group field (lanes.c). */
 int emit_inlane(const Model *m, const Block *b);
-/* 1 if the C text uses name as a variable: a whole word, not a member,
- * outside comments. */
-int emit_uses(const char *text, const char *name);
 /* The file name of path, without its directories. */
 const char *emit_basename(const char *path);
 /* Wraps texts[i] (emit_wrap) and writes them to outdir/<names[i]>, all

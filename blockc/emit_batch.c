@@ -30,7 +30,7 @@
  * A model with memory updates it first, in place in the block of
  * instances (through <m>_X), as the single process's <m>_update. */
 static char *
-stepbody(const Model *m, const Tableau *tb)
+stepbody(const Model *m, const Tableau *tb, Map *used)
 {
 	Need n = need_of(m, 1, NULL, ALLSTATES);
 	Buf b = {0}, o = {0};
@@ -72,6 +72,7 @@ stepbody(const Model *m, const Tableau *tb)
 		}
 		rk_stagetime(&t, tb->c[s]);
 		e.t = s ? xprintf("(%s)", t.s) : "t";
+		e.stageh = tb->c[s].num != 0;
 		free(t.s);
 		e.xnames = xs;
 		e.sfx = xprintf("_s%d", s + 1);
@@ -108,10 +109,18 @@ stepbody(const Model *m, const Tableau *tb)
 		if (m->blocks[i].nx && !m->blocks[i].virt)
 			emit_projection(&e, &m->blocks[i]);
 	body_write(&o, &y, m, NULL, NULL);
+	*used = y.used;
 	free(b.s);
 	if (!o.s)
 		buf_putc(&o, '\n');   /* malloc'd, as the caller frees it */
 	return o.s;
+}
+
+/* 1 if the step's statements read name (Body.used). */
+static int
+reads(const Map *used, const char *name)
+{
+	return map_get(used, name, strlen(name)) >= 0;
 }
 
 /* The loads (or, with store, the stores) of every state local. */
@@ -205,21 +214,23 @@ kernels(Buf *o, const Model *m, int cuda)
 			kernel_big(o, m, tb);
 			continue;
 		}
-		body = stepbody(m, tb);
-		/* the inputs struct and the parameters, where the step reads them */
-		int useu = emit_uses(body, "u");
-		int usep = emit_uses(body, xprintf("%s_P", m->name));
+		Map used = {0};
+		body = stepbody(m, tb, &used);
+		/* the inputs struct and the parameters, where the step reads them;
+		 * the states, which every model with states loads and stores */
+		int useu = reads(&used, "u");
+		int usep = reads(&used, xprintf("%s_P", m->name));
+		int usex = reads(&used, xprintf("%s_X", m->name));
 		Buf f = {0};
+		for (j = 0; j < m->nblocks; j++)
+			usex |= m->blocks[j].nx > 0 && !m->blocks[j].virt &&
+			        m->blocks[j].kind != BK_NKINDS;
 		if (cuda) {
 			emit_subst(o, xprintf("/* Steps s0 to s1 of instance k, %s, its "
 			           "states in registers\n * throughout. */\nstatic "
 			           "BLOCKC_HOSTDEV void\n$_steps_%s(const brt_BatchRun *r, "
 			           "size_t k, long long s0,\n    long long s1)\n{\n",
 			           tb->name, tb->name), m->name);
-			int usex = emit_uses(body, xprintf("%s_X", m->name));
-			for (j = 0; j < m->nblocks; j++)
-				usex |= m->blocks[j].nx > 0 && !m->blocks[j].virt &&
-				        m->blocks[j].kind != BK_NKINDS;
 			if (usep)
 				emit_subst(&f, "\tconst double *BLOCKC_RESTRICT pb = r->p + k / "
 				           "BRT_BATCH_BLOCK * $_NP *\n\t    BRT_BATCH_BLOCK;\n",
@@ -245,9 +256,9 @@ kernels(Buf *o, const Model *m, int cuda)
 			inputs_zero(&f, m, "\t");
 		if (cuda) {
 			buf_puts(&f, "\tfor (s = s0; s < s1; s++) {\n");
-			if (useu || emit_uses(body, "t"))
+			if (useu || reads(&used, "t"))
 				buf_puts(&f, "\tconst double t = brt_batch_time(r, s);\n");
-			if (emit_uses(body, "h"))
+			if (reads(&used, "h"))
 				buf_puts(&f, "\tconst double h = brt_batch_step(r, s);\n");
 			buf_putc(&f, '\n');
 		}
@@ -261,7 +272,6 @@ kernels(Buf *o, const Model *m, int cuda)
 			buf_puts(o, f.s);
 		else {
 			/* pb, Xb and l are read through the layout macros */
-			int usex = emit_uses(f.s, xprintf("%s_X", m->name));
 			const char *const args[] = {"t", "h", NULL};
 			if (!usep)
 				buf_puts(o, "\t(void)pb;\n");
@@ -269,7 +279,9 @@ kernels(Buf *o, const Model *m, int cuda)
 				buf_puts(o, "\t(void)Xb;\n");
 			if (!usex && !usep)
 				buf_puts(o, "\t(void)l;\n");
-			emit_body(o, f.s, args);
+			if (useu)
+				map_put(&used, "t", 1);   /* u.t0 = t */
+			emit_body(o, f.s, args, &used);
 		}
 		buf_puts(o, "}\n\n");
 		free(f.s);

@@ -103,15 +103,15 @@ part_open(Files *f, Buf *o, const char *comment, const char *decl)
 }
 
 /* Writes a big model's straight-line function in parts: after each
- * block's statements, once PART_BLOCKS blocks have filled *b, moves b's
- * text into a part function, proto with %d its number, and appends its
+ * block's statements, once PART_BLOCKS blocks have filled y's text, moves
+ * it into a part function, proto with %d its number, and appends its
  * call, call with %d, to *calls.  With last, flushes what is left. */
 static void
-part_cut(Files *f, Buf *parts, Buf *calls, Buf *b, int *filled, int *n,
+part_cut(Files *f, Buf *parts, Buf *calls, Body *y, int *filled, int *n,
          int last, const char *proto, const char *call,
          const char *const *args)
 {
-	Buf *q;
+	Buf *q, *b = y->b, text = {0};
 
 	if (!last)
 		++*filled;
@@ -120,12 +120,25 @@ part_cut(Files *f, Buf *parts, Buf *calls, Buf *b, int *filled, int *n,
 	++*n;
 	q = part_open(f, parts, xprintf("/* Part %d. */", *n), xprintf(proto, *n));
 	buf_puts(q, "{\n");
-	emit_body(q, b->s, args);
+	body_write(&text, y, NULL, NULL, NULL);
+	emit_body(q, text.s ? text.s : "", args, &y->used);
+	free(text.s);
 	buf_puts(q, "}\n\n");
 	buf_printf(calls, call, *n);
 	b->len = 0;
 	b->s[0] = 0;
+	body_start(y, b, NULL);
 	*filled = 0;
+}
+
+/* Appends y's text to o as a function body (emit_body). */
+static void
+body_c(Buf *o, Body *y, const char *const *args)
+{
+	Buf text = {0};
+	body_write(&text, y, NULL, NULL, NULL);
+	emit_body(o, text.s ? text.s : "", args, &y->used);
+	free(text.s);
 }
 
 static void
@@ -136,7 +149,12 @@ params_c(Buf *o, const Model *m, Files *fs)
 	                            m->name);
 	const char *call = xprintf("\t%s_derive_params_%%d(p);\n", m->name);
 	Buf b = {0}, parts = {0}, calls = {0};
+	Body y;
+	Emit pe = {0};
 	int i, j, filled = 0, nparts = 0;
+
+	pe.m = m;
+	body_start(&y, &b, &pe);
 
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_default_params(%s_Params *p)\n{\n",
 	           m->name, m->name);
@@ -162,6 +180,7 @@ params_c(Buf *o, const Model *m, Files *fs)
 				continue;
 			if (!any++)
 				emit_comment(&b, k);
+			emit_read(&pe, "p", -1);
 			for (j = 0; j < f->n; j++) {
 				buf_printf(&b, f->n == 1 ? "\tp->%s = " : "\tp->%s[%d] = ",
 				           f->name, j);
@@ -170,13 +189,14 @@ params_c(Buf *o, const Model *m, Files *fs)
 			}
 		}
 		if (any && emit_big(m))
-			part_cut(fs, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			part_cut(fs, &parts, &calls, &y, &filled, &nparts, 0, proto, call,
 			         args);
 	}
 	for (i = 0; i < m->lanes->ng; i++) {
 		const Lane *g = &m->lanes->g[i];
 		const Block *rep = &m->blocks[g->member[0]];
 		int c, k;
+		emit_read(&pe, "p", -1);
 		buf_printf(&b, "\t/* lanes of %s */\n", g->name);
 		for (c = 0; c < rep->ncoef; c++) {
 			if (!(block_ops[rep->kind]->dcoefs & 1u << c))
@@ -195,7 +215,7 @@ params_c(Buf *o, const Model *m, Files *fs)
 		}
 	}
 	if (nparts)
-		part_cut(fs, &parts, &calls, &b, &filled, &nparts, 1, proto, call, args);
+		part_cut(fs, &parts, &calls, &y, &filled, &nparts, 1, proto, call, args);
 	if (parts.s)
 		buf_puts(o, parts.s);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_derive_params(%s_Params *p)\n{\n",
@@ -203,7 +223,7 @@ params_c(Buf *o, const Model *m, Files *fs)
 	if (nparts)
 		buf_puts(o, calls.s);
 	else
-		emit_body(o, b.s ? b.s : "", args);
+		body_c(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 	free(parts.s);
@@ -218,11 +238,12 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 	                            m->name, m->name, m->name);
 	const char *call = xprintf("\t%s_init_%%d(x, p);\n", m->name);
 	Buf b = {0}, parts = {0}, calls = {0};
+	Body y;
 	Emit local;
 	int i, j, filled = 0, nparts = 0, big = emit_big(m);
 
 	local = *e;
-	local.b = &b;
+	body_start(&y, &b, &local);
 	e = &local;
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
@@ -235,12 +256,13 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 			buf_puts(&b, ";\n");
 		}
 		if (big)
-			part_cut(fs, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			part_cut(fs, &parts, &calls, &y, &filled, &nparts, 0, proto, call,
 			         args);
 	}
 	if (m->memory) {
 		if (b.len)
 			buf_putc(&b, '\n');
+		emit_read(e, "x", -1);
 		buf_puts(&b, "\t/* memory */\n\tx->tick_ = 0.0;\n");
 	}
 	for (i = 0; i < m->nblocks; i++) {
@@ -261,6 +283,7 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 			ft |= k->ft[p];
 		for (p = 0; emit_stored(k) && p < k->nout; p++)
 			for (j = 0; j < k->out_width[p]; j++) {
+				emit_read(e, "x", -1);
 				buf_printf(&b, k->out_width[p] == 1 ? "\tx->%s = "
 				           : "\tx->%s[%d] = ", emit_heldname(k, p), j);
 				if (ft || !k->nd)
@@ -270,11 +293,11 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 				buf_puts(&b, ";\n");
 			}
 		if (big)
-			part_cut(fs, &parts, &calls, &b, &filled, &nparts, 0, proto, call,
+			part_cut(fs, &parts, &calls, &y, &filled, &nparts, 0, proto, call,
 			         args);
 	}
 	if (nparts)
-		part_cut(fs, &parts, &calls, &b, &filled, &nparts, 1, proto, call, args);
+		part_cut(fs, &parts, &calls, &y, &filled, &nparts, 1, proto, call, args);
 	if (parts.s)
 		buf_puts(o, parts.s);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_init(%s_States *x, const "
@@ -282,7 +305,7 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 	if (nparts)
 		buf_puts(o, calls.s);
 	else
-		emit_body(o, b.s ? b.s : "", args);
+		body_c(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 	free(parts.s);
@@ -338,11 +361,12 @@ update_spill(const Model *m)
 	return spill;
 }
 
-/* Writes part n of <m>_update, `what` it does, with body text; cs is
- * "const " where the part only reads the Signals struct. */
+/* Writes part n of <m>_update, `what` it does, with body text, which
+ * reads used; cs is "const " where the part only reads the Signals
+ * struct. */
 static void
 update_part(Files *f, Buf *o, const Model *m, int n, const char *what,
-            const char *cs, const char *text)
+            const char *cs, const char *text, const Map *used)
 {
 	const char *const args[] = {"t", "x", "u", "p", "s", NULL};
 	Buf *q = part_open(f, o, xprintf("/* Part %d of %s_update: %s. */", n,
@@ -352,15 +376,30 @@ update_part(Files *f, Buf *o, const Model *m, int n, const char *what,
 	                           "*s)", m->name, n, m->name, m->name, m->name, cs,
 	                           m->name));
 	buf_puts(q, "{\n");
-	emit_body(q, text, args);
+	emit_body(q, text, args, used);
 	buf_puts(q, "}\n\n");
+}
+
+/* emit_update_some(e, ...)'s text, with what it reads in y->used. */
+static const char *
+update_text(Emit *e, unsigned what, int from, int to, Body *y)
+{
+	Buf none = {0}, out = {0};
+	const char *text;
+
+	body_start(y, &none, NULL);
+	text = emit_update_some(e, NULL, what, from, to, y);
+	body_write(&out, y, NULL, NULL, NULL);
+	free(out.s);
+	free(none.s);
+	return text;
 }
 
 /* <m>_update: at a major time, each held block stores its outputs and
  * each block with memory updates it, at its sample hits; then the clock
  * of the discrete rates advances. */
 static void
-update_c(Buf *o, const Model *m, Emit *e, Files *f,
+update_c(Buf *o, const Model *m, const Emit *e, Files *f,
          const unsigned char *spill)
 {
 	const char *const args[] = {"t", "x", "u", "p", NULL};
@@ -368,11 +407,20 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f,
 	int nparts = 0, start;
 
 	if (!spill) {
+		Body used;
+		Buf none = {0}, out = {0};
+		Emit local = *e;
+		const char *text;
+		body_start(&used, &none, &local);
+		text = emit_update_body(&local);
+		body_write(&out, &used, NULL, NULL, NULL);
 		buf_printf(o, "BLOCKC_HOSTDEV void\n%s_update(double t, %s_States *x, "
 		           "const %s_Inputs *u,\n    const %s_Params *p)\n{\n",
 		           m->name, m->name, m->name, m->name);
-		emit_body(o, emit_update_body(e), args);
+		emit_body(o, text, args, &used.used);
 		buf_puts(o, "}\n\n");
+		free(out.s);
+		free(none.s);
 		return;
 	}
 	/* In parts: first what the update reads (into the Signals struct
@@ -397,12 +445,13 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f,
 		emit_blocks_range(&local, &n, from, start);
 		body_write(&pruned, &y, m, "x->tick_", NULL);
 		update_part(f, o, m, ++nparts, "what it reads", "",
-		            pruned.s ? pruned.s : "");
+		            pruned.s ? pruned.s : "", &y.used);
 		free(b.s);
 		free(pruned.s);
 	}
 	for (start = 0; start <= m->norder; ) {
 		Emit local = *e;
+		Body y;
 		unsigned what = start == 0 ? UPD_RESETS | UPD_STORES : UPD_STORES;
 		int taken = 0, from = start;
 		const char *text;
@@ -419,9 +468,9 @@ update_c(Buf *o, const Model *m, Emit *e, Files *f,
 		 * subsystem, the stores of this part's blocks */
 		local.spill = spill;
 		local.body = NULL;
-		text = emit_update_some(&local, NULL, what, from,
-		                        start < m->norder ? start : m->norder, NULL);
-		update_part(f, o, m, ++nparts, "memory", "const ", text);
+		text = update_text(&local, what, from,
+		                   start < m->norder ? start : m->norder, &y);
+		update_part(f, o, m, ++nparts, "memory", "const ", text, &y.used);
 	}
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_update(double t, %s_States *x, "
 	           "const %s_Inputs *u,\n    const %s_Params *p)\n{\n", m->name,
@@ -583,7 +632,7 @@ outputs_body(Buf *o, const Model *m, Emit *e, const Split *sp, int part)
 		emit_blocks(e, &n);
 	/* a reset flag that no state here reads */
 	body_write(&pruned, &y, m, "x->tick_", NULL);
-	emit_body(o, pruned.s ? pruned.s : "", sp->n ? pargs : args);
+	emit_body(o, pruned.s ? pruned.s : "", sp->n ? pargs : args, &y.used);
 	free(pruned.s);
 	free(b.s);
 }
@@ -666,7 +715,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 		Buf pruned = {0};
 		body_write(&pruned, &y, m, NULL, NULL);
 		emit_body(&out, pruned.s ? pruned.s : "",
-		          parted ? pargs : major ? margs : args);
+		          parted ? pargs : major ? margs : args, &y.used);
 		free(pruned.s);
 	}
 	free(b.s);
@@ -731,20 +780,21 @@ project_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"x", "p", NULL};
 	Buf b = {0};
+	Body y;
 	Emit local;
 	int i;
 
 	local = *e;
-	local.b = &b;
+	body_start(&y, &b, &local);
 	e = &local;
 	for (i = 0; i < m->nblocks; i++)
 		if (m->blocks[i].nx && !m->blocks[i].virt)
 			emit_projection(e, &m->blocks[i]);
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_project(%s_States *x, const "
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
-	emit_body(o, b.s ? b.s : "", args);
-	buf_puts(o, "}\n\n");
 	i = b.len > 0;
+	body_c(o, &y, args);
+	buf_puts(o, "}\n\n");
 	free(b.s);
 	return i;
 }
@@ -797,9 +847,10 @@ stagetext(Q c)
  * from an array. */
 enum { LANE_CHOICE_MAX = 8 };
 
-/* Appends lane group gi's step to o (see above). */
+/* Appends lane group gi's step to o (see above); what it reads goes to
+ * into. */
 static void
-lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
+lanestep(Buf *o, const Model *m, const Tableau *tb, int gi, Body *into)
 {
 	const Lane *g = &m->lanes->g[gi];
 	const Block *rep = &m->blocks[g->member[0]];
@@ -807,8 +858,7 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 	Emit e = {0};
 	Buf b = {0};
 	Body y;
-	int s, i, k, j, *same;
-	char **texts;
+	int s, i, k, j, *same, timed;
 	const char ***lanein;
 	Ref ***laneref;
 	int **nlaneref;
@@ -828,29 +878,34 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 		blockcomment(&b, c.s);
 		free(c.s);
 	}
-	/* The inputs at each stage time; a stage whose inputs are written
-	 * exactly as an earlier one's (a Step depends on the step's start
-	 * only) reuses that stage's array. */
+	/* The inputs at each stage time.  The blocks that give them read the
+	 * time or not (a Step depends on the step's start only); a stage
+	 * whose inputs are the same as an earlier one's (no time read, or
+	 * the same stage time) reuses that stage's. */
+	{
+		Buf t = {0};
+		Body probe;
+		Emit pe = e;
+		pe.t = "t";
+		pe.sfx = "@";
+		body_start(&probe, &t, &pe);
+		emit_blocks(&pe, &n);
+		timed = body_read_since(&probe, 0, "t");
+		body_free(&probe);
+		free(t.s);
+	}
 	same = xalloc((size_t)tb->stages * sizeof *same);
-	texts = xalloc((size_t)tb->stages * sizeof *texts);
 	lanein = xalloc((size_t)tb->stages * sizeof *lanein);
 	laneref = xalloc((size_t)tb->stages * sizeof *laneref);
 	nlaneref = xalloc((size_t)tb->stages * sizeof *nlaneref);
 	for (s = 0; s < tb->stages; s++) {
-		Buf t = {0};
 		int r;
-		e.b = &t;
-		e.body = NULL;
 		e.t = stagetext(tb->c[s]);
-		e.sfx = "@";
-		emit_blocks(&e, &n);
-		texts[s] = xstrdup(t.s ? t.s : "");
-		free(t.s);
-		e.b = &b;
-		e.body = &y;
+		e.stageh = tb->c[s].num != 0;
 		same[s] = s;
 		for (r = 0; r < s; r++)
-			if (strcmp(texts[r], texts[s]) == 0) {
+			if (!timed || tb->c[r].num * tb->c[s].den ==
+			              tb->c[s].num * tb->c[r].den) {
 				same[s] = same[r];
 				break;
 			}
@@ -909,6 +964,7 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 	buf_printf(&b, "\tfor (int k = 0; k < %d; k++) {\n", g->n);
 	for (i = 0; i < g->nx; i++) {
 		const char *x = xprintf("x%d", i);
+		emit_read(&e, "x", -1);
 		emit_decl(&e);
 		buf_printf(&b, "\t\tconst double %s = x->%s[%d][k];\n", x, g->name, i);
 		emit_decl_end(&e, x);
@@ -919,6 +975,7 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 		Body probe;
 		Emit pe;
 		e.t = stagetext(tb->c[s]);
+		e.stageh = tb->c[s].num != 0;
 		e.sfx = xprintf("_g%ds%d", gi, same[s] + 1);
 		e.lanein = (const char *const *)lanein[same[s]];
 		e.laneref = (const Ref *const *)laneref[same[s]];
@@ -954,12 +1011,13 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi)
 	}
 	for (i = 0; i < g->nx; i++) {
 		emit_read(&e, xprintf("x%d", i), -1);
+		emit_read(&e, "x", -1);
 		buf_printf(&b, "\t\tx->%s[%d][k] = x%d", g->name, i, i);
 		emit_wsum(&e, tb->b, tb->stages, xprintf("_%d", i));
 		buf_puts(&b, ";\n");
 	}
 	buf_puts(&b, "\t}\n");
-	body_write(o, &y, m, NULL, NULL);
+	body_write(o, &y, m, NULL, into);
 	free(b.s);
 }
 
@@ -968,7 +1026,12 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 {
 	const char *const args[] = {"t", "h", "x", "u", "p", NULL};
 	Buf b = {0};
+	Body y;
+	Emit me = {0};
 	int j, flat;
+
+	me.m = m;
+	body_start(&y, &b, &me);
 
 	buf_printf(o, "static BLOCKC_HOSTDEV void\n%s_step_%s(double t, double h,\n"
 	           "    %s_States *BLOCKC_RESTRICT x,\n"
@@ -977,15 +1040,19 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 	           m->name, tb->name, m->name, m->name, m->name);
 	for (j = flat = 0; emit_big(m) && j < nf; j++)
 		flat += f[j].n;
-	if (nf > 0)
+	if (nf > 0) {
+		/* each stage calls <m>_derivs(t + c h, x, xs, u, p, &k) */
+		for (j = 0; args[j]; j++)
+			emit_read(&me, args[j], -1);
 		rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
 		          xprintf("%s_derivs", m->name), 0, "", flat);
+	}
 	for (j = 0; j < m->lanes->ng; j++) {
 		if (j || nf)
 			buf_putc(&b, '\n');
-		lanestep(&b, m, tb, j);
+		lanestep(&b, m, tb, j, &y);
 	}
-	emit_body(o, b.s ? b.s : "", args);
+	body_c(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -1020,17 +1087,20 @@ events_c(Buf *o, const Model *m, Emit *e)
 {
 	const char *const args[] = {"p", "times", "cap", NULL};
 	Buf b = {0};
+	Body y;
 	Emit local;
 	int i, n = 0;
 
 	local = *e;
-	local.b = &b;
+	body_start(&y, &b, &local);
 	e = &local;
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
 		if (k->kind != BK_STEP || k->virt)
 			continue;
 		emit_comment(&b, k);
+		emit_read(e, "cap", -1);
+		emit_read(e, "times", -1);
 		buf_printf(&b, "\tif (n < cap)\n\t\ttimes[n] = %s;\n\tn++;\n",
 		           emit_coef(e, k, 0, 0));
 		n++;
@@ -1049,7 +1119,7 @@ events_c(Buf *o, const Model *m, Emit *e)
 	if (n > 1)
 		buf_puts(o, "\tint i, j;\n");
 	buf_putc(o, '\n');
-	emit_body(o, b.s, args);
+	body_c(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }

@@ -54,6 +54,8 @@ evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
 		if (ph >= pt->nphases[kind])
 			continue;
 		emit_sep(e);
+		emit_read(e, "c", -1);
+		emit_read_root(e, eval);
 		for (c = 0, to = -1; c < pt->nx; c++) {
 			const Crossing *x = &pt->x[c];
 			if (x->kind != kind || x->phase != ph || x->from != r)
@@ -106,7 +108,7 @@ outputs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	           "*p,\n    %s_Outputs *y, brt_Cut *c)\n{\n", m->name, r,
 	           m->name, m->name, m->name, m->name);
 	body_write(&pruned, &y, m, "x->tick_", NULL);
-	emit_body(o, pruned.s ? pruned.s : "", args);
+	emit_body(o, pruned.s ? pruned.s : "", args, &y.used);
 	buf_puts(o, "}\n\n");
 	free(pruned.s);
 	free(b.s);
@@ -136,7 +138,11 @@ update_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	buf_printf(o, "static void\n%s_rank%d_update(double t, %s_States *x,\n"
 	           "    const %s_Inputs *u,\n    const %s_Params *p, brt_Cut *c)"
 	           "\n{\n", m->name, r, m->name, m->name, m->name);
-	emit_body(o, emit_update_rest(&local, mine), args);
+	{
+		/* the update writes y: then what it read is known */
+		const char *text = emit_update_rest(&local, mine);
+		emit_body(o, text, args, &y.used);
+	}
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -189,7 +195,7 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	           m->name, m->name);
 	/* what only a major step reads (an Integrator's reset input) */
 	body_write(&pruned, &y, m, NULL, NULL);
-	emit_body(o, pruned.s ? pruned.s : "", args);
+	emit_body(o, pruned.s ? pruned.s : "", args, &y.used);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 	free(pruned.s);
@@ -228,6 +234,8 @@ method_fn(Buf *o, const Model *m, int r, const Tableau *tb, const Field *f,
 {
 	const char *const args[] = {"t", "h", "x", "u", "p", "c", NULL};
 	Buf b = {0};
+	Map used = {0};
+	int s, j;
 
 	buf_printf(o, "static void\n%s_rank%d_step_%s(double t, double h,\n"
 	           "    %s_States *BLOCKC_RESTRICT x,\n"
@@ -236,7 +244,16 @@ method_fn(Buf *o, const Model *m, int r, const Tableau *tb, const Field *f,
 	           m->name, r, tb->name, m->name, m->name, m->name);
 	rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
 	          xprintf("%s_rank%d_derivs", m->name, r), 1, ", c", 0);
-	emit_body(o, b.s, args);
+	/* each stage calls the rank's derivatives (t + c h, x, xs, u, p,
+	 * &k, c); h is read by a stage time after the first or by the
+	 * combinations of the rank's states */
+	for (j = 0; args[j]; j++)
+		if (strcmp(args[j], "h") != 0)
+			map_put(&used, args[j], 1);
+	for (s = 0; s < tb->stages; s++)
+		if (nf || tb->c[s].num)
+			map_put(&used, "h", 1);
+	emit_body(o, b.s, args, &used);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
