@@ -66,7 +66,17 @@ void buf_num(Buf *b, double v);
 
 /* Writes data[i] to paths[i] for i < n: all to temporary files first,
  * then renamed into place, so a failure leaves no file half-written.
- * Returns 1 on success; otherwise reports an error and returns 0. */
+ * Each temporary is made beside its file, exclusively (O_EXCL, under a
+ * name nobody can guess), with the mode a new file gets, 0666 less the
+ * umask, or the mode, owner and group of the file it replaces.  A
+ * symbolic link stays: the file it leads to is the one written.  A FIFO
+ * or a device is written into, never replaced, and so is a file of
+ * several hard links with WF_LINKS_IN_PLACE (truncated and rewritten:
+ * every name sees the new text); otherwise such a file is replaced, as
+ * a compiler replaces its output.  A directory is refused.  Returns 1 on
+ * success; otherwise reports an error and returns 0. */
+enum { WF_LINKS_IN_PLACE = 1 };
+int write_files(int n, const char *const *paths, const Buf *data, int flags);
 int write_files_atomic(int n, const char *const *paths, const Buf *data);
 
 /* A string -> int map (open addressing; keys are not copied). */

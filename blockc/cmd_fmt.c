@@ -246,8 +246,10 @@ usage(FILE *f)
 	fputs("usage: blockc fmt [--check | --stdout] DIAGRAM.xml...\n"
 	      "\n"
 	      "Rewrites each diagram in canonical form, in place (through a\n"
-	      "temporary file, renamed over it; a file already canonical is not\n"
-	      "touched): the XML declaration, one element per line, two spaces\n"
+	      "temporary file, renamed over it, with its mode and, where allowed,\n"
+	      "its owner; a symbolic link's target is the file rewritten, a file\n"
+	      "of several hard links is written into; a file already canonical\n"
+	      "is not touched): the XML declaration, one element per line, two spaces\n"
 	      "per level, attributes in a fixed order (a block's parameters in\n"
 	      "the order of docs/blocks.md), values as written, tags over 80\n"
 	      "columns wrapped; comments are kept.  docs/diagram-format.md has\n"
@@ -328,7 +330,8 @@ cmd_fmt(int argc, char **argv)
 			fputs(canon[i].s, stdout);
 		rc = fflush(stdout) == 0 ? 0 : EXIT_USER;
 	} else
-		rc = write_files_atomic(nwrite, wpaths, wdata) ? 0 : EXIT_USER;
+		rc = write_files(nwrite, wpaths, wdata, WF_LINKS_IN_PLACE) ? 0
+		                                                         : EXIT_USER;
 	for (i = 0; i < n; i++)
 		free(canon[i].s);
 	return rc;

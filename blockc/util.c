@@ -7,11 +7,17 @@
  * reads back to the same double, in the C locale (the compiler never calls
  * setlocale), which keeps generated files byte-stable.
  */
+#define _XOPEN_SOURCE 700   /* realpath */
 #include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "blockc.h"
@@ -249,53 +255,205 @@ buf_double_signed(Buf *b, double v)
 		buf_double(b, v);
 }
 
-/* Writes data to a temporary beside path; returns its name or NULL. */
-static char *
-writetmp(const char *path, const char *data, size_t len)
-{
-	char *tmp = xprintf("%s.tmp.%ld", path, (long)getpid());
-	FILE *f = fopen(tmp, "wb");
-	Loc none = {0, 0};
+/* ---- writing files ------------------------------------------------------ */
 
-	if (!f) {
-		diag_error(none, "cannot create '%s': %s", tmp, strerror(errno));
-		return NULL;
+/* Where one output goes and how. */
+typedef struct {
+	const char *path;   /* as given */
+	char *real;         /* path, or the file its symbolic links end at */
+	char *tmp;          /* the temporary beside real, or NULL */
+	int inplace;        /* 1: written into real itself (a FIFO, a device,
+	                     * a hard-linked file with WF_LINKS_IN_PLACE) */
+	int existed;        /* 1: real is a regular file; st is its status */
+	struct stat st;
+} Out;
+
+static int
+werror(const char *path, const char *what)
+{
+	Loc none = {0, 0};
+	diag_error(none, "cannot %s '%s': %s", what, path, strerror(errno));
+	return 0;
+}
+
+/* Fills o->real and the rest for o->path.  Returns 1, or 0 after
+ * reporting an error. */
+static int
+plan(Out *o, int flags)
+{
+	Loc none = {0, 0};
+	char *real;
+
+	o->real = xstrdup(o->path);
+	if (lstat(o->path, &o->st) != 0) {
+		if (errno == ENOENT)
+			return 1;
+		return werror(o->path, "write");
 	}
-	if (fwrite(data, 1, len, f) != len || fflush(f) != 0 || ferror(f)) {
-		diag_error(none, "cannot write '%s': %s", tmp, strerror(errno));
-		fclose(f);
-		remove(tmp);
-		return NULL;
+	if (S_ISLNK(o->st.st_mode)) {
+		if (!(real = realpath(o->path, NULL))) {
+			diag_error(none, "cannot write '%s': a symbolic link to a "
+			           "file that cannot be reached: %s", o->path,
+			           strerror(errno));
+			return 0;
+		}
+		o->real = xstrdup(real);
+		free(real);
+		if (stat(o->real, &o->st) != 0)
+			return werror(o->path, "write");
 	}
-	if (fclose(f) != 0) {
-		diag_error(none, "cannot write '%s': %s", tmp, strerror(errno));
-		remove(tmp);
-		return NULL;
+	if (S_ISDIR(o->st.st_mode)) {
+		diag_error(none, "cannot write '%s': it is a directory", o->path);
+		return 0;
 	}
-	return tmp;
+	if (!S_ISREG(o->st.st_mode))
+		o->inplace = 1;
+	else if (o->st.st_nlink > 1 && (flags & WF_LINKS_IN_PLACE))
+		o->inplace = 1;
+	else
+		o->existed = 1;
+	return 1;
+}
+
+/* Writes all of data to fd, then closes it.  Returns 1, or 0 (errno
+ * set). */
+static int
+put(int fd, const char *data, size_t len)
+{
+	int e;
+
+	while (len > 0) {
+		ssize_t n = write(fd, data, len);
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n <= 0) {
+			e = n < 0 ? errno : EIO;
+			close(fd);
+			errno = e;
+			return 0;
+		}
+		data += n;
+		len -= (size_t)n;
+	}
+	return close(fd) == 0;
+}
+
+/* Six characters of [A-Za-z0-9] that differ between calls and between
+ * processes, as mkstemp's are. */
+static void
+suffix(char s[7])
+{
+	static const char set[] =
+		"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+	static unsigned long long x;
+	struct timespec ts;
+	int i;
+
+	clock_gettime(CLOCK_REALTIME, &ts);
+	x ^= (unsigned long long)ts.tv_nsec * 0x9E3779B97F4A7C15ULL ^
+	     (unsigned long long)ts.tv_sec ^ (unsigned long long)getpid() << 32;
+	for (i = 0; i < 6; i++) {
+		x ^= x << 13;
+		x ^= x >> 7;
+		x ^= x << 17;
+		s[i] = set[x % (sizeof set - 1)];
+	}
+	s[6] = 0;
+}
+
+/* Creates o's temporary, "<real>.tmp.XXXXXX", exclusively (never
+ * through a link or over a file that is there), with the mode a new
+ * file gets (0666 less the umask), or, replacing a file, that file's
+ * mode and, where allowed, its owner and group; writes data to it.
+ * Returns 1, or 0 after reporting an error. */
+static int
+writetmp(Out *o, const char *data, size_t len)
+{
+	int fd = -1, tries;
+	char sfx[7];
+
+	for (tries = 0; tries < 100 && fd < 0; tries++) {
+		suffix(sfx);
+		o->tmp = xprintf("%s.tmp.%s", o->real, sfx);
+		fd = open(o->tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOCTTY | O_CLOEXEC,
+		          0666);
+		if (fd < 0 && errno != EEXIST) {
+			werror(o->tmp, "create");
+			o->tmp = NULL;
+			return 0;
+		}
+	}
+	if (fd < 0) {
+		werror(o->tmp, "create");
+		o->tmp = NULL;
+		return 0;
+	}
+	if (o->existed) {
+		mode_t mode = o->st.st_mode & 07777;
+		/* the owner where allowed; a set-id bit only with it */
+		if (fchown(fd, o->st.st_uid, o->st.st_gid) != 0)
+			mode &= ~(mode_t)(S_ISUID | S_ISGID);
+		if (fchmod(fd, mode) != 0) {
+			werror(o->tmp, "set the mode of");
+			close(fd);
+			return 0;
+		}
+	}
+	if (!put(fd, data, len))
+		return werror(o->tmp, "write");
+	return 1;
+}
+
+/* Writes data into o->real itself: a FIFO or a device as it is, a
+ * regular file truncated first. */
+static int
+writeinto(const Out *o, const char *data, size_t len)
+{
+	int fd = open(o->real, O_WRONLY | O_NOCTTY | O_CLOEXEC |
+	              (S_ISREG(o->st.st_mode) ? O_TRUNC : 0));
+
+	if (fd < 0 || !put(fd, data, len))
+		return werror(o->path, "write");
+	return 1;
+}
+
+int
+write_files(int n, const char *const *paths, const Buf *data, int flags)
+{
+	Out *o = xalloc((size_t)n * sizeof *o + sizeof *o);
+	Loc none = {0, 0};
+	int i, ok = 1;
+
+	for (i = 0; i < n; i++) {
+		o[i].path = paths[i];
+		ok &= plan(&o[i], flags);
+	}
+	for (i = 0; i < n && ok; i++)
+		if (!o[i].inplace)
+			ok = writetmp(&o[i], data[i].s ? data[i].s : "", data[i].len);
+	/* what cannot be undone once every temporary is ready */
+	for (i = 0; i < n && ok; i++)
+		if (o[i].inplace)
+			ok = writeinto(&o[i], data[i].s ? data[i].s : "", data[i].len);
+	for (i = 0; i < n && ok; i++)
+		if (o[i].tmp && rename(o[i].tmp, o[i].real) != 0) {
+			diag_error(none, "cannot rename '%s' to '%s': %s", o[i].tmp,
+			           o[i].real, strerror(errno));
+			ok = 0;
+		}
+	for (i = 0; i < n; i++)
+		if (o[i].tmp)
+			remove(o[i].tmp);   /* no-op for the renamed ones */
+	return ok;
 }
 
 int
 write_files_atomic(int n, const char *const *paths, const Buf *data)
 {
-	char **tmp = xalloc((size_t)n * sizeof *tmp);
-	Loc none = {0, 0};
-	int i, ok = 1;
-
-	for (i = 0; i < n && ok; i++)
-		ok = (tmp[i] = writetmp(paths[i], data[i].s ? data[i].s : "",
-		                        data[i].len)) != NULL;
-	for (i = 0; i < n && ok; i++)
-		if (rename(tmp[i], paths[i]) != 0) {
-			diag_error(none, "cannot rename '%s' to '%s': %s", tmp[i],
-			           paths[i], strerror(errno));
-			ok = 0;
-		}
-	for (i = 0; i < n; i++)
-		if (tmp[i])
-			remove(tmp[i]);   /* no-op for the renamed ones */
-	return ok;
+	return write_files(n, paths, data, 0);
 }
+
+
 
 unsigned long long
 fnv1a(const char *s, size_t n, unsigned long long h)

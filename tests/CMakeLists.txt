@@ -20,6 +20,7 @@ add_subdirectory(fmt)
 add_subdirectory(graph)
 add_subdirectory(goldentest)
 add_subdirectory(scale)
+add_subdirectory(misuse)
 
 add_executable(tracecmp tools/tracecmp.c)
 target_link_libraries(tracecmp PRIVATE m)
