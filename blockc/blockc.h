@@ -78,6 +78,8 @@ void buf_num(Buf *b, double v);
 enum { WF_LINKS_IN_PLACE = 1 };
 int write_files(int n, const char *const *paths, const Buf *data, int flags);
 int write_files_atomic(int n, const char *const *paths, const Buf *data);
+/* 1 if a and b both exist and are the same file (links followed). */
+int same_file(const char *a, const char *b);
 
 /* A string -> int map (open addressing; keys are not copied). */
 typedef struct {

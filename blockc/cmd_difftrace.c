@@ -53,7 +53,8 @@ usage(FILE *f)
 	      "                    its curve must stay inside the tube\n"
 	      "  --plot FILE.svg   draw the failing columns: trace and golden\n"
 	      "                    against time, below them the difference in\n"
-	      "                    its tolerance band (no file if none fails)\n"
+	      "                    its tolerance band (no file if none fails;\n"
+	      "                    never one of the two traces)\n"
 	      "  -q                print only failures, the first divergence and\n"
 	      "                    the verdict\n"
 	      "  -h, --help        print this help\n"
@@ -159,6 +160,11 @@ cmd_diff_trace(int argc, char **argv)
 	}
 	if (nfiles != 2) {
 		usage(stderr);
+		return EXIT_USAGE;
+	}
+	if (o.plot && (same_file(o.plot, files[0]) || same_file(o.plot, files[1]))) {
+		fprintf(stderr, "blockc diff-trace: error: --plot '%s' is the %s\n",
+		        o.plot, same_file(o.plot, files[0]) ? "trace" : "golden trace");
 		return EXIT_USAGE;
 	}
 	o.cols[0].name = NULL;

@@ -308,6 +308,10 @@ cmd_graph(int argc, char **argv)
 		usage(stderr);
 		return EXIT_USAGE;
 	}
+	if (out && same_file(out, path)) {
+		fprintf(stderr, "blockc graph: error: -o '%s' is the diagram\n", out);
+		return EXIT_USAGE;
+	}
 
 	if (!(d = xml_read(path)) || !check_diagram(d) || !(m = elab_model(d)))
 		return EXIT_USER;

@@ -15,11 +15,24 @@
  * Where the runtime lives: an installed blockc finds it beside itself
  * (<prefix>/bin/blockc, <prefix>/include/blockc, <prefix>/lib); a blockc
  * in its build tree uses the paths CMake compiled in (BLOCKC_BUILD_*).
- * The compiler is --cc, else $CC, else the one CMake found, else cc.
+ * The compiler is --cc, else $CC, else the one CMake found, else cc,
+ * split into words at blanks (no quoting), as many as it has.
+ *
+ * Misuse (docs/hardening.md): the build directory is a new one under
+ * $TMPDIR (else /tmp), or --keep's, which must be new or empty, so no
+ * file of the user's is overwritten; the driver is blockc-test-main.c,
+ * a name no model's files can have.  --golden with --update and --plot
+ * may not name the diagram, nor --plot the golden trace.  SIGINT,
+ * SIGTERM and SIGHUP (unless ignored when blockc started) kill the
+ * compiler or the model that runs, in its own process group, remove the
+ * temporary directory, and end blockc by the same signal: status
+ * 128 + its number.
  */
 #define _POSIX_C_SOURCE 200809L
+#include <dirent.h>
 #include <errno.h>
 #include <limits.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,8 +87,8 @@ usage(FILE *f)
 	      "                  for blockc diff-trace (see its --help)\n"
 	      "  --cc CC         the C compiler, with any flags after it (default:\n"
 	      "                  $CC, else the one blockc was configured with)\n"
-	      "  --keep DIR      build in DIR (created) and keep it, instead of\n"
-	      "                  a temporary directory\n"
+	      "  --keep DIR      build in DIR (a new or empty directory) and keep\n"
+	      "                  it, instead of a temporary directory\n"
 	      "  --split-blocks N  as for blockc: at most N blocks in a part of\n"
 	      "                  a generated function (0: blockc's choice)\n"
 	      "  -q              print only the verdict and divergences\n"
@@ -85,9 +98,47 @@ usage(FILE *f)
 
 /* ---- small process helpers ----------------------------------------------- */
 
-/* Runs argv (argv[0] looked up on PATH), its stdout and stderr into
- * `log` when not NULL; returns the exit status, or -1 if it could not
- * run or was killed. */
+static volatile sig_atomic_t caught;   /* the signal that stops the test */
+static volatile sig_atomic_t child;    /* the running child's process
+                                        * group, or 0 */
+
+static void
+on_signal(int sig)
+{
+	if (!caught)
+		caught = sig;
+	if (child > 0)
+		kill(-(pid_t)child, SIGKILL);
+}
+
+/* Catches SIGINT, SIGTERM and SIGHUP, except one ignored on entry (the
+ * user's nohup, a shell's background job). */
+static void
+catch_signals(void)
+{
+	static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+	struct sigaction sa, old;
+	size_t i;
+
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_signal;
+	sigemptyset(&sa.sa_mask);
+	for (i = 0; i < sizeof sigs / sizeof *sigs; i++)
+		if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
+			sigaction(sigs[i], &sa, NULL);
+}
+
+static const char *
+signame(int sig)
+{
+	return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM"
+	       : sig == SIGHUP ? "SIGHUP" : "a signal";
+}
+
+/* Runs argv (argv[0] looked up on PATH) in a process group of its own,
+ * which a caught signal kills, its stdout and stderr into `log` when not
+ * NULL; returns the exit status, or -1 if it could not run or was
+ * killed. */
 static int
 run(char *const *argv, const char *log)
 {
@@ -100,6 +151,7 @@ run(char *const *argv, const char *log)
 	if (pid < 0)
 		return -1;
 	if (pid == 0) {
+		setpgid(0, 0);
 		if (log && !freopen(log, "w", stdout))
 			_exit(127);
 		if (log && dup2(fileno(stdout), 2) < 0)
@@ -109,9 +161,16 @@ run(char *const *argv, const char *log)
 		        strerror(errno));
 		_exit(127);
 	}
+	setpgid(pid, pid);   /* as the child does: whichever runs first */
+	child = pid;
+	if (caught)
+		kill(-pid, SIGKILL);
 	while (waitpid(pid, &status, 0) < 0)
-		if (errno != EINTR)
+		if (errno != EINTR) {
+			child = 0;
 			return -1;
+		}
+	child = 0;
 	return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -135,14 +194,62 @@ exists(const char *path)
 	return stat(path, &st) == 0;
 }
 
-/* Removes directory dir and the files in it (no subdirectories). */
+/* Removes directory dir and everything in it (links, not what they
+ * point to). */
 static void
-rmtree(const char *dir, const char *const *files)
+rmtree(const char *dir)
 {
-	int i;
-	for (i = 0; files[i]; i++)
-		remove(xprintf("%s/%s", dir, files[i]));
+	DIR *d = opendir(dir);
+	const struct dirent *e;
+	struct stat st;
+
+	while (d && (e = readdir(d)) != NULL) {
+		const char *p = xprintf("%s/%s", dir, e->d_name);
+		if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+			continue;
+		if (lstat(p, &st) == 0 && S_ISDIR(st.st_mode))
+			rmtree(p);
+		else
+			remove(p);
+	}
+	if (d)
+		closedir(d);
 	rmdir(dir);
+}
+
+/* 1 if directory dir has nothing in it, 0 if it has (or cannot be
+ * read). */
+static int
+empty(const char *dir)
+{
+	DIR *d = opendir(dir);
+	const struct dirent *e;
+	int n = 0;
+
+	if (!d)
+		return 0;
+	while ((e = readdir(d)) != NULL)
+		n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+	closedir(d);
+	return n == 0;
+}
+
+/* Appends the words of s (split at blanks) to cmd[*k...]. */
+static void
+words(char **cmd, int *k, const char *s)
+{
+	char *w = xstrdup(s), *save = NULL;
+	for (w = strtok_r(w, " \t", &save); w; w = strtok_r(NULL, " \t", &save))
+		cmd[(*k)++] = w;
+}
+
+static int
+nwords(const char *s)
+{
+	int n = 0;
+	for (; *s; s++)
+		n += (*s != ' ' && *s != '\t') && (s[1] == ' ' || s[1] == '\t' || !s[1]);
+	return n;
 }
 
 /* The include and library directories of the runtime. */
@@ -267,8 +374,8 @@ cmd_test(int argc, char **argv)
 	EmitOptions eo = {0, 1, 0};
 	const Backend *be;
 	Buf canon = {0}, solver = {0}, runline = {0};
-	char hash[17], tmpl[] = "/tmp/blockc-test.XXXXXX";
-	const char *dir, *exe, *trace, *log;
+	char hash[17], *tmpl;
+	const char *dir = NULL, *exe, *trace, *log, *tmpdir, *ccfrom = "--cc";
 	Provenance prov;
 
 	memset(&td, 0, sizeof td);
@@ -375,6 +482,36 @@ cmd_test(int argc, char **argv)
 	if (!cc) {
 		const char *env = getenv("CC");
 		cc = env && *env ? env : BLOCKC_CC;
+		ccfrom = env && *env ? "$CC" : "the configured compiler";
+	}
+	if (!nwords(cc)) {
+		fprintf(stderr, "blockc test: error: %s names no compiler\n", ccfrom);
+		return EXIT_USAGE;
+	}
+	/* never over an input */
+	if (update && same_file(golden, diagram)) {
+		fprintf(stderr, "blockc test: error: --golden '%s' is the diagram; "
+		        "--update would write over it\n", golden);
+		return EXIT_USAGE;
+	}
+	if (td.plot && (same_file(td.plot, diagram) || same_file(td.plot, golden))) {
+		fprintf(stderr, "blockc test: error: --plot '%s' is the %s\n",
+		        td.plot, same_file(td.plot, diagram) ? "diagram"
+		                                             : "golden trace");
+		return EXIT_USAGE;
+	}
+	if (keep) {
+		struct stat st;
+		if (stat(keep, &st) == 0 && !S_ISDIR(st.st_mode)) {
+			fprintf(stderr, "blockc test: error: --keep '%s' is not a "
+			        "directory\n", keep);
+			return EXIT_USAGE;
+		}
+		if (stat(keep, &st) == 0 && !empty(keep)) {
+			fprintf(stderr, "blockc test: error: --keep '%s' is not empty; "
+			        "name a new or empty directory\n", keep);
+			return EXIT_USAGE;
+		}
 	}
 
 	/* the front end, as `blockc` runs it */
@@ -411,6 +548,10 @@ cmd_test(int argc, char **argv)
 
 	if (!runtime_dirs(&inc, &lib))
 		return EXIT_USAGE;
+	tmpdir = getenv("TMPDIR");
+	tmpl = xprintf("%s/blockc-test.XXXXXX",
+	               tmpdir && *tmpdir == '/' ? tmpdir : "/tmp");
+	catch_signals();
 	if (keep) {
 		if (mkdir(keep, 0777) != 0 && errno != EEXIST) {
 			fprintf(stderr, "blockc test: error: cannot create %s: %s\n",
@@ -428,33 +569,33 @@ cmd_test(int argc, char **argv)
 	trace = xprintf("%s/trace.csv", dir);
 	log = xprintf("%s/build.log", dir);
 	rc = EXIT_USAGE;
-	if (!backend_c.emit(m, dir, &eo) ||
+	if (caught || !backend_c.emit(m, dir, &eo) ||
 	    (be != &backend_c && !be->emit(m, dir, &eo)))
 		goto out;
 	{
-		FILE *f = fopen(xprintf("%s/main.c", dir), "w");
+		/* a name that no model's files can have: not an identifier */
+		const char *driver = xprintf("%s/blockc-test-main.c", dir);
 		const char *src = xprintf("%s/%s.c", dir, m->name);
-		char *cmd[40];
-		int k = 0;
-		if (!f)
-			goto out;
+		char **cmd = xalloc(sizeof *cmd * (size_t)(nwords(cc) +
+		                    nwords(BLOCKC_LINK) + 16));
+		Buf main_c = {0};
+		int k = 0, ok;
 		if (be == &backend_batch)
-			fprintf(f, "#include \"brt_batch.h\"\n\nextern const brt_Batch "
-			        "%s_batch;\n\nint\nmain(int argc, char **argv)\n{\n\t"
-			        "return brt_batch_main(&%s_batch, argc, argv);\n}\n",
-			        m->name, m->name);
+			buf_printf(&main_c, "#include \"brt_batch.h\"\n\nextern const "
+			           "brt_Batch %s_batch;\n\nint\nmain(int argc, char "
+			           "**argv)\n{\n\treturn brt_batch_main(&%s_batch, argc, "
+			           "argv);\n}\n", m->name, m->name);
 		else
-			fprintf(f, "#include \"brt.h\"\n#include \"%s.h\"\n\nint\n"
-			        "main(int argc, char **argv)\n{\n\treturn brt_main(&%s_"
-			        "model, argc, argv);\n}\n", m->name, m->name);
-		fclose(f);
+			buf_printf(&main_c, "#include \"brt.h\"\n#include \"%s.h\"\n\n"
+			           "int\nmain(int argc, char **argv)\n{\n\treturn "
+			           "brt_main(&%s_model, argc, argv);\n}\n", m->name,
+			           m->name);
+		ok = write_files_atomic(1, &driver, &main_c);
+		free(main_c.s);
+		if (!ok)
+			goto out;
 		/* CC may carry flags ("gcc -fsanitize=address"): one word each */
-		{
-			char *words = xstrdup(cc), *w, *save = NULL;
-			for (w = strtok_r(words, " ", &save); w && k < 8;
-			     w = strtok_r(NULL, " ", &save))
-				cmd[k++] = w;
-		}
+		words(cmd, &k, cc);
 		cmd[k++] = "-O2";
 		cmd[k++] = "-std=c99";
 		if (be == &backend_batch)
@@ -465,22 +606,18 @@ cmd_test(int argc, char **argv)
 		cmd[k++] = be == &backend_batch
 		           ? (char *)xprintf("%s/%s_batch.c", dir, m->name)
 		           : (char *)src;
-		cmd[k++] = (char *)xprintf("%s/main.c", dir);
+		cmd[k++] = (char *)driver;
 		cmd[k++] = "-o";
 		cmd[k++] = (char *)exe;
 		if (be == &backend_batch)
 			cmd[k++] = (char *)xprintf("%s/libbrt_batch.a", lib);
 		cmd[k++] = (char *)xprintf("%s/libbrt.a", lib);
-		cmd[k] = NULL;
 		/* the libraries the runtime needs, one word each */
-		{
-			char *libs = xstrdup(BLOCKC_LINK), *w, *save = NULL;
-			for (w = strtok_r(libs, " ", &save); w && k < 38;
-			     w = strtok_r(NULL, " ", &save))
-				cmd[k++] = w;
-			cmd[k] = NULL;
-		}
+		words(cmd, &k, BLOCKC_LINK);
+		cmd[k] = NULL;
 		if (run(cmd, log) != 0) {
+			if (caught)
+				goto out;
 			fprintf(stderr, "blockc test: error: building %s's model with "
 			        "%s failed:\n", diagram, cc);
 			cat(log, stderr);
@@ -509,13 +646,15 @@ cmd_test(int argc, char **argv)
 			cmd[k++] = runargs[i];
 		cmd[k] = NULL;
 		if (run(cmd, log) != 0) {
+			if (caught)
+				goto out;
 			fprintf(stderr, "blockc test: error: running %s's model "
 			        "failed:\n", diagram);
 			cat(log, stderr);
 			goto out;
 		}
 	}
-	if (be == &backend_batch && !unprefix(trace))
+	if (caught || (be == &backend_batch && !unprefix(trace)))
 		goto out;
 	if (update) {
 		Buf g = {0};
@@ -559,20 +698,18 @@ cmd_test(int argc, char **argv)
 		       golden, prov.solver, solver.s);
 	rc = tracediff_files(trace, golden, &td, stdout);
 out:
-	if (!keep) {
-		static const char *const files[] = {"model", "trace.csv", "final.csv",
-		                                    "build.log", "main.c", NULL};
-		const char *gen[4];
-		int k;
-		gen[0] = xprintf("%s.c", m->name);
-		gen[1] = xprintf("%s.h", m->name);
-		gen[2] = xprintf("%s_batch.c", m->name);
-		gen[3] = NULL;
-		for (k = 0; gen[k]; k++)
-			remove(xprintf("%s/%s", dir, gen[k]));
-		rmtree(dir, files);
-	}
+	if (!keep)
+		rmtree(dir);
 	free(solver.s);
 	free(runline.s);
+	if (caught) {
+		int sig = caught;
+		fprintf(stderr, "blockc test: error: stopped by %s; %s %s\n",
+		        signame(sig), keep ? "kept" : "removed", dir);
+		fflush(stdout);
+		signal(sig, SIG_DFL);
+		raise(sig);
+		return 128 + sig;
+	}
 	return rc;
 }

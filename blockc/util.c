@@ -453,6 +453,15 @@ write_files_atomic(int n, const char *const *paths, const Buf *data)
 	return write_files(n, paths, data, 0);
 }
 
+int
+same_file(const char *a, const char *b)
+{
+	struct stat sa, sb;
+
+	if (stat(a, &sa) != 0 || stat(b, &sb) != 0)
+		return 0;
+	return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
 
 
 unsigned long long
