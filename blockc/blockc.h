@@ -80,6 +80,13 @@ int write_files(int n, const char *const *paths, const Buf *data, int flags);
 int write_files_atomic(int n, const char *const *paths, const Buf *data);
 /* 1 if a and b both exist and are the same file (links followed). */
 int same_file(const char *a, const char *b);
+/* Flushes standard output, keeping the reason of the first failure for
+ * stdout_close.  Returns 1, or 0 on a failure (not reported). */
+int stdout_flush(void);
+/* Flushes and closes standard output.  Returns 1, or 0 after reporting
+ * "blockc: error: cannot write standard output: ..." if anything written
+ * to it failed. */
+int stdout_close(void);
 
 /* A string -> int map (open addressing; keys are not copied). */
 typedef struct {

@@ -328,7 +328,7 @@ cmd_fmt(int argc, char **argv)
 	else if (to_stdout) {
 		for (i = 0; i < n; i++)
 			fputs(canon[i].s, stdout);
-		rc = fflush(stdout) == 0 ? 0 : EXIT_USER;
+		rc = stdout_flush() ? 0 : EXIT_USER;
 	} else
 		rc = write_files(nwrite, wpaths, wdata, WF_LINKS_IN_PLACE) ? 0
 		                                                         : EXIT_USER;

@@ -321,7 +321,7 @@ cmd_graph(int argc, char **argv)
 	if (out)
 		rc = write_files_atomic(1, &out, &b) ? 0 : EXIT_USER;
 	else
-		rc = fputs(b.s, stdout) >= 0 && fflush(stdout) == 0 ? 0 : EXIT_USER;
+		rc = fputs(b.s, stdout) >= 0 && stdout_flush() ? 0 : EXIT_USER;
 	free(b.s);
 	return sorted ? rc : EXIT_USER;
 }

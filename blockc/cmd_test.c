@@ -145,7 +145,7 @@ run(char *const *argv, const char *log)
 	pid_t pid;
 	int status;
 
-	fflush(stdout);
+	stdout_flush();
 	fflush(stderr);
 	pid = fork();
 	if (pid < 0)
@@ -706,7 +706,7 @@ out:
 		int sig = caught;
 		fprintf(stderr, "blockc test: error: stopped by %s; %s %s\n",
 		        signame(sig), keep ? "kept" : "removed", dir);
-		fflush(stdout);
+		stdout_flush();
 		signal(sig, SIG_DFL);
 		raise(sig);
 		return 128 + sig;

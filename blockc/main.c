@@ -14,14 +14,17 @@
 static const Backend *const backends[] = {&backend_c, &backend_mpi,
                                            &backend_batch, &backend_cuda};
 
+/* Each command, and its exit status when standard output cannot be
+ * written: the one it gives for a file it cannot write. */
 static const struct {
 	const char *name;
 	int (*run)(int argc, char **argv);
+	int outfail;
 } commands[] = {
-	{"test", cmd_test},
-	{"diff-trace", cmd_diff_trace},
-	{"fmt", cmd_fmt},
-	{"graph", cmd_graph},
+	{"test", cmd_test, EXIT_USAGE},
+	{"diff-trace", cmd_diff_trace, EXIT_USAGE},
+	{"fmt", cmd_fmt, EXIT_USER},
+	{"graph", cmd_graph, EXIT_USER},
 };
 
 static void
@@ -67,15 +70,9 @@ usage(FILE *f)
 	      "line, 3 internal compiler error.\n", f);
 }
 
+/* The compiler: the command line, then the passes. */
 static int
-fail(void)
-{
-	xfree_all();
-	return EXIT_USER;
-}
-
-int
-main(int argc, char **argv)
+compile(int argc, char **argv)
 {
 	const char *path = NULL, *outdir = NULL;
 	const Backend *be = &backend_c;
@@ -88,13 +85,6 @@ main(int argc, char **argv)
 	Buf dump = {0};
 	struct stat st;
 
-	for (i = 0; argc > 1 && i < (int)(sizeof commands / sizeof *commands);
-	     i++)
-		if (strcmp(argv[1], commands[i].name) == 0) {
-			int rc = commands[i].run(argc - 1, argv + 1);
-			xfree_all();
-			return rc;
-		}
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i];
 		if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
@@ -129,7 +119,6 @@ main(int argc, char **argv)
 				fprintf(stderr, "blockc: error: --solvers: unknown solver "
 				        "method '%s'; the methods are %s, or all\n", bad,
 				        methods_known());
-				xfree_all();
 				return EXIT_USAGE;
 			}
 		} else if (strcmp(a, "--split-blocks") == 0 && i + 1 < argc) {
@@ -203,7 +192,7 @@ main(int argc, char **argv)
 	}
 
 	if (!(d = xml_read(path)))
-		return fail();
+		return EXIT_USER;
 	if (dread)
 		dump_diagram(&dump, d);
 	if (!check_diagram(d) || !(m = elab_model(d)))
@@ -225,6 +214,28 @@ out:
 	if (dump.s)
 		fputs(dump.s, stdout);
 	free(dump.s);
-	xfree_all();
 	return diag_nerr ? EXIT_USER : 0;
+}
+
+/* Runs the command that argv[1] names, or the compiler.  Whatever it
+ * printed must have reached standard output (a full disk, a closed
+ * pipe's EPIPE when SIGPIPE is ignored): if not, that is an error. */
+int
+main(int argc, char **argv)
+{
+	int i, rc = -1, outfail = EXIT_USER;
+
+	for (i = 0; argc > 1 && i < (int)(sizeof commands / sizeof *commands);
+	     i++)
+		if (strcmp(argv[1], commands[i].name) == 0) {
+			rc = commands[i].run(argc - 1, argv + 1);
+			outfail = commands[i].outfail;
+			break;
+		}
+	if (rc < 0)
+		rc = compile(argc, argv);
+	if (!stdout_close() && rc < outfail)
+		rc = outfail;
+	xfree_all();
+	return rc;
 }

@@ -1291,7 +1291,10 @@ tracediff_files(const char *path, const char *golden,
 		plotnote = draw(&c, o->plot, &plotbad);
 	rc = report(&c, o && o->quiet, plotnote, &rep);
 	fputs(rep.s, out);
-	fflush(out);
+	if (out == stdout)
+		stdout_flush();
+	else
+		fflush(out);
 	if (plotbad)
 		rc = 2;
 done:

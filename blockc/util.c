@@ -463,6 +463,35 @@ same_file(const char *a, const char *b)
 	return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+static int stdout_errno;   /* why a flush of stdout failed, or 0 */
+
+int
+stdout_flush(void)
+{
+	if (fflush(stdout) == 0)
+		return 1;
+	if (!stdout_errno)
+		stdout_errno = errno;
+	return 0;
+}
+
+int
+stdout_close(void)
+{
+	Loc none = {0, 0};
+
+	if (!stdout_flush() || ferror(stdout)) {
+		/* a failure that no flush saw: stdio's own, or a printf's */
+		diag_error(none, "cannot write standard output: %s",
+		           strerror(stdout_errno ? stdout_errno : EIO));
+		return 0;
+	}
+	if (fclose(stdout) != 0 && errno != EBADF) {
+		diag_error(none, "cannot write standard output: %s", strerror(errno));
+		return 0;
+	}
+	return 1;
+}
 
 unsigned long long
 fnv1a(const char *s, size_t n, unsigned long long h)
