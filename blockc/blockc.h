@@ -80,6 +80,11 @@ int write_files(int n, const char *const *paths, const Buf *data, int flags);
 int write_files_atomic(int n, const char *const *paths, const Buf *data);
 /* 1 if a and b both exist and are the same file (links followed). */
 int same_file(const char *a, const char *b);
+/* Makes directory path and the ones above it that are missing, as
+ * mkdir -p does (0777 less the umask); with dry set, makes nothing but
+ * checks that it could (no regular file on the way).  Returns 1, or 0
+ * after reporting an error. */
+int make_dirs(const char *path, int dry);
 /* Flushes standard output, keeping the reason of the first failure for
  * stdout_close.  Returns 1, or 0 on a failure (not reported). */
 int stdout_flush(void);

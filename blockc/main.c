@@ -39,7 +39,8 @@ usage(FILE *f)
 	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c,\n"
 	      "and DIR/<model>_mpi.c, _batch.c or _cuda.cu for those targets.\n"
 	      "\n"
-	      "  -o DIR          write the files into DIR (default: .)\n"
+	      "  -o DIR          write the files into DIR (default: .), made\n"
+	      "                  with its parents if missing, as by mkdir -p\n"
 	      "  --target NAME   backend: c (default, one process) or mpi (the\n"
 	      "                  model split over MPI ranks by the diagram's\n"
 	      "                  partition attributes; prints the cut report),\n"
@@ -180,16 +181,14 @@ compile(int argc, char **argv)
 	}
 	if (!outdir && !(dread || delab || dsort))
 		outdir = ".";
-	if (outdir && stat(outdir, &st) != 0) {
-		fprintf(stderr, "blockc: error: output directory '%s' does not "
-		        "exist\n", outdir);
-		return EXIT_USAGE;
-	}
-	if (outdir && !S_ISDIR(st.st_mode)) {
+	if (outdir && stat(outdir, &st) == 0 && !S_ISDIR(st.st_mode)) {
 		fprintf(stderr, "blockc: error: output '%s' is not a directory\n",
 		        outdir);
 		return EXIT_USAGE;
 	}
+	/* a missing one is made once the diagram has compiled */
+	if (outdir && !make_dirs(outdir, 1))
+		return EXIT_USAGE;
 
 	if (!(d = xml_read(path)))
 		return EXIT_USER;
@@ -208,8 +207,13 @@ compile(int argc, char **argv)
 	verify_model(m, 1);
 	if (dsort)
 		dump_order(&dump, m);
-	if (outdir)
+	if (outdir) {
+		if (!make_dirs(outdir, 0)) {
+			free(dump.s);
+			return EXIT_USAGE;
+		}
 		be->emit(m, outdir, &eo);
+	}
 out:
 	if (dump.s)
 		fputs(dump.s, stdout);

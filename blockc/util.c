@@ -463,6 +463,44 @@ same_file(const char *a, const char *b)
 	return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+int
+make_dirs(const char *path, int dry)
+{
+	char *p = xstrdup(path), *s = p;
+	struct stat st;
+	Loc none = {0, 0};
+
+	for (;;) {
+		char c;
+		while (*s == '/')
+			s++;
+		while (*s && *s != '/')
+			s++;
+		c = *s;
+		*s = 0;
+		if (stat(p, &st) == 0) {
+			if (!S_ISDIR(st.st_mode)) {
+				diag_error(none, "cannot make output directory '%s': '%s' "
+				           "is not a directory", path, p);
+				return 0;
+			}
+		} else if (errno != ENOENT) {
+			diag_error(none, "cannot make output directory '%s': %s", path,
+			           strerror(errno));
+			return 0;
+		} else if (dry)
+			return 1;   /* the rest is made when it is not dry */
+		else if (mkdir(p, 0777) != 0 && errno != EEXIST) {
+			diag_error(none, "cannot make output directory '%s': %s", path,
+			           strerror(errno));
+			return 0;
+		}
+		*s = c;
+		if (!c)
+			return 1;
+	}
+}
+
 static int stdout_errno;   /* why a flush of stdout failed, or 0 */
 
 int

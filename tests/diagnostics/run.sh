@@ -122,9 +122,9 @@ cmdline missing-file 1 \
 	-o "$tmp/empty" "$tmp/no-such-diagram.xml"
 cmdline directory-as-diagram 1 "$tmp/cl: error: not a regular file" \
 	-o "$tmp/empty" "$tmp/cl"
-cmdline missing-output-directory 2 \
-	"blockc: error: output directory '$tmp/no-such-dir' does not exist" \
-	-o "$tmp/no-such-dir" "$good"
+cmdline output-directory-under-a-file 2 \
+	"blockc: error: cannot make output directory '$good/sub': '$good' is not a directory" \
+	-o "$good/sub" "$good"
 cmdline output-not-a-directory 2 \
 	"blockc: error: output '$good' is not a directory" -o "$good" "$good"
 cmdline unknown-option 2 "blockc: error: unknown or incomplete option '--frobnicate'" \

@@ -5,7 +5,7 @@
 # output directory.  Each NAME.sh says what it checks
 # (docs/hardening.md, "Misuse").
 foreach(t special_files temporaries fmt_files inputs test_build signals
-        stdout)
+        stdout outdir)
   add_test(NAME misuse_${t}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh $<TARGET_FILE:blockc>
             ${PROJECT_SOURCE_DIR})
