@@ -78,6 +78,10 @@ void buf_num(Buf *b, double v);
 enum { WF_LINKS_IN_PLACE = 1 };
 int write_files(int n, const char *const *paths, const Buf *data, int flags);
 int write_files_atomic(int n, const char *const *paths, const Buf *data);
+/* Makes write_files refuse to replace or write into file path (if it
+ * exists), which this run reads: "cannot write 'F': it is the <what>
+ * this run reads". */
+void protect_input(const char *path, const char *what);
 /* 1 if a and b both exist and are the same file (links followed). */
 int same_file(const char *a, const char *b);
 /* Makes directory path and the ones above it that are missing, as

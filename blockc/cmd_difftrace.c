@@ -162,6 +162,8 @@ cmd_diff_trace(int argc, char **argv)
 		usage(stderr);
 		return EXIT_USAGE;
 	}
+	protect_input(files[0], "trace");
+	protect_input(files[1], "golden trace");
 	if (o.plot && (same_file(o.plot, files[0]) || same_file(o.plot, files[1]))) {
 		fprintf(stderr, "blockc diff-trace: error: --plot '%s' is the %s\n",
 		        o.plot, same_file(o.plot, files[0]) ? "trace" : "golden trace");

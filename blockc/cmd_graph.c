@@ -308,6 +308,7 @@ cmd_graph(int argc, char **argv)
 		usage(stderr);
 		return EXIT_USAGE;
 	}
+	protect_input(path, "diagram");
 	if (out && same_file(out, path)) {
 		fprintf(stderr, "blockc graph: error: -o '%s' is the diagram\n", out);
 		return EXIT_USAGE;

@@ -489,6 +489,9 @@ cmd_test(int argc, char **argv)
 		return EXIT_USAGE;
 	}
 	/* never over an input */
+	protect_input(diagram, "diagram");
+	if (!update)
+		protect_input(golden, "golden trace");
 	if (update && same_file(golden, diagram)) {
 		fprintf(stderr, "blockc test: error: --golden '%s' is the diagram; "
 		        "--update would write over it\n", golden);
@@ -674,7 +677,7 @@ cmd_test(int argc, char **argv)
 			buf_puts(&g, line);
 		}
 		fclose(in);
-		if (!write_files_atomic(1, &golden, &g)) {
+		if (caught || !write_files_atomic(1, &golden, &g)) {
 			free(g.s);
 			goto out;
 		}

@@ -190,6 +190,7 @@ compile(int argc, char **argv)
 	if (outdir && !make_dirs(outdir, 1))
 		return EXIT_USAGE;
 
+	protect_input(path, "diagram");   /* blockc m.h, for a model m */
 	if (!(d = xml_read(path)))
 		return EXIT_USER;
 	if (dread)

@@ -268,6 +268,27 @@ typedef struct {
 	struct stat st;
 } Out;
 
+/* The files this run reads, which no output may replace. */
+static struct {
+	dev_t dev;
+	ino_t ino;
+	const char *what;
+} inputs[8];
+static int ninputs;
+
+void
+protect_input(const char *path, const char *what)
+{
+	struct stat st;
+
+	if (ninputs < (int)(sizeof inputs / sizeof *inputs) &&
+	    stat(path, &st) == 0) {
+		inputs[ninputs].dev = st.st_dev;
+		inputs[ninputs].ino = st.st_ino;
+		inputs[ninputs++].what = what;
+	}
+}
+
 static int
 werror(const char *path, const char *what)
 {
@@ -283,6 +304,7 @@ plan(Out *o, int flags)
 {
 	Loc none = {0, 0};
 	char *real;
+	int i;
 
 	o->real = xstrdup(o->path);
 	if (lstat(o->path, &o->st) != 0) {
@@ -306,6 +328,12 @@ plan(Out *o, int flags)
 		diag_error(none, "cannot write '%s': it is a directory", o->path);
 		return 0;
 	}
+	for (i = 0; i < ninputs; i++)
+		if (inputs[i].dev == o->st.st_dev && inputs[i].ino == o->st.st_ino) {
+			diag_error(none, "cannot write '%s': it is the %s this run "
+			           "reads", o->path, inputs[i].what);
+			return 0;
+		}
 	if (!S_ISREG(o->st.st_mode))
 		o->inplace = 1;
 	else if (o->st.st_nlink > 1 && (flags & WF_LINKS_IN_PLACE))
@@ -352,6 +380,8 @@ suffix(char s[7])
 	clock_gettime(CLOCK_REALTIME, &ts);
 	x ^= (unsigned long long)ts.tv_nsec * 0x9E3779B97F4A7C15ULL ^
 	     (unsigned long long)ts.tv_sec ^ (unsigned long long)getpid() << 32;
+	if (!x)
+		x = 0x9E3779B97F4A7C15ULL;   /* xorshift stays at 0 */
 	for (i = 0; i < 6; i++) {
 		x ^= x << 13;
 		x ^= x >> 7;

@@ -2,7 +2,8 @@
 # inputs.sh BLOCKC ROOT - no command writes over its own inputs or over
 # files it did not make: blockc test --update --golden DIAGRAM, --plot
 # DIAGRAM or GOLDEN, diff-trace --plot TRACE or GOLDEN, graph -o DIAGRAM
-# are refused (also through another name: a link); blockc test --keep
+# are refused (also through another name: a link), and so is a
+# generated file that would replace the diagram; blockc test --keep
 # takes a new or empty directory only, so a user's main.c, trace.csv and
 # build.log are never overwritten.  Each refusal exits 2, names the
 # clash, and leaves every file as it was.
@@ -53,6 +54,18 @@ refused "diff-trace --plot TRACE" \
 refused "graph -o DIAGRAM" \
 	"blockc graph: error: -o '$tmp/alias.xml' is the diagram" \
 	"$blockc" graph "$tmp/d.xml" -o "$tmp/alias.xml"
+
+# the compiler: no generated file over the diagram (a model m read from m.h)
+mkdir "$tmp/gen"
+cp "$msd" "$tmp/gen/mass_spring_damper.h"
+if run 1 "$blockc" "$tmp/gen/mass_spring_damper.h" -o "$tmp/gen" &&
+   has "$tmp/stderr" "blockc: error: cannot write '$tmp/gen/mass_spring_damper.h': it is the diagram this run reads" &&
+   cmp -s "$tmp/gen/mass_spring_damper.h" "$msd" &&
+   [ "$(ls -A "$tmp/gen")" = mass_spring_damper.h ]; then
+	ok "blockc m.h -o its directory: refused, nothing written"
+else
+	bad "blockc m.h -o its directory"
+fi
 
 # --keep: a new or empty directory
 mkdir "$tmp/user"
