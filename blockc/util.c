@@ -7,7 +7,7 @@
  * reads back to the same double, in the C locale (the compiler never calls
  * setlocale), which keeps generated files byte-stable.
  */
-#define _XOPEN_SOURCE 700   /* realpath */
+#define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -297,13 +297,38 @@ werror(const char *path, const char *what)
 	return 0;
 }
 
+/* The file that path's symbolic links lead to, through links to links
+ * (path itself when it is not a link), or NULL with errno set. */
+static char *
+follow(const char *path)
+{
+	char *p = xstrdup(path), buf[PATH_MAX];
+	struct stat st;
+	int n;
+
+	for (n = 0; n < 40; n++) {
+		const char *slash = strrchr(p, '/');
+		ssize_t len;
+		if (lstat(p, &st) != 0)
+			return NULL;
+		if (!S_ISLNK(st.st_mode))
+			return p;
+		if ((len = readlink(p, buf, sizeof buf - 1)) < 0)
+			return NULL;
+		buf[len] = 0;
+		p = buf[0] == '/' || !slash ? xstrdup(buf)
+		    : xprintf("%.*s%s", (int)(slash - p + 1), p, buf);
+	}
+	errno = ELOOP;
+	return NULL;
+}
+
 /* Fills o->real and the rest for o->path.  Returns 1, or 0 after
  * reporting an error. */
 static int
 plan(Out *o, int flags)
 {
 	Loc none = {0, 0};
-	char *real;
 	int i;
 
 	o->real = xstrdup(o->path);
@@ -313,14 +338,12 @@ plan(Out *o, int flags)
 		return werror(o->path, "write");
 	}
 	if (S_ISLNK(o->st.st_mode)) {
-		if (!(real = realpath(o->path, NULL))) {
+		if (!(o->real = follow(o->path))) {
 			diag_error(none, "cannot write '%s': a symbolic link to a "
 			           "file that cannot be reached: %s", o->path,
 			           strerror(errno));
 			return 0;
 		}
-		o->real = xstrdup(real);
-		free(real);
 		if (stat(o->real, &o->st) != 0)
 			return werror(o->path, "write");
 	}
@@ -334,9 +357,8 @@ plan(Out *o, int flags)
 			           "reads", o->path, inputs[i].what);
 			return 0;
 		}
-	if (!S_ISREG(o->st.st_mode))
-		o->inplace = 1;
-	else if (o->st.st_nlink > 1 && (flags & WF_LINKS_IN_PLACE))
+	if (!S_ISREG(o->st.st_mode) ||
+	    (o->st.st_nlink > 1 && (flags & WF_LINKS_IN_PLACE)))
 		o->inplace = 1;
 	else
 		o->existed = 1;
@@ -514,13 +536,9 @@ make_dirs(const char *path, int dry)
 				           "is not a directory", path, p);
 				return 0;
 			}
-		} else if (errno != ENOENT) {
-			diag_error(none, "cannot make output directory '%s': %s", path,
-			           strerror(errno));
-			return 0;
-		} else if (dry)
+		} else if (errno == ENOENT && dry)
 			return 1;   /* the rest is made when it is not dry */
-		else if (mkdir(p, 0777) != 0 && errno != EEXIST) {
+		else if (errno != ENOENT || (mkdir(p, 0777) != 0 && errno != EEXIST)) {
 			diag_error(none, "cannot make output directory '%s': %s", path,
 			           strerror(errno));
 			return 0;
