@@ -23,10 +23,12 @@ else
 	bad "a model named main, batch target"
 fi
 
+# the wrapper runs the compiler that CC names (scripts/sanitize.sh's, with
+# its flags), else cc
 cat >"$tmp/cc.sh" <<EOT
 #!/bin/sh
 for w in "\$@"; do case \$w in -DWORD*) echo "\$w" >>"$tmp/words";; esac; done
-exec cc "\$@"
+exec ${CC:-cc} "\$@"
 EOT
 chmod +x "$tmp/cc.sh"
 words="-DWORD1 -DWORD2 -DWORD3  -DWORD4 -DWORD5 -DWORD6 -DWORD7 -DWORD8 -DWORD9 -DWORD10 -DWORD11"
