@@ -337,15 +337,13 @@ plan(Out *o, int flags)
 			return 1;
 		return werror(o->path, "write");
 	}
-	if (S_ISLNK(o->st.st_mode)) {
-		if (!(o->real = follow(o->path))) {
-			diag_error(none, "cannot write '%s': a symbolic link to a "
-			           "file that cannot be reached: %s", o->path,
-			           strerror(errno));
-			return 0;
-		}
-		if (stat(o->real, &o->st) != 0)
-			return werror(o->path, "write");
+	/* a FIFO, device or pipe behind a link (/dev/stdout) is opened
+	 * through it; a regular file is replaced where the links end */
+	if (S_ISLNK(o->st.st_mode) && (stat(o->path, &o->st) != 0 ||
+	    (S_ISREG(o->st.st_mode) && !(o->real = follow(o->path))))) {
+		diag_error(none, "cannot write '%s': a symbolic link to a file "
+		           "that cannot be reached: %s", o->path, strerror(errno));
+		return 0;
 	}
 	if (S_ISDIR(o->st.st_mode)) {
 		diag_error(none, "cannot write '%s': it is a directory", o->path);

@@ -78,6 +78,16 @@ else
 		bad "diff-trace --plot $dev"
 	fi
 fi
+# a link to a pipe (as /dev/stdout is, which is not used here: the code
+# before this test replaced such a link, as root even in /dev)
+ln -s /proc/self/fd/1 "$tmp/stdout-link"
+"$blockc" graph "$msd" -o "$tmp/stdout-link" 2>"$tmp/stderr" | cat >"$tmp/piped"
+if cmp -s "$tmp/piped" "$tmp/graph.dot" && [ -L "$tmp/stdout-link" ]; then
+	ok "graph -o a link to standard output, a pipe: written into the pipe"
+else
+	bad "graph -o a link to standard output, a pipe"
+fi
+
 # a directory is not written into
 mkdir "$tmp/dir"
 if run 1 "$blockc" graph "$msd" -o "$tmp/dir" &&
