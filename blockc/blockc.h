@@ -66,8 +66,36 @@ void buf_num(Buf *b, double v);
 
 /* Writes data[i] to paths[i] for i < n: all to temporary files first,
  * then renamed into place, so a failure leaves no file half-written.
- * Returns 1 on success; otherwise reports an error and returns 0. */
+ * Each temporary is made beside its file, exclusively (O_EXCL, under a
+ * name nobody can guess), with the mode a new file gets, 0666 less the
+ * umask, or the mode, owner and group of the file it replaces.  A
+ * symbolic link stays: the file it leads to is the one written.  A FIFO
+ * or a device is written into, never replaced, and so is a file of
+ * several hard links with WF_LINKS_IN_PLACE (truncated and rewritten:
+ * every name sees the new text); otherwise such a file is replaced, as
+ * a compiler replaces its output.  A directory is refused.  Returns 1 on
+ * success; otherwise reports an error and returns 0. */
+enum { WF_LINKS_IN_PLACE = 1 };
+int write_files(int n, const char *const *paths, const Buf *data, int flags);
 int write_files_atomic(int n, const char *const *paths, const Buf *data);
+/* Makes write_files refuse to replace or write into file path (if it
+ * exists), which this run reads: "cannot write 'F': it is the <what>
+ * this run reads". */
+void protect_input(const char *path, const char *what);
+/* 1 if a and b both exist and are the same file (links followed). */
+int same_file(const char *a, const char *b);
+/* Makes directory path and the ones above it that are missing, as
+ * mkdir -p does (0777 less the umask); with dry set, makes nothing but
+ * checks that it could (no regular file on the way).  Returns 1, or 0
+ * after reporting an error. */
+int make_dirs(const char *path, int dry);
+/* Flushes standard output, keeping the reason of the first failure for
+ * stdout_close.  Returns 1, or 0 on a failure (not reported). */
+int stdout_flush(void);
+/* Flushes and closes standard output.  Returns 1, or 0 after reporting
+ * "blockc: error: cannot write standard output: ..." if anything written
+ * to it failed. */
+int stdout_close(void);
 
 /* A string -> int map (open addressing; keys are not copied). */
 typedef struct {

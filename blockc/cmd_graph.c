@@ -308,6 +308,11 @@ cmd_graph(int argc, char **argv)
 		usage(stderr);
 		return EXIT_USAGE;
 	}
+	protect_input(path, "diagram");
+	if (out && same_file(out, path)) {
+		fprintf(stderr, "blockc graph: error: -o '%s' is the diagram\n", out);
+		return EXIT_USAGE;
+	}
 
 	if (!(d = xml_read(path)) || !check_diagram(d) || !(m = elab_model(d)))
 		return EXIT_USER;
@@ -317,7 +322,7 @@ cmd_graph(int argc, char **argv)
 	if (out)
 		rc = write_files_atomic(1, &out, &b) ? 0 : EXIT_USER;
 	else
-		rc = fputs(b.s, stdout) >= 0 && fflush(stdout) == 0 ? 0 : EXIT_USER;
+		rc = fputs(b.s, stdout) >= 0 && stdout_flush() ? 0 : EXIT_USER;
 	free(b.s);
 	return sorted ? rc : EXIT_USER;
 }
