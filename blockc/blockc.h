@@ -356,6 +356,15 @@ struct Block {
 	Coef *coef;           /* coefficient vectors, block-specific meaning */
 	int ncoef;
 	void *data;           /* block-specific */
+	/* Conditions on tunable parameters that realize checked on their
+	 * values in the diagram, for <m>_check_params to check on the
+	 * values a run is given: lo <= hi (lo < hi when strict). */
+	struct BlockCheck {
+		const Term *lo, *hi;
+		int strict;
+		const char *msg;
+	} *check;
+	int ncheck;
 };
 
 /* A discrete sample time (rates.c): hits at offset + k*period seconds,

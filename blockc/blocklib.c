@@ -245,6 +245,28 @@ bk_addcoef(Block *b, const char *name, Term **t, int n)
 	return b->ncoef++;
 }
 
+void
+bk_runtime_check(Block *b, const Term *lo, const Term *hi, int strict,
+                 const char *msg)
+{
+	struct BlockCheck *c;
+	int i;
+
+	if (term_is_const(lo) && term_is_const(hi))
+		return;
+	for (i = 0; i < b->ncheck; i++)   /* a scalar limit of every element */
+		if (b->check[i].lo == lo && b->check[i].hi == hi &&
+		    b->check[i].strict == strict)
+			return;
+	b->check = xrealloc_arr(b->check, (size_t)b->ncheck,
+	                        (size_t)b->ncheck + 1, sizeof *b->check);
+	c = &b->check[b->ncheck++];
+	c->lo = lo;
+	c->hi = hi;
+	c->strict = strict;
+	c->msg = msg;
+}
+
 int
 bk_valcoef(Block *b, const char *name)
 {

@@ -18,6 +18,12 @@ int bk_needscalar(const Block *b, const char *name);
 /* A scalar, or a vector of w elements. */
 int bk_needwidth(const Block *b, const char *name, int w);
 int bk_finite(const Block *b, const char *name);    /* no inf or nan */
+/* After realize has checked lo <= hi (lo < hi when strict) on the
+ * values in the diagram: where either depends on a tunable parameter,
+ * the run checks it again on its own values, failing with msg
+ * (<m>_check_params). */
+void bk_runtime_check(Block *b, const Term *lo, const Term *hi, int strict,
+                      const char *msg);
 /* Adds a coefficient vector (see Coef); returns its index. */
 int bk_addcoef(Block *b, const char *name, Term **t, int n);
 int bk_valcoef(Block *b, const char *name);         /* from a parameter */

@@ -320,13 +320,15 @@ saturation_realize(Block *b)
 	    !bk_inputs_fit(b, w))
 		return 0;
 	for (i = 0; i < w; i++) {
-		double u = vu->e[value_len(vu) == 1 ? 0 : i]->val;
-		double l = vl->e[value_len(vl) == 1 ? 0 : i]->val;
-		if (!(l <= u)) {
+		const Term *tu = vu->e[value_len(vu) == 1 ? 0 : i];
+		const Term *tl = vl->e[value_len(vl) == 1 ? 0 : i];
+		if (!(tl->val <= tu->val)) {
 			diag_error(b->loc, "Saturation '%s' has lower limit "
 			           "above its upper limit", b->path);
 			return 0;
 		}
+		bk_runtime_check(b, tl, tu, 0, xprintf("Saturation '%s' has lower "
+		                 "limit above its upper limit", b->path));
 	}
 	up = bk_valcoef(b, "upper");
 	lo = bk_valcoef(b, "lower");
@@ -430,14 +432,18 @@ integrator_realize(Block *b)
 		const Value *vu = bk_pval(b, "upper"),
 		            *vl = bk_pval(b, "lower");
 		int i;
-		for (i = 0; i < w; i++)
-			if (!(vl->e[value_len(vl) == 1 ? 0 : i]->val <=
-			      vu->e[value_len(vu) == 1 ? 0 : i]->val)) {
+		for (i = 0; i < w; i++) {
+			const Term *tu = vu->e[value_len(vu) == 1 ? 0 : i];
+			const Term *tl = vl->e[value_len(vl) == 1 ? 0 : i];
+			if (!(tl->val <= tu->val)) {
 				diag_error(b->loc, "Integrator '%s' has lower "
 				           "limit above its upper limit",
 				           b->path);
 				return 0;
 			}
+			bk_runtime_check(b, tl, tu, 0, xprintf("Integrator '%s' has "
+			                 "lower limit above its upper limit", b->path));
+		}
 	}
 	{
 		int ports[2], k;

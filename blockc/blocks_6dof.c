@@ -125,8 +125,7 @@ need3(const Block *b, const char *name)
 
 /* A constant scalar parameter must be > lo (strict) or >= lo. */
 static int
-needmin(const Block *b, const char *name, double lo, int strict,
-        const char *what)
+needmin(Block *b, const char *name, double lo, int strict, const char *what)
 {
 	const Term *t;
 	if (!bk_needscalar(b, name))
@@ -137,6 +136,9 @@ needmin(const Block *b, const char *name, double lo, int strict,
 		           name, bk_typename(b), b->path, t->val, what);
 		return 0;
 	}
+	bk_runtime_check(b, term_const(lo), t, strict, xprintf("parameter '%s' "
+	                 "of %s '%s' must be %s", name, bk_typename(b), b->path,
+	                 what));
 	return 1;
 }
 
@@ -360,6 +362,9 @@ body_realize(Block *b)
 			           "not a rotation: its norm is %g", b->path, nq->val);
 			return 0;
 		}
+		bk_runtime_check(b, term_const(0.0), nq, 1, xprintf("parameter "
+		                 "'quaternion' of SixDofBody '%s' is not a rotation: "
+		                 "its norm is 0", b->path));
 		for (i = 0; i < 4; i++)
 			q.q[i] = dvd(qv->e[i], nq);
 	} else
@@ -488,6 +493,10 @@ ecef_realize(Block *b)
 		           "be in [0, 1)", b->path, bk_pval(b, "f")->e[0]->val);
 		ok = 0;
 	}
+	if (ok)
+		bk_runtime_check(b, bk_pval(b, "f")->e[0], term_const(1.0), 1,
+		                 xprintf("parameter 'f' of SixDofEcef '%s' must be "
+		                         "in [0, 1)", b->path));
 	if (!ok)
 		return 0;
 	bk_valcoef(b, "a");

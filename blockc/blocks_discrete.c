@@ -164,13 +164,17 @@ di_realize(Block *b)
 	    !bk_finite(b, "gain") || !bk_needwidth(b, "upper", w) ||
 	    !bk_needwidth(b, "lower", w))
 		return 0;
-	for (i = 0; i < w; i++)
-		if (!(vl->e[value_len(vl) == 1 ? 0 : i]->val <=
-		      vu->e[value_len(vu) == 1 ? 0 : i]->val)) {
+	for (i = 0; i < w; i++) {
+		const Term *tu = vu->e[value_len(vu) == 1 ? 0 : i];
+		const Term *tl = vl->e[value_len(vl) == 1 ? 0 : i];
+		if (!(tl->val <= tu->val)) {
 			diag_error(b->loc, "%s '%s' has lower limit above its upper "
 			           "limit", bk_typename(b), b->path);
 			return 0;
 		}
+		bk_runtime_check(b, tl, tu, 0, xprintf("%s '%s' has lower limit "
+		                 "above its upper limit", bk_typename(b), b->path));
+	}
 	if (b->nin == 2 && b->in[1].width != 1 && b->in[1].width != w) {
 		diag_error(b->in[1].loc, "wrong vector size: the reset input of "
 		           "%s '%s' has width %d, expected 1 or %d", bk_typename(b),
@@ -402,6 +406,8 @@ relay_realize(Block *b)
 		           "on (off > on)", b->path);
 		return 0;
 	}
+	bk_runtime_check(b, off->e[0], on->e[0], 0, xprintf("Relay '%s' switches "
+	                 "off above where it switches on (off > on)", b->path));
 	b->ft[0] = 1;
 	b->nd = b->out_width[0];
 	return 1;
@@ -461,6 +467,13 @@ ratelimit_realize(Block *b)
 		diag_error(b->loc, "RateLimiter '%s' needs rising >= 0 and falling "
 		           "<= 0 (rates per second)", b->path);
 		return 0;
+	}
+	{
+		const char *msg = xprintf("RateLimiter '%s' needs rising >= 0 and "
+		                          "falling <= 0 (rates per second)", b->path);
+		Term *zero = term_const(0.0);
+		bk_runtime_check(b, zero, bk_pval(b, "rising")->e[0], 0, msg);
+		bk_runtime_check(b, bk_pval(b, "falling")->e[0], zero, 0, msg);
 	}
 	b->ft[0] = 1;
 	b->nd = b->out_width[0] + 2;

@@ -230,6 +230,47 @@ params_c(Buf *o, const Model *m, Files *fs)
 	free(calls.s);
 }
 
+/* 1 if some block has conditions on tunable parameters (Block.check). */
+static int
+has_checks(const Model *m)
+{
+	int i;
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].ncheck && !m->blocks[i].virt)
+			return 1;
+	return 0;
+}
+
+/* <m>_check_params: the conditions that realize checked on the diagram's
+ * values, on a run's (--param, a batch's instances); written only for a
+ * model that has some. */
+static void
+check_c(Buf *o, const Model *m)
+{
+	int i, j;
+
+	if (!has_checks(m))
+		return;
+	buf_printf(o, "/* NULL if p meets the conditions the diagram's values met, "
+	           "else which one\n * it does not. */\nconst char *\n"
+	           "%s_check_params(const %s_Params *p)\n{\n", m->name, m->name);
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (!k->ncheck || k->virt)
+			continue;
+		emit_comment(o, k);
+		for (j = 0; j < k->ncheck; j++) {
+			const struct BlockCheck *c = &k->check[j];
+			buf_puts(o, "\tif (!(");
+			term_print_c(o, c->lo, "p->");
+			buf_puts(o, c->strict ? " < " : " <= ");
+			term_print_c(o, c->hi, "p->");
+			buf_printf(o, "))\n\t\treturn \"%s\";\n", c->msg);
+		}
+	}
+	buf_puts(o, "\treturn NULL;\n}\n\n");
+}
+
 static void
 init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 {
@@ -1293,12 +1334,16 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
              const Block **outs, int nout)
 {
 	const char *nm = m->name;
-	int n = m->nblocks + m->nparams + nin + nout + 1, i, k, nx = 0;
-	const char **names = xalloc((size_t)n * sizeof *names);
-	const char **cnames = xalloc((size_t)n * sizeof *cnames);
-	const char **paths = xalloc((size_t)n * sizeof *paths);
-	int *widths = xalloc((size_t)n * sizeof *widths);
-	int counts[4];
+	int n = m->nblocks + m->nparams + nin + nout + 1, i, j, k, nx = 0;
+	const char **names, **cnames, **paths;
+	int *widths, counts[5];
+
+	for (i = 0; i < m->nblocks; i++)
+		n += m->blocks[i].ncoef;   /* the derived coefficients' fields */
+	names = xalloc((size_t)n * sizeof *names);
+	cnames = xalloc((size_t)n * sizeof *cnames);
+	paths = xalloc((size_t)n * sizeof *paths);
+	widths = xalloc((size_t)n * sizeof *widths);
 
 	for (i = 0; i < nin; i++) {
 		names[i] = ins[i]->label;
@@ -1349,6 +1394,26 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	fields_c(o, m, "tunable", xprintf("%s_Params", nm), names, cnames, paths,
 	         widths, k, 0);
 	counts[3] = k;
+	/* the derived coefficients that the diagram's values make finite: a
+	 * run's values must too (brt_check_params) */
+	for (i = k = 0; i < m->nblocks; i++)
+		for (j = 0; j < m->blocks[i].ncoef; j++) {
+			const Coef *c = &m->blocks[i].coef[j];
+			int e, finite = 1;
+			if (!c->derived || c->shared)
+				continue;
+			for (e = 0; e < c->n; e++)
+				finite &= isfinite(c->t[e]->val) != 0;
+			if (!finite)
+				continue;
+			names[k] = c->name;
+			cnames[k] = c->name;
+			paths[k] = m->blocks[i].path;
+			widths[k++] = c->n;
+		}
+	fields_c(o, m, "derived", xprintf("%s_Params", nm), names, cnames, paths,
+	         widths, k, 0);
+	counts[4] = k;
 
 	/* the casts make the file valid C++ too, for nvcc (--target cuda) */
 	emit_subst(o,
@@ -1380,6 +1445,10 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 		    "static void update_(double t, void *x, const void *u, const void *p)\n"
 		    "    { $_update(t, ($_States *)x, (const $_Inputs *)u,\n"
 		    "    (const $_Params *)p); }\n", nm);
+	if (has_checks(m))
+		emit_subst(o,
+		    "static const char *check_params_(const void *p)\n"
+		    "    { return $_check_params((const $_Params *)p); }\n", nm);
 	buf_putc(o, '\n');
 	buf_printf(o, "const brt_Model %s_model = {\n\t\"%s\",\n\t\"%s\",\n"
 	           "\t%s,\n\t", nm, nm, m->hash, rk_tableaux[m->method].enumname);
@@ -1402,7 +1471,9 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_printf(o, "\t%s,\n\t%d,\n\t", m->memory ? "update_" : "NULL",
 	           m->nrates > 0);
 	rk_mask(o, m->methods);
-	buf_puts(o, ",\n};\n");
+	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n};\n", counts[4],
+	           counts[4] ? xprintf("%s_derived_fields", nm) : "NULL",
+	           has_checks(m) ? "check_params_" : "NULL");
 }
 
 static void
@@ -1437,6 +1508,8 @@ header(Buf *o, const Model *m, const Block **ins, int nin,
 	if (m->memory)
 		emit_subst(o, "BLOCKC_HOSTDEV void $_update(double t, $_States *x, "
 		           "const $_Inputs *u,\n    const $_Params *p);\n", nm);
+	if (has_checks(m))
+		emit_subst(o, "const char *$_check_params(const $_Params *p);\n", nm);
 	emit_subst(o, "\nextern const brt_Model $_model;\n\n#endif\n", nm);
 }
 
@@ -1499,6 +1572,7 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 		free(fl.s);
 	}
 	params_c(c, m, f);
+	check_c(c, m);
 	init_c(c, m, &e, f);
 	outputs_c(c, m, &e, &osp, f);
 	if (m->memory)

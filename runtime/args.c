@@ -461,6 +461,15 @@ brt_parse_kind(brt_Options *o, const brt_Model *m, void *p,
 	if (nerr)
 		return BRT_EUSAGE;
 	m->derive_params(p);
+	{
+		char buf[512];
+		const char *why = brt_check_params(m, p, buf, sizeof buf);
+		if (why) {
+			brt_error(m, "the parameter values given do not fit the "
+			          "model: %s", why);
+			return BRT_EUSAGE;
+		}
+	}
 	return BRT_OK;
 }
 

@@ -844,6 +844,8 @@ typedef struct {
 	double *P;            /* r.p */
 	double *ws;           /* [nthreads * (np + nx)]: a Params and a States
 	                       * struct per thread, for the set-up */
+	size_t *bad;          /* the first instance whose parameters fail
+	                       * brt_check_params, or n */
 } Batch;
 
 static double
@@ -1204,6 +1206,13 @@ setup_range(const Batch *bt, size_t k0, size_t k1, double *ws)
 		for (c = 0; c < bt->ncol; c++)
 			BRT_AT(pk, bt->col[c].f->offset)[bt->col[c].e] = v[c];
 		m->derive_params(pk);
+		if (brt_check_params(m, pk, NULL, 0) && k < *bt->bad) {
+#ifdef _OPENMP
+#pragma omp critical(brt_batch_bad)
+#endif
+			if (k < *bt->bad)
+				*bt->bad = k;
+		}
 		memset(xk, 0, m->sizeof_states);
 		m->init(xk, pk);
 		for (j = 0; j < np; j++)
@@ -1211,6 +1220,25 @@ setup_range(const Batch *bt, size_t k0, size_t k1, double *ws)
 		for (j = 0; j < nx; j++)
 			bt->r.x[brt_batch_at(k, j, nx)] = xk[j];
 	}
+}
+
+/* Reports that instance k's parameters fail brt_check_params. */
+static int
+bad_params(const Batch *bt, size_t k)
+{
+	const brt_Model *m = bt->m;
+	const double *v = bt->vals + k * (size_t)bt->ncol;
+	double *pk = bt->ws;
+	char buf[512];
+	int c;
+
+	memcpy(pk, bt->p0, m->sizeof_params);
+	for (c = 0; c < bt->ncol; c++)
+		BRT_AT(pk, bt->col[c].f->offset)[bt->col[c].e] = v[c];
+	m->derive_params(pk);
+	brt_error(m, "instance %zu: its parameter values do not fit the model: "
+	          "%s", k, brt_check_params(m, pk, buf, sizeof buf));
+	return BRT_EUSAGE;
 }
 
 /* Fills the lanes of the last block past the last instance with copies
@@ -1610,6 +1638,7 @@ brt_batch_main(const brt_Batch *b, int argc, char **argv)
 	double t0, secs = 0;
 	char hb[32], err[512] = "", where[64];
 	int rc, rc2, gpu, used = 1, checking = 0;
+	size_t bad;
 
 	if ((rc = check_batch(b)) != BRT_OK)
 		return rc;
@@ -1665,7 +1694,11 @@ brt_batch_main(const brt_Batch *b, int argc, char **argv)
 	bt.nthreads = team(bt.bo.threads, n);
 	if ((rc = allocate(&bt, n)) != BRT_OK)
 		goto out;
+	bad = n;
+	bt.bad = &bad;
 	setup(&bt);
+	if (bad < n && (rc = bad_params(&bt, bad)) != BRT_OK)
+		goto out;
 	pad_block(&bt);
 	if (gpu && bt.bo.check_given) {
 		checking = 1;

@@ -129,6 +129,14 @@ typedef struct brt_Model {
 	 * diagram's method, and those its solvers attribute or blockc
 	 * --solvers asked for); step() takes no other.  0: all of them. */
 	unsigned methods;
+	/* The coefficients derived from tunable parameters that are finite
+	 * with the diagram's values: a run's values must make them finite
+	 * too (brt_check_params). */
+	int nderived; const brt_Field *derived_fields;
+	/* NULL if p (derived) meets the conditions on tunable parameters
+	 * that blockc checked on the diagram's values, else the one it does
+	 * not meet; the member is NULL when the model has none. */
+	const char *(*check_params)(const void *p);
 } brt_Model;
 
 /* 1 at the sample hits of a discrete rate of `ticks` steps from step

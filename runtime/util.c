@@ -220,6 +220,8 @@ brt_check_model(const brt_Model *m)
 	                 m->sizeof_states, 0);
 	ok &= fields_fit(m, "tunable", m->tunable_fields, m->ntunable,
 	                 m->sizeof_params, 0);
+	ok &= fields_fit(m, "derived", m->derived_fields, m->nderived,
+	                 m->sizeof_params, 0);
 	for (i = 0; i < m->nstates && m->state_fields; i++)
 		nx += m->state_fields[i].width;
 	if (ok && nx != m->nx) {
@@ -268,4 +270,48 @@ brt_csv_split(char *line, char **f, int cap)
 			return n;
 		line = c + 1;
 	}
+}
+
+const char *
+brt_check_params(const brt_Model *m, const void *p, char *buf, size_t n)
+{
+	const char *why = m->check_params ? m->check_params(p) : NULL;
+	int i, e;
+
+	if (why)
+		return why;
+	/* as blockc refuses a parameter that is not finite */
+	for (i = 0; i < m->ntunable; i++) {
+		const brt_Field *f = &m->tunable_fields[i];
+		const double *v = (const double *)(const void *)
+		                  ((const char *)p + f->offset);
+		for (e = 0; e < f->width; e++)
+			if (!isfinite(v[e])) {
+				if (!buf || !n)
+					return "a parameter is not finite";
+				snprintf(buf, n, "parameter '%s'%s is %s, not a finite "
+				         "number", f->name, f->width > 1 ? " has an element "
+				         "that" : "", isnan(v[e]) ? "nan" : "infinite");
+				return buf;
+			}
+	}
+	for (i = 0; i < m->nderived; i++) {
+		const brt_Field *f = &m->derived_fields[i];
+		const double *v = (const double *)(const void *)
+		                  ((const char *)p + f->offset);
+		for (e = 0; e < f->width; e++)
+			if (!isfinite(v[e])) {
+				char el[24] = "";
+				if (!buf || !n)
+					return "a coefficient derived from the parameters is "
+					       "not finite";
+				if (f->width > 1)
+					snprintf(el, sizeof el, "[%d]", e);
+				snprintf(buf, n, "block '%s': its coefficient %s%s, derived "
+				         "from the parameters, is %s", f->block, f->name, el,
+				         isnan(v[e]) ? "nan" : v[e] > 0 ? "inf" : "-inf");
+				return buf;
+			}
+	}
+	return NULL;
 }

@@ -144,3 +144,15 @@ if(TARGET brt_batch)
   add_test(NAME batch_native
     COMMAND sh ${_bt}/native.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 endif()
+
+# A run's parameter values get the checks blockc gives the diagram's
+# (runtime/params.sh: single process through blockc test, and the batch).
+if(TARGET brt_batch)
+  add_test(NAME runtime_params
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runtime/params.sh
+            $<TARGET_FILE:blockc>
+            ${PROJECT_SOURCE_DIR}/diagrams/kvasnica_longitudinal.xml
+            ${CMAKE_CURRENT_SOURCE_DIR}/runtime/limits.xml
+            $<TARGET_FILE:kvasnica_longitudinal_batch_t>
+            ${CMAKE_CURRENT_BINARY_DIR}/runtime/params)
+endif()

@@ -291,6 +291,12 @@ static const brt_Field digital_pid_tunable_fields[] = {
 	{"kd", "", offsetof(digital_pid_Params, kd), 0, 1},
 };
 
+static const brt_Field digital_pid_derived_fields[] = {
+	{"controller_proportional_k", "controller/proportional", offsetof(digital_pid_Params, controller_proportional_k), 0, 1},
+	{"controller_integral_gain", "controller/integral", offsetof(digital_pid_Params, controller_integral_gain), 0, 1},
+	{"controller_derivative_k", "controller/derivative", offsetof(digital_pid_Params, controller_derivative_k), 0, 1},
+};
+
 static void default_params_(void *p)
     { digital_pid_default_params((digital_pid_Params *)p); }
 static void derive_params_(void *p)
@@ -341,4 +347,6 @@ const brt_Model digital_pid_model = {
 	update_,
 	1,
 	1u << BRT_RK4,
+	3, digital_pid_derived_fields,
+	NULL,
 };

@@ -358,6 +358,17 @@ static const brt_Field kvasnica_longitudinal_tunable_fields[] = {
 	{"den", "", offsetof(kvasnica_longitudinal_Params, den), 0, 5},
 };
 
+static const brt_Field kvasnica_longitudinal_derived_fields[] = {
+	{"V_throttle_a", "V_throttle", offsetof(kvasnica_longitudinal_Params, V_throttle_a), 0, 4},
+	{"V_throttle_c", "V_throttle", offsetof(kvasnica_longitudinal_Params, V_throttle_c), 0, 4},
+	{"V_elevator_a", "V_elevator", offsetof(kvasnica_longitudinal_Params, V_elevator_a), 0, 4},
+	{"V_elevator_c", "V_elevator", offsetof(kvasnica_longitudinal_Params, V_elevator_c), 0, 4},
+	{"alpha_throttle_a", "alpha_throttle", offsetof(kvasnica_longitudinal_Params, alpha_throttle_a), 0, 4},
+	{"alpha_throttle_c", "alpha_throttle", offsetof(kvasnica_longitudinal_Params, alpha_throttle_c), 0, 4},
+	{"alpha_elevator_a", "alpha_elevator", offsetof(kvasnica_longitudinal_Params, alpha_elevator_a), 0, 4},
+	{"alpha_elevator_c", "alpha_elevator", offsetof(kvasnica_longitudinal_Params, alpha_elevator_c), 0, 4},
+};
+
 static void default_params_(void *p)
     { kvasnica_longitudinal_default_params((kvasnica_longitudinal_Params *)p); }
 static void derive_params_(void *p)
@@ -407,4 +418,6 @@ const brt_Model kvasnica_longitudinal_model = {
 	NULL,
 	0,
 	1u << BRT_RK4,
+	8, kvasnica_longitudinal_derived_fields,
+	NULL,
 };

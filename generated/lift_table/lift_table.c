@@ -3077,4 +3077,6 @@ const brt_Model lift_table_model = {
 	update_,
 	0,
 	1u << BRT_RK4,
+	0, NULL,
+	NULL,
 };

@@ -173,6 +173,12 @@ static const brt_Field mass_spring_damper_tunable_fields[] = {
 	{"k", "", offsetof(mass_spring_damper_Params, k), 0, 1},
 };
 
+static const brt_Field mass_spring_damper_derived_fields[] = {
+	{"inv_mass_k", "inv_mass", offsetof(mass_spring_damper_Params, inv_mass_k), 0, 1},
+	{"damper_k", "damper", offsetof(mass_spring_damper_Params, damper_k), 0, 1},
+	{"spring_k", "spring", offsetof(mass_spring_damper_Params, spring_k), 0, 1},
+};
+
 static void default_params_(void *p)
     { mass_spring_damper_default_params((mass_spring_damper_Params *)p); }
 static void derive_params_(void *p)
@@ -221,4 +227,6 @@ const brt_Model mass_spring_damper_model = {
 	NULL,
 	0,
 	1u << BRT_RK4,
+	3, mass_spring_damper_derived_fields,
+	NULL,
 };

@@ -241,6 +241,14 @@ static const brt_Field pid_loop_tunable_fields[] = {
 	{"Tf", "", offsetof(pid_loop_Params, Tf), 0, 1},
 };
 
+static const brt_Field pid_loop_derived_fields[] = {
+	{"controller_proportional_k", "controller/proportional", offsetof(pid_loop_Params, controller_proportional_k), 0, 1},
+	{"controller_integral_gain_k", "controller/integral_gain", offsetof(pid_loop_Params, controller_integral_gain_k), 0, 1},
+	{"controller_derivative_a", "controller/derivative", offsetof(pid_loop_Params, controller_derivative_a), 0, 1},
+	{"controller_derivative_c", "controller/derivative", offsetof(pid_loop_Params, controller_derivative_c), 0, 1},
+	{"controller_derivative_d", "controller/derivative", offsetof(pid_loop_Params, controller_derivative_d), 0, 1},
+};
+
 static void default_params_(void *p)
     { pid_loop_default_params((pid_loop_Params *)p); }
 static void derive_params_(void *p)
@@ -288,4 +296,6 @@ const brt_Model pid_loop_model = {
 	NULL,
 	0,
 	1u << BRT_RK4,
+	5, pid_loop_derived_fields,
+	NULL,
 };

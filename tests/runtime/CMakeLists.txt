@@ -53,3 +53,4 @@ add_test(NAME runtime_solvers
 	COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/solvers.sh $<TARGET_FILE:blockc>
 	        ${PROJECT_SOURCE_DIR}/diagrams/mass_spring_damper.xml
 	        ${CMAKE_CURRENT_BINARY_DIR}/solvers)
+

@@ -545,6 +545,10 @@ static const brt_Field atmos_01_tunable_fields[] = {
 	{"h0", "", offsetof(atmos_01_Params, h0), 0, 1},
 };
 
+static const brt_Field atmos_01_derived_fields[] = {
+	{"eom_x0", "eom", offsetof(atmos_01_Params, eom_x0), 0, 13},
+};
+
 static void default_params_(void *p)
     { atmos_01_default_params((atmos_01_Params *)p); }
 static void derive_params_(void *p)
@@ -592,4 +596,6 @@ const brt_Model atmos_01_model = {
 	NULL,
 	0,
 	1u << BRT_RK4,
+	1, atmos_01_derived_fields,
+	NULL,
 };

@@ -571,4 +571,6 @@ const brt_Model atmos_02_model = {
 	NULL,
 	0,
 	1u << BRT_RK4,
+	0, NULL,
+	NULL,
 };

@@ -621,4 +621,6 @@ const brt_Model atmos_03_model = {
 	NULL,
 	0,
 	1u << BRT_RK4,
+	0, NULL,
+	NULL,
 };

@@ -528,6 +528,10 @@ static const brt_Field atmos_06_tunable_fields[] = {
 	{"CD", "", offsetof(atmos_06_Params, CD), 0, 1},
 };
 
+static const brt_Field atmos_06_derived_fields[] = {
+	{"drag_k", "drag", offsetof(atmos_06_Params, drag_k), 0, 1},
+};
+
 static void default_params_(void *p)
     { atmos_06_default_params((atmos_06_Params *)p); }
 static void derive_params_(void *p)
@@ -575,4 +579,6 @@ const brt_Model atmos_06_model = {
 	NULL,
 	0,
 	1u << BRT_RK4,
+	1, atmos_06_derived_fields,
+	NULL,
 };
