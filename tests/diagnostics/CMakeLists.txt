@@ -9,3 +9,7 @@ add_test(NAME diagnostics
 # a chain of 10^5 blocks that must compile within seconds.
 add_test(NAME diagnostics_limits
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/limits.sh $<TARGET_FILE:blockc>)
+# Table files under misuse (tables.sh): a byte-order mark skipped, NUL
+# bytes, a FIFO, /dev/zero and /dev/urandom, over 64 MiB, over 10^6 rows.
+add_test(NAME diagnostics_tables
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tables.sh $<TARGET_FILE:blockc>)
