@@ -19,6 +19,17 @@
  *   (row-major again) of (u1 - bp1[i1])^(3-a1) ... (uD - bpD[iD])^(3-aD).
  *   Piece i of input k covers bpk[i] <= uk < bpk[i+1].
  *
+ * Infinite inputs and far-apart breakpoints.  From finite tables no
+ * lookup gives NaN for a number input: breakpoints as far apart as
+ * -1e308 and 1e308 overflow a plain difference, so a fraction is then
+ * taken from halves; an input at +-inf (or so far out that the plain
+ * formula overflows) with linear extrapolation gives the limit of the
+ * extrapolating polynomial, brt_lut_limit: +-inf by the sign of its
+ * leading term, or the value where that term is 0 (a flat end stays
+ * flat); with clipping, the end value.  Those paths run only when the
+ * plain formula's result is not finite, so every other result is the
+ * plain formula's bit for bit.
+ *
  * Results never depend on `guess`: it is only where the search starts.
  * brt_lut_find is exactly the binary search's answer for every guess,
  * out-of-range ones included, so a remembered interval is an
@@ -70,6 +81,76 @@ brt_lut_clamp(double u, double lo, double hi)
 	return u < lo ? lo : u > hi ? hi : u;
 }
 
+/* Whether v is finite (not +-inf, not NaN), without <math.h>'s macro,
+ * which C, C++ and CUDA spell differently. */
+#define BRT_LUT_FINITE(v) ((v) - (v) == 0.0)
+
+/* The value at x of a multilinear polynomial over D <= BRT_LUT_MAXDIMS
+ * inputs, written as sum_a c[a] prod_k (wv[k][a_k] + x[k] ws[k][a_k]):
+ * a runs over M^D coefficients (M = 2: the corners of a linear piece,
+ * M = 4: a cubic piece's ppform), a_k its digit for input k (base M,
+ * row-major).  Expanded in the x[k], so that no product of a huge x[k]
+ * and a weight 1 - x[k] cancels: for finite x the value of
+ * y0 + f (y1 - y0) rather than (1 - f) y0 + f y1.  With some x[k] at
+ * +-inf, the limit as they go there together: +-inf by the sign of the
+ * highest-degree term in them whose coefficient is not 0, or the
+ * remaining finite part if every such coefficient is 0. */
+static inline BLOCKC_HOSTDEV double
+brt_lut_limit(int D, int M, const double *c, const double (*wv)[4],
+              const double (*ws)[4], const double *x)
+{
+	double P[1 << BRT_LUT_MAXDIMS] = {0.0};
+	int bits = M == 2 ? 1 : 2, ncoef = 1 << (bits * D), inf = 0, lin = 0;
+	int S, a, k, p;
+
+	for (k = 0; k < D; k++) {
+		if (x[k] != 0.0)
+			lin |= 1 << k;
+		if (!BRT_LUT_FINITE(x[k]))
+			inf |= 1 << k;
+	}
+	for (S = 0; S < 1 << D; S++) {
+		double C = 0.0;
+		if (S & ~lin)
+			continue;
+		for (a = 0; a < ncoef; a++) {
+			double t = c[a];
+			for (k = 0; k < D; k++) {
+				int ak = (a >> (bits * (D - 1 - k))) & (M - 1);
+				t *= (S >> k) & 1 ? ws[k][ak] : wv[k][ak];
+			}
+			C += t;
+		}
+		for (k = 0; k < D; k++)
+			if (((S & ~inf) >> k) & 1)
+				C *= x[k];
+		P[S & inf] += C;
+	}
+	for (p = D; p > 0; p--) {
+		double sum = 0.0;
+		for (S = 0; S < 1 << D; S++) {
+			int q = 0;
+			double t = P[S];
+			if (S & ~inf)
+				continue;
+			for (k = 0; k < D; k++)
+				if ((S >> k) & 1) {
+					q++;
+					t = x[k] < 0 ? -t : t;
+				}
+			if (q == p)
+				sum += t;
+		}
+		if (sum > 0.0)
+			return 1.0 / 0.0;
+		if (sum < 0.0)
+			return -1.0 / 0.0;
+		if (sum != sum)
+			return sum;
+	}
+	return P[0];
+}
+
 /* ---- flat, nearest, linear ------------------------------------------------ */
 
 /* The index a flat or nearest lookup of u takes along one input:
@@ -94,10 +175,24 @@ brt_lut_nearidx(double u, const double *bp, int n, int guess)
 static inline BLOCKC_HOSTDEV double
 brt_lut_frac(double u, const double *bp, int n, int i, int extrap)
 {
+	double num, den;
+
 	if (extrap == BRT_LUT_CLIP)
 		u = brt_lut_clamp(u, bp[0], bp[n - 1]);
-	return (u - bp[i]) / (bp[i + 1] - bp[i]);
+	num = u - bp[i];
+	den = bp[i + 1] - bp[i];
+	/* breakpoints (or a finite input) too far apart for a difference */
+	if (!BRT_LUT_FINITE(den) || (!BRT_LUT_FINITE(num) && BRT_LUT_FINITE(u)))
+		return (0.5 * u - 0.5 * bp[i]) / (0.5 * bp[i + 1] - 0.5 * bp[i]);
+	return num / den;
 }
+
+/* The weights of a linear piece's two ends as brt_lut_limit takes them:
+ * 1 - f and f are 1 + f (-1) and 0 + f 1. */
+static const double brt_lut_lin_wv[BRT_LUT_MAXDIMS][4] = {
+	{1.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}};
+static const double brt_lut_lin_ws[BRT_LUT_MAXDIMS][4] = {
+	{-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}};
 
 /* 1-D: y = (1 - f) y[i] + f y[i+1], exact at every breakpoint. */
 static inline BLOCKC_HOSTDEV double
@@ -106,7 +201,10 @@ brt_lut_lin1(double u, const double *d, int n, int extrap, int guess)
 	const double *y = d + n;
 	int i = brt_lut_find(u, d, n, guess);
 	double f = brt_lut_frac(u, d, n, i, extrap);
-	return (1.0 - f) * y[i] + f * y[i + 1];
+	double v = (1.0 - f) * y[i] + f * y[i + 1];
+	if (BRT_LUT_FINITE(v) || u != u)
+		return v;
+	return brt_lut_limit(1, 2, y + i, brt_lut_lin_wv, brt_lut_lin_ws, &f);
 }
 
 /* 2-D: bilinear over the piece around (u1, u2). */
@@ -119,8 +217,18 @@ brt_lut_lin2(double u1, double u2, const double *d, int n1, int n2,
 	double f = brt_lut_frac(u1, d, n1, i, extrap);
 	double g = brt_lut_frac(u2, bp2, n2, j, extrap);
 	const double *r0 = y + i * n2 + j, *r1 = r0 + n2;
-	return (1.0 - f) * ((1.0 - g) * r0[0] + g * r0[1]) +
-	       f * ((1.0 - g) * r1[0] + g * r1[1]);
+	double v = (1.0 - f) * ((1.0 - g) * r0[0] + g * r0[1]) +
+	           f * ((1.0 - g) * r1[0] + g * r1[1]);
+	double c[4], x[2];
+	if (BRT_LUT_FINITE(v) || u1 != u1 || u2 != u2)
+		return v;
+	c[0] = r0[0];
+	c[1] = r0[1];
+	c[2] = r1[0];
+	c[3] = r1[1];
+	x[0] = f;
+	x[1] = g;
+	return brt_lut_limit(2, 2, c, brt_lut_lin_wv, brt_lut_lin_ws, x);
 }
 
 /* Flat and nearest ignore extrap: they always clip.  A NaN input gives
@@ -183,6 +291,20 @@ brt_lut_gridn(int kind, int D, const double *u, const double *d,
 		}
 		y += w * bp[o];
 	}
+	if (!BRT_LUT_FINITE(y)) {
+		double corner[1 << BRT_LUT_MAXDIMS];
+		for (k = 0; k < D; k++)
+			if (u[k] != u[k])
+				return y;
+		for (c = 0; c < 1 << D; c++) {
+			int o = off;
+			for (k = 0; k < D; k++)
+				o += ((c >> (D - 1 - k)) & 1) * stride[k];
+			corner[c] = bp[o];
+		}
+		return brt_lut_limit(D, 2, corner, brt_lut_lin_wv,
+		                     brt_lut_lin_ws, f);
+	}
 	return y;
 }
 
@@ -197,13 +319,14 @@ brt_lut_pp1(double u, const double *d, int n, int extrap, int guess)
 	const double *c = d + n + 4 * i;
 	double t;
 
+	/* a slope of 0 extrapolates flat, at +-inf too (not 0 * inf) */
 	if (extrap == BRT_LUT_EXTRAPOLATE && u < d[0])
-		return c[3] + c[2] * (u - d[0]);
+		return c[2] == 0.0 ? c[3] : c[3] + c[2] * (u - d[0]);
 	if (extrap == BRT_LUT_EXTRAPOLATE && u > d[n - 1]) {
 		double h = d[n - 1] - d[n - 2];
 		double v = ((c[0] * h + c[1]) * h + c[2]) * h + c[3];
 		double s = (3.0 * c[0] * h + 2.0 * c[1]) * h + c[2];
-		return v + s * (u - d[n - 1]);
+		return s == 0.0 ? v : v + s * (u - d[n - 1]);
 	}
 	t = brt_lut_clamp(u, d[0], d[n - 1]) - d[i];
 	return ((c[0] * t + c[1]) * t + c[2]) * t + c[3];
@@ -239,6 +362,55 @@ brt_lut_cubicw(double u, const double *bp, int n, int extrap, int guess,
 	return i;
 }
 
+/* brt_lut_cubicw's weights split for brt_lut_limit: w[a] = wv[a] +
+ * x ws[a], x the distance beyond the end (0 inside). */
+static inline BLOCKC_HOSTDEV void
+brt_lut_cubicws(double u, const double *bp, int n, int extrap, int i,
+                double *wv, double *ws, double *x)
+{
+	double t;
+
+	*x = 0.0;
+	ws[0] = ws[1] = ws[2] = ws[3] = 0.0;
+	wv[3] = 1.0;
+	if (u < bp[0] && extrap == BRT_LUT_EXTRAPOLATE) {
+		wv[0] = wv[1] = wv[2] = 0.0;
+		ws[2] = 1.0;
+		*x = u - bp[0];
+		return;
+	}
+	t = brt_lut_clamp(u, bp[0], bp[n - 1]) - bp[i];
+	wv[0] = t * t * t;
+	wv[1] = t * t;
+	wv[2] = t;
+	if (u > bp[n - 1] && extrap == BRT_LUT_EXTRAPOLATE) {
+		ws[0] = 3.0 * t * t;
+		ws[1] = 2.0 * t;
+		ws[2] = 1.0;
+		*x = u - bp[n - 1];
+	}
+}
+
+/* The limit form of a cubic lookup whose plain sum was not finite: the
+ * piece's coefficients c at the inputs u (pieces already found). */
+static inline BLOCKC_HOSTDEV double
+brt_lut_pplimit(int D, const double *u, const double *d, const int *n,
+                int extrap, const int *piece, const double *c)
+{
+	double wv[BRT_LUT_MAXDIMS][4], ws[BRT_LUT_MAXDIMS][4];
+	double x[BRT_LUT_MAXDIMS];
+	const double *bp = d;
+	int k;
+
+	for (k = 0; k < D; k++) {
+		brt_lut_cubicws(u[k], bp, n[k], extrap, piece[k], wv[k], ws[k],
+		                &x[k]);
+		bp += n[k];
+	}
+	return brt_lut_limit(D, 4, c, (const double (*)[4])wv,
+	                     (const double (*)[4])ws, x);
+}
+
 /* 2-D: the bicubic piece around (u1, u2). */
 static inline BLOCKC_HOSTDEV double
 brt_lut_pp2(double u1, double u2, const double *d, int n1, int n2,
@@ -254,6 +426,11 @@ brt_lut_pp2(double u1, double u2, const double *d, int n1, int n2,
 	for (a = 0; a < 4; a++)
 		y += w1[a] * (w2[0] * c[4 * a] + w2[1] * c[4 * a + 1] +
 		              w2[2] * c[4 * a + 2] + w2[3] * c[4 * a + 3]);
+	if (!BRT_LUT_FINITE(y) && u1 == u1 && u2 == u2) {
+		const double u[2] = {u1, u2};
+		const int n[2] = {n1, n2}, piece[2] = {i, j};
+		return brt_lut_pplimit(2, u, d, n, extrap, piece, c);
+	}
 	return y;
 }
 
@@ -264,11 +441,11 @@ brt_lut_ppn(int D, const double *u, const double *d, const int *n,
 {
 	const double *bp = d;
 	double w[BRT_LUT_MAXDIMS][4], y = 0.0;
-	int k, a, off = 0, ncoef = 1 << (2 * D);
+	int k, a, off = 0, ncoef = 1 << (2 * D), piece[BRT_LUT_MAXDIMS];
 
 	for (k = 0; k < D; k++) {
-		off = off * (n[k] - 1) + brt_lut_cubicw(u[k], bp, n[k], extrap,
-		                                        g[k], w[k]);
+		piece[k] = brt_lut_cubicw(u[k], bp, n[k], extrap, g[k], w[k]);
+		off = off * (n[k] - 1) + piece[k];
 		bp += n[k];
 	}
 	bp += (long)off * ncoef;
@@ -277,6 +454,12 @@ brt_lut_ppn(int D, const double *u, const double *d, const int *n,
 		for (k = 0; k < D; k++)
 			p *= w[k][(a >> (2 * (D - 1 - k))) & 3];
 		y += p;
+	}
+	if (!BRT_LUT_FINITE(y)) {
+		for (k = 0; k < D; k++)
+			if (u[k] != u[k])
+				return y;
+		return brt_lut_pplimit(D, u, d, n, extrap, piece, bp);
 	}
 	return y;
 }

@@ -8,7 +8,13 @@
  *   the guesses: remembering the last interval cannot change an output;
  * - the edges: flat at a breakpoint takes that breakpoint's value,
  *   nearest takes the upper point on a tie, linear is exact at the
- *   breakpoints, clipping holds the end values, NaN stays NaN.
+ *   breakpoints, clipping holds the end values, NaN stays NaN;
+ * - the limits: finite tables never give NaN for a number input.  An
+ *   input at +-inf with linear extrapolation gives +-inf by the sign of
+ *   the end piece's slope (its value where that slope is 0), in 1, 2 and
+ *   3 dimensions and through the cubic ppform; breakpoints -1e308 and
+ *   1e308 interpolate (the difference overflows, halves do not).  Every
+ *   expected value is exact, worked out by hand beside its check.
  *
  * Prints one line per failure and "N checks, M failed"; exits 1 on any.
  */
@@ -186,12 +192,96 @@ edges(void)
 	expect(brt_lut_pp1(6, p, 4, BRT_LUT_CLIP, 0) == 5, "pp clipped", 6, 4, 0);
 }
 
+/* eq(a, b): equal, infinities and NaN included */
+static int
+eq(double a, double b)
+{
+	return a == b || (a != a && b != b);
+}
+
+static void
+limits(void)
+{
+	const double inf = 1.0 / 0.0;
+	const int X = BRT_LUT_EXTRAPOLATE, C = BRT_LUT_CLIP;
+	/* y = 10 u on [0, 1] */
+	const double up[] = {0, 1, 0, 10};
+	/* flat: 5 on [0, 1] */
+	const double flat[] = {0, 1, 5, 5};
+	/* y = 10 - 10 u */
+	const double down[] = {0, 1, 10, 0};
+	/* breakpoints -1e308 and 1e308, values 0 and 10: y(0) = 5 */
+	const double wide[] = {-1e308, 1e308, 0, 10};
+	/* y = 7 on [0, 1e-300]: u = 1e10 is 1e310 pieces out, flat */
+	const double tiny[] = {0, 1e-300, 7, 7};
+	/* 2-D on the unit square, bp1 then bp2 then y[i][j]:
+	 * y = 2 u1 + u2, and y = u2 (flat in u1) */
+	const double plane[] = {0, 1, 0, 1, 0, 1, 2, 3};
+	const double ramp2[] = {0, 1, 0, 1, 0, 1, 0, 1};
+	/* 3-D on the unit cube: y = u1 + u2 + u3 (corner c: its bits) */
+	const double cube[] = {0, 1, 0, 1, 0, 1, 0, 1, 1, 2, 1, 2, 2, 3};
+	const int n3[3] = {2, 2, 2}, g3[3] = {0, 0, 0};
+	double u3[3] = {inf, 0.5, 0.5};
+	/* a one-piece ppform on [0, 1]: the constant 3 */
+	const double const3[] = {0, 1, 0, 0, 0, 3};
+	/* one bicubic piece on the unit square: coefficient c[4 a1 + a2] of
+	 * u1^(3-a1) u2^(3-a2); y = u1 u2 (c[10] = 1), and y = u2 (c[14]) */
+	double uv[4 + 16] = {0, 1, 0, 1}, v2[4 + 16] = {0, 1, 0, 1};
+	double pu[2];
+	const int n2[2] = {2, 2}, g2[2] = {0, 0};
+
+	uv[4 + 10] = 1;
+	v2[4 + 14] = 1;
+	expect(eq(brt_lut_lin1(inf, up, 2, X, 0), inf), "lin1 up +inf", inf, 2, 0);
+	expect(eq(brt_lut_lin1(-inf, up, 2, X, 0), -inf), "lin1 up -inf", -inf, 2, 0);
+	expect(eq(brt_lut_lin1(inf, down, 2, X, 0), -inf), "lin1 down +inf", inf, 2, 0);
+	expect(eq(brt_lut_lin1(inf, flat, 2, X, 0), 5), "lin1 flat +inf", inf, 2, 0);
+	expect(eq(brt_lut_lin1(-inf, flat, 2, X, 0), 5), "lin1 flat -inf", -inf, 2, 0);
+	expect(eq(brt_lut_lin1(inf, up, 2, C, 0), 10), "lin1 clip +inf", inf, 2, 0);
+	expect(eq(brt_lut_lin1(-inf, up, 2, C, 0), 0), "lin1 clip -inf", -inf, 2, 0);
+	expect(eq(brt_lut_lin1(0, wide, 2, C, 0), 5), "lin1 +-1e308 at 0", 0, 2, 0);
+	expect(eq(brt_lut_lin1(0, wide, 2, X, 0), 5), "lin1 +-1e308 at 0 (x)", 0, 2, 0);
+	/* 5e307 is three quarters of the way: 7.5 */
+	expect(eq(brt_lut_lin1(5e307, wide, 2, X, 0), 7.5), "lin1 +-1e308 at 5e307", 5e307, 2, 0);
+	expect(eq(brt_lut_lin1(1e10, tiny, 2, X, 0), 7), "lin1 tiny piece", 1e10, 2, 0);
+	expect(eq(brt_lut_lin1(NAN, up, 2, X, 0), NAN), "lin1 NaN", NAN, 2, 0);
+	/* 2 u1 + u2 at (inf, 0.5): inf; (-inf, 0.5): -inf; along u1 = t,
+	 * u2 = -t: 2t - t = t, so (inf, -inf) is inf */
+	expect(eq(brt_lut_lin2(inf, 0.5, plane, 2, 2, X, 0, 0), inf), "lin2 (inf, .5)", inf, 2, 0);
+	expect(eq(brt_lut_lin2(-inf, 0.5, plane, 2, 2, X, 0, 0), -inf), "lin2 (-inf, .5)", -inf, 2, 0);
+	expect(eq(brt_lut_lin2(0.5, -inf, plane, 2, 2, X, 0, 0), -inf), "lin2 (.5, -inf)", -inf, 2, 0);
+	expect(eq(brt_lut_lin2(inf, -inf, plane, 2, 2, X, 0, 0), inf), "lin2 (inf, -inf)", inf, 2, 0);
+	expect(eq(brt_lut_lin2(inf, 0.5, ramp2, 2, 2, X, 0, 0), 0.5), "lin2 flat (inf, .5)", inf, 2, 0);
+	expect(eq(brt_lut_lin2(inf, 0.5, plane, 2, 2, C, 0, 0), 2.5), "lin2 clip (inf, .5)", inf, 2, 0);
+	expect(eq(brt_lut_grid2(BRT_LUT_LINEAR, inf, 0.5, plane, 2, 2, X, 0, 0), inf), "grid2 (inf, .5)", inf, 2, 0);
+	expect(eq(brt_lut_gridn(BRT_LUT_LINEAR, 3, u3, cube, n3, X, g3), inf), "grid3 (inf, .5, .5)", inf, 2, 0);
+	u3[0] = -inf;
+	u3[2] = inf;
+	/* -t + 0.5 + t: the terms in t cancel, the rest is 0.5 */
+	expect(eq(brt_lut_gridn(BRT_LUT_LINEAR, 3, u3, cube, n3, X, g3), 0.5), "grid3 (-inf, .5, inf)", inf, 2, 0);
+	expect(eq(brt_lut_pp1(-inf, const3, 2, X, 0), 3), "pp1 flat -inf", -inf, 2, 0);
+	expect(eq(brt_lut_pp1(inf, const3, 2, X, 0), 3), "pp1 flat +inf", inf, 2, 0);
+	/* u1 u2 at (inf, 0.5): 0.5 u1, inf; at (inf, -inf)... u2 clips
+	 * linearly too: u1 u2 = -t^2, -inf */
+	expect(eq(brt_lut_pp2(inf, 0.5, uv, 2, 2, X, 0, 0), inf), "pp2 u1u2 (inf, .5)", inf, 2, 0);
+	expect(eq(brt_lut_pp2(inf, -inf, uv, 2, 2, X, 0, 0), -inf), "pp2 u1u2 (inf, -inf)", inf, 2, 0);
+	expect(eq(brt_lut_pp2(inf, 0.5, v2, 2, 2, X, 0, 0), 0.5), "pp2 u2 (inf, .5)", inf, 2, 0);
+	expect(eq(brt_lut_pp2(inf, 0.5, uv, 2, 2, C, 0, 0), 0.5), "pp2 clip (inf, .5)", inf, 2, 0);
+	pu[0] = inf;
+	pu[1] = 0.5;
+	expect(eq(brt_lut_ppn(2, pu, uv, n2, X, g2), inf), "ppn u1u2 (inf, .5)", inf, 2, 0);
+	expect(eq(brt_lut_ppn(2, pu, v2, n2, X, g2), 0.5), "ppn u2 (inf, .5)", inf, 2, 0);
+	pu[1] = NAN;
+	expect(eq(brt_lut_ppn(2, pu, v2, n2, X, g2), NAN), "ppn NaN", NAN, 2, 0);
+}
+
 int
 main(void)
 {
 	search();
 	guesses();
 	edges();
+	limits();
 	printf("%ld checks, %ld failed\n", checks, failed);
 	return failed != 0;
 }
