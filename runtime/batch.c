@@ -523,31 +523,26 @@ read_params(const brt_Model *m, const char *path, Table *t)
 {
 	char why[256], *line = NULL, *s, *hdr = NULL, **hname = NULL;
 	char **fld = NULL;
-	size_t linecap = 0, cap = 0;
+	size_t cap = 0;
 	long lineno = 0;
 	int *map = NULL, ncols, nerr = 0, c, d, i, n, bad, skip, rc = BRT_OK;
 	double v, *row;
-	FILE *f;
+	brt_CsvFile f;
 
 	memset(t, 0, sizeof *t);
-	if (!(f = fopen(path, "r"))) {
-		brt_error(m, "cannot open --params '%s': %s", path,
-		          strerror(errno));
-		return BRT_EFAIL;
-	}
+	if ((rc = brt_csv_open(&f, m, "--params", path)) != BRT_OK)
+		return rc;
 	s = NULL;
-	while (getline(&line, &linecap, f) >= 0) {
-		lineno++;
+	while (brt_csv_next(&f, &line)) {
+		lineno = f.lineno;
 		if (*(s = brt_csv_trim(line)) != '\0')
 			break;
 		s = NULL;
 	}
 	if (!s) {
-		if (ferror(f)) {
-			brt_error(m, "cannot read --params '%s': %s", path,
-			          strerror(errno));
-			rc = BRT_EFAIL;
-		} else {
+		if (f.rc != BRT_OK)
+			rc = f.rc;
+		else {
 			brt_error_at(path, 0, "no header; expected parameter "
 			             "columns like 'k,den[2]'");
 			rc = BRT_EUSAGE;
@@ -604,8 +599,8 @@ read_params(const brt_Model *m, const char *path, Table *t)
 	if (nerr)
 		goto out;
 
-	while (nerr < MAXERR && getline(&line, &linecap, f) >= 0) {
-		lineno++;
+	while (nerr < MAXERR && brt_csv_next(&f, &line)) {
+		lineno = f.lineno;
 		if (*brt_csv_trim(line) == '\0')
 			continue;
 		n = brt_csv_split(line, fld, ncols);
@@ -614,6 +609,12 @@ read_params(const brt_Model *m, const char *path, Table *t)
 			             "the header", n, ncols);
 			nerr++;
 			continue;
+		}
+		if (t->nrows >= (size_t)BRT_CSV_MAXROWS) {
+			brt_error_at(path, lineno, "more than the limit of %ld rows",
+			             BRT_CSV_MAXROWS);
+			nerr++;
+			break;
 		}
 		if (t->nrows == cap) {
 			size_t w = t->ncol ? (size_t)t->ncol : 1;
@@ -636,8 +637,8 @@ read_params(const brt_Model *m, const char *path, Table *t)
 				continue;
 			/* as --param reads a number: strtod, no NaN */
 			if (!brt_number(fld[c], &v) || isnan(v)) {
-				brt_error_at(path, lineno, "column '%s': '%s' is not a "
-				             "number", hname[c], fld[c]);
+				brt_error_at(path, lineno, "column %d ('%s') is not a "
+				             "number", c + 1, hname[c]);
 				bad = 1;
 			} else
 				row[map[c]] = v;
@@ -649,17 +650,14 @@ read_params(const brt_Model *m, const char *path, Table *t)
 	}
 	if (nerr >= MAXERR)
 		brt_note(m, "too many errors in '%s'; stopped reading", path);
-	else if (ferror(f)) {
-		brt_error(m, "cannot read --params '%s': %s", path,
-		          strerror(errno));
-		rc = BRT_EFAIL;
-	} else if (!nerr && t->nrows == 0) {
+	else if (f.rc != BRT_OK)
+		rc = f.rc;
+	else if (!nerr && t->nrows == 0) {
 		brt_error_at(path, 0, "no data rows after the header");
 		nerr++;
 	}
 out:
-	fclose(f);
-	free(line);
+	brt_csv_close(&f);
 	free(hdr);
 	free(hname);
 	free(fld);

@@ -235,19 +235,57 @@ void brt_input_fill(brt_Input *in, const brt_Model *m, double t, int rates,
 
 /* ---- trace.c ------------------------------------------------------------ */
 
+/* A file of CSV rows that always ends at a whole row (trace.c). */
 typedef struct {
 	const brt_Model *m;
-	FILE *f;
-	const char *path;     /* for messages: the file, or "<stdout>" */
-	int own;              /* 1: f was opened here and is closed here */
+	const char *what;     /* "trace", "outputs": for messages */
+	const char *path;     /* the file, or "<stdout>" */
+	int fd;
+	int own;              /* 1: fd was opened here and is closed here */
+	int regular;          /* a regular file: cut back on a failed write */
 	int failed;           /* a write failed and was reported */
+	int cut;              /* a failed file could not be cut back */
+	char *buf;            /* rows not yet written, then the row begun */
+	size_t len, whole, cap;   /* bytes in buf, of them whole rows, room */
+	long long base;       /* the file's offset when opened */
+	long long written;    /* bytes written since */
+	long long at_row;     /* of them, up to the end of the last whole row */
+	long long rows;       /* rows ended */
+	long long rows_out;   /* lines that reached the file */
+	long long dropped;    /* rows dropped after a signal (reader stalled) */
+} brt_Out;
+
+/* Opens path (NULL or "-": stdout) for rows of `what`.  Returns BRT_OK,
+ * or BRT_EFAIL after reporting. */
+int brt_out_open(brt_Out *o, const brt_Model *m, const char *what,
+                 const char *path);
+/* Appends printf text to the row being built.  BRT_OK or BRT_EFAIL. */
+int brt_out_printf(brt_Out *o, const char *fmt, ...)
+#if defined(__GNUC__)
+	__attribute__((format(printf, 2, 3)))
+#endif
+	;
+/* Ends the row, writing whole rows when enough are buffered.  BRT_OK;
+ * BRT_EFAIL after reporting (the file then ends at a whole row); or
+ * BRT_ESIGNAL + s when caught signal s interrupted the write. */
+int brt_out_endrow(brt_Out *o);
+/* Writes the whole rows still buffered (after a signal, only what the
+ * file takes without blocking), drops a row begun, closes.  BRT_EFAIL
+ * if this or any earlier write failed, else BRT_OK. */
+int brt_out_close(brt_Out *o);
+
+typedef struct {
+	const brt_Model *m;
+	const char *path;     /* for messages: the file, or "<stdout>" */
+	brt_Out out;
 	long long rows;
 } brt_Trace;
 
 /* Opens the trace (path NULL or "-": stdout) and writes its header.
  * Returns BRT_OK, or BRT_EFAIL after reporting. */
 int brt_trace_open(brt_Trace *tr, const brt_Model *m, const char *path);
-/* Writes one row; a brt_RowFn with ctx a brt_Trace. */
+/* Writes one row; a brt_RowFn with ctx a brt_Trace.  BRT_OK, BRT_EFAIL,
+ * or BRT_ESIGNAL + s (see brt_out_endrow). */
 int brt_trace_row(void *tr, double t, const void *x, const void *y);
 /* Flushes and closes; returns BRT_EFAIL if this or any earlier write
  * failed, else BRT_OK. */
@@ -316,6 +354,38 @@ int brt_number(const char *s, double *v);
  * many there are. */
 char *brt_csv_trim(char *s);
 int brt_csv_split(char *line, char **f, int cap);
+
+/* A CSV file read at run time (an --input, a --params), line by line:
+ * a regular file or a FIFO (a stream a user asked for), nothing else
+ * (/dev/zero would never end), at most BRT_CSV_MAXBYTES in all and
+ * BRT_CSV_MAXLINE per line; a UTF-8 byte-order mark at the start is
+ * skipped, a NUL byte refused at its line.  A caught signal interrupts
+ * the open of a FIFO and a read that waits. */
+enum { BRT_CSV_MAXLINE = 1 << 20 };
+#define BRT_CSV_MAXBYTES (1L << 30)
+#define BRT_CSV_MAXROWS 10000000L
+typedef struct {
+	const brt_Model *m;
+	const char *what;     /* "input", "--params": for messages */
+	const char *path;
+	FILE *f;
+	char *line;
+	size_t cap;
+	long lineno;          /* of the line last returned */
+	long bytes;
+	int eof;
+	int rc;               /* BRT_OK, or how reading failed (reported) */
+} brt_CsvFile;
+
+/* Opens path.  Returns BRT_OK; BRT_EFAIL after reporting; BRT_ESIGNAL +
+ * s when signal s interrupted the open. */
+int brt_csv_open(brt_CsvFile *c, const brt_Model *m, const char *what,
+                 const char *path);
+/* Sets *line to the next line (without its '\n'; valid until the next
+ * call) and returns 1; returns 0 at the end of the file or after a
+ * failure, reported, with c->rc set. */
+int brt_csv_next(brt_CsvFile *c, char **line);
+void brt_csv_close(brt_CsvFile *c);
 
 /* Writes v into buf (n >= 32) in the shortest %g form that reads back
  * as v, with whole numbers below 1e16 in full (20, not 2e+01), for

@@ -14,19 +14,26 @@
  * without a header or rows.  Rows must have the header's field count,
  * finite numbers (no NaN, no Inf) and strictly increasing times; every
  * bad line is reported as "FILE:LINE: error: ..." (up to a limit) before
- * the read fails, so nothing is simulated.
+ * the read fails, so nothing is simulated.  A bad cell is named by its
+ * line and column, never quoted: what a file holds stays out of logs.
+ * The file is a regular one or a FIFO, within brt_csv_open's limits
+ * (util.c): a byte-order mark skipped, NUL bytes refused.
  *
  * Between rows an input is either interpolated linearly or held; before
  * the first row it holds the first row's value and after the last row
  * the last's.  A fixed step sees each input as a value and a rate (see
  * brt_model.h): the value at the step's start and the slope of the
  * segment that holds it, so the stages inside the step follow the line
- * exactly as long as no row falls inside the step.  Lookups go forward
+ * exactly as long as no row falls inside the step.  Values and times as
+ * far apart as -1e308 and 1e308 overflow a plain difference; the value
+ * is then computed as a*(1-f) + b*f, which cannot (and a slope beyond
+ * the largest double is taken as that).  Lookups go forward
  * from the previous one (the loop's times only grow, CVODE's only step
  * back a little), so a step costs O(1) however long the file is.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -134,11 +141,10 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
                brt_Interp interp)
 {
 	char buf[32], *line = NULL, *s, *hdr = NULL, **hname = NULL, **fld = NULL;
-	size_t linecap = 0;
-	long lineno = 0, prevline = 0, cap = 0, hdrline;
-	int *col = NULL, ncols, nerr = 0, c, i, n, bad;
+	long prevline = 0, cap = 0, hdrline;
+	int *col = NULL, ncols, nerr = 0, c, i, n, bad, rc;
 	double t, v, prevt = 0, *row;
-	FILE *f;
+	brt_CsvFile f;
 
 	memset(in, 0, sizeof *in);
 	in->path = path;
@@ -146,24 +152,17 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 	in->cur = -1;
 	for (i = 0; i < m->ninputs; i++)
 		in->nu += m->input_fields[i].width;
-	f = fopen(path, "r");
-	if (!f) {
-		brt_error(m, "cannot open input '%s': %s", path, strerror(errno));
-		return BRT_EFAIL;
-	}
+	if ((rc = brt_csv_open(&f, m, "input", path)) != BRT_OK)
+		return rc;
 	s = NULL;
-	while (getline(&line, &linecap, f) >= 0) {
-		lineno++;
+	while (brt_csv_next(&f, &line)) {
 		if (*(s = brt_csv_trim(line)) != '\0')
 			break;
 		s = NULL;
 	}
 	if (!s) {
-		if (ferror(f))
-			brt_error(m, "cannot read input '%s': %s", path,
-			          strerror(errno));
-		else
-			brt_error_at(path, lineno > 0 ? lineno : 1, "empty file; "
+		if (f.rc == BRT_OK)
+			brt_error_at(path, f.lineno > 0 ? f.lineno : 1, "empty file; "
 			             "expected a header 'time,<input columns>'");
 		nerr++;
 		goto out;
@@ -179,13 +178,16 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 		nerr++;
 		goto out;
 	}
-	hdrline = lineno;
+	hdrline = f.lineno;
 	brt_csv_split(hdr, hname, ncols);
-	if ((nerr = header(in, m, hname, ncols, col, lineno)) != 0)
+	if ((nerr = header(in, m, hname, ncols, col, f.lineno)) != 0)
 		goto out;
 
-	while (nerr < MAXERR && getline(&line, &linecap, f) >= 0) {
-		lineno++;
+	/* no cell's text is echoed in a message (a file may hold what
+	 * should not reach a log): a bad cell is named by its line and
+	 * column, the column by its header name */
+	while (nerr < MAXERR && brt_csv_next(&f, &line)) {
+		long lineno = f.lineno;
 		if (*brt_csv_trim(line) == '\0')
 			continue;
 		n = brt_csv_split(line, fld, ncols);
@@ -195,6 +197,12 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 			nerr++;
 			continue;
 		}
+		if (in->nrows >= BRT_CSV_MAXROWS) {
+			brt_error_at(path, lineno, "more than the limit of %ld rows",
+			             BRT_CSV_MAXROWS);
+			nerr++;
+			break;
+		}
 		if (!grow(in, &cap)) {
 			brt_error(m, "out of memory reading '%s'", path);
 			nerr++;
@@ -202,16 +210,17 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 		}
 		bad = 0;
 		if (!brt_number(fld[0], &t)) {
-			brt_error_at(path, lineno, "time '%s' is not a number",
-			             fld[0]);
+			brt_error_at(path, lineno, "column 1 (time) is not a "
+			             "number");
 			bad = 1;
 		} else if (!isfinite(t)) {
-			brt_error_at(path, lineno, "time '%s' is not finite",
-			             fld[0]);
+			brt_error_at(path, lineno, "column 1 (time) is not finite");
 			bad = 1;
 		} else if (prevline > 0 && !(t > prevt)) {
+			char b2[32];
 			brt_error_at(path, lineno, "time %s is not after the "
-			             "previous row's %s (line %ld)", fld[0],
+			             "previous row's %s (line %ld)",
+			             brt_fmtnum(b2, sizeof b2, t),
 			             brt_fmtnum(buf, sizeof buf, prevt), prevline);
 			bad = 1;
 		} else {
@@ -225,12 +234,12 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 			row[i] = 0;
 		for (c = 1; c < ncols; c++) {
 			if (!brt_number(fld[c], &v)) {
-				brt_error_at(path, lineno, "column '%s': '%s' is "
-				             "not a number", hname[c], fld[c]);
+				brt_error_at(path, lineno, "column %d ('%s') is not a "
+				             "number", c + 1, hname[c]);
 				bad = 1;
 			} else if (!isfinite(v)) {
-				brt_error_at(path, lineno, "column '%s': '%s' is "
-				             "not finite", hname[c], fld[c]);
+				brt_error_at(path, lineno, "column %d ('%s') is not "
+				             "finite", c + 1, hname[c]);
 				bad = 1;
 			} else if (col[c] >= 0)
 				row[col[c]] = v;
@@ -243,23 +252,22 @@ brt_input_read(brt_Input *in, const brt_Model *m, const char *path,
 	}
 	if (nerr >= MAXERR)
 		brt_note(m, "too many errors in '%s'; stopped reading", path);
-	else if (ferror(f)) {
-		brt_error(m, "cannot read input '%s': %s", path, strerror(errno));
+	else if (f.rc != BRT_OK)
 		nerr++;
-	} else if (!nerr && in->nrows == 0) {
+	else if (!nerr && in->nrows == 0) {
 		brt_error_at(path, hdrline, "no data rows after the header");
 		nerr++;
 	}
 out:
-	fclose(f);
-	free(line);
+	rc = f.rc != BRT_OK ? f.rc : BRT_EFAIL;
+	brt_csv_close(&f);
 	free(hdr);
 	free(hname);
 	free(fld);
 	free(col);
 	if (nerr) {
 		brt_input_free(in);
-		return BRT_EFAIL;
+		return rc;
 	}
 	return BRT_OK;
 }
@@ -278,7 +286,8 @@ brt_input_fill(brt_Input *in, const brt_Model *m, double t, int rates,
                void *u)
 {
 	const double *v0 = NULL, *v1 = NULL;
-	double dt = 0, span = 1, s;
+	double dt = 0, span = 1, hdt = 0, hspan = 1, s, a, b, f1;
+	int wide = 0;
 	long r;
 	int i, j, e;
 
@@ -295,6 +304,11 @@ brt_input_fill(brt_Input *in, const brt_Model *m, double t, int rates,
 			v1 = v0 + in->nu;
 			dt = t - in->time[r];
 			span = in->time[r + 1] - in->time[r];
+			/* times that far apart (-1e308 to 1e308) overflow the
+			 * difference: halves cannot */
+			wide = !isfinite(span) || !isfinite(dt);
+			hdt = 0.5 * t - 0.5 * in->time[r];
+			hspan = 0.5 * in->time[r + 1] - 0.5 * in->time[r];
 		}
 	}
 	for (i = 0, j = 0; i < m->ninputs; i++) {
@@ -309,8 +323,25 @@ brt_input_fill(brt_Input *in, const brt_Model *m, double t, int rates,
 				val[e] = v0[j];
 				rate[e] = 0;
 			} else {
-				s = (v1[j] - v0[j]) / span;
-				val[e] = v0[j] + dt * s;
+				a = v0[j];
+				b = v1[j];
+				if (!wide) {
+					s = (b - a) / span;
+					val[e] = a + dt * s;
+				} else {
+					s = (0.5 * b - 0.5 * a) / hspan;
+					val[e] = NAN;
+				}
+				/* the slope of values far apart (-1e308 to 1e308)
+				 * overflows: the value, a mean of two finite
+				 * numbers, cannot; the slope is then the largest
+				 * finite one */
+				if (!isfinite(val[e])) {
+					f1 = wide ? hdt / hspan : dt / span;
+					val[e] = a * (1 - f1) + b * f1;
+				}
+				if (!isfinite(s))
+					s = b > a ? DBL_MAX : -DBL_MAX;
 				rate[e] = rates ? s : 0;
 			}
 		}

@@ -1,5 +1,7 @@
 /*
- * trace.c - the CSV trace of a run.
+ * trace.c - the CSV trace of a run, and the row writer (brt_Out) that
+ * every file of whole rows goes through: the single process's and the
+ * MPI program's trace, a batch's outputs, traces and statistics.
  *
  *   time,pos,state[1],state[2]
  *   0,1,1,0
@@ -8,18 +10,298 @@
  * One column per output scalar, named like the input CSV's columns, and
  * every number in %.17g so that it reads back to the very double the
  * model computed (the runtime never calls setlocale, so the decimal point
- * is '.').  Every write is checked: a full disk or a closed pipe ends the
- * run with an error naming the file ("cannot write trace 'F': No space
- * left on device", "writing the trace to stdout: Broken pipe": brt_main
- * ignores SIGPIPE so that the write fails with EPIPE instead of killing
- * the process unreported), never with a trace that silently stops early.
- * The first failure is reported once; later calls only return the
- * failure.
+ * is '.').
+ *
+ * The promise is that a file ends at a whole row, whatever stops the
+ * run: a full disk, a closed pipe, SIGINT or SIGTERM, a second signal
+ * (SA_RESETHAND: it kills), even SIGKILL.  So rows are built in a buffer
+ * of our own (no stdio, which flushes wherever its buffer fills) and
+ * handed to write(2) only in whole rows: to a regular file in chunks of
+ * up to 64 KiB; to anything else (a pipe, a FIFO, a terminal) in chunks
+ * of up to PIPE_BUF bytes, which POSIX makes atomic on a pipe, so that a
+ * signal or a closed reader cuts between two chunks, never inside one
+ * (a single row longer than PIPE_BUF is the exception, written in one
+ * call).  A regular file that a write fails on part way (a full disk)
+ * is truncated back to its last whole row.
+ *
+ * Every failure ends the run with an error naming the file ("cannot
+ * write trace 'F': No space left on device", "writing the trace to
+ * stdout: Broken pipe": the runtime ignores SIGPIPE so that the write
+ * fails with EPIPE instead of killing the process unreported), and a
+ * note of how many whole rows the file holds.  The first failure is
+ * reported once; later calls only return the failure.  A write that a
+ * caught signal interrupts (the handlers are installed without
+ * SA_RESTART, util.c) returns BRT_ESIGNAL + the signal; closing after a
+ * signal writes the rows still buffered only as far as the file takes
+ * them without blocking.
  */
+#define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <poll.h>
+#include <stdarg.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "brt.h"
+
+enum { FILE_CHUNK = 64 * 1024 };
+
+/* Reports the write error err, once, and returns BRT_EFAIL. */
+static int
+out_fail(brt_Out *o, int err)
+{
+	if (o->failed)
+		return BRT_EFAIL;
+	if (!o->own)
+		brt_error(o->m, "writing the %s to stdout: %s", o->what,
+		          strerror(err));
+	else
+		brt_error(o->m, "cannot write %s '%s': %s", o->what, o->path,
+		          strerror(err));
+	if (o->cut)
+		brt_note(o->m, "the %s ends inside a row: it could not be cut "
+		         "back to its last whole row", o->what);
+	else
+		brt_note(o->m, "the %s ends with a whole row: %lld lines "
+		         "reached %s%s%s", o->what, o->rows_out,
+		         o->own ? "'" : "", o->own ? o->path : "stdout",
+		         o->own ? "'" : "");
+	o->failed = 1;
+	return BRT_EFAIL;
+}
+
+int
+brt_out_open(brt_Out *o, const brt_Model *m, const char *what,
+             const char *path)
+{
+	struct stat st;
+
+	memset(o, 0, sizeof *o);
+	o->m = m;
+	o->what = what;
+	o->fd = -1;
+	if (!path || strcmp(path, "-") == 0) {
+		o->fd = STDOUT_FILENO;
+		o->path = "<stdout>";
+	} else {
+		o->path = path;
+		do
+			o->fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+		while (o->fd < 0 && errno == EINTR && !brt_signal_caught());
+		if (o->fd < 0) {
+			brt_error(m, "cannot create %s '%s': %s", what, path,
+			          strerror(errno));
+			return BRT_EFAIL;
+		}
+		o->own = 1;
+	}
+	o->regular = fstat(o->fd, &st) == 0 && S_ISREG(st.st_mode);
+	if (o->regular) {
+		off_t at = lseek(o->fd, 0, SEEK_CUR);
+		o->base = at > 0 ? (long long)at : 0;
+	}
+	return BRT_OK;
+}
+
+/* Makes room for n more bytes; returns 0 when out of memory. */
+static int
+room(brt_Out *o, size_t n)
+{
+	size_t cap = o->cap ? o->cap : 2 * FILE_CHUNK;
+	char *b;
+
+	if (o->len + n + 1 <= o->cap)
+		return 1;
+	while (cap < o->len + n + 1)
+		cap *= 2;
+	if (!(b = realloc(o->buf, cap)))
+		return 0;
+	o->buf = b;
+	o->cap = cap;
+	return 1;
+}
+
+int
+brt_out_printf(brt_Out *o, const char *fmt, ...)
+{
+	va_list ap;
+	int n;
+
+	if (o->failed)
+		return BRT_EFAIL;
+	if (!room(o, 64))
+		return out_fail(o, ENOMEM);
+	va_start(ap, fmt);
+	n = vsnprintf(o->buf + o->len, o->cap - o->len, fmt, ap);
+	va_end(ap);
+	if (n < 0)
+		return out_fail(o, errno ? errno : EINVAL);
+	if ((size_t)n >= o->cap - o->len) {
+		if (!room(o, (size_t)n))
+			return out_fail(o, ENOMEM);
+		va_start(ap, fmt);
+		vsnprintf(o->buf + o->len, o->cap - o->len, fmt, ap);
+		va_end(ap);
+	}
+	o->len += (size_t)n;
+	return BRT_OK;
+}
+
+/* The bytes of the next write from buf[p] (whole rows, p < o->whole). */
+static size_t
+chunk(const brt_Out *o, size_t p)
+{
+	size_t lim = o->regular ? FILE_CHUNK : PIPE_BUF, n = o->whole - p, i;
+
+	if (n <= lim)
+		return n;
+	for (i = lim; i > 0; i--)
+		if (o->buf[p + i - 1] == '\n')
+			return i;
+	/* one row longer than the limit: the whole of it */
+	return (size_t)((char *)memchr(o->buf + p, '\n', n) - (o->buf + p)) + 1;
+}
+
+/* Counts the rows in n bytes at s. */
+static long long
+rows_in(const char *s, size_t n)
+{
+	long long r = 0;
+	const char *e = s + n;
+
+	while ((s = memchr(s, '\n', (size_t)(e - s))) != NULL) {
+		r++;
+		s++;
+	}
+	return r;
+}
+
+/* Writes the whole rows buffered.  `gentle` (after a signal): only as far
+ * as the file takes them without blocking.  Returns BRT_OK, BRT_EFAIL
+ * after reporting, or BRT_ESIGNAL + s when a caught signal s interrupted
+ * a write. */
+static int
+flush(brt_Out *o, int gentle)
+{
+	size_t p = 0, n;
+	ssize_t w;
+	int rc = BRT_OK, err;
+
+	while (p < o->whole) {
+		n = chunk(o, p);
+		if (gentle && !o->regular) {
+			struct pollfd pf;
+			pf.fd = o->fd;
+			pf.events = POLLOUT;
+			if (poll(&pf, 1, 0) != 1 || !(pf.revents & POLLOUT)) {
+				o->dropped += rows_in(o->buf + p, o->whole - p);
+				p = o->whole;
+				break;
+			}
+		}
+		w = write(o->fd, o->buf + p, n);
+		if (w < 0 && errno == EINTR && brt_signal_caught()) {
+			rc = BRT_ESIGNAL + brt_signal_caught();
+			break;
+		}
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w < 0) {
+			err = errno;
+			/* a regular file is cut back to its last whole row */
+			if (o->written != o->at_row) {
+				if (o->regular && ftruncate(o->fd, (off_t)(o->base
+				    + o->at_row)) == 0 && lseek(o->fd, (off_t)(o->base
+				    + o->at_row), SEEK_SET) >= 0)
+					o->written = o->at_row;
+				else
+					o->cut = 1;
+			}
+			rc = out_fail(o, err);
+			break;
+		}
+		o->rows_out += rows_in(o->buf + p, (size_t)w);
+		o->written += (long long)w;
+		p += (size_t)w;
+		if (p == 0 || o->buf[p - 1] == '\n')
+			o->at_row = o->written;
+		else {
+			const char *nl = o->buf + p;
+			while (nl > o->buf && nl[-1] != '\n')
+				nl--;
+			o->at_row = o->written - (long long)(o->buf + p - nl);
+		}
+	}
+	/* what is left: rows not written (after a failure or a signal) are
+	 * kept only while they may still go out */
+	if (rc != BRT_OK && !(rc >= BRT_ESIGNAL)) {
+		o->len = o->whole = 0;
+		return rc;
+	}
+	memmove(o->buf, o->buf + p, o->len - p);
+	o->len -= p;
+	o->whole -= p;
+	return rc;
+}
+
+int
+brt_out_endrow(brt_Out *o)
+{
+	int rc;
+
+	if (o->failed)
+		return BRT_EFAIL;
+	if (!room(o, 1))
+		return out_fail(o, ENOMEM);
+	o->buf[o->len++] = '\n';
+	o->whole = o->len;
+	o->rows++;
+	if (o->whole < (o->regular ? (size_t)FILE_CHUNK : (size_t)PIPE_BUF))
+		return BRT_OK;
+	rc = flush(o, 0);
+	if (rc >= BRT_ESIGNAL)
+		fprintf(stderr, "%s: interrupted while writing the %s: it ends "
+		        "at its last whole row\n", o->m->name, o->what);
+	return rc;
+}
+
+int
+brt_out_close(brt_Out *o)
+{
+	int rc = o->failed ? BRT_EFAIL : BRT_OK, rc2;
+
+	if (o->fd < 0) {
+		free(o->buf);
+		o->buf = NULL;
+		return rc;
+	}
+	if (!o->failed && o->whole > 0) {
+		rc2 = flush(o, brt_signal_caught() != 0);
+		if (rc2 >= BRT_ESIGNAL) {
+			/* a second try, not waiting: the rows the reader takes */
+			rc2 = flush(o, 1);
+		}
+		if (rc == BRT_OK && rc2 != BRT_OK && rc2 < BRT_ESIGNAL)
+			rc = rc2;
+		if (o->whole > 0)
+			o->dropped += rows_in(o->buf, o->whole);
+	}
+	if (o->dropped > 0 && !o->failed)
+		brt_note(o->m, "%lld rows of the %s were not written: its reader "
+		         "took no more after the signal; it ends with a whole row",
+		         o->dropped, o->what);
+	if (o->own && close(o->fd) != 0 && rc == BRT_OK)
+		rc = out_fail(o, errno);
+	o->fd = -1;
+	free(o->buf);
+	o->buf = NULL;
+	o->len = o->whole = o->cap = 0;
+	return rc;
+}
 
 int
 brt_trace_header(FILE *f, const brt_Model *m)
@@ -39,79 +321,55 @@ brt_trace_header(FILE *f, const brt_Model *m)
 	return fputc('\n', f) == EOF ? -1 : 0;
 }
 
-/* Reports the write error in errno, once, and returns BRT_EFAIL. */
-static int
-failed(brt_Trace *tr)
-{
-	if (!tr->failed && !tr->own)
-		brt_error(tr->m, "writing the trace to stdout: %s",
-		          strerror(errno));
-	else if (!tr->failed)
-		brt_error(tr->m, "cannot write trace '%s': %s", tr->path,
-		          strerror(errno));
-	tr->failed = 1;
-	return BRT_EFAIL;
-}
-
 int
 brt_trace_open(brt_Trace *tr, const brt_Model *m, const char *path)
 {
+	int i, e, rc;
+
 	memset(tr, 0, sizeof *tr);
 	tr->m = m;
-	if (!path || strcmp(path, "-") == 0) {
-		tr->f = stdout;
-		tr->path = "<stdout>";
-	} else {
-		tr->path = path;
-		tr->f = fopen(path, "w");
-		if (!tr->f) {
-			brt_error(m, "cannot create trace '%s': %s", path,
-			          strerror(errno));
-			return BRT_EFAIL;
-		}
-		tr->own = 1;
+	if ((rc = brt_out_open(&tr->out, m, "trace", path)) != BRT_OK)
+		return rc;
+	tr->path = tr->out.path;
+	rc = brt_out_printf(&tr->out, "time");
+	for (i = 0; rc == BRT_OK && i < m->noutputs; i++) {
+		const brt_Field *o = &m->output_fields[i];
+		if (o->width == 1)
+			rc = brt_out_printf(&tr->out, ",%s", o->name);
+		for (e = 1; rc == BRT_OK && o->width > 1 && e <= o->width; e++)
+			rc = brt_out_printf(&tr->out, ",%s[%d]", o->name, e);
 	}
-	if (brt_trace_header(tr->f, m) < 0)
-		return failed(tr);
-	return BRT_OK;
+	if (rc == BRT_OK)
+		rc = brt_out_endrow(&tr->out);
+	tr->out.rows = 0;
+	return rc;
 }
 
 int
 brt_trace_row(void *ctx, double t, const void *x, const void *y)
 {
 	brt_Trace *tr = ctx;
-	FILE *f = tr->f;
-	int i, e;
+	int i, e, rc;
 
 	(void)x;
-	if (tr->failed)
-		return BRT_EFAIL;
-	if (fprintf(f, "%.17g", t) < 0)
-		return failed(tr);
-	for (i = 0; i < tr->m->noutputs; i++) {
+	tr->out.m = tr->m;
+	rc = brt_out_printf(&tr->out, "%.17g", t);
+	for (i = 0; rc == BRT_OK && i < tr->m->noutputs; i++) {
 		const brt_Field *o = &tr->m->output_fields[i];
 		const double *v = BRT_CAT(y, o->offset);
-		for (e = 0; e < o->width; e++)
-			if (fprintf(f, ",%.17g", v[e]) < 0)
-				return failed(tr);
+		for (e = 0; rc == BRT_OK && e < o->width; e++)
+			rc = brt_out_printf(&tr->out, ",%.17g", v[e]);
 	}
-	if (fputc('\n', f) == EOF)
-		return failed(tr);
-	tr->rows++;
-	return BRT_OK;
+	if (rc == BRT_OK)
+		rc = brt_out_endrow(&tr->out);
+	if (rc == BRT_OK)
+		tr->rows++;
+	return rc;
 }
 
 int
 brt_trace_close(brt_Trace *tr)
 {
-	int rc = tr->failed ? BRT_EFAIL : BRT_OK;
-
-	if (!tr->f)
-		return rc;
-	if (fflush(tr->f) == EOF || ferror(tr->f))
-		rc = failed(tr);
-	if (tr->own && fclose(tr->f) == EOF)
-		rc = failed(tr);
-	tr->f = NULL;
-	return rc;
+	tr->out.m = tr->m;
+	return brt_out_close(&tr->out);
 }

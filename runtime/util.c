@@ -12,15 +12,20 @@
  * The signal flag is the runtime's one global: a handler may do nothing
  * but set a volatile sig_atomic_t (no I/O, no stdio), and the loops read
  * it once per major time, so an interrupted run still closes its trace
- * after a whole row.
+ * after a whole row.  The handlers are installed without SA_RESTART, so
+ * a call that blocks (a write to a stalled pipe, the open of a FIFO)
+ * returns EINTR at the signal instead of going on waiting.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "brt.h"
 
@@ -100,11 +105,12 @@ brt_signals_install(void)
 	sigemptyset(&sa.sa_mask);
 	sa.sa_handler = SIG_IGN;
 	sigaction(SIGPIPE, &sa, NULL);
-	/* SA_RESTART: a write to a slow pipe goes on (a sleep is cut short
-	 * all the same, as sleeps never restart); SA_RESETHAND: a second
-	 * signal takes its default action and kills */
+	/* no SA_RESTART: a write to a stalled pipe, the open of a FIFO
+	 * nobody writes, a read from a slow one return EINTR, so that the
+	 * signal stops the run at once (each such call handles EINTR);
+	 * SA_RESETHAND: a second signal takes its default action and kills */
 	sa.sa_handler = on_signal;
-	sa.sa_flags = SA_RESTART | SA_RESETHAND;
+	sa.sa_flags = SA_RESETHAND;
 	for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
 		if (sigaction(sigs[i], NULL, &old) == 0
 		 && old.sa_handler != SIG_IGN)
@@ -268,4 +274,143 @@ brt_csv_split(char *line, char **f, int cap)
 			return n;
 		line = c + 1;
 	}
+}
+
+/* ---- CSV files read at run time (input.c, batch.c) ---------------------- */
+
+int
+brt_csv_open(brt_CsvFile *c, const brt_Model *m, const char *what,
+             const char *path)
+{
+	struct stat st;
+	int fd;
+
+	memset(c, 0, sizeof *c);
+	c->m = m;
+	c->what = what;
+	c->path = path;
+	/* a FIFO blocks here until its writer opens it; a signal cuts that
+	 * short (no SA_RESTART) */
+	while ((fd = open(path, O_RDONLY)) < 0 && errno == EINTR)
+		if (brt_signal_caught()) {
+			fprintf(stderr, "%s: interrupted while opening %s '%s'\n",
+			        m->name, what, path);
+			return BRT_ESIGNAL + brt_signal_caught();
+		}
+	if (fd < 0) {
+		brt_error(m, "cannot open %s '%s': %s", what, path,
+		          strerror(errno));
+		return BRT_EFAIL;
+	}
+	if (fstat(fd, &st) != 0 || !(S_ISREG(st.st_mode)
+	                             || S_ISFIFO(st.st_mode))) {
+		brt_error(m, "cannot read %s '%s': not a regular file or a FIFO",
+		          what, path);
+		close(fd);
+		return BRT_EFAIL;
+	}
+	if (!(c->f = fdopen(fd, "r"))) {
+		brt_error(m, "cannot open %s '%s': %s", what, path,
+		          strerror(errno));
+		close(fd);
+		return BRT_EFAIL;
+	}
+	return BRT_OK;
+}
+
+/* Appends byte ch to c's line; returns 0 when out of memory. */
+static int
+csv_put(brt_CsvFile *c, size_t n, int ch)
+{
+	if (n + 1 >= c->cap) {
+		size_t cap = c->cap ? 2 * c->cap : 256;
+		char *l = realloc(c->line, cap);
+		if (!l)
+			return 0;
+		c->line = l;
+		c->cap = cap;
+	}
+	c->line[n] = (char)ch;
+	return 1;
+}
+
+int
+brt_csv_next(brt_CsvFile *c, char **line)
+{
+	size_t n = 0;
+	int ch;
+
+	if (c->rc != BRT_OK || c->eof)
+		return 0;
+	for (;;) {
+		ch = getc_unlocked(c->f);
+		if (ch == EOF) {
+			if (!ferror(c->f)) {
+				c->eof = 1;
+				if (n == 0)
+					return 0;
+				break;
+			}
+			if (errno == EINTR && !brt_signal_caught()) {
+				clearerr(c->f);
+				continue;
+			}
+			if (errno == EINTR) {
+				fprintf(stderr, "%s: interrupted while reading %s '%s'\n",
+				        c->m->name, c->what, c->path);
+				c->rc = BRT_ESIGNAL + brt_signal_caught();
+			} else {
+				brt_error(c->m, "cannot read %s '%s': %s", c->what,
+				          c->path, strerror(errno));
+				c->rc = BRT_EFAIL;
+			}
+			return 0;
+		}
+		if (++c->bytes > BRT_CSV_MAXBYTES) {
+			brt_error_at(c->path, c->lineno + 1, "the file is more than "
+			             "the limit of %ld bytes", (long)BRT_CSV_MAXBYTES);
+			c->rc = BRT_EFAIL;
+			return 0;
+		}
+		if (ch == '\0') {
+			brt_error_at(c->path, c->lineno + 1, "NUL byte in column "
+			             "%zu: a CSV file is text", n + 1);
+			c->rc = BRT_EFAIL;
+			return 0;
+		}
+		if (ch == '\n')
+			break;
+		if (n >= BRT_CSV_MAXLINE) {
+			brt_error_at(c->path, c->lineno + 1, "line longer than the "
+			             "limit of %d bytes", BRT_CSV_MAXLINE);
+			c->rc = BRT_EFAIL;
+			return 0;
+		}
+		if (!csv_put(c, n++, ch)) {
+			brt_error(c->m, "out of memory reading '%s'", c->path);
+			c->rc = BRT_EFAIL;
+			return 0;
+		}
+	}
+	if (!csv_put(c, n, '\0')) {
+		brt_error(c->m, "out of memory reading '%s'", c->path);
+		c->rc = BRT_EFAIL;
+		return 0;
+	}
+	c->lineno++;
+	*line = c->line;
+	/* a UTF-8 byte-order mark (a spreadsheet's "CSV UTF-8") */
+	if (c->lineno == 1 && n >= 3 && memcmp(c->line, "\xEF\xBB\xBF", 3) == 0)
+		*line += 3;
+	return 1;
+}
+
+void
+brt_csv_close(brt_CsvFile *c)
+{
+	if (c->f)
+		fclose(c->f);
+	free(c->line);
+	c->f = NULL;
+	c->line = NULL;
 }

@@ -77,7 +77,7 @@ same "$(column out.txt 6)" "0 0 10 10"
 printf 'time,u\n0,1\n1,x\n0.5,2\n' > bad.csv  # line 4 is out of order
 expect 1 "$osc" --input bad.csv
 empty out.txt
-has err.txt "bad.csv:3: error: column 'u': 'x' is not a number"
+has err.txt "bad.csv:3: error: column 2 ('u') is not a number"
 has err.txt "bad.csv:4: error: time 0.5 is not after the previous row's 1 (line 3)"
 
 # cvode and realtime

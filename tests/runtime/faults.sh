@@ -104,10 +104,25 @@ fi
 { "$osc" --stop 1000 2> err.txt; echo $? > status.txt; } | head -n 1 > out.txt
 same "$(cat status.txt)" 1
 same "$(cat out.txt)" "$header"
-same "$(cat err.txt)" "osc: error: writing the trace to stdout: Broken pipe"
+has err.txt "osc: error: writing the trace to stdout: Broken pipe"
+has err.txt "osc: note: the trace ends with a whole row: "
+
 { "$osc" --help 2> err.txt; echo $? > status.txt; } | head -n 1 > /dev/null
 # (--help is short enough to fit a pipe: 0, or 1 if the reader was quicker)
 case $(cat status.txt) in 0|1) ;; *) echo "FAIL: --help | head: $(cat status.txt)"; fail=1 ;; esac
+
+# a full disk part way through the trace (a 64 KiB tmpfs, where this
+# runs as root): the file is cut back to its last whole row, and says so
+if [ "$(id -u)" = 0 ] && mkdir -p disk && mount -t tmpfs -o size=64k tmpfs disk 2>/dev/null; then
+	expect 1 "$osc" --stop 1000 --out disk/t.csv
+	has err.txt "osc: error: cannot write trace 'disk/t.csv': No space left on device"
+	has err.txt "osc: note: the trace ends with a whole row: "
+	whole disk/t.csv
+	same "$(tail -c 1 disk/t.csv | od -An -c | tr -d ' ')" '\n'
+	umount disk
+else
+	echo "note: no tmpfs (not root?): the part-way full disk is not tested"
+fi
 
 # ---- SIGINT and SIGTERM: the trace closed after a whole row ----
 signal TERM 143 "$osc" --realtime --stop 1e9 --step 0.001 --out sig.csv
@@ -119,6 +134,22 @@ has err.txt "osc: interrupted at t = "
 whole sig.csv
 signal INT 130 "$osc" --solver cvode --stop 1e9 --step 0.001 --decimate 100 --out sig.csv
 whole sig.csv
+
+# SIGTERM while the trace's write blocks on a pipe nobody reads: the run
+# stops at once (not when the reader wakes 3 s later), 143, and the pipe
+# holds whole rows
+rm -f done.txt late.txt pid.txt
+( while [ ! -s pid.txt ]; do sleep 0.05; done
+  sleep 0.5; kill -TERM "$(cat pid.txt)"; sleep 1
+  [ -e done.txt ] || echo late > late.txt ) &
+killer=$!
+{ sh -c 'echo $$ > pid.txt; exec "$@"' sh "$osc" --stop 1e6 2> err.txt; echo $? > status.txt; : > done.txt; } |
+	{ sleep 3; cat > piped.csv; }
+wait "$killer"
+same "$(cat status.txt)" 143
+[ ! -e late.txt ] || { echo "FAIL: SIGTERM did not stop a write blocked on a pipe"; fail=1; }
+has err.txt "osc: interrupted while writing the trace: it ends at its last whole row"
+whole piped.csv
 
 # ---- --stop-on-overrun: no machine makes a step of 0.1 us ----
 expect 1 "$osc" --realtime --stop-on-overrun --step 1e-7 --stop 1 --out rt.csv
@@ -142,7 +173,7 @@ bad() {
 printf 'time,u\n0,1\n1,2,3\n' > fields.csv
 bad fields.csv 3 "3 fields, expected 2 as in the header"
 printf 'time,u\n0,1\n1,1x\n' > nonnum.csv
-bad nonnum.csv 3 "column 'u': '1x' is not a number"
+bad nonnum.csv 3 "column 2 ('u') is not a number"
 printf 'time,u\n0,1\n2,1\n1,1\n' > order.csv
 bad order.csv 4 "time 1 is not after the previous row's 2 (line 3)"
 printf 'time,u\n0,1\n0,2\n' > equal.csv
@@ -158,11 +189,45 @@ bad empty.csv 1 "empty file; expected a header 'time,<input columns>'"
 printf 'time,u\n' > norows.csv
 bad norows.csv 1 "no data rows after the header"
 printf 'time,u\n0,1\n1,nan\n' > nan.csv
-bad nan.csv 3 "column 'u': 'nan' is not finite"
+bad nan.csv 3 "column 2 ('u') is not finite"
 printf 'time,u\n0,1\n1,-Inf\n' > inf.csv
-bad inf.csv 3 "column 'u': '-Inf' is not finite"
+bad inf.csv 3 "column 2 ('u') is not finite"
 printf 'time,u\ninf,1\n' > inftime.csv
-bad inftime.csv 2 "time 'inf' is not finite"
+bad inftime.csv 2 "column 1 (time) is not finite"
+# a cell's text never reaches a message: the cell is named instead
+printf 'time,u\n0,1\n1,hunter2\n' > secret.csv
+bad secret.csv 3 "column 2 ('u') is not a number"
+grep -q hunter2 err.txt && { echo "FAIL: a message quotes a cell"; fail=1; }
+# NUL bytes: refused at their line and column
+printf 'time,u\n0,1\n1,2\0003\n' > nul.csv
+bad nul.csv 3 "NUL byte in column 4: a CSV file is text"
+# a byte-order mark (a spreadsheet's CSV UTF-8) is skipped
+printf '\357\273\277time,u\n0,3\n' > bom.csv
+expect 0 "$osc" --input bom.csv --stop 0 --quiet
+same "$(sed -n 2p out.txt)" "0,1,1,0,0,3,0,0"
+# only regular files and FIFOs: /dev/zero would never end
+expect 1 "$osc" --input /dev/zero --out never.csv
+same "$(cat err.txt)" "osc: error: cannot read input '/dev/zero': not a regular file or a FIFO"
+[ ! -e never.csv ] || { echo "FAIL: --input /dev/zero wrote a trace"; fail=1; }
+# a FIFO is a stream the user asked for: read to its end
+rm -f in.fifo
+mkfifo in.fifo
+printf 'time,u\n0,4\n' > in.fifo &
+expect 0 "$osc" --input in.fifo --stop 0 --quiet
+wait
+same "$(sed -n 2p out.txt)" "0,1,1,0,0,4,0,0"
+# ... and SIGTERM stops a run that waits for the FIFO's writer at once
+signal TERM 143 timeout -s KILL 5 "$osc" --input in.fifo --out never.csv
+has err.txt "osc: interrupted while opening input 'in.fifo'"
+# values -1e308 and 1e308 one second apart: the slope overflows, the
+# value never does: exactly -1e308 at 0, 0 at 0.5 (the mean), 1e308 at 1
+printf 'time,u\n0,-1e308\n1,1e308\n' > huge.csv
+expect 0 "$osc" --input huge.csv --step 0.5 --stop 1 --quiet
+same "$(cut -d, -f1,6 out.txt | tr '\n' ' ')" "time,uin 0,-1e+308 0.5,0 1,1e+308 "
+# times -1e308 and 1e308: the span overflows; t = 0 is half way
+printf 'time,u\n-1e308,0\n1e308,10\n' > wide.csv
+expect 0 "$osc" --input wide.csv --stop 0 --quiet
+same "$(sed -n 2p out.txt | cut -d, -f6)" "5"
 # absent inputs read 0: d is not in the file
 printf 'time,u\n0,1\n' > partial.csv
 expect 0 "$osc" --input partial.csv --stop 0 --quiet

@@ -775,7 +775,9 @@ START_TEST(trace_dev_full)
 	err = cap_end(&c);
 	ck_assert_int_eq(rc, 1);
 	ck_assert_str_eq(err, "osc: error: cannot write trace '/dev/full': "
-	                 "No space left on device\n");
+	                 "No space left on device\n"
+	                 "osc: note: the trace ends with a whole row: 0 lines "
+	                 "reached '/dev/full'\n");
 }
 END_TEST
 
@@ -1043,7 +1045,7 @@ START_TEST(input_errors)
 	int rc;
 
 	ck_assert_str_eq((read_input("time,u\n0,1\n0.5,abc\n", &rc)),
-	                 "in_bad.csv:3: error: column 'u': 'abc' is not a number\n");
+	                 "in_bad.csv:3: error: column 2 ('u') is not a number\n");
 	ck_assert_int_eq(rc, BRT_EFAIL);
 	ck_assert_str_eq((read_input("time,u\n0,1\n1,2\n0.5,3\n", &rc)),
 	                 "in_bad.csv:4: error: time 0.5 is not after the previous "
@@ -1075,10 +1077,10 @@ START_TEST(input_errors)
 	ck_assert_str_eq((read_input("time,u\n", &rc)),
 	                 "in_bad.csv:1: error: no data rows after the header\n");
 	ck_assert_str_eq((read_input("time,u\nnan,1\n", &rc)),
-	                 "in_bad.csv:2: error: time 'nan' is not finite\n");
+	                 "in_bad.csv:2: error: column 1 (time) is not finite\n");
 	ck_assert_str_eq((read_input("time,u\n0,1\n1,-inf\n2,NaN\n", &rc)),
-	                 "in_bad.csv:3: error: column 'u': '-inf' is not finite\n"
-	                 "in_bad.csv:4: error: column 'u': 'NaN' is not finite\n");
+	                 "in_bad.csv:3: error: column 2 ('u') is not finite\n"
+	                 "in_bad.csv:4: error: column 2 ('u') is not finite\n");
 	ck_assert_int_eq(rc, BRT_EFAIL);
 	/* a misspelt column would leave its input at 0 unnoticed */
 	ck_assert_str_eq((read_input("time,u,zz\n0,1,9\n", &rc)),
@@ -1094,7 +1096,7 @@ START_TEST(input_errors)
 	                 "in_bad.csv:1: error: column 'd' is no input of osc "
 	                 "(see --help)\n");
 	ck_assert_str_eq((read_input("time,u\n0,\n", &rc)),
-	                 "in_bad.csv:2: error: column 'u': '' is not a number\n");
+	                 "in_bad.csv:2: error: column 2 ('u') is not a number\n");
 }
 END_TEST
 
@@ -1105,13 +1107,13 @@ START_TEST(input_all_errors_reported)
 	                             "4,y\n3.5,1\n", &rc);
 
 	ck_assert_int_eq(rc, BRT_EFAIL);
-	ck_assert(strstr(err, "in_bad.csv:3: error: time 'x' is not a number\n"));
+	ck_assert(strstr(err, "in_bad.csv:3: error: column 1 (time) is not a number\n"));
 	ck_assert(strstr(err, "in_bad.csv:5: error: time 1 is not after the "
 	                 "previous row's 1 (line 4)\n"));
 	ck_assert(strstr(err, "in_bad.csv:6: error: 1 fields, expected 2 as in "
 	                 "the header\n"));
 	/* a row with a bad value still has a good time to compare with */
-	ck_assert(strstr(err, "in_bad.csv:8: error: column 'u': 'y' is not a "
+	ck_assert(strstr(err, "in_bad.csv:8: error: column 2 ('u') is not a "
 	                 "number\n"));
 	ck_assert(strstr(err, "in_bad.csv:9: error: time 3.5 is not after the "
 	                 "previous row's 4 (line 8)\n"));

@@ -207,9 +207,9 @@ usage "bad2.csv:1: error: column 'x0': 'x0' has 2 elements: name one, x0[1] to x
 printf 'w,w\n1,2\n' > bad3.csv
 usage "bad3.csv:1: error: column 'w' appears twice (columns 1 and 2)" --params bad3.csv
 printf 'w,zeta\n1,2\nabc,1\n1\nnan,2\n' > bad4.csv
-usage "bad4.csv:3: error: column 'w': 'abc' is not a number" --params bad4.csv
+usage "bad4.csv:3: error: column 1 ('w') is not a number" --params bad4.csv
 has err.txt "bad4.csv:4: error: 1 fields, expected 2 as in the header"
-has err.txt "bad4.csv:5: error: column 'w': 'nan' is not a number"
+has err.txt "bad4.csv:5: error: column 1 ('w') is not a number"
 printf 'w\n' > bad5.csv
 usage "bad5.csv: error: no data rows after the header" --params bad5.csv
 usage "osc: error: --sweep: no tunable parameter 'nope'" --sweep nope=1:2:3
