@@ -457,7 +457,10 @@ brt_parse_kind(brt_Options *o, const brt_Model *m, void *p,
 		brt_error(m, "--stop %g with --step %g makes more than 1e15 "
 		          "steps", o->stop, o->step);
 		nerr++;
-	}
+	} else if (!nerr && g.n > BRT_MANY_STEPS)
+		brt_warning(m, "--stop %g with --step %g makes %lld steps, more "
+		            "than 1e9: this run will take long (SIGINT stops it "
+		            "at a whole row)", o->stop, o->step, g.n);
 	if (nerr)
 		return BRT_EUSAGE;
 	m->derive_params(p);

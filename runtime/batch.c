@@ -48,6 +48,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -747,61 +748,9 @@ mul(size_t *r, size_t a, size_t b)
 
 /* ---- output files ------------------------------------------------------- */
 
-typedef struct {
-	const brt_Model *m;
-	const char *what;     /* "outputs", "trace", "stats" */
-	const char *path;     /* for messages: the file, or "<stdout>" */
-	FILE *f;
-	int own, failed;
-} Out;
-
-static int
-out_failed(Out *o)
-{
-	if (!o->failed)
-		brt_error(o->m, "cannot write %s '%s': %s", o->what, o->path,
-		          strerror(errno));
-	o->failed = 1;
-	return BRT_EFAIL;
-}
-
-/* path NULL or "-": standard output. */
-static int
-out_open(Out *o, const brt_Model *m, const char *what, const char *path)
-{
-	memset(o, 0, sizeof *o);
-	o->m = m;
-	o->what = what;
-	if (!path || strcmp(path, "-") == 0) {
-		o->f = stdout;
-		o->path = "<stdout>";
-		return BRT_OK;
-	}
-	o->path = path;
-	if (!(o->f = fopen(path, "w"))) {
-		brt_error(m, "cannot create %s '%s': %s", what, path,
-		          strerror(errno));
-		return BRT_EFAIL;
-	}
-	o->own = 1;
-	return BRT_OK;
-}
-
-/* Returns BRT_EFAIL if this or any earlier write failed. */
-static int
-out_close(Out *o)
-{
-	int rc = o->failed ? BRT_EFAIL : BRT_OK;
-
-	if (!o->f)
-		return rc;
-	if (fflush(o->f) == EOF || ferror(o->f))
-		rc = out_failed(o);
-	if (o->own && fclose(o->f) == EOF)
-		rc = out_failed(o);
-	o->f = NULL;
-	return rc;
-}
+/* Every output file is a brt_Out (trace.c): whole rows only, whatever
+ * stops the writing. */
+typedef brt_Out Out;
 
 /* One output column: element e of output field f, double j of the
  * Outputs struct. */
@@ -813,11 +762,11 @@ typedef struct {
 
 /* ",<prefix>name" or ",<prefix>name[e]" */
 static int
-put_name(FILE *f, const char *prefix, const brt_Field *fl, int e)
+put_name(Out *o, const char *prefix, const brt_Field *fl, int e)
 {
 	if (fl->width == 1)
-		return fprintf(f, ",%s%s", prefix, fl->name);
-	return fprintf(f, ",%s%s[%d]", prefix, fl->name, e + 1);
+		return brt_out_printf(o, ",%s%s", prefix, fl->name);
+	return brt_out_printf(o, ",%s%s[%d]", prefix, fl->name, e + 1);
 }
 
 /* ---- the driver --------------------------------------------------------- */
@@ -1037,6 +986,32 @@ parse_trace(Batch *bt, size_t n)
 	}
 }
 
+/* If n instances can fit in this machine's memory, returns 1; otherwise
+ * reports and returns 0.  Checked before anything loops over them: each
+ * instance holds at least its parameter values, Params, States and
+ * Outputs structs, one double each at the least (so even a model with
+ * none of them cannot claim 2^63 instances). */
+static int
+fits(const Batch *bt, size_t n)
+{
+	const brt_Model *m = bt->m;
+	size_t per = ((size_t)bt->ncol + bt->b->np + bt->b->nx + bt->b->ny)
+	             * sizeof(double);
+	double need, have;
+	long pages = sysconf(_SC_PHYS_PAGES), psize = sysconf(_SC_PAGESIZE);
+
+	if (per < sizeof(double))
+		per = sizeof(double);
+	need = (double)n * (double)per;
+	have = pages > 0 && psize > 0 ? (double)pages * (double)psize
+	                              : (double)SIZE_MAX;
+	if (need <= have && need <= (double)SIZE_MAX)
+		return 1;
+	brt_error(m, "%zu instances need at least %.3g bytes (%zu each), more "
+	          "than this machine's memory (%.3g bytes)", n, need, per, have);
+	return 0;
+}
+
 /* The varied columns (the file's, the sweeps', the randoms') and each
  * instance's values of them, in bt->col and bt->vals, and the instance
  * count in *n.  Returns BRT_OK, or a status after reporting. */
@@ -1090,6 +1065,8 @@ make_values(Batch *bt, size_t *n)
 		          "in memory", *n, bt->ncol);
 		return BRT_EFAIL;
 	}
+	if (!fits(bt, *n))
+		return BRT_EFAIL;
 	if (!(bt->vals = brt_alloc(m, nv)))
 		return BRT_EFAIL;
 	for (k = 0; k < *n; k++) {
@@ -1268,9 +1245,11 @@ setup(const Batch *bt)
 }
 
 /* Runs r on the CPU in chunks over the threads; returns how many threads
- * ran. */
+ * ran.  A caught signal stops it between chunks: the chunks begun finish
+ * (the generated kernel runs a chunk through the whole grid), the others
+ * do not start; done[c] (if done is not NULL) marks chunk c finished. */
 static int
-run_cpu(const brt_Batch *b, const brt_BatchRun *r, int nthreads)
+run_cpu(const brt_Batch *b, const brt_BatchRun *r, int nthreads, char *done)
 {
 	const long long nchunk = (long long)((r->n + CHUNK - 1) / CHUNK);
 	long long c;
@@ -1285,18 +1264,40 @@ run_cpu(const brt_Batch *b, const brt_BatchRun *r, int nthreads)
 		for (c = 0; c < nchunk; c++) {
 			size_t k0 = (size_t)c * CHUNK;
 			size_t k1 = r->n - k0 < CHUNK ? r->n : k0 + CHUNK;
+			if (brt_signal_caught())
+				continue;
 			b->run(r, k0, k1);
+			if (done)
+				done[c] = 1;
 		}
 	}
 #else
 	(void)nthreads;
-	for (c = 0; c < nchunk; c++) {
+	for (c = 0; c < nchunk && !brt_signal_caught(); c++) {
 		size_t k0 = (size_t)c * CHUNK;
 		size_t k1 = r->n - k0 < CHUNK ? r->n : k0 + CHUNK;
 		b->run(r, k0, k1);
+		if (done)
+			done[c] = 1;
 	}
 #endif
 	return used;
+}
+
+/* After a signal stopped the run: how many instances finished, and
+ * whether every traced one did. */
+static size_t
+finished(const Batch *bt, const char *done, int *traced)
+{
+	size_t k, n = 0;
+	int i;
+
+	for (k = 0; k < bt->r.n; k++)
+		n += done[k / CHUNK] != 0;
+	*traced = 1;
+	for (i = 0; i < bt->r.ntrace; i++)
+		*traced &= done[bt->r.trace[i] / CHUNK] != 0;
+	return n;
 }
 
 /* --check: the run of the first kc instances on the CPU. */
@@ -1466,72 +1467,75 @@ check_compare(const Batch *bt, const Check *ck)
 	return BRT_EFAIL;
 }
 
-/* The final outputs CSV. */
+/* The final outputs CSV: the instances whose run finished (done[c] for
+ * chunk c), or all of them (done NULL), when a signal while writing
+ * stops it after a whole row; after one stopped the run, the writing
+ * goes on (a second signal kills: the file still ends at a whole row). */
 static int
-write_outputs(const Batch *bt, Out *o)
+write_outputs(const Batch *bt, Out *o, const char *done)
 {
 	const brt_BatchRun *r = &bt->r;
-	FILE *f = o->f;
 	size_t k, oc;
-	int c;
+	int c, rc;
 
-	if (fputs("instance", f) == EOF)
-		return out_failed(o);
-	for (c = 0; c < bt->ncol; c++)
-		if (put_name(f, "", bt->col[c].f, bt->col[c].e) < 0)
-			return out_failed(o);
-	for (oc = 0; oc < bt->nocol; oc++)
-		if (put_name(f, "", bt->ocol[oc].f, bt->ocol[oc].e) < 0)
-			return out_failed(o);
-	if (fputc('\n', f) == EOF)
-		return out_failed(o);
-	for (k = 0; k < r->n; k++) {
+	rc = brt_out_printf(o, "instance");
+	for (c = 0; rc == BRT_OK && c < bt->ncol; c++)
+		rc = put_name(o, "", bt->col[c].f, bt->col[c].e);
+	for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++)
+		rc = put_name(o, "", bt->ocol[oc].f, bt->ocol[oc].e);
+	if (rc == BRT_OK)
+		rc = brt_out_endrow(o);
+	for (k = 0; rc == BRT_OK && k < r->n; k++) {
 		const double *v = bt->vals + k * (size_t)bt->ncol;
-		fprintf(f, "%zu", k);
-		for (c = 0; c < bt->ncol; c++)
-			fprintf(f, ",%.17g", v[c]);
-		for (oc = 0; oc < bt->nocol; oc++)
-			fprintf(f, ",%.17g",
-			        r->y[brt_batch_at(k, bt->ocol[oc].j, bt->b->ny)]);
-		if (fputc('\n', f) == EOF || ferror(f))
-			return out_failed(o);
+		if (done && !done[k / CHUNK])
+			continue;
+		if (!done && brt_signal_caught())
+			return BRT_ESIGNAL + brt_signal_caught();
+		rc = brt_out_printf(o, "%zu", k);
+		for (c = 0; rc == BRT_OK && c < bt->ncol; c++)
+			rc = brt_out_printf(o, ",%.17g", v[c]);
+		for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++)
+			rc = brt_out_printf(o, ",%.17g", r->y[brt_batch_at(k,
+			                    bt->ocol[oc].j, bt->b->ny)]);
+		if (rc == BRT_OK)
+			rc = brt_out_endrow(o);
 	}
-	return BRT_OK;
+	return rc;
 }
 
 /* The --trace CSV: time-major, the traced instances side by side. */
 static int
-write_trace(const Batch *bt, Out *o)
+write_trace(const Batch *bt, Out *o, int stoppable)
 {
 	const brt_BatchRun *r = &bt->r;
 	const size_t ny = bt->b->ny;
-	FILE *f = o->f;
 	char prefix[32];
 	long long row;
 	size_t oc;
-	int i;
+	int i, rc;
 
-	if (fputs("time", f) == EOF)
-		return out_failed(o);
-	for (i = 0; i < r->ntrace; i++) {
+	rc = brt_out_printf(o, "time");
+	for (i = 0; rc == BRT_OK && i < r->ntrace; i++) {
 		snprintf(prefix, sizeof prefix, "%zu:", r->trace[i]);
-		for (oc = 0; oc < bt->nocol; oc++)
-			if (put_name(f, prefix, bt->ocol[oc].f, bt->ocol[oc].e) < 0)
-				return out_failed(o);
+		for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++)
+			rc = put_name(o, prefix, bt->ocol[oc].f, bt->ocol[oc].e);
 	}
-	if (fputc('\n', f) == EOF)
-		return out_failed(o);
-	for (row = 0; row < r->nrows; row++) {
+	if (rc == BRT_OK)
+		rc = brt_out_endrow(o);
+	for (row = 0; rc == BRT_OK && row < r->nrows; row++) {
 		long long s = row == r->nrows - 1 ? r->nsteps : row * r->decimate;
 		const double *v = r->trace_y + (size_t)row * (size_t)r->ntrace * ny;
-		fprintf(f, "%.17g", brt_batch_time(r, s));
-		for (i = 0; i < r->ntrace; i++)
-			for (oc = 0; oc < bt->nocol; oc++)
-				fprintf(f, ",%.17g", v[(size_t)i * ny + bt->ocol[oc].j]);
-		if (fputc('\n', f) == EOF || ferror(f))
-			return out_failed(o);
+		if (stoppable && brt_signal_caught())
+			return BRT_ESIGNAL + brt_signal_caught();
+		rc = brt_out_printf(o, "%.17g", brt_batch_time(r, s));
+		for (i = 0; rc == BRT_OK && i < r->ntrace; i++)
+			for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++)
+				rc = brt_out_printf(o, ",%.17g",
+				                    v[(size_t)i * ny + bt->ocol[oc].j]);
+		if (rc == BRT_OK)
+			rc = brt_out_endrow(o);
 	}
-	return BRT_OK;
+	return rc;
 }
 
 /* --stats: min, mean and max of each output column over the instances
@@ -1540,19 +1544,20 @@ static int
 write_stats(const Batch *bt, Out *o)
 {
 	const brt_BatchRun *r = &bt->r;
-	FILE *f = o->f;
 	char a[128];
 	size_t k, oc, w = 6;
-	int nan;
+	int nan, rc;
 
 	for (oc = 0; oc < bt->nocol; oc++) {
 		size_t l = strlen(colname(a, sizeof a, bt->ocol[oc].f,
 		                          bt->ocol[oc].e));
 		w = l > w ? l : w;
 	}
-	fprintf(f, "%-*s  %-24s  %-24s  %s\n", (int)w, "column", "min", "mean",
-	        "max");
-	for (oc = 0; oc < bt->nocol; oc++) {
+	rc = brt_out_printf(o, "%-*s  %-24s  %-24s  %s", (int)w, "column",
+	                    "min", "mean", "max");
+	if (rc == BRT_OK)
+		rc = brt_out_endrow(o);
+	for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++) {
 		const size_t j = bt->ocol[oc].j, ny = bt->b->ny;
 		double mn = r->y[brt_batch_at(0, j, ny)], mx = mn, sum = 0;
 		double comp = 0, mean;
@@ -1570,13 +1575,13 @@ write_stats(const Batch *bt, Out *o)
 		mean = (sum + comp) / (double)r->n;
 		if (nan)
 			mn = mx = mean = NAN;
-		fprintf(f, "%-*s  %-24.17g  %-24.17g  %.17g\n", (int)w,
-		        colname(a, sizeof a, bt->ocol[oc].f, bt->ocol[oc].e), mn,
-		        mean, mx);
-		if (ferror(f))
-			return out_failed(o);
+		rc = brt_out_printf(o, "%-*s  %-24.17g  %-24.17g  %.17g", (int)w,
+		                    colname(a, sizeof a, bt->ocol[oc].f,
+		                            bt->ocol[oc].e), mn, mean, mx);
+		if (rc == BRT_OK)
+			rc = brt_out_endrow(o);
 	}
-	return BRT_OK;
+	return rc;
 }
 
 static void
@@ -1606,17 +1611,19 @@ brt_batch_main(const brt_Batch *b, int argc, char **argv)
 	Out out, tro, sto;
 	size_t n = 0;
 	double t0, secs = 0;
-	char hb[32], err[512] = "", where[64];
-	int rc, rc2, gpu, used = 1, checking = 0;
+	char hb[32], err[512] = "", where[64], *done = NULL;
+	int rc, rc2, gpu, used = 1, checking = 0, sig, traced = 0;
 
 	if ((rc = check_batch(b)) != BRT_OK)
 		return rc;
+	brt_signals_install();
 	m = b->model;
 	memset(&bt, 0, sizeof bt);
 	memset(&ck, 0, sizeof ck);
 	memset(&out, 0, sizeof out);
 	memset(&tro, 0, sizeof tro);
 	memset(&sto, 0, sizeof sto);
+	out.fd = tro.fd = sto.fd = -1;
 	bt.b = b;
 	bt.m = m;
 	bt.bo.seed = 1;
@@ -1673,19 +1680,24 @@ brt_batch_main(const brt_Batch *b, int argc, char **argv)
 	}
 
 	/* open the files before the run, so that a bad path fails at once */
-	if ((rc = out_open(&out, m, "outputs", bt.o.out)) != BRT_OK)
+	if ((rc = brt_out_open(&out, m, "outputs", bt.o.out)) != BRT_OK)
 		goto out;
-	if (bt.bo.trace_out && (rc = out_open(&tro, m, "trace",
+	if (bt.bo.trace_out && (rc = brt_out_open(&tro, m, "trace",
 	                                      bt.bo.trace_out)) != BRT_OK)
 		goto close;
-	if (bt.bo.stats_out && (rc = out_open(&sto, m, "stats",
+	if (bt.bo.stats_out && (rc = brt_out_open(&sto, m, "stats",
 	                                      bt.bo.stats_out)) != BRT_OK)
 		goto close;
 	if (bt.bo.stats && !bt.bo.stats_out) {
 		sto.m = m;
 		sto.what = "stats";
 		sto.path = "<stderr>";
-		sto.f = stderr;
+		sto.fd = STDERR_FILENO;
+	}
+	if (!gpu && !(done = calloc((n + CHUNK - 1) / CHUNK, 1))) {
+		brt_error(m, "out of memory");
+		rc = BRT_EFAIL;
+		goto close;
 	}
 
 	t0 = now();
@@ -1698,27 +1710,43 @@ brt_batch_main(const brt_Batch *b, int argc, char **argv)
 			goto close;
 		}
 	} else
-		used = run_cpu(b, &bt.r, bt.nthreads);
+		used = run_cpu(b, &bt.r, bt.nthreads, done);
 	secs = now() - t0;
+	if ((sig = brt_signal_caught()) != 0) {
+		/* what finished is kept: the outputs of those instances, the
+		 * trace if every traced one finished; no statistics */
+		size_t nf = done ? finished(&bt, done, &traced) : n;
+		fprintf(stderr, "%s: interrupted: %zu of %zu instances finished; "
+		        "the outputs list those%s\n", m->name, nf, n,
+		        tro.fd < 0 ? "" : traced ? ", the trace is whole"
+		        : ", the trace has its header only");
+		rc = write_outputs(&bt, &out, done);
+		if (rc == BRT_OK && tro.fd >= 0 && traced)
+			rc = write_trace(&bt, &tro, 0);
+		if (rc == BRT_OK)
+			rc = BRT_ESIGNAL + sig;
+		goto close;
+	}
 	if (checking) {
-		run_cpu(b, &ck.r, team(bt.bo.threads, ck.r.n));
+		run_cpu(b, &ck.r, team(bt.bo.threads, ck.r.n), NULL);
 		if ((rc = check_compare(&bt, &ck)) != BRT_OK)
 			goto close;
 	}
 
-	rc = write_outputs(&bt, &out);
-	if (rc == BRT_OK && tro.f)
-		rc = write_trace(&bt, &tro);
-	if (rc == BRT_OK && sto.f)
+	rc = write_outputs(&bt, &out, NULL);
+	if (rc == BRT_OK && tro.fd >= 0)
+		rc = write_trace(&bt, &tro, 1);
+	if (rc == BRT_OK && sto.fd >= 0)
 		rc = write_stats(&bt, &sto);
+	if (rc >= BRT_ESIGNAL)
+		fprintf(stderr, "%s: interrupted while writing the results: each "
+		        "file ends at its last whole row\n", m->name);
 close:
-	rc2 = out_close(&out);
+	rc2 = brt_out_close(&out);
 	rc = rc == BRT_OK ? rc2 : rc;
-	rc2 = out_close(&tro);
+	rc2 = brt_out_close(&tro);
 	rc = rc == BRT_OK ? rc2 : rc;
-	if (sto.f == stderr)
-		sto.f = NULL;
-	rc2 = out_close(&sto);
+	rc2 = brt_out_close(&sto);
 	rc = rc == BRT_OK ? rc2 : rc;
 	if (rc == BRT_OK && !bt.o.quiet) {
 		if (gpu)
@@ -1734,6 +1762,7 @@ close:
 out:
 	if (checking)
 		check_free(&ck);
+	free(done);
 	free_batch(&bt);
 	return rc;
 }

@@ -233,6 +233,10 @@ void brt_input_free(brt_Input *in);
 void brt_input_fill(brt_Input *in, const brt_Model *m, double t, int rates,
                     void *u);
 
+/* A run of more steps than this is warned of (args.c): 10^15, the most
+ * brt_grid_init takes, would run for weeks. */
+#define BRT_MANY_STEPS 1000000000LL
+
 /* ---- trace.c ------------------------------------------------------------ */
 
 /* A file of CSV rows that always ends at a whole row (trace.c). */

@@ -57,7 +57,8 @@ out_fail(brt_Out *o, int err)
 	if (o->failed)
 		return BRT_EFAIL;
 	if (!o->own)
-		brt_error(o->m, "writing the %s to stdout: %s", o->what,
+		brt_error(o->m, "writing the %s to %s: %s", o->what,
+		          o->fd == STDERR_FILENO ? "stderr" : "stdout",
 		          strerror(err));
 	else
 		brt_error(o->m, "cannot write %s '%s': %s", o->what, o->path,
@@ -66,9 +67,10 @@ out_fail(brt_Out *o, int err)
 		brt_note(o->m, "the %s ends inside a row: it could not be cut "
 		         "back to its last whole row", o->what);
 	else
-		brt_note(o->m, "the %s ends with a whole row: %lld lines "
-		         "reached %s%s%s", o->what, o->rows_out,
-		         o->own ? "'" : "", o->own ? o->path : "stdout",
+		brt_note(o->m, "%lld whole lines of the %s reached %s%s%s, "
+		         "no part of a line after them", o->rows_out, o->what,
+		         o->own ? "'" : "", o->own ? o->path
+		         : o->fd == STDERR_FILENO ? "stderr" : "stdout",
 		         o->own ? "'" : "");
 	o->failed = 1;
 	return BRT_EFAIL;
@@ -251,8 +253,6 @@ flush(brt_Out *o, int gentle)
 int
 brt_out_endrow(brt_Out *o)
 {
-	int rc;
-
 	if (o->failed)
 		return BRT_EFAIL;
 	if (!room(o, 1))
@@ -262,11 +262,7 @@ brt_out_endrow(brt_Out *o)
 	o->rows++;
 	if (o->whole < (o->regular ? (size_t)FILE_CHUNK : (size_t)PIPE_BUF))
 		return BRT_OK;
-	rc = flush(o, 0);
-	if (rc >= BRT_ESIGNAL)
-		fprintf(stderr, "%s: interrupted while writing the %s: it ends "
-		        "at its last whole row\n", o->m->name, o->what);
-	return rc;
+	return flush(o, 0);
 }
 
 int
@@ -364,6 +360,9 @@ brt_trace_row(void *ctx, double t, const void *x, const void *y)
 		rc = brt_out_endrow(&tr->out);
 	if (rc == BRT_OK)
 		tr->rows++;
+	if (rc >= BRT_ESIGNAL)
+		fprintf(stderr, "%s: interrupted while writing the trace: it ends "
+		        "at its last whole row\n", tr->m->name);
 	return rc;
 }
 

@@ -105,7 +105,7 @@ fi
 same "$(cat status.txt)" 1
 same "$(cat out.txt)" "$header"
 has err.txt "osc: error: writing the trace to stdout: Broken pipe"
-has err.txt "osc: note: the trace ends with a whole row: "
+has err.txt " whole lines of the trace reached stdout, no part of a line after them"
 
 { "$osc" --help 2> err.txt; echo $? > status.txt; } | head -n 1 > /dev/null
 # (--help is short enough to fit a pipe: 0, or 1 if the reader was quicker)
@@ -116,7 +116,7 @@ case $(cat status.txt) in 0|1) ;; *) echo "FAIL: --help | head: $(cat status.txt
 if [ "$(id -u)" = 0 ] && mkdir -p disk && mount -t tmpfs -o size=64k tmpfs disk 2>/dev/null; then
 	expect 1 "$osc" --stop 1000 --out disk/t.csv
 	has err.txt "osc: error: cannot write trace 'disk/t.csv': No space left on device"
-	has err.txt "osc: note: the trace ends with a whole row: "
+	has err.txt " whole lines of the trace reached 'disk/t.csv', no part of a line after them"
 	whole disk/t.csv
 	same "$(tail -c 1 disk/t.csv | od -An -c | tr -d ' ')" '\n'
 	umount disk
@@ -150,6 +150,14 @@ same "$(cat status.txt)" 143
 [ ! -e late.txt ] || { echo "FAIL: SIGTERM did not stop a write blocked on a pipe"; fail=1; }
 has err.txt "osc: interrupted while writing the trace: it ends at its last whole row"
 whole piped.csv
+
+# 10^10 steps: a warning before the run starts (SIGTERM ends it here)
+signal TERM 143 "$osc" --step 1e-9 --stop 10 --decimate 100000 --out many.csv
+has err.txt "osc: warning: --stop 10 with --step 1e-09 makes 10000000000 steps, more than 1e9: this run will take long (SIGINT stops it at a whole row)"
+whole many.csv
+# 10^15 + 1 would be too many for the grid's exact times: refused
+expect 2 "$osc" --step 1e-15 --stop 2 --out never.csv
+has err.txt "osc: error: --stop 2 with --step 1e-15 makes more than 1e15 steps"
 
 # ---- --stop-on-overrun: no machine makes a step of 0.1 us ----
 expect 1 "$osc" --realtime --stop-on-overrun --step 1e-7 --stop 1 --out rt.csv

@@ -776,8 +776,8 @@ START_TEST(trace_dev_full)
 	ck_assert_int_eq(rc, 1);
 	ck_assert_str_eq(err, "osc: error: cannot write trace '/dev/full': "
 	                 "No space left on device\n"
-	                 "osc: note: the trace ends with a whole row: 0 lines "
-	                 "reached '/dev/full'\n");
+	                 "osc: note: 0 whole lines of the trace reached "
+	                 "'/dev/full', no part of a line after them\n");
 }
 END_TEST
 

@@ -265,6 +265,51 @@ fi
 expect 1 "$batch" --out no-such-dir/x.csv
 has err.txt "osc: error: cannot create outputs 'no-such-dir/x.csv'"
 
+# whole rows, whatever stops the writing (runtime/trace.c): a closed pipe
+# is an error with a message (SIGPIPE used to kill the batch unreported)
+{ "$batch" --instances 100000 --out - 2> err.txt; echo $? > status.txt; } | head -n 1 > out.txt
+same "$(cat status.txt)" 1 "--out - | head -1"
+has err.txt "osc: error: writing the outputs to stdout: Broken pipe"
+has err.txt " whole lines of the outputs reached stdout, no part of a line after them"
+# a full disk part way (a 64 KiB tmpfs, as root): cut back to a whole row
+if [ "$(id -u)" = 0 ] && mkdir -p disk && mount -t tmpfs -o size=64k tmpfs disk 2>/dev/null; then
+	expect 1 "$batch" --instances 2000 --out disk/o.csv
+	has err.txt "osc: error: cannot write outputs 'disk/o.csv': No space left on device"
+	same "$(tail -c 1 disk/o.csv | od -An -c | tr -d ' ')" '\n' "the full disk's last byte"
+	same "$(awk -F, 'NR == 1 { n = NF } NF != n { bad++ } END { print bad + 0 }' disk/o.csv)" 0 \
+		"rows of the full disk's file with the header's field count"
+	umount disk
+else
+	echo "note: no tmpfs (not root?): the part-way full disk is not tested"
+fi
+# SIGTERM during the run: the instances that finished are written, whole
+# rows, and the status says the signal (a signal used to lose them all)
+rm -f pid.txt
+( while [ ! -s pid.txt ]; do sleep 0.05; done; sleep 0.5; kill -TERM "$(cat pid.txt)" ) &
+killer=$!
+sh -c 'echo $$ > pid.txt; exec "$@"' sh "$batch" --threads 1 --instances 20000 \
+	--stop 100 --out sig.csv > out.txt 2> err.txt
+got=$?
+wait "$killer"
+same "$got" 143 "SIGTERM during a batch run"
+has err.txt "osc: interrupted: "
+has err.txt " of 20000 instances finished; the outputs list those"
+nk=$(sed -n 's/.*interrupted: \([0-9]*\) of.*/\1/p' err.txt)
+same "$(($(wc -l < sig.csv) - 1))" "$nk" "rows of the interrupted outputs"
+[ "${nk:-0}" -gt 0 ] && [ "$nk" -lt 20000 ] || { echo "FAIL: $nk instances finished"; fail=1; }
+# each finished instance's row is the one a whole run gives
+k=$(sed -n 2p sig.csv | cut -d, -f1)
+expect 0 "$batch" --instances 1 --stop 100 --out one.csv
+same "$(sed -n 2p one.csv | cut -d, -f2-)" "$(sed -n 2p sig.csv | cut -d, -f2-)" "instance $k's row"
+# an absurd instance count fails at once, before any loop over them
+expect 1 timeout 10 "$batch" --instances 9223372036854775807
+has err.txt "osc: error: 9223372036854775807 instances need at least "
+has err.txt "more than this machine's memory"
+# a --params file with a byte-order mark: the header is read as such
+printf '\357\273\277w\n2\n' > bom.csv
+expect 0 "$batch" --params bom.csv --out bom.out.csv
+same "$(sed -n 1p bom.out.csv | cut -d, -f1,2)" "instance,w" "--params with a byte-order mark"
+
 # ---- the GPU path, on a fake GPU that runs the CPU code ----
 expect 0 "$gpu" --sweep w=1:3:5 --out g.csv
 has err.txt "osc: 5 instances, 500 steps of 0.01 (rk4) in "
