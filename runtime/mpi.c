@@ -136,7 +136,29 @@ typedef struct {
 	int waiting;          /* the peer this rank waits on now, or -1 */
 	int query, reply;     /* ask()'s buffers, which outlive its requests */
 	double loop;          /* seconds in the simulation loop */
+	brt_Trace *tr;        /* rank 0: the trace, closed on a signal */
 } Driver;
+
+/* Rank 0, after SIGINT or SIGTERM (brt_signals_install): closes the
+ * trace, which so ends with the last whole row, says so, and ends the
+ * job with 128 + the signal.  The other ranks cannot be asked to stop at
+ * the same step without one more message per step, so MPI_Abort ends
+ * them; only rank 0 writes files.  Does nothing without a signal. */
+static void
+stop_on_signal(Driver *d)
+{
+	char tb[32];
+	int sig = brt_signal_caught();
+
+	if (d->rank != 0 || !sig)
+		return;
+	if (d->tr)
+		brt_trace_close(d->tr);
+	fprintf(stderr, "%s: interrupted at t = %s: the trace ends at the last "
+	        "complete step\n", d->name, brt_fmtnum(tb, sizeof tb, d->t));
+	MPI_Abort(MPI_COMM_WORLD, BRT_ESIGNAL + sig);
+	_exit(BRT_ESIGNAL + sig);
+}
 
 /* ---- the watchdog ------------------------------------------------------- */
 
@@ -279,6 +301,7 @@ complete(Driver *d, Plan *pl)
 					break;
 				}
 			}
+		stop_on_signal(d);
 		if (!timing) {
 			start = now();
 			timing = 1;
@@ -887,11 +910,13 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 		if (brt_grid_row(&g, k, o->decimate)) {
 			r->outputs(t, x, u, p, y, &cut);
 			if (d->rank == 0 && brt_trace_row(tr, t, x, y) != BRT_OK) {
+				stop_on_signal(d);
 				MPI_Abort(MPI_COMM_WORLD, BRT_EFAIL);
 				_exit(BRT_EFAIL);
 			}
 			st->rows += d->rank == 0;
 		}
+		stop_on_signal(d);
 		if (k == g.n)
 			break;
 		r->step((brt_Method)o->method, t, brt_grid_step(&g, k), x, u, p,
@@ -948,6 +973,9 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 	d.waiting = -1;
 	MPI_Comm_dup(MPI_COMM_WORLD, &d.wd);
 
+	/* rank 0 stops the job on SIGINT or SIGTERM, after a whole row */
+	if (d.rank == 0)
+		brt_signals_install();
 	if ((rc = identify(pt, d.rank, d.size)) != BRT_OK)
 		goto out;
 	p = alloc(&d, m->sizeof_params);
@@ -974,6 +1002,8 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 		    != BRT_OK)
 			brt_trace_close(&tr);
 		tr.m = &d.named;        /* later failures name the rank */
+		if (rc == BRT_OK)
+			d.tr = &tr;
 	}
 	MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
 	if (rc != BRT_OK)

@@ -64,4 +64,36 @@ else
 	sed 's/^/    /' "$tmp/out" | head -20
 	fail=1
 fi
+# SIGTERM or SIGINT to rank 0 (the one that writes the trace): the job
+# ends with 128 + the signal, rank 0 says so, and the trace ends with a
+# whole row (it used to stop wherever stdio's buffer did, unreported).
+# Rank 0 is started through sh, which writes its pid, then execs it.
+for sig in TERM:143 INT:130; do
+	name=${sig%:*} want=${sig#*:}
+	rm -f "$tmp/pid0" "$tmp/sig.csv"
+	( while [ ! -s "$tmp/pid0" ]; do sleep 0.05; done
+	  sleep 1; kill -"$name" "$(cat "$tmp/pid0")" ) &
+	killer=$!
+	# shellcheck disable=SC2086 # $mpi_extra: empty or one word
+	timeout 60 mpirun $mpi_extra \
+		-np 1 sh -c 'echo $$ > "$0"; exec "$@"' "$tmp/pid0" "$same2" --stop 1e6 --out "$tmp/sig.csv" : \
+		-np 1 "$same2" --stop 1e6 --out "$tmp/sig.csv" > "$tmp/out" 2>&1
+	st=$?
+	wait "$killer"
+	why=
+	[ "$st" -eq "$want" ] || why="exit status $st, not $want"
+	grep -q "rank 0: interrupted at t = .*: the trace ends at the last complete step" "$tmp/out" ||
+		why="$why; no message"
+	[ "$(tail -c 1 "$tmp/sig.csv" | od -An -c | tr -d ' ')" = '\n' ] ||
+		why="$why; the trace does not end with a line end"
+	bad=$(awk -F, 'NR == 1 { n = NF } NF != n { b++ } END { print b + 0 }' "$tmp/sig.csv")
+	[ "$bad" = 0 ] || why="$why; $bad rows without the header's field count"
+	if [ -z "$why" ]; then
+		echo "ok SIG$name to rank 0 (status $st, $(wc -l < "$tmp/sig.csv") lines)"
+	else
+		echo "FAIL SIG$name to rank 0: $why"
+		sed 's/^/    /' "$tmp/out" | head -20
+		fail=1
+	fi
+done
 exit $fail
