@@ -227,6 +227,13 @@ same "$(sed -n 2p out.txt)" "0,1,1,0,0,4,0,0"
 # ... and SIGTERM stops a run that waits for the FIFO's writer at once
 signal TERM 143 timeout -s KILL 5 "$osc" --input in.fifo --out never.csv
 has err.txt "osc: interrupted while opening input 'in.fifo'"
+# ... and one that waits for data from a writer that sends none
+sleep 5 > in.fifo &
+writer=$!
+signal TERM 143 timeout -s KILL 5 "$osc" --input in.fifo --out never.csv
+kill "$writer" 2> /dev/null
+wait "$writer" 2> /dev/null
+has err.txt "osc: interrupted while reading input 'in.fifo'"
 # values -1e308 and 1e308 one second apart: the slope overflows, the
 # value never does: exactly -1e308 at 0, 0 at 0.5 (the mean), 1e308 at 1
 printf 'time,u\n0,-1e308\n1,1e308\n' > huge.csv
