@@ -67,12 +67,15 @@ fi
 # SIGTERM or SIGINT to rank 0 (the one that writes the trace): the job
 # ends with 128 + the signal, rank 0 says so, and the trace ends with a
 # whole row (it used to stop wherever stdio's buffer did, unreported).
-# Rank 0 is started through sh, which writes its pid, then execs it.
+# Rank 0 is started through sh, which writes its pid, then execs it; the
+# signal comes once the trace has rows (so the loop runs, however slowly
+# MPI started).
 for sig in TERM:143 INT:130; do
 	name=${sig%:*} want=${sig#*:}
 	rm -f "$tmp/pid0" "$tmp/sig.csv"
-	( while [ ! -s "$tmp/pid0" ]; do sleep 0.05; done
-	  sleep 1; kill -"$name" "$(cat "$tmp/pid0")" ) &
+	( i=0
+	  while [ ! -s "$tmp/sig.csv" ] && [ "$i" -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+	  sleep 0.2; kill -"$name" "$(cat "$tmp/pid0")" ) &
 	killer=$!
 	# shellcheck disable=SC2086 # $mpi_extra: empty or one word
 	timeout 60 mpirun $mpi_extra \
