@@ -251,8 +251,7 @@ typedef struct {
 	int cut;              /* a failed file could not be cut back */
 	char *buf;            /* rows not yet written, then the row begun */
 	size_t len, whole, cap;   /* bytes in buf, of them whole rows, room */
-	long long base;       /* the file's offset when opened */
-	long long written;    /* bytes written since */
+	long long written;    /* bytes written */
 	long long at_row;     /* of them, up to the end of the last whole row */
 	long long rows;       /* rows ended */
 	long long rows_out;   /* lines that reached the file */

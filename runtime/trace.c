@@ -102,10 +102,6 @@ brt_out_open(brt_Out *o, const brt_Model *m, const char *what,
 		o->own = 1;
 	}
 	o->regular = fstat(o->fd, &st) == 0 && S_ISREG(st.st_mode);
-	if (o->regular) {
-		off_t at = lseek(o->fd, 0, SEEK_CUR);
-		o->base = at > 0 ? (long long)at : 0;
-	}
 	return BRT_OK;
 }
 
@@ -214,11 +210,14 @@ flush(brt_Out *o, int gentle)
 			continue;
 		if (w < 0) {
 			err = errno;
-			/* a regular file is cut back to its last whole row */
+			/* a regular file is cut back to its last whole row: by
+			 * the part of a row just written, from where the file
+			 * offset is now (stderr may share the file: 2>&1) */
 			if (o->written != o->at_row) {
-				if (o->regular && ftruncate(o->fd, (off_t)(o->base
-				    + o->at_row)) == 0 && lseek(o->fd, (off_t)(o->base
-				    + o->at_row), SEEK_SET) >= 0)
+				off_t cur = o->regular ? lseek(o->fd, 0, SEEK_CUR) : -1;
+				off_t to = cur - (off_t)(o->written - o->at_row);
+				if (cur >= 0 && to >= 0 && ftruncate(o->fd, to) == 0
+				 && lseek(o->fd, to, SEEK_SET) >= 0)
 					o->written = o->at_row;
 				else
 					o->cut = 1;
