@@ -276,19 +276,23 @@ brt_out_close(brt_Out *o)
 	}
 	if (!o->failed && o->whole > 0) {
 		rc2 = flush(o, brt_signal_caught() != 0);
-		if (rc2 >= BRT_ESIGNAL) {
-			/* a second try, not waiting: the rows the reader takes */
+		/* interrupted: a second try, not waiting, writes the rows the
+		 * reader takes and drops the others */
+		if (rc2 >= BRT_ESIGNAL)
 			rc2 = flush(o, 1);
-		}
-		if (rc == BRT_OK && rc2 != BRT_OK && rc2 < BRT_ESIGNAL)
+		if (rc == BRT_OK && rc2 != BRT_OK)
 			rc = rc2;
 		if (o->whole > 0)
 			o->dropped += rows_in(o->buf, o->whole);
 	}
-	if (o->dropped > 0 && !o->failed)
+	if (o->dropped > 0 && !o->failed) {
 		brt_note(o->m, "%lld rows of the %s were not written: its reader "
 		         "took no more after the signal; it ends with a whole row",
 		         o->dropped, o->what);
+		/* a file short of rows is never a success */
+		if (rc == BRT_OK)
+			rc = BRT_ESIGNAL + brt_signal_caught();
+	}
 	if (o->own && close(o->fd) != 0 && rc == BRT_OK)
 		rc = out_fail(o, errno);
 	o->fd = -1;
