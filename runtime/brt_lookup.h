@@ -99,15 +99,18 @@ static inline BLOCKC_HOSTDEV double
 brt_lut_limit(int D, int M, const double *c, const double (*wv)[4],
               const double (*ws)[4], const double *x)
 {
-	double P[1 << BRT_LUT_MAXDIMS] = {0.0};
+	double P[1 << BRT_LUT_MAXDIMS] = {0.0}, big = 0.0;
 	int bits = M == 2 ? 1 : 2, ncoef = 1 << (bits * D), inf = 0, lin = 0;
 	int S, a, k, p;
 
 	for (k = 0; k < D; k++) {
 		if (x[k] != 0.0)
 			lin |= 1 << k;
-		if (!BRT_LUT_FINITE(x[k]))
+		if (!BRT_LUT_FINITE(x[k])) {
 			inf |= 1 << k;
+			/* +inf, taken from the input (no 1.0 / 0.0 in CUDA) */
+			big = x[k] < 0.0 ? -x[k] : x[k];
+		}
 	}
 	for (S = 0; S < 1 << D; S++) {
 		double C = 0.0;
@@ -142,9 +145,9 @@ brt_lut_limit(int D, int M, const double *c, const double (*wv)[4],
 				sum += t;
 		}
 		if (sum > 0.0)
-			return 1.0 / 0.0;
+			return big;
 		if (sum < 0.0)
-			return -1.0 / 0.0;
+			return -big;
 		if (sum != sum)
 			return sum;
 	}
@@ -187,12 +190,24 @@ brt_lut_frac(double u, const double *bp, int n, int i, int extrap)
 	return num / den;
 }
 
-/* The weights of a linear piece's two ends as brt_lut_limit takes them:
- * 1 - f and f are 1 + f (-1) and 0 + f 1. */
-static const double brt_lut_lin_wv[BRT_LUT_MAXDIMS][4] = {
-	{1.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}};
-static const double brt_lut_lin_ws[BRT_LUT_MAXDIMS][4] = {
-	{-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}};
+/* brt_lut_limit of the D-linear piece with corner values c at fractions
+ * f: the weights of a piece's two ends, 1 - f and f, are 1 + f (-1) and
+ * 0 + f 1.  (Local arrays: CUDA device code sees no host constants.) */
+static inline BLOCKC_HOSTDEV double
+brt_lut_linlimit(int D, const double *c, const double *f)
+{
+	double wv[BRT_LUT_MAXDIMS][4], ws[BRT_LUT_MAXDIMS][4];
+	int k;
+
+	for (k = 0; k < D; k++) {
+		wv[k][0] = 1.0;
+		wv[k][1] = 0.0;
+		ws[k][0] = -1.0;
+		ws[k][1] = 1.0;
+	}
+	return brt_lut_limit(D, 2, c, (const double (*)[4])wv,
+	                     (const double (*)[4])ws, f);
+}
 
 /* 1-D: y = (1 - f) y[i] + f y[i+1], exact at every breakpoint. */
 static inline BLOCKC_HOSTDEV double
@@ -204,7 +219,7 @@ brt_lut_lin1(double u, const double *d, int n, int extrap, int guess)
 	double v = (1.0 - f) * y[i] + f * y[i + 1];
 	if (BRT_LUT_FINITE(v) || u != u)
 		return v;
-	return brt_lut_limit(1, 2, y + i, brt_lut_lin_wv, brt_lut_lin_ws, &f);
+	return brt_lut_linlimit(1, y + i, &f);
 }
 
 /* 2-D: bilinear over the piece around (u1, u2). */
@@ -228,7 +243,7 @@ brt_lut_lin2(double u1, double u2, const double *d, int n1, int n2,
 	c[3] = r1[1];
 	x[0] = f;
 	x[1] = g;
-	return brt_lut_limit(2, 2, c, brt_lut_lin_wv, brt_lut_lin_ws, x);
+	return brt_lut_linlimit(2, c, x);
 }
 
 /* Flat and nearest ignore extrap: they always clip.  A NaN input gives
@@ -302,8 +317,7 @@ brt_lut_gridn(int kind, int D, const double *u, const double *d,
 				o += ((c >> (D - 1 - k)) & 1) * stride[k];
 			corner[c] = bp[o];
 		}
-		return brt_lut_limit(D, 2, corner, brt_lut_lin_wv,
-		                     brt_lut_lin_ws, f);
+		return brt_lut_linlimit(D, corner, f);
 	}
 	return y;
 }
