@@ -244,7 +244,9 @@ cell(const Block *b, const Csv *f, const CsvRow *r, int c, double *v)
 		return 1;
 	at.file = f->path;
 	at.line = r->line;
-	diag_error(at, "cell %d is not a number: '%s'", c + 1, r->cell[c]);
+	/* not its text: a file= may name any readable file, whose contents
+	 * should not reach a build log */
+	diag_error(at, "column %d is not a number", c + 1);
 	diag_note(b->loc, "in the table file of %s '%s'", bk_typename(b),
 	          b->path);
 	return 0;
@@ -308,10 +310,18 @@ from_file(const Block *b, Lut *L, const char *name, double **bp,
 		           bpname(b, 0));
 		return 0;
 	}
-	if (!csv_read(path, &f)) {
-		diag_error(b->loc, "cannot read the table file '%s' of %s '%s': %s",
-		           path, bk_typename(b), b->path, strerror(errno));
-		return 0;
+	{
+		int nerr = diag_nerr;
+		if (!csv_read(path, &f)) {
+			if (diag_nerr > nerr)   /* it said why, at its line */
+				diag_note(b->loc, "in the table file of %s '%s'",
+				          bk_typename(b), b->path);
+			else
+				diag_error(b->loc, "cannot read the table file '%s' of %s "
+				           "'%s': %s", path, bk_typename(b), b->path,
+				           strerror(errno));
+			return 0;
+		}
 	}
 	if (f.nrows == 0 || (f.nrows == 1 && (D == 2 || isheader(&f.row[0])))) {
 		diag_error(b->loc, "the table file '%s' of %s '%s' has no data "
