@@ -1471,7 +1471,7 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_printf(o, "\t%s,\n\t%d,\n\t", m->memory ? "update_" : "NULL",
 	           m->nrates > 0);
 	rk_mask(o, m->methods);
-	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n};\n", counts[4],
+	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n\t1,\n};\n", counts[4],
 	           counts[4] ? xprintf("%s_derived_fields", nm) : "NULL",
 	           has_checks(m) ? "check_params_" : "NULL");
 }

@@ -466,7 +466,12 @@ brt_parse_kind(brt_Options *o, const brt_Model *m, void *p,
 	m->derive_params(p);
 	{
 		char buf[512];
-		const char *why = brt_check_params(m, p, buf, sizeof buf);
+		void *d = brt_default_params(m);
+		const char *why;
+		if (!d)
+			return BRT_EFAIL;
+		why = brt_check_params(m, p, d, buf, sizeof buf);
+		free(d);
 		if (why) {
 			brt_error(m, "the parameter values given do not fit the "
 			          "model: %s", why);

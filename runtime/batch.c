@@ -793,6 +793,7 @@ typedef struct {
 	                       * struct per thread, for the set-up */
 	size_t *bad;          /* the first instance whose parameters fail
 	                       * brt_check_params, or n */
+	void *pdef;           /* the model's default Params, derived */
 } Batch;
 
 static double
@@ -1181,7 +1182,7 @@ setup_range(const Batch *bt, size_t k0, size_t k1, double *ws)
 		for (c = 0; c < bt->ncol; c++)
 			BRT_AT(pk, bt->col[c].f->offset)[bt->col[c].e] = v[c];
 		m->derive_params(pk);
-		if (brt_check_params(m, pk, NULL, 0) && k < *bt->bad) {
+		if (brt_check_params(m, pk, bt->pdef, NULL, 0) && k < *bt->bad) {
 #ifdef _OPENMP
 #pragma omp critical(brt_batch_bad)
 #endif
@@ -1212,7 +1213,7 @@ bad_params(const Batch *bt, size_t k)
 		BRT_AT(pk, bt->col[c].f->offset)[bt->col[c].e] = v[c];
 	m->derive_params(pk);
 	brt_error(m, "instance %zu: its parameter values do not fit the model: "
-	          "%s", k, brt_check_params(m, pk, buf, sizeof buf));
+	          "%s", k, brt_check_params(m, pk, bt->pdef, buf, sizeof buf));
 	return BRT_EUSAGE;
 }
 
@@ -1616,6 +1617,7 @@ static void
 free_batch(Batch *bt)
 {
 	free(bt->p0);
+	free(bt->pdef);
 	free(bt->bo.sweep);
 	free(bt->bo.random);
 	free(bt->file.col);
@@ -1701,6 +1703,10 @@ brt_batch_main(const brt_Batch *b, int argc, char **argv)
 		goto out;
 	bad = n;
 	bt.bad = &bad;
+	if (!(bt.pdef = brt_default_params(m))) {
+		rc = BRT_EFAIL;
+		goto out;
+	}
 	setup(&bt);
 	if (bad < n && (rc = bad_params(&bt, bad)) != BRT_OK)
 		goto out;

@@ -123,11 +123,15 @@ void brt_usage_options(FILE *f, const brt_Options *o, const brt_Kind *k);
  * the field's width.  Returns BRT_OK, or BRT_EUSAGE after reporting. */
 int brt_set_param(const brt_Model *m, void *p, const char *assign);
 /* NULL if the derived parameters p meet what blockc checked on the
- * diagram's values (m->check_params) and make every coefficient in
- * m->derived_fields finite; else what fails, in buf (n bytes) or a
- * static string. */
-const char *brt_check_params(const brt_Model *m, const void *p, char *buf,
-                             size_t n);
+ * diagram's values (m->check_params) and keep every tunable parameter
+ * and every coefficient in m->derived_fields finite where the model's
+ * derived defaults dflt are; else what fails, in buf (n bytes, or a
+ * static string when buf is NULL). */
+const char *brt_check_params(const brt_Model *m, const void *p,
+                             const void *dflt, char *buf, size_t n);
+/* The model's default parameters, derived, for brt_check_params; NULL
+ * (after a message) when out of memory.  The caller frees it. */
+void *brt_default_params(const brt_Model *m);
 
 /* The method a solver name or alias denotes (ode4, rk4, ...), BRT_CVODE
  * for "cvode", or -1 if the name is unknown. */

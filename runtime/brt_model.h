@@ -137,6 +137,10 @@ typedef struct brt_Model {
 	 * that blockc checked on the diagram's values, else the one it does
 	 * not meet; the member is NULL when the model has none. */
 	const char *(*check_params)(const void *p);
+	/* 1: a tunable parameter must be finite, as blockc requires of the
+	 * diagram's (generated models); 0: the model takes any value (a
+	 * hand-written model may, the runtime's tests inject inf so). */
+	int finite_params;
 } brt_Model;
 
 /* 1 at the sample hits of a discrete rate of `ticks` steps from step

@@ -278,35 +278,43 @@ brt_csv_split(char *line, char **f, int cap)
 	}
 }
 
+/* Element e of field f of the Params struct p. */
+static double
+param_el(const void *p, const brt_Field *f, int e)
+{
+	return ((const double *)(const void *)((const char *)p + f->offset))[e];
+}
+
 const char *
-brt_check_params(const brt_Model *m, const void *p, char *buf, size_t n)
+brt_check_params(const brt_Model *m, const void *p, const void *dflt,
+                 char *buf, size_t n)
 {
 	const char *why = m->check_params ? m->check_params(p) : NULL;
 	int i, e;
 
 	if (why)
 		return why;
-	/* as blockc refuses a parameter that is not finite */
-	for (i = 0; i < m->ntunable; i++) {
+	/* as blockc refuses a parameter that is not finite (where the
+	 * model's own default is) */
+	for (i = 0; m->finite_params && i < m->ntunable; i++) {
 		const brt_Field *f = &m->tunable_fields[i];
-		const double *v = (const double *)(const void *)
-		                  ((const char *)p + f->offset);
-		for (e = 0; e < f->width; e++)
-			if (!isfinite(v[e])) {
+		for (e = 0; e < f->width; e++) {
+			double v = param_el(p, f, e);
+			if (!isfinite(v) && isfinite(param_el(dflt, f, e))) {
 				if (!buf || !n)
 					return "a parameter is not finite";
 				snprintf(buf, n, "parameter '%s'%s is %s, not a finite "
 				         "number", f->name, f->width > 1 ? " has an element "
-				         "that" : "", isnan(v[e]) ? "nan" : "infinite");
+				         "that" : "", isnan(v) ? "nan" : "infinite");
 				return buf;
 			}
+		}
 	}
 	for (i = 0; i < m->nderived; i++) {
 		const brt_Field *f = &m->derived_fields[i];
-		const double *v = (const double *)(const void *)
-		                  ((const char *)p + f->offset);
-		for (e = 0; e < f->width; e++)
-			if (!isfinite(v[e])) {
+		for (e = 0; e < f->width; e++) {
+			double v = param_el(p, f, e);
+			if (!isfinite(v) && isfinite(param_el(dflt, f, e))) {
 				char el[24] = "";
 				if (!buf || !n)
 					return "a coefficient derived from the parameters is "
@@ -315,9 +323,10 @@ brt_check_params(const brt_Model *m, const void *p, char *buf, size_t n)
 					snprintf(el, sizeof el, "[%d]", e);
 				snprintf(buf, n, "block '%s': its coefficient %s%s, derived "
 				         "from the parameters, is %s", f->block, f->name, el,
-				         isnan(v[e]) ? "nan" : v[e] > 0 ? "inf" : "-inf");
+				         isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
 				return buf;
 			}
+		}
 	}
 	return NULL;
 }
@@ -459,4 +468,15 @@ brt_csv_close(brt_CsvFile *c)
 	free(c->line);
 	c->f = NULL;
 	c->line = NULL;
+}
+
+void *
+brt_default_params(const brt_Model *m)
+{
+	void *d = brt_alloc(m, m->sizeof_params);
+	if (d) {
+		m->default_params(d);
+		m->derive_params(d);
+	}
+	return d;
 }

@@ -349,4 +349,5 @@ const brt_Model digital_pid_model = {
 	1u << BRT_RK4,
 	3, digital_pid_derived_fields,
 	NULL,
+	1,
 };

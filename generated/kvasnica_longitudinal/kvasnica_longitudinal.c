@@ -420,4 +420,5 @@ const brt_Model kvasnica_longitudinal_model = {
 	1u << BRT_RK4,
 	8, kvasnica_longitudinal_derived_fields,
 	NULL,
+	1,
 };

@@ -3079,4 +3079,5 @@ const brt_Model lift_table_model = {
 	1u << BRT_RK4,
 	0, NULL,
 	NULL,
+	1,
 };

@@ -229,4 +229,5 @@ const brt_Model mass_spring_damper_model = {
 	1u << BRT_RK4,
 	3, mass_spring_damper_derived_fields,
 	NULL,
+	1,
 };

@@ -298,4 +298,5 @@ const brt_Model pid_loop_model = {
 	1u << BRT_RK4,
 	5, pid_loop_derived_fields,
 	NULL,
+	1,
 };

@@ -220,7 +220,9 @@ same "$(cat err.txt)" "osc: error: cannot read input '/dev/zero': not a regular 
 # a FIFO is a stream the user asked for: read to its end
 rm -f in.fifo
 mkfifo in.fifo
-printf 'time,u\n0,4\n' > in.fifo &
+# (the writer gives up after 10 s, so a run that never opens the FIFO
+# fails the test instead of hanging it)
+timeout 10 sh -c "printf 'time,u\n0,4\n' > in.fifo" &
 expect 0 "$osc" --input in.fifo --stop 0 --quiet
 wait
 same "$(sed -n 2p out.txt)" "0,1,1,0,0,4,0,0"

@@ -71,6 +71,9 @@ expect 2 l/model --param rise=-1
 has err.txt "RateLimiter 'rate' needs rising >= 0"
 expect 2 l/model --param fall=0.1
 has err.txt "RateLimiter 'rate' needs rising >= 0"
+# blockc refuses a parameter that is not finite; so does a run
+expect 2 l/model --param hi=inf
+has err.txt "parameter 'hi' is infinite, not a finite number"
 
 # batch: every instance's values, the first that fails named
 expect 0 "$batch" --sweep 'den[1]=1:2:3' --stop 0.1

@@ -598,4 +598,5 @@ const brt_Model atmos_01_model = {
 	1u << BRT_RK4,
 	1, atmos_01_derived_fields,
 	NULL,
+	1,
 };

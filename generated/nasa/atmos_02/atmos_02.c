@@ -573,4 +573,5 @@ const brt_Model atmos_02_model = {
 	1u << BRT_RK4,
 	0, NULL,
 	NULL,
+	1,
 };

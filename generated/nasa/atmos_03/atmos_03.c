@@ -623,4 +623,5 @@ const brt_Model atmos_03_model = {
 	1u << BRT_RK4,
 	0, NULL,
 	NULL,
+	1,
 };

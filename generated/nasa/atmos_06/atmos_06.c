@@ -581,4 +581,5 @@ const brt_Model atmos_06_model = {
 	1u << BRT_RK4,
 	1, atmos_06_derived_fields,
 	NULL,
+	1,
 };
