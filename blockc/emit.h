@@ -270,7 +270,7 @@ typedef struct {
 	int nmsg;
 	int nslots;
 	double *cost;         /* per rank: estimated operations per stage */
-	char hash[17];        /* of the model's hash and the owners */
+	char hash[17];        /* partition_hash: what the ranks compare */
 } Partition;
 
 /* Assigns every block to a rank: from the diagram's partition attributes
@@ -280,6 +280,13 @@ Partition *partition_model(const Model *m, int ranks);
 /* Appends the cut report: ranks, their blocks and estimated cost, the
  * signals that cross, messages and bytes per step of the model's method. */
 void partition_report(Buf *b, const Model *m, const Partition *pt);
+/* Sets pt->hash, which every rank compares with rank 0's at start-up:
+ * the FNV-1a of the model's structure, the rank count, every block's
+ * owner and the n texts of code[] (the generated <m>.h and <m>.c), so
+ * that any value in them, tunable default or fixed coefficient folded
+ * into an expression, the solver, the rates and the wiring all count,
+ * not the structure alone. */
+void partition_hash(Partition *pt, const Model *m, int n, const Buf *code);
 
 /* ---- rk.c: the fixed-step methods ------------------------------------------ */
 

@@ -380,6 +380,7 @@ emit(const Model *m, const char *outdir, const EmitOptions *opt)
 	if (!opt->quiet)
 		fputs(report.s, stderr);
 	emit_c_sources(m, &t[0], &t[1]);
+	partition_hash(pt, m, 2, t);
 	mpi_c(&t[2], m, pt, report.s);
 	names[0] = xprintf("%s.h", m->name);
 	names[1] = xprintf("%s.c", m->name);

@@ -390,7 +390,6 @@ Partition *
 partition_model(const Model *m, int ranks)
 {
 	Partition *pt = xalloc(sizeof *pt);
-	Buf h = {0};
 	int i, k, cap = 0, nerr = diag_nerr;
 
 	pt->owner = xalloc((size_t)m->nblocks * sizeof *pt->owner + 1);
@@ -448,13 +447,24 @@ partition_model(const Model *m, int ranks)
 		if (pt->eval[EV_DERIVS].block[i] || m->blocks[i].nx)
 			pt->cost[pt->owner[i]] += cost(&m->blocks[i]);
 
+	return pt;
+}
+
+void
+partition_hash(Partition *pt, const Model *m, int n, const Buf *code)
+{
+	Buf h = {0};
+	unsigned long long v;
+	int i;
+
 	buf_printf(&h, "%s %d\n", m->hash, pt->nranks);
 	for (i = 0; i < m->nblocks; i++)
 		buf_printf(&h, "%s %d\n", m->blocks[i].path, pt->owner[i]);
-	snprintf(pt->hash, sizeof pt->hash, "%016llx",
-	         fnv1a(h.s, h.len, FNV_OFFSET));
+	v = fnv1a(h.s, h.len, FNV_OFFSET);
+	for (i = 0; i < n; i++)
+		v = fnv1a(code[i].s ? code[i].s : "", code[i].len, v);
+	snprintf(pt->hash, sizeof pt->hash, "%016llx", v);
 	free(h.s);
-	return pt;
 }
 
 static const char *const kindname[EV_NKINDS] = {"derivatives", "outputs",

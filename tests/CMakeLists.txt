@@ -108,7 +108,29 @@ if(TARGET brt_mpi)
     COMMAND sh ${_mpi}/faults.sh $<TARGET_FILE:kvasnica_longitudinal_mpi>
             $<TARGET_FILE:pid_loop_mpi> $<TARGET_FILE:kvasnica_auto2>)
   set_tests_properties(mpi_faults PROPERTIES RUN_SERIAL TRUE)
+  # Two builds of kvasnica_longitudinal that differ in one fixed
+  # coefficient (den tunable="false", den[2] 1.1338 and 2.1338), made
+  # from the diagram when CMake configures: a job mixing them is refused.
+  file(READ ${PROJECT_SOURCE_DIR}/diagrams/kvasnica_longitudinal.xml _kv)
+  string(REPLACE "<param name=\"den\" value="
+                 "<param name=\"den\" tunable=\"false\" value=" _kv "${_kv}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fixed_a/kvasnica_longitudinal.xml "${_kv}")
+  string(REPLACE "1.1338" "2.1338" _kv "${_kv}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fixed_b/kvasnica_longitudinal.xml "${_kv}")
+  foreach(v a b)
+    blockc_add_mpi_model(NAME kvasnica_longitudinal
+      DIAGRAM ${CMAKE_CURRENT_BINARY_DIR}/fixed_${v}/kvasnica_longitudinal.xml
+      EXECUTABLE kvasnica_fixed_${v})
+  endforeach()
+  add_test(NAME mpi_hash_mixed
+    COMMAND sh ${_mpi}/mixed.sh $<TARGET_FILE:kvasnica_fixed_a>
+            $<TARGET_FILE:kvasnica_fixed_b>)
+  set_tests_properties(mpi_hash_mixed PROPERTIES RUN_SERIAL TRUE)
 endif()
+# The partition hash that the ranks compare covers every value.
+add_test(NAME mpi_hash_values
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi/hash.sh $<TARGET_FILE:blockc>
+          ${PROJECT_SOURCE_DIR}/diagrams/kvasnica_longitudinal.xml)
 
 # The batch target (tests/batch): every instance of a sweep is the single
 # process bit for bit, final outputs and a traced instance's rows; and

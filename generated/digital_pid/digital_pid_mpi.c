@@ -388,7 +388,7 @@ static const brt_Rank digital_pid_ranks[] = {
 
 const brt_Partition digital_pid_partition = {
 	&digital_pid_model,
-	"2e341c5b3f5c0c01",
+	"d30099042bfc8cab",
 	2,
 	6,
 	{0, 2, 2},

@@ -678,7 +678,7 @@ static const brt_Rank kvasnica_longitudinal_ranks[] = {
 
 const brt_Partition kvasnica_longitudinal_partition = {
 	&kvasnica_longitudinal_model,
-	"5e161595b0c11af7",
+	"5b46b500850c3943",
 	5,
 	8,
 	{1, 1, 0},

@@ -326,7 +326,7 @@ static const brt_Rank pid_loop_ranks[] = {
 
 const brt_Partition pid_loop_partition = {
 	&pid_loop_model,
-	"ebf5bceca46f6697",
+	"d1c29dbae73a6a9f",
 	2,
 	6,
 	{2, 2, 0},
