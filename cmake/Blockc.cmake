@@ -8,7 +8,9 @@
 # <model> from them, a two-line main() and the blockc runtime (target brt).
 # A big model's functions go in PARTS further files (blockc --parts; by
 # default one per 2500 blocks of the diagram, none below 5000) that
-# compile in parallel.  NAME must be the diagram's name attribute.  The generated sources are
+# compile in parallel.  NAME must be the diagram's name attribute (read
+# when CMake configures: another name stops it, naming both, since blockc
+# names its files after the diagram).  The generated sources are
 # also available to other targets as the object library <model>_model.
 # DEPENDS names further files the code is made from (the CSV table files
 # of lookup blocks), so that changing one regenerates it too; the MPI
@@ -55,6 +57,57 @@ macro(_blockc_solvers out)
   endif()
 endmacro()
 
+# Stops configuring when the diagram's name attribute (its <diagram
+# name="...">, read when CMake configures; comments skipped) is not
+# NAME: blockc names the files it writes after the diagram, so the build
+# would look for files that are never made.  A diagram made at build time,
+# or one whose name cannot be read here, is left to blockc.
+function(_blockc_check_name fn name diagram)
+  if(NOT EXISTS ${diagram} OR IS_DIRECTORY ${diagram})
+    return()
+  endif()
+  file(READ ${diagram} text LIMIT 1048576)
+  # each comment becomes its line breaks, so that lines keep their numbers
+  string(FIND "${text}" "<!--" a)
+  while(a GREATER -1)
+    string(SUBSTRING "${text}" ${a} -1 rest)
+    string(FIND "${rest}" "-->" e)
+    if(e LESS 0)
+      return()   # an unclosed comment: blockc reports it
+    endif()
+    math(EXPR e "${e} + 3")
+    string(SUBSTRING "${rest}" 0 ${e} comment)
+    string(REGEX REPLACE "[^\n]" "" comment "${comment}")
+    string(SUBSTRING "${text}" 0 ${a} head)
+    string(SUBSTRING "${rest}" ${e} -1 rest)
+    set(text "${head}${comment}${rest}")
+    string(FIND "${text}" "<!--" a)
+  endwhile()
+  string(REGEX MATCH "<diagram[ \t\r\n][^>]*" tag "${text}")
+  if(NOT tag)
+    return()
+  endif()
+  if(tag MATCHES "[ \t\r\n]name[ \t\r\n]*=[ \t\r\n]*\"([^\"]*)\"")
+    set(dname "${CMAKE_MATCH_1}")
+  elseif(tag MATCHES "[ \t\r\n]name[ \t\r\n]*=[ \t\r\n]*'([^']*)'")
+    set(dname "${CMAKE_MATCH_1}")
+  else()
+    return()
+  endif()
+  if(dname STREQUAL name)
+    return()
+  endif()
+  string(FIND "${text}" "${tag}" at)
+  string(SUBSTRING "${text}" 0 ${at} head)
+  string(REGEX REPLACE "[^\n]" "" head "${head}")
+  string(LENGTH "${head}" line)
+  math(EXPR line "${line} + 1")
+  message(FATAL_ERROR "${diagram}:${line}: error: ${fn}(NAME ${name}): the "
+    "diagram is named '${dname}', not '${name}'; blockc writes ${dname}.c "
+    "and ${dname}.h.  Give NAME ${dname}, or rename the diagram "
+    "(<diagram name=\"${name}\">).")
+endfunction()
+
 function(blockc_add_model)
   cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR;SOLVERS;PARTS" "DEPENDS" ${ARGN})
   _blockc_solvers(solvers)
@@ -62,6 +115,7 @@ function(blockc_add_model)
     message(FATAL_ERROR "blockc_add_model needs NAME and DIAGRAM")
   endif()
   get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
+  _blockc_check_name(blockc_add_model ${BM_NAME} ${diagram})
   if(NOT BM_OUTPUT_DIR)
     set(BM_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${BM_NAME}_gen)
   endif()
@@ -137,11 +191,12 @@ function(blockc_add_mpi_model)
   if(NOT BM_EXECUTABLE)
     set(BM_EXECUTABLE ${BM_NAME}_mpi)
   endif()
+  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
+  _blockc_check_name(blockc_add_mpi_model ${BM_NAME} ${diagram})
   if(NOT TARGET brt_mpi)
     message(STATUS "blockc: no MPI, so no ${BM_EXECUTABLE}")
     return()
   endif()
-  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
   if(NOT BM_OUTPUT_DIR)
     set(BM_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${BM_EXECUTABLE}_gen)
   endif()
@@ -212,6 +267,8 @@ function(_blockc_batch_like target suffix)
   if(NOT BM_EXECUTABLE)
     set(BM_EXECUTABLE ${BM_NAME}_${target})
   endif()
+  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
+  _blockc_check_name(blockc_add_${target}_model ${BM_NAME} ${diagram})
   if(NOT TARGET brt_batch)
     message(STATUS "blockc: no batch runtime, so no ${BM_EXECUTABLE}")
     return()
@@ -220,7 +277,6 @@ function(_blockc_batch_like target suffix)
     message(STATUS "blockc: no CUDA compiler, so no ${BM_EXECUTABLE}")
     return()
   endif()
-  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
   if(NOT BM_OUTPUT_DIR)
     set(BM_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${BM_EXECUTABLE}_gen)
   endif()
