@@ -48,6 +48,12 @@ add_dependencies(blockc brt brt_batch)
 # templates) and find_package(Blockc) for a user's project.
 install(TARGETS blockc RUNTIME DESTINATION bin)
 install(TARGETS brt brt_batch ARCHIVE DESTINATION lib)
+# the MPI driver when MPI was found: blockc_add_mpi_model links it (the
+# CUDA programs need no library of their own: brt_batch, the headers and
+# the toolkit's cudart)
+if(TARGET brt_mpi)
+  install(TARGETS brt_mpi ARCHIVE DESTINATION lib)
+endif()
 file(GLOB _brt_headers ${PROJECT_SOURCE_DIR}/runtime/*.h
      ${PROJECT_SOURCE_DIR}/runtime/*.cuh)
 install(FILES ${_brt_headers} DESTINATION include/blockc)

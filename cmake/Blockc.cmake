@@ -323,6 +323,9 @@ function(_blockc_batch_like target suffix)
     # libstdc++'s constexpr fmin/fmax, called from __host__ __device__ code
     target_compile_options(${BM_EXECUTABLE} PRIVATE
       $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr>)
+    if(NOT TARGET CUDA::cudart)
+      find_package(CUDAToolkit REQUIRED)   # a user's project: not found yet
+    endif()
     target_link_libraries(${BM_EXECUTABLE} PRIVATE CUDA::cudart)
   endif()
 endfunction()

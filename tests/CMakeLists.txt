@@ -126,6 +126,12 @@ if(TARGET brt_mpi)
     COMMAND sh ${_mpi}/mixed.sh $<TARGET_FILE:kvasnica_fixed_a>
             $<TARGET_FILE:kvasnica_fixed_b>)
   set_tests_properties(mpi_hash_mixed PROPERTIES RUN_SERIAL TRUE)
+  # find_package(Blockc) after cmake --install: blockc_add_mpi_model
+  # (and, with nvcc, blockc_add_cuda_model) work in a user's project
+  add_test(NAME mpi_installed
+    COMMAND sh ${_mpi}/installed.sh ${PROJECT_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR}/diagrams/pid_loop.xml "${CMAKE_CUDA_COMPILER}")
+  set_tests_properties(mpi_installed PROPERTIES RUN_SERIAL TRUE)
 endif()
 # The partition hash that the ranks compare covers every value.
 add_test(NAME mpi_hash_values
