@@ -1,13 +1,13 @@
 #!/bin/sh
 # deps.sh [--tools] - installs the Debian 12 packages blockc needs, if
-# missing: what builds and runs it, and with --tools what its checks
-# use (scripts/test.sh: valgrind, cppcheck, clang-tidy, clang's
-# runtime for libFuzzer, and Graphviz, which renders blockc graph's
-# output in tests/graph).
+# missing: what builds and runs it, Graphviz included (blockc graph's
+# output is drawn with its dot), and with --tools what its checks use
+# (scripts/test.sh: valgrind, cppcheck, clang-tidy, clang's runtime for
+# libFuzzer).
 set -eu
 pkgs="build-essential cmake pkg-config libxml2-dev libsundials-dev check clang
-      openmpi-bin libopenmpi-dev libomp-dev"
-[ "${1:-}" = --tools ] && pkgs="$pkgs valgrind cppcheck clang-tidy libclang-rt-14-dev graphviz"
+      openmpi-bin libopenmpi-dev libomp-dev graphviz"
+[ "${1:-}" = --tools ] && pkgs="$pkgs valgrind cppcheck clang-tidy libclang-rt-14-dev"
 missing=
 for p in $pkgs; do
 	dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

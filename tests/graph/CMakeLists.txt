@@ -5,3 +5,7 @@
 add_test(NAME graph
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:blockc>
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+# A user's install step (scripts/deps.sh, README's quick start) installs
+# Graphviz, which `blockc graph | dot` needs (deps.sh says which).
+add_test(NAME graph_deps
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/deps.sh ${PROJECT_SOURCE_DIR})
