@@ -296,6 +296,16 @@ void term_print(Buf *b, const Term *t, TermLeaf leaf, void *ctx);
 
 enum { BLOCKC_MAX_RANKS = 4096 };
 
+/* Sizes no real model reaches, which bound the memory and time a diagram
+ * can cost (docs/diagram-format.md, "Limits"): each is refused with a
+ * located error.  A 10^6-element model takes blockc about 2 s and 400 MB
+ * and gives 36 MB of C. */
+enum {
+	BLOCKC_MAX_VALUE = 1000000,     /* elements of one parameter value */
+	BLOCKC_MAX_WIDTH = 100000,      /* elements of one signal */
+	BLOCKC_MAX_SIGNALS = 1000000    /* elements of all signals together */
+};
+
 typedef enum {
 #define BLOCK(id, name, params, formula) BK_##id,
 #include "blocks.def"

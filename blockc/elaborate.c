@@ -693,6 +693,39 @@ someknown(const Model *m, const Block *b)
 	return 0;
 }
 
+/* Runs b's width rule.  A rule may add up its input widths (a Mux), so
+ * inputs wider together than BLOCKC_MAX_SIGNALS are refused first, and
+ * an output wider than BLOCKC_MAX_WIDTH after: each with an error at b,
+ * its outputs then 1 wide so that propagation goes on (elab_model stops
+ * after it).  Returns what the rule returns. */
+static int
+widths(Block *b, int force)
+{
+	long long sum = 0;
+	int j, r;
+
+	for (j = 0; j < b->nin; j++)
+		sum += b->in[j].width;
+	if (sum > BLOCKC_MAX_SIGNALS) {
+		diag_error(b->loc, "the inputs of %s '%s' have %lld elements "
+		           "together; the limit for all signals together is %d",
+		           block_type(b->kind), b->path, sum, BLOCKC_MAX_SIGNALS);
+		for (j = 0; j < b->nout; j++)
+			b->out_width[j] = 1;
+		return 1;
+	}
+	r = block_ops[b->kind]->widths(b, force);
+	for (j = 0; j < b->nout; j++)
+		if (b->out_width[j] > BLOCKC_MAX_WIDTH) {
+			diag_error(b->loc, "output %d of %s '%s' is %d wide; the "
+			           "limit for a signal is %d", j + 1,
+			           block_type(b->kind), b->path, b->out_width[j],
+			           BLOCKC_MAX_WIDTH);
+			b->out_width[j] = 1;
+		}
+	return r;
+}
+
 /* Sets b's input widths from its drivers and runs its width rule. */
 static int
 settle(Model *m, int i, int force)
@@ -701,7 +734,31 @@ settle(Model *m, int i, int force)
 	int j;
 	for (j = 0; j < b->nin; j++)
 		b->in[j].width = m->blocks[b->in[j].block].out_width[b->in[j].port];
-	return block_ops[b->kind]->widths(b, force);
+	return widths(b, force);
+}
+
+/* Refuses a model whose signals have more than BLOCKC_MAX_SIGNALS
+ * elements together, at the block (in document order) that passes it. */
+static void
+signal_total(const Model *m)
+{
+	long long sum = 0;
+	int i, j;
+
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		if (!live(b))
+			continue;
+		for (j = 0; j < b->nout; j++)
+			sum += b->out_width[j];
+		if (sum > BLOCKC_MAX_SIGNALS) {
+			diag_error(b->loc, "with %s '%s' the model's signals have more "
+			           "than %d elements together; the limit is %d",
+			           block_type(b->kind), b->path, BLOCKC_MAX_SIGNALS,
+			           BLOCKC_MAX_SIGNALS);
+			return;
+		}
+	}
 }
 
 /* Worklist form of the fixpoint: a block's rule runs again only when one
@@ -759,7 +816,7 @@ propagate(Model *m)
 					continue;
 				if (pass == 0 && !someknown(m, &m->blocks[i]))
 					continue;
-				if (block_ops[m->blocks[i].kind]->widths(&m->blocks[i], 1))
+				if (widths(&m->blocks[i], 1))
 					break;
 			}
 			if (i < n)
@@ -962,6 +1019,8 @@ elab_model(const Diagram *d)
 		return NULL;
 	split_late(&E);
 	propagate(m);
+	if (diag_nerr == nerr)
+		signal_total(m);
 	if (diag_nerr != nerr)
 		return NULL;
 	portwidths(m);

@@ -583,6 +583,14 @@ binary(Parser *ps, int op, const char *at, Value a, Value b)
 		if (a.cols != b.rows)
 			fail(ps, at, "inner dimensions differ in %dx%d * %dx%d",
 			     a.rows, a.cols, b.rows, b.cols);
+		if ((long long)a.rows * b.cols > BLOCKC_MAX_VALUE ||
+		    (long long)a.rows * b.cols * a.cols > 64LL * BLOCKC_MAX_VALUE)
+			fail(ps, at, "%dx%d * %dx%d is too big a product (%lld "
+			     "elements, %lld multiplications); the limits are %d "
+			     "and %lld", a.rows, a.cols, b.rows, b.cols,
+			     (long long)a.rows * b.cols,
+			     (long long)a.rows * b.cols * a.cols, BLOCKC_MAX_VALUE,
+			     64LL * BLOCKC_MAX_VALUE);
 		return product(a, b);
 	case '/':
 		if (!is_scalar(b))
@@ -755,6 +763,10 @@ join(Parser *ps, List *l, int horiz)
 		} else {
 			rows += r;
 		}
+		if ((long long)rows * cols > BLOCKC_MAX_VALUE)
+			fail(ps, l->at[i], "the concatenation has more than %d "
+			     "elements (%dx%d so far); the limit for a value is %d",
+			     BLOCKC_MAX_VALUE, rows, cols, BLOCKC_MAX_VALUE);
 	}
 	v = mkval(rows, cols);
 	for (i = 0; i < l->n; i++) {

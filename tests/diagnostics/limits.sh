@@ -113,5 +113,68 @@ awk 'BEGIN { n = 100000
 	print "</diagram>" }' >"$tmp/blocks-100000.xml"
 run blocks-100000 15 0
 
+# Widths (issue 16): three parameters, each a concatenation of the one
+# before, ask for a 10^8-wide vector in 4 kB (over 10 GB before); b has
+# 10^6 elements, the limit for a value, and c is refused at its second.
+awk 'BEGIN { print "<diagram name=\"m\">"
+	printf "  <param name=\"a\" tunable=\"false\" value=\"["
+	for (i = 0; i < 1000; i++) printf "1 "
+	print "]\"/>"
+	printf "  <param name=\"b\" tunable=\"false\" value=\"["
+	for (i = 0; i < 1000; i++) printf "a "
+	print "]\"/>"
+	printf "  <param name=\"c\" tunable=\"false\" value=\"["
+	for (i = 0; i < 100; i++) printf "b "
+	print "]\"/>"
+	print "  <block type=\"Constant\" name=\"k\" value=\"c\"/>"
+	print "  <block type=\"Outport\" name=\"y\"/>"
+	print "  <line from=\"k\" to=\"y\"/>"
+	print "</diagram>" }' >"$tmp/value-1e8.xml"
+bs=$(awk 'BEGIN { for (i = 0; i < 100; i++) printf "b "; }')
+run value-1e8 5 1 "$(printf '%s\n%s\n%s' \
+	"%FILE%:4: error: in 'value': the concatenation has more than 1000000 elements (1x2000000 so far); the limit for a value is 1000000 at column 4" \
+	"%FILE%:4: note: [$bs]" \
+	"%FILE%:4: note:    ^")"
+
+# constant N W: a diagram of N Constants, each W wide ([a a ...] of a
+# 1x1000 a), each read by an Outport; with MUX, the first two also feed
+# a Mux
+constant() {
+	awk -v n="$1" -v w="$2" -v mux="${3:-}" 'BEGIN { print "<diagram name=\"m\">"
+	printf "  <param name=\"a\" tunable=\"false\" value=\"["
+	for (i = 0; i < 1000; i++) printf "1 "
+	print "]\"/>"
+	printf "  <param name=\"c\" tunable=\"false\" value=\"["
+	for (i = 0; i < w / 1000; i++) printf "a "
+	print "]\"/>"
+	for (i = 1; i <= n; i++) {
+		printf "  <block type=\"Constant\" name=\"k%d\" value=\"c\"/>\n", i
+		printf "  <block type=\"Outport\" name=\"y%d\"/>\n", i
+		printf "  <line from=\"k%d\" to=\"y%d\"/>\n", i, i
+	}
+	if (mux) {
+		print "  <block type=\"Mux\" name=\"both\"/>"
+		print "  <block type=\"Outport\" name=\"y\"/>"
+		print "  <line from=\"k1\" to=\"both:1\"/>"
+		print "  <line from=\"k2\" to=\"both:2\"/>"
+		print "  <line from=\"both\" to=\"y\"/>"
+	}
+	print "</diagram>" }'
+}
+# One signal 10^5 wide compiles; 10^5 + 1000 is refused at its block, and
+# so is a Mux of two 60 000-wide signals.
+constant 1 100000 >"$tmp/width-100000.xml"
+run width-100000 5 0
+constant 1 101000 >"$tmp/width-101000.xml"
+run width-101000 5 1 \
+	"%FILE%:4: error: output 1 of Constant 'k1' is 101000 wide; the limit for a signal is 100000"
+constant 2 60000 mux >"$tmp/width-mux.xml"
+run width-mux 5 1 \
+	"%FILE%:10: error: output 1 of Mux 'both' is 120000 wide; the limit for a signal is 100000"
+# The signals together: 11 of 10^5 are refused at the eleventh.
+constant 11 100000 >"$tmp/signals-1100000.xml"
+run signals-1100000 5 1 \
+	"%FILE%:34: error: with Constant 'k11' the model's signals have more than 1000000 elements together; the limit is 1000000"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
