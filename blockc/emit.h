@@ -259,6 +259,8 @@ typedef struct {
 typedef struct {
 	int nranks;
 	int chosen;           /* 1: chosen by --ranks, 0: the diagram's */
+	int cut_through;      /* --ranks cut through blocks without direct
+	                       * feedthrough for balance (autopartition) */
 	int *owner;           /* per block: its rank */
 	Need eval[EV_NKINDS]; /* what each kind of evaluation computes */
 	int *phase[EV_NKINDS];/* per block in eval[k]: the phase it runs in */

@@ -35,7 +35,13 @@
  * fewer groups than ranks.  The groups so
  * formed go, largest estimated cost first, to the least loaded rank
  * (longest-processing-time scheduling), ties to the rank that already
- * holds a neighbour, then to the lowest rank.
+ * holds a neighbour, then to the lowest rank.  When that leaves the
+ * busiest rank with more than 1.5 times an even share, it also cuts
+ * through blocks without direct feedthrough (their inputs cross in the
+ * derivatives, at most one more round per stage) if that lowers the
+ * busiest rank's cost by a tenth: a feedback loop through a heavy state
+ * block, the 6DoF body with its gravity, atmosphere and drag, can only
+ * be split there.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -110,72 +116,66 @@ unitcmp(const void *a, const void *b)
 	return u->first - v->first;
 }
 
+/* Groups the blocks at one level of cutting into u[] (nu of them), up[]
+ * being the union-find forest: level 0 joins a block with direct
+ * feedthrough to every block that reads it, level 1 only to those that
+ * read it with feedthrough (so a block without, an Integrator or the 6DoF
+ * body, is cut through: its inputs cross in the derivatives), level 2
+ * joins nothing.  An enabled or triggered subsystem stays with its port
+ * block at every level.  Returns the groups that ranks can share out:
+ * those with root Outports count as one, since they all go to rank 0. */
 static int
-autopartition(const Model *m, Partition *pt, int ranks)
+group(const Model *m, int level, int *up, Unit *u, int *nu)
 {
-	int *up = xalloc((size_t)m->nblocks * sizeof *up + sizeof *up);
+	int i, j, pins;
+
+	for (i = 0; i < m->nblocks; i++)
+		up[i] = i;
+	for (i = 0; i < m->nblocks; i++)
+		if (live(&m->blocks[i]) && m->blocks[i].gate >= 0)
+			up[find(up, m->blocks[i].gate)] = find(up, i);
+	for (i = 0; i < m->nblocks && level < 2; i++) {
+		const Block *k = &m->blocks[i];
+		if (!live(k))
+			continue;
+		for (j = 0; j < k->nin; j++) {
+			int s = k->in[j].block;
+			if (s >= 0 && hasft(&m->blocks[s]) && (level == 0 || k->ft[j]))
+				up[find(up, s)] = find(up, i);
+		}
+	}
+	memset(u, 0, (size_t)m->nblocks * sizeof *u);
+	for (i = 0, *nu = 0; i < m->nblocks; i++) {
+		int root = find(up, i);
+		if (!live(&m->blocks[i]))
+			continue;
+		for (j = 0; j < *nu && u[j].root != root; j++)
+			;
+		if (j == *nu) {
+			u[*nu].root = root;
+			u[*nu].first = i;
+			(*nu)++;
+		}
+		u[j].cost += cost(&m->blocks[i]);
+		u[j].pin |= pinned(&m->blocks[i]);
+	}
+	for (j = 0, pins = 0; j < *nu; j++)
+		pins += u[j].pin;
+	return *nu - pins + (pins > 0);
+}
+
+/* Shares the nu groups of u[] (sorted here) out over `ranks` ranks into
+ * owner[]: the pinned ones on rank 0, then the rest largest first, each
+ * to the least loaded rank, ties to the rank that holds a neighbour,
+ * then to the lowest; no rank left empty. */
+static void
+schedule(const Model *m, int ranks, int *up, Unit *u, int nu, int *owner)
+{
 	int *unitof = xalloc((size_t)m->nblocks * sizeof *unitof + sizeof *unitof);
-	Unit *u = xalloc((size_t)m->nblocks * sizeof *u + sizeof *u);
 	double *load = xalloc((size_t)ranks * sizeof *load);
 	int *used = xalloc((size_t)ranks * sizeof *used);
-	int nu = 0, i, j, r, level, groups = 0, pins;
+	int i, j, r;
 
-	/* level 0 cuts only signals without feedthrough; when that leaves
-	 * fewer groups than ranks, level 1 also cuts the inputs of
-	 * derivatives, level 2 anything */
-	for (level = 0; level < 3; level++) {
-		for (i = 0; i < m->nblocks; i++)
-			up[i] = i;
-		/* an enabled or triggered subsystem stays with its port block,
-		 * whose decision its blocks read */
-		for (i = 0; i < m->nblocks; i++)
-			if (live(&m->blocks[i]) && m->blocks[i].gate >= 0)
-				up[find(up, m->blocks[i].gate)] = find(up, i);
-		for (i = 0; i < m->nblocks && level < 2; i++) {
-			const Block *k = &m->blocks[i];
-			if (!live(k))
-				continue;
-			for (j = 0; j < k->nin; j++) {
-				int s = k->in[j].block;
-				if (s >= 0 && hasft(&m->blocks[s]) &&
-				    (level == 0 || k->ft[j]))
-					up[find(up, s)] = find(up, i);
-			}
-		}
-		memset(u, 0, (size_t)m->nblocks * sizeof *u);
-		for (i = 0, nu = 0; i < m->nblocks; i++) {
-			int root = find(up, i);
-			if (!live(&m->blocks[i]))
-				continue;
-			for (j = 0; j < nu && u[j].root != root; j++)
-				;
-			if (j == nu) {
-				u[nu].root = root;
-				u[nu].first = i;
-				nu++;
-			}
-			u[j].cost += cost(&m->blocks[i]);
-			u[j].pin |= pinned(&m->blocks[i]);
-		}
-		/* the groups with root Outports all go to rank 0: one between them */
-		for (j = 0, pins = 0; j < nu; j++)
-			pins += u[j].pin;
-		groups = nu - pins + (pins > 0);
-		if (groups >= ranks)
-			break;
-	}
-	if (groups < ranks) {
-		diag_error((Loc){m->file, 0}, "--ranks %d: '%s' has only %d "
-		           "group%s of blocks to share out", ranks, m->name, groups,
-		           groups == 1 ? "" : "s");
-		return 0;
-	}
-	if (level > 0)
-		diag_warning((Loc){m->file, 0}, "--ranks %d: '%s' has too few "
-		             "groups of blocks joined by direct feedthrough; cutting "
-		             "%s, which adds exchanges (see the report)", ranks,
-		             m->name, level == 1 ? "the inputs of derivatives" :
-		             "signals with feedthrough too");
 	for (i = 0; i < m->nblocks; i++)
 		unitof[i] = -1;
 	qsort(u, (size_t)nu, sizeof *u, unitcmp);
@@ -191,7 +191,7 @@ autopartition(const Model *m, Partition *pt, int ranks)
 			used[0] = 1;
 			for (i = 0; i < m->nblocks; i++)
 				if (unitof[i] == j)
-					pt->owner[i] = 0;
+					owner[i] = 0;
 		}
 	for (j = 0; j < nu; j++) {
 		int best = -1, bestnb = -1, free_ranks = 0, left = 0, l;
@@ -215,7 +215,7 @@ autopartition(const Model *m, Partition *pt, int ranks)
 				for (e = 0; e < k->nin; e++) {
 					int s = k->in[e].block;
 					nb += s >= 0 && unitof[s] >= 0 && unitof[s] != j &&
-					      pt->owner[s] == r;
+					      owner[s] == r;
 				}
 			}
 			if (best < 0 || load[r] < load[best] ||
@@ -228,7 +228,80 @@ autopartition(const Model *m, Partition *pt, int ranks)
 		used[best] = 1;
 		for (i = 0; i < m->nblocks; i++)
 			if (unitof[i] == j)
-				pt->owner[i] = best;
+				owner[i] = best;
+	}
+}
+
+/* The automatic partition.  Level 0 (cut only signals without
+ * feedthrough) is kept when it leaves enough groups and balances well
+ * enough: its busiest rank holds at most BALANCED times an even share.
+ * Otherwise, with enough groups, level 1 (cut through blocks without
+ * feedthrough too) is taken if it lowers the busiest rank's load by a
+ * tenth or more: a feedback loop through a heavy state block (gravity,
+ * atmosphere and drag around a 6DoF body) sticks to that block at level
+ * 0, and only a cut through the block can split it, at the price of at
+ * most one more exchange per stage (its inputs cross after the loop). */
+#define BALANCED 1.5
+
+/* The busiest rank's cost of one derivative evaluation under owner[]
+ * (what the cut report's balance line shows), the total in *total. */
+static double
+busiest(const Model *m, const Partition *pt, const int *owner,
+        double *total)
+{
+	double *load = xalloc((size_t)pt->nranks * sizeof *load), max = 0;
+	int i;
+
+	*total = 0;
+	for (i = 0; i < m->nblocks; i++)
+		if (pt->eval[EV_DERIVS].block[i] || m->blocks[i].nx) {
+			load[owner[i]] += cost(&m->blocks[i]);
+			*total += cost(&m->blocks[i]);
+		}
+	for (i = 0; i < pt->nranks; i++)
+		if (load[i] > max)
+			max = load[i];
+	return max;
+}
+
+static int
+autopartition(const Model *m, Partition *pt, int ranks)
+{
+	int *up = xalloc((size_t)m->nblocks * sizeof *up + sizeof *up);
+	Unit *u = xalloc((size_t)m->nblocks * sizeof *u + sizeof *u);
+	int nu = 0, level, groups = 0;
+	double max, total = 0;
+
+	/* level 0 cuts only signals without feedthrough; when that leaves
+	 * fewer groups than ranks, level 1 also cuts the inputs of
+	 * derivatives, level 2 anything */
+	for (level = 0; level < 3; level++)
+		if ((groups = group(m, level, up, u, &nu)) >= ranks)
+			break;
+	if (groups < ranks) {
+		diag_error((Loc){m->file, 0}, "--ranks %d: '%s' has only %d "
+		           "group%s of blocks to share out", ranks, m->name, groups,
+		           groups == 1 ? "" : "s");
+		return 0;
+	}
+	if (level > 0)
+		diag_warning((Loc){m->file, 0}, "--ranks %d: '%s' has too few "
+		             "groups of blocks joined by direct feedthrough; cutting "
+		             "%s, which adds exchanges (see the report)", ranks,
+		             m->name, level == 1 ? "the inputs of derivatives" :
+		             "signals with feedthrough too");
+	schedule(m, ranks, up, u, nu, pt->owner);
+	max = busiest(m, pt, pt->owner, &total);
+	if (level == 0 && ranks > 1 && max > BALANCED * total / ranks &&
+	    group(m, 1, up, u, &nu) >= ranks) {
+		int *owner = xalloc((size_t)m->nblocks * sizeof *owner + 1);
+		double max1;
+		schedule(m, ranks, up, u, nu, owner);
+		max1 = busiest(m, pt, owner, &total);
+		if (max1 <= 0.9 * max) {
+			memcpy(pt->owner, owner, (size_t)m->nblocks * sizeof *owner);
+			pt->cut_through = 1;
+		}
 	}
 	return 1;
 }
@@ -393,6 +466,9 @@ partition_model(const Model *m, int ranks)
 	int i, k, cap = 0, nerr = diag_nerr;
 
 	pt->owner = xalloc((size_t)m->nblocks * sizeof *pt->owner + 1);
+	pt->eval[EV_DERIVS] = need_of(m, NEED_DERIVS, NULL, ALLSTATES);
+	pt->eval[EV_OUTPUTS] = need_of(m, NEED_OUTPUTS, NULL, ALLSTATES);
+	pt->eval[EV_UPDATE] = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
 	if (ranks > 0) {
 		if (m->partitioned)
 			diag_warning((Loc){m->file, 0}, "--ranks %d: the partition "
@@ -409,9 +485,6 @@ partition_model(const Model *m, int ranks)
 	position = xalloc((size_t)m->nblocks * sizeof *position + 1);
 	for (i = 0; i < m->norder; i++)
 		position[m->order[i]] = i;
-	pt->eval[EV_DERIVS] = need_of(m, NEED_DERIVS, NULL, ALLSTATES);
-	pt->eval[EV_OUTPUTS] = need_of(m, NEED_OUTPUTS, NULL, ALLSTATES);
-	pt->eval[EV_UPDATE] = need_of(m, NEED_UPDATE, NULL, ALLSTATES);
 	for (k = 0; k < EV_NKINDS; k++) {
 		pt->phase[k] = xalloc((size_t)m->nblocks * sizeof *pt->phase[k] + 1);
 		if (k == EV_UPDATE && !m->memory)
@@ -511,6 +584,10 @@ partition_report(Buf *b, const Model *m, const Partition *pt)
 		buf_printf(b, "balance: the busiest rank has %.0f%% of the cost\n"
 		           "(an even split: %.0f%%)\n", 100 * maxc / sum,
 		           100.0 / pt->nranks);
+	if (pt->cut_through)
+		buf_puts(b, "cut through blocks without direct feedthrough for "
+		         "balance:\ntheir inputs cross in the derivatives (up to "
+		         "one more\nexchange per stage)\n");
 	buf_puts(b, "\nSignals that cross (kind, phase: from -> to: signal "
 	         "[slots]):\n");
 	if (!pt->nx)

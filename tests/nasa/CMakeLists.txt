@@ -53,3 +53,9 @@ if(TARGET brt_mpi)
     set_tests_properties(mpi_exact_${m} PROPERTIES RUN_SERIAL TRUE)
   endforeach()
 endif()
+# blockc --ranks 2 and 3 on every case: no rank over 75 % of the cost
+# (a cut through the 6DoF body; the mpi_exact_* above run such a split).
+add_test(NAME mpi_balance_nasa
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/balance.sh $<TARGET_FILE:blockc> 75
+          ${_d}/atmos_01.xml ${_d}/atmos_02.xml ${_d}/atmos_03.xml
+          ${_d}/atmos_06.xml)
