@@ -298,8 +298,8 @@ enum { BLOCKC_MAX_RANKS = 4096 };
 
 /* Sizes no real model reaches, which bound the memory and time a diagram
  * can cost (docs/diagram-format.md, "Limits"): each is refused with a
- * located error.  A 10^6-element model takes blockc about 2 s and 400 MB
- * and gives 36 MB of C. */
+ * located error.  A model at BLOCKC_MAX_SIGNALS takes blockc about 3 s
+ * and 480 MB and gives 46 MB of C. */
 enum {
 	BLOCKC_MAX_VALUE = 1000000,     /* elements of one parameter value */
 	BLOCKC_MAX_WIDTH = 100000,      /* elements of one signal */
