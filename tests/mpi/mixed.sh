@@ -13,6 +13,7 @@ trap 'rm -rf "$tmp"' EXIT
 fail=0
 q="--quiet --stop 1"
 
+# shellcheck disable=SC2086 # $q: words without spaces
 if launch 5 "$a" $q --out "$tmp/a.csv" >"$tmp/out" 2>&1 && [ -s "$tmp/a.csv" ]; then
 	echo "ok A alone on 5 ranks"
 else
