@@ -388,7 +388,7 @@ static const brt_Rank digital_pid_ranks[] = {
 
 const brt_Partition digital_pid_partition = {
 	&digital_pid_model,
-	"d30099042bfc8cab",
+	"e033f015884ebb3a",
 	2,
 	6,
 	{0, 2, 2},

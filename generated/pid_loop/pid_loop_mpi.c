@@ -326,7 +326,7 @@ static const brt_Rank pid_loop_ranks[] = {
 
 const brt_Partition pid_loop_partition = {
 	&pid_loop_model,
-	"d1c29dbae73a6a9f",
+	"0f0c4ad81b8591dc",
 	2,
 	6,
 	{2, 2, 0},
