@@ -558,6 +558,25 @@ emit_deriv_el(Emit *e, const Block *b, int i)
 		buf_puts(e->b, ") : 0.0");
 }
 
+void
+emit_derivs(Emit *e, const Block *k, const char *dx)
+{
+	const char *x = e->x;
+	int j;
+
+	buf_printf(e->b, "\t/* %s '%s': derivatives */\n", block_type(k->kind),
+	           k->path);
+	if (block_ops[k->kind]->emit_pre)
+		block_ops[k->kind]->emit_pre(e, k, 1);
+	for (j = 0; j < k->nx; j++) {
+		e->x = dx;
+		buf_printf(e->b, "\t%s = ", emit_x(e, k, j));
+		e->x = x;
+		emit_deriv_el(e, k, j);
+		buf_puts(e->b, ";\n");
+	}
+}
+
 /* Declares the flag of EnablePort or TriggerPort g: at a major step from
  * its input (and the flag around it), at the stages what the last major
  * step decided; with states reset, the flag of being enabled again. */

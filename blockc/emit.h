@@ -171,6 +171,12 @@ const char *emit_update_body(Emit *e);
 const char *emit_update_rest(Emit *e, const unsigned char *mine);
 /* Appends derivative i of b, 0 while its enabled subsystem is not. */
 void emit_deriv_el(Emit *e, const Block *b, int i);
+/* Appends the derivatives of state block k after their comment: the
+ * declarations they read (BlockOps.emit_pre), then "\t<dx><k>... =
+ * <derivative>;" per state, dx the prefix of the derivatives' struct
+ * ("dx->").  The single process's and the MPI ranks' derivatives
+ * functions; the batch kernels declare theirs as stage locals. */
+void emit_derivs(Emit *e, const Block *k, const char *dx);
 /* The flag, "<block>_on", that EnablePort or TriggerPort g sets. */
 const char *emit_gatename(const Emit *e, const Block *g);
 /* The name of rate r's hit flag ("hit2"), or NULL when every step is one

@@ -719,7 +719,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 	Buf b = {0}, out = {0};
 	Body y;
 	Emit local;
-	int i, j, first, nd = parted ? sp->dn[part] : m->norder;
+	int i, first, nd = parted ? sp->dn[part] : m->norder;
 	char *r;
 
 	local = *e;
@@ -738,18 +738,7 @@ derivs_body(const Model *m, Emit *e, int group, int major, const Split *sp,
 		if (!first && !emit_big(m))
 			emit_sep(e);
 		first = 0;
-		buf_printf(&b, "\t/* %s '%s': derivatives */\n",
-		           block_type(k->kind), k->path);
-		if (block_ops[k->kind]->emit_pre)
-			block_ops[k->kind]->emit_pre(e, k, 1);
-		for (j = 0; j < k->nx; j++) {
-			const char *x = e->x;
-			e->x = "dx->";
-			buf_printf(&b, "\t%s = ", emit_x(e, k, j));
-			e->x = x;
-			emit_deriv_el(e, k, j);
-			buf_puts(&b, ";\n");
-		}
+		emit_derivs(e, k, "dx->");
 	}
 	{
 		/* what only a major step reads (an Integrator's reset input) */

@@ -163,7 +163,7 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	Buf b = {0}, pruned = {0};
 	Body y;
 	Emit local = *e;
-	int i, j;
+	int i;
 
 	body_start(&y, &b, &local);
 	local.xm = "xm->";
@@ -173,17 +173,7 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 		if (!owns(pt, k, r))
 			continue;
 		emit_sep(&local);
-		buf_printf(&b, "\t/* %s '%s': derivatives */\n", block_type(k->kind),
-		           k->path);
-		if (block_ops[k->kind]->emit_pre)
-			block_ops[k->kind]->emit_pre(&local, k, 1);
-		for (j = 0; j < k->nx; j++) {
-			local.x = "dx->";
-			buf_printf(&b, "\t%s = ", emit_x(&local, k, j));
-			local.x = "x->";
-			emit_deriv_el(&local, k, j);
-			buf_puts(&b, ";\n");
-		}
+		emit_derivs(&local, k, "dx->");
 	}
 	/* not inline: the exchanges inside gain nothing from fusing it into
 	 * the stages, and five methods' worth of copies would multiply the C
