@@ -23,12 +23,90 @@
 #include "emit.h"
 #include "../runtime/brt_model.h"
 
+/* 1 if state block k takes part in the step (not virtual, not removed). */
+static int
+stepped(const Block *k)
+{
+	return k->nx && !k->virt && k->kind != BK_NKINDS;
+}
+
+/* Appends the stage states s<s>_<k>_<i> of state block k (after the
+ * first stage). */
+static void
+stage_states(Emit *e, const Tableau *tb, int s, const Block *k)
+{
+	int j;
+
+	for (j = 0; s && j < k->nx; j++) {
+		const char *el = xprintf("_%s_%d", k->cname, j);
+		const char *xs = xprintf("s%d", s + 1);
+		emit_decl(e);
+		buf_printf(e->b, "\tconst double %s%s = x%s", xs, el, el);
+		emit_wsum(e, tb->a[s], s, el);
+		buf_puts(e->b, ";\n");
+		emit_decl_end(e, xprintf("%s%s", xs, el));
+	}
+}
+
+/* Makes e read stage s: its time, its states, its signals' suffix. */
+static void
+stage_set(Emit *e, const Tableau *tb, int s)
+{
+	Buf t = {0};
+
+	rk_stagetime(&t, tb->c[s]);
+	e->t = s ? xprintf("(%s)", t.s) : "t";
+	e->stageh = tb->c[s].num != 0;
+	free(t.s);
+	e->xnames = s ? xprintf("s%d", s + 1) : "x";
+	e->sfx = xprintf("_s%d", s + 1);
+}
+
+/* Appends the derivatives k<s>_<k>_<i> of state block k at the stage e
+ * reads (stage_set). */
+static void
+stage_derivs(Emit *e, int s, const Block *k)
+{
+	int j;
+
+	if (block_ops[k->kind]->emit_pre)
+		block_ops[k->kind]->emit_pre(e, k, 1);
+	for (j = 0; j < k->nx; j++) {
+		const char *kn = xprintf("k%d_%s_%d", s + 1, k->cname, j);
+		emit_decl(e);
+		buf_printf(e->b, "\tconst double %s = ", kn);
+		emit_deriv_el(e, k, j);
+		buf_puts(e->b, ";\n");
+		emit_decl_end(e, kn);
+	}
+}
+
+/* Appends the update of state block k's locals by the weighted stages. */
+static void
+advance(Emit *e, const Tableau *tb, const Block *k)
+{
+	int j;
+
+	for (j = 0; j < k->nx; j++) {
+		const char *el = xprintf("_%s_%d", k->cname, j);
+		buf_printf(e->b, "\tx%s = x%s", el, el);
+		emit_wsum(e, tb->b, tb->stages, el);
+		buf_puts(e->b, ";\n");
+	}
+}
+
 /* The body of one step of `tb` over the locals x_<block>_<i>: the
  * single process's <m>_step_<method>, stage by stage, with each stage's
  * signals as locals suffixed _s<stage>, its derivatives as k<stage>_...
  * and its states as s<stage>_...; then the update and the projection.
  * A model with memory updates it first, in place in the block of
- * instances (through <m>_X), as the single process's <m>_update. */
+ * instances (through <m>_X), as the single process's <m>_update.
+ *
+ * The blocks of lane groups (lanes.c: driven by state-independent
+ * signals alone and read by no derivative) take their whole step one
+ * block after another, once every stage's signals are known, so that
+ * only one block's stage values are live at a time instead of every
+ * state's at every stage (the same arithmetic, so the same results). */
 static char *
 stepbody(const Model *m, const Tableau *tb, Map *used)
 {
@@ -36,7 +114,7 @@ stepbody(const Model *m, const Tableau *tb, Map *used)
 	Buf b = {0}, o = {0};
 	Body y;
 	Emit e = {0};
-	int s, i, j;
+	int s, i;
 
 	e.m = m;
 	body_start(&y, &b, &e);
@@ -53,57 +131,37 @@ stepbody(const Model *m, const Tableau *tb, Map *used)
 		emit_sep(&e);
 	}
 	for (s = 0; s < tb->stages; s++) {
-		Buf t = {0};
-		const char *xs = s ? xprintf("s%d", s + 1) : "x";
-		if (s) {
-			for (i = 0; i < m->nblocks; i++) {
-				const Block *k = &m->blocks[i];
-				if (!k->nx || k->virt || k->kind == BK_NKINDS)
-					continue;
-				for (j = 0; j < k->nx; j++) {
-					const char *el = xprintf("_%s_%d", k->cname, j);
-					emit_decl(&e);
-					buf_printf(&b, "\tconst double %s%s = x%s", xs, el, el);
-					emit_wsum(&e, tb->a[s], s, el);
-					buf_puts(&b, ";\n");
-					emit_decl_end(&e, xprintf("%s%s", xs, el));
-				}
-			}
-		}
-		rk_stagetime(&t, tb->c[s]);
-		e.t = s ? xprintf("(%s)", t.s) : "t";
-		e.stageh = tb->c[s].num != 0;
-		free(t.s);
-		e.xnames = xs;
-		e.sfx = xprintf("_s%d", s + 1);
+		/* the stage states the signals read, the signals, the
+		 * derivatives of the blocks outside lane groups */
+		if (s)
+			emit_sep(&e);
+		for (i = 0; i < m->nblocks; i++)
+			if (stepped(&m->blocks[i]) && !emit_inlane(m, &m->blocks[i]))
+				stage_states(&e, tb, s, &m->blocks[i]);
+		stage_set(&e, tb, s);
 		emit_blocks(&e, &n);
 		for (i = 0; i < m->norder; i++) {
 			const Block *k = &m->blocks[m->order[i]];
-			if (!k->nx || k->virt)
-				continue;
-			if (block_ops[k->kind]->emit_pre)
-				block_ops[k->kind]->emit_pre(&e, k, 1);
-			for (j = 0; j < k->nx; j++) {
-				const char *kn = xprintf("k%d_%s_%d", s + 1, k->cname, j);
-				emit_decl(&e);
-				buf_printf(&b, "\tconst double %s = ", kn);
-				emit_deriv_el(&e, k, j);
-				buf_puts(&b, ";\n");
-				emit_decl_end(&e, kn);
-			}
+			if (k->nx && !k->virt && !emit_inlane(m, k))
+				stage_derivs(&e, s, k);
 		}
 	}
-	for (i = 0; i < m->nblocks; i++) {
-		const Block *k = &m->blocks[i];
-		if (!k->nx || k->virt || k->kind == BK_NKINDS)
+	/* the lane groups' blocks, each through all its stages */
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if (!stepped(k) || !emit_inlane(m, k))
 			continue;
-		for (j = 0; j < k->nx; j++) {
-			const char *el = xprintf("_%s_%d", k->cname, j);
-			buf_printf(&b, "\tx%s = x%s", el, el);
-			emit_wsum(&e, tb->b, tb->stages, el);
-			buf_puts(&b, ";\n");
+		emit_sep(&e);
+		for (s = 0; s < tb->stages; s++) {
+			stage_states(&e, tb, s, k);
+			stage_set(&e, tb, s);
+			stage_derivs(&e, s, k);
 		}
+		advance(&e, tb, k);
 	}
+	for (i = 0; i < m->nblocks; i++)
+		if (stepped(&m->blocks[i]) && !emit_inlane(m, &m->blocks[i]))
+			advance(&e, tb, &m->blocks[i]);
 	e.xnames = "x";
 	for (i = 0; i < m->nblocks; i++)
 		if (m->blocks[i].nx && !m->blocks[i].virt)

@@ -127,16 +127,19 @@ digital_pid_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double actuator_y_s1 = digital_pid_X(actuator_h);
 	const double k1_plant_0 = x_plant_1;
 	const double k1_plant_1 = actuator_y_s1 - 2.0 * x_plant_1;
+
 	const double s2_plant_1 = x_plant_1 + h * 0.5 * k1_plant_1;
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
 	const double actuator_y_s2 = digital_pid_X(actuator_h);
 	const double k2_plant_0 = s2_plant_1;
 	const double k2_plant_1 = actuator_y_s2 - 2.0 * s2_plant_1;
+
 	const double s3_plant_1 = x_plant_1 + h * 0.5 * k2_plant_1;
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
 	const double actuator_y_s3 = digital_pid_X(actuator_h);
 	const double k3_plant_0 = s3_plant_1;
 	const double k3_plant_1 = actuator_y_s3 - 2.0 * s3_plant_1;
+
 	const double s4_plant_1 = x_plant_1 + h * k3_plant_1;
 	/* Saturation 'actuator' [0.02 s]: y = min(max(u, lower), upper) */
 	const double actuator_y_s4 = digital_pid_X(actuator_h);

@@ -65,6 +65,25 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 
 	/* Step 'elevator': y = t_major < time ? before : after */
 	const double elevator_y_s1 = u.t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'throttle': y = t_major < time ? before : after */
+	const double throttle_y_s4 = u.t0 < 0.0 ? 0.0 : 1.0;
+
+	/* Step 'elevator': y = t_major < time ? before : after */
+	const double elevator_y_s4 = u.t0 < 0.0 ? 0.0 : 1.0;
+
 	const double k1_V_throttle_0 = x_V_throttle_1;
 	const double k1_V_throttle_1 = x_V_throttle_2;
 	const double k1_V_throttle_2 = x_V_throttle_3;
@@ -73,32 +92,6 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_throttle_1
 	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_throttle_2
 	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_throttle_3;
-	const double k1_V_elevator_0 = x_V_elevator_1;
-	const double k1_V_elevator_1 = x_V_elevator_2;
-	const double k1_V_elevator_2 = x_V_elevator_3;
-	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
-	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
-	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
-	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
-	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a,
-	    0) * x_alpha_throttle_3;
-	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
-	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
-	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
-	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a,
-	    0) * x_alpha_elevator_3;
 	const double s2_V_throttle_0 = x_V_throttle_0
 	    + h * 0.5 * k1_V_throttle_0;
 	const double s2_V_throttle_1 = x_V_throttle_1
@@ -107,35 +100,6 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    + h * 0.5 * k1_V_throttle_2;
 	const double s2_V_throttle_3 = x_V_throttle_3
 	    + h * 0.5 * k1_V_throttle_3;
-	const double s2_V_elevator_0 = x_V_elevator_0
-	    + h * 0.5 * k1_V_elevator_0;
-	const double s2_V_elevator_1 = x_V_elevator_1
-	    + h * 0.5 * k1_V_elevator_1;
-	const double s2_V_elevator_2 = x_V_elevator_2
-	    + h * 0.5 * k1_V_elevator_2;
-	const double s2_V_elevator_3 = x_V_elevator_3
-	    + h * 0.5 * k1_V_elevator_3;
-	const double s2_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * 0.5 * k1_alpha_throttle_0;
-	const double s2_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * 0.5 * k1_alpha_throttle_1;
-	const double s2_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * 0.5 * k1_alpha_throttle_2;
-	const double s2_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * 0.5 * k1_alpha_throttle_3;
-	const double s2_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * 0.5 * k1_alpha_elevator_0;
-	const double s2_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * 0.5 * k1_alpha_elevator_1;
-	const double s2_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * 0.5 * k1_alpha_elevator_2;
-	const double s2_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * 0.5 * k1_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s2 = u.t0 < 0.0 ? 0.0 : 1.0;
 	const double k2_V_throttle_0 = s2_V_throttle_1;
 	const double k2_V_throttle_1 = s2_V_throttle_2;
 	const double k2_V_throttle_2 = s2_V_throttle_3;
@@ -144,32 +108,6 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_throttle_1
 	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_throttle_2
 	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_throttle_3;
-	const double k2_V_elevator_0 = s2_V_elevator_1;
-	const double k2_V_elevator_1 = s2_V_elevator_2;
-	const double k2_V_elevator_2 = s2_V_elevator_3;
-	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
-	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
-	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
-	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
-	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a,
-	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    0) * s2_alpha_throttle_3;
-	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
-	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
-	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
-	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a,
-	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    0) * s2_alpha_elevator_3;
 	const double s3_V_throttle_0 = x_V_throttle_0
 	    + h * 0.5 * k2_V_throttle_0;
 	const double s3_V_throttle_1 = x_V_throttle_1
@@ -178,35 +116,6 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    + h * 0.5 * k2_V_throttle_2;
 	const double s3_V_throttle_3 = x_V_throttle_3
 	    + h * 0.5 * k2_V_throttle_3;
-	const double s3_V_elevator_0 = x_V_elevator_0
-	    + h * 0.5 * k2_V_elevator_0;
-	const double s3_V_elevator_1 = x_V_elevator_1
-	    + h * 0.5 * k2_V_elevator_1;
-	const double s3_V_elevator_2 = x_V_elevator_2
-	    + h * 0.5 * k2_V_elevator_2;
-	const double s3_V_elevator_3 = x_V_elevator_3
-	    + h * 0.5 * k2_V_elevator_3;
-	const double s3_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * 0.5 * k2_alpha_throttle_0;
-	const double s3_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * 0.5 * k2_alpha_throttle_1;
-	const double s3_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * 0.5 * k2_alpha_throttle_2;
-	const double s3_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * 0.5 * k2_alpha_throttle_3;
-	const double s3_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * 0.5 * k2_alpha_elevator_0;
-	const double s3_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * 0.5 * k2_alpha_elevator_1;
-	const double s3_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * 0.5 * k2_alpha_elevator_2;
-	const double s3_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * 0.5 * k2_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s3 = u.t0 < 0.0 ? 0.0 : 1.0;
 	const double k3_V_throttle_0 = s3_V_throttle_1;
 	const double k3_V_throttle_1 = s3_V_throttle_2;
 	const double k3_V_throttle_2 = s3_V_throttle_3;
@@ -215,61 +124,10 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_V_throttle_1
 	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_V_throttle_2
 	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_V_throttle_3;
-	const double k3_V_elevator_0 = s3_V_elevator_1;
-	const double k3_V_elevator_1 = s3_V_elevator_2;
-	const double k3_V_elevator_2 = s3_V_elevator_3;
-	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
-	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
-	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
-	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
-	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a,
-	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    0) * s3_alpha_throttle_3;
-	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
-	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
-	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
-	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a,
-	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    0) * s3_alpha_elevator_3;
 	const double s4_V_throttle_0 = x_V_throttle_0 + h * k3_V_throttle_0;
 	const double s4_V_throttle_1 = x_V_throttle_1 + h * k3_V_throttle_1;
 	const double s4_V_throttle_2 = x_V_throttle_2 + h * k3_V_throttle_2;
 	const double s4_V_throttle_3 = x_V_throttle_3 + h * k3_V_throttle_3;
-	const double s4_V_elevator_0 = x_V_elevator_0 + h * k3_V_elevator_0;
-	const double s4_V_elevator_1 = x_V_elevator_1 + h * k3_V_elevator_1;
-	const double s4_V_elevator_2 = x_V_elevator_2 + h * k3_V_elevator_2;
-	const double s4_V_elevator_3 = x_V_elevator_3 + h * k3_V_elevator_3;
-	const double s4_alpha_throttle_0 = x_alpha_throttle_0
-	    + h * k3_alpha_throttle_0;
-	const double s4_alpha_throttle_1 = x_alpha_throttle_1
-	    + h * k3_alpha_throttle_1;
-	const double s4_alpha_throttle_2 = x_alpha_throttle_2
-	    + h * k3_alpha_throttle_2;
-	const double s4_alpha_throttle_3 = x_alpha_throttle_3
-	    + h * k3_alpha_throttle_3;
-	const double s4_alpha_elevator_0 = x_alpha_elevator_0
-	    + h * k3_alpha_elevator_0;
-	const double s4_alpha_elevator_1 = x_alpha_elevator_1
-	    + h * k3_alpha_elevator_1;
-	const double s4_alpha_elevator_2 = x_alpha_elevator_2
-	    + h * k3_alpha_elevator_2;
-	const double s4_alpha_elevator_3 = x_alpha_elevator_3
-	    + h * k3_alpha_elevator_3;
-	/* Step 'throttle': y = t_major < time ? before : after */
-	const double throttle_y_s4 = u.t0 < 0.0 ? 0.0 : 1.0;
-
-	/* Step 'elevator': y = t_major < time ? before : after */
-	const double elevator_y_s4 = u.t0 < 0.0 ? 0.0 : 1.0;
 	const double k4_V_throttle_0 = s4_V_throttle_1;
 	const double k4_V_throttle_1 = s4_V_throttle_2;
 	const double k4_V_throttle_2 = s4_V_throttle_3;
@@ -278,32 +136,6 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s4_V_throttle_1
 	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s4_V_throttle_2
 	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s4_V_throttle_3;
-	const double k4_V_elevator_0 = s4_V_elevator_1;
-	const double k4_V_elevator_1 = s4_V_elevator_2;
-	const double k4_V_elevator_2 = s4_V_elevator_3;
-	const double k4_V_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s4_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s4_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s4_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s4_V_elevator_3;
-	const double k4_alpha_throttle_0 = s4_alpha_throttle_1;
-	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
-	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
-	const double k4_alpha_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(alpha_throttle_a,
-	    3) * s4_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    2) * s4_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    1) * s4_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    0) * s4_alpha_throttle_3;
-	const double k4_alpha_elevator_0 = s4_alpha_elevator_1;
-	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
-	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
-	const double k4_alpha_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(alpha_elevator_a,
-	    3) * s4_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    2) * s4_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    1) * s4_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    0) * s4_alpha_elevator_3;
 	x_V_throttle_0 = x_V_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_0 + k4_V_throttle_0)
 	    + h * (1.0 / 3.0) * (k2_V_throttle_0 + k3_V_throttle_0));
@@ -316,6 +148,59 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	x_V_throttle_3 = x_V_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_V_throttle_3 + k4_V_throttle_3)
 	    + h * (1.0 / 3.0) * (k2_V_throttle_3 + k3_V_throttle_3));
+
+	const double k1_V_elevator_0 = x_V_elevator_1;
+	const double k1_V_elevator_1 = x_V_elevator_2;
+	const double k1_V_elevator_2 = x_V_elevator_3;
+	const double k1_V_elevator_3 = elevator_y_s1
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
+	const double s2_V_elevator_0 = x_V_elevator_0
+	    + h * 0.5 * k1_V_elevator_0;
+	const double s2_V_elevator_1 = x_V_elevator_1
+	    + h * 0.5 * k1_V_elevator_1;
+	const double s2_V_elevator_2 = x_V_elevator_2
+	    + h * 0.5 * k1_V_elevator_2;
+	const double s2_V_elevator_3 = x_V_elevator_3
+	    + h * 0.5 * k1_V_elevator_3;
+	const double k2_V_elevator_0 = s2_V_elevator_1;
+	const double k2_V_elevator_1 = s2_V_elevator_2;
+	const double k2_V_elevator_2 = s2_V_elevator_3;
+	const double k2_V_elevator_3 = elevator_y_s2
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
+	const double s3_V_elevator_0 = x_V_elevator_0
+	    + h * 0.5 * k2_V_elevator_0;
+	const double s3_V_elevator_1 = x_V_elevator_1
+	    + h * 0.5 * k2_V_elevator_1;
+	const double s3_V_elevator_2 = x_V_elevator_2
+	    + h * 0.5 * k2_V_elevator_2;
+	const double s3_V_elevator_3 = x_V_elevator_3
+	    + h * 0.5 * k2_V_elevator_3;
+	const double k3_V_elevator_0 = s3_V_elevator_1;
+	const double k3_V_elevator_1 = s3_V_elevator_2;
+	const double k3_V_elevator_2 = s3_V_elevator_3;
+	const double k3_V_elevator_3 = elevator_y_s3
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
+	const double s4_V_elevator_0 = x_V_elevator_0 + h * k3_V_elevator_0;
+	const double s4_V_elevator_1 = x_V_elevator_1 + h * k3_V_elevator_1;
+	const double s4_V_elevator_2 = x_V_elevator_2 + h * k3_V_elevator_2;
+	const double s4_V_elevator_3 = x_V_elevator_3 + h * k3_V_elevator_3;
+	const double k4_V_elevator_0 = s4_V_elevator_1;
+	const double k4_V_elevator_1 = s4_V_elevator_2;
+	const double k4_V_elevator_2 = s4_V_elevator_3;
+	const double k4_V_elevator_3 = elevator_y_s4
+	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s4_V_elevator_0
+	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s4_V_elevator_1
+	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s4_V_elevator_2
+	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s4_V_elevator_3;
 	x_V_elevator_0 = x_V_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_0 + k4_V_elevator_0)
 	    + h * (1.0 / 3.0) * (k2_V_elevator_0 + k3_V_elevator_0));
@@ -328,6 +213,67 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	x_V_elevator_3 = x_V_elevator_3
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_3 + k4_V_elevator_3)
 	    + h * (1.0 / 3.0) * (k2_V_elevator_3 + k3_V_elevator_3));
+
+	const double k1_alpha_throttle_0 = x_alpha_throttle_1;
+	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
+	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
+	const double k1_alpha_throttle_3 = throttle_y_s1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    0) * x_alpha_throttle_3;
+	const double s2_alpha_throttle_0 = x_alpha_throttle_0
+	    + h * 0.5 * k1_alpha_throttle_0;
+	const double s2_alpha_throttle_1 = x_alpha_throttle_1
+	    + h * 0.5 * k1_alpha_throttle_1;
+	const double s2_alpha_throttle_2 = x_alpha_throttle_2
+	    + h * 0.5 * k1_alpha_throttle_2;
+	const double s2_alpha_throttle_3 = x_alpha_throttle_3
+	    + h * 0.5 * k1_alpha_throttle_3;
+	const double k2_alpha_throttle_0 = s2_alpha_throttle_1;
+	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
+	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
+	const double k2_alpha_throttle_3 = throttle_y_s2
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    0) * s2_alpha_throttle_3;
+	const double s3_alpha_throttle_0 = x_alpha_throttle_0
+	    + h * 0.5 * k2_alpha_throttle_0;
+	const double s3_alpha_throttle_1 = x_alpha_throttle_1
+	    + h * 0.5 * k2_alpha_throttle_1;
+	const double s3_alpha_throttle_2 = x_alpha_throttle_2
+	    + h * 0.5 * k2_alpha_throttle_2;
+	const double s3_alpha_throttle_3 = x_alpha_throttle_3
+	    + h * 0.5 * k2_alpha_throttle_3;
+	const double k3_alpha_throttle_0 = s3_alpha_throttle_1;
+	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
+	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
+	const double k3_alpha_throttle_3 = throttle_y_s3
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    0) * s3_alpha_throttle_3;
+	const double s4_alpha_throttle_0 = x_alpha_throttle_0
+	    + h * k3_alpha_throttle_0;
+	const double s4_alpha_throttle_1 = x_alpha_throttle_1
+	    + h * k3_alpha_throttle_1;
+	const double s4_alpha_throttle_2 = x_alpha_throttle_2
+	    + h * k3_alpha_throttle_2;
+	const double s4_alpha_throttle_3 = x_alpha_throttle_3
+	    + h * k3_alpha_throttle_3;
+	const double k4_alpha_throttle_0 = s4_alpha_throttle_1;
+	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
+	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
+	const double k4_alpha_throttle_3 = throttle_y_s4
+	    - kvasnica_longitudinal_P(alpha_throttle_a,
+	    3) * s4_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    2) * s4_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    1) * s4_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
+	    0) * s4_alpha_throttle_3;
 	x_alpha_throttle_0 = x_alpha_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_0 + k4_alpha_throttle_0)
 	    + h * (1.0 / 3.0) * (k2_alpha_throttle_0 + k3_alpha_throttle_0));
@@ -340,6 +286,67 @@ kvasnica_longitudinal_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	x_alpha_throttle_3 = x_alpha_throttle_3
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_3 + k4_alpha_throttle_3)
 	    + h * (1.0 / 3.0) * (k2_alpha_throttle_3 + k3_alpha_throttle_3));
+
+	const double k1_alpha_elevator_0 = x_alpha_elevator_1;
+	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
+	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
+	const double k1_alpha_elevator_3 = elevator_y_s1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    0) * x_alpha_elevator_3;
+	const double s2_alpha_elevator_0 = x_alpha_elevator_0
+	    + h * 0.5 * k1_alpha_elevator_0;
+	const double s2_alpha_elevator_1 = x_alpha_elevator_1
+	    + h * 0.5 * k1_alpha_elevator_1;
+	const double s2_alpha_elevator_2 = x_alpha_elevator_2
+	    + h * 0.5 * k1_alpha_elevator_2;
+	const double s2_alpha_elevator_3 = x_alpha_elevator_3
+	    + h * 0.5 * k1_alpha_elevator_3;
+	const double k2_alpha_elevator_0 = s2_alpha_elevator_1;
+	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
+	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
+	const double k2_alpha_elevator_3 = elevator_y_s2
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    0) * s2_alpha_elevator_3;
+	const double s3_alpha_elevator_0 = x_alpha_elevator_0
+	    + h * 0.5 * k2_alpha_elevator_0;
+	const double s3_alpha_elevator_1 = x_alpha_elevator_1
+	    + h * 0.5 * k2_alpha_elevator_1;
+	const double s3_alpha_elevator_2 = x_alpha_elevator_2
+	    + h * 0.5 * k2_alpha_elevator_2;
+	const double s3_alpha_elevator_3 = x_alpha_elevator_3
+	    + h * 0.5 * k2_alpha_elevator_3;
+	const double k3_alpha_elevator_0 = s3_alpha_elevator_1;
+	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
+	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
+	const double k3_alpha_elevator_3 = elevator_y_s3
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    0) * s3_alpha_elevator_3;
+	const double s4_alpha_elevator_0 = x_alpha_elevator_0
+	    + h * k3_alpha_elevator_0;
+	const double s4_alpha_elevator_1 = x_alpha_elevator_1
+	    + h * k3_alpha_elevator_1;
+	const double s4_alpha_elevator_2 = x_alpha_elevator_2
+	    + h * k3_alpha_elevator_2;
+	const double s4_alpha_elevator_3 = x_alpha_elevator_3
+	    + h * k3_alpha_elevator_3;
+	const double k4_alpha_elevator_0 = s4_alpha_elevator_1;
+	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
+	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
+	const double k4_alpha_elevator_3 = elevator_y_s4
+	    - kvasnica_longitudinal_P(alpha_elevator_a,
+	    3) * s4_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    2) * s4_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    1) * s4_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
+	    0) * s4_alpha_elevator_3;
 	x_alpha_elevator_0 = x_alpha_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_0 + k4_alpha_elevator_0)
 	    + h * (1.0 / 3.0) * (k2_alpha_elevator_0 + k3_alpha_elevator_0));

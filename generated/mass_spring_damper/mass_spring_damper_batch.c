@@ -69,6 +69,7 @@ mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * net_force_y_s1;
 	const double k1_v_0 = inv_mass_y_s1;
 	const double k1_x_0 = v_y_s1;
+
 	const double s2_v_0 = x_v_0 + h * 0.5 * k1_v_0;
 	const double s2_x_0 = x_x_0 + h * 0.5 * k1_x_0;
 	/* Step 'force': y = t_major < time ? before : after */
@@ -94,6 +95,7 @@ mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * net_force_y_s2;
 	const double k2_v_0 = inv_mass_y_s2;
 	const double k2_x_0 = v_y_s2;
+
 	const double s3_v_0 = x_v_0 + h * 0.5 * k2_v_0;
 	const double s3_x_0 = x_x_0 + h * 0.5 * k2_x_0;
 	/* Step 'force': y = t_major < time ? before : after */
@@ -119,6 +121,7 @@ mass_spring_damper_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	    0) * net_force_y_s3;
 	const double k3_v_0 = inv_mass_y_s3;
 	const double k3_x_0 = v_y_s3;
+
 	const double s4_v_0 = x_v_0 + h * k3_v_0;
 	const double s4_x_0 = x_x_0 + h * k3_x_0;
 	/* Step 'force': y = t_major < time ? before : after */

@@ -89,6 +89,7 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k1_controller_derivative_0 = controller_error_y_s1
 	    - pid_loop_P(controller_derivative_a,
 	    0) * x_controller_derivative_0;
+
 	const double s2_controller_integral_0 = x_controller_integral_0
 	    + h * 0.5 * k1_controller_integral_0;
 	const double s2_controller_derivative_0 = x_controller_derivative_0
@@ -136,6 +137,7 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k2_controller_derivative_0 = controller_error_y_s2
 	    - pid_loop_P(controller_derivative_a,
 	    0) * s2_controller_derivative_0;
+
 	const double s3_controller_integral_0 = x_controller_integral_0
 	    + h * 0.5 * k2_controller_integral_0;
 	const double s3_controller_derivative_0 = x_controller_derivative_0
@@ -183,6 +185,7 @@ pid_loop_step1_rk4(const double *BLOCKC_RESTRICT pb,
 	const double k3_controller_derivative_0 = controller_error_y_s3
 	    - pid_loop_P(controller_derivative_a,
 	    0) * s3_controller_derivative_0;
+
 	const double s4_controller_integral_0 = x_controller_integral_0
 	    + h * k3_controller_integral_0;
 	const double s4_controller_derivative_0 = x_controller_derivative_0

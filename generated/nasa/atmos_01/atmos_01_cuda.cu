@@ -206,6 +206,7 @@ atmos_01_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_eom_10 = eom_dx_s1.x[10];
 	const double k1_eom_11 = eom_dx_s1.x[11];
 	const double k1_eom_12 = eom_dx_s1.x[12];
+
 	const double s2_eom_0 = x_eom_0 + h * 0.5 * k1_eom_0;
 	const double s2_eom_1 = x_eom_1 + h * 0.5 * k1_eom_1;
 	const double s2_eom_2 = x_eom_2 + h * 0.5 * k1_eom_2;
@@ -374,6 +375,7 @@ atmos_01_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k2_eom_10 = eom_dx_s2.x[10];
 	const double k2_eom_11 = eom_dx_s2.x[11];
 	const double k2_eom_12 = eom_dx_s2.x[12];
+
 	const double s3_eom_0 = x_eom_0 + h * 0.5 * k2_eom_0;
 	const double s3_eom_1 = x_eom_1 + h * 0.5 * k2_eom_1;
 	const double s3_eom_2 = x_eom_2 + h * 0.5 * k2_eom_2;
@@ -542,6 +544,7 @@ atmos_01_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k3_eom_10 = eom_dx_s3.x[10];
 	const double k3_eom_11 = eom_dx_s3.x[11];
 	const double k3_eom_12 = eom_dx_s3.x[12];
+
 	const double s4_eom_0 = x_eom_0 + h * k3_eom_0;
 	const double s4_eom_1 = x_eom_1 + h * k3_eom_1;
 	const double s4_eom_2 = x_eom_2 + h * k3_eom_2;
