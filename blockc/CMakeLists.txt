@@ -5,18 +5,30 @@ pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/diagram.rng
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/front/diagram.rng
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c
-          -DNAME=blockc_schema_rng -DNAME_SRC=blockc/diagram.rng
+          -DNAME=blockc_schema_rng -DNAME_SRC=blockc/front/diagram.rng
           -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
-  DEPENDS diagram.rng ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS front/diagram.rng ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding the diagram schema")
 
+# The pipeline, in the order main.c runs it: the front end reads, checks
+# and elaborates a diagram into a Model (names gives every C name); the
+# blocks realize themselves and write their code; the passes sort, find
+# rates and lane groups, verify, dump and partition; the emitters write
+# the backends' C; the tools are blockc's other commands.
 add_library(blockc_core STATIC
-  util.c diag.c read.c check.c expr.c elaborate.c names.c sort.c rates.c blocklib.c blocks.c blocks_discrete.c
-  blocks_lookup.c lookup_pp.c lookup_csv.c
-  blocks_nonlinear.c blocks_env.c blocks_6dof.c need.c rk.c lanes.c body.c emit.c emit_c.c partition.c emit_mpi.c emit_batch.c dump.c verify.c
-  cmd_test.c cmd_difftrace.c tracediff.c cmd_fmt.c cmd_graph.c
+  util.c diag.c
+  front/read.c front/check.c front/expr.c front/elaborate.c front/names.c
+  blocks/blocklib.c blocks/blocks.c blocks/blocks_discrete.c
+  blocks/blocks_lookup.c blocks/lookup_pp.c blocks/lookup_csv.c
+  blocks/blocks_nonlinear.c blocks/blocks_env.c blocks/blocks_6dof.c
+  passes/sort.c passes/rates.c passes/lanes.c passes/need.c
+  passes/partition.c passes/dump.c passes/verify.c
+  emit/rk.c emit/body.c emit/emit.c emit/emit_c.c emit/emit_mpi.c
+  emit/emit_batch.c
+  tools/cmd_test.c tools/cmd_difftrace.c tools/tracediff.c tools/cmd_fmt.c
+  tools/cmd_graph.c
   ${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c)
 target_include_directories(blockc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(blockc_core PUBLIC PkgConfig::LIBXML2 m)

@@ -308,7 +308,7 @@ enum {
 
 typedef enum {
 #define BLOCK(id, name, params, formula) BK_##id,
-#include "blocks.def"
+#include "blocks/blocks.def"
 #undef BLOCK
 	BK_NKINDS
 } BlockKind;

@@ -9,7 +9,7 @@
 #include <sys/stat.h>
 
 #include "blockc.h"
-#include "commands.h"
+#include "tools/commands.h"
 
 static const Backend *const backends[] = {&backend_c, &backend_mpi,
                                            &backend_batch, &backend_cuda};

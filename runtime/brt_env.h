@@ -1,6 +1,6 @@
 /*
  * brt_env.h - frames, earth and atmosphere: what the blocks of
- * blockc/blocks_env.c (and the equations of motion, brt_sixdof.h) call.
+ * blockc/blocks/blocks_env.c (and the equations of motion, brt_sixdof.h) call.
  *
  * Everything is static inline and BLOCKC_HOSTDEV over the structs of
  * brt_vec.h, allocates nothing and keeps no state, so the same text

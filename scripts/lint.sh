@@ -1,5 +1,6 @@
 #!/bin/sh
-# lint.sh [BUILD_DIR] - static analysis of the compiler (blockc/*.c):
+# lint.sh [BUILD_DIR] - static analysis of the compiler (blockc/, its
+# folders too):
 # cppcheck (warning, style, performance and portability checks, with the
 # suppressions of scripts/cppcheck.supp) and clang-tidy (the checks of
 # .clang-tidy, every finding an error), with the compile commands of
@@ -16,17 +17,17 @@ fi
 cd "$root"
 st=0
 
-echo "cppcheck: blockc/*.c"
+echo "cppcheck: blockc/*.c blockc/*/*.c"
 # __GNUC__: the configuration that is built (BLOCKC_NORETURN is then
 # noreturn, which the checks of what follows an internal error need)
 cppcheck --enable=warning,style,performance,portability --std=c99 \
 	--inline-suppr --suppressions-list=scripts/cppcheck.supp \
 	--error-exitcode=1 --quiet -j "$jobs" -D__GNUC__=12 -I blockc \
 	--template='{file}:{line}: {severity}: {message} [{id}]' \
-	blockc/*.c || st=1
+	blockc/*.c blockc/*/*.c || st=1
 
-echo "clang-tidy: blockc/*.c (.clang-tidy)"
-ls blockc/*.c | xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet \
+echo "clang-tidy: blockc/*.c blockc/*/*.c (.clang-tidy)"
+ls blockc/*.c blockc/*/*.c | xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet \
 	>"$build/clang-tidy.log" 2>&1 || st=1
 grep -E 'warning:|error:' "$build/clang-tidy.log"
 [ "$st" -eq 0 ] && echo "lint.sh: no findings"

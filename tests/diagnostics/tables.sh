@@ -1,6 +1,6 @@
 #!/bin/sh
 # tables.sh - table files (the lookup blocks' file=, read by blockc at
-# compile time, blockc/lookup_csv.c) under misuse: a UTF-8 byte-order
+# compile time, blockc/blocks/lookup_csv.c) under misuse: a UTF-8 byte-order
 # mark, NUL bytes, files that are not regular (a FIFO, /dev/zero,
 # /dev/urandom), a file over 64 MiB and one over 10^6 rows.  Each refusal
 # must be quick, located, exit 1 and write nothing; the mark must be

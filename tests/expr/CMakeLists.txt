@@ -1,4 +1,4 @@
-# Unit tests of blockc/expr.c, the parameter-expression evaluator.
+# Unit tests of blockc/front/expr.c, the parameter-expression evaluator.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 

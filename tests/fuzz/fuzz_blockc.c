@@ -25,7 +25,7 @@
 #include <string.h>
 
 #include "blockc.h"
-#include "emit.h"
+#include "emit/emit.h"
 
 Diagram *xml_read_mem(const char *name, const char *buf, size_t len);
 void __real_exit(int status);

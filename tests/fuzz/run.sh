@@ -25,10 +25,10 @@ cc=${CC:-clang}
 # rebuilt only when a source is newer than the harness
 if [ ! -x "$out/fuzz_blockc" ] || [ -n "$(find "$root/blockc" "$root/tests/fuzz" \
      -newer "$out/fuzz_blockc" \( -name '*.[ch]' -o -name '*.rng' -o -name '*.def' \))" ]; then
-cmake -DIN="$root/blockc/diagram.rng" -DOUT="$out/schema_rng.c" \
-      -DNAME=blockc_schema_rng -DNAME_SRC=blockc/diagram.rng \
+cmake -DIN="$root/blockc/front/diagram.rng" -DOUT="$out/schema_rng.c" \
+      -DNAME=blockc_schema_rng -DNAME_SRC=blockc/front/diagram.rng \
       -P "$root/cmake/embed.cmake"
-srcs=$(ls "$root"/blockc/*.c | grep -v '/main\.c$')
+srcs=$(ls "$root"/blockc/*.c "$root"/blockc/*/*.c | grep -v '/main\.c$')
 # shellcheck disable=SC2086 # the word lists of srcs and pkg-config
 $cc -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined \
     -fno-sanitize-recover=undefined -I"$root/blockc" \

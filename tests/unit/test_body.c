@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "blockc.h"
-#include "emit.h"
+#include "emit/emit.h"
 #include "testutil.h"
 
 /* Appends the declaration "\tconst double name = expr;\n" to e's body,

@@ -1,4 +1,4 @@
-# Frames, earth and atmosphere (blockc/blocks_env.c, runtime/brt_env.h).
+# Frames, earth and atmosphere (blockc/blocks/blocks_env.c, runtime/brt_env.h).
 #
 # Golden traces: each model reads its inputs from a CSV file
 # (--input, held, one row per second) and its trace is compared with

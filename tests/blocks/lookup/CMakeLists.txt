@@ -1,4 +1,4 @@
-# Lookup tables (blockc/blocks_lookup.c, runtime/brt_lookup.h).
+# Lookup tables (blockc/blocks/blocks_lookup.c, runtime/brt_lookup.h).
 #
 # Golden traces: each model's outputs against SciPy (make_refs.py wrote
 # the diagrams lut1d, lut2d, lutnd, the table files in data/ and every

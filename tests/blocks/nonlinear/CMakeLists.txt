@@ -1,4 +1,4 @@
-# The nonlinear and logic blocks (blockc/blocks_nonlinear.c): golden
+# The nonlinear and logic blocks (blockc/blocks/blocks_nonlinear.c): golden
 # traces against NumPy (reference.py, which made nl_math.csv and
 # nl_switch.csv), and the other backends against the single process,
 # bit for bit.
