@@ -120,11 +120,11 @@ if(TARGET brt_mpi)
   foreach(v a b)
     blockc_add_mpi_model(NAME kvasnica_longitudinal
       DIAGRAM ${CMAKE_CURRENT_BINARY_DIR}/fixed_${v}/kvasnica_longitudinal.xml
-      EXECUTABLE kvasnica_fixed_${v})
+      EXECUTABLE kvasnica_fixed_${v}_mpi)
   endforeach()
   add_test(NAME mpi_hash_mixed
-    COMMAND sh ${_mpi}/mixed.sh $<TARGET_FILE:kvasnica_fixed_a>
-            $<TARGET_FILE:kvasnica_fixed_b>)
+    COMMAND sh ${_mpi}/mixed.sh $<TARGET_FILE:kvasnica_fixed_a_mpi>
+            $<TARGET_FILE:kvasnica_fixed_b_mpi>)
   set_tests_properties(mpi_hash_mixed PROPERTIES RUN_SERIAL TRUE)
   # find_package(Blockc) after cmake --install: blockc_add_mpi_model
   # (and, with nvcc, blockc_add_cuda_model) work in a user's project
