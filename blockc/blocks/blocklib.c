@@ -254,6 +254,11 @@ bk_runtime_check(Block *b, const Term *lo, const Term *hi, int strict,
 
 	if (term_is_const(lo) && term_is_const(hi))
 		return;
+	/* against an infinite bound (an Integrator without a lower limit)
+	 * only NaN fails, and a run refuses non-finite parameters anyway */
+	if ((term_is_const(lo) && lo->val == -INFINITY) ||
+	    (term_is_const(hi) && hi->val == INFINITY))
+		return;
 	for (i = 0; i < b->ncheck; i++)   /* a scalar limit of every element */
 		if (b->check[i].lo == lo && b->check[i].hi == hi &&
 		    b->check[i].strict == strict)
