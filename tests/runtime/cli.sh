@@ -5,42 +5,16 @@
 #   sh cli.sh <path to osc> <scratch directory>
 set -u
 osc=$1
+. "$(dirname "$0")/lib.sh"
 mkdir -p "$2" && cd "$2" || exit 1
-fail=0
 
-# expect STATUS CMD...: runs CMD, stdout to out.txt, stderr to err.txt
-expect() {
-	want=$1
-	shift
-	"$@" > out.txt 2> err.txt
-	got=$?
-	if [ "$got" != "$want" ]; then
-		echo "FAIL: '$*' exited $got, expected $want"
-		sed 's/^/  | /' err.txt
-		fail=1
-	fi
-}
-# has FILE TEXT: FILE holds the fixed string TEXT
-has() {
-	grep -qF -- "$2" "$1" || {
-		echo "FAIL: $1 lacks '$2'"
-		sed 's/^/  | /' "$1"
-		fail=1
-	}
-}
 lines() {
 	n=$(wc -l < "$1")
 	[ "$n" -eq "$2" ] || { echo "FAIL: $1 has $n lines, expected $2"; fail=1; }
 }
-empty() {
-	[ ! -s "$1" ] || { echo "FAIL: $1 is not empty"; sed 's/^/  | /' "$1"; fail=1; }
-}
 # column FILE N: field N of every data row, space-separated
 column() {
 	awk -F, -v n="$2" 'NR > 1 { printf "%s%s", sep, $n; sep = " " }' "$1"
-}
-same() {
-	[ "$1" = "$2" ] || { echo "FAIL: got '$1', expected '$2'"; fail=1; }
 }
 
 expect 0 "$osc" --help

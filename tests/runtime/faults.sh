@@ -8,35 +8,10 @@
 #   sh faults.sh <path to osc> <scratch directory>
 set -u
 osc=$1
+. "$(dirname "$0")/lib.sh"
 mkdir -p "$2" && cd "$2" || exit 1
-fail=0
 header="time,pos,state[1],state[2],area,uin,din[1],din[2]"
 
-# expect STATUS CMD...: runs CMD, stdout to out.txt, stderr to err.txt
-expect() {
-	want=$1
-	shift
-	"$@" > out.txt 2> err.txt
-	got=$?
-	if [ "$got" != "$want" ]; then
-		echo "FAIL: '$*' exited $got, expected $want"
-		sed 's/^/  | /' err.txt
-		fail=1
-	fi
-}
-has() {
-	grep -qF -- "$2" "$1" || {
-		echo "FAIL: $1 lacks '$2'"
-		sed 's/^/  | /' "$1"
-		fail=1
-	}
-}
-same() {
-	[ "$1" = "$2" ] || { echo "FAIL: got '$1', expected '$2'"; fail=1; }
-}
-empty() {
-	[ ! -s "$1" ] || { echo "FAIL: $1 is not empty"; sed 's/^/  | /' "$1"; fail=1; }
-}
 # whole FILE: FILE is a header and at least one row, and its last line is
 # a complete row: as many fields as the header, every one a number
 whole() {

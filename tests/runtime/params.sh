@@ -15,30 +15,8 @@ blockc=$1
 kvasnica=$2
 limits=$3
 batch=$4
+. "$(dirname "$0")/lib.sh"
 mkdir -p "$5" && cd "$5" || exit 1
-fail=0
-
-expect() {
-	want=$1
-	shift
-	"$@" > out.txt 2> err.txt
-	got=$?
-	if [ "$got" != "$want" ]; then
-		echo "FAIL: '$*' exited $got, expected $want"
-		sed 's/^/  | /' err.txt
-		fail=1
-	fi
-}
-has() {
-	grep -qF -- "$2" "$1" || {
-		echo "FAIL: $1 lacks '$2'"
-		sed 's/^/  | /' "$1"
-		fail=1
-	}
-}
-empty() {
-	[ -s "$1" ] && { echo "FAIL: $1 is not empty"; head -3 "$1"; fail=1; }
-}
 
 # build NAME DIAGRAM: the model's executable in NAME/model (blockc test)
 build() {

@@ -9,33 +9,8 @@
 set -u
 blockc=$1
 diagram=$2
+. "$(dirname "$0")/lib.sh"
 mkdir -p "$3" && cd "$3" || exit 1
-fail=0
-
-expect() {
-	want=$1
-	shift
-	"$@" > out.txt 2> err.txt
-	got=$?
-	if [ "$got" != "$want" ]; then
-		echo "FAIL: '$*' exited $got, expected $want"
-		sed 's/^/  | /' err.txt
-		fail=1
-	fi
-}
-has() {
-	grep -qF -- "$2" "$1" || {
-		echo "FAIL: $1 lacks '$2'"
-		sed 's/^/  | /' "$1"
-		fail=1
-	}
-}
-lacks() {
-	if grep -qF -- "$2" "$1"; then
-		echo "FAIL: $1 has '$2'"
-		fail=1
-	fi
-}
 
 # build NAME DIAGRAM [RUN OPTIONS]: the model's executable in NAME/model,
 # through blockc test (generate, compile, link, run once)
