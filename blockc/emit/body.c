@@ -315,15 +315,17 @@ body_write(Buf *o, Body *y, const Model *m, const char *tick, Body *into)
 		const char *h = emit_hitname(m, i);
 		if (!h || !has(&u.any, h))
 			continue;
-		if (!wrote && root_of(tick)) {
+		if (!wrote) {
 			/* the flags read the variable the counter is in */
 			Ref c = {0};
 			Emit in = {0};
 			c.name = root_of(tick);
 			c.el = -1;
-			use(&u, &c);
-			in.body = into;
-			emit_read(&in, c.name, -1);
+			if (c.name) {
+				use(&u, &c);
+				in.body = into;
+				emit_read(&in, c.name, -1);
+			}
 		}
 		buf_printf(o, "\tconst int %s = brt_hit(%s, %ld, %ld); /* ", h, tick,
 		           m->rates[i].ticks, m->rates[i].phase);
