@@ -54,7 +54,7 @@ usage(FILE *f)
 	      "  --split-blocks N  at most N blocks in a generated function\n"
 	      "                  part (0: blockc's choice by size, the default;\n"
 	      "                  -1: one function however large)\n"
-	      "  --parts N       with --target c: write the parts of the\n"
+	      "  --parts N       with --target c or mpi: write the parts of the\n"
 	      "                  functions of a big model into N files of\n"
 	      "                  their own, DIR/<model>_part1.c ... _partN.c,\n"
 	      "                  beside <model>_private.h, to compile in\n"
@@ -171,8 +171,8 @@ compile(int argc, char **argv)
 		usage(stderr);
 		return EXIT_USAGE;
 	}
-	if (eo.parts && be != &backend_c) {
-		fprintf(stderr, "blockc: error: --parts needs --target c\n");
+	if (eo.parts && be != &backend_c && be != &backend_mpi) {
+		fprintf(stderr, "blockc: error: --parts needs --target c or mpi\n");
 		return EXIT_USAGE;
 	}
 	if (eo.ranks && be != &backend_mpi) {

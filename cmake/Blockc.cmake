@@ -108,24 +108,12 @@ function(_blockc_check_name fn name diagram)
     "(<diagram name=\"${name}\">).")
 endfunction()
 
-function(blockc_add_model)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR;SOLVERS;PARTS" "DEPENDS" ${ARGN})
-  _blockc_solvers(solvers)
-  if(NOT BM_NAME OR NOT BM_DIAGRAM)
-    message(FATAL_ERROR "blockc_add_model needs NAME and DIAGRAM")
-  endif()
-  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
-  _blockc_check_name(blockc_add_model ${BM_NAME} ${diagram})
-  if(NOT BM_OUTPUT_DIR)
-    set(BM_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${BM_NAME}_gen)
-  endif()
-  file(MAKE_DIRECTORY ${BM_OUTPUT_DIR})
-  set(src ${BM_OUTPUT_DIR}/${BM_NAME}.c)
-  set(hdr ${BM_OUTPUT_DIR}/${BM_NAME}.h)
-  # A big model's functions are written in parts (blockc --parts), in
-  # files of their own that build in parallel: one per 2500 blocks, up to
-  # 64, counted in the diagram's text when CMake configures (a change to
-  # the diagram configures again).
+# A big model's functions are written in parts (blockc --parts), in
+# files of their own that build in parallel: one per 2500 blocks, up to
+# 64, counted in the diagram's text when CMake configures (a change to
+# the diagram configures again).  Sets parts (blockc's option) and
+# partsrc (the files it writes) from BM_PARTS, else that count.
+macro(_blockc_parts diagram)
   if(NOT DEFINED BM_PARTS AND NOT EXISTS ${diagram})
     set(BM_PARTS 0)   # a diagram made at build time: one file
   endif()
@@ -147,6 +135,23 @@ function(blockc_add_model)
       list(APPEND partsrc ${BM_OUTPUT_DIR}/${BM_NAME}_part${i}.c)
     endforeach()
   endif()
+endmacro()
+
+function(blockc_add_model)
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;OUTPUT_DIR;SOLVERS;PARTS" "DEPENDS" ${ARGN})
+  _blockc_solvers(solvers)
+  if(NOT BM_NAME OR NOT BM_DIAGRAM)
+    message(FATAL_ERROR "blockc_add_model needs NAME and DIAGRAM")
+  endif()
+  get_filename_component(diagram ${BM_DIAGRAM} ABSOLUTE)
+  _blockc_check_name(blockc_add_model ${BM_NAME} ${diagram})
+  if(NOT BM_OUTPUT_DIR)
+    set(BM_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${BM_NAME}_gen)
+  endif()
+  file(MAKE_DIRECTORY ${BM_OUTPUT_DIR})
+  set(src ${BM_OUTPUT_DIR}/${BM_NAME}.c)
+  set(hdr ${BM_OUTPUT_DIR}/${BM_NAME}.h)
+  _blockc_parts(${diagram})
   set(deps ${diagram})
   foreach(f ${BM_DEPENDS})
     get_filename_component(f ${f} ABSOLUTE)
@@ -172,18 +177,21 @@ endfunction()
 
 #   blockc_add_mpi_model(NAME <model> DIAGRAM <file.xml>
 #                        [EXECUTABLE <target>] [RANKS <n>] [OUTPUT_DIR <dir>]
-#                        [DEPENDS <file>...])
+#                        [SOLVERS <list>] [PARTS <n>] [DEPENDS <file>...]
+#                        [OPTIONS <blockc option>...])
 #
 # The same model partitioned over MPI ranks: `blockc --target mpi` writes
 # <model>.h, <model>.c and <model>_mpi.c, and the executable <target>
 # (default <model>_mpi) runs them with the runtime's MPI driver (target
 # brt_mpi).  Without RANKS the diagram's partition attributes decide;
-# RANKS n has blockc choose over n ranks.  Does nothing but say so when
-# the runtime was configured without MPI.
+# RANKS n has blockc choose over n ranks.  PARTS is blockc_add_model's
+# (a big model's parts in files of their own); OPTIONS are further
+# blockc options (--split-blocks N).  Does nothing but say so when the
+# runtime was configured without MPI.
 set(BLOCKC_MPI_MAIN_TEMPLATE ${_blockc_templates}/mpi_main.c.in)
 
 function(blockc_add_mpi_model)
-  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;RANKS;OUTPUT_DIR;SOLVERS" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(BM "" "NAME;DIAGRAM;EXECUTABLE;RANKS;OUTPUT_DIR;SOLVERS;PARTS" "DEPENDS;OPTIONS" ${ARGN})
   _blockc_solvers(solvers)
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_mpi_model needs NAME and DIAGRAM")
@@ -208,6 +216,7 @@ function(blockc_add_mpi_model)
   if(BM_RANKS)
     set(ranks --ranks ${BM_RANKS})
   endif()
+  _blockc_parts(${diagram})
   set(deps ${diagram})
   foreach(f ${BM_DEPENDS})
     get_filename_component(f ${f} ABSOLUTE)
@@ -217,9 +226,9 @@ function(blockc_add_mpi_model)
     list(APPEND deps blockc)
   endif()
   add_custom_command(
-    OUTPUT ${src} ${hdr} ${msrc}
-    COMMAND ${BLOCKC_EXECUTABLE} -q --target mpi ${ranks} ${solvers} ${diagram}
-            -o ${BM_OUTPUT_DIR}
+    OUTPUT ${src} ${hdr} ${msrc} ${partsrc}
+    COMMAND ${BLOCKC_EXECUTABLE} -q --target mpi ${ranks} ${solvers} ${parts}
+            ${BM_OPTIONS} ${diagram} -o ${BM_OUTPUT_DIR}
     DEPENDS ${deps}
     COMMENT "blockc --target mpi ${BM_DIAGRAM}"
     VERBATIM)
@@ -227,7 +236,7 @@ function(blockc_add_mpi_model)
   configure_file(${BLOCKC_MPI_MAIN_TEMPLATE}
                  ${BM_OUTPUT_DIR}/${BM_NAME}_mpi_main.c @ONLY)
   add_executable(${BM_EXECUTABLE} ${BM_OUTPUT_DIR}/${BM_NAME}_mpi_main.c
-                 ${src} ${hdr} ${msrc})
+                 ${src} ${hdr} ${msrc} ${partsrc})
   target_include_directories(${BM_EXECUTABLE} PRIVATE ${BM_OUTPUT_DIR})
   target_link_libraries(${BM_EXECUTABLE} PRIVATE brt_mpi brt)
   set_target_properties(${BM_EXECUTABLE} PROPERTIES C_STANDARD 99

@@ -132,6 +132,26 @@ if(TARGET brt_mpi)
     COMMAND sh ${_mpi}/installed.sh ${PROJECT_BINARY_DIR}
             ${PROJECT_SOURCE_DIR}/diagrams/pid_loop.xml "${CMAKE_CUDA_COMPILER}")
   set_tests_properties(mpi_installed PROPERTIES RUN_SERIAL TRUE)
+  # Rank functions in parts (a big model's, here forced with
+  # --split-blocks, so that nearly every signal crosses a part, and the
+  # signals that cross ranks live in the rank's Signals struct): still the
+  # single process bit for bit, for every method.
+  foreach(case
+      "pid_loop;${PROJECT_SOURCE_DIR}/diagrams/pid_loop.xml;3;1"
+      "block_zoo;${CMAKE_CURRENT_SOURCE_DIR}/traces/block_zoo.xml;2;2"
+      "limited_integrators;${CMAKE_CURRENT_SOURCE_DIR}/traces/limited_integrators.xml;2;1"
+      "enabled_zoo;${CMAKE_CURRENT_SOURCE_DIR}/blocks/discrete/enabled_zoo.xml;2;1"
+      "rocket;${CMAKE_CURRENT_SOURCE_DIR}/sixdof/rocket.xml;3;1")
+    list(GET case 0 m)
+    list(GET case 1 d)
+    list(GET case 2 n)
+    list(GET case 3 k)
+    blockc_add_mpi_model(NAME ${m} DIAGRAM ${d} RANKS ${n}
+      EXECUTABLE ${m}_split${k}_mpi OPTIONS --split-blocks ${k})
+    add_test(NAME mpi_split_${m}
+      COMMAND sh ${_mpi}/exact.sh $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_split${k}_mpi> ${n})
+    set_tests_properties(mpi_split_${m} PROPERTIES RUN_SERIAL TRUE)
+  endforeach()
 endif()
 # The partition hash that the ranks compare covers every value.
 add_test(NAME mpi_hash_values

@@ -583,10 +583,15 @@ emit_derivs(Emit *e, const Block *k, const char *dx)
 static void
 gate_of(Emit *e, const Block *g)
 {
-	const char *outer = g->gate >= 0
+	/* read what the flag's expression reads, alone: the input and the
+	 * enclosing subsystem's flag at a major time, the memory at the
+	 * stages (an enable) or at the edge (a trigger) */
+	int enable = g->kind == BK_ENABLEPORT;
+	const char *outer = g->gate >= 0 && e->major
 	                    ? xprintf(" && %s", emit_gatename(e, &e->m->blocks[g->gate]))
 	                    : "";
-	const char *in = emit_in(e, g, 0, 0), *mem = emit_mem(e, g, 0);
+	const char *in = e->major ? emit_in(e, g, 0, 0) : NULL;
+	const char *mem = e->major != enable ? emit_mem(e, g, 0) : NULL;
 	const char *on = gatedef(e, g);
 
 	define(e, g, "int", on);
@@ -738,6 +743,21 @@ emit_update_body(Emit *e)
 		emit_sep(&local);
 	text = emit_update_some(&local, NULL, UPD_ALL, 0, e->m->norder, e->body);
 	free(b.s);
+	return text;
+}
+
+const char *
+emit_update_text(Emit *e, const unsigned char *mine, unsigned what,
+                 int from, int to, Body *y)
+{
+	Buf none = {0}, out = {0};
+	const char *text;
+
+	body_start(y, &none, NULL);
+	text = emit_update_some(e, mine, what, from, to, y);
+	body_write(&out, y, NULL, NULL, NULL);
+	free(out.s);
+	free(none.s);
 	return text;
 }
 

@@ -335,14 +335,24 @@ void rk_combine(Buf *b, const Field *f, int nf, const char *dst,
                 const char *src, const Q *w, int nw);
 /* Appends the stage time: "t", "t + h" or "t + c * h". */
 void rk_stagetime(Buf *b, Q c);
+/* A big model's states, combined in loops: the continuous states lead
+ * each state struct and are all doubles, so a combination is one loop
+ * over its first n doubles, or (an MPI rank's states, which other
+ * ranks' interleave) one per row {from, to} of the constant table
+ * `runs`, nruns rows. */
+typedef struct {
+	int n;
+	const char *runs;
+	int nruns;
+} Flat;
 /* Appends the body of one step of tb over the fields f: the stage
  * derivatives k1.. and stage state xs, of struct type `type`, each stage
  * a call fn([stage, ]t_stage, x, xs, u, p, &kN<tail>), then the update.
- * With flat > 0, the fields are the first `flat` doubles of the structs
- * and each combination is one loop over them (big models). */
+ * With flat (not NULL), each combination is written as flat says
+ * instead of per field. */
 void rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
                const char *type, const char *fn, int stagearg,
-               const char *tail, int flat);
+               const char *tail, const Flat *flat);
 /* Appends " + h * w * (k1<after> + ...)" (rk_wsum), reading the stage
  * values k<j><after> it names. */
 void emit_wsum(Emit *e, const Q *w, int nw, const char *after);
@@ -378,6 +388,10 @@ enum { UPD_RESETS = 1, UPD_STORES = 2, UPD_CONTROL = 4, UPD_TICK = 8,
  * nowhere), as reads of the statement it is pasted into. */
 const char *emit_update_some(Emit *e, const unsigned char *mine,
                              unsigned what, int from, int to, Body *into);
+/* emit_update_some(e, mine, what, from, to)'s text, for a function of
+ * its own: what it reads goes to y->used (y need not be started). */
+const char *emit_update_text(Emit *e, const unsigned char *mine,
+                             unsigned what, int from, int to, Body *y);
 /* emit_blocks over the blocks at order[from .. to) alone. */
 int emit_blocks_range(Emit *e, const Need *n, int from, int to);
 /* Text of element i of output `port` of block `block`, read. */
@@ -395,6 +409,16 @@ void emit_comment_at(Buf *b, const Model *m, const Block *k);
 
 /* The single-process <m>.h and <m>.c, before line wrapping. */
 void emit_c_sources(const Model *m, Buf *h, Buf *c);
+/* The single-process files, with parts > 0 its functions' parts in
+ * that many part files beside the private header (blockc --parts):
+ * *n names and texts, which the caller frees. */
+void emit_c_files(const Model *m, int parts, int *n, const char ***names,
+                  Buf **texts);
+/* Appends the fields of a Signals struct (a function in parts): every
+ * output and flag of the blocks that spill marks, less those done
+ * marks already (which it marks). */
+void emit_signals_fields(Buf *o, const Model *m, const unsigned char *spill,
+                         unsigned char *done);
 
 /* ---- emit.c: pieces every backend uses --------------------------------- */
 

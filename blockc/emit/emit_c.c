@@ -421,21 +421,6 @@ update_part(Files *f, Buf *o, const Model *m, int n, const char *what,
 	buf_puts(q, "}\n\n");
 }
 
-/* emit_update_some(e, ...)'s text, with what it reads in y->used. */
-static const char *
-update_text(Emit *e, unsigned what, int from, int to, Body *y)
-{
-	Buf none = {0}, out = {0};
-	const char *text;
-
-	body_start(y, &none, NULL);
-	text = emit_update_some(e, NULL, what, from, to, y);
-	body_write(&out, y, NULL, NULL, NULL);
-	free(out.s);
-	free(none.s);
-	return text;
-}
-
 /* <m>_update: at a major time, each held block stores its outputs and
  * each block with memory updates it, at its sample hits; then the clock
  * of the discrete rates advances. */
@@ -509,7 +494,7 @@ update_c(Buf *o, const Model *m, const Emit *e, Files *f,
 		 * subsystem, the stores of this part's blocks */
 		local.spill = spill;
 		local.body = NULL;
-		text = update_text(&local, what, from,
+		text = emit_update_text(&local, NULL, what, from,
 		                   start < m->norder ? start : m->norder, &y);
 		update_part(f, o, m, ++nparts, "memory", "const ", text, &y.used);
 	}
@@ -624,9 +609,9 @@ split_plan(const Model *m, const Need *n, int derivs)
 
 /* The fields of the Signals struct: every output and flag that spill
  * marks (per block; a block spilled by two functions appears once). */
-static void
-signals_fields(Buf *o, const Model *m, const unsigned char *spill,
-               unsigned char *done)
+void
+emit_signals_fields(Buf *o, const Model *m, const unsigned char *spill,
+                    unsigned char *done)
 {
 	Emit e = {0};
 	int i, p;
@@ -1071,11 +1056,13 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 	for (j = flat = 0; emit_big(m) && j < nf; j++)
 		flat += f[j].n;
 	if (nf > 0) {
+		Flat fl = {0};
+		fl.n = flat;
 		/* each stage calls <m>_derivs(t + c h, x, xs, u, p, &k) */
 		for (j = 0; args[j]; j++)
 			emit_read(&me, args[j], -1);
 		rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
-		          xprintf("%s_derivs", m->name), 0, "", flat);
+		          xprintf("%s_derivs", m->name), 0, "", flat ? &fl : NULL);
 	}
 	for (j = 0; j < m->lanes->ng; j++) {
 		if (j || nf)
@@ -1548,9 +1535,9 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 		osp = split_plan(m, &on, 0);
 		dsp = split_plan(m, &dn, 1);
 		uspill = update_spill(m);
-		signals_fields(&fl, m, osp.spill, done);
-		signals_fields(&fl, m, dsp.spill, done);
-		signals_fields(&fl, m, uspill, done);
+		emit_signals_fields(&fl, m, osp.spill, done);
+		emit_signals_fields(&fl, m, dsp.spill, done);
+		emit_signals_fields(&fl, m, uspill, done);
 		if (osp.n || dsp.n || uspill) {
 			buf_printf(data, "/* The signals that one part of a function computes "
 			           "and a later part reads\n * (%s_outputs, %s_derivs, "
@@ -1620,33 +1607,38 @@ part_files(const Model *m, Files *f, Buf *file)
 			           "typedef int %s_part%d_empty;\n", m->name, k + 1);
 }
 
+void
+emit_c_files(const Model *m, int parts, int *n, const char ***names,
+             Buf **texts)
+{
+	int i;
+
+	*n = parts > 0 ? parts + 3 : 2;
+	*texts = xalloc((size_t)*n * sizeof **texts);
+	*names = xalloc((size_t)*n * sizeof **names);
+	(*names)[0] = xprintf("%s.h", m->name);
+	(*names)[1] = xprintf("%s.c", m->name);
+	if (parts > 0) {
+		Files f = {0};
+		f.nfiles = parts;
+		sources(m, &(*texts)[0], &(*texts)[1], &(*texts)[2], &f);
+		part_files(m, &f, &(*texts)[3]);
+		(*names)[2] = xprintf("%s_private.h", m->name);
+		for (i = 0; i < parts; i++)
+			(*names)[3 + i] = xprintf("%s_part%d.c", m->name, i + 1);
+	} else
+		emit_c_sources(m, &(*texts)[0], &(*texts)[1]);
+}
+
 static int
 emit(const Model *m, const char *outdir, const EmitOptions *opt)
 {
-	Buf t[2] = {{0}, {0}};
+	const char **names;
+	Buf *texts;
+	int n;
 
-	if (opt && opt->parts > 0) {
-		Files f = {0};
-		int n = opt->parts + 3, i;
-		Buf *texts = xalloc((size_t)n * sizeof *texts);
-		const char **names = xalloc((size_t)n * sizeof *names);
-		f.nfiles = opt->parts;
-		sources(m, &texts[0], &texts[1], &texts[2], &f);
-		part_files(m, &f, &texts[3]);
-		names[0] = xprintf("%s.h", m->name);
-		names[1] = xprintf("%s.c", m->name);
-		names[2] = xprintf("%s_private.h", m->name);
-		for (i = 0; i < opt->parts; i++)
-			names[3 + i] = xprintf("%s_part%d.c", m->name, i + 1);
-		return emit_files(outdir, n, names, texts);
-	}
-	const char *names[2];
-
-	(void)opt;
-	emit_c_sources(m, &t[0], &t[1]);
-	names[0] = xprintf("%s.h", m->name);
-	names[1] = xprintf("%s.c", m->name);
-	return emit_files(outdir, 2, names, t);
+	emit_c_files(m, opt ? opt->parts : 0, &n, &names, &texts);
+	return emit_files(outdir, n, names, texts);
 }
 
 const Backend backend_c = {"c", emit};

@@ -90,55 +90,383 @@ evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
 	}
 }
 
+/* ---- a big model's rank functions, in parts ------------------------------ */
+
+/* Rank r's function of one evaluation kind in a big model is cut, as
+ * the single process's functions are (emit_c.c), into parts of at most
+ * part_budget blocks each, in execution order; no part spans two phases,
+ * since the exchanges stay in the function that calls the parts.  The
+ * derivatives of the rank's state blocks take parts of their own after
+ * the last phase.  What a part computes and another part, a derivative
+ * elsewhere or an exchange reads, and what arrives from other ranks,
+ * lives in the rank's Signals struct (Emit.spill). */
+typedef struct {
+	int n;                 /* parts of blocks; 0: the function is whole */
+	int *of;               /* per block: its part, -1 when not computed */
+	int *phase;            /* per part: its phase */
+	int nd;                /* parts of derivatives, after them */
+	int *dof;              /* per state block: its derivative's part */
+	unsigned char *spill;  /* per block: outputs and flags in Signals */
+} Plan;
+
+/* 1 if rank r computes the derivatives of block k. */
+static int
+owns(const Partition *pt, const Block *k, int r)
+{
+	return k->nx > 0 && !k->virt && k->kind != BK_NKINDS &&
+	       pt->owner[k->index] == r;
+}
+
+static int
+part_budget(const Model *m)
+{
+	return m->split > 0 ? m->split : PART_BLOCKS;
+}
+
+/* The parts of rank r's function of `kind` (with derivs, and the
+ * derivatives of its states); n == 0 when it stays whole. */
+static Plan
+plan(const Model *m, const Partition *pt, int kind, int r, int derivs)
+{
+	const Need *n = &pt->eval[kind];
+	Plan pl = {0};
+	unsigned char *has;
+	int i, j, c, ph, count = 0, inpart, budget = part_budget(m);
+
+	for (i = 0; i < m->nblocks; i++)
+		count += n->block[i] && pt->owner[i] == r;
+	if (!emit_big(m) || (m->split == 0 && count <= FUSE_MAX))
+		return pl;
+	pl.of = xalloc((size_t)m->nblocks * sizeof *pl.of + 1);
+	pl.dof = xalloc((size_t)m->nblocks * sizeof *pl.dof + 1);
+	pl.phase = xalloc((size_t)count * sizeof *pl.phase + sizeof *pl.phase);
+	pl.spill = xalloc((size_t)m->nblocks + 1);
+	has = xalloc((size_t)m->nblocks + 1);
+	for (i = 0; i < m->nblocks; i++)
+		pl.of[i] = pl.dof[i] = -1;
+	for (ph = 0; ph <= pt->maxphase[kind]; ph++) {
+		inpart = budget;
+		for (i = 0; i < m->norder; i++) {
+			int k = m->order[i];
+			if (!n->block[k] || pt->owner[k] != r || pt->phase[kind][k] != ph)
+				continue;
+			if (inpart == budget) {
+				pl.phase[pl.n++] = ph;
+				inpart = 0;
+			}
+			pl.of[k] = pl.n - 1;
+			inpart++;
+		}
+	}
+	inpart = budget;
+	for (i = 0; derivs && i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		if (!owns(pt, k, r))
+			continue;
+		if (inpart == budget) {
+			pl.nd++;
+			inpart = 0;
+		}
+		pl.dof[k->index] = pl.n + pl.nd - 1;
+		inpart++;
+	}
+	/* what rank r has: what it computes, what arrives from others */
+	for (i = 0; i < m->nblocks; i++)
+		has[i] = pl.of[i] >= 0;
+	for (c = 0; c < pt->nx; c++)
+		if (pt->x[c].kind == kind && pt->x[c].to == r)
+			has[pt->x[c].block] = 1;
+	/* read in another part (what was never computed here stays a
+	 * local: the C compiler then says so, as in the whole function) */
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int at[2], a;
+		at[0] = pl.of[i];
+		at[1] = pl.dof[i];
+		for (a = 0; a < 2; a++) {
+			if (at[a] < 0)
+				continue;
+			for (j = 0; j < k->nin; j++) {
+				int src = k->in[j].block;
+				if (has[src] && pl.of[src] != at[a])
+					pl.spill[src] = 1;
+			}
+			if (k->gate >= 0 && has[k->gate] && pl.of[k->gate] != at[a])
+				pl.spill[k->gate] = 1;
+		}
+	}
+	/* what the exchanges send and receive */
+	for (c = 0; c < pt->nx; c++)
+		if (pt->x[c].kind == kind && (pt->x[c].from == r || pt->x[c].to == r))
+			pl.spill[pt->x[c].block] = 1;
+	/* the update: what the memory updates read (a block's own outputs,
+	 * its inputs) and the control flags, as the single process's */
+	for (i = 0; kind == EV_UPDATE && i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		int mem = k->nd > 0 || emit_stored(k);
+		if (has[i] && (mem || k->kind == BK_ENABLEPORT ||
+		               k->kind == BK_TRIGGERPORT))
+			pl.spill[i] = 1;
+		for (j = 0; mem && pt->owner[i] == r && j < k->nin; j++)
+			if (has[k->in[j].block])
+				pl.spill[k->in[j].block] = 1;
+	}
+	return pl;
+}
+
+/* How the parts of one kind of rank function are declared and called. */
+typedef struct {
+	const char *fn;             /* "outputs", "derivs", "update" */
+	const char *params;         /* the parts' parameters before s */
+	const char *const *names;   /* the parts' argument names, s last */
+	const char *tick;           /* body_write's tick: hit flags */
+} PartKind;
+
+/* Appends to o part q of rank r's function (pk), whose text is y's over
+ * b, and to top (writing t) the call of it. */
+static void
+part_fn(Buf *o, Emit *t, const Model *m, int r, const PartKind *pk, int q,
+        const char *cs, Body *y, const char *text, const char *what)
+{
+	Buf pruned = {0};
+	int i;
+
+	if (!text)
+		body_write(&pruned, y, m, pk->tick, NULL);
+	buf_printf(o, "/* Part %d of %s_rank%d_%s: %s. */\nstatic BLOCKC_NOINLINE "
+	           "void\n%s_rank%d_%s_%d(%s, %s%s_rank%d_Signals *s)\n{\n", q + 1,
+	           m->name, r, pk->fn, what, m->name, r, pk->fn, q + 1, pk->params,
+	           cs, m->name, r);
+	emit_body(o, text ? text : pruned.s ? pruned.s : "", pk->names, &y->used);
+	buf_puts(o, "}\n\n");
+	free(pruned.s);
+	buf_printf(t->b, "\t%s_rank%d_%s_%d(", m->name, r, pk->fn, q + 1);
+	for (i = 0; pk->names[i + 1]; i++) {
+		emit_read(t, pk->names[i], -1);
+		buf_printf(t->b, "%s, ", pk->names[i]);
+	}
+	emit_read(t, "s", -1);
+	buf_puts(t->b, "s);\n");
+}
+
+/* The exchange of phase ph of `kind` in rank r's function, written by t
+ * (whose spill holds what is sent and received). */
+static void
+exchange(Buf *b, const Model *m, const Partition *pt, Emit *t, int kind,
+         int r, int ph, const char *eval)
+{
+	int c, j, to;
+
+	emit_read(t, "c", -1);
+	emit_read_root(t, eval);
+	for (c = 0, to = -1; c < pt->nx; c++) {
+		const Crossing *x = &pt->x[c];
+		if (x->kind != kind || x->phase != ph || x->from != r)
+			continue;
+		if (x->to != to)
+			buf_printf(b, "\t/* to rank %d */\n", to = x->to);
+		for (j = 0; j < x->width; j++)
+			buf_printf(b, "\tc->v[%d] = %s;\n", x->slot + j,
+			           emit_sigel(t, x->block, x->port, j));
+	}
+	buf_printf(b, "\tc->exchange(c, %s, %d);\n", eval, ph);
+	for (c = 0; c < pt->nx; c++) {
+		const Crossing *x = &pt->x[c];
+		const Block *s = &m->blocks[x->block];
+		if (x->kind != kind || x->phase != ph || x->to != r)
+			continue;
+		buf_printf(b, "\t/* from rank %d: %s '%s' */\n", x->from,
+		           block_type(s->kind), s->path);
+		for (j = 0; j < x->width; j++)
+			buf_printf(b, x->width == 1 ? "\t%s = c->v[%d];\n"
+			           : "\t%s[%d] = c->v[%d];\n", emit_sigdef(t, x->block,
+			           x->port), x->width == 1 ? x->slot : j, x->slot + j);
+	}
+}
+
+/* Writes the parts of rank r's function of `kind` (pl) to o, and the
+ * calls of them, phase by phase around the exchanges, by t (a body's
+ * writer); e is set as the whole function's evaluation would be. */
+static void
+parts_of(Buf *o, Emit *t, const Model *m, const Partition *pt, const Emit *e,
+         int kind, int r, const Plan *pl, const PartKind *pk, const char *eval)
+{
+	const Need *n = &pt->eval[kind];
+	Need sel;
+	int ph, q, i;
+
+	sel.port = n->port;
+	sel.block = xalloc((size_t)m->nblocks + 1);
+	for (ph = 0, q = 0; ph <= pt->maxphase[kind]; ph++) {
+		for (; q < pl->n && pl->phase[q] == ph; q++) {
+			Buf b = {0};
+			Body y;
+			Emit local = *e;
+			body_start(&y, &b, &local);
+			local.spill = pl->spill;
+			for (i = 0; i < m->nblocks; i++)
+				sel.block[i] = pl->of[i] == q;
+			emit_blocks(&local, &sel);
+			part_fn(o, t, m, r, pk, q, "", &y, NULL,
+			        xprintf("phase %d", ph));
+			free(b.s);
+		}
+		if (ph < pt->nphases[kind])
+			exchange(t->b, m, pt, t, kind, r, ph, eval);
+	}
+	for (q = pl->n; q < pl->n + pl->nd; q++) {
+		Buf b = {0};
+		Body y;
+		Emit local = *e;
+		body_start(&y, &b, &local);
+		local.spill = pl->spill;
+		for (i = 0; i < m->norder; i++)
+			if (pl->dof[m->order[i]] == q)
+				emit_derivs(&local, &m->blocks[m->order[i]], "dx->");
+		part_fn(o, t, m, r, pk, q, "", &y, NULL, "derivatives");
+		free(b.s);
+	}
+}
+
+/* Starts the body of a function in parts: its Signals struct. */
+static void
+parts_start(Body *y, Buf *b, Emit *t, const Emit *e, const Model *m, int r,
+            const Plan *pl)
+{
+	*t = *e;
+	body_start(y, b, t);
+	t->spill = pl->spill;
+	buf_printf(b, "\t%s_rank%d_Signals sig;\n\t%s_rank%d_Signals *const s = "
+	           "&sig;\n\n", m->name, r, m->name, r);
+}
+
+/* Appends y's text, a function in parts, as its body. */
+static void
+parts_end(Buf *o, Body *y, const char *const *args)
+{
+	Buf text = {0};
+	body_write(&text, y, NULL, NULL, NULL);
+	emit_body(o, text.s ? text.s : "", args, &y->used);
+	free(text.s);
+}
+
 static void
 outputs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
-           int r)
+           int r, const Plan *pl)
 {
+	static const char *const pnames[] = {"t", "x", "u", "p", "y", "s", NULL};
+	const PartKind pk = {"outputs", xprintf("double t, const %s_States *x, "
+	                     "const %s_Inputs *u,\n    const %s_Params *p, "
+	                     "%s_Outputs *y", m->name, m->name, m->name, m->name),
+	                     pnames, "x->tick_"};
 	const char *const args[] = {"t", "x", "u", "p", "y", "c", NULL};
 	Buf b = {0}, pruned = {0};
 	Body y;
-	Emit local = *e;
+	Emit local = *e, top;
 
-	body_start(&y, &b, &local);
 	local.major = 1;
 	local.subst = 1;   /* as the single process's outputs */
-	evaluation(&b, m, pt, &local, EV_OUTPUTS, r, "BRT_EVAL_OUTPUTS");
+	if (pl->n) {
+		Buf parts = {0};
+		parts_start(&y, &b, &top, &local, m, r, pl);
+		parts_of(&parts, &top, m, pt, &local, EV_OUTPUTS, r, pl, &pk,
+		         "BRT_EVAL_OUTPUTS");
+		buf_puts(o, parts.s ? parts.s : "");
+		free(parts.s);
+	} else {
+		body_start(&y, &b, &local);
+		evaluation(&b, m, pt, &local, EV_OUTPUTS, r, "BRT_EVAL_OUTPUTS");
+	}
 	buf_printf(o, "static void\n%s_rank%d_outputs(double t,\n    const "
 	           "%s_States *x,\n    const %s_Inputs *u,\n    const %s_Params "
 	           "*p,\n    %s_Outputs *y, brt_Cut *c)\n{\n", m->name, r,
 	           m->name, m->name, m->name, m->name);
-	body_write(&pruned, &y, m, "x->tick_", NULL);
-	emit_body(o, pruned.s ? pruned.s : "", args, &y.used);
+	if (pl->n)
+		parts_end(o, &y, args);
+	else {
+		body_write(&pruned, &y, m, "x->tick_", NULL);
+		emit_body(o, pruned.s ? pruned.s : "", args, &y.used);
+	}
 	buf_puts(o, "}\n\n");
 	free(pruned.s);
 	free(b.s);
+}
+
+/* The memory parts of rank r's update in parts: the restarts (first)
+ * and the control ports (last) of the subsystems it owns, the stores
+ * and memory updates of its blocks a part's worth at a time (each block
+ * writes only its own memory, from signals computed before), its step
+ * counter last; as the single process's update in parts (emit_c.c). */
+static void
+memory_parts(Buf *o, Emit *t, const Model *m, const Emit *e,
+             const unsigned char *mine, int r, const Plan *pl,
+             const PartKind *pk)
+{
+	int start, q = pl->n;
+
+	for (start = 0; start <= m->norder; ) {
+		Emit local = *e;
+		Body y;
+		unsigned what = start == 0 ? UPD_RESETS | UPD_STORES : UPD_STORES;
+		int taken = 0, from = start;
+		const char *text;
+		for (; start < m->norder && taken < part_budget(m); start++) {
+			const Block *k = &m->blocks[m->order[start]];
+			taken += mine[k->index] && (k->nd > 0 || emit_stored(k)) &&
+			         k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT;
+		}
+		if (start == m->norder) {
+			what |= UPD_CONTROL | UPD_TICK;
+			start++;
+		}
+		local.spill = pl->spill;
+		local.body = NULL;
+		text = emit_update_text(&local, mine, what, from,
+		                        start < m->norder ? start : m->norder, &y);
+		part_fn(o, t, m, r, pk, q++, "const ", &y, text, "memory");
+	}
 }
 
 /* Rank r's share of the update at the start of a step: the update
  * evaluation, then the stores and updates of its own blocks. */
 static void
 update_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
-          int r)
+          int r, const Plan *pl)
 {
+	static const char *const pnames[] = {"t", "x", "u", "p", "s", NULL};
+	const PartKind pk = {"update", xprintf("double t, %s_States *x, const "
+	                     "%s_Inputs *u,\n    const %s_Params *p", m->name,
+	                     m->name, m->name), pnames, "x->tick_"};
 	const char *const args[] = {"t", "x", "u", "p", "c", NULL};
 	unsigned char *mine = xalloc((size_t)m->nblocks + 1);
-	Buf b = {0};
+	Buf b = {0}, parts = {0};
 	Body y;
-	Emit local = *e;
+	Emit local = *e, top;
 	int i;
 
-	body_start(&y, &b, &local);
+	for (i = 0; i < m->nblocks; i++)
+		mine[i] = pt->owner[i] == r;
 	local.major = 1;
 	local.subst = 1;   /* as the single process's update */
 	local.xm = NULL;
-	evaluation(&b, m, pt, &local, EV_UPDATE, r, "BRT_EVAL_UPDATE");
-	emit_sep(&local);
-	for (i = 0; i < m->nblocks; i++)
-		mine[i] = pt->owner[i] == r;
+	if (pl->n) {
+		parts_start(&y, &b, &top, &local, m, r, pl);
+		parts_of(&parts, &top, m, pt, &local, EV_UPDATE, r, pl, &pk,
+		         "BRT_EVAL_UPDATE");
+		memory_parts(&parts, &top, m, &local, mine, r, pl, &pk);
+		buf_puts(o, parts.s ? parts.s : "");
+		free(parts.s);
+	} else {
+		body_start(&y, &b, &local);
+		evaluation(&b, m, pt, &local, EV_UPDATE, r, "BRT_EVAL_UPDATE");
+		emit_sep(&local);
+	}
 	buf_printf(o, "static void\n%s_rank%d_update(double t, %s_States *x,\n"
 	           "    const %s_Inputs *u,\n    const %s_Params *p, brt_Cut *c)"
 	           "\n{\n", m->name, r, m->name, m->name, m->name);
-	{
+	if (pl->n)
+		parts_end(o, &y, args);
+	else {
 		/* the update writes y: then what it read is known */
 		const char *text = emit_update_rest(&local, mine);
 		emit_body(o, text, args, &y.used);
@@ -147,33 +475,40 @@ update_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	free(b.s);
 }
 
-static int
-owns(const Partition *pt, const Block *k, int r)
-{
-	return k->nx > 0 && !k->virt && k->kind != BK_NKINDS &&
-	       pt->owner[k->index] == r;
-}
-
 static void
 derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
-          int r)
+          int r, const Plan *pl)
 {
+	static const char *const pnames[] = {"t", "xm", "x", "u", "p", "dx", "s",
+	                                      NULL};
+	const PartKind pk = {"derivs", xprintf("double t, const %s_States *xm, "
+	                     "const %s_States *x,\n    const %s_Inputs *u, const "
+	                     "%s_Params *p, %s_States *dx", m->name, m->name,
+	                     m->name, m->name, m->name), pnames, NULL};
 	const char *const args[] = {"stage", "t", "xm", "x", "u", "p", "dx", "c",
 	                            NULL};
 	Buf b = {0}, pruned = {0};
 	Body y;
-	Emit local = *e;
+	Emit local = *e, top;
 	int i;
 
-	body_start(&y, &b, &local);
 	local.xm = "xm->";
-	evaluation(&b, m, pt, &local, EV_DERIVS, r, "stage");
-	for (i = 0; i < m->norder; i++) {
-		const Block *k = &m->blocks[m->order[i]];
-		if (!owns(pt, k, r))
-			continue;
-		emit_sep(&local);
-		emit_derivs(&local, k, "dx->");
+	if (pl->n || pl->nd) {
+		Buf parts = {0};
+		parts_start(&y, &b, &top, &local, m, r, pl);
+		parts_of(&parts, &top, m, pt, &local, EV_DERIVS, r, pl, &pk, "stage");
+		buf_puts(o, parts.s ? parts.s : "");
+		free(parts.s);
+	} else {
+		body_start(&y, &b, &local);
+		evaluation(&b, m, pt, &local, EV_DERIVS, r, "stage");
+		for (i = 0; i < m->norder; i++) {
+			const Block *k = &m->blocks[m->order[i]];
+			if (!owns(pt, k, r))
+				continue;
+			emit_sep(&local);
+			emit_derivs(&local, k, "dx->");
+		}
 	}
 	/* not inline: the exchanges inside gain nothing from fusing it into
 	 * the stages, and five methods' worth of copies would multiply the C
@@ -183,9 +518,13 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	           "%s_Inputs *u,\n    const %s_Params *p,\n    %s_States *dx, "
 	           "brt_Cut *c)\n{\n", m->name, r, m->name, m->name, m->name,
 	           m->name, m->name);
-	/* what only a major step reads (an Integrator's reset input) */
-	body_write(&pruned, &y, m, NULL, NULL);
-	emit_body(o, pruned.s ? pruned.s : "", args, &y.used);
+	if (pl->n || pl->nd)
+		parts_end(o, &y, args);
+	else {
+		/* what only a major step reads (an Integrator's reset input) */
+		body_write(&pruned, &y, m, NULL, NULL);
+		emit_body(o, pruned.s ? pruned.s : "", args, &y.used);
+	}
 	buf_puts(o, "}\n\n");
 	free(b.s);
 	free(pruned.s);
@@ -218,9 +557,43 @@ fields(const Model *m, const Partition *pt, int r, Field *f)
 	return nf;
 }
 
+/* A big model's rank r: the constant table of the runs of doubles its
+ * states take in the States struct (where the continuous states lead,
+ * in block order, all doubles), written to o, in fl. */
+static void
+runs_table(Buf *o, const Model *m, const Partition *pt, int r, Flat *fl)
+{
+	int i, at = 0, from = -1;
+	Buf rows = {0};
+
+	fl->n = 0;
+	fl->nruns = 0;
+	fl->runs = xprintf("%s_rank%d_xruns", m->name, r);
+	for (i = 0; i <= m->nblocks; i++) {
+		const Block *k = i < m->nblocks ? &m->blocks[i] : NULL;
+		int mine = k && owns(pt, k, r);
+		if (k && !(k->nx && !k->virt))
+			continue;
+		if (mine && from < 0)
+			from = at;
+		if (!mine && from >= 0) {
+			buf_printf(&rows, "\t{%d, %d},\n", from, at);
+			fl->nruns++;
+			from = -1;
+		}
+		if (k)
+			at += k->nx;
+	}
+	if (fl->nruns)
+		buf_printf(o, "/* The states of rank %d: doubles [from, to) of "
+		           "%s_States. */\nstatic const int %s[][2] = {\n%s};\n\n",
+		           r, m->name, fl->runs, rows.s);
+	free(rows.s);
+}
+
 static void
 method_fn(Buf *o, const Model *m, int r, const Tableau *tb, const Field *f,
-          int nf)
+          int nf, const Flat *fl)
 {
 	const char *const args[] = {"t", "h", "x", "u", "p", "c", NULL};
 	Buf b = {0};
@@ -233,13 +606,15 @@ method_fn(Buf *o, const Model *m, int r, const Tableau *tb, const Field *f,
 	           "    const %s_Params *BLOCKC_RESTRICT p, brt_Cut *c)\n{\n",
 	           m->name, r, tb->name, m->name, m->name, m->name);
 	rk_stages(&b, tb, f, nf, xprintf("%s_States", m->name),
-	          xprintf("%s_rank%d_derivs", m->name, r), 1, ", c", 0);
+	          xprintf("%s_rank%d_derivs", m->name, r), 1, ", c", fl);
 	/* each stage calls the rank's derivatives (t + c h, x, xs, u, p,
 	 * &k, c); h is read by a stage time after the first or by the
 	 * combinations of the rank's states */
 	for (j = 0; args[j]; j++)
 		if (strcmp(args[j], "h") != 0)
 			map_put(&used, args[j], 1);
+	if (fl && !fl->nruns)
+		nf = 0;
 	for (s = 0; s < tb->stages; s++)
 		if (nf || tb->c[s].num)
 			map_put(&used, "h", 1);
@@ -257,14 +632,18 @@ step_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 
 	for (i = 0; i < m->nblocks; i++)
 		n += m->blocks[i].nx;
-	f = xalloc((size_t)n * sizeof *f);
-	nf = fields(m, pt, r, f);
 	Buf proj = {0};
 	Emit local = *e;
+	Flat fl = {0};
 
+	f = xalloc((size_t)n * sizeof *f);
+	nf = fields(m, pt, r, f);
+	if (emit_big(m))
+		runs_table(o, m, pt, r, &fl);
 	for (i = 0; i < BRT_NMETHODS; i++)
 		if (m->methods & 1u << i)
-			method_fn(o, m, r, &rk_tableaux[i], f, nf);
+			method_fn(o, m, r, &rk_tableaux[i], f, nf,
+			          emit_big(m) ? &fl : NULL);
 	local.b = &proj;
 	for (i = 0; i < m->nblocks; i++)
 		if (owns(pt, &m->blocks[i], r))
@@ -314,11 +693,29 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 	emit_includes(o, m);
 	buf_putc(o, '\n');
 	for (r = 0; r < pt->nranks; r++) {
-		buf_printf(o, "/* ---- rank %d ---- */\n\n", r);
-		outputs_fn(o, m, pt, &e, r);
-		derivs_fn(o, m, pt, &e, r);
+		Plan po = plan(m, pt, EV_OUTPUTS, r, 0);
+		Plan pd = plan(m, pt, EV_DERIVS, r, 1);
+		Plan pu = {0};
 		if (m->memory)
-			update_fn(o, m, pt, &e, r);
+			pu = plan(m, pt, EV_UPDATE, r, 0);
+		buf_printf(o, "/* ---- rank %d ---- */\n\n", r);
+		if (po.n || pd.n || pd.nd || pu.n) {
+			Buf fl = {0};
+			unsigned char *done = xalloc((size_t)m->nblocks + 1);
+			emit_signals_fields(&fl, m, po.spill, done);
+			emit_signals_fields(&fl, m, pd.spill, done);
+			emit_signals_fields(&fl, m, pu.spill, done);
+			buf_printf(o, "/* What one part of a rank %d function computes "
+			           "and another part or an\n * exchange reads, or what "
+			           "arrives from another rank. */\ntypedef struct {\n%s} "
+			           "%s_rank%d_Signals;\n\n", r, fl.s ? fl.s : "\tint none;\n",
+			           nm, r);
+			free(fl.s);
+		}
+		outputs_fn(o, m, pt, &e, r, &po);
+		derivs_fn(o, m, pt, &e, r, &pd);
+		if (m->memory)
+			update_fn(o, m, pt, &e, r, &pu);
 		step_fn(o, m, pt, &e, r);
 		buf_printf(o, "static void\nrank%d_outputs_(double t, const void *x, "
 		           "const void *u, const void *p,\n    void *y, brt_Cut *c)\n"
@@ -359,23 +756,28 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 static int
 emit(const Model *m, const char *outdir, const EmitOptions *opt)
 {
-	Buf t[3] = {{0}, {0}, {0}}, report = {0};
-	const char *names[3];
+	Buf *t, *all, report = {0};
+	const char **names, **allnames;
 	Partition *pt;
-	int ok;
+	int n, ok;
 
 	if (!(pt = partition_model(m, opt->ranks)))
 		return 0;
 	partition_report(&report, m, pt);
 	if (!opt->quiet)
 		fputs(report.s, stderr);
-	emit_c_sources(m, &t[0], &t[1]);
-	partition_hash(pt, m, 2, t);
-	mpi_c(&t[2], m, pt, report.s);
-	names[0] = xprintf("%s.h", m->name);
-	names[1] = xprintf("%s.c", m->name);
-	names[2] = xprintf("%s_mpi.c", m->name);
-	ok = emit_files(outdir, 3, names, t);
+	/* the single process's files (a big model's parts in files of their
+	 * own with --parts), then <m>_mpi.c; the ranks compare a hash of all
+	 * the code */
+	emit_c_files(m, opt->parts, &n, &names, &t);
+	partition_hash(pt, m, n, t);
+	all = xalloc((size_t)(n + 1) * sizeof *all);
+	allnames = xalloc((size_t)(n + 1) * sizeof *allnames);
+	memcpy(all, t, (size_t)n * sizeof *all);
+	memcpy(allnames, names, (size_t)n * sizeof *allnames);
+	mpi_c(&all[n], m, pt, report.s);
+	allnames[n] = xprintf("%s_mpi.c", m->name);
+	ok = emit_files(outdir, n + 1, allnames, all);
 	free(report.s);
 	return ok;
 }

@@ -153,13 +153,20 @@ rk_stagetime(Buf *b, Q c)
 	}
 }
 
-/* Appends, for the first n doubles of the state structs, one loop
- * dst[i] = src[i] + h * (sum w_j kj[i]) over the views xv, sv, k1v... */
+/* Appends, for the doubles of the state structs that fl names, the
+ * loops dst[i] = src[i] + h * (sum w_j kj[i]) over the views xv, sv,
+ * k1v... */
 static void
-combine_flat(Buf *b, int n, const char *dst, const char *src, const Q *w,
-             int nw)
+combine_flat(Buf *b, const Flat *fl, const char *dst, const char *src,
+             const Q *w, int nw)
 {
-	buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t\t%s[i] = %s[i]", n, dst, src);
+	if (fl->runs)
+		buf_printf(b, "\tfor (r = 0; r < %d; r++)\n\t\tfor (i = %s[r][0]; "
+		           "i < %s[r][1]; i++)\n\t\t\t%s[i] = %s[i]", fl->nruns,
+		           fl->runs, fl->runs, dst, src);
+	else
+		buf_printf(b, "\tfor (i = 0; i < %d; i++)\n\t\t%s[i] = %s[i]", fl->n,
+		           dst, src);
 	rk_wsum(b, w, nw, "v[i]");
 	buf_puts(b, ";\n");
 }
@@ -167,10 +174,12 @@ combine_flat(Buf *b, int n, const char *dst, const char *src, const Q *w,
 void
 rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
           const char *type, const char *fn, int stagearg, const char *tail,
-          int flat)
+          const Flat *flat)
 {
 	int s, j, loop = 0;
 
+	if (flat && !flat->n && !flat->nruns)
+		flat = NULL, nf = 0;   /* no states to combine */
 	for (j = 0; j < nf; j++)
 		loop |= f[j].n > UNROLL_MAX;
 	buf_printf(b, "\t%s ", type);
@@ -186,7 +195,9 @@ rk_stages(Buf *b, const Tableau *tb, const Field *f, int nf,
 			buf_printf(b, "\tconst double *const k%dv = (const double *)&k%d;\n",
 			           s + 1, s + 1);
 	}
-	if (loop || flat)
+	if (flat && flat->runs)
+		buf_puts(b, "\tint r, i;\n");
+	else if (loop || flat)
 		buf_puts(b, "\tint i;\n");
 	buf_putc(b, '\n');
 	for (s = 0; s < tb->stages; s++) {

@@ -8,7 +8,8 @@
 # `mpirun -np NRANKS MPI` must equal SINGLE's byte for byte: the
 # reference is the single process, which the trace tests check against
 # CVODE.  The MPI-OPTIONs (--coupling decoupled, where nothing crosses
-# in the derivatives) go to the MPI runs only.
+# in the derivatives) go to the MPI runs only.  EXACT_METHODS, when set,
+# names the methods to run instead (those a model was generated with).
 set -u
 single=$1
 mpi=$2
@@ -43,7 +44,7 @@ check() {
 	fi
 }
 
-for method in euler heun bs3 rk4 dp5; do
+for method in ${EXACT_METHODS:-euler heun bs3 rk4 dp5}; do
 	check "$method" --solver "$method"
 done
 check "decimated" --decimate 7

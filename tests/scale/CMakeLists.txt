@@ -45,6 +45,19 @@ add_test(NAME scale_mixed_5000
           ${CMAKE_CURRENT_BINARY_DIR}/mixed_5000_gen
           ${CMAKE_CURRENT_BINARY_DIR}/big)
 
+#   mpi_mixed_5000  the same model over 2 MPI ranks, built the way a
+#             user builds it (blockc_add_mpi_model: the single process's
+#             parts in files of their own, each rank's functions in parts):
+#             its trace is the single process's, bit for bit (exact.sh)
+if(TARGET brt_mpi)
+  blockc_add_mpi_model(NAME mixed_5000 DIAGRAM ${_mixed} SOLVERS rk4 RANKS 2)
+  add_test(NAME mpi_mixed_5000
+    COMMAND ${CMAKE_COMMAND} -E env EXACT_METHODS=rk4
+            sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh $<TARGET_FILE:mixed_5000>
+            $<TARGET_FILE:mixed_5000_mpi> 2)
+  set_tests_properties(mpi_mixed_5000 PROPERTIES RUN_SERIAL TRUE)
+endif()
+
 #   share     identical derived coefficients are stored once and read by
 #             every block that has them, after --param and in batch too
 #             (share.sh, share.xml)
