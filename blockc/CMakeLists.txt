@@ -25,7 +25,7 @@ add_library(blockc_core STATIC
   blocks/blocks_nonlinear.c blocks/blocks_env.c blocks/blocks_6dof.c
   passes/sort.c passes/rates.c passes/lanes.c passes/need.c
   passes/partition.c passes/dump.c passes/verify.c
-  emit/rk.c emit/body.c emit/emit.c emit/emit_c.c emit/emit_mpi.c
+  emit/rk.c emit/body.c emit/emit.c emit/parts.c emit/emit_c.c emit/emit_mpi.c
   emit/emit_batch.c
   tools/cmd_test.c tools/cmd_difftrace.c tools/tracediff.c tools/cmd_fmt.c
   tools/cmd_graph.c

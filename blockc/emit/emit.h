@@ -405,6 +405,32 @@ void emit_comment_stmt(Emit *e, const Model *m, const Block *k);
  * the rate is discrete. */
 void emit_comment_at(Buf *b, const Model *m, const Block *k);
 
+/* ---- parts.c: where a big model's function parts go ---------------------- */
+
+/* Static functions in the file being written, just before the function
+ * that calls them (nfiles 0), or functions spread over nfiles part
+ * files of about equal size, declared in a private header (blockc
+ * --parts). */
+typedef struct {
+	int nfiles;
+	int host_only;        /* 1: not BLOCKC_HOSTDEV (the MPI ranks' parts) */
+	Buf *part;            /* the parts' definitions, in order */
+	int n, cap;
+	Buf protos;           /* their declarations */
+} Files;
+
+/* Starts part function decl ("m_derivs_3(double t, ...)") after its
+ * comment: returns the buffer that its body and closing brace go to (o,
+ * or a part of f's). */
+Buf *parts_open(Files *f, Buf *o, const char *comment, const char *decl);
+/* Writes f's parts into its nfiles files, <stem>_part1.c ..., in order,
+ * cut where the files come nearest to equal sizes, each including
+ * <stem>_private.h; what they hold ("the\n * model's functions") goes
+ * in their comment.  A file without parts still declares something, as
+ * a C file must. */
+void parts_files(const Model *m, Files *f, Buf *file, const char *stem,
+                 const char *what);
+
 /* ---- emit_c.c: the single-process sources, which every backend includes */
 
 /* The single-process <m>.h and <m>.c, before line wrapping. */

@@ -222,23 +222,26 @@ typedef struct {
 	const char *tick;           /* body_write's tick: hit flags */
 } PartKind;
 
-/* Appends to o part q of rank r's function (pk), whose text is y's over
- * b, and to top (writing t) the call of it. */
+/* Appends part q of rank r's function (pk), whose text is y's (or
+ * text), to o or f's files, and to the calling function (writing t) the
+ * call of it. */
 static void
-part_fn(Buf *o, Emit *t, const Model *m, int r, const PartKind *pk, int q,
-        const char *cs, Body *y, const char *text, const char *what)
+part_fn(Buf *o, Files *f, Emit *t, const Model *m, int r, const PartKind *pk,
+        int q, const char *cs, Body *y, const char *text, const char *what)
 {
-	Buf pruned = {0};
+	Buf pruned = {0}, *def;
 	int i;
 
 	if (!text)
 		body_write(&pruned, y, m, pk->tick, NULL);
-	buf_printf(o, "/* Part %d of %s_rank%d_%s: %s. */\nstatic BLOCKC_NOINLINE "
-	           "void\n%s_rank%d_%s_%d(%s, %s%s_rank%d_Signals *s)\n{\n", q + 1,
-	           m->name, r, pk->fn, what, m->name, r, pk->fn, q + 1, pk->params,
-	           cs, m->name, r);
-	emit_body(o, text ? text : pruned.s ? pruned.s : "", pk->names, &y->used);
-	buf_puts(o, "}\n\n");
+	def = parts_open(f, o, xprintf("/* Part %d of %s_rank%d_%s: %s. */", q + 1,
+	                 m->name, r, pk->fn, what),
+	                 xprintf("%s_rank%d_%s_%d(%s, %s%s_rank%d_Signals *s)",
+	                         m->name, r, pk->fn, q + 1, pk->params, cs, m->name,
+	                         r));
+	buf_puts(def, "{\n");
+	emit_body(def, text ? text : pruned.s ? pruned.s : "", pk->names, &y->used);
+	buf_puts(def, "}\n\n");
 	free(pruned.s);
 	buf_printf(t->b, "\t%s_rank%d_%s_%d(", m->name, r, pk->fn, q + 1);
 	for (i = 0; pk->names[i + 1]; i++) {
@@ -288,8 +291,9 @@ exchange(Buf *b, const Model *m, const Partition *pt, Emit *t, int kind,
  * calls of them, phase by phase around the exchanges, by t (a body's
  * writer); e is set as the whole function's evaluation would be. */
 static void
-parts_of(Buf *o, Emit *t, const Model *m, const Partition *pt, const Emit *e,
-         int kind, int r, const Plan *pl, const PartKind *pk, const char *eval)
+parts_of(Buf *o, Files *f, Emit *t, const Model *m, const Partition *pt,
+         const Emit *e, int kind, int r, const Plan *pl, const PartKind *pk,
+         const char *eval)
 {
 	const Need *n = &pt->eval[kind];
 	Need sel;
@@ -307,7 +311,7 @@ parts_of(Buf *o, Emit *t, const Model *m, const Partition *pt, const Emit *e,
 			for (i = 0; i < m->nblocks; i++)
 				sel.block[i] = pl->of[i] == q;
 			emit_blocks(&local, &sel);
-			part_fn(o, t, m, r, pk, q, "", &y, NULL,
+			part_fn(o, f, t, m, r, pk, q, "", &y, NULL,
 			        xprintf("phase %d", ph));
 			free(b.s);
 		}
@@ -323,7 +327,7 @@ parts_of(Buf *o, Emit *t, const Model *m, const Partition *pt, const Emit *e,
 		for (i = 0; i < m->norder; i++)
 			if (pl->dof[m->order[i]] == q)
 				emit_derivs(&local, &m->blocks[m->order[i]], "dx->");
-		part_fn(o, t, m, r, pk, q, "", &y, NULL, "derivatives");
+		part_fn(o, f, t, m, r, pk, q, "", &y, NULL, "derivatives");
 		free(b.s);
 	}
 }
@@ -351,8 +355,8 @@ parts_end(Buf *o, Body *y, const char *const *args)
 }
 
 static void
-outputs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
-           int r, const Plan *pl)
+outputs_fn(Buf *o, Files *f, const Model *m, const Partition *pt,
+            const Emit *e, int r, const Plan *pl)
 {
 	static const char *const pnames[] = {"t", "x", "u", "p", "y", "s", NULL};
 	const PartKind pk = {"outputs", xprintf("double t, const %s_States *x, "
@@ -369,7 +373,7 @@ outputs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	if (pl->n) {
 		Buf parts = {0};
 		parts_start(&y, &b, &top, &local, m, r, pl);
-		parts_of(&parts, &top, m, pt, &local, EV_OUTPUTS, r, pl, &pk,
+		parts_of(&parts, f, &top, m, pt, &local, EV_OUTPUTS, r, pl, &pk,
 		         "BRT_EVAL_OUTPUTS");
 		buf_puts(o, parts.s ? parts.s : "");
 		free(parts.s);
@@ -398,7 +402,7 @@ outputs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
  * writes only its own memory, from signals computed before), its step
  * counter last; as the single process's update in parts (emit_c.c). */
 static void
-memory_parts(Buf *o, Emit *t, const Model *m, const Emit *e,
+memory_parts(Buf *o, Files *f, Emit *t, const Model *m, const Emit *e,
              const unsigned char *mine, int r, const Plan *pl,
              const PartKind *pk)
 {
@@ -423,15 +427,15 @@ memory_parts(Buf *o, Emit *t, const Model *m, const Emit *e,
 		local.body = NULL;
 		text = emit_update_text(&local, mine, what, from,
 		                        start < m->norder ? start : m->norder, &y);
-		part_fn(o, t, m, r, pk, q++, "const ", &y, text, "memory");
+		part_fn(o, f, t, m, r, pk, q++, "const ", &y, text, "memory");
 	}
 }
 
 /* Rank r's share of the update at the start of a step: the update
  * evaluation, then the stores and updates of its own blocks. */
 static void
-update_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
-          int r, const Plan *pl)
+update_fn(Buf *o, Files *f, const Model *m, const Partition *pt,
+           const Emit *e, int r, const Plan *pl)
 {
 	static const char *const pnames[] = {"t", "x", "u", "p", "s", NULL};
 	const PartKind pk = {"update", xprintf("double t, %s_States *x, const "
@@ -451,9 +455,9 @@ update_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	local.xm = NULL;
 	if (pl->n) {
 		parts_start(&y, &b, &top, &local, m, r, pl);
-		parts_of(&parts, &top, m, pt, &local, EV_UPDATE, r, pl, &pk,
+		parts_of(&parts, f, &top, m, pt, &local, EV_UPDATE, r, pl, &pk,
 		         "BRT_EVAL_UPDATE");
-		memory_parts(&parts, &top, m, &local, mine, r, pl, &pk);
+		memory_parts(&parts, f, &top, m, &local, mine, r, pl, &pk);
 		buf_puts(o, parts.s ? parts.s : "");
 		free(parts.s);
 	} else {
@@ -476,8 +480,8 @@ update_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 }
 
 static void
-derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
-          int r, const Plan *pl)
+derivs_fn(Buf *o, Files *f, const Model *m, const Partition *pt,
+           const Emit *e, int r, const Plan *pl)
 {
 	static const char *const pnames[] = {"t", "xm", "x", "u", "p", "dx", "s",
 	                                      NULL};
@@ -496,7 +500,7 @@ derivs_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	if (pl->n || pl->nd) {
 		Buf parts = {0};
 		parts_start(&y, &b, &top, &local, m, r, pl);
-		parts_of(&parts, &top, m, pt, &local, EV_DERIVS, r, pl, &pk, "stage");
+		parts_of(&parts, f, &top, m, pt, &local, EV_DERIVS, r, pl, &pk, "stage");
 		buf_puts(o, parts.s ? parts.s : "");
 		free(parts.s);
 	} else {
@@ -662,9 +666,14 @@ step_fn(Buf *o, const Model *m, const Partition *pt, const Emit *e,
 	free(proj.s);
 }
 
+/* <m>_mpi.c into o; with f->nfiles, its parts go to f's files and what
+ * they share with it (the includes, the tables, the ranks' Signals
+ * structs, the parts' declarations) to <m>_mpi_private.h, priv. */
 static void
-mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
+mpi_c(Buf *o, Buf *priv, Files *f, const Model *m, const Partition *pt,
+      const char *report)
 {
+	Buf *data = f->nfiles ? priv : o;
 	static const char *const kinds[EV_NKINDS] = {"BRT_MSG_DERIVS",
 	                                             "BRT_MSG_OUTPUTS",
 	                                             "BRT_MSG_UPDATE"};
@@ -688,10 +697,20 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 		buf_printf(o, len ? " * %.*s\n" : " *\n", len, s);
 		s += len + (nl != NULL);
 	}
-	buf_printf(o, " */\n#include <math.h>\n#include <stddef.h>\n\n#include \"brt_mpi.h\"\n"
-	           "#include \"%s.h\"\n", nm);
-	emit_includes(o, m);
-	buf_putc(o, '\n');
+	buf_puts(o, " */\n");
+	if (f->nfiles) {
+		buf_printf(o, "#include \"%s_mpi_private.h\"\n\n", nm);
+		buf_printf(priv, "/*\n * %s_mpi_private.h - generated by blockc from "
+		           "%s: what %s_mpi.c and\n * its part files %s_mpi_part1.c ... "
+		           "%s_mpi_part%d.c share.  Edit the\n * diagram, not this "
+		           "file.\n */\n#ifndef %s_MPI_PRIVATE_H\n#define "
+		           "%s_MPI_PRIVATE_H\n\n", nm, emit_basename(m->file), nm, nm,
+		           nm, f->nfiles, nm, nm);
+	}
+	buf_printf(data, "#include <math.h>\n#include <stddef.h>\n\n#include "
+	           "\"brt_mpi.h\"\n#include \"%s.h\"\n", nm);
+	emit_includes(data, m);
+	buf_putc(data, '\n');
 	for (r = 0; r < pt->nranks; r++) {
 		Plan po = plan(m, pt, EV_OUTPUTS, r, 0);
 		Plan pd = plan(m, pt, EV_DERIVS, r, 1);
@@ -705,17 +724,17 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 			emit_signals_fields(&fl, m, po.spill, done);
 			emit_signals_fields(&fl, m, pd.spill, done);
 			emit_signals_fields(&fl, m, pu.spill, done);
-			buf_printf(o, "/* What one part of a rank %d function computes "
+			buf_printf(data, "/* What one part of a rank %d function computes "
 			           "and another part or an\n * exchange reads, or what "
 			           "arrives from another rank. */\ntypedef struct {\n%s} "
 			           "%s_rank%d_Signals;\n\n", r, fl.s ? fl.s : "\tint none;\n",
 			           nm, r);
 			free(fl.s);
 		}
-		outputs_fn(o, m, pt, &e, r, &po);
-		derivs_fn(o, m, pt, &e, r, &pd);
+		outputs_fn(o, f, m, pt, &e, r, &po);
+		derivs_fn(o, f, m, pt, &e, r, &pd);
 		if (m->memory)
-			update_fn(o, m, pt, &e, r, &pu);
+			update_fn(o, f, m, pt, &e, r, &pu);
 		step_fn(o, m, pt, &e, r);
 		buf_printf(o, "static void\nrank%d_outputs_(double t, const void *x, "
 		           "const void *u, const void *p,\n    void *y, brt_Cut *c)\n"
@@ -751,6 +770,9 @@ mpi_c(Buf *o, const Model *m, const Partition *pt, const char *report)
 	           pt->nphases[EV_DERIVS], pt->nphases[EV_OUTPUTS],
 	           pt->nphases[EV_UPDATE], pt->nmsg,
 	           pt->nmsg ? xprintf("%s_msgs", nm) : "NULL", nm);
+	if (f->nfiles)
+		buf_printf(priv, "/* The parts of the ranks' functions, in the part "
+		           "files. */\n%s\n#endif\n", f->protos.s ? f->protos.s : "");
 }
 
 static int
@@ -759,7 +781,8 @@ emit(const Model *m, const char *outdir, const EmitOptions *opt)
 	Buf *t, *all, report = {0};
 	const char **names, **allnames;
 	Partition *pt;
-	int n, ok;
+	Files f = {0};
+	int n, nall, ok, i;
 
 	if (!(pt = partition_model(m, opt->ranks)))
 		return 0;
@@ -771,13 +794,23 @@ emit(const Model *m, const char *outdir, const EmitOptions *opt)
 	 * the code */
 	emit_c_files(m, opt->parts, &n, &names, &t);
 	partition_hash(pt, m, n, t);
-	all = xalloc((size_t)(n + 1) * sizeof *all);
-	allnames = xalloc((size_t)(n + 1) * sizeof *allnames);
+	nall = n + 1 + (opt->parts > 0 ? opt->parts + 1 : 0);
+	all = xalloc((size_t)nall * sizeof *all);
+	allnames = xalloc((size_t)nall * sizeof *allnames);
 	memcpy(all, t, (size_t)n * sizeof *all);
 	memcpy(allnames, names, (size_t)n * sizeof *allnames);
-	mpi_c(&all[n], m, pt, report.s);
+	f.nfiles = opt->parts > 0 ? opt->parts : 0;
+	f.host_only = 1;
+	mpi_c(&all[n], &all[n + 1], &f, m, pt, report.s);
 	allnames[n] = xprintf("%s_mpi.c", m->name);
-	ok = emit_files(outdir, n + 1, allnames, all);
+	if (f.nfiles) {
+		allnames[n + 1] = xprintf("%s_mpi_private.h", m->name);
+		parts_files(m, &f, &all[n + 2], xprintf("%s_mpi", m->name),
+		            "the\n * ranks' functions");
+		for (i = 0; i < f.nfiles; i++)
+			allnames[n + 2 + i] = xprintf("%s_mpi_part%d.c", m->name, i + 1);
+	}
+	ok = emit_files(outdir, nall, allnames, all);
 	free(report.s);
 	return ok;
 }
