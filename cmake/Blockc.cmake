@@ -251,8 +251,9 @@ function(blockc_add_mpi_model)
 endfunction()
 
 #   blockc_add_batch_model(NAME <model> DIAGRAM <file.xml> [EXECUTABLE <target>]
-#                          [NATIVE])
-#   blockc_add_cuda_model(NAME <model> DIAGRAM <file.xml> [EXECUTABLE <target>])
+#                          [NATIVE] [OPTIONS <blockc option>...])
+#   blockc_add_cuda_model(NAME <model> DIAGRAM <file.xml> [EXECUTABLE <target>]
+#                         [OPTIONS <blockc option>...])
 #
 # The model over many instances: `blockc --target batch` writes
 # <model>_batch.c (CPU cores, OpenMP), `--target cuda` <model>_cuda.cu (a
@@ -272,7 +273,7 @@ option(BLOCKC_BATCH_NATIVE
        "blockc: build every batch model with -O3 -march=native" OFF)
 
 function(_blockc_batch_like target suffix)
-  cmake_parse_arguments(BM "NATIVE" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR;SOLVERS" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(BM "NATIVE" "NAME;DIAGRAM;EXECUTABLE;OUTPUT_DIR;SOLVERS" "DEPENDS;OPTIONS" ${ARGN})
   _blockc_solvers(solvers)
   if(NOT BM_NAME OR NOT BM_DIAGRAM)
     message(FATAL_ERROR "blockc_add_${target}_model needs NAME and DIAGRAM")
@@ -310,8 +311,8 @@ function(_blockc_batch_like target suffix)
   endif()
   add_custom_command(
     OUTPUT ${src} ${hdr} ${bsrc}
-    COMMAND ${BLOCKC_EXECUTABLE} --target ${target} ${solvers} ${diagram}
-            -o ${BM_OUTPUT_DIR}
+    COMMAND ${BLOCKC_EXECUTABLE} --target ${target} ${solvers} ${BM_OPTIONS}
+            ${diagram} -o ${BM_OUTPUT_DIR}
     DEPENDS ${deps}
     COMMENT "blockc --target ${target} ${BM_DIAGRAM}"
     VERBATIM)

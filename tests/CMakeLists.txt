@@ -187,6 +187,17 @@ if(TARGET brt_batch)
       set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
     endif()
   endforeach()
+  # A big model's CUDA kernel (forced here with --split-blocks) steps an
+  # instance with the single process's own step, in parts: it compiles
+  # with nvcc, and on a GPU checks itself against the CPU.
+  if(CMAKE_CUDA_COMPILER)
+    blockc_add_cuda_model(NAME block_zoo DIAGRAM traces/block_zoo.xml
+      EXECUTABLE block_zoo_split_cuda OPTIONS --split-blocks 2)
+    add_test(NAME cuda_check_block_zoo_split
+      COMMAND sh ${_bt}/cuda_check.sh $<TARGET_FILE:block_zoo_split_cuda>
+              "K[4]=1.5:2.5:3")
+    set_tests_properties(cuda_check_block_zoo_split PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
   # blockc_add_batch_model(... NATIVE) and BLOCKC_BATCH_NATIVE reach the
   # compile line, in a user's project against the installed blockc.
   add_test(NAME batch_native

@@ -258,6 +258,41 @@ kernel_big(Buf *o, const Model *m, const Tableau *tb)
 	           m->name);
 }
 
+/* A big model's CUDA steps: instance k's states and parameters gathered
+ * into the model's structs (in the thread's local memory, not its
+ * registers), stepped s0 to s1 by the single process's own <m>_step,
+ * whose parts are BLOCKC_HOSTDEV, and scattered back; the fused form
+ * would make one function of the whole model per method. */
+static void
+kernel_big_cuda(Buf *o, const Model *m, const Tableau *tb)
+{
+	emit_subst(o, xprintf("/* Steps s0 to s1 of instance k, %s, by the model's "
+	           "own step on the\n * instance gathered into its structs (a big "
+	           "model). */\nstatic BLOCKC_HOSTDEV void\n$_steps_%s(const "
+	           "brt_BatchRun *r, size_t k, long long s0,\n    long long s1)\n{\n"
+	           "\tconst double *BLOCKC_RESTRICT pb = r->p + k / BRT_BATCH_BLOCK * "
+	           "$_NP *\n\t    BRT_BATCH_BLOCK;\n"
+	           "\tdouble *BLOCKC_RESTRICT Xb = r->x + k / BRT_BATCH_BLOCK * $_NX *"
+	           "\n\t    BRT_BATCH_BLOCK;\n"
+	           "\tconst size_t l = k %% BRT_BATCH_BLOCK;\n"
+	           "\t$_States x;\n\t$_Params p;\n\t$_Inputs u;\n"
+	           "\tdouble *xv = (double *)&x, *pv = (double *)&p;\n"
+	           "\tsize_t j;\n\tlong long s;\n\n"
+	           "\tfor (j = 0; j < $_NX; j++)\n"
+	           "\t\txv[j] = Xb[j * BRT_BATCH_BLOCK + l];\n"
+	           "\tfor (j = 0; j < $_NP; j++)\n"
+	           "\t\tpv[j] = pb[j * BRT_BATCH_BLOCK + l];\n", tb->name, tb->name),
+	           m->name);
+	inputs_zero(o, m, "\t");
+	emit_subst(o, xprintf("\tfor (s = s0; s < s1; s++) {\n"
+	           "\t\tconst double t = brt_batch_time(r, s);\n"
+	           "\t\tu.t0 = t;\n"
+	           "\t\t$_step(%s, t, brt_batch_step(r, s), &x, &u, &p);\n\t}\n"
+	           "\tfor (j = 0; j < $_NX; j++)\n"
+	           "\t\tXb[j * BRT_BATCH_BLOCK + l] = xv[j];\n}\n\n", tb->enumname),
+	           m->name);
+}
+
 static void
 kernels(Buf *o, const Model *m, int cuda)
 {
@@ -268,8 +303,11 @@ kernels(Buf *o, const Model *m, int cuda)
 		char *body;
 		if (!(m->methods & 1u << i))
 			continue;
-		if (!cuda && emit_big(m)) {
-			kernel_big(o, m, tb);
+		if (emit_big(m)) {
+			if (cuda)
+				kernel_big_cuda(o, m, tb);
+			else
+				kernel_big(o, m, tb);
 			continue;
 		}
 		Map used = {0};
