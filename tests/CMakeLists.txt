@@ -197,6 +197,13 @@ if(TARGET brt_batch)
       COMMAND sh ${_bt}/cuda_check.sh $<TARGET_FILE:block_zoo_split_cuda>
               "K[4]=1.5:2.5:3")
     set_tests_properties(cuda_check_block_zoo_split PROPERTIES SKIP_RETURN_CODE 77)
+    # its host path (--cpu), which needs no GPU: the single process bit
+    # for bit
+    add_test(NAME cuda_cpu_block_zoo_split
+      COMMAND ${CMAKE_COMMAND} -E env BATCH_OPTS=--cpu
+              sh ${_bt}/identical.sh $<TARGET_FILE:block_zoo>
+              $<TARGET_FILE:block_zoo_split_cuda> "K[4]=1.5:2.5:3"
+              "K=[1 0.5 -0.25 %s]")
   endif()
   # blockc_add_batch_model(... NATIVE) and BLOCKC_BATCH_NATIVE reach the
   # compile line, in a user's project against the installed blockc.

@@ -10,6 +10,8 @@
 # CSV character for character (both print with %.17g), and the traced
 # instance's rows must equal SINGLE's whole trace.  The reference is the
 # single process, which the trace tests check against CVODE.
+# BATCH_OPTS, when set, are further options of BATCH's run (--cpu: a CUDA
+# program's host path).
 set -u
 single=$1
 batch=$2
@@ -19,7 +21,8 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-batch.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
 fail=0
 
-if ! "$batch" --quiet --sweep "$sweep" --trace 1 --trace-out "$tmp/trace.csv" \
+# shellcheck disable=SC2086 # the options are words without spaces
+if ! "$batch" ${BATCH_OPTS:-} --quiet --sweep "$sweep" --trace 1 --trace-out "$tmp/trace.csv" \
     --out "$tmp/batch.csv"; then
 	echo "FAIL: the batch run failed"
 	exit 1
