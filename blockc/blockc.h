@@ -329,6 +329,10 @@ typedef struct {
 	int derived;          /* 1: some term depends on a tunable parameter */
 	int shared;           /* 1: an earlier derived coefficient has the very
 	                       * same terms, and name is its field (lanes.c) */
+	const char *same;     /* the field of the first derived coefficient,
+	                       * lane members' included, with the very same
+	                       * terms: the same double, which the batch
+	                       * kernels read once for all (lanes.c) */
 } Coef;
 
 typedef struct Block Block;

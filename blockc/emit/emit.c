@@ -158,8 +158,11 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 		               k->name + strlen(b->cname) + 1, i, e->lane);
 	}
 	if (k->derived && e->pmacro) {
+		/* the batch kernels load a value that several blocks' coefficients
+		 * hold once: the first such field */
 		emit_read_root(e, e->pmacro);
-		return xprintf("%s(%s, %d)", e->pmacro, k->name, i);
+		return xprintf("%s(%s, %d)", e->pmacro, k->same ? k->same : k->name,
+		               i);
 	}
 	if (k->derived) {
 		emit_read_root(e, e->p);

@@ -79,6 +79,61 @@ lanekey(const Block *b, const unsigned char *stdep, const unsigned char *read)
 	return r;
 }
 
+/* The key of derived coefficient k's terms. */
+static void
+coef_key(Buf *key, const Coef *k)
+{
+	int j;
+	buf_printf(key, "%d", k->n);
+	for (j = 0; j < k->n; j++) {
+		buf_putc(key, ';');
+		term_print_c(key, k->t[j], "");
+	}
+}
+
+/* Sets Coef.same of every derived coefficient: the field of the first
+ * one in document order, lane members' included, with the very same
+ * terms. */
+static void
+same_coefs(Model *m)
+{
+	Map seen = {0};
+	int i, c, j, nfirst = 0, cap = 64;
+	const Coef **first = xalloc((size_t)cap * sizeof *first); /* seen's */
+
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		if (b->kind == BK_NKINDS)
+			continue;
+		for (c = 0; c < b->ncoef; c++) {
+			Coef *k = &b->coef[c];
+			Buf key = {0};
+			int at;
+			if (!k->derived)
+				continue;
+			k->same = k->name;
+			coef_key(&key, k);
+			at = map_get(&seen, key.s, key.len);
+			if (at >= 0) {
+				const Coef *f = first[at];
+				for (j = 0; j < k->n && term_equal(k->t[j], f->t[j]); j++)
+					;
+				if (j == k->n)
+					k->same = f->name;
+			} else {
+				if (nfirst == cap) {
+					first = xrealloc_arr(first, (size_t)cap, (size_t)cap * 2,
+					                     sizeof *first);
+					cap *= 2;
+				}
+				first[nfirst] = k;
+				map_put(&seen, xstrdup(key.s), nfirst++);
+			}
+			free(key.s);
+		}
+	}
+}
+
 /* Marks the derived coefficients that repeat an earlier one's terms as
  * shared, naming them after it. */
 static void
@@ -88,6 +143,7 @@ share_coefs(Model *m)
 	int i, c, j, nfirst = 0, cap = 64;
 	const Coef **first = xalloc((size_t)cap * sizeof *first); /* seen's */
 
+	same_coefs(m);
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
 		if (b->kind == BK_NKINDS || emit_inlane(m, b))
@@ -98,11 +154,7 @@ share_coefs(Model *m)
 			int at;
 			if (!k->derived)
 				continue;
-			buf_printf(&key, "%d", k->n);
-			for (j = 0; j < k->n; j++) {
-				buf_putc(&key, ';');
-				term_print_c(&key, k->t[j], "");
-			}
+			coef_key(&key, k);
 			at = map_get(&seen, key.s, key.len);
 			if (at >= 0) {
 				const Coef *f = first[at];

@@ -154,10 +154,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_V_elevator_1 = x_V_elevator_2;
 	const double k1_V_elevator_2 = x_V_elevator_3;
 	const double k1_V_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(V_elevator_a, 3) * x_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a, 2) * x_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a, 1) * x_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a, 0) * x_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_V_elevator_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_V_elevator_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_V_elevator_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_V_elevator_3;
 	const double s2_V_elevator_0 = x_V_elevator_0
 	    + h * 0.5 * k1_V_elevator_0;
 	const double s2_V_elevator_1 = x_V_elevator_1
@@ -170,10 +170,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k2_V_elevator_1 = s2_V_elevator_2;
 	const double k2_V_elevator_2 = s2_V_elevator_3;
 	const double k2_V_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s2_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s2_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s2_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s2_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_V_elevator_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_V_elevator_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_V_elevator_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_V_elevator_3;
 	const double s3_V_elevator_0 = x_V_elevator_0
 	    + h * 0.5 * k2_V_elevator_0;
 	const double s3_V_elevator_1 = x_V_elevator_1
@@ -186,10 +186,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k3_V_elevator_1 = s3_V_elevator_2;
 	const double k3_V_elevator_2 = s3_V_elevator_3;
 	const double k3_V_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s3_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s3_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s3_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s3_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_V_elevator_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_V_elevator_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_V_elevator_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_V_elevator_3;
 	const double s4_V_elevator_0 = x_V_elevator_0 + h * k3_V_elevator_0;
 	const double s4_V_elevator_1 = x_V_elevator_1 + h * k3_V_elevator_1;
 	const double s4_V_elevator_2 = x_V_elevator_2 + h * k3_V_elevator_2;
@@ -198,10 +198,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k4_V_elevator_1 = s4_V_elevator_2;
 	const double k4_V_elevator_2 = s4_V_elevator_3;
 	const double k4_V_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(V_elevator_a, 3) * s4_V_elevator_0
-	    - kvasnica_longitudinal_P(V_elevator_a, 2) * s4_V_elevator_1
-	    - kvasnica_longitudinal_P(V_elevator_a, 1) * s4_V_elevator_2
-	    - kvasnica_longitudinal_P(V_elevator_a, 0) * s4_V_elevator_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s4_V_elevator_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s4_V_elevator_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s4_V_elevator_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s4_V_elevator_3;
 	x_V_elevator_0 = x_V_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_V_elevator_0 + k4_V_elevator_0)
 	    + h * (1.0 / 3.0) * (k2_V_elevator_0 + k3_V_elevator_0));
@@ -219,11 +219,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_alpha_throttle_1 = x_alpha_throttle_2;
 	const double k1_alpha_throttle_2 = x_alpha_throttle_3;
 	const double k1_alpha_throttle_3 = throttle_y_s1
-	    - kvasnica_longitudinal_P(alpha_throttle_a, 3) * x_alpha_throttle_0
-	    - kvasnica_longitudinal_P(alpha_throttle_a, 2) * x_alpha_throttle_1
-	    - kvasnica_longitudinal_P(alpha_throttle_a, 1) * x_alpha_throttle_2
-	    - kvasnica_longitudinal_P(alpha_throttle_a,
-	    0) * x_alpha_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_alpha_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_alpha_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_alpha_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_alpha_throttle_3;
 	const double s2_alpha_throttle_0 = x_alpha_throttle_0
 	    + h * 0.5 * k1_alpha_throttle_0;
 	const double s2_alpha_throttle_1 = x_alpha_throttle_1
@@ -236,11 +235,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k2_alpha_throttle_1 = s2_alpha_throttle_2;
 	const double k2_alpha_throttle_2 = s2_alpha_throttle_3;
 	const double k2_alpha_throttle_3 = throttle_y_s2
-	    - kvasnica_longitudinal_P(alpha_throttle_a,
-	    3) * s2_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    2) * s2_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    1) * s2_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    0) * s2_alpha_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_alpha_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_alpha_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_alpha_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_alpha_throttle_3;
 	const double s3_alpha_throttle_0 = x_alpha_throttle_0
 	    + h * 0.5 * k2_alpha_throttle_0;
 	const double s3_alpha_throttle_1 = x_alpha_throttle_1
@@ -253,11 +251,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k3_alpha_throttle_1 = s3_alpha_throttle_2;
 	const double k3_alpha_throttle_2 = s3_alpha_throttle_3;
 	const double k3_alpha_throttle_3 = throttle_y_s3
-	    - kvasnica_longitudinal_P(alpha_throttle_a,
-	    3) * s3_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    2) * s3_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    1) * s3_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    0) * s3_alpha_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_alpha_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_alpha_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_alpha_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_alpha_throttle_3;
 	const double s4_alpha_throttle_0 = x_alpha_throttle_0
 	    + h * k3_alpha_throttle_0;
 	const double s4_alpha_throttle_1 = x_alpha_throttle_1
@@ -270,11 +267,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k4_alpha_throttle_1 = s4_alpha_throttle_2;
 	const double k4_alpha_throttle_2 = s4_alpha_throttle_3;
 	const double k4_alpha_throttle_3 = throttle_y_s4
-	    - kvasnica_longitudinal_P(alpha_throttle_a,
-	    3) * s4_alpha_throttle_0 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    2) * s4_alpha_throttle_1 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    1) * s4_alpha_throttle_2 - kvasnica_longitudinal_P(alpha_throttle_a,
-	    0) * s4_alpha_throttle_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s4_alpha_throttle_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s4_alpha_throttle_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s4_alpha_throttle_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s4_alpha_throttle_3;
 	x_alpha_throttle_0 = x_alpha_throttle_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_throttle_0 + k4_alpha_throttle_0)
 	    + h * (1.0 / 3.0) * (k2_alpha_throttle_0 + k3_alpha_throttle_0));
@@ -292,11 +288,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k1_alpha_elevator_1 = x_alpha_elevator_2;
 	const double k1_alpha_elevator_2 = x_alpha_elevator_3;
 	const double k1_alpha_elevator_3 = elevator_y_s1
-	    - kvasnica_longitudinal_P(alpha_elevator_a, 3) * x_alpha_elevator_0
-	    - kvasnica_longitudinal_P(alpha_elevator_a, 2) * x_alpha_elevator_1
-	    - kvasnica_longitudinal_P(alpha_elevator_a, 1) * x_alpha_elevator_2
-	    - kvasnica_longitudinal_P(alpha_elevator_a,
-	    0) * x_alpha_elevator_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * x_alpha_elevator_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * x_alpha_elevator_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * x_alpha_elevator_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * x_alpha_elevator_3;
 	const double s2_alpha_elevator_0 = x_alpha_elevator_0
 	    + h * 0.5 * k1_alpha_elevator_0;
 	const double s2_alpha_elevator_1 = x_alpha_elevator_1
@@ -309,11 +304,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k2_alpha_elevator_1 = s2_alpha_elevator_2;
 	const double k2_alpha_elevator_2 = s2_alpha_elevator_3;
 	const double k2_alpha_elevator_3 = elevator_y_s2
-	    - kvasnica_longitudinal_P(alpha_elevator_a,
-	    3) * s2_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    2) * s2_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    1) * s2_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    0) * s2_alpha_elevator_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s2_alpha_elevator_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s2_alpha_elevator_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s2_alpha_elevator_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s2_alpha_elevator_3;
 	const double s3_alpha_elevator_0 = x_alpha_elevator_0
 	    + h * 0.5 * k2_alpha_elevator_0;
 	const double s3_alpha_elevator_1 = x_alpha_elevator_1
@@ -326,11 +320,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k3_alpha_elevator_1 = s3_alpha_elevator_2;
 	const double k3_alpha_elevator_2 = s3_alpha_elevator_3;
 	const double k3_alpha_elevator_3 = elevator_y_s3
-	    - kvasnica_longitudinal_P(alpha_elevator_a,
-	    3) * s3_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    2) * s3_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    1) * s3_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    0) * s3_alpha_elevator_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s3_alpha_elevator_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s3_alpha_elevator_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s3_alpha_elevator_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s3_alpha_elevator_3;
 	const double s4_alpha_elevator_0 = x_alpha_elevator_0
 	    + h * k3_alpha_elevator_0;
 	const double s4_alpha_elevator_1 = x_alpha_elevator_1
@@ -343,11 +336,10 @@ kvasnica_longitudinal_steps_rk4(const brt_BatchRun *r, size_t k, long long s0,
 	const double k4_alpha_elevator_1 = s4_alpha_elevator_2;
 	const double k4_alpha_elevator_2 = s4_alpha_elevator_3;
 	const double k4_alpha_elevator_3 = elevator_y_s4
-	    - kvasnica_longitudinal_P(alpha_elevator_a,
-	    3) * s4_alpha_elevator_0 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    2) * s4_alpha_elevator_1 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    1) * s4_alpha_elevator_2 - kvasnica_longitudinal_P(alpha_elevator_a,
-	    0) * s4_alpha_elevator_3;
+	    - kvasnica_longitudinal_P(V_throttle_a, 3) * s4_alpha_elevator_0
+	    - kvasnica_longitudinal_P(V_throttle_a, 2) * s4_alpha_elevator_1
+	    - kvasnica_longitudinal_P(V_throttle_a, 1) * s4_alpha_elevator_2
+	    - kvasnica_longitudinal_P(V_throttle_a, 0) * s4_alpha_elevator_3;
 	x_alpha_elevator_0 = x_alpha_elevator_0
 	    + (h * (1.0 / 6.0) * (k1_alpha_elevator_0 + k4_alpha_elevator_0)
 	    + h * (1.0 / 3.0) * (k2_alpha_elevator_0 + k3_alpha_elevator_0));
