@@ -108,37 +108,52 @@ emit_x(Emit *e, const Block *b, int i)
 		               initial(e, b, i, block_ops[b->kind]->emit_init),
 		               emit_x(&plain, b, i));
 	}
-	emit_read_root(e, e->x);
-	if (e->xnames) {
-		const char *name = xprintf("%s_%s_%d", e->xnames, b->cname, i);
-		emit_read(e, name, -1);
-		return name;
-	}
-	if (e->xloc) {
-		const char *name = xprintf("%s%d", e->xloc, i);
-		emit_read(e, name, -1);
-		return name;
-	}
-	if (emit_inlane(e->m, b))
-		return xprintf("%s%s[%d][%d]", e->x,
-		               e->m->lanes->g[e->m->lanes->of[b->index]].name, i,
-		               e->m->lanes->k[b->index]);
-	if (b->nx == 1)
-		return xprintf("%s%s", e->x, b->cname);
-	return xprintf("%s%s[%d]", e->x, b->cname, i);
+	return (e->store ? e->store : &storage_structs)->state(e, b, i);
 }
 
 const char *
 emit_xmajor(Emit *e, const Block *b, int i)
 {
 	Emit m = *e;
-	if (e->xloc)
-		m.xloc = "x";   /* the lane loop keeps them in x0, x1, ... */
 	m.x = e->xm ? e->xm : e->x;
-	if (e->xnames)
-		m.xnames = e->xmnames ? e->xmnames : e->xnames;
 	return emit_x(&m, b, i);
 }
+
+/* ---- the model's structs: storage_structs ----------------------------- */
+
+static const char *
+structs_state(const Emit *e, const Block *b, int i)
+{
+	const char *x = e->x;
+	emit_read_root(e, x);
+	if (emit_inlane(e->m, b))
+		return xprintf("%s%s[%d][%d]", x,
+		               e->m->lanes->g[e->m->lanes->of[b->index]].name, i,
+		               e->m->lanes->k[b->index]);
+	if (b->nx == 1)
+		return xprintf("%s%s", x, b->cname);
+	return xprintf("%s%s[%d]", x, b->cname, i);
+}
+
+static const char *
+structs_coef(const Emit *e, const Block *b, const Coef *k, int i)
+{
+	(void)b;
+	if (!k->derived)
+		return NULL;
+	emit_read_root(e, e->p);
+	return k->n == 1 ? xprintf("%s%s", e->p, k->name)
+	                 : xprintf("%s%s[%d]", e->p, k->name, i);
+}
+
+static const char *
+structs_mem(const Emit *e, const char *member)
+{
+	emit_read_root(e, e->xm ? e->xm : e->x);
+	return xprintf("%s%s", e->xm ? e->xm : e->x, member);
+}
+
+const Storage storage_structs = {structs_state, structs_coef, structs_mem};
 
 const char *
 emit_coef(Emit *e, const Block *b, int c, int i)
@@ -151,24 +166,8 @@ emit_coef(Emit *e, const Block *b, int c, int i)
 		i = 0;
 	if (i >= k->n)
 		ICE("coefficient %s has no element %d", k->name, i);
-	if (e->lane && emit_inlane(e->m, b)) {
-		emit_read_root(e, e->p);
-		return xprintf("%s%s_%s[%d][%s]", e->p,
-		               e->m->lanes->g[e->m->lanes->of[b->index]].name,
-		               k->name + strlen(b->cname) + 1, i, e->lane);
-	}
-	if (k->derived && e->pmacro) {
-		/* the batch kernels load a value that several blocks' coefficients
-		 * hold once: the first such field */
-		emit_read_root(e, e->pmacro);
-		return xprintf("%s(%s, %d)", e->pmacro, k->same ? k->same : k->name,
-		               i);
-	}
-	if (k->derived) {
-		emit_read_root(e, e->p);
-		return k->n == 1 ? xprintf("%s%s", e->p, k->name)
-		                 : xprintf("%s%s[%d]", e->p, k->name, i);
-	}
+	if ((r = (e->store ? e->store : &storage_structs)->coef(e, b, k, i)))
+		return r;
 	if (b->kind == BK_CONSTANT)
 		buf_double_signed(&s, k->t[i]->val);
 	else
@@ -340,12 +339,7 @@ emit_hitname(const Model *m, int r)
 static const char *
 memref(const Emit *e, const char *member)
 {
-	if (e->mmacro) {
-		emit_read_root(e, e->mmacro);
-		return xprintf("%s(%s)", e->mmacro, member);
-	}
-	emit_read_root(e, e->xm ? e->xm : e->x);
-	return xprintf("%s%s", e->xm ? e->xm : e->x, member);
+	return (e->store ? e->store : &storage_structs)->mem(e, member);
 }
 
 const char *

@@ -3,9 +3,11 @@
  *
  * A block's code is written once, in blocks.c, as C expressions over its
  * inputs, states and coefficients.  The backend decides through Emit where
- * those live (a struct behind a pointer, a stage copy, a structure of
- * arrays indexed by instance) by setting the access prefixes; blocks never
- * spell a storage location themselves.
+ * those live (a struct behind a pointer, a stage copy, scalar locals in a
+ * lane loop, a structure of arrays indexed by instance) by its storage
+ * table (Storage: how a state, a coefficient, a memory element is read)
+ * and where the states are; blocks never spell a storage location
+ * themselves.
  */
 #ifndef BLOCKC_EMIT_H
 #define BLOCKC_EMIT_H
@@ -60,36 +62,47 @@ typedef struct {
 	Map used;          /* after body_write: the names what it wrote reads */
 } Body;
 
+/* Where a backend keeps what block code reads: the text of one element,
+ * its read recorded.  Emit.x and Emit.xm say, in the storage's own
+ * terms, where the current stage's states and those at the step's start
+ * are (emit_xmajor reads the states at Emit.xm). */
+typedef struct {
+	/* state i of b, where Emit.x says */
+	const char *(*state)(const Emit *e, const Block *b, int i);
+	/* element i of b's coefficient k, or NULL where it is a literal (a
+	 * constant coefficient outside a lane loop) */
+	const char *(*coef)(const Emit *e, const Block *b, const Coef *k, int i);
+	/* member of the States struct that holds memory ("<b>_m[2]") */
+	const char *(*mem)(const Emit *e, const char *member);
+} Storage;
+
+/* The model's structs, behind pointers: states at the prefix Emit.x
+ * ("x->", "xs.", "dx->"; Emit.xm at the step's start), coefficients at
+ * Emit.p, memory at Emit.xm, else Emit.x.  Emit.store NULL means these. */
+extern const Storage storage_structs;
+
 struct Emit {
 	Buf *b;
 	const Model *m;
 	const char *t;    /* current time, e.g. "t" (read it by emit_time) */
 	int stageh;       /* 1 where t is a stage time, which reads h */
-	const char *x;    /* state access prefix, e.g. "x->" */
+	const Storage *store;   /* where states, coefficients and memory live;
+	                         * NULL: storage_structs */
+	const char *x;    /* where the states are, e.g. "x->" (Storage) */
 	const char *xm;   /* the same for the states at the step's start */
 	const char *u;    /* input access prefix, e.g. "u->" */
 	const char *p;    /* parameter access prefix, e.g. "p->" */
 	const char *sfx;  /* appended to signal names (stage copies), or "" */
-	/* Inside a lane loop (lanes.c, emit_c.c): the lane variable, and the
-	 * prefix of the scalar locals that hold the current stage's states;
-	 * NULL elsewhere. */
+	/* Inside a lane loop (lanes.c, emit_c.c): the lane variable; NULL
+	 * elsewhere. */
 	const char *lane;
-	const char *xloc;
 	const char *const *lanein;   /* per input port: its value in lane k */
 	const Ref *const *laneref;   /* per input port: what that reads */
 	const int *nlaneref;
-	/* The batch kernels (emit_batch.c): states as scalar locals named
-	 * <xnames>_<block>_<i> (at the step's start: <xmnames>_...), and
-	 * derived coefficients through the macro <pmacro>(field, i); NULL
-	 * elsewhere. */
-	const char *xnames, *xmnames, *pmacro;
 	/* 1 at a major time (outputs, update): a held block computes its
 	 * outputs at its hits and reads them from memory between; 0 at the
 	 * stages, where it always reads them. */
 	int major;
-	/* The batch kernels: memory (emit_mem, held outputs, the step
-	 * counter) through the macro <mmacro>(member) instead of a prefix. */
-	const char *mmacro;
 	/* At a major step: states and memory of an enabled subsystem that
 	 * resets them read as their initial values when it is enabled again
 	 * (<gate>_rst), as the update is about to make them. */

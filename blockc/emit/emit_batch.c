@@ -48,6 +48,40 @@ stage_states(Emit *e, const Tableau *tb, int s, const Block *k)
 	}
 }
 
+/* The kernels' storage: an instance's states in scalar locals
+ * <Emit.x>_<block>_<i> ("x" at the step's start, "s2" at stage 2, ...),
+ * its derived coefficients through <m>_P(field, i) (the first field with
+ * the very same terms: the same double, loaded once for all), its memory
+ * through <m>_X(member): the layout macros over the block of instances. */
+static const char *
+batch_state(const Emit *e, const Block *b, int i)
+{
+	const char *name = xprintf("%s_%s_%d", e->x, b->cname, i);
+	emit_read(e, name, -1);
+	return name;
+}
+
+static const char *
+batch_coef(const Emit *e, const Block *b, const Coef *k, int i)
+{
+	const char *pm = xprintf("%s_P", e->m->name);
+	(void)b;
+	if (!k->derived)
+		return NULL;
+	emit_read_root(e, pm);
+	return xprintf("%s(%s, %d)", pm, k->same ? k->same : k->name, i);
+}
+
+static const char *
+batch_mem(const Emit *e, const char *member)
+{
+	const char *xm = xprintf("%s_X", e->m->name);
+	emit_read_root(e, xm);
+	return xprintf("%s(%s)", xm, member);
+}
+
+static const Storage storage_batch = {batch_state, batch_coef, batch_mem};
+
 /* Makes e read stage s: its time, its states, its signals' suffix. */
 static void
 stage_set(Emit *e, const Tableau *tb, int s)
@@ -58,7 +92,7 @@ stage_set(Emit *e, const Tableau *tb, int s)
 	e->t = s ? xprintf("(%s)", t.s) : "t";
 	e->stageh = tb->c[s].num != 0;
 	free(t.s);
-	e->xnames = s ? xprintf("s%d", s + 1) : "x";
+	e->x = s ? xprintf("s%d", s + 1) : "x";
 	e->sfx = xprintf("_s%d", s + 1);
 }
 
@@ -119,13 +153,12 @@ stepbody(const Model *m, const Tableau *tb, Map *used)
 	e.m = m;
 	body_start(&y, &b, &e);
 	e.u = "u.";
-	e.pmacro = xprintf("%s_P", m->name);
-	e.mmacro = xprintf("%s_X", m->name);
-	e.xmnames = "x";
+	e.store = &storage_batch;
+	e.xm = "x";
 	if (m->memory) {
 		/* the major step's update first, as <m>_step does */
 		e.t = "t";
-		e.xnames = "x";
+		e.x = "x";
 		e.sfx = "";
 		buf_puts(&b, emit_update_body(&e));
 		emit_sep(&e);
@@ -162,7 +195,7 @@ stepbody(const Model *m, const Tableau *tb, Map *used)
 	for (i = 0; i < m->nblocks; i++)
 		if (stepped(&m->blocks[i]) && !emit_inlane(m, &m->blocks[i]))
 			advance(&e, tb, &m->blocks[i]);
-	e.xnames = "x";
+	e.x = "x";
 	for (i = 0; i < m->nblocks; i++)
 		if (m->blocks[i].nx && !m->blocks[i].virt)
 			emit_projection(&e, &m->blocks[i]);

@@ -826,6 +826,40 @@ stagetext(Q c)
  * from an array. */
 enum { LANE_CHOICE_MAX = 8 };
 
+/* Inside a lane loop (lanestep): the stage's states in the scalar locals
+ * <Emit.x><i> (x0, s2_1, ...), a lane member's coefficients, constant or
+ * derived, in the group's fields by lane, p->G_coef[element][k]; memory
+ * in the struct behind x. */
+static const char *
+lane_state(const Emit *e, const Block *b, int i)
+{
+	const char *name = xprintf("%s%d", e->x, i);
+	(void)b;
+	emit_read_root(e, "x->");
+	emit_read(e, name, -1);
+	return name;
+}
+
+static const char *
+lane_coef(const Emit *e, const Block *b, const Coef *k, int i)
+{
+	if (!emit_inlane(e->m, b))
+		return storage_structs.coef(e, b, k, i);
+	emit_read_root(e, e->p);
+	return xprintf("%s%s_%s[%d][%s]", e->p,
+	               e->m->lanes->g[e->m->lanes->of[b->index]].name,
+	               k->name + strlen(b->cname) + 1, i, e->lane);
+}
+
+static const char *
+lane_mem(const Emit *e, const char *member)
+{
+	emit_read_root(e, "x->");
+	return xprintf("x->%s", member);
+}
+
+static const Storage storage_lane = {lane_state, lane_coef, lane_mem};
+
 /* Appends lane group gi's step to o (see above); what it reads goes to
  * into. */
 static void
@@ -959,7 +993,11 @@ lanestep(Buf *o, const Model *m, const Tableau *tb, int gi, Body *into)
 		e.lanein = (const char *const *)lanein[same[s]];
 		e.laneref = (const Ref *const *)laneref[same[s]];
 		e.nlaneref = nlaneref[same[s]];
-		e.xloc = s == 0 ? "x" : xprintf("s%d_", s + 1);
+		/* the stage's states in locals: x0, x1, ... at the step's
+		 * start, s2_0, ... at later stages (storage_lane) */
+		e.store = &storage_lane;
+		e.x = s == 0 ? "x" : xprintf("s%d_", s + 1);
+		e.xm = "x";
 		/* which stage states the stage's derivatives read (a limited
 		 * Integrator reads only x), to declare those alone */
 		pe = e;
