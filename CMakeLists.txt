@@ -36,18 +36,20 @@ add_subdirectory(runtime)
 # blockc that runs where it was built, the runtime's paths.  (An installed
 # blockc finds the runtime beside itself.)
 string(JOIN " " _blockc_link ${BRT_LINK_LIBRARIES} -lm)
+string(JOIN " " _blockc_trim_link ${BRT_TRIM_LINK_LIBRARIES})
 target_compile_definitions(blockc_core PRIVATE
   BLOCKC_VERSION="${PROJECT_VERSION}"
   BLOCKC_CC="${CMAKE_C_COMPILER}"
   BLOCKC_BUILD_INCLUDE="${PROJECT_SOURCE_DIR}/runtime"
   BLOCKC_BUILD_LIBDIR="$<TARGET_FILE_DIR:brt>"
-  BLOCKC_LINK="${_blockc_link}")
-add_dependencies(blockc brt brt_batch)
+  BLOCKC_LINK="${_blockc_link}"
+  BLOCKC_TRIM_LINK="${_blockc_trim_link}")
+add_dependencies(blockc brt brt_batch brt_trim)
 
 # cmake --install: the compiler, the runtime (libraries, headers, main()
 # templates) and find_package(Blockc) for a user's project.
 install(TARGETS blockc RUNTIME DESTINATION bin)
-install(TARGETS brt brt_batch ARCHIVE DESTINATION lib)
+install(TARGETS brt brt_batch brt_trim ARCHIVE DESTINATION lib)
 # the MPI driver when MPI was found: blockc_add_mpi_model links it (the
 # CUDA programs need no library of their own: brt_batch, the headers and
 # the toolkit's cudart)

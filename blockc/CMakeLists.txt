@@ -28,7 +28,7 @@ add_library(blockc_core STATIC
   emit/rk.c emit/body.c emit/emit.c emit/emit_c.c emit/emit_mpi.c
   emit/emit_batch.c
   tools/cmd_test.c tools/cmd_difftrace.c tools/tracediff.c tools/cmd_fmt.c
-  tools/cmd_graph.c
+  tools/cmd_graph.c tools/cmd_trim.c tools/cmd_linearize.c tools/driver.c
   ${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c)
 target_include_directories(blockc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(blockc_core PUBLIC PkgConfig::LIBXML2 m)

@@ -25,6 +25,7 @@ static const struct {
 	{"diff-trace", cmd_diff_trace, EXIT_USAGE},
 	{"fmt", cmd_fmt, EXIT_USER},
 	{"graph", cmd_graph, EXIT_USER},
+	{"trim", cmd_trim, EXIT_USER}, {"linearize", cmd_linearize, EXIT_USER},
 };
 
 static void
@@ -35,6 +36,8 @@ usage(FILE *f)
 	      "       blockc diff-trace TRACE.csv GOLDEN.csv [options]\n"
 	      "       blockc fmt [--check | --stdout] DIAGRAM.xml...\n"
 	      "       blockc graph DIAGRAM.xml [-o FILE.dot]\n"
+	      "       blockc trim DIAGRAM.xml -o FILE.params [--spec FILE] [options]\n"
+	      "       blockc linearize DIAGRAM.xml [-o DIR] [options]\n"
 	      "\n"
 	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c,\n"
 	      "and DIR/<model>_mpi.c, _batch.c or _cuda.cu for those targets.\n"

@@ -20,6 +20,7 @@ add_library(brt STATIC
 	cvode.c
 	input.c
 	main.c
+	paramfile.c
 	realtime.c
 	simulate.c
 	trace.c
@@ -129,3 +130,20 @@ function(brt_add_batch_model target model)
 	set_target_properties(${target} PROPERTIES C_STANDARD 99
 	                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 endfunction()
+
+# brt_trim: the drivers of `blockc trim` and `blockc linearize` (trim.c,
+# linearize.c, oppoint.c; brt_trim.h), on LAPACK for least squares and
+# eigenvalues (brt_linalg.c).
+find_package(LAPACK)
+if(NOT LAPACK_FOUND)
+	message(FATAL_ERROR "brt: LAPACK not found (Debian: liblapack-dev)")
+endif()
+add_library(brt_trim STATIC oppoint.c trim.c linearize.c brt_linalg.c)
+target_link_libraries(brt_trim PUBLIC brt ${LAPACK_LIBRARIES} m)
+# what `blockc trim` and `linearize` link their driver with, beside it
+set(BRT_TRIM_LINK_LIBRARIES ${LAPACK_LIBRARIES} CACHE INTERNAL "")
+set_target_properties(brt_trim PROPERTIES C_STANDARD 99
+                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+	target_compile_options(brt_trim PRIVATE -Wall -Wextra -pedantic)
+endif()

@@ -3,7 +3,8 @@
  * the --help text.
  *
  *   ./model [--out F] [--stop T] [--step H] [--solver S] [--decimate N]
- *           [--param name=value ...] [--input F] [--interp linear|hold]
+ *           [--param name=value ...] [--params F] [--input F]
+ *           [--interp linear|hold]
  *           [--rtol R] [--atol A] [--realtime [--stop-on-overrun]]
  *           [--check-finite] [--quiet] [--help]
  *
@@ -40,6 +41,10 @@ static const brt_Opt opts[BRT_NOPT] = {
 	[BRT_O_PARAM] = { "param", "NAME=VALUE", BRT_O_PARAM,
 		"set a tunable parameter (repeatable); VALUE is a\n"
 		"number, or a vector [1 2 3] or [1,2,3] of its width", NULL },
+	[BRT_O_PARAMS] = { "params", "FILE", BRT_O_PARAMS,
+		"set tunable parameters from FILE, lines NAME = VALUE\n"
+		"('#' a comment; blockc trim writes such files),\n"
+		"in order with the --param options", NULL },
 	[BRT_O_INPUT] = { "input", "FILE", BRT_O_INPUT,
 		"input CSV: header 'time,<input columns>', then rows\n"
 		"of finite numbers, times strictly increasing;\n"
@@ -160,11 +165,8 @@ scannum(const char **sp, double *d)
 	return 1;
 }
 
-/* Parses a parameter value: a number, or '[' numbers separated by blanks
- * or by a comma ']'.  Stores the first cap numbers in v and returns how
- * many there are; returns -1 if s is malformed. */
-static int
-parsevalue(const char *s, double *v, int cap)
+int
+brt_parse_value(const char *s, double *v, int cap)
 {
 	double d;
 	int n = 0;
@@ -239,7 +241,7 @@ brt_set_param(const brt_Model *m, void *p, const char *assign)
 		list_tunables(m);
 		return BRT_EUSAGE;
 	}
-	n = parsevalue(eq + 1, NULL, 0);
+	n = brt_parse_value(eq + 1, NULL, 0);
 	if (n < 0) {
 		brt_error(m, "--param %s: '%s' is neither a number nor a vector "
 		          "like [1 2 3]", f->name, eq + 1);
@@ -254,7 +256,7 @@ brt_set_param(const brt_Model *m, void *p, const char *assign)
 			          f->name, f->width, n);
 		return BRT_EUSAGE;
 	}
-	parsevalue(eq + 1, BRT_AT(p, f->offset), n);
+	brt_parse_value(eq + 1, BRT_AT(p, f->offset), n);
 	return BRT_OK;
 }
 
@@ -321,6 +323,8 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 		return 1;
 	case BRT_O_PARAM:
 		return brt_set_param(m, p, val) == BRT_OK;
+	case BRT_O_PARAMS:
+		return brt_params_file(m, p, val) == BRT_OK;
 	case BRT_O_INPUT:
 		o->input = val;
 		return 1;

@@ -81,7 +81,7 @@ int brt_parse_args(brt_Options *o, const brt_Model *m, void *p,
  * number from BRT_NOPT. */
 enum {
 	BRT_O_OUT, BRT_O_STOP, BRT_O_STEP, BRT_O_SOLVER, BRT_O_DECIMATE,
-	BRT_O_PARAM, BRT_O_INPUT, BRT_O_INTERP, BRT_O_RTOL, BRT_O_ATOL,
+	BRT_O_PARAM, BRT_O_PARAMS, BRT_O_INPUT, BRT_O_INTERP, BRT_O_RTOL, BRT_O_ATOL,
 	BRT_O_REALTIME, BRT_O_STOP_ON_OVERRUN, BRT_O_CHECK_FINITE, BRT_O_QUIET,
 	BRT_O_HELP, BRT_NOPT
 };
@@ -122,6 +122,16 @@ void brt_usage_options(FILE *f, const brt_Options *o, const brt_Kind *k);
  * is a number or a bracketed vector "[1 2 3]" / "[1,2,3]" with exactly
  * the field's width.  Returns BRT_OK, or BRT_EUSAGE after reporting. */
 int brt_set_param(const brt_Model *m, void *p, const char *assign);
+/* Parses a parameter value as --param takes it (a number, or '[' numbers
+ * separated by blanks or commas ']'): stores the first cap in v and
+ * returns how many there are, or -1 if s is malformed. */
+int brt_parse_value(const char *s, double *v, int cap);
+/* Applies the parameter file at path to p (paramfile.c; derived fields
+ * are left stale): lines 'NAME = VALUE' or 'NAME[i] = NUMBER', '#' to the
+ * end of a line a comment, each tunable parameter at most once.  Returns
+ * BRT_OK; BRT_EUSAGE after reporting every bad line as "path:line:
+ * error: ..."; BRT_EFAIL when it cannot be read. */
+int brt_params_file(const brt_Model *m, void *p, const char *path);
 /* NULL if the derived parameters p meet what blockc checked on the
  * diagram's values (m->check_params) and keep every tunable parameter
  * and every coefficient in m->derived_fields finite where the model's

@@ -8,6 +8,8 @@
  *   diff-trace  cmd_difftrace.c  compare two traces (tracediff.c)
  *   fmt         cmd_fmt.c        rewrite a diagram in canonical form
  *   graph       cmd_graph.c      the flattened diagram as Graphviz DOT
+ *   trim        cmd_trim.c       solve for a trimmed operating point
+ *   linearize   cmd_linearize.c  A, B, C, D and the modes about one
  */
 #ifndef BLOCKC_COMMANDS_H
 #define BLOCKC_COMMANDS_H
@@ -20,6 +22,35 @@ int cmd_test(int argc, char **argv);
 int cmd_diff_trace(int argc, char **argv);
 int cmd_fmt(int argc, char **argv);
 int cmd_graph(int argc, char **argv);
+int cmd_trim(int argc, char **argv);
+int cmd_linearize(int argc, char **argv);
+
+/* ---- driver.c: a model built around a runtime driver (trim, linearize) -- */
+
+typedef struct {
+	const char *who;      /* "blockc trim": for messages */
+	const char *dir;      /* the build directory */
+	const char *exe;      /* the driver built there */
+	const char *model;    /* the model's name */
+	int keep;             /* 1: dir is --keep's, not removed */
+} Driver;
+
+/* Reads, checks and compiles `diagram`, writes its C and a main() that
+ * calls brt_<entry>_main into a new temporary directory (or `keep`, which
+ * must not exist), and builds it with cc (NULL: $CC, else the configured
+ * compiler).  Returns 0, or the exit status after reporting. */
+int driver_prepare(Driver *dv, const char *who, const char *diagram,
+                   const char *cc, const char *keep, const char *entry);
+/* Runs the driver with argv[1...] (argv[0] is set here, the list ends
+ * with NULL), its output on this process's.  Returns its exit status, or
+ * -1 if it did not run or a signal stopped it. */
+int driver_run(Driver *dv, char **argv);
+/* Removes the build directory (unless kept); after a caught signal ends
+ * the process by it.  Returns rc. */
+int driver_finish(Driver *dv, int rc);
+/* Appends the whole of file path to b.  Returns 1, or 0 if it cannot be
+ * read. */
+int driver_slurp(const char *path, Buf *b);
 
 /* ---- tracediff.c: comparing traces (diff-trace and test) -------------- */
 
