@@ -241,9 +241,9 @@ brt_linearize_main(const brt_Model *m, int argc, char **argv)
 
 	printf("linearization of %s at t = %.17g: %d states, %d inputs, %d "
 	       "outputs\n", m->name, op.t, op.nx, op.nu, op.ny);
-	printf("  largest |dx/dt| at the point: %.3g%s\n", worst, worst == 0 ?
-	       " (an equilibrium)" : " (not an equilibrium: the matrices "
-	       "describe the motion about this point)");
+	printf("  largest |dx/dt| at the point: %.3g%s\n", worst, worst <= 1e-9 ?
+	       " (an equilibrium, to 1e-9)" : " (not an equilibrium: the "
+	       "matrices describe the motion about this point)");
 	print_matrix(stdout, "A", X, rows, 0, op.nx, op.xs, op.xs, op.nx);
 	print_matrix(stdout, "B", U, rows, 0, op.nx, op.xs, op.us, op.nu);
 	print_matrix(stdout, "C", X, rows, op.nx, op.ny, op.ys, op.xs, op.nx);

@@ -1108,8 +1108,9 @@ brt_trim_main(const brt_Model *m, int argc, char **argv)
 				          "'iterations' bounds them)", sp.iterations);
 			else
 				brt_error(m, "no trim: the solver stalled after %d "
-				          "iterations at a point where no step reduces the "
-				          "residuals%s", res.iterations, sp.nc > sp.nq ?
+				          "iteration%s at a point where no step reduces the "
+				          "residuals%s", res.iterations,
+				          res.iterations == 1 ? "" : "s", sp.nc > sp.nq ?
 				          " (more conditions than unknowns: they may not "
 				          "all hold at once)" : " (a local minimum, or "
 				          "conditions the unknowns cannot meet)");
