@@ -235,7 +235,7 @@ brt_linearize_main(const brt_Model *m, int argc, char **argv)
 		mode[i].re = re[i];
 		mode[i].im = im[i];
 		mode[i].wn = r;
-		mode[i].zeta = r > 0 ? -re[i] / r : NAN;
+		mode[i].zeta = r > 0 ? -re[i] / r + 0.0 : NAN;   /* no -0 */
 	}
 	qsort(mode, (size_t)op.nx, sizeof *mode, cmp_mode);
 
@@ -263,7 +263,10 @@ brt_linearize_main(const brt_Model *m, int argc, char **argv)
 			         e->im < 0 ? '-' : '+', fabs(e->im));
 		else
 			snprintf(ev, sizeof ev, "%.10g", e->re);
-		printf("  %-36s %10.6g %14.6g %12s\n", ev, e->zeta, e->wn, per);
+		if (isnan(e->zeta))
+			printf("  %-36s %10s %14.6g %12s\n", ev, "-", e->wn, per);
+		else
+			printf("  %-36s %10.6g %14.6g %12s\n", ev, e->zeta, e->wn, per);
 	}
 	printf("  (natural frequency |lambda| in rad/s, damping -Re(lambda)/"
 	       "|lambda|)\n");

@@ -264,9 +264,9 @@ outputs_named(const brt_Op *op, const char *name, int el, int *first)
 }
 
 /* The tunable element that m->init copies into state scalar s: the one
- * whose change moves x[s] by the same amount.  Returns its offset in
- * Params, or 0 (no tunable element is at offset 0 of a nonempty Params
- * struct... except the first: so *found says) after reporting. */
+ * whose change moves x[s] by the same amount.  If there is exactly one,
+ * sets *found and returns its offset in Params; otherwise reports why
+ * not, clears *found and returns 0. */
 static size_t
 state_param(Spec *sp, int s, long line, int *found)
 {
@@ -1034,16 +1034,20 @@ brt_trim_main(const brt_Model *m, int argc, char **argv)
 	sp.op = &op;
 	sp.iterations = DEFAULT_ITERATIONS;
 	sp.tolerance = 1e-9;
+	/* the operating point's options apply after the specification's
+	 * statements (a case file overrides them): here only the rest */
 	for (i = 1; i < argc; i++) {
-		int k = brt_op_option(&op, argc, argv, &i);
-		if (k < 0)
-			nerr++;
-		else if (k == 0 && strcmp(argv[i], "--spec") == 0 && i + 1 < argc)
+		const char *a = argv[i];
+		if ((strcmp(a, "--params") == 0 || strcmp(a, "--param") == 0 ||
+		     strcmp(a, "--input") == 0 || strcmp(a, "--time") == 0) &&
+		    i + 1 < argc)
+			i++;
+		else if (strcmp(a, "--spec") == 0 && i + 1 < argc)
 			sp.path = argv[++i];
-		else if (k == 0 && strcmp(argv[i], "--out") == 0 && i + 1 < argc)
+		else if (strcmp(a, "--out") == 0 && i + 1 < argc)
 			out = argv[++i];
-		else if (k == 0) {
-			brt_error(m, "unknown or incomplete option '%s'", argv[i]);
+		else {
+			brt_error(m, "unknown or incomplete option '%s'", a);
 			nerr++;
 		}
 	}
@@ -1063,6 +1067,9 @@ brt_trim_main(const brt_Model *m, int argc, char **argv)
 	}
 	sp.pwork = brt_alloc(m, m->sizeof_params);
 	rc = sp.pwork ? spec_read(&sp) : BRT_EFAIL;
+	for (i = 1; rc == BRT_OK && i < argc; i++)
+		if (brt_op_option(&op, argc, argv, &i) < 0)
+			rc = BRT_EUSAGE;
 	if (rc == BRT_OK)
 		rc = brt_op_start(&op);
 	if (rc == BRT_OK) {

@@ -5,8 +5,8 @@
 # (scripts/test.sh: valgrind, cppcheck, clang-tidy, clang's runtime for
 # libFuzzer).
 set -eu
-pkgs="build-essential cmake pkg-config libxml2-dev libsundials-dev check clang
-      openmpi-bin libopenmpi-dev libomp-dev graphviz"
+pkgs="build-essential cmake pkg-config libxml2-dev libsundials-dev liblapack-dev
+      check clang openmpi-bin libopenmpi-dev libomp-dev graphviz"
 [ "${1:-}" = --tools ] && pkgs="$pkgs valgrind cppcheck clang-tidy libclang-rt-14-dev"
 missing=
 for p in $pkgs; do

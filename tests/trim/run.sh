@@ -15,6 +15,9 @@
 #              with --params FILE stays there for 10 s
 #   pendulum   trim the nonlinear pendulum at 30 degrees (T = 14.715),
 #              linearize about the trim file: A and the modes to 1e-9
+#   spin       linearize a torque-free SixDofBody spinning about its
+#              major axis (nutation, +-2i) and its intermediate one (the
+#              tumble, +-1.1547), from Euler's equations (spin.xml)
 #   sqrt       a Newton trial into NaN is rejected, the trim still ends
 #              at x = 1 (1e-12)
 #   shapes     fewer conditions than unknowns (minimum norm), more
@@ -71,6 +74,11 @@ msd)
 	value msd.params F 2 1e-12
 	value msd.params x0 0.5 1e-12
 	value msd.params v0 0 1e-12
+	# a --param applies after the specification: with k = 8, F = k x0 = 4,
+	# and the file records k
+	expect 0 "$blockc" trim "$here/msd.xml" --param k=8 -o k8.params
+	value k8.params F 4 1e-12
+	value k8.params k 8 0
 	# the run starts in trim: position 0.5, velocity 0 throughout
 	expect 0 "$blockc" test "$here/msd.xml" --golden g.csv --update \
 		--keep exe -q
@@ -91,6 +99,22 @@ pendulum)
 	expect 0 "$blockc" linearize "$here/pendulum.xml" --params p.params -o lin
 	has out.txt "(an equilibrium, to 1e-9)"
 	matrices pendulum lin
+	;;
+spin)
+	# eig DIR RE IM: DIR/modes.csv holds the eigenvalue RE + IM i (1e-9)
+	eig() {
+		awk -F, -v a="$2" -v b="$3" 'NR > 1 { d = $1 - a; e = $2 - b
+			if (d < 0) d = -d; if (e < 0) e = -e
+			if (d <= 1e-9 && e <= 1e-9) n++ } END { exit !n }' "$1/modes.csv" ||
+			{ echo "FAIL: $1 has no eigenvalue $2 + $3 i"; fail=1; }
+	}
+	expect 0 "$blockc" linearize "$here/spin.xml" -o major
+	has out.txt "13 states, 0 inputs, 3 outputs"
+	eig major 0 2
+	eig major 0 -2
+	expect 0 "$blockc" linearize "$here/spin.xml" --param 'w0=[0 2 0]' -o mid
+	eig mid 1.1547005383792515 0
+	eig mid -1.1547005383792515 0
 	;;
 sqrt)
 	expect 0 "$blockc" trim "$here/sqrt.xml" -o s.params
