@@ -725,9 +725,10 @@ clamp(double v, const Unknown *u)
 }
 
 /* The Jacobian (column-major nc x nq) at q by central differences, step
- * cbrt(eps) max(|q|, 1), one-sided against a bound or a side whose
- * residuals are not finite.  Returns -1, or the unknown whose column
- * could not be made finite. */
+ * cbrt(eps) max(|q|, 1), shortened at a bound, one-sided where one side
+ * is out of the bounds or gives residuals that are not finite (a column
+ * of 0 for an unknown whose bounds are equal).  Returns -1, or the
+ * unknown whose column could not be made finite. */
 static int
 jacobian(Spec *sp, double *q, const double *r0, double *J, double *r1,
          double *r2, long *nev)
@@ -738,12 +739,21 @@ jacobian(Spec *sp, double *q, const double *r0, double *J, double *r1,
 		double h = cbrt(DBL_EPSILON) * (fabs(q[j]) > 1 ? fabs(q[j]) : 1);
 		double qj = q[j], a = qj + h, b = qj - h;
 		int oka = 0, okb = 0;
-		if (a <= u->hi) {
+		if (a > u->hi)
+			a = u->hi;
+		if (b < u->lo)
+			b = u->lo;
+		if (!(a > b)) {   /* bounds that fix it: no column */
+			for (i = 0; i < m; i++)
+				J[(size_t)j * m + i] = 0;
+			continue;
+		}
+		if (a > qj) {
 			q[j] = a;
 			oka = residuals(sp, q, r1);
 			++*nev;
 		}
-		if (b >= u->lo) {
+		if (b < qj) {
 			q[j] = b;
 			okb = residuals(sp, q, r2);
 			++*nev;

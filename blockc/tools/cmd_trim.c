@@ -13,9 +13,12 @@
  * that `./model --params FILE` starts a run from.  When the trim fails
  * (a bad specification, no convergence) nothing is written.
  */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "commands.h"
 
@@ -100,6 +103,12 @@ cmd_trim(int argc, char **argv)
 		spec = n > 4 && strcmp(diagram + n - 4, ".xml") == 0
 		       ? xprintf("%.*s.trim", (int)(n - 4), diagram)
 		       : xprintf("%s.trim", diagram);
+	}
+	if (access(spec, R_OK) != 0) {
+		fprintf(stderr, "blockc trim: error: cannot read the trim "
+		        "specification '%s': %s (docs/trim-linearize.md has the "
+		        "format)\n", spec, strerror(errno));
+		return EXIT_USAGE;
 	}
 	protect_input(spec, "trim specification");
 	if (same_file(out, diagram) || same_file(out, spec)) {

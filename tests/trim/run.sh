@@ -175,8 +175,13 @@ errors)
 	expect 2 "$blockc" trim "$msd" -o "$msd"
 	has err.txt "is the diagram"
 	expect 2 "$blockc" linearize "$msd" --frobnicate
-	expect 1 "$blockc" trim "$msd" --spec nonexistent.trim -o out.params
+	expect 2 "$blockc" trim "$msd" --spec nonexistent.trim -o out.params
+	has err.txt "cannot read the trim specification 'nonexistent.trim'"
 	[ ! -e out.params ] || { echo "FAIL: wrote out.params"; fail=1; }
+	# bounds that fix an unknown: no column, the other unknowns trim
+	printf 'free F in [2, 2]\nfree state x\nderivative v = 0\n' > fixed.trim
+	expect 0 "$blockc" trim "$msd" --spec fixed.trim -o fixed.params
+	value fixed.params x0 0.5 1e-12
 	expect 1 "$blockc" linearize "$msd" --param nosuch=1 -o lin
 	has err.txt "no tunable parameter 'nosuch'"
 	[ ! -e lin ] || { echo "FAIL: linearize made lin/"; fail=1; }
