@@ -21,7 +21,8 @@
 #   sqrt       a Newton trial into NaN is rejected, the trim still ends
 #              at x = 1 (1e-12)
 #   shapes     fewer conditions than unknowns (minimum norm), more
-#              (consistent least squares), a singular Jacobian
+#              (consistent least squares), a singular Jacobian; set and
+#              input statements
 #   errors     each bad specification in bad/: its file:line: error
 #              message, exit status 1 and no parameter file written;
 #              bad command lines exit 2; a bad --params file for the
@@ -86,6 +87,10 @@ msd)
 	awk -F, 'NR > 1 { d = $2 - 0.5; if (d < 0) d = -d; e = $3 < 0 ? -$3 : $3
 		if (d > 1e-12 || e > 1e-12) bad++ } END { exit bad > 0 }' trace.csv ||
 		{ echo "FAIL: the run from msd.params leaves the trim"; fail=1; }
+	# an input moves the point off equilibrium; the matrices stay
+	expect 0 "$blockc" linearize "$here/msd.xml" --input force=1 -o lin3
+	has out.txt "largest |dx/dt| at the point: 0.5 (not an equilibrium"
+	matrices msd lin3
 	# the operating point of a trim file linearizes to the same matrices
 	expect 0 "$blockc" linearize "$here/msd.xml" --params msd.params -o lin2
 	has out.txt "(an equilibrium, to 1e-9)"
@@ -134,6 +139,12 @@ shapes)
 	expect 0 "$blockc" trim "$here/msd.xml" --spec "$here/singular.trim" \
 		-o s.params
 	has out.txt "Jacobian rank 2"
+	expect 0 "$blockc" trim "$here/msd.xml" --spec "$here/inputs.trim" \
+		-o i.params
+	value i.params F 1 1e-12
+	value i.params x0 0.5 1e-12
+	value i.params m 4 0
+	has i.params "# inputs during the trim (not parameters; give them to the run): force = 1"
 	# c's steps are 0 but for the SVD's rounding (eps times the step)
 	value s.params c 0.4 1e-12
 	value s.params F 2 1e-12
