@@ -944,8 +944,13 @@ report(Spec *sp, const Result *res, FILE *f)
 	for (i = 0; i < sp->nc; i++) {
 		const Cond *cd = &sp->c[i];
 		double r = cd->value - cd->target;
-		fprintf(f, "  %-5ld %-28s %-22.17g %-10s %-10s %-10s %s\n", cd->line,
-		        cd->name, cd->value, brt_fmtnum(d, sizeof d, cd->target),
+		char v[32];
+		if (isnan(cd->value))
+			snprintf(v, sizeof v, "NaN");
+		else
+			snprintf(v, sizeof v, "%.17g", cd->value);
+		fprintf(f, "  %-5ld %-28s %-22s %-10s %-10s %-10s %s\n", cd->line,
+		        cd->name, v, brt_fmtnum(d, sizeof d, cd->target),
 		        isfinite(r) ? (snprintf(e, sizeof e, "%.3g", r), e) : "NaN",
 		        (snprintf(a, sizeof a, "%.3g", cd->tol), a),
 		        fabs(r) <= cd->tol ? "ok" : "NOT MET");
@@ -1101,6 +1106,10 @@ brt_trim_main(const brt_Model *m, int argc, char **argv)
 			brt_error(m, "LAPACK's dgelsd failed");
 			rc = BRT_EFAIL;
 		} else if (res.why == W_START) {
+			char why[512];
+			if (brt_check_params(m, op.p, op.pdef, why, sizeof why))
+				brt_error(m, "the initial guesses do not fit the model: %s",
+				          why);
 			for (i = 0; i < sp.nc; i++)
 				if (!isfinite(sp.c[i].value))
 					brt_error_at(sp.path, sp.c[i].line, "%s is %s at the "

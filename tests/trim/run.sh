@@ -189,6 +189,12 @@ errors)
 	expect 2 "$blockc" trim "$msd" --spec nonexistent.trim -o out.params
 	has err.txt "cannot read the trim specification 'nonexistent.trim'"
 	[ ! -e out.params ] || { echo "FAIL: wrote out.params"; fail=1; }
+	# a guess that breaks the model's parameters (1/m infinite)
+	printf 'free m = 0\nfree state x\nderivative v = 0\n' > m0.trim
+	expect 1 "$blockc" trim "$msd" --spec m0.trim -o out.params
+	has err.txt "the initial guesses do not fit the model: block 'inv_mass'"
+	has err.txt "m0.trim:3: error: derivative v is NaN at the initial guesses"
+	[ ! -e out.params ] || { echo "FAIL: m0 wrote out.params"; fail=1; }
 	# bounds that fix an unknown: no column, the other unknowns trim
 	printf 'free F in [2, 2]\nfree state x\nderivative v = 0\n' > fixed.trim
 	expect 0 "$blockc" trim "$msd" --spec fixed.trim -o fixed.params
