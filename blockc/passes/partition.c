@@ -596,7 +596,9 @@ partition_report(Buf *b, const Model *m, const Partition *pt)
 		const Message *g = &pt->msg[i];
 		buf_printf(b, "  %s %d: %d -> %d:", kindname[g->kind], g->phase,
 		           g->from, g->to);
-		for (k = g->first; k < g->first + g->n; k++) {
+		/* the first few of a long list, as for the blocks above: a big
+		 * model's would fill the screen */
+		for (k = g->first; k < g->first + g->n && k < g->first + 12; k++) {
 			const Crossing *x = &pt->x[k];
 			const Block *s = &m->blocks[x->block];
 			if (s->nout > 1)
@@ -606,6 +608,8 @@ partition_report(Buf *b, const Model *m, const Partition *pt)
 			if (x->width > 1)
 				buf_printf(b, "[%d]", x->width);
 		}
+		if (g->n > 12)
+			buf_printf(b, " (+%d more)", g->n - 12);
 		buf_putc(b, '\n');
 		nm[g->kind]++;
 		nb[g->kind] += 8 * g->count;
