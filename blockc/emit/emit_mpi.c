@@ -29,6 +29,60 @@
 #include "emit.h"
 #include "../../runtime/brt_model.h"
 
+/* The exchange of phase ph of `kind` in rank r's function, written by e:
+ * what it sends, the call, what it receives, declared (declare) as the
+ * const locals the single process would have computed, else stored
+ * where e's spill says (the rank's Signals struct). */
+static void
+exchange(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
+         int r, int ph, const char *eval, int declare)
+{
+	int c, j, to;
+
+	emit_read(e, "c", -1);
+	emit_read_root(e, eval);
+	for (c = 0, to = -1; c < pt->nx; c++) {
+		const Crossing *x = &pt->x[c];
+		if (x->kind != kind || x->phase != ph || x->from != r)
+			continue;
+		if (x->to != to)
+			buf_printf(b, "\t/* to rank %d */\n", to = x->to);
+		for (j = 0; j < x->width; j++)
+			buf_printf(b, "\tc->v[%d] = %s;\n", x->slot + j,
+			           emit_sigel(e, x->block, x->port, j));
+	}
+	buf_printf(b, "\tc->exchange(c, %s, %d);\n", eval, ph);
+	for (c = 0; c < pt->nx; c++) {
+		const Crossing *x = &pt->x[c];
+		const Block *s = &m->blocks[x->block];
+		const char *name, *from;
+		if (x->kind != kind || x->phase != ph || x->to != r)
+			continue;
+		name = emit_sigdef(e, x->block, x->port);
+		from = xprintf("\t/* from rank %d: %s '%s' */\n", x->from,
+		               block_type(s->kind), s->path);
+		if (!declare) {
+			buf_puts(b, from);
+			for (j = 0; j < x->width; j++)
+				buf_printf(b, x->width == 1 ? "\t%s = c->v[%d];\n"
+				           : "\t%s[%d] = c->v[%d];\n", name,
+				           x->width == 1 ? x->slot : j, x->slot + j);
+			continue;
+		}
+		emit_note(e, from);
+		emit_decl(e);
+		if (x->width == 1)
+			buf_printf(b, "\tconst double %s = c->v[%d];\n", name, x->slot);
+		else {
+			buf_printf(b, "\tconst double %s[%d] = {", name, x->width);
+			for (j = 0; j < x->width; j++)
+				buf_printf(b, "%sc->v[%d]", j ? ", " : "", x->slot + j);
+			buf_puts(b, "};\n");
+		}
+		emit_decl_end(e, name);
+	}
+}
+
 /* The code of rank r's share of one evaluation of `kind`. */
 static void
 evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
@@ -36,7 +90,7 @@ evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
 {
 	const Need *n = &pt->eval[kind];
 	Need sel;
-	int ph, i, j, c, to;
+	int ph, i;
 
 	sel.port = n->port;
 	sel.block = xalloc((size_t)m->nblocks + 1);
@@ -54,39 +108,7 @@ evaluation(Buf *b, const Model *m, const Partition *pt, Emit *e, int kind,
 		if (ph >= pt->nphases[kind])
 			continue;
 		emit_sep(e);
-		emit_read(e, "c", -1);
-		emit_read_root(e, eval);
-		for (c = 0, to = -1; c < pt->nx; c++) {
-			const Crossing *x = &pt->x[c];
-			if (x->kind != kind || x->phase != ph || x->from != r)
-				continue;
-			if (x->to != to)
-				buf_printf(b, "\t/* to rank %d */\n", to = x->to);
-			for (j = 0; j < x->width; j++)
-				buf_printf(b, "\tc->v[%d] = %s;\n", x->slot + j,
-				           emit_sigel(e, x->block, x->port, j));
-		}
-		buf_printf(b, "\tc->exchange(c, %s, %d);\n", eval, ph);
-		for (c = 0; c < pt->nx; c++) {
-			const Crossing *x = &pt->x[c];
-			const Block *s = &m->blocks[x->block];
-			if (x->kind != kind || x->phase != ph || x->to != r)
-				continue;
-			const char *name = emit_sigdef(e, x->block, x->port);
-			emit_note(e, xprintf("\t/* from rank %d: %s '%s' */\n", x->from,
-			                     block_type(s->kind), s->path));
-			emit_decl(e);
-			if (x->width == 1)
-				buf_printf(b, "\tconst double %s = c->v[%d];\n", name,
-				           x->slot);
-			else {
-				buf_printf(b, "\tconst double %s[%d] = {", name, x->width);
-				for (j = 0; j < x->width; j++)
-					buf_printf(b, "%sc->v[%d]", j ? ", " : "", x->slot + j);
-				buf_puts(b, "};\n");
-			}
-			emit_decl_end(e, name);
-		}
+		exchange(b, m, pt, e, kind, r, ph, eval, 1);
 	}
 }
 
@@ -252,41 +274,6 @@ part_fn(Buf *o, Files *f, Emit *t, const Model *m, int r, const PartKind *pk,
 	buf_puts(t->b, "s);\n");
 }
 
-/* The exchange of phase ph of `kind` in rank r's function, written by t
- * (whose spill holds what is sent and received). */
-static void
-exchange(Buf *b, const Model *m, const Partition *pt, Emit *t, int kind,
-         int r, int ph, const char *eval)
-{
-	int c, j, to;
-
-	emit_read(t, "c", -1);
-	emit_read_root(t, eval);
-	for (c = 0, to = -1; c < pt->nx; c++) {
-		const Crossing *x = &pt->x[c];
-		if (x->kind != kind || x->phase != ph || x->from != r)
-			continue;
-		if (x->to != to)
-			buf_printf(b, "\t/* to rank %d */\n", to = x->to);
-		for (j = 0; j < x->width; j++)
-			buf_printf(b, "\tc->v[%d] = %s;\n", x->slot + j,
-			           emit_sigel(t, x->block, x->port, j));
-	}
-	buf_printf(b, "\tc->exchange(c, %s, %d);\n", eval, ph);
-	for (c = 0; c < pt->nx; c++) {
-		const Crossing *x = &pt->x[c];
-		const Block *s = &m->blocks[x->block];
-		if (x->kind != kind || x->phase != ph || x->to != r)
-			continue;
-		buf_printf(b, "\t/* from rank %d: %s '%s' */\n", x->from,
-		           block_type(s->kind), s->path);
-		for (j = 0; j < x->width; j++)
-			buf_printf(b, x->width == 1 ? "\t%s = c->v[%d];\n"
-			           : "\t%s[%d] = c->v[%d];\n", emit_sigdef(t, x->block,
-			           x->port), x->width == 1 ? x->slot : j, x->slot + j);
-	}
-}
-
 /* Writes the parts of rank r's function of `kind` (pl) to o, and the
  * calls of them, phase by phase around the exchanges, by t (a body's
  * writer); e is set as the whole function's evaluation would be. */
@@ -316,7 +303,7 @@ parts_of(Buf *o, Files *f, Emit *t, const Model *m, const Partition *pt,
 			free(b.s);
 		}
 		if (ph < pt->nphases[kind])
-			exchange(t->b, m, pt, t, kind, r, ph, eval);
+			exchange(t->b, m, pt, t, kind, r, ph, eval, 0);
 	}
 	for (q = pl->n; q < pl->n + pl->nd; q++) {
 		Buf b = {0};

@@ -91,11 +91,11 @@ coef_key(Buf *key, const Coef *k)
 	}
 }
 
-/* Sets Coef.same of every derived coefficient: the field of the first
- * one in document order, lane members' included, with the very same
- * terms. */
+/* Calls mark(k, f) for every derived coefficient k whose terms are
+ * those of an earlier one f, the first such in document order; lane
+ * members' coefficients take part only with lanes. */
 static void
-same_coefs(Model *m)
+alike_coefs(Model *m, int lanes, void (*mark)(Coef *k, const Coef *f))
 {
 	Map seen = {0};
 	int i, c, j, nfirst = 0, cap = 64;
@@ -103,7 +103,7 @@ same_coefs(Model *m)
 
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
-		if (b->kind == BK_NKINDS)
+		if (b->kind == BK_NKINDS || (!lanes && emit_inlane(m, b)))
 			continue;
 		for (c = 0; c < b->ncoef; c++) {
 			Coef *k = &b->coef[c];
@@ -111,7 +111,6 @@ same_coefs(Model *m)
 			int at;
 			if (!k->derived)
 				continue;
-			k->same = k->name;
 			coef_key(&key, k);
 			at = map_get(&seen, key.s, key.len);
 			if (at >= 0) {
@@ -119,7 +118,7 @@ same_coefs(Model *m)
 				for (j = 0; j < k->n && term_equal(k->t[j], f->t[j]); j++)
 					;
 				if (j == k->n)
-					k->same = f->name;
+					mark(k, f);
 			} else {
 				if (nfirst == cap) {
 					first = xrealloc_arr(first, (size_t)cap, (size_t)cap * 2,
@@ -134,48 +133,30 @@ same_coefs(Model *m)
 	}
 }
 
-/* Marks the derived coefficients that repeat an earlier one's terms as
- * shared, naming them after it. */
+/* Coef.same: the field of the first coefficient, lane members'
+ * included, with the very same terms (the batch kernels read it). */
+static void
+mark_same(Coef *k, const Coef *f)
+{
+	k->same = f->name;
+}
+
+/* A coefficient stored once: it reads the first one's field. */
+static void
+mark_shared(Coef *k, const Coef *f)
+{
+	k->name = f->name;
+	k->shared = 1;
+}
+
+/* Sets Coef.same of every derived coefficient, then marks those that
+ * repeat an earlier one's terms, lane members aside, as shared, naming
+ * them after it. */
 static void
 share_coefs(Model *m)
 {
-	Map seen = {0};
-	int i, c, j, nfirst = 0, cap = 64;
-	const Coef **first = xalloc((size_t)cap * sizeof *first); /* seen's */
-
-	same_coefs(m);
-	for (i = 0; i < m->nblocks; i++) {
-		Block *b = &m->blocks[i];
-		if (b->kind == BK_NKINDS || emit_inlane(m, b))
-			continue;
-		for (c = 0; c < b->ncoef; c++) {
-			Coef *k = &b->coef[c];
-			Buf key = {0};
-			int at;
-			if (!k->derived)
-				continue;
-			coef_key(&key, k);
-			at = map_get(&seen, key.s, key.len);
-			if (at >= 0) {
-				const Coef *f = first[at];
-				for (j = 0; j < k->n && term_equal(k->t[j], f->t[j]); j++)
-					;
-				if (j == k->n) {
-					k->name = f->name;
-					k->shared = 1;
-				}
-			} else {
-				if (nfirst == cap) {
-					first = xrealloc_arr(first, (size_t)cap, (size_t)cap * 2,
-					                     sizeof *first);
-					cap *= 2;
-				}
-				first[nfirst] = k;
-				map_put(&seen, xstrdup(key.s), nfirst++);
-			}
-			free(key.s);
-		}
-	}
+	alike_coefs(m, 1, mark_same);
+	alike_coefs(m, 0, mark_shared);
 }
 
 void
