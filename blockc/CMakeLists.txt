@@ -19,7 +19,8 @@ add_custom_command(
 # the backends' C; the tools are blockc's other commands.
 add_library(blockc_core STATIC
   util.c diag.c
-  front/read.c front/check.c front/expr.c front/elaborate.c front/names.c
+  front/read.c front/daveml.c front/check.c front/expr.c front/elaborate.c
+  front/names.c
   blocks/blocklib.c blocks/blocks.c blocks/blocks_discrete.c
   blocks/blocks_lookup.c blocks/lookup_pp.c blocks/lookup_csv.c
   blocks/blocks_nonlinear.c blocks/blocks_env.c blocks/blocks_6dof.c
@@ -29,6 +30,7 @@ add_library(blockc_core STATIC
   emit/emit_batch.c
   tools/cmd_test.c tools/cmd_difftrace.c tools/tracediff.c tools/cmd_fmt.c
   tools/cmd_graph.c tools/cmd_trim.c tools/cmd_linearize.c tools/driver.c
+  tools/cmd_importdml.c
   ${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c)
 target_include_directories(blockc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(blockc_core PUBLIC PkgConfig::LIBXML2 m)

@@ -214,6 +214,33 @@ struct XNode {
  * NULL whose kids are the root element and the comments around it.
  * NULL after reporting. */
 XNode *xml_read_tree(const char *path);
+/* Reads an XML data file (a DAVE-ML model) as xml_read_tree does, under
+ * the same limits, but with no schema and allowing a DOCTYPE that names
+ * an external DTD only (never fetched); each element's text is the
+ * concatenation of its character data (its comments left out).  NULL
+ * after reporting. */
+XNode *xml_read_data(const char *path);
+
+/* ---- daveml.c: DAVE-ML (AIAA S-119) models as blocks -------------------- */
+
+/* A DAVE-ML model translated into blockc blocks: the model's System
+ * (Inports for its input variables, Outports for its outputs, in
+ * document order) and, per block, a note for readers (the variable's
+ * name and units), or NULL. */
+typedef struct {
+	System sys;
+	const char **notes;   /* sys.nblocks of them */
+	const char *name;     /* fileHeader's name, or NULL */
+	int ninputs, noutputs;
+} DavemlModel;
+
+/* Reads and translates DAVE-ML file path.  Returns the model, or NULL
+ * after reporting every error as "path:line: error: ...". */
+DavemlModel *daveml_read(const char *path);
+/* Gives every DaveML block of d the System of the model its file names
+ * (relative to the diagram's directory).  Returns 1, or 0 after
+ * reporting. */
+int daveml_expand(Diagram *d);
 
 /* ---- expr.c: parameter expressions ------------------------------------- */
 

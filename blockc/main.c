@@ -26,6 +26,7 @@ static const struct {
 	{"fmt", cmd_fmt, EXIT_USER},
 	{"graph", cmd_graph, EXIT_USER},
 	{"trim", cmd_trim, EXIT_USER}, {"linearize", cmd_linearize, EXIT_USER},
+	{"import-dml", cmd_import_dml, EXIT_USER},
 };
 
 static void
@@ -38,6 +39,7 @@ usage(FILE *f)
 	      "       blockc graph DIAGRAM.xml [-o FILE.dot]\n"
 	      "       blockc trim DIAGRAM.xml -o FILE.params [--spec FILE] [options]\n"
 	      "       blockc linearize DIAGRAM.xml [-o DIR] [options]\n"
+	      "       blockc import-dml MODEL.dml [-o DIAGRAM.xml]\n"
 	      "\n"
 	      "Compiles a block diagram into C: DIR/<model>.h and DIR/<model>.c,\n"
 	      "and DIR/<model>_mpi.c, _batch.c or _cuda.cu for those targets.\n"

@@ -20,6 +20,12 @@
  * nothing after this pass sees libxml2.  xml_read_tree() reads a file the
  * same way, with the same refusals, but keeps it as a plain tree with its
  * comments, for blockc fmt (cmd_fmt.c), which must write back what it read.
+ * xml_read_data() reads other XML data (DAVE-ML models, daveml.c) the same
+ * way, under the same limits, but with no schema, with each element's text,
+ * and allowing a DOCTYPE that only names an external DTD (which is never
+ * fetched: its internal subset, where entities would be declared, must be
+ * empty).  xml_read() then has daveml.c read the models its DaveML blocks
+ * name.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -46,6 +52,8 @@ enum {
 
 static const char *curfile;
 static int reported;      /* libxml2 errors after the first are echoes */
+static int plain;         /* xml_read_data: no schema, a DOCTYPE without
+                           * an internal subset allowed, element text kept */
 
 /* The attributes each element must have, as diagram.rng says; used only
  * to name the missing one, which libxml2's message does not. */
@@ -431,6 +439,7 @@ treeof(XNode *t, xmlNode *n)
 	xmlNode *c;
 	xmlAttr *a;
 	int k = 0, nl = 0, first = 1;
+	Buf text = {0};
 
 	if (n->type == XML_ELEMENT_NODE) {   /* else the document */
 		t->loc = locof(n);
@@ -451,6 +460,8 @@ treeof(XNode *t, xmlNode *n)
 		XNode *kid = &t->kids[t->nkids];
 		if (c->type == XML_TEXT_NODE) {
 			const char *s = (const char *)c->content;
+			if (plain && s)
+				buf_puts(&text, s);
 			for (; s && *s; s++)
 				nl += *s == '\n';
 			continue;
@@ -477,6 +488,9 @@ treeof(XNode *t, xmlNode *n)
 		nl = 0;
 		t->nkids++;
 	}
+	if (plain && n->type == XML_ELEMENT_NODE)
+		t->text = xstrdup(text.s ? text.s : "");
+	free(text.s);
 }
 
 static void *
@@ -498,6 +512,31 @@ documentof(const char *path, xmlDoc *doc)
 	return t;
 }
 
+/* 1 if the text's DOCTYPE declares an internal subset: a '[' before
+ * the '>' that ends it, outside its quoted identifiers. */
+static int
+internalsubset(const char *text, size_t len)
+{
+	const char *s = text, *end = text + len;
+	char q = 0;
+
+	while (s + 9 <= end && memcmp(s, "<!DOCTYPE", 9) != 0)
+		s++;
+	for (; s < end; s++) {
+		if (q) {
+			q = *s == q ? 0 : q;
+			continue;
+		}
+		if (*s == '"' || *s == '\'')
+			q = *s;
+		else if (*s == '[')
+			return 1;
+		else if (*s == '>')
+			return 0;
+	}
+	return 1;
+}
+
 /* Parses and validates the len bytes of text, read from 'name'; then
  * returns what take() makes of the document, or NULL after reporting.
  * The limits that need no parse (DOCTYPE, element count) come first, so
@@ -510,7 +549,7 @@ readtext(const char *name, const char *text, size_t len,
 	xmlDoc *doc;
 	void *d = NULL;
 	Loc l = {name, 0};
-	int nerr = diag_nerr, nlines, doctype;
+	int nerr = diag_nerr, nlines, doctype, external = 0;
 	int *lines;
 
 	curfile = name;
@@ -521,9 +560,14 @@ readtext(const char *name, const char *text, size_t len,
 		return NULL;
 	}
 	lines = startlines(text, len, &nlines, &doctype);
+	if (doctype && plain && !internalsubset(text, len)) {
+		doctype = 0;
+		external = 1;
+	}
 	if (doctype) {
 		l.line = doctype;
-		diag_error(l, "a DOCTYPE is not allowed in a diagram");
+		diag_error(l, plain ? "a DOCTYPE with an internal subset ('[') is "
+		           "not allowed" : "a DOCTYPE is not allowed in a diagram");
 		free(lines);
 		return NULL;
 	}
@@ -544,7 +588,8 @@ readtext(const char *name, const char *text, size_t len,
 	                        XML_PARSE_BIG_LINES);
 	if (doc && diag_nerr == nerr) {
 		xmlNode *root = xmlDocGetRootElement(doc);
-		if (doc->intSubset) {   /* a DOCTYPE the scan missed (UTF-16) */
+		if (doc->intSubset && !(external && !doc->intSubset->children)) {
+			/* a DOCTYPE the scan missed (UTF-16) */
 			l.line = doctype;
 			diag_error(l, "a DOCTYPE is not allowed in a diagram");
 		} else if (!root)
@@ -557,7 +602,10 @@ readtext(const char *name, const char *text, size_t len,
 			if (!limits(root, 0, &maxdepth, &deep) && deep)
 				diag_error(locof(deep), "subsystems nested %d deep; the "
 				           "limit is %d", maxdepth, MAX_NESTING);
-			if (diag_nerr == nerr && !missingattrs(root) && validate(doc))
+			if (diag_nerr == nerr && plain)
+				d = take(name, doc);
+			else if (diag_nerr == nerr && !missingattrs(root) &&
+			         validate(doc))
 				d = take(name, doc);
 		}
 	} else if (!doc && diag_nerr == nerr)
@@ -600,7 +648,8 @@ readfile(const char *path, void *(*take)(const char *path, xmlDoc *doc))
 Diagram *
 xml_read(const char *path)
 {
-	return readfile(path, diagramof);
+	Diagram *d = readfile(path, diagramof);
+	return d && daveml_expand(d) ? d : NULL;
 }
 
 /* As xml_read(), from the len bytes at buf, reported as file 'name'
@@ -612,11 +661,22 @@ Diagram *xml_read_mem(const char *name, const char *buf, size_t len);
 Diagram *
 xml_read_mem(const char *name, const char *buf, size_t len)
 {
-	return readtext(name, buf, len, diagramof);
+	Diagram *d = readtext(name, buf, len, diagramof);
+	return d && daveml_expand(d) ? d : NULL;
 }
 
 XNode *
 xml_read_tree(const char *path)
 {
 	return readfile(path, documentof);
+}
+
+XNode *
+xml_read_data(const char *path)
+{
+	XNode *t;
+	plain = 1;
+	t = readfile(path, documentof);
+	plain = 0;
+	return t;
 }

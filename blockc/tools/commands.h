@@ -10,6 +10,7 @@
  *   graph       cmd_graph.c      the flattened diagram as Graphviz DOT
  *   trim        cmd_trim.c       solve for a trimmed operating point
  *   linearize   cmd_linearize.c  A, B, C, D and the modes about one
+ *   import-dml  cmd_importdml.c  a DAVE-ML model as a blockc diagram
  */
 #ifndef BLOCKC_COMMANDS_H
 #define BLOCKC_COMMANDS_H
@@ -24,6 +25,7 @@ int cmd_fmt(int argc, char **argv);
 int cmd_graph(int argc, char **argv);
 int cmd_trim(int argc, char **argv);
 int cmd_linearize(int argc, char **argv);
+int cmd_import_dml(int argc, char **argv);
 
 /* ---- driver.c: a model built around a runtime driver (trim, linearize) -- */
 
