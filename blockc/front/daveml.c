@@ -185,7 +185,11 @@ onlykids(Dml *D, const XNode *n, const char *const *ok)
 			continue;
 		for (j = 0; ok[j] && strcmp(ok[j], c->name) != 0; j++)
 			;
-		if (!ok[j]) {
+		if (!ok[j] && strncmp(c->name, "ungriddedTable", 14) == 0) {
+			error(D, c, "DAVE-ML element '%s' is not supported: blockc's "
+			      "tables are gridded (docs/daveml.md)", c->name);
+			bad++;
+		} else if (!ok[j]) {
 			error(D, c, "DAVE-ML element '%s' in '%s' is not supported "
 			      "(docs/daveml.md)", c->name, n->name);
 			bad++;

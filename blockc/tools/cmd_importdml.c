@@ -9,7 +9,10 @@
  * units gets a comment saying so.  The text is put in canonical form by
  * the code of blockc fmt (diagram_canonical, through a temporary file),
  * so that `blockc fmt --check` accepts it and one changed number in the
- * model shows as one changed line.  Nothing is written on an error.
+ * model shows as one changed line.  The blocks are checked and elaborated
+ * first, as the compiler would, so that a mistake in the model (a table's
+ * breakpoints out of order) is reported at its line in the .dml file.
+ * Nothing is written on an error.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -160,6 +163,7 @@ cmd_import_dml(int argc, char **argv)
 {
 	const char *path = NULL, *outpath = NULL, *name = NULL;
 	DavemlModel *m;
+	Diagram d = {0};
 	Buf text = {0}, canon = {0};
 	int i, rc = 0;
 
@@ -195,6 +199,15 @@ cmd_import_dml(int argc, char **argv)
 	}
 	protect_input(path, "DAVE-ML model");
 	if (!(m = daveml_read(path)))
+		return EXIT_USER;
+	/* the blocks must compile: a table's breakpoints out of order is
+	 * found here, at its line in the model, not in the diagram later */
+	d.file = path;
+	d.name = name ? name : nameof(path);
+	d.root = m->sys;
+	d.root.name = d.name;
+	d.loc = m->sys.loc;
+	if (!check_diagram(&d) || !elab_model(&d))
 		return EXIT_USER;
 	writediagram(&text, m, path, name ? name : nameof(path));
 	if (!canonical(&text, &canon))

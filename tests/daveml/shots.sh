@@ -1,0 +1,37 @@
+#!/bin/sh
+# shots.sh BLOCKC DMLCHECK MODEL.dml NAME block|import - NASA's staticShots
+# of a DAVE-ML file through the code blockc generates for it.
+#
+# block: a diagram of root Inports, a DaveML block of the file and root
+# Outports (dmlcheck diagram); import: the diagram `blockc import-dml`
+# writes.  Either is built and run by `blockc test` (--update only makes
+# the run's trace; the comparison is dmlcheck's), staticShot k as the
+# input row at time k, held; dmlcheck compares every checkOutputs value
+# with NASA's, within the shot's tolerance.  A file without check data
+# must still compile and run (its inputs 0), and says so.
+set -u
+blockc=$1 dmlcheck=$2 model=$3 name=$4 mode=$5
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-dml.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT
+case $model in /*) ;; *) model=$PWD/$model ;; esac
+[ -f "$model" ] || { echo "no $model: skipped"; exit 77; }
+n=$("$dmlcheck" count "$model") || exit 1
+stop=$((n > 0 ? n - 1 : 0))
+if [ "$mode" = import ]; then
+	"$blockc" import-dml "$model" --name "$name" -o "$tmp/$name.xml" || exit 1
+	"$dmlcheck" inputs "$model" "$tmp/in.csv" varid || exit 1
+else
+	"$dmlcheck" diagram "$model" "$model" "$name" >"$tmp/$name.xml" || exit 1
+	"$dmlcheck" inputs "$model" "$tmp/in.csv" || exit 1
+fi
+input="--input $tmp/in.csv --interp hold"
+[ "$n" -eq 0 ] && input=
+# shellcheck disable=SC2086 # $input: words, no blanks in $tmp
+"$blockc" test "$tmp/$name.xml" --golden "$tmp/trace.csv" --update -- \
+	$input --step 1 --stop "$stop" \
+	>"$tmp/test.log" 2>&1 || { cat "$tmp/test.log"; exit 1; }
+if [ "$n" -eq 0 ]; then
+	echo "$(basename "$model"): no staticShots; compiled and ran"
+	exit 0
+fi
+"$dmlcheck" compare "$model" "$tmp/trace.csv"
