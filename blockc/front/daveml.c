@@ -271,14 +271,13 @@ uniq(Dml *D, const char *base)
 	return t;
 }
 
-/* Appends a block; attributes are name/value pairs ended by NULL. */
+/* Appends a block with up to two attributes, k1=v1 and k2=v2 (a NULL
+ * name: none). */
 static RawBlock *
-block(Dml *D, const XNode *at_, const char *type, const char *name, ...)
+block(Dml *D, const XNode *at_, const char *type, const char *name,
+      const char *k1, const char *v1, const char *k2, const char *v2)
 {
 	RawBlock *b;
-	va_list ap;
-	const char *k;
-	int n = 0;
 
 	if (D->nblocks == D->capb) {
 		int cap = D->capb ? 2 * D->capb : 64;
@@ -292,15 +291,15 @@ block(Dml *D, const XNode *at_, const char *type, const char *name, ...)
 	b->type = type;
 	b->name = name;
 	b->loc = at(D, at_);
-	b->attrs = xalloc(8 * sizeof *b->attrs);
-	va_start(ap, name);
-	while ((k = va_arg(ap, const char *)) != NULL && n < 8) {
-		b->attrs[n].name = k;
-		b->attrs[n].value = va_arg(ap, const char *);
-		n++;
+	b->attrs = xalloc(2 * sizeof *b->attrs);
+	if (k1) {
+		b->attrs[b->nattrs].name = k1;
+		b->attrs[b->nattrs++].value = v1;
 	}
-	va_end(ap);
-	b->nattrs = n;
+	if (k2) {
+		b->attrs[b->nattrs].name = k2;
+		b->attrs[b->nattrs++].value = v2;
+	}
 	return b;
 }
 
@@ -409,7 +408,7 @@ tableword(const XNode *n, const char *const (*tab)[2], size_t len)
 	return NULL;
 }
 
-#define WORD(n, tab) tableword(n, tab, sizeof tab / sizeof *tab)
+#define WORD(n, tab) tableword((n), (tab), sizeof(tab) / sizeof *(tab))
 
 /* An Fcn under construction: its expression and the signals it reads. */
 typedef struct {
@@ -458,7 +457,7 @@ arith(Dml *D, const XNode *n, Buf *e, Leaves *L, int *prec, const char *base)
 	const char *sig = NULL, *c;
 	const Op *op;
 	const XNode **args = NULL, *first = NULL;
-	int na = 0, i;
+	int na, i;
 
 	*prec = P_ATOM;
 	if (is(n, "cn")) {
@@ -635,7 +634,7 @@ leaf:
 static const char *
 alias(Dml *D, const XNode *n, const char *from, const char *want)
 {
-	block(D, n, "Fcn", want, "expr", "u", NULL);
+	block(D, n, "Fcn", want, "expr", "u", NULL, NULL);
 	line(D, n, from, want, 1);
 	return want;
 }
@@ -684,11 +683,12 @@ signal(Dml *D, const XNode *n, const char *want, const char *base)
 			if (!(in[i] = signal(D, args[i], NULL, base)))
 				return NULL;
 		if (rel)
-			block(D, first, "RelationalOperator", name, "operator", w, NULL);
+			block(D, first, "RelationalOperator", name, "operator", w, NULL,
+			      NULL);
 		else
 			block(D, first, "Logic", name, "operator",
 			      na == 1 && !is(first, "not") ? "OR" : w, "inputs",
-			      xprintf("%d", na), NULL);
+			      xprintf("%d", na));
 		for (i = 0; i < na; i++)
 			line(D, first, in[i], name, i + 1);
 		return name;
@@ -723,7 +723,7 @@ signal(Dml *D, const XNode *n, const char *want, const char *base)
 		} else {
 			/* no otherwise: the value is undefined, NaN */
 			rest = uniq(D, xprintf("%s_none", base));
-			block(D, n, "Constant", rest, "value", "nan", NULL);
+			block(D, n, "Constant", rest, "value", "nan", NULL, NULL);
 		}
 		for (k = np - 1; k >= 0; k--) {
 			const XNode *pv[3];
@@ -737,7 +737,7 @@ signal(Dml *D, const XNode *n, const char *want, const char *base)
 				return NULL;
 			name = k == 0 && want ? want : uniq(D, xprintf("%s_piece%d",
 			                                               base, k + 1));
-			block(D, all[k], "Switch", name, "criteria", "u2~=0", NULL);
+			block(D, all[k], "Switch", name, "criteria", "u2~=0", NULL, NULL);
 			line(D, all[k], val, name, 1);
 			line(D, all[k], cond, name, 2);
 			line(D, all[k], rest, name, 3);
@@ -755,15 +755,15 @@ signal(Dml *D, const XNode *n, const char *want, const char *base)
 		name = want ? want : uniq(D, xprintf("%s_%s", base,
 		                          L.nleaf ? "fcn" : "const"));
 		if (L.nleaf == 0)
-			block(D, n, "Constant", name, "value", xstrdup(e.s), NULL);
+			block(D, n, "Constant", name, "value", xstrdup(e.s), NULL, NULL);
 		else {
-			block(D, n, "Fcn", name, "expr", xstrdup(e.s), NULL);
+			block(D, n, "Fcn", name, "expr", xstrdup(e.s), NULL, NULL);
 			if (L.nleaf == 1)
 				line(D, n, L.leaf[0], name, 1);
 			else {
 				const char *mux = uniq(D, xprintf("%s_in", name));
 				block(D, n, "Mux", mux, "inputs", xprintf("%d", L.nleaf),
-				      NULL);
+				      NULL, NULL);
 				for (i = 0; i < L.nleaf; i++)
 					line(D, n, L.leaf[i], mux, i + 1);
 				line(D, n, mux, name, 1);
@@ -1067,14 +1067,14 @@ table(Dml *D, const XNode *f, Var *dv, const char *want)
 			const char *s = uniq(D, xprintf("%s_%s", dv->block,
 			                                D->vars[k].block));
 			block(D, ivr[i], "Saturation", s, "upper", num(hi), "lower",
-			      num(lo), NULL);
+			      num(lo));
 			line(D, ivr[i], in[i], s, 1);
 			in[i] = s;
 		}
 	}
 	{
 		RawBlock *b = block(D, gt, "LookupND", want, "dims",
-		                    xprintf("%d", dims), NULL);
+		                    xprintf("%d", dims), NULL, NULL);
 		Attr *a = xalloc((size_t)(dims + 4) * sizeof *a);
 		int k = 0;
 		a[k].name = "dims", a[k++].value = xprintf("%d", dims);
@@ -1094,7 +1094,18 @@ table(Dml *D, const XNode *f, Var *dv, const char *want)
 	return 1;
 }
 
-/* The variables that variable v reads, into D's scratch list. */
+static void
+push(int **out, int *nout, int *cap, int k)
+{
+	if (*nout == *cap) {
+		int c = *cap ? 2 * *cap : 8;
+		*out = xrealloc_arr(*out, (size_t)*cap, (size_t)c, sizeof **out);
+		*cap = c;
+	}
+	(*out)[(*nout)++] = k;
+}
+
+/* Appends to out the variables that MathML n reads. */
 static void
 deps(Dml *D, const XNode *n, int **out, int *nout, int *cap)
 {
@@ -1102,14 +1113,8 @@ deps(Dml *D, const XNode *n, int **out, int *nout, int *cap)
 	if (is(n, "ci")) {
 		const char *id = trimmed(n);
 		int k = map_get(&D->varmap, id, strlen(id));
-		if (k >= 0) {
-			if (*nout == *cap) {
-				int c = *cap ? 2 * *cap : 8;
-				*out = xrealloc_arr(*out, (size_t)*cap, (size_t)c, sizeof **out);
-				*cap = c;
-			}
-			(*out)[(*nout)++] = k;
-		}
+		if (k >= 0)
+			push(out, nout, cap, k);
 		return;
 	}
 	for (i = 0; i < n->nkids; i++)
@@ -1117,6 +1122,7 @@ deps(Dml *D, const XNode *n, int **out, int *nout, int *cap)
 			deps(D, &n->kids[i], out, nout, cap);
 }
 
+/* Sets out to the variables that variable v's definition reads. */
 static void
 vardeps(Dml *D, const Var *v, int **out, int *nout, int *cap)
 {
@@ -1134,15 +1140,8 @@ vardeps(Dml *D, const Var *v, int **out, int *nout, int *cap)
 			if (!(is(r, "independentVarRef") || is(r, "independentVarPts")))
 				continue;
 			id = attr(r, "varID");
-			if (id && (k = map_get(&D->varmap, id, strlen(id))) >= 0) {
-				if (*nout == *cap) {
-					int c = *cap ? 2 * *cap : 8;
-					*out = xrealloc_arr(*out, (size_t)*cap, (size_t)c,
-					                    sizeof **out);
-					*cap = c;
-				}
-				(*out)[(*nout)++] = k;
-			}
+			if (id && (k = map_get(&D->varmap, id, strlen(id))) >= 0)
+				push(out, nout, cap, k);
 		}
 }
 
@@ -1308,7 +1307,7 @@ translate(Dml *D, const XNode *root)
 		Var *v = &D->vars[i];
 		if (v->input) {
 			block(D, v->def, "Inport", v->inport, "port",
-			      xprintf("%d", ++nin), NULL);
+			      xprintf("%d", ++nin), NULL, NULL);
 			D->notes[D->nblocks - 1] = note(v, "input");
 		}
 	}
@@ -1329,10 +1328,10 @@ translate(Dml *D, const XNode *root)
 			if (!table(D, v->fn, v, want))
 				break;
 		} else
-			block(D, v->def, "Constant", want, "value", v->init, NULL);
+			block(D, v->def, "Constant", want, "value", v->init, NULL, NULL);
 		if (lim) {
 			block(D, v->def, "Saturation", v->block, "upper", num(v->hi),
-			      "lower", num(v->lo), NULL);
+			      "lower", num(v->lo));
 			line(D, v->def, want, v->block, 1);
 		}
 		if (D->nblocks > first)
@@ -1343,7 +1342,7 @@ translate(Dml *D, const XNode *root)
 		if (v->output) {
 			const char *o = uniq(D, v->vname);
 			block(D, v->def, "Outport", o, "port", xprintf("%d", ++nout),
-			      NULL);
+			      NULL, NULL);
 			D->notes[D->nblocks - 1] = note(v, "output");
 			line(D, v->def, v->block, o, 1);
 		}

@@ -524,7 +524,8 @@ internalsubset(const char *text, size_t len)
 		s++;
 	for (; s < end; s++) {
 		if (q) {
-			q = *s == q ? 0 : q;
+			if (*s == q)
+				q = 0;
 			continue;
 		}
 		if (*s == '"' || *s == '\'')
@@ -602,10 +603,9 @@ readtext(const char *name, const char *text, size_t len,
 			if (!limits(root, 0, &maxdepth, &deep) && deep)
 				diag_error(locof(deep), "subsystems nested %d deep; the "
 				           "limit is %d", maxdepth, MAX_NESTING);
-			if (diag_nerr == nerr && plain)
-				d = take(name, doc);
-			else if (diag_nerr == nerr && !missingattrs(root) &&
-			         validate(doc))
+			/* data files have no schema; diagrams must match theirs */
+			if (diag_nerr == nerr &&
+			    (plain || (!missingattrs(root) && validate(doc))))
 				d = take(name, doc);
 		}
 	} else if (!doc && diag_nerr == nerr)
