@@ -59,6 +59,7 @@ typedef struct {
 	const char *block;    /* the block whose output is its value */
 	const char *inport;   /* an input's Inport (block, or before the
 	                       * Saturation of its limits) */
+	const char *outport;  /* an output's Outport */
 	const XNode *def;     /* the variableDef */
 	const XNode *math;    /* the calculation's expression, or NULL */
 	const XNode *fn;      /* the function that defines it, or NULL */
@@ -1292,7 +1293,12 @@ translate(Dml *D, const XNode *root)
 	}
 	if (D->nerr || cycles(D))
 		return NULL;
-	/* names first: every variable's block is named after its varID */
+	/* names first: the Outports after the outputs' names (what a trace
+	 * of import-dml's diagram calls its columns), then every variable's
+	 * block after its varID */
+	for (i = 0; i < D->nvars; i++)
+		if (D->vars[i].output)
+			D->vars[i].outport = uniq(D, D->vars[i].vname);
 	for (i = 0; i < D->nvars; i++)
 		D->vars[i].block = uniq(D, D->vars[i].id);
 	for (i = 0; i < D->nvars; i++) {
@@ -1340,7 +1346,7 @@ translate(Dml *D, const XNode *root)
 	for (i = 0; i < D->nvars && !D->nerr; i++) {
 		Var *v = &D->vars[i];
 		if (v->output) {
-			const char *o = uniq(D, v->vname);
+			const char *o = v->outport;
 			block(D, v->def, "Outport", o, "port", xprintf("%d", ++nout),
 			      NULL, NULL);
 			D->notes[D->nblocks - 1] = note(v, "output");

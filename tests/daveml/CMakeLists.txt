@@ -26,6 +26,17 @@ foreach(f F16/F16_aero F16/F16_prop F16/F16_inertia F16/F16_control
   endforeach()
 endforeach()
 
+# The rest of what blockc supports (every MathML operator, relational
+# and logical operators, piecewise, csymbol atan2, min/max limits, each
+# interpolation and extrapolation, griddedTableRef, the simple 1-D
+# function, initialValue): coverage.dml, whose check data
+# make_coverage.py computes in plain Python, independently of blockc.
+foreach(mode block import)
+  add_test(NAME daveml_shots_coverage_${mode}
+    COMMAND sh ${_dml}/shots.sh $<TARGET_FILE:blockc>
+            $<TARGET_FILE:dmlcheck> ${_dml}/coverage.dml coverage ${mode})
+endforeach()
+
 # Refusals: unsupported elements, broken references, cycles, a bad table,
 # malformed and hostile files: file:line: error, exit 1, nothing written.
 add_test(NAME daveml_errors
