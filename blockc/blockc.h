@@ -5,6 +5,7 @@
  * The pipeline (main.c) is
  *
  *   xml_read     read.c       XML file -> Diagram (text attributes, lines)
+ *                daveml.c     ... a DaveML block's model as a subsystem
  *   check_diagram check.c     names, block types, parameters, wiring ends
  *   elab_model   elaborate.c  Diagram -> Model: flat blocks, values, widths
  *                names.c      ... and the C name of everything it defines
