@@ -17,6 +17,10 @@
  *       <tol> (absolute): prints per output the largest error and its
  *       ratio to the tolerance, and exits 1 if any value is outside it
  *   dmlcheck count MODEL.dml                the number of staticShots
+ *
+ * With -s SHOTS.xml first, the staticShots come from that file's
+ * <checkData> (its root, or a child of its root) instead: check data
+ * written for a model that has none (tests/daveml/NAME.shots.xml).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -138,15 +142,37 @@ signals(xmlNode *n, Sig **out)
 }
 
 static void
-load(const char *path)
+loadshots(xmlNode *cd)
+{
+	xmlNode *c;
+	for (c = cd ? cd->children : NULL; c; c = c->next) {
+		Shot *s;
+		if (!is(c, "staticShot") || nshots == 1024)
+			continue;
+		s = &shots[nshots++];
+		s->name = prop(c, "name");
+		s->nin = signals(kid(c, "checkInputs"), &s->in);
+		s->nout = signals(kid(c, "checkOutputs"), &s->out);
+	}
+}
+
+static xmlNode *
+rootof(const char *path)
 {
 	xmlDoc *doc = xmlReadFile(path, NULL, XML_PARSE_NONET);
-	xmlNode *root, *c, *cd;
-
+	xmlNode *root;
 	if (!doc || !(root = xmlDocGetRootElement(doc))) {
 		fprintf(stderr, "dmlcheck: cannot read %s\n", path);
 		exit(2);
 	}
+	return root;
+}
+
+static void
+load(const char *path, const char *shotfile)
+{
+	xmlNode *root = rootof(path), *c;
+
 	for (c = root->children; c; c = c->next) {
 		if (!is(c, "variableDef") || nvars == 4096)
 			continue;
@@ -156,16 +182,11 @@ load(const char *path)
 		vars[nvars].output = kid(c, "isOutput") != NULL;
 		nvars++;
 	}
-	if ((cd = kid(root, "checkData")) != NULL)
-		for (c = cd->children; c; c = c->next) {
-			Shot *s;
-			if (!is(c, "staticShot") || nshots == 1024)
-				continue;
-			s = &shots[nshots++];
-			s->name = prop(c, "name");
-			s->nin = signals(kid(c, "checkInputs"), &s->in);
-			s->nout = signals(kid(c, "checkOutputs"), &s->out);
-		}
+	if (shotfile) {
+		xmlNode *sr = rootof(shotfile);
+		loadshots(is(sr, "checkData") ? sr : kid(sr, "checkData"));
+	} else
+		loadshots(kid(root, "checkData"));
 }
 
 
@@ -291,7 +312,7 @@ compare(const char *path)
 			err = fabs(data[k][c] - s->value);
 			checked++;
 			if (!(err <= tol)) {
-				printf("FAIL shot %d '%s': %s = %.17g, NASA %.17g, error "
+				printf("FAIL shot %d '%s': %s = %.17g, expected %.17g, error "
 				       "%.3g > tol %.3g\n", k + 1, shots[k].name, s->name,
 				       data[k][c], s->value, err, tol);
 				shotbad = 1;
@@ -319,12 +340,19 @@ compare(const char *path)
 int
 main(int argc, char **argv)
 {
+	const char *shotfile = NULL;
+
+	if (argc > 3 && strcmp(argv[1], "-s") == 0) {
+		shotfile = argv[2];
+		argc -= 2;
+		argv += 2;
+	}
 	if (argc < 3) {
 		fputs("usage: dmlcheck diagram|inputs|compare|count MODEL.dml ...\n",
 		      stderr);
 		return 2;
 	}
-	load(argv[2]);
+	load(argv[2], shotfile);
 	if (strcmp(argv[1], "diagram") == 0 && argc == 5)
 		return diagram(argv[3], argv[4]);
 	if (strcmp(argv[1], "inputs") == 0 && (argc == 4 || argc == 5))

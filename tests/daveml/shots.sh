@@ -8,21 +8,29 @@
 # the run's trace; the comparison is dmlcheck's), staticShot k as the
 # input row at time k, held; dmlcheck compares every checkOutputs value
 # with NASA's, within the shot's tolerance.  A file without check data
-# must still compile and run (its inputs 0), and says so.
+# must still compile and run (its inputs 0), and says so; NAME.shots.xml
+# beside this script, if there is one, gives it check data.
 set -u
 blockc=$1 dmlcheck=$2 model=$3 name=$4 mode=$5
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-dml.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
 case $model in /*) ;; *) model=$PWD/$model ;; esac
 [ -f "$model" ] || { echo "no $model: skipped"; exit 77; }
-n=$("$dmlcheck" count "$model") || exit 1
+# check data of our own for a model without: tests/daveml/NAME.shots.xml
+shots=$(dirname "$0")/$name.shots.xml
+if [ -f "$shots" ]; then
+	dml() { "$dmlcheck" -s "$shots" "$@"; }
+else
+	dml() { "$dmlcheck" "$@"; }
+fi
+n=$(dml count "$model") || exit 1
 stop=$((n > 0 ? n - 1 : 0))
 if [ "$mode" = import ]; then
 	"$blockc" import-dml "$model" --name "$name" -o "$tmp/$name.xml" || exit 1
-	"$dmlcheck" inputs "$model" "$tmp/in.csv" varid || exit 1
+	dml inputs "$model" "$tmp/in.csv" varid || exit 1
 else
-	"$dmlcheck" diagram "$model" "$model" "$name" >"$tmp/$name.xml" || exit 1
-	"$dmlcheck" inputs "$model" "$tmp/in.csv" || exit 1
+	dml diagram "$model" "$model" "$name" >"$tmp/$name.xml" || exit 1
+	dml inputs "$model" "$tmp/in.csv" || exit 1
 fi
 input="--input $tmp/in.csv --interp hold"
 [ "$n" -eq 0 ] && input=
@@ -34,4 +42,4 @@ if [ "$n" -eq 0 ]; then
 	echo "$(basename "$model"): no staticShots; compiled and ran"
 	exit 0
 fi
-"$dmlcheck" compare "$model" "$tmp/trace.csv"
+dml compare "$model" "$tmp/trace.csv"
