@@ -1064,6 +1064,12 @@ table(Dml *D, const XNode *f, Var *dv, const char *want)
 			error(D, ivr[i], "min %g is above max %g", lo, hi);
 			return 0;
 		}
+		/* with the table clipping there, limits outside its
+		 * breakpoints change nothing */
+		if (strcmp(ext, "clip") == 0 && lo <= bp[i][0])
+			lo = -INFINITY;
+		if (strcmp(ext, "clip") == 0 && hi >= bp[i][nbp[i] - 1])
+			hi = INFINITY;
 		if (lo > -INFINITY || hi < INFINITY) {
 			const char *s = uniq(D, xprintf("%s_%s", dv->block,
 			                                D->vars[k].block));
