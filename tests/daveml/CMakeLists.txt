@@ -6,8 +6,9 @@
 # tolerances are read from NASA's file by dmlcheck (libxml2, not blockc's
 # reader).  Each file both as a diagram's DaveML block and as the diagram
 # `blockc import-dml` writes.  A file without check data must still
-# compile and run; F16_control.shots.xml gives F16_control.dml check data
-# of our own (make_control_shots.py: the law as NASA's README states it).
+# compile and run; F16_control.shots.xml and F16_gnc.shots.xml give
+# F16_control.dml and F16_gnc.dml check data of our own
+# (make_control_shots.py: the law as NASA's README states it).
 # docs/daveml.md has the table.
 pkg_check_modules(DML_LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 add_executable(dmlcheck dmlcheck.c)

@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
-"""make_control_shots.py - check data for NASA's F16_control.dml, which has
-none: F16_control.shots.xml.  The expected values follow the control law as
+"""make_control_shots.py - check data for NASA's F16_control.dml and
+F16_gnc.dml, which have none: F16_control.shots.xml, F16_gnc.shots.xml.  The expected values follow the control law as
 ../shared/nasa-checkcases/F16/README.md states it ("F16_control.dml - SAS
 and three-axis autopilot": the references, the LQR gains K and L, the
 limits, el = -25 stick, ail = -21.5 lat, rdr = -30 pedal + 0.008 ail,
 PLA = 100 throttle), evaluated here in plain Python, not by blockc.
 
     python3 tests/daveml/make_control_shots.py > tests/daveml/F16_control.shots.xml
+    python3 tests/daveml/make_control_shots.py gnc > tests/daveml/F16_gnc.shots.xml
+
+F16_gnc is the same law with the course command made inside, as the
+README's "F16_gnc.dml - circling autopilot" states: a 3-nmi circle about the
+North Pole (selectCircumnavigator_disc > 0.5) or about the intersection of
+the equator and the date line.
 
 Tolerance 1e-9 (deg or percent) on every output.
 """
@@ -92,6 +98,57 @@ SHOTS = [
          equivalentAirspeed=250.0, pilotControl_long=0.7),
 ]
 
+import math, sys
+GNC = len(sys.argv) > 1 and sys.argv[1] == "gnc"
+PI = 3.14159265
+FT_PER_DEG = 60 * 6076.12
+RADIUS = 3 * 6076.12
+
+def gnc(i):
+    """The control-law inputs the guidance makes from position."""
+    j = dict(i)
+    lat, lon = j.pop("geLatitude"), j.pop("geLongitude")
+    if j.pop("selectCircumnavigator_disc") > 0.5:
+        j["lateralDeviationError"] = FT_PER_DEG * (90 - lat) - RADIUS
+        j["trueBaseCourseCommand"] = 90.0
+    else:
+        off = lon - 180 if lon > 0 else lon + 180
+        n = FT_PER_DEG * lat
+        e = FT_PER_DEG * off * math.cos(lat * PI / 180)
+        j["lateralDeviationError"] = (n * n + e * e) ** 0.5 - RADIUS
+        j["trueBaseCourseCommand"] = -math.atan2(n, e) * 180 / PI
+    return j
+
+if GNC:
+    G = []
+    for name, i in SHOTS:
+        i = dict(i)
+        del i["lateralDeviationError"], i["trueBaseCourseCommand"]
+        i.update(selectCircumnavigator_disc=1.0, geLatitude=89.96, geLongitude=20.0)
+        G.append((name + ", polar circle", i))
+    for lat, lon, yaw in ((0.01, 179.98, 120.0), (-0.02, -179.97, 10.0), (0.05, 179.9, -60.0)):
+        i = dict(BASE)
+        del i["lateralDeviationError"], i["trueBaseCourseCommand"]
+        i.update(autopilotOn_disc=1.0, selectCircumnavigator_disc=0.0, geLatitude=lat,
+                 geLongitude=lon, eulerAngle_Yaw=yaw)
+        G.append(("equator circle at %g, %g, heading %g" % (lat, lon, yaw), i))
+    # near the circle, heading 0.3 deg off the course command, banked
+    # close to the bank command: no output saturates, so every term of
+    # the guidance shows in the aileron and rudder
+    for lat, off in ((0.03, -0.04), (-0.035, 0.03)):
+        i = dict(BASE)
+        del i["lateralDeviationError"], i["trueBaseCourseCommand"]
+        i.update(autopilotOn_disc=1.0, selectCircumnavigator_disc=0.0, geLatitude=lat,
+                 geLongitude=180 + off if off < 0 else off - 180)
+        j = gnc(i)
+        chi_c = j["trueBaseCourseCommand"] + clip(-0.01 * j["lateralDeviationError"], -30, 30)
+        i.update(eulerAngle_Yaw=chi_c + 0.3, eulerAngle_Roll=-2.9)
+        G.append(("equator circle at %g, %g, on course" % (lat, i["geLongitude"]), i))
+    SHOTS = G
+
+def expected(i):
+    return law(gnc(i)) if GNC else law(i)
+
 print('<?xml version="1.0"?>')
 print('<!-- Written by tests/daveml/make_control_shots.py from the control law as')
 print('     ../shared/nasa-checkcases/F16/README.md states it; not NASA\'s check data. -->')
@@ -103,7 +160,7 @@ for name, i in SHOTS:
         print('      <signal><signalName>%s</signalName><signalValue>%r</signalValue></signal>' % (k, v))
     print('    </checkInputs>')
     print('    <checkOutputs>')
-    for k, v in law(i).items():
+    for k, v in expected(i).items():
         print('      <signal><signalName>%s</signalName><signalValue>%r</signalValue>'
               '<tol>1e-9</tol></signal>' % (k, v))
     print('    </checkOutputs>')
