@@ -656,6 +656,12 @@ signal(Dml *D, const XNode *n, const char *want, const char *base)
 			error(D, n, "'%s' holds one expression", n->name);
 			return NULL;
 		}
+		if (is(n, "apply") && (arithop(kids[0]) || WORD(kids[0], rel_ops) ||
+		                       WORD(kids[0], logic_ops))) {
+			error(D, kids[0], "MathML '%s' applied to no operands",
+			      kids[0]->name);
+			return NULL;
+		}
 		return signal(D, kids[0], want, base);
 	}
 	if (is(n, "ci")) {
