@@ -235,9 +235,12 @@ typedef struct {
 	int ninputs, noutputs;
 } DavemlModel;
 
-/* Reads and translates DAVE-ML file path.  Returns the model, or NULL
- * after reporting every error as "path:line: error: ...". */
-DavemlModel *daveml_read(const char *path);
+/* Reads and translates DAVE-ML file path.  With internal set, every
+ * variable that is neither input nor output gets an Outport too, named
+ * after its varID (import-dml --internal, to compare with a file's
+ * internalValues).  Returns the model, or NULL after reporting every
+ * error as "path:line: error: ...". */
+DavemlModel *daveml_read(const char *path, int internal);
 /* Gives every DaveML block of d the System of the model its file names
  * (relative to the diagram's directory).  Returns 1, or 0 after
  * reporting. */

@@ -93,6 +93,7 @@ typedef struct {
 	RawLine *lines;
 	int nlines, capl;
 	const char **notes;
+	int internal;         /* every other variable an Outport too */
 	int nerr;
 } Dml;
 
@@ -1311,6 +1312,8 @@ translate(Dml *D, const XNode *root)
 	for (i = 0; i < D->nvars; i++)
 		if (D->vars[i].output)
 			D->vars[i].outport = uniq(D, D->vars[i].vname);
+		else if (D->internal && !D->vars[i].input)
+			D->vars[i].outport = uniq(D, D->vars[i].id);
 	for (i = 0; i < D->nvars; i++)
 		D->vars[i].block = uniq(D, D->vars[i].id);
 	for (i = 0; i < D->nvars; i++) {
@@ -1357,11 +1360,12 @@ translate(Dml *D, const XNode *root)
 	}
 	for (i = 0; i < D->nvars && !D->nerr; i++) {
 		Var *v = &D->vars[i];
-		if (v->output) {
+		if (v->outport) {
 			const char *o = v->outport;
 			block(D, v->def, "Outport", o, "port", xprintf("%d", ++nout),
 			      NULL, NULL);
-			D->notes[D->nblocks - 1] = note(v, "output");
+			D->notes[D->nblocks - 1] = note(v, v->output ? "output" :
+			                                 "internal");
 			line(D, v->def, v->block, o, 1);
 		}
 	}
@@ -1379,7 +1383,7 @@ translate(Dml *D, const XNode *root)
 }
 
 DavemlModel *
-daveml_read(const char *path)
+daveml_read(const char *path, int internal)
 {
 	XNode *doc = xml_read_data(path);
 	Dml *D;
@@ -1389,6 +1393,7 @@ daveml_read(const char *path)
 		return NULL;
 	D = xalloc(sizeof *D);
 	D->file = path;
+	D->internal = internal;
 	for (i = 0; i < doc->nkids; i++)
 		if (doc->kids[i].kind == XN_ELEMENT)
 			return translate(D, &doc->kids[i]);
@@ -1420,7 +1425,7 @@ expand(const Diagram *d, System *s)
 		if (strcmp(b->type, "DaveML") != 0 || !(file = raw_attr(b, "file")))
 			continue;   /* check.c reports a missing file */
 		{
-			DavemlModel *m = daveml_read(besides(d->file, file));
+			DavemlModel *m = daveml_read(besides(d->file, file), 0);
 			if (!m) {
 				diag_note(b->loc, "in the model of DaveML block '%s'",
 				          b->name);

@@ -27,6 +27,7 @@ static void
 usage(FILE *f)
 {
 	fputs("usage: blockc import-dml MODEL.dml [-o DIAGRAM.xml] [--name NAME]\n"
+	      "                         [--internal]\n"
 	      "\n"
 	      "Writes the DAVE-ML model as the blockc diagram of the blocks a\n"
 	      "DaveML block stands for (docs/daveml.md), in canonical form:\n"
@@ -37,6 +38,9 @@ usage(FILE *f)
 	      "               output)\n"
 	      "  --name NAME  the diagram's name (default: the file's name\n"
 	      "               without .dml, made a C identifier)\n"
+	      "  --internal   an Outport for every other variable too, named\n"
+	      "               after its varID (to compare a run with the\n"
+	      "               file's internalValues)\n"
 	      "  -h, --help   print this help\n"
 	      "\n"
 	      "Exit status: 0 success, 1 errors in the model, 2 bad command\n"
@@ -165,7 +169,7 @@ cmd_import_dml(int argc, char **argv)
 	DavemlModel *m;
 	Diagram d = {0};
 	Buf text = {0}, canon = {0};
-	int i, rc = 0;
+	int i, rc = 0, internal = 0;
 
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i];
@@ -182,7 +186,9 @@ cmd_import_dml(int argc, char **argv)
 				        NAMES_MODEL_MAX, name);
 				return EXIT_USAGE;
 			}
-		} else if (a[0] == '-' && a[1]) {
+		} else if (strcmp(a, "--internal") == 0)
+			internal = 1;
+		else if (a[0] == '-' && a[1]) {
 			fprintf(stderr, "blockc: error: unknown or incomplete option "
 			        "'%s'\n", a);
 			usage(stderr);
@@ -198,7 +204,7 @@ cmd_import_dml(int argc, char **argv)
 		return EXIT_USAGE;
 	}
 	protect_input(path, "DAVE-ML model");
-	if (!(m = daveml_read(path)))
+	if (!(m = daveml_read(path, internal)))
 		return EXIT_USER;
 	/* the blocks must compile: a table's breakpoints out of order is
 	 * found here, at its line in the model, not in the diagram later */

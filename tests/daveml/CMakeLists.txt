@@ -29,6 +29,16 @@ foreach(f F16/F16_aero F16/F16_prop F16/F16_inertia F16/F16_control
   endforeach()
 endforeach()
 
+# NASA's internalValues too (every variable of every shot that lists
+# them: aero 16 shots, prop 3), through import-dml --internal; NASA gives
+# them no tolerance, so dmlcheck's INTERNAL_TOL (1e-9 absolute) is used.
+foreach(m F16_aero F16_prop)
+  add_test(NAME daveml_internal_${m}
+    COMMAND sh ${_dml}/shots.sh $<TARGET_FILE:blockc>
+            $<TARGET_FILE:dmlcheck> ${_nasa}/F16/${m}.dml ${m} internal)
+  set_tests_properties(daveml_internal_${m} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+
 # The rest of what blockc supports (every MathML operator, relational
 # and logical operators, piecewise, csymbol atan2, min/max limits, each
 # interpolation and extrapolation, griddedTableRef, the simple 1-D

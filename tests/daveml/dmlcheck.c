@@ -16,6 +16,11 @@
  *       every shot against the trace's row at time k, within the shot's
  *       <tol> (absolute): prints per output the largest error and its
  *       ratio to the tolerance, and exits 1 if any value is outside it
+ *   dmlcheck compare MODEL.dml TRACE.csv internal  the same, and every
+ *       internalValues signal of a variable that is no input against the
+ *       trace's column of its varID (import-dml --internal), within
+ *       INTERNAL_TOL: NASA gives internal values no tolerance, so this
+ *       one is ours
  *   dmlcheck count MODEL.dml                the number of staticShots
  *
  * With -s SHOTS.xml first, the staticShots come from that file's
@@ -44,9 +49,12 @@ typedef struct {
 
 typedef struct {
 	char *name;
-	Sig *in, *out;
-	int nin, nout;
+	Sig *in, *out, *iv;
+	int nin, nout, niv;
 } Shot;
+
+/* absolute, for the internal values (NASA's have none) */
+#define INTERNAL_TOL 1e-9
 
 static Var vars[4096];
 static int nvars;
@@ -122,11 +130,14 @@ signals(xmlNode *n, Sig **out)
 		if (!is(c, "signal"))
 			continue;
 		nm = kid(c, "signalName");
+		if (!nm)
+			nm = kid(c, "varID");
 		v = kid(c, "signalValue");
 		t = kid(c, "tol");
 		if (!nm || !v) {
 			fprintf(stderr, "dmlcheck: line %ld: a signal without "
-			        "signalName or signalValue\n", xmlGetLineNo(c));
+			        "signalName (or varID) or signalValue\n",
+			        xmlGetLineNo(c));
 			exit(2);
 		}
 		s[k].name = text(nm);
@@ -153,6 +164,7 @@ loadshots(xmlNode *cd)
 		s->name = prop(c, "name");
 		s->nin = signals(kid(c, "checkInputs"), &s->in);
 		s->nout = signals(kid(c, "checkOutputs"), &s->out);
+		s->niv = signals(kid(c, "internalValues"), &s->iv);
 	}
 }
 
@@ -253,8 +265,18 @@ inputs(const char *out, int varid)
 	return fclose(f) == 0 ? 0 : 2;
 }
 
+static const Var *
+byvarid(const char *varid)
+{
+	int i;
+	for (i = 0; i < nvars; i++)
+		if (vars[i].varid && strcmp(vars[i].varid, varid) == 0)
+			return &vars[i];
+	return NULL;
+}
+
 static int
-compare(const char *path)
+compare(const char *path, int internal)
 {
 	FILE *f = fopen(path, "r");
 	char line[1 << 16], *cols[512];
@@ -297,18 +319,25 @@ compare(const char *path)
 			fprintf(stderr, "dmlcheck: the trace has no row at time %d\n", k);
 			return 1;
 		}
-		for (i = 0; i < shots[k].nout; i++) {
-			const Sig *s = &shots[k].out[i];
+		for (i = 0; i < shots[k].nout + (internal ? shots[k].niv : 0); i++) {
+			int iv = i >= shots[k].nout;
+			const Sig *s = iv ? &shots[k].iv[i - shots[k].nout] :
+			               &shots[k].out[i];
+			const Var *v = iv ? byvarid(s->name) : NULL;
+			/* an output's column is its name, any other's its varID */
+			const char *col = v && v->output ? v->name : s->name;
 			double err, tol;
 			int c;
-			for (c = 1; c < ncols && strcmp(cols[c], s->name) != 0; c++)
+			if (v && v->input)
+				continue;
+			for (c = 1; c < ncols && strcmp(cols[c], col) != 0; c++)
 				;
 			if (c == ncols) {
 				fprintf(stderr, "dmlcheck: the trace has no column '%s'\n",
-				        s->name);
+				        col);
 				return 1;
 			}
-			tol = s->hastol ? s->tol : 0;
+			tol = iv ? INTERNAL_TOL : s->hastol ? s->tol : 0;
 			err = fabs(data[k][c] - s->value);
 			checked++;
 			if (!(err <= tol)) {
@@ -357,8 +386,8 @@ main(int argc, char **argv)
 		return diagram(argv[3], argv[4]);
 	if (strcmp(argv[1], "inputs") == 0 && (argc == 4 || argc == 5))
 		return inputs(argv[3], argc == 5 && strcmp(argv[4], "varid") == 0);
-	if (strcmp(argv[1], "compare") == 0 && argc == 4)
-		return compare(argv[3]);
+	if (strcmp(argv[1], "compare") == 0 && (argc == 4 || argc == 5))
+		return compare(argv[3], argc == 5 && strcmp(argv[4], "internal") == 0);
 	if (strcmp(argv[1], "count") == 0 && argc == 3) {
 		printf("%d\n", nshots);
 		return 0;

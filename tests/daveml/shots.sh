@@ -1,10 +1,12 @@
 #!/bin/sh
-# shots.sh BLOCKC DMLCHECK MODEL.dml NAME block|import - NASA's staticShots
+# shots.sh BLOCKC DMLCHECK MODEL.dml NAME block|import|internal - NASA's staticShots
 # of a DAVE-ML file through the code blockc generates for it.
 #
 # block: a diagram of root Inports, a DaveML block of the file and root
 # Outports (dmlcheck diagram); import: the diagram `blockc import-dml`
-# writes.  Either is built and run by `blockc test` (--update only makes
+# writes; internal: that with --internal, whose every other variable is
+# an output too, compared with the shots' internalValues as well.
+# Each is built and run by `blockc test` (--update only makes
 # the run's trace; the comparison is dmlcheck's), staticShot k as the
 # input row at time k, held; dmlcheck compares every checkOutputs value
 # with NASA's, within the shot's tolerance.  A file without check data
@@ -25,8 +27,11 @@ else
 fi
 n=$(dml count "$model") || exit 1
 stop=$((n > 0 ? n - 1 : 0))
-if [ "$mode" = import ]; then
-	"$blockc" import-dml "$model" --name "$name" -o "$tmp/$name.xml" || exit 1
+if [ "$mode" = import ] || [ "$mode" = internal ]; then
+	opt=
+	[ "$mode" = internal ] && opt=--internal
+	# shellcheck disable=SC2086 # $opt: one word or none
+	"$blockc" import-dml "$model" $opt --name "$name" -o "$tmp/$name.xml" || exit 1
 	dml inputs "$model" "$tmp/in.csv" varid || exit 1
 else
 	dml diagram "$model" "$model" "$name" >"$tmp/$name.xml" || exit 1
@@ -42,4 +47,8 @@ if [ "$n" -eq 0 ]; then
 	echo "$(basename "$model"): no staticShots; compiled and ran"
 	exit 0
 fi
-dml compare "$model" "$tmp/trace.csv"
+if [ "$mode" = internal ]; then
+	dml compare "$model" "$tmp/trace.csv" internal
+else
+	dml compare "$model" "$tmp/trace.csv"
+fi
