@@ -30,6 +30,7 @@ add_library(blockc_core STATIC
   emit/emit_batch.c
   tools/cmd_test.c tools/cmd_difftrace.c tools/tracediff.c tools/cmd_fmt.c
   tools/cmd_graph.c tools/cmd_trim.c tools/cmd_linearize.c tools/driver.c
+  tools/process.c
   tools/cmd_importdml.c
   ${CMAKE_CURRENT_BINARY_DIR}/schema_rng.c)
 target_include_directories(blockc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -29,16 +29,13 @@
  * 128 + its number.
  */
 #define _POSIX_C_SOURCE 200809L
-#include <dirent.h>
 #include <errno.h>
-#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "commands.h"
@@ -49,12 +46,6 @@
 #endif
 #ifndef BLOCKC_CC
 #define BLOCKC_CC "cc"
-#endif
-#ifndef BLOCKC_BUILD_INCLUDE
-#define BLOCKC_BUILD_INCLUDE ""
-#endif
-#ifndef BLOCKC_BUILD_LIBDIR
-#define BLOCKC_BUILD_LIBDIR ""
 #endif
 #ifndef BLOCKC_LINK
 #define BLOCKC_LINK "-lm"
@@ -97,192 +88,6 @@ usage(FILE *f)
 }
 
 /* ---- small process helpers ----------------------------------------------- */
-
-static volatile sig_atomic_t caught;   /* the signal that stops the test */
-static volatile sig_atomic_t child;    /* the running child's process
-                                        * group, or 0 */
-
-static void
-on_signal(int sig)
-{
-	if (!caught)
-		caught = sig;
-	if (child > 0)
-		kill(-(pid_t)child, SIGKILL);
-}
-
-/* Catches SIGINT, SIGTERM and SIGHUP, except one ignored on entry (the
- * user's nohup, a shell's background job). */
-static void
-catch_signals(void)
-{
-	static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
-	struct sigaction sa, old;
-	size_t i;
-
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_signal;
-	sigemptyset(&sa.sa_mask);
-	for (i = 0; i < sizeof sigs / sizeof *sigs; i++)
-		if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
-			sigaction(sigs[i], &sa, NULL);
-}
-
-static const char *
-signame(int sig)
-{
-	return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM"
-	       : sig == SIGHUP ? "SIGHUP" : "a signal";
-}
-
-/* Runs argv (argv[0] looked up on PATH) in a process group of its own,
- * which a caught signal kills, its stdout and stderr into `log` when not
- * NULL; returns the exit status, or -1 if it could not run or was
- * killed. */
-static int
-run(char *const *argv, const char *log)
-{
-	pid_t pid;
-	int status;
-
-	stdout_flush();
-	fflush(stderr);
-	pid = fork();
-	if (pid < 0)
-		return -1;
-	if (pid == 0) {
-		setpgid(0, 0);
-		if (log && !freopen(log, "w", stdout))
-			_exit(127);
-		if (log && dup2(fileno(stdout), 2) < 0)
-			_exit(127);
-		execvp(argv[0], argv);
-		fprintf(stderr, "blockc: cannot run %s: %s\n", argv[0],
-		        strerror(errno));
-		_exit(127);
-	}
-	setpgid(pid, pid);   /* as the child does: whichever runs first */
-	child = pid;
-	if (caught)
-		kill(-pid, SIGKILL);
-	while (waitpid(pid, &status, 0) < 0)
-		if (errno != EINTR) {
-			child = 0;
-			return -1;
-		}
-	child = 0;
-	return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-/* Copies file `path` to stream f (a failed build's messages). */
-static void
-cat(const char *path, FILE *f)
-{
-	FILE *in = fopen(path, "r");
-	char line[1024];
-	if (!in)
-		return;
-	while (fgets(line, sizeof line, in))
-		fputs(line, f);
-	fclose(in);
-}
-
-static int
-exists(const char *path)
-{
-	struct stat st;
-	return stat(path, &st) == 0;
-}
-
-/* Removes directory dir and everything in it (links, not what they
- * point to). */
-static void
-rmtree(const char *dir)
-{
-	DIR *d = opendir(dir);
-	const struct dirent *e;
-	struct stat st;
-
-	while (d && (e = readdir(d)) != NULL) {
-		const char *p = xprintf("%s/%s", dir, e->d_name);
-		if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-			continue;
-		if (lstat(p, &st) == 0 && S_ISDIR(st.st_mode))
-			rmtree(p);
-		else
-			remove(p);
-	}
-	if (d)
-		closedir(d);
-	rmdir(dir);
-}
-
-/* 1 if directory dir has nothing in it, 0 if it has (or cannot be
- * read). */
-static int
-empty(const char *dir)
-{
-	DIR *d = opendir(dir);
-	const struct dirent *e;
-	int n = 0;
-
-	if (!d)
-		return 0;
-	while ((e = readdir(d)) != NULL)
-		n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
-	closedir(d);
-	return n == 0;
-}
-
-/* Appends the words of s (split at blanks) to cmd[*k...]. */
-static void
-words(char **cmd, int *k, const char *s)
-{
-	char *w = xstrdup(s), *save = NULL;
-	for (w = strtok_r(w, " \t", &save); w; w = strtok_r(NULL, " \t", &save))
-		cmd[(*k)++] = w;
-}
-
-static int
-nwords(const char *s)
-{
-	int n = 0;
-	for (; *s; s++)
-		n += (*s != ' ' && *s != '\t') && (s[1] == ' ' || s[1] == '\t' || !s[1]);
-	return n;
-}
-
-/* The include and library directories of the runtime. */
-static int
-runtime_dirs(const char **inc, const char **lib)
-{
-	char exe[PATH_MAX];
-	ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-
-	if (n > 0) {
-		char *slash;
-		exe[n] = 0;
-		if ((slash = strrchr(exe, '/')) != NULL) {
-			const char *prefix;
-			*slash = 0;
-			prefix = xprintf("%s/..", exe);
-			if (exists(xprintf("%s/include/blockc/brt.h", prefix)) &&
-			    exists(xprintf("%s/lib/libbrt.a", prefix))) {
-				*inc = xprintf("%s/include/blockc", prefix);
-				*lib = xprintf("%s/lib", prefix);
-				return 1;
-			}
-		}
-	}
-	if (*BLOCKC_BUILD_INCLUDE && exists(BLOCKC_BUILD_INCLUDE "/brt.h")) {
-		*inc = BLOCKC_BUILD_INCLUDE;
-		*lib = BLOCKC_BUILD_LIBDIR;
-		return 1;
-	}
-	fputs("blockc: error: cannot find the blockc runtime (brt.h, libbrt.a) "
-	      "beside this blockc or where it was built\n", stderr);
-	return 0;
-}
 
 /* The batch program traces instance 0 with columns "0:<name>": makes
  * them "<name>" in the header of trace file `path`, in place. */
@@ -474,7 +279,7 @@ cmd_test(int argc, char **argv)
 		usage(stderr);
 		return EXIT_USAGE;
 	}
-	if (!update && !exists(golden)) {
+	if (!update && !proc_exists(golden)) {
 		fprintf(stderr, "blockc test: error: no golden trace '%s' (make it "
 		        "with --update)\n", golden);
 		return EXIT_USAGE;
@@ -484,7 +289,7 @@ cmd_test(int argc, char **argv)
 		cc = env && *env ? env : BLOCKC_CC;
 		ccfrom = env && *env ? "$CC" : "the configured compiler";
 	}
-	if (!nwords(cc)) {
+	if (!proc_nwords(cc)) {
 		fprintf(stderr, "blockc test: error: %s names no compiler\n", ccfrom);
 		return EXIT_USAGE;
 	}
@@ -510,7 +315,7 @@ cmd_test(int argc, char **argv)
 			        "directory\n", keep);
 			return EXIT_USAGE;
 		}
-		if (stat(keep, &st) == 0 && !empty(keep)) {
+		if (stat(keep, &st) == 0 && !proc_empty(keep)) {
 			fprintf(stderr, "blockc test: error: --keep '%s' is not empty; "
 			        "name a new or empty directory\n", keep);
 			return EXIT_USAGE;
@@ -549,12 +354,12 @@ cmd_test(int argc, char **argv)
 	for (i = 0; i < nrun; i++)
 		buf_printf(&runline, "%s%s", i ? " " : "", runargs[i]);
 
-	if (!runtime_dirs(&inc, &lib))
+	if (!proc_runtime_dirs("blockc", "brt.h", "libbrt.a", &inc, &lib))
 		return EXIT_USAGE;
 	tmpdir = getenv("TMPDIR");
 	tmpl = xprintf("%s/blockc-test.XXXXXX",
 	               tmpdir && *tmpdir == '/' ? tmpdir : "/tmp");
-	catch_signals();
+	proc_catch_signals();
 	if (keep) {
 		if (mkdir(keep, 0777) != 0 && errno != EEXIST) {
 			fprintf(stderr, "blockc test: error: cannot create %s: %s\n",
@@ -572,15 +377,15 @@ cmd_test(int argc, char **argv)
 	trace = xprintf("%s/trace.csv", dir);
 	log = xprintf("%s/build.log", dir);
 	rc = EXIT_USAGE;
-	if (caught || !backend_c.emit(m, dir, &eo) ||
+	if (proc_caught() || !backend_c.emit(m, dir, &eo) ||
 	    (be != &backend_c && !be->emit(m, dir, &eo)))
 		goto out;
 	{
 		/* a name that no model's files can have: not an identifier */
 		const char *driver = xprintf("%s/blockc-test-main.c", dir);
 		const char *src = xprintf("%s/%s.c", dir, m->name);
-		char **cmd = xalloc(sizeof *cmd * (size_t)(nwords(cc) +
-		                    nwords(BLOCKC_LINK) + 16));
+		char **cmd = xalloc(sizeof *cmd * (size_t)(proc_nwords(cc) +
+		                    proc_nwords(BLOCKC_LINK) + 16));
 		Buf main_c = {0};
 		int k = 0, ok;
 		if (be == &backend_batch)
@@ -598,7 +403,7 @@ cmd_test(int argc, char **argv)
 		if (!ok)
 			goto out;
 		/* CC may carry flags ("gcc -fsanitize=address"): one word each */
-		words(cmd, &k, cc);
+		proc_words(cmd, &k, cc);
 		cmd[k++] = "-O2";
 		cmd[k++] = "-std=c99";
 		if (be == &backend_batch)
@@ -616,14 +421,14 @@ cmd_test(int argc, char **argv)
 			cmd[k++] = (char *)xprintf("%s/libbrt_batch.a", lib);
 		cmd[k++] = (char *)xprintf("%s/libbrt.a", lib);
 		/* the libraries the runtime needs, one word each */
-		words(cmd, &k, BLOCKC_LINK);
+		proc_words(cmd, &k, BLOCKC_LINK);
 		cmd[k] = NULL;
-		if (run(cmd, log) != 0) {
-			if (caught)
+		if (proc_run(cmd, log) != 0) {
+			if (proc_caught())
 				goto out;
 			fprintf(stderr, "blockc test: error: building %s's model with "
 			        "%s failed:\n", diagram, cc);
-			cat(log, stderr);
+			proc_cat(log, stderr);
 			goto out;
 		}
 	}
@@ -648,16 +453,16 @@ cmd_test(int argc, char **argv)
 		for (i = 0; i < nrun; i++)
 			cmd[k++] = runargs[i];
 		cmd[k] = NULL;
-		if (run(cmd, log) != 0) {
-			if (caught)
+		if (proc_run(cmd, log) != 0) {
+			if (proc_caught())
 				goto out;
 			fprintf(stderr, "blockc test: error: running %s's model "
 			        "failed:\n", diagram);
-			cat(log, stderr);
+			proc_cat(log, stderr);
 			goto out;
 		}
 	}
-	if (caught || (be == &backend_batch && !unprefix(trace)))
+	if (proc_caught() || (be == &backend_batch && !unprefix(trace)))
 		goto out;
 	if (update) {
 		Buf g = {0};
@@ -677,7 +482,7 @@ cmd_test(int argc, char **argv)
 			buf_puts(&g, line);
 		}
 		fclose(in);
-		if (caught || !write_files_atomic(1, &golden, &g)) {
+		if (proc_caught() || !write_files_atomic(1, &golden, &g)) {
 			free(g.s);
 			goto out;
 		}
@@ -702,13 +507,13 @@ cmd_test(int argc, char **argv)
 	rc = tracediff_files(trace, golden, &td, stdout);
 out:
 	if (!keep)
-		rmtree(dir);
+		proc_rmtree(dir);
 	free(solver.s);
 	free(runline.s);
-	if (caught) {
-		int sig = caught;
+	if (proc_caught()) {
+		int sig = proc_caught();
 		fprintf(stderr, "blockc test: error: stopped by %s; %s %s\n",
-		        signame(sig), keep ? "kept" : "removed", dir);
+		        proc_signame(sig), keep ? "kept" : "removed", dir);
 		stdout_flush();
 		signal(sig, SIG_DFL);
 		raise(sig);

@@ -27,6 +27,37 @@ int cmd_trim(int argc, char **argv);
 int cmd_linearize(int argc, char **argv);
 int cmd_import_dml(int argc, char **argv);
 
+/* ---- process.c: children, temporary directories, the runtime --------- */
+
+/* Catches SIGINT, SIGTERM and SIGHUP, except one ignored on entry (the
+ * user's nohup, a shell's background job): the running child's process
+ * group is killed and proc_caught() says which signal came. */
+void proc_catch_signals(void);
+int proc_caught(void);
+const char *proc_signame(int sig);
+/* Runs argv (argv[0] looked up on PATH) in a process group of its own,
+ * which a caught signal kills, its stdout and stderr into `log` when not
+ * NULL; returns the exit status, or -1 if it could not run or was
+ * killed. */
+int proc_run(char *const *argv, const char *log);
+/* Copies file `path` to stream f (a failed build's messages). */
+void proc_cat(const char *path, FILE *f);
+int proc_exists(const char *path);
+/* Removes directory dir and everything in it (links, not what they
+ * point to). */
+void proc_rmtree(const char *dir);
+/* 1 if directory dir has nothing in it, 0 if it has (or cannot be
+ * read). */
+int proc_empty(const char *dir);
+/* Appends the words of s (split at blanks) to cmd[*k...]; how many. */
+void proc_words(char **cmd, int *k, const char *s);
+int proc_nwords(const char *s);
+/* The include and library directories of the runtime: beside this
+ * blockc once installed (include/blockc/<header>, lib/<lib>), else
+ * where it was built; an error from `who` when neither has them. */
+int proc_runtime_dirs(const char *who, const char *header, const char *lib,
+                      const char **incdir, const char **libdir);
+
 /* ---- driver.c: a model built around a runtime driver (trim, linearize) -- */
 
 typedef struct {
