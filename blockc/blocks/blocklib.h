@@ -91,6 +91,10 @@ int bk_enable_resets(const Block *b, const char *what);
 enum { TF_A, TF_C, TF_D };
 enum { SS_A, SS_B, SS_C, SS_D, SS_X0 };
 int bk_tf_realize(Block *b);
+/* The same from the nn numerator and nd denominator terms, in
+ * descending powers, leading zeros stripped (DiscreteFilter and
+ * DiscreteZeroPole make theirs); b->ft[0] is 0 and in[0] scalar. */
+int bk_tf_terms(Block *b, Term **num, int nn, Term **den, int nd);
 int bk_ss_widths(Block *b, int force);
 int bk_ss_realize(Block *b);
 /* Their code over n states that x spells (emit_x, or emit_mem for the

@@ -604,8 +604,8 @@ int
 bk_tf_realize(Block *b)
 {
 	const Value *vn = bk_pval(b, "num"), *vd = bk_pval(b, "den");
-	Term **num, **den, **a, **c, **d, **bn;
-	int nn, nd, n, j;
+	Term **num, **den;
+	int nn, nd;
 
 	b->ft[0] = 0;
 	if (b->in[0].width != 1) {
@@ -623,6 +623,15 @@ bk_tf_realize(Block *b)
 		return 0;
 	num = strip(vn, &nn);
 	den = strip(vd, &nd);
+	return bk_tf_terms(b, num, nn, den, nd);
+}
+
+int
+bk_tf_terms(Block *b, Term **num, int nn, Term **den, int nd)
+{
+	Term **a, **c, **d, **bn;
+	int n, j;
+
 	if (nd == 0 || den[0]->val == 0) {
 		diag_error(b->loc, "the denominator of %s '%s' is zero",
 		           bk_typename(b), b->path);
@@ -632,7 +641,7 @@ bk_tf_realize(Block *b)
 		diag_error(b->loc, "%s '%s' is improper: the numerator "
 		           "has degree %d, the denominator %d", bk_typename(b),
 		           b->path, nn - 1, nd - 1);
-		if (b->kind == BK_DISCRETETRANSFERFCN)
+		if (block_ops[b->kind]->discrete)
 			diag_note(b->loc, "it would need inputs from the future; "
 			          "add poles (powers of z in den) so that deg num <= "
 			          "deg den");

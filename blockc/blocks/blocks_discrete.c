@@ -1,7 +1,8 @@
 /*
  * blocks_discrete.c - the blocks with memory: discrete-time blocks
- * (UnitDelay, ZeroOrderHold, DiscreteIntegrator, DiscreteTransferFcn,
- * DiscreteStateSpace) and those that remember their last major step
+ * (UnitDelay, Delay, TappedDelay, Difference, DiscreteDerivative,
+ * DiscreteFIR, ZeroOrderHold, DiscreteIntegrator, DiscreteTransferFcn,
+ * DiscreteFilter, DiscreteZeroPole, DiscreteStateSpace) and those that remember their last major step
  * (Memory, Relay, RateLimiter).
  *
  * Their memory (Block.nd doubles) changes only in the model's update, at
@@ -99,6 +100,275 @@ const BlockOps bk_ops_MEMORY = {
 	.emit_output = mem_output,
 	.emit_minit = ic_minit,
 	.emit_update = delay_update,
+};
+
+/* ---- Delay ------------------------------------------------------------- */
+
+/* y(n) = u(n - N), ic for n < N: a shift register of N samples per
+ * element.  Memory: sample j of element i at j*w + i, j = 0 the oldest
+ * (u(n - N)), j = N - 1 the newest (u(n - 1)); the update shifts each
+ * down by one, oldest first, so that each is read before it is
+ * overwritten, and stores u(n) last. */
+static int
+delay_n(const Block *b)
+{
+	int n = 1;
+	if (!bk_intparam(b, "length", 1, &n))
+		return 0;
+	return n;
+}
+
+static int
+delayn_realize(Block *b)
+{
+	int n = delay_n(b);
+	if (!n || !bk_ic_fits(b))
+		return 0;
+	b->ft[0] = 0;
+	b->nd = n * b->out_width[0];
+	bk_valcoef(b, "ic");
+	return 1;
+}
+
+/* Memory element i holds ic of its signal element (i mod w). */
+static void
+ic_wrapped_minit(Emit *e, const Block *b, int i)
+{
+	bk_put(e, emit_coef(e, b, DELAY_IC, i % b->out_width[0]));
+}
+
+static void
+shift_update(Emit *e, const Block *b)
+{
+	int w = b->in[0].width, i;
+	for (i = 0; i < b->nd; i++)
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
+		           i + w < b->nd ? emit_mem(e, b, i + w)
+		                         : emit_in(e, b, 0, i + w - b->nd));
+}
+
+const BlockOps bk_ops_DELAY = {
+	.ports = bk_ports_siso,
+	.widths = bk_ic_widths,
+	.realize = delayn_realize,
+	.emit_output = mem_output,
+	.emit_minit = ic_wrapped_minit,
+	.emit_update = shift_update,
+	.discrete = 1,
+};
+
+/* ---- Difference, DiscreteDerivative --------------------------------------- */
+
+/* Difference: y(n) = u(n) - x(n), x(n+1) = u(n), x(0) = ic.
+ * DiscreteDerivative, as Simulink writes it: y(n) = K u(n)/T - x(n),
+ * x(n+1) = K u(n)/T, x(0) = ic, the previous weighted input.  Memory:
+ * x per element. */
+enum { DIFF_IC, DIFF_K };
+
+static int
+diff_realize(Block *b)
+{
+	if (!bk_ic_fits(b))
+		return 0;
+	if (b->kind == BK_DISCRETEDERIVATIVE &&
+	    (!bk_needwidth(b, "gain", b->out_width[0]) || !bk_finite(b, "gain")))
+		return 0;
+	b->ft[0] = 1;
+	b->nd = b->out_width[0];
+	bk_valcoef(b, "ic");
+	if (b->kind == BK_DISCRETEDERIVATIVE)
+		bk_valcoef(b, "gain");
+	return 1;
+}
+
+/* u(n), weighted by K/T for DiscreteDerivative. */
+static const char *
+diff_weighted(Emit *e, const Block *b, int i)
+{
+	const char *u = emit_in(e, b, 0, i);
+	if (b->kind != BK_DISCRETEDERIVATIVE)
+		return u;
+	if (!coef_is(b, DIFF_K, i, 1))
+		u = xprintf("%s * %s", emit_coef(e, b, DIFF_K, i), u);
+	return xprintf("%s / %s", u, period(e, b));
+}
+
+static void
+diff_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	buf_printf(e->b, "%s - %s", diff_weighted(e, b, i), emit_mem(e, b, i));
+}
+
+static void
+diff_update(Emit *e, const Block *b)
+{
+	int i;
+	for (i = 0; i < b->nd; i++)
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
+		           diff_weighted(e, b, i));
+}
+
+const BlockOps bk_ops_DIFFERENCE = {
+	.ports = bk_ports_siso,
+	.widths = bk_ic_widths,
+	.realize = diff_realize,
+	.emit_output = diff_output,
+	.emit_minit = ic_minit,
+	.emit_update = diff_update,
+	.discrete = 1,
+};
+
+const BlockOps bk_ops_DISCRETEDERIVATIVE = {
+	.ports = bk_ports_siso,
+	.widths = bk_ic_widths,
+	.realize = diff_realize,
+	.emit_output = diff_output,
+	.emit_minit = ic_minit,
+	.emit_update = diff_update,
+	.discrete = 1,
+};
+
+/* ---- TappedDelay ------------------------------------------------------- */
+
+/* The last N samples of a scalar u, y = [u(n-N) ... u(n-1)] (order
+ * oldest) or [u(n-1) ... u(n-N)] (newest); ic for those before the
+ * first hit.  Memory: the Delay's shift register, oldest first. */
+static const char *const td_orders[] = {"oldest", "newest", NULL};
+
+static int
+td_ports(Block *b)
+{
+	if (bk_word(b, "order", td_orders) < 0)
+		return 0;
+	return bk_ports_siso(b);
+}
+
+static int
+td_widths(Block *b, int force)
+{
+	int n = 1;
+	(void)force;
+	if (!bk_intparam(b, "length", 1, &n))
+		return -1;
+	b->out_width[0] = n;
+	return 1;
+}
+
+static int
+td_realize(Block *b)
+{
+	int n = b->out_width[0];
+	if (b->in[0].width != 1) {
+		diag_error(b->in[0].loc, "wrong vector size: TappedDelay '%s' "
+		           "delays a scalar, its input has width %d", b->path,
+		           b->in[0].width);
+		return 0;
+	}
+	if (value_len(bk_pval(b, "ic")) != 1 &&
+	    value_len(bk_pval(b, "ic")) != n) {
+		diag_error(b->loc, "wrong vector size: parameter 'ic' of "
+		           "TappedDelay '%s' has %d elements, expected 1 or its "
+		           "length, %d", b->path, value_len(bk_pval(b, "ic")), n);
+		return 0;
+	}
+	if (!bk_finite(b, "ic"))
+		return 0;
+	b->ft[0] = 0;
+	b->nd = n;
+	bk_valcoef(b, "ic");
+	return 1;
+}
+
+/* ic is the output before the first hits, in the output's order. */
+static void
+td_minit(Emit *e, const Block *b, int i)
+{
+	if (bk_word(b, "order", td_orders) == 1)
+		i = b->nd - 1 - i;
+	bk_put(e, emit_coef(e, b, DELAY_IC, i));
+}
+
+static void
+td_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	if (bk_word(b, "order", td_orders) == 1)
+		i = b->nd - 1 - i;
+	bk_put(e, emit_mem(e, b, i));
+}
+
+const BlockOps bk_ops_TAPPEDDELAY = {
+	.ports = td_ports,
+	.widths = td_widths,
+	.realize = td_realize,
+	.emit_output = td_output,
+	.emit_minit = td_minit,
+	.emit_update = shift_update,
+	.discrete = 1,
+};
+
+/* Whether parameter `name` is a vector of finite values, or empty when
+ * empty_ok; reports it if not. */
+static int
+coef_vector(const Block *b, const char *name, int empty_ok)
+{
+	const Value *v = bk_pval(b, name);
+	if ((value_len(v) == 0 && !empty_ok) ||
+	    (value_len(v) > 0 && !value_is_vector(v))) {
+		diag_error(b->loc, "parameter '%s' of %s '%s' must be a vector of "
+		           "at least one element, not %dx%d", name, bk_typename(b),
+		           b->path, v->rows, v->cols);
+		return 0;
+	}
+	return bk_finite(b, name);
+}
+
+/* ---- DiscreteFIR ------------------------------------------------------- */
+
+/* y(n) = b0 u(n) + b1 u(n-1) + ... + bM u(n-M), elementwise: the Delay's
+ * shift register of M samples per element (memory j*w + i holds
+ * u(n - M + j)), all 0 at first.  Feedthrough unless b0 is a constant
+ * 0. */
+enum { FIR_NUM };
+
+static int
+fir_realize(Block *b)
+{
+	const Value *v = bk_pval(b, "num");
+	int n = value_len(v);
+
+	if (!coef_vector(b, "num", 0))
+		return 0;
+	b->ft[0] = !(term_is_const(v->e[0]) && v->e[0]->val == 0);
+	b->nd = (n - 1) * b->out_width[0];
+	bk_valcoef(b, "num");
+	return 1;
+}
+
+static void
+fir_output(Emit *e, const Block *b, int port, int i)
+{
+	int w = b->out_width[0], m = b->nd / w, k, first = 1;
+	(void)port;
+	if (b->ft[0])
+		emit_lin(e, &first, b, FIR_NUM, 0, emit_in(e, b, 0, i));
+	for (k = 1; k <= m; k++)   /* u(n-k) is memory (m - k) w + i */
+		if (!coef_is(b, FIR_NUM, k, 0.0))
+			emit_lin(e, &first, b, FIR_NUM, k,
+			         emit_mem(e, b, (m - k) * w + i));
+	if (first)
+		bk_put(e, "0.0");
+}
+
+const BlockOps bk_ops_DISCRETEFIR = {
+	.ports = bk_ports_siso,
+	.widths = bk_elementwise_widths,
+	.realize = fir_realize,
+	.emit_output = fir_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = shift_update,
+	.discrete = 1,
 };
 
 /* ---- ZeroOrderHold ------------------------------------------------------- */
@@ -318,6 +588,8 @@ dtf_update(Emit *e, const Block *b)
 {
 	int n = b->nd, j;
 
+	if (n == 0)   /* a gain: den of degree 0 */
+		return;
 	buf_puts(e->b, "\t{\n\t\tconst double next = ");
 	bk_tf_last(e, b, n, emit_mem);
 	buf_puts(e->b, ";\n");
@@ -331,6 +603,144 @@ const BlockOps bk_ops_DISCRETETRANSFERFCN = {
 	.ports = bk_ports_siso,
 	.widths = bk_width_one,
 	.realize = dtf_realize,
+	.emit_output = dtf_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = dtf_update,
+	.discrete = 1,
+};
+
+/* ---- DiscreteFilter, DiscreteZeroPole ----------------------------------- */
+
+/* Both become the DiscreteTransferFcn's realization.  DiscreteFilter's
+ * num and den are in ascending powers of z^-1, as Simulink's Discrete
+ * Filter writes them, den[0] normalising: padded with zeros at their
+ * end to the same length L, they are the coefficients of z^(L-1) ...
+ * z^0 of the same ratio.  DiscreteZeroPole's
+ * gain (z - z1)...(z - zm) / ((z - p1)...(z - pn)) is expanded into
+ * those polynomials; zeros and poles are real. */
+static int
+siso_scalar(const Block *b)
+{
+	if (b->in[0].width == 1)
+		return 1;
+	diag_error(b->in[0].loc, "wrong vector size: %s '%s' is single-input, "
+	           "its input has width %d", bk_typename(b), b->path,
+	           b->in[0].width);
+	return 0;
+}
+
+/* terms[0..n) with its leading constant zeros dropped, into *out. */
+static Term **
+lead_strip(Term **t, int n, int *out)
+{
+	while (n > 0 && term_is_const(t[0]) && t[0]->val == 0)
+		t++, n--;
+	*out = n;
+	return t;
+}
+
+/* The first n terms of v, then zeros to length l. */
+static Term **
+padded(const Value *v, int l)
+{
+	Term **t = xalloc((size_t)l * sizeof *t);
+	int i;
+	for (i = 0; i < l; i++)
+		t[i] = i < value_len(v) ? v->e[i] : term_const(0);
+	return t;
+}
+
+static int
+dfilter_realize(Block *b)
+{
+	const Value *vn = bk_pval(b, "num"), *vd = bk_pval(b, "den");
+	Term **num, **den;
+	int l, nn, nd;
+
+	b->ft[0] = 0;
+	if (!siso_scalar(b) || !coef_vector(b, "num", 0) ||
+	    !coef_vector(b, "den", 0))
+		return 0;
+	if (vd->e[0]->val == 0) {
+		diag_error(b->loc, "den(1) of DiscreteFilter '%s' is zero: it is "
+		           "the coefficient of z^0 that normalises the filter",
+		           b->path);
+		return 0;
+	}
+	l = value_len(vn) > value_len(vd) ? value_len(vn) : value_len(vd);
+	num = lead_strip(padded(vn, l), l, &nn);
+	den = lead_strip(padded(vd, l), l, &nd);
+	if (!bk_tf_terms(b, num, nn, den, nd))
+		return 0;
+	b->nd = b->nx;
+	b->nx = 0;
+	return 1;
+}
+
+/* The coefficients, descending, of k (z - r_1)...(z - r_n): n + 1. */
+static Term **
+expand(const Value *r, Term *k)
+{
+	int n = value_len(r), i, j;
+	Term **c = xalloc((size_t)(n + 1) * sizeof *c);
+
+	c[0] = k;
+	for (i = 0; i < n; i++) {          /* times (z - r_i) */
+		c[i + 1] = term_binary(TM_MUL, term_binary(TM_SUB, term_const(0),
+		                       r->e[i]), c[i]);
+		for (j = i; j >= 1; j--)
+			c[j] = term_binary(TM_SUB, c[j],
+			                   term_binary(TM_MUL, r->e[i], c[j - 1]));
+	}
+	return c;
+}
+
+static int
+dzp_realize(Block *b)
+{
+	const Value *vz = bk_pval(b, "zeros"), *vp = bk_pval(b, "poles");
+	Term **num, **den;
+	int nn, nd;
+
+	b->ft[0] = 0;
+	if (!siso_scalar(b) || !coef_vector(b, "zeros", 1) ||
+	    !coef_vector(b, "poles", 1) || !bk_needscalar(b, "gain") ||
+	    !bk_finite(b, "gain"))
+		return 0;
+	if (value_len(vz) > value_len(vp)) {
+		diag_error(b->loc, "DiscreteZeroPole '%s' is improper: it has %d "
+		           "zeros but %d pole%s", b->path, value_len(vz),
+		           value_len(vp), value_len(vp) == 1 ? "" : "s");
+		diag_note(b->loc, "it would need inputs from the future; add poles "
+		          "(at 0 for pure delays) so that there are no more zeros "
+		          "than poles");
+		return 0;
+	}
+	num = lead_strip(expand(vz, bk_pval(b, "gain")->e[0]), value_len(vz) + 1,
+	                 &nn);
+	den = expand(vp, term_const(1));
+	nd = value_len(vp) + 1;
+	if (!bk_tf_terms(b, num, nn, den, nd))
+		return 0;
+	b->nd = b->nx;
+	b->nx = 0;
+	return 1;
+}
+
+const BlockOps bk_ops_DISCRETEFILTER = {
+	.ports = bk_ports_siso,
+	.widths = bk_width_one,
+	.realize = dfilter_realize,
+	.emit_output = dtf_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = dtf_update,
+	.discrete = 1,
+};
+
+const BlockOps bk_ops_DISCRETEZEROPOLE = {
+	.ports = bk_ports_siso,
+	.widths = bk_width_one,
+	.realize = dzp_realize,
 	.emit_output = dtf_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = dtf_update,

@@ -17,6 +17,7 @@ add_test(NAME scale_split
           ${_d}/tests/traces/lane_oscillators.xml
           ${_d}/tests/traces/limited_integrators.xml
           ${_d}/tests/blocks/discrete/discrete_zoo.xml
+          ${_d}/tests/blocks/discrete/delay_zoo.xml
           ${_d}/tests/blocks/discrete/enabled_zoo.xml
           ${_d}/tests/blocks/discrete/held_cut.xml
           ${_d}/tests/blocks/discrete/reposition.xml

@@ -11,6 +11,16 @@ add_test(NAME golden_discrete_zoo
   COMMAND ${_golden} $<TARGET_FILE:discrete_zoo> $<TARGET_FILE:tracecmp>
           ${CMAKE_CURRENT_SOURCE_DIR}/discrete_zoo_ref.csv 1e-12 0)
 
+# Delay, Difference, DiscreteDerivative, TappedDelay, DiscreteFIR,
+# DiscreteFilter and DiscreteZeroPole against delay_zoo_ref.py: closed
+# forms for the delays, scipy.signal.lfilter for the filters (a direct
+# form other than blockc's controllable canonical one, so rounding
+# differs): 1e-12.
+blockc_add_model(NAME delay_zoo DIAGRAM delay_zoo.xml)
+add_test(NAME golden_delay_zoo
+  COMMAND ${_golden} $<TARGET_FILE:delay_zoo> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/delay_zoo_ref.csv 1e-12 0)
+
 # The 50 Hz controller and the 1 kHz plant against the exact
 # discretization: the difference is rk4's error on the plant, 1e-13
 # measured; 1e-10 allowed.  CVODE (with blockc's own update at every
@@ -28,7 +38,8 @@ add_test(NAME golden_digital_pid_cvode
 if(TARGET brt_batch)
   foreach(case
       "digital_pid;${PROJECT_SOURCE_DIR}/diagrams/digital_pid.xml;kp=0.5:1.2:4;kp=%s"
-      "discrete_zoo;${CMAKE_CURRENT_SOURCE_DIR}/discrete_zoo.xml;g=1:3:3;g=%s")
+      "discrete_zoo;${CMAKE_CURRENT_SOURCE_DIR}/discrete_zoo.xml;g=1:3:3;g=%s"
+      "delay_zoo;${CMAKE_CURRENT_SOURCE_DIR}/delay_zoo.xml;g=1:3:3;g=%s")
     list(GET case 0 m)
     list(GET case 1 d)
     list(GET case 2 sweep)
@@ -51,7 +62,7 @@ endif()
 # start of every step, and exact coupling is the single process byte for
 # byte (tests/mpi/exact.sh): digital_pid over its own partition (the
 # controller on rank 1, built in diagrams/) and over 2 ranks that blockc
-# chooses, discrete_zoo over 2 that blockc chooses, and held_cut, whose
+# chooses, discrete_zoo and delay_zoo over 2 that blockc chooses, and held_cut, whose
 # partition puts memory on both sides of the cut (in the derivatives'
 # exchange and in the update's).  Decoupled coupling delays only the
 # derivatives' signals, the update and the outputs stay exact: with its
@@ -66,8 +77,11 @@ if(TARGET brt_mpi)
   blockc_add_mpi_model(NAME discrete_zoo DIAGRAM discrete_zoo.xml RANKS 2
     EXECUTABLE discrete_zoo_auto2)
   blockc_add_mpi_model(NAME held_cut DIAGRAM held_cut.xml)
+  blockc_add_mpi_model(NAME delay_zoo DIAGRAM delay_zoo.xml RANKS 2
+    EXECUTABLE delay_zoo_auto2)
   foreach(case "digital_pid;digital_pid_mpi" "digital_pid;digital_pid_auto2"
-               "discrete_zoo;discrete_zoo_auto2" "held_cut;held_cut_mpi")
+               "discrete_zoo;discrete_zoo_auto2" "held_cut;held_cut_mpi"
+               "delay_zoo;delay_zoo_auto2")
     list(GET case 0 single)
     list(GET case 1 exe)
     add_test(NAME mpi_exact_${exe}

@@ -1,0 +1,60 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  The delays, differences and digital filters of issue 18 (Delay,
+  Difference, DiscreteDerivative, TappedDelay, DiscreteFIR,
+  DiscreteFilter, DiscreteZeroPole) at two discrete rates, one with an
+  offset, sampling continuous sines; the last column, the sine itself,
+  keeps the Mux continuous, so that the trace shows every hit.  The reference, delay_zoo_ref.csv,
+  comes from delay_zoo_ref.py: closed forms for the delays and
+  differences, scipy.signal.lfilter for the filters (zpk2tf for the
+  zero-pole one), not blockc.
+-->
+<diagram name="delay_zoo">
+  <solver method="rk4" step="0.01" stop="1"/>
+  <param name="g" value="2"/>
+  <block type="Sine" name="src" frequency="3"/>
+  <block type="Sine" name="fast" frequency="7" phase="0.5"/>
+  <block type="Mux" name="pair" inputs="2"/>
+  <block type="Delay" name="d3" length="3" ic="0.25" sample="0.05"/>
+  <block type="Delay" name="dvec" length="2" ic="[1 2]" sample="0.02"/>
+  <block type="Difference" name="diff" ic="0.1" sample="0.05"/>
+  <block type="DiscreteDerivative" name="dd" gain="g" ic="0.3" sample="0.02"/>
+  <block type="TappedDelay" name="td" length="3" ic="[1 2 3]" order="newest" sample="0.05"/>
+  <block type="TappedDelay" name="tdo" length="2" ic="-1" sample="[0.05 0.02]"/>
+  <block type="DiscreteFIR" name="fir" num="[0.5 0.3 -0.2]" sample="0.02"/>
+  <block type="DiscreteFIR" name="fir0" num="[0 1 0.5]" sample="[0.05 0.02]"/>
+  <block type="DiscreteFilter" name="filt" num="[0.2 0.3]" den="[2 -0.8 0.3]" sample="0.02"/>
+  <block type="DiscreteFilter" name="filt2" num="[1 0.5 0.25]" den="[1 -0.5]" sample="0.05"/>
+  <block type="DiscreteZeroPole" name="zp" zeros="0.5" poles="[0.9 -0.3]" gain="1.5" sample="0.02"/>
+  <block type="DiscreteZeroPole" name="zp2" zeros="[-1 0.2]" poles="[0.8 0.5]" gain="0.7" sample="0.05"/>
+  <block type="Mux" name="all" inputs="13"/>
+  <block type="Outport" name="y"/>
+  <line from="src" to="pair:1"/>
+  <line from="fast" to="pair:2"/>
+  <line from="src" to="d3"/>
+  <line from="pair" to="dvec"/>
+  <line from="src" to="diff"/>
+  <line from="src" to="dd"/>
+  <line from="src" to="td"/>
+  <line from="fast" to="tdo"/>
+  <line from="src" to="fir"/>
+  <line from="pair" to="fir0"/>
+  <line from="src" to="filt"/>
+  <line from="src" to="filt2"/>
+  <line from="fast" to="zp"/>
+  <line from="src" to="zp2"/>
+  <line from="d3" to="all:1"/>
+  <line from="dvec" to="all:2"/>
+  <line from="diff" to="all:3"/>
+  <line from="dd" to="all:4"/>
+  <line from="td" to="all:5"/>
+  <line from="tdo" to="all:6"/>
+  <line from="fir" to="all:7"/>
+  <line from="fir0" to="all:8"/>
+  <line from="filt" to="all:9"/>
+  <line from="filt2" to="all:10"/>
+  <line from="zp" to="all:11"/>
+  <line from="zp2" to="all:12"/>
+  <line from="src" to="all:13"/>
+  <line from="all" to="y"/>
+</diagram>
