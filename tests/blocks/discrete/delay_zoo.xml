@@ -3,11 +3,12 @@
   The delays, differences and digital filters of issue 18 (Delay,
   Difference, DiscreteDerivative, TappedDelay, DiscreteFIR,
   DiscreteFilter, DiscreteZeroPole) at two discrete rates, one with an
-  offset, sampling continuous sines; the last column, the sine itself,
-  keeps the Mux continuous, so that the trace shows every hit.  The reference, delay_zoo_ref.csv,
-  comes from delay_zoo_ref.py: closed forms for the delays and
-  differences, scipy.signal.lfilter for the filters (zpk2tf for the
-  zero-pole one), not blockc.
+  offset, sampling continuous sines, some coefficients depending on the
+  param g (swept by the batch test).  The last column, the sine itself,
+  keeps the Mux continuous, so that the trace shows every hit.  The
+  reference, delay_zoo_ref.csv, comes from delay_zoo_ref.py (at g = 2):
+  closed forms for the delays and differences, scipy.signal.lfilter for
+  the filters (zpk2tf for the zero-pole one), not blockc.
 -->
 <diagram name="delay_zoo">
   <solver method="rk4" step="0.01" stop="1"/>
@@ -21,11 +22,11 @@
   <block type="DiscreteDerivative" name="dd" gain="g" ic="0.3" sample="0.02"/>
   <block type="TappedDelay" name="td" length="3" ic="[1 2 3]" order="newest" sample="0.05"/>
   <block type="TappedDelay" name="tdo" length="2" ic="-1" sample="[0.05 0.02]"/>
-  <block type="DiscreteFIR" name="fir" num="[0.5 0.3 -0.2]" sample="0.02"/>
+  <block type="DiscreteFIR" name="fir" num="[0.5 0.3 -0.1*g]" sample="0.02"/>
   <block type="DiscreteFIR" name="fir0" num="[0 1 0.5]" sample="[0.05 0.02]"/>
-  <block type="DiscreteFilter" name="filt" num="[0.2 0.3]" den="[2 -0.8 0.3]" sample="0.02"/>
+  <block type="DiscreteFilter" name="filt" num="[0.2 0.3]" den="[g -0.8 0.3]" sample="0.02"/>
   <block type="DiscreteFilter" name="filt2" num="[1 0.5 0.25]" den="[1 -0.5]" sample="0.05"/>
-  <block type="DiscreteZeroPole" name="zp" zeros="0.5" poles="[0.9 -0.3]" gain="1.5" sample="0.02"/>
+  <block type="DiscreteZeroPole" name="zp" zeros="0.5" poles="[0.9 -0.3]" gain="0.75*g" sample="0.02"/>
   <block type="DiscreteZeroPole" name="zp2" zeros="[-1 0.2]" poles="[0.8 0.5]" gain="0.7" sample="0.05"/>
   <block type="Mux" name="all" inputs="13"/>
   <block type="Outport" name="y"/>

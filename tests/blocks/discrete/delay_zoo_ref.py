@@ -92,15 +92,15 @@ u = sample(fast, 5, 2)
 cols.append(held(5, 2, np.column_stack([delayed(u, j, lambda b: -1.0)
                                         for j in (2, 1)]), [-1.0, -1.0]))
 # DiscreteFIR fir, 0.02 s
-cols.append(held(2, 0, signal.lfilter([0.5, 0.3, -0.2], [1.0],
+cols.append(held(2, 0, signal.lfilter([0.5, 0.3, -0.1 * g], [1.0],
                                       sample(src, 2)), [0.0]))
 # DiscreteFIR fir0 on [src fast], 0.05 s from 0.02 s
 b0 = [0.0, 1.0, 0.5]
 cols.append(held(5, 2, np.column_stack(
     [signal.lfilter(b0, [1.0], sample(src, 5, 2)),
      signal.lfilter(b0, [1.0], sample(fast, 5, 2))]), [0.0, 0.0]))
-# DiscreteFilter filt (den[0] = 2 normalises), 0.02 s
-cols.append(held(2, 0, signal.lfilter([0.2, 0.3], [2.0, -0.8, 0.3],
+# DiscreteFilter filt (den[0] = g normalises), 0.02 s
+cols.append(held(2, 0, signal.lfilter([0.2, 0.3], [g, -0.8, 0.3],
                                       sample(src, 2)), [0.0]))
 # DiscreteFilter filt2 (num longer than den), 0.05 s
 cols.append(held(5, 0, signal.lfilter([1.0, 0.5, 0.25], [1.0, -0.5],
@@ -114,7 +114,7 @@ def zpk_filter(z, p, k, u):
 
 
 # DiscreteZeroPole zp on fast, 0.02 s; zp2 on src, 0.05 s
-cols.append(held(2, 0, zpk_filter([0.5], [0.9, -0.3], 1.5,
+cols.append(held(2, 0, zpk_filter([0.5], [0.9, -0.3], 0.75 * g,
                                   sample(fast, 2)), [0.0]))
 cols.append(held(5, 0, zpk_filter([-1.0, 0.2], [0.8, 0.5], 0.7,
                                   sample(src, 5)), [0.0]))
