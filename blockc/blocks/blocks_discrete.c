@@ -108,7 +108,10 @@ const BlockOps bk_ops_MEMORY = {
  * element.  Memory: sample j of element i at j*w + i, j = 0 the oldest
  * (u(n - N)), j = N - 1 the newest (u(n - 1)); the update shifts each
  * down by one, oldest first, so that each is read before it is
- * overwritten, and stores u(n) last. */
+ * overwritten, and stores u(n) last.  With a reset input r (width 1 or
+ * w), a reset of element i at hit n sets its register to ic first (so
+ * y(n) = ic), and r(n) is kept after the register, for edge detection,
+ * as the DiscreteIntegrator keeps it. */
 static int
 delay_n(const Block *b)
 {
@@ -119,39 +122,99 @@ delay_n(const Block *b)
 }
 
 static int
+delayn_ports(Block *b)
+{
+	int r = bk_word(b, "reset", bk_resets);
+	if (r < 0)
+		return 0;
+	b->nin = r == RS_NONE ? 1 : 2;
+	b->nout = 1;
+	return 1;
+}
+
+static int
 delayn_realize(Block *b)
 {
-	int n = delay_n(b);
+	int n = delay_n(b), w = b->out_width[0];
 	if (!n || !bk_ic_fits(b))
 		return 0;
+	if (b->nin == 2 && b->in[1].width != 1 && b->in[1].width != w) {
+		diag_error(b->in[1].loc, "wrong vector size: the reset input of "
+		           "Delay '%s' has width %d, expected 1 or %d", b->path,
+		           b->in[1].width, w);
+		return 0;
+	}
 	b->ft[0] = 0;
-	b->nd = n * b->out_width[0];
+	if (b->nin == 2)
+		b->ft[1] = 1;
+	b->nd = n * w + (b->nin == 2 ? b->in[1].width : 0);
 	bk_valcoef(b, "ic");
 	return 1;
 }
 
-/* Memory element i holds ic of its signal element (i mod w). */
+/* The number of memory elements of the shift register (the rest, the
+ * previous reset input). */
+static int
+reg_len(const Block *b)
+{
+	return b->kind == BK_DELAY && b->nin == 2 ? b->nd - b->in[1].width
+	                                          : b->nd;
+}
+
+/* The condition, as C, under which Delay b's element i resets now. */
+static const char *
+delay_resetting(Emit *e, const Block *b, int i)
+{
+	int j = b->in[1].width == 1 ? 0 : i;
+	return bk_edge(bk_word(b, "reset", bk_resets), emit_in(e, b, 1, j),
+	               emit_mem(e, b, reg_len(b) + j));
+}
+
+static void
+delayn_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	if (b->nin == 2)
+		buf_printf(e->b, "%s ? %s : %s", delay_resetting(e, b, i),
+		           emit_coef(e, b, DELAY_IC, i), emit_mem(e, b, i));
+	else
+		bk_put(e, emit_mem(e, b, i));
+}
+
+/* Memory element i of the register holds ic of its signal element
+ * (i mod w); the previous reset input starts at 0. */
 static void
 ic_wrapped_minit(Emit *e, const Block *b, int i)
 {
-	bk_put(e, emit_coef(e, b, DELAY_IC, i % b->out_width[0]));
+	if (i >= reg_len(b))
+		bk_put(e, "0.0");
+	else
+		bk_put(e, emit_coef(e, b, DELAY_IC, i % b->out_width[0]));
 }
 
 static void
 shift_update(Emit *e, const Block *b)
 {
-	int w = b->in[0].width, i;
-	for (i = 0; i < b->nd; i++)
+	int w = b->in[0].width, n = reg_len(b), i;
+	for (i = 0; i < n; i++) {
+		const char *v = i + w < n ? emit_mem(e, b, i + w)
+		                          : emit_in(e, b, 0, i + w - n);
+		if (b->kind == BK_DELAY && b->nin == 2 && i + w < n)
+			v = xprintf("%s ? %s : %s", delay_resetting(e, b, i % w),
+			            emit_coef(e, b, DELAY_IC, i % w), v);
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i), v);
+	}
+	/* the conditions above read the previous reset input: stored last */
+	for (i = n; i < b->nd; i++)
 		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
-		           i + w < b->nd ? emit_mem(e, b, i + w)
-		                         : emit_in(e, b, 0, i + w - b->nd));
+		           emit_in(e, b, 1, i - n));
 }
 
 const BlockOps bk_ops_DELAY = {
-	.ports = bk_ports_siso,
+	.ports = delayn_ports,
 	.widths = bk_ic_widths,
 	.realize = delayn_realize,
-	.emit_output = mem_output,
+	.emit_output = delayn_output,
 	.emit_minit = ic_wrapped_minit,
 	.emit_update = shift_update,
 	.discrete = 1,

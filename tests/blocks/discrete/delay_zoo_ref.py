@@ -16,7 +16,7 @@ feedthrough shows its initial memory.
 - DiscreteZeroPole: scipy.signal.zpk2tf, then lfilter with b padded at
   its front to the length of a (descending powers of z to z^-1).
 
-Writes delay_zoo_ref.csv (%.17g), columns y[1]..y[18] in the order of
+Writes delay_zoo_ref.csv (%.17g), columns y[1]..y[19] in the order of
 the diagram's Mux.  Run with Debian's python3 (python3-numpy,
 python3-scipy): /usr/bin/python3 delay_zoo_ref.py
 """
@@ -119,6 +119,27 @@ cols.append(held(2, 0, zpk_filter([0.5], [0.9, -0.3], 0.75 * g,
 cols.append(held(5, 0, zpk_filter([-1.0, 0.2], [0.8, 0.5], 0.7,
                                   sample(src, 5)), [0.0]))
 cols.append(src(t).reshape(-1, 1))
+
+
+def edge(now, before):
+    """Simulink's rising or falling edge (reset="either")."""
+    rising = (now > 0 and before <= 0) or (now == 0 and before < 0)
+    falling = (now < 0 and before >= 0) or (now == 0 and before > 0)
+    return rising or falling
+
+
+# Delay dreset: length 2, ic 0.5, 0.05 s, reset="either" by fast: a
+# reset at hit n makes both delayed samples ic, so y(n) = ic, and the
+# register then takes u(n); r(-1) = 0.
+u, r = sample(src, 5), sample(fast, 5)
+last = -1       # the hit of the last reset, if any
+seq = []
+for n in range(len(u)):
+    if edge(r[n], r[n - 1] if n > 0 else 0.0):
+        last = n
+    # u(n - 2) unless a reset at n - 1 or n put ic there
+    seq.append(u[n - 2] if n >= 2 and last < n - 1 else 0.5)
+cols.append(held(5, 0, seq, [0.0]))
 
 y = np.hstack(cols)
 with open("delay_zoo_ref.csv", "w") as f:
