@@ -20,7 +20,7 @@ add_custom_command(
 add_library(blockc_core STATIC
   util.c diag.c
   front/read.c front/check.c front/expr.c front/elaborate.c front/names.c
-  blocks/blocklib.c blocks/blocks.c blocks/blocks_discrete.c
+  blocks/blocklib.c blocks/blocks.c blocks/blocks_discrete.c blocks/blocks_discrete2.c
   blocks/blocks_lookup.c blocks/lookup_pp.c blocks/lookup_csv.c
   blocks/blocks_nonlinear.c blocks/blocks_env.c blocks/blocks_6dof.c
   passes/sort.c passes/rates.c passes/lanes.c passes/need.c

@@ -7,6 +7,7 @@
  *
  *   blocks.c           sources, math, continuous, ports and routing
  *   blocks_discrete.c  discrete-time blocks (memory updated at sample hits)
+ *   blocks_discrete2.c delays, differences and FIR filters (shift registers)
  *   blocks_nonlinear.c nonlinear and logic blocks
  *   blocks_lookup.c    lookup tables and splines
  *

@@ -65,6 +65,13 @@ int bk_ic_widths(Block *b, int force);
 int bk_ic_fits(const Block *b);
 void bk_zero_init(Emit *e, const Block *b, int i);  /* "0.0" */
 
+/* The sample period of b's discrete rate, as a C literal
+ * (blocks_discrete.c). */
+const char *bk_period(Emit *e, const Block *b);
+/* Whether parameter `name` is a vector of finite values, or empty when
+ * empty_ok; reports it if not (blocks_discrete.c). */
+int bk_coefvector(const Block *b, const char *name, int empty_ok);
+
 /* The index of text parameter `param` of b in the NULL-terminated
  * words, or -1 after reporting that it is none of them. */
 int bk_word(const Block *b, const char *param, const char *const *words);

@@ -1,9 +1,9 @@
 /*
  * blocks_discrete.c - the blocks with memory: discrete-time blocks
- * (UnitDelay, Delay, TappedDelay, Difference, DiscreteDerivative,
- * DiscreteFIR, ZeroOrderHold, DiscreteIntegrator, DiscreteTransferFcn,
- * DiscreteFilter, DiscreteZeroPole, DiscreteStateSpace) and those that remember their last major step
- * (Memory, Relay, RateLimiter).
+ * (UnitDelay, ZeroOrderHold, DiscreteIntegrator, DiscreteTransferFcn,
+ * DiscreteFilter, DiscreteZeroPole, DiscreteStateSpace) and those that
+ * remember their last major step (Memory, Relay, RateLimiter); the
+ * delays and differences are in blocks_discrete2.c.
  *
  * Their memory (Block.nd doubles) changes only in the model's update, at
  * the block's sample hits (rates.c): the output expressions read it, the
@@ -30,9 +30,8 @@ own(Emit *e, const Block *b, int i)
 	return b->out_width[0] == 1 ? y : xprintf("%s[%d]", y, i);
 }
 
-/* The sample period of b's rate, as a C literal. */
-static const char *
-period(Emit *e, const Block *b)
+const char *
+bk_period(Emit *e, const Block *b)
 {
 	Buf s = {0};
 	const char *r;
@@ -100,338 +99,6 @@ const BlockOps bk_ops_MEMORY = {
 	.emit_output = mem_output,
 	.emit_minit = ic_minit,
 	.emit_update = delay_update,
-};
-
-/* ---- Delay ------------------------------------------------------------- */
-
-/* y(n) = u(n - N), ic for n < N: a shift register of N samples per
- * element.  Memory: sample j of element i at j*w + i, j = 0 the oldest
- * (u(n - N)), j = N - 1 the newest (u(n - 1)); the update shifts each
- * down by one, oldest first, so that each is read before it is
- * overwritten, and stores u(n) last.  With a reset input r (width 1 or
- * w), a reset of element i at hit n sets its register to ic first (so
- * y(n) = ic), and r(n) is kept after the register, for edge detection,
- * as the DiscreteIntegrator keeps it. */
-static int
-delay_n(const Block *b)
-{
-	int n = 1;
-	if (!bk_intparam(b, "length", 1, &n))
-		return 0;
-	return n;
-}
-
-static int
-delayn_ports(Block *b)
-{
-	int r = bk_word(b, "reset", bk_resets);
-	if (r < 0)
-		return 0;
-	b->nin = r == RS_NONE ? 1 : 2;
-	b->nout = 1;
-	return 1;
-}
-
-static int
-delayn_realize(Block *b)
-{
-	int n = delay_n(b), w = b->out_width[0];
-	if (!n || !bk_ic_fits(b))
-		return 0;
-	if (b->nin == 2 && b->in[1].width != 1 && b->in[1].width != w) {
-		diag_error(b->in[1].loc, "wrong vector size: the reset input of "
-		           "Delay '%s' has width %d, expected 1 or %d", b->path,
-		           b->in[1].width, w);
-		return 0;
-	}
-	b->ft[0] = 0;
-	if (b->nin == 2)
-		b->ft[1] = 1;
-	b->nd = n * w + (b->nin == 2 ? b->in[1].width : 0);
-	bk_valcoef(b, "ic");
-	return 1;
-}
-
-/* The number of memory elements of the shift register (the rest, the
- * previous reset input). */
-static int
-reg_len(const Block *b)
-{
-	return b->kind == BK_DELAY && b->nin == 2 ? b->nd - b->in[1].width
-	                                          : b->nd;
-}
-
-/* The condition, as C, under which Delay b's element i resets now. */
-static const char *
-delay_resetting(Emit *e, const Block *b, int i)
-{
-	int j = b->in[1].width == 1 ? 0 : i;
-	return bk_edge(bk_word(b, "reset", bk_resets), emit_in(e, b, 1, j),
-	               emit_mem(e, b, reg_len(b) + j));
-}
-
-static void
-delayn_output(Emit *e, const Block *b, int port, int i)
-{
-	(void)port;
-	if (b->nin == 2)
-		buf_printf(e->b, "%s ? %s : %s", delay_resetting(e, b, i),
-		           emit_coef(e, b, DELAY_IC, i), emit_mem(e, b, i));
-	else
-		bk_put(e, emit_mem(e, b, i));
-}
-
-/* Memory element i of the register holds ic of its signal element
- * (i mod w); the previous reset input starts at 0. */
-static void
-ic_wrapped_minit(Emit *e, const Block *b, int i)
-{
-	if (i >= reg_len(b))
-		bk_put(e, "0.0");
-	else
-		bk_put(e, emit_coef(e, b, DELAY_IC, i % b->out_width[0]));
-}
-
-static void
-shift_update(Emit *e, const Block *b)
-{
-	int w = b->in[0].width, n = reg_len(b), i;
-	for (i = 0; i < n; i++) {
-		const char *v = i + w < n ? emit_mem(e, b, i + w)
-		                          : emit_in(e, b, 0, i + w - n);
-		if (b->kind == BK_DELAY && b->nin == 2 && i + w < n)
-			v = xprintf("%s ? %s : %s", delay_resetting(e, b, i % w),
-			            emit_coef(e, b, DELAY_IC, i % w), v);
-		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i), v);
-	}
-	/* the conditions above read the previous reset input: stored last */
-	for (i = n; i < b->nd; i++)
-		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
-		           emit_in(e, b, 1, i - n));
-}
-
-const BlockOps bk_ops_DELAY = {
-	.ports = delayn_ports,
-	.widths = bk_ic_widths,
-	.realize = delayn_realize,
-	.emit_output = delayn_output,
-	.emit_minit = ic_wrapped_minit,
-	.emit_update = shift_update,
-	.discrete = 1,
-};
-
-/* ---- Difference, DiscreteDerivative --------------------------------------- */
-
-/* Difference: y(n) = u(n) - x(n), x(n+1) = u(n), x(0) = ic.
- * DiscreteDerivative, as Simulink writes it: y(n) = K u(n)/T - x(n),
- * x(n+1) = K u(n)/T, x(0) = ic, the previous weighted input.  Memory:
- * x per element. */
-enum { DIFF_IC, DIFF_K };
-
-static int
-diff_realize(Block *b)
-{
-	if (!bk_ic_fits(b))
-		return 0;
-	if (b->kind == BK_DISCRETEDERIVATIVE &&
-	    (!bk_needwidth(b, "gain", b->out_width[0]) || !bk_finite(b, "gain")))
-		return 0;
-	b->ft[0] = 1;
-	b->nd = b->out_width[0];
-	bk_valcoef(b, "ic");
-	if (b->kind == BK_DISCRETEDERIVATIVE)
-		bk_valcoef(b, "gain");
-	return 1;
-}
-
-/* u(n), weighted by K/T for DiscreteDerivative. */
-static const char *
-diff_weighted(Emit *e, const Block *b, int i)
-{
-	const char *u = emit_in(e, b, 0, i);
-	if (b->kind != BK_DISCRETEDERIVATIVE)
-		return u;
-	if (!coef_is(b, DIFF_K, i, 1))
-		u = xprintf("%s * %s", emit_coef(e, b, DIFF_K, i), u);
-	return xprintf("%s / %s", u, period(e, b));
-}
-
-static void
-diff_output(Emit *e, const Block *b, int port, int i)
-{
-	(void)port;
-	buf_printf(e->b, "%s - %s", diff_weighted(e, b, i), emit_mem(e, b, i));
-}
-
-static void
-diff_update(Emit *e, const Block *b)
-{
-	int i;
-	for (i = 0; i < b->nd; i++)
-		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
-		           diff_weighted(e, b, i));
-}
-
-const BlockOps bk_ops_DIFFERENCE = {
-	.ports = bk_ports_siso,
-	.widths = bk_ic_widths,
-	.realize = diff_realize,
-	.emit_output = diff_output,
-	.emit_minit = ic_minit,
-	.emit_update = diff_update,
-	.discrete = 1,
-};
-
-const BlockOps bk_ops_DISCRETEDERIVATIVE = {
-	.ports = bk_ports_siso,
-	.widths = bk_ic_widths,
-	.realize = diff_realize,
-	.emit_output = diff_output,
-	.emit_minit = ic_minit,
-	.emit_update = diff_update,
-	.discrete = 1,
-};
-
-/* ---- TappedDelay ------------------------------------------------------- */
-
-/* The last N samples of a scalar u, y = [u(n-N) ... u(n-1)] (order
- * oldest) or [u(n-1) ... u(n-N)] (newest); ic for those before the
- * first hit.  Memory: the Delay's shift register, oldest first. */
-static const char *const td_orders[] = {"oldest", "newest", NULL};
-
-static int
-td_ports(Block *b)
-{
-	if (bk_word(b, "order", td_orders) < 0)
-		return 0;
-	return bk_ports_siso(b);
-}
-
-static int
-td_widths(Block *b, int force)
-{
-	int n = 1;
-	(void)force;
-	if (!bk_intparam(b, "length", 1, &n))
-		return -1;
-	b->out_width[0] = n;
-	return 1;
-}
-
-static int
-td_realize(Block *b)
-{
-	int n = b->out_width[0];
-	if (b->in[0].width != 1) {
-		diag_error(b->in[0].loc, "wrong vector size: TappedDelay '%s' "
-		           "delays a scalar, its input has width %d", b->path,
-		           b->in[0].width);
-		return 0;
-	}
-	if (value_len(bk_pval(b, "ic")) != 1 &&
-	    value_len(bk_pval(b, "ic")) != n) {
-		diag_error(b->loc, "wrong vector size: parameter 'ic' of "
-		           "TappedDelay '%s' has %d elements, expected 1 or its "
-		           "length, %d", b->path, value_len(bk_pval(b, "ic")), n);
-		return 0;
-	}
-	if (!bk_finite(b, "ic"))
-		return 0;
-	b->ft[0] = 0;
-	b->nd = n;
-	bk_valcoef(b, "ic");
-	return 1;
-}
-
-/* ic is the output before the first hits, in the output's order. */
-static void
-td_minit(Emit *e, const Block *b, int i)
-{
-	if (bk_word(b, "order", td_orders) == 1)
-		i = b->nd - 1 - i;
-	bk_put(e, emit_coef(e, b, DELAY_IC, i));
-}
-
-static void
-td_output(Emit *e, const Block *b, int port, int i)
-{
-	(void)port;
-	if (bk_word(b, "order", td_orders) == 1)
-		i = b->nd - 1 - i;
-	bk_put(e, emit_mem(e, b, i));
-}
-
-const BlockOps bk_ops_TAPPEDDELAY = {
-	.ports = td_ports,
-	.widths = td_widths,
-	.realize = td_realize,
-	.emit_output = td_output,
-	.emit_minit = td_minit,
-	.emit_update = shift_update,
-	.discrete = 1,
-};
-
-/* Whether parameter `name` is a vector of finite values, or empty when
- * empty_ok; reports it if not. */
-static int
-coef_vector(const Block *b, const char *name, int empty_ok)
-{
-	const Value *v = bk_pval(b, name);
-	if ((value_len(v) == 0 && !empty_ok) ||
-	    (value_len(v) > 0 && !value_is_vector(v))) {
-		diag_error(b->loc, "parameter '%s' of %s '%s' must be a vector of "
-		           "at least one element, not %dx%d", name, bk_typename(b),
-		           b->path, v->rows, v->cols);
-		return 0;
-	}
-	return bk_finite(b, name);
-}
-
-/* ---- DiscreteFIR ------------------------------------------------------- */
-
-/* y(n) = b0 u(n) + b1 u(n-1) + ... + bM u(n-M), elementwise: the Delay's
- * shift register of M samples per element (memory j*w + i holds
- * u(n - M + j)), all 0 at first.  Feedthrough unless b0 is a constant
- * 0. */
-enum { FIR_NUM };
-
-static int
-fir_realize(Block *b)
-{
-	const Value *v = bk_pval(b, "num");
-	int n = value_len(v);
-
-	if (!coef_vector(b, "num", 0))
-		return 0;
-	b->ft[0] = !(term_is_const(v->e[0]) && v->e[0]->val == 0);
-	b->nd = (n - 1) * b->out_width[0];
-	bk_valcoef(b, "num");
-	return 1;
-}
-
-static void
-fir_output(Emit *e, const Block *b, int port, int i)
-{
-	int w = b->out_width[0], m = b->nd / w, k, first = 1;
-	(void)port;
-	if (b->ft[0])
-		emit_lin(e, &first, b, FIR_NUM, 0, emit_in(e, b, 0, i));
-	for (k = 1; k <= m; k++)   /* u(n-k) is memory (m - k) w + i */
-		if (!coef_is(b, FIR_NUM, k, 0.0))
-			emit_lin(e, &first, b, FIR_NUM, k,
-			         emit_mem(e, b, (m - k) * w + i));
-	if (first)
-		bk_put(e, "0.0");
-}
-
-const BlockOps bk_ops_DISCRETEFIR = {
-	.ports = bk_ports_siso,
-	.widths = bk_elementwise_widths,
-	.realize = fir_realize,
-	.emit_output = fir_output,
-	.emit_minit = bk_zero_init,
-	.emit_update = shift_update,
-	.discrete = 1,
 };
 
 /* ---- ZeroOrderHold ------------------------------------------------------- */
@@ -562,7 +229,7 @@ static const char *
 di_step(Emit *e, const Block *b, int i, int method)
 {
 	const char *kt = method == DI_TRAPEZOIDAL
-	                 ? xprintf("0.5 * %s", period(e, b)) : period(e, b);
+	                 ? xprintf("0.5 * %s", bk_period(e, b)) : bk_period(e, b);
 	if (!coef_is(b, DI_K, i, 1))
 		kt = xprintf("%s * %s", emit_coef(e, b, DI_K, i), kt);
 	return xprintf("%s * %s", kt, emit_in(e, b, 0, i));
@@ -692,6 +359,20 @@ siso_scalar(const Block *b)
 	return 0;
 }
 
+int
+bk_coefvector(const Block *b, const char *name, int empty_ok)
+{
+	const Value *v = bk_pval(b, name);
+	if ((value_len(v) == 0 && !empty_ok) ||
+	    (value_len(v) > 0 && !value_is_vector(v))) {
+		diag_error(b->loc, "parameter '%s' of %s '%s' must be a vector of "
+		           "at least one element, not %dx%d", name, bk_typename(b),
+		           b->path, v->rows, v->cols);
+		return 0;
+	}
+	return bk_finite(b, name);
+}
+
 /* terms[0..n) with its leading constant zeros dropped, into *out. */
 static Term **
 lead_strip(Term **t, int n, int *out)
@@ -721,8 +402,8 @@ dfilter_realize(Block *b)
 	int l, nn, nd;
 
 	b->ft[0] = 0;
-	if (!siso_scalar(b) || !coef_vector(b, "num", 0) ||
-	    !coef_vector(b, "den", 0))
+	if (!siso_scalar(b) || !bk_coefvector(b, "num", 0) ||
+	    !bk_coefvector(b, "den", 0))
 		return 0;
 	if (vd->e[0]->val == 0) {
 		diag_error(b->loc, "den(1) of DiscreteFilter '%s' is zero: it is "
@@ -766,8 +447,8 @@ dzp_realize(Block *b)
 	int nn, nd;
 
 	b->ft[0] = 0;
-	if (!siso_scalar(b) || !coef_vector(b, "zeros", 1) ||
-	    !coef_vector(b, "poles", 1) || !bk_needscalar(b, "gain") ||
+	if (!siso_scalar(b) || !bk_coefvector(b, "zeros", 1) ||
+	    !bk_coefvector(b, "poles", 1) || !bk_needscalar(b, "gain") ||
 	    !bk_finite(b, "gain"))
 		return 0;
 	if (value_len(vz) > value_len(vp)) {
