@@ -6,7 +6,8 @@
   offset, sampling continuous sines, some coefficients depending on the
   param g (swept by the batch test).  The last column, the sine itself,
   keeps the Mux continuous, so that the trace shows every hit; a Delay
-  with a reset input comes after it.  The
+  with a reset input and one in a feedback loop (its lack of
+  feedthrough breaks it) come after it.  The
   reference, delay_zoo_ref.csv, comes from delay_zoo_ref.py (at g = 2):
   closed forms for the delays and differences, scipy.signal.lfilter for
   the filters (zpk2tf for the zero-pole one), not blockc.
@@ -30,7 +31,9 @@
   <block type="DiscreteZeroPole" name="zp" zeros="0.5" poles="[0.9 -0.3]" gain="0.75*g" sample="0.02"/>
   <block type="DiscreteZeroPole" name="zp2" zeros="[-1 0.2]" poles="[0.8 0.5]" gain="0.7" sample="0.05"/>
   <block type="Delay" name="dreset" length="2" ic="0.5" reset="either" sample="0.05"/>
-  <block type="Mux" name="all" inputs="14"/>
+  <block type="Sum" name="fb" signs="++"/>
+  <block type="Delay" name="dloop" length="3" ic="0.1" sample="0.02"/>
+  <block type="Mux" name="all" inputs="15"/>
   <block type="Outport" name="y"/>
   <line from="src" to="pair:1"/>
   <line from="fast" to="pair:2"/>
@@ -62,5 +65,9 @@
   <line from="fast" to="dreset:2"/>
   <line from="src" to="all:13"/>
   <line from="dreset" to="all:14"/>
+  <line from="src" to="fb:1"/>
+  <line from="dloop" to="fb:2"/>
+  <line from="fb" to="dloop"/>
+  <line from="dloop" to="all:15"/>
   <line from="all" to="y"/>
 </diagram>

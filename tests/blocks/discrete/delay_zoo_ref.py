@@ -16,7 +16,7 @@ feedthrough shows its initial memory.
 - DiscreteZeroPole: scipy.signal.zpk2tf, then lfilter with b padded at
   its front to the length of a (descending powers of z to z^-1).
 
-Writes delay_zoo_ref.csv (%.17g), columns y[1]..y[19] in the order of
+Writes delay_zoo_ref.csv (%.17g), columns y[1]..y[20] in the order of
 the diagram's Mux.  Run with Debian's python3 (python3-numpy,
 python3-scipy): /usr/bin/python3 delay_zoo_ref.py
 """
@@ -140,6 +140,14 @@ for n in range(len(u)):
     # u(n - 2) unless a reset at n - 1 or n put ic there
     seq.append(u[n - 2] if n >= 2 and last < n - 1 else 0.5)
 cols.append(held(5, 0, seq, [0.0]))
+# Delay dloop: length 3, ic 0.1, 0.02 s, in the loop v = src + y,
+# y(n) = v(n - 3): the Sum at the hit adds the delay's output of the same
+# hit, and the delay stores that sum.
+u = sample(src, 2)
+y = np.empty(len(u))
+for n in range(len(u)):
+    y[n] = u[n - 3] + y[n - 3] if n >= 3 else 0.1
+cols.append(held(2, 0, y, [0.1]))
 
 y = np.hstack(cols)
 with open("delay_zoo_ref.csv", "w") as f:
