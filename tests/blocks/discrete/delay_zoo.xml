@@ -7,7 +7,7 @@
   param g (swept by the batch test).  The last column, the sine itself,
   keeps the Mux continuous, so that the trace shows every hit; a Delay
   with a reset input and one in a feedback loop (its lack of
-  feedthrough breaks it) come after it.  The
+  feedthrough breaks it) come after it, then filters of degree 0 (gains).  The
   reference, delay_zoo_ref.csv, comes from delay_zoo_ref.py (at g = 2):
   closed forms for the delays and differences, scipy.signal.lfilter for
   the filters (zpk2tf for the zero-pole one), not blockc.
@@ -33,7 +33,10 @@
   <block type="Delay" name="dreset" length="2" ic="0.5" reset="either" sample="0.05"/>
   <block type="Sum" name="fb" signs="++"/>
   <block type="Delay" name="dloop" length="3" ic="0.1" sample="0.02"/>
-  <block type="Mux" name="all" inputs="15"/>
+  <block type="DiscreteFilter" name="fgain" num="2" den="4" sample="0.02"/>
+  <block type="DiscreteZeroPole" name="zgain" gain="3" sample="0.02"/>
+  <block type="DiscreteFIR" name="firgain" num="5" sample="0.02"/>
+  <block type="Mux" name="all" inputs="18"/>
   <block type="Outport" name="y"/>
   <line from="src" to="pair:1"/>
   <line from="fast" to="pair:2"/>
@@ -69,5 +72,11 @@
   <line from="dloop" to="fb:2"/>
   <line from="fb" to="dloop"/>
   <line from="dloop" to="all:15"/>
+  <line from="src" to="fgain"/>
+  <line from="src" to="zgain"/>
+  <line from="src" to="firgain"/>
+  <line from="fgain" to="all:16"/>
+  <line from="zgain" to="all:17"/>
+  <line from="firgain" to="all:18"/>
   <line from="all" to="y"/>
 </diagram>

@@ -16,7 +16,7 @@ feedthrough shows its initial memory.
 - DiscreteZeroPole: scipy.signal.zpk2tf, then lfilter with b padded at
   its front to the length of a (descending powers of z to z^-1).
 
-Writes delay_zoo_ref.csv (%.17g), columns y[1]..y[20] in the order of
+Writes delay_zoo_ref.csv (%.17g), columns y[1]..y[23] in the order of
 the diagram's Mux.  Run with Debian's python3 (python3-numpy,
 python3-scipy): /usr/bin/python3 delay_zoo_ref.py
 """
@@ -148,6 +148,11 @@ y = np.empty(len(u))
 for n in range(len(u)):
     y[n] = u[n - 3] + y[n - 3] if n >= 3 else 0.1
 cols.append(held(2, 0, y, [0.1]))
+# Filters of degree 0, no memory: gains, 0.02 s
+u = sample(src, 2)
+cols.append(held(2, 0, signal.lfilter([2.0], [4.0], u), [0.0]))
+cols.append(held(2, 0, zpk_filter([], [], 3.0, u), [0.0]))
+cols.append(held(2, 0, signal.lfilter([5.0], [1.0], u), [0.0]))
 
 y = np.hstack(cols)
 with open("delay_zoo_ref.csv", "w") as f:
