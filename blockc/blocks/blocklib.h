@@ -65,6 +65,13 @@ int bk_ic_widths(Block *b, int force);
 int bk_ic_fits(const Block *b);
 void bk_zero_init(Emit *e, const Block *b, int i);  /* "0.0" */
 
+/* The sample period of b's discrete rate, as a C literal
+ * (blocks_discrete.c). */
+const char *bk_period(Emit *e, const Block *b);
+/* Whether parameter `name` is a vector of finite values, or empty when
+ * empty_ok; reports it if not (blocks_discrete.c). */
+int bk_coefvector(const Block *b, const char *name, int empty_ok);
+
 /* The index of text parameter `param` of b in the NULL-terminated
  * words, or -1 after reporting that it is none of them. */
 int bk_word(const Block *b, const char *param, const char *const *words);
@@ -91,6 +98,10 @@ int bk_enable_resets(const Block *b, const char *what);
 enum { TF_A, TF_C, TF_D };
 enum { SS_A, SS_B, SS_C, SS_D, SS_X0 };
 int bk_tf_realize(Block *b);
+/* The same from the nn numerator and nd denominator terms, in
+ * descending powers, leading zeros stripped (DiscreteFilter and
+ * DiscreteZeroPole make theirs); b->ft[0] is 0 and in[0] scalar. */
+int bk_tf_terms(Block *b, Term **num, int nn, Term **den, int nd);
 int bk_ss_widths(Block *b, int force);
 int bk_ss_realize(Block *b);
 /* Their code over n states that x spells (emit_x, or emit_mem for the

@@ -1,8 +1,9 @@
 /*
  * blocks_discrete.c - the blocks with memory: discrete-time blocks
  * (UnitDelay, ZeroOrderHold, DiscreteIntegrator, DiscreteTransferFcn,
- * DiscreteStateSpace) and those that remember their last major step
- * (Memory, Relay, RateLimiter).
+ * DiscreteFilter, DiscreteZeroPole, DiscreteStateSpace) and those that
+ * remember their last major step (Memory, Relay, RateLimiter); the
+ * delays and differences are in blocks_discrete2.c.
  *
  * Their memory (Block.nd doubles) changes only in the model's update, at
  * the block's sample hits (rates.c): the output expressions read it, the
@@ -29,9 +30,8 @@ own(Emit *e, const Block *b, int i)
 	return b->out_width[0] == 1 ? y : xprintf("%s[%d]", y, i);
 }
 
-/* The sample period of b's rate, as a C literal. */
-static const char *
-period(Emit *e, const Block *b)
+const char *
+bk_period(Emit *e, const Block *b)
 {
 	Buf s = {0};
 	const char *r;
@@ -229,7 +229,7 @@ static const char *
 di_step(Emit *e, const Block *b, int i, int method)
 {
 	const char *kt = method == DI_TRAPEZOIDAL
-	                 ? xprintf("0.5 * %s", period(e, b)) : period(e, b);
+	                 ? xprintf("0.5 * %s", bk_period(e, b)) : bk_period(e, b);
 	if (!coef_is(b, DI_K, i, 1))
 		kt = xprintf("%s * %s", emit_coef(e, b, DI_K, i), kt);
 	return xprintf("%s * %s", kt, emit_in(e, b, 0, i));
@@ -318,6 +318,8 @@ dtf_update(Emit *e, const Block *b)
 {
 	int n = b->nd, j;
 
+	if (n == 0)   /* a gain: den of degree 0 */
+		return;
 	buf_puts(e->b, "\t{\n\t\tconst double next = ");
 	bk_tf_last(e, b, n, emit_mem);
 	buf_puts(e->b, ";\n");
@@ -331,6 +333,158 @@ const BlockOps bk_ops_DISCRETETRANSFERFCN = {
 	.ports = bk_ports_siso,
 	.widths = bk_width_one,
 	.realize = dtf_realize,
+	.emit_output = dtf_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = dtf_update,
+	.discrete = 1,
+};
+
+/* ---- DiscreteFilter, DiscreteZeroPole ----------------------------------- */
+
+/* Both become the DiscreteTransferFcn's realization.  DiscreteFilter's
+ * num and den are in ascending powers of z^-1, as Simulink's Discrete
+ * Filter writes them, den[0] normalising: padded with zeros at their
+ * end to the same length L, they are the coefficients of z^(L-1) ...
+ * z^0 of the same ratio.  DiscreteZeroPole's
+ * gain (z - z1)...(z - zm) / ((z - p1)...(z - pn)) is expanded into
+ * those polynomials; zeros and poles are real. */
+static int
+siso_scalar(const Block *b)
+{
+	if (b->in[0].width == 1)
+		return 1;
+	diag_error(b->in[0].loc, "wrong vector size: %s '%s' is single-input, "
+	           "its input has width %d", bk_typename(b), b->path,
+	           b->in[0].width);
+	return 0;
+}
+
+int
+bk_coefvector(const Block *b, const char *name, int empty_ok)
+{
+	const Value *v = bk_pval(b, name);
+	if ((value_len(v) == 0 && !empty_ok) ||
+	    (value_len(v) > 0 && !value_is_vector(v))) {
+		diag_error(b->loc, "parameter '%s' of %s '%s' must be a vector of "
+		           "at least one element, not %dx%d", name, bk_typename(b),
+		           b->path, v->rows, v->cols);
+		return 0;
+	}
+	return bk_finite(b, name);
+}
+
+/* terms[0..n) with its leading constant zeros dropped, into *out. */
+static Term **
+lead_strip(Term **t, int n, int *out)
+{
+	while (n > 0 && term_is_const(t[0]) && t[0]->val == 0)
+		t++, n--;
+	*out = n;
+	return t;
+}
+
+/* The first n terms of v, then zeros to length l. */
+static Term **
+padded(const Value *v, int l)
+{
+	Term **t = xalloc((size_t)l * sizeof *t);
+	int i;
+	for (i = 0; i < l; i++)
+		t[i] = i < value_len(v) ? v->e[i] : term_const(0);
+	return t;
+}
+
+static int
+dfilter_realize(Block *b)
+{
+	const Value *vn = bk_pval(b, "num"), *vd = bk_pval(b, "den");
+	Term **num, **den;
+	int l, nn, nd;
+
+	b->ft[0] = 0;
+	if (!siso_scalar(b) || !bk_coefvector(b, "num", 0) ||
+	    !bk_coefvector(b, "den", 0))
+		return 0;
+	if (vd->e[0]->val == 0) {
+		diag_error(b->loc, "den(1) of DiscreteFilter '%s' is zero: it is "
+		           "the coefficient of z^0 that normalises the filter",
+		           b->path);
+		return 0;
+	}
+	l = value_len(vn) > value_len(vd) ? value_len(vn) : value_len(vd);
+	num = lead_strip(padded(vn, l), l, &nn);
+	den = lead_strip(padded(vd, l), l, &nd);
+	if (!bk_tf_terms(b, num, nn, den, nd))
+		return 0;
+	b->nd = b->nx;
+	b->nx = 0;
+	return 1;
+}
+
+/* The coefficients, descending, of k (z - r_1)...(z - r_n): n + 1. */
+static Term **
+expand(const Value *r, Term *k)
+{
+	int n = value_len(r), i, j;
+	Term **c = xalloc((size_t)(n + 1) * sizeof *c);
+
+	c[0] = k;
+	for (i = 0; i < n; i++) {          /* times (z - r_i) */
+		c[i + 1] = term_binary(TM_MUL, term_binary(TM_SUB, term_const(0),
+		                       r->e[i]), c[i]);
+		for (j = i; j >= 1; j--)
+			c[j] = term_binary(TM_SUB, c[j],
+			                   term_binary(TM_MUL, r->e[i], c[j - 1]));
+	}
+	return c;
+}
+
+static int
+dzp_realize(Block *b)
+{
+	const Value *vz = bk_pval(b, "zeros"), *vp = bk_pval(b, "poles");
+	Term **num, **den;
+	int nn, nd;
+
+	b->ft[0] = 0;
+	if (!siso_scalar(b) || !bk_coefvector(b, "zeros", 1) ||
+	    !bk_coefvector(b, "poles", 1) || !bk_needscalar(b, "gain") ||
+	    !bk_finite(b, "gain"))
+		return 0;
+	if (value_len(vz) > value_len(vp)) {
+		diag_error(b->loc, "DiscreteZeroPole '%s' is improper: it has %d "
+		           "zeros but %d pole%s", b->path, value_len(vz),
+		           value_len(vp), value_len(vp) == 1 ? "" : "s");
+		diag_note(b->loc, "it would need inputs from the future; add poles "
+		          "(at 0 for pure delays) so that there are no more zeros "
+		          "than poles");
+		return 0;
+	}
+	num = lead_strip(expand(vz, bk_pval(b, "gain")->e[0]), value_len(vz) + 1,
+	                 &nn);
+	den = expand(vp, term_const(1));
+	nd = value_len(vp) + 1;
+	if (!bk_tf_terms(b, num, nn, den, nd))
+		return 0;
+	b->nd = b->nx;
+	b->nx = 0;
+	return 1;
+}
+
+const BlockOps bk_ops_DISCRETEFILTER = {
+	.ports = bk_ports_siso,
+	.widths = bk_width_one,
+	.realize = dfilter_realize,
+	.emit_output = dtf_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = dtf_update,
+	.discrete = 1,
+};
+
+const BlockOps bk_ops_DISCRETEZEROPOLE = {
+	.ports = bk_ports_siso,
+	.widths = bk_width_one,
+	.realize = dzp_realize,
 	.emit_output = dtf_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = dtf_update,
