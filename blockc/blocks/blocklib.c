@@ -8,6 +8,8 @@
  *   blocks.c           sources, math, continuous, ports and routing
  *   blocks_discrete.c  discrete-time blocks (memory updated at sample hits)
  *   blocks_nonlinear.c nonlinear and logic blocks
+ *   blocks_math.c      more math (Bias, Polynomial, Rounding, ...) and
+ *                      comparisons (CompareToConstant, IntervalTest, ...)
  *   blocks_lookup.c    lookup tables and splines
  *
  * and this file gathers them into block_ops[]->  A kind listed in

@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""Reference traces of the golden tests of blocks_math.c's blocks.
+
+    /usr/bin/python3 tests/blocks/math/reference.py
+
+writes math_ops.csv beside this script: the outputs of the diagram
+math_ops.xml on its time grid, computed here with NumPy (Debian 12's
+python3-numpy) from the block definitions in docs/blocks.md, not from
+anything blockc generates.  The CSVs are checked in; rerun this script
+only when a diagram or a definition changes, and say so in the commit.
+
+Times are the runtime's grid t_k = k*h, h = 1/64 (exact in binary), and
+every input is a short binary fraction of t, so that each value below is
+one IEEE operation (or a short chain of them) on exact operands: NumPy
+and C round each alike, and the traces agree to the bit.  Rounding's
+'round' is MATLAB's (halves away from zero), written here without
+np.round, which takes halves to even.
+"""
+import os
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def grid(h, stop):
+    n = int(np.floor(stop / h + 1e-9))
+    return np.arange(n + 1) * h
+
+
+def write(name, t, cols):
+    """cols: a list of (name, array); 2-D arrays are vector outputs,
+    one column per element, named name[1], name[2], ..."""
+    header = ["time"]
+    data = [t]
+    for n, v in cols:
+        v = np.asarray(v, dtype=float)
+        if v.ndim == 1:
+            header.append(n)
+            data.append(v)
+        else:
+            for i in range(v.shape[0]):
+                header.append("%s[%d]" % (n, i + 1))
+                data.append(v[i])
+    for n, v in zip(header, data):
+        assert v.shape == t.shape, n
+        assert np.all(np.isfinite(v)), n   # tracecmp compares finite values
+    with open(os.path.join(HERE, name + ".csv"), "w") as f:
+        f.write(",".join(header) + "\n")
+        for row in np.array(data).T:
+            f.write(",".join("%.17g" % v for v in row) + "\n")
+
+
+def ramp(t, slope, start, initial):
+    return initial + np.where(t >= start, slope * (t - start), 0.0)
+
+
+def round_away(v):
+    """Halves away from zero; exact (|v| - floor|v| is exact)."""
+    a = np.abs(v)
+    f = np.floor(a)
+    return np.copysign(f + (a - f >= 0.5), v)
+
+
+def math_ops():
+    t = grid(1 / 64, 4.0)
+    k = 0.75
+    x = ramp(t, 1.0, 0.0, -2.0)
+    z = ramp(t, -0.75, 0.0, 1.0)
+    c = np.full_like(t, 0.5)
+    xz = np.array([x, z])
+    zc = np.array([z, c])
+    with np.errstate(divide="ignore"):
+        recip_x = 1.0 / x                     # inf at x = 0
+    cols = [
+        ("bias_x_out", x + k),
+        ("bias_widen_out", np.array([x + 1, x - 2])),
+        ("bias_xz_out", np.array([x + 0.25, z - 0.5])),
+        ("neg_x_out", -x),
+        ("neg_xz_out", -xz),
+        ("neg_m2_out", np.full_like(t, 2.0)),
+        ("recip_z_out", 1.0 / z),             # z = 0 at t = 4/3, off the grid
+        ("recip_zc_out", 1.0 / zc),
+        ("recip2_x_out", 1.0 / recip_x),      # 1/inf = 0
+        ("poly_x_out", np.polyval([2, -3, 0.5, 1], x)),
+        ("poly_k_out", np.array([np.polyval([k, -1, 0.25], x),
+                                 np.polyval([k, -1, 0.25], z)])),
+        ("poly_one_out", np.full_like(t, 3.0)),
+        ("poly_lin_out", np.polyval([0.5, 1], z)),
+        ("dot_vec_out", x * z + z * c),
+        ("dot_scalar_out", x * z),
+        ("sum_xzc_out", (x + z) + c),
+        ("sum_x_out", x),
+        ("prod_xzc_out", (x * z) * c),
+        ("prod_x_out", x),
+        ("floor_x_out", np.floor(x)),
+        ("ceil_x_out", np.ceil(x)),
+        ("round_x_out", round_away(x)),
+        ("fix_x_out", np.trunc(x)),
+        ("round_xz_out", round_away(xz)),
+        ("floor_default_out", np.floor(z)),
+        ("int_z", t - 0.375 * t * t),         # rk4 is exact on a ramp
+    ]
+    return t, cols
+
+
+if __name__ == "__main__":
+    t, cols = math_ops()
+    write("math_ops", t, cols)
