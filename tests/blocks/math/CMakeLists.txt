@@ -8,7 +8,7 @@
 # (measured); only the integrated column differs, by an ulp of rk4's
 # rounding (3.5e-18).
 set(_golden ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh)
-foreach(m math_ops)
+foreach(m math_ops math_compare)
   blockc_add_model(NAME ${m} DIAGRAM ${m}.xml)
   add_test(NAME blocks_${m}
     COMMAND sh ${_golden} $<TARGET_FILE:${m}> $<TARGET_FILE:tracecmp>
@@ -18,10 +18,12 @@ endforeach()
 # The batch target: a sweep of each diagram's tunable parameter, every
 # instance equal to the single process with that value (tests/batch);
 # each diagram integrates a ramp because the batch target does not take
-# a model without states.  With nvcc, the CUDA program of the same sweep
+# a model without states.  math_compare's thr stays >= 0: its IntervalTest
+# it_tun is [-thr, thr), whose bounds the run checks (a negative thr is
+# refused, as it must be).  With nvcc, the CUDA program of the same sweep
 # checks itself against the CPU on a GPU (skipped without one).
 if(TARGET brt_batch)
-  foreach(case "math_ops;k=0.5:1:3;k=%s")
+  foreach(case "math_ops;k=0.5:1:3;k=%s" "math_compare;thr=0.25:0.5:5;thr=%s")
     list(GET case 0 m)
     list(GET case 1 sweep)
     list(GET case 2 template)
@@ -43,7 +45,7 @@ endif()
 # The MPI target over 2 ranks that blockc chooses: exact coupling is the
 # single process byte for byte (tests/mpi/exact.sh).
 if(TARGET brt_mpi)
-  foreach(m math_ops)
+  foreach(m math_ops math_compare)
     blockc_add_mpi_model(NAME ${m} DIAGRAM ${m}.xml RANKS 2
       EXECUTABLE ${m}_auto2)
     add_test(NAME mpi_exact_${m}_auto2

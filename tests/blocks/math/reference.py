@@ -3,8 +3,8 @@
 
     /usr/bin/python3 tests/blocks/math/reference.py
 
-writes math_ops.csv beside this script: the outputs of the diagram
-math_ops.xml on its time grid, computed here with NumPy (Debian 12's
+writes math_ops.csv and math_compare.csv beside this script: the
+outputs of the diagrams math_ops.xml and math_compare.xml on their grid, computed here with NumPy (Debian 12's
 python3-numpy) from the block definitions in docs/blocks.md, not from
 anything blockc generates.  The CSVs are checked in; rerun this script
 only when a diagram or a definition changes, and say so in the commit.
@@ -104,6 +104,68 @@ def math_ops():
     return t, cols
 
 
+def math_compare():
+    t = grid(1 / 64, 4.0)
+    thr = 0.5
+    x = ramp(t, 1.0, 0.0, -2.0)
+    z = ramp(t, -0.75, 0.0, 1.0)
+    xz = np.array([x, z])
+    with np.errstate(invalid="ignore"):
+        sq = np.sqrt(x)                       # NaN for x < 0
+        nan = np.isnan(sq)
+        b = lambda v: np.asarray(v, dtype=float)
+
+        def interval(u, lo, hi, lo_open=False, hi_open=False):
+            a = (u > lo) if lo_open else (u >= lo)
+            c = (u < hi) if hi_open else (u <= hi)
+            return b(a & c)
+
+        def wrap(u, th):
+            return np.where(u > th, 0.0, u)
+
+        wz_sq = wrap(sq, 1.0)
+        cols = [
+            ("cc_eq_out", b(x == thr)),
+            ("cc_ne_out", b(x != thr)),
+            ("cc_lt_out", b(x < thr)),
+            ("cc_le_out", b(x <= thr)),
+            ("cc_gt_out", b(x > thr)),
+            ("cc_ge_out", b(x >= thr)),
+            ("cc_vec_out", b(np.array([x >= 0, z >= -0.5]))),
+            ("cc_widen_out", b(np.array([x < -1, x < 0, x < 1]))),
+            ("cc_default_out", b(2 * x <= 3)),
+            ("cc_nan_out", b(sq < 1)),        # NaN < 1 is false
+            ("cz_eq_out", b(x == 0)),
+            ("cz_ne_out", b(x != 0)),
+            ("cz_lt_out", b(x < 0)),
+            ("cz_le_out", b(x <= 0)),
+            ("cz_gt_out", b(x > 0)),
+            ("cz_ge_out", b(x >= 0)),
+            ("cz_vec_out", b(xz > 0)),
+            ("cz_nan_ne_out", b(sq != 0)),    # NaN ~= 0 is true
+            ("cz_nan_ge_out", b(sq >= 0)),
+            ("it_cc_out", interval(x, -0.5, 1)),
+            ("it_oo_out", interval(x, -0.5, 1, True, True)),
+            ("it_co_out", interval(x, -0.5, 1, False, True)),
+            ("it_oc_out", interval(x, -0.5, 1, True, False)),
+            ("it_vec_out", np.array([interval(x, -1, 0.5),
+                                     interval(z, -0.5, 0)])),
+            ("it_point_out", interval(x, 0.25, 0.25)),
+            ("it_default_out", interval(x, -0.5, 0.5)),
+            ("it_nan_out", interval(sq, -0.5, 0.5)),
+            ("it_tun_out", interval(x, -thr, thr, False, True)),
+            ("wz_out", wrap(x, 1)),
+            ("wz_vec_out", np.array([wrap(x, 0), wrap(z, 0.5)])),
+            ("wz_default_out", wrap(x, 255)),
+            ("wz_tun_out", wrap(z, thr)),
+            ("wz_nan_out", b(~np.isnan(wz_sq))),   # NaN passes WrapToZero
+            ("int_z", t - 0.375 * t * t),
+        ]
+        assert nan.any()
+    return t, cols
+
+
 if __name__ == "__main__":
-    t, cols = math_ops()
-    write("math_ops", t, cols)
+    for name, make in (("math_ops", math_ops), ("math_compare", math_compare)):
+        t, cols = make()
+        write(name, t, cols)
