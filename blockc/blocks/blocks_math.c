@@ -2,9 +2,9 @@
  * blocks_math.c - more stateless math and comparison blocks: Bias,
  * UnaryMinus, Reciprocal, Polynomial, DotProduct, SumOfElements,
  * ProductOfElements, Rounding; CompareToConstant, CompareToZero,
- * IntervalTest and WrapToZero.  Like those of blocks_nonlinear.c, each
- * output is a C expression of the inputs at the same instant: every one
- * feeds through and has no state and no memory.
+ * IntervalTest and WrapToZero; MultiportSwitch.  Like those of
+ * blocks_nonlinear.c, each output is a C expression of the inputs at the
+ * same instant: every one feeds through and has no state and no memory.
  *
  * Semantics are those of the Simulink blocks of the same names, stated
  * in docs/blocks.md with their edges.  Arithmetic is C99's IEEE double
@@ -335,6 +335,79 @@ wrap_output(Emit *e, const Block *b, int port, int i)
 	buf_printf(e->b, "(%s > %s ? 0.0 : %s)", u, emit_coef(e, b, 0, i), u);
 }
 
+/* ---- MultiportSwitch ------------------------------------------------- */
+
+/* Input 1 is the control, inputs 2 .. n+1 the n data inputs. */
+static int
+mps_ports(Block *b)
+{
+	int n;
+	if (!bk_intparam(b, "inputs", 1, &n))
+		return 0;
+	b->nin = n + 1;
+	b->nout = 1;
+	return 1;
+}
+
+/* The widest data input. */
+static int
+mps_widths(Block *b, int force)
+{
+	int k, w = 0;
+	for (k = 1; k < b->nin; k++) {
+		if (!b->in[k].width && !force)
+			return 0;
+		if (b->in[k].width > w)
+			w = b->in[k].width;
+	}
+	if (!w)
+		return 0;
+	b->out_width[0] = w;
+	return 1;
+}
+
+static int
+mps_realize(Block *b)
+{
+	int w = b->out_width[0], k, ok = 1;
+
+	bk_allft(b);
+	if (b->in[0].width != 1) {
+		diag_error(b->in[0].loc, "wrong vector size: the control input of "
+		           "MultiportSwitch '%s' has width %d, not 1", b->path,
+		           b->in[0].width);
+		ok = 0;
+	}
+	for (k = 1; k < b->nin; k++)
+		if (b->in[k].width != 1 && b->in[k].width != w) {
+			diag_error(b->in[k].loc, "wrong vector size: input %d of "
+			           "MultiportSwitch '%s' has width %d, expected %d or 1",
+			           k + 1, b->path, b->in[k].width, w);
+			ok = 0;
+		}
+	return ok;
+}
+
+/* "(c >= 3.0 ? u3 : c >= 2.0 ? u2 : u1)": the control truncated toward
+ * zero and clamped to 1 .. n; trunc(c) >= m exactly when c >= m, for
+ * m >= 1.  A NaN control fails every test: input 1. */
+static void
+mps_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *c = emit_in(e, b, 0, 0);
+	int n = b->nin - 1, k;
+
+	(void)port;
+	if (n == 1) {
+		bk_put(e, emit_in(e, b, 1, i));
+		return;
+	}
+	buf_putc(e->b, '(');
+	for (k = n; k >= 2; k--)
+		buf_printf(e->b, "%s >= %d.0 ? %s : ", c, k, emit_in(e, b, k, i));
+	buf_printf(e->b, "%s)", emit_in(e, b, 1, i));
+}
+
 /* ---- the table -------------------------------------------------------- */
 
 const BlockOps bk_ops_BIAS = {
@@ -419,4 +492,11 @@ const BlockOps bk_ops_WRAPTOZERO = {
 	.widths = wrap_widths,
 	.realize = wrap_realize,
 	.emit_output = wrap_output,
+};
+
+const BlockOps bk_ops_MULTIPORTSWITCH = {
+	.ports = mps_ports,
+	.widths = mps_widths,
+	.realize = mps_realize,
+	.emit_output = mps_output,
 };

@@ -8,7 +8,7 @@
 # (measured); only the integrated column differs, by an ulp of rk4's
 # rounding (3.5e-18).
 set(_golden ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh)
-foreach(m math_ops math_compare)
+foreach(m math_ops math_compare math_route)
   blockc_add_model(NAME ${m} DIAGRAM ${m}.xml)
   add_test(NAME blocks_${m}
     COMMAND sh ${_golden} $<TARGET_FILE:${m}> $<TARGET_FILE:tracecmp>
@@ -23,7 +23,8 @@ endforeach()
 # refused, as it must be).  With nvcc, the CUDA program of the same sweep
 # checks itself against the CPU on a GPU (skipped without one).
 if(TARGET brt_batch)
-  foreach(case "math_ops;k=0.5:1:3;k=%s" "math_compare;thr=0.25:0.5:5;thr=%s")
+  foreach(case "math_ops;k=0.5:1:3;k=%s" "math_compare;thr=0.25:0.5:5;thr=%s"
+               "math_route;k=0.5:1:3;k=%s")
     list(GET case 0 m)
     list(GET case 1 sweep)
     list(GET case 2 template)
@@ -45,7 +46,7 @@ endif()
 # The MPI target over 2 ranks that blockc chooses: exact coupling is the
 # single process byte for byte (tests/mpi/exact.sh).
 if(TARGET brt_mpi)
-  foreach(m math_ops math_compare)
+  foreach(m math_ops math_compare math_route)
     blockc_add_mpi_model(NAME ${m} DIAGRAM ${m}.xml RANKS 2
       EXECUTABLE ${m}_auto2)
     add_test(NAME mpi_exact_${m}_auto2

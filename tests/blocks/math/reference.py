@@ -3,8 +3,8 @@
 
     /usr/bin/python3 tests/blocks/math/reference.py
 
-writes math_ops.csv and math_compare.csv beside this script: the
-outputs of the diagrams math_ops.xml and math_compare.xml on their grid, computed here with NumPy (Debian 12's
+writes math_ops.csv, math_compare.csv and math_route.csv beside this
+script: the outputs of the diagrams of the same names on their grid, computed here with NumPy (Debian 12's
 python3-numpy) from the block definitions in docs/blocks.md, not from
 anything blockc generates.  The CSVs are checked in; rerun this script
 only when a diagram or a definition changes, and say so in the commit.
@@ -165,7 +165,42 @@ def math_compare():
     return t, cols
 
 
+def multiport(ctl, *data):
+    """MultiportSwitch: the control truncated toward zero, clamped to
+    1 .. n, NaN taken as 1; data broadcast to the output's width."""
+    n = len(data)
+    k = np.where(np.isnan(ctl), 1, np.clip(np.trunc(np.nan_to_num(ctl)), 1, n))
+    shape = np.broadcast(*data).shape
+    out = np.zeros(shape)
+    for j, d in enumerate(data):
+        out = np.where(k == j + 1, np.broadcast_to(d, shape), out)
+    return out
+
+
+def math_route():
+    t = grid(1 / 64, 4.0)
+    k = 0.75
+    ctl = ramp(t, 1.0, 0.0, -0.5)
+    x = ramp(t, 1.0, 0.0, -2.0)
+    z = ramp(t, -0.75, 0.0, 1.0)
+    kc = np.full_like(t, k)
+    xz = np.array([x, z])
+    v = np.array([[10.0], [20.0]])
+    with np.errstate(invalid="ignore"):
+        sq2 = 2 * np.sqrt(x)                  # NaN for t < 2
+    cols = [
+        ("mps3_out", multiport(ctl, x, z, kc)),
+        ("mps_vec_out", multiport(ctl, xz, v)),
+        ("mps_one_out", z),
+        ("mps_nan_out", multiport(sq2, x, z)),
+        ("mps_widen_out", multiport(ctl, kc, xz, v)),
+        ("int_z", t - 0.375 * t * t),
+    ]
+    return t, cols
+
+
 if __name__ == "__main__":
-    for name, make in (("math_ops", math_ops), ("math_compare", math_compare)):
+    for name, make in (("math_ops", math_ops), ("math_compare", math_compare),
+                       ("math_route", math_route)):
         t, cols = make()
         write(name, t, cols)
