@@ -2,9 +2,10 @@
  * blocks_math.c - more stateless math and comparison blocks: Bias,
  * UnaryMinus, Reciprocal, Polynomial, DotProduct, SumOfElements,
  * ProductOfElements, Rounding; CompareToConstant, CompareToZero,
- * IntervalTest and WrapToZero; MultiportSwitch.  Like those of
- * blocks_nonlinear.c, each output is a C expression of the inputs at the
- * same instant: every one feeds through and has no state and no memory.
+ * IntervalTest and WrapToZero; MultiportSwitch; the PulseGenerator source.
+ * Like those of blocks_nonlinear.c, each output is a C expression of the
+ * inputs (or of the time) at the same instant: every one feeds through
+ * and has no state and no memory.
  *
  * Semantics are those of the Simulink blocks of the same names, stated
  * in docs/blocks.md with their edges.  Arithmetic is C99's IEEE double
@@ -408,6 +409,53 @@ mps_output(Emit *e, const Block *b, int port, int i)
 	buf_printf(e->b, "%s)", emit_in(e, b, 1, i));
 }
 
+/* ---- PulseGenerator -------------------------------------------------- */
+
+enum { PG_AMPLITUDE, PG_PERIOD, PG_WIDTH, PG_DELAY };
+
+/* Checks the diagram's values: period > 0, 0 <= width <= 100. */
+static int
+pulse_realize(Block *b)
+{
+	static const char *const n[] = {"amplitude", "period", "width", "delay",
+	                                NULL};
+	double period, width;
+
+	if (!bk_scalars_realize(b, n))
+		return 0;
+	period = bk_pval(b, "period")->e[0]->val;
+	width = bk_pval(b, "width")->e[0]->val;
+	if (!(period > 0)) {
+		diag_error(b->loc, "parameter 'period' of PulseGenerator '%s' must "
+		           "be > 0", b->path);
+		return 0;
+	}
+	if (!(width >= 0 && width <= 100)) {
+		diag_error(b->loc, "parameter 'width' of PulseGenerator '%s' is a "
+		           "percentage of the period, from 0 to 100", b->path);
+		return 0;
+	}
+	return 1;
+}
+
+/* s = (t_major - delay)/period counts the periods since the first rising
+ * edge; the pulse is on while s >= 0 and its fraction s - floor(s) is
+ * below width/100.  Both tests give 1e-9 of a period to rounding, so that
+ * an edge on the grid in decimals (t = 30*0.01 for a period of 0.3) is
+ * met at that step, not one later. */
+static void
+pulse_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *t = emit_tmajor(e), *d = emit_coef(e, b, PG_DELAY, 0);
+	const char *p = emit_coef(e, b, PG_PERIOD, 0);
+
+	(void)port, (void)i;
+	buf_printf(e->b, "((%s - %s) / %s >= -1e-9 && (%s - %s) / %s - "
+	           "floor((%s - %s) / %s + 1e-9) < %s / 100.0 - 1e-9 ? %s : 0.0)",
+	           t, d, p, t, d, p, t, d, p, emit_coef(e, b, PG_WIDTH, 0),
+	           emit_coef(e, b, PG_AMPLITUDE, 0));
+}
+
 /* ---- the table -------------------------------------------------------- */
 
 const BlockOps bk_ops_BIAS = {
@@ -499,4 +547,11 @@ const BlockOps bk_ops_MULTIPORTSWITCH = {
 	.widths = mps_widths,
 	.realize = mps_realize,
 	.emit_output = mps_output,
+};
+
+const BlockOps bk_ops_PULSEGENERATOR = {
+	.ports = bk_ports_src,
+	.widths = bk_width_one,
+	.realize = pulse_realize,
+	.emit_output = pulse_output,
 };

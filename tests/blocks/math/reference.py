@@ -3,13 +3,16 @@
 
     /usr/bin/python3 tests/blocks/math/reference.py
 
-writes math_ops.csv, math_compare.csv and math_route.csv beside this
-script: the outputs of the diagrams of the same names on their grid, computed here with NumPy (Debian 12's
+writes math_ops.csv, math_compare.csv, math_route.csv and math_pulse.csv
+beside this script: the outputs of the diagrams of the same names on
+their grids, computed here with NumPy (Debian 12's
 python3-numpy) from the block definitions in docs/blocks.md, not from
 anything blockc generates.  The CSVs are checked in; rerun this script
 only when a diagram or a definition changes, and say so in the commit.
 
-Times are the runtime's grid t_k = k*h, h = 1/64 (exact in binary), and
+PulseGenerator's edges (math_pulse) are decided here in exact rational
+arithmetic on the grid k/100, not in doubles.  Elsewhere, times are the
+runtime's grid t_k = k*h, h = 1/64 (exact in binary), and
 every input is a short binary fraction of t, so that each value below is
 one IEEE operation (or a short chain of them) on exact operands: NumPy
 and C round each alike, and the traces agree to the bit.  Rounding's
@@ -17,6 +20,7 @@ and C round each alike, and the traces agree to the bit.  Rounding's
 np.round, which takes halves to even.
 """
 import os
+from fractions import Fraction as F
 
 import numpy as np
 
@@ -199,8 +203,37 @@ def math_route():
     return t, cols
 
 
+def pulse(k, h, amplitude, period, width, delay):
+    """PulseGenerator at the grid times t = k h, decided in exact
+    rational arithmetic (h, period, width, delay given as Fractions): on
+    while t >= delay and (t - delay) mod period < width/100 period."""
+    out = []
+    for j in k:
+        t = j * h
+        on = t >= delay and (t - delay) % period < width / 100 * period
+        out.append(float(amplitude) if on else 0.0)
+    return np.array(out)
+
+
+def math_pulse():
+    h = F(1, 100)
+    k = np.arange(201)
+    t = k * float(h)
+    p1 = pulse(k, h, 2, F(3, 10), 40, F(1, 10))
+    cols = [
+        ("p1_out", p1),
+        ("p_default_out", pulse(k, h, 1, F(2), 50, F(0))),
+        ("p_full_out", pulse(k, h, 1, F(7, 10), 100, F(1, 2))),
+        ("p_zero_out", pulse(k, h, 1, F(1, 10), 0, F(0))),
+        ("p_tun_out", pulse(k, h, F(3, 2), F(1, 4), 25, F(1, 20))),
+        # held over each step: x(t_k) = h (y_0 + ... + y_{k-1})
+        ("int_p1_out", np.concatenate([[0.0], np.cumsum(p1[:-1])]) * 0.01),
+    ]
+    return t, cols
+
+
 if __name__ == "__main__":
     for name, make in (("math_ops", math_ops), ("math_compare", math_compare),
-                       ("math_route", math_route)):
+                       ("math_route", math_route), ("math_pulse", math_pulse)):
         t, cols = make()
         write(name, t, cols)
