@@ -9,6 +9,8 @@
  *   blocks_discrete.c  discrete-time blocks (memory updated at sample hits)
  *   blocks_discrete2.c delays, differences and FIR filters (shift registers)
  *   blocks_nonlinear.c nonlinear and logic blocks
+ *   blocks_math.c      more math (Bias, Polynomial, Rounding, ...) and
+ *                      comparisons (CompareToConstant, IntervalTest, ...)
  *   blocks_lookup.c    lookup tables and splines
  *
  * and this file gathers them into block_ops[]->  A kind listed in
