@@ -8,3 +8,7 @@ foreach(family discrete nonlinear lookup math)
   endif()
 endforeach()
 add_subdirectory(env)
+# docs/blocks.md has a row and a section for every block type, and says
+# how many there are.
+add_test(NAME blocks_docs
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs.sh ${PROJECT_SOURCE_DIR})
