@@ -757,9 +757,12 @@ mpi_c(Buf *o, Buf *priv, Files *f, const Model *m, const Partition *pt,
 	           pt->nphases[EV_DERIVS], pt->nphases[EV_OUTPUTS],
 	           pt->nphases[EV_UPDATE], pt->nmsg,
 	           pt->nmsg ? xprintf("%s_msgs", nm) : "NULL", nm);
-	if (f->nfiles)
+	if (f->nfiles) {
 		buf_printf(priv, "/* The parts of the ranks' functions, in the part "
 		           "files. */\n%s\n#endif\n", f->protos.s ? f->protos.s : "");
+		free(f->protos.s);
+		f->protos.s = NULL;
+	}
 }
 
 static int
