@@ -510,8 +510,11 @@ arith(Dml *D, const XNode *n, Buf *e, Leaves *L, int *prec, const char *base)
 			}
 			memset(sub, 0, sizeof sub);
 			for (i = 0; i < na; i++)
-				if (!arith(D, args[i], &sub[i], L, &ps[i], base))
+				if (!arith(D, args[i], &sub[i], L, &ps[i], base)) {
+					for (; i >= 0; i--)   /* an error: what was written */
+						free(sub[i].s);
 					return 0;
+				}
 			if (op->fn && (strcmp(op->fn, "min") == 0 ||
 			               strcmp(op->fn, "max") == 0) && na > 1) {
 				/* max(a, b, c) = max(max(a, b), c) */

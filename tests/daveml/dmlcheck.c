@@ -89,7 +89,8 @@ text(xmlNode *n)
 	e = a + strlen(a);
 	while (e > a && strchr(" \t\n\r", e[-1]))
 		*--e = 0;
-	return a;
+	memmove(t, a, strlen(a) + 1);   /* the caller frees what it gets */
+	return t;
 }
 
 static char *
@@ -111,6 +112,7 @@ number(xmlNode *n, const char *what)
 		        xmlGetLineNo(n), what, s);
 		exit(2);
 	}
+	free(s);
 	return v;
 }
 
@@ -197,8 +199,10 @@ load(const char *path, const char *shotfile)
 	if (shotfile) {
 		xmlNode *sr = rootof(shotfile);
 		loadshots(is(sr, "checkData") ? sr : kid(sr, "checkData"));
+		xmlFreeDoc(sr->doc);
 	} else
 		loadshots(kid(root, "checkData"));
+	xmlFreeDoc(root->doc);   /* what it holds is copied out */
 }
 
 
@@ -279,9 +283,11 @@ static int
 compare(const char *path, int internal)
 {
 	FILE *f = fopen(path, "r");
-	char line[1 << 16], *cols[512];
+	/* held to the end of the run (static: still reachable then) */
+	static char *cols[512];
+	static double *data[1024];
+	char line[1 << 16];
 	int ncols = 0, row = 0, i, k, bad = 0, checked = 0, failed = 0;
-	double *data[1024];
 	double worst[512], worstratio[512];
 	int worstshot[512];
 
