@@ -664,6 +664,15 @@ emit_body(Buf *out, const char *text, const char *const *args,
 	buf_puts(out, text);
 }
 
+void
+emit_body_of(Buf *out, Body *y, const char *const *args)
+{
+	Buf text = {0};
+	body_write(&text, y, NULL, NULL, NULL);
+	emit_body(out, text.s ? text.s : "", args, &y->used);
+	free(text.s);
+}
+
 /* Appends the code of the blocks in n, in execution order; a root
  * Outport writes its field of the Outputs struct.  Returns how many. */
 int

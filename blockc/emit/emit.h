@@ -477,6 +477,9 @@ void emit_projection(Emit *e, const Block *k);
  * text reads). */
 void emit_body(Buf *out, const char *text, const char *const *args,
                const Map *used);
+/* Appends y's statements (body_write, no hit flags) as a function body
+ * (emit_body). */
+void emit_body_of(Buf *out, Body *y, const char *const *args);
 /* Appends text with lines longer than 80 columns broken. */
 void emit_wrap(Buf *out, const char *text);
 /* 1 if m is a big model (more blocks than FUSE_MAX, or

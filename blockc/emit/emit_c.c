@@ -75,7 +75,7 @@ part_cut(Files *f, Buf *parts, Buf *calls, Body *y, int *filled, int *n,
          int last, const char *proto, const char *call,
          const char *const *args)
 {
-	Buf *q, *b = y->b, text = {0};
+	Buf *q, *b = y->b;
 
 	if (!last)
 		++*filled;
@@ -84,25 +84,13 @@ part_cut(Files *f, Buf *parts, Buf *calls, Body *y, int *filled, int *n,
 	++*n;
 	q = parts_open(f, parts, xprintf("/* Part %d. */", *n), xprintf(proto, *n));
 	buf_puts(q, "{\n");
-	body_write(&text, y, NULL, NULL, NULL);
-	emit_body(q, text.s ? text.s : "", args, &y->used);
-	free(text.s);
+	emit_body_of(q, y, args);
 	buf_puts(q, "}\n\n");
 	buf_printf(calls, call, *n);
 	b->len = 0;
 	b->s[0] = 0;
 	body_start(y, b, NULL);
 	*filled = 0;
-}
-
-/* Appends y's text to o as a function body (emit_body). */
-static void
-body_c(Buf *o, Body *y, const char *const *args)
-{
-	Buf text = {0};
-	body_write(&text, y, NULL, NULL, NULL);
-	emit_body(o, text.s ? text.s : "", args, &y->used);
-	free(text.s);
 }
 
 static void
@@ -187,7 +175,7 @@ params_c(Buf *o, const Model *m, Files *fs)
 	if (nparts)
 		buf_puts(o, calls.s);
 	else
-		body_c(o, &y, args);
+		emit_body_of(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 	free(parts.s);
@@ -310,7 +298,7 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 	if (nparts)
 		buf_puts(o, calls.s);
 	else
-		body_c(o, &y, args);
+		emit_body_of(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 	free(parts.s);
@@ -772,7 +760,7 @@ project_c(Buf *o, const Model *m, Emit *e)
 	buf_printf(o, "BLOCKC_HOSTDEV void\n%s_project(%s_States *x, const "
 	           "%s_Params *p)\n{\n", m->name, m->name, m->name);
 	i = b.len > 0;
-	body_c(o, &y, args);
+	emit_body_of(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 	return i;
@@ -1071,7 +1059,7 @@ method_c(Buf *o, const Model *m, const Tableau *tb, const Field *f, int nf)
 			buf_putc(&b, '\n');
 		lanestep(&b, m, tb, j, &y);
 	}
-	body_c(o, &y, args);
+	emit_body_of(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }
@@ -1138,7 +1126,7 @@ events_c(Buf *o, const Model *m, Emit *e)
 	if (n > 1)
 		buf_puts(o, "\tint i, j;\n");
 	buf_putc(o, '\n');
-	body_c(o, &y, args);
+	emit_body_of(o, &y, args);
 	buf_puts(o, "}\n\n");
 	free(b.s);
 }

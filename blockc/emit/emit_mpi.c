@@ -331,16 +331,6 @@ parts_start(Body *y, Buf *b, Emit *t, const Emit *e, const Model *m, int r,
 	           "&sig;\n\n", m->name, r, m->name, r);
 }
 
-/* Appends y's text, a function in parts, as its body. */
-static void
-parts_end(Buf *o, Body *y, const char *const *args)
-{
-	Buf text = {0};
-	body_write(&text, y, NULL, NULL, NULL);
-	emit_body(o, text.s ? text.s : "", args, &y->used);
-	free(text.s);
-}
-
 static void
 outputs_fn(Buf *o, Files *f, const Model *m, const Partition *pt,
             const Emit *e, int r, const Plan *pl)
@@ -373,7 +363,7 @@ outputs_fn(Buf *o, Files *f, const Model *m, const Partition *pt,
 	           "*p,\n    %s_Outputs *y, brt_Cut *c)\n{\n", m->name, r,
 	           m->name, m->name, m->name, m->name);
 	if (pl->n)
-		parts_end(o, &y, args);
+		emit_body_of(o, &y, args);
 	else {
 		body_write(&pruned, &y, m, "x->tick_", NULL);
 		emit_body(o, pruned.s ? pruned.s : "", args, &y.used);
@@ -456,7 +446,7 @@ update_fn(Buf *o, Files *f, const Model *m, const Partition *pt,
 	           "    const %s_Inputs *u,\n    const %s_Params *p, brt_Cut *c)"
 	           "\n{\n", m->name, r, m->name, m->name, m->name);
 	if (pl->n)
-		parts_end(o, &y, args);
+		emit_body_of(o, &y, args);
 	else {
 		/* the update writes y: then what it read is known */
 		const char *text = emit_update_rest(&local, mine);
@@ -510,7 +500,7 @@ derivs_fn(Buf *o, Files *f, const Model *m, const Partition *pt,
 	           "brt_Cut *c)\n{\n", m->name, r, m->name, m->name, m->name,
 	           m->name, m->name);
 	if (pl->n || pl->nd)
-		parts_end(o, &y, args);
+		emit_body_of(o, &y, args);
 	else {
 		/* what only a major step reads (an Integrator's reset input) */
 		body_write(&pruned, &y, m, NULL, NULL);
