@@ -19,3 +19,8 @@ blockc_add_mpi_model(NAME digital_pid DIAGRAM digital_pid.xml)
 foreach(c 01 02 03 06)
   blockc_add_model(NAME atmos_${c} DIAGRAM nasa/atmos_${c}.xml)
 endforeach()
+
+# NASA's F-16 from its DAVE-ML files (diagrams/f16/), the vehicle of
+# check cases 11 and 13.1-13.3 (tests/f16).
+file(GLOB _f16_dml ${CMAKE_CURRENT_SOURCE_DIR}/f16/*.dml)
+blockc_add_model(NAME f16 DIAGRAM f16/f16.xml DEPENDS ${_f16_dml})

@@ -141,6 +141,10 @@ typedef struct brt_Model {
 	 * diagram's (generated models); 0: the model takes any value (a
 	 * hand-written model may, the runtime's tests inject inf so). */
 	int finite_params;
+	/* 1 when the model's memory (update above) is only the lookup tables'
+	 * search hints, which change how fast a table is read and never what
+	 * it gives: trim and linearize then take the model as continuous. */
+	int memory_hints;
 } brt_Model;
 
 /* 1 at the sample hits of a discrete rate of `ticks` steps from step

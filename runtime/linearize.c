@@ -188,7 +188,7 @@ brt_linearize_main(const brt_Model *m, int argc, char **argv)
 		      "linearize)\n", stderr);
 		nerr++;
 	}
-	if (!nerr && m->update) {
+	if (!nerr && m->update && !m->memory_hints) {
 		brt_error(m, "model %s has discrete states or other memory; "
 		          "linearize takes continuous models", m->name);
 		nerr++;

@@ -1049,8 +1049,10 @@ brt_trim_main(const brt_Model *m, int argc, char **argv)
 	sp.op = &op;
 	sp.iterations = DEFAULT_ITERATIONS;
 	sp.tolerance = 1e-9;
-	/* the operating point's options apply after the specification's
-	 * statements (a case file overrides them): here only the rest */
+	/* the operating point's options (--params, --param, --input, --time)
+	 * apply first, the specification's statements after them: a `set` is
+	 * a condition of the trim, and a case file gives the rest; here only
+	 * the other options */
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i];
 		if ((strcmp(a, "--params") == 0 || strcmp(a, "--param") == 0 ||
@@ -1074,17 +1076,19 @@ brt_trim_main(const brt_Model *m, int argc, char **argv)
 		brt_op_free(&op);
 		return BRT_EUSAGE;
 	}
-	if (m->update) {
+	if (m->update && !m->memory_hints) {
 		brt_error(m, "model %s has discrete states or other memory; trim "
 		          "takes continuous models", m->name);
 		brt_op_free(&op);
 		return BRT_EUSAGE;
 	}
 	sp.pwork = brt_alloc(m, m->sizeof_params);
-	rc = sp.pwork ? spec_read(&sp) : BRT_EFAIL;
+	rc = sp.pwork ? BRT_OK : BRT_EFAIL;
 	for (i = 1; rc == BRT_OK && i < argc; i++)
 		if (brt_op_option(&op, argc, argv, &i) < 0)
 			rc = BRT_EUSAGE;
+	if (rc == BRT_OK)
+		rc = spec_read(&sp);
 	if (rc == BRT_OK)
 		rc = brt_op_start(&op);
 	if (rc == BRT_OK) {

@@ -4,7 +4,7 @@
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 blockc=${1:-$root/build/blockc/blockc}
-for d in "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml; do
+for d in "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml "$root"/diagrams/f16/*.xml; do
 	rel=${d#"$root"/diagrams/}
 	name=${rel%.xml}   # nasa/atmos_01 for diagrams/nasa/atmos_01.xml
 	mkdir -p "$root/generated/$name"

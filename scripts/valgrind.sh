@@ -36,7 +36,7 @@ vg=$(echo $vg)   # one line: it goes into one.sh below
 cmds=$tmp/cmds
 : >"$cmds"
 add() { echo "$*" >>"$cmds"; }
-for d in "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml; do
+for d in "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml "$root"/diagrams/f16/*.xml; do
 	for t in c batch cuda; do
 		add "$blockc" -q --target $t "$d" -o "$tmp/out"
 	done
@@ -52,7 +52,7 @@ for d in "$root"/tests/diagnostics/*.xml; do
 	[ -f "${d%.xml}.args" ] && args=$(cat "${d%.xml}.args")
 	add "$blockc" $args "$d" -o "$tmp/empty"
 done
-add "$blockc" fmt --check "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml
+add "$blockc" fmt --check "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml "$root"/diagrams/f16/*.xml
 find "$build" -path "$build/bench" -prune -o -type d -name '*_gen' -print |
 	sort | while read -r g; do
 	exe=${g%_gen}

@@ -447,7 +447,7 @@ enum { SE_IN_F, SE_IN_M, SE_IN_MASS, SE_IN_MDOT, SE_IN_I, SE_IN_IDOT,
 static int
 ecef_ports(Block *b)
 {
-	static const char *const frames[] = {"inertial", "earth", NULL};
+	static const char *const frames[] = {"inertial", "earth", "ned", NULL};
 	b->nin = SE_NIN;
 	b->nout = SE_NOUT;
 	return bk_word(b, "ratesframe", frames) >= 0;
@@ -466,8 +466,8 @@ ecef_widths(Block *b, int force)
 static int
 ecef_realize(Block *b)
 {
-	static const char *const frames[] = {"inertial", "earth", NULL};
-	Term **x0 = terms(13), *c[9];
+	static const char *const frames[] = {"inertial", "earth", "ned", NULL};
+	Term **x0 = terms(13), *c[9], *cbn[9], *wen[3], *rn, *re_;
 	Term *a, *f, *om, *th, *lat, *lon, *h, *e2, *sl, *cl, *so, *co, *N;
 	Term *re[3], *ve[3], *cen[9], *vn[3], *ct, *st;
 	TQ q;
@@ -546,10 +546,26 @@ ecef_realize(Block *b)
 	for (i = 0; i < 4; i++)
 		x0[6 + i] = q.q[i];
 	tq_dcm(q, c);
+	/* relative to NED: the NED frame turns over the ellipsoid at the
+	 * transport rate w_en = [vE/(N + h), -vN/(M + h), -vE tan(lat)/(N + h)]
+	 * (M = N (1 - e2)/(1 - e2 sin^2 lat), the meridian radius), in body
+	 * axes C_bn w_en; and with the earth, as for "earth" */
+	tq_dcm(tq_euler(b), cbn);
+	rn = add(N, h);
+	re_ = add(dvd(mul(N, sub(K(1), e2)), sub(K(1), mul(e2, mul(sl, sl)))), h);
+	wen[0] = dvd(vn[1], rn);
+	wen[1] = mul(K(-1), dvd(vn[0], re_));
+	wen[2] = mul(K(-1), dvd(mul(vn[1], dvd(sl, cl)), rn));
 	for (i = 0; i < 3; i++) {
+		int frame = bk_word(b, "ratesframe", frames);
 		x0[10 + i] = el(b, "rates", i);
-		if (bk_word(b, "ratesframe", frames) == 1)   /* relative to earth */
+		if (frame >= 1)   /* relative to earth, or to NED */
 			x0[10 + i] = add(x0[10 + i], mul(c[3 * i + 2], om));
+		if (frame == 2)
+			x0[10 + i] = add(x0[10 + i],
+			                 add(add(mul(cbn[3 * i], wen[0]),
+			                         mul(cbn[3 * i + 1], wen[1])),
+			                     mul(cbn[3 * i + 2], wen[2])));
 	}
 	bk_addcoef(b, "x0", x0, 13);
 	return 1;

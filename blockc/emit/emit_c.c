@@ -193,6 +193,25 @@ has_checks(const Model *m)
 	return 0;
 }
 
+/* 1 if the model's only memory is the lookup tables' search hints (the
+ * piece each found last): they change how fast a table is read, never
+ * what it gives, so trim and linearize may evaluate the model at any
+ * point without its major-step updates. */
+static int
+hints_only(const Model *m)
+{
+	int i;
+	if (!m->memory || m->nrates > 0)
+		return 0;
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		if (b->nd > 0 && !b->virt && b->kind != BK_LOOKUP1D &&
+		    b->kind != BK_LOOKUP2D && b->kind != BK_LOOKUPND)
+			return 0;
+	}
+	return 1;
+}
+
 /* <m>_check_params: the conditions that realize checked on the diagram's
  * values, on a run's (--param, a batch's instances); written only for a
  * model that has some. */
@@ -1437,9 +1456,10 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_printf(o, "\t%s,\n\t%d,\n\t", m->memory ? "update_" : "NULL",
 	           m->nrates > 0);
 	rk_mask(o, m->methods);
-	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n\t1,\n};\n", counts[4],
+	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n\t1,\n%s};\n", counts[4],
 	           counts[4] ? xprintf("%s_derived_fields", nm) : "NULL",
-	           has_checks(m) ? "check_params_" : "NULL");
+	           has_checks(m) ? "check_params_" : "NULL",
+	           hints_only(m) ? "\t1, /* memory: lookup hints only */\n" : "\t0,\n");
 }
 
 static void

@@ -350,4 +350,5 @@ const brt_Model digital_pid_model = {
 	3, digital_pid_derived_fields,
 	NULL,
 	1,
+	0,
 };

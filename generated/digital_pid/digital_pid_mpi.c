@@ -388,7 +388,7 @@ static const brt_Rank digital_pid_ranks[] = {
 
 const brt_Partition digital_pid_partition = {
 	&digital_pid_model,
-	"e033f015884ebb3a",
+	"57f39b3337947adf",
 	2,
 	6,
 	{0, 2, 2},

@@ -421,4 +421,5 @@ const brt_Model kvasnica_longitudinal_model = {
 	8, kvasnica_longitudinal_derived_fields,
 	NULL,
 	1,
+	0,
 };

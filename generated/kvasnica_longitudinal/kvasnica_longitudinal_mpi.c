@@ -678,7 +678,7 @@ static const brt_Rank kvasnica_longitudinal_ranks[] = {
 
 const brt_Partition kvasnica_longitudinal_partition = {
 	&kvasnica_longitudinal_model,
-	"ac7bed62df52b330",
+	"0d687272032faea1",
 	5,
 	8,
 	{1, 1, 0},

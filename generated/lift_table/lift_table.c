@@ -3080,4 +3080,5 @@ const brt_Model lift_table_model = {
 	0, NULL,
 	NULL,
 	1,
+	1, /* memory: lookup hints only */
 };

@@ -230,4 +230,5 @@ const brt_Model mass_spring_damper_model = {
 	3, mass_spring_damper_derived_fields,
 	NULL,
 	1,
+	0,
 };

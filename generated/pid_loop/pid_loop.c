@@ -299,4 +299,5 @@ const brt_Model pid_loop_model = {
 	5, pid_loop_derived_fields,
 	NULL,
 	1,
+	0,
 };

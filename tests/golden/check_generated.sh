@@ -17,7 +17,7 @@ fail=0
 ok() { pass=$((pass + 1)); echo "ok $1"; }
 bad() { fail=$((fail + 1)); echo "FAIL $1"; }
 
-for d in "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml; do
+for d in "$root"/diagrams/*.xml "$root"/diagrams/nasa/*.xml "$root"/diagrams/f16/*.xml; do
 	name=$(basename "$d" .xml)
 	rel=${d#"$root"/diagrams/}
 	rel=${rel%.xml}   # generated/<rel>: nasa/atmos_01 for diagrams/nasa/

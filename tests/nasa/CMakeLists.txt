@@ -59,3 +59,14 @@ add_test(NAME mpi_balance_nasa
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/balance.sh $<TARGET_FILE:blockc> 75
           ${_d}/atmos_01.xml ${_d}/atmos_02.xml ${_d}/atmos_03.xml
           ${_d}/atmos_06.xml)
+
+# NASA's F-16 (diagrams/f16/, its DAVE-ML files) in check cases 11 and
+# 13.1-13.3: trimmed by blockc trim with the case's parameter file and
+# diagrams/f16/cases/subsonic.trim, flown from the trim's file, every
+# column against SIM 05 at whole seconds within twice the SIM 04 - SIM 05
+# spread (make_refs.py).
+foreach(c 11 13p1 13p2 13p3)
+  add_test(NAME nasa_f16_case${c}
+    COMMAND sh ${_nasa}/f16.sh $<TARGET_FILE:blockc> $<TARGET_FILE:f16>
+            $<TARGET_FILE:nasacmp> ${c} ${_nasa})
+endforeach()

@@ -76,7 +76,78 @@ def read(path):
     return data
 
 
+# NASA's F-16 cases (../shared/nasa-checkcases/F16/): compared at whole
+# seconds, from FIRST to the end of SIM 04's run (20 s or 30 s in 13.x,
+# SIM 05 flies on), as the F-16 README advises (the saturated response
+# within a second of a step is sensitive to its exact time).  13.x start
+# at 1 s: SIM 05's t = 0 row shows the case-11 trim before its control
+# law acts (aileron and rudder 0; at 0.1 s it agrees with the SAS), SIM
+# 04's another trim again.  SIM 04 writes no gePosition, altitude rate or
+# true airspeed: they are derived from its own columns (ECI turned by the
+# earth's rate, ECI and ECEF aligned at t = 0; -60 feVelocity_Z; |v_ned|
+# in knots, still air) for the spread.
+F16 = {
+    "f16_case11": ("Atmos_11_TrimCheckSubsonicF16", "11", 0),
+    "f16_case13p1": ("Atmos_13p1_SubsonicAltitudeChangeF16", "13p1", 1),
+    "f16_case13p2": ("Atmos_13p2_SubsonicAirspeedChangeF16", "13p2", 1),
+    "f16_case13p3": ("Atmos_13p3_SubsonicHeadingChangeF16", "13p3", 1),
+}
+OMEGA_E = 7.292115e-5
+KT = 3600 / 6076.115485564304
+
+
+def derive_sim04(s):
+    """SIM 04's missing columns from its own ones (see F16 above)."""
+    t = s["time"]
+    c, n = np.cos(OMEGA_E * t), np.sin(OMEGA_E * t)
+    x, y = s["eiPosition_ft_X"], s["eiPosition_ft_Y"]
+    s.setdefault("gePosition_ft_X", c * x + n * y)
+    s.setdefault("gePosition_ft_Y", -n * x + c * y)
+    s.setdefault("gePosition_ft_Z", s["eiPosition_ft_Z"])
+    s.setdefault("altitudeRateWrtMsl_ft_min", -60 * s["feVelocity_ft_s_Z"])
+    s.setdefault("trueAirspeed_nmi_h", KT * np.sqrt(
+        s["feVelocity_ft_s_X"] ** 2 + s["feVelocity_ft_s_Y"] ** 2 +
+        s["feVelocity_ft_s_Z"] ** 2))
+
+
+def f16(case, folder, tag, first):
+    d = os.path.join(SRC, "F16", folder)
+    s5 = read(os.path.join(d, "Atmos_%s_sim_05.csv" % tag))
+    s4 = read(os.path.join(d, "Atmos_%s_sim_04.csv" % tag))
+    derive_sim04(s4)
+    t5 = np.round(s5["time"], 6)
+    end = min(np.round(s4["time"][-1], 6), t5[-1])
+    tk = np.arange(first, np.floor(end + 1e-9) + 0.5, 1.0)
+    i5 = [int(np.argmin(np.abs(t5 - t))) for t in tk]
+    assert np.max(np.abs(t5[i5] - tk)) < 1e-6
+    i4 = [int(np.argmin(np.abs(s4["time"] - t))) for t in tk]
+    assert np.max(np.abs(s4["time"][i4] - tk)) < 1e-6
+    cols = [c for c in COLUMNS if c in s5]
+    with open(os.path.join(HERE, "data", case + "_sim05.csv"), "w") as f:
+        f.write("time," + ",".join(cols) + "\n")
+        for k in range(len(tk)):
+            f.write("%.1f," % tk[k] + ",".join(
+                repr(float(s5[c][i5[k]])) for c in cols) + "\n")
+    tol = open(os.path.join(HERE, case + ".tol"), "w")
+    tol.write("# NASA F-16 %s against SIM 05 at whole seconds %g to %g: NASA "
+              "column,\n# blockc trace column, tolerance.  Written by "
+              "make_refs.py: twice the\n# SIM 04 - SIM 05 spread over those "
+              "rows, at least 1e-9.\n" % (folder, tk[0], tk[-1]))
+    with open(os.path.join(HERE, "data", case + "_spread.csv"), "w") as f:
+        f.write("column,sim04,all,tools\n")
+        for c in cols:
+            dv = s4[c][i4] - s5[c][i5]
+            if c.startswith("eulerAngle"):   # across +-180 deg
+                dv = np.mod(dv + 180.0, 360.0) - 180.0
+            s04 = float(np.max(np.abs(dv)))
+            f.write("%s,%.6g,%.6g,04\n" % (c, s04, s04))
+            tol.write("%-34s %-32s %.3g\n" % (c, ours(c), max(2 * s04, 1e-9)))
+    tol.close()
+
+
 def main():
+    for case, args in F16.items():
+        f16(case, *args)
     for case, folder in CASES.items():
         d = os.path.join(SRC, folder)
         sims = {}

@@ -7,7 +7,10 @@
   from the latitude, longitude, height and NED velocity itself.
   'spun' starts on a turning WGS-84 earth at a Greenwich angle of 0.5 rad,
   with rates stated relative to the earth: at t = 0 its outputs must give
-  back its initial conditions.
+  back its initial conditions.  'nav' starts with rates relative to the
+  local NED frame (ratesframe="ned"): its rates relative to the earth are
+  those plus the transport rate of its velocity over the ellipsoid, which
+  the test computes from the WGS-84 radii of curvature itself.
 -->
 <diagram name="const_force">
   <solver method="rk4" step="0.01" stop="100"/>
@@ -25,6 +28,11 @@
   <block type="SixDofEcef" name="spun" gst0="0.5" latitude="-0.9"
          longitude="2.5" altitude="12000" velocity="[100 -50 20]"
          euler="[-0.4 0.6 -2.8]" rates="[0.05 -0.02 0.1]" ratesframe="earth"/>
+  <block type="SixDofEcef" name="nav" latitude="0.63" longitude="-1.32"
+         altitude="3000" velocity="[180 -140 12]" euler="[0.1 0.05 2.4]"
+         rates="[0.01 0.02 -0.03]" ratesframe="ned"/>
+  <block type="Outport" name="nav_wbe"/>
+  <block type="Outport" name="nav_cbn"/>
   <block type="Outport" name="spun_lla"/>
   <block type="Outport" name="spun_vned"/>
   <block type="Outport" name="spun_euler"/>
@@ -51,6 +59,14 @@
   <line from="mdot" to="spun:4"/>
   <line from="inertia" to="spun:5"/>
   <line from="inertia_rate" to="spun:6"/>
+  <line from="F" to="nav:1"/>
+  <line from="M" to="nav:2"/>
+  <line from="mass" to="nav:3"/>
+  <line from="mdot" to="nav:4"/>
+  <line from="inertia" to="nav:5"/>
+  <line from="inertia_rate" to="nav:6"/>
+  <line from="nav:13" to="nav_wbe"/>
+  <line from="nav:10" to="nav_cbn"/>
   <line from="spun:5" to="spun_lla"/>
   <line from="spun:6" to="spun_vned"/>
   <line from="spun:7" to="spun_euler"/>

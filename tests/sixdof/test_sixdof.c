@@ -148,6 +148,29 @@ START_TEST(const_force_closed_form)
 		       "back: %.3g (relative)\n", e);
 		ck_assert_msg(e < 1e-12, "initial conditions read back %g off", e);
 	}
+	{
+		/* 'nav': rates relative to NED, so relative to the earth they are
+		 * rates + C_bn w_en, w_en = [vE/(N + h), -vN/(M + h),
+		 * -vE tan(lat)/(N + h)] (WGS-84, the block's defaults) */
+		const double A = 6378137, f = 1 / 298.257223563, e2 = f * (2 - f);
+		const double la = 0.63, hh = 3000, vn = 180, ve = -140;
+		const double s2 = sin(la) * sin(la);
+		const double Nr = A / sqrt(1 - e2 * s2) + hh;
+		const double Mr = A * (1 - e2) / pow(1 - e2 * s2, 1.5) + hh;
+		const double wen[3] = {ve / Nr, -vn / Mr, -ve * tan(la) / Nr};
+		const double rates[3] = {0.01, 0.02, -0.03};
+		double e = 0;
+		for (i = 0; i < 3; i++) {
+			double want = rates[i] + y.nav_cbn[3 * i] * wen[0] +
+			              y.nav_cbn[3 * i + 1] * wen[1] +
+			              y.nav_cbn[3 * i + 2] * wen[2];
+			double d = fabs(y.nav_wbe[i] - want);
+			e = d > e ? d : e;
+		}
+		printf("SixDofEcef's rates relative to NED (transport rate "
+		       "%.3g rad/s): %.3g off\n", wen[0], e);
+		ck_assert_msg(e < 1e-15, "rates relative to NED %g off", e);
+	}
 	for (k = 0; k <= n; k++) {
 		double t = (double)k * h;
 		if (k) {

@@ -75,11 +75,18 @@ msd)
 	value msd.params F 2 1e-12
 	value msd.params x0 0.5 1e-12
 	value msd.params v0 0 1e-12
-	# a --param applies after the specification: with k = 8, F = k x0 = 4,
+	# a --param applies: with k = 8, F = k x0 = 4,
 	# and the file records k
 	expect 0 "$blockc" trim "$here/msd.xml" --param k=8 -o k8.params
 	value k8.params F 4 1e-12
 	value k8.params k 8 0
+	# and before the specification's statements: inputs.trim sets m = 4,
+	# which a --param m=9 does not change (the file records 4), and its
+	# input force = 1 wins over --input force=3 (F = k x0 - 1 = 1)
+	expect 0 "$blockc" trim "$here/msd.xml" --spec "$here/inputs.trim" \
+		--param m=9 --input force=3 -o m9.params
+	value m9.params m 4 0
+	value m9.params F 1 1e-12
 	# the run starts in trim: position 0.5, velocity 0 throughout
 	expect 0 "$blockc" test "$here/msd.xml" --golden g.csv --update \
 		--keep exe -q

@@ -599,4 +599,5 @@ const brt_Model atmos_01_model = {
 	1, atmos_01_derived_fields,
 	NULL,
 	1,
+	0,
 };

@@ -574,4 +574,5 @@ const brt_Model atmos_02_model = {
 	0, NULL,
 	NULL,
 	1,
+	0,
 };

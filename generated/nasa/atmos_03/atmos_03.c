@@ -624,4 +624,5 @@ const brt_Model atmos_03_model = {
 	0, NULL,
 	NULL,
 	1,
+	0,
 };

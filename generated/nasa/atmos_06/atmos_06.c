@@ -582,4 +582,5 @@ const brt_Model atmos_06_model = {
 	1, atmos_06_derived_fields,
 	NULL,
 	1,
+	0,
 };

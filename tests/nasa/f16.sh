@@ -1,0 +1,28 @@
+#!/bin/sh
+# f16.sh BLOCKC EXE NASACMP CASE DIR - flies NASA's F-16 check case CASE
+# (11, 13p1, 13p2, 13p3) the way a user flies a new one: blockc trim with
+# diagrams/f16/cases/subsonic.trim and the case's parameter file, then
+# the model's executable from the trim's file and the case's, at its
+# 0.01 s step to the end of the reference, every tenth row written;
+# nasacmp compares every column with SIM 05 (f16_caseCASE.tol).
+set -u
+blockc=$1
+exe=$2
+cmp=$3
+case=$4
+dir=$5
+root=$(cd "$dir/../.." && pwd)
+cases=$root/diagrams/f16/cases
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-f16.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT
+ref=$dir/data/f16_case${case}_sim05.csv
+stop=$(tail -n 1 "$ref" | cut -d, -f1)
+"$blockc" trim "$root/diagrams/f16/f16.xml" --spec "$cases/subsonic.trim" \
+	--params "$cases/case$case.params" -o "$tmp/trim.params" \
+	>"$tmp/trim.txt" 2>&1 || { cat "$tmp/trim.txt"; exit 1; }
+sed -n '1,8p' "$tmp/trim.txt"
+"$exe" --quiet --params "$tmp/trim.params" --params "$cases/case$case.params" \
+	--stop "$stop" --decimate 10 --out "$tmp/trace.csv" || exit 1
+echo "$(basename "$exe") against NASA F-16 case $case, SIM 05 (f16_case$case.tol)"
+"$cmp" "$tmp/trace.csv" "$ref" "$dir/data/f16_case${case}_spread.csv" \
+	"$dir/f16_case$case.tol"
