@@ -24,3 +24,6 @@ endforeach()
 # check cases 11 and 13.1-13.3 (tests/f16).
 file(GLOB _f16_dml ${CMAKE_CURRENT_SOURCE_DIR}/f16/*.dml)
 blockc_add_model(NAME f16 DIAGRAM f16/f16.xml DEPENDS ${_f16_dml})
+if(TARGET brt_mpi)
+  blockc_add_mpi_model(NAME f16 DIAGRAM f16/f16.xml DEPENDS ${_f16_dml})
+endif()

@@ -125,8 +125,8 @@
   <block type="Constant" name="long_stk_trim" value="longStkTrim"/>
 
   <!-- NASA's models -->
-  <block type="DaveML" name="aero" file="F16_aero.dml"/>
-  <block type="DaveML" name="prop" file="F16_prop.dml"/>
+  <block type="DaveML" name="aero" file="F16_aero.dml" partition="1"/>
+  <block type="DaveML" name="prop" file="F16_prop.dml" partition="1"/>
   <block type="DaveML" name="inertia" file="F16_inertia.dml"/>
   <block type="DaveML" name="control" file="F16_control.dml"/>
   <block type="DaveML" name="guidance" file="F16_gnc.dml"/>

@@ -17,24 +17,30 @@ add_test(NAME nasa_atmos_02_flat
   COMMAND sh ${_nasa}/run.sh $<TARGET_FILE:atmos_02_flat>
           $<TARGET_FILE:nasacmp> atmos_02_flat ${_nasa})
 
-# Every backend: a CPU batch over the tunable starting height (case 1) or
-# drag coefficient (case 6) is the single process bit for bit; two MPI
+# Every backend: a CPU batch over the tunable starting height (case 1),
+# drag coefficient (case 6) or the F-16's centre of mass is the single
+# process bit for bit; two MPI
 # ranks reproduce it byte for byte; nvcc compiles the CUDA target (its
 # self-check runs where there is a GPU).
 set(_d ${PROJECT_SOURCE_DIR}/diagrams/nasa)
 if(TARGET brt_batch)
-  foreach(pair "atmos_01;h0=20000:40000:4" "atmos_06;CD=0.05:0.2:4")
+  foreach(pair "atmos_01;h0=20000:40000:4" "atmos_06;CD=0.05:0.2:4"
+               "f16;cg=20:30:4")
     list(GET pair 0 m)
     list(GET pair 1 sweep)
     string(REGEX REPLACE "=.*" "" pname "${sweep}")
-    blockc_add_batch_model(NAME ${m} DIAGRAM ${_d}/${m}.xml
+    set(_dia ${_d}/${m}.xml)
+    if(m STREQUAL "f16")
+      set(_dia ${PROJECT_SOURCE_DIR}/diagrams/f16/f16.xml)
+    endif()
+    blockc_add_batch_model(NAME ${m} DIAGRAM ${_dia}
       EXECUTABLE ${m}_batch_t)
     add_test(NAME batch_identical_${m}
       COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
               $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t> "${sweep}"
               "${pname}=%s")
     if(CMAKE_CUDA_COMPILER)
-      blockc_add_cuda_model(NAME ${m} DIAGRAM ${_d}/${m}.xml
+      blockc_add_cuda_model(NAME ${m} DIAGRAM ${_dia}
         EXECUTABLE ${m}_cuda_t)
       add_test(NAME cuda_check_${m}
         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
@@ -52,6 +58,14 @@ if(TARGET brt_mpi)
               $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_auto2> 2)
     set_tests_properties(mpi_exact_${m} PROPERTIES RUN_SERIAL TRUE)
   endforeach()
+  # the F-16 over two ranks as its diagram partitions it (aerodynamics
+  # and propulsion on rank 1, the equations of motion, the control law
+  # and the rest on rank 0; diagrams/CMakeLists.txt builds f16_mpi), from
+  # the diagram's start (near the case-11 trim)
+  add_test(NAME mpi_exact_f16
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
+            $<TARGET_FILE:f16> $<TARGET_FILE:f16_mpi> 2)
+  set_tests_properties(mpi_exact_f16 PROPERTIES RUN_SERIAL TRUE)
 endif()
 # blockc --ranks 2 and 3 on every case: no rank over 75 % of the cost
 # (a cut through the 6DoF body; the mpi_exact_* above run such a split).
@@ -70,3 +84,16 @@ foreach(c 11 13p1 13p2 13p3)
     COMMAND sh ${_nasa}/f16.sh $<TARGET_FILE:blockc> $<TARGET_FILE:f16>
             $<TARGET_FILE:nasacmp> ${c} ${_nasa})
 endforeach()
+# Its modes in the case-11 trim (blockc linearize), each in its band, the
+# phugoid and the Dutch roll against the nonlinear model.
+add_test(NAME nasa_f16_modes
+  COMMAND sh ${_nasa}/f16_modes.sh $<TARGET_FILE:blockc> $<TARGET_FILE:f16>
+          ${_nasa})
+# A Monte-Carlo of 10 000 dispersed F-16 starts in one CPU batch, 17 of
+# them against the single process bit for bit (bench/f16 flies them
+# longer).
+if(TARGET f16_batch_t)
+  add_test(NAME batch_montecarlo_f16
+    COMMAND sh ${_nasa}/f16_montecarlo.sh $<TARGET_FILE:blockc>
+            $<TARGET_FILE:f16> $<TARGET_FILE:f16_batch_t> ${_nasa} 10000 2)
+endif()
