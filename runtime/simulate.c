@@ -186,12 +186,16 @@ brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
 		brt_pacer_start(&st->pace);
 	for (k = 0;; k++) {
 		t = brt_grid_time(&g, k);
+		int write = brt_grid_row(&g, k, o->decimate);
 		brt_input_fill(in, m, t, 1, u);
-		m->outputs(t, x, u, p, y);
+		/* the outputs only where something reads them: a row of the
+		 * trace, the check of finite values (a step never does) */
+		if (write || o->check_finite)
+			m->outputs(t, x, u, p, y);
 		if (o->check_finite
 		 && (rc = brt_check_finite(m, t, x, y)) != BRT_OK)
 			break;
-		if (brt_grid_row(&g, k, o->decimate)) {
+		if (write) {
 			if ((rc = row(ctx, t, x, y)) != BRT_OK)
 				break;
 			st->rows++;

@@ -35,6 +35,7 @@
 #include "lookup.h"
 
 enum { MAXD = 4 };   /* BRT_LUT_MAXDIMS */
+enum { HINT_MIN = 16 };   /* breakpoints of an input without a search hint */
 
 typedef enum {
 	LI_FLAT, LI_NEAREST, LI_LINEAR, LI_SPLINE, LI_NATURAL, LI_AKIMA, LI_N
@@ -511,8 +512,15 @@ lut_realize(Block *b)
 	}
 	L->ncoef = cells;
 	L->nd = off + cells;
-	/* memory: the piece found last, per input and element (a hint) */
-	b->nd = L->D * b->out_width[0];
+	/* memory: the piece found last, per input and element (a hint), for
+	 * tables long enough to repay it: a hint is refreshed at every major
+	 * step, which evaluates the table's inputs once more, while the
+	 * bisection over HINT_MIN breakpoints or fewer is at most four
+	 * branch-free halvings (bench/lookup) */
+	b->nd = 0;
+	for (k = 0; k < L->D; k++)
+		if (L->n[k] > HINT_MIN)
+			b->nd = L->D * b->out_width[0];
 	L->d = xalloc((size_t)L->nd * sizeof *L->d);
 	for (k = 0, off = 0; k < L->D; k++) {
 		memcpy(L->d + off, bp[k], (size_t)L->n[k] * sizeof *L->d);
@@ -596,7 +604,11 @@ lut_output(Emit *e, const Block *b, int port, int i)
 	buf_puts(e->b, L->extrap == LX_CLIP ? "BRT_LUT_CLIP" :
 	               "BRT_LUT_EXTRAPOLATE");
 	for (k = 0; k < L->D; k++)
-		buf_printf(e->b, ", (int)%s", emit_mem(e, b, k * b->out_width[0] + i));
+		if (b->nd)
+			buf_printf(e->b, ", (int)%s",
+			           emit_mem(e, b, k * b->out_width[0] + i));
+		else
+			buf_puts(e->b, ", -1");
 	buf_putc(e->b, ')');
 }
 

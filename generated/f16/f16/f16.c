@@ -754,62 +754,6 @@ f16_init(f16_States *x, const f16_Params *p)
 	x->eom[10] = p->eom_x0[10];
 	x->eom[11] = p->eom_x0[11];
 	x->eom[12] = p->eom_x0[12];
-
-	/* memory */
-	x->tick_ = 0.0;
-	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
-	x->aero_cxt_m[0] = 0.0;
-	x->aero_cxt_m[1] = 0.0;
-	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
-	x->aero_czt_m = 0.0;
-	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
-	x->aero_absCl0_m[0] = 0.0;
-	x->aero_absCl0_m[1] = 0.0;
-	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
-	x->aero_absCn0_m[0] = 0.0;
-	x->aero_absCn0_m[1] = 0.0;
-	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
-	x->aero_cmt_m[0] = 0.0;
-	x->aero_cmt_m[1] = 0.0;
-	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
-	x->aero_cxq_m = 0.0;
-	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
-	x->aero_cyr_m = 0.0;
-	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
-	x->aero_cyp_m = 0.0;
-	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
-	x->aero_czq_m = 0.0;
-	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
-	x->aero_clr_m = 0.0;
-	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
-	x->aero_clp_m = 0.0;
-	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
-	x->aero_cmq_m = 0.0;
-	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
-	x->aero_cnr_m = 0.0;
-	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
-	x->aero_cnp_m = 0.0;
-	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
-	x->aero_dclda_m[0] = 0.0;
-	x->aero_dclda_m[1] = 0.0;
-	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
-	x->aero_dcldr_m[0] = 0.0;
-	x->aero_dcldr_m[1] = 0.0;
-	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
-	x->aero_dcnda_m[0] = 0.0;
-	x->aero_dcnda_m[1] = 0.0;
-	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
-	x->aero_dcndr_m[0] = 0.0;
-	x->aero_dcndr_m[1] = 0.0;
-	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
-	x->prop_T_IDLE_m[0] = 0.0;
-	x->prop_T_IDLE_m[1] = 0.0;
-	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
-	x->prop_T_MIL_m[0] = 0.0;
-	x->prop_T_MIL_m[1] = 0.0;
-	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
-	x->prop_T_MAX_m[0] = 0.0;
-	x->prop_T_MAX_m[1] = 0.0;
 }
 
 /* Part 1 of 3 of f16_outputs. */
@@ -1011,7 +955,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	s->aero_sref_y = 300.0;
 	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
 	s->aero_czt_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_czt_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_czt_m);
+	    BRT_LUT_CLIP, -1);
 	/* Fcn 'aero/tvt': y = expr */
 	const double aero_tvt_y = (2.0 * aero_vt_limited_y);
 	/* Mux 'aero/b2v_in': y = [u1; u2; ...] */
@@ -1033,12 +977,12 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	const double aero_absbeta_y = fabs(s->beta_deg_y);
 	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
 	const double aero_absCl0_y = brt_lut_lin2(aero_absbeta_y,
-	    s->alpha_deg_y, f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_absCl0_m[0], (int)x->aero_absCl0_m[1]);
+	    s->alpha_deg_y, f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP, -1,
+	    -1);
 	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
 	const double aero_absCn0_y = brt_lut_lin2(aero_absbeta_y,
-	    s->alpha_deg_y, f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_absCn0_m[0], (int)x->aero_absCn0_m[1]);
+	    s->alpha_deg_y, f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP, -1,
+	    -1);
 	/* Fcn 'aero/clt_fcn': y = expr */
 	const double aero_clt_fcn_y = (-aero_absCl0_y);
 	/* Constant 'aero/clt_const': y = value */
@@ -1059,61 +1003,54 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	s->aero_cnt_y = (aero_cnt_lt_y != 0.0 ? aero_cnt_fcn_y : aero_absCn0_y);
 	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
 	s->aero_cxq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cxq_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_cxq_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
 	s->aero_cyr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cyr_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_cyr_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
 	s->aero_cyp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cyp_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_cyp_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
 	s->aero_czq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_czq_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_czq_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
 	s->aero_clr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_clr_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_clr_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
 	s->aero_clp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_clp_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_clp_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
 	s->aero_cmq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cmq_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_cmq_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
 	s->aero_cnr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cnr_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_cnr_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
 	s->aero_cnp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cnp_table(), 12,
-	    BRT_LUT_CLIP, (int)x->aero_cnp_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
 	s->aero_dclda_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
-	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_dclda_m[0], (int)x->aero_dclda_m[1]);
+	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
 	s->aero_dcldr_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
-	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_dcldr_m[0], (int)x->aero_dcldr_m[1]);
+	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
 	s->aero_dcnda_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
-	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_dcnda_m[0], (int)x->aero_dcnda_m[1]);
+	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
 	s->aero_dcndr_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
-	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_dcndr_m[0], (int)x->aero_dcndr_m[1]);
+	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* Constant 'prop/MIL_PWR': y = value */
 	s->prop_MIL_PWR_y = 50.0;
 	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
 	s->prop_T_IDLE_y = brt_lut_lin2(s->air_y6, s->height_y,
-	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP,
-	    (int)x->prop_T_IDLE_m[0], (int)x->prop_T_IDLE_m[1]);
+	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
 	s->prop_T_MIL_y = brt_lut_lin2(s->air_y6, s->height_y,
-	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, (int)x->prop_T_MIL_m[0],
-	    (int)x->prop_T_MIL_m[1]);
+	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
 	s->prop_T_MAX_y = brt_lut_lin2(s->air_y6, s->height_y,
-	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, (int)x->prop_T_MAX_m[0],
-	    (int)x->prop_T_MAX_m[1]);
+	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* Constant 'prop/FEY': y = value */
 	s->prop_FEY_y = 0.0;
 	/* Constant 'prop/FEZ': y = value */
@@ -1503,6 +1440,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
     const f16_Params *p, f16_Outputs *y, f16_Signals *s)
 {
 	(void)t;
+	(void)x;
 	(void)u;
 	(void)y;
 	/* Mux 'control/totLongStk_value_in': y = [u1; u2; ...] */
@@ -2101,8 +2039,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	const double aero_drdr_y = (s->surfaces_y3 / 30.0);
 	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
 	const double aero_cxt_y = brt_lut_lin2(s->surfaces_y1, s->alpha_deg_y,
-	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, (int)x->aero_cxt_m[0],
-	    (int)x->aero_cxt_m[1]);
+	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cy0_in': y = [u1; u2; ...] */
 	const double aero_cy0_in_y[3] = {
 		s->beta_deg_y,
@@ -2124,8 +2061,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	    + ((-0.19) * aero_cz1_in_y[3]));
 	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
 	s->aero_cmt_y = brt_lut_lin2(s->surfaces_y1, s->alpha_deg_y,
-	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, (int)x->aero_cmt_m[0],
-	    (int)x->aero_cmt_m[1]);
+	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cl1_in': y = [u1; u2; ...] */
 	const double aero_cl1_in_y[5] = {
 		s->aero_clt_y,
@@ -2542,499 +2478,13 @@ f16_outputs(double t, const f16_States *x, const f16_Inputs *u,
 	f16_outputs_3(t, x, u, p, y, &s);
 }
 
-BLOCKC_HOSTDEV void
-f16_update(double t, f16_States *x, const f16_Inputs *u,
-    const f16_Params *p)
-{
-	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
-	const brt_V3 eom_r = brt_v3(x->eom[0], x->eom[1], x->eom[2]);
-	const brt_M3 eom_Cbi = brt_quat_dcm(brt_q4(x->eom[6], x->eom[7], x->eom[8], x->eom[9]));
-	const brt_M3 eom_Cei = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe = brt_m3_mul(eom_Cei, eom_r);
-	const brt_V3 eom_vr = brt_sixdof_vrel(7.2921149999999999e-05, eom_r,
-	    brt_v3(x->eom[3], x->eom[4], x->eom[5]));
-	const brt_V3 eom_geo = brt_geodetic_foot(20925646.325459316,
-	    0.0033528106647474805, eom_r);
-	const double eom_lat = atan2(eom_geo.v[0], eom_geo.v[1]);
-	const double eom_lon = atan2(eom_xe.v[1], eom_xe.v[0]);
-	const brt_M3 eom_Cen = brt_ned_to_ecef(eom_lat, eom_lon);
-	const brt_M3 eom_Cbn = brt_sixdof_cbn(eom_Cbi, eom_Cei, eom_Cen);
-	const brt_V3 eom_eul = brt_dcm_euler(eom_Cbn);
-	const brt_V3 eom_vb = brt_m3_mul(eom_Cbi, eom_vr);
-	const brt_V3 eom_wbe = brt_sixdof_wrel(7.2921149999999999e-05, eom_Cbi,
-	    brt_v3(x->eom[10], x->eom[11], x->eom[12]));
-	const double eom_y5[3] = {
-		0.0 /* not read */,
-		0.0 /* not read */,
-		eom_geo.v[2]
-	};
-	const double eom_y7[3] = {
-		0.0 /* not read */,
-		eom_eul.v[1],
-		0.0 /* not read */
-	};
-	const double eom_y11[3] = {
-		eom_vb.v[0],
-		eom_vb.v[1],
-		eom_vb.v[2]
-	};
-	const double eom_y13[3] = {
-		0.0 /* not read */,
-		eom_wbe.v[1],
-		0.0 /* not read */
-	};
-	/* Selector 'height': y = [u(indices(1)); u(indices(2)); ...] */
-	const double height_y = eom_y5[2];
-	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
-	const brt_Atmos atmosphere_atm = brt_us76_english(height_y);
-	const double atmosphere_y3 = atmosphere_atm.rho;
-	const double atmosphere_y4 = atmosphere_atm.a;
-	/* AirData 'air': v_air = V_b - C_bn w_ned */
-	const brt_V3 air_u1 = brt_v3(eom_y11[0], eom_y11[1], eom_y11[2]);
-	const brt_V3 air_v = air_u1;
-	const double air_V = brt_v3_norm(air_v);
-	const double air_alpha = atan2(air_v.v[2], air_v.v[0]);
-	const double air_beta = brt_sideslip(air_v, air_V);
-	const double air_y2 = air_V;
-	const double air_y3 = air_alpha;
-	const double air_y4 = air_beta;
-	const double air_y6 = air_V / atmosphere_y4;
-	/* Gain 'alpha_deg': y = k*u */
-	const double alpha_deg_y = 57.29577951308232 * air_y3;
-	/* Gain 'beta_deg': y = k*u */
-	const double beta_deg_y = 57.29577951308232 * air_y4;
-	/* Gain 'euler_deg': y = k*u */
-	const double euler_deg_y[3] = {
-		0.0 /* not read */,
-		57.29577951308232 * eom_y7[1],
-		0.0 /* not read */
-	};
-	const double attitude_y2 = euler_deg_y[1];
-	const double rates_y2 = eom_y13[1];
-	/* Mux 'keas_in': y = [u1; u2; ...] */
-	const double keas_in_y[2] = {
-		air_y2,
-		atmosphere_y3
-	};
-	/* Fcn 'keas': y = expr */
-	const double keas_y = ((keas_in_y[0] * sqrt((keas_in_y[1] / 0.0023768924))) * 0.5924838012958963);
-	/* Inport 'pilotControl_long': y = input */
-	const double pilotControl_long_y = (u->pilotControl_long
-	    + (t - u->t0) * u->pilotControl_long_rate);
-	/* Constant 'sas_on': y = value */
-	const double sas_on_y = p->sas_on_value;
-	/* Constant 'ap_on': y = value */
-	const double ap_on_y = p->ap_on_value;
-	/* Step 'alt_cmd': y = t_major < time ? before : after */
-	const double alt_cmd_y = u->t0 < p->alt_cmd_time ? p->alt_cmd_before
-	    : p->alt_cmd_after;
-	/* Step 'keas_cmd': y = t_major < time ? before : after */
-	const double keas_cmd_y = u->t0 < p->keas_cmd_time ? p->keas_cmd_before
-	    : p->keas_cmd_after;
-	/* Constant 'long_stk_trim': y = value */
-	const double long_stk_trim_y = p->long_stk_trim_value;
-	/* Fcn 'aero/absbeta': y = expr */
-	const double aero_absbeta_y = fabs(beta_deg_y);
-	/* Saturation 'control/longStk_limited': y = min(max(u, lower), upper) */
-	const double control_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
-	    1.0);
-	/* Mux 'control/fsasOn_in': y = [u1; u2; ...] */
-	const double control_fsasOn_in_y[2] = {
-		sas_on_y,
-		ap_on_y
-	};
-	/* Fcn 'control/fsasOn': y = expr */
-	const double control_fsasOn_y = (control_fsasOn_in_y[0]
-	    + control_fsasOn_in_y[1]);
-	/* Constant 'control/thetaCmdAltErrGain': y = value */
-	const double control_thetaCmdAltErrGain_y = (-0.05);
-	/* Mux 'control/altErr_in': y = [u1; u2; ...] */
-	const double control_altErr_in_y[2] = {
-		height_y,
-		alt_cmd_y
-	};
-	/* Fcn 'control/altErr': y = expr */
-	const double control_altErr_y = (control_altErr_in_y[0]
-	    - control_altErr_in_y[1]);
-	/* Mux 'control/deltaThetaCmd_value_in': y = [u1; u2; ...] */
-	const double control_deltaThetaCmd_value_in_y[2] = {
-		control_altErr_y,
-		control_thetaCmdAltErrGain_y
-	};
-	/* Fcn 'control/deltaThetaCmd_value': y = expr */
-	const double control_deltaThetaCmd_value_y = (control_deltaThetaCmd_value_in_y[0] * control_deltaThetaCmd_value_in_y[1]);
-	/* Saturation 'control/deltaThetaCmd': y = min(max(u, lower), upper) */
-	const double control_deltaThetaCmd_y = fmin(fmax(control_deltaThetaCmd_value_y, (-5.0)),
-	    5.0);
-	/* Constant 'control/trimmedAlpha': y = value */
-	const double control_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'control/trimmedTheta': y = value */
-	const double control_trimmedTheta_y = 2.653813535191715;
-	/* Mux 'control/thetaCmd_in': y = [u1; u2; ...] */
-	const double control_thetaCmd_in_y[2] = {
-		control_deltaThetaCmd_y,
-		control_trimmedTheta_y
-	};
-	/* Fcn 'control/thetaCmd': y = expr */
-	const double control_thetaCmd_y = (control_thetaCmd_in_y[0]
-	    + control_thetaCmd_in_y[1]);
-	/* Constant 'control/trimmedKEAS': y = value */
-	const double control_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'control/keasCmdSw_const': y = value */
-	const double control_keasCmdSw_const_y = 0.5;
-	/* RelationalOperator 'control/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double control_keasCmdSw_gt_y = (ap_on_y > control_keasCmdSw_const_y
-	    ? 1.0 : 0.0);
-	/* Switch 'control/keasCmdSw': y = criteria ? u1 : u3 */
-	const double control_keasCmdSw_y = (control_keasCmdSw_gt_y != 0.0
-	    ? keas_cmd_y : control_trimmedKEAS_y);
-	/* Constant 'control/thetaCmdSw_const': y = value */
-	const double control_thetaCmdSw_const_y = 0.5;
-	/* RelationalOperator 'control/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double control_thetaCmdSw_gt_y = (ap_on_y > control_thetaCmdSw_const_y
-	    ? 1.0 : 0.0);
-	/* Switch 'control/thetaCmdSw': y = criteria ? u1 : u3 */
-	const double control_thetaCmdSw_y = (control_thetaCmdSw_gt_y != 0.0
-	    ? control_thetaCmd_y : control_trimmedTheta_y);
-	/* Constant 'control/longLQR11': y = value */
-	const double control_longLQR11_y = (-0.063009074230494);
-	/* Constant 'control/longLQR12': y = value */
-	const double control_longLQR12_y = 0.113230403179271;
-	/* Constant 'control/longLQR13': y = value */
-	const double control_longLQR13_y = 10.113432224566077;
-	/* Constant 'control/longLQR14': y = value */
-	const double control_longLQR14_y = 3.154983341632913;
-	/* Mux 'control/deltaVequiv_in': y = [u1; u2; ...] */
-	const double control_deltaVequiv_in_y[2] = {
-		keas_y,
-		control_keasCmdSw_y
-	};
-	/* Fcn 'control/deltaVequiv': y = expr */
-	const double control_deltaVequiv_y = (control_deltaVequiv_in_y[0]
-	    - control_deltaVequiv_in_y[1]);
-	/* Mux 'control/deltaAlpha_in': y = [u1; u2; ...] */
-	const double control_deltaAlpha_in_y[2] = {
-		alpha_deg_y,
-		control_trimmedAlpha_y
-	};
-	/* Fcn 'control/deltaAlpha': y = expr */
-	const double control_deltaAlpha_y = (control_deltaAlpha_in_y[0]
-	    - control_deltaAlpha_in_y[1]);
-	/* Mux 'control/deltaTheta_in': y = [u1; u2; ...] */
-	const double control_deltaTheta_in_y[2] = {
-		attitude_y2,
-		control_thetaCmdSw_y
-	};
-	/* Fcn 'control/deltaTheta': y = expr */
-	const double control_deltaTheta_y = (control_deltaTheta_in_y[0]
-	    - control_deltaTheta_in_y[1]);
-	/* Mux 'control/longLQR_in': y = [u1; u2; ...] */
-	const double control_longLQR_in_y[8] = {
-		control_longLQR11_y,
-		control_deltaVequiv_y,
-		control_longLQR12_y,
-		control_deltaAlpha_y,
-		control_longLQR13_y,
-		rates_y2,
-		control_longLQR14_y,
-		control_deltaTheta_y
-	};
-	/* Fcn 'control/longLQR': y = expr */
-	const double control_longLQR_y = (-((((control_longLQR_in_y[0] * control_longLQR_in_y[1]) + (control_longLQR_in_y[2] * control_longLQR_in_y[3])) + (control_longLQR_in_y[4] * control_longLQR_in_y[5])) + (control_longLQR_in_y[6] * control_longLQR_in_y[7])));
-	/* Constant 'control/longLQRsw_const': y = value */
-	const double control_longLQRsw_const_y = 0.0;
-	/* Constant 'control/longLQRsw_const_2': y = value */
-	const double control_longLQRsw_const_2_y = 0.5;
-	/* RelationalOperator 'control/longLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double control_longLQRsw_gt_y = (control_fsasOn_y > control_longLQRsw_const_2_y
-	    ? 1.0 : 0.0);
-	/* Switch 'control/longLQRsw': y = criteria ? u1 : u3 */
-	const double control_longLQRsw_y = (control_longLQRsw_gt_y != 0.0
-	    ? control_longLQR_y : control_longLQRsw_const_y);
-	/* Constant 'control/longStkSw_const': y = value */
-	const double control_longStkSw_const_y = 0.0;
-	/* Constant 'control/longStkSw_const_2': y = value */
-	const double control_longStkSw_const_2_y = 0.5;
-	/* RelationalOperator 'control/longStkSw_lt': y = u1 operator u2 ? 1 : 0 */
-	const double control_longStkSw_lt_y = (ap_on_y < control_longStkSw_const_2_y
-	    ? 1.0 : 0.0);
-	/* Switch 'control/longStkSw': y = criteria ? u1 : u3 */
-	const double control_longStkSw_y = (control_longStkSw_lt_y != 0.0
-	    ? control_longStk_limited_y : control_longStkSw_const_y);
-	/* Mux 'control/totLongStk_value_in': y = [u1; u2; ...] */
-	const double control_totLongStk_value_in_y[3] = {
-		long_stk_trim_y,
-		control_longStkSw_y,
-		control_longLQRsw_y
-	};
-	/* Fcn 'control/totLongStk_value': y = expr */
-	const double control_totLongStk_value_y = ((control_totLongStk_value_in_y[0] + control_totLongStk_value_in_y[1])
-	    + control_totLongStk_value_in_y[2]);
-	/* Saturation 'control/totLongStk': y = min(max(u, lower), upper) */
-	const double control_totLongStk_y = fmin(fmax(control_totLongStk_value_y, (-1.0)),
-	    1.0);
-	/* Fcn 'control/el': y = expr */
-	const double control_el_y = ((-25.0) * control_totLongStk_y);
-	/* Saturation 'guidance/longStk_limited': y = min(max(u, lower), upper) */
-	const double guidance_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
-	    1.0);
-	/* Mux 'guidance/fsasOn_in': y = [u1; u2; ...] */
-	const double guidance_fsasOn_in_y[2] = {
-		sas_on_y,
-		ap_on_y
-	};
-	/* Fcn 'guidance/fsasOn': y = expr */
-	const double guidance_fsasOn_y = (guidance_fsasOn_in_y[0]
-	    + guidance_fsasOn_in_y[1]);
-	/* Constant 'guidance/thetaCmdAltErrGain': y = value */
-	const double guidance_thetaCmdAltErrGain_y = (-0.05);
-	/* Mux 'guidance/altErr_in': y = [u1; u2; ...] */
-	const double guidance_altErr_in_y[2] = {
-		height_y,
-		alt_cmd_y
-	};
-	/* Fcn 'guidance/altErr': y = expr */
-	const double guidance_altErr_y = (guidance_altErr_in_y[0]
-	    - guidance_altErr_in_y[1]);
-	/* Mux 'guidance/deltaThetaCmd_value_in': y = [u1; u2; ...] */
-	const double guidance_deltaThetaCmd_value_in_y[2] = {
-		guidance_altErr_y,
-		guidance_thetaCmdAltErrGain_y
-	};
-	/* Fcn 'guidance/deltaThetaCmd_value': y = expr */
-	const double guidance_deltaThetaCmd_value_y = (guidance_deltaThetaCmd_value_in_y[0] * guidance_deltaThetaCmd_value_in_y[1]);
-	/* Saturation 'guidance/deltaThetaCmd': y = min(max(u, lower), upper) */
-	const double guidance_deltaThetaCmd_y = fmin(fmax(guidance_deltaThetaCmd_value_y, (-5.0)),
-	    5.0);
-	/* Constant 'guidance/trimmedAlpha': y = value */
-	const double guidance_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'guidance/trimmedTheta': y = value */
-	const double guidance_trimmedTheta_y = 2.653813535191715;
-	/* Mux 'guidance/thetaCmd_in': y = [u1; u2; ...] */
-	const double guidance_thetaCmd_in_y[2] = {
-		guidance_deltaThetaCmd_y,
-		guidance_trimmedTheta_y
-	};
-	/* Fcn 'guidance/thetaCmd': y = expr */
-	const double guidance_thetaCmd_y = (guidance_thetaCmd_in_y[0]
-	    + guidance_thetaCmd_in_y[1]);
-	/* Constant 'guidance/trimmedKEAS': y = value */
-	const double guidance_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'guidance/keasCmdSw_const': y = value */
-	const double guidance_keasCmdSw_const_y = 0.5;
-	/* RelationalOperator 'guidance/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double guidance_keasCmdSw_gt_y = (ap_on_y > guidance_keasCmdSw_const_y
-	    ? 1.0 : 0.0);
-	/* Switch 'guidance/keasCmdSw': y = criteria ? u1 : u3 */
-	const double guidance_keasCmdSw_y = (guidance_keasCmdSw_gt_y != 0.0
-	    ? keas_cmd_y : guidance_trimmedKEAS_y);
-	/* Constant 'guidance/thetaCmdSw_const': y = value */
-	const double guidance_thetaCmdSw_const_y = 0.5;
-	/* RelationalOperator 'guidance/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double guidance_thetaCmdSw_gt_y = (ap_on_y > guidance_thetaCmdSw_const_y
-	    ? 1.0 : 0.0);
-	/* Switch 'guidance/thetaCmdSw': y = criteria ? u1 : u3 */
-	const double guidance_thetaCmdSw_y = (guidance_thetaCmdSw_gt_y != 0.0
-	    ? guidance_thetaCmd_y : guidance_trimmedTheta_y);
-	/* Constant 'guidance/longLQR11': y = value */
-	const double guidance_longLQR11_y = (-0.063009074230494);
-	/* Constant 'guidance/longLQR12': y = value */
-	const double guidance_longLQR12_y = 0.113230403179271;
-	/* Constant 'guidance/longLQR13': y = value */
-	const double guidance_longLQR13_y = 10.113432224566077;
-	/* Constant 'guidance/longLQR14': y = value */
-	const double guidance_longLQR14_y = 3.154983341632913;
-	/* Mux 'guidance/deltaVequiv_in': y = [u1; u2; ...] */
-	const double guidance_deltaVequiv_in_y[2] = {
-		keas_y,
-		guidance_keasCmdSw_y
-	};
-	/* Fcn 'guidance/deltaVequiv': y = expr */
-	const double guidance_deltaVequiv_y = (guidance_deltaVequiv_in_y[0]
-	    - guidance_deltaVequiv_in_y[1]);
-	/* Mux 'guidance/deltaAlpha_in': y = [u1; u2; ...] */
-	const double guidance_deltaAlpha_in_y[2] = {
-		alpha_deg_y,
-		guidance_trimmedAlpha_y
-	};
-	/* Fcn 'guidance/deltaAlpha': y = expr */
-	const double guidance_deltaAlpha_y = (guidance_deltaAlpha_in_y[0]
-	    - guidance_deltaAlpha_in_y[1]);
-	/* Mux 'guidance/deltaTheta_in': y = [u1; u2; ...] */
-	const double guidance_deltaTheta_in_y[2] = {
-		attitude_y2,
-		guidance_thetaCmdSw_y
-	};
-	/* Fcn 'guidance/deltaTheta': y = expr */
-	const double guidance_deltaTheta_y = (guidance_deltaTheta_in_y[0]
-	    - guidance_deltaTheta_in_y[1]);
-	/* Mux 'guidance/longLQR_in': y = [u1; u2; ...] */
-	const double guidance_longLQR_in_y[8] = {
-		guidance_longLQR11_y,
-		guidance_deltaVequiv_y,
-		guidance_longLQR12_y,
-		guidance_deltaAlpha_y,
-		guidance_longLQR13_y,
-		rates_y2,
-		guidance_longLQR14_y,
-		guidance_deltaTheta_y
-	};
-	/* Fcn 'guidance/longLQR': y = expr */
-	const double guidance_longLQR_y = (-((((guidance_longLQR_in_y[0] * guidance_longLQR_in_y[1]) + (guidance_longLQR_in_y[2] * guidance_longLQR_in_y[3])) + (guidance_longLQR_in_y[4] * guidance_longLQR_in_y[5])) + (guidance_longLQR_in_y[6] * guidance_longLQR_in_y[7])));
-	/* Constant 'guidance/longLQRsw_const': y = value */
-	const double guidance_longLQRsw_const_y = 0.0;
-	/* Constant 'guidance/longLQRsw_const_2': y = value */
-	const double guidance_longLQRsw_const_2_y = 0.5;
-	/* RelationalOperator 'guidance/longLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double guidance_longLQRsw_gt_y = (guidance_fsasOn_y > guidance_longLQRsw_const_2_y
-	    ? 1.0 : 0.0);
-	/* Switch 'guidance/longLQRsw': y = criteria ? u1 : u3 */
-	const double guidance_longLQRsw_y = (guidance_longLQRsw_gt_y != 0.0
-	    ? guidance_longLQR_y : guidance_longLQRsw_const_y);
-	/* Constant 'guidance/longStkSw_const': y = value */
-	const double guidance_longStkSw_const_y = 0.0;
-	/* Constant 'guidance/longStkSw_const_2': y = value */
-	const double guidance_longStkSw_const_2_y = 0.5;
-	/* RelationalOperator 'guidance/longStkSw_lt': y = u1 operator u2 ? 1 : 0 */
-	const double guidance_longStkSw_lt_y = (ap_on_y < guidance_longStkSw_const_2_y
-	    ? 1.0 : 0.0);
-	/* Switch 'guidance/longStkSw': y = criteria ? u1 : u3 */
-	const double guidance_longStkSw_y = (guidance_longStkSw_lt_y != 0.0
-	    ? guidance_longStk_limited_y : guidance_longStkSw_const_y);
-	/* Mux 'guidance/totLongStk_value_in': y = [u1; u2; ...] */
-	const double guidance_totLongStk_value_in_y[3] = {
-		long_stk_trim_y,
-		guidance_longStkSw_y,
-		guidance_longLQRsw_y
-	};
-	/* Fcn 'guidance/totLongStk_value': y = expr */
-	const double guidance_totLongStk_value_y = ((guidance_totLongStk_value_in_y[0] + guidance_totLongStk_value_in_y[1])
-	    + guidance_totLongStk_value_in_y[2]);
-	/* Saturation 'guidance/totLongStk': y = min(max(u, lower), upper) */
-	const double guidance_totLongStk_y = fmin(fmax(guidance_totLongStk_value_y, (-1.0)),
-	    1.0);
-	/* Fcn 'guidance/el': y = expr */
-	const double guidance_el_y = ((-25.0) * guidance_totLongStk_y);
-	/* Mux 'control_out': y = [u1; u2; ...] */
-	const double control_out_y[4] = {
-		control_el_y,
-		0.0 /* not read */,
-		0.0 /* not read */,
-		0.0 /* not read */
-	};
-	/* Mux 'guidance_out': y = [u1; u2; ...] */
-	const double guidance_out_y[4] = {
-		guidance_el_y,
-		0.0 /* not read */,
-		0.0 /* not read */,
-		0.0 /* not read */
-	};
-	/* Constant 'use_gnc': y = value */
-	const double use_gnc_y = p->use_gnc_value;
-	/* Switch 'law': y = criteria ? u1 : u3 */
-	const double law_y[4] = {
-		(use_gnc_y >= 0.5 ? guidance_out_y[0] : control_out_y[0]),
-		0.0 /* not read */,
-		0.0 /* not read */,
-		0.0 /* not read */
-	};
-	/* Demux 'surfaces': [y1; y2; ...] = u */
-	const double surfaces_y1 = law_y[0];
-
-	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
-	x->aero_czt_m = brt_lut_find(alpha_deg_y, f16_aero_czt_table() + 0, 12,
-	    (int)x->aero_czt_m);
-	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
-	x->aero_absCl0_m[0] = brt_lut_find(aero_absbeta_y,
-	    f16_aero_absCl0_table() + 0, 7, (int)x->aero_absCl0_m[0]);
-	x->aero_absCl0_m[1] = brt_lut_find(alpha_deg_y, f16_aero_absCl0_table()
-	    + 7, 12, (int)x->aero_absCl0_m[1]);
-	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
-	x->aero_absCn0_m[0] = brt_lut_find(aero_absbeta_y,
-	    f16_aero_absCn0_table() + 0, 7, (int)x->aero_absCn0_m[0]);
-	x->aero_absCn0_m[1] = brt_lut_find(alpha_deg_y, f16_aero_absCn0_table()
-	    + 7, 12, (int)x->aero_absCn0_m[1]);
-	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
-	x->aero_cxq_m = brt_lut_find(alpha_deg_y, f16_aero_cxq_table() + 0, 12,
-	    (int)x->aero_cxq_m);
-	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
-	x->aero_cyr_m = brt_lut_find(alpha_deg_y, f16_aero_cyr_table() + 0, 12,
-	    (int)x->aero_cyr_m);
-	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
-	x->aero_cyp_m = brt_lut_find(alpha_deg_y, f16_aero_cyp_table() + 0, 12,
-	    (int)x->aero_cyp_m);
-	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
-	x->aero_czq_m = brt_lut_find(alpha_deg_y, f16_aero_czq_table() + 0, 12,
-	    (int)x->aero_czq_m);
-	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
-	x->aero_clr_m = brt_lut_find(alpha_deg_y, f16_aero_clr_table() + 0, 12,
-	    (int)x->aero_clr_m);
-	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
-	x->aero_clp_m = brt_lut_find(alpha_deg_y, f16_aero_clp_table() + 0, 12,
-	    (int)x->aero_clp_m);
-	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
-	x->aero_cmq_m = brt_lut_find(alpha_deg_y, f16_aero_cmq_table() + 0, 12,
-	    (int)x->aero_cmq_m);
-	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
-	x->aero_cnr_m = brt_lut_find(alpha_deg_y, f16_aero_cnr_table() + 0, 12,
-	    (int)x->aero_cnr_m);
-	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
-	x->aero_cnp_m = brt_lut_find(alpha_deg_y, f16_aero_cnp_table() + 0, 12,
-	    (int)x->aero_cnp_m);
-	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
-	x->aero_dclda_m[0] = brt_lut_find(beta_deg_y, f16_aero_dclda_table()
-	    + 0, 7, (int)x->aero_dclda_m[0]);
-	x->aero_dclda_m[1] = brt_lut_find(alpha_deg_y, f16_aero_dclda_table()
-	    + 7, 12, (int)x->aero_dclda_m[1]);
-	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
-	x->aero_dcldr_m[0] = brt_lut_find(beta_deg_y, f16_aero_dcldr_table()
-	    + 0, 7, (int)x->aero_dcldr_m[0]);
-	x->aero_dcldr_m[1] = brt_lut_find(alpha_deg_y, f16_aero_dcldr_table()
-	    + 7, 12, (int)x->aero_dcldr_m[1]);
-	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
-	x->aero_dcnda_m[0] = brt_lut_find(beta_deg_y, f16_aero_dcnda_table()
-	    + 0, 7, (int)x->aero_dcnda_m[0]);
-	x->aero_dcnda_m[1] = brt_lut_find(alpha_deg_y, f16_aero_dcnda_table()
-	    + 7, 12, (int)x->aero_dcnda_m[1]);
-	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
-	x->aero_dcndr_m[0] = brt_lut_find(beta_deg_y, f16_aero_dcndr_table()
-	    + 0, 7, (int)x->aero_dcndr_m[0]);
-	x->aero_dcndr_m[1] = brt_lut_find(alpha_deg_y, f16_aero_dcndr_table()
-	    + 7, 12, (int)x->aero_dcndr_m[1]);
-	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
-	x->prop_T_IDLE_m[0] = brt_lut_find(air_y6, f16_prop_T_IDLE_table() + 0,
-	    6, (int)x->prop_T_IDLE_m[0]);
-	x->prop_T_IDLE_m[1] = brt_lut_find(height_y, f16_prop_T_IDLE_table()
-	    + 6, 6, (int)x->prop_T_IDLE_m[1]);
-	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
-	x->prop_T_MIL_m[0] = brt_lut_find(air_y6, f16_prop_T_MIL_table() + 0, 6,
-	    (int)x->prop_T_MIL_m[0]);
-	x->prop_T_MIL_m[1] = brt_lut_find(height_y, f16_prop_T_MIL_table() + 6,
-	    6, (int)x->prop_T_MIL_m[1]);
-	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
-	x->prop_T_MAX_m[0] = brt_lut_find(air_y6, f16_prop_T_MAX_table() + 0, 6,
-	    (int)x->prop_T_MAX_m[0]);
-	x->prop_T_MAX_m[1] = brt_lut_find(height_y, f16_prop_T_MAX_table() + 6,
-	    6, (int)x->prop_T_MAX_m[1]);
-	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
-	x->aero_cxt_m[0] = brt_lut_find(surfaces_y1, f16_aero_cxt_table() + 0,
-	    5, (int)x->aero_cxt_m[0]);
-	x->aero_cxt_m[1] = brt_lut_find(alpha_deg_y, f16_aero_cxt_table() + 5,
-	    12, (int)x->aero_cxt_m[1]);
-	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
-	x->aero_cmt_m[0] = brt_lut_find(surfaces_y1, f16_aero_cmt_table() + 0,
-	    5, (int)x->aero_cmt_m[0]);
-	x->aero_cmt_m[1] = brt_lut_find(alpha_deg_y, f16_aero_cmt_table() + 5,
-	    12, (int)x->aero_cmt_m[1]);
-	x->tick_ += 1.0;
-}
-
 /* Part 1 of 3 of f16_derivs. */
 static BLOCKC_NOINLINE BLOCKC_HOSTDEV void
 f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
     const f16_Inputs *u, const f16_Params *p, f16_States *dx,
     f16_Signals *s)
 {
+	(void)xm;
 	(void)dx;
 	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
 	const brt_V3 eom_r = brt_v3(x->eom[0], x->eom[1], x->eom[2]);
@@ -3202,7 +2652,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	s->aero_sref_y = 300.0;
 	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
 	s->aero_czt_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_czt_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_czt_m);
+	    BRT_LUT_CLIP, -1);
 	/* Fcn 'aero/tvt': y = expr */
 	const double aero_tvt_y = (2.0 * aero_vt_limited_y);
 	/* Mux 'aero/b2v_in': y = [u1; u2; ...] */
@@ -3224,12 +2674,12 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	const double aero_absbeta_y = fabs(s->beta_deg_y);
 	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
 	const double aero_absCl0_y = brt_lut_lin2(aero_absbeta_y,
-	    s->alpha_deg_y, f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_absCl0_m[0], (int)xm->aero_absCl0_m[1]);
+	    s->alpha_deg_y, f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP, -1,
+	    -1);
 	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
 	const double aero_absCn0_y = brt_lut_lin2(aero_absbeta_y,
-	    s->alpha_deg_y, f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_absCn0_m[0], (int)xm->aero_absCn0_m[1]);
+	    s->alpha_deg_y, f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP, -1,
+	    -1);
 	/* Fcn 'aero/clt_fcn': y = expr */
 	const double aero_clt_fcn_y = (-aero_absCl0_y);
 	/* Constant 'aero/clt_const': y = value */
@@ -3250,61 +2700,54 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	s->aero_cnt_y = (aero_cnt_lt_y != 0.0 ? aero_cnt_fcn_y : aero_absCn0_y);
 	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
 	s->aero_cxq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cxq_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_cxq_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
 	s->aero_cyr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cyr_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_cyr_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
 	s->aero_cyp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cyp_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_cyp_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
 	s->aero_czq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_czq_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_czq_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
 	s->aero_clr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_clr_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_clr_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
 	s->aero_clp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_clp_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_clp_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
 	s->aero_cmq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cmq_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_cmq_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
 	s->aero_cnr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cnr_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_cnr_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
 	s->aero_cnp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cnp_table(), 12,
-	    BRT_LUT_CLIP, (int)xm->aero_cnp_m);
+	    BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
 	s->aero_dclda_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
-	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_dclda_m[0], (int)xm->aero_dclda_m[1]);
+	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
 	s->aero_dcldr_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
-	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_dcldr_m[0], (int)xm->aero_dcldr_m[1]);
+	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
 	s->aero_dcnda_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
-	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_dcnda_m[0], (int)xm->aero_dcnda_m[1]);
+	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
 	s->aero_dcndr_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
-	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_dcndr_m[0], (int)xm->aero_dcndr_m[1]);
+	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* Constant 'prop/MIL_PWR': y = value */
 	s->prop_MIL_PWR_y = 50.0;
 	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
 	s->prop_T_IDLE_y = brt_lut_lin2(s->air_y6, s->height_y,
-	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP,
-	    (int)xm->prop_T_IDLE_m[0], (int)xm->prop_T_IDLE_m[1]);
+	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
 	s->prop_T_MIL_y = brt_lut_lin2(s->air_y6, s->height_y,
-	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP,
-	    (int)xm->prop_T_MIL_m[0], (int)xm->prop_T_MIL_m[1]);
+	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
 	s->prop_T_MAX_y = brt_lut_lin2(s->air_y6, s->height_y,
-	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP,
-	    (int)xm->prop_T_MAX_m[0], (int)xm->prop_T_MAX_m[1]);
+	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* Constant 'prop/FEY': y = value */
 	s->prop_FEY_y = 0.0;
 	/* Constant 'prop/FEZ': y = value */
@@ -3695,6 +3138,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
     f16_Signals *s)
 {
 	(void)t;
+	(void)xm;
 	(void)x;
 	(void)u;
 	(void)dx;
@@ -4294,8 +3738,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	const double aero_drdr_y = (s->surfaces_y3 / 30.0);
 	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
 	const double aero_cxt_y = brt_lut_lin2(s->surfaces_y1, s->alpha_deg_y,
-	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, (int)xm->aero_cxt_m[0],
-	    (int)xm->aero_cxt_m[1]);
+	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cy0_in': y = [u1; u2; ...] */
 	const double aero_cy0_in_y[3] = {
 		s->beta_deg_y,
@@ -4317,8 +3760,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	    + ((-0.19) * aero_cz1_in_y[3]));
 	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
 	s->aero_cmt_y = brt_lut_lin2(s->surfaces_y1, s->alpha_deg_y,
-	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, (int)xm->aero_cmt_m[0],
-	    (int)xm->aero_cmt_m[1]);
+	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cl1_in': y = [u1; u2; ...] */
 	const double aero_cl1_in_y[5] = {
 		s->aero_clt_y,
@@ -4628,7 +4070,6 @@ BLOCKC_HOSTDEV void
 f16_step(brt_Method method, double t, double h, f16_States *x,
     const f16_Inputs *u, const f16_Params *p)
 {
-	f16_update(t, x, u, p);
 	(void)method;   /* only rk4 is generated */
 	f16_step_rk4(t, h, x, u, p);
 }
@@ -4778,13 +4219,10 @@ static void project_(void *x, const void *p)
     { f16_project((f16_States *)x, (const f16_Params *)p); }
 static int events_(const void *p, double *times, int cap)
     { return f16_events((const f16_Params *)p, times, cap); }
-static void update_(double t, void *x, const void *u, const void *p)
-    { f16_update(t, (f16_States *)x, (const f16_Inputs *)u,
-    (const f16_Params *)p); }
 
 const brt_Model f16_model = {
 	"f16",
-	"b846a263dcc65453",
+	"e482922bd3bce29e",
 	BRT_RK4,
 	0.01,
 	180.0,
@@ -4803,11 +4241,11 @@ const brt_Model f16_model = {
 	step_,
 	project_,
 	events_,
-	update_,
+	NULL,
 	0,
 	1u << BRT_RK4,
 	18, f16_derived_fields,
 	NULL,
 	1,
-	1, /* memory: lookup hints only */
+	0,
 };

@@ -56,32 +56,9 @@ typedef struct {
 	double angularAcceleration_rad_s2[3]; /* Outport 'angularAcceleration_rad_s2' */
 } f16_Outputs;
 
-/* Continuous states, then memory. */
+/* Continuous states. */
 typedef struct {
 	double eom[13]; /* SixDofEcef 'eom' */
-	/* memory: set at major steps only (f16_update), read at the stages */
-	double tick_; /* major steps taken: the discrete rates' clock */
-	double aero_cxt_m[2]; /* LookupND 'aero/cxt', memory */
-	double aero_czt_m; /* LookupND 'aero/czt', memory */
-	double aero_absCl0_m[2]; /* LookupND 'aero/absCl0', memory */
-	double aero_absCn0_m[2]; /* LookupND 'aero/absCn0', memory */
-	double aero_cmt_m[2]; /* LookupND 'aero/cmt', memory */
-	double aero_cxq_m; /* LookupND 'aero/cxq', memory */
-	double aero_cyr_m; /* LookupND 'aero/cyr', memory */
-	double aero_cyp_m; /* LookupND 'aero/cyp', memory */
-	double aero_czq_m; /* LookupND 'aero/czq', memory */
-	double aero_clr_m; /* LookupND 'aero/clr', memory */
-	double aero_clp_m; /* LookupND 'aero/clp', memory */
-	double aero_cmq_m; /* LookupND 'aero/cmq', memory */
-	double aero_cnr_m; /* LookupND 'aero/cnr', memory */
-	double aero_cnp_m; /* LookupND 'aero/cnp', memory */
-	double aero_dclda_m[2]; /* LookupND 'aero/dclda', memory */
-	double aero_dcldr_m[2]; /* LookupND 'aero/dcldr', memory */
-	double aero_dcnda_m[2]; /* LookupND 'aero/dcnda', memory */
-	double aero_dcndr_m[2]; /* LookupND 'aero/dcndr', memory */
-	double prop_T_IDLE_m[2]; /* LookupND 'prop/T_IDLE', memory */
-	double prop_T_MIL_m[2]; /* LookupND 'prop/T_MIL', memory */
-	double prop_T_MAX_m[2]; /* LookupND 'prop/T_MAX', memory */
 } f16_States;
 
 /* Parameters: tunable ones first, then coefficients derived from them. */
@@ -142,8 +119,6 @@ BLOCKC_HOSTDEV void f16_step(brt_Method method, double t, double h,
     f16_States *x, const f16_Inputs *u, const f16_Params *p);
 BLOCKC_HOSTDEV void f16_project(f16_States *x, const f16_Params *p);
 BLOCKC_HOSTDEV int f16_events(const f16_Params *p, double *times, int cap);
-BLOCKC_HOSTDEV void f16_update(double t, f16_States *x, const f16_Inputs *u,
-    const f16_Params *p);
 
 extern const brt_Model f16_model;
 

@@ -22,12 +22,10 @@
  *   outputs 0: 0 -> 1: height air:2 air:6 alpha_deg beta_deg rates:1 rates:2 rates:3 surfaces:1 surfaces:2 surfaces:3 surfaces:4
  *   outputs 0: 1 -> 0: aero/cbar aero/bspan aero/sref prop/FEY prop/FEZ prop/TEL prop/TEM prop/TEN
  *   outputs 1: 1 -> 0: aero/cx aero/cy aero/cz aero/cl aero/cm aero/cn prop/FEX
- *   update 0: 0 -> 1: height air:6 alpha_deg beta_deg surfaces:1
  *
  * Per rk4 step (4 stages):
  *   derivatives: 8 exchanges, 12 messages, 864 bytes
  *   outputs:     2 exchanges, 3 messages, 216 bytes
- *   update:      1 exchange, 1 message, 40 bytes
  */
 #include <math.h>
 #include <stddef.h>
@@ -3489,415 +3487,6 @@ f16_rank0_derivs(int stage, double t,
 	dx->eom[12] = eom_dx.x[12];
 }
 
-static void
-f16_rank0_update(double t, f16_States *x,
-    const f16_Inputs *u,
-    const f16_Params *p, brt_Cut *c)
-{
-	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
-	const brt_V3 eom_r = brt_v3(x->eom[0], x->eom[1], x->eom[2]);
-	const brt_M3 eom_Cbi = brt_quat_dcm(brt_q4(x->eom[6], x->eom[7], x->eom[8], x->eom[9]));
-	const brt_M3 eom_Cei = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
-	const brt_V3 eom_xe = brt_m3_mul(eom_Cei, eom_r);
-	const brt_V3 eom_vr = brt_sixdof_vrel(7.2921149999999999e-05, eom_r,
-	    brt_v3(x->eom[3], x->eom[4], x->eom[5]));
-	const brt_V3 eom_geo = brt_geodetic_foot(20925646.325459316,
-	    0.0033528106647474805, eom_r);
-	const double eom_lat = atan2(eom_geo.v[0], eom_geo.v[1]);
-	const double eom_lon = atan2(eom_xe.v[1], eom_xe.v[0]);
-	const brt_M3 eom_Cen = brt_ned_to_ecef(eom_lat, eom_lon);
-	const brt_M3 eom_Cbn = brt_sixdof_cbn(eom_Cbi, eom_Cei, eom_Cen);
-	const brt_V3 eom_eul = brt_dcm_euler(eom_Cbn);
-	const brt_V3 eom_vb = brt_m3_mul(eom_Cbi, eom_vr);
-	const brt_V3 eom_wbe = brt_sixdof_wrel(7.2921149999999999e-05, eom_Cbi,
-	    brt_v3(x->eom[10], x->eom[11], x->eom[12]));
-	const double eom_y5[3] = {
-		0.0 /* not read */,
-		0.0 /* not read */,
-		eom_geo.v[2]
-	};
-	const double eom_y7[3] = {
-		0.0 /* not read */,
-		eom_eul.v[1],
-		0.0 /* not read */
-	};
-	const double eom_y11[3] = {
-		eom_vb.v[0],
-		eom_vb.v[1],
-		eom_vb.v[2]
-	};
-	const double eom_y13[3] = {
-		0.0 /* not read */,
-		eom_wbe.v[1],
-		0.0 /* not read */
-	};
-	/* Selector 'height': y = [u(indices(1)); u(indices(2)); ...] */
-	const double height_y = eom_y5[2];
-	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
-	const brt_Atmos atmosphere_atm = brt_us76_english(height_y);
-	const double atmosphere_y3 = atmosphere_atm.rho;
-	const double atmosphere_y4 = atmosphere_atm.a;
-	/* AirData 'air': v_air = V_b - C_bn w_ned */
-	const brt_V3 air_u1 = brt_v3(eom_y11[0], eom_y11[1], eom_y11[2]);
-	const brt_V3 air_v = air_u1;
-	const double air_V = brt_v3_norm(air_v);
-	const double air_alpha = atan2(air_v.v[2], air_v.v[0]);
-	const double air_beta = brt_sideslip(air_v, air_V);
-	const double air_y2 = air_V;
-	const double air_y3 = air_alpha;
-	const double air_y4 = air_beta;
-	const double air_y6 = air_V / atmosphere_y4;
-	/* Gain 'alpha_deg': y = k*u */
-	const double alpha_deg_y = 57.29577951308232 * air_y3;
-	/* Gain 'beta_deg': y = k*u */
-	const double beta_deg_y = 57.29577951308232 * air_y4;
-	/* Gain 'euler_deg': y = k*u */
-	const double euler_deg_y[3] = {
-		0.0 /* not read */,
-		57.29577951308232 * eom_y7[1],
-		0.0 /* not read */
-	};
-	const double attitude_y2 = euler_deg_y[1];
-	const double rates_y2 = eom_y13[1];
-	/* Mux 'keas_in': y = [u1; u2; ...] */
-	const double keas_in_y[2] = {
-		air_y2,
-		atmosphere_y3
-	};
-	/* Fcn 'keas': y = expr */
-	const double keas_y = ((keas_in_y[0] * sqrt((keas_in_y[1] / 0.0023768924))) * 0.5924838012958963);
-	/* Inport 'pilotControl_long': y = input */
-	const double pilotControl_long_y = (u->pilotControl_long
-	    + (t - u->t0) * u->pilotControl_long_rate);
-	/* Constant 'sas_on': y = value */
-	const double sas_on_y = p->sas_on_value;
-	/* Constant 'ap_on': y = value */
-	const double ap_on_y = p->ap_on_value;
-	/* Step 'alt_cmd': y = t_major < time ? before : after */
-	const double alt_cmd_y = u->t0 < p->alt_cmd_time ? p->alt_cmd_before
-	    : p->alt_cmd_after;
-	/* Step 'keas_cmd': y = t_major < time ? before : after */
-	const double keas_cmd_y = u->t0 < p->keas_cmd_time ? p->keas_cmd_before
-	    : p->keas_cmd_after;
-	/* Constant 'long_stk_trim': y = value */
-	const double long_stk_trim_y = p->long_stk_trim_value;
-	/* Saturation 'control/longStk_limited': y = min(max(u, lower), upper) */
-	const double control_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
-	    1.0);
-	/* Mux 'control/fsasOn_in': y = [u1; u2; ...] */
-	const double control_fsasOn_in_y[2] = {
-		sas_on_y,
-		ap_on_y
-	};
-	/* Fcn 'control/fsasOn': y = expr */
-	const double control_fsasOn_y = (control_fsasOn_in_y[0]
-	    + control_fsasOn_in_y[1]);
-	/* Constant 'control/thetaCmdAltErrGain': y = value */
-	const double control_thetaCmdAltErrGain_y = (-0.05);
-	/* Mux 'control/altErr_in': y = [u1; u2; ...] */
-	const double control_altErr_in_y[2] = {
-		height_y,
-		alt_cmd_y
-	};
-	/* Fcn 'control/altErr': y = expr */
-	const double control_altErr_y = (control_altErr_in_y[0]
-	    - control_altErr_in_y[1]);
-	/* Mux 'control/deltaThetaCmd_value_in': y = [u1; u2; ...] */
-	const double control_deltaThetaCmd_value_in_y[2] = {
-		control_altErr_y,
-		control_thetaCmdAltErrGain_y
-	};
-	/* Fcn 'control/deltaThetaCmd_value': y = expr */
-	const double control_deltaThetaCmd_value_y = (control_deltaThetaCmd_value_in_y[0] * control_deltaThetaCmd_value_in_y[1]);
-	/* Saturation 'control/deltaThetaCmd': y = min(max(u, lower), upper) */
-	const double control_deltaThetaCmd_y = fmin(fmax(control_deltaThetaCmd_value_y, (-5.0)),
-	    5.0);
-	/* Constant 'control/trimmedAlpha': y = value */
-	const double control_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'control/trimmedTheta': y = value */
-	const double control_trimmedTheta_y = 2.653813535191715;
-	/* Mux 'control/thetaCmd_in': y = [u1; u2; ...] */
-	const double control_thetaCmd_in_y[2] = {
-		control_deltaThetaCmd_y,
-		control_trimmedTheta_y
-	};
-	/* Fcn 'control/thetaCmd': y = expr */
-	const double control_thetaCmd_y = (control_thetaCmd_in_y[0]
-	    + control_thetaCmd_in_y[1]);
-	/* Constant 'control/trimmedKEAS': y = value */
-	const double control_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'control/keasCmdSw_const': y = value */
-	const double control_keasCmdSw_const_y = 0.5;
-	/* RelationalOperator 'control/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double control_keasCmdSw_gt_y = (ap_on_y > control_keasCmdSw_const_y
-	    ? 1.0 : 0.0);
-	/* Switch 'control/keasCmdSw': y = criteria ? u1 : u3 */
-	const double control_keasCmdSw_y = (control_keasCmdSw_gt_y != 0.0
-	    ? keas_cmd_y : control_trimmedKEAS_y);
-	/* Constant 'control/thetaCmdSw_const': y = value */
-	const double control_thetaCmdSw_const_y = 0.5;
-	/* RelationalOperator 'control/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double control_thetaCmdSw_gt_y = (ap_on_y > control_thetaCmdSw_const_y
-	    ? 1.0 : 0.0);
-	/* Switch 'control/thetaCmdSw': y = criteria ? u1 : u3 */
-	const double control_thetaCmdSw_y = (control_thetaCmdSw_gt_y != 0.0
-	    ? control_thetaCmd_y : control_trimmedTheta_y);
-	/* Constant 'control/longLQR11': y = value */
-	const double control_longLQR11_y = (-0.063009074230494);
-	/* Constant 'control/longLQR12': y = value */
-	const double control_longLQR12_y = 0.113230403179271;
-	/* Constant 'control/longLQR13': y = value */
-	const double control_longLQR13_y = 10.113432224566077;
-	/* Constant 'control/longLQR14': y = value */
-	const double control_longLQR14_y = 3.154983341632913;
-	/* Mux 'control/deltaVequiv_in': y = [u1; u2; ...] */
-	const double control_deltaVequiv_in_y[2] = {
-		keas_y,
-		control_keasCmdSw_y
-	};
-	/* Fcn 'control/deltaVequiv': y = expr */
-	const double control_deltaVequiv_y = (control_deltaVequiv_in_y[0]
-	    - control_deltaVequiv_in_y[1]);
-	/* Mux 'control/deltaAlpha_in': y = [u1; u2; ...] */
-	const double control_deltaAlpha_in_y[2] = {
-		alpha_deg_y,
-		control_trimmedAlpha_y
-	};
-	/* Fcn 'control/deltaAlpha': y = expr */
-	const double control_deltaAlpha_y = (control_deltaAlpha_in_y[0]
-	    - control_deltaAlpha_in_y[1]);
-	/* Mux 'control/deltaTheta_in': y = [u1; u2; ...] */
-	const double control_deltaTheta_in_y[2] = {
-		attitude_y2,
-		control_thetaCmdSw_y
-	};
-	/* Fcn 'control/deltaTheta': y = expr */
-	const double control_deltaTheta_y = (control_deltaTheta_in_y[0]
-	    - control_deltaTheta_in_y[1]);
-	/* Mux 'control/longLQR_in': y = [u1; u2; ...] */
-	const double control_longLQR_in_y[8] = {
-		control_longLQR11_y,
-		control_deltaVequiv_y,
-		control_longLQR12_y,
-		control_deltaAlpha_y,
-		control_longLQR13_y,
-		rates_y2,
-		control_longLQR14_y,
-		control_deltaTheta_y
-	};
-	/* Fcn 'control/longLQR': y = expr */
-	const double control_longLQR_y = (-((((control_longLQR_in_y[0] * control_longLQR_in_y[1]) + (control_longLQR_in_y[2] * control_longLQR_in_y[3])) + (control_longLQR_in_y[4] * control_longLQR_in_y[5])) + (control_longLQR_in_y[6] * control_longLQR_in_y[7])));
-	/* Constant 'control/longLQRsw_const': y = value */
-	const double control_longLQRsw_const_y = 0.0;
-	/* Constant 'control/longLQRsw_const_2': y = value */
-	const double control_longLQRsw_const_2_y = 0.5;
-	/* RelationalOperator 'control/longLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double control_longLQRsw_gt_y = (control_fsasOn_y > control_longLQRsw_const_2_y
-	    ? 1.0 : 0.0);
-	/* Switch 'control/longLQRsw': y = criteria ? u1 : u3 */
-	const double control_longLQRsw_y = (control_longLQRsw_gt_y != 0.0
-	    ? control_longLQR_y : control_longLQRsw_const_y);
-	/* Constant 'control/longStkSw_const': y = value */
-	const double control_longStkSw_const_y = 0.0;
-	/* Constant 'control/longStkSw_const_2': y = value */
-	const double control_longStkSw_const_2_y = 0.5;
-	/* RelationalOperator 'control/longStkSw_lt': y = u1 operator u2 ? 1 : 0 */
-	const double control_longStkSw_lt_y = (ap_on_y < control_longStkSw_const_2_y
-	    ? 1.0 : 0.0);
-	/* Switch 'control/longStkSw': y = criteria ? u1 : u3 */
-	const double control_longStkSw_y = (control_longStkSw_lt_y != 0.0
-	    ? control_longStk_limited_y : control_longStkSw_const_y);
-	/* Mux 'control/totLongStk_value_in': y = [u1; u2; ...] */
-	const double control_totLongStk_value_in_y[3] = {
-		long_stk_trim_y,
-		control_longStkSw_y,
-		control_longLQRsw_y
-	};
-	/* Fcn 'control/totLongStk_value': y = expr */
-	const double control_totLongStk_value_y = ((control_totLongStk_value_in_y[0] + control_totLongStk_value_in_y[1])
-	    + control_totLongStk_value_in_y[2]);
-	/* Saturation 'control/totLongStk': y = min(max(u, lower), upper) */
-	const double control_totLongStk_y = fmin(fmax(control_totLongStk_value_y, (-1.0)),
-	    1.0);
-	/* Fcn 'control/el': y = expr */
-	const double control_el_y = ((-25.0) * control_totLongStk_y);
-	/* Saturation 'guidance/longStk_limited': y = min(max(u, lower), upper) */
-	const double guidance_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
-	    1.0);
-	/* Mux 'guidance/fsasOn_in': y = [u1; u2; ...] */
-	const double guidance_fsasOn_in_y[2] = {
-		sas_on_y,
-		ap_on_y
-	};
-	/* Fcn 'guidance/fsasOn': y = expr */
-	const double guidance_fsasOn_y = (guidance_fsasOn_in_y[0]
-	    + guidance_fsasOn_in_y[1]);
-	/* Constant 'guidance/thetaCmdAltErrGain': y = value */
-	const double guidance_thetaCmdAltErrGain_y = (-0.05);
-	/* Mux 'guidance/altErr_in': y = [u1; u2; ...] */
-	const double guidance_altErr_in_y[2] = {
-		height_y,
-		alt_cmd_y
-	};
-	/* Fcn 'guidance/altErr': y = expr */
-	const double guidance_altErr_y = (guidance_altErr_in_y[0]
-	    - guidance_altErr_in_y[1]);
-	/* Mux 'guidance/deltaThetaCmd_value_in': y = [u1; u2; ...] */
-	const double guidance_deltaThetaCmd_value_in_y[2] = {
-		guidance_altErr_y,
-		guidance_thetaCmdAltErrGain_y
-	};
-	/* Fcn 'guidance/deltaThetaCmd_value': y = expr */
-	const double guidance_deltaThetaCmd_value_y = (guidance_deltaThetaCmd_value_in_y[0] * guidance_deltaThetaCmd_value_in_y[1]);
-	/* Saturation 'guidance/deltaThetaCmd': y = min(max(u, lower), upper) */
-	const double guidance_deltaThetaCmd_y = fmin(fmax(guidance_deltaThetaCmd_value_y, (-5.0)),
-	    5.0);
-	/* Constant 'guidance/trimmedAlpha': y = value */
-	const double guidance_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'guidance/trimmedTheta': y = value */
-	const double guidance_trimmedTheta_y = 2.653813535191715;
-	/* Mux 'guidance/thetaCmd_in': y = [u1; u2; ...] */
-	const double guidance_thetaCmd_in_y[2] = {
-		guidance_deltaThetaCmd_y,
-		guidance_trimmedTheta_y
-	};
-	/* Fcn 'guidance/thetaCmd': y = expr */
-	const double guidance_thetaCmd_y = (guidance_thetaCmd_in_y[0]
-	    + guidance_thetaCmd_in_y[1]);
-	/* Constant 'guidance/trimmedKEAS': y = value */
-	const double guidance_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'guidance/keasCmdSw_const': y = value */
-	const double guidance_keasCmdSw_const_y = 0.5;
-	/* RelationalOperator 'guidance/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double guidance_keasCmdSw_gt_y = (ap_on_y > guidance_keasCmdSw_const_y
-	    ? 1.0 : 0.0);
-	/* Switch 'guidance/keasCmdSw': y = criteria ? u1 : u3 */
-	const double guidance_keasCmdSw_y = (guidance_keasCmdSw_gt_y != 0.0
-	    ? keas_cmd_y : guidance_trimmedKEAS_y);
-	/* Constant 'guidance/thetaCmdSw_const': y = value */
-	const double guidance_thetaCmdSw_const_y = 0.5;
-	/* RelationalOperator 'guidance/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double guidance_thetaCmdSw_gt_y = (ap_on_y > guidance_thetaCmdSw_const_y
-	    ? 1.0 : 0.0);
-	/* Switch 'guidance/thetaCmdSw': y = criteria ? u1 : u3 */
-	const double guidance_thetaCmdSw_y = (guidance_thetaCmdSw_gt_y != 0.0
-	    ? guidance_thetaCmd_y : guidance_trimmedTheta_y);
-	/* Constant 'guidance/longLQR11': y = value */
-	const double guidance_longLQR11_y = (-0.063009074230494);
-	/* Constant 'guidance/longLQR12': y = value */
-	const double guidance_longLQR12_y = 0.113230403179271;
-	/* Constant 'guidance/longLQR13': y = value */
-	const double guidance_longLQR13_y = 10.113432224566077;
-	/* Constant 'guidance/longLQR14': y = value */
-	const double guidance_longLQR14_y = 3.154983341632913;
-	/* Mux 'guidance/deltaVequiv_in': y = [u1; u2; ...] */
-	const double guidance_deltaVequiv_in_y[2] = {
-		keas_y,
-		guidance_keasCmdSw_y
-	};
-	/* Fcn 'guidance/deltaVequiv': y = expr */
-	const double guidance_deltaVequiv_y = (guidance_deltaVequiv_in_y[0]
-	    - guidance_deltaVequiv_in_y[1]);
-	/* Mux 'guidance/deltaAlpha_in': y = [u1; u2; ...] */
-	const double guidance_deltaAlpha_in_y[2] = {
-		alpha_deg_y,
-		guidance_trimmedAlpha_y
-	};
-	/* Fcn 'guidance/deltaAlpha': y = expr */
-	const double guidance_deltaAlpha_y = (guidance_deltaAlpha_in_y[0]
-	    - guidance_deltaAlpha_in_y[1]);
-	/* Mux 'guidance/deltaTheta_in': y = [u1; u2; ...] */
-	const double guidance_deltaTheta_in_y[2] = {
-		attitude_y2,
-		guidance_thetaCmdSw_y
-	};
-	/* Fcn 'guidance/deltaTheta': y = expr */
-	const double guidance_deltaTheta_y = (guidance_deltaTheta_in_y[0]
-	    - guidance_deltaTheta_in_y[1]);
-	/* Mux 'guidance/longLQR_in': y = [u1; u2; ...] */
-	const double guidance_longLQR_in_y[8] = {
-		guidance_longLQR11_y,
-		guidance_deltaVequiv_y,
-		guidance_longLQR12_y,
-		guidance_deltaAlpha_y,
-		guidance_longLQR13_y,
-		rates_y2,
-		guidance_longLQR14_y,
-		guidance_deltaTheta_y
-	};
-	/* Fcn 'guidance/longLQR': y = expr */
-	const double guidance_longLQR_y = (-((((guidance_longLQR_in_y[0] * guidance_longLQR_in_y[1]) + (guidance_longLQR_in_y[2] * guidance_longLQR_in_y[3])) + (guidance_longLQR_in_y[4] * guidance_longLQR_in_y[5])) + (guidance_longLQR_in_y[6] * guidance_longLQR_in_y[7])));
-	/* Constant 'guidance/longLQRsw_const': y = value */
-	const double guidance_longLQRsw_const_y = 0.0;
-	/* Constant 'guidance/longLQRsw_const_2': y = value */
-	const double guidance_longLQRsw_const_2_y = 0.5;
-	/* RelationalOperator 'guidance/longLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
-	const double guidance_longLQRsw_gt_y = (guidance_fsasOn_y > guidance_longLQRsw_const_2_y
-	    ? 1.0 : 0.0);
-	/* Switch 'guidance/longLQRsw': y = criteria ? u1 : u3 */
-	const double guidance_longLQRsw_y = (guidance_longLQRsw_gt_y != 0.0
-	    ? guidance_longLQR_y : guidance_longLQRsw_const_y);
-	/* Constant 'guidance/longStkSw_const': y = value */
-	const double guidance_longStkSw_const_y = 0.0;
-	/* Constant 'guidance/longStkSw_const_2': y = value */
-	const double guidance_longStkSw_const_2_y = 0.5;
-	/* RelationalOperator 'guidance/longStkSw_lt': y = u1 operator u2 ? 1 : 0 */
-	const double guidance_longStkSw_lt_y = (ap_on_y < guidance_longStkSw_const_2_y
-	    ? 1.0 : 0.0);
-	/* Switch 'guidance/longStkSw': y = criteria ? u1 : u3 */
-	const double guidance_longStkSw_y = (guidance_longStkSw_lt_y != 0.0
-	    ? guidance_longStk_limited_y : guidance_longStkSw_const_y);
-	/* Mux 'guidance/totLongStk_value_in': y = [u1; u2; ...] */
-	const double guidance_totLongStk_value_in_y[3] = {
-		long_stk_trim_y,
-		guidance_longStkSw_y,
-		guidance_longLQRsw_y
-	};
-	/* Fcn 'guidance/totLongStk_value': y = expr */
-	const double guidance_totLongStk_value_y = ((guidance_totLongStk_value_in_y[0] + guidance_totLongStk_value_in_y[1])
-	    + guidance_totLongStk_value_in_y[2]);
-	/* Saturation 'guidance/totLongStk': y = min(max(u, lower), upper) */
-	const double guidance_totLongStk_y = fmin(fmax(guidance_totLongStk_value_y, (-1.0)),
-	    1.0);
-	/* Fcn 'guidance/el': y = expr */
-	const double guidance_el_y = ((-25.0) * guidance_totLongStk_y);
-	/* Mux 'control_out': y = [u1; u2; ...] */
-	const double control_out_y[4] = {
-		control_el_y,
-		0.0 /* not read */,
-		0.0 /* not read */,
-		0.0 /* not read */
-	};
-	/* Mux 'guidance_out': y = [u1; u2; ...] */
-	const double guidance_out_y[4] = {
-		guidance_el_y,
-		0.0 /* not read */,
-		0.0 /* not read */,
-		0.0 /* not read */
-	};
-	/* Constant 'use_gnc': y = value */
-	const double use_gnc_y = p->use_gnc_value;
-	/* Switch 'law': y = criteria ? u1 : u3 */
-	const double law_y[4] = {
-		(use_gnc_y >= 0.5 ? guidance_out_y[0] : control_out_y[0]),
-		0.0 /* not read */,
-		0.0 /* not read */,
-		0.0 /* not read */
-	};
-	/* Demux 'surfaces': [y1; y2; ...] = u */
-	const double surfaces_y1 = law_y[0];
-
-	/* to rank 1 */
-	c->v[54] = height_y;
-	c->v[55] = air_y6;
-	c->v[56] = alpha_deg_y;
-	c->v[57] = beta_deg_y;
-	c->v[58] = surfaces_y1;
-	c->exchange(c, BRT_EVAL_UPDATE, 0);
-
-	x->tick_ += 1.0;
-}
-
 /* The states of rank 0: doubles [from, to) of f16_States. */
 static const int f16_rank0_xruns[][2] = {
 	{0, 13},
@@ -3943,7 +3532,6 @@ f16_rank0_step(brt_Method method, double t, double h,
     const f16_Inputs *u,
     const f16_Params *p, brt_Cut *c)
 {
-	f16_rank0_update(t, x, u, p, c);
 	(void)method;   /* only rk4 is generated */
 	f16_rank0_step_rk4(t, h, x, u, p, c);
 }
@@ -3972,6 +3560,7 @@ f16_rank1_outputs(double t,
     f16_Outputs *y, brt_Cut *c)
 {
 	(void)t;
+	(void)x;
 	(void)u;
 	(void)p;
 	(void)y;
@@ -4039,7 +3628,7 @@ f16_rank1_outputs(double t,
 	const double aero_vt_limited_y = fmin(fmax(air_y2, 0.1), INFINITY);
 	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
 	const double aero_czt_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_czt_table(), 12, BRT_LUT_CLIP, (int)x->aero_czt_m);
+	    f16_aero_czt_table(), 12, BRT_LUT_CLIP, -1);
 	/* Fcn 'aero/tvt': y = expr */
 	const double aero_tvt_y = (2.0 * aero_vt_limited_y);
 	/* Mux 'aero/b2v_in': y = [u1; u2; ...] */
@@ -4061,12 +3650,10 @@ f16_rank1_outputs(double t,
 	const double aero_absbeta_y = fabs(beta_deg_y);
 	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
 	const double aero_absCl0_y = brt_lut_lin2(aero_absbeta_y, alpha_deg_y,
-	    f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_absCl0_m[0], (int)x->aero_absCl0_m[1]);
+	    f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
 	const double aero_absCn0_y = brt_lut_lin2(aero_absbeta_y, alpha_deg_y,
-	    f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_absCn0_m[0], (int)x->aero_absCn0_m[1]);
+	    f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* Fcn 'aero/clt_fcn': y = expr */
 	const double aero_clt_fcn_y = (-aero_absCl0_y);
 	/* RelationalOperator 'aero/clt_lt': y = u1 operator u2 ? 1 : 0 */
@@ -4085,59 +3672,52 @@ f16_rank1_outputs(double t,
 	    : aero_absCn0_y);
 	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
 	const double aero_cxq_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cxq_table(), 12, BRT_LUT_CLIP, (int)x->aero_cxq_m);
+	    f16_aero_cxq_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
 	const double aero_cyr_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cyr_table(), 12, BRT_LUT_CLIP, (int)x->aero_cyr_m);
+	    f16_aero_cyr_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
 	const double aero_cyp_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cyp_table(), 12, BRT_LUT_CLIP, (int)x->aero_cyp_m);
+	    f16_aero_cyp_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
 	const double aero_czq_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_czq_table(), 12, BRT_LUT_CLIP, (int)x->aero_czq_m);
+	    f16_aero_czq_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
 	const double aero_clr_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_clr_table(), 12, BRT_LUT_CLIP, (int)x->aero_clr_m);
+	    f16_aero_clr_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
 	const double aero_clp_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_clp_table(), 12, BRT_LUT_CLIP, (int)x->aero_clp_m);
+	    f16_aero_clp_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
 	const double aero_cmq_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cmq_table(), 12, BRT_LUT_CLIP, (int)x->aero_cmq_m);
+	    f16_aero_cmq_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
 	const double aero_cnr_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cnr_table(), 12, BRT_LUT_CLIP, (int)x->aero_cnr_m);
+	    f16_aero_cnr_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
 	const double aero_cnp_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cnp_table(), 12, BRT_LUT_CLIP, (int)x->aero_cnp_m);
+	    f16_aero_cnp_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
 	const double aero_dclda_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
-	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_dclda_m[0], (int)x->aero_dclda_m[1]);
+	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
 	const double aero_dcldr_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
-	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_dcldr_m[0], (int)x->aero_dcldr_m[1]);
+	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
 	const double aero_dcnda_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
-	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_dcnda_m[0], (int)x->aero_dcnda_m[1]);
+	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
 	const double aero_dcndr_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
-	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)x->aero_dcndr_m[0], (int)x->aero_dcndr_m[1]);
+	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
 	const double prop_T_IDLE_y = brt_lut_lin2(air_y6, height_y,
-	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP,
-	    (int)x->prop_T_IDLE_m[0], (int)x->prop_T_IDLE_m[1]);
+	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
 	const double prop_T_MIL_y = brt_lut_lin2(air_y6, height_y,
-	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, (int)x->prop_T_MIL_m[0],
-	    (int)x->prop_T_MIL_m[1]);
+	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
 	const double prop_T_MAX_y = brt_lut_lin2(air_y6, height_y,
-	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, (int)x->prop_T_MAX_m[0],
-	    (int)x->prop_T_MAX_m[1]);
+	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* Fcn 'aero/del': y = expr */
 	const double aero_del_y = (surfaces_y1 / 25.0);
 	/* Fcn 'aero/dail': y = expr */
@@ -4146,8 +3726,7 @@ f16_rank1_outputs(double t,
 	const double aero_drdr_y = (surfaces_y3 / 30.0);
 	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
 	const double aero_cxt_y = brt_lut_lin2(surfaces_y1, alpha_deg_y,
-	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, (int)x->aero_cxt_m[0],
-	    (int)x->aero_cxt_m[1]);
+	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cy0_in': y = [u1; u2; ...] */
 	const double aero_cy0_in_y[3] = {
 		beta_deg_y,
@@ -4169,8 +3748,7 @@ f16_rank1_outputs(double t,
 	    + ((-0.19) * aero_cz1_in_y[3]));
 	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
 	const double aero_cmt_y = brt_lut_lin2(surfaces_y1, alpha_deg_y,
-	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, (int)x->aero_cmt_m[0],
-	    (int)x->aero_cmt_m[1]);
+	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cl1_in': y = [u1; u2; ...] */
 	const double aero_cl1_in_y[5] = {
 		aero_clt_y,
@@ -4302,6 +3880,7 @@ f16_rank1_derivs(int stage, double t,
     f16_States *dx, brt_Cut *c)
 {
 	(void)t;
+	(void)xm;
 	(void)x;
 	(void)u;
 	(void)p;
@@ -4370,7 +3949,7 @@ f16_rank1_derivs(int stage, double t,
 	const double aero_vt_limited_y = fmin(fmax(air_y2, 0.1), INFINITY);
 	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
 	const double aero_czt_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_czt_table(), 12, BRT_LUT_CLIP, (int)xm->aero_czt_m);
+	    f16_aero_czt_table(), 12, BRT_LUT_CLIP, -1);
 	/* Fcn 'aero/tvt': y = expr */
 	const double aero_tvt_y = (2.0 * aero_vt_limited_y);
 	/* Mux 'aero/b2v_in': y = [u1; u2; ...] */
@@ -4392,12 +3971,10 @@ f16_rank1_derivs(int stage, double t,
 	const double aero_absbeta_y = fabs(beta_deg_y);
 	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
 	const double aero_absCl0_y = brt_lut_lin2(aero_absbeta_y, alpha_deg_y,
-	    f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_absCl0_m[0], (int)xm->aero_absCl0_m[1]);
+	    f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
 	const double aero_absCn0_y = brt_lut_lin2(aero_absbeta_y, alpha_deg_y,
-	    f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_absCn0_m[0], (int)xm->aero_absCn0_m[1]);
+	    f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* Fcn 'aero/clt_fcn': y = expr */
 	const double aero_clt_fcn_y = (-aero_absCl0_y);
 	/* RelationalOperator 'aero/clt_lt': y = u1 operator u2 ? 1 : 0 */
@@ -4416,59 +3993,52 @@ f16_rank1_derivs(int stage, double t,
 	    : aero_absCn0_y);
 	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
 	const double aero_cxq_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cxq_table(), 12, BRT_LUT_CLIP, (int)xm->aero_cxq_m);
+	    f16_aero_cxq_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
 	const double aero_cyr_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cyr_table(), 12, BRT_LUT_CLIP, (int)xm->aero_cyr_m);
+	    f16_aero_cyr_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
 	const double aero_cyp_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cyp_table(), 12, BRT_LUT_CLIP, (int)xm->aero_cyp_m);
+	    f16_aero_cyp_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
 	const double aero_czq_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_czq_table(), 12, BRT_LUT_CLIP, (int)xm->aero_czq_m);
+	    f16_aero_czq_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
 	const double aero_clr_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_clr_table(), 12, BRT_LUT_CLIP, (int)xm->aero_clr_m);
+	    f16_aero_clr_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
 	const double aero_clp_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_clp_table(), 12, BRT_LUT_CLIP, (int)xm->aero_clp_m);
+	    f16_aero_clp_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
 	const double aero_cmq_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cmq_table(), 12, BRT_LUT_CLIP, (int)xm->aero_cmq_m);
+	    f16_aero_cmq_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
 	const double aero_cnr_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cnr_table(), 12, BRT_LUT_CLIP, (int)xm->aero_cnr_m);
+	    f16_aero_cnr_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
 	const double aero_cnp_y = brt_lut_lin1(alpha_deg_y,
-	    f16_aero_cnp_table(), 12, BRT_LUT_CLIP, (int)xm->aero_cnp_m);
+	    f16_aero_cnp_table(), 12, BRT_LUT_CLIP, -1);
 	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
 	const double aero_dclda_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
-	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_dclda_m[0], (int)xm->aero_dclda_m[1]);
+	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
 	const double aero_dcldr_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
-	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_dcldr_m[0], (int)xm->aero_dcldr_m[1]);
+	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
 	const double aero_dcnda_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
-	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_dcnda_m[0], (int)xm->aero_dcnda_m[1]);
+	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
 	const double aero_dcndr_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
-	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP,
-	    (int)xm->aero_dcndr_m[0], (int)xm->aero_dcndr_m[1]);
+	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
 	const double prop_T_IDLE_y = brt_lut_lin2(air_y6, height_y,
-	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP,
-	    (int)xm->prop_T_IDLE_m[0], (int)xm->prop_T_IDLE_m[1]);
+	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
 	const double prop_T_MIL_y = brt_lut_lin2(air_y6, height_y,
-	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP,
-	    (int)xm->prop_T_MIL_m[0], (int)xm->prop_T_MIL_m[1]);
+	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
 	const double prop_T_MAX_y = brt_lut_lin2(air_y6, height_y,
-	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP,
-	    (int)xm->prop_T_MAX_m[0], (int)xm->prop_T_MAX_m[1]);
+	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
 	/* Fcn 'aero/del': y = expr */
 	const double aero_del_y = (surfaces_y1 / 25.0);
 	/* Fcn 'aero/dail': y = expr */
@@ -4477,8 +4047,7 @@ f16_rank1_derivs(int stage, double t,
 	const double aero_drdr_y = (surfaces_y3 / 30.0);
 	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
 	const double aero_cxt_y = brt_lut_lin2(surfaces_y1, alpha_deg_y,
-	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, (int)xm->aero_cxt_m[0],
-	    (int)xm->aero_cxt_m[1]);
+	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cy0_in': y = [u1; u2; ...] */
 	const double aero_cy0_in_y[3] = {
 		beta_deg_y,
@@ -4500,8 +4069,7 @@ f16_rank1_derivs(int stage, double t,
 	    + ((-0.19) * aero_cz1_in_y[3]));
 	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
 	const double aero_cmt_y = brt_lut_lin2(surfaces_y1, alpha_deg_y,
-	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, (int)xm->aero_cmt_m[0],
-	    (int)xm->aero_cmt_m[1]);
+	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cl1_in': y = [u1; u2; ...] */
 	const double aero_cl1_in_y[5] = {
 		aero_clt_y,
@@ -4625,117 +4193,6 @@ f16_rank1_derivs(int stage, double t,
 }
 
 static void
-f16_rank1_update(double t, f16_States *x,
-    const f16_Inputs *u,
-    const f16_Params *p, brt_Cut *c)
-{
-	(void)t;
-	(void)u;
-	(void)p;
-	c->exchange(c, BRT_EVAL_UPDATE, 0);
-	/* from rank 0: Selector 'height' */
-	const double height_y = c->v[54];
-	/* from rank 0: AirData 'air' */
-	const double air_y6 = c->v[55];
-	/* from rank 0: Gain 'alpha_deg' */
-	const double alpha_deg_y = c->v[56];
-	/* from rank 0: Gain 'beta_deg' */
-	const double beta_deg_y = c->v[57];
-	/* from rank 0: Demux 'surfaces' */
-	const double surfaces_y1 = c->v[58];
-
-	/* Fcn 'aero/absbeta': y = expr */
-	const double aero_absbeta_y = fabs(beta_deg_y);
-
-	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
-	x->aero_czt_m = brt_lut_find(alpha_deg_y, f16_aero_czt_table() + 0, 12,
-	    (int)x->aero_czt_m);
-	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
-	x->aero_absCl0_m[0] = brt_lut_find(aero_absbeta_y,
-	    f16_aero_absCl0_table() + 0, 7, (int)x->aero_absCl0_m[0]);
-	x->aero_absCl0_m[1] = brt_lut_find(alpha_deg_y, f16_aero_absCl0_table()
-	    + 7, 12, (int)x->aero_absCl0_m[1]);
-	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
-	x->aero_absCn0_m[0] = brt_lut_find(aero_absbeta_y,
-	    f16_aero_absCn0_table() + 0, 7, (int)x->aero_absCn0_m[0]);
-	x->aero_absCn0_m[1] = brt_lut_find(alpha_deg_y, f16_aero_absCn0_table()
-	    + 7, 12, (int)x->aero_absCn0_m[1]);
-	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
-	x->aero_cxq_m = brt_lut_find(alpha_deg_y, f16_aero_cxq_table() + 0, 12,
-	    (int)x->aero_cxq_m);
-	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
-	x->aero_cyr_m = brt_lut_find(alpha_deg_y, f16_aero_cyr_table() + 0, 12,
-	    (int)x->aero_cyr_m);
-	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
-	x->aero_cyp_m = brt_lut_find(alpha_deg_y, f16_aero_cyp_table() + 0, 12,
-	    (int)x->aero_cyp_m);
-	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
-	x->aero_czq_m = brt_lut_find(alpha_deg_y, f16_aero_czq_table() + 0, 12,
-	    (int)x->aero_czq_m);
-	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
-	x->aero_clr_m = brt_lut_find(alpha_deg_y, f16_aero_clr_table() + 0, 12,
-	    (int)x->aero_clr_m);
-	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
-	x->aero_clp_m = brt_lut_find(alpha_deg_y, f16_aero_clp_table() + 0, 12,
-	    (int)x->aero_clp_m);
-	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
-	x->aero_cmq_m = brt_lut_find(alpha_deg_y, f16_aero_cmq_table() + 0, 12,
-	    (int)x->aero_cmq_m);
-	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
-	x->aero_cnr_m = brt_lut_find(alpha_deg_y, f16_aero_cnr_table() + 0, 12,
-	    (int)x->aero_cnr_m);
-	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
-	x->aero_cnp_m = brt_lut_find(alpha_deg_y, f16_aero_cnp_table() + 0, 12,
-	    (int)x->aero_cnp_m);
-	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
-	x->aero_dclda_m[0] = brt_lut_find(beta_deg_y, f16_aero_dclda_table()
-	    + 0, 7, (int)x->aero_dclda_m[0]);
-	x->aero_dclda_m[1] = brt_lut_find(alpha_deg_y, f16_aero_dclda_table()
-	    + 7, 12, (int)x->aero_dclda_m[1]);
-	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
-	x->aero_dcldr_m[0] = brt_lut_find(beta_deg_y, f16_aero_dcldr_table()
-	    + 0, 7, (int)x->aero_dcldr_m[0]);
-	x->aero_dcldr_m[1] = brt_lut_find(alpha_deg_y, f16_aero_dcldr_table()
-	    + 7, 12, (int)x->aero_dcldr_m[1]);
-	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
-	x->aero_dcnda_m[0] = brt_lut_find(beta_deg_y, f16_aero_dcnda_table()
-	    + 0, 7, (int)x->aero_dcnda_m[0]);
-	x->aero_dcnda_m[1] = brt_lut_find(alpha_deg_y, f16_aero_dcnda_table()
-	    + 7, 12, (int)x->aero_dcnda_m[1]);
-	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
-	x->aero_dcndr_m[0] = brt_lut_find(beta_deg_y, f16_aero_dcndr_table()
-	    + 0, 7, (int)x->aero_dcndr_m[0]);
-	x->aero_dcndr_m[1] = brt_lut_find(alpha_deg_y, f16_aero_dcndr_table()
-	    + 7, 12, (int)x->aero_dcndr_m[1]);
-	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
-	x->prop_T_IDLE_m[0] = brt_lut_find(air_y6, f16_prop_T_IDLE_table() + 0,
-	    6, (int)x->prop_T_IDLE_m[0]);
-	x->prop_T_IDLE_m[1] = brt_lut_find(height_y, f16_prop_T_IDLE_table()
-	    + 6, 6, (int)x->prop_T_IDLE_m[1]);
-	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
-	x->prop_T_MIL_m[0] = brt_lut_find(air_y6, f16_prop_T_MIL_table() + 0, 6,
-	    (int)x->prop_T_MIL_m[0]);
-	x->prop_T_MIL_m[1] = brt_lut_find(height_y, f16_prop_T_MIL_table() + 6,
-	    6, (int)x->prop_T_MIL_m[1]);
-	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
-	x->prop_T_MAX_m[0] = brt_lut_find(air_y6, f16_prop_T_MAX_table() + 0, 6,
-	    (int)x->prop_T_MAX_m[0]);
-	x->prop_T_MAX_m[1] = brt_lut_find(height_y, f16_prop_T_MAX_table() + 6,
-	    6, (int)x->prop_T_MAX_m[1]);
-	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
-	x->aero_cxt_m[0] = brt_lut_find(surfaces_y1, f16_aero_cxt_table() + 0,
-	    5, (int)x->aero_cxt_m[0]);
-	x->aero_cxt_m[1] = brt_lut_find(alpha_deg_y, f16_aero_cxt_table() + 5,
-	    12, (int)x->aero_cxt_m[1]);
-	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
-	x->aero_cmt_m[0] = brt_lut_find(surfaces_y1, f16_aero_cmt_table() + 0,
-	    5, (int)x->aero_cmt_m[0]);
-	x->aero_cmt_m[1] = brt_lut_find(alpha_deg_y, f16_aero_cmt_table() + 5,
-	    12, (int)x->aero_cmt_m[1]);
-	x->tick_ += 1.0;
-}
-
-static void
 f16_rank1_step_rk4(double t, double h,
     f16_States *BLOCKC_RESTRICT x,
     const f16_Inputs *BLOCKC_RESTRICT u,
@@ -4755,7 +4212,6 @@ f16_rank1_step(brt_Method method, double t, double h,
     const f16_Inputs *u,
     const f16_Params *p, brt_Cut *c)
 {
-	f16_rank1_update(t, x, u, p, c);
 	(void)method;   /* only rk4 is generated */
 	f16_rank1_step_rk4(t, h, x, u, p, c);
 }
@@ -4782,7 +4238,6 @@ static const brt_Msg f16_msgs[] = {
 	{BRT_MSG_OUTPUTS, 0, 0, 1, 27, 12}, /* height air air (+9) */
 	{BRT_MSG_OUTPUTS, 0, 1, 0, 39, 8}, /* aero/cbar aero/bspan aero/sref (+5) */
 	{BRT_MSG_OUTPUTS, 1, 1, 0, 47, 7}, /* aero/cx aero/cy aero/cz (+4) */
-	{BRT_MSG_UPDATE, 0, 0, 1, 54, 5}, /* height air alpha_deg (+2) */
 };
 
 static const brt_Rank f16_ranks[] = {
@@ -4792,10 +4247,10 @@ static const brt_Rank f16_ranks[] = {
 
 const brt_Partition f16_partition = {
 	&f16_model,
-	"30f2d621820e5720",
+	"cc257cddc72d7c9d",
 	2,
-	59,
-	{2, 2, 1},
-	7, f16_msgs,
+	54,
+	{2, 2, 0},
+	6, f16_msgs,
 	f16_ranks
 };
