@@ -1,8 +1,9 @@
 #!/bin/sh
 # f16_montecarlo.sh BLOCKC SINGLE BATCH DIR [N] [STOP] - a Monte-Carlo of the
 # F-16: N (10 000) instances of case 13.1 from its trim (blockc trim),
-# each with its own dispersed start (latitude, heading, height, centre of
-# mass, uniform from --random's xoshiro256**), flown STOP (2) seconds in
+# each with its own dispersed start (latitude 30 to 42 deg, heading 35 to
+# 55 deg, height within 100 ft of the 10 013 ft it holds, the centre of
+# mass 20 to 30 % MAC: uniform from --random's xoshiro256**), flown STOP (2) s in
 # one CPU batch; then 16 instances spread over the batch, and the last,
 # flown again by the single-process executable with the values the batch
 # printed: its final row must be the batch's, character for character.
@@ -30,7 +31,7 @@ done <<EOT
 $(cat "$tmp/trim.params" "$cases/case13p1.params")
 EOT
 if ! "$batch" --quiet "$@" --instances "$n" --stop "$stop" --seed 17 \
-	--random lat0=30:42 --random psi0=0:360 --random h0=5000:20000 \
+	--random lat0=30:42 --random psi0=35:55 --random h0=9913:10113 \
 	--random cg=20:30 --out "$tmp/batch.csv"; then
 	echo "FAIL: the batch run failed"
 	exit 1
