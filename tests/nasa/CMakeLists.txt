@@ -97,3 +97,7 @@ if(TARGET f16_batch_t)
     COMMAND sh ${_nasa}/f16_montecarlo.sh $<TARGET_FILE:blockc>
             $<TARGET_FILE:f16> $<TARGET_FILE:f16_batch_t> ${_nasa} 10000 2)
 endif()
+# F16_gnc's circling guidance, both of its circles (gnc = 1).
+add_test(NAME nasa_f16_gnc
+  COMMAND sh ${_nasa}/f16_gnc.sh $<TARGET_FILE:blockc> $<TARGET_FILE:f16>
+          ${_nasa})
