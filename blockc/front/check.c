@@ -62,11 +62,14 @@ checkend(const Map *names, const RawLine *l, const char *end,
 
 	if (colon) {
 		const char *q = colon + 1;
-		if (!*q || strspn(q, "0123456789") != strlen(q) || *q == '0' ||
-		    strlen(q) > 7) {
+		int number = *q >= '0' && *q <= '9';
+		if (number ? strspn(q, "0123456789") != strlen(q) || *q == '0' ||
+		             strlen(q) > 7
+		           : !is_identifier(q)) {
 			diag_error(l->loc, "bad port in %s=\"%s\": expected "
-			           "'block' or 'block:N' with 1 <= N <= 9999999", which,
-			           end);
+			           "'block', 'block:N' with 1 <= N <= 9999999, or "
+			           "'block:NAME' (a port of a subsystem or DaveML block "
+			           "by its Inport's or Outport's name)", which, end);
 			return;
 		}
 	}

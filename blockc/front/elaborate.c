@@ -468,14 +468,45 @@ gates(Elab *E, const SysInfo *si, int outer)
 	}
 }
 
-/* Splits "blk:N" into the raw block index and N (1 when absent). */
+/* Splits "blk:N" into the raw block index and N (1 when absent); for
+ * "blk:NAME", *port is 0 and *name the NAME. */
 static int
-endpoint(const SysInfo *si, const char *end, int *port)
+endpoint(const SysInfo *si, const char *end, int *port, const char **name)
 {
 	const char *colon = strchr(end, ':');
 	size_t len = colon ? (size_t)(colon - end) : strlen(end);
+	*name = NULL;
 	*port = colon ? (int)strtol(colon + 1, NULL, 10) : 1;
+	if (colon && (colon[1] < '0' || colon[1] > '9'))
+		*name = colon + 1;
 	return map_get(&si->names, end, len);
+}
+
+/* The number of the port NAME of the subsystem raw block r of si: the
+ * port of its Inport (kind BK_INPORT) or Outport of that name; 0 (after
+ * an error at the line) when r is no subsystem or has no such port. */
+static int
+named_port(Elab *E, const SysInfo *si, int r, BlockKind kind,
+           const char *name, const RawLine *l)
+{
+	const SysInfo *sub = si->sub[r];
+	const char *io = kind == BK_INPORT ? "input" : "output";
+	int k;
+
+	if (!sub) {
+		diag_error(l->loc, "block '%s' has no ports by name (only a "
+		           "subsystem's and a DaveML block's have): give its "
+		           "%s port's number", si->sys->blocks[r].name, io);
+		return 0;
+	}
+	k = map_get(&sub->names, name, strlen(name));
+	if (k < 0 || sub->flat[k] < 0 || E->m->blocks[sub->flat[k]].kind != kind) {
+		diag_error(l->loc, "%s '%s' has no %s port named '%s'",
+		           si->sys->blocks[r].type, si->sys->blocks[r].name, io,
+		           name);
+		return 0;
+	}
+	return E->m->blocks[sub->flat[k]].port;
 }
 
 static void
@@ -483,12 +514,17 @@ wire(Elab *E, const SysInfo *si, const RawLine *l)
 {
 	Model *m = E->m;
 	int rs, rd, ps, pd, src, dst;
+	const char *ns, *nd;
 	Block *b;
 
-	rs = endpoint(si, l->from, &ps);
-	rd = endpoint(si, l->to, &pd);
+	rs = endpoint(si, l->from, &ps, &ns);
+	rd = endpoint(si, l->to, &pd, &nd);
 	if (rs < 0 || rd < 0)
 		ICE("line ends were checked");
+	if (ns && !(ps = named_port(E, si, rs, BK_OUTPORT, ns, l)))
+		return;
+	if (nd && !(pd = named_port(E, si, rd, BK_INPORT, nd, l)))
+		return;
 	if (si->sub[rs]) {
 		src = subport(E, si->sub[rs], BK_OUTPORT, ps);
 		if (src < 0) {

@@ -245,7 +245,7 @@
   <line from="eom:3" to="gravity"/>
   <line from="eom:8" to="gravity_body:1"/>
   <line from="gravity" to="gravity_body:2"/>
-  <line from="inertia:7" to="weight:1"/>
+  <line from="inertia:totalMass" to="weight:1"/>
   <line from="gravity_body" to="weight:2"/>
   <!-- position, atmosphere, air data -->
   <line from="eom:5" to="latitude"/>
@@ -267,104 +267,97 @@
   <line from="air:2" to="keas_in:1"/>
   <line from="atmosphere:3" to="keas_in:2"/>
   <line from="keas_in" to="keas"/>
-  <!-- aero: vt, alpha, beta, p, q, r (rates relative to the earth), el, ail, rdr -->
-  <line from="air:2" to="aero:1"/>
-  <line from="alpha_deg" to="aero:2"/>
-  <line from="beta_deg" to="aero:3"/>
-  <line from="rates:1" to="aero:4"/>
-  <line from="rates:2" to="aero:5"/>
-  <line from="rates:3" to="aero:6"/>
-  <line from="surfaces:1" to="aero:7"/>
-  <line from="surfaces:2" to="aero:8"/>
-  <line from="surfaces:3" to="aero:9"/>
-  <!-- prop: PLA, altitude, Mach -->
-  <line from="surfaces:4" to="prop:1"/>
-  <line from="height" to="prop:2"/>
-  <line from="air:6" to="prop:3"/>
-  <line from="cg_pct_mac" to="inertia:1"/>
-  <!-- F16_control: throttle, longStk, latStk, pedal, sasOn, apOn, keasCmd,
-       altCmd, latOffset, baseChiCmd, altMsl, Vequiv, alpha, beta, phi,
-       theta, psi, pb, qb, rb, throttleTrim, longStkTrim -->
-  <line from="pilotControl_throttle" to="control:1"/>
-  <line from="pilotControl_long" to="control:2"/>
-  <line from="pilotControl_lat" to="control:3"/>
-  <line from="pilotControl_yaw" to="control:4"/>
-  <line from="sas_on" to="control:5"/>
-  <line from="ap_on" to="control:6"/>
-  <line from="keas_cmd" to="control:7"/>
-  <line from="alt_cmd" to="control:8"/>
-  <line from="lat_offset" to="control:9"/>
-  <line from="course_cmd" to="control:10"/>
-  <line from="height" to="control:11"/>
-  <line from="keas" to="control:12"/>
-  <line from="alpha_deg" to="control:13"/>
-  <line from="beta_deg" to="control:14"/>
-  <line from="attitude:1" to="control:15"/>
-  <line from="attitude:2" to="control:16"/>
-  <line from="attitude:3" to="control:17"/>
-  <line from="rates:1" to="control:18"/>
-  <line from="rates:2" to="control:19"/>
-  <line from="rates:3" to="control:20"/>
-  <line from="throttle_trim" to="control:21"/>
-  <line from="long_stk_trim" to="control:22"/>
-  <!-- F16_gnc: throttle, longStk, latStk, pedal, sasOn, apOn, circlePoleSW,
-       ownshipN_deg, ownshipE_deg, keasCmd, altCmd, altMsl, Vequiv, alpha,
-       beta, phi, theta, psi, pb, qb, rb, throttleTrim, longStkTrim -->
-  <line from="pilotControl_throttle" to="guidance:1"/>
-  <line from="pilotControl_long" to="guidance:2"/>
-  <line from="pilotControl_lat" to="guidance:3"/>
-  <line from="pilotControl_yaw" to="guidance:4"/>
-  <line from="sas_on" to="guidance:5"/>
-  <line from="ap_on" to="guidance:6"/>
-  <line from="circle_pole" to="guidance:7"/>
-  <line from="latitude_in_deg" to="guidance:8"/>
-  <line from="longitude_in_deg" to="guidance:9"/>
-  <line from="keas_cmd" to="guidance:10"/>
-  <line from="alt_cmd" to="guidance:11"/>
-  <line from="height" to="guidance:12"/>
-  <line from="keas" to="guidance:13"/>
-  <line from="alpha_deg" to="guidance:14"/>
-  <line from="beta_deg" to="guidance:15"/>
-  <line from="attitude:1" to="guidance:16"/>
-  <line from="attitude:2" to="guidance:17"/>
-  <line from="attitude:3" to="guidance:18"/>
-  <line from="rates:1" to="guidance:19"/>
-  <line from="rates:2" to="guidance:20"/>
-  <line from="rates:3" to="guidance:21"/>
-  <line from="throttle_trim" to="guidance:22"/>
-  <line from="long_stk_trim" to="guidance:23"/>
-  <line from="control:1" to="control_out:1"/>
-  <line from="control:2" to="control_out:2"/>
-  <line from="control:3" to="control_out:3"/>
-  <line from="control:4" to="control_out:4"/>
-  <line from="guidance:1" to="guidance_out:1"/>
-  <line from="guidance:2" to="guidance_out:2"/>
-  <line from="guidance:3" to="guidance_out:3"/>
-  <line from="guidance:4" to="guidance_out:4"/>
+  <!-- aero: the body rates relative to the earth, as SIM 05 feeds them -->
+  <line from="air:2" to="aero:vt"/>
+  <line from="alpha_deg" to="aero:alpha"/>
+  <line from="beta_deg" to="aero:beta"/>
+  <line from="rates:1" to="aero:p"/>
+  <line from="rates:2" to="aero:q"/>
+  <line from="rates:3" to="aero:r"/>
+  <line from="surfaces:1" to="aero:el"/>
+  <line from="surfaces:2" to="aero:ail"/>
+  <line from="surfaces:3" to="aero:rdr"/>
+  <line from="surfaces:4" to="prop:PWR"/>
+  <line from="height" to="prop:ALT"/>
+  <line from="air:6" to="prop:RMACH"/>
+  <line from="cg_pct_mac" to="inertia:CG_PCT_MAC"/>
+  <line from="pilotControl_throttle" to="control:throttle"/>
+  <line from="pilotControl_long" to="control:longStk"/>
+  <line from="pilotControl_lat" to="control:latStk"/>
+  <line from="pilotControl_yaw" to="control:pedal"/>
+  <line from="sas_on" to="control:sasOn"/>
+  <line from="ap_on" to="control:apOn"/>
+  <line from="keas_cmd" to="control:keasCmd"/>
+  <line from="alt_cmd" to="control:altCmd"/>
+  <line from="lat_offset" to="control:latOffset"/>
+  <line from="course_cmd" to="control:baseChiCmd"/>
+  <line from="height" to="control:altMsl"/>
+  <line from="keas" to="control:Vequiv"/>
+  <line from="alpha_deg" to="control:alpha"/>
+  <line from="beta_deg" to="control:beta"/>
+  <line from="attitude:1" to="control:phi"/>
+  <line from="attitude:2" to="control:theta"/>
+  <line from="attitude:3" to="control:psi"/>
+  <line from="rates:1" to="control:pb"/>
+  <line from="rates:2" to="control:qb"/>
+  <line from="rates:3" to="control:rb"/>
+  <line from="throttle_trim" to="control:throttleTrim"/>
+  <line from="long_stk_trim" to="control:longStkTrim"/>
+  <line from="pilotControl_throttle" to="guidance:throttle"/>
+  <line from="pilotControl_long" to="guidance:longStk"/>
+  <line from="pilotControl_lat" to="guidance:latStk"/>
+  <line from="pilotControl_yaw" to="guidance:pedal"/>
+  <line from="sas_on" to="guidance:sasOn"/>
+  <line from="ap_on" to="guidance:apOn"/>
+  <line from="circle_pole" to="guidance:circlePoleSW"/>
+  <line from="latitude_in_deg" to="guidance:ownshipN_deg"/>
+  <line from="longitude_in_deg" to="guidance:ownshipE_deg"/>
+  <line from="keas_cmd" to="guidance:keasCmd"/>
+  <line from="alt_cmd" to="guidance:altCmd"/>
+  <line from="height" to="guidance:altMsl"/>
+  <line from="keas" to="guidance:Vequiv"/>
+  <line from="alpha_deg" to="guidance:alpha"/>
+  <line from="beta_deg" to="guidance:beta"/>
+  <line from="attitude:1" to="guidance:phi"/>
+  <line from="attitude:2" to="guidance:theta"/>
+  <line from="attitude:3" to="guidance:psi"/>
+  <line from="rates:1" to="guidance:pb"/>
+  <line from="rates:2" to="guidance:qb"/>
+  <line from="rates:3" to="guidance:rb"/>
+  <line from="throttle_trim" to="guidance:throttleTrim"/>
+  <line from="long_stk_trim" to="guidance:longStkTrim"/>
+  <line from="control:elevatorDeflection" to="control_out:1"/>
+  <line from="control:aileronDeflection" to="control_out:2"/>
+  <line from="control:rudderDeflection" to="control_out:3"/>
+  <line from="control:powerLeverAngle" to="control_out:4"/>
+  <line from="guidance:elevatorDeflection" to="guidance_out:1"/>
+  <line from="guidance:aileronDeflection" to="guidance_out:2"/>
+  <line from="guidance:rudderDeflection" to="guidance_out:3"/>
+  <line from="guidance:powerLeverAngle" to="guidance_out:4"/>
   <line from="guidance_out" to="law:1"/>
   <line from="use_gnc" to="law:2"/>
   <line from="control_out" to="law:3"/>
   <line from="law" to="surfaces"/>
   <!-- aerodynamic force and moment -->
   <line from="air:5" to="qbar_s:1"/>
-  <line from="aero:3" to="qbar_s:2"/>
-  <line from="aero:4" to="force_coefs:1"/>
-  <line from="aero:5" to="force_coefs:2"/>
-  <line from="aero:6" to="force_coefs:3"/>
+  <line from="aero:referenceWingArea" to="qbar_s:2"/>
+  <line from="aero:aeroBodyForceCoefficient_X" to="force_coefs:1"/>
+  <line from="aero:aeroBodyForceCoefficient_Y" to="force_coefs:2"/>
+  <line from="aero:aeroBodyForceCoefficient_Z" to="force_coefs:3"/>
   <line from="qbar_s" to="aero_force:1"/>
   <line from="force_coefs" to="aero_force:2"/>
-  <line from="aero:7" to="moment_coefs:1"/>
-  <line from="aero:8" to="moment_coefs:2"/>
-  <line from="aero:9" to="moment_coefs:3"/>
-  <line from="aero:2" to="moment_arms:1"/>
-  <line from="aero:1" to="moment_arms:2"/>
-  <line from="aero:2" to="moment_arms:3"/>
+  <line from="aero:aeroBodyMomentCoefficient_Roll" to="moment_coefs:1"/>
+  <line from="aero:aeroBodyMomentCoefficient_Pitch" to="moment_coefs:2"/>
+  <line from="aero:aeroBodyMomentCoefficient_Yaw" to="moment_coefs:3"/>
+  <line from="aero:referenceWingSpan" to="moment_arms:1"/>
+  <line from="aero:referenceWingChord" to="moment_arms:2"/>
+  <line from="aero:referenceWingSpan" to="moment_arms:3"/>
   <line from="qbar_s" to="aero_moment_mrc:1"/>
   <line from="moment_arms" to="aero_moment_mrc:2"/>
   <line from="moment_coefs" to="aero_moment_mrc:3"/>
-  <line from="inertia:10" to="transfer_in:1"/>
-  <line from="inertia:8" to="transfer_in:2"/>
-  <line from="inertia:9" to="transfer_in:3"/>
+  <line from="inertia:bodyPositionOfCmWrtMrc_X" to="transfer_in:1"/>
+  <line from="inertia:bodyPositionOfCmWrtMrc_Y" to="transfer_in:2"/>
+  <line from="inertia:bodyPositionOfCmWrtMrc_Z" to="transfer_in:3"/>
   <line from="aero_force" to="transfer_in:4"/>
   <line from="transfer_in" to="transfer_l"/>
   <line from="transfer_in" to="transfer_m"/>
@@ -375,33 +368,33 @@
   <line from="aero_moment_mrc" to="aero_moment:1"/>
   <line from="transfer" to="aero_moment:2"/>
   <!-- thrust, totals -->
-  <line from="prop:1" to="thrust:1"/>
-  <line from="prop:2" to="thrust:2"/>
-  <line from="prop:3" to="thrust:3"/>
-  <line from="prop:4" to="thrust_moment:1"/>
-  <line from="prop:5" to="thrust_moment:2"/>
-  <line from="prop:6" to="thrust_moment:3"/>
+  <line from="prop:thrustBodyForce_X" to="thrust:1"/>
+  <line from="prop:thrustBodyForce_Y" to="thrust:2"/>
+  <line from="prop:thrustBodyForce_Z" to="thrust:3"/>
+  <line from="prop:thrustBodyMoment_Roll" to="thrust_moment:1"/>
+  <line from="prop:thrustBodyMoment_Pitch" to="thrust_moment:2"/>
+  <line from="prop:thrustBodyMoment_Yaw" to="thrust_moment:3"/>
   <line from="aero_force" to="forces:1"/>
   <line from="thrust" to="forces:2"/>
   <line from="weight" to="forces:3"/>
   <line from="aero_moment" to="moments:1"/>
   <line from="thrust_moment" to="moments:2"/>
   <!-- mass properties -->
-  <line from="inertia:5" to="minus_ixy"/>
-  <line from="inertia:6" to="minus_iyz"/>
-  <line from="inertia:4" to="minus_izx"/>
-  <line from="inertia:1" to="inertia_tensor:1"/>
+  <line from="inertia:bodyProductOfInertia_XY" to="minus_ixy"/>
+  <line from="inertia:bodyProductOfInertia_YZ" to="minus_iyz"/>
+  <line from="inertia:bodyProductOfInertia_ZX" to="minus_izx"/>
+  <line from="inertia:bodyMomentOfInertia_Roll" to="inertia_tensor:1"/>
   <line from="minus_ixy" to="inertia_tensor:2"/>
   <line from="minus_izx" to="inertia_tensor:3"/>
   <line from="minus_ixy" to="inertia_tensor:4"/>
-  <line from="inertia:2" to="inertia_tensor:5"/>
+  <line from="inertia:bodyMomentOfInertia_Pitch" to="inertia_tensor:5"/>
   <line from="minus_iyz" to="inertia_tensor:6"/>
   <line from="minus_izx" to="inertia_tensor:7"/>
   <line from="minus_iyz" to="inertia_tensor:8"/>
-  <line from="inertia:3" to="inertia_tensor:9"/>
+  <line from="inertia:bodyMomentOfInertia_Yaw" to="inertia_tensor:9"/>
   <line from="forces" to="eom:1"/>
   <line from="moments" to="eom:2"/>
-  <line from="inertia:7" to="eom:3"/>
+  <line from="inertia:totalMass" to="eom:3"/>
   <line from="mass_rate" to="eom:4"/>
   <line from="inertia_tensor" to="eom:5"/>
   <line from="inertia_rate" to="eom:6"/>
@@ -458,7 +451,7 @@
   <line from="surfaces:2" to="aileron_deg"/>
   <line from="surfaces:3" to="rudder_deg"/>
   <line from="surfaces:4" to="powerLeverAngle_pct"/>
-  <line from="prop:1" to="thrust_lbf"/>
+  <line from="prop:thrustBodyForce_X" to="thrust_lbf"/>
   <line from="alpha_deg" to="angleOfAttack_deg"/>
   <line from="beta_deg" to="angleOfSideslip_deg"/>
   <line from="keas" to="equivalentAirspeed_kt"/>
