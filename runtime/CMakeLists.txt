@@ -18,6 +18,7 @@ endif()
 add_library(brt STATIC
 	args.c
 	cvode.c
+	dtoa.c
 	input.c
 	main.c
 	paramfile.c

@@ -257,6 +257,17 @@ void brt_input_fill(brt_Input *in, const brt_Model *m, double t, int rates,
  * brt_grid_init takes, would run for weeks. */
 #define BRT_MANY_STEPS 1000000000LL
 
+/* ---- dtoa.c ------------------------------------------------------------- */
+
+/* The most bytes brt_dtoa writes, its NUL included. */
+enum { BRT_DTOA_SIZE = 32 };
+/* Writes v into buf (BRT_DTOA_SIZE bytes) as the shortest decimal that
+ * strtod reads back to the very same double, in %.17g's layout (an
+ * exponent only below 1e-4 and from 1e17 on: 0.01, 1e-05, 1e+17),
+ * "-0", "inf", "-inf", "nan", "-nan"; NUL-terminated.  Returns the
+ * length.  Exact for every double (Schubfach; dtoa.c). */
+int brt_dtoa(char *buf, double v);
+
 /* ---- trace.c ------------------------------------------------------------ */
 
 /* A file of CSV rows that always ends at a whole row (trace.c). */

@@ -41,6 +41,30 @@ add_test(NAME runtime_faults
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:runtime_osc>
                  ${CMAKE_CURRENT_BINARY_DIR}/faults)
 
+# brt_dtoa (dtoa.c) against glibc's printf and strtod: shortest, round
+# trip and layout over edge cases and 500 000 random bit patterns (more:
+# test_dtoa N); the same with the 64-bit-limb products that compilers
+# without __int128 get; and dtoa_table.inc as dtoa_table.py writes it.
+add_executable(test_dtoa test_dtoa.c)
+target_link_libraries(test_dtoa PRIVATE brt m)
+add_executable(test_dtoa_portable test_dtoa.c ${PROJECT_SOURCE_DIR}/runtime/dtoa.c)
+target_include_directories(test_dtoa_portable PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+target_compile_definitions(test_dtoa_portable PRIVATE BRT_DTOA_PORTABLE)
+target_link_libraries(test_dtoa_portable PRIVATE m)
+foreach(t test_dtoa test_dtoa_portable)
+	target_compile_options(${t} PRIVATE ${_brt_warn})
+	set_target_properties(${t} PROPERTIES C_STANDARD 99
+	                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+endforeach()
+add_test(NAME runtime_dtoa COMMAND test_dtoa 500000)
+add_test(NAME runtime_dtoa_portable COMMAND test_dtoa_portable 100000)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+	add_test(NAME runtime_dtoa_table
+	         COMMAND sh -c "\"$1\" \"$2/dtoa_table.py\" | cmp - \"$2/dtoa_table.inc\""
+	                 sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime)
+endif()
+
 if(TARGET brt_mpi)
 	add_subdirectory(mpi)
 endif()
