@@ -578,7 +578,8 @@ brt_usage(FILE *f, const brt_Model *m, const brt_Options *o, const void *p)
 	fprintf(f, "usage: %s [options]\n\n", m->name);
 	fprintf(f, "Simulates model %s (hash %s) from t = 0 to the stop\n"
 	        "time and writes its trace: CSV with a header 'time,<output\n"
-	        "columns>' and one row per output time, numbers in %%.17g.\n"
+	        "columns>' and one row per output time, each number the\n"
+	        "shortest decimal that reads back to its double.\n"
 	        "The stop time is cut into whole steps of H plus, if they fall\n"
 	        "short, one shorter last step; cvode writes its rows on the\n"
 	        "same grid.\n\n", m->name, m->hash ? m->hash : "?");

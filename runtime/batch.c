@@ -25,9 +25,9 @@
  * Parameter columns name a scalar tunable parameter by its name ("k")
  * and element i of a vector or matrix one as name[i] (1-based over the
  * flattened, row-major value: "den[2]"), the way trace.c names output
- * columns.  Every number written is %.17g, as in a trace, so that it
- * reads back to the very double (pass it to --param to rerun one
- * instance alone).
+ * columns.  Every number written is brt_dtoa's, as in a trace, so that
+ * it reads back to the very double (pass it to --param to rerun one
+ * instance alone); the --stats table alone is %.17g, in columns.
  *
  * --random draws from xoshiro256** (Blackman and Vigna), its state the
  * first four outputs of splitmix64 started at the --seed: the draws go
@@ -459,8 +459,9 @@ usage(FILE *f, const brt_Batch *b, const brt_Options *o,
 	        "with its own parameters, from t = 0 to the stop time on the\n"
 	        "single process's grid, and writes their final outputs: CSV with"
 	        " a\nheader 'instance,<varied parameter columns>,<output "
-	        "columns>' and\none row per instance (from 0), numbers in "
-	        "%%.17g.  Each instance is\n'%s --param ...' with its values; "
+	        "columns>' and\none row per instance (from 0), each number the "
+	        "shortest that reads\nback to its double.  Each instance is "
+	        "'%s --param ...' with its\nvalues; "
 	        "every root Inport reads 0.\n\n", m->name,
 	        m->hash ? m->hash : "?", b->run_gpu ? "on the GPU (a CUDA "
 	        "build)" : "on CPU cores", m->name);
@@ -1521,11 +1522,11 @@ write_outputs(const Batch *bt, Out *o, const char *done)
 		if (!done && brt_signal_caught())
 			return BRT_ESIGNAL + brt_signal_caught();
 		rc = brt_out_printf(o, "%zu", k);
-		for (c = 0; rc == BRT_OK && c < bt->ncol; c++)
-			rc = brt_out_printf(o, ",%.17g", v[c]);
+		if (rc == BRT_OK)
+			rc = brt_out_nums(o, v, bt->ncol, 1);
 		for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++)
-			rc = brt_out_printf(o, ",%.17g", r->y[brt_batch_at(k,
-			                    bt->ocol[oc].j, bt->b->ny)]);
+			rc = brt_out_nums(o, &r->y[brt_batch_at(k, bt->ocol[oc].j,
+			                  bt->b->ny)], 1, 1);
 		if (rc == BRT_OK)
 			rc = brt_out_endrow(o);
 	}
@@ -1554,13 +1555,14 @@ write_trace(const Batch *bt, Out *o, int stoppable)
 	for (row = 0; rc == BRT_OK && row < r->nrows; row++) {
 		long long s = row == r->nrows - 1 ? r->nsteps : row * r->decimate;
 		const double *v = r->trace_y + (size_t)row * (size_t)r->ntrace * ny;
+		const double t = brt_batch_time(r, s);
 		if (stoppable && brt_signal_caught())
 			return BRT_ESIGNAL + brt_signal_caught();
-		rc = brt_out_printf(o, "%.17g", brt_batch_time(r, s));
+		rc = brt_out_nums(o, &t, 1, 0);
 		for (i = 0; rc == BRT_OK && i < r->ntrace; i++)
 			for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++)
-				rc = brt_out_printf(o, ",%.17g",
-				                    v[(size_t)i * ny + bt->ocol[oc].j]);
+				rc = brt_out_nums(o, &v[(size_t)i * ny + bt->ocol[oc].j],
+				                  1, 1);
 		if (rc == BRT_OK)
 			rc = brt_out_endrow(o);
 	}

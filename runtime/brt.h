@@ -299,6 +299,10 @@ int brt_out_printf(brt_Out *o, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)))
 #endif
 	;
+/* Appends v[0..n-1] to the row being built as brt_dtoa writes them,
+ * separated by commas, with one before the first too if `comma`.  BRT_OK
+ * or BRT_EFAIL. */
+int brt_out_nums(brt_Out *o, const double *v, int n, int comma);
 /* Ends the row, writing whole rows when enough are buffered.  BRT_OK;
  * BRT_EFAIL after reporting (the file then ends at a whole row); or
  * BRT_ESIGNAL + s when caught signal s interrupted the write. */
@@ -423,7 +427,7 @@ void brt_csv_close(brt_CsvFile *c);
 
 /* Writes v into buf (n >= 32) in the shortest %g form that reads back
  * as v, with whole numbers below 1e16 in full (20, not 2e+01), for
- * messages and help; returns buf.  Traces use %.17g. */
+ * messages and help; returns buf.  Traces use brt_dtoa. */
 const char *brt_fmtnum(char *buf, size_t n, double v);
 
 /* Checks that m's fields lie inside their structs, that inputs have rate

@@ -5,12 +5,15 @@
  *
  *   time,pos,state[1],state[2]
  *   0,1,1,0
- *   0.01,0.99955003374831257,0.99955003374831257,-0.089946003...
+ *   0.01,0.9995500337483125,0.9995500337483125,-0.089946003...
  *
  * One column per output scalar, named like the input CSV's columns, and
- * every number in %.17g so that it reads back to the very double the
- * model computed (the runtime never calls setlocale, so the decimal point
- * is '.').
+ * every number the shortest decimal that reads back to the very double
+ * the model computed, in %.17g's layout (brt_dtoa, dtoa.c: 0.1 where
+ * %.17g wrote 0.10000000000000001; 0.01, 1e-05 and 1e+17 as it did),
+ * written by brt_out_nums straight into the row buffer: with printf's
+ * %.17g, formatting took nine tenths of a long run.  The decimal point
+ * is '.' whatever the locale.
  *
  * The promise is that a file ends at a whole row, whatever stops the
  * run: a full disk, a closed pipe, SIGINT or SIGTERM, a second signal
@@ -146,6 +149,28 @@ brt_out_printf(brt_Out *o, const char *fmt, ...)
 		va_end(ap);
 	}
 	o->len += (size_t)n;
+	return BRT_OK;
+}
+
+int
+brt_out_nums(brt_Out *o, const double *v, int n, int comma)
+{
+	char *p;
+	int i;
+
+	if (o->failed)
+		return BRT_EFAIL;
+	if (n <= 0)
+		return BRT_OK;
+	if (!room(o, (size_t)n * BRT_DTOA_SIZE))
+		return out_fail(o, ENOMEM);
+	p = o->buf + o->len;
+	for (i = 0; i < n; i++) {
+		if (comma || i > 0)
+			*p++ = ',';
+		p += brt_dtoa(p, v[i]);
+	}
+	o->len = (size_t)(p - o->buf);
 	return BRT_OK;
 }
 
@@ -348,16 +373,14 @@ int
 brt_trace_row(void *ctx, double t, const void *x, const void *y)
 {
 	brt_Trace *tr = ctx;
-	int i, e, rc;
+	int i, rc;
 
 	(void)x;
 	tr->out.m = tr->m;
-	rc = brt_out_printf(&tr->out, "%.17g", t);
+	rc = brt_out_nums(&tr->out, &t, 1, 0);
 	for (i = 0; rc == BRT_OK && i < tr->m->noutputs; i++) {
 		const brt_Field *o = &tr->m->output_fields[i];
-		const double *v = BRT_CAT(y, o->offset);
-		for (e = 0; rc == BRT_OK && e < o->width; e++)
-			rc = brt_out_printf(&tr->out, ",%.17g", v[e]);
+		rc = brt_out_nums(&tr->out, BRT_CAT(y, o->offset), o->width, 1);
 	}
 	if (rc == BRT_OK)
 		rc = brt_out_endrow(&tr->out);

@@ -7,7 +7,7 @@
 # program of the same diagram) runs with --param printf(TEMPLATE, value),
 # with value the instance's parameter exactly as the batch printed it;
 # its last trace row must equal the instance's final outputs in the batch
-# CSV character for character (both print with %.17g), and the traced
+# CSV character for character (both print with brt_dtoa), and the traced
 # instance's rows must equal SINGLE's whole trace.  The reference is the
 # single process, which the trace tests check against CVODE.
 # BATCH_OPTS, when set, are further options of BATCH's run (--cpu: a CUDA

@@ -43,8 +43,8 @@ add_test(NAME runtime_faults
 
 # brt_dtoa (dtoa.c) against glibc's printf and strtod: shortest, round
 # trip and layout over edge cases and 500 000 random bit patterns (more:
-# test_dtoa N); the same with the 64-bit-limb products that compilers
-# without __int128 get; and dtoa_table.inc as dtoa_table.py writes it.
+# test_dtoa N); the same with the products in 32-bit halves that
+# compilers without __int128 get; and dtoa_table.inc as dtoa_table.py writes it.
 add_executable(test_dtoa test_dtoa.c)
 target_link_libraries(test_dtoa PRIVATE brt m)
 add_executable(test_dtoa_portable test_dtoa.c ${PROJECT_SOURCE_DIR}/runtime/dtoa.c)

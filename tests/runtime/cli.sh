@@ -33,10 +33,10 @@ same "$(cat err.txt)" "osc: rk4, 10 steps of 0.01 to t = 0.1; 11 rows to <stdout
 expect 0 "$osc" --stop 1 --step 0.3 --quiet --out t.csv
 empty out.txt
 empty err.txt
-same "$(column t.csv 1)" "0 0.29999999999999999 0.59999999999999998 0.89999999999999991 1"
+same "$(column t.csv 1)" "0 0.3 0.6 0.8999999999999999 1"
 
 expect 0 "$osc" --stop 1 --decimate 30 --solver ode5 --out=-
-same "$(column out.txt 1)" "0 0.29999999999999999 0.59999999999999998 0.90000000000000002 1"
+same "$(column out.txt 1)" "0 0.3 0.6 0.9 1"
 
 expect 0 "$osc" --stop 0 --param "x0=[0.5, -1]" --param w=2
 same "$(sed -n 2p out.txt)" "0,0.5,0.5,-1,0,0,0,0"

@@ -57,7 +57,7 @@ done
 expect 1 "$osc" --check-finite --param kick=inf --param tkick=0.5 --out nan.csv
 has err.txt "osc: error: state plant[2] is inf at t = 0.5"
 whole nan.csv
-same "$(tail -n 1 nan.csv | cut -d, -f1)" "0.48999999999999999"
+same "$(tail -n 1 nan.csv | cut -d, -f1)" "0.49"
 # at t = 0: only the header
 expect 1 "$osc" --check-finite --param "x0=[inf 0]" --solver cvode
 same "$(cat out.txt)" "$header"

@@ -741,7 +741,7 @@ START_TEST(trace_file)
 		char *s = line, *end;
 		double t = strtod(s, &end);
 		ck_assert(n < r.n);
-		/* %.17g reads back to the very same doubles */
+		/* brt_dtoa's numbers read back to the very same doubles */
 		ck_assert(t == r.t[n]);
 		for (i = 0; i < 7; i++) {
 			ck_assert(*end == ',');

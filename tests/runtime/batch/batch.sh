@@ -96,9 +96,9 @@ args="--solver heun --step 0.03 --stop 2"
 expect 0 "$batch" --sweep w=0.5:2.5:7 --sweep x0[2]=-1:0.3:3 $args --out sw2.csv
 same "$(head -1 sw2.csv)" "instance,w,x0[2],$hdr" "two sweeps' header"
 same "$(column sw2.csv 2 | cut -d' ' -f1-4)" \
-     "0.5 0.5 0.5 0.83333333333333326" "first sweep slowest"
+     "0.5 0.5 0.5 0.8333333333333333" "first sweep slowest"
 same "$(column sw2.csv 3 | cut -d' ' -f1-4)" \
-     "-1 -0.34999999999999998 0.29999999999999999 -1" "second sweep fastest"
+     "-1 -0.35 0.3 -1" "second sweep fastest"
 same "$(field sw2.csv 20 2)" "2.5" "last point of a sweep is HI"
 for k in 0 4 11 20; do
 	against sw2.csv 2 $k $args --param "w=$(field sw2.csv $k 2)" \
@@ -111,7 +111,7 @@ same "$(column out.txt 2)" "0.25" "a sweep of one point"
 printf 'instance, zeta ,x0[1]\r\n7,0.3,2\r\n\r\n9, 0.05 ,-1.5e0\r\n' > p.csv
 expect 0 "$batch" --params p.csv --out pr.csv --quiet
 same "$(head -1 pr.csv)" "instance,zeta,x0[1],$hdr" "--params header"
-same "$(column pr.csv 2)" "0.29999999999999999 0.050000000000000003" "zeta"
+same "$(column pr.csv 2)" "0.3 0.05" "zeta"
 same "$(column pr.csv 3)" "2 -1.5" "x0[1]"
 for k in 0 1; do
 	against pr.csv 2 $k --param "zeta=$(field pr.csv $k 2)" \
@@ -131,9 +131,9 @@ expect 0 "$batch" --random w=1:2 --random zeta=0:0.5 --instances 100 --seed 8 --
 cmp -s r1.csv r3.csv && { echo "FAIL: seeds 7 and 8 gave the same file"; fail=1; }
 # xoshiro256** seeded by splitmix64(7), worked out independently
 same "$(column r1.csv 2 | cut -d' ' -f1-3)" \
-     "1.7005764821796896 1.8396274618764199 1.9908602788330683" "draws of w"
+     "1.7005764821796896 1.83962746187642 1.9908602788330683" "draws of w"
 same "$(column r1.csv 3 | cut -d' ' -f1-3)" \
-     "0.13937561473689214 0.49054886250746754 0.43638696937256599" "draws of zeta"
+     "0.13937561473689214 0.49054886250746754 0.436386969372566" "draws of zeta"
 bad=$(awk -F, 'NR > 1 && ($2 < 1 || $2 >= 2 || $3 < 0 || $3 >= 0.5)' r1.csv)
 same "$bad" "" "draws out of range"
 expect 0 "$batch" --random w=1:2 --random zeta=0:0.5 --instances 10 --seed 7 --out r10.csv
