@@ -2,7 +2,8 @@
  * args.c - the command line of a model executable: options, --param, and
  * the --help text.
  *
- *   ./model [--out F] [--stop T] [--step H] [--solver S] [--decimate N]
+ *   ./model [--out F] [--signals a,b]
+ *           [--stop T] [--step H] [--solver S] [--decimate N]
  *           [--param name=value ...] [--params F] [--input F]
  *           [--interp linear|hold]
  *           [--rtol R] [--atol A] [--realtime [--stop-on-overrun]]
@@ -28,6 +29,9 @@
 static const brt_Opt opts[BRT_NOPT] = {
 	[BRT_O_OUT] = { "out", "FILE", BRT_O_OUT,
 		"write the trace to FILE; '-' is standard output", NULL },
+	[BRT_O_SIGNALS] = { "signals", "LIST", BRT_O_SIGNALS,
+		"trace only the outputs LIST (a,b,...: the names of\n"
+		"--help's list of outputs), in that order", NULL },
 	[BRT_O_STOP] = { "stop", "T", BRT_O_STOP,
 		"stop time in seconds, T >= 0", NULL },
 	[BRT_O_STEP] = { "step", "H", BRT_O_STEP,
@@ -294,6 +298,9 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 	case BRT_O_OUT:
 		o->out = val;
 		return 1;
+	case BRT_O_SIGNALS:
+		o->signals = val;
+		return 1;
 	case BRT_O_STOP:
 		return numberarg(m, opt, val, &o->stop, 0);
 	case BRT_O_STEP:
@@ -457,6 +464,13 @@ brt_parse_kind(brt_Options *o, const brt_Model *m, void *p,
 		brt_error(m, "--stop-on-overrun needs --realtime");
 		nerr++;
 	}
+	if (o->signals) {
+		int *sel = brt_alloc(m, (size_t)m->noutputs * sizeof *sel);
+		if (!sel)
+			return BRT_EFAIL;
+		nerr += brt_signals_select(m, o->signals, sel) < 0;
+		free(sel);
+	}
 	if (!nerr && brt_grid_init(&g, o->step, o->stop) < 0) {
 		brt_error(m, "--stop %g with --step %g makes more than 1e15 "
 		          "steps", o->stop, o->step);
@@ -492,6 +506,8 @@ default_of(const brt_Options *o, int opt, char *buf, size_t n)
 	switch (opt) {
 	case BRT_O_OUT:
 		return o->out ? o->out : "standard output";
+	case BRT_O_SIGNALS:
+		return o->signals ? o->signals : "every output";
 	case BRT_O_STOP:
 		return brt_fmtnum(buf, n, o->stop);
 	case BRT_O_STEP:

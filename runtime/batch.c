@@ -131,6 +131,9 @@ static const brt_Opt bopts[] = {
 	{ "atol", "A", BRT_O_ATOL, NULL, NO_CVODE },
 	{ "realtime", NULL, BRT_O_REALTIME, NULL,
 		" does not run in a batch; run the single-process program" },
+	{ "signals", "LIST", BRT_O_SIGNALS, NULL,
+		": a batch writes every output; run the single-process "
+		"program with --param for a subset" },
 };
 
 /* One varied parameter column: element e of tunable field f, and where

@@ -49,6 +49,7 @@ typedef struct brt_Input brt_Input;   /* input.c */
 
 typedef struct {
 	const char *out;      /* trace file; NULL or "-": standard output */
+	const char *signals;  /* "a,b": the outputs traced; NULL: all */
 	const char *input;    /* input CSV; NULL: every input is 0 */
 	int method;           /* brt_Method, or BRT_CVODE */
 	double step;          /* fixed step = output interval, > 0 */
@@ -80,7 +81,8 @@ int brt_parse_args(brt_Options *o, const brt_Model *m, void *p,
 /* The common options, brt_parse_args's; an executable kind's own options
  * number from BRT_NOPT. */
 enum {
-	BRT_O_OUT, BRT_O_STOP, BRT_O_STEP, BRT_O_SOLVER, BRT_O_DECIMATE,
+	BRT_O_OUT, BRT_O_SIGNALS, BRT_O_STOP, BRT_O_STEP, BRT_O_SOLVER,
+	BRT_O_DECIMATE,
 	BRT_O_PARAM, BRT_O_PARAMS, BRT_O_INPUT, BRT_O_INTERP, BRT_O_RTOL, BRT_O_ATOL,
 	BRT_O_REALTIME, BRT_O_STOP_ON_OVERRUN, BRT_O_CHECK_FINITE, BRT_O_QUIET,
 	BRT_O_HELP, BRT_NOPT
@@ -315,13 +317,22 @@ int brt_out_close(brt_Out *o);
 typedef struct {
 	const brt_Model *m;
 	const char *path;     /* for messages: the file, or "<stdout>" */
+	int *sel, nsel;       /* the outputs traced: indices into output_fields */
+	int ncols;            /* numbers per row: time and the outputs' */
 	brt_Out out;
 	long long rows;
 } brt_Trace;
 
-/* Opens the trace (path NULL or "-": stdout) and writes its header.
- * Returns BRT_OK, or BRT_EFAIL after reporting. */
-int brt_trace_open(brt_Trace *tr, const brt_Model *m, const char *path);
+/* If every name of list ("a,b": output names, as brt_Field.name) is an
+ * output of m, named once, stores their indices in sel (room for
+ * m->noutputs) in list order and returns how many; list NULL: every
+ * output, in order.  Otherwise reports each bad name and returns -1. */
+int brt_signals_select(const brt_Model *m, const char *list, int *sel);
+
+/* Opens the trace of a run with options o (o->out NULL or "-": stdout;
+ * o->signals) and writes its header.  Returns BRT_OK, or BRT_EFAIL after
+ * reporting. */
+int brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o);
 /* Writes one row; a brt_RowFn with ctx a brt_Trace.  BRT_OK, BRT_EFAIL,
  * or BRT_ESIGNAL + s (see brt_out_endrow). */
 int brt_trace_row(void *tr, double t, const void *x, const void *y);

@@ -76,7 +76,7 @@ brt_main(const brt_Model *m, int argc, char **argv)
 			goto out;
 		in = &input;
 	}
-	rc = brt_trace_open(&tr, m, o.out);
+	rc = brt_trace_open(&tr, m, &o);
 	if (rc == BRT_OK)
 		rc = brt_simulate(m, &o, p, in, brt_trace_row, &tr, &st);
 	rc2 = brt_trace_close(&tr);

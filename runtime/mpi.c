@@ -998,7 +998,7 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 			if (rc == BRT_OK)
 				in = &input;
 		}
-		if (rc == BRT_OK && (rc = brt_trace_open(&tr, m, su.o.out))
+		if (rc == BRT_OK && (rc = brt_trace_open(&tr, m, &su.o))
 		    != BRT_OK)
 			brt_trace_close(&tr);
 		tr.m = &d.named;        /* later failures name the rank */

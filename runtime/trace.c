@@ -346,22 +346,76 @@ brt_trace_header(FILE *f, const brt_Model *m)
 }
 
 int
-brt_trace_open(brt_Trace *tr, const brt_Model *m, const char *path)
+brt_signals_select(const brt_Model *m, const char *list, int *sel)
+{
+	const char *s = list, *e;
+	int n = 0, i, j, bad = 0, unknown = 0;
+
+	if (!list) {
+		for (i = 0; i < m->noutputs; i++)
+			sel[i] = i;
+		return m->noutputs;
+	}
+	for (;; s = e + 1) {
+		size_t len;
+		e = strchr(s, ',');
+		e = e ? e : s + strlen(s);
+		len = (size_t)(e - s);
+		for (i = 0; i < m->noutputs; i++)
+			if (strncmp(m->output_fields[i].name, s, len) == 0
+			 && m->output_fields[i].name[len] == '\0')
+				break;
+		for (j = 0; i < m->noutputs && j < n; j++)
+			if (sel[j] == i)
+				break;
+		if (len == 0) {
+			brt_error(m, "--signals '%s': an empty name", list);
+			bad = 1;
+		} else if (i == m->noutputs) {
+			brt_error(m, "--signals: no output '%.*s'", (int)len, s);
+			bad = unknown = 1;
+		} else if (j < n) {
+			brt_error(m, "--signals: '%.*s' is named twice", (int)len, s);
+			bad = 1;
+		} else if (n < m->noutputs)
+			sel[n++] = i;
+		if (*e == '\0')
+			break;
+	}
+	if (unknown) {
+		fprintf(stderr, "%s: note: the outputs are:", m->name);
+		for (i = 0; i < m->noutputs; i++)
+			fprintf(stderr, "%s %s", i ? "," : "", m->output_fields[i].name);
+		fputc('\n', stderr);
+	}
+	return bad ? -1 : n;
+}
+
+int
+brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o)
 {
 	int i, e, rc;
 
 	memset(tr, 0, sizeof *tr);
 	tr->m = m;
-	if ((rc = brt_out_open(&tr->out, m, "trace", path)) != BRT_OK)
+	tr->out.fd = -1;
+	if (!(tr->sel = brt_alloc(m, (size_t)m->noutputs * sizeof *tr->sel)))
+		return BRT_EFAIL;
+	if ((tr->nsel = brt_signals_select(m, o->signals, tr->sel)) < 0)
+		return BRT_EUSAGE;
+	tr->ncols = 1;
+	for (i = 0; i < tr->nsel; i++)
+		tr->ncols += m->output_fields[tr->sel[i]].width;
+	if ((rc = brt_out_open(&tr->out, m, "trace", o->out)) != BRT_OK)
 		return rc;
 	tr->path = tr->out.path;
 	rc = brt_out_printf(&tr->out, "time");
-	for (i = 0; rc == BRT_OK && i < m->noutputs; i++) {
-		const brt_Field *o = &m->output_fields[i];
-		if (o->width == 1)
-			rc = brt_out_printf(&tr->out, ",%s", o->name);
-		for (e = 1; rc == BRT_OK && o->width > 1 && e <= o->width; e++)
-			rc = brt_out_printf(&tr->out, ",%s[%d]", o->name, e);
+	for (i = 0; rc == BRT_OK && i < tr->nsel; i++) {
+		const brt_Field *f = &m->output_fields[tr->sel[i]];
+		if (f->width == 1)
+			rc = brt_out_printf(&tr->out, ",%s", f->name);
+		for (e = 1; rc == BRT_OK && f->width > 1 && e <= f->width; e++)
+			rc = brt_out_printf(&tr->out, ",%s[%d]", f->name, e);
 	}
 	if (rc == BRT_OK)
 		rc = brt_out_endrow(&tr->out);
@@ -378,8 +432,8 @@ brt_trace_row(void *ctx, double t, const void *x, const void *y)
 	(void)x;
 	tr->out.m = tr->m;
 	rc = brt_out_nums(&tr->out, &t, 1, 0);
-	for (i = 0; rc == BRT_OK && i < tr->m->noutputs; i++) {
-		const brt_Field *o = &tr->m->output_fields[i];
+	for (i = 0; rc == BRT_OK && i < tr->nsel; i++) {
+		const brt_Field *o = &tr->m->output_fields[tr->sel[i]];
 		rc = brt_out_nums(&tr->out, BRT_CAT(y, o->offset), o->width, 1);
 	}
 	if (rc == BRT_OK)
@@ -395,6 +449,11 @@ brt_trace_row(void *ctx, double t, const void *x, const void *y)
 int
 brt_trace_close(brt_Trace *tr)
 {
+	int rc;
+
 	tr->out.m = tr->m;
-	return brt_out_close(&tr->out);
+	rc = brt_out_close(&tr->out);
+	free(tr->sel);
+	tr->sel = NULL;
+	return rc;
 }

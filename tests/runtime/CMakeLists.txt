@@ -65,6 +65,11 @@ if(Python3_Interpreter_FOUND)
 	                 sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime)
 endif()
 
+# --signals (formats.sh)
+add_test(NAME runtime_formats
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/formats.sh $<TARGET_FILE:runtime_osc>
+                 ${CMAKE_CURRENT_BINARY_DIR}/formats)
+
 if(TARGET brt_mpi)
 	add_subdirectory(mpi)
 endif()

@@ -722,9 +722,10 @@ START_TEST(trace_file)
 	double v[7];
 	int i;
 
-	ck_assert_int_eq(PARSE(&o, "--stop", "1", "--decimate", "7"), 0);
+	ck_assert_int_eq(PARSE(&o, "--stop", "1", "--decimate", "7", "--out",
+	                       path), 0);
 	osc_default_params(&p);
-	ck_assert_int_eq(brt_trace_open(&tr, &osc_model, path), 0);
+	ck_assert_int_eq(brt_trace_open(&tr, &osc_model, &o), 0);
 	ck_assert_int_eq(brt_simulate(&osc_model, &o, &p, NULL, brt_trace_row,
 	                              &tr, NULL), 0);
 	ck_assert_int_eq(brt_trace_close(&tr), 0);

@@ -1,7 +1,7 @@
 #!/bin/sh
 # batch.sh - the batch driver (runtime/batch.c) run for real on the
 # oscillator: every instance's final outputs and trace against the
-# single-process program, text for text (%.17g, so bit for bit), the
+# single-process program, text for text (brt_dtoa, so bit for bit), the
 # ways of giving each instance its parameters, threads, statistics, the
 # GPU path (on a fake GPU that runs the CPU code) and bad command lines.
 #
@@ -230,6 +230,7 @@ usage "osc: error: --interp: a batch has no inputs" --interp hold
 usage "osc: error: the cvode solver does not run in a batch" --solver cvode
 usage "osc: error: --rtol: the cvode solver does not run in a batch" --rtol 1e-3
 usage "osc: error: --realtime does not run in a batch" --realtime
+usage "osc: error: --signals: a batch writes every output" --signals pos
 usage "osc: error: --trace needs --trace-out FILE" --trace 0
 usage "osc: error: --trace-out needs --trace LIST" --trace-out t.csv
 usage "osc: error: --trace: there is no instance 5; there are 3, from 0 to 2" \

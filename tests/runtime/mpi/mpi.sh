@@ -100,6 +100,12 @@ awk -v e="$err" 'BEGIN { exit !(e < 1e-8) }' || {
 	fail=1
 }
 
+# --signals on rank 0's trace
+"$single" --out sub.csv --quiet --signals x2 || { echo "FAIL: $single --signals"; fail=1; }
+job 2 --out mpi_sub.csv --signals x2
+expect 0 "--signals"
+same_file sub.csv mpi_sub.csv
+
 # the trace on stdout; euler, parameters, decimation, a short last step
 "$single" --solver euler --stop 2 --step 0.03 --decimate 7 --param w=2 \
 	--param "x0=[0.5 1]" > single.csv 2> /dev/null
