@@ -30,8 +30,34 @@ add_library(brt STATIC
 target_include_directories(brt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(brt PRIVATE ${BRT_SUNDIALS_INCLUDE_DIR})
 target_link_libraries(brt PUBLIC ${_brt_sundials} m)
+# --format mat (mat.c): with libmatio where it is found, unless
+# -DBRT_MATIO=OFF
+option(BRT_MATIO "MAT-file traces (--format mat) with libmatio" ON)
+find_package(PkgConfig QUIET)
+set(BRT_MATIO_FOUND FALSE)
+if(BRT_MATIO AND PkgConfig_FOUND)
+	pkg_check_modules(BRT_MATIO QUIET IMPORTED_TARGET matio)
+endif()
+set(_brt_matio)
+if(BRT_MATIO_FOUND)
+	target_sources(brt PRIVATE mat.c)
+	target_compile_definitions(brt PRIVATE BRT_HAVE_MATIO)
+	target_link_libraries(brt PRIVATE PkgConfig::BRT_MATIO)
+	set(_brt_matio ${BRT_MATIO_LINK_LIBRARIES})
+	target_link_libraries(brt PUBLIC ${_brt_matio})
+else()
+	message(STATUS "brt: libmatio not found or BRT_MATIO off; --format mat "
+	               "(MAT-file traces) is refused at run time (Debian: "
+	               "libmatio-dev)")
+endif()
+# for the tests: whether this runtime has --format mat
+if(BRT_MATIO_FOUND)
+	set(BRT_HAVE_MATIO ON CACHE INTERNAL "")
+else()
+	set(BRT_HAVE_MATIO OFF CACHE INTERNAL "")
+endif()
 # what `blockc test` links a model with, beside libbrt.a
-set(BRT_LINK_LIBRARIES ${_brt_sundials} CACHE INTERNAL "")
+set(BRT_LINK_LIBRARIES ${_brt_sundials} ${_brt_matio} CACHE INTERNAL "")
 set_target_properties(brt PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                                      C_EXTENSIONS OFF)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")

@@ -2,7 +2,7 @@
  * args.c - the command line of a model executable: options, --param, and
  * the --help text.
  *
- *   ./model [--out F] [--signals a,b]
+ *   ./model [--out F] [--format csv|mat] [--signals a,b]
  *           [--stop T] [--step H] [--solver S] [--decimate N]
  *           [--param name=value ...] [--params F] [--input F]
  *           [--interp linear|hold]
@@ -29,6 +29,11 @@
 static const brt_Opt opts[BRT_NOPT] = {
 	[BRT_O_OUT] = { "out", "FILE", BRT_O_OUT,
 		"write the trace to FILE; '-' is standard output", NULL },
+	[BRT_O_FORMAT] = { "format", "NAME", BRT_O_FORMAT,
+		"csv|mat: the trace's format; mat is a MAT-file v5\n"
+		"(MATLAB, Octave, SciPy's loadmat) of one variable\n"
+		"per output (rows x width) and 'time', written at\n"
+		"the end of the run; it needs --out FILE", NULL },
 	[BRT_O_SIGNALS] = { "signals", "LIST", BRT_O_SIGNALS,
 		"trace only the outputs LIST (a,b,...: the names of\n"
 		"--help's list of outputs), in that order", NULL },
@@ -298,6 +303,21 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 	case BRT_O_OUT:
 		o->out = val;
 		return 1;
+	case BRT_O_FORMAT:
+		if (strcmp(val, "csv") == 0)
+			o->format = BRT_CSV;
+		else if (strcmp(val, "mat") == 0) {
+#ifndef BRT_HAVE_MATIO
+			brt_error(m, "--format mat: this runtime was built without "
+			          "libmatio (Debian: libmatio-dev, then rebuild)");
+			return 0;
+#endif
+			o->format = BRT_MAT;
+		} else {
+			brt_error(m, "--format: expected csv or mat, not '%s'", val);
+			return 0;
+		}
+		return 1;
 	case BRT_O_SIGNALS:
 		o->signals = val;
 		return 1;
@@ -464,6 +484,10 @@ brt_parse_kind(brt_Options *o, const brt_Model *m, void *p,
 		brt_error(m, "--stop-on-overrun needs --realtime");
 		nerr++;
 	}
+	if (o->format == BRT_MAT && (!o->out || strcmp(o->out, "-") == 0)) {
+		brt_error(m, "--format mat writes a file: give --out FILE");
+		nerr++;
+	}
 	if (o->signals) {
 		int *sel = brt_alloc(m, (size_t)m->noutputs * sizeof *sel);
 		if (!sel)
@@ -506,6 +530,8 @@ default_of(const brt_Options *o, int opt, char *buf, size_t n)
 	switch (opt) {
 	case BRT_O_OUT:
 		return o->out ? o->out : "standard output";
+	case BRT_O_FORMAT:
+		return o->format == BRT_MAT ? "mat" : "csv";
 	case BRT_O_SIGNALS:
 		return o->signals ? o->signals : "every output";
 	case BRT_O_STOP:

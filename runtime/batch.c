@@ -131,6 +131,9 @@ static const brt_Opt bopts[] = {
 	{ "atol", "A", BRT_O_ATOL, NULL, NO_CVODE },
 	{ "realtime", NULL, BRT_O_REALTIME, NULL,
 		" does not run in a batch; run the single-process program" },
+	{ "format", "NAME", BRT_O_FORMAT, NULL,
+		": a batch writes CSV only (--out, --trace-out); run the "
+		"single-process program with --param for a MAT-file" },
 	{ "signals", "LIST", BRT_O_SIGNALS, NULL,
 		": a batch writes every output; run the single-process "
 		"program with --param for a subset" },

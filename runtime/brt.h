@@ -45,10 +45,15 @@ enum { BRT_OK = 0, BRT_EFAIL = 1, BRT_EUSAGE = 2, BRT_EINTERNAL = 3,
 
 typedef enum { BRT_LINEAR, BRT_HOLD } brt_Interp;
 
+/* brt_Options.format: the trace's.  BRT_MAT: a MAT-file, level 5 (mat.c;
+ * only in a runtime built with libmatio, BRT_HAVE_MATIO). */
+typedef enum { BRT_CSV, BRT_MAT } brt_Format;
+
 typedef struct brt_Input brt_Input;   /* input.c */
 
 typedef struct {
 	const char *out;      /* trace file; NULL or "-": standard output */
+	brt_Format format;    /* the trace's format */
 	const char *signals;  /* "a,b": the outputs traced; NULL: all */
 	const char *input;    /* input CSV; NULL: every input is 0 */
 	int method;           /* brt_Method, or BRT_CVODE */
@@ -81,8 +86,8 @@ int brt_parse_args(brt_Options *o, const brt_Model *m, void *p,
 /* The common options, brt_parse_args's; an executable kind's own options
  * number from BRT_NOPT. */
 enum {
-	BRT_O_OUT, BRT_O_SIGNALS, BRT_O_STOP, BRT_O_STEP, BRT_O_SOLVER,
-	BRT_O_DECIMATE,
+	BRT_O_OUT, BRT_O_FORMAT, BRT_O_SIGNALS, BRT_O_STOP, BRT_O_STEP,
+	BRT_O_SOLVER, BRT_O_DECIMATE,
 	BRT_O_PARAM, BRT_O_PARAMS, BRT_O_INPUT, BRT_O_INTERP, BRT_O_RTOL, BRT_O_ATOL,
 	BRT_O_REALTIME, BRT_O_STOP_ON_OVERRUN, BRT_O_CHECK_FINITE, BRT_O_QUIET,
 	BRT_O_HELP, BRT_NOPT
@@ -317,9 +322,13 @@ int brt_out_close(brt_Out *o);
 typedef struct {
 	const brt_Model *m;
 	const char *path;     /* for messages: the file, or "<stdout>" */
+	brt_Format format;
 	int *sel, nsel;       /* the outputs traced: indices into output_fields */
 	int ncols;            /* numbers per row: time and the outputs' */
-	brt_Out out;
+	brt_Out out;          /* CSV: the file */
+	void *mat;            /* BRT_MAT: the file (libmatio's mat_t) */
+	double *buf;          /* BRT_MAT: the rows so far, ncols a row */
+	long long cap;        /* BRT_MAT: rows buf holds */
 	long long rows;
 } brt_Trace;
 
@@ -330,15 +339,26 @@ typedef struct {
 int brt_signals_select(const brt_Model *m, const char *list, int *sel);
 
 /* Opens the trace of a run with options o (o->out NULL or "-": stdout;
- * o->signals) and writes its header.  Returns BRT_OK, or BRT_EFAIL after
- * reporting. */
+ * o->format, o->signals) and writes a CSV's header; a MAT-file is made
+ * now and written at brt_trace_close (room for the rows of o's grid is
+ * taken now).  Returns BRT_OK, or BRT_EFAIL after reporting. */
 int brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o);
 /* Writes one row; a brt_RowFn with ctx a brt_Trace.  BRT_OK, BRT_EFAIL,
  * or BRT_ESIGNAL + s (see brt_out_endrow). */
 int brt_trace_row(void *tr, double t, const void *x, const void *y);
-/* Flushes and closes; returns BRT_EFAIL if this or any earlier write
- * failed, else BRT_OK. */
+/* Flushes and closes (a MAT-file: writes its variables); returns
+ * BRT_EFAIL if this or any earlier write failed, else BRT_OK. */
 int brt_trace_close(brt_Trace *tr);
+
+/* mat.c (BRT_HAVE_MATIO): brt_mat_create makes the MAT-file at path and
+ * returns it, or NULL after reporting; brt_mat_finish writes `time` and
+ * the outputs sel[0..nsel-1] from the nrows rows at rows (ncols numbers a
+ * row, time first, then the outputs' elements in sel's order) and closes
+ * it: BRT_OK, or BRT_EFAIL after reporting. */
+void *brt_mat_create(const brt_Model *m, const char *path);
+int brt_mat_finish(void *mat, const brt_Model *m, const char *path,
+                   const int *sel, int nsel, const double *rows,
+                   long long nrows, int ncols);
 /* Writes "time,name,v[1],v[2],...\n" for m's outputs.  Returns a negative
  * number on a write error, like fprintf. */
 int brt_trace_header(FILE *f, const brt_Model *m);

@@ -391,6 +391,26 @@ brt_signals_select(const brt_Model *m, const char *list, int *sel)
 	return bad ? -1 : n;
 }
 
+#ifdef BRT_HAVE_MATIO
+/* Room for the rows of o's run in tr->buf: its grid's row count, at most
+ * 2^20 rows to begin with (more are made room for as they come). */
+static int
+mat_room(brt_Trace *tr, const brt_Options *o)
+{
+	brt_Grid g;
+	long long n = 1 << 20;
+
+	if (brt_grid_init(&g, o->step, o->stop) == 0 && o->decimate >= 1
+	 && g.n / o->decimate + 2 < n)
+		n = g.n / o->decimate + 2;
+	tr->cap = n;
+	tr->buf = malloc((size_t)n * (size_t)tr->ncols * sizeof *tr->buf);
+	if (!tr->buf)
+		brt_error(tr->m, "out of memory for the trace's rows");
+	return tr->buf != NULL;
+}
+#endif
+
 int
 brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o)
 {
@@ -398,7 +418,9 @@ brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o)
 
 	memset(tr, 0, sizeof *tr);
 	tr->m = m;
+	tr->format = o->format;
 	tr->out.fd = -1;
+	tr->path = o->out ? o->out : "<stdout>";
 	if (!(tr->sel = brt_alloc(m, (size_t)m->noutputs * sizeof *tr->sel)))
 		return BRT_EFAIL;
 	if ((tr->nsel = brt_signals_select(m, o->signals, tr->sel)) < 0)
@@ -406,6 +428,20 @@ brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o)
 	tr->ncols = 1;
 	for (i = 0; i < tr->nsel; i++)
 		tr->ncols += m->output_fields[tr->sel[i]].width;
+	if (o->format == BRT_MAT) {
+#ifdef BRT_HAVE_MATIO
+		if (!o->out || strcmp(o->out, "-") == 0) {
+			brt_error(m, "--format mat writes a file: give --out FILE");
+			return BRT_EUSAGE;
+		}
+		if (!mat_room(tr, o))
+			return BRT_EFAIL;
+		return (tr->mat = brt_mat_create(m, o->out)) ? BRT_OK : BRT_EFAIL;
+#else
+		brt_error(m, "--format mat: this runtime was built without libmatio");
+		return BRT_EUSAGE;
+#endif
+	}
 	if ((rc = brt_out_open(&tr->out, m, "trace", o->out)) != BRT_OK)
 		return rc;
 	tr->path = tr->out.path;
@@ -423,6 +459,34 @@ brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o)
 	return rc;
 }
 
+/* A MAT trace's row: into tr->buf, which grows (twice as big) only when
+ * the run makes more rows than its grid said. */
+static int
+mat_row(brt_Trace *tr, double t, const void *y)
+{
+	double *r;
+	int i;
+
+	if (tr->rows == tr->cap) {
+		size_t n = (size_t)tr->cap * 2 * (size_t)tr->ncols;
+		if (!(r = realloc(tr->buf, n * sizeof *r))) {
+			brt_error(tr->m, "out of memory for the trace's rows");
+			return BRT_EFAIL;
+		}
+		tr->buf = r;
+		tr->cap *= 2;
+	}
+	r = tr->buf + (size_t)tr->rows * (size_t)tr->ncols;
+	*r++ = t;
+	for (i = 0; i < tr->nsel; i++) {
+		const brt_Field *f = &tr->m->output_fields[tr->sel[i]];
+		memcpy(r, BRT_CAT(y, f->offset), (size_t)f->width * sizeof *r);
+		r += f->width;
+	}
+	tr->rows++;
+	return BRT_OK;
+}
+
 int
 brt_trace_row(void *ctx, double t, const void *x, const void *y)
 {
@@ -430,6 +494,8 @@ brt_trace_row(void *ctx, double t, const void *x, const void *y)
 	int i, rc;
 
 	(void)x;
+	if (tr->format == BRT_MAT)
+		return mat_row(tr, t, y);
 	tr->out.m = tr->m;
 	rc = brt_out_nums(&tr->out, &t, 1, 0);
 	for (i = 0; rc == BRT_OK && i < tr->nsel; i++) {
@@ -449,10 +515,21 @@ brt_trace_row(void *ctx, double t, const void *x, const void *y)
 int
 brt_trace_close(brt_Trace *tr)
 {
-	int rc;
+	int rc = BRT_OK;
 
-	tr->out.m = tr->m;
-	rc = brt_out_close(&tr->out);
+	if (tr->format == BRT_MAT) {
+#ifdef BRT_HAVE_MATIO
+		if (tr->mat)
+			rc = brt_mat_finish(tr->mat, tr->m, tr->path, tr->sel, tr->nsel,
+			                    tr->buf, tr->rows, tr->ncols);
+#endif
+		tr->mat = NULL;
+		free(tr->buf);
+		tr->buf = NULL;
+	} else {
+		tr->out.m = tr->m;
+		rc = brt_out_close(&tr->out);
+	}
 	free(tr->sel);
 	tr->sel = NULL;
 	return rc;

@@ -1,13 +1,15 @@
 #!/bin/sh
 # deps.sh [--tools] - installs the Debian 12 packages blockc needs, if
 # missing: what builds and runs it, Graphviz included (blockc graph's
-# output is drawn with its dot), and with --tools what its checks use
+# output is drawn with its dot) and libmatio (MAT-file traces; the build
+# goes on without it), and with --tools what its checks use
 # (scripts/test.sh: valgrind, cppcheck, clang-tidy, clang's runtime for
-# libFuzzer).
+# libFuzzer, SciPy to read MAT-files back).
 set -eu
 pkgs="build-essential cmake pkg-config libxml2-dev libsundials-dev liblapack-dev
-      check clang openmpi-bin libopenmpi-dev libomp-dev graphviz"
-[ "${1:-}" = --tools ] && pkgs="$pkgs valgrind cppcheck clang-tidy libclang-rt-14-dev"
+      check clang openmpi-bin libopenmpi-dev libomp-dev graphviz libmatio-dev"
+[ "${1:-}" = --tools ] && pkgs="$pkgs valgrind cppcheck clang-tidy libclang-rt-14-dev
+      python3-scipy"
 missing=
 for p in $pkgs; do
 	dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

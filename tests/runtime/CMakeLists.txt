@@ -30,6 +30,9 @@ target_link_libraries(test_runtime PRIVATE brt_osc PkgConfig::CHECK)
 target_compile_definitions(test_runtime PRIVATE
                            TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_options(test_runtime PRIVATE ${_brt_warn})
+if(BRT_HAVE_MATIO)
+	target_compile_definitions(test_runtime PRIVATE BRT_HAVE_MATIO)
+endif()
 set_target_properties(test_runtime PROPERTIES C_STANDARD 99
                       C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
@@ -65,10 +68,17 @@ if(Python3_Interpreter_FOUND)
 	                 sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime)
 endif()
 
-# --signals (formats.sh)
+# --signals and --format (formats.sh), MAT-files read back by SciPy
+# (matcheck.py) where the runtime has libmatio; 77: no SciPy
+if(BRT_HAVE_MATIO)
+	set(_have_matio 1)
+else()
+	set(_have_matio 0)
+endif()
 add_test(NAME runtime_formats
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/formats.sh $<TARGET_FILE:runtime_osc>
-                 ${CMAKE_CURRENT_BINARY_DIR}/formats)
+                 ${CMAKE_CURRENT_BINARY_DIR}/formats ${_have_matio})
+set_tests_properties(runtime_formats PROPERTIES SKIP_RETURN_CODE 77)
 
 if(TARGET brt_mpi)
 	add_subdirectory(mpi)

@@ -18,6 +18,10 @@
 #include <time.h>
 #include <unistd.h>
 
+#ifdef BRT_HAVE_MATIO
+#include <matio.h>
+#endif
+
 #include "brt.h"
 #include "osc.h"
 
@@ -762,6 +766,54 @@ START_TEST(trace_file)
 }
 END_TEST
 
+#ifdef BRT_HAVE_MATIO
+/* A MAT trace takes more rows than its grid said (its buffer grows):
+ * --stop 0 makes room for 2, five are written, all five read back. */
+START_TEST(trace_mat_grows)
+{
+	brt_Options o;
+	brt_Trace tr;
+	osc_Outputs y;
+	mat_t *mat;
+	matvar_t *v;
+	const double *d;
+	int i;
+
+	ck_assert_int_eq(PARSE(&o, "--stop", "0", "--format", "mat", "--out",
+	                       "grow.mat", "--signals", "din,pos"), 0);
+	ck_assert_int_eq(brt_trace_open(&tr, &osc_model, &o), 0);
+	ck_assert(tr.cap < 5);
+	memset(&y, 0, sizeof y);
+	for (i = 0; i < 5; i++) {
+		y.pos = i / 3.0;
+		y.din[0] = -i;
+		y.din[1] = i * 1e300;
+		ck_assert_int_eq(brt_trace_row(&tr, i * 0.1, NULL, &y), 0);
+	}
+	ck_assert_int_eq(brt_trace_close(&tr), 0);
+	ck_assert((mat = Mat_Open("grow.mat", MAT_ACC_RDONLY)) != NULL);
+	ck_assert((v = Mat_VarRead(mat, "din")) != NULL);
+	ck_assert(v->rank == 2 && v->dims[0] == 5 && v->dims[1] == 2);
+	d = v->data;
+	for (i = 0; i < 5; i++)
+		ck_assert(d[i] == -i && d[5 + i] == i * 1e300);
+	Mat_VarFree(v);
+	ck_assert((v = Mat_VarRead(mat, "pos")) != NULL);
+	ck_assert(v->dims[0] == 5 && v->dims[1] == 1);
+	d = v->data;
+	for (i = 0; i < 5; i++)
+		ck_assert(d[i] == i / 3.0);
+	Mat_VarFree(v);
+	ck_assert((v = Mat_VarRead(mat, "time")) != NULL);
+	d = v->data;
+	ck_assert(v->dims[0] == 5 && d[4] == 4 * 0.1);
+	Mat_VarFree(v);
+	ck_assert(Mat_VarRead(mat, "state") == NULL);
+	Mat_Close(mat);
+}
+END_TEST
+#endif
+
 START_TEST(trace_dev_full)
 {
 	char *argv[] = { "osc", "--out", "/dev/full", NULL };
@@ -1483,6 +1535,9 @@ suite(void)
 	tc = tcase_create("trace");
 	tcase_add_test(tc, trace_file);
 	tcase_add_test(tc, trace_dev_full);
+#ifdef BRT_HAVE_MATIO
+	tcase_add_test(tc, trace_mat_grows);
+#endif
 	tcase_add_test(tc, trace_bad_path);
 	suite_add_tcase(s, tc);
 

@@ -230,6 +230,7 @@ usage "osc: error: --interp: a batch has no inputs" --interp hold
 usage "osc: error: the cvode solver does not run in a batch" --solver cvode
 usage "osc: error: --rtol: the cvode solver does not run in a batch" --rtol 1e-3
 usage "osc: error: --realtime does not run in a batch" --realtime
+usage "osc: error: --format: a batch writes CSV only (--out, --trace-out)" --format mat
 usage "osc: error: --signals: a batch writes every output" --signals pos
 usage "osc: error: --trace needs --trace-out FILE" --trace 0
 usage "osc: error: --trace-out needs --trace LIST" --trace-out t.csv

@@ -100,11 +100,19 @@ awk -v e="$err" 'BEGIN { exit !(e < 1e-8) }' || {
 	fail=1
 }
 
-# --signals on rank 0's trace
+# --signals on rank 0's trace; --format mat (where the runtime has
+# libmatio and SciPy is there: matcheck.py exits 77 without it): the
+# single process's CSV numbers, bit for bit
 "$single" --out sub.csv --quiet --signals x2 || { echo "FAIL: $single --signals"; fail=1; }
 job 2 --out mpi_sub.csv --signals x2
 expect 0 "--signals"
 same_file sub.csv mpi_sub.csv
+if "$single" --stop 0 --format mat --out probe.mat --quiet 2>/dev/null; then
+	job 2 --out mpi.mat --format mat
+	expect 0 "--format mat"
+	/usr/bin/python3 "$(dirname "$0")/../matcheck.py" mpi.mat single.csv >/dev/null
+	case $? in 0|77) ;; *) echo "FAIL: mpi.mat is not single.csv"; fail=1 ;; esac
+fi
 
 # the trace on stdout; euler, parameters, decimation, a short last step
 "$single" --solver euler --stop 2 --step 0.03 --decimate 7 --param w=2 \
