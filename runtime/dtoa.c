@@ -16,7 +16,7 @@
  * and the product rounded to odd: an integer when exact, an odd number
  * when not, which is all the comparisons need; the paper proves that the
  * rounding error never decides one.  Of two equally close, the even
- * digit string.  No loops over digits, no big integers, no allocation.
+ * digit string.  No big integers, no allocation, no global state.
  *
  * Debian has no C library for this (double-conversion and Ryu's
  * reference code are C++ or unpackaged; printf's %.17g is exact but

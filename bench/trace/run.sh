@@ -60,7 +60,7 @@ done
 $cc $flags -Dbrt_trace_row=brt_trace_row_dtoa -c "$root/runtime/trace.c" -o "$tmp/trace_printf.o"
 # shellcheck disable=SC2086
 $cc $flags -o "$tmp/dtoa" "$tmp/main.c" "$tmp/gen/$m.c" $objs $libs $extra
-# shellcheck disable=SC2086
+# shellcheck disable=SC2086,SC2046 # word lists without spaces
 $cc $flags -o "$tmp/printf" "$tmp/main.c" "$tmp/gen/$m.c" "$here/printf_row.c" \
 	$(echo "$objs" | sed "s|$tmp/trace.o|$tmp/trace_printf.o|") $libs $extra
 variants="compute printf dtoa"
@@ -90,7 +90,7 @@ done
 r=0
 while [ $r -lt "$reps" ]; do
 	for v in $variants; do
-		us=$(now $v)
+		us=$(now "$v")
 		[ "$us" -lt "$(cat "$tmp/best.$v")" ] && echo "$us" >"$tmp/best.$v"
 	done
 	r=$((r + 1))
