@@ -2,7 +2,8 @@
  * args.c - the command line of a model executable: options, --param, and
  * the --help text.
  *
- *   ./model [--out F] [--stop T] [--step H] [--solver S] [--decimate N]
+ *   ./model [--out F] [--format csv|mat] [--signals a,b]
+ *           [--stop T] [--step H] [--solver S] [--decimate N]
  *           [--param name=value ...] [--params F] [--input F]
  *           [--interp linear|hold]
  *           [--rtol R] [--atol A] [--realtime [--stop-on-overrun]]
@@ -28,6 +29,14 @@
 static const brt_Opt opts[BRT_NOPT] = {
 	[BRT_O_OUT] = { "out", "FILE", BRT_O_OUT,
 		"write the trace to FILE; '-' is standard output", NULL },
+	[BRT_O_FORMAT] = { "format", "NAME", BRT_O_FORMAT,
+		"csv|mat: the trace's format; mat is a MAT-file v5\n"
+		"(MATLAB, Octave, SciPy's loadmat) of one variable\n"
+		"per output (rows x width) and 'time', written at\n"
+		"the end of the run; it needs --out FILE", NULL },
+	[BRT_O_SIGNALS] = { "signals", "LIST", BRT_O_SIGNALS,
+		"trace only the outputs LIST (a,b,...: the names of\n"
+		"--help's list of outputs), in that order", NULL },
 	[BRT_O_STOP] = { "stop", "T", BRT_O_STOP,
 		"stop time in seconds, T >= 0", NULL },
 	[BRT_O_STEP] = { "step", "H", BRT_O_STEP,
@@ -294,6 +303,24 @@ apply(brt_Options *o, const brt_Model *m, void *p, int opt, const char *val)
 	case BRT_O_OUT:
 		o->out = val;
 		return 1;
+	case BRT_O_FORMAT:
+		if (strcmp(val, "csv") == 0)
+			o->format = BRT_CSV;
+		else if (strcmp(val, "mat") == 0) {
+#ifndef BRT_HAVE_MATIO
+			brt_error(m, "--format mat: this runtime was built without "
+			          "libmatio (Debian: libmatio-dev, then rebuild)");
+			return 0;
+#endif
+			o->format = BRT_MAT;
+		} else {
+			brt_error(m, "--format: expected csv or mat, not '%s'", val);
+			return 0;
+		}
+		return 1;
+	case BRT_O_SIGNALS:
+		o->signals = val;
+		return 1;
 	case BRT_O_STOP:
 		return numberarg(m, opt, val, &o->stop, 0);
 	case BRT_O_STEP:
@@ -457,6 +484,17 @@ brt_parse_kind(brt_Options *o, const brt_Model *m, void *p,
 		brt_error(m, "--stop-on-overrun needs --realtime");
 		nerr++;
 	}
+	if (o->format == BRT_MAT && (!o->out || strcmp(o->out, "-") == 0)) {
+		brt_error(m, "--format mat writes a file: give --out FILE");
+		nerr++;
+	}
+	if (o->signals) {
+		int *sel = brt_alloc(m, (size_t)m->noutputs * sizeof *sel);
+		if (!sel)
+			return BRT_EFAIL;
+		nerr += brt_signals_select(m, o->signals, sel) < 0;
+		free(sel);
+	}
 	if (!nerr && brt_grid_init(&g, o->step, o->stop) < 0) {
 		brt_error(m, "--stop %g with --step %g makes more than 1e15 "
 		          "steps", o->stop, o->step);
@@ -492,6 +530,10 @@ default_of(const brt_Options *o, int opt, char *buf, size_t n)
 	switch (opt) {
 	case BRT_O_OUT:
 		return o->out ? o->out : "standard output";
+	case BRT_O_FORMAT:
+		return o->format == BRT_MAT ? "mat" : "csv";
+	case BRT_O_SIGNALS:
+		return o->signals ? o->signals : "every output";
 	case BRT_O_STOP:
 		return brt_fmtnum(buf, n, o->stop);
 	case BRT_O_STEP:
@@ -578,7 +620,8 @@ brt_usage(FILE *f, const brt_Model *m, const brt_Options *o, const void *p)
 	fprintf(f, "usage: %s [options]\n\n", m->name);
 	fprintf(f, "Simulates model %s (hash %s) from t = 0 to the stop\n"
 	        "time and writes its trace: CSV with a header 'time,<output\n"
-	        "columns>' and one row per output time, numbers in %%.17g.\n"
+	        "columns>' and one row per output time, each number the\n"
+	        "shortest decimal that reads back to its double.\n"
 	        "The stop time is cut into whole steps of H plus, if they fall\n"
 	        "short, one shorter last step; cvode writes its rows on the\n"
 	        "same grid.\n\n", m->name, m->hash ? m->hash : "?");

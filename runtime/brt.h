@@ -45,10 +45,16 @@ enum { BRT_OK = 0, BRT_EFAIL = 1, BRT_EUSAGE = 2, BRT_EINTERNAL = 3,
 
 typedef enum { BRT_LINEAR, BRT_HOLD } brt_Interp;
 
+/* brt_Options.format: the trace's.  BRT_MAT: a MAT-file, level 5 (mat.c;
+ * only in a runtime built with libmatio, BRT_HAVE_MATIO). */
+typedef enum { BRT_CSV, BRT_MAT } brt_Format;
+
 typedef struct brt_Input brt_Input;   /* input.c */
 
 typedef struct {
 	const char *out;      /* trace file; NULL or "-": standard output */
+	brt_Format format;    /* the trace's format */
+	const char *signals;  /* "a,b": the outputs traced; NULL: all */
 	const char *input;    /* input CSV; NULL: every input is 0 */
 	int method;           /* brt_Method, or BRT_CVODE */
 	double step;          /* fixed step = output interval, > 0 */
@@ -80,7 +86,8 @@ int brt_parse_args(brt_Options *o, const brt_Model *m, void *p,
 /* The common options, brt_parse_args's; an executable kind's own options
  * number from BRT_NOPT. */
 enum {
-	BRT_O_OUT, BRT_O_STOP, BRT_O_STEP, BRT_O_SOLVER, BRT_O_DECIMATE,
+	BRT_O_OUT, BRT_O_FORMAT, BRT_O_SIGNALS, BRT_O_STOP, BRT_O_STEP,
+	BRT_O_SOLVER, BRT_O_DECIMATE,
 	BRT_O_PARAM, BRT_O_PARAMS, BRT_O_INPUT, BRT_O_INTERP, BRT_O_RTOL, BRT_O_ATOL,
 	BRT_O_REALTIME, BRT_O_STOP_ON_OVERRUN, BRT_O_CHECK_FINITE, BRT_O_QUIET,
 	BRT_O_HELP, BRT_NOPT
@@ -257,6 +264,17 @@ void brt_input_fill(brt_Input *in, const brt_Model *m, double t, int rates,
  * brt_grid_init takes, would run for weeks. */
 #define BRT_MANY_STEPS 1000000000LL
 
+/* ---- dtoa.c ------------------------------------------------------------- */
+
+/* The most bytes brt_dtoa writes, its NUL included. */
+enum { BRT_DTOA_SIZE = 32 };
+/* Writes v into buf (BRT_DTOA_SIZE bytes) as the shortest decimal that
+ * strtod reads back to the very same double, in %.17g's layout (an
+ * exponent only below 1e-4 and from 1e17 on: 0.01, 1e-05, 1e+17),
+ * "-0", "inf", "-inf", "nan", "-nan"; NUL-terminated.  Returns the
+ * length.  Exact for every double (Schubfach; dtoa.c). */
+int brt_dtoa(char *buf, double v);
+
 /* ---- trace.c ------------------------------------------------------------ */
 
 /* A file of CSV rows that always ends at a whole row (trace.c). */
@@ -288,6 +306,10 @@ int brt_out_printf(brt_Out *o, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)))
 #endif
 	;
+/* Appends v[0..n-1] to the row being built as brt_dtoa writes them,
+ * separated by commas, with one before the first too if `comma`.  BRT_OK
+ * or BRT_EFAIL. */
+int brt_out_nums(brt_Out *o, const double *v, int n, int comma);
 /* Ends the row, writing whole rows when enough are buffered.  BRT_OK;
  * BRT_EFAIL after reporting (the file then ends at a whole row); or
  * BRT_ESIGNAL + s when caught signal s interrupted the write. */
@@ -300,19 +322,43 @@ int brt_out_close(brt_Out *o);
 typedef struct {
 	const brt_Model *m;
 	const char *path;     /* for messages: the file, or "<stdout>" */
-	brt_Out out;
+	brt_Format format;
+	int *sel, nsel;       /* the outputs traced: indices into output_fields */
+	int ncols;            /* numbers per row: time and the outputs' */
+	brt_Out out;          /* CSV: the file */
+	void *mat;            /* BRT_MAT: the file (libmatio's mat_t) */
+	double *buf;          /* BRT_MAT: the rows so far, ncols a row */
+	long long cap;        /* BRT_MAT: rows buf holds */
 	long long rows;
 } brt_Trace;
 
-/* Opens the trace (path NULL or "-": stdout) and writes its header.
- * Returns BRT_OK, or BRT_EFAIL after reporting. */
-int brt_trace_open(brt_Trace *tr, const brt_Model *m, const char *path);
+/* If every name of list ("a,b": output names, as brt_Field.name) is an
+ * output of m, named once, stores their indices in sel (room for
+ * m->noutputs) in list order and returns how many; list NULL: every
+ * output, in order.  Otherwise reports each bad name and returns -1. */
+int brt_signals_select(const brt_Model *m, const char *list, int *sel);
+
+/* Opens the trace of a run with options o (o->out NULL or "-": stdout;
+ * o->format, o->signals) and writes a CSV's header; a MAT-file is made
+ * now and written at brt_trace_close (room for the rows of o's grid is
+ * taken now).  Returns BRT_OK, or BRT_EFAIL after reporting. */
+int brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o);
 /* Writes one row; a brt_RowFn with ctx a brt_Trace.  BRT_OK, BRT_EFAIL,
  * or BRT_ESIGNAL + s (see brt_out_endrow). */
 int brt_trace_row(void *tr, double t, const void *x, const void *y);
-/* Flushes and closes; returns BRT_EFAIL if this or any earlier write
- * failed, else BRT_OK. */
+/* Flushes and closes (a MAT-file: writes its variables); returns
+ * BRT_EFAIL if this or any earlier write failed, else BRT_OK. */
 int brt_trace_close(brt_Trace *tr);
+
+/* mat.c (BRT_HAVE_MATIO): brt_mat_create makes the MAT-file at path and
+ * returns it, or NULL after reporting; brt_mat_finish writes `time` and
+ * the outputs sel[0..nsel-1] from the nrows rows at rows (ncols numbers a
+ * row, time first, then the outputs' elements in sel's order) and closes
+ * it: BRT_OK, or BRT_EFAIL after reporting. */
+void *brt_mat_create(const brt_Model *m, const char *path);
+int brt_mat_finish(void *mat, const brt_Model *m, const char *path,
+                   const int *sel, int nsel, const double *rows,
+                   long long nrows, int ncols);
 /* Writes "time,name,v[1],v[2],...\n" for m's outputs.  Returns a negative
  * number on a write error, like fprintf. */
 int brt_trace_header(FILE *f, const brt_Model *m);
@@ -412,7 +458,7 @@ void brt_csv_close(brt_CsvFile *c);
 
 /* Writes v into buf (n >= 32) in the shortest %g form that reads back
  * as v, with whole numbers below 1e16 in full (20, not 2e+01), for
- * messages and help; returns buf.  Traces use %.17g. */
+ * messages and help; returns buf.  Traces use brt_dtoa. */
 const char *brt_fmtnum(char *buf, size_t n, double v);
 
 /* Checks that m's fields lie inside their structs, that inputs have rate

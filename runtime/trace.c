@@ -5,12 +5,15 @@
  *
  *   time,pos,state[1],state[2]
  *   0,1,1,0
- *   0.01,0.99955003374831257,0.99955003374831257,-0.089946003...
+ *   0.01,0.9995500337483125,0.9995500337483125,-0.089946003...
  *
  * One column per output scalar, named like the input CSV's columns, and
- * every number in %.17g so that it reads back to the very double the
- * model computed (the runtime never calls setlocale, so the decimal point
- * is '.').
+ * every number the shortest decimal that reads back to the very double
+ * the model computed, in %.17g's layout (brt_dtoa, dtoa.c: 0.1 where
+ * %.17g wrote 0.10000000000000001; 0.01, 1e-05 and 1e+17 as it did),
+ * written by brt_out_nums straight into the row buffer: with printf's
+ * %.17g, formatting took nine tenths of a long run.  The decimal point
+ * is '.' whatever the locale.
  *
  * The promise is that a file ends at a whole row, whatever stops the
  * run: a full disk, a closed pipe, SIGINT or SIGTERM, a second signal
@@ -146,6 +149,28 @@ brt_out_printf(brt_Out *o, const char *fmt, ...)
 		va_end(ap);
 	}
 	o->len += (size_t)n;
+	return BRT_OK;
+}
+
+int
+brt_out_nums(brt_Out *o, const double *v, int n, int comma)
+{
+	char *p;
+	int i;
+
+	if (o->failed)
+		return BRT_EFAIL;
+	if (n <= 0)
+		return BRT_OK;
+	if (!room(o, (size_t)n * BRT_DTOA_SIZE))
+		return out_fail(o, ENOMEM);
+	p = o->buf + o->len;
+	for (i = 0; i < n; i++) {
+		if (comma || i > 0)
+			*p++ = ',';
+		p += brt_dtoa(p, v[i]);
+	}
+	o->len = (size_t)(p - o->buf);
 	return BRT_OK;
 }
 
@@ -321,22 +346,112 @@ brt_trace_header(FILE *f, const brt_Model *m)
 }
 
 int
-brt_trace_open(brt_Trace *tr, const brt_Model *m, const char *path)
+brt_signals_select(const brt_Model *m, const char *list, int *sel)
+{
+	const char *s = list, *e;
+	int n = 0, i, j, bad = 0, unknown = 0;
+
+	if (!list) {
+		for (i = 0; i < m->noutputs; i++)
+			sel[i] = i;
+		return m->noutputs;
+	}
+	for (;; s = e + 1) {
+		size_t len;
+		e = strchr(s, ',');
+		e = e ? e : s + strlen(s);
+		len = (size_t)(e - s);
+		for (i = 0; i < m->noutputs; i++)
+			if (strncmp(m->output_fields[i].name, s, len) == 0
+			 && m->output_fields[i].name[len] == '\0')
+				break;
+		for (j = 0; i < m->noutputs && j < n; j++)
+			if (sel[j] == i)
+				break;
+		if (len == 0) {
+			brt_error(m, "--signals '%s': an empty name", list);
+			bad = 1;
+		} else if (i == m->noutputs) {
+			brt_error(m, "--signals: no output '%.*s'", (int)len, s);
+			bad = unknown = 1;
+		} else if (j < n) {
+			brt_error(m, "--signals: '%.*s' is named twice", (int)len, s);
+			bad = 1;
+		} else if (n < m->noutputs)
+			sel[n++] = i;
+		if (*e == '\0')
+			break;
+	}
+	if (unknown) {
+		fprintf(stderr, "%s: note: the outputs are:", m->name);
+		for (i = 0; i < m->noutputs; i++)
+			fprintf(stderr, "%s %s", i ? "," : "", m->output_fields[i].name);
+		fputc('\n', stderr);
+	}
+	return bad ? -1 : n;
+}
+
+#ifdef BRT_HAVE_MATIO
+/* Room for the rows of o's run in tr->buf: its grid's row count, at most
+ * 2^20 rows to begin with (more are made room for as they come). */
+static int
+mat_room(brt_Trace *tr, const brt_Options *o)
+{
+	brt_Grid g;
+	long long n = 1 << 20;
+
+	if (brt_grid_init(&g, o->step, o->stop) == 0 && o->decimate >= 1
+	 && g.n / o->decimate + 2 < n)
+		n = g.n / o->decimate + 2;
+	tr->cap = n;
+	tr->buf = malloc((size_t)n * (size_t)tr->ncols * sizeof *tr->buf);
+	if (!tr->buf)
+		brt_error(tr->m, "out of memory for the trace's rows");
+	return tr->buf != NULL;
+}
+#endif
+
+int
+brt_trace_open(brt_Trace *tr, const brt_Model *m, const brt_Options *o)
 {
 	int i, e, rc;
 
 	memset(tr, 0, sizeof *tr);
 	tr->m = m;
-	if ((rc = brt_out_open(&tr->out, m, "trace", path)) != BRT_OK)
+	tr->format = o->format;
+	tr->out.fd = -1;
+	tr->path = o->out ? o->out : "<stdout>";
+	if (!(tr->sel = brt_alloc(m, (size_t)m->noutputs * sizeof *tr->sel)))
+		return BRT_EFAIL;
+	if ((tr->nsel = brt_signals_select(m, o->signals, tr->sel)) < 0)
+		return BRT_EUSAGE;
+	tr->ncols = 1;
+	for (i = 0; i < tr->nsel; i++)
+		tr->ncols += m->output_fields[tr->sel[i]].width;
+	if (o->format == BRT_MAT) {
+#ifdef BRT_HAVE_MATIO
+		if (!o->out || strcmp(o->out, "-") == 0) {
+			brt_error(m, "--format mat writes a file: give --out FILE");
+			return BRT_EUSAGE;
+		}
+		if (!mat_room(tr, o))
+			return BRT_EFAIL;
+		return (tr->mat = brt_mat_create(m, o->out)) ? BRT_OK : BRT_EFAIL;
+#else
+		brt_error(m, "--format mat: this runtime was built without libmatio");
+		return BRT_EUSAGE;
+#endif
+	}
+	if ((rc = brt_out_open(&tr->out, m, "trace", o->out)) != BRT_OK)
 		return rc;
 	tr->path = tr->out.path;
 	rc = brt_out_printf(&tr->out, "time");
-	for (i = 0; rc == BRT_OK && i < m->noutputs; i++) {
-		const brt_Field *o = &m->output_fields[i];
-		if (o->width == 1)
-			rc = brt_out_printf(&tr->out, ",%s", o->name);
-		for (e = 1; rc == BRT_OK && o->width > 1 && e <= o->width; e++)
-			rc = brt_out_printf(&tr->out, ",%s[%d]", o->name, e);
+	for (i = 0; rc == BRT_OK && i < tr->nsel; i++) {
+		const brt_Field *f = &m->output_fields[tr->sel[i]];
+		if (f->width == 1)
+			rc = brt_out_printf(&tr->out, ",%s", f->name);
+		for (e = 1; rc == BRT_OK && f->width > 1 && e <= f->width; e++)
+			rc = brt_out_printf(&tr->out, ",%s[%d]", f->name, e);
 	}
 	if (rc == BRT_OK)
 		rc = brt_out_endrow(&tr->out);
@@ -344,20 +459,48 @@ brt_trace_open(brt_Trace *tr, const brt_Model *m, const char *path)
 	return rc;
 }
 
+/* A MAT trace's row: into tr->buf, which grows (twice as big) only when
+ * the run makes more rows than its grid said. */
+static int
+mat_row(brt_Trace *tr, double t, const void *y)
+{
+	double *r;
+	int i;
+
+	if (tr->rows == tr->cap) {
+		size_t n = (size_t)tr->cap * 2 * (size_t)tr->ncols;
+		if (!(r = realloc(tr->buf, n * sizeof *r))) {
+			brt_error(tr->m, "out of memory for the trace's rows");
+			return BRT_EFAIL;
+		}
+		tr->buf = r;
+		tr->cap *= 2;
+	}
+	r = tr->buf + (size_t)tr->rows * (size_t)tr->ncols;
+	*r++ = t;
+	for (i = 0; i < tr->nsel; i++) {
+		const brt_Field *f = &tr->m->output_fields[tr->sel[i]];
+		memcpy(r, BRT_CAT(y, f->offset), (size_t)f->width * sizeof *r);
+		r += f->width;
+	}
+	tr->rows++;
+	return BRT_OK;
+}
+
 int
 brt_trace_row(void *ctx, double t, const void *x, const void *y)
 {
 	brt_Trace *tr = ctx;
-	int i, e, rc;
+	int i, rc;
 
 	(void)x;
+	if (tr->format == BRT_MAT)
+		return mat_row(tr, t, y);
 	tr->out.m = tr->m;
-	rc = brt_out_printf(&tr->out, "%.17g", t);
-	for (i = 0; rc == BRT_OK && i < tr->m->noutputs; i++) {
-		const brt_Field *o = &tr->m->output_fields[i];
-		const double *v = BRT_CAT(y, o->offset);
-		for (e = 0; rc == BRT_OK && e < o->width; e++)
-			rc = brt_out_printf(&tr->out, ",%.17g", v[e]);
+	rc = brt_out_nums(&tr->out, &t, 1, 0);
+	for (i = 0; rc == BRT_OK && i < tr->nsel; i++) {
+		const brt_Field *o = &tr->m->output_fields[tr->sel[i]];
+		rc = brt_out_nums(&tr->out, BRT_CAT(y, o->offset), o->width, 1);
 	}
 	if (rc == BRT_OK)
 		rc = brt_out_endrow(&tr->out);
@@ -372,6 +515,22 @@ brt_trace_row(void *ctx, double t, const void *x, const void *y)
 int
 brt_trace_close(brt_Trace *tr)
 {
-	tr->out.m = tr->m;
-	return brt_out_close(&tr->out);
+	int rc = BRT_OK;
+
+	if (tr->format == BRT_MAT) {
+#ifdef BRT_HAVE_MATIO
+		if (tr->mat)
+			rc = brt_mat_finish(tr->mat, tr->m, tr->path, tr->sel, tr->nsel,
+			                    tr->buf, tr->rows, tr->ncols);
+#endif
+		tr->mat = NULL;
+		free(tr->buf);
+		tr->buf = NULL;
+	} else {
+		tr->out.m = tr->m;
+		rc = brt_out_close(&tr->out);
+	}
+	free(tr->sel);
+	tr->sel = NULL;
+	return rc;
 }
