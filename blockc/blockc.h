@@ -151,6 +151,8 @@ typedef struct {
 	Attr *attrs;          /* every attribute but type and name */
 	int nattrs;
 	System *sub;          /* the contents of a <subsystem>, else NULL */
+	const char *note;     /* for the generated code's comment, or NULL (a
+	                       * DAVE-ML variable's varID, name and units) */
 	Loc loc;
 } RawBlock;
 

@@ -441,6 +441,22 @@ emit_wsum(Emit *e, const Q *w, int nw, const char *after)
 			emit_read(e, xprintf("k%d%s", j + 1, after), -1);
 	rk_wsum(e->b, w, nw, after);
 }
+/* text as it may stand in a C comment: printable ASCII only (others
+ * become '?'), and no slash beside a star (which would end the comment,
+ * or open one inside it): such a '/' becomes '|'. */
+static const char *
+comment_text(const char *text)
+{
+	char *c = xprintf("%s", text), *q;
+	for (q = c; *q; q++)
+		if (*q < ' ' || *q > '~')
+			*q = '?';
+	for (q = c; *q; q++)
+		if (*q == '/' && ((q > c && q[-1] == '*') || q[1] == '*'))
+			*q = '|';
+	return c;
+}
+
 
 /* ---- pieces of the source ------------------------------------------------------ */
 
@@ -472,6 +488,8 @@ emit_comment_at(Buf *b, const Model *m, const Block *k)
 		}
 		buf_putc(&r, ']');
 	}
+	if (k->raw && k->raw->note)   /* "(cz1: CZ1, nd)", no comment's end */
+		buf_printf(&r, " (%s)", comment_text(k->raw->note));
 	buf_printf(b, "\t/* %s '%s'%s: %.*s */\n", block_type(k->kind), k->path,
 	           r.s ? r.s : "", len, f);
 	free(r.s);

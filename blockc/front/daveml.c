@@ -1380,6 +1380,8 @@ translate(Dml *D, const XNode *root)
 	m->sys.nlines = D->nlines;
 	m->sys.loc = at(D, root);
 	m->notes = D->notes;
+	for (i = 0; i < D->nblocks; i++)   /* for the generated code's comments */
+		D->blocks[i].note = D->notes[i];
 	m->ninputs = nin;
 	m->noutputs = nout;
 	return m;

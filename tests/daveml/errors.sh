@@ -7,7 +7,8 @@
 # the same file and line).  Then files made
 # here: a table of more numbers than a parameter may hold, MathML nested
 # deeper than libxml2 reads, and a chain of 20 000 variableDefs (which
-# must import: no recursion over the chain).  Every file here has
+# must import: no recursion over the chain), and names and units that
+# would break the generated code's comments.  Every file here has
 # one input, x, which the diagram feeds.
 set -u
 blockc=$1 dir=$2
@@ -77,6 +78,29 @@ if [ $? -eq 1 ] && grep -q 'deep.dml:[0-9]*: error: elements nested more than 25
 if "$blockc" import-dml "$tmp/chain.dml" -o "$tmp/chain.xml" >"$tmp/log" 2>&1 &&
    [ "$(grep -c '<block' "$tmp/chain.xml")" -eq 20003 ]; then pass=$((pass + 1))
 else bad chain "$(head -n 3 "$tmp/log")"; fi
+
+# units and names that would end a C comment, or hold control
+# characters, in the generated code's comments (the variable's note):
+# the C must still compile, with the text made harmless
+printf '%s\n' "$head" '  <variableDef name="y */ int evil; /*" varID="y" units="*/ x" ><isOutput/><calculation><math><apply><times/><ci>x</ci><cn>2</cn></apply></math></calculation></variableDef>' '</DAVEfunc>' >"$tmp/units.dml"
+cat >"$tmp/u.xml" <<XML
+<?xml version="1.0" encoding="UTF-8"?>
+<diagram name="u">
+  <solver method="rk4" step="0.1" stop="1"/>
+  <block type="Constant" name="c" value="1"/>
+  <block type="DaveML" name="m" file="units.dml"/>
+  <block type="Outport" name="o"/>
+  <line from="c" to="m:x"/>
+  <line from="m" to="o"/>
+</diagram>
+XML
+mkdir "$tmp/ugen"
+if "$blockc" -q "$tmp/u.xml" -o "$tmp/ugen" >"$tmp/log" 2>&1 &&
+   ${CC:-cc} -fsyntax-only -Wall -Werror -I"$dir/../../runtime" "$tmp/ugen/u.c" \
+	>>"$tmp/log" 2>&1 && grep -q 'int evil' "$tmp/ugen/u.c" &&
+   ! grep -q '\*/ int evil' "$tmp/ugen/u.c" && ! grep -q '\*/ x' "$tmp/ugen/u.c"
+then pass=$((pass + 1))
+else bad units-comment "$(head -n 3 "$tmp/log")"; fi
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -778,7 +778,7 @@ START_TEST(check_line_bad_port)
 		"<diagram name=\"m\">\n"
 		"  <block type=\"Sum\" name=\"a\"/>\n"
 		"  <line from=\"a\" to=\"a:0\"/>\n"
-		"  <line from=\"a:x\" to=\"a\"/>\n"
+		"  <line from=\"a:x.y\" to=\"a\"/>\n"
 		"  <line from=\"a:\" to=\"a:2\"/>\n"
 		"  <line from=\"a:1\" to=\"a:-1\"/>\n"
 		"  <line from=\"a:1x\" to=\"a: 1\"/>\n"
@@ -786,9 +786,10 @@ START_TEST(check_line_bad_port)
 
 	ck_assert_int_eq(ok, 0);
 	ck_assert_int_eq(diag_nerr, 6);
-	has_msg(err, 3, "error: bad port in to=\"a:0\": expected 'block' or "
-	        "'block:N' with 1 <= N <= 9999999\n");
-	has_msg(err, 4, "error: bad port in from=\"a:x\": expected");
+	has_msg(err, 3, "error: bad port in to=\"a:0\": expected 'block', "
+	        "'block:N' with 1 <= N <= 9999999, or 'block:NAME' (a port of a "
+	        "subsystem or DaveML block by its Inport's or Outport's name)\n");
+	has_msg(err, 4, "error: bad port in from=\"a:x.y\": expected");
 	has_msg(err, 5, "error: bad port in from=\"a:\": expected");
 	has_msg(err, 6, "error: bad port in to=\"a:-1\": expected");
 	has_msg(err, 7, "error: bad port in from=\"a:1x\": expected");

@@ -943,27 +943,27 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	s->throttle_trim_y = p->throttle_trim_value;
 	/* Constant 'long_stk_trim': y = value */
 	s->long_stk_trim_y = p->long_stk_trim_value;
-	/* Saturation 'aero/vt_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'aero/vt_limited' (vt: trueAirspeed, ft_s): y = min(max(u, lower), upper) */
 	const double aero_vt_limited_y = fmin(fmax(s->air_y2, 0.1), INFINITY);
-	/* Constant 'aero/rtd': y = value */
+	/* Constant 'aero/rtd' (rtd: rtd, deg_rad): y = value */
 	s->aero_rtd_y = 57.29577957855229;
-	/* Constant 'aero/cbar': y = value */
+	/* Constant 'aero/cbar' (cbar: referenceWingChord, ft): y = value */
 	s->aero_cbar_y = 11.32;
-	/* Constant 'aero/bspan': y = value */
+	/* Constant 'aero/bspan' (bspan: referenceWingSpan, ft): y = value */
 	s->aero_bspan_y = 30.0;
-	/* Constant 'aero/sref': y = value */
+	/* Constant 'aero/sref' (sref: referenceWingArea, ft2): y = value */
 	s->aero_sref_y = 300.0;
-	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/czt' (czt: CZ0, nd): y = f(u1, ..., u_dims) */
 	s->aero_czt_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_czt_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* Fcn 'aero/tvt': y = expr */
+	/* Fcn 'aero/tvt' (tvt: tvt, ft_s): y = expr */
 	const double aero_tvt_y = (2.0 * aero_vt_limited_y);
 	/* Mux 'aero/b2v_in': y = [u1; u2; ...] */
 	const double aero_b2v_in_y[2] = {
 		s->aero_bspan_y,
 		aero_tvt_y
 	};
-	/* Fcn 'aero/b2v': y = expr */
+	/* Fcn 'aero/b2v' (b2v: b2v, nd): y = expr */
 	s->aero_b2v_y = (aero_b2v_in_y[0] / aero_b2v_in_y[1]);
 	/* Mux 'aero/cq2v_in': y = [u1; u2; ...] */
 	const double aero_cq2v_in_y[3] = {
@@ -971,19 +971,19 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->rates_y2,
 		aero_tvt_y
 	};
-	/* Fcn 'aero/cq2v': y = expr */
+	/* Fcn 'aero/cq2v' (cq2v: cq2v, nd): y = expr */
 	s->aero_cq2v_y = ((aero_cq2v_in_y[0] * aero_cq2v_in_y[1]) / aero_cq2v_in_y[2]);
-	/* Fcn 'aero/absbeta': y = expr */
+	/* Fcn 'aero/absbeta' (absbeta: absbeta, deg): y = expr */
 	const double aero_absbeta_y = fabs(s->beta_deg_y);
-	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/absCl0' (absCl0: absCl0, nd): y = f(u1, ..., u_dims) */
 	const double aero_absCl0_y = brt_lut_lin2(aero_absbeta_y,
 	    s->alpha_deg_y, f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP, -1,
 	    -1);
-	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/absCn0' (absCn0: absCn0, nd): y = f(u1, ..., u_dims) */
 	const double aero_absCn0_y = brt_lut_lin2(aero_absbeta_y,
 	    s->alpha_deg_y, f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP, -1,
 	    -1);
-	/* Fcn 'aero/clt_fcn': y = expr */
+	/* Fcn 'aero/clt_fcn' (clt: Cl0, nd): y = expr */
 	const double aero_clt_fcn_y = (-aero_absCl0_y);
 	/* Constant 'aero/clt_const': y = value */
 	const double aero_clt_const_y = 0.0;
@@ -992,7 +992,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	    : 0.0);
 	/* Switch 'aero/clt': y = criteria ? u1 : u3 */
 	s->aero_clt_y = (aero_clt_lt_y != 0.0 ? aero_clt_fcn_y : aero_absCl0_y);
-	/* Fcn 'aero/cnt_fcn': y = expr */
+	/* Fcn 'aero/cnt_fcn' (cnt: Cn0, nd): y = expr */
 	const double aero_cnt_fcn_y = (-aero_absCn0_y);
 	/* Constant 'aero/cnt_const': y = value */
 	const double aero_cnt_const_y = 0.0;
@@ -1001,100 +1001,100 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	    : 0.0);
 	/* Switch 'aero/cnt': y = criteria ? u1 : u3 */
 	s->aero_cnt_y = (aero_cnt_lt_y != 0.0 ? aero_cnt_fcn_y : aero_absCn0_y);
-	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cxq' (cxq: CXq, _rad): y = f(u1, ..., u_dims) */
 	s->aero_cxq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cxq_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cyr' (cyr: CYr, _rad): y = f(u1, ..., u_dims) */
 	s->aero_cyr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cyr_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cyp' (cyp: CYp, _rad): y = f(u1, ..., u_dims) */
 	s->aero_cyp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cyp_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/czq' (czq: CZq, _rad): y = f(u1, ..., u_dims) */
 	s->aero_czq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_czq_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/clr' (clr: Clr, _rad): y = f(u1, ..., u_dims) */
 	s->aero_clr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_clr_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/clp' (clp: Clp, s_rad): y = f(u1, ..., u_dims) */
 	s->aero_clp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_clp_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cmq' (cmq: Cmq, s_rad): y = f(u1, ..., u_dims) */
 	s->aero_cmq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cmq_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cnr' (cnr: Cnr, s_rad): y = f(u1, ..., u_dims) */
 	s->aero_cnr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cnr_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cnp' (cnp: Cnp, s_rad): y = f(u1, ..., u_dims) */
 	s->aero_cnp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cnp_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dclda' (dclda: ClDA, _deg): y = f(u1, ..., u_dims) */
 	s->aero_dclda_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
 	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcldr' (dcldr: ClDR, _deg): y = f(u1, ..., u_dims) */
 	s->aero_dcldr_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
 	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcnda' (dcnda: CnDA, _deg): y = f(u1, ..., u_dims) */
 	s->aero_dcnda_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
 	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcndr' (dcndr: CnDR, _deg): y = f(u1, ..., u_dims) */
 	s->aero_dcndr_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
 	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* Constant 'prop/MIL_PWR': y = value */
+	/* Constant 'prop/MIL_PWR' (MIL_PWR: milPwr, nd): y = value */
 	s->prop_MIL_PWR_y = 50.0;
-	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_IDLE' (T_IDLE: idleThrust, lb): y = f(u1, ..., u_dims) */
 	s->prop_T_IDLE_y = brt_lut_lin2(s->air_y6, s->height_y,
 	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_MIL' (T_MIL: militaryThrust, lb): y = f(u1, ..., u_dims) */
 	s->prop_T_MIL_y = brt_lut_lin2(s->air_y6, s->height_y,
 	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_MAX' (T_MAX: maxThrust, lb): y = f(u1, ..., u_dims) */
 	s->prop_T_MAX_y = brt_lut_lin2(s->air_y6, s->height_y,
 	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* Constant 'prop/FEY': y = value */
+	/* Constant 'prop/FEY' (FEY: thrustBodyForce_Y, lbf): y = value */
 	s->prop_FEY_y = 0.0;
-	/* Constant 'prop/FEZ': y = value */
+	/* Constant 'prop/FEZ' (FEZ: thrustBodyForce_Z, lbf): y = value */
 	s->prop_FEZ_y = 0.0;
-	/* Constant 'prop/TEL': y = value */
+	/* Constant 'prop/TEL' (TEL: thrustBodyMoment_Roll, ftlbf): y = value */
 	s->prop_TEL_y = 0.0;
-	/* Constant 'prop/TEM': y = value */
+	/* Constant 'prop/TEM' (TEM: thrustBodyMoment_Pitch, ftlbf): y = value */
 	s->prop_TEM_y = 0.0;
-	/* Constant 'prop/TEN': y = value */
+	/* Constant 'prop/TEN' (TEN: thrustBodyMoment_Yaw, ftlbf): y = value */
 	s->prop_TEN_y = 0.0;
-	/* Constant 'inertia/CBAR': y = value */
+	/* Constant 'inertia/CBAR' (CBAR: referenceWingChord, ft): y = value */
 	s->inertia_CBAR_y = 11.32;
-	/* Constant 'inertia/XIXX': y = value */
+	/* Constant 'inertia/XIXX' (XIXX: bodyMomentOfInertia_Roll, slugft2): y = value */
 	s->inertia_XIXX_y = 9496.0;
-	/* Constant 'inertia/XIYY': y = value */
+	/* Constant 'inertia/XIYY' (XIYY: bodyMomentOfInertia_Pitch, slugft2): y = value */
 	s->inertia_XIYY_y = 55814.0;
-	/* Constant 'inertia/XIZZ': y = value */
+	/* Constant 'inertia/XIZZ' (XIZZ: bodyMomentOfInertia_Yaw, slugft2): y = value */
 	s->inertia_XIZZ_y = 63100.0;
-	/* Constant 'inertia/XIZX': y = value */
+	/* Constant 'inertia/XIZX' (XIZX: bodyProductOfInertia_ZX, slugft2): y = value */
 	s->inertia_XIZX_y = 982.0;
-	/* Constant 'inertia/XIXY': y = value */
+	/* Constant 'inertia/XIXY' (XIXY: bodyProductOfInertia_XY, slugft2): y = value */
 	s->inertia_XIXY_y = 0.0;
-	/* Constant 'inertia/XIYZ': y = value */
+	/* Constant 'inertia/XIYZ' (XIYZ: bodyProductOfInertia_YZ, slugft2): y = value */
 	s->inertia_XIYZ_y = 0.0;
-	/* Constant 'inertia/XMASS': y = value */
+	/* Constant 'inertia/XMASS' (XMASS: totalMass, slug): y = value */
 	s->inertia_XMASS_y = 637.1595;
 	/* Product 'weight': y = u1 op1 u2 op2 ... */
 	s->weight_y[0] = s->inertia_XMASS_y * gravity_body_y[0];
 	s->weight_y[1] = s->inertia_XMASS_y * gravity_body_y[1];
 	s->weight_y[2] = s->inertia_XMASS_y * gravity_body_y[2];
-	/* Constant 'inertia/DYCG': y = value */
+	/* Constant 'inertia/DYCG' (DYCG: bodyPositionOfCmWrtMrc_Y, ft): y = value */
 	s->inertia_DYCG_y = 0.0;
-	/* Constant 'inertia/DZCG': y = value */
+	/* Constant 'inertia/DZCG' (DZCG: bodyPositionOfCmWrtMrc_Z, ft): y = value */
 	s->inertia_DZCG_y = 0.0;
-	/* Saturation 'control/throttle_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
 	const double control_throttle_limited_y = fmin(fmax(s->pilotControl_throttle_y, 0.0),
 	    1.0);
-	/* Saturation 'control/longStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
 	const double control_longStk_limited_y = fmin(fmax(s->pilotControl_long_y, (-1.0)),
 	    1.0);
-	/* Saturation 'control/latStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
 	const double control_latStk_limited_y = fmin(fmax(s->pilotControl_lat_y, (-1.0)),
 	    1.0);
-	/* Saturation 'control/pedal_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
 	const double control_pedal_limited_y = fmin(fmax(s->pilotControl_yaw_y, (-1.0)),
 	    1.0);
 	/* Mux 'control/fsasOn_in': y = [u1; u2; ...] */
@@ -1102,17 +1102,17 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->sas_on_y,
 		s->ap_on_y
 	};
-	/* Fcn 'control/fsasOn': y = expr */
+	/* Fcn 'control/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
 	const double control_fsasOn_y = (control_fsasOn_in_y[0]
 	    + control_fsasOn_in_y[1]);
-	/* Constant 'control/thetaCmdAltErrGain': y = value */
+	/* Constant 'control/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
 	const double control_thetaCmdAltErrGain_y = (-0.05);
 	/* Mux 'control/altErr_in': y = [u1; u2; ...] */
 	const double control_altErr_in_y[2] = {
 		s->height_y,
 		s->alt_cmd_y
 	};
-	/* Fcn 'control/altErr': y = expr */
+	/* Fcn 'control/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
 	const double control_altErr_y = (control_altErr_in_y[0]
 	    - control_altErr_in_y[1]);
 	/* Mux 'control/deltaThetaCmd_value_in': y = [u1; u2; ...] */
@@ -1120,7 +1120,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_altErr_y,
 		control_thetaCmdAltErrGain_y
 	};
-	/* Fcn 'control/deltaThetaCmd_value': y = expr */
+	/* Fcn 'control/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
 	const double control_deltaThetaCmd_value_y = (control_deltaThetaCmd_value_in_y[0] * control_deltaThetaCmd_value_in_y[1]);
 	/* Saturation 'control/deltaThetaCmd': y = min(max(u, lower), upper) */
 	const double control_deltaThetaCmd_y = fmin(fmax(control_deltaThetaCmd_value_y, (-5.0)),
@@ -1130,19 +1130,19 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->beta_deg_y,
 		s->attitude_y3
 	};
-	/* Fcn 'control/chiEst': y = expr */
+	/* Fcn 'control/chiEst' (chiEst: trackAngleEst, deg): y = expr */
 	const double control_chiEst_y = (control_chiEst_in_y[0]
 	    + control_chiEst_in_y[1]);
-	/* Constant 'control/chiCmdYErrGain': y = value */
+	/* Constant 'control/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
 	const double control_chiCmdYErrGain_y = (-0.01);
-	/* Constant 'control/phiCmdChiErrGain': y = value */
+	/* Constant 'control/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
 	const double control_phiCmdChiErrGain_y = (-10.0);
 	/* Mux 'control/deltaChiCmd_value_in': y = [u1; u2; ...] */
 	const double control_deltaChiCmd_value_in_y[2] = {
 		control_chiCmdYErrGain_y,
 		lat_offset_y
 	};
-	/* Fcn 'control/deltaChiCmd_value': y = expr */
+	/* Fcn 'control/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
 	const double control_deltaChiCmd_value_y = (control_deltaChiCmd_value_in_y[0] * control_deltaChiCmd_value_in_y[1]);
 	/* Saturation 'control/deltaChiCmd': y = min(max(u, lower), upper) */
 	const double control_deltaChiCmd_y = fmin(fmax(control_deltaChiCmd_value_y, (-30.0)),
@@ -1152,7 +1152,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_deltaChiCmd_y,
 		course_cmd_y
 	};
-	/* Fcn 'control/chiCmd': y = expr */
+	/* Fcn 'control/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
 	const double control_chiCmd_y = (control_chiCmd_in_y[0]
 	    + control_chiCmd_in_y[1]);
 	/* Mux 'control/chiErrUnwrapped_in': y = [u1; u2; ...] */
@@ -1160,10 +1160,10 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_chiEst_y,
 		control_chiCmd_y
 	};
-	/* Fcn 'control/chiErrUnwrapped': y = expr */
+	/* Fcn 'control/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
 	const double control_chiErrUnwrapped_y = (control_chiErrUnwrapped_in_y[0]
 	    - control_chiErrUnwrapped_in_y[1]);
-	/* Fcn 'control/chiErr_fcn': y = expr */
+	/* Fcn 'control/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
 	const double control_chiErr_fcn_y = (control_chiErrUnwrapped_y + 360.0);
 	/* Fcn 'control/chiErr_fcn_2': y = expr */
 	const double control_chiErr_fcn_2_y = (control_chiErrUnwrapped_y
@@ -1191,26 +1191,26 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_phiCmdChiErrGain_y,
 		control_chiErr_y
 	};
-	/* Fcn 'control/phiCmd_value': y = expr */
+	/* Fcn 'control/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
 	const double control_phiCmd_value_y = (control_phiCmd_value_in_y[0] * control_phiCmd_value_in_y[1]);
 	/* Saturation 'control/phiCmd': y = min(max(u, lower), upper) */
 	const double control_phiCmd_y = fmin(fmax(control_phiCmd_value_y, (-30.0)),
 	    30.0);
-	/* Constant 'control/trimmedAlpha': y = value */
+	/* Constant 'control/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
 	const double control_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'control/trimmedTheta': y = value */
+	/* Constant 'control/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
 	const double control_trimmedTheta_y = 2.653813535191715;
 	/* Mux 'control/thetaCmd_in': y = [u1; u2; ...] */
 	const double control_thetaCmd_in_y[2] = {
 		control_deltaThetaCmd_y,
 		control_trimmedTheta_y
 	};
-	/* Fcn 'control/thetaCmd': y = expr */
+	/* Fcn 'control/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
 	const double control_thetaCmd_y = (control_thetaCmd_in_y[0]
 	    + control_thetaCmd_in_y[1]);
-	/* Constant 'control/trimmedKEAS': y = value */
+	/* Constant 'control/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
 	const double control_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'control/keasCmdSw_const': y = value */
+	/* Constant 'control/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
 	const double control_keasCmdSw_const_y = 0.5;
 	/* RelationalOperator 'control/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double control_keasCmdSw_gt_y = (s->ap_on_y > control_keasCmdSw_const_y
@@ -1218,7 +1218,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/keasCmdSw': y = criteria ? u1 : u3 */
 	const double control_keasCmdSw_y = (control_keasCmdSw_gt_y != 0.0
 	    ? s->keas_cmd_y : control_trimmedKEAS_y);
-	/* Constant 'control/thetaCmdSw_const': y = value */
+	/* Constant 'control/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
 	const double control_thetaCmdSw_const_y = 0.5;
 	/* RelationalOperator 'control/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double control_thetaCmdSw_gt_y = (s->ap_on_y > control_thetaCmdSw_const_y
@@ -1226,7 +1226,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/thetaCmdSw': y = criteria ? u1 : u3 */
 	const double control_thetaCmdSw_y = (control_thetaCmdSw_gt_y != 0.0
 	    ? control_thetaCmd_y : control_trimmedTheta_y);
-	/* Constant 'control/phiCmdSw_const': y = value */
+	/* Constant 'control/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
 	const double control_phiCmdSw_const_y = 0.0;
 	/* Constant 'control/phiCmdSw_const_2': y = value */
 	const double control_phiCmdSw_const_2_y = 0.5;
@@ -1236,44 +1236,44 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/phiCmdSw': y = criteria ? u1 : u3 */
 	const double control_phiCmdSw_y = (control_phiCmdSw_gt_y != 0.0
 	    ? control_phiCmd_y : control_phiCmdSw_const_y);
-	/* Constant 'control/longLQR11': y = value */
+	/* Constant 'control/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
 	const double control_longLQR11_y = (-0.063009074230494);
-	/* Constant 'control/longLQR12': y = value */
+	/* Constant 'control/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
 	const double control_longLQR12_y = 0.113230403179271;
-	/* Constant 'control/longLQR13': y = value */
+	/* Constant 'control/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
 	const double control_longLQR13_y = 10.113432224566077;
-	/* Constant 'control/longLQR14': y = value */
+	/* Constant 'control/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
 	const double control_longLQR14_y = 3.154983341632913;
-	/* Constant 'control/longLQR21': y = value */
+	/* Constant 'control/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
 	const double control_longLQR21_y = 0.997260602961658;
-	/* Constant 'control/longLQR22': y = value */
+	/* Constant 'control/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
 	const double control_longLQR22_y = (-0.025467711176391);
-	/* Constant 'control/longLQR23': y = value */
+	/* Constant 'control/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
 	const double control_longLQR23_y = 1.213308488207827;
-	/* Constant 'control/longLQR24': y = value */
+	/* Constant 'control/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
 	const double control_longLQR24_y = 0.208744369535208;
-	/* Constant 'control/latdLQR11': y = value */
+	/* Constant 'control/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
 	const double control_latdLQR11_y = 3.07804394151577;
-	/* Constant 'control/latdLQR12': y = value */
+	/* Constant 'control/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
 	const double control_latdLQR12_y = 0.032365863044163;
-	/* Constant 'control/latdLQR13': y = value */
+	/* Constant 'control/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
 	const double control_latdLQR13_y = 4.557858908828332;
-	/* Constant 'control/latdLQR14': y = value */
+	/* Constant 'control/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
 	const double control_latdLQR14_y = 0.589443156647647;
-	/* Constant 'control/latdLQR21': y = value */
+	/* Constant 'control/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
 	const double control_latdLQR21_y = (-0.70581745275452);
-	/* Constant 'control/latdLQR22': y = value */
+	/* Constant 'control/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
 	const double control_latdLQR22_y = (-0.256362860634868);
-	/* Constant 'control/latdLQR23': y = value */
+	/* Constant 'control/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
 	const double control_latdLQR23_y = (-1.073666149713151);
-	/* Constant 'control/latdLQR24': y = value */
+	/* Constant 'control/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
 	const double control_latdLQR24_y = 0.822114635953878;
 	/* Mux 'control/deltaVequiv_in': y = [u1; u2; ...] */
 	const double control_deltaVequiv_in_y[2] = {
 		s->keas_y,
 		control_keasCmdSw_y
 	};
-	/* Fcn 'control/deltaVequiv': y = expr */
+	/* Fcn 'control/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
 	const double control_deltaVequiv_y = (control_deltaVequiv_in_y[0]
 	    - control_deltaVequiv_in_y[1]);
 	/* Mux 'control/deltaAlpha_in': y = [u1; u2; ...] */
@@ -1281,7 +1281,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->alpha_deg_y,
 		control_trimmedAlpha_y
 	};
-	/* Fcn 'control/deltaAlpha': y = expr */
+	/* Fcn 'control/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
 	const double control_deltaAlpha_y = (control_deltaAlpha_in_y[0]
 	    - control_deltaAlpha_in_y[1]);
 	/* Mux 'control/deltaPhi_in': y = [u1; u2; ...] */
@@ -1289,7 +1289,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->attitude_y1,
 		control_phiCmdSw_y
 	};
-	/* Fcn 'control/deltaPhi': y = expr */
+	/* Fcn 'control/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
 	const double control_deltaPhi_y = (control_deltaPhi_in_y[0]
 	    - control_deltaPhi_in_y[1]);
 	/* Mux 'control/deltaTheta_in': y = [u1; u2; ...] */
@@ -1297,7 +1297,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->attitude_y2,
 		control_thetaCmdSw_y
 	};
-	/* Fcn 'control/deltaTheta': y = expr */
+	/* Fcn 'control/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
 	const double control_deltaTheta_y = (control_deltaTheta_in_y[0]
 	    - control_deltaTheta_in_y[1]);
 	/* Mux 'control/longLQR_in': y = [u1; u2; ...] */
@@ -1311,7 +1311,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_longLQR14_y,
 		control_deltaTheta_y
 	};
-	/* Fcn 'control/longLQR': y = expr */
+	/* Fcn 'control/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
 	const double control_longLQR_y = (-((((control_longLQR_in_y[0] * control_longLQR_in_y[1]) + (control_longLQR_in_y[2] * control_longLQR_in_y[3])) + (control_longLQR_in_y[4] * control_longLQR_in_y[5])) + (control_longLQR_in_y[6] * control_longLQR_in_y[7])));
 	/* Mux 'control/throttleLQR_in': y = [u1; u2; ...] */
 	const double control_throttleLQR_in_y[8] = {
@@ -1324,7 +1324,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_longLQR24_y,
 		control_deltaTheta_y
 	};
-	/* Fcn 'control/throttleLQR': y = expr */
+	/* Fcn 'control/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
 	const double control_throttleLQR_y = (-((((control_throttleLQR_in_y[0] * control_throttleLQR_in_y[1]) + (control_throttleLQR_in_y[2] * control_throttleLQR_in_y[3])) + (control_throttleLQR_in_y[4] * control_throttleLQR_in_y[5])) + (control_throttleLQR_in_y[6] * control_throttleLQR_in_y[7])));
 	/* Mux 'control/latLQR_in': y = [u1; u2; ...] */
 	const double control_latLQR_in_y[8] = {
@@ -1337,7 +1337,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_latdLQR14_y,
 		s->rates_y3
 	};
-	/* Fcn 'control/latLQR': y = expr */
+	/* Fcn 'control/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
 	const double control_latLQR_y = (-((((control_latLQR_in_y[0] * control_latLQR_in_y[1]) + (control_latLQR_in_y[2] * control_latLQR_in_y[3])) + (control_latLQR_in_y[4] * control_latLQR_in_y[5])) + (control_latLQR_in_y[6] * control_latLQR_in_y[7])));
 	/* Mux 'control/dirLQR_in': y = [u1; u2; ...] */
 	const double control_dirLQR_in_y[8] = {
@@ -1350,9 +1350,9 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_latdLQR24_y,
 		s->rates_y3
 	};
-	/* Fcn 'control/dirLQR': y = expr */
+	/* Fcn 'control/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
 	const double control_dirLQR_y = (-((((control_dirLQR_in_y[0] * control_dirLQR_in_y[1]) + (control_dirLQR_in_y[2] * control_dirLQR_in_y[3])) + (control_dirLQR_in_y[4] * control_dirLQR_in_y[5])) + (control_dirLQR_in_y[6] * control_dirLQR_in_y[7])));
-	/* Constant 'control/longLQRsw_const': y = value */
+	/* Constant 'control/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
 	const double control_longLQRsw_const_y = 0.0;
 	/* Constant 'control/longLQRsw_const_2': y = value */
 	const double control_longLQRsw_const_2_y = 0.5;
@@ -1362,7 +1362,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/longLQRsw': y = criteria ? u1 : u3 */
 	s->control_longLQRsw_y = (control_longLQRsw_gt_y != 0.0
 	    ? control_longLQR_y : control_longLQRsw_const_y);
-	/* Constant 'control/throttleLQRsw_const': y = value */
+	/* Constant 'control/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
 	const double control_throttleLQRsw_const_y = 0.0;
 	/* Constant 'control/throttleLQRsw_const_2': y = value */
 	const double control_throttleLQRsw_const_2_y = 0.5;
@@ -1372,7 +1372,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/throttleLQRsw': y = criteria ? u1 : u3 */
 	s->control_throttleLQRsw_y = (control_throttleLQRsw_gt_y != 0.0
 	    ? control_throttleLQR_y : control_throttleLQRsw_const_y);
-	/* Constant 'control/latLQRsw_const': y = value */
+	/* Constant 'control/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
 	const double control_latLQRsw_const_y = 0.0;
 	/* Constant 'control/latLQRsw_const_2': y = value */
 	const double control_latLQRsw_const_2_y = 0.5;
@@ -1382,7 +1382,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/latLQRsw': y = criteria ? u1 : u3 */
 	s->control_latLQRsw_y = (control_latLQRsw_gt_y != 0.0
 	    ? control_latLQR_y : control_latLQRsw_const_y);
-	/* Constant 'control/dirLQRsw_const': y = value */
+	/* Constant 'control/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
 	const double control_dirLQRsw_const_y = 0.0;
 	/* Constant 'control/dirLQRsw_const_2': y = value */
 	const double control_dirLQRsw_const_2_y = 0.5;
@@ -1392,7 +1392,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/dirLQRsw': y = criteria ? u1 : u3 */
 	s->control_dirLQRsw_y = (control_dirLQRsw_gt_y != 0.0
 	    ? control_dirLQR_y : control_dirLQRsw_const_y);
-	/* Constant 'control/longStkSw_const': y = value */
+	/* Constant 'control/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
 	const double control_longStkSw_const_y = 0.0;
 	/* Constant 'control/longStkSw_const_2': y = value */
 	const double control_longStkSw_const_2_y = 0.5;
@@ -1402,7 +1402,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/longStkSw': y = criteria ? u1 : u3 */
 	s->control_longStkSw_y = (control_longStkSw_lt_y != 0.0
 	    ? control_longStk_limited_y : control_longStkSw_const_y);
-	/* Constant 'control/throttleSw_const': y = value */
+	/* Constant 'control/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
 	const double control_throttleSw_const_y = 0.0;
 	/* Constant 'control/throttleSw_const_2': y = value */
 	const double control_throttleSw_const_2_y = 0.5;
@@ -1412,7 +1412,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/throttleSw': y = criteria ? u1 : u3 */
 	s->control_throttleSw_y = (control_throttleSw_lt_y != 0.0
 	    ? control_throttle_limited_y : control_throttleSw_const_y);
-	/* Constant 'control/latStkSw_const': y = value */
+	/* Constant 'control/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
 	const double control_latStkSw_const_y = 0.0;
 	/* Constant 'control/latStkSw_const_2': y = value */
 	const double control_latStkSw_const_2_y = 0.5;
@@ -1422,7 +1422,7 @@ f16_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/latStkSw': y = criteria ? u1 : u3 */
 	s->control_latStkSw_y = (control_latStkSw_lt_y != 0.0
 	    ? control_latStk_limited_y : control_latStkSw_const_y);
-	/* Constant 'control/pedalSw_const': y = value */
+	/* Constant 'control/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
 	const double control_pedalSw_const_y = 0.0;
 	/* Constant 'control/pedalSw_const_2': y = value */
 	const double control_pedalSw_const_2_y = 0.5;
@@ -1449,7 +1449,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->control_longStkSw_y,
 		s->control_longLQRsw_y
 	};
-	/* Fcn 'control/totLongStk_value': y = expr */
+	/* Fcn 'control/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
 	const double control_totLongStk_value_y = ((control_totLongStk_value_in_y[0] + control_totLongStk_value_in_y[1])
 	    + control_totLongStk_value_in_y[2]);
 	/* Saturation 'control/totLongStk': y = min(max(u, lower), upper) */
@@ -1460,7 +1460,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->control_latStkSw_y,
 		s->control_latLQRsw_y
 	};
-	/* Fcn 'control/totLatStk_value': y = expr */
+	/* Fcn 'control/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
 	const double control_totLatStk_value_y = (control_totLatStk_value_in_y[0]
 	    + control_totLatStk_value_in_y[1]);
 	/* Saturation 'control/totLatStk': y = min(max(u, lower), upper) */
@@ -1471,7 +1471,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->control_pedalSw_y,
 		s->control_dirLQRsw_y
 	};
-	/* Fcn 'control/totPedal_value': y = expr */
+	/* Fcn 'control/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
 	const double control_totPedal_value_y = (control_totPedal_value_in_y[0]
 	    + control_totPedal_value_in_y[1]);
 	/* Saturation 'control/totPedal': y = min(max(u, lower), upper) */
@@ -1483,36 +1483,36 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->control_throttleSw_y,
 		s->control_throttleLQRsw_y
 	};
-	/* Fcn 'control/totThrottle_value': y = expr */
+	/* Fcn 'control/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
 	const double control_totThrottle_value_y = ((control_totThrottle_value_in_y[0] + control_totThrottle_value_in_y[1])
 	    + control_totThrottle_value_in_y[2]);
 	/* Saturation 'control/totThrottle': y = min(max(u, lower), upper) */
 	const double control_totThrottle_y = fmin(fmax(control_totThrottle_value_y, 0.0),
 	    1.0);
-	/* Fcn 'control/el': y = expr */
+	/* Fcn 'control/el' (el: elevatorDeflection, deg): y = expr */
 	const double control_el_y = ((-25.0) * control_totLongStk_y);
-	/* Fcn 'control/ail': y = expr */
+	/* Fcn 'control/ail' (ail: aileronDeflection, deg): y = expr */
 	const double control_ail_y = ((-21.5) * control_totLatStk_y);
 	/* Mux 'control/rdr_in': y = [u1; u2; ...] */
 	const double control_rdr_in_y[2] = {
 		control_totPedal_y,
 		control_ail_y
 	};
-	/* Fcn 'control/rdr': y = expr */
+	/* Fcn 'control/rdr' (rdr: rudderDeflection, deg): y = expr */
 	const double control_rdr_y = (((-30.0) * control_rdr_in_y[0])
 	    + (0.008 * control_rdr_in_y[1]));
-	/* Fcn 'control/PWR': y = expr */
+	/* Fcn 'control/PWR' (PWR: powerLeverAngle, pct): y = expr */
 	const double control_PWR_y = (100.0 * control_totThrottle_y);
-	/* Saturation 'guidance/throttle_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
 	const double guidance_throttle_limited_y = fmin(fmax(s->pilotControl_throttle_y, 0.0),
 	    1.0);
-	/* Saturation 'guidance/longStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
 	const double guidance_longStk_limited_y = fmin(fmax(s->pilotControl_long_y, (-1.0)),
 	    1.0);
-	/* Saturation 'guidance/latStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
 	const double guidance_latStk_limited_y = fmin(fmax(s->pilotControl_lat_y, (-1.0)),
 	    1.0);
-	/* Saturation 'guidance/pedal_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
 	const double guidance_pedal_limited_y = fmin(fmax(s->pilotControl_yaw_y, (-1.0)),
 	    1.0);
 	/* Mux 'guidance/fsasOn_in': y = [u1; u2; ...] */
@@ -1520,17 +1520,17 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->sas_on_y,
 		s->ap_on_y
 	};
-	/* Fcn 'guidance/fsasOn': y = expr */
+	/* Fcn 'guidance/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
 	const double guidance_fsasOn_y = (guidance_fsasOn_in_y[0]
 	    + guidance_fsasOn_in_y[1]);
-	/* Constant 'guidance/thetaCmdAltErrGain': y = value */
+	/* Constant 'guidance/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
 	const double guidance_thetaCmdAltErrGain_y = (-0.05);
 	/* Mux 'guidance/altErr_in': y = [u1; u2; ...] */
 	const double guidance_altErr_in_y[2] = {
 		s->height_y,
 		s->alt_cmd_y
 	};
-	/* Fcn 'guidance/altErr': y = expr */
+	/* Fcn 'guidance/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
 	const double guidance_altErr_y = (guidance_altErr_in_y[0]
 	    - guidance_altErr_in_y[1]);
 	/* Mux 'guidance/deltaThetaCmd_value_in': y = [u1; u2; ...] */
@@ -1538,14 +1538,14 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_altErr_y,
 		guidance_thetaCmdAltErrGain_y
 	};
-	/* Fcn 'guidance/deltaThetaCmd_value': y = expr */
+	/* Fcn 'guidance/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
 	const double guidance_deltaThetaCmd_value_y = (guidance_deltaThetaCmd_value_in_y[0] * guidance_deltaThetaCmd_value_in_y[1]);
 	/* Saturation 'guidance/deltaThetaCmd': y = min(max(u, lower), upper) */
 	const double guidance_deltaThetaCmd_y = fmin(fmax(guidance_deltaThetaCmd_value_y, (-5.0)),
 	    5.0);
-	/* Constant 'guidance/deg_to_ft': y = value */
+	/* Constant 'guidance/deg_to_ft' (deg_to_ft: deg_to_ft, ft_d): y = value */
 	const double guidance_deg_to_ft_y = 364567.2;
-	/* Constant 'guidance/circleRadius_ft': y = value */
+	/* Constant 'guidance/circleRadius_ft' (circleRadius_ft: circleRadius_ft, ft): y = value */
 	const double guidance_circleRadius_ft_y = 18228.36;
 	/* Mux 'guidance/latOffsetPolar_in': y = [u1; u2; ...] */
 	const double guidance_latOffsetPolar_in_y[3] = {
@@ -1553,12 +1553,12 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->latitude_in_deg_y,
 		guidance_circleRadius_ft_y
 	};
-	/* Fcn 'guidance/latOffsetPolar': y = expr */
+	/* Fcn 'guidance/latOffsetPolar' (latOffsetPolar: lateralDeviationErrorPolar, ft): y = expr */
 	const double guidance_latOffsetPolar_y = ((guidance_latOffsetPolar_in_y[0] * (90.0 - guidance_latOffsetPolar_in_y[1]))
 	    - guidance_latOffsetPolar_in_y[2]);
-	/* Constant 'guidance/baseChiCmdPolar': y = value */
+	/* Constant 'guidance/baseChiCmdPolar' (baseChiCmdPolar: trueBaseCourseCommandPolar, deg): y = value */
 	const double guidance_baseChiCmdPolar_y = 90.0;
-	/* Fcn 'guidance/degEFromTgt_fcn': y = expr */
+	/* Fcn 'guidance/degEFromTgt_fcn' (degEFromTgt: degEFromTgt, deg): y = expr */
 	const double guidance_degEFromTgt_fcn_y = (s->longitude_in_deg_y
 	    + 180.0);
 	/* Fcn 'guidance/degEFromTgt_fcn_2': y = expr */
@@ -1577,7 +1577,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->latitude_in_deg_y,
 		guidance_deg_to_ft_y
 	};
-	/* Fcn 'guidance/ownshipN_ft': y = expr */
+	/* Fcn 'guidance/ownshipN_ft' (ownshipN_ft: ftNFromTgt, ft): y = expr */
 	const double guidance_ownshipN_ft_y = (guidance_ownshipN_ft_in_y[0] * guidance_ownshipN_ft_in_y[1]);
 	/* Mux 'guidance/ownshipE_ft_in': y = [u1; u2; ...] */
 	const double guidance_ownshipE_ft_in_y[3] = {
@@ -1585,14 +1585,14 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_deg_to_ft_y,
 		s->latitude_in_deg_y
 	};
-	/* Fcn 'guidance/ownshipE_ft': y = expr */
+	/* Fcn 'guidance/ownshipE_ft' (ownshipE_ft: ftEFromTgt, ft): y = expr */
 	const double guidance_ownshipE_ft_y = ((guidance_ownshipE_ft_in_y[0] * guidance_ownshipE_ft_in_y[1]) * cos(((guidance_ownshipE_ft_in_y[2] * 3.14159265) / 180.0)));
 	/* Mux 'guidance/ftFromTgt_in': y = [u1; u2; ...] */
 	const double guidance_ftFromTgt_in_y[2] = {
 		guidance_ownshipE_ft_y,
 		guidance_ownshipN_ft_y
 	};
-	/* Fcn 'guidance/ftFromTgt': y = expr */
+	/* Fcn 'guidance/ftFromTgt' (ftFromTgt: radiusFromTgt, ft): y = expr */
 	const double guidance_ftFromTgt_y = pow(((guidance_ftFromTgt_in_y[0] * guidance_ftFromTgt_in_y[0]) + (guidance_ftFromTgt_in_y[1] * guidance_ftFromTgt_in_y[1])),
 	    0.5);
 	/* Mux 'guidance/baseChiCmdEquatorIDL_in': y = [u1; u2; ...] */
@@ -1600,17 +1600,17 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_ownshipN_ft_y,
 		guidance_ownshipE_ft_y
 	};
-	/* Fcn 'guidance/baseChiCmdEquatorIDL': y = expr */
+	/* Fcn 'guidance/baseChiCmdEquatorIDL' (baseChiCmdEquatorIDL: trueBaseCourseCommandEquatorIDL, deg): y = expr */
 	const double guidance_baseChiCmdEquatorIDL_y = ((atan2(guidance_baseChiCmdEquatorIDL_in_y[0], guidance_baseChiCmdEquatorIDL_in_y[1]) * (-180.0)) / 3.14159265);
 	/* Mux 'guidance/latOffsetEquatorIDL_in': y = [u1; u2; ...] */
 	const double guidance_latOffsetEquatorIDL_in_y[2] = {
 		guidance_ftFromTgt_y,
 		guidance_circleRadius_ft_y
 	};
-	/* Fcn 'guidance/latOffsetEquatorIDL': y = expr */
+	/* Fcn 'guidance/latOffsetEquatorIDL' (latOffsetEquatorIDL: lateralDeviationErrorEquatorIDL, ft): y = expr */
 	const double guidance_latOffsetEquatorIDL_y = (guidance_latOffsetEquatorIDL_in_y[0]
 	    - guidance_latOffsetEquatorIDL_in_y[1]);
-	/* Constant 'guidance/latOffset_const': y = value */
+	/* Constant 'guidance/latOffset_const' (latOffset: lateralDeviation, ft): y = value */
 	const double guidance_latOffset_const_y = 0.5;
 	/* RelationalOperator 'guidance/latOffset_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_latOffset_gt_y = (s->circle_pole_y > guidance_latOffset_const_y
@@ -1618,7 +1618,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/latOffset': y = criteria ? u1 : u3 */
 	const double guidance_latOffset_y = (guidance_latOffset_gt_y != 0.0
 	    ? guidance_latOffsetPolar_y : guidance_latOffsetEquatorIDL_y);
-	/* Constant 'guidance/baseChiCmd_const': y = value */
+	/* Constant 'guidance/baseChiCmd_const' (baseChiCmd: trueBaseCourseCommand, deg): y = value */
 	const double guidance_baseChiCmd_const_y = 0.5;
 	/* RelationalOperator 'guidance/baseChiCmd_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_baseChiCmd_gt_y = (s->circle_pole_y > guidance_baseChiCmd_const_y
@@ -1631,19 +1631,19 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->beta_deg_y,
 		s->attitude_y3
 	};
-	/* Fcn 'guidance/chiEst': y = expr */
+	/* Fcn 'guidance/chiEst' (chiEst: trackAngleEst, deg): y = expr */
 	const double guidance_chiEst_y = (guidance_chiEst_in_y[0]
 	    + guidance_chiEst_in_y[1]);
-	/* Constant 'guidance/chiCmdYErrGain': y = value */
+	/* Constant 'guidance/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
 	const double guidance_chiCmdYErrGain_y = (-0.01);
-	/* Constant 'guidance/phiCmdChiErrGain': y = value */
+	/* Constant 'guidance/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
 	const double guidance_phiCmdChiErrGain_y = (-10.0);
 	/* Mux 'guidance/deltaChiCmd_value_in': y = [u1; u2; ...] */
 	const double guidance_deltaChiCmd_value_in_y[2] = {
 		guidance_chiCmdYErrGain_y,
 		guidance_latOffset_y
 	};
-	/* Fcn 'guidance/deltaChiCmd_value': y = expr */
+	/* Fcn 'guidance/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
 	const double guidance_deltaChiCmd_value_y = (guidance_deltaChiCmd_value_in_y[0] * guidance_deltaChiCmd_value_in_y[1]);
 	/* Saturation 'guidance/deltaChiCmd': y = min(max(u, lower), upper) */
 	const double guidance_deltaChiCmd_y = fmin(fmax(guidance_deltaChiCmd_value_y, (-30.0)),
@@ -1653,7 +1653,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_deltaChiCmd_y,
 		guidance_baseChiCmd_y
 	};
-	/* Fcn 'guidance/chiCmd': y = expr */
+	/* Fcn 'guidance/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
 	const double guidance_chiCmd_y = (guidance_chiCmd_in_y[0]
 	    + guidance_chiCmd_in_y[1]);
 	/* Mux 'guidance/chiErrUnwrapped_in': y = [u1; u2; ...] */
@@ -1661,10 +1661,10 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_chiEst_y,
 		guidance_chiCmd_y
 	};
-	/* Fcn 'guidance/chiErrUnwrapped': y = expr */
+	/* Fcn 'guidance/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
 	const double guidance_chiErrUnwrapped_y = (guidance_chiErrUnwrapped_in_y[0]
 	    - guidance_chiErrUnwrapped_in_y[1]);
-	/* Fcn 'guidance/chiErr_fcn': y = expr */
+	/* Fcn 'guidance/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
 	const double guidance_chiErr_fcn_y = (guidance_chiErrUnwrapped_y
 	    + 360.0);
 	/* Fcn 'guidance/chiErr_fcn_2': y = expr */
@@ -1693,26 +1693,26 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_phiCmdChiErrGain_y,
 		guidance_chiErr_y
 	};
-	/* Fcn 'guidance/phiCmd_value': y = expr */
+	/* Fcn 'guidance/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
 	const double guidance_phiCmd_value_y = (guidance_phiCmd_value_in_y[0] * guidance_phiCmd_value_in_y[1]);
 	/* Saturation 'guidance/phiCmd': y = min(max(u, lower), upper) */
 	const double guidance_phiCmd_y = fmin(fmax(guidance_phiCmd_value_y, (-30.0)),
 	    30.0);
-	/* Constant 'guidance/trimmedAlpha': y = value */
+	/* Constant 'guidance/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
 	const double guidance_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'guidance/trimmedTheta': y = value */
+	/* Constant 'guidance/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
 	const double guidance_trimmedTheta_y = 2.653813535191715;
 	/* Mux 'guidance/thetaCmd_in': y = [u1; u2; ...] */
 	const double guidance_thetaCmd_in_y[2] = {
 		guidance_deltaThetaCmd_y,
 		guidance_trimmedTheta_y
 	};
-	/* Fcn 'guidance/thetaCmd': y = expr */
+	/* Fcn 'guidance/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
 	const double guidance_thetaCmd_y = (guidance_thetaCmd_in_y[0]
 	    + guidance_thetaCmd_in_y[1]);
-	/* Constant 'guidance/trimmedKEAS': y = value */
+	/* Constant 'guidance/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
 	const double guidance_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'guidance/keasCmdSw_const': y = value */
+	/* Constant 'guidance/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
 	const double guidance_keasCmdSw_const_y = 0.5;
 	/* RelationalOperator 'guidance/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_keasCmdSw_gt_y = (s->ap_on_y > guidance_keasCmdSw_const_y
@@ -1720,7 +1720,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/keasCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_keasCmdSw_y = (guidance_keasCmdSw_gt_y != 0.0
 	    ? s->keas_cmd_y : guidance_trimmedKEAS_y);
-	/* Constant 'guidance/thetaCmdSw_const': y = value */
+	/* Constant 'guidance/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
 	const double guidance_thetaCmdSw_const_y = 0.5;
 	/* RelationalOperator 'guidance/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_thetaCmdSw_gt_y = (s->ap_on_y > guidance_thetaCmdSw_const_y
@@ -1728,7 +1728,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/thetaCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_thetaCmdSw_y = (guidance_thetaCmdSw_gt_y != 0.0
 	    ? guidance_thetaCmd_y : guidance_trimmedTheta_y);
-	/* Constant 'guidance/phiCmdSw_const': y = value */
+	/* Constant 'guidance/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
 	const double guidance_phiCmdSw_const_y = 0.0;
 	/* Constant 'guidance/phiCmdSw_const_2': y = value */
 	const double guidance_phiCmdSw_const_2_y = 0.5;
@@ -1738,44 +1738,44 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/phiCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_phiCmdSw_y = (guidance_phiCmdSw_gt_y != 0.0
 	    ? guidance_phiCmd_y : guidance_phiCmdSw_const_y);
-	/* Constant 'guidance/longLQR11': y = value */
+	/* Constant 'guidance/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
 	const double guidance_longLQR11_y = (-0.063009074230494);
-	/* Constant 'guidance/longLQR12': y = value */
+	/* Constant 'guidance/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
 	const double guidance_longLQR12_y = 0.113230403179271;
-	/* Constant 'guidance/longLQR13': y = value */
+	/* Constant 'guidance/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
 	const double guidance_longLQR13_y = 10.113432224566077;
-	/* Constant 'guidance/longLQR14': y = value */
+	/* Constant 'guidance/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
 	const double guidance_longLQR14_y = 3.154983341632913;
-	/* Constant 'guidance/longLQR21': y = value */
+	/* Constant 'guidance/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
 	const double guidance_longLQR21_y = 0.997260602961658;
-	/* Constant 'guidance/longLQR22': y = value */
+	/* Constant 'guidance/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
 	const double guidance_longLQR22_y = (-0.025467711176391);
-	/* Constant 'guidance/longLQR23': y = value */
+	/* Constant 'guidance/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
 	const double guidance_longLQR23_y = 1.213308488207827;
-	/* Constant 'guidance/longLQR24': y = value */
+	/* Constant 'guidance/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
 	const double guidance_longLQR24_y = 0.208744369535208;
-	/* Constant 'guidance/latdLQR11': y = value */
+	/* Constant 'guidance/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
 	const double guidance_latdLQR11_y = 3.07804394151577;
-	/* Constant 'guidance/latdLQR12': y = value */
+	/* Constant 'guidance/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
 	const double guidance_latdLQR12_y = 0.032365863044163;
-	/* Constant 'guidance/latdLQR13': y = value */
+	/* Constant 'guidance/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
 	const double guidance_latdLQR13_y = 4.557858908828332;
-	/* Constant 'guidance/latdLQR14': y = value */
+	/* Constant 'guidance/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
 	const double guidance_latdLQR14_y = 0.589443156647647;
-	/* Constant 'guidance/latdLQR21': y = value */
+	/* Constant 'guidance/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
 	const double guidance_latdLQR21_y = (-0.70581745275452);
-	/* Constant 'guidance/latdLQR22': y = value */
+	/* Constant 'guidance/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
 	const double guidance_latdLQR22_y = (-0.256362860634868);
-	/* Constant 'guidance/latdLQR23': y = value */
+	/* Constant 'guidance/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
 	const double guidance_latdLQR23_y = (-1.073666149713151);
-	/* Constant 'guidance/latdLQR24': y = value */
+	/* Constant 'guidance/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
 	const double guidance_latdLQR24_y = 0.822114635953878;
 	/* Mux 'guidance/deltaVequiv_in': y = [u1; u2; ...] */
 	const double guidance_deltaVequiv_in_y[2] = {
 		s->keas_y,
 		guidance_keasCmdSw_y
 	};
-	/* Fcn 'guidance/deltaVequiv': y = expr */
+	/* Fcn 'guidance/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
 	const double guidance_deltaVequiv_y = (guidance_deltaVequiv_in_y[0]
 	    - guidance_deltaVequiv_in_y[1]);
 	/* Mux 'guidance/deltaAlpha_in': y = [u1; u2; ...] */
@@ -1783,7 +1783,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->alpha_deg_y,
 		guidance_trimmedAlpha_y
 	};
-	/* Fcn 'guidance/deltaAlpha': y = expr */
+	/* Fcn 'guidance/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
 	const double guidance_deltaAlpha_y = (guidance_deltaAlpha_in_y[0]
 	    - guidance_deltaAlpha_in_y[1]);
 	/* Mux 'guidance/deltaPhi_in': y = [u1; u2; ...] */
@@ -1791,7 +1791,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->attitude_y1,
 		guidance_phiCmdSw_y
 	};
-	/* Fcn 'guidance/deltaPhi': y = expr */
+	/* Fcn 'guidance/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
 	const double guidance_deltaPhi_y = (guidance_deltaPhi_in_y[0]
 	    - guidance_deltaPhi_in_y[1]);
 	/* Mux 'guidance/deltaTheta_in': y = [u1; u2; ...] */
@@ -1799,7 +1799,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->attitude_y2,
 		guidance_thetaCmdSw_y
 	};
-	/* Fcn 'guidance/deltaTheta': y = expr */
+	/* Fcn 'guidance/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
 	const double guidance_deltaTheta_y = (guidance_deltaTheta_in_y[0]
 	    - guidance_deltaTheta_in_y[1]);
 	/* Mux 'guidance/longLQR_in': y = [u1; u2; ...] */
@@ -1813,7 +1813,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_longLQR14_y,
 		guidance_deltaTheta_y
 	};
-	/* Fcn 'guidance/longLQR': y = expr */
+	/* Fcn 'guidance/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
 	const double guidance_longLQR_y = (-((((guidance_longLQR_in_y[0] * guidance_longLQR_in_y[1]) + (guidance_longLQR_in_y[2] * guidance_longLQR_in_y[3])) + (guidance_longLQR_in_y[4] * guidance_longLQR_in_y[5])) + (guidance_longLQR_in_y[6] * guidance_longLQR_in_y[7])));
 	/* Mux 'guidance/throttleLQR_in': y = [u1; u2; ...] */
 	const double guidance_throttleLQR_in_y[8] = {
@@ -1826,7 +1826,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_longLQR24_y,
 		guidance_deltaTheta_y
 	};
-	/* Fcn 'guidance/throttleLQR': y = expr */
+	/* Fcn 'guidance/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
 	const double guidance_throttleLQR_y = (-((((guidance_throttleLQR_in_y[0] * guidance_throttleLQR_in_y[1]) + (guidance_throttleLQR_in_y[2] * guidance_throttleLQR_in_y[3])) + (guidance_throttleLQR_in_y[4] * guidance_throttleLQR_in_y[5])) + (guidance_throttleLQR_in_y[6] * guidance_throttleLQR_in_y[7])));
 	/* Mux 'guidance/latLQR_in': y = [u1; u2; ...] */
 	const double guidance_latLQR_in_y[8] = {
@@ -1839,7 +1839,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_latdLQR14_y,
 		s->rates_y3
 	};
-	/* Fcn 'guidance/latLQR': y = expr */
+	/* Fcn 'guidance/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
 	const double guidance_latLQR_y = (-((((guidance_latLQR_in_y[0] * guidance_latLQR_in_y[1]) + (guidance_latLQR_in_y[2] * guidance_latLQR_in_y[3])) + (guidance_latLQR_in_y[4] * guidance_latLQR_in_y[5])) + (guidance_latLQR_in_y[6] * guidance_latLQR_in_y[7])));
 	/* Mux 'guidance/dirLQR_in': y = [u1; u2; ...] */
 	const double guidance_dirLQR_in_y[8] = {
@@ -1852,9 +1852,9 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_latdLQR24_y,
 		s->rates_y3
 	};
-	/* Fcn 'guidance/dirLQR': y = expr */
+	/* Fcn 'guidance/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
 	const double guidance_dirLQR_y = (-((((guidance_dirLQR_in_y[0] * guidance_dirLQR_in_y[1]) + (guidance_dirLQR_in_y[2] * guidance_dirLQR_in_y[3])) + (guidance_dirLQR_in_y[4] * guidance_dirLQR_in_y[5])) + (guidance_dirLQR_in_y[6] * guidance_dirLQR_in_y[7])));
-	/* Constant 'guidance/longLQRsw_const': y = value */
+	/* Constant 'guidance/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
 	const double guidance_longLQRsw_const_y = 0.0;
 	/* Constant 'guidance/longLQRsw_const_2': y = value */
 	const double guidance_longLQRsw_const_2_y = 0.5;
@@ -1864,7 +1864,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/longLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_longLQRsw_y = (guidance_longLQRsw_gt_y != 0.0
 	    ? guidance_longLQR_y : guidance_longLQRsw_const_y);
-	/* Constant 'guidance/throttleLQRsw_const': y = value */
+	/* Constant 'guidance/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
 	const double guidance_throttleLQRsw_const_y = 0.0;
 	/* Constant 'guidance/throttleLQRsw_const_2': y = value */
 	const double guidance_throttleLQRsw_const_2_y = 0.5;
@@ -1874,7 +1874,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/throttleLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_throttleLQRsw_y = (guidance_throttleLQRsw_gt_y != 0.0
 	    ? guidance_throttleLQR_y : guidance_throttleLQRsw_const_y);
-	/* Constant 'guidance/latLQRsw_const': y = value */
+	/* Constant 'guidance/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
 	const double guidance_latLQRsw_const_y = 0.0;
 	/* Constant 'guidance/latLQRsw_const_2': y = value */
 	const double guidance_latLQRsw_const_2_y = 0.5;
@@ -1884,7 +1884,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/latLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_latLQRsw_y = (guidance_latLQRsw_gt_y != 0.0
 	    ? guidance_latLQR_y : guidance_latLQRsw_const_y);
-	/* Constant 'guidance/dirLQRsw_const': y = value */
+	/* Constant 'guidance/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
 	const double guidance_dirLQRsw_const_y = 0.0;
 	/* Constant 'guidance/dirLQRsw_const_2': y = value */
 	const double guidance_dirLQRsw_const_2_y = 0.5;
@@ -1894,7 +1894,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/dirLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_dirLQRsw_y = (guidance_dirLQRsw_gt_y != 0.0
 	    ? guidance_dirLQR_y : guidance_dirLQRsw_const_y);
-	/* Constant 'guidance/longStkSw_const': y = value */
+	/* Constant 'guidance/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
 	const double guidance_longStkSw_const_y = 0.0;
 	/* Constant 'guidance/longStkSw_const_2': y = value */
 	const double guidance_longStkSw_const_2_y = 0.5;
@@ -1904,7 +1904,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/longStkSw': y = criteria ? u1 : u3 */
 	const double guidance_longStkSw_y = (guidance_longStkSw_lt_y != 0.0
 	    ? guidance_longStk_limited_y : guidance_longStkSw_const_y);
-	/* Constant 'guidance/throttleSw_const': y = value */
+	/* Constant 'guidance/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
 	const double guidance_throttleSw_const_y = 0.0;
 	/* Constant 'guidance/throttleSw_const_2': y = value */
 	const double guidance_throttleSw_const_2_y = 0.5;
@@ -1914,7 +1914,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/throttleSw': y = criteria ? u1 : u3 */
 	const double guidance_throttleSw_y = (guidance_throttleSw_lt_y != 0.0
 	    ? guidance_throttle_limited_y : guidance_throttleSw_const_y);
-	/* Constant 'guidance/latStkSw_const': y = value */
+	/* Constant 'guidance/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
 	const double guidance_latStkSw_const_y = 0.0;
 	/* Constant 'guidance/latStkSw_const_2': y = value */
 	const double guidance_latStkSw_const_2_y = 0.5;
@@ -1924,7 +1924,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/latStkSw': y = criteria ? u1 : u3 */
 	const double guidance_latStkSw_y = (guidance_latStkSw_lt_y != 0.0
 	    ? guidance_latStk_limited_y : guidance_latStkSw_const_y);
-	/* Constant 'guidance/pedalSw_const': y = value */
+	/* Constant 'guidance/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
 	const double guidance_pedalSw_const_y = 0.0;
 	/* Constant 'guidance/pedalSw_const_2': y = value */
 	const double guidance_pedalSw_const_2_y = 0.5;
@@ -1940,7 +1940,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_longStkSw_y,
 		guidance_longLQRsw_y
 	};
-	/* Fcn 'guidance/totLongStk_value': y = expr */
+	/* Fcn 'guidance/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
 	const double guidance_totLongStk_value_y = ((guidance_totLongStk_value_in_y[0] + guidance_totLongStk_value_in_y[1])
 	    + guidance_totLongStk_value_in_y[2]);
 	/* Saturation 'guidance/totLongStk': y = min(max(u, lower), upper) */
@@ -1951,7 +1951,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_latStkSw_y,
 		guidance_latLQRsw_y
 	};
-	/* Fcn 'guidance/totLatStk_value': y = expr */
+	/* Fcn 'guidance/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
 	const double guidance_totLatStk_value_y = (guidance_totLatStk_value_in_y[0]
 	    + guidance_totLatStk_value_in_y[1]);
 	/* Saturation 'guidance/totLatStk': y = min(max(u, lower), upper) */
@@ -1962,7 +1962,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_pedalSw_y,
 		guidance_dirLQRsw_y
 	};
-	/* Fcn 'guidance/totPedal_value': y = expr */
+	/* Fcn 'guidance/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
 	const double guidance_totPedal_value_y = (guidance_totPedal_value_in_y[0]
 	    + guidance_totPedal_value_in_y[1]);
 	/* Saturation 'guidance/totPedal': y = min(max(u, lower), upper) */
@@ -1974,25 +1974,25 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_throttleSw_y,
 		guidance_throttleLQRsw_y
 	};
-	/* Fcn 'guidance/totThrottle_value': y = expr */
+	/* Fcn 'guidance/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
 	const double guidance_totThrottle_value_y = ((guidance_totThrottle_value_in_y[0] + guidance_totThrottle_value_in_y[1])
 	    + guidance_totThrottle_value_in_y[2]);
 	/* Saturation 'guidance/totThrottle': y = min(max(u, lower), upper) */
 	const double guidance_totThrottle_y = fmin(fmax(guidance_totThrottle_value_y, 0.0),
 	    1.0);
-	/* Fcn 'guidance/el': y = expr */
+	/* Fcn 'guidance/el' (el: elevatorDeflection, deg): y = expr */
 	const double guidance_el_y = ((-25.0) * guidance_totLongStk_y);
-	/* Fcn 'guidance/ail': y = expr */
+	/* Fcn 'guidance/ail' (ail: aileronDeflection, deg): y = expr */
 	const double guidance_ail_y = ((-21.5) * guidance_totLatStk_y);
 	/* Mux 'guidance/rdr_in': y = [u1; u2; ...] */
 	const double guidance_rdr_in_y[2] = {
 		guidance_totPedal_y,
 		guidance_ail_y
 	};
-	/* Fcn 'guidance/rdr': y = expr */
+	/* Fcn 'guidance/rdr' (rdr: rudderDeflection, deg): y = expr */
 	const double guidance_rdr_y = (((-30.0) * guidance_rdr_in_y[0])
 	    + (0.008 * guidance_rdr_in_y[1]));
-	/* Fcn 'guidance/PWR': y = expr */
+	/* Fcn 'guidance/PWR' (PWR: powerLeverAngle, pct): y = expr */
 	const double guidance_PWR_y = (100.0 * guidance_totThrottle_y);
 	/* Constant 'cg_pct_mac': y = value */
 	const double cg_pct_mac_y = p->cg_pct_mac_value;
@@ -2001,7 +2001,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->inertia_CBAR_y,
 		cg_pct_mac_y
 	};
-	/* Fcn 'inertia/DXCG': y = expr */
+	/* Fcn 'inertia/DXCG' (DXCG: bodyPositionOfCmWrtMrc_X, ft): y = expr */
 	s->inertia_DXCG_y = ((0.01 * inertia_DXCG_in_y[0]) * (35.0 - inertia_DXCG_in_y[1]));
 	/* Mux 'control_out': y = [u1; u2; ...] */
 	const double control_out_y[4] = {
@@ -2031,13 +2031,13 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	s->surfaces_y2 = law_y[1];
 	s->surfaces_y3 = law_y[2];
 	s->surfaces_y4 = law_y[3];
-	/* Fcn 'aero/del': y = expr */
+	/* Fcn 'aero/del' (del: del, nd): y = expr */
 	const double aero_del_y = (s->surfaces_y1 / 25.0);
-	/* Fcn 'aero/dail': y = expr */
+	/* Fcn 'aero/dail' (dail: dail, nd): y = expr */
 	const double aero_dail_y = (s->surfaces_y2 / 20.0);
-	/* Fcn 'aero/drdr': y = expr */
+	/* Fcn 'aero/drdr' (drdr: drdr, nd): y = expr */
 	const double aero_drdr_y = (s->surfaces_y3 / 30.0);
-	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cxt' (cxt: CX0, nd): y = f(u1, ..., u_dims) */
 	const double aero_cxt_y = brt_lut_lin2(s->surfaces_y1, s->alpha_deg_y,
 	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cy0_in': y = [u1; u2; ...] */
@@ -2046,7 +2046,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		aero_dail_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cy0': y = expr */
+	/* Fcn 'aero/cy0' (cy0: CY0, nd): y = expr */
 	const double aero_cy0_y = ((((-0.02) * aero_cy0_in_y[0]) + (0.021 * aero_cy0_in_y[1]))
 	    + (0.086 * aero_cy0_in_y[2]));
 	/* Mux 'aero/cz1_in': y = [u1; u2; ...] */
@@ -2056,10 +2056,10 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->aero_rtd_y,
 		aero_del_y
 	};
-	/* Fcn 'aero/cz1': y = expr */
+	/* Fcn 'aero/cz1' (cz1: CZ1, nd): y = expr */
 	const double aero_cz1_y = ((aero_cz1_in_y[0] * (1.0 + (-pow((aero_cz1_in_y[1] / aero_cz1_in_y[2]), 2.0))))
 	    + ((-0.19) * aero_cz1_in_y[3]));
-	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cmt' (cmt: Cm0, nd): y = f(u1, ..., u_dims) */
 	s->aero_cmt_y = brt_lut_lin2(s->surfaces_y1, s->alpha_deg_y,
 	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cl1_in': y = [u1; u2; ...] */
@@ -2070,7 +2070,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->aero_dcldr_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cl1': y = expr */
+	/* Fcn 'aero/cl1' (cl1: Cl1, nd): y = expr */
 	s->aero_cl1_y = ((aero_cl1_in_y[0] + (aero_cl1_in_y[1] * aero_cl1_in_y[2]))
 	    + (aero_cl1_in_y[3] * aero_cl1_in_y[4]));
 	/* Mux 'aero/cn1_in': y = [u1; u2; ...] */
@@ -2081,7 +2081,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->aero_dcndr_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cn1': y = expr */
+	/* Fcn 'aero/cn1' (cn1: Cn, nd): y = expr */
 	s->aero_cn1_y = ((aero_cn1_in_y[0] + (aero_cn1_in_y[1] * aero_cn1_in_y[2]))
 	    + (aero_cn1_in_y[3] * aero_cn1_in_y[4]));
 	/* Mux 'aero/cx_in': y = [u1; u2; ...] */
@@ -2090,7 +2090,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->aero_cq2v_y,
 		s->aero_cxq_y
 	};
-	/* Fcn 'aero/cx': y = expr */
+	/* Fcn 'aero/cx' (cx: aeroBodyForceCoefficient_X, nd): y = expr */
 	s->aero_cx_y = (aero_cx_in_y[0] + (aero_cx_in_y[1] * aero_cx_in_y[2]));
 	/* Mux 'aero/cy_in': y = [u1; u2; ...] */
 	const double aero_cy_in_y[6] = {
@@ -2101,7 +2101,7 @@ f16_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->aero_cyr_y,
 		s->rates_y3
 	};
-	/* Fcn 'aero/cy': y = expr */
+	/* Fcn 'aero/cy' (cy: aeroBodyForceCoefficient_Y, nd): y = expr */
 	s->aero_cy_y = (aero_cy_in_y[0]
 	    + (aero_cy_in_y[1] * ((aero_cy_in_y[2] * aero_cy_in_y[3]) + (aero_cy_in_y[4] * aero_cy_in_y[5]))));
 	/* Mux 'aero/cz_in': y = [u1; u2; ...] */
@@ -2119,7 +2119,7 @@ f16_outputs_3(double t, const f16_States *x, const f16_Inputs *u,
 	(void)x;
 	(void)u;
 	(void)p;
-	/* Fcn 'aero/cz': y = expr */
+	/* Fcn 'aero/cz' (cz: aeroBodyForceCoefficient_Z, nd): y = expr */
 	const double aero_cz_y = (s->aero_cz_in_y[0]
 	    + (s->aero_cz_in_y[1] * s->aero_cz_in_y[2]));
 	/* Mux 'aero/cl_in': y = [u1; u2; ...] */
@@ -2131,7 +2131,7 @@ f16_outputs_3(double t, const f16_States *x, const f16_Inputs *u,
 		s->aero_clr_y,
 		s->rates_y3
 	};
-	/* Fcn 'aero/cl': y = expr */
+	/* Fcn 'aero/cl' (cl: aeroBodyMomentCoefficient_Roll, nd): y = expr */
 	const double aero_cl_y = (aero_cl_in_y[0]
 	    + (aero_cl_in_y[1] * ((aero_cl_in_y[2] * aero_cl_in_y[3]) + (aero_cl_in_y[4] * aero_cl_in_y[5]))));
 	/* Mux 'aero/cm_in': y = [u1; u2; ...] */
@@ -2140,7 +2140,7 @@ f16_outputs_3(double t, const f16_States *x, const f16_Inputs *u,
 		s->aero_cq2v_y,
 		s->aero_cmq_y
 	};
-	/* Fcn 'aero/cm': y = expr */
+	/* Fcn 'aero/cm' (cm: aeroBodyMomentCoefficient_Pitch, nd): y = expr */
 	const double aero_cm_y = (aero_cm_in_y[0]
 	    + (aero_cm_in_y[1] * aero_cm_in_y[2]));
 	/* Mux 'aero/cn_in': y = [u1; u2; ...] */
@@ -2152,7 +2152,7 @@ f16_outputs_3(double t, const f16_States *x, const f16_Inputs *u,
 		s->aero_cnr_y,
 		s->rates_y3
 	};
-	/* Fcn 'aero/cn': y = expr */
+	/* Fcn 'aero/cn' (cn: aeroBodyMomentCoefficient_Yaw, nd): y = expr */
 	const double aero_cn_y = (aero_cn_in_y[0]
 	    + (aero_cn_in_y[1] * ((aero_cn_in_y[2] * aero_cn_in_y[3]) + (aero_cn_in_y[4] * aero_cn_in_y[5]))));
 	/* Mux 'prop/FEX_fcn_in': y = [u1; u2; ...] */
@@ -2162,7 +2162,7 @@ f16_outputs_3(double t, const f16_States *x, const f16_Inputs *u,
 		s->prop_MIL_PWR_y,
 		s->prop_T_MAX_y
 	};
-	/* Fcn 'prop/FEX_fcn': y = expr */
+	/* Fcn 'prop/FEX_fcn' (FEX: thrustBodyForce_X, lbf): y = expr */
 	const double prop_FEX_fcn_y = (prop_FEX_fcn_in_y[0]
 	    + (((prop_FEX_fcn_in_y[1] - prop_FEX_fcn_in_y[2]) * (prop_FEX_fcn_in_y[3] - prop_FEX_fcn_in_y[0])) / (100.0 - prop_FEX_fcn_in_y[2])));
 	/* Mux 'prop/FEX_fcn_2_in': y = [u1; u2; ...] */
@@ -2640,27 +2640,27 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	s->throttle_trim_y = p->throttle_trim_value;
 	/* Constant 'long_stk_trim': y = value */
 	s->long_stk_trim_y = p->long_stk_trim_value;
-	/* Saturation 'aero/vt_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'aero/vt_limited' (vt: trueAirspeed, ft_s): y = min(max(u, lower), upper) */
 	const double aero_vt_limited_y = fmin(fmax(s->air_y2, 0.1), INFINITY);
-	/* Constant 'aero/rtd': y = value */
+	/* Constant 'aero/rtd' (rtd: rtd, deg_rad): y = value */
 	s->aero_rtd_y = 57.29577957855229;
-	/* Constant 'aero/cbar': y = value */
+	/* Constant 'aero/cbar' (cbar: referenceWingChord, ft): y = value */
 	s->aero_cbar_y = 11.32;
-	/* Constant 'aero/bspan': y = value */
+	/* Constant 'aero/bspan' (bspan: referenceWingSpan, ft): y = value */
 	s->aero_bspan_y = 30.0;
-	/* Constant 'aero/sref': y = value */
+	/* Constant 'aero/sref' (sref: referenceWingArea, ft2): y = value */
 	s->aero_sref_y = 300.0;
-	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/czt' (czt: CZ0, nd): y = f(u1, ..., u_dims) */
 	s->aero_czt_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_czt_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* Fcn 'aero/tvt': y = expr */
+	/* Fcn 'aero/tvt' (tvt: tvt, ft_s): y = expr */
 	const double aero_tvt_y = (2.0 * aero_vt_limited_y);
 	/* Mux 'aero/b2v_in': y = [u1; u2; ...] */
 	const double aero_b2v_in_y[2] = {
 		s->aero_bspan_y,
 		aero_tvt_y
 	};
-	/* Fcn 'aero/b2v': y = expr */
+	/* Fcn 'aero/b2v' (b2v: b2v, nd): y = expr */
 	s->aero_b2v_y = (aero_b2v_in_y[0] / aero_b2v_in_y[1]);
 	/* Mux 'aero/cq2v_in': y = [u1; u2; ...] */
 	const double aero_cq2v_in_y[3] = {
@@ -2668,19 +2668,19 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		s->rates_y2,
 		aero_tvt_y
 	};
-	/* Fcn 'aero/cq2v': y = expr */
+	/* Fcn 'aero/cq2v' (cq2v: cq2v, nd): y = expr */
 	s->aero_cq2v_y = ((aero_cq2v_in_y[0] * aero_cq2v_in_y[1]) / aero_cq2v_in_y[2]);
-	/* Fcn 'aero/absbeta': y = expr */
+	/* Fcn 'aero/absbeta' (absbeta: absbeta, deg): y = expr */
 	const double aero_absbeta_y = fabs(s->beta_deg_y);
-	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/absCl0' (absCl0: absCl0, nd): y = f(u1, ..., u_dims) */
 	const double aero_absCl0_y = brt_lut_lin2(aero_absbeta_y,
 	    s->alpha_deg_y, f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP, -1,
 	    -1);
-	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/absCn0' (absCn0: absCn0, nd): y = f(u1, ..., u_dims) */
 	const double aero_absCn0_y = brt_lut_lin2(aero_absbeta_y,
 	    s->alpha_deg_y, f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP, -1,
 	    -1);
-	/* Fcn 'aero/clt_fcn': y = expr */
+	/* Fcn 'aero/clt_fcn' (clt: Cl0, nd): y = expr */
 	const double aero_clt_fcn_y = (-aero_absCl0_y);
 	/* Constant 'aero/clt_const': y = value */
 	const double aero_clt_const_y = 0.0;
@@ -2689,7 +2689,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	    : 0.0);
 	/* Switch 'aero/clt': y = criteria ? u1 : u3 */
 	s->aero_clt_y = (aero_clt_lt_y != 0.0 ? aero_clt_fcn_y : aero_absCl0_y);
-	/* Fcn 'aero/cnt_fcn': y = expr */
+	/* Fcn 'aero/cnt_fcn' (cnt: Cn0, nd): y = expr */
 	const double aero_cnt_fcn_y = (-aero_absCn0_y);
 	/* Constant 'aero/cnt_const': y = value */
 	const double aero_cnt_const_y = 0.0;
@@ -2698,100 +2698,100 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	    : 0.0);
 	/* Switch 'aero/cnt': y = criteria ? u1 : u3 */
 	s->aero_cnt_y = (aero_cnt_lt_y != 0.0 ? aero_cnt_fcn_y : aero_absCn0_y);
-	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cxq' (cxq: CXq, _rad): y = f(u1, ..., u_dims) */
 	s->aero_cxq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cxq_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cyr' (cyr: CYr, _rad): y = f(u1, ..., u_dims) */
 	s->aero_cyr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cyr_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cyp' (cyp: CYp, _rad): y = f(u1, ..., u_dims) */
 	s->aero_cyp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cyp_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/czq' (czq: CZq, _rad): y = f(u1, ..., u_dims) */
 	s->aero_czq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_czq_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/clr' (clr: Clr, _rad): y = f(u1, ..., u_dims) */
 	s->aero_clr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_clr_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/clp' (clp: Clp, s_rad): y = f(u1, ..., u_dims) */
 	s->aero_clp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_clp_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cmq' (cmq: Cmq, s_rad): y = f(u1, ..., u_dims) */
 	s->aero_cmq_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cmq_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cnr' (cnr: Cnr, s_rad): y = f(u1, ..., u_dims) */
 	s->aero_cnr_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cnr_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cnp' (cnp: Cnp, s_rad): y = f(u1, ..., u_dims) */
 	s->aero_cnp_y = brt_lut_lin1(s->alpha_deg_y, f16_aero_cnp_table(), 12,
 	    BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dclda' (dclda: ClDA, _deg): y = f(u1, ..., u_dims) */
 	s->aero_dclda_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
 	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcldr' (dcldr: ClDR, _deg): y = f(u1, ..., u_dims) */
 	s->aero_dcldr_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
 	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcnda' (dcnda: CnDA, _deg): y = f(u1, ..., u_dims) */
 	s->aero_dcnda_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
 	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcndr' (dcndr: CnDR, _deg): y = f(u1, ..., u_dims) */
 	s->aero_dcndr_y = brt_lut_lin2(s->beta_deg_y, s->alpha_deg_y,
 	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* Constant 'prop/MIL_PWR': y = value */
+	/* Constant 'prop/MIL_PWR' (MIL_PWR: milPwr, nd): y = value */
 	s->prop_MIL_PWR_y = 50.0;
-	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_IDLE' (T_IDLE: idleThrust, lb): y = f(u1, ..., u_dims) */
 	s->prop_T_IDLE_y = brt_lut_lin2(s->air_y6, s->height_y,
 	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_MIL' (T_MIL: militaryThrust, lb): y = f(u1, ..., u_dims) */
 	s->prop_T_MIL_y = brt_lut_lin2(s->air_y6, s->height_y,
 	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_MAX' (T_MAX: maxThrust, lb): y = f(u1, ..., u_dims) */
 	s->prop_T_MAX_y = brt_lut_lin2(s->air_y6, s->height_y,
 	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* Constant 'prop/FEY': y = value */
+	/* Constant 'prop/FEY' (FEY: thrustBodyForce_Y, lbf): y = value */
 	s->prop_FEY_y = 0.0;
-	/* Constant 'prop/FEZ': y = value */
+	/* Constant 'prop/FEZ' (FEZ: thrustBodyForce_Z, lbf): y = value */
 	s->prop_FEZ_y = 0.0;
-	/* Constant 'prop/TEL': y = value */
+	/* Constant 'prop/TEL' (TEL: thrustBodyMoment_Roll, ftlbf): y = value */
 	s->prop_TEL_y = 0.0;
-	/* Constant 'prop/TEM': y = value */
+	/* Constant 'prop/TEM' (TEM: thrustBodyMoment_Pitch, ftlbf): y = value */
 	s->prop_TEM_y = 0.0;
-	/* Constant 'prop/TEN': y = value */
+	/* Constant 'prop/TEN' (TEN: thrustBodyMoment_Yaw, ftlbf): y = value */
 	s->prop_TEN_y = 0.0;
-	/* Constant 'inertia/CBAR': y = value */
+	/* Constant 'inertia/CBAR' (CBAR: referenceWingChord, ft): y = value */
 	s->inertia_CBAR_y = 11.32;
-	/* Constant 'inertia/XIXX': y = value */
+	/* Constant 'inertia/XIXX' (XIXX: bodyMomentOfInertia_Roll, slugft2): y = value */
 	s->inertia_XIXX_y = 9496.0;
-	/* Constant 'inertia/XIYY': y = value */
+	/* Constant 'inertia/XIYY' (XIYY: bodyMomentOfInertia_Pitch, slugft2): y = value */
 	s->inertia_XIYY_y = 55814.0;
-	/* Constant 'inertia/XIZZ': y = value */
+	/* Constant 'inertia/XIZZ' (XIZZ: bodyMomentOfInertia_Yaw, slugft2): y = value */
 	s->inertia_XIZZ_y = 63100.0;
-	/* Constant 'inertia/XIZX': y = value */
+	/* Constant 'inertia/XIZX' (XIZX: bodyProductOfInertia_ZX, slugft2): y = value */
 	s->inertia_XIZX_y = 982.0;
-	/* Constant 'inertia/XIXY': y = value */
+	/* Constant 'inertia/XIXY' (XIXY: bodyProductOfInertia_XY, slugft2): y = value */
 	s->inertia_XIXY_y = 0.0;
-	/* Constant 'inertia/XIYZ': y = value */
+	/* Constant 'inertia/XIYZ' (XIYZ: bodyProductOfInertia_YZ, slugft2): y = value */
 	s->inertia_XIYZ_y = 0.0;
-	/* Constant 'inertia/XMASS': y = value */
+	/* Constant 'inertia/XMASS' (XMASS: totalMass, slug): y = value */
 	s->inertia_XMASS_y = 637.1595;
 	/* Product 'weight': y = u1 op1 u2 op2 ... */
 	s->weight_y[0] = s->inertia_XMASS_y * gravity_body_y[0];
 	s->weight_y[1] = s->inertia_XMASS_y * gravity_body_y[1];
 	s->weight_y[2] = s->inertia_XMASS_y * gravity_body_y[2];
-	/* Constant 'inertia/DYCG': y = value */
+	/* Constant 'inertia/DYCG' (DYCG: bodyPositionOfCmWrtMrc_Y, ft): y = value */
 	s->inertia_DYCG_y = 0.0;
-	/* Constant 'inertia/DZCG': y = value */
+	/* Constant 'inertia/DZCG' (DZCG: bodyPositionOfCmWrtMrc_Z, ft): y = value */
 	s->inertia_DZCG_y = 0.0;
-	/* Saturation 'control/throttle_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
 	const double control_throttle_limited_y = fmin(fmax(s->pilotControl_throttle_y, 0.0),
 	    1.0);
-	/* Saturation 'control/longStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
 	const double control_longStk_limited_y = fmin(fmax(s->pilotControl_long_y, (-1.0)),
 	    1.0);
-	/* Saturation 'control/latStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
 	const double control_latStk_limited_y = fmin(fmax(s->pilotControl_lat_y, (-1.0)),
 	    1.0);
-	/* Saturation 'control/pedal_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
 	const double control_pedal_limited_y = fmin(fmax(s->pilotControl_yaw_y, (-1.0)),
 	    1.0);
 	/* Mux 'control/fsasOn_in': y = [u1; u2; ...] */
@@ -2799,17 +2799,17 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		s->sas_on_y,
 		s->ap_on_y
 	};
-	/* Fcn 'control/fsasOn': y = expr */
+	/* Fcn 'control/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
 	const double control_fsasOn_y = (control_fsasOn_in_y[0]
 	    + control_fsasOn_in_y[1]);
-	/* Constant 'control/thetaCmdAltErrGain': y = value */
+	/* Constant 'control/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
 	const double control_thetaCmdAltErrGain_y = (-0.05);
 	/* Mux 'control/altErr_in': y = [u1; u2; ...] */
 	const double control_altErr_in_y[2] = {
 		s->height_y,
 		s->alt_cmd_y
 	};
-	/* Fcn 'control/altErr': y = expr */
+	/* Fcn 'control/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
 	const double control_altErr_y = (control_altErr_in_y[0]
 	    - control_altErr_in_y[1]);
 	/* Mux 'control/deltaThetaCmd_value_in': y = [u1; u2; ...] */
@@ -2817,7 +2817,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		control_altErr_y,
 		control_thetaCmdAltErrGain_y
 	};
-	/* Fcn 'control/deltaThetaCmd_value': y = expr */
+	/* Fcn 'control/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
 	const double control_deltaThetaCmd_value_y = (control_deltaThetaCmd_value_in_y[0] * control_deltaThetaCmd_value_in_y[1]);
 	/* Saturation 'control/deltaThetaCmd': y = min(max(u, lower), upper) */
 	const double control_deltaThetaCmd_y = fmin(fmax(control_deltaThetaCmd_value_y, (-5.0)),
@@ -2827,19 +2827,19 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		s->beta_deg_y,
 		s->attitude_y3
 	};
-	/* Fcn 'control/chiEst': y = expr */
+	/* Fcn 'control/chiEst' (chiEst: trackAngleEst, deg): y = expr */
 	const double control_chiEst_y = (control_chiEst_in_y[0]
 	    + control_chiEst_in_y[1]);
-	/* Constant 'control/chiCmdYErrGain': y = value */
+	/* Constant 'control/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
 	const double control_chiCmdYErrGain_y = (-0.01);
-	/* Constant 'control/phiCmdChiErrGain': y = value */
+	/* Constant 'control/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
 	const double control_phiCmdChiErrGain_y = (-10.0);
 	/* Mux 'control/deltaChiCmd_value_in': y = [u1; u2; ...] */
 	const double control_deltaChiCmd_value_in_y[2] = {
 		control_chiCmdYErrGain_y,
 		lat_offset_y
 	};
-	/* Fcn 'control/deltaChiCmd_value': y = expr */
+	/* Fcn 'control/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
 	const double control_deltaChiCmd_value_y = (control_deltaChiCmd_value_in_y[0] * control_deltaChiCmd_value_in_y[1]);
 	/* Saturation 'control/deltaChiCmd': y = min(max(u, lower), upper) */
 	const double control_deltaChiCmd_y = fmin(fmax(control_deltaChiCmd_value_y, (-30.0)),
@@ -2849,7 +2849,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		control_deltaChiCmd_y,
 		course_cmd_y
 	};
-	/* Fcn 'control/chiCmd': y = expr */
+	/* Fcn 'control/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
 	const double control_chiCmd_y = (control_chiCmd_in_y[0]
 	    + control_chiCmd_in_y[1]);
 	/* Mux 'control/chiErrUnwrapped_in': y = [u1; u2; ...] */
@@ -2857,10 +2857,10 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		control_chiEst_y,
 		control_chiCmd_y
 	};
-	/* Fcn 'control/chiErrUnwrapped': y = expr */
+	/* Fcn 'control/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
 	const double control_chiErrUnwrapped_y = (control_chiErrUnwrapped_in_y[0]
 	    - control_chiErrUnwrapped_in_y[1]);
-	/* Fcn 'control/chiErr_fcn': y = expr */
+	/* Fcn 'control/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
 	const double control_chiErr_fcn_y = (control_chiErrUnwrapped_y + 360.0);
 	/* Fcn 'control/chiErr_fcn_2': y = expr */
 	const double control_chiErr_fcn_2_y = (control_chiErrUnwrapped_y
@@ -2888,26 +2888,26 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		control_phiCmdChiErrGain_y,
 		control_chiErr_y
 	};
-	/* Fcn 'control/phiCmd_value': y = expr */
+	/* Fcn 'control/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
 	const double control_phiCmd_value_y = (control_phiCmd_value_in_y[0] * control_phiCmd_value_in_y[1]);
 	/* Saturation 'control/phiCmd': y = min(max(u, lower), upper) */
 	const double control_phiCmd_y = fmin(fmax(control_phiCmd_value_y, (-30.0)),
 	    30.0);
-	/* Constant 'control/trimmedAlpha': y = value */
+	/* Constant 'control/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
 	const double control_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'control/trimmedTheta': y = value */
+	/* Constant 'control/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
 	const double control_trimmedTheta_y = 2.653813535191715;
 	/* Mux 'control/thetaCmd_in': y = [u1; u2; ...] */
 	const double control_thetaCmd_in_y[2] = {
 		control_deltaThetaCmd_y,
 		control_trimmedTheta_y
 	};
-	/* Fcn 'control/thetaCmd': y = expr */
+	/* Fcn 'control/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
 	const double control_thetaCmd_y = (control_thetaCmd_in_y[0]
 	    + control_thetaCmd_in_y[1]);
-	/* Constant 'control/trimmedKEAS': y = value */
+	/* Constant 'control/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
 	const double control_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'control/keasCmdSw_const': y = value */
+	/* Constant 'control/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
 	const double control_keasCmdSw_const_y = 0.5;
 	/* RelationalOperator 'control/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double control_keasCmdSw_gt_y = (s->ap_on_y > control_keasCmdSw_const_y
@@ -2915,7 +2915,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/keasCmdSw': y = criteria ? u1 : u3 */
 	const double control_keasCmdSw_y = (control_keasCmdSw_gt_y != 0.0
 	    ? s->keas_cmd_y : control_trimmedKEAS_y);
-	/* Constant 'control/thetaCmdSw_const': y = value */
+	/* Constant 'control/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
 	const double control_thetaCmdSw_const_y = 0.5;
 	/* RelationalOperator 'control/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double control_thetaCmdSw_gt_y = (s->ap_on_y > control_thetaCmdSw_const_y
@@ -2923,7 +2923,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/thetaCmdSw': y = criteria ? u1 : u3 */
 	const double control_thetaCmdSw_y = (control_thetaCmdSw_gt_y != 0.0
 	    ? control_thetaCmd_y : control_trimmedTheta_y);
-	/* Constant 'control/phiCmdSw_const': y = value */
+	/* Constant 'control/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
 	const double control_phiCmdSw_const_y = 0.0;
 	/* Constant 'control/phiCmdSw_const_2': y = value */
 	const double control_phiCmdSw_const_2_y = 0.5;
@@ -2933,44 +2933,44 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/phiCmdSw': y = criteria ? u1 : u3 */
 	const double control_phiCmdSw_y = (control_phiCmdSw_gt_y != 0.0
 	    ? control_phiCmd_y : control_phiCmdSw_const_y);
-	/* Constant 'control/longLQR11': y = value */
+	/* Constant 'control/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
 	const double control_longLQR11_y = (-0.063009074230494);
-	/* Constant 'control/longLQR12': y = value */
+	/* Constant 'control/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
 	const double control_longLQR12_y = 0.113230403179271;
-	/* Constant 'control/longLQR13': y = value */
+	/* Constant 'control/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
 	const double control_longLQR13_y = 10.113432224566077;
-	/* Constant 'control/longLQR14': y = value */
+	/* Constant 'control/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
 	const double control_longLQR14_y = 3.154983341632913;
-	/* Constant 'control/longLQR21': y = value */
+	/* Constant 'control/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
 	const double control_longLQR21_y = 0.997260602961658;
-	/* Constant 'control/longLQR22': y = value */
+	/* Constant 'control/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
 	const double control_longLQR22_y = (-0.025467711176391);
-	/* Constant 'control/longLQR23': y = value */
+	/* Constant 'control/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
 	const double control_longLQR23_y = 1.213308488207827;
-	/* Constant 'control/longLQR24': y = value */
+	/* Constant 'control/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
 	const double control_longLQR24_y = 0.208744369535208;
-	/* Constant 'control/latdLQR11': y = value */
+	/* Constant 'control/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
 	const double control_latdLQR11_y = 3.07804394151577;
-	/* Constant 'control/latdLQR12': y = value */
+	/* Constant 'control/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
 	const double control_latdLQR12_y = 0.032365863044163;
-	/* Constant 'control/latdLQR13': y = value */
+	/* Constant 'control/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
 	const double control_latdLQR13_y = 4.557858908828332;
-	/* Constant 'control/latdLQR14': y = value */
+	/* Constant 'control/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
 	const double control_latdLQR14_y = 0.589443156647647;
-	/* Constant 'control/latdLQR21': y = value */
+	/* Constant 'control/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
 	const double control_latdLQR21_y = (-0.70581745275452);
-	/* Constant 'control/latdLQR22': y = value */
+	/* Constant 'control/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
 	const double control_latdLQR22_y = (-0.256362860634868);
-	/* Constant 'control/latdLQR23': y = value */
+	/* Constant 'control/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
 	const double control_latdLQR23_y = (-1.073666149713151);
-	/* Constant 'control/latdLQR24': y = value */
+	/* Constant 'control/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
 	const double control_latdLQR24_y = 0.822114635953878;
 	/* Mux 'control/deltaVequiv_in': y = [u1; u2; ...] */
 	const double control_deltaVequiv_in_y[2] = {
 		s->keas_y,
 		control_keasCmdSw_y
 	};
-	/* Fcn 'control/deltaVequiv': y = expr */
+	/* Fcn 'control/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
 	const double control_deltaVequiv_y = (control_deltaVequiv_in_y[0]
 	    - control_deltaVequiv_in_y[1]);
 	/* Mux 'control/deltaAlpha_in': y = [u1; u2; ...] */
@@ -2978,7 +2978,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		s->alpha_deg_y,
 		control_trimmedAlpha_y
 	};
-	/* Fcn 'control/deltaAlpha': y = expr */
+	/* Fcn 'control/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
 	const double control_deltaAlpha_y = (control_deltaAlpha_in_y[0]
 	    - control_deltaAlpha_in_y[1]);
 	/* Mux 'control/deltaPhi_in': y = [u1; u2; ...] */
@@ -2986,7 +2986,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		s->attitude_y1,
 		control_phiCmdSw_y
 	};
-	/* Fcn 'control/deltaPhi': y = expr */
+	/* Fcn 'control/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
 	const double control_deltaPhi_y = (control_deltaPhi_in_y[0]
 	    - control_deltaPhi_in_y[1]);
 	/* Mux 'control/deltaTheta_in': y = [u1; u2; ...] */
@@ -2994,7 +2994,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		s->attitude_y2,
 		control_thetaCmdSw_y
 	};
-	/* Fcn 'control/deltaTheta': y = expr */
+	/* Fcn 'control/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
 	const double control_deltaTheta_y = (control_deltaTheta_in_y[0]
 	    - control_deltaTheta_in_y[1]);
 	/* Mux 'control/longLQR_in': y = [u1; u2; ...] */
@@ -3008,7 +3008,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		control_longLQR14_y,
 		control_deltaTheta_y
 	};
-	/* Fcn 'control/longLQR': y = expr */
+	/* Fcn 'control/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
 	const double control_longLQR_y = (-((((control_longLQR_in_y[0] * control_longLQR_in_y[1]) + (control_longLQR_in_y[2] * control_longLQR_in_y[3])) + (control_longLQR_in_y[4] * control_longLQR_in_y[5])) + (control_longLQR_in_y[6] * control_longLQR_in_y[7])));
 	/* Mux 'control/throttleLQR_in': y = [u1; u2; ...] */
 	const double control_throttleLQR_in_y[8] = {
@@ -3021,7 +3021,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		control_longLQR24_y,
 		control_deltaTheta_y
 	};
-	/* Fcn 'control/throttleLQR': y = expr */
+	/* Fcn 'control/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
 	const double control_throttleLQR_y = (-((((control_throttleLQR_in_y[0] * control_throttleLQR_in_y[1]) + (control_throttleLQR_in_y[2] * control_throttleLQR_in_y[3])) + (control_throttleLQR_in_y[4] * control_throttleLQR_in_y[5])) + (control_throttleLQR_in_y[6] * control_throttleLQR_in_y[7])));
 	/* Mux 'control/latLQR_in': y = [u1; u2; ...] */
 	const double control_latLQR_in_y[8] = {
@@ -3034,7 +3034,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		control_latdLQR14_y,
 		s->rates_y3
 	};
-	/* Fcn 'control/latLQR': y = expr */
+	/* Fcn 'control/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
 	const double control_latLQR_y = (-((((control_latLQR_in_y[0] * control_latLQR_in_y[1]) + (control_latLQR_in_y[2] * control_latLQR_in_y[3])) + (control_latLQR_in_y[4] * control_latLQR_in_y[5])) + (control_latLQR_in_y[6] * control_latLQR_in_y[7])));
 	/* Mux 'control/dirLQR_in': y = [u1; u2; ...] */
 	const double control_dirLQR_in_y[8] = {
@@ -3047,9 +3047,9 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 		control_latdLQR24_y,
 		s->rates_y3
 	};
-	/* Fcn 'control/dirLQR': y = expr */
+	/* Fcn 'control/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
 	const double control_dirLQR_y = (-((((control_dirLQR_in_y[0] * control_dirLQR_in_y[1]) + (control_dirLQR_in_y[2] * control_dirLQR_in_y[3])) + (control_dirLQR_in_y[4] * control_dirLQR_in_y[5])) + (control_dirLQR_in_y[6] * control_dirLQR_in_y[7])));
-	/* Constant 'control/longLQRsw_const': y = value */
+	/* Constant 'control/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
 	const double control_longLQRsw_const_y = 0.0;
 	/* Constant 'control/longLQRsw_const_2': y = value */
 	const double control_longLQRsw_const_2_y = 0.5;
@@ -3059,7 +3059,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/longLQRsw': y = criteria ? u1 : u3 */
 	s->control_longLQRsw_y = (control_longLQRsw_gt_y != 0.0
 	    ? control_longLQR_y : control_longLQRsw_const_y);
-	/* Constant 'control/throttleLQRsw_const': y = value */
+	/* Constant 'control/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
 	const double control_throttleLQRsw_const_y = 0.0;
 	/* Constant 'control/throttleLQRsw_const_2': y = value */
 	const double control_throttleLQRsw_const_2_y = 0.5;
@@ -3069,7 +3069,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/throttleLQRsw': y = criteria ? u1 : u3 */
 	s->control_throttleLQRsw_y = (control_throttleLQRsw_gt_y != 0.0
 	    ? control_throttleLQR_y : control_throttleLQRsw_const_y);
-	/* Constant 'control/latLQRsw_const': y = value */
+	/* Constant 'control/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
 	const double control_latLQRsw_const_y = 0.0;
 	/* Constant 'control/latLQRsw_const_2': y = value */
 	const double control_latLQRsw_const_2_y = 0.5;
@@ -3079,7 +3079,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/latLQRsw': y = criteria ? u1 : u3 */
 	s->control_latLQRsw_y = (control_latLQRsw_gt_y != 0.0
 	    ? control_latLQR_y : control_latLQRsw_const_y);
-	/* Constant 'control/dirLQRsw_const': y = value */
+	/* Constant 'control/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
 	const double control_dirLQRsw_const_y = 0.0;
 	/* Constant 'control/dirLQRsw_const_2': y = value */
 	const double control_dirLQRsw_const_2_y = 0.5;
@@ -3089,7 +3089,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/dirLQRsw': y = criteria ? u1 : u3 */
 	s->control_dirLQRsw_y = (control_dirLQRsw_gt_y != 0.0
 	    ? control_dirLQR_y : control_dirLQRsw_const_y);
-	/* Constant 'control/longStkSw_const': y = value */
+	/* Constant 'control/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
 	const double control_longStkSw_const_y = 0.0;
 	/* Constant 'control/longStkSw_const_2': y = value */
 	const double control_longStkSw_const_2_y = 0.5;
@@ -3099,7 +3099,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/longStkSw': y = criteria ? u1 : u3 */
 	s->control_longStkSw_y = (control_longStkSw_lt_y != 0.0
 	    ? control_longStk_limited_y : control_longStkSw_const_y);
-	/* Constant 'control/throttleSw_const': y = value */
+	/* Constant 'control/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
 	const double control_throttleSw_const_y = 0.0;
 	/* Constant 'control/throttleSw_const_2': y = value */
 	const double control_throttleSw_const_2_y = 0.5;
@@ -3109,7 +3109,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/throttleSw': y = criteria ? u1 : u3 */
 	s->control_throttleSw_y = (control_throttleSw_lt_y != 0.0
 	    ? control_throttle_limited_y : control_throttleSw_const_y);
-	/* Constant 'control/latStkSw_const': y = value */
+	/* Constant 'control/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
 	const double control_latStkSw_const_y = 0.0;
 	/* Constant 'control/latStkSw_const_2': y = value */
 	const double control_latStkSw_const_2_y = 0.5;
@@ -3119,7 +3119,7 @@ f16_derivs_1(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'control/latStkSw': y = criteria ? u1 : u3 */
 	s->control_latStkSw_y = (control_latStkSw_lt_y != 0.0
 	    ? control_latStk_limited_y : control_latStkSw_const_y);
-	/* Constant 'control/pedalSw_const': y = value */
+	/* Constant 'control/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
 	const double control_pedalSw_const_y = 0.0;
 	/* Constant 'control/pedalSw_const_2': y = value */
 	const double control_pedalSw_const_2_y = 0.5;
@@ -3148,7 +3148,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->control_longStkSw_y,
 		s->control_longLQRsw_y
 	};
-	/* Fcn 'control/totLongStk_value': y = expr */
+	/* Fcn 'control/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
 	const double control_totLongStk_value_y = ((control_totLongStk_value_in_y[0] + control_totLongStk_value_in_y[1])
 	    + control_totLongStk_value_in_y[2]);
 	/* Saturation 'control/totLongStk': y = min(max(u, lower), upper) */
@@ -3159,7 +3159,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->control_latStkSw_y,
 		s->control_latLQRsw_y
 	};
-	/* Fcn 'control/totLatStk_value': y = expr */
+	/* Fcn 'control/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
 	const double control_totLatStk_value_y = (control_totLatStk_value_in_y[0]
 	    + control_totLatStk_value_in_y[1]);
 	/* Saturation 'control/totLatStk': y = min(max(u, lower), upper) */
@@ -3170,7 +3170,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->control_pedalSw_y,
 		s->control_dirLQRsw_y
 	};
-	/* Fcn 'control/totPedal_value': y = expr */
+	/* Fcn 'control/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
 	const double control_totPedal_value_y = (control_totPedal_value_in_y[0]
 	    + control_totPedal_value_in_y[1]);
 	/* Saturation 'control/totPedal': y = min(max(u, lower), upper) */
@@ -3182,36 +3182,36 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->control_throttleSw_y,
 		s->control_throttleLQRsw_y
 	};
-	/* Fcn 'control/totThrottle_value': y = expr */
+	/* Fcn 'control/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
 	const double control_totThrottle_value_y = ((control_totThrottle_value_in_y[0] + control_totThrottle_value_in_y[1])
 	    + control_totThrottle_value_in_y[2]);
 	/* Saturation 'control/totThrottle': y = min(max(u, lower), upper) */
 	const double control_totThrottle_y = fmin(fmax(control_totThrottle_value_y, 0.0),
 	    1.0);
-	/* Fcn 'control/el': y = expr */
+	/* Fcn 'control/el' (el: elevatorDeflection, deg): y = expr */
 	const double control_el_y = ((-25.0) * control_totLongStk_y);
-	/* Fcn 'control/ail': y = expr */
+	/* Fcn 'control/ail' (ail: aileronDeflection, deg): y = expr */
 	const double control_ail_y = ((-21.5) * control_totLatStk_y);
 	/* Mux 'control/rdr_in': y = [u1; u2; ...] */
 	const double control_rdr_in_y[2] = {
 		control_totPedal_y,
 		control_ail_y
 	};
-	/* Fcn 'control/rdr': y = expr */
+	/* Fcn 'control/rdr' (rdr: rudderDeflection, deg): y = expr */
 	const double control_rdr_y = (((-30.0) * control_rdr_in_y[0])
 	    + (0.008 * control_rdr_in_y[1]));
-	/* Fcn 'control/PWR': y = expr */
+	/* Fcn 'control/PWR' (PWR: powerLeverAngle, pct): y = expr */
 	const double control_PWR_y = (100.0 * control_totThrottle_y);
-	/* Saturation 'guidance/throttle_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
 	const double guidance_throttle_limited_y = fmin(fmax(s->pilotControl_throttle_y, 0.0),
 	    1.0);
-	/* Saturation 'guidance/longStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
 	const double guidance_longStk_limited_y = fmin(fmax(s->pilotControl_long_y, (-1.0)),
 	    1.0);
-	/* Saturation 'guidance/latStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
 	const double guidance_latStk_limited_y = fmin(fmax(s->pilotControl_lat_y, (-1.0)),
 	    1.0);
-	/* Saturation 'guidance/pedal_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
 	const double guidance_pedal_limited_y = fmin(fmax(s->pilotControl_yaw_y, (-1.0)),
 	    1.0);
 	/* Mux 'guidance/fsasOn_in': y = [u1; u2; ...] */
@@ -3219,17 +3219,17 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->sas_on_y,
 		s->ap_on_y
 	};
-	/* Fcn 'guidance/fsasOn': y = expr */
+	/* Fcn 'guidance/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
 	const double guidance_fsasOn_y = (guidance_fsasOn_in_y[0]
 	    + guidance_fsasOn_in_y[1]);
-	/* Constant 'guidance/thetaCmdAltErrGain': y = value */
+	/* Constant 'guidance/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
 	const double guidance_thetaCmdAltErrGain_y = (-0.05);
 	/* Mux 'guidance/altErr_in': y = [u1; u2; ...] */
 	const double guidance_altErr_in_y[2] = {
 		s->height_y,
 		s->alt_cmd_y
 	};
-	/* Fcn 'guidance/altErr': y = expr */
+	/* Fcn 'guidance/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
 	const double guidance_altErr_y = (guidance_altErr_in_y[0]
 	    - guidance_altErr_in_y[1]);
 	/* Mux 'guidance/deltaThetaCmd_value_in': y = [u1; u2; ...] */
@@ -3237,14 +3237,14 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_altErr_y,
 		guidance_thetaCmdAltErrGain_y
 	};
-	/* Fcn 'guidance/deltaThetaCmd_value': y = expr */
+	/* Fcn 'guidance/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
 	const double guidance_deltaThetaCmd_value_y = (guidance_deltaThetaCmd_value_in_y[0] * guidance_deltaThetaCmd_value_in_y[1]);
 	/* Saturation 'guidance/deltaThetaCmd': y = min(max(u, lower), upper) */
 	const double guidance_deltaThetaCmd_y = fmin(fmax(guidance_deltaThetaCmd_value_y, (-5.0)),
 	    5.0);
-	/* Constant 'guidance/deg_to_ft': y = value */
+	/* Constant 'guidance/deg_to_ft' (deg_to_ft: deg_to_ft, ft_d): y = value */
 	const double guidance_deg_to_ft_y = 364567.2;
-	/* Constant 'guidance/circleRadius_ft': y = value */
+	/* Constant 'guidance/circleRadius_ft' (circleRadius_ft: circleRadius_ft, ft): y = value */
 	const double guidance_circleRadius_ft_y = 18228.36;
 	/* Mux 'guidance/latOffsetPolar_in': y = [u1; u2; ...] */
 	const double guidance_latOffsetPolar_in_y[3] = {
@@ -3252,12 +3252,12 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->latitude_in_deg_y,
 		guidance_circleRadius_ft_y
 	};
-	/* Fcn 'guidance/latOffsetPolar': y = expr */
+	/* Fcn 'guidance/latOffsetPolar' (latOffsetPolar: lateralDeviationErrorPolar, ft): y = expr */
 	const double guidance_latOffsetPolar_y = ((guidance_latOffsetPolar_in_y[0] * (90.0 - guidance_latOffsetPolar_in_y[1]))
 	    - guidance_latOffsetPolar_in_y[2]);
-	/* Constant 'guidance/baseChiCmdPolar': y = value */
+	/* Constant 'guidance/baseChiCmdPolar' (baseChiCmdPolar: trueBaseCourseCommandPolar, deg): y = value */
 	const double guidance_baseChiCmdPolar_y = 90.0;
-	/* Fcn 'guidance/degEFromTgt_fcn': y = expr */
+	/* Fcn 'guidance/degEFromTgt_fcn' (degEFromTgt: degEFromTgt, deg): y = expr */
 	const double guidance_degEFromTgt_fcn_y = (s->longitude_in_deg_y
 	    + 180.0);
 	/* Fcn 'guidance/degEFromTgt_fcn_2': y = expr */
@@ -3276,7 +3276,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->latitude_in_deg_y,
 		guidance_deg_to_ft_y
 	};
-	/* Fcn 'guidance/ownshipN_ft': y = expr */
+	/* Fcn 'guidance/ownshipN_ft' (ownshipN_ft: ftNFromTgt, ft): y = expr */
 	const double guidance_ownshipN_ft_y = (guidance_ownshipN_ft_in_y[0] * guidance_ownshipN_ft_in_y[1]);
 	/* Mux 'guidance/ownshipE_ft_in': y = [u1; u2; ...] */
 	const double guidance_ownshipE_ft_in_y[3] = {
@@ -3284,14 +3284,14 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_deg_to_ft_y,
 		s->latitude_in_deg_y
 	};
-	/* Fcn 'guidance/ownshipE_ft': y = expr */
+	/* Fcn 'guidance/ownshipE_ft' (ownshipE_ft: ftEFromTgt, ft): y = expr */
 	const double guidance_ownshipE_ft_y = ((guidance_ownshipE_ft_in_y[0] * guidance_ownshipE_ft_in_y[1]) * cos(((guidance_ownshipE_ft_in_y[2] * 3.14159265) / 180.0)));
 	/* Mux 'guidance/ftFromTgt_in': y = [u1; u2; ...] */
 	const double guidance_ftFromTgt_in_y[2] = {
 		guidance_ownshipE_ft_y,
 		guidance_ownshipN_ft_y
 	};
-	/* Fcn 'guidance/ftFromTgt': y = expr */
+	/* Fcn 'guidance/ftFromTgt' (ftFromTgt: radiusFromTgt, ft): y = expr */
 	const double guidance_ftFromTgt_y = pow(((guidance_ftFromTgt_in_y[0] * guidance_ftFromTgt_in_y[0]) + (guidance_ftFromTgt_in_y[1] * guidance_ftFromTgt_in_y[1])),
 	    0.5);
 	/* Mux 'guidance/baseChiCmdEquatorIDL_in': y = [u1; u2; ...] */
@@ -3299,17 +3299,17 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_ownshipN_ft_y,
 		guidance_ownshipE_ft_y
 	};
-	/* Fcn 'guidance/baseChiCmdEquatorIDL': y = expr */
+	/* Fcn 'guidance/baseChiCmdEquatorIDL' (baseChiCmdEquatorIDL: trueBaseCourseCommandEquatorIDL, deg): y = expr */
 	const double guidance_baseChiCmdEquatorIDL_y = ((atan2(guidance_baseChiCmdEquatorIDL_in_y[0], guidance_baseChiCmdEquatorIDL_in_y[1]) * (-180.0)) / 3.14159265);
 	/* Mux 'guidance/latOffsetEquatorIDL_in': y = [u1; u2; ...] */
 	const double guidance_latOffsetEquatorIDL_in_y[2] = {
 		guidance_ftFromTgt_y,
 		guidance_circleRadius_ft_y
 	};
-	/* Fcn 'guidance/latOffsetEquatorIDL': y = expr */
+	/* Fcn 'guidance/latOffsetEquatorIDL' (latOffsetEquatorIDL: lateralDeviationErrorEquatorIDL, ft): y = expr */
 	const double guidance_latOffsetEquatorIDL_y = (guidance_latOffsetEquatorIDL_in_y[0]
 	    - guidance_latOffsetEquatorIDL_in_y[1]);
-	/* Constant 'guidance/latOffset_const': y = value */
+	/* Constant 'guidance/latOffset_const' (latOffset: lateralDeviation, ft): y = value */
 	const double guidance_latOffset_const_y = 0.5;
 	/* RelationalOperator 'guidance/latOffset_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_latOffset_gt_y = (s->circle_pole_y > guidance_latOffset_const_y
@@ -3317,7 +3317,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/latOffset': y = criteria ? u1 : u3 */
 	const double guidance_latOffset_y = (guidance_latOffset_gt_y != 0.0
 	    ? guidance_latOffsetPolar_y : guidance_latOffsetEquatorIDL_y);
-	/* Constant 'guidance/baseChiCmd_const': y = value */
+	/* Constant 'guidance/baseChiCmd_const' (baseChiCmd: trueBaseCourseCommand, deg): y = value */
 	const double guidance_baseChiCmd_const_y = 0.5;
 	/* RelationalOperator 'guidance/baseChiCmd_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_baseChiCmd_gt_y = (s->circle_pole_y > guidance_baseChiCmd_const_y
@@ -3330,19 +3330,19 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->beta_deg_y,
 		s->attitude_y3
 	};
-	/* Fcn 'guidance/chiEst': y = expr */
+	/* Fcn 'guidance/chiEst' (chiEst: trackAngleEst, deg): y = expr */
 	const double guidance_chiEst_y = (guidance_chiEst_in_y[0]
 	    + guidance_chiEst_in_y[1]);
-	/* Constant 'guidance/chiCmdYErrGain': y = value */
+	/* Constant 'guidance/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
 	const double guidance_chiCmdYErrGain_y = (-0.01);
-	/* Constant 'guidance/phiCmdChiErrGain': y = value */
+	/* Constant 'guidance/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
 	const double guidance_phiCmdChiErrGain_y = (-10.0);
 	/* Mux 'guidance/deltaChiCmd_value_in': y = [u1; u2; ...] */
 	const double guidance_deltaChiCmd_value_in_y[2] = {
 		guidance_chiCmdYErrGain_y,
 		guidance_latOffset_y
 	};
-	/* Fcn 'guidance/deltaChiCmd_value': y = expr */
+	/* Fcn 'guidance/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
 	const double guidance_deltaChiCmd_value_y = (guidance_deltaChiCmd_value_in_y[0] * guidance_deltaChiCmd_value_in_y[1]);
 	/* Saturation 'guidance/deltaChiCmd': y = min(max(u, lower), upper) */
 	const double guidance_deltaChiCmd_y = fmin(fmax(guidance_deltaChiCmd_value_y, (-30.0)),
@@ -3352,7 +3352,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_deltaChiCmd_y,
 		guidance_baseChiCmd_y
 	};
-	/* Fcn 'guidance/chiCmd': y = expr */
+	/* Fcn 'guidance/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
 	const double guidance_chiCmd_y = (guidance_chiCmd_in_y[0]
 	    + guidance_chiCmd_in_y[1]);
 	/* Mux 'guidance/chiErrUnwrapped_in': y = [u1; u2; ...] */
@@ -3360,10 +3360,10 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_chiEst_y,
 		guidance_chiCmd_y
 	};
-	/* Fcn 'guidance/chiErrUnwrapped': y = expr */
+	/* Fcn 'guidance/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
 	const double guidance_chiErrUnwrapped_y = (guidance_chiErrUnwrapped_in_y[0]
 	    - guidance_chiErrUnwrapped_in_y[1]);
-	/* Fcn 'guidance/chiErr_fcn': y = expr */
+	/* Fcn 'guidance/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
 	const double guidance_chiErr_fcn_y = (guidance_chiErrUnwrapped_y
 	    + 360.0);
 	/* Fcn 'guidance/chiErr_fcn_2': y = expr */
@@ -3392,26 +3392,26 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_phiCmdChiErrGain_y,
 		guidance_chiErr_y
 	};
-	/* Fcn 'guidance/phiCmd_value': y = expr */
+	/* Fcn 'guidance/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
 	const double guidance_phiCmd_value_y = (guidance_phiCmd_value_in_y[0] * guidance_phiCmd_value_in_y[1]);
 	/* Saturation 'guidance/phiCmd': y = min(max(u, lower), upper) */
 	const double guidance_phiCmd_y = fmin(fmax(guidance_phiCmd_value_y, (-30.0)),
 	    30.0);
-	/* Constant 'guidance/trimmedAlpha': y = value */
+	/* Constant 'guidance/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
 	const double guidance_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'guidance/trimmedTheta': y = value */
+	/* Constant 'guidance/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
 	const double guidance_trimmedTheta_y = 2.653813535191715;
 	/* Mux 'guidance/thetaCmd_in': y = [u1; u2; ...] */
 	const double guidance_thetaCmd_in_y[2] = {
 		guidance_deltaThetaCmd_y,
 		guidance_trimmedTheta_y
 	};
-	/* Fcn 'guidance/thetaCmd': y = expr */
+	/* Fcn 'guidance/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
 	const double guidance_thetaCmd_y = (guidance_thetaCmd_in_y[0]
 	    + guidance_thetaCmd_in_y[1]);
-	/* Constant 'guidance/trimmedKEAS': y = value */
+	/* Constant 'guidance/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
 	const double guidance_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'guidance/keasCmdSw_const': y = value */
+	/* Constant 'guidance/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
 	const double guidance_keasCmdSw_const_y = 0.5;
 	/* RelationalOperator 'guidance/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_keasCmdSw_gt_y = (s->ap_on_y > guidance_keasCmdSw_const_y
@@ -3419,7 +3419,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/keasCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_keasCmdSw_y = (guidance_keasCmdSw_gt_y != 0.0
 	    ? s->keas_cmd_y : guidance_trimmedKEAS_y);
-	/* Constant 'guidance/thetaCmdSw_const': y = value */
+	/* Constant 'guidance/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
 	const double guidance_thetaCmdSw_const_y = 0.5;
 	/* RelationalOperator 'guidance/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_thetaCmdSw_gt_y = (s->ap_on_y > guidance_thetaCmdSw_const_y
@@ -3427,7 +3427,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/thetaCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_thetaCmdSw_y = (guidance_thetaCmdSw_gt_y != 0.0
 	    ? guidance_thetaCmd_y : guidance_trimmedTheta_y);
-	/* Constant 'guidance/phiCmdSw_const': y = value */
+	/* Constant 'guidance/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
 	const double guidance_phiCmdSw_const_y = 0.0;
 	/* Constant 'guidance/phiCmdSw_const_2': y = value */
 	const double guidance_phiCmdSw_const_2_y = 0.5;
@@ -3437,44 +3437,44 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/phiCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_phiCmdSw_y = (guidance_phiCmdSw_gt_y != 0.0
 	    ? guidance_phiCmd_y : guidance_phiCmdSw_const_y);
-	/* Constant 'guidance/longLQR11': y = value */
+	/* Constant 'guidance/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
 	const double guidance_longLQR11_y = (-0.063009074230494);
-	/* Constant 'guidance/longLQR12': y = value */
+	/* Constant 'guidance/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
 	const double guidance_longLQR12_y = 0.113230403179271;
-	/* Constant 'guidance/longLQR13': y = value */
+	/* Constant 'guidance/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
 	const double guidance_longLQR13_y = 10.113432224566077;
-	/* Constant 'guidance/longLQR14': y = value */
+	/* Constant 'guidance/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
 	const double guidance_longLQR14_y = 3.154983341632913;
-	/* Constant 'guidance/longLQR21': y = value */
+	/* Constant 'guidance/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
 	const double guidance_longLQR21_y = 0.997260602961658;
-	/* Constant 'guidance/longLQR22': y = value */
+	/* Constant 'guidance/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
 	const double guidance_longLQR22_y = (-0.025467711176391);
-	/* Constant 'guidance/longLQR23': y = value */
+	/* Constant 'guidance/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
 	const double guidance_longLQR23_y = 1.213308488207827;
-	/* Constant 'guidance/longLQR24': y = value */
+	/* Constant 'guidance/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
 	const double guidance_longLQR24_y = 0.208744369535208;
-	/* Constant 'guidance/latdLQR11': y = value */
+	/* Constant 'guidance/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
 	const double guidance_latdLQR11_y = 3.07804394151577;
-	/* Constant 'guidance/latdLQR12': y = value */
+	/* Constant 'guidance/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
 	const double guidance_latdLQR12_y = 0.032365863044163;
-	/* Constant 'guidance/latdLQR13': y = value */
+	/* Constant 'guidance/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
 	const double guidance_latdLQR13_y = 4.557858908828332;
-	/* Constant 'guidance/latdLQR14': y = value */
+	/* Constant 'guidance/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
 	const double guidance_latdLQR14_y = 0.589443156647647;
-	/* Constant 'guidance/latdLQR21': y = value */
+	/* Constant 'guidance/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
 	const double guidance_latdLQR21_y = (-0.70581745275452);
-	/* Constant 'guidance/latdLQR22': y = value */
+	/* Constant 'guidance/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
 	const double guidance_latdLQR22_y = (-0.256362860634868);
-	/* Constant 'guidance/latdLQR23': y = value */
+	/* Constant 'guidance/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
 	const double guidance_latdLQR23_y = (-1.073666149713151);
-	/* Constant 'guidance/latdLQR24': y = value */
+	/* Constant 'guidance/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
 	const double guidance_latdLQR24_y = 0.822114635953878;
 	/* Mux 'guidance/deltaVequiv_in': y = [u1; u2; ...] */
 	const double guidance_deltaVequiv_in_y[2] = {
 		s->keas_y,
 		guidance_keasCmdSw_y
 	};
-	/* Fcn 'guidance/deltaVequiv': y = expr */
+	/* Fcn 'guidance/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
 	const double guidance_deltaVequiv_y = (guidance_deltaVequiv_in_y[0]
 	    - guidance_deltaVequiv_in_y[1]);
 	/* Mux 'guidance/deltaAlpha_in': y = [u1; u2; ...] */
@@ -3482,7 +3482,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->alpha_deg_y,
 		guidance_trimmedAlpha_y
 	};
-	/* Fcn 'guidance/deltaAlpha': y = expr */
+	/* Fcn 'guidance/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
 	const double guidance_deltaAlpha_y = (guidance_deltaAlpha_in_y[0]
 	    - guidance_deltaAlpha_in_y[1]);
 	/* Mux 'guidance/deltaPhi_in': y = [u1; u2; ...] */
@@ -3490,7 +3490,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->attitude_y1,
 		guidance_phiCmdSw_y
 	};
-	/* Fcn 'guidance/deltaPhi': y = expr */
+	/* Fcn 'guidance/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
 	const double guidance_deltaPhi_y = (guidance_deltaPhi_in_y[0]
 	    - guidance_deltaPhi_in_y[1]);
 	/* Mux 'guidance/deltaTheta_in': y = [u1; u2; ...] */
@@ -3498,7 +3498,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->attitude_y2,
 		guidance_thetaCmdSw_y
 	};
-	/* Fcn 'guidance/deltaTheta': y = expr */
+	/* Fcn 'guidance/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
 	const double guidance_deltaTheta_y = (guidance_deltaTheta_in_y[0]
 	    - guidance_deltaTheta_in_y[1]);
 	/* Mux 'guidance/longLQR_in': y = [u1; u2; ...] */
@@ -3512,7 +3512,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_longLQR14_y,
 		guidance_deltaTheta_y
 	};
-	/* Fcn 'guidance/longLQR': y = expr */
+	/* Fcn 'guidance/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
 	const double guidance_longLQR_y = (-((((guidance_longLQR_in_y[0] * guidance_longLQR_in_y[1]) + (guidance_longLQR_in_y[2] * guidance_longLQR_in_y[3])) + (guidance_longLQR_in_y[4] * guidance_longLQR_in_y[5])) + (guidance_longLQR_in_y[6] * guidance_longLQR_in_y[7])));
 	/* Mux 'guidance/throttleLQR_in': y = [u1; u2; ...] */
 	const double guidance_throttleLQR_in_y[8] = {
@@ -3525,7 +3525,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_longLQR24_y,
 		guidance_deltaTheta_y
 	};
-	/* Fcn 'guidance/throttleLQR': y = expr */
+	/* Fcn 'guidance/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
 	const double guidance_throttleLQR_y = (-((((guidance_throttleLQR_in_y[0] * guidance_throttleLQR_in_y[1]) + (guidance_throttleLQR_in_y[2] * guidance_throttleLQR_in_y[3])) + (guidance_throttleLQR_in_y[4] * guidance_throttleLQR_in_y[5])) + (guidance_throttleLQR_in_y[6] * guidance_throttleLQR_in_y[7])));
 	/* Mux 'guidance/latLQR_in': y = [u1; u2; ...] */
 	const double guidance_latLQR_in_y[8] = {
@@ -3538,7 +3538,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_latdLQR14_y,
 		s->rates_y3
 	};
-	/* Fcn 'guidance/latLQR': y = expr */
+	/* Fcn 'guidance/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
 	const double guidance_latLQR_y = (-((((guidance_latLQR_in_y[0] * guidance_latLQR_in_y[1]) + (guidance_latLQR_in_y[2] * guidance_latLQR_in_y[3])) + (guidance_latLQR_in_y[4] * guidance_latLQR_in_y[5])) + (guidance_latLQR_in_y[6] * guidance_latLQR_in_y[7])));
 	/* Mux 'guidance/dirLQR_in': y = [u1; u2; ...] */
 	const double guidance_dirLQR_in_y[8] = {
@@ -3551,9 +3551,9 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_latdLQR24_y,
 		s->rates_y3
 	};
-	/* Fcn 'guidance/dirLQR': y = expr */
+	/* Fcn 'guidance/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
 	const double guidance_dirLQR_y = (-((((guidance_dirLQR_in_y[0] * guidance_dirLQR_in_y[1]) + (guidance_dirLQR_in_y[2] * guidance_dirLQR_in_y[3])) + (guidance_dirLQR_in_y[4] * guidance_dirLQR_in_y[5])) + (guidance_dirLQR_in_y[6] * guidance_dirLQR_in_y[7])));
-	/* Constant 'guidance/longLQRsw_const': y = value */
+	/* Constant 'guidance/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
 	const double guidance_longLQRsw_const_y = 0.0;
 	/* Constant 'guidance/longLQRsw_const_2': y = value */
 	const double guidance_longLQRsw_const_2_y = 0.5;
@@ -3563,7 +3563,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/longLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_longLQRsw_y = (guidance_longLQRsw_gt_y != 0.0
 	    ? guidance_longLQR_y : guidance_longLQRsw_const_y);
-	/* Constant 'guidance/throttleLQRsw_const': y = value */
+	/* Constant 'guidance/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
 	const double guidance_throttleLQRsw_const_y = 0.0;
 	/* Constant 'guidance/throttleLQRsw_const_2': y = value */
 	const double guidance_throttleLQRsw_const_2_y = 0.5;
@@ -3573,7 +3573,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/throttleLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_throttleLQRsw_y = (guidance_throttleLQRsw_gt_y != 0.0
 	    ? guidance_throttleLQR_y : guidance_throttleLQRsw_const_y);
-	/* Constant 'guidance/latLQRsw_const': y = value */
+	/* Constant 'guidance/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
 	const double guidance_latLQRsw_const_y = 0.0;
 	/* Constant 'guidance/latLQRsw_const_2': y = value */
 	const double guidance_latLQRsw_const_2_y = 0.5;
@@ -3583,7 +3583,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/latLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_latLQRsw_y = (guidance_latLQRsw_gt_y != 0.0
 	    ? guidance_latLQR_y : guidance_latLQRsw_const_y);
-	/* Constant 'guidance/dirLQRsw_const': y = value */
+	/* Constant 'guidance/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
 	const double guidance_dirLQRsw_const_y = 0.0;
 	/* Constant 'guidance/dirLQRsw_const_2': y = value */
 	const double guidance_dirLQRsw_const_2_y = 0.5;
@@ -3593,7 +3593,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/dirLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_dirLQRsw_y = (guidance_dirLQRsw_gt_y != 0.0
 	    ? guidance_dirLQR_y : guidance_dirLQRsw_const_y);
-	/* Constant 'guidance/longStkSw_const': y = value */
+	/* Constant 'guidance/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
 	const double guidance_longStkSw_const_y = 0.0;
 	/* Constant 'guidance/longStkSw_const_2': y = value */
 	const double guidance_longStkSw_const_2_y = 0.5;
@@ -3603,7 +3603,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/longStkSw': y = criteria ? u1 : u3 */
 	const double guidance_longStkSw_y = (guidance_longStkSw_lt_y != 0.0
 	    ? guidance_longStk_limited_y : guidance_longStkSw_const_y);
-	/* Constant 'guidance/throttleSw_const': y = value */
+	/* Constant 'guidance/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
 	const double guidance_throttleSw_const_y = 0.0;
 	/* Constant 'guidance/throttleSw_const_2': y = value */
 	const double guidance_throttleSw_const_2_y = 0.5;
@@ -3613,7 +3613,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/throttleSw': y = criteria ? u1 : u3 */
 	const double guidance_throttleSw_y = (guidance_throttleSw_lt_y != 0.0
 	    ? guidance_throttle_limited_y : guidance_throttleSw_const_y);
-	/* Constant 'guidance/latStkSw_const': y = value */
+	/* Constant 'guidance/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
 	const double guidance_latStkSw_const_y = 0.0;
 	/* Constant 'guidance/latStkSw_const_2': y = value */
 	const double guidance_latStkSw_const_2_y = 0.5;
@@ -3623,7 +3623,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	/* Switch 'guidance/latStkSw': y = criteria ? u1 : u3 */
 	const double guidance_latStkSw_y = (guidance_latStkSw_lt_y != 0.0
 	    ? guidance_latStk_limited_y : guidance_latStkSw_const_y);
-	/* Constant 'guidance/pedalSw_const': y = value */
+	/* Constant 'guidance/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
 	const double guidance_pedalSw_const_y = 0.0;
 	/* Constant 'guidance/pedalSw_const_2': y = value */
 	const double guidance_pedalSw_const_2_y = 0.5;
@@ -3639,7 +3639,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_longStkSw_y,
 		guidance_longLQRsw_y
 	};
-	/* Fcn 'guidance/totLongStk_value': y = expr */
+	/* Fcn 'guidance/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
 	const double guidance_totLongStk_value_y = ((guidance_totLongStk_value_in_y[0] + guidance_totLongStk_value_in_y[1])
 	    + guidance_totLongStk_value_in_y[2]);
 	/* Saturation 'guidance/totLongStk': y = min(max(u, lower), upper) */
@@ -3650,7 +3650,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_latStkSw_y,
 		guidance_latLQRsw_y
 	};
-	/* Fcn 'guidance/totLatStk_value': y = expr */
+	/* Fcn 'guidance/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
 	const double guidance_totLatStk_value_y = (guidance_totLatStk_value_in_y[0]
 	    + guidance_totLatStk_value_in_y[1]);
 	/* Saturation 'guidance/totLatStk': y = min(max(u, lower), upper) */
@@ -3661,7 +3661,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_pedalSw_y,
 		guidance_dirLQRsw_y
 	};
-	/* Fcn 'guidance/totPedal_value': y = expr */
+	/* Fcn 'guidance/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
 	const double guidance_totPedal_value_y = (guidance_totPedal_value_in_y[0]
 	    + guidance_totPedal_value_in_y[1]);
 	/* Saturation 'guidance/totPedal': y = min(max(u, lower), upper) */
@@ -3673,25 +3673,25 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		guidance_throttleSw_y,
 		guidance_throttleLQRsw_y
 	};
-	/* Fcn 'guidance/totThrottle_value': y = expr */
+	/* Fcn 'guidance/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
 	const double guidance_totThrottle_value_y = ((guidance_totThrottle_value_in_y[0] + guidance_totThrottle_value_in_y[1])
 	    + guidance_totThrottle_value_in_y[2]);
 	/* Saturation 'guidance/totThrottle': y = min(max(u, lower), upper) */
 	const double guidance_totThrottle_y = fmin(fmax(guidance_totThrottle_value_y, 0.0),
 	    1.0);
-	/* Fcn 'guidance/el': y = expr */
+	/* Fcn 'guidance/el' (el: elevatorDeflection, deg): y = expr */
 	const double guidance_el_y = ((-25.0) * guidance_totLongStk_y);
-	/* Fcn 'guidance/ail': y = expr */
+	/* Fcn 'guidance/ail' (ail: aileronDeflection, deg): y = expr */
 	const double guidance_ail_y = ((-21.5) * guidance_totLatStk_y);
 	/* Mux 'guidance/rdr_in': y = [u1; u2; ...] */
 	const double guidance_rdr_in_y[2] = {
 		guidance_totPedal_y,
 		guidance_ail_y
 	};
-	/* Fcn 'guidance/rdr': y = expr */
+	/* Fcn 'guidance/rdr' (rdr: rudderDeflection, deg): y = expr */
 	const double guidance_rdr_y = (((-30.0) * guidance_rdr_in_y[0])
 	    + (0.008 * guidance_rdr_in_y[1]));
-	/* Fcn 'guidance/PWR': y = expr */
+	/* Fcn 'guidance/PWR' (PWR: powerLeverAngle, pct): y = expr */
 	const double guidance_PWR_y = (100.0 * guidance_totThrottle_y);
 	/* Constant 'cg_pct_mac': y = value */
 	const double cg_pct_mac_y = p->cg_pct_mac_value;
@@ -3700,7 +3700,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->inertia_CBAR_y,
 		cg_pct_mac_y
 	};
-	/* Fcn 'inertia/DXCG': y = expr */
+	/* Fcn 'inertia/DXCG' (DXCG: bodyPositionOfCmWrtMrc_X, ft): y = expr */
 	s->inertia_DXCG_y = ((0.01 * inertia_DXCG_in_y[0]) * (35.0 - inertia_DXCG_in_y[1]));
 	/* Mux 'control_out': y = [u1; u2; ...] */
 	const double control_out_y[4] = {
@@ -3730,13 +3730,13 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 	s->surfaces_y2 = law_y[1];
 	s->surfaces_y3 = law_y[2];
 	s->surfaces_y4 = law_y[3];
-	/* Fcn 'aero/del': y = expr */
+	/* Fcn 'aero/del' (del: del, nd): y = expr */
 	const double aero_del_y = (s->surfaces_y1 / 25.0);
-	/* Fcn 'aero/dail': y = expr */
+	/* Fcn 'aero/dail' (dail: dail, nd): y = expr */
 	const double aero_dail_y = (s->surfaces_y2 / 20.0);
-	/* Fcn 'aero/drdr': y = expr */
+	/* Fcn 'aero/drdr' (drdr: drdr, nd): y = expr */
 	const double aero_drdr_y = (s->surfaces_y3 / 30.0);
-	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cxt' (cxt: CX0, nd): y = f(u1, ..., u_dims) */
 	const double aero_cxt_y = brt_lut_lin2(s->surfaces_y1, s->alpha_deg_y,
 	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cy0_in': y = [u1; u2; ...] */
@@ -3745,7 +3745,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		aero_dail_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cy0': y = expr */
+	/* Fcn 'aero/cy0' (cy0: CY0, nd): y = expr */
 	const double aero_cy0_y = ((((-0.02) * aero_cy0_in_y[0]) + (0.021 * aero_cy0_in_y[1]))
 	    + (0.086 * aero_cy0_in_y[2]));
 	/* Mux 'aero/cz1_in': y = [u1; u2; ...] */
@@ -3755,10 +3755,10 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->aero_rtd_y,
 		aero_del_y
 	};
-	/* Fcn 'aero/cz1': y = expr */
+	/* Fcn 'aero/cz1' (cz1: CZ1, nd): y = expr */
 	const double aero_cz1_y = ((aero_cz1_in_y[0] * (1.0 + (-pow((aero_cz1_in_y[1] / aero_cz1_in_y[2]), 2.0))))
 	    + ((-0.19) * aero_cz1_in_y[3]));
-	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cmt' (cmt: Cm0, nd): y = f(u1, ..., u_dims) */
 	s->aero_cmt_y = brt_lut_lin2(s->surfaces_y1, s->alpha_deg_y,
 	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cl1_in': y = [u1; u2; ...] */
@@ -3769,7 +3769,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->aero_dcldr_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cl1': y = expr */
+	/* Fcn 'aero/cl1' (cl1: Cl1, nd): y = expr */
 	s->aero_cl1_y = ((aero_cl1_in_y[0] + (aero_cl1_in_y[1] * aero_cl1_in_y[2]))
 	    + (aero_cl1_in_y[3] * aero_cl1_in_y[4]));
 	/* Mux 'aero/cn1_in': y = [u1; u2; ...] */
@@ -3780,7 +3780,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->aero_dcndr_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cn1': y = expr */
+	/* Fcn 'aero/cn1' (cn1: Cn, nd): y = expr */
 	s->aero_cn1_y = ((aero_cn1_in_y[0] + (aero_cn1_in_y[1] * aero_cn1_in_y[2]))
 	    + (aero_cn1_in_y[3] * aero_cn1_in_y[4]));
 	/* Mux 'aero/cx_in': y = [u1; u2; ...] */
@@ -3789,7 +3789,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->aero_cq2v_y,
 		s->aero_cxq_y
 	};
-	/* Fcn 'aero/cx': y = expr */
+	/* Fcn 'aero/cx' (cx: aeroBodyForceCoefficient_X, nd): y = expr */
 	s->aero_cx_y = (aero_cx_in_y[0] + (aero_cx_in_y[1] * aero_cx_in_y[2]));
 	/* Mux 'aero/cy_in': y = [u1; u2; ...] */
 	const double aero_cy_in_y[6] = {
@@ -3800,7 +3800,7 @@ f16_derivs_2(double t, const f16_States *xm, const f16_States *x,
 		s->aero_cyr_y,
 		s->rates_y3
 	};
-	/* Fcn 'aero/cy': y = expr */
+	/* Fcn 'aero/cy' (cy: aeroBodyForceCoefficient_Y, nd): y = expr */
 	s->aero_cy_y = (aero_cy_in_y[0]
 	    + (aero_cy_in_y[1] * ((aero_cy_in_y[2] * aero_cy_in_y[3]) + (aero_cy_in_y[4] * aero_cy_in_y[5]))));
 	/* Mux 'aero/cz_in': y = [u1; u2; ...] */
@@ -3819,7 +3819,7 @@ f16_derivs_3(double t, const f16_States *xm, const f16_States *x,
 	(void)xm;
 	(void)u;
 	(void)p;
-	/* Fcn 'aero/cz': y = expr */
+	/* Fcn 'aero/cz' (cz: aeroBodyForceCoefficient_Z, nd): y = expr */
 	const double aero_cz_y = (s->aero_cz_in_y[0]
 	    + (s->aero_cz_in_y[1] * s->aero_cz_in_y[2]));
 	/* Mux 'aero/cl_in': y = [u1; u2; ...] */
@@ -3831,7 +3831,7 @@ f16_derivs_3(double t, const f16_States *xm, const f16_States *x,
 		s->aero_clr_y,
 		s->rates_y3
 	};
-	/* Fcn 'aero/cl': y = expr */
+	/* Fcn 'aero/cl' (cl: aeroBodyMomentCoefficient_Roll, nd): y = expr */
 	const double aero_cl_y = (aero_cl_in_y[0]
 	    + (aero_cl_in_y[1] * ((aero_cl_in_y[2] * aero_cl_in_y[3]) + (aero_cl_in_y[4] * aero_cl_in_y[5]))));
 	/* Mux 'aero/cm_in': y = [u1; u2; ...] */
@@ -3840,7 +3840,7 @@ f16_derivs_3(double t, const f16_States *xm, const f16_States *x,
 		s->aero_cq2v_y,
 		s->aero_cmq_y
 	};
-	/* Fcn 'aero/cm': y = expr */
+	/* Fcn 'aero/cm' (cm: aeroBodyMomentCoefficient_Pitch, nd): y = expr */
 	const double aero_cm_y = (aero_cm_in_y[0]
 	    + (aero_cm_in_y[1] * aero_cm_in_y[2]));
 	/* Mux 'aero/cn_in': y = [u1; u2; ...] */
@@ -3852,7 +3852,7 @@ f16_derivs_3(double t, const f16_States *xm, const f16_States *x,
 		s->aero_cnr_y,
 		s->rates_y3
 	};
-	/* Fcn 'aero/cn': y = expr */
+	/* Fcn 'aero/cn' (cn: aeroBodyMomentCoefficient_Yaw, nd): y = expr */
 	const double aero_cn_y = (aero_cn_in_y[0]
 	    + (aero_cn_in_y[1] * ((aero_cn_in_y[2] * aero_cn_in_y[3]) + (aero_cn_in_y[4] * aero_cn_in_y[5]))));
 	/* Mux 'prop/FEX_fcn_in': y = [u1; u2; ...] */
@@ -3862,7 +3862,7 @@ f16_derivs_3(double t, const f16_States *xm, const f16_States *x,
 		s->prop_MIL_PWR_y,
 		s->prop_T_MAX_y
 	};
-	/* Fcn 'prop/FEX_fcn': y = expr */
+	/* Fcn 'prop/FEX_fcn' (FEX: thrustBodyForce_X, lbf): y = expr */
 	const double prop_FEX_fcn_y = (prop_FEX_fcn_in_y[0]
 	    + (((prop_FEX_fcn_in_y[1] - prop_FEX_fcn_in_y[2]) * (prop_FEX_fcn_in_y[3] - prop_FEX_fcn_in_y[0])) / (100.0 - prop_FEX_fcn_in_y[2])));
 	/* Mux 'prop/FEX_fcn_2_in': y = [u1; u2; ...] */

@@ -843,40 +843,40 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	s->throttle_trim_y = p->throttle_trim_value;
 	/* Constant 'long_stk_trim': y = value */
 	s->long_stk_trim_y = p->long_stk_trim_value;
-	/* Constant 'inertia/CBAR': y = value */
+	/* Constant 'inertia/CBAR' (CBAR: referenceWingChord, ft): y = value */
 	s->inertia_CBAR_y = 11.32;
-	/* Constant 'inertia/XIXX': y = value */
+	/* Constant 'inertia/XIXX' (XIXX: bodyMomentOfInertia_Roll, slugft2): y = value */
 	s->inertia_XIXX_y = 9496.0;
-	/* Constant 'inertia/XIYY': y = value */
+	/* Constant 'inertia/XIYY' (XIYY: bodyMomentOfInertia_Pitch, slugft2): y = value */
 	s->inertia_XIYY_y = 55814.0;
-	/* Constant 'inertia/XIZZ': y = value */
+	/* Constant 'inertia/XIZZ' (XIZZ: bodyMomentOfInertia_Yaw, slugft2): y = value */
 	s->inertia_XIZZ_y = 63100.0;
-	/* Constant 'inertia/XIZX': y = value */
+	/* Constant 'inertia/XIZX' (XIZX: bodyProductOfInertia_ZX, slugft2): y = value */
 	s->inertia_XIZX_y = 982.0;
-	/* Constant 'inertia/XIXY': y = value */
+	/* Constant 'inertia/XIXY' (XIXY: bodyProductOfInertia_XY, slugft2): y = value */
 	s->inertia_XIXY_y = 0.0;
-	/* Constant 'inertia/XIYZ': y = value */
+	/* Constant 'inertia/XIYZ' (XIYZ: bodyProductOfInertia_YZ, slugft2): y = value */
 	s->inertia_XIYZ_y = 0.0;
-	/* Constant 'inertia/XMASS': y = value */
+	/* Constant 'inertia/XMASS' (XMASS: totalMass, slug): y = value */
 	s->inertia_XMASS_y = 637.1595;
 	/* Product 'weight': y = u1 op1 u2 op2 ... */
 	s->weight_y[0] = s->inertia_XMASS_y * gravity_body_y[0];
 	s->weight_y[1] = s->inertia_XMASS_y * gravity_body_y[1];
 	s->weight_y[2] = s->inertia_XMASS_y * gravity_body_y[2];
-	/* Constant 'inertia/DYCG': y = value */
+	/* Constant 'inertia/DYCG' (DYCG: bodyPositionOfCmWrtMrc_Y, ft): y = value */
 	s->inertia_DYCG_y = 0.0;
-	/* Constant 'inertia/DZCG': y = value */
+	/* Constant 'inertia/DZCG' (DZCG: bodyPositionOfCmWrtMrc_Z, ft): y = value */
 	s->inertia_DZCG_y = 0.0;
-	/* Saturation 'control/throttle_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
 	const double control_throttle_limited_y = fmin(fmax(pilotControl_throttle_y, 0.0),
 	    1.0);
-	/* Saturation 'control/longStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
 	const double control_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
 	    1.0);
-	/* Saturation 'control/latStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
 	const double control_latStk_limited_y = fmin(fmax(pilotControl_lat_y, (-1.0)),
 	    1.0);
-	/* Saturation 'control/pedal_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
 	const double control_pedal_limited_y = fmin(fmax(pilotControl_yaw_y, (-1.0)),
 	    1.0);
 	/* Mux 'control/fsasOn_in': y = [u1; u2; ...] */
@@ -884,17 +884,17 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		sas_on_y,
 		s->ap_on_y
 	};
-	/* Fcn 'control/fsasOn': y = expr */
+	/* Fcn 'control/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
 	const double control_fsasOn_y = (control_fsasOn_in_y[0]
 	    + control_fsasOn_in_y[1]);
-	/* Constant 'control/thetaCmdAltErrGain': y = value */
+	/* Constant 'control/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
 	const double control_thetaCmdAltErrGain_y = (-0.05);
 	/* Mux 'control/altErr_in': y = [u1; u2; ...] */
 	const double control_altErr_in_y[2] = {
 		s->height_y,
 		alt_cmd_y
 	};
-	/* Fcn 'control/altErr': y = expr */
+	/* Fcn 'control/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
 	const double control_altErr_y = (control_altErr_in_y[0]
 	    - control_altErr_in_y[1]);
 	/* Mux 'control/deltaThetaCmd_value_in': y = [u1; u2; ...] */
@@ -902,7 +902,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_altErr_y,
 		control_thetaCmdAltErrGain_y
 	};
-	/* Fcn 'control/deltaThetaCmd_value': y = expr */
+	/* Fcn 'control/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
 	const double control_deltaThetaCmd_value_y = (control_deltaThetaCmd_value_in_y[0] * control_deltaThetaCmd_value_in_y[1]);
 	/* Saturation 'control/deltaThetaCmd': y = min(max(u, lower), upper) */
 	const double control_deltaThetaCmd_y = fmin(fmax(control_deltaThetaCmd_value_y, (-5.0)),
@@ -912,19 +912,19 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->beta_deg_y,
 		s->attitude_y3
 	};
-	/* Fcn 'control/chiEst': y = expr */
+	/* Fcn 'control/chiEst' (chiEst: trackAngleEst, deg): y = expr */
 	const double control_chiEst_y = (control_chiEst_in_y[0]
 	    + control_chiEst_in_y[1]);
-	/* Constant 'control/chiCmdYErrGain': y = value */
+	/* Constant 'control/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
 	const double control_chiCmdYErrGain_y = (-0.01);
-	/* Constant 'control/phiCmdChiErrGain': y = value */
+	/* Constant 'control/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
 	const double control_phiCmdChiErrGain_y = (-10.0);
 	/* Mux 'control/deltaChiCmd_value_in': y = [u1; u2; ...] */
 	const double control_deltaChiCmd_value_in_y[2] = {
 		control_chiCmdYErrGain_y,
 		lat_offset_y
 	};
-	/* Fcn 'control/deltaChiCmd_value': y = expr */
+	/* Fcn 'control/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
 	const double control_deltaChiCmd_value_y = (control_deltaChiCmd_value_in_y[0] * control_deltaChiCmd_value_in_y[1]);
 	/* Saturation 'control/deltaChiCmd': y = min(max(u, lower), upper) */
 	const double control_deltaChiCmd_y = fmin(fmax(control_deltaChiCmd_value_y, (-30.0)),
@@ -934,7 +934,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_deltaChiCmd_y,
 		course_cmd_y
 	};
-	/* Fcn 'control/chiCmd': y = expr */
+	/* Fcn 'control/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
 	const double control_chiCmd_y = (control_chiCmd_in_y[0]
 	    + control_chiCmd_in_y[1]);
 	/* Mux 'control/chiErrUnwrapped_in': y = [u1; u2; ...] */
@@ -942,10 +942,10 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_chiEst_y,
 		control_chiCmd_y
 	};
-	/* Fcn 'control/chiErrUnwrapped': y = expr */
+	/* Fcn 'control/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
 	const double control_chiErrUnwrapped_y = (control_chiErrUnwrapped_in_y[0]
 	    - control_chiErrUnwrapped_in_y[1]);
-	/* Fcn 'control/chiErr_fcn': y = expr */
+	/* Fcn 'control/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
 	const double control_chiErr_fcn_y = (control_chiErrUnwrapped_y + 360.0);
 	/* Fcn 'control/chiErr_fcn_2': y = expr */
 	const double control_chiErr_fcn_2_y = (control_chiErrUnwrapped_y
@@ -973,26 +973,26 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_phiCmdChiErrGain_y,
 		control_chiErr_y
 	};
-	/* Fcn 'control/phiCmd_value': y = expr */
+	/* Fcn 'control/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
 	const double control_phiCmd_value_y = (control_phiCmd_value_in_y[0] * control_phiCmd_value_in_y[1]);
 	/* Saturation 'control/phiCmd': y = min(max(u, lower), upper) */
 	const double control_phiCmd_y = fmin(fmax(control_phiCmd_value_y, (-30.0)),
 	    30.0);
-	/* Constant 'control/trimmedAlpha': y = value */
+	/* Constant 'control/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
 	const double control_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'control/trimmedTheta': y = value */
+	/* Constant 'control/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
 	const double control_trimmedTheta_y = 2.653813535191715;
 	/* Mux 'control/thetaCmd_in': y = [u1; u2; ...] */
 	const double control_thetaCmd_in_y[2] = {
 		control_deltaThetaCmd_y,
 		control_trimmedTheta_y
 	};
-	/* Fcn 'control/thetaCmd': y = expr */
+	/* Fcn 'control/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
 	const double control_thetaCmd_y = (control_thetaCmd_in_y[0]
 	    + control_thetaCmd_in_y[1]);
-	/* Constant 'control/trimmedKEAS': y = value */
+	/* Constant 'control/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
 	const double control_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'control/keasCmdSw_const': y = value */
+	/* Constant 'control/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
 	const double control_keasCmdSw_const_y = 0.5;
 	/* RelationalOperator 'control/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double control_keasCmdSw_gt_y = (s->ap_on_y > control_keasCmdSw_const_y
@@ -1000,7 +1000,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/keasCmdSw': y = criteria ? u1 : u3 */
 	const double control_keasCmdSw_y = (control_keasCmdSw_gt_y != 0.0
 	    ? s->keas_cmd_y : control_trimmedKEAS_y);
-	/* Constant 'control/thetaCmdSw_const': y = value */
+	/* Constant 'control/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
 	const double control_thetaCmdSw_const_y = 0.5;
 	/* RelationalOperator 'control/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double control_thetaCmdSw_gt_y = (s->ap_on_y > control_thetaCmdSw_const_y
@@ -1008,7 +1008,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/thetaCmdSw': y = criteria ? u1 : u3 */
 	const double control_thetaCmdSw_y = (control_thetaCmdSw_gt_y != 0.0
 	    ? control_thetaCmd_y : control_trimmedTheta_y);
-	/* Constant 'control/phiCmdSw_const': y = value */
+	/* Constant 'control/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
 	const double control_phiCmdSw_const_y = 0.0;
 	/* Constant 'control/phiCmdSw_const_2': y = value */
 	const double control_phiCmdSw_const_2_y = 0.5;
@@ -1018,44 +1018,44 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/phiCmdSw': y = criteria ? u1 : u3 */
 	const double control_phiCmdSw_y = (control_phiCmdSw_gt_y != 0.0
 	    ? control_phiCmd_y : control_phiCmdSw_const_y);
-	/* Constant 'control/longLQR11': y = value */
+	/* Constant 'control/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
 	const double control_longLQR11_y = (-0.063009074230494);
-	/* Constant 'control/longLQR12': y = value */
+	/* Constant 'control/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
 	const double control_longLQR12_y = 0.113230403179271;
-	/* Constant 'control/longLQR13': y = value */
+	/* Constant 'control/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
 	const double control_longLQR13_y = 10.113432224566077;
-	/* Constant 'control/longLQR14': y = value */
+	/* Constant 'control/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
 	const double control_longLQR14_y = 3.154983341632913;
-	/* Constant 'control/longLQR21': y = value */
+	/* Constant 'control/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
 	const double control_longLQR21_y = 0.997260602961658;
-	/* Constant 'control/longLQR22': y = value */
+	/* Constant 'control/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
 	const double control_longLQR22_y = (-0.025467711176391);
-	/* Constant 'control/longLQR23': y = value */
+	/* Constant 'control/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
 	const double control_longLQR23_y = 1.213308488207827;
-	/* Constant 'control/longLQR24': y = value */
+	/* Constant 'control/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
 	const double control_longLQR24_y = 0.208744369535208;
-	/* Constant 'control/latdLQR11': y = value */
+	/* Constant 'control/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
 	const double control_latdLQR11_y = 3.07804394151577;
-	/* Constant 'control/latdLQR12': y = value */
+	/* Constant 'control/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
 	const double control_latdLQR12_y = 0.032365863044163;
-	/* Constant 'control/latdLQR13': y = value */
+	/* Constant 'control/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
 	const double control_latdLQR13_y = 4.557858908828332;
-	/* Constant 'control/latdLQR14': y = value */
+	/* Constant 'control/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
 	const double control_latdLQR14_y = 0.589443156647647;
-	/* Constant 'control/latdLQR21': y = value */
+	/* Constant 'control/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
 	const double control_latdLQR21_y = (-0.70581745275452);
-	/* Constant 'control/latdLQR22': y = value */
+	/* Constant 'control/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
 	const double control_latdLQR22_y = (-0.256362860634868);
-	/* Constant 'control/latdLQR23': y = value */
+	/* Constant 'control/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
 	const double control_latdLQR23_y = (-1.073666149713151);
-	/* Constant 'control/latdLQR24': y = value */
+	/* Constant 'control/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
 	const double control_latdLQR24_y = 0.822114635953878;
 	/* Mux 'control/deltaVequiv_in': y = [u1; u2; ...] */
 	const double control_deltaVequiv_in_y[2] = {
 		s->keas_y,
 		control_keasCmdSw_y
 	};
-	/* Fcn 'control/deltaVequiv': y = expr */
+	/* Fcn 'control/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
 	const double control_deltaVequiv_y = (control_deltaVequiv_in_y[0]
 	    - control_deltaVequiv_in_y[1]);
 	/* Mux 'control/deltaAlpha_in': y = [u1; u2; ...] */
@@ -1063,7 +1063,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->alpha_deg_y,
 		control_trimmedAlpha_y
 	};
-	/* Fcn 'control/deltaAlpha': y = expr */
+	/* Fcn 'control/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
 	const double control_deltaAlpha_y = (control_deltaAlpha_in_y[0]
 	    - control_deltaAlpha_in_y[1]);
 	/* Mux 'control/deltaPhi_in': y = [u1; u2; ...] */
@@ -1071,7 +1071,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->attitude_y1,
 		control_phiCmdSw_y
 	};
-	/* Fcn 'control/deltaPhi': y = expr */
+	/* Fcn 'control/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
 	const double control_deltaPhi_y = (control_deltaPhi_in_y[0]
 	    - control_deltaPhi_in_y[1]);
 	/* Mux 'control/deltaTheta_in': y = [u1; u2; ...] */
@@ -1079,7 +1079,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->attitude_y2,
 		control_thetaCmdSw_y
 	};
-	/* Fcn 'control/deltaTheta': y = expr */
+	/* Fcn 'control/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
 	const double control_deltaTheta_y = (control_deltaTheta_in_y[0]
 	    - control_deltaTheta_in_y[1]);
 	/* Mux 'control/longLQR_in': y = [u1; u2; ...] */
@@ -1093,7 +1093,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_longLQR14_y,
 		control_deltaTheta_y
 	};
-	/* Fcn 'control/longLQR': y = expr */
+	/* Fcn 'control/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
 	const double control_longLQR_y = (-((((control_longLQR_in_y[0] * control_longLQR_in_y[1]) + (control_longLQR_in_y[2] * control_longLQR_in_y[3])) + (control_longLQR_in_y[4] * control_longLQR_in_y[5])) + (control_longLQR_in_y[6] * control_longLQR_in_y[7])));
 	/* Mux 'control/throttleLQR_in': y = [u1; u2; ...] */
 	const double control_throttleLQR_in_y[8] = {
@@ -1106,7 +1106,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_longLQR24_y,
 		control_deltaTheta_y
 	};
-	/* Fcn 'control/throttleLQR': y = expr */
+	/* Fcn 'control/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
 	const double control_throttleLQR_y = (-((((control_throttleLQR_in_y[0] * control_throttleLQR_in_y[1]) + (control_throttleLQR_in_y[2] * control_throttleLQR_in_y[3])) + (control_throttleLQR_in_y[4] * control_throttleLQR_in_y[5])) + (control_throttleLQR_in_y[6] * control_throttleLQR_in_y[7])));
 	/* Mux 'control/latLQR_in': y = [u1; u2; ...] */
 	const double control_latLQR_in_y[8] = {
@@ -1119,7 +1119,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_latdLQR14_y,
 		s->rates_y3
 	};
-	/* Fcn 'control/latLQR': y = expr */
+	/* Fcn 'control/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
 	const double control_latLQR_y = (-((((control_latLQR_in_y[0] * control_latLQR_in_y[1]) + (control_latLQR_in_y[2] * control_latLQR_in_y[3])) + (control_latLQR_in_y[4] * control_latLQR_in_y[5])) + (control_latLQR_in_y[6] * control_latLQR_in_y[7])));
 	/* Mux 'control/dirLQR_in': y = [u1; u2; ...] */
 	const double control_dirLQR_in_y[8] = {
@@ -1132,9 +1132,9 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_latdLQR24_y,
 		s->rates_y3
 	};
-	/* Fcn 'control/dirLQR': y = expr */
+	/* Fcn 'control/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
 	const double control_dirLQR_y = (-((((control_dirLQR_in_y[0] * control_dirLQR_in_y[1]) + (control_dirLQR_in_y[2] * control_dirLQR_in_y[3])) + (control_dirLQR_in_y[4] * control_dirLQR_in_y[5])) + (control_dirLQR_in_y[6] * control_dirLQR_in_y[7])));
-	/* Constant 'control/longLQRsw_const': y = value */
+	/* Constant 'control/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
 	const double control_longLQRsw_const_y = 0.0;
 	/* Constant 'control/longLQRsw_const_2': y = value */
 	const double control_longLQRsw_const_2_y = 0.5;
@@ -1144,7 +1144,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/longLQRsw': y = criteria ? u1 : u3 */
 	const double control_longLQRsw_y = (control_longLQRsw_gt_y != 0.0
 	    ? control_longLQR_y : control_longLQRsw_const_y);
-	/* Constant 'control/throttleLQRsw_const': y = value */
+	/* Constant 'control/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
 	const double control_throttleLQRsw_const_y = 0.0;
 	/* Constant 'control/throttleLQRsw_const_2': y = value */
 	const double control_throttleLQRsw_const_2_y = 0.5;
@@ -1154,7 +1154,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/throttleLQRsw': y = criteria ? u1 : u3 */
 	const double control_throttleLQRsw_y = (control_throttleLQRsw_gt_y != 0.0
 	    ? control_throttleLQR_y : control_throttleLQRsw_const_y);
-	/* Constant 'control/latLQRsw_const': y = value */
+	/* Constant 'control/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
 	const double control_latLQRsw_const_y = 0.0;
 	/* Constant 'control/latLQRsw_const_2': y = value */
 	const double control_latLQRsw_const_2_y = 0.5;
@@ -1164,7 +1164,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/latLQRsw': y = criteria ? u1 : u3 */
 	const double control_latLQRsw_y = (control_latLQRsw_gt_y != 0.0
 	    ? control_latLQR_y : control_latLQRsw_const_y);
-	/* Constant 'control/dirLQRsw_const': y = value */
+	/* Constant 'control/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
 	const double control_dirLQRsw_const_y = 0.0;
 	/* Constant 'control/dirLQRsw_const_2': y = value */
 	const double control_dirLQRsw_const_2_y = 0.5;
@@ -1174,7 +1174,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/dirLQRsw': y = criteria ? u1 : u3 */
 	const double control_dirLQRsw_y = (control_dirLQRsw_gt_y != 0.0
 	    ? control_dirLQR_y : control_dirLQRsw_const_y);
-	/* Constant 'control/longStkSw_const': y = value */
+	/* Constant 'control/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
 	const double control_longStkSw_const_y = 0.0;
 	/* Constant 'control/longStkSw_const_2': y = value */
 	const double control_longStkSw_const_2_y = 0.5;
@@ -1184,7 +1184,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/longStkSw': y = criteria ? u1 : u3 */
 	const double control_longStkSw_y = (control_longStkSw_lt_y != 0.0
 	    ? control_longStk_limited_y : control_longStkSw_const_y);
-	/* Constant 'control/throttleSw_const': y = value */
+	/* Constant 'control/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
 	const double control_throttleSw_const_y = 0.0;
 	/* Constant 'control/throttleSw_const_2': y = value */
 	const double control_throttleSw_const_2_y = 0.5;
@@ -1194,7 +1194,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/throttleSw': y = criteria ? u1 : u3 */
 	const double control_throttleSw_y = (control_throttleSw_lt_y != 0.0
 	    ? control_throttle_limited_y : control_throttleSw_const_y);
-	/* Constant 'control/latStkSw_const': y = value */
+	/* Constant 'control/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
 	const double control_latStkSw_const_y = 0.0;
 	/* Constant 'control/latStkSw_const_2': y = value */
 	const double control_latStkSw_const_2_y = 0.5;
@@ -1204,7 +1204,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'control/latStkSw': y = criteria ? u1 : u3 */
 	const double control_latStkSw_y = (control_latStkSw_lt_y != 0.0
 	    ? control_latStk_limited_y : control_latStkSw_const_y);
-	/* Constant 'control/pedalSw_const': y = value */
+	/* Constant 'control/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
 	const double control_pedalSw_const_y = 0.0;
 	/* Constant 'control/pedalSw_const_2': y = value */
 	const double control_pedalSw_const_2_y = 0.5;
@@ -1220,7 +1220,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_longStkSw_y,
 		control_longLQRsw_y
 	};
-	/* Fcn 'control/totLongStk_value': y = expr */
+	/* Fcn 'control/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
 	const double control_totLongStk_value_y = ((control_totLongStk_value_in_y[0] + control_totLongStk_value_in_y[1])
 	    + control_totLongStk_value_in_y[2]);
 	/* Saturation 'control/totLongStk': y = min(max(u, lower), upper) */
@@ -1231,7 +1231,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_latStkSw_y,
 		control_latLQRsw_y
 	};
-	/* Fcn 'control/totLatStk_value': y = expr */
+	/* Fcn 'control/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
 	const double control_totLatStk_value_y = (control_totLatStk_value_in_y[0]
 	    + control_totLatStk_value_in_y[1]);
 	/* Saturation 'control/totLatStk': y = min(max(u, lower), upper) */
@@ -1242,7 +1242,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_pedalSw_y,
 		control_dirLQRsw_y
 	};
-	/* Fcn 'control/totPedal_value': y = expr */
+	/* Fcn 'control/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
 	const double control_totPedal_value_y = (control_totPedal_value_in_y[0]
 	    + control_totPedal_value_in_y[1]);
 	/* Saturation 'control/totPedal': y = min(max(u, lower), upper) */
@@ -1254,36 +1254,36 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		control_throttleSw_y,
 		control_throttleLQRsw_y
 	};
-	/* Fcn 'control/totThrottle_value': y = expr */
+	/* Fcn 'control/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
 	const double control_totThrottle_value_y = ((control_totThrottle_value_in_y[0] + control_totThrottle_value_in_y[1])
 	    + control_totThrottle_value_in_y[2]);
 	/* Saturation 'control/totThrottle': y = min(max(u, lower), upper) */
 	const double control_totThrottle_y = fmin(fmax(control_totThrottle_value_y, 0.0),
 	    1.0);
-	/* Fcn 'control/el': y = expr */
+	/* Fcn 'control/el' (el: elevatorDeflection, deg): y = expr */
 	s->control_el_y = ((-25.0) * control_totLongStk_y);
-	/* Fcn 'control/ail': y = expr */
+	/* Fcn 'control/ail' (ail: aileronDeflection, deg): y = expr */
 	s->control_ail_y = ((-21.5) * control_totLatStk_y);
 	/* Mux 'control/rdr_in': y = [u1; u2; ...] */
 	const double control_rdr_in_y[2] = {
 		control_totPedal_y,
 		s->control_ail_y
 	};
-	/* Fcn 'control/rdr': y = expr */
+	/* Fcn 'control/rdr' (rdr: rudderDeflection, deg): y = expr */
 	s->control_rdr_y = (((-30.0) * control_rdr_in_y[0])
 	    + (0.008 * control_rdr_in_y[1]));
-	/* Fcn 'control/PWR': y = expr */
+	/* Fcn 'control/PWR' (PWR: powerLeverAngle, pct): y = expr */
 	s->control_PWR_y = (100.0 * control_totThrottle_y);
-	/* Saturation 'guidance/throttle_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
 	s->guidance_throttle_limited_y = fmin(fmax(pilotControl_throttle_y, 0.0),
 	    1.0);
-	/* Saturation 'guidance/longStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
 	s->guidance_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
 	    1.0);
-	/* Saturation 'guidance/latStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
 	s->guidance_latStk_limited_y = fmin(fmax(pilotControl_lat_y, (-1.0)),
 	    1.0);
-	/* Saturation 'guidance/pedal_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
 	s->guidance_pedal_limited_y = fmin(fmax(pilotControl_yaw_y, (-1.0)),
 	    1.0);
 	/* Mux 'guidance/fsasOn_in': y = [u1; u2; ...] */
@@ -1291,17 +1291,17 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		sas_on_y,
 		s->ap_on_y
 	};
-	/* Fcn 'guidance/fsasOn': y = expr */
+	/* Fcn 'guidance/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
 	s->guidance_fsasOn_y = (guidance_fsasOn_in_y[0]
 	    + guidance_fsasOn_in_y[1]);
-	/* Constant 'guidance/thetaCmdAltErrGain': y = value */
+	/* Constant 'guidance/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
 	const double guidance_thetaCmdAltErrGain_y = (-0.05);
 	/* Mux 'guidance/altErr_in': y = [u1; u2; ...] */
 	const double guidance_altErr_in_y[2] = {
 		s->height_y,
 		alt_cmd_y
 	};
-	/* Fcn 'guidance/altErr': y = expr */
+	/* Fcn 'guidance/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
 	const double guidance_altErr_y = (guidance_altErr_in_y[0]
 	    - guidance_altErr_in_y[1]);
 	/* Mux 'guidance/deltaThetaCmd_value_in': y = [u1; u2; ...] */
@@ -1309,14 +1309,14 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_altErr_y,
 		guidance_thetaCmdAltErrGain_y
 	};
-	/* Fcn 'guidance/deltaThetaCmd_value': y = expr */
+	/* Fcn 'guidance/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
 	const double guidance_deltaThetaCmd_value_y = (guidance_deltaThetaCmd_value_in_y[0] * guidance_deltaThetaCmd_value_in_y[1]);
 	/* Saturation 'guidance/deltaThetaCmd': y = min(max(u, lower), upper) */
 	s->guidance_deltaThetaCmd_y = fmin(fmax(guidance_deltaThetaCmd_value_y, (-5.0)),
 	    5.0);
-	/* Constant 'guidance/deg_to_ft': y = value */
+	/* Constant 'guidance/deg_to_ft' (deg_to_ft: deg_to_ft, ft_d): y = value */
 	const double guidance_deg_to_ft_y = 364567.2;
-	/* Constant 'guidance/circleRadius_ft': y = value */
+	/* Constant 'guidance/circleRadius_ft' (circleRadius_ft: circleRadius_ft, ft): y = value */
 	s->guidance_circleRadius_ft_y = 18228.36;
 	/* Mux 'guidance/latOffsetPolar_in': y = [u1; u2; ...] */
 	const double guidance_latOffsetPolar_in_y[3] = {
@@ -1324,12 +1324,12 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->latitude_in_deg_y,
 		s->guidance_circleRadius_ft_y
 	};
-	/* Fcn 'guidance/latOffsetPolar': y = expr */
+	/* Fcn 'guidance/latOffsetPolar' (latOffsetPolar: lateralDeviationErrorPolar, ft): y = expr */
 	s->guidance_latOffsetPolar_y = ((guidance_latOffsetPolar_in_y[0] * (90.0 - guidance_latOffsetPolar_in_y[1]))
 	    - guidance_latOffsetPolar_in_y[2]);
-	/* Constant 'guidance/baseChiCmdPolar': y = value */
+	/* Constant 'guidance/baseChiCmdPolar' (baseChiCmdPolar: trueBaseCourseCommandPolar, deg): y = value */
 	s->guidance_baseChiCmdPolar_y = 90.0;
-	/* Fcn 'guidance/degEFromTgt_fcn': y = expr */
+	/* Fcn 'guidance/degEFromTgt_fcn' (degEFromTgt: degEFromTgt, deg): y = expr */
 	const double guidance_degEFromTgt_fcn_y = (s->longitude_in_deg_y
 	    + 180.0);
 	/* Fcn 'guidance/degEFromTgt_fcn_2': y = expr */
@@ -1348,7 +1348,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		s->latitude_in_deg_y,
 		guidance_deg_to_ft_y
 	};
-	/* Fcn 'guidance/ownshipN_ft': y = expr */
+	/* Fcn 'guidance/ownshipN_ft' (ownshipN_ft: ftNFromTgt, ft): y = expr */
 	s->guidance_ownshipN_ft_y = (guidance_ownshipN_ft_in_y[0] * guidance_ownshipN_ft_in_y[1]);
 	/* Mux 'guidance/ownshipE_ft_in': y = [u1; u2; ...] */
 	const double guidance_ownshipE_ft_in_y[3] = {
@@ -1356,7 +1356,7 @@ f16_rank0_outputs_1(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_deg_to_ft_y,
 		s->latitude_in_deg_y
 	};
-	/* Fcn 'guidance/ownshipE_ft': y = expr */
+	/* Fcn 'guidance/ownshipE_ft' (ownshipE_ft: ftEFromTgt, ft): y = expr */
 	s->guidance_ownshipE_ft_y = ((guidance_ownshipE_ft_in_y[0] * guidance_ownshipE_ft_in_y[1]) * cos(((guidance_ownshipE_ft_in_y[2] * 3.14159265) / 180.0)));
 	/* Mux 'guidance/ftFromTgt_in': y = [u1; u2; ...] */
 	s->guidance_ftFromTgt_in_y[0] = s->guidance_ownshipE_ft_y;
@@ -1371,7 +1371,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	(void)t;
 	(void)x;
 	(void)u;
-	/* Fcn 'guidance/ftFromTgt': y = expr */
+	/* Fcn 'guidance/ftFromTgt' (ftFromTgt: radiusFromTgt, ft): y = expr */
 	const double guidance_ftFromTgt_y = pow(((s->guidance_ftFromTgt_in_y[0] * s->guidance_ftFromTgt_in_y[0]) + (s->guidance_ftFromTgt_in_y[1] * s->guidance_ftFromTgt_in_y[1])),
 	    0.5);
 	/* Mux 'guidance/baseChiCmdEquatorIDL_in': y = [u1; u2; ...] */
@@ -1379,17 +1379,17 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->guidance_ownshipN_ft_y,
 		s->guidance_ownshipE_ft_y
 	};
-	/* Fcn 'guidance/baseChiCmdEquatorIDL': y = expr */
+	/* Fcn 'guidance/baseChiCmdEquatorIDL' (baseChiCmdEquatorIDL: trueBaseCourseCommandEquatorIDL, deg): y = expr */
 	const double guidance_baseChiCmdEquatorIDL_y = ((atan2(guidance_baseChiCmdEquatorIDL_in_y[0], guidance_baseChiCmdEquatorIDL_in_y[1]) * (-180.0)) / 3.14159265);
 	/* Mux 'guidance/latOffsetEquatorIDL_in': y = [u1; u2; ...] */
 	const double guidance_latOffsetEquatorIDL_in_y[2] = {
 		guidance_ftFromTgt_y,
 		s->guidance_circleRadius_ft_y
 	};
-	/* Fcn 'guidance/latOffsetEquatorIDL': y = expr */
+	/* Fcn 'guidance/latOffsetEquatorIDL' (latOffsetEquatorIDL: lateralDeviationErrorEquatorIDL, ft): y = expr */
 	const double guidance_latOffsetEquatorIDL_y = (guidance_latOffsetEquatorIDL_in_y[0]
 	    - guidance_latOffsetEquatorIDL_in_y[1]);
-	/* Constant 'guidance/latOffset_const': y = value */
+	/* Constant 'guidance/latOffset_const' (latOffset: lateralDeviation, ft): y = value */
 	const double guidance_latOffset_const_y = 0.5;
 	/* RelationalOperator 'guidance/latOffset_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_latOffset_gt_y = (s->circle_pole_y > guidance_latOffset_const_y
@@ -1397,7 +1397,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/latOffset': y = criteria ? u1 : u3 */
 	const double guidance_latOffset_y = (guidance_latOffset_gt_y != 0.0
 	    ? s->guidance_latOffsetPolar_y : guidance_latOffsetEquatorIDL_y);
-	/* Constant 'guidance/baseChiCmd_const': y = value */
+	/* Constant 'guidance/baseChiCmd_const' (baseChiCmd: trueBaseCourseCommand, deg): y = value */
 	const double guidance_baseChiCmd_const_y = 0.5;
 	/* RelationalOperator 'guidance/baseChiCmd_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_baseChiCmd_gt_y = (s->circle_pole_y > guidance_baseChiCmd_const_y
@@ -1410,19 +1410,19 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->beta_deg_y,
 		s->attitude_y3
 	};
-	/* Fcn 'guidance/chiEst': y = expr */
+	/* Fcn 'guidance/chiEst' (chiEst: trackAngleEst, deg): y = expr */
 	const double guidance_chiEst_y = (guidance_chiEst_in_y[0]
 	    + guidance_chiEst_in_y[1]);
-	/* Constant 'guidance/chiCmdYErrGain': y = value */
+	/* Constant 'guidance/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
 	const double guidance_chiCmdYErrGain_y = (-0.01);
-	/* Constant 'guidance/phiCmdChiErrGain': y = value */
+	/* Constant 'guidance/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
 	const double guidance_phiCmdChiErrGain_y = (-10.0);
 	/* Mux 'guidance/deltaChiCmd_value_in': y = [u1; u2; ...] */
 	const double guidance_deltaChiCmd_value_in_y[2] = {
 		guidance_chiCmdYErrGain_y,
 		guidance_latOffset_y
 	};
-	/* Fcn 'guidance/deltaChiCmd_value': y = expr */
+	/* Fcn 'guidance/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
 	const double guidance_deltaChiCmd_value_y = (guidance_deltaChiCmd_value_in_y[0] * guidance_deltaChiCmd_value_in_y[1]);
 	/* Saturation 'guidance/deltaChiCmd': y = min(max(u, lower), upper) */
 	const double guidance_deltaChiCmd_y = fmin(fmax(guidance_deltaChiCmd_value_y, (-30.0)),
@@ -1432,7 +1432,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_deltaChiCmd_y,
 		guidance_baseChiCmd_y
 	};
-	/* Fcn 'guidance/chiCmd': y = expr */
+	/* Fcn 'guidance/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
 	const double guidance_chiCmd_y = (guidance_chiCmd_in_y[0]
 	    + guidance_chiCmd_in_y[1]);
 	/* Mux 'guidance/chiErrUnwrapped_in': y = [u1; u2; ...] */
@@ -1440,10 +1440,10 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_chiEst_y,
 		guidance_chiCmd_y
 	};
-	/* Fcn 'guidance/chiErrUnwrapped': y = expr */
+	/* Fcn 'guidance/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
 	const double guidance_chiErrUnwrapped_y = (guidance_chiErrUnwrapped_in_y[0]
 	    - guidance_chiErrUnwrapped_in_y[1]);
-	/* Fcn 'guidance/chiErr_fcn': y = expr */
+	/* Fcn 'guidance/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
 	const double guidance_chiErr_fcn_y = (guidance_chiErrUnwrapped_y
 	    + 360.0);
 	/* Fcn 'guidance/chiErr_fcn_2': y = expr */
@@ -1472,26 +1472,26 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_phiCmdChiErrGain_y,
 		guidance_chiErr_y
 	};
-	/* Fcn 'guidance/phiCmd_value': y = expr */
+	/* Fcn 'guidance/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
 	const double guidance_phiCmd_value_y = (guidance_phiCmd_value_in_y[0] * guidance_phiCmd_value_in_y[1]);
 	/* Saturation 'guidance/phiCmd': y = min(max(u, lower), upper) */
 	const double guidance_phiCmd_y = fmin(fmax(guidance_phiCmd_value_y, (-30.0)),
 	    30.0);
-	/* Constant 'guidance/trimmedAlpha': y = value */
+	/* Constant 'guidance/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
 	const double guidance_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'guidance/trimmedTheta': y = value */
+	/* Constant 'guidance/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
 	const double guidance_trimmedTheta_y = 2.653813535191715;
 	/* Mux 'guidance/thetaCmd_in': y = [u1; u2; ...] */
 	const double guidance_thetaCmd_in_y[2] = {
 		s->guidance_deltaThetaCmd_y,
 		guidance_trimmedTheta_y
 	};
-	/* Fcn 'guidance/thetaCmd': y = expr */
+	/* Fcn 'guidance/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
 	const double guidance_thetaCmd_y = (guidance_thetaCmd_in_y[0]
 	    + guidance_thetaCmd_in_y[1]);
-	/* Constant 'guidance/trimmedKEAS': y = value */
+	/* Constant 'guidance/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
 	const double guidance_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'guidance/keasCmdSw_const': y = value */
+	/* Constant 'guidance/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
 	const double guidance_keasCmdSw_const_y = 0.5;
 	/* RelationalOperator 'guidance/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_keasCmdSw_gt_y = (s->ap_on_y > guidance_keasCmdSw_const_y
@@ -1499,7 +1499,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/keasCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_keasCmdSw_y = (guidance_keasCmdSw_gt_y != 0.0
 	    ? s->keas_cmd_y : guidance_trimmedKEAS_y);
-	/* Constant 'guidance/thetaCmdSw_const': y = value */
+	/* Constant 'guidance/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
 	const double guidance_thetaCmdSw_const_y = 0.5;
 	/* RelationalOperator 'guidance/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_thetaCmdSw_gt_y = (s->ap_on_y > guidance_thetaCmdSw_const_y
@@ -1507,7 +1507,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/thetaCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_thetaCmdSw_y = (guidance_thetaCmdSw_gt_y != 0.0
 	    ? guidance_thetaCmd_y : guidance_trimmedTheta_y);
-	/* Constant 'guidance/phiCmdSw_const': y = value */
+	/* Constant 'guidance/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
 	const double guidance_phiCmdSw_const_y = 0.0;
 	/* Constant 'guidance/phiCmdSw_const_2': y = value */
 	const double guidance_phiCmdSw_const_2_y = 0.5;
@@ -1517,44 +1517,44 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/phiCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_phiCmdSw_y = (guidance_phiCmdSw_gt_y != 0.0
 	    ? guidance_phiCmd_y : guidance_phiCmdSw_const_y);
-	/* Constant 'guidance/longLQR11': y = value */
+	/* Constant 'guidance/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
 	const double guidance_longLQR11_y = (-0.063009074230494);
-	/* Constant 'guidance/longLQR12': y = value */
+	/* Constant 'guidance/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
 	const double guidance_longLQR12_y = 0.113230403179271;
-	/* Constant 'guidance/longLQR13': y = value */
+	/* Constant 'guidance/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
 	const double guidance_longLQR13_y = 10.113432224566077;
-	/* Constant 'guidance/longLQR14': y = value */
+	/* Constant 'guidance/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
 	const double guidance_longLQR14_y = 3.154983341632913;
-	/* Constant 'guidance/longLQR21': y = value */
+	/* Constant 'guidance/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
 	const double guidance_longLQR21_y = 0.997260602961658;
-	/* Constant 'guidance/longLQR22': y = value */
+	/* Constant 'guidance/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
 	const double guidance_longLQR22_y = (-0.025467711176391);
-	/* Constant 'guidance/longLQR23': y = value */
+	/* Constant 'guidance/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
 	const double guidance_longLQR23_y = 1.213308488207827;
-	/* Constant 'guidance/longLQR24': y = value */
+	/* Constant 'guidance/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
 	const double guidance_longLQR24_y = 0.208744369535208;
-	/* Constant 'guidance/latdLQR11': y = value */
+	/* Constant 'guidance/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
 	const double guidance_latdLQR11_y = 3.07804394151577;
-	/* Constant 'guidance/latdLQR12': y = value */
+	/* Constant 'guidance/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
 	const double guidance_latdLQR12_y = 0.032365863044163;
-	/* Constant 'guidance/latdLQR13': y = value */
+	/* Constant 'guidance/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
 	const double guidance_latdLQR13_y = 4.557858908828332;
-	/* Constant 'guidance/latdLQR14': y = value */
+	/* Constant 'guidance/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
 	const double guidance_latdLQR14_y = 0.589443156647647;
-	/* Constant 'guidance/latdLQR21': y = value */
+	/* Constant 'guidance/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
 	const double guidance_latdLQR21_y = (-0.70581745275452);
-	/* Constant 'guidance/latdLQR22': y = value */
+	/* Constant 'guidance/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
 	const double guidance_latdLQR22_y = (-0.256362860634868);
-	/* Constant 'guidance/latdLQR23': y = value */
+	/* Constant 'guidance/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
 	const double guidance_latdLQR23_y = (-1.073666149713151);
-	/* Constant 'guidance/latdLQR24': y = value */
+	/* Constant 'guidance/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
 	const double guidance_latdLQR24_y = 0.822114635953878;
 	/* Mux 'guidance/deltaVequiv_in': y = [u1; u2; ...] */
 	const double guidance_deltaVequiv_in_y[2] = {
 		s->keas_y,
 		guidance_keasCmdSw_y
 	};
-	/* Fcn 'guidance/deltaVequiv': y = expr */
+	/* Fcn 'guidance/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
 	const double guidance_deltaVequiv_y = (guidance_deltaVequiv_in_y[0]
 	    - guidance_deltaVequiv_in_y[1]);
 	/* Mux 'guidance/deltaAlpha_in': y = [u1; u2; ...] */
@@ -1562,7 +1562,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->alpha_deg_y,
 		guidance_trimmedAlpha_y
 	};
-	/* Fcn 'guidance/deltaAlpha': y = expr */
+	/* Fcn 'guidance/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
 	const double guidance_deltaAlpha_y = (guidance_deltaAlpha_in_y[0]
 	    - guidance_deltaAlpha_in_y[1]);
 	/* Mux 'guidance/deltaPhi_in': y = [u1; u2; ...] */
@@ -1570,7 +1570,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->attitude_y1,
 		guidance_phiCmdSw_y
 	};
-	/* Fcn 'guidance/deltaPhi': y = expr */
+	/* Fcn 'guidance/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
 	const double guidance_deltaPhi_y = (guidance_deltaPhi_in_y[0]
 	    - guidance_deltaPhi_in_y[1]);
 	/* Mux 'guidance/deltaTheta_in': y = [u1; u2; ...] */
@@ -1578,7 +1578,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->attitude_y2,
 		guidance_thetaCmdSw_y
 	};
-	/* Fcn 'guidance/deltaTheta': y = expr */
+	/* Fcn 'guidance/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
 	const double guidance_deltaTheta_y = (guidance_deltaTheta_in_y[0]
 	    - guidance_deltaTheta_in_y[1]);
 	/* Mux 'guidance/longLQR_in': y = [u1; u2; ...] */
@@ -1592,7 +1592,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_longLQR14_y,
 		guidance_deltaTheta_y
 	};
-	/* Fcn 'guidance/longLQR': y = expr */
+	/* Fcn 'guidance/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
 	const double guidance_longLQR_y = (-((((guidance_longLQR_in_y[0] * guidance_longLQR_in_y[1]) + (guidance_longLQR_in_y[2] * guidance_longLQR_in_y[3])) + (guidance_longLQR_in_y[4] * guidance_longLQR_in_y[5])) + (guidance_longLQR_in_y[6] * guidance_longLQR_in_y[7])));
 	/* Mux 'guidance/throttleLQR_in': y = [u1; u2; ...] */
 	const double guidance_throttleLQR_in_y[8] = {
@@ -1605,7 +1605,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_longLQR24_y,
 		guidance_deltaTheta_y
 	};
-	/* Fcn 'guidance/throttleLQR': y = expr */
+	/* Fcn 'guidance/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
 	const double guidance_throttleLQR_y = (-((((guidance_throttleLQR_in_y[0] * guidance_throttleLQR_in_y[1]) + (guidance_throttleLQR_in_y[2] * guidance_throttleLQR_in_y[3])) + (guidance_throttleLQR_in_y[4] * guidance_throttleLQR_in_y[5])) + (guidance_throttleLQR_in_y[6] * guidance_throttleLQR_in_y[7])));
 	/* Mux 'guidance/latLQR_in': y = [u1; u2; ...] */
 	const double guidance_latLQR_in_y[8] = {
@@ -1618,7 +1618,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_latdLQR14_y,
 		s->rates_y3
 	};
-	/* Fcn 'guidance/latLQR': y = expr */
+	/* Fcn 'guidance/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
 	const double guidance_latLQR_y = (-((((guidance_latLQR_in_y[0] * guidance_latLQR_in_y[1]) + (guidance_latLQR_in_y[2] * guidance_latLQR_in_y[3])) + (guidance_latLQR_in_y[4] * guidance_latLQR_in_y[5])) + (guidance_latLQR_in_y[6] * guidance_latLQR_in_y[7])));
 	/* Mux 'guidance/dirLQR_in': y = [u1; u2; ...] */
 	const double guidance_dirLQR_in_y[8] = {
@@ -1631,9 +1631,9 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_latdLQR24_y,
 		s->rates_y3
 	};
-	/* Fcn 'guidance/dirLQR': y = expr */
+	/* Fcn 'guidance/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
 	const double guidance_dirLQR_y = (-((((guidance_dirLQR_in_y[0] * guidance_dirLQR_in_y[1]) + (guidance_dirLQR_in_y[2] * guidance_dirLQR_in_y[3])) + (guidance_dirLQR_in_y[4] * guidance_dirLQR_in_y[5])) + (guidance_dirLQR_in_y[6] * guidance_dirLQR_in_y[7])));
-	/* Constant 'guidance/longLQRsw_const': y = value */
+	/* Constant 'guidance/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
 	const double guidance_longLQRsw_const_y = 0.0;
 	/* Constant 'guidance/longLQRsw_const_2': y = value */
 	const double guidance_longLQRsw_const_2_y = 0.5;
@@ -1643,7 +1643,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/longLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_longLQRsw_y = (guidance_longLQRsw_gt_y != 0.0
 	    ? guidance_longLQR_y : guidance_longLQRsw_const_y);
-	/* Constant 'guidance/throttleLQRsw_const': y = value */
+	/* Constant 'guidance/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
 	const double guidance_throttleLQRsw_const_y = 0.0;
 	/* Constant 'guidance/throttleLQRsw_const_2': y = value */
 	const double guidance_throttleLQRsw_const_2_y = 0.5;
@@ -1653,7 +1653,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/throttleLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_throttleLQRsw_y = (guidance_throttleLQRsw_gt_y != 0.0
 	    ? guidance_throttleLQR_y : guidance_throttleLQRsw_const_y);
-	/* Constant 'guidance/latLQRsw_const': y = value */
+	/* Constant 'guidance/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
 	const double guidance_latLQRsw_const_y = 0.0;
 	/* Constant 'guidance/latLQRsw_const_2': y = value */
 	const double guidance_latLQRsw_const_2_y = 0.5;
@@ -1663,7 +1663,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/latLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_latLQRsw_y = (guidance_latLQRsw_gt_y != 0.0
 	    ? guidance_latLQR_y : guidance_latLQRsw_const_y);
-	/* Constant 'guidance/dirLQRsw_const': y = value */
+	/* Constant 'guidance/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
 	const double guidance_dirLQRsw_const_y = 0.0;
 	/* Constant 'guidance/dirLQRsw_const_2': y = value */
 	const double guidance_dirLQRsw_const_2_y = 0.5;
@@ -1673,7 +1673,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/dirLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_dirLQRsw_y = (guidance_dirLQRsw_gt_y != 0.0
 	    ? guidance_dirLQR_y : guidance_dirLQRsw_const_y);
-	/* Constant 'guidance/longStkSw_const': y = value */
+	/* Constant 'guidance/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
 	const double guidance_longStkSw_const_y = 0.0;
 	/* Constant 'guidance/longStkSw_const_2': y = value */
 	const double guidance_longStkSw_const_2_y = 0.5;
@@ -1683,7 +1683,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/longStkSw': y = criteria ? u1 : u3 */
 	const double guidance_longStkSw_y = (guidance_longStkSw_lt_y != 0.0
 	    ? s->guidance_longStk_limited_y : guidance_longStkSw_const_y);
-	/* Constant 'guidance/throttleSw_const': y = value */
+	/* Constant 'guidance/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
 	const double guidance_throttleSw_const_y = 0.0;
 	/* Constant 'guidance/throttleSw_const_2': y = value */
 	const double guidance_throttleSw_const_2_y = 0.5;
@@ -1693,7 +1693,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/throttleSw': y = criteria ? u1 : u3 */
 	const double guidance_throttleSw_y = (guidance_throttleSw_lt_y != 0.0
 	    ? s->guidance_throttle_limited_y : guidance_throttleSw_const_y);
-	/* Constant 'guidance/latStkSw_const': y = value */
+	/* Constant 'guidance/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
 	const double guidance_latStkSw_const_y = 0.0;
 	/* Constant 'guidance/latStkSw_const_2': y = value */
 	const double guidance_latStkSw_const_2_y = 0.5;
@@ -1703,7 +1703,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 	/* Switch 'guidance/latStkSw': y = criteria ? u1 : u3 */
 	const double guidance_latStkSw_y = (guidance_latStkSw_lt_y != 0.0
 	    ? s->guidance_latStk_limited_y : guidance_latStkSw_const_y);
-	/* Constant 'guidance/pedalSw_const': y = value */
+	/* Constant 'guidance/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
 	const double guidance_pedalSw_const_y = 0.0;
 	/* Constant 'guidance/pedalSw_const_2': y = value */
 	const double guidance_pedalSw_const_2_y = 0.5;
@@ -1719,7 +1719,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_longStkSw_y,
 		guidance_longLQRsw_y
 	};
-	/* Fcn 'guidance/totLongStk_value': y = expr */
+	/* Fcn 'guidance/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
 	const double guidance_totLongStk_value_y = ((guidance_totLongStk_value_in_y[0] + guidance_totLongStk_value_in_y[1])
 	    + guidance_totLongStk_value_in_y[2]);
 	/* Saturation 'guidance/totLongStk': y = min(max(u, lower), upper) */
@@ -1730,7 +1730,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_latStkSw_y,
 		guidance_latLQRsw_y
 	};
-	/* Fcn 'guidance/totLatStk_value': y = expr */
+	/* Fcn 'guidance/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
 	const double guidance_totLatStk_value_y = (guidance_totLatStk_value_in_y[0]
 	    + guidance_totLatStk_value_in_y[1]);
 	/* Saturation 'guidance/totLatStk': y = min(max(u, lower), upper) */
@@ -1741,7 +1741,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_pedalSw_y,
 		guidance_dirLQRsw_y
 	};
-	/* Fcn 'guidance/totPedal_value': y = expr */
+	/* Fcn 'guidance/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
 	const double guidance_totPedal_value_y = (guidance_totPedal_value_in_y[0]
 	    + guidance_totPedal_value_in_y[1]);
 	/* Saturation 'guidance/totPedal': y = min(max(u, lower), upper) */
@@ -1753,25 +1753,25 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		guidance_throttleSw_y,
 		guidance_throttleLQRsw_y
 	};
-	/* Fcn 'guidance/totThrottle_value': y = expr */
+	/* Fcn 'guidance/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
 	const double guidance_totThrottle_value_y = ((guidance_totThrottle_value_in_y[0] + guidance_totThrottle_value_in_y[1])
 	    + guidance_totThrottle_value_in_y[2]);
 	/* Saturation 'guidance/totThrottle': y = min(max(u, lower), upper) */
 	const double guidance_totThrottle_y = fmin(fmax(guidance_totThrottle_value_y, 0.0),
 	    1.0);
-	/* Fcn 'guidance/el': y = expr */
+	/* Fcn 'guidance/el' (el: elevatorDeflection, deg): y = expr */
 	const double guidance_el_y = ((-25.0) * guidance_totLongStk_y);
-	/* Fcn 'guidance/ail': y = expr */
+	/* Fcn 'guidance/ail' (ail: aileronDeflection, deg): y = expr */
 	const double guidance_ail_y = ((-21.5) * guidance_totLatStk_y);
 	/* Mux 'guidance/rdr_in': y = [u1; u2; ...] */
 	const double guidance_rdr_in_y[2] = {
 		guidance_totPedal_y,
 		guidance_ail_y
 	};
-	/* Fcn 'guidance/rdr': y = expr */
+	/* Fcn 'guidance/rdr' (rdr: rudderDeflection, deg): y = expr */
 	const double guidance_rdr_y = (((-30.0) * guidance_rdr_in_y[0])
 	    + (0.008 * guidance_rdr_in_y[1]));
-	/* Fcn 'guidance/PWR': y = expr */
+	/* Fcn 'guidance/PWR' (PWR: powerLeverAngle, pct): y = expr */
 	const double guidance_PWR_y = (100.0 * guidance_totThrottle_y);
 	/* Constant 'cg_pct_mac': y = value */
 	const double cg_pct_mac_y = p->cg_pct_mac_value;
@@ -1780,7 +1780,7 @@ f16_rank0_outputs_2(double t, const f16_States *x, const f16_Inputs *u,
 		s->inertia_CBAR_y,
 		cg_pct_mac_y
 	};
-	/* Fcn 'inertia/DXCG': y = expr */
+	/* Fcn 'inertia/DXCG' (DXCG: bodyPositionOfCmWrtMrc_X, ft): y = expr */
 	s->inertia_DXCG_y = ((0.01 * inertia_DXCG_in_y[0]) * (35.0 - inertia_DXCG_in_y[1]));
 	/* Mux 'control_out': y = [u1; u2; ...] */
 	const double control_out_y[4] = {
@@ -2339,21 +2339,21 @@ f16_rank0_derivs(int stage, double t,
 	const double throttle_trim_y = p->throttle_trim_value;
 	/* Constant 'long_stk_trim': y = value */
 	const double long_stk_trim_y = p->long_stk_trim_value;
-	/* Constant 'inertia/CBAR': y = value */
+	/* Constant 'inertia/CBAR' (CBAR: referenceWingChord, ft): y = value */
 	const double inertia_CBAR_y = 11.32;
-	/* Constant 'inertia/XIXX': y = value */
+	/* Constant 'inertia/XIXX' (XIXX: bodyMomentOfInertia_Roll, slugft2): y = value */
 	const double inertia_XIXX_y = 9496.0;
-	/* Constant 'inertia/XIYY': y = value */
+	/* Constant 'inertia/XIYY' (XIYY: bodyMomentOfInertia_Pitch, slugft2): y = value */
 	const double inertia_XIYY_y = 55814.0;
-	/* Constant 'inertia/XIZZ': y = value */
+	/* Constant 'inertia/XIZZ' (XIZZ: bodyMomentOfInertia_Yaw, slugft2): y = value */
 	const double inertia_XIZZ_y = 63100.0;
-	/* Constant 'inertia/XIZX': y = value */
+	/* Constant 'inertia/XIZX' (XIZX: bodyProductOfInertia_ZX, slugft2): y = value */
 	const double inertia_XIZX_y = 982.0;
-	/* Constant 'inertia/XIXY': y = value */
+	/* Constant 'inertia/XIXY' (XIXY: bodyProductOfInertia_XY, slugft2): y = value */
 	const double inertia_XIXY_y = 0.0;
-	/* Constant 'inertia/XIYZ': y = value */
+	/* Constant 'inertia/XIYZ' (XIYZ: bodyProductOfInertia_YZ, slugft2): y = value */
 	const double inertia_XIYZ_y = 0.0;
-	/* Constant 'inertia/XMASS': y = value */
+	/* Constant 'inertia/XMASS' (XMASS: totalMass, slug): y = value */
 	const double inertia_XMASS_y = 637.1595;
 	/* Product 'weight': y = u1 op1 u2 op2 ... */
 	const double weight_y[3] = {
@@ -2361,20 +2361,20 @@ f16_rank0_derivs(int stage, double t,
 		inertia_XMASS_y * gravity_body_y[1],
 		inertia_XMASS_y * gravity_body_y[2]
 	};
-	/* Constant 'inertia/DYCG': y = value */
+	/* Constant 'inertia/DYCG' (DYCG: bodyPositionOfCmWrtMrc_Y, ft): y = value */
 	const double inertia_DYCG_y = 0.0;
-	/* Constant 'inertia/DZCG': y = value */
+	/* Constant 'inertia/DZCG' (DZCG: bodyPositionOfCmWrtMrc_Z, ft): y = value */
 	const double inertia_DZCG_y = 0.0;
-	/* Saturation 'control/throttle_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
 	const double control_throttle_limited_y = fmin(fmax(pilotControl_throttle_y, 0.0),
 	    1.0);
-	/* Saturation 'control/longStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
 	const double control_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
 	    1.0);
-	/* Saturation 'control/latStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
 	const double control_latStk_limited_y = fmin(fmax(pilotControl_lat_y, (-1.0)),
 	    1.0);
-	/* Saturation 'control/pedal_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'control/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
 	const double control_pedal_limited_y = fmin(fmax(pilotControl_yaw_y, (-1.0)),
 	    1.0);
 	/* Mux 'control/fsasOn_in': y = [u1; u2; ...] */
@@ -2382,17 +2382,17 @@ f16_rank0_derivs(int stage, double t,
 		sas_on_y,
 		ap_on_y
 	};
-	/* Fcn 'control/fsasOn': y = expr */
+	/* Fcn 'control/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
 	const double control_fsasOn_y = (control_fsasOn_in_y[0]
 	    + control_fsasOn_in_y[1]);
-	/* Constant 'control/thetaCmdAltErrGain': y = value */
+	/* Constant 'control/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
 	const double control_thetaCmdAltErrGain_y = (-0.05);
 	/* Mux 'control/altErr_in': y = [u1; u2; ...] */
 	const double control_altErr_in_y[2] = {
 		height_y,
 		alt_cmd_y
 	};
-	/* Fcn 'control/altErr': y = expr */
+	/* Fcn 'control/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
 	const double control_altErr_y = (control_altErr_in_y[0]
 	    - control_altErr_in_y[1]);
 	/* Mux 'control/deltaThetaCmd_value_in': y = [u1; u2; ...] */
@@ -2400,7 +2400,7 @@ f16_rank0_derivs(int stage, double t,
 		control_altErr_y,
 		control_thetaCmdAltErrGain_y
 	};
-	/* Fcn 'control/deltaThetaCmd_value': y = expr */
+	/* Fcn 'control/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
 	const double control_deltaThetaCmd_value_y = (control_deltaThetaCmd_value_in_y[0] * control_deltaThetaCmd_value_in_y[1]);
 	/* Saturation 'control/deltaThetaCmd': y = min(max(u, lower), upper) */
 	const double control_deltaThetaCmd_y = fmin(fmax(control_deltaThetaCmd_value_y, (-5.0)),
@@ -2410,19 +2410,19 @@ f16_rank0_derivs(int stage, double t,
 		beta_deg_y,
 		attitude_y3
 	};
-	/* Fcn 'control/chiEst': y = expr */
+	/* Fcn 'control/chiEst' (chiEst: trackAngleEst, deg): y = expr */
 	const double control_chiEst_y = (control_chiEst_in_y[0]
 	    + control_chiEst_in_y[1]);
-	/* Constant 'control/chiCmdYErrGain': y = value */
+	/* Constant 'control/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
 	const double control_chiCmdYErrGain_y = (-0.01);
-	/* Constant 'control/phiCmdChiErrGain': y = value */
+	/* Constant 'control/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
 	const double control_phiCmdChiErrGain_y = (-10.0);
 	/* Mux 'control/deltaChiCmd_value_in': y = [u1; u2; ...] */
 	const double control_deltaChiCmd_value_in_y[2] = {
 		control_chiCmdYErrGain_y,
 		lat_offset_y
 	};
-	/* Fcn 'control/deltaChiCmd_value': y = expr */
+	/* Fcn 'control/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
 	const double control_deltaChiCmd_value_y = (control_deltaChiCmd_value_in_y[0] * control_deltaChiCmd_value_in_y[1]);
 	/* Saturation 'control/deltaChiCmd': y = min(max(u, lower), upper) */
 	const double control_deltaChiCmd_y = fmin(fmax(control_deltaChiCmd_value_y, (-30.0)),
@@ -2432,7 +2432,7 @@ f16_rank0_derivs(int stage, double t,
 		control_deltaChiCmd_y,
 		course_cmd_y
 	};
-	/* Fcn 'control/chiCmd': y = expr */
+	/* Fcn 'control/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
 	const double control_chiCmd_y = (control_chiCmd_in_y[0]
 	    + control_chiCmd_in_y[1]);
 	/* Mux 'control/chiErrUnwrapped_in': y = [u1; u2; ...] */
@@ -2440,10 +2440,10 @@ f16_rank0_derivs(int stage, double t,
 		control_chiEst_y,
 		control_chiCmd_y
 	};
-	/* Fcn 'control/chiErrUnwrapped': y = expr */
+	/* Fcn 'control/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
 	const double control_chiErrUnwrapped_y = (control_chiErrUnwrapped_in_y[0]
 	    - control_chiErrUnwrapped_in_y[1]);
-	/* Fcn 'control/chiErr_fcn': y = expr */
+	/* Fcn 'control/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
 	const double control_chiErr_fcn_y = (control_chiErrUnwrapped_y + 360.0);
 	/* Fcn 'control/chiErr_fcn_2': y = expr */
 	const double control_chiErr_fcn_2_y = (control_chiErrUnwrapped_y
@@ -2471,26 +2471,26 @@ f16_rank0_derivs(int stage, double t,
 		control_phiCmdChiErrGain_y,
 		control_chiErr_y
 	};
-	/* Fcn 'control/phiCmd_value': y = expr */
+	/* Fcn 'control/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
 	const double control_phiCmd_value_y = (control_phiCmd_value_in_y[0] * control_phiCmd_value_in_y[1]);
 	/* Saturation 'control/phiCmd': y = min(max(u, lower), upper) */
 	const double control_phiCmd_y = fmin(fmax(control_phiCmd_value_y, (-30.0)),
 	    30.0);
-	/* Constant 'control/trimmedAlpha': y = value */
+	/* Constant 'control/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
 	const double control_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'control/trimmedTheta': y = value */
+	/* Constant 'control/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
 	const double control_trimmedTheta_y = 2.653813535191715;
 	/* Mux 'control/thetaCmd_in': y = [u1; u2; ...] */
 	const double control_thetaCmd_in_y[2] = {
 		control_deltaThetaCmd_y,
 		control_trimmedTheta_y
 	};
-	/* Fcn 'control/thetaCmd': y = expr */
+	/* Fcn 'control/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
 	const double control_thetaCmd_y = (control_thetaCmd_in_y[0]
 	    + control_thetaCmd_in_y[1]);
-	/* Constant 'control/trimmedKEAS': y = value */
+	/* Constant 'control/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
 	const double control_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'control/keasCmdSw_const': y = value */
+	/* Constant 'control/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
 	const double control_keasCmdSw_const_y = 0.5;
 	/* RelationalOperator 'control/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double control_keasCmdSw_gt_y = (ap_on_y > control_keasCmdSw_const_y
@@ -2498,7 +2498,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/keasCmdSw': y = criteria ? u1 : u3 */
 	const double control_keasCmdSw_y = (control_keasCmdSw_gt_y != 0.0
 	    ? keas_cmd_y : control_trimmedKEAS_y);
-	/* Constant 'control/thetaCmdSw_const': y = value */
+	/* Constant 'control/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
 	const double control_thetaCmdSw_const_y = 0.5;
 	/* RelationalOperator 'control/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double control_thetaCmdSw_gt_y = (ap_on_y > control_thetaCmdSw_const_y
@@ -2506,7 +2506,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/thetaCmdSw': y = criteria ? u1 : u3 */
 	const double control_thetaCmdSw_y = (control_thetaCmdSw_gt_y != 0.0
 	    ? control_thetaCmd_y : control_trimmedTheta_y);
-	/* Constant 'control/phiCmdSw_const': y = value */
+	/* Constant 'control/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
 	const double control_phiCmdSw_const_y = 0.0;
 	/* Constant 'control/phiCmdSw_const_2': y = value */
 	const double control_phiCmdSw_const_2_y = 0.5;
@@ -2516,44 +2516,44 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/phiCmdSw': y = criteria ? u1 : u3 */
 	const double control_phiCmdSw_y = (control_phiCmdSw_gt_y != 0.0
 	    ? control_phiCmd_y : control_phiCmdSw_const_y);
-	/* Constant 'control/longLQR11': y = value */
+	/* Constant 'control/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
 	const double control_longLQR11_y = (-0.063009074230494);
-	/* Constant 'control/longLQR12': y = value */
+	/* Constant 'control/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
 	const double control_longLQR12_y = 0.113230403179271;
-	/* Constant 'control/longLQR13': y = value */
+	/* Constant 'control/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
 	const double control_longLQR13_y = 10.113432224566077;
-	/* Constant 'control/longLQR14': y = value */
+	/* Constant 'control/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
 	const double control_longLQR14_y = 3.154983341632913;
-	/* Constant 'control/longLQR21': y = value */
+	/* Constant 'control/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
 	const double control_longLQR21_y = 0.997260602961658;
-	/* Constant 'control/longLQR22': y = value */
+	/* Constant 'control/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
 	const double control_longLQR22_y = (-0.025467711176391);
-	/* Constant 'control/longLQR23': y = value */
+	/* Constant 'control/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
 	const double control_longLQR23_y = 1.213308488207827;
-	/* Constant 'control/longLQR24': y = value */
+	/* Constant 'control/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
 	const double control_longLQR24_y = 0.208744369535208;
-	/* Constant 'control/latdLQR11': y = value */
+	/* Constant 'control/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
 	const double control_latdLQR11_y = 3.07804394151577;
-	/* Constant 'control/latdLQR12': y = value */
+	/* Constant 'control/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
 	const double control_latdLQR12_y = 0.032365863044163;
-	/* Constant 'control/latdLQR13': y = value */
+	/* Constant 'control/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
 	const double control_latdLQR13_y = 4.557858908828332;
-	/* Constant 'control/latdLQR14': y = value */
+	/* Constant 'control/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
 	const double control_latdLQR14_y = 0.589443156647647;
-	/* Constant 'control/latdLQR21': y = value */
+	/* Constant 'control/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
 	const double control_latdLQR21_y = (-0.70581745275452);
-	/* Constant 'control/latdLQR22': y = value */
+	/* Constant 'control/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
 	const double control_latdLQR22_y = (-0.256362860634868);
-	/* Constant 'control/latdLQR23': y = value */
+	/* Constant 'control/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
 	const double control_latdLQR23_y = (-1.073666149713151);
-	/* Constant 'control/latdLQR24': y = value */
+	/* Constant 'control/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
 	const double control_latdLQR24_y = 0.822114635953878;
 	/* Mux 'control/deltaVequiv_in': y = [u1; u2; ...] */
 	const double control_deltaVequiv_in_y[2] = {
 		keas_y,
 		control_keasCmdSw_y
 	};
-	/* Fcn 'control/deltaVequiv': y = expr */
+	/* Fcn 'control/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
 	const double control_deltaVequiv_y = (control_deltaVequiv_in_y[0]
 	    - control_deltaVequiv_in_y[1]);
 	/* Mux 'control/deltaAlpha_in': y = [u1; u2; ...] */
@@ -2561,7 +2561,7 @@ f16_rank0_derivs(int stage, double t,
 		alpha_deg_y,
 		control_trimmedAlpha_y
 	};
-	/* Fcn 'control/deltaAlpha': y = expr */
+	/* Fcn 'control/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
 	const double control_deltaAlpha_y = (control_deltaAlpha_in_y[0]
 	    - control_deltaAlpha_in_y[1]);
 	/* Mux 'control/deltaPhi_in': y = [u1; u2; ...] */
@@ -2569,7 +2569,7 @@ f16_rank0_derivs(int stage, double t,
 		attitude_y1,
 		control_phiCmdSw_y
 	};
-	/* Fcn 'control/deltaPhi': y = expr */
+	/* Fcn 'control/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
 	const double control_deltaPhi_y = (control_deltaPhi_in_y[0]
 	    - control_deltaPhi_in_y[1]);
 	/* Mux 'control/deltaTheta_in': y = [u1; u2; ...] */
@@ -2577,7 +2577,7 @@ f16_rank0_derivs(int stage, double t,
 		attitude_y2,
 		control_thetaCmdSw_y
 	};
-	/* Fcn 'control/deltaTheta': y = expr */
+	/* Fcn 'control/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
 	const double control_deltaTheta_y = (control_deltaTheta_in_y[0]
 	    - control_deltaTheta_in_y[1]);
 	/* Mux 'control/longLQR_in': y = [u1; u2; ...] */
@@ -2591,7 +2591,7 @@ f16_rank0_derivs(int stage, double t,
 		control_longLQR14_y,
 		control_deltaTheta_y
 	};
-	/* Fcn 'control/longLQR': y = expr */
+	/* Fcn 'control/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
 	const double control_longLQR_y = (-((((control_longLQR_in_y[0] * control_longLQR_in_y[1]) + (control_longLQR_in_y[2] * control_longLQR_in_y[3])) + (control_longLQR_in_y[4] * control_longLQR_in_y[5])) + (control_longLQR_in_y[6] * control_longLQR_in_y[7])));
 	/* Mux 'control/throttleLQR_in': y = [u1; u2; ...] */
 	const double control_throttleLQR_in_y[8] = {
@@ -2604,7 +2604,7 @@ f16_rank0_derivs(int stage, double t,
 		control_longLQR24_y,
 		control_deltaTheta_y
 	};
-	/* Fcn 'control/throttleLQR': y = expr */
+	/* Fcn 'control/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
 	const double control_throttleLQR_y = (-((((control_throttleLQR_in_y[0] * control_throttleLQR_in_y[1]) + (control_throttleLQR_in_y[2] * control_throttleLQR_in_y[3])) + (control_throttleLQR_in_y[4] * control_throttleLQR_in_y[5])) + (control_throttleLQR_in_y[6] * control_throttleLQR_in_y[7])));
 	/* Mux 'control/latLQR_in': y = [u1; u2; ...] */
 	const double control_latLQR_in_y[8] = {
@@ -2617,7 +2617,7 @@ f16_rank0_derivs(int stage, double t,
 		control_latdLQR14_y,
 		rates_y3
 	};
-	/* Fcn 'control/latLQR': y = expr */
+	/* Fcn 'control/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
 	const double control_latLQR_y = (-((((control_latLQR_in_y[0] * control_latLQR_in_y[1]) + (control_latLQR_in_y[2] * control_latLQR_in_y[3])) + (control_latLQR_in_y[4] * control_latLQR_in_y[5])) + (control_latLQR_in_y[6] * control_latLQR_in_y[7])));
 	/* Mux 'control/dirLQR_in': y = [u1; u2; ...] */
 	const double control_dirLQR_in_y[8] = {
@@ -2630,9 +2630,9 @@ f16_rank0_derivs(int stage, double t,
 		control_latdLQR24_y,
 		rates_y3
 	};
-	/* Fcn 'control/dirLQR': y = expr */
+	/* Fcn 'control/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
 	const double control_dirLQR_y = (-((((control_dirLQR_in_y[0] * control_dirLQR_in_y[1]) + (control_dirLQR_in_y[2] * control_dirLQR_in_y[3])) + (control_dirLQR_in_y[4] * control_dirLQR_in_y[5])) + (control_dirLQR_in_y[6] * control_dirLQR_in_y[7])));
-	/* Constant 'control/longLQRsw_const': y = value */
+	/* Constant 'control/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
 	const double control_longLQRsw_const_y = 0.0;
 	/* Constant 'control/longLQRsw_const_2': y = value */
 	const double control_longLQRsw_const_2_y = 0.5;
@@ -2642,7 +2642,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/longLQRsw': y = criteria ? u1 : u3 */
 	const double control_longLQRsw_y = (control_longLQRsw_gt_y != 0.0
 	    ? control_longLQR_y : control_longLQRsw_const_y);
-	/* Constant 'control/throttleLQRsw_const': y = value */
+	/* Constant 'control/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
 	const double control_throttleLQRsw_const_y = 0.0;
 	/* Constant 'control/throttleLQRsw_const_2': y = value */
 	const double control_throttleLQRsw_const_2_y = 0.5;
@@ -2652,7 +2652,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/throttleLQRsw': y = criteria ? u1 : u3 */
 	const double control_throttleLQRsw_y = (control_throttleLQRsw_gt_y != 0.0
 	    ? control_throttleLQR_y : control_throttleLQRsw_const_y);
-	/* Constant 'control/latLQRsw_const': y = value */
+	/* Constant 'control/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
 	const double control_latLQRsw_const_y = 0.0;
 	/* Constant 'control/latLQRsw_const_2': y = value */
 	const double control_latLQRsw_const_2_y = 0.5;
@@ -2662,7 +2662,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/latLQRsw': y = criteria ? u1 : u3 */
 	const double control_latLQRsw_y = (control_latLQRsw_gt_y != 0.0
 	    ? control_latLQR_y : control_latLQRsw_const_y);
-	/* Constant 'control/dirLQRsw_const': y = value */
+	/* Constant 'control/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
 	const double control_dirLQRsw_const_y = 0.0;
 	/* Constant 'control/dirLQRsw_const_2': y = value */
 	const double control_dirLQRsw_const_2_y = 0.5;
@@ -2672,7 +2672,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/dirLQRsw': y = criteria ? u1 : u3 */
 	const double control_dirLQRsw_y = (control_dirLQRsw_gt_y != 0.0
 	    ? control_dirLQR_y : control_dirLQRsw_const_y);
-	/* Constant 'control/longStkSw_const': y = value */
+	/* Constant 'control/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
 	const double control_longStkSw_const_y = 0.0;
 	/* Constant 'control/longStkSw_const_2': y = value */
 	const double control_longStkSw_const_2_y = 0.5;
@@ -2682,7 +2682,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/longStkSw': y = criteria ? u1 : u3 */
 	const double control_longStkSw_y = (control_longStkSw_lt_y != 0.0
 	    ? control_longStk_limited_y : control_longStkSw_const_y);
-	/* Constant 'control/throttleSw_const': y = value */
+	/* Constant 'control/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
 	const double control_throttleSw_const_y = 0.0;
 	/* Constant 'control/throttleSw_const_2': y = value */
 	const double control_throttleSw_const_2_y = 0.5;
@@ -2692,7 +2692,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/throttleSw': y = criteria ? u1 : u3 */
 	const double control_throttleSw_y = (control_throttleSw_lt_y != 0.0
 	    ? control_throttle_limited_y : control_throttleSw_const_y);
-	/* Constant 'control/latStkSw_const': y = value */
+	/* Constant 'control/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
 	const double control_latStkSw_const_y = 0.0;
 	/* Constant 'control/latStkSw_const_2': y = value */
 	const double control_latStkSw_const_2_y = 0.5;
@@ -2702,7 +2702,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'control/latStkSw': y = criteria ? u1 : u3 */
 	const double control_latStkSw_y = (control_latStkSw_lt_y != 0.0
 	    ? control_latStk_limited_y : control_latStkSw_const_y);
-	/* Constant 'control/pedalSw_const': y = value */
+	/* Constant 'control/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
 	const double control_pedalSw_const_y = 0.0;
 	/* Constant 'control/pedalSw_const_2': y = value */
 	const double control_pedalSw_const_2_y = 0.5;
@@ -2718,7 +2718,7 @@ f16_rank0_derivs(int stage, double t,
 		control_longStkSw_y,
 		control_longLQRsw_y
 	};
-	/* Fcn 'control/totLongStk_value': y = expr */
+	/* Fcn 'control/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
 	const double control_totLongStk_value_y = ((control_totLongStk_value_in_y[0] + control_totLongStk_value_in_y[1])
 	    + control_totLongStk_value_in_y[2]);
 	/* Saturation 'control/totLongStk': y = min(max(u, lower), upper) */
@@ -2729,7 +2729,7 @@ f16_rank0_derivs(int stage, double t,
 		control_latStkSw_y,
 		control_latLQRsw_y
 	};
-	/* Fcn 'control/totLatStk_value': y = expr */
+	/* Fcn 'control/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
 	const double control_totLatStk_value_y = (control_totLatStk_value_in_y[0]
 	    + control_totLatStk_value_in_y[1]);
 	/* Saturation 'control/totLatStk': y = min(max(u, lower), upper) */
@@ -2740,7 +2740,7 @@ f16_rank0_derivs(int stage, double t,
 		control_pedalSw_y,
 		control_dirLQRsw_y
 	};
-	/* Fcn 'control/totPedal_value': y = expr */
+	/* Fcn 'control/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
 	const double control_totPedal_value_y = (control_totPedal_value_in_y[0]
 	    + control_totPedal_value_in_y[1]);
 	/* Saturation 'control/totPedal': y = min(max(u, lower), upper) */
@@ -2752,36 +2752,36 @@ f16_rank0_derivs(int stage, double t,
 		control_throttleSw_y,
 		control_throttleLQRsw_y
 	};
-	/* Fcn 'control/totThrottle_value': y = expr */
+	/* Fcn 'control/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
 	const double control_totThrottle_value_y = ((control_totThrottle_value_in_y[0] + control_totThrottle_value_in_y[1])
 	    + control_totThrottle_value_in_y[2]);
 	/* Saturation 'control/totThrottle': y = min(max(u, lower), upper) */
 	const double control_totThrottle_y = fmin(fmax(control_totThrottle_value_y, 0.0),
 	    1.0);
-	/* Fcn 'control/el': y = expr */
+	/* Fcn 'control/el' (el: elevatorDeflection, deg): y = expr */
 	const double control_el_y = ((-25.0) * control_totLongStk_y);
-	/* Fcn 'control/ail': y = expr */
+	/* Fcn 'control/ail' (ail: aileronDeflection, deg): y = expr */
 	const double control_ail_y = ((-21.5) * control_totLatStk_y);
 	/* Mux 'control/rdr_in': y = [u1; u2; ...] */
 	const double control_rdr_in_y[2] = {
 		control_totPedal_y,
 		control_ail_y
 	};
-	/* Fcn 'control/rdr': y = expr */
+	/* Fcn 'control/rdr' (rdr: rudderDeflection, deg): y = expr */
 	const double control_rdr_y = (((-30.0) * control_rdr_in_y[0])
 	    + (0.008 * control_rdr_in_y[1]));
-	/* Fcn 'control/PWR': y = expr */
+	/* Fcn 'control/PWR' (PWR: powerLeverAngle, pct): y = expr */
 	const double control_PWR_y = (100.0 * control_totThrottle_y);
-	/* Saturation 'guidance/throttle_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
 	const double guidance_throttle_limited_y = fmin(fmax(pilotControl_throttle_y, 0.0),
 	    1.0);
-	/* Saturation 'guidance/longStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
 	const double guidance_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
 	    1.0);
-	/* Saturation 'guidance/latStk_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
 	const double guidance_latStk_limited_y = fmin(fmax(pilotControl_lat_y, (-1.0)),
 	    1.0);
-	/* Saturation 'guidance/pedal_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'guidance/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
 	const double guidance_pedal_limited_y = fmin(fmax(pilotControl_yaw_y, (-1.0)),
 	    1.0);
 	/* Mux 'guidance/fsasOn_in': y = [u1; u2; ...] */
@@ -2789,17 +2789,17 @@ f16_rank0_derivs(int stage, double t,
 		sas_on_y,
 		ap_on_y
 	};
-	/* Fcn 'guidance/fsasOn': y = expr */
+	/* Fcn 'guidance/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
 	const double guidance_fsasOn_y = (guidance_fsasOn_in_y[0]
 	    + guidance_fsasOn_in_y[1]);
-	/* Constant 'guidance/thetaCmdAltErrGain': y = value */
+	/* Constant 'guidance/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
 	const double guidance_thetaCmdAltErrGain_y = (-0.05);
 	/* Mux 'guidance/altErr_in': y = [u1; u2; ...] */
 	const double guidance_altErr_in_y[2] = {
 		height_y,
 		alt_cmd_y
 	};
-	/* Fcn 'guidance/altErr': y = expr */
+	/* Fcn 'guidance/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
 	const double guidance_altErr_y = (guidance_altErr_in_y[0]
 	    - guidance_altErr_in_y[1]);
 	/* Mux 'guidance/deltaThetaCmd_value_in': y = [u1; u2; ...] */
@@ -2807,14 +2807,14 @@ f16_rank0_derivs(int stage, double t,
 		guidance_altErr_y,
 		guidance_thetaCmdAltErrGain_y
 	};
-	/* Fcn 'guidance/deltaThetaCmd_value': y = expr */
+	/* Fcn 'guidance/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
 	const double guidance_deltaThetaCmd_value_y = (guidance_deltaThetaCmd_value_in_y[0] * guidance_deltaThetaCmd_value_in_y[1]);
 	/* Saturation 'guidance/deltaThetaCmd': y = min(max(u, lower), upper) */
 	const double guidance_deltaThetaCmd_y = fmin(fmax(guidance_deltaThetaCmd_value_y, (-5.0)),
 	    5.0);
-	/* Constant 'guidance/deg_to_ft': y = value */
+	/* Constant 'guidance/deg_to_ft' (deg_to_ft: deg_to_ft, ft_d): y = value */
 	const double guidance_deg_to_ft_y = 364567.2;
-	/* Constant 'guidance/circleRadius_ft': y = value */
+	/* Constant 'guidance/circleRadius_ft' (circleRadius_ft: circleRadius_ft, ft): y = value */
 	const double guidance_circleRadius_ft_y = 18228.36;
 	/* Mux 'guidance/latOffsetPolar_in': y = [u1; u2; ...] */
 	const double guidance_latOffsetPolar_in_y[3] = {
@@ -2822,12 +2822,12 @@ f16_rank0_derivs(int stage, double t,
 		latitude_in_deg_y,
 		guidance_circleRadius_ft_y
 	};
-	/* Fcn 'guidance/latOffsetPolar': y = expr */
+	/* Fcn 'guidance/latOffsetPolar' (latOffsetPolar: lateralDeviationErrorPolar, ft): y = expr */
 	const double guidance_latOffsetPolar_y = ((guidance_latOffsetPolar_in_y[0] * (90.0 - guidance_latOffsetPolar_in_y[1]))
 	    - guidance_latOffsetPolar_in_y[2]);
-	/* Constant 'guidance/baseChiCmdPolar': y = value */
+	/* Constant 'guidance/baseChiCmdPolar' (baseChiCmdPolar: trueBaseCourseCommandPolar, deg): y = value */
 	const double guidance_baseChiCmdPolar_y = 90.0;
-	/* Fcn 'guidance/degEFromTgt_fcn': y = expr */
+	/* Fcn 'guidance/degEFromTgt_fcn' (degEFromTgt: degEFromTgt, deg): y = expr */
 	const double guidance_degEFromTgt_fcn_y = (longitude_in_deg_y + 180.0);
 	/* Fcn 'guidance/degEFromTgt_fcn_2': y = expr */
 	const double guidance_degEFromTgt_fcn_2_y = (longitude_in_deg_y
@@ -2845,7 +2845,7 @@ f16_rank0_derivs(int stage, double t,
 		latitude_in_deg_y,
 		guidance_deg_to_ft_y
 	};
-	/* Fcn 'guidance/ownshipN_ft': y = expr */
+	/* Fcn 'guidance/ownshipN_ft' (ownshipN_ft: ftNFromTgt, ft): y = expr */
 	const double guidance_ownshipN_ft_y = (guidance_ownshipN_ft_in_y[0] * guidance_ownshipN_ft_in_y[1]);
 	/* Mux 'guidance/ownshipE_ft_in': y = [u1; u2; ...] */
 	const double guidance_ownshipE_ft_in_y[3] = {
@@ -2853,14 +2853,14 @@ f16_rank0_derivs(int stage, double t,
 		guidance_deg_to_ft_y,
 		latitude_in_deg_y
 	};
-	/* Fcn 'guidance/ownshipE_ft': y = expr */
+	/* Fcn 'guidance/ownshipE_ft' (ownshipE_ft: ftEFromTgt, ft): y = expr */
 	const double guidance_ownshipE_ft_y = ((guidance_ownshipE_ft_in_y[0] * guidance_ownshipE_ft_in_y[1]) * cos(((guidance_ownshipE_ft_in_y[2] * 3.14159265) / 180.0)));
 	/* Mux 'guidance/ftFromTgt_in': y = [u1; u2; ...] */
 	const double guidance_ftFromTgt_in_y[2] = {
 		guidance_ownshipE_ft_y,
 		guidance_ownshipN_ft_y
 	};
-	/* Fcn 'guidance/ftFromTgt': y = expr */
+	/* Fcn 'guidance/ftFromTgt' (ftFromTgt: radiusFromTgt, ft): y = expr */
 	const double guidance_ftFromTgt_y = pow(((guidance_ftFromTgt_in_y[0] * guidance_ftFromTgt_in_y[0]) + (guidance_ftFromTgt_in_y[1] * guidance_ftFromTgt_in_y[1])),
 	    0.5);
 	/* Mux 'guidance/baseChiCmdEquatorIDL_in': y = [u1; u2; ...] */
@@ -2868,17 +2868,17 @@ f16_rank0_derivs(int stage, double t,
 		guidance_ownshipN_ft_y,
 		guidance_ownshipE_ft_y
 	};
-	/* Fcn 'guidance/baseChiCmdEquatorIDL': y = expr */
+	/* Fcn 'guidance/baseChiCmdEquatorIDL' (baseChiCmdEquatorIDL: trueBaseCourseCommandEquatorIDL, deg): y = expr */
 	const double guidance_baseChiCmdEquatorIDL_y = ((atan2(guidance_baseChiCmdEquatorIDL_in_y[0], guidance_baseChiCmdEquatorIDL_in_y[1]) * (-180.0)) / 3.14159265);
 	/* Mux 'guidance/latOffsetEquatorIDL_in': y = [u1; u2; ...] */
 	const double guidance_latOffsetEquatorIDL_in_y[2] = {
 		guidance_ftFromTgt_y,
 		guidance_circleRadius_ft_y
 	};
-	/* Fcn 'guidance/latOffsetEquatorIDL': y = expr */
+	/* Fcn 'guidance/latOffsetEquatorIDL' (latOffsetEquatorIDL: lateralDeviationErrorEquatorIDL, ft): y = expr */
 	const double guidance_latOffsetEquatorIDL_y = (guidance_latOffsetEquatorIDL_in_y[0]
 	    - guidance_latOffsetEquatorIDL_in_y[1]);
-	/* Constant 'guidance/latOffset_const': y = value */
+	/* Constant 'guidance/latOffset_const' (latOffset: lateralDeviation, ft): y = value */
 	const double guidance_latOffset_const_y = 0.5;
 	/* RelationalOperator 'guidance/latOffset_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_latOffset_gt_y = (circle_pole_y > guidance_latOffset_const_y
@@ -2886,7 +2886,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/latOffset': y = criteria ? u1 : u3 */
 	const double guidance_latOffset_y = (guidance_latOffset_gt_y != 0.0
 	    ? guidance_latOffsetPolar_y : guidance_latOffsetEquatorIDL_y);
-	/* Constant 'guidance/baseChiCmd_const': y = value */
+	/* Constant 'guidance/baseChiCmd_const' (baseChiCmd: trueBaseCourseCommand, deg): y = value */
 	const double guidance_baseChiCmd_const_y = 0.5;
 	/* RelationalOperator 'guidance/baseChiCmd_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_baseChiCmd_gt_y = (circle_pole_y > guidance_baseChiCmd_const_y
@@ -2899,19 +2899,19 @@ f16_rank0_derivs(int stage, double t,
 		beta_deg_y,
 		attitude_y3
 	};
-	/* Fcn 'guidance/chiEst': y = expr */
+	/* Fcn 'guidance/chiEst' (chiEst: trackAngleEst, deg): y = expr */
 	const double guidance_chiEst_y = (guidance_chiEst_in_y[0]
 	    + guidance_chiEst_in_y[1]);
-	/* Constant 'guidance/chiCmdYErrGain': y = value */
+	/* Constant 'guidance/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
 	const double guidance_chiCmdYErrGain_y = (-0.01);
-	/* Constant 'guidance/phiCmdChiErrGain': y = value */
+	/* Constant 'guidance/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
 	const double guidance_phiCmdChiErrGain_y = (-10.0);
 	/* Mux 'guidance/deltaChiCmd_value_in': y = [u1; u2; ...] */
 	const double guidance_deltaChiCmd_value_in_y[2] = {
 		guidance_chiCmdYErrGain_y,
 		guidance_latOffset_y
 	};
-	/* Fcn 'guidance/deltaChiCmd_value': y = expr */
+	/* Fcn 'guidance/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
 	const double guidance_deltaChiCmd_value_y = (guidance_deltaChiCmd_value_in_y[0] * guidance_deltaChiCmd_value_in_y[1]);
 	/* Saturation 'guidance/deltaChiCmd': y = min(max(u, lower), upper) */
 	const double guidance_deltaChiCmd_y = fmin(fmax(guidance_deltaChiCmd_value_y, (-30.0)),
@@ -2921,7 +2921,7 @@ f16_rank0_derivs(int stage, double t,
 		guidance_deltaChiCmd_y,
 		guidance_baseChiCmd_y
 	};
-	/* Fcn 'guidance/chiCmd': y = expr */
+	/* Fcn 'guidance/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
 	const double guidance_chiCmd_y = (guidance_chiCmd_in_y[0]
 	    + guidance_chiCmd_in_y[1]);
 	/* Mux 'guidance/chiErrUnwrapped_in': y = [u1; u2; ...] */
@@ -2929,10 +2929,10 @@ f16_rank0_derivs(int stage, double t,
 		guidance_chiEst_y,
 		guidance_chiCmd_y
 	};
-	/* Fcn 'guidance/chiErrUnwrapped': y = expr */
+	/* Fcn 'guidance/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
 	const double guidance_chiErrUnwrapped_y = (guidance_chiErrUnwrapped_in_y[0]
 	    - guidance_chiErrUnwrapped_in_y[1]);
-	/* Fcn 'guidance/chiErr_fcn': y = expr */
+	/* Fcn 'guidance/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
 	const double guidance_chiErr_fcn_y = (guidance_chiErrUnwrapped_y
 	    + 360.0);
 	/* Fcn 'guidance/chiErr_fcn_2': y = expr */
@@ -2961,26 +2961,26 @@ f16_rank0_derivs(int stage, double t,
 		guidance_phiCmdChiErrGain_y,
 		guidance_chiErr_y
 	};
-	/* Fcn 'guidance/phiCmd_value': y = expr */
+	/* Fcn 'guidance/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
 	const double guidance_phiCmd_value_y = (guidance_phiCmd_value_in_y[0] * guidance_phiCmd_value_in_y[1]);
 	/* Saturation 'guidance/phiCmd': y = min(max(u, lower), upper) */
 	const double guidance_phiCmd_y = fmin(fmax(guidance_phiCmd_value_y, (-30.0)),
 	    30.0);
-	/* Constant 'guidance/trimmedAlpha': y = value */
+	/* Constant 'guidance/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
 	const double guidance_trimmedAlpha_y = 2.653813535191715;
-	/* Constant 'guidance/trimmedTheta': y = value */
+	/* Constant 'guidance/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
 	const double guidance_trimmedTheta_y = 2.653813535191715;
 	/* Mux 'guidance/thetaCmd_in': y = [u1; u2; ...] */
 	const double guidance_thetaCmd_in_y[2] = {
 		guidance_deltaThetaCmd_y,
 		guidance_trimmedTheta_y
 	};
-	/* Fcn 'guidance/thetaCmd': y = expr */
+	/* Fcn 'guidance/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
 	const double guidance_thetaCmd_y = (guidance_thetaCmd_in_y[0]
 	    + guidance_thetaCmd_in_y[1]);
-	/* Constant 'guidance/trimmedKEAS': y = value */
+	/* Constant 'guidance/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
 	const double guidance_trimmedKEAS_y = 287.8088596053291;
-	/* Constant 'guidance/keasCmdSw_const': y = value */
+	/* Constant 'guidance/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
 	const double guidance_keasCmdSw_const_y = 0.5;
 	/* RelationalOperator 'guidance/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_keasCmdSw_gt_y = (ap_on_y > guidance_keasCmdSw_const_y
@@ -2988,7 +2988,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/keasCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_keasCmdSw_y = (guidance_keasCmdSw_gt_y != 0.0
 	    ? keas_cmd_y : guidance_trimmedKEAS_y);
-	/* Constant 'guidance/thetaCmdSw_const': y = value */
+	/* Constant 'guidance/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
 	const double guidance_thetaCmdSw_const_y = 0.5;
 	/* RelationalOperator 'guidance/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
 	const double guidance_thetaCmdSw_gt_y = (ap_on_y > guidance_thetaCmdSw_const_y
@@ -2996,7 +2996,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/thetaCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_thetaCmdSw_y = (guidance_thetaCmdSw_gt_y != 0.0
 	    ? guidance_thetaCmd_y : guidance_trimmedTheta_y);
-	/* Constant 'guidance/phiCmdSw_const': y = value */
+	/* Constant 'guidance/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
 	const double guidance_phiCmdSw_const_y = 0.0;
 	/* Constant 'guidance/phiCmdSw_const_2': y = value */
 	const double guidance_phiCmdSw_const_2_y = 0.5;
@@ -3006,44 +3006,44 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/phiCmdSw': y = criteria ? u1 : u3 */
 	const double guidance_phiCmdSw_y = (guidance_phiCmdSw_gt_y != 0.0
 	    ? guidance_phiCmd_y : guidance_phiCmdSw_const_y);
-	/* Constant 'guidance/longLQR11': y = value */
+	/* Constant 'guidance/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
 	const double guidance_longLQR11_y = (-0.063009074230494);
-	/* Constant 'guidance/longLQR12': y = value */
+	/* Constant 'guidance/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
 	const double guidance_longLQR12_y = 0.113230403179271;
-	/* Constant 'guidance/longLQR13': y = value */
+	/* Constant 'guidance/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
 	const double guidance_longLQR13_y = 10.113432224566077;
-	/* Constant 'guidance/longLQR14': y = value */
+	/* Constant 'guidance/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
 	const double guidance_longLQR14_y = 3.154983341632913;
-	/* Constant 'guidance/longLQR21': y = value */
+	/* Constant 'guidance/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
 	const double guidance_longLQR21_y = 0.997260602961658;
-	/* Constant 'guidance/longLQR22': y = value */
+	/* Constant 'guidance/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
 	const double guidance_longLQR22_y = (-0.025467711176391);
-	/* Constant 'guidance/longLQR23': y = value */
+	/* Constant 'guidance/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
 	const double guidance_longLQR23_y = 1.213308488207827;
-	/* Constant 'guidance/longLQR24': y = value */
+	/* Constant 'guidance/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
 	const double guidance_longLQR24_y = 0.208744369535208;
-	/* Constant 'guidance/latdLQR11': y = value */
+	/* Constant 'guidance/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
 	const double guidance_latdLQR11_y = 3.07804394151577;
-	/* Constant 'guidance/latdLQR12': y = value */
+	/* Constant 'guidance/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
 	const double guidance_latdLQR12_y = 0.032365863044163;
-	/* Constant 'guidance/latdLQR13': y = value */
+	/* Constant 'guidance/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
 	const double guidance_latdLQR13_y = 4.557858908828332;
-	/* Constant 'guidance/latdLQR14': y = value */
+	/* Constant 'guidance/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
 	const double guidance_latdLQR14_y = 0.589443156647647;
-	/* Constant 'guidance/latdLQR21': y = value */
+	/* Constant 'guidance/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
 	const double guidance_latdLQR21_y = (-0.70581745275452);
-	/* Constant 'guidance/latdLQR22': y = value */
+	/* Constant 'guidance/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
 	const double guidance_latdLQR22_y = (-0.256362860634868);
-	/* Constant 'guidance/latdLQR23': y = value */
+	/* Constant 'guidance/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
 	const double guidance_latdLQR23_y = (-1.073666149713151);
-	/* Constant 'guidance/latdLQR24': y = value */
+	/* Constant 'guidance/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
 	const double guidance_latdLQR24_y = 0.822114635953878;
 	/* Mux 'guidance/deltaVequiv_in': y = [u1; u2; ...] */
 	const double guidance_deltaVequiv_in_y[2] = {
 		keas_y,
 		guidance_keasCmdSw_y
 	};
-	/* Fcn 'guidance/deltaVequiv': y = expr */
+	/* Fcn 'guidance/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
 	const double guidance_deltaVequiv_y = (guidance_deltaVequiv_in_y[0]
 	    - guidance_deltaVequiv_in_y[1]);
 	/* Mux 'guidance/deltaAlpha_in': y = [u1; u2; ...] */
@@ -3051,7 +3051,7 @@ f16_rank0_derivs(int stage, double t,
 		alpha_deg_y,
 		guidance_trimmedAlpha_y
 	};
-	/* Fcn 'guidance/deltaAlpha': y = expr */
+	/* Fcn 'guidance/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
 	const double guidance_deltaAlpha_y = (guidance_deltaAlpha_in_y[0]
 	    - guidance_deltaAlpha_in_y[1]);
 	/* Mux 'guidance/deltaPhi_in': y = [u1; u2; ...] */
@@ -3059,7 +3059,7 @@ f16_rank0_derivs(int stage, double t,
 		attitude_y1,
 		guidance_phiCmdSw_y
 	};
-	/* Fcn 'guidance/deltaPhi': y = expr */
+	/* Fcn 'guidance/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
 	const double guidance_deltaPhi_y = (guidance_deltaPhi_in_y[0]
 	    - guidance_deltaPhi_in_y[1]);
 	/* Mux 'guidance/deltaTheta_in': y = [u1; u2; ...] */
@@ -3067,7 +3067,7 @@ f16_rank0_derivs(int stage, double t,
 		attitude_y2,
 		guidance_thetaCmdSw_y
 	};
-	/* Fcn 'guidance/deltaTheta': y = expr */
+	/* Fcn 'guidance/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
 	const double guidance_deltaTheta_y = (guidance_deltaTheta_in_y[0]
 	    - guidance_deltaTheta_in_y[1]);
 	/* Mux 'guidance/longLQR_in': y = [u1; u2; ...] */
@@ -3081,7 +3081,7 @@ f16_rank0_derivs(int stage, double t,
 		guidance_longLQR14_y,
 		guidance_deltaTheta_y
 	};
-	/* Fcn 'guidance/longLQR': y = expr */
+	/* Fcn 'guidance/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
 	const double guidance_longLQR_y = (-((((guidance_longLQR_in_y[0] * guidance_longLQR_in_y[1]) + (guidance_longLQR_in_y[2] * guidance_longLQR_in_y[3])) + (guidance_longLQR_in_y[4] * guidance_longLQR_in_y[5])) + (guidance_longLQR_in_y[6] * guidance_longLQR_in_y[7])));
 	/* Mux 'guidance/throttleLQR_in': y = [u1; u2; ...] */
 	const double guidance_throttleLQR_in_y[8] = {
@@ -3094,7 +3094,7 @@ f16_rank0_derivs(int stage, double t,
 		guidance_longLQR24_y,
 		guidance_deltaTheta_y
 	};
-	/* Fcn 'guidance/throttleLQR': y = expr */
+	/* Fcn 'guidance/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
 	const double guidance_throttleLQR_y = (-((((guidance_throttleLQR_in_y[0] * guidance_throttleLQR_in_y[1]) + (guidance_throttleLQR_in_y[2] * guidance_throttleLQR_in_y[3])) + (guidance_throttleLQR_in_y[4] * guidance_throttleLQR_in_y[5])) + (guidance_throttleLQR_in_y[6] * guidance_throttleLQR_in_y[7])));
 	/* Mux 'guidance/latLQR_in': y = [u1; u2; ...] */
 	const double guidance_latLQR_in_y[8] = {
@@ -3107,7 +3107,7 @@ f16_rank0_derivs(int stage, double t,
 		guidance_latdLQR14_y,
 		rates_y3
 	};
-	/* Fcn 'guidance/latLQR': y = expr */
+	/* Fcn 'guidance/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
 	const double guidance_latLQR_y = (-((((guidance_latLQR_in_y[0] * guidance_latLQR_in_y[1]) + (guidance_latLQR_in_y[2] * guidance_latLQR_in_y[3])) + (guidance_latLQR_in_y[4] * guidance_latLQR_in_y[5])) + (guidance_latLQR_in_y[6] * guidance_latLQR_in_y[7])));
 	/* Mux 'guidance/dirLQR_in': y = [u1; u2; ...] */
 	const double guidance_dirLQR_in_y[8] = {
@@ -3120,9 +3120,9 @@ f16_rank0_derivs(int stage, double t,
 		guidance_latdLQR24_y,
 		rates_y3
 	};
-	/* Fcn 'guidance/dirLQR': y = expr */
+	/* Fcn 'guidance/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
 	const double guidance_dirLQR_y = (-((((guidance_dirLQR_in_y[0] * guidance_dirLQR_in_y[1]) + (guidance_dirLQR_in_y[2] * guidance_dirLQR_in_y[3])) + (guidance_dirLQR_in_y[4] * guidance_dirLQR_in_y[5])) + (guidance_dirLQR_in_y[6] * guidance_dirLQR_in_y[7])));
-	/* Constant 'guidance/longLQRsw_const': y = value */
+	/* Constant 'guidance/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
 	const double guidance_longLQRsw_const_y = 0.0;
 	/* Constant 'guidance/longLQRsw_const_2': y = value */
 	const double guidance_longLQRsw_const_2_y = 0.5;
@@ -3132,7 +3132,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/longLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_longLQRsw_y = (guidance_longLQRsw_gt_y != 0.0
 	    ? guidance_longLQR_y : guidance_longLQRsw_const_y);
-	/* Constant 'guidance/throttleLQRsw_const': y = value */
+	/* Constant 'guidance/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
 	const double guidance_throttleLQRsw_const_y = 0.0;
 	/* Constant 'guidance/throttleLQRsw_const_2': y = value */
 	const double guidance_throttleLQRsw_const_2_y = 0.5;
@@ -3142,7 +3142,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/throttleLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_throttleLQRsw_y = (guidance_throttleLQRsw_gt_y != 0.0
 	    ? guidance_throttleLQR_y : guidance_throttleLQRsw_const_y);
-	/* Constant 'guidance/latLQRsw_const': y = value */
+	/* Constant 'guidance/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
 	const double guidance_latLQRsw_const_y = 0.0;
 	/* Constant 'guidance/latLQRsw_const_2': y = value */
 	const double guidance_latLQRsw_const_2_y = 0.5;
@@ -3152,7 +3152,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/latLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_latLQRsw_y = (guidance_latLQRsw_gt_y != 0.0
 	    ? guidance_latLQR_y : guidance_latLQRsw_const_y);
-	/* Constant 'guidance/dirLQRsw_const': y = value */
+	/* Constant 'guidance/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
 	const double guidance_dirLQRsw_const_y = 0.0;
 	/* Constant 'guidance/dirLQRsw_const_2': y = value */
 	const double guidance_dirLQRsw_const_2_y = 0.5;
@@ -3162,7 +3162,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/dirLQRsw': y = criteria ? u1 : u3 */
 	const double guidance_dirLQRsw_y = (guidance_dirLQRsw_gt_y != 0.0
 	    ? guidance_dirLQR_y : guidance_dirLQRsw_const_y);
-	/* Constant 'guidance/longStkSw_const': y = value */
+	/* Constant 'guidance/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
 	const double guidance_longStkSw_const_y = 0.0;
 	/* Constant 'guidance/longStkSw_const_2': y = value */
 	const double guidance_longStkSw_const_2_y = 0.5;
@@ -3172,7 +3172,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/longStkSw': y = criteria ? u1 : u3 */
 	const double guidance_longStkSw_y = (guidance_longStkSw_lt_y != 0.0
 	    ? guidance_longStk_limited_y : guidance_longStkSw_const_y);
-	/* Constant 'guidance/throttleSw_const': y = value */
+	/* Constant 'guidance/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
 	const double guidance_throttleSw_const_y = 0.0;
 	/* Constant 'guidance/throttleSw_const_2': y = value */
 	const double guidance_throttleSw_const_2_y = 0.5;
@@ -3182,7 +3182,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/throttleSw': y = criteria ? u1 : u3 */
 	const double guidance_throttleSw_y = (guidance_throttleSw_lt_y != 0.0
 	    ? guidance_throttle_limited_y : guidance_throttleSw_const_y);
-	/* Constant 'guidance/latStkSw_const': y = value */
+	/* Constant 'guidance/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
 	const double guidance_latStkSw_const_y = 0.0;
 	/* Constant 'guidance/latStkSw_const_2': y = value */
 	const double guidance_latStkSw_const_2_y = 0.5;
@@ -3192,7 +3192,7 @@ f16_rank0_derivs(int stage, double t,
 	/* Switch 'guidance/latStkSw': y = criteria ? u1 : u3 */
 	const double guidance_latStkSw_y = (guidance_latStkSw_lt_y != 0.0
 	    ? guidance_latStk_limited_y : guidance_latStkSw_const_y);
-	/* Constant 'guidance/pedalSw_const': y = value */
+	/* Constant 'guidance/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
 	const double guidance_pedalSw_const_y = 0.0;
 	/* Constant 'guidance/pedalSw_const_2': y = value */
 	const double guidance_pedalSw_const_2_y = 0.5;
@@ -3208,7 +3208,7 @@ f16_rank0_derivs(int stage, double t,
 		guidance_longStkSw_y,
 		guidance_longLQRsw_y
 	};
-	/* Fcn 'guidance/totLongStk_value': y = expr */
+	/* Fcn 'guidance/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
 	const double guidance_totLongStk_value_y = ((guidance_totLongStk_value_in_y[0] + guidance_totLongStk_value_in_y[1])
 	    + guidance_totLongStk_value_in_y[2]);
 	/* Saturation 'guidance/totLongStk': y = min(max(u, lower), upper) */
@@ -3219,7 +3219,7 @@ f16_rank0_derivs(int stage, double t,
 		guidance_latStkSw_y,
 		guidance_latLQRsw_y
 	};
-	/* Fcn 'guidance/totLatStk_value': y = expr */
+	/* Fcn 'guidance/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
 	const double guidance_totLatStk_value_y = (guidance_totLatStk_value_in_y[0]
 	    + guidance_totLatStk_value_in_y[1]);
 	/* Saturation 'guidance/totLatStk': y = min(max(u, lower), upper) */
@@ -3230,7 +3230,7 @@ f16_rank0_derivs(int stage, double t,
 		guidance_pedalSw_y,
 		guidance_dirLQRsw_y
 	};
-	/* Fcn 'guidance/totPedal_value': y = expr */
+	/* Fcn 'guidance/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
 	const double guidance_totPedal_value_y = (guidance_totPedal_value_in_y[0]
 	    + guidance_totPedal_value_in_y[1]);
 	/* Saturation 'guidance/totPedal': y = min(max(u, lower), upper) */
@@ -3242,25 +3242,25 @@ f16_rank0_derivs(int stage, double t,
 		guidance_throttleSw_y,
 		guidance_throttleLQRsw_y
 	};
-	/* Fcn 'guidance/totThrottle_value': y = expr */
+	/* Fcn 'guidance/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
 	const double guidance_totThrottle_value_y = ((guidance_totThrottle_value_in_y[0] + guidance_totThrottle_value_in_y[1])
 	    + guidance_totThrottle_value_in_y[2]);
 	/* Saturation 'guidance/totThrottle': y = min(max(u, lower), upper) */
 	const double guidance_totThrottle_y = fmin(fmax(guidance_totThrottle_value_y, 0.0),
 	    1.0);
-	/* Fcn 'guidance/el': y = expr */
+	/* Fcn 'guidance/el' (el: elevatorDeflection, deg): y = expr */
 	const double guidance_el_y = ((-25.0) * guidance_totLongStk_y);
-	/* Fcn 'guidance/ail': y = expr */
+	/* Fcn 'guidance/ail' (ail: aileronDeflection, deg): y = expr */
 	const double guidance_ail_y = ((-21.5) * guidance_totLatStk_y);
 	/* Mux 'guidance/rdr_in': y = [u1; u2; ...] */
 	const double guidance_rdr_in_y[2] = {
 		guidance_totPedal_y,
 		guidance_ail_y
 	};
-	/* Fcn 'guidance/rdr': y = expr */
+	/* Fcn 'guidance/rdr' (rdr: rudderDeflection, deg): y = expr */
 	const double guidance_rdr_y = (((-30.0) * guidance_rdr_in_y[0])
 	    + (0.008 * guidance_rdr_in_y[1]));
-	/* Fcn 'guidance/PWR': y = expr */
+	/* Fcn 'guidance/PWR' (PWR: powerLeverAngle, pct): y = expr */
 	const double guidance_PWR_y = (100.0 * guidance_totThrottle_y);
 	/* Constant 'cg_pct_mac': y = value */
 	const double cg_pct_mac_y = p->cg_pct_mac_value;
@@ -3269,7 +3269,7 @@ f16_rank0_derivs(int stage, double t,
 		inertia_CBAR_y,
 		cg_pct_mac_y
 	};
-	/* Fcn 'inertia/DXCG': y = expr */
+	/* Fcn 'inertia/DXCG' (DXCG: bodyPositionOfCmWrtMrc_X, ft): y = expr */
 	const double inertia_DXCG_y = ((0.01 * inertia_DXCG_in_y[0]) * (35.0 - inertia_DXCG_in_y[1]));
 	/* Mux 'control_out': y = [u1; u2; ...] */
 	const double control_out_y[4] = {
@@ -3564,29 +3564,29 @@ f16_rank1_outputs(double t,
 	(void)u;
 	(void)p;
 	(void)y;
-	/* Constant 'aero/rtd': y = value */
+	/* Constant 'aero/rtd' (rtd: rtd, deg_rad): y = value */
 	const double aero_rtd_y = 57.29577957855229;
-	/* Constant 'aero/cbar': y = value */
+	/* Constant 'aero/cbar' (cbar: referenceWingChord, ft): y = value */
 	const double aero_cbar_y = 11.32;
-	/* Constant 'aero/bspan': y = value */
+	/* Constant 'aero/bspan' (bspan: referenceWingSpan, ft): y = value */
 	const double aero_bspan_y = 30.0;
-	/* Constant 'aero/sref': y = value */
+	/* Constant 'aero/sref' (sref: referenceWingArea, ft2): y = value */
 	const double aero_sref_y = 300.0;
 	/* Constant 'aero/clt_const': y = value */
 	const double aero_clt_const_y = 0.0;
 	/* Constant 'aero/cnt_const': y = value */
 	const double aero_cnt_const_y = 0.0;
-	/* Constant 'prop/MIL_PWR': y = value */
+	/* Constant 'prop/MIL_PWR' (MIL_PWR: milPwr, nd): y = value */
 	const double prop_MIL_PWR_y = 50.0;
-	/* Constant 'prop/FEY': y = value */
+	/* Constant 'prop/FEY' (FEY: thrustBodyForce_Y, lbf): y = value */
 	const double prop_FEY_y = 0.0;
-	/* Constant 'prop/FEZ': y = value */
+	/* Constant 'prop/FEZ' (FEZ: thrustBodyForce_Z, lbf): y = value */
 	const double prop_FEZ_y = 0.0;
-	/* Constant 'prop/TEL': y = value */
+	/* Constant 'prop/TEL' (TEL: thrustBodyMoment_Roll, ftlbf): y = value */
 	const double prop_TEL_y = 0.0;
-	/* Constant 'prop/TEM': y = value */
+	/* Constant 'prop/TEM' (TEM: thrustBodyMoment_Pitch, ftlbf): y = value */
 	const double prop_TEM_y = 0.0;
-	/* Constant 'prop/TEN': y = value */
+	/* Constant 'prop/TEN' (TEN: thrustBodyMoment_Yaw, ftlbf): y = value */
 	const double prop_TEN_y = 0.0;
 
 	/* to rank 0 */
@@ -3624,19 +3624,19 @@ f16_rank1_outputs(double t,
 	/* from rank 0: Demux 'surfaces' */
 	const double surfaces_y4 = c->v[38];
 
-	/* Saturation 'aero/vt_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'aero/vt_limited' (vt: trueAirspeed, ft_s): y = min(max(u, lower), upper) */
 	const double aero_vt_limited_y = fmin(fmax(air_y2, 0.1), INFINITY);
-	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/czt' (czt: CZ0, nd): y = f(u1, ..., u_dims) */
 	const double aero_czt_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_czt_table(), 12, BRT_LUT_CLIP, -1);
-	/* Fcn 'aero/tvt': y = expr */
+	/* Fcn 'aero/tvt' (tvt: tvt, ft_s): y = expr */
 	const double aero_tvt_y = (2.0 * aero_vt_limited_y);
 	/* Mux 'aero/b2v_in': y = [u1; u2; ...] */
 	const double aero_b2v_in_y[2] = {
 		aero_bspan_y,
 		aero_tvt_y
 	};
-	/* Fcn 'aero/b2v': y = expr */
+	/* Fcn 'aero/b2v' (b2v: b2v, nd): y = expr */
 	const double aero_b2v_y = (aero_b2v_in_y[0] / aero_b2v_in_y[1]);
 	/* Mux 'aero/cq2v_in': y = [u1; u2; ...] */
 	const double aero_cq2v_in_y[3] = {
@@ -3644,17 +3644,17 @@ f16_rank1_outputs(double t,
 		rates_y2,
 		aero_tvt_y
 	};
-	/* Fcn 'aero/cq2v': y = expr */
+	/* Fcn 'aero/cq2v' (cq2v: cq2v, nd): y = expr */
 	const double aero_cq2v_y = ((aero_cq2v_in_y[0] * aero_cq2v_in_y[1]) / aero_cq2v_in_y[2]);
-	/* Fcn 'aero/absbeta': y = expr */
+	/* Fcn 'aero/absbeta' (absbeta: absbeta, deg): y = expr */
 	const double aero_absbeta_y = fabs(beta_deg_y);
-	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/absCl0' (absCl0: absCl0, nd): y = f(u1, ..., u_dims) */
 	const double aero_absCl0_y = brt_lut_lin2(aero_absbeta_y, alpha_deg_y,
 	    f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/absCn0' (absCn0: absCn0, nd): y = f(u1, ..., u_dims) */
 	const double aero_absCn0_y = brt_lut_lin2(aero_absbeta_y, alpha_deg_y,
 	    f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* Fcn 'aero/clt_fcn': y = expr */
+	/* Fcn 'aero/clt_fcn' (clt: Cl0, nd): y = expr */
 	const double aero_clt_fcn_y = (-aero_absCl0_y);
 	/* RelationalOperator 'aero/clt_lt': y = u1 operator u2 ? 1 : 0 */
 	const double aero_clt_lt_y = (beta_deg_y < aero_clt_const_y ? 1.0
@@ -3662,7 +3662,7 @@ f16_rank1_outputs(double t,
 	/* Switch 'aero/clt': y = criteria ? u1 : u3 */
 	const double aero_clt_y = (aero_clt_lt_y != 0.0 ? aero_clt_fcn_y
 	    : aero_absCl0_y);
-	/* Fcn 'aero/cnt_fcn': y = expr */
+	/* Fcn 'aero/cnt_fcn' (cnt: Cn0, nd): y = expr */
 	const double aero_cnt_fcn_y = (-aero_absCn0_y);
 	/* RelationalOperator 'aero/cnt_lt': y = u1 operator u2 ? 1 : 0 */
 	const double aero_cnt_lt_y = (beta_deg_y < aero_cnt_const_y ? 1.0
@@ -3670,61 +3670,61 @@ f16_rank1_outputs(double t,
 	/* Switch 'aero/cnt': y = criteria ? u1 : u3 */
 	const double aero_cnt_y = (aero_cnt_lt_y != 0.0 ? aero_cnt_fcn_y
 	    : aero_absCn0_y);
-	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cxq' (cxq: CXq, _rad): y = f(u1, ..., u_dims) */
 	const double aero_cxq_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cxq_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cyr' (cyr: CYr, _rad): y = f(u1, ..., u_dims) */
 	const double aero_cyr_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cyr_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cyp' (cyp: CYp, _rad): y = f(u1, ..., u_dims) */
 	const double aero_cyp_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cyp_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/czq' (czq: CZq, _rad): y = f(u1, ..., u_dims) */
 	const double aero_czq_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_czq_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/clr' (clr: Clr, _rad): y = f(u1, ..., u_dims) */
 	const double aero_clr_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_clr_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/clp' (clp: Clp, s_rad): y = f(u1, ..., u_dims) */
 	const double aero_clp_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_clp_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cmq' (cmq: Cmq, s_rad): y = f(u1, ..., u_dims) */
 	const double aero_cmq_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cmq_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cnr' (cnr: Cnr, s_rad): y = f(u1, ..., u_dims) */
 	const double aero_cnr_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cnr_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cnp' (cnp: Cnp, s_rad): y = f(u1, ..., u_dims) */
 	const double aero_cnp_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cnp_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dclda' (dclda: ClDA, _deg): y = f(u1, ..., u_dims) */
 	const double aero_dclda_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
 	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcldr' (dcldr: ClDR, _deg): y = f(u1, ..., u_dims) */
 	const double aero_dcldr_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
 	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcnda' (dcnda: CnDA, _deg): y = f(u1, ..., u_dims) */
 	const double aero_dcnda_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
 	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcndr' (dcndr: CnDR, _deg): y = f(u1, ..., u_dims) */
 	const double aero_dcndr_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
 	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_IDLE' (T_IDLE: idleThrust, lb): y = f(u1, ..., u_dims) */
 	const double prop_T_IDLE_y = brt_lut_lin2(air_y6, height_y,
 	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_MIL' (T_MIL: militaryThrust, lb): y = f(u1, ..., u_dims) */
 	const double prop_T_MIL_y = brt_lut_lin2(air_y6, height_y,
 	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_MAX' (T_MAX: maxThrust, lb): y = f(u1, ..., u_dims) */
 	const double prop_T_MAX_y = brt_lut_lin2(air_y6, height_y,
 	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* Fcn 'aero/del': y = expr */
+	/* Fcn 'aero/del' (del: del, nd): y = expr */
 	const double aero_del_y = (surfaces_y1 / 25.0);
-	/* Fcn 'aero/dail': y = expr */
+	/* Fcn 'aero/dail' (dail: dail, nd): y = expr */
 	const double aero_dail_y = (surfaces_y2 / 20.0);
-	/* Fcn 'aero/drdr': y = expr */
+	/* Fcn 'aero/drdr' (drdr: drdr, nd): y = expr */
 	const double aero_drdr_y = (surfaces_y3 / 30.0);
-	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cxt' (cxt: CX0, nd): y = f(u1, ..., u_dims) */
 	const double aero_cxt_y = brt_lut_lin2(surfaces_y1, alpha_deg_y,
 	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cy0_in': y = [u1; u2; ...] */
@@ -3733,7 +3733,7 @@ f16_rank1_outputs(double t,
 		aero_dail_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cy0': y = expr */
+	/* Fcn 'aero/cy0' (cy0: CY0, nd): y = expr */
 	const double aero_cy0_y = ((((-0.02) * aero_cy0_in_y[0]) + (0.021 * aero_cy0_in_y[1]))
 	    + (0.086 * aero_cy0_in_y[2]));
 	/* Mux 'aero/cz1_in': y = [u1; u2; ...] */
@@ -3743,10 +3743,10 @@ f16_rank1_outputs(double t,
 		aero_rtd_y,
 		aero_del_y
 	};
-	/* Fcn 'aero/cz1': y = expr */
+	/* Fcn 'aero/cz1' (cz1: CZ1, nd): y = expr */
 	const double aero_cz1_y = ((aero_cz1_in_y[0] * (1.0 + (-pow((aero_cz1_in_y[1] / aero_cz1_in_y[2]), 2.0))))
 	    + ((-0.19) * aero_cz1_in_y[3]));
-	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cmt' (cmt: Cm0, nd): y = f(u1, ..., u_dims) */
 	const double aero_cmt_y = brt_lut_lin2(surfaces_y1, alpha_deg_y,
 	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cl1_in': y = [u1; u2; ...] */
@@ -3757,7 +3757,7 @@ f16_rank1_outputs(double t,
 		aero_dcldr_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cl1': y = expr */
+	/* Fcn 'aero/cl1' (cl1: Cl1, nd): y = expr */
 	const double aero_cl1_y = ((aero_cl1_in_y[0] + (aero_cl1_in_y[1] * aero_cl1_in_y[2]))
 	    + (aero_cl1_in_y[3] * aero_cl1_in_y[4]));
 	/* Mux 'aero/cn1_in': y = [u1; u2; ...] */
@@ -3768,7 +3768,7 @@ f16_rank1_outputs(double t,
 		aero_dcndr_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cn1': y = expr */
+	/* Fcn 'aero/cn1' (cn1: Cn, nd): y = expr */
 	const double aero_cn1_y = ((aero_cn1_in_y[0] + (aero_cn1_in_y[1] * aero_cn1_in_y[2]))
 	    + (aero_cn1_in_y[3] * aero_cn1_in_y[4]));
 	/* Mux 'aero/cx_in': y = [u1; u2; ...] */
@@ -3777,7 +3777,7 @@ f16_rank1_outputs(double t,
 		aero_cq2v_y,
 		aero_cxq_y
 	};
-	/* Fcn 'aero/cx': y = expr */
+	/* Fcn 'aero/cx' (cx: aeroBodyForceCoefficient_X, nd): y = expr */
 	const double aero_cx_y = (aero_cx_in_y[0]
 	    + (aero_cx_in_y[1] * aero_cx_in_y[2]));
 	/* Mux 'aero/cy_in': y = [u1; u2; ...] */
@@ -3789,7 +3789,7 @@ f16_rank1_outputs(double t,
 		aero_cyr_y,
 		rates_y3
 	};
-	/* Fcn 'aero/cy': y = expr */
+	/* Fcn 'aero/cy' (cy: aeroBodyForceCoefficient_Y, nd): y = expr */
 	const double aero_cy_y = (aero_cy_in_y[0]
 	    + (aero_cy_in_y[1] * ((aero_cy_in_y[2] * aero_cy_in_y[3]) + (aero_cy_in_y[4] * aero_cy_in_y[5]))));
 	/* Mux 'aero/cz_in': y = [u1; u2; ...] */
@@ -3798,7 +3798,7 @@ f16_rank1_outputs(double t,
 		aero_cq2v_y,
 		aero_czq_y
 	};
-	/* Fcn 'aero/cz': y = expr */
+	/* Fcn 'aero/cz' (cz: aeroBodyForceCoefficient_Z, nd): y = expr */
 	const double aero_cz_y = (aero_cz_in_y[0]
 	    + (aero_cz_in_y[1] * aero_cz_in_y[2]));
 	/* Mux 'aero/cl_in': y = [u1; u2; ...] */
@@ -3810,7 +3810,7 @@ f16_rank1_outputs(double t,
 		aero_clr_y,
 		rates_y3
 	};
-	/* Fcn 'aero/cl': y = expr */
+	/* Fcn 'aero/cl' (cl: aeroBodyMomentCoefficient_Roll, nd): y = expr */
 	const double aero_cl_y = (aero_cl_in_y[0]
 	    + (aero_cl_in_y[1] * ((aero_cl_in_y[2] * aero_cl_in_y[3]) + (aero_cl_in_y[4] * aero_cl_in_y[5]))));
 	/* Mux 'aero/cm_in': y = [u1; u2; ...] */
@@ -3819,7 +3819,7 @@ f16_rank1_outputs(double t,
 		aero_cq2v_y,
 		aero_cmq_y
 	};
-	/* Fcn 'aero/cm': y = expr */
+	/* Fcn 'aero/cm' (cm: aeroBodyMomentCoefficient_Pitch, nd): y = expr */
 	const double aero_cm_y = (aero_cm_in_y[0]
 	    + (aero_cm_in_y[1] * aero_cm_in_y[2]));
 	/* Mux 'aero/cn_in': y = [u1; u2; ...] */
@@ -3831,7 +3831,7 @@ f16_rank1_outputs(double t,
 		aero_cnr_y,
 		rates_y3
 	};
-	/* Fcn 'aero/cn': y = expr */
+	/* Fcn 'aero/cn' (cn: aeroBodyMomentCoefficient_Yaw, nd): y = expr */
 	const double aero_cn_y = (aero_cn_in_y[0]
 	    + (aero_cn_in_y[1] * ((aero_cn_in_y[2] * aero_cn_in_y[3]) + (aero_cn_in_y[4] * aero_cn_in_y[5]))));
 	/* Mux 'prop/FEX_fcn_in': y = [u1; u2; ...] */
@@ -3841,7 +3841,7 @@ f16_rank1_outputs(double t,
 		prop_MIL_PWR_y,
 		prop_T_MAX_y
 	};
-	/* Fcn 'prop/FEX_fcn': y = expr */
+	/* Fcn 'prop/FEX_fcn' (FEX: thrustBodyForce_X, lbf): y = expr */
 	const double prop_FEX_fcn_y = (prop_FEX_fcn_in_y[0]
 	    + (((prop_FEX_fcn_in_y[1] - prop_FEX_fcn_in_y[2]) * (prop_FEX_fcn_in_y[3] - prop_FEX_fcn_in_y[0])) / (100.0 - prop_FEX_fcn_in_y[2])));
 	/* Mux 'prop/FEX_fcn_2_in': y = [u1; u2; ...] */
@@ -3885,29 +3885,29 @@ f16_rank1_derivs(int stage, double t,
 	(void)u;
 	(void)p;
 	(void)dx;
-	/* Constant 'aero/rtd': y = value */
+	/* Constant 'aero/rtd' (rtd: rtd, deg_rad): y = value */
 	const double aero_rtd_y = 57.29577957855229;
-	/* Constant 'aero/cbar': y = value */
+	/* Constant 'aero/cbar' (cbar: referenceWingChord, ft): y = value */
 	const double aero_cbar_y = 11.32;
-	/* Constant 'aero/bspan': y = value */
+	/* Constant 'aero/bspan' (bspan: referenceWingSpan, ft): y = value */
 	const double aero_bspan_y = 30.0;
-	/* Constant 'aero/sref': y = value */
+	/* Constant 'aero/sref' (sref: referenceWingArea, ft2): y = value */
 	const double aero_sref_y = 300.0;
 	/* Constant 'aero/clt_const': y = value */
 	const double aero_clt_const_y = 0.0;
 	/* Constant 'aero/cnt_const': y = value */
 	const double aero_cnt_const_y = 0.0;
-	/* Constant 'prop/MIL_PWR': y = value */
+	/* Constant 'prop/MIL_PWR' (MIL_PWR: milPwr, nd): y = value */
 	const double prop_MIL_PWR_y = 50.0;
-	/* Constant 'prop/FEY': y = value */
+	/* Constant 'prop/FEY' (FEY: thrustBodyForce_Y, lbf): y = value */
 	const double prop_FEY_y = 0.0;
-	/* Constant 'prop/FEZ': y = value */
+	/* Constant 'prop/FEZ' (FEZ: thrustBodyForce_Z, lbf): y = value */
 	const double prop_FEZ_y = 0.0;
-	/* Constant 'prop/TEL': y = value */
+	/* Constant 'prop/TEL' (TEL: thrustBodyMoment_Roll, ftlbf): y = value */
 	const double prop_TEL_y = 0.0;
-	/* Constant 'prop/TEM': y = value */
+	/* Constant 'prop/TEM' (TEM: thrustBodyMoment_Pitch, ftlbf): y = value */
 	const double prop_TEM_y = 0.0;
-	/* Constant 'prop/TEN': y = value */
+	/* Constant 'prop/TEN' (TEN: thrustBodyMoment_Yaw, ftlbf): y = value */
 	const double prop_TEN_y = 0.0;
 
 	/* to rank 0 */
@@ -3945,19 +3945,19 @@ f16_rank1_derivs(int stage, double t,
 	/* from rank 0: Demux 'surfaces' */
 	const double surfaces_y4 = c->v[11];
 
-	/* Saturation 'aero/vt_limited': y = min(max(u, lower), upper) */
+	/* Saturation 'aero/vt_limited' (vt: trueAirspeed, ft_s): y = min(max(u, lower), upper) */
 	const double aero_vt_limited_y = fmin(fmax(air_y2, 0.1), INFINITY);
-	/* LookupND 'aero/czt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/czt' (czt: CZ0, nd): y = f(u1, ..., u_dims) */
 	const double aero_czt_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_czt_table(), 12, BRT_LUT_CLIP, -1);
-	/* Fcn 'aero/tvt': y = expr */
+	/* Fcn 'aero/tvt' (tvt: tvt, ft_s): y = expr */
 	const double aero_tvt_y = (2.0 * aero_vt_limited_y);
 	/* Mux 'aero/b2v_in': y = [u1; u2; ...] */
 	const double aero_b2v_in_y[2] = {
 		aero_bspan_y,
 		aero_tvt_y
 	};
-	/* Fcn 'aero/b2v': y = expr */
+	/* Fcn 'aero/b2v' (b2v: b2v, nd): y = expr */
 	const double aero_b2v_y = (aero_b2v_in_y[0] / aero_b2v_in_y[1]);
 	/* Mux 'aero/cq2v_in': y = [u1; u2; ...] */
 	const double aero_cq2v_in_y[3] = {
@@ -3965,17 +3965,17 @@ f16_rank1_derivs(int stage, double t,
 		rates_y2,
 		aero_tvt_y
 	};
-	/* Fcn 'aero/cq2v': y = expr */
+	/* Fcn 'aero/cq2v' (cq2v: cq2v, nd): y = expr */
 	const double aero_cq2v_y = ((aero_cq2v_in_y[0] * aero_cq2v_in_y[1]) / aero_cq2v_in_y[2]);
-	/* Fcn 'aero/absbeta': y = expr */
+	/* Fcn 'aero/absbeta' (absbeta: absbeta, deg): y = expr */
 	const double aero_absbeta_y = fabs(beta_deg_y);
-	/* LookupND 'aero/absCl0': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/absCl0' (absCl0: absCl0, nd): y = f(u1, ..., u_dims) */
 	const double aero_absCl0_y = brt_lut_lin2(aero_absbeta_y, alpha_deg_y,
 	    f16_aero_absCl0_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/absCn0': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/absCn0' (absCn0: absCn0, nd): y = f(u1, ..., u_dims) */
 	const double aero_absCn0_y = brt_lut_lin2(aero_absbeta_y, alpha_deg_y,
 	    f16_aero_absCn0_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* Fcn 'aero/clt_fcn': y = expr */
+	/* Fcn 'aero/clt_fcn' (clt: Cl0, nd): y = expr */
 	const double aero_clt_fcn_y = (-aero_absCl0_y);
 	/* RelationalOperator 'aero/clt_lt': y = u1 operator u2 ? 1 : 0 */
 	const double aero_clt_lt_y = (beta_deg_y < aero_clt_const_y ? 1.0
@@ -3983,7 +3983,7 @@ f16_rank1_derivs(int stage, double t,
 	/* Switch 'aero/clt': y = criteria ? u1 : u3 */
 	const double aero_clt_y = (aero_clt_lt_y != 0.0 ? aero_clt_fcn_y
 	    : aero_absCl0_y);
-	/* Fcn 'aero/cnt_fcn': y = expr */
+	/* Fcn 'aero/cnt_fcn' (cnt: Cn0, nd): y = expr */
 	const double aero_cnt_fcn_y = (-aero_absCn0_y);
 	/* RelationalOperator 'aero/cnt_lt': y = u1 operator u2 ? 1 : 0 */
 	const double aero_cnt_lt_y = (beta_deg_y < aero_cnt_const_y ? 1.0
@@ -3991,61 +3991,61 @@ f16_rank1_derivs(int stage, double t,
 	/* Switch 'aero/cnt': y = criteria ? u1 : u3 */
 	const double aero_cnt_y = (aero_cnt_lt_y != 0.0 ? aero_cnt_fcn_y
 	    : aero_absCn0_y);
-	/* LookupND 'aero/cxq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cxq' (cxq: CXq, _rad): y = f(u1, ..., u_dims) */
 	const double aero_cxq_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cxq_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cyr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cyr' (cyr: CYr, _rad): y = f(u1, ..., u_dims) */
 	const double aero_cyr_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cyr_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cyp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cyp' (cyp: CYp, _rad): y = f(u1, ..., u_dims) */
 	const double aero_cyp_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cyp_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/czq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/czq' (czq: CZq, _rad): y = f(u1, ..., u_dims) */
 	const double aero_czq_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_czq_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/clr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/clr' (clr: Clr, _rad): y = f(u1, ..., u_dims) */
 	const double aero_clr_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_clr_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/clp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/clp' (clp: Clp, s_rad): y = f(u1, ..., u_dims) */
 	const double aero_clp_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_clp_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cmq': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cmq' (cmq: Cmq, s_rad): y = f(u1, ..., u_dims) */
 	const double aero_cmq_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cmq_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cnr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cnr' (cnr: Cnr, s_rad): y = f(u1, ..., u_dims) */
 	const double aero_cnr_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cnr_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/cnp': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cnp' (cnp: Cnp, s_rad): y = f(u1, ..., u_dims) */
 	const double aero_cnp_y = brt_lut_lin1(alpha_deg_y,
 	    f16_aero_cnp_table(), 12, BRT_LUT_CLIP, -1);
-	/* LookupND 'aero/dclda': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dclda' (dclda: ClDA, _deg): y = f(u1, ..., u_dims) */
 	const double aero_dclda_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
 	    f16_aero_dclda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcldr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcldr' (dcldr: ClDR, _deg): y = f(u1, ..., u_dims) */
 	const double aero_dcldr_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
 	    f16_aero_dcldr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcnda': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcnda' (dcnda: CnDA, _deg): y = f(u1, ..., u_dims) */
 	const double aero_dcnda_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
 	    f16_aero_dcnda_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'aero/dcndr': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/dcndr' (dcndr: CnDR, _deg): y = f(u1, ..., u_dims) */
 	const double aero_dcndr_y = brt_lut_lin2(beta_deg_y, alpha_deg_y,
 	    f16_aero_dcndr_table(), 7, 12, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_IDLE': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_IDLE' (T_IDLE: idleThrust, lb): y = f(u1, ..., u_dims) */
 	const double prop_T_IDLE_y = brt_lut_lin2(air_y6, height_y,
 	    f16_prop_T_IDLE_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_MIL': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_MIL' (T_MIL: militaryThrust, lb): y = f(u1, ..., u_dims) */
 	const double prop_T_MIL_y = brt_lut_lin2(air_y6, height_y,
 	    f16_prop_T_MIL_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* LookupND 'prop/T_MAX': y = f(u1, ..., u_dims) */
+	/* LookupND 'prop/T_MAX' (T_MAX: maxThrust, lb): y = f(u1, ..., u_dims) */
 	const double prop_T_MAX_y = brt_lut_lin2(air_y6, height_y,
 	    f16_prop_T_MAX_table(), 6, 6, BRT_LUT_CLIP, -1, -1);
-	/* Fcn 'aero/del': y = expr */
+	/* Fcn 'aero/del' (del: del, nd): y = expr */
 	const double aero_del_y = (surfaces_y1 / 25.0);
-	/* Fcn 'aero/dail': y = expr */
+	/* Fcn 'aero/dail' (dail: dail, nd): y = expr */
 	const double aero_dail_y = (surfaces_y2 / 20.0);
-	/* Fcn 'aero/drdr': y = expr */
+	/* Fcn 'aero/drdr' (drdr: drdr, nd): y = expr */
 	const double aero_drdr_y = (surfaces_y3 / 30.0);
-	/* LookupND 'aero/cxt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cxt' (cxt: CX0, nd): y = f(u1, ..., u_dims) */
 	const double aero_cxt_y = brt_lut_lin2(surfaces_y1, alpha_deg_y,
 	    f16_aero_cxt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cy0_in': y = [u1; u2; ...] */
@@ -4054,7 +4054,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_dail_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cy0': y = expr */
+	/* Fcn 'aero/cy0' (cy0: CY0, nd): y = expr */
 	const double aero_cy0_y = ((((-0.02) * aero_cy0_in_y[0]) + (0.021 * aero_cy0_in_y[1]))
 	    + (0.086 * aero_cy0_in_y[2]));
 	/* Mux 'aero/cz1_in': y = [u1; u2; ...] */
@@ -4064,10 +4064,10 @@ f16_rank1_derivs(int stage, double t,
 		aero_rtd_y,
 		aero_del_y
 	};
-	/* Fcn 'aero/cz1': y = expr */
+	/* Fcn 'aero/cz1' (cz1: CZ1, nd): y = expr */
 	const double aero_cz1_y = ((aero_cz1_in_y[0] * (1.0 + (-pow((aero_cz1_in_y[1] / aero_cz1_in_y[2]), 2.0))))
 	    + ((-0.19) * aero_cz1_in_y[3]));
-	/* LookupND 'aero/cmt': y = f(u1, ..., u_dims) */
+	/* LookupND 'aero/cmt' (cmt: Cm0, nd): y = f(u1, ..., u_dims) */
 	const double aero_cmt_y = brt_lut_lin2(surfaces_y1, alpha_deg_y,
 	    f16_aero_cmt_table(), 5, 12, BRT_LUT_CLIP, -1, -1);
 	/* Mux 'aero/cl1_in': y = [u1; u2; ...] */
@@ -4078,7 +4078,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_dcldr_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cl1': y = expr */
+	/* Fcn 'aero/cl1' (cl1: Cl1, nd): y = expr */
 	const double aero_cl1_y = ((aero_cl1_in_y[0] + (aero_cl1_in_y[1] * aero_cl1_in_y[2]))
 	    + (aero_cl1_in_y[3] * aero_cl1_in_y[4]));
 	/* Mux 'aero/cn1_in': y = [u1; u2; ...] */
@@ -4089,7 +4089,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_dcndr_y,
 		aero_drdr_y
 	};
-	/* Fcn 'aero/cn1': y = expr */
+	/* Fcn 'aero/cn1' (cn1: Cn, nd): y = expr */
 	const double aero_cn1_y = ((aero_cn1_in_y[0] + (aero_cn1_in_y[1] * aero_cn1_in_y[2]))
 	    + (aero_cn1_in_y[3] * aero_cn1_in_y[4]));
 	/* Mux 'aero/cx_in': y = [u1; u2; ...] */
@@ -4098,7 +4098,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_cq2v_y,
 		aero_cxq_y
 	};
-	/* Fcn 'aero/cx': y = expr */
+	/* Fcn 'aero/cx' (cx: aeroBodyForceCoefficient_X, nd): y = expr */
 	const double aero_cx_y = (aero_cx_in_y[0]
 	    + (aero_cx_in_y[1] * aero_cx_in_y[2]));
 	/* Mux 'aero/cy_in': y = [u1; u2; ...] */
@@ -4110,7 +4110,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_cyr_y,
 		rates_y3
 	};
-	/* Fcn 'aero/cy': y = expr */
+	/* Fcn 'aero/cy' (cy: aeroBodyForceCoefficient_Y, nd): y = expr */
 	const double aero_cy_y = (aero_cy_in_y[0]
 	    + (aero_cy_in_y[1] * ((aero_cy_in_y[2] * aero_cy_in_y[3]) + (aero_cy_in_y[4] * aero_cy_in_y[5]))));
 	/* Mux 'aero/cz_in': y = [u1; u2; ...] */
@@ -4119,7 +4119,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_cq2v_y,
 		aero_czq_y
 	};
-	/* Fcn 'aero/cz': y = expr */
+	/* Fcn 'aero/cz' (cz: aeroBodyForceCoefficient_Z, nd): y = expr */
 	const double aero_cz_y = (aero_cz_in_y[0]
 	    + (aero_cz_in_y[1] * aero_cz_in_y[2]));
 	/* Mux 'aero/cl_in': y = [u1; u2; ...] */
@@ -4131,7 +4131,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_clr_y,
 		rates_y3
 	};
-	/* Fcn 'aero/cl': y = expr */
+	/* Fcn 'aero/cl' (cl: aeroBodyMomentCoefficient_Roll, nd): y = expr */
 	const double aero_cl_y = (aero_cl_in_y[0]
 	    + (aero_cl_in_y[1] * ((aero_cl_in_y[2] * aero_cl_in_y[3]) + (aero_cl_in_y[4] * aero_cl_in_y[5]))));
 	/* Mux 'aero/cm_in': y = [u1; u2; ...] */
@@ -4140,7 +4140,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_cq2v_y,
 		aero_cmq_y
 	};
-	/* Fcn 'aero/cm': y = expr */
+	/* Fcn 'aero/cm' (cm: aeroBodyMomentCoefficient_Pitch, nd): y = expr */
 	const double aero_cm_y = (aero_cm_in_y[0]
 	    + (aero_cm_in_y[1] * aero_cm_in_y[2]));
 	/* Mux 'aero/cn_in': y = [u1; u2; ...] */
@@ -4152,7 +4152,7 @@ f16_rank1_derivs(int stage, double t,
 		aero_cnr_y,
 		rates_y3
 	};
-	/* Fcn 'aero/cn': y = expr */
+	/* Fcn 'aero/cn' (cn: aeroBodyMomentCoefficient_Yaw, nd): y = expr */
 	const double aero_cn_y = (aero_cn_in_y[0]
 	    + (aero_cn_in_y[1] * ((aero_cn_in_y[2] * aero_cn_in_y[3]) + (aero_cn_in_y[4] * aero_cn_in_y[5]))));
 	/* Mux 'prop/FEX_fcn_in': y = [u1; u2; ...] */
@@ -4162,7 +4162,7 @@ f16_rank1_derivs(int stage, double t,
 		prop_MIL_PWR_y,
 		prop_T_MAX_y
 	};
-	/* Fcn 'prop/FEX_fcn': y = expr */
+	/* Fcn 'prop/FEX_fcn' (FEX: thrustBodyForce_X, lbf): y = expr */
 	const double prop_FEX_fcn_y = (prop_FEX_fcn_in_y[0]
 	    + (((prop_FEX_fcn_in_y[1] - prop_FEX_fcn_in_y[2]) * (prop_FEX_fcn_in_y[3] - prop_FEX_fcn_in_y[0])) / (100.0 - prop_FEX_fcn_in_y[2])));
 	/* Mux 'prop/FEX_fcn_2_in': y = [u1; u2; ...] */
@@ -4247,7 +4247,7 @@ static const brt_Rank f16_ranks[] = {
 
 const brt_Partition f16_partition = {
 	&f16_model,
-	"cc257cddc72d7c9d",
+	"d369e47e943dd53d",
 	2,
 	54,
 	{2, 2, 0},
