@@ -11,6 +11,7 @@
  *   blocks_nonlinear.c nonlinear and logic blocks
  *   blocks_math.c      more math (Bias, Polynomial, Rounding, ...) and
  *                      comparisons (CompareToConstant, IntervalTest, ...)
+ *   blocks_sources.c   more sources (Counter, Chirp, RandomNumber, ...)
  *   blocks_lookup.c    lookup tables and splines
  *
  * and this file gathers them into block_ops[]->  A kind listed in

@@ -204,10 +204,11 @@ rates_model(Model *m)
 		if (b->kind == BK_NKINDS || !block_ops[b->kind]->discrete ||
 		    rate[i] >= 0 || rate[i] == RATE_TRIGGERED)
 			continue;
-		diag_error(b->loc, "%s '%s' needs a discrete sample time, but its "
-		           "%s", block_type(b->kind), b->path,
-		           b->sample[0] == -1 ? "inputs are continuous or constant"
-		           : "sample attribute is not a period");
+		diag_error(b->loc, "%s '%s' needs a discrete sample time, but %s",
+		           block_type(b->kind), b->path,
+		           b->sample[0] != -1 ? "its sample attribute is not a period"
+		           : b->nin ? "its inputs are continuous or constant"
+		           : "it has no input to inherit one from");
 		diag_note(b->loc, "give it (or its subsystem) a sample attribute, "
 		          "for example sample=\"0.02\"");
 	}
