@@ -12,6 +12,7 @@
  *   blocks_math.c      more math (Bias, Polynomial, Rounding, ...) and
  *                      comparisons (CompareToConstant, IntervalTest, ...)
  *   blocks_sources.c   more sources (Counter, Chirp, RandomNumber, ...)
+ *   blocks_logic.c     edge and crossing detectors, Backlash, friction
  *   blocks_lookup.c    lookup tables and splines
  *
  * and this file gathers them into block_ops[]->  A kind listed in

@@ -1,0 +1,294 @@
+/*
+ * blocks_logic.c - edge and crossing detectors and two friction-like
+ * nonlinearities: DetectRisePositive, DetectFallNegative, DetectChange
+ * and HitCrossing, which compare the input with its value at the last
+ * major step (or hit); Backlash, which remembers its last output; and
+ * CoulombViscousFriction, which is stateless.
+ *
+ * The ones with memory follow blocks_discrete.c's Memory and Relay: the
+ * output is an expression of the input and the memory, the update writes
+ * the memory from the input (or the block's own output) once every
+ * output of the major step (or hit) is computed, and the emitters hold
+ * the output over the stages of a step.  So each decides once per major
+ * step, at the continuous rate or at a discrete one alike, and never
+ * between.  Semantics are those of the Simulink blocks of the same names,
+ * stated in docs/blocks.md with their edges; a NaN input gives 0 in the
+ * detectors (every comparison with NaN is false but ~=) and passes
+ * through CoulombViscousFriction and Backlash.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../blockc.h"
+#include "blocklib.h"
+#include "../emit/emit.h"
+
+/* The block's own output element i of port 0, as computed at this step. */
+static const char *
+own(Emit *e, const Block *b, int i)
+{
+	const char *y = emit_signame(e, b->index, 0);
+	return b->out_width[0] == 1 ? y : xprintf("%s[%d]", y, i);
+}
+
+/* ---- DetectRisePositive, DetectFallNegative, DetectChange --------------- */
+
+/* Memory: the input at the last major step, ic before the first. */
+enum { DT_IC };
+
+static int
+detect_realize(Block *b)
+{
+	if (!bk_ic_fits(b))
+		return 0;
+	b->ft[0] = 1;
+	b->nd = b->out_width[0];
+	bk_valcoef(b, "ic");
+	return 1;
+}
+
+static void
+ic_minit(Emit *e, const Block *b, int i)
+{
+	bk_put(e, emit_coef(e, b, DT_IC, i));
+}
+
+static void
+input_update(Emit *e, const Block *b)
+{
+	int i;
+	for (i = 0; i < b->nd; i++)
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
+		           emit_in(e, b, 0, i));
+}
+
+static void
+rise_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	buf_printf(e->b, "(%s > 0.0 && !(%s > 0.0) ? 1.0 : 0.0)",
+	           emit_in(e, b, 0, i), emit_mem(e, b, i));
+}
+
+static void
+fall_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	buf_printf(e->b, "(%s < 0.0 && !(%s < 0.0) ? 1.0 : 0.0)",
+	           emit_in(e, b, 0, i), emit_mem(e, b, i));
+}
+
+static void
+change_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	buf_printf(e->b, "(%s != %s ? 1.0 : 0.0)", emit_in(e, b, 0, i),
+	           emit_mem(e, b, i));
+}
+
+/* ---- HitCrossing ---------------------------------------------------------- */
+
+/* 1 at the major step where u reaches or passes offset from the side the
+ * direction names: rising p < offset <= u, falling p > offset >= u, with p
+ * the input at the last major step.  Memory: p per element, then 1 once
+ * there was a step (no crossing at the first). */
+enum { HC_OFFSET };
+static const char *const dir_words[] = {"rising", "falling", "either", NULL};
+
+static int
+hit_ports(Block *b)
+{
+	return bk_word(b, "direction", dir_words) >= 0 && bk_ports_siso(b);
+}
+
+static int
+hit_realize(Block *b)
+{
+	static const char *const n[] = {"offset", NULL};
+	if (!bk_scalars_realize(b, n))
+		return 0;
+	b->ft[0] = 1;
+	b->nd = b->out_width[0] + 1;
+	return 1;
+}
+
+static void
+hit_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *u = emit_in(e, b, 0, i), *p = emit_mem(e, b, i);
+	const char *o = emit_coef(e, b, HC_OFFSET, 0);
+	const char *dir = block_text(b, "direction");
+	const char *up = xprintf("(%s < %s && %s >= %s)", p, o, u, o);
+	const char *down = xprintf("(%s > %s && %s <= %s)", p, o, u, o);
+
+	(void)port;
+	buf_printf(e->b, "(%s != 0.0 && %s ? 1.0 : 0.0)",
+	           emit_mem(e, b, b->out_width[0]),
+	           strcmp(dir, "rising") == 0 ? up
+	           : strcmp(dir, "falling") == 0 ? down
+	           : xprintf("(%s || %s)", up, down));
+}
+
+static void
+hit_update(Emit *e, const Block *b)
+{
+	int w = b->out_width[0], i;
+	for (i = 0; i < w; i++)
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
+		           emit_in(e, b, 0, i));
+	buf_printf(e->b, "\t%s = 1.0;\n", emit_mem(e, b, w));
+}
+
+/* ---- Backlash -------------------------------------------------------------- */
+
+/* A play of `width`: the output y0 of the last major step moves only when
+ * the input leaves [y0 - width/2, y0 + width/2], and then follows it at
+ * that edge.  Memory: y0 per element, `ic` at the first. */
+enum { BL_WIDTH, BL_IC };
+
+static int
+backlash_realize(Block *b)
+{
+	static const char *const n[] = {"width", NULL};
+	if (!bk_scalars_realize(b, n) || !bk_ic_fits(b))
+		return 0;
+	if (!(bk_pval(b, "width")->e[0]->val >= 0)) {
+		diag_error(b->loc, "parameter 'width' of Backlash '%s', the "
+		           "deadband, must be >= 0", b->path);
+		return 0;
+	}
+	bk_runtime_check(b, term_const(0.0), bk_pval(b, "width")->e[0], 0,
+	                 xprintf("parameter 'width' of Backlash '%s' must be "
+	                         ">= 0", b->path));
+	bk_valcoef(b, "ic");
+	b->ft[0] = 1;
+	b->nd = b->out_width[0];
+	return 1;
+}
+
+static void
+backlash_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *u = emit_in(e, b, 0, i), *y = emit_mem(e, b, i);
+	const char *h = xprintf("0.5 * %s", emit_coef(e, b, BL_WIDTH, 0));
+	(void)port;
+	buf_printf(e->b, "(%s > %s + %s ? %s - %s : %s < %s - %s ? %s + %s : %s)",
+	           u, y, h, u, h, u, y, h, u, h, y);
+}
+
+static void
+backlash_minit(Emit *e, const Block *b, int i)
+{
+	bk_put(e, emit_coef(e, b, BL_IC, i));
+}
+
+static void
+own_update(Emit *e, const Block *b)
+{
+	int i;
+	for (i = 0; i < b->nd; i++)
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i), own(e, b, i));
+}
+
+/* ---- CoulombViscousFriction ------------------------------------------------ */
+
+/* y = sign(u) (gain |u| + offset): gain u + offset for u > 0, gain u -
+ * offset for u < 0 (the same value, negation being exact), u itself at 0
+ * and for NaN. */
+enum { CV_OFFSET, CV_GAIN };
+
+static int
+cvf_widths(Block *b, int force)
+{
+	int w = b->in[0].width, n;
+	(void)force;
+	if (!w)
+		return 0;
+	n = value_len(bk_pval(b, "offset"));
+	if (n > w)
+		w = n;
+	n = value_len(bk_pval(b, "gain"));
+	if (n > w)
+		w = n;
+	b->out_width[0] = w;
+	return 1;
+}
+
+static int
+cvf_realize(Block *b)
+{
+	int w = b->out_width[0];
+	b->ft[0] = 1;
+	if (!bk_needwidth(b, "offset", w) || !bk_needwidth(b, "gain", w) ||
+	    !bk_finite(b, "offset") || !bk_finite(b, "gain") ||
+	    !bk_inputs_fit(b, w))
+		return 0;
+	bk_valcoef(b, "offset");
+	bk_valcoef(b, "gain");
+	return 1;
+}
+
+static void
+cvf_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *u = emit_in(e, b, 0, i), *o = emit_coef(e, b, CV_OFFSET, i);
+	const char *k = emit_coef(e, b, CV_GAIN, i);
+	(void)port;
+	buf_printf(e->b, "(%s > 0.0 ? %s * %s + %s : %s < 0.0 ? %s * %s - %s : %s)",
+	           u, k, u, o, u, k, u, o, u);
+}
+
+/* ---- the table ------------------------------------------------------------- */
+
+const BlockOps bk_ops_DETECTRISEPOSITIVE = {
+	.ports = bk_ports_siso,
+	.widths = bk_ic_widths,
+	.realize = detect_realize,
+	.emit_output = rise_output,
+	.emit_minit = ic_minit,
+	.emit_update = input_update,
+};
+
+const BlockOps bk_ops_DETECTFALLNEGATIVE = {
+	.ports = bk_ports_siso,
+	.widths = bk_ic_widths,
+	.realize = detect_realize,
+	.emit_output = fall_output,
+	.emit_minit = ic_minit,
+	.emit_update = input_update,
+};
+
+const BlockOps bk_ops_DETECTCHANGE = {
+	.ports = bk_ports_siso,
+	.widths = bk_ic_widths,
+	.realize = detect_realize,
+	.emit_output = change_output,
+	.emit_minit = ic_minit,
+	.emit_update = input_update,
+};
+
+const BlockOps bk_ops_HITCROSSING = {
+	.ports = hit_ports,
+	.widths = bk_elementwise_widths,
+	.realize = hit_realize,
+	.emit_output = hit_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = hit_update,
+};
+
+const BlockOps bk_ops_BACKLASH = {
+	.ports = bk_ports_siso,
+	.widths = bk_ic_widths,
+	.realize = backlash_realize,
+	.emit_output = backlash_output,
+	.emit_minit = backlash_minit,
+	.emit_update = own_update,
+};
+
+const BlockOps bk_ops_COULOMBVISCOUSFRICTION = {
+	.ports = bk_ports_siso,
+	.widths = cvf_widths,
+	.realize = cvf_realize,
+	.emit_output = cvf_output,
+};
