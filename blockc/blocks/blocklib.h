@@ -102,6 +102,10 @@ int bk_tf_realize(Block *b);
  * descending powers, leading zeros stripped (DiscreteFilter and
  * DiscreteZeroPole make theirs); b->ft[0] is 0 and in[0] scalar. */
 int bk_tf_terms(Block *b, Term **num, int nn, Term **den, int nd);
+/* A zero-pole kind (ZeroPole, DiscreteZeroPole): gain (s - zeros(1))...
+ * / ((s - poles(1))...), real zeros and poles, expanded and realized
+ * as bk_tf_terms does; states in Block.nx (blocks_discrete.c). */
+int bk_zp_realize(Block *b);
 int bk_ss_widths(Block *b, int force);
 int bk_ss_realize(Block *b);
 /* Their code over n states that x spells (emit_x, or emit_mem for the

@@ -439,8 +439,8 @@ expand(const Value *r, Term *k)
 	return c;
 }
 
-static int
-dzp_realize(Block *b)
+int
+bk_zp_realize(Block *b)
 {
 	const Value *vz = bk_pval(b, "zeros"), *vp = bk_pval(b, "poles");
 	Term **num, **den;
@@ -452,19 +452,31 @@ dzp_realize(Block *b)
 	    !bk_finite(b, "gain"))
 		return 0;
 	if (value_len(vz) > value_len(vp)) {
-		diag_error(b->loc, "DiscreteZeroPole '%s' is improper: it has %d "
-		           "zeros but %d pole%s", b->path, value_len(vz),
+		diag_error(b->loc, "%s '%s' is improper: it has %d zeros but %d "
+		           "pole%s", bk_typename(b), b->path, value_len(vz),
 		           value_len(vp), value_len(vp) == 1 ? "" : "s");
-		diag_note(b->loc, "it would need inputs from the future; add poles "
-		          "(at 0 for pure delays) so that there are no more zeros "
-		          "than poles");
+		if (block_ops[b->kind]->discrete)
+			diag_note(b->loc, "it would need inputs from the future; add "
+			          "poles (at 0 for pure delays) so that there are no "
+			          "more zeros than poles");
+		else
+			diag_note(b->loc, "an improper transfer function "
+			          "differentiates its input; add poles (for example a "
+			          "fast first-order lag) so that there are no more "
+			          "zeros than poles");
 		return 0;
 	}
 	num = lead_strip(expand(vz, bk_pval(b, "gain")->e[0]), value_len(vz) + 1,
 	                 &nn);
 	den = expand(vp, term_const(1));
 	nd = value_len(vp) + 1;
-	if (!bk_tf_terms(b, num, nn, den, nd))
+	return bk_tf_terms(b, num, nn, den, nd);
+}
+
+static int
+dzp_realize(Block *b)
+{
+	if (!bk_zp_realize(b))
 		return 0;
 	b->nd = b->nx;
 	b->nx = 0;
