@@ -1,7 +1,9 @@
 /*
  * blocks_continuous.c - more continuous-time blocks: ZeroPole, a transfer
- * function given by its zeros, poles and gain, and Derivative, the
- * difference quotient of its input between major steps.
+ * function given by its zeros, poles and gain; Derivative, the
+ * difference quotient of its input between major steps; PID, the
+ * parallel continuous controller with a filtered derivative and clamping
+ * anti-windup.
  *
  * ZeroPole expands gain (s - z1)...(s - zm) / ((s - p1)...(s - pn)) into
  * polynomials (bk_zp_realize, shared with DiscreteZeroPole) and is then a
@@ -10,7 +12,9 @@
  * blocks_discrete.c's RateLimiter: its output, computed at each major
  * step (or hit) from the input, the input and the time of the step
  * before, holds over the stages of a step, as Simulink's Derivative
- * block's does between its time steps.
+ * block's does between its time steps.  PID has two states, the
+ * integral and the derivative filter's, and decides its clamping at every
+ * stage from the unsaturated output at that stage.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -73,6 +77,142 @@ deriv_update(Emit *e, const Block *b)
 	           emit_time(e), emit_mem(e, b, w + 1));
 }
 
+/* ---- PID ---------------------------------------------------------------- */
+
+/* Parallel form, Simulink's continuous PID Controller: v = P e + xi + d,
+ * d = N (D e - xf), with states xi' = I e (0 while clamped), xf' = d;
+ * y = min(max(v, lower), upper).  Clamping anti-windup: xi stops while v
+ * is beyond a limit and I e would drive it further.  Both states start
+ * at their ic (the filter's at 0). */
+enum { PID_P, PID_I, PID_D, PID_N, PID_IC, PID_UPPER, PID_LOWER };
+
+static int
+coef_inf(const Block *b, int c, double v)
+{
+	const Term *t = b->coef[c].t[0];
+	return term_is_const(t) && t->val == v;
+}
+
+static int
+pid_realize(Block *b)
+{
+	static const char *const n[] = {"P", "I", "D", "N", "ic", NULL};
+	static const char *const lim[] = {"upper", "lower", NULL};
+	const Value *lo = bk_pval(b, "lower"), *hi = bk_pval(b, "upper");
+	int k;
+
+	if (b->in[0].width != 1) {
+		diag_error(b->in[0].loc, "wrong vector size: PID '%s' is "
+		           "single-input, its input has width %d", b->path,
+		           b->in[0].width);
+		return 0;
+	}
+	if (!bk_scalars_realize(b, n))
+		return 0;
+	for (k = 0; lim[k]; k++)
+		if (!bk_needscalar(b, lim[k]) || isnan(bk_pval(b, lim[k])->e[0]->val)) {
+			diag_error(b->loc, "parameter '%s' of PID '%s' must be a "
+			           "number or inf", lim[k], b->path);
+			return 0;
+		}
+	if (!(bk_pval(b, "N")->e[0]->val > 0)) {
+		diag_error(b->loc, "parameter 'N' of PID '%s', the derivative "
+		           "filter's coefficient, must be > 0", b->path);
+		return 0;
+	}
+	if (!(lo->e[0]->val < hi->e[0]->val)) {
+		diag_error(b->loc, "PID '%s' has its lower output limit at or "
+		           "above its upper one", b->path);
+		return 0;
+	}
+	bk_runtime_check(b, term_const(0.0), bk_pval(b, "N")->e[0], 1,
+	                 xprintf("parameter 'N' of PID '%s' must be > 0",
+	                         b->path));
+	bk_runtime_check(b, lo->e[0], hi->e[0], 1, xprintf("PID '%s' has its "
+	                 "lower output limit at or above its upper one",
+	                 b->path));
+	bk_valcoef(b, "upper");
+	bk_valcoef(b, "lower");
+	b->nx = 2;
+	b->ft[0] = !(coef_inf(b, PID_P, 0) && coef_inf(b, PID_D, 0));
+	return 1;
+}
+
+static int
+pid_limited(const Block *b)
+{
+	return !coef_inf(b, PID_UPPER, INFINITY) ||
+	       !coef_inf(b, PID_LOWER, -INFINITY);
+}
+
+/* Declares d and v, for the outputs (deriv 0: "d", "v") or the
+ * derivatives ("dd", "dv"); v only where it is read, d only with a D that
+ * may be nonzero (else the filter state stays 0), and P u only with a P
+ * that may be. */
+static void
+pid_pre(Emit *e, const Block *b, int deriv)
+{
+	const char *u = emit_in(e, b, 0, 0);
+	const char *d = deriv ? "dd" : "d", *v = deriv ? "dv" : "v";
+	int hasd = !coef_inf(b, PID_D, 0), hasp = !coef_inf(b, PID_P, 0);
+	Buf t = {0};
+
+	if (hasd)
+		bk_decl(e, b, "double", d, "%s * (%s * %s - %s)",
+		        emit_coef(e, b, PID_N, 0), emit_coef(e, b, PID_D, 0), u,
+		        emit_x(e, b, 1));
+	if (deriv && !pid_limited(b))
+		return;
+	if (hasp)
+		buf_printf(&t, "%s * %s + ", emit_coef(e, b, PID_P, 0), u);
+	buf_puts(&t, emit_x(e, b, 0));
+	if (hasd)
+		buf_printf(&t, " + %s", bk_local(e, b, d));
+	bk_decl(e, b, "double", v, "%s", t.s);
+	free(t.s);
+}
+
+static void
+pid_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *v = bk_local(e, b, "v");
+	(void)port, (void)i;
+	if (pid_limited(b))
+		buf_printf(e->b, "fmin(fmax(%s, %s), %s)", v,
+		           emit_coef(e, b, PID_LOWER, 0),
+		           emit_coef(e, b, PID_UPPER, 0));
+	else
+		bk_put(e, v);
+}
+
+static void
+pid_deriv(Emit *e, const Block *b, int i)
+{
+	const char *u = emit_in(e, b, 0, 0);
+	const char *ie = xprintf("%s * %s", emit_coef(e, b, PID_I, 0), u);
+
+	if (i == 1) {
+		bk_put(e, coef_inf(b, PID_D, 0) ? "0.0" : bk_local(e, b, "dd"));
+		return;
+	}
+	if (!pid_limited(b)) {
+		bk_put(e, ie);
+		return;
+	}
+	{
+		const char *v = bk_local(e, b, "dv");
+		buf_printf(e->b, "(%s > %s && %s > 0.0) || (%s < %s && %s < 0.0) "
+		           "? 0.0 : %s", v, emit_coef(e, b, PID_UPPER, 0), ie, v,
+		           emit_coef(e, b, PID_LOWER, 0), ie, ie);
+	}
+}
+
+static void
+pid_init(Emit *e, const Block *b, int i)
+{
+	bk_put(e, i == 0 ? emit_coef(e, b, PID_IC, 0) : "0.0");
+}
+
 /* ---- the table --------------------------------------------------------- */
 
 const BlockOps bk_ops_ZEROPOLE = {
@@ -92,4 +232,14 @@ const BlockOps bk_ops_DERIVATIVE = {
 	.emit_output = deriv_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = deriv_update,
+};
+
+const BlockOps bk_ops_PID = {
+	.ports = bk_ports_siso,
+	.widths = bk_width_one,
+	.realize = pid_realize,
+	.emit_output = pid_output,
+	.emit_deriv = pid_deriv,
+	.emit_init = pid_init,
+	.emit_pre = pid_pre,
 };

@@ -1,6 +1,7 @@
-# The blocks of blockc/blocks/blocks_continuous.c: a golden trace against
-# SciPy and NumPy (reference.py, which made continuous.csv), and the
-# other backends against the single process, bit for bit.
+# The blocks of blockc/blocks/blocks_continuous.c: golden traces against
+# SciPy and NumPy (reference.py, which made continuous.csv, and
+# pid_reference.py, pid.csv), and the other backends against the single
+# process, bit for bit.
 #
 # rtol 2e-8 of each column's largest value, atol 0: the ZeroPole columns
 # are rk4's step responses at h = 1/64 against lsim's exact ones, which
@@ -13,36 +14,53 @@ blockc_add_model(NAME continuous DIAGRAM continuous.xml)
 add_test(NAME blocks_continuous
   COMMAND sh ${_golden} $<TARGET_FILE:continuous> $<TARGET_FILE:tracecmp>
           ${CMAKE_CURRENT_SOURCE_DIR}/continuous.csv 2e-8 0)
+# PID: pid_reference.py, closed forms and SciPy's solve_ivp at rtol
+# 1e-12.  The trace is the model's own derivatives integrated by CVODE at
+# rtol 1e-12 (the runner's --solver cvode), rtol 1e-8: measured 4.5e-10
+# (pid_sat), 6e-11 elsewhere.  rk4 at h = 1/64 differs from the exact
+# trace by its own error, 2e-5 on the filter's fast pole (N h = 0.31)
+# and 3e-3 where the clamp switches within a step, too loose a test of
+# the block; the batch and MPI tests below run rk4.
+blockc_add_model(NAME pid DIAGRAM pid.xml)
+add_test(NAME blocks_pid
+  COMMAND sh ${_golden} $<TARGET_FILE:pid> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/pid.csv 1e-8 0
+          --solver cvode --rtol 1e-12 --atol 1e-14)
 
-# The batch target: a sweep of p (zp_tun's pole and gain), every instance
-# equal to the single process with that value (tests/batch).  With nvcc,
+# The batch target: a sweep of p (zp_tun's pole and gain) and of kp
+# (pid_tun's P), every instance equal to the single process with that
+# value (tests/batch).  With nvcc,
 # the CUDA program of the same sweep checks itself against the CPU on a
 # GPU (skipped without one).
 if(TARGET brt_batch)
-  set(_sweep "p=0.5:4:5")
-  blockc_add_batch_model(NAME continuous DIAGRAM continuous.xml
-    EXECUTABLE continuous_batch_t)
-  add_test(NAME batch_identical_continuous
-    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
-            $<TARGET_FILE:continuous> $<TARGET_FILE:continuous_batch_t>
-            "${_sweep}" "p=%s")
-  if(CMAKE_CUDA_COMPILER)
-    blockc_add_cuda_model(NAME continuous DIAGRAM continuous.xml
-      EXECUTABLE continuous_cuda_t)
-    add_test(NAME cuda_check_continuous
-      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
-              $<TARGET_FILE:continuous_cuda_t> "${_sweep}")
-    set_tests_properties(cuda_check_continuous PROPERTIES SKIP_RETURN_CODE 77)
-  endif()
+  foreach(case "continuous;p=0.5:4:5;p=%s" "pid;kp=0:4:5;kp=%s")
+    list(GET case 0 m)
+    list(GET case 1 sweep)
+    list(GET case 2 template)
+    blockc_add_batch_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_batch_t)
+    add_test(NAME batch_identical_${m}
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
+              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t>
+              "${sweep}" "${template}")
+    if(CMAKE_CUDA_COMPILER)
+      blockc_add_cuda_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_cuda_t)
+      add_test(NAME cuda_check_${m}
+        COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
+                $<TARGET_FILE:${m}_cuda_t> "${sweep}")
+      set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
 endif()
 
 # The MPI target over 2 ranks that blockc chooses: exact coupling is the
 # single process byte for byte (tests/mpi/exact.sh).
 if(TARGET brt_mpi)
-  blockc_add_mpi_model(NAME continuous DIAGRAM continuous.xml RANKS 2
-    EXECUTABLE continuous_auto2)
-  add_test(NAME mpi_exact_continuous_auto2
-    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
-            $<TARGET_FILE:continuous> $<TARGET_FILE:continuous_auto2> 2)
-  set_tests_properties(mpi_exact_continuous_auto2 PROPERTIES RUN_SERIAL TRUE)
+  foreach(m continuous pid)
+    blockc_add_mpi_model(NAME ${m} DIAGRAM ${m}.xml RANKS 2
+      EXECUTABLE ${m}_auto2)
+    add_test(NAME mpi_exact_${m}_auto2
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
+              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_auto2> 2)
+    set_tests_properties(mpi_exact_${m}_auto2 PROPERTIES RUN_SERIAL TRUE)
+  endforeach()
 endif()
