@@ -13,7 +13,7 @@
  *                      comparisons (CompareToConstant, IntervalTest, ...)
  *   blocks_sources.c   more sources (Counter, Chirp, RandomNumber, ...)
  *   blocks_logic.c     edge and crossing detectors, Backlash, friction
- *   blocks_continuous.c ZeroPole, Derivative, PID
+ *   blocks_continuous.c ZeroPole, Derivative, PID, SecondOrderIntegrator
  *   blocks_lookup.c    lookup tables and splines
  *
  * and this file gathers them into block_ops[]->  A kind listed in

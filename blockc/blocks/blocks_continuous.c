@@ -3,7 +3,7 @@
  * function given by its zeros, poles and gain; Derivative, the
  * difference quotient of its input between major steps; PID, the
  * parallel continuous controller with a filtered derivative and clamping
- * anti-windup.
+ * anti-windup; SecondOrderIntegrator, x'' = u with limits on x and x'.
  *
  * ZeroPole expands gain (s - z1)...(s - zm) / ((s - p1)...(s - pn)) into
  * polynomials (bk_zp_realize, shared with DiscreteZeroPole) and is then a
@@ -152,19 +152,20 @@ pid_limited(const Block *b)
 static void
 pid_pre(Emit *e, const Block *b, int deriv)
 {
-	const char *u = emit_in(e, b, 0, 0);
 	const char *d = deriv ? "dd" : "d", *v = deriv ? "dv" : "v";
 	int hasd = !coef_inf(b, PID_D, 0), hasp = !coef_inf(b, PID_P, 0);
 	Buf t = {0};
 
+	/* each read asked for where it is made (body.c keeps what is read) */
 	if (hasd)
 		bk_decl(e, b, "double", d, "%s * (%s * %s - %s)",
-		        emit_coef(e, b, PID_N, 0), emit_coef(e, b, PID_D, 0), u,
-		        emit_x(e, b, 1));
+		        emit_coef(e, b, PID_N, 0), emit_coef(e, b, PID_D, 0),
+		        emit_in(e, b, 0, 0), emit_x(e, b, 1));
 	if (deriv && !pid_limited(b))
 		return;
 	if (hasp)
-		buf_printf(&t, "%s * %s + ", emit_coef(e, b, PID_P, 0), u);
+		buf_printf(&t, "%s * %s + ", emit_coef(e, b, PID_P, 0),
+		           emit_in(e, b, 0, 0));
 	buf_puts(&t, emit_x(e, b, 0));
 	if (hasd)
 		buf_printf(&t, " + %s", bk_local(e, b, d));
@@ -188,13 +189,13 @@ pid_output(Emit *e, const Block *b, int port, int i)
 static void
 pid_deriv(Emit *e, const Block *b, int i)
 {
-	const char *u = emit_in(e, b, 0, 0);
-	const char *ie = xprintf("%s * %s", emit_coef(e, b, PID_I, 0), u);
+	const char *ie;
 
 	if (i == 1) {
 		bk_put(e, coef_inf(b, PID_D, 0) ? "0.0" : bk_local(e, b, "dd"));
 		return;
 	}
+	ie = xprintf("%s * %s", emit_coef(e, b, PID_I, 0), emit_in(e, b, 0, 0));
 	if (!pid_limited(b)) {
 		bk_put(e, ie);
 		return;
@@ -211,6 +212,171 @@ static void
 pid_init(Emit *e, const Block *b, int i)
 {
 	bk_put(e, i == 0 ? emit_coef(e, b, PID_IC, 0) : "0.0");
+}
+
+/* ---- SecondOrderIntegrator ------------------------------------------------ */
+
+/* x'' = u: states x (elements 0 .. w-1) and v = x' (w .. 2w-1), with
+ * limits on each.  As the Integrator's, the limits act at step times: x
+ * stops (x' = 0) while it sat at a limit at the start of the step and v
+ * pushes outward, v stops while v sat at its limit and u pushes outward
+ * or x sat at its limit and u pushes outward; after each step the states
+ * are clamped, and v is set to 0 where x reached its limit moving
+ * outward (Simulink's "reinitialize dx/dt when x reaches saturation"). */
+enum { SO_X0, SO_DX0, SO_XU, SO_XL, SO_DXU, SO_DXL };
+
+static int
+soi_ports(Block *b)
+{
+	b->nin = 1;
+	b->nout = 2;
+	return 1;
+}
+
+static int
+soi_widths(Block *b, int force)
+{
+	int w = bk_maxin(b, force);
+	if (!w)
+		return 0;
+	b->out_width[0] = b->out_width[1] = w;
+	return 1;
+}
+
+static int
+soi_realize(Block *b)
+{
+	static const char *const n[] = {"x0", "dx0", NULL};
+	static const char *const lim[] = {"xupper", "xlower", "dxupper",
+	                                  "dxlower", NULL};
+	int k;
+
+	b->ft[0] = 0;
+	if (!bk_scalars_realize(b, n))
+		return 0;
+	for (k = 0; lim[k]; k++)
+		if (!bk_needscalar(b, lim[k]) || isnan(bk_pval(b, lim[k])->e[0]->val)) {
+			diag_error(b->loc, "parameter '%s' of SecondOrderIntegrator "
+			           "'%s' must be a number or inf", lim[k], b->path);
+			return 0;
+		}
+	for (k = 0; k < 4; k += 2) {
+		const Term *hi = bk_pval(b, lim[k])->e[0];
+		const Term *lo = bk_pval(b, lim[k + 1])->e[0];
+		const char *msg = xprintf("SecondOrderIntegrator '%s' has %s above "
+		                          "%s", b->path, lim[k + 1], lim[k]);
+		if (!(lo->val <= hi->val)) {
+			diag_error(b->loc, "%s", msg);
+			return 0;
+		}
+		bk_runtime_check(b, lo, hi, 0, msg);
+		bk_valcoef(b, lim[k]);
+		bk_valcoef(b, lim[k + 1]);
+	}
+	b->nx = 2 * b->out_width[0];
+	return 1;
+}
+
+static int
+soi_limited(const Block *b, int c)
+{
+	const Term *t = b->coef[c].t[0];
+	return !term_is_const(t) || !isinf(t->val);
+}
+
+/* "(s >= hi && p > 0.0) || (s <= lo && p < 0.0)" for the limits (c, c+1)
+ * that exist, or NULL: state s at a limit with p pushing outward. */
+static const char *
+pushing(Emit *e, const Block *b, int c, const char *s, const char *p)
+{
+	const char *up = soi_limited(b, c) ? xprintf("(%s >= %s && %s > 0.0)",
+	                 s, emit_coef(e, b, c, 0), p) : NULL;
+	const char *lo = soi_limited(b, c + 1) ? xprintf("(%s <= %s && %s < 0.0)",
+	                 s, emit_coef(e, b, c + 1, 0), p) : NULL;
+	if (up && lo)
+		return xprintf("%s || %s", up, lo);
+	return up ? up : lo;
+}
+
+static void
+clamped(Emit *e, const Block *b, int c, const char *s)
+{
+	if (soi_limited(b, c) || soi_limited(b, c + 1))
+		buf_printf(e->b, "fmin(fmax(%s, %s), %s)", s,
+		           emit_coef(e, b, c + 1, 0), emit_coef(e, b, c, 0));
+	else
+		bk_put(e, s);
+}
+
+static void
+soi_output(Emit *e, const Block *b, int port, int i)
+{
+	int w = b->out_width[0];
+	if (port == 0)
+		clamped(e, b, SO_XU, emit_x(e, b, i));
+	else
+		clamped(e, b, SO_DXU, emit_x(e, b, w + i));
+}
+
+static void
+soi_deriv(Emit *e, const Block *b, int i)
+{
+	int w = b->out_width[0], j = i % w;
+	const char *u, *v, *c1, *c2;
+
+	/* each asked for where it is read: a read the text does not make
+	 * would keep a stage state alive (body.c) */
+	if (i < w) {
+		v = emit_x(e, b, w + j);
+		c1 = pushing(e, b, SO_XU, emit_xmajor(e, b, j), v);
+		if (c1)
+			buf_printf(e->b, "%s ? 0.0 : %s", c1, v);
+		else
+			bk_put(e, v);
+		return;
+	}
+	u = emit_in(e, b, 0, j);
+	c1 = pushing(e, b, SO_DXU, emit_xmajor(e, b, w + j), u);
+	c2 = pushing(e, b, SO_XU, emit_xmajor(e, b, j), u);
+	if (c1 && c2)
+		buf_printf(e->b, "%s || %s ? 0.0 : %s", c1, c2, u);
+	else if (c1 || c2)
+		buf_printf(e->b, "%s ? 0.0 : %s", c1 ? c1 : c2, u);
+	else
+		bk_put(e, u);
+}
+
+static void
+soi_init(Emit *e, const Block *b, int i)
+{
+	bk_put(e, emit_coef(e, b, i < b->out_width[0] ? SO_X0 : SO_DX0, 0));
+}
+
+static void
+soi_project(Emit *e, const Block *b)
+{
+	int w = b->out_width[0], i;
+	for (i = 0; i < w; i++) {
+		const char *x = emit_x(e, b, i), *v = emit_x(e, b, w + i);
+		if (soi_limited(b, SO_XU))
+			buf_printf(e->b, "\tif (%s >= %s) {\n\t\t%s = %s;\n"
+			           "\t\tif (%s > 0.0)\n\t\t\t%s = 0.0;\n\t}\n", x,
+			           emit_coef(e, b, SO_XU, 0), x,
+			           emit_coef(e, b, SO_XU, 0), v, v);
+		if (soi_limited(b, SO_XL))
+			buf_printf(e->b, "\tif (%s <= %s) {\n\t\t%s = %s;\n"
+			           "\t\tif (%s < 0.0)\n\t\t\t%s = 0.0;\n\t}\n", x,
+			           emit_coef(e, b, SO_XL, 0), x,
+			           emit_coef(e, b, SO_XL, 0), v, v);
+		if (soi_limited(b, SO_DXU))
+			buf_printf(e->b, "\tif (%s > %s)\n\t\t%s = %s;\n", v,
+			           emit_coef(e, b, SO_DXU, 0), v,
+			           emit_coef(e, b, SO_DXU, 0));
+		if (soi_limited(b, SO_DXL))
+			buf_printf(e->b, "\tif (%s < %s)\n\t\t%s = %s;\n", v,
+			           emit_coef(e, b, SO_DXL, 0), v,
+			           emit_coef(e, b, SO_DXL, 0));
+	}
 }
 
 /* ---- the table --------------------------------------------------------- */
@@ -242,4 +408,14 @@ const BlockOps bk_ops_PID = {
 	.emit_deriv = pid_deriv,
 	.emit_init = pid_init,
 	.emit_pre = pid_pre,
+};
+
+const BlockOps bk_ops_SECONDORDERINTEGRATOR = {
+	.ports = soi_ports,
+	.widths = soi_widths,
+	.realize = soi_realize,
+	.emit_output = soi_output,
+	.emit_deriv = soi_deriv,
+	.emit_init = soi_init,
+	.emit_project = soi_project,
 };

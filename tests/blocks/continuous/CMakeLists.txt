@@ -26,6 +26,13 @@ add_test(NAME blocks_pid
   COMMAND sh ${_golden} $<TARGET_FILE:pid> $<TARGET_FILE:tracecmp>
           ${CMAKE_CURRENT_SOURCE_DIR}/pid.csv 1e-8 0
           --solver cvode --rtol 1e-12 --atol 1e-14)
+# SecondOrderIntegrator: soi_reference.py, closed forms piece by piece;
+# every motion is quadratic (rk4 is exact) and every limit met on the
+# grid, so the trace agrees to rounding (rtol 1e-14; measured below).
+blockc_add_model(NAME soi DIAGRAM soi.xml)
+add_test(NAME blocks_soi
+  COMMAND sh ${_golden} $<TARGET_FILE:soi> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/soi.csv 1e-14 0)
 
 # The batch target: a sweep of p (zp_tun's pole and gain) and of kp
 # (pid_tun's P), every instance equal to the single process with that
@@ -33,7 +40,8 @@ add_test(NAME blocks_pid
 # the CUDA program of the same sweep checks itself against the CPU on a
 # GPU (skipped without one).
 if(TARGET brt_batch)
-  foreach(case "continuous;p=0.5:4:5;p=%s" "pid;kp=0:4:5;kp=%s")
+  foreach(case "continuous;p=0.5:4:5;p=%s" "pid;kp=0:4:5;kp=%s"
+               "soi;g=-2:0.5:5;g=%s")
     list(GET case 0 m)
     list(GET case 1 sweep)
     list(GET case 2 template)
@@ -55,7 +63,7 @@ endif()
 # The MPI target over 2 ranks that blockc chooses: exact coupling is the
 # single process byte for byte (tests/mpi/exact.sh).
 if(TARGET brt_mpi)
-  foreach(m continuous pid)
+  foreach(m continuous pid soi)
     blockc_add_mpi_model(NAME ${m} DIAGRAM ${m}.xml RANKS 2
       EXECUTABLE ${m}_auto2)
     add_test(NAME mpi_exact_${m}_auto2
