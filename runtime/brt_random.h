@@ -1,6 +1,6 @@
 /*
- * brt_random.h - the pseudo-random numbers of the RandomNumber and
- * BandLimitedWhiteNoise blocks (docs/blocks.md).
+ * brt_random.h - the pseudo-random numbers of the RandomNumber,
+ * UniformRandomNumber and BandLimitedWhiteNoise blocks (docs/blocks.md).
  *
  * Portable and stateless: draw n of a block with seed s is a pure
  * function of (s, n), so that the single process, the MPI ranks, every
@@ -21,7 +21,8 @@
  *     and u_k = (z >> 11) * 2^-53, in [0, 1);
  *   normal draw n (n >= 0): Box-Muller on uniforms 2n+1 and 2n+2,
  *       g_n = sqrt(-2 log(1 - u_{2n+1})) * cos(2 pi u_{2n+2})
- *     (1 - u is in (0, 1]: the log is finite), the cosine branch only.
+ *     (1 - u is in (0, 1]: the log is finite), the cosine branch only;
+ *   uniform draw n (n >= 0): u_{n+1}.
  *
  * The integer part is exact everywhere; log, sqrt and cos are the C
  * library's (sqrt correctly rounded, log and cos glibc's, to within an
@@ -61,6 +62,14 @@ brt_randn(double s, double n)
 	double u1 = 1.0 - brt_uniform(seed, 2 * k + 1);
 	double u2 = brt_uniform(seed, 2 * k + 2);
 	return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
+}
+
+/* Uniform draw n of seed s (as brt_randn's arguments): u_{n+1}, in
+ * [0, 1); the UniformRandomNumber block's. */
+static inline BLOCKC_HOSTDEV double
+brt_randu(double s, double n)
+{
+	return brt_uniform((uint64_t)s, (uint64_t)n + 1);
 }
 
 #endif

@@ -1,8 +1,8 @@
 /*
  * blocks_sources.c - more sources: Counter and DigitalClock (at a
  * discrete rate), Chirp, RepeatingSequence and SignalGenerator (of the
- * time, continuous), RandomNumber and BandLimitedWhiteNoise (seeded
- * normal draws at a discrete rate).
+ * time, continuous), RandomNumber, UniformRandomNumber and
+ * BandLimitedWhiteNoise (seeded draws at a discrete rate).
  *
  * None has an input.  The continuous ones are expressions of the time t
  * at every stage, as the Sine is; the discrete ones are evaluated at
@@ -341,6 +341,39 @@ bwnoise_output(Emit *e, const Block *b, int port, int i)
 	           emit_coef(e, b, BW_SEED, 0), emit_mem(e, b, 0));
 }
 
+/* y = minimum + (maximum - minimum) u_{n+1}, brt_randu's draw n. */
+enum { RU_MIN, RU_MAX, RU_SEED };
+
+static int
+randu_realize(Block *b)
+{
+	static const char *const n[] = {"minimum", "maximum", NULL};
+	const Value *lo = bk_pval(b, "minimum"), *hi = bk_pval(b, "maximum");
+	const char *msg = xprintf("UniformRandomNumber '%s' has its minimum "
+	                          "above its maximum", b->path);
+
+	if (!bk_scalars_realize(b, n) || !seed_ok(b))
+		return 0;
+	if (!(lo->e[0]->val <= hi->e[0]->val)) {
+		diag_error(b->loc, "%s", msg);
+		return 0;
+	}
+	bk_runtime_check(b, lo->e[0], hi->e[0], 0, msg);
+	bk_valcoef(b, "seed");
+	b->nd = 1;
+	return 1;
+}
+
+static void
+randu_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *lo = emit_coef(e, b, RU_MIN, 0);
+	(void)port, (void)i;
+	buf_printf(e->b, "%s + (%s - %s) * brt_randu(%s, %s)", lo,
+	           emit_coef(e, b, RU_MAX, 0), lo, emit_coef(e, b, RU_SEED, 0),
+	           emit_mem(e, b, 0));
+}
+
 static void
 count_update(Emit *e, const Block *b)
 {
@@ -395,6 +428,17 @@ const BlockOps bk_ops_RANDOMNUMBER = {
 	.widths = bk_width_one,
 	.realize = randn_realize,
 	.emit_output = randn_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = count_update,
+	.discrete = 1,
+	.header = "brt_random.h",
+};
+
+const BlockOps bk_ops_UNIFORMRANDOMNUMBER = {
+	.ports = bk_ports_src,
+	.widths = bk_width_one,
+	.realize = randu_realize,
+	.emit_output = randu_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = count_update,
 	.discrete = 1,

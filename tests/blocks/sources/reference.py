@@ -22,11 +22,13 @@ only when a diagram or a definition changes, and say so in the commit.
   (k - M) mod N = 0 for a period N h and offset M h; before the first
   hit, what the initial memory gives (docs/blocks.md, "Before the first
   hit"): a count of 0, the first draw, the DigitalClock's t = 0.
-- RandomNumber, BandLimitedWhiteNoise: SplitMix64 in Python integers
+- RandomNumber, UniformRandomNumber, BandLimitedWhiteNoise: SplitMix64
+  in Python integers
   (mod 2^64) and Box-Muller in NumPy doubles, as docs/blocks.md and
   runtime/brt_random.h state the algorithm: draw n of seed s uses
   uniforms k = 2n+1 and 2n+2, u_k = (mix(s + k*0x9E3779B97F4A7C15) >> 11)
-  * 2^-53, g = sqrt(-2 log(1 - u_2n+1)) cos(2 pi u_2n+2).
+  * 2^-53, g = sqrt(-2 log(1 - u_2n+1)) cos(2 pi u_2n+2); the uniform
+  draw n is u_(n+1).
 """
 import os
 from fractions import Fraction as F
@@ -140,6 +142,11 @@ def randn(s, count):
     return np.sqrt(-2.0 * np.log(u1)) * np.cos(2 * np.pi * u2)
 
 
+def randu(s, count):
+    """Uniform draw n of seed s: u_(n+1)."""
+    return np.array([uniform(s, n + 1) for n in range(count)])
+
+
 def sources_discrete():
     m = 0.5
     j16 = hits(F(1, 16))
@@ -161,6 +168,9 @@ def sources_discrete():
         ("rn_out", held(j16, g0)),
         ("rn2_out", held(hits(F(1, 8)), 1 + np.sqrt(4.0) * randn(42, N + 1))),
         ("rn_tun_out", held(j64, m + np.sqrt(0.25) * randn(4294967295, N + 1))),
+        ("ru_out", held(j16, -1 + 2.0 * randu(0, N + 1))),
+        ("ru2_out", held(hits(F(1, 8), F(1, 16)), 2 + 3.0 * randu(99, N + 1))),
+        ("ru_tun_out", held(hits(F(1, 32)), m + (2 - m) * randu(1, N + 1))),
         ("bw_out", held(j16, np.sqrt(0.1 / 0.0625) * randn(23341, N + 1))),
         ("bw2_out", held(j_bw2, np.sqrt(0.02 / 0.25) * randn(7, N + 1))),
         # the held count integrated: h times the sum of the samples before

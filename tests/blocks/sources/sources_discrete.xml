@@ -1,12 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  Counter, DigitalClock, RandomNumber and BandLimitedWhiteNoise, for the
+  Counter, DigitalClock, RandomNumber, UniformRandomNumber and
+  BandLimitedWhiteNoise, for the
   golden trace test (reference.py, which counts the hits and repeats
   brt_random.h's generator in Python integers).  h = 1/64; the sample
   times are whole numbers of steps, some with offsets, before whose first
-  hit the outputs are 0.  int_cnt integrates the held count: h times the
-  sum of the samples before each step.  The tunable m is the batch
-  test's sweep (rn_tun's mean).
+  hit the outputs are what the initial memory gives (a count of 0, the
+  first draw; the DigitalClock's t = 0).  int_cnt integrates the held
+  count: h times the sum of the samples before each step.  The tunable m is the batch
+  test's sweep (rn_tun's mean, ru_tun's minimum).
 -->
 <diagram name="sources_discrete">
   <solver method="rk4" step="1/64" stop="4"/>
@@ -19,6 +21,9 @@
   <block type="RandomNumber" name="rn" sample="1/16"/>
   <block type="RandomNumber" name="rn2" mean="1" variance="4" seed="42" sample="0.125"/>
   <block type="RandomNumber" name="rn_tun" mean="m" variance="0.25" seed="4294967295" sample="1/64"/>
+  <block type="UniformRandomNumber" name="ru" sample="1/16"/>
+  <block type="UniformRandomNumber" name="ru2" minimum="2" maximum="5" seed="99" sample="[0.125 0.0625]"/>
+  <block type="UniformRandomNumber" name="ru_tun" minimum="m" maximum="2" seed="1" sample="1/32"/>
   <block type="BandLimitedWhiteNoise" name="bw" sample="1/16"/>
   <block type="BandLimitedWhiteNoise" name="bw2" power="0.02" seed="7" sample="[0.25 0.0625]"/>
   <block type="Integrator" name="int_cnt"/>
@@ -30,6 +35,9 @@
   <block type="Outport" name="rn_out"/>
   <block type="Outport" name="rn2_out"/>
   <block type="Outport" name="rn_tun_out"/>
+  <block type="Outport" name="ru_out"/>
+  <block type="Outport" name="ru2_out"/>
+  <block type="Outport" name="ru_tun_out"/>
   <block type="Outport" name="bw_out"/>
   <block type="Outport" name="bw2_out"/>
   <block type="Outport" name="int_cnt_out"/>
@@ -41,6 +49,9 @@
   <line from="rn" to="rn_out"/>
   <line from="rn2" to="rn2_out"/>
   <line from="rn_tun" to="rn_tun_out"/>
+  <line from="ru" to="ru_out"/>
+  <line from="ru2" to="ru2_out"/>
+  <line from="ru_tun" to="ru_tun_out"/>
   <line from="bw" to="bw_out"/>
   <line from="bw2" to="bw2_out"/>
   <line from="cnt" to="int_cnt"/>
