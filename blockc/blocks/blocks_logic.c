@@ -1,9 +1,10 @@
 /*
- * blocks_logic.c - edge and crossing detectors and two friction-like
+ * blocks_logic.c - edge and crossing detectors and friction-like
  * nonlinearities: DetectRisePositive, DetectFallNegative, DetectChange
  * and HitCrossing, which compare the input with its value at the last
  * major step (or hit); Backlash, which remembers its last output; and
- * CoulombViscousFriction, which is stateless.
+ * the stateless CoulombViscousFriction, SaturationDynamic and
+ * DeadZoneDynamic (the last two with their limits from inputs).
  *
  * The ones with memory follow blocks_discrete.c's Memory and Relay: the
  * output is an expression of the input and the memory, the update writes
@@ -13,8 +14,9 @@
  * step, at the continuous rate or at a discrete one alike, and never
  * between.  Semantics are those of the Simulink blocks of the same names,
  * stated in docs/blocks.md with their edges; a NaN input gives 0 in the
- * detectors (every comparison with NaN is false but ~=) and passes
- * through CoulombViscousFriction and Backlash.
+ * detectors (every comparison with NaN is false but ~=), passes through
+ * CoulombViscousFriction and DeadZoneDynamic, and leaves Backlash where
+ * it was.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -239,6 +241,41 @@ cvf_output(Emit *e, const Block *b, int port, int i)
 	           u, k, u, o, u, k, u, o, u);
 }
 
+/* ---- SaturationDynamic and DeadZoneDynamic -------------------------------- */
+
+/* Saturation and DeadZone with their limits from inputs: input 1 the
+ * upper limit, 2 the signal, 3 the lower limit (Simulink's order),
+ * elementwise, each input 1 or w wide, written as the fixed-limit blocks
+ * are (a NaN signal gives the lower limit, a NaN in the dead zone
+ * passes). */
+enum { DYN_UP, DYN_U, DYN_LO };
+
+static int
+ports_three(Block *b)
+{
+	b->nin = 3;
+	b->nout = 1;
+	return 1;
+}
+
+static void
+satdyn_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	buf_printf(e->b, "fmin(fmax(%s, %s), %s)", emit_in(e, b, DYN_U, i),
+	           emit_in(e, b, DYN_LO, i), emit_in(e, b, DYN_UP, i));
+}
+
+static void
+dzdyn_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *u = emit_in(e, b, DYN_U, i), *up = emit_in(e, b, DYN_UP, i);
+	const char *lo = emit_in(e, b, DYN_LO, i);
+	(void)port;
+	buf_printf(e->b, "(%s > %s ? %s - %s : %s >= %s ? 0.0 : %s - %s)", u, up,
+	           u, up, u, lo, u, lo);
+}
+
 /* ---- the table ------------------------------------------------------------- */
 
 const BlockOps bk_ops_DETECTRISEPOSITIVE = {
@@ -291,4 +328,18 @@ const BlockOps bk_ops_COULOMBVISCOUSFRICTION = {
 	.widths = cvf_widths,
 	.realize = cvf_realize,
 	.emit_output = cvf_output,
+};
+
+const BlockOps bk_ops_SATURATIONDYNAMIC = {
+	.ports = ports_three,
+	.widths = bk_elementwise_widths,
+	.realize = bk_elementwise_realize,
+	.emit_output = satdyn_output,
+};
+
+const BlockOps bk_ops_DEADZONEDYNAMIC = {
+	.ports = ports_three,
+	.widths = bk_elementwise_widths,
+	.realize = bk_elementwise_realize,
+	.emit_output = dzdyn_output,
 };

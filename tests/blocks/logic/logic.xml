@@ -1,13 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   DetectRisePositive, DetectFallNegative, DetectChange, HitCrossing,
-  Backlash and CoulombViscousFriction, for the golden trace test
+  Backlash, CoulombViscousFriction, SaturationDynamic and DeadZoneDynamic,
+  for the golden trace test
   (reference.py, which steps the definitions of docs/blocks.md over the
   grid).  h = 1/64; the inputs meet their edges on the grid: x = t - 2
   is 0 at t = 2, tri (period 2, -1 at 0, 1 at 1) is 0 at 0.5, 1.5, ...
   and 0.5 at 0.75, 1.25, ...; stairs (period 3) is 0, then 1 from t = 1,
   -1 from t = 2, and z = 0.5 - t/2 starts positive, so that the ic of
-  a detector decides its first output.  int_bl integrates bl (held over
+  a detector decides its first output.  The dynamic limits are up =
+  1.5 - t/2 (below lo = -0.25 after t = 3.5) and the vector [1 0.5].  int_bl integrates bl (held over
   each step: h times the sum of the samples before).  The tunable off is
   the batch test's sweep (hc_tun's offset and bl_tun's width).
 -->
@@ -47,6 +49,13 @@
   <block type="CoulombViscousFriction" name="cvf_default"/>
   <block type="CoulombViscousFriction" name="cvf_vec" offset="[1 0.5]" gain="[0.5 3]"/>
   <block type="CoulombViscousFriction" name="cvf_widen" offset="[0.25 0.5 0.75]" gain="0"/>
+  <block type="Ramp" name="up" initial="1.5" slope="-0.5"/>
+  <block type="Constant" name="lo" value="-0.25"/>
+  <block type="Constant" name="upv" value="[1 0.5]"/>
+  <block type="SaturationDynamic" name="satd"/>
+  <block type="SaturationDynamic" name="satd_vec"/>
+  <block type="DeadZoneDynamic" name="dzd"/>
+  <block type="DeadZoneDynamic" name="dzd_vec"/>
   <block type="Integrator" name="int_bl"/>
   <block type="Outport" name="rise_tri_out"/>
   <block type="Outport" name="rise_stairs_out"/>
@@ -137,4 +146,24 @@
   <line from="cvf_vec" to="cvf_vec_out"/>
   <line from="cvf_widen" to="cvf_widen_out"/>
   <line from="int_bl" to="int_bl_out"/>
+  <block type="Outport" name="satd_out"/>
+  <block type="Outport" name="satd_vec_out"/>
+  <block type="Outport" name="dzd_out"/>
+  <block type="Outport" name="dzd_vec_out"/>
+  <line from="up" to="satd:1"/>
+  <line from="tri" to="satd:2"/>
+  <line from="lo" to="satd:3"/>
+  <line from="upv" to="satd_vec:1"/>
+  <line from="xt" to="satd_vec:2"/>
+  <line from="lo" to="satd_vec:3"/>
+  <line from="up" to="dzd:1"/>
+  <line from="tri" to="dzd:2"/>
+  <line from="lo" to="dzd:3"/>
+  <line from="upv" to="dzd_vec:1"/>
+  <line from="xt" to="dzd_vec:2"/>
+  <line from="lo" to="dzd_vec:3"/>
+  <line from="satd" to="satd_out"/>
+  <line from="satd_vec" to="satd_vec_out"/>
+  <line from="dzd" to="dzd_out"/>
+  <line from="dzd_vec" to="dzd_vec_out"/>
 </diagram>

@@ -77,6 +77,14 @@ def cvf(u, offset, gain):
                     np.where(u < 0, gain * u - offset, u))
 
 
+def satdyn(up, u, lo):
+    return np.minimum(np.maximum(u, lo), up)   # fmin(fmax(u, lo), up)
+
+
+def dzdyn(up, u, lo):
+    return np.where(u > up, u - up, np.where(u >= lo, 0.0, u - lo))
+
+
 def cols():
     off = 0.5
     x = T - 2
@@ -86,6 +94,9 @@ def cols():
     assert stairs[64] == 1 and stairs[128] == -1 and stairs[192] == 0
     xt = np.stack([x, tri], axis=1)           # rows: steps
     bl = backlash(tri, 0.5)
+    up = 1.5 - 0.5 * T
+    lo = -0.25
+    upv = np.array([1.0, 0.5])
     c = [
         ("rise_tri_out", detect_rise(tri)),
         ("rise_stairs_out", detect_rise(stairs)),
@@ -115,6 +126,10 @@ def cols():
         ("cvf_default_out", cvf(tri, 1.0, 1.0)),
         ("cvf_vec_out", cvf(xt, np.array([1.0, 0.5]), np.array([0.5, 3.0]))),
         ("cvf_widen_out", cvf(z[:, None], np.array([0.25, 0.5, 0.75]), 0.0)),
+        ("satd_out", satdyn(up, tri, lo)),
+        ("satd_vec_out", satdyn(upv, xt, lo)),
+        ("dzd_out", dzdyn(up, tri, lo)),
+        ("dzd_vec_out", dzdyn(upv, xt, lo)),
         # held over each step: h times the sum of the samples before
         ("int_bl_out", np.concatenate([[0.0], np.cumsum(bl[:-1])]) / 64),
     ]
