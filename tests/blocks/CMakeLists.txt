@@ -2,7 +2,7 @@
 # per family.  Each model's reference trace is data made by an
 # independent implementation (NumPy/SciPy scripts beside the data, or an
 # exact solution), never by blockc.
-foreach(family discrete nonlinear lookup math sources logic continuous)
+foreach(family discrete nonlinear lookup math sources logic continuous vector)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
     add_subdirectory(${family})
   endif()
