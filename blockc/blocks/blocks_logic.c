@@ -2,7 +2,8 @@
  * blocks_logic.c - edge and crossing detectors and friction-like
  * nonlinearities: DetectRisePositive, DetectFallNegative, DetectChange
  * and HitCrossing, which compare the input with its value at the last
- * major step (or hit); Backlash, which remembers its last output; and
+ * major step (or hit); Backlash and MinMaxRunningResettable, which
+ * remember their last output; and
  * the stateless CoulombViscousFriction, SaturationDynamic and
  * DeadZoneDynamic (the last two with their limits from inputs).
  *
@@ -241,6 +242,76 @@ cvf_output(Emit *e, const Block *b, int port, int i)
 	           u, k, u, o, u, k, u, o, u);
 }
 
+/* ---- MinMaxRunningResettable ---------------------------------------------- */
+
+/* y = function(u, p), p the output of the last major step, or ic at the
+ * first and while the reset input (port 2) is nonzero: a reset restarts
+ * the running minimum or maximum from ic, as the masked subsystem of
+ * Simulink's block does (its switch on R feeds the memory path).
+ * Memory: p per element. */
+enum { MMR_IC };
+static const char *const mmr_words[] = {"min", "max", NULL};
+
+static int
+mmr_ports(Block *b)
+{
+	if (bk_word(b, "function", mmr_words) < 0)
+		return 0;
+	b->nin = 2;
+	b->nout = 1;
+	return 1;
+}
+
+static int
+mmr_widths(Block *b, int force)
+{
+	int n = value_len(bk_pval(b, "ic"));
+	if (n > 1)
+		b->out_width[0] = n;
+	else if (b->in[0].width)
+		b->out_width[0] = b->in[0].width;
+	else if (force)
+		b->out_width[0] = 1;
+	else
+		return 0;
+	return 1;
+}
+
+static int
+mmr_realize(Block *b)
+{
+	int w = b->out_width[0];
+	if (!bk_ic_fits(b))
+		return 0;
+	if (b->in[1].width != 1 && b->in[1].width != w) {
+		diag_error(b->in[1].loc, "wrong vector size: the reset input of "
+		           "MinMaxRunningResettable '%s' has width %d, expected 1 "
+		           "or %d", b->path, b->in[1].width, w);
+		return 0;
+	}
+	bk_allft(b);
+	b->nd = w;
+	bk_valcoef(b, "ic");
+	return 1;
+}
+
+static void
+mmr_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *fn = strcmp(block_text(b, "function"), "min") == 0 ? "fmin"
+	                 : "fmax";
+	(void)port;
+	buf_printf(e->b, "%s(%s, %s != 0.0 ? %s : %s)", fn, emit_in(e, b, 0, i),
+	           emit_in(e, b, 1, b->in[1].width == 1 ? 0 : i),
+	           emit_coef(e, b, MMR_IC, i), emit_mem(e, b, i));
+}
+
+static void
+mmr_minit(Emit *e, const Block *b, int i)
+{
+	bk_put(e, emit_coef(e, b, MMR_IC, i));
+}
+
 /* ---- SaturationDynamic and DeadZoneDynamic -------------------------------- */
 
 /* Saturation and DeadZone with their limits from inputs: input 1 the
@@ -342,4 +413,13 @@ const BlockOps bk_ops_DEADZONEDYNAMIC = {
 	.widths = bk_elementwise_widths,
 	.realize = bk_elementwise_realize,
 	.emit_output = dzdyn_output,
+};
+
+const BlockOps bk_ops_MINMAXRUNNINGRESETTABLE = {
+	.ports = mmr_ports,
+	.widths = mmr_widths,
+	.realize = mmr_realize,
+	.emit_output = mmr_output,
+	.emit_minit = mmr_minit,
+	.emit_update = own_update,
 };

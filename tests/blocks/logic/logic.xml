@@ -1,15 +1,17 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   DetectRisePositive, DetectFallNegative, DetectChange, HitCrossing,
-  Backlash, CoulombViscousFriction, SaturationDynamic and DeadZoneDynamic,
-  for the golden trace test
+  Backlash, MinMaxRunningResettable, CoulombViscousFriction,
+  SaturationDynamic and DeadZoneDynamic, for the golden trace test
   (reference.py, which steps the definitions of docs/blocks.md over the
   grid).  h = 1/64; the inputs meet their edges on the grid: x = t - 2
   is 0 at t = 2, tri (period 2, -1 at 0, 1 at 1) is 0 at 0.5, 1.5, ...
   and 0.5 at 0.75, 1.25, ...; stairs (period 3) is 0, then 1 from t = 1,
   -1 from t = 2, and z = 0.5 - t/2 starts positive, so that the ic of
   a detector decides its first output.  The dynamic limits are up =
-  1.5 - t/2 (below lo = -0.25 after t = 3.5) and the vector [1 0.5].  int_bl integrates bl (held over
+  1.5 - t/2 (below lo = -0.25 after t = 3.5) and the vector [1 0.5].
+  The running max and min reset from t = 2.5 on (rst_pulse) and while
+  stairs is nonzero.  int_bl integrates bl (held over
   each step: h times the sum of the samples before).  The tunable off is
   the batch test's sweep (hc_tun's offset and bl_tun's width).
 -->
@@ -56,6 +58,11 @@
   <block type="SaturationDynamic" name="satd_vec"/>
   <block type="DeadZoneDynamic" name="dzd"/>
   <block type="DeadZoneDynamic" name="dzd_vec"/>
+  <block type="Step" name="rst" time="2.5"/>
+  <block type="CompareToConstant" name="rst_pulse" operator="==" constant="1"/>
+  <block type="MinMaxRunningResettable" name="mmr_max"/>
+  <block type="MinMaxRunningResettable" name="mmr_min" function="min" ic="0.5"/>
+  <block type="MinMaxRunningResettable" name="mmr_vec" ic="[-3 0]"/>
   <block type="Integrator" name="int_bl"/>
   <block type="Outport" name="rise_tri_out"/>
   <block type="Outport" name="rise_stairs_out"/>
@@ -166,4 +173,17 @@
   <line from="satd_vec" to="satd_vec_out"/>
   <line from="dzd" to="dzd_out"/>
   <line from="dzd_vec" to="dzd_vec_out"/>
+  <block type="Outport" name="mmr_max_out"/>
+  <block type="Outport" name="mmr_min_out"/>
+  <block type="Outport" name="mmr_vec_out"/>
+  <line from="rst" to="rst_pulse"/>
+  <line from="tri" to="mmr_max:1"/>
+  <line from="rst_pulse" to="mmr_max:2"/>
+  <line from="tri" to="mmr_min:1"/>
+  <line from="stairs" to="mmr_min:2"/>
+  <line from="xt" to="mmr_vec:1"/>
+  <line from="rst_pulse" to="mmr_vec:2"/>
+  <line from="mmr_max" to="mmr_max_out"/>
+  <line from="mmr_min" to="mmr_min_out"/>
+  <line from="mmr_vec" to="mmr_vec_out"/>
 </diagram>

@@ -85,6 +85,17 @@ def dzdyn(up, u, lo):
     return np.where(u > up, u - up, np.where(u >= lo, 0.0, u - lo))
 
 
+def running(u, reset, ic, f):
+    """function(u, reset ? ic : p), p the output of the step before."""
+    ic = np.broadcast_to(np.asarray(ic, dtype=float), u[0].shape)
+    p = ic.copy()
+    out = []
+    for uk, rk in zip(u, reset):
+        p = f(uk, np.where(rk != 0, ic, p))
+        out.append(p)
+    return np.array(out)
+
+
 def cols():
     off = 0.5
     x = T - 2
@@ -97,6 +108,7 @@ def cols():
     up = 1.5 - 0.5 * T
     lo = -0.25
     upv = np.array([1.0, 0.5])
+    rst = (T >= 2.5).astype(float)      # the Step at 2.5, compared == 1
     c = [
         ("rise_tri_out", detect_rise(tri)),
         ("rise_stairs_out", detect_rise(stairs)),
@@ -130,6 +142,9 @@ def cols():
         ("satd_vec_out", satdyn(upv, xt, lo)),
         ("dzd_out", dzdyn(up, tri, lo)),
         ("dzd_vec_out", dzdyn(upv, xt, lo)),
+        ("mmr_max_out", running(tri, rst, 0.0, np.fmax)),
+        ("mmr_min_out", running(tri, stairs, 0.5, np.fmin)),
+        ("mmr_vec_out", running(xt, rst, [-3.0, 0.0], np.fmax)),
         # held over each step: h times the sum of the samples before
         ("int_bl_out", np.concatenate([[0.0], np.cumsum(bl[:-1])]) / 64),
     ]
