@@ -171,26 +171,43 @@ repseq_pre(Emit *e, const Block *b, int deriv)
 	        emit_coef(e, b, RS_TIME, n - 1));
 }
 
+/* 1 if piece k (time(k) .. time(k+1)) is a jump that is never taken:
+ * both times constant and equal.  Left out, it would divide by zero in
+ * code that never runs (nvcc warns of it). */
+static int
+jump(const Block *b, int k)
+{
+	const Term *t0 = b->coef[RS_TIME].t[k], *t1 = b->coef[RS_TIME].t[k + 1];
+	return term_is_const(t0) && term_is_const(t1) && t0->val == t1->val;
+}
+
 /* "(tau < t1 ? piece 0 : tau < t2 ? piece 1 : ... piece n-2)", piece k
- * "v_k + (v_k+1 - v_k) * (tau - t_k) / (t_k+1 - t_k)". */
+ * "v_k + (v_k+1 - v_k) * (tau - t_k) / (t_k+1 - t_k)"; the jumps left
+ * out (the test of the piece after one fails where the jump's would),
+ * the last piece kept its test's else. */
 static void
 repseq_output(Emit *e, const Block *b, int port, int i)
 {
-	int n = b->coef[RS_TIME].n, k;
+	int n = b->coef[RS_TIME].n, k, last = n - 2;
 	const char *tau = bk_local(e, b, "tau");
 
 	(void)port, (void)i;
+	while (jump(b, last))
+		last--;
 	buf_putc(e->b, '(');
-	for (k = 0; k < n - 1; k++) {
-		const char *t0 = emit_coef(e, b, RS_TIME, k);
-		const char *t1 = emit_coef(e, b, RS_TIME, k + 1);
-		const char *v0 = emit_coef(e, b, RS_VALUES, k);
-		const char *v1 = emit_coef(e, b, RS_VALUES, k + 1);
-		if (k < n - 2)
+	for (k = 0; k <= last; k++) {
+		const char *t0, *t1, *v0, *v1;
+		if (jump(b, k))
+			continue;
+		t0 = emit_coef(e, b, RS_TIME, k);
+		t1 = emit_coef(e, b, RS_TIME, k + 1);
+		v0 = emit_coef(e, b, RS_VALUES, k);
+		v1 = emit_coef(e, b, RS_VALUES, k + 1);
+		if (k < last)
 			buf_printf(e->b, "%s < %s ? ", tau, t1);
 		buf_printf(e->b, "%s + (%s - %s) * (%s - %s) / (%s - %s)", v0, v1,
 		           v0, tau, t0, t1, t0);
-		if (k < n - 2)
+		if (k < last)
 			buf_puts(e->b, " : ");
 	}
 	buf_putc(e->b, ')');

@@ -89,6 +89,7 @@ def sources_time():
         ("rs_default_out", rs),
         ("rs_jump_out", jump),
         ("rs_dec_out", repseq([0, 0.3, 1], [2, -1, 0.5])),
+        ("rs_end_out", repseq([0, 1, 1], [0, 2, -1])),
         ("rs_tun_out", repseq([0, 1, 2], [0, k, 0])),
         ("sg_default_out", np.sin(T)),
         ("sg_sine_hz_out", 2 * np.sin(2 * np.pi * 0.75 * T)),
