@@ -1,7 +1,7 @@
 /*
  * blocks_math.c - more stateless math and comparison blocks: Bias,
- * UnaryMinus, Reciprocal, Polynomial, DotProduct, SumOfElements,
- * ProductOfElements, Rounding; CompareToConstant, CompareToZero,
+ * UnaryMinus, Reciprocal, DegreesToRadians, RadiansToDegrees,
+ * Polynomial, DotProduct, SumOfElements, ProductOfElements, Rounding; CompareToConstant, CompareToZero,
  * IntervalTest and WrapToZero; MultiportSwitch; the PulseGenerator source.
  * Like those of blocks_nonlinear.c, each output is a C expression of the
  * inputs (or of the time) at the same instant: every one feeds through
@@ -109,6 +109,31 @@ recip_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
 	buf_printf(e->b, "1.0 / %s", emit_in(e, b, 0, i));
+}
+
+/* ---- DegreesToRadians, RadiansToDegrees ------------------------------- */
+
+/* y = u * (pi/180) or u * (180/pi): one product by the double nearest
+ * each ratio (the division of the double pi, rounded once). */
+static void
+scale_output(Emit *e, const Block *b, double k, int i)
+{
+	buf_printf(e->b, "%s * ", emit_in(e, b, 0, i));
+	buf_double(e->b, k);
+}
+
+static void
+d2r_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	scale_output(e, b, 3.141592653589793 / 180.0, i);
+}
+
+static void
+r2d_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	scale_output(e, b, 180.0 / 3.141592653589793, i);
 }
 
 /* ---- Polynomial ------------------------------------------------------- */
@@ -477,6 +502,20 @@ const BlockOps bk_ops_RECIPROCAL = {
 	.widths = bk_elementwise_widths,
 	.realize = bk_elementwise_realize,
 	.emit_output = recip_output,
+};
+
+const BlockOps bk_ops_DEGREESTORADIANS = {
+	.ports = bk_ports_siso,
+	.widths = bk_elementwise_widths,
+	.realize = bk_elementwise_realize,
+	.emit_output = d2r_output,
+};
+
+const BlockOps bk_ops_RADIANSTODEGREES = {
+	.ports = bk_ports_siso,
+	.widths = bk_elementwise_widths,
+	.realize = bk_elementwise_realize,
+	.emit_output = r2d_output,
 };
 
 const BlockOps bk_ops_POLYNOMIAL = {

@@ -2,7 +2,9 @@
 <!--
   The math blocks of blocks_math.c, for the golden trace test
   (reference.py): Bias, UnaryMinus, Reciprocal, Polynomial, DotProduct,
-  SumOfElements, ProductOfElements and Rounding.  Their inputs are
+  SumOfElements, ProductOfElements, Rounding, DegreesToRadians and
+  RadiansToDegrees (one product each by the double nearest pi/180 or
+  180/pi, as NumPy's np.pi / 180 rounds it).  Their inputs are
   x = t - 2 and z = 1 - 0.75 t on the grid of h = 1/64, so that x meets
   0 (t = 2: 1/0 = inf, and 1/inf = 0 in recip2_x) and the halves
   -1.5, -0.5, 0.5, 1.5 (round's ties, away from zero) on the grid.  The
@@ -71,6 +73,10 @@
   <block type="Outport" name="fix_x_out"/>
   <block type="Outport" name="round_xz_out"/>
   <block type="Outport" name="floor_default_out"/>
+  <block type="DegreesToRadians" name="d2r_x"/>
+  <block type="RadiansToDegrees" name="r2d_xz"/>
+  <block type="Outport" name="d2r_x_out"/>
+  <block type="Outport" name="r2d_xz_out"/>
   <block type="Outport" name="int_z"/>
   <line from="x" to="xz:1"/>
   <line from="z" to="xz:2"/>
@@ -134,4 +140,8 @@
   <line from="floor_default" to="floor_default_out"/>
   <line from="z" to="integral"/>
   <line from="integral" to="int_z"/>
+  <line from="x" to="d2r_x"/>
+  <line from="xz" to="r2d_xz"/>
+  <line from="d2r_x" to="d2r_x_out"/>
+  <line from="r2d_xz" to="r2d_xz_out"/>
 </diagram>

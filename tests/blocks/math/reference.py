@@ -103,6 +103,8 @@ def math_ops():
         ("fix_x_out", np.trunc(x)),
         ("round_xz_out", round_away(xz)),
         ("floor_default_out", np.floor(z)),
+        ("d2r_x_out", x * (np.pi / 180)),
+        ("r2d_xz_out", xz * (180 / np.pi)),
         ("int_z", t - 0.375 * t * t),         # rk4 is exact on a ramp
     ]
     return t, cols
