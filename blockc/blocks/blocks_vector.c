@@ -1,14 +1,14 @@
 /*
  * blocks_vector.c - small vector and quaternion operations: CrossProduct
- * of two 3-vectors, and QuatMultiply, QuatConjugate, QuatNormalize and
- * QuatModulus on quaternions q = [q0 q1 q2 q3], q0 the scalar part (the
+ * of two 3-vectors, and QuatMultiply, QuatConjugate, QuatInverse,
+ * QuatNormalize and QuatModulus on quaternions q = [q0 q1 q2 q3], q0 the scalar part (the
  * convention of blocks_env.c's QuatToDcm and the 6DoF blocks).
  *
  * Each output element is one C expression of the input elements, written
  * out term by term in a fixed order, so that every backend rounds it
  * alike; all are stateless and feed through.  The formulas are those of
  * the Aerospace Blockset's blocks of the same purpose (quatmultiply's
- * Hamilton product, quatconj, quatnormalize, quatmod).
+ * Hamilton product, quatconj, quatinv, quatnormalize, quatmod).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -116,6 +116,25 @@ qnorm_output(Emit *e, const Block *b, int port, int i)
 	modulus(e, b);
 }
 
+/* The conjugate over the squared modulus: "(-)q_i / (q0 * q0 + q1 * q1
+ * + q2 * q2 + q3 * q3)". */
+static void
+qinv_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *q = emit_in(e, b, 0, i);
+	int k;
+	(void)port;
+	if (i == 0)
+		buf_printf(e->b, "%s / (", q);
+	else
+		buf_printf(e->b, q[0] == '-' ? "-(%s) / (" : "-%s / (", q);
+	for (k = 0; k < 4; k++) {
+		const char *c = emit_in(e, b, 0, k);
+		buf_printf(e->b, "%s%s * %s", k ? " + " : "", c, c);
+	}
+	bk_put(e, ")");
+}
+
 static void
 qmod_output(Emit *e, const Block *b, int port, int i)
 {
@@ -149,6 +168,13 @@ const BlockOps bk_ops_QUATNORMALIZE = {
 	.widths = vec_widths,
 	.realize = vec_realize,
 	.emit_output = qnorm_output,
+};
+
+const BlockOps bk_ops_QUATINVERSE = {
+	.ports = vec_ports,
+	.widths = vec_widths,
+	.realize = vec_realize,
+	.emit_output = qinv_output,
 };
 
 const BlockOps bk_ops_QUATMODULUS = {

@@ -4,8 +4,9 @@
 #
 # rtol 1e-10 of each column's largest value, atol 0: the products and
 # moduli agree to a few ulps (the reference rounds the Hamilton product
-# in another order; measured: exact), the integral of |q| to rk4's error
-# (measured: 5.4e-12).
+# in another order; measured: exact, and 2.4e-16 for QuatInverse, whose
+# |q|^2 the reference squares from the rounded norm), the integral of
+# |q| to rk4's error (measured: 5.4e-12).
 set(_golden ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh)
 blockc_add_model(NAME vector DIAGRAM vector.xml)
 add_test(NAME blocks_vector

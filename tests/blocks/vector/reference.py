@@ -14,8 +14,9 @@ diagram or a definition changes, and say so in the commit.
   qv . rv, nv = q0 rv + r0 qv + qv x rv (np.dot, np.cross), not the
   component formula blockc writes: the same values, rounded in another
   order (a few ulps).
-- QuatConjugate, QuatNormalize, QuatModulus: [q0, -qv], q / |q|, |q| =
-  np.linalg.norm.
+- QuatConjugate, QuatInverse, QuatNormalize, QuatModulus: [q0, -qv],
+  [q0, -qv] / |q|^2, q / |q|, |q| = np.linalg.norm (|q|^2 the square of
+  the rounded norm: a few ulps from blockc's sum of squares).
 - int_mod, the integral of |q| = sqrt(0.25 + x^2 + z^2 + k^2): SciPy's
   quad at each grid time (rk4's own error at h = 1/64 is below 1e-9 of
   it).
@@ -48,6 +49,10 @@ def cols():
     r = np.column_stack([z, c, kc, x])
     qz = np.column_stack([x, 0 * T, 0 * T, 0 * T])
     mod = np.linalg.norm(q, axis=1)
+    qinv = q * np.array([1, -1, -1, -1]) / (mod * mod)[:, None]
+    unit = np.zeros_like(q)
+    unit[:, 0] = 1
+    assert np.allclose(hamilton(q, qinv), unit, rtol=0, atol=1e-15)
     f = lambda s: np.sqrt(0.25 + (s - 2) ** 2 + (1 - s / 2) ** 2 + k * k)
     integral = np.array([quad(f, 0, t, epsabs=1e-13, epsrel=1e-13)[0]
                          for t in T])
@@ -57,6 +62,7 @@ def cols():
         ("qr_out", hamilton(q, r)),
         ("rq_out", hamilton(r, q)),
         ("qc_out", q * np.array([1, -1, -1, -1])),
+        ("qi_out", qinv),
         ("qn_out", q / mod[:, None]),
         ("qm_out", mod),
         ("qzm_out", np.linalg.norm(qz, axis=1)),

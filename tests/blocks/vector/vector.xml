@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  CrossProduct, QuatMultiply, QuatConjugate, QuatNormalize and
-  QuatModulus, for the golden trace test (reference.py: NumPy's cross,
+  CrossProduct, QuatMultiply, QuatConjugate, QuatInverse, QuatNormalize
+  and QuatModulus, for the golden trace test (reference.py: NumPy's cross,
   the Hamilton product in its vector form, norm by sqrt of the sum of
   squares).  h = 1/64; the inputs are ramps through binary fractions
   (x = t - 2, z = 1 - t/2) and constants, muxed into vectors a, b and
@@ -27,6 +27,7 @@
   <block type="QuatMultiply" name="qr"/>
   <block type="QuatMultiply" name="rq"/>
   <block type="QuatConjugate" name="qc"/>
+  <block type="QuatInverse" name="qi"/>
   <block type="QuatNormalize" name="qn"/>
   <block type="QuatModulus" name="qm"/>
   <block type="QuatModulus" name="qzm"/>
@@ -36,6 +37,7 @@
   <block type="Outport" name="qr_out"/>
   <block type="Outport" name="rq_out"/>
   <block type="Outport" name="qc_out"/>
+  <block type="Outport" name="qi_out"/>
   <block type="Outport" name="qn_out"/>
   <block type="Outport" name="qm_out"/>
   <block type="Outport" name="qzm_out"/>
@@ -67,6 +69,7 @@
   <line from="r" to="rq:1"/>
   <line from="q" to="rq:2"/>
   <line from="q" to="qc"/>
+  <line from="q" to="qi"/>
   <line from="q" to="qn"/>
   <line from="q" to="qm"/>
   <line from="qz" to="qzm"/>
@@ -76,6 +79,7 @@
   <line from="qr" to="qr_out"/>
   <line from="rq" to="rq_out"/>
   <line from="qc" to="qc_out"/>
+  <line from="qi" to="qi_out"/>
   <line from="qn" to="qn_out"/>
   <line from="qm" to="qm_out"/>
   <line from="qzm" to="qzm_out"/>
