@@ -4,8 +4,9 @@
  * and HitCrossing, which compare the input with its value at the last
  * major step (or hit); Backlash and MinMaxRunningResettable, which
  * remember their last output; and
- * the stateless CoulombViscousFriction, SaturationDynamic and
- * DeadZoneDynamic (the last two with their limits from inputs).
+ * the stateless CoulombViscousFriction, SaturationDynamic,
+ * DeadZoneDynamic and IntervalTestDynamic (the last three with their
+ * limits from inputs).
  *
  * The ones with memory follow blocks_discrete.c's Memory and Relay: the
  * output is an expression of the input and the memory, the update writes
@@ -347,6 +348,30 @@ dzdyn_output(Emit *e, const Block *b, int port, int i)
 	           u, up, u, lo, u, lo);
 }
 
+/* IntervalTestDynamic: 1 while lo <= u <= up (an open end compares with
+ * <), the IntervalTest with its bounds from inputs 1 (up) and 3 (lo). */
+static const char *const itd_words[] = {"closed", "open", NULL};
+
+static int
+itd_ports(Block *b)
+{
+	int lo = bk_word(b, "lowerend", itd_words);
+	int hi = bk_word(b, "upperend", itd_words);
+	return lo >= 0 && hi >= 0 && ports_three(b);
+}
+
+static void
+itd_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *u = emit_in(e, b, DYN_U, i);
+	int lo_open = strcmp(block_text(b, "lowerend"), "open") == 0;
+	int hi_open = strcmp(block_text(b, "upperend"), "open") == 0;
+	(void)port;
+	buf_printf(e->b, "(%s %s %s && %s %s %s ? 1.0 : 0.0)", u,
+	           lo_open ? ">" : ">=", emit_in(e, b, DYN_LO, i), u,
+	           hi_open ? "<" : "<=", emit_in(e, b, DYN_UP, i));
+}
+
 /* ---- the table ------------------------------------------------------------- */
 
 const BlockOps bk_ops_DETECTRISEPOSITIVE = {
@@ -422,4 +447,11 @@ const BlockOps bk_ops_MINMAXRUNNINGRESETTABLE = {
 	.emit_output = mmr_output,
 	.emit_minit = mmr_minit,
 	.emit_update = own_update,
+};
+
+const BlockOps bk_ops_INTERVALTESTDYNAMIC = {
+	.ports = itd_ports,
+	.widths = bk_elementwise_widths,
+	.realize = bk_elementwise_realize,
+	.emit_output = itd_output,
 };

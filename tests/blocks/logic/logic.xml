@@ -2,7 +2,8 @@
 <!--
   DetectRisePositive, DetectFallNegative, DetectChange, HitCrossing,
   Backlash, MinMaxRunningResettable, CoulombViscousFriction,
-  SaturationDynamic and DeadZoneDynamic, for the golden trace test
+  SaturationDynamic, DeadZoneDynamic and IntervalTestDynamic, for the
+  golden trace test
   (reference.py, which steps the definitions of docs/blocks.md over the
   grid).  h = 1/64; the inputs meet their edges on the grid: x = t - 2
   is 0 at t = 2, tri (period 2, -1 at 0, 1 at 1) is 0 at 0.5, 1.5, ...
@@ -63,6 +64,9 @@
   <block type="MinMaxRunningResettable" name="mmr_max"/>
   <block type="MinMaxRunningResettable" name="mmr_min" function="min" ic="0.5"/>
   <block type="MinMaxRunningResettable" name="mmr_vec" ic="[-3 0]"/>
+  <block type="IntervalTestDynamic" name="itd"/>
+  <block type="IntervalTestDynamic" name="itd_open" lowerend="open" upperend="open"/>
+  <block type="IntervalTestDynamic" name="itd_vec" upperend="open"/>
   <block type="Integrator" name="int_bl"/>
   <block type="Outport" name="rise_tri_out"/>
   <block type="Outport" name="rise_stairs_out"/>
@@ -186,4 +190,19 @@
   <line from="mmr_max" to="mmr_max_out"/>
   <line from="mmr_min" to="mmr_min_out"/>
   <line from="mmr_vec" to="mmr_vec_out"/>
+  <block type="Outport" name="itd_out"/>
+  <block type="Outport" name="itd_open_out"/>
+  <block type="Outport" name="itd_vec_out"/>
+  <line from="up" to="itd:1"/>
+  <line from="tri" to="itd:2"/>
+  <line from="lo" to="itd:3"/>
+  <line from="up" to="itd_open:1"/>
+  <line from="tri" to="itd_open:2"/>
+  <line from="lo" to="itd_open:3"/>
+  <line from="upv" to="itd_vec:1"/>
+  <line from="xt" to="itd_vec:2"/>
+  <line from="lo" to="itd_vec:3"/>
+  <line from="itd" to="itd_out"/>
+  <line from="itd_open" to="itd_open_out"/>
+  <line from="itd_vec" to="itd_vec_out"/>
 </diagram>

@@ -96,6 +96,12 @@ def running(u, reset, ic, f):
     return np.array(out)
 
 
+def itdyn(up, u, lo, lo_open=False, hi_open=False):
+    a = (u > lo) if lo_open else (u >= lo)
+    b = (u < up) if hi_open else (u <= up)
+    return (a & b).astype(float)
+
+
 def cols():
     off = 0.5
     x = T - 2
@@ -145,6 +151,9 @@ def cols():
         ("mmr_max_out", running(tri, rst, 0.0, np.fmax)),
         ("mmr_min_out", running(tri, stairs, 0.5, np.fmin)),
         ("mmr_vec_out", running(xt, rst, [-3.0, 0.0], np.fmax)),
+        ("itd_out", itdyn(up, tri, lo)),
+        ("itd_open_out", itdyn(up, tri, lo, True, True)),
+        ("itd_vec_out", itdyn(upv, xt, lo, False, True)),
         # held over each step: h times the sum of the samples before
         ("int_bl_out", np.concatenate([[0.0], np.cumsum(bl[:-1])]) / 64),
     ]
