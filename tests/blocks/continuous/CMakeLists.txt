@@ -1,0 +1,74 @@
+# The blocks of blockc/blocks/blocks_continuous.c: golden traces against
+# SciPy and NumPy (reference.py, which made continuous.csv, and
+# pid_reference.py, pid.csv), and the other backends against the single
+# process, bit for bit.
+#
+# rtol 2e-8 of each column's largest value, atol 0: the ZeroPole columns
+# are rk4's step responses at h = 1/64 against lsim's exact ones, which
+# differ by rk4's error (measured: 7.5e-9 of zp_bi's scale; the same
+# model under --solver cvode --rtol 1e-13 agrees to 3e-12, so the
+# difference is rk4's); the Derivative columns are
+# exact quotients of exact binary fractions, equal to the bit.
+set(_golden ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh)
+blockc_add_model(NAME continuous DIAGRAM continuous.xml)
+add_test(NAME blocks_continuous
+  COMMAND sh ${_golden} $<TARGET_FILE:continuous> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/continuous.csv 2e-8 0)
+# PID: pid_reference.py, closed forms and SciPy's solve_ivp at rtol
+# 1e-12.  The trace is the model's own derivatives integrated by CVODE at
+# rtol 1e-12 (the runner's --solver cvode), rtol 1e-8: measured 4.5e-10
+# (pid_sat), 6e-11 elsewhere.  rk4 at h = 1/64 differs from the exact
+# trace by its own error, 2e-5 on the filter's fast pole (N h = 0.31)
+# and 3e-3 where the clamp switches within a step, too loose a test of
+# the block; the batch and MPI tests below run rk4.
+blockc_add_model(NAME pid DIAGRAM pid.xml)
+add_test(NAME blocks_pid
+  COMMAND sh ${_golden} $<TARGET_FILE:pid> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/pid.csv 1e-8 0
+          --solver cvode --rtol 1e-12 --atol 1e-14)
+# SecondOrderIntegrator: soi_reference.py, closed forms piece by piece;
+# every motion is quadratic (rk4 is exact) and every limit met on the
+# grid, so the trace agrees to rounding (rtol 1e-14; measured below).
+blockc_add_model(NAME soi DIAGRAM soi.xml)
+add_test(NAME blocks_soi
+  COMMAND sh ${_golden} $<TARGET_FILE:soi> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/soi.csv 1e-14 0)
+
+# The batch target: a sweep of p (zp_tun's pole and gain) and of kp
+# (pid_tun's P), every instance equal to the single process with that
+# value (tests/batch).  With nvcc,
+# the CUDA program of the same sweep checks itself against the CPU on a
+# GPU (skipped without one).
+if(TARGET brt_batch)
+  foreach(case "continuous;p=0.5:4:5;p=%s" "pid;kp=0:4:5;kp=%s"
+               "soi;g=-2:0.5:5;g=%s")
+    list(GET case 0 m)
+    list(GET case 1 sweep)
+    list(GET case 2 template)
+    blockc_add_batch_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_batch_t)
+    add_test(NAME batch_identical_${m}
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
+              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t>
+              "${sweep}" "${template}")
+    if(CMAKE_CUDA_COMPILER)
+      blockc_add_cuda_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_cuda_t)
+      add_test(NAME cuda_check_${m}
+        COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
+                $<TARGET_FILE:${m}_cuda_t> "${sweep}")
+      set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
+endif()
+
+# The MPI target over 2 ranks that blockc chooses: exact coupling is the
+# single process byte for byte (tests/mpi/exact.sh).
+if(TARGET brt_mpi)
+  foreach(m continuous pid soi)
+    blockc_add_mpi_model(NAME ${m} DIAGRAM ${m}.xml RANKS 2
+      EXECUTABLE ${m}_auto2)
+    add_test(NAME mpi_exact_${m}_auto2
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
+              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_auto2> 2)
+    set_tests_properties(mpi_exact_${m}_auto2 PROPERTIES RUN_SERIAL TRUE)
+  endforeach()
+endif()
