@@ -168,10 +168,8 @@ driver_slurp(const char *path, Buf *b)
 
 	if (!f)
 		return 0;
-	while ((n = fread(chunk, 1, sizeof chunk, f)) > 0) {
-		chunk[n] = 0;
-		buf_printf(b, "%.*s", (int)n, chunk);
-	}
+	while ((n = fread(chunk, 1, sizeof chunk, f)) > 0)
+		buf_printf(b, "%.*s", (int)n, chunk);   /* a full chunk has no NUL */
 	n = (size_t)ferror(f);
 	fclose(f);
 	if (!b->s)
