@@ -185,8 +185,8 @@ brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
 	if (o->realtime)
 		brt_pacer_start(&st->pace);
 	for (k = 0;; k++) {
-		t = brt_grid_time(&g, k);
 		int write = brt_grid_row(&g, k, o->decimate);
+		t = brt_grid_time(&g, k);
 		brt_input_fill(in, m, t, 1, u);
 		/* the outputs only where something reads them: a row of the
 		 * trace, the check of finite values (a step never does) */

@@ -467,11 +467,11 @@ static int
 ecef_realize(Block *b)
 {
 	static const char *const frames[] = {"inertial", "earth", "ned", NULL};
-	Term **x0 = terms(13), *c[9], *cbn[9], *wen[3], *rn, *re_;
+	Term **x0 = terms(13), *c[9];
 	Term *a, *f, *om, *th, *lat, *lon, *h, *e2, *sl, *cl, *so, *co, *N;
 	Term *re[3], *ve[3], *cen[9], *vn[3], *ct, *st;
 	TQ q;
-	int i, ok = 1;
+	int i, frame, ok = 1;
 
 	b->nx = 13;
 	ok &= inwidth(b, SE_IN_F, 3, 0, "force");
@@ -546,22 +546,25 @@ ecef_realize(Block *b)
 	for (i = 0; i < 4; i++)
 		x0[6 + i] = q.q[i];
 	tq_dcm(q, c);
-	/* relative to NED: the NED frame turns over the ellipsoid at the
-	 * transport rate w_en = [vE/(N + h), -vN/(M + h), -vE tan(lat)/(N + h)]
-	 * (M = N (1 - e2)/(1 - e2 sin^2 lat), the meridian radius), in body
-	 * axes C_bn w_en; and with the earth, as for "earth" */
-	tq_dcm(tq_euler(b), cbn);
-	rn = add(N, h);
-	re_ = add(dvd(mul(N, sub(K(1), e2)), sub(K(1), mul(e2, mul(sl, sl)))), h);
-	wen[0] = dvd(vn[1], rn);
-	wen[1] = mul(K(-1), dvd(vn[0], re_));
-	wen[2] = mul(K(-1), dvd(mul(vn[1], dvd(sl, cl)), rn));
+	frame = bk_word(b, "ratesframe", frames);
 	for (i = 0; i < 3; i++) {
-		int frame = bk_word(b, "ratesframe", frames);
 		x0[10 + i] = el(b, "rates", i);
 		if (frame >= 1)   /* relative to earth, or to NED */
 			x0[10 + i] = add(x0[10 + i], mul(c[3 * i + 2], om));
-		if (frame == 2)
+	}
+	if (frame == 2) {
+		/* relative to NED: the NED frame turns over the ellipsoid at the
+		 * transport rate w_en = [vE/(N + h), -vN/(M + h),
+		 * -vE tan(lat)/(N + h)] (M = N (1 - e2)/(1 - e2 sin^2 lat), the
+		 * meridian radius), in body axes C_bn w_en */
+		Term *cbn[9], *wen[3], *rn = add(N, h);
+		Term *rm = add(dvd(mul(N, sub(K(1), e2)),
+		                   sub(K(1), mul(e2, mul(sl, sl)))), h);
+		tq_dcm(tq_euler(b), cbn);
+		wen[0] = dvd(vn[1], rn);
+		wen[1] = mul(K(-1), dvd(vn[0], rm));
+		wen[2] = mul(K(-1), dvd(mul(vn[1], dvd(sl, cl)), rn));
+		for (i = 0; i < 3; i++)
 			x0[10 + i] = add(x0[10 + i],
 			                 add(add(mul(cbn[3 * i], wen[0]),
 			                         mul(cbn[3 * i + 1], wen[1])),

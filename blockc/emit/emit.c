@@ -441,6 +441,9 @@ emit_wsum(Emit *e, const Q *w, int nw, const char *after)
 			emit_read(e, xprintf("k%d%s", j + 1, after), -1);
 	rk_wsum(e->b, w, nw, after);
 }
+
+/* ---- pieces of the source ------------------------------------------------------ */
+
 /* text as it may stand in a C comment: printable ASCII only (others
  * become '?'), and no slash beside a star (which would end the comment,
  * or open one inside it): such a '/' becomes '|'. */
@@ -456,9 +459,6 @@ comment_text(const char *text)
 			*q = '|';
 	return c;
 }
-
-
-/* ---- pieces of the source ------------------------------------------------------ */
 
 /* The comment of block k, with its rate when it has a discrete one. */
 void

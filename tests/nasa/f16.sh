@@ -12,14 +12,13 @@ cmp=$3
 case=$4
 dir=$5
 root=$(cd "$dir/../.." && pwd)
-cases=$root/diagrams/f16/cases
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-f16.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
 ref=$dir/data/f16_case${case}_sim05.csv
 stop=$(tail -n 1 "$ref" | cut -d, -f1)
-"$blockc" trim "$root/diagrams/f16/f16.xml" --spec "$cases/subsonic.trim" \
-	--params "$cases/case$case.params" -o "$tmp/trim.params" \
-	>"$tmp/trim.txt" 2>&1 || { cat "$tmp/trim.txt"; exit 1; }
+# shellcheck source=tests/nasa/f16lib.sh
+. "$dir/f16lib.sh"
+f16_trim "case$case"
 sed -n '1,8p' "$tmp/trim.txt"
 "$exe" --quiet --params "$tmp/trim.params" --params "$cases/case$case.params" \
 	--stop "$stop" --decimate 10 --out "$tmp/trace.csv" || exit 1

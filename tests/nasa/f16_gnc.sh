@@ -14,13 +14,12 @@ blockc=$1
 exe=$2
 dir=$3
 root=$(cd "$dir/../.." && pwd)
-cases=$root/diagrams/f16/cases
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-f16g.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
 fail=0
-"$blockc" trim "$root/diagrams/f16/f16.xml" --spec "$cases/subsonic.trim" \
-	--params "$cases/gnc_equator.params" -o "$tmp/trim.params" \
-	>"$tmp/trim.txt" 2>&1 || { cat "$tmp/trim.txt"; exit 1; }
+# shellcheck source=tests/nasa/f16lib.sh
+. "$dir/f16lib.sh"
+f16_trim gnc_equator
 "$exe" --quiet --params "$tmp/trim.params" --params "$cases/gnc_equator.params" \
 	--stop 600 --decimate 10 --out "$tmp/equator.csv" || exit 1
 "$exe" --quiet --params "$cases/gnc_pole.params" \

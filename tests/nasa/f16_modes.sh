@@ -16,13 +16,12 @@ blockc=$1
 exe=$2
 dir=$3
 root=$(cd "$dir/../.." && pwd)
-cases=$root/diagrams/f16/cases
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-f16m.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
 fail=0
-"$blockc" trim "$root/diagrams/f16/f16.xml" --spec "$cases/subsonic.trim" \
-	--params "$cases/case11.params" -o "$tmp/trim.params" >"$tmp/trim.txt" \
-	2>&1 || { cat "$tmp/trim.txt"; exit 1; }
+# shellcheck source=tests/nasa/f16lib.sh
+. "$dir/f16lib.sh"
+f16_trim case11
 "$blockc" linearize "$root/diagrams/f16/f16.xml" --params "$tmp/trim.params" \
 	--params "$cases/case11.params" -o "$tmp/lin" >"$tmp/lin.txt" 2>&1 ||
 	{ cat "$tmp/lin.txt"; exit 1; }

@@ -15,12 +15,11 @@ dir=$4
 n=${5:-10000}
 stop=${6:-2}
 root=$(cd "$dir/../.." && pwd)
-cases=$root/diagrams/f16/cases
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-f16mc.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
-"$blockc" trim "$root/diagrams/f16/f16.xml" --spec "$cases/subsonic.trim" \
-	--params "$cases/case13p1.params" -o "$tmp/trim.params" >"$tmp/trim.txt" \
-	2>&1 || { cat "$tmp/trim.txt"; exit 1; }
+# shellcheck source=tests/nasa/f16lib.sh
+. "$dir/f16lib.sh"
+f16_trim case13p1
 # the batch takes parameter files as one row per instance: the trim's and
 # the case's NAME = VALUE lines become every instance's --param defaults
 set --

@@ -43,6 +43,13 @@ add_test(NAME runtime_cli
 add_test(NAME runtime_faults
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:runtime_osc>
                  ${CMAKE_CURRENT_BINARY_DIR}/faults)
+# A decimated trace is the full trace's rows (the runner computes outputs
+# only for the rows it writes): generated models with discrete states,
+# lookup tables and continuous states.
+add_test(NAME runtime_decimate
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/decimate.sh
+                 $<TARGET_FILE:digital_pid> $<TARGET_FILE:f16>
+                 $<TARGET_FILE:kvasnica_longitudinal>)
 
 # brt_dtoa (dtoa.c) against glibc's printf and strtod: shortest, round
 # trip and layout over edge cases and 500 000 random bit patterns (more:

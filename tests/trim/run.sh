@@ -23,6 +23,9 @@
 #   shapes     fewer conditions than unknowns (minimum norm), more
 #              (consistent least squares), a singular Jacobian; set and
 #              input statements
+#   table      a model whose only memory is a lookup table's search hint
+#              (table.xml): trimmed to F = 1.565 (1e-12) and linearized,
+#              A = -2.5, the slope of the table's piece (1e-9)
 #   errors     each bad specification in bad/: its file:line: error
 #              message, exit status 1 and no parameter file written;
 #              bad command lines exit 2; a bad --params file for the
@@ -61,6 +64,14 @@ value() {
 }
 
 case $part in
+table)
+	expect 0 "$blockc" trim "$here/table.xml" -o t.params
+	value t.params F 1.565 1e-12
+	value t.params x0 1.25 1e-12
+	expect 0 "$blockc" linearize "$here/table.xml" --params t.params -o lin
+	awk -F, 'NR == 2 { d = $2 + 2.5; if (d < 0) d = -d; exit !(d <= 1e-9) }' \
+		lin/A.csv || { echo "FAIL: table: A is $(sed -n 2p lin/A.csv), not -2.5"; fail=1; }
+	;;
 lti)
 	expect 0 "$blockc" linearize "$here/lti.xml" -o lin
 	matrices lti lin
