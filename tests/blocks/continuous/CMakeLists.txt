@@ -38,37 +38,8 @@ add_test(NAME blocks_soi
 # (pid_tun's P), every instance equal to the single process with that
 # value (tests/batch).  With nvcc,
 # the CUDA program of the same sweep checks itself against the CPU on a
-# GPU (skipped without one).
-if(TARGET brt_batch)
-  foreach(case "continuous;p=0.5:4:5;p=%s" "pid;kp=0:4:5;kp=%s"
-               "soi;g=-2:0.5:5;g=%s")
-    list(GET case 0 m)
-    list(GET case 1 sweep)
-    list(GET case 2 template)
-    blockc_add_batch_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_batch_t)
-    add_test(NAME batch_identical_${m}
-      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
-              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t>
-              "${sweep}" "${template}")
-    if(CMAKE_CUDA_COMPILER)
-      blockc_add_cuda_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_cuda_t)
-      add_test(NAME cuda_check_${m}
-        COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
-                $<TARGET_FILE:${m}_cuda_t> "${sweep}")
-      set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
-    endif()
-  endforeach()
-endif()
-
-# The MPI target over 2 ranks that blockc chooses: exact coupling is the
-# single process byte for byte (tests/mpi/exact.sh).
-if(TARGET brt_mpi)
-  foreach(m continuous pid soi)
-    blockc_add_mpi_model(NAME ${m} DIAGRAM ${m}.xml RANKS 2
-      EXECUTABLE ${m}_auto2)
-    add_test(NAME mpi_exact_${m}_auto2
-      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
-              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_auto2> 2)
-    set_tests_properties(mpi_exact_${m}_auto2 PROPERTIES RUN_SERIAL TRUE)
-  endforeach()
-endif()
+# GPU (skipped without one); and over the 2 MPI ranks blockc chooses
+# (block_backends, ../CMakeLists.txt).
+block_backends(continuous "p=0.5:4:5" "p=%s")
+block_backends(pid "kp=0:4:5" "kp=%s")
+block_backends(soi "g=-2:0.5:5" "g=%s")

@@ -29,37 +29,9 @@ add_test(NAME blocks_math_pulse
 # a model without states.  math_compare's thr stays >= 0: its IntervalTest
 # it_tun is [-thr, thr), whose bounds the run checks (a negative thr is
 # refused, as it must be).  With nvcc, the CUDA program of the same sweep
-# checks itself against the CPU on a GPU (skipped without one).
-if(TARGET brt_batch)
-  foreach(case "math_ops;k=0.5:1:3;k=%s" "math_compare;thr=0.25:0.5:5;thr=%s"
-               "math_route;k=0.5:1:3;k=%s" "math_pulse;amp=0.5:1:3;amp=%s")
-    list(GET case 0 m)
-    list(GET case 1 sweep)
-    list(GET case 2 template)
-    blockc_add_batch_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_batch_t)
-    add_test(NAME batch_identical_${m}
-      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
-              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t>
-              "${sweep}" "${template}")
-    if(CMAKE_CUDA_COMPILER)
-      blockc_add_cuda_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_cuda_t)
-      add_test(NAME cuda_check_${m}
-        COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
-                $<TARGET_FILE:${m}_cuda_t> "${sweep}")
-      set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
-    endif()
-  endforeach()
-endif()
-
-# The MPI target over 2 ranks that blockc chooses: exact coupling is the
-# single process byte for byte (tests/mpi/exact.sh).
-if(TARGET brt_mpi)
-  foreach(m math_ops math_compare math_route math_pulse)
-    blockc_add_mpi_model(NAME ${m} DIAGRAM ${m}.xml RANKS 2
-      EXECUTABLE ${m}_auto2)
-    add_test(NAME mpi_exact_${m}_auto2
-      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
-              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_auto2> 2)
-    set_tests_properties(mpi_exact_${m}_auto2 PROPERTIES RUN_SERIAL TRUE)
-  endforeach()
-endif()
+# checks itself against the CPU on a GPU (skipped without one); and over the 2 MPI ranks blockc chooses
+# (block_backends, ../CMakeLists.txt).
+block_backends(math_ops "k=0.5:1:3" "k=%s")
+block_backends(math_compare "thr=0.25:0.5:5" "thr=%s")
+block_backends(math_route "k=0.5:1:3" "k=%s")
+block_backends(math_pulse "amp=0.5:1:3" "amp=%s")

@@ -25,36 +25,7 @@ endforeach()
 # instance equal to the single process with that value (tests/batch);
 # each diagram integrates a signal because the batch target does not
 # take a model without states.  With nvcc, the CUDA program of the same
-# sweep checks itself against the CPU on a GPU (skipped without one).
-if(TARGET brt_batch)
-  foreach(case "sources_time;k=0.5:1:3;k=%s" "sources_discrete;m=-1:1:5;m=%s")
-    list(GET case 0 m)
-    list(GET case 1 sweep)
-    list(GET case 2 template)
-    blockc_add_batch_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_batch_t)
-    add_test(NAME batch_identical_${m}
-      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
-              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_batch_t>
-              "${sweep}" "${template}")
-    if(CMAKE_CUDA_COMPILER)
-      blockc_add_cuda_model(NAME ${m} DIAGRAM ${m}.xml EXECUTABLE ${m}_cuda_t)
-      add_test(NAME cuda_check_${m}
-        COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
-                $<TARGET_FILE:${m}_cuda_t> "${sweep}")
-      set_tests_properties(cuda_check_${m} PROPERTIES SKIP_RETURN_CODE 77)
-    endif()
-  endforeach()
-endif()
-
-# The MPI target over 2 ranks that blockc chooses: exact coupling is the
-# single process byte for byte (tests/mpi/exact.sh).
-if(TARGET brt_mpi)
-  foreach(m sources_time sources_discrete)
-    blockc_add_mpi_model(NAME ${m} DIAGRAM ${m}.xml RANKS 2
-      EXECUTABLE ${m}_auto2)
-    add_test(NAME mpi_exact_${m}_auto2
-      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
-              $<TARGET_FILE:${m}> $<TARGET_FILE:${m}_auto2> 2)
-    set_tests_properties(mpi_exact_${m}_auto2 PROPERTIES RUN_SERIAL TRUE)
-  endforeach()
-endif()
+# sweep checks itself against the CPU on a GPU (skipped without one); and over the 2 MPI ranks blockc chooses
+# (block_backends, ../CMakeLists.txt).
+block_backends(sources_time "k=0.5:1:3" "k=%s")
+block_backends(sources_discrete "m=-1:1:5" "m=%s")

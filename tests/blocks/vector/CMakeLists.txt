@@ -16,30 +16,6 @@ add_test(NAME blocks_vector
 # The batch target: a sweep of k (an element of b, q and r), every
 # instance equal to the single process with that value (tests/batch);
 # int_mod gives the model the state the batch target needs.  With nvcc, the CUDA program of the same sweep checks itself
-# against the CPU on a GPU (skipped without one).
-if(TARGET brt_batch)
-  set(_sweep "k=-1:1:5")
-  blockc_add_batch_model(NAME vector DIAGRAM vector.xml EXECUTABLE vector_batch_t)
-  add_test(NAME batch_identical_vector
-    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/identical.sh
-            $<TARGET_FILE:vector> $<TARGET_FILE:vector_batch_t>
-            "${_sweep}" "k=%s")
-  if(CMAKE_CUDA_COMPILER)
-    blockc_add_cuda_model(NAME vector DIAGRAM vector.xml EXECUTABLE vector_cuda_t)
-    add_test(NAME cuda_check_vector
-      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
-              $<TARGET_FILE:vector_cuda_t> "${_sweep}")
-    set_tests_properties(cuda_check_vector PROPERTIES SKIP_RETURN_CODE 77)
-  endif()
-endif()
-
-# The MPI target over 2 ranks that blockc chooses: exact coupling is the
-# single process byte for byte (tests/mpi/exact.sh).
-if(TARGET brt_mpi)
-  blockc_add_mpi_model(NAME vector DIAGRAM vector.xml RANKS 2
-    EXECUTABLE vector_auto2)
-  add_test(NAME mpi_exact_vector_auto2
-    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
-            $<TARGET_FILE:vector> $<TARGET_FILE:vector_auto2> 2)
-  set_tests_properties(mpi_exact_vector_auto2 PROPERTIES RUN_SERIAL TRUE)
-endif()
+# against the CPU on a GPU (skipped without one); and over the 2 MPI ranks blockc chooses
+# (block_backends, ../CMakeLists.txt).
+block_backends(vector "k=-1:1:5" "k=%s")
