@@ -19,11 +19,14 @@ say so in the commit.
   of 0.25 s), 0 at the first; exact in binary for t^2 and the triangle.
 """
 import os
+import sys
 
 import numpy as np
 import scipy.signal
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import refcsv  # noqa: E402  (tests/blocks/refcsv.py)
 N = 256
 T = np.arange(N + 1) / 64.0
 
@@ -72,15 +75,7 @@ def cols():
 
 
 def write(name, columns):
-    header = ["time"] + [n for n, _ in columns]
-    data = [T] + [np.asarray(v, dtype=float) for _, v in columns]
-    for n, v in zip(header, data):
-        assert v.shape == T.shape, n
-        assert np.all(np.isfinite(v)), n
-    with open(os.path.join(HERE, name + ".csv"), "w") as f:
-        f.write(",".join(header) + "\n")
-        for row in np.array(data).T:
-            f.write(",".join("%.17g" % v for v in row) + "\n")
+    refcsv.write_trace(os.path.join(HERE, name + ".csv"), T, columns)
 
 
 if __name__ == "__main__":

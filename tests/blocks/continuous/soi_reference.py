@@ -18,10 +18,13 @@ terminal speed v stays at dxlower (x linear), on the ground x stays at
 xlower with v = 0, and at xupper v is set to 0 and the fall begins.
 """
 import os
+import sys
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import refcsv  # noqa: E402  (tests/blocks/refcsv.py)
 T = np.arange(4 * 64 + 1) / 64.0
 G = -1.0
 
@@ -54,15 +57,7 @@ def cols():
 
 
 def write(name, columns):
-    header = ["time"] + [n for n, _ in columns]
-    data = [T] + [np.asarray(v, dtype=float) for _, v in columns]
-    for n, v in zip(header, data):
-        assert v.shape == T.shape, n
-        assert np.all(np.isfinite(v)), n
-    with open(os.path.join(HERE, name + ".csv"), "w") as f:
-        f.write(",".join(header) + "\n")
-        for row in np.array(data).T:
-            f.write(",".join("%.17g" % v for v in row) + "\n")
+    refcsv.write_trace(os.path.join(HERE, name + ".csv"), T, columns)
 
 
 if __name__ == "__main__":

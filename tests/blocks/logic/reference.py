@@ -18,10 +18,13 @@ on the grid.  Every value is exact in binary, so the trace agrees to the
 bit.
 """
 import os
+import sys
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import refcsv  # noqa: E402  (tests/blocks/refcsv.py)
 N = 256
 T = np.arange(N + 1) / 64.0
 
@@ -162,24 +165,7 @@ def cols():
 
 
 def write(name, columns):
-    header = ["time"]
-    data = [T]
-    for n, v in columns:
-        v = np.asarray(v, dtype=float)
-        if v.ndim == 1:
-            header.append(n)
-            data.append(v)
-        else:
-            for i in range(v.shape[1]):
-                header.append("%s[%d]" % (n, i + 1))
-                data.append(v[:, i])
-    for n, v in zip(header, data):
-        assert v.shape == T.shape, n
-        assert np.all(np.isfinite(v)), n
-    with open(os.path.join(HERE, name + ".csv"), "w") as f:
-        f.write(",".join(header) + "\n")
-        for row in np.array(data).T:
-            f.write(",".join("%.17g" % v for v in row) + "\n")
+    refcsv.write_trace(os.path.join(HERE, name + ".csv"), T, columns)
 
 
 if __name__ == "__main__":

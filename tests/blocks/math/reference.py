@@ -20,11 +20,14 @@ and C round each alike, and the traces agree to the bit.  Rounding's
 np.round, which takes halves to even.
 """
 import os
+import sys
 from fractions import Fraction as F
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import refcsv  # noqa: E402  (tests/blocks/refcsv.py)
 
 
 def grid(h, stop):
@@ -33,26 +36,7 @@ def grid(h, stop):
 
 
 def write(name, t, cols):
-    """cols: a list of (name, array); 2-D arrays are vector outputs,
-    one column per element, named name[1], name[2], ..."""
-    header = ["time"]
-    data = [t]
-    for n, v in cols:
-        v = np.asarray(v, dtype=float)
-        if v.ndim == 1:
-            header.append(n)
-            data.append(v)
-        else:
-            for i in range(v.shape[0]):
-                header.append("%s[%d]" % (n, i + 1))
-                data.append(v[i])
-    for n, v in zip(header, data):
-        assert v.shape == t.shape, n
-        assert np.all(np.isfinite(v)), n   # tracecmp compares finite values
-    with open(os.path.join(HERE, name + ".csv"), "w") as f:
-        f.write(",".join(header) + "\n")
-        for row in np.array(data).T:
-            f.write(",".join("%.17g" % v for v in row) + "\n")
+    refcsv.write_trace(os.path.join(HERE, name + ".csv"), t, cols)
 
 
 def ramp(t, slope, start, initial):

@@ -31,12 +31,15 @@ only when a diagram or a definition changes, and say so in the commit.
   draw n is u_(n+1).
 """
 import os
+import sys
 from fractions import Fraction as F
 
 import numpy as np
 import scipy.signal
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import refcsv  # noqa: E402  (tests/blocks/refcsv.py)
 H = F(1, 64)
 N = 256                        # stop 4 s
 K = np.arange(N + 1)
@@ -44,15 +47,7 @@ T = K / 64.0
 
 
 def write(name, cols):
-    header = ["time"] + [n for n, _ in cols]
-    data = [T] + [np.asarray(v, dtype=float) for _, v in cols]
-    for n, v in zip(header, data):
-        assert v.shape == T.shape, n
-        assert np.all(np.isfinite(v)), n
-    with open(os.path.join(HERE, name + ".csv"), "w") as f:
-        f.write(",".join(header) + "\n")
-        for row in np.array(data).T:
-            f.write(",".join("%.17g" % v for v in row) + "\n")
+    refcsv.write_trace(os.path.join(HERE, name + ".csv"), T, cols)
 
 
 def chirp(f0, t1, f1):

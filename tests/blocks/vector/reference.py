@@ -22,11 +22,14 @@ diagram or a definition changes, and say so in the commit.
   it).
 """
 import os
+import sys
 
 import numpy as np
 from scipy.integrate import quad
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import refcsv  # noqa: E402  (tests/blocks/refcsv.py)
 T = np.arange(4 * 64 + 1) / 64.0
 
 
@@ -71,24 +74,7 @@ def cols():
 
 
 def write(name, columns):
-    header = ["time"]
-    data = [T]
-    for n, v in columns:
-        v = np.asarray(v, dtype=float)
-        if v.ndim == 1:
-            header.append(n)
-            data.append(v)
-        else:
-            for i in range(v.shape[1]):
-                header.append("%s[%d]" % (n, i + 1))
-                data.append(v[:, i])
-    for n, v in zip(header, data):
-        assert v.shape == T.shape, n
-        assert np.all(np.isfinite(v)), n
-    with open(os.path.join(HERE, name + ".csv"), "w") as f:
-        f.write(",".join(header) + "\n")
-        for row in np.array(data).T:
-            f.write(",".join("%.17g" % v for v in row) + "\n")
+    refcsv.write_trace(os.path.join(HERE, name + ".csv"), T, columns)
 
 
 if __name__ == "__main__":
