@@ -407,6 +407,19 @@ bk_word(const Block *b, const char *param, const char *const *words)
 	return -1;
 }
 
+int
+bk_theword(const Block *b, const char *param, const char *const *words)
+{
+	const char *s = block_text(b, param);
+	int i;
+
+	for (i = 0; words[i]; i++)
+		if (strcmp(s, words[i]) == 0)
+			return i;
+	ICE("%s '%s': unchecked %s", bk_typename(b), b->path, param);
+	return 0;
+}
+
 const char *const bk_resets[] = {"none", "rising", "falling", "either",
                                  "level", NULL};
 

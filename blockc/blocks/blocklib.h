@@ -75,6 +75,9 @@ int bk_coefvector(const Block *b, const char *name, int empty_ok);
 /* The index of text parameter `param` of b in the NULL-terminated
  * words, or -1 after reporting that it is none of them. */
 int bk_word(const Block *b, const char *param, const char *const *words);
+/* The same index for a block whose ports() (or realize()) checked the
+ * parameter with bk_word already: an internal error if it is none. */
+int bk_theword(const Block *b, const char *param, const char *const *words);
 
 /* Reset and trigger edges: a signal's value now against the one at the
  * previous major step (or hit), as Simulink defines them: rising from

@@ -264,21 +264,6 @@ mmr_ports(Block *b)
 }
 
 static int
-mmr_widths(Block *b, int force)
-{
-	int n = value_len(bk_pval(b, "ic"));
-	if (n > 1)
-		b->out_width[0] = n;
-	else if (b->in[0].width)
-		b->out_width[0] = b->in[0].width;
-	else if (force)
-		b->out_width[0] = 1;
-	else
-		return 0;
-	return 1;
-}
-
-static int
 mmr_realize(Block *b)
 {
 	int w = b->out_width[0];
@@ -442,7 +427,7 @@ const BlockOps bk_ops_DEADZONEDYNAMIC = {
 
 const BlockOps bk_ops_MINMAXRUNNINGRESETTABLE = {
 	.ports = mmr_ports,
-	.widths = mmr_widths,
+	.widths = bk_ic_widths,
 	.realize = mmr_realize,
 	.emit_output = mmr_output,
 	.emit_minit = mmr_minit,

@@ -64,18 +64,6 @@ elparam(Block *b, const char *name)
 	return 1;
 }
 
-/* The word of text parameter `param` that ports() checked. */
-static int
-theword(const Block *b, const char *param, const char *const *words)
-{
-	int k;
-	for (k = 0; words[k]; k++)
-		if (strcmp(block_text(b, param), words[k]) == 0)
-			return k;
-	ICE("%s '%s': unchecked %s", bk_typename(b), b->path, param);
-	return 0;
-}
-
 static int
 ports_two(Block *b)
 {
@@ -246,7 +234,7 @@ static void
 round_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
-	buf_printf(e->b, "%s(%s)", round_fns[theword(b, "function", round_words)],
+	buf_printf(e->b, "%s(%s)", round_fns[bk_theword(b, "function", round_words)],
 	           emit_in(e, b, 0, i));
 }
 
@@ -270,7 +258,7 @@ cmpc_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
 	buf_printf(e->b, "(%s %s %s ? 1.0 : 0.0)", emit_in(e, b, 0, i),
-	           cmp_ops[theword(b, "operator", cmp_words)],
+	           cmp_ops[bk_theword(b, "operator", cmp_words)],
 	           emit_coef(e, b, 0, i));
 }
 
@@ -279,7 +267,7 @@ cmpz_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
 	buf_printf(e->b, "(%s %s 0.0 ? 1.0 : 0.0)", emit_in(e, b, 0, i),
-	           cmp_ops[theword(b, "operator", cmp_words)]);
+	           cmp_ops[bk_theword(b, "operator", cmp_words)]);
 }
 
 /* ---- IntervalTest and WrapToZero -------------------------------------- */
@@ -340,8 +328,8 @@ static void
 interval_output(Emit *e, const Block *b, int port, int i)
 {
 	const char *u = emit_in(e, b, 0, i);
-	int lo = theword(b, "lowerend", end_words);
-	int hi = theword(b, "upperend", end_words);
+	int lo = bk_theword(b, "lowerend", end_words);
+	int hi = bk_theword(b, "upperend", end_words);
 
 	(void)port;
 	buf_printf(e->b, "(%s %s %s && %s %s %s ? 1.0 : 0.0)", u,

@@ -31,48 +31,6 @@
 
 /* ---- words ------------------------------------------------------------ */
 
-/* The index of the text of parameter `param` of b in the NULL-terminated
- * list words, or -1. */
-static int
-wordof(const Block *b, const char *param, const char *const *words)
-{
-	const char *s = block_text(b, param);
-	int i;
-
-	for (i = 0; words[i]; i++)
-		if (strcmp(s, words[i]) == 0)
-			return i;
-	return -1;
-}
-
-/* wordof(), reporting an error that lists the words when there is none. */
-static int
-needword(const Block *b, const char *param, const char *const *words)
-{
-	int k = wordof(b, param, words), i;
-	Buf known = {0};
-
-	if (k >= 0)
-		return k;
-	for (i = 0; words[i]; i++)
-		buf_printf(&known, "%s%s", i ? ", " : "", words[i]);
-	diag_error(b->loc, "parameter '%s' of %s '%s' must be one of %s, not "
-	           "'%s'", param, bk_typename(b), b->path, known.s,
-	           block_text(b, param));
-	free(known.s);
-	return -1;
-}
-
-/* The word a checked block holds (ports() accepted it). */
-static int
-theword(const Block *b, const char *param, const char *const *words)
-{
-	int k = wordof(b, param, words);
-	if (k < 0)
-		ICE("%s '%s': unchecked %s", bk_typename(b), b->path, param);
-	return k;
-}
-
 /* ---- shared pieces ---------------------------------------------------- */
 
 static int
@@ -134,7 +92,7 @@ static const char *const minmax_words[] = {"min", "max", NULL};
 static int
 minmax_ports(Block *b)
 {
-	return needword(b, "function", minmax_words) >= 0 && ports_inputs(b);
+	return bk_word(b, "function", minmax_words) >= 0 && ports_inputs(b);
 }
 
 /* One input: the extreme of its elements, so width 1. */
@@ -156,7 +114,7 @@ minmax_realize(Block *b)
 static void
 minmax_output(Emit *e, const Block *b, int port, int i)
 {
-	const char *fn = theword(b, "function", minmax_words) ? "fmax" : "fmin";
+	const char *fn = bk_theword(b, "function", minmax_words) ? "fmax" : "fmin";
 	int n = b->nin == 1 ? b->in[0].width : b->nin, k;
 
 	(void)port;
@@ -210,7 +168,7 @@ static const char *const trig_words[] = {"sin", "cos", "tan", "asin",
 static int
 fn_ports(Block *b, const Fn *fns, const char *const *words)
 {
-	int k = needword(b, "function", words);
+	int k = bk_word(b, "function", words);
 	if (k < 0)
 		return 0;
 	b->nin = fns[k].nargs;
@@ -222,7 +180,7 @@ static void
 fn_output(Emit *e, const Block *b, int i, const Fn *fns,
           const char *const *words)
 {
-	const Fn *f = &fns[theword(b, "function", words)];
+	const Fn *f = &fns[bk_theword(b, "function", words)];
 	const char *u1 = emit_in(e, b, 0, i);
 
 	/* square reads its one argument twice */
@@ -429,7 +387,7 @@ static const char *const switch_words[] = {"u2>=threshold", "u2>threshold",
 static int
 switch_ports(Block *b)
 {
-	if (needword(b, "criteria", switch_words) < 0)
+	if (bk_word(b, "criteria", switch_words) < 0)
 		return 0;
 	b->nin = 3;
 	b->nout = 1;
@@ -441,7 +399,7 @@ switch_realize(Block *b)
 {
 	if (!bk_elementwise_realize(b))
 		return 0;
-	if (theword(b, "criteria", switch_words) == SW_NE)
+	if (bk_theword(b, "criteria", switch_words) == SW_NE)
 		return 1;   /* no threshold */
 	if (!elparam(b, "threshold", b->out_width[0]))
 		return 0;
@@ -453,7 +411,7 @@ static void
 switch_output(Emit *e, const Block *b, int port, int i)
 {
 	static const char *const op[] = {">=", ">", "!="};
-	int k = theword(b, "criteria", switch_words);
+	int k = bk_theword(b, "criteria", switch_words);
 
 	(void)port;
 	buf_printf(e->b, "(%s %s %s ? %s : %s)", emit_in(e, b, 1, i), op[k],
@@ -467,7 +425,7 @@ static const char *const rel_words[] = {"==", "~=", "<", "<=", ">", ">=",
 static int
 rel_ports(Block *b)
 {
-	if (needword(b, "operator", rel_words) < 0)
+	if (bk_word(b, "operator", rel_words) < 0)
 		return 0;
 	b->nin = 2;
 	b->nout = 1;
@@ -480,7 +438,7 @@ rel_output(Emit *e, const Block *b, int port, int i)
 	static const char *const op[] = {"==", "!=", "<", "<=", ">", ">="};
 	(void)port;
 	buf_printf(e->b, "(%s %s %s ? 1.0 : 0.0)", emit_in(e, b, 0, i),
-	           op[theword(b, "operator", rel_words)], emit_in(e, b, 1, i));
+	           op[bk_theword(b, "operator", rel_words)], emit_in(e, b, 1, i));
 }
 
 /* ---- Logic ------------------------------------------------------------ */
@@ -492,7 +450,7 @@ static const char *const logic_words[] = {"AND", "OR", "NAND", "NOR", "XOR",
 static int
 logic_ports(Block *b)
 {
-	int k = needword(b, "operator", logic_words);
+	int k = bk_word(b, "operator", logic_words);
 	if (k < 0 || !ports_inputs(b))
 		return 0;
 	if (k == LG_NOT && b->nin != 1) {
@@ -507,7 +465,7 @@ logic_ports(Block *b)
 static int
 logic_widths(Block *b, int force)
 {
-	if (b->nin == 1 && theword(b, "operator", logic_words) != LG_NOT)
+	if (b->nin == 1 && bk_theword(b, "operator", logic_words) != LG_NOT)
 		return bk_width_one(b, force);
 	return bk_elementwise_widths(b, force);
 }
@@ -526,7 +484,7 @@ logic_output(Emit *e, const Block *b, int port, int i)
 {
 	static const char *const join[] = {" && ", " || ", " && ", " || ",
 	                                   " ^ "};
-	int k = theword(b, "operator", logic_words), j, n;
+	int k = bk_theword(b, "operator", logic_words), j, n;
 
 	(void)port;
 	if (k == LG_NOT) {

@@ -237,23 +237,13 @@ siggen_realize(Block *b)
 	return bk_scalars_realize(b, n);
 }
 
-static int
-word(const Block *b, const char *param, const char *const *words)
-{
-	int k;
-	for (k = 0; words[k]; k++)
-		if (strcmp(block_text(b, param), words[k]) == 0)
-			return k;
-	ICE("%s '%s': unchecked %s", bk_typename(b), b->path, param);
-	return 0;
-}
-
 static void
 siggen_output(Emit *e, const Block *b, int port, int i)
 {
 	const char *a = emit_coef(e, b, SG_AMPLITUDE, 0);
 	const char *f = emit_coef(e, b, SG_FREQUENCY, 0), *t = emit_time(e);
-	int hz = word(b, "units", unit_words), w = word(b, "waveform", wave_words);
+	int hz = bk_theword(b, "units", unit_words);
+	int w = bk_theword(b, "waveform", wave_words);
 	const char *p;
 
 	(void)port, (void)i;
