@@ -553,6 +553,19 @@ typedef struct {
 	 * algebraic loop: SixDofEcef's accelerations. */
 	int late_port;
 	int late_kind;
+	/* Zero-crossing surfaces, for the variable-step solver's root
+	 * finding (--solver cvode): how many the block has (NULL: none), and
+	 * the C expression of surface j, a function of the block's inputs or
+	 * states at a stage time that changes sign where the block's output
+	 * or derivative jumps or its memory would change (a Relay's
+	 * thresholds, a Switch's criterion, a limit, a reset edge). */
+	int (*zcs)(const Block *b);
+	void (*emit_zc)(Emit *e, const Block *b, int j);
+	/* 1: the block's memory is updated at a located crossing as at a
+	 * major time (a Relay's state, a reset Integrator's last reset
+	 * input); every other block's memory keeps to the grid's major
+	 * times, so that a one-step pulse still shows on the grid. */
+	int zc_update;
 } BlockOps;
 
 typedef struct {

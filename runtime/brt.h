@@ -201,6 +201,7 @@ typedef struct {
 	long cv_steps;        /* CVODE internal steps, over all pieces */
 	long cv_rhs;          /* right-hand side evaluations */
 	long cv_reinits;      /* restarts at events and projections */
+	long cv_roots;        /* zero crossings located and restarted at */
 } brt_Stats;
 
 /* Runs model m with parameters p (derived fields current) from t = 0 to

@@ -145,6 +145,15 @@ typedef struct brt_Model {
 	 * search hints, which change how fast a table is read and never what
 	 * it gives: trim and linearize then take the model as continuous. */
 	int memory_hints;
+	/* Zero-crossing surfaces (--solver cvode): nzc of them, g[0 .. nzc)
+	 * = zcross(t, x, u, p, g) at a stage time, each changing sign where
+	 * the right-hand side or the memory jumps; zc_update (NULL without
+	 * memory) updates the continuous-rate memory at a crossing located
+	 * between major times.  0 and NULL when the model has none. */
+	int nzc;
+	void (*zcross)(double t, const void *x, const void *u, const void *p,
+	               double *g);
+	void (*zc_update)(double t, void *x, const void *u, const void *p);
 } brt_Model;
 
 /* 1 at the sample hits of a discrete rate of `ticks` steps from step

@@ -64,6 +64,7 @@ typedef struct {
 	double h;
 	long steps;           /* CVODE steps before the last (re)init */
 	long reinits;
+	long roots;           /* zero crossings located */
 } Cv;
 
 static void
@@ -102,6 +103,21 @@ rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *data)
 	r->m->derivatives(t, r->x, r->u, r->p, r->dx);
 	gather(r->m, r->dx, N_VGetArrayPointer(ydot));
 	r->nrhs++;
+	return 0;
+}
+
+/* The model's zero-crossing surfaces, for CVODE's root finding; the
+ * time is moved off a known discontinuity as in rhs(). */
+static int
+zcfn(sunrealtype t, N_Vector y, sunrealtype *g, void *data)
+{
+	Rhs *r = data;
+
+	if (t >= r->next)
+		t = r->left;
+	scatter(r->m, N_VGetArrayPointer(y), r->x);
+	brt_input_fill(r->in, r->m, t, 0, r->u);
+	r->m->zcross(t, r->x, r->u, r->p, g);
 	return 0;
 }
 
@@ -211,13 +227,38 @@ reinit(Cv *c)
 	return BRT_OK;
 }
 
+static int project(Cv *c, int clamp);
+
+/* At a zero crossing that CVODE located at c->t, between major times:
+ * the memory of the blocks that switch there (m->zc_update: a Relay's
+ * state, an Integrator's reset) and the limits, then a restart, since
+ * the right-hand side changes there. */
+static int
+crossing(Cv *c)
+{
+	const brt_Model *m = c->r.m;
+	int rc;
+
+	c->roots++;
+	if ((rc = project(c, 1)) != BRT_OK)
+		return rc;
+	if (m->zc_update) {
+		double *y = N_VGetArrayPointer(c->y);
+		brt_input_fill(c->r.in, m, c->t, 0, c->r.u);
+		m->zc_update(c->t, c->r.x, c->r.u, c->r.p);
+		gather(m, c->r.x, y);   /* a reset sets states */
+	}
+	return reinit(c);
+}
+
 /* Integrates from c->t to exactly target, whose right-hand side jumps at
- * `next` (INFINITY: nowhere ahead).  Returns BRT_OK or BRT_EFAIL. */
+ * `next` (INFINITY: nowhere ahead), stopping at every zero crossing on
+ * the way.  Returns BRT_OK or BRT_EFAIL. */
 static int
 advance(Cv *c, double target, double next)
 {
 	sunrealtype tret;
-	int flag;
+	int flag, rc;
 
 	if (!c->mem || target - c->t <= tiny(c, target))
 		return BRT_OK;
@@ -226,9 +267,20 @@ advance(Cv *c, double target, double next)
 	c->r.msg[0] = '\0';
 	if ((flag = CVodeSetStopTime(c->mem, target)) < 0)
 		return cvfail(c, "CVodeSetStopTime", flag, target);
-	flag = CVode(c->mem, target, c->y, &tret, CV_NORMAL);
-	if (flag < 0)
-		return cvfail(c, "CVode", flag, target);
+	for (;;) {
+		flag = CVode(c->mem, target, c->y, &tret, CV_NORMAL);
+		if (flag < 0)
+			return cvfail(c, "CVode", flag, target);
+		if (flag != CV_ROOT_RETURN || target - tret <= tiny(c, target))
+			break;
+		/* a crossing on the way: the major time's update at target
+		 * sees one that falls on it */
+		c->t = tret;
+		if ((rc = crossing(c)) != BRT_OK)
+			return rc;
+		if ((flag = CVodeSetStopTime(c->mem, target)) < 0)
+			return cvfail(c, "CVodeSetStopTime", flag, target);
+	}
 	c->t = target;
 	return BRT_OK;
 }
@@ -324,6 +376,9 @@ setup(Cv *c)
 		return cvfail(c, "CVodeSetLinearSolver", flag, 0);
 	if ((flag = CVodeSetMaxNumSteps(c->mem, 1000000)) < 0)
 		return cvfail(c, "CVodeSetMaxNumSteps", flag, 0);
+	if (m->nzc > 0 && m->zcross &&
+	    (flag = CVodeRootInit(c->mem, m->nzc, zcfn)) < 0)
+		return cvfail(c, "CVodeRootInit", flag, 0);
 	return BRT_OK;
 }
 
@@ -423,6 +478,7 @@ out:
 	}
 	st->cv_rhs = c.r.nrhs;
 	st->cv_reinits = c.reinits;
+	st->cv_roots = c.roots;
 	if (c.mem)
 		CVodeFree(&c.mem);
 	if (c.ls)

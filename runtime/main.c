@@ -29,12 +29,13 @@ brt_summary(FILE *f, const brt_Model *m, const brt_Options *o,
 	if (o->method == BRT_CVODE)
 		fprintf(f, "%s: cvode, rtol %s, atol %s, %lld steps of %s "
 		        "to t = %s (internal steps %ld, right-hand sides %ld, "
-		        "restarts %ld); %lld rows to %s%s\n", m->name,
+		        "restarts %ld, zero crossings %ld); %lld rows to %s%s\n",
+		        m->name,
 		        brt_fmtnum(a, sizeof a, o->rtol),
 		        brt_fmtnum(b, sizeof b, o->atol), st->steps,
 		        brt_fmtnum(c, sizeof c, o->step), brt_fmtnum(d, sizeof d,
 		        o->stop), st->cv_steps, st->cv_rhs, st->cv_reinits,
-		        st->rows, dest, extra);
+		        st->cv_roots, st->rows, dest, extra);
 	else
 		fprintf(f, "%s: %s, %lld steps of %s to t = %s; %lld rows "
 		        "to %s%s\n", m->name, brt_method_name(o->method),

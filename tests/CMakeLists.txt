@@ -23,6 +23,7 @@ add_subdirectory(goldentest)
 add_subdirectory(scale)
 add_subdirectory(misuse)
 add_subdirectory(trim)
+add_subdirectory(zerocross)
 
 add_executable(tracecmp tools/tracecmp.c)
 target_link_libraries(tracecmp PRIVATE m)

@@ -79,6 +79,15 @@ int bk_word(const Block *b, const char *param, const char *const *words);
  * parameter with bk_word already: an internal error if it is none. */
 int bk_theword(const Block *b, const char *param, const char *const *words);
 
+/* BlockOps.zcs and emit_zc of the kinds with one zero-crossing surface
+ * per output element, input 0's element itself (blocks_nonlinear.c). */
+int bk_zc_width(const Block *b);
+
+/* 1 for an Integrator with stateport=yes (blocks.c): elaborate.c gives
+ * its output to an IntegratorOutput and keeps the state port. */
+int bk_int_stateport(const Block *b);
+void bk_zc_input(Emit *e, const Block *b, int j);
+
 /* Reset and trigger edges: a signal's value now against the one at the
  * previous major step (or hit), as Simulink defines them: rising from
  * <= 0 to > 0 or from < 0 to 0, falling from >= 0 to < 0 or from > 0 to

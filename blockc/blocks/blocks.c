@@ -344,6 +344,20 @@ saturation_output(Emit *e, const Block *b, int port, int i)
 	           emit_coef(e, b, 1, i), emit_coef(e, b, 0, i));
 }
 
+/* Two surfaces per element: u - upper and u - lower. */
+static int
+saturation_zcs(const Block *b)
+{
+	return 2 * b->out_width[0];
+}
+
+static void
+saturation_zc(Emit *e, const Block *b, int j)
+{
+	buf_printf(e->b, "%s - %s", emit_in(e, b, 0, j / 2),
+	           emit_coef(e, b, j % 2, j / 2));
+}
+
 /* ---- continuous --------------------------------------------------------- */
 
 enum { INT_IC, INT_UPPER, INT_LOWER };
@@ -363,10 +377,20 @@ int_resetport(const Block *b)
 	return bk_word(b, "reset", bk_resets) != RS_NONE ? 1 : -1;
 }
 
+/* IntegratorOutput reads the state port after the Integrator's inputs. */
 static int
 int_icport(const Block *b)
 {
-	return bk_word(b, "icsource", icsources) == 1 ? b->nin - 1 : -1;
+	return bk_word(b, "icsource", icsources) == 1
+	       ? b->nin - 1 - (b->kind == BK_INTEGRATOROUTPUT) : -1;
+}
+
+static const char *const stateports[] = {"no", "yes", NULL};
+
+int
+bk_int_stateport(const Block *b)
+{
+	return bk_theword(b, "stateport", stateports) == 1;
 }
 
 static int
@@ -374,10 +398,11 @@ integrator_ports(Block *b)
 {
 	int r = bk_word(b, "reset", bk_resets);
 	int ic = bk_word(b, "icsource", icsources);
-	if (r < 0 || ic < 0)
+	int sp = bk_word(b, "stateport", stateports);
+	if (r < 0 || ic < 0 || sp < 0)
 		return 0;
 	b->nin = 1 + (r != RS_NONE) + ic;
-	b->nout = 1;
+	b->nout = 1 + sp;
 	return 1;
 }
 
@@ -460,7 +485,9 @@ integrator_realize(Block *b)
 				           b->in[j].width, w);
 				return 0;
 			}
-			b->ft[j] = 1;   /* at a reset the output is the ic at once */
+			/* at a reset the output is the ic at once; with a state
+			 * port, IntegratorOutput gives that output */
+			b->ft[j] = !bk_int_stateport(b);
 		}
 		b->nd = (ports[0] >= 0 ? b->in[1].width : 0) + (ports[1] >= 0);
 	}
@@ -500,12 +527,22 @@ int_icvalue(Emit *e, const Block *b, int i)
 	return emit_in(e, b, ic, b->in[ic].width == 1 ? 0 : i);
 }
 
+/* The output, or with a state port the state before a reset (the
+ * Integrator's only output once elaborate.c gave the other to an
+ * IntegratorOutput); IntegratorOutput's output from that state port,
+ * its last input. */
 static void
 integrator_output(Emit *e, const Block *b, int port, int i)
 {
-	const char *x = emit_x(e, b, i), *r;
+	const char *x, *r;
 
 	(void)port;
+	if (b->kind == BK_INTEGRATOR && bk_int_stateport(b)) {
+		bk_put(e, emit_x(e, b, i));
+		return;
+	}
+	x = b->kind == BK_INTEGRATOR ? emit_x(e, b, i)
+	                             : emit_in(e, b, b->nin - 1, i);
 	/* at a major step the reset the update is about to make shows */
 	if (e->major && (r = int_resetting(e, b, i)) != NULL)
 		x = xprintf("(%s ? %s : %s)", r, int_icvalue(e, b, i), x);
@@ -558,6 +595,31 @@ integrator_deriv(Emit *e, const Block *b, int i)
 		buf_printf(e->b, "(%s <= %s && %s < 0.0)", x,
 		           emit_coef(e, b, INT_LOWER, i), u);
 	buf_printf(e->b, ") ? 0.0 : %s", u);
+}
+
+/* Surfaces: per element x - upper and x - lower where limited, then
+ * each element of the reset input (its edges are about 0). */
+static int
+integrator_zcs(const Block *b)
+{
+	int r = int_resetport(b);
+	return b->nx * (limited(b, INT_UPPER) + limited(b, INT_LOWER)) +
+	       (r >= 0 ? b->in[r].width : 0);
+}
+
+static void
+integrator_zc(Emit *e, const Block *b, int j)
+{
+	int nl = limited(b, INT_UPPER) + limited(b, INT_LOWER);
+
+	if (j < b->nx * nl) {
+		int c = nl == 1 ? (limited(b, INT_UPPER) ? INT_UPPER : INT_LOWER)
+		                : j % 2 ? INT_LOWER : INT_UPPER;
+		buf_printf(e->b, "%s - %s", emit_x(e, b, j / nl),
+		           emit_coef(e, b, c, j / nl));
+		return;
+	}
+	bk_put(e, emit_in(e, b, int_resetport(b), j - b->nx * nl));
 }
 
 static void
@@ -1156,6 +1218,57 @@ const BlockOps bk_ops_INTEGRATOR = {
 	.emit_minit = bk_zero_init,
 	.emit_update = integrator_update,
 	.live = 1,
+	.zcs = integrator_zcs,
+	.emit_zc = integrator_zc,
+	.zc_update = 1,
+};
+
+/* IntegratorOutput: made by elaborate.c, never placed.  Its inputs are
+ * its Integrator's, then the state port; its memory is the Integrator's
+ * (the last reset input, the first step's flag), kept alike by the same
+ * update, so that both see the same resets. */
+static int
+intout_ports(Block *b)
+{
+	diag_error(b->loc, "IntegratorOutput '%s' cannot be placed in a "
+	           "diagram: blockc makes it for an Integrator with "
+	           "stateport=\"yes\"", b->path);
+	return 0;
+}
+
+static int
+intout_widths(Block *b, int force)
+{
+	int w = b->in[b->nin - 1].width;
+	if (!w && !force)
+		return 0;
+	b->out_width[0] = w ? w : 1;
+	return 1;
+}
+
+static int
+intout_realize(Block *b)
+{
+	int r = int_resetport(b);
+
+	bk_allft(b);
+	b->ft[0] = 0;
+	b->nd = (r >= 0 ? b->in[r].width : 0) + (int_icport(b) >= 0);
+	bk_valcoef(b, "ic");
+	bk_valcoef(b, "upper");
+	bk_valcoef(b, "lower");
+	return 1;
+}
+
+const BlockOps bk_ops_INTEGRATOROUTPUT = {
+	.ports = intout_ports,
+	.widths = intout_widths,
+	.realize = intout_realize,
+	.emit_output = integrator_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = integrator_update,
+	.live = 1,
+	.zc_update = 1,
 };
 
 const BlockOps bk_ops_TRANSFERFCN = {
@@ -1182,6 +1295,8 @@ const BlockOps bk_ops_SATURATION = {
 	.widths = saturation_widths,
 	.realize = saturation_realize,
 	.emit_output = saturation_output,
+	.zcs = saturation_zcs,
+	.emit_zc = saturation_zc,
 };
 
 const BlockOps bk_ops_INPORT = {

@@ -605,6 +605,20 @@ relay_update(Emit *e, const Block *b)
 		           relay_on(e, b, i));
 }
 
+/* Two surfaces per element: u - on and u - off. */
+static int
+relay_zcs(const Block *b)
+{
+	return 2 * b->out_width[0];
+}
+
+static void
+relay_zc(Emit *e, const Block *b, int j)
+{
+	buf_printf(e->b, "%s - %s", emit_in(e, b, 0, j / 2),
+	           emit_coef(e, b, j % 2 ? RL_OFF : RL_ON, 0));
+}
+
 const BlockOps bk_ops_RELAY = {
 	.ports = bk_ports_siso,
 	.widths = bk_elementwise_widths,
@@ -612,6 +626,9 @@ const BlockOps bk_ops_RELAY = {
 	.emit_output = relay_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = relay_update,
+	.zcs = relay_zcs,
+	.emit_zc = relay_zc,
+	.zc_update = 1,
 };
 
 /* ---- RateLimiter ----------------------------------------------------------- */

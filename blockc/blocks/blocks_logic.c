@@ -144,6 +144,13 @@ hit_update(Emit *e, const Block *b)
 	buf_printf(e->b, "\t%s = 1.0;\n", emit_mem(e, b, w));
 }
 
+static void
+hit_zc(Emit *e, const Block *b, int j)
+{
+	buf_printf(e->b, "%s - %s", emit_in(e, b, 0, j),
+	           emit_coef(e, b, HC_OFFSET, 0));
+}
+
 /* ---- Backlash -------------------------------------------------------------- */
 
 /* A play of `width`: the output y0 of the last major step moves only when
@@ -393,6 +400,8 @@ const BlockOps bk_ops_HITCROSSING = {
 	.emit_output = hit_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = hit_update,
+	.zcs = bk_zc_width,
+	.emit_zc = hit_zc,
 };
 
 const BlockOps bk_ops_BACKLASH = {

@@ -263,6 +263,12 @@ cmpc_output(Emit *e, const Block *b, int port, int i)
 }
 
 static void
+cmpc_zc(Emit *e, const Block *b, int j)
+{
+	buf_printf(e->b, "%s - %s", emit_in(e, b, 0, j), emit_coef(e, b, 0, j));
+}
+
+static void
 cmpz_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
@@ -546,6 +552,8 @@ const BlockOps bk_ops_COMPARETOCONSTANT = {
 	.widths = cmpc_widths,
 	.realize = cmpc_realize,
 	.emit_output = cmpc_output,
+	.zcs = bk_zc_width,
+	.emit_zc = cmpc_zc,
 };
 
 const BlockOps bk_ops_COMPARETOZERO = {
@@ -553,6 +561,8 @@ const BlockOps bk_ops_COMPARETOZERO = {
 	.widths = bk_elementwise_widths,
 	.realize = bk_elementwise_realize,
 	.emit_output = cmpz_output,
+	.zcs = bk_zc_width,
+	.emit_zc = bk_zc_input,
 };
 
 const BlockOps bk_ops_INTERVALTEST = {

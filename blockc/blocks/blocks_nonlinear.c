@@ -78,6 +78,21 @@ sign_output(Emit *e, const Block *b, int port, int i)
 	           "%s)", u, u, u, u);
 }
 
+/* Zero crossings of the blocks whose output is a function of one
+ * element of input 0, with a kink or a jump at 0 (Abs, Sign, and
+ * CompareToZero's kind): u itself, per element. */
+int
+bk_zc_width(const Block *b)
+{
+	return b->out_width[0];
+}
+
+void
+bk_zc_input(Emit *e, const Block *b, int j)
+{
+	bk_put(e, emit_in(e, b, 0, j));
+}
+
 static void
 sqrt_output(Emit *e, const Block *b, int port, int i)
 {
@@ -125,6 +140,29 @@ minmax_output(Emit *e, const Block *b, int port, int i)
 		                            : emit_in(e, b, k, i);
 		buf_printf(e->b, k == 0 ? "%s" : ", %s)", u);
 	}
+}
+
+/* A crossing wherever two candidates tie: each pair, per element. */
+static int
+minmax_zcs(const Block *b)
+{
+	int n = b->nin == 1 ? b->in[0].width : b->nin;
+	return n * (n - 1) / 2 * (b->nin == 1 ? 1 : b->out_width[0]);
+}
+
+static void
+minmax_zc(Emit *e, const Block *b, int j)
+{
+	int n = b->nin == 1 ? b->in[0].width : b->nin;
+	int pairs = n * (n - 1) / 2, i = j / pairs, q = j % pairs, k, l;
+
+	for (k = 0; q >= n - 1 - k; k++)
+		q -= n - 1 - k;
+	l = k + 1 + q;
+	if (b->nin == 1)
+		buf_printf(e->b, "%s - %s", emit_in(e, b, 0, k), emit_in(e, b, 0, l));
+	else
+		buf_printf(e->b, "%s - %s", emit_in(e, b, k, i), emit_in(e, b, l, i));
 }
 
 /* ---- Math and Trigonometric ------------------------------------------- */
@@ -419,6 +457,23 @@ switch_output(Emit *e, const Block *b, int port, int i)
 	           emit_in(e, b, 0, i), emit_in(e, b, 2, i));
 }
 
+/* The criterion's surface: u2 - threshold, or u2 for u2~=0. */
+static void
+switch_zc(Emit *e, const Block *b, int j)
+{
+	if (bk_theword(b, "criteria", switch_words) == SW_NE)
+		bk_put(e, emit_in(e, b, 1, j));
+	else
+		buf_printf(e->b, "%s - %s", emit_in(e, b, 1, j),
+		           emit_coef(e, b, 0, j));
+}
+
+static void
+rel_zc(Emit *e, const Block *b, int j)
+{
+	buf_printf(e->b, "%s - %s", emit_in(e, b, 0, j), emit_in(e, b, 1, j));
+}
+
 static const char *const rel_words[] = {"==", "~=", "<", "<=", ">", ">=",
 	NULL};
 
@@ -599,6 +654,8 @@ const BlockOps bk_ops_ABS = {
 	.widths = bk_elementwise_widths,
 	.realize = bk_elementwise_realize,
 	.emit_output = abs_output,
+	.zcs = bk_zc_width,
+	.emit_zc = bk_zc_input,
 };
 
 const BlockOps bk_ops_SIGN = {
@@ -606,6 +663,8 @@ const BlockOps bk_ops_SIGN = {
 	.widths = bk_elementwise_widths,
 	.realize = bk_elementwise_realize,
 	.emit_output = sign_output,
+	.zcs = bk_zc_width,
+	.emit_zc = bk_zc_input,
 };
 
 const BlockOps bk_ops_MINMAX = {
@@ -613,6 +672,8 @@ const BlockOps bk_ops_MINMAX = {
 	.widths = minmax_widths,
 	.realize = minmax_realize,
 	.emit_output = minmax_output,
+	.zcs = minmax_zcs,
+	.emit_zc = minmax_zc,
 };
 
 const BlockOps bk_ops_SQRT = {
@@ -662,6 +723,8 @@ const BlockOps bk_ops_SWITCH = {
 	.widths = bk_elementwise_widths,
 	.realize = switch_realize,
 	.emit_output = switch_output,
+	.zcs = bk_zc_width,
+	.emit_zc = switch_zc,
 };
 
 const BlockOps bk_ops_RELATIONALOPERATOR = {
@@ -669,6 +732,8 @@ const BlockOps bk_ops_RELATIONALOPERATOR = {
 	.widths = bk_elementwise_widths,
 	.realize = bk_elementwise_realize,
 	.emit_output = rel_output,
+	.zcs = bk_zc_width,
+	.emit_zc = rel_zc,
 };
 
 const BlockOps bk_ops_LOGIC = {

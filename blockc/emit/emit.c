@@ -750,8 +750,8 @@ indent(Buf *o, const char *text)
 	}
 }
 
-const char *
-emit_update_body(Emit *e)
+static const char *
+update_body(Emit *e, unsigned what)
 {
 	Need n = need_of(e->m, NEED_UPDATE, NULL, ALLSTATES);
 	Buf b = {0};
@@ -765,9 +765,21 @@ emit_update_body(Emit *e)
 	local.xm = NULL;
 	if (emit_blocks(&local, &n))
 		emit_sep(&local);
-	text = emit_update_some(&local, NULL, UPD_ALL, 0, e->m->norder, e->body);
+	text = emit_update_some(&local, NULL, what, 0, e->m->norder, e->body);
 	free(b.s);
 	return text;
+}
+
+const char *
+emit_update_body(Emit *e)
+{
+	return update_body(e, UPD_ALL);
+}
+
+const char *
+emit_zc_update_body(Emit *e)
+{
+	return update_body(e, UPD_STORES | UPD_CONTINUOUS);
 }
 
 const char *
@@ -850,7 +862,7 @@ emit_update_some(Emit *e, const unsigned char *mine, unsigned what, int from,
 		free(t.s);
 	}
 	/* continuous-rate memory first, then the rates fastest first */
-	for (r = -1; r < m->nrates; r++) {
+	for (r = -1; r < ((what & UPD_CONTINUOUS) ? 0 : m->nrates); r++) {
 		const char *hit = emit_hitname(m, r);
 		Buf g = {0};
 		for (i = from; i < to; i++) {
@@ -858,7 +870,10 @@ emit_update_some(Emit *e, const unsigned char *mine, unsigned what, int from,
 			Buf u = {0};
 			if ((r < 0 ? k->rate >= 0 : k->rate != r) || !(what & UPD_STORES) ||
 			    (!k->nd && !emit_stored(k)) || (mine && !mine[k->index]) ||
-			    k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT)
+			    k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT ||
+			    ((what & UPD_CONTINUOUS) && (k->gate >= 0 ||
+			                                 k->rate == RATE_TRIGGERED ||
+			                                 !block_ops[k->kind]->zc_update)))
 				continue;   /* the control ports come last */
 			emit_comment_at(&g, m, k);
 			for (p = 0; emit_stored(k) && p < k->nout; p++)

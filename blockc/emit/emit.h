@@ -177,6 +177,12 @@ const char *emit_heldref(Emit *e, const Block *b, int port, int i);
  * per rate the held outputs stored and emit_update, at the rate's hits,
  * then the step counter) and returns it after the hit flags it reads. */
 const char *emit_update_body(Emit *e);
+/* The update at a zero crossing that the variable-step solver located
+ * between major times: that of the continuous-rate blocks whose kind
+ * asks for it (BlockOps.zc_update: a Relay's state and held output, a
+ * reset Integrator's last reset input and state) outside enabled and
+ * triggered subsystems; no discrete rate's hit and no step count. */
+const char *emit_zc_update_body(Emit *e);
 /* The same after the statements in e's body, which compute every signal
  * the update reads: the stores and updates of the blocks with mine[i]
  * (NULL: every block), the step counter, the hit flags.  (The MPI
@@ -242,13 +248,15 @@ typedef struct {
 } Need;
 
 enum { ALLSTATES = -2, NOTINLANES = -1 };
-enum { NEED_OUTPUTS = 0, NEED_DERIVS = 1, NEED_UPDATE = 2 };
+enum { NEED_OUTPUTS = 0, NEED_DERIVS = 1, NEED_UPDATE = 2, NEED_ZC = 3 };
 
 /* forderivs NEED_DERIVS: for the derivatives of the state blocks b with
  * groupof[b] == group (groupof NULL: every block is in group -1), or of
  * all state blocks (group ALLSTATES); NEED_OUTPUTS: for the root
  * Outports; NEED_UPDATE: for the memory update of a major step (the
- * held outputs and the inputs of blocks with memory). */
+ * held outputs and the inputs of blocks with memory); NEED_ZC: for the
+ * zero-crossing surfaces at a stage time (the inputs of the blocks that
+ * have surfaces, held blocks read as at the stages). */
 Need need_of(const Model *m, int forderivs, const int *groupof, int group);
 
 /* ---- partition.c: blocks over MPI ranks ------------------------------------ */
@@ -393,7 +401,12 @@ enum { FUSE_MAX = 400, PART_BLOCKS = 200 };
  * stores and memory updates of the blocks, the control ports' memory,
  * the step counter. */
 enum { UPD_RESETS = 1, UPD_STORES = 2, UPD_CONTROL = 4, UPD_TICK = 8,
-       UPD_ALL = 15 };
+       UPD_ALL = 15,
+       /* with UPD_STORES: only the continuous-rate blocks of a kind
+        * with BlockOps.zc_update outside enabled and triggered
+        * subsystems (the update at a located zero crossing, between the
+        * grid's major times) */
+       UPD_CONTINUOUS = 16 };
 
 /* emit_update_rest of what, the stores and updates those of the blocks
  * at order[from .. to) alone (a big model's update in parts); e without

@@ -760,6 +760,109 @@ derivs_c(Buf *o, const Model *m, Emit *e, int rest, const Split *sp,
 	buf_puts(o, "}\n\n");
 }
 
+/* The number of zero-crossing surfaces of m's blocks: 0 for a model
+ * without continuous states, which the variable-step solver does not
+ * integrate. */
+static int
+zc_count(const Model *m)
+{
+	int i, n = 0, nx = 0;
+
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (k->virt || k->kind == BK_NKINDS)
+			continue;
+		nx += k->nx;
+		if (block_ops[k->kind]->zcs)
+			n += block_ops[k->kind]->zcs(k);
+	}
+	return nx > 0 ? n : 0;
+}
+
+/* 1 if a located crossing updates some block's memory: a kind with
+ * BlockOps.zc_update at the continuous rate, outside enabled and
+ * triggered subsystems (what emit_zc_update_body writes). */
+static int
+zc_updates(const Model *m)
+{
+	int i;
+
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *k = &m->blocks[i];
+		if (!k->virt && k->kind != BK_NKINDS && k->nd > 0 &&
+		    block_ops[k->kind]->zc_update && k->gate < 0 && k->rate < 0 &&
+		    k->rate != RATE_TRIGGERED)
+			return 1;
+	}
+	return 0;
+}
+
+/* <m>_zcross, the zero-crossing surfaces at a stage time, for the
+ * variable-step solver's root finding, and <m>_zc_update, the update at
+ * a crossing it located (emit_zc_update_body); nothing when the model
+ * has no surfaces. */
+static void
+zc_c(Buf *o, const Model *m, Emit *e)
+{
+	const char *const args[] = {"t", "x", "u", "p", "g", NULL};
+	const char *const uargs[] = {"t", "x", "u", "p", NULL};
+	Need n;
+	Buf b = {0};
+	Body y;
+	Emit local;
+	int i, j, g = 0;
+
+	if (!zc_count(m))
+		return;
+	n = need_of(m, NEED_ZC, NULL, ALLSTATES);
+	local = *e;
+	body_start(&y, &b, &local);
+	e = &local;
+	e->xm = "x->";
+	if (emit_blocks(e, &n))
+		emit_sep(e);
+	for (i = 0; i < m->norder; i++) {
+		const Block *k = &m->blocks[m->order[i]];
+		int nz = block_ops[k->kind]->zcs ? block_ops[k->kind]->zcs(k) : 0;
+		if (!nz)
+			continue;
+		emit_comment(&b, k);
+		emit_read(e, "g", -1);
+		for (j = 0; j < nz; j++) {
+			buf_printf(&b, "	g[%d] = ", g++);
+			block_ops[k->kind]->emit_zc(e, k, j);
+			buf_puts(&b, ";\n");
+		}
+	}
+	buf_printf(o, "/* The zero-crossing surfaces: each changes sign where a "
+	           "block's output,\n * derivative or memory jumps (--solver "
+	           "cvode locates them). */\nBLOCKC_HOSTDEV void\n%s_zcross(double "
+	           "t, const %s_States *x, const %s_Inputs *u,\n    const %s_Params "
+	           "*p, double *g)\n{\n", m->name, m->name, m->name, m->name);
+	emit_body_of(o, &y, args);
+	buf_puts(o, "}\n\n");
+	free(b.s);
+	if (zc_updates(m)) {
+		Body used;
+		Buf none = {0}, out = {0};
+		const char *text;
+		local = *e;
+		local.xm = NULL;
+		body_start(&used, &none, &local);
+		text = emit_zc_update_body(&local);
+		body_write(&out, &used, NULL, NULL, NULL);
+		buf_printf(o, "/* At a located zero crossing: the memory of the "
+		           "continuous-rate blocks. */\nBLOCKC_HOSTDEV void\n"
+		           "%s_zc_update(double t, %s_States *x, const %s_Inputs *u,\n"
+		           "    const %s_Params *p)\n{\n", m->name, m->name, m->name,
+		           m->name);
+		emit_body(o, text, uargs, &used.used);
+		buf_puts(o, "}\n\n");
+		free(out.s);
+		free(none.s);
+	}
+}
+
 /* Returns 1 if any block has limits to keep. */
 static int
 project_c(Buf *o, const Model *m, Emit *e)
@@ -1434,6 +1537,18 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 		emit_subst(o,
 		    "static const char *check_params_(const void *p)\n"
 		    "    { return $_check_params((const $_Params *)p); }\n", nm);
+	if (zc_count(m))
+		emit_subst(o,
+		    "static void zcross_(double t, const void *x, const void *u,\n"
+		    "    const void *p, double *g)\n"
+		    "    { $_zcross(t, (const $_States *)x, (const $_Inputs *)u,\n"
+		    "    (const $_Params *)p, g); }\n", nm);
+	if (zc_count(m) && zc_updates(m))
+		emit_subst(o,
+		    "static void zc_update_(double t, void *x, const void *u, "
+		    "const void *p)\n"
+		    "    { $_zc_update(t, ($_States *)x, (const $_Inputs *)u,\n"
+		    "    (const $_Params *)p); }\n", nm);
 	buf_putc(o, '\n');
 	buf_printf(o, "const brt_Model %s_model = {\n\t\"%s\",\n\t\"%s\",\n"
 	           "\t%s,\n\t", nm, nm, m->hash, rk_tableaux[m->method].enumname);
@@ -1456,10 +1571,16 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_printf(o, "\t%s,\n\t%d,\n\t", m->memory ? "update_" : "NULL",
 	           m->nrates > 0);
 	rk_mask(o, m->methods);
-	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n\t1,\n%s};\n", counts[4],
+	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n\t1,\n%s", counts[4],
 	           counts[4] ? xprintf("%s_derived_fields", nm) : "NULL",
 	           has_checks(m) ? "check_params_" : "NULL",
 	           hints_only(m) ? "\t1, /* memory: lookup hints only */\n" : "\t0,\n");
+	if (zc_count(m))
+		buf_printf(o, "\t%d, zcross_, %s,\n", zc_count(m),
+		           zc_updates(m) ? "zc_update_" : "NULL");
+	else
+		buf_puts(o, "\t0, NULL, NULL,\n");
+	buf_puts(o, "};\n");
 }
 
 static void
@@ -1496,6 +1617,13 @@ header(Buf *o, const Model *m, const Block **ins, int nin,
 		           "const $_Inputs *u,\n    const $_Params *p);\n", nm);
 	if (has_checks(m))
 		emit_subst(o, "const char *$_check_params(const $_Params *p);\n", nm);
+	if (zc_count(m))
+		emit_subst(o, "BLOCKC_HOSTDEV void $_zcross(double t, const $_States "
+		           "*x,\n    const $_Inputs *u, const $_Params *p, double *g);"
+		           "\n", nm);
+	if (zc_count(m) && zc_updates(m))
+		emit_subst(o, "BLOCKC_HOSTDEV void $_zc_update(double t, $_States *x, "
+		           "const $_Inputs *u,\n    const $_Params *p);\n", nm);
 	emit_subst(o, "\nextern const brt_Model $_model;\n\n#endif\n", nm);
 }
 
@@ -1569,6 +1697,7 @@ sources(const Model *m, Buf *h, Buf *c, Buf *priv, Files *f)
 	derivs_c(c, m, &e, rest, &dsp, f);
 	step_c(c, m, project_c(c, m, &e));
 	events_c(c, m, &e);
+	zc_c(c, m, &e);
 	descriptor_c(c, m, ins, nin, outs, nout);
 	if (f->nfiles) {
 		buf_printf(priv, "\n/* The parts of the functions, in the part "

@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "../blockc.h"
+#include "../blocks/blocklib.h"
 #include "../../runtime/brt_model.h"
 
 typedef struct SysInfo SysInfo;
@@ -719,6 +720,58 @@ split_late(Elab *E)
 	}
 }
 
+/* An Integrator with a state port (stateport="yes") gives its output to
+ * a second block, an IntegratorOutput ("<block>/output"), which reads
+ * its inputs and then its state port, and the readers of output 1 are
+ * rewired to it; the Integrator keeps output 2, the state before a
+ * reset, as its only output, with no feedthrough, so that the reset's
+ * initial condition may come from the state itself (a bouncing ball's
+ * rebound) without an algebraic loop. */
+static void
+split_stateport(Elab *E)
+{
+	Model *m = E->m;
+	int n = m->nblocks, i, j, k;
+
+	for (i = 0; i < n; i++) {
+		Block *b = &m->blocks[i], *c;
+
+		if (!live(b) || b->kind != BK_INTEGRATOR || !bk_int_stateport(b))
+			continue;
+		m->blocks = xrealloc_arr(m->blocks, (size_t)m->nblocks,
+		                         (size_t)m->nblocks + 1, sizeof *m->blocks);
+		b = &m->blocks[i];
+		c = &m->blocks[m->nblocks];
+		*c = *b;
+		c->index = m->nblocks++;
+		c->kind = BK_INTEGRATOROUTPUT;
+		c->path = xprintf("%s/output", b->path);
+		c->coef = NULL;
+		c->ncoef = 0;
+		c->nx = c->nd = 0;
+		cname(c);
+		c->nin = b->nin + 1;
+		c->in = xalloc((size_t)c->nin * sizeof *c->in);
+		for (j = 0; j < b->nin; j++)
+			c->in[j] = b->in[j];
+		c->in[b->nin].block = i;
+		c->in[b->nin].port = 0;
+		c->in[b->nin].loc = b->loc;
+		c->nout = 1;
+		c->out_width = xalloc(sizeof *c->out_width);
+		c->ft = xalloc((size_t)c->nin + 1);
+		for (j = 0; j < m->nblocks - 1; j++)
+			for (k = 0; k < m->blocks[j].nin; k++) {
+				Input *in = &m->blocks[j].in[k];
+				if (in->block == i && in->port == 0) {
+					in->block = c->index;
+				} else if (in->block == i && in->port == 1)
+					in->port = 0;
+			}
+		m->blocks[i].nout = 1;
+	}
+}
+
 static int
 someknown(const Model *m, const Block *b)
 {
@@ -1054,6 +1107,7 @@ elab_model(const Diagram *d)
 	if (diag_nerr != nerr)
 		return NULL;
 	split_late(&E);
+	split_stateport(&E);
 	propagate(m);
 	if (diag_nerr == nerr)
 		signal_total(m);

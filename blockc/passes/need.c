@@ -95,6 +95,9 @@ need_of(const Model *m, int forderivs, const int *groupof, int group)
 		}
 		if (forderivs == NEED_UPDATE && b->nd > 0)
 			needinputs(&n, work, &nw, b, 1);
+		if (forderivs == NEED_ZC && block_ops[b->kind]->zcs &&
+		    block_ops[b->kind]->zcs(b) > 0)
+			needinputs(&n, work, &nw, b, 1);
 		if (!forderivs && b->kind == BK_OUTPORT && b->root) {
 			n.block[i] = 1;
 			needinputs(&n, work, &nw, b, 1);
@@ -104,7 +107,8 @@ need_of(const Model *m, int forderivs, const int *groupof, int group)
 		const Block *b = &m->blocks[work[--nw]];
 		/* at the stages a held block reads its memory, not its inputs,
 		 * and an EnablePort what the last major step decided */
-		if (forderivs == 1 && (emit_held(b) || b->kind == BK_ENABLEPORT))
+		if ((forderivs == NEED_DERIVS || forderivs == NEED_ZC) &&
+		    (emit_held(b) || b->kind == BK_ENABLEPORT))
 			continue;
 		needinputs(&n, work, &nw, b, 0);
 	}

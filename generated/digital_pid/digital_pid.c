@@ -276,6 +276,24 @@ digital_pid_events(const digital_pid_Params *p, double *times, int cap)
 	return n;
 }
 
+/* The zero-crossing surfaces: each changes sign where a block's output,
+ * derivative or memory jumps (--solver cvode locates them). */
+BLOCKC_HOSTDEV void
+digital_pid_zcross(double t, const digital_pid_States *x,
+    const digital_pid_Inputs *u,
+    const digital_pid_Params *p, double *g)
+{
+	(void)t;
+	(void)u;
+	(void)p;
+	/* Sum 'controller/pid' [0.02 s]: y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y = x->controller_pid_h;
+
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	g[0] = controller_pid_y - 1.5;
+	g[1] = controller_pid_y - (-1.5);
+}
+
 static const brt_Field digital_pid_output_fields[] = {
 	{"position", "position", offsetof(digital_pid_Outputs, position), 0, 1},
 	{"command", "command", offsetof(digital_pid_Outputs, command), 0, 1},
@@ -322,6 +340,10 @@ static int events_(const void *p, double *times, int cap)
 static void update_(double t, void *x, const void *u, const void *p)
     { digital_pid_update(t, (digital_pid_States *)x, (const digital_pid_Inputs *)u,
     (const digital_pid_Params *)p); }
+static void zcross_(double t, const void *x, const void *u,
+    const void *p, double *g)
+    { digital_pid_zcross(t, (const digital_pid_States *)x, (const digital_pid_Inputs *)u,
+    (const digital_pid_Params *)p, g); }
 
 const brt_Model digital_pid_model = {
 	"digital_pid",
@@ -351,4 +373,5 @@ const brt_Model digital_pid_model = {
 	NULL,
 	1,
 	0,
+	2, zcross_, NULL,
 };

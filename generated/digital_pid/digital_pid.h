@@ -64,6 +64,8 @@ BLOCKC_HOSTDEV int digital_pid_events(const digital_pid_Params *p,
 BLOCKC_HOSTDEV void digital_pid_update(double t, digital_pid_States *x,
     const digital_pid_Inputs *u,
     const digital_pid_Params *p);
+BLOCKC_HOSTDEV void digital_pid_zcross(double t, const digital_pid_States *x,
+    const digital_pid_Inputs *u, const digital_pid_Params *p, double *g);
 
 extern const brt_Model digital_pid_model;
 

@@ -678,7 +678,7 @@ static const brt_Rank kvasnica_longitudinal_ranks[] = {
 
 const brt_Partition kvasnica_longitudinal_partition = {
 	&kvasnica_longitudinal_model,
-	"0d687272032faea1",
+	"2c874efc9b210230",
 	5,
 	8,
 	{1, 1, 0},

@@ -223,6 +223,45 @@ pid_loop_events(const pid_loop_Params *p, double *times, int cap)
 	return n;
 }
 
+/* The zero-crossing surfaces: each changes sign where a block's output,
+ * derivative or memory jumps (--solver cvode locates them). */
+BLOCKC_HOSTDEV void
+pid_loop_zcross(double t, const pid_loop_States *x, const pid_loop_Inputs *u,
+    const pid_loop_Params *p, double *g)
+{
+	(void)t;
+	/* Step 'reference': y = t_major < time ? before : after */
+	const double reference_y = u->t0 < 0.5 ? 0.0 : 1.0;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	const double controller_integral_y = fmin(fmax(x->controller_integral, (-2.0)),
+	    2.0);
+
+	/* TransferFcn 'plant': Y(s)/U(s) = num(s)/den(s) */
+	const double plant_y = x->plant[0];
+
+	/* Sum 'controller/error': y = s1*u1 + s2*u2 + ... */
+	const double controller_error_y = reference_y - plant_y;
+
+	/* Gain 'controller/proportional': y = k*u */
+	const double controller_proportional_y = p->controller_proportional_k * controller_error_y;
+
+	/* TransferFcn 'controller/derivative': Y(s)/U(s) = num(s)/den(s) */
+	const double controller_derivative_y = p->controller_derivative_c * x->controller_derivative
+	    + p->controller_derivative_d * controller_error_y;
+
+	/* Sum 'controller/pid': y = s1*u1 + s2*u2 + ... */
+	const double controller_pid_y = controller_proportional_y
+	    + controller_integral_y + controller_derivative_y;
+
+	/* Integrator 'controller/integral': x' = u, y = x, x(0) = ic, lower <= x <= upper */
+	g[0] = x->controller_integral - 2.0;
+	g[1] = x->controller_integral - (-2.0);
+	/* Saturation 'actuator': y = min(max(u, lower), upper) */
+	g[2] = controller_pid_y - 2.0;
+	g[3] = controller_pid_y - (-2.0);
+}
+
 static const brt_Field pid_loop_output_fields[] = {
 	{"response", "response", offsetof(pid_loop_Outputs, response), 0, 2},
 	{"command", "command", offsetof(pid_loop_Outputs, command), 0, 1},
@@ -271,6 +310,10 @@ static void project_(void *x, const void *p)
     { pid_loop_project((pid_loop_States *)x, (const pid_loop_Params *)p); }
 static int events_(const void *p, double *times, int cap)
     { return pid_loop_events((const pid_loop_Params *)p, times, cap); }
+static void zcross_(double t, const void *x, const void *u,
+    const void *p, double *g)
+    { pid_loop_zcross(t, (const pid_loop_States *)x, (const pid_loop_Inputs *)u,
+    (const pid_loop_Params *)p, g); }
 
 const brt_Model pid_loop_model = {
 	"pid_loop",
@@ -300,4 +343,5 @@ const brt_Model pid_loop_model = {
 	NULL,
 	1,
 	0,
+	4, zcross_, NULL,
 };

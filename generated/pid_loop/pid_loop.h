@@ -51,6 +51,8 @@ BLOCKC_HOSTDEV void pid_loop_project(pid_loop_States *x,
     const pid_loop_Params *p);
 BLOCKC_HOSTDEV int pid_loop_events(const pid_loop_Params *p, double *times,
     int cap);
+BLOCKC_HOSTDEV void pid_loop_zcross(double t, const pid_loop_States *x,
+    const pid_loop_Inputs *u, const pid_loop_Params *p, double *g);
 
 extern const brt_Model pid_loop_model;
 

@@ -2,8 +2,10 @@
 # docs.sh - docs/blocks.md documents the block library: every type of
 # blocks.def that a diagram can place has a row in the block table and a
 # section of its own, the table has no other rows, and the count that the
-# page states is the library's.  (SixDofAccel is made by blockc for the
-# 6DoF blocks' accelerations and cannot be placed: a section, no row.)
+# page states is the library's.  (SixDofAccel and IntegratorOutput are
+# made by blockc, for the 6DoF blocks' accelerations and an Integrator's
+# output beside its state port, and cannot be placed: a section, no
+# row.)
 #
 #   sh docs.sh <project root>
 set -u
@@ -15,7 +17,7 @@ types=$(grep -o '^BLOCK([A-Z_0-9]*, *"[A-Za-z0-9]*"' "$def" | sed 's/.*"\(.*\)"/
 n=0
 for t in $types; do
 	grep -q "^### $t\$" "$doc" || { echo "FAIL: $t has no section"; fail=1; }
-	[ "$t" = SixDofAccel ] && continue
+	case $t in SixDofAccel | IntegratorOutput) continue ;; esac
 	n=$((n + 1))
 	grep -q "^| \[$t\](#" "$doc" || { echo "FAIL: $t has no row in the block table"; fail=1; }
 done

@@ -720,7 +720,7 @@ START_TEST(check_unknown_parameter)
 	has_msg(err, 3, "note: Clock takes no parameters\n");
 	has_msg(err, 4, "error: unknown parameter 'x0' for Integrator block "
 	        "'x'\n");
-	has_msg(err, 4, "note: Integrator takes: ic, upper, lower, reset, icsource\n");
+	has_msg(err, 4, "note: Integrator takes: ic, upper, lower, reset, icsource, stateport\n");
 }
 END_TEST
 

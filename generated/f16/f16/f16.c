@@ -4102,6 +4102,1228 @@ f16_events(const f16_Params *p, double *times, int cap)
 	return n;
 }
 
+/* The zero-crossing surfaces: each changes sign where a block's output,
+ * derivative or memory jumps (--solver cvode locates them). */
+BLOCKC_HOSTDEV void
+f16_zcross(double t, const f16_States *x, const f16_Inputs *u,
+    const f16_Params *p, double *g)
+{
+	/* SixDofEcef 'eom': m dv_i/dt = C_ib F, I dw/dt = M - w x I w - dI/dt w, dq/dt = q w/2 */
+	const brt_V3 eom_r = brt_v3(x->eom[0], x->eom[1], x->eom[2]);
+	const brt_M3 eom_Cbi = brt_quat_dcm(brt_q4(x->eom[6], x->eom[7], x->eom[8], x->eom[9]));
+	const brt_M3 eom_Cei = brt_rot3(0.0 + 7.2921149999999999e-05 * t);
+	const brt_V3 eom_xe = brt_m3_mul(eom_Cei, eom_r);
+	const brt_V3 eom_vr = brt_sixdof_vrel(7.2921149999999999e-05, eom_r,
+	    brt_v3(x->eom[3], x->eom[4], x->eom[5]));
+	const brt_V3 eom_geo = brt_geodetic_foot(20925646.325459316,
+	    0.0033528106647474805, eom_r);
+	const double eom_lat = atan2(eom_geo.v[0], eom_geo.v[1]);
+	const double eom_lon = atan2(eom_xe.v[1], eom_xe.v[0]);
+	const brt_M3 eom_Cen = brt_ned_to_ecef(eom_lat, eom_lon);
+	const brt_M3 eom_Cbn = brt_sixdof_cbn(eom_Cbi, eom_Cei, eom_Cen);
+	const brt_V3 eom_eul = brt_dcm_euler(eom_Cbn);
+	const brt_V3 eom_vb = brt_m3_mul(eom_Cbi, eom_vr);
+	const brt_V3 eom_wbe = brt_sixdof_wrel(7.2921149999999999e-05, eom_Cbi,
+	    brt_v3(x->eom[10], x->eom[11], x->eom[12]));
+	const double eom_y5[3] = {
+		eom_lat,
+		eom_lon,
+		eom_geo.v[2]
+	};
+	const double eom_y7[3] = {
+		eom_eul.v[0],
+		eom_eul.v[1],
+		eom_eul.v[2]
+	};
+	const double eom_y11[3] = {
+		eom_vb.v[0],
+		eom_vb.v[1],
+		eom_vb.v[2]
+	};
+	const double eom_y13[3] = {
+		eom_wbe.v[0],
+		eom_wbe.v[1],
+		eom_wbe.v[2]
+	};
+	/* Selector 'latitude': y = [u(indices(1)); u(indices(2)); ...] */
+	const double latitude_y = eom_y5[0];
+	/* Selector 'longitude': y = [u(indices(1)); u(indices(2)); ...] */
+	const double longitude_y = eom_y5[1];
+	/* Selector 'height': y = [u(indices(1)); u(indices(2)); ...] */
+	const double height_y = eom_y5[2];
+	/* Atmosphere 'atmosphere': [T p rho a] = US Standard Atmosphere 1976 at geometric height u */
+	const brt_Atmos atmosphere_atm = brt_us76_english(height_y);
+	const double atmosphere_y3 = atmosphere_atm.rho;
+	/* AirData 'air': v_air = V_b - C_bn w_ned */
+	const brt_V3 air_u1 = brt_v3(eom_y11[0], eom_y11[1], eom_y11[2]);
+	const brt_V3 air_v = air_u1;
+	const double air_V = brt_v3_norm(air_v);
+	const double air_alpha = atan2(air_v.v[2], air_v.v[0]);
+	const double air_beta = brt_sideslip(air_v, air_V);
+	const double air_y2 = air_V;
+	const double air_y3 = air_alpha;
+	const double air_y4 = air_beta;
+	/* Gain 'alpha_deg': y = k*u */
+	const double alpha_deg_y = 57.29577951308232 * air_y3;
+	/* Gain 'beta_deg': y = k*u */
+	const double beta_deg_y = 57.29577951308232 * air_y4;
+	/* Gain 'euler_deg': y = k*u */
+	const double euler_deg_y[3] = {
+		57.29577951308232 * eom_y7[0],
+		57.29577951308232 * eom_y7[1],
+		57.29577951308232 * eom_y7[2]
+	};
+	/* Demux 'attitude': [y1; y2; ...] = u */
+	const double attitude_y1 = euler_deg_y[0];
+	const double attitude_y2 = euler_deg_y[1];
+	const double attitude_y3 = euler_deg_y[2];
+	/* Demux 'rates': [y1; y2; ...] = u */
+	const double rates_y1 = eom_y13[0];
+	const double rates_y2 = eom_y13[1];
+	const double rates_y3 = eom_y13[2];
+	/* Gain 'latitude_in_deg': y = k*u */
+	const double latitude_in_deg_y = 57.29577951308232 * latitude_y;
+	/* Gain 'longitude_in_deg': y = k*u */
+	const double longitude_in_deg_y = 57.29577951308232 * longitude_y;
+	/* Mux 'keas_in': y = [u1; u2; ...] */
+	const double keas_in_y[2] = {
+		air_y2,
+		atmosphere_y3
+	};
+	/* Fcn 'keas': y = expr */
+	const double keas_y = ((keas_in_y[0] * sqrt((keas_in_y[1] / 0.0023768924))) * 0.5924838012958963);
+	/* Inport 'pilotControl_throttle': y = input */
+	const double pilotControl_throttle_y = (u->pilotControl_throttle
+	    + (t - u->t0) * u->pilotControl_throttle_rate);
+	/* Inport 'pilotControl_long': y = input */
+	const double pilotControl_long_y = (u->pilotControl_long
+	    + (t - u->t0) * u->pilotControl_long_rate);
+	/* Inport 'pilotControl_lat': y = input */
+	const double pilotControl_lat_y = (u->pilotControl_lat
+	    + (t - u->t0) * u->pilotControl_lat_rate);
+	/* Inport 'pilotControl_yaw': y = input */
+	const double pilotControl_yaw_y = (u->pilotControl_yaw
+	    + (t - u->t0) * u->pilotControl_yaw_rate);
+	/* Constant 'sas_on': y = value */
+	const double sas_on_y = p->sas_on_value;
+	/* Constant 'ap_on': y = value */
+	const double ap_on_y = p->ap_on_value;
+	/* Constant 'circle_pole': y = value */
+	const double circle_pole_y = p->circle_pole_value;
+	/* Step 'alt_cmd': y = t_major < time ? before : after */
+	const double alt_cmd_y = u->t0 < p->alt_cmd_time ? p->alt_cmd_before
+	    : p->alt_cmd_after;
+	/* Step 'keas_cmd': y = t_major < time ? before : after */
+	const double keas_cmd_y = u->t0 < p->keas_cmd_time ? p->keas_cmd_before
+	    : p->keas_cmd_after;
+	/* Step 'course_cmd': y = t_major < time ? before : after */
+	const double course_cmd_y = u->t0 < p->course_cmd_time
+	    ? p->course_cmd_before : p->course_cmd_after;
+	/* Constant 'lat_offset': y = value */
+	const double lat_offset_y = p->lat_offset_value;
+	/* Constant 'throttle_trim': y = value */
+	const double throttle_trim_y = p->throttle_trim_value;
+	/* Constant 'long_stk_trim': y = value */
+	const double long_stk_trim_y = p->long_stk_trim_value;
+	/* Constant 'aero/clt_const': y = value */
+	const double aero_clt_const_y = 0.0;
+	/* RelationalOperator 'aero/clt_lt': y = u1 operator u2 ? 1 : 0 */
+	const double aero_clt_lt_y = (beta_deg_y < aero_clt_const_y ? 1.0
+	    : 0.0);
+	/* Constant 'aero/cnt_const': y = value */
+	const double aero_cnt_const_y = 0.0;
+	/* RelationalOperator 'aero/cnt_lt': y = u1 operator u2 ? 1 : 0 */
+	const double aero_cnt_lt_y = (beta_deg_y < aero_cnt_const_y ? 1.0
+	    : 0.0);
+	/* Constant 'prop/MIL_PWR' (MIL_PWR: milPwr, nd): y = value */
+	const double prop_MIL_PWR_y = 50.0;
+	/* Saturation 'control/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
+	const double control_throttle_limited_y = fmin(fmax(pilotControl_throttle_y, 0.0),
+	    1.0);
+	/* Saturation 'control/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
+	const double control_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
+	    1.0);
+	/* Saturation 'control/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
+	const double control_latStk_limited_y = fmin(fmax(pilotControl_lat_y, (-1.0)),
+	    1.0);
+	/* Saturation 'control/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
+	const double control_pedal_limited_y = fmin(fmax(pilotControl_yaw_y, (-1.0)),
+	    1.0);
+	/* Mux 'control/fsasOn_in': y = [u1; u2; ...] */
+	const double control_fsasOn_in_y[2] = {
+		sas_on_y,
+		ap_on_y
+	};
+	/* Fcn 'control/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
+	const double control_fsasOn_y = (control_fsasOn_in_y[0]
+	    + control_fsasOn_in_y[1]);
+	/* Constant 'control/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
+	const double control_thetaCmdAltErrGain_y = (-0.05);
+	/* Mux 'control/altErr_in': y = [u1; u2; ...] */
+	const double control_altErr_in_y[2] = {
+		height_y,
+		alt_cmd_y
+	};
+	/* Fcn 'control/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
+	const double control_altErr_y = (control_altErr_in_y[0]
+	    - control_altErr_in_y[1]);
+	/* Mux 'control/deltaThetaCmd_value_in': y = [u1; u2; ...] */
+	const double control_deltaThetaCmd_value_in_y[2] = {
+		control_altErr_y,
+		control_thetaCmdAltErrGain_y
+	};
+	/* Fcn 'control/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
+	const double control_deltaThetaCmd_value_y = (control_deltaThetaCmd_value_in_y[0] * control_deltaThetaCmd_value_in_y[1]);
+	/* Saturation 'control/deltaThetaCmd': y = min(max(u, lower), upper) */
+	const double control_deltaThetaCmd_y = fmin(fmax(control_deltaThetaCmd_value_y, (-5.0)),
+	    5.0);
+	/* Mux 'control/chiEst_in': y = [u1; u2; ...] */
+	const double control_chiEst_in_y[2] = {
+		beta_deg_y,
+		attitude_y3
+	};
+	/* Fcn 'control/chiEst' (chiEst: trackAngleEst, deg): y = expr */
+	const double control_chiEst_y = (control_chiEst_in_y[0]
+	    + control_chiEst_in_y[1]);
+	/* Constant 'control/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
+	const double control_chiCmdYErrGain_y = (-0.01);
+	/* Constant 'control/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
+	const double control_phiCmdChiErrGain_y = (-10.0);
+	/* Mux 'control/deltaChiCmd_value_in': y = [u1; u2; ...] */
+	const double control_deltaChiCmd_value_in_y[2] = {
+		control_chiCmdYErrGain_y,
+		lat_offset_y
+	};
+	/* Fcn 'control/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
+	const double control_deltaChiCmd_value_y = (control_deltaChiCmd_value_in_y[0] * control_deltaChiCmd_value_in_y[1]);
+	/* Saturation 'control/deltaChiCmd': y = min(max(u, lower), upper) */
+	const double control_deltaChiCmd_y = fmin(fmax(control_deltaChiCmd_value_y, (-30.0)),
+	    30.0);
+	/* Mux 'control/chiCmd_in': y = [u1; u2; ...] */
+	const double control_chiCmd_in_y[2] = {
+		control_deltaChiCmd_y,
+		course_cmd_y
+	};
+	/* Fcn 'control/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
+	const double control_chiCmd_y = (control_chiCmd_in_y[0]
+	    + control_chiCmd_in_y[1]);
+	/* Mux 'control/chiErrUnwrapped_in': y = [u1; u2; ...] */
+	const double control_chiErrUnwrapped_in_y[2] = {
+		control_chiEst_y,
+		control_chiCmd_y
+	};
+	/* Fcn 'control/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
+	const double control_chiErrUnwrapped_y = (control_chiErrUnwrapped_in_y[0]
+	    - control_chiErrUnwrapped_in_y[1]);
+	/* Fcn 'control/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
+	const double control_chiErr_fcn_y = (control_chiErrUnwrapped_y + 360.0);
+	/* Fcn 'control/chiErr_fcn_2': y = expr */
+	const double control_chiErr_fcn_2_y = (control_chiErrUnwrapped_y
+	    - 360.0);
+	/* Constant 'control/chiErr_const': y = value */
+	const double control_chiErr_const_y = 0.0;
+	/* RelationalOperator 'control/chiErr_gt': y = u1 operator u2 ? 1 : 0 */
+	const double control_chiErr_gt_y = (control_chiErrUnwrapped_y > control_chiErr_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/chiErr_piece1': y = criteria ? u1 : u3 */
+	const double control_chiErr_piece1_y = (control_chiErr_gt_y != 0.0
+	    ? control_chiErr_fcn_2_y : control_chiErr_fcn_y);
+	/* Fcn 'control/chiErr_fcn_3': y = expr */
+	const double control_chiErr_fcn_3_y = fabs(control_chiErrUnwrapped_y);
+	/* Constant 'control/chiErr_const_2': y = value */
+	const double control_chiErr_const_2_y = 180.0;
+	/* RelationalOperator 'control/chiErr_gt_2': y = u1 operator u2 ? 1 : 0 */
+	const double control_chiErr_gt_2_y = (control_chiErr_fcn_3_y > control_chiErr_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/chiErr': y = criteria ? u1 : u3 */
+	const double control_chiErr_y = (control_chiErr_gt_2_y != 0.0
+	    ? control_chiErr_piece1_y : control_chiErrUnwrapped_y);
+	/* Mux 'control/phiCmd_value_in': y = [u1; u2; ...] */
+	const double control_phiCmd_value_in_y[2] = {
+		control_phiCmdChiErrGain_y,
+		control_chiErr_y
+	};
+	/* Fcn 'control/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
+	const double control_phiCmd_value_y = (control_phiCmd_value_in_y[0] * control_phiCmd_value_in_y[1]);
+	/* Saturation 'control/phiCmd': y = min(max(u, lower), upper) */
+	const double control_phiCmd_y = fmin(fmax(control_phiCmd_value_y, (-30.0)),
+	    30.0);
+	/* Constant 'control/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
+	const double control_trimmedAlpha_y = 2.653813535191715;
+	/* Constant 'control/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
+	const double control_trimmedTheta_y = 2.653813535191715;
+	/* Mux 'control/thetaCmd_in': y = [u1; u2; ...] */
+	const double control_thetaCmd_in_y[2] = {
+		control_deltaThetaCmd_y,
+		control_trimmedTheta_y
+	};
+	/* Fcn 'control/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
+	const double control_thetaCmd_y = (control_thetaCmd_in_y[0]
+	    + control_thetaCmd_in_y[1]);
+	/* Constant 'control/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
+	const double control_trimmedKEAS_y = 287.8088596053291;
+	/* Constant 'control/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
+	const double control_keasCmdSw_const_y = 0.5;
+	/* RelationalOperator 'control/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double control_keasCmdSw_gt_y = (ap_on_y > control_keasCmdSw_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/keasCmdSw': y = criteria ? u1 : u3 */
+	const double control_keasCmdSw_y = (control_keasCmdSw_gt_y != 0.0
+	    ? keas_cmd_y : control_trimmedKEAS_y);
+	/* Constant 'control/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
+	const double control_thetaCmdSw_const_y = 0.5;
+	/* RelationalOperator 'control/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double control_thetaCmdSw_gt_y = (ap_on_y > control_thetaCmdSw_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/thetaCmdSw': y = criteria ? u1 : u3 */
+	const double control_thetaCmdSw_y = (control_thetaCmdSw_gt_y != 0.0
+	    ? control_thetaCmd_y : control_trimmedTheta_y);
+	/* Constant 'control/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
+	const double control_phiCmdSw_const_y = 0.0;
+	/* Constant 'control/phiCmdSw_const_2': y = value */
+	const double control_phiCmdSw_const_2_y = 0.5;
+	/* RelationalOperator 'control/phiCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double control_phiCmdSw_gt_y = (ap_on_y > control_phiCmdSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/phiCmdSw': y = criteria ? u1 : u3 */
+	const double control_phiCmdSw_y = (control_phiCmdSw_gt_y != 0.0
+	    ? control_phiCmd_y : control_phiCmdSw_const_y);
+	/* Constant 'control/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
+	const double control_longLQR11_y = (-0.063009074230494);
+	/* Constant 'control/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
+	const double control_longLQR12_y = 0.113230403179271;
+	/* Constant 'control/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
+	const double control_longLQR13_y = 10.113432224566077;
+	/* Constant 'control/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
+	const double control_longLQR14_y = 3.154983341632913;
+	/* Constant 'control/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
+	const double control_longLQR21_y = 0.997260602961658;
+	/* Constant 'control/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
+	const double control_longLQR22_y = (-0.025467711176391);
+	/* Constant 'control/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
+	const double control_longLQR23_y = 1.213308488207827;
+	/* Constant 'control/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
+	const double control_longLQR24_y = 0.208744369535208;
+	/* Constant 'control/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
+	const double control_latdLQR11_y = 3.07804394151577;
+	/* Constant 'control/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
+	const double control_latdLQR12_y = 0.032365863044163;
+	/* Constant 'control/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
+	const double control_latdLQR13_y = 4.557858908828332;
+	/* Constant 'control/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
+	const double control_latdLQR14_y = 0.589443156647647;
+	/* Constant 'control/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
+	const double control_latdLQR21_y = (-0.70581745275452);
+	/* Constant 'control/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
+	const double control_latdLQR22_y = (-0.256362860634868);
+	/* Constant 'control/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
+	const double control_latdLQR23_y = (-1.073666149713151);
+	/* Constant 'control/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
+	const double control_latdLQR24_y = 0.822114635953878;
+	/* Mux 'control/deltaVequiv_in': y = [u1; u2; ...] */
+	const double control_deltaVequiv_in_y[2] = {
+		keas_y,
+		control_keasCmdSw_y
+	};
+	/* Fcn 'control/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
+	const double control_deltaVequiv_y = (control_deltaVequiv_in_y[0]
+	    - control_deltaVequiv_in_y[1]);
+	/* Mux 'control/deltaAlpha_in': y = [u1; u2; ...] */
+	const double control_deltaAlpha_in_y[2] = {
+		alpha_deg_y,
+		control_trimmedAlpha_y
+	};
+	/* Fcn 'control/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
+	const double control_deltaAlpha_y = (control_deltaAlpha_in_y[0]
+	    - control_deltaAlpha_in_y[1]);
+	/* Mux 'control/deltaPhi_in': y = [u1; u2; ...] */
+	const double control_deltaPhi_in_y[2] = {
+		attitude_y1,
+		control_phiCmdSw_y
+	};
+	/* Fcn 'control/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
+	const double control_deltaPhi_y = (control_deltaPhi_in_y[0]
+	    - control_deltaPhi_in_y[1]);
+	/* Mux 'control/deltaTheta_in': y = [u1; u2; ...] */
+	const double control_deltaTheta_in_y[2] = {
+		attitude_y2,
+		control_thetaCmdSw_y
+	};
+	/* Fcn 'control/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
+	const double control_deltaTheta_y = (control_deltaTheta_in_y[0]
+	    - control_deltaTheta_in_y[1]);
+	/* Mux 'control/longLQR_in': y = [u1; u2; ...] */
+	const double control_longLQR_in_y[8] = {
+		control_longLQR11_y,
+		control_deltaVequiv_y,
+		control_longLQR12_y,
+		control_deltaAlpha_y,
+		control_longLQR13_y,
+		rates_y2,
+		control_longLQR14_y,
+		control_deltaTheta_y
+	};
+	/* Fcn 'control/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
+	const double control_longLQR_y = (-((((control_longLQR_in_y[0] * control_longLQR_in_y[1]) + (control_longLQR_in_y[2] * control_longLQR_in_y[3])) + (control_longLQR_in_y[4] * control_longLQR_in_y[5])) + (control_longLQR_in_y[6] * control_longLQR_in_y[7])));
+	/* Mux 'control/throttleLQR_in': y = [u1; u2; ...] */
+	const double control_throttleLQR_in_y[8] = {
+		control_longLQR21_y,
+		control_deltaVequiv_y,
+		control_longLQR22_y,
+		control_deltaAlpha_y,
+		control_longLQR23_y,
+		rates_y2,
+		control_longLQR24_y,
+		control_deltaTheta_y
+	};
+	/* Fcn 'control/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
+	const double control_throttleLQR_y = (-((((control_throttleLQR_in_y[0] * control_throttleLQR_in_y[1]) + (control_throttleLQR_in_y[2] * control_throttleLQR_in_y[3])) + (control_throttleLQR_in_y[4] * control_throttleLQR_in_y[5])) + (control_throttleLQR_in_y[6] * control_throttleLQR_in_y[7])));
+	/* Mux 'control/latLQR_in': y = [u1; u2; ...] */
+	const double control_latLQR_in_y[8] = {
+		control_latdLQR11_y,
+		control_deltaPhi_y,
+		control_latdLQR12_y,
+		beta_deg_y,
+		control_latdLQR13_y,
+		rates_y1,
+		control_latdLQR14_y,
+		rates_y3
+	};
+	/* Fcn 'control/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
+	const double control_latLQR_y = (-((((control_latLQR_in_y[0] * control_latLQR_in_y[1]) + (control_latLQR_in_y[2] * control_latLQR_in_y[3])) + (control_latLQR_in_y[4] * control_latLQR_in_y[5])) + (control_latLQR_in_y[6] * control_latLQR_in_y[7])));
+	/* Mux 'control/dirLQR_in': y = [u1; u2; ...] */
+	const double control_dirLQR_in_y[8] = {
+		control_latdLQR21_y,
+		control_deltaPhi_y,
+		control_latdLQR22_y,
+		beta_deg_y,
+		control_latdLQR23_y,
+		rates_y1,
+		control_latdLQR24_y,
+		rates_y3
+	};
+	/* Fcn 'control/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
+	const double control_dirLQR_y = (-((((control_dirLQR_in_y[0] * control_dirLQR_in_y[1]) + (control_dirLQR_in_y[2] * control_dirLQR_in_y[3])) + (control_dirLQR_in_y[4] * control_dirLQR_in_y[5])) + (control_dirLQR_in_y[6] * control_dirLQR_in_y[7])));
+	/* Constant 'control/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
+	const double control_longLQRsw_const_y = 0.0;
+	/* Constant 'control/longLQRsw_const_2': y = value */
+	const double control_longLQRsw_const_2_y = 0.5;
+	/* RelationalOperator 'control/longLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double control_longLQRsw_gt_y = (control_fsasOn_y > control_longLQRsw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/longLQRsw': y = criteria ? u1 : u3 */
+	const double control_longLQRsw_y = (control_longLQRsw_gt_y != 0.0
+	    ? control_longLQR_y : control_longLQRsw_const_y);
+	/* Constant 'control/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
+	const double control_throttleLQRsw_const_y = 0.0;
+	/* Constant 'control/throttleLQRsw_const_2': y = value */
+	const double control_throttleLQRsw_const_2_y = 0.5;
+	/* RelationalOperator 'control/throttleLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double control_throttleLQRsw_gt_y = (control_fsasOn_y > control_throttleLQRsw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/throttleLQRsw': y = criteria ? u1 : u3 */
+	const double control_throttleLQRsw_y = (control_throttleLQRsw_gt_y != 0.0
+	    ? control_throttleLQR_y : control_throttleLQRsw_const_y);
+	/* Constant 'control/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
+	const double control_latLQRsw_const_y = 0.0;
+	/* Constant 'control/latLQRsw_const_2': y = value */
+	const double control_latLQRsw_const_2_y = 0.5;
+	/* RelationalOperator 'control/latLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double control_latLQRsw_gt_y = (control_fsasOn_y > control_latLQRsw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/latLQRsw': y = criteria ? u1 : u3 */
+	const double control_latLQRsw_y = (control_latLQRsw_gt_y != 0.0
+	    ? control_latLQR_y : control_latLQRsw_const_y);
+	/* Constant 'control/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
+	const double control_dirLQRsw_const_y = 0.0;
+	/* Constant 'control/dirLQRsw_const_2': y = value */
+	const double control_dirLQRsw_const_2_y = 0.5;
+	/* RelationalOperator 'control/dirLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double control_dirLQRsw_gt_y = (control_fsasOn_y > control_dirLQRsw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/dirLQRsw': y = criteria ? u1 : u3 */
+	const double control_dirLQRsw_y = (control_dirLQRsw_gt_y != 0.0
+	    ? control_dirLQR_y : control_dirLQRsw_const_y);
+	/* Constant 'control/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
+	const double control_longStkSw_const_y = 0.0;
+	/* Constant 'control/longStkSw_const_2': y = value */
+	const double control_longStkSw_const_2_y = 0.5;
+	/* RelationalOperator 'control/longStkSw_lt': y = u1 operator u2 ? 1 : 0 */
+	const double control_longStkSw_lt_y = (ap_on_y < control_longStkSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/longStkSw': y = criteria ? u1 : u3 */
+	const double control_longStkSw_y = (control_longStkSw_lt_y != 0.0
+	    ? control_longStk_limited_y : control_longStkSw_const_y);
+	/* Constant 'control/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
+	const double control_throttleSw_const_y = 0.0;
+	/* Constant 'control/throttleSw_const_2': y = value */
+	const double control_throttleSw_const_2_y = 0.5;
+	/* RelationalOperator 'control/throttleSw_lt': y = u1 operator u2 ? 1 : 0 */
+	const double control_throttleSw_lt_y = (ap_on_y < control_throttleSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/throttleSw': y = criteria ? u1 : u3 */
+	const double control_throttleSw_y = (control_throttleSw_lt_y != 0.0
+	    ? control_throttle_limited_y : control_throttleSw_const_y);
+	/* Constant 'control/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
+	const double control_latStkSw_const_y = 0.0;
+	/* Constant 'control/latStkSw_const_2': y = value */
+	const double control_latStkSw_const_2_y = 0.5;
+	/* RelationalOperator 'control/latStkSw_lt': y = u1 operator u2 ? 1 : 0 */
+	const double control_latStkSw_lt_y = (ap_on_y < control_latStkSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/latStkSw': y = criteria ? u1 : u3 */
+	const double control_latStkSw_y = (control_latStkSw_lt_y != 0.0
+	    ? control_latStk_limited_y : control_latStkSw_const_y);
+	/* Constant 'control/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
+	const double control_pedalSw_const_y = 0.0;
+	/* Constant 'control/pedalSw_const_2': y = value */
+	const double control_pedalSw_const_2_y = 0.5;
+	/* RelationalOperator 'control/pedalSw_lt': y = u1 operator u2 ? 1 : 0 */
+	const double control_pedalSw_lt_y = (ap_on_y < control_pedalSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'control/pedalSw': y = criteria ? u1 : u3 */
+	const double control_pedalSw_y = (control_pedalSw_lt_y != 0.0
+	    ? control_pedal_limited_y : control_pedalSw_const_y);
+	/* Mux 'control/totLongStk_value_in': y = [u1; u2; ...] */
+	const double control_totLongStk_value_in_y[3] = {
+		long_stk_trim_y,
+		control_longStkSw_y,
+		control_longLQRsw_y
+	};
+	/* Fcn 'control/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
+	const double control_totLongStk_value_y = ((control_totLongStk_value_in_y[0] + control_totLongStk_value_in_y[1])
+	    + control_totLongStk_value_in_y[2]);
+	/* Mux 'control/totLatStk_value_in': y = [u1; u2; ...] */
+	const double control_totLatStk_value_in_y[2] = {
+		control_latStkSw_y,
+		control_latLQRsw_y
+	};
+	/* Fcn 'control/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
+	const double control_totLatStk_value_y = (control_totLatStk_value_in_y[0]
+	    + control_totLatStk_value_in_y[1]);
+	/* Mux 'control/totPedal_value_in': y = [u1; u2; ...] */
+	const double control_totPedal_value_in_y[2] = {
+		control_pedalSw_y,
+		control_dirLQRsw_y
+	};
+	/* Fcn 'control/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
+	const double control_totPedal_value_y = (control_totPedal_value_in_y[0]
+	    + control_totPedal_value_in_y[1]);
+	/* Mux 'control/totThrottle_value_in': y = [u1; u2; ...] */
+	const double control_totThrottle_value_in_y[3] = {
+		throttle_trim_y,
+		control_throttleSw_y,
+		control_throttleLQRsw_y
+	};
+	/* Fcn 'control/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
+	const double control_totThrottle_value_y = ((control_totThrottle_value_in_y[0] + control_totThrottle_value_in_y[1])
+	    + control_totThrottle_value_in_y[2]);
+	/* Saturation 'control/totThrottle': y = min(max(u, lower), upper) */
+	const double control_totThrottle_y = fmin(fmax(control_totThrottle_value_y, 0.0),
+	    1.0);
+	/* Fcn 'control/PWR' (PWR: powerLeverAngle, pct): y = expr */
+	const double control_PWR_y = (100.0 * control_totThrottle_y);
+	/* Saturation 'guidance/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
+	const double guidance_throttle_limited_y = fmin(fmax(pilotControl_throttle_y, 0.0),
+	    1.0);
+	/* Saturation 'guidance/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
+	const double guidance_longStk_limited_y = fmin(fmax(pilotControl_long_y, (-1.0)),
+	    1.0);
+	/* Saturation 'guidance/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
+	const double guidance_latStk_limited_y = fmin(fmax(pilotControl_lat_y, (-1.0)),
+	    1.0);
+	/* Saturation 'guidance/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
+	const double guidance_pedal_limited_y = fmin(fmax(pilotControl_yaw_y, (-1.0)),
+	    1.0);
+	/* Mux 'guidance/fsasOn_in': y = [u1; u2; ...] */
+	const double guidance_fsasOn_in_y[2] = {
+		sas_on_y,
+		ap_on_y
+	};
+	/* Fcn 'guidance/fsasOn' (fsasOn: forceStabAugOn_disc, nd): y = expr */
+	const double guidance_fsasOn_y = (guidance_fsasOn_in_y[0]
+	    + guidance_fsasOn_in_y[1]);
+	/* Constant 'guidance/thetaCmdAltErrGain' (thetaCmdAltErrGain: autopilotAltErrorFeedbackGain, deg_ft): y = value */
+	const double guidance_thetaCmdAltErrGain_y = (-0.05);
+	/* Mux 'guidance/altErr_in': y = [u1; u2; ...] */
+	const double guidance_altErr_in_y[2] = {
+		height_y,
+		alt_cmd_y
+	};
+	/* Fcn 'guidance/altErr' (altErr: autopilotAltitudeError, ft): y = expr */
+	const double guidance_altErr_y = (guidance_altErr_in_y[0]
+	    - guidance_altErr_in_y[1]);
+	/* Mux 'guidance/deltaThetaCmd_value_in': y = [u1; u2; ...] */
+	const double guidance_deltaThetaCmd_value_in_y[2] = {
+		guidance_altErr_y,
+		guidance_thetaCmdAltErrGain_y
+	};
+	/* Fcn 'guidance/deltaThetaCmd_value' (deltaThetaCmd: autopilotDeltaPitchCmd, deg): y = expr */
+	const double guidance_deltaThetaCmd_value_y = (guidance_deltaThetaCmd_value_in_y[0] * guidance_deltaThetaCmd_value_in_y[1]);
+	/* Saturation 'guidance/deltaThetaCmd': y = min(max(u, lower), upper) */
+	const double guidance_deltaThetaCmd_y = fmin(fmax(guidance_deltaThetaCmd_value_y, (-5.0)),
+	    5.0);
+	/* Constant 'guidance/deg_to_ft' (deg_to_ft: deg_to_ft, ft_d): y = value */
+	const double guidance_deg_to_ft_y = 364567.2;
+	/* Constant 'guidance/circleRadius_ft' (circleRadius_ft: circleRadius_ft, ft): y = value */
+	const double guidance_circleRadius_ft_y = 18228.36;
+	/* Mux 'guidance/latOffsetPolar_in': y = [u1; u2; ...] */
+	const double guidance_latOffsetPolar_in_y[3] = {
+		guidance_deg_to_ft_y,
+		latitude_in_deg_y,
+		guidance_circleRadius_ft_y
+	};
+	/* Fcn 'guidance/latOffsetPolar' (latOffsetPolar: lateralDeviationErrorPolar, ft): y = expr */
+	const double guidance_latOffsetPolar_y = ((guidance_latOffsetPolar_in_y[0] * (90.0 - guidance_latOffsetPolar_in_y[1]))
+	    - guidance_latOffsetPolar_in_y[2]);
+	/* Constant 'guidance/baseChiCmdPolar' (baseChiCmdPolar: trueBaseCourseCommandPolar, deg): y = value */
+	const double guidance_baseChiCmdPolar_y = 90.0;
+	/* Fcn 'guidance/degEFromTgt_fcn' (degEFromTgt: degEFromTgt, deg): y = expr */
+	const double guidance_degEFromTgt_fcn_y = (longitude_in_deg_y + 180.0);
+	/* Fcn 'guidance/degEFromTgt_fcn_2': y = expr */
+	const double guidance_degEFromTgt_fcn_2_y = (longitude_in_deg_y
+	    - 180.0);
+	/* Constant 'guidance/degEFromTgt_const': y = value */
+	const double guidance_degEFromTgt_const_y = 0.0;
+	/* RelationalOperator 'guidance/degEFromTgt_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_degEFromTgt_gt_y = (longitude_in_deg_y > guidance_degEFromTgt_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/degEFromTgt': y = criteria ? u1 : u3 */
+	const double guidance_degEFromTgt_y = (guidance_degEFromTgt_gt_y != 0.0
+	    ? guidance_degEFromTgt_fcn_2_y : guidance_degEFromTgt_fcn_y);
+	/* Mux 'guidance/ownshipN_ft_in': y = [u1; u2; ...] */
+	const double guidance_ownshipN_ft_in_y[2] = {
+		latitude_in_deg_y,
+		guidance_deg_to_ft_y
+	};
+	/* Fcn 'guidance/ownshipN_ft' (ownshipN_ft: ftNFromTgt, ft): y = expr */
+	const double guidance_ownshipN_ft_y = (guidance_ownshipN_ft_in_y[0] * guidance_ownshipN_ft_in_y[1]);
+	/* Mux 'guidance/ownshipE_ft_in': y = [u1; u2; ...] */
+	const double guidance_ownshipE_ft_in_y[3] = {
+		guidance_degEFromTgt_y,
+		guidance_deg_to_ft_y,
+		latitude_in_deg_y
+	};
+	/* Fcn 'guidance/ownshipE_ft' (ownshipE_ft: ftEFromTgt, ft): y = expr */
+	const double guidance_ownshipE_ft_y = ((guidance_ownshipE_ft_in_y[0] * guidance_ownshipE_ft_in_y[1]) * cos(((guidance_ownshipE_ft_in_y[2] * 3.14159265) / 180.0)));
+	/* Mux 'guidance/ftFromTgt_in': y = [u1; u2; ...] */
+	const double guidance_ftFromTgt_in_y[2] = {
+		guidance_ownshipE_ft_y,
+		guidance_ownshipN_ft_y
+	};
+	/* Fcn 'guidance/ftFromTgt' (ftFromTgt: radiusFromTgt, ft): y = expr */
+	const double guidance_ftFromTgt_y = pow(((guidance_ftFromTgt_in_y[0] * guidance_ftFromTgt_in_y[0]) + (guidance_ftFromTgt_in_y[1] * guidance_ftFromTgt_in_y[1])),
+	    0.5);
+	/* Mux 'guidance/baseChiCmdEquatorIDL_in': y = [u1; u2; ...] */
+	const double guidance_baseChiCmdEquatorIDL_in_y[2] = {
+		guidance_ownshipN_ft_y,
+		guidance_ownshipE_ft_y
+	};
+	/* Fcn 'guidance/baseChiCmdEquatorIDL' (baseChiCmdEquatorIDL: trueBaseCourseCommandEquatorIDL, deg): y = expr */
+	const double guidance_baseChiCmdEquatorIDL_y = ((atan2(guidance_baseChiCmdEquatorIDL_in_y[0], guidance_baseChiCmdEquatorIDL_in_y[1]) * (-180.0)) / 3.14159265);
+	/* Mux 'guidance/latOffsetEquatorIDL_in': y = [u1; u2; ...] */
+	const double guidance_latOffsetEquatorIDL_in_y[2] = {
+		guidance_ftFromTgt_y,
+		guidance_circleRadius_ft_y
+	};
+	/* Fcn 'guidance/latOffsetEquatorIDL' (latOffsetEquatorIDL: lateralDeviationErrorEquatorIDL, ft): y = expr */
+	const double guidance_latOffsetEquatorIDL_y = (guidance_latOffsetEquatorIDL_in_y[0]
+	    - guidance_latOffsetEquatorIDL_in_y[1]);
+	/* Constant 'guidance/latOffset_const' (latOffset: lateralDeviation, ft): y = value */
+	const double guidance_latOffset_const_y = 0.5;
+	/* RelationalOperator 'guidance/latOffset_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_latOffset_gt_y = (circle_pole_y > guidance_latOffset_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/latOffset': y = criteria ? u1 : u3 */
+	const double guidance_latOffset_y = (guidance_latOffset_gt_y != 0.0
+	    ? guidance_latOffsetPolar_y : guidance_latOffsetEquatorIDL_y);
+	/* Constant 'guidance/baseChiCmd_const' (baseChiCmd: trueBaseCourseCommand, deg): y = value */
+	const double guidance_baseChiCmd_const_y = 0.5;
+	/* RelationalOperator 'guidance/baseChiCmd_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_baseChiCmd_gt_y = (circle_pole_y > guidance_baseChiCmd_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/baseChiCmd': y = criteria ? u1 : u3 */
+	const double guidance_baseChiCmd_y = (guidance_baseChiCmd_gt_y != 0.0
+	    ? guidance_baseChiCmdPolar_y : guidance_baseChiCmdEquatorIDL_y);
+	/* Mux 'guidance/chiEst_in': y = [u1; u2; ...] */
+	const double guidance_chiEst_in_y[2] = {
+		beta_deg_y,
+		attitude_y3
+	};
+	/* Fcn 'guidance/chiEst' (chiEst: trackAngleEst, deg): y = expr */
+	const double guidance_chiEst_y = (guidance_chiEst_in_y[0]
+	    + guidance_chiEst_in_y[1]);
+	/* Constant 'guidance/chiCmdYErrGain' (chiCmdYErrGain: autopilotLatOffsetErrorFeedbackGain, deg_ft): y = value */
+	const double guidance_chiCmdYErrGain_y = (-0.01);
+	/* Constant 'guidance/phiCmdChiErrGain' (phiCmdChiErrGain: autopilotTrackErrorFeedbackGain, deg_deg): y = value */
+	const double guidance_phiCmdChiErrGain_y = (-10.0);
+	/* Mux 'guidance/deltaChiCmd_value_in': y = [u1; u2; ...] */
+	const double guidance_deltaChiCmd_value_in_y[2] = {
+		guidance_chiCmdYErrGain_y,
+		guidance_latOffset_y
+	};
+	/* Fcn 'guidance/deltaChiCmd_value' (deltaChiCmd: autopilotCourseCorrection, deg): y = expr */
+	const double guidance_deltaChiCmd_value_y = (guidance_deltaChiCmd_value_in_y[0] * guidance_deltaChiCmd_value_in_y[1]);
+	/* Saturation 'guidance/deltaChiCmd': y = min(max(u, lower), upper) */
+	const double guidance_deltaChiCmd_y = fmin(fmax(guidance_deltaChiCmd_value_y, (-30.0)),
+	    30.0);
+	/* Mux 'guidance/chiCmd_in': y = [u1; u2; ...] */
+	const double guidance_chiCmd_in_y[2] = {
+		guidance_deltaChiCmd_y,
+		guidance_baseChiCmd_y
+	};
+	/* Fcn 'guidance/chiCmd' (chiCmd: autopilotCourseCommand, deg): y = expr */
+	const double guidance_chiCmd_y = (guidance_chiCmd_in_y[0]
+	    + guidance_chiCmd_in_y[1]);
+	/* Mux 'guidance/chiErrUnwrapped_in': y = [u1; u2; ...] */
+	const double guidance_chiErrUnwrapped_in_y[2] = {
+		guidance_chiEst_y,
+		guidance_chiCmd_y
+	};
+	/* Fcn 'guidance/chiErrUnwrapped' (chiErrUnwrapped: autopilotTrackError, deg): y = expr */
+	const double guidance_chiErrUnwrapped_y = (guidance_chiErrUnwrapped_in_y[0]
+	    - guidance_chiErrUnwrapped_in_y[1]);
+	/* Fcn 'guidance/chiErr_fcn' (chiErr: autopilotTrackErrorWrapped, deg): y = expr */
+	const double guidance_chiErr_fcn_y = (guidance_chiErrUnwrapped_y
+	    + 360.0);
+	/* Fcn 'guidance/chiErr_fcn_2': y = expr */
+	const double guidance_chiErr_fcn_2_y = (guidance_chiErrUnwrapped_y
+	    - 360.0);
+	/* Constant 'guidance/chiErr_const': y = value */
+	const double guidance_chiErr_const_y = 0.0;
+	/* RelationalOperator 'guidance/chiErr_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_chiErr_gt_y = (guidance_chiErrUnwrapped_y > guidance_chiErr_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/chiErr_piece1': y = criteria ? u1 : u3 */
+	const double guidance_chiErr_piece1_y = (guidance_chiErr_gt_y != 0.0
+	    ? guidance_chiErr_fcn_2_y : guidance_chiErr_fcn_y);
+	/* Fcn 'guidance/chiErr_fcn_3': y = expr */
+	const double guidance_chiErr_fcn_3_y = fabs(guidance_chiErrUnwrapped_y);
+	/* Constant 'guidance/chiErr_const_2': y = value */
+	const double guidance_chiErr_const_2_y = 180.0;
+	/* RelationalOperator 'guidance/chiErr_gt_2': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_chiErr_gt_2_y = (guidance_chiErr_fcn_3_y > guidance_chiErr_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/chiErr': y = criteria ? u1 : u3 */
+	const double guidance_chiErr_y = (guidance_chiErr_gt_2_y != 0.0
+	    ? guidance_chiErr_piece1_y : guidance_chiErrUnwrapped_y);
+	/* Mux 'guidance/phiCmd_value_in': y = [u1; u2; ...] */
+	const double guidance_phiCmd_value_in_y[2] = {
+		guidance_phiCmdChiErrGain_y,
+		guidance_chiErr_y
+	};
+	/* Fcn 'guidance/phiCmd_value' (phiCmd: autopilotCommandedBankAngle, deg): y = expr */
+	const double guidance_phiCmd_value_y = (guidance_phiCmd_value_in_y[0] * guidance_phiCmd_value_in_y[1]);
+	/* Saturation 'guidance/phiCmd': y = min(max(u, lower), upper) */
+	const double guidance_phiCmd_y = fmin(fmax(guidance_phiCmd_value_y, (-30.0)),
+	    30.0);
+	/* Constant 'guidance/trimmedAlpha' (trimmedAlpha: designAngleOfAttack, deg): y = value */
+	const double guidance_trimmedAlpha_y = 2.653813535191715;
+	/* Constant 'guidance/trimmedTheta' (trimmedTheta: designEulerAngle_Pitch, deg): y = value */
+	const double guidance_trimmedTheta_y = 2.653813535191715;
+	/* Mux 'guidance/thetaCmd_in': y = [u1; u2; ...] */
+	const double guidance_thetaCmd_in_y[2] = {
+		guidance_deltaThetaCmd_y,
+		guidance_trimmedTheta_y
+	};
+	/* Fcn 'guidance/thetaCmd' (thetaCmd: autopilotPitchCmd, deg): y = expr */
+	const double guidance_thetaCmd_y = (guidance_thetaCmd_in_y[0]
+	    + guidance_thetaCmd_in_y[1]);
+	/* Constant 'guidance/trimmedKEAS' (trimmedKEAS: designEquivalentAirspeed, nim_h): y = value */
+	const double guidance_trimmedKEAS_y = 287.8088596053291;
+	/* Constant 'guidance/keasCmdSw_const' (keasCmdSw: switchedKEAScmd, nmi_h): y = value */
+	const double guidance_keasCmdSw_const_y = 0.5;
+	/* RelationalOperator 'guidance/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_keasCmdSw_gt_y = (ap_on_y > guidance_keasCmdSw_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/keasCmdSw': y = criteria ? u1 : u3 */
+	const double guidance_keasCmdSw_y = (guidance_keasCmdSw_gt_y != 0.0
+	    ? keas_cmd_y : guidance_trimmedKEAS_y);
+	/* Constant 'guidance/thetaCmdSw_const' (thetaCmdSw: switchedThetaCmd, deg): y = value */
+	const double guidance_thetaCmdSw_const_y = 0.5;
+	/* RelationalOperator 'guidance/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_thetaCmdSw_gt_y = (ap_on_y > guidance_thetaCmdSw_const_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/thetaCmdSw': y = criteria ? u1 : u3 */
+	const double guidance_thetaCmdSw_y = (guidance_thetaCmdSw_gt_y != 0.0
+	    ? guidance_thetaCmd_y : guidance_trimmedTheta_y);
+	/* Constant 'guidance/phiCmdSw_const' (phiCmdSw: switchedPhiCmd, deg): y = value */
+	const double guidance_phiCmdSw_const_y = 0.0;
+	/* Constant 'guidance/phiCmdSw_const_2': y = value */
+	const double guidance_phiCmdSw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/phiCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_phiCmdSw_gt_y = (ap_on_y > guidance_phiCmdSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/phiCmdSw': y = criteria ? u1 : u3 */
+	const double guidance_phiCmdSw_y = (guidance_phiCmdSw_gt_y != 0.0
+	    ? guidance_phiCmd_y : guidance_phiCmdSw_const_y);
+	/* Constant 'guidance/longLQR11' (longLQR11: longLQR_gain_matrix_11, h_nmi): y = value */
+	const double guidance_longLQR11_y = (-0.063009074230494);
+	/* Constant 'guidance/longLQR12' (longLQR12: longLQR_gain_matrix_12, _deg): y = value */
+	const double guidance_longLQR12_y = 0.113230403179271;
+	/* Constant 'guidance/longLQR13' (longLQR13: longLQR_gain_matrix_13, s_r): y = value */
+	const double guidance_longLQR13_y = 10.113432224566077;
+	/* Constant 'guidance/longLQR14' (longLQR14: longLQR_gain_matrix_14, _deg): y = value */
+	const double guidance_longLQR14_y = 3.154983341632913;
+	/* Constant 'guidance/longLQR21' (longLQR21: longLQR_gain_matrix_21, h_nmi): y = value */
+	const double guidance_longLQR21_y = 0.997260602961658;
+	/* Constant 'guidance/longLQR22' (longLQR22: longLQR_gain_matrix_22, _deg): y = value */
+	const double guidance_longLQR22_y = (-0.025467711176391);
+	/* Constant 'guidance/longLQR23' (longLQR23: longLQR_gain_matrix_23, s_r): y = value */
+	const double guidance_longLQR23_y = 1.213308488207827;
+	/* Constant 'guidance/longLQR24' (longLQR24: longLQR_gain_matrix_24, _deg): y = value */
+	const double guidance_longLQR24_y = 0.208744369535208;
+	/* Constant 'guidance/latdLQR11' (latdLQR11: latdLQR_gain_matrix_11, _deg): y = value */
+	const double guidance_latdLQR11_y = 3.07804394151577;
+	/* Constant 'guidance/latdLQR12' (latdLQR12: latdLQR_gain_matrix_12, _deg): y = value */
+	const double guidance_latdLQR12_y = 0.032365863044163;
+	/* Constant 'guidance/latdLQR13' (latdLQR13: latdLQR_gain_matrix_13, s_r): y = value */
+	const double guidance_latdLQR13_y = 4.557858908828332;
+	/* Constant 'guidance/latdLQR14' (latdLQR14: latdLQR_gain_matrix_14, s_r): y = value */
+	const double guidance_latdLQR14_y = 0.589443156647647;
+	/* Constant 'guidance/latdLQR21' (latdLQR21: latdLQR_gain_matrix_21, _deg): y = value */
+	const double guidance_latdLQR21_y = (-0.70581745275452);
+	/* Constant 'guidance/latdLQR22' (latdLQR22: latdLQR_gain_matrix_22, _deg): y = value */
+	const double guidance_latdLQR22_y = (-0.256362860634868);
+	/* Constant 'guidance/latdLQR23' (latdLQR23: latdLQR_gain_matrix_23, s_r): y = value */
+	const double guidance_latdLQR23_y = (-1.073666149713151);
+	/* Constant 'guidance/latdLQR24' (latdLQR24: latdLQR_gain_matrix_24, s_r): y = value */
+	const double guidance_latdLQR24_y = 0.822114635953878;
+	/* Mux 'guidance/deltaVequiv_in': y = [u1; u2; ...] */
+	const double guidance_deltaVequiv_in_y[2] = {
+		keas_y,
+		guidance_keasCmdSw_y
+	};
+	/* Fcn 'guidance/deltaVequiv' (deltaVequiv: disturbedEquivalentAirspeed, nmi_h): y = expr */
+	const double guidance_deltaVequiv_y = (guidance_deltaVequiv_in_y[0]
+	    - guidance_deltaVequiv_in_y[1]);
+	/* Mux 'guidance/deltaAlpha_in': y = [u1; u2; ...] */
+	const double guidance_deltaAlpha_in_y[2] = {
+		alpha_deg_y,
+		guidance_trimmedAlpha_y
+	};
+	/* Fcn 'guidance/deltaAlpha' (deltaAlpha: disturbedAngleOfAttack, deg): y = expr */
+	const double guidance_deltaAlpha_y = (guidance_deltaAlpha_in_y[0]
+	    - guidance_deltaAlpha_in_y[1]);
+	/* Mux 'guidance/deltaPhi_in': y = [u1; u2; ...] */
+	const double guidance_deltaPhi_in_y[2] = {
+		attitude_y1,
+		guidance_phiCmdSw_y
+	};
+	/* Fcn 'guidance/deltaPhi' (deltaPhi: disturbedEulerAngle_roll, deg): y = expr */
+	const double guidance_deltaPhi_y = (guidance_deltaPhi_in_y[0]
+	    - guidance_deltaPhi_in_y[1]);
+	/* Mux 'guidance/deltaTheta_in': y = [u1; u2; ...] */
+	const double guidance_deltaTheta_in_y[2] = {
+		attitude_y2,
+		guidance_thetaCmdSw_y
+	};
+	/* Fcn 'guidance/deltaTheta' (deltaTheta: disturbedEulerAngle_pitch, deg): y = expr */
+	const double guidance_deltaTheta_y = (guidance_deltaTheta_in_y[0]
+	    - guidance_deltaTheta_in_y[1]);
+	/* Mux 'guidance/longLQR_in': y = [u1; u2; ...] */
+	const double guidance_longLQR_in_y[8] = {
+		guidance_longLQR11_y,
+		guidance_deltaVequiv_y,
+		guidance_longLQR12_y,
+		guidance_deltaAlpha_y,
+		guidance_longLQR13_y,
+		rates_y2,
+		guidance_longLQR14_y,
+		guidance_deltaTheta_y
+	};
+	/* Fcn 'guidance/longLQR' (longLQR: deltaLongLQR, frac): y = expr */
+	const double guidance_longLQR_y = (-((((guidance_longLQR_in_y[0] * guidance_longLQR_in_y[1]) + (guidance_longLQR_in_y[2] * guidance_longLQR_in_y[3])) + (guidance_longLQR_in_y[4] * guidance_longLQR_in_y[5])) + (guidance_longLQR_in_y[6] * guidance_longLQR_in_y[7])));
+	/* Mux 'guidance/throttleLQR_in': y = [u1; u2; ...] */
+	const double guidance_throttleLQR_in_y[8] = {
+		guidance_longLQR21_y,
+		guidance_deltaVequiv_y,
+		guidance_longLQR22_y,
+		guidance_deltaAlpha_y,
+		guidance_longLQR23_y,
+		rates_y2,
+		guidance_longLQR24_y,
+		guidance_deltaTheta_y
+	};
+	/* Fcn 'guidance/throttleLQR' (throttleLQR: deltaThrottleLQR, frac): y = expr */
+	const double guidance_throttleLQR_y = (-((((guidance_throttleLQR_in_y[0] * guidance_throttleLQR_in_y[1]) + (guidance_throttleLQR_in_y[2] * guidance_throttleLQR_in_y[3])) + (guidance_throttleLQR_in_y[4] * guidance_throttleLQR_in_y[5])) + (guidance_throttleLQR_in_y[6] * guidance_throttleLQR_in_y[7])));
+	/* Mux 'guidance/latLQR_in': y = [u1; u2; ...] */
+	const double guidance_latLQR_in_y[8] = {
+		guidance_latdLQR11_y,
+		guidance_deltaPhi_y,
+		guidance_latdLQR12_y,
+		beta_deg_y,
+		guidance_latdLQR13_y,
+		rates_y1,
+		guidance_latdLQR14_y,
+		rates_y3
+	};
+	/* Fcn 'guidance/latLQR' (latLQR: deltaLatLQR, frac): y = expr */
+	const double guidance_latLQR_y = (-((((guidance_latLQR_in_y[0] * guidance_latLQR_in_y[1]) + (guidance_latLQR_in_y[2] * guidance_latLQR_in_y[3])) + (guidance_latLQR_in_y[4] * guidance_latLQR_in_y[5])) + (guidance_latLQR_in_y[6] * guidance_latLQR_in_y[7])));
+	/* Mux 'guidance/dirLQR_in': y = [u1; u2; ...] */
+	const double guidance_dirLQR_in_y[8] = {
+		guidance_latdLQR21_y,
+		guidance_deltaPhi_y,
+		guidance_latdLQR22_y,
+		beta_deg_y,
+		guidance_latdLQR23_y,
+		rates_y1,
+		guidance_latdLQR24_y,
+		rates_y3
+	};
+	/* Fcn 'guidance/dirLQR' (dirLQR: deltaDirLQR, frac): y = expr */
+	const double guidance_dirLQR_y = (-((((guidance_dirLQR_in_y[0] * guidance_dirLQR_in_y[1]) + (guidance_dirLQR_in_y[2] * guidance_dirLQR_in_y[3])) + (guidance_dirLQR_in_y[4] * guidance_dirLQR_in_y[5])) + (guidance_dirLQR_in_y[6] * guidance_dirLQR_in_y[7])));
+	/* Constant 'guidance/longLQRsw_const' (longLQRsw: switchedDeltaLongLQR, frac): y = value */
+	const double guidance_longLQRsw_const_y = 0.0;
+	/* Constant 'guidance/longLQRsw_const_2': y = value */
+	const double guidance_longLQRsw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/longLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_longLQRsw_gt_y = (guidance_fsasOn_y > guidance_longLQRsw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/longLQRsw': y = criteria ? u1 : u3 */
+	const double guidance_longLQRsw_y = (guidance_longLQRsw_gt_y != 0.0
+	    ? guidance_longLQR_y : guidance_longLQRsw_const_y);
+	/* Constant 'guidance/throttleLQRsw_const' (throttleLQRsw: switchedDeltaThrottleLQR, frac): y = value */
+	const double guidance_throttleLQRsw_const_y = 0.0;
+	/* Constant 'guidance/throttleLQRsw_const_2': y = value */
+	const double guidance_throttleLQRsw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/throttleLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_throttleLQRsw_gt_y = (guidance_fsasOn_y > guidance_throttleLQRsw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/throttleLQRsw': y = criteria ? u1 : u3 */
+	const double guidance_throttleLQRsw_y = (guidance_throttleLQRsw_gt_y != 0.0
+	    ? guidance_throttleLQR_y : guidance_throttleLQRsw_const_y);
+	/* Constant 'guidance/latLQRsw_const' (latLQRsw: switchedDeltaLatLQR, frac): y = value */
+	const double guidance_latLQRsw_const_y = 0.0;
+	/* Constant 'guidance/latLQRsw_const_2': y = value */
+	const double guidance_latLQRsw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/latLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_latLQRsw_gt_y = (guidance_fsasOn_y > guidance_latLQRsw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/latLQRsw': y = criteria ? u1 : u3 */
+	const double guidance_latLQRsw_y = (guidance_latLQRsw_gt_y != 0.0
+	    ? guidance_latLQR_y : guidance_latLQRsw_const_y);
+	/* Constant 'guidance/dirLQRsw_const' (dirLQRsw: switchedDeltaDirLQR, frac): y = value */
+	const double guidance_dirLQRsw_const_y = 0.0;
+	/* Constant 'guidance/dirLQRsw_const_2': y = value */
+	const double guidance_dirLQRsw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/dirLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_dirLQRsw_gt_y = (guidance_fsasOn_y > guidance_dirLQRsw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/dirLQRsw': y = criteria ? u1 : u3 */
+	const double guidance_dirLQRsw_y = (guidance_dirLQRsw_gt_y != 0.0
+	    ? guidance_dirLQR_y : guidance_dirLQRsw_const_y);
+	/* Constant 'guidance/longStkSw_const' (longStkSw: switchedPilotControl_long, frac): y = value */
+	const double guidance_longStkSw_const_y = 0.0;
+	/* Constant 'guidance/longStkSw_const_2': y = value */
+	const double guidance_longStkSw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/longStkSw_lt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_longStkSw_lt_y = (ap_on_y < guidance_longStkSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/longStkSw': y = criteria ? u1 : u3 */
+	const double guidance_longStkSw_y = (guidance_longStkSw_lt_y != 0.0
+	    ? guidance_longStk_limited_y : guidance_longStkSw_const_y);
+	/* Constant 'guidance/throttleSw_const' (throttleSw: switchedPilotControl_throttle, frac): y = value */
+	const double guidance_throttleSw_const_y = 0.0;
+	/* Constant 'guidance/throttleSw_const_2': y = value */
+	const double guidance_throttleSw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/throttleSw_lt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_throttleSw_lt_y = (ap_on_y < guidance_throttleSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/throttleSw': y = criteria ? u1 : u3 */
+	const double guidance_throttleSw_y = (guidance_throttleSw_lt_y != 0.0
+	    ? guidance_throttle_limited_y : guidance_throttleSw_const_y);
+	/* Constant 'guidance/latStkSw_const' (latStkSw: switchedPilotControl_lat, frac): y = value */
+	const double guidance_latStkSw_const_y = 0.0;
+	/* Constant 'guidance/latStkSw_const_2': y = value */
+	const double guidance_latStkSw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/latStkSw_lt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_latStkSw_lt_y = (ap_on_y < guidance_latStkSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/latStkSw': y = criteria ? u1 : u3 */
+	const double guidance_latStkSw_y = (guidance_latStkSw_lt_y != 0.0
+	    ? guidance_latStk_limited_y : guidance_latStkSw_const_y);
+	/* Constant 'guidance/pedalSw_const' (pedalSw: switchedPilotControl_yaw, frac): y = value */
+	const double guidance_pedalSw_const_y = 0.0;
+	/* Constant 'guidance/pedalSw_const_2': y = value */
+	const double guidance_pedalSw_const_2_y = 0.5;
+	/* RelationalOperator 'guidance/pedalSw_lt': y = u1 operator u2 ? 1 : 0 */
+	const double guidance_pedalSw_lt_y = (ap_on_y < guidance_pedalSw_const_2_y
+	    ? 1.0 : 0.0);
+	/* Switch 'guidance/pedalSw': y = criteria ? u1 : u3 */
+	const double guidance_pedalSw_y = (guidance_pedalSw_lt_y != 0.0
+	    ? guidance_pedal_limited_y : guidance_pedalSw_const_y);
+	/* Mux 'guidance/totLongStk_value_in': y = [u1; u2; ...] */
+	const double guidance_totLongStk_value_in_y[3] = {
+		long_stk_trim_y,
+		guidance_longStkSw_y,
+		guidance_longLQRsw_y
+	};
+	/* Fcn 'guidance/totLongStk_value' (totLongStk: totalLongCmd, frac): y = expr */
+	const double guidance_totLongStk_value_y = ((guidance_totLongStk_value_in_y[0] + guidance_totLongStk_value_in_y[1])
+	    + guidance_totLongStk_value_in_y[2]);
+	/* Mux 'guidance/totLatStk_value_in': y = [u1; u2; ...] */
+	const double guidance_totLatStk_value_in_y[2] = {
+		guidance_latStkSw_y,
+		guidance_latLQRsw_y
+	};
+	/* Fcn 'guidance/totLatStk_value' (totLatStk: totalLatCmd, frac): y = expr */
+	const double guidance_totLatStk_value_y = (guidance_totLatStk_value_in_y[0]
+	    + guidance_totLatStk_value_in_y[1]);
+	/* Mux 'guidance/totPedal_value_in': y = [u1; u2; ...] */
+	const double guidance_totPedal_value_in_y[2] = {
+		guidance_pedalSw_y,
+		guidance_dirLQRsw_y
+	};
+	/* Fcn 'guidance/totPedal_value' (totPedal: totalDirCmd, frac): y = expr */
+	const double guidance_totPedal_value_y = (guidance_totPedal_value_in_y[0]
+	    + guidance_totPedal_value_in_y[1]);
+	/* Mux 'guidance/totThrottle_value_in': y = [u1; u2; ...] */
+	const double guidance_totThrottle_value_in_y[3] = {
+		throttle_trim_y,
+		guidance_throttleSw_y,
+		guidance_throttleLQRsw_y
+	};
+	/* Fcn 'guidance/totThrottle_value' (totThrottle: totalThrottle, frac): y = expr */
+	const double guidance_totThrottle_value_y = ((guidance_totThrottle_value_in_y[0] + guidance_totThrottle_value_in_y[1])
+	    + guidance_totThrottle_value_in_y[2]);
+	/* Saturation 'guidance/totThrottle': y = min(max(u, lower), upper) */
+	const double guidance_totThrottle_y = fmin(fmax(guidance_totThrottle_value_y, 0.0),
+	    1.0);
+	/* Fcn 'guidance/PWR' (PWR: powerLeverAngle, pct): y = expr */
+	const double guidance_PWR_y = (100.0 * guidance_totThrottle_y);
+	/* Mux 'control_out': y = [u1; u2; ...] */
+	const double control_out_y[4] = {
+		0.0 /* not read */,
+		0.0 /* not read */,
+		0.0 /* not read */,
+		control_PWR_y
+	};
+	/* Mux 'guidance_out': y = [u1; u2; ...] */
+	const double guidance_out_y[4] = {
+		0.0 /* not read */,
+		0.0 /* not read */,
+		0.0 /* not read */,
+		guidance_PWR_y
+	};
+	/* Constant 'use_gnc': y = value */
+	const double use_gnc_y = p->use_gnc_value;
+	/* Switch 'law': y = criteria ? u1 : u3 */
+	const double law_y[4] = {
+		0.0 /* not read */,
+		0.0 /* not read */,
+		0.0 /* not read */,
+		(use_gnc_y >= 0.5 ? guidance_out_y[3] : control_out_y[3])
+	};
+	/* Demux 'surfaces': [y1; y2; ...] = u */
+	const double surfaces_y4 = law_y[3];
+	/* RelationalOperator 'prop/FEX_lt': y = u1 operator u2 ? 1 : 0 */
+	const double prop_FEX_lt_y = (surfaces_y4 < prop_MIL_PWR_y ? 1.0 : 0.0);
+
+	/* Saturation 'aero/vt_limited' (vt: trueAirspeed, ft_s): y = min(max(u, lower), upper) */
+	g[0] = air_y2 - INFINITY;
+	g[1] = air_y2 - 0.1;
+	/* RelationalOperator 'aero/clt_lt': y = u1 operator u2 ? 1 : 0 */
+	g[2] = beta_deg_y - aero_clt_const_y;
+	/* Switch 'aero/clt': y = criteria ? u1 : u3 */
+	g[3] = aero_clt_lt_y;
+	/* RelationalOperator 'aero/cnt_lt': y = u1 operator u2 ? 1 : 0 */
+	g[4] = beta_deg_y - aero_cnt_const_y;
+	/* Switch 'aero/cnt': y = criteria ? u1 : u3 */
+	g[5] = aero_cnt_lt_y;
+	/* Saturation 'control/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
+	g[6] = pilotControl_throttle_y - 1.0;
+	g[7] = pilotControl_throttle_y - 0.0;
+	/* Saturation 'control/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
+	g[8] = pilotControl_long_y - 1.0;
+	g[9] = pilotControl_long_y - (-1.0);
+	/* Saturation 'control/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
+	g[10] = pilotControl_lat_y - 1.0;
+	g[11] = pilotControl_lat_y - (-1.0);
+	/* Saturation 'control/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
+	g[12] = pilotControl_yaw_y - 1.0;
+	g[13] = pilotControl_yaw_y - (-1.0);
+	/* Saturation 'control/deltaThetaCmd': y = min(max(u, lower), upper) */
+	g[14] = control_deltaThetaCmd_value_y - 5.0;
+	g[15] = control_deltaThetaCmd_value_y - (-5.0);
+	/* Saturation 'control/deltaChiCmd': y = min(max(u, lower), upper) */
+	g[16] = control_deltaChiCmd_value_y - 30.0;
+	g[17] = control_deltaChiCmd_value_y - (-30.0);
+	/* RelationalOperator 'control/chiErr_gt': y = u1 operator u2 ? 1 : 0 */
+	g[18] = control_chiErrUnwrapped_y - control_chiErr_const_y;
+	/* Switch 'control/chiErr_piece1': y = criteria ? u1 : u3 */
+	g[19] = control_chiErr_gt_y;
+	/* RelationalOperator 'control/chiErr_gt_2': y = u1 operator u2 ? 1 : 0 */
+	g[20] = control_chiErr_fcn_3_y - control_chiErr_const_2_y;
+	/* Switch 'control/chiErr': y = criteria ? u1 : u3 */
+	g[21] = control_chiErr_gt_2_y;
+	/* Saturation 'control/phiCmd': y = min(max(u, lower), upper) */
+	g[22] = control_phiCmd_value_y - 30.0;
+	g[23] = control_phiCmd_value_y - (-30.0);
+	/* RelationalOperator 'control/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[24] = ap_on_y - control_keasCmdSw_const_y;
+	/* Switch 'control/keasCmdSw': y = criteria ? u1 : u3 */
+	g[25] = control_keasCmdSw_gt_y;
+	/* RelationalOperator 'control/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[26] = ap_on_y - control_thetaCmdSw_const_y;
+	/* Switch 'control/thetaCmdSw': y = criteria ? u1 : u3 */
+	g[27] = control_thetaCmdSw_gt_y;
+	/* RelationalOperator 'control/phiCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[28] = ap_on_y - control_phiCmdSw_const_2_y;
+	/* Switch 'control/phiCmdSw': y = criteria ? u1 : u3 */
+	g[29] = control_phiCmdSw_gt_y;
+	/* RelationalOperator 'control/longLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[30] = control_fsasOn_y - control_longLQRsw_const_2_y;
+	/* Switch 'control/longLQRsw': y = criteria ? u1 : u3 */
+	g[31] = control_longLQRsw_gt_y;
+	/* RelationalOperator 'control/throttleLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[32] = control_fsasOn_y - control_throttleLQRsw_const_2_y;
+	/* Switch 'control/throttleLQRsw': y = criteria ? u1 : u3 */
+	g[33] = control_throttleLQRsw_gt_y;
+	/* RelationalOperator 'control/latLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[34] = control_fsasOn_y - control_latLQRsw_const_2_y;
+	/* Switch 'control/latLQRsw': y = criteria ? u1 : u3 */
+	g[35] = control_latLQRsw_gt_y;
+	/* RelationalOperator 'control/dirLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[36] = control_fsasOn_y - control_dirLQRsw_const_2_y;
+	/* Switch 'control/dirLQRsw': y = criteria ? u1 : u3 */
+	g[37] = control_dirLQRsw_gt_y;
+	/* RelationalOperator 'control/longStkSw_lt': y = u1 operator u2 ? 1 : 0 */
+	g[38] = ap_on_y - control_longStkSw_const_2_y;
+	/* Switch 'control/longStkSw': y = criteria ? u1 : u3 */
+	g[39] = control_longStkSw_lt_y;
+	/* RelationalOperator 'control/throttleSw_lt': y = u1 operator u2 ? 1 : 0 */
+	g[40] = ap_on_y - control_throttleSw_const_2_y;
+	/* Switch 'control/throttleSw': y = criteria ? u1 : u3 */
+	g[41] = control_throttleSw_lt_y;
+	/* RelationalOperator 'control/latStkSw_lt': y = u1 operator u2 ? 1 : 0 */
+	g[42] = ap_on_y - control_latStkSw_const_2_y;
+	/* Switch 'control/latStkSw': y = criteria ? u1 : u3 */
+	g[43] = control_latStkSw_lt_y;
+	/* RelationalOperator 'control/pedalSw_lt': y = u1 operator u2 ? 1 : 0 */
+	g[44] = ap_on_y - control_pedalSw_const_2_y;
+	/* Switch 'control/pedalSw': y = criteria ? u1 : u3 */
+	g[45] = control_pedalSw_lt_y;
+	/* Saturation 'control/totLongStk': y = min(max(u, lower), upper) */
+	g[46] = control_totLongStk_value_y - 1.0;
+	g[47] = control_totLongStk_value_y - (-1.0);
+	/* Saturation 'control/totLatStk': y = min(max(u, lower), upper) */
+	g[48] = control_totLatStk_value_y - 1.0;
+	g[49] = control_totLatStk_value_y - (-1.0);
+	/* Saturation 'control/totPedal': y = min(max(u, lower), upper) */
+	g[50] = control_totPedal_value_y - 1.0;
+	g[51] = control_totPedal_value_y - (-1.0);
+	/* Saturation 'control/totThrottle': y = min(max(u, lower), upper) */
+	g[52] = control_totThrottle_value_y - 1.0;
+	g[53] = control_totThrottle_value_y - 0.0;
+	/* Saturation 'guidance/throttle_limited' (throttle: pilotControl_throttle, frac): y = min(max(u, lower), upper) */
+	g[54] = pilotControl_throttle_y - 1.0;
+	g[55] = pilotControl_throttle_y - 0.0;
+	/* Saturation 'guidance/longStk_limited' (longStk: pilotControl_long, frac): y = min(max(u, lower), upper) */
+	g[56] = pilotControl_long_y - 1.0;
+	g[57] = pilotControl_long_y - (-1.0);
+	/* Saturation 'guidance/latStk_limited' (latStk: pilotControl_lat, frac): y = min(max(u, lower), upper) */
+	g[58] = pilotControl_lat_y - 1.0;
+	g[59] = pilotControl_lat_y - (-1.0);
+	/* Saturation 'guidance/pedal_limited' (pedal: pilotControl_yaw, frac): y = min(max(u, lower), upper) */
+	g[60] = pilotControl_yaw_y - 1.0;
+	g[61] = pilotControl_yaw_y - (-1.0);
+	/* Saturation 'guidance/deltaThetaCmd': y = min(max(u, lower), upper) */
+	g[62] = guidance_deltaThetaCmd_value_y - 5.0;
+	g[63] = guidance_deltaThetaCmd_value_y - (-5.0);
+	/* RelationalOperator 'guidance/degEFromTgt_gt': y = u1 operator u2 ? 1 : 0 */
+	g[64] = longitude_in_deg_y - guidance_degEFromTgt_const_y;
+	/* Switch 'guidance/degEFromTgt': y = criteria ? u1 : u3 */
+	g[65] = guidance_degEFromTgt_gt_y;
+	/* RelationalOperator 'guidance/latOffset_gt': y = u1 operator u2 ? 1 : 0 */
+	g[66] = circle_pole_y - guidance_latOffset_const_y;
+	/* Switch 'guidance/latOffset': y = criteria ? u1 : u3 */
+	g[67] = guidance_latOffset_gt_y;
+	/* RelationalOperator 'guidance/baseChiCmd_gt': y = u1 operator u2 ? 1 : 0 */
+	g[68] = circle_pole_y - guidance_baseChiCmd_const_y;
+	/* Switch 'guidance/baseChiCmd': y = criteria ? u1 : u3 */
+	g[69] = guidance_baseChiCmd_gt_y;
+	/* Saturation 'guidance/deltaChiCmd': y = min(max(u, lower), upper) */
+	g[70] = guidance_deltaChiCmd_value_y - 30.0;
+	g[71] = guidance_deltaChiCmd_value_y - (-30.0);
+	/* RelationalOperator 'guidance/chiErr_gt': y = u1 operator u2 ? 1 : 0 */
+	g[72] = guidance_chiErrUnwrapped_y - guidance_chiErr_const_y;
+	/* Switch 'guidance/chiErr_piece1': y = criteria ? u1 : u3 */
+	g[73] = guidance_chiErr_gt_y;
+	/* RelationalOperator 'guidance/chiErr_gt_2': y = u1 operator u2 ? 1 : 0 */
+	g[74] = guidance_chiErr_fcn_3_y - guidance_chiErr_const_2_y;
+	/* Switch 'guidance/chiErr': y = criteria ? u1 : u3 */
+	g[75] = guidance_chiErr_gt_2_y;
+	/* Saturation 'guidance/phiCmd': y = min(max(u, lower), upper) */
+	g[76] = guidance_phiCmd_value_y - 30.0;
+	g[77] = guidance_phiCmd_value_y - (-30.0);
+	/* RelationalOperator 'guidance/keasCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[78] = ap_on_y - guidance_keasCmdSw_const_y;
+	/* Switch 'guidance/keasCmdSw': y = criteria ? u1 : u3 */
+	g[79] = guidance_keasCmdSw_gt_y;
+	/* RelationalOperator 'guidance/thetaCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[80] = ap_on_y - guidance_thetaCmdSw_const_y;
+	/* Switch 'guidance/thetaCmdSw': y = criteria ? u1 : u3 */
+	g[81] = guidance_thetaCmdSw_gt_y;
+	/* RelationalOperator 'guidance/phiCmdSw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[82] = ap_on_y - guidance_phiCmdSw_const_2_y;
+	/* Switch 'guidance/phiCmdSw': y = criteria ? u1 : u3 */
+	g[83] = guidance_phiCmdSw_gt_y;
+	/* RelationalOperator 'guidance/longLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[84] = guidance_fsasOn_y - guidance_longLQRsw_const_2_y;
+	/* Switch 'guidance/longLQRsw': y = criteria ? u1 : u3 */
+	g[85] = guidance_longLQRsw_gt_y;
+	/* RelationalOperator 'guidance/throttleLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[86] = guidance_fsasOn_y - guidance_throttleLQRsw_const_2_y;
+	/* Switch 'guidance/throttleLQRsw': y = criteria ? u1 : u3 */
+	g[87] = guidance_throttleLQRsw_gt_y;
+	/* RelationalOperator 'guidance/latLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[88] = guidance_fsasOn_y - guidance_latLQRsw_const_2_y;
+	/* Switch 'guidance/latLQRsw': y = criteria ? u1 : u3 */
+	g[89] = guidance_latLQRsw_gt_y;
+	/* RelationalOperator 'guidance/dirLQRsw_gt': y = u1 operator u2 ? 1 : 0 */
+	g[90] = guidance_fsasOn_y - guidance_dirLQRsw_const_2_y;
+	/* Switch 'guidance/dirLQRsw': y = criteria ? u1 : u3 */
+	g[91] = guidance_dirLQRsw_gt_y;
+	/* RelationalOperator 'guidance/longStkSw_lt': y = u1 operator u2 ? 1 : 0 */
+	g[92] = ap_on_y - guidance_longStkSw_const_2_y;
+	/* Switch 'guidance/longStkSw': y = criteria ? u1 : u3 */
+	g[93] = guidance_longStkSw_lt_y;
+	/* RelationalOperator 'guidance/throttleSw_lt': y = u1 operator u2 ? 1 : 0 */
+	g[94] = ap_on_y - guidance_throttleSw_const_2_y;
+	/* Switch 'guidance/throttleSw': y = criteria ? u1 : u3 */
+	g[95] = guidance_throttleSw_lt_y;
+	/* RelationalOperator 'guidance/latStkSw_lt': y = u1 operator u2 ? 1 : 0 */
+	g[96] = ap_on_y - guidance_latStkSw_const_2_y;
+	/* Switch 'guidance/latStkSw': y = criteria ? u1 : u3 */
+	g[97] = guidance_latStkSw_lt_y;
+	/* RelationalOperator 'guidance/pedalSw_lt': y = u1 operator u2 ? 1 : 0 */
+	g[98] = ap_on_y - guidance_pedalSw_const_2_y;
+	/* Switch 'guidance/pedalSw': y = criteria ? u1 : u3 */
+	g[99] = guidance_pedalSw_lt_y;
+	/* Saturation 'guidance/totLongStk': y = min(max(u, lower), upper) */
+	g[100] = guidance_totLongStk_value_y - 1.0;
+	g[101] = guidance_totLongStk_value_y - (-1.0);
+	/* Saturation 'guidance/totLatStk': y = min(max(u, lower), upper) */
+	g[102] = guidance_totLatStk_value_y - 1.0;
+	g[103] = guidance_totLatStk_value_y - (-1.0);
+	/* Saturation 'guidance/totPedal': y = min(max(u, lower), upper) */
+	g[104] = guidance_totPedal_value_y - 1.0;
+	g[105] = guidance_totPedal_value_y - (-1.0);
+	/* Saturation 'guidance/totThrottle': y = min(max(u, lower), upper) */
+	g[106] = guidance_totThrottle_value_y - 1.0;
+	g[107] = guidance_totThrottle_value_y - 0.0;
+	/* Switch 'law': y = criteria ? u1 : u3 */
+	g[108] = use_gnc_y - 0.5;
+	g[109] = use_gnc_y - 0.5;
+	g[110] = use_gnc_y - 0.5;
+	g[111] = use_gnc_y - 0.5;
+	/* RelationalOperator 'prop/FEX_lt': y = u1 operator u2 ? 1 : 0 */
+	g[112] = surfaces_y4 - prop_MIL_PWR_y;
+	/* Switch 'prop/FEX': y = criteria ? u1 : u3 */
+	g[113] = prop_FEX_lt_y;
+}
+
 static const brt_Field f16_input_fields[] = {
 	{"pilotControl_throttle", "pilotControl_throttle", offsetof(f16_Inputs, pilotControl_throttle), offsetof(f16_Inputs, pilotControl_throttle_rate), 1},
 	{"pilotControl_long", "pilotControl_long", offsetof(f16_Inputs, pilotControl_long), offsetof(f16_Inputs, pilotControl_long_rate), 1},
@@ -4219,6 +5441,10 @@ static void project_(void *x, const void *p)
     { f16_project((f16_States *)x, (const f16_Params *)p); }
 static int events_(const void *p, double *times, int cap)
     { return f16_events((const f16_Params *)p, times, cap); }
+static void zcross_(double t, const void *x, const void *u,
+    const void *p, double *g)
+    { f16_zcross(t, (const f16_States *)x, (const f16_Inputs *)u,
+    (const f16_Params *)p, g); }
 
 const brt_Model f16_model = {
 	"f16",
@@ -4248,4 +5474,5 @@ const brt_Model f16_model = {
 	NULL,
 	1,
 	0,
+	114, zcross_, NULL,
 };

@@ -119,6 +119,8 @@ BLOCKC_HOSTDEV void f16_step(brt_Method method, double t, double h,
     f16_States *x, const f16_Inputs *u, const f16_Params *p);
 BLOCKC_HOSTDEV void f16_project(f16_States *x, const f16_Params *p);
 BLOCKC_HOSTDEV int f16_events(const f16_Params *p, double *times, int cap);
+BLOCKC_HOSTDEV void f16_zcross(double t, const f16_States *x,
+    const f16_Inputs *u, const f16_Params *p, double *g);
 
 extern const brt_Model f16_model;
 
