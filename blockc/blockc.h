@@ -346,6 +346,12 @@ typedef enum {
 	BK_NKINDS
 } BlockKind;
 
+/* An EnablePort or an ActionPort: the port of a subsystem that runs
+ * while its control input is > 0 (an action subsystem's is an If or
+ * SwitchCase output, 1 or 0), its states and outputs held or reset
+ * while it does not; the emitters treat the two alike. */
+#define BK_ENABLING(kind) ((kind) == BK_ENABLEPORT || (kind) == BK_ACTIONPORT)
+
 typedef struct {
 	int block, port;      /* driving block (index into Model.blocks), port 0-based */
 	int width;            /* 0 while unknown */
@@ -397,8 +403,9 @@ struct Block {
 	int partition;        /* MPI rank from the diagram, or -1 (unmarked) */
 	double sample[2];     /* the sample attribute: period, offset;
 	                       * period -1: inherited (the default) */
-	int gate;             /* the EnablePort or TriggerPort block of the
-	                       * innermost enabled or triggered subsystem
+	int gate;             /* the EnablePort, ActionPort or TriggerPort
+	                       * block of the innermost enabled, action or
+	                       * triggered subsystem
 	                       * around b, or -1 */
 	Coef *coef;           /* coefficient vectors, block-specific meaning */
 	int ncoef;

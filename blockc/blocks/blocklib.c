@@ -16,6 +16,7 @@
  *   blocks_continuous.c ZeroPole, Derivative, PID, SecondOrderIntegrator
  *   blocks_vector.c    CrossProduct and quaternion operations
  *   blocks_lookup.c    lookup tables and splines
+ *   blocks_action.c    conditional execution: If, SwitchCase, Merge
  *
  * and this file gathers them into block_ops[]->  A kind listed in
  * blocks.def without its bk_ops_<ID> does not link.

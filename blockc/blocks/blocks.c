@@ -1019,7 +1019,7 @@ demux_output(Emit *e, const Block *b, int port, int i)
 	bk_put(e, emit_in(e, b, 0, i));
 }
 
-/* EnablePort and TriggerPort: the control input of the subsystem that
+/* EnablePort (and ActionPort) and TriggerPort: the control input of the subsystem that
  * holds them (its input port after the Inports).  They compute no
  * signal: the emitters turn each into a flag, <block>_on, that the
  * blocks of the subsystem test (emit_gatename).  Memory: for an
@@ -1031,7 +1031,7 @@ static const char *const edges[] = {"rising", "falling", "either", NULL};
 static int
 control_ports(Block *b)
 {
-	if (b->kind == BK_ENABLEPORT ? bk_word(b, "states", holdreset) < 0 ||
+	if (BK_ENABLING(b->kind) ? bk_word(b, "states", holdreset) < 0 ||
 	                               bk_word(b, "outputs", holdreset) < 0
 	                             : bk_word(b, "edge", edges) < 0)
 		return 0;
@@ -1057,7 +1057,7 @@ control_realize(Block *b)
 static void
 control_update(Emit *e, const Block *b)
 {
-	if (b->kind == BK_ENABLEPORT)
+	if (BK_ENABLING(b->kind))
 		buf_printf(e->b, "\t%s = %s ? 1.0 : 0.0;\n", emit_mem(e, b, 0),
 		           emit_gatename(e, b));
 	else
@@ -1226,6 +1226,17 @@ const BlockOps bk_ops_ENABLEPORT = {
 };
 
 const BlockOps bk_ops_TRIGGERPORT = {
+	.ports = control_ports,
+	.widths = outport_widths,
+	.realize = control_realize,
+	.emit_minit = bk_zero_init,
+	.emit_update = control_update,
+	.live = 1,
+};
+
+/* An ActionPort is an EnablePort whose input elaborate.c has checked to
+ * be an If or SwitchCase output (docs/blocks.md, blocks_action.c). */
+const BlockOps bk_ops_ACTIONPORT = {
 	.ports = control_ports,
 	.widths = outport_widths,
 	.realize = control_realize,

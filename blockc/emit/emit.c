@@ -287,7 +287,7 @@ resetgate(const Model *m, const Block *b, const char *what)
 {
 	int g;
 	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
-		if (m->blocks[g].kind == BK_ENABLEPORT &&
+		if (BK_ENABLING(m->blocks[g].kind) &&
 		    bk_enable_resets(&m->blocks[g], what))
 			return &m->blocks[g];
 	return NULL;
@@ -302,7 +302,7 @@ resets_of(const Emit *e, const Block *b)
 	const char *r = NULL;
 	int g;
 	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
-		if (m->blocks[g].kind == BK_ENABLEPORT &&
+		if (BK_ENABLING(m->blocks[g].kind) &&
 		    bk_enable_resets(&m->blocks[g], "states")) {
 			const char *f = rstname(e, &m->blocks[g]);
 			r = r ? xprintf("%s || %s", r, f) : f;
@@ -537,7 +537,7 @@ output_el(Emit *e, const Block *b, int p, int i)
 		 * stopped where the last enabled step left them, and so its
 		 * outputs, which then hold */
 		if (on && e->major && off == held && !emit_held(b) &&
-		    e->m->blocks[b->gate].kind == BK_ENABLEPORT)
+		    BK_ENABLING(e->m->blocks[b->gate].kind))
 			on = xprintf("(%s || %s)", on, gate_was(e, b));
 		if (on)
 			buf_printf(e->b, "%s ? (", on);
@@ -601,7 +601,7 @@ gate_of(Emit *e, const Block *g)
 	/* read what the flag's expression reads, alone: the input and the
 	 * enclosing subsystem's flag at a major time, the memory at the
 	 * stages (an enable) or at the edge (a trigger) */
-	int enable = g->kind == BK_ENABLEPORT;
+	int enable = BK_ENABLING(g->kind);
 	const char *outer = g->gate >= 0 && e->major
 	                    ? xprintf(" && %s", emit_gatename(e, &e->m->blocks[g->gate]))
 	                    : "";
@@ -610,17 +610,17 @@ gate_of(Emit *e, const Block *g)
 	const char *on = gatedef(e, g);
 
 	define(e, g, "int", on);
-	if (!e->major && g->kind == BK_ENABLEPORT)
+	if (!e->major && BK_ENABLING(g->kind))
 		buf_printf(e->b, "%s != 0.0", mem);
 	else if (!e->major)   /* the stages hold a triggered subsystem */
 		buf_puts(e->b, "0");
-	else if (g->kind == BK_ENABLEPORT)
+	else if (BK_ENABLING(g->kind))
 		buf_printf(e->b, "%s > 0.0%s", in, outer);
 	else
 		buf_printf(e->b, "%s%s", bk_edge(bk_trigger_edge(g), in, mem),
 		           outer);
 	define_end(e, g, on);
-	if (e->major && g->kind == BK_ENABLEPORT && bk_enable_resets(g, "states")) {
+	if (e->major && BK_ENABLING(g->kind) && bk_enable_resets(g, "states")) {
 		const char *rst = rstdef(e, g);
 		define(e, g, "int", rst);
 		buf_printf(e->b, "%s && %s", emit_gatename(e, g), emit_mem(e, g, 0));
@@ -714,7 +714,7 @@ emit_blocks_range(Emit *e, const Need *n, int from, int to)
 		if (count++ && !emit_big(m))
 			emit_sep(e);
 		emit_comment_stmt(e, m, k);
-		if (k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT) {
+		if (BK_ENABLING(k->kind) || k->kind == BK_TRIGGERPORT) {
 			Emit plain = *e;
 			plain.subst = 0;
 			gate_of(&plain, k);
@@ -826,7 +826,7 @@ emit_update_some(Emit *e, const unsigned char *mine, unsigned what, int from,
 	for (i = 0; i < m->norder; i++) {
 		const Block *g = &m->blocks[m->order[i]];
 		Buf t = {0};
-		if (g->kind != BK_ENABLEPORT || !bk_enable_resets(g, "states") ||
+		if (!BK_ENABLING(g->kind) || !bk_enable_resets(g, "states") ||
 		    (mine && !mine[g->index]) || !(what & UPD_RESETS))
 			continue;
 		for (j = 0; j < m->nblocks; j++) {
@@ -858,7 +858,7 @@ emit_update_some(Emit *e, const unsigned char *mine, unsigned what, int from,
 			Buf u = {0};
 			if ((r < 0 ? k->rate >= 0 : k->rate != r) || !(what & UPD_STORES) ||
 			    (!k->nd && !emit_stored(k)) || (mine && !mine[k->index]) ||
-			    k->kind == BK_ENABLEPORT || k->kind == BK_TRIGGERPORT)
+			    BK_ENABLING(k->kind) || k->kind == BK_TRIGGERPORT)
 				continue;   /* the control ports come last */
 			emit_comment_at(&g, m, k);
 			for (p = 0; emit_stored(k) && p < k->nout; p++)
@@ -875,7 +875,7 @@ emit_update_some(Emit *e, const unsigned char *mine, unsigned what, int from,
 				 * gives while disabled, 0 for outputs that reset */
 				const char *on = emit_gatename(e, &m->blocks[k->gate]);
 				if (!emit_held(k) && !resetgate(m, k, "outputs") && !k->nd &&
-				    m->blocks[k->gate].kind == BK_ENABLEPORT)
+				    BK_ENABLING(m->blocks[k->gate].kind))
 					on = xprintf("%s || %s", on, gate_was(e, k));
 				buf_printf(&g, "\tif (%s) {\n", on);
 				indent(&g, u.s);
@@ -906,7 +906,7 @@ emit_update_some(Emit *e, const unsigned char *mine, unsigned what, int from,
 	/* last, the control ports: what ran above read what they held */
 	for (i = 0; i < m->norder; i++) {
 		const Block *k = &m->blocks[m->order[i]];
-		if ((k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT) ||
+		if ((!BK_ENABLING(k->kind) && k->kind != BK_TRIGGERPORT) ||
 		    (mine && !mine[k->index]) || !(what & UPD_CONTROL))
 			continue;
 		emit_comment_at(out, m, k);

@@ -361,7 +361,7 @@ update_spill(const Model *m)
 	for (i = 0; i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
 		int mem = k->nd > 0 || emit_stored(k), j;
-		if (n.block[i] && (mem || k->kind == BK_ENABLEPORT ||
+		if (n.block[i] && (mem || BK_ENABLING(k->kind) ||
 		                   k->kind == BK_TRIGGERPORT))
 			spill[i] = 1;
 		for (j = 0; j < k->nin; j++) {
@@ -455,7 +455,7 @@ update_c(Buf *o, const Model *m, const Emit *e, Files *f,
 		for (; start < m->norder && taken < part_budget(m); start++) {
 			const Block *k = &m->blocks[m->order[start]];
 			taken += (k->nd > 0 || emit_stored(k)) &&
-			         k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT;
+			         !BK_ENABLING(k->kind) && k->kind != BK_TRIGGERPORT;
 		}
 		if (start == m->norder) {
 			what |= UPD_CONTROL | UPD_TICK;
@@ -593,10 +593,10 @@ emit_signals_fields(Buf *o, const Model *m, const unsigned char *spill,
 		if (!spill || !spill[i] || done[i])
 			continue;
 		done[i] = 1;
-		if (b->kind == BK_ENABLEPORT || b->kind == BK_TRIGGERPORT) {
+		if (BK_ENABLING(b->kind) || b->kind == BK_TRIGGERPORT) {
 			buf_printf(o, "\tint %s_on; /* %s '%s' */\n", b->cname,
 			           block_type(b->kind), b->path);
-			if (b->kind == BK_ENABLEPORT && bk_enable_resets(b, "states"))
+			if (BK_ENABLING(b->kind) && bk_enable_resets(b, "states"))
 				buf_printf(o, "\tint %s_rst;\n", b->cname);
 			continue;
 		}

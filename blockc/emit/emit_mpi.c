@@ -226,7 +226,7 @@ plan(const Model *m, const Partition *pt, int kind, int r, int derivs)
 	for (i = 0; kind == EV_UPDATE && i < m->nblocks; i++) {
 		const Block *k = &m->blocks[i];
 		int mem = k->nd > 0 || emit_stored(k);
-		if (has[i] && (mem || k->kind == BK_ENABLEPORT ||
+		if (has[i] && (mem || BK_ENABLING(k->kind) ||
 		               k->kind == BK_TRIGGERPORT))
 			pl.spill[i] = 1;
 		for (j = 0; mem && pt->owner[i] == r && j < k->nin; j++)
@@ -394,7 +394,7 @@ memory_parts(Buf *o, Files *f, Emit *t, const Model *m, const Emit *e,
 		for (; start < m->norder && taken < part_budget(m); start++) {
 			const Block *k = &m->blocks[m->order[start]];
 			taken += mine[k->index] && (k->nd > 0 || emit_stored(k)) &&
-			         k->kind != BK_ENABLEPORT && k->kind != BK_TRIGGERPORT;
+			         !BK_ENABLING(k->kind) && k->kind != BK_TRIGGERPORT;
 		}
 		if (start == m->norder) {
 			what |= UPD_CONTROL | UPD_TICK;

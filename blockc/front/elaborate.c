@@ -387,14 +387,23 @@ flatten(Elab *E, const System *s, const char *prefix, int root, int part,
 	return si;
 }
 
-/* The flat block of subsystem si's EnablePort or TriggerPort, or -1. */
+/* 1 if a block of kind k counts as a port of kind `kind`: an
+ * ActionPort is the EnablePort of an action subsystem. */
+static int
+portkind(BlockKind k, BlockKind kind)
+{
+	return kind == BK_ENABLEPORT ? BK_ENABLING(k) : k == kind;
+}
+
+/* The flat block of subsystem si's EnablePort (or ActionPort) or
+ * TriggerPort, or -1. */
 static int
 control(Elab *E, const SysInfo *si, BlockKind kind)
 {
 	int i;
 	for (i = 0; i < si->sys->nblocks; i++) {
 		int f = si->flat[i];
-		if (f >= 0 && E->m->blocks[f].kind == kind)
+		if (f >= 0 && portkind(E->m->blocks[f].kind, kind))
 			return f;
 	}
 	return -1;
@@ -405,7 +414,7 @@ countports(Elab *E, const SysInfo *si, BlockKind kind)
 {
 	int i, n = 0;
 	for (i = 0; i < si->sys->nblocks; i++)
-		n += si->flat[i] >= 0 && E->m->blocks[si->flat[i]].kind == kind;
+		n += si->flat[i] >= 0 && portkind(E->m->blocks[si->flat[i]].kind, kind);
 	if (kind == BK_INPORT)
 		n += (control(E, si, BK_ENABLEPORT) >= 0) +
 		     (control(E, si, BK_TRIGGERPORT) >= 0);
@@ -447,8 +456,9 @@ gates(Elab *E, const SysInfo *si, int outer)
 
 	if (en >= 0 && tr >= 0) {
 		diag_error(E->m->blocks[tr].loc, "subsystem '%s' has both an "
-		           "EnablePort and a TriggerPort; nest one subsystem in "
-		           "the other instead", si->sys->name);
+		           "%s and a TriggerPort; nest one subsystem in "
+		           "the other instead", si->sys->name,
+		           block_type(E->m->blocks[en].kind));
 		return;
 	}
 	if (en >= 0 || tr >= 0) {
@@ -604,11 +614,12 @@ unvirtualize(Model *m)
 				diag_error(b->loc, "input port %d of subsystem '%.*s' is "
 				           "not connected", b->port,
 				           (int)(strrchr(b->path, '/') - b->path), b->path);
-			else if ((b->kind == BK_ENABLEPORT ||
+			else if ((BK_ENABLING(b->kind) ||
 			          b->kind == BK_TRIGGERPORT) && strrchr(b->path, '/'))
 				diag_error(b->loc, "the %s input of subsystem '%.*s' (%s "
 				           "'%s') is not connected",
-				           b->kind == BK_ENABLEPORT ? "enable" : "trigger",
+				           b->kind == BK_ENABLEPORT ? "enable" :
+				           b->kind == BK_ACTIONPORT ? "action" : "trigger",
 				           (int)(strrchr(b->path, '/') - b->path), b->path,
 				           block_type(b->kind), b->path);
 			else
@@ -633,6 +644,92 @@ unvirtualize(Model *m)
 				b->in[j].block = v->in[0].block;
 			}
 		}
+	}
+}
+
+/* 1 if b is an If or SwitchCase, whose outputs are action signals. */
+static int
+is_action_source(const Block *b)
+{
+	return b->kind == BK_IF || b->kind == BK_SWITCHCASE;
+}
+
+/* The ActionPort of the innermost action subsystem around b, or -1. */
+static int
+action_of(const Model *m, const Block *b)
+{
+	int g;
+	for (g = b->gate; g >= 0; g = m->blocks[g].gate)
+		if (m->blocks[g].kind == BK_ACTIONPORT)
+			return g;
+	return -1;
+}
+
+/* Checks the wiring of conditional execution, once every input names
+ * its real driver: an action signal (an If or SwitchCase output) drives
+ * ActionPorts and nothing else, and an ActionPort is driven by one.
+ * Each input of a Merge must come from inside an action subsystem:
+ * blockc evaluates every block at every step, so the Merge chooses by
+ * the action signals, which this appends to its inputs, input N + k
+ * the action signal of input k's subsystem (blocks_action.c). */
+static void
+actions(Model *m)
+{
+	int i, j, nerr = diag_nerr;
+
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		if (b->kind == BK_NKINDS || b->virt)
+			continue;
+		for (j = 0; j < b->nin; j++) {
+			const Block *src = &m->blocks[b->in[j].block];
+			if (b->kind == BK_ACTIONPORT && !is_action_source(src)) {
+				diag_error(b->in[j].loc, "the action input of subsystem "
+				           "'%.*s' (ActionPort '%s') is driven by %s '%s'; "
+				           "an action subsystem runs on an If or "
+				           "SwitchCase output",
+				           (int)(strrchr(b->path, '/') - b->path), b->path,
+				           b->path, block_type(src->kind), src->path);
+				diag_note(src->loc, "'%s' is here", src->path);
+			} else if (b->kind != BK_ACTIONPORT && is_action_source(src)) {
+				diag_error(b->in[j].loc, "output %d of %s '%s' is an action "
+				           "signal: it can only drive the action input of an "
+				           "action subsystem (one with an ActionPort), not "
+				           "input %d of %s '%s'", b->in[j].port + 1,
+				           block_type(src->kind), src->path, j + 1,
+				           block_type(b->kind), b->path);
+				diag_note(src->loc, "'%s' is here", src->path);
+			}
+		}
+	}
+	if (diag_nerr != nerr)
+		return;
+	for (i = 0; i < m->nblocks; i++) {
+		Block *b = &m->blocks[i];
+		int n = b->nin;
+		Input *in;
+		if (b->kind != BK_MERGE)
+			continue;
+		in = xalloc((size_t)(2 * n) * sizeof *in);
+		memcpy(in, b->in, (size_t)n * sizeof *in);
+		for (j = 0; j < n; j++) {
+			const Block *src = &m->blocks[b->in[j].block];
+			int a = action_of(m, src);
+			if (a < 0) {
+				diag_error(b->in[j].loc, "input %d of Merge '%s' comes from "
+				           "%s '%s', not from an action subsystem; blockc "
+				           "runs every block at every step, so a Merge "
+				           "chooses among the outputs of action subsystems "
+				           "by which one ran", j + 1, b->path,
+				           block_type(src->kind), src->path);
+				continue;
+			}
+			in[n + j] = m->blocks[a].in[0];
+			in[n + j].loc = b->in[j].loc;
+		}
+		b->in = in;
+		b->nin = 2 * n;
+		b->ft = xalloc((size_t)b->nin + 1);
 	}
 }
 
@@ -1035,12 +1132,14 @@ elab_model(const Diagram *d)
 	numberall(&E, root);
 	for (i = 0; i < d->root.nblocks; i++)
 		if (root->flat[i] >= 0 &&
-		    (m->blocks[root->flat[i]].kind == BK_ENABLEPORT ||
+		    (BK_ENABLING(m->blocks[root->flat[i]].kind) ||
 		     m->blocks[root->flat[i]].kind == BK_TRIGGERPORT))
 			diag_error(m->blocks[root->flat[i]].loc, "%s '%s' belongs in "
-			           "a subsystem: it makes the subsystem enabled or "
-			           "triggered", block_type(m->blocks[root->flat[i]].kind),
-			           m->blocks[root->flat[i]].path);
+			           "a subsystem: it makes the subsystem %s",
+			           block_type(m->blocks[root->flat[i]].kind),
+			           m->blocks[root->flat[i]].path,
+			           m->blocks[root->flat[i]].kind == BK_ACTIONPORT
+			           ? "an action subsystem" : "enabled or triggered");
 	if (diag_nerr == nerr)
 		for (i = 0; i < d->root.nblocks; i++)
 			if (root->sub[i])
@@ -1051,6 +1150,9 @@ elab_model(const Diagram *d)
 	if (diag_nerr != nerr)
 		return NULL;
 	unvirtualize(m);
+	if (diag_nerr != nerr)
+		return NULL;
+	actions(m);
 	if (diag_nerr != nerr)
 		return NULL;
 	split_late(&E);

@@ -104,7 +104,7 @@ need_of(const Model *m, int forderivs, const int *groupof, int group)
 		const Block *b = &m->blocks[work[--nw]];
 		/* at the stages a held block reads its memory, not its inputs,
 		 * and an EnablePort what the last major step decided */
-		if (forderivs == 1 && (emit_held(b) || b->kind == BK_ENABLEPORT))
+		if (forderivs == 1 && (emit_held(b) || BK_ENABLING(b->kind)))
 			continue;
 		needinputs(&n, work, &nw, b, 0);
 	}

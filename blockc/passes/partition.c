@@ -364,7 +364,7 @@ static int
 reads(const Block *k, int kind, int j)
 {
 	return k->ft[j] && !(kind == EV_DERIVS &&
-	                     (emit_held(k) || k->kind == BK_ENABLEPORT));
+	                     (emit_held(k) || BK_ENABLING(k->kind)));
 }
 
 /* phase[] for the blocks of one kind of evaluation, in execution order. */

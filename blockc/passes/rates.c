@@ -152,7 +152,7 @@ rates_model(Model *m)
 			rate[i] = RATE_CONT;
 		if (rate[i] == -1)
 			rate[i] = RATE_CONT;   /* reported */
-		if (b->kind == BK_ENABLEPORT || b->kind == BK_TRIGGERPORT)
+		if (BK_ENABLING(b->kind) || b->kind == BK_TRIGGERPORT)
 			rate[i] = RATE_CONT;   /* decides at every major step */
 		else if (b->kind != BK_NKINDS && !b->virt && emit_triggered(m, b)) {
 			/* a triggered subsystem runs at its trigger, nothing else */

@@ -1,0 +1,19 @@
+# The blocks of blockc/blocks/blocks_action.c (If, SwitchCase, Merge) and
+# the ActionPort: action.xml's golden trace against reference.py (the
+# semantics of docs/blocks.md in NumPy, step by step), and the other
+# backends against the single process, bit for bit.
+#
+# rtol 1e-12 of each column's largest value, atol 0: the choices, gains,
+# constants and the resetting integrator of 1 are exact binary
+# fractions; the integrator of the sine sums the same rk4 stages as
+# reference.py in another order (measured: 4.4e-16, the sine's last bit).
+set(_golden ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh)
+blockc_add_model(NAME action DIAGRAM action.xml)
+add_test(NAME blocks_action
+  COMMAND sh ${_golden} $<TARGET_FILE:action> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/action.csv 1e-12 0)
+# The batch target over a sweep of k (the If's gain subsystem), every
+# instance equal to the single process with that value; with nvcc the
+# CUDA program of the same sweep; and the 2 MPI ranks blockc chooses
+# (block_backends, ../CMakeLists.txt).
+block_backends(action "k=-1:3:5" "k=%s")
