@@ -464,6 +464,14 @@ gates(Elab *E, const SysInfo *si, int outer)
 	if (en >= 0 || tr >= 0) {
 		own = en >= 0 ? en : tr;
 		E->m->blocks[own].gate = outer;
+		for (i = 0; en >= 0 && i < si->sys->nblocks; i++)
+			if (si->flat[i] >= 0 && BK_ENABLING(E->m->blocks[si->flat[i]].kind) &&
+			    E->m->blocks[si->flat[i]].kind != E->m->blocks[en].kind) {
+				diag_error(E->m->blocks[si->flat[i]].loc, "subsystem '%s' has "
+				           "both an EnablePort and an ActionPort; nest one "
+				           "subsystem in the other instead", si->sys->name);
+				return;
+			}
 		if (countports(E, si, en >= 0 ? BK_ENABLEPORT : BK_TRIGGERPORT) > 1)
 			diag_error(E->m->blocks[own].loc, "subsystem '%s' has more "
 			           "than one %s", si->sys->name,
