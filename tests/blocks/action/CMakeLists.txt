@@ -17,3 +17,14 @@ add_test(NAME blocks_action
 # CUDA program of the same sweep; and the 2 MPI ranks blockc chooses
 # (block_backends, ../CMakeLists.txt).
 block_backends(action "k=-1:3:5" "k=%s")
+
+# action_nested.xml: action subsystems inside one (a SwitchCase over three
+# constants, merged, 2-wide), a UnitDelay in an action subsystem, an If
+# with else="no" so that the outer Merge holds.  action_nested_reference.py
+# (NumPy, step by step); every value is an exact binary fraction, and
+# the trace equals the reference to the bit (atol and rtol 0).
+blockc_add_model(NAME action_nested DIAGRAM action_nested.xml)
+add_test(NAME blocks_action_nested
+  COMMAND sh ${_golden} $<TARGET_FILE:action_nested> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/action_nested.csv 0 0)
+block_backends(action_nested "g=-1:1:3" "g=%s")
