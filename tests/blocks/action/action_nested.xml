@@ -5,16 +5,18 @@
   subsystem that holds a UnitDelay and a SwitchCase over three inner
   action subsystems merged inside it (2-wide), and one that muxes the
   clock; the outer Merge (ic [-1 -2]) holds where neither runs.  The
-  reference, action_nested.csv, comes from
-  action_nested_reference.py.
+  partition attributes put the If and b on rank 1, a and the Merge on
+  rank 0, so that action signals cross between MPI ranks.  The
+  reference, action_nested.csv, comes from action_nested_reference.py.
 -->
 <diagram name="action_nested">
   <solver method="rk4" step="0.125" stop="4"/>
   <param name="g" value="1"/>
-  <block type="Clock" name="t"/>
+  <block type="Clock" name="t" partition="1"/>
   <block type="If" name="sel" if="u1 &lt; 1 || u1 >= 3"
-         elseif="~(u1 - 2 * 1 &lt; 0) &amp;&amp; u1 ~= 2.5" else="no"/>
-  <subsystem name="a">
+         elseif="~(u1 - 2 * 1 &lt; 0) &amp;&amp; u1 ~= 2.5" else="no"
+         partition="1"/>
+  <subsystem name="a" partition="0">
     <block type="Inport" name="u" port="1"/>
     <block type="ActionPort" name="act"/>
     <block type="UnitDelay" name="d" sample="0.25"/>
@@ -51,7 +53,7 @@
     <line from="r" to="mi:3"/>
     <line from="mi" to="z"/>
   </subsystem>
-  <subsystem name="b">
+  <subsystem name="b" partition="1">
     <block type="Inport" name="u" port="1"/>
     <block type="ActionPort" name="act"/>
     <block type="Gain" name="k" k="-g"/>
@@ -62,7 +64,7 @@
     <line from="k" to="v:2"/>
     <line from="v" to="y"/>
   </subsystem>
-  <block type="Merge" name="m" ic="[-1 -2]"/>
+  <block type="Merge" name="m" ic="[-1 -2]" partition="0"/>
   <block type="Mux" name="all" inputs="3"/>
   <block type="Outport" name="y"/>
   <line from="t" to="sel"/>
