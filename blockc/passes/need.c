@@ -108,7 +108,7 @@ need_of(const Model *m, int forderivs, const int *groupof, int group)
 		/* at the stages a held block reads its memory, not its inputs,
 		 * and an EnablePort what the last major step decided */
 		if ((forderivs == NEED_DERIVS || forderivs == NEED_ZC) &&
-		    (emit_held(b) || b->kind == BK_ENABLEPORT))
+		    (emit_held(b) || BK_ENABLING(b->kind)))
 			continue;
 		needinputs(&n, work, &nw, b, 0);
 	}
