@@ -209,33 +209,35 @@ brt_lut_linlimit(int D, const double *c, const double *f)
 	                     (const double (*)[4])ws, f);
 }
 
-/* 1-D: y = (1 - f) y[i] + f y[i+1], exact at every breakpoint. */
+/* The linear piece i of the values y at fraction f: y = (1 - f) y[i] +
+ * f y[i+1], exact at every breakpoint (f NaN only for a NaN input). */
 static inline BLOCKC_HOSTDEV double
-brt_lut_lin1(double u, const double *d, int n, int extrap, int guess)
+brt_lut_lin1at(const double *y, int i, double f)
 {
-	const double *y = d + n;
-	int i = brt_lut_find(u, d, n, guess);
-	double f = brt_lut_frac(u, d, n, i, extrap);
 	double v = (1.0 - f) * y[i] + f * y[i + 1];
-	if (BRT_LUT_FINITE(v) || u != u)
+	if (BRT_LUT_FINITE(v) || f != f)
 		return v;
 	return brt_lut_linlimit(1, y + i, &f);
 }
 
-/* 2-D: bilinear over the piece around (u1, u2). */
+/* 1-D: the piece around u. */
 static inline BLOCKC_HOSTDEV double
-brt_lut_lin2(double u1, double u2, const double *d, int n1, int n2,
-             int extrap, int g1, int g2)
+brt_lut_lin1(double u, const double *d, int n, int extrap, int guess)
 {
-	const double *bp2 = d + n1, *y = bp2 + n2;
-	int i = brt_lut_find(u1, d, n1, g1), j = brt_lut_find(u2, bp2, n2, g2);
-	double f = brt_lut_frac(u1, d, n1, i, extrap);
-	double g = brt_lut_frac(u2, bp2, n2, j, extrap);
+	int i = brt_lut_find(u, d, n, guess);
+	return brt_lut_lin1at(d + n, i, brt_lut_frac(u, d, n, i, extrap));
+}
+
+/* The bilinear piece (i, j) of the n1 x n2 values y (row-major) at
+ * fractions f and g. */
+static inline BLOCKC_HOSTDEV double
+brt_lut_lin2at(const double *y, int n2, int i, int j, double f, double g)
+{
 	const double *r0 = y + i * n2 + j, *r1 = r0 + n2;
 	double v = (1.0 - f) * ((1.0 - g) * r0[0] + g * r0[1]) +
 	           f * ((1.0 - g) * r1[0] + g * r1[1]);
 	double c[4], x[2];
-	if (BRT_LUT_FINITE(v) || u1 != u1 || u2 != u2)
+	if (BRT_LUT_FINITE(v) || f != f || g != g)
 		return v;
 	c[0] = r0[0];
 	c[1] = r0[1];
@@ -244,6 +246,18 @@ brt_lut_lin2(double u1, double u2, const double *d, int n1, int n2,
 	x[0] = f;
 	x[1] = g;
 	return brt_lut_linlimit(2, c, x);
+}
+
+/* 2-D: bilinear over the piece around (u1, u2). */
+static inline BLOCKC_HOSTDEV double
+brt_lut_lin2(double u1, double u2, const double *d, int n1, int n2,
+             int extrap, int g1, int g2)
+{
+	const double *bp2 = d + n1;
+	int i = brt_lut_find(u1, d, n1, g1), j = brt_lut_find(u2, bp2, n2, g2);
+	return brt_lut_lin2at(bp2 + n2, n2, i, j,
+	                      brt_lut_frac(u1, d, n1, i, extrap),
+	                      brt_lut_frac(u2, bp2, n2, j, extrap));
 }
 
 /* Flat and nearest ignore extrap: they always clip.  A NaN input gives
@@ -262,6 +276,48 @@ brt_lut_near1(double u, const double *d, int n, int extrap, int guess)
 	return u != u ? u : d[n + brt_lut_nearidx(u, d, n, guess)];
 }
 
+/* The D-linear piece (i[0], ..., i[D-1]) of the n[0] x ... x n[D-1]
+ * values y (row-major) at the fractions f[k]. */
+static inline BLOCKC_HOSTDEV double
+brt_lut_linnat(int D, const double *y, const int *n, const int *i,
+               const double *f)
+{
+	int k, c, off = 0, stride[BRT_LUT_MAXDIMS];
+	double v = 0.0;
+
+	for (k = D - 1, c = 1; k >= 0; k--) {
+		stride[k] = c;
+		c *= n[k];
+	}
+	for (k = 0; k < D; k++)
+		off += stride[k] * i[k];
+	/* corner c: bit D-1-k set takes the upper breakpoint of input k */
+	for (c = 0; c < 1 << D; c++) {
+		double w = 1.0;
+		int o = off;
+		for (k = 0; k < D; k++) {
+			int up = (c >> (D - 1 - k)) & 1;
+			w *= up ? f[k] : 1.0 - f[k];
+			o += up * stride[k];
+		}
+		v += w * y[o];
+	}
+	if (!BRT_LUT_FINITE(v)) {
+		double corner[1 << BRT_LUT_MAXDIMS];
+		for (k = 0; k < D; k++)
+			if (f[k] != f[k])
+				return v;
+		for (c = 0; c < 1 << D; c++) {
+			int o = off;
+			for (k = 0; k < D; k++)
+				o += ((c >> (D - 1 - k)) & 1) * stride[k];
+			corner[c] = y[o];
+		}
+		return brt_lut_linlimit(D, corner, f);
+	}
+	return v;
+}
+
 /* Any D <= BRT_LUT_MAXDIMS, kind BRT_LUT_FLAT, _NEAREST or _LINEAR: the
  * inputs u[k], breakpoint counts n[k] and guesses g[k]. */
 static inline BLOCKC_HOSTDEV double
@@ -270,7 +326,7 @@ brt_lut_gridn(int kind, int D, const double *u, const double *d,
 {
 	const double *bp = d, *bpk[BRT_LUT_MAXDIMS];
 	int i[BRT_LUT_MAXDIMS], k, c, off = 0, stride[BRT_LUT_MAXDIMS];
-	double f[BRT_LUT_MAXDIMS], y = 0.0;
+	double f[BRT_LUT_MAXDIMS];
 
 	for (k = 0; k < D; k++) {
 		bpk[k] = bp;
@@ -293,33 +349,8 @@ brt_lut_gridn(int kind, int D, const double *u, const double *d,
 	for (k = 0; k < D; k++) {
 		i[k] = brt_lut_find(u[k], bpk[k], n[k], g[k]);
 		f[k] = brt_lut_frac(u[k], bpk[k], n[k], i[k], extrap);
-		off += stride[k] * i[k];
 	}
-	/* corner c: bit D-1-k set takes the upper breakpoint of input k */
-	for (c = 0; c < 1 << D; c++) {
-		double w = 1.0;
-		int o = off;
-		for (k = 0; k < D; k++) {
-			int up = (c >> (D - 1 - k)) & 1;
-			w *= up ? f[k] : 1.0 - f[k];
-			o += up * stride[k];
-		}
-		y += w * bp[o];
-	}
-	if (!BRT_LUT_FINITE(y)) {
-		double corner[1 << BRT_LUT_MAXDIMS];
-		for (k = 0; k < D; k++)
-			if (u[k] != u[k])
-				return y;
-		for (c = 0; c < 1 << D; c++) {
-			int o = off;
-			for (k = 0; k < D; k++)
-				o += ((c >> (D - 1 - k)) & 1) * stride[k];
-			corner[c] = bp[o];
-		}
-		return brt_lut_linlimit(D, corner, f);
-	}
-	return y;
+	return brt_lut_linnat(D, bp, n, i, f);
 }
 
 /* ---- cubic pieces (ppform) -------------------------------------------------- */
@@ -529,6 +560,125 @@ brt_lut_pp4(double u1, double u2, double u3, double u4, const double *d,
 	const double u[4] = {u1, u2, u3, u4};
 	const int n[4] = {n1, n2, n3, n4}, g[4] = {g1, g2, g3, g4};
 	return brt_lut_ppn(4, u, d, n, extrap, g);
+}
+
+/* ---- Prelookup, InterpolationUsingPrelookup --------------------------------- */
+
+/* Prelookup: u's piece k (0 <= k <= n-2, as brt_lut_find, without a
+ * guess) and its fraction f there (brt_lut_frac), so that the pair
+ * read by brt_lut_ipre<D> gives LookupND's linear result bit for bit. */
+static inline BLOCKC_HOSTDEV double
+brt_lut_prek(double u, const double *bp, int n)
+{
+	return (double)brt_lut_find(u, bp, n, -1);
+}
+
+static inline BLOCKC_HOSTDEV double
+brt_lut_pref(double u, const double *bp, int n, int extrap)
+{
+	return brt_lut_frac(u, bp, n, brt_lut_find(u, bp, n, -1), extrap);
+}
+
+/* The piece an index input k names along n breakpoints: truncated
+ * toward zero and clipped to [0, n-2]; -1 for a NaN k. */
+static inline BLOCKC_HOSTDEV int
+brt_lut_kidx(double k, int n)
+{
+	if (k != k)
+		return -1;
+	return k <= 0.0 ? 0 : k >= n - 2 ? n - 2 : (int)k;
+}
+
+/* InterpolationUsingPrelookup: the D-linear piece of the table y (no
+ * breakpoints: values only, row-major) at the (k, f) pairs; a NaN k
+ * gives NaN.  f is used as given, so f beyond [0, 1] extrapolates. */
+static inline BLOCKC_HOSTDEV double
+brt_lut_ipre1(double k1, double f1, const double *y, int n1)
+{
+	int i = brt_lut_kidx(k1, n1);
+	return i < 0 ? k1 : brt_lut_lin1at(y, i, f1);
+}
+
+static inline BLOCKC_HOSTDEV double
+brt_lut_ipre2(double k1, double f1, double k2, double f2, const double *y,
+              int n1, int n2)
+{
+	int i = brt_lut_kidx(k1, n1), j = brt_lut_kidx(k2, n2);
+	if (i < 0 || j < 0)
+		return i < 0 ? k1 : k2;
+	return brt_lut_lin2at(y, n2, i, j, f1, f2);
+}
+
+static inline BLOCKC_HOSTDEV double
+brt_lut_ipren(int D, const double *k, const double *f, const double *y,
+              const int *n)
+{
+	int i[BRT_LUT_MAXDIMS], a;
+	for (a = 0; a < D; a++)
+		if ((i[a] = brt_lut_kidx(k[a], n[a])) < 0)
+			return k[a];
+	return brt_lut_linnat(D, y, n, i, f);
+}
+
+static inline BLOCKC_HOSTDEV double
+brt_lut_ipre3(double k1, double f1, double k2, double f2, double k3,
+              double f3, const double *y, int n1, int n2, int n3)
+{
+	const double k[3] = {k1, k2, k3}, f[3] = {f1, f2, f3};
+	const int n[3] = {n1, n2, n3};
+	return brt_lut_ipren(3, k, f, y, n);
+}
+
+static inline BLOCKC_HOSTDEV double
+brt_lut_ipre4(double k1, double f1, double k2, double f2, double k3,
+              double f3, double k4, double f4, const double *y, int n1,
+              int n2, int n3, int n4)
+{
+	const double k[4] = {k1, k2, k3, k4}, f[4] = {f1, f2, f3, f4};
+	const int n[4] = {n1, n2, n3, n4};
+	return brt_lut_ipren(4, k, f, y, n);
+}
+
+/* ---- DirectLookupTable ------------------------------------------------------ */
+
+/* The element an index input u names among n: truncated toward zero
+ * and clipped to [0, n-1]; -1 for a NaN u. */
+static inline BLOCKC_HOSTDEV int
+brt_lut_didx(double u, int n)
+{
+	if (u != u)
+		return -1;
+	return u <= 0.0 ? 0 : u >= n - 1 ? n - 1 : (int)u;
+}
+
+/* y(i) of n values, y(i, j) of n1 x n2 (row-major); NaN for a NaN
+ * index. */
+static inline BLOCKC_HOSTDEV double
+brt_lut_direct1(double u, const double *y, int n)
+{
+	int i = brt_lut_didx(u, n);
+	return i < 0 ? u : y[i];
+}
+
+static inline BLOCKC_HOSTDEV double
+brt_lut_direct2(double u1, double u2, const double *y, int n1, int n2)
+{
+	int i = brt_lut_didx(u1, n1), j = brt_lut_didx(u2, n2);
+	if (i < 0 || j < 0)
+		return i < 0 ? u1 : u2;
+	return y[i * n2 + j];
+}
+
+/* ---- LookupDynamic ------------------------------------------------------------ */
+
+/* The line through (b0, t0) and (b1, t1) at u, as brt_lut_lin1 computes
+ * a piece (extrapolating: u need not lie between b0 and b1). */
+static inline BLOCKC_HOSTDEV double
+brt_lut_seg(double u, double b0, double b1, double t0, double t1)
+{
+	const double bp[2] = {b0, b1}, y[2] = {t0, t1};
+	return brt_lut_lin1at(y, 0, brt_lut_frac(u, bp, 2, 0,
+	                                         BRT_LUT_EXTRAPOLATE));
 }
 
 #endif

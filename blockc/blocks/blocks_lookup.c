@@ -22,6 +22,15 @@
  * Each output element is one call into runtime/brt_lookup.h; the inputs
  * are taken elementwise (scalar expansion), so one block looks up a
  * vector of points in one table.
+ *
+ * Then the kinds that split a lookup or take its data from signals:
+ * Prelookup (a piece and fraction per input, no table) and
+ * InterpolationUsingPrelookup (a table of values read at such pairs),
+ * which together give LookupND's linear result bit for bit since they
+ * call the same runtime pieces; DirectLookupTable (a table read at
+ * indices); LookupDynamic (linear, the breakpoints and values from
+ * inputs, written out inline as a chain of comparisons).  Their tables
+ * are stored per block, without search hints.
  */
 #include <errno.h>
 #include <math.h>
@@ -75,7 +84,8 @@ cubic(Interp i)
 static const char *
 bpname(const Block *b, int k)
 {
-	return b->kind == BK_LOOKUP1D ? "bp" : xprintf("bp%d", k + 1);
+	return b->kind == BK_LOOKUP1D || b->kind == BK_PRELOOKUP ? "bp" :
+	       xprintf("bp%d", k + 1);
 }
 
 static int
@@ -824,5 +834,429 @@ const BlockOps bk_ops_LOOKUPND = {
 	.emit_update = lut_update,
 	.live = 1,
 	.emit_data = lut_data,
+	.header = "brt_lookup.h",
+};
+
+/* ---- Prelookup, InterpolationUsingPrelookup, DirectLookupTable ---------------- */
+
+/* The tables of these kinds: one constant array per block, n[k] per
+ * dimension, read by <m>_<block>_table(). */
+typedef struct {
+	int D;
+	int n[MAXD];
+	int extrap;           /* Prelookup */
+	int column;           /* DirectLookupTable: output=column */
+	double *d;
+	long nd;
+} Tab;
+
+static const char *const pre_extraps[] = {"clip", "linear", NULL};
+
+static int
+pre_ports(Block *b)
+{
+	Tab *T = xalloc(sizeof *T);
+	if ((T->extrap = bk_word(b, "extrap", pre_extraps)) < 0)
+		return 0;
+	T->D = 1;
+	b->data = T;
+	b->nin = 1;
+	b->nout = 2;
+	return 1;
+}
+
+static int
+pre_widths(Block *b, int force)
+{
+	int w = bk_maxin(b, force);
+	if (!w)
+		return 0;
+	b->out_width[0] = b->out_width[1] = w;
+	return 1;
+}
+
+static int
+pre_realize(Block *b)
+{
+	Tab *T = b->data;
+	const Value *v = bk_pval(b, "bp");
+	Lut L = {0};
+	double *bp[MAXD] = {0};
+	int *bpline[MAXD] = {0};
+
+	bk_allft(b);
+	if (!value_is_vector(v) || value_len(v) == 0) {
+		diag_error(b->loc, "parameter 'bp' of Prelookup '%s' must be a "
+		           "vector of breakpoints, not %dx%d", b->path, v->rows,
+		           v->cols);
+		return 0;
+	}
+	if (!constant(b, "bp", &bp[0]))
+		return 0;
+	L.D = 1;
+	L.n[0] = T->n[0] = value_len(v);
+	L.interp = LI_LINEAR;
+	if (!check(b, &L, bp, bp[0], bpline, NULL))
+		return 0;
+	T->d = bp[0];
+	T->nd = T->n[0];
+	return 1;
+}
+
+static const char *
+own_fn(const Emit *e, const Block *b)
+{
+	return xprintf("%s_%s_table", e->m->name, b->cname);
+}
+
+static void
+pre_output(Emit *e, const Block *b, int port, int i)
+{
+	const Tab *T = b->data;
+	if (port == 0)
+		buf_printf(e->b, "brt_lut_prek(%s, %s(), %d)", emit_in(e, b, 0, i),
+		           own_fn(e, b), T->n[0]);
+	else
+		buf_printf(e->b, "brt_lut_pref(%s, %s(), %d, %s)",
+		           emit_in(e, b, 0, i), own_fn(e, b), T->n[0],
+		           T->extrap == LX_CLIP ? "BRT_LUT_CLIP" :
+		           "BRT_LUT_EXTRAPOLATE");
+}
+
+/* The accessor of a Tab, after a comment saying what it holds; rows of
+ * the last dimension's length when there are several. */
+static void
+tab_data(Emit *e, const Block *b)
+{
+	const Tab *T = b->data;
+	Buf c = {0};
+	long g, group = T->D == 1 ? T->nd : T->n[T->D - 1];
+	int k;
+
+	buf_printf(&c, "%s '%s': ", bk_typename(b), b->path);
+	if (b->kind == BK_PRELOOKUP)
+		buf_printf(&c, "%d breakpoints, %s beyond the ends.", T->n[0],
+		           T->extrap == LX_CLIP ? "clipped" : "extrapolated");
+	else {
+		for (k = 0; k < T->D; k++)
+			buf_printf(&c, "%s%d", k ? " x " : "", T->n[k]);
+		buf_printf(&c, " values%s.", T->D > 1 ? ", row-major" : "");
+	}
+	comment(e->b, c.s);
+	free(c.s);
+	buf_printf(e->b, "static inline BLOCKC_HOSTDEV const double *\n%s(void)\n"
+	           "{\n\tstatic const double d[%ld] = {\n", own_fn(e, b), T->nd);
+	if (T->D == 1)
+		numbers(e->b, T->d, T->nd);
+	else
+		for (g = 0; g < T->nd / group; g++) {
+			Buf s = {0};
+			indices(&s, g, T->n, T->D - 1);
+			buf_printf(e->b, "\t\t/* table%.*s, :) */\n", (int)s.len - 1,
+			           s.s);
+			free(s.s);
+			numbers(e->b, T->d + g * group, group);
+		}
+	buf_puts(e->b, "\t};\n\treturn d;\n}\n");
+}
+
+static int
+ipre_ports(Block *b)
+{
+	Tab *T = xalloc(sizeof *T);
+	if (!bk_intparam(b, "dims", 1, &T->D))
+		return 0;
+	if (T->D > MAXD) {
+		diag_error(b->loc, "InterpolationUsingPrelookup '%s' has dims %d; "
+		           "it takes at most %d", b->path, T->D, MAXD);
+		return 0;
+	}
+	b->data = T;
+	b->nin = 2 * T->D;
+	b->nout = 1;
+	return 1;
+}
+
+/* The table of T->D dimensions from 'table' (and 'size'): D = 1 a
+ * vector, D = 2 a matrix, its rows along the first index; 'size' gives
+ * the lengths [n1 ... nD] of a row-major table of any shape, and must
+ * for D >= 3.  Each length at least `least`.  Returns 0 after
+ * reporting. */
+static int
+tab_table(Block *b, Tab *T, int least)
+{
+	const Value *t = bk_pval(b, "table");
+	const Value *z = b->kind == BK_INTERPOLATIONUSINGPRELOOKUP ?
+	                 bk_pval(b, "size") : NULL;
+	long need = 1, i;
+	int k;
+
+	if (value_len(t) == 0) {
+		diag_error(b->loc, "%s '%s' has no 'table'", bk_typename(b),
+		           b->path);
+		return 0;
+	}
+	if (z && value_len(z) != 0) {
+		if (!value_is_vector(z) || value_len(z) != T->D) {
+			diag_error(b->loc, "parameter 'size' of %s '%s' must be a "
+			           "vector of %d lengths, one per dimension",
+			           bk_typename(b), b->path, T->D);
+			return 0;
+		}
+		for (k = 0; k < T->D; k++) {
+			double v = z->e[k]->val;
+			if (tunable_in(z->e[k]) || !(v >= 1 && v <= 1e6) ||
+			    v != (int)v) {
+				diag_error(b->loc, "parameter 'size' of %s '%s' must "
+				           "hold constant positive integers", bk_typename(b),
+				           b->path);
+				return 0;
+			}
+			T->n[k] = (int)v;
+		}
+	} else if (T->D == 1) {
+		if (!value_is_vector(t)) {
+			diag_error(b->loc, "parameter 'table' of %s '%s' must be a "
+			           "vector, not %dx%d", bk_typename(b), b->path,
+			           t->rows, t->cols);
+			return 0;
+		}
+		T->n[0] = value_len(t);
+	} else if (T->D == 2) {
+		T->n[0] = t->rows;
+		T->n[1] = t->cols;
+	} else {
+		diag_error(b->loc, "%s '%s' has dims %d: give the table's lengths "
+		           "in 'size'", bk_typename(b), b->path, T->D);
+		return 0;
+	}
+	for (k = 0; k < T->D; k++) {
+		need *= T->n[k];
+		if (T->n[k] < least) {
+			diag_error(b->loc, "%s '%s' has %d value%s along dimension %d, "
+			           "but needs at least %d", bk_typename(b), b->path,
+			           T->n[k], T->n[k] == 1 ? "" : "s", k + 1, least);
+			return 0;
+		}
+	}
+	if (value_len(t) != need) {
+		diag_error(b->loc, "wrong size: parameter 'table' of %s '%s' has "
+		           "%d elements, but 'size' needs %ld", bk_typename(b),
+		           b->path, value_len(t), need);
+		return 0;
+	}
+	if (!constant(b, "table", &T->d))
+		return 0;
+	T->nd = need;
+	for (i = 0; i < need; i++)
+		if (!isfinite(T->d[i])) {
+			diag_error(b->loc, "element %ld of the table of %s '%s' is not "
+			           "finite", i + 1, bk_typename(b), b->path);
+			return 0;
+		}
+	return 1;
+}
+
+static int
+ipre_realize(Block *b)
+{
+	if (!bk_elementwise_realize(b))
+		return 0;
+	return tab_table(b, b->data, 2);
+}
+
+static void
+ipre_output(Emit *e, const Block *b, int port, int i)
+{
+	const Tab *T = b->data;
+	int k;
+
+	(void)port;
+	buf_printf(e->b, "brt_lut_ipre%d(", T->D);
+	for (k = 0; k < 2 * T->D; k++)
+		buf_printf(e->b, "%s, ", emit_in(e, b, k, i));
+	buf_printf(e->b, "%s()", own_fn(e, b));
+	for (k = 0; k < T->D; k++)
+		buf_printf(e->b, ", %d", T->n[k]);
+	buf_putc(e->b, ')');
+}
+
+static int
+dlt_ports(Block *b)
+{
+	static const char *const outs[] = {"element", "column", NULL};
+	Tab *T = xalloc(sizeof *T);
+	int o;
+
+	if (!bk_intparam(b, "dims", 1, &T->D) ||
+	    (o = bk_word(b, "output", outs)) < 0)
+		return 0;
+	if (T->D > 2) {
+		diag_error(b->loc, "DirectLookupTable '%s' has dims %d; it takes 1 "
+		           "or 2", b->path, T->D);
+		return 0;
+	}
+	if (o == 1 && T->D != 2) {
+		diag_error(b->loc, "DirectLookupTable '%s' has output=column, "
+		           "which takes a table with dims 2, not %d", b->path, T->D);
+		return 0;
+	}
+	T->column = o == 1;
+	b->data = T;
+	b->nin = o == 1 ? 1 : T->D;
+	b->nout = 1;
+	return 1;
+}
+
+static int
+dlt_widths(Block *b, int force)
+{
+	const Tab *T = b->data;
+	const Value *t = bk_pval(b, "table");
+	if (!T->column)
+		return bk_elementwise_widths(b, force);
+	if (t->rows < 1) {
+		diag_error(b->loc, "DirectLookupTable '%s' has no 'table'", b->path);
+		return -1;
+	}
+	b->out_width[0] = t->rows;
+	return 1;
+}
+
+static int
+dlt_realize(Block *b)
+{
+	Tab *T = b->data;
+	bk_allft(b);
+	if (T->column && b->in[0].width != 1) {
+		diag_error(b->loc, "input 1 of DirectLookupTable '%s' (the column) "
+		           "has width %d, but output=column takes one index",
+		           b->path, b->in[0].width);
+		return 0;
+	}
+	if (!T->column && !bk_inputs_fit(b, b->out_width[0]))
+		return 0;
+	return tab_table(b, T, 1);
+}
+
+static void
+dlt_output(Emit *e, const Block *b, int port, int i)
+{
+	const Tab *T = b->data;
+	(void)port;
+	if (T->column)
+		buf_printf(e->b, "brt_lut_direct2(%d.0, %s, %s(), %d, %d)", i,
+		           emit_in(e, b, 0, 0), own_fn(e, b), T->n[0], T->n[1]);
+	else if (T->D == 1)
+		buf_printf(e->b, "brt_lut_direct1(%s, %s(), %d)", emit_in(e, b, 0, i),
+		           own_fn(e, b), T->n[0]);
+	else
+		buf_printf(e->b, "brt_lut_direct2(%s, %s, %s(), %d, %d)",
+		           emit_in(e, b, 0, i), emit_in(e, b, 1, i), own_fn(e, b),
+		           T->n[0], T->n[1]);
+}
+
+/* ---- LookupDynamic ------------------------------------------------------------ */
+
+enum { LD_U, LD_BP, LD_TABLE };
+
+static int
+ldyn_ports(Block *b)
+{
+	if (bk_word(b, "extrap", pre_extraps) < 0)
+		return 0;
+	b->nin = 3;
+	b->nout = 1;
+	return 1;
+}
+
+static int
+ldyn_widths(Block *b, int force)
+{
+	int w = b->in[LD_U].width;
+	if (!w && !force)
+		return 0;
+	b->out_width[0] = w ? w : 1;
+	return 1;
+}
+
+static int
+ldyn_realize(Block *b)
+{
+	int n = b->in[LD_BP].width;
+	bk_allft(b);
+	if (n < 2 || b->in[LD_TABLE].width != n) {
+		diag_error(b->loc, "LookupDynamic '%s' takes breakpoints (input 2) "
+		           "and values (input 3) of one width, at least 2, not %d "
+		           "and %d", b->path, n, b->in[LD_TABLE].width);
+		return 0;
+	}
+	if (b->in[LD_U].width != b->out_width[0])
+		ICE("LookupDynamic '%s': width %d of %d", b->path,
+		    b->in[LD_U].width, b->out_width[0]);
+	return 1;
+}
+
+/* The pieces from the first on: the first whose upper breakpoint is
+ * above u, so bp(i) <= u < bp(i+1) inside (whatever the breakpoints'
+ * order), the end pieces beyond: a NaN u falls to the last. */
+static void
+ldyn_output(Emit *e, const Block *b, int port, int i)
+{
+	int n = b->in[LD_BP].width, k;
+	int clip = bk_theword(b, "extrap", pre_extraps) == LX_CLIP;
+	const char *u = emit_in(e, b, LD_U, i);
+
+	(void)port;
+	buf_putc(e->b, '(');
+	if (clip)
+		buf_printf(e->b, "%s != %s ? %s : %s <= %s ? %s : ", u, u, u, u,
+		           emit_in(e, b, LD_BP, 0), emit_in(e, b, LD_TABLE, 0));
+	for (k = 0; k < n - 1; k++) {
+		if (k < n - 2 || clip)
+			buf_printf(e->b, "%s < %s ? ", u, emit_in(e, b, LD_BP, k + 1));
+		buf_printf(e->b, "brt_lut_seg(%s, %s, %s, %s, %s)", u,
+		           emit_in(e, b, LD_BP, k), emit_in(e, b, LD_BP, k + 1),
+		           emit_in(e, b, LD_TABLE, k), emit_in(e, b, LD_TABLE, k + 1));
+		if (k < n - 2 || clip)
+			buf_puts(e->b, " : ");
+	}
+	if (clip)
+		buf_puts(e->b, emit_in(e, b, LD_TABLE, n - 1));
+	buf_putc(e->b, ')');
+}
+
+const BlockOps bk_ops_PRELOOKUP = {
+	.ports = pre_ports,
+	.widths = pre_widths,
+	.realize = pre_realize,
+	.emit_output = pre_output,
+	.emit_data = tab_data,
+	.header = "brt_lookup.h",
+};
+
+const BlockOps bk_ops_INTERPOLATIONUSINGPRELOOKUP = {
+	.ports = ipre_ports,
+	.widths = bk_elementwise_widths,
+	.realize = ipre_realize,
+	.emit_output = ipre_output,
+	.emit_data = tab_data,
+	.header = "brt_lookup.h",
+};
+
+const BlockOps bk_ops_DIRECTLOOKUPTABLE = {
+	.ports = dlt_ports,
+	.widths = dlt_widths,
+	.realize = dlt_realize,
+	.emit_output = dlt_output,
+	.emit_data = tab_data,
+	.header = "brt_lookup.h",
+};
+
+const BlockOps bk_ops_LOOKUPDYNAMIC = {
+	.ports = ldyn_ports,
+	.widths = ldyn_widths,
+	.realize = ldyn_realize,
+	.emit_output = ldyn_output,
 	.header = "brt_lookup.h",
 };

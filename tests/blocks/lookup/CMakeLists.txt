@@ -49,3 +49,17 @@ if(TARGET brt_mpi)
             $<TARGET_FILE:lut_sweep> $<TARGET_FILE:lut_sweep_auto2> 2)
   set_tests_properties(mpi_exact_lut_sweep PROPERTIES RUN_SERIAL TRUE)
 endif()
+
+# Prelookup, InterpolationUsingPrelookup, DirectLookupTable and
+# LookupDynamic (lutmore.xml): the golden trace against NumPy/SciPy
+# (lutmore.py wrote lutmore.ref.csv), rtol 1e-12 of each column's
+# largest value; the columns dd1 ... dd4, the pair minus LookupND's
+# linear result, are 0 in the reference, so their tolerance is 0: the
+# pair is LookupND bit for bit.  Then the batch sweep of the input gain
+# g, the CUDA check and the 2 MPI ranks (block_backends,
+# ../CMakeLists.txt).
+blockc_add_model(NAME lutmore DIAGRAM ${_lut}/lutmore.xml)
+add_test(NAME lookup_lutmore
+  COMMAND sh ${_golden} $<TARGET_FILE:lutmore> $<TARGET_FILE:tracecmp>
+          ${_lut}/lutmore.ref.csv 1e-12 0)
+block_backends(lutmore "g=0.5:1.5:5" "g=%s")

@@ -275,6 +275,53 @@ limits(void)
 	expect(eq(brt_lut_ppn(2, pu, v2, n2, X, g2), NAN), "ppn NaN", NAN, 2, 0);
 }
 
+/* The index inputs of InterpolationUsingPrelookup and DirectLookupTable:
+ * truncated toward zero, clipped, NaN passed on; the segment of
+ * LookupDynamic on equal or decreasing breakpoints: no crash, inf or
+ * NaN; Prelookup and InterpolationUsingPrelookup at +-inf and NaN. */
+static void
+indices(void)
+{
+	const double y[5] = {10, 11, 12, 13, 14}, y2[6] = {1, 2, 3, 4, 5, 6};
+	const double bp[5] = {0, 1, 2, 3, 4};
+	const double big = 1e300 * 1e10;
+	double v;
+
+	expect(brt_lut_kidx(-0.5, 5) == 0, "kidx -0.5", -0.5, 5, -1);
+	expect(brt_lut_kidx(2.9, 5) == 2, "kidx 2.9", 2.9, 5, -1);
+	expect(brt_lut_kidx(3.0, 5) == 3, "kidx 3", 3.0, 5, -1);
+	expect(brt_lut_kidx(1e300, 5) == 3, "kidx 1e300", 1e300, 5, -1);
+	expect(brt_lut_kidx(-big, 5) == 0, "kidx -inf", -big, 5, -1);
+	expect(brt_lut_kidx(NAN, 5) == -1, "kidx nan", NAN, 5, -1);
+	expect(brt_lut_didx(4.99, 5) == 4, "didx 4.99", 4.99, 5, -1);
+	expect(brt_lut_didx(big, 5) == 4, "didx inf", big, 5, -1);
+	expect(brt_lut_didx(-3, 5) == 0, "didx -3", -3, 5, -1);
+	expect(brt_lut_direct1(2.5, y, 5) == 12, "direct1", 2.5, 5, -1);
+	expect(isnan(brt_lut_direct1(NAN, y, 5)), "direct1 nan", NAN, 5, -1);
+	expect(brt_lut_direct2(1.2, 7, y2, 2, 3) == 6, "direct2", 1.2, 2, -1);
+	expect(isnan(brt_lut_direct2(0, NAN, y2, 2, 3)), "direct2 nan", NAN, 2,
+	       -1);
+	expect(isnan(brt_lut_ipre1(NAN, 0.5, y, 5)), "ipre1 nan k", NAN, 5, -1);
+	expect(isnan(brt_lut_ipre1(1, NAN, y, 5)), "ipre1 nan f", NAN, 5, -1);
+	expect(brt_lut_ipre1(9, 1.5, y, 5) == 14.5, "ipre1 beyond", 9, 5, -1);
+	/* Prelookup and the pair at infinity: the limit, as Lookup1D */
+	v = brt_lut_ipre1(brt_lut_prek(big, bp, 5),
+	                  brt_lut_pref(big, bp, 5, BRT_LUT_EXTRAPOLATE), y, 5);
+	expect(v == big && v == brt_lut_lin1(big, bp, 5, BRT_LUT_EXTRAPOLATE,
+	                                     -1), "ipre1 +inf", big, 5, -1);
+	expect(brt_lut_pref(big, bp, 5, BRT_LUT_CLIP) == 1.0, "pref clip inf",
+	       big, 5, -1);
+	expect(brt_lut_prek(NAN, bp, 5) == 0.0 &&
+	       isnan(brt_lut_pref(NAN, bp, 5, BRT_LUT_CLIP)), "pre nan", NAN, 5,
+	       -1);
+	/* LookupDynamic's segment on bad breakpoints: finite or not, no trap */
+	v = brt_lut_seg(0.5, 1, 1, 2, 3);
+	expect(!BRT_LUT_FINITE(v) || v == v, "seg equal", 0.5, 2, -1);
+	v = brt_lut_seg(0.5, 2, 1, 2, 3);
+	expect(v == 3.5, "seg decreasing", 0.5, 2, -1);
+	expect(brt_lut_seg(1.5, 1, 2, 2, 4) == 3, "seg", 1.5, 2, -1);
+}
+
 int
 main(void)
 {
@@ -282,6 +329,7 @@ main(void)
 	guesses();
 	edges();
 	limits();
+	indices();
 	printf("%ld checks, %ld failed\n", checks, failed);
 	return failed != 0;
 }
