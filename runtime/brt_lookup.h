@@ -43,7 +43,8 @@
 /* Extrapolation beyond the first and last breakpoints. */
 enum {
 	BRT_LUT_CLIP,        /* the input is clamped to the breakpoint range */
-	BRT_LUT_EXTRAPOLATE  /* linearly: the end piece's tangent continues */
+	BRT_LUT_EXTRAPOLATE, /* linearly: the end piece's tangent continues */
+	BRT_LUT_CUBIC        /* brt_lut_pp1 only: the end pieces continue */
 };
 
 /* The interpolation of brt_lut_gridn. */
@@ -355,14 +356,37 @@ brt_lut_gridn(int kind, int D, const double *u, const double *d,
 
 /* ---- cubic pieces (ppform) -------------------------------------------------- */
 
+/* The limit of the cubic c[0] t^3 + ... + c[3] as t goes to t = +-inf:
+ * +-inf by the sign of its leading term, c[3] if it is constant. */
+static inline BLOCKC_HOSTDEV double
+brt_lut_cubiclimit(const double *c, double t)
+{
+	double big = t < 0.0 ? -t : t;
+	int a;
+	for (a = 0; a < 3; a++)
+		if (c[a] != 0.0) {
+			int neg = (c[a] < 0.0) != (t < 0.0 && a != 1);
+			return neg ? -big : big;
+		}
+	return c[3];
+}
+
 /* 1-D: Horner in the piece around u; linear extrapolation continues the
- * end piece's tangent, clipping its end value. */
+ * end piece's tangent, clipping its end value, cubic the end piece
+ * itself (the polynomial of the first or last piece beyond its end). */
 static inline BLOCKC_HOSTDEV double
 brt_lut_pp1(double u, const double *d, int n, int extrap, int guess)
 {
 	int i = brt_lut_find(u, d, n, guess);
 	const double *c = d + n + 4 * i;
 	double t;
+
+	if (extrap == BRT_LUT_CUBIC) {
+		t = u - d[i];
+		if (!BRT_LUT_FINITE(t) && u == u)
+			return brt_lut_cubiclimit(c, t);
+		return ((c[0] * t + c[1]) * t + c[2]) * t + c[3];
+	}
 
 	/* a slope of 0 extrapolates flat, at +-inf too (not 0 * inf) */
 	if (extrap == BRT_LUT_EXTRAPOLATE && u < d[0])

@@ -47,25 +47,37 @@ enum { MAXD = 4 };   /* BRT_LUT_MAXDIMS */
 enum { HINT_MIN = 16 };   /* breakpoints of an input without a search hint */
 
 typedef enum {
-	LI_FLAT, LI_NEAREST, LI_LINEAR, LI_SPLINE, LI_NATURAL, LI_AKIMA, LI_N
+	LI_FLAT, LI_NEAREST, LI_LINEAR, LI_SPLINE, LI_NATURAL, LI_AKIMA,
+	LI_PCHIP, LI_MAKIMA, LI_N
 } Interp;
 
 static const char *const interps[LI_N] = {
-	"flat", "nearest", "linear", "spline", "natural", "akima",
+	"flat", "nearest", "linear", "spline", "natural", "akima", "pchip",
+	"makima",
 };
 
 static const PpMethod ppof[LI_N] = {
-	0, 0, 0, PP_SPLINE, PP_NATURAL, PP_AKIMA,
+	0, 0, 0, PP_SPLINE, PP_NATURAL, PP_AKIMA, PP_PCHIP, PP_MAKIMA,
 };
 
-enum { LX_CLIP, LX_LINEAR };
+/* Extrapolation; Lookup1D only from LX_CUBIC on.  LX_CLIP and LX_LINEAR
+ * are BRT_LUT_CLIP and BRT_LUT_EXTRAPOLATE, LX_CUBIC BRT_LUT_CUBIC;
+ * constant and nan clip and give the fill value outside. */
+enum { LX_CLIP, LX_LINEAR, LX_CUBIC, LX_CONSTANT, LX_NAN, LX_N };
+
+/* Spline ends (Lookup1D's ends, for interp=spline). */
+static const char *const ends_words[] = {"notaknot", "clamped", "natural",
+                                         NULL};
+static const PpMethod ends_pp[] = {PP_SPLINE, PP_CLAMPED, PP_NATURAL};
 
 /* A realized table: the array brt_lookup.h reads, and how. */
 typedef struct {
 	int D;
 	int n[MAXD];          /* breakpoints per input */
 	Interp interp;
+	PpMethod pp;          /* the cubic methods' */
 	int extrap;
+	double fill;          /* extrap=constant or nan: the value outside */
 	double *d;            /* breakpoints, then values or ppform */
 	long nd;
 	long ncoef;           /* after the breakpoints */
@@ -107,7 +119,8 @@ word(const Block *b, const char *param, const char *const *names, int n,
 static int
 lut_ports(Block *b)
 {
-	static const char *const extraps[] = {"clip", "linear"};
+	static const char *const extraps[LX_N] = {"clip", "linear", "cubic",
+	                                          "constant", "nan"};
 	Lut *L = xalloc(sizeof *L);
 	L->rep = -1;
 	int in, ex;
@@ -125,23 +138,50 @@ lut_ports(Block *b)
 			return 0;
 		}
 	}
-	in = word(b, "interp", interps, LI_N,
-	          "flat, nearest, linear, spline, natural or akima");
-	ex = word(b, "extrap", extraps, 2, "clip or linear");
+	in = word(b, "interp", interps, LI_N, "flat, nearest, linear, spline, "
+	          "natural, akima, pchip or makima");
+	ex = b->kind == BK_LOOKUP1D
+	     ? word(b, "extrap", extraps, LX_N, "clip, linear, cubic, constant "
+	            "or nan")
+	     : word(b, "extrap", extraps, 2, "clip or linear");
 	if (in < 0 || ex < 0)
 		return 0;
 	L->interp = (Interp)in;
+	L->pp = ppof[in];
 	L->extrap = ex;
+	if (b->kind == BK_LOOKUP1D) {
+		int e = bk_word(b, "ends", ends_words);
+		if (e < 0)
+			return 0;
+		if (e != 0 && in != LI_SPLINE) {
+			diag_error(b->loc, "Lookup1D '%s' has ends=\"%s\", but the ends "
+			           "are the spline's: use interp=\"spline\"", b->path,
+			           ends_words[e]);
+			return 0;
+		}
+		if (in == LI_SPLINE)
+			L->pp = ends_pp[e];
+		if (ex == LX_CONSTANT)
+			L->fill = bk_pval(b, "fill")->e[0]->val;
+		if (ex == LX_NAN)
+			L->fill = NAN;
+	}
+	if (ex == LX_CUBIC && !cubic(L->interp)) {
+		diag_error(b->loc, "Lookup1D '%s' cannot continue the end pieces "
+		           "(extrap=\"cubic\") of %s interpolation: use a cubic "
+		           "method or extrap=\"linear\"", b->path, interps[in]);
+		return 0;
+	}
 	if (ex == LX_LINEAR && !(in == LI_LINEAR || cubic(L->interp))) {
 		diag_error(b->loc, "%s '%s' cannot extrapolate linearly with %s "
 		           "interpolation: use extrap=\"clip\"", bk_typename(b),
 		           b->path, interps[in]);
 		return 0;
 	}
-	if (in == LI_AKIMA && L->D > 1) {
-		diag_error(b->loc, "%s '%s' has %d inputs, but akima interpolation "
+	if (in >= LI_AKIMA && L->D > 1) {
+		diag_error(b->loc, "%s '%s' has %d inputs, but %s interpolation "
 		           "takes one: use spline or natural", bk_typename(b),
-		           b->path, L->D);
+		           b->path, L->D, interps[in]);
 		return 0;
 	}
 	b->data = L;
@@ -537,7 +577,7 @@ lut_realize(Block *b)
 		off += L->n[k];
 	}
 	if (cubic(L->interp))
-		memcpy(L->d + off, pp_tensor(ppof[L->interp], L->D, L->n,
+		memcpy(L->d + off, pp_tensor(L->pp, L->D, L->n,
 		                             (const double *const *)bp, val),
 		       (size_t)cells * sizeof *L->d);
 	else
@@ -553,6 +593,7 @@ same_table(const Block *a, const Block *b)
 {
 	const Lut *p = a->data, *q = b->data;
 	return a->kind == b->kind && p->D == q->D && p->interp == q->interp &&
+	       p->pp == q->pp &&
 	       p->extrap == q->extrap && p->nd == q->nd && p->ncoef == q->ncoef &&
 	       memcmp(p->n, q->n, sizeof p->n) == 0 &&
 	       memcmp(p->d, q->d, (size_t)p->nd * sizeof *p->d) == 0;
@@ -594,6 +635,17 @@ lut_output(Emit *e, const Block *b, int port, int i)
 	int k;
 
 	(void)port;
+	if (L->extrap >= LX_CONSTANT) {
+		/* the fill value outside [bp(1), bp(end)]; a NaN u stays NaN */
+		const char *u = emit_in(e, b, 0, i);
+		buf_printf(e->b, "(%s < ", u);
+		buf_double(e->b, L->d[0]);
+		buf_printf(e->b, " || %s > ", u);
+		buf_double(e->b, L->d[L->n[0] - 1]);
+		buf_puts(e->b, " ? ");
+		buf_double(e->b, L->fill);
+		buf_puts(e->b, " : ");
+	}
 	if (cubic(L->interp))
 		buf_printf(e->b, "brt_lut_pp%d(", L->D);
 	else if (L->D == 1)
@@ -611,8 +663,8 @@ lut_output(Emit *e, const Block *b, int port, int i)
 	buf_printf(e->b, "%s(), ", table_fn(e, b));
 	for (k = 0; k < L->D; k++)
 		buf_printf(e->b, "%d, ", L->n[k]);
-	buf_puts(e->b, L->extrap == LX_CLIP ? "BRT_LUT_CLIP" :
-	               "BRT_LUT_EXTRAPOLATE");
+	buf_puts(e->b, L->extrap == LX_LINEAR ? "BRT_LUT_EXTRAPOLATE" :
+	               L->extrap == LX_CUBIC ? "BRT_LUT_CUBIC" : "BRT_LUT_CLIP");
 	for (k = 0; k < L->D; k++)
 		if (b->nd)
 			buf_printf(e->b, ", (int)%s",
@@ -620,6 +672,8 @@ lut_output(Emit *e, const Block *b, int port, int i)
 		else
 			buf_puts(e->b, ", -1");
 	buf_putc(e->b, ')');
+	if (L->extrap >= LX_CONSTANT)
+		buf_putc(e->b, ')');
 }
 
 /* At each major step, every input's piece is remembered as the next
@@ -730,13 +784,20 @@ lut_data(Emit *e, const Block *b)
 	case LI_FLAT: buf_puts(&c, "flat (the value at the breakpoint below)"); break;
 	case LI_NEAREST: buf_puts(&c, "nearest breakpoint"); break;
 	case LI_LINEAR: buf_puts(&c, lin[L->D - 1]); break;
-	case LI_SPLINE: buf_printf(&c, "%s spline, not-a-knot", cub[L->D - 1]); break;
+	case LI_SPLINE: buf_printf(&c, "%s spline, %s", cub[L->D - 1],
+	                           L->pp == PP_CLAMPED ? "clamped" :
+	                           L->pp == PP_NATURAL ? "natural ends" :
+	                           "not-a-knot"); break;
 	case LI_NATURAL: buf_printf(&c, "%s spline, natural", cub[L->D - 1]); break;
 	case LI_AKIMA: buf_puts(&c, "Akima cubic"); break;
+	case LI_PCHIP: buf_puts(&c, "PCHIP (Fritsch-Carlson) cubic"); break;
+	case LI_MAKIMA: buf_puts(&c, "modified Akima cubic"); break;
 	case LI_N: break;
 	}
 	buf_printf(&c, ", %s beyond the ends", L->extrap == LX_CLIP ?
-	           "clipped" : "linearly extrapolated");
+	           "clipped" : L->extrap == LX_LINEAR ? "linearly extrapolated" :
+	           L->extrap == LX_CUBIC ? "the end pieces continued" :
+	           L->extrap == LX_CONSTANT ? "a constant" : "NaN");
 	if (*file)
 		buf_printf(&c, "; from %s", file);
 	buf_puts(&c, ". d[]: ");

@@ -11,7 +11,10 @@
 typedef enum {
 	PP_SPLINE,     /* cubic spline, not-a-knot ends (MATLAB spline) */
 	PP_NATURAL,    /* cubic spline, zero second derivative at both ends */
-	PP_AKIMA       /* Akima's local cubic (SciPy Akima1DInterpolator) */
+	PP_AKIMA,      /* Akima's local cubic (SciPy Akima1DInterpolator) */
+	PP_PCHIP,      /* Fritsch-Carlson monotone cubic (PchipInterpolator) */
+	PP_MAKIMA,     /* modified Akima (Akima1DInterpolator(method='makima')) */
+	PP_CLAMPED     /* cubic spline, zero first derivative at both ends */
 } PpMethod;
 
 /* The least number of breakpoints each method takes. */

@@ -26,12 +26,25 @@
  *   fitting based on local procedures", J. ACM 17(4), 1970, with the end
  *   slopes extrapolated and the degenerate-weight threshold as SciPy's
  *   Akima1DInterpolator has them.
+ * - makima: the same with Akima's weights |m(i+1) - m(i)| modified to
+ *   |m(i+1) - m(i)| + |m(i+1) + m(i)|/2 (C. Moler, "Makima piecewise
+ *   cubic interpolation", 2019; MATLAB's makima, SciPy's
+ *   Akima1DInterpolator(method='makima') from 1.13), so that equal
+ *   secants (a straight or flat stretch) keep their slope.
+ * - pchip: F. N. Fritsch and R. E. Carlson, "Monotone piecewise cubic
+ *   interpolation", SIAM J. Numer. Anal. 17(2), 1980, in the form of
+ *   Fritsch and Butland (1984) that SciPy's PchipInterpolator computes:
+ *   0 where the secants change sign or one is 0, else their weighted
+ *   harmonic mean; the ends by the one-sided three-point formula,
+ *   limited to keep the shape.
+ * - clamped: the spline with zero first derivative at both ends
+ *   (CubicSpline(bc_type='clamped')).
  *
  * Tensor products (bicubic and beyond) apply the 1-D map along each
  * input in turn: its coefficients are linear in the values, so filling
  * the other inputs' coefficients axis by axis gives the tensor-product
- * spline (de Boor ch. XVII).  Akima's map is not linear, so the blocks
- * take it in one dimension only.
+ * spline (de Boor ch. XVII).  Akima's map is not linear (nor are
+ * makima's and pchip's), so the blocks take them in one dimension only.
  *
  * No C spline library is among the project's dependencies (libxml2 and,
  * for the runtime, SUNDIALS), hence this file.
@@ -92,6 +105,13 @@ spline_slopes(PpMethod m, const double *x, int n, const double *y,
 		lo[n - 1] = e;
 		s[n - 1] = (dx[n - 2] * dx[n - 2] * sl[n - 3] +
 		            (2 * e + dx[n - 2]) * dx[n - 3] * sl[n - 2]) / e;
+	} else if (m == PP_CLAMPED) {
+		di[0] = 1;
+		up[0] = 0;
+		s[0] = 0;
+		di[n - 1] = 1;
+		lo[n - 1] = 0;
+		s[n - 1] = 0;
 	} else {
 		di[0] = 2 * dx[0];
 		up[0] = dx[0];
@@ -108,7 +128,7 @@ spline_slopes(PpMethod m, const double *x, int n, const double *y,
  * the neighbouring secants weighted by the differences beyond them,
  * or their plain mean where both weights (nearly) vanish. */
 static void
-akima_slopes(int n, const double *sl, double *s)
+akima_slopes(int n, const double *sl, double *s, int modified)
 {
 	double *m = xalloc((size_t)(n + 3) * sizeof *m);
 	double *f12 = xalloc((size_t)n * sizeof *f12);
@@ -122,17 +142,61 @@ akima_slopes(int n, const double *sl, double *s)
 	m[n + 1] = 2 * m[n] - m[n - 1];
 	m[n + 2] = 2 * m[n + 1] - m[n];
 	for (i = 0; i < n; i++) {
-		f12[i] = fabs(m[i + 3] - m[i + 2]) + fabs(m[i + 1] - m[i]);
+		double f1 = fabs(m[i + 3] - m[i + 2]), f2 = fabs(m[i + 1] - m[i]);
+		if (modified) {
+			f1 += 0.5 * fabs(m[i + 3] + m[i + 2]);
+			f2 += 0.5 * fabs(m[i + 1] + m[i]);
+		}
+		f12[i] = f1 + f2;
 		if (f12[i] > big)
 			big = f12[i];
 	}
 	for (i = 0; i < n; i++) {
 		double f1 = fabs(m[i + 3] - m[i + 2]), f2 = fabs(m[i + 1] - m[i]);
+		if (modified) {
+			f1 += 0.5 * fabs(m[i + 3] + m[i + 2]);
+			f2 += 0.5 * fabs(m[i + 1] + m[i]);
+		}
 		if (f12[i] > 1e-9 * big)
 			s[i] = (f1 * m[i + 1] + f2 * m[i + 2]) / f12[i];
 		else
 			s[i] = 0.5 * (m[i + 3] + m[i]);
 	}
+}
+
+static double
+sign(double v)
+{
+	return (v > 0) - (v < 0);
+}
+
+/* PCHIP's end slope from the end interval h0 (secant m0) and the next
+ * (h1, m1): SciPy's _edge_case. */
+static double
+pchip_end(double h0, double h1, double m0, double m1)
+{
+	double d = ((2 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
+	if (sign(d) != sign(m0))
+		return 0;
+	if (sign(m0) != sign(m1) && fabs(d) > 3 * fabs(m0))
+		return 3 * m0;
+	return d;
+}
+
+/* The slopes of PchipInterpolator; n >= 3. */
+static void
+pchip_slopes(int n, const double *dx, const double *sl, double *s)
+{
+	int i;
+	for (i = 1; i < n - 1; i++) {
+		double w1 = 2 * dx[i] + dx[i - 1], w2 = dx[i] + 2 * dx[i - 1];
+		if (sign(sl[i]) != sign(sl[i - 1]) || sl[i] == 0 || sl[i - 1] == 0)
+			s[i] = 0;
+		else
+			s[i] = 1.0 / ((w1 / sl[i - 1] + w2 / sl[i]) / (w1 + w2));
+	}
+	s[0] = pchip_end(dx[0], dx[1], sl[0], sl[1]);
+	s[n - 1] = pchip_end(dx[n - 2], dx[n - 3], sl[n - 2], sl[n - 3]);
 }
 
 void
@@ -151,8 +215,10 @@ pp_cubic1(PpMethod m, const double *x, int n, const double *y, int ys,
 		dx[i] = x[i + 1] - x[i];
 		sl[i] = (yy[i + 1] - yy[i]) / dx[i];
 	}
-	if (m == PP_AKIMA)
-		akima_slopes(n, sl, s);
+	if (m == PP_AKIMA || m == PP_MAKIMA)
+		akima_slopes(n, sl, s, m == PP_MAKIMA);
+	else if (m == PP_PCHIP)
+		pchip_slopes(n, dx, sl, s);
 	else
 		spline_slopes(m, x, n, yy, dx, sl, s);
 	/* Hermite: the cubic with values y0, y1 and slopes s0, s1 */

@@ -1,13 +1,15 @@
 # Lookup tables (blockc/blocks/blocks_lookup.c, runtime/brt_lookup.h).
 #
 # Golden traces: each model's outputs against SciPy (make_refs.py wrote
-# the diagrams lut1d, lut2d, lutnd, the table files in data/ and every
-# *.ref.csv; /usr/bin/python3 make_refs.py rewrites them).  The inputs
+# the diagrams lut1d, lut2d, lutnd, the table files in data/ and their
+# *.ref.csv; /usr/bin/python3 make_refs.py rewrites them; lut1dx.py
+# wrote lut1dx, Lookup1D's pchip, makima, spline ends and the cubic,
+# constant and nan extrapolations).  The inputs
 # are the model's own bit for bit, so flat and nearest match exactly and
 # the interpolants to rounding: rtol 1e-12 of each column's largest value.
 set(_lut ${CMAKE_CURRENT_SOURCE_DIR})
 set(_golden ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh)
-foreach(m lut1d lut2d lutnd lutcsv)
+foreach(m lut1d lut2d lutnd lutcsv lut1dx)
   blockc_add_model(NAME ${m} DIAGRAM ${_lut}/${m}.xml
     DEPENDS ${_lut}/data/curve.csv ${_lut}/data/surface.csv ${_lut}/data/grid.csv)
   add_test(NAME lookup_${m}

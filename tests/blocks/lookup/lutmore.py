@@ -18,6 +18,7 @@ formulas).  The references:
   DirectLookup   the table at the index truncated and clipped (numpy)
   LookupDynamic  numpy.interp through the moved breakpoints, each end
                  piece continued for extrap=linear
+  pc, mk         Lookup1D pchip and makima: lut1dx.py's references
   area           the RK4 step of x' = y_ip1x(t), which for an input
                  that depends on t alone is Simpson's rule on each step
 
@@ -36,6 +37,7 @@ from scipy.interpolate import RegularGridInterpolator
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..'))
 from refcsv import write_trace  # noqa: E402
+from lut1dx import ref as ref1x  # noqa: E402
 
 H, STOP = 0.01, 7.0
 BP1 = [0, 0.5, 1.25, 2, 3, 3.5, 4]
@@ -155,6 +157,9 @@ def main():
                                   for u, b in zip(u1, bpd)],
                                  [lin1(u, b, TB1, 'clip')
                                   for u, b in zip(u2, bpd)]]))]
+    cols += [('y_pc', ref1x('pchip', None, 'cubic', None, BP1, TB1, u1)),
+             ('y_mk', np.array([ref1x('makima', None, 'constant', -1.0, BP1,
+                                      TB1, u) for u in (u1, u2)]))]
     # area: RK4 of x' = ip1x(u1(t)), the stages at t, t + h/2, t + h
     x, area = 0.0, []
     for k, t in enumerate(ts):

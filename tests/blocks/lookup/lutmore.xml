@@ -9,7 +9,8 @@
   LookupND linear of the same breakpoints and table, whose reference is
   0: the pair gives LookupND's result bit for bit.  ix and jx are the
   index inputs of the DirectLookupTables; the LookupDynamic's
-  breakpoints move with wob.  The tunable g is the batch test's sweep;
+  breakpoints move with wob; pc and mk are Lookup1D's pchip and makima
+  (on every backend too).  The tunable g is the batch test's sweep;
   area integrates y_ip1x (a state for the batch target).
 -->
 <diagram name="lutmore">
@@ -85,6 +86,11 @@
   <block type="LookupDynamic" name="ld"/>
   <block type="LookupDynamic" name="ldx" extrap="linear"/>
   <block type="LookupDynamic" name="ldv"/>
+  <block type="Lookup1D" name="pc" bp="[0 0.5 1.25 2 3 3.5 4]"
+         table="[0.2 1.1 0.4 2.0 1.5 1.7 0.3]" interp="pchip" extrap="cubic"/>
+  <block type="Lookup1D" name="mk" bp="[0 0.5 1.25 2 3 3.5 4]"
+         table="[0.2 1.1 0.4 2.0 1.5 1.7 0.3]" interp="makima" extrap="constant"
+         fill="-1"/>
   <block type="Integrator" name="area"/>
   <block type="Outport" name="k1"/>
   <block type="Outport" name="f1"/>
@@ -109,6 +115,8 @@
   <block type="Outport" name="y_ld"/>
   <block type="Outport" name="y_ldx"/>
   <block type="Outport" name="y_ldv"/>
+  <block type="Outport" name="y_pc"/>
+  <block type="Outport" name="y_mk"/>
   <block type="Outport" name="y_area"/>
   <line from="ramp" to="u1"/>
   <line from="u1" to="u12:1"/>
@@ -185,6 +193,8 @@
   <line from="u12" to="ldv:1"/>
   <line from="bpdyn" to="ldv:2"/>
   <line from="tdyn" to="ldv:3"/>
+  <line from="u1" to="pc"/>
+  <line from="u12" to="mk"/>
   <line from="ip1x" to="area"/>
   <line from="pre1:1" to="k1"/>
   <line from="pre1:2" to="f1"/>
@@ -209,5 +219,7 @@
   <line from="ld" to="y_ld"/>
   <line from="ldx" to="y_ldx"/>
   <line from="ldv" to="y_ldv"/>
+  <line from="pc" to="y_pc"/>
+  <line from="mk" to="y_mk"/>
   <line from="area" to="y_area"/>
 </diagram>
