@@ -67,8 +67,9 @@ enum { LX_CLIP, LX_LINEAR, LX_CUBIC, LX_CONSTANT, LX_NAN, LX_N };
 
 /* Spline ends (Lookup1D's ends, for interp=spline). */
 static const char *const ends_words[] = {"notaknot", "clamped", "natural",
-                                         NULL};
-static const PpMethod ends_pp[] = {PP_SPLINE, PP_CLAMPED, PP_NATURAL};
+                                         "periodic", NULL};
+static const PpMethod ends_pp[] = {PP_SPLINE, PP_CLAMPED, PP_NATURAL,
+                                   PP_PERIODIC};
 
 /* A realized table: the array brt_lookup.h reads, and how. */
 typedef struct {
@@ -556,6 +557,16 @@ lut_realize(Block *b)
 		return 0;
 	if (!check(b, L, bp, val, bpline, *file ? beside(b, file) : NULL))
 		return 0;
+	if (L->pp == PP_PERIODIC && val[0] != val[L->n[0] - 1]) {
+		Buf s = {0}, t = {0};
+		buf_num(&s, val[0]);
+		buf_num(&t, val[L->n[0] - 1]);
+		diag_error(b->loc, "Lookup1D '%s' has periodic ends, but its first "
+		           "value %s and its last %s differ", b->path, s.s, t.s);
+		free(s.s);
+		free(t.s);
+		return 0;
+	}
 	for (k = 0; k < L->D; k++) {
 		off += L->n[k];
 		cells *= cubic(L->interp) ? 4 * (L->n[k] - 1) : L->n[k];
@@ -786,6 +797,7 @@ lut_data(Emit *e, const Block *b)
 	case LI_LINEAR: buf_puts(&c, lin[L->D - 1]); break;
 	case LI_SPLINE: buf_printf(&c, "%s spline, %s", cub[L->D - 1],
 	                           L->pp == PP_CLAMPED ? "clamped" :
+	                           L->pp == PP_PERIODIC ? "periodic" :
 	                           L->pp == PP_NATURAL ? "natural ends" :
 	                           "not-a-knot"); break;
 	case LI_NATURAL: buf_printf(&c, "%s spline, natural", cub[L->D - 1]); break;

@@ -14,7 +14,8 @@ typedef enum {
 	PP_AKIMA,      /* Akima's local cubic (SciPy Akima1DInterpolator) */
 	PP_PCHIP,      /* Fritsch-Carlson monotone cubic (PchipInterpolator) */
 	PP_MAKIMA,     /* modified Akima (Akima1DInterpolator(method='makima')) */
-	PP_CLAMPED     /* cubic spline, zero first derivative at both ends */
+	PP_CLAMPED,    /* cubic spline, zero first derivative at both ends */
+	PP_PERIODIC    /* cubic spline, periodic (y[0] == y[n-1]) */
 } PpMethod;
 
 /* The least number of breakpoints each method takes. */

@@ -39,6 +39,11 @@
  *   limited to keep the shape.
  * - clamped: the spline with zero first derivative at both ends
  *   (CubicSpline(bc_type='clamped')).
+ * - periodic: first and second derivatives equal at both ends, for
+ *   y[0] == y[n-1] (CubicSpline(bc_type='periodic')): the C2 rows at
+ *   x[0] .. x[n-2], x[0] standing for x[n-1] too, a cyclic tridiagonal
+ *   system, solved by the Sherman-Morrison correction of the Thomas
+ *   algorithm (Press et al., Numerical Recipes, 3rd ed. 2007, 2.7.2).
  *
  * Tensor products (bicubic and beyond) apply the 1-D map along each
  * input in turn: its coefficients are linear in the values, so filling
@@ -70,6 +75,54 @@ tridiag(int n, const double *lo, double *di, const double *up, double *r)
 	r[n - 1] /= di[n - 1];
 	for (i = n - 2; i >= 0; i--)
 		r[i] = (r[i] - up[i] * r[i + 1]) / di[i];
+}
+
+/* The periodic spline's slopes: the m = n-1 unknowns s[0..m-1] (s[n-1]
+ * is s[0]) of the cyclic rows dx[i] s[i-1] + 2 (dx[i-1] + dx[i]) s[i] +
+ * dx[i-1] s[i+1] = 3 (dx[i] sl[i-1] + dx[i-1] sl[i]), indices mod m. */
+static void
+periodic_slopes(int n, const double *dx, const double *sl, double *s)
+{
+	int m = n - 1, i;
+	double *lo = xalloc((size_t)m * sizeof *lo);
+	double *di = xalloc((size_t)m * sizeof *di);
+	double *up = xalloc((size_t)m * sizeof *up);
+	double *z = xalloc((size_t)m * sizeof *z);
+	double *dz = xalloc((size_t)m * sizeof *dz);
+	double alpha, beta, gamma, fact;
+
+	for (i = 0; i < m; i++) {
+		int p = (i + m - 1) % m;   /* the interval before breakpoint i */
+		lo[i] = dx[i];
+		di[i] = 2 * (dx[p] + dx[i]);
+		up[i] = dx[p];
+		s[i] = 3 * (dx[i] * sl[p] + dx[p] * sl[i]);
+	}
+	if (m == 2) {
+		/* both neighbours are the other point: s0 = s1 */
+		s[0] = s[1] = s[0] / (di[0] + lo[0] + up[0]);
+		s[2] = s[0];
+		return;
+	}
+	/* corners: row 0's s[m-1] (lo[0]), row m-1's s[0] (up[m-1]) */
+	beta = lo[0];
+	alpha = up[m - 1];
+	gamma = -di[0];
+	memcpy(dz, di, (size_t)m * sizeof *dz);
+	dz[0] -= gamma;
+	dz[m - 1] -= alpha * beta / gamma;
+	for (i = 0; i < m; i++)
+		z[i] = 0;
+	z[0] = gamma;
+	z[m - 1] = alpha;
+	memcpy(di, dz, (size_t)m * sizeof *di);
+	tridiag(m, lo, di, up, s);
+	tridiag(m, lo, dz, up, z);
+	fact = (s[0] + beta * s[m - 1] / gamma) /
+	       (1 + z[0] + beta * z[m - 1] / gamma);
+	for (i = 0; i < m; i++)
+		s[i] -= fact * z[i];
+	s[m] = s[0];
 }
 
 /* The slopes of the cubic spline through (x[i], y[i]); n >= 3. */
@@ -217,6 +270,8 @@ pp_cubic1(PpMethod m, const double *x, int n, const double *y, int ys,
 	}
 	if (m == PP_AKIMA || m == PP_MAKIMA)
 		akima_slopes(n, sl, s, m == PP_MAKIMA);
+	else if (m == PP_PERIODIC)
+		periodic_slopes(n, dx, sl, s);
 	else if (m == PP_PCHIP)
 		pchip_slopes(n, dx, sl, s);
 	else

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """lut1dx.py - the diagram lut1dx.xml and its reference trace
 lut1dx.ref.csv: Lookup1D's pchip and makima interpolation, the spline's
-ends (clamped, natural) and the extrapolations cubic, constant and nan,
+ends (clamped, natural, periodic) and the extrapolations cubic, constant and nan,
 on make_refs.py's table, u swept from beyond the first breakpoint to
 beyond the last.  From NumPy and SciPy, never from blockc:
 
@@ -14,7 +14,7 @@ beyond the last.  From NumPy and SciPy, never from blockc:
                  from the formula, and CubicHermiteSpline interpolates
                  with them; it checks that with the weights unmodified
                  the same code is Akima1DInterpolator (to 1e-13)
-  spline ends    CubicSpline(bc_type='clamped' / 'natural')
+  spline ends    CubicSpline(bc_type='clamped' / 'natural' / 'periodic')
   cubic          each of them with extrapolate=True (the end pieces
                  continued: MATLAB interp1's 'spline' and 'pchip')
   constant, nan  numpy.interp inside [bp(1), bp(end)], the fill value
@@ -61,8 +61,11 @@ def interpolant(interp, ends, x, y):
         return PchipInterpolator(x, y)
     if interp == 'makima':
         return CubicHermiteSpline(x, y, makima_slopes(x, y))
+    # extrapolate=True: the end pieces (periodic ends would otherwise
+    # extrapolate periodically)
     return CubicSpline(x, y, bc_type={'notaknot': 'not-a-knot'}.get(ends,
-                                                                      ends))
+                                                                      ends),
+                       extrapolate=True)
 
 
 def ref(interp, ends, extrap, fill, x, y, us):
@@ -86,6 +89,11 @@ def ref(interp, ends, extrap, fill, x, y, us):
     return out
 
 
+TBP = [0.2, 1.1, 0.4, 2.0, 1.5, 1.7, 0.2]   # periodic: first = last
+TBP3 = [1.0, -0.5, 1.0]                      # with BP3P: 3 points
+BP3P = [0, 1.5, 4]
+
+
 CASES = [  # name, table, interp, ends, extrap, fill
     ('pchip_clip', TB1, 'pchip', None, 'clip', None),
     ('pchip_linear', TB1, 'pchip', None, 'linear', None),
@@ -100,6 +108,9 @@ CASES = [  # name, table, interp, ends, extrap, fill
     ('clamped_linear', TB1, 'spline', 'clamped', 'linear', None),
     ('clamped_cubic', TB1, 'spline', 'clamped', 'cubic', None),
     ('ends_natural_cubic', TB1, 'spline', 'natural', 'cubic', None),
+    ('periodic_clip', TBP, 'spline', 'periodic', 'clip', None),
+    ('periodic_cubic', TBP, 'spline', 'periodic', 'cubic', None),
+    ('periodic3', TBP3, 'spline', 'periodic', 'clip', None),
     ('linear_constant', TB1, 'linear', None, 'constant', -2.5),
     ('pchip_constant', TB1, 'pchip', None, 'constant', 7.0),
     ('spline_nan', TB1, 'spline', 'notaknot', 'nan', float('nan')),
@@ -119,6 +130,7 @@ def main():
     u = [ramp(t, -1.503) for t in ts]
     blocks, lines, cols = [], [], []
     for nm, tb, interp, ends, extrap, fill in CASES:
+        bp = BP3P if nm == 'periodic3' else BP1
         attrs = 'interp="%s"' % interp
         if ends and ends != 'notaknot':
             attrs += ' ends="%s"' % ends
@@ -126,7 +138,7 @@ def main():
         if extrap == 'constant':
             attrs += ' fill="%r"' % fill
         blocks.append('  <block type="Lookup1D" name="%s_f" bp="%s" table="%s"'
-                      ' %s/>' % (nm, mat(BP1), mat(tb), attrs))
+                      ' %s/>' % (nm, mat(bp), mat(tb), attrs))
         src = nm + '_f'
         if extrap == 'nan':
             blocks.append('  <block type="RelationalOperator" name="%s_isnan" '
@@ -137,7 +149,7 @@ def main():
         blocks.append('  <block type="Outport" name="y_%s"/>' % nm)
         lines.append('  <line from="u" to="%s_f"/>\n  <line from="%s" '
                      'to="y_%s"/>' % (nm, src, nm))
-        cols.append(('y_' + nm, ref(interp, ends, extrap, fill, BP1, tb, u)))
+        cols.append(('y_' + nm, ref(interp, ends, extrap, fill, bp, tb, u)))
     write(os.path.join(HERE, 'lut1dx.xml'), '''<?xml version="1.0" encoding="UTF-8"?>
 <!-- Written by lut1dx.py: Lookup1D's pchip and makima, the spline's
      ends and the extrapolations cubic, constant and nan, u swept from

@@ -59,6 +59,19 @@
          table="[0.2 1.1 0.4 2.0 1.5 1.7 0.3]" interp="spline" extrap="cubic"
          ends="natural"/>
   <block type="Outport" name="y_ends_natural_cubic"/>
+  <block type="Lookup1D" name="periodic_clip_f"
+         bp="[0.0 0.5 1.25 2.0 3.0 3.5 4.0]"
+         table="[0.2 1.1 0.4 2.0 1.5 1.7 0.2]" interp="spline" extrap="clip"
+         ends="periodic"/>
+  <block type="Outport" name="y_periodic_clip"/>
+  <block type="Lookup1D" name="periodic_cubic_f"
+         bp="[0.0 0.5 1.25 2.0 3.0 3.5 4.0]"
+         table="[0.2 1.1 0.4 2.0 1.5 1.7 0.2]" interp="spline" extrap="cubic"
+         ends="periodic"/>
+  <block type="Outport" name="y_periodic_cubic"/>
+  <block type="Lookup1D" name="periodic3_f" bp="[0.0 1.5 4.0]"
+         table="[1.0 -0.5 1.0]" interp="spline" extrap="clip" ends="periodic"/>
+  <block type="Outport" name="y_periodic3"/>
   <block type="Lookup1D" name="linear_constant_f"
          bp="[0.0 0.5 1.25 2.0 3.0 3.5 4.0]"
          table="[0.2 1.1 0.4 2.0 1.5 1.7 0.3]" interp="linear" extrap="constant"
@@ -99,6 +112,12 @@
   <line from="clamped_cubic_f" to="y_clamped_cubic"/>
   <line from="u" to="ends_natural_cubic_f"/>
   <line from="ends_natural_cubic_f" to="y_ends_natural_cubic"/>
+  <line from="u" to="periodic_clip_f"/>
+  <line from="periodic_clip_f" to="y_periodic_clip"/>
+  <line from="u" to="periodic_cubic_f"/>
+  <line from="periodic_cubic_f" to="y_periodic_cubic"/>
+  <line from="u" to="periodic3_f"/>
+  <line from="periodic3_f" to="y_periodic3"/>
   <line from="u" to="linear_constant_f"/>
   <line from="linear_constant_f" to="y_linear_constant"/>
   <line from="u" to="pchip_constant_f"/>
