@@ -18,6 +18,8 @@ formulas).  The references:
   DirectLookup   the table at the index truncated and clipped (numpy)
   LookupDynamic  numpy.interp through the moved breakpoints, each end
                  piece continued for extrap=linear
+  ldbad, ldbadx  LookupDynamic on breakpoints that are not increasing:
+                 the rule docs/blocks.md states (dynamic_scan below)
   pc, mk         Lookup1D pchip and makima: lut1dx.py's references
   area           the RK4 step of x' = y_ip1x(t), which for an input
                  that depends on t alone is Simpson's rule on each step
@@ -103,6 +105,21 @@ def multilinear(bps, z, extrap, u):
     return float(g([u])[0])
 
 
+def dynamic_scan(u, bp, t, extrap):
+    """docs/blocks.md's LookupDynamic for any breakpoints: the first
+    piece i with u < bp(i+1), scanning from the first; with clip the
+    first value at or below bp(1) and the last value from the last
+    breakpoint on, with linear the end pieces beyond."""
+    n = len(bp)
+    seg = lambda i: t[i] + (u - bp[i]) / (bp[i + 1] - bp[i]) * (t[i + 1] - t[i])  # noqa: E501,E731
+    if extrap == 'clip' and u <= bp[0]:
+        return t[0]
+    for i in range(n - 1 if extrap == 'clip' else n - 2):
+        if u < bp[i + 1]:
+            return seg(i)
+    return t[-1] if extrap == 'clip' else seg(n - 2)
+
+
 def direct(u, n):
     return min(max(int(math.trunc(u)), 0), n - 1)
 
@@ -157,6 +174,10 @@ def main():
                                   for u, b in zip(u1, bpd)],
                                  [lin1(u, b, TB1, 'clip')
                                   for u, b in zip(u2, bpd)]]))]
+    bad, tbad = [0, 1, 1, 0.5, 2, 4], [0, 1, 2, 3, 4, 5]
+    far(u1, bad)
+    cols += [('y_ldbad', [dynamic_scan(u, bad, tbad, 'clip') for u in u1]),
+             ('y_ldbadx', [dynamic_scan(u, bad, tbad, 'linear') for u in u1])]
     cols += [('y_pc', ref1x('pchip', None, 'cubic', None, BP1, TB1, u1)),
              ('y_mk', np.array([ref1x('makima', None, 'constant', -1.0, BP1,
                                       TB1, u) for u in (u1, u2)]))]

@@ -10,7 +10,9 @@
   0: the pair gives LookupND's result bit for bit.  ix and jx are the
   index inputs of the DirectLookupTables; the LookupDynamic's
   breakpoints move with wob; pc and mk are Lookup1D's pchip and makima
-  (on every backend too).  The tunable g is the batch test's sweep;
+  (on every backend too); ldbad and ldbadx are LookupDynamics on
+  breakpoints that repeat and fall (what docs/blocks.md says they give).
+  The tunable g is the batch test's sweep;
   area integrates y_ip1x (a state for the batch target).
 -->
 <diagram name="lutmore">
@@ -91,6 +93,10 @@
   <block type="Lookup1D" name="mk" bp="[0 0.5 1.25 2 3 3.5 4]"
          table="[0.2 1.1 0.4 2.0 1.5 1.7 0.3]" interp="makima" extrap="constant"
          fill="-1"/>
+  <block type="Constant" name="bpbad" value="[0 1 1 0.5 2 4]"/>
+  <block type="Constant" name="tbad" value="[0 1 2 3 4 5]"/>
+  <block type="LookupDynamic" name="ldbad"/>
+  <block type="LookupDynamic" name="ldbadx" extrap="linear"/>
   <block type="Integrator" name="area"/>
   <block type="Outport" name="k1"/>
   <block type="Outport" name="f1"/>
@@ -117,6 +123,8 @@
   <block type="Outport" name="y_ldv"/>
   <block type="Outport" name="y_pc"/>
   <block type="Outport" name="y_mk"/>
+  <block type="Outport" name="y_ldbad"/>
+  <block type="Outport" name="y_ldbadx"/>
   <block type="Outport" name="y_area"/>
   <line from="ramp" to="u1"/>
   <line from="u1" to="u12:1"/>
@@ -195,6 +203,12 @@
   <line from="tdyn" to="ldv:3"/>
   <line from="u1" to="pc"/>
   <line from="u12" to="mk"/>
+  <line from="u1" to="ldbad:1"/>
+  <line from="bpbad" to="ldbad:2"/>
+  <line from="tbad" to="ldbad:3"/>
+  <line from="u1" to="ldbadx:1"/>
+  <line from="bpbad" to="ldbadx:2"/>
+  <line from="tbad" to="ldbadx:3"/>
   <line from="ip1x" to="area"/>
   <line from="pre1:1" to="k1"/>
   <line from="pre1:2" to="f1"/>
@@ -221,5 +235,7 @@
   <line from="ldv" to="y_ldv"/>
   <line from="pc" to="y_pc"/>
   <line from="mk" to="y_mk"/>
+  <line from="ldbad" to="y_ldbad"/>
+  <line from="ldbadx" to="y_ldbadx"/>
   <line from="area" to="y_area"/>
 </diagram>
