@@ -1,13 +1,15 @@
 # Lookup tables (blockc/blocks/blocks_lookup.c, runtime/brt_lookup.h).
 #
 # Golden traces: each model's outputs against SciPy (make_refs.py wrote
-# the diagrams lut1d, lut2d, lutnd, the table files in data/ and every
-# *.ref.csv; /usr/bin/python3 make_refs.py rewrites them).  The inputs
+# the diagrams lut1d, lut2d, lutnd, the table files in data/ and their
+# *.ref.csv; /usr/bin/python3 make_refs.py rewrites them; lut1dx.py
+# wrote lut1dx, Lookup1D's pchip, makima, spline ends and the cubic,
+# constant and nan extrapolations).  The inputs
 # are the model's own bit for bit, so flat and nearest match exactly and
 # the interpolants to rounding: rtol 1e-12 of each column's largest value.
 set(_lut ${CMAKE_CURRENT_SOURCE_DIR})
 set(_golden ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh)
-foreach(m lut1d lut2d lutnd lutcsv)
+foreach(m lut1d lut2d lutnd lutcsv lut1dx)
   blockc_add_model(NAME ${m} DIAGRAM ${_lut}/${m}.xml
     DEPENDS ${_lut}/data/curve.csv ${_lut}/data/surface.csv ${_lut}/data/grid.csv)
   add_test(NAME lookup_${m}
@@ -49,3 +51,17 @@ if(TARGET brt_mpi)
             $<TARGET_FILE:lut_sweep> $<TARGET_FILE:lut_sweep_auto2> 2)
   set_tests_properties(mpi_exact_lut_sweep PROPERTIES RUN_SERIAL TRUE)
 endif()
+
+# Prelookup, InterpolationUsingPrelookup, DirectLookupTable and
+# LookupDynamic (lutmore.xml): the golden trace against NumPy/SciPy
+# (lutmore.py wrote lutmore.ref.csv), rtol 1e-12 of each column's
+# largest value; the columns dd1 ... dd4, the pair minus LookupND's
+# linear result, are 0 in the reference, so their tolerance is 0: the
+# pair is LookupND bit for bit.  Then the batch sweep of the input gain
+# g, the CUDA check and the 2 MPI ranks (block_backends,
+# ../CMakeLists.txt).
+blockc_add_model(NAME lutmore DIAGRAM ${_lut}/lutmore.xml)
+add_test(NAME lookup_lutmore
+  COMMAND sh ${_golden} $<TARGET_FILE:lutmore> $<TARGET_FILE:tracecmp>
+          ${_lut}/lutmore.ref.csv 1e-12 0)
+block_backends(lutmore "g=0.5:1.5:5" "g=%s")
