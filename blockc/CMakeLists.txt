@@ -25,7 +25,7 @@ add_library(blockc_core STATIC
   blocks/blocks_lookup.c blocks/lookup_pp.c blocks/lookup_csv.c
   blocks/blocks_nonlinear.c blocks/blocks_env.c blocks/blocks_6dof.c
   blocks/blocks_math.c blocks/blocks_sources.c
-  blocks/blocks_logic.c blocks/blocks_continuous.c
+  blocks/blocks_logic.c blocks/blocks_continuous.c blocks/blocks_delay.c
   blocks/blocks_vector.c
   passes/sort.c passes/rates.c passes/lanes.c passes/need.c
   passes/partition.c passes/dump.c passes/verify.c

@@ -14,6 +14,7 @@
  *   blocks_sources.c   more sources (Counter, Chirp, RandomNumber, ...)
  *   blocks_logic.c     edge and crossing detectors, Backlash, friction
  *   blocks_continuous.c ZeroPole, Derivative, PID, SecondOrderIntegrator
+ *   blocks_delay.c     TransportDelay, VariableTransportDelay
  *   blocks_vector.c    CrossProduct and quaternion operations
  *   blocks_lookup.c    lookup tables and splines
  *

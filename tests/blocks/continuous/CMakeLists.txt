@@ -33,6 +33,15 @@ blockc_add_model(NAME soi DIAGRAM soi.xml)
 add_test(NAME blocks_soi
   COMMAND sh ${_golden} $<TARGET_FILE:soi> $<TARGET_FILE:tracecmp>
           ${CMAKE_CURRENT_SOURCE_DIR}/soi.csv 1e-14 0)
+# TransportDelay and VariableTransportDelay: delay_reference.py, the
+# delayed sine in closed form (delays of whole steps, equal to the bit),
+# the documented interpolation of the sampled inputs and the loops'
+# recurrences (rk4 at h = 1/64 for td_int, as the model runs); rtol
+# 1e-13 for libm's and NumPy's sines.
+blockc_add_model(NAME delay DIAGRAM delay.xml)
+add_test(NAME blocks_delay
+  COMMAND sh ${_golden} $<TARGET_FILE:delay> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/delay.csv 1e-13 0)
 
 # The batch target: a sweep of p (zp_tun's pole and gain) and of kp
 # (pid_tun's P), every instance equal to the single process with that
@@ -43,3 +52,4 @@ add_test(NAME blocks_soi
 block_backends(continuous "p=0.5:4:5" "p=%s")
 block_backends(pid "kp=0:4:5" "kp=%s")
 block_backends(soi "g=-2:0.5:5" "g=%s")
+block_backends(delay "a=0.5:2:4" "a=%s")
