@@ -11,6 +11,7 @@
  * for the short delays and filters of control models.  The formulas are
  * Simulink's documented ones for the blocks of the same names.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -340,5 +341,172 @@ const BlockOps bk_ops_DISCRETEFIR = {
 	.emit_output = fir_output,
 	.emit_minit = bk_zero_init,
 	.emit_update = shift_update,
+	.discrete = 1,
+};
+
+/* ---- DiscretePID --------------------------------------------------------- */
+
+/* Simulink's discrete PID Controller in parallel form with forward-Euler
+ * integrator and filter: v(n) = P e(n) + xi(n) + d(n), d(n) = N (D e(n)
+ * - xf(n)), y(n) = min(max(v(n), lower), upper); xf(n+1) = xf(n) + T
+ * d(n), xi(n+1) = xi(n) + T (I e(n) + a(n)), T the period.  Anti-windup
+ * a(n): clamping, xi(n+1) = xi(n) while v is beyond a limit and I e drives
+ * it further; back-calculation, a(n) = Kb (y(n) - v(n)).  Memory: xi
+ * (xi(0) = ic) and xf (0).  The update recomputes d and v in a block of
+ * its own. */
+enum { DP_P, DP_I, DP_D, DP_N, DP_IC, DP_UPPER, DP_LOWER, DP_KB };
+static const char *const dp_windups[] = {"clamping", "backcalc", NULL};
+
+static int
+dpid_realize(Block *b)
+{
+	static const char *const n[] = {"P", "I", "D", "N", "ic", NULL};
+	static const char *const lim[] = {"upper", "lower", NULL};
+	const Value *lo = bk_pval(b, "lower"), *hi = bk_pval(b, "upper");
+	double nt;
+	int k;
+
+	if (bk_word(b, "antiwindup", dp_windups) < 0)
+		return 0;
+	if (b->in[0].width != 1) {
+		diag_error(b->in[0].loc, "wrong vector size: DiscretePID '%s' is "
+		           "single-input, its input has width %d", b->path,
+		           b->in[0].width);
+		return 0;
+	}
+	if (!bk_scalars_realize(b, n))
+		return 0;
+	for (k = 0; lim[k]; k++)
+		if (!bk_needscalar(b, lim[k]) || isnan(bk_pval(b, lim[k])->e[0]->val)) {
+			diag_error(b->loc, "parameter '%s' of DiscretePID '%s' must be "
+			           "a number or inf", lim[k], b->path);
+			return 0;
+		}
+	if (!bk_needscalar(b, "Kb") || !bk_finite(b, "Kb"))
+		return 0;
+	if (!(bk_pval(b, "N")->e[0]->val > 0)) {
+		diag_error(b->loc, "parameter 'N' of DiscretePID '%s', the "
+		           "derivative filter's coefficient, must be > 0", b->path);
+		return 0;
+	}
+	nt = bk_pval(b, "N")->e[0]->val * b->sample[0];
+	if (b->sample[0] > 0 && !coef_is(b, DP_D, 0, 0.0) && !(nt < 2)) {
+		diag_error(b->loc, "DiscretePID '%s': N T = %g >= 2, its "
+		           "forward-Euler derivative filter (pole 1 - N T) is "
+		           "unstable", b->path, nt);
+		return 0;
+	}
+	if (!(lo->e[0]->val < hi->e[0]->val)) {
+		diag_error(b->loc, "DiscretePID '%s' has its lower output limit "
+		           "at or above its upper one", b->path);
+		return 0;
+	}
+	bk_runtime_check(b, term_const(0.0), bk_pval(b, "N")->e[0], 1,
+	                 xprintf("parameter 'N' of DiscretePID '%s' must be > 0",
+	                         b->path));
+	bk_runtime_check(b, lo->e[0], hi->e[0], 1, xprintf("DiscretePID '%s' "
+	                 "has its lower output limit at or above its upper one",
+	                 b->path));
+	bk_valcoef(b, "upper");
+	bk_valcoef(b, "lower");
+	bk_valcoef(b, "Kb");
+	b->nd = 2;
+	b->ft[0] = !(coef_is(b, DP_P, 0, 0.0) && coef_is(b, DP_D, 0, 0.0));
+	return 1;
+}
+
+static int
+dpid_limited(const Block *b)
+{
+	return !coef_is(b, DP_UPPER, 0, INFINITY) ||
+	       !coef_is(b, DP_LOWER, 0, -INFINITY);
+}
+
+/* The texts of d (NULL with a constant D of 0) and v for input u. */
+static const char *
+dpid_d(Emit *e, const Block *b, const char *u)
+{
+	if (coef_is(b, DP_D, 0, 0.0))
+		return NULL;
+	return xprintf("%s * (%s * %s - %s)", emit_coef(e, b, DP_N, 0),
+	               emit_coef(e, b, DP_D, 0), u, emit_mem(e, b, 1));
+}
+
+static const char *
+dpid_v(Emit *e, const Block *b, const char *u, const char *d)
+{
+	const char *v = emit_mem(e, b, 0);
+	if (!coef_is(b, DP_P, 0, 0.0))
+		v = xprintf("%s * %s + %s", emit_coef(e, b, DP_P, 0), u, v);
+	return d ? xprintf("%s + %s", v, d) : v;
+}
+
+static const char *
+dpid_sat(Emit *e, const Block *b, const char *v)
+{
+	if (!dpid_limited(b))
+		return v;
+	return xprintf("fmin(fmax(%s, %s), %s)", v, emit_coef(e, b, DP_LOWER, 0),
+	               emit_coef(e, b, DP_UPPER, 0));
+}
+
+/* y(n): v and d inline (the initial held output of a block without
+ * feedthrough, v = xi, is read where no local is declared). */
+static void
+dpid_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *u = emit_in(e, b, 0, 0);
+	(void)port, (void)i;
+	if (!b->ft[0]) {
+		bk_put(e, dpid_sat(e, b, emit_mem(e, b, 0)));
+		return;
+	}
+	bk_put(e, dpid_sat(e, b, dpid_v(e, b, u, dpid_d(e, b, u))));
+}
+
+static void
+dpid_minit(Emit *e, const Block *b, int i)
+{
+	bk_put(e, i == 0 ? emit_coef(e, b, DP_IC, 0) : "0.0");
+}
+
+static void
+dpid_update(Emit *e, const Block *b)
+{
+	const char *u = emit_in(e, b, 0, 0), *d = dpid_d(e, b, u);
+	const char *dn = xprintf("%s_dn", b->cname), *vn = xprintf("%s_vn", b->cname);
+	const char *ie = xprintf("%s * %s", emit_coef(e, b, DP_I, 0), u);
+	const char *T = bk_period(e, b), *xi = emit_mem(e, b, 0);
+
+	buf_puts(e->b, "\t{\n");
+	if (d)
+		buf_printf(e->b, "\t\tconst double %s = %s;\n", dn, d);
+	if (dpid_limited(b))
+		buf_printf(e->b, "\t\tconst double %s = %s;\n", vn,
+		           dpid_v(e, b, u, d ? dn : NULL));
+	if (!dpid_limited(b))
+		buf_printf(e->b, "\t\t%s = %s + %s * %s;\n", xi, xi, T, ie);
+	else if (bk_theword(b, "antiwindup", dp_windups) == 0)
+		buf_printf(e->b, "\t\tif (!((%s > %s && %s > 0.0) || (%s < %s && "
+		           "%s < 0.0)))\n\t\t\t%s = %s + %s * %s;\n", vn,
+		           emit_coef(e, b, DP_UPPER, 0), ie, vn,
+		           emit_coef(e, b, DP_LOWER, 0), ie, xi, xi, T, ie);
+	else
+		buf_printf(e->b, "\t\t%s = %s + %s * (%s + %s * (%s - %s));\n", xi,
+		           xi, T, ie, emit_coef(e, b, DP_KB, 0), dpid_sat(e, b, vn),
+		           vn);
+	if (d)
+		buf_printf(e->b, "\t\t%s = %s + %s * %s;\n", emit_mem(e, b, 1),
+		           emit_mem(e, b, 1), T, dn);
+	buf_puts(e->b, "\t}\n");
+}
+
+const BlockOps bk_ops_DISCRETEPID = {
+	.ports = bk_ports_siso,
+	.widths = bk_width_one,
+	.realize = dpid_realize,
+	.emit_output = dpid_output,
+	.emit_minit = dpid_minit,
+	.emit_update = dpid_update,
 	.discrete = 1,
 };

@@ -33,6 +33,16 @@ add_test(NAME golden_digital_pid_cvode
           ${CMAKE_CURRENT_SOURCE_DIR}/digital_pid_ref.csv 1e-8 0
           --solver cvode --rtol 1e-12 --atol 1e-14)
 
+# DiscretePID against dpid_ref.py, its difference equations in NumPy:
+# the controllers' arithmetic is the same (measured 5.6e-16 of the
+# scale); the loop's plant is rk4's against the exact step of the held
+# command (measured 7.2e-11 of the scale): 1e-9.
+blockc_add_model(NAME dpid DIAGRAM dpid.xml)
+add_test(NAME golden_dpid
+  COMMAND ${_golden} $<TARGET_FILE:dpid> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/dpid_ref.csv 1e-9 0)
+block_backends(dpid "kp=0:3:4" "kp=%s")
+
 # The batch target runs the same update and stages per instance: bit for
 # bit the single process's run with that instance's parameters.
 if(TARGET brt_batch)
