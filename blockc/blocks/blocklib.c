@@ -8,7 +8,7 @@
  *   blocks.c           sources, math, continuous, ports and routing
  *   blocks_discrete.c  discrete-time blocks (memory updated at sample hits)
  *   blocks_discrete2.c delays, differences and FIR filters (shift registers),
- *                      DiscretePID
+ *                      DiscretePID, LeadLag
  *   blocks_nonlinear.c nonlinear and logic blocks
  *   blocks_math.c      more math (Bias, Polynomial, Rounding, ...) and
  *                      comparisons (CompareToConstant, IntervalTest, ...)

@@ -1,7 +1,8 @@
 /*
  * blocks_discrete2.c - the discrete blocks that keep the last samples of
  * their input: Delay, TappedDelay and DiscreteFIR (a shift register),
- * Difference and DiscreteDerivative (the previous sample).
+ * Difference and DiscreteDerivative (the previous sample); and two
+ * controllers, DiscretePID and the first-order LeadLag.
  *
  * Their memory changes at the block's sample hits only, as that of the
  * blocks of blocks_discrete.c, whose opening paragraph says how (rates.c
@@ -508,5 +509,69 @@ const BlockOps bk_ops_DISCRETEPID = {
 	.emit_output = dpid_output,
 	.emit_minit = dpid_minit,
 	.emit_update = dpid_update,
+	.discrete = 1,
+};
+
+/* ---- LeadLag ------------------------------------------------------------- */
+
+/* Y(z)/U(z) = gain (z - zero)/(z - pole), elementwise, in transposed
+ * direct form II: y(n) = gain u(n) + x(n), x(n+1) = pole y(n) - gain
+ * zero u(n), x(0) = 0.  Memory: x per element. */
+enum { LL_ZERO, LL_POLE, LL_GAIN };
+
+static int
+leadlag_realize(Block *b)
+{
+	static const char *const n[] = {"zero", "pole", "gain", NULL};
+	if (!bk_scalars_realize(b, n))
+		return 0;
+	b->nd = b->out_width[0];
+	b->ft[0] = !coef_is(b, LL_GAIN, 0, 0.0);
+	return 1;
+}
+
+/* gain u(n), or NULL for a constant gain of 0. */
+static const char *
+leadlag_gu(Emit *e, const Block *b, int i)
+{
+	if (!b->ft[0])
+		return NULL;
+	return xprintf("%s * %s", emit_coef(e, b, LL_GAIN, 0), emit_in(e, b, 0, i));
+}
+
+static void
+leadlag_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *gu = leadlag_gu(e, b, i);
+	(void)port;
+	if (gu)
+		buf_printf(e->b, "%s + %s", gu, emit_mem(e, b, i));
+	else
+		bk_put(e, emit_mem(e, b, i));
+}
+
+static void
+leadlag_update(Emit *e, const Block *b)
+{
+	int i;
+	for (i = 0; i < b->nd; i++) {
+		const char *gu = leadlag_gu(e, b, i), *x = emit_mem(e, b, i);
+		if (gu)
+			buf_printf(e->b, "\t%s = %s * (%s + %s) - %s * %s;\n", x,
+			           emit_coef(e, b, LL_POLE, 0), gu, x,
+			           emit_coef(e, b, LL_ZERO, 0), gu);
+		else
+			buf_printf(e->b, "\t%s = %s * %s;\n", x,
+			           emit_coef(e, b, LL_POLE, 0), x);
+	}
+}
+
+const BlockOps bk_ops_LEADLAG = {
+	.ports = bk_ports_siso,
+	.widths = bk_elementwise_widths,
+	.realize = leadlag_realize,
+	.emit_output = leadlag_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = leadlag_update,
 	.discrete = 1,
 };

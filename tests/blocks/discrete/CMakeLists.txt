@@ -43,6 +43,14 @@ add_test(NAME golden_dpid
           ${CMAKE_CURRENT_SOURCE_DIR}/dpid_ref.csv 1e-9 0)
 block_backends(dpid "kp=0:3:4" "kp=%s")
 
+# LeadLag against leadlag_ref.py, scipy.signal.lfilter (a direct form
+# other than blockc's transposed one, so rounding differs): 1e-12.
+blockc_add_model(NAME leadlag DIAGRAM leadlag.xml)
+add_test(NAME golden_leadlag
+  COMMAND ${_golden} $<TARGET_FILE:leadlag> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/leadlag_ref.csv 1e-12 0)
+block_backends(leadlag "g=0:3:4" "g=%s")
+
 # The batch target runs the same update and stages per instance: bit for
 # bit the single process's run with that instance's parameters.
 if(TARGET brt_batch)
