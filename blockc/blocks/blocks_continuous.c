@@ -14,7 +14,8 @@
  * before, holds over the stages of a step, as Simulink's Derivative
  * block's does between its time steps.  PID has two states, the
  * integral and the derivative filter's, and decides its clamping at every
- * stage from the unsaturated output at that stage.
+ * stage from the unsaturated output at that stage; its ideal form is the
+ * parallel one with the coefficients P I and P D.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -93,14 +94,29 @@ coef_inf(const Block *b, int c, double v)
 	return term_is_const(t) && t->val == v;
 }
 
+static const char *const pid_forms[] = {"parallel", "ideal", NULL};
+
+/* The ideal form P (1 + I/s + D N s/(s + N)): coefficient c (I or D)
+ * becomes P times the parameter, the parallel form's gain. */
+static void
+pid_ideal(Block *b, int c)
+{
+	Term **t = xalloc(sizeof *t);
+	t[0] = term_binary(TM_MUL, b->coef[PID_P].t[0], b->coef[c].t[0]);
+	b->coef[c].t = t;
+	b->coef[c].derived = !term_is_const(t[0]);
+}
+
 static int
 pid_realize(Block *b)
 {
 	static const char *const n[] = {"P", "I", "D", "N", "ic", NULL};
 	static const char *const lim[] = {"upper", "lower", NULL};
 	const Value *lo = bk_pval(b, "lower"), *hi = bk_pval(b, "upper");
-	int k;
+	int k, form = bk_word(b, "form", pid_forms);
 
+	if (form < 0)
+		return 0;
 	if (b->in[0].width != 1) {
 		diag_error(b->in[0].loc, "wrong vector size: PID '%s' is "
 		           "single-input, its input has width %d", b->path,
@@ -109,6 +125,10 @@ pid_realize(Block *b)
 	}
 	if (!bk_scalars_realize(b, n))
 		return 0;
+	if (form == 1) {
+		pid_ideal(b, PID_I);
+		pid_ideal(b, PID_D);
+	}
 	for (k = 0; lim[k]; k++)
 		if (!bk_needscalar(b, lim[k]) || isnan(bk_pval(b, lim[k])->e[0]->val)) {
 			diag_error(b->loc, "parameter '%s' of PID '%s' must be a "

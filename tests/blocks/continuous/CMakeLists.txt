@@ -26,6 +26,14 @@ add_test(NAME blocks_pid
   COMMAND sh ${_golden} $<TARGET_FILE:pid> $<TARGET_FILE:tracecmp>
           ${CMAKE_CURRENT_SOURCE_DIR}/pid.csv 1e-8 0
           --solver cvode --rtol 1e-12 --atol 1e-14)
+# PID's ideal form: pid_reference.py's parallel equivalents, checked as
+# blocks_pid is (CVODE at rtol 1e-12, rtol 1e-8); a diagram of its own,
+# since CVODE's steps over a model depend on all its states.
+blockc_add_model(NAME pid_ideal DIAGRAM pid_ideal.xml)
+add_test(NAME blocks_pid_ideal
+  COMMAND sh ${_golden} $<TARGET_FILE:pid_ideal> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/pid_ideal.csv 1e-8 0
+          --solver cvode --rtol 1e-12 --atol 1e-14)
 # SecondOrderIntegrator: soi_reference.py, closed forms piece by piece;
 # every motion is quadratic (rk4 is exact) and every limit met on the
 # grid, so the trace agrees to rounding (rtol 1e-14; measured below).
@@ -51,5 +59,6 @@ add_test(NAME blocks_delay
 # (block_backends, ../CMakeLists.txt).
 block_backends(continuous "p=0.5:4:5" "p=%s")
 block_backends(pid "kp=0:4:5" "kp=%s")
+block_backends(pid_ideal "kp=0:4:5" "kp=%s")
 block_backends(soi "g=-2:0.5:5" "g=%s")
 block_backends(delay "a=0.5:2:4" "a=%s")

@@ -1,12 +1,15 @@
 #!/usr/bin/python3
-"""Reference trace of the golden test of the PID block (pid.xml).
+"""Reference traces of the golden tests of the PID block (pid.xml and
+pid_ideal.xml).
 
     /usr/bin/python3 tests/blocks/continuous/pid_reference.py
 
-writes pid.csv beside this script: the outputs of pid.xml on its grid
+writes pid.csv and pid_ideal.csv beside this script: the outputs of
+pid.xml and pid_ideal.xml on their grid
 t_k = k/64, 0 <= t <= 6, from the PID's definition in docs/blocks.md
 (parallel form, v = P e + xi + d, d = N (D e - xf), xi' = I e unless
-clamped, xf' = d, y = min(max(v, lower), upper)), computed here with
+clamped, xf' = d, y = min(max(v, lower), upper); the ideal form's I and
+D are P I and P D), computed here with
 NumPy and SciPy (Debian 12's python3-numpy and python3-scipy), not from
 anything blockc generates.  The CSV is checked in; rerun this script only
 when the diagram or the definition changes, and say so in the commit.
@@ -84,9 +87,21 @@ def cols():
     ]
 
 
+def ideal_cols():
+    """pid_ideal.xml: the ideal form kp (1 + I/s + D N s/(s + N)) with
+    kp = 2 is the parallel form with P = 2, 2 I and 2 D."""
+    sat, _ = clamped(2, 2 * 0.5, 2 * 0.25, 20, -0.8, 0.8)
+    return [
+        ("pid_ideal_out", open_loop(2, 2 * 0.5, 2 * 0.25, 20)),
+        ("pid_ideal_sat_out", sat),
+        ("pid_ideal_p0_out", open_loop(0, 0, 0, 100)),
+    ]
+
+
 def write(name, columns):
     refcsv.write_trace(os.path.join(HERE, name + ".csv"), T, columns)
 
 
 if __name__ == "__main__":
     write("pid", cols())
+    write("pid_ideal", ideal_cols())
