@@ -255,6 +255,10 @@ init_c(Buf *o, const Model *m, Emit *e, Files *fs)
 	int i, j, filled = 0, nparts = 0, big = emit_big(m);
 
 	local = *e;
+	/* init() takes no time: an initial held output that reads it (a
+	 * TransportDelay's in an enabled subsystem, ic from its empty
+	 * buffer) reads 0 */
+	local.t = "0.0";
 	body_start(&y, &b, &local);
 	e = &local;
 	for (i = 0; i < m->nblocks; i++) {

@@ -62,3 +62,7 @@ block_backends(pid "kp=0:4:5" "kp=%s")
 block_backends(pid_ideal "kp=0:4:5" "kp=%s")
 block_backends(soi "g=-2:0.5:5" "g=%s")
 block_backends(delay "a=0.5:2:4" "a=%s")
+# A TransportDelay in an enabled subsystem that resets it: built (its
+# init writes the held output), and the other backends bit for bit.
+blockc_add_model(NAME delay_enabled DIAGRAM delay_enabled.xml)
+block_backends(delay_enabled "c=-1:1:3" "c=%s")
