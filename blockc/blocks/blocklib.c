@@ -7,13 +7,15 @@
  *
  *   blocks.c           sources, math, continuous, ports and routing
  *   blocks_discrete.c  discrete-time blocks (memory updated at sample hits)
- *   blocks_discrete2.c delays, differences and FIR filters (shift registers)
+ *   blocks_discrete2.c delays, differences and FIR filters (shift registers),
+ *                      DiscretePID, LeadLag
  *   blocks_nonlinear.c nonlinear and logic blocks
  *   blocks_math.c      more math (Bias, Polynomial, Rounding, ...) and
  *                      comparisons (CompareToConstant, IntervalTest, ...)
  *   blocks_sources.c   more sources (Counter, Chirp, RandomNumber, ...)
  *   blocks_logic.c     edge and crossing detectors, Backlash, friction
  *   blocks_continuous.c ZeroPole, Derivative, PID, SecondOrderIntegrator
+ *   blocks_delay.c     TransportDelay, VariableTransportDelay
  *   blocks_vector.c    CrossProduct and quaternion operations
  *   blocks_lookup.c    lookup tables and splines
  *   blocks_action.c    conditional execution: If, SwitchCase, Merge

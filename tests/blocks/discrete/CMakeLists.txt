@@ -33,6 +33,24 @@ add_test(NAME golden_digital_pid_cvode
           ${CMAKE_CURRENT_SOURCE_DIR}/digital_pid_ref.csv 1e-8 0
           --solver cvode --rtol 1e-12 --atol 1e-14)
 
+# DiscretePID against dpid_ref.py, its difference equations in NumPy:
+# the controllers' arithmetic is the same (measured 5.6e-16 of the
+# scale); the loop's plant is rk4's against the exact step of the held
+# command (measured 7.2e-11 of the scale): 1e-9.
+blockc_add_model(NAME dpid DIAGRAM dpid.xml)
+add_test(NAME golden_dpid
+  COMMAND ${_golden} $<TARGET_FILE:dpid> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/dpid_ref.csv 1e-9 0)
+block_backends(dpid "kp=0:3:4" "kp=%s")
+
+# LeadLag against leadlag_ref.py, scipy.signal.lfilter (a direct form
+# other than blockc's transposed one, so rounding differs): 1e-12.
+blockc_add_model(NAME leadlag DIAGRAM leadlag.xml)
+add_test(NAME golden_leadlag
+  COMMAND ${_golden} $<TARGET_FILE:leadlag> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/leadlag_ref.csv 1e-12 0)
+block_backends(leadlag "g=0:3:4" "g=%s")
+
 # The batch target runs the same update and stages per instance: bit for
 # bit the single process's run with that instance's parameters.
 if(TARGET brt_batch)
