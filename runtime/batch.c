@@ -1135,6 +1135,20 @@ whole_blocks(size_t n)
 	return nb > SIZE_MAX / BRT_BATCH_BLOCK ? 0 : nb * BRT_BATCH_BLOCK;
 }
 
+/* The stop steps of npad instances of a model with StopSimulation
+ * blocks, each -1 (not stopped): BRT_OK, or BRT_EFAIL after reporting. */
+static int
+stops_new(const brt_Model *m, long long **stopped, size_t npad)
+{
+	size_t k;
+
+	if (!(*stopped = brt_alloc(m, npad * sizeof **stopped)))
+		return BRT_EFAIL;
+	for (k = 0; k < npad; k++)
+		(*stopped)[k] = -1;
+	return BRT_OK;
+}
+
 /* Allocates the arrays of the run of n instances (whole blocks) and
  * fills in bt->r.  Returns BRT_OK, or BRT_EFAIL after reporting. */
 static int
@@ -1168,7 +1182,7 @@ allocate(Batch *bt, size_t n)
 	r->p = bt->P;
 	r->trace = bt->trace;
 	r->ntrace = bt->ntrace;
-	return BRT_OK;
+	return m->nstops ? stops_new(m, &r->stopped, npad) : BRT_OK;
 }
 
 /* Instances [k0, k1): their Params structs and initial states,
@@ -1373,7 +1387,9 @@ check_prepare(const Batch *bt, Check *ck, size_t kc)
 	ck->r.p = p = brt_alloc(m, npad * np * sizeof(double));
 	ck->r.y = brt_alloc(m, npad * ny * sizeof(double));
 	ck->r.trace_y = brt_alloc(m, bty);
-	if (!ck->r.x || !p || !ck->r.y || !ck->r.trace_y)
+	ck->r.stopped = NULL;
+	if (!ck->r.x || !p || !ck->r.y || !ck->r.trace_y
+	 || (r->stopped && stops_new(m, &ck->r.stopped, npad) != BRT_OK))
 		return BRT_EFAIL;
 	/* where an instance lies depends on its number only, so the first
 	 * whole blocks of the arrays are the run of the first kc */
@@ -1389,6 +1405,7 @@ check_free(Check *ck)
 	free((void *)ck->r.p);
 	free(ck->r.y);
 	free(ck->r.trace_y);
+	free(ck->r.stopped);
 }
 
 /* |a - b|, 0 when both are the same infinity or both NaN, and infinity
@@ -1519,6 +1536,8 @@ write_outputs(const Batch *bt, Out *o, const char *done)
 		rc = put_name(o, "", bt->col[c].f, bt->col[c].e);
 	for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++)
 		rc = put_name(o, "", bt->ocol[oc].f, bt->ocol[oc].e);
+	if (rc == BRT_OK && r->stopped)
+		rc = brt_out_printf(o, ",stop_time");
 	if (rc == BRT_OK)
 		rc = brt_out_endrow(o);
 	for (k = 0; rc == BRT_OK && k < r->n; k++) {
@@ -1533,6 +1552,12 @@ write_outputs(const Batch *bt, Out *o, const char *done)
 		for (oc = 0; rc == BRT_OK && oc < bt->nocol; oc++)
 			rc = brt_out_nums(o, &r->y[brt_batch_at(k, bt->ocol[oc].j,
 			                  bt->b->ny)], 1, 1);
+		if (rc == BRT_OK && r->stopped) {
+			/* the last major time: its stop, or the run's end */
+			const double ts = r->stopped[k] >= 0
+			                  ? brt_batch_time(r, r->stopped[k]) : r->stop;
+			rc = brt_out_nums(o, &ts, 1, 1);
+		}
 		if (rc == BRT_OK)
 			rc = brt_out_endrow(o);
 	}
@@ -1638,6 +1663,7 @@ free_batch(Batch *bt)
 	free(bt->r.x);
 	free(bt->r.y);
 	free(bt->r.trace_y);
+	free(bt->r.stopped);
 }
 
 int

@@ -13,6 +13,7 @@
  *   brt_trace_open, _row, _close          trace.c     CSV trace
  *   brt_grid_*, brt_simulate              simulate.c  fixed-step loop
  *   brt_check_finite, brt_step_done       simulate.c  faults that stop a run
+ *   brt_stop_hit, brt_stop_note           simulate.c  StopSimulation blocks
  *   brt_cvode                             cvode.c     CVODE reference run
  *   brt_pacer_*                           realtime.c  wall-clock pacing
  *   brt_main, brt_summary                 main.c      the whole program
@@ -224,6 +225,16 @@ int brt_check_finite(const brt_Model *m, double t, const void *x,
  * status that ends the run: BRT_ESIGNAL + s once brt_signals_install's
  * handler has caught signal s. */
 int brt_step_done(const brt_Model *m, double t);
+
+/* StopSimulation (brt_Model.stop_fields): if an element of one of m's
+ * stop fields in the outputs y is nonzero (NaN included), returns the
+ * first such field's index + 1, else 0.  Every loop calls it after the
+ * outputs of each major time; a hit there ends the run with that time's
+ * row (written even off the --decimate grid) as the last. */
+int brt_stop_hit(const brt_Model *m, const void *y);
+/* The note of a stop by field `which` (brt_stop_hit's value) at t, on
+ * stderr: "<model>: stopped by StopSimulation 'path' at t = ...". */
+void brt_stop_note(const brt_Model *m, int which, double t);
 
 /* ---- cvode.c ------------------------------------------------------------ */
 

@@ -64,6 +64,11 @@ typedef struct {
 	const size_t *trace;      /* [ntrace] instance numbers, < n */
 	double *trace_y;          /* [nrows*ntrace*ny] */
 	long long nrows;          /* rows per traced instance */
+	/* Models with StopSimulation blocks ([n], whole blocks; NULL for the
+	 * others): in, -1; out, the step at which instance k stopped (its
+	 * states and final outputs are those of that step; its trace rows
+	 * after it NaN), or -1 if it ran to the stop time. */
+	long long *stopped;
 } brt_BatchRun;
 
 typedef struct {

@@ -37,6 +37,7 @@ brt_cuda_run(const brt_BatchRun *hr, size_t sizeof_params, size_t nx,
 	float ms = 0;
 	double *x = NULL, *p = NULL, *y = NULL, *ty = NULL;
 	size_t *tr = NULL;
+	long long *st = NULL;
 	size_t n = hr->n, nty = (size_t)hr->nrows * (size_t)hr->ntrace * ny;
 	cudaError_t e;
 	int count = 0, rc = -1;
@@ -62,6 +63,12 @@ brt_cuda_run(const brt_BatchRun *hr, size_t sizeof_params, size_t nx,
 	if (hr->ntrace)
 		BRT_TRY(cudaMemcpy(tr, hr->trace, (size_t)hr->ntrace * sizeof *tr,
 		                   cudaMemcpyHostToDevice), "copying the trace list");
+	if (hr->stopped) {
+		BRT_TRY(cudaMalloc((void **)&st, n * sizeof *st), "cudaMalloc");
+		BRT_TRY(cudaMemcpy(st, hr->stopped, n * sizeof *st,
+		                   cudaMemcpyHostToDevice), "copying the stops");
+	}
+	r.stopped = st;
 	r.x = x;
 	r.p = p;
 	r.y = y;
@@ -88,6 +95,9 @@ brt_cuda_run(const brt_BatchRun *hr, size_t sizeof_params, size_t nx,
 	if (nty)
 		BRT_TRY(cudaMemcpy(hr->trace_y, ty, nty * sizeof *ty,
 		                   cudaMemcpyDeviceToHost), "copying the traces back");
+	if (hr->stopped)
+		BRT_TRY(cudaMemcpy(hr->stopped, st, n * sizeof *st,
+		                   cudaMemcpyDeviceToHost), "copying the stops back");
 #undef BRT_TRY
 	rc = 0;
 out:
@@ -100,6 +110,7 @@ out:
 	cudaFree(y);
 	cudaFree(ty);
 	cudaFree(tr);
+	cudaFree(st);
 	return rc;
 }
 

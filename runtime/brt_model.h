@@ -145,6 +145,12 @@ typedef struct brt_Model {
 	 * search hints, which change how fast a table is read and never what
 	 * it gives: trim and linearize then take the model as continuous. */
 	int memory_hints;
+	/* The StopSimulation blocks: fields of the Outputs struct that are no
+	 * outputs (name and block: the block's path), each the block's input
+	 * as the outputs function leaves it.  A run ends at the first major
+	 * step whose outputs leave an element of one of them nonzero (NaN
+	 * included), after that step's row (brt_stop_hit). */
+	int nstops; const brt_Field *stop_fields;
 } brt_Model;
 
 /* 1 at the sample hits of a discrete rate of `ticks` steps from step

@@ -338,7 +338,7 @@ brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
 	void *y = NULL;
 	long nev = 0, e = 0, nst = 0;
 	long long k;
-	int rc = BRT_EFAIL;
+	int rc = BRT_EFAIL, stop;
 
 	if (!st)
 		st = &dummy;
@@ -403,10 +403,15 @@ brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
 		if (o->check_finite
 		 && (rc = brt_check_finite(m, tk, c.r.x, y)) != BRT_OK)
 			goto out;
-		if (brt_grid_row(&g, k, o->decimate)) {
+		stop = m->nstops ? brt_stop_hit(m, y) : 0;
+		if (brt_grid_row(&g, k, o->decimate) || stop) {
 			if ((rc = row(ctx, tk, c.r.x, y)) != BRT_OK)
 				goto out;
 			st->rows++;
+		}
+		if (stop) {
+			brt_stop_note(m, stop, tk);
+			break;
 		}
 		if (k == g.n)
 			break;

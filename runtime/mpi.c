@@ -869,6 +869,7 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 	void *x, *u, *y;
 	long long k;
 	double t;
+	int write, stop = 0;
 	int fault = su->mo.fault != FAULT_NONE
 	            && su->mo.fault_rank == d->rank ? su->mo.fault : FAULT_NONE;
 
@@ -906,9 +907,20 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 			brt_input_fill(NULL, m, t, 1, u);
 		/* the outputs are a pure function of t, x and u: evaluated (and
 		 * gathered) only for the rows written, which saves their
-		 * exchanges on the other steps without changing the trace */
-		if (brt_grid_row(&g, k, o->decimate)) {
+		 * exchanges on the other steps without changing the trace, and
+		 * at every step where a StopSimulation reads them */
+		write = brt_grid_row(&g, k, o->decimate);
+		if (write || m->nstops)
 			r->outputs(t, x, u, p, y, &cut);
+		if (m->nstops) {
+			/* rank 0 holds the stop fields (the Outputs struct) and
+			 * tells the others */
+			stop = d->rank == 0 ? brt_stop_hit(m, y) : 0;
+			MPI_Ibcast(&stop, 1, MPI_INT, 0, MPI_COMM_WORLD, &bcreq);
+			complete(d, &bc);
+			write |= stop != 0;
+		}
+		if (write) {
 			if (d->rank == 0 && brt_trace_row(tr, t, x, y) != BRT_OK) {
 				stop_on_signal(d);
 				MPI_Abort(MPI_COMM_WORLD, BRT_EFAIL);
@@ -917,6 +929,11 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 			st->rows += d->rank == 0;
 		}
 		stop_on_signal(d);
+		if (stop) {
+			if (d->rank == 0)
+				brt_stop_note(m, stop, t);
+			break;
+		}
 		if (k == g.n)
 			break;
 		r->step((brt_Method)o->method, t, brt_grid_step(&g, k), x, u, p,

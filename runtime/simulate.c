@@ -21,7 +21,8 @@
  * the row at that time is handed on; a caught SIGINT or SIGTERM stops it
  * after the row; with --stop-on-overrun so does a step that ends after
  * its wall-clock deadline.  The caller then closes the trace, which so
- * ends with a whole row.
+ * ends with a whole row.  A StopSimulation block whose input is nonzero
+ * at a major time ends the run after that time's row, with status 0.
  */
 #include <math.h>
 #include <stdio.h>
@@ -133,6 +134,30 @@ brt_step_done(const brt_Model *m, double t)
 	return BRT_ESIGNAL + sig;
 }
 
+int
+brt_stop_hit(const brt_Model *m, const void *y)
+{
+	int i, e;
+
+	for (i = 0; i < m->nstops; i++) {
+		const double *v = BRT_CAT(y, m->stop_fields[i].offset);
+		for (e = 0; e < m->stop_fields[i].width; e++)
+			if (v[e] != 0 || isnan(v[e]))
+				return i + 1;
+	}
+	return 0;
+}
+
+void
+brt_stop_note(const brt_Model *m, int which, double t)
+{
+	char tb[32];
+
+	fprintf(stderr, "%s: stopped by StopSimulation '%s' at t = %s\n",
+	        m->name, m->stop_fields[which - 1].block,
+	        brt_fmtnum(tb, sizeof tb, t));
+}
+
 /* Reports the overrun of step k + 1, from t_k to t_{k+1}, under
  * --stop-on-overrun; returns BRT_EFAIL. */
 static int
@@ -185,20 +210,27 @@ brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
 	if (o->realtime)
 		brt_pacer_start(&st->pace);
 	for (k = 0;; k++) {
-		int write = brt_grid_row(&g, k, o->decimate);
+		int write = brt_grid_row(&g, k, o->decimate), stop = 0;
 		t = brt_grid_time(&g, k);
 		brt_input_fill(in, m, t, 1, u);
 		/* the outputs only where something reads them: a row of the
-		 * trace, the check of finite values (a step never does) */
-		if (write || o->check_finite)
+		 * trace, the check of finite values, a StopSimulation (a step
+		 * never does) */
+		if (write || o->check_finite || m->nstops)
 			m->outputs(t, x, u, p, y);
 		if (o->check_finite
 		 && (rc = brt_check_finite(m, t, x, y)) != BRT_OK)
 			break;
+		if (m->nstops && (stop = brt_stop_hit(m, y)) != 0)
+			write = 1;
 		if (write) {
 			if ((rc = row(ctx, t, x, y)) != BRT_OK)
 				break;
 			st->rows++;
+		}
+		if (stop) {
+			brt_stop_note(m, stop, t);
+			break;
 		}
 		if (k == g.n || (rc = brt_step_done(m, t)) != BRT_OK)
 			break;

@@ -692,7 +692,8 @@ emit_body_of(Buf *out, Body *y, const char *const *args)
 }
 
 /* Appends the code of the blocks in n, in execution order; a root
- * Outport writes its field of the Outputs struct.  Returns how many. */
+ * Outport writes its field of the Outputs struct, a StopSimulation its
+ * stop field there.  Returns how many. */
 int
 emit_blocks(Emit *e, const Need *n)
 {
@@ -720,7 +721,7 @@ emit_blocks_range(Emit *e, const Need *n, int from, int to)
 			gate_of(&plain, k);
 			continue;
 		}
-		if (k->kind == BK_OUTPORT && k->root) {
+		if (emit_sink(k)) {
 			int w = k->in[0].width;
 			emit_read(e, "y", -1);
 			for (j = 0; j < w; j++)

@@ -418,6 +418,51 @@ kernels(Buf *o, const Model *m, int cuda)
 	}
 }
 
+/* 1 if m has StopSimulation blocks: then an instance stops stepping at
+ * the first major step where one's input is nonzero, r->stopped[k]
+ * records that step, and its final outputs are those of that step. */
+static int
+has_stops(const Model *m)
+{
+	int i;
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].kind == BK_STOPSIMULATION)
+			return 1;
+	return 0;
+}
+
+/* For a model with StopSimulation blocks: <m>_stop(), whether instance k
+ * stops at step s (its outputs there leave an element of a stop field
+ * nonzero, NaN included, as brt_stop_hit says). */
+static void
+stop_fn(Buf *o, const Model *m)
+{
+	int i, e, first = 1;
+
+	emit_subst(o,
+	    "/* 1 if instance k stops at step s: a StopSimulation's input is\n"
+	    " * nonzero there (NaN included; runtime/simulate.c, brt_stop_hit). */\n"
+	    "static BLOCKC_HOSTDEV int\n"
+	    "$_stop(const brt_BatchRun *r, size_t k, long long s)\n"
+	    "{\n"
+	    "\tdouble y[$_NY];\n"
+	    "\n"
+	    "\t$_output(r, k, brt_batch_time(r, s), y);\n"
+	    "\treturn ", m->name);
+	for (i = 0; i < m->nblocks; i++) {
+		const Block *b = &m->blocks[i];
+		if (b->kind != BK_STOPSIMULATION)
+			continue;
+		for (e = 0; e < b->in[0].width; e++) {
+			buf_printf(o, "%sy[offsetof(%s_Outputs, %s) / sizeof(double) + "
+			           "%d] != 0", first ? "" : " ||\n\t    ", m->name,
+			           b->cname, e);
+			first = 0;
+		}
+	}
+	buf_puts(o, ";\n}\n\n");
+}
+
 /* What both targets share: the layout macros, the kernels, and an
  * instance's outputs from the model's own outputs function. */
 static void
@@ -472,7 +517,49 @@ common(Buf *o, const Model *m, int cuda)
 	    "\t$_outputs(t, &x, &u, &p, &y);\n"
 	    "\tfor (j = 0; j < $_NY; j++)\n"
 	    "\t\tdst[j] = yv[j];\n"
-	    "}\n\n"
+	    "}\n\n", m->name);
+	if (has_stops(m)) {
+		stop_fn(o, m);
+		emit_subst(o,
+		    "/* The rows that step s writes for the traced instances in [k0, k1):\n"
+		    " * NaN for those that stopped at an earlier step. */\n"
+		    "static BLOCKC_HOSTDEV void\n"
+		    "$_rows(const brt_BatchRun *r, size_t k0, size_t k1, long long s)\n"
+		    "{\n"
+		    "\tconst long long row = brt_batch_row(r, s);\n"
+		    "\tsize_t j;\n"
+		    "\tint i;\n"
+		    "\n"
+		    "\tif (row < 0)\n"
+		    "\t\treturn;\n"
+		    "\tfor (i = 0; i < r->ntrace; i++) {\n"
+		    "\t\tdouble *dst = r->trace_y + ((size_t)row * (size_t)r->ntrace +\n"
+		    "\t\t    (size_t)i) * $_NY;\n"
+		    "\t\tconst long long at = r->stopped[r->trace[i]];\n"
+		    "\t\tif (r->trace[i] < k0 || r->trace[i] >= k1)\n"
+		    "\t\t\tcontinue;\n"
+		    "\t\tif (at >= 0 && at < s)\n"
+		    "\t\t\tfor (j = 0; j < $_NY; j++)\n"
+		    "\t\t\t\tdst[j] = NAN;\n"
+		    "\t\telse\n"
+		    "\t\t\t$_output(r, r->trace[i], brt_batch_time(r, s), dst);\n"
+		    "\t}\n"
+		    "}\n\n"
+		    "/* Instance k's final outputs into y: at its stop, if it stopped. */\n"
+		    "static BLOCKC_HOSTDEV void\n"
+		    "$_final(const brt_BatchRun *r, size_t k)\n"
+		    "{\n"
+		    "\tdouble y[$_NY > 0 ? $_NY : 1];\n"
+		    "\tsize_t j;\n"
+		    "\n"
+		    "\t$_output(r, k, r->stopped[k] >= 0 ?\n"
+		    "\t    brt_batch_time(r, r->stopped[k]) : r->stop, y);\n"
+		    "\tfor (j = 0; j < $_NY; j++)\n"
+		    "\t\tr->y[brt_batch_at(k, j, $_NY)] = y[j];\n"
+		    "}\n\n", m->name);
+		return;
+	}
+	emit_subst(o,
 	    "/* The rows that step s writes for the traced instances in [k0, k1). */\n"
 	    "static BLOCKC_HOSTDEV void\n"
 	    "$_rows(const brt_BatchRun *r, size_t k0, size_t k1, long long s)\n"
@@ -515,6 +602,8 @@ head(Buf *o, const Model *m, const char *file, const char *what)
 static void
 batch_c(Buf *o, const Model *m)
 {
+	const int stops = has_stops(m);
+
 	head(o, m, xprintf("%s_batch.c", m->name), xprintf("%s over many "
 	     "instances on CPU cores", m->name));
 	buf_printf(o, "#include \"%s.c\"\n#include \"brt_batch.h\"\n\n", m->name);
@@ -535,10 +624,22 @@ batch_c(Buf *o, const Model *m)
 	    "\t\tlong long s;\n"
 	    "\t\tfor (s = 0;; s++) {\n"
 	    "\t\t\tconst double t = brt_batch_time(r, s);\n"
-	    "\t\t\tdouble h;\n"
+	    "\t\t\tdouble h;\n", m->name);
+	if (stops)
+		emit_subst(o,
+		    "\t\t\tsize_t live = 0;\n"
+		    "\t\t\t/* a stopped instance's states stay those of its stop */\n"
+		    "\t\t\tfor (k = g0 * BRT_BATCH_BLOCK; k < g1 * BRT_BATCH_BLOCK; k++)\n"
+		    "\t\t\t\tif (r->stopped[k] < 0 && $_stop(r, k, s))\n"
+		    "\t\t\t\t\tr->stopped[k] = s;\n"
+		    "\t\t\t\telse\n"
+		    "\t\t\t\t\tlive += r->stopped[k] < 0;\n", m->name);
+	emit_subst(o,
 	    "\t\t\tif (r->ntrace)\n"
-	    "\t\t\t\t$_rows(r, g0 * BRT_BATCH_BLOCK, g1 * BRT_BATCH_BLOCK, s);\n"
-	    "\t\t\tif (s == r->nsteps)\n"
+	    "\t\t\t\t$_rows(r, g0 * BRT_BATCH_BLOCK, g1 * BRT_BATCH_BLOCK, s);\n", m->name);
+	buf_puts(o, stops ? "\t\t\tif (s == r->nsteps || live == 0)\n"
+	                  : "\t\t\tif (s == r->nsteps)\n");
+	emit_subst(o,
 	    "\t\t\t\tbreak;\n"
 	    "\t\t\th = brt_batch_step(r, s);\n"
 	    "\t\t\tfor (b = g0; b < g1; b++) {\n"
@@ -546,6 +647,10 @@ batch_c(Buf *o, const Model *m)
 	    "\t\t\t\tdouble *Xb = r->x + b * $_NX * BRT_BATCH_BLOCK;\n"
 	    , m->name);
 	rk_switch(o, m, "\t\t\t\t", "r->method",
+	          stops ? xprintf("%s_SIMD\n\t\t\t\t\tfor (l = 0; l < BRT_BATCH_BLOCK; "
+	                  "l++)\n\t\t\t\t\t\tif (r->stopped[b * BRT_BATCH_BLOCK + l] < 0)"
+	                  "\n\t\t\t\t\t\t\t%s_step1_$(pb, Xb, l, t, h);",
+	                  m->name, m->name) :
 	          xprintf("%s_SIMD\n\t\t\t\t\tfor (l = 0; l < BRT_BATCH_BLOCK; "
 	                  "l++)\n\t\t\t\t\t\t%s_step1_$(pb, Xb, l, t, h);",
 	                  m->name, m->name));
@@ -575,6 +680,33 @@ cuda_cu(Buf *o, const Model *m)
 	buf_printf(o, "#include \"%s.c\"\nextern \"C\" {\n#include \"brt_batch.h\"\n"
 	           "}\n#include \"brt_cuda.cuh\"\n\n", m->name);
 	common(o, m, 1);
+	if (has_stops(m)) {
+		emit_subst(o,
+		    "/* Instance k through the whole run, step by step for its\n"
+		    " * StopSimulation blocks, up to the step where one stops it. */\n"
+		    "static BLOCKC_HOSTDEV void\n"
+		    "$_instance(const brt_BatchRun *r, size_t k)\n"
+		    "{\n"
+		    "\tconst int traced = brt_batch_traced(r, k);\n"
+		    "\tlong long s0;\n"
+		    "\n"
+		    "\tfor (s0 = 0;; s0++) {\n"
+		    "\t\tif ($_stop(r, k, s0))\n"
+		    "\t\t\tr->stopped[k] = s0;\n"
+		    "\t\tif (traced >= 0)\n"
+		    "\t\t\t$_rows(r, k, k + 1, s0);\n"
+		    "\t\tif (r->stopped[k] >= 0 || s0 == r->nsteps)\n"
+		    "\t\t\tbreak;\n", m->name);
+		rk_switch(o, m, "\t\t", "r->method",
+		          xprintf("%s_steps_$(r, k, s0, s0 + 1);", m->name));
+		emit_subst(o,
+		    "\t}\n"
+		    "\t/* the rows after its stop: NaN */\n"
+		    "\twhile (traced >= 0 && s0++ < r->nsteps)\n"
+		    "\t\t$_rows(r, k, k + 1, s0);\n"
+		    "\t$_final(r, k);\n"
+		    "}\n\n", m->name);
+	} else {
 	emit_subst(o,
 	    "/* Instance k through the whole run; a traced one stops at each row. */\n"
 	    "static BLOCKC_HOSTDEV void\n"
@@ -595,7 +727,9 @@ cuda_cu(Buf *o, const Model *m)
 	    "\tif (traced >= 0)\n"
 	    "\t\t$_rows(r, k, k + 1, r->nsteps);\n"
 	    "\t$_final(r, k);\n"
-	    "}\n\n"
+	    "}\n\n", m->name);
+	}
+	emit_subst(o,
 	    "/* One thread per instance. */\n"
 	    "__global__ void\n"
 	    "$_kernel(brt_BatchRun r)\n"

@@ -1194,6 +1194,18 @@ rootports(const Model *m, BlockKind kind, const Block **out)
 	return n;
 }
 
+/* The StopSimulation blocks of m, in document order, into out; returns
+ * how many. */
+static int
+stopblocks(const Model *m, const Block **out)
+{
+	int i, n = 0;
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].kind == BK_STOPSIMULATION)
+			out[n++] = &m->blocks[i];
+	return n;
+}
+
 static void
 structs_h(Buf *o, const Model *m, const Block **ins, int nin,
           const Block **outs, int nout)
@@ -1216,6 +1228,16 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 		      xprintf("Outport '%s'", outs[i]->path));
 	if (!nout)
 		buf_puts(o, "\tdouble none; /* the model has no outputs */\n");
+	{
+		const Block **stops = xalloc((size_t)m->nblocks * sizeof *stops + 1);
+		int ns = stopblocks(m, stops);
+		if (ns)
+			buf_puts(o, "\t/* not outputs: the inputs of the StopSimulation "
+			            "blocks, which end the run\n\t * where nonzero */\n");
+		for (i = 0; i < ns; i++)
+			field(o, stops[i]->cname, stops[i]->in[0].width,
+			      xprintf("StopSimulation '%s'", stops[i]->path));
+	}
 	buf_printf(o, "} %s_Outputs;\n\n/* %s */\ntypedef struct {\n", nm,
 	           m->memory ? "Continuous states, then memory." : "Continuous states.");
 	for (i = 0; i < m->nblocks; i++)
@@ -1319,7 +1341,7 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
              const Block **outs, int nout)
 {
 	const char *nm = m->name;
-	int n = m->nblocks + m->nparams + nin + nout + 1, i, j, k, nx = 0;
+	int n = m->nblocks + m->nparams + nin + nout + 1, i, j, k, nx = 0, nstop;
 	const char **names, **cnames, **paths;
 	int *widths, counts[5];
 
@@ -1399,6 +1421,18 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	fields_c(o, m, "derived", xprintf("%s_Params", nm), names, cnames, paths,
 	         widths, k, 0);
 	counts[4] = k;
+	{
+		const Block **stops = xalloc((size_t)m->nblocks * sizeof *stops + 1);
+		nstop = stopblocks(m, stops);
+		for (i = 0; i < nstop; i++) {
+			names[i] = stops[i]->path;
+			cnames[i] = stops[i]->cname;
+			paths[i] = stops[i]->path;
+			widths[i] = stops[i]->in[0].width;
+		}
+		fields_c(o, m, "stop", xprintf("%s_Outputs", nm), names, cnames,
+		         paths, widths, nstop, 0);
+	}
 
 	/* the casts make the file valid C++ too, for nvcc (--target cuda) */
 	emit_subst(o,
@@ -1456,10 +1490,12 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	buf_printf(o, "\t%s,\n\t%d,\n\t", m->memory ? "update_" : "NULL",
 	           m->nrates > 0);
 	rk_mask(o, m->methods);
-	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n\t1,\n%s};\n", counts[4],
+	buf_printf(o, ",\n\t%d, %s,\n\t%s,\n\t1,\n%s", counts[4],
 	           counts[4] ? xprintf("%s_derived_fields", nm) : "NULL",
 	           has_checks(m) ? "check_params_" : "NULL",
 	           hints_only(m) ? "\t1, /* memory: lookup hints only */\n" : "\t0,\n");
+	buf_printf(o, "\t%d, %s,\n};\n", nstop,
+	           nstop ? xprintf("%s_stop_fields", nm) : "NULL");
 }
 
 static void

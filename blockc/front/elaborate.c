@@ -463,8 +463,15 @@ gates(Elab *E, const SysInfo *si, int outer)
 		int f = si->flat[i];
 		if (si->sub[i])
 			gates(E, si->sub[i], own);
-		else if (f >= 0 && f != own)
+		else if (f >= 0 && f != own) {
 			E->m->blocks[f].gate = own;
+			if (own >= 0 && E->m->blocks[f].kind == BK_STOPSIMULATION)
+				diag_error(E->m->blocks[f].loc, "StopSimulation '%s' is "
+				           "in an enabled or triggered subsystem, which "
+				           "blockc does not support: put it outside, its "
+				           "input ANDed with the control signal",
+				           E->m->blocks[f].path);
+		}
 	}
 }
 

@@ -55,6 +55,12 @@ emit_triggered(const Model *m, const Block *b)
 }
 
 int
+emit_sink(const Block *b)
+{
+	return (b->kind == BK_OUTPORT && b->root) || b->kind == BK_STOPSIMULATION;
+}
+
+int
 emit_held(const Block *b)
 {
 	return b->kind != BK_NKINDS && b->nout > 0 && !b->virt &&
@@ -95,7 +101,7 @@ need_of(const Model *m, int forderivs, const int *groupof, int group)
 		}
 		if (forderivs == NEED_UPDATE && b->nd > 0)
 			needinputs(&n, work, &nw, b, 1);
-		if (!forderivs && b->kind == BK_OUTPORT && b->root) {
+		if (!forderivs && emit_sink(b)) {
 			n.block[i] = 1;
 			needinputs(&n, work, &nw, b, 1);
 		}

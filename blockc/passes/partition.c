@@ -71,7 +71,7 @@ cost(const Block *b)
 		c += b->out_width[i];
 	for (i = 0; i < b->ncoef; i++)
 		c += b->coef[i].n;
-	if (b->kind == BK_OUTPORT)
+	if (b->kind == BK_OUTPORT || b->kind == BK_STOPSIMULATION)
 		c += b->nin ? b->in[0].width : 0;
 	return c + 2.0 * b->nx;
 }
@@ -79,7 +79,7 @@ cost(const Block *b)
 static int
 pinned(const Block *b)
 {
-	return b->kind == BK_OUTPORT && b->root;
+	return emit_sink(b);   /* rank 0 computes the Outputs struct */
 }
 
 static int
@@ -322,9 +322,10 @@ fromdiagram(const Model *m, Partition *pt)
 		const Block *k = &m->blocks[i];
 		int r = k->partition < 0 ? 0 : k->partition;
 		if (pinned(k) && r != 0) {
-			diag_error(k->loc, "root Outport '%s' is in partition %d, but "
+			diag_error(k->loc, "%s '%s' is in partition %d, but "
 			           "rank 0 writes the trace: only partition 0 can hold "
-			           "it", k->path, r);
+			           "it", k->kind == BK_OUTPORT ? "root Outport"
+			           : block_type(k->kind), k->path, r);
 			ok = 0;
 		}
 		pt->owner[i] = r;

@@ -351,4 +351,5 @@ const brt_Model digital_pid_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

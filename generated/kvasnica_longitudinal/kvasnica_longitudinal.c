@@ -422,4 +422,5 @@ const brt_Model kvasnica_longitudinal_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

@@ -678,7 +678,7 @@ static const brt_Rank kvasnica_longitudinal_ranks[] = {
 
 const brt_Partition kvasnica_longitudinal_partition = {
 	&kvasnica_longitudinal_model,
-	"0d687272032faea1",
+	"378637fef8c7f73b",
 	5,
 	8,
 	{1, 1, 0},

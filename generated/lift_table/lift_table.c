@@ -3081,4 +3081,5 @@ const brt_Model lift_table_model = {
 	NULL,
 	1,
 	1, /* memory: lookup hints only */
+	0, NULL,
 };

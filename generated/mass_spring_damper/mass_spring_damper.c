@@ -231,4 +231,5 @@ const brt_Model mass_spring_damper_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

@@ -300,4 +300,5 @@ const brt_Model pid_loop_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

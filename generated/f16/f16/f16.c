@@ -4248,4 +4248,5 @@ const brt_Model f16_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

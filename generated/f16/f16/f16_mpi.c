@@ -4247,7 +4247,7 @@ static const brt_Rank f16_ranks[] = {
 
 const brt_Partition f16_partition = {
 	&f16_model,
-	"d369e47e943dd53d",
+	"3784ea27930fa997",
 	2,
 	54,
 	{2, 2, 0},

@@ -600,4 +600,5 @@ const brt_Model atmos_01_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

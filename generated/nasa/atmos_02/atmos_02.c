@@ -575,4 +575,5 @@ const brt_Model atmos_02_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

@@ -625,4 +625,5 @@ const brt_Model atmos_03_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

@@ -583,4 +583,5 @@ const brt_Model atmos_06_model = {
 	NULL,
 	1,
 	0,
+	0, NULL,
 };

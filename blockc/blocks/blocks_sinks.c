@@ -1,0 +1,43 @@
+/*
+ * blocks_sinks.c - blocks that end in the runtime rather than in a
+ * signal: StopSimulation.
+ *
+ * A StopSimulation block writes its input into a field of the Outputs
+ * struct that is no output (brt_Model.stop_fields), in the outputs
+ * function, as a root Outport writes its own (emit.c); need.c evaluates
+ * it with the root Outports and partition.c keeps it on rank 0 beside
+ * them.  The runtime looks at the field after the outputs of every major
+ * step and ends the run there when an element is nonzero, as Simulink's
+ * Stop Simulation block does at the end of the step (the step's outputs
+ * are written, no step is taken after).
+ */
+#include "../blockc.h"
+#include "blocklib.h"
+
+static int
+stop_ports(Block *b)
+{
+	b->nin = 1;
+	b->nout = 0;
+	return 1;
+}
+
+static int
+stop_widths(Block *b, int force)
+{
+	(void)b, (void)force;
+	return 1;   /* no output */
+}
+
+static int
+stop_realize(Block *b)
+{
+	bk_allft(b);
+	return 1;
+}
+
+const BlockOps bk_ops_STOPSIMULATION = {
+	.ports = stop_ports,
+	.widths = stop_widths,
+	.realize = stop_realize,
+};

@@ -1,0 +1,33 @@
+# The blocks of blockc/blocks/blocks_sinks.c.
+#
+# StopSimulation (stop.xml): stop.sh checks the single process against
+# reference.py's trace exactly (every value a binary fraction) with every
+# fixed-step method, decimated and as a MAT-file, CVODE to 1e-9, and the
+# batch's instances (a threshold sweep: they stop at different steps, one
+# never) against the single process with their thresholds, bit for bit;
+# exact.sh the trace of 2 MPI ranks against the single process's, byte
+# for byte; with nvcc, the CUDA program is built (and checks itself
+# against the CPU on a GPU).
+blockc_add_model(NAME stop DIAGRAM stop.xml)
+set(_stop_batch "")
+if(TARGET brt_batch)
+  blockc_add_batch_model(NAME stop DIAGRAM stop.xml EXECUTABLE stop_batch_t)
+  set(_stop_batch $<TARGET_FILE:stop_batch_t>)
+  if(CMAKE_CUDA_COMPILER)
+    blockc_add_cuda_model(NAME stop DIAGRAM stop.xml EXECUTABLE stop_cuda_t)
+    add_test(NAME cuda_check_stop
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/batch/cuda_check.sh
+              $<TARGET_FILE:stop_cuda_t> "threshold=0.3:2.3:3")
+    set_tests_properties(cuda_check_stop PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endif()
+add_test(NAME blocks_sinks_stop
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stop.sh $<TARGET_FILE:stop>
+          "${_stop_batch}" $<TARGET_FILE:tracecmp> ${CMAKE_CURRENT_SOURCE_DIR})
+if(TARGET brt_mpi)
+  blockc_add_mpi_model(NAME stop DIAGRAM stop.xml RANKS 2 EXECUTABLE stop_auto2)
+  add_test(NAME mpi_exact_stop_auto2
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
+            $<TARGET_FILE:stop> $<TARGET_FILE:stop_auto2> 2)
+  set_tests_properties(mpi_exact_stop_auto2 PROPERTIES RUN_SERIAL TRUE)
+endif()
