@@ -14,6 +14,7 @@
  *   brt_grid_*, brt_simulate              simulate.c  fixed-step loop
  *   brt_check_finite, brt_step_done       simulate.c  faults that stop a run
  *   brt_stop_hit, brt_stop_note           simulate.c  StopSimulation blocks
+ *   brt_display                           simulate.c  Display blocks
  *   brt_cvode                             cvode.c     CVODE reference run
  *   brt_pacer_*                           realtime.c  wall-clock pacing
  *   brt_main, brt_summary                 main.c      the whole program
@@ -235,6 +236,10 @@ int brt_stop_hit(const brt_Model *m, const void *y);
 /* The note of a stop by field `which` (brt_stop_hit's value) at t, on
  * stderr: "<model>: stopped by StopSimulation 'path' at t = ...". */
 void brt_stop_note(const brt_Model *m, int which, double t);
+/* The Display blocks' lines on stderr, "name = v1 v2 ...", each value
+ * as brt_dtoa writes it, from the outputs y of the last major time (the
+ * loops call it once, after a run that ended well). */
+void brt_display(const brt_Model *m, const void *y);
 
 /* ---- cvode.c ------------------------------------------------------------ */
 

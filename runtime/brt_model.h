@@ -151,6 +151,10 @@ typedef struct brt_Model {
 	 * step whose outputs leave an element of one of them nonzero (NaN
 	 * included), after that step's row (brt_stop_hit). */
 	int nstops; const brt_Field *stop_fields;
+	/* The Display blocks: fields of the Outputs struct that are no
+	 * outputs (name: the block's label, or its path), printed once on
+	 * stderr after a run's last major time (brt_display). */
+	int ndisplays; const brt_Field *display_fields;
 } brt_Model;
 
 /* 1 at the sample hits of a discrete rate of `ticks` steps from step

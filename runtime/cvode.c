@@ -421,6 +421,8 @@ brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
 			goto out;
 	}
 	rc = BRT_OK;
+	if (m->ndisplays)
+		brt_display(m, y);
 out:
 	if (c.live) {
 		CVodeGetNumSteps(c.mem, &nst);

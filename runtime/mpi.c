@@ -944,6 +944,8 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 	}
 	drain(d);
 	d->loop = MPI_Wtime() - d->loop;
+	if (d->rank == 0 && m->ndisplays)
+		brt_display(m, y);   /* rank 0 holds the Outputs struct */
 	free(x);
 	free(u);
 	free(y);

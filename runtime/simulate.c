@@ -158,6 +158,23 @@ brt_stop_note(const brt_Model *m, int which, double t)
 	        brt_fmtnum(tb, sizeof tb, t));
 }
 
+void
+brt_display(const brt_Model *m, const void *y)
+{
+	char b[BRT_DTOA_SIZE];
+	int i, e;
+
+	for (i = 0; i < m->ndisplays; i++) {
+		const double *v = BRT_CAT(y, m->display_fields[i].offset);
+		fprintf(stderr, "%s =", m->display_fields[i].name);
+		for (e = 0; e < m->display_fields[i].width; e++) {
+			brt_dtoa(b, v[e]);
+			fprintf(stderr, " %s", b);
+		}
+		fputc('\n', stderr);
+	}
+}
+
 /* Reports the overrun of step k + 1, from t_k to t_{k+1}, under
  * --stop-on-overrun; returns BRT_EFAIL. */
 static int
@@ -243,6 +260,8 @@ brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
 			break;
 		}
 	}
+	if (rc == BRT_OK && m->ndisplays)
+		brt_display(m, y);
 out:
 	free(x);
 	free(u);

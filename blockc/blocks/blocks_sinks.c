@@ -1,6 +1,6 @@
 /*
  * blocks_sinks.c - blocks that end in the runtime rather than in a
- * signal: StopSimulation.
+ * signal: StopSimulation and Display.
  *
  * A StopSimulation block writes its input into a field of the Outputs
  * struct that is no output (brt_Model.stop_fields), in the outputs
@@ -9,8 +9,12 @@
  * them.  The runtime looks at the field after the outputs of every major
  * step and ends the run there when an element is nonzero, as Simulink's
  * Stop Simulation block does at the end of the step (the step's outputs
- * are written, no step is taken after).
+ * are written, no step is taken after).  A Display's field
+ * (brt_Model.display_fields) the runtime prints once, after the last
+ * major time.
  */
+#include <string.h>
+
 #include "../blockc.h"
 #include "blocklib.h"
 
@@ -36,8 +40,32 @@ stop_realize(Block *b)
 	return 1;
 }
 
+/* A Display's label goes into the generated descriptor as a C string
+ * and onto stderr: printable ASCII without quotes or backslashes. */
+static int
+display_realize(Block *b)
+{
+	const char *s = block_text(b, "label");
+
+	bk_allft(b);
+	for (; *s; s++)
+		if (*s < ' ' || *s > '~' || *s == '"' || *s == '\\') {
+			diag_error(b->loc, "the label of Display '%s' may hold only "
+			           "printable ASCII characters other than '\"' and "
+			           "'\\'", b->path);
+			return 0;
+		}
+	return 1;
+}
+
 const BlockOps bk_ops_STOPSIMULATION = {
 	.ports = stop_ports,
 	.widths = stop_widths,
 	.realize = stop_realize,
+};
+
+const BlockOps bk_ops_DISPLAY = {
+	.ports = stop_ports,
+	.widths = stop_widths,
+	.realize = display_realize,
 };

@@ -1194,16 +1194,24 @@ rootports(const Model *m, BlockKind kind, const Block **out)
 	return n;
 }
 
-/* The StopSimulation blocks of m, in document order, into out; returns
- * how many. */
+/* The blocks of kind (StopSimulation, Display) in m, in document order,
+ * into out; returns how many. */
 static int
-stopblocks(const Model *m, const Block **out)
+sinkblocks(const Model *m, BlockKind kind, const Block **out)
 {
 	int i, n = 0;
 	for (i = 0; i < m->nblocks; i++)
-		if (m->blocks[i].kind == BK_STOPSIMULATION)
+		if (m->blocks[i].kind == kind)
 			out[n++] = &m->blocks[i];
 	return n;
+}
+
+/* What a Display shows before its values: its label, else its path. */
+static const char *
+display_name(const Block *b)
+{
+	const char *l = block_text(b, "label");
+	return *l ? l : b->path;
 }
 
 static void
@@ -1230,13 +1238,20 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 		buf_puts(o, "\tdouble none; /* the model has no outputs */\n");
 	{
 		const Block **stops = xalloc((size_t)m->nblocks * sizeof *stops + 1);
-		int ns = stopblocks(m, stops);
+		int ns = sinkblocks(m, BK_STOPSIMULATION, stops);
 		if (ns)
 			buf_puts(o, "\t/* not outputs: the inputs of the StopSimulation "
 			            "blocks, which end the run\n\t * where nonzero */\n");
 		for (i = 0; i < ns; i++)
 			field(o, stops[i]->cname, stops[i]->in[0].width,
 			      xprintf("StopSimulation '%s'", stops[i]->path));
+		ns = sinkblocks(m, BK_DISPLAY, stops);
+		if (ns)
+			buf_puts(o, "\t/* not outputs: the inputs of the Display blocks, "
+			            "printed at the end */\n");
+		for (i = 0; i < ns; i++)
+			field(o, stops[i]->cname, stops[i]->in[0].width,
+			      xprintf("Display '%s'", stops[i]->path));
 	}
 	buf_printf(o, "} %s_Outputs;\n\n/* %s */\ntypedef struct {\n", nm,
 	           m->memory ? "Continuous states, then memory." : "Continuous states.");
@@ -1341,7 +1356,8 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
              const Block **outs, int nout)
 {
 	const char *nm = m->name;
-	int n = m->nblocks + m->nparams + nin + nout + 1, i, j, k, nx = 0, nstop;
+	int n = m->nblocks + m->nparams + nin + nout + 1, i, j, k, nx = 0;
+	int nstop, ndisp;
 	const char **names, **cnames, **paths;
 	int *widths, counts[5];
 
@@ -1423,7 +1439,7 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	counts[4] = k;
 	{
 		const Block **stops = xalloc((size_t)m->nblocks * sizeof *stops + 1);
-		nstop = stopblocks(m, stops);
+		nstop = sinkblocks(m, BK_STOPSIMULATION, stops);
 		for (i = 0; i < nstop; i++) {
 			names[i] = stops[i]->path;
 			cnames[i] = stops[i]->cname;
@@ -1432,6 +1448,15 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 		}
 		fields_c(o, m, "stop", xprintf("%s_Outputs", nm), names, cnames,
 		         paths, widths, nstop, 0);
+		ndisp = sinkblocks(m, BK_DISPLAY, stops);
+		for (i = 0; i < ndisp; i++) {
+			names[i] = display_name(stops[i]);
+			cnames[i] = stops[i]->cname;
+			paths[i] = stops[i]->path;
+			widths[i] = stops[i]->in[0].width;
+		}
+		fields_c(o, m, "display", xprintf("%s_Outputs", nm), names, cnames,
+		         paths, widths, ndisp, 0);
 	}
 
 	/* the casts make the file valid C++ too, for nvcc (--target cuda) */
@@ -1494,8 +1519,10 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	           counts[4] ? xprintf("%s_derived_fields", nm) : "NULL",
 	           has_checks(m) ? "check_params_" : "NULL",
 	           hints_only(m) ? "\t1, /* memory: lookup hints only */\n" : "\t0,\n");
-	buf_printf(o, "\t%d, %s,\n};\n", nstop,
+	buf_printf(o, "\t%d, %s,\n", nstop,
 	           nstop ? xprintf("%s_stop_fields", nm) : "NULL");
+	buf_printf(o, "\t%d, %s,\n};\n", ndisp,
+	           ndisp ? xprintf("%s_display_fields", nm) : "NULL");
 }
 
 static void

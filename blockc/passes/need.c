@@ -57,7 +57,8 @@ emit_triggered(const Model *m, const Block *b)
 int
 emit_sink(const Block *b)
 {
-	return (b->kind == BK_OUTPORT && b->root) || b->kind == BK_STOPSIMULATION;
+	return (b->kind == BK_OUTPORT && b->root) || b->kind == BK_STOPSIMULATION
+	       || b->kind == BK_DISPLAY;
 }
 
 int

@@ -71,7 +71,8 @@ cost(const Block *b)
 		c += b->out_width[i];
 	for (i = 0; i < b->ncoef; i++)
 		c += b->coef[i].n;
-	if (b->kind == BK_OUTPORT || b->kind == BK_STOPSIMULATION)
+	if (b->kind == BK_OUTPORT || b->kind == BK_STOPSIMULATION
+	 || b->kind == BK_DISPLAY)
 		c += b->nin ? b->in[0].width : 0;
 	return c + 2.0 * b->nx;
 }

@@ -352,4 +352,5 @@ const brt_Model digital_pid_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

@@ -423,4 +423,5 @@ const brt_Model kvasnica_longitudinal_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

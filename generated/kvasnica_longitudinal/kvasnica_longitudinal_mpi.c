@@ -678,7 +678,7 @@ static const brt_Rank kvasnica_longitudinal_ranks[] = {
 
 const brt_Partition kvasnica_longitudinal_partition = {
 	&kvasnica_longitudinal_model,
-	"378637fef8c7f73b",
+	"f6c5b2cb4992c315",
 	5,
 	8,
 	{1, 1, 0},

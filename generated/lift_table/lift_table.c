@@ -3082,4 +3082,5 @@ const brt_Model lift_table_model = {
 	1,
 	1, /* memory: lookup hints only */
 	0, NULL,
+	0, NULL,
 };

@@ -232,4 +232,5 @@ const brt_Model mass_spring_damper_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

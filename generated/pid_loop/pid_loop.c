@@ -301,4 +301,5 @@ const brt_Model pid_loop_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

@@ -4249,4 +4249,5 @@ const brt_Model f16_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

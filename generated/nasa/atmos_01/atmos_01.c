@@ -601,4 +601,5 @@ const brt_Model atmos_01_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

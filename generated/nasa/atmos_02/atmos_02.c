@@ -576,4 +576,5 @@ const brt_Model atmos_02_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

@@ -626,4 +626,5 @@ const brt_Model atmos_03_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

@@ -584,4 +584,5 @@ const brt_Model atmos_06_model = {
 	1,
 	0,
 	0, NULL,
+	0, NULL,
 };

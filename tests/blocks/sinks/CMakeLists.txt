@@ -1,10 +1,11 @@
 # The blocks of blockc/blocks/blocks_sinks.c.
 #
-# StopSimulation (stop.xml): stop.sh checks the single process against
+# StopSimulation and Display (stop.xml): stop.sh checks the single process against
 # reference.py's trace exactly (every value a binary fraction) with every
 # fixed-step method, decimated and as a MAT-file, CVODE to 1e-9, and the
 # batch's instances (a threshold sweep: they stop at different steps, one
-# never) against the single process with their thresholds, bit for bit;
+# never) against the single process with their thresholds, bit for bit,
+# and the Displays' lines on stderr (single process, CVODE, 2 MPI ranks);
 # exact.sh the trace of 2 MPI ranks against the single process's, byte
 # for byte; with nvcc, the CUDA program is built (and checks itself
 # against the CPU on a GPU).
@@ -21,13 +22,17 @@ if(TARGET brt_batch)
     set_tests_properties(cuda_check_stop PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endif()
-add_test(NAME blocks_sinks_stop
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stop.sh $<TARGET_FILE:stop>
-          "${_stop_batch}" $<TARGET_FILE:tracecmp> ${CMAKE_CURRENT_SOURCE_DIR})
+set(_stop_mpi "")
 if(TARGET brt_mpi)
   blockc_add_mpi_model(NAME stop DIAGRAM stop.xml RANKS 2 EXECUTABLE stop_auto2)
+  set(_stop_mpi $<TARGET_FILE:stop_auto2>)
   add_test(NAME mpi_exact_stop_auto2
     COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
             $<TARGET_FILE:stop> $<TARGET_FILE:stop_auto2> 2)
   set_tests_properties(mpi_exact_stop_auto2 PROPERTIES RUN_SERIAL TRUE)
 endif()
+add_test(NAME blocks_sinks_stop
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stop.sh $<TARGET_FILE:stop>
+          "${_stop_batch}" $<TARGET_FILE:tracecmp> ${CMAKE_CURRENT_SOURCE_DIR}
+          "${_stop_mpi}")
+set_tests_properties(blocks_sinks_stop PROPERTIES RUN_SERIAL TRUE)

@@ -1,23 +1,28 @@
 #!/bin/sh
-# stop.sh SINGLE BATCH TRACECMP DIR - StopSimulation (stop.xml) in the
-# single process, with CVODE, and in a batch.
+# stop.sh SINGLE BATCH TRACECMP DIR [MPI] - StopSimulation and Display
+# (stop.xml) in the single process, with CVODE, in a batch and on 2 MPI
+# ranks.
 #
 # The single process's trace must be DIR/stop.csv exactly (reference.py:
 # the last row is t = 0.3125, the first grid time with t >= threshold),
 # with every fixed-step method (dp5 to 1e-15), decimated (the stop's row is written off
 # the --decimate grid), as a MAT-file (when the runtime has libmatio),
 # and with CVODE (same rows, to 1e-9); the run exits 0 with the note
-# "stopped by StopSimulation 'stop' at t = 0.3125" on stderr, and a
-# threshold past the stop time runs to the end.  BATCH (empty: none)
+# "stopped by StopSimulation 'stop' at t = 0.3125" on stderr, then the
+# Displays' "show_x = 0.3125" and "v = 0.3125 0.1 1e-05"; a threshold
+# past the stop time runs to the end (Displays at t = 1.5).  MPI (empty:
+# none), 2 ranks: the same trace and stderr from rank 0.  BATCH (empty: none)
 # sweeps the threshold over 0.3, 1.3, 2.3: each instance's final outputs
 # must be the single process's last row with its threshold, its
 # stop_time column reference.py's stop time, and the traced instance 1
-# must have the single process's rows up to its stop and NaN after.
+# must have the single process's rows up to its stop and NaN after; a
+# batch prints no Displays.
 set -u
 single=$1
 batch=$2
 cmp=$3
 dir=$4
+mpi=${5:-}
 py=/usr/bin/python3
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/blockc-stop.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
@@ -39,14 +44,19 @@ same() {   # what, trace, rtol: the trace is stop.csv, row for row
 	fi
 }
 
-# the single process, every method
+# the single process, every method: stderr has the note, then the
+# Displays' lines of the stop's step
 for method in euler heun bs3 rk4 dp5; do
 	if ! "$single" --quiet --solver $method --out "$tmp/$method.csv" 2>"$tmp/err"; then
 		bad "$method: exit status not 0"
 		continue
 	fi
-	if [ "$(cat "$tmp/err")" != "stop: stopped by StopSimulation 'stop' at t = 0.3125" ]; then
-		bad "$method: stderr is not the one note:"
+	# the Displays show the last row's x, as the trace prints it
+	x=$(tail -1 "$tmp/$method.csv" | cut -d, -f2)
+	printf '%s\n' "stop: stopped by StopSimulation 'stop' at t = 0.3125" \
+		"show_x = $x" "v = $x 0.1 1e-05" >"$tmp/err_ref"
+	if ! cmp -s "$tmp/err" "$tmp/err_ref"; then
+		bad "$method: stderr is not the note and the Displays:"
 		cat "$tmp/err"
 	fi
 	# dp5's weights do not sum to 1 exactly: x is t to a few ulps
@@ -95,23 +105,41 @@ else
 	bad "cvode: exit status not 0"
 fi
 
-# no stop before the stop time: the whole grid, no note
+# no stop before the stop time: the whole grid, no note, the Displays
+# at t = 1.5
 "$single" --quiet --param threshold=2.3 --out "$tmp/full.csv" 2>"$tmp/err" || bad "threshold 2.3: exit status"
-if [ "$(wc -l <"$tmp/full.csv")" -eq 98 ] && [ ! -s "$tmp/err" ] \
+printf '%s\n' "show_x = 1.5" "v = 1.5 0.1 1e-05" >"$tmp/err_ref"
+if [ "$(wc -l <"$tmp/full.csv")" -eq 98 ] && cmp -s "$tmp/err" "$tmp/err_ref" \
    && [ "$(tail -1 "$tmp/full.csv")" = "1.5,1.5,0" ]; then
-	echo "ok threshold 2.3: 97 rows to t = 1.5, no note"
+	echo "ok threshold 2.3: 97 rows to t = 1.5, no note, the Displays at 1.5"
 else
 	bad "threshold 2.3: not the whole grid without a note"
+	cat "$tmp/err"
+fi
+
+# MPI (when given): rank 0 prints the note and the Displays
+if [ -n "$mpi" ]; then
+	. "$dir/../../mpi/launch.sh"
+	printf '%s\n' "stop: stopped by StopSimulation 'stop' at t = 0.3125" \
+		"show_x = 0.3125" "v = 0.3125 0.1 1e-05" >"$tmp/err_ref"
+	if launch 2 "$mpi" --quiet --out "$tmp/mpi.csv" 2>"$tmp/err" \
+	   && cmp -s "$tmp/err" "$tmp/err_ref" && cmp -s "$tmp/mpi.csv" "$tmp/rk4.csv"; then
+		echo "ok mpi: 2 ranks, the same trace, note and Displays"
+	else
+		bad "mpi: not the single process's trace, note and Displays"
+		cat "$tmp/err"
+	fi
 fi
 
 [ -n "$batch" ] || exit $fail
 
 # the batch: instances 0, 1, 2 with thresholds 0.3, 1.3, 2.3
 if ! "$batch" --quiet --sweep threshold=0.3:2.3:3 --trace 1 \
-    --trace-out "$tmp/trace.csv" --out "$tmp/batch.csv"; then
+    --trace-out "$tmp/trace.csv" --out "$tmp/batch.csv" 2>"$tmp/err"; then
 	bad "batch: the run failed"
 	exit 1
 fi
+[ -s "$tmp/err" ] && bad "batch: stderr not empty: $(cat "$tmp/err")"
 if [ "$(head -1 "$tmp/batch.csv")" != "instance,threshold,x_out,past_out,stop_time" ]; then
 	bad "batch: header $(head -1 "$tmp/batch.csv")"
 fi
