@@ -24,6 +24,7 @@ add_library(brt STATIC
 	paramfile.c
 	realtime.c
 	simulate.c
+	tofile.c
 	trace.c
 	util.c
 )

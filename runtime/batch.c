@@ -1705,6 +1705,15 @@ brt_batch_main(const brt_Batch *b, int argc, char **argv)
 		rc = BRT_EUSAGE;
 		goto out;
 	}
+	if (m->ntofiles > 0) {
+		/* N instances, N files each: not what a batch is for */
+		brt_error(m, "ToFile '%s' writes a file of its own, which a batch "
+		          "does not do", m->tofiles[0].field.block);
+		brt_note(m, "run the single-process or MPI program for it, or "
+		         "trace instances with --trace and --trace-out");
+		rc = BRT_EUSAGE;
+		goto out;
+	}
 	if (bt.bo.params
 	 && (rc = read_params(m, bt.bo.params, &bt.file)) != BRT_OK)
 		goto out;

@@ -69,6 +69,9 @@ typedef struct {
 	int check_finite;     /* a NaN or Inf in an output or state fails */
 	int quiet;            /* no summary on stderr */
 	int help;             /* --help was given; nothing else was checked */
+	/* The ToFile blocks' traces, opened by the caller of brt_simulate
+	 * (main.c), which writes their rows; NULL: none written. */
+	struct brt_ToFiles *tofiles;
 } brt_Options;
 
 /* ---- args.c ------------------------------------------------------------- */
@@ -378,6 +381,30 @@ int brt_mat_finish(void *mat, const brt_Model *m, const char *path,
 /* Writes "time,name,v[1],v[2],...\n" for m's outputs.  Returns a negative
  * number on a write error, like fprintf. */
 int brt_trace_header(FILE *f, const brt_Model *m);
+
+/* ---- tofile.c ----------------------------------------------------------- */
+
+/* The CSV traces of m's ToFile blocks. */
+typedef struct brt_ToFiles {
+	const brt_Model *m;
+	brt_Model *fm;        /* [n]: m with the ToFile's field as its output */
+	brt_Trace *tr;        /* [n] */
+	int n;                /* opened */
+} brt_ToFiles;
+
+/* Opens (creates) the file of every ToFile block of m and writes its
+ * header: BRT_OK (also for a model with none), or after reporting
+ * BRT_EFAIL (a file that cannot be created: the others are closed) or
+ * BRT_EUSAGE (two blocks, or a block and o->out, naming one file). */
+int brt_tofiles_open(brt_ToFiles *tf, const brt_Model *m,
+                     const brt_Options *o);
+/* The rows of major step k at time t from the outputs y: each file's
+ * whose decimation divides k, and every file's when `last`.  tf may be
+ * NULL.  Returns BRT_OK or the failing status (as brt_trace_row). */
+int brt_tofiles_row(brt_ToFiles *tf, long long k, int last, double t,
+                    const void *y);
+/* Closes every file: BRT_EFAIL if a write failed, else BRT_OK. */
+int brt_tofiles_close(brt_ToFiles *tf);
 
 /* ---- realtime.c --------------------------------------------------------- */
 

@@ -85,6 +85,16 @@ typedef struct {
 	int width;
 } brt_Field;
 
+/* A ToFile block: its input (`field`, of the Outputs struct; name and
+ * block its path) goes to a CSV of its own at path `file`, relative to
+ * the working directory, a row every `decimation` major steps and at the
+ * last one, written as the main trace is (runtime/tofile.c). */
+typedef struct {
+	const char *file;
+	brt_Field field;
+	long long decimation;
+} brt_ToFile;
+
 typedef struct brt_Model {
 	const char *name;
 	const char *hash;        /* FNV-1a of the flattened model, hex */
@@ -145,16 +155,19 @@ typedef struct brt_Model {
 	 * search hints, which change how fast a table is read and never what
 	 * it gives: trim and linearize then take the model as continuous. */
 	int memory_hints;
-	/* The StopSimulation blocks: fields of the Outputs struct that are no
-	 * outputs (name and block: the block's path), each the block's input
-	 * as the outputs function leaves it.  A run ends at the first major
-	 * step whose outputs leave an element of one of them nonzero (NaN
-	 * included), after that step's row (brt_stop_hit). */
-	int nstops; const brt_Field *stop_fields;
-	/* The Display blocks: fields of the Outputs struct that are no
-	 * outputs (name: the block's label, or its path), printed once on
-	 * stderr after a run's last major time (brt_display). */
-	int ndisplays; const brt_Field *display_fields;
+	/* The sinks, whose inputs are fields of the Outputs struct that are
+	 * no outputs (the counts side by side, which packs the struct).
+	 * StopSimulation blocks (name and block: the block's path), each
+	 * the block's input as the outputs function leaves it: a run ends at
+	 * the first major step whose outputs leave an element of one of them
+	 * nonzero (NaN included), after that step's row (brt_stop_hit).
+	 * Display blocks (name: the block's label, or its path), printed once
+	 * on stderr after a run's last major time (brt_display).  ToFile
+	 * blocks, written to files of their own (runtime/tofile.c). */
+	int nstops, ndisplays;
+	const brt_Field *stop_fields, *display_fields;
+	const brt_ToFile *tofiles;
+	int ntofiles;
 } brt_Model;
 
 /* 1 at the sample hits of a discrete rate of `ticks` steps from step

@@ -409,6 +409,9 @@ brt_cvode(const brt_Model *m, const brt_Options *o, const void *p,
 				goto out;
 			st->rows++;
 		}
+		if (o->tofiles && (rc = brt_tofiles_row(o->tofiles, k,
+		                   k == g.n || stop, tk, y)) != BRT_OK)
+			goto out;
 		if (stop) {
 			brt_stop_note(m, stop, tk);
 			break;

@@ -50,6 +50,7 @@ brt_main(const brt_Model *m, int argc, char **argv)
 	brt_Options o;
 	brt_Input input, *in = NULL;
 	brt_Trace tr;
+	brt_ToFiles tf;
 	brt_Stats st;
 	void *p;
 	int rc, rc2;
@@ -76,10 +77,17 @@ brt_main(const brt_Model *m, int argc, char **argv)
 			goto out;
 		in = &input;
 	}
+	/* the ToFile blocks' files first: a bad path fails before the run */
+	if ((rc = brt_tofiles_open(&tf, m, &o)) != BRT_OK)
+		goto out;
+	o.tofiles = m->ntofiles ? &tf : NULL;
 	rc = brt_trace_open(&tr, m, &o);
 	if (rc == BRT_OK)
 		rc = brt_simulate(m, &o, p, in, brt_trace_row, &tr, &st);
 	rc2 = brt_trace_close(&tr);
+	if (rc == BRT_OK)
+		rc = rc2;
+	rc2 = brt_tofiles_close(&tf);
 	if (rc == BRT_OK)
 		rc = rc2;
 	if (rc == BRT_OK && !o.quiet)

@@ -137,6 +137,7 @@ typedef struct {
 	int query, reply;     /* ask()'s buffers, which outlive its requests */
 	double loop;          /* seconds in the simulation loop */
 	brt_Trace *tr;        /* rank 0: the trace, closed on a signal */
+	brt_ToFiles *tf;      /* rank 0: the ToFile blocks' files, likewise */
 } Driver;
 
 /* Rank 0, after SIGINT or SIGTERM (brt_signals_install): closes the
@@ -154,6 +155,8 @@ stop_on_signal(Driver *d)
 		return;
 	if (d->tr)
 		brt_trace_close(d->tr);
+	if (d->tf)
+		brt_tofiles_close(d->tf);
 	fprintf(stderr, "%s: interrupted at t = %s: the trace ends at the last "
 	        "complete step\n", d->name, brt_fmtnum(tb, sizeof tb, d->t));
 	MPI_Abort(MPI_COMM_WORLD, BRT_ESIGNAL + sig);
@@ -910,7 +913,7 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 		 * exchanges on the other steps without changing the trace, and
 		 * at every step where a StopSimulation reads them */
 		write = brt_grid_row(&g, k, o->decimate);
-		if (write || m->nstops)
+		if (write || m->nstops || m->ntofiles)
 			r->outputs(t, x, u, p, y, &cut);
 		if (m->nstops) {
 			/* rank 0 holds the stop fields (the Outputs struct) and
@@ -927,6 +930,12 @@ run(Driver *d, const Setup *su, const void *p, brt_Input *in,
 				_exit(BRT_EFAIL);
 			}
 			st->rows += d->rank == 0;
+		}
+		if (d->rank == 0 && m->ntofiles
+		 && brt_tofiles_row(d->tf, k, k == g.n || stop, t, y) != BRT_OK) {
+			stop_on_signal(d);
+			MPI_Abort(MPI_COMM_WORLD, BRT_EFAIL);
+			_exit(BRT_EFAIL);
 		}
 		stop_on_signal(d);
 		if (stop) {
@@ -974,6 +983,7 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 	Setup su;
 	brt_Input input, *in = NULL;
 	brt_Trace tr;
+	brt_ToFiles tf;
 	brt_Stats st;
 	void *p = NULL;
 	int rc;
@@ -981,6 +991,7 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 	memset(&d, 0, sizeof d);
 	memset(&st, 0, sizeof st);
 	memset(&tr, 0, sizeof tr);
+	memset(&tf, 0, sizeof tf);
 	MPI_Init(&argc, &argv);
 	MPI_Comm_rank(MPI_COMM_WORLD, &d.rank);
 	MPI_Comm_size(MPI_COMM_WORLD, &d.size);
@@ -1017,6 +1028,9 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 			if (rc == BRT_OK)
 				in = &input;
 		}
+		/* the ToFile blocks' files first, as brt_main opens them */
+		if (rc == BRT_OK && (rc = brt_tofiles_open(&tf, m, &su.o)) == BRT_OK)
+			d.tf = &tf;
 		if (rc == BRT_OK && (rc = brt_trace_open(&tr, m, &su.o))
 		    != BRT_OK)
 			brt_trace_close(&tr);
@@ -1035,6 +1049,11 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 	if (d.rank == 0) {
 		if (rc == BRT_OK)
 			rc = brt_trace_close(&tr);
+		if (d.tf) {
+			int rc2 = brt_tofiles_close(&tf);
+			rc = rc == BRT_OK ? rc2 : rc;
+			d.tf = NULL;
+		}
 		if (rc == BRT_OK && !su.o.quiet) {
 			char extra[160];
 			snprintf(extra, sizeof extra, " on %d ranks, %s coupling; "
@@ -1046,6 +1065,8 @@ brt_mpi_main(const brt_Partition *pt, int argc, char **argv)
 	}
 	MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
 out:
+	if (d.tf)
+		brt_tofiles_close(d.tf);
 	if (in)
 		brt_input_free(in);
 	free(p);

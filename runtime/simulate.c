@@ -231,9 +231,9 @@ brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
 		t = brt_grid_time(&g, k);
 		brt_input_fill(in, m, t, 1, u);
 		/* the outputs only where something reads them: a row of the
-		 * trace, the check of finite values, a StopSimulation (a step
-		 * never does) */
-		if (write || o->check_finite || m->nstops)
+		 * trace, the check of finite values, a StopSimulation, a
+		 * ToFile (a step never does) */
+		if (write || o->check_finite || m->nstops || o->tofiles)
 			m->outputs(t, x, u, p, y);
 		if (o->check_finite
 		 && (rc = brt_check_finite(m, t, x, y)) != BRT_OK)
@@ -245,6 +245,9 @@ brt_simulate(const brt_Model *m, const brt_Options *o, const void *p,
 				break;
 			st->rows++;
 		}
+		if (o->tofiles && (rc = brt_tofiles_row(o->tofiles, k,
+		                   k == g.n || stop, t, y)) != BRT_OK)
+			break;
 		if (stop) {
 			brt_stop_note(m, stop, t);
 			break;

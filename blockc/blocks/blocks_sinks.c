@@ -1,6 +1,6 @@
 /*
  * blocks_sinks.c - blocks that end in the runtime rather than in a
- * signal: StopSimulation and Display.
+ * signal: StopSimulation, Display and ToFile.
  *
  * A StopSimulation block writes its input into a field of the Outputs
  * struct that is no output (brt_Model.stop_fields), in the outputs
@@ -11,7 +11,8 @@
  * Stop Simulation block does at the end of the step (the step's outputs
  * are written, no step is taken after).  A Display's field
  * (brt_Model.display_fields) the runtime prints once, after the last
- * major time.
+ * major time; a ToFile's (brt_Model.tofiles) it writes to a CSV of its
+ * own, with the main trace's writer.
  */
 #include <string.h>
 
@@ -40,21 +41,44 @@ stop_realize(Block *b)
 	return 1;
 }
 
-/* A Display's label goes into the generated descriptor as a C string
- * and onto stderr: printable ASCII without quotes or backslashes. */
+/* If text parameter `param` of b (a Display's label, a ToFile's file,
+ * which go into the generated descriptor as C strings) is printable
+ * ASCII without quotes or backslashes, returns 1; otherwise reports it
+ * and returns 0. */
+static int
+plaintext(const Block *b, const char *param)
+{
+	const char *s = block_text(b, param);
+
+	for (; *s; s++)
+		if (*s < ' ' || *s > '~' || *s == '"' || *s == '\\') {
+			diag_error(b->loc, "the %s of %s '%s' may hold only printable "
+			           "ASCII characters other than '\"' and '\\'", param,
+			           bk_typename(b), b->path);
+			return 0;
+		}
+	return 1;
+}
+
 static int
 display_realize(Block *b)
 {
-	const char *s = block_text(b, "label");
+	bk_allft(b);
+	return plaintext(b, "label");
+}
+
+static int
+tofile_realize(Block *b)
+{
+	int d;
 
 	bk_allft(b);
-	for (; *s; s++)
-		if (*s < ' ' || *s > '~' || *s == '"' || *s == '\\') {
-			diag_error(b->loc, "the label of Display '%s' may hold only "
-			           "printable ASCII characters other than '\"' and "
-			           "'\\'", b->path);
-			return 0;
-		}
+	if (!plaintext(b, "file") || !bk_intparam(b, "decimation", 1, &d))
+		return 0;
+	if (!*block_text(b, "file")) {
+		diag_error(b->loc, "ToFile '%s' has an empty file name", b->path);
+		return 0;
+	}
 	return 1;
 }
 
@@ -68,4 +92,10 @@ const BlockOps bk_ops_DISPLAY = {
 	.ports = stop_ports,
 	.widths = stop_widths,
 	.realize = display_realize,
+};
+
+const BlockOps bk_ops_TOFILE = {
+	.ports = stop_ports,
+	.widths = stop_widths,
+	.realize = tofile_realize,
 };

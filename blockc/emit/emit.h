@@ -229,8 +229,8 @@ void emit_lin(Emit *e, int *first, const Block *b, int c, int i,
  * memory without BlockOps.live): the stages read them from memory. */
 int emit_held(const Block *b);
 /* 1 if b writes a field of the Outputs struct in the outputs function: a
- * root Outport (its output), a StopSimulation or a Display (its field,
- * which is no output). */
+ * root Outport (its output), a StopSimulation, Display or ToFile (its
+ * field, which is no output). */
 int emit_sink(const Block *b);
 /* 1 if b keeps its outputs in memory: held, or in an enabled subsystem
  * (which holds them while disabled). */

@@ -1252,6 +1252,13 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 		for (i = 0; i < ns; i++)
 			field(o, stops[i]->cname, stops[i]->in[0].width,
 			      xprintf("Display '%s'", stops[i]->path));
+		ns = sinkblocks(m, BK_TOFILE, stops);
+		if (ns)
+			buf_puts(o, "\t/* not outputs: the inputs of the ToFile blocks, "
+			            "written to files of their\n\t * own */\n");
+		for (i = 0; i < ns; i++)
+			field(o, stops[i]->cname, stops[i]->in[0].width,
+			      xprintf("ToFile '%s'", stops[i]->path));
 	}
 	buf_printf(o, "} %s_Outputs;\n\n/* %s */\ntypedef struct {\n", nm,
 	           m->memory ? "Continuous states, then memory." : "Continuous states.");
@@ -1357,7 +1364,7 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 {
 	const char *nm = m->name;
 	int n = m->nblocks + m->nparams + nin + nout + 1, i, j, k, nx = 0;
-	int nstop, ndisp;
+	int nstop, ndisp, nfile;
 	const char **names, **cnames, **paths;
 	int *widths, counts[5];
 
@@ -1457,6 +1464,17 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 		}
 		fields_c(o, m, "display", xprintf("%s_Outputs", nm), names, cnames,
 		         paths, widths, ndisp, 0);
+		nfile = sinkblocks(m, BK_TOFILE, stops);
+		if (nfile)
+			buf_printf(o, "static const brt_ToFile %s_tofiles[] = {\n", nm);
+		for (i = 0; i < nfile; i++)
+			buf_printf(o, "\t{\"%s\", {\"%s\", \"%s\", offsetof(%s_Outputs, %s), "
+			           "0, %d}, %.0f},\n", block_text(stops[i], "file"),
+			           stops[i]->path, stops[i]->path, nm, stops[i]->cname,
+			           stops[i]->in[0].width,
+			           bk_pval(stops[i], "decimation")->e[0]->val);
+		if (nfile)
+			buf_puts(o, "};\n\n");
 	}
 
 	/* the casts make the file valid C++ too, for nvcc (--target cuda) */
@@ -1519,10 +1537,10 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	           counts[4] ? xprintf("%s_derived_fields", nm) : "NULL",
 	           has_checks(m) ? "check_params_" : "NULL",
 	           hints_only(m) ? "\t1, /* memory: lookup hints only */\n" : "\t0,\n");
-	buf_printf(o, "\t%d, %s,\n", nstop,
-	           nstop ? xprintf("%s_stop_fields", nm) : "NULL");
-	buf_printf(o, "\t%d, %s,\n};\n", ndisp,
-	           ndisp ? xprintf("%s_display_fields", nm) : "NULL");
+	buf_printf(o, "\t%d, %d,\n\t%s, %s,\n\t%s, %d,\n};\n", nstop, ndisp,
+	           nstop ? xprintf("%s_stop_fields", nm) : "NULL",
+	           ndisp ? xprintf("%s_display_fields", nm) : "NULL",
+	           nfile ? xprintf("%s_tofiles", nm) : "NULL", nfile);
 }
 
 static void

@@ -58,7 +58,7 @@ int
 emit_sink(const Block *b)
 {
 	return (b->kind == BK_OUTPORT && b->root) || b->kind == BK_STOPSIMULATION
-	       || b->kind == BK_DISPLAY;
+	       || b->kind == BK_DISPLAY || b->kind == BK_TOFILE;
 }
 
 int

@@ -72,7 +72,7 @@ cost(const Block *b)
 	for (i = 0; i < b->ncoef; i++)
 		c += b->coef[i].n;
 	if (b->kind == BK_OUTPORT || b->kind == BK_STOPSIMULATION
-	 || b->kind == BK_DISPLAY)
+	 || b->kind == BK_DISPLAY || b->kind == BK_TOFILE)
 		c += b->nin ? b->in[0].width : 0;
 	return c + 2.0 * b->nx;
 }

@@ -388,7 +388,7 @@ static const brt_Rank digital_pid_ranks[] = {
 
 const brt_Partition digital_pid_partition = {
 	&digital_pid_model,
-	"4797a18faab7b0a3",
+	"05f267e4762be7d1",
 	2,
 	6,
 	{0, 2, 2},

@@ -422,6 +422,7 @@ const brt_Model kvasnica_longitudinal_model = {
 	NULL,
 	1,
 	0,
-	0, NULL,
-	0, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -678,7 +678,7 @@ static const brt_Rank kvasnica_longitudinal_ranks[] = {
 
 const brt_Partition kvasnica_longitudinal_partition = {
 	&kvasnica_longitudinal_model,
-	"f6c5b2cb4992c315",
+	"2bfdf4280d757eab",
 	5,
 	8,
 	{1, 1, 0},

@@ -3081,6 +3081,7 @@ const brt_Model lift_table_model = {
 	NULL,
 	1,
 	1, /* memory: lookup hints only */
-	0, NULL,
-	0, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -231,6 +231,7 @@ const brt_Model mass_spring_damper_model = {
 	NULL,
 	1,
 	0,
-	0, NULL,
-	0, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -326,7 +326,7 @@ static const brt_Rank pid_loop_ranks[] = {
 
 const brt_Partition pid_loop_partition = {
 	&pid_loop_model,
-	"0cdb1138099359d9",
+	"45036befe551237f",
 	2,
 	6,
 	{2, 2, 0},

@@ -4248,6 +4248,7 @@ const brt_Model f16_model = {
 	NULL,
 	1,
 	0,
-	0, NULL,
-	0, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

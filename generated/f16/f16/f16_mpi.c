@@ -4247,7 +4247,7 @@ static const brt_Rank f16_ranks[] = {
 
 const brt_Partition f16_partition = {
 	&f16_model,
-	"9c00d2d42a67af61",
+	"987fd9c1165b2ed7",
 	2,
 	54,
 	{2, 2, 0},

@@ -600,6 +600,7 @@ const brt_Model atmos_01_model = {
 	NULL,
 	1,
 	0,
-	0, NULL,
-	0, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

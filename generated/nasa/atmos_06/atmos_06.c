@@ -583,6 +583,7 @@ const brt_Model atmos_06_model = {
 	NULL,
 	1,
 	0,
-	0, NULL,
-	0, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -36,3 +36,25 @@ add_test(NAME blocks_sinks_stop
           "${_stop_batch}" $<TARGET_FILE:tracecmp> ${CMAKE_CURRENT_SOURCE_DIR}
           "${_stop_mpi}")
 set_tests_properties(blocks_sinks_stop PROPERTIES RUN_SERIAL TRUE)
+
+# ToFile (tofile.xml): tofile.sh checks the files of the single process
+# against reference.py's exactly, the main trace's spelling of numbers,
+# decimation with a shorter --stop, CVODE to 1e-9, an unwritable file
+# (refused before the run), 2 MPI ranks (rank 0 writes the same files)
+# and the batch's refusal.
+blockc_add_model(NAME tofile DIAGRAM tofile.xml)
+set(_tofile_batch "")
+set(_tofile_mpi "")
+if(TARGET brt_batch)
+  blockc_add_batch_model(NAME tofile DIAGRAM tofile.xml EXECUTABLE tofile_batch_t)
+  set(_tofile_batch $<TARGET_FILE:tofile_batch_t>)
+endif()
+if(TARGET brt_mpi)
+  blockc_add_mpi_model(NAME tofile DIAGRAM tofile.xml RANKS 2 EXECUTABLE tofile_auto2)
+  set(_tofile_mpi $<TARGET_FILE:tofile_auto2>)
+endif()
+add_test(NAME blocks_sinks_tofile
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tofile.sh $<TARGET_FILE:tofile>
+          "${_tofile_batch}" "${_tofile_mpi}" $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(blocks_sinks_tofile PROPERTIES RUN_SERIAL TRUE)

@@ -1,10 +1,14 @@
 #!/usr/bin/python3
-"""The golden trace of stop.xml (StopSimulation), from its equations alone:
+"""The golden traces of stop.xml (StopSimulation) and tofile.xml (ToFile),
+from their equations alone.  stop.xml:
 x' = 1, x(0) = 0 is x = t; the grid is t_k = k/64; past = x >= threshold;
 the run ends with the row of the first k where past is 1, or at the stop
 time 1.5 if there is none.  Every value is a binary fraction, so the trace
-is exact.  Run: /usr/bin/python3 reference.py (writes stop.csv); also
-stop_time(threshold), used by stop.sh's batch check through --time."""
+is exact.  tofile.xml: x = t on t_k = k/8 to 1, its ToFile every step
+(tofile_x.golden.csv), the ToFile of [x 0.1 1e-05] at k = 0, 3, 6 and
+the last, 8 (tofile_v.golden.csv).  Run: /usr/bin/python3 reference.py
+(writes the three CSVs); --time THRESHOLD prints stop.xml's stop time,
+for stop.sh's batch check."""
 import math
 import os
 import sys
@@ -35,9 +39,14 @@ def main():
         return
     threshold = 0.3
     t = np.arange(stop_step(threshold) + 1) * H
-    write_trace(os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                             "stop.csv"),
+    here = os.path.dirname(os.path.abspath(__file__))
+    write_trace(os.path.join(here, "stop.csv"),
                 t, [("x_out", t), ("past_out", (t >= threshold) * 1.0)])
+    t = np.arange(9) / 8.0
+    write_trace(os.path.join(here, "tofile_x.golden.csv"), t, [("log_x", t)])
+    t = t[[0, 3, 6, 8]]
+    v = np.array([t, np.full(len(t), 0.1), np.full(len(t), 1e-5)])
+    write_trace(os.path.join(here, "tofile_v.golden.csv"), t, [("log_v", v)])
 
 
 main()
