@@ -1,6 +1,7 @@
 /*
  * blocks_sinks.c - blocks that end in the runtime rather than in a
- * signal: StopSimulation, Display and ToFile.
+ * signal: StopSimulation, Display and ToFile; and FromWorkspace, the
+ * time table that is the source matching ToFile.
  *
  * A StopSimulation block writes its input into a field of the Outputs
  * struct that is no output (brt_Model.stop_fields), in the outputs
@@ -13,11 +14,18 @@
  * (brt_Model.display_fields) the runtime prints once, after the last
  * major time; a ToFile's (brt_Model.tofiles) it writes to a CSV of its
  * own, with the main trace's writer.
+ *
+ * FromWorkspace is Simulink's From Workspace: a table of times and rows
+ * of values, read at any stage time, interpolated as NumPy's interp does
+ * (the reference of its test), each element one conditional expression
+ * over the table's pieces, as RepeatingSequence's (blocks_sources.c), so
+ * that it needs no memory and every backend computes it alike.
  */
 #include <string.h>
 
 #include "../blockc.h"
 #include "blocklib.h"
+#include "../emit/emit.h"
 
 static int
 stop_ports(Block *b)
@@ -98,4 +106,152 @@ const BlockOps bk_ops_TOFILE = {
 	.ports = stop_ports,
 	.widths = stop_widths,
 	.realize = tofile_realize,
+};
+
+/* ---- FromWorkspace ---------------------------------------------------- */
+
+enum { FW_TIME, FW_VALUES };
+static const char *const fw_interps[] = {"linear", "hold", NULL};
+static const char *const fw_extraps[] = {"hold", "zero", "linear", NULL};
+enum { FW_LINEAR, FW_HOLD };
+enum { FX_HOLD, FX_ZERO, FX_LINEAR };
+
+static int
+fw_ports(Block *b)
+{
+	int i = bk_word(b, "interp", fw_interps);
+	int x = bk_word(b, "extrap", fw_extraps);
+	if (i < 0 || x < 0)
+		return 0;
+	if (i == FW_HOLD && x == FX_LINEAR) {
+		diag_error(b->loc, "FromWorkspace '%s' holds its values between its "
+		           "times (interp=hold), so it cannot extrapolate them "
+		           "linearly: extrap=hold or extrap=zero", b->path);
+		return 0;
+	}
+	return bk_ports_src(b);
+}
+
+/* The width of a row of values: values is n x w for n times, or a
+ * vector of n (w = 1). */
+static int
+fw_widths(Block *b, int force)
+{
+	const Value *tv = bk_pval(b, "time"), *vv = bk_pval(b, "values");
+	int n = value_len(tv);
+
+	(void)force;
+	if (!value_is_vector(tv) || n < 1 ||
+	    (vv->rows != n && !(value_is_vector(vv) && value_len(vv) == n))) {
+		diag_error(b->loc, "FromWorkspace '%s' needs a vector 'time' of n "
+		           ">= 1 times and 'values' of n rows, not %dx%d and %dx%d",
+		           b->path, tv->rows, tv->cols, vv->rows, vv->cols);
+		return -1;
+	}
+	b->out_width[0] = value_len(vv) / n;
+	return 1;
+}
+
+static int
+fw_realize(Block *b)
+{
+	const Value *tv = bk_pval(b, "time");
+	int n = value_len(tv), k;
+
+	if (!bk_finite(b, "time") || !bk_finite(b, "values"))
+		return 0;
+	for (k = 0; k < n; k++)
+		if (!term_is_const(tv->e[k])) {
+			diag_error(b->loc, "the times of FromWorkspace '%s' must be "
+			           "constants (its values may be tunable)", b->path);
+			return 0;
+		}
+	for (k = 1; k < n; k++)
+		if (!(tv->e[k]->val >= tv->e[k - 1]->val)) {
+			diag_error(b->loc, "the times of FromWorkspace '%s' decrease at "
+			           "element %d", b->path, k + 1);
+			return 0;
+		}
+	bk_valcoef(b, "time");
+	bk_valcoef(b, "values");
+	return 1;
+}
+
+/* The time of point k, and element i of its row of values. */
+static const char *
+fw_t(Emit *e, const Block *b, int k)
+{
+	return emit_coef(e, b, FW_TIME, k);
+}
+
+static const char *
+fw_v(Emit *e, const Block *b, int k, int i)
+{
+	return emit_coef(e, b, FW_VALUES, k * b->out_width[0] + i);
+}
+
+/* Appends piece k's line at t: v_k + (v_k+1 - v_k) (t - t_k)/(t_k+1 - t_k). */
+static void
+fw_piece(Emit *e, const Block *b, int k, int i, const char *t)
+{
+	const char *v0 = fw_v(e, b, k, i), *v1 = fw_v(e, b, k + 1, i);
+	const char *t0 = fw_t(e, b, k), *t1 = fw_t(e, b, k + 1);
+	buf_printf(e->b, "%s + (%s - %s) * (%s - %s) / (%s - %s)", v0, v1, v0,
+	           t, t0, t1, t0);
+}
+
+/* "(t < t_1 ? before : t < t_2 ? piece 1 : ... t < t_n ? piece n-1 :
+ * t > t_n ? after : v_n)": the pieces between equal times (jumps) left
+ * out, the hold's pieces the value at their start; before and after as
+ * extrap says, a linear one along the first or last piece that is no
+ * jump (the value held where every piece is one). */
+static void
+fw_output(Emit *e, const Block *b, int port, int i)
+{
+	const Value *tv = bk_pval(b, "time");
+	int n = value_len(tv), k, first = -1, last = -1;
+	int interp = bk_theword(b, "interp", fw_interps);
+	int extrap = bk_theword(b, "extrap", fw_extraps);
+	const char *t = emit_time(e);
+
+	(void)port;
+	for (k = 0; k + 1 < n; k++)
+		if (tv->e[k]->val < tv->e[k + 1]->val) {
+			if (first < 0)
+				first = k;
+			last = k;
+		}
+	buf_printf(e->b, "(%s < %s ? ", t, fw_t(e, b, 0));
+	if (extrap == FX_ZERO)
+		buf_puts(e->b, "0.0");
+	else if (extrap == FX_LINEAR && first >= 0)
+		fw_piece(e, b, first, i, t);
+	else
+		buf_puts(e->b, fw_v(e, b, 0, i));
+	for (k = 0; k + 1 < n; k++) {
+		if (!(tv->e[k]->val < tv->e[k + 1]->val))
+			continue;
+		buf_printf(e->b, " : %s < %s ? ", t, fw_t(e, b, k + 1));
+		if (interp == FW_HOLD)
+			buf_puts(e->b, fw_v(e, b, k, i));
+		else
+			fw_piece(e, b, k, i, t);
+	}
+	if (extrap != FX_HOLD) {
+		buf_printf(e->b, " : %s > %s ? ", t, fw_t(e, b, n - 1));
+		if (extrap == FX_ZERO)
+			buf_puts(e->b, "0.0");
+		else if (last >= 0)
+			fw_piece(e, b, last, i, t);
+		else
+			buf_puts(e->b, fw_v(e, b, n - 1, i));
+	}
+	buf_printf(e->b, " : %s)", fw_v(e, b, n - 1, i));
+}
+
+const BlockOps bk_ops_FROMWORKSPACE = {
+	.ports = fw_ports,
+	.widths = fw_widths,
+	.realize = fw_realize,
+	.emit_output = fw_output,
 };
