@@ -19,12 +19,17 @@
  * of values, read at any stage time, interpolated as NumPy's interp does
  * (the reference of its test), each element one conditional expression
  * over the table's pieces, as RepeatingSequence's (blocks_sources.c), so
- * that it needs no memory and every backend computes it alike.
+ * that it needs no memory and every backend computes it alike.  FromFile
+ * is the same with its table read from a CSV file when the code is
+ * generated (lookup_csv.c, the reader of the lookup tables' files).
  */
+#include <errno.h>
+#include <math.h>
 #include <string.h>
 
 #include "../blockc.h"
 #include "blocklib.h"
+#include "lookup.h"
 #include "../emit/emit.h"
 
 static int
@@ -124,9 +129,10 @@ fw_ports(Block *b)
 	if (i < 0 || x < 0)
 		return 0;
 	if (i == FW_HOLD && x == FX_LINEAR) {
-		diag_error(b->loc, "FromWorkspace '%s' holds its values between its "
+		diag_error(b->loc, "%s '%s' holds its values between its "
 		           "times (interp=hold), so it cannot extrapolate them "
-		           "linearly: extrap=hold or extrap=zero", b->path);
+		           "linearly: extrap=hold or extrap=zero", bk_typename(b),
+		           b->path);
 		return 0;
 	}
 	return bk_ports_src(b);
@@ -177,6 +183,123 @@ fw_realize(Block *b)
 	return 1;
 }
 
+/* The times and values of a FromFile (Block.data), as read. */
+typedef struct {
+	int n, w;
+	double *t, *v;        /* [n], [n*w] row-major */
+	int *line;            /* [n]: each row's line in the file */
+	const char *path;
+} FileTable;
+
+/* The file's path: relative to the diagram's directory, as a lookup
+ * table's (blocks_lookup.c). */
+static const char *
+beside(const Block *b, const char *file)
+{
+	const char *slash = b->loc.file ? strrchr(b->loc.file, '/') : NULL;
+	if (file[0] == '/' || !slash)
+		return file;
+	return xprintf("%.*s%s", (int)(slash - b->loc.file + 1), b->loc.file,
+	               file);
+}
+
+/* Reads FromFile b's table into b->data: rows "t, v1, ..., vw", all of
+ * one length >= 2, a first row whose first cell is no number a header.
+ * Returns 1, or 0 after reporting (each bad cell at its line). */
+static int
+ff_read(Block *b)
+{
+	const char *path = beside(b, block_text(b, "file"));
+	FileTable *T;
+	Csv f;
+	double v;
+	int r, r0, c, ok = 1, nerr = diag_nerr;
+
+	if (!csv_read(path, &f)) {
+		if (diag_nerr > nerr)
+			diag_note(b->loc, "in the file of FromFile '%s'", b->path);
+		else
+			diag_error(b->loc, "cannot read the file '%s' of FromFile '%s': "
+			           "%s", path, b->path, strerror(errno));
+		return 0;
+	}
+	r0 = f.nrows > 0 && !csv_number(f.row[0].cell[0], &v);
+	if (f.nrows - r0 < 1 || f.row[r0].ncells < 2) {
+		diag_error(b->loc, "the file '%s' of FromFile '%s' needs rows "
+		           "'t, v1, v2, ...' (at least one, of two cells or more)",
+		           path, b->path);
+		return 0;
+	}
+	T = xalloc(sizeof *T);
+	T->path = path;
+	T->n = f.nrows - r0;
+	T->w = f.row[r0].ncells - 1;
+	T->t = xalloc((size_t)T->n * sizeof *T->t);
+	T->v = xalloc((size_t)T->n * (size_t)T->w * sizeof *T->v);
+	T->line = xalloc((size_t)T->n * sizeof *T->line);
+	for (r = r0; r < f.nrows; r++) {
+		const CsvRow *row = &f.row[r];
+		T->line[r - r0] = row->line;
+		if (row->ncells != T->w + 1) {
+			diag_error((Loc){path, row->line}, "%d cells where the first "
+			           "row has %d", row->ncells, T->w + 1);
+			ok = 0;
+			continue;
+		}
+		for (c = 0; c < row->ncells; c++) {
+			double *dst = c ? &T->v[(r - r0) * T->w + c - 1] : &T->t[r - r0];
+			if (!csv_number(row->cell[c], dst)) {
+				diag_error((Loc){path, row->line}, "cell %d, '%s', is not a "
+				           "number", c + 1, row->cell[c]);
+				ok = 0;
+			}
+		}
+	}
+	if (!ok)
+		diag_note(b->loc, "in the file of FromFile '%s'", b->path);
+	b->data = T;
+	return ok;
+}
+
+static int
+ff_widths(Block *b, int force)
+{
+	(void)force;
+	if (!b->data && !ff_read(b))
+		return -1;
+	b->out_width[0] = ((FileTable *)b->data)->w;
+	return 1;
+}
+
+static int
+ff_realize(Block *b)
+{
+	const FileTable *T = b->data;
+	Term **t = xalloc((size_t)T->n * sizeof *t);
+	Term **v = xalloc((size_t)T->n * (size_t)T->w * sizeof *v);
+	int k;
+
+	for (k = 0; k < T->n * T->w; k++)
+		if (!isfinite(T->v[k])) {
+			diag_error((Loc){T->path, T->line[k / T->w]}, "a value of "
+			           "FromFile '%s' is not finite", b->path);
+			return 0;
+		}
+	for (k = 0; k < T->n; k++) {
+		if (!isfinite(T->t[k]) || (k > 0 && !(T->t[k] >= T->t[k - 1]))) {
+			diag_error((Loc){T->path, T->line[k]}, "the times of FromFile "
+			           "'%s' must be finite and not decrease", b->path);
+			return 0;
+		}
+		t[k] = term_const(T->t[k]);
+	}
+	for (k = 0; k < T->n * T->w; k++)
+		v[k] = term_const(T->v[k]);
+	bk_addcoef(b, "time", t, T->n);     /* FW_TIME */
+	bk_addcoef(b, "values", v, T->n * T->w);
+	return 1;
+}
+
 /* The time of point k, and element i of its row of values. */
 static const char *
 fw_t(Emit *e, const Block *b, int k)
@@ -208,15 +331,15 @@ fw_piece(Emit *e, const Block *b, int k, int i, const char *t)
 static void
 fw_output(Emit *e, const Block *b, int port, int i)
 {
-	const Value *tv = bk_pval(b, "time");
-	int n = value_len(tv), k, first = -1, last = -1;
+	Term *const *tv = b->coef[FW_TIME].t;
+	int n = b->coef[FW_TIME].n, k, first = -1, last = -1;
 	int interp = bk_theword(b, "interp", fw_interps);
 	int extrap = bk_theword(b, "extrap", fw_extraps);
 	const char *t = emit_time(e);
 
 	(void)port;
 	for (k = 0; k + 1 < n; k++)
-		if (tv->e[k]->val < tv->e[k + 1]->val) {
+		if (tv[k]->val < tv[k + 1]->val) {
 			if (first < 0)
 				first = k;
 			last = k;
@@ -229,7 +352,7 @@ fw_output(Emit *e, const Block *b, int port, int i)
 	else
 		buf_puts(e->b, fw_v(e, b, 0, i));
 	for (k = 0; k + 1 < n; k++) {
-		if (!(tv->e[k]->val < tv->e[k + 1]->val))
+		if (!(tv[k]->val < tv[k + 1]->val))
 			continue;
 		buf_printf(e->b, " : %s < %s ? ", t, fw_t(e, b, k + 1));
 		if (interp == FW_HOLD)
@@ -253,5 +376,12 @@ const BlockOps bk_ops_FROMWORKSPACE = {
 	.ports = fw_ports,
 	.widths = fw_widths,
 	.realize = fw_realize,
+	.emit_output = fw_output,
+};
+
+const BlockOps bk_ops_FROMFILE = {
+	.ports = fw_ports,
+	.widths = ff_widths,
+	.realize = ff_realize,
 	.emit_output = fw_output,
 };

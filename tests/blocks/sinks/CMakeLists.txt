@@ -59,13 +59,18 @@ add_test(NAME blocks_sinks_tofile
           ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(blocks_sinks_tofile PROPERTIES RUN_SERIAL TRUE)
 
-# FromWorkspace (fromws.xml): the golden trace of fromws_reference.py
+# FromWorkspace and FromFile (fromws.xml, with the tables fromws_vec.csv
+# and fromws_jump.csv): the golden trace of fromws_reference.py
 # (NumPy interp), rtol 1e-14 of each column's largest value (the pieces
 # round in another order than interp's slope form; the integral is exact
 # in rk4 but summed in another order); the batch (a sweep of the tunable
 # value g) and 2 MPI ranks against the single process, bit for bit.
-blockc_add_model(NAME fromws DIAGRAM fromws.xml)
+blockc_add_model(NAME fromws DIAGRAM fromws.xml DEPENDS fromws_vec.csv fromws_jump.csv)
 add_test(NAME blocks_sinks_fromws
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh $<TARGET_FILE:fromws>
           $<TARGET_FILE:tracecmp> ${CMAKE_CURRENT_SOURCE_DIR}/fromws.csv 1e-14 0)
 block_backends(fromws "g=1:3:5" "g=%s")
+# FromFile: the same tables from CSV files give FromWorkspace's values
+# bit for bit (fromfile.sh; the golden trace above covers them too).
+add_test(NAME blocks_sinks_fromfile
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fromfile.sh $<TARGET_FILE:fromws>)

@@ -7,7 +7,9 @@
   tunable gain g) extrapolated linearly on both sides; one a single
   point at t = 1 with zero ends.  Every time lies on the grid of
   h = 1/8, so the Integrator of vec's first element (piecewise linear,
-  continuous) is exact in rk4.
+  continuous) is exact in rk4.  FromFile reads vec's table (with g = 2)
+  from fromws_vec.csv, a header row first, and lin's from
+  fromws_jump.csv, a comment and a blank line in it.
 -->
 <diagram name="fromws">
   <solver method="rk4" step="1/8" stop="4"/>
@@ -20,6 +22,8 @@
          values="[1 10; g 20; 0 -5]" extrap="linear"/>
   <block type="FromWorkspace" name="one" time="[1]" values="[7 8]" interp="hold"
          extrap="zero"/>
+  <block type="FromFile" name="ffvec" file="fromws_vec.csv" extrap="linear"/>
+  <block type="FromFile" name="ffjump" file="fromws_jump.csv"/>
   <block type="Demux" name="vd"/>
   <block type="Integrator" name="int_vec"/>
   <block type="Terminator" name="rest"/>
@@ -28,6 +32,8 @@
   <block type="Outport" name="vec_out"/>
   <block type="Outport" name="one_out"/>
   <block type="Outport" name="int_out"/>
+  <block type="Outport" name="ffvec_out"/>
+  <block type="Outport" name="ffjump_out"/>
   <line from="lin" to="lin_out"/>
   <line from="hold" to="hold_out"/>
   <line from="vec" to="vec_out"/>
@@ -36,4 +42,6 @@
   <line from="vd:1" to="int_vec"/>
   <line from="vd:2" to="rest"/>
   <line from="int_vec" to="int_out"/>
+  <line from="ffvec" to="ffvec_out"/>
+  <line from="ffjump" to="ffjump_out"/>
 </diagram>

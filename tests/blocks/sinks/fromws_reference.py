@@ -4,7 +4,9 @@ for the linear pieces (it holds the end values, extrap=hold), the held
 values by searchsorted (the last time <= t, so the later of two equal
 times: the value after a jump), the linear extrapolation along the end
 pieces, and the integral of vec's first element exact by the trapezoid
-rule on the grid (the function is linear between grid times).
+rule on the grid (the function is linear between grid times); the
+FromFile blocks' outputs are vec's and lin's, whose tables their files
+hold.
 Run: /usr/bin/python3 fromws_reference.py (writes fromws.csv)."""
 import os
 import sys
@@ -52,4 +54,5 @@ integral = np.concatenate([[0], np.cumsum((vec[1:, 0] + vec[:-1, 0]) / 2 * np.di
 
 write_trace(os.path.join(here, "fromws.csv"), t,
             [("lin_out", lin), ("hold_out", hold), ("vec_out", vec),
-             ("one_out", one), ("int_out", integral)])
+             ("one_out", one), ("int_out", integral), ("ffvec_out", vec),
+             ("ffjump_out", lin)])
