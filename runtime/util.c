@@ -228,6 +228,24 @@ brt_check_model(const brt_Model *m)
 	                 m->sizeof_params, 0);
 	ok &= fields_fit(m, "derived", m->derived_fields, m->nderived,
 	                 m->sizeof_params, 0);
+	ok &= fields_fit(m, "stop", m->stop_fields, m->nstops,
+	                 m->sizeof_outputs, 0);
+	ok &= fields_fit(m, "display", m->display_fields, m->ndisplays,
+	                 m->sizeof_outputs, 0);
+	if (m->ntofiles > 0 && !m->tofiles) {
+		brt_error(m, "internal error: model descriptor: %d ToFile blocks "
+		          "but no table", m->ntofiles);
+		ok = 0;
+	}
+	for (i = 0; i < m->ntofiles && m->tofiles; i++) {
+		ok &= fields_fit(m, "ToFile", &m->tofiles[i].field, 1,
+		                 m->sizeof_outputs, 0);
+		if (!m->tofiles[i].file || m->tofiles[i].decimation < 1) {
+			brt_error(m, "internal error: model descriptor: ToFile %d has "
+			          "no file or a decimation below 1", i);
+			ok = 0;
+		}
+	}
 	for (i = 0; i < m->nstates && m->state_fields; i++)
 		nx += m->state_fields[i].width;
 	if (ok && nx != m->nx) {
