@@ -25,7 +25,8 @@
  *
  *   pattern                        where                     made by
  *   <c>                            Inputs, Outputs (root     emit_c.c
- *                                  ports), States (nx > 0)
+ *                                  ports, sinks), States
+ *                                  (nx > 0)
  *   <c>_rate                       Inputs (root Inport)      emit_c.c
  *   <c>_m                          States (memory)           emit_mem
  *   <c>_h, <c>_h<N>                States (held outputs)     emit_heldname
@@ -41,6 +42,9 @@
  *   x_<c>_<i>, s<N>_<c>_<i>,       locals (batch kernels)    emit_batch.c
  *   k<N>_<c>_<i>
  *   <model>_<c>_table              file scope (lookup data)  blocks_lookup.c
+ *   <model>_stop_fields,           file scope (sinks'        emit_c.c
+ *   <model>_display_fields,        descriptor tables)
+ *   <model>_tofiles
  *   sfx: _s<N> (batch stage), _g<G>s<S> (lane stage), "" elsewhere
  *
  *   fixed locals: t h x xm xs u p y dx c stage k k1..k6 n i j s s0 s1 r l
