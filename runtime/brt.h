@@ -13,6 +13,8 @@
  *   brt_trace_open, _row, _close          trace.c     CSV trace
  *   brt_grid_*, brt_simulate              simulate.c  fixed-step loop
  *   brt_check_finite, brt_step_done       simulate.c  faults that stop a run
+ *   brt_stop_hit, brt_stop_note           simulate.c  StopSimulation blocks
+ *   brt_display                           simulate.c  Display blocks
  *   brt_cvode                             cvode.c     CVODE reference run
  *   brt_pacer_*                           realtime.c  wall-clock pacing
  *   brt_main, brt_summary                 main.c      the whole program
@@ -67,6 +69,9 @@ typedef struct {
 	int check_finite;     /* a NaN or Inf in an output or state fails */
 	int quiet;            /* no summary on stderr */
 	int help;             /* --help was given; nothing else was checked */
+	/* The ToFile blocks' traces, opened by the caller of brt_simulate
+	 * (main.c), which writes their rows; NULL: none written. */
+	struct brt_ToFiles *tofiles;
 } brt_Options;
 
 /* ---- args.c ------------------------------------------------------------- */
@@ -226,6 +231,20 @@ int brt_check_finite(const brt_Model *m, double t, const void *x,
  * handler has caught signal s. */
 int brt_step_done(const brt_Model *m, double t);
 
+/* StopSimulation (brt_Model.stop_fields): if an element of one of m's
+ * stop fields in the outputs y is nonzero (NaN included), returns the
+ * first such field's index + 1, else 0.  Every loop calls it after the
+ * outputs of each major time; a hit there ends the run with that time's
+ * row (written even off the --decimate grid) as the last. */
+int brt_stop_hit(const brt_Model *m, const void *y);
+/* The note of a stop by field `which` (brt_stop_hit's value) at t, on
+ * stderr: "<model>: stopped by StopSimulation 'path' at t = ...". */
+void brt_stop_note(const brt_Model *m, int which, double t);
+/* The Display blocks' lines on stderr, "name = v1 v2 ...", each value
+ * as brt_dtoa writes it, from the outputs y of the last major time (the
+ * loops call it once, after a run that ended well). */
+void brt_display(const brt_Model *m, const void *y);
+
 /* ---- cvode.c ------------------------------------------------------------ */
 
 /* brt_simulate() for o->method == BRT_CVODE: BDF with a dense Newton
@@ -363,6 +382,30 @@ int brt_mat_finish(void *mat, const brt_Model *m, const char *path,
 /* Writes "time,name,v[1],v[2],...\n" for m's outputs.  Returns a negative
  * number on a write error, like fprintf. */
 int brt_trace_header(FILE *f, const brt_Model *m);
+
+/* ---- tofile.c ----------------------------------------------------------- */
+
+/* The CSV traces of m's ToFile blocks. */
+typedef struct brt_ToFiles {
+	const brt_Model *m;
+	brt_Model *fm;        /* [n]: m with the ToFile's field as its output */
+	brt_Trace *tr;        /* [n] */
+	int n;                /* opened */
+} brt_ToFiles;
+
+/* Opens (creates) the file of every ToFile block of m and writes its
+ * header: BRT_OK (also for a model with none), or after reporting
+ * BRT_EFAIL (a file that cannot be created: the others are closed) or
+ * BRT_EUSAGE (two blocks, or a block and o->out, naming one file). */
+int brt_tofiles_open(brt_ToFiles *tf, const brt_Model *m,
+                     const brt_Options *o);
+/* The rows of major step k at time t from the outputs y: each file's
+ * whose decimation divides k, and every file's when `last`.  tf may be
+ * NULL.  Returns BRT_OK or the failing status (as brt_trace_row). */
+int brt_tofiles_row(brt_ToFiles *tf, long long k, int last, double t,
+                    const void *y);
+/* Closes every file: BRT_EFAIL if a write failed, else BRT_OK. */
+int brt_tofiles_close(brt_ToFiles *tf);
 
 /* ---- realtime.c --------------------------------------------------------- */
 

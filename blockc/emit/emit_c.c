@@ -1301,6 +1301,26 @@ rootports(const Model *m, BlockKind kind, const Block **out)
 	return n;
 }
 
+/* The blocks of kind (StopSimulation, Display) in m, in document order,
+ * into out; returns how many. */
+static int
+sinkblocks(const Model *m, BlockKind kind, const Block **out)
+{
+	int i, n = 0;
+	for (i = 0; i < m->nblocks; i++)
+		if (m->blocks[i].kind == kind)
+			out[n++] = &m->blocks[i];
+	return n;
+}
+
+/* What a Display shows before its values: its label, else its path. */
+static const char *
+display_name(const Block *b)
+{
+	const char *l = block_text(b, "label");
+	return *l ? l : b->path;
+}
+
 static void
 structs_h(Buf *o, const Model *m, const Block **ins, int nin,
           const Block **outs, int nout)
@@ -1323,6 +1343,30 @@ structs_h(Buf *o, const Model *m, const Block **ins, int nin,
 		      xprintf("Outport '%s'", outs[i]->path));
 	if (!nout)
 		buf_puts(o, "\tdouble none; /* the model has no outputs */\n");
+	{
+		const Block **stops = xalloc((size_t)m->nblocks * sizeof *stops + 1);
+		int ns = sinkblocks(m, BK_STOPSIMULATION, stops);
+		if (ns)
+			buf_puts(o, "\t/* not outputs: the inputs of the StopSimulation "
+			            "blocks, which end the run\n\t * where nonzero */\n");
+		for (i = 0; i < ns; i++)
+			field(o, stops[i]->cname, stops[i]->in[0].width,
+			      xprintf("StopSimulation '%s'", stops[i]->path));
+		ns = sinkblocks(m, BK_DISPLAY, stops);
+		if (ns)
+			buf_puts(o, "\t/* not outputs: the inputs of the Display blocks, "
+			            "printed at the end */\n");
+		for (i = 0; i < ns; i++)
+			field(o, stops[i]->cname, stops[i]->in[0].width,
+			      xprintf("Display '%s'", stops[i]->path));
+		ns = sinkblocks(m, BK_TOFILE, stops);
+		if (ns)
+			buf_puts(o, "\t/* not outputs: the inputs of the ToFile blocks, "
+			            "written to files of their\n\t * own */\n");
+		for (i = 0; i < ns; i++)
+			field(o, stops[i]->cname, stops[i]->in[0].width,
+			      xprintf("ToFile '%s'", stops[i]->path));
+	}
 	buf_printf(o, "} %s_Outputs;\n\n/* %s */\ntypedef struct {\n", nm,
 	           m->memory ? "Continuous states, then memory." : "Continuous states.");
 	for (i = 0; i < m->nblocks; i++)
@@ -1427,6 +1471,7 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 {
 	const char *nm = m->name;
 	int n = m->nblocks + m->nparams + nin + nout + 1, i, j, k, nx = 0;
+	int nstop, ndisp, nfile;
 	const char **names, **cnames, **paths;
 	int *widths, counts[5];
 
@@ -1506,6 +1551,38 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 	fields_c(o, m, "derived", xprintf("%s_Params", nm), names, cnames, paths,
 	         widths, k, 0);
 	counts[4] = k;
+	{
+		const Block **stops = xalloc((size_t)m->nblocks * sizeof *stops + 1);
+		nstop = sinkblocks(m, BK_STOPSIMULATION, stops);
+		for (i = 0; i < nstop; i++) {
+			names[i] = stops[i]->path;
+			cnames[i] = stops[i]->cname;
+			paths[i] = stops[i]->path;
+			widths[i] = stops[i]->in[0].width;
+		}
+		fields_c(o, m, "stop", xprintf("%s_Outputs", nm), names, cnames,
+		         paths, widths, nstop, 0);
+		ndisp = sinkblocks(m, BK_DISPLAY, stops);
+		for (i = 0; i < ndisp; i++) {
+			names[i] = display_name(stops[i]);
+			cnames[i] = stops[i]->cname;
+			paths[i] = stops[i]->path;
+			widths[i] = stops[i]->in[0].width;
+		}
+		fields_c(o, m, "display", xprintf("%s_Outputs", nm), names, cnames,
+		         paths, widths, ndisp, 0);
+		nfile = sinkblocks(m, BK_TOFILE, stops);
+		if (nfile)
+			buf_printf(o, "static const brt_ToFile %s_tofiles[] = {\n", nm);
+		for (i = 0; i < nfile; i++)
+			buf_printf(o, "\t{\"%s\", {\"%s\", \"%s\", offsetof(%s_Outputs, %s), "
+			           "0, %d}, %.0f},\n", block_text(stops[i], "file"),
+			           stops[i]->path, stops[i]->path, nm, stops[i]->cname,
+			           stops[i]->in[0].width,
+			           bk_pval(stops[i], "decimation")->e[0]->val);
+		if (nfile)
+			buf_puts(o, "};\n\n");
+	}
 
 	/* the casts make the file valid C++ too, for nvcc (--target cuda) */
 	emit_subst(o,
@@ -1584,7 +1661,10 @@ descriptor_c(Buf *o, const Model *m, const Block **ins, int nin,
 		           zc_updates(m) ? "zc_update_" : "NULL");
 	else
 		buf_puts(o, "\t0, NULL, NULL,\n");
-	buf_puts(o, "};\n");
+	buf_printf(o, "\t%d, %d,\n\t%s, %s,\n\t%s, %d,\n};\n", nstop, ndisp,
+	           nstop ? xprintf("%s_stop_fields", nm) : "NULL",
+	           ndisp ? xprintf("%s_display_fields", nm) : "NULL",
+	           nfile ? xprintf("%s_tofiles", nm) : "NULL", nfile);
 }
 
 static void

@@ -374,4 +374,7 @@ const brt_Model digital_pid_model = {
 	1,
 	0,
 	2, zcross_, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

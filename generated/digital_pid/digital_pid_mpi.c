@@ -388,7 +388,7 @@ static const brt_Rank digital_pid_ranks[] = {
 
 const brt_Partition digital_pid_partition = {
 	&digital_pid_model,
-	"4081615d06ceb113",
+	"d56d7f85dc519175",
 	2,
 	6,
 	{0, 2, 2},

@@ -423,4 +423,7 @@ const brt_Model kvasnica_longitudinal_model = {
 	1,
 	0,
 	0, NULL, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -678,7 +678,7 @@ static const brt_Rank kvasnica_longitudinal_ranks[] = {
 
 const brt_Partition kvasnica_longitudinal_partition = {
 	&kvasnica_longitudinal_model,
-	"2c874efc9b210230",
+	"519e20b90cd3a7f2",
 	5,
 	8,
 	{1, 1, 0},

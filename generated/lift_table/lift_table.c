@@ -3082,4 +3082,7 @@ const brt_Model lift_table_model = {
 	1,
 	1, /* memory: lookup hints only */
 	0, NULL, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -232,4 +232,7 @@ const brt_Model mass_spring_damper_model = {
 	1,
 	0,
 	0, NULL, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -344,4 +344,7 @@ const brt_Model pid_loop_model = {
 	1,
 	0,
 	4, zcross_, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -5475,4 +5475,7 @@ const brt_Model f16_model = {
 	1,
 	0,
 	114, zcross_, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

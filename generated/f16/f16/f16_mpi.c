@@ -4247,7 +4247,7 @@ static const brt_Rank f16_ranks[] = {
 
 const brt_Partition f16_partition = {
 	&f16_model,
-	"851d4b44a7cc766c",
+	"6c63641efd6cd8ae",
 	2,
 	54,
 	{2, 2, 0},

@@ -601,4 +601,7 @@ const brt_Model atmos_01_model = {
 	1,
 	0,
 	0, NULL, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

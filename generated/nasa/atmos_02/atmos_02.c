@@ -576,4 +576,7 @@ const brt_Model atmos_02_model = {
 	1,
 	0,
 	0, NULL, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

@@ -626,4 +626,7 @@ const brt_Model atmos_03_model = {
 	1,
 	0,
 	0, NULL, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };

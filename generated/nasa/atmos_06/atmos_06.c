@@ -584,4 +584,7 @@ const brt_Model atmos_06_model = {
 	1,
 	0,
 	0, NULL, NULL,
+	0, 0,
+	NULL, NULL,
+	NULL, 0,
 };
