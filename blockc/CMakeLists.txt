@@ -26,7 +26,7 @@ add_library(blockc_core STATIC
   blocks/blocks_nonlinear.c blocks/blocks_env.c blocks/blocks_6dof.c
   blocks/blocks_math.c blocks/blocks_sources.c
   blocks/blocks_logic.c blocks/blocks_continuous.c
-  blocks/blocks_vector.c
+  blocks/blocks_vector.c blocks/blocks_routing.c
   passes/sort.c passes/rates.c passes/lanes.c passes/need.c
   passes/partition.c passes/dump.c passes/verify.c
   emit/rk.c emit/body.c emit/emit.c emit/parts.c emit/emit_c.c emit/emit_mpi.c

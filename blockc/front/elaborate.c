@@ -11,7 +11,10 @@
  * Subsystem boundaries become "virtual" blocks: a subsystem's Inport and
  * Outport stay in the array (so dumps and diagnostics can name them) but
  * every input that they relay is rewired to the real driver, so later
- * passes never see them.  Widths propagate forward to a fixpoint; blocks
+ * passes never see them.  Goto, From and GotoTagVisibility are virtual
+ * too: each From gets the Goto it sees (Simulink's visibility rules,
+ * tags()) as a hidden input, so that a From relays like an Inport.
+ * Widths propagate forward to a fixpoint; blocks
  * that can choose a width on their own (an Integrator from its initial
  * condition) are then asked to, one at a time in document order, and the
  * fixpoint is resumed.  This settles feedback loops the way Simulink's
@@ -31,6 +34,7 @@ struct SysInfo {
 	int *flat;            /* per raw block: flat index, -1 for a subsystem */
 	SysInfo **sub;        /* per raw block: the subsystem's info, or NULL */
 	Map names;            /* raw block name -> raw index */
+	SysInfo *up;          /* the system holding this one; NULL: root */
 };
 
 typedef struct {
@@ -275,7 +279,9 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 	b->loc = rb->loc;
 	b->path = path;
 	b->root = root;
-	b->virt = !root && (b->kind == BK_INPORT || b->kind == BK_OUTPORT);
+	b->virt = (!root && (b->kind == BK_INPORT || b->kind == BK_OUTPORT)) ||
+	          b->kind == BK_GOTO || b->kind == BK_FROM ||
+	          b->kind == BK_GOTOTAGVISIBILITY;
 	cname(b);
 	n = block_params(b->kind, &ps);
 	b->pv = xalloc((size_t)n * sizeof *b->pv);
@@ -374,6 +380,7 @@ flatten(Elab *E, const System *s, const char *prefix, int root, int part,
 		if (rb->sub) {
 			si->flat[i] = -1;
 			si->sub[i] = flatten(E, rb->sub, path, 0, bp, bs);
+			si->sub[i]->up = si;
 		} else {
 			Block *b = &E->m->blocks[E->m->nblocks];
 			si->flat[i] = E->m->nblocks;
@@ -558,6 +565,12 @@ wire(Elab *E, const SysInfo *si, const RawLine *l)
 		dst = si->flat[rd];
 		if (m->blocks[dst].kind == BK_NKINDS)
 			return;
+		if (m->blocks[dst].kind == BK_FROM) {
+			diag_error(l->loc, "From '%s' has no input port: it reads the "
+			           "Goto of its tag ('%s')", m->blocks[dst].path,
+			           block_text(&m->blocks[dst], "tag"));
+			return;
+		}
 		if (pd > m->blocks[dst].nin) {
 			diag_error(l->loc, "block '%s' has no input port %d (it has "
 			           "%d)", m->blocks[dst].path, pd,
@@ -586,6 +599,194 @@ wireall(Elab *E, const SysInfo *si)
 			wireall(E, si->sub[i]);
 	for (i = 0; i < si->sys->nlines; i++)
 		wire(E, si, &si->sys->lines[i]);
+}
+
+/* ---- Goto and From ------------------------------------------------------ */
+
+/* A Goto, From or GotoTagVisibility and the system it sits in; for a
+ * Goto, its visibility (0 local, 1 scoped, 2 global) and scope: the
+ * system whose From blocks (and, scoped, those below it) see it. */
+typedef struct {
+	int f;
+	const SysInfo *si, *scope;
+	int vis;
+} Tagged;
+
+typedef struct {
+	Tagged *v;
+	int n, cap;
+} TagList;
+
+static void
+tagadd(TagList *l, int f, const SysInfo *si)
+{
+	if (l->n == l->cap) {
+		int cap = l->cap ? 2 * l->cap : 16;
+		l->v = xrealloc_arr(l->v, (size_t)l->cap, (size_t)cap, sizeof *l->v);
+		l->cap = cap;
+	}
+	l->v[l->n].f = f;
+	l->v[l->n].si = si;
+	l->v[l->n].scope = NULL;
+	l->v[l->n++].vis = 0;
+}
+
+/* Lists the Goto, From and GotoTagVisibility blocks of si and below in
+ * document order. */
+static void
+tagcollect(Elab *E, const SysInfo *si, TagList *go, TagList *from,
+           TagList *vis)
+{
+	int i;
+	for (i = 0; i < si->sys->nblocks; i++) {
+		int f = si->flat[i];
+		if (si->sub[i])
+			tagcollect(E, si->sub[i], go, from, vis);
+		else if (E->m->blocks[f].kind == BK_GOTO)
+			tagadd(go, f, si);
+		else if (E->m->blocks[f].kind == BK_FROM)
+			tagadd(from, f, si);
+		else if (E->m->blocks[f].kind == BK_GOTOTAGVISIBILITY)
+			tagadd(vis, f, si);
+	}
+}
+
+static const char *
+tagof(const Model *m, int f)
+{
+	return block_text(&m->blocks[f], "tag");
+}
+
+/* "the root system" or "subsystem 'a/b'": where block path sits. */
+static const char *
+where(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	if (!slash)
+		return "the root system";
+	return xprintf("subsystem '%.*s'", (int)(slash - path), path);
+}
+
+/* 1 if system s is a or below it. */
+static int
+within(const SysInfo *s, const SysInfo *a)
+{
+	for (; s; s = s->up)
+		if (s == a)
+			return 1;
+	return 0;
+}
+
+static int
+sees(const Tagged *from, const Tagged *go)
+{
+	return go->vis == 2 || (go->vis == 0 && go->scope == from->si) ||
+	       (go->vis == 1 && within(from->si, go->scope));
+}
+
+static const char *const visnames[] = {"local", "scoped", "global"};
+
+/* Gives every From the one Goto of its tag that it sees as its input,
+ * by Simulink's rules: a local Goto is seen in its own system, a scoped
+ * one at and below the nearest system at or above it that holds a
+ * GotoTagVisibility of its tag, a global one everywhere.  Reports a
+ * scoped Goto with no such system, two Gotos of a tag in one scope, two
+ * GotoTagVisibility blocks of a tag in one system, and a From that sees
+ * no Goto or more than one. */
+static void
+tags(Elab *E, const SysInfo *root)
+{
+	Model *m = E->m;
+	TagList go = {0}, from = {0}, vis = {0};
+	int i, j, nerr = diag_nerr;
+
+	tagcollect(E, root, &go, &from, &vis);
+	for (i = 0; i < vis.n; i++)
+		for (j = 0; j < i; j++)
+			if (vis.v[j].si == vis.v[i].si &&
+			    strcmp(tagof(m, vis.v[i].f), tagof(m, vis.v[j].f)) == 0) {
+				diag_error(m->blocks[vis.v[i].f].loc, "%s has two "
+				           "GotoTagVisibility blocks of tag '%s'",
+				           where(m->blocks[vis.v[i].f].path),
+				           tagof(m, vis.v[i].f));
+				diag_note(m->blocks[vis.v[j].f].loc, "the first is '%s'",
+				          m->blocks[vis.v[j].f].path);
+				break;
+			}
+	for (i = 0; i < go.n; i++) {
+		Tagged *g = &go.v[i];
+		const char *v = block_text(&m->blocks[g->f], "visibility");
+		const char *tag = tagof(m, g->f);
+		for (g->vis = 0; strcmp(v, visnames[g->vis]) != 0; g->vis++)
+			if (g->vis == 2)
+				ICE("visibility '%s' was checked", v);
+		g->scope = g->vis == 0 ? g->si : NULL;
+		if (g->vis == 1) {
+			const SysInfo *s;
+			for (s = g->si; s && !g->scope; s = s->up)
+				for (j = 0; j < vis.n && !g->scope; j++)
+					if (vis.v[j].si == s &&
+					    strcmp(tagof(m, vis.v[j].f), tag) == 0)
+						g->scope = s;
+			if (!g->scope) {
+				diag_error(m->blocks[g->f].loc, "scoped Goto '%s' has no "
+				           "GotoTagVisibility of tag '%s' in its system or "
+				           "above", m->blocks[g->f].path, tag);
+				diag_note(m->blocks[g->f].loc, "put a GotoTagVisibility "
+				          "with tag=\"%s\" in the subsystem whose blocks "
+				          "may read it, or make the Goto local or global",
+				          tag);
+				continue;
+			}
+		}
+		for (j = 0; j < i; j++)
+			if (go.v[j].vis == g->vis && go.v[j].scope == g->scope &&
+			    strcmp(tagof(m, go.v[j].f), tag) == 0) {
+				diag_error(m->blocks[g->f].loc, "two %s Goto blocks of tag "
+				           "'%s'%s%s: '%s' and '%s'", visnames[g->vis], tag,
+				           g->vis == 2 ? "" : " in ",
+				           g->vis == 2 ? "" : where(m->blocks[g->f].path),
+				           m->blocks[go.v[j].f].path, m->blocks[g->f].path);
+				diag_note(m->blocks[go.v[j].f].loc, "the first is here");
+				break;
+			}
+	}
+	if (diag_nerr != nerr)
+		return;
+	for (i = 0; i < from.n; i++) {
+		Block *b = &m->blocks[from.v[i].f];
+		const char *tag = tagof(m, from.v[i].f);
+		int n = 0, last = -1;
+		for (j = 0; j < go.n; j++)
+			if (strcmp(tagof(m, go.v[j].f), tag) == 0 &&
+			    sees(&from.v[i], &go.v[j])) {
+				n++;
+				last = go.v[j].f;
+			}
+		if (n == 1) {
+			b->in[0].block = last;
+			b->in[0].port = 0;
+			b->in[0].loc = b->loc;
+			continue;
+		}
+		if (n == 0)
+			diag_error(b->loc, "From '%s' sees no Goto of tag '%s'",
+			           b->path, tag);
+		else
+			diag_error(b->loc, "From '%s' sees %d Goto blocks of tag '%s'",
+			           b->path, n, tag);
+		for (j = 0; j < go.n; j++) {
+			const Block *g = &m->blocks[go.v[j].f];
+			if (strcmp(tagof(m, go.v[j].f), tag) != 0)
+				continue;
+			if (sees(&from.v[i], &go.v[j]))
+				diag_note(g->loc, "it sees %s Goto '%s'",
+				          visnames[go.v[j].vis], g->path);
+			else
+				diag_note(g->loc, "%s Goto '%s' is not seen from %s",
+				          visnames[go.v[j].vis], g->path, where(b->path));
+		}
+	}
 }
 
 /* Reports unconnected inputs, then rewires every input that a virtual
@@ -1048,6 +1249,8 @@ elab_model(const Diagram *d)
 	if (diag_nerr != nerr)
 		return NULL;
 	wireall(&E, root);
+	if (diag_nerr == nerr)
+		tags(&E, root);
 	if (diag_nerr != nerr)
 		return NULL;
 	unvirtualize(m);

@@ -35,7 +35,7 @@ function(block_backends m sweep template)
   endif()
 endfunction()
 
-foreach(family discrete nonlinear lookup math sources logic continuous vector)
+foreach(family discrete nonlinear lookup math sources logic continuous vector routing)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
     add_subdirectory(${family})
   endif()

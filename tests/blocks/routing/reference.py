@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""Reference trace of the golden test of the routing blocks.
+
+    /usr/bin/python3 tests/blocks/routing/reference.py
+
+writes routing.csv beside this script: the outputs of routing.xml on its
+grid t_k = k/64, computed here with NumPy (Debian 12's python3-numpy)
+from the wiring that docs/blocks.md's visibility rules give, not from
+anything blockc generates.  The CSV is checked in; rerun this script only
+when the diagram or a definition changes, and say so in the commit.
+
+- a = k*s, s = sin(2t), read through the global Goto 'A';
+- ia, the integral of a: exactly 0.375 (1 - cos 2t) (rk4's own error at
+  h = 1/64 is below 1e-9 of it);
+- l = 0.5 t, the root's own local Goto 'L' (the one in sub/inner is not
+  seen from the root);
+- y = 2 (s + st), st the step (3 from t = 1 on), through the scoped Goto
+  'B' and the local 'L' of sub/inner.
+"""
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import refcsv  # noqa: E402  (tests/blocks/refcsv.py)
+T = np.arange(4 * 64 + 1) / 64.0
+
+
+def cols():
+    k = 0.75
+    s = np.sin(2 * T)
+    st = np.where(T < 1, 0.0, 3.0)
+    return [
+        ("a", k * s),
+        ("ia", 0.5 * k * (1 - np.cos(2 * T))),
+        ("l", 0.5 * T),
+        ("y", 2 * (s + st)),
+    ]
+
+
+if __name__ == "__main__":
+    refcsv.write_trace(os.path.join(HERE, "routing.csv"), T, cols())

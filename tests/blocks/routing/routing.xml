@@ -1,0 +1,61 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Goto and From, for the golden trace test (reference.py) and for the
+  test that the generated step code equals that of routing_lines.xml,
+  the same diagram drawn with lines.  h = 1/64.
+  - a global Goto 'A' of the sine s at the root, read by a From at the
+    root and by one two subsystems down (sub/inner);
+  - a scoped Goto 'B' of sub's input (the step st), under sub's
+    GotoTagVisibility 'B', read in sub/inner;
+  - a local Goto 'L' in sub/inner read beside it, and a local Goto of the
+    same tag 'L' at the root read there (each From sees its own).
+  The tunable k is the batch test's sweep; int_a integrates From 'A'.
+-->
+<diagram name="routing">
+  <solver method="rk4" step="1/64" stop="4"/>
+  <param name="k" value="0.75"/>
+  <block type="Sine" name="s" frequency="2"/>
+  <block type="Step" name="st" time="1" after="3"/>
+  <block type="Ramp" name="r" slope="0.5"/>
+  <block type="Goto" name="goto_a" tag="A" visibility="global"/>
+  <block type="From" name="from_a" tag="A"/>
+  <block type="Gain" name="ka" k="k"/>
+  <block type="Integrator" name="int_a"/>
+  <block type="Goto" name="goto_l" tag="L"/>
+  <block type="From" name="from_l" tag="L"/>
+  <subsystem name="sub">
+    <block type="Inport" name="u" port="1"/>
+    <block type="GotoTagVisibility" name="vis_b" tag="B"/>
+    <block type="Goto" name="goto_b" tag="B" visibility="scoped"/>
+    <subsystem name="inner">
+      <block type="From" name="from_a" tag="A"/>
+      <block type="From" name="from_b" tag="B"/>
+      <block type="Sum" name="sum"/>
+      <block type="Goto" name="goto_l" tag="L"/>
+      <block type="From" name="from_l" tag="L"/>
+      <block type="Gain" name="twice" k="2"/>
+      <block type="Outport" name="y" port="1"/>
+      <line from="from_a" to="sum:1"/>
+      <line from="from_b" to="sum:2"/>
+      <line from="sum" to="goto_l"/>
+      <line from="from_l" to="twice"/>
+      <line from="twice" to="y"/>
+    </subsystem>
+    <block type="Outport" name="y" port="1"/>
+    <line from="u" to="goto_b"/>
+    <line from="inner" to="y"/>
+  </subsystem>
+  <block type="Outport" name="a" port="1"/>
+  <block type="Outport" name="ia" port="2"/>
+  <block type="Outport" name="l" port="3"/>
+  <block type="Outport" name="y" port="4"/>
+  <line from="s" to="goto_a"/>
+  <line from="from_a" to="ka"/>
+  <line from="ka" to="a"/>
+  <line from="ka" to="int_a"/>
+  <line from="int_a" to="ia"/>
+  <line from="r" to="goto_l"/>
+  <line from="from_l" to="l"/>
+  <line from="st" to="sub:1"/>
+  <line from="sub" to="y"/>
+</diagram>
