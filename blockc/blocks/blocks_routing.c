@@ -1,7 +1,8 @@
 /*
  * blocks_routing.c - signal routing that costs nothing at run time: Goto
- * and From (a line drawn by name), and GotoTagVisibility, which marks the
- * subsystem that scopes a scoped tag.
+ * and From (a line drawn by name), GotoTagVisibility, which marks the
+ * subsystem that scopes a scoped tag, and buses: BusCreator gathers
+ * named signals on one line, BusSelector picks them out again.
  *
  * These kinds are virtual, as a subsystem's Inport and Outport are: they
  * stay in Model.blocks so that dumps and messages can name them, but
@@ -11,11 +12,21 @@
  * the generated code is that of the same diagram drawn with lines.  Here
  * are only their ports and the checks of their parameters; the
  * visibility rules (Simulink's) are elaborate.c's.
+ *
+ * A bus is virtual in the same way: BusCreator is a virtual block whose
+ * inputs are the bus's elements, in order, under its names, and
+ * elaborate.c (buses()) rewires each output of a BusSelector to the
+ * element it names, through any subsystem ports, Goto/From pairs and
+ * nested BusCreators on the way.  Only a BusSelector with
+ * outputmode=vector is a real block: its inputs become the selected
+ * elements and it concatenates them as a Mux does.
  */
+#include <stdio.h>
 #include <string.h>
 
 #include "../blockc.h"
 #include "blocklib.h"
+#include "../emit/emit.h"
 
 static const char *const visibilities[] = {"local", "scoped", "global", NULL};
 
@@ -78,4 +89,147 @@ const BlockOps bk_ops_FROM = {
 
 const BlockOps bk_ops_GOTOTAGVISIBILITY = {
 	.ports = visibility_ports,
+};
+
+/* ---- buses -------------------------------------------------------------- */
+
+const char *
+bk_listword(const char *list, int i, size_t *len)
+{
+	const char *s = list;
+	for (;;) {
+		s += strspn(s, " \t\n,");
+		*len = strcspn(s, " \t\n,");
+		if (!*len)
+			return NULL;
+		if (i-- == 0)
+			return s;
+		s += *len;
+	}
+}
+
+const char *
+bk_busname(const Block *b, int i)
+{
+	size_t n;
+	const char *w = bk_listword(block_text(b, "names"), i, &n);
+	return w ? xstrndup(w, n) : xprintf("signal%d", i + 1);
+}
+
+static const char *const outputmodes[] = {"ports", "vector", NULL};
+
+int
+bk_selector_vector(const Block *b)
+{
+	return bk_theword(b, "outputmode", outputmodes) == 1;
+}
+
+/* 1 if the n bytes at s are a word of letters, digits and '_', starting
+ * with a letter or '_'; with dots set, several such words joined by
+ * single dots. */
+static int
+elementname(const char *s, size_t n, int dots)
+{
+	size_t i;
+	int start = 1;
+	for (i = 0; i < n; i++) {
+		char c = s[i];
+		if (c == '.' && dots && !start && i + 1 < n) {
+			start = 1;
+			continue;
+		}
+		if (!(c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+		      (!start && c >= '0' && c <= '9')))
+			return 0;
+		start = 0;
+	}
+	return n > 0;
+}
+
+static int
+buscreator_ports(Block *b)
+{
+	const char *names = block_text(b, "names");
+	int n, i, j, ok = 1;
+	size_t len, len2;
+
+	if (!bk_intparam(b, "inputs", 1, &n))
+		return 0;
+	for (i = 0; bk_listword(names, i, &len); i++)
+		;
+	if (i && i != n) {
+		diag_error(b->loc, "BusCreator '%s' has %d inputs but %d names",
+		           b->path, n, i);
+		return 0;
+	}
+	for (i = 0; i < n && bk_listword(names, 0, &len); i++) {
+		const char *w = bk_listword(names, i, &len);
+		if (!elementname(w, len, 0)) {
+			diag_error(b->loc, "element name '%.*s' of BusCreator '%s' must "
+			           "be a word of letters, digits and '_'", (int)len, w,
+			           b->path);
+			ok = 0;
+			continue;
+		}
+		for (j = 0; j < i; j++) {
+			const char *v = bk_listword(names, j, &len2);
+			if (len2 == len && strncmp(v, w, len) == 0) {
+				diag_error(b->loc, "BusCreator '%s' names two elements "
+				           "'%.*s'", b->path, (int)len, w);
+				ok = 0;
+				break;
+			}
+		}
+	}
+	b->nin = n;
+	b->nout = 1;
+	return ok;
+}
+
+/* One output per selected element, or one (outputmode=vector) for all;
+ * one input, the bus, which elaborate.c replaces by the selected
+ * elements when the block concatenates them. */
+static int
+busselector_ports(Block *b)
+{
+	const char *list = block_text(b, "signals");
+	const char *w;
+	size_t len;
+	int n, mode, ok = 1;
+
+	if ((mode = bk_word(b, "outputmode", outputmodes)) < 0)
+		return 0;
+	for (n = 0; (w = bk_listword(list, n, &len)) != NULL; n++)
+		if (!elementname(w, len, 1)) {
+			diag_error(b->loc, "signal '%.*s' of BusSelector '%s' must be "
+			           "an element name, or names joined by '.' for an "
+			           "element of a nested bus", (int)len, w, b->path);
+			ok = 0;
+		}
+	if (n == 0) {
+		diag_error(b->loc, "BusSelector '%s' selects no signals", b->path);
+		return 0;
+	}
+	b->nin = 1;
+	b->nout = mode == 1 ? 1 : n;
+	b->virt = mode == 0;
+	return ok;
+}
+
+static int
+busselector_realize(Block *b)
+{
+	bk_allft(b);
+	return 1;
+}
+
+const BlockOps bk_ops_BUSCREATOR = {
+	.ports = buscreator_ports,
+};
+
+const BlockOps bk_ops_BUSSELECTOR = {
+	.ports = busselector_ports,
+	.widths = bk_concat_widths,
+	.realize = busselector_realize,
+	.emit_output = bk_concat_output,
 };

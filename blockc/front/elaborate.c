@@ -14,6 +14,9 @@
  * passes never see them.  Goto, From and GotoTagVisibility are virtual
  * too: each From gets the Goto it sees (Simulink's visibility rules,
  * tags()) as a hidden input, so that a From relays like an Inport.
+ * A BusCreator is virtual as well, and a BusSelector's outputs relay the
+ * elements they name (buses(), follow()): a bus exists only until the
+ * rewiring, which leaves no block but a virtual one reading it.
  * Widths propagate forward to a fixpoint; blocks
  * that can choose a width on their own (an Integrator from its initial
  * condition) are then asked to, one at a time in document order, and the
@@ -281,7 +284,7 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 	b->root = root;
 	b->virt = (!root && (b->kind == BK_INPORT || b->kind == BK_OUTPORT)) ||
 	          b->kind == BK_GOTO || b->kind == BK_FROM ||
-	          b->kind == BK_GOTOTAGVISIBILITY;
+	          b->kind == BK_GOTOTAGVISIBILITY || b->kind == BK_BUSCREATOR;
 	cname(b);
 	n = block_params(b->kind, &ps);
 	b->pv = xalloc((size_t)n * sizeof *b->pv);
@@ -789,8 +792,143 @@ tags(Elab *E, const SysInfo *root)
 	}
 }
 
+/* ---- buses -------------------------------------------------------------- */
+
+static int element(Model *m, const Block *s, int idx, Input *out, int depth);
+
+/* Follows *in, an input of block b, back through the virtual blocks
+ * that relay one signal (subsystem ports, Goto and From) and through the
+ * outputs of BusSelectors, to the output of a real block or to a
+ * BusCreator (a bus).  Returns 1 with *in set; 0 after an error. */
+static int
+follow(Model *m, const Block *b, Input *in, int depth)
+{
+	int k;
+
+	for (k = 0;; k++) {
+		const Block *v = &m->blocks[in->block];
+		if (!v->virt || v->kind == BK_BUSCREATOR)
+			return 1;
+		if (k > m->nblocks || depth > m->nblocks) {
+			diag_error(b->loc, "the ports of a subsystem are wired into a "
+			           "loop with no block on it, through '%s'", v->path);
+			return 0;
+		}
+		if (v->kind == BK_BUSSELECTOR) {
+			if (!element(m, v, in->port, in, depth + 1))
+				return 0;
+		} else {
+			in->block = v->in[0].block;
+			in->port = v->in[0].port;
+		}
+	}
+}
+
+/* Sets *out to the element that output idx of BusSelector s selects
+ * (its signals' word idx, "a.b" element b of the bus that is element a),
+ * not followed further.  Returns 1, or 0 after an error at s. */
+static int
+element(Model *m, const Block *s, int idx, Input *out, int depth)
+{
+	size_t len, n;
+	const char *w = bk_listword(block_text(s, "signals"), idx, &len);
+	const char *p, *end;
+	Input bus = s->in[0];
+	int i;
+
+	if (!w)
+		ICE("BusSelector '%s' has no signal %d", s->path, idx + 1);
+	p = w;
+	end = w + len;
+	for (;;) {
+		const Block *c;
+		if (!follow(m, s, &bus, depth))
+			return 0;
+		c = &m->blocks[bus.block];
+		n = strcspn(p, ".");
+		if (n > (size_t)(end - p))
+			n = (size_t)(end - p);
+		if (c->kind != BK_BUSCREATOR) {
+			if (p == w)
+				diag_error(s->loc, "the input of BusSelector '%s' is not a "
+				           "bus (it comes from %s '%s')", s->path,
+				           block_type(c->kind), c->path);
+			else
+				diag_error(s->loc, "'%.*s' is not a bus: BusSelector '%s' "
+				           "cannot select '%.*s'", (int)(p - 1 - w), w,
+				           s->path, (int)len, w);
+			return 0;
+		}
+		for (i = 0; i < c->nin; i++) {
+			const char *name = bk_busname(c, i);
+			if (strlen(name) == n && strncmp(name, p, n) == 0)
+				break;
+		}
+		if (i == c->nin) {
+			Buf known = {0};
+			for (i = 0; i < c->nin; i++)
+				buf_printf(&known, "%s%s", i ? ", " : "", bk_busname(c, i));
+			diag_error(s->loc, "BusSelector '%s' selects '%.*s', but the bus "
+			           "%shas no element '%.*s'", s->path, (int)len, w,
+			           p == w ? "" : xprintf("'%.*s' ", (int)(p - 1 - w), w),
+			           (int)n, p);
+			diag_note(c->loc, "BusCreator '%s' makes that bus, of %s",
+			          c->path, known.s);
+			free(known.s);
+			return 0;
+		}
+		bus.block = c->in[i].block;
+		bus.port = c->in[i].port;
+		p += n;
+		if (p == end)
+			break;
+		p++;
+	}
+	out->block = bus.block;
+	out->port = bus.port;
+	return 1;
+}
+
+/* Checks every BusSelector's selection, and gives one that concatenates
+ * (outputmode=vector) the selected elements as its inputs. */
+static void
+buses(Model *m)
+{
+	int i, j, n;
+	size_t len;
+
+	for (i = 0; i < m->nblocks; i++) {
+		Block *s = &m->blocks[i];
+		Input *in;
+		if (s->kind != BK_BUSSELECTOR)
+			continue;
+		for (n = 0; bk_listword(block_text(s, "signals"), n, &len); n++)
+			;
+		in = xalloc((size_t)n * sizeof *in);
+		for (j = 0; j < n; j++) {
+			in[j] = s->in[0];
+			if (!element(m, s, j, &in[j], 0) || !follow(m, s, &in[j], 0))
+				break;
+			if (s->virt || m->blocks[in[j].block].kind != BK_BUSCREATOR)
+				continue;
+			diag_error(s->loc, "BusSelector '%s' with outputmode=vector "
+			           "selects '%.*s', which is a bus: select its "
+			           "elements instead", s->path, (int)len,
+			           bk_listword(block_text(s, "signals"), j, &len));
+			break;
+		}
+		if (j == n && !s->virt) {
+			s->in = in;
+			s->nin = n;
+			s->ft = xalloc((size_t)n + 1);
+		}
+	}
+}
+
 /* Reports unconnected inputs, then rewires every input that a virtual
- * block relays to the real driver. */
+ * block relays to the real driver, through buses to their elements:
+ * only virtual blocks may be left reading a bus (a Terminator reads an
+ * element of it). */
 static void
 unvirtualize(Model *m)
 {
@@ -819,20 +957,38 @@ unvirtualize(Model *m)
 	}
 	if (diag_nerr != nerr)
 		return;
+	buses(m);
+	if (diag_nerr != nerr)
+		return;
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
 		for (j = 0; j < b->nin; j++) {
-			for (k = 0; m->blocks[b->in[j].block].virt; k++) {
-				const Block *v = &m->blocks[b->in[j].block];
-				if (k > m->nblocks) {
-					diag_error(b->loc, "the ports of a subsystem are wired "
-					           "into a loop with no block on it, through "
-					           "'%s'", v->path);
-					return;
+			const Block *c;
+			if (!follow(m, b, &b->in[j], 0))
+				return;
+			c = &m->blocks[b->in[j].block];
+			if (b->virt || c->kind != BK_BUSCREATOR)
+				continue;
+			if (b->kind == BK_TERMINATOR) {
+				/* it uses nothing: any element will do */
+				for (k = 0; c->kind == BK_BUSCREATOR && k <= m->nblocks;
+				     k++) {
+					b->in[j].block = c->in[0].block;
+					b->in[j].port = c->in[0].port;
+					if (!follow(m, b, &b->in[j], 0))
+						return;
+					c = &m->blocks[b->in[j].block];
 				}
-				b->in[j].port = v->in[0].port;
-				b->in[j].block = v->in[0].block;
+				continue;
 			}
+			diag_error(b->in[j].loc, "input %d of %s '%s' is a bus (from "
+			           "BusCreator '%s'); only a subsystem's ports, Goto, "
+			           "From, BusCreator, BusSelector and Terminator take "
+			           "a bus", j + 1, block_type(b->kind), b->path,
+			           c->path);
+			diag_note(c->loc, "pick its elements out with a BusSelector "
+			          "(outputmode=\"vector\" for all of them in one "
+			          "vector)");
 		}
 	}
 }
@@ -1103,6 +1259,7 @@ portwidths(Model *m)
 			continue;
 		w = (int)b->pv[block_param_index(BK_INPORT, "width")].e[0]->val;
 		if (b->in[0].block >= 0 &&
+		    m->blocks[b->in[0].block].kind != BK_BUSCREATOR &&
 		    m->blocks[b->in[0].block].out_width[b->in[0].port] != w)
 			diag_error(b->loc, "wrong vector size: Inport '%s' has width "
 			           "%d but its subsystem input is driven with width %d",

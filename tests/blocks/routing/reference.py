@@ -15,7 +15,11 @@ when the diagram or a definition changes, and say so in the commit.
 - l = 0.5 t, the root's own local Goto 'L' (the one in sub/inner is not
   seen from the root);
 - y = 2 (s + st), st the step (3 from t = 1 on), through the scoped Goto
-  'B' and the local 'L' of sub/inner.
+  'B' and the local 'L' of sub/inner;
+- the bus outer = {signal1: {a: s, b: r, c: [st; r]}, signal2: k*s}
+  through a Goto, a From and sub2's ports: bc = [st; r] (signal1.c),
+  bka = -k s (-signal2), bac = [s; st; r] ([signal1.a; signal1.c]),
+  bb = r (signal1.b of the bus handed back by sub2).
 """
 import os
 import sys
@@ -32,11 +36,16 @@ def cols():
     k = 0.75
     s = np.sin(2 * T)
     st = np.where(T < 1, 0.0, 3.0)
+    r = 0.5 * T
     return [
         ("a", k * s),
         ("ia", 0.5 * k * (1 - np.cos(2 * T))),
-        ("l", 0.5 * T),
+        ("l", r),
         ("y", 2 * (s + st)),
+        ("bc", np.column_stack([st, r])),
+        ("bka", -k * s),
+        ("bac", np.column_stack([s, st, r])),
+        ("bb", r),
     ]
 
 

@@ -9,6 +9,13 @@
     GotoTagVisibility 'B', read in sub/inner;
   - a local Goto 'L' in sub/inner read beside it, and a local Goto of the
     same tag 'L' at the root read there (each From sees its own).
+  - buses: BusCreator bus1 of a = s, b = r and c = [st; r] (2 wide),
+    nested as signal1 of outer (default names) beside signal2 = ka;
+    outer goes through a global Goto 'BUS' and a From into subsystem
+    sub2's Inport, where BusSelector sel picks signal1.c and signal2
+    (one port each) and selv (outputmode vector) [signal1.a;
+    signal1.c]; a Terminator reads the bus, and sub2's Outport bo hands
+    it back to the root, whose BusSelector picks signal1.b.
   The tunable k is the batch test's sweep; int_a integrates From 'A'.
 -->
 <diagram name="routing">
@@ -45,10 +52,40 @@
     <line from="u" to="goto_b"/>
     <line from="inner" to="y"/>
   </subsystem>
+  <block type="Mux" name="m"/>
+  <block type="BusCreator" name="bus1" inputs="3" names="a b c"/>
+  <block type="BusCreator" name="outer"/>
+  <block type="Goto" name="goto_bus" tag="BUS" visibility="global"/>
+  <block type="From" name="from_bus" tag="BUS"/>
+  <subsystem name="sub2">
+    <block type="Inport" name="u" port="1"/>
+    <block type="BusSelector" name="sel" signals="signal1.c signal2"/>
+    <block type="BusSelector" name="selv" signals="signal1.a signal1.c"
+           outputmode="vector"/>
+    <block type="Terminator" name="t"/>
+    <block type="Gain" name="neg" k="-1"/>
+    <block type="Outport" name="c" port="1"/>
+    <block type="Outport" name="ka" port="2"/>
+    <block type="Outport" name="ac" port="3"/>
+    <block type="Outport" name="bo" port="4"/>
+    <line from="u" to="sel"/>
+    <line from="u" to="selv"/>
+    <line from="u" to="t"/>
+    <line from="u" to="bo"/>
+    <line from="sel:1" to="c"/>
+    <line from="sel:2" to="neg"/>
+    <line from="neg" to="ka"/>
+    <line from="selv" to="ac"/>
+  </subsystem>
+  <block type="BusSelector" name="pick_b" signals="signal1.b"/>
   <block type="Outport" name="a" port="1"/>
   <block type="Outport" name="ia" port="2"/>
   <block type="Outport" name="l" port="3"/>
   <block type="Outport" name="y" port="4"/>
+  <block type="Outport" name="bc" port="5"/>
+  <block type="Outport" name="bka" port="6"/>
+  <block type="Outport" name="bac" port="7"/>
+  <block type="Outport" name="bb" port="8"/>
   <line from="s" to="goto_a"/>
   <line from="from_a" to="ka"/>
   <line from="ka" to="a"/>
@@ -58,4 +95,18 @@
   <line from="from_l" to="l"/>
   <line from="st" to="sub:1"/>
   <line from="sub" to="y"/>
+  <line from="st" to="m:1"/>
+  <line from="r" to="m:2"/>
+  <line from="s" to="bus1:1"/>
+  <line from="r" to="bus1:2"/>
+  <line from="m" to="bus1:3"/>
+  <line from="bus1" to="outer:1"/>
+  <line from="ka" to="outer:2"/>
+  <line from="outer" to="goto_bus"/>
+  <line from="from_bus" to="sub2:1"/>
+  <line from="sub2:1" to="bc"/>
+  <line from="sub2:2" to="bka"/>
+  <line from="sub2:3" to="bac"/>
+  <line from="sub2:4" to="pick_b"/>
+  <line from="pick_b" to="bb"/>
 </diagram>

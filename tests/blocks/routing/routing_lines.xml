@@ -1,8 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  routing.xml drawn with lines instead of Goto and From (same model name,
-  same blocks otherwise): the generated C of the two must be the same
-  but for the file names in its header comments (routing_same.sh).
+  routing.xml drawn with lines instead of Goto, From and buses (same
+  model name, same blocks otherwise; its BusSelector with outputmode
+  vector is a Mux here): the generated C of the two must be the same but
+  for the file names in its header comments, the structure hash and the
+  trace comment of that one block (routing_same.sh).
 -->
 <diagram name="routing">
   <solver method="rk4" step="1/64" stop="4"/>
@@ -31,10 +33,33 @@
     <line from="u" to="inner:2"/>
     <line from="inner" to="y"/>
   </subsystem>
+  <block type="Mux" name="m"/>
+  <subsystem name="sub2">
+    <block type="Inport" name="s" port="1"/>
+    <block type="Inport" name="c" port="2"/>
+    <block type="Inport" name="ka" port="3"/>
+    <block type="Mux" name="selv"/>
+    <block type="Terminator" name="t"/>
+    <block type="Gain" name="neg" k="-1"/>
+    <block type="Outport" name="yc" port="1"/>
+    <block type="Outport" name="yka" port="2"/>
+    <block type="Outport" name="ac" port="3"/>
+    <line from="c" to="yc"/>
+    <line from="ka" to="neg"/>
+    <line from="neg" to="yka"/>
+    <line from="s" to="selv:1"/>
+    <line from="c" to="selv:2"/>
+    <line from="s" to="t"/>
+    <line from="selv" to="ac"/>
+  </subsystem>
   <block type="Outport" name="a" port="1"/>
   <block type="Outport" name="ia" port="2"/>
   <block type="Outport" name="l" port="3"/>
   <block type="Outport" name="y" port="4"/>
+  <block type="Outport" name="bc" port="5"/>
+  <block type="Outport" name="bka" port="6"/>
+  <block type="Outport" name="bac" port="7"/>
+  <block type="Outport" name="bb" port="8"/>
   <line from="s" to="ka"/>
   <line from="ka" to="a"/>
   <line from="ka" to="int_a"/>
@@ -43,4 +68,13 @@
   <line from="st" to="sub:1"/>
   <line from="s" to="sub:2"/>
   <line from="sub" to="y"/>
+  <line from="st" to="m:1"/>
+  <line from="r" to="m:2"/>
+  <line from="s" to="sub2:1"/>
+  <line from="m" to="sub2:2"/>
+  <line from="ka" to="sub2:3"/>
+  <line from="sub2:1" to="bc"/>
+  <line from="sub2:2" to="bka"/>
+  <line from="sub2:3" to="bac"/>
+  <line from="r" to="bb"/>
 </diagram>
