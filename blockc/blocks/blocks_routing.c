@@ -20,8 +20,17 @@
  * nested BusCreators on the way.  Only a BusSelector with
  * outputmode=vector is a real block: its inputs become the selected
  * elements and it concatenates them as a Mux does.
+ *
+ * Reshape, Assignment and IndexVector are ordinary stateless blocks
+ * that move elements about: a copy, a copy with some elements replaced,
+ * one element picked by an index input (Simulink's Index Vector, a
+ * MultiportSwitch with one data input, and written as blocks_math.c
+ * writes MultiportSwitch: a chain of tests, the index truncated and
+ * clamped, NaN giving the first element).
  */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "../blockc.h"
@@ -232,4 +241,236 @@ const BlockOps bk_ops_BUSSELECTOR = {
 	.widths = bk_concat_widths,
 	.realize = busselector_realize,
 	.emit_output = bk_concat_output,
+};
+
+/* ---- Reshape, Assignment, IndexVector ----------------------------------- */
+
+/* The product of Reshape b's dims, or 0 when dims is empty (no check). */
+static int
+reshape_count(const Block *b)
+{
+	const Value *v = bk_pval(b, "dims");
+	int i;
+	double n = 1;
+
+	if (value_len(v) == 0)
+		return 0;
+	for (i = 0; i < value_len(v); i++)
+		n *= v->e[i]->val;
+	return (int)n;
+}
+
+static int
+reshape_ports(Block *b)
+{
+	const Value *v = bk_pval(b, "dims");
+	int i;
+
+	if (!value_is_const(v) || (value_len(v) && !value_is_vector(v)) ||
+	    value_len(v) > 2) {
+		diag_error(b->loc, "parameter 'dims' of Reshape '%s' must be [] or "
+		           "a constant [rows cols] or [n]", b->path);
+		return 0;
+	}
+	for (i = 0; i < value_len(v); i++) {
+		double d = v->e[i]->val;
+		if (d != floor(d) || d < 1 || d > BLOCKC_MAX_WIDTH) {
+			diag_error(b->loc, "parameter 'dims' of Reshape '%s' must hold "
+			           "integers from 1 to %d", b->path, BLOCKC_MAX_WIDTH);
+			return 0;
+		}
+	}
+	return bk_ports_siso(b);
+}
+
+static int
+reshape_widths(Block *b, int force)
+{
+	(void)force;
+	if (!b->in[0].width)
+		return 0;
+	b->out_width[0] = b->in[0].width;
+	return 1;
+}
+
+static int
+reshape_realize(Block *b)
+{
+	int n = reshape_count(b);
+
+	b->ft[0] = 1;
+	if (n && n != b->in[0].width) {
+		diag_error(b->in[0].loc, "wrong vector size: the input of Reshape "
+		           "'%s' has width %d, but dims has %d elements", b->path,
+		           b->in[0].width, n);
+		return 0;
+	}
+	return 1;
+}
+
+static void
+copy_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port;
+	bk_put(e, emit_in(e, b, 0, i));
+}
+
+/* Index i (0-based) of Assignment b's indices, 1-based as written. */
+static int
+assign_index(const Block *b, int i)
+{
+	return (int)bk_pval(b, "indices")->e[i]->val;
+}
+
+static int
+assignment_ports(Block *b)
+{
+	const Value *v = bk_pval(b, "indices");
+	int i, j;
+
+	if (!value_is_vector(v) || value_len(v) == 0 || !value_is_const(v)) {
+		diag_error(b->loc, "parameter 'indices' of Assignment '%s' must be "
+		           "a constant vector of indices, not %dx%d%s", b->path,
+		           v->rows, v->cols, value_is_const(v) ? "" : " tunable");
+		return 0;
+	}
+	for (i = 0; i < value_len(v); i++) {
+		double d = v->e[i]->val;
+		if (d != floor(d) || d < 1 || d > BLOCKC_MAX_WIDTH) {
+			Buf s = {0};
+			buf_num(&s, d);
+			diag_error(b->loc, "parameter 'indices' of Assignment '%s' must "
+			           "hold integers >= 1 (indices from 1), not %s", b->path,
+			           s.s);
+			free(s.s);
+			return 0;
+		}
+		for (j = 0; j < i; j++)
+			if (v->e[j]->val == d) {
+				diag_error(b->loc, "parameter 'indices' of Assignment '%s' "
+				           "names element %d twice", b->path, (int)d);
+				return 0;
+			}
+	}
+	b->nin = 2;
+	b->nout = 1;
+	return 1;
+}
+
+static int
+assignment_widths(Block *b, int force)
+{
+	(void)force;
+	if (!b->in[0].width)
+		return 0;
+	b->out_width[0] = b->in[0].width;
+	return 1;
+}
+
+static int
+assignment_realize(Block *b)
+{
+	int n = value_len(bk_pval(b, "indices")), i, ok = 1;
+
+	bk_allft(b);
+	for (i = 0; i < n; i++)
+		if (assign_index(b, i) > b->in[0].width) {
+			diag_error(b->loc, "index %d in 'indices' of Assignment '%s' is "
+			           "out of range: input 1 has width %d",
+			           assign_index(b, i), b->path, b->in[0].width);
+			ok = 0;
+		}
+	if (b->in[1].width != n && b->in[1].width != 1) {
+		diag_error(b->in[1].loc, "wrong vector size: input 2 of Assignment "
+		           "'%s' has width %d; indices names %d elements (or give "
+		           "1, for all of them)", b->path, b->in[1].width, n);
+		ok = 0;
+	}
+	return ok;
+}
+
+/* y(i) = u2(j) where indices(j) = i + 1, else u1(i). */
+static void
+assignment_output(Emit *e, const Block *b, int port, int i)
+{
+	int n = value_len(bk_pval(b, "indices")), j;
+
+	(void)port;
+	for (j = 0; j < n; j++)
+		if (assign_index(b, j) == i + 1) {
+			bk_put(e, emit_in(e, b, 1, b->in[1].width == 1 ? 0 : j));
+			return;
+		}
+	bk_put(e, emit_in(e, b, 0, i));
+}
+
+static int
+indexvector_ports(Block *b)
+{
+	const Value *v = bk_pval(b, "base");
+
+	if (value_len(v) != 1 || !value_is_const(v) ||
+	    (v->e[0]->val != 0 && v->e[0]->val != 1)) {
+		diag_error(b->loc, "parameter 'base' of IndexVector '%s' must be 0 "
+		           "(zero-based) or 1 (one-based)", b->path);
+		return 0;
+	}
+	b->nin = 2;
+	b->nout = 1;
+	return 1;
+}
+
+static int
+indexvector_realize(Block *b)
+{
+	bk_allft(b);
+	if (b->in[0].width != 1) {
+		diag_error(b->in[0].loc, "wrong vector size: the index input of "
+		           "IndexVector '%s' has width %d, not 1", b->path,
+		           b->in[0].width);
+		return 0;
+	}
+	return 1;
+}
+
+/* "(c >= base+n-1 ? u[n-1] : ... c >= base+1 ? u[1] : u[0])", the index
+ * truncated toward zero and clamped, as MultiportSwitch writes it: a
+ * NaN index fails every test and selects the first element. */
+static void
+indexvector_output(Emit *e, const Block *b, int port, int i)
+{
+	const char *c = emit_in(e, b, 0, 0);
+	int base = (int)bk_pval(b, "base")->e[0]->val, n = b->in[1].width, k;
+
+	(void)port, (void)i;
+	if (n == 1) {
+		bk_put(e, emit_in(e, b, 1, 0));
+		return;
+	}
+	buf_putc(e->b, '(');
+	for (k = n - 1; k >= 1; k--)
+		buf_printf(e->b, "%s >= %d.0 ? %s : ", c, base + k,
+		           emit_in(e, b, 1, k));
+	buf_printf(e->b, "%s)", emit_in(e, b, 1, 0));
+}
+
+const BlockOps bk_ops_RESHAPE = {
+	.ports = reshape_ports,
+	.widths = reshape_widths,
+	.realize = reshape_realize,
+	.emit_output = copy_output,
+};
+
+const BlockOps bk_ops_ASSIGNMENT = {
+	.ports = assignment_ports,
+	.widths = assignment_widths,
+	.realize = assignment_realize,
+	.emit_output = assignment_output,
+};
+
+const BlockOps bk_ops_INDEXVECTOR = {
+	.ports = indexvector_ports,
+	.widths = bk_width_one,
+	.realize = indexvector_realize,
+	.emit_output = indexvector_output,
 };

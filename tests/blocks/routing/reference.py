@@ -19,7 +19,11 @@ when the diagram or a definition changes, and say so in the commit.
 - the bus outer = {signal1: {a: s, b: r, c: [st; r]}, signal2: k*s}
   through a Goto, a From and sub2's ports: bc = [st; r] (signal1.c),
   bka = -k s (-signal2), bac = [s; st; r] ([signal1.a; signal1.c]),
-  bb = r (signal1.b of the bus handed back by sub2).
+  bb = r (signal1.b of the bus handed back by sub2);
+- v3 = [s; st; r]: rsy = v3 (Reshape); asy = v3 with element 3 set to
+  k s and element 1 to 5; as1y = v3 with elements 1 and 3 set to -1;
+  ivy = v3(k), k = clip(trunc(t - 1/2), 1, 3); iv0y = v3(k0 + 1),
+  k0 = clip(trunc(t - 1/2), 0, 2) (NumPy's trunc and clip).
 """
 import os
 import sys
@@ -37,6 +41,8 @@ def cols():
     s = np.sin(2 * T)
     st = np.where(T < 1, 0.0, 3.0)
     r = 0.5 * T
+    v3 = np.column_stack([s, st, r])
+    c = T - 0.5
     return [
         ("a", k * s),
         ("ia", 0.5 * k * (1 - np.cos(2 * T))),
@@ -46,6 +52,11 @@ def cols():
         ("bka", -k * s),
         ("bac", np.column_stack([s, st, r])),
         ("bb", r),
+        ("rsy", v3),
+        ("asy", np.column_stack([np.full_like(T, 5.0), st, k * s])),
+        ("as1y", np.column_stack([-np.ones_like(T), st, -np.ones_like(T)])),
+        ("ivy", v3[np.arange(len(T)), np.clip(np.trunc(c), 1, 3).astype(int) - 1]),
+        ("iv0y", v3[np.arange(len(T)), np.clip(np.trunc(c), 0, 2).astype(int)]),
     ]
 
 

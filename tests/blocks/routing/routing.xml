@@ -16,6 +16,10 @@
     (one port each) and selv (outputmode vector) [signal1.a;
     signal1.c]; a Terminator reads the bus, and sub2's Outport bo hands
     it back to the root, whose BusSelector picks signal1.b.
+  - Reshape rs of v3 = [s; st; r] (dims [1 3]); Assignment as puts
+    [k s; 5] into elements 3 and 1 of it, as1 the scalar -1 into 1 and
+    3 of v3; IndexVector iv (one-based) and iv0 (zero-based) pick an
+    element of v3 by the ramp ri = t - 1/2, clamped at both ends.
   The tunable k is the batch test's sweep; int_a integrates From 'A'.
 -->
 <diagram name="routing">
@@ -78,6 +82,16 @@
     <line from="selv" to="ac"/>
   </subsystem>
   <block type="BusSelector" name="pick_b" signals="signal1.b"/>
+  <block type="Mux" name="v3" inputs="3"/>
+  <block type="Reshape" name="rs" dims="[1 3]"/>
+  <block type="Constant" name="five" value="5"/>
+  <block type="Constant" name="minus1" value="-1"/>
+  <block type="Mux" name="m2"/>
+  <block type="Assignment" name="as" indices="[3 1]"/>
+  <block type="Assignment" name="as1" indices="[1 3]"/>
+  <block type="Ramp" name="ri" initial="-0.5"/>
+  <block type="IndexVector" name="iv"/>
+  <block type="IndexVector" name="iv0" base="0"/>
   <block type="Outport" name="a" port="1"/>
   <block type="Outport" name="ia" port="2"/>
   <block type="Outport" name="l" port="3"/>
@@ -86,6 +100,11 @@
   <block type="Outport" name="bka" port="6"/>
   <block type="Outport" name="bac" port="7"/>
   <block type="Outport" name="bb" port="8"/>
+  <block type="Outport" name="rsy" port="9"/>
+  <block type="Outport" name="asy" port="10"/>
+  <block type="Outport" name="as1y" port="11"/>
+  <block type="Outport" name="ivy" port="12"/>
+  <block type="Outport" name="iv0y" port="13"/>
   <line from="s" to="goto_a"/>
   <line from="from_a" to="ka"/>
   <line from="ka" to="a"/>
@@ -109,4 +128,23 @@
   <line from="sub2:3" to="bac"/>
   <line from="sub2:4" to="pick_b"/>
   <line from="pick_b" to="bb"/>
+  <line from="s" to="v3:1"/>
+  <line from="st" to="v3:2"/>
+  <line from="r" to="v3:3"/>
+  <line from="v3" to="rs"/>
+  <line from="rs" to="rsy"/>
+  <line from="ka" to="m2:1"/>
+  <line from="five" to="m2:2"/>
+  <line from="rs" to="as:1"/>
+  <line from="m2" to="as:2"/>
+  <line from="as" to="asy"/>
+  <line from="v3" to="as1:1"/>
+  <line from="minus1" to="as1:2"/>
+  <line from="as1" to="as1y"/>
+  <line from="ri" to="iv:1"/>
+  <line from="v3" to="iv:2"/>
+  <line from="iv" to="ivy"/>
+  <line from="ri" to="iv0:1"/>
+  <line from="v3" to="iv0:2"/>
+  <line from="iv0" to="iv0y"/>
 </diagram>

@@ -52,6 +52,16 @@
     <line from="s" to="t"/>
     <line from="selv" to="ac"/>
   </subsystem>
+  <block type="Mux" name="v3" inputs="3"/>
+  <block type="Reshape" name="rs" dims="[1 3]"/>
+  <block type="Constant" name="five" value="5"/>
+  <block type="Constant" name="minus1" value="-1"/>
+  <block type="Mux" name="m2"/>
+  <block type="Assignment" name="as" indices="[3 1]"/>
+  <block type="Assignment" name="as1" indices="[1 3]"/>
+  <block type="Ramp" name="ri" initial="-0.5"/>
+  <block type="IndexVector" name="iv"/>
+  <block type="IndexVector" name="iv0" base="0"/>
   <block type="Outport" name="a" port="1"/>
   <block type="Outport" name="ia" port="2"/>
   <block type="Outport" name="l" port="3"/>
@@ -60,6 +70,11 @@
   <block type="Outport" name="bka" port="6"/>
   <block type="Outport" name="bac" port="7"/>
   <block type="Outport" name="bb" port="8"/>
+  <block type="Outport" name="rsy" port="9"/>
+  <block type="Outport" name="asy" port="10"/>
+  <block type="Outport" name="as1y" port="11"/>
+  <block type="Outport" name="ivy" port="12"/>
+  <block type="Outport" name="iv0y" port="13"/>
   <line from="s" to="ka"/>
   <line from="ka" to="a"/>
   <line from="ka" to="int_a"/>
@@ -77,4 +92,23 @@
   <line from="sub2:2" to="bka"/>
   <line from="sub2:3" to="bac"/>
   <line from="r" to="bb"/>
+  <line from="s" to="v3:1"/>
+  <line from="st" to="v3:2"/>
+  <line from="r" to="v3:3"/>
+  <line from="v3" to="rs"/>
+  <line from="rs" to="rsy"/>
+  <line from="ka" to="m2:1"/>
+  <line from="five" to="m2:2"/>
+  <line from="rs" to="as:1"/>
+  <line from="m2" to="as:2"/>
+  <line from="as" to="asy"/>
+  <line from="v3" to="as1:1"/>
+  <line from="minus1" to="as1:2"/>
+  <line from="as1" to="as1y"/>
+  <line from="ri" to="iv:1"/>
+  <line from="v3" to="iv:2"/>
+  <line from="iv" to="ivy"/>
+  <line from="ri" to="iv0:1"/>
+  <line from="v3" to="iv0:2"/>
+  <line from="iv0" to="iv0y"/>
 </diagram>
