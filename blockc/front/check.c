@@ -113,6 +113,20 @@ distance(const char *a, const char *b)
 	return d[n][m];
 }
 
+/* Simulink block types that blockc knows and refuses, with the reason
+ * and the way around it: no placeable kind, no blocks.def line. */
+static const struct {
+	const char *type, *why, *fix;
+} refused[] = {
+	{"AlgebraicConstraint", "it makes its output z whatever drives its "
+	 "input f(z) to 0, an algebraic equation; blockc's generated code "
+	 "integrates ordinary differential equations with explicit fixed-step "
+	 "methods and has no DAE solver to find z at every step",
+	 "solve f(z) = 0 for z and write z as blocks (a Fcn), or let a fast "
+	 "stable state settle it: an Integrator with z' = -k*f(z), k large "
+	 "against the model's dynamics and small enough for the step"},
+};
+
 static void
 checkblock(const RawBlock *b, const char *path)
 {
@@ -125,6 +139,14 @@ checkblock(const RawBlock *b, const char *path)
 		           "<subsystem> element instead", path);
 		return;
 	}
+	for (j = 0; kind < 0 && j < (int)(sizeof refused / sizeof *refused);
+	     j++)
+		if (strcmp(b->type, refused[j].type) == 0) {
+			diag_error(b->loc, "%s is not supported: %s", b->type,
+			           refused[j].why);
+			diag_note(b->loc, "%s", refused[j].fix);
+			return;
+		}
 	if (kind < 0) {
 		/* a near miss (3 edits, less than half the name) is suggested */
 		int best = -1, bestd = 4;
