@@ -794,6 +794,10 @@ tags(Elab *E, const SysInfo *root)
 
 /* ---- buses -------------------------------------------------------------- */
 
+/* Buses nested deeper than this (follow() and element() recurse on each
+ * level) are taken for a loop. */
+enum { BUS_DEPTH = 1000 };
+
 static int element(Model *m, const Block *s, int idx, Input *out, int depth);
 
 /* Follows *in, an input of block b, back through the virtual blocks
@@ -809,9 +813,12 @@ follow(Model *m, const Block *b, Input *in, int depth)
 		const Block *v = &m->blocks[in->block];
 		if (!v->virt || v->kind == BK_BUSCREATOR)
 			return 1;
-		if (k > m->nblocks || depth > m->nblocks) {
-			diag_error(b->loc, "the ports of a subsystem are wired into a "
-			           "loop with no block on it, through '%s'", v->path);
+		if (k > m->nblocks || depth > BUS_DEPTH) {
+			diag_error(b->loc, "signals are wired into a loop with no block "
+			           "on it, through %s '%s' (a loop of subsystem ports, "
+			           "Goto and From, or buses%s)", block_type(v->kind),
+			           v->path, depth > BUS_DEPTH ? ", or buses nested too "
+			           "deep" : "");
 			return 0;
 		}
 		if (v->kind == BK_BUSSELECTOR) {
