@@ -574,14 +574,17 @@ const char *block_text(const Block *b, const char *name);
 /* The value of attribute `name` as the diagram writes it, or NULL. */
 const char *raw_attr(const RawBlock *rb, const char *name);
 int is_identifier(const char *s);                 /* and not a C keyword */
-/* blocks_routing.c, for elaborate.c's buses: word i (0-based) of a
- * list of words separated by blanks or commas, its length in *len, or
- * NULL past the last; the name of element i of BusCreator b (word i of
- * its names, or signal<i+1>); and whether BusSelector b concatenates
- * its selection into one output (outputmode=vector). */
-const char *bk_listword(const char *list, int i, size_t *len);
+/* blocks_routing.c, for elaborate.c's buses (each in constant time,
+ * from the lists that ports() split): the name of element i of
+ * BusCreator b (word i of its names, or signal<i+1>); the number of its
+ * element called name[0..len), or -1; the number of signals BusSelector
+ * b selects, and the i-th ("a.b": element b of the nested bus a).  A
+ * BusSelector that concatenates them (outputmode=vector) is the one
+ * that ports() left not virtual. */
 const char *bk_busname(const Block *b, int i);
-int bk_selector_vector(const Block *b);
+int bk_buselement(const Block *b, const char *name, size_t len);
+int bk_nselected(const Block *b);
+const char *bk_selected(const Block *b, int i);
 
 /* ---- emit: backends ------------------------------------------------------ */
 

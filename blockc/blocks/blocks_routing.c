@@ -102,44 +102,74 @@ const BlockOps bk_ops_GOTOTAGVISIBILITY = {
 
 /* ---- buses -------------------------------------------------------------- */
 
-const char *
-bk_listword(const char *list, int i, size_t *len)
+/* A BusCreator's element names or a BusSelector's signals, split once
+ * (Block.data), so that looking one up costs no scan of the text. */
+typedef struct {
+	const char **w;
+	int n;
+	Map index;            /* word -> its first position */
+} Words;
+
+/* Splits list at blanks and commas, in one pass. */
+static Words *
+split(const char *list)
 {
+	Words *ws = xalloc(sizeof *ws);
 	const char *s = list;
+	int cap = 0;
+
 	for (;;) {
+		size_t len;
 		s += strspn(s, " \t\n,");
-		*len = strcspn(s, " \t\n,");
-		if (!*len)
-			return NULL;
-		if (i-- == 0)
-			return s;
-		s += *len;
+		len = strcspn(s, " \t\n,");
+		if (!len)
+			return ws;
+		if (ws->n == cap) {
+			int c = cap ? 2 * cap : 8;
+			ws->w = xrealloc_arr(ws->w, (size_t)cap, (size_t)c, sizeof *ws->w);
+			cap = c;
+		}
+		ws->w[ws->n++] = xstrndup(s, len);
+		s += len;
 	}
 }
 
 const char *
 bk_busname(const Block *b, int i)
 {
-	size_t n;
-	const char *w = bk_listword(block_text(b, "names"), i, &n);
-	return w ? xstrndup(w, n) : xprintf("signal%d", i + 1);
+	const Words *ws = b->data;
+	return ws->w[i];
+}
+
+int
+bk_buselement(const Block *b, const char *name, size_t len)
+{
+	const Words *ws = b->data;
+	return map_get(&ws->index, name, len);
+}
+
+int
+bk_nselected(const Block *b)
+{
+	const Words *ws = b->data;
+	return ws->n;
+}
+
+const char *
+bk_selected(const Block *b, int i)
+{
+	const Words *ws = b->data;
+	return ws->w[i];
 }
 
 static const char *const outputmodes[] = {"ports", "vector", NULL};
 
-int
-bk_selector_vector(const Block *b)
-{
-	return bk_theword(b, "outputmode", outputmodes) == 1;
-}
-
-/* 1 if the n bytes at s are a word of letters, digits and '_', starting
- * with a letter or '_'; with dots set, several such words joined by
- * single dots. */
+/* 1 if s is a word of letters, digits and '_', starting with a letter
+ * or '_'; with dots set, several such words joined by single dots. */
 static int
-elementname(const char *s, size_t n, int dots)
+elementname(const char *s, int dots)
 {
-	size_t i;
+	size_t i, n = strlen(s);
 	int start = 1;
 	for (i = 0; i < n; i++) {
 		char c = s[i];
@@ -158,38 +188,36 @@ elementname(const char *s, size_t n, int dots)
 static int
 buscreator_ports(Block *b)
 {
-	const char *names = block_text(b, "names");
-	int n, i, j, ok = 1;
-	size_t len, len2;
+	Words *ws = split(block_text(b, "names"));
+	int n, i, ok = 1;
 
 	if (!bk_intparam(b, "inputs", 1, &n))
 		return 0;
-	for (i = 0; bk_listword(names, i, &len); i++)
-		;
-	if (i && i != n) {
+	if (ws->n && ws->n != n) {
 		diag_error(b->loc, "BusCreator '%s' has %d inputs but %d names",
-		           b->path, n, i);
+		           b->path, n, ws->n);
 		return 0;
 	}
-	for (i = 0; i < n && bk_listword(names, 0, &len); i++) {
-		const char *w = bk_listword(names, i, &len);
-		if (!elementname(w, len, 0)) {
-			diag_error(b->loc, "element name '%.*s' of BusCreator '%s' must "
-			           "be a word of letters, digits and '_'", (int)len, w,
-			           b->path);
-			ok = 0;
-			continue;
-		}
-		for (j = 0; j < i; j++) {
-			const char *v = bk_listword(names, j, &len2);
-			if (len2 == len && strncmp(v, w, len) == 0) {
-				diag_error(b->loc, "BusCreator '%s' names two elements "
-				           "'%.*s'", b->path, (int)len, w);
-				ok = 0;
-				break;
-			}
-		}
+	if (!ws->n) {
+		ws->w = xalloc((size_t)n * sizeof *ws->w);
+		for (i = 0; i < n; i++)
+			ws->w[i] = xprintf("signal%d", i + 1);
+		ws->n = n;
 	}
+	for (i = 0; i < n; i++) {
+		const char *w = ws->w[i];
+		if (!elementname(w, 0)) {
+			diag_error(b->loc, "element name '%s' of BusCreator '%s' must "
+			           "be a word of letters, digits and '_'", w, b->path);
+			ok = 0;
+		} else if (map_get(&ws->index, w, strlen(w)) >= 0) {
+			diag_error(b->loc, "BusCreator '%s' names two elements '%s'",
+			           b->path, w);
+			ok = 0;
+		} else
+			map_put(&ws->index, w, i);
+	}
+	b->data = ws;
 	b->nin = n;
 	b->nout = 1;
 	return ok;
@@ -201,26 +229,25 @@ buscreator_ports(Block *b)
 static int
 busselector_ports(Block *b)
 {
-	const char *list = block_text(b, "signals");
-	const char *w;
-	size_t len;
-	int n, mode, ok = 1;
+	Words *ws = split(block_text(b, "signals"));
+	int i, mode, ok = 1;
 
 	if ((mode = bk_word(b, "outputmode", outputmodes)) < 0)
 		return 0;
-	for (n = 0; (w = bk_listword(list, n, &len)) != NULL; n++)
-		if (!elementname(w, len, 1)) {
-			diag_error(b->loc, "signal '%.*s' of BusSelector '%s' must be "
+	for (i = 0; i < ws->n; i++)
+		if (!elementname(ws->w[i], 1)) {
+			diag_error(b->loc, "signal '%s' of BusSelector '%s' must be "
 			           "an element name, or names joined by '.' for an "
-			           "element of a nested bus", (int)len, w, b->path);
+			           "element of a nested bus", ws->w[i], b->path);
 			ok = 0;
 		}
-	if (n == 0) {
+	if (ws->n == 0) {
 		diag_error(b->loc, "BusSelector '%s' selects no signals", b->path);
 		return 0;
 	}
+	b->data = ws;
 	b->nin = 1;
-	b->nout = mode == 1 ? 1 : n;
+	b->nout = mode == 1 ? 1 : ws->n;
 	b->virt = mode == 0;
 	return ok;
 }

@@ -837,15 +837,11 @@ follow(Model *m, const Block *b, Input *in, int depth)
 static int
 element(Model *m, const Block *s, int idx, Input *out, int depth)
 {
-	size_t len, n;
-	const char *w = bk_listword(block_text(s, "signals"), idx, &len);
-	const char *p, *end;
+	const char *w = bk_selected(s, idx), *p = w, *end;
+	size_t len = strlen(w), n;
 	Input bus = s->in[0];
 	int i;
 
-	if (!w)
-		ICE("BusSelector '%s' has no signal %d", s->path, idx + 1);
-	p = w;
 	end = w + len;
 	for (;;) {
 		const Block *c;
@@ -866,12 +862,8 @@ element(Model *m, const Block *s, int idx, Input *out, int depth)
 				           s->path, (int)len, w);
 			return 0;
 		}
-		for (i = 0; i < c->nin; i++) {
-			const char *name = bk_busname(c, i);
-			if (strlen(name) == n && strncmp(name, p, n) == 0)
-				break;
-		}
-		if (i == c->nin) {
+		i = bk_buselement(c, p, n);
+		if (i < 0) {
 			Buf known = {0};
 			for (i = 0; i < c->nin; i++)
 				buf_printf(&known, "%s%s", i ? ", " : "", bk_busname(c, i));
@@ -902,15 +894,13 @@ static void
 buses(Model *m)
 {
 	int i, j, n;
-	size_t len;
 
 	for (i = 0; i < m->nblocks; i++) {
 		Block *s = &m->blocks[i];
 		Input *in;
 		if (s->kind != BK_BUSSELECTOR)
 			continue;
-		for (n = 0; bk_listword(block_text(s, "signals"), n, &len); n++)
-			;
+		n = bk_nselected(s);
 		in = xalloc((size_t)n * sizeof *in);
 		for (j = 0; j < n; j++) {
 			in[j] = s->in[0];
@@ -919,9 +909,8 @@ buses(Model *m)
 			if (s->virt || m->blocks[in[j].block].kind != BK_BUSCREATOR)
 				continue;
 			diag_error(s->loc, "BusSelector '%s' with outputmode=vector "
-			           "selects '%.*s', which is a bus: select its "
-			           "elements instead", s->path, (int)len,
-			           bk_listword(block_text(s, "signals"), j, &len));
+			           "selects '%s', which is a bus: select its "
+			           "elements instead", s->path, bk_selected(s, j));
 			break;
 		}
 		if (j == n && !s->virt) {
