@@ -613,11 +613,13 @@ typedef struct {
 	int f;
 	const SysInfo *si, *scope;
 	int vis;
+	int next;             /* the next entry of the same tag, or -1 */
 } Tagged;
 
 typedef struct {
 	Tagged *v;
 	int n, cap;
+	Map first;            /* tag -> its first entry */
 } TagList;
 
 static void
@@ -689,6 +691,26 @@ sees(const Tagged *from, const Tagged *go)
 
 static const char *const visnames[] = {"local", "scoped", "global"};
 
+/* Chains the entries of l by tag, in document order, so that a tag's
+ * entries are found without a search of the whole list. */
+static void
+tagchain(const Model *m, TagList *l)
+{
+	int i;
+	for (i = l->n - 1; i >= 0; i--) {
+		const char *tag = tagof(m, l->v[i].f);
+		l->v[i].next = map_get(&l->first, tag, strlen(tag));
+		map_put(&l->first, tag, i);
+	}
+}
+
+/* The first entry of tag in l, or -1. */
+static int
+tagfirst(const TagList *l, const char *tag)
+{
+	return map_get(&l->first, tag, strlen(tag));
+}
+
 /* Gives every From the one Goto of its tag that it sees as its input,
  * by Simulink's rules: a local Goto is seen in its own system, a scoped
  * one at and below the nearest system at or above it that holds a
@@ -704,10 +726,12 @@ tags(Elab *E, const SysInfo *root)
 	int i, j, nerr = diag_nerr;
 
 	tagcollect(E, root, &go, &from, &vis);
+	tagchain(m, &go);
+	tagchain(m, &vis);
 	for (i = 0; i < vis.n; i++)
-		for (j = 0; j < i; j++)
-			if (vis.v[j].si == vis.v[i].si &&
-			    strcmp(tagof(m, vis.v[i].f), tagof(m, vis.v[j].f)) == 0) {
+		for (j = tagfirst(&vis, tagof(m, vis.v[i].f)); j >= 0 && j < i;
+		     j = vis.v[j].next)
+			if (vis.v[j].si == vis.v[i].si) {
 				diag_error(m->blocks[vis.v[i].f].loc, "%s has two "
 				           "GotoTagVisibility blocks of tag '%s'",
 				           where(m->blocks[vis.v[i].f].path),
@@ -727,9 +751,9 @@ tags(Elab *E, const SysInfo *root)
 		if (g->vis == 1) {
 			const SysInfo *s;
 			for (s = g->si; s && !g->scope; s = s->up)
-				for (j = 0; j < vis.n && !g->scope; j++)
-					if (vis.v[j].si == s &&
-					    strcmp(tagof(m, vis.v[j].f), tag) == 0)
+				for (j = tagfirst(&vis, tag); j >= 0 && !g->scope;
+				     j = vis.v[j].next)
+					if (vis.v[j].si == s)
 						g->scope = s;
 			if (!g->scope) {
 				diag_error(m->blocks[g->f].loc, "scoped Goto '%s' has no "
@@ -742,9 +766,8 @@ tags(Elab *E, const SysInfo *root)
 				continue;
 			}
 		}
-		for (j = 0; j < i; j++)
-			if (go.v[j].vis == g->vis && go.v[j].scope == g->scope &&
-			    strcmp(tagof(m, go.v[j].f), tag) == 0) {
+		for (j = tagfirst(&go, tag); j >= 0 && j < i; j = go.v[j].next)
+			if (go.v[j].vis == g->vis && go.v[j].scope == g->scope) {
 				diag_error(m->blocks[g->f].loc, "two %s Goto blocks of tag "
 				           "'%s'%s%s: '%s' and '%s'", visnames[g->vis], tag,
 				           g->vis == 2 ? "" : " in ",
@@ -760,9 +783,8 @@ tags(Elab *E, const SysInfo *root)
 		Block *b = &m->blocks[from.v[i].f];
 		const char *tag = tagof(m, from.v[i].f);
 		int n = 0, last = -1;
-		for (j = 0; j < go.n; j++)
-			if (strcmp(tagof(m, go.v[j].f), tag) == 0 &&
-			    sees(&from.v[i], &go.v[j])) {
+		for (j = tagfirst(&go, tag); j >= 0; j = go.v[j].next)
+			if (sees(&from.v[i], &go.v[j])) {
 				n++;
 				last = go.v[j].f;
 			}
@@ -778,10 +800,8 @@ tags(Elab *E, const SysInfo *root)
 		else
 			diag_error(b->loc, "From '%s' sees %d Goto blocks of tag '%s'",
 			           b->path, n, tag);
-		for (j = 0; j < go.n; j++) {
+		for (j = tagfirst(&go, tag); j >= 0; j = go.v[j].next) {
 			const Block *g = &m->blocks[go.v[j].f];
-			if (strcmp(tagof(m, go.v[j].f), tag) != 0)
-				continue;
 			if (sees(&from.v[i], &go.v[j]))
 				diag_note(g->loc, "it sees %s Goto '%s'",
 				          visnames[go.v[j].vis], g->path);
