@@ -11,7 +11,13 @@
  * Subsystem boundaries become "virtual" blocks: a subsystem's Inport and
  * Outport stay in the array (so dumps and diagnostics can name them) but
  * every input that they relay is rewired to the real driver, so later
- * passes never see them.  Widths propagate forward to a fixpoint; blocks
+ * passes never see them.  Goto, From and GotoTagVisibility are virtual
+ * too: each From gets the Goto it sees (Simulink's visibility rules,
+ * tags()) as a hidden input, so that a From relays like an Inport.
+ * A BusCreator is virtual as well, and a BusSelector's outputs relay the
+ * elements they name (buses(), follow()): a bus exists only until the
+ * rewiring, which leaves no block but a virtual one reading it.
+ * Widths propagate forward to a fixpoint; blocks
  * that can choose a width on their own (an Integrator from its initial
  * condition) are then asked to, one at a time in document order, and the
  * fixpoint is resumed.  This settles feedback loops the way Simulink's
@@ -32,6 +38,7 @@ struct SysInfo {
 	int *flat;            /* per raw block: flat index, -1 for a subsystem */
 	SysInfo **sub;        /* per raw block: the subsystem's info, or NULL */
 	Map names;            /* raw block name -> raw index */
+	SysInfo *up;          /* the system holding this one; NULL: root */
 };
 
 typedef struct {
@@ -276,7 +283,9 @@ newblock(Elab *E, const RawBlock *rb, const char *path, int root)
 	b->loc = rb->loc;
 	b->path = path;
 	b->root = root;
-	b->virt = !root && (b->kind == BK_INPORT || b->kind == BK_OUTPORT);
+	b->virt = (!root && (b->kind == BK_INPORT || b->kind == BK_OUTPORT)) ||
+	          b->kind == BK_GOTO || b->kind == BK_FROM ||
+	          b->kind == BK_GOTOTAGVISIBILITY || b->kind == BK_BUSCREATOR;
 	cname(b);
 	n = block_params(b->kind, &ps);
 	b->pv = xalloc((size_t)n * sizeof *b->pv);
@@ -375,6 +384,7 @@ flatten(Elab *E, const System *s, const char *prefix, int root, int part,
 		if (rb->sub) {
 			si->flat[i] = -1;
 			si->sub[i] = flatten(E, rb->sub, path, 0, bp, bs);
+			si->sub[i]->up = si;
 		} else {
 			Block *b = &E->m->blocks[E->m->nblocks];
 			si->flat[i] = E->m->nblocks;
@@ -584,6 +594,12 @@ wire(Elab *E, const SysInfo *si, const RawLine *l)
 		dst = si->flat[rd];
 		if (m->blocks[dst].kind == BK_NKINDS)
 			return;
+		if (m->blocks[dst].kind == BK_FROM) {
+			diag_error(l->loc, "From '%s' has no input port: it reads the "
+			           "Goto of its tag ('%s')", m->blocks[dst].path,
+			           block_text(&m->blocks[dst], "tag"));
+			return;
+		}
 		if (pd > m->blocks[dst].nin) {
 			diag_error(l->loc, "block '%s' has no input port %d (it has "
 			           "%d)", m->blocks[dst].path, pd,
@@ -614,8 +630,347 @@ wireall(Elab *E, const SysInfo *si)
 		wire(E, si, &si->sys->lines[i]);
 }
 
+/* ---- Goto and From ------------------------------------------------------ */
+
+/* A Goto, From or GotoTagVisibility and the system it sits in; for a
+ * Goto, its visibility (0 local, 1 scoped, 2 global) and scope: the
+ * system whose From blocks (and, scoped, those below it) see it. */
+typedef struct {
+	int f;
+	const SysInfo *si, *scope;
+	int vis;
+	int next;             /* the next entry of the same tag, or -1 */
+} Tagged;
+
+typedef struct {
+	Tagged *v;
+	int n, cap;
+	Map first;            /* tag -> its first entry */
+} TagList;
+
+static void
+tagadd(TagList *l, int f, const SysInfo *si)
+{
+	if (l->n == l->cap) {
+		int cap = l->cap ? 2 * l->cap : 16;
+		l->v = xrealloc_arr(l->v, (size_t)l->cap, (size_t)cap, sizeof *l->v);
+		l->cap = cap;
+	}
+	l->v[l->n].f = f;
+	l->v[l->n].si = si;
+	l->v[l->n].scope = NULL;
+	l->v[l->n++].vis = 0;
+}
+
+/* Lists the Goto, From and GotoTagVisibility blocks of si and below in
+ * document order. */
+static void
+tagcollect(Elab *E, const SysInfo *si, TagList *go, TagList *from,
+           TagList *vis)
+{
+	int i;
+	for (i = 0; i < si->sys->nblocks; i++) {
+		int f = si->flat[i];
+		if (si->sub[i])
+			tagcollect(E, si->sub[i], go, from, vis);
+		else if (E->m->blocks[f].kind == BK_GOTO)
+			tagadd(go, f, si);
+		else if (E->m->blocks[f].kind == BK_FROM)
+			tagadd(from, f, si);
+		else if (E->m->blocks[f].kind == BK_GOTOTAGVISIBILITY)
+			tagadd(vis, f, si);
+	}
+}
+
+static const char *
+tagof(const Model *m, int f)
+{
+	return block_text(&m->blocks[f], "tag");
+}
+
+/* "the root system" or "subsystem 'a/b'": where block path sits. */
+static const char *
+where(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	if (!slash)
+		return "the root system";
+	return xprintf("subsystem '%.*s'", (int)(slash - path), path);
+}
+
+/* 1 if system s is a or below it. */
+static int
+within(const SysInfo *s, const SysInfo *a)
+{
+	for (; s; s = s->up)
+		if (s == a)
+			return 1;
+	return 0;
+}
+
+static int
+sees(const Tagged *from, const Tagged *go)
+{
+	return go->vis == 2 || (go->vis == 0 && go->scope == from->si) ||
+	       (go->vis == 1 && within(from->si, go->scope));
+}
+
+static const char *const visnames[] = {"local", "scoped", "global"};
+
+/* Chains the entries of l by tag, in document order, so that a tag's
+ * entries are found without a search of the whole list. */
+static void
+tagchain(const Model *m, TagList *l)
+{
+	int i;
+	for (i = l->n - 1; i >= 0; i--) {
+		const char *tag = tagof(m, l->v[i].f);
+		l->v[i].next = map_get(&l->first, tag, strlen(tag));
+		map_put(&l->first, tag, i);
+	}
+}
+
+/* The first entry of tag in l, or -1. */
+static int
+tagfirst(const TagList *l, const char *tag)
+{
+	return map_get(&l->first, tag, strlen(tag));
+}
+
+/* Gives every From the one Goto of its tag that it sees as its input,
+ * by Simulink's rules: a local Goto is seen in its own system, a scoped
+ * one at and below the nearest system at or above it that holds a
+ * GotoTagVisibility of its tag, a global one everywhere.  Reports a
+ * scoped Goto with no such system, two Gotos of a tag in one scope, two
+ * GotoTagVisibility blocks of a tag in one system, and a From that sees
+ * no Goto or more than one. */
+static void
+tags(Elab *E, const SysInfo *root)
+{
+	Model *m = E->m;
+	TagList go = {0}, from = {0}, vis = {0};
+	int i, j, nerr = diag_nerr;
+
+	tagcollect(E, root, &go, &from, &vis);
+	tagchain(m, &go);
+	tagchain(m, &vis);
+	for (i = 0; i < vis.n; i++)
+		for (j = tagfirst(&vis, tagof(m, vis.v[i].f)); j >= 0 && j < i;
+		     j = vis.v[j].next)
+			if (vis.v[j].si == vis.v[i].si) {
+				diag_error(m->blocks[vis.v[i].f].loc, "%s has two "
+				           "GotoTagVisibility blocks of tag '%s'",
+				           where(m->blocks[vis.v[i].f].path),
+				           tagof(m, vis.v[i].f));
+				diag_note(m->blocks[vis.v[j].f].loc, "the first is '%s'",
+				          m->blocks[vis.v[j].f].path);
+				break;
+			}
+	for (i = 0; i < go.n; i++) {
+		Tagged *g = &go.v[i];
+		const char *v = block_text(&m->blocks[g->f], "visibility");
+		const char *tag = tagof(m, g->f);
+		for (g->vis = 0; strcmp(v, visnames[g->vis]) != 0; g->vis++)
+			if (g->vis == 2)
+				ICE("visibility '%s' was checked", v);
+		g->scope = g->vis == 0 ? g->si : NULL;
+		if (g->vis == 1) {
+			const SysInfo *s;
+			for (s = g->si; s && !g->scope; s = s->up)
+				for (j = tagfirst(&vis, tag); j >= 0 && !g->scope;
+				     j = vis.v[j].next)
+					if (vis.v[j].si == s)
+						g->scope = s;
+			if (!g->scope) {
+				diag_error(m->blocks[g->f].loc, "scoped Goto '%s' has no "
+				           "GotoTagVisibility of tag '%s' in its system or "
+				           "above", m->blocks[g->f].path, tag);
+				diag_note(m->blocks[g->f].loc, "put a GotoTagVisibility "
+				          "with tag=\"%s\" in the subsystem whose blocks "
+				          "may read it, or make the Goto local or global",
+				          tag);
+				continue;
+			}
+		}
+		for (j = tagfirst(&go, tag); j >= 0 && j < i; j = go.v[j].next)
+			if (go.v[j].vis == g->vis && go.v[j].scope == g->scope) {
+				diag_error(m->blocks[g->f].loc, "two %s Goto blocks of tag "
+				           "'%s'%s%s: '%s' and '%s'", visnames[g->vis], tag,
+				           g->vis == 2 ? "" : " in ",
+				           g->vis == 2 ? "" : where(m->blocks[g->f].path),
+				           m->blocks[go.v[j].f].path, m->blocks[g->f].path);
+				diag_note(m->blocks[go.v[j].f].loc, "the first is here");
+				break;
+			}
+	}
+	if (diag_nerr != nerr)
+		return;
+	for (i = 0; i < from.n; i++) {
+		Block *b = &m->blocks[from.v[i].f];
+		const char *tag = tagof(m, from.v[i].f);
+		int n = 0, last = -1;
+		for (j = tagfirst(&go, tag); j >= 0; j = go.v[j].next)
+			if (sees(&from.v[i], &go.v[j])) {
+				n++;
+				last = go.v[j].f;
+			}
+		if (n == 1) {
+			b->in[0].block = last;
+			b->in[0].port = 0;
+			b->in[0].loc = b->loc;
+			continue;
+		}
+		if (n == 0)
+			diag_error(b->loc, "From '%s' sees no Goto of tag '%s'",
+			           b->path, tag);
+		else
+			diag_error(b->loc, "From '%s' sees %d Goto blocks of tag '%s'",
+			           b->path, n, tag);
+		for (j = tagfirst(&go, tag); j >= 0; j = go.v[j].next) {
+			const Block *g = &m->blocks[go.v[j].f];
+			if (sees(&from.v[i], &go.v[j]))
+				diag_note(g->loc, "it sees %s Goto '%s'",
+				          visnames[go.v[j].vis], g->path);
+			else
+				diag_note(g->loc, "%s Goto '%s' is not seen from %s",
+				          visnames[go.v[j].vis], g->path, where(b->path));
+		}
+	}
+}
+
+/* ---- buses -------------------------------------------------------------- */
+
+/* Buses nested deeper than this (follow() and element() recurse on each
+ * level) are taken for a loop. */
+enum { BUS_DEPTH = 1000 };
+
+static int element(Model *m, const Block *s, int idx, Input *out, int depth);
+
+/* Follows *in, an input of block b, back through the virtual blocks
+ * that relay one signal (subsystem ports, Goto and From) and through the
+ * outputs of BusSelectors, to the output of a real block or to a
+ * BusCreator (a bus).  Returns 1 with *in set; 0 after an error. */
+static int
+follow(Model *m, const Block *b, Input *in, int depth)
+{
+	int k;
+
+	for (k = 0;; k++) {
+		const Block *v = &m->blocks[in->block];
+		if (!v->virt || v->kind == BK_BUSCREATOR)
+			return 1;
+		if (k > m->nblocks || depth > BUS_DEPTH) {
+			diag_error(b->loc, "signals are wired into a loop with no block "
+			           "on it, through %s '%s' (a loop of subsystem ports, "
+			           "Goto and From, or buses%s)", block_type(v->kind),
+			           v->path, depth > BUS_DEPTH ? ", or buses nested too "
+			           "deep" : "");
+			return 0;
+		}
+		if (v->kind == BK_BUSSELECTOR) {
+			if (!element(m, v, in->port, in, depth + 1))
+				return 0;
+		} else {
+			in->block = v->in[0].block;
+			in->port = v->in[0].port;
+		}
+	}
+}
+
+/* Sets *out to the element that output idx of BusSelector s selects
+ * (its signals' word idx, "a.b" element b of the bus that is element a),
+ * not followed further.  Returns 1, or 0 after an error at s. */
+static int
+element(Model *m, const Block *s, int idx, Input *out, int depth)
+{
+	const char *w = bk_selected(s, idx), *p = w, *end;
+	size_t len = strlen(w), n;
+	Input bus = s->in[0];
+	int i;
+
+	end = w + len;
+	for (;;) {
+		const Block *c;
+		if (!follow(m, s, &bus, depth))
+			return 0;
+		c = &m->blocks[bus.block];
+		n = strcspn(p, ".");
+		if (n > (size_t)(end - p))
+			n = (size_t)(end - p);
+		if (c->kind != BK_BUSCREATOR) {
+			if (p == w)
+				diag_error(s->loc, "the input of BusSelector '%s' is not a "
+				           "bus (it comes from %s '%s')", s->path,
+				           block_type(c->kind), c->path);
+			else
+				diag_error(s->loc, "'%.*s' is not a bus: BusSelector '%s' "
+				           "cannot select '%.*s'", (int)(p - 1 - w), w,
+				           s->path, (int)len, w);
+			return 0;
+		}
+		i = bk_buselement(c, p, n);
+		if (i < 0) {
+			Buf known = {0};
+			for (i = 0; i < c->nin; i++)
+				buf_printf(&known, "%s%s", i ? ", " : "", bk_busname(c, i));
+			diag_error(s->loc, "BusSelector '%s' selects '%.*s', but the bus "
+			           "%shas no element '%.*s'", s->path, (int)len, w,
+			           p == w ? "" : xprintf("'%.*s' ", (int)(p - 1 - w), w),
+			           (int)n, p);
+			diag_note(c->loc, "BusCreator '%s' makes that bus, of %s",
+			          c->path, known.s);
+			free(known.s);
+			return 0;
+		}
+		bus.block = c->in[i].block;
+		bus.port = c->in[i].port;
+		p += n;
+		if (p == end)
+			break;
+		p++;
+	}
+	out->block = bus.block;
+	out->port = bus.port;
+	return 1;
+}
+
+/* Checks every BusSelector's selection, and gives one that concatenates
+ * (outputmode=vector) the selected elements as its inputs. */
+static void
+buses(Model *m)
+{
+	int i, j, n;
+
+	for (i = 0; i < m->nblocks; i++) {
+		Block *s = &m->blocks[i];
+		Input *in;
+		if (s->kind != BK_BUSSELECTOR)
+			continue;
+		n = bk_nselected(s);
+		in = xalloc((size_t)n * sizeof *in);
+		for (j = 0; j < n; j++) {
+			in[j] = s->in[0];
+			if (!element(m, s, j, &in[j], 0) || !follow(m, s, &in[j], 0))
+				break;
+			if (s->virt || m->blocks[in[j].block].kind != BK_BUSCREATOR)
+				continue;
+			diag_error(s->loc, "BusSelector '%s' with outputmode=vector "
+			           "selects '%s', which is a bus: select its "
+			           "elements instead", s->path, bk_selected(s, j));
+			break;
+		}
+		if (j == n && !s->virt) {
+			s->in = in;
+			s->nin = n;
+			s->ft = xalloc((size_t)n + 1);
+		}
+	}
+}
+
 /* Reports unconnected inputs, then rewires every input that a virtual
- * block relays to the real driver. */
+ * block relays to the real driver, through buses to their elements:
+ * only virtual blocks may be left reading a bus (a Terminator reads an
+ * element of it). */
 static void
 unvirtualize(Model *m)
 {
@@ -645,20 +1000,38 @@ unvirtualize(Model *m)
 	}
 	if (diag_nerr != nerr)
 		return;
+	buses(m);
+	if (diag_nerr != nerr)
+		return;
 	for (i = 0; i < m->nblocks; i++) {
 		Block *b = &m->blocks[i];
 		for (j = 0; j < b->nin; j++) {
-			for (k = 0; m->blocks[b->in[j].block].virt; k++) {
-				const Block *v = &m->blocks[b->in[j].block];
-				if (k > m->nblocks) {
-					diag_error(b->loc, "the ports of a subsystem are wired "
-					           "into a loop with no block on it, through "
-					           "'%s'", v->path);
-					return;
+			const Block *c;
+			if (!follow(m, b, &b->in[j], 0))
+				return;
+			c = &m->blocks[b->in[j].block];
+			if (b->virt || c->kind != BK_BUSCREATOR)
+				continue;
+			if (b->kind == BK_TERMINATOR) {
+				/* it uses nothing: any element will do */
+				for (k = 0; c->kind == BK_BUSCREATOR && k <= m->nblocks;
+				     k++) {
+					b->in[j].block = c->in[0].block;
+					b->in[j].port = c->in[0].port;
+					if (!follow(m, b, &b->in[j], 0))
+						return;
+					c = &m->blocks[b->in[j].block];
 				}
-				b->in[j].port = v->in[0].port;
-				b->in[j].block = v->in[0].block;
+				continue;
 			}
+			diag_error(b->in[j].loc, "input %d of %s '%s' is a bus (from "
+			           "BusCreator '%s'); only a subsystem's ports, Goto, "
+			           "From, BusCreator, BusSelector and Terminator take "
+			           "a bus", j + 1, block_type(b->kind), b->path,
+			           c->path);
+			diag_note(c->loc, "pick its elements out with a BusSelector "
+			          "(outputmode=\"vector\" for all of them in one "
+			          "vector)");
 		}
 	}
 }
@@ -1067,6 +1440,7 @@ portwidths(Model *m)
 			continue;
 		w = (int)b->pv[block_param_index(BK_INPORT, "width")].e[0]->val;
 		if (b->in[0].block >= 0 &&
+		    m->blocks[b->in[0].block].kind != BK_BUSCREATOR &&
 		    m->blocks[b->in[0].block].out_width[b->in[0].port] != w)
 			diag_error(b->loc, "wrong vector size: Inport '%s' has width "
 			           "%d but its subsystem input is driven with width %d",
@@ -1215,6 +1589,8 @@ elab_model(const Diagram *d)
 	if (diag_nerr != nerr)
 		return NULL;
 	wireall(&E, root);
+	if (diag_nerr == nerr)
+		tags(&E, root);
 	if (diag_nerr != nerr)
 		return NULL;
 	unvirtualize(m);
