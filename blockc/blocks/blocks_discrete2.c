@@ -575,3 +575,92 @@ const BlockOps bk_ops_LEADLAG = {
 	.emit_update = leadlag_update,
 	.discrete = 1,
 };
+
+/* ---- FirstOrderHold ---------------------------------------------------- */
+
+/* Samples u every `period` (at the first major time from n*period on)
+ * and extrapolates linearly from the last two samples between them:
+ * y(t) = a + s (t - t_n), a = u(t_n), s = (u(t_n) - u(t_(n-1)))/period
+ * (0 after the first sample).  The output changes at every stage, so
+ * the block is continuous-rate with memory of its own: a and s per
+ * element, then t_n, then the index of the next sample (the first
+ * period after t_n).  At a sample time the output is u itself (it
+ * feeds through). */
+enum { FOH_PERIOD };
+
+static int
+foh_realize(Block *b)
+{
+	static const char *const n[] = {"period", NULL};
+	const Term *T;
+
+	if (!bk_scalars_realize(b, n))
+		return 0;
+	T = bk_pval(b, "period")->e[0];
+	if (!(T->val > 0)) {
+		diag_error(b->loc, "FirstOrderHold '%s' needs period > 0",
+		           b->path);
+		return 0;
+	}
+	bk_runtime_check(b, term_const(0.0), T, 1,
+	                 xprintf("FirstOrderHold '%s' needs period > 0", b->path));
+	b->ft[0] = 1;
+	b->nd = 2 * b->out_width[0] + 2;
+	return 1;
+}
+
+/* Whether the major time t is a sample time: t >= n period for the
+ * next sample's index n, less a billionth of a period for rounding. */
+static const char *
+foh_hit(Emit *e, const Block *b)
+{
+	int w = b->out_width[0];
+	const char *T = emit_coef(e, b, FOH_PERIOD, 0);
+	return xprintf("(%s >= %s * %s - 1e-9 * %s)", emit_time(e),
+	               emit_mem(e, b, 2 * w + 1), T, T);
+}
+
+static void
+foh_output(Emit *e, const Block *b, int port, int i)
+{
+	int w = b->out_width[0];
+	const char *ex = xprintf("%s + %s * (%s - %s)", emit_mem(e, b, i),
+	                         emit_mem(e, b, w + i), emit_time(e),
+	                         emit_mem(e, b, 2 * w));
+	(void)port;
+	if (e->major)
+		buf_printf(e->b, "(%s ? %s : %s)", foh_hit(e, b),
+		           emit_in(e, b, 0, i), ex);
+	else
+		bk_put(e, ex);
+}
+
+static void
+foh_update(Emit *e, const Block *b)
+{
+	int w = b->out_width[0], i;
+	const char *n = emit_mem(e, b, 2 * w + 1);
+
+	buf_printf(e->b, "\tif (%s) {\n", foh_hit(e, b));
+	for (i = 0; i < w; i++) {
+		const char *a = emit_mem(e, b, i), *u = emit_in(e, b, 0, i);
+		buf_printf(e->b, "\t\t%s = %s > 0.0 ? (%s - %s) / %s : 0.0;\n",
+		           emit_mem(e, b, w + i), n, u, a,
+		           emit_coef(e, b, FOH_PERIOD, 0));
+		buf_printf(e->b, "\t\t%s = %s;\n", a, u);
+	}
+	/* the next sample's index: the first period from t on */
+	buf_printf(e->b, "\t\t%s = %s;\n\t\t%s = floor(%s / %s + 1e-9) + 1.0;\n"
+	           "\t}\n", emit_mem(e, b, 2 * w), emit_time(e), n, emit_time(e),
+	           emit_coef(e, b, FOH_PERIOD, 0));
+}
+
+const BlockOps bk_ops_FIRSTORDERHOLD = {
+	.ports = bk_ports_siso,
+	.widths = bk_elementwise_widths,
+	.realize = foh_realize,
+	.emit_output = foh_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = foh_update,
+	.live = 1,
+};

@@ -51,6 +51,16 @@ add_test(NAME golden_leadlag
           ${CMAKE_CURRENT_SOURCE_DIR}/leadlag_ref.csv 1e-12 0)
 block_backends(leadlag "g=0:3:4" "g=%s")
 
+# FirstOrderHold against foh_ref.py, the formula at the samples the
+# block takes (every 10th step, and ceil(2.5 n) for a period the grid
+# does not divide) and the exact integral of its piecewise-linear
+# output: rtol 1e-13 (measured 1.5e-15).
+blockc_add_model(NAME foh DIAGRAM foh.xml)
+add_test(NAME golden_foh
+  COMMAND ${_golden} $<TARGET_FILE:foh> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/foh.csv 1e-13 0)
+block_backends(foh "g=0.5:2:4" "g=%s")
+
 # The batch target runs the same update and stages per instance: bit for
 # bit the single process's run with that instance's parameters.
 if(TARGET brt_batch)
