@@ -24,6 +24,7 @@ add_subdirectory(scale)
 add_subdirectory(misuse)
 add_subdirectory(trim)
 add_subdirectory(zerocross)
+add_subdirectory(dcmotor)
 
 add_executable(tracecmp tools/tracecmp.c)
 target_link_libraries(tracecmp PRIVATE m)
