@@ -1088,7 +1088,10 @@ demux_output(Emit *e, const Block *b, int port, int i)
  * EnablePort whether it ran at the last major step (the stages go on
  * with that), for a TriggerPort its input then (for the edge). */
 static const char *const holdreset[] = {"held", "reset", NULL};
-static const char *const edges[] = {"rising", "falling", "either", NULL};
+/* "function-call" is RS_LEVEL: the subsystem runs at each major step
+ * where its control input (a FunctionCallGenerator's) is nonzero. */
+static const char *const edges[] = {"rising", "falling", "either",
+	"function-call", NULL};
 
 static int
 control_ports(Block *b)
@@ -1127,7 +1130,8 @@ control_update(Emit *e, const Block *b)
 		           emit_in(e, b, 0, 0));
 }
 
-/* The TriggerPort's edge as RS_RISING .. RS_EITHER. */
+/* The TriggerPort's edge as RS_RISING .. RS_EITHER, or RS_LEVEL for a
+ * function call. */
 int
 bk_trigger_edge(const Block *b)
 {

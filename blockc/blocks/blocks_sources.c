@@ -388,6 +388,65 @@ count_update(Emit *e, const Block *b)
 	buf_printf(e->b, "\t%s = %s + 1.0;\n", n, n);
 }
 
+/* ---- FunctionCallGenerator ----------------------------------------------- */
+
+/* 1 at the major times that call, the first from each offset + n period
+ * on, else 0: what a TriggerPort with edge="function-call" runs on.  A
+ * continuous-rate source with memory of its own, the next call's index
+ * n, so that it calls at any step; at the stages it gives 0 (a trigger
+ * reads its input at major steps only). */
+enum { FC_PERIOD, FC_OFFSET };
+
+static int
+fcall_realize(Block *b)
+{
+	static const char *const n[] = {"period", "offset", NULL};
+	const Term *T;
+
+	if (!bk_scalars_realize(b, n))
+		return 0;
+	T = bk_pval(b, "period")->e[0];
+	if (!(T->val > 0)) {
+		diag_error(b->loc, "FunctionCallGenerator '%s' needs period > 0",
+		           b->path);
+		return 0;
+	}
+	bk_runtime_check(b, term_const(0.0), T, 1, xprintf("FunctionCallGenerator "
+	                 "'%s' needs period > 0", b->path));
+	b->nd = 1;
+	return 1;
+}
+
+/* Whether the major time t calls: t >= offset + n period, less a
+ * billionth of a period for rounding. */
+static const char *
+fcall_hit(Emit *e, const Block *b)
+{
+	const char *T = emit_coef(e, b, FC_PERIOD, 0);
+	return xprintf("(%s >= %s + %s * %s - 1e-9 * %s)", emit_time(e),
+	               emit_coef(e, b, FC_OFFSET, 0), emit_mem(e, b, 0), T, T);
+}
+
+static void
+fcall_output(Emit *e, const Block *b, int port, int i)
+{
+	(void)port, (void)i;
+	if (e->major)
+		buf_printf(e->b, "(%s ? 1.0 : 0.0)", fcall_hit(e, b));
+	else
+		bk_put(e, "0.0");
+}
+
+static void
+fcall_update(Emit *e, const Block *b)
+{
+	const char *T = emit_coef(e, b, FC_PERIOD, 0);
+	/* the next call's index: the first period after t */
+	buf_printf(e->b, "\tif (%s)\n\t\t%s = floor((%s - %s) / %s + 1e-9) + "
+	           "1.0;\n", fcall_hit(e, b), emit_mem(e, b, 0), emit_time(e),
+	           emit_coef(e, b, FC_OFFSET, 0), T);
+}
+
 /* ---- the table -------------------------------------------------------- */
 
 const BlockOps bk_ops_COUNTER = {
@@ -461,4 +520,14 @@ const BlockOps bk_ops_BANDLIMITEDWHITENOISE = {
 	.emit_update = count_update,
 	.discrete = 1,
 	.header = "brt_random.h",
+};
+
+const BlockOps bk_ops_FUNCTIONCALLGENERATOR = {
+	.ports = bk_ports_src,
+	.widths = bk_width_one,
+	.realize = fcall_realize,
+	.emit_output = fcall_output,
+	.emit_minit = bk_zero_init,
+	.emit_update = fcall_update,
+	.live = 1,
 };

@@ -61,6 +61,16 @@ add_test(NAME golden_foh
           ${CMAKE_CURRENT_SOURCE_DIR}/foh.csv 1e-13 0)
 block_backends(foh "g=0.5:2:4" "g=%s")
 
+# Function-call subsystems (TriggerPort edge="function-call") called by
+# FunctionCallGenerators, against fcall_ref.py, the calls and samples
+# from the call times in whole steps: rtol 1e-14 (measured 3.3e-16, the
+# sines' rounding; the call counts exact).
+blockc_add_model(NAME fcall DIAGRAM fcall.xml)
+add_test(NAME golden_fcall
+  COMMAND ${_golden} $<TARGET_FILE:fcall> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/fcall.csv 1e-14 0)
+block_backends(fcall "g=0.5:2:4" "g=%s")
+
 # The batch target runs the same update and stages per instance: bit for
 # bit the single process's run with that instance's parameters.
 if(TARGET brt_batch)
