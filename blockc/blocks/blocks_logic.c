@@ -96,14 +96,32 @@ change_output(Emit *e, const Block *b, int port, int i)
 /* 1 at the major step where u reaches or passes offset from the side the
  * direction names: rising p < offset <= u, falling p > offset >= u, with p
  * the input at the last major step.  Memory: p per element, then 1 once
- * there was a step (no crossing at the first). */
+ * there was a step (no crossing at the first), then with locate=yes the
+ * time of the last major step.  locate=yes adds output 2, the crossing's
+ * time located within the step by the line through (tp, p) and (t, u):
+ * a fixed-step run's bounded location (the variable-step solver locates
+ * the crossing itself). */
 enum { HC_OFFSET };
 static const char *const dir_words[] = {"rising", "falling", "either", NULL};
+static const char *const locate_words[] = {"no", "yes", NULL};
 
 static int
 hit_ports(Block *b)
 {
-	return bk_word(b, "direction", dir_words) >= 0 && bk_ports_siso(b);
+	int loc = bk_word(b, "locate", locate_words);
+	if (bk_word(b, "direction", dir_words) < 0 || loc < 0 || !bk_ports_siso(b))
+		return 0;
+	b->nout = 1 + loc;
+	return 1;
+}
+
+static int
+hit_widths(Block *b, int force)
+{
+	int r = bk_elementwise_widths(b, force);
+	if (r > 0 && b->nout > 1)
+		b->out_width[1] = b->out_width[0];
+	return r;
 }
 
 static int
@@ -113,25 +131,33 @@ hit_realize(Block *b)
 	if (!bk_scalars_realize(b, n))
 		return 0;
 	b->ft[0] = 1;
-	b->nd = b->out_width[0] + 1;
+	b->nd = b->out_width[0] + 1 + (b->nout > 1);
 	return 1;
 }
 
 static void
 hit_output(Emit *e, const Block *b, int port, int i)
 {
+	int w = b->out_width[0];
 	const char *u = emit_in(e, b, 0, i), *p = emit_mem(e, b, i);
 	const char *o = emit_coef(e, b, HC_OFFSET, 0);
 	const char *dir = block_text(b, "direction");
 	const char *up = xprintf("(%s < %s && %s >= %s)", p, o, u, o);
 	const char *down = xprintf("(%s > %s && %s <= %s)", p, o, u, o);
+	const char *hit = xprintf("%s != 0.0 && %s", emit_mem(e, b, w),
+	                          strcmp(dir, "rising") == 0 ? up
+	                          : strcmp(dir, "falling") == 0 ? down
+	                          : xprintf("(%s || %s)", up, down));
 
-	(void)port;
-	buf_printf(e->b, "(%s != 0.0 && %s ? 1.0 : 0.0)",
-	           emit_mem(e, b, b->out_width[0]),
-	           strcmp(dir, "rising") == 0 ? up
-	           : strcmp(dir, "falling") == 0 ? down
-	           : xprintf("(%s || %s)", up, down));
+	if (port == 0) {
+		buf_printf(e->b, "(%s ? 1.0 : 0.0)", hit);
+		return;
+	}
+	/* where the line through (tp, p) and (t, u) meets offset; the last
+	 * such time between crossings */
+	buf_printf(e->b, "(%s ? %s + (%s - %s) / (%s - %s) * (%s - %s) : %s)", hit,
+	           emit_mem(e, b, w + 1), o, p, u, p, emit_time(e),
+	           emit_mem(e, b, w + 1), emit_heldref(e, b, 1, i));
 }
 
 static void
@@ -142,6 +168,9 @@ hit_update(Emit *e, const Block *b)
 		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
 		           emit_in(e, b, 0, i));
 	buf_printf(e->b, "\t%s = 1.0;\n", emit_mem(e, b, w));
+	if (b->nout > 1)
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, w + 1),
+		           emit_time(e));
 }
 
 static void
@@ -395,7 +424,7 @@ const BlockOps bk_ops_DETECTCHANGE = {
 
 const BlockOps bk_ops_HITCROSSING = {
 	.ports = hit_ports,
-	.widths = bk_elementwise_widths,
+	.widths = hit_widths,
 	.realize = hit_realize,
 	.emit_output = hit_output,
 	.emit_minit = bk_zero_init,

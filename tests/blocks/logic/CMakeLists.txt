@@ -18,3 +18,13 @@ add_test(NAME blocks_logic
 # against the CPU on a GPU (skipped without one); and over the 2 MPI ranks blockc chooses
 # (block_backends, ../CMakeLists.txt).
 block_backends(logic "off=0:1:5" "off=%s")
+
+# HitCrossing with locate="yes", against hitloc_ref.py (the documented
+# line through the two samples, which it also checks against the sine's
+# exact crossings, within the step's bound): rtol 1e-14 (measured
+# 1.3e-17).
+blockc_add_model(NAME hitloc DIAGRAM hitloc.xml)
+add_test(NAME blocks_hitloc
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/../golden.sh $<TARGET_FILE:hitloc>
+          $<TARGET_FILE:tracecmp> ${CMAKE_CURRENT_SOURCE_DIR}/hitloc.csv 1e-14 0)
+block_backends(hitloc "g=0.5:2:4" "g=%s")
