@@ -48,13 +48,31 @@ delay_n(const Block *b)
 	return n;
 }
 
+/* With icsource="external" the initial condition is the last input (x0),
+ * taken at the first hit as at a reset: memory then ends with a flag, 1
+ * once the first hit was. */
+static const char *const delay_icsources[] = {"internal", "external", NULL};
+
+static int
+delay_resets(const Block *b)
+{
+	return bk_theword(b, "reset", bk_resets) != RS_NONE;
+}
+
+static int
+delay_icport(const Block *b)
+{
+	return bk_theword(b, "icsource", delay_icsources) == 1 ? b->nin - 1 : -1;
+}
+
 static int
 delayn_ports(Block *b)
 {
 	int r = bk_word(b, "reset", bk_resets);
-	if (r < 0)
+	int ic = bk_word(b, "icsource", delay_icsources);
+	if (r < 0 || ic < 0)
 		return 0;
-	b->nin = r == RS_NONE ? 1 : 2;
+	b->nin = 1 + (r != RS_NONE) + ic;
 	b->nout = 1;
 	return 1;
 }
@@ -63,18 +81,22 @@ static int
 delayn_realize(Block *b)
 {
 	int n = delay_n(b), w = b->out_width[0];
+	int j;
 	if (!n || !bk_ic_fits(b))
 		return 0;
-	if (b->nin == 2 && b->in[1].width != 1 && b->in[1].width != w) {
-		diag_error(b->in[1].loc, "wrong vector size: the reset input of "
-		           "Delay '%s' has width %d, expected 1 or %d", b->path,
-		           b->in[1].width, w);
-		return 0;
+	for (j = 1; j < b->nin; j++) {
+		if (b->in[j].width != 1 && b->in[j].width != w) {
+			diag_error(b->in[j].loc, "wrong vector size: the %s input of "
+			           "Delay '%s' has width %d, expected 1 or %d",
+			           j == delay_icport(b) ? "initial-condition" : "reset",
+			           b->path, b->in[j].width, w);
+			return 0;
+		}
+		b->ft[j] = 1;   /* a reset, or the first hit, shows at once */
 	}
 	b->ft[0] = 0;
-	if (b->nin == 2)
-		b->ft[1] = 1;
-	b->nd = n * w + (b->nin == 2 ? b->in[1].width : 0);
+	b->nd = n * w + (delay_resets(b) ? b->in[1].width : 0) +
+	        (delay_icport(b) >= 0);
 	bk_valcoef(b, "ic");
 	return 1;
 }
@@ -84,26 +106,47 @@ delayn_realize(Block *b)
 static int
 reg_len(const Block *b)
 {
-	return b->kind == BK_DELAY && b->nin == 2 ? b->nd - b->in[1].width
-	                                          : b->nd;
+	if (b->kind != BK_DELAY)
+		return b->nd;
+	return b->nd - (delay_resets(b) ? b->in[1].width : 0) -
+	       (delay_icport(b) >= 0);
 }
 
-/* The condition, as C, under which Delay b's element i resets now. */
+/* The condition, as C, under which Delay b's element i resets now: a
+ * reset edge, or with an external initial condition the first hit. */
 static const char *
 delay_resetting(Emit *e, const Block *b, int i)
 {
-	int j = b->in[1].width == 1 ? 0 : i;
-	return bk_edge(bk_word(b, "reset", bk_resets), emit_in(e, b, 1, j),
-	               emit_mem(e, b, reg_len(b) + j));
+	const char *c = NULL;
+	if (delay_resets(b)) {
+		int j = b->in[1].width == 1 ? 0 : i;
+		c = bk_edge(bk_theword(b, "reset", bk_resets), emit_in(e, b, 1, j),
+		            emit_mem(e, b, reg_len(b) + j));
+	}
+	if (delay_icport(b) >= 0) {
+		const char *first = xprintf("%s == 0.0", emit_mem(e, b, b->nd - 1));
+		c = c ? xprintf("%s || %s", first, c) : first;
+	}
+	return c;
+}
+
+/* The initial condition of element i: the parameter, or the x0 input. */
+static const char *
+delay_ic(Emit *e, const Block *b, int i)
+{
+	int p = delay_icport(b);
+	if (p < 0)
+		return emit_coef(e, b, DELAY_IC, i);
+	return emit_in(e, b, p, b->in[p].width == 1 ? 0 : i);
 }
 
 static void
 delayn_output(Emit *e, const Block *b, int port, int i)
 {
 	(void)port;
-	if (b->nin == 2)
-		buf_printf(e->b, "%s ? %s : %s", delay_resetting(e, b, i),
-		           emit_coef(e, b, DELAY_IC, i), emit_mem(e, b, i));
+	if (b->nin > 1)
+		buf_printf(e->b, "(%s) ? %s : %s", delay_resetting(e, b, i),
+		           delay_ic(e, b, i), emit_mem(e, b, i));
 	else
 		bk_put(e, emit_mem(e, b, i));
 }
@@ -126,15 +169,20 @@ shift_update(Emit *e, const Block *b)
 	for (i = 0; i < n; i++) {
 		const char *v = i + w < n ? emit_mem(e, b, i + w)
 		                          : emit_in(e, b, 0, i + w - n);
-		if (b->kind == BK_DELAY && b->nin == 2 && i + w < n)
-			v = xprintf("%s ? %s : %s", delay_resetting(e, b, i % w),
-			            emit_coef(e, b, DELAY_IC, i % w), v);
+		if (b->kind == BK_DELAY && b->nin > 1 && i + w < n)
+			v = xprintf("(%s) ? %s : %s", delay_resetting(e, b, i % w),
+			            delay_ic(e, b, i % w), v);
 		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i), v);
 	}
-	/* the conditions above read the previous reset input: stored last */
-	for (i = n; i < b->nd; i++)
-		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, i),
-		           emit_in(e, b, 1, i - n));
+	/* the conditions above read the previous reset input and the first
+	 * hit's flag: stored last */
+	if (b->kind != BK_DELAY)
+		return;
+	for (i = 0; delay_resets(b) && i < b->in[1].width; i++)
+		buf_printf(e->b, "\t%s = %s;\n", emit_mem(e, b, n + i),
+		           emit_in(e, b, 1, i));
+	if (delay_icport(b) >= 0)
+		buf_printf(e->b, "\t%s = 1.0;\n", emit_mem(e, b, b->nd - 1));
 }
 
 const BlockOps bk_ops_DELAY = {

@@ -61,6 +61,15 @@ add_test(NAME golden_foh
           ${CMAKE_CURRENT_SOURCE_DIR}/foh.csv 1e-13 0)
 block_backends(foh "g=0.5:2:4" "g=%s")
 
+# Delay with an external initial condition, against delayic_ref.py (hit
+# by hit, the first hit and a reset taking the x0 input): rtol 1e-15
+# (measured 1.1e-16).
+blockc_add_model(NAME delayic DIAGRAM delayic.xml)
+add_test(NAME golden_delayic
+  COMMAND ${_golden} $<TARGET_FILE:delayic> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/delayic.csv 1e-15 0)
+block_backends(delayic "g=0:2:3" "g=%s")
+
 # Function-call subsystems (TriggerPort edge="function-call") called by
 # FunctionCallGenerators, against fcall_ref.py, the calls and samples
 # from the call times in whole steps: rtol 1e-14 (measured 3.3e-16, the
