@@ -85,7 +85,8 @@ deriv_update(Emit *e, const Block *b)
  * y = min(max(v, lower), upper).  Clamping anti-windup: xi stops while v
  * is beyond a limit and I e would drive it further.  Both states start
  * at their ic (the filter's at 0). */
-enum { PID_P, PID_I, PID_D, PID_N, PID_IC, PID_UPPER, PID_LOWER };
+enum { PID_P, PID_I, PID_D, PID_N, PID_IC, PID_UPPER, PID_LOWER, PID_KB,
+       PID_KT };
 
 static int
 coef_inf(const Block *b, int c, double v)
@@ -95,6 +96,35 @@ coef_inf(const Block *b, int c, double v)
 }
 
 static const char *const pid_forms[] = {"parallel", "ideal", NULL};
+static const char *const pid_windups[] = {"clamping", "backcalc", NULL};
+static const char *const pid_tracks[] = {"off", "on", NULL};
+
+/* Back-calculation (antiwindup="backcalc"): xi' = I e + Kb (y - v); with
+ * tracking="on", input 2 is the tracked signal: xi' gains Kt (u2 - y)
+ * (Simulink's tracking mode, for bumpless transfer). */
+static int
+pid_backcalc(const Block *b)
+{
+	return bk_theword(b, "antiwindup", pid_windups) == 1;
+}
+
+static int
+pid_tracking(const Block *b)
+{
+	return bk_theword(b, "tracking", pid_tracks) == 1;
+}
+
+static int
+pid_ports(Block *b)
+{
+	int aw = bk_word(b, "antiwindup", pid_windups);
+	int tr = bk_word(b, "tracking", pid_tracks);
+	if (aw < 0 || tr < 0)
+		return 0;
+	b->nin = 1 + tr;
+	b->nout = 1;
+	return 1;
+}
 
 /* The ideal form P (1 + I/s + D N s/(s + N)): coefficient c (I or D)
  * becomes P times the parameter, the parallel form's gain. */
@@ -117,12 +147,13 @@ pid_realize(Block *b)
 
 	if (form < 0)
 		return 0;
-	if (b->in[0].width != 1) {
-		diag_error(b->in[0].loc, "wrong vector size: PID '%s' is "
-		           "single-input, its input has width %d", b->path,
-		           b->in[0].width);
-		return 0;
-	}
+	for (k = 0; k < b->nin; k++)
+		if (b->in[k].width != 1) {
+			diag_error(b->in[k].loc, "wrong vector size: PID '%s' is "
+			           "single-input, its %s has width %d", b->path,
+			           k ? "tracking input" : "input", b->in[k].width);
+			return 0;
+		}
 	if (!bk_scalars_realize(b, n))
 		return 0;
 	if (form == 1) {
@@ -153,8 +184,19 @@ pid_realize(Block *b)
 	                 b->path));
 	bk_valcoef(b, "upper");
 	bk_valcoef(b, "lower");
+	for (k = 0; k < 2; k++) {
+		const char *g = k ? "Kt" : "Kb";
+		if (!bk_needscalar(b, g) || !isfinite(bk_pval(b, g)->e[0]->val)) {
+			diag_error(b->loc, "parameter '%s' of PID '%s' must be a finite "
+			           "number", g, b->path);
+			return 0;
+		}
+		bk_valcoef(b, g);
+	}
 	b->nx = 2;
 	b->ft[0] = !(coef_inf(b, PID_P, 0) && coef_inf(b, PID_D, 0));
+	if (b->nin > 1)
+		b->ft[1] = 0;   /* the tracked signal only steers xi' */
 	return 1;
 }
 
@@ -181,7 +223,8 @@ pid_pre(Emit *e, const Block *b, int deriv)
 		bk_decl(e, b, "double", d, "%s * (%s * %s - %s)",
 		        emit_coef(e, b, PID_N, 0), emit_coef(e, b, PID_D, 0),
 		        emit_in(e, b, 0, 0), emit_x(e, b, 1));
-	if (deriv && !pid_limited(b))
+	/* the derivatives read v only for an anti-windup or tracking */
+	if (deriv && !pid_limited(b) && !pid_tracking(b))
 		return;
 	if (hasp)
 		buf_printf(&t, "%s * %s + ", emit_coef(e, b, PID_P, 0),
@@ -193,17 +236,22 @@ pid_pre(Emit *e, const Block *b, int deriv)
 	free(t.s);
 }
 
+/* y = sat(v) as C, v the local named tag. */
+static const char *
+pid_y(Emit *e, const Block *b, const char *tag)
+{
+	const char *v = bk_local(e, b, tag);
+	if (!pid_limited(b))
+		return v;
+	return xprintf("fmin(fmax(%s, %s), %s)", v, emit_coef(e, b, PID_LOWER, 0),
+	               emit_coef(e, b, PID_UPPER, 0));
+}
+
 static void
 pid_output(Emit *e, const Block *b, int port, int i)
 {
-	const char *v = bk_local(e, b, "v");
 	(void)port, (void)i;
-	if (pid_limited(b))
-		buf_printf(e->b, "fmin(fmax(%s, %s), %s)", v,
-		           emit_coef(e, b, PID_LOWER, 0),
-		           emit_coef(e, b, PID_UPPER, 0));
-	else
-		bk_put(e, v);
+	bk_put(e, pid_y(e, b, "v"));
 }
 
 static void
@@ -216,8 +264,17 @@ pid_deriv(Emit *e, const Block *b, int i)
 		return;
 	}
 	ie = xprintf("%s * %s", emit_coef(e, b, PID_I, 0), emit_in(e, b, 0, 0));
+	if (pid_tracking(b))
+		ie = xprintf("(%s + %s * (%s - %s))", ie, emit_coef(e, b, PID_KT, 0),
+		             emit_in(e, b, 1, 0), pid_y(e, b, "dv"));
 	if (!pid_limited(b)) {
 		bk_put(e, ie);
+		return;
+	}
+	if (pid_backcalc(b)) {
+		const char *v = bk_local(e, b, "dv");
+		buf_printf(e->b, "%s + %s * (%s - %s)", ie, emit_coef(e, b, PID_KB, 0),
+		           pid_y(e, b, "dv"), v);
 		return;
 	}
 	{
@@ -421,7 +478,7 @@ const BlockOps bk_ops_DERIVATIVE = {
 };
 
 const BlockOps bk_ops_PID = {
-	.ports = bk_ports_siso,
+	.ports = pid_ports,
 	.widths = bk_width_one,
 	.realize = pid_realize,
 	.emit_output = pid_output,

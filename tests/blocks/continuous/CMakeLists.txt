@@ -58,6 +58,15 @@ add_test(NAME blocks_delay
 # GPU (skipped without one); and over the 2 MPI ranks blockc chooses
 # (block_backends, ../CMakeLists.txt).
 block_backends(continuous "p=0.5:4:5" "p=%s")
+# PID's back-calculation and tracking: pid_bc_reference.py, solve_ivp at
+# rtol 1e-12, the trace under CVODE at rtol 1e-12, rtol 1e-8 (measured
+# 1.2e-10, pid_bc).
+blockc_add_model(NAME pid_bc DIAGRAM pid_bc.xml)
+add_test(NAME blocks_pid_bc
+  COMMAND sh ${_golden} $<TARGET_FILE:pid_bc> $<TARGET_FILE:tracecmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/pid_bc.csv 1e-8 0
+          --solver cvode --rtol 1e-12 --atol 1e-14)
+block_backends(pid_bc "kb=0:4:5" "kb=%s")
 block_backends(pid "kp=0:4:5" "kp=%s")
 block_backends(pid_ideal "kp=0:4:5" "kp=%s")
 block_backends(soi "g=-2:0.5:5" "g=%s")
