@@ -9,7 +9,10 @@
 # its last trace row must equal the instance's final outputs in the batch
 # CSV character for character (both print with brt_dtoa), and the traced
 # instance's rows must equal SINGLE's whole trace.  The reference is the
-# single process, which the trace tests check against CVODE.
+# single process, which the trace tests check against CVODE.  A model
+# with a StopSimulation adds a last column, stop_time, to the batch CSV:
+# it must be the time of SINGLE's last row, and the traced instance's
+# rows after its stop must be nan.
 # BATCH_OPTS, when set, are further options of BATCH's run (--cpu: a CUDA
 # program's host path).
 set -u
@@ -28,11 +31,17 @@ if ! "$batch" ${BATCH_OPTS:-} --quiet --sweep "$sweep" --trace 1 --trace-out "$t
 	exit 1
 fi
 n=$(($(wc -l <"$tmp/batch.csv") - 1))
+stops=0
+head -1 "$tmp/batch.csv" | grep -q ',stop_time$' && stops=1
 i=0
 while [ $i -lt $n ]; do
 	row=$(sed -n "$((i + 2))p" "$tmp/batch.csv")
 	value=$(echo "$row" | cut -d, -f2)
 	outputs=$(echo "$row" | cut -d, -f3-)
+	if [ $stops -eq 1 ]; then
+		stop_time=${outputs##*,}
+		outputs=${outputs%,*}
+	fi
 	# shellcheck disable=SC2059 # the template is ours
 	param=$(printf "$template" "$value")
 	if ! "$single" --quiet --param "$param" --out "$tmp/one.csv"; then
@@ -40,6 +49,11 @@ while [ $i -lt $n ]; do
 		fail=1
 	else
 		last=$(tail -1 "$tmp/one.csv" | cut -d, -f2-)
+		if [ $stops -eq 1 ] &&
+		   [ "$(tail -1 "$tmp/one.csv" | cut -d, -f1)" != "$stop_time" ]; then
+			echo "FAIL instance $i ($param): stopped at $stop_time in the batch, at $(tail -1 "$tmp/one.csv" | cut -d, -f1) alone"
+			fail=1
+		fi
 		if [ "$last" = "$outputs" ]; then
 			echo "ok instance $i ($param): final outputs identical"
 		else
@@ -50,9 +64,18 @@ while [ $i -lt $n ]; do
 		fi
 		if [ $i -eq 1 ]; then
 			# the traced instance: the same rows, the columns renamed
-			tail -n +2 "$tmp/trace.csv" >"$tmp/t1"
 			tail -n +2 "$tmp/one.csv" >"$tmp/t2"
-			if cmp -s "$tmp/t1" "$tmp/t2"; then
+			rows=$(wc -l <"$tmp/t2")
+			tail -n +2 "$tmp/trace.csv" | head -n "$rows" >"$tmp/t1"
+			# after a stop, the traced instance's rows hold nan only
+			if [ $stops -eq 1 ] && ! tail -n +$((rows + 2)) "$tmp/trace.csv" |
+			    awk -F, '{ for (k = 2; k <= NF; k++) if ($k != "nan") exit 1 }'; then
+				echo "FAIL instance 1: rows after its stop are not nan"
+				fail=1
+			fi
+			if cmp -s "$tmp/t1" "$tmp/t2" &&
+			   { [ $stops -eq 1 ] ||
+			     [ "$(wc -l <"$tmp/trace.csv")" -eq $((rows + 1)) ]; }; then
 				echo "ok instance 1: trace identical ($(wc -l <"$tmp/t1") rows)"
 			else
 				echo "FAIL instance 1: its trace differs from the single process"

@@ -284,6 +284,7 @@ indices(void)
 {
 	const double y[5] = {10, 11, 12, 13, 14}, y2[6] = {1, 2, 3, 4, 5, 6};
 	const double bp[5] = {0, 1, 2, 3, 4};
+	const double bpy[10] = {0, 1, 2, 3, 4, 10, 11, 12, 13, 14};
 	const double big = 1e300 * 1e10;
 	double v;
 
@@ -307,7 +308,8 @@ indices(void)
 	/* Prelookup and the pair at infinity: the limit, as Lookup1D */
 	v = brt_lut_ipre1(brt_lut_prek(big, bp, 5),
 	                  brt_lut_pref(big, bp, 5, BRT_LUT_EXTRAPOLATE), y, 5);
-	expect(v == big && v == brt_lut_lin1(big, bp, 5, BRT_LUT_EXTRAPOLATE,
+	/* brt_lut_lin1 takes the breakpoints and the values in one array */
+	expect(v == big && v == brt_lut_lin1(big, bpy, 5, BRT_LUT_EXTRAPOLATE,
 	                                     -1), "ipre1 +inf", big, 5, -1);
 	expect(brt_lut_pref(big, bp, 5, BRT_LUT_CLIP) == 1.0, "pref clip inf",
 	       big, 5, -1);
