@@ -11,8 +11,9 @@
 # starts: Open MPI keeps memory to the end on purpose and unloads its
 # plugins at MPI_Finalize, so LeakSanitizer sees their allocations from
 # "<unknown module>" and no suppression can name them.  Those tests
-# (every name with "mpi") run second, with detect_leaks=0; their invalid
-# accesses and undefined behaviour still fail them.  Time bounds of the
+# (every name with "mpi") run second, with detect_leaks=0, and so does
+# every rank that tests/mpi/launch.sh starts in another test; their
+# invalid accesses and undefined behaviour still fail them.  Time bounds of the
 # tests (tests/diagnostics/limits.sh) are stretched by BLOCKC_TIME_SCALE.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -11,9 +11,15 @@ if mpirun --version 2>&1 | grep -q "Open MPI"; then
 	mpi_extra=--oversubscribe
 fi
 
+# Under scripts/sanitize.sh the ranks look for no leaks: Open MPI keeps
+# memory to the end on purpose and unloads its plugins at MPI_Finalize,
+# so LeakSanitizer would report allocations of "<unknown module>" (a
+# later detect_leaks overrides an earlier one); invalid accesses and
+# undefined behaviour still fail the test.
 launch() {
 	n=$1
 	shift
 	# shellcheck disable=SC2086 # mpi_extra is empty or one word
-	timeout 120 mpirun $mpi_extra -np "$n" "$@"
+	ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+		timeout 120 mpirun $mpi_extra -np "$n" "$@"
 }
