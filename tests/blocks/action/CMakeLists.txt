@@ -32,9 +32,9 @@ block_backends(action_nested "g=-1:1:3" "g=%s")
 # and the Merge and subsystem a on rank 0: the action signals cross.
 if(TARGET brt_mpi)
   blockc_add_mpi_model(NAME action_nested DIAGRAM action_nested.xml
-    EXECUTABLE action_nested_parts)
+    EXECUTABLE action_nested_mpi)
   add_test(NAME mpi_exact_action_nested_parts
     COMMAND sh ${PROJECT_SOURCE_DIR}/tests/mpi/exact.sh
-            $<TARGET_FILE:action_nested> $<TARGET_FILE:action_nested_parts> 2)
+            $<TARGET_FILE:action_nested> $<TARGET_FILE:action_nested_mpi> 2)
   set_tests_properties(mpi_exact_action_nested_parts PROPERTIES RUN_SERIAL TRUE)
 endif()
